@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+# Language C is needed by VTK's MPI target (see ARCHITECTURE.md).
+project(drillcal VERSION 0.1.0 DESCRIPTION "Vision-based base detection for robot drilling cells"
+        HOMEPAGE_URL "https://example.invalid/drillcal" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(DRILLCAL_BUILD_TESTS "Build the test executables" ON)
+option(DRILLCAL_BUILD_GUI "Build the Qt/VTK operator application" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+include(DrillcalHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Ceres 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(SQLite3 REQUIRED)
+
+if(DRILLCAL_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2 REQUIRED)
+  include(Catch)
+endif()
+
+# Version string compiled into every binary (drillcal-cli --version, session files).
+configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/drillcal/version.h @ONLY)
+
+add_subdirectory(core)
+add_subdirectory(app)
+if(DRILLCAL_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(installer)

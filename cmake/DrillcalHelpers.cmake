@@ -1,0 +1,36 @@
+# Helpers that keep every folder's CMakeLists.txt to a few lines (after COLMAP's CMakeHelper.cmake).
+
+# Common warnings for project targets.
+function(drillcal_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+endfunction()
+
+# drillcal_add_library(NAME name SOURCES ... [PUBLIC_LINK ...] [PRIVATE_LINK ...])
+# A static library whose include root is the repository root, so headers are included as
+# "core/geometry/frame.h".
+function(drillcal_add_library)
+  cmake_parse_arguments(ARG "" "NAME" "SOURCES;PUBLIC_LINK;PRIVATE_LINK" ${ARGN})
+  add_library(${ARG_NAME} STATIC ${ARG_SOURCES})
+  target_include_directories(${ARG_NAME} PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+  target_link_libraries(${ARG_NAME} PUBLIC ${ARG_PUBLIC_LINK} PRIVATE ${ARG_PRIVATE_LINK})
+  set_target_properties(${ARG_NAME} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  drillcal_set_warnings(${ARG_NAME})
+endfunction()
+
+# drillcal_add_test(NAME core/geometry SOURCES ... LINK ... [PREFIX core/] [ENV ...])
+# One Catch2 executable; every TEST_CASE becomes a CTest test named "<NAME>/<test case>".
+function(drillcal_add_test)
+  cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LINK;ENV;LABELS" ${ARGN})
+  string(REPLACE "/" "_" exe "test_${ARG_NAME}")
+  add_executable(${exe} ${ARG_SOURCES})
+  target_link_libraries(${exe} PRIVATE drillcal_catch_main ${ARG_LINK})
+  target_compile_definitions(${exe} PRIVATE DRILLCAL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+                                            DRILLCAL_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  drillcal_set_warnings(${exe})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  catch_discover_tests(${exe} TEST_PREFIX "${ARG_NAME}/"
+                       PROPERTIES TIMEOUT ${ARG_TIMEOUT} ENVIRONMENT "${ARG_ENV}" LABELS "${ARG_LABELS}"
+                       DISCOVERY_TIMEOUT 60)
+endfunction()

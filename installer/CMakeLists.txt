@@ -1,0 +1,18 @@
+# CPack: a Debian package of what exists (binaries, README, licence), dependencies from dpkg-shlibdeps.
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION share/doc/drillcal)
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME drillcal)
+set(CPACK_PACKAGE_VENDOR "drillcal")
+set(CPACK_PACKAGE_CONTACT "drillcal team <drillcal@example.invalid>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Vision-based base detection for robot drilling cells")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS OFF)
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_PACKAGE_DIRECTORY ${PROJECT_BINARY_DIR}/package)
+set(CPACK_STRIP_FILES ON)
+include(CPack)

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package drillcal needs to build, test, package and run.
+# Idempotent: when everything is already installed it does nothing (no apt-get update).
+set -euo pipefail
+
+PACKAGES=(
+  # build
+  cmake ninja-build g++ pkg-config file dpkg-dev
+  # core
+  libeigen3-dev libopencv-dev libceres-dev libsqlite3-dev libsqlitecpp-dev
+  nlohmann-json3-dev libcli11-dev
+  # devices
+  qt6-base-dev qt6-serialport-dev libaravis-dev aravis-tools
+  # ui
+  qt6-charts-dev libqt6opengl6-dev libqt6svg6-dev libvtk9-dev libgl-dev
+  qt6-qpa-plugins libgl1-mesa-dri fonts-dejavu-core
+  # tests
+  catch2 xvfb xauth imagemagick
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "bootstrap: all ${#PACKAGES[@]} packages already installed"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "bootstrap: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "bootstrap: done"

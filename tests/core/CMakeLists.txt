@@ -1,0 +1,5 @@
+foreach(area common geometry io calibration model basedetect paper vision session export sim)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

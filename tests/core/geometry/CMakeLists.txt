@@ -1,0 +1,1 @@
+drillcal_add_test(NAME core/geometry SOURCES rotation_test.cpp pose_test.cpp LINK drillcal_core)
