@@ -1,0 +1,87 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/basedetect/hole.h"
+#include "core/common/result.h"
+#include "core/geometry/pose.h"
+
+namespace drillcal {
+
+// Base detection method (paper section 3).
+enum class BaseMethod {
+  kDirect,        // three holes, frames from P1, P1->P2 and the plane normal (equations 5-8)
+  kLeastSquares,  // weighted rigid fit over N >= 3 holes, det R = +1
+  kTwoHole,       // P1, P1->P2 and the measured surface normal at P1 (equations 9-10)
+};
+
+// "direct" / "lsq" / "two-hole", and back.
+const char* BaseMethodName(BaseMethod method);
+std::optional<BaseMethod> ParseBaseMethod(const std::string& name);
+
+// Robust loss of the optional Ceres refinement.
+enum class RobustLoss { kNone, kHuber, kCauchy };
+
+struct BaseDetectionOptions {
+  BaseMethod method = BaseMethod::kLeastSquares;  // which estimator
+  bool ceres_refine = false;          // lsq only: refine the closed form with Ceres
+  RobustLoss loss = RobustLoss::kNone;  // lsq + ceres_refine: robust loss on per-hole residual
+  double loss_scale_mm = 0.05;        // scale of the robust loss, mm (> 0)
+  double hole_sigma_mm = 0.0;         // per-axis standard uncertainty of each measured hole, mm;
+                                      // > 0 enables the covariance and target errors
+  double normal_sigma_deg = 0.0;      // two-hole: standard uncertainty of the measured normal, deg
+  std::vector<Eigen::Vector3d> targets_nominal;  // program holes (nominal, base mm) for error prediction
+  double collinearity_warn = 0.05;    // warn when the 2nd/1st singular value of the fit holes is below
+  double lever_arm_warn = 20.0;       // warn when |centroid| / rms spread of the fit holes is above
+  // Checks the fields; the message names the bad one.
+  Status Validate() const;
+};
+
+// Residual of one hole: measured - C * nominal, base coordinates, mm.
+struct HoleResidual {
+  std::string id;
+  HoleRole role = HoleRole::kFit;
+  Eigen::Vector3d d_mm = Eigen::Vector3d::Zero();
+  double norm_mm = 0;
+};
+
+// Measured vs nominal distance between two holes (independent of any fit).
+struct DistanceCheck {
+  std::string id_a, id_b;
+  double nominal_mm = 0, measured_mm = 0, diff_mm = 0;  // diff = measured - nominal
+};
+
+// Predicted position error of a program hole after compensation (1 sigma, base axes, mm).
+struct TargetError {
+  Eigen::Vector3d p_nominal_mm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sigma_xyz_mm = Eigen::Vector3d::Zero();
+  double sigma_norm_mm = 0;  // sqrt(trace of the 3x3 covariance): radial 1-sigma
+};
+
+struct BaseDetectionSummary {
+  BaseMethod method = BaseMethod::kLeastSquares;
+  Rigid3 actual_from_nominal = Rigid3::Identity();  // p_actual = C * p_nominal, base coordinates
+  std::vector<std::string> fit_ids;                  // holes that determined C
+  std::vector<HoleResidual> residuals;               // fit holes
+  std::vector<HoleResidual> check_residuals;         // check holes (and unused holes of direct/two-hole)
+  double rms_mm = 0, max_mm = 0;                     // over fit residual norms
+  double check_rms_mm = 0, check_max_mm = 0;         // over check residual norms (0 when none)
+  std::vector<DistanceCheck> distances;              // all pairs of measured holes
+  std::vector<std::string> warnings;                 // conditioning and plausibility, plain language
+  // 6x6 covariance of [tx, ty, tz (mm), rx, ry, rz (deg)], where the perturbation is
+  // C' = [exp(r) | t] * C in base coordinates; present when hole_sigma_mm > 0.
+  std::optional<Eigen::Matrix<double, 6, 6>> covariance;
+  std::vector<TargetError> target_errors;            // one per options.targets_nominal
+  int ceres_iterations = 0;                          // lsq + ceres_refine only
+};
+
+// Compensation frame actual_from_nominal from nominal and measured holes, matched by id.
+// direct: P1, P2, P3 are the first three nominal holes; two-hole: P1, P2 are the first two and
+// P1 needs a normal in both lists. Other holes become check residuals for those two methods.
+Result<BaseDetectionSummary> DetectBase(const HoleList& nominal, const HoleList& measured,
+                                        const BaseDetectionOptions& options);
+
+}  // namespace drillcal

@@ -1,0 +1,58 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "core/common/result.h"
+#include "core/geometry/pose.h"
+
+namespace drillcal {
+
+// Calibrated parameters of the measuring head (see docs/MODEL.md for every frame and sign).
+// Tool frame: origin at the TCP (pressure-foot tip on the spindle axis), +Z along the spindle
+// towards the workpiece. Visual frame: origin on the camera's optical axis (image centre), x/y as
+// image columns/rows, in mm at the working standoff.
+struct HeadCalibration {
+  double px_per_mm = 50.0;                           // pixel scale at the safety height
+  Eigen::Vector2d image_centre_px{799.5, 599.5};     // visual-frame origin, px
+  Eigen::Vector2d spindle_in_visual_mm{0, 0};        // spindle axis in visual coordinates (eq. 1)
+  double camera_mount_deg = 90.0;                    // nominal visual-frame rotation about tool +Z
+  double camera_rotation_deg = 0.0;                  // calibrated correction theta
+  double laser_beam_angle_deg = 90.0;                // theta_z, beam vs pressure-foot plane
+  double laser_reading_sign = -1.0;                  // d(reading)/d(surface approach) sign, from the fit
+  double laser_zero_mm = 0.0;                        // s_z0: reading at the safety height
+  double safety_height_mm = 0.0;                     // TCP-to-surface distance at s_z0, along tool +Z
+  double camera_standoff_mm = 0.0;                   // optical centre to surface at the safety height;
+                                                     // > 0 corrects the scale for depth, 0 = telecentric
+  // Checks the fields (finite, positive scale, beam angle in (0, 90]).
+  Status Validate() const;
+};
+
+// A raw observation of one hole: what the camera, laser and robot report.
+struct HoleObservation {
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  // hole centre, px (OpenCV convention)
+  double laser_mm = 0;                              // laser reading, mm
+  XyzAbc base_from_tool;                            // robot TCP pose at capture, mm/deg
+};
+
+// Surface distance along tool +Z from the TCP implied by a laser reading (mm).
+double SurfaceDepthMm(double laser_mm, const HeadCalibration& cal);
+
+// Hole centre in tool coordinates (mm) from its pixel position and the laser reading.
+Eigen::Vector3d HoleInTool(const Eigen::Vector2d& pixel, double laser_mm, const HeadCalibration& cal);
+
+// Hole centre in robot base coordinates (mm): base_from_tool * HoleInTool(...).
+Eigen::Vector3d HoleInBase(const HoleObservation& obs, const HeadCalibration& cal);
+
+// The inverse (for synthetic data and the virtual cell): pixel and laser reading the head reports for
+// a hole at p_in_base on a surface perpendicular to tool +Z, with the robot at base_from_tool.
+struct PredictedObservation {
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
+  double laser_mm = 0;
+};
+PredictedObservation PredictObservation(const Eigen::Vector3d& p_in_base, const Rigid3& base_from_tool,
+                                        const HeadCalibration& cal);
+
+// Rotation of visual vectors into the tool XY plane: Rz(camera_mount_deg + camera_rotation_deg).
+Eigen::Matrix2d ToolFromVisualRotation(const HeadCalibration& cal);
+
+}  // namespace drillcal
