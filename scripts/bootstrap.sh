@@ -10,7 +10,7 @@ PACKAGES=(
   libeigen3-dev libopencv-dev libceres-dev libsqlite3-dev libsqlitecpp-dev
   nlohmann-json3-dev libcli11-dev
   # devices
-  qt6-base-dev qt6-serialport-dev libaravis-dev aravis-tools
+  qt6-base-dev qt6-serialport-dev libaravis-dev aravis-tools libusb-1.0-0-dev
   # ui
   qt6-charts-dev libqt6opengl6-dev libqt6svg6-dev libvtk9-dev libgl-dev
   qt6-qpa-plugins libgl1-mesa-dri fonts-dejavu-core
