@@ -16,6 +16,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(DRILLCAL_BUILD_TESTS "Build the test executables" ON)
 option(DRILLCAL_BUILD_GUI "Build the Qt/VTK operator application" ON)
+option(DRILLCAL_BUILD_DEVICES "Build the Qt device layer" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(DrillcalHelpers)
@@ -37,7 +38,7 @@ endif()
 configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/drillcal/version.h @ONLY)
 
 add_subdirectory(core)
-if(EXISTS ${CMAKE_SOURCE_DIR}/devices/CMakeLists.txt)
+if(DRILLCAL_BUILD_DEVICES AND EXISTS ${CMAKE_SOURCE_DIR}/devices/CMakeLists.txt)
   add_subdirectory(devices)
 endif()
 if(DRILLCAL_BUILD_GUI AND EXISTS ${CMAKE_SOURCE_DIR}/ui/CMakeLists.txt)

@@ -2,7 +2,8 @@
 
 # Common warnings for project targets.
 function(drillcal_set_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-unused-parameter
+                         $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endfunction()
 
 # drillcal_add_library(NAME name SOURCES ... [PUBLIC_LINK ...] [PRIVATE_LINK ...])

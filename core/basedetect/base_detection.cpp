@@ -1,0 +1,333 @@
+#include "core/basedetect/base_detection.h"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "core/basedetect/ceres_refine.h"
+#include "core/basedetect/hole_frames.h"
+
+namespace drillcal {
+
+const char* HoleRoleName(HoleRole role) { return role == HoleRole::kCheck ? "check" : "fit"; }
+
+const char* BaseMethodName(BaseMethod method) {
+  switch (method) {
+    case BaseMethod::kDirect: return "direct";
+    case BaseMethod::kLeastSquares: return "lsq";
+    case BaseMethod::kTwoHole: return "two-hole";
+  }
+  return "unknown";
+}
+
+std::optional<BaseMethod> ParseBaseMethod(const std::string& name) {
+  if (name == "direct") return BaseMethod::kDirect;
+  if (name == "lsq") return BaseMethod::kLeastSquares;
+  if (name == "two-hole") return BaseMethod::kTwoHole;
+  return std::nullopt;
+}
+
+Status BaseDetectionOptions::Validate() const {
+  auto bad = [](const std::string& m) { return Status(MakeError(ErrorCode::kInvalidArgument, m)); };
+  if (!(std::isfinite(loss_scale_mm) && loss_scale_mm > 0)) return bad("loss_scale_mm must be a positive number of millimetres");
+  if (!(std::isfinite(hole_sigma_mm) && hole_sigma_mm >= 0)) return bad("hole_sigma_mm must be zero or a positive number of millimetres");
+  if (!(std::isfinite(normal_sigma_deg) && normal_sigma_deg >= 0)) return bad("normal_sigma_deg must be zero or positive");
+  if (!(std::isfinite(collinearity_warn) && collinearity_warn > 0 && collinearity_warn < 1)) return bad("collinearity_warn must be in (0, 1)");
+  if (!(std::isfinite(lever_arm_warn) && lever_arm_warn > 0)) return bad("lever_arm_warn must be positive");
+  for (const auto& t : targets_nominal) {
+    if (!t.allFinite()) return bad("a target point has a non-finite coordinate");
+  }
+  if (loss != RobustLoss::kNone && !ceres_refine) return bad("a robust loss needs ceres_refine = true");
+  if (ceres_refine && method != BaseMethod::kLeastSquares) return bad("Ceres refinement applies to the lsq method only");
+  return Ok{};
+}
+
+namespace {
+
+struct Matched {
+  std::string id;
+  Eigen::Vector3d nominal, measured;
+  std::optional<Eigen::Vector3d> n_nominal, n_measured;
+  double weight = 1;
+  HoleRole role = HoleRole::kFit;
+};
+
+std::string Fmt(const char* fmt, double a, double b = 0, double c = 0) {
+  char buf[400];
+  std::snprintf(buf, sizeof(buf), fmt, a, b, c);
+  return buf;
+}
+
+Status ValidateList(const HoleList& holes, const char* which) {
+  std::set<std::string> seen;
+  for (const auto& h : holes) {
+    const std::string where = std::string(which) + " hole '" + h.id + "'";
+    if (h.id.empty()) return MakeError(ErrorCode::kInvalidArgument, std::string(which) + " list has a hole without id");
+    if (!seen.insert(h.id).second) return MakeError(ErrorCode::kInvalidArgument, std::string(which) + " list has duplicate id '" + h.id + "'");
+    if (!h.p_mm.allFinite()) return MakeError(ErrorCode::kInvalidArgument, where + " has a non-finite coordinate");
+    if (!(std::isfinite(h.weight) && h.weight > 0)) return MakeError(ErrorCode::kInvalidArgument, where + " has a weight that is not a positive number");
+    if (h.normal) {
+      if (!h.normal->allFinite()) return MakeError(ErrorCode::kInvalidArgument, where + " has a non-finite normal");
+      if (std::abs(h.normal->norm() - 1.0) > 1e-3) {
+        return MakeError(ErrorCode::kInvalidArgument, where + Fmt(" has a normal of length %.6f; give a unit vector", h.normal->norm()));
+      }
+    }
+  }
+  return Ok{};
+}
+
+Result<std::vector<Matched>> Match(const HoleList& nominal, const HoleList& measured) {
+  if (auto s = ValidateList(nominal, "nominal"); !s) return s.error();
+  if (auto s = ValidateList(measured, "measured"); !s) return s.error();
+  std::vector<Matched> out;
+  std::vector<std::string> unmeasured;
+  for (const auto& n : nominal) {
+    auto it = std::find_if(measured.begin(), measured.end(), [&](const Hole& m) { return m.id == n.id; });
+    if (it == measured.end()) {
+      unmeasured.push_back(n.id);
+      continue;
+    }
+    Matched m;
+    m.id = n.id;
+    m.nominal = n.p_mm;
+    m.measured = it->p_mm;
+    if (n.normal) m.n_nominal = n.normal->normalized();
+    if (it->normal) m.n_measured = it->normal->normalized();
+    m.weight = n.weight * it->weight;
+    m.role = (n.role == HoleRole::kCheck || it->role == HoleRole::kCheck) ? HoleRole::kCheck : HoleRole::kFit;
+    out.push_back(m);
+  }
+  for (const auto& m : measured) {
+    if (std::none_of(nominal.begin(), nominal.end(), [&](const Hole& n) { return n.id == m.id; })) {
+      return MakeError(ErrorCode::kNotFound, "measured hole '" + m.id + "' has no nominal hole with that id");
+    }
+  }
+  if (!unmeasured.empty()) {
+    std::string list;
+    for (const auto& id : unmeasured) list += (list.empty() ? "" : ", ") + id;
+    return MakeError(ErrorCode::kNotFound, "nominal hole(s) " + list + " were not measured");
+  }
+  return out;
+}
+
+// The estimator itself; `fit` lists indices of the holes that determine C.
+Result<Rigid3> Estimate(BaseMethod method, const std::vector<Matched>& m, const std::vector<size_t>& fit,
+                        const BaseDetectionOptions& o, std::vector<double>* eff_weights, int* iterations) {
+  switch (method) {
+    case BaseMethod::kDirect: {
+      auto fn = ThreeHoleFrame(m[fit[0]].nominal, m[fit[1]].nominal, m[fit[2]].nominal);
+      if (!fn) return MakeError(fn.error().code, "nominal holes: " + fn.error().message);
+      auto fa = ThreeHoleFrame(m[fit[0]].measured, m[fit[1]].measured, m[fit[2]].measured);
+      if (!fa) return MakeError(fa.error().code, "measured holes: " + fa.error().message);
+      return Rigid3(*fa * fn->inverse());
+    }
+    case BaseMethod::kTwoHole: {
+      auto fn = TwoHoleFrame(m[fit[0]].nominal, m[fit[1]].nominal, *m[fit[0]].n_nominal);
+      if (!fn) return MakeError(fn.error().code, "nominal holes: " + fn.error().message);
+      auto fa = TwoHoleFrame(m[fit[0]].measured, m[fit[1]].measured, *m[fit[0]].n_measured);
+      if (!fa) return MakeError(fa.error().code, "measured holes: " + fa.error().message);
+      return Rigid3(*fa * fn->inverse());
+    }
+    case BaseMethod::kLeastSquares: {
+      std::vector<Eigen::Vector3d> p, q;
+      std::vector<double> w;
+      for (size_t i : fit) {
+        p.push_back(m[i].nominal);
+        q.push_back(m[i].measured);
+        w.push_back(m[i].weight);
+      }
+      auto closed = FitRigidWeighted(p, q, w);
+      if (!closed || !o.ceres_refine) {
+        if (eff_weights) *eff_weights = w;
+        return closed;
+      }
+      const CeresRefineResult r = RefineRigidCeres(p, q, w, *closed, o.loss, o.loss_scale_mm);
+      if (eff_weights) *eff_weights = r.effective_weights;
+      if (iterations) *iterations = r.iterations;
+      return r.q_from_p;
+    }
+  }
+  return MakeError(ErrorCode::kInternal, "unknown method");
+}
+
+// [t; r] of C' * C^-1 (mm, rad).
+Eigen::Matrix<double, 6, 1> Delta(const Rigid3& c_new, const Rigid3& c) {
+  const Rigid3 d = c_new * c.inverse();
+  Eigen::Matrix<double, 6, 1> v;
+  v << d.translation(), RotationVectorFromRotation(d.linear());
+  return v;
+}
+
+void AddConditioningWarnings(const std::vector<Matched>& m, const std::vector<size_t>& fit, BaseMethod method,
+                             const BaseDetectionOptions& o, std::vector<std::string>* warnings) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (size_t i : fit) c += m[i].nominal;
+  c /= static_cast<double>(fit.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (size_t i : fit) cov += (m[i].nominal - c) * (m[i].nominal - c).transpose();
+  cov /= static_cast<double>(fit.size());
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(cov);
+  const Eigen::Vector3d s = svd.singularValues().cwiseMax(0).cwiseSqrt();  // rms extents
+  const double spread = std::sqrt(s.squaredNorm());
+  if (method != BaseMethod::kTwoHole && s(0) > 0 && s(1) / s(0) < o.collinearity_warn) {
+    warnings->push_back(Fmt("the fit holes are nearly collinear (width/length %.3f): the rotation about the line "
+                            "through them is poorly determined; add a hole off that line",
+                            s(1) / s(0)));
+  }
+  if (spread > 0 && c.norm() / spread > o.lever_arm_warn) {
+    warnings->push_back(Fmt("the fit holes are clustered (rms spread %.1f mm) %.0f mm from the robot base origin "
+                            "(lever arm %.0f:1): the X, Y, Z of the frame are a long extrapolation and vary strongly "
+                            "with tiny rotation changes; judge it by the residuals and predicted errors at the "
+                            "program's holes",
+                            spread, c.norm(), c.norm() / spread));
+  }
+  if (method == BaseMethod::kTwoHole) {
+    warnings->push_back("two-hole method: the rotation about the P1 normal rests on P1->P2 alone and the tilt on one "
+                        "measured normal; use three holes when the part allows it");
+  }
+}
+
+}  // namespace
+
+Result<BaseDetectionSummary> DetectBase(const HoleList& nominal, const HoleList& measured,
+                                        const BaseDetectionOptions& options) {
+  if (auto s = options.Validate(); !s) return s.error();
+  auto matched_or = Match(nominal, measured);
+  if (!matched_or) return matched_or.error();
+  const std::vector<Matched>& m = *matched_or;
+
+  // Which holes determine C.
+  std::vector<size_t> fit;
+  switch (options.method) {
+    case BaseMethod::kDirect:
+      if (m.size() < 3) return MakeError(ErrorCode::kDegenerateGeometry, "the direct method needs three holes P1, P2, P3; got " + std::to_string(m.size()));
+      fit = {0, 1, 2};
+      break;
+    case BaseMethod::kTwoHole:
+      if (m.size() < 2) return MakeError(ErrorCode::kDegenerateGeometry, "the two-hole method needs two holes P1, P2; got " + std::to_string(m.size()));
+      if (!m[0].n_nominal) return MakeError(ErrorCode::kInvalidArgument, "the two-hole method needs the nominal surface normal at '" + m[0].id + "'");
+      if (!m[0].n_measured) return MakeError(ErrorCode::kInvalidArgument, "the two-hole method needs the measured surface normal at '" + m[0].id + "'");
+      fit = {0, 1};
+      break;
+    case BaseMethod::kLeastSquares:
+      for (size_t i = 0; i < m.size(); ++i) {
+        if (m[i].role == HoleRole::kFit) fit.push_back(i);
+      }
+      if (fit.size() < 3) return MakeError(ErrorCode::kDegenerateGeometry, "least squares needs at least three fit holes; got " + std::to_string(fit.size()));
+      break;
+  }
+
+  std::vector<double> eff_w;
+  int iterations = 0;
+  auto c_or = Estimate(options.method, m, fit, options, &eff_w, &iterations);
+  if (!c_or) return c_or.error();
+
+  BaseDetectionSummary s;
+  s.method = options.method;
+  s.actual_from_nominal = *c_or;
+  s.ceres_iterations = iterations;
+  const Rigid3& c = s.actual_from_nominal;
+
+  std::vector<bool> in_fit(m.size(), false);
+  for (size_t i : fit) in_fit[i] = true;
+  double ss = 0, css = 0;
+  for (size_t i = 0; i < m.size(); ++i) {
+    HoleResidual r;
+    r.id = m[i].id;
+    r.role = in_fit[i] ? HoleRole::kFit : HoleRole::kCheck;
+    r.d_mm = m[i].measured - c * m[i].nominal;
+    r.norm_mm = r.d_mm.norm();
+    if (in_fit[i]) {
+      s.fit_ids.push_back(r.id);
+      ss += r.norm_mm * r.norm_mm;
+      s.max_mm = std::max(s.max_mm, r.norm_mm);
+      s.residuals.push_back(r);
+    } else {
+      css += r.norm_mm * r.norm_mm;
+      s.check_max_mm = std::max(s.check_max_mm, r.norm_mm);
+      s.check_residuals.push_back(r);
+    }
+  }
+  s.rms_mm = std::sqrt(ss / static_cast<double>(s.residuals.size()));
+  if (!s.check_residuals.empty()) s.check_rms_mm = std::sqrt(css / static_cast<double>(s.check_residuals.size()));
+
+  for (size_t i = 0; i < m.size(); ++i) {
+    for (size_t j = i + 1; j < m.size(); ++j) {
+      DistanceCheck d;
+      d.id_a = m[i].id;
+      d.id_b = m[j].id;
+      d.nominal_mm = (m[i].nominal - m[j].nominal).norm();
+      d.measured_mm = (m[i].measured - m[j].measured).norm();
+      d.diff_mm = d.measured_mm - d.nominal_mm;
+      s.distances.push_back(d);
+    }
+  }
+
+  AddConditioningWarnings(m, fit, options.method, options, &s.warnings);
+
+  // Covariance by central differences of the estimator w.r.t. every measured input it uses.
+  if (options.hole_sigma_mm > 0) {
+    const double h = 1e-4;  // mm (and rad for normals)
+    Eigen::Matrix<double, 6, 6> cov = Eigen::Matrix<double, 6, 6>::Zero();
+    BaseDetectionOptions lin = options;
+    // Linearise the robust fit as a weighted fit with its final effective weights.
+    std::vector<Matched> base = m;
+    if (options.method == BaseMethod::kLeastSquares) {
+      lin.ceres_refine = false;
+      lin.loss = RobustLoss::kNone;
+      for (size_t k = 0; k < fit.size(); ++k) base[fit[k]].weight = std::max(eff_w[k], 1e-12);
+    }
+    auto jac_col = [&](auto perturb) -> Result<Eigen::Matrix<double, 6, 1>> {
+      std::vector<Matched> plus = base, minus = base;
+      perturb(plus, +h);
+      perturb(minus, -h);
+      auto cp = Estimate(options.method, plus, fit, lin, nullptr, nullptr);
+      auto cm = Estimate(options.method, minus, fit, lin, nullptr, nullptr);
+      if (!cp || !cm) return MakeError(ErrorCode::kDegenerateGeometry, "the covariance could not be linearised");
+      return Eigen::Matrix<double, 6, 1>((Delta(*cp, c) - Delta(*cm, c)) / (2 * h));
+    };
+    bool ok = true;
+    for (size_t i : fit) {
+      for (int k = 0; k < 3; ++k) {
+        auto col = jac_col([&](std::vector<Matched>& v, double step) { v[i].measured(k) += step; });
+        if (!col) { ok = false; break; }
+        cov += options.hole_sigma_mm * options.hole_sigma_mm * (*col) * col->transpose();
+      }
+    }
+    if (options.method == BaseMethod::kTwoHole && options.normal_sigma_deg > 0 && ok) {
+      const Eigen::Vector3d n = *m[fit[0]].n_measured;
+      const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
+      for (const Eigen::Vector3d& dir : {u, v}) {
+        auto col = jac_col([&](std::vector<Matched>& vv, double step) {
+          vv[fit[0]].n_measured = (n + step * dir).normalized();
+        });
+        if (!col) { ok = false; break; }
+        const double sr = DegToRad(options.normal_sigma_deg);
+        cov += sr * sr * (*col) * col->transpose();
+      }
+    }
+    if (ok) {
+      for (const auto& t : options.targets_nominal) {
+        const Eigen::Vector3d pa = c * t;
+        Eigen::Matrix<double, 3, 6> j;
+        j << Eigen::Matrix3d::Identity(), -Skew(pa);
+        const Eigen::Matrix3d ct = j * cov * j.transpose();
+        TargetError te;
+        te.p_nominal_mm = t;
+        te.sigma_xyz_mm = ct.diagonal().cwiseMax(0).cwiseSqrt();
+        te.sigma_norm_mm = std::sqrt(std::max(0.0, ct.trace()));
+        s.target_errors.push_back(te);
+      }
+      Eigen::Matrix<double, 6, 6> scale = Eigen::Matrix<double, 6, 6>::Identity();
+      for (int k = 3; k < 6; ++k) scale(k, k) = 180.0 / kPi;
+      s.covariance = scale * cov * scale;
+    } else {
+      s.warnings.push_back("the covariance could not be computed: the geometry is too close to degenerate");
+    }
+  }
+  return s;
+}
+
+}  // namespace drillcal

@@ -1,0 +1,51 @@
+#include "core/basedetect/acceptance.h"
+
+#include <catch2/catch.hpp>
+
+#include "tests/core/basedetect/synthetic.h"
+
+using namespace drillcal;
+using drillcal::testing::Measure;
+using drillcal::testing::RandomPanel;
+
+namespace {
+BaseDetectionSummary Solve(double noise, const Rigid3& truth, int n = 6, double extra = 0.0) {
+  std::mt19937_64 rng(20);
+  HoleList nominal = RandomPanel(rng, n, Eigen::Vector3d(500, -2000, 1200), 600);
+  HoleList measured = Measure(nominal, truth, rng, noise);
+  measured[0].p_mm.x() += extra;
+  BaseDetectionOptions o;
+  o.hole_sigma_mm = std::max(noise, 0.01);
+  o.targets_nominal = {nominal[0].p_mm};
+  auto s = DetectBase(nominal, measured, o);
+  REQUIRE(s.ok());
+  return *s;
+}
+}  // namespace
+
+TEST_CASE("Acceptance: green for a clean fit, amber and red as residuals grow") {
+  const Rigid3 truth = RigidFromXyzAbc({12, -5, -12, -0.3, -0.05, -0.01});
+  CHECK(AcceptBaseDetection(Solve(0.005, truth)).verdict == Verdict::kGreen);
+  const Acceptance amber = AcceptBaseDetection(Solve(0.005, truth, 6, 0.12));
+  CHECK(amber.verdict == Verdict::kAmber);
+  const Acceptance red = AcceptBaseDetection(Solve(0.005, truth, 6, 0.6));
+  CHECK(red.verdict == Verdict::kRed);
+  REQUIRE_FALSE(red.reasons.empty());
+  CHECK(red.reasons.front().find("mm") != std::string::npos);
+}
+
+TEST_CASE("Acceptance: implausible frames are red with the reason") {
+  const Acceptance far = AcceptBaseDetection(Solve(0.0, RigidFromXyzAbc({80, 0, 0, 0, 0, 0})));
+  CHECK(far.verdict == Verdict::kRed);
+  CHECK(far.reasons.front().find("plausible 50 mm") != std::string::npos);
+  const Acceptance turned = AcceptBaseDetection(Solve(0.0, RigidFromXyzAbc({0, 0, 0, 3, 0, 0})));
+  CHECK(turned.verdict == Verdict::kRed);
+  CHECK(turned.reasons.front().find("deg") != std::string::npos);
+}
+
+TEST_CASE("Acceptance: an exactly determined frame says that its residuals prove nothing") {
+  const Acceptance a = AcceptBaseDetection(Solve(0.0, Rigid3::Identity(), 3));
+  bool says = false;
+  for (const auto& r : a.reasons) says |= r.find("exactly determined") != std::string::npos;
+  CHECK(says);
+}
