@@ -1,0 +1,209 @@
+#include "core/session/schema.h"
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace drillcal::session {
+namespace {
+
+// Steps as SQL CHECK lists; must match StepName().
+#define DRILLCAL_STEP_LIST                                                                        \
+  "('position_calibration','direction_calibration','laser_calibration','laser_zeroing',"          \
+  "'base_detection','export')"
+
+#define DRILLCAL_APPEND_ONLY(table)                                                              \
+  "CREATE TRIGGER " table "_no_update BEFORE UPDATE ON " table                                   \
+  " BEGIN SELECT RAISE(ABORT, '" table " rows are append-only'); END;\n"                           \
+  "CREATE TRIGGER " table "_no_delete BEFORE DELETE ON " table                                   \
+  " BEGIN SELECT RAISE(ABORT, '" table " rows are append-only'); END;\n"
+
+constexpr const char* kSchemaV2 =
+    "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL) WITHOUT ROWID;\n"
+    "CREATE TABLE session(\n"
+    "  id INTEGER PRIMARY KEY CHECK (id = 1),\n"
+    "  uuid TEXT NOT NULL,\n"
+    "  created_utc TEXT NOT NULL,\n"
+    "  cell TEXT NOT NULL,\n"
+    "  workpiece TEXT NOT NULL,\n"
+    "  operator TEXT NOT NULL,\n"
+    "  software_version TEXT NOT NULL,\n"
+    "  device_config_json TEXT NOT NULL CHECK (json_valid(device_config_json)),\n"
+    "  planned_steps_json TEXT NOT NULL CHECK (json_valid(planned_steps_json)),\n"
+    "  notes TEXT NOT NULL DEFAULT '');\n"
+    "CREATE TABLE measurement(\n"
+    "  id INTEGER PRIMARY KEY AUTOINCREMENT,\n"
+    "  step TEXT NOT NULL CHECK (step IN " DRILLCAL_STEP_LIST "),\n"
+    "  kind TEXT NOT NULL CHECK (length(kind) > 0),\n"
+    "  captured_utc TEXT NOT NULL,\n"
+    "  software_version TEXT NOT NULL,\n"
+    "  payload_json TEXT NOT NULL CHECK (json_valid(payload_json)),\n"
+    "  image_png BLOB CHECK (image_png IS NULL OR substr(image_png, 1, 8) = x'89504E470D0A1A0A'));\n"
+    "CREATE INDEX measurement_by_step ON measurement(step, id);\n"
+    "CREATE TABLE result(\n"
+    "  id INTEGER PRIMARY KEY AUTOINCREMENT,\n"
+    "  step TEXT NOT NULL CHECK (step IN " DRILLCAL_STEP_LIST "),\n"
+    "  method TEXT NOT NULL,\n"
+    "  created_utc TEXT NOT NULL,\n"
+    "  created_by TEXT NOT NULL,\n"
+    "  software_version TEXT NOT NULL,\n"
+    "  options_json TEXT NOT NULL CHECK (json_valid(options_json)),\n"
+    "  summary_json TEXT NOT NULL CHECK (json_valid(summary_json)),\n"
+    "  verdict TEXT NOT NULL CHECK (verdict IN ('green', 'amber', 'red')),\n"
+    "  reasons_json TEXT NOT NULL CHECK (json_valid(reasons_json)),\n"
+    "  derived_from INTEGER REFERENCES result(id));\n"
+    "CREATE INDEX result_by_step ON result(step, id);\n"
+    "CREATE TABLE result_input(\n"
+    "  result_id INTEGER NOT NULL REFERENCES result(id),\n"
+    "  measurement_id INTEGER NOT NULL REFERENCES measurement(id),\n"
+    "  PRIMARY KEY (result_id, measurement_id)) WITHOUT ROWID;\n"
+    "CREATE TABLE step_event(\n"
+    "  id INTEGER PRIMARY KEY AUTOINCREMENT,\n"
+    "  step TEXT NOT NULL CHECK (step IN " DRILLCAL_STEP_LIST "),\n"
+    "  event TEXT NOT NULL CHECK (event IN ('started', 'completed')),\n"
+    "  at_utc TEXT NOT NULL,\n"
+    "  who TEXT NOT NULL);\n"
+    "CREATE TABLE audit(\n"
+    "  id INTEGER PRIMARY KEY AUTOINCREMENT,\n"
+    "  at_utc TEXT NOT NULL,\n"
+    "  who TEXT NOT NULL,\n"
+    "  step TEXT CHECK (step IS NULL OR step IN " DRILLCAL_STEP_LIST "),\n"
+    "  what TEXT NOT NULL CHECK (length(what) > 0),\n"
+    "  details_json TEXT NOT NULL CHECK (json_valid(details_json)));\n"
+    DRILLCAL_APPEND_ONLY("session")
+    DRILLCAL_APPEND_ONLY("measurement")
+    DRILLCAL_APPEND_ONLY("result")
+    DRILLCAL_APPEND_ONLY("result_input")
+    DRILLCAL_APPEND_ONLY("step_event")
+    DRILLCAL_APPEND_ONLY("audit");
+
+// Schema v1 as drillcal 0.0.x wrote it: key/value info, no uuid, no planned steps, a table of
+// completed steps, audit without step or details, results without reasons, inputs or author.
+constexpr const char* kSchemaV1 =
+    "CREATE TABLE info(key TEXT PRIMARY KEY, value TEXT NOT NULL);\n"
+    "CREATE TABLE measurement(id INTEGER PRIMARY KEY, step TEXT NOT NULL, kind TEXT NOT NULL,\n"
+    "  taken_at TEXT NOT NULL, data TEXT NOT NULL, png BLOB);\n"
+    "CREATE TABLE result(id INTEGER PRIMARY KEY, step TEXT NOT NULL, method TEXT NOT NULL,\n"
+    "  options TEXT NOT NULL, summary TEXT NOT NULL, verdict TEXT NOT NULL, created_at TEXT NOT NULL);\n"
+    "CREATE TABLE audit(id INTEGER PRIMARY KEY, at TEXT NOT NULL, who TEXT NOT NULL, what TEXT NOT NULL);\n"
+    "CREATE TABLE step_done(step TEXT PRIMARY KEY, at TEXT NOT NULL);\n";
+
+constexpr std::array<const char*, 8> kRequired = {"meta",       "session",      "measurement", "result",
+                                                  "result_input", "step_event", "audit",       nullptr};
+
+std::uint32_t BigEndian32(const unsigned char* p) {
+  return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | p[3];
+}
+
+}  // namespace
+
+const char* CurrentSchemaSql() { return kSchemaV2; }
+const char* SchemaV1Sql() { return kSchemaV1; }
+const char* const* RequiredTables() { return kRequired.data(); }
+
+Result<FileProbe> ProbeSessionFile(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) return MakeError(ErrorCode::kIo, "no such file: '" + path + "'");
+  if (!fs::is_regular_file(status)) return MakeError(ErrorCode::kIo, "'" + path + "' is not a regular file");
+  FileProbe probe;
+  probe.size_bytes = static_cast<std::int64_t>(fs::file_size(path, ec));
+  if (ec) return MakeError(ErrorCode::kIo, "cannot read the size of '" + path + "': " + ec.message());
+  probe.has_wal = fs::exists(path + "-wal", ec);
+  if (probe.size_bytes == 0) {
+    return MakeError(ErrorCode::kParse, "'" + path +
+                                            "' is empty: not a drillcal session (or its creation was "
+                                            "interrupted before anything was stored)");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return MakeError(ErrorCode::kIo, "cannot open '" + path + "' for reading");
+  std::array<unsigned char, 100> header{};
+  in.read(reinterpret_cast<char*>(header.data()), header.size());
+  const auto got = in.gcount();
+  static const char kMagic[] = "SQLite format 3";
+  const bool magic = got >= 16 && std::equal(kMagic, kMagic + 16, reinterpret_cast<const char*>(header.data()));
+  if (!magic) {
+    return MakeError(ErrorCode::kParse,
+                     "'" + path + "' is not a drillcal session (it is not an SQLite database file)");
+  }
+  if (got < 100) {
+    return MakeError(ErrorCode::kCorrupt, "'" + path + "' is truncated: " + std::to_string(got) +
+                                              " bytes, shorter than the 100-byte database header");
+  }
+  std::uint32_t page_size = (std::uint32_t(header[16]) << 8) | header[17];
+  if (page_size == 1) page_size = 65536;
+  if (page_size < 512 || (page_size & (page_size - 1)) != 0) {
+    return MakeError(ErrorCode::kCorrupt, "'" + path + "' is damaged: invalid page size in the header");
+  }
+  const std::uint32_t header_pages = BigEndian32(&header[28]);
+  const bool size_valid = BigEndian32(&header[24]) == BigEndian32(&header[92]) && header_pages > 0;
+  // With a -wal journal present the main file may legitimately lag behind its header (a checkpoint
+  // interrupted half way); SQLite completes it from the journal, so only judge a file without one.
+  if (!probe.has_wal && (probe.size_bytes % page_size != 0 ||
+                         (size_valid && probe.size_bytes < std::int64_t(header_pages) * page_size))) {
+    return MakeError(ErrorCode::kCorrupt,
+                     "'" + path + "' is truncated or damaged: " + std::to_string(probe.size_bytes) +
+                         " bytes, but its header describes " + std::to_string(header_pages) + " pages of " +
+                         std::to_string(page_size) + " bytes; restore it from a backup");
+  }
+  // The authoritative values come through SQLite (a -wal journal may hold newer pages).
+  auto db = SqliteDb::Open(path, OpenMode::kReadOnly);
+  if (!db) return db.error();
+  auto app_id = (*db)->QueryInt("PRAGMA application_id");
+  if (!app_id) {
+    Error e = app_id.error();
+    e.message = "'" + path + "' is damaged or not a database: " + e.message;
+    if (e.code != ErrorCode::kIo) e.code = ErrorCode::kCorrupt;
+    return e;
+  }
+  auto version = (*db)->QueryInt("PRAGMA user_version");
+  if (!version) return version.error();
+  if (static_cast<std::int32_t>(*app_id) != kApplicationId) {
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "0x%08X", static_cast<unsigned>(*app_id));
+    return MakeError(ErrorCode::kParse, "'" + path +
+                                            "' is an SQLite database but not a drillcal session "
+                                            "(application id " + buf + ")");
+  }
+  probe.schema_version = static_cast<int>(*version);
+  if (probe.schema_version > kSchemaVersion) {
+    return MakeError(ErrorCode::kUnsupported,
+                     "'" + path + "' was written by a newer drillcal (session schema v" +
+                         std::to_string(probe.schema_version) + "); this build reads schema v" +
+                         std::to_string(kOldestSchemaVersion) + " to v" + std::to_string(kSchemaVersion) +
+                         ". Open it with a newer drillcal; the file was not changed");
+  }
+  if (probe.schema_version < kOldestSchemaVersion) {
+    return MakeError(ErrorCode::kCorrupt, "'" + path + "' has the drillcal application id but no schema version (" +
+                                              std::to_string(probe.schema_version) + "): damaged");
+  }
+  return probe;
+}
+
+Status CheckSqliteIntegrity(SqliteDb& db) {
+  auto lines = db.QueryTextColumn("PRAGMA integrity_check(5)");
+  if (!lines) {
+    return MakeError(ErrorCode::kCorrupt, "'" + db.path() + "' is damaged: " + lines.error().message);
+  }
+  if (lines->size() == 1 && (*lines)[0] == "ok") return Ok{};
+  std::string msg = "'" + db.path() + "' is damaged (integrity check:";
+  for (const auto& l : *lines) msg += " " + l + ";";
+  msg += ") restore it from a backup";
+  return MakeError(ErrorCode::kCorrupt, msg);
+}
+
+Status ConfigureForWriting(SqliteDb& db) {
+  // WAL: a commit appends to the -wal journal, readers never block the writer; synchronous=FULL
+  // syncs the journal at every commit, so a committed measurement survives a power cut.
+  auto mode = db.QueryTextColumn("PRAGMA journal_mode=WAL");
+  if (!mode) return mode.error();
+  if (mode->empty() || (*mode)[0] != "wal") {
+    return MakeError(ErrorCode::kIo, "cannot switch '" + db.path() + "' to WAL journaling (file system without "
+                                     "shared memory support?)");
+  }
+  return db.Exec("PRAGMA synchronous=FULL; PRAGMA foreign_keys=ON;");
+}
+
+}  // namespace drillcal::session

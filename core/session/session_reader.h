@@ -1,0 +1,61 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/result.h"
+#include "core/session/session_store.h"
+#include "core/session/session_types.h"
+#include "core/session/sqlite_db.h"
+
+namespace drillcal::session {
+
+// Read-only view of a session file; never modifies the file or its -wal journal. A file with an
+// older schema is migrated into a private in-memory copy, so it reads like a current one.
+class SessionReader {
+ public:
+  // Opens `path` (see ProbeSessionFile for the errors); does not run the full integrity check.
+  static Result<std::unique_ptr<SessionReader>> Open(const std::string& path);
+
+  // The file, its schema version as stored and whether it was migrated in memory for reading.
+  const std::string& path() const { return path_; }
+  int stored_schema_version() const { return stored_version_; }
+  bool has_wal() const { return has_wal_; }
+
+  // Session row: uuid and metadata.
+  Result<StoredSession> Session() const { return LoadSession(*db_); }
+  // Raw measurements, optionally of one step and/or kind, in capture order.
+  Result<std::vector<MeasurementRecord>> Measurements(std::optional<Step> step = std::nullopt,
+                                                      const std::string& kind = "") const {
+    return LoadMeasurements(*db_, step, kind);
+  }
+  // PNG bytes of one measurement (empty when it has none).
+  Result<std::vector<std::uint8_t>> Image(std::int64_t measurement_id) const { return LoadImage(*db_, measurement_id); }
+  // Results in order of creation, optionally of one step.
+  Result<std::vector<ResultRecord>> Results(std::optional<Step> step = std::nullopt) const {
+    return LoadResults(*db_, step);
+  }
+  // Newest result of a step; kNotFound when there is none.
+  Result<ResultRecord> LatestResult(Step step) const;
+  // Audit log and step markers in order.
+  Result<std::vector<AuditRecord>> AuditLog() const { return LoadAudit(*db_); }
+  Result<std::vector<StepEvent>> StepEvents() const { return LoadStepEvents(*db_); }
+  // Where an interrupted session continues.
+  Result<ResumePoint> Resume() const { return ComputeResume(*db_); }
+  // Row counts.
+  Result<SessionCounts> Counts() const { return CountRows(*db_); }
+  // Full integrity check: empty when intact, else one sentence per problem.
+  Result<std::vector<std::string>> Damage() const { return FindDamage(*db_); }
+
+ private:
+  SessionReader() = default;
+  std::unique_ptr<SqliteDb> db_;
+  std::string path_;
+  int stored_version_ = 0;
+  bool has_wal_ = false;
+};
+
+}  // namespace drillcal::session
