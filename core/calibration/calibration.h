@@ -62,10 +62,11 @@ struct PositionCalibrationSummary {
 Result<PositionCalibrationSummary> CalibratePosition(const PixelHoles& holes, const PositionCalibrationOptions& options);
 
 // ---------------------------------------------------------------------------------------------
-// Direction calibration: rotation theta of the visual frame about tool +Z (right-hand rule; equal to
-// the paper's "positive clockwise" angle seen in the image). Mount: tool_from_visual = Rz(mount + theta).
+// Direction calibration: rotation theta of the visual frame about head +Z (the approach axis,
+// right-hand rule; equal to the paper's "positive clockwise" angle seen in the image).
+// Mount: head_from_visual = Rz(mount + theta); see core/model/measurement_model.h.
 struct DirectionMove {
-  Eigen::Vector2d move_in_tool_mm = Eigen::Vector2d::Zero();  // robot move, tool XY, mm
+  Eigen::Vector2d move_in_tool_mm = Eigen::Vector2d::Zero();  // robot move in the head XY plane, mm (MoveInHead)
   PixelHoles before, after;                                    // hole centres, px
 };
 struct DirectionCalibrationOptions {

@@ -20,7 +20,29 @@ Status HeadCalibration::Validate() const {
   return Ok{};
 }
 
-Eigen::Matrix2d ToolFromVisualRotation(const HeadCalibration& cal) {
+const char* ToolApproachAxisName(ToolApproachAxis a) { return a == ToolApproachAxis::kX ? "x" : "z"; }
+
+std::optional<ToolApproachAxis> ParseToolApproachAxis(const std::string& name) {
+  if (name == "x") return ToolApproachAxis::kX;
+  if (name == "z") return ToolApproachAxis::kZ;
+  return std::nullopt;
+}
+
+Eigen::Matrix3d ToolFromHeadRotation(ToolApproachAxis a) {
+  if (a == ToolApproachAxis::kZ) return Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d r;
+  // columns: head x -> tool y, head y -> tool z, head z -> tool x
+  r << 0, 0, 1, 1, 0, 0, 0, 1, 0;
+  return r;
+}
+
+Eigen::Vector3d MoveInHead(const XyzAbc& before, const XyzAbc& after, ToolApproachAxis axis) {
+  const Rigid3 b = RigidFromXyzAbc(before);
+  const Eigen::Vector3d d_tool = b.linear().transpose() * (Eigen::Vector3d(after.x, after.y, after.z) - b.translation());
+  return ToolFromHeadRotation(axis).transpose() * d_tool;
+}
+
+Eigen::Matrix2d HeadFromVisualRotation(const HeadCalibration& cal) {
   const double a = DegToRad(cal.camera_mount_deg + cal.camera_rotation_deg);
   Eigen::Matrix2d r;
   r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
@@ -41,11 +63,15 @@ double ScaleAtDepth(double depth_mm, const HeadCalibration& cal) {
 }
 }  // namespace
 
-Eigen::Vector3d HoleInTool(const Eigen::Vector2d& pixel, double laser_mm, const HeadCalibration& cal) {
+Eigen::Vector3d HoleInHead(const Eigen::Vector2d& pixel, double laser_mm, const HeadCalibration& cal) {
   const double depth = SurfaceDepthMm(laser_mm, cal);
   const Eigen::Vector2d v = VisualFromPixel(pixel, cal.image_centre_px, ScaleAtDepth(depth, cal));
-  const Eigen::Vector2d xy = ToolFromVisualRotation(cal) * (v - cal.spindle_in_visual_mm);
+  const Eigen::Vector2d xy = HeadFromVisualRotation(cal) * (v - cal.spindle_in_visual_mm);
   return Eigen::Vector3d(xy.x(), xy.y(), depth);
+}
+
+Eigen::Vector3d HoleInTool(const Eigen::Vector2d& pixel, double laser_mm, const HeadCalibration& cal) {
+  return ToolFromHeadRotation(cal.approach_axis) * HoleInHead(pixel, laser_mm, cal);
 }
 
 Eigen::Vector3d HoleInBase(const HoleObservation& obs, const HeadCalibration& cal) {
@@ -54,12 +80,12 @@ Eigen::Vector3d HoleInBase(const HoleObservation& obs, const HeadCalibration& ca
 
 PredictedObservation PredictObservation(const Eigen::Vector3d& p_in_base, const Rigid3& base_from_tool,
                                         const HeadCalibration& cal) {
-  const Eigen::Vector3d p_tool = base_from_tool.inverse() * p_in_base;
+  const Eigen::Vector3d p_head = ToolFromHeadRotation(cal.approach_axis).transpose() * (base_from_tool.inverse() * p_in_base);
   PredictedObservation out;
-  out.laser_mm = cal.laser_zero_mm + (cal.safety_height_mm - p_tool.z()) /
+  out.laser_mm = cal.laser_zero_mm + (cal.safety_height_mm - p_head.z()) /
                                          (cal.laser_reading_sign * std::sin(DegToRad(cal.laser_beam_angle_deg)));
-  const Eigen::Vector2d v = ToolFromVisualRotation(cal).transpose() * p_tool.head<2>() + cal.spindle_in_visual_mm;
-  out.pixel = PixelFromVisual(v, cal.image_centre_px, ScaleAtDepth(p_tool.z(), cal));
+  const Eigen::Vector2d v = HeadFromVisualRotation(cal).transpose() * p_head.head<2>() + cal.spindle_in_visual_mm;
+  out.pixel = PixelFromVisual(v, cal.image_centre_px, ScaleAtDepth(p_head.z(), cal));
   return out;
 }
 

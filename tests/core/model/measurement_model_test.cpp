@@ -54,16 +54,32 @@ TEST_CASE("Model round trip: predict what the head reports, recover the hole (ra
     c.laser_zero_mm = -35 + 5 * u(rng);
     c.safety_height_mm = 45 + 5 * u(rng);
     c.camera_standoff_mm = (i % 2) ? 0.0 : 250 + 50 * u(rng);
+    c.approach_axis = (i % 3 == 0) ? ToolApproachAxis::kX : ToolApproachAxis::kZ;
     REQUIRE(c.Validate().ok());
     const XyzAbc pose{1000 * u(rng), 1000 * u(rng), 1000 * u(rng), 180 * u(rng), 89 * u(rng), 180 * u(rng)};
     const Rigid3 base_from_tool = RigidFromXyzAbc(pose);
     // A hole near the spindle axis at about the safety height.
-    const Eigen::Vector3d p_tool(5 * u(rng), 5 * u(rng), c.safety_height_mm + 3 * u(rng));
-    const Eigen::Vector3d p_base = base_from_tool * p_tool;
+    const Eigen::Vector3d p_head(5 * u(rng), 5 * u(rng), c.safety_height_mm + 3 * u(rng));
+    const Eigen::Vector3d p_base = base_from_tool * (ToolFromHeadRotation(c.approach_axis) * p_head);
     const PredictedObservation obs = PredictObservation(p_base, base_from_tool, c);
     const Eigen::Vector3d back = HoleInBase({obs.pixel, obs.laser_mm, pose}, c);
     CHECK((back - p_base).norm() < 1e-8);
   }
+}
+
+TEST_CASE("Model: KUKA's tool direction #X puts the spindle along tool +X") {
+  HeadCalibration c = PaperLike();
+  c.approach_axis = ToolApproachAxis::kX;
+  c.camera_rotation_deg = 0;
+  c.spindle_in_visual_mm = {0, 0};
+  CHECK((HoleInTool(c.image_centre_px, c.laser_zero_mm, c) - Eigen::Vector3d(45, 0, 0)).norm() < 1e-12);
+  // Image right = head +Y (mount 90) = tool +Z for the #X head.
+  const Eigen::Vector3d right = HoleInTool(c.image_centre_px + Eigen::Vector2d(50.11, 0), c.laser_zero_mm, c);
+  CHECK((right - Eigen::Vector3d(45, 0, 1)).norm() < 1e-12);
+  CHECK(ToolFromHeadRotation(ToolApproachAxis::kX).determinant() == Approx(1.0));
+  // A robot move along tool +Z is a move along head +Y for the #X head.
+  const Eigen::Vector3d d = MoveInHead({0, 0, 0, 0, 0, 0}, {0, 0, 5, 0, 0, 0}, ToolApproachAxis::kX);
+  CHECK((d - Eigen::Vector3d(0, 5, 0)).norm() < 1e-12);
 }
 
 TEST_CASE("Model: perspective scale correction changes the lateral position with depth") {
