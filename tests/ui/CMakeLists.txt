@@ -1,0 +1,15 @@
+# UI tests drive real widgets; they need a display with OpenGL (scripts/test.sh runs ctest under
+# xvfb-run). The no-OpenGL path runs on the offscreen platform on purpose.
+if(NOT TARGET drillcal_ui)  # DRILLCAL_BUILD_GUI=OFF
+  return()
+endif()
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore FiltersSources RenderingCore RenderingOpenGL2)
+add_library(drillcal_ui_test_app STATIC ui_test_app.cpp)
+target_link_libraries(drillcal_ui_test_app PUBLIC drillcal_ui Qt6::Test)
+
+drillcal_add_test(NAME ui/vtk SOURCES vtk_gl_widget_test.cpp LINK drillcal_ui_test_app ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS test_ui_vtk MODULES ${VTK_LIBRARIES})
+drillcal_add_test(NAME ui/scene SOURCES scene_view_test.cpp LINK drillcal_ui_test_app)
+drillcal_add_test(NAME ui/no_opengl SOURCES no_opengl_test.cpp LINK drillcal_ui_test_app
+                  ENV QT_QPA_PLATFORM=offscreen)

@@ -1,0 +1,45 @@
+// Runs on the offscreen platform (QT_QPA_PLATFORM=offscreen, set by CMake), which has no OpenGL:
+// the real detection path must find that out and the 3D view must say so instead of crashing.
+#include <QLabel>
+#include <QTest>
+#include <catch2/catch.hpp>
+
+#include "tests/ui/ui_test_app.h"
+#include "ui/scene_view.h"
+#include "ui/vtk_gl_widget.h"
+
+namespace drillcal::ui {
+namespace {
+
+TEST_CASE("without an OpenGL 3.2 context the 3D view shows why and the widget still works") {
+  test::App();
+  REQUIRE(QGuiApplication::platformName() == QStringLiteral("offscreen"));
+  const QString probe = ProbeOpenGl();
+  INFO(probe.toStdString());
+  REQUIRE_FALSE(probe.isEmpty());
+  SceneView view;
+  view.resize(640, 480);
+  view.show();
+  test::Pump(50);
+  CHECK(view.showsUnavailableMessage());
+  CHECK(view.unavailableMessage() == probe);
+  CHECK(view.renderedImage().isNull());
+  // Content and magnification can still be set; nothing crashes and the message stays.
+  view.setContent({});
+  view.setResidualMagnification(100);
+  CHECK(view.residualMagnification() == 100);
+  CHECK(view.showsUnavailableMessage());
+  const QImage shot = view.grab().toImage();
+  test::Dump(shot, "scene_offscreen_no_opengl");
+  CHECK_FALSE(shot.isNull());
+}
+
+TEST_CASE("DRILLCAL_NO_OPENGL switches the 3D view off with a message") {
+  test::App();
+  qputenv("DRILLCAL_NO_OPENGL", "1");
+  CHECK(ProbeOpenGl().contains("DRILLCAL_NO_OPENGL"));
+  qunsetenv("DRILLCAL_NO_OPENGL");
+}
+
+}  // namespace
+}  // namespace drillcal::ui

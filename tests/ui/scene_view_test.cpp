@@ -1,0 +1,148 @@
+#include <QImage>
+#include <QLabel>
+#include <QTest>
+#include <catch2/catch.hpp>
+
+#include "core/basedetect/base_detection.h"
+#include "core/geometry/pose.h"
+#include "tests/ui/ui_test_app.h"
+#include "ui/scene_actors.h"
+#include "ui/scene_view.h"
+#include "ui/vtk_gl_widget.h"
+
+namespace drillcal::ui {
+namespace {
+
+QRgb ToRgb(const std::array<double, 3>& c) {
+  return qRgb(qRound(c[0] * 255), qRound(c[1] * 255), qRound(c[2] * 255));
+}
+
+int CountNear(const QImage& img, QRgb want, int tol) {
+  int n = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const QRgb p = img.pixel(x, y);
+      if (std::abs(qRed(p) - qRed(want)) <= tol && std::abs(qGreen(p) - qGreen(want)) <= tol &&
+          std::abs(qBlue(p) - qBlue(want)) <= tol)
+        ++n;
+    }
+  return n;
+}
+
+// Four datum holes on a plate 1.2 m in front of the robot, measured through a known compensation
+// frame with small per-hole errors, solved by the real DetectBase.
+SceneContent MakeContent() {
+  SceneContent c;
+  const Rigid3 base_from_workpiece = RigidFromXyzAbc({1200, -200, 300, 90, 0, 0});
+  const Eigen::Vector3d in_wp[] = {{0, 0, 0}, {400, 0, 0}, {400, 300, 0}, {0, 300, 0}};
+  const Rigid3 truth = RigidFromXyzAbc({1.5, -0.8, 0.4, 0.05, -0.02, 0.03});
+  const Eigen::Vector3d err[] = {{0.02, -0.01, 0.0}, {-0.015, 0.02, 0.01}, {0.01, 0.01, -0.02}, {-0.02, -0.015, 0.01}};
+  for (int i = 0; i < 4; ++i) {
+    Hole n;
+    n.id = "P" + std::to_string(i + 1);
+    n.p_mm = base_from_workpiece * in_wp[i];
+    Hole m = n;
+    m.p_mm = truth * n.p_mm + err[i];
+    if (i == 3) m.role = HoleRole::kCheck;
+    c.nominal.push_back(n);
+    c.measured.push_back(m);
+  }
+  c.base_from_workpiece_nominal = base_from_workpiece;
+  BaseDetectionOptions opt;
+  opt.method = BaseMethod::kLeastSquares;
+  auto r = DetectBase(c.nominal, c.measured, opt);
+  REQUIRE(r.ok());
+  c.detection = r.value();
+  return c;
+}
+
+TEST_CASE("the 3D view renders holes, frames and residual vectors under xvfb") {
+  test::App();
+  SceneView view;
+  view.resize(900, 700);
+  view.setContent(MakeContent());
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  test::Pump(100);
+  REQUIRE_FALSE(view.showsUnavailableMessage());
+  const QImage img = view.renderedImage();
+  REQUIRE_FALSE(img.isNull());
+  test::Dump(img, "scene_rendered");
+  test::Dump(view.grab().toImage(), "scene_widget");
+  const int total = img.width() * img.height();
+  const int background = CountNear(img, ToRgb(SceneColours::kBackground), 2);
+  INFO("background " << background << " of " << total);
+  CHECK(total - background > total / 200);  // something was drawn
+  CHECK(background > total * 0.30);  // and it is not a solid fill of another colour
+  // Facing the headlight, matte objects show their own colour.
+  CHECK(CountNear(img, ToRgb(SceneColours::kMeasuredFit), 10) > 20);
+  CHECK(CountNear(img, ToRgb(SceneColours::kMeasuredCheck), 10) > 20);
+  CHECK(CountNear(img, ToRgb(SceneColours::kResidual), 10) > 20);
+  // The magnification was chosen so the largest residual (~0.03 mm) is drawn visibly.
+  CHECK(view.residualMagnification() >= 100);
+}
+
+TEST_CASE("changing the residual magnification changes the drawn vectors") {
+  test::App();
+  SceneView view;
+  view.resize(800, 600);
+  view.setContent(MakeContent());
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  test::Pump(50);
+  view.setResidualMagnification(1);
+  test::Pump(50);
+  const int small = CountNear(view.renderedImage(), ToRgb(SceneColours::kResidual), 10);
+  double seen = 0;
+  QObject::connect(&view, &SceneView::residualMagnificationChanged, [&](double f) { seen = f; });
+  view.setResidualMagnification(5000);
+  test::Pump(50);
+  const int large = CountNear(view.renderedImage(), ToRgb(SceneColours::kResidual), 10);
+  CHECK(seen == 5000);
+  CHECK(large > small + 100);
+  // Out-of-range factors are refused, not clamped.
+  view.setResidualMagnification(std::nan(""));
+  view.setResidualMagnification(0.5);
+  view.setResidualMagnification(1e9);
+  CHECK(view.residualMagnification() == 5000);
+}
+
+TEST_CASE("suggested magnification draws the largest residual at most the target length") {
+  BaseDetectionSummary s;
+  s.residuals.push_back({"P1", HoleRole::kFit, {0.03, 0, 0}, 0.03});
+  CHECK(SuggestResidualMagnification(s, 75.0) == 2000);  // 0.03 * 2000 = 60 <= 75 < 0.03 * 5000
+  s.check_residuals.push_back({"P2", HoleRole::kCheck, {0.3, 0, 0}, 0.3});
+  CHECK(SuggestResidualMagnification(s, 75.0) == 200);
+  BaseDetectionSummary empty;
+  CHECK(SuggestResidualMagnification(empty, 75.0) == 1000);
+}
+
+TEST_CASE("the 3D view shows a message instead of a black pane when OpenGL is refused") {
+  test::App();
+  SceneView view;
+  view.setOpenGlUnavailable(QStringLiteral("The 3D view needs OpenGL 3.2 (test)."));
+  view.setContent(MakeContent());
+  view.resize(600, 400);
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  CHECK(view.showsUnavailableMessage());
+  CHECK(view.renderedImage().isNull());
+  CHECK(view.unavailableMessage().contains("OpenGL 3.2"));
+  // The message is really on screen: the grabbed widget is not uniformly one colour.
+  const QImage shot = view.grab().toImage();
+  test::Dump(shot, "scene_no_opengl");
+  CHECK(CountNear(shot, shot.pixel(shot.width() / 2, 5), 0) < shot.width() * shot.height());
+}
+
+TEST_CASE("an OpenGL version that cannot exist is reported in plain words") {
+  test::App();
+  QSurfaceFormat impossible = VtkSurfaceFormat();
+  impossible.setVersion(9, 9);
+  const QString message = ProbeOpenGl(impossible);
+  CHECK_FALSE(message.isEmpty());
+  CHECK(message.contains("9.9"));
+  CHECK(ProbeOpenGl().isEmpty());  // xvfb + llvmpipe offers 3.2 core
+}
+
+}  // namespace
+}  // namespace drillcal::ui

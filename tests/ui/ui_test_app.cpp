@@ -1,0 +1,38 @@
+#include "tests/ui/ui_test_app.h"
+
+#include <QElapsedTimer>
+#include <QStandardPaths>
+
+#include "ui/vtk_gl_widget.h"
+
+namespace drillcal::ui::test {
+
+QApplication& App() {
+  static QApplication* app = [] {
+    PreInitializeOpenGl();
+    QStandardPaths::setTestModeEnabled(true);  // QSettings and data go to a test location
+    static int argc = 1;
+    static char name[] = "drillcal-ui-test";
+    static char* argv[] = {name, nullptr};
+    // Deliberately never deleted: it must outlive every widget a test leaves behind.
+    return new QApplication(argc, argv);
+  }();
+  return *app;
+}
+
+void Pump(int ms) {
+  App();
+  QElapsedTimer t;
+  t.start();
+  do {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+  } while (t.elapsed() < ms);
+}
+
+void Dump(const QImage& image, const char* name) {
+  const QString dir = qEnvironmentVariable("DRILLCAL_UI_TEST_DUMP");
+  if (dir.isEmpty()) return;
+  image.save(dir + QLatin1Char('/') + QLatin1String(name) + QStringLiteral(".png"));
+}
+
+}  // namespace drillcal::ui::test

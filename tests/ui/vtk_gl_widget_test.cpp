@@ -1,0 +1,68 @@
+#include <QImage>
+#include <QTest>
+#include <catch2/catch.hpp>
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+
+#include "tests/ui/ui_test_app.h"
+#include "ui/vtk_gl_widget.h"
+
+namespace drillcal::ui {
+namespace {
+
+int CountColour(const QImage& img, QRgb want, int tol) {
+  int n = 0;
+  for (int y = 0; y < img.height(); ++y) {
+    for (int x = 0; x < img.width(); ++x) {
+      const QRgb p = img.pixel(x, y);
+      if (std::abs(qRed(p) - qRed(want)) <= tol && std::abs(qGreen(p) - qGreen(want)) <= tol &&
+          std::abs(qBlue(p) - qBlue(want)) <= tol)
+        ++n;
+    }
+  }
+  return n;
+}
+
+TEST_CASE("a VTK sphere renders into the QOpenGLWidget") {
+  test::App();
+  REQUIRE(ProbeOpenGl().isEmpty());
+  VtkGlWidget w;
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  renderer->SetBackground(0.0, 0.0, 1.0);  // pure blue
+  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(1.0, 0.0, 0.0);
+  actor->GetProperty()->SetAmbient(1.0);  // flat colour: independent of lighting
+  actor->GetProperty()->SetDiffuse(0.0);
+  actor->GetProperty()->SetSpecular(0.0);
+  renderer->AddActor(actor);
+  w.renderWindow()->AddRenderer(renderer);
+  w.resize(320, 240);
+  w.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  test::Pump(50);
+  CHECK(w.failureMessage().isEmpty());
+  const QImage img = w.grabFramebuffer();
+  REQUIRE(img.width() >= 320);
+  const int total = img.width() * img.height();
+  const int blue = CountColour(img, qRgb(0, 0, 255), 8);
+  const int red = CountColour(img, qRgb(255, 0, 0), 8);
+  INFO("blue " << blue << " red " << red << " of " << total);
+  CHECK(blue > total / 4);
+  CHECK(red > total / 20);
+  // The sphere is centred: the centre pixel is red, a corner is background.
+  CHECK(CountColour(img.copy(img.width() / 2 - 2, img.height() / 2 - 2, 4, 4), qRgb(255, 0, 0), 8) ==
+        16);
+  CHECK(CountColour(img.copy(0, 0, 4, 4), qRgb(0, 0, 255), 8) == 16);
+}
+
+}  // namespace
+}  // namespace drillcal::ui

@@ -1,0 +1,15 @@
+# drillcal_ui: Qt6 widgets that show what core/ computes and devices/ report (no algorithms).
+# VTK: explicit components only, never its Qt module (Debian's is Qt5-only; ARCHITECTURE.md).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Charts Svg Concurrent)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonColor CommonDataModel CommonTransforms
+             FiltersSources FiltersCore RenderingCore RenderingOpenGL2 RenderingFreeType
+             RenderingAnnotation InteractionStyle)
+
+drillcal_add_library(
+  NAME drillcal_ui
+  SOURCES vtk_gl_widget.cpp scene_actors.cpp scene_view.cpp
+  # VTK is public: VtkGlWidget hands out its render window and interactor.
+  PUBLIC_LINK drillcal_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts ${VTK_LIBRARIES}
+  PRIVATE_LINK Qt6::Concurrent)
+set_target_properties(drillcal_ui PROPERTIES AUTOMOC ON)
+vtk_module_autoinit(TARGETS drillcal_ui MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <array>
+#include <vector>
+#include <vtkSmartPointer.h>
+
+#include "ui/scene_view.h"
+
+class vtkProp;
+class vtkRenderer;
+
+namespace drillcal::ui {
+
+// RGB colours (0..1) of the 3D view's objects; public so tests can look for them in the image.
+struct SceneColours {
+  static constexpr std::array<double, 3> kBackground{0.118, 0.141, 0.173};
+  static constexpr std::array<double, 3> kMeasuredFit{0.180, 0.800, 0.250};
+  static constexpr std::array<double, 3> kMeasuredCheck{0.250, 0.550, 1.000};
+  static constexpr std::array<double, 3> kNominal{0.700, 0.700, 0.700};
+  static constexpr std::array<double, 3> kResidual{1.000, 0.450, 0.000};
+  static constexpr std::array<double, 3> kAxisX{0.900, 0.200, 0.200};
+  static constexpr std::array<double, 3> kAxisY{0.200, 0.850, 0.200};
+  static constexpr std::array<double, 3> kAxisZ{0.250, 0.450, 1.000};
+  static constexpr std::array<double, 3> kText{0.950, 0.950, 0.950};
+};
+
+// Builds the VTK actors of a SceneContent into one renderer (the VTK half of SceneView).
+class SceneActors {
+ public:
+  explicit SceneActors(vtkRenderer* renderer);
+  ~SceneActors();
+
+  // Removes the previous actors and adds those of `content`; residuals drawn `magnification` long.
+  void Build(const SceneContent& content, double magnification);
+  // Oblique view (from +X, -Y, +Z towards the objects, base Z up) fitting everything.
+  void ResetCamera();
+
+ private:
+  void AddSphere(const Eigen::Vector3d& p, double radius, const std::array<double, 3>& rgb,
+                 bool wireframe);
+  void AddArrow(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double width,
+                const std::array<double, 3>& rgb, double opacity);
+  void AddFrame(const Rigid3& base_from_frame, double length, double width, double opacity,
+                const QString& name, int label_offset_px);
+  void AddLabel(const Eigen::Vector3d& p, const QString& text, int font_px,
+                const std::array<double, 3>& rgb, int offset_x, int offset_y);
+  void AddCornerText(const QString& text);
+
+  vtkRenderer* renderer_;
+  std::vector<vtkSmartPointer<vtkProp>> props_;
+};
+
+}  // namespace drillcal::ui
