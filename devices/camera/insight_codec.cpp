@@ -1,0 +1,263 @@
+#include "devices/camera/insight_codec.h"
+
+#include "devices/common/device_error.h"
+#include "devices/common/line_reader.h"
+
+#include <cctype>
+#include <charconv>
+#include <cstdio>
+
+namespace drillcal::devices {
+namespace {
+
+constexpr size_t kMaxBmpBytes = 64u << 20;  // 64 MiB (a 5 MP mono BMP is 5 MB)
+constexpr size_t kMaxPreamble = 2048;       // welcome text before a prompt / status line
+
+int HexValue(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  return -1;
+}
+
+bool ParseStatus(std::string_view text, int& out) {
+  text = Trimmed(text);
+  const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+  return !text.empty() && ec == std::errc() && p == text.data() + text.size();
+}
+
+Error Garbage(const std::string& what, std::string_view bytes) {
+  return MakeError(ErrorCode::kParse,
+                   what + " ('" + PrintableBytes(std::string(bytes.substr(0, 40))) + "')");
+}
+
+uint32_t LeU32(const std::string& b, size_t at) {
+  return static_cast<uint32_t>(static_cast<uint8_t>(b[at])) |
+         static_cast<uint32_t>(static_cast<uint8_t>(b[at + 1])) << 8 |
+         static_cast<uint32_t>(static_cast<uint8_t>(b[at + 2])) << 16 |
+         static_cast<uint32_t>(static_cast<uint8_t>(b[at + 3])) << 24;
+}
+
+}  // namespace
+
+uint16_t InSightCrc16(std::string_view data, uint16_t crc) {
+  for (unsigned char byte : data) {
+    crc ^= static_cast<uint16_t>(byte) << 8;
+    for (int k = 0; k < 8; ++k)
+      crc = (crc & 0x8000) ? static_cast<uint16_t>((crc << 1) ^ 0x1021)
+                           : static_cast<uint16_t>(crc << 1);
+  }
+  return crc;
+}
+
+std::string EncodeInSightCommand(std::string_view command) { return std::string(command) + "\r\n"; }
+
+Decoded<Ok> DecodeInSightPrompt(std::string_view bytes, std::string_view prompt) {
+  for (size_t i = 0; i + prompt.size() <= bytes.size(); ++i) {
+    if (StartsWithNoCase(bytes.substr(i), prompt)) {
+      size_t end = i + prompt.size();
+      if (end < bytes.size() && bytes[end] == ' ') ++end;
+      return Decoded<Ok>::Done(Ok{}, end);
+    }
+  }
+  if (bytes.size() > kMaxPreamble) {
+    return Decoded<Ok>::Fail(
+        Garbage("the camera did not send the '" + std::string(prompt) + "' prompt", bytes),
+        bytes.size());
+  }
+  return Decoded<Ok>::More();
+}
+
+Decoded<Ok> DecodeInSightLoginResult(std::string_view bytes) {
+  size_t from = 0;
+  while (from < bytes.size() && (bytes[from] == ' ' || bytes[from] == '\r' || bytes[from] == '\n'))
+    ++from;
+  const auto line = NextLine(bytes, from);
+  if (!line) {
+    if (bytes.size() > kMaxPreamble)
+      return Decoded<Ok>::Fail(Garbage("no answer to the login", bytes), bytes.size());
+    return Decoded<Ok>::More();
+  }
+  if (StartsWithNoCase(Trimmed(line->text), "User Logged In"))
+    return Decoded<Ok>::Done(Ok{}, line->end);
+  // A refused login is followed by a new "User:" prompt; swallow whatever else has arrived.
+  return Decoded<Ok>::Fail(
+      MakeError(
+          ErrorCode::kDevice,
+          "the camera refused the login ('" + PrintableBytes(std::string(Trimmed(line->text))) +
+              "'); check the user name and password (factory default: admin, empty password)"),
+      bytes.size());
+}
+
+Decoded<int> DecodeInSightStatus(std::string_view bytes, std::string_view command) {
+  const auto line = NextLine(bytes);
+  if (!line) {
+    for (char c : bytes) {
+      if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '\r' || c == ' ')) {
+        return Decoded<int>::Fail(
+            Garbage("the reply to " + std::string(command) + " is not a status line", bytes),
+            bytes.size());
+      }
+    }
+    if (bytes.size() > 16)
+      return Decoded<int>::Fail(Garbage("the status line is too long", bytes), bytes.size());
+    return Decoded<int>::More();
+  }
+  int status = 0;
+  if (!ParseStatus(line->text, status)) {
+    return Decoded<int>::Fail(
+        Garbage("the reply to " + std::string(command) + " is not a status line", line->text),
+        line->end);
+  }
+  if (status != 1) {
+    return Decoded<int>::Done(MakeError(ErrorCode::kDevice, InSightStatusMeaning(status, command)),
+                              line->end);
+  }
+  return Decoded<int>::Done(status, line->end);
+}
+
+std::string InSightStatusMeaning(int status, std::string_view command) {
+  const std::string c(command);
+  switch (status) {
+    case 1:
+      return c + " succeeded";
+    case 0:
+      return "the camera did not recognise the command " + c +
+             " (status 0); check the camera firmware supports Native Mode " + c;
+    case -1:
+      return "the camera could not execute " + c +
+             " (status -1, e.g. an invalid spreadsheet cell or trigger setting)";
+    case -2:
+      return "the camera could not execute " + c +
+             " (status -2); check that the job is loaded and the trigger is set to Manual/Network";
+    case -4:
+      return "the camera is out of memory (status -4 to " + c +
+             "); restart the job or reduce the image size";
+    case -6:
+      return "the user has no Full Access (status -6 to " + c +
+             "); log in as admin or grant Full Access in the camera's user list";
+    default:
+      return "the camera answered " + c + " with status " + std::to_string(status) +
+             " (see the In-Sight manual)";
+  }
+}
+
+Decoded<std::string> InSightImageDecoder::Feed(std::string_view bytes) {
+  using D = Decoded<std::string>;
+  while (true) {
+    switch (stage_) {
+      case Stage::kStatus: {
+        auto st = DecodeInSightStatus(bytes.substr(pos_), "RB");
+        if (!st.complete()) return D::More();
+        if (!st.result->ok()) return D::Done(st.result->error(), pos_ + st.consumed);
+        pos_ += st.consumed;
+        stage_ = Stage::kSize;
+        break;
+      }
+      case Stage::kSize: {
+        const auto line = NextLine(bytes, pos_);
+        if (!line) {
+          if (bytes.size() - pos_ > 24)
+            return D::Fail(Garbage("the image size line is missing", bytes.substr(pos_)),
+                           bytes.size());
+          return D::More();
+        }
+        int size = 0;
+        if (!ParseStatus(line->text, size) || size < 0) {
+          return D::Fail(Garbage("the image size line is not a number", line->text), bytes.size());
+        }
+        pos_ = line->end;
+        stage_ = Stage::kHex;
+        break;
+      }
+      case Stage::kHex: {
+        while (pos_ < bytes.size() && (expected_bytes_ == 0 || bmp_.size() < expected_bytes_)) {
+          const char c = bytes[pos_];
+          if (c == '\r' || c == '\n') {
+            ++pos_;
+            continue;
+          }
+          const int v = HexValue(c);
+          if (v < 0)
+            return D::Fail(
+                Garbage("the image data contains a non-hex character", bytes.substr(pos_)),
+                bytes.size());
+          crc_ = InSightCrc16(std::string_view(&c, 1), crc_);
+          ++hex_chars_;
+          ++pos_;
+          if (pending_nibble_ < 0) {
+            pending_nibble_ = v;
+            continue;
+          }
+          bmp_.push_back(static_cast<char>(pending_nibble_ << 4 | v));
+          pending_nibble_ = -1;
+          if (bmp_.size() == 2 && (bmp_[0] != 'B' || bmp_[1] != 'M')) {
+            return D::Fail(MakeError(ErrorCode::kParse,
+                                     "the image data is not a BMP (it does not start with 'BM')"),
+                           bytes.size());
+          }
+          if (bmp_.size() == 6) {
+            expected_bytes_ = LeU32(bmp_, 2);
+            if (expected_bytes_ < 54 || expected_bytes_ > kMaxBmpBytes) {
+              return D::Fail(
+                  MakeError(ErrorCode::kParse, "the BMP header gives an implausible size of " +
+                                                   std::to_string(expected_bytes_) + " bytes"),
+                  bytes.size());
+            }
+            bmp_.reserve(expected_bytes_);
+          }
+        }
+        if (expected_bytes_ == 0 || bmp_.size() < expected_bytes_) return D::More();
+        stage_ = Stage::kChecksum;
+        break;
+      }
+      case Stage::kChecksum: {
+        while (pos_ < bytes.size() && (bytes[pos_] == '\r' || bytes[pos_] == '\n')) ++pos_;
+        const auto line = NextLine(bytes, pos_);
+        if (!line) {
+          if (bytes.size() - pos_ > 8)
+            return D::Fail(Garbage("the checksum line is malformed", bytes.substr(pos_)),
+                           bytes.size());
+          return D::More();
+        }
+        const std::string_view text = Trimmed(line->text);
+        unsigned value = 0;
+        const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), value, 16);
+        if (text.size() != 4 || ec != std::errc() || p != text.data() + text.size()) {
+          return D::Fail(Garbage("the checksum line is not 4 hex digits", line->text), line->end);
+        }
+        if (value != crc_) {
+          char buf[96];
+          std::snprintf(buf, sizeof(buf),
+                        "the image checksum does not match (camera %04X, computed %04X)", value,
+                        crc_);
+          return D::Fail(MakeError(ErrorCode::kCorrupt, buf), line->end);
+        }
+        return D::Done(std::move(bmp_), line->end);
+      }
+    }
+  }
+}
+
+std::string EncodeInSightImageReply(std::string_view bmp) {
+  static const char* kHex = "0123456789ABCDEF";
+  std::string hex;
+  hex.reserve(bmp.size() * 2);
+  for (unsigned char b : bmp) {
+    hex.push_back(kHex[b >> 4]);
+    hex.push_back(kHex[b & 15]);
+  }
+  std::string out = "1\r\n" + std::to_string(bmp.size()) + "\r\n";
+  out.reserve(out.size() + hex.size() + hex.size() / 40 + 16);
+  for (size_t i = 0; i < hex.size(); i += 80) {
+    out.append(hex, i, 80);
+    out += "\r\n";
+  }
+  char crc[8];
+  std::snprintf(crc, sizeof(crc), "%04X", InSightCrc16(hex));
+  out += crc;
+  out += "\r\n";
+  return out;
+}
+
+}  // namespace drillcal::devices

@@ -1,0 +1,314 @@
+#include "devices/laser/keyence_codec.h"
+
+#include "devices/common/device_error.h"
+#include "devices/common/line_reader.h"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+namespace drillcal::devices {
+namespace {
+
+// Lines longer than this without a line end are garbage (the longest real reply, M0 with ten
+// amplifiers, is about 120 characters).
+constexpr size_t kMaxLine = 4096;
+
+std::vector<std::string> SplitFields(std::string_view line) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = line.find(',', start);
+    out.emplace_back(Trimmed(line.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+Error Garbage(std::string_view line, std::string_view command) {
+  return MakeError(ErrorCode::kParse, "the reply to " + std::string(command) +
+                                          " is not a Keyence reply ('" +
+                                          PrintableBytes(std::string(line)) + "')");
+}
+
+template <typename T>
+Decoded<T> Convert(Decoded<std::vector<std::string>>&& d) {
+  if (!d.complete()) return Decoded<T>::More();
+  return Decoded<T>::Fail(d.result->error(), d.consumed);
+}
+
+bool ParseInt(std::string_view s, int& out) {
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && p == s.data() + s.size();
+}
+
+}  // namespace
+
+const char* KeyenceValueKindName(KeyenceValueKind kind) {
+  switch (kind) {
+    case KeyenceValueKind::kValue:
+      return "value";
+    case KeyenceValueKind::kOverRange:
+      return "over range";
+    case KeyenceValueKind::kUnderRange:
+      return "under range";
+    case KeyenceValueKind::kError:
+      return "sensor error";
+    case KeyenceValueKind::kInvalid:
+      return "invalid value";
+  }
+  return "unknown";
+}
+
+std::string EncodeKeyenceCommand(std::string_view command) { return std::string(command) + "\r\n"; }
+
+std::string EncodeKeyenceReadSetting(int sensor_id, int data_number) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "SR,%02d,%03d\r\n", sensor_id, data_number);
+  return buf;
+}
+
+Result<KeyenceValue> ParseEn1Value(std::string_view field, const En1Format& format) {
+  const std::string text(field);
+  auto bad = [&] {
+    return MakeError(ErrorCode::kParse,
+                     "'" + PrintableBytes(text) + "' is not a DL-EN1 value (sign and 9 digits)");
+  };
+  if (field.size() < 2 || field.size() > 11 || (field[0] != '+' && field[0] != '-')) return bad();
+  long long digits = 0;
+  for (size_t i = 1; i < field.size(); ++i) {
+    if (!std::isdigit(static_cast<unsigned char>(field[i]))) return bad();
+    digits = digits * 10 + (field[i] - '0');
+  }
+  const long long raw = field[0] == '-' ? -digits : digits;
+  KeyenceValue v;
+  v.text = text;
+  v.kind = KeyenceValueKind::kValue;
+  if (raw == 100000000 || (format.short_special_set && raw == 100000))
+    v.kind = KeyenceValueKind::kError;
+  if (raw == 99999999 || (format.short_special_set && raw == 99999))
+    v.kind = KeyenceValueKind::kOverRange;
+  if (raw == -99999999 || (format.short_special_set && raw == -99999))
+    v.kind = KeyenceValueKind::kUnderRange;
+  if (raw == -99999998 || (format.short_special_set && raw == -99998))
+    v.kind = KeyenceValueKind::kInvalid;
+  if (v.kind == KeyenceValueKind::kValue)
+    v.value_mm = static_cast<double>(raw) / std::pow(10.0, format.decimal_places);
+  return v;
+}
+
+std::string FormatEn1Value(double value_mm, const En1Format& format) {
+  if (!std::isfinite(value_mm)) return En1SpecialField(KeyenceValueKind::kError);
+  const double scaled = std::round(value_mm * std::pow(10.0, format.decimal_places));
+  if (scaled >= 99999999) return En1SpecialField(KeyenceValueKind::kOverRange);
+  if (scaled <= -99999999) return En1SpecialField(KeyenceValueKind::kUnderRange);
+  const long long raw = static_cast<long long>(scaled);
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%c%09lld", raw < 0 ? '-' : '+', raw < 0 ? -raw : raw);
+  return buf;
+}
+
+std::string En1SpecialField(KeyenceValueKind kind) {
+  switch (kind) {
+    case KeyenceValueKind::kOverRange:
+      return "+099999999";
+    case KeyenceValueKind::kUnderRange:
+      return "-099999999";
+    case KeyenceValueKind::kInvalid:
+      return "-099999998";
+    default:
+      return "+100000000";
+  }
+}
+
+Result<KeyenceValue> ParseRs1aValue(std::string_view field) {
+  const std::string text(field);
+  auto bad = [&] {
+    return MakeError(ErrorCode::kParse,
+                     "'" + PrintableBytes(text) + "' is not a DL-RS1A value (e.g. +123.45)");
+  };
+  if (field.size() < 2 || field.size() > 16 || (field[0] != '+' && field[0] != '-')) return bad();
+  const std::string_view body = field.substr(1);
+  const size_t dot = body.find('.');
+  if (dot == std::string_view::npos || body.find('.', dot + 1) != std::string_view::npos)
+    return bad();
+  KeyenceValue v;
+  v.text = text;
+  bool all_digits = true, all_nines = true, all_e = true, all_f = true;
+  int n = 0;
+  for (char c : body) {
+    if (c == '.') continue;
+    ++n;
+    all_digits &= std::isdigit(static_cast<unsigned char>(c)) != 0;
+    all_nines &= c == '9';
+    all_e &= c == 'E';
+    all_f &= c == 'F' || c == '-';
+  }
+  if (n == 0) return bad();
+  if (all_e) {
+    v.kind = KeyenceValueKind::kError;
+  } else if (all_f) {
+    v.kind = KeyenceValueKind::kInvalid;  // unconfirmed code, see DEVICES.md
+  } else if (!all_digits) {
+    return bad();
+  } else if (all_nines) {
+    v.kind = field[0] == '+' ? KeyenceValueKind::kOverRange : KeyenceValueKind::kUnderRange;
+  } else {
+    v.kind = KeyenceValueKind::kValue;
+    double d = 0;
+    const auto [p, ec] = std::from_chars(body.data(), body.data() + body.size(), d);
+    if (ec != std::errc() || p != body.data() + body.size()) return bad();
+    v.value_mm = field[0] == '-' ? -d : d;
+  }
+  return v;
+}
+
+std::string FormatRs1aValue(double value_mm, int int_digits, int decimals) {
+  const double limit = std::pow(10.0, int_digits) - std::pow(10.0, -decimals);
+  if (!std::isfinite(value_mm))
+    return Rs1aSpecialField(KeyenceValueKind::kError, int_digits, decimals);
+  const double rounded = std::round(value_mm * std::pow(10.0, decimals)) / std::pow(10.0, decimals);
+  if (rounded >= limit) return Rs1aSpecialField(KeyenceValueKind::kOverRange, int_digits, decimals);
+  if (rounded <= -limit)
+    return Rs1aSpecialField(KeyenceValueKind::kUnderRange, int_digits, decimals);
+  char buf[48];
+  std::snprintf(buf, sizeof(buf), "%c%0*.*f", rounded < 0 ? '-' : '+', int_digits + 1 + decimals,
+                decimals, std::abs(rounded));
+  return buf;
+}
+
+std::string Rs1aSpecialField(KeyenceValueKind kind, int int_digits, int decimals) {
+  char sign = '+', digit = 'E';
+  if (kind == KeyenceValueKind::kOverRange) digit = '9';
+  if (kind == KeyenceValueKind::kUnderRange) sign = '-', digit = '9';
+  if (kind == KeyenceValueKind::kInvalid) sign = '-', digit = 'F';
+  return std::string(1, sign) + std::string(int_digits, digit) + "." + std::string(decimals, digit);
+}
+
+Decoded<std::vector<std::string>> DecodeKeyenceLine(std::string_view bytes,
+                                                    std::string_view command) {
+  using D = Decoded<std::vector<std::string>>;
+  const auto line = NextLine(bytes);
+  if (!line) {
+    if (bytes.size() > kMaxLine)
+      return D::Fail(Garbage(bytes.substr(0, 40), command), bytes.size());
+    // Fail early if what has arrived cannot start a reply to this command or an ER line.
+    const std::string_view head =
+        bytes.substr(0, std::min<size_t>(bytes.size(), command.size() + 1));
+    const std::string expect = std::string(command) + ",";
+    const bool could_be_reply =
+        StartsWithNoCase(expect, head) ||
+        StartsWithNoCase(std::string_view("ER,"),
+                         bytes.substr(0, std::min<size_t>(bytes.size(), 3)));
+    if (!could_be_reply) return D::Fail(Garbage(bytes, command), bytes.size());
+    return D::More();
+  }
+  std::vector<std::string> fields = SplitFields(line->text);
+  if (fields.size() >= 3 && fields[0] == "ER") {
+    int code = -1;
+    ParseInt(fields[2], code);
+    return D::Done(MakeError(ErrorCode::kDevice, "the unit answered " + std::string(line->text) +
+                                                     ": " + KeyenceErrorMeaning(code)),
+                   line->end);
+  }
+  if (fields.empty() || fields[0] != command)
+    return D::Fail(Garbage(line->text, command), line->end);
+  fields.erase(fields.begin());
+  return D::Done(std::move(fields), line->end);
+}
+
+Decoded<std::vector<KeyenceValue>> DecodeEn1M0(std::string_view bytes, const En1Format& format) {
+  using D = Decoded<std::vector<KeyenceValue>>;
+  auto line = DecodeKeyenceLine(bytes, "M0");
+  if (!line.complete() || !line.result->ok())
+    return Convert<std::vector<KeyenceValue>>(std::move(line));
+  std::vector<KeyenceValue> out;
+  for (const auto& f : line.result->value()) {
+    auto v = ParseEn1Value(f, format);
+    if (!v.ok()) return D::Fail(v.error(), line.consumed);
+    out.push_back(*v);
+  }
+  if (out.empty())
+    return D::Fail(MakeError(ErrorCode::kParse, "the M0 reply carries no values"), line.consumed);
+  return D::Done(std::move(out), line.consumed);
+}
+
+Decoded<std::vector<KeyenceOutputValue>> DecodeEn1Ms(std::string_view bytes,
+                                                     const En1Format& format) {
+  using D = Decoded<std::vector<KeyenceOutputValue>>;
+  auto line = DecodeKeyenceLine(bytes, "MS");
+  if (!line.complete() || !line.result->ok())
+    return Convert<std::vector<KeyenceOutputValue>>(std::move(line));
+  const auto& f = line.result->value();
+  if (f.empty() || f.size() % 2 != 0) {
+    return D::Fail(MakeError(ErrorCode::kParse, "the MS reply does not hold status/value pairs"),
+                   line.consumed);
+  }
+  std::vector<KeyenceOutputValue> out;
+  for (size_t i = 0; i < f.size(); i += 2) {
+    auto v = ParseEn1Value(f[i + 1], format);
+    if (!v.ok()) return D::Fail(v.error(), line.consumed);
+    out.push_back(KeyenceOutputValue{f[i], *v});
+  }
+  return D::Done(std::move(out), line.consumed);
+}
+
+Decoded<std::vector<KeyenceValue>> DecodeRs1aM0(std::string_view bytes) {
+  using D = Decoded<std::vector<KeyenceValue>>;
+  auto line = DecodeKeyenceLine(bytes, "M0");
+  if (!line.complete() || !line.result->ok())
+    return Convert<std::vector<KeyenceValue>>(std::move(line));
+  std::vector<KeyenceValue> out;
+  for (const auto& f : line.result->value()) {
+    auto v = ParseRs1aValue(f);
+    if (!v.ok()) return D::Fail(v.error(), line.consumed);
+    out.push_back(*v);
+  }
+  if (out.empty())
+    return D::Fail(MakeError(ErrorCode::kParse, "the M0 reply carries no values"), line.consumed);
+  return D::Done(std::move(out), line.consumed);
+}
+
+Decoded<std::string> DecodeKeyenceReadSetting(std::string_view bytes, int sensor_id,
+                                              int data_number) {
+  using D = Decoded<std::string>;
+  auto line = DecodeKeyenceLine(bytes, "SR");
+  if (!line.complete() || !line.result->ok()) return Convert<std::string>(std::move(line));
+  const auto& f = line.result->value();
+  int id = -1, no = -1;
+  if (f.size() != 3 || !ParseInt(f[0], id) || !ParseInt(f[1], no) || id != sensor_id ||
+      no != data_number) {
+    return D::Fail(
+        MakeError(ErrorCode::kParse, "the SR reply does not echo ID " + std::to_string(sensor_id) +
+                                         " and data number " + std::to_string(data_number)),
+        line.consumed);
+  }
+  return D::Done(f[2], line.consumed);
+}
+
+std::string EncodeKeyenceError(std::string_view command, int code) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "ER,%.*s,%03d\r\n", static_cast<int>(command.size()),
+                command.data(), code);
+  return buf;
+}
+
+std::string KeyenceErrorMeaning(int code) {
+  switch (code) {
+    case 255:
+      return "command format error (255): the unit did not accept the command";
+    case 22:
+      return "parameter error (022): no amplifier with that ID or no such data number; check the "
+             "IDs on the amplifiers";
+    case 31:
+      return "mode error (031): the amplifier refuses the command in its current mode; put it back "
+             "into measuring mode";
+    default:
+      return "error code " + std::to_string(code) + " (see the unit's manual)";
+  }
+}
+
+}  // namespace drillcal::devices

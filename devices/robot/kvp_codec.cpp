@@ -1,0 +1,148 @@
+#include "devices/robot/kvp_codec.h"
+
+#include "devices/common/device_error.h"
+
+namespace drillcal::devices {
+namespace {
+
+void PutU16(std::string& out, size_t v) {
+  out.push_back(static_cast<char>((v >> 8) & 0xff));
+  out.push_back(static_cast<char>(v & 0xff));
+}
+
+uint16_t GetU16(std::string_view b, size_t at) {
+  return static_cast<uint16_t>((static_cast<uint8_t>(b[at]) << 8) |
+                               static_cast<uint8_t>(b[at + 1]));
+}
+
+Error Malformed(const std::string& why, std::string_view bytes) {
+  return MakeError(ErrorCode::kParse, "malformed KUKAVARPROXY reply (" + why + "; received '" +
+                                          PrintableBytes(std::string(bytes.substr(0, 32))) + "')");
+}
+
+}  // namespace
+
+Result<std::string> EncodeKvpRequest(const KvpRequest& r) {
+  if (r.name.empty())
+    return MakeError(ErrorCode::kInvalidArgument, "a KRL variable name is required");
+  const size_t value_part = r.function == KvpFunction::kWrite ? 2 + r.value.size() : 0;
+  const size_t length = 1 + 2 + r.name.size() + value_part;
+  if (length > 65535) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "the variable name and value are too long for one KUKAVARPROXY "
+                     "message (at most 65535 bytes)");
+  }
+  std::string out;
+  out.reserve(4 + length);
+  PutU16(out, r.id);
+  PutU16(out, length);
+  out.push_back(static_cast<char>(r.function));
+  PutU16(out, r.name.size());
+  out += r.name;
+  if (r.function == KvpFunction::kWrite) {
+    PutU16(out, r.value.size());
+    out += r.value;
+  }
+  return out;
+}
+
+std::string EncodeKvpReply(const KvpReply& r) {
+  std::string out;
+  const size_t length = 1 + 2 + r.value.size() + 3;
+  DRILLCAL_CHECK(length <= 65535);
+  PutU16(out, r.id);
+  PutU16(out, length);
+  out.push_back(static_cast<char>(r.function));
+  PutU16(out, r.value.size());
+  out += r.value;
+  out.push_back(static_cast<char>(r.tail_hi));
+  out.push_back(static_cast<char>(r.tail_lo));
+  out.push_back(static_cast<char>(r.status));
+  return out;
+}
+
+Decoded<KvpRequest> DecodeKvpRequest(std::string_view b) {
+  if (b.size() < 4) return Decoded<KvpRequest>::More();
+  const size_t length = GetU16(b, 2);
+  if (length < 3)
+    return Decoded<KvpRequest>::Fail(MakeError(ErrorCode::kParse, "request length field too small"),
+                                     b.size());
+  if (b.size() < 4 + length) return Decoded<KvpRequest>::More();
+  const std::string_view body = b.substr(4, length);
+  KvpRequest r;
+  r.id = GetU16(b, 0);
+  const uint8_t fn = static_cast<uint8_t>(body[0]);
+  if (fn > 1)
+    return Decoded<KvpRequest>::Fail(
+        MakeError(ErrorCode::kParse, "unknown function " + std::to_string(fn)), 4 + length);
+  r.function = static_cast<KvpFunction>(fn);
+  const size_t name_len = GetU16(body, 1);
+  if (3 + name_len > body.size()) {
+    return Decoded<KvpRequest>::Fail(
+        MakeError(ErrorCode::kParse, "name length exceeds the message"), 4 + length);
+  }
+  r.name = std::string(body.substr(3, name_len));
+  const size_t rest = 3 + name_len;
+  if (r.function == KvpFunction::kWrite) {
+    if (rest + 2 > body.size()) {
+      return Decoded<KvpRequest>::Fail(MakeError(ErrorCode::kParse, "write without value length"),
+                                       4 + length);
+    }
+    const size_t value_len = GetU16(body, rest);
+    if (rest + 2 + value_len != body.size()) {
+      return Decoded<KvpRequest>::Fail(
+          MakeError(ErrorCode::kParse, "value length disagrees with the message length"),
+          4 + length);
+    }
+    r.value = std::string(body.substr(rest + 2, value_len));
+  } else if (rest != body.size()) {
+    return Decoded<KvpRequest>::Fail(
+        MakeError(ErrorCode::kParse, "read request with trailing bytes"), 4 + length);
+  }
+  return Decoded<KvpRequest>::Done(std::move(r), 4 + length);
+}
+
+Decoded<KvpReply> DecodeKvpReply(std::string_view b, uint16_t expected_id,
+                                 KvpFunction expected_function) {
+  using D = Decoded<KvpReply>;
+  if (b.size() >= 2 && GetU16(b, 0) != expected_id) {
+    return D::Fail(Malformed("message id " + std::to_string(GetU16(b, 0)) + " instead of " +
+                                 std::to_string(expected_id),
+                             b),
+                   b.size());
+  }
+  if (b.size() < 5) return D::More();
+  const size_t length = GetU16(b, 2);
+  if (length < 6)
+    return D::Fail(Malformed("length field " + std::to_string(length) + " is too small", b),
+                   b.size());
+  if (static_cast<uint8_t>(b[4]) != static_cast<uint8_t>(expected_function)) {
+    return D::Fail(
+        Malformed("function " + std::to_string(static_cast<uint8_t>(b[4])) + " instead of " +
+                      std::to_string(static_cast<int>(expected_function)),
+                  b),
+        b.size());
+  }
+  if (b.size() >= 7) {
+    const size_t value_len = GetU16(b, 5);
+    if (1 + 2 + value_len + 3 != length) {
+      return D::Fail(Malformed("value length " + std::to_string(value_len) +
+                                   " disagrees with message length " + std::to_string(length),
+                               b),
+                     b.size());
+    }
+  }
+  if (b.size() < 4 + length) return D::More();
+  KvpReply r;
+  r.id = expected_id;
+  r.function = static_cast<uint8_t>(b[4]);
+  const size_t value_len = GetU16(b, 5);
+  r.value = std::string(b.substr(7, value_len));
+  const size_t tail = 7 + value_len;
+  r.tail_hi = static_cast<uint8_t>(b[tail]);
+  r.tail_lo = static_cast<uint8_t>(b[tail + 1]);
+  r.status = static_cast<uint8_t>(b[tail + 2]);
+  return D::Done(std::move(r), 4 + length);
+}
+
+}  // namespace drillcal::devices
