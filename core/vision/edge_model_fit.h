@@ -1,0 +1,84 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/common/result.h"
+
+namespace drillcal {
+
+// Image model of one hole near its edge (docs/VISION.md, "Refinement"), full-resolution pixels in
+// the coordinates of the image given to the fit (OpenCV convention):
+//   grey(p) = G(p) * (background + (hole - background) * Phi(-d(p) / edge_sigma)),
+//   G(p) = 1 + gain_slope . (p - gain_origin) / gain_scale,
+// d(p) the signed distance of p to the ellipse (p - c)^T shape (p - c) = 1 (positive outside),
+// to first order: d = (q - sqrt(q)) / |shape (p - c)|, q = (p - c)^T shape (p - c).
+struct EdgeModel {
+  Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();    // c, px
+  Eigen::Matrix2d shape = Eigen::Matrix2d::Identity();    // symmetric positive definite, px^-2
+  double edge_sigma_px = 1.0;                             // blur of the edge incl. pixel size, px
+  double background = 0, hole = 0;                        // grey levels at gain_origin
+  Eigen::Vector2d gain_slope = Eigen::Vector2d::Zero();   // relative gain change per gain_scale
+  Eigen::Vector2d gain_origin = Eigen::Vector2d::Zero();  // fixed reference point, px
+  double gain_scale = 1.0;                                // fixed length, px (> 0)
+
+  // A circle of radius r px centred at c.
+  static EdgeModel Circle(const Eigen::Vector2d& c, double r_px);
+  // An ellipse with semi-axes a along angle_deg (image +x towards +y) and b, px.
+  static EdgeModel Ellipse(const Eigen::Vector2d& c, double a_px, double b_px, double angle_deg);
+  // Semi-axes (a >= b) and direction of a (degrees in [0, 180)); false if shape is not positive definite.
+  bool Axes(double& a_px, double& b_px, double& angle_deg) const;
+  // Signed first-order distance to the boundary, px (positive outside).
+  double Distance(const Eigen::Vector2d& p) const;
+  // Model grey level at p.
+  double Grey(const Eigen::Vector2d& p) const;
+};
+
+// How the model is fitted.
+struct EdgeFitOptions {
+  bool ellipse = true;          // fit a general ellipse (5 shape parameters) instead of a circle (3)
+  int max_iterations = 40;      // Levenberg-Marquardt iterations per pass
+  double band_sigmas = 3.5;     // band half-width in edge sigmas, plus band_margin_px
+  double band_margin_px = 1.5;  // extra band half-width, px
+  double initial_error_px = 0;  // expected error of the initial boundary, widens the first band, px
+  int passes = 2;               // band re-selections around the current fit
+  // Checks finite, positive values.
+  Status Validate() const;
+};
+
+// A fitted model, its covariance and fit statistics.
+struct EdgeFitSummary {
+  EdgeModel model;
+  Eigen::Matrix2d centre_covariance_px2 = Eigen::Matrix2d::Zero();  // sigma_hat^2 (J^T J)^-1, centre block
+  double centre_sigma_px = 0;   // sqrt(trace(centre_covariance) / 2): per-coordinate standard uncertainty
+  double residual_rms = 0;      // RMS of grey - model over the band, grey levels
+  double explained = 0;         // 1 - SSR / SST over the band (fit quality in [0, 1])
+  int pixels = 0;               // pixels in the final band
+  int iterations = 0;           // total Levenberg-Marquardt iterations
+  bool band_clipped = false;    // part of the band fell outside `bounds`
+};
+
+// Least-squares fit of EdgeModel to the grey levels of `grey` (CV_8UC1) in a band around the edge,
+// starting from `initial`. Pixels outside `bounds` or with exclude != 0 (CV_8UC1, same size, may be
+// empty) are not used. Fails (kNotFound) when the fit diverges or degenerates.
+Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initial, const cv::Rect& bounds,
+                                    const cv::Mat& exclude, const EdgeFitOptions& options);
+
+// Residual and Jacobian of the model at one pixel for the parameter vector used by the fit
+// (exposed for the numeric-vs-analytic Jacobian test). `ellipse` selects the parametrisation:
+// ellipse [cx, cy, A, B, C, s, background, hole, gx, gy] with shape = [[A, B], [B, C]] / r0^2,
+// circle [cx, cy, r, s, background, hole, gx, gy].
+struct EdgeModelParams {
+  bool ellipse = true;
+  double r0 = 1.0;  // shape scale, px
+  Eigen::Vector2d gain_origin = Eigen::Vector2d::Zero();
+  double gain_scale = 1.0;
+  Eigen::VectorXd theta;
+  static EdgeModelParams FromModel(const EdgeModel& m, bool ellipse, double r0);
+  EdgeModel ToModel() const;
+  // Model grey at p and its gradient with respect to theta.
+  double Evaluate(const Eigen::Vector2d& p, Eigen::VectorXd* jacobian) const;
+};
+
+}  // namespace drillcal

@@ -1,0 +1,268 @@
+#include "core/vision/hole_detector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+
+#include "core/vision/edge_model_fit.h"
+#include "core/vision/hole_candidates.h"
+
+namespace drillcal {
+namespace {
+
+constexpr int kMaxFittedCandidates = 2000;
+
+std::string Num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+bool Finite(double v) { return std::isfinite(v); }
+
+RejectedCandidate Rejected(const HoleCandidate& c, const cv::Point& offset) {
+  RejectedCandidate r;
+  r.reason = c.reason;
+  r.centre_px = c.centre_px + Eigen::Vector2d(offset.x, offset.y);
+  r.radius_px = std::sqrt(c.a_px * c.b_px);
+  return r;
+}
+
+}  // namespace
+
+const char* HolePolarityName(HolePolarity p) {
+  switch (p) {
+    case HolePolarity::kDark: return "dark";
+    case HolePolarity::kBright: return "bright";
+    case HolePolarity::kAuto: return "auto";
+  }
+  return "?";
+}
+
+Result<HolePolarity> ParseHolePolarity(const std::string& text) {
+  if (text == "dark") return HolePolarity::kDark;
+  if (text == "bright") return HolePolarity::kBright;
+  if (text == "auto") return HolePolarity::kAuto;
+  return MakeError(ErrorCode::kInvalidArgument, "polarity must be dark, bright or auto, got '" + text + "'");
+}
+
+const char* RejectReasonName(RejectReason r) {
+  switch (r) {
+    case RejectReason::kPartialAtBorder: return "partial_at_border";
+    case RejectReason::kNotCircular: return "not_circular";
+    case RejectReason::kRadiusOutOfRange: return "radius_out_of_range";
+    case RejectReason::kLowContrast: return "low_contrast";
+    case RejectReason::kFitFailed: return "fit_failed";
+  }
+  return "?";
+}
+
+int HoleDetectionSummary::RejectedCount(RejectReason reason) const {
+  return static_cast<int>(std::count_if(rejected.begin(), rejected.end(),
+                                        [reason](const RejectedCandidate& r) { return r.reason == reason; }));
+}
+
+Status HoleDetectorOptions::Validate() const {
+  if (!(Finite(min_radius_px) && Finite(max_radius_px) && min_radius_px >= 2 && max_radius_px <= 5000 &&
+        min_radius_px <= max_radius_px)) {
+    return MakeError(ErrorCode::kInvalidArgument, "hole detector: radius range must satisfy 2 <= min <= max <= 5000 px, got " +
+                                                      Num(min_radius_px) + ".." + Num(max_radius_px));
+  }
+  if (polarity != HolePolarity::kDark && polarity != HolePolarity::kBright && polarity != HolePolarity::kAuto) {
+    return MakeError(ErrorCode::kInvalidArgument, "hole detector: unknown polarity");
+  }
+  if (roi.width < 0 || roi.height < 0 || (roi != cv::Rect() && (roi.width == 0 || roi.height == 0))) {
+    return MakeError(ErrorCode::kInvalidArgument, "hole detector: the region of interest has no area");
+  }
+  if (!(Finite(min_contrast_grey) && min_contrast_grey > 0 && min_contrast_grey <= 255)) {
+    return MakeError(ErrorCode::kInvalidArgument, "hole detector: minimum contrast must be in (0, 255] grey levels, got " +
+                                                      Num(min_contrast_grey));
+  }
+  if (!(Finite(min_axis_ratio) && min_axis_ratio > 0 && min_axis_ratio <= 1)) {
+    return MakeError(ErrorCode::kInvalidArgument, "hole detector: minimum axis ratio must be in (0, 1], got " +
+                                                      Num(min_axis_ratio));
+  }
+  if (!(Finite(max_model_error) && max_model_error >= 0 && max_model_error <= 1)) {
+    return MakeError(ErrorCode::kInvalidArgument, "hole detector: maximum model error must be in [0, 1], got " +
+                                                      Num(max_model_error));
+  }
+  return Ok{};
+}
+
+double EstimateNoiseSigma(const cv::Mat& grey, const cv::Rect& roi_in) {
+  if (grey.empty() || grey.type() != CV_8UC1) return 0;
+  const cv::Rect roi = roi_in == cv::Rect() ? cv::Rect(0, 0, grey.cols, grey.rows) : roi_in & cv::Rect(0, 0, grey.cols, grey.rows);
+  if (roi.width < 3 || roi.height < 3) return 0;
+  // |[1 -2 1; -2 4 -2; 1 -2 1] * I| has standard deviation 6 sigma on flat noise; its median is
+  // robust against the few edge pixels. Every second row is enough.
+  std::vector<int> hist(16 * 255 + 1, 0);
+  long n = 0;
+  for (int y = roi.y + 1; y < roi.y + roi.height - 1; y += 2) {
+    const uint8_t* a = grey.ptr<uint8_t>(y - 1);
+    const uint8_t* b = grey.ptr<uint8_t>(y);
+    const uint8_t* c = grey.ptr<uint8_t>(y + 1);
+    for (int x = roi.x + 1; x < roi.x + roi.width - 1; ++x) {
+      const int v = a[x - 1] - 2 * a[x] + a[x + 1] - 2 * (b[x - 1] - 2 * b[x] + b[x + 1]) + c[x - 1] - 2 * c[x] + c[x + 1];
+      ++hist[std::abs(v)];
+      ++n;
+    }
+  }
+  // Median of |v| with linear interpolation inside the integer bin [k - 0.5, k + 0.5].
+  const double half = 0.5 * n;
+  long cum = 0;
+  double median = 0;
+  for (size_t k = 0; k < hist.size(); ++k) {
+    if (cum + hist[k] >= half) {
+      const double lo = k == 0 ? 0.0 : k - 0.5, width = k == 0 ? 0.5 : 1.0;
+      median = lo + width * (half - cum) / std::max(1, hist[k]);
+      break;
+    }
+    cum += hist[k];
+  }
+  return median / (0.6745 * 6.0);
+}
+
+Result<HoleDetectionSummary> DetectHoles(const cv::Mat& grey, const HoleDetectorOptions& options) {
+  if (grey.empty()) return MakeError(ErrorCode::kInvalidArgument, "hole detector: the image is empty");
+  if (grey.type() != CV_8UC1) {
+    return MakeError(ErrorCode::kInvalidArgument, "hole detector: expects an 8-bit single-channel grey image, got " +
+                                                      std::to_string(grey.channels()) + " channel(s) of depth " +
+                                                      std::to_string(grey.depth()));
+  }
+  if (Status st = options.Validate(); !st) return st.error();
+  const cv::Rect image_rect(0, 0, grey.cols, grey.rows);
+  const cv::Rect roi = options.roi == cv::Rect() ? image_rect : options.roi;
+  if ((roi & image_rect) != roi) {
+    return MakeError(ErrorCode::kInvalidArgument, "hole detector: the region of interest " + std::to_string(roi.x) + "," +
+                                                      std::to_string(roi.y) + "," + std::to_string(roi.width) + "," +
+                                                      std::to_string(roi.height) + " is not inside the " +
+                                                      std::to_string(grey.cols) + "x" + std::to_string(grey.rows) + " image");
+  }
+  HoleDetectionSummary sum;
+  const cv::Mat img = grey(roi);
+  const cv::Point offset = roi.tl();
+  // Quantisation alone gives 1/sqrt(12) grey.
+  sum.noise_sigma_grey = std::max(EstimateNoiseSigma(img), 0.29);
+
+  CandidateSet cs = FindHoleCandidates(img, options, sum.noise_sigma_grey);
+  const int d = cs.scale;
+  int fitted = 0;
+  std::vector<DetectedHole> found;
+  for (HoleCandidate& c : cs.candidates) {
+    if (c.rejected) {
+      sum.rejected.push_back(Rejected(c, offset));
+      continue;
+    }
+    if (++fitted > kMaxFittedCandidates) break;
+    // Local window around the candidate; other blobs are masked out (dilated by one working px).
+    const double reach = c.a_px + 8.0 + 3.0 * d;
+    cv::Rect win(static_cast<int>(std::floor(c.centre_px.x() - reach)), static_cast<int>(std::floor(c.centre_px.y() - reach)),
+                 static_cast<int>(2 * reach + 2), static_cast<int>(2 * reach + 2));
+    win &= cv::Rect(0, 0, img.cols, img.rows);
+    const cv::Rect wwin(win.x / d, win.y / d, std::min((win.width + d - 1) / d + 1, cs.labels.cols - win.x / d),
+                        std::min((win.height + d - 1) / d + 1, cs.labels.rows - win.y / d));
+    cv::Mat others = (cs.labels(wwin) != 0) & (cs.labels(wwin) != c.label);
+    cv::dilate(others, others, cv::Mat(), cv::Point(-1, -1), 1);
+    cv::Mat others_full;
+    cv::resize(others, others_full, cv::Size(wwin.width * d, wwin.height * d), 0, 0, cv::INTER_NEAREST);
+    const cv::Rect sub(win.x - wwin.x * d, win.y - wwin.y * d, win.width, win.height);
+    cv::Mat exclude = others_full(sub).clone();
+
+    EdgeModel init = EdgeModel::Ellipse(c.centre_px - Eigen::Vector2d(win.x, win.y), c.a_px, c.b_px, c.angle_deg);
+    init.edge_sigma_px = 1.2;
+    init.background = c.background;
+    init.hole = c.hole;
+    if (!options.fit_ellipse) init = [&] {
+      EdgeModel m = EdgeModel::Circle(init.centre_px, std::sqrt(c.a_px * c.b_px));
+      m.edge_sigma_px = init.edge_sigma_px;
+      m.background = init.background;
+      m.hole = init.hole;
+      return m;
+    }();
+    EdgeFitOptions fo;
+    fo.ellipse = options.fit_ellipse;
+    fo.initial_error_px = d + 2.0;
+    // The image border of the ROI counts as a border: the whole edge band must be inside it.
+    const cv::Rect bounds(-win.x, -win.y, img.cols, img.rows);
+    Result<EdgeFitSummary> fit = FitEdgeModel(img(win), init, bounds, exclude, fo);
+    auto reject = [&](RejectReason why) {
+      c.rejected = true;
+      c.reason = why;
+      sum.rejected.push_back(Rejected(c, offset));
+    };
+    if (!fit) {
+      reject(RejectReason::kFitFailed);
+      continue;
+    }
+    const EdgeModel& m = fit->model;
+    double a, b, ang;
+    if (!m.Axes(a, b, ang)) {
+      reject(RejectReason::kFitFailed);
+      continue;
+    }
+    const Eigen::Vector2d centre_roi = m.centre_px + Eigen::Vector2d(win.x, win.y);
+    const Eigen::Vector2d centre = centre_roi + Eigen::Vector2d(offset.x, offset.y);
+    const double contrast = c.polarity == HolePolarity::kDark ? m.background - m.hole : m.hole - m.background;
+    const double s = m.edge_sigma_px;
+    // A blurred convex boundary's 50 % line lies s^2 / (2 r) inside the true edge.
+    const double r_fit = std::sqrt(a * b), curvature = s * s / (2.0 * r_fit);
+    const double r = r_fit + curvature;
+    if ((centre_roi - c.centre_px).norm() > std::max(2.0 * d + 2.0, 0.5 * r) || s > 0.5 * r) {
+      reject(RejectReason::kFitFailed);
+      continue;
+    }
+    if (fit->band_clipped) {
+      reject(RejectReason::kPartialAtBorder);
+      continue;
+    }
+    if (!(contrast >= options.min_contrast_grey)) {
+      reject(RejectReason::kLowContrast);
+      continue;
+    }
+    if (r < options.min_radius_px || r > options.max_radius_px) {
+      reject(RejectReason::kRadiusOutOfRange);
+      continue;
+    }
+    const double noise = sum.noise_sigma_grey;
+    const double allowed2 = 1.44 * noise * noise + std::pow(options.max_model_error * contrast, 2);
+    if (b / a < options.min_axis_ratio || fit->residual_rms * fit->residual_rms > allowed2) {
+      reject(RejectReason::kNotCircular);
+      continue;
+    }
+    DetectedHole h;
+    h.centre_px = centre;
+    h.radius_px = r;
+    h.semi_major_px = a + curvature;
+    h.semi_minor_px = b + curvature;
+    h.angle_deg = ang;
+    h.score = fit->explained;
+    h.sigma_px = fit->centre_sigma_px;
+    h.centre_covariance_px2 = fit->centre_covariance_px2;
+    h.contrast_grey = contrast;
+    h.edge_sigma_px = s;
+    h.residual_grey = fit->residual_rms;
+    h.polarity = c.polarity;
+    h.pixels = fit->pixels;
+    found.push_back(h);
+  }
+  // Both polarities may report the same hole (auto): keep the better fit.
+  std::sort(found.begin(), found.end(), [](const DetectedHole& x, const DetectedHole& y) { return x.score > y.score; });
+  for (const DetectedHole& h : found) {
+    const bool dup = std::any_of(sum.holes.begin(), sum.holes.end(), [&](const DetectedHole& k) {
+      return (k.centre_px - h.centre_px).norm() < 0.5 * std::min(k.radius_px, h.radius_px);
+    });
+    if (!dup) sum.holes.push_back(h);
+  }
+  std::sort(sum.holes.begin(), sum.holes.end(), [](const DetectedHole& x, const DetectedHole& y) {
+    return std::pair(x.centre_px.y(), x.centre_px.x()) < std::pair(y.centre_px.y(), y.centre_px.x());
+  });
+  sum.message = std::to_string(sum.holes.size()) + " hole(s) found, " + std::to_string(sum.rejected.size()) +
+                " candidate(s) rejected";
+  if (fitted > kMaxFittedCandidates) {
+    sum.message += "; only the first " + std::to_string(kMaxFittedCandidates) + " candidates were fitted (too many blobs)";
+  }
+  return sum;
+}
+
+}  // namespace drillcal

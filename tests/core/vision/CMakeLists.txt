@@ -1,0 +1,1 @@
+drillcal_add_test(NAME core/vision SOURCES render_test.cpp edge_model_fit_test.cpp hole_detector_test.cpp LINK drillcal_core)

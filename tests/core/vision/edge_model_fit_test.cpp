@@ -1,0 +1,94 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "core/vision/edge_model_fit.h"
+#include "core/vision/render.h"
+
+namespace drillcal {
+
+TEST_CASE("edge model Jacobian matches central differences", "[edge_fit]") {
+  for (bool ellipse : {true, false}) {
+    EdgeModel m = EdgeModel::Ellipse({40.3, 31.7}, 14.0, ellipse ? 10.5 : 14.0, 27.0);
+    m.edge_sigma_px = 1.3;
+    m.background = 170;
+    m.hole = 35;
+    m.gain_slope = {0.03, -0.02};
+    m.gain_origin = {40, 32};
+    m.gain_scale = 12;
+    const EdgeModelParams prm = EdgeModelParams::FromModel(m, ellipse, 12.0);
+    for (const Eigen::Vector2d& p : {Eigen::Vector2d(54, 31), Eigen::Vector2d(45, 22), Eigen::Vector2d(30, 40),
+                                    Eigen::Vector2d(38, 43), Eigen::Vector2d(27, 24)}) {
+      Eigen::VectorXd jac;
+      prm.Evaluate(p, &jac);
+      for (int k = 0; k < prm.theta.size(); ++k) {
+        const double h = 1e-6 * std::max(1.0, std::abs(prm.theta(k)));
+        EdgeModelParams lo = prm, hi = prm;
+        lo.theta(k) -= h;
+        hi.theta(k) += h;
+        const double num = (hi.Evaluate(p, nullptr) - lo.Evaluate(p, nullptr)) / (2 * h);
+        INFO("ellipse " << ellipse << " param " << k << " at " << p.transpose());
+        CHECK(jac(k) == Approx(num).margin(1e-5 * std::max(1.0, std::abs(num))));
+      }
+    }
+  }
+}
+
+TEST_CASE("edge model parameters round-trip and the circle distance is exact", "[edge_fit]") {
+  const EdgeModel e = EdgeModel::Ellipse({10, 20}, 9, 6, 120);
+  double a, b, ang;
+  REQUIRE(e.Axes(a, b, ang));
+  CHECK(a == Approx(9));
+  CHECK(b == Approx(6));
+  CHECK(ang == Approx(120));
+  const EdgeModel back = EdgeModelParams::FromModel(e, true, 7.0).ToModel();
+  CHECK((back.shape - e.shape).norm() < 1e-12);
+  const EdgeModel c = EdgeModel::Circle({10, 20}, 5);
+  CHECK(c.Distance({17, 20}) == Approx(2.0));
+  CHECK(c.Distance({10, 17}) == Approx(-2.0));
+  // The first-order ellipse distance is exact on the axes.
+  CHECK(e.Distance(Eigen::Vector2d(10, 20) + 11 * Eigen::Vector2d(std::cos(120 * M_PI / 180), std::sin(120 * M_PI / 180))) ==
+        Approx(2.0).margin(1e-9));
+}
+
+TEST_CASE("fit of a rendered noise-free hole recovers centre, radius and blur", "[edge_fit]") {
+  RenderSpec spec;
+  spec.width = 90;
+  spec.height = 80;
+  spec.blur_sigma_px = 1.0;
+  spec.holes.push_back({{44.371, 38.912}, 21.3, 21.3, 0, 40});
+  auto img = RenderHoleImage(spec);
+  REQUIRE(img.ok());
+  EdgeModel init = EdgeModel::Ellipse({45.2, 38.1}, 22.5, 20.5, 10);
+  init.background = 175;
+  init.hole = 45;
+  EdgeFitOptions fo;
+  fo.initial_error_px = 3;
+  auto fit = FitEdgeModel(*img, init, cv::Rect(0, 0, 90, 80), cv::Mat(), fo);
+  REQUIRE(fit.ok());
+  CHECK(std::abs(fit->model.centre_px.x() - 44.371) < 2e-3);
+  CHECK(std::abs(fit->model.centre_px.y() - 38.912) < 2e-3);
+  double a, b, ang;
+  REQUIRE(fit->model.Axes(a, b, ang));
+  const double s = fit->model.edge_sigma_px;
+  CHECK(std::sqrt(a * b) + s * s / (2 * std::sqrt(a * b)) == Approx(21.3).margin(0.02));
+  CHECK(s == Approx(std::sqrt(1.0 + 1.0 / 12)).margin(0.05));
+  CHECK(fit->model.background == Approx(180).margin(1.0));
+  CHECK(fit->model.hole == Approx(40).margin(1.0));
+  CHECK(fit->explained > 0.999);
+  CHECK_FALSE(fit->band_clipped);
+}
+
+TEST_CASE("edge fit rejects bad input", "[edge_fit]") {
+  const EdgeModel init = EdgeModel::Circle({10, 10}, 5);
+  CHECK_FALSE(FitEdgeModel(cv::Mat(), init, cv::Rect(0, 0, 20, 20), cv::Mat(), {}).ok());
+  CHECK_FALSE(FitEdgeModel(cv::Mat(20, 20, CV_32F), init, cv::Rect(0, 0, 20, 20), cv::Mat(), {}).ok());
+  EdgeFitOptions bad;
+  bad.band_sigmas = std::nan("");
+  CHECK_FALSE(FitEdgeModel(cv::Mat(20, 20, CV_8U, cv::Scalar(100)), init, cv::Rect(0, 0, 20, 20), cv::Mat(), bad).ok());
+  // A flat image has no edge: the fit fails as a value, it does not crash.
+  auto flat = FitEdgeModel(cv::Mat(40, 40, CV_8U, cv::Scalar(100)), EdgeModel::Circle({20, 20}, 8), cv::Rect(0, 0, 40, 40),
+                           cv::Mat(), {});
+  if (flat.ok()) CHECK(flat->explained < 0.5);
+}
+
+}  // namespace drillcal

@@ -1,0 +1,310 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "core/vision/hole_detector.h"
+#include "core/vision/render.h"
+
+namespace drillcal {
+namespace {
+
+RenderSpec Plate(int w, int h) {
+  RenderSpec s;
+  s.width = w;
+  s.height = h;
+  s.background = 180;
+  s.blur_sigma_px = 1.0;
+  s.noise_sigma = 2.0;
+  return s;
+}
+
+cv::Mat Render(const RenderSpec& s) {
+  auto r = RenderHoleImage(s);
+  REQUIRE(r.ok());
+  return *r;
+}
+
+HoleDetectorOptions Range(double lo, double hi) {
+  HoleDetectorOptions o;
+  o.min_radius_px = lo;
+  o.max_radius_px = hi;
+  return o;
+}
+
+// The detected hole nearest to p, or nullptr.
+const DetectedHole* Near(const HoleDetectionSummary& s, const Eigen::Vector2d& p, double tol = 2.0) {
+  for (const DetectedHole& h : s.holes) {
+    if ((h.centre_px - p).norm() < tol) return &h;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+TEST_CASE("clean circular holes: sub-pixel centre, radius and a calibrated sigma", "[detector]") {
+  RenderSpec s = Plate(200, 160);
+  s.holes.push_back({{60.3127, 70.8841}, 24.6, 24.6, 0, 40});
+  s.holes.push_back({{145.77, 95.05}, 17.2, 17.2, 0, 60});
+  const cv::Mat img = Render(s);
+  auto r = DetectHoles(img, Range(8, 40));
+  REQUIRE(r.ok());
+  REQUIRE(r->holes.size() == 2);
+  CHECK(r->noise_sigma_grey == Approx(2.0).margin(0.3));
+  for (const RenderHole& t : s.holes) {
+    const DetectedHole* h = Near(*r, t.centre_px);
+    REQUIRE(h);
+    CHECK((h->centre_px - t.centre_px).norm() < 0.02);
+    CHECK(h->radius_px == Approx(t.a_px).margin(0.05));
+    CHECK(h->sigma_px > 0.001);
+    CHECK(h->sigma_px < 0.01);
+    CHECK(h->score > 0.99);
+    CHECK(h->polarity == HolePolarity::kDark);
+    CHECK(h->contrast_grey == Approx(180 - t.grey).margin(3));
+  }
+}
+
+TEST_CASE("tilted view: elliptical holes give centre, axes and angle", "[detector]") {
+  RenderSpec s = Plate(200, 160);
+  s.holes.push_back({{98.61, 80.27}, 30.0, 21.0, 32.0, 40});
+  const cv::Mat img = Render(s);
+  auto r = DetectHoles(img, Range(8, 40));
+  REQUIRE(r.ok());
+  REQUIRE(r->holes.size() == 1);
+  const DetectedHole& h = r->holes[0];
+  CHECK((h.centre_px - s.holes[0].centre_px).norm() < 0.02);
+  CHECK(h.semi_major_px == Approx(30.0).margin(0.1));
+  CHECK(h.semi_minor_px == Approx(21.0).margin(0.1));
+  CHECK(h.angle_deg == Approx(32.0).margin(0.3));
+  CHECK(h.radius_px == Approx(std::sqrt(30.0 * 21.0)).margin(0.1));
+  // Too elongated for the axis-ratio limit.
+  HoleDetectorOptions strict = Range(8, 40);
+  strict.min_axis_ratio = 0.8;
+  auto r2 = DetectHoles(img, strict);
+  REQUIRE(r2.ok());
+  CHECK(r2->holes.empty());
+  CHECK(r2->RejectedCount(RejectReason::kNotCircular) == 1);
+}
+
+TEST_CASE("holes cut by the image border are rejected as partial", "[detector]") {
+  RenderSpec s = Plate(200, 160);
+  s.holes.push_back({{12.0, 80.0}, 20.0, 20.0, 0, 40});   // cut by the left border
+  s.holes.push_back({{120.0, 150.0}, 18.0, 18.0, 0, 40});  // cut by the bottom border
+  s.holes.push_back({{150.0, 50.0}, 18.0, 18.0, 0, 40});   // complete
+  const cv::Mat img = Render(s);
+  auto r = DetectHoles(img, Range(8, 40));
+  REQUIRE(r.ok());
+  REQUIRE(r->holes.size() == 1);
+  CHECK(Near(*r, {150, 50}));
+  CHECK(r->RejectedCount(RejectReason::kPartialAtBorder) == 2);
+  // A hole whose blurred edge just touches the border is partial too (edge band incomplete).
+  RenderSpec t = Plate(120, 100);
+  t.holes.push_back({{22.5, 50.0}, 21.0, 21.0, 0, 40});
+  auto r3 = DetectHoles(Render(t), Range(8, 40));
+  REQUIRE(r3.ok());
+  CHECK(r3->holes.empty());
+  CHECK(r3->RejectedCount(RejectReason::kPartialAtBorder) == 1);
+}
+
+TEST_CASE("non-circular blobs are rejected, the round hole beside them is kept", "[detector]") {
+  RenderSpec s = Plate(320, 200);
+  s.noise_sigma = 0;
+  s.holes.push_back({{260.0, 60.0}, 20.0, 20.0, 0, 40});
+  cv::Mat img = Render(s);
+  // Draw a square, a hexagon, a slot and a triangle, blur like the optics, add noise.
+  cv::Mat shapes(img.size(), CV_8UC1, cv::Scalar(0));
+  cv::rectangle(shapes, cv::Rect(20, 20, 40, 40), cv::Scalar(255), cv::FILLED);
+  std::vector<cv::Point> hex, tri{{200, 170}, {240, 170}, {220, 130}};
+  for (int k = 0; k < 6; ++k) hex.emplace_back(130 + 22 * std::cos(k * M_PI / 3), 50 + 22 * std::sin(k * M_PI / 3));
+  cv::fillConvexPoly(shapes, hex, cv::Scalar(255));
+  cv::fillConvexPoly(shapes, tri, cv::Scalar(255));
+  cv::ellipse(shapes, cv::Point(60, 150), cv::Size(30, 14), 0, 0, 360, cv::Scalar(255), cv::FILLED);
+  cv::rectangle(shapes, cv::Rect(40, 136, 40, 29), cv::Scalar(255), cv::FILLED);  // slot with flat sides
+  cv::Mat blurred;
+  cv::GaussianBlur(shapes, blurred, cv::Size(0, 0), 1.0);
+  cv::Mat f;
+  img.convertTo(f, CV_32F);
+  cv::Mat m;
+  blurred.convertTo(m, CV_32F, 1.0 / 255);
+  f = f - m.mul(f - 40.0f);
+  cv::Mat noise(img.size(), CV_32F);
+  cv::randn(noise, 0, 2.0);
+  f += noise;
+  f.convertTo(img, CV_8U);
+  auto r = DetectHoles(img, Range(8, 40));
+  REQUIRE(r.ok());
+  REQUIRE(r->holes.size() == 1);
+  CHECK((r->holes[0].centre_px - Eigen::Vector2d(260, 60)).norm() < 0.05);
+  CHECK(r->RejectedCount(RejectReason::kNotCircular) == 4);
+}
+
+TEST_CASE("noise: error spread matches the reported sigma", "[detector]") {
+  double sum_e2 = 0, sum_s2 = 0;
+  int n = 0;
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    RenderSpec s = Plate(120, 120);
+    s.noise_sigma = 8.0;
+    s.blur_sigma_px = 1.6;
+    s.seed = seed;
+    s.holes.push_back({{59.0 + 0.137 * seed, 61.0 - 0.071 * seed}, 22.0, 22.0, 0, 40});
+    auto r = DetectHoles(Render(s), Range(8, 40));
+    REQUIRE(r.ok());
+    REQUIRE(r->holes.size() == 1);
+    const Eigen::Vector2d e = r->holes[0].centre_px - s.holes[0].centre_px;
+    sum_e2 += e.squaredNorm() / 2;
+    sum_s2 += r->holes[0].sigma_px * r->holes[0].sigma_px;
+    ++n;
+  }
+  const double spread = std::sqrt(sum_e2 / n), sigma = std::sqrt(sum_s2 / n);
+  INFO("spread " << spread << " sigma " << sigma);
+  CHECK(spread < 0.03);
+  // 24 coordinate samples: the spread itself is known to about +-15 %.
+  CHECK(spread / sigma > 0.6);
+  CHECK(spread / sigma < 1.6);
+}
+
+TEST_CASE("uneven light and vignetting do not bias the centre", "[detector]") {
+  RenderSpec s = Plate(240, 180);
+  s.gradient_fraction = 0.35;
+  s.gradient_direction_deg = 30;
+  s.vignetting = 0.3;
+  s.holes.push_back({{40.4, 40.6}, 18.0, 18.0, 0, 40});
+  s.holes.push_back({{190.2, 130.9}, 18.0, 18.0, 0, 40});
+  s.holes.push_back({{120.7, 90.1}, 18.0, 18.0, 0, 40});
+  auto r = DetectHoles(Render(s), Range(8, 40));
+  REQUIRE(r.ok());
+  REQUIRE(r->holes.size() == 3);
+  for (const RenderHole& t : s.holes) {
+    const DetectedHole* h = Near(*r, t.centre_px);
+    REQUIRE(h);
+    CHECK((h->centre_px - t.centre_px).norm() < 0.02);
+  }
+}
+
+TEST_CASE("bright holes: polarity bright and auto find them, dark does not", "[detector]") {
+  RenderSpec s = Plate(160, 120);
+  s.background = 50;
+  s.holes.push_back({{80.25, 60.75}, 20.0, 20.0, 0, 210});
+  const cv::Mat img = Render(s);
+  for (HolePolarity p : {HolePolarity::kBright, HolePolarity::kAuto}) {
+    HoleDetectorOptions o = Range(8, 40);
+    o.polarity = p;
+    auto r = DetectHoles(img, o);
+    REQUIRE(r.ok());
+    REQUIRE(r->holes.size() == 1);
+    CHECK(r->holes[0].polarity == HolePolarity::kBright);
+    CHECK((r->holes[0].centre_px - s.holes[0].centre_px).norm() < 0.02);
+  }
+  HoleDetectorOptions dark = Range(8, 40);
+  dark.polarity = HolePolarity::kDark;
+  auto r = DetectHoles(img, dark);
+  REQUIRE(r.ok());
+  CHECK(r->holes.empty());
+  CHECK(ParseHolePolarity("bright").value() == HolePolarity::kBright);
+  CHECK_FALSE(ParseHolePolarity("grey").ok());
+}
+
+TEST_CASE("ROI: only holes inside it, in full-image pixels; holes cut by the ROI are partial", "[detector]") {
+  RenderSpec s = Plate(240, 160);
+  s.holes.push_back({{60.4, 80.3}, 18.0, 18.0, 0, 40});
+  s.holes.push_back({{170.6, 70.2}, 18.0, 18.0, 0, 40});
+  const cv::Mat img = Render(s);
+  HoleDetectorOptions o = Range(8, 40);
+  o.roi = cv::Rect(120, 20, 110, 110);
+  auto r = DetectHoles(img, o);
+  REQUIRE(r.ok());
+  REQUIRE(r->holes.size() == 1);
+  CHECK((r->holes[0].centre_px - s.holes[1].centre_px).norm() < 0.02);
+  o.roi = cv::Rect(70, 20, 160, 120);  // cuts the first hole
+  r = DetectHoles(img, o);
+  REQUIRE(r.ok());
+  REQUIRE(r->holes.size() == 1);
+  CHECK(r->RejectedCount(RejectReason::kPartialAtBorder) == 1);
+}
+
+TEST_CASE("radius range and contrast limits", "[detector]") {
+  RenderSpec s = Plate(200, 120);
+  s.holes.push_back({{50.0, 60.0}, 8.0, 8.0, 0, 40});     // too small for min 10
+  s.holes.push_back({{140.0, 60.0}, 25.0, 25.0, 0, 172});  // contrast 8 < 15
+  const cv::Mat img = Render(s);
+  auto r = DetectHoles(img, Range(10, 40));
+  REQUIRE(r.ok());
+  CHECK(r->holes.empty());
+  CHECK(r->RejectedCount(RejectReason::kRadiusOutOfRange) == 1);
+  auto r2 = DetectHoles(img, Range(5, 40));
+  REQUIRE(r2.ok());
+  CHECK(r2->holes.size() == 1);
+}
+
+TEST_CASE("a plate without holes gives an empty list", "[detector]") {
+  RenderSpec s = Plate(400, 300);
+  s.noise_sigma = 8;
+  s.gradient_fraction = 0.35;
+  s.vignetting = 0.3;
+  auto r = DetectHoles(Render(s), Range(8, 60));
+  REQUIRE(r.ok());
+  CHECK(r->holes.empty());
+  // Uniform black image and uniform white image.
+  auto black = DetectHoles(cv::Mat(100, 100, CV_8UC1, cv::Scalar(0)), Range(8, 40));
+  REQUIRE(black.ok());
+  CHECK(black->holes.empty());
+  auto white = DetectHoles(cv::Mat(100, 100, CV_8UC1, cv::Scalar(255)), Range(8, 40));
+  REQUIRE(white.ok());
+  CHECK(white->holes.empty());
+  // Smaller than the smallest hole.
+  auto tiny = DetectHoles(cv::Mat(3, 2, CV_8UC1, cv::Scalar(100)), Range(8, 40));
+  REQUIRE(tiny.ok());
+  CHECK(tiny->holes.empty());
+}
+
+TEST_CASE("bad input is an error with a message, never a crash", "[detector]") {
+  const cv::Mat ok(50, 50, CV_8UC1, cv::Scalar(128));
+  auto expect_error = [](const Result<HoleDetectionSummary>& r) {
+    REQUIRE_FALSE(r.ok());
+    CHECK(r.error().code == ErrorCode::kInvalidArgument);
+    CHECK_FALSE(r.error().message.empty());
+  };
+  expect_error(DetectHoles(cv::Mat(), {}));
+  expect_error(DetectHoles(cv::Mat(50, 50, CV_8UC3, cv::Scalar(1, 2, 3)), {}));
+  expect_error(DetectHoles(cv::Mat(50, 50, CV_32FC1, cv::Scalar(0.5)), {}));
+  expect_error(DetectHoles(cv::Mat(50, 50, CV_16UC1, cv::Scalar(500)), {}));
+  HoleDetectorOptions o;
+  o.roi = cv::Rect(40, 40, 20, 20);
+  expect_error(DetectHoles(ok, o));
+  o.roi = cv::Rect(-1, 0, 10, 10);
+  expect_error(DetectHoles(ok, o));
+  o.roi = cv::Rect(10, 10, 0, 5);
+  expect_error(DetectHoles(ok, o));
+  o = {};
+  o.min_radius_px = std::nan("");
+  expect_error(DetectHoles(ok, o));
+  o = Range(20, 10);
+  expect_error(DetectHoles(ok, o));
+  o = {};
+  o.max_radius_px = std::numeric_limits<double>::infinity();
+  expect_error(DetectHoles(ok, o));
+  o = {};
+  o.min_contrast_grey = -1;
+  expect_error(DetectHoles(ok, o));
+  o = {};
+  o.min_axis_ratio = 0;
+  expect_error(DetectHoles(ok, o));
+  o = {};
+  o.polarity = static_cast<HolePolarity>(7);
+  expect_error(DetectHoles(ok, o));
+}
+
+TEST_CASE("holes close to each other do not disturb each other", "[detector]") {
+  RenderSpec s = Plate(200, 120);
+  s.holes.push_back({{70.3, 60.2}, 20.0, 20.0, 0, 40});
+  s.holes.push_back({{115.9, 60.7}, 20.0, 20.0, 0, 40});  // 5.6 px gap
+  auto r = DetectHoles(Render(s), Range(8, 40));
+  REQUIRE(r.ok());
+  REQUIRE(r->holes.size() == 2);
+  for (const RenderHole& t : s.holes) {
+    const DetectedHole* h = Near(*r, t.centre_px);
+    REQUIRE(h);
+    CHECK((h->centre_px - t.centre_px).norm() < 0.05);
+  }
+}
+
+}  // namespace drillcal

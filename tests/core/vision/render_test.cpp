@@ -1,0 +1,172 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "core/vision/render.h"
+
+namespace drillcal {
+namespace {
+
+RenderSpec OneHole(double cx, double cy, double a, double b, double angle, double blur) {
+  RenderSpec spec;
+  spec.width = 120;
+  spec.height = 100;
+  spec.blur_sigma_px = blur;
+  spec.holes.push_back({{cx, cy}, a, b, angle, 40});
+  return spec;
+}
+
+// Zeroth and first moments of the coverage of hole 0 over the whole image.
+void Moments(const RenderSpec& spec, double& area, Eigen::Vector2d& centroid) {
+  const cv::Mat cov = RenderHoleCoverage(spec, 0, cv::Rect(0, 0, spec.width, spec.height));
+  area = 0;
+  centroid.setZero();
+  for (int y = 0; y < cov.rows; ++y) {
+    for (int x = 0; x < cov.cols; ++x) {
+      const double c = cov.at<double>(y, x);
+      area += c;
+      centroid += c * Eigen::Vector2d(x, y);
+    }
+  }
+  centroid /= area;
+}
+
+}  // namespace
+
+TEST_CASE("coverage integrates to the ellipse area and its centroid is the true centre", "[render]") {
+  for (double blur : {0.0, 0.4, 1.0, 1.6}) {
+    for (auto [a, b, ang] : {std::tuple{12.3, 12.3, 0.0}, std::tuple{20.7, 13.1, 33.0}, std::tuple{9.5, 6.2, -71.0}}) {
+      const RenderSpec spec = OneHole(57.3172, 48.8391, a, b, ang, blur);
+      double area;
+      Eigen::Vector2d centroid;
+      Moments(spec, area, centroid);
+      INFO("blur " << blur << " a " << a << " b " << b);
+      CHECK(area == Approx(std::numbers::pi * a * b).epsilon(1e-8));
+      // The pixel-sampled centroid equals the continuous one only for a band-limited image
+      // (aliasing error ~exp(-2 pi^2 sigma^2)): checked for blur >= 1 px.
+      if (blur >= 1.0) {
+        CHECK(std::abs(centroid.x() - 57.3172) < 1e-6);
+        CHECK(std::abs(centroid.y() - 48.8391) < 1e-6);
+      }
+    }
+  }
+}
+
+TEST_CASE("coverage of an unblurred circle matches the exact pixel area", "[render]") {
+  const double cx = 30.25, cy = 40.6, R = 8.3;
+  const RenderSpec spec = OneHole(cx, cy, R, R, 0.0, 0.0);
+  for (auto [x, y] : {std::pair{22, 40}, std::pair{30, 32}, std::pair{36, 35}, std::pair{30, 40}, std::pair{38, 41}}) {
+    // Area of circle and pixel square by midpoint integration of the chord overlap along x.
+    const int n = 200000;
+    double area = 0;
+    for (int i = 0; i < n; ++i) {
+      const double sx = x - 0.5 + (i + 0.5) / n, dx = sx - cx;
+      if (std::abs(dx) >= R) continue;
+      const double h = std::sqrt(R * R - dx * dx);
+      area += std::max(0.0, std::min(cy + h, y + 0.5) - std::max(cy - h, y - 0.5));
+    }
+    area /= n;
+    INFO("pixel " << x << "," << y);
+    CHECK(HoleCoverage(spec, 0, x, y) == Approx(area).margin(1e-7));
+  }
+}
+
+TEST_CASE("blurred half-plane limit: a huge circle's edge follows the pixel-integrated Gaussian", "[render]") {
+  // Radius 50000 px: the edge is locally straight; coverage at distance u from it is
+  // integral over the pixel of Phi(-(d)/sigma).
+  const double R = 50000, sigma = 1.3;
+  RenderSpec spec = OneHole(-R + 10.3, 20, R, R, 0.0, sigma);  // right edge at x = 10.3
+  spec.width = 30;
+  spec.height = 40;
+  for (int x = 5; x <= 16; ++x) {
+    // Box-integrated Phi((10.3 - x')/sigma) over x' in [x - 0.5, x + 0.5].
+    double ref = 0;
+    const int m = 20000;
+    for (int i = 0; i < m; ++i) {
+      const double xs = x - 0.5 + (i + 0.5) / m;
+      ref += 0.5 * std::erfc(-(10.3 - xs) / (sigma * std::numbers::sqrt2));
+    }
+    ref /= m;
+    // Residual curvature of the R = 50000 px edge: sagitta sigma^2 / 2R ~ 2e-5 px.
+    CHECK(HoleCoverage(spec, 0, x, 20) == Approx(ref).margin(1e-5));
+  }
+}
+
+TEST_CASE("rendered image: levels, illumination gain, seeded noise, clipping", "[render]") {
+  RenderSpec spec = OneHole(60, 50, 15, 15, 0, 1.0);
+  spec.noise_sigma = 2.0;
+  spec.seed = 7;
+  auto a = RenderHoleImage(spec);
+  auto b = RenderHoleImage(spec);
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  CHECK(a->type() == CV_8UC1);
+  CHECK(cv::norm(*a, *b, cv::NORM_INF) == 0);  // same seed, same image
+  spec.seed = 8;
+  auto c = RenderHoleImage(spec);
+  REQUIRE(c.ok());
+  CHECK(cv::norm(*a, *c, cv::NORM_INF) > 0);
+  // Noise spread on the flat plate.
+  cv::Mat flat = (*a)(cv::Rect(0, 0, 30, 100));
+  cv::Scalar mean, sd;
+  cv::meanStdDev(flat, mean, sd);
+  CHECK(mean[0] == Approx(180).margin(0.5));
+  CHECK(sd[0] == Approx(2.0).margin(0.2));
+  CHECK(a->at<uint8_t>(50, 60) == Approx(40).margin(10));
+
+  RenderSpec g = OneHole(60, 50, 15, 15, 0, 1.0);
+  g.gradient_fraction = 0.4;
+  g.gradient_direction_deg = 0;
+  CHECK(IlluminationGain(g, 59.5, 49.5) == Approx(1.0));
+  CHECK(IlluminationGain(g, 0, 49.5) == Approx(0.8));
+  CHECK(IlluminationGain(g, 119, 49.5) == Approx(1.2));
+  g.vignetting = 0.2;
+  CHECK(IlluminationGain(g, 59.5, 49.5) == Approx(1.0));
+  CHECK(IlluminationGain(g, 119, 99) == Approx(1.2 * 0.8));
+  auto e = RenderExpectedImage(g);
+  REQUIRE(e.ok());
+  CHECK(e->at<double>(49, 0) == Approx(180 * IlluminationGain(g, 0, 49)));
+
+  RenderSpec hot = OneHole(60, 50, 15, 15, 0, 1.0);
+  hot.background = 300;
+  hot.holes[0].grey = -20;
+  auto h = RenderHoleImage(hot);
+  REQUIRE(h.ok());
+  CHECK(h->at<uint8_t>(0, 0) == 255);
+  CHECK(h->at<uint8_t>(50, 60) == 0);
+}
+
+TEST_CASE("render spec validation rejects bad values with a message", "[render]") {
+  RenderSpec ok = OneHole(60, 50, 15, 15, 0, 1.0);
+  REQUIRE(ok.Validate().ok());
+  auto expect_bad = [](RenderSpec s) {
+    Status st = s.Validate();
+    REQUIRE_FALSE(st.ok());
+    CHECK(st.error().code == ErrorCode::kInvalidArgument);
+    CHECK_FALSE(st.error().message.empty());
+    CHECK_FALSE(RenderHoleImage(s).ok());
+  };
+  RenderSpec s = ok;
+  s.width = 0;
+  expect_bad(s);
+  s = ok;
+  s.blur_sigma_px = std::nan("");
+  expect_bad(s);
+  s = ok;
+  s.noise_sigma = -1;
+  expect_bad(s);
+  s = ok;
+  s.holes[0].a_px = 0;
+  expect_bad(s);
+  s = ok;
+  s.holes[0].centre_px.x() = std::numeric_limits<double>::infinity();
+  expect_bad(s);
+  s = ok;
+  s.vignetting = 1.0;
+  expect_bad(s);
+  s = ok;
+  s.holes.push_back({{70, 50}, 10, 10, 0, 40});  // overlaps hole 0
+  expect_bad(s);
+}
+
+}  // namespace drillcal
