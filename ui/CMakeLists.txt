@@ -7,7 +7,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonColor CommonDataModel 
 
 drillcal_add_library(
   NAME drillcal_ui
-  SOURCES vtk_gl_widget.cpp scene_actors.cpp scene_view.cpp
+  SOURCES vtk_gl_widget.cpp scene_actors.cpp scene_view.cpp image_view_transform.cpp
+          latest_frame_mailbox.cpp focus_measure.cpp camera_view.cpp test_pattern_source.cpp
   # VTK is public: VtkGlWidget hands out its render window and interactor.
   PUBLIC_LINK drillcal_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts ${VTK_LIBRARIES}
   PRIVATE_LINK Qt6::Concurrent)

@@ -13,3 +13,4 @@ vtk_module_autoinit(TARGETS test_ui_vtk MODULES ${VTK_LIBRARIES})
 drillcal_add_test(NAME ui/scene SOURCES scene_view_test.cpp LINK drillcal_ui_test_app)
 drillcal_add_test(NAME ui/no_opengl SOURCES no_opengl_test.cpp LINK drillcal_ui_test_app
                   ENV QT_QPA_PLATFORM=offscreen)
+drillcal_add_test(NAME ui/camera SOURCES camera_view_test.cpp LINK drillcal_ui_test_app)

@@ -1,0 +1,247 @@
+#include <QSignalSpy>
+#include <QTest>
+#include <QWheelEvent>
+#include <catch2/catch.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <atomic>
+#include <thread>
+
+#include "tests/ui/ui_test_app.h"
+#include "ui/camera_view.h"
+#include "ui/focus_measure.h"
+#include "ui/image_view_transform.h"
+#include "ui/latest_frame_mailbox.h"
+#include "ui/test_pattern_source.h"
+
+namespace drillcal::ui {
+namespace {
+
+using Catch::Matchers::WithinAbs;
+
+CameraFrame BlackFrame(int w, int h, std::uint64_t seq = 1) {
+  CameraFrame f;
+  f.image = cv::Mat(h, w, CV_8UC1, cv::Scalar(0));
+  f.sequence = seq;
+  return f;
+}
+
+TEST_CASE("image <-> widget mapping follows the OpenCV pixel-centre convention") {
+  const ImageViewTransform fit = ImageViewTransform::Fit(QSize(1600, 1200), QSizeF(800, 700));
+  CHECK(fit.scale == 0.5);
+  CHECK(fit.offset == QPointF(0, 50));
+  // The top-left pixel's centre (0, 0) is half a pixel inside the image's corner.
+  CHECK(fit.WidgetFromImage(QPointF(0, 0)) == QPointF(0.25, 50.25));
+  CHECK(fit.WidgetFromImage(QPointF(-0.5, -0.5)) == QPointF(0, 50));
+  CHECK(fit.WidgetFromImage(QPointF(1599.5, 1199.5)) == QPointF(800, 650));
+  ImageViewTransform t{3.7, QPointF(-123.4, 56.7)};
+  for (const QPointF p : {QPointF(0, 0), QPointF(12.25, 999.5), QPointF(-3, 7)}) {
+    const QPointF back = t.ImageFromWidget(t.WidgetFromImage(p));
+    CHECK_THAT(back.x(), WithinAbs(p.x(), 1e-12));
+    CHECK_THAT(back.y(), WithinAbs(p.y(), 1e-12));
+  }
+  // Zooming about an anchor keeps the image point under it.
+  const QPointF anchor(311.5, 207.25);
+  const QPointF under = t.ImageFromWidget(anchor);
+  const ImageViewTransform z = t.ZoomedAbout(anchor, 2.5);
+  CHECK(z.scale == Approx(3.7 * 2.5));
+  CHECK_THAT(z.ImageFromWidget(anchor).x(), WithinAbs(under.x(), 1e-9));
+  CHECK_THAT(z.ImageFromWidget(anchor).y(), WithinAbs(under.y(), 1e-9));
+  // A mouse event names a physical pixel's corner; its centre is half a physical pixel further.
+  CHECK(PointerCentre(QPointF(10, 20), 1.0) == QPointF(10.5, 20.5));
+  CHECK(PointerCentre(QPointF(10, 20), 2.0) == QPointF(10.25, 20.25));
+}
+
+TEST_CASE("ROI from two image points: pixels whose centres are inside, clipped to the image") {
+  const QSize img(100, 80);
+  CHECK(PixelRoiFromImagePoints(QPointF(10.25, 20.25), QPointF(30.25, 40.25), img) == QRect(11, 21, 20, 20));
+  CHECK(PixelRoiFromImagePoints(QPointF(30.25, 40.25), QPointF(10.25, 20.25), img) == QRect(11, 21, 20, 20));
+  CHECK(PixelRoiFromImagePoints(QPointF(-0.5, -0.5), QPointF(99.5, 79.5), img) == QRect(0, 0, 100, 80));
+  CHECK(PixelRoiFromImagePoints(QPointF(-50, -50), QPointF(500, 500), img) == QRect(0, 0, 100, 80));
+  CHECK(PixelRoiFromImagePoints(QPointF(5.1, 5.1), QPointF(5.9, 5.9), img).isEmpty());  // no centre inside
+  CHECK(PixelRoiFromImagePoints(QPointF(200, 200), QPointF(300, 300), img).isEmpty());
+}
+
+TEST_CASE("a drawn pixel lands exactly where the mapping says, at any zoom") {
+  test::App();
+  CameraView view;
+  view.resize(640, 480);
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  CameraFrame f = BlackFrame(64, 48);
+  f.image.at<uint8_t>(7, 10) = 255;  // image pixel (x 10, y 7)
+  view.showFrame(f);
+  view.setViewTransform({4.0, QPointF(20, 12)});
+  const QImage shot = view.grab().toImage();
+  test::Dump(shot, "camera_pixel_mapping");
+  const qreal dpr = shot.devicePixelRatio();
+  auto grey = [&](double wx, double wy) { return qGray(shot.pixel(int(wx * dpr), int(wy * dpr))); };
+  // Pixel (10, 7) covers widget [20 + 4 * 10, +4) x [12 + 4 * 7, +4) = [60, 64) x [40, 44).
+  const QPointF c = view.viewTransform().WidgetFromImage(QPointF(10, 7));
+  CHECK(c == QPointF(62, 42));
+  CHECK(grey(60.2, 40.2) > 200);
+  CHECK(grey(63.8, 43.8) > 200);
+  CHECK(grey(59.8, 42) < 30);
+  CHECK(grey(64.2, 42) < 30);
+  CHECK(grey(62, 39.8) < 30);
+  CHECK(grey(62, 44.2) < 30);
+  // The mouse over that screen pixel names image pixel (10, 7).
+  const QPointF ip = view.imageFromWidget(PointerCentre(QPointF(60, 43), 1.0));
+  CHECK(qRound(ip.x()) == 10);
+  CHECK(qRound(ip.y()) == 7);
+}
+
+TEST_CASE("wheel zoom keeps the image point under the cursor") {
+  test::App();
+  CameraView view;
+  view.resize(640, 480);
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  view.showFrame(BlackFrame(320, 240));
+  REQUIRE(view.fitMode());
+  const QPointF pos(123, 77);
+  const QPointF before = view.imageFromWidget(PointerCentre(pos, view.devicePixelRatioF()));
+  const double scale0 = view.viewTransform().scale;
+  QWheelEvent wheel(pos, view.mapToGlobal(pos), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                    Qt::NoScrollPhase, false);
+  QApplication::sendEvent(&view, &wheel);
+  CHECK(view.viewTransform().scale == Approx(scale0 * 1.25));
+  CHECK_FALSE(view.fitMode());
+  const QPointF after = view.imageFromWidget(PointerCentre(pos, view.devicePixelRatioF()));
+  CHECK_THAT(after.x(), WithinAbs(before.x(), 1e-9));
+  CHECK_THAT(after.y(), WithinAbs(before.y(), 1e-9));
+  view.fitToWindow();
+  CHECK(view.fitMode());
+  CHECK(view.viewTransform().scale == Approx(2.0));
+}
+
+TEST_CASE("dragging selects an ROI in image pixels and emits it once") {
+  test::App();
+  CameraView view;
+  view.resize(800, 600);
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  view.showFrame(BlackFrame(400, 300));  // fit: scale 2, offset (0, 0)
+  REQUIRE(view.viewTransform().scale == 2.0);
+  QSignalSpy spy(&view, &CameraView::roiSelected);
+  QTest::mousePress(&view, Qt::LeftButton, Qt::NoModifier, QPoint(21, 41));
+  QTest::mouseMove(&view, QPoint(40, 60));
+  QTest::mouseMove(&view, QPoint(61, 81));
+  QTest::mouseRelease(&view, Qt::LeftButton, Qt::NoModifier, QPoint(61, 81));
+  REQUIRE(spy.count() == 1);
+  // Pointer centres (21.5, 41.5) and (61.5, 81.5) are image points (10.25, 20.25), (30.25, 40.25).
+  CHECK(spy.at(0).at(0).toRect() == QRect(11, 21, 20, 20));
+  CHECK(view.roi() == QRect(11, 21, 20, 20));
+  // A click without dragging selects nothing; Esc clears the ROI.
+  QTest::mouseClick(&view, Qt::LeftButton, Qt::NoModifier, QPoint(100, 100));
+  CHECK(spy.count() == 1);
+  QSignalSpy cleared(&view, &CameraView::roiCleared);
+  QTest::keyClick(&view, Qt::Key_Escape);
+  CHECK(cleared.count() == 1);
+  CHECK_FALSE(view.roi().isValid());
+  // Middle drag pans and selects nothing.
+  const QPointF offset0 = view.viewTransform().offset;
+  QTest::mousePress(&view, Qt::MiddleButton, Qt::NoModifier, QPoint(200, 200));
+  QTest::mouseMove(&view, QPoint(230, 210));
+  QTest::mouseRelease(&view, Qt::MiddleButton, Qt::NoModifier, QPoint(230, 210));
+  CHECK(view.viewTransform().offset - offset0 == QPointF(30, 10));
+  CHECK(spy.count() == 1);
+}
+
+TEST_CASE("500 frames pushed at once are coalesced: few paints, the last frame shown") {
+  test::App();
+  CameraView view;
+  view.resize(640, 480);
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  test::Pump(60);
+  const int paints0 = view.paintCount();
+  std::thread producer([&] {
+    for (std::uint64_t i = 1; i <= 500; ++i) view.sink()->PushFrame(BlackFrame(320, 240, i));
+  });
+  producer.join();
+  test::Pump(300);
+  const int paints = view.paintCount() - paints0;
+  INFO("paints " << paints << ", frames shown " << view.displayedFrameCount());
+  CHECK(view.displayedSequence() == 500);
+  CHECK(view.displayedFrameCount() <= 3);  // all 500 arrived within one timer period or two
+  CHECK(paints >= 1);
+  CHECK(paints <= 12);  // 300 ms at 40 ms per tick, plus the resize paint
+}
+
+TEST_CASE("the test pattern streams from its own thread at its rate without flooding the view") {
+  test::App();
+  TestPatternOptions opt;
+  opt.width = 640;
+  opt.height = 480;
+  opt.px_per_mm = 8;
+  opt.rate_hz = 100;
+  opt.distinct_images = 2;
+  TestPatternSource source(opt);
+  CameraView view;
+  view.resize(640, 480);
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  REQUIRE(view.setSource(&source));
+  QString error;
+  CHECK_FALSE(source.Start(view.sink(), &error));  // already running
+  CHECK_FALSE(error.isEmpty());
+  test::Pump(1200);
+  view.setSource(nullptr);  // stops the source
+  const std::uint64_t last = view.displayedSequence();
+  INFO("shown " << view.displayedFrameCount() << " of " << last);
+  CHECK(last > 40);
+  CHECK(view.displayedFrameCount() >= 5);
+  CHECK(view.displayedFrameCount() < int(last));  // frames were dropped, not queued
+  CHECK(view.imageSize() == QSize(640, 480));
+  CHECK(view.focusMeasure() > 0);
+  test::Pump(100);
+  CHECK(view.displayedSequence() == last);  // nothing arrives after Stop()
+  test::Dump(view.grab().toImage(), "camera_test_pattern");
+}
+
+TEST_CASE("bad frames and source failures show a message instead of crashing") {
+  test::App();
+  CameraView view;
+  view.resize(400, 300);
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  CameraFrame f;
+  f.image = cv::Mat(10, 10, CV_32FC1, cv::Scalar(0.5));
+  view.showFrame(f);
+  CHECK(view.message().contains("cannot show"));
+  CHECK(view.imageSize().isEmpty());
+  view.showFrame(CameraFrame{});
+  CHECK(view.message().contains("empty"));
+  view.showFrame(BlackFrame(40, 30));
+  CHECK(view.message().isEmpty());
+  QSignalSpy spy(&view, &CameraView::sourceError);
+  view.sink()->PushError(QStringLiteral("Camera timed out."));
+  test::Pump(100);
+  CHECK(spy.count() == 1);
+  CHECK(view.message().contains("timed out"));
+  TestPatternOptions bad;
+  bad.width = 2;
+  TestPatternSource source(bad);
+  CHECK_FALSE(view.setSource(&source));
+  CHECK(view.message().contains("invalid"));
+}
+
+TEST_CASE("variance of Laplacian ranks a sharp image above a blurred one") {
+  cv::Mat sharp(120, 160, CV_8UC1, cv::Scalar(60));
+  cv::rectangle(sharp, cv::Rect(40, 30, 60, 50), cv::Scalar(200), cv::FILLED);
+  cv::Mat blurred;
+  cv::GaussianBlur(sharp, blurred, cv::Size(0, 0), 3.0);
+  const double s = VarianceOfLaplacian(sharp);
+  const double b = VarianceOfLaplacian(blurred);
+  CHECK(s > 4 * b);
+  CHECK(b > 0);
+  CHECK(VarianceOfLaplacian(cv::Mat(120, 160, CV_8UC1, cv::Scalar(90))) == 0);
+  CHECK(VarianceOfLaplacian(cv::Mat()) == -1);
+  CHECK(VarianceOfLaplacian(cv::Mat(10, 10, CV_32FC1)) == -1);
+  CHECK(VarianceOfLaplacian(sharp, cv::Rect(150, 100, 50, 50)) == -1);  // outside the image
+  CHECK(VarianceOfLaplacian(sharp, cv::Rect(0, 0, 20, 20)) == 0);        // flat corner
+}
+
+}  // namespace
+}  // namespace drillcal::ui
