@@ -25,7 +25,8 @@ function(drillcal_add_test)
   string(REPLACE "/" "_" exe "test_${ARG_NAME}")
   add_executable(${exe} ${ARG_SOURCES})
   target_link_libraries(${exe} PRIVATE drillcal_catch_main ${ARG_LINK})
-  target_compile_definitions(${exe} PRIVATE DRILLCAL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  target_compile_definitions(${exe} PRIVATE DRILLCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                            DRILLCAL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
                                             DRILLCAL_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
   drillcal_set_warnings(${exe})
   if(NOT ARG_TIMEOUT)

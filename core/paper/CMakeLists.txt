@@ -1,0 +1,1 @@
+target_sources(drillcal_core PRIVATE reproduction.cpp reproduction_calibration.cpp reproduction_detection.cpp)

@@ -1,0 +1,214 @@
+// Paper section 4.2 (base detection): Tables 7-10 and the two compensation frames recomputed.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/basedetect/base_detection.h"
+#include "core/calibration/calibration.h"
+#include "core/model/measurement_model.h"
+#include "core/paper/paper_data.h"
+#include "core/paper/reproduction.h"
+
+namespace drillcal::paper {
+namespace {
+
+template <typename... Args>
+std::string F(const char* fmt, Args... args) {
+  char buf[800];
+  std::snprintf(buf, sizeof(buf), fmt, args...);
+  return buf;
+}
+
+Eigen::Vector3d P(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+// The head as the paper's Table 7 -> 8 conversion needs it: the pose is a camera-centred TCP whose
+// tool X looks at the plate (KUKA #X); image right = base -X, image down = base -Z at A = -90.
+HeadCalibration PaperHead(double px_per_mm, double beam_angle_deg, double zero_mm) {
+  HeadCalibration c;
+  c.approach_axis = ToolApproachAxis::kX;
+  c.camera_mount_deg = 180.0;
+  c.camera_rotation_deg = 0.0;
+  c.spindle_in_visual_mm = {0, 0};
+  c.px_per_mm = px_per_mm;
+  c.image_centre_px = {kCentreOfView.u, kCentreOfView.v};
+  c.laser_beam_angle_deg = beam_angle_deg;
+  c.laser_reading_sign = -1.0;
+  c.laser_zero_mm = zero_mm;
+  c.safety_height_mm = 0.0;  // Table 8 puts the holes within 2 mm of the TCP
+  return c;
+}
+
+HoleList Holes(const std::array<std::array<double, 3>, 3>& t) {
+  HoleList h(3);
+  for (int i = 0; i < 3; ++i) {
+    h[i].id = "P" + std::to_string(i + 1);
+    h[i].p_mm = P(t[i]);
+  }
+  return h;
+}
+
+std::vector<double> Six(const XyzAbc& f) { return {f.x, f.y, f.z, f.a, f.b, f.c}; }
+
+double WorstMiss(const Rigid3& c) {
+  double w = 0;
+  for (int i = 0; i < 3; ++i) w = std::max(w, (c * P(kTable8[i]) - P(kTable10[i])).norm());
+  return w;
+}
+
+}  // namespace
+
+std::vector<ReproductionItem> ReproduceBaseDetection() {
+  std::vector<ReproductionItem> out;
+  const double theta_z = RadToDeg(std::asin(kBeamD / kBeamS));
+
+  // 11. Table 7 -> Table 8 with the paper's stated calibration.
+  {
+    const HeadCalibration cal = PaperHead(kScale, theta_z, kLaserZero);
+    std::vector<double> paper, ours;
+    double worst = 0;
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d p = HoleInBase({{kTable7Px[i].u, kTable7Px[i].v}, kTable7Laser[i], kTable7Pose[i]}, cal);
+      for (int k = 0; k < 3; ++k) {
+        paper.push_back(kTable8[i][k]);
+        ours.push_back(p(k));
+        worst = std::max(worst, std::abs(p(k) - kTable8[i][k]));
+      }
+    }
+    ReproductionItem it{"Table 7 -> Table 8 with the stated calibration (50.11 px/mm, theta_z, s_z0 = -34.8): P1..P3 x,y,z (mm)", paper, ours};
+    it.verdict = worst <= 0.011 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
+    it.reason = F("largest difference %.3f mm; camera-centred TCP looking along tool X, image centre (800, 600), surface at the "
+                  "TCP when the laser reads s_z0",
+                  worst);
+    out.push_back(it);
+  }
+
+  // 12-14. What Table 8 was computed with: fit scale, depth slope and zero to Table 7 -> 8.
+  double s_fit = 0, b_fit = 0, a_fit = 0, worst_fit = 0, slope_sigma = 0, slope_used = 0;
+  {
+    double num = 0, den = 0;
+    std::vector<double> depth, reading;
+    const Eigen::Matrix3d head_from_tool = ToolFromHeadRotation(ToolApproachAxis::kX).transpose();
+    for (int i = 0; i < 3; ++i) {
+      const Rigid3 pose = RigidFromXyzAbc(kTable7Pose[i]);
+      const Eigen::Vector3d ph = head_from_tool * (pose.inverse() * P(kTable8[i]));
+      const Eigen::Vector2d off(kTable7Px[i].u - kCentreOfView.u, kTable7Px[i].v - kCentreOfView.v);
+      // head xy = -(px - c) / s  (mount 180)
+      num += (-off).dot(ph.head<2>());
+      den += ph.head<2>().squaredNorm();
+      depth.push_back(ph.z());
+      reading.push_back(kTable7Laser[i]);
+    }
+    s_fit = num / den;
+    const double rm = (reading[0] + reading[1] + reading[2]) / 3, dm = (depth[0] + depth[1] + depth[2]) / 3;
+    double sxy = 0, sxx = 0;
+    for (int i = 0; i < 3; ++i) {
+      sxy += (reading[i] - rm) * (depth[i] - dm);
+      sxx += (reading[i] - rm) * (reading[i] - rm);
+    }
+    b_fit = sxy / sxx;  // depth = a + b * reading (free slope, for the record)
+    // Table 8 is printed to 0.01 mm (rounding sigma 0.0029 mm) and the readings to 0.1 mm: the
+    // slope is only known to about +/- 0.02, so the zero is fitted with the paper's sin(theta_z).
+    slope_sigma = 0.01 / std::sqrt(12.0) / std::sqrt(sxx);
+    slope_used = kBeamD / kBeamS;
+    a_fit = dm - slope_used * rm;
+    // Residual of the fitted conversion in base coordinates.
+    HeadCalibration fit = PaperHead(s_fit, theta_z, -a_fit / slope_used);
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d p = HoleInBase({{kTable7Px[i].u, kTable7Px[i].v}, kTable7Laser[i], kTable7Pose[i]}, fit);
+      worst_fit = std::max(worst_fit, (p - P(kTable8[i])).cwiseAbs().maxCoeff());
+    }
+    ReproductionItem scale{"Table 7 -> Table 8: pixel scale the conversion actually used (px/mm)", {kScale}, {s_fit}};
+    scale.verdict = std::abs(s_fit - kScale) < 0.05 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
+    scale.reason = F("fitted to the six lateral offsets of Table 8 from the Table 7 poses; with it (and items below) Table 8 is "
+                     "reproduced to %.3f mm; the calibrated 50.11 px/mm is %.1f%% larger",
+                     worst_fit, (kScale / s_fit - 1) * 100);
+    out.push_back(scale);
+    ReproductionItem slope{"Table 7 -> Table 8: depth change per mm of laser reading (sin theta_z)", {kBeamD / kBeamS}, {b_fit}};
+    slope.verdict = std::abs(b_fit - kBeamD / kBeamS) < 2 * slope_sigma ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
+    slope.reason = F("fitted along the tool axis over P1..P3: %.3f +/- %.3f (the printing precision of Tables 7 and 8 allows no "
+                     "better); consistent with sin(theta_z)",
+                     b_fit, slope_sigma);
+    out.push_back(slope);
+    ReproductionItem zero{"Table 7 -> Table 8: laser zero s_z0 the conversion actually used (mm)", {kLaserZero}, {-a_fit / slope_used}};
+    zero.verdict = std::abs(-a_fit / slope_used - kLaserZero) < 0.05 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
+    zero.reason = F("the reading at which a hole lies at the TCP depth, with the slope fixed to sin(theta_z); %.2f mm of depth "
+                    "differ from the stated s_z0",
+                    (kLaserZero + a_fit / slope_used) * slope_used);
+    out.push_back(zero);
+  }
+
+  // 15. Table 9 -> Table 10 with the conversion of items 12-14 and the robot at the Table 7 poses.
+  {
+    HeadCalibration fit = PaperHead(s_fit, theta_z, -a_fit / slope_used);
+    std::vector<double> paper, ours;
+    double worst = 0;
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d p = HoleInBase({{kTable9Px[i].u, kTable9Px[i].v}, kTable9Laser[i], kTable7Pose[i]}, fit);
+      for (int k = 0; k < 3; ++k) {
+        paper.push_back(kTable10[i][k]);
+        ours.push_back(p(k));
+        worst = std::max(worst, std::abs(p(k) - kTable10[i][k]));
+      }
+    }
+    const Rigid3 truth = RigidFromXyzAbc(kTrueError);
+    double moved = 0;
+    for (int i = 0; i < 3; ++i) moved = std::max(moved, (truth * RigidFromXyzAbc(kTable7Pose[i]).translation() - RigidFromXyzAbc(kTable7Pose[i]).translation()).norm());
+    ReproductionItem it{"Table 9 -> Table 10 with that conversion and the robot back at the Table 7 poses: P1..P3 x,y,z (mm)", paper, ours};
+    it.verdict = worst <= 0.02 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
+    it.reason = F("the text gives no poses for Table 9; with the Table 7 poses Table 10 follows to %.3f mm, so the robot "
+                  "stood at practically the same base poses, although the text says it repeated them in a workpiece frame "
+                  "[12, -5, -12, -0.3, -0.05, -0.01] that would have moved it by %.1f mm",
+                  worst, moved);
+    out.push_back(it);
+  }
+
+  // 16-17. Compensation frames from Tables 8 and 10.
+  const HoleList nominal = Holes(kTable8), measured = Holes(kTable10);
+  double dist_worst = 0;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i + 1; j < 3; ++j) {
+      dist_worst = std::max(dist_worst, std::abs((P(kTable8[i]) - P(kTable8[j])).norm() - (P(kTable10[i]) - P(kTable10[j])).norm()));
+    }
+  }
+  for (BaseMethod m : {BaseMethod::kDirect, BaseMethod::kLeastSquares}) {
+    BaseDetectionOptions o;
+    o.method = m;
+    const auto s = DetectBase(nominal, measured, o);
+    const XyzAbc paper_f = m == BaseMethod::kDirect ? kDirectResult : kLsqResult;
+    const Rigid3 pc = RigidFromXyzAbc(paper_f);
+    const double paper_miss = std::min(WorstMiss(pc), WorstMiss(pc.inverse()));
+    ReproductionItem it{std::string("Tables 8, 10 -> compensation frame, ") + (m == BaseMethod::kDirect ? "direct" : "least squares") +
+                            " method: X, Y, Z (mm), A, B, C (deg)",
+                        Six(paper_f), Six(XyzAbcFromRigid(s->actual_from_nominal))};
+    it.verdict = ReproVerdict::kNotReproduced;
+    it.reason = F("ours is actual_from_nominal (the paper's Tco is its inverse); the paper's frame, applied either way, maps Table 8 "
+                  "%.1f mm or more away from Table 10, ours within %.3f mm; the tables violate rigidity by up to %.3f mm in "
+                  "inter-hole distance, which over 30 mm baselines and a 3.1 m lever arm moves X, Y, Z by tens of mm",
+                  paper_miss, s->max_mm, dist_worst);
+    if (m == BaseMethod::kLeastSquares) it.reason += "; its Z = -12.064 repeats X = 12.064, probably a typo too";
+    out.push_back(it);
+  }
+
+  // 18. The stated installation error vs what Tables 8 and 10 show.
+  {
+    BaseDetectionOptions o;
+    const auto s = DetectBase(nominal, measured, o);
+    const Rigid3 truth = RigidFromXyzAbc(kTrueError);
+    Eigen::Vector3d mean_shift = Eigen::Vector3d::Zero(), truth_shift = Eigen::Vector3d::Zero();
+    for (int i = 0; i < 3; ++i) {
+      mean_shift += (P(kTable10[i]) - P(kTable8[i])) / 3.0;
+      truth_shift += (truth * P(kTable8[i]) - P(kTable8[i])) / 3.0;
+    }
+    ReproductionItem it{"Tables 8, 10 -> the set workpiece offset [12, -5, -12, -0.3, -0.05, -0.01] (mm, deg)", Six(kTrueError),
+                        Six(XyzAbcFromRigid(s->actual_from_nominal))};
+    it.verdict = ReproVerdict::kNotReproduced;
+    it.reason = F("Table 10 - Table 8 is a near-uniform shift of (%.2f, %.2f, %.2f) mm; the set offset would shift these holes by ",
+                  mean_shift.x(), mean_shift.y(), mean_shift.z()) +
+                F("(%.2f, %.2f, %.2f) mm: the two tables do not come from that offset", truth_shift.x(), truth_shift.y(), truth_shift.z());
+    out.push_back(it);
+  }
+  return out;
+}
+
+}  // namespace drillcal::paper
