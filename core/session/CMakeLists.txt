@@ -4,5 +4,5 @@
 # and extended result codes are used directly.
 target_sources(drillcal_core PRIVATE
   sqlite_db.cpp schema.cpp file_util.cpp migration.cpp session_types.cpp session_store.cpp
-  session_writer.cpp session_reader.cpp session_check.cpp session_library.cpp
-  json_codec_util.cpp json_codec_basedetect.cpp json_codec_calibration.cpp measurement_kinds.cpp)
+  session_writer.cpp session_reader.cpp session_check.cpp session_library.cpp session_resolve.cpp
+  png_image.cpp json_codec_util.cpp json_codec_basedetect.cpp json_codec_calibration.cpp measurement_kinds.cpp)

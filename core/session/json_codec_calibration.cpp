@@ -11,7 +11,8 @@ using session::codec::PointMap;
 using session::codec::Vec;
 
 void to_json(json& j, const HeadCalibration& v) {
-  j = {{"px_per_mm", v.px_per_mm},
+  j = {{"approach_axis", ToolApproachAxisName(v.approach_axis)},
+       {"px_per_mm", v.px_per_mm},
        {"image_centre_px", Vec(v.image_centre_px)},
        {"spindle_in_visual_mm", Vec(v.spindle_in_visual_mm)},
        {"camera_mount_deg", v.camera_mount_deg},
@@ -23,7 +24,13 @@ void to_json(json& j, const HeadCalibration& v) {
        {"camera_standoff_mm", v.camera_standoff_mm}};
 }
 void from_json(const json& j, HeadCalibration& v) {
-  // A stored calibration is data: every field is required.
+  // A stored calibration is data: every field is required, except the approach axis that files
+  // from before it existed do not have (they all used +Z).
+  std::string axis = ToolApproachAxisName(ToolApproachAxis::kZ);
+  GetOr(j, "approach_axis", axis);
+  auto parsed = ParseToolApproachAxis(axis);
+  if (!parsed) throw session::codec::CodecError("'approach_axis' must be \"z\" or \"x\"");
+  v.approach_axis = *parsed;
   Get(j, "px_per_mm", v.px_per_mm);
   Get(j, "image_centre_px", v.image_centre_px);
   Get(j, "spindle_in_visual_mm", v.spindle_in_visual_mm);

@@ -5,6 +5,7 @@
 #include "core/session/file_util.h"
 #include "core/session/schema.h"
 #include "core/session/session_types.h"
+#include "core/session/session_writer.h"
 #include "drillcal/version.h"
 
 namespace drillcal::session {
@@ -116,11 +117,12 @@ std::string DefaultMigratedCopyPath(const std::string& source) {
 }
 
 Status MigrateSessionCopy(const std::string& source, const std::string& dest, const std::string& who) {
-  auto probe = ProbeSessionFile(source);
-  if (!probe) return probe.error();
-  if (probe->schema_version >= kSchemaVersion) {
+  auto src = OpenSessionReadOnly(source);
+  if (!src) return src.error();
+  if (src->probe.schema_version >= kSchemaVersion) {
     return MakeError(ErrorCode::kInvalidArgument, "'" + source + "' already has the current schema");
   }
+  if (auto s = CheckSqliteIntegrity(*src->db); !s.ok()) return s;
   std::error_code ec;
   if (std::filesystem::exists(dest, ec)) {
     return MakeError(ErrorCode::kInvalidArgument,
@@ -129,19 +131,12 @@ Status MigrateSessionCopy(const std::string& source, const std::string& dest, co
   const std::string tmp = dest + ".tmp";
   RemoveWithSideFiles(tmp);
   {
-    auto src = SqliteDb::Open(source, OpenMode::kReadOnly);
-    if (!src) return src.error();
-    auto damage = CheckSqliteIntegrity(**src);
-    if (!damage.ok()) return damage;
     auto dst = SqliteDb::Open(tmp, OpenMode::kCreate);
     if (!dst) return dst.error();
-    if (auto s = (*src)->BackupTo(**dst); !s.ok()) {
-      dst->reset();
-      RemoveWithSideFiles(tmp);
-      return s;
-    }
-    Status s = ConfigureForWriting(**dst);
-    if (s.ok()) s = MigrateDatabase(**dst, probe->schema_version, who);
+    Status s = src->db->BackupTo(**dst);
+    if (s.ok()) s = ConfigureForWriting(**dst);
+    if (s.ok()) s = MigrateDatabase(**dst, src->probe.schema_version, who);
+    if (s.ok()) s = LeaveWal(**dst);
     if (!s.ok()) {
       dst->reset();
       RemoveWithSideFiles(tmp);
@@ -159,13 +154,11 @@ Status MigrateSessionCopy(const std::string& source, const std::string& dest, co
   return Ok{};
 }
 
-Result<std::unique_ptr<SqliteDb>> MigratedMemoryCopy(const std::string& source, int from_version) {
-  auto src = SqliteDb::Open(source, OpenMode::kReadOnly);
-  if (!src) return src.error();
-  if (auto s = CheckSqliteIntegrity(**src); !s.ok()) return s.error();
+Result<std::unique_ptr<SqliteDb>> MigratedMemoryCopy(SqliteDb& source, int from_version) {
+  if (auto s = CheckSqliteIntegrity(source); !s.ok()) return s.error();
   auto mem = SqliteDb::Open("", OpenMode::kMemory);
   if (!mem) return mem.error();
-  if (auto s = (*src)->BackupTo(**mem); !s.ok()) return s.error();
+  if (auto s = source.BackupTo(**mem); !s.ok()) return s.error();
   if (auto s = MigrateDatabase(**mem, from_version, "drillcal (read-only view)"); !s.ok()) return s.error();
   return std::move(*mem);
 }

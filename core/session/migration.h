@@ -19,7 +19,8 @@ std::string DefaultMigratedCopyPath(const std::string& source);
 // and migrates the copy; the copy appears complete or not at all.
 Status MigrateSessionCopy(const std::string& source, const std::string& dest, const std::string& who);
 
-// A migrated private in-memory copy of an older session, for reading it without touching the file.
-Result<std::unique_ptr<SqliteDb>> MigratedMemoryCopy(const std::string& source, int from_version);
+// A migrated private in-memory copy of an older session (open read-only), for reading it without
+// touching the file.
+Result<std::unique_ptr<SqliteDb>> MigratedMemoryCopy(SqliteDb& source, int from_version);
 
 }  // namespace drillcal::session

@@ -1,5 +1,7 @@
 #include "core/session/schema.h"
 
+#include "core/session/file_util.h"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -102,7 +104,100 @@ const char* CurrentSchemaSql() { return kSchemaV2; }
 const char* SchemaV1Sql() { return kSchemaV1; }
 const char* const* RequiredTables() { return kRequired.data(); }
 
+namespace {
+
+// Copies the file and its journals into a private folder, lets SQLite recover them there (roll back
+// a hot journal, rebuild the WAL index) and returns an in-memory copy; the original is not touched.
+Result<std::unique_ptr<SqliteDb>> RecoveredMemoryCopy(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path dir = fs::temp_directory_path(ec) / ("drillcal-ro-" + NewUuid());
+  if (ec || !fs::create_directory(dir, ec)) {
+    return MakeError(ErrorCode::kIo, "cannot create a temporary folder to read '" + path + "' without changing it");
+  }
+  struct Cleanup {
+    fs::path d;
+    ~Cleanup() {
+      std::error_code e;
+      fs::remove_all(d, e);
+    }
+  } cleanup{dir};
+  const std::string copy = (dir / "session.drillcal").string();
+  for (const char* suffix : {"", "-wal", "-journal"}) {
+    if (!fs::exists(path + suffix, ec)) continue;
+    fs::copy_file(path + suffix, copy + suffix, ec);
+    if (ec) return MakeError(ErrorCode::kIo, "cannot copy '" + path + suffix + "': " + ec.message());
+  }
+  auto db = SqliteDb::Open(copy, OpenMode::kReadWrite);
+  if (!db) return db.error();
+  auto mem = SqliteDb::Open("", OpenMode::kMemory);
+  if (!mem) return mem.error();
+  if (auto s = (*db)->BackupTo(**mem); !s.ok()) return s.error();
+  return std::move(*mem);
+}
+
+}  // namespace
+
+Result<ReadOnlySession> OpenSessionReadOnly(const std::string& path) {
+  ReadOnlySession out;
+  auto probe = ProbeHeader(path);
+  if (!probe) return probe.error();
+  out.probe = *probe;
+  std::error_code ec;
+  const bool hot_journal = std::filesystem::exists(path + "-journal", ec) &&
+                           std::filesystem::file_size(path + "-journal", ec) > 0;
+  Result<std::int64_t> app_id = MakeError(ErrorCode::kInternal, "not read");
+  if (!hot_journal) {
+    auto db = SqliteDb::Open(path, OpenMode::kReadOnly);
+    if (!db) return db.error();
+    app_id = (*db)->QueryInt("PRAGMA application_id");
+    // SQLITE_READONLY: reading in place would need a write (WAL recovery without a writable -shm).
+    if (app_id.ok() || ((*db)->LastErrorCode() & 0xff) != 8) out.db = std::move(*db);
+  }
+  if (!out.db) {
+    auto mem = RecoveredMemoryCopy(path);
+    if (!mem) return mem.error();
+    out.db = std::move(*mem);
+    out.probe.recovered_copy = true;
+    app_id = out.db->QueryInt("PRAGMA application_id");
+  }
+  if (!app_id) {
+    Error e = app_id.error();
+    e.message = "'" + path + "' is damaged or not a database: " + e.message;
+    if (e.code != ErrorCode::kIo) e.code = ErrorCode::kCorrupt;
+    return e;
+  }
+  auto version = out.db->QueryInt("PRAGMA user_version");
+  if (!version) return version.error();
+  if (static_cast<std::int32_t>(*app_id) != kApplicationId) {
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "0x%08X", static_cast<unsigned>(*app_id));
+    return MakeError(ErrorCode::kParse, "'" + path +
+                                            "' is an SQLite database but not a drillcal session "
+                                            "(application id " + buf + ")");
+  }
+  out.probe.schema_version = static_cast<int>(*version);
+  if (out.probe.schema_version > kSchemaVersion) {
+    return MakeError(ErrorCode::kUnsupported,
+                     "'" + path + "' was written by a newer drillcal (session schema v" +
+                         std::to_string(out.probe.schema_version) + "); this build reads schema v" +
+                         std::to_string(kOldestSchemaVersion) + " to v" + std::to_string(kSchemaVersion) +
+                         ". Open it with a newer drillcal; the file was not changed");
+  }
+  if (out.probe.schema_version < kOldestSchemaVersion) {
+    return MakeError(ErrorCode::kCorrupt, "'" + path + "' has the drillcal application id but no schema version (" +
+                                              std::to_string(out.probe.schema_version) + "): damaged");
+  }
+  return out;
+}
+
 Result<FileProbe> ProbeSessionFile(const std::string& path) {
+  auto ro = OpenSessionReadOnly(path);
+  if (!ro) return ro.error();
+  return ro->probe;
+}
+
+Result<FileProbe> ProbeHeader(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const auto status = fs::status(path, ec);
@@ -112,6 +207,7 @@ Result<FileProbe> ProbeSessionFile(const std::string& path) {
   probe.size_bytes = static_cast<std::int64_t>(fs::file_size(path, ec));
   if (ec) return MakeError(ErrorCode::kIo, "cannot read the size of '" + path + "': " + ec.message());
   probe.has_wal = fs::exists(path + "-wal", ec);
+  const bool has_journal = fs::exists(path + "-journal", ec);
   if (probe.size_bytes == 0) {
     return MakeError(ErrorCode::kParse, "'" + path +
                                             "' is empty: not a drillcal session (or its creation was "
@@ -139,45 +235,15 @@ Result<FileProbe> ProbeSessionFile(const std::string& path) {
   }
   const std::uint32_t header_pages = BigEndian32(&header[28]);
   const bool size_valid = BigEndian32(&header[24]) == BigEndian32(&header[92]) && header_pages > 0;
-  // With a -wal journal present the main file may legitimately lag behind its header (a checkpoint
-  // interrupted half way); SQLite completes it from the journal, so only judge a file without one.
-  if (!probe.has_wal && (probe.size_bytes % page_size != 0 ||
+  // With a journal present the main file may legitimately disagree with its header (a checkpoint
+  // or transaction interrupted half way); SQLite completes it from the journal, so only judge a
+  // file without one.
+  if (!probe.has_wal && !has_journal && (probe.size_bytes % page_size != 0 ||
                          (size_valid && probe.size_bytes < std::int64_t(header_pages) * page_size))) {
     return MakeError(ErrorCode::kCorrupt,
                      "'" + path + "' is truncated or damaged: " + std::to_string(probe.size_bytes) +
                          " bytes, but its header describes " + std::to_string(header_pages) + " pages of " +
                          std::to_string(page_size) + " bytes; restore it from a backup");
-  }
-  // The authoritative values come through SQLite (a -wal journal may hold newer pages).
-  auto db = SqliteDb::Open(path, OpenMode::kReadOnly);
-  if (!db) return db.error();
-  auto app_id = (*db)->QueryInt("PRAGMA application_id");
-  if (!app_id) {
-    Error e = app_id.error();
-    e.message = "'" + path + "' is damaged or not a database: " + e.message;
-    if (e.code != ErrorCode::kIo) e.code = ErrorCode::kCorrupt;
-    return e;
-  }
-  auto version = (*db)->QueryInt("PRAGMA user_version");
-  if (!version) return version.error();
-  if (static_cast<std::int32_t>(*app_id) != kApplicationId) {
-    char buf[32];
-    std::snprintf(buf, sizeof(buf), "0x%08X", static_cast<unsigned>(*app_id));
-    return MakeError(ErrorCode::kParse, "'" + path +
-                                            "' is an SQLite database but not a drillcal session "
-                                            "(application id " + buf + ")");
-  }
-  probe.schema_version = static_cast<int>(*version);
-  if (probe.schema_version > kSchemaVersion) {
-    return MakeError(ErrorCode::kUnsupported,
-                     "'" + path + "' was written by a newer drillcal (session schema v" +
-                         std::to_string(probe.schema_version) + "); this build reads schema v" +
-                         std::to_string(kOldestSchemaVersion) + " to v" + std::to_string(kSchemaVersion) +
-                         ". Open it with a newer drillcal; the file was not changed");
-  }
-  if (probe.schema_version < kOldestSchemaVersion) {
-    return MakeError(ErrorCode::kCorrupt, "'" + path + "' has the drillcal application id but no schema version (" +
-                                              std::to_string(probe.schema_version) + "): damaged");
   }
   return probe;
 }

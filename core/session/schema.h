@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "core/common/result.h"
@@ -29,7 +30,24 @@ struct FileProbe {
   std::int64_t size_bytes = 0;
   int schema_version = 0;  // PRAGMA user_version
   bool has_wal = false;     // a -wal journal lies next to the file (open elsewhere or interrupted)
+  bool recovered_copy = false;  // read through a recovered private copy (see OpenSessionReadOnly)
 };
+
+// The cheap part of the probe: existence, size, SQLite header and size against the page count.
+Result<FileProbe> ProbeHeader(const std::string& path);
+
+// A read-only view of a session file that never modifies it or its journals.
+struct ReadOnlySession {
+  std::unique_ptr<SqliteDb> db;
+  FileProbe probe;
+};
+
+// Probes `path` (as ProbeSessionFile) and returns a read-only connection to it. When the file
+// cannot be read in place without a write (a hot rollback journal left by a writer killed while
+// switching journal modes, or a WAL journal needing recovery where the -shm index is not
+// writable), the file and its journals are copied to a private temporary folder, recovered there
+// and read from memory (probe.recovered_copy).
+Result<ReadOnlySession> OpenSessionReadOnly(const std::string& path);
 
 // Checks that `path` is a drillcal session this build can read, without modifying it: the SQLite
 // header, the size against the header's page count, the application id and the schema version.

@@ -29,6 +29,7 @@ Result<CheckReport> CheckSession(const std::string& path) {
   report.schema_version = r.stored_schema_version();
   report.needs_migration = report.schema_version < kSchemaVersion;
   report.has_wal = r.has_wal();
+  report.recovered_copy = r.recovered_copy();
   auto counts = r.Counts();
   if (!counts) return counts.error();
   report.counts = *counts;
@@ -39,6 +40,11 @@ Result<CheckReport> CheckSession(const std::string& path) {
     report.notes.push_back(
         "a -wal journal lies next to the file: the session is open in another program or was interrupted; "
         "keep the -wal file with the session (it holds the latest measurements) when copying it");
+  }
+  if (r.recovered_copy()) {
+    report.notes.push_back(
+        "the session was interrupted while its journal was being switched; the check read a recovered private "
+        "copy, the file itself is unchanged (continuing the session completes the recovery in the file)");
   }
   if (report.needs_migration) {
     report.notes.push_back("older session schema v" + std::to_string(report.schema_version) +

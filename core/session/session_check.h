@@ -15,6 +15,7 @@ struct CheckReport {
   int schema_version = 0;       // as stored
   bool needs_migration = false;  // older schema: opening it for writing migrates a copy
   bool has_wal = false;          // a -wal journal is present (open in another program, or interrupted)
+  bool recovered_copy = false;   // read through a recovered private copy (interrupted journal switch)
   SessionCounts counts;
   ResumePoint resume;
   std::vector<std::string> notes;  // plain-language remarks (journal present, older schema)

@@ -6,20 +6,21 @@
 namespace drillcal::session {
 
 Result<std::unique_ptr<SessionReader>> SessionReader::Open(const std::string& path) {
-  auto probe = ProbeSessionFile(path);
-  if (!probe) return probe.error();
+  auto ro = OpenSessionReadOnly(path);
+  if (!ro) return ro.error();
   std::unique_ptr<SessionReader> r(new SessionReader());
   r->path_ = path;
-  r->stored_version_ = probe->schema_version;
-  r->has_wal_ = probe->has_wal;
-  if (probe->schema_version < kSchemaVersion) {
-    auto mem = MigratedMemoryCopy(path, probe->schema_version);
-    if (!mem) return mem.error();
+  r->probe_ = ro->probe;
+  if (ro->probe.schema_version < kSchemaVersion) {
+    auto mem = MigratedMemoryCopy(*ro->db, ro->probe.schema_version);
+    if (!mem) {
+      Error e = mem.error();
+      e.message = "'" + path + "': " + e.message;
+      return e;
+    }
     r->db_ = std::move(*mem);
   } else {
-    auto db = SqliteDb::Open(path, OpenMode::kReadOnly);
-    if (!db) return db.error();
-    r->db_ = std::move(*db);
+    r->db_ = std::move(ro->db);
   }
   // A damaged schema shows up here rather than at the first query.
   auto session = LoadSession(*r->db_);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/common/result.h"
+#include "core/session/schema.h"
 #include "core/session/session_store.h"
 #include "core/session/session_types.h"
 #include "core/session/sqlite_db.h"
@@ -22,8 +23,10 @@ class SessionReader {
 
   // The file, its schema version as stored and whether it was migrated in memory for reading.
   const std::string& path() const { return path_; }
-  int stored_schema_version() const { return stored_version_; }
-  bool has_wal() const { return has_wal_; }
+  int stored_schema_version() const { return probe_.schema_version; }
+  bool has_wal() const { return probe_.has_wal; }
+  // True when the file had to be recovered in a private copy to be read (see OpenSessionReadOnly).
+  bool recovered_copy() const { return probe_.recovered_copy; }
 
   // Session row: uuid and metadata.
   Result<StoredSession> Session() const { return LoadSession(*db_); }
@@ -54,8 +57,7 @@ class SessionReader {
   SessionReader() = default;
   std::unique_ptr<SqliteDb> db_;
   std::string path_;
-  int stored_version_ = 0;
-  bool has_wal_ = false;
+  FileProbe probe_;
 };
 
 }  // namespace drillcal::session

@@ -1,6 +1,5 @@
 #include "core/session/session_writer.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <cmath>
 #include <filesystem>
 
@@ -38,26 +37,20 @@ Status CheckJson(const nlohmann::json& j, const std::string& what, bool object_r
 
 }  // namespace
 
+Status LeaveWal(SqliteDb& db) {
+  // At rest a session is in rollback-journal mode, so read-only readers (check, list, show) never
+  // create -wal/-shm files next to it. Switching checkpoints the journal into the file first.
+  auto mode = db.QueryTextColumn("PRAGMA journal_mode=DELETE");
+  if (!mode) return mode.error();
+  if (mode->empty() || (*mode)[0] != "delete") {
+    return MakeError(ErrorCode::kIo, "the session journal could not be closed (another program has it open?)");
+  }
+  return Ok{};
+}
+
 bool LooksLikePng(const std::vector<std::uint8_t>& bytes) {
   static const std::uint8_t kSig[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
   return bytes.size() > 8 && std::equal(kSig, kSig + 8, bytes.begin());
-}
-
-Result<std::vector<std::uint8_t>> EncodePng(const cv::Mat& image) {
-  if (image.empty()) return MakeError(ErrorCode::kInvalidArgument, "the image is empty; nothing to store");
-  const int depth = image.depth();
-  const int ch = image.channels();
-  if (!(depth == CV_8U || depth == CV_16U) || !(ch == 1 || ch == 3 || ch == 4)) {
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "PNG stores 8- or 16-bit images with 1, 3 or 4 channels; convert the image first");
-  }
-  std::vector<std::uint8_t> png;
-  try {
-    if (!cv::imencode(".png", image, png)) return MakeError(ErrorCode::kInternal, "PNG encoding failed");
-  } catch (const cv::Exception& e) {
-    return MakeError(ErrorCode::kInternal, std::string("PNG encoding failed: ") + e.what());
-  }
-  return png;
 }
 
 Result<std::unique_ptr<SessionWriter>> SessionWriter::Create(const std::string& path, const SessionMetadata& meta) {
@@ -116,6 +109,7 @@ Result<std::unique_ptr<SessionWriter>> SessionWriter::Create(const std::string& 
     audit->Bind(1, created).Bind(2, meta.operator_name).Bind(3, details.dump());
     if (auto s = audit->Run(); !s.ok()) return fail(s.error());
     if (auto s = tx.Commit(); !s.ok()) return fail(s.error());
+    if (auto s = LeaveWal(**db); !s.ok()) return fail(s.error());
   }
   // Closing the last connection checkpoints and removes the -wal journal; only then is the
   // main file complete on its own and can take its final name.
@@ -131,28 +125,31 @@ Result<std::unique_ptr<SessionWriter>> SessionWriter::Create(const std::string& 
 }
 
 Result<std::unique_ptr<SessionWriter>> SessionWriter::Open(const std::string& path, const OpenOptions& options) {
-  auto probe = ProbeSessionFile(path);
-  if (!probe) return probe.error();
   std::string target = path;
   int from_version = 0;
-  if (probe->schema_version < kSchemaVersion) {
-    if (!options.migrate_older) {
-      return MakeError(ErrorCode::kUnsupported, "'" + path + "' uses the older session schema v" +
-                                                    std::to_string(probe->schema_version) +
-                                                    "; it must be migrated to a copy before it can be continued");
+  {
+    auto ro = OpenSessionReadOnly(path);
+    if (!ro) return ro.error();
+    if (ro->probe.schema_version < kSchemaVersion) {
+      if (!options.migrate_older) {
+        return MakeError(ErrorCode::kUnsupported, "'" + path + "' uses the older session schema v" +
+                                                      std::to_string(ro->probe.schema_version) +
+                                                      "; it must be migrated to a copy before it can be continued");
+      }
+      from_version = ro->probe.schema_version;
+    } else {
+      // Never open a damaged file for writing: a read-write connection would checkpoint into it.
+      auto damage = FindDamage(*ro->db);
+      if (!damage) return damage.error();
+      if (!damage->empty()) {
+        return MakeError(ErrorCode::kCorrupt,
+                         "'" + path + "' is damaged: " + damage->front() + "; it was not changed");
+      }
     }
+  }
+  if (from_version > 0) {
     target = options.migrated_copy_path.empty() ? DefaultMigratedCopyPath(path) : options.migrated_copy_path;
     if (auto s = MigrateSessionCopy(path, target, options.who); !s.ok()) return s.error();
-    from_version = probe->schema_version;
-  } else {
-    // Never open a damaged file for writing: a read-write connection would checkpoint into it.
-    auto ro = SqliteDb::Open(path, OpenMode::kReadOnly);
-    if (!ro) return ro.error();
-    auto damage = FindDamage(**ro);
-    if (!damage) return damage.error();
-    if (!damage->empty()) {
-      return MakeError(ErrorCode::kCorrupt, "'" + path + "' is damaged: " + damage->front() + "; it was not changed");
-    }
   }
   auto db = SqliteDb::Open(target, OpenMode::kReadWrite);
   if (!db) return db.error();
@@ -168,10 +165,18 @@ Result<std::unique_ptr<SessionWriter>> SessionWriter::Open(const std::string& pa
   return w;
 }
 
-SessionWriter::~SessionWriter() = default;
+SessionWriter::~SessionWriter() { (void)Close(); }
+
+Status SessionWriter::Close() {
+  if (!db_) return Ok{};
+  Status s = LeaveWal(*db_);
+  db_.reset();
+  return s;
+}
 
 Result<std::int64_t> SessionWriter::AddMeasurement(Step step, const std::string& kind, const nlohmann::json& payload,
                                                    const std::vector<std::uint8_t>& png) {
+  DRILLCAL_CHECK(db_ != nullptr);  // used after Close()
   if (kind.empty()) return MakeError(ErrorCode::kInvalidArgument, "a measurement needs a kind");
   if (auto s = CheckJson(payload, "payload", true); !s.ok()) return s.error();
   if (!png.empty() && !LooksLikePng(png)) {
@@ -192,14 +197,8 @@ Result<std::int64_t> SessionWriter::AddMeasurement(Step step, const std::string&
   return db_->LastInsertId();
 }
 
-Result<std::int64_t> SessionWriter::AddMeasurement(Step step, const std::string& kind, const nlohmann::json& payload,
-                                                   const cv::Mat& image) {
-  auto png = EncodePng(image);
-  if (!png) return png.error();
-  return AddMeasurement(step, kind, payload, *png);
-}
-
 Result<std::int64_t> SessionWriter::AddResult(const NewResult& r) {
+  DRILLCAL_CHECK(db_ != nullptr);  // used after Close()
   if (r.method.empty()) return MakeError(ErrorCode::kInvalidArgument, "a result needs a method name");
   if (auto s = CheckJson(r.options, "options", false); !s.ok()) return s.error();
   if (auto s = CheckJson(r.summary, "summary", false); !s.ok()) return s.error();
@@ -256,6 +255,17 @@ Result<std::int64_t> SessionWriter::AddResult(const NewResult& r) {
     in->Bind(1, id).Bind(2, mid);
     if (auto s = in->Run(); !s.ok()) return s.error();
   }
+  // Every result is also in the audit log, in the same transaction.
+  auto audit = db_->Prepare("INSERT INTO audit(at_utc, who, step, what, details_json) VALUES (?1, ?2, ?3, ?4, ?5)");
+  if (!audit) return audit.error();
+  std::string what = "stored result " + std::to_string(id) + " (" + r.method + ", " + VerdictName(r.verdict) + ")";
+  nlohmann::json details = {{"result_id", id}, {"method", r.method}, {"verdict", VerdictName(r.verdict)}};
+  if (r.derived_from) {
+    what += " re-solving result " + std::to_string(*r.derived_from);
+    details["derived_from"] = *r.derived_from;
+  }
+  audit->Bind(1, NowUtc()).Bind(2, who).Bind(3, std::string(StepName(r.step))).Bind(4, what).Bind(5, details.dump());
+  if (auto s = audit->Run(); !s.ok()) return s.error();
   if (auto s = tx.Commit(); !s.ok()) return s.error();
   return id;
 }
@@ -277,6 +287,7 @@ Result<std::int64_t> SessionWriter::AddResult(Step step, const std::string& meth
 
 Result<std::int64_t> SessionWriter::Audit(const std::string& who, std::optional<Step> step, const std::string& what,
                                           const nlohmann::json& details) {
+  DRILLCAL_CHECK(db_ != nullptr);  // used after Close()
   if (what.empty()) return MakeError(ErrorCode::kInvalidArgument, "an audit entry needs a description");
   if (auto s = CheckJson(details, "details", false); !s.ok()) return s.error();
   auto st = db_->Prepare("INSERT INTO audit(at_utc, who, step, what, details_json) VALUES (?1, ?2, ?3, ?4, ?5)");
@@ -292,6 +303,7 @@ Result<std::int64_t> SessionWriter::Audit(const std::string& who, std::optional<
 }
 
 Status SessionWriter::AddStepEvent(Step step, bool completed, const std::string& who) {
+  DRILLCAL_CHECK(db_ != nullptr);  // used after Close()
   auto st = db_->Prepare("INSERT INTO step_event(step, event, at_utc, who) VALUES (?1, ?2, ?3, ?4)");
   if (!st) return st.error();
   st->Bind(1, std::string(StepName(step)))
@@ -304,6 +316,9 @@ Status SessionWriter::AddStepEvent(Step step, bool completed, const std::string&
 Status SessionWriter::MarkStepStarted(Step step, const std::string& who) { return AddStepEvent(step, false, who); }
 Status SessionWriter::MarkStepCompleted(Step step, const std::string& who) { return AddStepEvent(step, true, who); }
 
-Result<ResumePoint> SessionWriter::Resume() const { return ComputeResume(*db_); }
+Result<ResumePoint> SessionWriter::Resume() const {
+  DRILLCAL_CHECK(db_ != nullptr);  // used after Close()
+  return ComputeResume(*db_);
+}
 
 }  // namespace drillcal::session

@@ -60,6 +60,10 @@ class SessionWriter {
   Status MarkStepStarted(Step step, const std::string& who);
   Status MarkStepCompleted(Step step, const std::string& who);
 
+  // Checkpoints the journal and closes the file (also done by the destructor); afterwards only
+  // path() and migrated_from() may be used.
+  Status Close();
+
   // Where to continue: the first planned step not completed.
   Result<ResumePoint> Resume() const;
 
@@ -79,6 +83,9 @@ class SessionWriter {
   int migrated_from_version_ = 0;
   std::string software_version_;
 };
+
+// Checkpoints the WAL journal and switches `db` back to rollback-journal mode (session files at rest).
+Status LeaveWal(SqliteDb& db);
 
 // PNG bytes of an image (lossless); error for an empty or unsupported image.
 Result<std::vector<std::uint8_t>> EncodePng(const cv::Mat& image);

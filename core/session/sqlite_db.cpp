@@ -120,6 +120,8 @@ Status SqliteDb::BackupTo(SqliteDb& dest) {
   return Ok{};
 }
 
+int SqliteDb::LastErrorCode() const { return sqlite3_extended_errcode(db_); }
+
 std::string SqliteDb::LastMessage() const { return sqlite3_errmsg(db_); }
 
 // --------------------------------------------------------------------------------------------

@@ -45,6 +45,8 @@ class SqliteDb {
   std::int64_t LastInsertId() const;
   // Copies this whole database (including committed WAL content) into `dest`.
   Status BackupTo(SqliteDb& dest);
+  // SQLite's extended result code of the last failure on this connection.
+  int LastErrorCode() const;
   // SQLite's message of the last failure on this connection.
   std::string LastMessage() const;
   // The file this connection was opened on ("" for memory).
