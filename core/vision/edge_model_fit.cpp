@@ -10,7 +10,18 @@ namespace drillcal {
 namespace {
 
 double Phi(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
-double SmallPhi(double z) { return std::exp(-0.5 * z * z) / std::sqrt(2 * std::numbers::pi); }
+
+// Phi(-z) and phi(z) from one exp: erfc by Abramowitz & Stegun 7.1.26 (|error| < 1.5e-7, odd
+// symmetry Phi(-z) = 1 - Phi(z) kept exactly).
+inline void FastEdge(double z, double& upper_tail, double& pdf) {
+  const double e = std::exp(-0.5 * z * z);
+  pdf = e * 0.3989422804014327;
+  const double x = std::abs(z) * 0.7071067811865476;
+  const double t = 1.0 / (1.0 + 0.3275911 * x);
+  const double half_erfc =
+      0.5 * t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429)))) * e;
+  upper_tail = z >= 0 ? half_erfc : 1.0 - half_erfc;  // Phi(-z)
+}
 
 // Signed first-order distance and its derivatives with respect to c and the shape entries.
 struct DistanceTerms {
@@ -75,7 +86,13 @@ bool EdgeModel::Axes(double& a_px, double& b_px, double& angle_deg) const {
   return true;
 }
 
-double EdgeModel::Distance(const Eigen::Vector2d& p) const { return EllipseDistance(p - centre_px, shape).d; }
+double EdgeModel::Distance(const Eigen::Vector2d& p) const {
+  const Eigen::Vector2d v = p - centre_px;
+  const Eigen::Vector2d g = shape * v;
+  const double q = v.dot(g), n = g.norm();
+  if (!(q > 0) || !(n > 0)) return 0;
+  return (q - std::sqrt(q)) / n;
+}
 
 double EdgeModel::Grey(const Eigen::Vector2d& p) const {
   const double G = 1.0 + gain_slope.dot(p - gain_origin) / gain_scale;
@@ -132,50 +149,60 @@ EdgeModel EdgeModelParams::ToModel() const {
   return m;
 }
 
-double EdgeModelParams::Evaluate(const Eigen::Vector2d& p, Eigen::VectorXd* jac) const {
-  const Eigen::Vector2d c = theta.head<2>();
-  const Eigen::Vector2d v = p - c;
+double EdgeModelParams::Evaluate(const Eigen::Vector2d& p, Eigen::VectorXd* jacobian) const {
+  double jac[10];
+  const double mu = EvaluateRaw(p, jacobian ? jac : nullptr);
+  if (jacobian) jacobian->resize(theta.size());
+  if (jacobian) {
+    for (int k = 0; k < theta.size(); ++k) (*jacobian)(k) = jac[k];
+  }
+  return mu;
+}
+
+double EdgeModelParams::EvaluateRaw(const Eigen::Vector2d& p, double* jac) const {
+  const double* th = theta.data();
+  const Eigen::Vector2d v(p.x() - th[0], p.y() - th[1]);
   const int k = ellipse ? 5 : 3;
   double d;
   Eigen::Vector2d dd_dc;
   Eigen::Vector3d dd_dm = Eigen::Vector3d::Zero();
-  double dd_dr = 0;
   if (ellipse) {
+    const double inv = 1.0 / (r0 * r0);
     Eigen::Matrix2d M;
-    M << theta(2), theta(3), theta(3), theta(4);
-    M /= r0 * r0;
+    M << th[2] * inv, th[3] * inv, th[3] * inv, th[4] * inv;
     const DistanceTerms t = EllipseDistance(v, M);
     d = t.d;
     dd_dc = t.dd_dc;
-    dd_dm = t.dd_dm / (r0 * r0);
+    dd_dm = t.dd_dm * inv;
   } else {
     const double n = v.norm();
-    d = n - theta(2);
+    d = n - th[2];
     dd_dc = n > 0 ? Eigen::Vector2d(-v / n) : Eigen::Vector2d::Zero();
-    dd_dr = -1.0;
   }
-  const double s = theta(k), bg = theta(k + 1), ho = theta(k + 2);
-  const Eigen::Vector2d u = (p - gain_origin) / gain_scale;
-  const double G = 1.0 + theta(k + 3) * u.x() + theta(k + 4) * u.y();
-  const double z = d / s, E = Phi(-z);
+  const double s = th[k], bg = th[k + 1], ho = th[k + 2];
+  const double ux = (p.x() - gain_origin.x()) / gain_scale, uy = (p.y() - gain_origin.y()) / gain_scale;
+  const double G = 1.0 + th[k + 3] * ux + th[k + 4] * uy;
+  const double z = d / s;
+  double E, pdf;
+  FastEdge(z, E, pdf);
   const double L = bg + (ho - bg) * E;
   if (jac) {
-    jac->resize(theta.size());
-    const double dmu_dd = G * (ho - bg) * (-SmallPhi(z) / s);
-    jac->segment<2>(0) = dmu_dd * dd_dc;
+    const double dmu_dd = G * (ho - bg) * (-pdf / s);
+    jac[0] = dmu_dd * dd_dc.x();
+    jac[1] = dmu_dd * dd_dc.y();
     if (ellipse) {
       // M12 appears twice in the symmetric matrix; dd_dm(1) already counts both.
-      (*jac)(2) = dmu_dd * dd_dm(0);
-      (*jac)(3) = dmu_dd * dd_dm(1);
-      (*jac)(4) = dmu_dd * dd_dm(2);
+      jac[2] = dmu_dd * dd_dm(0);
+      jac[3] = dmu_dd * dd_dm(1);
+      jac[4] = dmu_dd * dd_dm(2);
     } else {
-      (*jac)(2) = dmu_dd * dd_dr;
+      jac[2] = -dmu_dd;
     }
-    (*jac)(k) = G * (ho - bg) * SmallPhi(z) * z / s;
-    (*jac)(k + 1) = G * (1.0 - E);
-    (*jac)(k + 2) = G * E;
-    (*jac)(k + 3) = u.x() * L;
-    (*jac)(k + 4) = u.y() * L;
+    jac[k] = G * (ho - bg) * pdf * z / s;
+    jac[k + 1] = G * (1.0 - E);
+    jac[k + 2] = G * E;
+    jac[k + 3] = ux * L;
+    jac[k + 4] = uy * L;
   }
   return G * L;
 }
@@ -189,7 +216,7 @@ struct BandPixels {
 };
 
 BandPixels SelectBand(const cv::Mat& grey, const EdgeModel& m, double band, const cv::Rect& bounds,
-                      const cv::Mat& exclude) {
+                      const cv::Mat& exclude, int stride) {
   BandPixels out;
   double a, b, ang;
   if (!m.Axes(a, b, ang)) return out;
@@ -197,11 +224,14 @@ BandPixels SelectBand(const cv::Mat& grey, const EdgeModel& m, double band, cons
   const int x0 = static_cast<int>(std::floor(m.centre_px.x() - reach)), x1 = static_cast<int>(std::ceil(m.centre_px.x() + reach));
   const int y0 = static_cast<int>(std::floor(m.centre_px.y() - reach)), y1 = static_cast<int>(std::ceil(m.centre_px.y() + reach));
   // Inner limit: pixels deeper than the band inside the hole are skipped cheaply.
-  const double inner = b - band;
+  const double inner = b - band, outer = a + band;
   for (int y = y0; y <= y1; ++y) {
+    if (stride > 1 && y % stride) continue;
     for (int x = x0; x <= x1; ++x) {
+      if (stride > 1 && x % stride) continue;
       const Eigen::Vector2d p(x, y);
-      if (inner > 0 && (p - m.centre_px).squaredNorm() < inner * inner) continue;
+      const double r2 = (p - m.centre_px).squaredNorm();
+      if ((inner > 0 && r2 < inner * inner) || r2 > outer * outer) continue;
       const double d = m.Distance(p);
       if (!(std::abs(d) <= band)) continue;
       if (!bounds.contains(cv::Point(x, y))) {
@@ -216,13 +246,26 @@ BandPixels SelectBand(const cv::Mat& grey, const EdgeModel& m, double band, cons
   return out;
 }
 
-double Cost(const EdgeModelParams& prm, const BandPixels& band) {
+using Mat10 = Eigen::Matrix<double, 10, 10>;
+using Vec10 = Eigen::Matrix<double, 10, 1>;
+
+// Sum of squared residuals, J^T J and J^T r over the band (first P entries used).
+struct Normal {
   double ssr = 0;
+  Mat10 JtJ = Mat10::Zero();
+  Vec10 Jtr = Vec10::Zero();
+};
+
+Normal Accumulate(const EdgeModelParams& prm, const BandPixels& band) {
+  Normal nrm;
+  Vec10 j = Vec10::Zero();
   for (size_t i = 0; i < band.p.size(); ++i) {
-    const double r = prm.Evaluate(band.p[i], nullptr) - band.grey[i];
-    ssr += r * r;
+    const double r = prm.EvaluateRaw(band.p[i], j.data()) - band.grey[i];
+    nrm.ssr += r * r;
+    nrm.JtJ.noalias() += j * j.transpose();
+    nrm.Jtr += r * j;
   }
-  return ssr;
+  return nrm;
 }
 
 // A parameter vector the model can be evaluated at.
@@ -257,63 +300,55 @@ Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initia
   const int P = static_cast<int>(prm.theta.size());
   EdgeFitSummary sum;
   BandPixels band;
-  Eigen::MatrixXd JtJ(P, P);
-  Eigen::VectorXd Jtr(P), jac(P);
+  Normal cur;
   for (int pass = 0; pass < options.passes; ++pass) {
-    const EdgeModel cur = prm.ToModel();
-    const double width = options.band_sigmas * cur.edge_sigma_px + options.band_margin_px +
+    const EdgeModel m = prm.ToModel();
+    const double width = options.band_sigmas * m.edge_sigma_px + options.band_margin_px +
                          (pass == 0 ? options.initial_error_px : 0.0);
-    band = SelectBand(grey, cur, width, clip, exclude);
+    // Early passes only bring the model close: every other pixel in x and y is enough when the
+    // band is large; the last pass uses every pixel.
+    const bool last = pass + 1 == options.passes;
+    band = SelectBand(grey, m, width, clip, exclude, last ? 1 : 2);
+    if (!last && static_cast<int>(band.p.size()) < 40 * P) band = SelectBand(grey, m, width, clip, exclude, 1);
     if (static_cast<int>(band.p.size()) < 4 * P) {
       return MakeError(ErrorCode::kNotFound, "edge fit: too few pixels along the edge");
     }
-    double cost = Cost(prm, band), lambda = 1e-3;
+    // Levenberg-Marquardt; each iteration evaluates residuals and Jacobian once, at the trial point.
+    cur = Accumulate(prm, band);
+    double lambda = 1e-3;
     for (int it = 0; it < options.max_iterations; ++it) {
       ++sum.iterations;
-      JtJ.setZero();
-      Jtr.setZero();
-      for (size_t i = 0; i < band.p.size(); ++i) {
-        const double r = prm.Evaluate(band.p[i], &jac) - band.grey[i];
-        JtJ.selfadjointView<Eigen::Lower>().rankUpdate(jac);
-        Jtr += r * jac;
+      Eigen::MatrixXd A = cur.JtJ.topLeftCorner(P, P);
+      for (int j = 0; j < P; ++j) A(j, j) += lambda * std::max(A(j, j), 1e-12);
+      const Eigen::VectorXd step = A.ldlt().solve(-cur.Jtr.head(P));
+      EdgeModelParams trial = prm;
+      trial.theta += step;
+      if (!step.allFinite() || !Plausible(trial)) {
+        lambda *= 10;
+        if (lambda > 1e8) break;
+        continue;
       }
-      JtJ = JtJ.selfadjointView<Eigen::Lower>();
-      bool improved = false;
-      double rel_change = 0;
-      for (int attempt = 0; attempt < 12 && !improved; ++attempt) {
-        Eigen::MatrixXd A = JtJ;
-        for (int j = 0; j < P; ++j) A(j, j) += lambda * std::max(JtJ(j, j), 1e-12);
-        const Eigen::VectorXd step = A.ldlt().solve(-Jtr);
-        EdgeModelParams trial = prm;
-        trial.theta += step;
-        const double c = Plausible(trial) ? Cost(trial, band) : std::numeric_limits<double>::infinity();
-        if (c < cost) {
-          rel_change = (cost - c) / std::max(cost, 1e-300);
-          prm = trial;
-          cost = c;
-          lambda = std::max(lambda * 0.3, 1e-9);
-          improved = true;
-          if (step.head<2>().norm() < 1e-7 && rel_change < 1e-12) break;
-        } else {
-          lambda *= 10;
-        }
+      Normal next = Accumulate(trial, band);
+      if (next.ssr < cur.ssr) {
+        const double rel = (cur.ssr - next.ssr) / std::max(cur.ssr, 1e-300);
+        prm = trial;
+        cur = next;
+        lambda = std::max(lambda * 0.3, 1e-9);
+        if (step.head<2>().norm() < (last ? 1e-5 : 1e-3) && rel < (last ? 1e-8 : 1e-5)) break;
+      } else {
+        lambda *= 10;
+        if (lambda > 1e8) break;
       }
-      if (!improved || rel_change < 1e-12) break;
     }
   }
   // Final statistics on the final band.
-  JtJ.setZero();
-  double ssr = 0, mean = 0, sst = 0;
-  for (size_t i = 0; i < band.p.size(); ++i) {
-    const double r = prm.Evaluate(band.p[i], &jac) - band.grey[i];
-    JtJ.selfadjointView<Eigen::Lower>().rankUpdate(jac);
-    ssr += r * r;
-    mean += band.grey[i];
-  }
-  JtJ = JtJ.selfadjointView<Eigen::Lower>();
+  double mean = 0, sst = 0;
+  for (double g : band.grey) mean += g;
   mean /= band.p.size();
   for (double g : band.grey) sst += (g - mean) * (g - mean);
+  const double ssr = cur.ssr;
   const int N = static_cast<int>(band.p.size());
+  const Eigen::MatrixXd JtJ = cur.JtJ.topLeftCorner(P, P);
   Eigen::LDLT<Eigen::MatrixXd> ldlt(JtJ);
   if (ldlt.info() != Eigen::Success || !Plausible(prm)) {
     return MakeError(ErrorCode::kNotFound, "edge fit: the fit is degenerate");

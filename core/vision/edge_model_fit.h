@@ -79,6 +79,8 @@ struct EdgeModelParams {
   EdgeModel ToModel() const;
   // Model grey at p and its gradient with respect to theta.
   double Evaluate(const Eigen::Vector2d& p, Eigen::VectorXd* jacobian) const;
+  // Same, gradient into jac[0..theta.size()) when jac is not null (no allocation).
+  double EvaluateRaw(const Eigen::Vector2d& p, double* jac) const;
 };
 
 }  // namespace drillcal

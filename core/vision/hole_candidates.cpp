@@ -9,10 +9,11 @@
 namespace drillcal {
 namespace {
 
-// Background of the plate at working resolution: a median filter on a coarse copy, wide enough
-// (4 hole radii) to remove dark and bright holes alike while keeping large structures.
+// Background of the plate at working resolution: a median filter on a coarse copy (a hole of the
+// largest radius is 2.5 px there), 4 hole radii wide, which removes dark and bright holes alike
+// while keeping large structures.
 cv::Mat EstimateBackground(const cv::Mat& work, double max_radius_work) {
-  const int f = std::max(1, static_cast<int>(std::round(max_radius_work / 4.0)));
+  const int f = std::max(1, static_cast<int>(std::round(max_radius_work / 2.5)));
   cv::Mat coarse;
   if (f > 1) {
     cv::resize(work, coarse, cv::Size(std::max(1, work.cols / f), std::max(1, work.rows / f)), 0, 0, cv::INTER_AREA);
@@ -36,6 +37,16 @@ cv::Mat EstimateBackground(const cv::Mat& work, double max_radius_work) {
   return bg;
 }
 
+// Inverse of the standard normal CDF by bisection (called once per blob).
+double InverseNormal(double p) {
+  double lo = -8, hi = 8;
+  for (int i = 0; i < 50; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (0.5 * std::erfc(-mid / std::numbers::sqrt2) < p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 }  // namespace
 
 CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOptions& options, double noise_sigma) {
@@ -50,11 +61,11 @@ CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOpti
   } else {
     work = roi_image.clone();
   }
-  cv::Mat smooth;
-  work.convertTo(smooth, CV_32F);
-  cv::GaussianBlur(smooth, smooth, cv::Size(7, 7), 1.0, 1.0, cv::BORDER_REPLICATE);
-  // Noise of the smoothed working image: block mean over d x d, then a Gaussian of sigma 1 px.
-  const double noise_work = noise_sigma / d * 0.2821;
+  cv::Mat smooth8, smooth;
+  cv::GaussianBlur(work, smooth8, cv::Size(7, 7), 1.0, 1.0, cv::BORDER_REPLICATE);
+  smooth8.convertTo(smooth, CV_32F);
+  // Noise of the smoothed working image: block mean over d x d, a Gaussian of sigma 1 px, rounding.
+  const double noise_work = std::hypot(noise_sigma / d * 0.2821, 0.29);
   const double threshold = std::max(0.5 * options.min_contrast_grey, 5.0 * noise_work);
   const double max_r_work = options.max_radius_px / d;
   const double min_area_work = std::max(4.0, std::numbers::pi * std::pow(0.5 * options.min_radius_px / d, 2));
@@ -127,6 +138,16 @@ CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOpti
       const int cy = std::clamp(static_cast<int>(std::lround(e.center.y)), 0, wh - 1);
       c.background = bg.at<float>(cy, cx);
       c.hole = smooth.at<float>(cy, cx);
+      // The outline lies where the blurred edge crosses the threshold, outside the edge when the
+      // threshold is below half the depth: move it back by blur * Phi^-1(1 - threshold / depth).
+      const double depth = std::abs(c.background - c.hole);
+      if (depth > threshold) {
+        const double blur = std::sqrt(1.2 * 1.2 + d * d * (1.0 + 1.0 / 12.0));
+        // Contour points are the centres of the blob's outermost pixels: half a pixel inside.
+        const double shift = blur * InverseNormal(1.0 - std::clamp(threshold / depth, 0.02, 0.98)) - 0.5 * d;
+        c.a_px = std::max(0.5 * c.a_px, c.a_px - shift);
+        c.b_px = std::max(0.5 * c.b_px, c.b_px - shift);
+      }
     }
     c.label = static_cast<int>(out.candidates.size()) + 1;
     // Large structures (plate edges, shadows) are not masked out of the neighbours' fits.

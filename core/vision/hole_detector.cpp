@@ -21,12 +21,94 @@ std::string Num(double v) {
 
 bool Finite(double v) { return std::isfinite(v); }
 
-RejectedCandidate Rejected(const HoleCandidate& c, const cv::Point& offset) {
+RejectedCandidate Rejected(const HoleCandidate& c, const cv::Point& offset, RejectReason reason) {
   RejectedCandidate r;
-  r.reason = c.reason;
+  r.reason = reason;
   r.centre_px = c.centre_px + Eigen::Vector2d(offset.x, offset.y);
   r.radius_px = std::sqrt(c.a_px * c.b_px);
   return r;
+}
+
+// Result of refining one candidate.
+struct Outcome {
+  bool accepted = false;
+  DetectedHole hole;
+  RejectReason reason = RejectReason::kFitFailed;
+};
+
+Outcome Reject(RejectReason why) {
+  Outcome o;
+  o.reason = why;
+  return o;
+}
+
+// Fits the edge model to one candidate in a local window and applies the acceptance tests.
+Outcome Refine(const cv::Mat& img, const CandidateSet& cs, const HoleCandidate& c, const HoleDetectorOptions& options,
+               double noise, const cv::Point& offset) {
+  const int d = cs.scale;
+  // Local window around the candidate; other blobs are masked out (dilated by one working px).
+  const double reach = c.a_px + 8.0 + 3.0 * d;
+  cv::Rect win(static_cast<int>(std::floor(c.centre_px.x() - reach)), static_cast<int>(std::floor(c.centre_px.y() - reach)),
+               static_cast<int>(2 * reach + 2), static_cast<int>(2 * reach + 2));
+  win &= cv::Rect(0, 0, img.cols, img.rows);
+  const cv::Rect wwin(win.x / d, win.y / d, std::min((win.width + d - 1) / d + 1, cs.labels.cols - win.x / d),
+                      std::min((win.height + d - 1) / d + 1, cs.labels.rows - win.y / d));
+  cv::Mat others = (cs.labels(wwin) != 0) & (cs.labels(wwin) != c.label);
+  cv::dilate(others, others, cv::Mat(), cv::Point(-1, -1), 1);
+  cv::Mat others_full;
+  cv::resize(others, others_full, cv::Size(wwin.width * d, wwin.height * d), 0, 0, cv::INTER_NEAREST);
+  const cv::Rect sub(win.x - wwin.x * d, win.y - wwin.y * d, win.width, win.height);
+  const cv::Mat exclude = others_full(sub).clone();
+
+  const Eigen::Vector2d c_local = c.centre_px - Eigen::Vector2d(win.x, win.y);
+  EdgeModel init = options.fit_ellipse ? EdgeModel::Ellipse(c_local, c.a_px, c.b_px, c.angle_deg)
+                                       : EdgeModel::Circle(c_local, std::sqrt(c.a_px * c.b_px));
+  init.edge_sigma_px = 1.2;
+  init.background = c.background;
+  init.hole = c.hole;
+  EdgeFitOptions fo;
+  fo.ellipse = options.fit_ellipse;
+  fo.initial_error_px = d + 1.0;
+  // The border of the ROI counts as a border: the whole edge band must be inside it.
+  const cv::Rect bounds(-win.x, -win.y, img.cols, img.rows);
+  Result<EdgeFitSummary> fit = FitEdgeModel(img(win), init, bounds, exclude, fo);
+  if (!fit) return Reject(RejectReason::kFitFailed);
+  const EdgeModel& m = fit->model;
+  double a, b, ang;
+  if (!m.Axes(a, b, ang)) return Reject(RejectReason::kFitFailed);
+  const Eigen::Vector2d centre_roi = m.centre_px + Eigen::Vector2d(win.x, win.y);
+  const double contrast = c.polarity == HolePolarity::kDark ? m.background - m.hole : m.hole - m.background;
+  const double s = m.edge_sigma_px;
+  // A blurred convex boundary's 50 % line lies s^2 / (2 r) inside the true edge.
+  const double r_fit = std::sqrt(a * b), curvature = s * s / (2.0 * r_fit);
+  const double r = r_fit + curvature;
+  if ((centre_roi - c.centre_px).norm() > std::max(2.0 * d + 2.0, 0.5 * r) || s > 0.5 * r) {
+    return Reject(RejectReason::kFitFailed);
+  }
+  if (fit->band_clipped) return Reject(RejectReason::kPartialAtBorder);
+  if (!(contrast >= options.min_contrast_grey)) return Reject(RejectReason::kLowContrast);
+  if (r < options.min_radius_px || r > options.max_radius_px) return Reject(RejectReason::kRadiusOutOfRange);
+  const double allowed2 = 1.44 * noise * noise + std::pow(options.max_model_error * contrast, 2);
+  if (b / a < options.min_axis_ratio || fit->residual_rms * fit->residual_rms > allowed2) {
+    return Reject(RejectReason::kNotCircular);
+  }
+  Outcome o;
+  o.accepted = true;
+  DetectedHole& h = o.hole;
+  h.centre_px = centre_roi + Eigen::Vector2d(offset.x, offset.y);
+  h.radius_px = r;
+  h.semi_major_px = a + curvature;
+  h.semi_minor_px = b + curvature;
+  h.angle_deg = ang;
+  h.score = fit->explained;
+  h.sigma_px = fit->centre_sigma_px;
+  h.centre_covariance_px2 = fit->centre_covariance_px2;
+  h.contrast_grey = contrast;
+  h.edge_sigma_px = s;
+  h.residual_grey = fit->residual_rms;
+  h.polarity = c.polarity;
+  h.pixels = fit->pixels;
+  return o;
 }
 
 }  // namespace
@@ -95,14 +177,15 @@ double EstimateNoiseSigma(const cv::Mat& grey, const cv::Rect& roi_in) {
   const cv::Rect roi = roi_in == cv::Rect() ? cv::Rect(0, 0, grey.cols, grey.rows) : roi_in & cv::Rect(0, 0, grey.cols, grey.rows);
   if (roi.width < 3 || roi.height < 3) return 0;
   // |[1 -2 1; -2 4 -2; 1 -2 1] * I| has standard deviation 6 sigma on flat noise; its median is
-  // robust against the few edge pixels. Every second row is enough.
+  // robust against the few edge pixels. A sparse grid of pixels is enough on large images.
   std::vector<int> hist(16 * 255 + 1, 0);
   long n = 0;
-  for (int y = roi.y + 1; y < roi.y + roi.height - 1; y += 2) {
+  const int step = roi.width * roi.height > 200000 ? 2 : 1;
+  for (int y = roi.y + 1; y < roi.y + roi.height - 1; y += 2 * step) {
     const uint8_t* a = grey.ptr<uint8_t>(y - 1);
     const uint8_t* b = grey.ptr<uint8_t>(y);
     const uint8_t* c = grey.ptr<uint8_t>(y + 1);
-    for (int x = roi.x + 1; x < roi.x + roi.width - 1; ++x) {
+    for (int x = roi.x + 1; x < roi.x + roi.width - 1; x += step) {
       const int v = a[x - 1] - 2 * a[x] + a[x + 1] - 2 * (b[x - 1] - 2 * b[x] + b[x + 1]) + c[x - 1] - 2 * c[x] + c[x + 1];
       ++hist[std::abs(v)];
       ++n;
@@ -145,106 +228,32 @@ Result<HoleDetectionSummary> DetectHoles(const cv::Mat& grey, const HoleDetector
   // Quantisation alone gives 1/sqrt(12) grey.
   sum.noise_sigma_grey = std::max(EstimateNoiseSigma(img), 0.29);
 
-  CandidateSet cs = FindHoleCandidates(img, options, sum.noise_sigma_grey);
-  const int d = cs.scale;
-  int fitted = 0;
-  std::vector<DetectedHole> found;
-  for (HoleCandidate& c : cs.candidates) {
+  const CandidateSet cs = FindHoleCandidates(img, options, sum.noise_sigma_grey);
+  std::vector<int> to_fit;
+  for (int k = 0; k < static_cast<int>(cs.candidates.size()); ++k) {
+    const HoleCandidate& c = cs.candidates[k];
     if (c.rejected) {
-      sum.rejected.push_back(Rejected(c, offset));
-      continue;
+      sum.rejected.push_back(Rejected(c, offset, c.reason));
+    } else if (static_cast<int>(to_fit.size()) < kMaxFittedCandidates) {
+      to_fit.push_back(k);
     }
-    if (++fitted > kMaxFittedCandidates) break;
-    // Local window around the candidate; other blobs are masked out (dilated by one working px).
-    const double reach = c.a_px + 8.0 + 3.0 * d;
-    cv::Rect win(static_cast<int>(std::floor(c.centre_px.x() - reach)), static_cast<int>(std::floor(c.centre_px.y() - reach)),
-                 static_cast<int>(2 * reach + 2), static_cast<int>(2 * reach + 2));
-    win &= cv::Rect(0, 0, img.cols, img.rows);
-    const cv::Rect wwin(win.x / d, win.y / d, std::min((win.width + d - 1) / d + 1, cs.labels.cols - win.x / d),
-                        std::min((win.height + d - 1) / d + 1, cs.labels.rows - win.y / d));
-    cv::Mat others = (cs.labels(wwin) != 0) & (cs.labels(wwin) != c.label);
-    cv::dilate(others, others, cv::Mat(), cv::Point(-1, -1), 1);
-    cv::Mat others_full;
-    cv::resize(others, others_full, cv::Size(wwin.width * d, wwin.height * d), 0, 0, cv::INTER_NEAREST);
-    const cv::Rect sub(win.x - wwin.x * d, win.y - wwin.y * d, win.width, win.height);
-    cv::Mat exclude = others_full(sub).clone();
-
-    EdgeModel init = EdgeModel::Ellipse(c.centre_px - Eigen::Vector2d(win.x, win.y), c.a_px, c.b_px, c.angle_deg);
-    init.edge_sigma_px = 1.2;
-    init.background = c.background;
-    init.hole = c.hole;
-    if (!options.fit_ellipse) init = [&] {
-      EdgeModel m = EdgeModel::Circle(init.centre_px, std::sqrt(c.a_px * c.b_px));
-      m.edge_sigma_px = init.edge_sigma_px;
-      m.background = init.background;
-      m.hole = init.hole;
-      return m;
-    }();
-    EdgeFitOptions fo;
-    fo.ellipse = options.fit_ellipse;
-    fo.initial_error_px = d + 2.0;
-    // The image border of the ROI counts as a border: the whole edge band must be inside it.
-    const cv::Rect bounds(-win.x, -win.y, img.cols, img.rows);
-    Result<EdgeFitSummary> fit = FitEdgeModel(img(win), init, bounds, exclude, fo);
-    auto reject = [&](RejectReason why) {
-      c.rejected = true;
-      c.reason = why;
-      sum.rejected.push_back(Rejected(c, offset));
-    };
-    if (!fit) {
-      reject(RejectReason::kFitFailed);
-      continue;
+  }
+  const bool truncated = to_fit.size() < static_cast<size_t>(std::count_if(
+                                             cs.candidates.begin(), cs.candidates.end(), [](const HoleCandidate& c) { return !c.rejected; }));
+  // The candidates are independent: refine them in parallel.
+  std::vector<Outcome> outcomes(to_fit.size());
+  cv::parallel_for_(cv::Range(0, static_cast<int>(to_fit.size())), [&](const cv::Range& range) {
+    for (int q = range.start; q < range.end; ++q) {
+      outcomes[q] = Refine(img, cs, cs.candidates[to_fit[q]], options, sum.noise_sigma_grey, offset);
     }
-    const EdgeModel& m = fit->model;
-    double a, b, ang;
-    if (!m.Axes(a, b, ang)) {
-      reject(RejectReason::kFitFailed);
-      continue;
+  });
+  std::vector<DetectedHole> found;
+  for (size_t q = 0; q < outcomes.size(); ++q) {
+    if (outcomes[q].accepted) {
+      found.push_back(outcomes[q].hole);
+    } else {
+      sum.rejected.push_back(Rejected(cs.candidates[to_fit[q]], offset, outcomes[q].reason));
     }
-    const Eigen::Vector2d centre_roi = m.centre_px + Eigen::Vector2d(win.x, win.y);
-    const Eigen::Vector2d centre = centre_roi + Eigen::Vector2d(offset.x, offset.y);
-    const double contrast = c.polarity == HolePolarity::kDark ? m.background - m.hole : m.hole - m.background;
-    const double s = m.edge_sigma_px;
-    // A blurred convex boundary's 50 % line lies s^2 / (2 r) inside the true edge.
-    const double r_fit = std::sqrt(a * b), curvature = s * s / (2.0 * r_fit);
-    const double r = r_fit + curvature;
-    if ((centre_roi - c.centre_px).norm() > std::max(2.0 * d + 2.0, 0.5 * r) || s > 0.5 * r) {
-      reject(RejectReason::kFitFailed);
-      continue;
-    }
-    if (fit->band_clipped) {
-      reject(RejectReason::kPartialAtBorder);
-      continue;
-    }
-    if (!(contrast >= options.min_contrast_grey)) {
-      reject(RejectReason::kLowContrast);
-      continue;
-    }
-    if (r < options.min_radius_px || r > options.max_radius_px) {
-      reject(RejectReason::kRadiusOutOfRange);
-      continue;
-    }
-    const double noise = sum.noise_sigma_grey;
-    const double allowed2 = 1.44 * noise * noise + std::pow(options.max_model_error * contrast, 2);
-    if (b / a < options.min_axis_ratio || fit->residual_rms * fit->residual_rms > allowed2) {
-      reject(RejectReason::kNotCircular);
-      continue;
-    }
-    DetectedHole h;
-    h.centre_px = centre;
-    h.radius_px = r;
-    h.semi_major_px = a + curvature;
-    h.semi_minor_px = b + curvature;
-    h.angle_deg = ang;
-    h.score = fit->explained;
-    h.sigma_px = fit->centre_sigma_px;
-    h.centre_covariance_px2 = fit->centre_covariance_px2;
-    h.contrast_grey = contrast;
-    h.edge_sigma_px = s;
-    h.residual_grey = fit->residual_rms;
-    h.polarity = c.polarity;
-    h.pixels = fit->pixels;
-    found.push_back(h);
   }
   // Both polarities may report the same hole (auto): keep the better fit.
   std::sort(found.begin(), found.end(), [](const DetectedHole& x, const DetectedHole& y) { return x.score > y.score; });
@@ -259,7 +268,7 @@ Result<HoleDetectionSummary> DetectHoles(const cv::Mat& grey, const HoleDetector
   });
   sum.message = std::to_string(sum.holes.size()) + " hole(s) found, " + std::to_string(sum.rejected.size()) +
                 " candidate(s) rejected";
-  if (fitted > kMaxFittedCandidates) {
+  if (truncated) {
     sum.message += "; only the first " + std::to_string(kMaxFittedCandidates) + " candidates were fitted (too many blobs)";
   }
   return sum;

@@ -1,0 +1,11 @@
+# Benchmarks (ARCHITECTURE.md: programs that print ratios against a baseline run in the same process).
+add_executable(bench_vision bench_vision.cpp vision_sets.cpp)
+target_link_libraries(bench_vision PRIVATE drillcal_core)
+target_include_directories(bench_vision PRIVATE ${PROJECT_SOURCE_DIR})
+drillcal_set_warnings(bench_vision)
+if(DRILLCAL_BUILD_TESTS)
+  # Smoke run (2 plates per set, a few seconds): the program runs and prints its table; the
+  # numbers are not judged here.
+  add_test(NAME bench/vision_smoke COMMAND bench_vision --quick)
+  set_tests_properties(bench/vision_smoke PROPERTIES TIMEOUT 120)
+endif()

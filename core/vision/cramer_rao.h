@@ -1,0 +1,17 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "core/common/result.h"
+#include "core/vision/render.h"
+
+namespace drillcal {
+
+// Cramer-Rao lower bound of the centre of hole `index` under the image model of `spec`
+// (docs/VISION.md, "Cramer-Rao bound"): inverse Fisher information of the expected pixel values
+// with respect to (centre x, centre y, shape, hole grey, plate grey) for Gaussian noise of variance
+// noise_sigma^2 + 1/12 (rounding). Shape is the radius for a circle, (a, b, angle) for an ellipse.
+// Returns the 2x2 centre block, px^2. Other holes and clipping at 0/255 are ignored.
+Result<Eigen::Matrix2d> HoleCentreCramerRaoBound(const RenderSpec& spec, int index);
+
+}  // namespace drillcal
