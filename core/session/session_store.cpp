@@ -291,6 +291,13 @@ Result<std::vector<std::string>> FindDamage(SqliteDb& db) {
   auto sessions = db.QueryInt("SELECT count(*) FROM session");
   if (!sessions) return sessions.error();
   if (*sessions != 1) problems.push_back("the session record is missing");
+  if (!problems.empty()) return problems;
+  // Every stored record must parse: a row a reader cannot interpret is damage too.
+  if (auto x = LoadSession(db); !x) problems.push_back(x.error().message);
+  if (auto x = LoadMeasurements(db); !x) problems.push_back(x.error().message);
+  if (auto x = LoadResults(db); !x) problems.push_back(x.error().message);
+  if (auto x = LoadAudit(db); !x) problems.push_back(x.error().message);
+  if (auto x = LoadStepEvents(db); !x) problems.push_back(x.error().message);
   return problems;
 }
 

@@ -48,8 +48,8 @@ struct SessionCounts {
 };
 Result<SessionCounts> CountRows(SqliteDb& db);
 
-// Empty when the database passes PRAGMA integrity_check, foreign_key_check and has every
-// current-schema table; otherwise the problems, one sentence each.
+// Empty when the database passes PRAGMA integrity_check, foreign_key_check, has every
+// current-schema table and every stored record parses; otherwise the problems, one sentence each.
 Result<std::vector<std::string>> FindDamage(SqliteDb& db);
 
 // Verdict of a stored verdict name; error for an unknown one.
