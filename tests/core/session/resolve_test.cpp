@@ -1,0 +1,188 @@
+// Re-solving a stored session from its raw data alone: the truth of the synthetic data must come
+// back, a new result is added (never overwriting), and failures store nothing.
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "core/session/json_codec.h"
+#include "core/session/measurement_kinds.h"
+#include "core/session/session_check.h"
+#include "core/session/session_reader.h"
+#include "core/session/session_resolve.h"
+#include "core/session/session_writer.h"
+#include "tests/core/session/session_test_util.h"
+#include "tests/core/session/synthetic_session.h"
+
+namespace drillcal::session {
+namespace {
+
+std::string MakeSession(const test::TempDir& dir, const test::SyntheticBase& data, const std::string& name = "s.drillcal") {
+  const std::string path = dir.File(name);
+  SessionMetadata meta;
+  meta.cell = "cell";
+  meta.operator_name = "op";
+  auto w = SessionWriter::Create(path, meta);
+  REQUIRE(w.ok());
+  test::StoreBaseDetection(**w, data);
+  return path;
+}
+
+TEST_CASE("inputs are rebuilt from the raw measurements", "[session][resolve]") {
+  test::TempDir dir;
+  const auto data = test::MakeSyntheticBase();
+  const std::string path = MakeSession(dir, data);
+  auto r = SessionReader::Open(path);
+  REQUIRE(r.ok());
+  auto in = GatherBaseDetectionInputs(**r);
+  REQUIRE(in.ok());
+  REQUIRE(in->measured.size() == 4);
+  CHECK(in->input_ids == std::vector<std::int64_t>{1, 2, 3, 4, 5, 6});
+  for (std::size_t i = 0; i < 4; ++i) {
+    // HoleInBase of the stored observation is the true actual hole position.
+    const Eigen::Vector3d truth = data.truth * data.nominal.holes[i].p_mm;
+    CHECK((in->measured[i].p_mm - truth).norm() < 1e-9);
+  }
+  REQUIRE(in->measured[0].normal.has_value());
+  CHECK_FALSE(in->measured[1].normal.has_value());
+}
+
+TEST_CASE("resolve recovers the true frame with each method and keeps every earlier result", "[session][resolve]") {
+  test::TempDir dir;
+  const auto data = test::MakeSyntheticBase();
+  const std::string path = MakeSession(dir, data);
+  ResolveRequest req;
+  req.who = "engineer E";
+  std::vector<std::int64_t> ids;
+  std::vector<std::string> summaries;
+  for (BaseMethod m : {BaseMethod::kLeastSquares, BaseMethod::kDirect, BaseMethod::kTwoHole}) {
+    req.options.method = m;
+    auto out = ResolveBaseDetection(path, req);
+    INFO(BaseMethodName(m));
+    REQUIRE(out.ok());
+    const FrameDifference diff = CompareFrames(out->summary.actual_from_nominal, data.truth);
+    CHECK(diff.translation_mm < 1e-6);
+    CHECK(diff.rotation_deg < 1e-6);
+    CHECK(out->session_path == path);
+    CHECK(out->migrated_from.empty());
+    if (!ids.empty()) REQUIRE(out->derived_from == ids.back());
+    ids.push_back(out->result_id);
+    summaries.push_back(ToJson(out->summary).dump());
+  }
+  auto r = SessionReader::Open(path);
+  REQUIRE(r.ok());
+  auto results = (*r)->Results(Step::kBaseDetection);
+  REQUIRE(results.ok());
+  REQUIRE(results->size() == 3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK((*results)[i].id == ids[i]);
+    CHECK((*results)[i].summary.dump() == summaries[i]);  // untouched by later re-solves
+    CHECK((*results)[i].created_by == "engineer E");
+    const char* names[] = {"lsq", "direct", "two-hole"};
+    CHECK((*results)[i].options["base_detection"]["method"] == names[i]);
+  }
+  CHECK((*results)[0].method == "lsq");
+  CHECK((*results)[1].method == "direct");
+  CHECK((*results)[2].method == "two-hole");
+  CHECK((*results)[2].derived_from == ids[1]);
+  auto audit = (*r)->AuditLog();
+  REQUIRE(audit.ok());
+  int resolved = 0;
+  for (const auto& a : *audit) resolved += a.what.rfind("re-solved base detection", 0) == 0;
+  CHECK(resolved == 3);
+}
+
+TEST_CASE("check holes and re-measured holes are honoured", "[session][resolve]") {
+  test::TempDir dir;
+  auto data = test::MakeSyntheticBase();
+  const std::string path = MakeSession(dir, data);
+  {
+    // P4 is re-measured after a bad first capture: store a wrong capture first, then a good one.
+    auto w = SessionWriter::Open(path);
+    REQUIRE(w.ok());
+    HoleCapture bad = data.captures[3];
+    bad.observation.pixel += Eigen::Vector2d(25, 0);  // half a millimetre off
+    REQUIRE((*w)->AddMeasurement(Step::kBaseDetection, kinds::kHoleObservation, ToJson(bad)).ok());
+    REQUIRE((*w)->AddMeasurement(Step::kBaseDetection, kinds::kHoleObservation, ToJson(data.captures[3])).ok());
+  }
+  ResolveRequest req;
+  req.check_ids = {"P3"};
+  auto out = ResolveBaseDetection(path, req);
+  REQUIRE(out.ok());
+  CHECK(CompareFrames(out->summary.actual_from_nominal, data.truth).translation_mm < 1e-6);
+  REQUIRE(out->summary.check_residuals.size() == 1);
+  CHECK(out->summary.check_residuals[0].id == "P3");
+  CHECK(std::find(out->summary.fit_ids.begin(), out->summary.fit_ids.end(), "P3") == out->summary.fit_ids.end());
+  REQUIRE(out->notes.size() == 2);  // both earlier P4 captures superseded
+  CHECK(out->notes[0].find("hole P4") != std::string::npos);
+  // The stored inputs are the newest P4 capture, not the superseded ones.
+  auto r = SessionReader::Open(path);
+  auto latest = (*r)->LatestResult(Step::kBaseDetection);
+  REQUIRE(latest.ok());
+  CHECK(latest->input_ids == std::vector<std::int64_t>{1, 2, 3, 4, 5, 8});
+
+  SECTION("an unknown check hole is bad input") {
+    req.check_ids = {"P9"};
+    auto bad = ResolveBaseDetection(path, req);
+    REQUIRE_FALSE(bad.ok());
+    CHECK(bad.error().message.find("'P9'") != std::string::npos);
+  }
+}
+
+TEST_CASE("resolve failures store nothing", "[session][resolve]") {
+  test::TempDir dir;
+  auto data = test::MakeSyntheticBase();
+
+  SECTION("no head calibration") {
+    const std::string path = dir.File("nocal.drillcal");
+    auto w = SessionWriter::Create(path, SessionMetadata{});
+    REQUIRE(w.ok());
+    REQUIRE((*w)->AddMeasurement(Step::kBaseDetection, kinds::kNominalHoles, ToJson(data.nominal)).ok());
+    w->reset();
+    const auto hash = test::HashFile(path);
+    auto out = ResolveBaseDetection(path, ResolveRequest{});
+    REQUIRE_FALSE(out.ok());
+    CHECK(out.error().code == ErrorCode::kNotFound);
+    CHECK(out.error().message.find("no head calibration") != std::string::npos);
+    CHECK(test::HashFile(path) == hash);
+  }
+  SECTION("collinear holes") {
+    for (std::size_t i = 0; i < data.nominal.holes.size(); ++i) {
+      data.nominal.holes[i].p_mm = Eigen::Vector3d(2000 + 100.0 * i, 0, 600);
+    }
+    const std::string path = MakeSession(dir, data, "line.drillcal");
+    const auto hash = test::HashFile(path);
+    auto out = ResolveBaseDetection(path, ResolveRequest{});
+    REQUIRE_FALSE(out.ok());
+    CHECK(out.error().code == ErrorCode::kDegenerateGeometry);
+    CHECK(test::HashFile(path) == hash);
+  }
+  SECTION("invalid options") {
+    const std::string path = MakeSession(dir, data, "opt.drillcal");
+    ResolveRequest req;
+    req.options.loss_scale_mm = -1;
+    auto out = ResolveBaseDetection(path, req);
+    REQUIRE_FALSE(out.ok());
+    CHECK(out.error().code == ErrorCode::kInvalidArgument);
+  }
+}
+
+TEST_CASE("resolving a v1 session stores the result in a migrated copy", "[session][resolve][migration]") {
+  test::TempDir dir;
+  const std::string original = dir.File("old.drillcal");
+  std::filesystem::copy_file(std::string(DRILLCAL_SESSION_FIXTURE_DIR) + "/session_v1.drillcal", original);
+  const auto hash = test::HashFile(original);
+  ResolveRequest req;
+  req.options.method = BaseMethod::kDirect;
+  auto out = ResolveBaseDetection(original, req);
+  REQUIRE(out.ok());
+  CHECK(out->migrated_from == original);
+  CHECK(out->session_path == dir.File("old.v2.drillcal"));
+  CHECK(out->derived_from == 1);  // the v1 lsq result
+  CHECK(CompareFrames(out->summary.actual_from_nominal, test::MakeSyntheticBase().truth).translation_mm < 1e-6);
+  CHECK(test::HashFile(original) == hash);
+  auto check = CheckSession(out->session_path);
+  REQUIRE(check.ok());
+  CHECK(check->counts.results == 2);
+}
+
+}  // namespace
+}  // namespace drillcal::session
