@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -80,11 +81,18 @@ std::vector<Found> RunContourEllipse(const cv::Mat& img, const HoleDetectorOptio
 struct Stats {
   int truth = 0, matched = 0, misses = 0, false_det = 0, frames = 0;
   double sum_e2 = 0, max_e = 0, sum_s2 = 0, sum_z2 = 0, sum_crb = 0;
-  double total_ms = 0;
+  double total_ms = 0, total_cpu_ms = 0;
   bool has_sigma = true;
 };
 
 double Ms(std::chrono::steady_clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+
+// CPU time of the whole process (all threads), ms.
+double CpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
 
 std::string Cell(double v, const char* fmt, bool ok = true) {
   if (!ok || !std::isfinite(v)) return "-";
@@ -133,7 +141,8 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(seed), repeat);
   std::printf("errors are radial |detected - true| in px; CRB = radial Cramer-Rao bound sqrt(var x + var y) of the\n"
               "image model; sigma ratio = RMS per-coordinate error / RMS reported sigma (1 = calibrated);\n"
-              "z = RMS of error / sigma per coordinate; speed = HoughCircles ms / method ms\n\n");
+              "z = RMS of error / sigma per coordinate; speed = HoughCircles ms / method ms (wall clock, best of the\n"
+              "timed runs); cpu ms = process CPU time of the best run (all threads)\n\n");
   bool all_targets = true;
   for (const BenchSet& set : MakeBenchSets(plates, seed)) {
     std::vector<Stats> st(methods.size());
@@ -153,14 +162,17 @@ int main(int argc, char** argv) {
       }
       for (size_t m = 0; m < methods.size(); ++m) {
         std::vector<Found> found;
-        double best = 1e300;
+        double best = 1e300, best_cpu = 1e300;
         for (int rep = 0; rep < repeat; ++rep) {
+          const double c0 = CpuMs();
           const auto t0 = std::chrono::steady_clock::now();
           found = methods[m].second(img, set.options);
           best = std::min(best, Ms(std::chrono::steady_clock::now() - t0));
+          best_cpu = std::min(best_cpu, CpuMs() - c0);
         }
         Stats& s = st[m];
         s.total_ms += best;
+        s.total_cpu_ms += best_cpu;
         ++s.frames;
         std::vector<bool> used(found.size(), false);
         for (size_t k = 0; k < bi.spec.holes.size(); ++k) {
@@ -195,13 +207,13 @@ int main(int argc, char** argv) {
     }
     const double hough_ms = st[1].total_ms / std::max(1, st[1].frames);
     std::printf("set %s (%zu images: %s)\n", set.name.c_str(), set.images.size(), set.description.c_str());
-    std::printf("| %-18s | %5s | %5s | %5s | %9s | %9s | %9s | %9s | %11s | %6s | %8s | %6s |\n", "method", "holes", "miss",
-                "false", "RMS px", "max px", "CRB px", "RMS/CRB", "sigma ratio", "z", "ms/frame", "speed");
-    std::printf("|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|\n", std::string(20, '-').c_str(), std::string(7, '-').c_str(),
+    std::printf("| %-18s | %5s | %5s | %5s | %9s | %9s | %9s | %9s | %11s | %6s | %8s | %6s | %7s |\n", "method", "holes",
+                "miss", "false", "RMS px", "max px", "CRB px", "RMS/CRB", "sigma ratio", "z", "ms/frame", "speed", "cpu ms");
+    std::printf("|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|\n", std::string(20, '-').c_str(), std::string(7, '-').c_str(),
                 std::string(7, '-').c_str(), std::string(7, '-').c_str(), std::string(11, '-').c_str(),
                 std::string(11, '-').c_str(), std::string(11, '-').c_str(), std::string(11, '-').c_str(),
                 std::string(13, '-').c_str(), std::string(8, '-').c_str(), std::string(10, '-').c_str(),
-                std::string(8, '-').c_str());
+                std::string(8, '-').c_str(), std::string(9, '-').c_str());
     for (size_t m = 0; m < methods.size(); ++m) {
       const Stats& s = st[m];
       const bool any = s.matched > 0;
@@ -210,11 +222,12 @@ int main(int argc, char** argv) {
       const double ratio = any && s.sum_s2 > 0 ? std::sqrt(s.sum_e2 / (2 * s.matched)) / std::sqrt(s.sum_s2 / s.matched) : NAN;
       const double z = any && s.sum_s2 > 0 ? std::sqrt(s.sum_z2 / s.matched) : NAN;
       const double ms = s.total_ms / std::max(1, s.frames);
-      std::printf("| %-18s | %5d | %5d | %5d | %9s | %9s | %9s | %9s | %11s | %6s | %8s | %6s |\n", methods[m].first.c_str(),
+      std::printf("| %-18s | %5d | %5d | %5d | %9s | %9s | %9s | %9s | %11s | %6s | %8s | %6s | %7s |\n", methods[m].first.c_str(),
                   s.truth, s.misses, s.false_det, Cell(rms, "%.4f", any).c_str(), Cell(s.max_e, "%.4f", any).c_str(),
                   Cell(crb, "%.4f", any).c_str(), Cell(rms / crb, "%.2f", any).c_str(),
                   Cell(ratio, "%.2f", s.has_sigma && any).c_str(), Cell(z, "%.2f", s.has_sigma && any).c_str(),
-                  Cell(ms, "%.1f").c_str(), Cell(hough_ms / ms, "%.1fx").c_str());
+                  Cell(ms, "%.1f").c_str(), Cell(hough_ms / ms, "%.1fx").c_str(),
+                  Cell(s.total_cpu_ms / std::max(1, s.frames), "%.1f").c_str());
       if (m == 0) {
         const double target = set.name == "clean" ? 0.01 : 0.03;
         const bool ok = s.misses == 0 && s.false_det == 0 && (!any || rms <= target) && ms < hough_ms &&

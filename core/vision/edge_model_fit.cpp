@@ -23,34 +23,6 @@ inline void FastEdge(double z, double& upper_tail, double& pdf) {
   upper_tail = z >= 0 ? half_erfc : 1.0 - half_erfc;  // Phi(-z)
 }
 
-// Signed first-order distance and its derivatives with respect to c and the shape entries.
-struct DistanceTerms {
-  double d = 0;
-  Eigen::Vector2d dd_dc = Eigen::Vector2d::Zero();
-  Eigen::Vector3d dd_dm = Eigen::Vector3d::Zero();  // d/d(M11, M12, M22)
-  bool ok = false;
-};
-
-DistanceTerms EllipseDistance(const Eigen::Vector2d& v, const Eigen::Matrix2d& M) {
-  DistanceTerms t;
-  const Eigen::Vector2d g = M * v;
-  const double q = v.dot(g), n = g.norm();
-  if (!(q > 0) || !(n > 0)) return t;
-  const double rho = std::sqrt(q);
-  t.d = (q - rho) / n;
-  const double a = (1.0 - 0.5 / rho) / n;  // coefficient of dq
-  const double b = (q - rho) / (n * n);    // coefficient of dn
-  // dq/dc = -2g, dn/dc = -M g / n
-  t.dd_dc = a * (-2.0 * g) - b * (-(M * g) / n);
-  // dq/dM11 = vx^2, dq/dM12 = 2 vx vy, dq/dM22 = vy^2; dn = g . dg / n
-  const double vx = v.x(), vy = v.y();
-  t.dd_dm(0) = a * vx * vx - b * (g.x() * vx) / n;
-  t.dd_dm(1) = a * 2 * vx * vy - b * (g.x() * vy + g.y() * vx) / n;
-  t.dd_dm(2) = a * vy * vy - b * (g.y() * vy) / n;
-  t.ok = true;
-  return t;
-}
-
 }  // namespace
 
 EdgeModel EdgeModel::Circle(const Eigen::Vector2d& c, double r_px) {
@@ -161,44 +133,59 @@ double EdgeModelParams::Evaluate(const Eigen::Vector2d& p, Eigen::VectorXd* jaco
 
 double EdgeModelParams::EvaluateRaw(const Eigen::Vector2d& p, double* jac) const {
   const double* th = theta.data();
-  const Eigen::Vector2d v(p.x() - th[0], p.y() - th[1]);
+  const double vx = p.x() - th[0], vy = p.y() - th[1];
   const int k = ellipse ? 5 : 3;
-  double d;
-  Eigen::Vector2d dd_dc;
-  Eigen::Vector3d dd_dm = Eigen::Vector3d::Zero();
+  double d, ddx = 0, ddy = 0, dm0 = 0, dm1 = 0, dm2 = 0;
   if (ellipse) {
+    // Scalar form of EllipseDistance (hot loop).
     const double inv = 1.0 / (r0 * r0);
-    Eigen::Matrix2d M;
-    M << th[2] * inv, th[3] * inv, th[3] * inv, th[4] * inv;
-    const DistanceTerms t = EllipseDistance(v, M);
-    d = t.d;
-    dd_dc = t.dd_dc;
-    dd_dm = t.dd_dm * inv;
+    const double m11 = th[2] * inv, m12 = th[3] * inv, m22 = th[4] * inv;
+    const double gx = m11 * vx + m12 * vy, gy = m12 * vx + m22 * vy;
+    const double q = vx * gx + vy * gy, n = std::sqrt(gx * gx + gy * gy);
+    if (!(q > 0) || !(n > 0)) {
+      d = 0;
+    } else {
+      const double rho = std::sqrt(q), inv_n = 1.0 / n;
+      d = (q - rho) * inv_n;
+      if (jac) {
+        const double a = (1.0 - 0.5 / rho) * inv_n, b = d * inv_n;  // b = (q - rho) / n^2
+        const double mgx = m11 * gx + m12 * gy, mgy = m12 * gx + m22 * gy;
+        ddx = -2.0 * a * gx + b * mgx * inv_n;
+        ddy = -2.0 * a * gy + b * mgy * inv_n;
+        const double bn = b * inv_n;
+        dm0 = (a * vx * vx - bn * gx * vx) * inv;
+        dm1 = (a * 2 * vx * vy - bn * (gx * vy + gy * vx)) * inv;
+        dm2 = (a * vy * vy - bn * gy * vy) * inv;
+      }
+    }
   } else {
-    const double n = v.norm();
+    const double n = std::sqrt(vx * vx + vy * vy);
     d = n - th[2];
-    dd_dc = n > 0 ? Eigen::Vector2d(-v / n) : Eigen::Vector2d::Zero();
+    if (n > 0) {
+      ddx = -vx / n;
+      ddy = -vy / n;
+    }
   }
   const double s = th[k], bg = th[k + 1], ho = th[k + 2];
   const double ux = (p.x() - gain_origin.x()) / gain_scale, uy = (p.y() - gain_origin.y()) / gain_scale;
   const double G = 1.0 + th[k + 3] * ux + th[k + 4] * uy;
-  const double z = d / s;
+  const double inv_s = 1.0 / s, z = d * inv_s;
   double E, pdf;
   FastEdge(z, E, pdf);
   const double L = bg + (ho - bg) * E;
   if (jac) {
-    const double dmu_dd = G * (ho - bg) * (-pdf / s);
-    jac[0] = dmu_dd * dd_dc.x();
-    jac[1] = dmu_dd * dd_dc.y();
+    const double dmu_dd = -G * (ho - bg) * pdf * inv_s;
+    jac[0] = dmu_dd * ddx;
+    jac[1] = dmu_dd * ddy;
     if (ellipse) {
-      // M12 appears twice in the symmetric matrix; dd_dm(1) already counts both.
-      jac[2] = dmu_dd * dd_dm(0);
-      jac[3] = dmu_dd * dd_dm(1);
-      jac[4] = dmu_dd * dd_dm(2);
+      // M12 appears twice in the symmetric matrix; dm1 already counts both.
+      jac[2] = dmu_dd * dm0;
+      jac[3] = dmu_dd * dm1;
+      jac[4] = dmu_dd * dm2;
     } else {
       jac[2] = -dmu_dd;
     }
-    jac[k] = G * (ho - bg) * pdf * z / s;
+    jac[k] = -dmu_dd * z;
     jac[k + 1] = G * (1.0 - E);
     jac[k + 2] = G * E;
     jac[k + 3] = ux * L;
@@ -258,12 +245,20 @@ struct Normal {
 
 Normal Accumulate(const EdgeModelParams& prm, const BandPixels& band) {
   Normal nrm;
-  Vec10 j = Vec10::Zero();
+  const int P = static_cast<int>(prm.theta.size());
+  double j[10] = {0};
+  double* A = nrm.JtJ.data();  // column-major: A[c * 10 + r]; lower triangle filled, mirrored below
   for (size_t i = 0; i < band.p.size(); ++i) {
-    const double r = prm.EvaluateRaw(band.p[i], j.data()) - band.grey[i];
+    const double r = prm.EvaluateRaw(band.p[i], j) - band.grey[i];
     nrm.ssr += r * r;
-    nrm.JtJ.noalias() += j * j.transpose();
-    nrm.Jtr += r * j;
+    for (int c = 0; c < P; ++c) {
+      const double jc = j[c];
+      nrm.Jtr(c) += r * jc;
+      for (int rr = c; rr < P; ++rr) A[c * 10 + rr] += j[rr] * jc;
+    }
+  }
+  for (int c = 0; c < P; ++c) {
+    for (int rr = c + 1; rr < P; ++rr) A[rr * 10 + c] = A[c * 10 + rr];
   }
   return nrm;
 }
@@ -334,7 +329,7 @@ Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initia
         prm = trial;
         cur = next;
         lambda = std::max(lambda * 0.3, 1e-9);
-        if (step.head<2>().norm() < (last ? 1e-5 : 1e-3) && rel < (last ? 1e-8 : 1e-5)) break;
+        if (step.head<2>().norm() < (last ? 1e-4 : 1e-2) && rel < (last ? 1e-6 : 1e-4)) break;
       } else {
         lambda *= 10;
         if (lambda > 1e8) break;

@@ -39,8 +39,8 @@ struct EdgeModel {
 struct EdgeFitOptions {
   bool ellipse = true;          // fit a general ellipse (5 shape parameters) instead of a circle (3)
   int max_iterations = 40;      // Levenberg-Marquardt iterations per pass
-  double band_sigmas = 3.5;     // band half-width in edge sigmas, plus band_margin_px
-  double band_margin_px = 1.5;  // extra band half-width, px
+  double band_sigmas = 3.0;     // band half-width in edge sigmas, plus band_margin_px
+  double band_margin_px = 1.0;  // extra band half-width, px
   double initial_error_px = 0;  // expected error of the initial boundary, widens the first band, px
   int passes = 2;               // band re-selections around the current fit
   // Checks finite, positive values.

@@ -68,7 +68,7 @@ Outcome Refine(const cv::Mat& img, const CandidateSet& cs, const HoleCandidate& 
   init.hole = c.hole;
   EdgeFitOptions fo;
   fo.ellipse = options.fit_ellipse;
-  fo.initial_error_px = d + 1.0;
+  fo.initial_error_px = 0.5 * d + 1.5;
   // The border of the ROI counts as a border: the whole edge band must be inside it.
   const cv::Rect bounds(-win.x, -win.y, img.cols, img.rows);
   Result<EdgeFitSummary> fit = FitEdgeModel(img(win), init, bounds, exclude, fo);
