@@ -9,8 +9,11 @@ drillcal_add_library(
   NAME drillcal_ui
   SOURCES vtk_gl_widget.cpp scene_actors.cpp scene_view.cpp image_view_transform.cpp
           latest_frame_mailbox.cpp focus_measure.cpp camera_view.cpp test_pattern_source.cpp
+          chart_style.cpp laser_fit_plot.cpp frame_trend_plot.cpp app_settings.cpp settings_dialog.cpp
+          device_status_bar.cpp start_page.cpp main_window.cpp ui_resources.cpp
+          ${PROJECT_SOURCE_DIR}/resources/drillcal.qrc
   # VTK is public: VtkGlWidget hands out its render window and interactor.
   PUBLIC_LINK drillcal_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts ${VTK_LIBRARIES}
-  PRIVATE_LINK Qt6::Concurrent)
-set_target_properties(drillcal_ui PROPERTIES AUTOMOC ON)
+  PRIVATE_LINK Qt6::Concurrent Qt6::Svg)
+set_target_properties(drillcal_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 vtk_module_autoinit(TARGETS drillcal_ui MODULES ${VTK_LIBRARIES})

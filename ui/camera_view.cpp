@@ -123,13 +123,17 @@ void CameraView::setFrame(CameraFrame frame) {
   frame_ = std::move(frame);
   frame_problem_.clear();
   image_ = WrapMat(frame_.image, &frame_problem_);
-  const cv::Rect roi(roi_.x(), roi_.y(), roi_.width(), roi_.height());
-  focus_ = image_.isNull() ? -1 : VarianceOfLaplacian(frame_.image, roi);
-  focus_peak_ = std::max(focus_peak_, focus_);
+  refreshFocus(false);
   if (image_.size() != old_size && (fit_mode_ || old_size.isEmpty())) fitToWindow();
   ++displayed_count_;
   emit frameDisplayed(frame_.sequence);
   update();
+}
+
+void CameraView::refreshFocus(bool new_region) {
+  const cv::Rect roi(roi_.x(), roi_.y(), roi_.width(), roi_.height());
+  focus_ = image_.isNull() ? -1 : VarianceOfLaplacian(frame_.image, roi);
+  focus_peak_ = new_region ? std::max(0.0, focus_) : std::max(focus_peak_, focus_);
 }
 
 void CameraView::setOverlays(std::vector<HoleOverlay> overlays) {
@@ -146,14 +150,14 @@ void CameraView::setRoi(const QRect& roi_px) {
   if (!roi_px.isValid()) roi_ = QRect();
   else if (image_.isNull()) roi_ = roi_px;
   else roi_ = roi_px.intersected(QRect(QPoint(0, 0), image_.size()));
-  focus_peak_ = 0;  // a new region: the best-so-far restarts
+  refreshFocus(true);
   update();
 }
 
 void CameraView::clearRoi() {
   const bool had = roi_.isValid();
   roi_ = QRect();
-  focus_peak_ = 0;
+  refreshFocus(true);
   update();
   if (had) emit roiCleared();
 }
@@ -236,7 +240,7 @@ void CameraView::mouseReleaseEvent(QMouseEvent* event) {
                                                 transform_.ImageFromWidget(p), image_.size());
       if (!roi.isEmpty()) {
         roi_ = roi;
-        focus_peak_ = 0;
+        refreshFocus(true);
         emit roiSelected(roi_);
       }
     }
@@ -354,13 +358,12 @@ void CameraView::drawInfo(QPainter& p) const {
   // Bottom strip: size, frame, rates, zoom, pixel under the cursor.
   QString text;
   if (!image_.isNull()) {
-    text = tr("%1 x %2 px   frame %3   camera %4 fps, shown %5 fps   zoom %6%")
-               .arg(image_.width())
-               .arg(image_.height())
-               .arg(frame_.sequence)
-               .arg(source_fps_, 0, 'f', 1)
-               .arg(shown_fps_, 0, 'f', 1)
-               .arg(transform_.scale * devicePixelRatioF() * 100, 0, 'f', 0);
+    text = tr("%1 x %2 px   frame %3").arg(image_.width()).arg(image_.height()).arg(frame_.sequence);
+    if (source_ != nullptr)
+      text += tr("   camera %1 fps, shown %2 fps").arg(source_fps_, 0, 'f', 1).arg(shown_fps_, 0, 'f', 1);
+    else
+      text += tr("   still image");
+    text += tr("   zoom %1%").arg(transform_.scale * devicePixelRatioF() * 100, 0, 'f', 0);
     if (rect().contains(hover_widget_.toPoint())) {
       const QPointF ip = transform_.ImageFromWidget(hover_widget_);
       const QPoint pix(qRound(ip.x()), qRound(ip.y()));

@@ -101,7 +101,9 @@ class CameraView : public QWidget {
  private:
   void collect();
   void setFrame(CameraFrame frame);
-  void drawOverlay(class QPainter& p, const HoleOverlay& h) const;
+  // Recomputes the focus measure; a new region restarts the best-so-far.
+  void refreshFocus(bool new_region);
+  void drawOverlay(QPainter& p, const HoleOverlay& h) const;
   void drawCrosshair(QPainter& p) const;
   void drawInfo(QPainter& p) const;
   QPointF pointer(const QPointF& event_pos) const;

@@ -173,13 +173,13 @@ void SceneActors::Build(const SceneContent& content, double magnification) {
 
   for (const Hole& h : content.nominal) {
     AddSphere(h.p_mm, 1.5 * r, SceneColours::kNominal, true);
-    AddLabel(h.p_mm, QString::fromStdString(h.id), 16, SceneColours::kText, 0, 14);
+    AddLabel(h.p_mm, QString::fromStdString(h.id), 16, SceneColours::kText, 22, 12);
   }
   for (const Hole& h : content.measured) {
     AddSphere(h.p_mm, r, h.role == HoleRole::kFit ? SceneColours::kMeasuredFit : SceneColours::kMeasuredCheck,
               false);
     if (FindHole(content.nominal, h.id) == nullptr)
-      AddLabel(h.p_mm, QString::fromStdString(h.id), 16, SceneColours::kText, 0, 14);
+      AddLabel(h.p_mm, QString::fromStdString(h.id), 16, SceneColours::kText, 22, 12);
   }
 
   if (content.base_from_workpiece_nominal) {

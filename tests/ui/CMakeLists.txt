@@ -14,3 +14,9 @@ drillcal_add_test(NAME ui/scene SOURCES scene_view_test.cpp LINK drillcal_ui_tes
 drillcal_add_test(NAME ui/no_opengl SOURCES no_opengl_test.cpp LINK drillcal_ui_test_app
                   ENV QT_QPA_PLATFORM=offscreen)
 drillcal_add_test(NAME ui/camera SOURCES camera_view_test.cpp LINK drillcal_ui_test_app)
+drillcal_add_test(NAME ui/plots SOURCES plot_widgets_test.cpp LINK drillcal_ui_test_app)
+drillcal_add_test(NAME ui/shell SOURCES main_window_test.cpp LINK drillcal_ui_test_app)
+if(TARGET drillcal)
+  drillcal_add_test(NAME ui/app SOURCES app_gui_test.cpp LINK drillcal_ui_test_app)
+  add_dependencies(test_ui_app drillcal)
+endif()

@@ -1,0 +1,12 @@
+# drillcal: the operator application (GUI), with its desktop entry and icon for the .deb.
+add_executable(drillcal main.cpp screenshots.cpp demo_content.cpp)
+target_link_libraries(drillcal PRIVATE drillcal_ui drillcal_core)
+if(TARGET drillcal_devices)
+  target_link_libraries(drillcal PRIVATE drillcal_devices)
+  target_compile_definitions(drillcal PRIVATE DRILLCAL_HAVE_DEVICES=1)
+endif()
+target_include_directories(drillcal PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+drillcal_set_warnings(drillcal)
+install(TARGETS drillcal RUNTIME DESTINATION bin)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/drillcal.desktop DESTINATION share/applications)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/drillcal.svg DESTINATION share/icons/hicolor/scalable/apps)

@@ -1,0 +1,137 @@
+// drillcal: the operator application (Qt6 Widgets). Options: --screenshots DIR writes a PNG of
+// every screen and exits; --startup-time prints the time to the first paint of the start screen.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFont>
+#include <QIcon>
+#include <QSettings>
+#include <QTimer>
+#include <time.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "app/gui/screenshots.h"
+#include "drillcal/version.h"
+#include "ui/app_settings.h"
+#include "ui/main_window.h"
+#include "ui/start_page.h"
+#include "ui/ui_resources.h"
+#include "ui/vtk_gl_widget.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Milliseconds since the kernel started this process (/proc/self/stat field 22, 10 ms ticks), or
+// -1 when unavailable. Includes loading the shared libraries, which happens before main().
+double MsSinceProcessStart() {
+  std::ifstream stat("/proc/self/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  const auto close = text.rfind(')');
+  if (close == std::string::npos) return -1;
+  std::size_t pos = close + 2;
+  for (int field = 3; field < 22 && pos != std::string::npos; ++field) pos = text.find(' ', pos) + 1;
+  if (pos == std::string::npos || pos == 0) return -1;
+  const double start_ticks = std::stod(text.substr(pos, text.find(' ', pos) - pos));
+  timespec now{};
+  clock_gettime(CLOCK_BOOTTIME, &now);
+  const double now_ms = now.tv_sec * 1000.0 + now.tv_nsec / 1e6;
+  return now_ms - start_ticks * 1000.0 / double(sysconf(_SC_CLK_TCK));
+}
+
+// Prints the startup time once the start screen has been painted (and quits if asked).
+class FirstPaintProbe : public QObject {
+ public:
+  FirstPaintProbe(Clock::time_point main_start, bool quit) : main_start_(main_start), quit_(quit) {}
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (event->type() == QEvent::Paint && !done_) {
+      done_ = true;
+      // Report after this paint has been handled and the event loop is idle again.
+      QTimer::singleShot(0, this, [this] {
+        const double since_main = std::chrono::duration<double, std::milli>(Clock::now() - main_start_).count();
+        std::printf("drillcal: start screen painted %.0f ms after process start (%.0f ms after main)\n",
+                    MsSinceProcessStart(), since_main);
+        std::fflush(stdout);
+        if (quit_) QCoreApplication::quit();
+      });
+    }
+    return QObject::eventFilter(watched, event);
+  }
+
+ private:
+  Clock::time_point main_start_;
+  bool quit_;
+  bool done_ = false;
+};
+
+// A readable base font for a shop-floor screen: at least 11 pt.
+void UseReadableFont(QApplication& app) {
+  QFont f = app.font();
+  if (f.pointSizeF() < 11.0) f.setPointSizeF(11.0);
+  app.setFont(f);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Clock::time_point main_start = Clock::now();
+  drillcal::ui::PreInitializeOpenGl();
+  QApplication app(argc, argv);
+  QCoreApplication::setOrganizationName(QStringLiteral("drillcal"));
+  QCoreApplication::setApplicationName(QStringLiteral("drillcal"));
+  QCoreApplication::setApplicationVersion(QString::fromLatin1(drillcal::kVersion));
+  drillcal::ui::InitUiResources();
+  QApplication::setWindowIcon(QIcon(QStringLiteral(":/drillcal/drillcal.svg")));
+  UseReadableFont(app);
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral("drillcal: vision-based base detection for robot drilling cells"));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  QCommandLineOption screenshots(QStringLiteral("screenshots"),
+                                 QStringLiteral("Write a PNG of every screen into DIR and exit."), QStringLiteral("DIR"));
+  QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size for --screenshots (default 1920x1080)."),
+                          QStringLiteral("WxH"), QStringLiteral("1920x1080"));
+  QCommandLineOption startup(QStringLiteral("startup-time"),
+                             QStringLiteral("Print the time until the start screen is first painted."));
+  QCommandLineOption quit_after(QStringLiteral("quit-after-startup"),
+                                QStringLiteral("With --startup-time: exit right after the first paint."));
+  parser.addOptions({screenshots, size, startup, quit_after});
+  parser.process(app);
+
+  QSettings store;
+  QStringList warnings;
+  const drillcal::ui::AppSettings settings = drillcal::ui::LoadSettings(store, &warnings);
+  for (const QString& w : warnings) std::fprintf(stderr, "drillcal: %s\n", qPrintable(w));
+
+  drillcal::ui::MainWindow window(settings);
+
+  if (parser.isSet(screenshots)) {
+    const QStringList wh = parser.value(size).split(QLatin1Char('x'));
+    bool ok_w = false, ok_h = false;
+    const int w = wh.size() == 2 ? wh[0].toInt(&ok_w) : 0;
+    const int h = wh.size() == 2 ? wh[1].toInt(&ok_h) : 0;
+    if (!ok_w || !ok_h || w < 640 || h < 480 || w > 8000 || h > 8000) {
+      std::fprintf(stderr, "drillcal: --size must be WIDTHxHEIGHT between 640x480 and 8000x8000, got \"%s\"\n",
+                   qPrintable(parser.value(size)));
+      return 2;
+    }
+    QString error;
+    const QStringList files = drillcal::gui::WriteScreenshots(window, parser.value(screenshots), w, h, &error);
+    for (const QString& f : files) std::printf("%s\n", qPrintable(QDir::toNativeSeparators(f)));
+    if (!error.isEmpty()) {
+      std::fprintf(stderr, "drillcal: %s\n", qPrintable(error));
+      return 1;
+    }
+    return 0;
+  }
+
+  FirstPaintProbe probe(main_start, parser.isSet(quit_after));
+  if (parser.isSet(startup) && window.startPage() != nullptr) window.startPage()->installEventFilter(&probe);
+  window.show();
+  return app.exec();
+}

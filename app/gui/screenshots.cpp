@@ -1,0 +1,142 @@
+#include "app/gui/screenshots.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+#include "app/gui/demo_content.h"
+#include "ui/camera_view.h"
+#include "ui/laser_fit_plot.h"
+#include "ui/main_window.h"
+#include "ui/scene_view.h"
+#include "ui/settings_dialog.h"
+#include "ui/start_page.h"
+
+namespace drillcal::gui {
+namespace {
+
+// Lets layouts, timers, charts and OpenGL settle before a grab.
+void Settle(int ms) {
+  QElapsedTimer t;
+  t.start();
+  do {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+  } while (t.elapsed() < ms);
+}
+
+bool Save(QWidget* w, const QDir& dir, const QString& name, QStringList* written, QString* error) {
+  Settle(150);
+  const QString path = dir.filePath(name + QStringLiteral(".png"));
+  if (!w->grab().save(path, "PNG")) {
+    if (error) *error = QStringLiteral("Could not write %1; check that the folder is writable.").arg(path);
+    return false;
+  }
+  written->append(path);
+  return true;
+}
+
+// A top-level frame around one widget, for the widget gallery.
+struct Gallery {
+  QWidget frame;
+  explicit Gallery(QWidget* content, int w, int h) {
+    auto* l = new QVBoxLayout(&frame);
+    l->setContentsMargins(12, 12, 12, 12);
+    content->setParent(&frame);
+    l->addWidget(content);
+    frame.resize(w, h);
+    frame.show();
+  }
+};
+
+}  // namespace
+
+QStringList WriteScreenshots(ui::MainWindow& window, const QString& dir_path, int width, int height,
+                             QString* error) {
+  QStringList written;
+  QDir dir(dir_path);
+  if (!dir.mkpath(QStringLiteral("."))) {
+    if (error) *error = QStringLiteral("Could not create the folder %1.").arg(dir_path);
+    return written;
+  }
+  window.resize(width, height);
+  window.show();
+  for (int i = 0; i < ui::kWizardStepCount; ++i) {
+    const auto step = static_cast<ui::WizardStep>(i);
+    window.goToStep(step);
+    const QString name = QStringLiteral("%1_%2").arg(i, 2, 10, QLatin1Char('0')).arg(ui::WizardStepSlug(step));
+    if (!Save(&window, dir, name, &written, error)) return written;
+  }
+  // The start screen as it looks when an interrupted session exists.
+  window.goToStep(ui::WizardStep::kStart);
+  if (ui::StartPage* start = window.startPage()) {
+    start->setRequest({window.settings().cell_name, QStringLiteral("Wing panel WP-17"), QStringLiteral("J. Doe")});
+    start->setResumableSession(ui::ResumableSession{
+        QStringLiteral("2026-11-03T09-12-44"),
+        QStringLiteral("%1 / Wing panel WP-17, stopped in step 4 of 5 (base detection), operator J. Doe")
+            .arg(window.settings().cell_name),
+        QDateTime(QDate(2026, 11, 3), QTime(9, 40))});
+    if (!Save(&window, dir, QStringLiteral("00_start_with_resume"), &written, error)) return written;
+    start->setResumableSession(std::nullopt);
+  }
+  {
+    ui::SettingsDialog dialog(window.settings(), &window);
+    dialog.show();
+    if (!Save(&dialog, dir, QStringLiteral("settings_devices"), &written, error)) return written;
+    auto* tabs = dialog.findChild<QTabWidget*>();
+    for (int t = 1; tabs != nullptr && t < tabs->count(); ++t) {
+      tabs->setCurrentIndex(t);
+      const QString name = QStringLiteral("settings_%1").arg(tabs->tabText(t).remove(QLatin1Char('&')).toLower());
+      if (!Save(&dialog, dir, name, &written, error)) return written;
+    }
+  }
+  window.hide();
+
+  QString demo_error;
+  {
+    auto* view = new ui::SceneView;
+    view->setContent(DemoScene(&demo_error));
+    Gallery g(view, 1400, 900);
+    Settle(300);  // the first OpenGL frame
+    if (!Save(&g.frame, dir, QStringLiteral("widget_scene_view"), &written, error)) return written;
+  }
+  {
+    auto* view = new ui::SceneView;
+    // What an operator sees on a machine whose driver is too old (the text of VtkGlWidget's check).
+    view->setOpenGlUnavailable(QStringLiteral(
+        "The 3D view needs OpenGL 3.2, but the graphics driver offers only OpenGL 2.1. Install or "
+        "update the graphics driver; everything else works."));
+    Gallery g(view, 1000, 600);
+    if (!Save(&g.frame, dir, QStringLiteral("widget_scene_no_opengl"), &written, error)) return written;
+  }
+  {
+    auto* view = new ui::CameraView;
+    Gallery g(view, 1400, 1000);
+    view->showFrame(DemoCameraFrame(&demo_error));
+    view->setRoi(QRect(520, 330, 560, 540));
+    if (!Save(&g.frame, dir, QStringLiteral("widget_camera_view"), &written, error)) return written;
+    // Zoomed on P1 to show the sub-pixel overlay.
+    view->setViewTransform(view->viewTransform().ZoomedAbout(
+        view->viewTransform().WidgetFromImage(QPointF(799.5, 599.5)), 6.0));
+    if (!Save(&g.frame, dir, QStringLiteral("widget_camera_view_zoom"), &written, error)) return written;
+  }
+  {
+    auto* plot = new ui::LaserFitPlot;
+    const DemoLaser d = DemoLaserCalibration(&demo_error);
+    plot->setData(d.heights_mm, d.readings_mm, d.fit);
+    Gallery g(plot, 1200, 800);
+    if (!Save(&g.frame, dir, QStringLiteral("widget_laser_fit"), &written, error)) return written;
+  }
+  {
+    auto* plot = new ui::FrameTrendPlot;
+    plot->setPoints(DemoTrend());
+    plot->setTitle(QStringLiteral("Compensation frame across sessions: %1, Wing panel WP-17").arg(window.settings().cell_name));
+    Gallery g(plot, 1400, 900);
+    if (!Save(&g.frame, dir, QStringLiteral("widget_frame_trend"), &written, error)) return written;
+  }
+  if (!demo_error.isEmpty() && error) *error = QStringLiteral("Sample content incomplete: %1").arg(demo_error);
+  return written;
+}
+
+}  // namespace drillcal::gui

@@ -1,0 +1,19 @@
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+namespace drillcal::ui {
+class MainWindow;
+}
+
+namespace drillcal::gui {
+
+// Writes a PNG of every screen of `window` (each step, the start screen with a resumable session,
+// the settings dialog tabs) and of each widget with sample content (3D view, camera view, laser
+// fit, trend, no-OpenGL message) into `dir`, sized `width` x `height` logical pixels. Returns the
+// files written; on failure returns what was written and sets `error`.
+QStringList WriteScreenshots(ui::MainWindow& window, const QString& dir, int width, int height,
+                             QString* error);
+
+}  // namespace drillcal::gui

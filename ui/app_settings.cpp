@@ -1,0 +1,102 @@
+#include "ui/app_settings.h"
+
+#include <QSettings>
+
+#include <cmath>
+#include <vector>
+
+namespace drillcal::ui {
+const std::vector<ToleranceField>& ToleranceFields() {
+  static const std::vector<ToleranceField> fields = {
+      {"rms_green_mm", "Fit RMS, green below", "mm", &BaseAcceptanceLimits::rms_green_mm},
+      {"rms_red_mm", "Fit RMS, red above", "mm", &BaseAcceptanceLimits::rms_red_mm},
+      {"max_green_mm", "Largest residual, green below", "mm", &BaseAcceptanceLimits::max_green_mm},
+      {"max_red_mm", "Largest residual, red above", "mm", &BaseAcceptanceLimits::max_red_mm},
+      {"distance_green_mm", "Hole distance error, green below", "mm", &BaseAcceptanceLimits::distance_green_mm},
+      {"distance_red_mm", "Hole distance error, red above", "mm", &BaseAcceptanceLimits::distance_red_mm},
+      {"target_sigma_green_mm", "Predicted target error, green below", "mm", &BaseAcceptanceLimits::target_sigma_green_mm},
+      {"target_sigma_red_mm", "Predicted target error, red above", "mm", &BaseAcceptanceLimits::target_sigma_red_mm},
+      {"plausible_translation_mm", "Plausible frame translation, red above", "mm", &BaseAcceptanceLimits::plausible_translation_mm},
+      {"plausible_rotation_deg", "Plausible frame rotation, red above", "deg", &BaseAcceptanceLimits::plausible_rotation_deg},
+  };
+  return fields;
+}
+
+bool IsVirtualAddress(const QString& address) {
+  return address.trimmed().compare(QLatin1String(kVirtualAddress), Qt::CaseInsensitive) == 0;
+}
+
+bool UsesVirtualCell(const AppSettings& s) {
+  return IsVirtualAddress(s.robot_address) || IsVirtualAddress(s.camera_address) ||
+         IsVirtualAddress(s.laser_address);
+}
+
+QString AppSettings::Validate() const {
+  if (cell_name.trimmed().isEmpty()) return QStringLiteral("The cell name is empty; give the cell a name.");
+  const std::pair<const char*, const QString*> devices[] = {
+      {"robot", &robot_address}, {"camera", &camera_address}, {"laser", &laser_address}};
+  for (const auto& [name, address] : devices)
+    if (address->trimmed().isEmpty())
+      return QStringLiteral("The %1 address is empty; enter HOST:PORT or \"virtual\".").arg(QLatin1String(name));
+  for (const ToleranceField& f : ToleranceFields()) {
+    const double v = limits.*(f.member);
+    if (!std::isfinite(v) || !(v > 0))
+      return QStringLiteral("The tolerance \"%1\" must be a positive number of %2.")
+          .arg(QLatin1String(f.label), QLatin1String(f.unit));
+  }
+  const std::pair<double, double> pairs[] = {{limits.rms_green_mm, limits.rms_red_mm},
+                                              {limits.max_green_mm, limits.max_red_mm},
+                                              {limits.distance_green_mm, limits.distance_red_mm},
+                                              {limits.target_sigma_green_mm, limits.target_sigma_red_mm}};
+  const char* names[] = {"fit RMS", "largest residual", "hole distance", "predicted target error"};
+  for (int i = 0; i < 4; ++i)
+    if (!(pairs[i].first < pairs[i].second))
+      return QStringLiteral("The %1 green limit must be smaller than its red limit.").arg(QLatin1String(names[i]));
+  return {};
+}
+
+AppSettings LoadSettings(QSettings& store, QStringList* warnings) {
+  AppSettings s;
+  auto text = [&](const char* key, QString& out) {
+    if (store.contains(QLatin1String(key))) out = store.value(QLatin1String(key)).toString();
+  };
+  text("cell/name", s.cell_name);
+  text("devices/robot", s.robot_address);
+  text("devices/camera", s.camera_address);
+  text("devices/laser", s.laser_address);
+  text("cell/plate_definition_file", s.plate_definition_file);
+  text("sessions/directory", s.session_directory);
+  for (const ToleranceField& f : ToleranceFields()) {
+    const QString key = QStringLiteral("tolerances/") + QLatin1String(f.key);
+    if (!store.contains(key)) continue;
+    bool ok = false;
+    const double v = store.value(key).toDouble(&ok);
+    if (ok && std::isfinite(v) && v > 0) {
+      s.limits.*(f.member) = v;
+    } else if (warnings) {
+      warnings->append(QStringLiteral("Stored tolerance \"%1\" (%2) is not a positive number; using the default %3.")
+                           .arg(QLatin1String(f.label), store.value(key).toString())
+                           .arg(s.limits.*(f.member)));
+    }
+  }
+  const QString problem = s.Validate();
+  if (!problem.isEmpty()) {
+    if (warnings) warnings->append(QStringLiteral("Stored settings are inconsistent (%1); using the defaults.").arg(problem));
+    return AppSettings{};
+  }
+  return s;
+}
+
+void SaveSettings(const AppSettings& s, QSettings& store) {
+  store.setValue(QStringLiteral("cell/name"), s.cell_name);
+  store.setValue(QStringLiteral("devices/robot"), s.robot_address);
+  store.setValue(QStringLiteral("devices/camera"), s.camera_address);
+  store.setValue(QStringLiteral("devices/laser"), s.laser_address);
+  store.setValue(QStringLiteral("cell/plate_definition_file"), s.plate_definition_file);
+  store.setValue(QStringLiteral("sessions/directory"), s.session_directory);
+  for (const ToleranceField& f : ToleranceFields())
+    store.setValue(QStringLiteral("tolerances/") + QLatin1String(f.key), s.limits.*(f.member));
+  store.sync();
+}
+
+}  // namespace drillcal::ui

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <QString>
+#include <QStringList>
+#include <vector>
+
+#include "core/basedetect/acceptance.h"
+
+class QSettings;
+
+namespace drillcal::ui {
+
+// Device address meaning "the simulator of the virtual cell".
+inline constexpr const char* kVirtualAddress = "virtual";
+
+// The cell configuration the operator application starts with (stored with QSettings; phase 2
+// also stores a copy in each session).
+struct AppSettings {
+  QString cell_name = QStringLiteral("Virtual cell");
+  // Device addresses: "virtual" for the simulator, otherwise HOST:PORT (robot: KUKAVARPROXY,
+  // laser: Keyence DL-EN1) or a camera name; parsed by devices/ in phase 2.
+  QString robot_address = QString::fromLatin1(kVirtualAddress);
+  QString camera_address = QString::fromLatin1(kVirtualAddress);
+  QString laser_address = QString::fromLatin1(kVirtualAddress);
+  QString plate_definition_file;  // empty: the paper's five-hole plate
+  QString session_directory;      // empty: the default data location
+  BaseAcceptanceLimits limits;    // green/amber/red limits of the base-detection gate, mm and deg
+
+  // Empty when every field is usable, else one sentence naming the first bad field.
+  QString Validate() const;
+};
+
+// One tolerance of BaseAcceptanceLimits: settings key, label for the dialog, unit, member.
+struct ToleranceField {
+  const char* key;    // "rms_green_mm"
+  const char* label;  // "Fit RMS, green below"
+  const char* unit;   // "mm" or "deg"
+  double BaseAcceptanceLimits::*member;
+};
+// Every tolerance the settings store, in dialog order.
+const std::vector<ToleranceField>& ToleranceFields();
+
+// True for the simulator address ("virtual", any case, surrounding blanks ignored).
+bool IsVirtualAddress(const QString& address);
+// True when at least one device of the cell is simulated.
+bool UsesVirtualCell(const AppSettings& settings);
+
+// Reads the settings; a stored value that is missing keeps its default, one that is unreadable
+// or invalid keeps its default and adds a sentence to `warnings` (when given).
+AppSettings LoadSettings(QSettings& store, QStringList* warnings = nullptr);
+// Writes every field.
+void SaveSettings(const AppSettings& settings, QSettings& store);
+
+}  // namespace drillcal::ui

@@ -1,0 +1,89 @@
+#pragma once
+
+#include <QMainWindow>
+#include <array>
+
+#include "ui/app_settings.h"
+
+class QLabel;
+class QListWidget;
+class QPushButton;
+class QStackedWidget;
+
+namespace drillcal::ui {
+
+class DeviceStatusBar;
+class StartPage;
+
+// The screens of the operator application, in wizard order.
+enum class WizardStep { kStart = 0, kPosition, kDirection, kLaser, kBase, kExport, kReview };
+inline constexpr int kWizardStepCount = 7;
+
+// "Start", "1 Position calibration", ..., "Review" (as shown in the step list).
+QString WizardStepTitle(WizardStep step);
+// File-name friendly name: "start", "1_position", ..., "review".
+QString WizardStepSlug(WizardStep step);
+
+// Verdict mark of a step in the step list (filled by the workflow in phase 2).
+enum class StepMark { kNone, kGreen, kAmber, kRed };
+
+// Application shell: step list on the left, the current step's page, Back/Next, and the device
+// status strip at the bottom. Shortcuts: Alt+N next, Alt+B back, Ctrl+0 start, Ctrl+1..5 steps,
+// Ctrl+6 review, Ctrl+, settings. Pages other than Start are placeholders until phase 2 installs
+// the wizard pages with setStepPage().
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(const AppSettings& settings, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  StartPage* startPage() const { return start_page_; }
+  DeviceStatusBar* deviceStatusBar() const { return status_bar_; }
+  // Replaces the page of `step` (the window takes ownership; the old page is deleted).
+  void setStepPage(WizardStep step, QWidget* page);
+  QWidget* stepPage(WizardStep step) const;
+  WizardStep currentStep() const;
+
+  // Enables Next; when disabled, `reason` is shown next to the button.
+  void setNextEnabled(bool enabled, const QString& reason = {});
+  bool nextEnabled() const;
+  // Lets the operator jump to `step` from the list and shortcuts (all enabled by default).
+  void setStepEnabled(WizardStep step, bool enabled);
+  // Coloured mark before a step's title.
+  void setStepMark(WizardStep step, StepMark mark);
+
+  const AppSettings& settings() const { return settings_; }
+  // Replaces the settings in use (does not save them) and updates the status strip.
+  void applySettings(const AppSettings& settings);
+
+ public slots:
+  void goToStep(drillcal::ui::WizardStep step);
+  void next();
+  void back();
+  // Opens the settings dialog; on OK saves to QSettings and emits settingsChanged.
+  void openSettings();
+
+ signals:
+  void currentStepChanged(drillcal::ui::WizardStep step);
+  void settingsChanged(const drillcal::ui::AppSettings& settings);
+
+ private:
+  void buildMenus();
+  void updateNavigation();
+  void refreshStepItem(WizardStep step);
+  QWidget* makePlaceholder(WizardStep step);
+
+  AppSettings settings_;
+  QListWidget* steps_ = nullptr;
+  QStackedWidget* stack_ = nullptr;
+  QLabel* title_ = nullptr;
+  QLabel* next_reason_ = nullptr;
+  QPushButton* back_ = nullptr;
+  QPushButton* next_ = nullptr;
+  StartPage* start_page_ = nullptr;
+  DeviceStatusBar* status_bar_ = nullptr;
+  bool next_allowed_ = true;
+  std::array<StepMark, kWizardStepCount> marks_{};
+};
+
+}  // namespace drillcal::ui

@@ -1,0 +1,137 @@
+#include "ui/settings_dialog.h"
+
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+namespace drillcal::ui {
+
+SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : QDialog(parent) {
+  setWindowTitle(tr("Settings - cell configuration"));
+  auto* tabs = new QTabWidget(this);
+
+  auto* devices = new QWidget(tabs);
+  auto* dform = new QFormLayout(devices);
+  cell_ = new QLineEdit(devices);
+  dform->addRow(tr("&Cell name:"), cell_);
+  robot_ = new QLineEdit(devices);
+  robot_->setPlaceholderText(tr("virtual, or HOST:PORT of KUKAVARPROXY (port 7000)"));
+  dform->addRow(tr("&Robot:"), robot_);
+  camera_ = new QLineEdit(devices);
+  camera_->setPlaceholderText(tr("virtual, or the camera name / HOST"));
+  dform->addRow(tr("C&amera:"), camera_);
+  laser_ = new QLineEdit(devices);
+  laser_->setPlaceholderText(tr("virtual, or HOST:PORT of the DL-EN1 (port 64000)"));
+  dform->addRow(tr("&Laser:"), laser_);
+  auto* hint = new QLabel(tr("Enter <b>virtual</b> to use the simulated device of the virtual cell."), devices);
+  hint->setWordWrap(true);
+  dform->addRow(QString(), hint);
+  tabs->addTab(devices, tr("&Devices"));
+
+  auto* files = new QWidget(tabs);
+  auto* fform = new QFormLayout(files);
+  plate_ = addPath(fform, tr("&Plate definition file:"), false);
+  plate_->setPlaceholderText(tr("empty: the paper's five-hole plate"));
+  sessions_ = addPath(fform, tr("&Session folder:"), true);
+  sessions_->setPlaceholderText(tr("empty: the default data folder"));
+  tabs->addTab(files, tr("&Files"));
+
+  auto* tol = new QWidget(tabs);
+  auto* tform = new QFormLayout(tol);
+  for (const ToleranceField& f : ToleranceFields()) {
+    auto* spin = new QDoubleSpinBox(tol);
+    const bool deg = QLatin1String(f.unit) == QLatin1String("deg");
+    spin->setDecimals(deg ? 3 : 3);
+    spin->setRange(0.0, deg ? 45.0 : 1000.0);
+    spin->setSingleStep(deg ? 0.1 : 0.01);
+    spin->setSuffix(deg ? tr(" deg") : tr(" mm"));
+    spin->setMinimumWidth(140);
+    tform->addRow(tr(f.label) + QLatin1Char(':'), spin);
+    tolerances_.push_back(spin);
+    connect(spin, &QDoubleSpinBox::valueChanged, this, &SettingsDialog::revalidate);
+  }
+  tabs->addTab(tol, tr("&Tolerances"));
+
+  problem_ = new QLabel(this);
+  problem_->setWordWrap(true);
+  problem_->setStyleSheet(QStringLiteral("color: #b00020; font-weight: bold;"));
+  buttons_ = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel | QDialogButtonBox::RestoreDefaults, this);
+  connect(buttons_, &QDialogButtonBox::accepted, this, &QDialog::accept);
+  connect(buttons_, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  connect(buttons_->button(QDialogButtonBox::RestoreDefaults), &QPushButton::clicked, this,
+          &SettingsDialog::restoreDefaults);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(tabs);
+  layout->addWidget(problem_);
+  layout->addWidget(buttons_);
+  for (QLineEdit* e : {cell_, robot_, camera_, laser_, plate_, sessions_})
+    connect(e, &QLineEdit::textChanged, this, &SettingsDialog::revalidate);
+  setMinimumWidth(720);
+  load(settings);
+}
+
+QLineEdit* SettingsDialog::addPath(QFormLayout* form, const QString& label, bool directory) {
+  auto* row = new QWidget(form->parentWidget());
+  auto* h = new QHBoxLayout(row);
+  h->setContentsMargins(0, 0, 0, 0);
+  auto* edit = new QLineEdit(row);
+  auto* browse = new QPushButton(tr("Browse..."), row);
+  h->addWidget(edit, 1);
+  h->addWidget(browse);
+  form->addRow(label, row);
+  if (auto* l = qobject_cast<QLabel*>(form->labelForField(row))) l->setBuddy(edit);
+  connect(browse, &QPushButton::clicked, this, [this, edit, directory] {
+    const QString path = directory ? QFileDialog::getExistingDirectory(this, tr("Session folder"), edit->text())
+                                   : QFileDialog::getOpenFileName(this, tr("Plate definition file"), edit->text(),
+                                                                  tr("Plate definitions (*.json);;All files (*)"));
+    if (!path.isEmpty()) edit->setText(path);
+  });
+  return edit;
+}
+
+void SettingsDialog::load(const AppSettings& s) {
+  cell_->setText(s.cell_name);
+  robot_->setText(s.robot_address);
+  camera_->setText(s.camera_address);
+  laser_->setText(s.laser_address);
+  plate_->setText(s.plate_definition_file);
+  sessions_->setText(s.session_directory);
+  const auto& fields = ToleranceFields();
+  for (std::size_t i = 0; i < fields.size(); ++i) tolerances_[i]->setValue(s.limits.*(fields[i].member));
+  revalidate();
+}
+
+void SettingsDialog::restoreDefaults() { load(AppSettings{}); }
+
+AppSettings SettingsDialog::settings() const {
+  AppSettings s;
+  s.cell_name = cell_->text().trimmed();
+  s.robot_address = robot_->text().trimmed();
+  s.camera_address = camera_->text().trimmed();
+  s.laser_address = laser_->text().trimmed();
+  s.plate_definition_file = plate_->text().trimmed();
+  s.session_directory = sessions_->text().trimmed();
+  const auto& fields = ToleranceFields();
+  for (std::size_t i = 0; i < fields.size(); ++i) s.limits.*(fields[i].member) = tolerances_[i]->value();
+  return s;
+}
+
+QString SettingsDialog::problem() const { return settings().Validate(); }
+
+void SettingsDialog::revalidate() {
+  const QString p = problem();
+  problem_->setText(p);
+  problem_->setVisible(!p.isEmpty());
+  buttons_->button(QDialogButtonBox::Ok)->setEnabled(p.isEmpty());
+}
+
+}  // namespace drillcal::ui

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <QDialog>
+#include <vector>
+
+#include "ui/app_settings.h"
+
+class QDialogButtonBox;
+class QFormLayout;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+
+namespace drillcal::ui {
+
+// Cell configuration dialog: device addresses, plate definition file, session folder and the
+// base-detection tolerances. OK stays disabled while a field is invalid (the reason is shown).
+class SettingsDialog : public QDialog {
+  Q_OBJECT
+ public:
+  explicit SettingsDialog(const AppSettings& settings, QWidget* parent = nullptr);
+
+  // The values as edited (valid when the dialog was accepted).
+  AppSettings settings() const;
+  // Empty when OK is enabled, else why not.
+  QString problem() const;
+
+ public slots:
+  // Puts the defaults into the fields (not saved until OK).
+  void restoreDefaults();
+
+ private:
+  void load(const AppSettings& s);
+  void revalidate();
+  QLineEdit* addPath(QFormLayout* form, const QString& label, bool directory);
+
+  QLineEdit* cell_ = nullptr;
+  QLineEdit* robot_ = nullptr;
+  QLineEdit* camera_ = nullptr;
+  QLineEdit* laser_ = nullptr;
+  QLineEdit* plate_ = nullptr;
+  QLineEdit* sessions_ = nullptr;
+  std::vector<QDoubleSpinBox*> tolerances_;
+  QLabel* problem_ = nullptr;
+  QDialogButtonBox* buttons_ = nullptr;
+};
+
+}  // namespace drillcal::ui

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <QDateTime>
+#include <QString>
+#include <QWidget>
+#include <optional>
+
+class QComboBox;
+class QGroupBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+
+namespace drillcal::ui {
+
+// What the operator entered to start a new session.
+struct NewSessionRequest {
+  QString cell;
+  QString workpiece;
+  QString operator_name;
+};
+
+// An interrupted session that can be resumed.
+struct ResumableSession {
+  QString id;           // session id understood by core/session
+  QString description;  // "Cell 3 / wing panel 17, step 4 of 5, operator J. Doe"
+  QDateTime last_change;
+};
+
+// Start screen: start a new session (cell, workpiece, operator), resume an interrupted one
+// (shown only when one exists) or open a saved session for review. It only emits requests; the
+// workflow (phase 2) acts on them.
+class StartPage : public QWidget {
+  Q_OBJECT
+ public:
+  explicit StartPage(QWidget* parent = nullptr);
+
+  // Cells offered in the cell box (editable), with `current` selected.
+  void setCells(const QStringList& cells, const QString& current);
+  // Offers `session` for resuming, or hides the resume box when empty.
+  void setResumableSession(const std::optional<ResumableSession>& session);
+  // True while the resume box is shown.
+  bool offersResume() const;
+  // Prefills the form (e.g. the last operator).
+  void setRequest(const NewSessionRequest& request);
+  // The form's current values (trimmed).
+  NewSessionRequest request() const;
+
+ signals:
+  // "Start new session" with all three fields filled.
+  void newSessionRequested(const drillcal::ui::NewSessionRequest& request);
+  // "Resume" of the offered session.
+  void resumeRequested(const QString& session_id);
+  // "Open a saved session for review".
+  void reviewRequested();
+
+ private:
+  void updateStartEnabled();
+
+  QComboBox* cell_ = nullptr;
+  QLineEdit* workpiece_ = nullptr;
+  QLineEdit* operator_ = nullptr;
+  QPushButton* start_ = nullptr;
+  QLabel* start_hint_ = nullptr;
+  QGroupBox* resume_box_ = nullptr;
+  QLabel* resume_text_ = nullptr;
+  QPushButton* resume_ = nullptr;
+  QString resume_id_;
+};
+
+}  // namespace drillcal::ui
+
+Q_DECLARE_METATYPE(drillcal::ui::NewSessionRequest)
