@@ -1,0 +1,88 @@
+// End-to-end tests of `drillcal-cli detect` (the program is run as a child process).
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/vision/render.h"
+#include "tests/app/run_process.h"
+
+namespace drillcal {
+namespace {
+
+std::string WriteImage(const RenderSpec& s, const std::string& name) {
+  auto img = RenderHoleImage(s);
+  REQUIRE(img.ok());
+  const std::string path = "/tmp/drillcal_detect_" + std::to_string(getpid()) + "_" + name;
+  REQUIRE(cv::imwrite(path, *img));
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("detect --json reports every hole in pixels with sigma and elapsed time", "[cli]") {
+  RenderSpec s;
+  s.width = 300;
+  s.height = 200;
+  s.noise_sigma = 2;
+  s.holes.push_back({{80.25, 90.5}, 22, 22, 0, 40});
+  s.holes.push_back({{210.75, 110.125}, 18, 18, 0, 40});
+  const std::string png = WriteImage(s, "two.png");
+  auto r = testing::RunProgram("drillcal-cli", {"detect", png, "--min-radius", "10", "--max-radius", "40", "--json"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["holes"].size() == 2);
+  CHECK(j["holes"][0]["x"].get<double>() == Approx(80.25).margin(0.02));
+  CHECK(j["holes"][0]["y"].get<double>() == Approx(90.5).margin(0.02));
+  CHECK(j["holes"][0]["r"].get<double>() == Approx(22).margin(0.1));
+  CHECK(j["holes"][1]["x"].get<double>() == Approx(210.75).margin(0.02));
+  CHECK(j["holes"][0]["sigma"].get<double>() > 0);
+  CHECK(j["holes"][0]["score"].get<double>() > 0.9);
+  CHECK(j["elapsed_ms"].get<double>() >= 0);
+  // ROI and polarity.
+  auto roi = testing::RunProgram("drillcal-cli", {"detect", png, "--roi", "150,40,140,140", "--polarity", "dark", "--json"});
+  REQUIRE(roi.exit_code == 0);
+  const auto jr = nlohmann::json::parse(roi.out);
+  REQUIRE(jr["holes"].size() == 1);
+  CHECK(jr["holes"][0]["x"].get<double>() == Approx(210.75).margin(0.02));
+  auto bright = testing::RunProgram("drillcal-cli", {"detect", png, "--polarity", "bright", "--json"});
+  REQUIRE(bright.exit_code == 0);
+  CHECK(nlohmann::json::parse(bright.out)["holes"].empty());
+  // Text output.
+  auto text = testing::RunProgram("drillcal-cli", {"detect", png});
+  REQUIRE(text.exit_code == 0);
+  CHECK(text.out.find("2 hole(s) found") != std::string::npos);
+  std::remove(png.c_str());
+}
+
+TEST_CASE("detect: no hole is an empty list and exit 0; bad files and options exit 2", "[cli]") {
+  RenderSpec s;
+  s.width = 200;
+  s.height = 150;
+  s.noise_sigma = 3;
+  const std::string empty = WriteImage(s, "empty.png");
+  auto r = testing::RunProgram("drillcal-cli", {"detect", empty, "--json"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(nlohmann::json::parse(r.out)["holes"].empty());
+
+  const std::string text = testing::TempFile("this is not an image\n", ".png");
+  auto bad = testing::RunProgram("drillcal-cli", {"detect", text});
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("not an image") != std::string::npos);
+  auto missing = testing::RunProgram("drillcal-cli", {"detect", "/nonexistent/plate.png"});
+  CHECK(missing.exit_code == 2);
+  CHECK(missing.err.find("no such file") != std::string::npos);
+  auto roi = testing::RunProgram("drillcal-cli", {"detect", empty, "--roi", "150,100,100,100"});
+  CHECK(roi.exit_code == 2);
+  CHECK(roi.err.find("region of interest") != std::string::npos);
+  auto roi_syntax = testing::RunProgram("drillcal-cli", {"detect", empty, "--roi", "1,2,3"});
+  CHECK(roi_syntax.exit_code == 2);
+  auto radius = testing::RunProgram("drillcal-cli", {"detect", empty, "--min-radius", "50", "--max-radius", "10"});
+  CHECK(radius.exit_code == 2);
+  auto pol = testing::RunProgram("drillcal-cli", {"detect", empty, "--polarity", "grey"});
+  CHECK(pol.exit_code == 2);
+  std::remove(empty.c_str());
+  std::remove(text.c_str());
+}
+
+}  // namespace drillcal
