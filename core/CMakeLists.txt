@@ -7,7 +7,7 @@ drillcal_add_library(
   PRIVATE_LINK Ceres::ceres SQLite::SQLite3)
 
 add_subdirectory(geometry)
-foreach(area io calibration model basedetect paper vision session export sim)
+foreach(area io calibration model basedetect paper vision session export sim workflow)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

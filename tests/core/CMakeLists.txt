@@ -1,4 +1,4 @@
-foreach(area common geometry io calibration model basedetect paper vision session export sim)
+foreach(area common geometry io calibration model basedetect paper vision session export sim workflow)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,0 +1,1 @@
+target_sources(drillcal_core PRIVATE virtual_cell_config.cpp virtual_cell.cpp)

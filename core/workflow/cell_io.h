@@ -1,0 +1,57 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+
+#include "core/common/result.h"
+#include "core/geometry/pose.h"
+#include "core/session/session_types.h"
+
+namespace drillcal::workflow {
+
+// Something the operator has to do by hand (the virtual cell does it itself).
+struct OperatorRequest {
+  enum class Kind { kPlaceGauge, kRemoveGauge, kConfirm } kind = Kind::kConfirm;
+  double gauge_height_mm = 0;  // kPlaceGauge
+  std::string instruction;     // one or two sentences for the technician
+};
+
+// The devices of a cell as the procedure sees them: blocking calls that return when the device has
+// answered (or failed, with a sentence a technician can act on). Implementations: the virtual cell
+// in-process, the protocol clients, the GUI (which asks the operator before every motion).
+class CellIo {
+ public:
+  virtual ~CellIo() = default;
+  // The robot's current TCP pose base_from_tool ($POS_ACT), mm/deg.
+  virtual Result<XyzAbc> ReadPose() = 0;
+  // Moves the robot to `target` (base_from_tool) and returns when it has arrived; `why` says what the
+  // move is for (shown to the operator with the target before the motion starts).
+  virtual Status MoveTo(const XyzAbc& target, const std::string& why) = 0;
+  // One camera frame (CV_8UC1).
+  virtual Result<cv::Mat> GrabImage() = 0;
+  // One laser distance, mm; out of range and sensor errors are Errors.
+  virtual Result<double> ReadLaserMm() = 0;
+  // Asks the operator to do something and waits until it is done (or refused).
+  virtual Status AskOperator(const OperatorRequest& request) = 0;
+};
+
+// Receives every raw measurement the moment it is taken (a session writer commits it at once).
+class MeasurementSink {
+ public:
+  virtual ~MeasurementSink() = default;
+  // `image` may be empty. Returns the stored id (or 0 when not stored).
+  virtual Result<std::int64_t> Record(session::Step step, const std::string& kind, const nlohmann::json& payload,
+                                      const cv::Mat& image) = 0;
+};
+
+// A sink that keeps nothing.
+class NullSink : public MeasurementSink {
+ public:
+  Result<std::int64_t> Record(session::Step, const std::string&, const nlohmann::json&, const cv::Mat&) override {
+    return std::int64_t{0};
+  }
+};
+
+}  // namespace drillcal::workflow

@@ -1,0 +1,266 @@
+// Steps 1-3b of the procedure: position, direction and laser calibration, laser zero.
+#include <cmath>
+#include <cstdio>
+
+#include "core/session/json_codec.h"
+#include "core/session/measurement_kinds.h"
+#include "core/workflow/procedure.h"
+#include "core/workflow/procedure_util.h"
+#include "core/workflow/step_acceptance.h"
+
+namespace drillcal::workflow {
+namespace detail {
+
+Result<Capture> CaptureHere(CellIo& io, const HoleDetectorOptions& detector) {
+  Capture c;
+  auto pose = io.ReadPose();
+  if (!pose) return pose.error();
+  c.base_from_tool = *pose;
+  auto img = io.GrabImage();
+  if (!img) return img.error();
+  c.image = *img;
+  auto det = DetectHoles(c.image, detector);
+  if (!det) return MakeError(det.error().code, "hole detection: " + det.error().message);
+  c.detection = *det;
+  return c;
+}
+
+Result<double> ReadLaserAveraged(CellIo& io, int n) {
+  double sum = 0;
+  for (int i = 0; i < n; ++i) {
+    auto r = io.ReadLaserMm();
+    if (!r) return r.error();
+    sum += *r;
+  }
+  return sum / n;
+}
+
+Status Move(CellIo& io, const XyzAbc& target, const std::string& why) {
+  auto s = io.MoveTo(target, why);
+  if (!s) return MakeError(s.error().code, why + ": " + s.error().message);
+  return Ok{};
+}
+
+}  // namespace detail
+
+using detail::F;
+
+XyzAbc OffsetInHead(const XyzAbc& pose, const Eigen::Vector3d& d_head, ToolApproachAxis axis) {
+  const Rigid3 t = RigidFromXyzAbc(pose);
+  const Eigen::Vector3d d_base = t.linear() * ToolFromHeadRotation(axis) * d_head;
+  XyzAbc out = pose;
+  out.x += d_base.x();
+  out.y += d_base.y();
+  out.z += d_base.z();
+  return out;
+}
+
+namespace {
+
+PlateIdentificationOptions IdOptions(const CellConfig& cfg) {
+  PlateIdentificationOptions o;
+  o.expected_rotation_deg = cfg.plate_rotation_in_view_deg;
+  o.rotation_tolerance_deg = cfg.plate_rotation_tolerance_deg;
+  return o;
+}
+
+// Detects and identifies the plate holes at the current pose.
+Result<std::pair<Capture, PlateIdentification>> CapturePlate(CellIo& io, const CellConfig& cfg) {
+  auto cap = detail::CaptureHere(io, cfg.detector);
+  if (!cap) return cap.error();
+  auto id = IdentifyPlateHoles(cap->detection.holes, cfg.plate, IdOptions(cfg));
+  if (!id) {
+    return MakeError(id.error().code, "the calibration plate was not recognised (" + std::to_string(cap->detection.holes.size()) +
+                                          " holes detected): " + id.error().message);
+  }
+  return std::make_pair(std::move(*cap), std::move(*id));
+}
+
+}  // namespace
+
+Result<PositionStepResult> RunPositionCalibration(CellIo& io, const CellConfig& cfg, MeasurementSink& sink) {
+  if (auto s = cfg.Validate(); !s) return s.error();
+  if (auto s = detail::Move(io, cfg.plate_calibration_pose, "position calibration: camera over the plate, cutter in the spindle hole"); !s) {
+    return s.error();
+  }
+  auto cp = CapturePlate(io, cfg);
+  if (!cp) return cp.error();
+  PositionStepResult r;
+  r.capture = std::move(cp->first);
+  r.identification = std::move(cp->second);
+  session::PlateCapture rec{r.capture.base_from_tool, r.identification.holes, cfg.plate};
+  if (auto s = sink.Record(session::Step::kPositionCalibration, session::kinds::kPlateImage, session::ToJson(rec), r.capture.image); !s) {
+    return s.error();
+  }
+  PlateScaleOptions so;
+  so.plate = cfg.plate;
+  auto scale = CalibratePlateScale(r.identification.holes, so);
+  if (!scale) return scale.error();
+  r.scale = *scale;
+  PositionCalibrationOptions po;
+  po.plate = cfg.plate;
+  po.image_centre_px = cfg.ImageCentre();
+  po.px_per_mm = r.scale.px_per_mm;
+  auto pos = CalibratePosition(r.identification.holes, po);
+  if (!pos) return pos.error();
+  r.position = *pos;
+  r.acceptance = AcceptPosition(r.identification, r.scale, r.position, cfg.plate.holes.size());
+  return r;
+}
+
+Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig& cfg, const PositionStepResult& pos,
+                                                    MeasurementSink& sink) {
+  if (auto s = cfg.Validate(); !s) return s.error();
+  DirectionStepResult r;
+  const XyzAbc p0 = cfg.plate_calibration_pose;
+  int index = 0;
+  auto record = [&](const Capture& c, const PixelHoles& holes, bool after) -> Status {
+    session::DirectionCapture rec{index, after, c.base_from_tool, holes};
+    auto s = sink.Record(session::Step::kDirectionCalibration, session::kinds::kDirectionImage, session::ToJson(rec), c.image);
+    if (!s) return s.error();
+    return Ok{};
+  };
+  for (const Eigen::Vector2d& m : cfg.direction_moves_mm) {
+    if (auto s = detail::Move(io, p0, F("direction calibration, move %d: start pose", index + 1)); !s) return s.error();
+    auto before = CapturePlate(io, cfg);
+    if (!before) return before.error();
+    if (auto s = record(before->first, before->second.holes, false); !s) return s.error();
+    const XyzAbc target = OffsetInHead(p0, Eigen::Vector3d(m.x(), m.y(), 0), cfg.approach_axis);
+    if (auto s = detail::Move(io, target, F("direction calibration, move %d: %.1f mm along head X, %.1f mm along head Y", index + 1, m.x(), m.y())); !s) {
+      return s.error();
+    }
+    auto after = CapturePlate(io, cfg);
+    if (!after) return after.error();
+    if (auto s = record(after->first, after->second.holes, true); !s) return s.error();
+    DirectionMove dm;
+    dm.move_in_tool_mm = MoveInHead(before->first.base_from_tool, after->first.base_from_tool, cfg.approach_axis).head<2>();
+    dm.before = before->second.holes;
+    dm.after = after->second.holes;
+    r.moves.push_back(dm);
+    ++index;
+  }
+  DirectionCalibrationOptions o;
+  o.px_per_mm = pos.scale.px_per_mm;
+  o.camera_mount_deg = cfg.camera_mount_deg;
+  auto plate_only = CalibrateDirection(r.moves, o);
+  if (!plate_only) return plate_only.error();
+  r.plate_only = *plate_only;
+
+  if (cfg.spindle_hole_sighting) {
+    // Put the camera axis over the spindle centre hole: move by Rz(mount) * d in the head plane.
+    if (auto s = detail::Move(io, p0, "direction calibration, sighting: start pose (cutter in the spindle hole)"); !s) return s.error();
+    auto start_pose = io.ReadPose();
+    if (!start_pose) return start_pose.error();
+    const double a = DegToRad(cfg.camera_mount_deg + plate_only->camera_rotation_deg);
+    Eigen::Matrix2d rm;
+    rm << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+    const Eigen::Vector2d d = pos.position.spindle_in_visual_mm;
+    const Eigen::Vector2d shift = rm * d;
+    const XyzAbc sight = OffsetInHead(p0, Eigen::Vector3d(shift.x(), shift.y(), 0), cfg.approach_axis);
+    if (auto s = detail::Move(io, sight, F("direction calibration, sighting: camera over the spindle hole (%.1f mm move)", shift.norm())); !s) {
+      return s.error();
+    }
+    HoleDetectorOptions det = cfg.detector;
+    const double r_px = 0.5 * cfg.spindle_hole_diameter_mm * pos.scale.px_per_mm;
+    det.min_radius_px = 0.7 * r_px;
+    det.max_radius_px = 1.3 * r_px;
+    auto cap = detail::CaptureHere(io, det);
+    if (!cap) return cap.error();
+    const Eigen::Vector2d centre = cfg.ImageCentre();
+    const DetectedHole* best = nullptr;
+    for (const auto& h : cap->detection.holes) {
+      if (!best || (h.centre_px - centre).norm() < (best->centre_px - centre).norm()) best = &h;
+    }
+    if (!best) {
+      return MakeError(ErrorCode::kNotFound, "direction calibration: the spindle centre hole is not in the image after the sighting move; "
+                                             "check the spindle-hole diameter in the cell configuration and the position calibration");
+    }
+    DirectionMove dm;
+    dm.move_in_tool_mm = MoveInHead(*start_pose, cap->base_from_tool, cfg.approach_axis).head<2>();
+    dm.before["S"] = PixelFromVisual(d, centre, pos.scale.px_per_mm);
+    dm.after["S"] = best->centre_px;
+    if (auto s = record(*cap, dm.after, true); !s) return s.error();
+    r.moves.push_back(dm);
+    r.sighting_used = true;
+  }
+  auto all = CalibrateDirection(r.moves, o);
+  if (!all) return all.error();
+  r.summary = *all;
+  r.acceptance = AcceptDirection(r.summary, r.sighting_used);
+  if (r.sighting_used) {
+    r.acceptance.reasons.push_back(F("the paper's short moves alone give %.4f +/- %.4f deg", r.plate_only.camera_rotation_deg,
+                                     r.plate_only.sigma_rotation_deg));
+  }
+  return r;
+}
+
+Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg, MeasurementSink& sink) {
+  if (auto s = cfg.Validate(); !s) return s.error();
+  const XyzAbc lifted = OffsetInHead(cfg.plate_calibration_pose, Eigen::Vector3d(0, 0, -cfg.laser_calibration_lift_mm), cfg.approach_axis);
+  if (auto s = detail::Move(io, lifted, F("laser calibration: %.0f mm above the safety height, room for the gauges", cfg.laser_calibration_lift_mm)); !s) {
+    return s.error();
+  }
+  LaserStepResult r;
+  for (double g : cfg.gauge_heights_mm) {
+    OperatorRequest req;
+    req.kind = OperatorRequest::Kind::kPlaceGauge;
+    req.gauge_height_mm = g;
+    req.instruction = g == 0 ? std::string("Remove every gauge block: the laser spot must fall on the bare plate.")
+                             : F("Place the %.0f mm gauge block on the plate under the laser spot.", g);
+    if (auto s = io.AskOperator(req); !s) return s.error();
+    auto v = detail::ReadLaserAveraged(io, cfg.laser_samples);
+    if (!v) return MakeError(v.error().code, F("laser calibration, gauge %.0f mm: ", g) + v.error().message);
+    r.heights_mm.push_back(g);
+    r.readings_mm.push_back(*v);
+    session::LaserGaugeReading rec{g, *v};
+    if (auto s = sink.Record(session::Step::kLaserCalibration, session::kinds::kLaserGauge, session::ToJson(rec), cv::Mat()); !s) return s.error();
+  }
+  OperatorRequest done;
+  done.kind = OperatorRequest::Kind::kRemoveGauge;
+  done.instruction = "Remove the gauge block from the plate.";
+  if (auto s = io.AskOperator(done); !s) return s.error();
+  auto lc = CalibrateLaser(r.heights_mm, r.readings_mm);
+  if (!lc) return lc.error();
+  r.summary = *lc;
+  r.acceptance = AcceptLaser(r.summary);
+  return r;
+}
+
+Result<LaserZeroStepResult> RunLaserZero(CellIo& io, const CellConfig& cfg, MeasurementSink& sink) {
+  if (auto s = cfg.Validate(); !s) return s.error();
+  if (auto s = detail::Move(io, cfg.plate_calibration_pose, F("laser zero: pressure foot at the %.0f mm safety height over the plate", cfg.safety_height_mm)); !s) {
+    return s.error();
+  }
+  LaserZeroStepResult r;
+  for (int i = 0; i < cfg.zero_samples; ++i) {
+    auto v = io.ReadLaserMm();
+    if (!v) return MakeError(v.error().code, "laser zero: " + v.error().message);
+    r.readings_mm.push_back(*v);
+    session::LaserZeroReading rec{*v, cfg.safety_height_mm};
+    if (auto s = sink.Record(session::Step::kLaserZeroing, session::kinds::kLaserZero, session::ToJson(rec), cv::Mat()); !s) return s.error();
+  }
+  auto z = ZeroLaser(r.readings_mm, cfg.safety_height_mm);
+  if (!z) return z.error();
+  r.summary = *z;
+  r.acceptance = AcceptLaserZero(r.summary);
+  return r;
+}
+
+HeadCalibration AssembleHeadCalibration(const CellConfig& cfg, const PositionStepResult& pos, const DirectionStepResult& dir,
+                                        const LaserStepResult& laser, const LaserZeroStepResult& zero) {
+  HeadCalibration c;
+  c.approach_axis = cfg.approach_axis;
+  c.px_per_mm = pos.scale.px_per_mm;
+  c.image_centre_px = cfg.ImageCentre();
+  c.spindle_in_visual_mm = pos.position.spindle_in_visual_mm;
+  c.camera_mount_deg = cfg.camera_mount_deg;
+  c.camera_rotation_deg = dir.summary.camera_rotation_deg;
+  c.laser_beam_angle_deg = laser.summary.beam_angle_deg;
+  c.laser_reading_sign = laser.summary.reading_sign;
+  c.laser_zero_mm = zero.summary.s_z0_mm;
+  c.safety_height_mm = cfg.safety_height_mm;
+  c.camera_standoff_mm = cfg.camera_standoff_mm;
+  return c;
+}
+
+}  // namespace drillcal::workflow

@@ -1,0 +1,1 @@
+drillcal_add_test(NAME core/workflow SOURCES procedure_test.cpp LINK drillcal_core TIMEOUT 600)
