@@ -13,11 +13,28 @@ set(DRILLCAL_DEVICES_SOURCES
     net/stream_channel.cpp
     robot/krl_value.cpp
     robot/kvp_codec.cpp
+    robot/kvp_client.cpp
+    robot/robot.cpp
+    robot/kuka_robot.cpp
+    robot/motion_handshake.cpp
+    laser/laser_sensor.cpp
     laser/keyence_codec.cpp
+    laser/keyence_laser.cpp
+    camera/camera.cpp
     camera/bmp_codec.cpp
-    camera/insight_codec.cpp)
+    camera/insight_codec.cpp
+    camera/insight_camera.cpp
+    camera/folder_camera.cpp
+    camera/camera_uri.cpp
+    camera/open_camera.cpp
+    sim/fault_injector.cpp
+    sim/kvp_server.cpp
+    sim/krl_motion_simulator.cpp
+    sim/keyence_server.cpp
+    sim/insight_server.cpp
+    sim/device_simulators.cpp)
 if(ARAVIS_FOUND)
-  # list(APPEND DRILLCAL_DEVICES_SOURCES camera/aravis_camera.cpp)
+  list(APPEND DRILLCAL_DEVICES_SOURCES camera/aravis_camera.cpp)
 else()
   message(STATUS "aravis-0.8 not found: drillcal_devices is built without GigE/USB3 Vision cameras")
 endif()
@@ -31,3 +48,4 @@ if(ARAVIS_FOUND)
   target_link_libraries(drillcal_devices PRIVATE PkgConfig::ARAVIS)
   target_compile_definitions(drillcal_devices PUBLIC DRILLCAL_HAVE_ARAVIS=1)
 endif()
+set_property(GLOBAL PROPERTY DRILLCAL_HAVE_ARAVIS ${ARAVIS_FOUND})

@@ -2,5 +2,14 @@
 # fault, the Aravis fake camera, and the device commands of drillcal-cli.
 drillcal_add_test(NAME devices/codecs
                   SOURCES krl_value_test.cpp kvp_codec_test.cpp keyence_codec_test.cpp bmp_codec_test.cpp
-                          insight_codec_test.cpp endpoint_test.cpp
+                          insight_codec_test.cpp endpoint_test.cpp camera_uri_test.cpp
                   LINK drillcal_devices)
+drillcal_add_test(NAME devices/clients
+                  SOURCES kvp_client_test.cpp kuka_robot_test.cpp keyence_laser_test.cpp insight_camera_test.cpp
+                          folder_camera_test.cpp
+                  LINK drillcal_devices)
+get_property(DRILLCAL_HAVE_ARAVIS GLOBAL PROPERTY DRILLCAL_HAVE_ARAVIS)
+if(DRILLCAL_HAVE_ARAVIS)
+  # One test case drives arv-fake-gv-camera-0.8; a machine-wide lock in the test serialises runs.
+  drillcal_add_test(NAME devices/aravis SOURCES aravis_camera_test.cpp LINK drillcal_devices TIMEOUT 120)
+endif()

@@ -1,0 +1,106 @@
+#include "devices/laser/keyence_laser.h"
+
+namespace drillcal::devices {
+namespace {
+
+ChannelOptions KeyenceChannelOptions(const std::string& unit, int timeout_ms, bool serial) {
+  ChannelOptions c;
+  c.device = "Keyence " + unit;
+  c.check_connection = serial ? "check the RS-232C cable, the port name, that your user may open "
+                                "it (group dialout) and the "
+                                "baud rate set on the DL-RS1A"
+                              : "check the network cable, the DL-EN1's IP address and port (64000 "
+                                "by default) and that no "
+                                "other program holds its only connection";
+  c.check_timeout =
+      serial
+          ? "check the cable, the baud rate (9600 8N1 by default) and that the DL-RS1A is powered"
+          : "check that the DL-EN1 is powered and its amplifiers are connected";
+  c.check_garbage = serial ? "check the baud rate and that the port belongs to the DL-RS1A"
+                           : "check that the address belongs to a DL-EN1";
+  c.default_timeout_ms = timeout_ms;
+  return c;
+}
+
+}  // namespace
+
+Result<LaserReading> PickKeyenceReading(const std::vector<KeyenceValue>& values, int sensor_id) {
+  if (sensor_id < 1 || sensor_id > static_cast<int>(values.size())) {
+    return MakeError(ErrorCode::kNotFound, "the unit reports " + std::to_string(values.size()) +
+                                               " amplifier value(s) but sensor ID " +
+                                               std::to_string(sensor_id) +
+                                               " was configured; check the amplifier IDs");
+  }
+  const KeyenceValue& v = values[sensor_id - 1];
+  switch (v.kind) {
+    case KeyenceValueKind::kValue:
+      return LaserReading::Ok(v.value_mm, sensor_id);
+    case KeyenceValueKind::kOverRange:
+      return LaserReading::OutOfRange(true, sensor_id);
+    case KeyenceValueKind::kUnderRange:
+      return LaserReading::OutOfRange(false, sensor_id);
+    case KeyenceValueKind::kInvalid:
+      return LaserReading::Failure(
+          "the amplifier reports an invalid value (" + v.text +
+              "); check that the sensor head is connected and the amplifier is measuring",
+          sensor_id);
+    case KeyenceValueKind::kError:
+      break;
+  }
+  return LaserReading::Failure(
+      "the amplifier reports an error (" + v.text +
+          "); check the sensor head, its cable and the amplifier's display for an alarm",
+      sensor_id);
+}
+
+KeyenceDlEn1Laser::KeyenceDlEn1Laser(HostPort endpoint, KeyenceLaserOptions options,
+                                     QObject* parent)
+    : LaserSensor(parent),
+      options_(options),
+      channel_(std::move(endpoint), KeyenceChannelOptions("DL-EN1", options.timeout_ms, false),
+               this) {}
+
+Pending<LaserReading> KeyenceDlEn1Laser::Read(int timeout_ms) {
+  const En1Format format = options_.format;
+  const int id = options_.sensor_id;
+  const std::string where = label();
+  std::function<Decoded<LaserReading>(std::string_view)> decode = [format, id,
+                                                                   where](std::string_view bytes) {
+    auto d = DecodeEn1M0(bytes, format);
+    if (!d.complete()) return Decoded<LaserReading>::More();
+    if (!d.result->ok()) return Decoded<LaserReading>::Fail(d.result->error(), d.consumed);
+    auto r = PickKeyenceReading(d.result->value(), id);
+    if (!r.ok())
+      return Decoded<LaserReading>::Done(MakeError(ErrorCode::kDevice, r.error().message),
+                                         d.consumed);
+    return Decoded<LaserReading>::Done(*r, d.consumed);
+  };
+  return channel_.Exchange<LaserReading>(EncodeKeyenceCommand("M0"), std::move(decode),
+                                         "reading the distance (M0)",
+                                         channel_.Deadline(timeout_ms));
+}
+
+KeyenceDlRs1aLaser::KeyenceDlRs1aLaser(SerialPortSettings port, KeyenceLaserOptions options,
+                                       QObject* parent)
+    : LaserSensor(parent),
+      options_(options),
+      channel_(std::move(port), KeyenceChannelOptions("DL-RS1A", options.timeout_ms, true), this) {}
+
+Pending<LaserReading> KeyenceDlRs1aLaser::Read(int timeout_ms) {
+  const int id = options_.sensor_id;
+  std::function<Decoded<LaserReading>(std::string_view)> decode = [id](std::string_view bytes) {
+    auto d = DecodeRs1aM0(bytes);
+    if (!d.complete()) return Decoded<LaserReading>::More();
+    if (!d.result->ok()) return Decoded<LaserReading>::Fail(d.result->error(), d.consumed);
+    auto r = PickKeyenceReading(d.result->value(), id);
+    if (!r.ok())
+      return Decoded<LaserReading>::Done(MakeError(ErrorCode::kDevice, r.error().message),
+                                         d.consumed);
+    return Decoded<LaserReading>::Done(*r, d.consumed);
+  };
+  return channel_.Exchange<LaserReading>(EncodeKeyenceCommand("M0"), std::move(decode),
+                                         "reading the distance (M0)",
+                                         channel_.Deadline(timeout_ms));
+}
+
+}  // namespace drillcal::devices

@@ -1,0 +1,53 @@
+#pragma once
+// Keyence IL laser sensors through a DL-EN1 (TCP, default port 64000) or a DL-RS1A (RS-232C,
+// 9600 8N1 by default) unit; each Read sends M0 and picks the configured amplifier's value.
+
+#include "devices/common/endpoint.h"
+#include "devices/laser/keyence_codec.h"
+#include "devices/laser/laser_sensor.h"
+#include "devices/net/stream_channel.h"
+
+#include <string>
+
+namespace drillcal::devices {
+
+// Options of a Keyence IL sensor.
+struct KeyenceLaserOptions {
+  int sensor_id = 1;      // amplifier ID 01.. (position of the value in the M0 reply)
+  int timeout_ms = 1000;  // the units answer within ~1 s
+  En1Format format;       // DL-EN1 only: decimal places of the values
+};
+
+class KeyenceDlEn1Laser : public LaserSensor {
+  Q_OBJECT
+
+ public:
+  KeyenceDlEn1Laser(HostPort endpoint, KeyenceLaserOptions options = {}, QObject* parent = nullptr);
+  Pending<LaserReading> Read(int timeout_ms = -1) override;
+  std::string label() const override { return channel_.label(); }
+  StreamChannel& channel() { return channel_; }
+
+ private:
+  KeyenceLaserOptions options_;
+  StreamChannel channel_;
+};
+
+class KeyenceDlRs1aLaser : public LaserSensor {
+  Q_OBJECT
+
+ public:
+  KeyenceDlRs1aLaser(SerialPortSettings port, KeyenceLaserOptions options = {},
+                     QObject* parent = nullptr);
+  Pending<LaserReading> Read(int timeout_ms = -1) override;
+  std::string label() const override { return channel_.label(); }
+  StreamChannel& channel() { return channel_; }
+
+ private:
+  KeyenceLaserOptions options_;
+  StreamChannel channel_;
+};
+
+// The reading of amplifier `sensor_id` among the values of an M0 reply; a missing ID is an error.
+Result<LaserReading> PickKeyenceReading(const std::vector<KeyenceValue>& values, int sensor_id);
+
+}  // namespace drillcal::devices

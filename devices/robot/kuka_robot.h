@@ -1,0 +1,60 @@
+#pragma once
+// A KUKA robot through KUKAVARPROXY: $POS_ACT, KRL variables, BASE_DATA[n] writes with
+// read-back verification, and motion through the drillcal_move.src handshake
+// (see motion_handshake.h).
+
+#include "devices/common/endpoint.h"
+#include "devices/robot/kvp_client.h"
+#include "devices/robot/robot.h"
+
+#include <QDeadlineTimer>
+
+namespace drillcal::devices {
+
+// Options of a KUKA robot connection.
+struct KukaRobotOptions {
+  int timeout_ms = 2000;              // one deadline per call (all its reads and writes)
+  int motion_timeout_ms = 120000;     // longest wait for DRILLCAL_DONE after a motion request
+  int poll_interval_ms = 50;          // how often DRILLCAL_DONE is read while moving
+  double arrival_tolerance_mm = 0.5;  // $POS_ACT after the motion must be this close to the target
+  MotionGateOptions gate;
+};
+
+class KukaRobot : public Robot {
+  Q_OBJECT
+
+ public:
+  KukaRobot(HostPort endpoint, KukaRobotOptions options = {}, QObject* parent = nullptr);
+
+  Pending<XyzAbc> ReadPose(int timeout_ms = -1) override;
+  Pending<std::string> ReadVariable(const std::string& name, int timeout_ms = -1) override;
+  Pending<std::string> WriteVariable(const std::string& name, const std::string& value,
+                                     int timeout_ms = -1) override;
+  Pending<XyzAbc> WriteFrame(const std::string& name, const XyzAbc& frame,
+                             int timeout_ms = -1) override;
+  std::string label() const override { return client_.label(); }
+
+  // WriteFrame("BASE_DATA[n]", ...) for n in 1..32 (the base a robot program selects).
+  Pending<XyzAbc> WriteBaseData(int n, const XyzAbc& frame, int timeout_ms = -1);
+
+  // The KUKAVARPROXY client underneath.
+  KukaVarProxyClient& client() { return client_; }
+  const KukaRobotOptions& options() const { return options_; }
+
+ protected:
+  Pending<XyzAbc> ExecuteMotion(const XyzAbc& target, double velocity_mm_s,
+                                int timeout_ms) override;
+
+ private:
+  Pending<std::string> WriteVerified(const std::string& name, const std::string& value,
+                                     QDeadlineTimer deadline);
+  Pending<int> ReadInt(const std::string& name, QDeadlineTimer deadline);
+  void PollDone(Promise<XyzAbc> done, int request, XyzAbc target, QDeadlineTimer motion_deadline,
+                int timeout_ms);
+  Pending<XyzAbc> FinishMotion(int request, XyzAbc target, int timeout_ms);
+
+  KukaRobotOptions options_;
+  KukaVarProxyClient client_;
+};
+
+}  // namespace drillcal::devices

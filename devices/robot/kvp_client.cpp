@@ -1,0 +1,85 @@
+#include "devices/robot/kvp_client.h"
+
+#include "devices/robot/krl_value.h"
+
+namespace drillcal::devices {
+namespace {
+
+ChannelOptions KvpChannelOptions(const KvpClientOptions& o) {
+  ChannelOptions c;
+  c.device = "KUKA controller";
+  c.check_connection =
+      "check the network cable and the controller's IP address, that KUKAVARPROXY runs on the "
+      "controller and that "
+      "its port (7000) is open in the controller's NAT settings";
+  c.check_timeout =
+      "check that KUKAVARPROXY is still running on the controller and the network is not "
+      "overloaded";
+  c.check_garbage = "check that the address and port belong to KUKAVARPROXY";
+  c.default_timeout_ms = o.timeout_ms;
+  return c;
+}
+
+}  // namespace
+
+KukaVarProxyClient::KukaVarProxyClient(HostPort endpoint, KvpClientOptions options, QObject* parent)
+    : QObject(parent), channel_(std::move(endpoint), KvpChannelOptions(options), this) {}
+
+Pending<std::string> KukaVarProxyClient::Read(const std::string& name, QDeadlineTimer deadline) {
+  return Exchange(KvpRequest{0, KvpFunction::kRead, name, ""}, deadline);
+}
+
+Pending<std::string> KukaVarProxyClient::Write(const std::string& name, const std::string& value,
+                                               QDeadlineTimer deadline) {
+  return Exchange(KvpRequest{0, KvpFunction::kWrite, name, value}, deadline);
+}
+
+Pending<std::string> KukaVarProxyClient::Exchange(KvpRequest request, QDeadlineTimer deadline) {
+  const bool is_write = request.function == KvpFunction::kWrite;
+  const std::string what = (is_write ? "writing " : "reading ") + request.name;
+  if (!IsValidKrlVariableName(request.name)) {
+    return Pending<std::string>::Ready(MakeError(
+        ErrorCode::kInvalidArgument,
+        "'" + request.name + "' is not a KRL variable name (e.g. $POS_ACT, BASE_DATA[3])"));
+  }
+  if (is_write && request.value.empty()) {
+    return Pending<std::string>::Ready(MakeError(
+        ErrorCode::kInvalidArgument, "an empty value cannot be written to " + request.name));
+  }
+  request.id = next_id_++;
+  auto bytes = EncodeKvpRequest(request);
+  if (!bytes.ok()) return Pending<std::string>::Ready(bytes.error());
+  const uint16_t id = request.id;
+  const KvpFunction fn = request.function;
+  std::function<Decoded<std::string>(std::string_view)> decode = [id, fn, is_write](
+                                                                     std::string_view received) {
+    Decoded<KvpReply> d = DecodeKvpReply(received, id, fn);
+    if (!d.complete()) return Decoded<std::string>::More();
+    if (!d.result->ok()) return Decoded<std::string>::Fail(d.result->error(), d.consumed);
+    const KvpReply& r = d.result->value();
+    if (!r.ok()) {
+      return Decoded<std::string>::Done(
+          MakeError(
+              ErrorCode::kDevice,
+              is_write
+                  ? "the controller refused the write (status 0): the variable does not exist, is "
+                    "write-protected "
+                    "(e.g. $POS_ACT) or the value does not fit its type; check the name and the "
+                    "value"
+                  : "the controller reported a failed read (status 0); check the variable name"),
+          d.consumed);
+    }
+    if (!is_write && r.value.empty()) {
+      return Decoded<std::string>::Done(
+          MakeError(ErrorCode::kNotFound,
+                    "the controller returned an empty value: the variable does not exist, is not "
+                    "declared GLOBAL or its "
+                    "name is misspelt; check the name in the robot program's .dat file"),
+          d.consumed);
+    }
+    return Decoded<std::string>::Done(r.value, d.consumed);
+  };
+  return channel_.Exchange<std::string>(std::move(*bytes), std::move(decode), what, deadline);
+}
+
+}  // namespace drillcal::devices
