@@ -1,0 +1,85 @@
+#include "core/export/plausibility_gate.h"
+
+#include <cmath>
+
+#include "core/export/frame_export.h"
+
+namespace drillcal::robot_export {
+
+Status PlausibilityLimits::Validate() const {
+  if (!(std::isfinite(max_translation_mm) && max_translation_mm > 0) ||
+      !(std::isfinite(max_rotation_deg) && max_rotation_deg > 0)) {
+    return MakeError(ErrorCode::kInvalidArgument, "plausibility limits must be positive numbers (mm, deg)");
+  }
+  if (reference_point_mm && !reference_point_mm->allFinite()) {
+    return MakeError(ErrorCode::kInvalidArgument, "the plausibility reference point is not finite");
+  }
+  return Ok{};
+}
+
+PlausibilityCheck CheckPlausibility(const Rigid3& c, const PlausibilityLimits& limits) {
+  PlausibilityCheck out;
+  out.rotation_deg = RotationAngleDeg(c.linear());
+  out.translation_mm = limits.reference_point_mm ? (c * *limits.reference_point_mm - *limits.reference_point_mm).norm()
+                                                 : c.translation().norm();
+  if (!c.matrix().allFinite()) {
+    out.within = false;
+    out.reason = "the correction frame has non-finite values";
+    return out;
+  }
+  const char* where = limits.reference_point_mm ? "displacement at the reference point" : "translation";
+  if (!(out.translation_mm <= limits.max_translation_mm)) {
+    out.within = false;
+    out.reason = std::string("the correction ") + where + " of " + FormatFixed(out.translation_mm, 3) +
+                 " mm exceeds the plausibility limit of " + FormatFixed(limits.max_translation_mm, 3) + " mm";
+  }
+  if (!(out.rotation_deg <= limits.max_rotation_deg)) {
+    if (!out.reason.empty()) out.reason += "; ";
+    out.within = false;
+    out.reason += "the correction rotation of " + FormatFixed(out.rotation_deg, 4) +
+                  " deg exceeds the plausibility limit of " + FormatFixed(limits.max_rotation_deg, 4) + " deg";
+  }
+  if (!out.within) {
+    out.reason += " (a wrong hole, wrong nominal data or a wrong base is more likely than a real offset; check the "
+                  "measurement, or have an engineer override)";
+  }
+  return out;
+}
+
+Status ApplyPlausibilityGate(const Rigid3& c, const PlausibilityLimits& limits,
+                             const std::optional<Override>& decision, AuditSink* audit, const std::string& context,
+                             const std::string& who) {
+  if (auto s = limits.Validate(); !s.ok()) return s;
+  const PlausibilityCheck check = CheckPlausibility(c, limits);
+  if (check.within) return Ok{};
+  const XyzAbc f = XyzAbcFromRigid(c);
+  nlohmann::json details = {{"context", context},
+                            {"translation_mm", check.translation_mm},
+                            {"rotation_deg", check.rotation_deg},
+                            {"limit_translation_mm", limits.max_translation_mm},
+                            {"limit_rotation_deg", limits.max_rotation_deg},
+                            {"actual_from_nominal", {f.x, f.y, f.z, f.a, f.b, f.c}},
+                            {"reason", check.reason}};
+  const bool valid_override = decision && !decision->engineer.empty() && !decision->reason.empty();
+  if (!valid_override) {
+    if (audit) {
+      // Recording a refusal is best effort: the refusal stands either way.
+      (void)audit->Record(who, "plausibility gate refused " + context, details);
+    }
+    std::string msg = "refused: " + check.reason;
+    if (decision) msg += "; an override needs both the engineer's name and a reason";
+    return MakeError(ErrorCode::kRefused, msg);
+  }
+  if (!c.matrix().allFinite()) return MakeError(ErrorCode::kRefused, "refused: " + check.reason + "; cannot be overridden");
+  details["override_engineer"] = decision->engineer;
+  details["override_reason"] = decision->reason;
+  if (!audit) {
+    return MakeError(ErrorCode::kRefused, "refused: an override must be recorded in an audit log, and none is available");
+  }
+  if (auto s = audit->Record(decision->engineer, "plausibility override for " + context, details); !s.ok()) {
+    return MakeError(ErrorCode::kRefused, "refused: the override could not be recorded (" + s.error().message + ")");
+  }
+  return Ok{};
+}
+
+}  // namespace drillcal::robot_export

@@ -1,0 +1,59 @@
+#pragma once
+
+// The plausibility gate in front of every export and robot write: a correction beyond the limits
+// (default 50 mm / 2 deg) is refused with the reason unless an engineer overrides it, and the
+// override is recorded in the audit log.
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "core/common/result.h"
+#include "core/geometry/pose.h"
+
+namespace drillcal::robot_export {
+
+// Limits on the correction C = actual_from_nominal.
+struct PlausibilityLimits {
+  double max_translation_mm = 50.0;  // |t| of C, or with reference_point_mm the displacement there
+  double max_rotation_deg = 2.0;     // rotation angle of C
+  // Optional point (robot base, mm) at which the displacement |C p - p| is judged instead of |t|:
+  // |t| includes the lever arm of the rotation about the base origin (1 deg at 3 m is 52 mm).
+  std::optional<Eigen::Vector3d> reference_point_mm;
+  // Checks the limits are positive and finite.
+  Status Validate() const;
+};
+
+// How large a correction is, and whether it is within the limits.
+struct PlausibilityCheck {
+  bool within = true;
+  double translation_mm = 0;  // |t| or the displacement at the reference point
+  double rotation_deg = 0;
+  std::string reason;         // empty when within; else which limit and by how much
+};
+
+// Measures `actual_from_nominal` against `limits`.
+PlausibilityCheck CheckPlausibility(const Rigid3& actual_from_nominal, const PlausibilityLimits& limits);
+
+// An engineer's decision to pass a frame beyond the limits.
+struct Override {
+  std::string engineer;  // who takes responsibility (non-empty)
+  std::string reason;    // why the large correction is right (non-empty)
+};
+
+// Where audit entries go (SessionAuditSink writes them to a session; tests use a fake).
+class AuditSink {
+ public:
+  virtual ~AuditSink() = default;
+  // Appends one entry; a failure means the action must not proceed.
+  virtual Status Record(const std::string& who, const std::string& what, const nlohmann::json& details) = 0;
+};
+
+// The gate: Ok when within the limits; Ok after recording an audit entry when an override is given;
+// otherwise kRefused with the reason (the refusal is recorded too when `audit` is given).
+// `context` names what is being gated ("export kuka", "write BASE_DATA[3]").
+Status ApplyPlausibilityGate(const Rigid3& actual_from_nominal, const PlausibilityLimits& limits,
+                             const std::optional<Override>& override_decision, AuditSink* audit,
+                             const std::string& context, const std::string& who);
+
+}  // namespace drillcal::robot_export
