@@ -3,6 +3,13 @@
 // (docs/VISION.md, "Benchmark"). Not part of CI's pass/fail.
 //
 //   build/bin/bench_vision [--plates N] [--seed S] [--repeat K] [--quick]
+#include "core/vision/cramer_rao.h"
+#include "core/vision/hole_detector.h"
+#include "core/vision/render.h"
+
+#include "bench/vision_sets.h"
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,14 +18,8 @@
 #include <cstring>
 #include <ctime>
 #include <functional>
-#include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
-
-#include "bench/vision_sets.h"
-#include "core/vision/cramer_rao.h"
-#include "core/vision/hole_detector.h"
-#include "core/vision/render.h"
 
 namespace drillcal::bench {
 namespace {
@@ -61,15 +62,18 @@ std::vector<Found> RunContourEllipse(const cv::Mat& img, const HoleDetectorOptio
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(bin, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   std::vector<Found> out;
-  const double amin = 0.5 * M_PI * o.min_radius_px * o.min_radius_px, amax = 1.5 * M_PI * o.max_radius_px * o.max_radius_px;
+  const double amin = 0.5 * M_PI * o.min_radius_px * o.min_radius_px,
+               amax = 1.5 * M_PI * o.max_radius_px * o.max_radius_px;
   for (const auto& ct : contours) {
     if (ct.size() < 6) continue;
     const double area = cv::contourArea(ct);
     if (area < amin || area > amax) continue;
     const cv::Rect box = cv::boundingRect(ct);
-    if (box.x <= 0 || box.y <= 0 || box.x + box.width >= img.cols || box.y + box.height >= img.rows) continue;
+    if (box.x <= 0 || box.y <= 0 || box.x + box.width >= img.cols || box.y + box.height >= img.rows)
+      continue;
     const cv::RotatedRect e = cv::fitEllipse(ct);
-    const double a = 0.5 * std::max(e.size.width, e.size.height), b = 0.5 * std::min(e.size.width, e.size.height);
+    const double a = 0.5 * std::max(e.size.width, e.size.height),
+                 b = 0.5 * std::min(e.size.width, e.size.height);
     if (!(b > 0) || b / a < 0.5) continue;
     const double fill = area / (M_PI * a * b);
     if (fill < 0.8 || fill > 1.2) continue;
@@ -85,7 +89,9 @@ struct Stats {
   bool has_sigma = true;
 };
 
-double Ms(std::chrono::steady_clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+double Ms(std::chrono::steady_clock::duration d) {
+  return std::chrono::duration<double, std::milli>(d).count();
+}
 
 // CPU time of the whole process (all threads), ms.
 double CpuMs() {
@@ -107,7 +113,7 @@ std::string Cell(double v, const char* fmt, bool ok = true) {
 int main(int argc, char** argv) {
   using namespace drillcal;
   using namespace drillcal::bench;
-  int plates = 20, repeat = 3;
+  int plates = 20, repeat = 10;
   uint64_t seed = 20261212;
   for (int i = 1; i < argc; ++i) {
     auto next = [&](const char* what) {
@@ -136,13 +142,19 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::vector<std::pair<std::string, Method>> methods = {
-      {"drillcal", RunDrillcal}, {"HoughCircles", RunHough}, {"contour+fitEllipse", RunContourEllipse}};
-  std::printf("bench_vision: %d plates per set, seed %llu, 1600x1200 px, best of %d timed runs per frame\n", plates,
-              static_cast<unsigned long long>(seed), repeat);
-  std::printf("errors are radial |detected - true| in px; CRB = radial Cramer-Rao bound sqrt(var x + var y) of the\n"
-              "image model; sigma ratio = RMS per-coordinate error / RMS reported sigma (1 = calibrated);\n"
-              "z = RMS of error / sigma per coordinate; speed = HoughCircles ms / method ms (wall clock, best of the\n"
-              "timed runs); cpu ms = process CPU time of the best run (all threads)\n\n");
+      {"drillcal", RunDrillcal},
+      {"HoughCircles", RunHough},
+      {"contour+fitEllipse", RunContourEllipse}};
+  std::printf(
+      "bench_vision: %d plates per set, seed %llu, 1600x1200 px, best of %d timed runs per frame\n",
+      plates, static_cast<unsigned long long>(seed), repeat);
+  std::printf(
+      "errors are radial |detected - true| in px; CRB = radial Cramer-Rao bound sqrt(var x + var "
+      "y) of the\n"
+      "image model; sigma ratio = RMS per-coordinate error / RMS reported sigma (1 = calibrated);\n"
+      "z = RMS of error / sigma per coordinate; speed = HoughCircles ms / method ms (wall clock, "
+      "best of the\n"
+      "timed runs); cpu ms = process CPU time of the best run (all threads)\n\n");
   bool all_targets = true;
   for (const BenchSet& set : MakeBenchSets(plates, seed)) {
     std::vector<Stats> st(methods.size());
@@ -160,19 +172,23 @@ int main(int argc, char** argv) {
         auto b = HoleCentreCramerRaoBound(bi.spec, static_cast<int>(k));
         crb[k] = b ? b->trace() : NAN;
       }
-      for (size_t m = 0; m < methods.size(); ++m) {
-        std::vector<Found> found;
-        double best = 1e300, best_cpu = 1e300;
-        for (int rep = 0; rep < repeat; ++rep) {
+      // Interleaved timing: every method sees the same machine load; the best run counts.
+      std::vector<std::vector<Found>> results(methods.size());
+      std::vector<double> best(methods.size(), 1e300), best_cpu(methods.size(), 1e300);
+      for (int rep = 0; rep < repeat; ++rep) {
+        for (size_t m = 0; m < methods.size(); ++m) {
           const double c0 = CpuMs();
           const auto t0 = std::chrono::steady_clock::now();
-          found = methods[m].second(img, set.options);
-          best = std::min(best, Ms(std::chrono::steady_clock::now() - t0));
-          best_cpu = std::min(best_cpu, CpuMs() - c0);
+          results[m] = methods[m].second(img, set.options);
+          best[m] = std::min(best[m], Ms(std::chrono::steady_clock::now() - t0));
+          best_cpu[m] = std::min(best_cpu[m], CpuMs() - c0);
         }
+      }
+      for (size_t m = 0; m < methods.size(); ++m) {
+        const std::vector<Found>& found = results[m];
         Stats& s = st[m];
-        s.total_ms += best;
-        s.total_cpu_ms += best_cpu;
+        s.total_ms += best[m];
+        s.total_cpu_ms += best_cpu[m];
         ++s.frames;
         std::vector<bool> used(found.size(), false);
         for (size_t k = 0; k < bi.spec.holes.size(); ++k) {
@@ -206,38 +222,49 @@ int main(int argc, char** argv) {
       }
     }
     const double hough_ms = st[1].total_ms / std::max(1, st[1].frames);
-    std::printf("set %s (%zu images: %s)\n", set.name.c_str(), set.images.size(), set.description.c_str());
-    std::printf("| %-18s | %5s | %5s | %5s | %9s | %9s | %9s | %9s | %11s | %6s | %8s | %6s | %7s |\n", "method", "holes",
-                "miss", "false", "RMS px", "max px", "CRB px", "RMS/CRB", "sigma ratio", "z", "ms/frame", "speed", "cpu ms");
-    std::printf("|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|\n", std::string(20, '-').c_str(), std::string(7, '-').c_str(),
-                std::string(7, '-').c_str(), std::string(7, '-').c_str(), std::string(11, '-').c_str(),
-                std::string(11, '-').c_str(), std::string(11, '-').c_str(), std::string(11, '-').c_str(),
-                std::string(13, '-').c_str(), std::string(8, '-').c_str(), std::string(10, '-').c_str(),
-                std::string(8, '-').c_str(), std::string(9, '-').c_str());
+    std::printf("set %s (%zu images: %s)\n", set.name.c_str(), set.images.size(),
+                set.description.c_str());
+    std::printf(
+        "| %-18s | %5s | %5s | %5s | %9s | %9s | %9s | %9s | %11s | %6s | %8s | %6s | %7s |\n",
+        "method", "holes", "miss", "false", "RMS px", "max px", "CRB px", "RMS/CRB", "sigma ratio",
+        "z", "ms/frame", "speed", "cpu ms");
+    std::printf(
+        "|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|\n", std::string(20, '-').c_str(),
+        std::string(7, '-').c_str(), std::string(7, '-').c_str(), std::string(7, '-').c_str(),
+        std::string(11, '-').c_str(), std::string(11, '-').c_str(), std::string(11, '-').c_str(),
+        std::string(11, '-').c_str(), std::string(13, '-').c_str(), std::string(8, '-').c_str(),
+        std::string(10, '-').c_str(), std::string(8, '-').c_str(), std::string(9, '-').c_str());
     for (size_t m = 0; m < methods.size(); ++m) {
       const Stats& s = st[m];
       const bool any = s.matched > 0;
       const double rms = any ? std::sqrt(s.sum_e2 / s.matched) : NAN;
       const double crb = any ? std::sqrt(s.sum_crb / s.matched) : NAN;
-      const double ratio = any && s.sum_s2 > 0 ? std::sqrt(s.sum_e2 / (2 * s.matched)) / std::sqrt(s.sum_s2 / s.matched) : NAN;
+      const double ratio = any && s.sum_s2 > 0 ? std::sqrt(s.sum_e2 / (2 * s.matched)) /
+                                                     std::sqrt(s.sum_s2 / s.matched)
+                                               : NAN;
       const double z = any && s.sum_s2 > 0 ? std::sqrt(s.sum_z2 / s.matched) : NAN;
       const double ms = s.total_ms / std::max(1, s.frames);
-      std::printf("| %-18s | %5d | %5d | %5d | %9s | %9s | %9s | %9s | %11s | %6s | %8s | %6s | %7s |\n", methods[m].first.c_str(),
-                  s.truth, s.misses, s.false_det, Cell(rms, "%.4f", any).c_str(), Cell(s.max_e, "%.4f", any).c_str(),
-                  Cell(crb, "%.4f", any).c_str(), Cell(rms / crb, "%.2f", any).c_str(),
-                  Cell(ratio, "%.2f", s.has_sigma && any).c_str(), Cell(z, "%.2f", s.has_sigma && any).c_str(),
-                  Cell(ms, "%.1f").c_str(), Cell(hough_ms / ms, "%.1fx").c_str(),
-                  Cell(s.total_cpu_ms / std::max(1, s.frames), "%.1f").c_str());
+      std::printf(
+          "| %-18s | %5d | %5d | %5d | %9s | %9s | %9s | %9s | %11s | %6s | %8s | %6s | %7s |\n",
+          methods[m].first.c_str(), s.truth, s.misses, s.false_det, Cell(rms, "%.4f", any).c_str(),
+          Cell(s.max_e, "%.4f", any).c_str(), Cell(crb, "%.4f", any).c_str(),
+          Cell(rms / crb, "%.2f", any).c_str(), Cell(ratio, "%.2f", s.has_sigma && any).c_str(),
+          Cell(z, "%.2f", s.has_sigma && any).c_str(), Cell(ms, "%.1f").c_str(),
+          Cell(hough_ms / ms, "%.1fx").c_str(),
+          Cell(s.total_cpu_ms / std::max(1, s.frames), "%.1f").c_str());
       if (m == 0) {
         const double target = set.name == "clean" ? 0.01 : 0.03;
-        const bool ok = s.misses == 0 && s.false_det == 0 && (!any || rms <= target) && ms < hough_ms &&
-                        (!any || (ratio >= 1 / 1.5 && ratio <= 1.5 && z <= 1.5));
+        const bool ok = s.misses == 0 && s.false_det == 0 && (!any || rms <= target) &&
+                        ms < hough_ms && (!any || (ratio >= 1 / 1.5 && ratio <= 1.5 && z <= 1.5));
         all_targets = all_targets && ok;
       }
     }
     std::printf("\n");
   }
-  std::printf("drillcal targets (RMS <= 0.01 px clean, <= 0.03 px others; no miss, no false detection; faster than\n"
-              "HoughCircles; sigma ratio and z within 1.5): %s\n", all_targets ? "all met" : "NOT all met");
+  std::printf(
+      "drillcal targets (RMS <= 0.01 px clean, <= 0.03 px others; no miss, no false detection; "
+      "faster than\n"
+      "HoughCircles; sigma ratio and z within 1.5): %s\n",
+      all_targets ? "all met" : "NOT all met");
   return 0;
 }

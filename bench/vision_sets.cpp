@@ -16,7 +16,8 @@ struct Conditions {
   double min_axis_ratio = 1.0, max_axis_ratio = 1.0;  // b / a of the holes (1: circles)
 };
 
-// Uniform double in [lo, hi) from a 64-bit engine (portable, unlike std::uniform_real_distribution).
+// Uniform double in [lo, hi) from a 64-bit engine (portable, unlike
+// std::uniform_real_distribution).
 double Uniform(std::mt19937_64& rng, double lo, double hi) {
   return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
 }
@@ -75,8 +76,9 @@ BenchImage MakePlate(std::mt19937_64& rng, const Conditions& c, bool with_holes)
   return im;
 }
 
-BenchSet MakeSet(const std::string& name, const std::string& description, int n, std::mt19937_64& rng,
-                 const Conditions& c, bool with_holes, double opt_min_r, double opt_max_r) {
+BenchSet MakeSet(const std::string& name, const std::string& description, int n,
+                 std::mt19937_64& rng, const Conditions& c, bool with_holes, double opt_min_r,
+                 double opt_max_r) {
   BenchSet set;
   set.name = name;
   set.description = description;
@@ -92,25 +94,28 @@ std::vector<BenchSet> MakeBenchSets(int plates, uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<BenchSet> sets;
   Conditions clean;
-  sets.push_back(MakeSet("clean", "noise 2, blur 1.0, r 30-40 px", plates, rng, clean, true, 20, 50));
+  sets.push_back(
+      MakeSet("clean", "noise 2, blur 1.0, r 30-40 px", plates, rng, clean, true, 20, 50));
   Conditions hard;
   hard.noise = 8;
   hard.blur = 1.6;
   hard.gradient = 0.35;
   hard.vignetting = 0.2;
-  sets.push_back(MakeSet("hard", "noise 8, blur 1.6, 35 % gradient, 20 % vignetting, r 30-40 px", plates, rng, hard, true,
-                         20, 50));
+  sets.push_back(MakeSet("hard", "noise 8, blur 1.6, 35 % gradient, 20 % vignetting, r 30-40 px",
+                         plates, rng, hard, true, 20, 50));
   Conditions small;
   small.r_min = 10;
   small.r_max = 14;
-  sets.push_back(MakeSet("small", "noise 2, blur 1.0, r 10-14 px", plates, rng, small, true, 6, 20));
+  sets.push_back(
+      MakeSet("small", "noise 2, blur 1.0, r 10-14 px", plates, rng, small, true, 6, 20));
   Conditions tilted;
   tilted.min_axis_ratio = 0.75;
   tilted.max_axis_ratio = 0.95;
-  sets.push_back(MakeSet("tilted", "noise 2, blur 1.0, ellipses b/a 0.75-0.95, r 30-40 px", plates, rng, tilted, true, 20,
-                         50));
+  sets.push_back(MakeSet("tilted", "noise 2, blur 1.0, ellipses b/a 0.75-0.95, r 30-40 px", plates,
+                         rng, tilted, true, 20, 50));
   const int empties = std::max(2, plates / 2);
-  BenchSet empty = MakeSet("empty", "no hole: half clean, half hard conditions", empties / 2, rng, clean, false, 6, 50);
+  BenchSet empty = MakeSet("empty", "no hole: half clean, half hard conditions", empties / 2, rng,
+                           clean, false, 6, 50);
   BenchSet empty_hard = MakeSet("empty", "", empties - empties / 2, rng, hard, false, 6, 50);
   empty.images.insert(empty.images.end(), empty_hard.images.begin(), empty_hard.images.end());
   sets.push_back(empty);

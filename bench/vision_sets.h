@@ -1,12 +1,13 @@
 #pragma once
 
+#include "core/vision/hole_detector.h"
+#include "core/vision/render.h"
+
 #include <Eigen/Core>
+
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include "core/vision/hole_detector.h"
-#include "core/vision/render.h"
 
 namespace drillcal::bench {
 

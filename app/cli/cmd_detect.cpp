@@ -1,15 +1,16 @@
 // drillcal-cli detect: sub-pixel hole detection in one grey image (core/vision, docs/VISION.md).
+#include "app/cli/cli_io.h"
+#include "app/cli/command.h"
+#include "core/vision/hole_detector.h"
+
+#include <opencv2/imgcodecs.hpp>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
-
-#include "app/cli/cli_io.h"
-#include "app/cli/command.h"
-#include "core/vision/hole_detector.h"
 
 namespace drillcal::cli {
 namespace {
@@ -30,11 +31,15 @@ Result<cv::Rect> ParseRoi(const std::string& text) {
   char sep;
   for (int i = 0; i < 4; ++i) {
     if (!(ss >> v[i]) || (i < 3 && !(ss >> sep && sep == ','))) {
-      return MakeError(ErrorCode::kInvalidArgument, "--roi must be X,Y,W,H in pixels, got '" + text + "'");
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "--roi must be X,Y,W,H in pixels, got '" + text + "'");
     }
   }
-  if (ss >> sep) return MakeError(ErrorCode::kInvalidArgument, "--roi must be X,Y,W,H in pixels, got '" + text + "'");
-  if (v[2] <= 0 || v[3] <= 0) return MakeError(ErrorCode::kInvalidArgument, "--roi width and height must be positive");
+  if (ss >> sep)
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "--roi must be X,Y,W,H in pixels, got '" + text + "'");
+  if (v[2] <= 0 || v[3] <= 0)
+    return MakeError(ErrorCode::kInvalidArgument, "--roi width and height must be positive");
   return cv::Rect(v[0], v[1], v[2], v[3]);
 }
 
@@ -50,7 +55,9 @@ Result<cv::Mat> LoadGrey(const std::string& path) {
     img.release();
   }
   if (img.empty()) {
-    return MakeError(ErrorCode::kParse, "'" + path + "' is not an image this build can decode (PNG, JPEG, TIFF, BMP, PGM)");
+    return MakeError(
+        ErrorCode::kParse,
+        "'" + path + "' is not an image this build can decode (PNG, JPEG, TIFF, BMP, PGM)");
   }
   return img;
 }
@@ -72,7 +79,8 @@ int Run(const Args& a) {
   if (!img) return ReportError(img.error());
   const auto t0 = std::chrono::steady_clock::now();
   auto r = DetectHoles(*img, o);
-  const double elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double elapsed_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (!r) return ReportError(r.error());
   if (a.json) {
     nlohmann::json holes = nlohmann::json::array();
@@ -89,8 +97,9 @@ int Run(const Args& a) {
                        {"polarity", HolePolarityName(h.polarity)}});
     }
     nlohmann::json rejected = nlohmann::json::object();
-    for (RejectReason why : {RejectReason::kPartialAtBorder, RejectReason::kNotCircular, RejectReason::kRadiusOutOfRange,
-                             RejectReason::kLowContrast, RejectReason::kFitFailed}) {
+    for (RejectReason why :
+         {RejectReason::kPartialAtBorder, RejectReason::kNotCircular,
+          RejectReason::kRadiusOutOfRange, RejectReason::kLowContrast, RejectReason::kFitFailed}) {
       rejected[RejectReasonName(why)] = r->RejectedCount(why);
     }
     PrintJson({{"image", a.image},
@@ -102,27 +111,37 @@ int Run(const Args& a) {
                {"elapsed_ms", elapsed_ms}});
     return kExitOk;
   }
-  std::printf("%s: %dx%d, %s in %.1f ms (noise %.2f grey)\n", a.image.c_str(), img->cols, img->rows, r->message.c_str(),
-              elapsed_ms, r->noise_sigma_grey);
-  if (!r->holes.empty()) std::printf("%12s %12s %9s %8s %9s\n", "x px", "y px", "r px", "score", "sigma px");
+  std::printf("%s: %dx%d, %s in %.1f ms (noise %.2f grey)\n", a.image.c_str(), img->cols, img->rows,
+              r->message.c_str(), elapsed_ms, r->noise_sigma_grey);
+  if (!r->holes.empty())
+    std::printf("%12s %12s %9s %8s %9s\n", "x px", "y px", "r px", "score", "sigma px");
   for (const DetectedHole& h : r->holes) {
-    std::printf("%12.4f %12.4f %9.4f %8.5f %9.5f\n", h.centre_px.x(), h.centre_px.y(), h.radius_px, h.score, h.sigma_px);
+    std::printf("%12.4f %12.4f %9.4f %8.5f %9.5f\n", h.centre_px.x(), h.centre_px.y(), h.radius_px,
+                h.score, h.sigma_px);
   }
   return kExitOk;
 }
 
 void Setup(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<Args>();
-  CLI::App* sub = app.add_subcommand("detect", "Find circular and elliptical holes in a grey image with sub-pixel centres");
-  sub->add_option("IMAGE", args->image, "image file (PNG, JPEG, TIFF, BMP, PGM; colour is converted to grey)")->required();
-  sub->add_option("--min-radius", args->min_radius, "smallest hole radius, px")->capture_default_str();
-  sub->add_option("--max-radius", args->max_radius, "largest hole radius, px")->capture_default_str();
-  sub->add_option("--polarity", args->polarity, "dark holes on a bright plate, bright holes, or auto (both)")
+  CLI::App* sub = app.add_subcommand(
+      "detect", "Find circular and elliptical holes in a grey image with sub-pixel centres");
+  sub->add_option("IMAGE", args->image,
+                  "image file (PNG, JPEG, TIFF, BMP, PGM; colour is converted to grey)")
+      ->required();
+  sub->add_option("--min-radius", args->min_radius, "smallest hole radius, px")
+      ->capture_default_str();
+  sub->add_option("--max-radius", args->max_radius, "largest hole radius, px")
+      ->capture_default_str();
+  sub->add_option("--polarity", args->polarity,
+                  "dark holes on a bright plate, bright holes, or auto (both)")
       ->check(CLI::IsMember({"dark", "bright", "auto"}))
       ->capture_default_str();
-  sub->add_option("--roi", args->roi, "region of interest X,Y,W,H in pixels (default: whole image)");
+  sub->add_option("--roi", args->roi,
+                  "region of interest X,Y,W,H in pixels (default: whole image)");
   sub->add_flag("--json", args->json,
-                "print one JSON object: holes [{x, y, r, score, sigma, ...}] in px (centre of the top-left pixel "
+                "print one JSON object: holes [{x, y, r, score, sigma, ...}] in px (centre of the "
+                "top-left pixel "
                 "is (0, 0)), elapsed_ms of the detection alone");
   sub->callback([args, &exit_code] { exit_code = Run(*args); });
 }

@@ -1,6 +1,7 @@
 #include "core/vision/cramer_rao.h"
 
 #include <Eigen/Cholesky>
+
 #include <cmath>
 #include <vector>
 
@@ -9,17 +10,21 @@ namespace drillcal {
 Result<Eigen::Matrix2d> HoleCentreCramerRaoBound(const RenderSpec& spec, int index) {
   if (Status st = spec.Validate(); !st) return st.error();
   if (index < 0 || index >= static_cast<int>(spec.holes.size())) {
-    return MakeError(ErrorCode::kInvalidArgument, "Cramer-Rao bound: hole index " + std::to_string(index) + " is out of range");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "Cramer-Rao bound: hole index " + std::to_string(index) + " is out of range");
   }
   const double var = spec.noise_sigma * spec.noise_sigma + 1.0 / 12.0;
   const RenderHole& h = spec.holes[index];
   const bool circle = h.a_px == h.b_px;
   const double reach = std::max(h.a_px, h.b_px) + 0.5 + 6.0 * spec.blur_sigma_px + 2.0;
-  const cv::Rect win(static_cast<int>(std::floor(h.centre_px.x() - reach)), static_cast<int>(std::floor(h.centre_px.y() - reach)),
+  const cv::Rect win(static_cast<int>(std::floor(h.centre_px.x() - reach)),
+                     static_cast<int>(std::floor(h.centre_px.y() - reach)),
                      static_cast<int>(2 * reach + 2), static_cast<int>(2 * reach + 2));
   const cv::Rect image_rect(0, 0, spec.width, spec.height);
   const cv::Rect w = win & image_rect;
-  if (w.empty()) return MakeError(ErrorCode::kInvalidArgument, "Cramer-Rao bound: the hole is outside the image");
+  if (w.empty())
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "Cramer-Rao bound: the hole is outside the image");
 
   // Coverage derivatives by central differences (the coverage is exact to ~1e-10).
   RenderSpec one = spec;
@@ -39,7 +44,12 @@ Result<Eigen::Matrix2d> HoleCentreCramerRaoBound(const RenderSpec& spec, int ind
   diff([](RenderHole& x, double e) { x.centre_px.x() += e; }, 1e-4);
   diff([](RenderHole& x, double e) { x.centre_px.y() += e; }, 1e-4);
   if (circle) {
-    diff([](RenderHole& x, double e) { x.a_px += e; x.b_px += e; }, 1e-4);
+    diff(
+        [](RenderHole& x, double e) {
+          x.a_px += e;
+          x.b_px += e;
+        },
+        1e-4);
   } else {
     diff([](RenderHole& x, double e) { x.a_px += e; }, 1e-4);
     diff([](RenderHole& x, double e) { x.b_px += e; }, 1e-4);
@@ -62,7 +72,9 @@ Result<Eigen::Matrix2d> HoleCentreCramerRaoBound(const RenderSpec& spec, int ind
   }
   F = F.selfadjointView<Eigen::Lower>();
   Eigen::LDLT<Eigen::MatrixXd> ldlt(F);
-  if (ldlt.info() != Eigen::Success) return MakeError(ErrorCode::kDegenerateGeometry, "Cramer-Rao bound: singular Fisher information");
+  if (ldlt.info() != Eigen::Success)
+    return MakeError(ErrorCode::kDegenerateGeometry,
+                     "Cramer-Rao bound: singular Fisher information");
   const Eigen::MatrixXd inv = ldlt.solve(Eigen::MatrixXd::Identity(P, P));
   return Eigen::Matrix2d(inv.topLeftCorner<2, 2>());
 }

@@ -1,9 +1,9 @@
 #pragma once
 
-#include <Eigen/Core>
-
 #include "core/common/result.h"
 #include "core/vision/render.h"
+
+#include <Eigen/Core>
 
 namespace drillcal {
 

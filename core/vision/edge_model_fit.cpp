@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -19,7 +20,10 @@ inline void FastEdge(double z, double& upper_tail, double& pdf) {
   const double x = std::abs(z) * 0.7071067811865476;
   const double t = 1.0 / (1.0 + 0.3275911 * x);
   const double half_erfc =
-      0.5 * t * (0.254829592 + t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429)))) * e;
+      0.5 * t *
+      (0.254829592 +
+       t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429)))) *
+      e;
   upper_tail = z >= 0 ? half_erfc : 1.0 - half_erfc;  // Phi(-z)
 }
 
@@ -40,7 +44,8 @@ EdgeModel EdgeModel::Ellipse(const Eigen::Vector2d& c, double a_px, double b_px,
   const double th = angle_deg * std::numbers::pi / 180.0;
   Eigen::Matrix2d R;
   R << std::cos(th), -std::sin(th), std::sin(th), std::cos(th);
-  m.shape = R * Eigen::Vector2d(1.0 / (a_px * a_px), 1.0 / (b_px * b_px)).asDiagonal() * R.transpose();
+  m.shape =
+      R * Eigen::Vector2d(1.0 / (a_px * a_px), 1.0 / (b_px * b_px)).asDiagonal() * R.transpose();
   m.gain_origin = c;
   m.gain_scale = std::sqrt(a_px * b_px);
   return m;
@@ -73,11 +78,13 @@ double EdgeModel::Grey(const Eigen::Vector2d& p) const {
 
 Status EdgeFitOptions::Validate() const {
   if (max_iterations < 1 || max_iterations > 1000 || passes < 1 || passes > 10) {
-    return MakeError(ErrorCode::kInvalidArgument, "edge fit: iterations must be 1..1000 and passes 1..10");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "edge fit: iterations must be 1..1000 and passes 1..10");
   }
-  if (!(std::isfinite(band_sigmas) && band_sigmas > 0.5 && std::isfinite(band_margin_px) && band_margin_px >= 0 &&
-        std::isfinite(initial_error_px) && initial_error_px >= 0)) {
-    return MakeError(ErrorCode::kInvalidArgument, "edge fit: band sizes must be finite and positive");
+  if (!(std::isfinite(band_sigmas) && band_sigmas > 0.5 && std::isfinite(band_margin_px) &&
+        band_margin_px >= 0 && std::isfinite(initial_error_px) && initial_error_px >= 0)) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "edge fit: band sizes must be finite and positive");
   }
   return Ok{};
 }
@@ -91,13 +98,13 @@ EdgeModelParams EdgeModelParams::FromModel(const EdgeModel& m, bool ellipse, dou
   if (ellipse) {
     p.theta.resize(10);
     const Eigen::Matrix2d S = m.shape * r0 * r0;
-    p.theta << m.centre_px.x(), m.centre_px.y(), S(0, 0), S(0, 1), S(1, 1), m.edge_sigma_px, m.background, m.hole,
-        m.gain_slope.x(), m.gain_slope.y();
+    p.theta << m.centre_px.x(), m.centre_px.y(), S(0, 0), S(0, 1), S(1, 1), m.edge_sigma_px,
+        m.background, m.hole, m.gain_slope.x(), m.gain_slope.y();
   } else {
     p.theta.resize(8);
     const double r = 1.0 / std::sqrt(0.5 * (m.shape(0, 0) + m.shape(1, 1)));
-    p.theta << m.centre_px.x(), m.centre_px.y(), r, m.edge_sigma_px, m.background, m.hole, m.gain_slope.x(),
-        m.gain_slope.y();
+    p.theta << m.centre_px.x(), m.centre_px.y(), r, m.edge_sigma_px, m.background, m.hole,
+        m.gain_slope.x(), m.gain_slope.y();
   }
   return p;
 }
@@ -167,7 +174,8 @@ double EdgeModelParams::EvaluateRaw(const Eigen::Vector2d& p, double* jac) const
     }
   }
   const double s = th[k], bg = th[k + 1], ho = th[k + 2];
-  const double ux = (p.x() - gain_origin.x()) / gain_scale, uy = (p.y() - gain_origin.y()) / gain_scale;
+  const double ux = (p.x() - gain_origin.x()) / gain_scale,
+               uy = (p.y() - gain_origin.y()) / gain_scale;
   const double G = 1.0 + th[k + 3] * ux + th[k + 4] * uy;
   const double inv_s = 1.0 / s, z = d * inv_s;
   double E, pdf;
@@ -208,8 +216,10 @@ BandPixels SelectBand(const cv::Mat& grey, const EdgeModel& m, double band, cons
   double a, b, ang;
   if (!m.Axes(a, b, ang)) return out;
   const double reach = a + band + 1;
-  const int x0 = static_cast<int>(std::floor(m.centre_px.x() - reach)), x1 = static_cast<int>(std::ceil(m.centre_px.x() + reach));
-  const int y0 = static_cast<int>(std::floor(m.centre_px.y() - reach)), y1 = static_cast<int>(std::ceil(m.centre_px.y() + reach));
+  const int x0 = static_cast<int>(std::floor(m.centre_px.x() - reach)),
+            x1 = static_cast<int>(std::ceil(m.centre_px.x() + reach));
+  const int y0 = static_cast<int>(std::floor(m.centre_px.y() - reach)),
+            y1 = static_cast<int>(std::ceil(m.centre_px.y() + reach));
   // Inner limit: pixels deeper than the band inside the hole are skipped cheaply.
   const double inner = b - band, outer = a + band;
   for (int y = y0; y <= y1; ++y) {
@@ -279,17 +289,21 @@ bool Plausible(const EdgeModelParams& prm) {
 
 }  // namespace
 
-Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initial, const cv::Rect& bounds,
-                                    const cv::Mat& exclude, const EdgeFitOptions& options) {
+Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initial,
+                                    const cv::Rect& bounds, const cv::Mat& exclude,
+                                    const EdgeFitOptions& options) {
   if (Status st = options.Validate(); !st) return st.error();
   if (grey.empty() || grey.type() != CV_8UC1) {
-    return MakeError(ErrorCode::kInvalidArgument, "edge fit: the image must be a non-empty 8-bit grey image");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "edge fit: the image must be a non-empty 8-bit grey image");
   }
   if (!exclude.empty() && (exclude.size() != grey.size() || exclude.type() != CV_8UC1)) {
-    return MakeError(ErrorCode::kInvalidArgument, "edge fit: the exclusion mask must match the image");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "edge fit: the exclusion mask must match the image");
   }
   double a0, b0, ang0;
-  if (!initial.Axes(a0, b0, ang0)) return MakeError(ErrorCode::kInvalidArgument, "edge fit: initial shape is not an ellipse");
+  if (!initial.Axes(a0, b0, ang0))
+    return MakeError(ErrorCode::kInvalidArgument, "edge fit: initial shape is not an ellipse");
   const cv::Rect clip = bounds & cv::Rect(0, 0, grey.cols, grey.rows);
   EdgeModelParams prm = EdgeModelParams::FromModel(initial, options.ellipse, std::sqrt(a0 * b0));
   const int P = static_cast<int>(prm.theta.size());
@@ -304,11 +318,13 @@ Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initia
     // band is large; the last pass uses every pixel.
     const bool last = pass + 1 == options.passes;
     band = SelectBand(grey, m, width, clip, exclude, last ? 1 : 2);
-    if (!last && static_cast<int>(band.p.size()) < 40 * P) band = SelectBand(grey, m, width, clip, exclude, 1);
+    if (!last && static_cast<int>(band.p.size()) < 40 * P)
+      band = SelectBand(grey, m, width, clip, exclude, 1);
     if (static_cast<int>(band.p.size()) < 4 * P) {
       return MakeError(ErrorCode::kNotFound, "edge fit: too few pixels along the edge");
     }
-    // Levenberg-Marquardt; each iteration evaluates residuals and Jacobian once, at the trial point.
+    // Levenberg-Marquardt; each iteration evaluates residuals and Jacobian once, at the trial
+    // point.
     cur = Accumulate(prm, band);
     double lambda = 1e-3;
     for (int it = 0; it < options.max_iterations; ++it) {
@@ -348,10 +364,12 @@ Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initia
   if (ldlt.info() != Eigen::Success || !Plausible(prm)) {
     return MakeError(ErrorCode::kNotFound, "edge fit: the fit is degenerate");
   }
-  const Eigen::MatrixXd cov = ldlt.solve(Eigen::MatrixXd::Identity(P, P)) * (ssr / std::max(1, N - P));
+  const Eigen::MatrixXd cov =
+      ldlt.solve(Eigen::MatrixXd::Identity(P, P)) * (ssr / std::max(1, N - P));
   sum.model = prm.ToModel();
   sum.centre_covariance_px2 = cov.topLeftCorner<2, 2>();
-  if (!sum.centre_covariance_px2.allFinite() || sum.centre_covariance_px2(0, 0) < 0 || sum.centre_covariance_px2(1, 1) < 0) {
+  if (!sum.centre_covariance_px2.allFinite() || sum.centre_covariance_px2(0, 0) < 0 ||
+      sum.centre_covariance_px2(1, 1) < 0) {
     return MakeError(ErrorCode::kNotFound, "edge fit: the centre covariance is not defined");
   }
   sum.centre_sigma_px = std::sqrt(0.5 * sum.centre_covariance_px2.trace());

@@ -1,10 +1,11 @@
 #pragma once
 
+#include "core/common/result.h"
+
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
-#include <vector>
 
-#include "core/common/result.h"
+#include <vector>
 
 namespace drillcal {
 
@@ -27,7 +28,8 @@ struct EdgeModel {
   static EdgeModel Circle(const Eigen::Vector2d& c, double r_px);
   // An ellipse with semi-axes a along angle_deg (image +x towards +y) and b, px.
   static EdgeModel Ellipse(const Eigen::Vector2d& c, double a_px, double b_px, double angle_deg);
-  // Semi-axes (a >= b) and direction of a (degrees in [0, 180)); false if shape is not positive definite.
+  // Semi-axes (a >= b) and direction of a (degrees in [0, 180)); false if shape is not positive
+  // definite.
   bool Axes(double& a_px, double& b_px, double& angle_deg) const;
   // Signed first-order distance to the boundary, px (positive outside).
   double Distance(const Eigen::Vector2d& p) const;
@@ -37,9 +39,9 @@ struct EdgeModel {
 
 // How the model is fitted.
 struct EdgeFitOptions {
-  bool ellipse = true;          // fit a general ellipse (5 shape parameters) instead of a circle (3)
-  int max_iterations = 40;      // Levenberg-Marquardt iterations per pass
-  double band_sigmas = 3.0;     // band half-width in edge sigmas, plus band_margin_px
+  bool ellipse = true;       // fit a general ellipse (5 shape parameters) instead of a circle (3)
+  int max_iterations = 40;   // Levenberg-Marquardt iterations per pass
+  double band_sigmas = 3.0;  // band half-width in edge sigmas, plus band_margin_px
   double band_margin_px = 1.0;  // extra band half-width, px
   double initial_error_px = 0;  // expected error of the initial boundary, widens the first band, px
   int passes = 2;               // band re-selections around the current fit
@@ -50,20 +52,23 @@ struct EdgeFitOptions {
 // A fitted model, its covariance and fit statistics.
 struct EdgeFitSummary {
   EdgeModel model;
-  Eigen::Matrix2d centre_covariance_px2 = Eigen::Matrix2d::Zero();  // sigma_hat^2 (J^T J)^-1, centre block
-  double centre_sigma_px = 0;   // sqrt(trace(centre_covariance) / 2): per-coordinate standard uncertainty
-  double residual_rms = 0;      // RMS of grey - model over the band, grey levels
-  double explained = 0;         // 1 - SSR / SST over the band (fit quality in [0, 1])
-  int pixels = 0;               // pixels in the final band
-  int iterations = 0;           // total Levenberg-Marquardt iterations
-  bool band_clipped = false;    // part of the band fell outside `bounds`
+  Eigen::Matrix2d centre_covariance_px2 =
+      Eigen::Matrix2d::Zero();  // sigma_hat^2 (J^T J)^-1, centre block
+  double centre_sigma_px =
+      0;  // sqrt(trace(centre_covariance) / 2): per-coordinate standard uncertainty
+  double residual_rms = 0;    // RMS of grey - model over the band, grey levels
+  double explained = 0;       // 1 - SSR / SST over the band (fit quality in [0, 1])
+  int pixels = 0;             // pixels in the final band
+  int iterations = 0;         // total Levenberg-Marquardt iterations
+  bool band_clipped = false;  // part of the band fell outside `bounds`
 };
 
 // Least-squares fit of EdgeModel to the grey levels of `grey` (CV_8UC1) in a band around the edge,
 // starting from `initial`. Pixels outside `bounds` or with exclude != 0 (CV_8UC1, same size, may be
 // empty) are not used. Fails (kNotFound) when the fit diverges or degenerates.
-Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initial, const cv::Rect& bounds,
-                                    const cv::Mat& exclude, const EdgeFitOptions& options);
+Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initial,
+                                    const cv::Rect& bounds, const cv::Mat& exclude,
+                                    const EdgeFitOptions& options);
 
 // Residual and Jacobian of the model at one pixel for the parameter vector used by the fit
 // (exposed for the numeric-vs-analytic Jacobian test). `ellipse` selects the parametrisation:

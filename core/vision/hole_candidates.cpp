@@ -1,37 +1,36 @@
 #include "core/vision/hole_candidates.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
-#include <opencv2/imgproc.hpp>
 
 namespace drillcal {
 namespace {
 
 // Background of the plate at working resolution: a median filter on a coarse copy (a hole of the
 // largest radius is 2.5 px there), 4 hole radii wide, which removes dark and bright holes alike
-// while keeping large structures.
+// while keeping large structures. 8-bit in, 8-bit out.
 cv::Mat EstimateBackground(const cv::Mat& work, double max_radius_work) {
   const int f = std::max(1, static_cast<int>(std::round(max_radius_work / 2.5)));
   cv::Mat coarse;
   if (f > 1) {
-    cv::resize(work, coarse, cv::Size(std::max(1, work.cols / f), std::max(1, work.rows / f)), 0, 0, cv::INTER_AREA);
+    cv::resize(work, coarse, cv::Size(std::max(1, work.cols / f), std::max(1, work.rows / f)), 0, 0,
+               cv::INTER_AREA);
   } else {
     coarse = work;
   }
-  cv::Mat coarse8;
-  coarse.convertTo(coarse8, CV_8U);
+  const cv::Mat& coarse8 = coarse;
   int ks = 2 * static_cast<int>(std::ceil(2.0 * max_radius_work / f)) + 1;
   ks = std::min(ks, 2 * (std::min(coarse8.cols, coarse8.rows) / 2) - 1);
-  cv::Mat bg8;
-  if (ks >= 3) {
-    cv::medianBlur(coarse8, bg8, ks);
-  } else {
-    bg8 = coarse8;
-  }
   cv::Mat bg;
-  bg8.convertTo(bg, CV_32F);
+  if (ks >= 3) {
+    cv::medianBlur(coarse8, bg, ks);
+  } else {
+    bg = coarse8.clone();
+  }
   cv::blur(bg, bg, cv::Size(3, 3), cv::Point(-1, -1), cv::BORDER_REPLICATE);
   if (f > 1) cv::resize(bg, bg, work.size(), 0, 0, cv::INTER_LINEAR);
   return bg;
@@ -49,7 +48,8 @@ double InverseNormal(double p) {
 
 }  // namespace
 
-CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOptions& options, double noise_sigma) {
+CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOptions& options,
+                                double noise_sigma) {
   CandidateSet out;
   const int d = std::clamp(static_cast<int>(std::floor(options.min_radius_px / 3.0)), 1, 4);
   out.scale = d;
@@ -57,18 +57,21 @@ CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOpti
   if (ww < 3 || wh < 3) return out;
   cv::Mat work;
   if (d > 1) {
-    cv::resize(roi_image(cv::Rect(0, 0, ww * d, wh * d)), work, cv::Size(ww, wh), 0, 0, cv::INTER_AREA);
+    cv::resize(roi_image(cv::Rect(0, 0, ww * d, wh * d)), work, cv::Size(ww, wh), 0, 0,
+               cv::INTER_AREA);
   } else {
     work = roi_image.clone();
   }
-  cv::Mat smooth8, smooth;
-  cv::GaussianBlur(work, smooth8, cv::Size(7, 7), 1.0, 1.0, cv::BORDER_REPLICATE);
-  smooth8.convertTo(smooth, CV_32F);
+  // 8-bit throughout the coarse stage (fast fixed-point filters); the refinement uses the full
+  // image.
+  cv::Mat smooth;
+  cv::GaussianBlur(work, smooth, cv::Size(7, 7), 1.0, 1.0, cv::BORDER_REPLICATE);
   // Noise of the smoothed working image: block mean over d x d, a Gaussian of sigma 1 px, rounding.
   const double noise_work = std::hypot(noise_sigma / d * 0.2821, 0.29);
   const double threshold = std::max(0.5 * options.min_contrast_grey, 5.0 * noise_work);
   const double max_r_work = options.max_radius_px / d;
-  const double min_area_work = std::max(4.0, std::numbers::pi * std::pow(0.5 * options.min_radius_px / d, 2));
+  const double min_area_work =
+      std::max(4.0, std::numbers::pi * std::pow(0.5 * options.min_radius_px / d, 2));
   out.labels = cv::Mat(wh, ww, CV_32SC1, cv::Scalar(0));
 
   std::vector<HolePolarity> passes;
@@ -78,7 +81,8 @@ CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOpti
   // Examines one blob outline; a blob that is not elliptical is split once at half its depth
   // (neighbouring holes whose blurred edges merge at the low threshold).
   std::function<void(const std::vector<cv::Point>&, HolePolarity, const cv::Mat&, bool)> consider;
-  consider = [&](const std::vector<cv::Point>& contour, HolePolarity pol, const cv::Mat& diff, bool may_split) {
+  consider = [&](const std::vector<cv::Point>& contour, HolePolarity pol, const cv::Mat& diff,
+                 bool may_split) {
     const double area = cv::contourArea(contour);
     if (area < min_area_work || contour.size() < 6) return;  // noise speck
     HoleCandidate c;
@@ -96,7 +100,8 @@ CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOpti
     }
     if (!c.rejected) {
       const cv::RotatedRect e = cv::fitEllipse(contour);
-      const double aw = 0.5 * std::max(e.size.width, e.size.height), bw = 0.5 * std::min(e.size.width, e.size.height);
+      const double aw = 0.5 * std::max(e.size.width, e.size.height),
+                   bw = 0.5 * std::min(e.size.width, e.size.height);
       c.centre_px = Eigen::Vector2d(e.center.x * d + 0.5 * (d - 1), e.center.y * d + 0.5 * (d - 1));
       c.a_px = aw * d;
       c.b_px = bw * d;
@@ -104,19 +109,22 @@ CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOpti
       const double fill = bw > 0 ? area / (std::numbers::pi * aw * bw) : 0;
       // Outline deviation from the fitted ellipse, working px.
       double max_dev = 0;
-      const double th = c.angle_deg * std::numbers::pi / 180.0, ct = std::cos(th), st = std::sin(th);
+      const double th = c.angle_deg * std::numbers::pi / 180.0, ct = std::cos(th),
+                   st = std::sin(th);
       for (const cv::Point& p : contour) {
         const double dx = p.x - e.center.x, dy = p.y - e.center.y;
-        const double u = (dx * ct + dy * st) / std::max(aw, 1e-9), v = (-dx * st + dy * ct) / std::max(bw, 1e-9);
+        const double u = (dx * ct + dy * st) / std::max(aw, 1e-9),
+                     v = (-dx * st + dy * ct) / std::max(bw, 1e-9);
         max_dev = std::max(max_dev, std::abs(std::sqrt(u * u + v * v) - 1.0) * bw);
       }
       const double r_init = std::sqrt(c.a_px * c.b_px);
-      if (!(bw > 0) || bw / aw < 0.8 * options.min_axis_ratio || fill < 0.8 || fill > 1.2 || max_dev > 1.5 + 0.15 * bw) {
+      if (!(bw > 0) || bw / aw < 0.8 * options.min_axis_ratio || fill < 0.8 || fill > 1.2 ||
+          max_dev > 1.5 + 0.15 * bw) {
         if (may_split) {
           // Threshold the blob again at half its depth, inside its own outline.
           cv::Mat blob(box.size(), CV_8UC1, cv::Scalar(0));
-          cv::drawContours(blob, std::vector<std::vector<cv::Point>>{contour}, 0, cv::Scalar(255), cv::FILLED,
-                           cv::LINE_8, cv::noArray(), 0, -box.tl());
+          cv::drawContours(blob, std::vector<std::vector<cv::Point>>{contour}, 0, cv::Scalar(255),
+                           cv::FILLED, cv::LINE_8, cv::noArray(), 0, -box.tl());
           double depth = 0;
           cv::minMaxLoc(diff(box), nullptr, &depth, nullptr, nullptr, blob);
           cv::Mat inner = (diff(box) > 0.5 * depth) & blob;
@@ -129,22 +137,24 @@ CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOpti
         }
         c.rejected = true;
         c.reason = RejectReason::kNotCircular;
-      } else if (r_init < 0.7 * options.min_radius_px - d || r_init > 1.3 * options.max_radius_px + 2 * d) {
+      } else if (r_init < 0.7 * options.min_radius_px - d ||
+                 r_init > 1.3 * options.max_radius_px + 2 * d) {
         c.rejected = true;
         c.reason = RejectReason::kRadiusOutOfRange;
       }
       // Grey levels: plate from the background estimate, hole from the smoothed interior.
       const int cx = std::clamp(static_cast<int>(std::lround(e.center.x)), 0, ww - 1);
       const int cy = std::clamp(static_cast<int>(std::lround(e.center.y)), 0, wh - 1);
-      c.background = bg.at<float>(cy, cx);
-      c.hole = smooth.at<float>(cy, cx);
+      c.background = bg.at<uint8_t>(cy, cx);
+      c.hole = smooth.at<uint8_t>(cy, cx);
       // The outline lies where the blurred edge crosses the threshold, outside the edge when the
       // threshold is below half the depth: move it back by blur * Phi^-1(1 - threshold / depth).
       const double depth = std::abs(c.background - c.hole);
       if (depth > threshold) {
         const double blur = std::sqrt(1.2 * 1.2 + d * d * (1.0 + 1.0 / 12.0));
         // Contour points are the centres of the blob's outermost pixels: half a pixel inside.
-        const double shift = blur * InverseNormal(1.0 - std::clamp(threshold / depth, 0.02, 0.98)) - 0.5 * d;
+        const double shift =
+            blur * InverseNormal(1.0 - std::clamp(threshold / depth, 0.02, 0.98)) - 0.5 * d;
         c.a_px = std::max(0.5 * c.a_px, c.a_px - shift);
         c.b_px = std::max(0.5 * c.b_px, c.b_px - shift);
       }
@@ -152,12 +162,15 @@ CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOpti
     c.label = static_cast<int>(out.candidates.size()) + 1;
     // Large structures (plate edges, shadows) are not masked out of the neighbours' fits.
     if (r_eq <= 1.5 * options.max_radius_px + 2 * d) {
-      cv::drawContours(out.labels, std::vector<std::vector<cv::Point>>{contour}, 0, cv::Scalar(c.label), cv::FILLED);
+      cv::drawContours(out.labels, std::vector<std::vector<cv::Point>>{contour}, 0,
+                       cv::Scalar(c.label), cv::FILLED);
     }
     out.candidates.push_back(c);
   };
   for (HolePolarity pol : passes) {
-    const cv::Mat diff = pol == HolePolarity::kDark ? cv::Mat(bg - smooth) : cv::Mat(smooth - bg);
+    cv::Mat diff;  // saturating: only the polarity's side is kept
+    cv::subtract(pol == HolePolarity::kDark ? bg : smooth, pol == HolePolarity::kDark ? smooth : bg,
+                 diff);
     cv::Mat mask = diff > threshold;
     std::vector<std::vector<cv::Point>> contours;
     cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);

@@ -1,12 +1,13 @@
 #include "core/vision/hole_detector.h"
 
+#include "core/vision/edge_model_fit.h"
+#include "core/vision/hole_candidates.h"
+
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgproc.hpp>
-
-#include "core/vision/edge_model_fit.h"
-#include "core/vision/hole_candidates.h"
 
 namespace drillcal {
 namespace {
@@ -43,20 +44,23 @@ Outcome Reject(RejectReason why) {
 }
 
 // Fits the edge model to one candidate in a local window and applies the acceptance tests.
-Outcome Refine(const cv::Mat& img, const CandidateSet& cs, const HoleCandidate& c, const HoleDetectorOptions& options,
-               double noise, const cv::Point& offset) {
+Outcome Refine(const cv::Mat& img, const CandidateSet& cs, const HoleCandidate& c,
+               const HoleDetectorOptions& options, double noise, const cv::Point& offset) {
   const int d = cs.scale;
   // Local window around the candidate; other blobs are masked out (dilated by one working px).
   const double reach = c.a_px + 8.0 + 3.0 * d;
-  cv::Rect win(static_cast<int>(std::floor(c.centre_px.x() - reach)), static_cast<int>(std::floor(c.centre_px.y() - reach)),
+  cv::Rect win(static_cast<int>(std::floor(c.centre_px.x() - reach)),
+               static_cast<int>(std::floor(c.centre_px.y() - reach)),
                static_cast<int>(2 * reach + 2), static_cast<int>(2 * reach + 2));
   win &= cv::Rect(0, 0, img.cols, img.rows);
-  const cv::Rect wwin(win.x / d, win.y / d, std::min((win.width + d - 1) / d + 1, cs.labels.cols - win.x / d),
+  const cv::Rect wwin(win.x / d, win.y / d,
+                      std::min((win.width + d - 1) / d + 1, cs.labels.cols - win.x / d),
                       std::min((win.height + d - 1) / d + 1, cs.labels.rows - win.y / d));
   cv::Mat others = (cs.labels(wwin) != 0) & (cs.labels(wwin) != c.label);
   cv::dilate(others, others, cv::Mat(), cv::Point(-1, -1), 1);
   cv::Mat others_full;
-  cv::resize(others, others_full, cv::Size(wwin.width * d, wwin.height * d), 0, 0, cv::INTER_NEAREST);
+  cv::resize(others, others_full, cv::Size(wwin.width * d, wwin.height * d), 0, 0,
+             cv::INTER_NEAREST);
   const cv::Rect sub(win.x - wwin.x * d, win.y - wwin.y * d, win.width, win.height);
   const cv::Mat exclude = others_full(sub).clone();
 
@@ -77,7 +81,8 @@ Outcome Refine(const cv::Mat& img, const CandidateSet& cs, const HoleCandidate& 
   double a, b, ang;
   if (!m.Axes(a, b, ang)) return Reject(RejectReason::kFitFailed);
   const Eigen::Vector2d centre_roi = m.centre_px + Eigen::Vector2d(win.x, win.y);
-  const double contrast = c.polarity == HolePolarity::kDark ? m.background - m.hole : m.hole - m.background;
+  const double contrast =
+      c.polarity == HolePolarity::kDark ? m.background - m.hole : m.hole - m.background;
   const double s = m.edge_sigma_px;
   // A blurred convex boundary's 50 % line lies s^2 / (2 r) inside the true edge.
   const double r_fit = std::sqrt(a * b), curvature = s * s / (2.0 * r_fit);
@@ -87,7 +92,8 @@ Outcome Refine(const cv::Mat& img, const CandidateSet& cs, const HoleCandidate& 
   }
   if (fit->band_clipped) return Reject(RejectReason::kPartialAtBorder);
   if (!(contrast >= options.min_contrast_grey)) return Reject(RejectReason::kLowContrast);
-  if (r < options.min_radius_px || r > options.max_radius_px) return Reject(RejectReason::kRadiusOutOfRange);
+  if (r < options.min_radius_px || r > options.max_radius_px)
+    return Reject(RejectReason::kRadiusOutOfRange);
   const double allowed2 = 1.44 * noise * noise + std::pow(options.max_model_error * contrast, 2);
   if (b / a < options.min_axis_ratio || fit->residual_rms * fit->residual_rms > allowed2) {
     return Reject(RejectReason::kNotCircular);
@@ -115,9 +121,12 @@ Outcome Refine(const cv::Mat& img, const CandidateSet& cs, const HoleCandidate& 
 
 const char* HolePolarityName(HolePolarity p) {
   switch (p) {
-    case HolePolarity::kDark: return "dark";
-    case HolePolarity::kBright: return "bright";
-    case HolePolarity::kAuto: return "auto";
+    case HolePolarity::kDark:
+      return "dark";
+    case HolePolarity::kBright:
+      return "bright";
+    case HolePolarity::kAuto:
+      return "auto";
   }
   return "?";
 }
@@ -126,55 +135,70 @@ Result<HolePolarity> ParseHolePolarity(const std::string& text) {
   if (text == "dark") return HolePolarity::kDark;
   if (text == "bright") return HolePolarity::kBright;
   if (text == "auto") return HolePolarity::kAuto;
-  return MakeError(ErrorCode::kInvalidArgument, "polarity must be dark, bright or auto, got '" + text + "'");
+  return MakeError(ErrorCode::kInvalidArgument,
+                   "polarity must be dark, bright or auto, got '" + text + "'");
 }
 
 const char* RejectReasonName(RejectReason r) {
   switch (r) {
-    case RejectReason::kPartialAtBorder: return "partial_at_border";
-    case RejectReason::kNotCircular: return "not_circular";
-    case RejectReason::kRadiusOutOfRange: return "radius_out_of_range";
-    case RejectReason::kLowContrast: return "low_contrast";
-    case RejectReason::kFitFailed: return "fit_failed";
+    case RejectReason::kPartialAtBorder:
+      return "partial_at_border";
+    case RejectReason::kNotCircular:
+      return "not_circular";
+    case RejectReason::kRadiusOutOfRange:
+      return "radius_out_of_range";
+    case RejectReason::kLowContrast:
+      return "low_contrast";
+    case RejectReason::kFitFailed:
+      return "fit_failed";
   }
   return "?";
 }
 
 int HoleDetectionSummary::RejectedCount(RejectReason reason) const {
-  return static_cast<int>(std::count_if(rejected.begin(), rejected.end(),
-                                        [reason](const RejectedCandidate& r) { return r.reason == reason; }));
+  return static_cast<int>(
+      std::count_if(rejected.begin(), rejected.end(),
+                    [reason](const RejectedCandidate& r) { return r.reason == reason; }));
 }
 
 Status HoleDetectorOptions::Validate() const {
-  if (!(Finite(min_radius_px) && Finite(max_radius_px) && min_radius_px >= 2 && max_radius_px <= 5000 &&
-        min_radius_px <= max_radius_px)) {
-    return MakeError(ErrorCode::kInvalidArgument, "hole detector: radius range must satisfy 2 <= min <= max <= 5000 px, got " +
-                                                      Num(min_radius_px) + ".." + Num(max_radius_px));
+  if (!(Finite(min_radius_px) && Finite(max_radius_px) && min_radius_px >= 2 &&
+        max_radius_px <= 5000 && min_radius_px <= max_radius_px)) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "hole detector: radius range must satisfy 2 <= min <= max <= 5000 px, got " +
+                         Num(min_radius_px) + ".." + Num(max_radius_px));
   }
-  if (polarity != HolePolarity::kDark && polarity != HolePolarity::kBright && polarity != HolePolarity::kAuto) {
+  if (polarity != HolePolarity::kDark && polarity != HolePolarity::kBright &&
+      polarity != HolePolarity::kAuto) {
     return MakeError(ErrorCode::kInvalidArgument, "hole detector: unknown polarity");
   }
-  if (roi.width < 0 || roi.height < 0 || (roi != cv::Rect() && (roi.width == 0 || roi.height == 0))) {
-    return MakeError(ErrorCode::kInvalidArgument, "hole detector: the region of interest has no area");
+  if (roi.width < 0 || roi.height < 0 ||
+      (roi != cv::Rect() && (roi.width == 0 || roi.height == 0))) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "hole detector: the region of interest has no area");
   }
   if (!(Finite(min_contrast_grey) && min_contrast_grey > 0 && min_contrast_grey <= 255)) {
-    return MakeError(ErrorCode::kInvalidArgument, "hole detector: minimum contrast must be in (0, 255] grey levels, got " +
-                                                      Num(min_contrast_grey));
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "hole detector: minimum contrast must be in (0, 255] grey levels, got " +
+                         Num(min_contrast_grey));
   }
   if (!(Finite(min_axis_ratio) && min_axis_ratio > 0 && min_axis_ratio <= 1)) {
-    return MakeError(ErrorCode::kInvalidArgument, "hole detector: minimum axis ratio must be in (0, 1], got " +
-                                                      Num(min_axis_ratio));
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        "hole detector: minimum axis ratio must be in (0, 1], got " + Num(min_axis_ratio));
   }
   if (!(Finite(max_model_error) && max_model_error >= 0 && max_model_error <= 1)) {
-    return MakeError(ErrorCode::kInvalidArgument, "hole detector: maximum model error must be in [0, 1], got " +
-                                                      Num(max_model_error));
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        "hole detector: maximum model error must be in [0, 1], got " + Num(max_model_error));
   }
   return Ok{};
 }
 
 double EstimateNoiseSigma(const cv::Mat& grey, const cv::Rect& roi_in) {
   if (grey.empty() || grey.type() != CV_8UC1) return 0;
-  const cv::Rect roi = roi_in == cv::Rect() ? cv::Rect(0, 0, grey.cols, grey.rows) : roi_in & cv::Rect(0, 0, grey.cols, grey.rows);
+  const cv::Rect roi = roi_in == cv::Rect() ? cv::Rect(0, 0, grey.cols, grey.rows)
+                                            : roi_in & cv::Rect(0, 0, grey.cols, grey.rows);
   if (roi.width < 3 || roi.height < 3) return 0;
   // |[1 -2 1; -2 4 -2; 1 -2 1] * I| has standard deviation 6 sigma on flat noise; its median is
   // robust against the few edge pixels. A sparse grid of pixels is enough on large images.
@@ -186,7 +210,8 @@ double EstimateNoiseSigma(const cv::Mat& grey, const cv::Rect& roi_in) {
     const uint8_t* b = grey.ptr<uint8_t>(y);
     const uint8_t* c = grey.ptr<uint8_t>(y + 1);
     for (int x = roi.x + 1; x < roi.x + roi.width - 1; x += step) {
-      const int v = a[x - 1] - 2 * a[x] + a[x + 1] - 2 * (b[x - 1] - 2 * b[x] + b[x + 1]) + c[x - 1] - 2 * c[x] + c[x + 1];
+      const int v = a[x - 1] - 2 * a[x] + a[x + 1] - 2 * (b[x - 1] - 2 * b[x] + b[x + 1]) +
+                    c[x - 1] - 2 * c[x] + c[x + 1];
       ++hist[std::abs(v)];
       ++n;
     }
@@ -207,20 +232,23 @@ double EstimateNoiseSigma(const cv::Mat& grey, const cv::Rect& roi_in) {
 }
 
 Result<HoleDetectionSummary> DetectHoles(const cv::Mat& grey, const HoleDetectorOptions& options) {
-  if (grey.empty()) return MakeError(ErrorCode::kInvalidArgument, "hole detector: the image is empty");
+  if (grey.empty())
+    return MakeError(ErrorCode::kInvalidArgument, "hole detector: the image is empty");
   if (grey.type() != CV_8UC1) {
-    return MakeError(ErrorCode::kInvalidArgument, "hole detector: expects an 8-bit single-channel grey image, got " +
-                                                      std::to_string(grey.channels()) + " channel(s) of depth " +
-                                                      std::to_string(grey.depth()));
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "hole detector: expects an 8-bit single-channel grey image, got " +
+                         std::to_string(grey.channels()) + " channel(s) of depth " +
+                         std::to_string(grey.depth()));
   }
   if (Status st = options.Validate(); !st) return st.error();
   const cv::Rect image_rect(0, 0, grey.cols, grey.rows);
   const cv::Rect roi = options.roi == cv::Rect() ? image_rect : options.roi;
   if ((roi & image_rect) != roi) {
-    return MakeError(ErrorCode::kInvalidArgument, "hole detector: the region of interest " + std::to_string(roi.x) + "," +
-                                                      std::to_string(roi.y) + "," + std::to_string(roi.width) + "," +
-                                                      std::to_string(roi.height) + " is not inside the " +
-                                                      std::to_string(grey.cols) + "x" + std::to_string(grey.rows) + " image");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "hole detector: the region of interest " + std::to_string(roi.x) + "," +
+                         std::to_string(roi.y) + "," + std::to_string(roi.width) + "," +
+                         std::to_string(roi.height) + " is not inside the " +
+                         std::to_string(grey.cols) + "x" + std::to_string(grey.rows) + " image");
   }
   HoleDetectionSummary sum;
   const cv::Mat img = grey(roi);
@@ -239,12 +267,14 @@ Result<HoleDetectionSummary> DetectHoles(const cv::Mat& grey, const HoleDetector
     }
   }
   const bool truncated = to_fit.size() < static_cast<size_t>(std::count_if(
-                                             cs.candidates.begin(), cs.candidates.end(), [](const HoleCandidate& c) { return !c.rejected; }));
+                                             cs.candidates.begin(), cs.candidates.end(),
+                                             [](const HoleCandidate& c) { return !c.rejected; }));
   // The candidates are independent: refine them in parallel.
   std::vector<Outcome> outcomes(to_fit.size());
   cv::parallel_for_(cv::Range(0, static_cast<int>(to_fit.size())), [&](const cv::Range& range) {
     for (int q = range.start; q < range.end; ++q) {
-      outcomes[q] = Refine(img, cs, cs.candidates[to_fit[q]], options, sum.noise_sigma_grey, offset);
+      outcomes[q] =
+          Refine(img, cs, cs.candidates[to_fit[q]], options, sum.noise_sigma_grey, offset);
     }
   });
   std::vector<DetectedHole> found;
@@ -256,7 +286,8 @@ Result<HoleDetectionSummary> DetectHoles(const cv::Mat& grey, const HoleDetector
     }
   }
   // Both polarities may report the same hole (auto): keep the better fit.
-  std::sort(found.begin(), found.end(), [](const DetectedHole& x, const DetectedHole& y) { return x.score > y.score; });
+  std::sort(found.begin(), found.end(),
+            [](const DetectedHole& x, const DetectedHole& y) { return x.score > y.score; });
   for (const DetectedHole& h : found) {
     const bool dup = std::any_of(sum.holes.begin(), sum.holes.end(), [&](const DetectedHole& k) {
       return (k.centre_px - h.centre_px).norm() < 0.5 * std::min(k.radius_px, h.radius_px);
@@ -264,12 +295,14 @@ Result<HoleDetectionSummary> DetectHoles(const cv::Mat& grey, const HoleDetector
     if (!dup) sum.holes.push_back(h);
   }
   std::sort(sum.holes.begin(), sum.holes.end(), [](const DetectedHole& x, const DetectedHole& y) {
-    return std::pair(x.centre_px.y(), x.centre_px.x()) < std::pair(y.centre_px.y(), y.centre_px.x());
+    return std::pair(x.centre_px.y(), x.centre_px.x()) <
+           std::pair(y.centre_px.y(), y.centre_px.x());
   });
-  sum.message = std::to_string(sum.holes.size()) + " hole(s) found, " + std::to_string(sum.rejected.size()) +
-                " candidate(s) rejected";
+  sum.message = std::to_string(sum.holes.size()) + " hole(s) found, " +
+                std::to_string(sum.rejected.size()) + " candidate(s) rejected";
   if (truncated) {
-    sum.message += "; only the first " + std::to_string(kMaxFittedCandidates) + " candidates were fitted (too many blobs)";
+    sum.message += "; only the first " + std::to_string(kMaxFittedCandidates) +
+                   " candidates were fitted (too many blobs)";
   }
   return sum;
 }

@@ -54,43 +54,55 @@ std::string Num(double v) {
 
 Status RenderSpec::Validate() const {
   if (width < 1 || height < 1 || width > 20000 || height > 20000) {
-    return MakeError(ErrorCode::kInvalidArgument, "render: image size " + std::to_string(width) + "x" +
-                                                      std::to_string(height) + " is outside 1..20000 px");
+    return MakeError(ErrorCode::kInvalidArgument, "render: image size " + std::to_string(width) +
+                                                      "x" + std::to_string(height) +
+                                                      " is outside 1..20000 px");
   }
-  if (!Finite(background)) return MakeError(ErrorCode::kInvalidArgument, "render: background grey level is not finite");
+  if (!Finite(background))
+    return MakeError(ErrorCode::kInvalidArgument, "render: background grey level is not finite");
   if (!(Finite(blur_sigma_px) && blur_sigma_px >= 0 && blur_sigma_px <= 50)) {
-    return MakeError(ErrorCode::kInvalidArgument, "render: blur sigma must be in 0..50 px, got " + Num(blur_sigma_px));
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "render: blur sigma must be in 0..50 px, got " + Num(blur_sigma_px));
   }
   if (!(Finite(noise_sigma) && noise_sigma >= 0)) {
-    return MakeError(ErrorCode::kInvalidArgument, "render: noise sigma must be >= 0, got " + Num(noise_sigma));
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "render: noise sigma must be >= 0, got " + Num(noise_sigma));
   }
   if (!(Finite(gradient_fraction) && gradient_fraction >= 0 && gradient_fraction < 2)) {
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "render: illumination gradient fraction must be in [0, 2), got " + Num(gradient_fraction));
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        "render: illumination gradient fraction must be in [0, 2), got " + Num(gradient_fraction));
   }
   if (!Finite(gradient_direction_deg)) {
-    return MakeError(ErrorCode::kInvalidArgument, "render: illumination gradient direction is not finite");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "render: illumination gradient direction is not finite");
   }
   if (!(Finite(vignetting) && vignetting >= 0 && vignetting < 1)) {
-    return MakeError(ErrorCode::kInvalidArgument, "render: vignetting must be in [0, 1), got " + Num(vignetting));
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "render: vignetting must be in [0, 1), got " + Num(vignetting));
   }
   for (size_t i = 0; i < holes.size(); ++i) {
     const RenderHole& h = holes[i];
     const std::string name = "render: hole " + std::to_string(i);
     if (!h.centre_px.allFinite() || !Finite(h.angle_deg) || !Finite(h.grey)) {
-      return MakeError(ErrorCode::kInvalidArgument, name + " has a non-finite centre, angle or grey level");
+      return MakeError(ErrorCode::kInvalidArgument,
+                       name + " has a non-finite centre, angle or grey level");
     }
-    if (!(Finite(h.a_px) && Finite(h.b_px) && h.a_px > 0 && h.b_px > 0 && h.a_px < 1e5 && h.b_px < 1e5)) {
-      return MakeError(ErrorCode::kInvalidArgument, name + " semi-axes must be in (0, 1e5) px, got " + Num(h.a_px) +
-                                                        ", " + Num(h.b_px));
+    if (!(Finite(h.a_px) && Finite(h.b_px) && h.a_px > 0 && h.b_px > 0 && h.a_px < 1e5 &&
+          h.b_px < 1e5)) {
+      return MakeError(
+          ErrorCode::kInvalidArgument,
+          name + " semi-axes must be in (0, 1e5) px, got " + Num(h.a_px) + ", " + Num(h.b_px));
     }
   }
   for (size_t i = 0; i < holes.size(); ++i) {
     for (size_t j = i + 1; j < holes.size(); ++j) {
-      const double ri = std::max(holes[i].a_px, holes[i].b_px), rj = std::max(holes[j].a_px, holes[j].b_px);
+      const double ri = std::max(holes[i].a_px, holes[i].b_px),
+                   rj = std::max(holes[j].a_px, holes[j].b_px);
       if ((holes[i].centre_px - holes[j].centre_px).norm() < ri + rj) {
-        return MakeError(ErrorCode::kInvalidArgument, "render: holes " + std::to_string(i) + " and " +
-                                                          std::to_string(j) + " may overlap (their circumscribed circles do)");
+        return MakeError(ErrorCode::kInvalidArgument,
+                         "render: holes " + std::to_string(i) + " and " + std::to_string(j) +
+                             " may overlap (their circumscribed circles do)");
       }
     }
   }
@@ -102,9 +114,11 @@ double IlluminationGain(const RenderSpec& spec, double x_px, double y_px) {
   const double th = spec.gradient_direction_deg * std::numbers::pi / 180.0;
   const double dx = std::cos(th), dy = std::sin(th);
   const double extent = std::abs(dx) * (spec.width - 1) + std::abs(dy) * (spec.height - 1);
-  const double proj = extent > 0 ? ((x_px - xc) * dx + (y_px - yc) * dy) / extent : 0.0;  // -0.5..0.5
+  const double proj =
+      extent > 0 ? ((x_px - xc) * dx + (y_px - yc) * dy) / extent : 0.0;  // -0.5..0.5
   const double half_diag2 = xc * xc + yc * yc;
-  const double rho2 = half_diag2 > 0 ? ((x_px - xc) * (x_px - xc) + (y_px - yc) * (y_px - yc)) / half_diag2 : 0.0;
+  const double rho2 =
+      half_diag2 > 0 ? ((x_px - xc) * (x_px - xc) + (y_px - yc) * (y_px - yc)) / half_diag2 : 0.0;
   return (1.0 + spec.gradient_fraction * proj) * (1.0 - spec.vignetting * rho2);
 }
 
@@ -119,8 +133,9 @@ cv::Mat RenderHoleCoverage(const RenderSpec& spec, int index, const cv::Rect& wi
   const double th = h.angle_deg * std::numbers::pi / 180.0;
   const double c = std::cos(th), s = std::sin(th);
   const double ia2 = 1.0 / (h.a_px * h.a_px), ib2 = 1.0 / (h.b_px * h.b_px);
-  const double A = c * c * ia2 + s * s * ib2, B = c * s * (ia2 - ib2), C = s * s * ia2 + c * c * ib2;
-  const double W = std::sqrt(C / (A * C - B * B));  // half extent in x
+  const double A = c * c * ia2 + s * s * ib2, B = c * s * (ia2 - ib2),
+               C = s * s * ia2 + c * c * ib2;
+  const double W = std::sqrt(C / (A * C - B * B));   // half extent in x
   const double Hy = std::sqrt(A / (A * C - B * B));  // half extent in y
   const double sqrtC = std::sqrt(C);
   const double cx = h.centre_px.x(), cy = h.centre_px.y();
@@ -170,10 +185,12 @@ cv::Mat RenderHoleCoverage(const RenderSpec& spec, int index, const cv::Rect& wi
         const double yhi = cy + (-B * W * st + sqrtC * ct) / C;
         // Columns reached by the kernel.
         const int px0 = std::max(window.x, static_cast<int>(std::ceil(x - reach)));
-        const int px1 = std::min(window.x + window.width - 1, static_cast<int>(std::floor(x + reach)));
+        const int px1 =
+            std::min(window.x + window.width - 1, static_cast<int>(std::floor(x + reach)));
         if (px0 > px1) continue;
         const int py0 = std::max(window.y, static_cast<int>(std::ceil(ylo - reach)));
-        const int py1 = std::min(window.y + window.height - 1, static_cast<int>(std::floor(yhi + reach)));
+        const int py1 =
+            std::min(window.y + window.height - 1, static_cast<int>(std::floor(yhi + reach)));
         if (py0 > py1) continue;
         kx.resize(px1 - px0 + 1);
         for (int px = px0; px <= px1; ++px) kx[px - px0] = w * ker.k(px - x);
@@ -206,7 +223,8 @@ Result<cv::Mat> RenderExpectedImage(const RenderSpec& spec) {
   for (int i = 0; i < static_cast<int>(spec.holes.size()); ++i) {
     const RenderHole& h = spec.holes[i];
     const double r = std::max(h.a_px, h.b_px) + reach + 1;
-    const cv::Rect box(static_cast<int>(std::floor(h.centre_px.x() - r)), static_cast<int>(std::floor(h.centre_px.y() - r)),
+    const cv::Rect box(static_cast<int>(std::floor(h.centre_px.x() - r)),
+                       static_cast<int>(std::floor(h.centre_px.y() - r)),
                        static_cast<int>(2 * r + 3), static_cast<int>(2 * r + 3));
     const cv::Rect win = box & image_rect;
     if (win.empty()) continue;
@@ -227,7 +245,8 @@ Result<cv::Mat> RenderHoleImage(const RenderSpec& spec) {
   Result<cv::Mat> expected = RenderExpectedImage(spec);
   if (!expected) return expected.error();
   cv::Mat out(spec.height, spec.width, CV_8UC1);
-  // Portable noise: mt19937_64 with Box-Muller (std::normal_distribution differs between libraries).
+  // Portable noise: mt19937_64 with Box-Muller (std::normal_distribution differs between
+  // libraries).
   std::mt19937_64 rng(spec.seed);
   const double to_unit = 1.0 / 18446744073709551616.0;  // 2^-64
   bool have_spare = false;

@@ -1,10 +1,10 @@
 // End-to-end tests of `drillcal-cli detect` (the program is run as a child process).
+#include "core/vision/render.h"
+#include "tests/app/run_process.h"
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
-
-#include "core/vision/render.h"
-#include "tests/app/run_process.h"
 
 namespace drillcal {
 namespace {
@@ -27,7 +27,8 @@ TEST_CASE("detect --json reports every hole in pixels with sigma and elapsed tim
   s.holes.push_back({{80.25, 90.5}, 22, 22, 0, 40});
   s.holes.push_back({{210.75, 110.125}, 18, 18, 0, 40});
   const std::string png = WriteImage(s, "two.png");
-  auto r = testing::RunProgram("drillcal-cli", {"detect", png, "--min-radius", "10", "--max-radius", "40", "--json"});
+  auto r = testing::RunProgram(
+      "drillcal-cli", {"detect", png, "--min-radius", "10", "--max-radius", "40", "--json"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
@@ -40,12 +41,14 @@ TEST_CASE("detect --json reports every hole in pixels with sigma and elapsed tim
   CHECK(j["holes"][0]["score"].get<double>() > 0.9);
   CHECK(j["elapsed_ms"].get<double>() >= 0);
   // ROI and polarity.
-  auto roi = testing::RunProgram("drillcal-cli", {"detect", png, "--roi", "150,40,140,140", "--polarity", "dark", "--json"});
+  auto roi = testing::RunProgram(
+      "drillcal-cli", {"detect", png, "--roi", "150,40,140,140", "--polarity", "dark", "--json"});
   REQUIRE(roi.exit_code == 0);
   const auto jr = nlohmann::json::parse(roi.out);
   REQUIRE(jr["holes"].size() == 1);
   CHECK(jr["holes"][0]["x"].get<double>() == Approx(210.75).margin(0.02));
-  auto bright = testing::RunProgram("drillcal-cli", {"detect", png, "--polarity", "bright", "--json"});
+  auto bright =
+      testing::RunProgram("drillcal-cli", {"detect", png, "--polarity", "bright", "--json"});
   REQUIRE(bright.exit_code == 0);
   CHECK(nlohmann::json::parse(bright.out)["holes"].empty());
   // Text output.
@@ -77,7 +80,8 @@ TEST_CASE("detect: no hole is an empty list and exit 0; bad files and options ex
   CHECK(roi.err.find("region of interest") != std::string::npos);
   auto roi_syntax = testing::RunProgram("drillcal-cli", {"detect", empty, "--roi", "1,2,3"});
   CHECK(roi_syntax.exit_code == 2);
-  auto radius = testing::RunProgram("drillcal-cli", {"detect", empty, "--min-radius", "50", "--max-radius", "10"});
+  auto radius = testing::RunProgram("drillcal-cli",
+                                    {"detect", empty, "--min-radius", "50", "--max-radius", "10"});
   CHECK(radius.exit_code == 2);
   auto pol = testing::RunProgram("drillcal-cli", {"detect", empty, "--polarity", "grey"});
   CHECK(pol.exit_code == 2);

@@ -1,7 +1,8 @@
-#include <catch2/catch.hpp>
-#include <cmath>
-
 #include "core/vision/cramer_rao.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
 
 namespace drillcal {
 

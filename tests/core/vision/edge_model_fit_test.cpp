@@ -1,8 +1,10 @@
-#include <catch2/catch.hpp>
-#include <cmath>
-
 #include "core/vision/edge_model_fit.h"
+
 #include "core/vision/render.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
 
 namespace drillcal {
 
@@ -16,8 +18,9 @@ TEST_CASE("edge model Jacobian matches central differences", "[edge_fit]") {
     m.gain_origin = {40, 32};
     m.gain_scale = 12;
     const EdgeModelParams prm = EdgeModelParams::FromModel(m, ellipse, 12.0);
-    for (const Eigen::Vector2d& p : {Eigen::Vector2d(54, 31), Eigen::Vector2d(45, 22), Eigen::Vector2d(30, 40),
-                                    Eigen::Vector2d(38, 43), Eigen::Vector2d(27, 24)}) {
+    for (const Eigen::Vector2d& p :
+         {Eigen::Vector2d(54, 31), Eigen::Vector2d(45, 22), Eigen::Vector2d(30, 40),
+          Eigen::Vector2d(38, 43), Eigen::Vector2d(27, 24)}) {
       Eigen::VectorXd jac;
       prm.Evaluate(p, &jac);
       for (int k = 0; k < prm.theta.size(); ++k) {
@@ -46,7 +49,8 @@ TEST_CASE("edge model parameters round-trip and the circle distance is exact", "
   CHECK(c.Distance({17, 20}) == Approx(2.0));
   CHECK(c.Distance({10, 17}) == Approx(-2.0));
   // The first-order ellipse distance is exact on the axes.
-  CHECK(e.Distance(Eigen::Vector2d(10, 20) + 11 * Eigen::Vector2d(std::cos(120 * M_PI / 180), std::sin(120 * M_PI / 180))) ==
+  CHECK(e.Distance(Eigen::Vector2d(10, 20) +
+                   11 * Eigen::Vector2d(std::cos(120 * M_PI / 180), std::sin(120 * M_PI / 180))) ==
         Approx(2.0).margin(1e-9));
 }
 
@@ -81,13 +85,16 @@ TEST_CASE("fit of a rendered noise-free hole recovers centre, radius and blur", 
 TEST_CASE("edge fit rejects bad input", "[edge_fit]") {
   const EdgeModel init = EdgeModel::Circle({10, 10}, 5);
   CHECK_FALSE(FitEdgeModel(cv::Mat(), init, cv::Rect(0, 0, 20, 20), cv::Mat(), {}).ok());
-  CHECK_FALSE(FitEdgeModel(cv::Mat(20, 20, CV_32F), init, cv::Rect(0, 0, 20, 20), cv::Mat(), {}).ok());
+  CHECK_FALSE(
+      FitEdgeModel(cv::Mat(20, 20, CV_32F), init, cv::Rect(0, 0, 20, 20), cv::Mat(), {}).ok());
   EdgeFitOptions bad;
   bad.band_sigmas = std::nan("");
-  CHECK_FALSE(FitEdgeModel(cv::Mat(20, 20, CV_8U, cv::Scalar(100)), init, cv::Rect(0, 0, 20, 20), cv::Mat(), bad).ok());
+  CHECK_FALSE(FitEdgeModel(cv::Mat(20, 20, CV_8U, cv::Scalar(100)), init, cv::Rect(0, 0, 20, 20),
+                           cv::Mat(), bad)
+                  .ok());
   // A flat image has no edge: the fit fails as a value, it does not crash.
-  auto flat = FitEdgeModel(cv::Mat(40, 40, CV_8U, cv::Scalar(100)), EdgeModel::Circle({20, 20}, 8), cv::Rect(0, 0, 40, 40),
-                           cv::Mat(), {});
+  auto flat = FitEdgeModel(cv::Mat(40, 40, CV_8U, cv::Scalar(100)), EdgeModel::Circle({20, 20}, 8),
+                           cv::Rect(0, 0, 40, 40), cv::Mat(), {});
   if (flat.ok()) CHECK(flat->explained < 0.5);
 }
 

@@ -1,9 +1,11 @@
+#include "core/vision/hole_detector.h"
+
+#include "core/vision/render.h"
+
 #include <catch2/catch.hpp>
-#include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "core/vision/hole_detector.h"
-#include "core/vision/render.h"
+#include <cmath>
 
 namespace drillcal {
 namespace {
@@ -32,7 +34,8 @@ HoleDetectorOptions Range(double lo, double hi) {
 }
 
 // The detected hole nearest to p, or nullptr.
-const DetectedHole* Near(const HoleDetectionSummary& s, const Eigen::Vector2d& p, double tol = 2.0) {
+const DetectedHole* Near(const HoleDetectionSummary& s, const Eigen::Vector2d& p,
+                         double tol = 2.0) {
   for (const DetectedHole& h : s.holes) {
     if ((h.centre_px - p).norm() < tol) return &h;
   }
@@ -87,7 +90,7 @@ TEST_CASE("tilted view: elliptical holes give centre, axes and angle", "[detecto
 
 TEST_CASE("holes cut by the image border are rejected as partial", "[detector]") {
   RenderSpec s = Plate(200, 160);
-  s.holes.push_back({{12.0, 80.0}, 20.0, 20.0, 0, 40});   // cut by the left border
+  s.holes.push_back({{12.0, 80.0}, 20.0, 20.0, 0, 40});    // cut by the left border
   s.holes.push_back({{120.0, 150.0}, 18.0, 18.0, 0, 40});  // cut by the bottom border
   s.holes.push_back({{150.0, 50.0}, 18.0, 18.0, 0, 40});   // complete
   const cv::Mat img = Render(s);
@@ -114,11 +117,13 @@ TEST_CASE("non-circular blobs are rejected, the round hole beside them is kept",
   cv::Mat shapes(img.size(), CV_8UC1, cv::Scalar(0));
   cv::rectangle(shapes, cv::Rect(20, 20, 40, 40), cv::Scalar(255), cv::FILLED);
   std::vector<cv::Point> hex, tri{{200, 170}, {240, 170}, {220, 130}};
-  for (int k = 0; k < 6; ++k) hex.emplace_back(130 + 22 * std::cos(k * M_PI / 3), 50 + 22 * std::sin(k * M_PI / 3));
+  for (int k = 0; k < 6; ++k)
+    hex.emplace_back(130 + 22 * std::cos(k * M_PI / 3), 50 + 22 * std::sin(k * M_PI / 3));
   cv::fillConvexPoly(shapes, hex, cv::Scalar(255));
   cv::fillConvexPoly(shapes, tri, cv::Scalar(255));
   cv::ellipse(shapes, cv::Point(60, 150), cv::Size(30, 14), 0, 0, 360, cv::Scalar(255), cv::FILLED);
-  cv::rectangle(shapes, cv::Rect(40, 136, 40, 29), cv::Scalar(255), cv::FILLED);  // slot with flat sides
+  cv::rectangle(shapes, cv::Rect(40, 136, 40, 29), cv::Scalar(255),
+                cv::FILLED);  // slot with flat sides
   cv::Mat blurred;
   cv::GaussianBlur(shapes, blurred, cv::Size(0, 0), 1.0);
   cv::Mat f;
@@ -203,7 +208,8 @@ TEST_CASE("bright holes: polarity bright and auto find them, dark does not", "[d
   CHECK_FALSE(ParseHolePolarity("grey").ok());
 }
 
-TEST_CASE("ROI: only holes inside it, in full-image pixels; holes cut by the ROI are partial", "[detector]") {
+TEST_CASE("ROI: only holes inside it, in full-image pixels; holes cut by the ROI are partial",
+          "[detector]") {
   RenderSpec s = Plate(240, 160);
   s.holes.push_back({{60.4, 80.3}, 18.0, 18.0, 0, 40});
   s.holes.push_back({{170.6, 70.2}, 18.0, 18.0, 0, 40});
@@ -223,7 +229,7 @@ TEST_CASE("ROI: only holes inside it, in full-image pixels; holes cut by the ROI
 
 TEST_CASE("radius range and contrast limits", "[detector]") {
   RenderSpec s = Plate(200, 120);
-  s.holes.push_back({{50.0, 60.0}, 8.0, 8.0, 0, 40});     // too small for min 10
+  s.holes.push_back({{50.0, 60.0}, 8.0, 8.0, 0, 40});      // too small for min 10
   s.holes.push_back({{140.0, 60.0}, 25.0, 25.0, 0, 172});  // contrast 8 < 15
   const cv::Mat img = Render(s);
   auto r = DetectHoles(img, Range(10, 40));

@@ -1,23 +1,27 @@
-#include <catch2/catch.hpp>
-#include <cmath>
+#include "core/vision/plate_recognition.h"
 
 #include "core/calibration/calibration.h"
 #include "core/vision/hole_detector.h"
-#include "core/vision/plate_recognition.h"
 #include "core/vision/render.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
 
 namespace drillcal {
 namespace {
 
 // Image position of a plate point under image_from_plate (scale px/mm, rotation deg, origin px).
-Eigen::Vector2d ToImage(const Eigen::Vector2d& p_mm, double scale, double rot_deg, const Eigen::Vector2d& origin) {
+Eigen::Vector2d ToImage(const Eigen::Vector2d& p_mm, double scale, double rot_deg,
+                        const Eigen::Vector2d& origin) {
   const double t = rot_deg * M_PI / 180;
   return origin + scale * Eigen::Vector2d(std::cos(t) * p_mm.x() - std::sin(t) * p_mm.y(),
                                           std::sin(t) * p_mm.x() + std::cos(t) * p_mm.y());
 }
 
 // Detected holes of a plate placement (radius from the plate diameters), ids in plate order.
-std::vector<DetectedHole> Place(const PlateDefinition& plate, double scale, double rot_deg, const Eigen::Vector2d& origin) {
+std::vector<DetectedHole> Place(const PlateDefinition& plate, double scale, double rot_deg,
+                                const Eigen::Vector2d& origin) {
   std::vector<DetectedHole> out;
   for (const PlateHole& h : plate.holes) {
     DetectedHole d;
@@ -30,7 +34,8 @@ std::vector<DetectedHole> Place(const PlateDefinition& plate, double scale, doub
 
 }  // namespace
 
-TEST_CASE("rendered paper plate: detect, identify with a rotation hint, feed the plate scale", "[plate]") {
+TEST_CASE("rendered paper plate: detect, identify with a rotation hint, feed the plate scale",
+          "[plate]") {
   const PlateDefinition plate = PaperFiveHolePlate();
   const double scale = 20, rot = 17;  // 3 mm holes -> r = 30 px; 10 mm spacing -> 200 px
   const Eigen::Vector2d origin(330.4, 250.7);
@@ -38,7 +43,8 @@ TEST_CASE("rendered paper plate: detect, identify with a rotation hint, feed the
   s.width = 680;
   s.height = 520;
   s.noise_sigma = 2;
-  for (const PlateHole& h : plate.holes) s.holes.push_back({ToImage(h.p_mm, scale, rot, origin), 30, 30, 0, 40});
+  for (const PlateHole& h : plate.holes)
+    s.holes.push_back({ToImage(h.p_mm, scale, rot, origin), 30, 30, 0, 40});
   auto img = RenderHoleImage(s);
   REQUIRE(img.ok());
   HoleDetectorOptions o;
@@ -114,7 +120,8 @@ TEST_CASE("identification tolerates extra blobs and missing holes and reports th
   CHECK(w->holes.size() == 5);
 }
 
-TEST_CASE("distinct hole diameters identify a symmetric layout at any rotation without a hint", "[plate]") {
+TEST_CASE("distinct hole diameters identify a symmetric layout at any rotation without a hint",
+          "[plate]") {
   PlateDefinition plate = PaperFiveHolePlate();
   plate.holes[4].diameter_mm = 4.5;  // P5 larger than the others (3 mm)
   for (double rot : {0.0, 63.0, 151.0, -97.0}) {

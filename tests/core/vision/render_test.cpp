@@ -1,8 +1,9 @@
+#include "core/vision/render.h"
+
 #include <catch2/catch.hpp>
+
 #include <cmath>
 #include <numbers>
-
-#include "core/vision/render.h"
 
 namespace drillcal {
 namespace {
@@ -33,9 +34,11 @@ void Moments(const RenderSpec& spec, double& area, Eigen::Vector2d& centroid) {
 
 }  // namespace
 
-TEST_CASE("coverage integrates to the ellipse area and its centroid is the true centre", "[render]") {
+TEST_CASE("coverage integrates to the ellipse area and its centroid is the true centre",
+          "[render]") {
   for (double blur : {0.0, 0.4, 1.0, 1.6}) {
-    for (auto [a, b, ang] : {std::tuple{12.3, 12.3, 0.0}, std::tuple{20.7, 13.1, 33.0}, std::tuple{9.5, 6.2, -71.0}}) {
+    for (auto [a, b, ang] :
+         {std::tuple{12.3, 12.3, 0.0}, std::tuple{20.7, 13.1, 33.0}, std::tuple{9.5, 6.2, -71.0}}) {
       const RenderSpec spec = OneHole(57.3172, 48.8391, a, b, ang, blur);
       double area;
       Eigen::Vector2d centroid;
@@ -55,7 +58,8 @@ TEST_CASE("coverage integrates to the ellipse area and its centroid is the true 
 TEST_CASE("coverage of an unblurred circle matches the exact pixel area", "[render]") {
   const double cx = 30.25, cy = 40.6, R = 8.3;
   const RenderSpec spec = OneHole(cx, cy, R, R, 0.0, 0.0);
-  for (auto [x, y] : {std::pair{22, 40}, std::pair{30, 32}, std::pair{36, 35}, std::pair{30, 40}, std::pair{38, 41}}) {
+  for (auto [x, y] : {std::pair{22, 40}, std::pair{30, 32}, std::pair{36, 35}, std::pair{30, 40},
+                      std::pair{38, 41}}) {
     // Area of circle and pixel square by midpoint integration of the chord overlap along x.
     const int n = 200000;
     double area = 0;
@@ -71,7 +75,8 @@ TEST_CASE("coverage of an unblurred circle matches the exact pixel area", "[rend
   }
 }
 
-TEST_CASE("blurred half-plane limit: a huge circle's edge follows the pixel-integrated Gaussian", "[render]") {
+TEST_CASE("blurred half-plane limit: a huge circle's edge follows the pixel-integrated Gaussian",
+          "[render]") {
   // Radius 50000 px: the edge is locally straight; coverage at distance u from it is
   // integral over the pixel of Phi(-(d)/sigma).
   const double R = 50000, sigma = 1.3;
