@@ -79,7 +79,7 @@ std::string CsvRow(const char* frame, const ExportRequest& r, const Rigid3& f) {
   const XyzAbc p = XyzAbcFromRigid(f);
   const QuatWxyz q = AbbQuaternionFromRotation(f.linear());
   std::string row = std::string(frame) + "," + std::to_string(r.base_index) + "," + CsvField(r.EffectiveName());
-  for (double v : {p.x, p.y, p.z, p.a, p.b, p.c, q.w, q.x, q.y, q.z}) row += "," + text::ShortestDouble(v);
+  for (double v : {p.x, p.y, p.z, p.a, p.b, p.c, q.w, q.x, q.y, q.z}) row += "," + text::ShortestDouble(v + 0.0);
   return row + "\n";
 }
 
@@ -140,7 +140,8 @@ Result<ParsedExport> ParseJsonExport(const std::string& t) {
 }
 
 Result<std::string> WriteCsvExport(const ExportRequest& r) {
-  std::string out = std::string(kCsvHeader) + "\n";
+  std::string out = r.comment.empty() ? "" : "# " + r.comment + "\n";
+  out += std::string(kCsvHeader) + "\n";
   out += CsvRow("actual_from_nominal", r, r.actual_from_nominal);
   if (r.nominal_base) {
     out += CsvRow("nominal_base", r, *r.nominal_base);
@@ -151,14 +152,16 @@ Result<std::string> WriteCsvExport(const ExportRequest& r) {
 
 Result<ParsedExport> ParseCsvExport(const std::string& t) {
   const auto lines = text::SplitLines(t);
-  if (lines.empty() || text::Trim(lines[0]) != kCsvHeader) {
-    return MakeError(ErrorCode::kParse, std::string("line 1: expected the header '") + kCsvHeader + "'");
+  std::size_t header = 0;  // comment lines ("# ...") may precede the header
+  while (header < lines.size() && !lines[header].empty() && lines[header][0] == '#') ++header;
+  if (header >= lines.size() || text::Trim(lines[header]) != kCsvHeader) {
+    return MakeError(ErrorCode::kParse, "line " + std::to_string(header + 1) + ": expected the header '" + kCsvHeader + "'");
   }
   ParsedExport p;
   p.format = ExportFormat::kCsv;
   std::optional<Rigid3> corrected;
   XyzAbc correction_values;
-  for (std::size_t i = 1; i < lines.size(); ++i) {
+  for (std::size_t i = header + 1; i < lines.size(); ++i) {
     const int line_no = static_cast<int>(i + 1);
     if (text::Trim(lines[i]).empty()) continue;
     auto f = CsvSplit(lines[i], line_no);

@@ -14,7 +14,7 @@ namespace drillcal::robot_export {
 Result<std::string> WriteJsonExport(const ExportRequest& request);
 Result<ParsedExport> ParseJsonExport(const std::string& text);
 
-// Header line, then one row per frame: frame,base_index,name,x_mm,y_mm,z_mm,a_deg,b_deg,c_deg,qw,qx,qy,qz.
+// Optional "# comment" line, header line, then one row per frame: frame,base_index,name,x_mm,y_mm,z_mm,a_deg,b_deg,c_deg,qw,qx,qy,qz.
 Result<std::string> WriteCsvExport(const ExportRequest& request);
 Result<ParsedExport> ParseCsvExport(const std::string& text);
 

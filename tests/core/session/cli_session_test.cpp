@@ -1,0 +1,152 @@
+// drillcal-cli session list / show / resolve / check end to end.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <filesystem>
+
+#include "core/session/session_reader.h"
+#include "core/session/session_writer.h"
+#include "tests/app/run_process.h"
+#include "tests/core/session/session_test_util.h"
+#include "tests/core/session/synthetic_session.h"
+
+namespace drillcal::session {
+namespace {
+
+using drillcal::testing::RunProgram;
+
+std::string MakeSession(const test::TempDir& dir, const std::string& name, const std::string& cell) {
+  const std::string path = dir.File(name);
+  SessionMetadata m;
+  m.cell = cell;
+  m.workpiece = "WING-L";
+  m.operator_name = "Anna";
+  m.planned_steps = {Step::kBaseDetection, Step::kExport};
+  auto w = SessionWriter::Create(path, m);
+  REQUIRE(w.ok());
+  test::StoreBaseDetection(**w, test::MakeSyntheticBase());
+  return path;
+}
+
+void ExpectBadInput(const std::vector<std::string>& args, const std::string& says) {
+  const auto r = RunProgram("drillcal-cli", args);
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find(says) != std::string::npos);
+  // One line (CLI11's own usage errors add its "Run with --help" hint).
+  std::string err = r.err;
+  const std::string hint = "Run with --help for more information.\n";
+  if (err.size() > hint.size() && err.compare(err.size() - hint.size(), hint.size(), hint) == 0) {
+    err.resize(err.size() - hint.size());
+  }
+  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+}
+
+TEST_CASE("session check: exit 0 with the resume step, 1 for damage, never modifies", "[cli][session]") {
+  test::TempDir dir;
+  const std::string good = MakeSession(dir, "good.drillcal", "Cell 3");
+  auto ok = RunProgram("drillcal-cli", {"session", "check", good});
+  CHECK(ok.exit_code == 0);
+  CHECK(ok.out.find("intact, schema v2, 6 measurements, 0 results; resume at base_detection (6 measurements") !=
+        std::string::npos);
+  auto js = RunProgram("drillcal-cli", {"session", "check", good, "--json"});
+  REQUIRE(js.exit_code == 0);
+  const auto j = nlohmann::json::parse(js.out);
+  CHECK(j["ok"] == true);
+  CHECK(j["resume"]["step"] == "base_detection");
+
+  const std::string bad = dir.File("bad.drillcal");
+  std::string bytes = test::ReadBytes(good);
+  test::WriteBytes(bad, bytes.substr(0, bytes.size() / 2 + 17));
+  const auto before = test::SnapshotDir(dir.path());
+  auto damaged = RunProgram("drillcal-cli", {"session", "check", bad});
+  CHECK(damaged.exit_code == 1);
+  CHECK(damaged.err.find("truncated or damaged") != std::string::npos);
+  auto damaged_json = RunProgram("drillcal-cli", {"session", "check", bad, "--json"});
+  CHECK(damaged_json.exit_code == 1);
+  CHECK(nlohmann::json::parse(damaged_json.out)["code"] == "corrupt");
+  test::WriteBytes(dir.File("text.drillcal"), "hello\n");
+  auto foreign = RunProgram("drillcal-cli", {"session", "check", dir.File("text.drillcal")});
+  CHECK(foreign.exit_code == 1);
+  CHECK(foreign.err.find("not an SQLite database") != std::string::npos);
+  CHECK(test::HashFile(bad) == test::HashFile(bad));
+  auto after = test::SnapshotDir(dir.path());
+  after.erase("text.drillcal");
+  CHECK(after == before);
+  ExpectBadInput({"session", "check", dir.File("missing.drillcal")}, "no such file");
+  ExpectBadInput({"session", "check"}, "FILE is required");
+}
+
+TEST_CASE("session list filters and prints JSON", "[cli][session]") {
+  test::TempDir dir;
+  MakeSession(dir, "a.drillcal", "Cell 3 / KR500");
+  MakeSession(dir, "b.drillcal", "Cell 7 / KR1000");
+  auto all = RunProgram("drillcal-cli", {"session", "list", dir.path()});
+  REQUIRE(all.exit_code == 0);
+  CHECK(all.out.find("2 session(s)") != std::string::npos);
+  auto one = RunProgram("drillcal-cli", {"session", "list", dir.path(), "--cell", "kr1000", "--json"});
+  REQUIRE(one.exit_code == 0);
+  const auto j = nlohmann::json::parse(one.out);
+  REQUIRE(j.size() == 1);
+  CHECK(j[0]["cell"] == "Cell 7 / KR1000");
+  CHECK(j[0]["resume"]["step"] == "base_detection");
+  ExpectBadInput({"session", "list", dir.path(), "--verdict", "blue"}, "--verdict must be");
+  ExpectBadInput({"session", "list", dir.path(), "--from", "yesterday"}, "YYYY-MM-DD");
+  ExpectBadInput({"session", "list", dir.File("none")}, "is not a folder");
+}
+
+TEST_CASE("session resolve stores a new result; show displays it", "[cli][session]") {
+  test::TempDir dir;
+  const std::string path = MakeSession(dir, "s.drillcal", "Cell 3");
+  auto lsq = RunProgram("drillcal-cli", {"session", "resolve", path, "--method", "lsq", "--who", "E. Engineer"});
+  INFO(lsq.err);
+  REQUIRE(lsq.exit_code == 0);
+  CHECK(lsq.out.find("stored result 1 (lsq)") != std::string::npos);
+  CHECK(lsq.out.find("X       1.2000  Y      -0.8000  Z       0.5000") != std::string::npos);
+  auto direct =
+      RunProgram("drillcal-cli", {"session", "resolve", path, "--method", "direct", "--check-holes", "P4", "--json"});
+  REQUIRE(direct.exit_code == 0);
+  const auto j = nlohmann::json::parse(direct.out);
+  CHECK(j["result_id"] == 2);
+  CHECK(j["derived_from"] == 1);
+  CHECK(j["summary"]["method"] == "direct");
+  auto show = RunProgram("drillcal-cli", {"session", "show", path, "--json"});
+  REQUIRE(show.exit_code == 0);
+  const auto s = nlohmann::json::parse(show.out);
+  CHECK(s["results"].size() == 2);
+  CHECK(s["measurements"].size() == 6);
+  CHECK(s["measurements"][2]["kind"] == "hole_observation");
+  CHECK(s["measurements"][2]["image_png_bytes"].get<int>() > 0);
+  CHECK(s["results"][1]["derived_from"] == 1);
+  auto text = RunProgram("drillcal-cli", {"session", "show", path});
+  REQUIRE(text.exit_code == 0);
+  CHECK(text.out.find("re-solved base detection with method direct as result 2") != std::string::npos);
+  ExpectBadInput({"session", "resolve", path}, "--method is required");
+  ExpectBadInput({"session", "resolve", path, "--method", "magic"}, "--method must be");
+  ExpectBadInput({"session", "resolve", path, "--method", "lsq", "--check-holes", "P9"}, "'P9'");
+  ExpectBadInput({"session", "resolve", path, "--method", "lsq", "--loss", "huber", "--loss-scale", "-1"},
+                 "loss_scale_mm");
+  ExpectBadInput({"session", "show", dir.File("none.drillcal")}, "no such file");
+  // Bad attempts added nothing.
+  auto r = SessionReader::Open(path);
+  REQUIRE(r.ok());
+  CHECK((*r)->Results()->size() == 2);
+}
+
+TEST_CASE("session resolve of a v1 file writes a migrated copy", "[cli][session]") {
+  test::TempDir dir;
+  const std::string old = dir.File("old.drillcal");
+  std::filesystem::copy_file(std::string(DRILLCAL_SESSION_FIXTURE_DIR) + "/session_v1.drillcal", old);
+  const auto hash = test::HashFile(old);
+  auto out = RunProgram("drillcal-cli", {"session", "resolve", old, "--method", "two-hole", "--copy-to",
+                                         dir.File("migrated.drillcal")});
+  INFO(out.err);
+  REQUIRE(out.exit_code == 0);
+  CHECK(out.out.find("migrated to the copy") != std::string::npos);
+  CHECK(test::HashFile(old) == hash);
+  auto check = RunProgram("drillcal-cli", {"session", "check", dir.File("migrated.drillcal")});
+  CHECK(check.exit_code == 0);
+  CHECK(check.out.find("2 results") != std::string::npos);
+}
+
+}  // namespace
+}  // namespace drillcal::session
