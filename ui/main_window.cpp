@@ -101,14 +101,15 @@ MainWindow::MainWindow(const AppSettings& settings, QWidget* parent) : QMainWind
   steps_->setObjectName(QStringLiteral("StepList"));
   steps_->setFixedWidth(270);
   steps_->setStyleSheet(QStringLiteral(
-      "#StepList { background: #263238; color: #eceff1; border: none; padding-top: 12px; }"
-      "#StepList::item { padding: 10px 12px; }"
-      "#StepList::item:selected { background: #1976d2; color: white; }"
+      "#StepList { background: #263238; color: #eceff1; border: none; padding-top: 12px; outline: 0; }"
+      "#StepList::item { padding: 10px 12px; border: none; }"
+      "#StepList::item:selected { background: #1976d2; color: white; padding: 10px 12px; border: none; }"
       "#StepList::item:disabled { color: #78909c; }"));
   QFont list_font = steps_->font();
   list_font.setPointSizeF(list_font.pointSizeF() * 1.15);
   steps_->setFont(list_font);
   steps_->setIconSize(QSize(16, 16));
+  steps_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   for (int i = 0; i < kWizardStepCount; ++i) steps_->addItem(WizardStepTitle(static_cast<WizardStep>(i)));
   body->addWidget(steps_);
 

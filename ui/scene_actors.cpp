@@ -1,6 +1,7 @@
 #include "ui/scene_actors.h"
 
 #include <QString>
+#include <QtGlobal>
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
 #include <vtkBillboardTextActor3D.h>
@@ -115,7 +116,7 @@ void SceneActors::AddLabel(const Eigen::Vector3d& p, const QString& text, int fo
   auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
   label->SetInput(text.toUtf8().constData());
   label->SetPosition(p.x(), p.y(), p.z());
-  label->SetDisplayOffset(offset_x, offset_y);
+  label->SetDisplayOffset(qRound(offset_x * dpr_), qRound(offset_y * dpr_));
   vtkTextProperty* tp = label->GetTextProperty();
   tp->SetFontSize(font_px);
   tp->SetColor(rgb[0], rgb[1], rgb[2]);
@@ -145,7 +146,7 @@ void SceneActors::AddFrame(const Rigid3& base_from_frame, double length, double 
 void SceneActors::AddCornerText(const QString& text) {
   auto actor = vtkSmartPointer<vtkTextActor>::New();
   actor->SetInput(text.toUtf8().constData());
-  actor->SetDisplayPosition(12, 12);
+  actor->SetDisplayPosition(qRound(12 * dpr_), qRound(12 * dpr_));
   vtkTextProperty* tp = actor->GetTextProperty();
   tp->SetFontSize(16);
   tp->SetColor(SceneColours::kText[0], SceneColours::kText[1], SceneColours::kText[2]);
@@ -154,7 +155,8 @@ void SceneActors::AddCornerText(const QString& text) {
   props_.push_back(actor);
 }
 
-void SceneActors::Build(const SceneContent& content, double magnification) {
+void SceneActors::Build(const SceneContent& content, double magnification, double device_pixel_ratio) {
+  dpr_ = device_pixel_ratio > 0 ? device_pixel_ratio : 1.0;
   for (auto& p : props_) renderer_->RemoveViewProp(p);
   props_.clear();
 

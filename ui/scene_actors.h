@@ -31,7 +31,8 @@ class SceneActors {
   ~SceneActors();
 
   // Removes the previous actors and adds those of `content`; residuals drawn `magnification` long.
-  void Build(const SceneContent& content, double magnification);
+  // Label offsets are given in logical pixels and scaled by `device_pixel_ratio`.
+  void Build(const SceneContent& content, double magnification, double device_pixel_ratio = 1.0);
   // Oblique view (from +X, -Y, +Z towards the objects, base Z up) fitting everything.
   void ResetCamera();
 
@@ -47,6 +48,7 @@ class SceneActors {
   void AddCornerText(const QString& text);
 
   vtkRenderer* renderer_;
+  double dpr_ = 1.0;
   std::vector<vtkSmartPointer<vtkProp>> props_;
 };
 

@@ -166,7 +166,7 @@ void SceneView::ensureScene() {
 
 void SceneView::rebuild() {
   if (!actors_) return;
-  actors_->Build(content_, magnification_);
+  actors_->Build(content_, magnification_, gl_->devicePixelRatioF());
   gl_->update();
 }
 

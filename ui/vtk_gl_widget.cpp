@@ -45,9 +45,9 @@ QSurfaceFormat VtkSurfaceFormat() {
   return f;
 }
 
-void PreInitializeOpenGl() {
+void PreInitializeOpenGl(bool share_contexts) {
   QSurfaceFormat::setDefaultFormat(VtkSurfaceFormat());
-  QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+  QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts, share_contexts);
 }
 
 QString ProbeOpenGl(const QSurfaceFormat& required) {

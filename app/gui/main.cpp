@@ -79,7 +79,23 @@ void UseReadableFont(QApplication& app) {
 
 int main(int argc, char** argv) {
   const Clock::time_point main_start = Clock::now();
-  drillcal::ui::PreInitializeOpenGl();
+  for (int i = 1; i < argc; ++i) {  // answered without a display
+    if (std::string(argv[i]) == "--version" || std::string(argv[i]) == "-v") {
+      std::printf("drillcal %s\n", drillcal::kVersion);
+      return 0;
+    }
+  }
+  if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
+      qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+    std::fprintf(stderr,
+                 "drillcal: no display found (DISPLAY and WAYLAND_DISPLAY are unset). Start it from the "
+                 "desktop, or for screenshots on a headless machine use: xvfb-run -a drillcal --screenshots DIR\n");
+    return 1;
+  }
+  // OpenGL 3.2 core as the default format, but no Qt::AA_ShareOpenGLContexts: sharing makes the
+  // QApplication constructor create a GL context, which cost 0.4-1 s here with Mesa llvmpipe (it
+  // doubled the time to the first screen); the 3D view does not need it (see PreInitializeOpenGl).
+  drillcal::ui::PreInitializeOpenGl(/*share_contexts=*/false);
   QApplication app(argc, argv);
   QCoreApplication::setOrganizationName(QStringLiteral("drillcal"));
   QCoreApplication::setApplicationName(QStringLiteral("drillcal"));

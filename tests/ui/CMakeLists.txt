@@ -10,6 +10,10 @@ target_link_libraries(drillcal_ui_test_app PUBLIC drillcal_ui Qt6::Test)
 
 drillcal_add_test(NAME ui/vtk SOURCES vtk_gl_widget_test.cpp LINK drillcal_ui_test_app ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS test_ui_vtk MODULES ${VTK_LIBRARIES})
+# The same tests without Qt::AA_ShareOpenGLContexts, which is how the drillcal app runs.
+drillcal_add_test(NAME ui/vtk_unshared SOURCES vtk_gl_widget_test.cpp LINK drillcal_ui_test_app ${VTK_LIBRARIES}
+                  ENV DRILLCAL_TEST_GL_SHARING=0)
+vtk_module_autoinit(TARGETS test_ui_vtk_unshared MODULES ${VTK_LIBRARIES})
 drillcal_add_test(NAME ui/scene SOURCES scene_view_test.cpp LINK drillcal_ui_test_app)
 drillcal_add_test(NAME ui/no_opengl SOURCES no_opengl_test.cpp LINK drillcal_ui_test_app
                   ENV QT_QPA_PLATFORM=offscreen)

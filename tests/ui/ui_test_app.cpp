@@ -9,7 +9,8 @@ namespace drillcal::ui::test {
 
 QApplication& App() {
   static QApplication* app = [] {
-    PreInitializeOpenGl();
+    // DRILLCAL_TEST_GL_SHARING=0 runs without Qt::AA_ShareOpenGLContexts, as the drillcal app does.
+    PreInitializeOpenGl(qEnvironmentVariable("DRILLCAL_TEST_GL_SHARING") != QLatin1String("0"));
     QStandardPaths::setTestModeEnabled(true);  // QSettings and data go to a test location
     static int argc = 1;
     static char name[] = "drillcal-ui-test";

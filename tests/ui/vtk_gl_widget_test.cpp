@@ -28,10 +28,8 @@ int CountColour(const QImage& img, QRgb want, int tol) {
   return n;
 }
 
-TEST_CASE("a VTK sphere renders into the QOpenGLWidget") {
-  test::App();
-  REQUIRE(ProbeOpenGl().isEmpty());
-  VtkGlWidget w;
+// Adds a flat red sphere on a blue background to `w`.
+void AddRedSphere(VtkGlWidget& w) {
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
   renderer->SetBackground(0.0, 0.0, 1.0);  // pure blue
   auto sphere = vtkSmartPointer<vtkSphereSource>::New();
@@ -45,6 +43,19 @@ TEST_CASE("a VTK sphere renders into the QOpenGLWidget") {
   actor->GetProperty()->SetSpecular(0.0);
   renderer->AddActor(actor);
   w.renderWindow()->AddRenderer(renderer);
+}
+
+// The centre is red (sphere) and a corner blue (background).
+bool ShowsRedSphere(const QImage& img) {
+  return CountColour(img.copy(img.width() / 2 - 2, img.height() / 2 - 2, 4, 4), qRgb(255, 0, 0), 8) == 16 &&
+         CountColour(img.copy(0, 0, 4, 4), qRgb(0, 0, 255), 8) == 16;
+}
+
+TEST_CASE("a VTK sphere renders into the QOpenGLWidget") {
+  test::App();
+  REQUIRE(ProbeOpenGl().isEmpty());
+  VtkGlWidget w;
+  AddRedSphere(w);
   w.resize(320, 240);
   w.show();
   REQUIRE(QTest::qWaitForWindowExposed(&w));
@@ -62,6 +73,36 @@ TEST_CASE("a VTK sphere renders into the QOpenGLWidget") {
   CHECK(CountColour(img.copy(img.width() / 2 - 2, img.height() / 2 - 2, 4, 4), qRgb(255, 0, 0), 8) ==
         16);
   CHECK(CountColour(img.copy(0, 0, 4, 4), qRgb(0, 0, 255), 8) == 16);
+}
+
+TEST_CASE("re-parenting into another window (new GL context) keeps rendering, not black") {
+  test::App();
+  QWidget first, second;
+  first.resize(320, 240);
+  second.resize(400, 300);
+  auto* w = new VtkGlWidget(&first);
+  AddRedSphere(*w);
+  w->resize(320, 240);
+  first.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&first));
+  test::Pump(50);
+  REQUIRE(ShowsRedSphere(w->grabFramebuffer()));
+  w->setParent(&second);  // the old context is destroyed: aboutToBeDestroyed -> cleanup
+  w->resize(400, 300);
+  w->show();
+  second.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&second));
+  test::Pump(50);
+  const QImage img = w->grabFramebuffer();
+  test::Dump(img, "vtk_reparented");
+  CHECK(w->failureMessage().isEmpty());
+  CHECK(ShowsRedSphere(img));
+  first.hide();
+  w->setParent(&first);  // and back again
+  first.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&first));
+  test::Pump(50);
+  CHECK(ShowsRedSphere(w->grabFramebuffer()));
 }
 
 }  // namespace
