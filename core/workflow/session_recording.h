@@ -1,0 +1,33 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/session/session_writer.h"
+#include "core/workflow/procedure.h"
+
+namespace drillcal::workflow {
+
+// A MeasurementSink that commits every raw measurement to a session file the moment it is taken,
+// and remembers the ids per step (the inputs of the step's result).
+class SessionSink : public MeasurementSink {
+ public:
+  explicit SessionSink(session::SessionWriter& writer) : writer_(writer) {}
+  Result<std::int64_t> Record(session::Step step, const std::string& kind, const nlohmann::json& payload,
+                              const cv::Mat& image) override;
+  const std::vector<std::int64_t>& ids(session::Step step) { return ids_[step]; }
+
+ private:
+  session::SessionWriter& writer_;
+  std::map<session::Step, std::vector<std::int64_t>> ids_;
+};
+
+// Stores a step's computed results (with options, acceptance and input ids) and marks it completed.
+Status StorePosition(session::SessionWriter& w, SessionSink& sink, const PositionStepResult& r, const std::string& who);
+Status StoreDirection(session::SessionWriter& w, SessionSink& sink, const DirectionStepResult& r, const std::string& who);
+Status StoreLaser(session::SessionWriter& w, SessionSink& sink, const LaserStepResult& r, const std::string& who);
+Status StoreLaserZero(session::SessionWriter& w, SessionSink& sink, const LaserZeroStepResult& r, const std::string& who);
+Status StoreBase(session::SessionWriter& w, SessionSink& sink, const CellConfig& cfg, const BaseStepResult& r, const std::string& who);
+
+}  // namespace drillcal::workflow

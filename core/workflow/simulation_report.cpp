@@ -1,0 +1,177 @@
+#include "core/workflow/simulation_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace drillcal::workflow {
+
+Result<ProcedureRun> RunWholeProcedure(CellIo& io, const CellConfig& cfg, MeasurementSink& sink, const ProcedureHooks& hooks) {
+  auto say = [&](const char* s) {
+    if (hooks.progress) hooks.progress(s);
+  };
+  ProcedureRun run;
+  say("1/5 position calibration");
+  auto pos = RunPositionCalibration(io, cfg, sink);
+  if (!pos) return pos.error();
+  run.position = std::move(*pos);
+  if (hooks.position) {
+    if (auto s = hooks.position(run.position); !s) return s.error();
+  }
+  say("2/5 direction calibration");
+  auto dir = RunDirectionCalibration(io, cfg, run.position, sink);
+  if (!dir) return dir.error();
+  run.direction = std::move(*dir);
+  if (hooks.direction) {
+    if (auto s = hooks.direction(run.direction); !s) return s.error();
+  }
+  say("3/5 laser calibration");
+  auto laser = RunLaserCalibration(io, cfg, sink);
+  if (!laser) return laser.error();
+  run.laser = std::move(*laser);
+  if (hooks.laser) {
+    if (auto s = hooks.laser(run.laser); !s) return s.error();
+  }
+  say("4/5 laser zero");
+  auto zero = RunLaserZero(io, cfg, sink);
+  if (!zero) return zero.error();
+  run.zero = std::move(*zero);
+  if (hooks.zero) {
+    if (auto s = hooks.zero(run.zero); !s) return s.error();
+  }
+  run.head = AssembleHeadCalibration(cfg, run.position, run.direction, run.laser, run.zero);
+  say("5/5 base detection");
+  auto base = RunBaseDetection(io, cfg, run.head, sink);
+  if (!base) return base.error();
+  run.base = std::move(*base);
+  if (hooks.base) {
+    if (auto s = hooks.base(run.base); !s) return s.error();
+  }
+  return run;
+}
+
+namespace {
+using nlohmann::json;
+
+json Frame(const Rigid3& t) {
+  const XyzAbc f = XyzAbcFromRigid(t);
+  return {{"x", f.x}, {"y", f.y}, {"z", f.z}, {"a", f.a}, {"b", f.b}, {"c", f.c}};
+}
+
+json Step(const std::string& name, const json& est, const json& truth, const Acceptance& acc) {
+  json err = json::object();
+  for (auto it = est.begin(); it != est.end(); ++it) {
+    if (truth.contains(it.key()) && it->is_number()) err[it.key()] = it->get<double>() - truth[it.key()].get<double>();
+  }
+  return {{"name", name}, {"estimated", est}, {"truth", truth}, {"error", err}, {"verdict", VerdictName(acc.verdict)},
+          {"reasons", acc.reasons}};
+}
+}  // namespace
+
+nlohmann::json SimulationReportJson(const ProcedureRun& run, const CellConfig& cfg, const sim::VirtualCell& cell) {
+  const HeadCalibration t = cell.TrueHead();
+  const HeadCalibration& e = run.head;
+  json steps = json::array();
+  steps.push_back(Step("position_calibration",
+                       {{"px_per_mm", e.px_per_mm}, {"spindle_x_mm", e.spindle_in_visual_mm.x()}, {"spindle_y_mm", e.spindle_in_visual_mm.y()},
+                        {"sigma_spindle_mm", run.position.position.sigma_spindle_mm}},
+                       {{"px_per_mm", t.px_per_mm}, {"spindle_x_mm", t.spindle_in_visual_mm.x()}, {"spindle_y_mm", t.spindle_in_visual_mm.y()}},
+                       run.position.acceptance));
+  steps.push_back(Step("direction_calibration",
+                       {{"camera_rotation_deg", e.camera_rotation_deg}, {"sigma_deg", run.direction.summary.sigma_rotation_deg},
+                        {"paper_moves_only_deg", run.direction.plate_only.camera_rotation_deg}},
+                       {{"camera_rotation_deg", t.camera_rotation_deg}}, run.direction.acceptance));
+  steps.push_back(Step("laser_calibration",
+                       {{"beam_angle_deg", e.laser_beam_angle_deg}, {"sigma_deg", run.laser.summary.sigma_beam_angle_deg},
+                        {"reading_sign", e.laser_reading_sign}},
+                       {{"beam_angle_deg", t.laser_beam_angle_deg}, {"reading_sign", t.laser_reading_sign}}, run.laser.acceptance));
+  steps.push_back(Step("laser_zeroing", {{"s_z0_mm", e.laser_zero_mm}, {"sigma_mm", run.zero.summary.sigma_mm}},
+                       {{"s_z0_mm", t.laser_zero_mm}}, run.zero.acceptance));
+  // Datum holes: measured vs true, robot base coordinates.
+  const auto actual = cell.TrueDatumHolesInBase();
+  json holes = json::array();
+  for (size_t i = 0; i < run.base.holes.size() && i < actual.size(); ++i) {
+    const auto& h = run.base.holes[i];
+    holes.push_back({{"id", h.id}, {"measured", {h.p_base.x(), h.p_base.y(), h.p_base.z()}},
+                     {"truth", {actual[i].x(), actual[i].y(), actual[i].z()}}, {"error_mm", (h.p_base - actual[i]).norm()},
+                     {"search_images", h.search_positions}, {"centring_moves", h.centring_moves}});
+  }
+  steps.push_back({{"name", "base_detection"}, {"holes", holes}});
+
+  const Rigid3 c_true = cell.TrueActualFromNominal();
+  json frames = json::object();
+  for (const auto& [m, s] : run.base.frames) {
+    json at = json::object();
+    double worst = 0, worst_program = 0, worst_pred = 0;
+    for (const auto& h : cfg.datum_holes) {
+      const double err = (s.actual_from_nominal * h.p_mm - c_true * h.p_mm).norm();
+      at[h.id] = err;
+      worst = std::max(worst, err);
+    }
+    for (size_t k = 0; k < cfg.program_holes.size(); ++k) {
+      worst_program = std::max(worst_program, (s.actual_from_nominal * cfg.program_holes[k] - c_true * cfg.program_holes[k]).norm());
+      if (k < s.target_errors.size()) worst_pred = std::max(worst_pred, s.target_errors[k].sigma_norm_mm);
+    }
+    const Acceptance& acc = run.base.acceptance.at(m);
+    frames[BaseMethodName(m)] = {{"actual_from_nominal", Frame(s.actual_from_nominal)},
+                                 {"truth", Frame(c_true)},
+                                 {"error_at_holes_mm", at},
+                                 {"max_error_mm", worst},
+                                 {"max_error_at_program_holes_mm", worst_program},
+                                 {"predicted_sigma_at_program_holes_mm", worst_pred},
+                                 {"rms_mm", s.rms_mm},
+                                 {"verdict", VerdictName(acc.verdict)},
+                                 {"reasons", acc.reasons}};
+  }
+  for (const auto& [m, why] : run.base.errors) frames[BaseMethodName(m)] = {{"error", why}};
+  return {{"steps", steps}, {"frames", frames}, {"installation_error_in_workpiece_frame", Frame(RigidFromXyzAbc(cell.config().installation_error))}};
+}
+
+std::string SimulationReportText(const nlohmann::json& r) {
+  std::ostringstream o;
+  char buf[400];
+  o << "step                     parameter              estimated          truth          error   verdict\n";
+  for (const auto& s : r["steps"]) {
+    if (!s.contains("estimated")) continue;
+    bool first = true;
+    for (auto it = s["truth"].begin(); it != s["truth"].end(); ++it) {
+      std::snprintf(buf, sizeof(buf), "%-24s %-20s %14.5f %14.5f %+14.5f   %s\n", first ? s["name"].get<std::string>().c_str() : "",
+                    it.key().c_str(), s["estimated"][it.key()].get<double>(), it->get<double>(), s["error"][it.key()].get<double>(),
+                    first ? s["verdict"].get<std::string>().c_str() : "");
+      o << buf;
+      first = false;
+    }
+  }
+  o << "\ndatum hole   error mm   (measured vs the virtual cell's true hole, robot base)\n";
+  for (const auto& s : r["steps"]) {
+    if (!s.contains("holes")) continue;
+    for (const auto& h : s["holes"]) {
+      std::snprintf(buf, sizeof(buf), "%-10s %10.4f   (%d search image(s), %d centring move(s))\n", h["id"].get<std::string>().c_str(),
+                    h["error_mm"].get<double>(), h["search_images"].get<int>(), h["centring_moves"].get<int>());
+      o << buf;
+    }
+  }
+  o << "\ncompensation frame actual_from_nominal (robot base, mm / deg)\n";
+  for (auto it = r["frames"].begin(); it != r["frames"].end(); ++it) {
+    const auto& f = *it;
+    if (f.contains("error")) {
+      o << it.key() << ": not solved: " << f["error"].get<std::string>() << "\n";
+      continue;
+    }
+    for (const char* which : {"actual_from_nominal", "truth"}) {
+      const auto& x = f[which];
+      std::snprintf(buf, sizeof(buf), "%-9s %-6s X %10.4f Y %10.4f Z %10.4f A %9.5f B %9.5f C %9.5f\n",
+                    std::string(which) == "truth" ? "" : it.key().c_str(), std::string(which) == "truth" ? "truth" : "ours",
+                    x["x"].get<double>(), x["y"].get<double>(), x["z"].get<double>(), x["a"].get<double>(), x["b"].get<double>(),
+                    x["c"].get<double>());
+      o << buf;
+    }
+    std::snprintf(buf, sizeof(buf), "          error at datum holes up to %.4f mm, at program holes up to %.4f mm (predicted 1 sigma %.4f); verdict %s\n",
+                  f["max_error_mm"].get<double>(), f["max_error_at_program_holes_mm"].get<double>(),
+                  f["predicted_sigma_at_program_holes_mm"].get<double>(), f["verdict"].get<std::string>().c_str());
+    o << buf;
+  }
+  return o.str();
+}
+
+}  // namespace drillcal::workflow
