@@ -66,6 +66,7 @@ TEST_CASE("every format round-trips random frames to 1e-6 mm and 1e-6 deg", "[ex
       r.base_index = 1 + k % 9;
       r.pr_index = k % 2 ? 0 : 90 + k % 9;
       r.name = f == ExportFormat::kAbb ? "wobj_" + std::to_string(k) : "Base " + std::to_string(k);
+      if (k % 5 == 0) r.comment = "session 1234, result " + std::to_string(k) + "; checked, ok: \"yes\" [x]";
       auto text = WriteExport(f, r);
       INFO(ExportFormatName(f) << " frame " << k);
       REQUIRE(text.ok());

@@ -35,9 +35,14 @@ SyntheticBase MakeSyntheticBase() {
   }
   s.truth = RigidFromXyzAbc(XyzAbc{1.2, -0.8, 0.5, 0.3, -0.1, 0.05});
   for (const Hole& h : s.nominal.holes) {
-    // The robot goes to the nominal hole, tool +Z against the panel normal, TCP at the safety height.
-    const Eigen::Vector3d n = tilt * Eigen::Vector3d(0, 0, 1);
-    Rigid3 base_from_tool = MakeRigid(tilt * RotationFromKukaAbc(Abc{0, 0, 180}), h.p_mm + n * s.calibration.safety_height_mm);
+    // The robot brings the camera over the nominal hole (the hole a little off the image centre),
+    // tool +Z against the panel normal, the surface at the safety height.
+    const Eigen::Matrix3d r = tilt * RotationFromKukaAbc(Abc{0, 0, 180});
+    const Eigen::Vector2d v_wanted(0.3, -0.2);  // visual mm
+    const Eigen::Vector2d xy_head = HeadFromVisualRotation(s.calibration) * (v_wanted - s.calibration.spindle_in_visual_mm);
+    const Eigen::Vector3d p_tool =
+        ToolFromHeadRotation(s.calibration.approach_axis) * Eigen::Vector3d(xy_head.x(), xy_head.y(), s.calibration.safety_height_mm);
+    Rigid3 base_from_tool = MakeRigid(r, h.p_mm - r * p_tool);
     const Eigen::Vector3d actual = s.truth * h.p_mm;
     const PredictedObservation o = PredictObservation(actual, base_from_tool, s.calibration);
     HoleCapture c;
