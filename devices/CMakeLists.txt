@@ -32,7 +32,9 @@ set(DRILLCAL_DEVICES_SOURCES
     sim/krl_motion_simulator.cpp
     sim/keyence_server.cpp
     sim/insight_server.cpp
-    sim/device_simulators.cpp)
+    sim/device_simulators.cpp
+    cell/virtual_cell_host.cpp
+    cell/device_cell_io.cpp)
 if(ARAVIS_FOUND)
   list(APPEND DRILLCAL_DEVICES_SOURCES camera/aravis_camera.cpp)
 else()

@@ -281,9 +281,11 @@ static Pending<T> RunOnWorker(AravisCamera* self, AravisCamera::Worker* worker, 
     promise.Resolve(std::move(r));
   });
   QTimer::singleShot(timeout_ms, self, [promise, where, timeout_ms] {
-    promise.Resolve(MakeError(ErrorCode::kTimeout,
-                              where + ": no frame within " + std::to_string(timeout_ms) +
-                                  " ms; check the camera's power, network and trigger settings."));
+    promise.Resolve(MakeError(
+        ErrorCode::kTimeout,
+        where + ": no answer within " + std::to_string(timeout_ms) +
+            " ms (camera not found or no frame); check the camera name (arv-tool-0.8 lists the "
+            "cameras it sees), its power, network and trigger settings."));
   });
   return promise.pending();
 }

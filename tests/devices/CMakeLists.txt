@@ -14,3 +14,7 @@ if(DRILLCAL_HAVE_ARAVIS)
   # One test case drives arv-fake-gv-camera-0.8; a machine-wide lock in the test serialises runs.
   drillcal_add_test(NAME devices/aravis SOURCES aravis_camera_test.cpp LINK drillcal_devices TIMEOUT 120)
 endif()
+if(TARGET drillcal-cli)
+  drillcal_add_test(NAME devices/cli SOURCES cli_test.cpp LINK drillcal_devices TIMEOUT 180)
+  add_dependencies(test_devices_cli drillcal-cli)
+endif()

@@ -1,0 +1,154 @@
+// drillcal-cli robot: read and write KRL variables of a KUKA controller through KUKAVARPROXY, and
+// move the robot to a pose after the operator confirmed it.
+#ifdef DRILLCAL_HAVE_DEVICES
+#include "app/cli/cli_io.h"
+#include "app/cli/command.h"
+#include "app/cli/device_cli.h"
+#include "devices/robot/krl_value.h"
+#include "devices/robot/kuka_robot.h"
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace drillcal::cli {
+namespace {
+
+struct RobotArgs {
+  std::string kuka;
+  std::string var, value;
+  int timeout_ms = 2000;
+  std::string to;
+  double velocity_mm_s = 20.0;
+  int motion_timeout_s = 120;
+};
+
+Result<devices::HostPort> Endpoint(const RobotArgs& a) {
+  return devices::ParseHostPort(a.kuka, 7000);
+}
+
+devices::KukaRobotOptions Options(const RobotArgs& a) {
+  devices::KukaRobotOptions o;
+  o.timeout_ms = a.timeout_ms;
+  o.motion_timeout_ms = a.motion_timeout_s * 1000;
+  return o;
+}
+
+int RunGet(const RobotArgs& a) {
+  auto ep = Endpoint(a);
+  if (!ep) return ReportDeviceError(ep.error());
+  return WithEventLoop([&] {
+    devices::KukaRobot robot(*ep, Options(a));
+    auto v = robot.ReadVariable(a.var, a.timeout_ms).Wait(SafetyMs(a.timeout_ms));
+    if (!v) return ReportDeviceError(v.error());
+    std::cout << *v << "\n";
+    return kExitOk;
+  });
+}
+
+int RunSet(const RobotArgs& a) {
+  auto ep = Endpoint(a);
+  if (!ep) return ReportDeviceError(ep.error());
+  return WithEventLoop([&] {
+    devices::KukaRobot robot(*ep, Options(a));
+    auto v = robot.WriteVariable(a.var, a.value, a.timeout_ms).Wait(SafetyMs(a.timeout_ms));
+    if (!v) return ReportDeviceError(v.error());
+    std::cout << *v << "\n";
+    return kExitOk;
+  });
+}
+
+Result<XyzAbc> ParsePose(const std::string& text) {
+  std::string t = text;
+  for (char& c : t) {
+    if (c == ',') c = ' ';
+  }
+  std::istringstream in(t);
+  std::array<double, 6> v{};
+  for (double& x : v) {
+    if (!(in >> x)) break;
+  }
+  std::string rest;
+  if (in.fail() || (in >> rest)) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "--to needs six numbers X,Y,Z,A,B,C (mm, deg), got '" + text + "'");
+  }
+  return XyzAbc::FromArray(v);
+}
+
+int RunMove(const RobotArgs& a) {
+  auto ep = Endpoint(a);
+  if (!ep) return ReportDeviceError(ep.error());
+  auto target = ParsePose(a.to);
+  if (!target) return ReportDeviceError(target.error());
+  return WithEventLoop([&] {
+    devices::KukaRobot robot(*ep, Options(a));
+    auto proposal =
+        robot.ProposeMotion({*target}, a.velocity_mm_s, a.timeout_ms).Wait(SafetyMs(a.timeout_ms));
+    if (!proposal) return ReportDeviceError(proposal.error());
+    std::cout << "The robot will move LIN:\n"
+              << proposal->Describe() << "\n"
+              << "Type yes and Enter to start the motion (anything else cancels): " << std::flush;
+    std::string answer;
+    std::getline(std::cin, answer);
+    if (answer != "yes") {
+      PrintError("motion cancelled by the operator; the robot did not move.");
+      return kExitFailure;
+    }
+    const auto approval = devices::MotionApproval::ConfirmedByOperator(*proposal);
+    const int bound = a.motion_timeout_s * 1000 + 2 * a.timeout_ms;
+    auto reached = robot.MoveApproved(approval, 0, a.timeout_ms).Wait(SafetyMs(bound));
+    if (!reached) return ReportDeviceError(reached.error());
+    std::cout << "reached " << FormatXyzAbc(*reached, 3) << "\n";
+    return kExitOk;
+  });
+}
+
+void AddCommon(CLI::App* sub, RobotArgs& a) {
+  sub->add_option("--kuka", a.kuka, "KUKAVARPROXY address HOST[:PORT] (port 7000 by default)")
+      ->required();
+  sub->add_option("--timeout-ms", a.timeout_ms, "longest wait for the controller per command, ms")
+      ->check(CLI::Range(1, 600000))
+      ->capture_default_str();
+}
+
+void Setup(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<RobotArgs>();
+  CLI::App* robot = app.add_subcommand(
+      "robot", "KUKA robot through KUKAVARPROXY: variables, frames, confirmed motion");
+  robot->require_subcommand(1);
+  CLI::App* get = robot->add_subcommand(
+      "get", "Print a KRL variable's value string (e.g. $POS_ACT, BASE_DATA[3])");
+  get->add_option("VAR", args->var, "KRL variable")->required();
+  AddCommon(get, *args);
+  get->callback([args, &exit_code] { exit_code = RunGet(*args); });
+  CLI::App* set = robot->add_subcommand(
+      "set", "Write a KRL variable, read it back and compare; prints the value read back");
+  set->add_option("VAR", args->var, "KRL variable")->required();
+  set->add_option("VALUE", args->value,
+                  "value in KRL syntax, e.g. \"{X 1.0,Y 2.0,Z 3.0,A 0.0,B 0.0,C 0.0}\"")
+      ->required();
+  AddCommon(set, *args);
+  set->callback([args, &exit_code] { exit_code = RunSet(*args); });
+  CLI::App* move = robot->add_subcommand("move",
+                                         "Show a LIN motion to a pose, ask the operator to "
+                                         "confirm, then move (needs DRILLCAL_MOVE running)");
+  move->add_option("--to", args->to,
+                   "target X,Y,Z,A,B,C of the TCP in the program's base (mm, deg)")
+      ->required();
+  move->add_option("--velocity", args->velocity_mm_s, "path velocity, mm/s")
+      ->check(CLI::Range(0.1, 250.0))
+      ->capture_default_str();
+  move->add_option("--motion-timeout-s", args->motion_timeout_s,
+                   "longest wait for the end of the motion, s")
+      ->check(CLI::Range(1, 3600))
+      ->capture_default_str();
+  AddCommon(move, *args);
+  move->callback([args, &exit_code] { exit_code = RunMove(*args); });
+}
+
+const bool kRegistered = RegisterCommand(50, &Setup);
+
+}  // namespace
+}  // namespace drillcal::cli
+#endif

@@ -1,0 +1,38 @@
+#pragma once
+// Shared by the device sub-commands (cmd_robot.cpp, cmd_laser.cpp, cmd_camera.cpp): an event loop
+// for the asynchronous device calls and the exit code of a device error.
+#ifdef DRILLCAL_HAVE_DEVICES
+
+#include "app/cli/cli_io.h"
+#include "app/cli/command.h"
+#include "devices/common/device_error.h"
+
+#include <QCoreApplication>
+
+#include <functional>
+
+namespace drillcal::cli {
+
+// Runs `body` inside a QCoreApplication (created here unless one exists) and returns its result.
+inline int WithEventLoop(const std::function<int()>& body) {
+  if (QCoreApplication::instance() != nullptr) return body();
+  static int argc = 1;
+  static char name[] = "drillcal-cli";
+  static char* argv[] = {name, nullptr};
+  QCoreApplication app(argc, argv);
+  return body();
+}
+
+// Prints the error as one stderr line; device failures exit 3, invalid arguments 2.
+inline int ReportDeviceError(const Error& error) {
+  PrintError(error.message);
+  return devices::IsDeviceFailure(error) ? kExitDevice : kExitBadInput;
+}
+
+// Upper bound for Pending::Wait on top of a command's own timeout (the adapters resolve at the
+// timeout; this only guards against a bug).
+inline int SafetyMs(int timeout_ms) { return timeout_ms + 5000; }
+
+}  // namespace drillcal::cli
+
+#endif

@@ -1,0 +1,66 @@
+#include "devices/cell/device_cell_io.h"
+
+#include <cmath>
+
+namespace drillcal::devices {
+
+DeviceCellIo::DeviceCellIo(Robot& robot, Camera& camera, LaserSensor& laser, ConfirmMotion confirm, OperatorHandler op,
+                           DeviceCellIoOptions options)
+    : robot_(robot), camera_(camera), laser_(laser), confirm_(std::move(confirm)), operator_(std::move(op)), options_(options) {}
+
+Result<XyzAbc> DeviceCellIo::ReadPose() { return robot_.ReadPose(options_.robot_timeout_ms).Wait(); }
+
+std::vector<XyzAbc> DeviceCellIo::SplitMove(const XyzAbc& from, const XyzAbc& to, double max_step_mm) {
+  const Eigen::Vector3d a(from.x, from.y, from.z), b(to.x, to.y, to.z);
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / max_step_mm)));
+  std::vector<XyzAbc> out;
+  for (int i = 1; i < n; ++i) {
+    const double f = static_cast<double>(i) / n;
+    const Eigen::Vector3d p = a + f * (b - a);
+    // Orientation: interpolate along the shortest rotation from `from` to `to`.
+    const Eigen::Matrix3d ra = RotationFromKukaAbc({from.a, from.b, from.c});
+    const Eigen::Matrix3d rb = RotationFromKukaAbc({to.a, to.b, to.c});
+    const Eigen::Matrix3d r = RotationFromRotationVector(f * RotationVectorFromRotation(rb * ra.transpose())) * ra;
+    const Abc abc = KukaAbcFromRotation(r);
+    out.push_back(XyzAbc{p.x(), p.y(), p.z(), abc.a_deg, abc.b_deg, abc.c_deg});
+  }
+  out.push_back(to);
+  return out;
+}
+
+Status DeviceCellIo::MoveTo(const XyzAbc& target, const std::string& why) {
+  auto start = ReadPose();
+  if (!start) return start.error();
+  const std::vector<XyzAbc> steps = SplitMove(*start, target, options_.max_step_mm);
+  auto proposal = robot_.ProposeMotion(steps, options_.velocity_mm_s, options_.robot_timeout_ms).Wait();
+  if (!proposal) return proposal.error();
+  if (!confirm_ || !confirm_(*proposal, why)) {
+    robot_.CancelProposal();
+    return MakeError(ErrorCode::kRefused, "the operator did not confirm the motion (" + why + ")");
+  }
+  const MotionApproval approval = MotionApproval::ConfirmedByOperator(*proposal);
+  for (size_t i = 0; i < steps.size(); ++i) {
+    auto reached = robot_.MoveApproved(approval, i, options_.motion_timeout_ms).Wait();
+    if (!reached) return reached.error();
+  }
+  return Ok{};
+}
+
+Result<cv::Mat> DeviceCellIo::GrabImage() {
+  auto f = camera_.Grab(options_.camera_timeout_ms).Wait();
+  if (!f) return f.error();
+  return f->image;
+}
+
+Result<double> DeviceCellIo::ReadLaserMm() {
+  auto r = laser_.Read(options_.laser_timeout_ms).Wait();
+  if (!r) return r.error();
+  return RequireDistance(*r, laser_.label());
+}
+
+Status DeviceCellIo::AskOperator(const workflow::OperatorRequest& request) {
+  if (!operator_) return MakeError(ErrorCode::kRefused, "nobody is there to do this: " + request.instruction);
+  return operator_(request);
+}
+
+}  // namespace drillcal::devices
