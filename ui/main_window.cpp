@@ -99,7 +99,7 @@ MainWindow::MainWindow(const AppSettings& settings, QWidget* parent) : QMainWind
 
   steps_ = new QListWidget(central);
   steps_->setObjectName(QStringLiteral("StepList"));
-  steps_->setFixedWidth(270);
+  steps_->setFixedWidth(300);
   steps_->setStyleSheet(QStringLiteral(
       "#StepList { background: #263238; color: #eceff1; border: none; padding-top: 12px; outline: 0; }"
       "#StepList::item { padding: 10px 12px; border: none; }"

@@ -31,7 +31,10 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
   laser_ = new QLineEdit(devices);
   laser_->setPlaceholderText(tr("virtual, or HOST:PORT of the DL-EN1 (port 64000)"));
   dform->addRow(tr("&Laser:"), laser_);
-  auto* hint = new QLabel(tr("Enter <b>virtual</b> to use the simulated device of the virtual cell."), devices);
+  auto* hint = new QLabel(tr("Enter <b>virtual</b> to use the simulated device of the virtual cell.<br>"
+                             "Robot: HOST:PORT of KUKAVARPROXY (port 7000). Laser: HOST:PORT of the "
+                             "Keyence DL-EN1 (port 64000). Camera: the camera's name or address."),
+                          devices);
   hint->setWordWrap(true);
   dform->addRow(QString(), hint);
   tabs->addTab(devices, tr("&Devices"));

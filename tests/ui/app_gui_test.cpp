@@ -82,3 +82,27 @@ TEST_CASE("drillcal --startup-time reports when the start screen is first painte
 }
 
 }  // namespace
+
+namespace {
+
+TEST_CASE("without a display drillcal says how to run it instead of aborting") {
+  QProcess p;
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.remove("DISPLAY");
+  env.remove("WAYLAND_DISPLAY");
+  env.remove("QT_QPA_PLATFORM");
+  p.setProcessEnvironment(env);
+  p.start(kApp, {"--screenshots", "/tmp/unused"});
+  REQUIRE(p.waitForFinished(60000));
+  CHECK(p.exitStatus() == QProcess::NormalExit);
+  CHECK(p.exitCode() == 1);
+  CHECK(QString::fromLocal8Bit(p.readAllStandardError()).contains("xvfb-run"));
+  QProcess v;
+  v.setProcessEnvironment(env);
+  v.start(kApp, {"--version"});
+  REQUIRE(v.waitForFinished(60000));
+  CHECK(v.exitCode() == 0);
+  CHECK(QString::fromLocal8Bit(v.readAllStandardOutput()).startsWith("drillcal "));
+}
+
+}  // namespace

@@ -1,7 +1,12 @@
 #include <QImage>
 #include <QLabel>
 #include <QTest>
+#include <QWheelEvent>
 #include <catch2/catch.hpp>
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 
 #include "core/basedetect/base_detection.h"
 #include "core/geometry/pose.h"
@@ -105,6 +110,38 @@ TEST_CASE("changing the residual magnification changes the drawn vectors") {
   view.setResidualMagnification(0.5);
   view.setResidualMagnification(1e9);
   CHECK(view.residualMagnification() == 5000);
+}
+
+TEST_CASE("mouse drag rotates, wheel zooms and Reset view restores the camera") {
+  test::App();
+  SceneView view;
+  view.resize(800, 600);
+  view.setContent(MakeContent());
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  test::Pump(50);
+  auto* gl = view.findChild<VtkGlWidget*>();
+  REQUIRE(gl != nullptr);
+  vtkCamera* cam = gl->renderWindow()->GetRenderers()->GetFirstRenderer()->GetActiveCamera();
+  double p0[3], p1[3], p2[3];
+  cam->GetPosition(p0);
+  const QPoint c(gl->width() / 2, gl->height() / 2);
+  QTest::mousePress(gl, Qt::LeftButton, Qt::NoModifier, c);
+  for (int i = 1; i <= 10; ++i) QTest::mouseMove(gl, c + QPoint(12 * i, 4 * i));
+  QTest::mouseRelease(gl, Qt::LeftButton, Qt::NoModifier, c + QPoint(120, 40));
+  test::Pump(30);
+  cam->GetPosition(p1);
+  const double moved = std::hypot(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]);
+  CHECK(moved > 10.0);  // mm: the camera orbited
+  const double d0 = cam->GetDistance();
+  QWheelEvent wheel(QPointF(c), gl->mapToGlobal(QPointF(c)), QPoint(), QPoint(0, 120), Qt::NoButton,
+                    Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(gl, &wheel);
+  CHECK(cam->GetDistance() < d0);  // zoomed in
+  view.resetView();
+  cam->GetPosition(p2);
+  // Back to the default view (labels' bounds depend on the view, so the fit differs slightly).
+  CHECK(std::hypot(p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]) < 0.01 * d0);
 }
 
 TEST_CASE("suggested magnification draws the largest residual at most the target length") {
