@@ -1,9 +1,4 @@
 // drillcal-cli session: list / show / resolve / check session files (see docs/SESSIONS.md).
-#include <cstdio>
-#include <iostream>
-#include <memory>
-#include <sstream>
-
 #include "app/cli/cli_io.h"
 #include "app/cli/command.h"
 #include "core/session/json_codec.h"
@@ -11,6 +6,11 @@
 #include "core/session/session_library.h"
 #include "core/session/session_reader.h"
 #include "core/session/session_resolve.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
 
 namespace drillcal::cli {
 namespace {
@@ -43,7 +43,9 @@ int RunList(const ListArgs& a) {
   f.recursive = a.recursive;
   if (!a.verdict.empty()) {
     auto v = ParseVerdict(a.verdict);
-    if (!v) return ReportError(MakeError(ErrorCode::kInvalidArgument, "--verdict must be green, amber or red"));
+    if (!v)
+      return ReportError(
+          MakeError(ErrorCode::kInvalidArgument, "--verdict must be green, amber or red"));
     f.verdict = *v;
   }
   auto list = ListSessions(a.dir, f);
@@ -64,7 +66,8 @@ int RunList(const ListArgs& a) {
                   {"schema_version", l.schema_version},
                   {"measurements", l.measurements},
                   {"results", l.results},
-                  {"verdict", l.verdict ? nlohmann::json(VerdictName(*l.verdict)) : nlohmann::json(nullptr)},
+                  {"verdict",
+                   l.verdict ? nlohmann::json(VerdictName(*l.verdict)) : nlohmann::json(nullptr)},
                   {"resume", ResumeJson(l.resume)}});
       }
       out.push_back(j);
@@ -72,17 +75,18 @@ int RunList(const ListArgs& a) {
     PrintJson(out);
     return kExitOk;
   }
-  std::printf("%-24s %-7s %-22s %-20s %-20s %-14s %s\n", "created (UTC)", "verdict", "resume", "cell", "workpiece",
-              "operator", "file");
+  std::printf("%-24s %-7s %-22s %-20s %-20s %-14s %s\n", "created (UTC)", "verdict", "resume",
+              "cell", "workpiece", "operator", "file");
   for (const auto& l : *list) {
     if (!l.readable) {
-      std::printf("%-24s %-7s %-22s %s\n    %s\n", "-", "-", "unreadable", l.path.c_str(), l.error.c_str());
+      std::printf("%-24s %-7s %-22s %s\n    %s\n", "-", "-", "unreadable", l.path.c_str(),
+                  l.error.c_str());
       continue;
     }
     const std::string resume = l.resume.complete ? "complete" : StepOrDash(l.resume.step);
     std::printf("%-24s %-7s %-22s %-20s %-20s %-14s %s\n", l.created_utc.c_str(),
-                l.verdict ? VerdictName(*l.verdict) : "-", resume.c_str(), l.cell.c_str(), l.workpiece.c_str(),
-                l.operator_name.c_str(), l.path.c_str());
+                l.verdict ? VerdictName(*l.verdict) : "-", resume.c_str(), l.cell.c_str(),
+                l.workpiece.c_str(), l.operator_name.c_str(), l.path.c_str());
   }
   std::printf("%zu session(s)\n", list->size());
   return kExitOk;
@@ -103,10 +107,12 @@ int RunShow(const ShowArgs& a) {
   auto audit = (*r)->AuditLog();
   auto events = (*r)->StepEvents();
   auto resume = (*r)->Resume();
-  for (const Error* e : {s ? nullptr : &s.error(), ms ? nullptr : &ms.error(), results ? nullptr : &results.error(),
-                         audit ? nullptr : &audit.error(), events ? nullptr : &events.error(),
-                         resume ? nullptr : &resume.error()}) {
-    if (e) return ReportError(MakeError(ErrorCode::kCorrupt, "'" + a.file + "' cannot be read: " + e->message));
+  for (const Error* e : {s ? nullptr : &s.error(), ms ? nullptr : &ms.error(),
+                         results ? nullptr : &results.error(), audit ? nullptr : &audit.error(),
+                         events ? nullptr : &events.error(), resume ? nullptr : &resume.error()}) {
+    if (e)
+      return ReportError(
+          MakeError(ErrorCode::kCorrupt, "'" + a.file + "' cannot be read: " + e->message));
   }
   const SessionMetadata& m = s->metadata;
   if (a.json) {
@@ -147,7 +153,8 @@ int RunShow(const ShowArgs& a) {
                     {"verdict", VerdictName(x.verdict)},
                     {"reasons", x.reasons},
                     {"input_ids", x.input_ids},
-                    {"derived_from", x.derived_from ? nlohmann::json(*x.derived_from) : nlohmann::json(nullptr)},
+                    {"derived_from",
+                     x.derived_from ? nlohmann::json(*x.derived_from) : nlohmann::json(nullptr)},
                     {"options", x.options},
                     {"summary", x.summary}});
     }
@@ -164,53 +171,62 @@ int RunShow(const ShowArgs& a) {
     j["audit"] = ja;
     nlohmann::json je = nlohmann::json::array();
     for (const auto& x : *events) {
-      je.push_back({{"id", x.id}, {"step", StepName(x.step)}, {"event", x.completed ? "completed" : "started"},
-                    {"at_utc", x.at_utc}, {"who", x.who}});
+      je.push_back({{"id", x.id},
+                    {"step", StepName(x.step)},
+                    {"event", x.completed ? "completed" : "started"},
+                    {"at_utc", x.at_utc},
+                    {"who", x.who}});
     }
     j["step_events"] = je;
     PrintJson(j);
     return kExitOk;
   }
-  std::printf("session   %s\nfile      %s (schema v%d)\ncreated   %s by %s\ncell      %s\nworkpiece %s\n"
-              "software  %s\nstatus    %s\n",
-              s->uuid.c_str(), a.file.c_str(), (*r)->stored_schema_version(), m.created_utc.c_str(),
-              m.operator_name.c_str(), m.cell.c_str(), m.workpiece.c_str(), m.software_version.c_str(),
-              resume->message.c_str());
+  std::printf(
+      "session   %s\nfile      %s (schema v%d)\ncreated   %s by %s\ncell      %s\nworkpiece %s\n"
+      "software  %s\nstatus    %s\n",
+      s->uuid.c_str(), a.file.c_str(), (*r)->stored_schema_version(), m.created_utc.c_str(),
+      m.operator_name.c_str(), m.cell.c_str(), m.workpiece.c_str(), m.software_version.c_str(),
+      resume->message.c_str());
   std::printf("\nsteps\n");
   for (Step st : m.planned_steps) {
     int n = 0;
     for (const auto& x : *ms) n += x.step == st;
     std::string state = "not started";
     for (const auto& e : *events) {
-      if (e.step == st) state = std::string(e.completed ? "completed " : "started ") + e.at_utc + " by " + e.who;
+      if (e.step == st)
+        state = std::string(e.completed ? "completed " : "started ") + e.at_utc + " by " + e.who;
     }
     std::printf("  %-22s %3d measurement(s)  %s\n", StepName(st), n, state.c_str());
   }
   std::printf("\nmeasurements (%zu)\n", ms->size());
   for (const auto& x : *ms) {
-    std::printf("  %4lld %-22s %-18s %s%s\n", static_cast<long long>(x.id), StepName(x.step), x.kind.c_str(),
-                x.captured_utc.c_str(), x.image_bytes ? (" image " + std::to_string(x.image_bytes) + " B").c_str() : "");
+    std::printf("  %4lld %-22s %-18s %s%s\n", static_cast<long long>(x.id), StepName(x.step),
+                x.kind.c_str(), x.captured_utc.c_str(),
+                x.image_bytes ? (" image " + std::to_string(x.image_bytes) + " B").c_str() : "");
   }
   std::printf("\nresults (%zu)\n", results->size());
   for (const auto& x : *results) {
-    std::printf("  %4lld %-22s %-10s %-6s %s by %s", static_cast<long long>(x.id), StepName(x.step), x.method.c_str(),
-                VerdictName(x.verdict), x.created_utc.c_str(), x.created_by.c_str());
+    std::printf("  %4lld %-22s %-10s %-6s %s by %s", static_cast<long long>(x.id), StepName(x.step),
+                x.method.c_str(), VerdictName(x.verdict), x.created_utc.c_str(),
+                x.created_by.c_str());
     if (x.derived_from) std::printf(" (re-solves %lld)", static_cast<long long>(*x.derived_from));
     std::printf("\n");
     if (x.step == Step::kBaseDetection) {
       auto sum = FromJson<BaseDetectionSummary>(x.summary);
       if (sum) {
         const XyzAbc c = XyzAbcFromRigid(sum->actual_from_nominal);
-        std::printf("       C = X %.4f Y %.4f Z %.4f A %.6f B %.6f C %.6f (mm, deg); rms %.4f mm, max %.4f mm\n", c.x,
-                    c.y, c.z, c.a, c.b, c.c, sum->rms_mm, sum->max_mm);
+        std::printf(
+            "       C = X %.4f Y %.4f Z %.4f A %.6f B %.6f C %.6f (mm, deg); rms %.4f mm, max %.4f "
+            "mm\n",
+            c.x, c.y, c.z, c.a, c.b, c.c, sum->rms_mm, sum->max_mm);
       }
     }
     for (const auto& reason : x.reasons) std::printf("       - %s\n", reason.c_str());
   }
   std::printf("\naudit log (%zu)\n", audit->size());
   for (const auto& x : *audit) {
-    std::printf("  %s %-14s %-22s %s\n", x.at_utc.c_str(), x.who.c_str(), x.step ? StepName(*x.step) : "-",
-                x.what.c_str());
+    std::printf("  %s %-14s %-22s %s\n", x.at_utc.c_str(), x.who.c_str(),
+                x.step ? StepName(*x.step) : "-", x.what.c_str());
   }
   return kExitOk;
 }
@@ -225,7 +241,9 @@ struct ResolveArgs {
 int RunResolve(const ResolveArgs& a) {
   ResolveRequest req;
   auto method = ParseBaseMethod(a.method);
-  if (!method) return ReportError(MakeError(ErrorCode::kInvalidArgument, "--method must be direct, lsq or two-hole"));
+  if (!method)
+    return ReportError(
+        MakeError(ErrorCode::kInvalidArgument, "--method must be direct, lsq or two-hole"));
   req.options.method = *method;
   req.options.ceres_refine = a.ceres || a.loss != "none";
   if (a.loss == "huber") {
@@ -233,7 +251,8 @@ int RunResolve(const ResolveArgs& a) {
   } else if (a.loss == "cauchy") {
     req.options.loss = RobustLoss::kCauchy;
   } else if (a.loss != "none") {
-    return ReportError(MakeError(ErrorCode::kInvalidArgument, "--loss must be none, huber or cauchy"));
+    return ReportError(
+        MakeError(ErrorCode::kInvalidArgument, "--loss must be none, huber or cauchy"));
   }
   req.options.loss_scale_mm = a.loss_scale_mm;
   req.options.hole_sigma_mm = a.sigma_mm;
@@ -249,24 +268,29 @@ int RunResolve(const ResolveArgs& a) {
   if (!out) return ReportError(out.error());
   if (a.json) {
     PrintJson({{"session", out->session_path},
-               {"migrated_from", out->migrated_from.empty() ? nlohmann::json(nullptr) : nlohmann::json(out->migrated_from)},
+               {"migrated_from", out->migrated_from.empty() ? nlohmann::json(nullptr)
+                                                            : nlohmann::json(out->migrated_from)},
                {"result_id", out->result_id},
-               {"derived_from", out->derived_from ? nlohmann::json(*out->derived_from) : nlohmann::json(nullptr)},
+               {"derived_from",
+                out->derived_from ? nlohmann::json(*out->derived_from) : nlohmann::json(nullptr)},
                {"verdict", VerdictName(out->acceptance.verdict)},
                {"reasons", out->acceptance.reasons},
                {"notes", out->notes},
                {"summary", ToJson(out->summary)}});
   } else {
     if (!out->migrated_from.empty()) {
-      std::printf("'%s' has an older schema: migrated to the copy '%s' (the original is unchanged)\n",
-                  out->migrated_from.c_str(), out->session_path.c_str());
+      std::printf(
+          "'%s' has an older schema: migrated to the copy '%s' (the original is unchanged)\n",
+          out->migrated_from.c_str(), out->session_path.c_str());
     }
     const XyzAbc c = XyzAbcFromRigid(out->summary.actual_from_nominal);
     std::printf("stored result %lld (%s) in %s", static_cast<long long>(out->result_id),
                 BaseMethodName(out->summary.method), out->session_path.c_str());
-    if (out->derived_from) std::printf(", re-solving result %lld (kept)", static_cast<long long>(*out->derived_from));
+    if (out->derived_from)
+      std::printf(", re-solving result %lld (kept)", static_cast<long long>(*out->derived_from));
     std::printf("\nactual_from_nominal (p_actual = C * p_nominal, robot base, mm / deg)\n");
-    std::printf("  X %12.4f  Y %12.4f  Z %12.4f\n  A %12.6f  B %12.6f  C %12.6f\n", c.x, c.y, c.z, c.a, c.b, c.c);
+    std::printf("  X %12.4f  Y %12.4f  Z %12.4f\n  A %12.6f  B %12.6f  C %12.6f\n", c.x, c.y, c.z,
+                c.a, c.b, c.c);
     std::printf("fit rms %.4f mm, max %.4f mm\n", out->summary.rms_mm, out->summary.max_mm);
     for (const auto& n : out->notes) std::printf("note: %s\n", n.c_str());
     for (const auto& w : out->summary.warnings) std::printf("warning: %s\n", w.c_str());
@@ -285,10 +309,13 @@ struct CheckArgs {
 int RunCheck(const CheckArgs& a) {
   auto report = CheckSession(a.file);
   if (!report) {
-    // A path that does not exist is bad input; a file that is damaged, foreign or newer fails the check.
+    // A path that does not exist is bad input; a file that is damaged, foreign or newer fails the
+    // check.
     if (report.error().code == ErrorCode::kIo) return ReportError(report.error());
     if (a.json) {
-      PrintJson({{"path", a.file}, {"ok", false}, {"reason", report.error().message},
+      PrintJson({{"path", a.file},
+                 {"ok", false},
+                 {"reason", report.error().message},
                  {"code", ErrorCodeName(report.error().code)}});
     }
     PrintError(report.error().message);
@@ -316,16 +343,19 @@ int RunCheck(const CheckArgs& a) {
 }
 
 void Setup(CLI::App& app, int& exit_code) {
-  CLI::App* session = app.add_subcommand("session", "List, show, re-solve and check session files (*.drillcal)");
+  CLI::App* session =
+      app.add_subcommand("session", "List, show, re-solve and check session files (*.drillcal)");
   session->require_subcommand(1);
 
   auto l = std::make_shared<ListArgs>();
-  CLI::App* list = session->add_subcommand("list", "Sessions in a folder, newest first, optionally filtered");
+  CLI::App* list =
+      session->add_subcommand("list", "Sessions in a folder, newest first, optionally filtered");
   list->add_option("DIR", l->dir, "folder with *.drillcal files")->required();
   list->add_option("--cell", l->cell, "cell name contains (case-insensitive)");
   list->add_option("--workpiece", l->workpiece, "workpiece contains (case-insensitive)");
   list->add_option("--operator", l->op, "operator contains (case-insensitive)");
-  list->add_option("--verdict", l->verdict, "verdict of the newest base-detection result: green | amber | red");
+  list->add_option("--verdict", l->verdict,
+                   "verdict of the newest base-detection result: green | amber | red");
   list->add_option("--from", l->from, "created on or after (YYYY-MM-DD or ISO 8601 UTC)");
   list->add_option("--to", l->to, "created on or before (a date includes the whole day)");
   list->add_flag("--recursive", l->recursive, "also search sub-folders");
@@ -335,28 +365,38 @@ void Setup(CLI::App& app, int& exit_code) {
   auto s = std::make_shared<ShowArgs>();
   CLI::App* show = session->add_subcommand("show", "Everything a session holds (read-only)");
   show->add_option("FILE", s->file, "session file")->required();
-  show->add_flag("--json", s->json, "print one JSON object (measurement payloads and results in full)");
+  show->add_flag("--json", s->json,
+                 "print one JSON object (measurement payloads and results in full)");
   show->callback([s, &exit_code] { exit_code = RunShow(*s); });
 
   auto r = std::make_shared<ResolveArgs>();
-  CLI::App* resolve = session->add_subcommand(
-      "resolve", "Re-compute the base detection from the stored raw data with other options (stored as a new result)");
+  CLI::App* resolve = session->add_subcommand("resolve",
+                                              "Re-compute the base detection from the stored raw "
+                                              "data with other options (stored as a new result)");
   resolve->add_option("FILE", r->file, "session file")->required();
   resolve->add_option("--method", r->method, "direct | lsq | two-hole")->required();
   resolve->add_flag("--ceres", r->ceres, "lsq: refine the closed form with Ceres");
-  resolve->add_option("--loss", r->loss, "lsq robust loss: none | huber | cauchy (implies --ceres)")->capture_default_str();
-  resolve->add_option("--loss-scale", r->loss_scale_mm, "robust loss scale, mm")->capture_default_str();
-  resolve->add_option("--sigma", r->sigma_mm, "per-axis uncertainty of each measured hole, mm (enables covariance)");
-  resolve->add_option("--normal-sigma", r->normal_sigma_deg, "two-hole: uncertainty of the measured normal, deg");
-  resolve->add_option("--check-holes", r->check_holes, "comma-separated hole ids kept out of the fit (P4,P5)");
+  resolve->add_option("--loss", r->loss, "lsq robust loss: none | huber | cauchy (implies --ceres)")
+      ->capture_default_str();
+  resolve->add_option("--loss-scale", r->loss_scale_mm, "robust loss scale, mm")
+      ->capture_default_str();
+  resolve->add_option("--sigma", r->sigma_mm,
+                      "per-axis uncertainty of each measured hole, mm (enables covariance)");
+  resolve->add_option("--normal-sigma", r->normal_sigma_deg,
+                      "two-hole: uncertainty of the measured normal, deg");
+  resolve->add_option("--check-holes", r->check_holes,
+                      "comma-separated hole ids kept out of the fit (P4,P5)");
   resolve->add_option("--who", r->who, "engineer recorded as the author")->capture_default_str();
-  resolve->add_option("--copy-to", r->copy_to, "older files: path of the migrated copy (default <stem>.v2.drillcal)");
+  resolve->add_option("--copy-to", r->copy_to,
+                      "older files: path of the migrated copy (default <stem>.v2.drillcal)");
   resolve->add_flag("--json", r->json, "print one JSON object");
   resolve->callback([r, &exit_code] { exit_code = RunResolve(*r); });
 
   auto c = std::make_shared<CheckArgs>();
-  CLI::App* check = session->add_subcommand(
-      "check", "Integrity check without modifying the file: exit 0 intact (says where to resume), 1 damaged or not a session");
+  CLI::App* check =
+      session->add_subcommand("check",
+                              "Integrity check without modifying the file: exit 0 intact (says "
+                              "where to resume), 1 damaged or not a session");
   check->add_option("FILE", c->file, "session file")->required();
   check->add_flag("--json", c->json, "print one JSON object");
   check->callback([c, &exit_code] { exit_code = RunCheck(*c); });

@@ -1,11 +1,11 @@
 #include "core/export/abb_export.h"
 
+#include "core/export/export_text.h"
+
 #include <cmath>
 #include <memory>
 #include <regex>
 #include <vector>
-
-#include "core/export/export_text.h"
 
 namespace drillcal::robot_export {
 namespace {
@@ -34,7 +34,9 @@ class AggregateParser {
 
  private:
   void Skip() {
-    while (pos_ < s_.size() && (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\r' || s_[pos_] == '\n')) ++pos_;
+    while (pos_ < s_.size() &&
+           (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\r' || s_[pos_] == '\n'))
+      ++pos_;
   }
   Error Fail(const std::string& what) const {
     return MakeError(ErrorCode::kParse, what + " at character " + std::to_string(pos_ + 1));
@@ -76,7 +78,8 @@ class AggregateParser {
       pos_ = end + 1;
     } else {
       const auto end = s_.find_first_of(",] \t", pos_);
-      const std::string word = s_.substr(pos_, end == std::string::npos ? std::string::npos : end - pos_);
+      const std::string word =
+          s_.substr(pos_, end == std::string::npos ? std::string::npos : end - pos_);
       pos_ += word.size();
       const std::string up = text::Upper(word);
       if (up == "TRUE" || up == "FALSE") {
@@ -98,11 +101,13 @@ class AggregateParser {
 
 Result<std::vector<double>> Numbers(const Node& n, std::size_t count, const char* what) {
   if (n.kind != Node::kList || n.items.size() != count) {
-    return MakeError(ErrorCode::kParse, std::string(what) + " must be a list of " + std::to_string(count) + " numbers");
+    return MakeError(ErrorCode::kParse, std::string(what) + " must be a list of " +
+                                            std::to_string(count) + " numbers");
   }
   std::vector<double> out;
   for (const auto& i : n.items) {
-    if (i.kind != Node::kNumber) return MakeError(ErrorCode::kParse, std::string(what) + " must hold numbers");
+    if (i.kind != Node::kNumber)
+      return MakeError(ErrorCode::kParse, std::string(what) + " must hold numbers");
     out.push_back(i.number);
   }
   return out;
@@ -110,16 +115,19 @@ Result<std::vector<double>> Numbers(const Node& n, std::size_t count, const char
 
 Result<Rigid3> PoseFromNode(const Node& n, const char* what) {
   if (n.kind != Node::kList || n.items.size() != 2) {
-    return MakeError(ErrorCode::kParse, std::string(what) + " must be a pose [[x,y,z],[q1,q2,q3,q4]]");
+    return MakeError(ErrorCode::kParse,
+                     std::string(what) + " must be a pose [[x,y,z],[q1,q2,q3,q4]]");
   }
   auto t = Numbers(n.items[0], 3, what);
   if (!t) return t.error();
   auto q = Numbers(n.items[1], 4, what);
   if (!q) return q.error();
-  const double norm = std::sqrt((*q)[0] * (*q)[0] + (*q)[1] * (*q)[1] + (*q)[2] * (*q)[2] + (*q)[3] * (*q)[3]);
+  const double norm =
+      std::sqrt((*q)[0] * (*q)[0] + (*q)[1] * (*q)[1] + (*q)[2] * (*q)[2] + (*q)[3] * (*q)[3]);
   if (std::abs(norm - 1.0) > 1e-6) {
-    return MakeError(ErrorCode::kParse, std::string(what) + ": the quaternion is not normalised (norm " +
-                                            FormatFixed(norm, 9) + "); RAPID requires a unit quaternion");
+    return MakeError(ErrorCode::kParse,
+                     std::string(what) + ": the quaternion is not normalised (norm " +
+                         FormatFixed(norm, 9) + "); RAPID requires a unit quaternion");
   }
   const QuatWxyz quat{(*q)[0], (*q)[1], (*q)[2], (*q)[3]};
   return MakeRigid(RotationFromAbbQuaternion(quat), Eigen::Vector3d((*t)[0], (*t)[1], (*t)[2]));
@@ -131,9 +139,9 @@ std::string FormatRapidPose(const Rigid3& f) {
   const Eigen::Vector3d t = f.translation();
   const QuatWxyz q = AbbQuaternionFromRotation(f.linear());
   const int d = kQuaternionDecimals;
-  return "[[" + FormatFixed(t.x(), kLinearDecimals) + "," + FormatFixed(t.y(), kLinearDecimals) + "," +
-         FormatFixed(t.z(), kLinearDecimals) + "],[" + FormatFixed(q.w, d) + "," + FormatFixed(q.x, d) + "," +
-         FormatFixed(q.y, d) + "," + FormatFixed(q.z, d) + "]]";
+  return "[[" + FormatFixed(t.x(), kLinearDecimals) + "," + FormatFixed(t.y(), kLinearDecimals) +
+         "," + FormatFixed(t.z(), kLinearDecimals) + "],[" + FormatFixed(q.w, d) + "," +
+         FormatFixed(q.x, d) + "," + FormatFixed(q.y, d) + "," + FormatFixed(q.z, d) + "]]";
 }
 
 Result<Rigid3> ParseRapidPose(const std::string& value) {
@@ -145,16 +153,20 @@ Result<Rigid3> ParseRapidPose(const std::string& value) {
 Result<std::string> WriteAbb(const ExportRequest& r) {
   std::string out;
   out += "! " + text::Banner("ABB RAPID (wobjdata)") + "\n";
-  out += "! p_actual = C * p_nominal, robot base coordinates; x y z mm; quaternion [q1,q2,q3,q4] scalar first\n";
+  out +=
+      "! p_actual = C * p_nominal, robot base coordinates; x y z mm; quaternion [q1,q2,q3,q4] "
+      "scalar first\n";
   out += std::string("! uframe below = ") +
-         (r.nominal_base ? "corrected base C * BASE_nominal" : "correction C (program in robot base coordinates)") +
+         (r.nominal_base ? "corrected base C * BASE_nominal"
+                         : "correction C (program in robot base coordinates)") +
          "; oframe = identity\n";
   if (!r.comment.empty()) out += "! " + r.comment + "\n";
   out += std::string(kMeta) + "frame=" + text::ExportedFrameName(r) + "\n";
   out += std::string(kMeta) + "correction=" + FormatRapidPose(r.actual_from_nominal) + "\n";
-  if (r.nominal_base) out += std::string(kMeta) + "nominal_base=" + FormatRapidPose(*r.nominal_base) + "\n";
-  out += "PERS wobjdata " + r.EffectiveName() + ":=[FALSE,TRUE,\"\"," + FormatRapidPose(r.ExportedFrame()) +
-         ",[[0,0,0],[1,0,0,0]]];\n";
+  if (r.nominal_base)
+    out += std::string(kMeta) + "nominal_base=" + FormatRapidPose(*r.nominal_base) + "\n";
+  out += "PERS wobjdata " + r.EffectiveName() + ":=[FALSE,TRUE,\"\"," +
+         FormatRapidPose(r.ExportedFrame()) + ",[[0,0,0],[1,0,0,0]]];\n";
   return out;
 }
 
@@ -192,11 +204,12 @@ Result<ParsedExport> ParseAbb(const std::string& t) {
       return text::LineError(line_no, "wobjdata must be [robhold,ufprog,\"ufmec\",uframe,oframe]");
     }
     if (w.items[0].flag) {
-      return text::LineError(line_no, "robhold is TRUE: a work object held by the robot is not a base frame");
+      return text::LineError(
+          line_no, "robhold is TRUE: a work object held by the robot is not a base frame");
     }
     if (!w.items[2].str.empty()) {
-      return text::LineError(line_no, "the work object moves with mechanical unit '" + w.items[2].str +
-                                          "'; only fixed work objects are read");
+      return text::LineError(line_no, "the work object moves with mechanical unit '" +
+                                          w.items[2].str + "'; only fixed work objects are read");
     }
     auto uframe = PoseFromNode(w.items[3], "uframe");
     if (!uframe) return text::LineError(line_no, uframe.error().message);
@@ -205,7 +218,8 @@ Result<ParsedExport> ParseAbb(const std::string& t) {
     p.frame = *uframe * *oframe;
     p.frame_values = XyzAbcFromRigid(p.frame);
   }
-  if (!found) return MakeError(ErrorCode::kParse, "no 'PERS wobjdata <name>:=[...];' declaration found");
+  if (!found)
+    return MakeError(ErrorCode::kParse, "no 'PERS wobjdata <name>:=[...];' declaration found");
   return p;
 }
 

@@ -2,10 +2,10 @@
 
 // ABB RAPID: PERS wobjdata with the frame in the user frame (uframe) and an identity object frame.
 
-#include <string>
-
 #include "core/common/result.h"
 #include "core/export/frame_export.h"
+
+#include <string>
 
 namespace drillcal::robot_export {
 

@@ -2,12 +2,12 @@
 
 // Text helpers shared by the export formats (core/export internal).
 
+#include "core/common/result.h"
+#include "core/export/frame_export.h"
+
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "core/common/result.h"
-#include "core/export/frame_export.h"
 
 namespace drillcal::robot_export::text {
 

@@ -1,11 +1,11 @@
 #include "core/export/fanuc_export.h"
 
+#include "core/export/export_text.h"
+
 #include <array>
 #include <map>
 #include <regex>
 #include <vector>
-
-#include "core/export/export_text.h"
 
 namespace drillcal::robot_export {
 namespace {
@@ -16,11 +16,15 @@ std::array<double, 6> Elements(const Rigid3& f) {
   return {k.x, k.y, k.z, k.c, k.b, k.a};
 }
 
-XyzAbc FromElements(const std::array<double, 6>& e) { return XyzAbc{e[0], e[1], e[2], e[5], e[4], e[3]}; }
+XyzAbc FromElements(const std::array<double, 6>& e) {
+  return XyzAbc{e[0], e[1], e[2], e[5], e[4], e[3]};
+}
 
 constexpr const char* kNames[6] = {"X", "Y", "Z", "W", "P", "R"};
 
-std::string Element(int i, double v) { return FormatFixed(v, i < 3 ? kLinearDecimals : kAngleDecimals); }
+std::string Element(int i, double v) {
+  return FormatFixed(v, i < 3 ? kLinearDecimals : kAngleDecimals);
+}
 
 }  // namespace
 
@@ -30,7 +34,8 @@ Result<std::string> WriteFanuc(const ExportRequest& r) {
   const std::string pr = std::to_string(n);
   std::vector<std::string> mn;
   mn.push_back("! drillcal compensation export");
-  mn.push_back(std::string("! UF") + std::to_string(k) + (r.nominal_base ? " = C * BASE_nominal" : " = correction C"));
+  mn.push_back(std::string("! UF") + std::to_string(k) +
+               (r.nominal_base ? " = C * BASE_nominal" : " = correction C"));
   mn.push_back(std::string("! frame=") + text::ExportedFrameName(r));
   // TP remarks hold about 32 characters: the comment goes in pieces.
   for (std::size_t i = 0; i < r.comment.size(); i += 28) {
@@ -41,14 +46,17 @@ Result<std::string> WriteFanuc(const ExportRequest& r) {
     mn.push_back("! " + piece);
   }
   const auto c = Elements(r.actual_from_nominal);
-  for (int i = 0; i < 6; ++i) mn.push_back(std::string("! C.") + kNames[i] + "=" + Element(i, c[i]));
+  for (int i = 0; i < 6; ++i)
+    mn.push_back(std::string("! C.") + kNames[i] + "=" + Element(i, c[i]));
   if (r.nominal_base) {
     const auto nb = Elements(*r.nominal_base);
-    for (int i = 0; i < 6; ++i) mn.push_back(std::string("! N.") + kNames[i] + "=" + Element(i, nb[i]));
+    for (int i = 0; i < 6; ++i)
+      mn.push_back(std::string("! N.") + kNames[i] + "=" + Element(i, nb[i]));
   }
   mn.push_back("PR[" + pr + ":" + r.EffectiveName() + "]=LPOS-LPOS");  // a Cartesian PR of zeros
   const auto e = Elements(r.ExportedFrame());
-  for (int i = 0; i < 6; ++i) mn.push_back("PR[" + pr + "," + std::to_string(i + 1) + "]=" + Element(i, e[i]));
+  for (int i = 0; i < 6; ++i)
+    mn.push_back("PR[" + pr + "," + std::to_string(i + 1) + "]=" + Element(i, e[i]));
   mn.push_back("UFRAME[" + std::to_string(k) + "]=PR[" + pr + "]");
   std::string out;
   out += "/PROG  DC_UF" + std::to_string(k) + "\n";
@@ -61,14 +69,17 @@ Result<std::string> WriteFanuc(const ExportRequest& r) {
   out += "LINE_COUNT\t= " + std::to_string(mn.size()) + ";\n";
   out += "MEMORY_SIZE\t= 0;\n";
   out += "PROTECT\t\t= READ_WRITE;\n";
-  out += "TCD:  STACK_SIZE\t= 0,\n      TASK_PRIORITY\t= 50,\n      TIME_SLICE\t= 0,\n      BUSY_LAMP_OFF\t= 0,\n"
-         "      ABORT_REQUEST\t= 0,\n      PAUSE_REQUEST\t= 0;\n";
+  out +=
+      "TCD:  STACK_SIZE\t= 0,\n      TASK_PRIORITY\t= 50,\n      TIME_SLICE\t= 0,\n      "
+      "BUSY_LAMP_OFF\t= 0,\n"
+      "      ABORT_REQUEST\t= 0,\n      PAUSE_REQUEST\t= 0;\n";
   out += "DEFAULT_GROUP\t= 1,*,*,*,*;\n";
   out += "CONTROL_CODE\t= 00000000 00000000;\n";
   out += "/MN\n";
   for (std::size_t i = 0; i < mn.size(); ++i) {
     std::string num = std::to_string(i + 1);
-    out += std::string(4 - std::min<std::size_t>(4, num.size()), ' ') + num + ":  " + mn[i] + " ;\n";
+    out +=
+        std::string(4 - std::min<std::size_t>(4, num.size()), ' ') + num + ":  " + mn[i] + " ;\n";
   }
   out += "/POS\n/END\n";
   return out;
@@ -76,9 +87,12 @@ Result<std::string> WriteFanuc(const ExportRequest& r) {
 
 Result<ParsedExport> ParseFanuc(const std::string& t) {
   static const std::regex kLine(R"re(^\s*\d+:\s*(.*?)\s*;\s*$)re");
-  static const std::regex kElement(R"re(^PR\[\s*(\d+)\s*,\s*([1-6])\s*\]\s*=\s*(\S+)$)re", std::regex::icase);
-  static const std::regex kZero(R"re(^PR\[\s*(\d+)\s*(?::([^\]]*))?\]\s*=\s*LPOS\s*-\s*LPOS$)re", std::regex::icase);
-  static const std::regex kUframe(R"re(^UFRAME\[\s*(\d+)\s*\]\s*=\s*PR\[\s*(\d+)\s*(?::[^\]]*)?\]$)re", std::regex::icase);
+  static const std::regex kElement(R"re(^PR\[\s*(\d+)\s*,\s*([1-6])\s*\]\s*=\s*(\S+)$)re",
+                                   std::regex::icase);
+  static const std::regex kZero(R"re(^PR\[\s*(\d+)\s*(?::([^\]]*))?\]\s*=\s*LPOS\s*-\s*LPOS$)re",
+                                std::regex::icase);
+  static const std::regex kUframe(
+      R"re(^UFRAME\[\s*(\d+)\s*\]\s*=\s*PR\[\s*(\d+)\s*(?::[^\]]*)?\]$)re", std::regex::icase);
   static const std::regex kRemark(R"re(^!\s*([CN])\.([XYZWPR])=(\S+)$)re");
   ParsedExport p;
   p.format = ExportFormat::kFanuc;
@@ -101,7 +115,8 @@ Result<ParsedExport> ParseFanuc(const std::string& t) {
     }
     if (!in_mn || raw.empty()) continue;
     std::smatch m;
-    if (!std::regex_match(raw, m, kLine)) return text::LineError(line_no, "not a TP line: '" + raw + "'");
+    if (!std::regex_match(raw, m, kLine))
+      return text::LineError(line_no, "not a TP line: '" + raw + "'");
     const std::string st = m[1].str();
     std::smatch s;
     if (std::regex_match(st, s, kElement)) {
@@ -126,14 +141,16 @@ Result<ParsedExport> ParseFanuc(const std::string& t) {
   if (uframe == 0) return MakeError(ErrorCode::kParse, "no UFRAME[k]=PR[n] line found");
   auto it = prs.find(uframe_pr);
   if (it == prs.end()) {
-    return text::LineError(uframe_line, "UFRAME[" + std::to_string(uframe) + "] uses PR[" + std::to_string(uframe_pr) +
+    return text::LineError(uframe_line, "UFRAME[" + std::to_string(uframe) + "] uses PR[" +
+                                            std::to_string(uframe_pr) +
                                             "], which the program does not set");
   }
   std::array<double, 6> e{};
   for (int i = 0; i < 6; ++i) {
     if (!it->second[i]) {
-      return MakeError(ErrorCode::kParse, "PR[" + std::to_string(uframe_pr) + "," + std::to_string(i + 1) + "] (" +
-                                              kNames[i] + ") is not set");
+      return MakeError(ErrorCode::kParse, "PR[" + std::to_string(uframe_pr) + "," +
+                                              std::to_string(i + 1) + "] (" + kNames[i] +
+                                              ") is not set");
     }
     e[i] = *it->second[i];
   }

@@ -2,10 +2,10 @@
 
 // Fanuc: a TP program (.ls) that fills PR[n] with X, Y, Z, W, P, R and sets UFRAME[k]=PR[n].
 
-#include <string>
-
 #include "core/common/result.h"
 #include "core/export/frame_export.h"
+
+#include <string>
 
 namespace drillcal::robot_export {
 

@@ -1,15 +1,15 @@
 #include "core/export/frame_export.h"
 
-#include <charconv>
-#include <cmath>
-#include <regex>
-
 #include "core/export/abb_export.h"
 #include "core/export/export_text.h"
 #include "core/export/fanuc_export.h"
 #include "core/export/json_csv_export.h"
 #include "core/export/kuka_export.h"
 #include "drillcal/version.h"
+
+#include <charconv>
+#include <cmath>
+#include <regex>
 
 namespace drillcal::robot_export {
 namespace {
@@ -24,8 +24,9 @@ Status CheckFrame(const Rigid3& t, const char* what) {
     return MakeError(ErrorCode::kInvalidArgument, std::string(what) + " is not a rigid transform");
   }
   if (t.translation().cwiseAbs().maxCoeff() > 1e6) {
-    return MakeError(ErrorCode::kInvalidArgument,
-                     std::string(what) + " has a translation beyond 1 km; check the units (mm expected)");
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        std::string(what) + " has a translation beyond 1 km; check the units (mm expected)");
   }
   return Ok{};
 }
@@ -41,18 +42,23 @@ bool Printable(const std::string& s) {
 
 const char* ExportFormatName(ExportFormat f) {
   switch (f) {
-    case ExportFormat::kKuka: return "kuka";
-    case ExportFormat::kAbb: return "abb";
-    case ExportFormat::kFanuc: return "fanuc";
-    case ExportFormat::kJson: return "json";
-    case ExportFormat::kCsv: return "csv";
+    case ExportFormat::kKuka:
+      return "kuka";
+    case ExportFormat::kAbb:
+      return "abb";
+    case ExportFormat::kFanuc:
+      return "fanuc";
+    case ExportFormat::kJson:
+      return "json";
+    case ExportFormat::kCsv:
+      return "csv";
   }
   return "unknown";
 }
 
 std::optional<ExportFormat> ParseExportFormat(const std::string& name) {
-  for (ExportFormat f : {ExportFormat::kKuka, ExportFormat::kAbb, ExportFormat::kFanuc, ExportFormat::kJson,
-                         ExportFormat::kCsv}) {
+  for (ExportFormat f : {ExportFormat::kKuka, ExportFormat::kAbb, ExportFormat::kFanuc,
+                         ExportFormat::kJson, ExportFormat::kCsv}) {
     if (name == ExportFormatName(f)) return f;
   }
   return std::nullopt;
@@ -73,19 +79,23 @@ Status ExportRequest::Validate(ExportFormat format) const {
     if (auto s = CheckFrame(ExportedFrame(), "the corrected base"); !s.ok()) return s;
   }
   auto bad = [](const std::string& m) { return Status(MakeError(ErrorCode::kInvalidArgument, m)); };
-  if (!Printable(comment) || comment.size() > 200) return bad("the comment must be one line of at most 200 characters");
+  if (!Printable(comment) || comment.size() > 200)
+    return bad("the comment must be one line of at most 200 characters");
   const std::string n = EffectiveName();
   if (!Printable(n)) return bad("the name must not contain control characters");
   switch (format) {
     case ExportFormat::kKuka:
-      if (base_index < 1 || base_index > 32) return bad("KUKA base index must be 1..32 (BASE_DATA[32])");
+      if (base_index < 1 || base_index > 32)
+        return bad("KUKA base index must be 1..32 (BASE_DATA[32])");
       if (n.size() > 24 || n.find('"') != std::string::npos) {
-        return bad("KUKA base name must be at most 24 characters without quotes (BASE_NAME[32,24])");
+        return bad(
+            "KUKA base name must be at most 24 characters without quotes (BASE_NAME[32,24])");
       }
       break;
     case ExportFormat::kFanuc:
       if (base_index < 1 || base_index > 9) return bad("Fanuc user frame number must be 1..9");
-      if (EffectivePrIndex() < 1 || EffectivePrIndex() > 999) return bad("Fanuc position register must be 1..999");
+      if (EffectivePrIndex() < 1 || EffectivePrIndex() > 999)
+        return bad("Fanuc position register must be 1..999");
       if (n.size() > 16 || n.find_first_of(":]\";!") != std::string::npos) {
         return bad("Fanuc register comment must be at most 16 characters without : ] \" ; !");
       }
@@ -93,8 +103,9 @@ Status ExportRequest::Validate(ExportFormat format) const {
     case ExportFormat::kAbb: {
       static const std::regex kIdent("^[A-Za-z][A-Za-z0-9_]{0,31}$");
       if (!std::regex_match(n, kIdent)) {
-        return bad("ABB work object name must be a RAPID identifier (a letter, then letters, digits or _, "
-                   "at most 32)");
+        return bad(
+            "ABB work object name must be a RAPID identifier (a letter, then letters, digits or _, "
+            "at most 32)");
       }
       break;
     }
@@ -109,22 +120,32 @@ Status ExportRequest::Validate(ExportFormat format) const {
 Result<std::string> WriteExport(ExportFormat format, const ExportRequest& request) {
   if (auto s = request.Validate(format); !s.ok()) return s.error();
   switch (format) {
-    case ExportFormat::kKuka: return WriteKuka(request);
-    case ExportFormat::kAbb: return WriteAbb(request);
-    case ExportFormat::kFanuc: return WriteFanuc(request);
-    case ExportFormat::kJson: return WriteJsonExport(request);
-    case ExportFormat::kCsv: return WriteCsvExport(request);
+    case ExportFormat::kKuka:
+      return WriteKuka(request);
+    case ExportFormat::kAbb:
+      return WriteAbb(request);
+    case ExportFormat::kFanuc:
+      return WriteFanuc(request);
+    case ExportFormat::kJson:
+      return WriteJsonExport(request);
+    case ExportFormat::kCsv:
+      return WriteCsvExport(request);
   }
   return MakeError(ErrorCode::kInternal, "unknown export format");
 }
 
 Result<ParsedExport> ParseExport(ExportFormat format, const std::string& text) {
   switch (format) {
-    case ExportFormat::kKuka: return ParseKuka(text);
-    case ExportFormat::kAbb: return ParseAbb(text);
-    case ExportFormat::kFanuc: return ParseFanuc(text);
-    case ExportFormat::kJson: return ParseJsonExport(text);
-    case ExportFormat::kCsv: return ParseCsvExport(text);
+    case ExportFormat::kKuka:
+      return ParseKuka(text);
+    case ExportFormat::kAbb:
+      return ParseAbb(text);
+    case ExportFormat::kFanuc:
+      return ParseFanuc(text);
+    case ExportFormat::kJson:
+      return ParseJsonExport(text);
+    case ExportFormat::kCsv:
+      return ParseCsvExport(text);
   }
   return MakeError(ErrorCode::kInternal, "unknown export format");
 }

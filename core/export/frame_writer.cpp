@@ -1,9 +1,9 @@
 #include "core/export/frame_writer.h"
 
+#include "core/export/kuka_export.h"
+
 #include <algorithm>
 #include <cmath>
-
-#include "core/export/kuka_export.h"
 
 namespace drillcal::robot_export {
 namespace {
@@ -20,12 +20,14 @@ FrameDifference ReadBackTolerance::For(const XyzAbc& f) const {
                          absolute_deg + 3.0 * float_steps * step * a};
 }
 
-Result<RobotWriteOutcome> WriteBaseToRobot(FrameWriter& writer, const RobotWriteRequest& req, AuditSink& audit) {
+Result<RobotWriteOutcome> WriteBaseToRobot(FrameWriter& writer, const RobotWriteRequest& req,
+                                           AuditSink& audit) {
   if (auto s = req.frame.Validate(ExportFormat::kKuka); !s.ok()) return s.error();
   const std::string target = writer.Describe();
-  const std::string context = "write BASE_DATA[" + std::to_string(req.frame.base_index) + "] to " + target;
-  if (auto s = ApplyPlausibilityGate(req.frame.actual_from_nominal, req.limits, req.override_decision, &audit, context,
-                                     req.who);
+  const std::string context =
+      "write BASE_DATA[" + std::to_string(req.frame.base_index) + "] to " + target;
+  if (auto s = ApplyPlausibilityGate(req.frame.actual_from_nominal, req.limits,
+                                     req.override_decision, &audit, context, req.who);
       !s.ok()) {
     return s.error();
   }
@@ -37,20 +39,27 @@ Result<RobotWriteOutcome> WriteBaseToRobot(FrameWriter& writer, const RobotWrite
                             {"name", req.frame.EffectiveName()},
                             {"written", Values(out.written)},
                             {"correction", Values(XyzAbcFromRigid(req.frame.actual_from_nominal))}};
-  if (req.frame.nominal_base) details["nominal_base"] = Values(XyzAbcFromRigid(*req.frame.nominal_base));
-  if (auto s = audit.Record(req.who, "writing BASE_DATA[" + std::to_string(req.frame.base_index) + "] to " + target,
-                            details);
+  if (req.frame.nominal_base)
+    details["nominal_base"] = Values(XyzAbcFromRigid(*req.frame.nominal_base));
+  if (auto s = audit.Record(
+          req.who, "writing BASE_DATA[" + std::to_string(req.frame.base_index) + "] to " + target,
+          details);
       !s.ok()) {
-    return MakeError(ErrorCode::kRefused, "not written: the audit log could not be written (" + s.error().message + ")");
+    return MakeError(ErrorCode::kRefused,
+                     "not written: the audit log could not be written (" + s.error().message + ")");
   }
   auto back = writer.WriteBase(req.frame.base_index, out.written, req.frame.EffectiveName());
   if (!back) {
     details["error"] = back.error().message;
-    (void)audit.Record(req.who, "write of BASE_DATA[" + std::to_string(req.frame.base_index) + "] failed", details);
+    (void)audit.Record(req.who,
+                       "write of BASE_DATA[" + std::to_string(req.frame.base_index) + "] failed",
+                       details);
     Error e = back.error();
     if (e.code != ErrorCode::kTimeout) e.code = ErrorCode::kDevice;
-    e.message = "writing BASE_DATA[" + std::to_string(req.frame.base_index) + "] to " + target + " failed: " + e.message +
-                "; the controller may hold the old or the new value, read it before running the program";
+    e.message =
+        "writing BASE_DATA[" + std::to_string(req.frame.base_index) + "] to " + target +
+        " failed: " + e.message +
+        "; the controller may hold the old or the new value, read it before running the program";
     return e;
   }
   out.read_back = *back;
@@ -59,18 +68,23 @@ Result<RobotWriteOutcome> WriteBaseToRobot(FrameWriter& writer, const RobotWrite
   details["read_back"] = Values(out.read_back);
   details["difference_mm"] = out.difference.translation_mm;
   details["difference_deg"] = out.difference.rotation_deg;
-  const bool match = out.difference.translation_mm <= tol.translation_mm && out.difference.rotation_deg <= tol.rotation_deg;
+  const bool match = out.difference.translation_mm <= tol.translation_mm &&
+                     out.difference.rotation_deg <= tol.rotation_deg;
   const std::string base = "BASE_DATA[" + std::to_string(req.frame.base_index) + "]";
   if (!match) {
     (void)audit.Record(req.who, base + " read back differs from the value written", details);
-    return MakeError(ErrorCode::kDevice, base + " on " + target + " reads back " + FormatKukaFrame(out.read_back) +
-                                             ", not the value written (" + FormatFixed(out.difference.translation_mm, 6) +
-                                             " mm, " + FormatFixed(out.difference.rotation_deg, 6) +
-                                             " deg apart); do not run the program until it is corrected");
+    return MakeError(ErrorCode::kDevice,
+                     base + " on " + target + " reads back " + FormatKukaFrame(out.read_back) +
+                         ", not the value written (" +
+                         FormatFixed(out.difference.translation_mm, 6) + " mm, " +
+                         FormatFixed(out.difference.rotation_deg, 6) +
+                         " deg apart); do not run the program until it is corrected");
   }
-  if (auto s = audit.Record(req.who, base + " written and verified by read-back", details); !s.ok()) {
-    return MakeError(ErrorCode::kIo, base + " was written and verified, but the audit log could not record it: " +
-                                         s.error().message);
+  if (auto s = audit.Record(req.who, base + " written and verified by read-back", details);
+      !s.ok()) {
+    return MakeError(ErrorCode::kIo,
+                     base + " was written and verified, but the audit log could not record it: " +
+                         s.error().message);
   }
   return out;
 }

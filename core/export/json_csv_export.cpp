@@ -1,18 +1,20 @@
 #include "core/export/json_csv_export.h"
 
-#include <nlohmann/json.hpp>
-#include <cmath>
-
 #include "core/export/export_text.h"
 #include "core/session/json_codec.h"
 #include "drillcal/version.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
 
 namespace drillcal::robot_export {
 namespace {
 
 constexpr const char* kFormat = "drillcal-frame-export";
 constexpr int kFormatVersion = 1;
-constexpr const char* kCsvHeader = "frame,base_index,name,x_mm,y_mm,z_mm,a_deg,b_deg,c_deg,qw,qx,qy,qz";
+constexpr const char* kCsvHeader =
+    "frame,base_index,name,x_mm,y_mm,z_mm,a_deg,b_deg,c_deg,qw,qx,qy,qz";
 
 nlohmann::json FrameJson(const Rigid3& f) {
   nlohmann::json j = session::JsonFromRigid(f);  // R, t_mm (authoritative), xyzabc
@@ -21,7 +23,8 @@ nlohmann::json FrameJson(const Rigid3& f) {
   return j;
 }
 
-// Exact frame from R and t; checks the XYZABC copy agrees so that a hand edit of only one is caught.
+// Exact frame from R and t; checks the XYZABC copy agrees so that a hand edit of only one is
+// caught.
 Result<Rigid3> FrameFromJson(const nlohmann::json& j, const std::string& what) {
   auto f = session::RigidFromJson(j);
   if (!f) return MakeError(ErrorCode::kParse, what + ": " + f.error().message);
@@ -30,7 +33,8 @@ Result<Rigid3> FrameFromJson(const nlohmann::json& j, const std::string& what) {
     if (!p) return p.error();
     const FrameDifference d = CompareFrames(*f, RigidFromXyzAbc(*p));
     if (d.translation_mm > 1e-6 || d.rotation_deg > 1e-6) {
-      return MakeError(ErrorCode::kParse, what + ": 'xyzabc' and 'R'/'t_mm' disagree (edited by hand?)");
+      return MakeError(ErrorCode::kParse,
+                       what + ": 'xyzabc' and 'R'/'t_mm' disagree (edited by hand?)");
     }
   }
   return *f;
@@ -78,26 +82,29 @@ Result<std::vector<std::string>> CsvSplit(const std::string& line, int line_no) 
 std::string CsvRow(const char* frame, const ExportRequest& r, const Rigid3& f) {
   const XyzAbc p = XyzAbcFromRigid(f);
   const QuatWxyz q = AbbQuaternionFromRotation(f.linear());
-  std::string row = std::string(frame) + "," + std::to_string(r.base_index) + "," + CsvField(r.EffectiveName());
-  for (double v : {p.x, p.y, p.z, p.a, p.b, p.c, q.w, q.x, q.y, q.z}) row += "," + text::ShortestDouble(v + 0.0);
+  std::string row =
+      std::string(frame) + "," + std::to_string(r.base_index) + "," + CsvField(r.EffectiveName());
+  for (double v : {p.x, p.y, p.z, p.a, p.b, p.c, q.w, q.x, q.y, q.z})
+    row += "," + text::ShortestDouble(v + 0.0);
   return row + "\n";
 }
 
 }  // namespace
 
 Result<std::string> WriteJsonExport(const ExportRequest& r) {
-  nlohmann::json j = {{"format", kFormat},
-                      {"format_version", kFormatVersion},
-                      {"software_version", kVersion},
-                      {"convention",
-                       "p_actual = C * p_nominal in robot base coordinates; XYZABC = KUKA (R = Rz(A) Ry(B) Rx(C)), "
-                       "mm and deg; quaternion scalar first; R and t_mm are authoritative"},
-                      {"base_index", r.base_index},
-                      {"pr_index", r.EffectivePrIndex()},
-                      {"name", r.EffectiveName()},
-                      {"comment", r.comment},
-                      {"exported_frame", text::ExportedFrameName(r)},
-                      {"actual_from_nominal", FrameJson(r.actual_from_nominal)}};
+  nlohmann::json j = {
+      {"format", kFormat},
+      {"format_version", kFormatVersion},
+      {"software_version", kVersion},
+      {"convention",
+       "p_actual = C * p_nominal in robot base coordinates; XYZABC = KUKA (R = Rz(A) Ry(B) Rx(C)), "
+       "mm and deg; quaternion scalar first; R and t_mm are authoritative"},
+      {"base_index", r.base_index},
+      {"pr_index", r.EffectivePrIndex()},
+      {"name", r.EffectiveName()},
+      {"comment", r.comment},
+      {"exported_frame", text::ExportedFrameName(r)},
+      {"actual_from_nominal", FrameJson(r.actual_from_nominal)}};
   if (r.nominal_base) {
     j["nominal_base"] = FrameJson(*r.nominal_base);
     j["corrected_base"] = FrameJson(r.ExportedFrame());
@@ -109,15 +116,19 @@ Result<ParsedExport> ParseJsonExport(const std::string& t) {
   const nlohmann::json j = nlohmann::json::parse(t, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return MakeError(ErrorCode::kParse, "not a JSON object");
   if (j.value("format", "") != kFormat) {
-    return MakeError(ErrorCode::kParse, std::string("not a drillcal frame export (\"format\" is not \"") + kFormat + "\")");
+    return MakeError(
+        ErrorCode::kParse,
+        std::string("not a drillcal frame export (\"format\" is not \"") + kFormat + "\")");
   }
   if (!j.contains("format_version") || !j["format_version"].is_number_integer() ||
       j["format_version"].get<int>() > kFormatVersion) {
-    return MakeError(ErrorCode::kUnsupported, "frame export format_version is missing or newer than this build reads");
+    return MakeError(ErrorCode::kUnsupported,
+                     "frame export format_version is missing or newer than this build reads");
   }
   ParsedExport p;
   p.format = ExportFormat::kJson;
-  if (!j.contains("actual_from_nominal")) return MakeError(ErrorCode::kParse, "'actual_from_nominal' is missing");
+  if (!j.contains("actual_from_nominal"))
+    return MakeError(ErrorCode::kParse, "'actual_from_nominal' is missing");
   auto c = FrameFromJson(j["actual_from_nominal"], "actual_from_nominal");
   if (!c) return c.error();
   p.actual_from_nominal = *c;
@@ -125,7 +136,8 @@ Result<ParsedExport> ParseJsonExport(const std::string& t) {
     auto n = FrameFromJson(j["nominal_base"], "nominal_base");
     if (!n) return n.error();
     p.nominal_base = *n;
-    if (!j.contains("corrected_base")) return MakeError(ErrorCode::kParse, "'corrected_base' is missing");
+    if (!j.contains("corrected_base"))
+      return MakeError(ErrorCode::kParse, "'corrected_base' is missing");
     auto cb = FrameFromJson(j["corrected_base"], "corrected_base");
     if (!cb) return cb.error();
     p.frame = *cb;
@@ -133,8 +145,10 @@ Result<ParsedExport> ParseJsonExport(const std::string& t) {
     p.frame = *c;
   }
   p.frame_values = XyzAbcFromRigid(p.frame);
-  if (j.contains("base_index") && j["base_index"].is_number_integer()) p.base_index = j["base_index"].get<int>();
-  if (j.contains("pr_index") && j["pr_index"].is_number_integer()) p.pr_index = j["pr_index"].get<int>();
+  if (j.contains("base_index") && j["base_index"].is_number_integer())
+    p.base_index = j["base_index"].get<int>();
+  if (j.contains("pr_index") && j["pr_index"].is_number_integer())
+    p.pr_index = j["pr_index"].get<int>();
   if (j.contains("name") && j["name"].is_string()) p.name = j["name"].get<std::string>();
   return p;
 }
@@ -155,7 +169,8 @@ Result<ParsedExport> ParseCsvExport(const std::string& t) {
   std::size_t header = 0;  // comment lines ("# ...") may precede the header
   while (header < lines.size() && !lines[header].empty() && lines[header][0] == '#') ++header;
   if (header >= lines.size() || text::Trim(lines[header]) != kCsvHeader) {
-    return MakeError(ErrorCode::kParse, "line " + std::to_string(header + 1) + ": expected the header '" + kCsvHeader + "'");
+    return MakeError(ErrorCode::kParse, "line " + std::to_string(header + 1) +
+                                            ": expected the header '" + kCsvHeader + "'");
   }
   ParsedExport p;
   p.format = ExportFormat::kCsv;
@@ -166,21 +181,26 @@ Result<ParsedExport> ParseCsvExport(const std::string& t) {
     if (text::Trim(lines[i]).empty()) continue;
     auto f = CsvSplit(lines[i], line_no);
     if (!f) return f.error();
-    if (f->size() != 13) return text::LineError(line_no, "expected 13 fields, got " + std::to_string(f->size()));
+    if (f->size() != 13)
+      return text::LineError(line_no, "expected 13 fields, got " + std::to_string(f->size()));
     double v[10];
     for (int k = 0; k < 10; ++k) {
       auto n = ParseNumber((*f)[3 + k]);
-      if (!n) return text::LineError(line_no, "field " + std::to_string(4 + k) + " '" + (*f)[3 + k] + "' is not a number");
+      if (!n)
+        return text::LineError(
+            line_no, "field " + std::to_string(4 + k) + " '" + (*f)[3 + k] + "' is not a number");
       v[k] = *n;
     }
     const Rigid3 frame = RigidFromXyzAbc(XyzAbc{v[0], v[1], v[2], v[3], v[4], v[5]});
     const double qn = std::sqrt(v[6] * v[6] + v[7] * v[7] + v[8] * v[8] + v[9] * v[9]);
     if (std::abs(qn - 1) > 1e-9 ||
-        RotationAngleDeg(frame.linear().transpose() * RotationFromAbbQuaternion(QuatWxyz{v[6], v[7], v[8], v[9]})) > 1e-6) {
+        RotationAngleDeg(frame.linear().transpose() *
+                         RotationFromAbbQuaternion(QuatWxyz{v[6], v[7], v[8], v[9]})) > 1e-6) {
       return text::LineError(line_no, "the quaternion does not match A, B, C (edited by hand?)");
     }
     auto index = ParseNumber((*f)[1]);
-    if (!index || *index != std::floor(*index)) return text::LineError(line_no, "base_index is not an integer");
+    if (!index || *index != std::floor(*index))
+      return text::LineError(line_no, "base_index is not an integer");
     p.base_index = static_cast<int>(*index);
     p.name = (*f)[2];
     const std::string& which = (*f)[0];

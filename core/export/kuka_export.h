@@ -3,20 +3,20 @@
 // KUKA KRC: BASE_DATA[n] / BASE_NAME[n,] lines for $config.dat, a KRL snippet, and the KRL FRAME
 // value syntax shared with the devices layer (KUKAVARPROXY reads and writes these strings).
 
-#include <string>
-#include <vector>
-
 #include "core/common/result.h"
 #include "core/export/frame_export.h"
 #include "core/geometry/pose.h"
+
+#include <string>
+#include <vector>
 
 namespace drillcal::robot_export {
 
 // KRL FRAME aggregate "{X 1.0000000,Y ...,C ...}" (mm, deg) with `decimals` decimals.
 std::string FormatKukaFrame(const XyzAbc& frame, int decimals = kLinearDecimals);
 
-// Parses a KRL FRAME value: "{X 1,Y 2,Z 3,A 4,B 5,C 6}" or the controller's "{FRAME: X 1, Y 2, ...}";
-// components in any order, each exactly once, exponents allowed ("2.2E-12").
+// Parses a KRL FRAME value: "{X 1,Y 2,Z 3,A 4,B 5,C 6}" or the controller's "{FRAME: X 1, Y 2,
+// ...}"; components in any order, each exactly once, exponents allowed ("2.2E-12").
 Result<XyzAbc> ParseKukaFrame(const std::string& value);
 
 // One base found in $config.dat-style text.

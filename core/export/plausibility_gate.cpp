@@ -1,15 +1,16 @@
 #include "core/export/plausibility_gate.h"
 
-#include <cmath>
-
 #include "core/export/frame_export.h"
+
+#include <cmath>
 
 namespace drillcal::robot_export {
 
 Status PlausibilityLimits::Validate() const {
   if (!(std::isfinite(max_translation_mm) && max_translation_mm > 0) ||
       !(std::isfinite(max_rotation_deg) && max_rotation_deg > 0)) {
-    return MakeError(ErrorCode::kInvalidArgument, "plausibility limits must be positive numbers (mm, deg)");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "plausibility limits must be positive numbers (mm, deg)");
   }
   if (reference_point_mm && !reference_point_mm->allFinite()) {
     return MakeError(ErrorCode::kInvalidArgument, "the plausibility reference point is not finite");
@@ -20,35 +21,41 @@ Status PlausibilityLimits::Validate() const {
 PlausibilityCheck CheckPlausibility(const Rigid3& c, const PlausibilityLimits& limits) {
   PlausibilityCheck out;
   out.rotation_deg = RotationAngleDeg(c.linear());
-  out.translation_mm = limits.reference_point_mm ? (c * *limits.reference_point_mm - *limits.reference_point_mm).norm()
-                                                 : c.translation().norm();
+  out.translation_mm = limits.reference_point_mm
+                           ? (c * *limits.reference_point_mm - *limits.reference_point_mm).norm()
+                           : c.translation().norm();
   if (!c.matrix().allFinite()) {
     out.within = false;
     out.reason = "the correction frame has non-finite values";
     return out;
   }
-  const char* where = limits.reference_point_mm ? "displacement at the reference point" : "translation";
+  const char* where =
+      limits.reference_point_mm ? "displacement at the reference point" : "translation";
   if (!(out.translation_mm <= limits.max_translation_mm)) {
     out.within = false;
-    out.reason = std::string("the correction ") + where + " of " + FormatFixed(out.translation_mm, 3) +
-                 " mm exceeds the plausibility limit of " + FormatFixed(limits.max_translation_mm, 3) + " mm";
+    out.reason = std::string("the correction ") + where + " of " +
+                 FormatFixed(out.translation_mm, 3) + " mm exceeds the plausibility limit of " +
+                 FormatFixed(limits.max_translation_mm, 3) + " mm";
   }
   if (!(out.rotation_deg <= limits.max_rotation_deg)) {
     if (!out.reason.empty()) out.reason += "; ";
     out.within = false;
     out.reason += "the correction rotation of " + FormatFixed(out.rotation_deg, 4) +
-                  " deg exceeds the plausibility limit of " + FormatFixed(limits.max_rotation_deg, 4) + " deg";
+                  " deg exceeds the plausibility limit of " +
+                  FormatFixed(limits.max_rotation_deg, 4) + " deg";
   }
   if (!out.within) {
-    out.reason += " (a wrong hole, wrong nominal data or a wrong base is more likely than a real offset; check the "
-                  "measurement, or have an engineer override)";
+    out.reason +=
+        " (a wrong hole, wrong nominal data or a wrong base is more likely than a real offset; "
+        "check the "
+        "measurement, or have an engineer override)";
   }
   return out;
 }
 
 Status ApplyPlausibilityGate(const Rigid3& c, const PlausibilityLimits& limits,
-                             const std::optional<Override>& decision, AuditSink* audit, const std::string& context,
-                             const std::string& who) {
+                             const std::optional<Override>& decision, AuditSink* audit,
+                             const std::string& context, const std::string& who) {
   if (auto s = limits.Validate(); !s.ok()) return s;
   const PlausibilityCheck check = CheckPlausibility(c, limits);
   if (check.within) return Ok{};
@@ -70,14 +77,19 @@ Status ApplyPlausibilityGate(const Rigid3& c, const PlausibilityLimits& limits,
     if (decision) msg += "; an override needs both the engineer's name and a reason";
     return MakeError(ErrorCode::kRefused, msg);
   }
-  if (!c.matrix().allFinite()) return MakeError(ErrorCode::kRefused, "refused: " + check.reason + "; cannot be overridden");
+  if (!c.matrix().allFinite())
+    return MakeError(ErrorCode::kRefused, "refused: " + check.reason + "; cannot be overridden");
   details["override_engineer"] = decision->engineer;
   details["override_reason"] = decision->reason;
   if (!audit) {
-    return MakeError(ErrorCode::kRefused, "refused: an override must be recorded in an audit log, and none is available");
+    return MakeError(
+        ErrorCode::kRefused,
+        "refused: an override must be recorded in an audit log, and none is available");
   }
-  if (auto s = audit->Record(decision->engineer, "plausibility override for " + context, details); !s.ok()) {
-    return MakeError(ErrorCode::kRefused, "refused: the override could not be recorded (" + s.error().message + ")");
+  if (auto s = audit->Record(decision->engineer, "plausibility override for " + context, details);
+      !s.ok()) {
+    return MakeError(ErrorCode::kRefused,
+                     "refused: the override could not be recorded (" + s.error().message + ")");
   }
   return Ok{};
 }

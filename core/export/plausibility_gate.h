@@ -4,12 +4,13 @@
 // (default 50 mm / 2 deg) is refused with the reason unless an engineer overrides it, and the
 // override is recorded in the audit log.
 
-#include <nlohmann/json.hpp>
-#include <optional>
-#include <string>
-
 #include "core/common/result.h"
 #include "core/geometry/pose.h"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
 
 namespace drillcal::robot_export {
 
@@ -29,11 +30,12 @@ struct PlausibilityCheck {
   bool within = true;
   double translation_mm = 0;  // |t| or the displacement at the reference point
   double rotation_deg = 0;
-  std::string reason;         // empty when within; else which limit and by how much
+  std::string reason;  // empty when within; else which limit and by how much
 };
 
 // Measures `actual_from_nominal` against `limits`.
-PlausibilityCheck CheckPlausibility(const Rigid3& actual_from_nominal, const PlausibilityLimits& limits);
+PlausibilityCheck CheckPlausibility(const Rigid3& actual_from_nominal,
+                                    const PlausibilityLimits& limits);
 
 // An engineer's decision to pass a frame beyond the limits.
 struct Override {
@@ -46,7 +48,8 @@ class AuditSink {
  public:
   virtual ~AuditSink() = default;
   // Appends one entry; a failure means the action must not proceed.
-  virtual Status Record(const std::string& who, const std::string& what, const nlohmann::json& details) = 0;
+  virtual Status Record(const std::string& who, const std::string& what,
+                        const nlohmann::json& details) = 0;
 };
 
 // The gate: Ok when within the limits; Ok after recording an audit entry when an override is given;

@@ -17,11 +17,15 @@ Status RenameNoReplace(const std::string& from, const std::string& to) {
 #if defined(__unix__) || defined(__APPLE__)
   // link() fails with EEXIST instead of replacing the target; the data is then in both names.
   if (::link(from.c_str(), to.c_str()) != 0) {
-    if (errno == EEXIST) return MakeError(ErrorCode::kInvalidArgument, "'" + to + "' already exists");
+    if (errno == EEXIST)
+      return MakeError(ErrorCode::kInvalidArgument, "'" + to + "' already exists");
     // File systems without hard links: fall back to a checked rename.
-    if (fs::exists(to, ec)) return MakeError(ErrorCode::kInvalidArgument, "'" + to + "' already exists");
+    if (fs::exists(to, ec))
+      return MakeError(ErrorCode::kInvalidArgument, "'" + to + "' already exists");
     fs::rename(from, to, ec);
-    if (ec) return MakeError(ErrorCode::kIo, "cannot rename '" + from + "' to '" + to + "': " + ec.message());
+    if (ec)
+      return MakeError(ErrorCode::kIo,
+                       "cannot rename '" + from + "' to '" + to + "': " + ec.message());
   } else {
     fs::remove(from, ec);
   }
@@ -32,16 +36,20 @@ Status RenameNoReplace(const std::string& from, const std::string& to) {
     ::close(fd);
   }
 #else
-  if (fs::exists(to, ec)) return MakeError(ErrorCode::kInvalidArgument, "'" + to + "' already exists");
+  if (fs::exists(to, ec))
+    return MakeError(ErrorCode::kInvalidArgument, "'" + to + "' already exists");
   fs::rename(from, to, ec);
-  if (ec) return MakeError(ErrorCode::kIo, "cannot rename '" + from + "' to '" + to + "': " + ec.message());
+  if (ec)
+    return MakeError(ErrorCode::kIo,
+                     "cannot rename '" + from + "' to '" + to + "': " + ec.message());
 #endif
   return Ok{};
 }
 
 void RemoveWithSideFiles(const std::string& path) {
   std::error_code ec;
-  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) std::filesystem::remove(path + suffix, ec);
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+    std::filesystem::remove(path + suffix, ec);
 }
 
 std::string NewUuid() {
@@ -50,8 +58,9 @@ std::string NewUuid() {
   const std::uint64_t hi = (gen() & 0xFFFFFFFFFFFF0FFFull) | 0x0000000000004000ull;
   const std::uint64_t lo = (gen() & 0x3FFFFFFFFFFFFFFFull) | 0x8000000000000000ull;
   char buf[40];
-  std::snprintf(buf, sizeof(buf), "%08x-%04x-%04x-%04x-%012llx", unsigned(hi >> 32), unsigned((hi >> 16) & 0xFFFF),
-                unsigned(hi & 0xFFFF), unsigned(lo >> 48), static_cast<unsigned long long>(lo & 0xFFFFFFFFFFFFull));
+  std::snprintf(buf, sizeof(buf), "%08x-%04x-%04x-%04x-%012llx", unsigned(hi >> 32),
+                unsigned((hi >> 16) & 0xFFFF), unsigned(hi & 0xFFFF), unsigned(lo >> 48),
+                static_cast<unsigned long long>(lo & 0xFFFFFFFFFFFFull));
   return buf;
 }
 

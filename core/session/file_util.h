@@ -2,9 +2,9 @@
 
 // Small file-system helpers of core/session (internal).
 
-#include <string>
-
 #include "core/common/result.h"
+
+#include <string>
 
 namespace drillcal::session {
 

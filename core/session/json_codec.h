@@ -9,9 +9,6 @@
 // naming it) and lenient for Options (a missing field keeps its default).
 // Use session::FromJson<T>() to decode: the raw from_json overloads throw.
 
-#include <nlohmann/json.hpp>
-#include <string>
-
 #include "core/basedetect/acceptance.h"
 #include "core/basedetect/base_detection.h"
 #include "core/basedetect/hole.h"
@@ -21,10 +18,14 @@
 #include "core/geometry/pose.h"
 #include "core/model/measurement_model.h"
 
+#include <nlohmann/json.hpp>
+
+#include <string>
+
 namespace drillcal {
 
-#define DRILLCAL_JSON_CODEC(Type)                   \
-  void to_json(nlohmann::json& j, const Type& v);   \
+#define DRILLCAL_JSON_CODEC(Type)                 \
+  void to_json(nlohmann::json& j, const Type& v); \
   void from_json(const nlohmann::json& j, Type& v);
 
 // Geometry and holes.

@@ -11,7 +11,9 @@ using session::codec::GetOptional;
 using session::codec::GetOr;
 using session::codec::Vec;
 
-void to_json(json& j, const XyzAbc& v) { j = {{"x", v.x}, {"y", v.y}, {"z", v.z}, {"a", v.a}, {"b", v.b}, {"c", v.c}}; }
+void to_json(json& j, const XyzAbc& v) {
+  j = {{"x", v.x}, {"y", v.y}, {"z", v.z}, {"a", v.a}, {"b", v.b}, {"c", v.c}};
+}
 void from_json(const json& j, XyzAbc& v) {
   Get(j, "x", v.x);
   Get(j, "y", v.y);
@@ -58,9 +60,12 @@ void from_json(const json& j, BaseMethod& v) {
 namespace {
 const char* LossName(RobustLoss l) {
   switch (l) {
-    case RobustLoss::kNone: return "none";
-    case RobustLoss::kHuber: return "huber";
-    case RobustLoss::kCauchy: return "cauchy";
+    case RobustLoss::kNone:
+      return "none";
+    case RobustLoss::kHuber:
+      return "huber";
+    case RobustLoss::kCauchy:
+      return "cauchy";
   }
   return "none";
 }
@@ -129,7 +134,9 @@ void from_json(const json& j, DistanceCheck& v) {
 }
 
 void to_json(json& j, const TargetError& v) {
-  j = {{"p_nominal_mm", Vec(v.p_nominal_mm)}, {"sigma_xyz_mm", Vec(v.sigma_xyz_mm)}, {"sigma_norm_mm", v.sigma_norm_mm}};
+  j = {{"p_nominal_mm", Vec(v.p_nominal_mm)},
+       {"sigma_xyz_mm", Vec(v.sigma_xyz_mm)},
+       {"sigma_norm_mm", v.sigma_norm_mm}};
 }
 void from_json(const json& j, TargetError& v) {
   Get(j, "p_nominal_mm", v.p_nominal_mm);
@@ -258,15 +265,21 @@ namespace drillcal::session {
 nlohmann::json JsonFromVector2(const Eigen::Vector2d& v) { return codec::Vec(v); }
 nlohmann::json JsonFromVector3(const Eigen::Vector3d& v) { return codec::Vec(v); }
 
-Result<Eigen::Vector2d> Vector2FromJson(const nlohmann::json& j) { return codec::FromJsonVia<Eigen::Vector2d>(j); }
-Result<Eigen::Vector3d> Vector3FromJson(const nlohmann::json& j) { return codec::FromJsonVia<Eigen::Vector3d>(j); }
+Result<Eigen::Vector2d> Vector2FromJson(const nlohmann::json& j) {
+  return codec::FromJsonVia<Eigen::Vector2d>(j);
+}
+Result<Eigen::Vector3d> Vector3FromJson(const nlohmann::json& j) {
+  return codec::FromJsonVia<Eigen::Vector3d>(j);
+}
 
 nlohmann::json JsonFromRigid(const Rigid3& t) {
   nlohmann::json r = nlohmann::json::array();
   for (int i = 0; i < 3; ++i) {
     r.push_back(nlohmann::json::array({t.linear()(i, 0), t.linear()(i, 1), t.linear()(i, 2)}));
   }
-  return {{"R", r}, {"t_mm", codec::Vec(Eigen::Vector3d(t.translation()))}, {"xyzabc", XyzAbcFromRigid(t)}};
+  return {{"R", r},
+          {"t_mm", codec::Vec(Eigen::Vector3d(t.translation()))},
+          {"xyzabc", XyzAbcFromRigid(t)}};
 }
 
 Result<Rigid3> RigidFromJson(const nlohmann::json& j) {
@@ -286,7 +299,8 @@ Result<Rigid3> RigidFromJson(const nlohmann::json& j) {
     for (int i = 0; i < 3; ++i) r.row(i) = rows[i].transpose();
     const double ortho = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
     if (ortho > 1e-9 || r.determinant() < 0) {
-      throw CodecError("'R' is not a rotation matrix (orthonormality error " + std::to_string(ortho) + ")");
+      throw CodecError("'R' is not a rotation matrix (orthonormality error " +
+                       std::to_string(ortho) + ")");
     }
     return MakeRigid(r, t);
   } catch (const std::exception& e) {
@@ -296,6 +310,8 @@ Result<Rigid3> RigidFromJson(const nlohmann::json& j) {
 
 nlohmann::json JsonFromPixelHoles(const PixelHoles& holes) { return codec::PointMap(holes); }
 
-Result<PixelHoles> PixelHolesFromJson(const nlohmann::json& j) { return codec::FromJsonVia<PixelHoles>(j); }
+Result<PixelHoles> PixelHolesFromJson(const nlohmann::json& j) {
+  return codec::FromJsonVia<PixelHoles>(j);
+}
 
 }  // namespace drillcal::session

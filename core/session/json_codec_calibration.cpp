@@ -52,7 +52,9 @@ void from_json(const json& j, HoleObservation& v) {
   Get(j, "base_from_tool", v.base_from_tool);
 }
 
-void to_json(json& j, const PlateHole& v) { j = {{"id", v.id}, {"p_mm", Vec(v.p_mm)}, {"diameter_mm", v.diameter_mm}}; }
+void to_json(json& j, const PlateHole& v) {
+  j = {{"id", v.id}, {"p_mm", Vec(v.p_mm)}, {"diameter_mm", v.diameter_mm}};
+}
 void from_json(const json& j, PlateHole& v) {
   Get(j, "id", v.id);
   Get(j, "p_mm", v.p_mm);
@@ -74,7 +76,9 @@ void from_json(const json& j, PlateDefinition& v) {
   GetOr(j, "spacing_tolerance_mm", v.spacing_tolerance_mm);
 }
 
-void to_json(json& j, const PlateScaleOptions& v) { j = {{"plate", v.plate}, {"all_pairs", v.all_pairs}}; }
+void to_json(json& j, const PlateScaleOptions& v) {
+  j = {{"plate", v.plate}, {"all_pairs", v.all_pairs}};
+}
 void from_json(const json& j, PlateScaleOptions& v) {
   Get(j, "plate", v.plate);
   GetOr(j, "all_pairs", v.all_pairs);
@@ -139,7 +143,9 @@ void from_json(const json& j, PositionCalibrationSummary& v) {
 }
 
 void to_json(json& j, const DirectionMove& v) {
-  j = {{"move_in_tool_mm", Vec(v.move_in_tool_mm)}, {"before", PointMap(v.before)}, {"after", PointMap(v.after)}};
+  j = {{"move_in_tool_mm", Vec(v.move_in_tool_mm)},
+       {"before", PointMap(v.before)},
+       {"after", PointMap(v.after)}};
 }
 void from_json(const json& j, DirectionMove& v) {
   Get(j, "move_in_tool_mm", v.move_in_tool_mm);
@@ -190,7 +196,9 @@ void from_json(const json& j, DirectionCalibrationSummary& v) {
   GetOr(j, "message", v.message);
 }
 
-void to_json(json& j, const LaserCalibrationOptions& v) { j = {{"min_abs_slope", v.min_abs_slope}}; }
+void to_json(json& j, const LaserCalibrationOptions& v) {
+  j = {{"min_abs_slope", v.min_abs_slope}};
+}
 void from_json(const json& j, LaserCalibrationOptions& v) {
   session::codec::RequireObject(j);
   GetOr(j, "min_abs_slope", v.min_abs_slope);

@@ -3,21 +3,24 @@
 namespace drillcal::session::codec {
 
 void Decode(const nlohmann::json& j, double& out) {
-  if (!j.is_number()) throw CodecError(j.is_null() ? "expected a number, got null (NaN or infinity when written?)"
-                                                   : std::string("expected a number, got ") + j.type_name());
+  if (!j.is_number())
+    throw CodecError(j.is_null() ? "expected a number, got null (NaN or infinity when written?)"
+                                 : std::string("expected a number, got ") + j.type_name());
   out = j.get<double>();
   if (!std::isfinite(out)) throw CodecError("number is not finite");
 }
 
 void Decode(const nlohmann::json& j, int& out) {
-  if (!j.is_number_integer()) throw CodecError(std::string("expected an integer, got ") + j.type_name());
+  if (!j.is_number_integer())
+    throw CodecError(std::string("expected an integer, got ") + j.type_name());
   const auto v = j.get<std::int64_t>();
   if (v < INT32_MIN || v > INT32_MAX) throw CodecError("integer out of range");
   out = static_cast<int>(v);
 }
 
 void Decode(const nlohmann::json& j, bool& out) {
-  if (!j.is_boolean()) throw CodecError(std::string("expected true or false, got ") + j.type_name());
+  if (!j.is_boolean())
+    throw CodecError(std::string("expected true or false, got ") + j.type_name());
   out = j.get<bool>();
 }
 
@@ -29,7 +32,8 @@ void Decode(const nlohmann::json& j, std::string& out) {
 namespace {
 template <int N>
 void DecodeFixed(const nlohmann::json& j, Eigen::Matrix<double, N, 1>& out) {
-  if (!j.is_array() || j.size() != N) throw CodecError("expected a list of " + std::to_string(N) + " numbers");
+  if (!j.is_array() || j.size() != N)
+    throw CodecError("expected a list of " + std::to_string(N) + " numbers");
   for (int i = 0; i < N; ++i) {
     try {
       Decode(j[i], out[i]);
@@ -50,7 +54,9 @@ void Decode(const nlohmann::json& j, std::map<std::string, Eigen::Vector2d>& out
 }
 
 nlohmann::json Vec(const Eigen::Vector2d& v) { return nlohmann::json::array({v.x(), v.y()}); }
-nlohmann::json Vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+nlohmann::json Vec(const Eigen::Vector3d& v) {
+  return nlohmann::json::array({v.x(), v.y(), v.z()});
+}
 
 nlohmann::json VecList(const std::vector<Eigen::Vector3d>& v) {
   nlohmann::json j = nlohmann::json::array();

@@ -3,16 +3,17 @@
 // Decoding helpers of the JSON codec (core/session internal): strict getters that throw a
 // CodecError naming the field path.
 
-#include <nlohmann/json.hpp>
+#include "core/common/result.h"
+
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include "core/common/result.h"
 
 namespace drillcal::session::codec {
 
@@ -67,7 +68,8 @@ void Get(const nlohmann::json& j, const char* key, T& out) {
   } catch (const CodecError& e) {
     const char* msg = e.what();
     const bool nested = msg[0] == '\'' || msg[0] == '[';
-    throw CodecError(std::string("'") + key + "'" + (nested ? std::string(" > ") : std::string(": ")) + msg);
+    throw CodecError(std::string("'") + key + "'" +
+                     (nested ? std::string(" > ") : std::string(": ")) + msg);
   }
 }
 

@@ -5,13 +5,15 @@
 
 namespace drillcal::session {
 
-using nlohmann::json;
 using codec::Get;
 using codec::GetOptional;
 using codec::GetOr;
+using nlohmann::json;
 
 void to_json(json& j, const PlateCapture& v) {
-  j = {{"base_from_tool", v.base_from_tool}, {"holes", codec::PointMap(v.holes)}, {"plate", v.plate}};
+  j = {{"base_from_tool", v.base_from_tool},
+       {"holes", codec::PointMap(v.holes)},
+       {"plate", v.plate}};
 }
 void from_json(const json& j, PlateCapture& v) {
   Get(j, "base_from_tool", v.base_from_tool);
@@ -29,7 +31,8 @@ void from_json(const json& j, DirectionCapture& v) {
   Get(j, "move_index", v.move_index);
   std::string phase;
   Get(j, "phase", phase);
-  if (phase != "before" && phase != "after") throw codec::CodecError("'phase' must be \"before\" or \"after\"");
+  if (phase != "before" && phase != "after")
+    throw codec::CodecError("'phase' must be \"before\" or \"after\"");
   v.after = phase == "after";
   Get(j, "base_from_tool", v.base_from_tool);
   Get(j, "holes", v.holes);
@@ -51,7 +54,9 @@ void from_json(const json& j, LaserZeroReading& v) {
   Get(j, "safety_height_mm", v.safety_height_mm);
 }
 
-void to_json(json& j, const HeadCalibrationSnapshot& v) { j = {{"calibration", v.calibration}, {"source", v.source}}; }
+void to_json(json& j, const HeadCalibrationSnapshot& v) {
+  j = {{"calibration", v.calibration}, {"source", v.source}};
+}
 void from_json(const json& j, HeadCalibrationSnapshot& v) {
   Get(j, "calibration", v.calibration);
   GetOr(j, "source", v.source);

@@ -4,41 +4,46 @@
 // decode with session::FromJson<T>). Kinds are open-ended strings; these are the ones the
 // workflow writes and `session resolve` reads.
 
-#include <nlohmann/json.hpp>
-#include <optional>
-#include <string>
-
 #include "core/basedetect/hole.h"
 #include "core/calibration/calibration.h"
 #include "core/calibration/plate.h"
 #include "core/geometry/pose.h"
 #include "core/model/measurement_model.h"
 
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+
 namespace drillcal::session::kinds {
-inline constexpr const char* kPlateImage = "plate_image";            // position_calibration, with PNG
-inline constexpr const char* kDirectionImage = "direction_image";    // direction_calibration, with PNG
-inline constexpr const char* kLaserGauge = "laser_gauge";            // laser_calibration
-inline constexpr const char* kLaserZero = "laser_zero";              // laser_zeroing
-inline constexpr const char* kHeadCalibration = "head_calibration";  // base_detection: calibration in force
-inline constexpr const char* kNominalHoles = "nominal_holes";        // base_detection: workpiece datum holes
-inline constexpr const char* kHoleObservation = "hole_observation";  // base_detection: one datum hole, with PNG
+inline constexpr const char* kPlateImage = "plate_image";  // position_calibration, with PNG
+inline constexpr const char* kDirectionImage =
+    "direction_image";                                     // direction_calibration, with PNG
+inline constexpr const char* kLaserGauge = "laser_gauge";  // laser_calibration
+inline constexpr const char* kLaserZero = "laser_zero";    // laser_zeroing
+inline constexpr const char* kHeadCalibration =
+    "head_calibration";  // base_detection: calibration in force
+inline constexpr const char* kNominalHoles =
+    "nominal_holes";  // base_detection: workpiece datum holes
+inline constexpr const char* kHoleObservation =
+    "hole_observation";  // base_detection: one datum hole, with PNG
 }  // namespace drillcal::session::kinds
 
 namespace drillcal::session {
 
 // Position calibration: one image of the plate (robot pose, detected hole centres, plate used).
 struct PlateCapture {
-  XyzAbc base_from_tool;       // robot TCP pose at capture, mm/deg
-  PixelHoles holes;            // detected hole centres by plate id, px
-  PlateDefinition plate;       // the plate the ids refer to
+  XyzAbc base_from_tool;  // robot TCP pose at capture, mm/deg
+  PixelHoles holes;       // detected hole centres by plate id, px
+  PlateDefinition plate;  // the plate the ids refer to
 };
 
 // Direction calibration: one image before or after a robot move.
 struct DirectionCapture {
-  int move_index = 0;          // moves counted from 0; a move has a "before" and an "after" capture
-  bool after = false;          // false: before the move
-  XyzAbc base_from_tool;       // robot TCP pose at capture, mm/deg
-  PixelHoles holes;            // detected hole centres, px
+  int move_index = 0;     // moves counted from 0; a move has a "before" and an "after" capture
+  bool after = false;     // false: before the move
+  XyzAbc base_from_tool;  // robot TCP pose at capture, mm/deg
+  PixelHoles holes;       // detected hole centres, px
 };
 
 // Laser calibration: one gauge block.
@@ -56,19 +61,19 @@ struct LaserZeroReading {
 // The head calibration used for a base detection (a snapshot, also when it came from elsewhere).
 struct HeadCalibrationSnapshot {
   HeadCalibration calibration;
-  std::string source;          // where it came from ("this session", a file name, ...)
+  std::string source;  // where it came from ("this session", a file name, ...)
 };
 
 // Nominal datum holes of the workpiece, robot base coordinates (mm).
 struct NominalHoles {
   HoleList holes;
-  std::string source;          // program or CAD reference
+  std::string source;  // program or CAD reference
 };
 
 // Base detection: one datum hole as the camera, laser and robot reported it.
 struct HoleCapture {
-  std::string hole_id;                   // nominal hole id ("P1")
-  HoleObservation observation;           // pixel centre, laser reading, robot pose
+  std::string hole_id;                    // nominal hole id ("P1")
+  HoleObservation observation;            // pixel centre, laser reading, robot pose
   std::optional<Eigen::Vector3d> normal;  // measured unit surface normal, robot base coordinates
 };
 

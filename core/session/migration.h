@@ -1,10 +1,10 @@
 #pragma once
 
-#include <memory>
-#include <string>
-
 #include "core/common/result.h"
 #include "core/session/sqlite_db.h"
+
+#include <memory>
+#include <string>
 
 namespace drillcal::session {
 
@@ -17,7 +17,8 @@ std::string DefaultMigratedCopyPath(const std::string& source);
 
 // Copies an older session `source` (opened read-only, never modified) to `dest` (must not exist)
 // and migrates the copy; the copy appears complete or not at all.
-Status MigrateSessionCopy(const std::string& source, const std::string& dest, const std::string& who);
+Status MigrateSessionCopy(const std::string& source, const std::string& dest,
+                          const std::string& who);
 
 // A migrated private in-memory copy of an older session (open read-only), for reading it without
 // touching the file.

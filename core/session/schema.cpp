@@ -11,14 +11,15 @@ namespace drillcal::session {
 namespace {
 
 // Steps as SQL CHECK lists; must match StepName().
-#define DRILLCAL_STEP_LIST                                                                        \
-  "('position_calibration','direction_calibration','laser_calibration','laser_zeroing',"          \
+#define DRILLCAL_STEP_LIST                                                               \
+  "('position_calibration','direction_calibration','laser_calibration','laser_zeroing'," \
   "'base_detection','export')"
 
-#define DRILLCAL_APPEND_ONLY(table)                                                              \
-  "CREATE TRIGGER " table "_no_update BEFORE UPDATE ON " table                                   \
-  " BEGIN SELECT RAISE(ABORT, '" table " rows are append-only'); END;\n"                           \
-  "CREATE TRIGGER " table "_no_delete BEFORE DELETE ON " table                                   \
+#define DRILLCAL_APPEND_ONLY(table)                            \
+  "CREATE TRIGGER " table "_no_update BEFORE UPDATE ON " table \
+  " BEGIN SELECT RAISE(ABORT, '" table                         \
+  " rows are append-only'); END;\n"                            \
+  "CREATE TRIGGER " table "_no_delete BEFORE DELETE ON " table \
   " BEGIN SELECT RAISE(ABORT, '" table " rows are append-only'); END;\n"
 
 constexpr const char* kSchemaV2 =
@@ -36,16 +37,19 @@ constexpr const char* kSchemaV2 =
     "  notes TEXT NOT NULL DEFAULT '');\n"
     "CREATE TABLE measurement(\n"
     "  id INTEGER PRIMARY KEY AUTOINCREMENT,\n"
-    "  step TEXT NOT NULL CHECK (step IN " DRILLCAL_STEP_LIST "),\n"
+    "  step TEXT NOT NULL CHECK (step IN " DRILLCAL_STEP_LIST
+    "),\n"
     "  kind TEXT NOT NULL CHECK (length(kind) > 0),\n"
     "  captured_utc TEXT NOT NULL,\n"
     "  software_version TEXT NOT NULL,\n"
     "  payload_json TEXT NOT NULL CHECK (json_valid(payload_json)),\n"
-    "  image_png BLOB CHECK (image_png IS NULL OR substr(image_png, 1, 8) = x'89504E470D0A1A0A'));\n"
+    "  image_png BLOB CHECK (image_png IS NULL OR substr(image_png, 1, 8) = "
+    "x'89504E470D0A1A0A'));\n"
     "CREATE INDEX measurement_by_step ON measurement(step, id);\n"
     "CREATE TABLE result(\n"
     "  id INTEGER PRIMARY KEY AUTOINCREMENT,\n"
-    "  step TEXT NOT NULL CHECK (step IN " DRILLCAL_STEP_LIST "),\n"
+    "  step TEXT NOT NULL CHECK (step IN " DRILLCAL_STEP_LIST
+    "),\n"
     "  method TEXT NOT NULL,\n"
     "  created_utc TEXT NOT NULL,\n"
     "  created_by TEXT NOT NULL,\n"
@@ -62,7 +66,8 @@ constexpr const char* kSchemaV2 =
     "  PRIMARY KEY (result_id, measurement_id)) WITHOUT ROWID;\n"
     "CREATE TABLE step_event(\n"
     "  id INTEGER PRIMARY KEY AUTOINCREMENT,\n"
-    "  step TEXT NOT NULL CHECK (step IN " DRILLCAL_STEP_LIST "),\n"
+    "  step TEXT NOT NULL CHECK (step IN " DRILLCAL_STEP_LIST
+    "),\n"
     "  event TEXT NOT NULL CHECK (event IN ('started', 'completed')),\n"
     "  at_utc TEXT NOT NULL,\n"
     "  who TEXT NOT NULL);\n"
@@ -70,15 +75,13 @@ constexpr const char* kSchemaV2 =
     "  id INTEGER PRIMARY KEY AUTOINCREMENT,\n"
     "  at_utc TEXT NOT NULL,\n"
     "  who TEXT NOT NULL,\n"
-    "  step TEXT CHECK (step IS NULL OR step IN " DRILLCAL_STEP_LIST "),\n"
+    "  step TEXT CHECK (step IS NULL OR step IN " DRILLCAL_STEP_LIST
+    "),\n"
     "  what TEXT NOT NULL CHECK (length(what) > 0),\n"
-    "  details_json TEXT NOT NULL CHECK (json_valid(details_json)));\n"
-    DRILLCAL_APPEND_ONLY("session")
-    DRILLCAL_APPEND_ONLY("measurement")
-    DRILLCAL_APPEND_ONLY("result")
-    DRILLCAL_APPEND_ONLY("result_input")
-    DRILLCAL_APPEND_ONLY("step_event")
-    DRILLCAL_APPEND_ONLY("audit");
+    "  details_json TEXT NOT NULL CHECK (json_valid(details_json)));\n" DRILLCAL_APPEND_ONLY(
+        "session") DRILLCAL_APPEND_ONLY("measurement") DRILLCAL_APPEND_ONLY("result")
+        DRILLCAL_APPEND_ONLY("result_input") DRILLCAL_APPEND_ONLY("step_event")
+            DRILLCAL_APPEND_ONLY("audit");
 
 // Schema v1 as drillcal 0.0.x wrote it: key/value info, no uuid, no planned steps, a table of
 // completed steps, audit without step or details, results without reasons, inputs or author.
@@ -87,15 +90,18 @@ constexpr const char* kSchemaV1 =
     "CREATE TABLE measurement(id INTEGER PRIMARY KEY, step TEXT NOT NULL, kind TEXT NOT NULL,\n"
     "  taken_at TEXT NOT NULL, data TEXT NOT NULL, png BLOB);\n"
     "CREATE TABLE result(id INTEGER PRIMARY KEY, step TEXT NOT NULL, method TEXT NOT NULL,\n"
-    "  options TEXT NOT NULL, summary TEXT NOT NULL, verdict TEXT NOT NULL, created_at TEXT NOT NULL);\n"
-    "CREATE TABLE audit(id INTEGER PRIMARY KEY, at TEXT NOT NULL, who TEXT NOT NULL, what TEXT NOT NULL);\n"
+    "  options TEXT NOT NULL, summary TEXT NOT NULL, verdict TEXT NOT NULL, created_at TEXT NOT "
+    "NULL);\n"
+    "CREATE TABLE audit(id INTEGER PRIMARY KEY, at TEXT NOT NULL, who TEXT NOT NULL, what TEXT NOT "
+    "NULL);\n"
     "CREATE TABLE step_done(step TEXT PRIMARY KEY, at TEXT NOT NULL);\n";
 
-constexpr std::array<const char*, 8> kRequired = {"meta",       "session",      "measurement", "result",
-                                                  "result_input", "step_event", "audit",       nullptr};
+constexpr std::array<const char*, 8> kRequired = {
+    "meta", "session", "measurement", "result", "result_input", "step_event", "audit", nullptr};
 
 std::uint32_t BigEndian32(const unsigned char* p) {
-  return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) | p[3];
+  return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) |
+         p[3];
 }
 
 }  // namespace
@@ -113,7 +119,8 @@ Result<std::unique_ptr<SqliteDb>> RecoveredMemoryCopy(const std::string& path) {
   std::error_code ec;
   const fs::path dir = fs::temp_directory_path(ec) / ("drillcal-ro-" + NewUuid());
   if (ec || !fs::create_directory(dir, ec)) {
-    return MakeError(ErrorCode::kIo, "cannot create a temporary folder to read '" + path + "' without changing it");
+    return MakeError(ErrorCode::kIo,
+                     "cannot create a temporary folder to read '" + path + "' without changing it");
   }
   struct Cleanup {
     fs::path d;
@@ -126,7 +133,8 @@ Result<std::unique_ptr<SqliteDb>> RecoveredMemoryCopy(const std::string& path) {
   for (const char* suffix : {"", "-wal", "-journal"}) {
     if (!fs::exists(path + suffix, ec)) continue;
     fs::copy_file(path + suffix, copy + suffix, ec);
-    if (ec) return MakeError(ErrorCode::kIo, "cannot copy '" + path + suffix + "': " + ec.message());
+    if (ec)
+      return MakeError(ErrorCode::kIo, "cannot copy '" + path + suffix + "': " + ec.message());
   }
   auto db = SqliteDb::Open(copy, OpenMode::kReadWrite);
   if (!db) return db.error();
@@ -174,19 +182,22 @@ Result<ReadOnlySession> OpenSessionReadOnly(const std::string& path) {
     std::snprintf(buf, sizeof(buf), "0x%08X", static_cast<unsigned>(*app_id));
     return MakeError(ErrorCode::kParse, "'" + path +
                                             "' is an SQLite database but not a drillcal session "
-                                            "(application id " + buf + ")");
+                                            "(application id " +
+                                            buf + ")");
   }
   out.probe.schema_version = static_cast<int>(*version);
   if (out.probe.schema_version > kSchemaVersion) {
     return MakeError(ErrorCode::kUnsupported,
                      "'" + path + "' was written by a newer drillcal (session schema v" +
                          std::to_string(out.probe.schema_version) + "); this build reads schema v" +
-                         std::to_string(kOldestSchemaVersion) + " to v" + std::to_string(kSchemaVersion) +
+                         std::to_string(kOldestSchemaVersion) + " to v" +
+                         std::to_string(kSchemaVersion) +
                          ". Open it with a newer drillcal; the file was not changed");
   }
   if (out.probe.schema_version < kOldestSchemaVersion) {
-    return MakeError(ErrorCode::kCorrupt, "'" + path + "' has the drillcal application id but no schema version (" +
-                                              std::to_string(out.probe.schema_version) + "): damaged");
+    return MakeError(ErrorCode::kCorrupt,
+                     "'" + path + "' has the drillcal application id but no schema version (" +
+                         std::to_string(out.probe.schema_version) + "): damaged");
   }
   return out;
 }
@@ -202,16 +213,19 @@ Result<FileProbe> ProbeHeader(const std::string& path) {
   std::error_code ec;
   const auto status = fs::status(path, ec);
   if (ec || !fs::exists(status)) return MakeError(ErrorCode::kIo, "no such file: '" + path + "'");
-  if (!fs::is_regular_file(status)) return MakeError(ErrorCode::kIo, "'" + path + "' is not a regular file");
+  if (!fs::is_regular_file(status))
+    return MakeError(ErrorCode::kIo, "'" + path + "' is not a regular file");
   FileProbe probe;
   probe.size_bytes = static_cast<std::int64_t>(fs::file_size(path, ec));
-  if (ec) return MakeError(ErrorCode::kIo, "cannot read the size of '" + path + "': " + ec.message());
+  if (ec)
+    return MakeError(ErrorCode::kIo, "cannot read the size of '" + path + "': " + ec.message());
   probe.has_wal = fs::exists(path + "-wal", ec);
   const bool has_journal = fs::exists(path + "-journal", ec);
   if (probe.size_bytes == 0) {
-    return MakeError(ErrorCode::kParse, "'" + path +
-                                            "' is empty: not a drillcal session (or its creation was "
-                                            "interrupted before anything was stored)");
+    return MakeError(ErrorCode::kParse,
+                     "'" + path +
+                         "' is empty: not a drillcal session (or its creation was "
+                         "interrupted before anything was stored)");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) return MakeError(ErrorCode::kIo, "cannot open '" + path + "' for reading");
@@ -219,10 +233,12 @@ Result<FileProbe> ProbeHeader(const std::string& path) {
   in.read(reinterpret_cast<char*>(header.data()), header.size());
   const auto got = in.gcount();
   static const char kMagic[] = "SQLite format 3";
-  const bool magic = got >= 16 && std::equal(kMagic, kMagic + 16, reinterpret_cast<const char*>(header.data()));
+  const bool magic =
+      got >= 16 && std::equal(kMagic, kMagic + 16, reinterpret_cast<const char*>(header.data()));
   if (!magic) {
-    return MakeError(ErrorCode::kParse,
-                     "'" + path + "' is not a drillcal session (it is not an SQLite database file)");
+    return MakeError(
+        ErrorCode::kParse,
+        "'" + path + "' is not a drillcal session (it is not an SQLite database file)");
   }
   if (got < 100) {
     return MakeError(ErrorCode::kCorrupt, "'" + path + "' is truncated: " + std::to_string(got) +
@@ -231,19 +247,22 @@ Result<FileProbe> ProbeHeader(const std::string& path) {
   std::uint32_t page_size = (std::uint32_t(header[16]) << 8) | header[17];
   if (page_size == 1) page_size = 65536;
   if (page_size < 512 || (page_size & (page_size - 1)) != 0) {
-    return MakeError(ErrorCode::kCorrupt, "'" + path + "' is damaged: invalid page size in the header");
+    return MakeError(ErrorCode::kCorrupt,
+                     "'" + path + "' is damaged: invalid page size in the header");
   }
   const std::uint32_t header_pages = BigEndian32(&header[28]);
   const bool size_valid = BigEndian32(&header[24]) == BigEndian32(&header[92]) && header_pages > 0;
   // With a journal present the main file may legitimately disagree with its header (a checkpoint
   // or transaction interrupted half way); SQLite completes it from the journal, so only judge a
   // file without one.
-  if (!probe.has_wal && !has_journal && (probe.size_bytes % page_size != 0 ||
-                         (size_valid && probe.size_bytes < std::int64_t(header_pages) * page_size))) {
+  if (!probe.has_wal && !has_journal &&
+      (probe.size_bytes % page_size != 0 ||
+       (size_valid && probe.size_bytes < std::int64_t(header_pages) * page_size))) {
     return MakeError(ErrorCode::kCorrupt,
                      "'" + path + "' is truncated or damaged: " + std::to_string(probe.size_bytes) +
-                         " bytes, but its header describes " + std::to_string(header_pages) + " pages of " +
-                         std::to_string(page_size) + " bytes; restore it from a backup");
+                         " bytes, but its header describes " + std::to_string(header_pages) +
+                         " pages of " + std::to_string(page_size) +
+                         " bytes; restore it from a backup");
   }
   return probe;
 }
@@ -251,7 +270,8 @@ Result<FileProbe> ProbeHeader(const std::string& path) {
 Status CheckSqliteIntegrity(SqliteDb& db) {
   auto lines = db.QueryTextColumn("PRAGMA integrity_check(5)");
   if (!lines) {
-    return MakeError(ErrorCode::kCorrupt, "'" + db.path() + "' is damaged: " + lines.error().message);
+    return MakeError(ErrorCode::kCorrupt,
+                     "'" + db.path() + "' is damaged: " + lines.error().message);
   }
   if (lines->size() == 1 && (*lines)[0] == "ok") return Ok{};
   std::string msg = "'" + db.path() + "' is damaged (integrity check:";
@@ -266,8 +286,9 @@ Status ConfigureForWriting(SqliteDb& db) {
   auto mode = db.QueryTextColumn("PRAGMA journal_mode=WAL");
   if (!mode) return mode.error();
   if (mode->empty() || (*mode)[0] != "wal") {
-    return MakeError(ErrorCode::kIo, "cannot switch '" + db.path() + "' to WAL journaling (file system without "
-                                     "shared memory support?)");
+    return MakeError(ErrorCode::kIo, "cannot switch '" + db.path() +
+                                         "' to WAL journaling (file system without "
+                                         "shared memory support?)");
   }
   return db.Exec("PRAGMA synchronous=FULL; PRAGMA foreign_keys=ON;");
 }

@@ -1,11 +1,11 @@
 #pragma once
 
+#include "core/common/result.h"
+#include "core/session/sqlite_db.h"
+
 #include <cstdint>
 #include <memory>
 #include <string>
-
-#include "core/common/result.h"
-#include "core/session/sqlite_db.h"
 
 namespace drillcal::session {
 
@@ -29,7 +29,7 @@ const char* SchemaV1Sql();
 struct FileProbe {
   std::int64_t size_bytes = 0;
   int schema_version = 0;  // PRAGMA user_version
-  bool has_wal = false;     // a -wal journal lies next to the file (open elsewhere or interrupted)
+  bool has_wal = false;    // a -wal journal lies next to the file (open elsewhere or interrupted)
   bool recovered_copy = false;  // read through a recovered private copy (see OpenSessionReadOnly)
 };
 

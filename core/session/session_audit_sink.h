@@ -1,10 +1,10 @@
 #pragma once
 
-#include <optional>
-#include <string>
-
 #include "core/export/plausibility_gate.h"
 #include "core/session/session_writer.h"
+
+#include <optional>
+#include <string>
 
 namespace drillcal::session {
 
@@ -14,7 +14,8 @@ class SessionAuditSink : public robot_export::AuditSink {
   // Entries go to `writer` under `step` (default: the export step).
   explicit SessionAuditSink(SessionWriter& writer, std::optional<Step> step = Step::kExport)
       : writer_(writer), step_(step) {}
-  Status Record(const std::string& who, const std::string& what, const nlohmann::json& details) override {
+  Status Record(const std::string& who, const std::string& what,
+                const nlohmann::json& details) override {
     auto id = writer_.Audit(who, step_, what, details);
     if (!id) return id.error();
     return Ok{};

@@ -1,21 +1,22 @@
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include "core/common/result.h"
 #include "core/session/session_store.h"
 #include "core/session/session_types.h"
+
+#include <string>
+#include <vector>
 
 namespace drillcal::session {
 
 // Outcome of a full check of an intact session file.
 struct CheckReport {
   std::string path;
-  int schema_version = 0;       // as stored
+  int schema_version = 0;        // as stored
   bool needs_migration = false;  // older schema: opening it for writing migrates a copy
-  bool has_wal = false;          // a -wal journal is present (open in another program, or interrupted)
-  bool recovered_copy = false;   // read through a recovered private copy (interrupted journal switch)
+  bool has_wal = false;  // a -wal journal is present (open in another program, or interrupted)
+  bool recovered_copy =
+      false;  // read through a recovered private copy (interrupted journal switch)
   SessionCounts counts;
   ResumePoint resume;
   std::vector<std::string> notes;  // plain-language remarks (journal present, older schema)

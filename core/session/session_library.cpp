@@ -1,12 +1,12 @@
 #include "core/session/session_library.h"
 
+#include "core/session/schema.h"
+#include "core/session/session_reader.h"
+
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <regex>
-
-#include "core/session/schema.h"
-#include "core/session/session_reader.h"
 
 namespace drillcal::session {
 namespace {
@@ -67,7 +67,8 @@ bool Matches(const SessionListing& l, const SessionFilter& f) {
   if (!l.readable) return !HasCriteria(f);
   if (!f.from_date.empty() && l.created_utc < f.from_date) return false;
   if (!f.to_date.empty() && l.created_utc.substr(0, f.to_date.size()) > f.to_date) return false;
-  if (!Contains(l.cell, f.cell) || !Contains(l.workpiece, f.workpiece) || !Contains(l.operator_name, f.operator_name)) {
+  if (!Contains(l.cell, f.cell) || !Contains(l.workpiece, f.workpiece) ||
+      !Contains(l.operator_name, f.operator_name)) {
     return false;
   }
   if (f.verdict && l.verdict != f.verdict) return false;
@@ -79,14 +80,16 @@ bool Matches(const SessionListing& l, const SessionFilter& f) {
 Status SessionFilter::Validate() const {
   for (const auto* d : {&from_date, &to_date}) {
     if (!ValidDate(*d)) {
-      return MakeError(ErrorCode::kInvalidArgument,
-                       "date '" + *d + "' is not YYYY-MM-DD or an ISO 8601 UTC time (2024-05-01T12:30:00Z)");
+      return MakeError(
+          ErrorCode::kInvalidArgument,
+          "date '" + *d + "' is not YYYY-MM-DD or an ISO 8601 UTC time (2024-05-01T12:30:00Z)");
     }
   }
   return Ok{};
 }
 
-Result<std::vector<SessionListing>> ListSessions(const std::string& dir, const SessionFilter& filter) {
+Result<std::vector<SessionListing>> ListSessions(const std::string& dir,
+                                                 const SessionFilter& filter) {
   namespace fs = std::filesystem;
   if (auto s = filter.Validate(); !s.ok()) return s.error();
   std::error_code ec;
@@ -94,10 +97,13 @@ Result<std::vector<SessionListing>> ListSessions(const std::string& dir, const S
   std::vector<std::string> files;
   auto consider = [&](const fs::directory_entry& e) {
     std::error_code ec2;
-    if (e.is_regular_file(ec2) && e.path().extension() == kSessionExtension) files.push_back(e.path().string());
+    if (e.is_regular_file(ec2) && e.path().extension() == kSessionExtension)
+      files.push_back(e.path().string());
   };
   if (filter.recursive) {
-    for (fs::recursive_directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec), end;
+    for (fs::recursive_directory_iterator
+             it(dir, fs::directory_options::skip_permission_denied, ec),
+         end;
          !ec && it != end; it.increment(ec)) {
       consider(*it);
     }

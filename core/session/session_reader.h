@@ -1,16 +1,16 @@
 #pragma once
 
-#include <cstdint>
-#include <memory>
-#include <optional>
-#include <string>
-#include <vector>
-
 #include "core/common/result.h"
 #include "core/session/schema.h"
 #include "core/session/session_store.h"
 #include "core/session/session_types.h"
 #include "core/session/sqlite_db.h"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace drillcal::session {
 
@@ -36,7 +36,9 @@ class SessionReader {
     return LoadMeasurements(*db_, step, kind);
   }
   // PNG bytes of one measurement (empty when it has none).
-  Result<std::vector<std::uint8_t>> Image(std::int64_t measurement_id) const { return LoadImage(*db_, measurement_id); }
+  Result<std::vector<std::uint8_t>> Image(std::int64_t measurement_id) const {
+    return LoadImage(*db_, measurement_id);
+  }
   // Results in order of creation, optionally of one step.
   Result<std::vector<ResultRecord>> Results(std::optional<Step> step = std::nullopt) const {
     return LoadResults(*db_, step);

@@ -1,10 +1,10 @@
 #include "core/session/session_resolve.h"
 
-#include <algorithm>
-#include <map>
-
 #include "core/session/json_codec.h"
 #include "core/session/measurement_kinds.h"
+
+#include <algorithm>
+#include <map>
 
 namespace drillcal::session {
 
@@ -24,7 +24,8 @@ Result<BaseDetectionInputs> GatherBaseDetectionInputs(const SessionReader& reade
       auto c = FromJson<HoleCapture>(m.payload, "measurement " + std::to_string(m.id));
       if (!c) return c.error();
       if (newest.count(c->hole_id)) {
-        in.notes.push_back("hole " + c->hole_id + ": measurement " + std::to_string(newest[c->hole_id]->id) +
+        in.notes.push_back("hole " + c->hole_id + ": measurement " +
+                           std::to_string(newest[c->hole_id]->id) +
                            " superseded by the re-measurement " + std::to_string(m.id));
       } else {
         order.push_back(c->hole_id);
@@ -33,29 +34,38 @@ Result<BaseDetectionInputs> GatherBaseDetectionInputs(const SessionReader& reade
     }
   }
   if (!cal_rec) {
-    return MakeError(ErrorCode::kNotFound,
-                     "the session stores no head calibration (kind 'head_calibration' in base_detection); "
-                     "it cannot be re-solved");
+    return MakeError(
+        ErrorCode::kNotFound,
+        "the session stores no head calibration (kind 'head_calibration' in base_detection); "
+        "it cannot be re-solved");
   }
   if (!nominal_rec) {
-    return MakeError(ErrorCode::kNotFound, "the session stores no nominal holes (kind 'nominal_holes'); it cannot be re-solved");
+    return MakeError(
+        ErrorCode::kNotFound,
+        "the session stores no nominal holes (kind 'nominal_holes'); it cannot be re-solved");
   }
-  if (newest.empty()) return MakeError(ErrorCode::kNotFound, "the session has no hole observations to re-solve");
-  auto cal = FromJson<HeadCalibrationSnapshot>(cal_rec->payload, "measurement " + std::to_string(cal_rec->id));
+  if (newest.empty())
+    return MakeError(ErrorCode::kNotFound, "the session has no hole observations to re-solve");
+  auto cal = FromJson<HeadCalibrationSnapshot>(cal_rec->payload,
+                                               "measurement " + std::to_string(cal_rec->id));
   if (!cal) return cal.error();
   if (auto v = cal->calibration.Validate(); !v.ok()) {
-    return MakeError(ErrorCode::kInvalidArgument, "stored head calibration (measurement " + std::to_string(cal_rec->id) +
+    return MakeError(ErrorCode::kInvalidArgument, "stored head calibration (measurement " +
+                                                      std::to_string(cal_rec->id) +
                                                       "): " + v.error().message);
   }
-  auto nominal = FromJson<NominalHoles>(nominal_rec->payload, "measurement " + std::to_string(nominal_rec->id));
+  auto nominal = FromJson<NominalHoles>(nominal_rec->payload,
+                                        "measurement " + std::to_string(nominal_rec->id));
   if (!nominal) return nominal.error();
   in.calibration = cal->calibration;
   in.nominal = nominal->holes;
   in.input_ids = {cal_rec->id, nominal_rec->id};
   for (const auto& id : check_ids) {
-    auto it = std::find_if(in.nominal.begin(), in.nominal.end(), [&](const Hole& h) { return h.id == id; });
+    auto it = std::find_if(in.nominal.begin(), in.nominal.end(),
+                           [&](const Hole& h) { return h.id == id; });
     if (it == in.nominal.end()) {
-      return MakeError(ErrorCode::kInvalidArgument, "check hole '" + id + "' is not a nominal hole of this session");
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "check hole '" + id + "' is not a nominal hole of this session");
     }
     it->role = HoleRole::kCheck;
   }
@@ -63,9 +73,11 @@ Result<BaseDetectionInputs> GatherBaseDetectionInputs(const SessionReader& reade
     const MeasurementRecord* m = newest[id];
     auto c = FromJson<HoleCapture>(m->payload, "measurement " + std::to_string(m->id));
     if (!c) return c.error();
-    auto nom = std::find_if(in.nominal.begin(), in.nominal.end(), [&](const Hole& h) { return h.id == id; });
+    auto nom = std::find_if(in.nominal.begin(), in.nominal.end(),
+                            [&](const Hole& h) { return h.id == id; });
     if (nom == in.nominal.end()) {
-      in.notes.push_back("hole " + id + " (measurement " + std::to_string(m->id) + ") has no nominal hole; not used");
+      in.notes.push_back("hole " + id + " (measurement " + std::to_string(m->id) +
+                         ") has no nominal hole; not used");
       continue;
     }
     Hole h;
@@ -81,7 +93,8 @@ Result<BaseDetectionInputs> GatherBaseDetectionInputs(const SessionReader& reade
   return in;
 }
 
-Result<ResolveOutcome> ResolveBaseDetection(const std::string& path, const ResolveRequest& request) {
+Result<ResolveOutcome> ResolveBaseDetection(const std::string& path,
+                                            const ResolveRequest& request) {
   if (auto v = request.options.Validate(); !v.ok()) return v.error();
   ResolveOutcome out;
   BaseDetectionInputs inputs;
@@ -128,7 +141,8 @@ Result<ResolveOutcome> ResolveBaseDetection(const std::string& path, const Resol
                             {"actual_from_nominal", c},
                             {"rms_mm", out.summary.rms_mm}};
   if (out.derived_from) details["derived_from"] = *out.derived_from;
-  std::string what = "re-solved base detection with method " + r.method + " as result " + std::to_string(*id);
+  std::string what =
+      "re-solved base detection with method " + r.method + " as result " + std::to_string(*id);
   if (out.derived_from) what += " (earlier result " + std::to_string(*out.derived_from) + " kept)";
   auto audit = (*writer)->Audit(request.who, Step::kBaseDetection, what, details);
   if (!audit) return audit.error();

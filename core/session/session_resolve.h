@@ -1,16 +1,16 @@
 #pragma once
 
-#include <cstdint>
-#include <optional>
-#include <string>
-#include <vector>
-
 #include "core/basedetect/acceptance.h"
 #include "core/basedetect/base_detection.h"
 #include "core/common/result.h"
 #include "core/model/measurement_model.h"
 #include "core/session/session_reader.h"
 #include "core/session/session_writer.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace drillcal::session {
 
@@ -26,25 +26,25 @@ struct BaseDetectionInputs {
 // Collects the inputs: the newest head calibration and nominal holes, and per hole id the newest
 // hole_observation (re-measured holes supersede earlier captures). Holes listed in `check_ids`
 // become check holes (measured, kept out of the fit).
-Result<BaseDetectionInputs> GatherBaseDetectionInputs(const SessionReader& reader,
-                                                      const std::vector<std::string>& check_ids = {});
+Result<BaseDetectionInputs> GatherBaseDetectionInputs(
+    const SessionReader& reader, const std::vector<std::string>& check_ids = {});
 
 // What `session resolve` does.
 struct ResolveRequest {
-  BaseDetectionOptions options;          // method and solver options of the re-solve
-  BaseAcceptanceLimits limits;           // acceptance gate
-  std::vector<std::string> check_ids;    // holes to keep out of the fit
-  std::string who = "engineer";          // recorded as author and in the audit log
-  OpenOptions open;                      // older files: where the migrated copy goes
+  BaseDetectionOptions options;        // method and solver options of the re-solve
+  BaseAcceptanceLimits limits;         // acceptance gate
+  std::vector<std::string> check_ids;  // holes to keep out of the fit
+  std::string who = "engineer";        // recorded as author and in the audit log
+  OpenOptions open;                    // older files: where the migrated copy goes
 };
 
 struct ResolveOutcome {
-  std::int64_t result_id = 0;                 // the new result
-  std::optional<std::int64_t> derived_from;   // the base-detection result it re-solves, if any
+  std::int64_t result_id = 0;                // the new result
+  std::optional<std::int64_t> derived_from;  // the base-detection result it re-solves, if any
   BaseDetectionSummary summary;
   Acceptance acceptance;
-  std::string session_path;                   // the file written (a migrated copy for older files)
-  std::string migrated_from;                  // set when an older file was migrated first
+  std::string session_path;   // the file written (a migrated copy for older files)
+  std::string migrated_from;  // set when an older file was migrated first
   std::vector<std::string> notes;
 };
 

@@ -1,16 +1,17 @@
 #include "core/session/session_store.h"
 
+#include "core/session/schema.h"
+
 #include <algorithm>
 #include <map>
-
-#include "core/session/schema.h"
 
 namespace drillcal::session {
 namespace {
 
 Result<nlohmann::json> ParseStoredJson(const std::string& text, const std::string& where) {
   nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) return MakeError(ErrorCode::kCorrupt, "stored JSON of " + where + " is not valid JSON");
+  if (j.is_discarded())
+    return MakeError(ErrorCode::kCorrupt, "stored JSON of " + where + " is not valid JSON");
   return j;
 }
 
@@ -49,7 +50,8 @@ Result<StoredSession> LoadSession(SqliteDb& db) {
   s.metadata.device_config = std::move(*config);
   auto planned = ParseStoredJson(st->Text(7), "the planned steps");
   if (!planned) return planned.error();
-  if (!planned->is_array()) return MakeError(ErrorCode::kCorrupt, "the planned steps are not a list");
+  if (!planned->is_array())
+    return MakeError(ErrorCode::kCorrupt, "the planned steps are not a list");
   for (const auto& p : *planned) {
     if (!p.is_string()) return MakeError(ErrorCode::kCorrupt, "a planned step is not a name");
     auto step = ParseStoredStep(p.get<std::string>(), "the planned steps");
@@ -64,7 +66,8 @@ Result<StoredSession> LoadSession(SqliteDb& db) {
 Result<std::vector<MeasurementRecord>> LoadMeasurements(SqliteDb& db, std::optional<Step> step,
                                                         const std::string& kind) {
   auto st = db.Prepare(
-      "SELECT id, step, kind, captured_utc, software_version, payload_json, length(image_png) FROM measurement "
+      "SELECT id, step, kind, captured_utc, software_version, payload_json, length(image_png) FROM "
+      "measurement "
       "WHERE (?1 IS NULL OR step = ?1) AND (?2 = '' OR kind = ?2) ORDER BY id");
   if (!st) return st.error();
   if (step) {
@@ -102,14 +105,17 @@ Result<std::vector<std::uint8_t>> LoadImage(SqliteDb& db, std::int64_t measureme
   st->Bind(1, measurement_id);
   auto row = st->Step();
   if (!row) return row.error();
-  if (!*row) return MakeError(ErrorCode::kNotFound, "no measurement with id " + std::to_string(measurement_id));
+  if (!*row)
+    return MakeError(ErrorCode::kNotFound,
+                     "no measurement with id " + std::to_string(measurement_id));
   return st->IsNull(0) ? std::vector<std::uint8_t>() : st->Blob(0);
 }
 
 Result<std::vector<ResultRecord>> LoadResults(SqliteDb& db, std::optional<Step> step) {
   std::map<std::int64_t, std::vector<std::int64_t>> inputs;
   {
-    auto in = db.Prepare("SELECT result_id, measurement_id FROM result_input ORDER BY result_id, measurement_id");
+    auto in = db.Prepare(
+        "SELECT result_id, measurement_id FROM result_input ORDER BY result_id, measurement_id");
     if (!in) return in.error();
     while (true) {
       auto row = in->Step();
@@ -119,7 +125,8 @@ Result<std::vector<ResultRecord>> LoadResults(SqliteDb& db, std::optional<Step> 
     }
   }
   auto st = db.Prepare(
-      "SELECT id, step, method, created_utc, created_by, software_version, options_json, summary_json, verdict, "
+      "SELECT id, step, method, created_utc, created_by, software_version, options_json, "
+      "summary_json, verdict, "
       "reasons_json, derived_from FROM result WHERE (?1 IS NULL OR step = ?1) ORDER BY id");
   if (!st) return st.error();
   if (step) {
@@ -238,8 +245,10 @@ Result<ResumePoint> ComputeResume(SqliteDb& db) {
   auto row = st->Step();
   if (!row) return row.error();
   rp.measurements_in_step = static_cast<int>(st->Int(0));
-  rp.message = std::string("resume at ") + StepName(*rp.step) + " (" + std::to_string(rp.measurements_in_step) +
-               (rp.measurements_in_step == 1 ? " measurement" : " measurements") + " already taken in this step)";
+  rp.message = std::string("resume at ") + StepName(*rp.step) + " (" +
+               std::to_string(rp.measurements_in_step) +
+               (rp.measurements_in_step == 1 ? " measurement" : " measurements") +
+               " already taken in this step)";
   return rp;
 }
 
@@ -253,7 +262,8 @@ Result<SessionCounts> CountRows(SqliteDb& db) {
   };
   for (auto s : {get("SELECT count(*) FROM measurement", c.measurements),
                  get("SELECT count(*) FROM measurement WHERE image_png IS NOT NULL", c.images),
-                 get("SELECT count(*) FROM result", c.results), get("SELECT count(*) FROM audit", c.audit_entries),
+                 get("SELECT count(*) FROM result", c.results),
+                 get("SELECT count(*) FROM audit", c.audit_entries),
                  get("SELECT count(*) FROM step_event", c.step_events)}) {
     if (!s.ok()) return s.error();
   }
@@ -285,8 +295,8 @@ Result<std::vector<std::string>> FindDamage(SqliteDb& db) {
     auto row = fk->Step();
     if (!row) return row.error();
     if (!*row) break;
-    problems.push_back("table '" + fk->Text(0) + "' row " + fk->Text(1) + " refers to a missing '" + fk->Text(2) +
-                       "' row");
+    problems.push_back("table '" + fk->Text(0) + "' row " + fk->Text(1) + " refers to a missing '" +
+                       fk->Text(2) + "' row");
   }
   auto sessions = db.QueryInt("SELECT count(*) FROM session");
   if (!sessions) return sessions.error();

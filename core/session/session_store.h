@@ -3,14 +3,14 @@
 // Queries on an open current-schema session database, shared by SessionWriter, SessionReader and
 // the integrity check (core/session internal; callers outside use those classes).
 
+#include "core/common/result.h"
+#include "core/session/session_types.h"
+#include "core/session/sqlite_db.h"
+
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "core/common/result.h"
-#include "core/session/session_types.h"
-#include "core/session/sqlite_db.h"
 
 namespace drillcal::session {
 
@@ -24,14 +24,16 @@ struct StoredSession {
 Result<StoredSession> LoadSession(SqliteDb& db);
 
 // Measurements in id order, optionally of one step and/or one kind (payload parsed).
-Result<std::vector<MeasurementRecord>> LoadMeasurements(SqliteDb& db, std::optional<Step> step = std::nullopt,
+Result<std::vector<MeasurementRecord>> LoadMeasurements(SqliteDb& db,
+                                                        std::optional<Step> step = std::nullopt,
                                                         const std::string& kind = "");
 
 // PNG bytes of one measurement (empty when it has no image); kNotFound for an unknown id.
 Result<std::vector<std::uint8_t>> LoadImage(SqliteDb& db, std::int64_t measurement_id);
 
 // Results in id order, optionally of one step, with their input ids.
-Result<std::vector<ResultRecord>> LoadResults(SqliteDb& db, std::optional<Step> step = std::nullopt);
+Result<std::vector<ResultRecord>> LoadResults(SqliteDb& db,
+                                              std::optional<Step> step = std::nullopt);
 
 // Audit log in order.
 Result<std::vector<AuditRecord>> LoadAudit(SqliteDb& db);

@@ -15,12 +15,18 @@ const std::vector<Step>& AllSteps() {
 
 const char* StepName(Step step) {
   switch (step) {
-    case Step::kPositionCalibration: return "position_calibration";
-    case Step::kDirectionCalibration: return "direction_calibration";
-    case Step::kLaserCalibration: return "laser_calibration";
-    case Step::kLaserZeroing: return "laser_zeroing";
-    case Step::kBaseDetection: return "base_detection";
-    case Step::kExport: return "export";
+    case Step::kPositionCalibration:
+      return "position_calibration";
+    case Step::kDirectionCalibration:
+      return "direction_calibration";
+    case Step::kLaserCalibration:
+      return "laser_calibration";
+    case Step::kLaserZeroing:
+      return "laser_zeroing";
+    case Step::kBaseDetection:
+      return "base_detection";
+    case Step::kExport:
+      return "export";
   }
   return "unknown";
 }
@@ -40,8 +46,8 @@ std::string NowUtc() {
   std::tm tm{};
   gmtime_r(&secs, &tm);
   char buf[64];
-  std::snprintf(buf, sizeof(buf), "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900, tm.tm_mon + 1,
-                tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec, static_cast<int>(ms));
+  std::snprintf(buf, sizeof(buf), "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900,
+                tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec, static_cast<int>(ms));
   return buf;
 }
 

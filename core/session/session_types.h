@@ -1,12 +1,13 @@
 #pragma once
 
+#include "core/basedetect/acceptance.h"
+
 #include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "core/basedetect/acceptance.h"
 
 namespace drillcal::session {
 
@@ -37,31 +38,31 @@ struct SessionMetadata {
   nlohmann::json device_config = nlohmann::json::object();  // cell and device configuration
   std::vector<Step> planned_steps;  // steps this session intends to run; empty: all six
   std::string notes;
-  std::string created_utc;       // empty: now (ISO 8601 UTC); set only for imports and tests
+  std::string created_utc;  // empty: now (ISO 8601 UTC); set only for imports and tests
 };
 
 // One raw measurement as stored (the PNG blob is read separately, see SessionReader::Image).
 struct MeasurementRecord {
   std::int64_t id = 0;
   Step step = Step::kPositionCalibration;
-  std::string kind;             // see measurement_kinds.h
-  std::string captured_utc;     // ISO 8601 UTC, millisecond resolution
+  std::string kind;          // see measurement_kinds.h
+  std::string captured_utc;  // ISO 8601 UTC, millisecond resolution
   std::string software_version;
-  nlohmann::json payload;       // kind-specific JSON (mm, deg, px)
+  nlohmann::json payload;        // kind-specific JSON (mm, deg, px)
   std::int64_t image_bytes = 0;  // size of the PNG blob, 0 when none
 };
 
 // What a caller hands to SessionWriter::AddResult.
 struct NewResult {
   Step step = Step::kBaseDetection;
-  std::string method;                 // "lsq", "direct", "two-hole", "plate_scale", ...
+  std::string method;  // "lsq", "direct", "two-hole", "plate_scale", ...
   nlohmann::json options = nlohmann::json::object();  // the Options struct that produced it
   nlohmann::json summary = nlohmann::json::object();  // the Summary struct
   Verdict verdict = Verdict::kGreen;
-  std::vector<std::string> reasons;   // acceptance reasons, worst first
-  std::vector<std::int64_t> input_ids;  // measurement ids the result was computed from
+  std::vector<std::string> reasons;          // acceptance reasons, worst first
+  std::vector<std::int64_t> input_ids;       // measurement ids the result was computed from
   std::optional<std::int64_t> derived_from;  // an earlier result this one re-solves
-  std::string created_by;             // operator or engineer
+  std::string created_by;                    // operator or engineer
 };
 
 // One computed result as stored.
@@ -92,11 +93,11 @@ struct StepEvent {
 
 // Where an interrupted session continues.
 struct ResumePoint {
-  bool complete = false;            // every planned step is completed
-  std::optional<Step> step;         // first planned step not completed (nullopt when complete)
-  int measurements_in_step = 0;     // measurements already stored for that step
+  bool complete = false;                 // every planned step is completed
+  std::optional<Step> step;              // first planned step not completed (nullopt when complete)
+  int measurements_in_step = 0;          // measurements already stored for that step
   std::int64_t last_measurement_id = 0;  // 0 when none
-  std::string message;              // "resume at laser_zeroing (2 measurements already taken)"
+  std::string message;                   // "resume at laser_zeroing (2 measurements already taken)"
 };
 
 // Current UTC time as ISO 8601 with milliseconds ("2024-05-01T12:34:56.789Z").

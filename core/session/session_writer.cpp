@@ -1,13 +1,13 @@
 #include "core/session/session_writer.h"
 
-#include <cmath>
-#include <filesystem>
-
 #include "core/session/file_util.h"
 #include "core/session/migration.h"
 #include "core/session/schema.h"
 #include "core/session/session_store.h"
 #include "drillcal/version.h"
+
+#include <cmath>
+#include <filesystem>
 
 namespace drillcal::session {
 namespace {
@@ -28,9 +28,11 @@ std::optional<std::string> FindNonFinite(const nlohmann::json& j, const std::str
 }
 
 Status CheckJson(const nlohmann::json& j, const std::string& what, bool object_required) {
-  if (object_required && !j.is_object()) return MakeError(ErrorCode::kInvalidArgument, what + " must be a JSON object");
+  if (object_required && !j.is_object())
+    return MakeError(ErrorCode::kInvalidArgument, what + " must be a JSON object");
   if (auto bad = FindNonFinite(j, what)) {
-    return MakeError(ErrorCode::kInvalidArgument, *bad + " is not a finite number (NaN or infinity); nothing was stored");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     *bad + " is not a finite number (NaN or infinity); nothing was stored");
   }
   return Ok{};
 }
@@ -43,7 +45,8 @@ Status LeaveWal(SqliteDb& db) {
   auto mode = db.QueryTextColumn("PRAGMA journal_mode=DELETE");
   if (!mode) return mode.error();
   if (mode->empty() || (*mode)[0] != "delete") {
-    return MakeError(ErrorCode::kIo, "the session journal could not be closed (another program has it open?)");
+    return MakeError(ErrorCode::kIo,
+                     "the session journal could not be closed (another program has it open?)");
   }
   return Ok{};
 }
@@ -53,7 +56,8 @@ bool LooksLikePng(const std::vector<std::uint8_t>& bytes) {
   return bytes.size() > 8 && std::equal(kSig, kSig + 8, bytes.begin());
 }
 
-Result<std::unique_ptr<SessionWriter>> SessionWriter::Create(const std::string& path, const SessionMetadata& meta) {
+Result<std::unique_ptr<SessionWriter>> SessionWriter::Create(const std::string& path,
+                                                             const SessionMetadata& meta) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (path.empty()) return MakeError(ErrorCode::kInvalidArgument, "no session file name given");
@@ -61,10 +65,12 @@ Result<std::unique_ptr<SessionWriter>> SessionWriter::Create(const std::string& 
     return MakeError(ErrorCode::kInvalidArgument,
                      "'" + path + "' already exists; open it to continue, or choose another name");
   }
-  if (auto bad = CheckJson(meta.device_config, "device_config", false); !bad.ok()) return bad.error();
+  if (auto bad = CheckJson(meta.device_config, "device_config", false); !bad.ok())
+    return bad.error();
   const std::string tmp = path + ".tmp";
   RemoveWithSideFiles(tmp);
-  const std::string version = meta.software_version.empty() ? std::string(kVersion) : meta.software_version;
+  const std::string version =
+      meta.software_version.empty() ? std::string(kVersion) : meta.software_version;
   const std::string created = meta.created_utc.empty() ? NowUtc() : meta.created_utc;
   {
     auto db = SqliteDb::Open(tmp, OpenMode::kCreate);
@@ -81,16 +87,19 @@ Result<std::unique_ptr<SessionWriter>> SessionWriter::Create(const std::string& 
                                 "; PRAGMA user_version = " + std::to_string(kSchemaVersion) + ";";
     if (auto s = (*db)->Exec(pragmas); !s.ok()) return fail(s.error());
     if (auto s = (*db)->Exec(CurrentSchemaSql()); !s.ok()) return fail(s.error());
-    auto m = (*db)->Prepare("INSERT INTO meta(key, value) VALUES ('format', 'drillcal-session'), "
-                            "('created_by_version', ?1)");
+    auto m = (*db)->Prepare(
+        "INSERT INTO meta(key, value) VALUES ('format', 'drillcal-session'), "
+        "('created_by_version', ?1)");
     if (!m) return fail(m.error());
     m->Bind(1, std::string(kVersion));
     if (auto s = m->Run(); !s.ok()) return fail(s.error());
     nlohmann::json planned = nlohmann::json::array();
-    for (Step s : meta.planned_steps.empty() ? AllSteps() : meta.planned_steps) planned.push_back(StepName(s));
+    for (Step s : meta.planned_steps.empty() ? AllSteps() : meta.planned_steps)
+      planned.push_back(StepName(s));
     auto st = (*db)->Prepare(
         "INSERT INTO session(id, uuid, created_utc, cell, workpiece, operator, software_version, "
-        "device_config_json, planned_steps_json, notes) VALUES (1, ?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
+        "device_config_json, planned_steps_json, notes) VALUES (1, ?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, "
+        "?9)");
     if (!st) return fail(st.error());
     st->Bind(1, NewUuid())
         .Bind(2, created)
@@ -103,9 +112,11 @@ Result<std::unique_ptr<SessionWriter>> SessionWriter::Create(const std::string& 
         .Bind(9, meta.notes);
     if (auto s = st->Run(); !s.ok()) return fail(s.error());
     auto audit = (*db)->Prepare(
-        "INSERT INTO audit(at_utc, who, step, what, details_json) VALUES (?1, ?2, NULL, 'session created', ?3)");
+        "INSERT INTO audit(at_utc, who, step, what, details_json) VALUES (?1, ?2, NULL, 'session "
+        "created', ?3)");
     if (!audit) return fail(audit.error());
-    nlohmann::json details = {{"cell", meta.cell}, {"workpiece", meta.workpiece}, {"software_version", version}};
+    nlohmann::json details = {
+        {"cell", meta.cell}, {"workpiece", meta.workpiece}, {"software_version", version}};
     audit->Bind(1, created).Bind(2, meta.operator_name).Bind(3, details.dump());
     if (auto s = audit->Run(); !s.ok()) return fail(s.error());
     if (auto s = tx.Commit(); !s.ok()) return fail(s.error());
@@ -115,7 +126,8 @@ Result<std::unique_ptr<SessionWriter>> SessionWriter::Create(const std::string& 
   // main file complete on its own and can take its final name.
   if (fs::exists(tmp + "-wal", ec)) {
     RemoveWithSideFiles(tmp);
-    return MakeError(ErrorCode::kIo, "cannot create session '" + path + "': the journal could not be finished");
+    return MakeError(ErrorCode::kIo,
+                     "cannot create session '" + path + "': the journal could not be finished");
   }
   if (auto s = RenameNoReplace(tmp, path); !s.ok()) {
     RemoveWithSideFiles(tmp);
@@ -124,7 +136,8 @@ Result<std::unique_ptr<SessionWriter>> SessionWriter::Create(const std::string& 
   return Open(path);
 }
 
-Result<std::unique_ptr<SessionWriter>> SessionWriter::Open(const std::string& path, const OpenOptions& options) {
+Result<std::unique_ptr<SessionWriter>> SessionWriter::Open(const std::string& path,
+                                                           const OpenOptions& options) {
   std::string target = path;
   int from_version = 0;
   {
@@ -132,9 +145,10 @@ Result<std::unique_ptr<SessionWriter>> SessionWriter::Open(const std::string& pa
     if (!ro) return ro.error();
     if (ro->probe.schema_version < kSchemaVersion) {
       if (!options.migrate_older) {
-        return MakeError(ErrorCode::kUnsupported, "'" + path + "' uses the older session schema v" +
-                                                      std::to_string(ro->probe.schema_version) +
-                                                      "; it must be migrated to a copy before it can be continued");
+        return MakeError(ErrorCode::kUnsupported,
+                         "'" + path + "' uses the older session schema v" +
+                             std::to_string(ro->probe.schema_version) +
+                             "; it must be migrated to a copy before it can be continued");
       }
       from_version = ro->probe.schema_version;
     } else {
@@ -148,7 +162,8 @@ Result<std::unique_ptr<SessionWriter>> SessionWriter::Open(const std::string& pa
     }
   }
   if (from_version > 0) {
-    target = options.migrated_copy_path.empty() ? DefaultMigratedCopyPath(path) : options.migrated_copy_path;
+    target = options.migrated_copy_path.empty() ? DefaultMigratedCopyPath(path)
+                                                : options.migrated_copy_path;
     if (auto s = MigrateSessionCopy(path, target, options.who); !s.ok()) return s.error();
   }
   auto db = SqliteDb::Open(target, OpenMode::kReadWrite);
@@ -174,16 +189,19 @@ Status SessionWriter::Close() {
   return s;
 }
 
-Result<std::int64_t> SessionWriter::AddMeasurement(Step step, const std::string& kind, const nlohmann::json& payload,
+Result<std::int64_t> SessionWriter::AddMeasurement(Step step, const std::string& kind,
+                                                   const nlohmann::json& payload,
                                                    const std::vector<std::uint8_t>& png) {
   DRILLCAL_CHECK(db_ != nullptr);  // used after Close()
   if (kind.empty()) return MakeError(ErrorCode::kInvalidArgument, "a measurement needs a kind");
   if (auto s = CheckJson(payload, "payload", true); !s.ok()) return s.error();
   if (!png.empty() && !LooksLikePng(png)) {
-    return MakeError(ErrorCode::kInvalidArgument, "the image of a " + kind + " measurement is not PNG data");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "the image of a " + kind + " measurement is not PNG data");
   }
   auto st = db_->Prepare(
-      "INSERT INTO measurement(step, kind, captured_utc, software_version, payload_json, image_png) "
+      "INSERT INTO measurement(step, kind, captured_utc, software_version, payload_json, "
+      "image_png) "
       "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
   if (!st) return st.error();
   st->Bind(1, std::string(StepName(step)))
@@ -199,7 +217,8 @@ Result<std::int64_t> SessionWriter::AddMeasurement(Step step, const std::string&
 
 Result<std::int64_t> SessionWriter::AddResult(const NewResult& r) {
   DRILLCAL_CHECK(db_ != nullptr);  // used after Close()
-  if (r.method.empty()) return MakeError(ErrorCode::kInvalidArgument, "a result needs a method name");
+  if (r.method.empty())
+    return MakeError(ErrorCode::kInvalidArgument, "a result needs a method name");
   if (auto s = CheckJson(r.options, "options", false); !s.ok()) return s.error();
   if (auto s = CheckJson(r.summary, "summary", false); !s.ok()) return s.error();
   SqliteTransaction tx(*db_);
@@ -212,14 +231,17 @@ Result<std::int64_t> SessionWriter::AddResult(const NewResult& r) {
     auto row = exists->Step();
     if (!row) return row.error();
     if (exists->Int(0) == 0) {
-      return MakeError(ErrorCode::kInvalidArgument, "result input measurement " + std::to_string(id) + " does not exist");
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "result input measurement " + std::to_string(id) + " does not exist");
     }
   }
   if (r.derived_from) {
-    auto n = db_->QueryInt("SELECT count(*) FROM result WHERE id = " + std::to_string(*r.derived_from));
+    auto n =
+        db_->QueryInt("SELECT count(*) FROM result WHERE id = " + std::to_string(*r.derived_from));
     if (!n) return n.error();
     if (*n == 0) {
-      return MakeError(ErrorCode::kInvalidArgument, "result " + std::to_string(*r.derived_from) + " does not exist");
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "result " + std::to_string(*r.derived_from) + " does not exist");
     }
   }
   std::string who = r.created_by;
@@ -229,7 +251,8 @@ Result<std::int64_t> SessionWriter::AddResult(const NewResult& r) {
     who = s->metadata.operator_name;
   }
   auto st = db_->Prepare(
-      "INSERT INTO result(step, method, created_utc, created_by, software_version, options_json, summary_json, "
+      "INSERT INTO result(step, method, created_utc, created_by, software_version, options_json, "
+      "summary_json, "
       "verdict, reasons_json, derived_from) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)");
   if (!st) return st.error();
   st->Bind(1, std::string(StepName(r.step)))
@@ -248,7 +271,8 @@ Result<std::int64_t> SessionWriter::AddResult(const NewResult& r) {
   }
   if (auto s = st->Run(); !s.ok()) return s.error();
   const std::int64_t id = db_->LastInsertId();
-  auto in = db_->Prepare("INSERT OR IGNORE INTO result_input(result_id, measurement_id) VALUES (?1, ?2)");
+  auto in =
+      db_->Prepare("INSERT OR IGNORE INTO result_input(result_id, measurement_id) VALUES (?1, ?2)");
   if (!in) return in.error();
   for (std::int64_t mid : r.input_ids) {
     in->Reset();
@@ -256,23 +280,33 @@ Result<std::int64_t> SessionWriter::AddResult(const NewResult& r) {
     if (auto s = in->Run(); !s.ok()) return s.error();
   }
   // Every result is also in the audit log, in the same transaction.
-  auto audit = db_->Prepare("INSERT INTO audit(at_utc, who, step, what, details_json) VALUES (?1, ?2, ?3, ?4, ?5)");
+  auto audit = db_->Prepare(
+      "INSERT INTO audit(at_utc, who, step, what, details_json) VALUES (?1, ?2, ?3, ?4, ?5)");
   if (!audit) return audit.error();
-  std::string what = "stored result " + std::to_string(id) + " (" + r.method + ", " + VerdictName(r.verdict) + ")";
-  nlohmann::json details = {{"result_id", id}, {"method", r.method}, {"verdict", VerdictName(r.verdict)}};
+  std::string what =
+      "stored result " + std::to_string(id) + " (" + r.method + ", " + VerdictName(r.verdict) + ")";
+  nlohmann::json details = {
+      {"result_id", id}, {"method", r.method}, {"verdict", VerdictName(r.verdict)}};
   if (r.derived_from) {
     what += " re-solving result " + std::to_string(*r.derived_from);
     details["derived_from"] = *r.derived_from;
   }
-  audit->Bind(1, NowUtc()).Bind(2, who).Bind(3, std::string(StepName(r.step))).Bind(4, what).Bind(5, details.dump());
+  audit->Bind(1, NowUtc())
+      .Bind(2, who)
+      .Bind(3, std::string(StepName(r.step)))
+      .Bind(4, what)
+      .Bind(5, details.dump());
   if (auto s = audit->Run(); !s.ok()) return s.error();
   if (auto s = tx.Commit(); !s.ok()) return s.error();
   return id;
 }
 
-Result<std::int64_t> SessionWriter::AddResult(Step step, const std::string& method, const nlohmann::json& options,
-                                              const nlohmann::json& summary, const Acceptance& acceptance,
-                                              const std::vector<std::int64_t>& input_ids, const std::string& who) {
+Result<std::int64_t> SessionWriter::AddResult(Step step, const std::string& method,
+                                              const nlohmann::json& options,
+                                              const nlohmann::json& summary,
+                                              const Acceptance& acceptance,
+                                              const std::vector<std::int64_t>& input_ids,
+                                              const std::string& who) {
   NewResult r;
   r.step = step;
   r.method = method;
@@ -285,12 +319,14 @@ Result<std::int64_t> SessionWriter::AddResult(Step step, const std::string& meth
   return AddResult(r);
 }
 
-Result<std::int64_t> SessionWriter::Audit(const std::string& who, std::optional<Step> step, const std::string& what,
-                                          const nlohmann::json& details) {
+Result<std::int64_t> SessionWriter::Audit(const std::string& who, std::optional<Step> step,
+                                          const std::string& what, const nlohmann::json& details) {
   DRILLCAL_CHECK(db_ != nullptr);  // used after Close()
-  if (what.empty()) return MakeError(ErrorCode::kInvalidArgument, "an audit entry needs a description");
+  if (what.empty())
+    return MakeError(ErrorCode::kInvalidArgument, "an audit entry needs a description");
   if (auto s = CheckJson(details, "details", false); !s.ok()) return s.error();
-  auto st = db_->Prepare("INSERT INTO audit(at_utc, who, step, what, details_json) VALUES (?1, ?2, ?3, ?4, ?5)");
+  auto st = db_->Prepare(
+      "INSERT INTO audit(at_utc, who, step, what, details_json) VALUES (?1, ?2, ?3, ?4, ?5)");
   if (!st) return st.error();
   st->Bind(1, NowUtc()).Bind(2, who).Bind(4, what).Bind(5, details.dump());
   if (step) {
@@ -304,7 +340,8 @@ Result<std::int64_t> SessionWriter::Audit(const std::string& who, std::optional<
 
 Status SessionWriter::AddStepEvent(Step step, bool completed, const std::string& who) {
   DRILLCAL_CHECK(db_ != nullptr);  // used after Close()
-  auto st = db_->Prepare("INSERT INTO step_event(step, event, at_utc, who) VALUES (?1, ?2, ?3, ?4)");
+  auto st =
+      db_->Prepare("INSERT INTO step_event(step, event, at_utc, who) VALUES (?1, ?2, ?3, ?4)");
   if (!st) return st.error();
   st->Bind(1, std::string(StepName(step)))
       .Bind(2, std::string(completed ? "completed" : "started"))
@@ -313,8 +350,12 @@ Status SessionWriter::AddStepEvent(Step step, bool completed, const std::string&
   return st->Run();
 }
 
-Status SessionWriter::MarkStepStarted(Step step, const std::string& who) { return AddStepEvent(step, false, who); }
-Status SessionWriter::MarkStepCompleted(Step step, const std::string& who) { return AddStepEvent(step, true, who); }
+Status SessionWriter::MarkStepStarted(Step step, const std::string& who) {
+  return AddStepEvent(step, false, who);
+}
+Status SessionWriter::MarkStepCompleted(Step step, const std::string& who) {
+  return AddStepEvent(step, true, who);
+}
 
 Result<ResumePoint> SessionWriter::Resume() const {
   DRILLCAL_CHECK(db_ != nullptr);  // used after Close()

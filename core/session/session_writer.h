@@ -1,37 +1,40 @@
 #pragma once
 
+#include "core/common/result.h"
+#include "core/session/session_types.h"
+#include "core/session/sqlite_db.h"
+
 #include <opencv2/core/mat.hpp>
+
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "core/common/result.h"
-#include "core/session/session_types.h"
-#include "core/session/sqlite_db.h"
-
 namespace drillcal::session {
 
 // How SessionWriter::Open treats a file written with an older schema.
 struct OpenOptions {
-  bool migrate_older = true;         // false: refuse older files with a message
-  std::string migrated_copy_path;    // where the migrated copy goes; empty: "<stem>.v<N>.drillcal"
-  std::string who = "drillcal";      // recorded in the migration's audit entry
+  bool migrate_older = true;       // false: refuse older files with a message
+  std::string migrated_copy_path;  // where the migrated copy goes; empty: "<stem>.v<N>.drillcal"
+  std::string who = "drillcal";    // recorded in the migration's audit entry
 };
 
 // Writes one session file. Every call commits its own transaction before it returns (WAL journal,
-// synchronous=FULL): when it returns Ok the record survives a kill -9 or a power cut. Not thread-safe;
-// one writer per file (readers may run concurrently in other processes).
+// synchronous=FULL): when it returns Ok the record survives a kill -9 or a power cut. Not
+// thread-safe; one writer per file (readers may run concurrently in other processes).
 class SessionWriter {
  public:
   // Creates a new session file (fails when `path` exists). The file appears complete or not at
   // all: it is built as "<path>.tmp" and renamed.
-  static Result<std::unique_ptr<SessionWriter>> Create(const std::string& path, const SessionMetadata& meta);
+  static Result<std::unique_ptr<SessionWriter>> Create(const std::string& path,
+                                                       const SessionMetadata& meta);
 
   // Opens an existing session to continue it (see ResumePoint()). A newer, damaged or foreign file
   // is refused with a message and left untouched; an older one is migrated into a copy (the
   // original is never modified) and the writer then works on the copy (see path()).
-  static Result<std::unique_ptr<SessionWriter>> Open(const std::string& path, const OpenOptions& options = {});
+  static Result<std::unique_ptr<SessionWriter>> Open(const std::string& path,
+                                                     const OpenOptions& options = {});
 
   ~SessionWriter();
   SessionWriter(const SessionWriter&) = delete;
@@ -39,21 +42,26 @@ class SessionWriter {
 
   // Stores one raw measurement (payload in mm/deg/px, see measurement_kinds.h) and an optional PNG
   // image; returns its id. `png` must be a PNG byte stream (empty: no image).
-  Result<std::int64_t> AddMeasurement(Step step, const std::string& kind, const nlohmann::json& payload,
+  Result<std::int64_t> AddMeasurement(Step step, const std::string& kind,
+                                      const nlohmann::json& payload,
                                       const std::vector<std::uint8_t>& png = {});
   // Same with an image that is PNG-encoded first (8/16-bit, 1/3/4 channels, lossless).
-  Result<std::int64_t> AddMeasurement(Step step, const std::string& kind, const nlohmann::json& payload,
-                                      const cv::Mat& image);
+  Result<std::int64_t> AddMeasurement(Step step, const std::string& kind,
+                                      const nlohmann::json& payload, const cv::Mat& image);
 
-  // Stores a computed result with its inputs (never overwrites: a re-solve is a new row); returns its id.
+  // Stores a computed result with its inputs (never overwrites: a re-solve is a new row); returns
+  // its id.
   Result<std::int64_t> AddResult(const NewResult& result);
   // Short form: step, method, options, summary and verdict with reasons.
-  Result<std::int64_t> AddResult(Step step, const std::string& method, const nlohmann::json& options,
-                                 const nlohmann::json& summary, const Acceptance& acceptance,
-                                 const std::vector<std::int64_t>& input_ids = {}, const std::string& who = "");
+  Result<std::int64_t> AddResult(Step step, const std::string& method,
+                                 const nlohmann::json& options, const nlohmann::json& summary,
+                                 const Acceptance& acceptance,
+                                 const std::vector<std::int64_t>& input_ids = {},
+                                 const std::string& who = "");
 
   // Appends to the audit log: who did what in which step (nullopt: the session as a whole).
-  Result<std::int64_t> Audit(const std::string& who, std::optional<Step> step, const std::string& what,
+  Result<std::int64_t> Audit(const std::string& who, std::optional<Step> step,
+                             const std::string& what,
                              const nlohmann::json& details = nlohmann::json::object());
 
   // Step markers: started (also re-opens a completed step) and completed.
@@ -74,7 +82,8 @@ class SessionWriter {
   int migrated_from_version() const { return migrated_from_version_; }
 
  private:
-  SessionWriter(std::unique_ptr<SqliteDb> db, std::string path) : db_(std::move(db)), path_(std::move(path)) {}
+  SessionWriter(std::unique_ptr<SqliteDb> db, std::string path)
+      : db_(std::move(db)), path_(std::move(path)) {}
   Status AddStepEvent(Step step, bool completed, const std::string& who);
 
   std::unique_ptr<SqliteDb> db_;
@@ -84,7 +93,8 @@ class SessionWriter {
   std::string software_version_;
 };
 
-// Checkpoints the WAL journal and switches `db` back to rollback-journal mode (session files at rest).
+// Checkpoints the WAL journal and switches `db` back to rollback-journal mode (session files at
+// rest).
 Status LeaveWal(SqliteDb& db);
 
 // PNG bytes of an image (lossless); error for an empty or unsupported image.

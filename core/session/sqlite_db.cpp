@@ -24,10 +24,18 @@ Result<std::unique_ptr<SqliteDb>> SqliteDb::Open(const std::string& path, OpenMo
   int flags = SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX;
   std::string uri;
   switch (mode) {
-    case OpenMode::kReadOnly: flags |= SQLITE_OPEN_READONLY; break;
-    case OpenMode::kReadWrite: flags |= SQLITE_OPEN_READWRITE; break;
-    case OpenMode::kCreate: flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE; break;
-    case OpenMode::kMemory: flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_MEMORY; break;
+    case OpenMode::kReadOnly:
+      flags |= SQLITE_OPEN_READONLY;
+      break;
+    case OpenMode::kReadWrite:
+      flags |= SQLITE_OPEN_READWRITE;
+      break;
+    case OpenMode::kCreate:
+      flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+      break;
+    case OpenMode::kMemory:
+      flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_MEMORY;
+      break;
   }
   if (mode == OpenMode::kMemory) {
     uri = ":memory:";
@@ -114,7 +122,8 @@ Status SqliteDb::BackupTo(SqliteDb& dest) {
   sqlite3_backup_finish(b);
   if (rc != SQLITE_DONE) {
     const int primary = rc & 0xff;
-    return MakeError(primary == SQLITE_CORRUPT || primary == SQLITE_NOTADB ? ErrorCode::kCorrupt : ErrorCode::kIo,
+    return MakeError(primary == SQLITE_CORRUPT || primary == SQLITE_NOTADB ? ErrorCode::kCorrupt
+                                                                           : ErrorCode::kIo,
                      "copying '" + path_ + "' failed: " + sqlite3_errstr(rc));
   }
   return Ok{};
@@ -127,7 +136,9 @@ std::string SqliteDb::LastMessage() const { return sqlite3_errmsg(db_); }
 // --------------------------------------------------------------------------------------------
 
 SqliteStatement::SqliteStatement(SqliteStatement&& other) noexcept
-    : stmt_(std::exchange(other.stmt_, nullptr)), db_(other.db_), bind_status_(std::move(other.bind_status_)) {}
+    : stmt_(std::exchange(other.stmt_, nullptr)),
+      db_(other.db_),
+      bind_status_(std::move(other.bind_status_)) {}
 
 SqliteStatement& SqliteStatement::operator=(SqliteStatement&& other) noexcept {
   if (this != &other) {
@@ -158,14 +169,17 @@ SqliteStatement& SqliteStatement::Bind(int index, double value) {
 }
 
 SqliteStatement& SqliteStatement::Bind(int index, const std::string& value) {
-  NoteBind(bind_status_,
-           sqlite3_bind_text64(stmt_, index, value.data(), value.size(), SQLITE_TRANSIENT, SQLITE_UTF8), db_);
+  NoteBind(
+      bind_status_,
+      sqlite3_bind_text64(stmt_, index, value.data(), value.size(), SQLITE_TRANSIENT, SQLITE_UTF8),
+      db_);
   return *this;
 }
 
 SqliteStatement& SqliteStatement::BindBlob(int index, const std::vector<std::uint8_t>& bytes) {
   if (bytes.empty()) return BindNull(index);
-  NoteBind(bind_status_, sqlite3_bind_blob64(stmt_, index, bytes.data(), bytes.size(), SQLITE_TRANSIENT), db_);
+  NoteBind(bind_status_,
+           sqlite3_bind_blob64(stmt_, index, bytes.data(), bytes.size(), SQLITE_TRANSIENT), db_);
   return *this;
 }
 
@@ -196,7 +210,9 @@ void SqliteStatement::Reset() {
   bind_status_ = Ok{};
 }
 
-bool SqliteStatement::IsNull(int col) const { return sqlite3_column_type(stmt_, col) == SQLITE_NULL; }
+bool SqliteStatement::IsNull(int col) const {
+  return sqlite3_column_type(stmt_, col) == SQLITE_NULL;
+}
 std::int64_t SqliteStatement::Int(int col) const { return sqlite3_column_int64(stmt_, col); }
 double SqliteStatement::Double(int col) const { return sqlite3_column_double(stmt_, col); }
 
@@ -225,7 +241,9 @@ SqliteTransaction::~SqliteTransaction() {
 }
 
 Status SqliteTransaction::Commit() {
-  if (!open_) return begin_.ok() ? MakeError(ErrorCode::kInternal, "transaction already finished") : begin_.error();
+  if (!open_)
+    return begin_.ok() ? MakeError(ErrorCode::kInternal, "transaction already finished")
+                       : begin_.error();
   Status s = db_.Exec("COMMIT");
   if (!s.ok()) {
     (void)db_.Exec("ROLLBACK");

@@ -1,12 +1,12 @@
 #pragma once
 
+#include "core/common/result.h"
+
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "core/common/result.h"
 
 struct sqlite3;
 struct sqlite3_stmt;
@@ -15,10 +15,10 @@ namespace drillcal::session {
 
 // How a database file is opened.
 enum class OpenMode {
-  kReadOnly,       // never writes the file or its -wal journal (SQLite may refresh the -shm index)
-  kReadWrite,      // existing file, read and write
-  kCreate,         // read/write, creating the file when missing
-  kMemory,         // a private in-memory database (path ignored)
+  kReadOnly,   // never writes the file or its -wal journal (SQLite may refresh the -shm index)
+  kReadWrite,  // existing file, read and write
+  kCreate,     // read/write, creating the file when missing
+  kMemory,     // a private in-memory database (path ignored)
 };
 
 class SqliteStatement;

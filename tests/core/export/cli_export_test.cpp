@@ -1,13 +1,14 @@
 // drillcal-cli export end to end: every format reads back, the gate refuses and records overrides,
 // bad input exits 2 with one line.
-#include <catch2/catch.hpp>
-#include <filesystem>
-
 #include "core/export/frame_export.h"
 #include "core/session/json_codec.h"
 #include "core/session/session_reader.h"
 #include "core/session/session_writer.h"
 #include "tests/app/run_process.h"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
 
 namespace drillcal::robot_export {
 namespace {
@@ -36,9 +37,10 @@ TEST_CASE("export --frame prints text that reads back in every format", "[cli][e
   for (const char* f : {"kuka", "abb", "fanuc", "json", "csv"}) {
     INFO(f);
     const bool abb = std::string(f) == "abb";
-    auto r = RunProgram("drillcal-cli", {"export", "--format", f, "--frame", kCArg, "--base-index", "4", "--name",
-                                         abb ? "wobj_wing" : "WING-L", "--corrected-base",
-                                         "2700.5,-500.25,-656,0.5,-0.25,179.5"});
+    auto r =
+        RunProgram("drillcal-cli", {"export", "--format", f, "--frame", kCArg, "--base-index", "4",
+                                    "--name", abb ? "wobj_wing" : "WING-L", "--corrected-base",
+                                    "2700.5,-500.25,-656,0.5,-0.25,179.5"});
     REQUIRE(r.exit_code == 0);
     CHECK(r.err.empty());
     auto p = ParseExport(*ParseExportFormat(f), r.out);
@@ -53,33 +55,43 @@ TEST_CASE("export --frame prints text that reads back in every format", "[cli][e
 }
 
 TEST_CASE("export refuses implausible frames unless an engineer overrides", "[cli][export]") {
-  auto refused = RunProgram("drillcal-cli", {"export", "--format", "kuka", "--frame", "0,0,0,2.5,0,0"});
+  auto refused =
+      RunProgram("drillcal-cli", {"export", "--format", "kuka", "--frame", "0,0,0,2.5,0,0"});
   CHECK(refused.exit_code == 1);
   CHECK(refused.out.empty());
   CHECK(refused.err.find("refused: the correction rotation of 2.5000 deg") != std::string::npos);
-  auto tighter = RunProgram("drillcal-cli", {"export", "--format", "kuka", "--frame", kCArg, "--max-translation", "1"});
+  auto tighter = RunProgram(
+      "drillcal-cli", {"export", "--format", "kuka", "--frame", kCArg, "--max-translation", "1"});
   CHECK(tighter.exit_code == 1);
-  auto forced = RunProgram("drillcal-cli", {"export", "--format", "kuka", "--frame", "0,0,0,2.5,0,0", "--override",
-                                            "fixture rotated on purpose", "--engineer", "E. Engineer"});
+  auto forced = RunProgram("drillcal-cli",
+                           {"export", "--format", "kuka", "--frame", "0,0,0,2.5,0,0", "--override",
+                            "fixture rotated on purpose", "--engineer", "E. Engineer"});
   REQUIRE(forced.exit_code == 0);
-  CHECK(forced.out.find("; plausibility override for export kuka by E. Engineer: fixture rotated on purpose") !=
+  CHECK(forced.out.find(
+            "; plausibility override for export kuka by E. Engineer: fixture rotated on purpose") !=
         std::string::npos);
   CHECK(forced.err.find("note: plausibility override") != std::string::npos);
-  ExpectBadInput({"export", "--format", "kuka", "--frame", "0,0,0,2.5,0,0", "--override", "why"}, "go together");
+  ExpectBadInput({"export", "--format", "kuka", "--frame", "0,0,0,2.5,0,0", "--override", "why"},
+                 "go together");
 }
 
 TEST_CASE("export bad input exits 2 with one line", "[cli][export]") {
   ExpectBadInput({"export", "--format", "kuka"}, "give either --frame");
-  ExpectBadInput({"export", "--format", "kuka", "--frame", kCArg, "--session", "x.drillcal"}, "give either --frame");
+  ExpectBadInput({"export", "--format", "kuka", "--frame", kCArg, "--session", "x.drillcal"},
+                 "give either --frame");
   ExpectBadInput({"export", "--format", "step", "--frame", kCArg}, "--format must be");
   ExpectBadInput({"export", "--format", "kuka", "--frame", "1,2,3"}, "expected six numbers");
-  ExpectBadInput({"export", "--format", "kuka", "--frame", "1,2,3,4,5,nan"}, "expected six numbers");
+  ExpectBadInput({"export", "--format", "kuka", "--frame", "1,2,3,4,5,nan"},
+                 "expected six numbers");
   ExpectBadInput({"export", "--format", "kuka", "--frame", "1;2;3;4;5;6"}, "expected six numbers");
   ExpectBadInput({"export", "--format", "kuka", "--frame", kCArg, "--base-index", "33"}, "1..32");
   ExpectBadInput({"export", "--format", "fanuc", "--frame", kCArg, "--base-index", "12"}, "1..9");
-  ExpectBadInput({"export", "--format", "abb", "--frame", kCArg, "--name", "9lives"}, "RAPID identifier");
-  ExpectBadInput({"export", "--format", "kuka", "--frame", kCArg, "--corrected-base", "1,2"}, "--corrected-base");
-  ExpectBadInput({"export", "--format", "kuka", "--session", "/nonexistent/s.drillcal"}, "no such file");
+  ExpectBadInput({"export", "--format", "abb", "--frame", kCArg, "--name", "9lives"},
+                 "RAPID identifier");
+  ExpectBadInput({"export", "--format", "kuka", "--frame", kCArg, "--corrected-base", "1,2"},
+                 "--corrected-base");
+  ExpectBadInput({"export", "--format", "kuka", "--session", "/nonexistent/s.drillcal"},
+                 "no such file");
 }
 
 TEST_CASE("export --session takes the newest or a chosen base-detection result", "[cli][export]") {
@@ -91,31 +103,37 @@ TEST_CASE("export --session takes the newest or a chosen base-detection result",
     BaseDetectionSummary s;
     s.actual_from_nominal = kC;
     Acceptance green;
-    REQUIRE((*w)->AddResult(session::Step::kBaseDetection, "lsq", {}, session::ToJson(s), green).ok());
+    REQUIRE(
+        (*w)->AddResult(session::Step::kBaseDetection, "lsq", {}, session::ToJson(s), green).ok());
     s.actual_from_nominal = RigidFromXyzAbc(XyzAbc{3, 0, 0, 0, 0, 0});
     Acceptance red;
     red.Raise(Verdict::kRed, "rms 0.3 mm above 0.15 mm");
-    REQUIRE((*w)->AddResult(session::Step::kBaseDetection, "direct", {}, session::ToJson(s), red).ok());
+    REQUIRE(
+        (*w)->AddResult(session::Step::kBaseDetection, "direct", {}, session::ToJson(s), red).ok());
   }
   auto newest = RunProgram("drillcal-cli", {"export", "--format", "json", "--session", path});
   CHECK(newest.exit_code == 1);
   CHECK(newest.err.find("verdict red: rms 0.3 mm above 0.15 mm") != std::string::npos);
-  auto first = RunProgram("drillcal-cli", {"export", "--format", "json", "--session", path, "--result", "1"});
+  auto first = RunProgram("drillcal-cli",
+                          {"export", "--format", "json", "--session", path, "--result", "1"});
   REQUIRE(first.exit_code == 0);
   auto p = ParseExport(ExportFormat::kJson, first.out);
   REQUIRE(p.ok());
   CHECK(CompareFrames(p->frame, kC).translation_mm < 1e-12);
   CHECK(first.out.find("result 1 (lsq, green)") != std::string::npos);
-  auto forced = RunProgram("drillcal-cli", {"export", "--format", "kuka", "--session", path, "--override",
-                                            "re-measured by hand, within tolerance", "--engineer", "E. Engineer"});
+  auto forced = RunProgram("drillcal-cli",
+                           {"export", "--format", "kuka", "--session", path, "--override",
+                            "re-measured by hand, within tolerance", "--engineer", "E. Engineer"});
   REQUIRE(forced.exit_code == 0);
   auto r = session::SessionReader::Open(path);
   REQUIRE(r.ok());
   auto audit = (*r)->AuditLog();
   REQUIRE(audit.ok());
   CHECK(audit->back().who == "E. Engineer");
-  CHECK(audit->back().what == "export of a red result overridden: re-measured by hand, within tolerance");
-  ExpectBadInput({"export", "--format", "kuka", "--session", path, "--result", "7"}, "no base-detection result with that id");
+  CHECK(audit->back().what ==
+        "export of a red result overridden: re-measured by hand, within tolerance");
+  ExpectBadInput({"export", "--format", "kuka", "--session", path, "--result", "7"},
+                 "no base-detection result with that id");
   std::filesystem::remove(path);
 }
 

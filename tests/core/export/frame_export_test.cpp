@@ -1,29 +1,32 @@
 // Export formats: every writer's text reads back through its parser to 1e-6 mm / 1e-6 deg over
 // random frames, including B at and near +/-90 deg; golden values from DEVICES.md; malformed text.
+#include "core/export/frame_export.h"
+
+#include "core/export/abb_export.h"
+#include "core/export/fanuc_export.h"
+#include "core/export/json_csv_export.h"
+#include "core/export/kuka_export.h"
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <random>
 
-#include "core/export/abb_export.h"
-#include "core/export/fanuc_export.h"
-#include "core/export/frame_export.h"
-#include "core/export/json_csv_export.h"
-#include "core/export/kuka_export.h"
-
 namespace drillcal::robot_export {
 namespace {
 
-constexpr ExportFormat kAll[] = {ExportFormat::kKuka, ExportFormat::kAbb, ExportFormat::kFanuc, ExportFormat::kJson,
-                                 ExportFormat::kCsv};
+constexpr ExportFormat kAll[] = {ExportFormat::kKuka, ExportFormat::kAbb, ExportFormat::kFanuc,
+                                 ExportFormat::kJson, ExportFormat::kCsv};
 
 // Random frames: uniform rotations, random XYZABC, and B at and near the gimbal lock.
 struct FrameSource {
   std::mt19937_64 rng{20240517};
   int i = 0;
   Rigid3 Next(double max_t_mm) {
-    std::uniform_real_distribution<double> t(-max_t_mm, max_t_mm), deg(-180, 180), b(-90, 90), n(-1, 1);
+    std::uniform_real_distribution<double> t(-max_t_mm, max_t_mm), deg(-180, 180), b(-90, 90),
+        n(-1, 1);
     const Eigen::Vector3d tr(t(rng), t(rng), t(rng));
     ++i;
     switch (i % 4) {
@@ -37,9 +40,11 @@ struct FrameSource {
         const int k = (i / 4) % 14;
         const double off = k == 13 ? 0.0 : std::pow(10.0, -k);
         const double sign = (i / 56) % 2 ? -1.0 : 1.0;
-        return RigidFromXyzAbc(XyzAbc{tr.x(), tr.y(), tr.z(), deg(rng), sign * (90.0 - off), deg(rng)});
+        return RigidFromXyzAbc(
+            XyzAbc{tr.x(), tr.y(), tr.z(), deg(rng), sign * (90.0 - off), deg(rng)});
       }
-      default: return RigidFromXyzAbc(XyzAbc{tr.x(), tr.y(), tr.z(), deg(rng), b(rng), deg(rng)});
+      default:
+        return RigidFromXyzAbc(XyzAbc{tr.x(), tr.y(), tr.z(), deg(rng), b(rng), deg(rng)});
     }
   }
 };
@@ -66,7 +71,8 @@ TEST_CASE("every format round-trips random frames to 1e-6 mm and 1e-6 deg", "[ex
       r.base_index = 1 + k % 9;
       r.pr_index = k % 2 ? 0 : 90 + k % 9;
       r.name = f == ExportFormat::kAbb ? "wobj_" + std::to_string(k) : "Base " + std::to_string(k);
-      if (k % 5 == 0) r.comment = "session 1234, result " + std::to_string(k) + "; checked, ok: \"yes\" [x]";
+      if (k % 5 == 0)
+        r.comment = "session 1234, result " + std::to_string(k) + "; checked, ok: \"yes\" [x]";
       auto text = WriteExport(f, r);
       INFO(ExportFormatName(f) << " frame " << k);
       REQUIRE(text.ok());
@@ -84,20 +90,24 @@ TEST_CASE("every format round-trips random frames to 1e-6 mm and 1e-6 deg", "[ex
       if (f == ExportFormat::kKuka || f == ExportFormat::kFanuc || f == ExportFormat::kCsv) {
         const auto a = XyzAbcFromRigid(r.ExportedFrame()).ToArray();
         const auto b = p->frame_values.ToArray();
-        for (int c = 0; c < 6; ++c) max_value_diff = std::max(max_value_diff, std::abs(a[c] - b[c]));
+        for (int c = 0; c < 6; ++c)
+          max_value_diff = std::max(max_value_diff, std::abs(a[c] - b[c]));
       }
     }
-    std::printf("%-5s round trip over %d frames: exported frame max %.3g mm %.3g deg; correction max %.3g mm %.3g "
-                "deg; nominal max %.3g mm %.3g deg; written numbers max %.3g\n",
-                ExportFormatName(f), kFrames, exported.mm, exported.deg, correction.mm, correction.deg, nominal.mm,
-                nominal.deg, max_value_diff);
+    std::printf(
+        "%-5s round trip over %d frames: exported frame max %.3g mm %.3g deg; correction max %.3g "
+        "mm %.3g "
+        "deg; nominal max %.3g mm %.3g deg; written numbers max %.3g\n",
+        ExportFormatName(f), kFrames, exported.mm, exported.deg, correction.mm, correction.deg,
+        nominal.mm, nominal.deg, max_value_diff);
     CHECK(exported.mm <= 1e-6);
     CHECK(exported.deg <= 1e-6);
     CHECK(correction.mm <= 1e-6);
     CHECK(correction.deg <= 1e-6);
     CHECK(nominal.mm <= 1e-6);
     CHECK(nominal.deg <= 1e-6);
-    if (f == ExportFormat::kKuka || f == ExportFormat::kFanuc) CHECK(max_value_diff <= 0.5e-7 * 1.0001);
+    if (f == ExportFormat::kKuka || f == ExportFormat::kFanuc)
+      CHECK(max_value_diff <= 0.5e-7 * 1.0001);
     if (f == ExportFormat::kJson || f == ExportFormat::kCsv) {
       // Shortest exact text: only the rounding of the matrix <-> XYZABC conversion remains.
       CHECK(exported.mm <= 1e-9);
@@ -125,8 +135,8 @@ TEST_CASE("golden values: the DEVICES.md check rotation in each format", "[expor
   r.name = "WING_L";
   auto kuka = WriteExport(ExportFormat::kKuka, r);
   REQUIRE(kuka.ok());
-  CHECK(kuka->find("BASE_DATA[3]={X 12.5000000,Y -3.2500000,Z 0.5000000,A 30.0000000,B 20.0000000,C 10.0000000}\n") !=
-        std::string::npos);
+  CHECK(kuka->find("BASE_DATA[3]={X 12.5000000,Y -3.2500000,Z 0.5000000,A 30.0000000,B "
+                   "20.0000000,C 10.0000000}\n") != std::string::npos);
   CHECK(kuka->find("BASE_NAME[3,]=\"WING_L\"\n") != std::string::npos);
   CHECK(kuka->find("$BASE=BASE_DATA[3]\n") != std::string::npos);
   auto abb = WriteExport(ExportFormat::kAbb, r);
@@ -138,7 +148,8 @@ TEST_CASE("golden values: the DEVICES.md check rotation in each format", "[expor
   CHECK(q.x == Approx(0.038135).margin(1e-6));
   CHECK(q.y == Approx(0.189308).margin(1e-6));
   CHECK(q.z == Approx(0.239298).margin(1e-6));
-  CHECK(abb->find("PERS wobjdata WING_L:=[FALSE,TRUE,\"\",[[12.5000000,-3.2500000,0.5000000],[0.95154") !=
+  CHECK(abb->find(
+            "PERS wobjdata WING_L:=[FALSE,TRUE,\"\",[[12.5000000,-3.2500000,0.5000000],[0.95154") !=
         std::string::npos);
   CHECK(abb->find("],[[0,0,0],[1,0,0,0]]];\n") != std::string::npos);
   auto fanuc = WriteExport(ExportFormat::kFanuc, r);
@@ -165,7 +176,8 @@ TEST_CASE("the corrected base is C * BASE_nominal", "[export]") {
 }
 
 TEST_CASE("KRL FRAME values as controllers print them", "[export]") {
-  auto a = ParseKukaFrame("{FRAME: X 284.994965, Y -694.39, Z 41.25, A 131.43, B -0.019, C 179.99}");
+  auto a =
+      ParseKukaFrame("{FRAME: X 284.994965, Y -694.39, Z 41.25, A 131.43, B -0.019, C 179.99}");
   REQUIRE(a.ok());
   CHECK(a->x == 284.994965);
   CHECK(a->c == 179.99);
@@ -175,8 +187,9 @@ TEST_CASE("KRL FRAME values as controllers print them", "[export]") {
   auto c = ParseKukaFrame("{C 6, A 4, B 5, X 1, Z 3, Y 2}");
   REQUIRE(c.ok());
   CHECK(c->ToArray() == std::array<double, 6>{1, 2, 3, 4, 5, 6});
-  for (const char* bad : {"X 1,Y 2,Z 3,A 4,B 5,C 6", "{X 1,Y 2,Z 3,A 4,B 5}", "{X 1,X 1,Y 2,Z 3,A 4,B 5,C 6}",
-                          "{X 1,Y 2,Z 3,A 4,B 5,C six}", "{E6POS: X 1,Y 2,Z 3,A 4,B 5,C 6}", "{X 1,Y 2,Z 3,A 4,B 5,C 6,S 2}",
+  for (const char* bad : {"X 1,Y 2,Z 3,A 4,B 5,C 6", "{X 1,Y 2,Z 3,A 4,B 5}",
+                          "{X 1,X 1,Y 2,Z 3,A 4,B 5,C 6}", "{X 1,Y 2,Z 3,A 4,B 5,C six}",
+                          "{E6POS: X 1,Y 2,Z 3,A 4,B 5,C 6}", "{X 1,Y 2,Z 3,A 4,B 5,C 6,S 2}",
                           "{X nan,Y 2,Z 3,A 4,B 5,C 6}", "{X 1e999,Y 2,Z 3,A 4,B 5,C 6}", "{}"}) {
     INFO(bad);
     CHECK_FALSE(ParseKukaFrame(bad).ok());
@@ -202,9 +215,11 @@ TEST_CASE("a $config.dat with several bases", "[export]") {
   auto one = ParseExport(ExportFormat::kKuka, config);
   REQUIRE_FALSE(one.ok());
   CHECK(one.error().message.find("2 different bases") != std::string::npos);
-  auto clash = ParseKukaBases("BASE_DATA[2]={X 1,Y 0,Z 0,A 0,B 0,C 0}\nBASE_DATA[2]={X 2,Y 0,Z 0,A 0,B 0,C 0}\n");
+  auto clash = ParseKukaBases(
+      "BASE_DATA[2]={X 1,Y 0,Z 0,A 0,B 0,C 0}\nBASE_DATA[2]={X 2,Y 0,Z 0,A 0,B 0,C 0}\n");
   REQUIRE_FALSE(clash.ok());
-  CHECK(clash.error().message == "line 2: BASE_DATA[2] is assigned a different value than on line 1");
+  CHECK(clash.error().message ==
+        "line 2: BASE_DATA[2] is assigned a different value than on line 1");
   auto broken = ParseKukaBases("; ok\nBASE_DATA[2]={X 1,Y 0,Z 0,A 0,B 0,C 0\n");
   REQUIRE_FALSE(broken.ok());
   CHECK(broken.error().message.find("line 2: malformed line") == 0);
@@ -218,14 +233,20 @@ TEST_CASE("parsers refuse malformed exports with a reason", "[export]") {
     std::string t = WriteExport(ExportFormat::kAbb, r).value();
     auto at = t.find("[FALSE,TRUE");
     REQUIRE(at != std::string::npos);
-    CHECK(ParseAbb(std::string(t).replace(at, 7, "[TRUE,")).error().message.find("robhold is TRUE") != std::string::npos);
+    CHECK(
+        ParseAbb(std::string(t).replace(at, 7, "[TRUE,")).error().message.find("robhold is TRUE") !=
+        std::string::npos);
     CHECK(ParseAbb("PERS wobjdata w:=[FALSE,TRUE,\"\",[[1,2,3],[0.9,0,0,0]],[[0,0,0],[1,0,0,0]]];")
               .error()
               .message.find("not normalised") != std::string::npos);
-    CHECK_FALSE(ParseAbb("PERS wobjdata w:=[FALSE,TRUE,\"\",[[1,2],[1,0,0,0]],[[0,0,0],[1,0,0,0]]];").ok());
-    CHECK_FALSE(ParseAbb("PERS tooldata t:=[TRUE,[[0,0,0],[1,0,0,0]],[1,[0,0,1],[1,0,0,0],0,0,0]];").ok());
+    CHECK_FALSE(
+        ParseAbb("PERS wobjdata w:=[FALSE,TRUE,\"\",[[1,2],[1,0,0,0]],[[0,0,0],[1,0,0,0]]];").ok());
+    CHECK_FALSE(
+        ParseAbb("PERS tooldata t:=[TRUE,[[0,0,0],[1,0,0,0]],[1,[0,0,1],[1,0,0,0],0,0,0]];").ok());
     // uframe and oframe compose.
-    auto two = ParseAbb("TASK PERS wobjdata w:=[FALSE,TRUE,\"\",[[10,0,0],[1,0,0,0]],[[0,5,0],[0.7071067812,0,0,0.7071067812]]];");
+    auto two = ParseAbb(
+        "TASK PERS wobjdata "
+        "w:=[FALSE,TRUE,\"\",[[10,0,0],[1,0,0,0]],[[0,5,0],[0.7071067812,0,0,0.7071067812]]];");
     REQUIRE(two.ok());
     CHECK((two->frame.translation() - Eigen::Vector3d(10, 5, 0)).norm() < 1e-9);
     CHECK(XyzAbcFromRigid(two->frame).a == Approx(90).margin(1e-8));
@@ -240,15 +261,18 @@ TEST_CASE("parsers refuse malformed exports with a reason", "[export]") {
     std::string wrong_pr = t;
     wrong_pr.replace(wrong_pr.find("UFRAME[1]=PR[1]"), 15, "UFRAME[1]=PR[2]");
     CHECK(ParseFanuc(wrong_pr).error().message.find("does not set") != std::string::npos);
-    CHECK(ParseFanuc("/PROG X\n/MN\n   1:  J P[1] 100% FINE\n/END\n").error().message.find("line 3: not a TP line") == 0);
+    CHECK(ParseFanuc("/PROG X\n/MN\n   1:  J P[1] 100% FINE\n/END\n")
+              .error()
+              .message.find("line 3: not a TP line") == 0);
   }
   SECTION("JSON") {
     std::string t = WriteExport(ExportFormat::kJson, r).value();
     nlohmann::json j = nlohmann::json::parse(t);
     j["actual_from_nominal"]["xyzabc"]["x"] = 1.5;  // edited one copy only
     CHECK(ParseJsonExport(j.dump()).error().message.find("disagree") != std::string::npos);
-    CHECK(ParseJsonExport("{\"format\": \"other\"}").error().message.find("not a drillcal frame export") !=
-          std::string::npos);
+    CHECK(ParseJsonExport("{\"format\": \"other\"}")
+              .error()
+              .message.find("not a drillcal frame export") != std::string::npos);
     CHECK_FALSE(ParseJsonExport("[1,2").ok());
     j = nlohmann::json::parse(t);
     j["format_version"] = 2;
@@ -275,7 +299,8 @@ TEST_CASE("invalid export requests are refused before anything is written", "[ex
   CHECK(WriteExport(ExportFormat::kFanuc, r).error().message.find("1..9") != std::string::npos);
   r.base_index = 2;
   r.name = "2nd base";
-  CHECK(WriteExport(ExportFormat::kAbb, r).error().message.find("RAPID identifier") != std::string::npos);
+  CHECK(WriteExport(ExportFormat::kAbb, r).error().message.find("RAPID identifier") !=
+        std::string::npos);
   r.name = "a name that is far too long for KUKA";
   CHECK_FALSE(WriteExport(ExportFormat::kKuka, r).ok());
   r.name = "with\"quote";
@@ -291,7 +316,8 @@ TEST_CASE("invalid export requests are refused before anything is written", "[ex
   CHECK(WriteExport(ExportFormat::kKuka, r).error().message.find("units") != std::string::npos);
   r.actual_from_nominal = Rigid3::Identity();
   r.actual_from_nominal.linear()(0, 0) = 2;
-  CHECK(WriteExport(ExportFormat::kKuka, r).error().message.find("not a rigid transform") != std::string::npos);
+  CHECK(WriteExport(ExportFormat::kKuka, r).error().message.find("not a rigid transform") !=
+        std::string::npos);
   CHECK(ParseExportFormat("kuka") == ExportFormat::kKuka);
   CHECK_FALSE(ParseExportFormat("KUKA").has_value());
 }

@@ -1,14 +1,17 @@
-// The plausibility gate and the verified robot write, against a fake controller and a fake audit log.
+// The plausibility gate and the verified robot write, against a fake controller and a fake audit
+// log.
+#include "core/export/plausibility_gate.h"
+
+#include "core/export/frame_writer.h"
+#include "core/session/session_audit_sink.h"
+#include "core/session/session_reader.h"
+
 #include <catch2/catch.hpp>
 #include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-
-#include "core/export/frame_writer.h"
-#include "core/export/plausibility_gate.h"
-#include "core/session/session_audit_sink.h"
-#include "core/session/session_reader.h"
 
 namespace drillcal::robot_export {
 namespace {
@@ -20,7 +23,8 @@ struct FakeAudit : AuditSink {
   };
   std::vector<Entry> entries;
   bool fail = false;
-  Status Record(const std::string& who, const std::string& what, const nlohmann::json& details) override {
+  Status Record(const std::string& who, const std::string& what,
+                const nlohmann::json& details) override {
     if (fail) return MakeError(ErrorCode::kIo, "disk full");
     entries.push_back({who, what, details});
     return Ok{};
@@ -35,7 +39,8 @@ struct FakeController : FrameWriter {
   std::string Describe() const override { return "fake KRC 127.0.0.1:7000"; }
   Result<XyzAbc> WriteBase(int index, const XyzAbc& base, const std::string& name) override {
     ++writes;
-    if (mode == Mode::kFail) return MakeError(ErrorCode::kDevice, "write refused by the controller (status 0)");
+    if (mode == Mode::kFail)
+      return MakeError(ErrorCode::kDevice, "write refused by the controller (status 0)");
     if (mode == Mode::kTimeout) return MakeError(ErrorCode::kTimeout, "no reply within 2 s");
     auto f = [](double v) { return static_cast<double>(static_cast<float>(v)); };
     stored = XyzAbc{f(base.x), f(base.y), f(base.z), f(base.a), f(base.b), f(base.c)};
@@ -52,7 +57,8 @@ TEST_CASE("the plausibility measure and its limits", "[export][gate]") {
   auto far = CheckPlausibility(Frame(50.1, 0), lim);
   CHECK_FALSE(far.within);
   CHECK(far.translation_mm == Approx(50.1));
-  CHECK(far.reason.find("50.100 mm exceeds the plausibility limit of 50.000 mm") != std::string::npos);
+  CHECK(far.reason.find("50.100 mm exceeds the plausibility limit of 50.000 mm") !=
+        std::string::npos);
   auto turned = CheckPlausibility(Frame(0, 2.5), lim);
   CHECK_FALSE(turned.within);
   CHECK(turned.rotation_deg == Approx(2.5));
@@ -63,7 +69,8 @@ TEST_CASE("the plausibility measure and its limits", "[export][gate]") {
   // At a reference point: a 1 deg turn about the base origin moves a point 3 m away by ~52 mm,
   // while a pure rotation about that point has |t| = 52 mm but moves it by 0.
   const Eigen::Vector3d p(3000, 0, 0);
-  const Rigid3 about_p = MakeRigid(RotationFromKukaAbc(Abc{1, 0, 0}), p - RotationFromKukaAbc(Abc{1, 0, 0}) * p);
+  const Rigid3 about_p =
+      MakeRigid(RotationFromKukaAbc(Abc{1, 0, 0}), p - RotationFromKukaAbc(Abc{1, 0, 0}) * p);
   CHECK_FALSE(CheckPlausibility(about_p, lim).within);
   lim.reference_point_mm = p;
   auto at_p = CheckPlausibility(about_p, lim);
@@ -77,7 +84,8 @@ TEST_CASE("the plausibility measure and its limits", "[export][gate]") {
   CHECK_FALSE(bad.Validate().ok());
 }
 
-TEST_CASE("the gate refuses beyond the limits unless an engineer overrides, and records both", "[export][gate]") {
+TEST_CASE("the gate refuses beyond the limits unless an engineer overrides, and records both",
+          "[export][gate]") {
   FakeAudit audit;
   const Rigid3 big = Frame(80, 0.5);
   auto refused = ApplyPlausibilityGate(big, {}, std::nullopt, &audit, "export kuka", "op");
@@ -88,12 +96,15 @@ TEST_CASE("the gate refuses beyond the limits unless an engineer overrides, and 
   CHECK(audit.entries[0].what == "plausibility gate refused export kuka");
   CHECK(audit.entries[0].details["translation_mm"] == Approx(80));
 
-  auto half = ApplyPlausibilityGate(big, {}, Override{"", "fixture moved"}, &audit, "export kuka", "op");
+  auto half =
+      ApplyPlausibilityGate(big, {}, Override{"", "fixture moved"}, &audit, "export kuka", "op");
   REQUIRE_FALSE(half.ok());
-  CHECK(half.error().message.find("needs both the engineer's name and a reason") != std::string::npos);
+  CHECK(half.error().message.find("needs both the engineer's name and a reason") !=
+        std::string::npos);
 
-  auto overridden = ApplyPlausibilityGate(big, {}, Override{"E. Engineer", "fixture re-installed 80 mm along X"}, &audit,
-                                          "export kuka", "op");
+  auto overridden =
+      ApplyPlausibilityGate(big, {}, Override{"E. Engineer", "fixture re-installed 80 mm along X"},
+                            &audit, "export kuka", "op");
   REQUIRE(overridden.ok());
   REQUIRE(audit.entries.size() == 3);
   CHECK(audit.entries[2].who == "E. Engineer");
@@ -118,7 +129,8 @@ TEST_CASE("a robot write is gated, read back, compared and audited", "[export][g
   FakeAudit audit;
   RobotWriteRequest req;
   req.frame.actual_from_nominal = RigidFromXyzAbc(XyzAbc{1.234567, -0.8, 0.5, 0.3, -0.1, 0.05});
-  req.frame.nominal_base = RigidFromXyzAbc(XyzAbc{2734.5678901, -512.3456789, -656.0, 0.25, -0.5, 179.75});
+  req.frame.nominal_base =
+      RigidFromXyzAbc(XyzAbc{2734.5678901, -512.3456789, -656.0, 0.25, -0.5, 179.75});
   req.frame.base_index = 3;
   req.frame.name = "WING_L";
   req.who = "op";
@@ -128,7 +140,7 @@ TEST_CASE("a robot write is gated, read back, compared and audited", "[export][g
     REQUIRE(out.ok());
     CHECK(robot.writes == 1);
     CHECK_FALSE(out->overridden);
-    CHECK(out->difference.translation_mm > 0);  // float rounding is really there ...
+    CHECK(out->difference.translation_mm > 0);     // float rounding is really there ...
     CHECK(out->difference.translation_mm < 1e-3);  // ... and small
     REQUIRE(audit.entries.size() == 2);
     CHECK(audit.entries[0].what == "writing BASE_DATA[3] to fake KRC 127.0.0.1:7000");
@@ -191,7 +203,8 @@ TEST_CASE("gate decisions land in a session's audit log", "[export][gate]") {
     auto w = session::SessionWriter::Create(path, session::SessionMetadata{});
     REQUIRE(w.ok());
     session::SessionAuditSink sink(**w);
-    REQUIRE(ApplyPlausibilityGate(Frame(70, 0), {}, Override{"E. Engineer", "checked twice"}, &sink, "export abb", "op")
+    REQUIRE(ApplyPlausibilityGate(Frame(70, 0), {}, Override{"E. Engineer", "checked twice"}, &sink,
+                                  "export abb", "op")
                 .ok());
   }
   auto r = session::SessionReader::Open(path);

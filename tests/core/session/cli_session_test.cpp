@@ -1,20 +1,22 @@
 // drillcal-cli session list / show / resolve / check end to end.
-#include <catch2/catch.hpp>
-#include <nlohmann/json.hpp>
-#include <filesystem>
-
 #include "core/session/session_reader.h"
 #include "core/session/session_writer.h"
 #include "tests/app/run_process.h"
 #include "tests/core/session/session_test_util.h"
 #include "tests/core/session/synthetic_session.h"
 
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
 namespace drillcal::session {
 namespace {
 
 using drillcal::testing::RunProgram;
 
-std::string MakeSession(const test::TempDir& dir, const std::string& name, const std::string& cell) {
+std::string MakeSession(const test::TempDir& dir, const std::string& name,
+                        const std::string& cell) {
   const std::string path = dir.File(name);
   SessionMetadata m;
   m.cell = cell;
@@ -41,13 +43,14 @@ void ExpectBadInput(const std::vector<std::string>& args, const std::string& say
   CHECK(std::count(err.begin(), err.end(), '\n') == 1);
 }
 
-TEST_CASE("session check: exit 0 with the resume step, 1 for damage, never modifies", "[cli][session]") {
+TEST_CASE("session check: exit 0 with the resume step, 1 for damage, never modifies",
+          "[cli][session]") {
   test::TempDir dir;
   const std::string good = MakeSession(dir, "good.drillcal", "Cell 3");
   auto ok = RunProgram("drillcal-cli", {"session", "check", good});
   CHECK(ok.exit_code == 0);
-  CHECK(ok.out.find("intact, schema v2, 6 measurements, 0 results; resume at base_detection (6 measurements") !=
-        std::string::npos);
+  CHECK(ok.out.find("intact, schema v2, 6 measurements, 0 results; resume at base_detection (6 "
+                    "measurements") != std::string::npos);
   auto js = RunProgram("drillcal-cli", {"session", "check", good, "--json"});
   REQUIRE(js.exit_code == 0);
   const auto j = nlohmann::json::parse(js.out);
@@ -83,7 +86,8 @@ TEST_CASE("session list filters and prints JSON", "[cli][session]") {
   auto all = RunProgram("drillcal-cli", {"session", "list", dir.path()});
   REQUIRE(all.exit_code == 0);
   CHECK(all.out.find("2 session(s)") != std::string::npos);
-  auto one = RunProgram("drillcal-cli", {"session", "list", dir.path(), "--cell", "kr1000", "--json"});
+  auto one =
+      RunProgram("drillcal-cli", {"session", "list", dir.path(), "--cell", "kr1000", "--json"});
   REQUIRE(one.exit_code == 0);
   const auto j = nlohmann::json::parse(one.out);
   REQUIRE(j.size() == 1);
@@ -97,13 +101,14 @@ TEST_CASE("session list filters and prints JSON", "[cli][session]") {
 TEST_CASE("session resolve stores a new result; show displays it", "[cli][session]") {
   test::TempDir dir;
   const std::string path = MakeSession(dir, "s.drillcal", "Cell 3");
-  auto lsq = RunProgram("drillcal-cli", {"session", "resolve", path, "--method", "lsq", "--who", "E. Engineer"});
+  auto lsq = RunProgram("drillcal-cli",
+                        {"session", "resolve", path, "--method", "lsq", "--who", "E. Engineer"});
   INFO(lsq.err);
   REQUIRE(lsq.exit_code == 0);
   CHECK(lsq.out.find("stored result 1 (lsq)") != std::string::npos);
   CHECK(lsq.out.find("X       1.2000  Y      -0.8000  Z       0.5000") != std::string::npos);
-  auto direct =
-      RunProgram("drillcal-cli", {"session", "resolve", path, "--method", "direct", "--check-holes", "P4", "--json"});
+  auto direct = RunProgram("drillcal-cli", {"session", "resolve", path, "--method", "direct",
+                                            "--check-holes", "P4", "--json"});
   REQUIRE(direct.exit_code == 0);
   const auto j = nlohmann::json::parse(direct.out);
   CHECK(j["result_id"] == 2);
@@ -119,12 +124,14 @@ TEST_CASE("session resolve stores a new result; show displays it", "[cli][sessio
   CHECK(s["results"][1]["derived_from"] == 1);
   auto text = RunProgram("drillcal-cli", {"session", "show", path});
   REQUIRE(text.exit_code == 0);
-  CHECK(text.out.find("re-solved base detection with method direct as result 2") != std::string::npos);
+  CHECK(text.out.find("re-solved base detection with method direct as result 2") !=
+        std::string::npos);
   ExpectBadInput({"session", "resolve", path}, "--method is required");
   ExpectBadInput({"session", "resolve", path, "--method", "magic"}, "--method must be");
   ExpectBadInput({"session", "resolve", path, "--method", "lsq", "--check-holes", "P9"}, "'P9'");
-  ExpectBadInput({"session", "resolve", path, "--method", "lsq", "--loss", "huber", "--loss-scale", "-1"},
-                 "loss_scale_mm");
+  ExpectBadInput(
+      {"session", "resolve", path, "--method", "lsq", "--loss", "huber", "--loss-scale", "-1"},
+      "loss_scale_mm");
   ExpectBadInput({"session", "show", dir.File("none.drillcal")}, "no such file");
   // Bad attempts added nothing.
   auto r = SessionReader::Open(path);
@@ -135,10 +142,11 @@ TEST_CASE("session resolve stores a new result; show displays it", "[cli][sessio
 TEST_CASE("session resolve of a v1 file writes a migrated copy", "[cli][session]") {
   test::TempDir dir;
   const std::string old = dir.File("old.drillcal");
-  std::filesystem::copy_file(std::string(DRILLCAL_SESSION_FIXTURE_DIR) + "/session_v1.drillcal", old);
+  std::filesystem::copy_file(std::string(DRILLCAL_SESSION_FIXTURE_DIR) + "/session_v1.drillcal",
+                             old);
   const auto hash = test::HashFile(old);
-  auto out = RunProgram("drillcal-cli", {"session", "resolve", old, "--method", "two-hole", "--copy-to",
-                                         dir.File("migrated.drillcal")});
+  auto out = RunProgram("drillcal-cli", {"session", "resolve", old, "--method", "two-hole",
+                                         "--copy-to", dir.File("migrated.drillcal")});
   INFO(out.err);
   REQUIRE(out.exit_code == 0);
   CHECK(out.out.find("migrated to the copy") != std::string::npos);

@@ -1,9 +1,5 @@
 // Damaged, foreign, truncated and newer files: a clear message, and the file (and its folder) is
 // never modified by check, read or an attempt to continue it.
-#include <catch2/catch.hpp>
-#include <filesystem>
-#include <random>
-
 #include "core/session/schema.h"
 #include "core/session/session_check.h"
 #include "core/session/session_library.h"
@@ -11,6 +7,11 @@
 #include "core/session/session_writer.h"
 #include "tests/core/session/session_test_util.h"
 #include "tests/core/session/synthetic_session.h"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <random>
 
 namespace drillcal::session {
 namespace {
@@ -24,7 +25,9 @@ void WriteGoodSession(const std::string& path) {
   test::StoreBaseDetection(**w, test::MakeSyntheticBase());
   for (int i = 0; i < 20; ++i) {
     REQUIRE((*w)->AddMeasurement(Step::kLaserCalibration, "laser_gauge",
-                                 {{"gauge_height_mm", i * 1.0}, {"reading_mm", 10.0 - i * 1.04}, {"pad", std::string(900, 'p')}})
+                                 {{"gauge_height_mm", i * 1.0},
+                                  {"reading_mm", 10.0 - i * 1.04},
+                                  {"pad", std::string(900, 'p')}})
                 .ok());
   }
 }
@@ -35,7 +38,8 @@ struct Expectation {
 };
 
 // Every entry point refuses the file with the expected message and leaves the folder unchanged.
-void ExpectRefusedUnchanged(const test::TempDir& dir, const std::string& path, const Expectation& e) {
+void ExpectRefusedUnchanged(const test::TempDir& dir, const std::string& path,
+                            const Expectation& e) {
   const auto before = test::SnapshotDir(dir.path());
   auto check = CheckSession(path);
   REQUIRE_FALSE(check.ok());
@@ -63,7 +67,8 @@ void ExpectRefusedUnchanged(const test::TempDir& dir, const std::string& path, c
   CHECK(test::SnapshotDir(dir.path()) == before);
 }
 
-TEST_CASE("files that are not sessions get a clear message and stay untouched", "[session][corrupt]") {
+TEST_CASE("files that are not sessions get a clear message and stay untouched",
+          "[session][corrupt]") {
   test::TempDir dir;
   const std::string path = dir.File("x.drillcal");
   SECTION("empty file") {
@@ -85,9 +90,13 @@ TEST_CASE("files that are not sessions get a clear message and stay untouched", 
     {
       auto db = SqliteDb::Open(path, OpenMode::kCreate);
       REQUIRE(db.ok());
-      REQUIRE((*db)->Exec("CREATE TABLE parts(id INTEGER PRIMARY KEY, name TEXT); INSERT INTO parts(name) VALUES ('x');").ok());
+      REQUIRE((*db)
+                  ->Exec("CREATE TABLE parts(id INTEGER PRIMARY KEY, name TEXT); INSERT INTO "
+                         "parts(name) VALUES ('x');")
+                  .ok());
     }
-    ExpectRefusedUnchanged(dir, path, {ErrorCode::kParse, "not a drillcal session (application id 0x00000000)"});
+    ExpectRefusedUnchanged(
+        dir, path, {ErrorCode::kParse, "not a drillcal session (application id 0x00000000)"});
   }
   SECTION("a missing file") {
     auto check = CheckSession(dir.File("missing.drillcal"));
@@ -112,7 +121,8 @@ TEST_CASE("damaged and truncated sessions are reported and never modified", "[se
 
   SECTION("truncated inside the header") {
     test::WriteBytes(path, bytes.substr(0, 60));
-    ExpectRefusedUnchanged(dir, path, {ErrorCode::kCorrupt, "shorter than the 100-byte database header"});
+    ExpectRefusedUnchanged(dir, path,
+                           {ErrorCode::kCorrupt, "shorter than the 100-byte database header"});
   }
   SECTION("truncated at half, mid-page") {
     test::WriteBytes(path, bytes.substr(0, bytes.size() / 2 + 123));
@@ -132,7 +142,8 @@ TEST_CASE("damaged and truncated sessions are reported and never modified", "[se
       root = *r;
     }
     std::string damaged = bytes;
-    for (std::size_t i = 0; i < 4096; ++i) damaged[static_cast<std::size_t>(root - 1) * 4096 + i] = static_cast<char>(0xA5);
+    for (std::size_t i = 0; i < 4096; ++i)
+      damaged[static_cast<std::size_t>(root - 1) * 4096 + i] = static_cast<char>(0xA5);
     test::WriteBytes(path, damaged);
     ExpectRefusedUnchanged(dir, path, {ErrorCode::kCorrupt, "is damaged"});
   }
@@ -141,7 +152,11 @@ TEST_CASE("damaged and truncated sessions are reported and never modified", "[se
     {
       auto db = SqliteDb::Open(path, OpenMode::kReadWrite);
       REQUIRE(db.ok());
-      REQUIRE((*db)->Exec("DROP TRIGGER audit_no_delete; DROP TRIGGER audit_no_update; DROP TABLE audit;").ok());
+      REQUIRE(
+          (*db)
+              ->Exec(
+                  "DROP TRIGGER audit_no_delete; DROP TRIGGER audit_no_update; DROP TABLE audit;")
+              .ok());
     }
     ExpectRefusedUnchanged(dir, path, {ErrorCode::kCorrupt, "table 'audit' is missing"});
   }
@@ -159,8 +174,9 @@ TEST_CASE("damaged and truncated sessions are reported and never modified", "[se
     {
       auto db = SqliteDb::Open(path, OpenMode::kReadWrite);
       REQUIRE(db.ok());
-      REQUIRE((*db)->Exec("PRAGMA ignore_check_constraints = ON; DROP TRIGGER measurement_no_update;"
-                          "UPDATE measurement SET payload_json = '{not json' WHERE id = 3;")
+      REQUIRE((*db)
+                  ->Exec("PRAGMA ignore_check_constraints = ON; DROP TRIGGER measurement_no_update;"
+                         "UPDATE measurement SET payload_json = '{not json' WHERE id = 3;")
                   .ok());
     }
     ExpectRefusedUnchanged(dir, path, {ErrorCode::kCorrupt, "measurement 3 is not valid JSON"});
@@ -174,9 +190,12 @@ TEST_CASE("a session written by a newer drillcal is refused and left alone", "[s
   {
     auto db = SqliteDb::Open(path, OpenMode::kReadWrite);
     REQUIRE(db.ok());
-    REQUIRE((*db)->Exec("PRAGMA user_version = 3; CREATE TABLE hologram(id INTEGER PRIMARY KEY);").ok());
+    REQUIRE((*db)
+                ->Exec("PRAGMA user_version = 3; CREATE TABLE hologram(id INTEGER PRIMARY KEY);")
+                .ok());
   }
-  ExpectRefusedUnchanged(dir, path, {ErrorCode::kUnsupported, "newer drillcal (session schema v3)"});
+  ExpectRefusedUnchanged(dir, path,
+                         {ErrorCode::kUnsupported, "newer drillcal (session schema v3)"});
 }
 
 TEST_CASE("a session in use by a writer can be checked concurrently", "[session][corrupt]") {

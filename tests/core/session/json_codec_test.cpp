@@ -1,11 +1,13 @@
 // JSON codec: every type round-trips bit-exactly through text, and bad JSON names the bad field.
+#include "core/session/json_codec.h"
+
+#include "core/session/measurement_kinds.h"
+
 #include <catch2/catch.hpp>
+
 #include <cmath>
 #include <limits>
 #include <random>
-
-#include "core/session/json_codec.h"
-#include "core/session/measurement_kinds.h"
 
 namespace drillcal::session {
 namespace {
@@ -15,8 +17,9 @@ struct Doubles {
   std::mt19937_64 rng{12345};
   int i = 0;
   double operator()() {
-    static const double kSpecial[] = {1.0 / 3.0, 0.1 + 0.2, -2.0 / 7.0, 1e-300, 4.9e-324, -0.0,
-                                      1.7976931348623157e308, 123456789.123456789, -1e-17};
+    static const double kSpecial[] = {
+        1.0 / 3.0,           0.1 + 0.2, -2.0 / 7.0, 1e-300, 4.9e-324, -0.0, 1.7976931348623157e308,
+        123456789.123456789, -1e-17};
     ++i;
     if (i % 4 == 0) return kSpecial[(i / 4) % 9];
     std::uniform_real_distribution<double> u(-1, 1);
@@ -36,7 +39,9 @@ void RoundTrip(const T& value) {
   CHECK(ToJson(*back).dump() == text);
 }
 
-bool SameBits(double a, double b) { return std::signbit(a) == std::signbit(b) && (a == b || (std::isnan(a) && std::isnan(b))); }
+bool SameBits(double a, double b) {
+  return std::signbit(a) == std::signbit(b) && (a == b || (std::isnan(a) && std::isnan(b)));
+}
 
 TEST_CASE("doubles survive JSON text bit-exactly", "[session][json]") {
   Doubles d;
@@ -74,7 +79,8 @@ TEST_CASE("every core type round-trips through JSON", "[session][json]") {
     s.method = o.method;
     s.actual_from_nominal = RigidFromXyzAbc(XyzAbc{d(), d(), d(), d(), d(), d()});
     s.fit_ids = {"P1", "P2", "P3"};
-    s.residuals = {HoleResidual{"P1", HoleRole::kFit, d.v3(), d()}, HoleResidual{"P2", HoleRole::kFit, d.v3(), d()}};
+    s.residuals = {HoleResidual{"P1", HoleRole::kFit, d.v3(), d()},
+                   HoleResidual{"P2", HoleRole::kFit, d.v3(), d()}};
     s.check_residuals = {HoleResidual{"P4", HoleRole::kCheck, d.v3(), d()}};
     s.rms_mm = d();
     s.max_mm = d();
@@ -155,7 +161,8 @@ TEST_CASE("every core type round-trips through JSON", "[session][json]") {
     RoundTrip(LaserZeroSummary{d(), d(), d(), rep, d()});
     // Measurement payloads.
     RoundTrip(PlateCapture{XyzAbc{d(), d(), d(), d(), d(), d()}, {{"P1", d.v2()}}, plate});
-    RoundTrip(DirectionCapture{rep, rep % 2 == 1, XyzAbc{d(), d(), d(), d(), d(), d()}, {{"P2", d.v2()}}});
+    RoundTrip(DirectionCapture{
+        rep, rep % 2 == 1, XyzAbc{d(), d(), d(), d(), d(), d()}, {{"P2", d.v2()}}});
     RoundTrip(LaserGaugeReading{d(), d()});
     RoundTrip(LaserZeroReading{d(), d()});
     RoundTrip(HeadCalibrationSnapshot{cal, "file.json"});
@@ -178,7 +185,8 @@ TEST_CASE("rigid frames keep R and t exactly; XYZABC is informative", "[session]
     CHECK(back->matrix() == t.matrix());  // bit-exact
   }
   // Hand-written frames with only XYZABC are accepted.
-  auto hand = RigidFromJson(nlohmann::json::parse(R"({"xyzabc": {"x": 1, "y": 2, "z": 3, "a": 30, "b": 20, "c": 10}})"));
+  auto hand = RigidFromJson(
+      nlohmann::json::parse(R"({"xyzabc": {"x": 1, "y": 2, "z": 3, "a": 30, "b": 20, "c": 10}})"));
   REQUIRE(hand.ok());
   CHECK(hand->linear()(0, 0) == Approx(0.813798).margin(1e-6));
   // A matrix that is not a rotation is refused.
@@ -195,12 +203,14 @@ TEST_CASE("bad JSON is refused with the path of the bad field", "[session][json]
   nlohmann::json j = ToJson(s);
 
   SECTION("a NaN that was written as null") {
-    j["residuals"][0]["d_mm"][1] = std::numeric_limits<double>::quiet_NaN();  // nlohmann writes null
+    j["residuals"][0]["d_mm"][1] =
+        std::numeric_limits<double>::quiet_NaN();  // nlohmann writes null
     auto r = FromJson<BaseDetectionSummary>(nlohmann::json::parse(j.dump()), "result 4");
     REQUIRE_FALSE(r.ok());
     CHECK(r.error().code == ErrorCode::kParse);
-    CHECK(r.error().message == "result 4: 'residuals' > [0]: 'd_mm' > [1]: expected a number, got null (NaN or "
-                               "infinity when written?)");
+    CHECK(r.error().message ==
+          "result 4: 'residuals' > [0]: 'd_mm' > [1]: expected a number, got null (NaN or "
+          "infinity when written?)");
   }
   SECTION("a missing field") {
     j.erase("rms_mm");

@@ -1,16 +1,17 @@
 // Session library: list and search the sessions of a folder.
-#include <catch2/catch.hpp>
-#include <filesystem>
-
 #include "core/session/session_library.h"
 #include "core/session/session_writer.h"
 #include "tests/core/session/session_test_util.h"
 
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
 namespace drillcal::session {
 namespace {
 
-void Make(const std::string& path, const std::string& cell, const std::string& workpiece, const std::string& op,
-          const std::string& created, std::optional<Verdict> verdict) {
+void Make(const std::string& path, const std::string& cell, const std::string& workpiece,
+          const std::string& op, const std::string& created, std::optional<Verdict> verdict) {
   SessionMetadata m;
   m.cell = cell;
   m.workpiece = workpiece;
@@ -31,22 +32,28 @@ std::vector<std::string> Names(const std::vector<SessionListing>& list) {
   return out;
 }
 
-TEST_CASE("sessions are listed newest first and filtered by date, cell, workpiece, operator, verdict",
-          "[session][library]") {
+TEST_CASE(
+    "sessions are listed newest first and filtered by date, cell, workpiece, operator, verdict",
+    "[session][library]") {
   test::TempDir dir;
-  Make(dir.File("a.drillcal"), "Cell 3 / KR500", "WING-L-0042", "Anna", "2024-05-01T08:00:00.000Z", Verdict::kGreen);
-  Make(dir.File("b.drillcal"), "Cell 3 / KR500", "WING-R-0043", "Ben", "2024-05-02T09:30:00.000Z", Verdict::kRed);
-  Make(dir.File("c.drillcal"), "Cell 7 / KR1000", "FUSELAGE-7", "Anna", "2024-06-15T14:00:00.000Z", std::nullopt);
-  Make(dir.File("d.drillcal"), "cell 7 / kr1000", "wing-l-0050", "Chen", "2024-06-16T07:45:00.000Z", Verdict::kAmber);
+  Make(dir.File("a.drillcal"), "Cell 3 / KR500", "WING-L-0042", "Anna", "2024-05-01T08:00:00.000Z",
+       Verdict::kGreen);
+  Make(dir.File("b.drillcal"), "Cell 3 / KR500", "WING-R-0043", "Ben", "2024-05-02T09:30:00.000Z",
+       Verdict::kRed);
+  Make(dir.File("c.drillcal"), "Cell 7 / KR1000", "FUSELAGE-7", "Anna", "2024-06-15T14:00:00.000Z",
+       std::nullopt);
+  Make(dir.File("d.drillcal"), "cell 7 / kr1000", "wing-l-0050", "Chen", "2024-06-16T07:45:00.000Z",
+       Verdict::kAmber);
   test::WriteBytes(dir.File("broken.drillcal"), "not a session");
   test::WriteBytes(dir.File("notes.txt"), "ignored: wrong extension");
   std::filesystem::create_directory(dir.File("archive"));
-  Make(dir.File("archive/old.drillcal"), "Cell 3 / KR500", "WING-L-0001", "Anna", "2023-01-01T00:00:00.000Z",
-       Verdict::kGreen);
+  Make(dir.File("archive/old.drillcal"), "Cell 3 / KR500", "WING-L-0001", "Anna",
+       "2023-01-01T00:00:00.000Z", Verdict::kGreen);
 
   auto all = ListSessions(dir.path());
   REQUIRE(all.ok());
-  CHECK(Names(*all) == std::vector<std::string>{"d.drillcal", "c.drillcal", "b.drillcal", "a.drillcal", "broken.drillcal"});
+  CHECK(Names(*all) == std::vector<std::string>{"d.drillcal", "c.drillcal", "b.drillcal",
+                                                "a.drillcal", "broken.drillcal"});
   const SessionListing& broken = all->back();
   CHECK_FALSE(broken.readable);
   CHECK(broken.error.find("not an SQLite database") != std::string::npos);
@@ -64,7 +71,8 @@ TEST_CASE("sessions are listed newest first and filtered by date, cell, workpiec
   };
   SessionFilter f;
   f.cell = "cell 3";
-  CHECK(query(f) == std::vector<std::string>{"b.drillcal", "a.drillcal"});  // case-insensitive, no broken file
+  CHECK(query(f) ==
+        std::vector<std::string>{"b.drillcal", "a.drillcal"});  // case-insensitive, no broken file
   f = {};
   f.workpiece = "WING-L";
   CHECK(query(f) == std::vector<std::string>{"d.drillcal", "a.drillcal"});

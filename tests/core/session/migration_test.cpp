@@ -1,18 +1,20 @@
 // Schema migration: a real schema v1 file (checked in, written by make_v1_fixture) is read through
 // an in-memory migration and continued through a migrated COPY; the original never changes.
-#include <catch2/catch.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <filesystem>
+#include "core/session/migration.h"
 
 #include "core/session/json_codec.h"
 #include "core/session/measurement_kinds.h"
-#include "core/session/migration.h"
 #include "core/session/schema.h"
 #include "core/session/session_check.h"
 #include "core/session/session_reader.h"
 #include "core/session/session_writer.h"
 #include "tests/core/session/session_test_util.h"
 #include "tests/core/session/synthetic_session.h"
+
+#include <catch2/catch.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
 
 namespace drillcal::session {
 namespace {
@@ -66,7 +68,8 @@ void CheckV1Content(const SessionReader& r) {
   CHECK(res.verdict == Verdict::kGreen);
   CHECK(res.created_by == "unknown (schema v1)");
   CHECK(res.reasons.empty());
-  // v1 recorded no inputs: the migration links the measurements of the step taken before the result.
+  // v1 recorded no inputs: the migration links the measurements of the step taken before the
+  // result.
   CHECK(res.input_ids == std::vector<std::int64_t>{2, 3, 4, 5, 6, 7});
   auto summary = FromJson<BaseDetectionSummary>(res.summary);
   REQUIRE(summary.ok());
@@ -88,7 +91,8 @@ void CheckV1Content(const SessionReader& r) {
   CHECK(resume->step == Step::kPositionCalibration);
 }
 
-TEST_CASE("the checked-in v1 fixture reads through an in-memory migration without changing", "[session][migration]") {
+TEST_CASE("the checked-in v1 fixture reads through an in-memory migration without changing",
+          "[session][migration]") {
   REQUIRE(std::filesystem::exists(kFixture));
   const auto before = test::SnapshotDir(DRILLCAL_SESSION_FIXTURE_DIR);
   {
@@ -104,7 +108,8 @@ TEST_CASE("the checked-in v1 fixture reads through an in-memory migration withou
   CHECK(test::SnapshotDir(DRILLCAL_SESSION_FIXTURE_DIR) == before);  // same bytes, no side files
 }
 
-TEST_CASE("the v1 writer of the tests still produces what the fixture holds", "[session][migration]") {
+TEST_CASE("the v1 writer of the tests still produces what the fixture holds",
+          "[session][migration]") {
   test::TempDir dir;
   const std::string fresh = dir.File("fresh_v1.drillcal");
   REQUIRE(test::WriteV1Session(fresh, test::MakeSyntheticBase()).ok());
@@ -113,7 +118,8 @@ TEST_CASE("the v1 writer of the tests still produces what the fixture holds", "[
   CheckV1Content(**r);
 }
 
-TEST_CASE("continuing a v1 session migrates a copy and never the original", "[session][migration]") {
+TEST_CASE("continuing a v1 session migrates a copy and never the original",
+          "[session][migration]") {
   test::TempDir dir;
   const std::string original = dir.File("old.drillcal");
   std::filesystem::copy_file(kFixture, original);
@@ -136,7 +142,8 @@ TEST_CASE("continuing a v1 session migrates a copy and never the original", "[se
     CHECK((*w)->path() == copy);
     CHECK((*w)->migrated_from() == original);
     CHECK((*w)->migrated_from_version() == 1);
-    auto id = (*w)->AddMeasurement(Step::kPositionCalibration, "note", {{"text", "continued after migration"}});
+    auto id = (*w)->AddMeasurement(Step::kPositionCalibration, "note",
+                                   {{"text", "continued after migration"}});
     REQUIRE(id.ok());
     CHECK(*id == 8);
     w->reset();
@@ -184,7 +191,10 @@ TEST_CASE("migration of a v1 file with a broken row fails cleanly", "[session][m
     auto db = SqliteDb::Open(original, OpenMode::kReadWrite);
     REQUIRE(db.ok());
     // A step name v2 does not know: the copy cannot be made consistent.
-    REQUIRE((*db)->Exec("INSERT INTO measurement(step, kind, taken_at, data) VALUES ('calibrate', 'x', 't', '{}')").ok());
+    REQUIRE((*db)
+                ->Exec("INSERT INTO measurement(step, kind, taken_at, data) VALUES ('calibrate', "
+                       "'x', 't', '{}')")
+                .ok());
   }
   const auto hash = test::HashFile(original);
   auto w = SessionWriter::Open(original);

@@ -1,8 +1,5 @@
 // Re-solving a stored session from its raw data alone: the truth of the synthetic data must come
 // back, a new result is added (never overwriting), and failures store nothing.
-#include <catch2/catch.hpp>
-#include <filesystem>
-
 #include "core/session/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/session/session_check.h"
@@ -12,10 +9,15 @@
 #include "tests/core/session/session_test_util.h"
 #include "tests/core/session/synthetic_session.h"
 
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
 namespace drillcal::session {
 namespace {
 
-std::string MakeSession(const test::TempDir& dir, const test::SyntheticBase& data, const std::string& name = "s.drillcal") {
+std::string MakeSession(const test::TempDir& dir, const test::SyntheticBase& data,
+                        const std::string& name = "s.drillcal") {
   const std::string path = dir.File(name);
   SessionMetadata meta;
   meta.cell = "cell";
@@ -45,7 +47,8 @@ TEST_CASE("inputs are rebuilt from the raw measurements", "[session][resolve]") 
   CHECK_FALSE(in->measured[1].normal.has_value());
 }
 
-TEST_CASE("resolve recovers the true frame with each method and keeps every earlier result", "[session][resolve]") {
+TEST_CASE("resolve recovers the true frame with each method and keeps every earlier result",
+          "[session][resolve]") {
   test::TempDir dir;
   const auto data = test::MakeSyntheticBase();
   const std::string path = MakeSession(dir, data);
@@ -101,7 +104,9 @@ TEST_CASE("check holes and re-measured holes are honoured", "[session][resolve]"
     HoleCapture bad = data.captures[3];
     bad.observation.pixel += Eigen::Vector2d(25, 0);  // half a millimetre off
     REQUIRE((*w)->AddMeasurement(Step::kBaseDetection, kinds::kHoleObservation, ToJson(bad)).ok());
-    REQUIRE((*w)->AddMeasurement(Step::kBaseDetection, kinds::kHoleObservation, ToJson(data.captures[3])).ok());
+    REQUIRE((*w)->AddMeasurement(Step::kBaseDetection, kinds::kHoleObservation,
+                                 ToJson(data.captures[3]))
+                .ok());
   }
   ResolveRequest req;
   req.check_ids = {"P3"};
@@ -110,7 +115,8 @@ TEST_CASE("check holes and re-measured holes are honoured", "[session][resolve]"
   CHECK(CompareFrames(out->summary.actual_from_nominal, data.truth).translation_mm < 1e-6);
   REQUIRE(out->summary.check_residuals.size() == 1);
   CHECK(out->summary.check_residuals[0].id == "P3");
-  CHECK(std::find(out->summary.fit_ids.begin(), out->summary.fit_ids.end(), "P3") == out->summary.fit_ids.end());
+  CHECK(std::find(out->summary.fit_ids.begin(), out->summary.fit_ids.end(), "P3") ==
+        out->summary.fit_ids.end());
   REQUIRE(out->notes.size() == 2);  // both earlier P4 captures superseded
   CHECK(out->notes[0].find("hole P4") != std::string::npos);
   // The stored inputs are the newest P4 capture, not the superseded ones.
@@ -135,7 +141,8 @@ TEST_CASE("resolve failures store nothing", "[session][resolve]") {
     const std::string path = dir.File("nocal.drillcal");
     auto w = SessionWriter::Create(path, SessionMetadata{});
     REQUIRE(w.ok());
-    REQUIRE((*w)->AddMeasurement(Step::kBaseDetection, kinds::kNominalHoles, ToJson(data.nominal)).ok());
+    REQUIRE((*w)->AddMeasurement(Step::kBaseDetection, kinds::kNominalHoles, ToJson(data.nominal))
+                .ok());
     w->reset();
     const auto hash = test::HashFile(path);
     auto out = ResolveBaseDetection(path, ResolveRequest{});
@@ -165,10 +172,12 @@ TEST_CASE("resolve failures store nothing", "[session][resolve]") {
   }
 }
 
-TEST_CASE("resolving a v1 session stores the result in a migrated copy", "[session][resolve][migration]") {
+TEST_CASE("resolving a v1 session stores the result in a migrated copy",
+          "[session][resolve][migration]") {
   test::TempDir dir;
   const std::string original = dir.File("old.drillcal");
-  std::filesystem::copy_file(std::string(DRILLCAL_SESSION_FIXTURE_DIR) + "/session_v1.drillcal", original);
+  std::filesystem::copy_file(std::string(DRILLCAL_SESSION_FIXTURE_DIR) + "/session_v1.drillcal",
+                             original);
   const auto hash = test::HashFile(original);
   ResolveRequest req;
   req.options.method = BaseMethod::kDirect;
@@ -177,7 +186,8 @@ TEST_CASE("resolving a v1 session stores the result in a migrated copy", "[sessi
   CHECK(out->migrated_from == original);
   CHECK(out->session_path == dir.File("old.v2.drillcal"));
   CHECK(out->derived_from == 1);  // the v1 lsq result
-  CHECK(CompareFrames(out->summary.actual_from_nominal, test::MakeSyntheticBase().truth).translation_mm < 1e-6);
+  CHECK(CompareFrames(out->summary.actual_from_nominal, test::MakeSyntheticBase().truth)
+            .translation_mm < 1e-6);
   CHECK(test::HashFile(original) == hash);
   auto check = CheckSession(out->session_path);
   REQUIRE(check.ok());

@@ -1,12 +1,18 @@
 // Crash safety: a writer process is killed with SIGKILL at random points, many times; after each
-// kill every measurement it acknowledged must be in the file, intact, and the resume step must match
-// the step markers it acknowledged.
+// kill every measurement it acknowledged must be in the file, intact, and the resume step must
+// match the step markers it acknowledged.
+#include "core/session/session_check.h"
+#include "core/session/session_reader.h"
+#include "core/session/session_writer.h"
+#include "tests/core/session/session_test_util.h"
+
 #include <catch2/catch.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -14,11 +20,6 @@
 #include <random>
 #include <sstream>
 #include <thread>
-
-#include "core/session/session_check.h"
-#include "core/session/session_reader.h"
-#include "core/session/session_writer.h"
-#include "tests/core/session/session_test_util.h"
 
 namespace drillcal::session {
 namespace {
@@ -45,8 +46,8 @@ std::size_t CountLines(const std::string& out, const char* tag) {
 // the start (start-up, creation, journal recovery); otherwise once the helper has reported the
 // session open and `after_lines` measurements, plus `delay` (inside the write loop at a controlled
 // point, whatever the machine load). Then parses what it acknowledged.
-RunLog RunAndKill(const std::string& file, unsigned seed, std::chrono::microseconds delay, int after_lines,
-                  std::chrono::microseconds* time_to_open = nullptr) {
+RunLog RunAndKill(const std::string& file, unsigned seed, std::chrono::microseconds delay,
+                  int after_lines, std::chrono::microseconds* time_to_open = nullptr) {
   const auto start = std::chrono::steady_clock::now();
   int fds[2];
   REQUIRE(::pipe(fds) == 0);
@@ -57,7 +58,8 @@ RunLog RunAndKill(const std::string& file, unsigned seed, std::chrono::microseco
     ::close(fds[0]);
     ::close(fds[1]);
     const std::string seed_text = std::to_string(seed);
-    ::execl(kHelper.c_str(), kHelper.c_str(), file.c_str(), seed_text.c_str(), static_cast<char*>(nullptr));
+    ::execl(kHelper.c_str(), kHelper.c_str(), file.c_str(), seed_text.c_str(),
+            static_cast<char*>(nullptr));
     std::_Exit(127);
   }
   ::close(fds[1]);
@@ -72,7 +74,8 @@ RunLog RunAndKill(const std::string& file, unsigned seed, std::chrono::microseco
       if (!opened && CountLines(out, "O ") > 0) {
         opened = true;
         if (time_to_open) {
-          *time_to_open = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - start);
+          *time_to_open = std::chrono::duration_cast<std::chrono::microseconds>(
+              std::chrono::steady_clock::now() - start);
         }
         continue;
       }
@@ -128,12 +131,13 @@ std::string ExpectedResume(const std::vector<std::pair<std::string, bool>>& mark
   return "complete";
 }
 
-TEST_CASE("a writer killed at random points never loses an acknowledged measurement", "[session][crash]") {
+TEST_CASE("a writer killed at random points never loses an acknowledged measurement",
+          "[session][crash]") {
   REQUIRE(std::filesystem::exists(kHelper));
   test::TempDir dir;
   const std::string file = dir.File("crash.drillcal");
   std::mt19937 rng(20240501);
-  std::map<std::int64_t, std::int64_t> acked;  // id -> seq, over all runs
+  std::map<std::int64_t, std::int64_t> acked;         // id -> seq, over all runs
   std::vector<std::pair<std::string, bool>> markers;  // acknowledged markers, over all runs
   std::int64_t stored_before = 0;
   int kills = 0, kills_with_commits = 0, unacked_commits = 0;
@@ -167,7 +171,8 @@ TEST_CASE("a writer killed at random points never loses an acknowledged measurem
     REQUIRE(check.ok());
     auto after = test::SnapshotDir(dir.path());
     for (const auto& [name, fingerprint] : snapshot) {
-      if (name.size() > 4 && name.substr(name.size() - 4) == "-shm") continue;  // SQLite's transient index
+      if (name.size() > 4 && name.substr(name.size() - 4) == "-shm")
+        continue;  // SQLite's transient index
       CHECK(after[name] == fingerprint);
     }
     auto reader = SessionReader::Open(file);
@@ -212,11 +217,15 @@ TEST_CASE("a writer killed at random points never loses an acknowledged measurem
       markers.emplace_back(StepName(events->back().step), events->back().completed);
     }
     const std::string expected = ExpectedResume(markers);
-    CHECK((check->resume.complete ? std::string("complete") : std::string(StepName(*check->resume.step))) == expected);
+    CHECK((check->resume.complete ? std::string("complete")
+                                  : std::string(StepName(*check->resume.step))) == expected);
   }
-  std::printf("crash test: %d kills (%d with acknowledged commits), %zu measurements survived, %d committed but "
-              "unacknowledged, final %s\n",
-              kills, kills_with_commits, acked.size(), unacked_commits, CheckSession(file)->message.c_str());
+  std::printf(
+      "crash test: %d kills (%d with acknowledged commits), %zu measurements survived, %d "
+      "committed but "
+      "unacknowledged, final %s\n",
+      kills, kills_with_commits, acked.size(), unacked_commits,
+      CheckSession(file)->message.c_str());
   CHECK(kills_with_commits >= kRuns / 2);  // the kills really landed inside the write loop
   CHECK(acked.size() >= 100);
 
@@ -231,7 +240,8 @@ TEST_CASE("a writer killed at random points never loses an acknowledged measurem
   CHECK(final_check->counts.measurements == static_cast<std::int64_t>(acked.size()));
 }
 
-TEST_CASE("a writer killed while creating a session leaves no file or a complete one", "[session][crash]") {
+TEST_CASE("a writer killed while creating a session leaves no file or a complete one",
+          "[session][crash]") {
   REQUIRE(std::filesystem::exists(kHelper));
   test::TempDir dir;
   std::mt19937 rng(7);
@@ -261,8 +271,10 @@ TEST_CASE("a writer killed while creating a session leaves no file or a complete
       REQUIRE(w.ok());
     }
   }
-  std::printf("creation kills: %d left a complete session (%d read through a recovered copy), %d left none\n",
-              complete, recovered, absent);
+  std::printf(
+      "creation kills: %d left a complete session (%d read through a recovered copy), %d left "
+      "none\n",
+      complete, recovered, absent);
 }
 
 }  // namespace

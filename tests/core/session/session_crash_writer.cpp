@@ -5,15 +5,16 @@
 //   "S <step> <completed 0|1>"  step marker
 //   "A <id>"        audit entry
 // Usage: session_crash_writer FILE SEED
+#include "core/session/session_writer.h"
+#include "tests/core/session/tiny_png.h"
+
 #include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <string>
-
-#include "core/session/session_writer.h"
-#include "tests/core/session/tiny_png.h"
 
 namespace {
 
@@ -56,7 +57,8 @@ int main(int argc, char** argv) {
   if (!rp) return 3;
   std::int64_t seq = rp->last_measurement_id;  // continues the numbering of earlier runs
   Say("O " + std::to_string(seq));
-  std::string pad(static_cast<std::size_t>(rng() % 3000), 'x');  // vary record sizes (page overflow)
+  std::string pad(static_cast<std::size_t>(rng() % 3000),
+                  'x');  // vary record sizes (page overflow)
   while (true) {
     auto where = w->Resume();
     if (!where) return 3;
@@ -69,7 +71,8 @@ int main(int argc, char** argv) {
     ++seq;
     const auto png = drillcal::session::test::TinyGreyPng(32, 24 + static_cast<int>(rng() % 16),
                                                           static_cast<std::uint8_t>(seq % 251));
-    nlohmann::json payload = {{"seq", seq}, {"value_mm", static_cast<double>(seq) / 3.0}, {"pad", pad}};
+    nlohmann::json payload = {
+        {"seq", seq}, {"value_mm", static_cast<double>(seq) / 3.0}, {"pad", pad}};
     auto id = w->AddMeasurement(step, "crash_sample", payload, png);
     if (!id) {
       std::fprintf(stderr, "write failed: %s\n", id.error().message.c_str());

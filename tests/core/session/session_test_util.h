@@ -17,7 +17,8 @@ namespace drillcal::session::test {
 class TempDir {
  public:
   TempDir() {
-    std::string templ = (std::filesystem::temp_directory_path() / "drillcal_session_XXXXXX").string();
+    std::string templ =
+        (std::filesystem::temp_directory_path() / "drillcal_session_XXXXXX").string();
     std::vector<char> buf(templ.begin(), templ.end());
     buf.push_back('\0');
     const char* made = ::mkdtemp(buf.data());
@@ -29,7 +30,9 @@ class TempDir {
   }
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;
-  std::string File(const std::string& name) const { return (std::filesystem::path(path_) / name).string(); }
+  std::string File(const std::string& name) const {
+    return (std::filesystem::path(path_) / name).string();
+  }
   const std::string& path() const { return path_; }
 
  private:
@@ -58,10 +61,12 @@ inline std::uint64_t HashFile(const std::string& path) {
 }
 
 // Name -> (size, hash) of every file in a folder.
-inline std::map<std::string, std::pair<std::uintmax_t, std::uint64_t>> SnapshotDir(const std::string& dir) {
+inline std::map<std::string, std::pair<std::uintmax_t, std::uint64_t>> SnapshotDir(
+    const std::string& dir) {
   std::map<std::string, std::pair<std::uintmax_t, std::uint64_t>> out;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (e.is_regular_file()) out[e.path().filename().string()] = {e.file_size(), HashFile(e.path().string())};
+    if (e.is_regular_file())
+      out[e.path().filename().string()] = {e.file_size(), HashFile(e.path().string())};
   }
   return out;
 }

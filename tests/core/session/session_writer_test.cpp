@@ -1,16 +1,18 @@
-#include <catch2/catch.hpp>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <cmath>
-#include <filesystem>
-#include <limits>
+#include "core/session/session_writer.h"
 
 #include "core/session/schema.h"
 #include "core/session/session_check.h"
 #include "core/session/session_reader.h"
-#include "core/session/session_writer.h"
 #include "drillcal/version.h"
 #include "tests/core/session/session_test_util.h"
+
+#include <catch2/catch.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
 
 namespace drillcal::session {
 namespace {
@@ -69,28 +71,32 @@ TEST_CASE("measurements, images, results, audit and markers read back exactly", 
   REQUIRE(w.ok());
   cv::Mat img(48, 64, CV_16UC1);
   cv::randu(img, 0, 65535);
-  const nlohmann::json payload = {{"value", 0.1 + 0.2}, {"tiny", 4.9e-324}, {"neg", -1234.5678901234567}};
+  const nlohmann::json payload = {
+      {"value", 0.1 + 0.2}, {"tiny", 4.9e-324}, {"neg", -1234.5678901234567}};
   auto m1 = (*w)->AddMeasurement(Step::kPositionCalibration, "plate_image", payload, img);
   REQUIRE(m1.ok());
   auto m2 = (*w)->AddMeasurement(Step::kPositionCalibration, "note", {{"text", "ok"}});
   REQUIRE(m2.ok());
   CHECK(*m2 == *m1 + 1);
   REQUIRE((*w)->MarkStepCompleted(Step::kPositionCalibration, "op").ok());
-  auto m3 = (*w)->AddMeasurement(Step::kDirectionCalibration, "direction_image", {{"move_index", 0}});
+  auto m3 =
+      (*w)->AddMeasurement(Step::kDirectionCalibration, "direction_image", {{"move_index", 0}});
   REQUIRE(m3.ok());
   Acceptance acc;
   acc.Raise(Verdict::kAmber, "rms 0.07 mm above 0.05 mm");
-  auto r1 = (*w)->AddResult(Step::kPositionCalibration, "plate_scale", {{"all_pairs", true}}, {{"px_per_mm", 50.25}},
-                            acc, {*m1, *m2}, "engineer");
+  auto r1 = (*w)->AddResult(Step::kPositionCalibration, "plate_scale", {{"all_pairs", true}},
+                            {{"px_per_mm", 50.25}}, acc, {*m1, *m2}, "engineer");
   REQUIRE(r1.ok());
-  auto a1 = (*w)->Audit("engineer", Step::kPositionCalibration, "accepted amber result", {{"result", *r1}});
+  auto a1 = (*w)->Audit("engineer", Step::kPositionCalibration, "accepted amber result",
+                        {{"result", *r1}});
   REQUIRE(a1.ok());
   auto rp = (*w)->Resume();
   REQUIRE(rp.ok());
   CHECK(rp->step == Step::kDirectionCalibration);
   CHECK(rp->measurements_in_step == 1);
   CHECK(rp->last_measurement_id == *m3);
-  CHECK(rp->message == "resume at direction_calibration (1 measurement already taken in this step)");
+  CHECK(rp->message ==
+        "resume at direction_calibration (1 measurement already taken in this step)");
   w->reset();
 
   auto r = SessionReader::Open(path);
@@ -131,7 +137,8 @@ TEST_CASE("measurements, images, results, audit and markers read back exactly", 
   auto audit = (*r)->AuditLog();
   REQUIRE(audit.ok());
   REQUIRE(audit->size() == 3);
-  CHECK((*audit)[1].what == "stored result " + std::to_string(*r1) + " (plate_scale, amber)");  // automatic
+  CHECK((*audit)[1].what ==
+        "stored result " + std::to_string(*r1) + " (plate_scale, amber)");  // automatic
   CHECK((*audit)[1].who == "engineer");
   CHECK(audit->back().step == Step::kPositionCalibration);
   CHECK(audit->back().details["result"] == *r1);
@@ -152,16 +159,19 @@ TEST_CASE("bad input is refused and nothing is stored", "[session]") {
   auto w = SessionWriter::Create(path, Meta());
   REQUIRE(w.ok());
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  auto bad_nan = (*w)->AddMeasurement(Step::kBaseDetection, "hole_observation", {{"pixel", {1.0, nan}}});
+  auto bad_nan =
+      (*w)->AddMeasurement(Step::kBaseDetection, "hole_observation", {{"pixel", {1.0, nan}}});
   REQUIRE_FALSE(bad_nan.ok());
   CHECK(bad_nan.error().code == ErrorCode::kInvalidArgument);
   CHECK(bad_nan.error().message.find("payload.pixel[1]") != std::string::npos);
   CHECK_FALSE((*w)->AddMeasurement(Step::kBaseDetection, "x", nlohmann::json::array({1, 2})).ok());
   CHECK_FALSE((*w)->AddMeasurement(Step::kBaseDetection, "", {{"a", 1}}).ok());
-  CHECK_FALSE((*w)->AddMeasurement(Step::kBaseDetection, "x", {{"a", 1}}, std::vector<std::uint8_t>{1, 2, 3, 4, 5, 6, 7, 8, 9})
+  CHECK_FALSE((*w)->AddMeasurement(Step::kBaseDetection, "x", {{"a", 1}},
+                                   std::vector<std::uint8_t>{1, 2, 3, 4, 5, 6, 7, 8, 9})
                   .ok());
   CHECK_FALSE((*w)->AddMeasurement(Step::kBaseDetection, "x", {{"a", 1}}, cv::Mat()).ok());
-  CHECK_FALSE((*w)->AddMeasurement(Step::kBaseDetection, "x", {{"a", 1}}, cv::Mat(4, 4, CV_32FC1)).ok());
+  CHECK_FALSE(
+      (*w)->AddMeasurement(Step::kBaseDetection, "x", {{"a", 1}}, cv::Mat(4, 4, CV_32FC1)).ok());
   NewResult r;
   r.method = "lsq";
   r.input_ids = {42};
@@ -200,21 +210,26 @@ TEST_CASE("stored rows are append-only at the database level", "[session]") {
     REQUIRE((*w)->AddMeasurement(Step::kLaserZeroing, "laser_zero", {{"reading_mm", 1.5}}).ok());
     REQUIRE((*w)->Audit("op", Step::kLaserZeroing, "zeroed").ok());
     REQUIRE((*w)->MarkStepCompleted(Step::kLaserZeroing, "op").ok());
-    REQUIRE((*w)->AddResult(Step::kLaserZeroing, "zero", {}, {{"s_z0_mm", 1.5}}, Acceptance{}, {1}).ok());
+    REQUIRE((*w)->AddResult(Step::kLaserZeroing, "zero", {}, {{"s_z0_mm", 1.5}}, Acceptance{}, {1})
+                .ok());
   }
   auto db = SqliteDb::Open(path, OpenMode::kReadWrite);
   REQUIRE(db.ok());
-  for (const char* sql : {"UPDATE measurement SET payload_json = '{}'", "DELETE FROM measurement",
-                          "UPDATE audit SET who = 'someone else'", "DELETE FROM audit", "UPDATE session SET cell = 'x'",
-                          "DELETE FROM step_event", "UPDATE result SET verdict = 'red'", "DELETE FROM result_input",
-                          "DELETE FROM session"}) {
+  for (const char* sql :
+       {"UPDATE measurement SET payload_json = '{}'", "DELETE FROM measurement",
+        "UPDATE audit SET who = 'someone else'", "DELETE FROM audit",
+        "UPDATE session SET cell = 'x'", "DELETE FROM step_event",
+        "UPDATE result SET verdict = 'red'", "DELETE FROM result_input", "DELETE FROM session"}) {
     INFO(sql);
     auto s = (*db)->Exec(sql);
     REQUIRE_FALSE(s.ok());
     CHECK(s.error().message.find("append-only") != std::string::npos);
   }
   // Inserting stays possible.
-  CHECK((*db)->Exec("INSERT INTO audit(at_utc, who, step, what, details_json) VALUES ('t', 'w', NULL, 'x', '{}')").ok());
+  CHECK((*db)
+            ->Exec("INSERT INTO audit(at_utc, who, step, what, details_json) VALUES ('t', 'w', "
+                   "NULL, 'x', '{}')")
+            .ok());
 }
 
 TEST_CASE("planned steps decide the resume point and completion", "[session]") {

@@ -1,10 +1,10 @@
 #include "tests/core/session/synthetic_session.h"
 
-#include <opencv2/core.hpp>
-
 #include "core/session/json_codec.h"
 #include "core/session/schema.h"
 #include "core/session/sqlite_db.h"
+
+#include <opencv2/core.hpp>
 
 namespace drillcal::session::test {
 
@@ -39,9 +39,11 @@ SyntheticBase MakeSyntheticBase() {
     // tool +Z against the panel normal, the surface at the safety height.
     const Eigen::Matrix3d r = tilt * RotationFromKukaAbc(Abc{0, 0, 180});
     const Eigen::Vector2d v_wanted(0.3, -0.2);  // visual mm
-    const Eigen::Vector2d xy_head = HeadFromVisualRotation(s.calibration) * (v_wanted - s.calibration.spindle_in_visual_mm);
+    const Eigen::Vector2d xy_head =
+        HeadFromVisualRotation(s.calibration) * (v_wanted - s.calibration.spindle_in_visual_mm);
     const Eigen::Vector3d p_tool =
-        ToolFromHeadRotation(s.calibration.approach_axis) * Eigen::Vector3d(xy_head.x(), xy_head.y(), s.calibration.safety_height_mm);
+        ToolFromHeadRotation(s.calibration.approach_axis) *
+        Eigen::Vector3d(xy_head.x(), xy_head.y(), s.calibration.safety_height_mm);
     Rigid3 base_from_tool = MakeRigid(r, h.p_mm - r * p_tool);
     const Eigen::Vector3d actual = s.truth * h.p_mm;
     const PredictedObservation o = PredictObservation(actual, base_from_tool, s.calibration);
@@ -66,10 +68,13 @@ std::vector<std::int64_t> StoreBaseDetection(SessionWriter& w, const SyntheticBa
   ids.push_back(w.AddMeasurement(Step::kBaseDetection, kinds::kHeadCalibration,
                                  ToJson(HeadCalibrationSnapshot{data.calibration, "synthetic"}))
                     .value());
-  ids.push_back(w.AddMeasurement(Step::kBaseDetection, kinds::kNominalHoles, ToJson(data.nominal)).value());
+  ids.push_back(
+      w.AddMeasurement(Step::kBaseDetection, kinds::kNominalHoles, ToJson(data.nominal)).value());
   int k = 0;
   for (const auto& c : data.captures) {
-    ids.push_back(w.AddMeasurement(Step::kBaseDetection, kinds::kHoleObservation, ToJson(c), TestPng(40 + k++)).value());
+    ids.push_back(w.AddMeasurement(Step::kBaseDetection, kinds::kHoleObservation, ToJson(c),
+                                   TestPng(40 + k++))
+                      .value());
   }
   return ids;
 }
@@ -78,7 +83,8 @@ Status WriteV1Session(const std::string& path, const SyntheticBase& data) {
   auto db = SqliteDb::Open(path, OpenMode::kCreate);
   if (!db) return db.error();
   SqliteDb& d = **db;
-  const std::string pragmas = "PRAGMA application_id = " + std::to_string(kApplicationId) + "; PRAGMA user_version = 1;";
+  const std::string pragmas =
+      "PRAGMA application_id = " + std::to_string(kApplicationId) + "; PRAGMA user_version = 1;";
   for (const std::string& sql : {pragmas, std::string(SchemaV1Sql())}) {
     if (auto s = d.Exec(sql); !s.ok()) return s;
   }
@@ -96,36 +102,49 @@ Status WriteV1Session(const std::string& path, const SyntheticBase& data) {
     info->Bind(1, k).Bind(2, v);
     if (auto s = info->Run(); !s.ok()) return s;
   }
-  auto m = d.Prepare("INSERT INTO measurement(step, kind, taken_at, data, png) VALUES (?1, ?2, ?3, ?4, ?5)");
+  auto m = d.Prepare(
+      "INSERT INTO measurement(step, kind, taken_at, data, png) VALUES (?1, ?2, ?3, ?4, ?5)");
   if (!m) return m.error();
-  auto add = [&](const char* step, const char* kind, const std::string& at, const nlohmann::json& payload,
-                 const std::vector<std::uint8_t>& png) -> Status {
+  auto add = [&](const char* step, const char* kind, const std::string& at,
+                 const nlohmann::json& payload, const std::vector<std::uint8_t>& png) -> Status {
     m->Reset();
-    m->Bind(1, std::string(step)).Bind(2, std::string(kind)).Bind(3, at).Bind(4, payload.dump()).BindBlob(5, png);
+    m->Bind(1, std::string(step))
+        .Bind(2, std::string(kind))
+        .Bind(3, at)
+        .Bind(4, payload.dump())
+        .BindBlob(5, png);
     return m->Run();
   };
   // v1 had no approach axis in the head calibration.
   nlohmann::json cal = ToJson(HeadCalibrationSnapshot{data.calibration, "calibrated 2023-11-01"});
   cal["calibration"].erase("approach_axis");
-  Status s = add("laser_zeroing", "laser_zero", "2023-11-02T08:16:00.000Z", {{"reading_mm", 3.25}, {"safety_height_mm", 45.0}}, {});
-  if (s.ok()) s = add("base_detection", kinds::kHeadCalibration, "2023-11-02T08:20:00.000Z", cal, {});
-  if (s.ok()) s = add("base_detection", kinds::kNominalHoles, "2023-11-02T08:20:01.000Z", ToJson(data.nominal), {});
+  Status s = add("laser_zeroing", "laser_zero", "2023-11-02T08:16:00.000Z",
+                 {{"reading_mm", 3.25}, {"safety_height_mm", 45.0}}, {});
+  if (s.ok())
+    s = add("base_detection", kinds::kHeadCalibration, "2023-11-02T08:20:00.000Z", cal, {});
+  if (s.ok())
+    s = add("base_detection", kinds::kNominalHoles, "2023-11-02T08:20:01.000Z",
+            ToJson(data.nominal), {});
   int k = 0;
   for (const auto& c : data.captures) {
     if (!s.ok()) break;
-    s = add("base_detection", kinds::kHoleObservation, "2023-11-02T08:21:0" + std::to_string(k) + ".000Z", ToJson(c),
-            TestPng(40 + k));
+    s = add("base_detection", kinds::kHoleObservation,
+            "2023-11-02T08:21:0" + std::to_string(k) + ".000Z", ToJson(c), TestPng(40 + k));
     ++k;
   }
   if (!s.ok()) return s;
-  if (auto e = d.Exec("INSERT INTO step_done(step, at) VALUES ('laser_zeroing', '2023-11-02T08:16:30.000Z');"
-                      "INSERT INTO audit(at, who, what) VALUES ('2023-11-02T08:15:00.000Z', 'B. Veteran', 'session created');"
-                      "INSERT INTO audit(at, who, what) VALUES ('2023-11-02T08:16:30.000Z', 'B. Veteran', 'laser zeroed');");
+  if (auto e = d.Exec(
+          "INSERT INTO step_done(step, at) VALUES ('laser_zeroing', '2023-11-02T08:16:30.000Z');"
+          "INSERT INTO audit(at, who, what) VALUES ('2023-11-02T08:15:00.000Z', 'B. Veteran', "
+          "'session created');"
+          "INSERT INTO audit(at, who, what) VALUES ('2023-11-02T08:16:30.000Z', 'B. Veteran', "
+          "'laser zeroed');");
       !e.ok()) {
     return e;
   }
   auto r = d.Prepare(
-      "INSERT INTO result(step, method, options, summary, verdict, created_at) VALUES ('base_detection', 'lsq', ?1, ?2, "
+      "INSERT INTO result(step, method, options, summary, verdict, created_at) VALUES "
+      "('base_detection', 'lsq', ?1, ?2, "
       "'green', '2023-11-02T08:22:00.000Z')");
   if (!r) return r.error();
   BaseDetectionSummary summary;

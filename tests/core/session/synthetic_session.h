@@ -4,13 +4,13 @@
 // compensation frame C, a head calibration and the raw observations the head would report
 // (PredictObservation), so a re-solve must reproduce C.
 
-#include <string>
-#include <vector>
-
 #include "core/basedetect/hole.h"
 #include "core/model/measurement_model.h"
 #include "core/session/measurement_kinds.h"
 #include "core/session/session_writer.h"
+
+#include <string>
+#include <vector>
 
 namespace drillcal::session::test {
 
@@ -21,7 +21,8 @@ struct SyntheticBase {
   std::vector<HoleCapture> captures;  // one per nominal hole, P1 with a measured normal
 };
 
-// Four holes on a tilted panel 2 m in front of the robot; C = (1.2, -0.8, 0.5 mm, 0.3, -0.1, 0.05 deg).
+// Four holes on a tilted panel 2 m in front of the robot; C = (1.2, -0.8, 0.5 mm, 0.3, -0.1, 0.05
+// deg).
 SyntheticBase MakeSyntheticBase();
 
 // A small 8-bit test image whose pixels all equal `value`.

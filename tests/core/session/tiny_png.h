@@ -51,7 +51,8 @@ inline std::vector<std::uint8_t> TinyGreyPng(int width, int height, std::uint8_t
     z.push_back(static_cast<std::uint8_t>(n >> 8));
     z.push_back(static_cast<std::uint8_t>(~n));
     z.push_back(static_cast<std::uint8_t>(~n >> 8));
-    z.insert(z.end(), raw.begin() + static_cast<long>(pos), raw.begin() + static_cast<long>(pos + n));
+    z.insert(z.end(), raw.begin() + static_cast<long>(pos),
+             raw.begin() + static_cast<long>(pos + n));
     pos += n;
   } while (pos < raw.size());
   std::uint32_t a = 1, b = 0;  // Adler-32 of the uncompressed data
