@@ -94,24 +94,36 @@ CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOpti
     if (r_eq > 1.5 * options.max_radius_px + 2 * d) {
       c.rejected = true;
       c.reason = RejectReason::kRadiusOutOfRange;
-    } else if (box.x <= 0 || box.y <= 0 || box.x + box.width >= ww || box.y + box.height >= wh) {
-      c.rejected = true;
-      c.reason = RejectReason::kPartialAtBorder;
     }
+    // A blob touching the border may be a complete hole whose low-threshold halo reaches it: fit
+    // the outline away from the border and decide once the outline is corrected (below).
+    const bool touching =
+        box.x <= 0 || box.y <= 0 || box.x + box.width >= ww || box.y + box.height >= wh;
+    std::vector<cv::Point> free_points;
+    if (touching) {
+      for (const cv::Point& p : contour) {
+        if (p.x > 0 && p.y > 0 && p.x < ww - 1 && p.y < wh - 1) free_points.push_back(p);
+      }
+      if (!c.rejected && free_points.size() < 0.6 * contour.size()) {
+        c.rejected = true;
+        c.reason = RejectReason::kPartialAtBorder;
+      }
+    }
+    const std::vector<cv::Point>& outline = touching ? free_points : contour;
     if (!c.rejected) {
-      const cv::RotatedRect e = cv::fitEllipse(contour);
+      const cv::RotatedRect e = cv::fitEllipse(outline);
       const double aw = 0.5 * std::max(e.size.width, e.size.height),
                    bw = 0.5 * std::min(e.size.width, e.size.height);
       c.centre_px = Eigen::Vector2d(e.center.x * d + 0.5 * (d - 1), e.center.y * d + 0.5 * (d - 1));
       c.a_px = aw * d;
       c.b_px = bw * d;
       c.angle_deg = e.size.width >= e.size.height ? e.angle : e.angle + 90.0;
-      const double fill = bw > 0 ? area / (std::numbers::pi * aw * bw) : 0;
+      const double fill = touching ? 1.0 : bw > 0 ? area / (std::numbers::pi * aw * bw) : 0;
       // Outline deviation from the fitted ellipse, working px.
       double max_dev = 0;
       const double th = c.angle_deg * std::numbers::pi / 180.0, ct = std::cos(th),
                    st = std::sin(th);
-      for (const cv::Point& p : contour) {
+      for (const cv::Point& p : outline) {
         const double dx = p.x - e.center.x, dy = p.y - e.center.y;
         const double u = (dx * ct + dy * st) / std::max(aw, 1e-9),
                      v = (-dx * st + dy * ct) / std::max(bw, 1e-9);
@@ -157,6 +169,15 @@ CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOpti
             blur * InverseNormal(1.0 - std::clamp(threshold / depth, 0.02, 0.98)) - 0.5 * d;
         c.a_px = std::max(0.5 * c.a_px, c.a_px - shift);
         c.b_px = std::max(0.5 * c.b_px, c.b_px - shift);
+      }
+      // The corrected outline must lie inside the image with a pixel to spare.
+      const double ext = c.a_px + 1.0;
+      if (!c.rejected && touching &&
+          (c.centre_px.x() - ext < 0 || c.centre_px.y() - ext < 0 ||
+           c.centre_px.x() + ext > roi_image.cols - 1 ||
+           c.centre_px.y() + ext > roi_image.rows - 1)) {
+        c.rejected = true;
+        c.reason = RejectReason::kPartialAtBorder;
       }
     }
     c.label = static_cast<int>(out.candidates.size()) + 1;

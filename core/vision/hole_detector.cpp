@@ -53,16 +53,20 @@ Outcome Refine(const cv::Mat& img, const CandidateSet& cs, const HoleCandidate& 
                static_cast<int>(std::floor(c.centre_px.y() - reach)),
                static_cast<int>(2 * reach + 2), static_cast<int>(2 * reach + 2));
   win &= cv::Rect(0, 0, img.cols, img.rows);
-  const cv::Rect wwin(win.x / d, win.y / d,
-                      std::min((win.width + d - 1) / d + 1, cs.labels.cols - win.x / d),
-                      std::min((win.height + d - 1) / d + 1, cs.labels.rows - win.y / d));
+  // Working pixels under the window (the label image may stop up to d - 1 px short of the ROI).
+  const int lx0 = std::min(win.x / d, cs.labels.cols - 1),
+            ly0 = std::min(win.y / d, cs.labels.rows - 1);
+  const int lx1 = std::min((win.x + win.width - 1) / d, cs.labels.cols - 1);
+  const int ly1 = std::min((win.y + win.height - 1) / d, cs.labels.rows - 1);
+  const cv::Rect wwin(lx0, ly0, lx1 - lx0 + 1, ly1 - ly0 + 1);
   cv::Mat others = (cs.labels(wwin) != 0) & (cs.labels(wwin) != c.label);
   cv::dilate(others, others, cv::Mat(), cv::Point(-1, -1), 1);
-  cv::Mat others_full;
-  cv::resize(others, others_full, cv::Size(wwin.width * d, wwin.height * d), 0, 0,
-             cv::INTER_NEAREST);
-  const cv::Rect sub(win.x - wwin.x * d, win.y - wwin.y * d, win.width, win.height);
-  const cv::Mat exclude = others_full(sub).clone();
+  cv::Mat exclude(win.size(), CV_8UC1);
+  for (int y = 0; y < win.height; ++y) {
+    const uint8_t* src = others.ptr<uint8_t>(std::min((win.y + y) / d, ly1) - ly0);
+    uint8_t* dst = exclude.ptr<uint8_t>(y);
+    for (int x = 0; x < win.width; ++x) dst[x] = src[std::min((win.x + x) / d, lx1) - lx0];
+  }
 
   const Eigen::Vector2d c_local = c.centre_px - Eigen::Vector2d(win.x, win.y);
   EdgeModel init = options.fit_ellipse ? EdgeModel::Ellipse(c_local, c.a_px, c.b_px, c.angle_deg)

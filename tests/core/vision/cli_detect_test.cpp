@@ -58,7 +58,7 @@ TEST_CASE("detect --json reports every hole in pixels with sigma and elapsed tim
   std::remove(png.c_str());
 }
 
-TEST_CASE("detect: no hole is an empty list and exit 0; bad files and options exit 2", "[cli]") {
+TEST_CASE("detect prints an empty list for no hole and exits 2 on bad files and options", "[cli]") {
   RenderSpec s;
   s.width = 200;
   s.height = 150;

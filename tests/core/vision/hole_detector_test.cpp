@@ -299,6 +299,23 @@ TEST_CASE("bad input is an error with a message, never a crash", "[detector]") {
   expect_error(DetectHoles(ok, o));
 }
 
+TEST_CASE("image sizes that are not a multiple of the working scale", "[detector]") {
+  // 4 px working scale (min radius 12): the last 1..3 columns and rows are not in the coarse image.
+  for (auto [w, h] : {std::pair{203, 157}, std::pair{201, 158}, std::pair{199, 155}}) {
+    RenderSpec s = Plate(w, h);
+    s.holes.push_back({{w - 24.3, h - 23.8}, 13.0, 13.0, 0, 40});  // complete, near the corner
+    s.holes.push_back({{40.2, 40.7}, 13.0, 13.0, 0, 40});
+    auto r = DetectHoles(Render(s), Range(12, 30));
+    REQUIRE(r.ok());
+    CHECK(r->holes.size() == 2);
+    HoleDetectorOptions o = Range(12, 30);
+    o.roi = cv::Rect(1, 2, w - 2, h - 3);
+    auto r2 = DetectHoles(Render(s), o);
+    REQUIRE(r2.ok());
+    CHECK(r2->holes.size() == 2);
+  }
+}
+
 TEST_CASE("holes close to each other do not disturb each other", "[detector]") {
   RenderSpec s = Plate(200, 120);
   s.holes.push_back({{70.3, 60.2}, 20.0, 20.0, 0, 40});
