@@ -208,7 +208,7 @@ TEST_CASE("bright holes: polarity bright and auto find them, dark does not", "[d
   CHECK_FALSE(ParseHolePolarity("grey").ok());
 }
 
-TEST_CASE("ROI: only holes inside it, in full-image pixels; holes cut by the ROI are partial",
+TEST_CASE("ROI: only holes inside it, in full-image pixels, and holes cut by the ROI are partial",
           "[detector]") {
   RenderSpec s = Plate(240, 160);
   s.holes.push_back({{60.4, 80.3}, 18.0, 18.0, 0, 40});
