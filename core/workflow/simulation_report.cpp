@@ -99,6 +99,7 @@ nlohmann::json SimulationReportJson(const ProcedureRun& run, const CellConfig& c
   steps.push_back({{"name", "base_detection"}, {"holes", holes}});
 
   const Rigid3 c_true = cell.TrueActualFromNominal();
+  const Rigid3 base_nominal = RigidFromXyzAbc(cfg.nominal_base);
   json frames = json::object();
   for (const auto& [m, s] : run.base.frames) {
     json at = json::object();
@@ -115,6 +116,9 @@ nlohmann::json SimulationReportJson(const ProcedureRun& run, const CellConfig& c
     const Acceptance& acc = run.base.acceptance.at(m);
     frames[BaseMethodName(m)] = {{"actual_from_nominal", Frame(s.actual_from_nominal)},
                                  {"truth", Frame(c_true)},
+                                 // The same frame expressed in the nominal workpiece base: BASE^-1 * C * BASE,
+                                 // directly comparable with the injected installation error.
+                                 {"in_workpiece_frame", Frame(base_nominal.inverse() * s.actual_from_nominal * base_nominal)},
                                  {"error_at_holes_mm", at},
                                  {"max_error_mm", worst},
                                  {"max_error_at_program_holes_mm", worst_program},
@@ -151,17 +155,23 @@ std::string SimulationReportText(const nlohmann::json& r) {
       o << buf;
     }
   }
-  o << "\ncompensation frame actual_from_nominal (robot base, mm / deg)\n";
+  const auto& e = r["installation_error_in_workpiece_frame"];
+  std::snprintf(buf, sizeof(buf), "\ncompensation frame actual_from_nominal (robot base, mm / deg); 'in wp' is the same frame in the\n"
+                "nominal workpiece base, to compare with the injected error X %.4f Y %.4f Z %.4f A %.5f B %.5f C %.5f\n",
+                e["x"].get<double>(), e["y"].get<double>(), e["z"].get<double>(), e["a"].get<double>(), e["b"].get<double>(), e["c"].get<double>());
+  o << buf;
   for (auto it = r["frames"].begin(); it != r["frames"].end(); ++it) {
     const auto& f = *it;
     if (f.contains("error")) {
       o << it.key() << ": not solved: " << f["error"].get<std::string>() << "\n";
       continue;
     }
-    for (const char* which : {"actual_from_nominal", "truth"}) {
+    for (const char* which : {"actual_from_nominal", "truth", "in_workpiece_frame"}) {
       const auto& x = f[which];
+      const std::string w = which;
       std::snprintf(buf, sizeof(buf), "%-9s %-6s X %10.4f Y %10.4f Z %10.4f A %9.5f B %9.5f C %9.5f\n",
-                    std::string(which) == "truth" ? "" : it.key().c_str(), std::string(which) == "truth" ? "truth" : "ours",
+                    w == "actual_from_nominal" ? it.key().c_str() : "",
+                    w == "truth" ? "truth" : w == "in_workpiece_frame" ? "in wp" : "ours",
                     x["x"].get<double>(), x["y"].get<double>(), x["z"].get<double>(), x["a"].get<double>(), x["b"].get<double>(),
                     x["c"].get<double>());
       o << buf;

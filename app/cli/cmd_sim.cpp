@@ -1,0 +1,177 @@
+// drillcal-cli simulate / sim serve: the whole procedure headless on the virtual cell, through the
+// protocol clients and simulators; and the virtual cell's servers for other programs.
+#ifdef DRILLCAL_HAVE_DEVICES
+
+#include <csignal>
+#include <atomic>
+#include <cstdio>
+#include <iostream>
+
+#include <QTimer>
+
+#include "app/cli/cli_io.h"
+#include "app/cli/command.h"
+#include "app/cli/device_cli.h"
+#include "core/session/json_codec.h"
+#include "core/session/session_writer.h"
+#include "core/sim/virtual_cell_config.h"
+#include "core/workflow/cell_config.h"
+#include "core/workflow/session_recording.h"
+#include "core/workflow/simulation_report.h"
+#include "devices/camera/camera_uri.h"
+#include "devices/camera/open_camera.h"
+#include "devices/cell/device_cell_io.h"
+#include "devices/cell/virtual_cell_host.h"
+#include "devices/laser/keyence_laser.h"
+#include "devices/robot/kuka_robot.h"
+
+namespace drillcal::cli {
+namespace {
+
+struct SimulateArgs {
+  std::string scenario, save, operator_name = "simulation";
+  bool json = false, verbose = false;
+};
+
+Result<sim::VirtualCellConfig> Scenario(const std::string& path) {
+  if (path.empty()) return sim::VirtualCellConfig::Default();
+  return sim::LoadScenarioFile(path);
+}
+
+int RunSimulate(const SimulateArgs& a) {
+  auto vc = Scenario(a.scenario);
+  if (!vc) return ReportError(vc.error());
+  return WithEventLoop([&]() -> int {
+    devices::VirtualCellHost host(*vc);
+    auto ports = host.Start();
+    if (!ports) return ReportDeviceError(ports.error());
+    devices::KukaRobot robot(host.simulators().kuka_endpoint());
+    devices::KeyenceDlEn1Laser laser(host.simulators().laser_endpoint());
+    auto uri = devices::ParseCameraUri(host.simulators().insight_uri());
+    if (!uri) return ReportDeviceError(uri.error());
+    auto camera = devices::OpenCamera(*uri);
+    if (!camera) return ReportDeviceError(camera.error());
+    const workflow::CellConfig cfg = workflow::CellConfigForVirtualCell(host.cell());
+    // The virtual cell is its own operator: motions are confirmed automatically (this command only
+    // ever drives the virtual cell it creates), gauge blocks are placed through DRILLCAL_SIM_GAUGE.
+    auto confirm = [&](const devices::MotionProposal& p, const std::string& why) {
+      if (a.verbose) std::cerr << "move: " << why << "\n" << p.Describe() << "\n";
+      return true;
+    };
+    auto op = [&](const workflow::OperatorRequest& r) -> Status {
+      const double g = r.kind == workflow::OperatorRequest::Kind::kPlaceGauge ? r.gauge_height_mm : -1.0;
+      char value[64];
+      std::snprintf(value, sizeof(value), "%.4f", g);
+      auto w = robot.WriteVariable(devices::kSimGaugeVariable, value).Wait();
+      if (!w) return w.error();
+      return Ok{};
+    };
+    devices::DeviceCellIo io(robot, **camera, laser, confirm, op);
+
+    std::unique_ptr<session::SessionWriter> writer;
+    workflow::NullSink null_sink;
+    std::unique_ptr<workflow::SessionSink> session_sink;
+    workflow::ProcedureHooks hooks;
+    if (a.verbose) hooks.progress = [](const std::string& s) { std::cerr << "simulate: " << s << "\n"; };
+    if (!a.save.empty()) {
+      session::SessionMetadata meta;
+      meta.cell = cfg.cell_name;
+      meta.workpiece = cfg.workpiece_name;
+      meta.operator_name = a.operator_name;
+      meta.device_config = {{"cell_config", workflow::CellConfigToJson(cfg)}, {"scenario", sim::VirtualCellConfigToJson(*vc)},
+                            {"robot", robot.label()}, {"camera", (*camera)->label()}, {"laser", laser.label()}};
+      meta.planned_steps = {session::Step::kPositionCalibration, session::Step::kDirectionCalibration, session::Step::kLaserCalibration,
+                            session::Step::kLaserZeroing, session::Step::kBaseDetection};
+      auto w = session::SessionWriter::Create(a.save, meta);
+      if (!w) return ReportError(w.error());
+      writer = std::move(*w);
+      session_sink = std::make_unique<workflow::SessionSink>(*writer);
+      const std::string who = a.operator_name;
+      auto& w_ref = *writer;
+      auto& s_ref = *session_sink;
+      hooks.position = [&, who](const workflow::PositionStepResult& r) { return workflow::StorePosition(w_ref, s_ref, r, who); };
+      hooks.direction = [&, who](const workflow::DirectionStepResult& r) { return workflow::StoreDirection(w_ref, s_ref, r, who); };
+      hooks.laser = [&, who](const workflow::LaserStepResult& r) { return workflow::StoreLaser(w_ref, s_ref, r, who); };
+      hooks.zero = [&, who](const workflow::LaserZeroStepResult& r) { return workflow::StoreLaserZero(w_ref, s_ref, r, who); };
+      hooks.base = [&, who, cfg](const workflow::BaseStepResult& r) { return workflow::StoreBase(w_ref, s_ref, cfg, r, who); };
+    }
+    workflow::MeasurementSink& sink = session_sink ? static_cast<workflow::MeasurementSink&>(*session_sink) : null_sink;
+    auto run = workflow::RunWholeProcedure(io, cfg, sink, hooks);
+    if (writer) {
+      if (auto s = writer->Close(); !s) return ReportError(s.error());
+    }
+    if (!run) return ReportDeviceError(run.error());
+    const auto report = workflow::SimulationReportJson(*run, cfg, host.cell());
+    if (a.json) {
+      PrintJson(report);
+    } else {
+      std::cout << workflow::SimulationReportText(report);
+      if (!a.save.empty()) std::cout << "\nsession saved to " << a.save << "\n";
+    }
+    return kExitOk;
+  });
+}
+
+std::atomic<int> g_stop_signal{0};
+extern "C" void OnStopSignal(int sig) { g_stop_signal.store(sig); }
+
+struct ServeArgs {
+  int kuka = 0, laser = 0, insight = 0;
+  std::string scenario;
+};
+
+int RunServe(const ServeArgs& a) {
+  auto vc = Scenario(a.scenario);
+  if (!vc) return ReportError(vc.error());
+  return WithEventLoop([&]() -> int {
+    devices::VirtualCellHost host(*vc);
+    devices::sim::SimulatorPorts want;
+    want.kuka = static_cast<uint16_t>(a.kuka);
+    want.laser = static_cast<uint16_t>(a.laser);
+    want.insight = static_cast<uint16_t>(a.insight);
+    auto ports = host.Start(want);
+    if (!ports) return ReportDeviceError(ports.error());
+    std::printf("kuka 127.0.0.1:%u\nlaser 127.0.0.1:%u\ninsight 127.0.0.1:%u\n", ports->kuka, ports->laser, ports->insight);
+    std::printf("virtual cell running (gauge block: write %s); stop with Ctrl-C\n", devices::kSimGaugeVariable);
+    std::fflush(stdout);
+    std::signal(SIGINT, OnStopSignal);
+    std::signal(SIGTERM, OnStopSignal);
+    QTimer poll;
+    QObject::connect(&poll, &QTimer::timeout, [&]() {
+      if (g_stop_signal.load() != 0) QCoreApplication::quit();
+    });
+    poll.start(50);
+    QCoreApplication::exec();
+    host.Stop();
+    std::printf("virtual cell stopped (signal %d)\n", g_stop_signal.load());
+    return kExitOk;
+  });
+}
+
+void Setup(CLI::App& app, int& exit_code) {
+  auto sa = std::make_shared<SimulateArgs>();
+  CLI::App* sim = app.add_subcommand("simulate", "Run the whole procedure on the virtual cell through the protocol clients, scored against its truth");
+  sim->add_option("--scenario", sa->scenario, "JSON scenario (any field of the virtual cell; default: the embedded one)");
+  sim->add_flag("--json", sa->json, "print {steps, frames} as JSON");
+  sim->add_option("--save", sa->save, "store the simulated session in this new file");
+  sim->add_option("--operator", sa->operator_name, "operator name stored in the session");
+  sim->add_flag("--verbose", sa->verbose, "print every step and motion on stderr");
+  sim->callback([sa, &exit_code] { exit_code = RunSimulate(*sa); });
+
+  auto va = std::make_shared<ServeArgs>();
+  CLI::App* s = app.add_subcommand("sim", "The virtual cell's protocol servers");
+  s->require_subcommand(1);
+  CLI::App* serve = s->add_subcommand("serve", "Serve the virtual cell on 127.0.0.1 until SIGINT/SIGTERM, printing the bound ports");
+  serve->add_option("--kuka-port", va->kuka, "KUKAVARPROXY port (0: any free port)")->check(CLI::Range(0, 65535));
+  serve->add_option("--laser-port", va->laser, "Keyence DL-EN1 port (0: any free port)")->check(CLI::Range(0, 65535));
+  serve->add_option("--insight-port", va->insight, "In-Sight Native Mode port (0: any free port)")->check(CLI::Range(0, 65535));
+  serve->add_option("--scenario", va->scenario, "JSON scenario of the virtual cell");
+  serve->callback([va, &exit_code] { exit_code = RunServe(*va); });
+}
+
+const bool kRegistered = RegisterCommand(40, &Setup);
+
+}  // namespace
+}  // namespace drillcal::cli
+
+#endif  // DRILLCAL_HAVE_DEVICES
