@@ -156,7 +156,10 @@ bool KukaVarProxyServer::Write(const std::string& name, const std::string& value
 
 std::optional<SimulatorServer::Reply> KukaVarProxyServer::TakeRequest(Session& s) {
   auto d = DecodeKvpRequest(s.buffer);
-  if (!d.complete()) return std::nullopt;
+  if (!d.complete()) {
+    if (!s.buffer.empty()) ++split_requests_;
+    return std::nullopt;
+  }
   s.buffer.erase(0, d.consumed);
   Reply reply;
   if (!d.result->ok()) {

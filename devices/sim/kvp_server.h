@@ -42,6 +42,9 @@ class KukaVarProxyServer : public SimulatorServer {
   // Number of reads / writes served so far.
   int reads() const { return reads_; }
   int writes() const { return writes_; }
+  // Times a request had arrived only in part when the server looked at it. The real proxy does not
+  // reassemble split requests, so a client must send each request in one write: this stays 0.
+  int split_requests() const { return split_requests_; }
 
   // The value as the controller stores and prints it: REAL components rounded to single
   // precision and printed with 9 significant digits ("284.994965", "2.22039314E-12").
@@ -60,6 +63,7 @@ class KukaVarProxyServer : public SimulatorServer {
   std::vector<ReadHook> read_hooks_;
   std::vector<WriteHook> write_hooks_;
   int reads_ = 0;
+  int split_requests_ = 0;
   int writes_ = 0;
 };
 

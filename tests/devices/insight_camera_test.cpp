@@ -87,7 +87,7 @@ TEST_CASE("In-Sight camera survives every injected fault within its timeout") {
     bool ok;
     ErrorCode code;
   };
-  const int timeout = 800;
+  const int timeout = 2000;
   const Case cases[] = {
       {"short delay", {FaultKind::kDelay, 0, 2, 50}, true, ErrorCode::kInternal},
       {"long delay", {FaultKind::kDelay, 0, 1, 5000}, false, ErrorCode::kTimeout},

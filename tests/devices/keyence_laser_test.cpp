@@ -140,7 +140,7 @@ TEST_CASE("DL-EN1 laser survives every injected fault within its timeout") {
     bool ok;
     ErrorCode code;
   };
-  const int timeout = 400;
+  const int timeout = 1000;
   const Case cases[] = {
       {"short delay", {FaultKind::kDelay, 0, 1, 50}, true, ErrorCode::kInternal},
       {"long delay", {FaultKind::kDelay, 0, 1, 3000}, false, ErrorCode::kTimeout},

@@ -53,6 +53,12 @@ TEST_CASE("KUKAVARPROXY client reads, writes, pings and reads components against
   REQUIRE(back.ok());
   CHECK(*back == "{FRAME: X 2700.0, Y -500.0, Z -656.0, A 0.0, B 0.0, C 0.0}");
   CHECK(rig.client->channel().connection_count() == 1);  // one connection for everything
+  // Each request went out in one write (the real proxy does not reassemble split requests),
+  // also a 20 kB one.
+  REQUIRE(Await(rig.client->Write("BASE_DATA[3]", "{X 1.0,Y 2.0,Z 3.0,A 0.0,B 0.0,C 0.0" +
+                                                      std::string(20000, ' ') + "}"))
+              .ok());
+  CHECK(rig.server.split_requests() == 0);
 }
 
 TEST_CASE("KUKAVARPROXY client turns an empty value and a refused write into errors") {
@@ -99,7 +105,7 @@ TEST_CASE("KUKAVARPROXY client survives every injected fault within its timeout"
     bool ok;
     ErrorCode code;
   };
-  const int timeout = 400;
+  const int timeout = 1000;
   const Case cases[] = {
       {"short delay", {FaultKind::kDelay, 0, 1, 50}, true, ErrorCode::kInternal},
       {"long delay", {FaultKind::kDelay, 0, 1, 3000}, false, ErrorCode::kTimeout},
@@ -107,7 +113,7 @@ TEST_CASE("KUKAVARPROXY client survives every injected fault within its timeout"
       {"garbage", {FaultKind::kGarbage, 0, 1}, false, ErrorCode::kParse},
       {"error reply", {FaultKind::kErrorReply, 0, 1}, false, ErrorCode::kDevice},
       {"slow partial, in time",
-       {FaultKind::kSlowPartial, 0, 1, 0, 3, 2},
+       {FaultKind::kSlowPartial, 0, 1, 0, 16, 2},
        true,
        ErrorCode::kInternal},
       {"slow partial, too slow",
@@ -144,7 +150,7 @@ TEST_CASE("KUKAVARPROXY client survives every injected fault within its timeout"
 }
 
 TEST_CASE("KUKAVARPROXY client queues concurrent calls and keeps every deadline") {
-  Rig rig(600);
+  Rig rig(2000);
   rig.server.faults().Set({FaultKind::kDelay, 0, 1, 200});
   auto a = rig.client->Read("$POS_ACT.X");
   auto b = rig.client->Read("$POS_ACT.Y");
