@@ -15,8 +15,8 @@ drillcal_add_test(NAME ui/vtk_unshared SOURCES vtk_gl_widget_test.cpp LINK drill
                   ENV DRILLCAL_TEST_GL_SHARING=0)
 vtk_module_autoinit(TARGETS test_ui_vtk_unshared MODULES ${VTK_LIBRARIES})
 drillcal_add_test(NAME ui/scene SOURCES scene_view_test.cpp LINK drillcal_ui_test_app)
-drillcal_add_test(NAME ui/no_opengl SOURCES no_opengl_test.cpp LINK drillcal_ui_test_app
-                  ENV QT_QPA_PLATFORM=offscreen)
+# Selects the offscreen platform without GLX itself (before its QApplication exists).
+drillcal_add_test(NAME ui/no_opengl SOURCES no_opengl_test.cpp LINK drillcal_ui_test_app)
 drillcal_add_test(NAME ui/camera SOURCES camera_view_test.cpp LINK drillcal_ui_test_app)
 drillcal_add_test(NAME ui/plots SOURCES plot_widgets_test.cpp LINK drillcal_ui_test_app)
 drillcal_add_test(NAME ui/shell SOURCES main_window_test.cpp LINK drillcal_ui_test_app)

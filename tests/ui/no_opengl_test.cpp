@@ -1,4 +1,5 @@
-// Runs on the offscreen platform (QT_QPA_PLATFORM=offscreen, set by CMake), which has no OpenGL:
+// Runs on the offscreen platform without GLX (under xvfb-run it would otherwise reach GLX through
+// DISPLAY), which has no OpenGL:
 // the real detection path must find that out and the 3D view must say so instead of crashing.
 #include <QLabel>
 #include <QTest>
@@ -11,8 +12,16 @@
 namespace drillcal::ui {
 namespace {
 
+// The QApplication on a platform without OpenGL; every test case runs in its own process.
+QApplication& NoOpenGlApp() {
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  qputenv("QT_QPA_OFFSCREEN_NO_GLX", "1");
+  qunsetenv("DISPLAY");
+  return test::App();
+}
+
 TEST_CASE("without an OpenGL 3.2 context the 3D view shows why and the widget still works") {
-  test::App();
+  NoOpenGlApp();
   REQUIRE(QGuiApplication::platformName() == QStringLiteral("offscreen"));
   const QString probe = ProbeOpenGl();
   INFO(probe.toStdString());
@@ -35,7 +44,7 @@ TEST_CASE("without an OpenGL 3.2 context the 3D view shows why and the widget st
 }
 
 TEST_CASE("DRILLCAL_NO_OPENGL switches the 3D view off with a message") {
-  test::App();
+  NoOpenGlApp();
   qputenv("DRILLCAL_NO_OPENGL", "1");
   CHECK(ProbeOpenGl().contains("DRILLCAL_NO_OPENGL"));
   qunsetenv("DRILLCAL_NO_OPENGL");
