@@ -234,8 +234,11 @@ int RunShow(const ShowArgs& a) {
 // ---------------------------------------------------------------------------------------------
 struct ResolveArgs {
   std::string file, method, loss = "none", check_holes, who = "engineer", copy_to;
-  bool ceres = false, json = false;
+  bool ceres = false, json = false, fresh = false;
   double loss_scale_mm = 0.05, sigma_mm = 0, normal_sigma_deg = 0;
+  // Which options were given (the others are inherited from the newest base-detection result).
+  CLI::Option *o_ceres = nullptr, *o_loss = nullptr, *o_loss_scale = nullptr, *o_sigma = nullptr,
+              *o_normal_sigma = nullptr, *o_check = nullptr;
 };
 
 int RunResolve(const ResolveArgs& a) {
@@ -244,22 +247,64 @@ int RunResolve(const ResolveArgs& a) {
   if (!method)
     return ReportError(
         MakeError(ErrorCode::kInvalidArgument, "--method must be direct, lsq or two-hole"));
-  req.options.method = *method;
-  req.options.ceres_refine = a.ceres || a.loss != "none";
-  if (a.loss == "huber") {
-    req.options.loss = RobustLoss::kHuber;
-  } else if (a.loss == "cauchy") {
-    req.options.loss = RobustLoss::kCauchy;
-  } else if (a.loss != "none") {
-    return ReportError(
-        MakeError(ErrorCode::kInvalidArgument, "--loss must be none, huber or cauchy"));
+  std::string inherited;
+  if (!a.fresh) {
+    // Start from the options of the newest base-detection result (uncertainties, program holes for
+    // the predicted errors, check holes), so that the verdicts compare; given flags override.
+    auto reader = SessionReader::Open(a.file);
+    if (!reader) return ReportError(reader.error());
+    if (auto latest = (*reader)->LatestResult(Step::kBaseDetection)) {
+      auto o = BaseDetectionOptionsOf(*latest);
+      if (!o) return ReportError(o.error());
+      req.options = *o;
+      if (latest->options.contains("check_ids") && latest->options["check_ids"].is_array()) {
+        for (const auto& id : latest->options["check_ids"]) {
+          if (id.is_string()) req.check_ids.push_back(id.get<std::string>());
+        }
+      }
+      if (latest->options.contains("acceptance_limits")) {
+        auto lim = FromJson<BaseAcceptanceLimits>(latest->options["acceptance_limits"],
+                                                  "acceptance limits");
+        if (!lim) return ReportError(lim.error());
+        req.limits = *lim;
+      }
+      inherited = "options of result " + std::to_string(latest->id);
+    }
   }
-  req.options.loss_scale_mm = a.loss_scale_mm;
-  req.options.hole_sigma_mm = a.sigma_mm;
-  req.options.normal_sigma_deg = a.normal_sigma_deg;
-  std::stringstream ids(a.check_holes);
-  for (std::string id; std::getline(ids, id, ',');) {
-    if (!id.empty()) req.check_ids.push_back(id);
+  req.options.method = *method;
+  if (a.o_loss->count() > 0) {
+    if (a.loss == "huber") {
+      req.options.loss = RobustLoss::kHuber;
+    } else if (a.loss == "cauchy") {
+      req.options.loss = RobustLoss::kCauchy;
+    } else if (a.loss == "none") {
+      req.options.loss = RobustLoss::kNone;
+    } else {
+      return ReportError(
+          MakeError(ErrorCode::kInvalidArgument, "--loss must be none, huber or cauchy"));
+    }
+  }
+  if (a.o_ceres->count() > 0) req.options.ceres_refine = a.ceres;
+  if (req.options.loss != RobustLoss::kNone) req.options.ceres_refine = true;
+  if (req.options.method != BaseMethod::kLeastSquares) {
+    // Ceres and robust losses apply to lsq only; inherited ones are dropped, given ones are an
+    // error.
+    if (a.o_ceres->count() > 0 || a.o_loss->count() > 0) {
+      return ReportError(
+          MakeError(ErrorCode::kInvalidArgument, "--ceres and --loss apply to --method lsq only"));
+    }
+    req.options.ceres_refine = false;
+    req.options.loss = RobustLoss::kNone;
+  }
+  if (a.o_loss_scale->count() > 0) req.options.loss_scale_mm = a.loss_scale_mm;
+  if (a.o_sigma->count() > 0) req.options.hole_sigma_mm = a.sigma_mm;
+  if (a.o_normal_sigma->count() > 0) req.options.normal_sigma_deg = a.normal_sigma_deg;
+  if (a.o_check->count() > 0) {
+    req.check_ids.clear();
+    std::stringstream ids(a.check_holes);
+    for (std::string id; std::getline(ids, id, ',');) {
+      if (!id.empty()) req.check_ids.push_back(id);
+    }
   }
   req.who = a.who;
   req.open.who = a.who;
@@ -267,16 +312,18 @@ int RunResolve(const ResolveArgs& a) {
   auto out = ResolveBaseDetection(a.file, req);
   if (!out) return ReportError(out.error());
   if (a.json) {
-    PrintJson({{"session", out->session_path},
-               {"migrated_from", out->migrated_from.empty() ? nlohmann::json(nullptr)
-                                                            : nlohmann::json(out->migrated_from)},
-               {"result_id", out->result_id},
-               {"derived_from",
-                out->derived_from ? nlohmann::json(*out->derived_from) : nlohmann::json(nullptr)},
-               {"verdict", VerdictName(out->acceptance.verdict)},
-               {"reasons", out->acceptance.reasons},
-               {"notes", out->notes},
-               {"summary", ToJson(out->summary)}});
+    PrintJson(
+        {{"session", out->session_path},
+         {"inherited", inherited.empty() ? nlohmann::json(nullptr) : nlohmann::json(inherited)},
+         {"migrated_from", out->migrated_from.empty() ? nlohmann::json(nullptr)
+                                                      : nlohmann::json(out->migrated_from)},
+         {"result_id", out->result_id},
+         {"derived_from",
+          out->derived_from ? nlohmann::json(*out->derived_from) : nlohmann::json(nullptr)},
+         {"verdict", VerdictName(out->acceptance.verdict)},
+         {"reasons", out->acceptance.reasons},
+         {"notes", out->notes},
+         {"summary", ToJson(out->summary)}});
   } else {
     if (!out->migrated_from.empty()) {
       std::printf(
@@ -288,6 +335,7 @@ int RunResolve(const ResolveArgs& a) {
                 BaseMethodName(out->summary.method), out->session_path.c_str());
     if (out->derived_from)
       std::printf(", re-solving result %lld (kept)", static_cast<long long>(*out->derived_from));
+    if (!inherited.empty()) std::printf("; started from the %s", inherited.c_str());
     std::printf("\nactual_from_nominal (p_actual = C * p_nominal, robot base, mm / deg)\n");
     std::printf("  X %12.4f  Y %12.4f  Z %12.4f\n  A %12.6f  B %12.6f  C %12.6f\n", c.x, c.y, c.z,
                 c.a, c.b, c.c);
@@ -375,17 +423,19 @@ void Setup(CLI::App& app, int& exit_code) {
                                               "data with other options (stored as a new result)");
   resolve->add_option("FILE", r->file, "session file")->required();
   resolve->add_option("--method", r->method, "direct | lsq | two-hole")->required();
-  resolve->add_flag("--ceres", r->ceres, "lsq: refine the closed form with Ceres");
-  resolve->add_option("--loss", r->loss, "lsq robust loss: none | huber | cauchy (implies --ceres)")
-      ->capture_default_str();
-  resolve->add_option("--loss-scale", r->loss_scale_mm, "robust loss scale, mm")
-      ->capture_default_str();
-  resolve->add_option("--sigma", r->sigma_mm,
-                      "per-axis uncertainty of each measured hole, mm (enables covariance)");
-  resolve->add_option("--normal-sigma", r->normal_sigma_deg,
-                      "two-hole: uncertainty of the measured normal, deg");
-  resolve->add_option("--check-holes", r->check_holes,
-                      "comma-separated hole ids kept out of the fit (P4,P5)");
+  r->o_ceres =
+      resolve->add_flag("--ceres,!--no-ceres", r->ceres, "lsq: refine the closed form with Ceres");
+  r->o_loss = resolve->add_option("--loss", r->loss,
+                                  "lsq robust loss: none | huber | cauchy (implies --ceres)");
+  r->o_loss_scale = resolve->add_option("--loss-scale", r->loss_scale_mm, "robust loss scale, mm");
+  r->o_sigma = resolve->add_option("--sigma", r->sigma_mm,
+                                   "per-axis uncertainty of each measured hole, mm (covariance)");
+  r->o_normal_sigma = resolve->add_option("--normal-sigma", r->normal_sigma_deg,
+                                          "two-hole: uncertainty of the normal, deg");
+  r->o_check = resolve->add_option("--check-holes", r->check_holes,
+                                   "comma-separated hole ids kept out of the fit (P4,P5)");
+  resolve->add_flag("--fresh", r->fresh,
+                    "start from the default options instead of those of the newest result");
   resolve->add_option("--who", r->who, "engineer recorded as the author")->capture_default_str();
   resolve->add_option("--copy-to", r->copy_to,
                       "older files: path of the migrated copy (default <stem>.v2.drillcal)");

@@ -93,6 +93,18 @@ Result<BaseDetectionInputs> GatherBaseDetectionInputs(const SessionReader& reade
   return in;
 }
 
+Result<BaseDetectionOptions> BaseDetectionOptionsOf(const ResultRecord& result) {
+  if (result.step != Step::kBaseDetection) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "result " + std::to_string(result.id) + " is not a base detection");
+  }
+  auto o = FromJson<BaseDetectionOptions>(result.options,
+                                          "options of result " + std::to_string(result.id));
+  if (!o) return o.error();
+  o->method = ParseBaseMethod(result.method).value_or(o->method);
+  return *o;
+}
+
 Result<ResolveOutcome> ResolveBaseDetection(const std::string& path,
                                             const ResolveRequest& request) {
   if (auto v = request.options.Validate(); !v.ok()) return v.error();
@@ -121,10 +133,12 @@ Result<ResolveOutcome> ResolveBaseDetection(const std::string& path,
   NewResult r;
   r.step = Step::kBaseDetection;
   r.method = BaseMethodName(request.options.method);
-  r.options = {{"base_detection", ToJson(request.options)},
-               {"acceptance_limits", ToJson(request.limits)},
-               {"check_ids", request.check_ids},
-               {"resolved", true}};
+  // The options are stored as BaseDetectionOptions JSON (what FromJson<BaseDetectionOptions>
+  // reads), with the acceptance limits and check holes of the re-solve alongside.
+  r.options = ToJson(request.options);
+  r.options["acceptance_limits"] = ToJson(request.limits);
+  r.options["check_ids"] = request.check_ids;
+  r.options["resolved"] = true;
   r.summary = ToJson(out.summary);
   r.verdict = out.acceptance.verdict;
   r.reasons = out.acceptance.reasons;

@@ -29,6 +29,10 @@ struct BaseDetectionInputs {
 Result<BaseDetectionInputs> GatherBaseDetectionInputs(
     const SessionReader& reader, const std::vector<std::string>& check_ids = {});
 
+// The options a stored base-detection result was computed with (missing fields: defaults), to start
+// a re-solve from. Extra keys stored by a re-solve ("acceptance_limits", "check_ids") are ignored.
+Result<BaseDetectionOptions> BaseDetectionOptionsOf(const ResultRecord& result);
+
 // What `session resolve` does.
 struct ResolveRequest {
   BaseDetectionOptions options;        // method and solver options of the re-solve

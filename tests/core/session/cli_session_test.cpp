@@ -139,6 +139,32 @@ TEST_CASE("session resolve stores a new result; show displays it", "[cli][sessio
   CHECK((*r)->Results()->size() == 2);
 }
 
+TEST_CASE("session resolve starts from the options of the newest result", "[cli][session]") {
+  test::TempDir dir;
+  const std::string path = MakeSession(dir, "s.drillcal", "Cell 3");
+  REQUIRE(RunProgram("drillcal-cli", {"session", "resolve", path, "--method", "lsq", "--sigma",
+                                      "0.01", "--check-holes", "P4"})
+              .exit_code == 0);
+  auto inherited =
+      RunProgram("drillcal-cli", {"session", "resolve", path, "--method", "direct", "--json"});
+  REQUIRE(inherited.exit_code == 0);
+  const auto j = nlohmann::json::parse(inherited.out);
+  CHECK(j["inherited"] == "options of result 1");
+  CHECK(j["summary"].contains("covariance"));  // the inherited hole sigma
+  REQUIRE(j["summary"]["check_residuals"].size() >= 1);
+  bool p4_checked = false;
+  for (const auto& c : j["summary"]["check_residuals"]) p4_checked |= c["id"] == "P4";
+  CHECK(p4_checked);
+  auto fresh = RunProgram("drillcal-cli",
+                          {"session", "resolve", path, "--method", "direct", "--fresh", "--json"});
+  REQUIRE(fresh.exit_code == 0);
+  const auto f = nlohmann::json::parse(fresh.out);
+  CHECK(f["inherited"].is_null());
+  CHECK_FALSE(f["summary"].contains("covariance"));
+  ExpectBadInput({"session", "resolve", path, "--method", "direct", "--ceres"},
+                 "apply to --method lsq only");
+}
+
 TEST_CASE("session resolve of a v1 file writes a migrated copy", "[cli][session]") {
   test::TempDir dir;
   const std::string old = dir.File("old.drillcal");

@@ -1,5 +1,7 @@
 // Re-solving a stored session from its raw data alone: the truth of the synthetic data must come
 // back, a new result is added (never overwriting), and failures store nothing.
+#include "core/basedetect/acceptance.h"
+#include "core/basedetect/base_detection.h"
 #include "core/session/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/session/session_check.h"
@@ -80,7 +82,10 @@ TEST_CASE("resolve recovers the true frame with each method and keeps every earl
     CHECK((*results)[i].summary.dump() == summaries[i]);  // untouched by later re-solves
     CHECK((*results)[i].created_by == "engineer E");
     const char* names[] = {"lsq", "direct", "two-hole"};
-    CHECK((*results)[i].options["base_detection"]["method"] == names[i]);
+    CHECK((*results)[i].options["method"] == names[i]);
+    auto o = BaseDetectionOptionsOf((*results)[i]);
+    REQUIRE(o.ok());
+    CHECK(BaseMethodName(o->method) == std::string(names[i]));
   }
   CHECK((*results)[0].method == "lsq");
   CHECK((*results)[1].method == "direct");
@@ -91,6 +96,47 @@ TEST_CASE("resolve recovers the true frame with each method and keeps every earl
   int resolved = 0;
   for (const auto& a : *audit) resolved += a.what.rfind("re-solved base detection", 0) == 0;
   CHECK(resolved == 3);
+}
+
+TEST_CASE("a result computed at capture time is reproduced bit for bit from the stored raw data",
+          "[session][resolve]") {
+  test::TempDir dir;
+  const auto data = test::MakeSyntheticBase();
+  const std::string path = MakeSession(dir, data);
+  // What the wizard does at capture time: measured holes from the live observations, DetectBase.
+  BaseDetectionOptions o;
+  o.hole_sigma_mm = 0.01;
+  o.targets_nominal = {Eigen::Vector3d(2100, -250, 610), Eigen::Vector3d(2500, 100, 640)};
+  HoleList measured;
+  for (const auto& c : data.captures) {
+    Hole h;
+    h.id = c.hole_id;
+    h.p_mm = HoleInBase(c.observation, data.calibration);
+    h.normal = c.normal;
+    measured.push_back(h);
+  }
+  auto live = DetectBase(data.nominal.holes, measured, o);
+  REQUIRE(live.ok());
+  {
+    auto w = SessionWriter::Open(path);
+    REQUIRE(w.ok());
+    REQUIRE((*w)->AddResult(Step::kBaseDetection, "lsq", ToJson(o), ToJson(*live),
+                            AcceptBaseDetection(*live))
+                .ok());
+  }
+  auto r = SessionReader::Open(path);
+  REQUIRE(r.ok());
+  auto stored = (*r)->LatestResult(Step::kBaseDetection);
+  REQUIRE(stored.ok());
+  ResolveRequest req;
+  auto inherited = BaseDetectionOptionsOf(*stored);
+  REQUIRE(inherited.ok());
+  req.options = *inherited;
+  auto again = ResolveBaseDetection(path, req);
+  REQUIRE(again.ok());
+  CHECK(ToJson(again->summary).dump() == stored->summary.dump());
+  CHECK(again->summary.covariance.has_value());
+  CHECK(again->summary.target_errors.size() == 2);
 }
 
 TEST_CASE("check holes and re-measured holes are honoured", "[session][resolve]") {
