@@ -120,9 +120,9 @@ void StreamChannel::Pump() {
       Job job = std::move(queue_.front());
       queue_.pop_front();
       job.fail(MakeError(ErrorCode::kTimeout,
-                         label_ + ", " + job.what + ": not sent within " +
+                         label_ + ", " + job.what + ": not sent because its " +
                              std::to_string(job.timeout_ms) +
-                             " ms because the device was still busy with an earlier request; " +
+                             " ms ran out while earlier requests were being answered; " +
                              options_.check_timeout + "."));
     }
     if (queue_.empty()) {
@@ -164,6 +164,7 @@ void StreamChannel::Pump() {
     }
     in_flight_ = std::move(queue_.front());
     queue_.pop_front();
+    in_flight_->fresh_connection = exchanges_on_connection_++ == 0;
     if (!in_flight_->request.empty() && io_) {
       io_->write(in_flight_->request.data(), static_cast<qint64>(in_flight_->request.size()));
       if (auto* tcp = qobject_cast<QTcpSocket*>(io_.data())) tcp->flush();
@@ -223,11 +224,13 @@ void StreamChannel::StartConnect() {
   });
   state_ = State::kConnected;
   ++connection_count_;
+  exchanges_on_connection_ = 0;
 }
 
 void StreamChannel::OnConnected() {
   state_ = State::kConnected;
   ++connection_count_;
+  exchanges_on_connection_ = 0;
   if (auto* tcp = qobject_cast<QTcpSocket*>(io_.data()))
     tcp->setSocketOption(QAbstractSocket::LowDelayOption, 1);
   timer_.stop();
@@ -282,7 +285,18 @@ void StreamChannel::OnReadyRead() {
 void StreamChannel::OnConnectionError(const std::string& why) {
   if (state_ == State::kDisconnected) return;
   const bool was_connecting = state_ == State::kConnecting;
+  const bool nothing_received = buffer_.empty();
   DropConnection();
+  if (in_flight_ && options_.retry_on_stale_connection && nothing_received && !in_flight_->setup &&
+      !in_flight_->fresh_connection && !in_flight_->retried && !in_flight_->deadline.hasExpired()) {
+    // The connection was closed while idle and we only learnt it now: send again on a new one.
+    Job job = std::move(*in_flight_);
+    in_flight_.reset();
+    job.retried = true;
+    queue_.push_front(std::move(job));
+    Pump();
+    return;
+  }
   if (in_flight_) {
     Job job = std::move(*in_flight_);
     in_flight_.reset();

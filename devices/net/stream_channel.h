@@ -42,6 +42,11 @@ struct ChannelOptions {
   // What to check when a reply is malformed.
   std::string check_garbage = "check that the address belongs to this kind of device";
   int default_timeout_ms = 2000;  // per call when the caller passes -1
+  // Resend a request once on a new connection if an established, previously used connection
+  // turns out to be closed before any reply byte arrived (a device that drops idle clients, like
+  // KUKAVARPROXY after ~30 s, is noticed only when the next request is sent). Only for devices
+  // whose requests are idempotent (reads, absolute writes, triggers).
+  bool retry_on_stale_connection = true;
 };
 
 class StreamChannel : public QObject {
@@ -121,6 +126,8 @@ class StreamChannel : public QObject {
     QDeadlineTimer deadline;
     int timeout_ms = 0;
     bool setup = false;
+    bool fresh_connection = false;  // first exchange on its connection
+    bool retried = false;
     std::function<std::optional<FeedOutcome>(std::string_view)> feed;
     std::function<void(const Error&)> fail;
   };
@@ -152,6 +159,7 @@ class StreamChannel : public QObject {
   std::string buffer_;
   QTimer timer_;
   int connection_count_ = 0;
+  int exchanges_on_connection_ = 0;
   bool pump_scheduled_ = false;
 };
 

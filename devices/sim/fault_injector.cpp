@@ -66,6 +66,10 @@ void SimulatorServer::Close() {
   while (!sessions_.empty()) CloseSession(sessions_.begin()->first);
 }
 
+void SimulatorServer::DropSessions() {
+  while (!sessions_.empty()) CloseSession(sessions_.begin()->first);
+}
+
 uint16_t SimulatorServer::port() const {
   return server_.isListening() ? static_cast<uint16_t>(server_.serverPort()) : 0;
 }

@@ -78,6 +78,8 @@ class SimulatorServer : public QObject {
   Result<uint16_t> Listen(const std::string& host = "127.0.0.1", uint16_t port = 0);
   // Stops listening and closes every session.
   void Close();
+  // Closes every session but keeps listening (a controller dropping its clients).
+  void DropSessions();
   // The bound port (0 when not listening).
   uint16_t port() const;
   // Fault plan applied to the replies of every session.

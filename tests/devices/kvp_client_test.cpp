@@ -189,6 +189,23 @@ TEST_CASE("KUKAVARPROXY client reconnects after the controller drops an idle cli
   CHECK(rig.client->channel().connection_count() == 2);
 }
 
+TEST_CASE("KUKAVARPROXY client resends once when a used connection turns out to be closed") {
+  Rig rig;
+  REQUIRE(Await(rig.client->Read("$POS_ACT.X")).ok());
+  // The controller drops the client; the client has not noticed yet when it sends the next request.
+  rig.server.DropSessions();
+  auto r = Await(rig.client->Read("$POS_ACT.Y"));
+  REQUIRE(r.ok());
+  CHECK(*r == "-694.390015");
+  CHECK(rig.client->channel().connection_count() == 2);
+  // A fresh connection that is closed is not retried: the error is reported.
+  rig.server.faults().Set({FaultKind::kDropMidReply, 0, -1});
+  rig.server.DropSessions();
+  auto lost = Await(rig.client->Read("$POS_ACT.Z"));
+  REQUIRE_FALSE(lost.ok());
+  CHECK(lost.error().code == ErrorCode::kDevice);
+}
+
 TEST_CASE("KUKAVARPROXY simulator allows ten clients; the eleventh gets a clear error") {
   Rig rig;
   std::vector<std::unique_ptr<KukaVarProxyClient>> clients;
