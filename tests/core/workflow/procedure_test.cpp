@@ -4,8 +4,15 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 
+#include <unistd.h>
+
+#include "core/session/session_reader.h"
+#include "core/session/session_writer.h"
 #include "core/sim/virtual_cell.h"
+#include "core/workflow/session_recording.h"
+#include "core/workflow/session_restore.h"
 #include "core/workflow/sim_cell_io.h"
+#include "core/workflow/simulation_report.h"
 
 using namespace drillcal;
 using namespace drillcal::workflow;
@@ -90,4 +97,55 @@ TEST_CASE("Full procedure with KUKA #X tool direction, another camera rotation a
   CheckCalibration(o);
   CHECK(o.worst_datum.at(BaseMethod::kLeastSquares) < 0.05);
   CHECK(o.worst_datum.at(BaseMethod::kDirect) < 0.05);
+}
+
+TEST_CASE("A recorded session restores every step, the head calibration and the datum holes") {
+  const std::string path = "/tmp/drillcal_restore_test_" + std::to_string(::getpid()) + ".drillcal";
+  std::remove(path.c_str());
+  sim::VirtualCell cell(sim::VirtualCellConfig::Default());
+  const CellConfig cfg = CellConfigForVirtualCell(cell);
+  session::SessionMetadata meta;
+  meta.cell = cfg.cell_name;
+  meta.workpiece = cfg.workpiece_name;
+  meta.operator_name = "test";
+  meta.device_config = {{"cell_config", CellConfigToJson(cfg)}};
+  auto w = session::SessionWriter::Create(path, meta);
+  REQUIRE(w.ok());
+  SessionSink sink(**w);
+  SimCellIo io(cell);
+  ProcedureHooks hooks;
+  hooks.position = [&](const PositionStepResult& r) { return StorePosition(**w, sink, r, "test"); };
+  hooks.direction = [&](const DirectionStepResult& r) { return StoreDirection(**w, sink, r, "test"); };
+  hooks.laser = [&](const LaserStepResult& r) { return StoreLaser(**w, sink, r, "test"); };
+  hooks.zero = [&](const LaserZeroStepResult& r) { return StoreLaserZero(**w, sink, r, "test"); };
+  hooks.base = [&](const BaseStepResult& r) { return StoreBase(**w, sink, cfg, r, "test"); };
+  auto run = RunWholeProcedure(io, cfg, sink, hooks);
+  REQUIRE(run.ok());
+  REQUIRE((*w)->Close().ok());
+
+  auto reader = session::SessionReader::Open(path);
+  REQUIRE(reader.ok());
+  auto restored = RestoreSession(**reader);
+  if (!restored) FAIL(restored.error().message);
+  REQUIRE(restored->cell_config.has_value());
+  CHECK(restored->cell_config->datum_holes.size() == cfg.datum_holes.size());
+  REQUIRE(restored->position.has_value());
+  CHECK(restored->position->scale.px_per_mm == run->position.scale.px_per_mm);
+  CHECK_FALSE(restored->position->capture.image.empty());
+  REQUIRE(restored->direction.has_value());
+  CHECK(restored->direction->summary.camera_rotation_deg == run->direction.summary.camera_rotation_deg);
+  REQUIRE(restored->laser.has_value());
+  CHECK(restored->laser->heights_mm == run->laser.heights_mm);
+  REQUIRE(restored->zero.has_value());
+  REQUIRE(restored->head.has_value());
+  CHECK(restored->head->laser_zero_mm == run->head.laser_zero_mm);
+  REQUIRE(restored->holes.size() == run->base.holes.size());
+  for (size_t i = 0; i < restored->holes.size(); ++i) {
+    CHECK((restored->holes[i].p_base - run->base.holes[i].p_base).norm() < 1e-9);
+  }
+  REQUIRE(restored->base.has_value());
+  CHECK(restored->base->frames.size() == 3);
+  REQUIRE(restored->resume.step.has_value());  // all steps but the export are done
+  CHECK(*restored->resume.step == session::Step::kExport);
+  std::remove(path.c_str());
 }

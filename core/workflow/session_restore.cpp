@@ -1,0 +1,176 @@
+#include "core/workflow/session_restore.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/session/json_codec.h"
+#include "core/session/measurement_kinds.h"
+
+namespace drillcal::workflow {
+
+using session::Step;
+
+namespace {
+
+Acceptance AcceptanceOf(const session::ResultRecord& r) {
+  Acceptance a;
+  a.verdict = r.verdict;
+  a.reasons = r.reasons;
+  return a;
+}
+
+cv::Mat DecodeImage(const session::SessionReader& reader, std::int64_t id) {
+  auto png = reader.Image(id);
+  if (!png || png->empty()) return cv::Mat();
+  return cv::imdecode(*png, cv::IMREAD_UNCHANGED);
+}
+
+template <typename T>
+Result<T> Decode(const nlohmann::json& j, const char* key, const std::string& what) {
+  if (!j.contains(key)) return MakeError(ErrorCode::kCorrupt, what + ": the stored result has no '" + key + "'");
+  return session::FromJson<T>(j[key], what + "." + key);
+}
+
+}  // namespace
+
+Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
+  RestoredSession out;
+  auto s = reader.Session();
+  if (!s) return s.error();
+  out.session = *s;
+  auto resume = reader.Resume();
+  if (!resume) return resume.error();
+  out.resume = *resume;
+  const auto& dc = out.session.metadata.device_config;
+  if (dc.is_object() && dc.contains("cell_config")) {
+    auto c = CellConfigFromJson(dc["cell_config"]);
+    if (!c) return MakeError(c.error().code, "the session's cell configuration: " + c.error().message);
+    out.cell_config = *c;
+  }
+
+  // Step 1.
+  if (auto r = reader.LatestResult(Step::kPositionCalibration); r) {
+    PositionStepResult p;
+    auto scale = Decode<PlateScaleSummary>(r->summary, "scale", "position calibration");
+    if (!scale) return scale.error();
+    auto pos = Decode<PositionCalibrationSummary>(r->summary, "position", "position calibration");
+    if (!pos) return pos.error();
+    p.scale = *scale;
+    p.position = *pos;
+    p.acceptance = AcceptanceOf(*r);
+    auto m = reader.Measurements(Step::kPositionCalibration, session::kinds::kPlateImage);
+    if (m && !m->empty()) {
+      auto cap = session::FromJson<session::PlateCapture>(m->back().payload, "plate image");
+      if (cap) {
+        p.capture.base_from_tool = cap->base_from_tool;
+        p.identification.holes = cap->holes;
+      }
+      p.capture.image = DecodeImage(reader, m->back().id);
+    }
+    out.position = p;
+  }
+  // Step 2.
+  if (auto r = reader.LatestResult(Step::kDirectionCalibration); r) {
+    DirectionStepResult d;
+    auto sum = Decode<DirectionCalibrationSummary>(r->summary, "summary", "direction calibration");
+    if (!sum) return sum.error();
+    d.summary = *sum;
+    if (r->summary.contains("plate_only")) {
+      auto po = Decode<DirectionCalibrationSummary>(r->summary, "plate_only", "direction calibration");
+      if (po) d.plate_only = *po;
+    }
+    d.sighting_used = r->summary.value("sighting_used", false);
+    if (r->summary.contains("moves") && r->summary["moves"].is_array()) {
+      for (const auto& mj : r->summary["moves"]) {
+        auto mv = session::FromJson<DirectionMove>(mj, "direction move");
+        if (!mv) return mv.error();
+        d.moves.push_back(*mv);
+      }
+    }
+    d.acceptance = AcceptanceOf(*r);
+    out.direction = d;
+  }
+  // Step 3.
+  if (auto r = reader.LatestResult(Step::kLaserCalibration); r) {
+    LaserStepResult l;
+    auto sum = session::FromJson<LaserCalibrationSummary>(r->summary, "laser calibration");
+    if (!sum) return sum.error();
+    l.summary = *sum;
+    l.acceptance = AcceptanceOf(*r);
+    auto m = reader.Measurements(Step::kLaserCalibration, session::kinds::kLaserGauge);
+    if (m) {
+      for (const auto& rec : *m) {
+        auto g = session::FromJson<session::LaserGaugeReading>(rec.payload, "laser gauge");
+        if (!g) return g.error();
+        l.heights_mm.push_back(g->gauge_height_mm);
+        l.readings_mm.push_back(g->reading_mm);
+      }
+    }
+    out.laser = l;
+  }
+  // Step 3b.
+  if (auto r = reader.LatestResult(Step::kLaserZeroing); r) {
+    LaserZeroStepResult z;
+    auto sum = session::FromJson<LaserZeroSummary>(r->summary, "laser zero");
+    if (!sum) return sum.error();
+    z.summary = *sum;
+    z.acceptance = AcceptanceOf(*r);
+    auto m = reader.Measurements(Step::kLaserZeroing, session::kinds::kLaserZero);
+    if (m) {
+      for (const auto& rec : *m) {
+        auto v = session::FromJson<session::LaserZeroReading>(rec.payload, "laser zero");
+        if (!v) return v.error();
+        z.readings_mm.push_back(v->reading_mm);
+      }
+    }
+    out.zero = z;
+  }
+  // The head calibration: the snapshot the base detection recorded, else assembled from the steps.
+  auto snaps = reader.Measurements(Step::kBaseDetection, session::kinds::kHeadCalibration);
+  if (snaps && !snaps->empty()) {
+    auto snap = session::FromJson<session::HeadCalibrationSnapshot>(snaps->back().payload, "head calibration");
+    if (!snap) return snap.error();
+    out.head = snap->calibration;
+  } else if (out.cell_config && out.position && out.direction && out.laser && out.zero) {
+    out.head = AssembleHeadCalibration(*out.cell_config, *out.position, *out.direction, *out.laser, *out.zero);
+  }
+  // Datum holes measured so far.
+  auto obs = reader.Measurements(Step::kBaseDetection, session::kinds::kHoleObservation);
+  if (obs && out.head) {
+    for (const auto& rec : *obs) {
+      auto hc = session::FromJson<session::HoleCapture>(rec.payload, "hole observation");
+      if (!hc) return hc.error();
+      DatumMeasurement dm;
+      dm.id = hc->hole_id;
+      dm.observation = hc->observation;
+      dm.normal = hc->normal;
+      dm.p_base = HoleInBase(dm.observation, *out.head);
+      dm.image = DecodeImage(reader, rec.id);
+      // A hole measured twice (re-measured after a problem) counts with its newest observation.
+      auto same = std::find_if(out.holes.begin(), out.holes.end(), [&](const DatumMeasurement& d) { return d.id == dm.id; });
+      if (same != out.holes.end()) {
+        *same = dm;
+      } else {
+        out.holes.push_back(dm);
+      }
+    }
+  }
+  // Step 4 results: newest per method.
+  auto results = reader.Results(Step::kBaseDetection);
+  if (results && !results->empty() && out.head) {
+    BaseStepResult b;
+    b.head = *out.head;
+    b.holes = out.holes;
+    for (const auto& r : *results) {
+      auto method = ParseBaseMethod(r.method);
+      if (!method) continue;
+      auto sum = session::FromJson<BaseDetectionSummary>(r.summary, "base detection");
+      if (!sum) return sum.error();
+      b.frames[*method] = *sum;
+      b.acceptance[*method] = AcceptanceOf(r);
+    }
+    if (!b.frames.empty()) out.base = b;
+  }
+  return out;
+}
+
+}  // namespace drillcal::workflow

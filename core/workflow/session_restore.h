@@ -1,0 +1,31 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/session/session_reader.h"
+#include "core/workflow/cell_config.h"
+#include "core/workflow/procedure.h"
+
+namespace drillcal::workflow {
+
+// What a stored session already holds, decoded back into the procedure's result types so that an
+// interrupted session continues where it stopped (completed steps are not repeated, datum holes
+// already measured are not measured again) and a finished one can be reviewed.
+struct RestoredSession {
+  session::StoredSession session;
+  session::ResumePoint resume;
+  std::optional<CellConfig> cell_config;          // the configuration the session was run with
+  std::optional<PositionStepResult> position;     // present when the step was completed
+  std::optional<DirectionStepResult> direction;
+  std::optional<LaserStepResult> laser;
+  std::optional<LaserZeroStepResult> zero;
+  std::optional<HeadCalibration> head;            // the calibration the base detection used (or assembled)
+  std::vector<DatumMeasurement> holes;            // datum holes measured so far (p_base from `head`)
+  std::optional<BaseStepResult> base;             // newest result per method, when the step was completed
+};
+
+// Reads everything back (read-only); the step images are decoded from their PNGs.
+Result<RestoredSession> RestoreSession(const session::SessionReader& reader);
+
+}  // namespace drillcal::workflow
