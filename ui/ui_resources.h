@@ -1,9 +1,15 @@
 #pragma once
 
+#include <QIcon>
+
 namespace drillcal::ui {
 
 // Registers the compiled-in resources (resources/drillcal.qrc: ":/drillcal/drillcal.svg"); call
 // once after the QApplication exists (a static library's resources are not registered otherwise).
 void InitUiResources();
+
+// The application icon, rendered from the SVG with QSvgRenderer at 16 to 256 px (works without
+// Qt's SVG icon-engine plugin). Needs InitUiResources() first.
+QIcon AppIcon();
 
 }  // namespace drillcal::ui

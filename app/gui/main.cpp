@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
   QCoreApplication::setApplicationName(QStringLiteral("drillcal"));
   QCoreApplication::setApplicationVersion(QString::fromLatin1(drillcal::kVersion));
   drillcal::ui::InitUiResources();
-  QApplication::setWindowIcon(QIcon(QStringLiteral(":/drillcal/drillcal.svg")));
+  QApplication::setWindowIcon(drillcal::ui::AppIcon());
   UseReadableFont(app);
 
   QCommandLineParser parser;

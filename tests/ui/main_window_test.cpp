@@ -214,3 +214,24 @@ TEST_CASE("settings dialog keeps OK disabled while a field is invalid") {
 
 }  // namespace
 }  // namespace drillcal::ui
+
+#include "ui/ui_resources.h"
+
+namespace drillcal::ui {
+namespace {
+
+TEST_CASE("the application icon is rendered from the compiled-in SVG") {
+  test::App();
+  InitUiResources();
+  const QIcon icon = AppIcon();
+  REQUIRE_FALSE(icon.isNull());
+  const QImage img = icon.pixmap(64, 64).toImage();
+  CHECK(img.width() == 64);
+  // The icon's dark blue background is at its centre-left edge, transparent corners outside the rounded square.
+  CHECK(qAlpha(img.pixel(0, 0)) == 0);
+  const QRgb edge = img.pixel(4, 32);
+  CHECK(qBlue(edge) > qRed(edge));
+}
+
+}  // namespace
+}  // namespace drillcal::ui
