@@ -22,6 +22,7 @@ struct AravisCameraOptions {
   bool auto_socket_buffer = true;     // GigE: size the socket buffer from the payload
 };
 
+// A GigE Vision / USB3 Vision camera through Aravis (see the file comment).
 class AravisCamera : public Camera {
   Q_OBJECT
 

@@ -14,6 +14,7 @@ struct FolderCameraOptions {
   bool loop = false;  // after the last image start again (otherwise Grab fails at the end)
 };
 
+// Replay of the images in one folder.
 class FolderCamera : public Camera {
   Q_OBJECT
 

@@ -19,6 +19,7 @@ struct InSightCameraOptions {
   int timeout_ms = 5000;  // per grab: login + trigger + image transfer
 };
 
+// A Cognex In-Sight camera in Native Mode.
 class InSightCamera : public Camera {
   Q_OBJECT
 

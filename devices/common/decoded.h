@@ -10,6 +10,7 @@
 
 namespace drillcal::devices {
 
+// Either "need more bytes" or the decoded reply (value or error) and its length in bytes.
 template <typename T>
 struct Decoded {
   std::optional<Result<T>> result;  // empty: the reply is incomplete, wait for more bytes

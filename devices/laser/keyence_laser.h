@@ -18,6 +18,7 @@ struct KeyenceLaserOptions {
   En1Format format;       // DL-EN1 only: decimal places of the values
 };
 
+// An IL sensor behind a DL-EN1 Ethernet unit (TCP).
 class KeyenceDlEn1Laser : public LaserSensor {
   Q_OBJECT
 
@@ -32,6 +33,7 @@ class KeyenceDlEn1Laser : public LaserSensor {
   StreamChannel channel_;
 };
 
+// An IL sensor behind a DL-RS1A RS-232C unit (QSerialPort).
 class KeyenceDlRs1aLaser : public LaserSensor {
   Q_OBJECT
 

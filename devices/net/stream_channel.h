@@ -49,6 +49,7 @@ struct ChannelOptions {
   bool retry_on_stale_connection = true;
 };
 
+// One request/reply byte stream to one device (see the file comment).
 class StreamChannel : public QObject {
   Q_OBJECT
 

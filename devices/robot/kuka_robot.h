@@ -20,6 +20,7 @@ struct KukaRobotOptions {
   MotionGateOptions gate;
 };
 
+// A KUKA KR C4 / KR C5 robot through KUKAVARPROXY and the drillcal_move helper program.
 class KukaRobot : public Robot {
   Q_OBJECT
 

@@ -20,6 +20,7 @@ struct KvpClientOptions {
   int timeout_ms = 2000;  // per request (median latency is ~2 ms; the controller may stall briefly)
 };
 
+// Reads and writes KRL variables through KUKAVARPROXY.
 class KukaVarProxyClient : public QObject {
   Q_OBJECT
 

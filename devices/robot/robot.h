@@ -51,6 +51,7 @@ struct MotionGateOptions {
   int approval_validity_ms = 600000;  // an approval expires after this long (10 min)
 };
 
+// A robot: pose, variables, verified frame writes and operator-confirmed motion.
 class Robot : public QObject {
   Q_OBJECT
 

@@ -33,6 +33,7 @@ struct DeviceSimulatorOptions {
   InSightServer::Options insight;
 };
 
+// The three simulators of a cell, started and stopped together.
 class DeviceSimulators : public QObject {
   Q_OBJECT
 

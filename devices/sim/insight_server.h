@@ -13,6 +13,7 @@
 
 namespace drillcal::devices::sim {
 
+// Loopback In-Sight Native Mode server.
 class InSightServer : public SimulatorServer {
   Q_OBJECT
 

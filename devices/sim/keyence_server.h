@@ -14,6 +14,7 @@
 
 namespace drillcal::devices::sim {
 
+// Loopback Keyence DL-EN1 server.
 class KeyenceServer : public SimulatorServer {
   Q_OBJECT
 

@@ -17,6 +17,7 @@
 
 namespace drillcal::devices::sim {
 
+// The drillcal_move.src handshake on the controller side, for the KUKAVARPROXY simulator.
 class KrlMotionSimulator : public QObject {
   Q_OBJECT
 

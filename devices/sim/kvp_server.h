@@ -17,6 +17,7 @@
 
 namespace drillcal::devices::sim {
 
+// Loopback KUKAVARPROXY server with a KRL variable store and hooks.
 class KukaVarProxyServer : public SimulatorServer {
   Q_OBJECT
 
