@@ -98,7 +98,7 @@ TEST_CASE("session list filters and prints JSON", "[cli][session]") {
   ExpectBadInput({"session", "list", dir.File("none")}, "is not a folder");
 }
 
-TEST_CASE("session resolve stores a new result; show displays it", "[cli][session]") {
+TEST_CASE("session resolve stores a new result and show displays it", "[cli][session]") {
   test::TempDir dir;
   const std::string path = MakeSession(dir, "s.drillcal", "Cell 3");
   auto lsq = RunProgram("drillcal-cli",

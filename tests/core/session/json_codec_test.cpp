@@ -175,7 +175,7 @@ TEST_CASE("every core type round-trips through JSON", "[session][json]") {
   }
 }
 
-TEST_CASE("rigid frames keep R and t exactly; XYZABC is informative", "[session][json]") {
+TEST_CASE("rigid frames keep R and t exactly, XYZABC is informative", "[session][json]") {
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> mm(-5000, 5000), deg(-180, 180), b(-90, 90);
   for (int k = 0; k < 200; ++k) {
