@@ -12,12 +12,18 @@ const std::vector<ToleranceField>& ToleranceFields() {
       {"rms_red_mm", "Fit RMS, red above", "mm", &BaseAcceptanceLimits::rms_red_mm},
       {"max_green_mm", "Largest residual, green below", "mm", &BaseAcceptanceLimits::max_green_mm},
       {"max_red_mm", "Largest residual, red above", "mm", &BaseAcceptanceLimits::max_red_mm},
-      {"distance_green_mm", "Hole distance error, green below", "mm", &BaseAcceptanceLimits::distance_green_mm},
-      {"distance_red_mm", "Hole distance error, red above", "mm", &BaseAcceptanceLimits::distance_red_mm},
-      {"target_sigma_green_mm", "Predicted target error, green below", "mm", &BaseAcceptanceLimits::target_sigma_green_mm},
-      {"target_sigma_red_mm", "Predicted target error, red above", "mm", &BaseAcceptanceLimits::target_sigma_red_mm},
-      {"plausible_translation_mm", "Plausible frame translation, red above", "mm", &BaseAcceptanceLimits::plausible_translation_mm},
-      {"plausible_rotation_deg", "Plausible frame rotation, red above", "deg", &BaseAcceptanceLimits::plausible_rotation_deg},
+      {"distance_green_mm", "Hole distance error, green below", "mm",
+       &BaseAcceptanceLimits::distance_green_mm},
+      {"distance_red_mm", "Hole distance error, red above", "mm",
+       &BaseAcceptanceLimits::distance_red_mm},
+      {"target_sigma_green_mm", "Predicted target error, green below", "mm",
+       &BaseAcceptanceLimits::target_sigma_green_mm},
+      {"target_sigma_red_mm", "Predicted target error, red above", "mm",
+       &BaseAcceptanceLimits::target_sigma_red_mm},
+      {"plausible_translation_mm", "Plausible frame translation, red above", "mm",
+       &BaseAcceptanceLimits::plausible_translation_mm},
+      {"plausible_rotation_deg", "Plausible frame rotation, red above", "deg",
+       &BaseAcceptanceLimits::plausible_rotation_deg},
   };
   return fields;
 }
@@ -32,26 +38,30 @@ bool UsesVirtualCell(const AppSettings& s) {
 }
 
 QString AppSettings::Validate() const {
-  if (cell_name.trimmed().isEmpty()) return QStringLiteral("The cell name is empty; give the cell a name.");
+  if (cell_name.trimmed().isEmpty())
+    return QStringLiteral("The cell name is empty; give the cell a name.");
   const std::pair<const char*, const QString*> devices[] = {
       {"robot", &robot_address}, {"camera", &camera_address}, {"laser", &laser_address}};
   for (const auto& [name, address] : devices)
     if (address->trimmed().isEmpty())
-      return QStringLiteral("The %1 address is empty; enter HOST:PORT or \"virtual\".").arg(QLatin1String(name));
+      return QStringLiteral("The %1 address is empty; enter HOST:PORT or \"virtual\".")
+          .arg(QLatin1String(name));
   for (const ToleranceField& f : ToleranceFields()) {
     const double v = limits.*(f.member);
     if (!std::isfinite(v) || !(v > 0))
       return QStringLiteral("The tolerance \"%1\" must be a positive number of %2.")
           .arg(QLatin1String(f.label), QLatin1String(f.unit));
   }
-  const std::pair<double, double> pairs[] = {{limits.rms_green_mm, limits.rms_red_mm},
-                                              {limits.max_green_mm, limits.max_red_mm},
-                                              {limits.distance_green_mm, limits.distance_red_mm},
-                                              {limits.target_sigma_green_mm, limits.target_sigma_red_mm}};
+  const std::pair<double, double> pairs[] = {
+      {limits.rms_green_mm, limits.rms_red_mm},
+      {limits.max_green_mm, limits.max_red_mm},
+      {limits.distance_green_mm, limits.distance_red_mm},
+      {limits.target_sigma_green_mm, limits.target_sigma_red_mm}};
   const char* names[] = {"fit RMS", "largest residual", "hole distance", "predicted target error"};
   for (int i = 0; i < 4; ++i)
     if (!(pairs[i].first < pairs[i].second))
-      return QStringLiteral("The %1 green limit must be smaller than its red limit.").arg(QLatin1String(names[i]));
+      return QStringLiteral("The %1 green limit must be smaller than its red limit.")
+          .arg(QLatin1String(names[i]));
   return {};
 }
 
@@ -74,14 +84,18 @@ AppSettings LoadSettings(QSettings& store, QStringList* warnings) {
     if (ok && std::isfinite(v) && v > 0) {
       s.limits.*(f.member) = v;
     } else if (warnings) {
-      warnings->append(QStringLiteral("Stored tolerance \"%1\" (%2) is not a positive number; using the default %3.")
-                           .arg(QLatin1String(f.label), store.value(key).toString())
-                           .arg(s.limits.*(f.member)));
+      warnings->append(
+          QStringLiteral(
+              "Stored tolerance \"%1\" (%2) is not a positive number; using the default %3.")
+              .arg(QLatin1String(f.label), store.value(key).toString())
+              .arg(s.limits.*(f.member)));
     }
   }
   const QString problem = s.Validate();
   if (!problem.isEmpty()) {
-    if (warnings) warnings->append(QStringLiteral("Stored settings are inconsistent (%1); using the defaults.").arg(problem));
+    if (warnings)
+      warnings->append(QStringLiteral("Stored settings are inconsistent (%1); using the defaults.")
+                           .arg(problem));
     return AppSettings{};
   }
   return s;

@@ -1,10 +1,11 @@
 #pragma once
 
+#include "core/basedetect/acceptance.h"
+
 #include <QString>
 #include <QStringList>
-#include <vector>
 
-#include "core/basedetect/acceptance.h"
+#include <vector>
 
 class QSettings;
 

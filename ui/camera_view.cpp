@@ -1,5 +1,8 @@
 #include "ui/camera_view.h"
 
+#include "ui/focus_measure.h"
+#include "ui/latest_frame_mailbox.h"
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -8,9 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-
-#include "ui/focus_measure.h"
-#include "ui/latest_frame_mailbox.h"
 
 namespace drillcal::ui {
 namespace {
@@ -25,11 +25,13 @@ QImage WrapMat(const cv::Mat& m, QString* problem) {
     return {};
   }
   if (m.type() == CV_8UC1)
-    return QImage(m.data, m.cols, m.rows, static_cast<qsizetype>(m.step), QImage::Format_Grayscale8);
+    return QImage(m.data, m.cols, m.rows, static_cast<qsizetype>(m.step),
+                  QImage::Format_Grayscale8);
   if (m.type() == CV_8UC3)
     return QImage(m.data, m.cols, m.rows, static_cast<qsizetype>(m.step), QImage::Format_BGR888);
-  *problem = QObject::tr("The camera sent an image this view cannot show (OpenCV type %1; "
-                         "expected 8-bit grey). Check the camera's pixel format setting.")
+  *problem = QObject::tr(
+                 "The camera sent an image this view cannot show (OpenCV type %1; "
+                 "expected 8-bit grey). Check the camera's pixel format setting.")
                  .arg(m.type());
   return {};
 }
@@ -147,9 +149,12 @@ void CameraView::setCameraCentre(std::optional<QPointF> centre_px) {
 }
 
 void CameraView::setRoi(const QRect& roi_px) {
-  if (!roi_px.isValid()) roi_ = QRect();
-  else if (image_.isNull()) roi_ = roi_px;
-  else roi_ = roi_px.intersected(QRect(QPoint(0, 0), image_.size()));
+  if (!roi_px.isValid())
+    roi_ = QRect();
+  else if (image_.isNull())
+    roi_ = roi_px;
+  else
+    roi_ = roi_px.intersected(QRect(QPoint(0, 0), image_.size()));
   refreshFocus(true);
   update();
 }
@@ -181,13 +186,15 @@ void CameraView::zoomIn() {
 }
 
 void CameraView::zoomOut() {
-  setViewTransform(transform_.ZoomedAbout(QPointF(width() / 2.0, height() / 2.0),
-                                          std::max(1.0 / kWheelStep, kMinScale / transform_.scale)));
+  setViewTransform(
+      transform_.ZoomedAbout(QPointF(width() / 2.0, height() / 2.0),
+                             std::max(1.0 / kWheelStep, kMinScale / transform_.scale)));
 }
 
 void CameraView::zoomToActualPixels() {
   const double target = 1.0 / devicePixelRatioF();
-  setViewTransform(transform_.ZoomedAbout(QPointF(width() / 2.0, height() / 2.0), target / transform_.scale));
+  setViewTransform(
+      transform_.ZoomedAbout(QPointF(width() / 2.0, height() / 2.0), target / transform_.scale));
 }
 
 void CameraView::resizeEvent(QResizeEvent* event) {
@@ -272,18 +279,27 @@ void CameraView::keyPressEvent(QKeyEvent* event) {
         if (drag_ == Drag::kNone) setCursor(Qt::OpenHandCursor);
       }
       break;
-    case Qt::Key_F: fitToWindow(); break;
-    case Qt::Key_1: zoomToActualPixels(); break;
+    case Qt::Key_F:
+      fitToWindow();
+      break;
+    case Qt::Key_1:
+      zoomToActualPixels();
+      break;
     case Qt::Key_Plus:
-    case Qt::Key_Equal: zoomIn(); break;
-    case Qt::Key_Minus: zoomOut(); break;
+    case Qt::Key_Equal:
+      zoomIn();
+      break;
+    case Qt::Key_Minus:
+      zoomOut();
+      break;
     case Qt::Key_Escape:
       if (roi_.isValid()) {
         clearRoi();
         break;
       }
       return QWidget::keyPressEvent(event);
-    default: return QWidget::keyPressEvent(event);
+    default:
+      return QWidget::keyPressEvent(event);
   }
   event->accept();
 }
@@ -358,9 +374,12 @@ void CameraView::drawInfo(QPainter& p) const {
   // Bottom strip: size, frame, rates, zoom, pixel under the cursor.
   QString text;
   if (!image_.isNull()) {
-    text = tr("%1 x %2 px   frame %3").arg(image_.width()).arg(image_.height()).arg(frame_.sequence);
+    text =
+        tr("%1 x %2 px   frame %3").arg(image_.width()).arg(image_.height()).arg(frame_.sequence);
     if (source_ != nullptr)
-      text += tr("   camera %1 fps, shown %2 fps").arg(source_fps_, 0, 'f', 1).arg(shown_fps_, 0, 'f', 1);
+      text += tr("   camera %1 fps, shown %2 fps")
+                  .arg(source_fps_, 0, 'f', 1)
+                  .arg(shown_fps_, 0, 'f', 1);
     else
       text += tr("   still image");
     text += tr("   zoom %1%").arg(transform_.scale * devicePixelRatioF() * 100, 0, 'f', 0);
@@ -368,10 +387,12 @@ void CameraView::drawInfo(QPainter& p) const {
       const QPointF ip = transform_.ImageFromWidget(hover_widget_);
       const QPoint pix(qRound(ip.x()), qRound(ip.y()));
       if (QRect(QPoint(0, 0), image_.size()).contains(pix))
-        text += tr("   pixel (%1, %2) = %3").arg(pix.x()).arg(pix.y()).arg(qGray(image_.pixel(pix)));
+        text +=
+            tr("   pixel (%1, %2) = %3").arg(pix.x()).arg(pix.y()).arg(qGray(image_.pixel(pix)));
     }
     if (roi_.isValid())
-      text += tr("   ROI %1,%2 %3x%4").arg(roi_.x()).arg(roi_.y()).arg(roi_.width()).arg(roi_.height());
+      text +=
+          tr("   ROI %1,%2 %3x%4").arg(roi_.x()).arg(roi_.y()).arg(roi_.width()).arg(roi_.height());
   }
   const QRectF strip(0, height() - line - 8, width(), line + 8);
   p.fillRect(strip, QColor(0, 0, 0, 170));
@@ -390,7 +411,9 @@ void CameraView::drawInfo(QPainter& p) const {
     p.fillRect(bar, QColor(70, 70, 70));
     const double frac = focus_peak_ > 0 ? std::clamp(focus_ / focus_peak_, 0.0, 1.0) : 0.0;
     p.fillRect(QRectF(bar.left(), bar.top(), bar.width() * frac, bar.height()),
-               frac > 0.9 ? QColor(60, 200, 90) : frac > 0.7 ? QColor(240, 180, 40) : QColor(220, 70, 60));
+               frac > 0.9   ? QColor(60, 200, 90)
+               : frac > 0.7 ? QColor(240, 180, 40)
+                            : QColor(220, 70, 60));
   }
   const QString message = this->message();
   if (!message.isEmpty()) {
@@ -426,8 +449,8 @@ void CameraView::paintEvent(QPaintEvent*) {
   drawCrosshair(p);
   if (roi_.isValid()) {
     const QPointF tl = transform_.WidgetFromImage(QPointF(roi_.left() - 0.5, roi_.top() - 0.5));
-    const QPointF br =
-        transform_.WidgetFromImage(QPointF(roi_.left() + roi_.width() - 0.5, roi_.top() + roi_.height() - 0.5));
+    const QPointF br = transform_.WidgetFromImage(
+        QPointF(roi_.left() + roi_.width() - 0.5, roi_.top() + roi_.height() - 0.5));
     p.setBrush(Qt::NoBrush);
     p.setPen(QPen(QColor(255, 220, 0), 2, Qt::DashLine));
     p.drawRect(QRectF(tl, br));

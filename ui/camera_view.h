@@ -1,16 +1,17 @@
 #pragma once
 
+#include "ui/frame_source.h"
+#include "ui/image_view_transform.h"
+
 #include <QElapsedTimer>
 #include <QImage>
 #include <QTimer>
 #include <QWidget>
+
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
-
-#include "ui/frame_source.h"
-#include "ui/image_view_transform.h"
 
 namespace drillcal::ui {
 
@@ -53,7 +54,9 @@ class CameraView : public QWidget {
   // True while the image follows the widget size.
   bool fitMode() const { return fit_mode_; }
   // Image pixel (OpenCV convention) under a widget point.
-  QPointF imageFromWidget(const QPointF& widget) const { return transform_.ImageFromWidget(widget); }
+  QPointF imageFromWidget(const QPointF& widget) const {
+    return transform_.ImageFromWidget(widget);
+  }
 
   // Paint events handled so far.
   int paintCount() const { return paint_count_; }
@@ -61,7 +64,8 @@ class CameraView : public QWidget {
   int displayedFrameCount() const { return displayed_count_; }
   // Sequence number of the frame on screen (0 before the first).
   std::uint64_t displayedSequence() const { return frame_.sequence; }
-  // Focus indicator of the frame on screen (VarianceOfLaplacian over the ROI or whole image), -1 if none.
+  // Focus indicator of the frame on screen (VarianceOfLaplacian over the ROI or whole image), -1 if
+  // none.
   double focusMeasure() const { return focus_; }
   // Size of the frame on screen, image px.
   QSize imageSize() const { return image_.size(); }

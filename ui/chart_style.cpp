@@ -7,7 +7,8 @@
 namespace drillcal::ui {
 
 QColor ComponentColour(int index) {
-  static const QColor kColours[3] = {QColor(215, 50, 50), QColor(40, 160, 60), QColor(50, 100, 230)};
+  static const QColor kColours[3] = {QColor(215, 50, 50), QColor(40, 160, 60),
+                                     QColor(50, 100, 230)};
   return kColours[((index % 3) + 3) % 3];
 }
 

@@ -2,6 +2,7 @@
 
 #include <QFrame>
 #include <QString>
+
 #include <array>
 
 class QLabel;
@@ -22,8 +23,8 @@ QString DeviceStateName(DeviceState state);
 // What the status bar shows for one device.
 struct DeviceStatus {
   DeviceState state = DeviceState::kNotConnected;
-  QString address;    // "192.168.0.10:7000", or "virtual"
-  QString detail;     // last error or model, shown as tooltip and after the state
+  QString address;         // "192.168.0.10:7000", or "virtual"
+  QString detail;          // last error or model, shown as tooltip and after the state
   bool simulated = false;  // the device is the virtual cell's simulator
 };
 

@@ -5,6 +5,7 @@
 #include <QSizeF>
 #include <QString>
 #include <opencv2/core.hpp>
+
 #include <cstdint>
 #include <vector>
 
@@ -13,18 +14,18 @@ namespace drillcal::ui {
 // One hole drawn over the live image: a fitted ellipse in image pixels (OpenCV convention: the
 // centre of the top-left pixel is (0, 0)).
 struct HoleOverlay {
-  QPointF centre_px;          // ellipse centre, image px
-  QSizeF semi_axes_px;        // semi-axis along angle_deg (width) and across it (height), px
-  double angle_deg = 0;       // direction of the first semi-axis from image +x towards +y, degrees
-  QString id;                 // label drawn next to the hole ("P1"); empty: no label
+  QPointF centre_px;     // ellipse centre, image px
+  QSizeF semi_axes_px;   // semi-axis along angle_deg (width) and across it (height), px
+  double angle_deg = 0;  // direction of the first semi-axis from image +x towards +y, degrees
+  QString id;            // label drawn next to the hole ("P1"); empty: no label
   QColor colour = QColor(40, 220, 90);
 };
 
 // One camera image with the detections that belong to it.
 struct CameraFrame {
-  cv::Mat image;                   // CV_8UC1 grey (CV_8UC3 BGR also shown); never written after push
-  std::uint64_t sequence = 0;      // frame number from the source, increasing
-  double timestamp_s = 0;          // source clock, seconds
+  cv::Mat image;               // CV_8UC1 grey (CV_8UC3 BGR also shown); never written after push
+  std::uint64_t sequence = 0;  // frame number from the source, increasing
+  double timestamp_s = 0;      // source clock, seconds
   std::vector<HoleOverlay> holes;  // holes detected in this very image (may be empty)
 };
 

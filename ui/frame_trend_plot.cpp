@@ -1,5 +1,7 @@
 #include "ui/frame_trend_plot.h"
 
+#include "ui/chart_style.h"
+
 #include <QChart>
 #include <QChartView>
 #include <QDateTimeAxis>
@@ -9,8 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-
-#include "ui/chart_style.h"
 
 namespace drillcal::ui {
 namespace {
@@ -68,8 +68,10 @@ void FrameTrendPlot::setPoints(std::vector<FrameTrendPoint> points) {
   for (auto& p : points) {
     bool finite = p.when.isValid();
     for (int i = 0; i < 6; ++i) finite = finite && std::isfinite(Component(p.frame, i));
-    if (finite) ok.push_back(std::move(p));
-    else ++skipped_;
+    if (finite)
+      ok.push_back(std::move(p));
+    else
+      ++skipped_;
   }
   std::sort(ok.begin(), ok.end(), [](const auto& a, const auto& b) { return a.when < b.when; });
   for (auto* s : series_) s->clear();
@@ -88,7 +90,8 @@ void FrameTrendPlot::setPoints(std::vector<FrameTrendPoint> points) {
   }
   QDateTime t0 = ok.empty() ? QDateTime::currentDateTime().addDays(-7) : ok.front().when;
   QDateTime t1 = ok.empty() ? QDateTime::currentDateTime() : ok.back().when;
-  if (t1.toMSecsSinceEpoch() - t0.toMSecsSinceEpoch() < 2 * 3600 * 1000) {  // one session: a day each side
+  if (t1.toMSecsSinceEpoch() - t0.toMSecsSinceEpoch() <
+      2 * 3600 * 1000) {  // one session: a day each side
     t0 = t0.addDays(-1);
     t1 = t1.addDays(1);
   } else {
@@ -104,7 +107,8 @@ void FrameTrendPlot::setPoints(std::vector<FrameTrendPoint> points) {
   t_value_->applyNiceNumbers();
   r_value_->applyNiceNumbers();
   if (skipped_ > 0)
-    rotation_->setTitle(tr("%1 session(s) left out: missing date or non-finite frame").arg(skipped_));
+    rotation_->setTitle(
+        tr("%1 session(s) left out: missing date or non-finite frame").arg(skipped_));
   else
     rotation_->setTitle(QString());
 }

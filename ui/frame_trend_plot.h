@@ -1,12 +1,13 @@
 #pragma once
 
+#include "core/geometry/pose.h"
+
 #include <QDateTime>
 #include <QString>
 #include <QWidget>
+
 #include <array>
 #include <vector>
-
-#include "core/geometry/pose.h"
 
 class QChart;
 class QDateTimeAxis;

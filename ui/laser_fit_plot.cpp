@@ -1,5 +1,7 @@
 #include "ui/laser_fit_plot.h"
 
+#include "ui/chart_style.h"
+
 #include <QChart>
 #include <QChartView>
 #include <QLineSeries>
@@ -9,8 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-
-#include "ui/chart_style.h"
 
 namespace drillcal::ui {
 namespace {
@@ -102,12 +102,17 @@ void LaserFitPlot::setData(const std::vector<double>& h, const std::vector<doubl
   }
   for (std::size_t i = 0; i < h.size(); ++i) {
     if (!std::isfinite(h[i]) || !std::isfinite(r[i])) {
-      clear(tr("Cannot plot: point %1 is not a number (gauge %2, reading %3).").arg(i + 1).arg(h[i]).arg(r[i]));
+      clear(tr("Cannot plot: point %1 is not a number (gauge %2, reading %3).")
+                .arg(i + 1)
+                .arg(h[i])
+                .arg(r[i]));
       return;
     }
   }
   if (fit && !fit->residuals_mm.empty() && fit->residuals_mm.size() != h.size()) {
-    clear(tr("Cannot plot: the fit has %1 residuals for %2 points.").arg(fit->residuals_mm.size()).arg(h.size()));
+    clear(tr("Cannot plot: the fit has %1 residuals for %2 points.")
+              .arg(fit->residuals_mm.size())
+              .arg(h.size()));
     return;
   }
   problem_.clear();

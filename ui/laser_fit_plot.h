@@ -1,11 +1,12 @@
 #pragma once
 
+#include "core/calibration/calibration.h"
+
 #include <QString>
 #include <QWidget>
+
 #include <optional>
 #include <vector>
-
-#include "core/calibration/calibration.h"
 
 class QChart;
 class QChartView;

@@ -1,12 +1,13 @@
 #pragma once
 
+#include "ui/frame_source.h"
+
 #include <QString>
+
 #include <atomic>
 #include <cstdint>
 #include <mutex>
 #include <optional>
-
-#include "ui/frame_source.h"
 
 namespace drillcal::ui {
 

@@ -1,5 +1,9 @@
 #include "ui/main_window.h"
 
+#include "ui/device_status_bar.h"
+#include "ui/settings_dialog.h"
+#include "ui/start_page.h"
+
 #include <QAction>
 #include <QApplication>
 #include <QHBoxLayout>
@@ -13,10 +17,6 @@
 #include <QStackedWidget>
 #include <QVBoxLayout>
 
-#include "ui/device_status_bar.h"
-#include "ui/settings_dialog.h"
-#include "ui/start_page.h"
-
 namespace drillcal::ui {
 namespace {
 
@@ -24,20 +24,26 @@ int Index(WizardStep s) { return static_cast<int>(s); }
 
 QString StepDescription(WizardStep step) {
   switch (step) {
-    case WizardStep::kStart: return QObject::tr("Start or resume a session.");
+    case WizardStep::kStart:
+      return QObject::tr("Start or resume a session.");
     case WizardStep::kPosition:
-      return QObject::tr("Find the calibration plate's holes in the camera image to get the pixel scale "
-                         "and the spindle position.");
+      return QObject::tr(
+          "Find the calibration plate's holes in the camera image to get the pixel scale "
+          "and the spindle position.");
     case WizardStep::kDirection:
-      return QObject::tr("Move the robot in its tool X and Y and watch the holes move to get the camera angle.");
+      return QObject::tr(
+          "Move the robot in its tool X and Y and watch the holes move to get the camera angle.");
     case WizardStep::kLaser:
-      return QObject::tr("Measure the gauge blocks with the laser to get the beam angle, then zero it.");
+      return QObject::tr(
+          "Measure the gauge blocks with the laser to get the beam angle, then zero it.");
     case WizardStep::kBase:
       return QObject::tr("Measure the datum holes of the workpiece to get the compensation frame.");
     case WizardStep::kExport:
-      return QObject::tr("Write the corrected base to the robot, read it back, and save the report.");
+      return QObject::tr(
+          "Write the corrected base to the robot, read it back, and save the report.");
     case WizardStep::kReview:
-      return QObject::tr("Look at saved sessions, compare them and follow the compensation frame over time.");
+      return QObject::tr(
+          "Look at saved sessions, compare them and follow the compensation frame over time.");
   }
   return {};
 }
@@ -51,10 +57,17 @@ QIcon MarkIcon(StepMark mark, qreal dpr) {
   p.setRenderHint(QPainter::Antialiasing);
   QColor c;
   switch (mark) {
-    case StepMark::kGreen: c = QColor(46, 158, 68); break;
-    case StepMark::kAmber: c = QColor(255, 179, 0); break;
-    case StepMark::kRed: c = QColor(198, 40, 40); break;
-    case StepMark::kNone: break;
+    case StepMark::kGreen:
+      c = QColor(46, 158, 68);
+      break;
+    case StepMark::kAmber:
+      c = QColor(255, 179, 0);
+      break;
+    case StepMark::kRed:
+      c = QColor(198, 40, 40);
+      break;
+    case StepMark::kNone:
+      break;
   }
   if (c.isValid()) {
     p.setBrush(c);
@@ -71,20 +84,27 @@ QIcon MarkIcon(StepMark mark, qreal dpr) {
 
 QString WizardStepTitle(WizardStep step) {
   switch (step) {
-    case WizardStep::kStart: return QObject::tr("Start");
-    case WizardStep::kPosition: return QObject::tr("1  Position calibration");
-    case WizardStep::kDirection: return QObject::tr("2  Direction calibration");
-    case WizardStep::kLaser: return QObject::tr("3  Laser calibration & zero");
-    case WizardStep::kBase: return QObject::tr("4  Base detection");
-    case WizardStep::kExport: return QObject::tr("5  Export");
-    case WizardStep::kReview: return QObject::tr("Review");
+    case WizardStep::kStart:
+      return QObject::tr("Start");
+    case WizardStep::kPosition:
+      return QObject::tr("1  Position calibration");
+    case WizardStep::kDirection:
+      return QObject::tr("2  Direction calibration");
+    case WizardStep::kLaser:
+      return QObject::tr("3  Laser calibration & zero");
+    case WizardStep::kBase:
+      return QObject::tr("4  Base detection");
+    case WizardStep::kExport:
+      return QObject::tr("5  Export");
+    case WizardStep::kReview:
+      return QObject::tr("Review");
   }
   return {};
 }
 
 QString WizardStepSlug(WizardStep step) {
-  static const char* kSlugs[kWizardStepCount] = {"start", "1_position", "2_direction", "3_laser",
-                                                 "4_base",  "5_export",   "review"};
+  static const char* kSlugs[kWizardStepCount] = {"start",  "1_position", "2_direction", "3_laser",
+                                                 "4_base", "5_export",   "review"};
   return QString::fromLatin1(kSlugs[Index(step)]);
 }
 
@@ -100,17 +120,20 @@ MainWindow::MainWindow(const AppSettings& settings, QWidget* parent) : QMainWind
   steps_ = new QListWidget(central);
   steps_->setObjectName(QStringLiteral("StepList"));
   steps_->setFixedWidth(300);
-  steps_->setStyleSheet(QStringLiteral(
-      "#StepList { background: #263238; color: #eceff1; border: none; padding-top: 12px; outline: 0; }"
-      "#StepList::item { padding: 10px 12px; border: none; }"
-      "#StepList::item:selected { background: #1976d2; color: white; padding: 10px 12px; border: none; }"
-      "#StepList::item:disabled { color: #78909c; }"));
+  steps_->setStyleSheet(
+      QStringLiteral("#StepList { background: #263238; color: #eceff1; border: none; padding-top: "
+                     "12px; outline: 0; }"
+                     "#StepList::item { padding: 10px 12px; border: none; }"
+                     "#StepList::item:selected { background: #1976d2; color: white; padding: 10px "
+                     "12px; border: none; }"
+                     "#StepList::item:disabled { color: #78909c; }"));
   QFont list_font = steps_->font();
   list_font.setPointSizeF(list_font.pointSizeF() * 1.15);
   steps_->setFont(list_font);
   steps_->setIconSize(QSize(16, 16));
   steps_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  for (int i = 0; i < kWizardStepCount; ++i) steps_->addItem(WizardStepTitle(static_cast<WizardStep>(i)));
+  for (int i = 0; i < kWizardStepCount; ++i)
+    steps_->addItem(WizardStepTitle(static_cast<WizardStep>(i)));
   body->addWidget(steps_);
 
   auto* right = new QVBoxLayout;
@@ -126,7 +149,8 @@ MainWindow::MainWindow(const AppSettings& settings, QWidget* parent) : QMainWind
   stack_ = new QStackedWidget(central);
   start_page_ = new StartPage(stack_);
   stack_->addWidget(start_page_);
-  for (int i = 1; i < kWizardStepCount; ++i) stack_->addWidget(makePlaceholder(static_cast<WizardStep>(i)));
+  for (int i = 1; i < kWizardStepCount; ++i)
+    stack_->addWidget(makePlaceholder(static_cast<WizardStep>(i)));
   right->addWidget(stack_, 1);
 
   auto* nav = new QHBoxLayout;
@@ -183,9 +207,10 @@ QWidget* MainWindow::makePlaceholder(WizardStep step) {
   auto* text = new QLabel(page);
   text->setWordWrap(true);
   text->setAlignment(Qt::AlignCenter);
-  text->setText(tr("<p style='font-size:13pt'>%1</p><p style='color:#666'>The guided page for this step is "
-                   "not part of this build yet.</p>")
-                    .arg(StepDescription(step).toHtmlEscaped()));
+  text->setText(
+      tr("<p style='font-size:13pt'>%1</p><p style='color:#666'>The guided page for this step is "
+         "not part of this build yet.</p>")
+          .arg(StepDescription(step).toHtmlEscaped()));
   layout->addStretch(1);
   layout->addWidget(text);
   layout->addStretch(2);
@@ -231,9 +256,10 @@ void MainWindow::buildMenus() {
            "</table>"));
   });
   help->addAction(tr("&About drillcal"), this, [this] {
-    QMessageBox::about(this, tr("About drillcal"),
-                       tr("<b>drillcal %1</b><br>Vision-based base detection for robot drilling cells.")
-                           .arg(QCoreApplication::applicationVersion()));
+    QMessageBox::about(
+        this, tr("About drillcal"),
+        tr("<b>drillcal %1</b><br>Vision-based base detection for robot drilling cells.")
+            .arg(QCoreApplication::applicationVersion()));
   });
 }
 
@@ -250,7 +276,9 @@ void MainWindow::setStepPage(WizardStep step, QWidget* page) {
 
 QWidget* MainWindow::stepPage(WizardStep step) const { return stack_->widget(Index(step)); }
 
-WizardStep MainWindow::currentStep() const { return static_cast<WizardStep>(stack_->currentIndex()); }
+WizardStep MainWindow::currentStep() const {
+  return static_cast<WizardStep>(stack_->currentIndex());
+}
 
 void MainWindow::goToStep(WizardStep step) {
   const int i = Index(step);
@@ -295,7 +323,8 @@ bool MainWindow::nextEnabled() const { return next_->isEnabled(); }
 
 void MainWindow::setStepEnabled(WizardStep step, bool enabled) {
   QListWidgetItem* item = steps_->item(Index(step));
-  item->setFlags(enabled ? (item->flags() | Qt::ItemIsEnabled) : (item->flags() & ~Qt::ItemIsEnabled));
+  item->setFlags(enabled ? (item->flags() | Qt::ItemIsEnabled)
+                         : (item->flags() & ~Qt::ItemIsEnabled));
   updateNavigation();
 }
 
@@ -308,7 +337,7 @@ void MainWindow::refreshStepItem(WizardStep step) {
   const StepMark mark = marks_[static_cast<std::size_t>(Index(step))];
   QListWidgetItem* item = steps_->item(Index(step));
   if (step == WizardStep::kStart || step == WizardStep::kReview) {  // not a measuring step
-    QPixmap blank(QSize(16, 16) * devicePixelRatioF());  // keeps the titles aligned
+    QPixmap blank(QSize(16, 16) * devicePixelRatioF());             // keeps the titles aligned
     blank.setDevicePixelRatio(devicePixelRatioF());
     blank.fill(Qt::transparent);
     item->setIcon(QIcon(blank));
@@ -319,12 +348,16 @@ void MainWindow::refreshStepItem(WizardStep step) {
 
 void MainWindow::updateNavigation() {
   const int i = stack_->currentIndex();
-  title_->setText(QStringLiteral("%1<br><span style='font-size:11pt; font-weight:normal; color:#555'>%2</span>")
-                      .arg(WizardStepTitle(currentStep()).toHtmlEscaped(), StepDescription(currentStep()).toHtmlEscaped()));
+  title_->setText(
+      QStringLiteral("%1<br><span style='font-size:11pt; font-weight:normal; color:#555'>%2</span>")
+          .arg(WizardStepTitle(currentStep()).toHtmlEscaped(),
+               StepDescription(currentStep()).toHtmlEscaped()));
   bool later = false;
-  for (int k = i + 1; k < kWizardStepCount; ++k) later = later || (steps_->item(k)->flags() & Qt::ItemIsEnabled);
+  for (int k = i + 1; k < kWizardStepCount; ++k)
+    later = later || (steps_->item(k)->flags() & Qt::ItemIsEnabled);
   bool earlier = false;
-  for (int k = i - 1; k >= 0; --k) earlier = earlier || (steps_->item(k)->flags() & Qt::ItemIsEnabled);
+  for (int k = i - 1; k >= 0; --k)
+    earlier = earlier || (steps_->item(k)->flags() & Qt::ItemIsEnabled);
   next_->setEnabled(next_allowed_ && later);
   back_->setEnabled(earlier);
 }
@@ -332,9 +365,10 @@ void MainWindow::updateNavigation() {
 void MainWindow::applySettings(const AppSettings& settings) {
   settings_ = settings;
   setWindowTitle(tr("drillcal - %1").arg(settings_.cell_name));
-  const std::pair<DeviceKind, const QString*> devices[] = {{DeviceKind::kRobot, &settings_.robot_address},
-                                                           {DeviceKind::kCamera, &settings_.camera_address},
-                                                           {DeviceKind::kLaser, &settings_.laser_address}};
+  const std::pair<DeviceKind, const QString*> devices[] = {
+      {DeviceKind::kRobot, &settings_.robot_address},
+      {DeviceKind::kCamera, &settings_.camera_address},
+      {DeviceKind::kLaser, &settings_.laser_address}};
   for (const auto& [kind, address] : devices) {
     DeviceStatus s = status_bar_->status(kind);
     s.address = *address;

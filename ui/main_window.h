@@ -1,9 +1,10 @@
 #pragma once
 
-#include <QMainWindow>
-#include <array>
-
 #include "ui/app_settings.h"
+
+#include <QMainWindow>
+
+#include <array>
 
 class QLabel;
 class QListWidget;

@@ -20,7 +20,9 @@
 namespace drillcal::ui {
 namespace {
 
-void SetColour(vtkProperty* p, const std::array<double, 3>& rgb) { p->SetColor(rgb[0], rgb[1], rgb[2]); }
+void SetColour(vtkProperty* p, const std::array<double, 3>& rgb) {
+  p->SetColor(rgb[0], rgb[1], rgb[2]);
+}
 
 // Matte material: under the camera headlight a surface facing the viewer shows exactly `rgb`.
 void Matte(vtkProperty* p, const std::array<double, 3>& rgb) {
@@ -54,8 +56,8 @@ SceneActors::~SceneActors() {
   for (auto& p : props_) renderer_->RemoveViewProp(p);
 }
 
-void SceneActors::AddSphere(const Eigen::Vector3d& p, double radius, const std::array<double, 3>& rgb,
-                            bool wireframe) {
+void SceneActors::AddSphere(const Eigen::Vector3d& p, double radius,
+                            const std::array<double, 3>& rgb, bool wireframe) {
   auto src = vtkSmartPointer<vtkSphereSource>::New();
   src->SetCenter(p.x(), p.y(), p.z());
   src->SetRadius(radius);
@@ -81,9 +83,11 @@ void SceneActors::AddArrow(const Eigen::Vector3d& from, const Eigen::Vector3d& t
   const Eigen::Vector3d d = to - from;
   const double length = d.norm();
   if (!(length > 1e-9)) return;
-  // vtkArrowSource points along +X over [0, 1]; scale it to `length` x `width` and rotate +X onto d.
+  // vtkArrowSource points along +X over [0, 1]; scale it to `length` x `width` and rotate +X onto
+  // d.
   const Eigen::Vector3d x = d / length;
-  Eigen::Vector3d helper = std::abs(x.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  Eigen::Vector3d helper =
+      std::abs(x.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
   const Eigen::Vector3d y = helper.cross(x).normalized();
   const Eigen::Vector3d z = x.cross(y);
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
@@ -128,8 +132,8 @@ void SceneActors::AddLabel(const Eigen::Vector3d& p, const QString& text, int fo
   props_.push_back(label);
 }
 
-void SceneActors::AddFrame(const Rigid3& base_from_frame, double length, double width, double opacity,
-                           const QString& name, int label_offset_px) {
+void SceneActors::AddFrame(const Rigid3& base_from_frame, double length, double width,
+                           double opacity, const QString& name, int label_offset_px) {
   const Eigen::Vector3d o = base_from_frame.translation();
   const Eigen::Matrix3d r = base_from_frame.linear();
   const std::array<std::array<double, 3>, 3> colours{SceneColours::kAxisX, SceneColours::kAxisY,
@@ -155,7 +159,8 @@ void SceneActors::AddCornerText(const QString& text) {
   props_.push_back(actor);
 }
 
-void SceneActors::Build(const SceneContent& content, double magnification, double device_pixel_ratio) {
+void SceneActors::Build(const SceneContent& content, double magnification,
+                        double device_pixel_ratio) {
   dpr_ = device_pixel_ratio > 0 ? device_pixel_ratio : 1.0;
   for (auto& p : props_) renderer_->RemoveViewProp(p);
   props_.clear();
@@ -164,7 +169,8 @@ void SceneActors::Build(const SceneContent& content, double magnification, doubl
   Eigen::AlignedBox3d box;
   for (const Hole& h : content.nominal) box.extend(h.p_mm);
   for (const Hole& h : content.measured) box.extend(h.p_mm);
-  if (content.base_from_workpiece_nominal) box.extend(content.base_from_workpiece_nominal->translation());
+  if (content.base_from_workpiece_nominal)
+    box.extend(content.base_from_workpiece_nominal->translation());
   double spread = box.isEmpty() ? 0.0 : box.diagonal().norm();
   if (!(spread > 10.0)) spread = 100.0;
   const double r = 0.03 * spread;
@@ -178,7 +184,8 @@ void SceneActors::Build(const SceneContent& content, double magnification, doubl
     AddLabel(h.p_mm, QString::fromStdString(h.id), 16, SceneColours::kText, 22, 12);
   }
   for (const Hole& h : content.measured) {
-    AddSphere(h.p_mm, r, h.role == HoleRole::kFit ? SceneColours::kMeasuredFit : SceneColours::kMeasuredCheck,
+    AddSphere(h.p_mm, r,
+              h.role == HoleRole::kFit ? SceneColours::kMeasuredFit : SceneColours::kMeasuredCheck,
               false);
     if (FindHole(content.nominal, h.id) == nullptr)
       AddLabel(h.p_mm, QString::fromStdString(h.id), 16, SceneColours::kText, 22, 12);
@@ -205,10 +212,11 @@ void SceneActors::Build(const SceneContent& content, double magnification, doubl
       AddFrame(c * *content.base_from_workpiece_nominal, 0.35 * spread, 0.3 * r, 1.0,
                QStringLiteral("BASE corrected"), -60);
     }
-    AddCornerText(QStringLiteral("Residual vectors x%1 (measured - C * nominal)\nfit RMS %2 mm, max %3 mm")
-                      .arg(magnification, 0, 'g', 6)
-                      .arg(s.rms_mm, 0, 'f', 4)
-                      .arg(s.max_mm, 0, 'f', 4));
+    AddCornerText(
+        QStringLiteral("Residual vectors x%1 (measured - C * nominal)\nfit RMS %2 mm, max %3 mm")
+            .arg(magnification, 0, 'g', 6)
+            .arg(s.rms_mm, 0, 'f', 4)
+            .arg(s.max_mm, 0, 'f', 4));
   }
 }
 

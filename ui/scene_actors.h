@@ -1,10 +1,11 @@
 #pragma once
 
-#include <array>
-#include <vector>
+#include "ui/scene_view.h"
+
 #include <vtkSmartPointer.h>
 
-#include "ui/scene_view.h"
+#include <array>
+#include <vector>
 
 class vtkProp;
 class vtkRenderer;

@@ -1,5 +1,8 @@
 #include "ui/scene_view.h"
 
+#include "ui/scene_actors.h"
+#include "ui/vtk_gl_widget.h"
+
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -11,14 +14,12 @@
 
 #include <cmath>
 
-#include "ui/scene_actors.h"
-#include "ui/vtk_gl_widget.h"
-
 namespace drillcal::ui {
 namespace {
 
 // 1-2-5 steps offered in the magnification box.
-const double kMagnifications[] = {1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000, 20000, 50000, 100000};
+const double kMagnifications[] = {1,   2,    5,    10,   20,    50,    100,   200,
+                                  500, 1000, 2000, 5000, 10000, 20000, 50000, 100000};
 
 QString ColourHex(const std::array<double, 3>& c) {
   return QColor::fromRgbF(float(c[0]), float(c[1]), float(c[2])).name();
@@ -51,9 +52,11 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent) {
   bar->addWidget(reset);
   auto* mag_label = new QLabel(tr("Residuals &magnified:"), this);
   magnification_box_ = new QComboBox(this);
-  for (double m : kMagnifications) magnification_box_->addItem(QStringLiteral("x%1").arg(m, 0, 'g', 6), m);
+  for (double m : kMagnifications)
+    magnification_box_->addItem(QStringLiteral("x%1").arg(m, 0, 'g', 6), m);
   mag_label->setBuddy(magnification_box_);
-  magnification_box_->setToolTip(tr("Residual vectors are drawn this many times their true length"));
+  magnification_box_->setToolTip(
+      tr("Residual vectors are drawn this many times their true length"));
   connect(magnification_box_, &QComboBox::activated, this, [this](int index) {
     user_chose_magnification_ = true;
     setResidualMagnification(magnification_box_->itemData(index).toDouble());
@@ -76,8 +79,9 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent) {
   message_->setWordWrap(true);
   message_->setAlignment(Qt::AlignCenter);
   message_->setMargin(24);
-  message_->setStyleSheet(QStringLiteral(
-      "QLabel { background: #2b2f36; color: #ffd27f; border: 2px dashed #ffb020; font-size: 13pt; }"));
+  message_->setStyleSheet(
+      QStringLiteral("QLabel { background: #2b2f36; color: #ffd27f; border: 2px dashed #ffb020; "
+                     "font-size: 13pt; }"));
   stack_->addWidget(message_);
   outer->addWidget(stack_, 1);
   setMinimumSize(320, 240);
@@ -115,14 +119,14 @@ void SceneView::updateMagnificationLabel() {
         std::abs(magnification_box_->itemData(best).toDouble() - magnification_))
       best = i;
   magnification_box_->setCurrentIndex(best);
-  legend_->setText(
-      tr("<span style='color:%1'>&#9679;</span> measured (fit) &nbsp; "
-         "<span style='color:%2'>&#9679;</span> measured (check) &nbsp; "
-         "<span style='color:%3'>&#9675;</span> nominal &nbsp; "
-         "<span style='color:%4'>&#10132;</span> residuals x%5")
-          .arg(ColourHex(SceneColours::kMeasuredFit), ColourHex(SceneColours::kMeasuredCheck),
-               ColourHex(SceneColours::kNominal), ColourHex(SceneColours::kResidual))
-          .arg(magnification_, 0, 'g', 6));
+  legend_->setText(tr("<span style='color:%1'>&#9679;</span> measured (fit) &nbsp; "
+                      "<span style='color:%2'>&#9679;</span> measured (check) &nbsp; "
+                      "<span style='color:%3'>&#9675;</span> nominal &nbsp; "
+                      "<span style='color:%4'>&#10132;</span> residuals x%5")
+                       .arg(ColourHex(SceneColours::kMeasuredFit),
+                            ColourHex(SceneColours::kMeasuredCheck),
+                            ColourHex(SceneColours::kNominal), ColourHex(SceneColours::kResidual))
+                       .arg(magnification_, 0, 'g', 6));
 }
 
 void SceneView::setOpenGlUnavailable(const QString& message) { showUnavailable(message); }

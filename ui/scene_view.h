@@ -1,13 +1,14 @@
 #pragma once
 
-#include <QImage>
-#include <QWidget>
-#include <memory>
-#include <optional>
-
 #include "core/basedetect/base_detection.h"
 #include "core/basedetect/hole.h"
 #include "core/geometry/rotation.h"
+
+#include <QImage>
+#include <QWidget>
+
+#include <memory>
+#include <optional>
 
 class QComboBox;
 class QLabel;
@@ -37,8 +38,8 @@ double SuggestResidualMagnification(const BaseDetectionSummary& s, double target
 // 3D view of the robot base frame, nominal and measured holes with ids, the nominal and the
 // corrected workpiece frames and the residual vectors (measured - C * nominal, drawn from
 // C * nominal and magnified by a factor shown in the view). Mouse: left rotate, middle or
-// shift+left pan, right or wheel zoom. VTK and OpenGL are created only when the view is first shown;
-// without OpenGL 3.2 it shows a message instead.
+// shift+left pan, right or wheel zoom. VTK and OpenGL are created only when the view is first
+// shown; without OpenGL 3.2 it shows a message instead.
 class SceneView : public QWidget {
   Q_OBJECT
  public:
@@ -53,7 +54,8 @@ class SceneView : public QWidget {
   void setResidualMagnification(double factor);
   double residualMagnification() const { return magnification_; }
 
-  // Forces the no-OpenGL message (as if the context probe failed); for tests and the --no-3d option.
+  // Forces the no-OpenGL message (as if the context probe failed); for tests and the --no-3d
+  // option.
   void setOpenGlUnavailable(const QString& message);
   // True once the view shows the no-OpenGL message instead of the 3D scene.
   bool showsUnavailableMessage() const;

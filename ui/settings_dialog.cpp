@@ -31,10 +31,11 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
   laser_ = new QLineEdit(devices);
   laser_->setPlaceholderText(tr("virtual, or HOST:PORT of the DL-EN1 (port 64000)"));
   dform->addRow(tr("&Laser:"), laser_);
-  auto* hint = new QLabel(tr("Enter <b>virtual</b> to use the simulated device of the virtual cell.<br>"
-                             "Robot: HOST:PORT of KUKAVARPROXY (port 7000). Laser: HOST:PORT of the "
-                             "Keyence DL-EN1 (port 64000). Camera: the camera's name or address."),
-                          devices);
+  auto* hint =
+      new QLabel(tr("Enter <b>virtual</b> to use the simulated device of the virtual cell.<br>"
+                    "Robot: HOST:PORT of KUKAVARPROXY (port 7000). Laser: HOST:PORT of the "
+                    "Keyence DL-EN1 (port 64000). Camera: the camera's name or address."),
+                 devices);
   hint->setWordWrap(true);
   dform->addRow(QString(), hint);
   tabs->addTab(devices, tr("&Devices"));
@@ -66,7 +67,8 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
   problem_ = new QLabel(this);
   problem_->setWordWrap(true);
   problem_->setStyleSheet(QStringLiteral("color: #b00020; font-weight: bold;"));
-  buttons_ = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel | QDialogButtonBox::RestoreDefaults, this);
+  buttons_ = new QDialogButtonBox(
+      QDialogButtonBox::Ok | QDialogButtonBox::Cancel | QDialogButtonBox::RestoreDefaults, this);
   connect(buttons_, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons_, &QDialogButtonBox::rejected, this, &QDialog::reject);
   connect(buttons_->button(QDialogButtonBox::RestoreDefaults), &QPushButton::clicked, this,
@@ -93,9 +95,10 @@ QLineEdit* SettingsDialog::addPath(QFormLayout* form, const QString& label, bool
   form->addRow(label, row);
   if (auto* l = qobject_cast<QLabel*>(form->labelForField(row))) l->setBuddy(edit);
   connect(browse, &QPushButton::clicked, this, [this, edit, directory] {
-    const QString path = directory ? QFileDialog::getExistingDirectory(this, tr("Session folder"), edit->text())
-                                   : QFileDialog::getOpenFileName(this, tr("Plate definition file"), edit->text(),
-                                                                  tr("Plate definitions (*.json);;All files (*)"));
+    const QString path =
+        directory ? QFileDialog::getExistingDirectory(this, tr("Session folder"), edit->text())
+                  : QFileDialog::getOpenFileName(this, tr("Plate definition file"), edit->text(),
+                                                 tr("Plate definitions (*.json);;All files (*)"));
     if (!path.isEmpty()) edit->setText(path);
   });
   return edit;
@@ -109,7 +112,8 @@ void SettingsDialog::load(const AppSettings& s) {
   plate_->setText(s.plate_definition_file);
   sessions_->setText(s.session_directory);
   const auto& fields = ToleranceFields();
-  for (std::size_t i = 0; i < fields.size(); ++i) tolerances_[i]->setValue(s.limits.*(fields[i].member));
+  for (std::size_t i = 0; i < fields.size(); ++i)
+    tolerances_[i]->setValue(s.limits.*(fields[i].member));
   revalidate();
 }
 
@@ -124,7 +128,8 @@ AppSettings SettingsDialog::settings() const {
   s.plate_definition_file = plate_->text().trimmed();
   s.session_directory = sessions_->text().trimmed();
   const auto& fields = ToleranceFields();
-  for (std::size_t i = 0; i < fields.size(); ++i) s.limits.*(fields[i].member) = tolerances_[i]->value();
+  for (std::size_t i = 0; i < fields.size(); ++i)
+    s.limits.*(fields[i].member) = tolerances_[i]->value();
   return s;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 
-#include <QDialog>
-#include <vector>
-
 #include "ui/app_settings.h"
+
+#include <QDialog>
+
+#include <vector>
 
 class QDialogButtonBox;
 class QFormLayout;

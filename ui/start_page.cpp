@@ -5,8 +5,8 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QLocale>
 #include <QLineEdit>
+#include <QLocale>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -30,14 +30,17 @@ StartPage::StartPage(QWidget* parent) : QWidget(parent) {
       "#StartColumn QGroupBox::title { subcontrol-origin: margin; left: 12px; padding: 0 4px; }"
       "#StartColumn QGroupBox > QWidget { font-weight: normal; }"
       "#StartColumn QGroupBox#ResumeBox { border: 2px solid #ffb300; background: #fff8e1; }"
-      "#StartColumn QPushButton#PrimaryButton { background: #1976d2; color: white; font-weight: bold;"
+      "#StartColumn QPushButton#PrimaryButton { background: #1976d2; color: white; font-weight: "
+      "bold;"
       "  border: 1px solid #0d5bb5; border-radius: 4px; padding: 6px 18px; }"
-      "#StartColumn QPushButton#PrimaryButton:disabled { background: #b0bec5; border-color: #90a4ae; }"
+      "#StartColumn QPushButton#PrimaryButton:disabled { background: #b0bec5; border-color: "
+      "#90a4ae; }"
       "#StartColumn QPushButton#PrimaryButton:focus { border: 2px solid #ffb300; }"));
 
-  auto* intro = new QLabel(tr("Start a new base detection session, resume an interrupted one, or open a "
-                              "saved session to review it."),
-                           column);
+  auto* intro =
+      new QLabel(tr("Start a new base detection session, resume an interrupted one, or open a "
+                    "saved session to review it."),
+                 column);
   intro->setWordWrap(true);
   outer->addWidget(intro);
 
@@ -80,9 +83,10 @@ StartPage::StartPage(QWidget* parent) : QWidget(parent) {
 
   auto* review_box = new QGroupBox(tr("Review"), column);
   auto* vl = new QHBoxLayout(review_box);
-  auto* review_text = new QLabel(tr("Look at a saved session: its steps, images and results, re-solve it, "
-                                    "or compare sessions."),
-                                 review_box);
+  auto* review_text =
+      new QLabel(tr("Look at a saved session: its steps, images and results, re-solve it, "
+                    "or compare sessions."),
+                 review_box);
   review_text->setWordWrap(true);
   auto* review = new QPushButton(tr("Open saved session for re&view..."), review_box);
   review->setMinimumHeight(40);
@@ -124,8 +128,9 @@ void StartPage::setResumableSession(const std::optional<ResumableSession>& s) {
   }
   resume_text_->setText(tr("<b>%1</b><br>last change %2")
                             .arg(s->description.toHtmlEscaped(),
-                                 s->last_change.isValid() ? QLocale().toString(s->last_change, QLocale::ShortFormat)
-                                                          : tr("unknown")));
+                                 s->last_change.isValid()
+                                     ? QLocale().toString(s->last_change, QLocale::ShortFormat)
+                                     : tr("unknown")));
   resume_box_->show();
 }
 
@@ -138,7 +143,8 @@ void StartPage::setRequest(const NewSessionRequest& r) {
 }
 
 NewSessionRequest StartPage::request() const {
-  return {cell_->currentText().trimmed(), workpiece_->text().trimmed(), operator_->text().trimmed()};
+  return {cell_->currentText().trimmed(), workpiece_->text().trimmed(),
+          operator_->text().trimmed()};
 }
 
 void StartPage::updateStartEnabled() {
@@ -148,7 +154,8 @@ void StartPage::updateStartEnabled() {
   if (r.workpiece.isEmpty()) missing << tr("workpiece");
   if (r.operator_name.isEmpty()) missing << tr("operator");
   start_->setEnabled(missing.isEmpty());
-  start_hint_->setText(missing.isEmpty() ? QString() : tr("Fill in: %1").arg(missing.join(QStringLiteral(", "))));
+  start_hint_->setText(
+      missing.isEmpty() ? QString() : tr("Fill in: %1").arg(missing.join(QStringLiteral(", "))));
 }
 
 }  // namespace drillcal::ui

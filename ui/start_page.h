@@ -3,6 +3,7 @@
 #include <QDateTime>
 #include <QString>
 #include <QWidget>
+
 #include <optional>
 
 class QComboBox;

@@ -1,9 +1,9 @@
 #include "ui/test_pattern_source.h"
 
+#include "core/vision/render.h"
+
 #include <chrono>
 #include <cmath>
-
-#include "core/vision/render.h"
 
 namespace drillcal::ui {
 namespace {
@@ -13,7 +13,8 @@ struct PatternHole {
   double x_mm, y_mm;
 };
 // The paper's plate (section 2.1): P1 at the centre, P5 +x, P4 +y, P2 -x, P3 -y, 10 mm apart.
-constexpr PatternHole kHoles[] = {{"P1", 0, 0}, {"P2", -10, 0}, {"P3", 0, -10}, {"P4", 0, 10}, {"P5", 10, 0}};
+constexpr PatternHole kHoles[] = {
+    {"P1", 0, 0}, {"P2", -10, 0}, {"P3", 0, -10}, {"P4", 0, 10}, {"P5", 10, 0}};
 constexpr double kHoleRadiusMm = 1.5;
 
 }  // namespace
@@ -26,7 +27,8 @@ QString TestPatternSource::Describe() const {
   return QStringLiteral("test pattern %1x%2 at %3")
       .arg(options_.width)
       .arg(options_.height)
-      .arg(options_.rate_hz > 0 ? QStringLiteral("%1 Hz").arg(options_.rate_hz) : QStringLiteral("full speed"));
+      .arg(options_.rate_hz > 0 ? QStringLiteral("%1 Hz").arg(options_.rate_hz)
+                                : QStringLiteral("full speed"));
 }
 
 CameraFrame TestPatternSource::RenderFrame(std::uint64_t index, QString* error) const {
@@ -77,8 +79,11 @@ bool TestPatternSource::Start(FrameSink* sink, QString* error) {
     if (error) *error = QStringLiteral("The test pattern is already running; stop it first.");
     return false;
   }
-  if (options_.width < 16 || options_.height < 16 || !(options_.rate_hz >= 0) || !(options_.px_per_mm > 0)) {
-    if (error) *error = QStringLiteral("The test pattern options are invalid (size >= 16 px, rate >= 0, scale > 0).");
+  if (options_.width < 16 || options_.height < 16 || !(options_.rate_hz >= 0) ||
+      !(options_.px_per_mm > 0)) {
+    if (error)
+      *error = QStringLiteral(
+          "The test pattern options are invalid (size >= 16 px, rate >= 0, scale > 0).");
     return false;
   }
   thread_ = std::jthread([this, sink](std::stop_token stop) { Run(stop, sink); });
@@ -117,7 +122,8 @@ void TestPatternSource::Run(std::stop_token stop, FrameSink* sink) {
     if (period.count() > 0) {
       const auto due = start + std::chrono::duration_cast<Clock::duration>(period * double(i + 1));
       while (!stop.stop_requested() && Clock::now() < due)
-        std::this_thread::sleep_for(std::min<Clock::duration>(due - Clock::now(), std::chrono::milliseconds(10)));
+        std::this_thread::sleep_for(
+            std::min<Clock::duration>(due - Clock::now(), std::chrono::milliseconds(10)));
     }
   }
 }

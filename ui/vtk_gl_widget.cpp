@@ -105,8 +105,8 @@ VtkGlWidget::VtkGlWidget(QWidget* parent) : QOpenGLWidget(parent) {
   interactor_->SetInteractorStyle(style);
   interactor_->Initialize();
 
-  observer_tags_[0] =
-      render_window_->AddObserver(vtkCommand::WindowMakeCurrentEvent, this, &VtkGlWidget::onVtkEvent);
+  observer_tags_[0] = render_window_->AddObserver(vtkCommand::WindowMakeCurrentEvent, this,
+                                                  &VtkGlWidget::onVtkEvent);
   observer_tags_[1] =
       render_window_->AddObserver(vtkCommand::WindowIsCurrentEvent, this, &VtkGlWidget::onVtkEvent);
   observer_tags_[2] = render_window_->AddObserver(vtkCommand::WindowSupportsOpenGLEvent, this,
@@ -146,7 +146,8 @@ void VtkGlWidget::onVtkEvent(vtkObject*, unsigned long event_id, void* call_data
     }
     case vtkCommand::WindowSupportsOpenGLEvent: {
       int& supported = *static_cast<int*>(call_data);
-      supported = context() != nullptr && AtLeast(context()->format(), kMinMajor, kMinMinor) ? 1 : 0;
+      supported =
+          context() != nullptr && AtLeast(context()->format(), kMinMajor, kMinMinor) ? 1 : 0;
       break;
     }
     case vtkCommand::RenderEvent:
@@ -235,7 +236,8 @@ void VtkGlWidget::paintGL() {
   const int h = render_window_->GetSize()[1];
   state->PushDrawFramebufferBinding();
   state->vtkglBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
-  render_window_->BlitDisplayFramebuffer(0, 0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  render_window_->BlitDisplayFramebuffer(0, 0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT,
+                                         GL_NEAREST);
   // The widget is composed with the window: make the blitted image opaque.
   state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
   state->vtkglClearColor(0.0, 0.0, 0.0, 1.0);
@@ -248,9 +250,9 @@ void VtkGlWidget::paintGL() {
 void VtkGlWidget::setEventInformation(const QPointF& pos_logical, Qt::KeyboardModifiers mods,
                                       int repeat) {
   const qreal dpr = devicePixelRatioF();
-  interactor_->SetEventInformationFlipY(qRound(pos_logical.x() * dpr), qRound(pos_logical.y() * dpr),
-                                        (mods & Qt::ControlModifier) ? 1 : 0,
-                                        (mods & Qt::ShiftModifier) ? 1 : 0, 0, repeat);
+  interactor_->SetEventInformationFlipY(
+      qRound(pos_logical.x() * dpr), qRound(pos_logical.y() * dpr),
+      (mods & Qt::ControlModifier) ? 1 : 0, (mods & Qt::ShiftModifier) ? 1 : 0, 0, repeat);
   interactor_->SetAltKey((mods & Qt::AltModifier) ? 1 : 0);
 }
 
@@ -258,19 +260,27 @@ namespace {
 
 unsigned long PressEvent(Qt::MouseButton b) {
   switch (b) {
-    case Qt::LeftButton: return vtkCommand::LeftButtonPressEvent;
-    case Qt::MiddleButton: return vtkCommand::MiddleButtonPressEvent;
-    case Qt::RightButton: return vtkCommand::RightButtonPressEvent;
-    default: return vtkCommand::NoEvent;
+    case Qt::LeftButton:
+      return vtkCommand::LeftButtonPressEvent;
+    case Qt::MiddleButton:
+      return vtkCommand::MiddleButtonPressEvent;
+    case Qt::RightButton:
+      return vtkCommand::RightButtonPressEvent;
+    default:
+      return vtkCommand::NoEvent;
   }
 }
 
 unsigned long ReleaseEvent(Qt::MouseButton b) {
   switch (b) {
-    case Qt::LeftButton: return vtkCommand::LeftButtonReleaseEvent;
-    case Qt::MiddleButton: return vtkCommand::MiddleButtonReleaseEvent;
-    case Qt::RightButton: return vtkCommand::RightButtonReleaseEvent;
-    default: return vtkCommand::NoEvent;
+    case Qt::LeftButton:
+      return vtkCommand::LeftButtonReleaseEvent;
+    case Qt::MiddleButton:
+      return vtkCommand::MiddleButtonReleaseEvent;
+    case Qt::RightButton:
+      return vtkCommand::RightButtonReleaseEvent;
+    default:
+      return vtkCommand::NoEvent;
   }
 }
 
@@ -286,7 +296,8 @@ void VtkGlWidget::mousePressEvent(QMouseEvent* event) {
 
 void VtkGlWidget::mouseDoubleClickEvent(QMouseEvent* event) {
   const unsigned long id = PressEvent(event->button());
-  if (id == vtkCommand::NoEvent || !gl_initialized_) return QOpenGLWidget::mouseDoubleClickEvent(event);
+  if (id == vtkCommand::NoEvent || !gl_initialized_)
+    return QOpenGLWidget::mouseDoubleClickEvent(event);
   setEventInformation(event->position(), event->modifiers(), 1);
   interactor_->InvokeEvent(id, nullptr);
   event->accept();

@@ -15,11 +15,12 @@ namespace drillcal::ui {
 // no multisampling (VTK renders into its own framebuffer and blits).
 QSurfaceFormat VtkSurfaceFormat();
 
-// Sets VtkSurfaceFormat() as the default format and, when `share_contexts`, Qt::AA_ShareOpenGLContexts;
-// call once in main() before the QApplication is constructed (Slicer's preInitializeApplication).
-// Sharing makes Qt create a global OpenGL context inside the QApplication constructor (measured
-// here with Mesa llvmpipe: about 0.4 to 1 s); VtkGlWidget does not need it, because it releases and
-// rebuilds VTK's GL objects when its context is replaced (re-parenting).
+// Sets VtkSurfaceFormat() as the default format and, when `share_contexts`,
+// Qt::AA_ShareOpenGLContexts; call once in main() before the QApplication is constructed (Slicer's
+// preInitializeApplication). Sharing makes Qt create a global OpenGL context inside the
+// QApplication constructor (measured here with Mesa llvmpipe: about 0.4 to 1 s); VtkGlWidget does
+// not need it, because it releases and rebuilds VTK's GL objects when its context is replaced
+// (re-parenting).
 void PreInitializeOpenGl(bool share_contexts = true);
 
 // Empty when an OpenGL context of at least `required`'s version and profile can be created and

@@ -1,13 +1,13 @@
 #include "app/gui/demo_content.h"
 
-#include <cmath>
-
 #include "core/basedetect/base_detection.h"
 #include "core/calibration/calibration.h"
 #include "core/calibration/plate.h"
 #include "core/vision/hole_detector.h"
 #include "core/vision/plate_recognition.h"
 #include "ui/test_pattern_source.h"
+
+#include <cmath>
 
 namespace drillcal::gui {
 
@@ -16,7 +16,8 @@ ui::SceneContent DemoScene(QString* error) {
   const Rigid3 base_from_workpiece = RigidFromXyzAbc({1200, -200, 300, 90, 0, 0});
   const Eigen::Vector3d in_wp[] = {{0, 0, 0}, {400, 0, 0}, {400, 300, 0}, {0, 300, 0}};
   const Rigid3 truth = RigidFromXyzAbc({1.5, -0.8, 0.4, 0.05, -0.02, 0.03});
-  const Eigen::Vector3d err[] = {{0.02, -0.01, 0.0}, {-0.015, 0.02, 0.01}, {0.01, 0.01, -0.02}, {-0.02, -0.015, 0.01}};
+  const Eigen::Vector3d err[] = {
+      {0.02, -0.01, 0.0}, {-0.015, 0.02, 0.01}, {0.01, 0.01, -0.02}, {-0.02, -0.015, 0.01}};
   for (int i = 0; i < 4; ++i) {
     Hole n;
     n.id = "P" + std::to_string(i + 1);
@@ -31,8 +32,10 @@ ui::SceneContent DemoScene(QString* error) {
   BaseDetectionOptions opt;
   opt.method = BaseMethod::kLeastSquares;
   auto r = DetectBase(c.nominal, c.measured, opt);
-  if (r.ok()) c.detection = r.value();
-  else if (error) *error = QString::fromStdString(r.error().message);
+  if (r.ok())
+    c.detection = r.value();
+  else if (error)
+    *error = QString::fromStdString(r.error().message);
   return c;
 }
 
@@ -80,8 +83,10 @@ DemoLaser DemoLaserCalibration(QString* error) {
     d.readings_mm.push_back(-1.04 * h + 48.75 + noise_um[i] / 1000.0);
   }
   auto fit = CalibrateLaser(d.heights_mm, d.readings_mm);
-  if (fit.ok()) d.fit = fit.value();
-  else if (error) *error = QString::fromStdString(fit.error().message);
+  if (fit.ok())
+    d.fit = fit.value();
+  else if (error)
+    *error = QString::fromStdString(fit.error().message);
   return d;
 }
 
@@ -91,8 +96,8 @@ std::vector<ui::FrameTrendPoint> DemoTrend() {
   for (int i = 0; i < 10; ++i) {
     const double s = std::sin(0.9 * i);
     out.push_back({t0.addDays(7 * i),
-                   XyzAbc{1.20 + 0.03 * i + 0.02 * s, -0.80 + 0.015 * s, 0.40 - 0.01 * i, 0.050 + 0.002 * i,
-                          -0.020 + 0.003 * s, 0.030 - 0.001 * i},
+                   XyzAbc{1.20 + 0.03 * i + 0.02 * s, -0.80 + 0.015 * s, 0.40 - 0.01 * i,
+                          0.050 + 0.002 * i, -0.020 + 0.003 * s, 0.030 - 0.001 * i},
                    QStringLiteral("S%1").arg(i + 1)});
   }
   return out;

@@ -2,15 +2,15 @@
 // Sample content for the --screenshots command and the widget gallery: every number comes from
 // the real core algorithms run on synthetic data with known truth (no hard-coded results).
 
-#include <QString>
-#include <optional>
-#include <vector>
-
 #include "core/calibration/calibration.h"
-
 #include "ui/frame_source.h"
 #include "ui/frame_trend_plot.h"
 #include "ui/scene_view.h"
+
+#include <QString>
+
+#include <optional>
+#include <vector>
 
 namespace drillcal::gui {
 

@@ -1,5 +1,13 @@
 // drillcal: the operator application (Qt6 Widgets). Options: --screenshots DIR writes a PNG of
 // every screen and exits; --startup-time prints the time to the first paint of the start screen.
+#include "app/gui/screenshots.h"
+#include "drillcal/version.h"
+#include "ui/app_settings.h"
+#include "ui/main_window.h"
+#include "ui/start_page.h"
+#include "ui/ui_resources.h"
+#include "ui/vtk_gl_widget.h"
+
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -14,14 +22,6 @@
 #include <fstream>
 #include <string>
 
-#include "app/gui/screenshots.h"
-#include "drillcal/version.h"
-#include "ui/app_settings.h"
-#include "ui/main_window.h"
-#include "ui/start_page.h"
-#include "ui/ui_resources.h"
-#include "ui/vtk_gl_widget.h"
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -34,7 +34,8 @@ double MsSinceProcessStart() {
   const auto close = text.rfind(')');
   if (close == std::string::npos) return -1;
   std::size_t pos = close + 2;
-  for (int field = 3; field < 22 && pos != std::string::npos; ++field) pos = text.find(' ', pos) + 1;
+  for (int field = 3; field < 22 && pos != std::string::npos; ++field)
+    pos = text.find(' ', pos) + 1;
   if (pos == std::string::npos || pos == 0) return -1;
   const double start_ticks = std::stod(text.substr(pos, text.find(' ', pos) - pos));
   timespec now{};
@@ -52,9 +53,11 @@ class FirstPaintProbe : public QObject {
       done_ = true;
       // Report after this paint has been handled and the event loop is idle again.
       QTimer::singleShot(0, this, [this] {
-        const double since_main = std::chrono::duration<double, std::milli>(Clock::now() - main_start_).count();
-        std::printf("drillcal: start screen painted %.0f ms after process start (%.0f ms after main)\n",
-                    MsSinceProcessStart(), since_main);
+        const double since_main =
+            std::chrono::duration<double, std::milli>(Clock::now() - main_start_).count();
+        std::printf(
+            "drillcal: start screen painted %.0f ms after process start (%.0f ms after main)\n",
+            MsSinceProcessStart(), since_main);
         std::fflush(stdout);
         if (quit_) QCoreApplication::quit();
       });
@@ -87,9 +90,11 @@ int main(int argc, char** argv) {
   }
   if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
       qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
-    std::fprintf(stderr,
-                 "drillcal: no display found (DISPLAY and WAYLAND_DISPLAY are unset). Start it from the "
-                 "desktop, or for screenshots on a headless machine use: xvfb-run -a drillcal --screenshots DIR\n");
+    std::fprintf(
+        stderr,
+        "drillcal: no display found (DISPLAY and WAYLAND_DISPLAY are unset). Start it from the "
+        "desktop, or for screenshots on a headless machine use: xvfb-run -a drillcal --screenshots "
+        "DIR\n");
     return 1;
   }
   // OpenGL 3.2 core as the default format, but no Qt::AA_ShareOpenGLContexts: sharing makes the
@@ -105,17 +110,22 @@ int main(int argc, char** argv) {
   UseReadableFont(app);
 
   QCommandLineParser parser;
-  parser.setApplicationDescription(QStringLiteral("drillcal: vision-based base detection for robot drilling cells"));
+  parser.setApplicationDescription(
+      QStringLiteral("drillcal: vision-based base detection for robot drilling cells"));
   parser.addHelpOption();
   parser.addVersionOption();
   QCommandLineOption screenshots(QStringLiteral("screenshots"),
-                                 QStringLiteral("Write a PNG of every screen into DIR and exit."), QStringLiteral("DIR"));
-  QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size for --screenshots (default 1920x1080)."),
+                                 QStringLiteral("Write a PNG of every screen into DIR and exit."),
+                                 QStringLiteral("DIR"));
+  QCommandLineOption size(QStringLiteral("size"),
+                          QStringLiteral("Window size for --screenshots (default 1920x1080)."),
                           QStringLiteral("WxH"), QStringLiteral("1920x1080"));
-  QCommandLineOption startup(QStringLiteral("startup-time"),
-                             QStringLiteral("Print the time until the start screen is first painted."));
-  QCommandLineOption quit_after(QStringLiteral("quit-after-startup"),
-                                QStringLiteral("With --startup-time: exit right after the first paint."));
+  QCommandLineOption startup(
+      QStringLiteral("startup-time"),
+      QStringLiteral("Print the time until the start screen is first painted."));
+  QCommandLineOption quit_after(
+      QStringLiteral("quit-after-startup"),
+      QStringLiteral("With --startup-time: exit right after the first paint."));
   parser.addOptions({screenshots, size, startup, quit_after});
   parser.process(app);
 
@@ -132,12 +142,15 @@ int main(int argc, char** argv) {
     const int w = wh.size() == 2 ? wh[0].toInt(&ok_w) : 0;
     const int h = wh.size() == 2 ? wh[1].toInt(&ok_h) : 0;
     if (!ok_w || !ok_h || w < 640 || h < 480 || w > 8000 || h > 8000) {
-      std::fprintf(stderr, "drillcal: --size must be WIDTHxHEIGHT between 640x480 and 8000x8000, got \"%s\"\n",
-                   qPrintable(parser.value(size)));
+      std::fprintf(
+          stderr,
+          "drillcal: --size must be WIDTHxHEIGHT between 640x480 and 8000x8000, got \"%s\"\n",
+          qPrintable(parser.value(size)));
       return 2;
     }
     QString error;
-    const QStringList files = drillcal::gui::WriteScreenshots(window, parser.value(screenshots), w, h, &error);
+    const QStringList files =
+        drillcal::gui::WriteScreenshots(window, parser.value(screenshots), w, h, &error);
     for (const QString& f : files) std::printf("%s\n", qPrintable(QDir::toNativeSeparators(f)));
     if (!error.isEmpty()) {
       std::fprintf(stderr, "drillcal: %s\n", qPrintable(error));
@@ -147,7 +160,8 @@ int main(int argc, char** argv) {
   }
 
   FirstPaintProbe probe(main_start, parser.isSet(quit_after));
-  if (parser.isSet(startup) && window.startPage() != nullptr) window.startPage()->installEventFilter(&probe);
+  if (parser.isSet(startup) && window.startPage() != nullptr)
+    window.startPage()->installEventFilter(&probe);
   window.show();
   return app.exec();
 }

@@ -1,11 +1,5 @@
 #include "app/gui/screenshots.h"
 
-#include <QApplication>
-#include <QDir>
-#include <QElapsedTimer>
-#include <QTabWidget>
-#include <QVBoxLayout>
-
 #include "app/gui/demo_content.h"
 #include "ui/camera_view.h"
 #include "ui/laser_fit_plot.h"
@@ -13,6 +7,12 @@
 #include "ui/scene_view.h"
 #include "ui/settings_dialog.h"
 #include "ui/start_page.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QTabWidget>
+#include <QVBoxLayout>
 
 namespace drillcal::gui {
 namespace {
@@ -30,7 +30,8 @@ bool Save(QWidget* w, const QDir& dir, const QString& name, QStringList* written
   Settle(150);
   const QString path = dir.filePath(name + QStringLiteral(".png"));
   if (!w->grab().save(path, "PNG")) {
-    if (error) *error = QStringLiteral("Could not write %1; check that the folder is writable.").arg(path);
+    if (error)
+      *error = QStringLiteral("Could not write %1; check that the folder is writable.").arg(path);
     return false;
   }
   written->append(path);
@@ -65,19 +66,23 @@ QStringList WriteScreenshots(ui::MainWindow& window, const QString& dir_path, in
   for (int i = 0; i < ui::kWizardStepCount; ++i) {
     const auto step = static_cast<ui::WizardStep>(i);
     window.goToStep(step);
-    const QString name = QStringLiteral("%1_%2").arg(i, 2, 10, QLatin1Char('0')).arg(ui::WizardStepSlug(step));
+    const QString name =
+        QStringLiteral("%1_%2").arg(i, 2, 10, QLatin1Char('0')).arg(ui::WizardStepSlug(step));
     if (!Save(&window, dir, name, &written, error)) return written;
   }
   // The start screen as it looks when an interrupted session exists.
   window.goToStep(ui::WizardStep::kStart);
   if (ui::StartPage* start = window.startPage()) {
-    start->setRequest({window.settings().cell_name, QStringLiteral("Wing panel WP-17"), QStringLiteral("J. Doe")});
+    start->setRequest({window.settings().cell_name, QStringLiteral("Wing panel WP-17"),
+                       QStringLiteral("J. Doe")});
     start->setResumableSession(ui::ResumableSession{
         QStringLiteral("2026-11-03T09-12-44"),
-        QStringLiteral("%1 / Wing panel WP-17, stopped in step 4 of 5 (base detection), operator J. Doe")
+        QStringLiteral(
+            "%1 / Wing panel WP-17, stopped in step 4 of 5 (base detection), operator J. Doe")
             .arg(window.settings().cell_name),
         QDateTime(QDate(2026, 11, 3), QTime(9, 40))});
-    if (!Save(&window, dir, QStringLiteral("00_start_with_resume"), &written, error)) return written;
+    if (!Save(&window, dir, QStringLiteral("00_start_with_resume"), &written, error))
+      return written;
     start->setResumableSession(std::nullopt);
   }
   {
@@ -87,7 +92,8 @@ QStringList WriteScreenshots(ui::MainWindow& window, const QString& dir_path, in
     auto* tabs = dialog.findChild<QTabWidget*>();
     for (int t = 1; tabs != nullptr && t < tabs->count(); ++t) {
       tabs->setCurrentIndex(t);
-      const QString name = QStringLiteral("settings_%1").arg(tabs->tabText(t).remove(QLatin1Char('&')).toLower());
+      const QString name =
+          QStringLiteral("settings_%1").arg(tabs->tabText(t).remove(QLatin1Char('&')).toLower());
       if (!Save(&dialog, dir, name, &written, error)) return written;
     }
   }
@@ -108,7 +114,8 @@ QStringList WriteScreenshots(ui::MainWindow& window, const QString& dir_path, in
         "The 3D view needs OpenGL 3.2, but the graphics driver offers only OpenGL 2.1. Install or "
         "update the graphics driver; everything else works."));
     Gallery g(view, 1000, 600);
-    if (!Save(&g.frame, dir, QStringLiteral("widget_scene_no_opengl"), &written, error)) return written;
+    if (!Save(&g.frame, dir, QStringLiteral("widget_scene_no_opengl"), &written, error))
+      return written;
   }
   {
     auto* view = new ui::CameraView;
@@ -119,7 +126,8 @@ QStringList WriteScreenshots(ui::MainWindow& window, const QString& dir_path, in
     // Zoomed on P1 to show the sub-pixel overlay.
     view->setViewTransform(view->viewTransform().ZoomedAbout(
         view->viewTransform().WidgetFromImage(QPointF(799.5, 599.5)), 6.0));
-    if (!Save(&g.frame, dir, QStringLiteral("widget_camera_view_zoom"), &written, error)) return written;
+    if (!Save(&g.frame, dir, QStringLiteral("widget_camera_view_zoom"), &written, error))
+      return written;
   }
   {
     auto* plot = new ui::LaserFitPlot;
@@ -131,11 +139,13 @@ QStringList WriteScreenshots(ui::MainWindow& window, const QString& dir_path, in
   {
     auto* plot = new ui::FrameTrendPlot;
     plot->setPoints(DemoTrend());
-    plot->setTitle(QStringLiteral("Compensation frame across sessions: %1, Wing panel WP-17").arg(window.settings().cell_name));
+    plot->setTitle(QStringLiteral("Compensation frame across sessions: %1, Wing panel WP-17")
+                       .arg(window.settings().cell_name));
     Gallery g(plot, 1400, 900);
     if (!Save(&g.frame, dir, QStringLiteral("widget_frame_trend"), &written, error)) return written;
   }
-  if (!demo_error.isEmpty() && error) *error = QStringLiteral("Sample content incomplete: %1").arg(demo_error);
+  if (!demo_error.isEmpty() && error)
+    *error = QStringLiteral("Sample content incomplete: %1").arg(demo_error);
   return written;
 }
 

@@ -1,12 +1,12 @@
 // Runs the built `drillcal` executable: the --screenshots command and the startup-time probe.
+#include "tests/ui/ui_test_app.h"
+
 #include <QDir>
 #include <QImage>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <catch2/catch.hpp>
-
-#include "tests/ui/ui_test_app.h"
 
 namespace {
 
@@ -27,11 +27,13 @@ TEST_CASE("drillcal --screenshots DIR writes a PNG of every screen and exits") {
   REQUIRE(p.waitForFinished(120000));
   INFO(p.readAllStandardError().toStdString());
   REQUIRE(p.exitCode() == 0);
-  const QStringList listed = QString::fromLocal8Bit(p.readAllStandardOutput()).split('\n', Qt::SkipEmptyParts);
-  const QStringList expected = {"00_start", "01_1_position", "02_2_direction", "03_3_laser", "04_4_base",
-                                "05_5_export", "06_review", "00_start_with_resume", "settings_devices",
-                                "widget_scene_view", "widget_camera_view", "widget_laser_fit", "widget_frame_trend",
-                                "widget_scene_no_opengl"};
+  const QStringList listed =
+      QString::fromLocal8Bit(p.readAllStandardOutput()).split('\n', Qt::SkipEmptyParts);
+  const QStringList expected = {
+      "00_start",           "01_1_position",         "02_2_direction",     "03_3_laser",
+      "04_4_base",          "05_5_export",           "06_review",          "00_start_with_resume",
+      "settings_devices",   "widget_scene_view",     "widget_camera_view", "widget_laser_fit",
+      "widget_frame_trend", "widget_scene_no_opengl"};
   for (const QString& name : expected) {
     const QString path = QDir(dir.path()).filePath(name + ".png");
     INFO(path.toStdString());
@@ -76,7 +78,9 @@ TEST_CASE("drillcal --startup-time reports when the start screen is first painte
   REQUIRE(p.exitCode() == 0);
   const QString out = QString::fromLocal8Bit(p.readAllStandardOutput());
   INFO(out.toStdString());
-  const auto m = QRegularExpression("painted (\\d+) ms after process start \\((\\d+) ms after main\\)").match(out);
+  const auto m =
+      QRegularExpression("painted (\\d+) ms after process start \\((\\d+) ms after main\\)")
+          .match(out);
   REQUIRE(m.hasMatch());
   CHECK(m.captured(1).toInt() >= m.captured(2).toInt());
 }

@@ -1,3 +1,11 @@
+#include "ui/camera_view.h"
+
+#include "tests/ui/ui_test_app.h"
+#include "ui/focus_measure.h"
+#include "ui/image_view_transform.h"
+#include "ui/latest_frame_mailbox.h"
+#include "ui/test_pattern_source.h"
+
 #include <QSignalSpy>
 #include <QTest>
 #include <QWheelEvent>
@@ -6,13 +14,6 @@
 
 #include <atomic>
 #include <thread>
-
-#include "tests/ui/ui_test_app.h"
-#include "ui/camera_view.h"
-#include "ui/focus_measure.h"
-#include "ui/image_view_transform.h"
-#include "ui/latest_frame_mailbox.h"
-#include "ui/test_pattern_source.h"
 
 namespace drillcal::ui {
 namespace {
@@ -54,11 +55,15 @@ TEST_CASE("image <-> widget mapping follows the OpenCV pixel-centre convention")
 
 TEST_CASE("ROI from two image points: pixels whose centres are inside, clipped to the image") {
   const QSize img(100, 80);
-  CHECK(PixelRoiFromImagePoints(QPointF(10.25, 20.25), QPointF(30.25, 40.25), img) == QRect(11, 21, 20, 20));
-  CHECK(PixelRoiFromImagePoints(QPointF(30.25, 40.25), QPointF(10.25, 20.25), img) == QRect(11, 21, 20, 20));
-  CHECK(PixelRoiFromImagePoints(QPointF(-0.5, -0.5), QPointF(99.5, 79.5), img) == QRect(0, 0, 100, 80));
+  CHECK(PixelRoiFromImagePoints(QPointF(10.25, 20.25), QPointF(30.25, 40.25), img) ==
+        QRect(11, 21, 20, 20));
+  CHECK(PixelRoiFromImagePoints(QPointF(30.25, 40.25), QPointF(10.25, 20.25), img) ==
+        QRect(11, 21, 20, 20));
+  CHECK(PixelRoiFromImagePoints(QPointF(-0.5, -0.5), QPointF(99.5, 79.5), img) ==
+        QRect(0, 0, 100, 80));
   CHECK(PixelRoiFromImagePoints(QPointF(-50, -50), QPointF(500, 500), img) == QRect(0, 0, 100, 80));
-  CHECK(PixelRoiFromImagePoints(QPointF(5.1, 5.1), QPointF(5.9, 5.9), img).isEmpty());  // no centre inside
+  CHECK(PixelRoiFromImagePoints(QPointF(5.1, 5.1), QPointF(5.9, 5.9), img)
+            .isEmpty());  // no centre inside
   CHECK(PixelRoiFromImagePoints(QPointF(200, 200), QPointF(300, 300), img).isEmpty());
 }
 
@@ -102,8 +107,8 @@ TEST_CASE("wheel zoom keeps the image point under the cursor") {
   const QPointF pos(123, 77);
   const QPointF before = view.imageFromWidget(PointerCentre(pos, view.devicePixelRatioF()));
   const double scale0 = view.viewTransform().scale;
-  QWheelEvent wheel(pos, view.mapToGlobal(pos), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
-                    Qt::NoScrollPhase, false);
+  QWheelEvent wheel(pos, view.mapToGlobal(pos), QPoint(), QPoint(0, 120), Qt::NoButton,
+                    Qt::NoModifier, Qt::NoScrollPhase, false);
   QApplication::sendEvent(&view, &wheel);
   CHECK(view.viewTransform().scale == Approx(scale0 * 1.25));
   CHECK_FALSE(view.fitMode());
@@ -240,7 +245,7 @@ TEST_CASE("variance of Laplacian ranks a sharp image above a blurred one") {
   CHECK(VarianceOfLaplacian(cv::Mat()) == -1);
   CHECK(VarianceOfLaplacian(cv::Mat(10, 10, CV_32FC1)) == -1);
   CHECK(VarianceOfLaplacian(sharp, cv::Rect(150, 100, 50, 50)) == -1);  // outside the image
-  CHECK(VarianceOfLaplacian(sharp, cv::Rect(0, 0, 20, 20)) == 0);        // flat corner
+  CHECK(VarianceOfLaplacian(sharp, cv::Rect(0, 0, 20, 20)) == 0);       // flat corner
 }
 
 }  // namespace

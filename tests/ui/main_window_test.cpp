@@ -1,3 +1,12 @@
+#include "ui/main_window.h"
+
+#include "tests/ui/ui_test_app.h"
+#include "ui/app_settings.h"
+#include "ui/device_status_bar.h"
+#include "ui/settings_dialog.h"
+#include "ui/start_page.h"
+#include "ui/ui_resources.h"
+
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -6,13 +15,6 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <catch2/catch.hpp>
-
-#include "tests/ui/ui_test_app.h"
-#include "ui/app_settings.h"
-#include "ui/device_status_bar.h"
-#include "ui/main_window.h"
-#include "ui/settings_dialog.h"
-#include "ui/start_page.h"
 
 namespace drillcal::ui {
 namespace {
@@ -54,7 +56,8 @@ TEST_CASE("Next can be held back with a reason and steps can be locked") {
   CHECK(w.currentStep() == WizardStep::kPosition);
   bool reason_shown = false;
   for (QLabel* l : w.findChildren<QLabel*>())
-    reason_shown = reason_shown || (l->isVisible() && l->text().contains("Capture the plate image first."));
+    reason_shown =
+        reason_shown || (l->isVisible() && l->text().contains("Capture the plate image first."));
   CHECK(reason_shown);
   w.setNextEnabled(true);
   w.setStepEnabled(WizardStep::kDirection, false);
@@ -94,7 +97,7 @@ TEST_CASE("start screen: Tab order, required fields and the three requests") {
   QTest::keyClick(workpiece, Qt::Key_Tab);
   CHECK(QApplication::focusWidget() == operator_name);
   QTest::keyClick(&page, Qt::Key_S, Qt::AltModifier);  // still missing the operator
-  test::Pump(200);  // a mnemonic "animates" the click for 100 ms
+  test::Pump(200);                                     // a mnemonic "animates" the click for 100 ms
   CHECK(start.count() == 0);
   QTest::keyClicks(operator_name, "J. Doe");
   QTest::keyClick(&page, Qt::Key_S, Qt::AltModifier);
@@ -105,7 +108,8 @@ TEST_CASE("start screen: Tab order, required fields and the three requests") {
   CHECK(req.workpiece == "WP-17");
   CHECK(req.operator_name == "J. Doe");
   CHECK_FALSE(page.offersResume());
-  page.setResumableSession(ResumableSession{"s-42", "Cell 3 / WP-17, step 4", QDateTime::currentDateTime()});
+  page.setResumableSession(
+      ResumableSession{"s-42", "Cell 3 / WP-17, step 4", QDateTime::currentDateTime()});
   CHECK(page.offersResume());
   QTest::keyClick(&page, Qt::Key_R, Qt::AltModifier);
   test::Pump(200);
@@ -215,7 +219,6 @@ TEST_CASE("settings dialog keeps OK disabled while a field is invalid") {
 }  // namespace
 }  // namespace drillcal::ui
 
-#include "ui/ui_resources.h"
 
 namespace drillcal::ui {
 namespace {
@@ -227,7 +230,8 @@ TEST_CASE("the application icon is rendered from the compiled-in SVG") {
   REQUIRE_FALSE(icon.isNull());
   const QImage img = icon.pixmap(64, 64).toImage();
   CHECK(img.width() == 64);
-  // The icon's dark blue background is at its centre-left edge, transparent corners outside the rounded square.
+  // The icon's dark blue background is at its centre-left edge, transparent corners outside the
+  // rounded square.
   CHECK(qAlpha(img.pixel(0, 0)) == 0);
   const QRgb edge = img.pixel(4, 32);
   CHECK(qBlue(edge) > qRed(edge));

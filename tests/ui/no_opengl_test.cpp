@@ -1,13 +1,13 @@
 // Runs on the offscreen platform without GLX (under xvfb-run it would otherwise reach GLX through
 // DISPLAY), which has no OpenGL:
 // the real detection path must find that out and the 3D view must say so instead of crashing.
-#include <QLabel>
-#include <QTest>
-#include <catch2/catch.hpp>
-
 #include "tests/ui/ui_test_app.h"
 #include "ui/scene_view.h"
 #include "ui/vtk_gl_widget.h"
+
+#include <QLabel>
+#include <QTest>
+#include <catch2/catch.hpp>
 
 namespace drillcal::ui {
 namespace {

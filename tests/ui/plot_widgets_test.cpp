@@ -1,13 +1,13 @@
+#include "tests/ui/ui_test_app.h"
+#include "ui/frame_trend_plot.h"
+#include "ui/laser_fit_plot.h"
+
 #include <QLineSeries>
 #include <QScatterSeries>
 #include <QTest>
 #include <catch2/catch.hpp>
 
 #include <cmath>
-
-#include "tests/ui/ui_test_app.h"
-#include "ui/frame_trend_plot.h"
-#include "ui/laser_fit_plot.h"
 
 namespace drillcal::ui {
 namespace {
@@ -18,7 +18,8 @@ LaserCalibrationSummary FitOf(const std::vector<double>& h, const std::vector<do
   s.slope = -1.04;
   s.intercept_mm = 50.2;
   s.beam_angle_deg = RadToDeg(std::asin(1 / 1.04));
-  for (std::size_t i = 0; i < h.size(); ++i) s.residuals_mm.push_back(r[i] - (s.slope * h[i] + s.intercept_mm));
+  for (std::size_t i = 0; i < h.size(); ++i)
+    s.residuals_mm.push_back(r[i] - (s.slope * h[i] + s.intercept_mm));
   double ss = 0;
   for (double e : s.residuals_mm) ss += e * e;
   s.rms_mm = std::sqrt(ss / h.size());
@@ -73,7 +74,8 @@ TEST_CASE("trend plot draws six components sorted by date and skips broken sessi
   const QDateTime t0(QDate(2026, 3, 2), QTime(8, 0));
   std::vector<FrameTrendPoint> pts;
   for (int i = 4; i >= 0; --i)  // given newest first
-    pts.push_back({t0.addDays(7 * i), XyzAbc{1.0 + 0.1 * i, -0.5, 0.2 * i, 0.01 * i, -0.02, 0.005}, QString::number(i)});
+    pts.push_back({t0.addDays(7 * i), XyzAbc{1.0 + 0.1 * i, -0.5, 0.2 * i, 0.01 * i, -0.02, 0.005},
+                   QString::number(i)});
   pts.push_back({QDateTime(), XyzAbc{}, "no date"});
   pts.push_back({t0, XyzAbc{std::nan(""), 0, 0, 0, 0, 0}, "nan"});
   plot.setPoints(pts);

@@ -1,3 +1,11 @@
+#include "ui/scene_view.h"
+
+#include "core/basedetect/base_detection.h"
+#include "core/geometry/pose.h"
+#include "tests/ui/ui_test_app.h"
+#include "ui/scene_actors.h"
+#include "ui/vtk_gl_widget.h"
+
 #include <QImage>
 #include <QLabel>
 #include <QTest>
@@ -7,13 +15,6 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
-
-#include "core/basedetect/base_detection.h"
-#include "core/geometry/pose.h"
-#include "tests/ui/ui_test_app.h"
-#include "ui/scene_actors.h"
-#include "ui/scene_view.h"
-#include "ui/vtk_gl_widget.h"
 
 namespace drillcal::ui {
 namespace {
@@ -41,7 +42,8 @@ SceneContent MakeContent() {
   const Rigid3 base_from_workpiece = RigidFromXyzAbc({1200, -200, 300, 90, 0, 0});
   const Eigen::Vector3d in_wp[] = {{0, 0, 0}, {400, 0, 0}, {400, 300, 0}, {0, 300, 0}};
   const Rigid3 truth = RigidFromXyzAbc({1.5, -0.8, 0.4, 0.05, -0.02, 0.03});
-  const Eigen::Vector3d err[] = {{0.02, -0.01, 0.0}, {-0.015, 0.02, 0.01}, {0.01, 0.01, -0.02}, {-0.02, -0.015, 0.01}};
+  const Eigen::Vector3d err[] = {
+      {0.02, -0.01, 0.0}, {-0.015, 0.02, 0.01}, {0.01, 0.01, -0.02}, {-0.02, -0.015, 0.01}};
   for (int i = 0; i < 4; ++i) {
     Hole n;
     n.id = "P" + std::to_string(i + 1);
@@ -78,7 +80,7 @@ TEST_CASE("the 3D view renders holes, frames and residual vectors under xvfb") {
   const int background = CountNear(img, ToRgb(SceneColours::kBackground), 2);
   INFO("background " << background << " of " << total);
   CHECK(total - background > total / 200);  // something was drawn
-  CHECK(background > total * 0.30);  // and it is not a solid fill of another colour
+  CHECK(background > total * 0.30);         // and it is not a solid fill of another colour
   // Facing the headlight, matte objects show their own colour.
   CHECK(CountNear(img, ToRgb(SceneColours::kMeasuredFit), 10) > 20);
   CHECK(CountNear(img, ToRgb(SceneColours::kMeasuredCheck), 10) > 20);

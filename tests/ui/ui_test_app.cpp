@@ -1,9 +1,9 @@
 #include "tests/ui/ui_test_app.h"
 
+#include "ui/vtk_gl_widget.h"
+
 #include <QElapsedTimer>
 #include <QStandardPaths>
-
-#include "ui/vtk_gl_widget.h"
 
 namespace drillcal::ui::test {
 

@@ -1,3 +1,7 @@
+#include "ui/vtk_gl_widget.h"
+
+#include "tests/ui/ui_test_app.h"
+
 #include <QImage>
 #include <QTest>
 #include <catch2/catch.hpp>
@@ -8,9 +12,6 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
-
-#include "tests/ui/ui_test_app.h"
-#include "ui/vtk_gl_widget.h"
 
 namespace drillcal::ui {
 namespace {
@@ -47,7 +48,8 @@ void AddRedSphere(VtkGlWidget& w) {
 
 // The centre is red (sphere) and a corner blue (background).
 bool ShowsRedSphere(const QImage& img) {
-  return CountColour(img.copy(img.width() / 2 - 2, img.height() / 2 - 2, 4, 4), qRgb(255, 0, 0), 8) == 16 &&
+  return CountColour(img.copy(img.width() / 2 - 2, img.height() / 2 - 2, 4, 4), qRgb(255, 0, 0),
+                     8) == 16 &&
          CountColour(img.copy(0, 0, 4, 4), qRgb(0, 0, 255), 8) == 16;
 }
 
@@ -70,8 +72,8 @@ TEST_CASE("a VTK sphere renders into the QOpenGLWidget") {
   CHECK(blue > total / 4);
   CHECK(red > total / 20);
   // The sphere is centred: the centre pixel is red, a corner is background.
-  CHECK(CountColour(img.copy(img.width() / 2 - 2, img.height() / 2 - 2, 4, 4), qRgb(255, 0, 0), 8) ==
-        16);
+  CHECK(CountColour(img.copy(img.width() / 2 - 2, img.height() / 2 - 2, 4, 4), qRgb(255, 0, 0),
+                    8) == 16);
   CHECK(CountColour(img.copy(0, 0, 4, 4), qRgb(0, 0, 255), 8) == 16);
 }
 
