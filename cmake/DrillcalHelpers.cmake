@@ -32,7 +32,14 @@ function(drillcal_add_test)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
-  catch_discover_tests(${exe} TEST_PREFIX "${ARG_NAME}/"
-                       PROPERTIES TIMEOUT ${ARG_TIMEOUT} ENVIRONMENT "${ARG_ENV}" LABELS "${ARG_LABELS}"
-                       DISCOVERY_TIMEOUT 60)
+  set(props TIMEOUT ${ARG_TIMEOUT})
+  if(ARG_ENV)
+    # A list value must reach set_tests_properties as one argument.
+    string(REPLACE ";" "\\;" env_escaped "${ARG_ENV}")
+    list(APPEND props ENVIRONMENT "${env_escaped}")
+  endif()
+  if(ARG_LABELS)
+    list(APPEND props LABELS "${ARG_LABELS}")
+  endif()
+  catch_discover_tests(${exe} TEST_PREFIX "${ARG_NAME}/" PROPERTIES ${props} DISCOVERY_TIMEOUT 60)
 endfunction()
