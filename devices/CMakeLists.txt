@@ -16,6 +16,7 @@ set(DRILLCAL_DEVICES_SOURCES
     robot/kvp_client.cpp
     robot/robot.cpp
     robot/kuka_robot.cpp
+    robot/kuka_frame_writer.cpp
     robot/motion_handshake.cpp
     laser/laser_sensor.cpp
     laser/keyence_codec.cpp

@@ -9,9 +9,12 @@ DeviceSimulators::DeviceSimulators(DeviceSimulatorOptions options, QObject* pare
       insight_(std::make_unique<InSightServer>(options.insight)) {
   motion_ = std::make_unique<KrlMotionSimulator>(kuka_.get(), options.motion);
   // The frames a measuring robot program works with.
-  for (int n = 1; n <= 32; ++n)
+  for (int n = 1; n <= 32; ++n) {
     kuka_->SetVariable("BASE_DATA[" + std::to_string(n) + "]",
                        "{FRAME: X 0.0, Y 0.0, Z 0.0, A 0.0, B 0.0, C 0.0}");
+    // $config.dat: DECL CHAR BASE_NAME[32,24]
+    kuka_->SetVariable("BASE_NAME[" + std::to_string(n) + ",]", "\" \"");
+  }
   kuka_->SetVariable("$BASE", "{FRAME: X 0.0, Y 0.0, Z 0.0, A 0.0, B 0.0, C 0.0}");
   kuka_->SetVariable("$TOOL", "{FRAME: X 0.0, Y 0.0, Z 0.0, A 0.0, B 0.0, C 0.0}");
   kuka_->SetReadOnly("$BASE");

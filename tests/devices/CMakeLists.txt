@@ -7,7 +7,7 @@ drillcal_add_test(NAME devices/codecs
 target_compile_definitions(test_devices_codecs PRIVATE DRILLCAL_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 drillcal_add_test(NAME devices/clients
                   SOURCES kvp_client_test.cpp kuka_robot_test.cpp keyence_laser_test.cpp insight_camera_test.cpp
-                          folder_camera_test.cpp pending_test.cpp device_simulators_test.cpp
+                          folder_camera_test.cpp pending_test.cpp device_simulators_test.cpp kuka_frame_writer_test.cpp
                   LINK drillcal_devices)
 get_property(DRILLCAL_HAVE_ARAVIS GLOBAL PROPERTY DRILLCAL_HAVE_ARAVIS)
 if(DRILLCAL_HAVE_ARAVIS)
