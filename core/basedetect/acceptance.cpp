@@ -1,5 +1,7 @@
 #include "core/basedetect/acceptance.h"
 
+#include "core/common/format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -25,11 +27,6 @@ void Acceptance::Raise(Verdict v, std::string reason) {
 }
 
 namespace {
-std::string F(const char* fmt, double a, double b = 0) {
-  char buf[300];
-  std::snprintf(buf, sizeof(buf), fmt, a, b);
-  return buf;
-}
 // green below `g`, amber below `r`, red at or above `r`.
 void Gate(Acceptance& acc, double value, double g, double r, const std::string& what_amber, const std::string& what_red) {
   if (!std::isfinite(value) || value >= r) {
@@ -45,36 +42,36 @@ Acceptance AcceptBaseDetection(const BaseDetectionSummary& s, const BaseAcceptan
   const bool exact_fit = s.method != BaseMethod::kLeastSquares || s.residuals.size() <= 3;
   if (!exact_fit) {
     Gate(acc, s.rms_mm, l.rms_green_mm, l.rms_red_mm,
-         F("fit residual RMS %.3f mm is above %.3f mm: re-measure the holes with the largest residuals", s.rms_mm, l.rms_green_mm),
-         F("fit residual RMS %.3f mm is above %.3f mm: the measurement or the nominal data is wrong", s.rms_mm, l.rms_red_mm));
+         Format("fit residual RMS %.3f mm is above %.3f mm: re-measure the holes with the largest residuals", s.rms_mm, l.rms_green_mm),
+         Format("fit residual RMS %.3f mm is above %.3f mm: the measurement or the nominal data is wrong", s.rms_mm, l.rms_red_mm));
   }
   const double worst = std::max(exact_fit ? 0.0 : s.max_mm, s.check_max_mm);
   if (worst > 0) {
     Gate(acc, worst, l.max_green_mm, l.max_red_mm,
-         F("largest hole residual %.3f mm is above %.3f mm", worst, l.max_green_mm),
-         F("largest hole residual %.3f mm is above %.3f mm: a hole is mis-measured or out of tolerance", worst, l.max_red_mm));
+         Format("largest hole residual %.3f mm is above %.3f mm", worst, l.max_green_mm),
+         Format("largest hole residual %.3f mm is above %.3f mm: a hole is mis-measured or out of tolerance", worst, l.max_red_mm));
   }
   for (const auto& d : s.distances) {
     const double a = std::abs(d.diff_mm);
     Gate(acc, a, l.distance_green_mm, l.distance_red_mm,
-         "distance " + d.id_a + "-" + d.id_b + F(" differs from nominal by %.3f mm (above %.3f mm)", d.diff_mm, l.distance_green_mm),
+         "distance " + d.id_a + "-" + d.id_b + Format(" differs from nominal by %.3f mm (above %.3f mm)", d.diff_mm, l.distance_green_mm),
          "distance " + d.id_a + "-" + d.id_b +
-             F(" differs from nominal by %.3f mm (above %.3f mm): one of these holes is mis-measured", d.diff_mm,
+             Format(" differs from nominal by %.3f mm (above %.3f mm): one of these holes is mis-measured", d.diff_mm,
                l.distance_red_mm));
   }
   for (const auto& t : s.target_errors) {
     Gate(acc, t.sigma_norm_mm, l.target_sigma_green_mm, l.target_sigma_red_mm,
-         F("predicted error at a program hole is %.3f mm (1 sigma), above %.3f mm", t.sigma_norm_mm, l.target_sigma_green_mm),
-         F("predicted error at a program hole is %.3f mm (1 sigma), above %.3f mm: the datum holes do not constrain "
+         Format("predicted error at a program hole is %.3f mm (1 sigma), above %.3f mm", t.sigma_norm_mm, l.target_sigma_green_mm),
+         Format("predicted error at a program hole is %.3f mm (1 sigma), above %.3f mm: the datum holes do not constrain "
            "the frame well enough there", t.sigma_norm_mm, l.target_sigma_red_mm));
   }
   const double t = s.actual_from_nominal.translation().norm();
   const double rot = RotationAngleDeg(s.actual_from_nominal.linear());
   if (t > l.plausible_translation_mm) {
-    acc.Raise(Verdict::kRed, F("the frame shifts the part by %.1f mm, beyond the plausible %.0f mm: check the nominal data and the fixture", t, l.plausible_translation_mm));
+    acc.Raise(Verdict::kRed, Format("the frame shifts the part by %.1f mm, beyond the plausible %.0f mm: check the nominal data and the fixture", t, l.plausible_translation_mm));
   }
   if (rot > l.plausible_rotation_deg) {
-    acc.Raise(Verdict::kRed, F("the frame turns the part by %.2f deg, beyond the plausible %.1f deg: check the nominal data and the fixture", rot, l.plausible_rotation_deg));
+    acc.Raise(Verdict::kRed, Format("the frame turns the part by %.2f deg, beyond the plausible %.1f deg: check the nominal data and the fixture", rot, l.plausible_rotation_deg));
   }
   if (exact_fit) {
     acc.reasons.push_back("the frame is exactly determined by its holes: residuals of the fit holes are zero by "

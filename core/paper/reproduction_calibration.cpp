@@ -5,19 +5,13 @@
 #include <string>
 
 #include "core/calibration/calibration.h"
+#include "core/common/format.h"
 #include "core/model/measurement_model.h"
 #include "core/paper/paper_data.h"
 #include "core/paper/reproduction.h"
 
 namespace drillcal::paper {
 namespace {
-
-template <typename... Args>
-std::string F(const char* fmt, Args... args) {
-  char buf[800];
-  std::snprintf(buf, sizeof(buf), fmt, args...);
-  return buf;
-}
 
 Eigen::Vector2d V(const Px& p) { return {p.u, p.v}; }
 
@@ -61,7 +55,7 @@ std::vector<ReproductionItem> ReproduceCalibration() {
   {
     ReproductionItem it{"Table 1 -> pixel scale from d12, d13, d14, d15 = 10 mm (px/mm)", {kScale}, {s_p1->px_per_mm}};
     it.verdict = std::abs(kScale - s_p1->px_per_mm) <= 0.005 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
-    it.reason = F("least squares over the four pairs with P1; single pairs give %.2f to %.2f px/mm (a %.3f mm spread "
+    it.reason = Format("least squares over the four pairs with P1; single pairs give %.2f to %.2f px/mm (a %.3f mm spread "
                   "over 10 mm, above the plate's +/-0.01 mm tolerance); over all 10 pairs: %.3f px/mm",
                   lo, hi, (hi - lo) * 10.0 / s_p1->px_per_mm, s_all->px_per_mm);
     out.push_back(it);
@@ -111,7 +105,7 @@ std::vector<ReproductionItem> ReproduceCalibration() {
                         {kSpindle.u, kSpindle.v}, {pc->equation1_mm.x(), pc->equation1_mm.y()}};
     std::string why;
     it.verdict = CompareTuple(it.paper, it.ours, 4, 2e-3, &why);
-    it.reason = F("OP1 + u(P1P4) l1 + u(P1P2) l2 as printed misses by %.3f mm; the closest of 48 sign/axis variants of the "
+    it.reason = Format("OP1 + u(P1P4) l1 + u(P1P2) l2 as printed misses by %.3f mm; the closest of 48 sign/axis variants of the "
                   "formula misses by %.3f mm; a least-squares fit of all five holes gives (%.3f, %.3f) +/- %.3f mm",
                   (pc->equation1_mm - Eigen::Vector2d(kSpindle.u, kSpindle.v)).norm(), best, pc->spindle_in_visual_mm.x(),
                   pc->spindle_in_visual_mm.y(), pc->sigma_spindle_mm);
@@ -151,7 +145,7 @@ std::vector<ReproductionItem> ReproduceCalibration() {
     };
     it.reason = "with KUKA's R = Rz(A) Ry(B) Rx(C) the printed poses move along tool " +
                 axis_name(MoveInTool(kDirBefore[0], kDirAfter[0])) + " and " + axis_name(MoveInTool(kDirBefore[1], kDirAfter[1])) +
-                F(", not +X and +Y as stated (%.0f deg apart for position 2); the image displacements fit a camera "
+                Format(", not +X and +Y as stated (%.0f deg apart for position 2); the image displacements fit a camera "
                   "looking along tool X (KUKA #X)", worst_deg);
     out.push_back(it);
   }
@@ -168,14 +162,14 @@ std::vector<ReproductionItem> ReproduceCalibration() {
         std::string why;
         it.verdict = ClassifyNumber(paper_xy[c], d(c), 4, 1.5e-4, &why);
         if (it.verdict == ReproVerdict::kReproduced) {
-          it.reason = F("(Table 4 - Table 3) / %.4f px/mm", kDirScale[k]);
+          it.reason = Format("(Table 4 - Table 3) / %.4f px/mm", kDirScale[k]);
         } else {
           const double implied_px = paper_xy[c] * kDirScale[k];
-          it.reason = why + F("; the paper's value is %.2f px at %.4f px/mm where the tables give %.2f px, or the tables' px at an "
+          it.reason = why + Format("; the paper's value is %.2f px at %.4f px/mm where the tables give %.2f px, or the tables' px at an "
                               "implied %.3f px/mm", implied_px, kDirScale[k], d_px(c), d_px(c) / paper_xy[c]);
           if (std::abs(std::abs(implied_px - d_px(c)) - 0.5) < 0.02) {
             it.verdict = ReproVerdict::kTypo;
-            it.reason = why + F("; exactly 0.5 px (%.2f vs %.2f px): one coordinate in Table 3 or 4 is mistyped", implied_px, d_px(c));
+            it.reason = why + Format("; exactly 0.5 px (%.2f vs %.2f px): one coordinate in Table 3 or 4 is mistyped", implied_px, d_px(c));
           }
         }
         out.push_back(it);
@@ -203,7 +197,7 @@ std::vector<ReproductionItem> ReproduceCalibration() {
                           {kDirScale[k]}, {sb->px_per_mm}};
       std::string why;
       it.verdict = ClassifyNumber(kDirScale[k], sb->px_per_mm, k == 0 ? 3 : 4, k == 0 ? 6e-4 : 6e-5, &why);
-      it.reason = F("all three pairs of Table 3: %.3f; of Table 4: %.3f; pairs with P1 only: %.3f px/mm", sb->px_per_mm,
+      it.reason = Format("all three pairs of Table 3: %.3f; of Table 4: %.3f; pairs with P1 only: %.3f px/mm", sb->px_per_mm,
                     sa->px_per_mm, sb1->px_per_mm) +
                   " (P2, P3 taken 10 mm from P1 as on the five-hole plate)";
       out.push_back(it);
@@ -221,7 +215,7 @@ std::vector<ReproductionItem> ReproduceCalibration() {
     }
     ReproductionItem it{"Table 5 -> largest | |hole displacement| - robot move | (mm, bound)", {kTable5Bound}, {worst_paper, worst_ours}};
     it.verdict = worst_paper < kTable5Bound && worst_ours < kTable5Bound ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
-    it.reason = F("from Table 5 as printed %.4f mm; recomputed from Tables 3, 4 %.4f mm", worst_paper, worst_ours);
+    it.reason = Format("from Table 5 as printed %.4f mm; recomputed from Tables 3, 4 %.4f mm", worst_paper, worst_ours);
     out.push_back(it);
   }
 
@@ -244,7 +238,7 @@ std::vector<ReproductionItem> ReproduceCalibration() {
     ReproductionItem it{"Table 5 -> camera rotation theta (deg); paper: 'can be neglected'", {}, {both->camera_rotation_deg, both->sigma_rotation_deg}};
     const bool negligible = std::abs(both->camera_rotation_deg) < 2 * both->sigma_rotation_deg;
     it.verdict = negligible ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
-    it.reason = F("least squares over both moves: theta = %.3f +/- %.3f deg; position 1 alone %.3f deg, position 2 alone %.3f deg",
+    it.reason = Format("least squares over both moves: theta = %.3f +/- %.3f deg; position 1 alone %.3f deg, position 2 alone %.3f deg",
                   both->camera_rotation_deg, both->sigma_rotation_deg, d1->camera_rotation_deg, d2->camera_rotation_deg) +
                 (negligible ? " (opposite signs: not distinguishable from zero)" : " (significant: should be calibrated)");
     out.push_back(it);
@@ -257,7 +251,7 @@ std::vector<ReproductionItem> ReproduceCalibration() {
     const double paper = RadToDeg(std::asin(kBeamD / kBeamS));
     ReproductionItem it{"Table 6 -> laser beam angle theta_z = arcsin(10/10.4) (deg)", {paper}, {lc->beam_angle_deg}};
     it.verdict = std::abs(paper - lc->beam_angle_deg) < 1e-3 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
-    it.reason = F("least-squares slope over all seven gauges %.4f mm/mm, residual rms %.4f mm (the readings are exactly "
+    it.reason = Format("least-squares slope over all seven gauges %.4f mm/mm, residual rms %.4f mm (the readings are exactly "
                   "linear at their printed 0.1 mm resolution)",
                   lc->slope, lc->rms_mm);
     out.push_back(it);

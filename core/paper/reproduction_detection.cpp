@@ -6,19 +6,13 @@
 
 #include "core/basedetect/base_detection.h"
 #include "core/calibration/calibration.h"
+#include "core/common/format.h"
 #include "core/model/measurement_model.h"
 #include "core/paper/paper_data.h"
 #include "core/paper/reproduction.h"
 
 namespace drillcal::paper {
 namespace {
-
-template <typename... Args>
-std::string F(const char* fmt, Args... args) {
-  char buf[800];
-  std::snprintf(buf, sizeof(buf), fmt, args...);
-  return buf;
-}
 
 Eigen::Vector3d P(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
@@ -77,7 +71,7 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
     }
     ReproductionItem it{"Table 7 -> Table 8 with the stated calibration (50.11 px/mm, theta_z, s_z0 = -34.8): P1..P3 x,y,z (mm)", paper, ours};
     it.verdict = worst <= 0.011 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
-    it.reason = F("largest difference %.3f mm; camera-centred TCP looking along tool X, image centre (800, 600), surface at the "
+    it.reason = Format("largest difference %.3f mm; camera-centred TCP looking along tool X, image centre (800, 600), surface at the "
                   "TCP when the laser reads s_z0",
                   worst);
     out.push_back(it);
@@ -120,19 +114,19 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
     }
     ReproductionItem scale{"Table 7 -> Table 8: pixel scale the conversion actually used (px/mm)", {kScale}, {s_fit}};
     scale.verdict = std::abs(s_fit - kScale) < 0.05 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
-    scale.reason = F("fitted to the six lateral offsets of Table 8 from the Table 7 poses; with it (and items below) Table 8 is "
+    scale.reason = Format("fitted to the six lateral offsets of Table 8 from the Table 7 poses; with it (and items below) Table 8 is "
                      "reproduced to %.3f mm; the calibrated 50.11 px/mm is %.1f%% larger",
                      worst_fit, (kScale / s_fit - 1) * 100);
     out.push_back(scale);
     ReproductionItem slope{"Table 7 -> Table 8: depth change per mm of laser reading (sin theta_z)", {kBeamD / kBeamS}, {b_fit}};
     slope.verdict = std::abs(b_fit - kBeamD / kBeamS) < 2 * slope_sigma ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
-    slope.reason = F("fitted along the tool axis over P1..P3: %.3f +/- %.3f (the printing precision of Tables 7 and 8 allows no "
+    slope.reason = Format("fitted along the tool axis over P1..P3: %.3f +/- %.3f (the printing precision of Tables 7 and 8 allows no "
                      "better); consistent with sin(theta_z)",
                      b_fit, slope_sigma);
     out.push_back(slope);
     ReproductionItem zero{"Table 7 -> Table 8: laser zero s_z0 the conversion actually used (mm)", {kLaserZero}, {-a_fit / slope_used}};
     zero.verdict = std::abs(-a_fit / slope_used - kLaserZero) < 0.05 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
-    zero.reason = F("the reading at which a hole lies at the TCP depth, with the slope fixed to sin(theta_z); %.2f mm of depth "
+    zero.reason = Format("the reading at which a hole lies at the TCP depth, with the slope fixed to sin(theta_z); %.2f mm of depth "
                     "differ from the stated s_z0",
                     (kLaserZero + a_fit / slope_used) * slope_used);
     out.push_back(zero);
@@ -156,7 +150,7 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
     for (int i = 0; i < 3; ++i) moved = std::max(moved, (truth * RigidFromXyzAbc(kTable7Pose[i]).translation() - RigidFromXyzAbc(kTable7Pose[i]).translation()).norm());
     ReproductionItem it{"Table 9 -> Table 10 with that conversion and the robot back at the Table 7 poses: P1..P3 x,y,z (mm)", paper, ours};
     it.verdict = worst <= 0.02 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
-    it.reason = F("the text gives no poses for Table 9; with the Table 7 poses Table 10 follows to %.3f mm, so the robot "
+    it.reason = Format("the text gives no poses for Table 9; with the Table 7 poses Table 10 follows to %.3f mm, so the robot "
                   "stood at practically the same base poses, although the text says it repeated them in a workpiece frame "
                   "[12, -5, -12, -0.3, -0.05, -0.01] that would have moved it by %.1f mm",
                   worst, moved);
@@ -182,7 +176,7 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
                             " method: X, Y, Z (mm), A, B, C (deg)",
                         Six(paper_f), Six(XyzAbcFromRigid(s->actual_from_nominal))};
     it.verdict = ReproVerdict::kNotReproduced;
-    it.reason = F("ours is actual_from_nominal (the paper's Tco is its inverse); the paper's frame, applied either way, maps Table 8 "
+    it.reason = Format("ours is actual_from_nominal (the paper's Tco is its inverse); the paper's frame, applied either way, maps Table 8 "
                   "%.1f mm or more away from Table 10, ours within %.3f mm; the tables violate rigidity by up to %.3f mm in "
                   "inter-hole distance, which over 30 mm baselines and a 3.1 m lever arm moves X, Y, Z by tens of mm",
                   paper_miss, s->max_mm, dist_worst);
@@ -203,9 +197,9 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
     ReproductionItem it{"Tables 8, 10 -> the set workpiece offset [12, -5, -12, -0.3, -0.05, -0.01] (mm, deg)", Six(kTrueError),
                         Six(XyzAbcFromRigid(s->actual_from_nominal))};
     it.verdict = ReproVerdict::kNotReproduced;
-    it.reason = F("Table 10 - Table 8 is a near-uniform shift of (%.2f, %.2f, %.2f) mm; the set offset would shift these holes by ",
+    it.reason = Format("Table 10 - Table 8 is a near-uniform shift of (%.2f, %.2f, %.2f) mm; the set offset would shift these holes by ",
                   mean_shift.x(), mean_shift.y(), mean_shift.z()) +
-                F("(%.2f, %.2f, %.2f) mm: the two tables do not come from that offset", truth_shift.x(), truth_shift.y(), truth_shift.z());
+                Format("(%.2f, %.2f, %.2f) mm: the two tables do not come from that offset", truth_shift.x(), truth_shift.y(), truth_shift.z());
     out.push_back(it);
   }
   return out;

@@ -5,11 +5,10 @@
 #include "core/session/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/workflow/procedure.h"
+#include "core/common/format.h"
 #include "core/workflow/procedure_util.h"
 
 namespace drillcal::workflow {
-
-using detail::F;
 
 XyzAbc MeasurePose(const Eigen::Vector3d& p_base, const Eigen::Vector3d& approach_base, const Eigen::Vector3d& x_hint_base,
                    const HeadCalibration& cal) {
@@ -79,7 +78,7 @@ Result<NormalProbe> ProbeNormal(CellIo& io, const CellConfig& cfg, const HeadCal
     const double ang = 2.0 * kPi * i / n;
     const Eigen::Vector2d o(l * std::cos(ang), l * std::sin(ang));
     const XyzAbc target = OffsetInHead(at, Eigen::Vector3d(o.x(), o.y(), 0), cal.approach_axis);
-    if (auto s = detail::Move(io, target, F("surface normal at %s: laser probe %d of %d, %.0f mm from the hole", id.c_str(), i + 1, n, l)); !s) {
+    if (auto s = detail::Move(io, target, Format("surface normal at %s: laser probe %d of %d, %.0f mm from the hole", id.c_str(), i + 1, n, l)); !s) {
       return s.error();
     }
     auto v = detail::ReadLaserAveraged(io, cfg.laser_samples);
@@ -124,8 +123,8 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg, con
   const DetectedHole* hole = nullptr;
   for (const auto& o : offsets) {
     const XyzAbc target = OffsetInHead(pose0, Eigen::Vector3d(o.x(), o.y(), 0), cal.approach_axis);
-    const std::string why = o.norm() == 0 ? F("datum hole %s: camera over its expected position", m.id.c_str())
-                                          : F("datum hole %s: search %.0f mm beside the expected position", m.id.c_str(), o.norm());
+    const std::string why = o.norm() == 0 ? Format("datum hole %s: camera over its expected position", m.id.c_str())
+                                          : Format("datum hole %s: search %.0f mm beside the expected position", m.id.c_str(), o.norm());
     if (auto s = detail::Move(io, target, why); !s) return s.error();
     auto c = detail::CaptureHere(io, det);
     if (!c) return c.error();
@@ -135,7 +134,7 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg, con
     if (hole) break;
   }
   if (!hole) {
-    return MakeError(ErrorCode::kNotFound, F("datum hole %s was not found within %.0f mm of its expected position; check the part is "
+    return MakeError(ErrorCode::kNotFound, Format("datum hole %s was not found within %.0f mm of its expected position; check the part is "
                                              "loaded, the light, and the hole diameter (%.2f mm) in the cell configuration",
                                              m.id.c_str(), cfg.search_rings * cfg.search_step_mm * std::sqrt(2.0), cfg.datum_hole_diameter_mm));
   }
@@ -150,7 +149,7 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg, con
     const double off = (Eigen::Vector3d(centred.x, centred.y, centred.z) -
                         Eigen::Vector3d(cap.base_from_tool.x, cap.base_from_tool.y, cap.base_from_tool.z)).norm();
     if (off <= cfg.centring_tolerance_mm || iter >= cfg.max_centring_moves) break;
-    if (auto s = detail::Move(io, centred, F("datum hole %s: centre the camera on it (%.2f mm)", m.id.c_str(), off)); !s) return s.error();
+    if (auto s = detail::Move(io, centred, Format("datum hole %s: centre the camera on it (%.2f mm)", m.id.c_str(), off)); !s) return s.error();
     ++m.centring_moves;
     auto c = detail::CaptureHere(io, det);
     if (!c) return c.error();

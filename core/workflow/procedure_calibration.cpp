@@ -5,6 +5,7 @@
 #include "core/session/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/workflow/procedure.h"
+#include "core/common/format.h"
 #include "core/workflow/procedure_util.h"
 #include "core/workflow/step_acceptance.h"
 
@@ -42,8 +43,6 @@ Status Move(CellIo& io, const XyzAbc& target, const std::string& why) {
 }
 
 }  // namespace detail
-
-using detail::F;
 
 XyzAbc OffsetInHead(const XyzAbc& pose, const Eigen::Vector3d& d_head, ToolApproachAxis axis) {
   const Rigid3 t = RigidFromXyzAbc(pose);
@@ -121,12 +120,12 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
     return Ok{};
   };
   for (const Eigen::Vector2d& m : cfg.direction_moves_mm) {
-    if (auto s = detail::Move(io, p0, F("direction calibration, move %d: start pose", index + 1)); !s) return s.error();
+    if (auto s = detail::Move(io, p0, Format("direction calibration, move %d: start pose", index + 1)); !s) return s.error();
     auto before = CapturePlate(io, cfg);
     if (!before) return before.error();
     if (auto s = record(before->first, before->second.holes, false); !s) return s.error();
     const XyzAbc target = OffsetInHead(p0, Eigen::Vector3d(m.x(), m.y(), 0), cfg.approach_axis);
-    if (auto s = detail::Move(io, target, F("direction calibration, move %d: %.1f mm along head X, %.1f mm along head Y", index + 1, m.x(), m.y())); !s) {
+    if (auto s = detail::Move(io, target, Format("direction calibration, move %d: %.1f mm along head X, %.1f mm along head Y", index + 1, m.x(), m.y())); !s) {
       return s.error();
     }
     auto after = CapturePlate(io, cfg);
@@ -157,7 +156,7 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
     const Eigen::Vector2d d = pos.position.spindle_in_visual_mm;
     const Eigen::Vector2d shift = rm * d;
     const XyzAbc sight = OffsetInHead(p0, Eigen::Vector3d(shift.x(), shift.y(), 0), cfg.approach_axis);
-    if (auto s = detail::Move(io, sight, F("direction calibration, sighting: camera over the spindle hole (%.1f mm move)", shift.norm())); !s) {
+    if (auto s = detail::Move(io, sight, Format("direction calibration, sighting: camera over the spindle hole (%.1f mm move)", shift.norm())); !s) {
       return s.error();
     }
     HoleDetectorOptions det = cfg.detector;
@@ -188,7 +187,7 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
   r.summary = *all;
   r.acceptance = AcceptDirection(r.summary, r.sighting_used);
   if (r.sighting_used) {
-    r.acceptance.reasons.push_back(F("the paper's short moves alone give %.4f +/- %.4f deg", r.plate_only.camera_rotation_deg,
+    r.acceptance.reasons.push_back(Format("the paper's short moves alone give %.4f +/- %.4f deg", r.plate_only.camera_rotation_deg,
                                      r.plate_only.sigma_rotation_deg));
   }
   return r;
@@ -197,7 +196,7 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
 Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg, MeasurementSink& sink) {
   if (auto s = cfg.Validate(); !s) return s.error();
   const XyzAbc lifted = OffsetInHead(cfg.plate_calibration_pose, Eigen::Vector3d(0, 0, -cfg.laser_calibration_lift_mm), cfg.approach_axis);
-  if (auto s = detail::Move(io, lifted, F("laser calibration: %.0f mm above the safety height, room for the gauges", cfg.laser_calibration_lift_mm)); !s) {
+  if (auto s = detail::Move(io, lifted, Format("laser calibration: %.0f mm above the safety height, room for the gauges", cfg.laser_calibration_lift_mm)); !s) {
     return s.error();
   }
   LaserStepResult r;
@@ -206,10 +205,10 @@ Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg, M
     req.kind = OperatorRequest::Kind::kPlaceGauge;
     req.gauge_height_mm = g;
     req.instruction = g == 0 ? std::string("Remove every gauge block: the laser spot must fall on the bare plate.")
-                             : F("Place the %.0f mm gauge block on the plate under the laser spot.", g);
+                             : Format("Place the %.0f mm gauge block on the plate under the laser spot.", g);
     if (auto s = io.AskOperator(req); !s) return s.error();
     auto v = detail::ReadLaserAveraged(io, cfg.laser_samples);
-    if (!v) return MakeError(v.error().code, F("laser calibration, gauge %.0f mm: ", g) + v.error().message);
+    if (!v) return MakeError(v.error().code, Format("laser calibration, gauge %.0f mm: ", g) + v.error().message);
     r.heights_mm.push_back(g);
     r.readings_mm.push_back(*v);
     session::LaserGaugeReading rec{g, *v};
@@ -228,7 +227,7 @@ Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg, M
 
 Result<LaserZeroStepResult> RunLaserZero(CellIo& io, const CellConfig& cfg, MeasurementSink& sink) {
   if (auto s = cfg.Validate(); !s) return s.error();
-  if (auto s = detail::Move(io, cfg.plate_calibration_pose, F("laser zero: pressure foot at the %.0f mm safety height over the plate", cfg.safety_height_mm)); !s) {
+  if (auto s = detail::Move(io, cfg.plate_calibration_pose, Format("laser zero: pressure foot at the %.0f mm safety height over the plate", cfg.safety_height_mm)); !s) {
     return s.error();
   }
   LaserZeroStepResult r;

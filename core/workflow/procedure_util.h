@@ -16,12 +16,4 @@ Result<double> ReadLaserAveraged(CellIo& io, int n);
 // Moves and prefixes a failure with what the move was for.
 Status Move(CellIo& io, const XyzAbc& target, const std::string& why);
 
-// Formats with printf syntax.
-template <typename... Args>
-std::string F(const char* fmt, Args... args) {
-  char buf[600];
-  std::snprintf(buf, sizeof(buf), fmt, args...);
-  return buf;
-}
-
 }  // namespace drillcal::workflow::detail

@@ -41,4 +41,17 @@ std::string_view Trimmed(std::string_view text) {
   return text;
 }
 
+std::vector<std::string> SplitTrimmedFields(std::string_view line) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = line.find(',', start);
+    out.emplace_back(Trimmed(line.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
 }  // namespace drillcal::devices

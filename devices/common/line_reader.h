@@ -3,7 +3,9 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace drillcal::devices {
 
@@ -23,5 +25,8 @@ bool StartsWithNoCase(std::string_view text, std::string_view prefix);
 
 // `text` without leading and trailing spaces, tabs, CR and LF.
 std::string_view Trimmed(std::string_view text);
+
+// The comma-separated fields of `line`, each trimmed ("a, b,,c" -> "a", "b", "", "c").
+std::vector<std::string> SplitTrimmedFields(std::string_view line);
 
 }  // namespace drillcal::devices

@@ -15,19 +15,6 @@ namespace {
 // amplifiers, is about 120 characters).
 constexpr size_t kMaxLine = 4096;
 
-std::vector<std::string> SplitFields(std::string_view line) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    out.emplace_back(Trimmed(line.substr(
-        start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
 Error Garbage(std::string_view line, std::string_view command) {
   return MakeError(ErrorCode::kParse, "the reply to " + std::string(command) +
                                           " is not a Keyence reply ('" +
@@ -206,7 +193,7 @@ Decoded<std::vector<std::string>> DecodeKeyenceLine(std::string_view bytes,
     if (!could_be_reply) return D::Fail(Garbage(bytes, command), bytes.size());
     return D::More();
   }
-  std::vector<std::string> fields = SplitFields(line->text);
+  std::vector<std::string> fields = SplitTrimmedFields(line->text);
   if (fields.size() >= 3 && fields[0] == "ER") {
     int code = -1;
     ParseInt(fields[2], code);

@@ -8,19 +8,6 @@
 namespace drillcal::devices::sim {
 namespace {
 
-std::vector<std::string> Split(std::string_view line) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    out.emplace_back(Trimmed(line.substr(
-        start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return out;
-}
-
 bool ToInt(const std::string& s, int& v) {
   const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   return !s.empty() && ec == std::errc() && p == s.data() + s.size();
@@ -54,7 +41,7 @@ std::optional<SimulatorServer::Reply> KeyenceServer::TakeRequest(Session& s) {
   if (!line) return std::nullopt;
   const std::string text(Trimmed(line->text));
   s.buffer.erase(0, line->end);
-  const std::vector<std::string> f = Split(text);
+  const std::vector<std::string> f = SplitTrimmedFields(text);
   const std::string& cmd = f[0];
   Reply reply;
   reply.error_bytes = EncodeKeyenceError(cmd.substr(0, 2), options_.error_code);
