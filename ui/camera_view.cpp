@@ -1,6 +1,6 @@
 #include "ui/camera_view.h"
 
-#include "ui/focus_measure.h"
+#include "core/vision/focus_measure.h"
 #include "ui/latest_frame_mailbox.h"
 
 #include <QKeyEvent>

@@ -1,7 +1,6 @@
 #include "ui/camera_view.h"
 
 #include "tests/ui/ui_test_app.h"
-#include "ui/focus_measure.h"
 #include "ui/image_view_transform.h"
 #include "ui/latest_frame_mailbox.h"
 #include "ui/test_pattern_source.h"
@@ -230,22 +229,6 @@ TEST_CASE("bad frames and source failures show a message instead of crashing") {
   TestPatternSource source(bad);
   CHECK_FALSE(view.setSource(&source));
   CHECK(view.message().contains("invalid"));
-}
-
-TEST_CASE("variance of Laplacian ranks a sharp image above a blurred one") {
-  cv::Mat sharp(120, 160, CV_8UC1, cv::Scalar(60));
-  cv::rectangle(sharp, cv::Rect(40, 30, 60, 50), cv::Scalar(200), cv::FILLED);
-  cv::Mat blurred;
-  cv::GaussianBlur(sharp, blurred, cv::Size(0, 0), 3.0);
-  const double s = VarianceOfLaplacian(sharp);
-  const double b = VarianceOfLaplacian(blurred);
-  CHECK(s > 4 * b);
-  CHECK(b > 0);
-  CHECK(VarianceOfLaplacian(cv::Mat(120, 160, CV_8UC1, cv::Scalar(90))) == 0);
-  CHECK(VarianceOfLaplacian(cv::Mat()) == -1);
-  CHECK(VarianceOfLaplacian(cv::Mat(10, 10, CV_32FC1)) == -1);
-  CHECK(VarianceOfLaplacian(sharp, cv::Rect(150, 100, 50, 50)) == -1);  // outside the image
-  CHECK(VarianceOfLaplacian(sharp, cv::Rect(0, 0, 20, 20)) == 0);       // flat corner
 }
 
 }  // namespace

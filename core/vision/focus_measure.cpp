@@ -1,8 +1,8 @@
-#include "ui/focus_measure.h"
+#include "core/vision/focus_measure.h"
 
 #include <opencv2/imgproc.hpp>
 
-namespace drillcal::ui {
+namespace drillcal {
 
 double VarianceOfLaplacian(const cv::Mat& image, const cv::Rect& roi) {
   if (image.empty() || image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3))
@@ -21,4 +21,4 @@ double VarianceOfLaplacian(const cv::Mat& image, const cv::Rect& roi) {
   return stddev[0] * stddev[0];
 }
 
-}  // namespace drillcal::ui
+}  // namespace drillcal

@@ -2,14 +2,12 @@
 
 #include <opencv2/core.hpp>
 
-namespace drillcal::ui {
+namespace drillcal {
 
 // Focus/contrast indicator of the live view: variance of the 3x3 Laplacian of a grey image
 // (CV_8UC1; CV_8UC3 is converted to grey) over `roi` (empty = whole image), grey levels^2.
 // Larger is sharper; only comparable between images of the same scene. Returns -1 for an empty or
 // unsupported image or an ROI outside the image.
-// NOTE for the lead: this is an image measure and belongs in core/vision; it lives here only
-// because core has none yet (the UI must hold no algorithms).
 double VarianceOfLaplacian(const cv::Mat& image, const cv::Rect& roi = cv::Rect());
 
-}  // namespace drillcal::ui
+}  // namespace drillcal
