@@ -1,0 +1,346 @@
+// The engineer's session review on real session files made by the procedure on the virtual cell.
+#include "core/geometry/pose.h"
+#include "core/session/json_codec.h"
+#include "core/session/session_reader.h"
+#include "tests/ui/review_fixture.h"
+#include "tests/ui/ui_test_app.h"
+#include "ui/camera_view.h"
+#include "ui/frame_trend_plot.h"
+#include "ui/review/compare_view.h"
+#include "ui/review/library_panel.h"
+#include "ui/review/resolve_panel.h"
+#include "ui/review/review_page.h"
+#include "ui/review/session_detail_view.h"
+#include "ui/review/session_table_model.h"
+#include "ui/review/trend_view.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDateEdit>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QLineSeries>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableView>
+#include <QTableWidget>
+#include <QTest>
+#include <QTextBrowser>
+#include <catch2/catch.hpp>
+
+namespace drillcal::ui {
+namespace {
+
+using session::Step;
+
+std::unique_ptr<session::SessionReader> Reader(const QString& path) {
+  auto r = session::SessionReader::Open(path.toStdString());
+  if (!r) FAIL(r.error().message);
+  return std::move(*r);
+}
+
+// The newest stored base-detection result of `method`, decoded straight from the file.
+std::pair<session::ResultRecord, BaseDetectionSummary> StoredResult(const QString& path,
+                                                                    const std::string& method) {
+  auto results = Reader(path)->Results(Step::kBaseDetection);
+  REQUIRE(results.ok());
+  const session::ResultRecord* pick = nullptr;
+  for (const auto& r : *results)
+    if (r.method == method) pick = &r;
+  REQUIRE(pick != nullptr);
+  auto s = session::FromJson<BaseDetectionSummary>(pick->summary);
+  REQUIRE(s.ok());
+  return {*pick, *s};
+}
+
+// A review page as the app shows it: 11 pt base font at 1920 x 1080.
+std::unique_ptr<ReviewPage> ShownPage() {
+  QApplication& app = test::App();
+  QFont f = app.font();
+  if (f.pointSizeF() < 11.0) f.setPointSizeF(11.0);
+  app.setFont(f);
+  auto page = std::make_unique<ReviewPage>();
+  page->resize(1920, 1080);
+  page->show();
+  REQUIRE(QTest::qWaitForWindowExposed(page.get()));
+  page->activateWindow();
+  REQUIRE(QTest::qWaitForWindowActive(page.get()));  // for the keyboard shortcuts
+  return page;
+}
+
+// Writes DRILLCAL_SCREENSHOT_DIR/name.png when that variable is set.
+void Screenshot(QWidget* w, const char* name) {
+  const QString dir = qEnvironmentVariable("DRILLCAL_SCREENSHOT_DIR");
+  if (dir.isEmpty()) return;
+  test::Pump(150);
+  REQUIRE(w->grab().save(dir + QLatin1Char('/') + QLatin1String(name) + QStringLiteral(".png")));
+}
+
+QString Text(QAbstractItemModel* m, int row, int col) {
+  return m->index(row, col).data().toString();
+}
+
+TEST_CASE(
+    "review library lists every session with its verdict and state, damaged files with a reason") {
+  const auto& fx = test::Fixture();
+  auto page = ShownPage();
+  page->setLibraryDirectory(fx.dir);
+  LibraryPanel* lib = page->library();
+  const QStringList paths = lib->visiblePaths();
+  REQUIRE(paths.size() == 6);
+  QAbstractItemModel* m = lib->table()->model();
+  for (int row = 0; row < m->rowCount(); ++row) {
+    const QString path = m->index(row, 0).data(SessionTableModel::kPathRole).toString();
+    INFO(path.toStdString());
+    const QString state = Text(m, row, SessionTableModel::kState);
+    if (path == fx.garbage_file || path == fx.truncated_file) {
+      CHECK(state == QStringLiteral("damaged"));
+      CHECK(Text(m, row, SessionTableModel::kRemark).size() > 10);  // the reason, in words
+      continue;
+    }
+    auto reader = Reader(path);
+    auto latest = reader->LatestResult(Step::kBaseDetection);
+    if (path == fx.other_session) {
+      CHECK_FALSE(latest.ok());
+      CHECK(Text(m, row, SessionTableModel::kVerdict) == QStringLiteral("-"));
+      CHECK(state == QStringLiteral("resumable"));
+      CHECK(Text(m, row, SessionTableModel::kRemark).contains(QStringLiteral("laser_calibration")));
+      continue;
+    }
+    REQUIRE(latest.ok());
+    CHECK(Text(m, row, SessionTableModel::kVerdict) ==
+          QString::fromLatin1(VerdictName(latest->verdict)));
+    CHECK(m->index(row, SessionTableModel::kVerdict)
+              .data(Qt::BackgroundRole)
+              .value<QBrush>()
+              .color() == VerdictBackground(latest->verdict));
+    CHECK(state == QStringLiteral("complete"));
+    CHECK(Text(m, row, SessionTableModel::kCell) == QStringLiteral("Cell 3 / KR500"));
+  }
+  CHECK(lib->statusText().contains(QStringLiteral("2 cannot be read")));
+  lib->table()->sortByColumn(SessionTableModel::kDate, Qt::DescendingOrder);
+  Screenshot(page.get(), "review_library");
+}
+
+TEST_CASE("review library filters by cell, workpiece, operator, verdict, dates and text") {
+  const auto& fx = test::Fixture();
+  auto page = ShownPage();
+  page->setLibraryDirectory(fx.dir);
+  LibraryPanel* lib = page->library();
+  REQUIRE(lib->visiblePaths().size() == 6);
+
+  lib->cellCombo()->setCurrentText(QStringLiteral("kr360"));
+  CHECK(lib->visiblePaths() == QStringList{fx.other_session});
+  lib->clearFilters();
+  lib->workpieceCombo()->setCurrentText(QStringLiteral("WING"));
+  CHECK(lib->visiblePaths().size() == 3);
+  lib->operatorCombo()->setCurrentText(QStringLiteral("anna"));
+  QStringList anna = lib->visiblePaths();
+  anna.sort();
+  CHECK(anna == QStringList{fx.trend_sessions[0], fx.trend_sessions[2]});
+  lib->clearFilters();
+
+  lib->fromEdit()->setDate(QDate(2026, 11, 10));
+  lib->toEdit()->setDate(QDate(2026, 12, 1));
+  lib->fromCheck()->setChecked(true);
+  lib->toCheck()->setChecked(true);
+  QStringList dated = lib->visiblePaths();
+  dated.sort();
+  CHECK(dated == QStringList{fx.trend_sessions[1], fx.trend_sessions[2]});  // 'to' keeps that day
+  lib->clearFilters();
+
+  // Verdict: the sessions whose newest base-detection result has the verdict of session 1.
+  const Verdict v = Reader(fx.trend_sessions[0])->LatestResult(Step::kBaseDetection)->verdict;
+  QStringList expected;
+  for (const QString& p : fx.trend_sessions)
+    if (Reader(p)->LatestResult(Step::kBaseDetection)->verdict == v) expected << p;
+  lib->verdictCombo()->setCurrentIndex(
+      lib->verdictCombo()->findData(QString::fromLatin1(VerdictName(v))));
+  QStringList by_verdict = lib->visiblePaths();
+  by_verdict.sort();
+  expected.sort();
+  CHECK(by_verdict == expected);
+  lib->clearFilters();
+
+  QTest::keyClicks(lib->searchEdit(), QStringLiteral("ben c"));
+  CHECK(lib->visiblePaths() == QStringList{fx.trend_sessions[1]});
+  lib->searchEdit()->clear();
+  QTest::keyClicks(lib->searchEdit(), QStringLiteral("garbage"));  // file names are searched too
+  CHECK(lib->visiblePaths() == QStringList{fx.garbage_file});
+  lib->clearFilters();
+  CHECK(lib->visiblePaths().size() == 6);
+}
+
+TEST_CASE("review detail shows each step with its images, results, diagnostics and audit log") {
+  const auto& fx = test::Fixture();
+  auto page = ShownPage();
+  page->setLibraryDirectory(fx.dir);
+  QSignalSpy opened(page.get(), &ReviewPage::sessionOpened);
+  const QString path = fx.trend_sessions[0];
+  QString error;
+  REQUIRE(page->openSession(path, &error));
+  CHECK(opened.count() == 1);
+  CHECK(page->tabs()->currentIndex() == ReviewPage::kDetailTab);
+  SessionDetailView* d = page->detail();
+  auto reader = Reader(path);
+  REQUIRE(d->stepList()->count() ==
+          static_cast<int>(reader->Session()->metadata.planned_steps.size()));
+  for (Step st : {Step::kPositionCalibration, Step::kDirectionCalibration, Step::kLaserCalibration,
+                  Step::kBaseDetection}) {
+    INFO(session::StepName(st));
+    REQUIRE(d->selectStep(st));
+    auto ms = reader->Measurements(st);
+    REQUIRE(ms.ok());
+    int images = 0;
+    for (const auto& x : *ms) images += x.image_bytes > 0;
+    CHECK(d->imageCount() == images);
+    CHECK(d->thumbnailList()->count() == images);
+    auto results = reader->Results(st);
+    REQUIRE(results.ok());
+    CHECK(d->stepResults().size() == results->size());
+  }
+  REQUIRE(d->selectStep(Step::kPositionCalibration));
+  REQUIRE(d->imageCount() == 1);
+  REQUIRE(d->showImage(0));
+  CHECK(d->imageView()->imageSize() == QSize(1600, 1200));
+  CHECK(d->imageView()->message().isEmpty());
+  CHECK(d->resultsBrowser()->toPlainText().contains(QStringLiteral("Pixel scale")));
+  Screenshot(page.get(), "review_detail_position");
+
+  REQUIRE(d->selectStep(Step::kBaseDetection));
+  REQUIRE(d->imageCount() >= 3);
+  REQUIRE(d->showImage(1));
+  const QString text = d->resultsBrowser()->toPlainText();
+  for (const char* part : {"Per-hole residuals", "Inter-hole distances", "Uncertainty", "RMS",
+                           "Predicted error at the program's holes", "lsq", "direct"}) {
+    INFO(part);
+    CHECK(text.contains(QString::fromLatin1(part)));
+  }
+  const auto [lsq, lsq_summary] = StoredResult(path, "lsq");
+  CHECK(text.contains(QString::number(lsq_summary.rms_mm, 'f', 4)));
+  for (const auto& reason : lsq.reasons)
+    CHECK(text.contains(QString::fromStdString(reason).left(40)));
+  auto audit = reader->AuditLog();
+  REQUIRE(audit.ok());
+  CHECK(d->auditTable()->rowCount() == static_cast<int>(audit->size()));
+  Screenshot(page.get(), "review_detail_base");
+
+  // A damaged file is refused with its reason, the view stays usable.
+  CHECK_FALSE(page->openSession(fx.garbage_file, &error));
+  CHECK_FALSE(error.isEmpty());
+}
+
+TEST_CASE("review re-solve with another method appends a new result and keeps the old ones") {
+  const auto& fx = test::Fixture();
+  const QString path = test::CopyToTemp(fx.trend_sessions[1]);
+  auto before = Reader(path)->Results();
+  REQUIRE(before.ok());
+  auto page = ShownPage();
+  QString error;
+  REQUIRE(page->openSession(path, &error));
+  SessionDetailView* d = page->detail();
+  QTest::keyClick(page.get(), Qt::Key_R, Qt::ControlModifier);
+  CHECK(d->currentStep() == Step::kBaseDetection);
+  ResolvePanel* rp = d->resolvePanel();
+  CHECK_FALSE(rp->resolveButton()->isEnabled());  // no engineer name yet
+  rp->methodCombo()->setCurrentIndex(rp->methodCombo()->findData(QStringLiteral("direct")));
+  rp->sigmaSpin()->setValue(0.02);
+  QTest::keyClicks(rp->engineerEdit(), QStringLiteral("Eva Engineer"));
+  REQUIRE(rp->resolveButton()->isEnabled());
+  QSignalSpy done(rp, &ResolvePanel::resolved);
+  QSignalSpy failed(rp, &ResolvePanel::failed);
+  rp->resolveButton()->click();
+  CHECK(rp->busy());  // the solve runs off the GUI thread
+  REQUIRE(done.wait(30000));
+  CHECK(failed.isEmpty());
+  const qint64 id = done.at(0).at(1).toLongLong();
+
+  auto after = Reader(path)->Results();
+  REQUIRE(after.ok());
+  REQUIRE(after->size() == before->size() + 1);
+  for (std::size_t i = 0; i < before->size(); ++i) {
+    CHECK((*after)[i].id == (*before)[i].id);
+    CHECK((*after)[i].summary == (*before)[i].summary);
+    CHECK((*after)[i].verdict == (*before)[i].verdict);
+  }
+  const auto& added = after->back();
+  CHECK(added.id == id);
+  CHECK(added.method == "direct");
+  CHECK(added.created_by == "Eva Engineer");
+  CHECK(added.derived_from.has_value());
+  auto o = session::BaseDetectionOptionsOf(added);
+  REQUIRE(o.ok());
+  CHECK(o->hole_sigma_mm == 0.02);
+  auto audit = Reader(path)->AuditLog();
+  REQUIRE(audit.ok());
+  CHECK(audit->back().who == "Eva Engineer");
+  // Shown next to the old ones: one column per base-detection result.
+  int base_results = 0;
+  for (const auto& r : *after) base_results += r.step == Step::kBaseDetection;
+  CHECK(d->sideBySideTable()->columnCount() == base_results);
+  CHECK(d->sideBySideTable()
+            ->horizontalHeaderItem(base_results - 1)
+            ->text()
+            .contains(QStringLiteral("#%1").arg(id)));
+  Screenshot(page.get(), "review_resolve");
+}
+
+TEST_CASE("review compare shows both frames, their difference, residuals and calibration") {
+  const auto& fx = test::Fixture();
+  auto page = ShownPage();
+  page->setLibraryDirectory(fx.dir);
+  const QString a = fx.trend_sessions[0], b = fx.trend_sessions[2];
+  page->library()->selectPaths({a, b});
+  QTest::keyClick(page->library()->table(), Qt::Key_M, Qt::ControlModifier);
+  CHECK(page->tabs()->currentIndex() == ReviewPage::kCompareTab);
+  CompareView* c = page->compareView();
+  REQUIRE(c->frameA().has_value());
+  REQUIRE(c->frameB().has_value());
+  const auto xa = XyzAbcFromRigid(StoredResult(a, "lsq").second.actual_from_nominal).ToArray();
+  const auto xb = XyzAbcFromRigid(StoredResult(b, "lsq").second.actual_from_nominal).ToArray();
+  QTableWidget* t = c->frameTable();
+  REQUIRE(t->rowCount() == 6);
+  for (int i = 0; i < 6; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const double tol = i < 3 ? 1e-4 : 1e-6;
+    CHECK(t->item(i, 0)->text().toDouble() == Approx(xa[k]).margin(tol));
+    CHECK(t->item(i, 1)->text().toDouble() == Approx(xb[k]).margin(tol));
+    CHECK(t->item(i, 2)->text().toDouble() == Approx(xb[k] - xa[k]).margin(tol));
+  }
+  // The sessions differ by 0.9 mm along the workpiece X: the difference shows it.
+  CHECK(std::hypot(xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]) > 0.5);
+  REQUIRE(c->calibrationTable()->rowCount() == 6);
+  CHECK(c->calibrationTable()->item(0, 0)->text().toDouble() > 40);  // px/mm of the head
+  const auto sa = StoredResult(a, "lsq").second;
+  CHECK(c->residualTable()->rowCount() ==
+        static_cast<int>(sa.residuals.size() + sa.check_residuals.size()));
+  Screenshot(page.get(), "review_compare");
+}
+
+TEST_CASE("review trend plots one point per session of the cell and workpiece in date order") {
+  const auto& fx = test::Fixture();
+  auto page = ShownPage();
+  page->setLibraryDirectory(fx.dir);
+  REQUIRE(page->showTrendOf(fx.trend_sessions[1]));
+  CHECK(page->tabs()->currentIndex() == ReviewPage::kTrendTab);
+  TrendView* tv = page->trendView();
+  REQUIRE(tv->frames().size() == 3);
+  QLineSeries* x = tv->plot()->componentSeries(0);
+  REQUIRE(x->count() == 3);
+  for (int i = 0; i < 3; ++i) {
+    const QDateTime when = QDateTime::fromString(fx.created_utc[i], Qt::ISODateWithMs);
+    CHECK(static_cast<qint64>(x->at(i).x()) == when.toMSecsSinceEpoch());
+    const auto f =
+        XyzAbcFromRigid(StoredResult(fx.trend_sessions[i], "lsq").second.actual_from_nominal);
+    CHECK(x->at(i).y() == Approx(f.x).margin(1e-9));
+    CHECK(tv->plot()->componentSeries(3)->at(i).y() == Approx(f.a).margin(1e-9));
+  }
+  CHECK(tv->pointTable()->rowCount() == 3);
+  Screenshot(page.get(), "review_trend");
+  // The other cell's interrupted session has no frame to plot.
+  CHECK_FALSE(page->showTrendOf(fx.other_session));
+}
+
+}  // namespace
+}  // namespace drillcal::ui

@@ -1,0 +1,321 @@
+#include "ui/review/library_panel.h"
+
+#include "core/session/session_store.h"
+#include "ui/review/session_table_model.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDateEdit>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSortFilterProxyModel>
+#include <QTableView>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <set>
+
+namespace drillcal::ui {
+namespace {
+
+QComboBox* MakeChoice(QWidget* parent, const QString& all) {
+  auto* c = new QComboBox(parent);
+  c->setEditable(true);  // the filter is a substring match: the engineer may type part of a name
+  c->setInsertPolicy(QComboBox::NoInsert);
+  c->lineEdit()->setPlaceholderText(all);
+  c->setMinimumContentsLength(14);
+  return c;
+}
+
+}  // namespace
+
+LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
+  model_ = new SessionTableModel(this);
+  proxy_ = new QSortFilterProxyModel(this);
+  proxy_->setSourceModel(model_);
+  proxy_->setFilterCaseSensitivity(Qt::CaseInsensitive);
+  proxy_->setFilterKeyColumn(-1);
+
+  search_ = new QLineEdit(this);
+  search_->setPlaceholderText(tr("search all columns"));
+  search_->setClearButtonEnabled(true);
+  cell_ = MakeChoice(this, tr("any cell"));
+  workpiece_ = MakeChoice(this, tr("any workpiece"));
+  operator_ = MakeChoice(this, tr("any operator"));
+  verdict_ = new QComboBox(this);
+  verdict_->addItem(tr("any verdict"), QString());
+  verdict_->addItem(tr("green"), QStringLiteral("green"));
+  verdict_->addItem(tr("amber"), QStringLiteral("amber"));
+  verdict_->addItem(tr("red"), QStringLiteral("red"));
+  from_on_ = new QCheckBox(tr("&From"), this);
+  from_ = new QDateEdit(QDate::currentDate().addMonths(-1), this);
+  from_->setCalendarPopup(true);
+  from_->setDisplayFormat(QStringLiteral("yyyy-MM-dd"));
+  to_on_ = new QCheckBox(tr("&To"), this);
+  to_ = new QDateEdit(QDate::currentDate(), this);
+  to_->setCalendarPopup(true);
+  to_->setDisplayFormat(QStringLiteral("yyyy-MM-dd"));
+  clear_ = new QPushButton(tr("Cl&ear filters"), this);
+
+  auto* filters = new QGridLayout;
+  auto label = [&](const QString& text, QWidget* buddy) {
+    auto* l = new QLabel(text, this);
+    l->setBuddy(buddy);
+    return l;
+  };
+  filters->addWidget(label(tr("&Search:"), search_), 0, 0);
+  filters->addWidget(search_, 0, 1, 1, 3);
+  filters->addWidget(label(tr("Ce&ll:"), cell_), 0, 4);
+  filters->addWidget(cell_, 0, 5);
+  filters->addWidget(label(tr("&Workpiece:"), workpiece_), 0, 6);
+  filters->addWidget(workpiece_, 0, 7);
+  filters->addWidget(label(tr("O&perator:"), operator_), 1, 0);
+  filters->addWidget(operator_, 1, 1);
+  filters->addWidget(label(tr("&Verdict:"), verdict_), 1, 2);
+  filters->addWidget(verdict_, 1, 3);
+  auto* dates = new QHBoxLayout;
+  dates->addWidget(from_on_);
+  dates->addWidget(from_);
+  dates->addSpacing(12);
+  dates->addWidget(to_on_);
+  dates->addWidget(to_);
+  dates->addStretch(1);
+  filters->addLayout(dates, 1, 4, 1, 3);
+  filters->addWidget(clear_, 1, 7);
+  filters->setColumnStretch(1, 2);
+  filters->setColumnStretch(5, 1);
+  filters->setColumnStretch(7, 1);
+
+  table_ = new QTableView(this);
+  table_->setModel(proxy_);
+  table_->setSortingEnabled(true);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  table_->setAlternatingRowColors(true);
+  table_->setWordWrap(false);
+  table_->verticalHeader()->hide();
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+
+  status_ = new QLabel(this);
+  open_ = new QPushButton(tr("&Open session"), this);
+  compare_ = new QPushButton(tr("Co&mpare selected (Ctrl+M)"), this);
+  trend_ = new QPushButton(tr("T&rend of this cell/workpiece"), this);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(status_, 1);
+  buttons->addWidget(open_);
+  buttons->addWidget(compare_);
+  buttons->addWidget(trend_);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(filters);
+  layout->addWidget(table_, 1);
+  layout->addLayout(buttons);
+
+  setTabOrder(search_, cell_);
+  setTabOrder(cell_, workpiece_);
+  setTabOrder(workpiece_, operator_);
+  setTabOrder(operator_, verdict_);
+  setTabOrder(verdict_, from_on_);
+  setTabOrder(from_on_, from_);
+  setTabOrder(from_, to_on_);
+  setTabOrder(to_on_, to_);
+  setTabOrder(to_, clear_);
+  setTabOrder(clear_, table_);
+  setTabOrder(table_, open_);
+  setTabOrder(open_, compare_);
+  setTabOrder(compare_, trend_);
+
+  connect(search_, &QLineEdit::textChanged, this, [this](const QString& text) {
+    proxy_->setFilterFixedString(text);
+    updateButtons();
+  });
+  for (QComboBox* c : {cell_, workpiece_, operator_}) {
+    connect(c, &QComboBox::currentTextChanged, this, [this] {
+      if (!filling_) applyFilters();
+    });
+  }
+  connect(verdict_, &QComboBox::currentIndexChanged, this, [this] { applyFilters(); });
+  for (QCheckBox* c : {from_on_, to_on_})
+    connect(c, &QCheckBox::toggled, this, [this] { applyFilters(); });
+  for (QDateEdit* d : {from_, to_}) {
+    connect(d, &QDateEdit::dateChanged, this, [this] {
+      if (from_on_->isChecked() || to_on_->isChecked()) applyFilters();
+    });
+  }
+  connect(clear_, &QPushButton::clicked, this, &LibraryPanel::clearFilters);
+  connect(table_, &QTableView::activated, this, [this](const QModelIndex& index) {
+    emit openRequested(index.data(SessionTableModel::kPathRole).toString());
+  });
+  connect(table_->selectionModel(), &QItemSelectionModel::selectionChanged, this,
+          &LibraryPanel::updateButtons);
+  connect(open_, &QPushButton::clicked, this, [this] {
+    const QStringList sel = selectedPaths();
+    if (!sel.isEmpty()) emit openRequested(sel.front());
+  });
+  connect(compare_, &QPushButton::clicked, this, [this] {
+    const QStringList sel = selectedPathsByDate();
+    if (sel.size() == 2) emit compareRequested(sel[0], sel[1]);
+  });
+  connect(trend_, &QPushButton::clicked, this, [this] {
+    const QStringList sel = selectedPaths();
+    if (!sel.isEmpty()) emit trendRequested(sel.front());
+  });
+  updateButtons();
+}
+
+bool LibraryPanel::setDirectory(const QString& dir) {
+  dir_ = dir;
+  auto all = session::ListSessions(dir.toStdString());
+  if (!all) {
+    all_.clear();
+    model_->setListing({});
+    error_ = QString::fromStdString(all.error().message);
+    updateButtons();
+    return false;
+  }
+  error_.clear();
+  all_ = *all;
+  fillChoices();
+  applyFilters();
+  return true;
+}
+
+void LibraryPanel::refresh() { setDirectory(dir_); }
+
+void LibraryPanel::fillChoices() {
+  filling_ = true;
+  auto fill = [&](QComboBox* c, auto field) {
+    const QString keep = c->currentText();
+    std::set<std::string> names;
+    for (const auto& l : all_)
+      if (l.readable && !(l.*field).empty()) names.insert(l.*field);
+    c->clear();
+    c->addItem(QString());
+    for (const auto& n : names) c->addItem(QString::fromStdString(n));
+    c->setCurrentText(keep);
+  };
+  fill(cell_, &session::SessionListing::cell);
+  fill(workpiece_, &session::SessionListing::workpiece);
+  fill(operator_, &session::SessionListing::operator_name);
+  filling_ = false;
+}
+
+session::SessionFilter LibraryPanel::currentFilter() const {
+  session::SessionFilter f;
+  f.cell = cell_->currentText().trimmed().toStdString();
+  f.workpiece = workpiece_->currentText().trimmed().toStdString();
+  f.operator_name = operator_->currentText().trimmed().toStdString();
+  const QString v = verdict_->currentData().toString();
+  if (!v.isEmpty()) {
+    auto parsed = session::ParseVerdict(v.toStdString());
+    if (parsed) f.verdict = *parsed;
+  }
+  if (from_on_->isChecked()) f.from_date = from_->date().toString(Qt::ISODate).toStdString();
+  if (to_on_->isChecked()) f.to_date = to_->date().toString(Qt::ISODate).toStdString();
+  return f;
+}
+
+void LibraryPanel::applyFilters() {
+  if (dir_.isEmpty()) return;
+  const QStringList keep = selectedPaths();
+  auto list = session::ListSessions(dir_.toStdString(), currentFilter());
+  if (!list) {
+    error_ = QString::fromStdString(list.error().message);
+    model_->setListing({});
+  } else {
+    error_.clear();
+    model_->setListing(*list);
+  }
+  table_->resizeColumnsToContents();
+  for (int c = 0; c < SessionTableModel::kRemark; ++c)
+    table_->setColumnWidth(c, table_->columnWidth(c) + 16);
+  table_->setColumnWidth(SessionTableModel::kRemark,
+                         std::min(table_->columnWidth(SessionTableModel::kRemark), 520));
+  selectPaths(keep);
+  updateButtons();
+}
+
+void LibraryPanel::clearFilters() {
+  filling_ = true;
+  search_->clear();
+  cell_->setCurrentText(QString());
+  workpiece_->setCurrentText(QString());
+  operator_->setCurrentText(QString());
+  from_on_->setChecked(false);
+  to_on_->setChecked(false);
+  filling_ = false;
+  verdict_->setCurrentIndex(0);
+  applyFilters();
+}
+
+QStringList LibraryPanel::visiblePaths() const {
+  QStringList out;
+  for (int r = 0; r < proxy_->rowCount(); ++r)
+    out << proxy_->index(r, 0).data(SessionTableModel::kPathRole).toString();
+  return out;
+}
+
+QStringList LibraryPanel::selectedPaths() const {
+  QStringList out;
+  if (!table_->selectionModel()) return out;
+  QModelIndexList rows = table_->selectionModel()->selectedRows();
+  std::sort(rows.begin(), rows.end(),
+            [](const QModelIndex& a, const QModelIndex& b) { return a.row() < b.row(); });
+  for (const auto& i : rows) out << i.data(SessionTableModel::kPathRole).toString();
+  return out;
+}
+
+QStringList LibraryPanel::selectedPathsByDate() const {
+  QStringList sel = selectedPaths();
+  auto created = [this](const QString& path) {
+    for (const auto& l : all_)
+      if (QString::fromStdString(l.path) == path) return l.created_utc;
+    return std::string();
+  };
+  std::stable_sort(sel.begin(), sel.end(), [&](const QString& a, const QString& b) {
+    return created(a) < created(b);  // ISO 8601 UTC text sorts by time
+  });
+  return sel;
+}
+
+void LibraryPanel::selectPaths(const QStringList& paths) {
+  auto* sel = table_->selectionModel();
+  sel->clearSelection();
+  for (int r = 0; r < proxy_->rowCount(); ++r) {
+    const QModelIndex i = proxy_->index(r, 0);
+    if (paths.contains(i.data(SessionTableModel::kPathRole).toString())) {
+      sel->select(i, QItemSelectionModel::Select | QItemSelectionModel::Rows);
+      sel->setCurrentIndex(i, QItemSelectionModel::NoUpdate);
+    }
+  }
+}
+
+QString LibraryPanel::statusText() const { return status_->text(); }
+
+void LibraryPanel::updateButtons() {
+  const QStringList sel = selectedPaths();
+  open_->setEnabled(sel.size() >= 1);
+  compare_->setEnabled(sel.size() == 2);
+  trend_->setEnabled(sel.size() >= 1);
+  if (!error_.isEmpty()) {
+    status_->setText(error_);
+  } else if (dir_.isEmpty()) {
+    status_->setText(tr("No session folder chosen."));
+  } else {
+    int damaged = 0;
+    for (const auto& l : model_->listings()) damaged += !l.readable;
+    QString text =
+        tr("%1 of %2 session files in %3").arg(proxy_->rowCount()).arg(all_.size()).arg(dir_);
+    if (damaged > 0) text += tr(" (%1 cannot be read)").arg(damaged);
+    status_->setText(text);
+  }
+}
+
+}  // namespace drillcal::ui

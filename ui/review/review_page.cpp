@@ -1,0 +1,117 @@
+#include "ui/review/review_page.h"
+
+#include "core/session/session_reader.h"
+#include "ui/review/compare_view.h"
+#include "ui/review/library_panel.h"
+#include "ui/review/session_detail_view.h"
+#include "ui/review/trend_view.h"
+
+#include <QMessageBox>
+#include <QShortcut>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+namespace drillcal::ui {
+
+ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
+  tabs_ = new QTabWidget(this);
+  library_ = new LibraryPanel(tabs_);
+  detail_ = new SessionDetailView(tabs_);
+  compare_ = new CompareView(tabs_);
+  trend_ = new TrendView(tabs_);
+  tabs_->addTab(library_, tr("Library (Ctrl+1)"));
+  tabs_->addTab(detail_, tr("Session (Ctrl+2)"));
+  tabs_->addTab(compare_, tr("Compare (Ctrl+3)"));
+  tabs_->addTab(trend_, tr("Trend (Ctrl+4)"));
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->addWidget(tabs_);
+
+  auto shortcut = [&](const QKeySequence& keys, auto slot) {
+    auto* s = new QShortcut(keys, this);
+    s->setContext(Qt::WidgetWithChildrenShortcut);
+    connect(s, &QShortcut::activated, this, slot);
+  };
+  shortcut(QKeySequence(Qt::CTRL | Qt::Key_1), [this] { showTab(kLibraryTab); });
+  shortcut(QKeySequence(Qt::CTRL | Qt::Key_2), [this] { showTab(kDetailTab); });
+  shortcut(QKeySequence(Qt::CTRL | Qt::Key_3), [this] { showTab(kCompareTab); });
+  shortcut(QKeySequence(Qt::CTRL | Qt::Key_4), [this] { showTab(kTrendTab); });
+  shortcut(QKeySequence(Qt::Key_F5), [this] { library_->refresh(); });
+  shortcut(QKeySequence(Qt::CTRL | Qt::Key_M), [this] { compareSelected(); });
+  shortcut(QKeySequence(Qt::CTRL | Qt::Key_R), [this] {
+    if (detail_->currentPath().isEmpty()) {
+      const QStringList sel = library_->selectedPaths();
+      QString error;
+      if (sel.isEmpty() || !openSession(sel.front(), &error)) return;
+    }
+    showTab(kDetailTab);
+    detail_->focusResolve();
+  });
+  shortcut(QKeySequence(Qt::CTRL | Qt::Key_T), [this] {
+    const QStringList sel = library_->selectedPaths();
+    showTrendOf(tabs_->currentIndex() == kLibraryTab && !sel.isEmpty() ? sel.front()
+                                                                       : detail_->currentPath());
+  });
+
+  connect(library_, &LibraryPanel::openRequested, this, [this](const QString& path) {
+    QString error;
+    if (!openSession(path, &error))
+      QMessageBox::warning(this, tr("Session cannot be opened"), error);
+  });
+  connect(library_, &LibraryPanel::compareRequested, this,
+          [this](const QString& a, const QString& b) {
+            QString error;
+            compareSessions(a, b, &error);
+          });
+  connect(library_, &LibraryPanel::trendRequested, this, &ReviewPage::showTrendOf);
+  connect(detail_, &SessionDetailView::resultAdded, this, [this] {
+    library_->refresh();
+    refreshChoosers();
+  });
+}
+
+void ReviewPage::setLibraryDirectory(const QString& dir) {
+  library_->setDirectory(dir);
+  refreshChoosers();
+}
+
+void ReviewPage::refreshChoosers() {
+  compare_->setSessions(library_->allSessions());
+  trend_->setSessions(library_->allSessions());
+}
+
+bool ReviewPage::openSession(const QString& path, QString* error) {
+  if (!detail_->openSession(path, error)) return false;
+  showTab(kDetailTab);
+  emit sessionOpened(path);
+  return true;
+}
+
+bool ReviewPage::compareSessions(const QString& a, const QString& b, QString* error) {
+  showTab(kCompareTab);
+  return compare_->compare(a, b, error);
+}
+
+void ReviewPage::compareSelected() {
+  const QStringList sel = library_->selectedPathsByDate();
+  QString error;
+  if (sel.size() == 2)
+    compareSessions(sel[0], sel[1], &error);
+  else
+    showTab(kCompareTab);
+}
+
+bool ReviewPage::showTrendOf(const QString& path) {
+  showTab(kTrendTab);
+  if (path.isEmpty()) return false;
+  auto reader = session::SessionReader::Open(path.toStdString());
+  if (!reader) return false;
+  auto s = (*reader)->Session();
+  if (!s) return false;
+  return trend_->showTrend(QString::fromStdString(s->metadata.cell),
+                           QString::fromStdString(s->metadata.workpiece));
+}
+
+void ReviewPage::showTab(Tab tab) { tabs_->setCurrentIndex(static_cast<int>(tab)); }
+
+}  // namespace drillcal::ui

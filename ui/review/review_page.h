@@ -1,0 +1,61 @@
+#pragma once
+
+#include <QString>
+#include <QWidget>
+
+class QTabWidget;
+
+namespace drillcal::ui {
+
+class CompareView;
+class LibraryPanel;
+class SessionDetailView;
+class TrendView;
+
+// Session review for the engineer: the session library with filters, one session's steps with
+// raw images, results and audit log, re-solve with other options, two sessions compared side by
+// side, and the trend of compensation frames across sessions of one cell/workpiece. Shortcuts:
+// Ctrl+1..4 the four tabs, F5 refresh the library, Ctrl+R re-solve, Ctrl+M compare the two
+// selected sessions, Ctrl+T trend of the selected or open session.
+class ReviewPage : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ReviewPage(QWidget* parent = nullptr);
+
+  // Lists the sessions of `dir` in the library (call again to refresh).
+  void setLibraryDirectory(const QString& dir);
+  // Shows that session's detail; false with `error` set when it cannot be read.
+  bool openSession(const QString& path, QString* error);
+  // Compares two sessions (shows the compare tab); false with `error` set when one cannot be read.
+  bool compareSessions(const QString& a, const QString& b, QString* error);
+  // Shows the trend of the cell/workpiece of the session at `path` (shows the trend tab).
+  bool showTrendOf(const QString& path);
+
+  // Tab indices.
+  enum Tab { kLibraryTab, kDetailTab, kCompareTab, kTrendTab };
+  // Shows one tab.
+  void showTab(Tab tab);
+
+  // Parts, for the app and tests.
+  QTabWidget* tabs() const { return tabs_; }
+  LibraryPanel* library() const { return library_; }
+  SessionDetailView* detail() const { return detail_; }
+  CompareView* compareView() const { return compare_; }
+  TrendView* trendView() const { return trend_; }
+
+ signals:
+  // A session was opened in the detail view.
+  void sessionOpened(QString path);
+
+ private:
+  void refreshChoosers();
+  void compareSelected();
+
+  QTabWidget* tabs_ = nullptr;
+  LibraryPanel* library_ = nullptr;
+  SessionDetailView* detail_ = nullptr;
+  CompareView* compare_ = nullptr;
+  TrendView* trend_ = nullptr;
+};
+
+}  // namespace drillcal::ui

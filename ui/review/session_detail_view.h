@@ -1,0 +1,99 @@
+#pragma once
+
+#include "core/session/session_types.h"
+
+#include <QString>
+#include <QWidget>
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+class QLabel;
+class QListWidget;
+class QTabWidget;
+class QTableWidget;
+class QTextBrowser;
+
+namespace drillcal::ui {
+
+class CameraView;
+class ResolvePanel;
+
+// One session in detail: its steps (measurement count, verdict of the newest result), the raw
+// images of the chosen step as thumbnails (a click shows the image with the stored hole centres in
+// a CameraView), the step's results with their diagnostics, the base-detection results side by
+// side, the audit log, and the re-solve panel for the base detection.
+class SessionDetailView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit SessionDetailView(QWidget* parent = nullptr);
+
+  // Reads and shows a session (read-only); false with `error` set (and shown) when it cannot be
+  // read.
+  bool openSession(const QString& path, QString* error);
+  // The session on screen (empty before the first openSession).
+  QString currentPath() const { return path_; }
+  // Shows step `step` (its images and results); false when the session does not plan it.
+  bool selectStep(session::Step step);
+  // The step on screen.
+  std::optional<session::Step> currentStep() const;
+  // Shows thumbnail `index` of the current step large; false when out of range.
+  bool showImage(int index);
+  // Images of the current step (thumbnails).
+  int imageCount() const;
+  // Results of the current step as listed (oldest first).
+  const std::vector<session::ResultRecord>& stepResults() const { return step_results_; }
+
+  // Parts, for keyboard focus and tests.
+  QListWidget* stepList() const { return steps_; }
+  QListWidget* thumbnailList() const { return thumbs_; }
+  CameraView* imageView() const { return image_; }
+  QTextBrowser* resultsBrowser() const { return results_; }
+  QTableWidget* sideBySideTable() const { return side_; }
+  QTableWidget* auditTable() const { return audit_; }
+  QTabWidget* tabs() const { return tabs_; }
+  ResolvePanel* resolvePanel() const { return resolve_; }
+
+ public slots:
+  // Moves the focus to the re-solve panel (shows the base-detection step first).
+  void focusResolve();
+
+ signals:
+  // A re-solve stored a new result (the view has already reloaded).
+  void resultAdded(const QString& path, qint64 result_id);
+
+ private:
+  struct StepImage {
+    std::int64_t measurement_id = 0;
+    QString caption;
+    nlohmann::json payload;
+    std::string kind;
+  };
+  void showStep(int row);
+  void fillSideBySide();
+  void fillAudit(const std::vector<session::AuditRecord>& audit);
+
+  QString path_;
+  std::vector<session::Step> steps_order_;
+  std::vector<StepImage> images_;
+  std::vector<session::ResultRecord> all_results_;
+  std::vector<session::ResultRecord> step_results_;
+  std::vector<session::MeasurementRecord> measurements_;
+  double px_per_mm_ = 0;  // for the drawn hole circles
+  double datum_diameter_mm_ = 0;
+  double plate_diameter_mm_ = 0;
+  std::optional<std::int64_t> highlight_result_;
+  QLabel* header_ = nullptr;
+  QListWidget* steps_ = nullptr;
+  QListWidget* thumbs_ = nullptr;
+  CameraView* image_ = nullptr;
+  QLabel* image_caption_ = nullptr;
+  QTabWidget* tabs_ = nullptr;
+  QTextBrowser* results_ = nullptr;
+  QTableWidget* side_ = nullptr;
+  QTableWidget* audit_ = nullptr;
+  ResolvePanel* resolve_ = nullptr;
+};
+
+}  // namespace drillcal::ui

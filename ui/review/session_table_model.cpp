@@ -1,0 +1,98 @@
+#include "ui/review/session_table_model.h"
+
+#include "ui/review/review_data.h"
+
+#include <QBrush>
+#include <QFileInfo>
+
+namespace drillcal::ui {
+
+SessionTableModel::SessionTableModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void SessionTableModel::setListing(std::vector<session::SessionListing> listing) {
+  beginResetModel();
+  rows_ = std::move(listing);
+  endResetModel();
+}
+
+QString SessionTableModel::StateText(const session::SessionListing& l) {
+  if (!l.readable) return tr("damaged");
+  return l.resume.complete ? tr("complete") : tr("resumable");
+}
+
+int SessionTableModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : static_cast<int>(rows_.size());
+}
+
+int SessionTableModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : kColumns;
+}
+
+QVariant SessionTableModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || index.row() >= rowCount()) return {};
+  const auto& l = rows_[static_cast<std::size_t>(index.row())];
+  if (role == kPathRole) return QString::fromStdString(l.path);
+  if (role == Qt::ToolTipRole) {
+    if (!l.readable) return QString::fromStdString(l.error);
+    return QString::fromStdString(l.path + "\n" + l.resume.message);
+  }
+  if (role == Qt::BackgroundRole) {
+    if (index.column() == kVerdict && l.verdict) return QBrush(VerdictBackground(*l.verdict));
+    if (index.column() == kState && !l.readable) return QBrush(VerdictBackground(Verdict::kRed));
+    return {};
+  }
+  if (role == Qt::ForegroundRole && index.column() == kVerdict && l.verdict)
+    return QBrush(Qt::black);
+  if (role != Qt::DisplayRole) return {};
+  switch (index.column()) {
+    case kDate: {
+      if (!l.readable) return QStringLiteral("-");
+      const QDateTime t = ParseUtc(l.created_utc);
+      return t.isValid() ? t.toString(QStringLiteral("yyyy-MM-dd HH:mm")) + QStringLiteral(" UTC")
+                         : QString::fromStdString(l.created_utc);
+    }
+    case kCell:
+      return QString::fromStdString(l.cell);
+    case kWorkpiece:
+      return QString::fromStdString(l.workpiece);
+    case kOperator:
+      return QString::fromStdString(l.operator_name);
+    case kVerdict:
+      return l.verdict ? VerdictText(*l.verdict) : QStringLiteral("-");
+    case kState:
+      return StateText(l);
+    case kRemark:
+      if (!l.readable) return QString::fromStdString(l.error);
+      return l.resume.complete ? QString() : QString::fromStdString(l.resume.message);
+    case kFile:
+      return QFileInfo(QString::fromStdString(l.path)).fileName();
+    default:
+      return {};
+  }
+}
+
+QVariant SessionTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
+  switch (section) {
+    case kDate:
+      return tr("Date");
+    case kCell:
+      return tr("Cell");
+    case kWorkpiece:
+      return tr("Workpiece");
+    case kOperator:
+      return tr("Operator");
+    case kVerdict:
+      return tr("Verdict");
+    case kState:
+      return tr("State");
+    case kRemark:
+      return tr("Remark");
+    case kFile:
+      return tr("File");
+    default:
+      return {};
+  }
+}
+
+}  // namespace drillcal::ui
