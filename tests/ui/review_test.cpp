@@ -96,7 +96,9 @@ TEST_CASE(
     const QString state = Text(m, row, SessionTableModel::kState);
     if (path == fx.garbage_file || path == fx.truncated_file) {
       CHECK(state == QStringLiteral("damaged"));
-      CHECK(Text(m, row, SessionTableModel::kRemark).size() > 10);  // the reason, in words
+      const QString reason = Text(m, row, SessionTableModel::kRemark);  // the reason, in words
+      CHECK(reason.contains(path == fx.garbage_file ? QStringLiteral("not a drillcal session")
+                                                    : QStringLiteral("truncated")));
       continue;
     }
     auto reader = Reader(path);
@@ -338,6 +340,17 @@ TEST_CASE("review trend plots one point per session of the cell and workpiece in
   }
   CHECK(tv->pointTable()->rowCount() == 3);
   Screenshot(page.get(), "review_trend");
+  // The change since the first session: the same points, less the first.
+  tv->changeCheck()->setChecked(true);
+  const auto first =
+      XyzAbcFromRigid(StoredResult(fx.trend_sessions[0], "lsq").second.actual_from_nominal);
+  const auto last =
+      XyzAbcFromRigid(StoredResult(fx.trend_sessions[2], "lsq").second.actual_from_nominal);
+  REQUIRE(x->count() == 3);
+  CHECK(x->at(0).y() == 0.0);
+  CHECK(x->at(2).y() == Approx(last.x - first.x).margin(1e-9));
+  CHECK(tv->plot()->componentSeries(3)->at(2).y() == Approx(last.a - first.a).margin(1e-9));
+  Screenshot(page.get(), "review_trend_change");
   // The other cell's interrupted session has no frame to plot.
   CHECK_FALSE(page->showTrendOf(fx.other_session));
 }

@@ -12,6 +12,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -65,9 +66,11 @@ CompareView::CompareView(QWidget* parent) : QWidget(parent) {
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   frames_ = MakeTable(this, {tr("Session A"), tr("Session B"), tr("B - A")});
   residuals_ = MakeTable(this, {tr("role"), tr("|d| A (mm)"), tr("|d| B (mm)"), tr("B - A (mm)")});
+  residuals_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
   calibration_ = MakeTable(this, {tr("Session A"), tr("Session B"), tr("B - A")});
 
   auto* form = new QFormLayout;
+  form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);
   form->addRow(tr("Session &A:"), session_a_);
   form->addRow(tr("Session &B:"), session_b_);
   form->addRow(tr("Me&thod:"), method_);
@@ -84,8 +87,7 @@ CompareView::CompareView(QWidget* parent) : QWidget(parent) {
   grid->addWidget(titled(tr("Compensation frame actual_from_nominal (mm, deg)"), frames_), 0, 0);
   grid->addWidget(titled(tr("Calibration parameters"), calibration_), 0, 1);
   grid->addWidget(titled(tr("Per-hole residuals |measured - C nominal|"), residuals_), 1, 0, 1, 2);
-  grid->setRowStretch(0, 1);
-  grid->setRowStretch(1, 1);
+  grid->setRowStretch(2, 1);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(form);
   layout->addWidget(summary_);
@@ -144,6 +146,17 @@ void CompareView::clearTables(const QString& why) {
   summary_->setText(why);
   for (QTableWidget* t : {frames_, residuals_, calibration_}) t->setRowCount(0);
 }
+
+namespace {
+
+// Shrinks a table to its rows, so that the three tables sit together without empty space.
+void FitHeight(QTableWidget* t) {
+  int h = t->horizontalHeader()->height() + 2 * t->frameWidth() + 2;
+  for (int r = 0; r < t->rowCount(); ++r) h += t->rowHeight(r);
+  t->setFixedHeight(std::max(h, 80));
+}
+
+}  // namespace
 
 void CompareView::recompare() {
   const QString pa = session_a_->currentData().toString();
@@ -247,6 +260,10 @@ void CompareView::recompare() {
     calibration_->setItem(i, 0, ca ? Num((*ca)[k], 5) : Cell(tr("not stored")));
     calibration_->setItem(i, 1, cb ? Num((*cb)[k], 5) : Cell(tr("not stored")));
     calibration_->setItem(i, 2, ca && cb ? Num((*cb)[k] - (*ca)[k], 5) : Cell(QStringLiteral("-")));
+  }
+  for (QTableWidget* t : {frames_, residuals_, calibration_}) {
+    t->resizeRowsToContents();
+    FitHeight(t);
   }
 }
 

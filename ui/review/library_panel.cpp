@@ -236,8 +236,6 @@ void LibraryPanel::applyFilters() {
   table_->resizeColumnsToContents();
   for (int c = 0; c < SessionTableModel::kRemark; ++c)
     table_->setColumnWidth(c, table_->columnWidth(c) + 16);
-  table_->setColumnWidth(SessionTableModel::kRemark,
-                         std::min(table_->columnWidth(SessionTableModel::kRemark), 520));
   selectPaths(keep);
   updateButtons();
 }

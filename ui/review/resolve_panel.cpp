@@ -88,12 +88,12 @@ ResolvePanel::ResolvePanel(QWidget* parent) : QWidget(parent) {
 }
 
 void ResolvePanel::setSession(const QString& path) {
+  if (path != path_) message_->clear();  // a reload after a re-solve keeps its outcome shown
   path_ = path;
   base_ = session::ResolveRequest{};
   program_holes_.clear();
   for (QCheckBox* c : hole_checks_) delete c;
   hole_checks_.clear();
-  message_->clear();
   std::vector<std::string> ids, checks;
   if (!path.isEmpty()) {
     auto reader = session::SessionReader::Open(path.toStdString());

@@ -59,8 +59,10 @@ SessionDetailView::SessionDetailView(QWidget* parent) : QWidget(parent) {
   header_->setWordWrap(true);
   header_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   steps_ = new QListWidget(this);
-  steps_->setMinimumWidth(300);
-  steps_->setMaximumWidth(380);
+  steps_->setMinimumWidth(330);
+  steps_->setMaximumWidth(400);
+  steps_->setWordWrap(true);
+  steps_->setSpacing(2);
   thumbs_ = new QListWidget(this);
   thumbs_->setViewMode(QListView::IconMode);
   thumbs_->setFlow(QListView::LeftToRight);
@@ -217,9 +219,10 @@ bool SessionDetailView::openSession(const QString& path, QString* error) {
       std::optional<Verdict> verdict;
       for (const auto& r : all_results_)
         if (r.step == st) verdict = r.verdict;
-      QString text = StepTitle(st) + QStringLiteral("\n   ") +
-                     tr("%1, %2 measurement(s), %3 image(s)").arg(state).arg(n).arg(images);
-      if (verdict) text += QStringLiteral(", ") + VerdictText(*verdict);
+      QString text = StepTitle(st);
+      if (verdict) text += QStringLiteral(": ") + VerdictText(*verdict);
+      text += QStringLiteral("\n   ") +
+              tr("%1 \u00b7 %2 meas. \u00b7 %3 img.").arg(state).arg(n).arg(images);
       auto* item = new QListWidgetItem(text, steps_);
       if (verdict) {
         item->setBackground(VerdictBackground(*verdict));

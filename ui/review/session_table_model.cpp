@@ -62,7 +62,11 @@ QVariant SessionTableModel::data(const QModelIndex& index, int role) const {
     case kState:
       return StateText(l);
     case kRemark:
-      if (!l.readable) return QString::fromStdString(l.error);
+      if (!l.readable) {
+        // The reason names the file by its full path; the File column already shows it.
+        return QString::fromStdString(l.error).replace(
+            QStringLiteral("'%1'").arg(QString::fromStdString(l.path)), tr("The file"));
+      }
       return l.resume.complete ? QString() : QString::fromStdString(l.resume.message);
     case kFile:
       return QFileInfo(QString::fromStdString(l.path)).fileName();

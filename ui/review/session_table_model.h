@@ -10,12 +10,12 @@ namespace drillcal::ui {
 
 // Table model of a session library listing (one row per file, as ListSessions returned it): date,
 // cell, workpiece, operator, verdict (coloured), state (complete / resumable / damaged), remark
-// (the reason a file is damaged or where a session resumes) and file name.
+// file name and remark (the reason a file is damaged or where a session resumes).
 class SessionTableModel : public QAbstractTableModel {
   Q_OBJECT
  public:
   // Columns in display order.
-  enum Column { kDate, kCell, kWorkpiece, kOperator, kVerdict, kState, kRemark, kFile, kColumns };
+  enum Column { kDate, kCell, kWorkpiece, kOperator, kVerdict, kState, kFile, kRemark, kColumns };
   // Role that returns the session file's full path (QString).
   static constexpr int kPathRole = Qt::UserRole + 1;
 

@@ -3,6 +3,7 @@
 #include "core/geometry/pose.h"
 #include "ui/frame_trend_plot.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -30,6 +31,7 @@ TrendView::TrendView(QWidget* parent) : QWidget(parent) {
   method_->addItem(tr("direct"), QStringLiteral("direct"));
   method_->addItem(tr("two-hole"), QStringLiteral("two-hole"));
   method_->addItem(tr("newest result of any method"), QString());
+  change_ = new QCheckBox(tr("Plot the &change since the first session"), this);
   plot_ = new FrameTrendPlot(this);
   table_ = new QTableWidget(this);
   table_->setColumnCount(9);
@@ -42,8 +44,10 @@ TrendView::TrendView(QWidget* parent) : QWidget(parent) {
   status_ = new QLabel(this);
   status_->setWordWrap(true);
   auto* form = new QFormLayout;
+  form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);
   form->addRow(tr("Cell / &workpiece:"), group_);
   form->addRow(tr("Me&thod:"), method_);
+  form->addRow(QString(), change_);
   auto* split = new QSplitter(Qt::Vertical, this);
   split->addWidget(plot_);
   split->addWidget(table_);
@@ -54,7 +58,9 @@ TrendView::TrendView(QWidget* parent) : QWidget(parent) {
   layout->addWidget(status_);
   layout->addWidget(split, 1);
   setTabOrder(group_, method_);
-  setTabOrder(method_, table_);
+  setTabOrder(method_, change_);
+  setTabOrder(change_, table_);
+  connect(change_, &QCheckBox::toggled, this, [this] { redraw(); });
   for (QComboBox* c : {group_, method_}) {
     connect(c, &QComboBox::currentIndexChanged, this, [this] {
       if (!filling_) redraw();
@@ -142,9 +148,19 @@ void TrendView::redraw() {
   }
   table_->resizeColumnsToContents();
   const int shown = static_cast<int>(points.size());
-  plot_->setTitle(key.size() == 2
+  QString title = key.size() == 2
                       ? tr("Compensation frame of %1 / %2 across sessions").arg(key[0], key[1])
-                      : tr("Compensation frame across sessions"));
+                      : tr("Compensation frame across sessions");
+  if (change_->isChecked() && !points.empty()) {
+    const XyzAbc first = points.front().frame;
+    for (auto& p : points) {
+      p.frame = XyzAbc{p.frame.x - first.x, p.frame.y - first.y, p.frame.z - first.z,
+                       p.frame.a - first.a, p.frame.b - first.b, p.frame.c - first.c};
+    }
+    title +=
+        tr(": change since %1").arg(points.front().when.toString(QStringLiteral("yyyy-MM-dd")));
+  }
+  plot_->setTitle(title);
   plot_->setPoints(std::move(points));
   QString status =
       key.size() == 2 ? tr("%1 session(s) of %2 / %3 in date order.").arg(shown).arg(key[0], key[1])

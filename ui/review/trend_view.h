@@ -8,6 +8,7 @@
 
 #include <vector>
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QTableWidget;
@@ -34,6 +35,9 @@ class TrendView : public QWidget {
   FrameTrendPlot* plot() const { return plot_; }
   QComboBox* groupCombo() const { return group_; }
   QComboBox* methodCombo() const { return method_; }
+  // Checked: the plot shows each component's change since the first session (the table keeps the
+  // stored values), so that a drift of a tenth of a millimetre is visible next to a 10 mm offset.
+  QCheckBox* changeCheck() const { return change_; }
   QTableWidget* pointTable() const { return table_; }
   QLabel* statusLabel() const { return status_; }
 
@@ -44,6 +48,7 @@ class TrendView : public QWidget {
   std::vector<StoredFrame> frames_;
   QComboBox* group_ = nullptr;
   QComboBox* method_ = nullptr;
+  QCheckBox* change_ = nullptr;
   FrameTrendPlot* plot_ = nullptr;
   QTableWidget* table_ = nullptr;
   QLabel* status_ = nullptr;
