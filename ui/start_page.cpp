@@ -67,6 +67,11 @@ StartPage::StartPage(QWidget* parent) : QWidget(parent) {
   start_row->addWidget(start_);
   start_row->addWidget(start_hint_, 1);
   form->addRow(QString(), start_row);
+  message_ = new QLabel(new_box);
+  message_->setObjectName(QStringLiteral("StartMessage"));
+  message_->setWordWrap(true);
+  message_->hide();
+  form->addRow(QString(), message_);
   outer->addWidget(new_box);
 
   resume_box_ = new QGroupBox(tr("Interrupted session"), column);
@@ -146,6 +151,15 @@ NewSessionRequest StartPage::request() const {
   return {cell_->currentText().trimmed(), workpiece_->text().trimmed(),
           operator_->text().trimmed()};
 }
+
+void StartPage::setMessage(const QString& text, bool error) {
+  message_->setText(text);
+  message_->setStyleSheet(error ? QStringLiteral("color: #c62828; font-weight: bold;")
+                                : QStringLiteral("color: #1565c0;"));
+  message_->setVisible(!text.isEmpty());
+}
+
+QString StartPage::message() const { return message_->text(); }
 
 void StartPage::updateStartEnabled() {
   const NewSessionRequest r = request();

@@ -46,6 +46,10 @@ class StartPage : public QWidget {
   void setRequest(const NewSessionRequest& request);
   // The form's current values (trimmed).
   NewSessionRequest request() const;
+  // A line under the form: what the workflow is doing or why a session could not start
+  // (`error` shows it in red); empty hides it.
+  void setMessage(const QString& text, bool error = false);
+  QString message() const;
 
  signals:
   // "Start new session" with all three fields filled.
@@ -63,6 +67,7 @@ class StartPage : public QWidget {
   QLineEdit* operator_ = nullptr;
   QPushButton* start_ = nullptr;
   QLabel* start_hint_ = nullptr;
+  QLabel* message_ = nullptr;
   QGroupBox* resume_box_ = nullptr;
   QLabel* resume_text_ = nullptr;
   QPushButton* resume_ = nullptr;

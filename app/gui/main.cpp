@@ -7,6 +7,7 @@
 #include "ui/start_page.h"
 #include "ui/ui_resources.h"
 #include "ui/vtk_gl_widget.h"
+#include "ui/wizard/wizard.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -14,12 +15,15 @@
 #include <QFont>
 #include <QIcon>
 #include <QSettings>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <time.h>
 
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <functional>
+#include <memory>
 #include <string>
 
 namespace {
@@ -69,6 +73,27 @@ class FirstPaintProbe : public QObject {
   Clock::time_point main_start_;
   bool quit_;
   bool done_ = false;
+};
+
+// Runs `fn` once, after `widget` has been painted for the first time and the event loop is idle
+// again (so nothing heavy delays the first screen).
+class AfterFirstPaint : public QObject {
+ public:
+  explicit AfterFirstPaint(std::function<void()> fn) : fn_(std::move(fn)) {}
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (event->type() == QEvent::Paint && fn_) {
+      watched->removeEventFilter(this);
+      QTimer::singleShot(0, this, [this] {
+        auto fn = std::move(fn_);
+        fn_ = nullptr;
+        fn();
+      });
+    }
+    return QObject::eventFilter(watched, event);
+  }
+
+ private:
+  std::function<void()> fn_;
 };
 
 // A readable base font for a shop-floor screen: at least 11 pt.
@@ -126,15 +151,24 @@ int main(int argc, char** argv) {
   QCommandLineOption quit_after(
       QStringLiteral("quit-after-startup"),
       QStringLiteral("With --startup-time: exit right after the first paint."));
-  parser.addOptions({screenshots, size, startup, quit_after});
+  QCommandLineOption session_dir(
+      QStringLiteral("session-dir"),
+      QStringLiteral("Keep session files in DIR (default: the settings' session folder)."),
+      QStringLiteral("DIR"));
+  parser.addOptions({screenshots, size, startup, quit_after, session_dir});
   parser.process(app);
 
   QSettings store;
   QStringList warnings;
-  const drillcal::ui::AppSettings settings = drillcal::ui::LoadSettings(store, &warnings);
+  drillcal::ui::AppSettings settings = drillcal::ui::LoadSettings(store, &warnings);
   for (const QString& w : warnings) std::fprintf(stderr, "drillcal: %s\n", qPrintable(w));
+  // Screenshots run a real session on the virtual cell; it goes to a temporary folder.
+  QTemporaryDir screenshot_sessions;
+  if (parser.isSet(screenshots)) settings.session_directory = screenshot_sessions.path();
+  if (parser.isSet(session_dir)) settings.session_directory = parser.value(session_dir);
 
   drillcal::ui::MainWindow window(settings);
+  std::unique_ptr<drillcal::ui::Wizard> wizard;  // destroyed before the window
 
   if (parser.isSet(screenshots)) {
     const QStringList wh = parser.value(size).split(QLatin1Char('x'));
@@ -149,8 +183,9 @@ int main(int argc, char** argv) {
       return 2;
     }
     QString error;
-    const QStringList files =
-        drillcal::gui::WriteScreenshots(window, parser.value(screenshots), w, h, &error);
+    wizard = std::make_unique<drillcal::ui::Wizard>(window);
+    const QStringList files = drillcal::gui::WriteScreenshots(
+        window, wizard.get(), parser.value(screenshots), w, h, &error);
     for (const QString& f : files) std::printf("%s\n", qPrintable(QDir::toNativeSeparators(f)));
     if (!error.isEmpty()) {
       std::fprintf(stderr, "drillcal: %s\n", qPrintable(error));
@@ -160,8 +195,18 @@ int main(int argc, char** argv) {
   }
 
   FirstPaintProbe probe(main_start, parser.isSet(quit_after));
-  if (parser.isSet(startup) && window.startPage() != nullptr)
-    window.startPage()->installEventFilter(&probe);
+  // The wizard (pages, charts, the workflow controller) is built once the start screen is up;
+  // the virtual cell and the worker thread start only when a session is started or resumed.
+  AfterFirstPaint build_wizard([&] {
+    wizard = std::make_unique<drillcal::ui::Wizard>(window);
+    wizard->offerResumableSession();
+  });
+  if (window.startPage() != nullptr) {
+    window.startPage()->installEventFilter(&build_wizard);
+    if (parser.isSet(startup)) window.startPage()->installEventFilter(&probe);
+  }
   window.show();
-  return app.exec();
+  const int rc = app.exec();
+  wizard.reset();
+  return rc;
 }

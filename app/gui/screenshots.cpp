@@ -1,12 +1,14 @@
 #include "app/gui/screenshots.h"
 
 #include "app/gui/demo_content.h"
+#include "app/gui/wizard_run.h"
 #include "ui/camera_view.h"
 #include "ui/laser_fit_plot.h"
 #include "ui/main_window.h"
 #include "ui/scene_view.h"
 #include "ui/settings_dialog.h"
 #include "ui/start_page.h"
+#include "ui/wizard/wizard.h"
 
 #include <QApplication>
 #include <QDir>
@@ -26,8 +28,9 @@ void Settle(int ms) {
   } while (t.elapsed() < ms);
 }
 
-bool Save(QWidget* w, const QDir& dir, const QString& name, QStringList* written, QString* error) {
-  Settle(150);
+bool Save(QWidget* w, const QDir& dir, const QString& name, QStringList* written, QString* error,
+          int settle_ms = 150) {
+  Settle(settle_ms);
   const QString path = dir.filePath(name + QStringLiteral(".png"));
   if (!w->grab().save(path, "PNG")) {
     if (error)
@@ -53,8 +56,8 @@ struct Gallery {
 
 }  // namespace
 
-QStringList WriteScreenshots(ui::MainWindow& window, const QString& dir_path, int width, int height,
-                             QString* error) {
+QStringList WriteScreenshots(ui::MainWindow& window, ui::Wizard* wizard, const QString& dir_path,
+                             int width, int height, QString* error) {
   QStringList written;
   QDir dir(dir_path);
   if (!dir.mkpath(QStringLiteral("."))) {
@@ -63,16 +66,45 @@ QStringList WriteScreenshots(ui::MainWindow& window, const QString& dir_path, in
   }
   window.resize(width, height);
   window.show();
-  for (int i = 0; i < ui::kWizardStepCount; ++i) {
-    const auto step = static_cast<ui::WizardStep>(i);
-    window.goToStep(step);
-    const QString name =
-        QStringLiteral("%1_%2").arg(i, 2, 10, QLatin1Char('0')).arg(ui::WizardStepSlug(step));
-    if (!Save(&window, dir, name, &written, error)) return written;
+  auto name_of = [](ui::WizardStep step) {
+    return QStringLiteral("%1_%2")
+        .arg(static_cast<int>(step), 2, 10, QLatin1Char('0'))
+        .arg(ui::WizardStepSlug(step));
+  };
+  window.goToStep(ui::WizardStep::kStart);
+  if (!Save(&window, dir, name_of(ui::WizardStep::kStart), &written, error)) return written;
+  if (wizard != nullptr) {
+    // Each wizard page after its step ran for real on the virtual cell.
+    bool saved = true;
+    QString run_error;
+    const bool ran = RunWizardOnVirtualCell(
+        window, *wizard,
+        [&](int step) {
+          const auto s = static_cast<ui::WizardStep>(step);
+          saved = Save(&window, dir, name_of(s), &written, error,
+                       s == ui::WizardStep::kBase ? 600 : 200);
+          return saved;
+        },
+        &run_error);
+    if (!saved) return written;
+    if (!ran) {
+      if (error)
+        *error = QStringLiteral("The sample run on the virtual cell failed: %1").arg(run_error);
+      return written;
+    }
+  } else {
+    for (int i = 1; i < ui::kWizardStepCount - 1; ++i) {
+      const auto step = static_cast<ui::WizardStep>(i);
+      window.goToStep(step);
+      if (!Save(&window, dir, name_of(step), &written, error)) return written;
+    }
   }
+  window.goToStep(ui::WizardStep::kReview);
+  if (!Save(&window, dir, name_of(ui::WizardStep::kReview), &written, error)) return written;
   // The start screen as it looks when an interrupted session exists.
   window.goToStep(ui::WizardStep::kStart);
   if (ui::StartPage* start = window.startPage()) {
+    start->setMessage(QString());
     start->setRequest({window.settings().cell_name, QStringLiteral("Wing panel WP-17"),
                        QStringLiteral("J. Doe")});
     start->setResumableSession(ui::ResumableSession{

@@ -5,15 +5,17 @@
 
 namespace drillcal::ui {
 class MainWindow;
-}
+class Wizard;
+}  // namespace drillcal::ui
 
 namespace drillcal::gui {
 
 // Writes a PNG of every screen of `window` (each step, the start screen with a resumable session,
 // the settings dialog tabs) and of each widget with sample content (3D view, camera view, laser
-// fit, trend, no-OpenGL message) into `dir`, sized `width` x `height` logical pixels. Returns the
-// files written; on failure returns what was written and sets `error`.
-QStringList WriteScreenshots(ui::MainWindow& window, const QString& dir, int width, int height,
-                             QString* error);
+// fit, trend, no-OpenGL message) into `dir`, sized `width` x `height` logical pixels. With a
+// `wizard`, the pages of steps 1-5 are taken after each step ran for real on the virtual cell.
+// Returns the files written; on failure returns what was written and sets `error`.
+QStringList WriteScreenshots(ui::MainWindow& window, ui::Wizard* wizard, const QString& dir,
+                             int width, int height, QString* error);
 
 }  // namespace drillcal::gui

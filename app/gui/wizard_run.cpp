@@ -1,0 +1,71 @@
+#include "app/gui/wizard_run.h"
+
+#include "ui/main_window.h"
+#include "ui/start_page.h"
+#include "ui/wizard/base_page.h"
+#include "ui/wizard/export_page.h"
+#include "ui/wizard/step_page.h"
+#include "ui/wizard/wizard.h"
+#include "ui/wizard/workflow_controller.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QPushButton>
+
+namespace drillcal::gui {
+namespace {
+
+bool WaitFor(const std::function<bool()>& done, int timeout_ms) {
+  QElapsedTimer t;
+  t.start();
+  while (!done()) {
+    if (t.elapsed() > timeout_ms) return false;
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  }
+  return true;
+}
+
+}  // namespace
+
+bool RunWizardOnVirtualCell(ui::MainWindow& window, ui::Wizard& wizard,
+                            const std::function<bool(int)>& after_step, QString* error,
+                            int step_timeout_ms) {
+  auto fail = [&](const QString& m) {
+    if (error) *error = m;
+    return false;
+  };
+  ui::WorkflowController& c = wizard.controller();
+  if (!c.setAutoConfirm(true))
+    return fail(
+        QStringLiteral("The settings select a real cell; the sample run needs the virtual "
+                       "cell."));
+  c.setLiveInterval(0);
+  ui::StartPage* start = window.startPage();
+  if (start == nullptr) return fail(QStringLiteral("The start page is missing."));
+  window.goToStep(ui::WizardStep::kStart);
+  start->setRequest(
+      {window.settings().cell_name, QStringLiteral("Wing panel WP-17"), QStringLiteral("J. Doe")});
+  bool ready = false;
+  auto conn = QObject::connect(&wizard, &ui::Wizard::sessionReady, [&] { ready = true; });
+  emit start->newSessionRequested(start->request());
+  const bool opened = WaitFor([&] { return ready || !start->message().contains("..."); }, 60000);
+  QObject::disconnect(conn);
+  if (!opened || !ready) return fail(QStringLiteral("No session: %1").arg(start->message()));
+  const ui::WizardStep steps[] = {ui::WizardStep::kPosition, ui::WizardStep::kDirection,
+                                  ui::WizardStep::kLaser, ui::WizardStep::kBase,
+                                  ui::WizardStep::kExport};
+  for (int i = 0; i < 5; ++i) {
+    window.goToStep(steps[i]);
+    auto* page = qobject_cast<ui::StepPage*>(window.stepPage(steps[i]));
+    if (page == nullptr) return fail(QStringLiteral("Step %1 has no wizard page.").arg(i + 1));
+    page->measureButton()->click();
+    if (!WaitFor([&] { return !page->isBusy(); }, step_timeout_ms))
+      return fail(QStringLiteral("Step %1 did not finish in time.").arg(i + 1));
+    if (!page->acceptance())
+      return fail(QStringLiteral("Step %1 failed: %2").arg(i + 1).arg(page->message()));
+    if (after_step && !after_step(i + 1)) return false;
+  }
+  return true;
+}
+
+}  // namespace drillcal::gui

@@ -1,0 +1,22 @@
+#pragma once
+
+#include <QString>
+
+#include <functional>
+
+namespace drillcal::ui {
+class MainWindow;
+class Wizard;
+}  // namespace drillcal::ui
+
+namespace drillcal::gui {
+
+// Drives `wizard` through a new session and all five steps on the virtual cell with every motion
+// confirmed automatically, clicking each page's button like an operator; `after_step` is called
+// on each step's page once its result is shown (e.g. to take a screenshot). False with `error`
+// set when a step fails or takes longer than `step_timeout_ms`.
+bool RunWizardOnVirtualCell(ui::MainWindow& window, ui::Wizard& wizard,
+                            const std::function<bool(int step)>& after_step, QString* error,
+                            int step_timeout_ms = 120000);
+
+}  // namespace drillcal::gui

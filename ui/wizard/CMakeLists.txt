@@ -1,0 +1,7 @@
+# The operator wizard: workflow controller (worker thread with the devices and the session file)
+# and one page per step. Needs the device layer (virtual cell, KUKA/laser/camera clients).
+target_sources(drillcal_ui PRIVATE
+  workflow_controller.cpp workflow_worker.cpp motion_dialog.cpp step_page.cpp setup_picture.cpp
+  page_util.cpp position_page.cpp direction_page.cpp laser_page.cpp base_page.cpp export_page.cpp
+  wizard.cpp)
+target_link_libraries(drillcal_ui PUBLIC drillcal_devices)

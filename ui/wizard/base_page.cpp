@@ -1,0 +1,271 @@
+#include "ui/wizard/base_page.h"
+
+#include "ui/camera_view.h"
+#include "ui/scene_view.h"
+#include "ui/wizard/page_util.h"
+
+#include <QButtonGroup>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QRadioButton>
+#include <QScrollArea>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace drillcal::ui {
+namespace {
+
+QString MethodTitle(BaseMethod m) {
+  switch (m) {
+    case BaseMethod::kDirect:
+      return QObject::tr("Three-hole direct");
+    case BaseMethod::kLeastSquares:
+      return QObject::tr("Three-hole least squares");
+    case BaseMethod::kTwoHole:
+      return QObject::tr("Two-hole (P1 normal)");
+  }
+  return {};
+}
+
+QScrollArea* Scrolled(QLabel* label, QWidget* parent) {
+  auto* area = new QScrollArea(parent);
+  area->setWidget(label);
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::StyledPanel);
+  return area;
+}
+
+}  // namespace
+
+QString BaseMethodHtml(const BaseOutcome& outcome, BaseMethod m) {
+  const auto& r = outcome.result;
+  QString html = QStringLiteral("<h3 style='margin:2px'>%1</h3>").arg(MethodTitle(m));
+  auto err = r.errors.find(m);
+  auto it = r.frames.find(m);
+  if (it == r.frames.end()) {
+    html += QObject::tr("<p style='color:#c62828'>Could not run: %1</p>")
+                .arg(err != r.errors.end() ? QString::fromStdString(err->second).toHtmlEscaped()
+                                           : QObject::tr("no result"));
+    return html;
+  }
+  const BaseDetectionSummary& s = it->second;
+  auto acc = r.acceptance.find(m);
+  if (acc != r.acceptance.end())
+    html += QStringLiteral("<span style='color:%1; font-weight:bold'>%2</span>")
+                .arg(VerdictColour(acc->second.verdict).name(),
+                     QString::fromLatin1(VerdictName(acc->second.verdict)).toUpper());
+  const XyzAbc c = XyzAbcFromRigid(s.actual_from_nominal);
+  html += QObject::tr(
+              "<p><b>Correction C = actual_from_nominal</b> (robot base)<br>"
+              "X %1 &nbsp;Y %2 &nbsp;Z %3 mm<br>A %4 &nbsp;B %5 &nbsp;C %6 deg</p>")
+              .arg(Num(c.x, 4), Num(c.y, 4), Num(c.z, 4), Num(c.a, 5), Num(c.b, 5), Num(c.c, 5));
+  html += QObject::tr("<p>Fit RMS %1 mm, max %2 mm").arg(Num(s.rms_mm, 4), Num(s.max_mm, 4));
+  if (!s.check_residuals.empty())
+    html += QObject::tr("; check holes RMS %1, max %2 mm")
+                .arg(Num(s.check_rms_mm, 4), Num(s.check_max_mm, 4));
+  html += QStringLiteral("</p>");
+  html += QObject::tr(
+      "<table cellpadding='2' border='0'><tr><th align='left'>Hole</th><th>dX</th>"
+      "<th>dY</th><th>dZ</th><th>|d| mm</th></tr>");
+  auto row = [&](const HoleResidual& h, const QString& tag) {
+    html += QStringLiteral(
+                "<tr><td>%1%2</td><td align='right'>%3</td><td align='right'>%4</td>"
+                "<td align='right'>%5</td><td align='right'><b>%6</b></td></tr>")
+                .arg(QString::fromStdString(h.id), tag, Num(h.d_mm.x(), 4), Num(h.d_mm.y(), 4),
+                     Num(h.d_mm.z(), 4), Num(h.norm_mm, 4));
+  };
+  for (const auto& h : s.residuals) row(h, QString());
+  for (const auto& h : s.check_residuals) row(h, QObject::tr(" (check)"));
+  html += QStringLiteral("</table>");
+  if (!s.distances.empty()) {
+    html += QObject::tr("<p><b>Hole distances</b> measured - nominal:<br>");
+    QStringList parts;
+    for (const auto& d : s.distances)
+      parts << QStringLiteral("%1-%2 %3 mm")
+                   .arg(QString::fromStdString(d.id_a), QString::fromStdString(d.id_b),
+                        Num(d.diff_mm, 4));
+    html += parts.join(QStringLiteral(", ")) + QStringLiteral("</p>");
+  }
+  if (s.covariance) {
+    const auto& cov = *s.covariance;
+    html +=
+        QObject::tr("<p><b>Uncertainty (1 sigma)</b>: t %1 / %2 / %3 mm, r %4 / %5 / %6 deg</p>")
+            .arg(Num(std::sqrt(cov(0, 0)), 4), Num(std::sqrt(cov(1, 1)), 4),
+                 Num(std::sqrt(cov(2, 2)), 4), Num(std::sqrt(cov(3, 3)), 5),
+                 Num(std::sqrt(cov(4, 4)), 5), Num(std::sqrt(cov(5, 5)), 5));
+  }
+  if (!s.target_errors.empty()) {
+    double worst = 0, sum = 0;
+    for (const auto& t : s.target_errors) {
+      worst = std::max(worst, t.sigma_norm_mm);
+      sum += t.sigma_norm_mm;
+    }
+    html += QObject::tr(
+                "<p><b>Predicted error at the %1 program holes</b>: mean %2 mm, worst %3 "
+                "mm (1 sigma)</p>")
+                .arg(s.target_errors.size())
+                .arg(Num(sum / s.target_errors.size(), 4), Num(worst, 4));
+  }
+  for (const auto& w : s.warnings)
+    html += QStringLiteral("<p style='color:#8a5a00'>%1</p>")
+                .arg(QString::fromStdString(w).toHtmlEscaped());
+  return html;
+}
+
+BasePage::BasePage(QWidget* parent)
+    : StepPage(WizardStep::kBase,
+               tr("Choose the method, then press Measure: the camera is centred on each datum hole "
+                  "in turn, the laser measures its height, and the compensation frame is fitted. "
+                  "Three-hole shows the direct and the least-squares frame side by side."),
+               tr("Measure datum holes"), parent) {
+  auto* left = new QVBoxLayout;
+  auto* choice = new QHBoxLayout;
+  three_ = new QRadioButton(tr("Three-hole (direct + least squares)"), this);
+  three_->setObjectName(QStringLiteral("ThreeHole"));
+  two_ = new QRadioButton(tr("Two-hole"), this);
+  two_->setObjectName(QStringLiteral("TwoHole"));
+  three_->setChecked(true);
+  auto* group = new QButtonGroup(this);
+  group->addButton(three_);
+  group->addButton(two_);
+  choice->addWidget(three_);
+  choice->addWidget(two_);
+  choice->addStretch(1);
+  left->addLayout(choice);
+  camera_ = new CameraView(this);
+  camera_->setMinimumSize(320, 180);
+  left->addWidget(camera_, 3);
+  progress_ = new QLabel(tr("No datum hole measured yet."), this);
+  progress_->setObjectName(QStringLiteral("BaseProgress"));
+  progress_->setWordWrap(true);
+  left->addWidget(progress_);
+  holes_ = MakeTable({tr("Hole"), tr("X mm"), tr("Y mm"), tr("Z mm"), tr("laser mm"), tr("search"),
+                      tr("centring")},
+                     this);
+  holes_->setMaximumHeight(170);
+  left->addWidget(holes_, 1);
+  contentLayout()->addLayout(left, 4);
+
+  auto* right = new QVBoxLayout;
+  auto* panels = new QHBoxLayout;
+  left_panel_ = MakeSummaryLabel(this);
+  left_panel_->setObjectName(QStringLiteral("MethodPanelLeft"));
+  right_panel_ = MakeSummaryLabel(this);
+  right_panel_->setObjectName(QStringLiteral("MethodPanelRight"));
+  left_panel_->setText(tr("<i>No frame yet.</i>"));
+  panels->addWidget(Scrolled(left_panel_, this), 1);
+  panels->addWidget(Scrolled(right_panel_, this), 1);
+  right->addLayout(panels, 4);
+  truth_ = MakeSummaryLabel(this);
+  truth_->setObjectName(QStringLiteral("TruthComparison"));
+  right->addWidget(truth_);
+  scene_ = new SceneView(this);
+  scene_->setMinimumHeight(180);
+  right->addWidget(scene_, 3);
+  contentLayout()->addLayout(right, 5);
+}
+
+BaseChoice BasePage::choice() const {
+  return two_->isChecked() ? BaseChoice::kTwoHole : BaseChoice::kThreeHole;
+}
+
+void BasePage::setChoice(BaseChoice c) {
+  (c == BaseChoice::kTwoHole ? two_ : three_)->setChecked(true);
+}
+
+BaseMethod BasePage::primaryMethod() const {
+  const BaseChoice c = outcome_ ? outcome_->choice : choice();
+  return c == BaseChoice::kTwoHole ? BaseMethod::kTwoHole : BaseMethod::kLeastSquares;
+}
+
+void BasePage::showProgress(const QString& text) { progress_->setText(text); }
+
+void BasePage::showReading(double mm) {
+  last_laser_mm_ = mm;
+  progress_->setText(progress_->text().section(QStringLiteral(" | laser"), 0, 0) +
+                     tr(" | laser %1 mm").arg(Num(mm, 4)));
+}
+
+QString BasePage::methodText(BaseMethod m) const {
+  if (!outcome_) return {};
+  return BaseMethodHtml(*outcome_, m);
+}
+
+void BasePage::showResult(const BaseOutcome& o) {
+  outcome_ = o;
+  setChoice(o.choice);
+  const auto& r = o.result;
+  std::vector<QStringList> rows;
+  for (const auto& h : r.holes) {
+    rows.push_back({QString::fromStdString(h.id), Num(h.p_base.x(), 3), Num(h.p_base.y(), 3),
+                    Num(h.p_base.z(), 3), Num(h.observation.laser_mm, 4),
+                    QString::number(h.search_positions), QString::number(h.centring_moves)});
+  }
+  SetRows(holes_, rows);
+  if (!r.holes.empty() && !r.holes.back().image.empty()) {
+    HoleOverlay ov;
+    const DetectedHole& d = r.holes.back().detected;
+    ov.centre_px = QPointF(d.centre_px.x(), d.centre_px.y());
+    ov.semi_axes_px = QSizeF(d.semi_major_px, d.semi_minor_px);
+    ov.angle_deg = d.angle_deg;
+    ov.id = QString::fromStdString(r.holes.back().id);
+    camera_->showFrame(StillFrame(r.holes.back().image, {ov}));
+  }
+  progress_->setText(tr("%1 datum holes measured.").arg(r.holes.size()));
+  if (o.choice == BaseChoice::kThreeHole) {
+    left_panel_->setText(BaseMethodHtml(o, BaseMethod::kDirect));
+    right_panel_->setText(BaseMethodHtml(o, BaseMethod::kLeastSquares));
+  } else {
+    left_panel_->setText(BaseMethodHtml(o, BaseMethod::kTwoHole));
+    right_panel_->setText(
+        tr("<i>The two-hole method uses P1, P2 and the surface normal measured "
+           "at P1; choose three-hole to compare the direct and least-squares "
+           "frames.</i>"));
+  }
+  // The virtual cell knows the truth: show how far each frame is from it.
+  truth_->clear();
+  if (!o.truth_report_json.isEmpty()) {
+    const auto j = nlohmann::json::parse(o.truth_report_json.toStdString(), nullptr, false);
+    if (!j.is_discarded() && j.contains("frames")) {
+      QStringList parts;
+      for (const auto& [name, f] : j["frames"].items()) {
+        if (f.contains("max_error_mm"))
+          parts << QStringLiteral("%1 %2 mm")
+                       .arg(QString::fromStdString(name), Num(f["max_error_mm"].get<double>(), 4));
+      }
+      truth_->setText(tr("<span style='color:#6a1b9a'><b>Virtual cell truth:</b> largest error "
+                         "at the datum holes: %1</span>")
+                          .arg(parts.join(QStringLiteral(", "))));
+    }
+  }
+  SceneContent scene;
+  scene.nominal = o.nominal_holes;
+  for (const auto& h : r.holes) {
+    Hole m;
+    m.id = h.id;
+    m.p_mm = h.p_base;
+    m.normal = h.normal;
+    for (const auto& n : o.nominal_holes)
+      if (n.id == h.id) m.role = n.role;
+    scene.measured.push_back(m);
+  }
+  auto it = r.frames.find(primaryMethod());
+  if (it != r.frames.end()) scene.detection = it->second;
+  scene.base_from_workpiece_nominal = o.base_from_workpiece_nominal;
+  scene_->setContent(scene);
+  auto acc = r.acceptance.find(primaryMethod());
+  if (acc != r.acceptance.end()) {
+    setAcceptance(acc->second);
+  } else {
+    Acceptance a;
+    auto e = r.errors.find(primaryMethod());
+    a.Raise(Verdict::kRed, e != r.errors.end() ? e->second : std::string("no frame was computed"));
+    setAcceptance(a);
+  }
+}
+
+}  // namespace drillcal::ui

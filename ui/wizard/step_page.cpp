@@ -1,0 +1,175 @@
+#include "ui/wizard/step_page.h"
+
+#include "ui/wizard/setup_picture.h"
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+namespace drillcal::ui {
+
+QColor VerdictColour(Verdict v) {
+  switch (v) {
+    case Verdict::kGreen:
+      return QColor(46, 158, 68);
+    case Verdict::kAmber:
+      return QColor(230, 145, 0);
+    case Verdict::kRed:
+      return QColor(198, 40, 40);
+  }
+  return Qt::gray;
+}
+
+StepMark MarkOf(Verdict v) {
+  switch (v) {
+    case Verdict::kGreen:
+      return StepMark::kGreen;
+    case Verdict::kAmber:
+      return StepMark::kAmber;
+    case Verdict::kRed:
+      return StepMark::kRed;
+  }
+  return StepMark::kNone;
+}
+
+QString VerdictHtml(const Acceptance& a) {
+  QString html =
+      QStringLiteral("<span style='color:%1; font-weight:bold; font-size:14pt'>%2</span>")
+          .arg(VerdictColour(a.verdict).name(),
+               QString::fromLatin1(VerdictName(a.verdict)).toUpper());
+  if (a.reasons.empty()) {
+    html += QObject::tr(" &nbsp;all checks within their limits");
+  } else {
+    html += QStringLiteral("<ul style='margin:0'>");
+    for (const auto& r : a.reasons)
+      html += QStringLiteral("<li>%1</li>").arg(QString::fromStdString(r).toHtmlEscaped());
+    html += QStringLiteral("</ul>");
+  }
+  return html;
+}
+
+StepPage::StepPage(WizardStep step, const QString& instruction, const QString& action,
+                   QWidget* parent)
+    : QWidget(parent), step_(step) {
+  setObjectName(QStringLiteral("StepPage_%1").arg(WizardStepSlug(step)));
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 0);
+  auto* top = new QHBoxLayout;
+  auto* text = new QLabel(instruction, this);
+  text->setWordWrap(true);
+  text->setObjectName(QStringLiteral("Instruction"));
+  QFont f = text->font();
+  f.setPointSizeF(f.pointSizeF() * 1.1);
+  text->setFont(f);
+  top->addWidget(text, 1);
+  auto* picture = new SetupPicture(step, this);
+  picture->setFixedSize(280, 124);
+  top->addWidget(picture);
+  outer->addLayout(top);
+
+  content_ = new QHBoxLayout;
+  content_->setSpacing(12);
+  outer->addLayout(content_, 1);
+
+  auto* actions = new QHBoxLayout;
+  measure_ = new QPushButton(action, this);
+  measure_->setObjectName(QStringLiteral("MeasureButton"));
+  measure_->setMinimumSize(200, 44);
+  QFont bf = measure_->font();
+  bf.setBold(true);
+  measure_->setFont(bf);
+  measure_->setAutoDefault(false);
+  cancel_ = new QPushButton(tr("Cancel step"), this);
+  cancel_->setObjectName(QStringLiteral("CancelStepButton"));
+  cancel_->setMinimumHeight(44);
+  cancel_->setEnabled(false);
+  message_ = new QLabel(this);
+  message_->setObjectName(QStringLiteral("StepMessage"));
+  message_->setWordWrap(true);
+  message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  override_ = new QPushButton(tr("Accept anyway (engineer)"), this);
+  override_->setObjectName(QStringLiteral("OverrideButton"));
+  override_->setMinimumHeight(44);
+  override_->setVisible(false);
+  actions->addWidget(measure_);
+  actions->addWidget(cancel_);
+  actions->addWidget(message_, 1);
+  actions->addWidget(override_);
+  outer->addLayout(actions);
+
+  verdict_ = new QLabel(this);
+  verdict_->setObjectName(QStringLiteral("Verdict"));
+  verdict_->setWordWrap(true);
+  verdict_->setTextFormat(Qt::RichText);
+  outer->addWidget(verdict_);
+
+  connect(measure_, &QPushButton::clicked, this, &StepPage::measureRequested);
+  connect(cancel_, &QPushButton::clicked, this, &StepPage::cancelRequested);
+  connect(override_, &QPushButton::clicked, this, &StepPage::overrideRequested);
+  refreshVerdict();
+}
+
+void StepPage::setBusy(bool busy, const QString& text) {
+  busy_ = busy;
+  measure_->setEnabled(!busy);
+  cancel_->setEnabled(busy);
+  message_->setStyleSheet(QString());
+  message_->setText(text);
+  emit acceptabilityChanged();
+}
+
+void StepPage::showError(const QString& message) {
+  busy_ = false;
+  measure_->setEnabled(true);
+  cancel_->setEnabled(false);
+  message_->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
+  message_->setText(message);
+  emit acceptabilityChanged();
+}
+
+QString StepPage::message() const { return message_->text(); }
+
+void StepPage::setAcceptance(const std::optional<Acceptance>& acceptance) {
+  acceptance_ = acceptance;
+  overridden_ = false;
+  override_text_.clear();
+  refreshVerdict();
+  emit acceptabilityChanged();
+}
+
+void StepPage::markOverridden(const QString& engineer, const QString& reason) {
+  overridden_ = true;
+  override_text_ = tr("Accepted by engineer %1: %2").arg(engineer, reason);
+  refreshVerdict();
+  emit acceptabilityChanged();
+}
+
+bool StepPage::acceptable() const {
+  if (busy_ || !acceptance_) return false;
+  return acceptance_->verdict != Verdict::kRed || overridden_;
+}
+
+QString StepPage::blockReason() const {
+  if (busy_) return tr("The step is running.");
+  if (!acceptance_) return tr("Measure this step first (%1).").arg(measure_->text());
+  if (acceptance_->verdict == Verdict::kRed && !overridden_)
+    return tr("The result is red: repeat the step, or an engineer accepts it anyway.");
+  return {};
+}
+
+void StepPage::refreshVerdict() {
+  if (!acceptance_) {
+    verdict_->setText(tr("<span style='color:#666'>No result yet.</span>"));
+    override_->setVisible(false);
+    return;
+  }
+  QString html = tr("<b>Verdict:</b> ") + VerdictHtml(*acceptance_);
+  if (overridden_)
+    html += QStringLiteral("<p style='color:#6a1b9a'><b>%1</b></p>")
+                .arg(override_text_.toHtmlEscaped());
+  verdict_->setText(html);
+  override_->setVisible(acceptance_->verdict != Verdict::kGreen && !overridden_);
+}
+
+}  // namespace drillcal::ui

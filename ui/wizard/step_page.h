@@ -1,0 +1,84 @@
+#pragma once
+
+// The frame every wizard page shares: what to do (one or two sentences) with a picture of the
+// setup, the page's own content, a Capture/Measure button with progress and errors, and the
+// step's green/amber/red verdict with its reasons. Next is allowed once the verdict is green or
+// amber, or after an engineer accepted a red one ("Accept anyway (engineer)").
+#include "core/basedetect/acceptance.h"
+#include "ui/main_window.h"
+
+#include <QWidget>
+
+#include <optional>
+
+class QBoxLayout;
+class QLabel;
+class QPushButton;
+
+namespace drillcal::ui {
+
+class SetupPicture;
+
+class StepPage : public QWidget {
+  Q_OBJECT
+ public:
+  // `instruction`: what the operator does; `action`: the text of the measure button.
+  StepPage(WizardStep step, const QString& instruction, const QString& action,
+           QWidget* parent = nullptr);
+
+  WizardStep step() const { return step_; }
+  // The page's content area (left to right).
+  QBoxLayout* contentLayout() const { return content_; }
+  QPushButton* measureButton() const { return measure_; }
+  QPushButton* overrideButton() const { return override_; }
+  QPushButton* cancelButton() const { return cancel_; }
+
+  // While busy the measure button is disabled and `text` shows what the step does.
+  void setBusy(bool busy, const QString& text = {});
+  bool isBusy() const { return busy_; }
+  // Shows the step's failure (the device's or procedure's sentence); the step can be repeated.
+  void showError(const QString& message);
+  // The message line (progress, error or empty).
+  QString message() const;
+  // Shows the verdict (nullopt: no result yet) and clears an earlier override.
+  void setAcceptance(const std::optional<Acceptance>& acceptance);
+  const std::optional<Acceptance>& acceptance() const { return acceptance_; }
+  // Records that `engineer` accepted the verdict (shown on the page).
+  void markOverridden(const QString& engineer, const QString& reason);
+  bool overridden() const { return overridden_; }
+  // True when Next may leave this page.
+  bool acceptable() const;
+  // Why Next is disabled (empty when acceptable).
+  QString blockReason() const;
+
+ signals:
+  void measureRequested();
+  void cancelRequested();
+  void overrideRequested();
+  // acceptable() or blockReason() may have changed.
+  void acceptabilityChanged();
+
+ private:
+  void refreshVerdict();
+
+  WizardStep step_;
+  QBoxLayout* content_ = nullptr;
+  QPushButton* measure_ = nullptr;
+  QPushButton* cancel_ = nullptr;
+  QPushButton* override_ = nullptr;
+  QLabel* message_ = nullptr;
+  QLabel* verdict_ = nullptr;
+  bool busy_ = false;
+  bool overridden_ = false;
+  QString override_text_;
+  std::optional<Acceptance> acceptance_;
+};
+
+// HTML of a verdict: coloured name and the reasons.
+QString VerdictHtml(const Acceptance& a);
+// Colour of a verdict (green, amber, red).
+QColor VerdictColour(Verdict v);
+// The step-list mark of a verdict.
+StepMark MarkOf(Verdict v);
+
+}  // namespace drillcal::ui

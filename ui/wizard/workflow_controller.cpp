@@ -1,0 +1,223 @@
+#include "ui/wizard/workflow_controller.h"
+
+#include "ui/wizard/motion_dialog.h"
+#include "ui/wizard/workflow_worker.h"
+
+#include <QDateTime>
+#include <QDir>
+#include <QRegularExpression>
+#include <QStandardPaths>
+#include <QThread>
+
+namespace drillcal::ui {
+
+QString WorkflowStepName(WorkflowStep step) {
+  switch (step) {
+    case WorkflowStep::kPosition:
+      return QObject::tr("position calibration");
+    case WorkflowStep::kDirection:
+      return QObject::tr("direction calibration");
+    case WorkflowStep::kLaser:
+      return QObject::tr("laser calibration and zero");
+    case WorkflowStep::kBase:
+      return QObject::tr("base detection");
+    case WorkflowStep::kExport:
+      return QObject::tr("export");
+  }
+  return {};
+}
+
+namespace {
+void RegisterTypes() {
+  static const bool done = [] {
+    qRegisterMetaType<WorkflowStep>();
+    qRegisterMetaType<MotionRequest>();
+    qRegisterMetaType<LaserAndZeroResult>();
+    qRegisterMetaType<BaseOutcome>();
+    qRegisterMetaType<RobotWriteReport>();
+    qRegisterMetaType<SessionInfo>();
+    qRegisterMetaType<workflow::PositionStepResult>();
+    qRegisterMetaType<workflow::DirectionStepResult>();
+    return true;
+  }();
+  (void)done;
+}
+}  // namespace
+
+WorkflowController::WorkflowController(const AppSettings& settings, QObject* parent)
+    : QObject(parent), settings_(settings), virtual_cell_(UsesVirtualCell(settings)) {
+  RegisterTypes();
+}
+
+WorkflowController::~WorkflowController() {
+  if (thread_ == nullptr) return;
+  worker_->stopping.store(true);
+  WorkflowWorker* w = worker_;
+  QMetaObject::invokeMethod(
+      worker_,
+      [w] {
+        w->Enqueue([w] {
+          w->Shutdown();
+          QThread::currentThread()->quit();
+        });
+      },
+      Qt::QueuedConnection);
+  if (!thread_->wait(20000)) {
+    thread_->quit();
+    thread_->wait(5000);
+  }
+  delete worker_;
+  delete thread_;
+}
+
+QString WorkflowController::SessionDirectory(const AppSettings& settings) {
+  if (!settings.session_directory.trimmed().isEmpty()) return settings.session_directory.trimmed();
+  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+         QStringLiteral("/sessions");
+}
+
+void WorkflowController::ensureThread() {
+  if (thread_ != nullptr) return;
+  thread_ = new QThread;
+  thread_->setObjectName(QStringLiteral("drillcal-workflow"));
+  worker_ = new WorkflowWorker(settings_, this, frame_sink_);
+  worker_->auto_confirm.store(auto_confirm_);
+  worker_->moveToThread(thread_);
+  thread_->start();
+  const int live = live_interval_ms_;
+  post([live](WorkflowWorker& w) { w.SetLiveInterval(live); }, false);
+}
+
+void WorkflowController::post(std::function<void(WorkflowWorker&)> job, bool counts) {
+  ensureThread();
+  WorkflowWorker* w = worker_;
+  if (counts) {
+    if (pending_++ == 0) emit busyChanged(true);
+  }
+  QPointer<WorkflowController> self(this);
+  QMetaObject::invokeMethod(
+      worker_,
+      [w, job, counts, self] {
+        w->Enqueue([w, job, counts, self] {
+          job(*w);
+          if (counts && !w->stopping.load())
+            QMetaObject::invokeMethod(
+                self,
+                [self] {
+                  if (self) self->requestDone();
+                },
+                Qt::QueuedConnection);
+        });
+      },
+      Qt::QueuedConnection);
+}
+
+void WorkflowController::requestDone() {
+  if (pending_ > 0 && --pending_ == 0) emit busyChanged(false);
+}
+
+void WorkflowController::setLiveInterval(int interval_ms) {
+  live_interval_ms_ = interval_ms;
+  if (thread_ != nullptr)
+    post([interval_ms](WorkflowWorker& w) { w.SetLiveInterval(interval_ms); }, false);
+}
+
+bool WorkflowController::setAutoConfirm(bool on) {
+  if (!virtual_cell_) return false;
+  auto_confirm_ = on;
+  if (worker_ != nullptr) worker_->auto_confirm.store(on);
+  return true;
+}
+
+bool WorkflowController::autoConfirm() const { return auto_confirm_; }
+
+void WorkflowController::newSession(const NewSessionRequest& request) {
+  QString stem = request.workpiece;
+  stem.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9_.-]+")), QStringLiteral("_"));
+  const QString path =
+      QDir(sessionDirectory())
+          .filePath(
+              QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz")) +
+              QStringLiteral("_") + stem.left(40) + QStringLiteral(".drillcal"));
+  post([request, path](WorkflowWorker& w) { w.CreateSession(request, path); });
+}
+
+void WorkflowController::resumeSession(const QString& path) {
+  post([path](WorkflowWorker& w) { w.ResumeSession(path); });
+}
+
+void WorkflowController::runPosition() {
+  post([](WorkflowWorker& w) { w.RunPosition(); });
+}
+void WorkflowController::runDirection() {
+  post([](WorkflowWorker& w) { w.RunDirection(); });
+}
+void WorkflowController::runLaser() {
+  post([](WorkflowWorker& w) { w.RunLaser(); });
+}
+void WorkflowController::runBase(BaseChoice choice) {
+  post([choice](WorkflowWorker& w) { w.RunBase(choice); });
+}
+void WorkflowController::writeToRobot(const robot_export::RobotWriteRequest& request) {
+  post([request](WorkflowWorker& w) { w.WriteToRobot(request); });
+}
+
+void WorkflowController::recordOverride(WorkflowStep step, const QString& engineer,
+                                        const QString& reason, const Acceptance& acceptance) {
+  std::optional<session::Step> s;
+  switch (step) {
+    case WorkflowStep::kPosition:
+      s = session::Step::kPositionCalibration;
+      break;
+    case WorkflowStep::kDirection:
+      s = session::Step::kDirectionCalibration;
+      break;
+    case WorkflowStep::kLaser:
+      s = session::Step::kLaserCalibration;
+      break;
+    case WorkflowStep::kBase:
+      s = session::Step::kBaseDetection;
+      break;
+    case WorkflowStep::kExport:
+      s = session::Step::kExport;
+      break;
+  }
+  const nlohmann::json details = {{"verdict", VerdictName(acceptance.verdict)},
+                                  {"reasons", acceptance.reasons},
+                                  {"override_reason", reason.toStdString()}};
+  const QString what = QStringLiteral("engineer override: %1 verdict of the %2 accepted (%3)")
+                           .arg(QString::fromLatin1(VerdictName(acceptance.verdict)),
+                                WorkflowStepName(step), reason);
+  post([s, engineer, what, details](WorkflowWorker& w) {
+    w.RecordAudit(s, engineer, what, details);
+  });
+}
+
+void WorkflowController::recordExportSaved(const QString& file, const QString& format) {
+  const QString what = QStringLiteral("export (%1) saved to %2").arg(format, file);
+  post([what, format, file](WorkflowWorker& w) {
+    w.RecordAudit(session::Step::kExport, QStringLiteral("operator"), what,
+                  {{"format", format.toStdString()}, {"file", file.toStdString()}});
+    w.MarkExportCompleted(QStringLiteral("operator"));
+  });
+}
+
+void WorkflowController::cancelStep() {
+  if (worker_ != nullptr) worker_->cancel.store(true);
+}
+
+void WorkflowController::withVirtualCell(std::function<void(devices::VirtualCellHost&)> fn) {
+  post([fn](WorkflowWorker& w) { w.WithVirtualCell(fn); });
+}
+
+MotionAnswer WorkflowController::askMotion(const MotionRequest& request) {
+  if (motion_handler_) return motion_handler_(request);
+  return MotionDialog::Ask(request, dialog_parent_);
+}
+
+bool WorkflowController::askOperator(const workflow::OperatorRequest& request) {
+  if (operator_handler_) return operator_handler_(request);
+  return AskOperatorAction(request, virtual_cell_, dialog_parent_);
+}
+
+}  // namespace drillcal::ui

@@ -1,0 +1,137 @@
+#pragma once
+
+// The GUI-thread facade of the operator workflow: it starts a worker thread that owns the devices
+// (the virtual cell when the settings say "virtual") and the session file, runs one step at a time
+// on request and reports the results back as queued signals (copies). Motions and manual actions
+// the worker needs are asked in the GUI thread through the handlers below (dialogs by default);
+// nothing is started before the first request, so start-up stays fast.
+#include "core/export/frame_writer.h"
+#include "ui/app_settings.h"
+#include "ui/device_status_bar.h"
+#include "ui/frame_source.h"
+#include "ui/start_page.h"
+#include "ui/wizard/workflow_types.h"
+
+#include <QObject>
+#include <QPointer>
+
+#include <functional>
+#include <memory>
+
+class QThread;
+class QWidget;
+
+namespace drillcal::devices {
+class VirtualCellHost;
+}
+
+namespace drillcal::ui {
+
+class WorkflowWorker;
+
+class WorkflowController : public QObject {
+  Q_OBJECT
+ public:
+  // Uses the devices and session folder of `settings`.
+  explicit WorkflowController(const AppSettings& settings, QObject* parent = nullptr);
+  // Stops a running step (motions are refused, devices closed) and joins the worker thread.
+  ~WorkflowController() override;
+
+  // Asks the operator to confirm one motion (GUI thread); default: MotionDialog.
+  using MotionHandler = std::function<MotionAnswer(const MotionRequest& request)>;
+  // Asks the operator to do something by hand; true when done (false cancels the step).
+  using OperatorHandler = std::function<bool(const workflow::OperatorRequest& request)>;
+  void setMotionHandler(MotionHandler handler) { motion_handler_ = std::move(handler); }
+  void setOperatorHandler(OperatorHandler handler) { operator_handler_ = std::move(handler); }
+  // Parent of the default dialogs.
+  void setDialogParent(QWidget* parent) { dialog_parent_ = parent; }
+
+  // Every frame the worker grabs (live and during steps) goes to `sink` (not owned; set before the
+  // first request, valid until the controller is destroyed).
+  void setFrameSink(FrameSink* sink) { frame_sink_ = sink; }
+  // Live frames while no step runs, one every `interval_ms` (0: off; default 200 ms = 5 Hz).
+  void setLiveInterval(int interval_ms);
+
+  // True when the settings select the virtual cell.
+  bool isVirtualCell() const { return virtual_cell_; }
+  // Virtual cell only: confirm every motion and manual action without asking (tests,
+  // screenshots). Ignored (returns false) on a real cell.
+  bool setAutoConfirm(bool on);
+  bool autoConfirm() const;
+
+  // Folder of the session files: AppSettings::session_directory, or AppDataLocation/sessions.
+  static QString SessionDirectory(const AppSettings& settings);
+  QString sessionDirectory() const { return SessionDirectory(settings_); }
+  // The open session file (empty before newSession/resumeSession succeeded).
+  QString sessionPath() const { return session_path_; }
+  // True while a request runs in the worker.
+  bool busy() const { return pending_ > 0; }
+
+ public slots:
+  // Connects the devices and creates a session file in the session folder.
+  void newSession(const drillcal::ui::NewSessionRequest& request);
+  // Connects the devices and continues the session in `path` where it stopped.
+  void resumeSession(const QString& path);
+  // The measurement steps (each needs the previous ones).
+  void runPosition();
+  void runDirection();
+  void runLaser();
+  void runBase(drillcal::ui::BaseChoice choice);
+  // Gate, write BASE_DATA[n], read back and audit (KUKA; the virtual cell's robot is a KUKA).
+  void writeToRobot(const drillcal::robot_export::RobotWriteRequest& request);
+  // Records an engineer's acceptance of a non-green verdict in the session's audit log.
+  void recordOverride(drillcal::ui::WorkflowStep step, const QString& engineer,
+                      const QString& reason, const drillcal::Acceptance& acceptance);
+  // Records an export saved to a file and marks the export step completed.
+  void recordExportSaved(const QString& file, const QString& format);
+  // Cancels the running step at its next device call.
+  void cancelStep();
+
+ public:
+  // Tests: runs `fn` on the virtual cell's host in the worker thread (e.g. to inject a device
+  // fault); nothing happens on a real cell.
+  void withVirtualCell(std::function<void(devices::VirtualCellHost&)> fn);
+
+ signals:
+  void deviceStatusChanged(drillcal::ui::DeviceKind kind, const drillcal::ui::DeviceStatus& status);
+  void sessionOpened(const drillcal::ui::SessionInfo& info);
+  void sessionFailed(const QString& message);
+  void stepStarted(drillcal::ui::WorkflowStep step);
+  // One line about what the step is doing ("moving: search for P2").
+  void stepProgress(drillcal::ui::WorkflowStep step, const QString& text);
+  // The step stopped; `message` is the device's or procedure's sentence.
+  void stepFailed(drillcal::ui::WorkflowStep step, const QString& message);
+  void positionDone(const drillcal::workflow::PositionStepResult& result);
+  void directionDone(const drillcal::workflow::DirectionStepResult& result);
+  void laserDone(const drillcal::ui::LaserAndZeroResult& result);
+  void baseDone(const drillcal::ui::BaseOutcome& outcome);
+  void robotWriteDone(const drillcal::ui::RobotWriteReport& report);
+  // A laser reading taken during a step, mm.
+  void laserReading(double mm);
+  // An audit entry could not be written.
+  void auditFailed(const QString& message);
+  void busyChanged(bool busy);
+
+ private:
+  friend class WorkflowWorker;
+  void post(std::function<void(WorkflowWorker&)> job, bool counts_as_request = true);
+  void ensureThread();
+  void requestDone();
+  MotionAnswer askMotion(const MotionRequest& request);
+  bool askOperator(const workflow::OperatorRequest& request);
+
+  AppSettings settings_;
+  bool virtual_cell_ = true;
+  FrameSink* frame_sink_ = nullptr;
+  QThread* thread_ = nullptr;
+  WorkflowWorker* worker_ = nullptr;
+  int live_interval_ms_ = 200;
+  bool auto_confirm_ = false;
+  int pending_ = 0;
+  QString session_path_;
+  MotionHandler motion_handler_;
+  OperatorHandler operator_handler_;
+  QPointer<QWidget> dialog_parent_;
+};
+
+}  // namespace drillcal::ui

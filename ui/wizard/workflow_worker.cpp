@@ -1,0 +1,612 @@
+#include "ui/wizard/workflow_worker.h"
+
+#include "core/session/json_codec.h"
+#include "core/session/session_audit_sink.h"
+#include "core/session/session_reader.h"
+#include "core/sim/virtual_cell_config.h"
+#include "core/workflow/session_restore.h"
+#include "core/workflow/simulation_report.h"
+#include "devices/camera/camera_uri.h"
+#include "devices/camera/open_camera.h"
+#include "devices/cell/device_cell_io.h"
+#include "devices/cell/virtual_cell_host.h"
+#include "devices/laser/keyence_laser.h"
+#include "devices/robot/kuka_frame_writer.h"
+#include "devices/robot/kuka_robot.h"
+#include "drillcal/version.h"
+#include "ui/wizard/workflow_controller.h"
+
+#include <QDateTime>
+#include <QDir>
+#include <QFileInfo>
+#include <QThread>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <mutex>
+
+namespace drillcal::ui {
+namespace {
+
+// Runs `ask` in the GUI thread (through `controller`'s event queue) and blocks the worker until it
+// answered; nullopt when the controller shuts down or the step is cancelled meanwhile.
+template <typename T>
+std::optional<T> AskGui(WorkflowController* controller, const std::atomic<bool>& stopping,
+                        const std::atomic<bool>& cancel, std::function<T()> ask) {
+  struct State {
+    std::mutex mutex;
+    std::condition_variable cv;
+    std::optional<T> answer;
+  };
+  auto state = std::make_shared<State>();
+  QMetaObject::invokeMethod(
+      controller,
+      [state, ask] {
+        T value = ask();
+        std::lock_guard<std::mutex> lock(state->mutex);
+        state->answer = std::move(value);
+        state->cv.notify_all();
+      },
+      Qt::QueuedConnection);
+  std::unique_lock<std::mutex> lock(state->mutex);
+  while (!state->answer) {
+    if (stopping.load() || cancel.load()) return std::nullopt;
+    state->cv.wait_for(lock, std::chrono::milliseconds(50));
+  }
+  return state->answer;
+}
+
+Error Cancelled(const std::string& what) {
+  return MakeError(ErrorCode::kRefused, what +
+                                            " Nothing else was moved or measured; press the "
+                                            "button again to repeat the step.");
+}
+
+session::Step SessionStep(WorkflowStep s) {
+  switch (s) {
+    case WorkflowStep::kPosition:
+      return session::Step::kPositionCalibration;
+    case WorkflowStep::kDirection:
+      return session::Step::kDirectionCalibration;
+    case WorkflowStep::kLaser:
+      return session::Step::kLaserCalibration;
+    case WorkflowStep::kBase:
+      return session::Step::kBaseDetection;
+    case WorkflowStep::kExport:
+      return session::Step::kExport;
+  }
+  return session::Step::kExport;
+}
+
+}  // namespace
+
+// CellIo of one step: forwards to DeviceCellIo, shows every grabbed frame and laser reading,
+// reports progress and stops at the next device call once the step is cancelled.
+class WorkflowWorker::StepIo : public workflow::CellIo {
+ public:
+  StepIo(WorkflowWorker& w, workflow::CellIo& inner) : w_(w), inner_(inner) {}
+  WorkflowStep step = WorkflowStep::kPosition;
+
+  Result<XyzAbc> ReadPose() override {
+    if (auto s = Check(); !s) return s.error();
+    return inner_.ReadPose();
+  }
+  Status MoveTo(const XyzAbc& target, const std::string& why) override {
+    if (auto s = Check(); !s) return s.error();
+    Progress(QStringLiteral("moving: %1").arg(QString::fromStdString(why)));
+    return inner_.MoveTo(target, why);
+  }
+  Result<cv::Mat> GrabImage() override {
+    if (auto s = Check(); !s) return s.error();
+    auto r = inner_.GrabImage();
+    if (r && w_.frames_ != nullptr) {
+      CameraFrame f;
+      f.image = r->clone();
+      f.sequence = ++w_.frame_sequence_;
+      f.timestamp_s = QDateTime::currentMSecsSinceEpoch() / 1000.0;
+      w_.frames_->PushFrame(std::move(f));
+    }
+    return r;
+  }
+  Result<double> ReadLaserMm() override {
+    if (auto s = Check(); !s) return s.error();
+    auto r = inner_.ReadLaserMm();
+    if (r) {
+      const double mm = *r;
+      QMetaObject::invokeMethod(
+          w_.controller_, [c = w_.controller_, mm] { emit c->laserReading(mm); },
+          Qt::QueuedConnection);
+    }
+    return r;
+  }
+  Status AskOperator(const workflow::OperatorRequest& request) override {
+    if (auto s = Check(); !s) return s.error();
+    return inner_.AskOperator(request);
+  }
+
+ private:
+  Status Check() {
+    if (w_.stopping.load()) return Cancelled("The application is closing.");
+    if (w_.cancel.load()) return Cancelled("The step was cancelled by the operator.");
+    return Ok{};
+  }
+  void Progress(const QString& text) {
+    const WorkflowStep s = step;
+    QMetaObject::invokeMethod(
+        w_.controller_, [c = w_.controller_, s, text] { emit c->stepProgress(s, text); },
+        Qt::QueuedConnection);
+  }
+  WorkflowWorker& w_;
+  workflow::CellIo& inner_;
+};
+
+WorkflowWorker::WorkflowWorker(AppSettings settings, WorkflowController* controller,
+                               FrameSink* sink)
+    : settings_(std::move(settings)), controller_(controller), frames_(sink) {
+  virtual_cell_ = UsesVirtualCell(settings_);
+}
+
+WorkflowWorker::~WorkflowWorker() = default;
+
+void WorkflowWorker::Enqueue(std::function<void()> job) {
+  if (live_timer_ == nullptr) {  // first job: we are in the worker thread now
+    live_timer_ = new QTimer(this);
+    connect(live_timer_, &QTimer::timeout, this, &WorkflowWorker::LiveTick);
+  }
+  queue_.push_back(std::move(job));
+  if (depth_ > 0) return;  // a device call of a running job spins the event loop; run after it
+  while (!queue_.empty()) {
+    auto next = std::move(queue_.front());
+    queue_.pop_front();
+    ++depth_;
+    next();
+    --depth_;
+  }
+}
+
+void WorkflowWorker::Post(std::function<void(WorkflowController&)> fn) {
+  QMetaObject::invokeMethod(
+      controller_, [c = controller_, fn] { fn(*c); }, Qt::QueuedConnection);
+}
+
+void WorkflowWorker::ReportDevices(const QString& error) {
+  const bool sim = virtual_cell_;
+  auto status = [&](const std::string& label, bool ok) {
+    DeviceStatus s;
+    s.state = ok ? DeviceState::kConnected : DeviceState::kError;
+    s.address = sim ? QString::fromLatin1(kVirtualAddress) : QString::fromStdString(label);
+    s.detail = ok ? QString::fromStdString(label) : error;
+    s.simulated = sim;
+    return s;
+  };
+  const bool ok = error.isEmpty();
+  const DeviceStatus r = status(robot_ ? robot_->label() : std::string(), ok);
+  const DeviceStatus c = status(camera_ ? camera_->label() : std::string(), ok);
+  const DeviceStatus l = status(laser_ ? laser_->label() : std::string(), ok);
+  Post([r, c, l](WorkflowController& ctl) {
+    emit ctl.deviceStatusChanged(DeviceKind::kRobot, r);
+    emit ctl.deviceStatusChanged(DeviceKind::kCamera, c);
+    emit ctl.deviceStatusChanged(DeviceKind::kLaser, l);
+  });
+}
+
+Status WorkflowWorker::EnsureConnected() {
+  if (connected_) return Ok{};
+  if (!virtual_cell_) {
+    return MakeError(ErrorCode::kUnsupported,
+                     "This build runs the guided workflow on the virtual cell only: a real cell "
+                     "also needs its taught poses and datum holes, which the settings cannot hold "
+                     "yet. Set robot, camera and laser to \"virtual\" in File > Settings.");
+  }
+  auto vc = sim::VirtualCellConfig::Default();
+  host_ = std::make_unique<devices::VirtualCellHost>(vc);
+  auto ports = host_->Start();
+  if (!ports) return ports.error();
+  robot_ = std::make_unique<devices::KukaRobot>(host_->simulators().kuka_endpoint());
+  laser_ = std::make_unique<devices::KeyenceDlEn1Laser>(host_->simulators().laser_endpoint());
+  auto uri = devices::ParseCameraUri(host_->simulators().insight_uri());
+  if (!uri) return uri.error();
+  auto camera = devices::OpenCamera(*uri);
+  if (!camera) return camera.error();
+  camera_ = std::move(*camera);
+  cfg_ = workflow::CellConfigForVirtualCell(host_->cell());
+  device_io_ = std::make_unique<devices::DeviceCellIo>(
+      *robot_, *camera_, *laser_,
+      [this](const devices::MotionProposal& p, const std::string& why) {
+        return ConfirmMotion(p, why);
+      },
+      [this](const workflow::OperatorRequest& r) { return HandleOperator(r); });
+  io_ = std::make_unique<StepIo>(*this, *device_io_);
+  // A first pose read proves the robot link works before the operator starts.
+  auto pose = robot_->ReadPose(3000).Wait();
+  if (!pose) return pose.error();
+  connected_ = true;
+  ReportDevices();
+  return Ok{};
+}
+
+void WorkflowWorker::Connect() {
+  if (auto s = EnsureConnected(); !s) {
+    ReportDevices(QString::fromStdString(s.error().message));
+    const QString msg = QString::fromStdString(s.error().message);
+    Post([msg](WorkflowController& c) { emit c.sessionFailed(msg); });
+  }
+}
+
+bool WorkflowWorker::ConfirmMotion(const devices::MotionProposal& p, const std::string& why) {
+  if (virtual_cell_ && (auto_confirm.load() || step_auto_)) return true;
+  MotionRequest req;
+  req.targets = p.targets;
+  req.start = p.start;
+  req.velocity_mm_s = p.velocity_mm_s;
+  req.largest_step_mm = p.LargestStepMm();
+  req.why = QString::fromStdString(why);
+  req.virtual_cell = virtual_cell_;
+  WorkflowController* c = controller_;
+  auto answer =
+      AskGui<MotionAnswer>(controller_, stopping, cancel, [c, req] { return c->askMotion(req); });
+  if (!answer || !answer->move) {
+    motion_cancelled_ = true;
+    return false;
+  }
+  if (answer->confirm_rest_of_step && virtual_cell_) step_auto_ = true;
+  return true;
+}
+
+Status WorkflowWorker::HandleOperator(const workflow::OperatorRequest& r) {
+  if (!(virtual_cell_ && (auto_confirm.load() || step_auto_))) {
+    WorkflowController* c = controller_;
+    auto done = AskGui<bool>(controller_, stopping, cancel, [c, r] { return c->askOperator(r); });
+    if (!done || !*done) {
+      motion_cancelled_ = true;
+      return Cancelled("The step was cancelled: the operator did not confirm \"" + r.instruction +
+                       "\".");
+    }
+  }
+  if (!virtual_cell_) return Ok{};
+  // The virtual cell's stand-in for the operator's hands (as `drillcal-cli simulate` does).
+  const double g =
+      r.kind == workflow::OperatorRequest::Kind::kPlaceGauge ? r.gauge_height_mm : -1.0;
+  char value[64];
+  std::snprintf(value, sizeof(value), "%.4f", g);
+  auto w = robot_->WriteVariable(devices::kSimGaugeVariable, value).Wait();
+  if (!w) return w.error();
+  return Ok{};
+}
+
+workflow::MeasurementSink& WorkflowWorker::sink() {
+  if (session_sink_) return *session_sink_;
+  return null_sink_;
+}
+
+bool WorkflowWorker::BeginStep(WorkflowStep step) {
+  cancel.store(false);
+  step_auto_ = false;
+  motion_cancelled_ = false;
+  Post([step](WorkflowController& c) { emit c.stepStarted(step); });
+  if (auto s = EnsureConnected(); !s) {
+    ReportDevices(QString::fromStdString(s.error().message));
+    Fail(step, s.error());
+    return false;
+  }
+  io_->step = step;
+  if (writer_) {
+    if (auto s = writer_->MarkStepStarted(SessionStep(step), who()); !s) {
+      Fail(step, s.error());
+      return false;
+    }
+  }
+  return true;
+}
+
+void WorkflowWorker::Fail(WorkflowStep step, const Error& error) {
+  QString msg = QString::fromStdString(error.message);
+  if (motion_cancelled_ && error.code == ErrorCode::kRefused && !msg.contains("press the button"))
+    msg = QStringLiteral(
+              "The step was cancelled: %1. Nothing else was moved; press the button "
+              "again to repeat the step.")
+              .arg(msg);
+  Post([step, msg](WorkflowController& c) { emit c.stepFailed(step, msg); });
+}
+
+void WorkflowWorker::CreateSession(const NewSessionRequest& request, const QString& path) {
+  if (auto s = EnsureConnected(); !s) {
+    ReportDevices(QString::fromStdString(s.error().message));
+    const QString msg = QString::fromStdString(s.error().message);
+    Post([msg](WorkflowController& c) { emit c.sessionFailed(msg); });
+    return;
+  }
+  session::SessionMetadata meta;
+  meta.cell = request.cell.toStdString();
+  meta.workpiece = request.workpiece.toStdString();
+  meta.operator_name = request.operator_name.toStdString();
+  meta.software_version = kVersion;
+  meta.device_config = {{"cell_config", workflow::CellConfigToJson(cfg_)},
+                        {"robot", robot_->label()},
+                        {"camera", camera_->label()},
+                        {"laser", laser_->label()},
+                        {"virtual_cell", virtual_cell_}};
+  meta.planned_steps = {session::Step::kPositionCalibration, session::Step::kDirectionCalibration,
+                        session::Step::kLaserCalibration,    session::Step::kLaserZeroing,
+                        session::Step::kBaseDetection,       session::Step::kExport};
+  QDir().mkpath(QFileInfo(path).absolutePath());
+  auto w = session::SessionWriter::Create(path.toStdString(), meta);
+  if (!w) {
+    const QString msg = QString::fromStdString(w.error().message);
+    Post([msg](WorkflowController& c) { emit c.sessionFailed(msg); });
+    return;
+  }
+  writer_ = std::move(*w);
+  session_sink_ = std::make_unique<workflow::SessionSink>(*writer_);
+  operator_name_ = request.operator_name;
+  pos_.reset();
+  dir_.reset();
+  laser_result_.reset();
+  zero_.reset();
+  restored_head_.reset();
+  base_.reset();
+  SessionInfo info;
+  info.path = QString::fromStdString(writer_->path());
+  Post([info](WorkflowController& c) {
+    c.session_path_ = info.path;
+    emit c.sessionOpened(info);
+  });
+}
+
+void WorkflowWorker::ResumeSession(const QString& path) {
+  auto fail = [this](const std::string& m) {
+    const QString msg = QString::fromStdString(m);
+    Post([msg](WorkflowController& c) { emit c.sessionFailed(msg); });
+  };
+  if (auto s = EnsureConnected(); !s) {
+    ReportDevices(QString::fromStdString(s.error().message));
+    return fail(s.error().message);
+  }
+  std::shared_ptr<workflow::RestoredSession> restored;
+  {
+    auto reader = session::SessionReader::Open(path.toStdString());
+    if (!reader) return fail(reader.error().message);
+    auto r = workflow::RestoreSession(**reader);
+    if (!r) return fail(r.error().message);
+    restored = std::make_shared<workflow::RestoredSession>(std::move(*r));
+  }
+  auto w = session::SessionWriter::Open(path.toStdString());
+  if (!w) return fail(w.error().message);
+  writer_ = std::move(*w);
+  session_sink_ = std::make_unique<workflow::SessionSink>(*writer_);
+  operator_name_ = QString::fromStdString(restored->session.metadata.operator_name);
+  if (restored->cell_config) cfg_ = *restored->cell_config;
+  pos_ = restored->position;
+  dir_ = restored->direction;
+  laser_result_ = restored->laser;
+  zero_ = restored->zero;
+  restored_head_ = restored->head;
+  base_ = restored->base;
+  if (auto a = writer_->Audit(who(), std::nullopt,
+                              "session resumed in drillcal " + std::string(kVersion),
+                              {{"resume", restored->resume.message}});
+      !a) {
+    return fail(a.error().message);
+  }
+  SessionInfo info;
+  info.path = QString::fromStdString(writer_->path());
+  info.resumed = true;
+  info.restored = restored;
+  Post([info](WorkflowController& c) {
+    c.session_path_ = info.path;
+    emit c.sessionOpened(info);
+  });
+}
+
+void WorkflowWorker::RunPosition() {
+  const WorkflowStep step = WorkflowStep::kPosition;
+  if (!BeginStep(step)) return;
+  auto r = workflow::RunPositionCalibration(*io_, cfg_, sink());
+  if (!r) return Fail(step, r.error());
+  if (writer_) {
+    if (auto s = workflow::StorePosition(*writer_, *session_sink_, *r, who()); !s)
+      return Fail(step, s.error());
+  }
+  pos_ = *r;
+  restored_head_.reset();
+  auto copy = *r;
+  Post([copy](WorkflowController& c) { emit c.positionDone(copy); });
+}
+
+void WorkflowWorker::RunDirection() {
+  const WorkflowStep step = WorkflowStep::kDirection;
+  if (!BeginStep(step)) return;
+  if (!pos_)
+    return Fail(step, MakeError(ErrorCode::kInvalidArgument,
+                                "Run the position calibration (step 1) first."));
+  auto r = workflow::RunDirectionCalibration(*io_, cfg_, *pos_, sink());
+  if (!r) return Fail(step, r.error());
+  if (writer_) {
+    if (auto s = workflow::StoreDirection(*writer_, *session_sink_, *r, who()); !s)
+      return Fail(step, s.error());
+  }
+  dir_ = *r;
+  restored_head_.reset();
+  auto copy = *r;
+  Post([copy](WorkflowController& c) { emit c.directionDone(copy); });
+}
+
+void WorkflowWorker::RunLaser() {
+  const WorkflowStep step = WorkflowStep::kLaser;
+  if (!BeginStep(step)) return;
+  auto l = workflow::RunLaserCalibration(*io_, cfg_, sink());
+  if (!l) return Fail(step, l.error());
+  if (writer_) {
+    if (auto s = workflow::StoreLaser(*writer_, *session_sink_, *l, who()); !s)
+      return Fail(step, s.error());
+    if (auto s = writer_->MarkStepStarted(session::Step::kLaserZeroing, who()); !s)
+      return Fail(step, s.error());
+  }
+  auto z = workflow::RunLaserZero(*io_, cfg_, sink());
+  if (!z) return Fail(step, z.error());
+  if (writer_) {
+    if (auto s = workflow::StoreLaserZero(*writer_, *session_sink_, *z, who()); !s)
+      return Fail(step, s.error());
+  }
+  laser_result_ = *l;
+  zero_ = *z;
+  restored_head_.reset();
+  LaserAndZeroResult copy{*l, *z};
+  Post([copy](WorkflowController& c) { emit c.laserDone(copy); });
+}
+
+void WorkflowWorker::RunBase(BaseChoice choice) {
+  const WorkflowStep step = WorkflowStep::kBase;
+  if (!BeginStep(step)) return;
+  HeadCalibration head;
+  if (pos_ && dir_ && laser_result_ && zero_) {
+    head = workflow::AssembleHeadCalibration(cfg_, *pos_, *dir_, *laser_result_, *zero_);
+  } else if (restored_head_) {
+    head = *restored_head_;
+  } else {
+    return Fail(step, MakeError(ErrorCode::kInvalidArgument,
+                                "Complete steps 1 to 3 first: base detection needs the head "
+                                "calibration."));
+  }
+  workflow::CellConfig cfg = cfg_;
+  if (choice == BaseChoice::kTwoHole && cfg.datum_holes.size() > 2) cfg.datum_holes.resize(2);
+  auto r = workflow::RunBaseDetection(*io_, cfg, head, sink());
+  if (!r) return Fail(step, r.error());
+  if (writer_) {
+    if (auto s = workflow::StoreBase(*writer_, *session_sink_, cfg, *r, who()); !s)
+      return Fail(step, s.error());
+  }
+  base_ = *r;
+  BaseOutcome out;
+  out.result = *r;
+  out.choice = choice;
+  out.program_holes = cfg.program_holes;
+  out.nominal_holes = cfg.datum_holes;
+  out.base_from_workpiece_nominal = RigidFromXyzAbc(cfg.nominal_base);
+  out.base_index = cfg.base_index;
+  if (virtual_cell_ && host_ && pos_ && dir_ && laser_result_ && zero_) {
+    workflow::ProcedureRun run{*pos_, *dir_, *laser_result_, *zero_, head, *r};
+    out.truth_report_json =
+        QString::fromStdString(workflow::SimulationReportJson(run, cfg, host_->cell()).dump());
+  }
+  Post([out](WorkflowController& c) { emit c.baseDone(out); });
+}
+
+void WorkflowWorker::WriteToRobot(const robot_export::RobotWriteRequest& request) {
+  const WorkflowStep step = WorkflowStep::kExport;
+  cancel.store(false);
+  Post([step](WorkflowController& c) { emit c.stepStarted(step); });
+  RobotWriteReport report;
+  if (auto s = EnsureConnected(); !s) {
+    report.message = QString::fromStdString(s.error().message);
+  } else if (!writer_) {
+    report.message = QStringLiteral("Open a session first: every robot write is audited.");
+  } else {
+    devices::KukaFrameWriter frame_writer(*robot_);
+    session::SessionAuditSink audit(*writer_);
+    auto out = robot_export::WriteBaseToRobot(frame_writer, request, audit);
+    if (!out) {
+      report.message = QString::fromStdString(out.error().message);
+    } else {
+      report.ok = true;
+      report.outcome = *out;
+      report.message =
+          QStringLiteral("BASE_DATA[%1] written to %2 and read back (difference %3 mm / %4 deg).")
+              .arg(request.frame.base_index)
+              .arg(QString::fromStdString(frame_writer.Describe()))
+              .arg(out->difference.translation_mm, 0, 'g', 3)
+              .arg(out->difference.rotation_deg, 0, 'g', 3);
+      if (auto s = writer_->MarkStepCompleted(session::Step::kExport, request.who); !s)
+        report.message += QStringLiteral(" The session could not mark the export completed: %1")
+                              .arg(QString::fromStdString(s.error().message));
+    }
+  }
+  Post([report](WorkflowController& c) { emit c.robotWriteDone(report); });
+}
+
+void WorkflowWorker::RecordAudit(std::optional<session::Step> step, const QString& who_text,
+                                 const QString& what, const nlohmann::json& details) {
+  if (!writer_) {
+    Post([](WorkflowController& c) {
+      emit c.auditFailed(QStringLiteral("No session is open, so nothing could be recorded."));
+    });
+    return;
+  }
+  if (auto a = writer_->Audit(who_text.toStdString(), step, what.toStdString(), details); !a) {
+    const QString msg = QString::fromStdString(a.error().message);
+    Post([msg](WorkflowController& c) { emit c.auditFailed(msg); });
+  }
+}
+
+void WorkflowWorker::MarkExportCompleted(const QString& who_text) {
+  if (!writer_) return;
+  if (auto s = writer_->MarkStepCompleted(session::Step::kExport, who_text.toStdString()); !s) {
+    const QString msg = QString::fromStdString(s.error().message);
+    Post([msg](WorkflowController& c) { emit c.auditFailed(msg); });
+  }
+}
+
+void WorkflowWorker::CloseSession() {
+  if (writer_) (void)writer_->Close();
+  session_sink_.reset();
+  writer_.reset();
+}
+
+void WorkflowWorker::Shutdown() {
+  if (live_timer_) live_timer_->stop();
+  CloseSession();
+  io_.reset();
+  device_io_.reset();
+  camera_.reset();
+  laser_.reset();
+  robot_.reset();
+  if (host_) host_->Stop();
+  host_.reset();
+  connected_ = false;
+}
+
+void WorkflowWorker::SetLiveInterval(int interval_ms) {
+  if (live_timer_ == nullptr) return;
+  if (interval_ms <= 0) {
+    live_timer_->stop();
+  } else {
+    live_timer_->start(interval_ms);
+  }
+}
+
+void WorkflowWorker::LiveTick() {
+  if (depth_ > 0 || !queue_.empty() || !connected_ || !camera_ || frames_ == nullptr) return;
+  ++depth_;
+  auto f = camera_->Grab(2000).Wait();
+  --depth_;
+  if (!f) {
+    if (!live_error_shown_)
+      frames_->PushError(
+          QStringLiteral("Live view: %1").arg(QString::fromStdString(f.error().message)));
+    live_error_shown_ = true;
+  } else {
+    live_error_shown_ = false;
+    CameraFrame frame;
+    frame.image = f->image;
+    frame.sequence = ++frame_sequence_;
+    frame.timestamp_s = f->timestamp_ns / 1e9;
+    frames_->PushFrame(std::move(frame));
+  }
+  // Jobs posted while the grab waited run now.
+  while (!queue_.empty() && depth_ == 0) {
+    auto next = std::move(queue_.front());
+    queue_.pop_front();
+    ++depth_;
+    next();
+    --depth_;
+  }
+}
+
+bool WorkflowWorker::WithVirtualCell(const std::function<void(devices::VirtualCellHost&)>& fn) {
+  if (!host_) return false;
+  fn(*host_);
+  return true;
+}
+
+}  // namespace drillcal::ui

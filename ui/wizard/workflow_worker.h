@@ -1,0 +1,119 @@
+#pragma once
+
+// The worker side of the workflow controller: lives in the controller's QThread and owns
+// everything that talks to devices (the virtual cell's servers, the robot, camera and laser
+// clients, DeviceCellIo) and the session writer. Device clients block by spinning a local event
+// loop, so jobs are queued and never run nested: a job posted while another one waits for a device
+// runs after it.
+#include "core/session/session_writer.h"
+#include "core/workflow/cell_config.h"
+#include "core/workflow/session_recording.h"
+#include "ui/app_settings.h"
+#include "ui/frame_source.h"
+#include "ui/start_page.h"
+#include "ui/wizard/workflow_types.h"
+
+#include <QObject>
+#include <QTimer>
+
+#include <atomic>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <optional>
+
+namespace drillcal::devices {
+class Camera;
+class DeviceCellIo;
+class KeyenceDlEn1Laser;
+class KukaRobot;
+struct MotionProposal;
+class VirtualCellHost;
+}  // namespace drillcal::devices
+
+namespace drillcal::ui {
+
+class WorkflowController;
+
+class WorkflowWorker : public QObject {
+  Q_OBJECT
+ public:
+  // `controller` (GUI thread) receives the results; `sink` receives every frame the worker grabs.
+  WorkflowWorker(AppSettings settings, WorkflowController* controller, FrameSink* sink);
+  ~WorkflowWorker() override;
+
+  // Worker thread: queues `job` and runs the queue unless a job is already running.
+  void Enqueue(std::function<void()> job);
+
+  // The jobs (worker thread). Each reports its outcome to the controller.
+  void Connect();
+  void CreateSession(const NewSessionRequest& request, const QString& path);
+  void ResumeSession(const QString& path);
+  void RunPosition();
+  void RunDirection();
+  void RunLaser();
+  void RunBase(BaseChoice choice);
+  void WriteToRobot(const robot_export::RobotWriteRequest& request);
+  void RecordAudit(std::optional<session::Step> step, const QString& who, const QString& what,
+                   const nlohmann::json& details);
+  void MarkExportCompleted(const QString& who);
+  void CloseSession();
+  void Shutdown();
+  // Live frames every `interval_ms` while idle (0: off).
+  void SetLiveInterval(int interval_ms);
+  // Runs `fn` on the virtual cell host (tests inject device faults with it); false on a real cell.
+  bool WithVirtualCell(const std::function<void(devices::VirtualCellHost&)>& fn);
+
+  // Any thread.
+  std::atomic<bool> auto_confirm{false};  // virtual cell only: confirm every motion
+  std::atomic<bool> cancel{false};        // cancel the running step at its next device call
+  std::atomic<bool> stopping{false};      // the controller is shutting down
+
+ private:
+  class StepIo;
+  Status EnsureConnected();
+  void LiveTick();
+  bool BeginStep(WorkflowStep step);
+  void Fail(WorkflowStep step, const Error& error);
+  workflow::MeasurementSink& sink();
+  bool ConfirmMotion(const devices::MotionProposal& proposal, const std::string& why);
+  Status HandleOperator(const workflow::OperatorRequest& request);
+  void ReportDevices(const QString& error = {});
+  void Post(std::function<void(WorkflowController&)> fn);
+  std::string who() const { return operator_name_.toStdString(); }
+
+  AppSettings settings_;
+  WorkflowController* controller_;
+  FrameSink* frames_;
+  std::deque<std::function<void()>> queue_;
+  int depth_ = 0;
+  QTimer* live_timer_ = nullptr;
+  bool live_error_shown_ = false;
+  std::uint64_t frame_sequence_ = 0;
+
+  bool virtual_cell_ = true;
+  std::unique_ptr<devices::VirtualCellHost> host_;
+  std::unique_ptr<devices::KukaRobot> robot_;
+  std::unique_ptr<devices::KeyenceDlEn1Laser> laser_;
+  std::unique_ptr<devices::Camera> camera_;
+  std::unique_ptr<devices::DeviceCellIo> device_io_;
+  std::unique_ptr<StepIo> io_;
+  workflow::CellConfig cfg_;
+  bool connected_ = false;
+  bool step_auto_ = false;
+  bool motion_cancelled_ = false;
+
+  std::unique_ptr<session::SessionWriter> writer_;
+  std::unique_ptr<workflow::SessionSink> session_sink_;
+  workflow::NullSink null_sink_;
+  QString operator_name_ = QStringLiteral("operator");
+
+  std::optional<workflow::PositionStepResult> pos_;
+  std::optional<workflow::DirectionStepResult> dir_;
+  std::optional<workflow::LaserStepResult> laser_result_;
+  std::optional<workflow::LaserZeroStepResult> zero_;
+  std::optional<HeadCalibration> restored_head_;
+  std::optional<workflow::BaseStepResult> base_;
+};
+
+}  // namespace drillcal::ui
