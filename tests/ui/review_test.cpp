@@ -228,6 +228,19 @@ TEST_CASE("review detail shows each step with its images, results, diagnostics a
   CHECK(d->auditTable()->rowCount() == static_cast<int>(audit->size()));
   Screenshot(page.get(), "review_detail_base");
 
+  // Keyboard: Ctrl+1 back to the library, Enter on a row opens that session.
+  QTest::keyClick(page.get(), Qt::Key_1, Qt::ControlModifier);
+  CHECK(page->tabs()->currentIndex() == ReviewPage::kLibraryTab);
+  QTableView* table = page->library()->table();
+  table->setFocus();
+  const int row = static_cast<int>(page->library()->visiblePaths().indexOf(fx.trend_sessions[2]));
+  REQUIRE(row >= 0);
+  table->setCurrentIndex(table->model()->index(row, 0));
+  QTest::keyClick(table, Qt::Key_Return);
+  CHECK(page->tabs()->currentIndex() == ReviewPage::kDetailTab);
+  CHECK(d->currentPath() == fx.trend_sessions[2]);
+  CHECK(opened.count() == 2);
+
   // A damaged file is refused with its reason, the view stays usable.
   CHECK_FALSE(page->openSession(fx.garbage_file, &error));
   CHECK_FALSE(error.isEmpty());
@@ -286,6 +299,23 @@ TEST_CASE("review re-solve with another method appends a new result and keeps th
             ->text()
             .contains(QStringLiteral("#%1").arg(id)));
   Screenshot(page.get(), "review_resolve");
+
+  // A re-solve the solver refuses (two fit holes left for lsq) stores nothing and says why.
+  rp->methodCombo()->setCurrentIndex(rp->methodCombo()->findData(QStringLiteral("lsq")));
+  REQUIRE(rp->checkHoleBox(QStringLiteral("P1")) != nullptr);
+  REQUIRE(rp->checkHoleBox(QStringLiteral("P2")) != nullptr);
+  int holes = 0;
+  for (const char* id : {"P1", "P2", "P3", "P4", "P5", "P6"})
+    holes += rp->checkHoleBox(QString::fromLatin1(id)) != nullptr;
+  for (int i = 1; i <= holes - 2; ++i)
+    rp->checkHoleBox(QStringLiteral("P%1").arg(i))->setChecked(true);
+  rp->resolveButton()->click();
+  REQUIRE(failed.wait(30000));
+  CHECK_FALSE(failed.at(0).at(0).toString().isEmpty());
+  CHECK(rp->message().startsWith(QStringLiteral("Not stored")));
+  auto unchanged = Reader(path)->Results();
+  REQUIRE(unchanged.ok());
+  CHECK(unchanged->size() == after->size());
 }
 
 TEST_CASE("review compare shows both frames, their difference, residuals and calibration") {
