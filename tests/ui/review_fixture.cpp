@@ -119,8 +119,8 @@ const ReviewFixture& Fixture() {
     const QString root = QDir::tempPath();
     const QString dir = root + QLatin1Char('/') + key;
     QLockFile lock(dir + QStringLiteral(".lock"));
-    lock.setStaleLockTime(0);
-    REQUIRE(lock.lock());
+    lock.setStaleLockTime(180000);  // a build takes seconds; a crashed builder's lock expires
+    REQUIRE(lock.tryLock(240000));
     if (!QFileInfo::exists(dir)) {
       // Fixtures of earlier builds are removed.
       const QString prefix = QStringLiteral("drillcal_review_fixture_%1_").arg(::getuid());

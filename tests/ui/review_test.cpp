@@ -116,7 +116,7 @@ TEST_CASE(
     CHECK(m->index(row, SessionTableModel::kVerdict)
               .data(Qt::BackgroundRole)
               .value<QBrush>()
-              .color() == VerdictBackground(latest->verdict));
+              .color() == review::VerdictBackground(latest->verdict));
     CHECK(state == QStringLiteral("complete"));
     CHECK(Text(m, row, SessionTableModel::kCell) == QStringLiteral("Cell 3 / KR500"));
   }

@@ -18,6 +18,8 @@
 #include <map>
 
 namespace drillcal::ui {
+
+using namespace review;  // NOLINT: the review helpers
 namespace {
 
 QTableWidgetItem* Cell(const QString& text, bool right = true) {

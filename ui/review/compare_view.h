@@ -29,8 +29,8 @@ class CompareView : public QWidget {
   // when one cannot be read or has no base-detection result of the chosen method.
   bool compare(const QString& a, const QString& b, QString* error = nullptr);
   // The frames on screen (A, B), when the last compare succeeded.
-  const std::optional<StoredFrame>& frameA() const { return a_; }
-  const std::optional<StoredFrame>& frameB() const { return b_; }
+  const std::optional<review::StoredFrame>& frameA() const { return a_; }
+  const std::optional<review::StoredFrame>& frameB() const { return b_; }
 
   // Parts, for keyboard focus and tests.
   QComboBox* sessionACombo() const { return session_a_; }
@@ -52,7 +52,7 @@ class CompareView : public QWidget {
   QTableWidget* frames_ = nullptr;
   QTableWidget* residuals_ = nullptr;
   QTableWidget* calibration_ = nullptr;
-  std::optional<StoredFrame> a_, b_;
+  std::optional<review::StoredFrame> a_, b_;
   bool filling_ = false;
 };
 

@@ -21,6 +21,7 @@
 #include <set>
 
 namespace drillcal::ui {
+
 namespace {
 
 QComboBox* MakeChoice(QWidget* parent, const QString& all) {

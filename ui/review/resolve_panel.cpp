@@ -19,6 +19,7 @@
 
 namespace drillcal::ui {
 
+
 ResolvePanel::ResolvePanel(QWidget* parent) : QWidget(parent) {
   auto* box = new QGroupBox(tr("Re-solve the base detection (Ctrl+R)"), this);
   method_ = new QComboBox(box);

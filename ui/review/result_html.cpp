@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-namespace drillcal::ui {
+namespace drillcal::ui::review {
 namespace {
 
 QString Num(double v, int decimals) { return QString::number(v, 'f', decimals); }
@@ -226,4 +226,4 @@ QString ResultHtml(const session::ResultRecord& r) {
   return h + body;
 }
 
-}  // namespace drillcal::ui
+}  // namespace drillcal::ui::review

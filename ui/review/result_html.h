@@ -4,7 +4,7 @@
 
 #include <QString>
 
-namespace drillcal::ui {
+namespace drillcal::ui::review {
 
 // One stored result as rich text for the review: method, who and when, the verdict with its
 // reasons, and the step's diagnostics as stored (base detection: compensation frame, per-hole
@@ -16,4 +16,4 @@ QString ResultHtml(const session::ResultRecord& result);
 // A verdict as a coloured HTML badge.
 QString VerdictBadgeHtml(Verdict v);
 
-}  // namespace drillcal::ui
+}  // namespace drillcal::ui::review

@@ -4,7 +4,7 @@
 #include "core/session/measurement_kinds.h"
 #include "core/session/session_reader.h"
 
-namespace drillcal::ui {
+namespace drillcal::ui::review {
 
 using session::Step;
 
@@ -84,4 +84,4 @@ QString StepTitle(Step step) {
   return QString::fromLatin1(session::StepName(step));
 }
 
-}  // namespace drillcal::ui
+}  // namespace drillcal::ui::review

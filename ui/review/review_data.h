@@ -13,7 +13,7 @@
 #include <optional>
 #include <string>
 
-namespace drillcal::ui {
+namespace drillcal::ui::review {
 
 // Which base-detection result of a session the review shows: the newest of one method, or the
 // newest of any method (nullopt).
@@ -44,4 +44,4 @@ QString VerdictText(Verdict v);
 // A step's name for people ("Position calibration").
 QString StepTitle(session::Step step);
 
-}  // namespace drillcal::ui
+}  // namespace drillcal::ui::review

@@ -27,6 +27,8 @@
 
 namespace drillcal::ui {
 
+using namespace review;  // NOLINT: the review helpers
+
 using session::Step;
 
 namespace {

@@ -7,6 +7,8 @@
 
 namespace drillcal::ui {
 
+using namespace review;  // NOLINT: the review helpers
+
 SessionTableModel::SessionTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 
 void SessionTableModel::setListing(std::vector<session::SessionListing> listing) {

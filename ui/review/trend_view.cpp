@@ -17,6 +17,8 @@
 #include <set>
 
 namespace drillcal::ui {
+
+using namespace review;  // NOLINT: the review helpers
 namespace {
 
 const QChar kSep(0x1f);  // joins cell and workpiece in the chooser's data

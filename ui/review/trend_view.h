@@ -29,7 +29,7 @@ class TrendView : public QWidget {
   // Shows the trend of this cell and workpiece (exact names); false when no session matches.
   bool showTrend(const QString& cell, const QString& workpiece);
   // The frames on screen, in date order.
-  const std::vector<StoredFrame>& frames() const { return frames_; }
+  const std::vector<review::StoredFrame>& frames() const { return frames_; }
 
   // Parts, for keyboard focus and tests.
   FrameTrendPlot* plot() const { return plot_; }
@@ -45,7 +45,7 @@ class TrendView : public QWidget {
   void redraw();
 
   std::vector<session::SessionListing> sessions_;
-  std::vector<StoredFrame> frames_;
+  std::vector<review::StoredFrame> frames_;
   QComboBox* group_ = nullptr;
   QComboBox* method_ = nullptr;
   QCheckBox* change_ = nullptr;
