@@ -25,3 +25,7 @@ if(TARGET drillcal)
   drillcal_add_test(NAME ui/app SOURCES app_gui_test.cpp LINK drillcal_ui_test_app)
   add_dependencies(test_ui_app drillcal)
 endif()
+# The operator wizard on the virtual cell (end to end, failure paths, kill and resume).
+add_library(drillcal_wizard_test_util STATIC wizard_test_util.cpp)
+target_link_libraries(drillcal_wizard_test_util PUBLIC drillcal_ui_test_app)
+drillcal_add_test(NAME ui/wizard SOURCES wizard_e2e_test.cpp LINK drillcal_wizard_test_util)

@@ -1,0 +1,216 @@
+// The real MainWindow + wizard driven end to end on the virtual cell by mouse and keyboard: all
+// five steps, the least-squares frame checked against the virtual cell's truth, the session file
+// complete; and the failure paths (motion dialog cancelled, a device error) leave the page usable.
+#include "core/session/session_check.h"
+#include "core/session/session_reader.h"
+#include "devices/cell/virtual_cell_host.h"
+#include "tests/ui/ui_test_app.h"
+#include "tests/ui/wizard_test_util.h"
+#include "ui/start_page.h"
+#include "ui/wizard/base_page.h"
+#include "ui/wizard/direction_page.h"
+#include "ui/wizard/export_page.h"
+#include "ui/wizard/laser_page.h"
+#include "ui/wizard/motion_dialog.h"
+#include "ui/wizard/position_page.h"
+#include "ui/wizard/wizard.h"
+#include "ui/wizard/workflow_controller.h"
+
+#include <QCheckBox>
+#include <QFile>
+#include <QLabel>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+using namespace drillcal;
+using namespace drillcal::ui;
+using drillcal::ui::test::ClickAndWait;
+using drillcal::ui::test::FindButton;
+using drillcal::ui::test::WaitUntil;
+
+namespace {
+
+AppSettings TestSettings(const QTemporaryDir& dir) {
+  AppSettings s;
+  s.session_directory = dir.path();
+  return s;
+}
+
+// Starts a new session from the start page by clicking "Start new session".
+bool StartSession(MainWindow& window, Wizard& wizard) {
+  StartPage* start = window.startPage();
+  start->setRequest(
+      {QStringLiteral("Virtual cell"), QStringLiteral("WP-17"), QStringLiteral("Tester")});
+  bool ready = false;
+  QObject::connect(&wizard, &Wizard::sessionReady, [&] { ready = true; });
+  QPushButton* b = FindButton(start, QStringLiteral("Start new session"));
+  if (b == nullptr) return false;
+  QTest::mouseClick(b, Qt::LeftButton);
+  return WaitUntil([&] { return ready; }, 60000);
+}
+
+}  // namespace
+
+TEST_CASE("the wizard runs all five steps on the virtual cell and its frame matches the truth") {
+  test::App();
+  QTemporaryDir dir;
+  REQUIRE(dir.isValid());
+  MainWindow window(TestSettings(dir));
+  Wizard wizard(window);
+  window.resize(1600, 950);
+  window.show();
+  QApplication::setActiveWindow(&window);
+  REQUIRE(wizard.controller().setAutoConfirm(true));
+  // Before a session Next is blocked and the steps are not reachable.
+  CHECK_FALSE(window.nextEnabled());
+  REQUIRE(StartSession(window, wizard));
+  REQUIRE(window.currentStep() == WizardStep::kPosition);
+  const QString path = wizard.controller().sessionPath();
+  REQUIRE(QFile::exists(path));
+
+  // Step 1 by mouse; Next only after the result.
+  CHECK_FALSE(window.nextEnabled());
+  REQUIRE(ClickAndWait(*wizard.positionPage()));
+  INFO(wizard.positionPage()->message().toStdString());
+  CHECK(wizard.positionPage()->acceptance()->verdict == Verdict::kGreen);
+  CHECK(wizard.positionPage()->summaryText().contains("px/mm"));
+  REQUIRE(window.nextEnabled());
+  QApplication::setActiveWindow(&window);
+  QTest::keyClick(&window, Qt::Key_N, Qt::AltModifier);
+  REQUIRE(window.currentStep() == WizardStep::kDirection);
+
+  // Step 2 by keyboard: focus the Measure button and press Space.
+  DirectionPage* dir_page = wizard.directionPage();
+  dir_page->measureButton()->setFocus();
+  QTest::keyClick(dir_page->measureButton(), Qt::Key_Space);
+  REQUIRE(WaitUntil([&] { return !dir_page->isBusy() && dir_page->acceptance(); }, 120000));
+  CHECK(dir_page->acceptance()->verdict != Verdict::kRed);
+  QApplication::setActiveWindow(&window);
+  QTest::keyClick(&window, Qt::Key_N, Qt::AltModifier);
+  REQUIRE(window.currentStep() == WizardStep::kLaser);
+
+  // Step 3 (gauges placed through the virtual cell's operator stand-in).
+  REQUIRE(ClickAndWait(*wizard.laserPage()));
+  CHECK(wizard.laserPage()->acceptance()->verdict != Verdict::kRed);
+  CHECK(wizard.laserPage()->summaryText().contains("s_z0"));
+  QTest::mouseClick(FindButton(&window, QStringLiteral("Next")), Qt::LeftButton);
+  REQUIRE(window.currentStep() == WizardStep::kBase);
+
+  // Step 4: three-hole, direct and least squares side by side.
+  BasePage* base = wizard.basePage();
+  REQUIRE(base->choice() == BaseChoice::kThreeHole);
+  REQUIRE(ClickAndWait(*base));
+  REQUIRE(base->outcome().has_value());
+  CHECK(base->outcome()->result.frames.count(BaseMethod::kDirect) == 1);
+  CHECK(base->outcome()->result.frames.count(BaseMethod::kLeastSquares) == 1);
+  CHECK(base->methodText(BaseMethod::kLeastSquares).contains("Predicted error"));
+  // The virtual cell's truth: the lsq frame moves every datum hole to within 0.1 mm of where it
+  // really is.
+  const auto report = nlohmann::json::parse(base->outcome()->truth_report_json.toStdString());
+  const double lsq_error = report.at("frames").at("lsq").at("max_error_mm").get<double>();
+  INFO("lsq error at the holes " << lsq_error << " mm");
+  CHECK(lsq_error < 0.1);
+  CHECK(lsq_error >= 0.0);
+  REQUIRE(window.nextEnabled());
+  // The 3D view's first OpenGL frame re-creates the native window; let it settle.
+  test::Pump(300);
+  QApplication::setActiveWindow(&window);
+  INFO("focus " << (QApplication::focusWidget()
+                        ? QApplication::focusWidget()->metaObject()->className()
+                        : "none")
+                << " active "
+                << (QApplication::activeWindow()
+                        ? QApplication::activeWindow()->metaObject()->className()
+                        : "none"));
+  QTest::keyClick(&window, Qt::Key_N, Qt::AltModifier);
+  REQUIRE(window.currentStep() == WizardStep::kExport);
+
+  // Step 5: the KUKA text, then the verified robot write.
+  ExportPage* ex = wizard.exportPage();
+  CHECK(ex->exportText().contains("BASE_DATA[1]"));
+  ex->setFormat(robot_export::ExportFormat::kJson);
+  CHECK(ex->exportText().contains("actual_from_nominal"));
+  REQUIRE(ClickAndWait(*ex));
+  INFO(ex->outcomeText().toStdString());
+  CHECK(ex->acceptance()->verdict == Verdict::kGreen);
+  CHECK(ex->outcomeText().contains("read back"));
+
+  // The session file: complete, and the robot write is in the audit log.
+  auto check = session::CheckSession(path.toStdString());
+  REQUIRE(check.ok());
+  INFO(check->message);
+  CHECK(check->resume.complete);
+  auto reader = session::SessionReader::Open(path.toStdString());
+  REQUIRE(reader.ok());
+  auto audit = (*reader)->AuditLog();
+  REQUIRE(audit.ok());
+  bool write_audited = false;
+  for (const auto& a : *audit)
+    if (a.step == session::Step::kExport) write_audited = true;
+  CHECK(write_audited);
+}
+
+TEST_CASE("cancelling a motion dialog and a device error leave the page usable with a message") {
+  test::App();
+  QTemporaryDir dir;
+  REQUIRE(dir.isValid());
+  MainWindow window(TestSettings(dir));
+  Wizard wizard(window);
+  window.resize(1600, 950);
+  window.show();
+  QApplication::setActiveWindow(&window);
+  wizard.controller().setLiveInterval(0);
+  REQUIRE(StartSession(window, wizard));
+
+  // The real motion dialog: shown with the targets, then Cancel.
+  QString dialog_text;
+  bool virtual_box = false;
+  QTimer poll;
+  QObject::connect(&poll, &QTimer::timeout, [&] {
+    auto* d = qobject_cast<MotionDialog*>(QApplication::activeModalWidget());
+    if (d == nullptr) return;
+    for (QLabel* l : d->findChildren<QLabel*>()) dialog_text += l->text();
+    virtual_box = d->findChild<QCheckBox*>(QStringLiteral("ConfirmRestOfStep")) != nullptr;
+    QTest::mouseClick(d->findChild<QPushButton*>(QStringLiteral("CancelButton")), Qt::LeftButton);
+  });
+  poll.start(50);
+  PositionPage* page = wizard.positionPage();
+  QTest::mouseClick(page->measureButton(), Qt::LeftButton);
+  REQUIRE(WaitUntil([&] { return !page->isBusy(); }, 60000));
+  poll.stop();
+  CHECK(dialog_text.contains("mm/s"));
+  CHECK(virtual_box);
+  INFO(page->message().toStdString());
+  CHECK(page->message().contains("cancelled"));
+  CHECK_FALSE(page->acceptance().has_value());
+  CHECK(page->measureButton()->isEnabled());
+  CHECK_FALSE(window.nextEnabled());
+
+  // A device error: the laser answers every request with its error reply.
+  REQUIRE(wizard.controller().setAutoConfirm(true));
+  wizard.controller().withVirtualCell([](devices::VirtualCellHost& host) {
+    devices::sim::FaultPlan plan;
+    plan.kind = devices::sim::FaultKind::kErrorReply;
+    host.simulators().laser().faults().Set(plan);
+  });
+  window.goToStep(WizardStep::kLaser);
+  LaserPage* laser = wizard.laserPage();
+  CHECK_FALSE(ClickAndWait(*laser, 90000));
+  INFO(laser->message().toStdString());
+  CHECK_FALSE(laser->message().isEmpty());
+  CHECK(laser->measureButton()->isEnabled());
+  CHECK_FALSE(window.nextEnabled());
+
+  // Repaired, the same steps run (position after its cancel, laser after its error).
+  wizard.controller().withVirtualCell(
+      [](devices::VirtualCellHost& host) { host.simulators().laser().faults().Clear(); });
+  REQUIRE(ClickAndWait(*laser));
+  CHECK(laser->acceptance()->verdict != Verdict::kRed);
+  window.goToStep(WizardStep::kPosition);
+  REQUIRE(ClickAndWait(*page));
+  CHECK(page->acceptance()->verdict == Verdict::kGreen);
+}
