@@ -1,7 +1,6 @@
 #include "tests/ui/wizard_test_util.h"
 
 #include "core/session/session_reader.h"
-#include "tests/ui/ui_test_app.h"
 #include "ui/wizard/step_page.h"
 
 #include <QElapsedTimer>
@@ -11,7 +10,7 @@
 namespace drillcal::ui::test {
 
 bool WaitUntil(const std::function<bool()>& done, int timeout_ms) {
-  App();
+  // No App() here: the session helper runs with its own QApplication.
   QElapsedTimer t;
   t.start();
   while (!done()) {
