@@ -6,6 +6,7 @@
 #include "devices/cell/virtual_cell_host.h"
 #include "tests/ui/ui_test_app.h"
 #include "tests/ui/wizard_test_util.h"
+#include "ui/camera_view.h"
 #include "ui/start_page.h"
 #include "ui/wizard/base_page.h"
 #include "ui/wizard/direction_page.h"
@@ -20,6 +21,7 @@
 #include <QFile>
 #include <QLabel>
 #include <QPushButton>
+#include <QRadioButton>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -71,6 +73,9 @@ TEST_CASE("the wizard runs all five steps on the virtual cell and its frame matc
   REQUIRE(window.currentStep() == WizardStep::kPosition);
   const QString path = wizard.controller().sessionPath();
   REQUIRE(QFile::exists(path));
+  // While idle the page shows the camera's live stream (grabbed in the worker thread).
+  CHECK(WaitUntil([&] { return wizard.positionPage()->cameraView()->displayedFrameCount() >= 2; },
+                  15000));
 
   // Step 1 by mouse; Next only after the result.
   CHECK_FALSE(window.nextEnabled());
@@ -213,4 +218,58 @@ TEST_CASE("cancelling a motion dialog and a device error leave the page usable w
   window.goToStep(WizardStep::kPosition);
   REQUIRE(ClickAndWait(*page));
   CHECK(page->acceptance()->verdict == Verdict::kGreen);
+}
+
+TEST_CASE("an engineer's acceptance of an amber two-hole frame is written to the audit log") {
+  test::App();
+  QTemporaryDir dir;
+  REQUIRE(dir.isValid());
+  MainWindow window(TestSettings(dir));
+  Wizard wizard(window);
+  window.resize(1600, 950);
+  window.show();
+  wizard.controller().setLiveInterval(0);
+  REQUIRE(wizard.controller().setAutoConfirm(true));
+  REQUIRE(StartSession(window, wizard));
+  REQUIRE(ClickAndWait(*wizard.positionPage()));
+  REQUIRE(ClickAndWait(*wizard.directionPage()));
+  REQUIRE(ClickAndWait(*wizard.laserPage()));
+  window.goToStep(WizardStep::kBase);
+  BasePage* base = wizard.basePage();
+  auto* two = base->findChild<QRadioButton*>(QStringLiteral("TwoHole"));
+  REQUIRE(two != nullptr);
+  QTest::mouseClick(two, Qt::LeftButton, {}, QPoint(8, two->height() / 2));
+  REQUIRE(base->choice() == BaseChoice::kTwoHole);
+  REQUIRE(ClickAndWait(*base));
+  REQUIRE(base->outcome()->result.frames.count(BaseMethod::kTwoHole) == 1);
+  CHECK(base->outcome()->result.holes.size() == 2);  // only P1 and P2 were measured
+  const Verdict v = base->acceptance()->verdict;
+  INFO("two-hole verdict " << VerdictName(v));
+  REQUIRE(v != Verdict::kGreen);  // the virtual cell's two-hole frame is amber (see simulate)
+  REQUIRE(base->overrideButton()->isVisible());
+  wizard.setOverrideHandler([](StepPage&, QString* engineer, QString* reason) {
+    *engineer = QStringLiteral("E. Ngineer");
+    *reason = QStringLiteral("two-hole uncertainty acceptable for this panel");
+    return true;
+  });
+  QTest::mouseClick(base->overrideButton(), Qt::LeftButton);
+  CHECK(base->overridden());
+  CHECK(window.nextEnabled());
+  // The export offers the two-hole frame.
+  CHECK(wizard.exportPage()->exportText().contains("BASE_DATA[1]"));
+  const QString path = wizard.controller().sessionPath();
+  bool audited = false;
+  CHECK(WaitUntil(
+      [&] {
+        auto reader = session::SessionReader::Open(path.toStdString());
+        if (!reader) return false;
+        auto log = (*reader)->AuditLog();
+        if (!log) return false;
+        for (const auto& a : *log)
+          if (a.who == "E. Ngineer" && a.step == session::Step::kBaseDetection &&
+              a.what.find("override") != std::string::npos)
+            audited = true;
+        return audited;
+      },
+      10000));
 }
