@@ -1,6 +1,7 @@
 // The engineer's session review on real session files made by the procedure on the virtual cell.
 #include "core/geometry/pose.h"
 #include "core/session/json_codec.h"
+#include "core/session/measurement_kinds.h"
 #include "core/session/session_reader.h"
 #include "tests/ui/review_fixture.h"
 #include "tests/ui/ui_test_app.h"
@@ -207,6 +208,34 @@ TEST_CASE("review detail shows each step with its images, results, diagnostics a
   REQUIRE(d->showImage(0));
   CHECK(d->imageView()->imageSize() == QSize(1600, 1200));
   CHECK(d->imageView()->message().isEmpty());
+  {
+    // The stored hole centres are drawn where they are: a green centre cross on each.
+    auto plate = reader->Measurements(Step::kPositionCalibration, "plate_image");
+    REQUIRE(plate.ok());
+    REQUIRE(plate->size() == 1);
+    auto cap = session::FromJson<session::PlateCapture>(plate->front().payload);
+    REQUIRE(cap.ok());
+    REQUIRE(cap->holes.size() >= 3);
+    test::Pump(50);
+    const QImage shot = d->imageView()->grab().toImage();
+    for (const auto& [id, px] : cap->holes) {
+      INFO(id);
+      const QPointF c = d->imageView()->viewTransform().WidgetFromImage(QPointF(px.x(), px.y()));
+      // Each of the four arms of the cross (9 px long, fixed screen size) is green.
+      int arms = 0;
+      for (const QPoint arm : {QPoint(6, 0), QPoint(-6, 0), QPoint(0, 6), QPoint(0, -6)}) {
+        bool green = false;
+        for (int k = -1; k <= 1; ++k) {
+          const QPoint q = QPoint(qRound(c.x()), qRound(c.y())) + arm +
+                           (arm.x() != 0 ? QPoint(0, k) : QPoint(k, 0));
+          const QColor colour = shot.pixelColor(q);
+          green = green || (colour.green() > 150 && colour.red() < 120 && colour.blue() < 150);
+        }
+        arms += green;
+      }
+      CHECK(arms == 4);
+    }
+  }
   CHECK(d->resultsBrowser()->toPlainText().contains(QStringLiteral("Pixel scale")));
   Screenshot(page.get(), "review_detail_position");
 

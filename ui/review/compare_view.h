@@ -21,6 +21,7 @@ namespace drillcal::ui {
 class CompareView : public QWidget {
   Q_OBJECT
  public:
+  // Empty until two sessions are chosen.
   explicit CompareView(QWidget* parent = nullptr);
 
   // Sessions the two choosers offer (readable ones only).

@@ -25,6 +25,7 @@ class SessionTableModel;
 class LibraryPanel : public QWidget {
   Q_OBJECT
  public:
+  // Empty until setDirectory.
   explicit LibraryPanel(QWidget* parent = nullptr);
 
   // Lists the sessions of `dir` (again: refreshes); false with the reason shown when the folder

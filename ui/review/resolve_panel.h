@@ -32,6 +32,7 @@ struct ResolveJobResult {
 class ResolvePanel : public QWidget {
   Q_OBJECT
  public:
+  // Disabled until setSession names a file.
   explicit ResolvePanel(QWidget* parent = nullptr);
 
   // Starts from the options of the session's newest base-detection result (hole ids from its

@@ -20,6 +20,7 @@ class TrendView;
 class ReviewPage : public QWidget {
   Q_OBJECT
  public:
+  // The four tabs, empty until a library folder or a session is given.
   explicit ReviewPage(QWidget* parent = nullptr);
 
   // Lists the sessions of `dir` in the library (call again to refresh).

@@ -27,6 +27,7 @@ class ResolvePanel;
 class SessionDetailView : public QWidget {
   Q_OBJECT
  public:
+  // Empty until openSession.
   explicit SessionDetailView(QWidget* parent = nullptr);
 
   // Reads and shows a session (read-only); false with `error` set (and shown) when it cannot be

@@ -19,6 +19,7 @@ class SessionTableModel : public QAbstractTableModel {
   // Role that returns the session file's full path (QString).
   static constexpr int kPathRole = Qt::UserRole + 1;
 
+  // An empty model.
   explicit SessionTableModel(QObject* parent = nullptr);
 
   // Replaces the rows.
@@ -33,6 +34,7 @@ class SessionTableModel : public QAbstractTableModel {
   // "complete", "resumable" or "damaged" for a listing row.
   static QString StateText(const session::SessionListing& l);
 
+  // QAbstractTableModel: one row per listing, kColumns columns, display/tooltip/colour/path roles.
   int rowCount(const QModelIndex& parent = QModelIndex()) const override;
   int columnCount(const QModelIndex& parent = QModelIndex()) const override;
   QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;

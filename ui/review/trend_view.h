@@ -22,6 +22,7 @@ class FrameTrendPlot;
 class TrendView : public QWidget {
   Q_OBJECT
  public:
+  // Empty until setSessions.
   explicit TrendView(QWidget* parent = nullptr);
 
   // Sessions to draw from (readable ones; the cell/workpiece chooser offers their pairs).
