@@ -85,7 +85,10 @@ QStringList WriteScreenshots(ui::MainWindow& window, ui::Wizard* wizard, const Q
                        s == ui::WizardStep::kBase ? 600 : 200);
           return saved;
         },
-        &run_error);
+        &run_error, 120000,
+        [&](QWidget* d, const QString& name) {
+          if (!Save(d, dir, name, &written, error, 200)) saved = false;
+        });
     if (!saved) return written;
     if (!ran) {
       if (error)

@@ -4,13 +4,17 @@
 #include "ui/start_page.h"
 #include "ui/wizard/base_page.h"
 #include "ui/wizard/export_page.h"
+#include "ui/wizard/motion_dialog.h"
 #include "ui/wizard/step_page.h"
 #include "ui/wizard/wizard.h"
 #include "ui/wizard/workflow_controller.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QMessageBox>
 #include <QPushButton>
+
+#include <memory>
 
 namespace drillcal::gui {
 namespace {
@@ -29,7 +33,8 @@ bool WaitFor(const std::function<bool()>& done, int timeout_ms) {
 
 bool RunWizardOnVirtualCell(ui::MainWindow& window, ui::Wizard& wizard,
                             const std::function<bool(int)>& after_step, QString* error,
-                            int step_timeout_ms) {
+                            int step_timeout_ms,
+                            const std::function<void(QWidget*, const QString&)>& on_dialog) {
   auto fail = [&](const QString& m) {
     if (error) *error = m;
     return false;
@@ -40,6 +45,29 @@ bool RunWizardOnVirtualCell(ui::MainWindow& window, ui::Wizard& wizard,
         QStringLiteral("The settings select a real cell; the sample run needs the virtual "
                        "cell."));
   c.setLiveInterval(0);
+  if (on_dialog) {
+    c.setAutoConfirm(false);
+    auto motion_shown = std::make_shared<bool>(false);
+    auto operator_shown = std::make_shared<bool>(false);
+    c.setMotionHandler([&window, on_dialog, motion_shown](const ui::MotionRequest& r) {
+      if (!*motion_shown) {
+        *motion_shown = true;
+        ui::MotionDialog d(r, &window);
+        d.show();
+        on_dialog(&d, QStringLiteral("dialog_motion"));
+      }
+      return ui::MotionAnswer{true, false};
+    });
+    c.setOperatorHandler([&window, on_dialog, operator_shown](const workflow::OperatorRequest& r) {
+      if (!*operator_shown) {
+        *operator_shown = true;
+        auto box = ui::MakeOperatorBox(r, true, &window);
+        box->show();
+        on_dialog(box.get(), QStringLiteral("dialog_operator"));
+      }
+      return true;
+    });
+  }
   ui::StartPage* start = window.startPage();
   if (start == nullptr) return fail(QStringLiteral("The start page is missing."));
   window.goToStep(ui::WizardStep::kStart);

@@ -63,6 +63,26 @@ QString BaseMethodHtml(const BaseOutcome& outcome, BaseMethod m) {
               "<p><b>Correction C = actual_from_nominal</b> (robot base)<br>"
               "X %1 &nbsp;Y %2 &nbsp;Z %3 mm<br>A %4 &nbsp;B %5 &nbsp;C %6 deg</p>")
               .arg(Num(c.x, 4), Num(c.y, 4), Num(c.z, 4), Num(c.a, 5), Num(c.b, 5), Num(c.c, 5));
+  if (s.covariance) {
+    const auto& cov = *s.covariance;
+    html +=
+        QObject::tr("<p><b>Uncertainty (1 sigma)</b>: t %1 / %2 / %3 mm, r %4 / %5 / %6 deg</p>")
+            .arg(Num(std::sqrt(cov(0, 0)), 4), Num(std::sqrt(cov(1, 1)), 4),
+                 Num(std::sqrt(cov(2, 2)), 4), Num(std::sqrt(cov(3, 3)), 5),
+                 Num(std::sqrt(cov(4, 4)), 5), Num(std::sqrt(cov(5, 5)), 5));
+  }
+  if (!s.target_errors.empty()) {
+    double worst = 0, sum = 0;
+    for (const auto& t : s.target_errors) {
+      worst = std::max(worst, t.sigma_norm_mm);
+      sum += t.sigma_norm_mm;
+    }
+    html += QObject::tr(
+                "<p><b>Predicted error at the %1 program holes</b>: mean %2 mm, worst %3 "
+                "mm (1 sigma)</p>")
+                .arg(s.target_errors.size())
+                .arg(Num(sum / s.target_errors.size(), 4), Num(worst, 4));
+  }
   html += QObject::tr("<p>Fit RMS %1 mm, max %2 mm").arg(Num(s.rms_mm, 4), Num(s.max_mm, 4));
   if (!s.check_residuals.empty())
     html += QObject::tr("; check holes RMS %1, max %2 mm")
@@ -89,26 +109,6 @@ QString BaseMethodHtml(const BaseOutcome& outcome, BaseMethod m) {
                    .arg(QString::fromStdString(d.id_a), QString::fromStdString(d.id_b),
                         Num(d.diff_mm, 4));
     html += parts.join(QStringLiteral(", ")) + QStringLiteral("</p>");
-  }
-  if (s.covariance) {
-    const auto& cov = *s.covariance;
-    html +=
-        QObject::tr("<p><b>Uncertainty (1 sigma)</b>: t %1 / %2 / %3 mm, r %4 / %5 / %6 deg</p>")
-            .arg(Num(std::sqrt(cov(0, 0)), 4), Num(std::sqrt(cov(1, 1)), 4),
-                 Num(std::sqrt(cov(2, 2)), 4), Num(std::sqrt(cov(3, 3)), 5),
-                 Num(std::sqrt(cov(4, 4)), 5), Num(std::sqrt(cov(5, 5)), 5));
-  }
-  if (!s.target_errors.empty()) {
-    double worst = 0, sum = 0;
-    for (const auto& t : s.target_errors) {
-      worst = std::max(worst, t.sigma_norm_mm);
-      sum += t.sigma_norm_mm;
-    }
-    html += QObject::tr(
-                "<p><b>Predicted error at the %1 program holes</b>: mean %2 mm, worst %3 "
-                "mm (1 sigma)</p>")
-                .arg(s.target_errors.size())
-                .arg(Num(sum / s.target_errors.size(), 4), Num(worst, 4));
   }
   for (const auto& w : s.warnings)
     html += QStringLiteral("<p style='color:#8a5a00'>%1</p>")

@@ -9,6 +9,9 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <cmath>
+
 namespace drillcal::ui {
 
 MotionDialog::MotionDialog(const MotionRequest& request, QWidget* parent) : QDialog(parent) {
@@ -31,7 +34,9 @@ MotionDialog::MotionDialog(const MotionRequest& request, QWidget* parent) : QDia
   auto fill = [&](int row, const XyzAbc& p) {
     const auto v = p.ToArray();
     for (int c = 0; c < 6; ++c) {
-      auto* item = new QTableWidgetItem(QString::number(v[c], 'f', c < 3 ? 2 : 3));
+      const int decimals = c < 3 ? 2 : 3;
+      const double shown = std::abs(v[c]) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : v[c];
+      auto* item = new QTableWidgetItem(QString::number(shown, 'f', decimals));
       item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       table->setItem(row, c, item);
     }
@@ -45,7 +50,10 @@ MotionDialog::MotionDialog(const MotionRequest& request, QWidget* parent) : QDia
   table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table->setMinimumWidth(640);
-  table->setMaximumHeight(60 + 34 * table->rowCount());
+  table->resizeRowsToContents();
+  int h = table->horizontalHeader()->sizeHint().height() + 2 * table->frameWidth();
+  for (int r = 0; r < table->rowCount(); ++r) h += table->rowHeight(r);
+  table->setFixedHeight(std::min(h, 420));
   layout->addWidget(table);
   if (request.virtual_cell) {
     rest_ =
@@ -78,21 +86,27 @@ MotionAnswer MotionDialog::Ask(const MotionRequest& request, QWidget* parent) {
   return d.answer();
 }
 
-bool AskOperatorAction(const workflow::OperatorRequest& request, bool virtual_cell,
-                       QWidget* parent) {
-  QMessageBox box(parent);
-  box.setObjectName(QStringLiteral("OperatorDialog"));
-  box.setWindowTitle(QObject::tr("Manual action"));
+std::unique_ptr<QMessageBox> MakeOperatorBox(const workflow::OperatorRequest& request,
+                                             bool virtual_cell, QWidget* parent) {
+  auto box = std::make_unique<QMessageBox>(parent);
+  box->setObjectName(QStringLiteral("OperatorDialog"));
+  box->setWindowTitle(QObject::tr("Manual action"));
   QString text = QString::fromStdString(request.instruction).toHtmlEscaped();
   if (virtual_cell)
     text += QObject::tr(
         "<br><br><i>Virtual cell: OK places or removes the simulated gauge "
         "block.</i>");
-  box.setText(text);
-  box.setIcon(QMessageBox::Information);
-  box.setStandardButtons(QMessageBox::Ok | QMessageBox::Cancel);
-  box.setDefaultButton(QMessageBox::Ok);
-  return box.exec() == QMessageBox::Ok;
+  box->setText(text);
+  box->setIcon(QMessageBox::Information);
+  box->setStandardButtons(QMessageBox::Ok | QMessageBox::Cancel);
+  box->setDefaultButton(QMessageBox::Ok);
+  return box;
+}
+
+bool AskOperatorAction(const workflow::OperatorRequest& request, bool virtual_cell,
+                       QWidget* parent) {
+  auto box = MakeOperatorBox(request, virtual_cell, parent);
+  return box->exec() == QMessageBox::Ok;
 }
 
 }  // namespace drillcal::ui

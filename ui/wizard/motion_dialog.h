@@ -6,7 +6,10 @@
 
 #include <QDialog>
 
+#include <memory>
+
 class QCheckBox;
+class QMessageBox;
 
 namespace drillcal::ui {
 
@@ -23,6 +26,9 @@ class MotionDialog : public QDialog {
   QCheckBox* rest_ = nullptr;
 };
 
+// The message box that asks the operator to do something by hand (OK / Cancel).
+std::unique_ptr<QMessageBox> MakeOperatorBox(const workflow::OperatorRequest& request,
+                                             bool virtual_cell, QWidget* parent);
 // Asks the operator to do something by hand (place or remove a gauge block); true on OK.
 bool AskOperatorAction(const workflow::OperatorRequest& request, bool virtual_cell,
                        QWidget* parent);

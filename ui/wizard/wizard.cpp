@@ -207,6 +207,8 @@ Wizard::Wizard(MainWindow& window, QObject* parent)
         s->setMessage(tr("Connecting the cell and creating the session..."));
       controller_->newSession(r);
     });
+    connect(sp, &StartPage::reviewRequested, this,
+            [this] { window_.goToStep(WizardStep::kReview); });
     connect(sp, &StartPage::resumeRequested, this, [this](const QString& path) {
       if (StartPage* s = window_.startPage())
         s->setMessage(tr("Connecting the cell and opening %1...").arg(path));
