@@ -19,6 +19,7 @@
 #include <QComboBox>
 #include <QDateEdit>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QLineEdit>
 #include <QLineSeries>
 #include <QListWidget>
@@ -78,6 +79,16 @@ void Screenshot(QWidget* w, const char* name) {
   REQUIRE(w->grab().save(dir + QLatin1Char('/') + QLatin1String(name) + QStringLiteral(".png")));
 }
 
+// Waits until the library has listed the folder with its current filters.
+void Listed(LibraryPanel* lib) {
+  QElapsedTimer t;
+  t.start();
+  while (lib->isListing()) {
+    if (t.elapsed() > 20000) FAIL("the library did not finish listing within 20 s");
+    test::Pump(5);
+  }
+}
+
 QString Text(QAbstractItemModel* m, int row, int col) {
   return m->index(row, col).data().toString();
 }
@@ -87,6 +98,7 @@ TEST_CASE(
   const auto& fx = test::Fixture();
   auto page = ShownPage();
   page->setLibraryDirectory(fx.dir);
+  Listed(page->library());
   LibraryPanel* lib = page->library();
   const QStringList paths = lib->visiblePaths();
   REQUIRE(paths.size() == 6);
@@ -123,35 +135,49 @@ TEST_CASE(
   }
   CHECK(lib->statusText().contains(QStringLiteral("2 cannot be read")));
   lib->table()->sortByColumn(SessionTableModel::kDate, Qt::DescendingOrder);
+  lib->selectPaths({fx.trend_sessions[0], fx.trend_sessions[2]});
   Screenshot(page.get(), "review_library");
+
+  // A folder that does not exist: an empty table and the reason, no crash.
+  CHECK_FALSE(lib->setDirectory(fx.dir + QStringLiteral("/no such folder")));
+  CHECK(lib->visiblePaths().isEmpty());
+  CHECK(lib->statusText().contains(QStringLiteral("not a folder")));
 }
 
 TEST_CASE("review library filters by cell, workpiece, operator, verdict, dates and text") {
   const auto& fx = test::Fixture();
   auto page = ShownPage();
   page->setLibraryDirectory(fx.dir);
+  Listed(page->library());
   LibraryPanel* lib = page->library();
   REQUIRE(lib->visiblePaths().size() == 6);
 
   lib->cellCombo()->setCurrentText(QStringLiteral("kr360"));
+  Listed(lib);
   CHECK(lib->visiblePaths() == QStringList{fx.other_session});
   lib->clearFilters();
+  Listed(lib);
   lib->workpieceCombo()->setCurrentText(QStringLiteral("WING"));
+  Listed(lib);
   CHECK(lib->visiblePaths().size() == 3);
   lib->operatorCombo()->setCurrentText(QStringLiteral("anna"));
+  Listed(lib);
   QStringList anna = lib->visiblePaths();
   anna.sort();
   CHECK(anna == QStringList{fx.trend_sessions[0], fx.trend_sessions[2]});
   lib->clearFilters();
+  Listed(lib);
 
   lib->fromEdit()->setDate(QDate(2026, 11, 10));
   lib->toEdit()->setDate(QDate(2026, 12, 1));
   lib->fromCheck()->setChecked(true);
   lib->toCheck()->setChecked(true);
+  Listed(lib);
   QStringList dated = lib->visiblePaths();
   dated.sort();
   CHECK(dated == QStringList{fx.trend_sessions[1], fx.trend_sessions[2]});  // 'to' keeps that day
   lib->clearFilters();
+  Listed(lib);
 
   // Verdict: the sessions whose newest base-detection result has the verdict of session 1.
   const Verdict v = Reader(fx.trend_sessions[0])->LatestResult(Step::kBaseDetection)->verdict;
@@ -160,11 +186,13 @@ TEST_CASE("review library filters by cell, workpiece, operator, verdict, dates a
     if (Reader(p)->LatestResult(Step::kBaseDetection)->verdict == v) expected << p;
   lib->verdictCombo()->setCurrentIndex(
       lib->verdictCombo()->findData(QString::fromLatin1(VerdictName(v))));
+  Listed(lib);
   QStringList by_verdict = lib->visiblePaths();
   by_verdict.sort();
   expected.sort();
   CHECK(by_verdict == expected);
   lib->clearFilters();
+  Listed(lib);
 
   QTest::keyClicks(lib->searchEdit(), QStringLiteral("ben c"));
   CHECK(lib->visiblePaths() == QStringList{fx.trend_sessions[1]});
@@ -172,6 +200,7 @@ TEST_CASE("review library filters by cell, workpiece, operator, verdict, dates a
   QTest::keyClicks(lib->searchEdit(), QStringLiteral("garbage"));  // file names are searched too
   CHECK(lib->visiblePaths() == QStringList{fx.garbage_file});
   lib->clearFilters();
+  Listed(lib);
   CHECK(lib->visiblePaths().size() == 6);
 }
 
@@ -179,6 +208,7 @@ TEST_CASE("review detail shows each step with its images, results, diagnostics a
   const auto& fx = test::Fixture();
   auto page = ShownPage();
   page->setLibraryDirectory(fx.dir);
+  Listed(page->library());
   QSignalSpy opened(page.get(), &ReviewPage::sessionOpened);
   const QString path = fx.trend_sessions[0];
   QString error;
@@ -351,6 +381,7 @@ TEST_CASE("review compare shows both frames, their difference, residuals and cal
   const auto& fx = test::Fixture();
   auto page = ShownPage();
   page->setLibraryDirectory(fx.dir);
+  Listed(page->library());
   const QString a = fx.trend_sessions[0], b = fx.trend_sessions[2];
   page->library()->selectPaths({a, b});
   QTest::keyClick(page->library()->table(), Qt::Key_M, Qt::ControlModifier);
@@ -383,6 +414,7 @@ TEST_CASE("review trend plots one point per session of the cell and workpiece in
   const auto& fx = test::Fixture();
   auto page = ShownPage();
   page->setLibraryDirectory(fx.dir);
+  Listed(page->library());
   REQUIRE(page->showTrendOf(fx.trend_sessions[1]));
   CHECK(page->tabs()->currentIndex() == ReviewPage::kTrendTab);
   TrendView* tv = page->trendView();

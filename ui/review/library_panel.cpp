@@ -6,6 +6,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateEdit>
+#include <QFileInfo>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -16,6 +17,7 @@
 #include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
 #include <set>
@@ -142,15 +144,24 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
       if (!filling_) applyFilters();
     });
   }
-  connect(verdict_, &QComboBox::currentIndexChanged, this, [this] { applyFilters(); });
-  for (QCheckBox* c : {from_on_, to_on_})
-    connect(c, &QCheckBox::toggled, this, [this] { applyFilters(); });
+  connect(verdict_, &QComboBox::currentIndexChanged, this, [this] {
+    if (!filling_) applyFilters();
+  });
+  for (QCheckBox* c : {from_on_, to_on_}) {
+    connect(c, &QCheckBox::toggled, this, [this] {
+      if (!filling_) applyFilters();
+    });
+  }
   for (QDateEdit* d : {from_, to_}) {
     connect(d, &QDateEdit::dateChanged, this, [this] {
       if (from_on_->isChecked() || to_on_->isChecked()) applyFilters();
     });
   }
   connect(clear_, &QPushButton::clicked, this, &LibraryPanel::clearFilters);
+  debounce_.setSingleShot(true);
+  debounce_.setInterval(150);
+  connect(&debounce_, &QTimer::timeout, this, [this] { requestListing(false); });
+  connect(&watcher_, &QFutureWatcher<LibraryListing>::finished, this, &LibraryPanel::listed);
   connect(table_, &QTableView::activated, this, [this](const QModelIndex& index) {
     emit openRequested(index.data(SessionTableModel::kPathRole).toString());
   });
@@ -173,22 +184,89 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
 
 bool LibraryPanel::setDirectory(const QString& dir) {
   dir_ = dir;
-  auto all = session::ListSessions(dir.toStdString());
-  if (!all) {
+  if (!QFileInfo(dir).isDir()) {
     all_.clear();
     model_->setListing({});
-    error_ = QString::fromStdString(all.error().message);
+    error_ = tr("'%1' is not a folder: choose the folder that holds the session files.").arg(dir);
     updateButtons();
+    emit listingChanged();
     return false;
   }
-  error_.clear();
-  all_ = *all;
-  fillChoices();
-  applyFilters();
+  requestListing(true);
   return true;
 }
 
-void LibraryPanel::refresh() { setDirectory(dir_); }
+bool LibraryPanel::isListing() const { return debounce_.isActive() || running_ || pending_; }
+
+void LibraryPanel::requestListing(bool with_all) {
+  debounce_.stop();
+  pending_all_ = pending_all_ || with_all;
+  if (running_) {
+    pending_ = true;  // started again when the running one ends
+    return;
+  }
+  startListing();
+}
+
+void LibraryPanel::startListing() {
+  pending_ = false;
+  const bool with_all = pending_all_;
+  pending_all_ = false;
+  const QString dir = dir_;
+  const session::SessionFilter filter = currentFilter();
+  status_->setText(tr("Reading %1 ...").arg(dir));
+  running_ = true;
+  watcher_.setFuture(QtConcurrent::run([dir, filter, with_all]() {
+    LibraryListing out;
+    out.dir = dir;
+    out.with_all = with_all;
+    if (with_all) {
+      auto all = session::ListSessions(dir.toStdString());
+      if (!all) {
+        out.error = QString::fromStdString(all.error().message);
+        return out;
+      }
+      out.all = std::move(*all);
+    }
+    auto shown = session::ListSessions(dir.toStdString(), filter);
+    if (!shown)
+      out.error = QString::fromStdString(shown.error().message);
+    else
+      out.shown = std::move(*shown);
+    return out;
+  }));
+}
+
+void LibraryPanel::listed() {
+  running_ = false;  // (the future ends before this queued call: isRunning() is not enough)
+  LibraryListing r = watcher_.result();
+  if (r.dir == dir_) {
+    const QStringList keep = selectedPaths();
+    error_ = r.error;
+    if (r.with_all) {
+      all_ = std::move(r.all);
+      fillChoices();
+    }
+    model_->setListing(std::move(r.shown));
+    table_->resizeColumnsToContents();
+    for (int c = 0; c < SessionTableModel::kRemark; ++c)
+      table_->setColumnWidth(c, table_->columnWidth(c) + 16);
+    selectPaths(keep);
+    updateButtons();
+  } else {
+    pending_ = true;
+    pending_all_ = true;  // the folder changed meanwhile
+  }
+  if (pending_) {
+    startListing();
+    return;
+  }
+  emit listingChanged();
+}
+
+void LibraryPanel::refresh() {
+  if (!dir_.isEmpty()) setDirectory(dir_);
+}
 
 void LibraryPanel::fillChoices() {
   filling_ = true;
@@ -224,34 +302,20 @@ session::SessionFilter LibraryPanel::currentFilter() const {
 }
 
 void LibraryPanel::applyFilters() {
-  if (dir_.isEmpty()) return;
-  const QStringList keep = selectedPaths();
-  auto list = session::ListSessions(dir_.toStdString(), currentFilter());
-  if (!list) {
-    error_ = QString::fromStdString(list.error().message);
-    model_->setListing({});
-  } else {
-    error_.clear();
-    model_->setListing(*list);
-  }
-  table_->resizeColumnsToContents();
-  for (int c = 0; c < SessionTableModel::kRemark; ++c)
-    table_->setColumnWidth(c, table_->columnWidth(c) + 16);
-  selectPaths(keep);
-  updateButtons();
+  if (!dir_.isEmpty()) debounce_.start();
 }
 
 void LibraryPanel::clearFilters() {
-  filling_ = true;
+  filling_ = true;  // one listing for all the changes below
   search_->clear();
   cell_->setCurrentText(QString());
   workpiece_->setCurrentText(QString());
   operator_->setCurrentText(QString());
   from_on_->setChecked(false);
   to_on_->setChecked(false);
-  filling_ = false;
   verdict_->setCurrentIndex(0);
-  applyFilters();
+  filling_ = false;
+  if (!dir_.isEmpty()) requestListing(false);
 }
 
 QStringList LibraryPanel::visiblePaths() const {

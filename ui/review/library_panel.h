@@ -2,8 +2,10 @@
 
 #include "core/session/session_library.h"
 
+#include <QFutureWatcher>
 #include <QString>
 #include <QStringList>
+#include <QTimer>
 #include <QWidget>
 
 class QCheckBox;
@@ -19,6 +21,14 @@ namespace drillcal::ui {
 
 class SessionTableModel;
 
+// What one listing of the folder on the worker thread produced.
+struct LibraryListing {
+  QString dir;                                      // the folder listed
+  bool with_all = false;                            // `all` was listed too (unfiltered)
+  std::vector<session::SessionListing> all, shown;  // unfiltered; matching the filter
+  QString error;                                    // why the folder could not be listed
+};
+
 // The session library: every session file of a folder in a table (core ListSessions), with
 // filters for cell, workpiece, operator, verdict and date range (core SessionFilter) and a text
 // search over all columns. Damaged or foreign files are listed with their reason.
@@ -28,9 +38,11 @@ class LibraryPanel : public QWidget {
   // Empty until setDirectory.
   explicit LibraryPanel(QWidget* parent = nullptr);
 
-  // Lists the sessions of `dir` (again: refreshes); false with the reason shown when the folder
-  // cannot be listed.
+  // Lists the sessions of `dir` (again: refreshes) off the GUI thread; false with the reason
+  // shown when it is not a folder. listingChanged() follows when the table is filled.
   bool setDirectory(const QString& dir);
+  // True while a listing is pending or runs (filter changes are collected for 150 ms first).
+  bool isListing() const;
   QString directory() const { return dir_; }
 
   // Paths of the rows shown now (after filters and search), top to bottom.
@@ -73,9 +85,14 @@ class LibraryPanel : public QWidget {
   void compareRequested(const QString& a, const QString& b);
   // The engineer asked for the trend of this session's cell and workpiece.
   void trendRequested(const QString& path);
+  // The table (and allSessions(), after a refresh) shows a new listing.
+  void listingChanged();
 
  private:
   void applyFilters();
+  void requestListing(bool with_all);
+  void startListing();
+  void listed();
   void fillChoices();
   void updateButtons();
 
@@ -92,6 +109,10 @@ class LibraryPanel : public QWidget {
   QPushButton *open_ = nullptr, *compare_ = nullptr, *trend_ = nullptr, *clear_ = nullptr;
   bool filling_ = false;
   QString error_;
+  QFutureWatcher<LibraryListing> watcher_;
+  QTimer debounce_;
+  bool running_ = false;  // from startListing until listed()
+  bool pending_ = false, pending_all_ = false;
 };
 
 }  // namespace drillcal::ui

@@ -19,7 +19,6 @@
 
 namespace drillcal::ui {
 
-
 ResolvePanel::ResolvePanel(QWidget* parent) : QWidget(parent) {
   auto* box = new QGroupBox(tr("Re-solve the base detection (Ctrl+R)"), this);
   method_ = new QComboBox(box);
@@ -200,6 +199,7 @@ void ResolvePanel::start() {
   const session::ResolveRequest req = request();
   const std::string path = path_.toStdString();
   message_->setText(tr("Re-solving..."));
+  running_ = true;
   watcher_.setFuture(QtConcurrent::run([path, req]() {
     ResolveJobResult out;
     auto r = session::ResolveBaseDetection(path, req);
@@ -213,6 +213,7 @@ void ResolvePanel::start() {
 }
 
 void ResolvePanel::finished() {
+  running_ = false;
   const ResolveJobResult r = watcher_.result();
   updateEnabled();
   if (!r.error.isEmpty()) {

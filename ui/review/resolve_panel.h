@@ -41,7 +41,7 @@ class ResolvePanel : public QWidget {
   // The request the widgets describe now (method, options, check holes, engineer).
   session::ResolveRequest request() const;
   // True while a re-solve runs.
-  bool busy() const { return watcher_.isRunning(); }
+  bool busy() const { return running_; }
   // The last outcome message (success or the reason it failed).
   QString message() const;
 
@@ -86,6 +86,7 @@ class ResolvePanel : public QWidget {
   QPushButton* run_ = nullptr;
   QLabel* message_ = nullptr;
   QFutureWatcher<ResolveJobResult> watcher_;
+  bool running_ = false;  // from start() until finished() (the future ends before that call)
 };
 
 }  // namespace drillcal::ui

@@ -64,16 +64,11 @@ ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
             compareSessions(a, b, &error);
           });
   connect(library_, &LibraryPanel::trendRequested, this, &ReviewPage::showTrendOf);
-  connect(detail_, &SessionDetailView::resultAdded, this, [this] {
-    library_->refresh();
-    refreshChoosers();
-  });
+  connect(detail_, &SessionDetailView::resultAdded, library_, &LibraryPanel::refresh);
+  connect(library_, &LibraryPanel::listingChanged, this, &ReviewPage::refreshChoosers);
 }
 
-void ReviewPage::setLibraryDirectory(const QString& dir) {
-  library_->setDirectory(dir);
-  refreshChoosers();
-}
+void ReviewPage::setLibraryDirectory(const QString& dir) { library_->setDirectory(dir); }
 
 void ReviewPage::refreshChoosers() {
   compare_->setSessions(library_->allSessions());

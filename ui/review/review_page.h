@@ -23,7 +23,8 @@ class ReviewPage : public QWidget {
   // The four tabs, empty until a library folder or a session is given.
   explicit ReviewPage(QWidget* parent = nullptr);
 
-  // Lists the sessions of `dir` in the library (call again to refresh).
+  // Lists the sessions of `dir` in the library, off the GUI thread (call again to refresh); the
+  // compare and trend choosers follow when the listing is in (LibraryPanel::listingChanged).
   void setLibraryDirectory(const QString& dir);
   // Shows that session's detail; false with `error` set when it cannot be read.
   bool openSession(const QString& path, QString* error);
