@@ -4,8 +4,29 @@
 
 #include <QBrush>
 #include <QFileInfo>
+#include <QIcon>
+#include <QPainter>
+#include <QPixmap>
 
 namespace drillcal::ui {
+namespace {
+
+// A filled disc in the verdict's colour: stays visible when the row is selected.
+QIcon VerdictIcon(Verdict v) {
+  QPixmap pm(16, 16);
+  pm.fill(Qt::transparent);
+  QPainter p(&pm);
+  p.setRenderHint(QPainter::Antialiasing);
+  p.setPen(QPen(QColor(60, 60, 60), 1));
+  const QColor vivid = v == Verdict::kGreen   ? QColor(30, 160, 60)
+                       : v == Verdict::kAmber ? QColor(235, 155, 0)
+                                              : QColor(205, 40, 30);
+  p.setBrush(vivid);
+  p.drawEllipse(QRectF(1.5, 1.5, 13, 13));
+  return QIcon(pm);
+}
+
+}  // namespace
 
 using namespace review;  // NOLINT: the review helpers
 
@@ -43,6 +64,8 @@ QVariant SessionTableModel::data(const QModelIndex& index, int role) const {
     if (index.column() == kState && !l.readable) return QBrush(VerdictBackground(Verdict::kRed));
     return {};
   }
+  if (role == Qt::DecorationRole && index.column() == kVerdict && l.verdict)
+    return VerdictIcon(*l.verdict);
   if (role == Qt::ForegroundRole && index.column() == kVerdict && l.verdict)
     return QBrush(Qt::black);
   if (role != Qt::DisplayRole) return {};
