@@ -272,4 +272,12 @@ TEST_CASE("an engineer's acceptance of an amber two-hole frame is written to the
         return audited;
       },
       10000));
+
+  // Re-running a calibration step makes the frame out of date: measure the holes again.
+  window.goToStep(WizardStep::kLaser);
+  REQUIRE(ClickAndWait(*wizard.laserPage()));
+  CHECK_FALSE(base->acceptance().has_value());
+  CHECK_FALSE(wizard.exportPage()->hasFrame());
+  window.goToStep(WizardStep::kBase);
+  CHECK_FALSE(window.nextEnabled());
 }

@@ -106,6 +106,16 @@ void ExportPage::setFrame(const BaseOutcome& o, BaseMethod method, const QString
   refreshText();
 }
 
+void ExportPage::clearFrame() {
+  request_.reset();
+  gate_override_.reset();
+  frame_->clear();
+  outcome_->clear();
+  measureButton()->setEnabled(false);
+  setAcceptance(std::nullopt);
+  refreshText();
+}
+
 void ExportPage::refreshText() {
   if (!request_) {
     text_->clear();

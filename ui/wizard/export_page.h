@@ -22,6 +22,8 @@ class ExportPage : public StepPage {
   // The frame to export: `method`'s result of `outcome`; `comment` goes into the text.
   void setFrame(const BaseOutcome& outcome, BaseMethod method, const QString& comment);
   bool hasFrame() const { return request_.has_value(); }
+  // Removes the frame (its base detection is out of date) and the outcome shown.
+  void clearFrame();
   // The export request shown (nullopt before step 4).
   const std::optional<robot_export::ExportRequest>& request() const { return request_; }
   robot_export::ExportFormat format() const;

@@ -153,6 +153,7 @@ Wizard::Wizard(MainWindow& window, QObject* parent)
   connect(c, &WorkflowController::positionDone, this,
           [this](const workflow::PositionStepResult& r) {
             running_.reset();
+            invalidateAfter(WorkflowStep::kPosition);
             position_->setBusy(false);
             position_->showResult(r);
             window_.setStepMark(WizardStep::kPosition, MarkOf(r.acceptance.verdict));
@@ -161,6 +162,7 @@ Wizard::Wizard(MainWindow& window, QObject* parent)
   connect(c, &WorkflowController::directionDone, this,
           [this](const workflow::DirectionStepResult& r) {
             running_.reset();
+            invalidateAfter(WorkflowStep::kDirection);
             direction_->setBusy(false);
             direction_->showResult(r);
             window_.setStepMark(WizardStep::kDirection, MarkOf(r.acceptance.verdict));
@@ -168,6 +170,7 @@ Wizard::Wizard(MainWindow& window, QObject* parent)
           });
   connect(c, &WorkflowController::laserDone, this, [this](const LaserAndZeroResult& r) {
     running_.reset();
+    invalidateAfter(WorkflowStep::kLaser);
     laser_->setBusy(false);
     laser_->showResult(r);
     window_.setStepMark(WizardStep::kLaser, MarkOf(laser_->acceptance()->verdict));
@@ -276,6 +279,22 @@ void Wizard::setSessionSteps(bool enabled) {
   for (WizardStep s : {WizardStep::kPosition, WizardStep::kDirection, WizardStep::kLaser,
                        WizardStep::kBase, WizardStep::kExport})
     window_.setStepEnabled(s, enabled);
+}
+
+void Wizard::invalidateAfter(WorkflowStep step) {
+  if (step == WorkflowStep::kPosition && direction_->acceptance()) {
+    direction_->setAcceptance(std::nullopt);
+    window_.setStepMark(WizardStep::kDirection, StepMark::kNone);
+  }
+  if (base_->acceptance()) {
+    base_->setAcceptance(std::nullopt);
+    base_->showProgress(tr("The head calibration changed: measure the datum holes again."));
+    window_.setStepMark(WizardStep::kBase, StepMark::kNone);
+  }
+  if (export_->hasFrame()) {
+    export_->clearFrame();
+    window_.setStepMark(WizardStep::kExport, StepMark::kNone);
+  }
 }
 
 void Wizard::updateNext() {

@@ -73,6 +73,8 @@ class Wizard : public QObject {
   void requestOverride(StepPage* page, WorkflowStep step);
   void writeToRobot();
   void setSessionSteps(bool enabled);
+  // A calibration step ran again: the results after `step` that depend on it are out of date.
+  void invalidateAfter(WorkflowStep step);
 
   MainWindow& window_;
   std::unique_ptr<WorkflowController> controller_;

@@ -409,6 +409,8 @@ void WorkflowWorker::RunPosition() {
       return Fail(step, s.error());
   }
   pos_ = *r;
+  dir_.reset();  // the direction calibration used the previous position calibration
+  base_.reset();
   restored_head_.reset();
   auto copy = *r;
   Post([copy](WorkflowController& c) { emit c.positionDone(copy); });
@@ -427,6 +429,7 @@ void WorkflowWorker::RunDirection() {
       return Fail(step, s.error());
   }
   dir_ = *r;
+  base_.reset();
   restored_head_.reset();
   auto copy = *r;
   Post([copy](WorkflowController& c) { emit c.directionDone(copy); });
@@ -451,6 +454,7 @@ void WorkflowWorker::RunLaser() {
   }
   laser_result_ = *l;
   zero_ = *z;
+  base_.reset();
   restored_head_.reset();
   LaserAndZeroResult copy{*l, *z};
   Post([copy](WorkflowController& c) { emit c.laserDone(copy); });
