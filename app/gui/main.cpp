@@ -1,5 +1,6 @@
 // drillcal: the operator application (Qt6 Widgets). Options: --screenshots DIR writes a PNG of
-// every screen and exits; --startup-time prints the time to the first paint of the start screen.
+// every screen and exits; --startup-time prints the time to the first paint of the start screen
+// and until the wizard is ready; --session-dir DIR keeps the session files in DIR.
 #include "app/gui/screenshots.h"
 #include "drillcal/version.h"
 #include "ui/app_settings.h"
@@ -194,12 +195,18 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  FirstPaintProbe probe(main_start, parser.isSet(quit_after));
+  // With --quit-after-startup the app exits once the wizard is ready (after the first paint).
+  FirstPaintProbe probe(main_start, /*quit=*/false);
   // The wizard (pages, charts, the workflow controller) is built once the start screen is up;
   // the virtual cell and the worker thread start only when a session is started or resumed.
   AfterFirstPaint build_wizard([&] {
     wizard = std::make_unique<drillcal::ui::Wizard>(window);
     wizard->offerResumableSession();
+    if (parser.isSet(startup)) {
+      std::printf("drillcal: wizard ready %.0f ms after process start\n", MsSinceProcessStart());
+      std::fflush(stdout);
+    }
+    if (parser.isSet(quit_after)) QTimer::singleShot(0, &app, &QCoreApplication::quit);
   });
   if (window.startPage() != nullptr) {
     window.startPage()->installEventFilter(&build_wizard);
