@@ -20,6 +20,7 @@
 #include <QDateEdit>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QLineEdit>
 #include <QLineSeries>
 #include <QListWidget>
@@ -27,6 +28,7 @@
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTableWidget>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
 #include <catch2/catch.hpp>
@@ -137,6 +139,19 @@ TEST_CASE(
   lib->table()->sortByColumn(SessionTableModel::kDate, Qt::DescendingOrder);
   lib->selectPaths({fx.trend_sessions[0], fx.trend_sessions[2]});
   Screenshot(page.get(), "review_library");
+
+  // F5 re-reads the folder: a session copied in afterwards appears.
+  QTemporaryDir folder;
+  REQUIRE(folder.isValid());
+  REQUIRE(QFile::copy(fx.trend_sessions[0], folder.filePath(QStringLiteral("a.drillcal"))));
+  REQUIRE(lib->setDirectory(folder.path()));
+  Listed(lib);
+  CHECK(lib->visiblePaths().size() == 1);
+  REQUIRE(QFile::copy(fx.trend_sessions[1], folder.filePath(QStringLiteral("b.drillcal"))));
+  lib->table()->setFocus();
+  QTest::keyClick(lib->table(), Qt::Key_F5);
+  Listed(lib);
+  CHECK(lib->visiblePaths().size() == 2);
 
   // A folder that does not exist: an empty table and the reason, no crash.
   CHECK_FALSE(lib->setDirectory(fx.dir + QStringLiteral("/no such folder")));

@@ -6,6 +6,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateEdit>
+#include <QFileDialog>
 #include <QFileInfo>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -107,10 +108,15 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
 
   status_ = new QLabel(this);
+  folder_ = new QPushButton(tr("Fol&der..."), this);
+  folder_->setToolTip(tr("Choose the folder that holds the session files (*.drillcal)."));
+  refresh_ = new QPushButton(tr("Refresh (F5)"), this);
   open_ = new QPushButton(tr("&Open session"), this);
   compare_ = new QPushButton(tr("Co&mpare selected (Ctrl+M)"), this);
   trend_ = new QPushButton(tr("T&rend of this cell/workpiece"), this);
   auto* buttons = new QHBoxLayout;
+  buttons->addWidget(folder_);
+  buttons->addWidget(refresh_);
   buttons->addWidget(status_, 1);
   buttons->addWidget(open_);
   buttons->addWidget(compare_);
@@ -131,7 +137,9 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
   setTabOrder(to_on_, to_);
   setTabOrder(to_, clear_);
   setTabOrder(clear_, table_);
-  setTabOrder(table_, open_);
+  setTabOrder(table_, folder_);
+  setTabOrder(folder_, refresh_);
+  setTabOrder(refresh_, open_);
   setTabOrder(open_, compare_);
   setTabOrder(compare_, trend_);
 
@@ -158,6 +166,12 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
     });
   }
   connect(clear_, &QPushButton::clicked, this, &LibraryPanel::clearFilters);
+  connect(refresh_, &QPushButton::clicked, this, &LibraryPanel::refresh);
+  connect(folder_, &QPushButton::clicked, this, [this] {
+    const QString dir =
+        QFileDialog::getExistingDirectory(this, tr("Folder of session files"), dir_);
+    if (!dir.isEmpty()) setDirectory(dir);
+  });
   debounce_.setSingleShot(true);
   debounce_.setInterval(150);
   connect(&debounce_, &QTimer::timeout, this, [this] { requestListing(false); });

@@ -107,6 +107,7 @@ class LibraryPanel : public QWidget {
   QTableView* table_ = nullptr;
   QLabel* status_ = nullptr;
   QPushButton *open_ = nullptr, *compare_ = nullptr, *trend_ = nullptr, *clear_ = nullptr;
+  QPushButton *folder_ = nullptr, *refresh_ = nullptr;
   bool filling_ = false;
   QString error_;
   QFutureWatcher<LibraryListing> watcher_;
