@@ -7,6 +7,7 @@
 #include "tests/ui/ui_test_app.h"
 #include "ui/camera_view.h"
 #include "ui/frame_trend_plot.h"
+#include "ui/laser_fit_plot.h"
 #include "ui/review/compare_view.h"
 #include "ui/review/library_panel.h"
 #include "ui/review/resolve_panel.h"
@@ -25,6 +26,7 @@
 #include <QLineSeries>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScatterSeries>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTableWidget>
@@ -248,7 +250,25 @@ TEST_CASE("review detail shows each step with its images, results, diagnostics a
     REQUIRE(results.ok());
     CHECK(d->stepResults().size() == results->size());
   }
+  // Laser calibration: no images, the gauge readings and the stored fit in the plot.
+  REQUIRE(d->selectStep(Step::kLaserCalibration));
+  auto gauges = reader->Measurements(Step::kLaserCalibration, "laser_gauge");
+  REQUIRE(gauges.ok());
+  REQUIRE_FALSE(gauges->empty());
+  CHECK(d->laserPlot()->isVisible());
+  CHECK(d->laserPlot()->problem().isEmpty());
+  REQUIRE(d->laserPlot()->pointSeries()->count() == static_cast<int>(gauges->size()));
+  for (std::size_t i = 0; i < gauges->size(); ++i) {
+    auto g = session::FromJson<session::LaserGaugeReading>((*gauges)[i].payload);
+    REQUIRE(g.ok());
+    CHECK(d->laserPlot()->pointSeries()->at(static_cast<int>(i)) ==
+          QPointF(g->gauge_height_mm, g->reading_mm));
+  }
+  CHECK(d->laserPlot()->fitSeries()->count() == 2);
+  Screenshot(page.get(), "review_detail_laser");
+
   REQUIRE(d->selectStep(Step::kPositionCalibration));
+  CHECK_FALSE(d->laserPlot()->isVisible());
   REQUIRE(d->imageCount() == 1);
   REQUIRE(d->showImage(0));
   CHECK(d->imageView()->imageSize() == QSize(1600, 1200));

@@ -9,7 +9,10 @@
 namespace drillcal::ui::review {
 namespace {
 
-QString Num(double v, int decimals) { return QString::number(v, 'f', decimals); }
+QString Num(double v, int decimals) {
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.0000"
+  return QString::number(v, 'f', decimals);
+}
 QString Esc(const std::string& s) { return QString::fromStdString(s).toHtmlEscaped(); }
 
 QString Row(const QStringList& cells, bool header = false) {

@@ -6,6 +6,7 @@
 #include "core/session/session_reader.h"
 #include "core/workflow/cell_config.h"
 #include "ui/camera_view.h"
+#include "ui/laser_fit_plot.h"
 #include "ui/review/resolve_panel.h"
 #include "ui/review/result_html.h"
 #include "ui/review/review_data.h"
@@ -75,6 +76,8 @@ SessionDetailView::SessionDetailView(QWidget* parent) : QWidget(parent) {
   thumbs_->setSpacing(4);
   image_ = new CameraView(this);
   image_->setMinimumSize(480, 360);
+  laser_ = new LaserFitPlot(this);
+  laser_->hide();
   image_caption_ = new QLabel(this);
   image_caption_->setWordWrap(true);
   results_ = new QTextBrowser(this);
@@ -104,6 +107,7 @@ SessionDetailView::SessionDetailView(QWidget* parent) : QWidget(parent) {
   image_layout->setContentsMargins(0, 0, 0, 0);
   image_layout->addWidget(thumbs_);
   image_layout->addWidget(image_, 1);
+  image_layout->addWidget(laser_, 1);
   image_layout->addWidget(image_caption_);
   auto* split = new QSplitter(Qt::Horizontal, this);
   split->addWidget(image_column);
@@ -367,7 +371,28 @@ void SessionDetailView::showStep(int row) {
   }
   thumbs_->setVisible(!images_.empty());
   image_->setVisible(!images_.empty());
-  if (images_.empty()) image_caption_->setText(tr("This step stores no images."));
+  laser_->setVisible(st == Step::kLaserCalibration);
+  if (st == Step::kLaserCalibration) {
+    // The gauge readings as stored, with the stored fit (LaserFitPlot draws, fits nothing).
+    std::vector<double> heights, readings;
+    for (const auto& x : measurements_) {
+      if (x.step != st || x.kind != session::kinds::kLaserGauge) continue;
+      auto g = session::FromJson<session::LaserGaugeReading>(x.payload, "laser gauge");
+      if (!g) continue;
+      heights.push_back(g->gauge_height_mm);
+      readings.push_back(g->reading_mm);
+    }
+    std::optional<LaserCalibrationSummary> fit;
+    for (const auto& r : all_results_) {
+      if (r.step != st) continue;
+      auto f = session::FromJson<LaserCalibrationSummary>(r.summary, "laser calibration");
+      if (f) fit = *f;
+    }
+    laser_->setData(heights, readings, fit);
+    image_caption_->setText(tr("%1 gauge readings and the stored fit.").arg(heights.size()));
+  } else if (images_.empty()) {
+    image_caption_->setText(tr("This step stores no images."));
+  }
 
   QString html;
   for (const auto& r : all_results_) {

@@ -18,6 +18,7 @@ class QTextBrowser;
 namespace drillcal::ui {
 
 class CameraView;
+class LaserFitPlot;
 class ResolvePanel;
 
 // One session in detail: its steps (measurement count, verdict of the newest result), the raw
@@ -50,6 +51,8 @@ class SessionDetailView : public QWidget {
   QListWidget* stepList() const { return steps_; }
   QListWidget* thumbnailList() const { return thumbs_; }
   CameraView* imageView() const { return image_; }
+  // The gauge fit plot (shown for the laser calibration step instead of images).
+  LaserFitPlot* laserPlot() const { return laser_; }
   QTextBrowser* resultsBrowser() const { return results_; }
   QTableWidget* sideBySideTable() const { return side_; }
   QTableWidget* auditTable() const { return audit_; }
@@ -89,6 +92,7 @@ class SessionDetailView : public QWidget {
   QListWidget* steps_ = nullptr;
   QListWidget* thumbs_ = nullptr;
   CameraView* image_ = nullptr;
+  LaserFitPlot* laser_ = nullptr;
   QLabel* image_caption_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   QTextBrowser* results_ = nullptr;
