@@ -15,7 +15,6 @@
 #include <QLockFile>
 #include <QTemporaryDir>
 #include <catch2/catch.hpp>
-#include <unistd.h>
 
 namespace drillcal::ui::test {
 namespace {
@@ -110,21 +109,21 @@ void Build(const QString& dir) {
 const ReviewFixture& Fixture() {
   App();  // the executable's path below needs the application object
   static const ReviewFixture fixture = [] {
-    // One fixture per build of this executable (its size and time of linking), in the temp folder.
+    // One fixture per build of this executable (its size and time of linking), in its own build
+    // tree: no other build shares or removes it.
     const QFileInfo exe(QCoreApplication::applicationFilePath());
-    const QString key = QStringLiteral("drillcal_review_fixture_%1_%2_%3")
-                            .arg(::getuid())
-                            .arg(exe.size())
-                            .arg(exe.lastModified().toMSecsSinceEpoch());
-    const QString root = QDir::tempPath();
+    const QString key =
+        QStringLiteral("fixture_%1_%2").arg(exe.size()).arg(exe.lastModified().toMSecsSinceEpoch());
+    const QString root =
+        QDir::cleanPath(exe.absolutePath() + QStringLiteral("/../review_test_data"));
+    REQUIRE(QDir().mkpath(root));
     const QString dir = root + QLatin1Char('/') + key;
     QLockFile lock(dir + QStringLiteral(".lock"));
     lock.setStaleLockTime(180000);  // a build takes seconds; a crashed builder's lock expires
     REQUIRE(lock.tryLock(240000));
     if (!QFileInfo::exists(dir)) {
-      // Fixtures of earlier builds are removed.
-      const QString prefix = QStringLiteral("drillcal_review_fixture_%1_").arg(::getuid());
-      for (const QFileInfo& old : QDir(root).entryInfoList({prefix + QLatin1Char('*')},
+      // Fixtures of earlier builds of this executable are removed.
+      for (const QFileInfo& old : QDir(root).entryInfoList({QStringLiteral("fixture_*")},
                                                            QDir::Dirs | QDir::NoDotAndDotDot)) {
         QDir(old.absoluteFilePath()).removeRecursively();
       }

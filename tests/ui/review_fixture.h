@@ -7,7 +7,8 @@ namespace drillcal::ui::test {
 
 // Session files for the review tests, made by the whole procedure on the in-process virtual cell
 // (each with its own installation error and noise seed) plus two damaged files. Built once per
-// test executable build and shared by its test processes (a lock serialises the first build).
+// test executable build (in build-dir/review_test_data) and shared by its test processes (a lock
+// serialises the first build).
 struct ReviewFixture {
   QString dir;                 // the library folder (sessions and damaged files)
   QStringList trend_sessions;  // Cell 3 / KR500, WING-L-0042, complete, in date order
