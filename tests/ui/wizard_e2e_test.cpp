@@ -108,7 +108,11 @@ TEST_CASE("the wizard runs all five steps on the virtual cell and its frame matc
   // Step 4: three-hole, direct and least squares side by side.
   BasePage* base = wizard.basePage();
   REQUIRE(base->choice() == BaseChoice::kThreeHole);
+  int holes_reported = 0;
+  QObject::connect(&wizard.controller(), &WorkflowController::datumHoleMeasured,
+                   [&](const QString& text) { holes_reported += text.contains("laser") ? 1 : 0; });
   REQUIRE(ClickAndWait(*base));
+  CHECK(holes_reported == 4);  // one progress line per datum hole, as it was measured
   REQUIRE(base->outcome().has_value());
   CHECK(base->outcome()->result.frames.count(BaseMethod::kDirect) == 1);
   CHECK(base->outcome()->result.frames.count(BaseMethod::kLeastSquares) == 1);

@@ -141,10 +141,9 @@ Wizard::Wizard(MainWindow& window, QObject* parent)
     page(s)->setBusy(true, tr("Running the %1...").arg(WorkflowStepName(s)));
     updateRouting();
   });
-  connect(c, &WorkflowController::stepProgress, this, [this](WorkflowStep s, const QString& t) {
-    page(s)->setBusy(true, t);
-    if (s == WorkflowStep::kBase) base_->showProgress(t);
-  });
+  connect(c, &WorkflowController::stepProgress, this,
+          [this](WorkflowStep s, const QString& t) { page(s)->setBusy(true, t); });
+  connect(c, &WorkflowController::datumHoleMeasured, base_, &BasePage::showProgress);
   connect(c, &WorkflowController::stepFailed, this, [this](WorkflowStep s, const QString& msg) {
     running_.reset();
     page(s)->showError(msg);

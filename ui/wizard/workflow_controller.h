@@ -106,6 +106,8 @@ class WorkflowController : public QObject {
   void laserDone(const drillcal::ui::LaserAndZeroResult& result);
   void baseDone(const drillcal::ui::BaseOutcome& outcome);
   void robotWriteDone(const drillcal::ui::RobotWriteReport& report);
+  // Step 4: one datum hole measured ("datum hole P2 measured (2 of 4): centre ... laser ...").
+  void datumHoleMeasured(const QString& text);
   // A laser reading taken during a step, mm.
   void laserReading(double mm);
   // An audit entry could not be written.

@@ -1,6 +1,7 @@
 #include "ui/wizard/workflow_worker.h"
 
 #include "core/session/json_codec.h"
+#include "core/session/measurement_kinds.h"
 #include "core/session/session_audit_sink.h"
 #include "core/session/session_reader.h"
 #include "core/sim/virtual_cell_config.h"
@@ -141,6 +142,54 @@ class WorkflowWorker::StepIo : public workflow::CellIo {
   workflow::CellIo& inner_;
 };
 
+// Passes every raw measurement on to the session and shows each measured datum hole: its image
+// with the hole's centre and the laser reading (the per-hole progress of step 4).
+class WorkflowWorker::ProgressSink : public workflow::MeasurementSink {
+ public:
+  explicit ProgressSink(WorkflowWorker& w) : w_(w) {}
+  workflow::MeasurementSink* inner = nullptr;
+  double hole_radius_px = 0;  // drawn radius of a datum hole
+  int holes_done = 0, holes_planned = 0;
+
+  Result<std::int64_t> Record(session::Step step, const std::string& kind,
+                              const nlohmann::json& payload, const cv::Mat& image) override {
+    auto id = inner->Record(step, kind, payload, image);
+    if (!id || step != session::Step::kBaseDetection || kind != session::kinds::kHoleObservation)
+      return id;
+    session::HoleCapture cap;
+    try {
+      cap = payload.get<session::HoleCapture>();
+    } catch (const std::exception&) {
+      return id;  // display only; the stored record is what counts
+    }
+    ++holes_done;
+    const QString text =
+        QObject::tr("datum hole %1 measured (%2 of %3): centre (%4, %5) px, laser %6 mm")
+            .arg(QString::fromStdString(cap.hole_id))
+            .arg(holes_done)
+            .arg(holes_planned)
+            .arg(cap.observation.pixel.x(), 0, 'f', 2)
+            .arg(cap.observation.pixel.y(), 0, 'f', 2)
+            .arg(cap.observation.laser_mm, 0, 'f', 4);
+    if (w_.frames_ != nullptr && !image.empty()) {
+      CameraFrame f;
+      f.image = image.clone();
+      f.sequence = ++w_.frame_sequence_;
+      HoleOverlay o;
+      o.centre_px = QPointF(cap.observation.pixel.x(), cap.observation.pixel.y());
+      o.semi_axes_px = QSizeF(hole_radius_px, hole_radius_px);
+      o.id = QString::fromStdString(cap.hole_id);
+      f.holes.push_back(o);
+      w_.frames_->PushFrame(std::move(f));
+    }
+    w_.Post([text](WorkflowController& c) { emit c.datumHoleMeasured(text); });
+    return id;
+  }
+
+ private:
+  WorkflowWorker& w_;
+};
+
 WorkflowWorker::WorkflowWorker(AppSettings settings, WorkflowController* controller,
                                FrameSink* sink)
     : settings_(std::move(settings)), controller_(controller), frames_(sink) {
@@ -276,8 +325,10 @@ Status WorkflowWorker::HandleOperator(const workflow::OperatorRequest& r) {
 }
 
 workflow::MeasurementSink& WorkflowWorker::sink() {
-  if (session_sink_) return *session_sink_;
-  return null_sink_;
+  if (!progress_sink_) progress_sink_ = std::make_unique<ProgressSink>(*this);
+  progress_sink_->inner =
+      session_sink_ ? static_cast<workflow::MeasurementSink*>(session_sink_.get()) : &null_sink_;
+  return *progress_sink_;
 }
 
 bool WorkflowWorker::BeginStep(WorkflowStep step) {
@@ -475,7 +526,11 @@ void WorkflowWorker::RunBase(BaseChoice choice) {
   }
   workflow::CellConfig cfg = cfg_;
   if (choice == BaseChoice::kTwoHole && cfg.datum_holes.size() > 2) cfg.datum_holes.resize(2);
-  auto r = workflow::RunBaseDetection(*io_, cfg, head, sink());
+  workflow::MeasurementSink& measurements = sink();
+  progress_sink_->holes_done = 0;
+  progress_sink_->holes_planned = static_cast<int>(cfg.datum_holes.size());
+  progress_sink_->hole_radius_px = 0.5 * cfg.datum_hole_diameter_mm * head.px_per_mm;
+  auto r = workflow::RunBaseDetection(*io_, cfg, head, measurements);
   if (!r) return Fail(step, r.error());
   if (writer_) {
     if (auto s = workflow::StoreBase(*writer_, *session_sink_, cfg, *r, who()); !s)

@@ -71,6 +71,7 @@ class WorkflowWorker : public QObject {
 
  private:
   class StepIo;
+  class ProgressSink;
   Status EnsureConnected();
   void LiveTick();
   bool BeginStep(WorkflowStep step);
@@ -98,6 +99,7 @@ class WorkflowWorker : public QObject {
   std::unique_ptr<devices::Camera> camera_;
   std::unique_ptr<devices::DeviceCellIo> device_io_;
   std::unique_ptr<StepIo> io_;
+  std::unique_ptr<ProgressSink> progress_sink_;
   workflow::CellConfig cfg_;
   bool connected_ = false;
   bool step_auto_ = false;
