@@ -142,6 +142,26 @@ TEST_CASE(
   lib->selectPaths({fx.trend_sessions[0], fx.trend_sessions[2]});
   Screenshot(page.get(), "review_library");
 
+  // Keyboard: Tab walks the filters in reading order, then the table; Ctrl+3 / Ctrl+4 switch tabs.
+  lib->searchEdit()->setFocus();
+  test::Pump(20);
+  std::vector<QWidget*> order;
+  for (int i = 0; i < 6; ++i) {
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_Tab);
+    QWidget* f = QApplication::focusWidget();
+    // An editable combo box gives the focus to its line edit.
+    order.push_back(f && qobject_cast<QComboBox*>(f->parentWidget()) ? f->parentWidget() : f);
+  }
+  CHECK(order == std::vector<QWidget*>{lib->cellCombo(), lib->workpieceCombo(),
+                                       lib->operatorCombo(), lib->verdictCombo(), lib->fromCheck(),
+                                       lib->fromEdit()});
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_3, Qt::ControlModifier);
+  CHECK(page->tabs()->currentIndex() == ReviewPage::kCompareTab);
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_4, Qt::ControlModifier);
+  CHECK(page->tabs()->currentIndex() == ReviewPage::kTrendTab);
+  QTest::keyClick(QApplication::focusWidget(), Qt::Key_1, Qt::ControlModifier);
+  CHECK(page->tabs()->currentIndex() == ReviewPage::kLibraryTab);
+
   // F5 re-reads the folder: a session copied in afterwards appears.
   QTemporaryDir folder;
   REQUIRE(folder.isValid());
