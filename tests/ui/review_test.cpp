@@ -355,6 +355,16 @@ TEST_CASE("review detail shows each step with its images, results, diagnostics a
   CHECK(d->currentPath() == fx.trend_sessions[2]);
   CHECK(opened.count() == 2);
 
+  // An interrupted session: its later steps are not started and have nothing to show.
+  REQUIRE(page->openSession(fx.other_session, &error));
+  REQUIRE(d->selectStep(Step::kBaseDetection));
+  CHECK(d->imageCount() == 0);
+  CHECK(d->stepResults().empty());
+  CHECK(d->resultsBrowser()->toPlainText().contains(QStringLiteral("no stored result")));
+  CHECK(d->stepList()->currentItem()->text().contains(QStringLiteral("not started")));
+  REQUIRE(d->selectStep(Step::kDirectionCalibration));
+  CHECK(d->imageCount() > 0);
+
   // A damaged file is refused with its reason, the view stays usable.
   CHECK_FALSE(page->openSession(fx.garbage_file, &error));
   CHECK_FALSE(error.isEmpty());
