@@ -311,7 +311,8 @@ TEST_CASE("review detail shows each step with its images, results, diagnostics a
       for (const QPoint arm : {QPoint(6, 0), QPoint(-6, 0), QPoint(0, 6), QPoint(0, -6)}) {
         bool green = false;
         for (int k = -1; k <= 1; ++k) {
-          const QPoint q = QPoint(qRound(c.x()), qRound(c.y())) + arm +
+          const double dpr = shot.devicePixelRatio();  // the grab is in device pixels
+          const QPoint q = (QPointF(c.x() + arm.x(), c.y() + arm.y()) * dpr).toPoint() +
                            (arm.x() != 0 ? QPoint(0, k) : QPoint(k, 0));
           const QColor colour = shot.pixelColor(q);
           green = green || (colour.green() > 150 && colour.red() < 120 && colour.blue() < 150);
