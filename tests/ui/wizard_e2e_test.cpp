@@ -285,3 +285,28 @@ TEST_CASE("an engineer's acceptance of an amber two-hole frame is written to the
   window.goToStep(WizardStep::kBase);
   CHECK_FALSE(window.nextEnabled());
 }
+
+TEST_CASE("after the settings switch to a real cell a new session says what is missing") {
+  test::App();
+  QTemporaryDir dir;
+  REQUIRE(dir.isValid());
+  MainWindow window(TestSettings(dir));
+  Wizard wizard(window);
+  window.show();
+  REQUIRE(wizard.controller().isVirtualCell());
+  AppSettings real = TestSettings(dir);
+  real.robot_address = QStringLiteral("192.0.2.10:7000");
+  real.camera_address = QStringLiteral("insight://192.0.2.11:23");
+  real.laser_address = QStringLiteral("192.0.2.12:24691");
+  window.applySettings(real);
+  emit window.settingsChanged(real);
+  StartPage* start = window.startPage();
+  start->setRequest({QStringLiteral("Cell 3"), QStringLiteral("WP-17"), QStringLiteral("Tester")});
+  QTest::mouseClick(FindButton(start, QStringLiteral("Start new session")), Qt::LeftButton);
+  REQUIRE(WaitUntil([&] { return start->message().contains("could not start"); }, 20000));
+  INFO(start->message().toStdString());
+  CHECK_FALSE(wizard.controller().isVirtualCell());
+  CHECK(start->message().contains("virtual"));
+  CHECK(wizard.controller().sessionPath().isEmpty());
+  CHECK_FALSE(window.nextEnabled());
+}

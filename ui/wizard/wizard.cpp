@@ -102,12 +102,7 @@ void FrameRouter::PushError(const QString& message) {
   if (FrameSink* t = target_.load()) t->PushError(message);
 }
 
-Wizard::Wizard(MainWindow& window, QObject* parent)
-    : QObject(parent),
-      window_(window),
-      controller_(std::make_unique<WorkflowController>(window.settings())) {
-  controller_->setFrameSink(&router_);
-  controller_->setDialogParent(&window);
+Wizard::Wizard(MainWindow& window, QObject* parent) : QObject(parent), window_(window) {
   position_ = new PositionPage;
   direction_ = new DirectionPage;
   laser_ = new LaserPage;
@@ -124,8 +119,52 @@ Wizard::Wizard(MainWindow& window, QObject* parent)
   connectPage(base_, WorkflowStep::kBase);
   connectPage(export_, WorkflowStep::kExport);
   connect(export_, &ExportPage::writeRequested, this, &Wizard::writeToRobot);
-  connect(export_, &ExportPage::saved, controller_.get(), &WorkflowController::recordExportSaved);
+  connect(export_, &ExportPage::saved, this, [this](const QString& file, const QString& format) {
+    controller_->recordExportSaved(file, format);
+  });
+  makeController();
+  connect(&window, &MainWindow::settingsChanged, this, [this] {
+    settings_changed_ = true;
+    offerResumableSession();  // the session folder may have changed
+  });
 
+  connect(&window, &MainWindow::currentStepChanged, this, [this] {
+    updateNext();
+    updateRouting();
+  });
+  if (StartPage* sp = window.startPage()) {
+    connect(sp, &StartPage::newSessionRequested, this, [this](const NewSessionRequest& r) {
+      applyChangedSettings();
+      operator_name_ = r.operator_name;
+      if (StartPage* s = window_.startPage())
+        s->setMessage(tr("Connecting the cell and creating the session..."));
+      controller_->newSession(r);
+    });
+    connect(sp, &StartPage::reviewRequested, this,
+            [this] { window_.goToStep(WizardStep::kReview); });
+    connect(sp, &StartPage::resumeRequested, this, [this](const QString& path) {
+      applyChangedSettings();
+      if (StartPage* s = window_.startPage())
+        s->setMessage(tr("Connecting the cell and opening %1...").arg(path));
+      controller_->resumeSession(path);
+    });
+  }
+  setSessionSteps(false);
+  updateNext();
+}
+
+void Wizard::applyChangedSettings() {
+  if (!settings_changed_ || controller_->busy()) return;
+  settings_changed_ = false;
+  router_.setTarget(nullptr);
+  controller_.reset();  // closes the open session and the devices
+  makeController();
+}
+
+void Wizard::makeController() {
+  controller_ = std::make_unique<WorkflowController>(window_.settings());
+  controller_->setFrameSink(&router_);
+  controller_->setDialogParent(&window_);
   WorkflowController* c = controller_.get();
   connect(c, &WorkflowController::deviceStatusChanged, this,
           [this](DeviceKind kind, const DeviceStatus& s) {
@@ -197,28 +236,6 @@ Wizard::Wizard(MainWindow& window, QObject* parent)
     if (auto* p = qobject_cast<StepPage*>(window_.stepPage(window_.currentStep())))
       p->showError(tr("Not recorded in the session: %1").arg(msg));
   });
-
-  connect(&window, &MainWindow::currentStepChanged, this, [this] {
-    updateNext();
-    updateRouting();
-  });
-  if (StartPage* sp = window.startPage()) {
-    connect(sp, &StartPage::newSessionRequested, this, [this](const NewSessionRequest& r) {
-      operator_name_ = r.operator_name;
-      if (StartPage* s = window_.startPage())
-        s->setMessage(tr("Connecting the cell and creating the session..."));
-      controller_->newSession(r);
-    });
-    connect(sp, &StartPage::reviewRequested, this,
-            [this] { window_.goToStep(WizardStep::kReview); });
-    connect(sp, &StartPage::resumeRequested, this, [this](const QString& path) {
-      if (StartPage* s = window_.startPage())
-        s->setMessage(tr("Connecting the cell and opening %1...").arg(path));
-      controller_->resumeSession(path);
-    });
-  }
-  setSessionSteps(false);
-  updateNext();
 }
 
 Wizard::~Wizard() {
@@ -243,9 +260,9 @@ StepPage* Wizard::page(WorkflowStep step) const {
 }
 
 void Wizard::connectPage(StepPage* p, WorkflowStep step) {
-  WorkflowController* c = controller_.get();
   if (step != WorkflowStep::kExport) {
-    connect(p, &StepPage::measureRequested, this, [this, p, step, c] {
+    connect(p, &StepPage::measureRequested, this, [this, p, step] {
+      WorkflowController* c = controller_.get();
       p->setBusy(true, tr("Starting the %1...").arg(WorkflowStepName(step)));
       running_ = step;
       updateRouting();
@@ -267,7 +284,7 @@ void Wizard::connectPage(StepPage* p, WorkflowStep step) {
       }
     });
   }
-  connect(p, &StepPage::cancelRequested, c, &WorkflowController::cancelStep);
+  connect(p, &StepPage::cancelRequested, this, [this] { controller_->cancelStep(); });
   connect(p, &StepPage::overrideRequested, this, [this, p, step] { requestOverride(p, step); });
   connect(p, &StepPage::acceptabilityChanged, this, [this, p] {
     if (window_.stepPage(window_.currentStep()) == p) updateNext();
@@ -416,7 +433,8 @@ void Wizard::onSessionOpened(const SessionInfo& info) {
 QString Wizard::offerResumableSession() {
   StartPage* sp = window_.startPage();
   if (sp == nullptr) return {};
-  auto list = session::ListSessions(controller_->sessionDirectory().toStdString());
+  auto list =
+      session::ListSessions(WorkflowController::SessionDirectory(window_.settings()).toStdString());
   if (!list) {
     sp->setResumableSession(std::nullopt);
     return {};

@@ -43,6 +43,8 @@ class Wizard : public QObject {
   explicit Wizard(MainWindow& window, QObject* parent = nullptr);
   ~Wizard() override;
 
+  // The controller of the current settings (replaced when the settings changed and a new session
+  // starts).
   WorkflowController& controller() { return *controller_; }
   PositionPage* positionPage() const { return position_; }
   DirectionPage* directionPage() const { return direction_; }
@@ -67,6 +69,10 @@ class Wizard : public QObject {
 
  private:
   void connectPage(StepPage* page, WorkflowStep step);
+  // Creates the controller for the window's current settings and connects it.
+  void makeController();
+  // After the settings changed: a new controller (devices, session folder) for the next session.
+  void applyChangedSettings();
   void onSessionOpened(const SessionInfo& info);
   void updateNext();
   void updateRouting();
@@ -87,6 +93,7 @@ class Wizard : public QObject {
   OverrideHandler override_handler_;
   QString operator_name_;
   std::optional<WorkflowStep> running_;
+  bool settings_changed_ = false;
 };
 
 }  // namespace drillcal::ui
