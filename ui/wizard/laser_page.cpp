@@ -25,10 +25,12 @@ LaserPage::LaserPage(QWidget* parent)
   left->addWidget(live_);
   table_ = MakeTable({tr("Gauge mm"), tr("Reading mm"), tr("Fit residual um")}, this);
   table_->setMinimumHeight(160);
-  left->addWidget(table_, 1);
+  table_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+  left->addWidget(table_);
   summary_ = MakeSummaryLabel(this);
   summary_->setText(tr("<i>No gauge series measured yet.</i>"));
   left->addWidget(summary_);
+  left->addStretch(1);
   contentLayout()->addLayout(left, 2);
   plot_ = new LaserFitPlot(this);
   plot_->setMinimumSize(360, 300);

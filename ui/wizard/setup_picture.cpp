@@ -86,9 +86,9 @@ void SetupPicture::paintEvent(QPaintEvent*) {
       p.setPen(kText);
       p.drawText(QRectF(w * 0.28 - 20, ground + 10, 90, 14), Qt::AlignCenter, tr("gauge block"));
       const double head_x = w * 0.55;
-      DrawHead(p, head_x, ground - 50);
+      DrawHead(p, head_x, ground - 18);
       p.setPen(QPen(kLaser, 1.5));
-      p.drawLine(QPointF(head_x - 41, ground - 76), QPointF(w * 0.28 + 22, ground - 26));
+      p.drawLine(QPointF(head_x - 41, ground - 44), QPointF(w * 0.28 + 22, ground - 26));
       p.setPen(kText);
       p.drawText(QRectF(w * 0.62, ground - 20, w * 0.38, 16), tr("heights 0..70 mm"));
       break;
