@@ -277,6 +277,24 @@ TEST_CASE("an engineer's acceptance of an amber two-hole frame is written to the
       },
       10000));
 
+  // The plausibility gate: with a 1 mm limit the robot write is refused, then an engineer
+  // overrides it and the write goes through (both recorded by the export layer).
+  AppSettings strict = window.settings();
+  strict.limits.plausible_translation_mm = 1.0;
+  window.applySettings(strict);
+  window.goToStep(WizardStep::kExport);
+  ExportPage* ex = wizard.exportPage();
+  REQUIRE(ClickAndWait(*ex));  // a result: the refusal, red
+  CHECK(ex->acceptance()->verdict == Verdict::kRed);
+  INFO(ex->outcomeText().toStdString());
+  CHECK(ex->outcomeText().contains("Not written"));
+  REQUIRE(ex->overrideButton()->isVisible());
+  QTest::mouseClick(ex->overrideButton(), Qt::LeftButton);
+  REQUIRE(ex->gateOverride().has_value());
+  REQUIRE(ClickAndWait(*ex));
+  CHECK(ex->acceptance()->verdict == Verdict::kGreen);
+  CHECK(ex->outcomeText().contains("overridden"));
+
   // Re-running a calibration step makes the frame out of date: measure the holes again.
   window.goToStep(WizardStep::kLaser);
   REQUIRE(ClickAndWait(*wizard.laserPage()));
