@@ -249,6 +249,8 @@ void MainWindow::buildMenus() {
            "<tr><td><b>Ctrl+0</b></td><td>start screen</td></tr>"
            "<tr><td><b>Ctrl+1 .. Ctrl+5</b></td><td>steps 1 to 5</td></tr>"
            "<tr><td><b>Ctrl+6</b></td><td>review</td></tr>"
+           "<tr><td><b>Ctrl+M</b></td><td>run the current step (Capture / Measure)</td></tr>"
+           "<tr><td><b>Alt+M / Alt+C</b></td><td>motion dialog: move / cancel</td></tr>"
            "<tr><td><b>Ctrl+,</b></td><td>settings</td></tr>"
            "<tr><td><b>Tab / Shift+Tab</b></td><td>next / previous field</td></tr>"
            "<tr><td colspan='2'><i>Camera view:</i> wheel zoom, F fit, 1 actual pixels, +/- zoom, "

@@ -98,8 +98,15 @@ TEST_CASE("the wizard runs all five steps on the virtual cell and its frame matc
   QTest::keyClick(&window, Qt::Key_N, Qt::AltModifier);
   REQUIRE(window.currentStep() == WizardStep::kLaser);
 
-  // Step 3 (gauges placed through the virtual cell's operator stand-in).
-  REQUIRE(ClickAndWait(*wizard.laserPage()));
+  // Step 3 by keyboard (Ctrl+M presses the page's button; the gauges are placed through the
+  // virtual cell's operator stand-in).
+  QApplication::setActiveWindow(&window);
+  QPushButton* next_button = FindButton(&window, QStringLiteral("Next"));
+  next_button->setFocus();  // where the focus is after pressing Next
+  QTest::keyClick(next_button, Qt::Key_M, Qt::ControlModifier);
+  REQUIRE(wizard.laserPage()->isBusy());
+  REQUIRE(WaitUntil([&] { return !wizard.laserPage()->isBusy(); }, 120000));
+  REQUIRE(wizard.laserPage()->acceptance().has_value());
   CHECK(wizard.laserPage()->acceptance()->verdict != Verdict::kRed);
   CHECK(wizard.laserPage()->summaryText().contains("s_z0"));
   QTest::mouseClick(FindButton(&window, QStringLiteral("Next")), Qt::LeftButton);

@@ -63,9 +63,9 @@ MotionDialog::MotionDialog(const MotionRequest& request, QWidget* parent) : QDia
     layout->addWidget(rest_);
   }
   auto* buttons = new QDialogButtonBox(this);
-  QPushButton* move = buttons->addButton(tr("Move"), QDialogButtonBox::AcceptRole);
+  QPushButton* move = buttons->addButton(tr("&Move"), QDialogButtonBox::AcceptRole);
   move->setObjectName(QStringLiteral("MoveButton"));
-  QPushButton* cancel = buttons->addButton(tr("Cancel"), QDialogButtonBox::RejectRole);
+  QPushButton* cancel = buttons->addButton(tr("&Cancel"), QDialogButtonBox::RejectRole);
   cancel->setObjectName(QStringLiteral("CancelButton"));
   cancel->setDefault(true);  // Enter never moves the robot by accident
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);

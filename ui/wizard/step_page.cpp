@@ -5,6 +5,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QShortcut>
 #include <QVBoxLayout>
 
 namespace drillcal::ui {
@@ -104,6 +105,13 @@ StepPage::StepPage(WizardStep step, const QString& instruction, const QString& a
   verdict_->setTextFormat(Qt::RichText);
   outer->addWidget(verdict_);
 
+  // Ctrl+M presses the page's button (keyboard operation; only while this page is shown).
+  measure_->setToolTip(tr("%1 (Ctrl+M)").arg(action));
+  auto* shortcut = new QShortcut(QKeySequence(Qt::CTRL | Qt::Key_M), this);
+  shortcut->setContext(Qt::WindowShortcut);  // hidden pages' shortcuts are inactive
+  connect(shortcut, &QShortcut::activated, this, [this] {
+    if (measure_->isEnabled() && measure_->isVisible()) measure_->click();
+  });
   connect(measure_, &QPushButton::clicked, this, &StepPage::measureRequested);
   connect(cancel_, &QPushButton::clicked, this, &StepPage::cancelRequested);
   connect(override_, &QPushButton::clicked, this, &StepPage::overrideRequested);

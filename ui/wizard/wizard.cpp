@@ -3,6 +3,7 @@
 #include "core/session/session_library.h"
 #include "ui/camera_view.h"
 #include "ui/device_status_bar.h"
+#include "ui/review/review_page.h"
 #include "ui/start_page.h"
 #include "ui/wizard/base_page.h"
 #include "ui/wizard/direction_page.h"
@@ -113,6 +114,8 @@ Wizard::Wizard(MainWindow& window, QObject* parent) : QObject(parent), window_(w
   window.setStepPage(WizardStep::kLaser, laser_);
   window.setStepPage(WizardStep::kBase, base_);
   window.setStepPage(WizardStep::kExport, export_);
+  review_ = new ReviewPage;
+  window.setStepPage(WizardStep::kReview, review_);
   connectPage(position_, WorkflowStep::kPosition);
   connectPage(direction_, WorkflowStep::kDirection);
   connectPage(laser_, WorkflowStep::kLaser);
@@ -128,9 +131,13 @@ Wizard::Wizard(MainWindow& window, QObject* parent) : QObject(parent), window_(w
     offerResumableSession();  // the session folder may have changed
   });
 
-  connect(&window, &MainWindow::currentStepChanged, this, [this] {
+  connect(&window, &MainWindow::currentStepChanged, this, [this](WizardStep step) {
     updateNext();
     updateRouting();
+    // The review lists the session folder of the settings in use, refreshed on every visit (a
+    // session finished a minute ago must be there).
+    if (step == WizardStep::kReview)
+      review_->setLibraryDirectory(WorkflowController::SessionDirectory(window_.settings()));
   });
   if (StartPage* sp = window.startPage()) {
     connect(sp, &StartPage::newSessionRequested, this, [this](const NewSessionRequest& r) {

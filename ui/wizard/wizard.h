@@ -21,6 +21,7 @@ class DirectionPage;
 class ExportPage;
 class LaserPage;
 class PositionPage;
+class ReviewPage;
 class StepPage;
 class WorkflowController;
 
@@ -51,6 +52,8 @@ class Wizard : public QObject {
   LaserPage* laserPage() const { return laser_; }
   BasePage* basePage() const { return base_; }
   ExportPage* exportPage() const { return export_; }
+  // The session review screen (Review step), listing the session folder of the current settings.
+  ReviewPage* reviewPage() const { return review_; }
   // The page of a workflow step.
   StepPage* page(WorkflowStep step) const;
 
@@ -90,6 +93,7 @@ class Wizard : public QObject {
   LaserPage* laser_ = nullptr;
   BasePage* base_ = nullptr;
   ExportPage* export_ = nullptr;
+  ReviewPage* review_ = nullptr;
   OverrideHandler override_handler_;
   QString operator_name_;
   std::optional<WorkflowStep> running_;
