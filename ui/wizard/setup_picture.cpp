@@ -69,9 +69,9 @@ void SetupPicture::paintEvent(QPaintEvent*) {
       p.drawLine(QPointF(head_x + 39, ground - 22), QPointF(head_x + 39, ground));
       if (step_ == WizardStep::kDirection) {
         p.setPen(QPen(QColor(0, 120, 0), 2));
-        Arrow(p, QPointF(head_x - 20, 20), QPointF(head_x + 40, 20));
-        Arrow(p, QPointF(head_x - 20, 20), QPointF(head_x - 20, 45));
-        p.drawText(QRectF(head_x + 46, 12, 80, 16), tr("tool X, Y moves"));
+        Arrow(p, QPointF(w - 58, 14), QPointF(w - 12, 14));
+        Arrow(p, QPointF(w - 58, 14), QPointF(w - 58, 52));
+        p.drawText(QRectF(w - 52, 20, 50, 32), Qt::AlignLeft | Qt::AlignTop, tr("tool\nX, Y"));
       } else {
         p.setPen(kText);
         p.drawText(QRectF(8, 4, w - 16, 16), tr("cutter in the plate's centre hole"));
