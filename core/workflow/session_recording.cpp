@@ -1,5 +1,7 @@
 #include "core/workflow/session_recording.h"
 
+#include <algorithm>
+
 #include "core/session/json_codec.h"
 
 namespace drillcal::workflow {
@@ -49,7 +51,15 @@ Status StoreLaserZero(session::SessionWriter& w, SessionSink& sink, const LaserZ
 }
 
 Status StoreBase(session::SessionWriter& w, SessionSink& sink, const CellConfig& cfg, const BaseStepResult& r, const std::string& who) {
-  for (const auto& [method, s] : r.frames) {
+  // The session's verdict and the default of a re-solve are its newest base-detection result, so
+  // the primary frame (the one exported) is stored last: least squares when it was solved, else
+  // direct, else two-hole.
+  std::vector<BaseMethod> order;
+  for (const auto& [method, s] : r.frames) order.push_back(method);
+  const auto rank = [](BaseMethod m) { return m == BaseMethod::kLeastSquares ? 2 : m == BaseMethod::kDirect ? 1 : 0; };
+  std::stable_sort(order.begin(), order.end(), [&](BaseMethod a, BaseMethod b) { return rank(a) < rank(b); });
+  for (const BaseMethod method : order) {
+    const BaseDetectionSummary& s = r.frames.at(method);
     BaseDetectionOptions o;
     o.method = method;
     o.hole_sigma_mm = cfg.hole_sigma_mm;

@@ -24,6 +24,8 @@ class SessionSink : public MeasurementSink {
 };
 
 // Stores a step's computed results (with options, acceptance and input ids) and marks it completed.
+// StoreBase stores the primary frame last (least squares, else direct, else two-hole): the newest
+// result is the session's verdict.
 Status StorePosition(session::SessionWriter& w, SessionSink& sink, const PositionStepResult& r, const std::string& who);
 Status StoreDirection(session::SessionWriter& w, SessionSink& sink, const DirectionStepResult& r, const std::string& who);
 Status StoreLaser(session::SessionWriter& w, SessionSink& sink, const LaserStepResult& r, const std::string& who);
