@@ -206,6 +206,24 @@ TEST_CASE("cancelling a motion dialog and a device error leave the page usable w
   CHECK(page->measureButton()->isEnabled());
   CHECK_FALSE(window.nextEnabled());
 
+  // The operator cancels a manual action (placing the first gauge block): the step stops.
+  REQUIRE(wizard.controller().setAutoConfirm(false));
+  int asked = 0;
+  wizard.controller().setMotionHandler([](const MotionRequest&) {
+    return MotionAnswer{true, false};
+  });
+  wizard.controller().setOperatorHandler([&](const workflow::OperatorRequest& r) {
+    ++asked;
+    CHECK_FALSE(r.instruction.empty());
+    return false;
+  });
+  window.goToStep(WizardStep::kLaser);
+  CHECK_FALSE(ClickAndWait(*wizard.laserPage(), 60000));
+  CHECK(asked == 1);
+  INFO(wizard.laserPage()->message().toStdString());
+  CHECK(wizard.laserPage()->message().contains("cancelled"));
+  CHECK(wizard.laserPage()->measureButton()->isEnabled());
+
   // A device error: the laser answers every request with its error reply.
   REQUIRE(wizard.controller().setAutoConfirm(true));
   wizard.controller().withVirtualCell([](devices::VirtualCellHost& host) {
