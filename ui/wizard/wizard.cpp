@@ -19,6 +19,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScrollArea>
 
 namespace drillcal::ui {
 namespace {
@@ -115,7 +116,14 @@ Wizard::Wizard(MainWindow& window, QObject* parent) : QObject(parent), window_(w
   window.setStepPage(WizardStep::kBase, base_);
   window.setStepPage(WizardStep::kExport, export_);
   review_ = new ReviewPage;
-  window.setStepPage(WizardStep::kReview, review_);
+  // In a scroll area: the review's minimum size must not force the window beyond the screen
+  // (1280x800 and 1920x1080 at 2x stay as asked).
+  auto* review_area = new QScrollArea;
+  review_area->setObjectName(QStringLiteral("ReviewScrollArea"));
+  review_area->setWidget(review_);
+  review_area->setWidgetResizable(true);
+  review_area->setFrameShape(QFrame::NoFrame);
+  window.setStepPage(WizardStep::kReview, review_area);
   connectPage(position_, WorkflowStep::kPosition);
   connectPage(direction_, WorkflowStep::kDirection);
   connectPage(laser_, WorkflowStep::kLaser);
