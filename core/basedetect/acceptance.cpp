@@ -74,8 +74,15 @@ Acceptance AcceptBaseDetection(const BaseDetectionSummary& s, const BaseAcceptan
     acc.Raise(Verdict::kRed, Format("the frame turns the part by %.2f deg, beyond the plausible %.1f deg: check the nominal data and the fixture", rot, l.plausible_rotation_deg));
   }
   if (exact_fit) {
-    acc.reasons.push_back("the frame is exactly determined by its holes: residuals of the fit holes are zero by "
-                          "construction; only check holes and hole distances test it");
+    // Three holes (or the direct / two-hole construction) leave no redundancy for the frame: the
+    // fit-hole residuals only show how the measured hole pattern differs from the nominal shape,
+    // which the hole distances already gate.
+    acc.reasons.push_back(s.method == BaseMethod::kLeastSquares
+                              ? "three fit holes leave no redundancy: their residuals show only the shape error of the hole "
+                                "pattern (gated by the hole distances); only check holes test the frame itself"
+                              : std::string("the ") + BaseMethodName(s.method) +
+                                    " frame is built from its holes: their residuals show only the shape error of the hole "
+                                    "pattern (gated by the hole distances); only check holes test the frame itself");
   }
   if (acc.verdict == Verdict::kGreen && acc.reasons.size() <= 1) {
     acc.reasons.insert(acc.reasons.begin(), "all residuals, hole distances and predicted errors are within limits");

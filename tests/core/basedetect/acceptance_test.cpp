@@ -43,9 +43,13 @@ TEST_CASE("Acceptance: implausible frames are red with the reason") {
   CHECK(turned.reasons.front().find("deg") != std::string::npos);
 }
 
-TEST_CASE("Acceptance: an exactly determined frame says that its residuals prove nothing") {
-  const Acceptance a = AcceptBaseDetection(Solve(0.0, Rigid3::Identity(), 3));
+TEST_CASE("Acceptance: a frame without redundancy says that its residuals prove nothing") {
+  const BaseDetectionSummary three = Solve(0.0, Rigid3::Identity(), 3);
+  const Acceptance a = AcceptBaseDetection(three);
   bool says = false;
-  for (const auto& r : a.reasons) says |= r.find("exactly determined") != std::string::npos;
+  for (const auto& r : a.reasons) says |= r.find("no redundancy") != std::string::npos;
   CHECK(says);
+  // Four fit holes do have redundancy: no such remark.
+  const Acceptance four = AcceptBaseDetection(Solve(0.0, Rigid3::Identity(), 4));
+  for (const auto& r : four.reasons) CHECK(r.find("redundancy") == std::string::npos);
 }
