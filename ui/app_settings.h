@@ -23,9 +23,11 @@ struct AppSettings {
   QString robot_address = QString::fromLatin1(kVirtualAddress);
   QString camera_address = QString::fromLatin1(kVirtualAddress);
   QString laser_address = QString::fromLatin1(kVirtualAddress);
-  QString plate_definition_file;  // empty: the paper's five-hole plate
-  QString session_directory;      // empty: the default data location
-  BaseAcceptanceLimits limits;    // green/amber/red limits of the base-detection gate, mm and deg
+  // JSON cell configuration (CellConfig: plate, taught poses, head mounting, datum and program
+  // holes); required for a real cell, ignored by the virtual cell (which has its own).
+  QString cell_config_file;
+  QString session_directory;    // empty: the default data location
+  BaseAcceptanceLimits limits;  // green/amber/red limits of the base-detection gate, mm and deg
 
   // Empty when every field is usable, else one sentence naming the first bad field.
   QString Validate() const;

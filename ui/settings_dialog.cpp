@@ -42,8 +42,9 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
 
   auto* files = new QWidget(tabs);
   auto* fform = new QFormLayout(files);
-  plate_ = addPath(fform, tr("&Plate definition file:"), false);
-  plate_->setPlaceholderText(tr("empty: the paper's five-hole plate"));
+  plate_ = addPath(fform, tr("&Cell configuration file:"), false);
+  plate_->setPlaceholderText(
+      tr("JSON with plate, taught poses and datum holes; needed for a real cell"));
   sessions_ = addPath(fform, tr("&Session folder:"), true);
   sessions_->setPlaceholderText(tr("empty: the default data folder"));
   tabs->addTab(files, tr("&Files"));
@@ -97,8 +98,8 @@ QLineEdit* SettingsDialog::addPath(QFormLayout* form, const QString& label, bool
   connect(browse, &QPushButton::clicked, this, [this, edit, directory] {
     const QString path =
         directory ? QFileDialog::getExistingDirectory(this, tr("Session folder"), edit->text())
-                  : QFileDialog::getOpenFileName(this, tr("Plate definition file"), edit->text(),
-                                                 tr("Plate definitions (*.json);;All files (*)"));
+                  : QFileDialog::getOpenFileName(this, tr("Cell configuration file"), edit->text(),
+                                                 tr("Cell configurations (*.json);;All files (*)"));
     if (!path.isEmpty()) edit->setText(path);
   });
   return edit;
@@ -109,7 +110,7 @@ void SettingsDialog::load(const AppSettings& s) {
   robot_->setText(s.robot_address);
   camera_->setText(s.camera_address);
   laser_->setText(s.laser_address);
-  plate_->setText(s.plate_definition_file);
+  plate_->setText(s.cell_config_file);
   sessions_->setText(s.session_directory);
   const auto& fields = ToleranceFields();
   for (std::size_t i = 0; i < fields.size(); ++i)
@@ -125,7 +126,7 @@ AppSettings SettingsDialog::settings() const {
   s.robot_address = robot_->text().trimmed();
   s.camera_address = camera_->text().trimmed();
   s.laser_address = laser_->text().trimmed();
-  s.plate_definition_file = plate_->text().trimmed();
+  s.cell_config_file = plate_->text().trimmed();
   s.session_directory = sessions_->text().trimmed();
   const auto& fields = ToleranceFields();
   for (std::size_t i = 0; i < fields.size(); ++i)

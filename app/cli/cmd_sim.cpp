@@ -167,6 +167,21 @@ void Setup(CLI::App& app, int& exit_code) {
   serve->add_option("--insight-port", va->insight, "In-Sight Native Mode port (0: any free port)")->check(CLI::Range(0, 65535));
   serve->add_option("--scenario", va->scenario, "JSON scenario of the virtual cell");
   serve->callback([va, &exit_code] { exit_code = RunServe(*va); });
+
+  auto scenario = std::make_shared<std::string>();
+  CLI::App* cc = s->add_subcommand(
+      "cell-config", "Print the virtual cell's cell configuration (plate, taught poses, datum holes) as JSON: a template for a real cell's file");
+  cc->add_option("--scenario", *scenario, "JSON scenario of the virtual cell");
+  cc->callback([scenario, &exit_code] {
+    auto vc = Scenario(*scenario);
+    if (!vc) {
+      exit_code = ReportError(vc.error());
+      return;
+    }
+    const sim::VirtualCell cell(*vc);
+    std::cout << workflow::CellConfigToJson(workflow::CellConfigForVirtualCell(cell)).dump(2) << "\n";
+    exit_code = kExitOk;
+  });
 }
 
 const bool kRegistered = RegisterCommand(40, &Setup);

@@ -9,6 +9,8 @@
 #include <regex>
 #include <thread>
 
+#include "core/sim/virtual_cell.h"
+#include "core/workflow/cell_config.h"
 #include "tests/app/run_process.h"
 
 using drillcal::testing::RunProgram;
@@ -58,6 +60,21 @@ TEST_CASE("simulate --json recovers the installation error through the protocol 
   CHECK(show.exit_code == 0);
   CHECK(show.out.find("hole_observation") != std::string::npos);
   std::remove(session.c_str());
+}
+
+TEST_CASE("sim cell-config prints the virtual cell's configuration as a usable cell file") {
+  auto r = RunProgram("drillcal-cli", {"sim", "cell-config"});
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json printed = nlohmann::json::parse(r.out);
+  auto cfg = drillcal::workflow::CellConfigFromJson(printed);
+  REQUIRE(cfg.ok());
+  // The same configuration as the in-process virtual cell's, and a lossless round trip.
+  const drillcal::sim::VirtualCell cell(drillcal::sim::VirtualCellConfig::Default());
+  CHECK(printed == drillcal::workflow::CellConfigToJson(drillcal::workflow::CellConfigForVirtualCell(cell)));
+  CHECK(drillcal::workflow::CellConfigToJson(*cfg) == printed);
+  CHECK(cfg->datum_holes.size() >= 3);
+  r = RunProgram("drillcal-cli", {"sim", "cell-config", "--scenario", "/nonexistent/scenario.json"});
+  CHECK(r.exit_code == 2);
 }
 
 TEST_CASE("simulate: a bad scenario file exits 2 with one line") {

@@ -151,7 +151,7 @@ TEST_CASE("settings round-trip through QSettings; bad stored values fall back wi
   AppSettings a;
   a.cell_name = "Cell 3";
   a.robot_address = "10.0.0.5:7000";
-  a.plate_definition_file = "/etc/drillcal/plate.json";
+  a.cell_config_file = "/etc/drillcal/cell.json";
   a.limits.rms_green_mm = 0.03;
   a.limits.plausible_rotation_deg = 1.5;
   {
@@ -166,7 +166,7 @@ TEST_CASE("settings round-trip through QSettings; bad stored values fall back wi
     CHECK(b.cell_name == "Cell 3");
     CHECK(b.robot_address == "10.0.0.5:7000");
     CHECK(b.camera_address == "virtual");
-    CHECK(b.plate_definition_file == "/etc/drillcal/plate.json");
+    CHECK(b.cell_config_file == "/etc/drillcal/cell.json");
     CHECK(b.limits.rms_green_mm == 0.03);
     CHECK(b.limits.plausible_rotation_deg == 1.5);
     CHECK(UsesVirtualCell(b));

@@ -3,6 +3,8 @@
 // complete; and the failure paths (motion dialog cancelled, a device error) leave the page usable.
 #include "core/session/session_check.h"
 #include "core/session/session_reader.h"
+#include "core/sim/virtual_cell_config.h"
+#include "core/workflow/cell_config.h"
 #include "devices/cell/virtual_cell_host.h"
 #include "tests/ui/ui_test_app.h"
 #include "tests/ui/wizard_test_util.h"
@@ -341,15 +343,87 @@ TEST_CASE("after the settings switch to a real cell a new session says what is m
   real.robot_address = QStringLiteral("192.0.2.10:7000");
   real.camera_address = QStringLiteral("insight://192.0.2.11:23");
   real.laser_address = QStringLiteral("192.0.2.12:24691");
-  window.applySettings(real);
-  emit window.settingsChanged(real);
+  StartPage* start = window.startPage();
+  auto start_with = [&](const AppSettings& s) {
+    window.applySettings(s);
+    emit window.settingsChanged(s);
+    start->setMessage(QString());
+    start->setRequest(
+        {QStringLiteral("Cell 3"), QStringLiteral("WP-17"), QStringLiteral("Tester")});
+    QTest::mouseClick(FindButton(start, QStringLiteral("Start new session")), Qt::LeftButton);
+    return WaitUntil([&] { return start->message().contains("could not start"); }, 20000);
+  };
+  SECTION("no cell configuration file") {
+    REQUIRE(start_with(real));
+    INFO(start->message().toStdString());
+    CHECK_FALSE(wizard.controller().isVirtualCell());
+    CHECK(start->message().contains("cell configuration file"));
+  }
+  SECTION("a cell configuration file that is not JSON") {
+    QFile f(dir.filePath(QStringLiteral("cell.json")));
+    REQUIRE(f.open(QIODevice::WriteOnly));
+    f.write("{ \"plate\": ");
+    f.close();
+    real.cell_config_file = f.fileName();
+    REQUIRE(start_with(real));
+    INFO(start->message().toStdString());
+    CHECK(start->message().contains("not valid JSON"));
+  }
+  SECTION("real and virtual devices mixed") {
+    real.camera_address = QStringLiteral("virtual");
+    REQUIRE(start_with(real));
+    INFO(start->message().toStdString());
+    CHECK(start->message().contains("mixing"));
+  }
+  CHECK(wizard.controller().sessionPath().isEmpty());
+  CHECK_FALSE(window.nextEnabled());
+}
+
+TEST_CASE(
+    "a real cell (protocol servers on loopback, its configuration file) runs step 1 with every "
+    "motion confirmed") {
+  test::App();
+  QTemporaryDir dir;
+  REQUIRE(dir.isValid());
+  // Stand-in for the plant's hardware: the virtual cell's servers, reached by address like any
+  // real KUKAVARPROXY, DL-EN1 and In-Sight, and its configuration written as the cell's file.
+  devices::VirtualCellHost host(sim::VirtualCellConfig::Default());
+  auto ports = host.Start();
+  REQUIRE(ports.ok());
+  QFile f(dir.filePath(QStringLiteral("cell.json")));
+  REQUIRE(f.open(QIODevice::WriteOnly));
+  f.write(QByteArray::fromStdString(
+      workflow::CellConfigToJson(workflow::CellConfigForVirtualCell(host.cell())).dump()));
+  f.close();
+  AppSettings real = TestSettings(dir);
+  real.robot_address = QStringLiteral("127.0.0.1:%1").arg(ports->kuka);
+  real.laser_address = QStringLiteral("127.0.0.1:%1").arg(ports->laser);
+  real.camera_address = QString::fromStdString(host.simulators().insight_uri());
+  real.cell_config_file = f.fileName();
+  MainWindow window(real);
+  Wizard wizard(window);
+  window.show();
+  REQUIRE_FALSE(wizard.controller().isVirtualCell());
+  CHECK_FALSE(wizard.controller().setAutoConfirm(true));  // never on a real cell
+  int motions = 0;
+  wizard.controller().setMotionHandler([&](const MotionRequest& r) {
+    ++motions;
+    CHECK_FALSE(r.virtual_cell);
+    CHECK_FALSE(r.targets.empty());
+    MotionAnswer a;
+    a.move = true;
+    a.confirm_rest_of_step = true;  // must be ignored on a real cell: every motion is asked
+    return a;
+  });
   StartPage* start = window.startPage();
   start->setRequest({QStringLiteral("Cell 3"), QStringLiteral("WP-17"), QStringLiteral("Tester")});
   QTest::mouseClick(FindButton(start, QStringLiteral("Start new session")), Qt::LeftButton);
-  REQUIRE(WaitUntil([&] { return start->message().contains("could not start"); }, 20000));
-  INFO(start->message().toStdString());
-  CHECK_FALSE(wizard.controller().isVirtualCell());
-  CHECK(start->message().contains("virtual"));
-  CHECK(wizard.controller().sessionPath().isEmpty());
-  CHECK_FALSE(window.nextEnabled());
+  REQUIRE(WaitUntil([&] { return !wizard.controller().sessionPath().isEmpty(); }, 20000));
+  window.goToStep(WizardStep::kPosition);
+  REQUIRE(ClickAndWait(*wizard.positionPage()));
+  INFO(wizard.positionPage()->message().toStdString());
+  REQUIRE(wizard.positionPage()->acceptance().has_value());
+  CHECK(wizard.positionPage()->acceptance()->verdict == Verdict::kGreen);
+  CHECK(motions >= 1);
+  CHECK(window.nextEnabled());
 }

@@ -11,6 +11,7 @@
 #include "devices/camera/open_camera.h"
 #include "devices/cell/device_cell_io.h"
 #include "devices/cell/virtual_cell_host.h"
+#include "devices/common/endpoint.h"
 #include "devices/laser/keyence_laser.h"
 #include "devices/robot/kuka_frame_writer.h"
 #include "devices/robot/kuka_robot.h"
@@ -25,7 +26,9 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <fstream>
 #include <mutex>
+#include <sstream>
 
 namespace drillcal::ui {
 namespace {
@@ -78,6 +81,31 @@ session::Step SessionStep(WorkflowStep s) {
       return session::Step::kExport;
   }
   return session::Step::kExport;
+}
+
+// Reads a real cell's configuration (workflow::CellConfig as JSON); the message names the file
+// and what is wrong with it.
+Result<workflow::CellConfig> LoadCellConfigFile(const QString& path) {
+  if (path.trimmed().isEmpty())
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "A real cell needs its cell configuration file (plate, taught poses, datum "
+                     "holes): set it in File > Settings > Files (`drillcal-cli sim cell-config` "
+                     "prints a template).");
+  const std::string file = path.trimmed().toStdString();
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    return MakeError(ErrorCode::kNotFound, "Cannot read the cell configuration file " + file + ".");
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded())
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "The cell configuration file " + file + " is not valid JSON.");
+  auto cfg = workflow::CellConfigFromJson(j);
+  if (!cfg)
+    return MakeError(cfg.error().code, "The cell configuration file " + file +
+                                           " is not usable: " + cfg.error().message);
+  return cfg;
 }
 
 }  // namespace
@@ -242,24 +270,51 @@ void WorkflowWorker::ReportDevices(const QString& error) {
 
 Status WorkflowWorker::EnsureConnected() {
   if (connected_) return Ok{};
-  if (!virtual_cell_) {
-    return MakeError(ErrorCode::kUnsupported,
-                     "This build runs the guided workflow on the virtual cell only: a real cell "
-                     "also needs its taught poses and datum holes, which the settings cannot hold "
-                     "yet. Set robot, camera and laser to \"virtual\" in File > Settings.");
+  const bool all_virtual = IsVirtualAddress(settings_.robot_address) &&
+                           IsVirtualAddress(settings_.camera_address) &&
+                           IsVirtualAddress(settings_.laser_address);
+  if (virtual_cell_ && !all_virtual) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "Robot, camera and laser must be all \"virtual\" (the simulated cell) or all "
+                     "real device addresses; mixing them is not supported. Check File > Settings > "
+                     "Devices.");
   }
-  auto vc = sim::VirtualCellConfig::Default();
-  host_ = std::make_unique<devices::VirtualCellHost>(vc);
-  auto ports = host_->Start();
-  if (!ports) return ports.error();
-  robot_ = std::make_unique<devices::KukaRobot>(host_->simulators().kuka_endpoint());
-  laser_ = std::make_unique<devices::KeyenceDlEn1Laser>(host_->simulators().laser_endpoint());
-  auto uri = devices::ParseCameraUri(host_->simulators().insight_uri());
-  if (!uri) return uri.error();
-  auto camera = devices::OpenCamera(*uri);
-  if (!camera) return camera.error();
-  camera_ = std::move(*camera);
-  cfg_ = workflow::CellConfigForVirtualCell(host_->cell());
+  if (virtual_cell_) {
+    auto vc = sim::VirtualCellConfig::Default();
+    host_ = std::make_unique<devices::VirtualCellHost>(vc);
+    auto ports = host_->Start();
+    if (!ports) return ports.error();
+    robot_ = std::make_unique<devices::KukaRobot>(host_->simulators().kuka_endpoint());
+    laser_ = std::make_unique<devices::KeyenceDlEn1Laser>(host_->simulators().laser_endpoint());
+    auto uri = devices::ParseCameraUri(host_->simulators().insight_uri());
+    if (!uri) return uri.error();
+    auto camera = devices::OpenCamera(*uri);
+    if (!camera) return camera.error();
+    camera_ = std::move(*camera);
+    cfg_ = workflow::CellConfigForVirtualCell(host_->cell());
+  } else {
+    // A real cell: its configuration file (plate, taught poses, datum holes) and three devices.
+    auto cfg = LoadCellConfigFile(settings_.cell_config_file);
+    if (!cfg) return cfg.error();
+    auto kuka = devices::ParseHostPort(settings_.robot_address.trimmed().toStdString());
+    if (!kuka)
+      return MakeError(kuka.error().code,
+                       "Robot address \"" + settings_.robot_address.toStdString() +
+                           "\" (KUKAVARPROXY HOST:PORT): " + kuka.error().message);
+    auto keyence = devices::ParseHostPort(settings_.laser_address.trimmed().toStdString());
+    if (!keyence)
+      return MakeError(keyence.error().code,
+                       "Laser address \"" + settings_.laser_address.toStdString() +
+                           "\" (Keyence DL-EN1 HOST:PORT): " + keyence.error().message);
+    auto uri = devices::ParseCameraUri(settings_.camera_address.trimmed().toStdString());
+    if (!uri) return uri.error();
+    auto camera = devices::OpenCamera(*uri);
+    if (!camera) return camera.error();
+    robot_ = std::make_unique<devices::KukaRobot>(*kuka);
+    laser_ = std::make_unique<devices::KeyenceDlEn1Laser>(*keyence);
+    camera_ = std::move(*camera);
+    cfg_ = std::move(*cfg);
+  }
   device_io_ = std::make_unique<devices::DeviceCellIo>(
       *robot_, *camera_, *laser_,
       [this](const devices::MotionProposal& p, const std::string& why) {
