@@ -9,6 +9,7 @@
 #include "tests/ui/ui_test_app.h"
 #include "tests/ui/wizard_test_util.h"
 #include "ui/camera_view.h"
+#include "ui/device_status_bar.h"
 #include "ui/start_page.h"
 #include "ui/wizard/base_page.h"
 #include "ui/wizard/direction_page.h"
@@ -240,12 +241,20 @@ TEST_CASE("cancelling a motion dialog and a device error leave the page usable w
   CHECK_FALSE(laser->message().isEmpty());
   CHECK(laser->measureButton()->isEnabled());
   CHECK_FALSE(window.nextEnabled());
+  // The status strip names the failed device, and only that one.
+  DeviceStatusBar* strip = window.deviceStatusBar();
+  CHECK(WaitUntil([&] { return strip->status(DeviceKind::kLaser).state == DeviceState::kError; },
+                  5000));
+  CHECK(strip->status(DeviceKind::kRobot).state == DeviceState::kConnected);
+  CHECK(strip->status(DeviceKind::kCamera).state == DeviceState::kConnected);
 
   // Repaired, the same steps run (position after its cancel, laser after its error).
   wizard.controller().withVirtualCell(
       [](devices::VirtualCellHost& host) { host.simulators().laser().faults().Clear(); });
   REQUIRE(ClickAndWait(*laser));
   CHECK(laser->acceptance()->verdict != Verdict::kRed);
+  CHECK(WaitUntil(
+      [&] { return strip->status(DeviceKind::kLaser).state == DeviceState::kConnected; }, 5000));
   window.goToStep(WizardStep::kPosition);
   REQUIRE(ClickAndWait(*page));
   CHECK(page->acceptance()->verdict == Verdict::kGreen);

@@ -11,6 +11,7 @@
 #include "devices/camera/open_camera.h"
 #include "devices/cell/device_cell_io.h"
 #include "devices/cell/virtual_cell_host.h"
+#include "devices/common/device_error.h"
 #include "devices/common/endpoint.h"
 #include "devices/laser/keyence_laser.h"
 #include "devices/robot/kuka_frame_writer.h"
@@ -396,6 +397,10 @@ bool WorkflowWorker::BeginStep(WorkflowStep step) {
     Fail(step, s.error());
     return false;
   }
+  if (device_failed_) {  // a new attempt: back to "connected" until a device fails again
+    device_failed_ = false;
+    ReportDevices();
+  }
   io_->step = step;
   if (writer_) {
     if (auto s = writer_->MarkStepStarted(SessionStep(step), who()); !s) {
@@ -414,6 +419,22 @@ void WorkflowWorker::Fail(WorkflowStep step, const Error& error) {
               "again to repeat the step.")
               .arg(msg);
   Post([step, msg](WorkflowController& c) { emit c.stepFailed(step, msg); });
+  // The status strip names the device that failed (its messages carry the device's label).
+  if (!connected_ || !devices::IsDeviceFailure(error)) return;
+  const bool sim = virtual_cell_;
+  auto mark = [&](DeviceKind kind, const std::string& label) {
+    if (label.empty() || error.message.find(label) == std::string::npos) return;
+    DeviceStatus d;
+    d.state = DeviceState::kError;
+    d.address = sim ? QString::fromLatin1(kVirtualAddress) : QString::fromStdString(label);
+    d.detail = msg;
+    d.simulated = sim;
+    device_failed_ = true;
+    Post([kind, d](WorkflowController& c) { emit c.deviceStatusChanged(kind, d); });
+  };
+  if (robot_) mark(DeviceKind::kRobot, robot_->label());
+  if (camera_) mark(DeviceKind::kCamera, camera_->label());
+  if (laser_) mark(DeviceKind::kLaser, laser_->label());
 }
 
 void WorkflowWorker::RunPosition() {

@@ -104,6 +104,8 @@ class WorkflowWorker : public QObject {
   bool connected_ = false;
   bool step_auto_ = false;
   bool motion_cancelled_ = false;
+  bool device_failed_ =
+      false;  // a step failed on a device: the status strip shows it until the next step
 
   std::unique_ptr<session::SessionWriter> writer_;
   std::unique_ptr<workflow::SessionSink> session_sink_;
