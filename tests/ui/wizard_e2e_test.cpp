@@ -409,6 +409,7 @@ TEST_CASE(
   real.laser_address = QStringLiteral("127.0.0.1:%1").arg(ports->laser);
   real.camera_address = QString::fromStdString(host.simulators().insight_uri());
   real.cell_config_file = f.fileName();
+  real.limits.max_green_mm = 0.0777;  // the settings' tolerances reach the session's gate
   MainWindow window(real);
   Wizard wizard(window);
   window.show();
@@ -428,6 +429,15 @@ TEST_CASE(
   start->setRequest({QStringLiteral("Cell 3"), QStringLiteral("WP-17"), QStringLiteral("Tester")});
   QTest::mouseClick(FindButton(start, QStringLiteral("Start new session")), Qt::LeftButton);
   REQUIRE(WaitUntil([&] { return !wizard.controller().sessionPath().isEmpty(); }, 20000));
+  {
+    auto reader = session::SessionReader::Open(wizard.controller().sessionPath().toStdString());
+    REQUIRE(reader.ok());
+    auto stored = (*reader)->Session();
+    REQUIRE(stored.ok());
+    const nlohmann::json& dc = stored->metadata.device_config;
+    CHECK(dc.at("virtual_cell") == false);
+    CHECK(dc.at("cell_config").at("limits").at("max_green_mm").get<double>() == 0.0777);
+  }
   window.goToStep(WizardStep::kPosition);
   REQUIRE(ClickAndWait(*wizard.positionPage()));
   INFO(wizard.positionPage()->message().toStdString());

@@ -316,6 +316,8 @@ Status WorkflowWorker::EnsureConnected() {
     camera_ = std::move(*camera);
     cfg_ = std::move(*cfg);
   }
+  // The acceptance tolerances are the ones the operator's settings hold (Settings > Tolerances).
+  cfg_.limits = settings_.limits;
   device_io_ = std::make_unique<devices::DeviceCellIo>(
       *robot_, *camera_, *laser_,
       [this](const devices::MotionProposal& p, const std::string& why) {
