@@ -121,7 +121,8 @@ void SetupPicture::paintEvent(QPaintEvent*) {
       Arrow(p, QPointF(w - 115, 80), QPointF(125, 80));
       p.setPen(kText);
       p.drawText(QRectF(125, 36, w - 240, 16), Qt::AlignCenter, tr("write"));
-      p.drawText(QRectF(125, 84, w - 240, 16), Qt::AlignCenter, tr("read back"));
+      // Under the boxes: the gap between them is too narrow for the words.
+      p.drawText(QRectF(20, 102, w - 40, 16), Qt::AlignCenter, tr("read back and compared"));
       break;
     }
     default:
