@@ -9,7 +9,7 @@ drillcal_add_library(
   NAME drillcal_ui
   SOURCES vtk_gl_widget.cpp scene_actors.cpp scene_view.cpp image_view_transform.cpp
           latest_frame_mailbox.cpp camera_view.cpp test_pattern_source.cpp
-          chart_style.cpp laser_fit_plot.cpp frame_trend_plot.cpp app_settings.cpp settings_dialog.cpp
+          number_text.cpp chart_style.cpp laser_fit_plot.cpp frame_trend_plot.cpp app_settings.cpp settings_dialog.cpp
           device_status_bar.cpp start_page.cpp main_window.cpp ui_resources.cpp
           ${PROJECT_SOURCE_DIR}/resources/drillcal.qrc
   # VTK is public: VtkGlWidget hands out its render window and interactor.

@@ -1,6 +1,7 @@
 #include "ui/review/compare_view.h"
 
 #include "core/geometry/pose.h"
+#include "ui/number_text.h"
 
 #include <QComboBox>
 #include <QFileInfo>
@@ -29,7 +30,7 @@ QTableWidgetItem* Cell(const QString& text, bool right = true) {
   return i;
 }
 
-QTableWidgetItem* Num(double v, int decimals) { return Cell(QString::number(v, 'f', decimals)); }
+QTableWidgetItem* NumCell(double v, int decimals) { return Cell(Num(v, decimals)); }
 
 QTableWidget* MakeTable(QWidget* parent, const QStringList& columns) {
   auto* t = new QTableWidget(parent);
@@ -191,9 +192,9 @@ void CompareView::recompare() {
   for (int i = 0; i < 6; ++i) {
     const int d = i < 3 ? 4 : 6;
     const auto k = static_cast<std::size_t>(i);
-    frames_->setItem(i, 0, Num(va[k], d));
-    frames_->setItem(i, 1, Num(vb[k], d));
-    frames_->setItem(i, 2, Num(vb[k] - va[k], d));
+    frames_->setItem(i, 0, NumCell(va[k], d));
+    frames_->setItem(i, 1, NumCell(vb[k], d));
+    frames_->setItem(i, 2, NumCell(vb[k] - va[k], d));
   }
   const FrameDifference diff =
       CompareFrames(a_->summary.actual_from_nominal, b_->summary.actual_from_nominal);
@@ -236,9 +237,9 @@ void CompareView::recompare() {
   for (const auto& [id, p] : holes) {
     ids << QString::fromStdString(id);
     residuals_->setItem(row, 0, Cell(p.role, false));
-    residuals_->setItem(row, 1, p.a ? Num(*p.a, 4) : Cell(QStringLiteral("-")));
-    residuals_->setItem(row, 2, p.b ? Num(*p.b, 4) : Cell(QStringLiteral("-")));
-    residuals_->setItem(row, 3, p.a && p.b ? Num(*p.b - *p.a, 4) : Cell(QStringLiteral("-")));
+    residuals_->setItem(row, 1, p.a ? NumCell(*p.a, 4) : Cell(QStringLiteral("-")));
+    residuals_->setItem(row, 2, p.b ? NumCell(*p.b, 4) : Cell(QStringLiteral("-")));
+    residuals_->setItem(row, 3, p.a && p.b ? NumCell(*p.b - *p.a, 4) : Cell(QStringLiteral("-")));
     ++row;
   }
   residuals_->setVerticalHeaderLabels(ids);
@@ -259,9 +260,10 @@ void CompareView::recompare() {
   calibration_->setVerticalHeaderLabels(cal_names);
   for (int i = 0; i < 6; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    calibration_->setItem(i, 0, ca ? Num((*ca)[k], 5) : Cell(tr("not stored")));
-    calibration_->setItem(i, 1, cb ? Num((*cb)[k], 5) : Cell(tr("not stored")));
-    calibration_->setItem(i, 2, ca && cb ? Num((*cb)[k] - (*ca)[k], 5) : Cell(QStringLiteral("-")));
+    calibration_->setItem(i, 0, ca ? NumCell((*ca)[k], 5) : Cell(tr("not stored")));
+    calibration_->setItem(i, 1, cb ? NumCell((*cb)[k], 5) : Cell(tr("not stored")));
+    calibration_->setItem(i, 2,
+                          ca && cb ? NumCell((*cb)[k] - (*ca)[k], 5) : Cell(QStringLiteral("-")));
   }
   for (QTableWidget* t : {frames_, residuals_, calibration_}) {
     t->resizeRowsToContents();

@@ -2,6 +2,7 @@
 
 #include "core/geometry/rotation.h"
 #include "core/session/json_codec.h"
+#include "ui/number_text.h"
 #include "ui/review/review_data.h"
 
 #include <cmath>
@@ -9,10 +10,6 @@
 namespace drillcal::ui::review {
 namespace {
 
-QString Num(double v, int decimals) {
-  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.0000"
-  return QString::number(v, 'f', decimals);
-}
 QString Esc(const std::string& s) { return QString::fromStdString(s).toHtmlEscaped(); }
 
 QString Row(const QStringList& cells, bool header = false) {

@@ -44,12 +44,6 @@ QLabel* MakeSummaryLabel(QWidget* parent) {
   return l;
 }
 
-QString Num(double v, int decimals) {
-  if (!std::isfinite(v)) return QStringLiteral("-");
-  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // never "-0.000"
-  return QString::number(v, 'f', decimals);
-}
-
 std::vector<HoleOverlay> Overlays(const HoleDetectionSummary& detection,
                                   const std::map<std::string, int>& ids) {
   std::vector<HoleOverlay> out;

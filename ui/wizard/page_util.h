@@ -3,6 +3,7 @@
 // Small display helpers shared by the wizard pages (tables, numbers, detection overlays).
 #include "core/vision/hole_detector.h"
 #include "ui/frame_source.h"
+#include "ui/number_text.h"
 
 #include <QString>
 #include <QStringList>
@@ -23,8 +24,6 @@ QTableWidget* MakeTable(const QStringList& headers, QWidget* parent);
 void SetRows(QTableWidget* table, const std::vector<QStringList>& rows);
 // A word-wrapped rich-text label for a result summary.
 QLabel* MakeSummaryLabel(QWidget* parent);
-// `v` with `decimals` decimals ("-" for non-finite values).
-QString Num(double v, int decimals);
 // The detected holes as overlays; holes named in `ids` (id -> detection index) get their id.
 std::vector<HoleOverlay> Overlays(const HoleDetectionSummary& detection,
                                   const std::map<std::string, int>& ids = {});

@@ -84,6 +84,16 @@ session::Step SessionStep(WorkflowStep s) {
   return session::Step::kExport;
 }
 
+// The status-strip entry of one device: connected (empty `error`) or failed with `error`.
+DeviceStatus StatusOf(bool simulated, const std::string& label, const QString& error) {
+  DeviceStatus s;
+  s.state = error.isEmpty() ? DeviceState::kConnected : DeviceState::kError;
+  s.address = simulated ? QString::fromLatin1(kVirtualAddress) : QString::fromStdString(label);
+  s.detail = error.isEmpty() ? QString::fromStdString(label) : error;
+  s.simulated = simulated;
+  return s;
+}
+
 // Reads a real cell's configuration (workflow::CellConfig as JSON); the message names the file
 // and what is wrong with it.
 Result<workflow::CellConfig> LoadCellConfigFile(const QString& path) {
@@ -249,19 +259,9 @@ void WorkflowWorker::Post(std::function<void(WorkflowController&)> fn) {
 }
 
 void WorkflowWorker::ReportDevices(const QString& error) {
-  const bool sim = virtual_cell_;
-  auto status = [&](const std::string& label, bool ok) {
-    DeviceStatus s;
-    s.state = ok ? DeviceState::kConnected : DeviceState::kError;
-    s.address = sim ? QString::fromLatin1(kVirtualAddress) : QString::fromStdString(label);
-    s.detail = ok ? QString::fromStdString(label) : error;
-    s.simulated = sim;
-    return s;
-  };
-  const bool ok = error.isEmpty();
-  const DeviceStatus r = status(robot_ ? robot_->label() : std::string(), ok);
-  const DeviceStatus c = status(camera_ ? camera_->label() : std::string(), ok);
-  const DeviceStatus l = status(laser_ ? laser_->label() : std::string(), ok);
+  const DeviceStatus r = StatusOf(virtual_cell_, robot_ ? robot_->label() : std::string(), error);
+  const DeviceStatus c = StatusOf(virtual_cell_, camera_ ? camera_->label() : std::string(), error);
+  const DeviceStatus l = StatusOf(virtual_cell_, laser_ ? laser_->label() : std::string(), error);
   Post([r, c, l](WorkflowController& ctl) {
     emit ctl.deviceStatusChanged(DeviceKind::kRobot, r);
     emit ctl.deviceStatusChanged(DeviceKind::kCamera, c);
@@ -423,14 +423,9 @@ void WorkflowWorker::Fail(WorkflowStep step, const Error& error) {
   Post([step, msg](WorkflowController& c) { emit c.stepFailed(step, msg); });
   // The status strip names the device that failed (its messages carry the device's label).
   if (!connected_ || !devices::IsDeviceFailure(error)) return;
-  const bool sim = virtual_cell_;
   auto mark = [&](DeviceKind kind, const std::string& label) {
     if (label.empty() || error.message.find(label) == std::string::npos) return;
-    DeviceStatus d;
-    d.state = DeviceState::kError;
-    d.address = sim ? QString::fromLatin1(kVirtualAddress) : QString::fromStdString(label);
-    d.detail = msg;
-    d.simulated = sim;
+    const DeviceStatus d = StatusOf(virtual_cell_, label, msg);
     device_failed_ = true;
     Post([kind, d](WorkflowController& c) { emit c.deviceStatusChanged(kind, d); });
   };
