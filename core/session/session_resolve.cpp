@@ -8,20 +8,52 @@
 
 namespace drillcal::session {
 
+namespace {
+
+std::string Join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+bool SameHole(const Hole& a, const Hole& b) {
+  return a.p_mm == b.p_mm && a.normal.has_value() == b.normal.has_value() &&
+         (!a.normal || *a.normal == *b.normal) && a.weight == b.weight && a.role == b.role;
+}
+
+}  // namespace
+
 Result<BaseDetectionInputs> GatherBaseDetectionInputs(const SessionReader& reader,
                                                       const std::vector<std::string>& check_ids) {
   auto all = reader.Measurements(Step::kBaseDetection);
   if (!all) return all.error();
   BaseDetectionInputs in;
-  const MeasurementRecord* cal_rec = nullptr;
-  const MeasurementRecord* nominal_rec = nullptr;
+  // Every base-detection run stores its head calibration and nominal holes before its captures (a
+  // two-hole run only P1 and P2), so a session with several runs holds several of each.
+  struct CalibrationRecord {
+    std::int64_t id;
+    HeadCalibration calibration;
+  };
+  struct NominalRecord {
+    std::int64_t id;
+    HoleList holes;
+  };
+  std::vector<CalibrationRecord> calibrations;             // in capture order
+  std::vector<NominalRecord> nominals;                     // in capture order
   std::map<std::string, const MeasurementRecord*> newest;  // hole id -> newest capture
   std::vector<std::string> order;                          // first-capture order of hole ids
   for (const auto& m : *all) {
-    if (m.kind == kinds::kHeadCalibration) cal_rec = &m;
-    if (m.kind == kinds::kNominalHoles) nominal_rec = &m;
-    if (m.kind == kinds::kHoleObservation) {
-      auto c = FromJson<HoleCapture>(m.payload, "measurement " + std::to_string(m.id));
+    const std::string where = "measurement " + std::to_string(m.id);
+    if (m.kind == kinds::kHeadCalibration) {
+      auto cal = FromJson<HeadCalibrationSnapshot>(m.payload, where);
+      if (!cal) return cal.error();
+      calibrations.push_back({m.id, cal->calibration});
+    } else if (m.kind == kinds::kNominalHoles) {
+      auto nominal = FromJson<NominalHoles>(m.payload, where);
+      if (!nominal) return nominal.error();
+      nominals.push_back({m.id, nominal->holes});
+    } else if (m.kind == kinds::kHoleObservation) {
+      auto c = FromJson<HoleCapture>(m.payload, where);
       if (!c) return c.error();
       if (newest.count(c->hole_id)) {
         in.notes.push_back("hole " + c->hole_id + ": measurement " +
@@ -33,33 +65,58 @@ Result<BaseDetectionInputs> GatherBaseDetectionInputs(const SessionReader& reade
       newest[c->hole_id] = &m;
     }
   }
-  if (!cal_rec) {
+  if (calibrations.empty()) {
     return MakeError(
         ErrorCode::kNotFound,
         "the session stores no head calibration (kind 'head_calibration' in base_detection); "
         "it cannot be re-solved");
   }
-  if (!nominal_rec) {
+  if (nominals.empty()) {
     return MakeError(
         ErrorCode::kNotFound,
         "the session stores no nominal holes (kind 'nominal_holes'); it cannot be re-solved");
   }
   if (newest.empty())
     return MakeError(ErrorCode::kNotFound, "the session has no hole observations to re-solve");
-  auto cal = FromJson<HeadCalibrationSnapshot>(cal_rec->payload,
-                                               "measurement " + std::to_string(cal_rec->id));
-  if (!cal) return cal.error();
-  if (auto v = cal->calibration.Validate(); !v.ok()) {
-    return MakeError(ErrorCode::kInvalidArgument, "stored head calibration (measurement " +
-                                                      std::to_string(cal_rec->id) +
-                                                      "): " + v.error().message);
+  auto valid = [](const CalibrationRecord& rec) -> Status {
+    if (auto v = rec.calibration.Validate(); !v.ok()) {
+      return MakeError(ErrorCode::kInvalidArgument, "stored head calibration (measurement " +
+                                                        std::to_string(rec.id) +
+                                                        "): " + v.error().message);
+    }
+    return Ok{};
+  };
+  if (auto v = valid(calibrations.back()); !v.ok()) return v.error();
+  in.calibration = calibrations.back().calibration;
+
+  // Nominal holes: the union of every record, the newest record winning per id; in the order of
+  // the newest record, then the holes only older records list (in their order).
+  std::map<std::string, std::int64_t> nominal_from;  // hole id -> record it was taken from
+  for (auto rec = nominals.rbegin(); rec != nominals.rend(); ++rec) {
+    std::vector<std::string> older_only, changed;
+    for (const Hole& h : rec->holes) {
+      auto it = std::find_if(in.nominal.begin(), in.nominal.end(),
+                             [&](const Hole& n) { return n.id == h.id; });
+      if (it == in.nominal.end()) {
+        in.nominal.push_back(h);
+        nominal_from[h.id] = rec->id;
+        if (rec != nominals.rbegin()) older_only.push_back(h.id);
+      } else if (!SameHole(*it, h)) {
+        changed.push_back(h.id);
+      }
+    }
+    if (!older_only.empty()) {
+      in.notes.push_back("nominal hole(s) " + Join(older_only) + " from measurement " +
+                         std::to_string(rec->id) + " (the newest nominal holes, measurement " +
+                         std::to_string(nominals.back().id) + ", do not list them)");
+    }
+    if (!changed.empty()) {
+      in.notes.push_back("nominal hole(s) " + Join(changed) + " of measurement " +
+                         std::to_string(rec->id) + " replaced by a newer record");
+    }
   }
-  auto nominal = FromJson<NominalHoles>(nominal_rec->payload,
-                                        "measurement " + std::to_string(nominal_rec->id));
-  if (!nominal) return nominal.error();
-  in.calibration = cal->calibration;
-  in.nominal = nominal->holes;
-  in.input_ids = {cal_rec->id, nominal_rec->id};
+  std::vector<std::int64_t> ids;
+  for (const auto& [id, from] : nominal_from) ids.push_back(from);
   for (const auto& id : check_ids) {
     auto it = std::find_if(in.nominal.begin(), in.nominal.end(),
                            [&](const Hole& h) { return h.id == id; });
@@ -80,16 +137,33 @@ Result<BaseDetectionInputs> GatherBaseDetectionInputs(const SessionReader& reade
                          ") has no nominal hole; not used");
       continue;
     }
+    // Each capture is turned into base coordinates with the head calibration its run stored (the
+    // newest one recorded before it).
+    const CalibrationRecord* cal = &calibrations.front();
+    for (const auto& rec : calibrations) {
+      if (rec.id < m->id) cal = &rec;
+    }
+    if (auto v = valid(*cal); !v.ok()) return v.error();
+    if (cal != &calibrations.back() &&
+        ToJson(cal->calibration) != ToJson(calibrations.back().calibration)) {
+      in.notes.push_back("hole " + id + " (measurement " + std::to_string(m->id) +
+                         ") uses the head calibration of its own run (measurement " +
+                         std::to_string(cal->id) + "), not the newest (measurement " +
+                         std::to_string(calibrations.back().id) + ")");
+    }
     Hole h;
     h.id = id;
-    h.p_mm = HoleInBase(c->observation, in.calibration);
+    h.p_mm = HoleInBase(c->observation, cal->calibration);
     h.normal = c->normal;
     h.weight = nom->weight;
     h.role = nom->role;
     in.measured.push_back(h);
-    in.input_ids.push_back(m->id);
+    ids.push_back(m->id);
+    ids.push_back(cal->id);
   }
-  std::sort(in.input_ids.begin(), in.input_ids.end());
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  in.input_ids = ids;
   return in;
 }
 

@@ -16,16 +16,21 @@ namespace drillcal::session {
 
 // Base-detection inputs rebuilt from a session's raw measurements alone.
 struct BaseDetectionInputs {
-  HeadCalibration calibration;          // newest head_calibration snapshot
-  HoleList nominal;                     // newest nominal_holes
-  HoleList measured;                    // HoleInBase of the newest capture of each hole, base mm
+  HeadCalibration calibration;  // newest head_calibration snapshot
+  HoleList nominal;             // union of every nominal_holes record (newest record wins per id)
+  HoleList measured;            // HoleInBase of the newest capture of each hole, base mm
   std::vector<std::int64_t> input_ids;  // measurements used
   std::vector<std::string> notes;       // superseded captures, holes without a nominal, ...
 };
 
-// Collects the inputs: the newest head calibration and nominal holes, and per hole id the newest
-// hole_observation (re-measured holes supersede earlier captures). Holes listed in `check_ids`
-// become check holes (measured, kept out of the fit).
+// Collects the inputs of every base-detection run the session holds (a run stores its head
+// calibration, its nominal holes - a two-hole run only P1 and P2 - and one capture per hole):
+// - nominal holes: the union of all nominal_holes records; where records disagree on a hole the
+//   newest wins; ordered as the newest record, then holes only older records list;
+// - measured holes: per hole id the newest hole_observation of any run (re-measured holes
+//   supersede earlier captures), turned into base coordinates with the head calibration recorded
+//   before it (its own run's; a note says when that differs from the newest).
+// Holes listed in `check_ids` become check holes (measured, kept out of the fit).
 Result<BaseDetectionInputs> GatherBaseDetectionInputs(
     const SessionReader& reader, const std::vector<std::string>& check_ids = {});
 

@@ -1,4 +1,5 @@
 // drillcal-cli session list / show / resolve / check end to end.
+#include "core/session/json_codec.h"
 #include "core/session/session_reader.h"
 #include "core/session/session_writer.h"
 #include "tests/app/run_process.h"
@@ -180,6 +181,30 @@ TEST_CASE("session resolve of a v1 file writes a migrated copy", "[cli][session]
   auto check = RunProgram("drillcal-cli", {"session", "check", dir.File("migrated.drillcal")});
   CHECK(check.exit_code == 0);
   CHECK(check.out.find("2 results") != std::string::npos);
+}
+
+TEST_CASE("session resolve --method lsq after a four-hole run and a two-hole run uses every hole",
+          "[cli][session]") {
+  test::TempDir dir;
+  const std::string path = dir.File("runs.drillcal");
+  auto data = test::MakeSyntheticBase();
+  {
+    auto w = SessionWriter::Create(path, SessionMetadata{});
+    REQUIRE(w.ok());
+    test::StoreBaseDetection(**w, data);  // the first run: P1..P4
+    test::SyntheticBase two = data;
+    two.nominal.holes.resize(2);
+    two.captures.resize(2);
+    test::StoreBaseDetection(**w, two);  // the two-hole run stores only P1, P2
+  }
+  auto lsq = RunProgram("drillcal-cli", {"session", "resolve", path, "--method", "lsq", "--json"});
+  INFO(lsq.err);
+  REQUIRE(lsq.exit_code == 0);
+  const auto j = nlohmann::json::parse(lsq.out);
+  CHECK(j["summary"]["fit_ids"].size() == 4);
+  auto c = FromJson<BaseDetectionSummary>(j["summary"]);
+  REQUIRE(c.ok());
+  CHECK(CompareFrames(c->actual_from_nominal, data.truth).translation_mm < 1e-6);
 }
 
 }  // namespace

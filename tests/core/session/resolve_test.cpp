@@ -179,6 +179,98 @@ TEST_CASE("check holes and re-measured holes are honoured", "[session][resolve]"
   }
 }
 
+// What core/workflow/session_recording.cpp stores for one base-detection run: the head
+// calibration, the nominal holes of the run (a two-hole run: only P1 and P2), one capture per hole,
+// then a result per solved method.
+void StoreRun(const std::string& path, const test::SyntheticBase& data, std::size_t holes,
+              BaseMethod method) {
+  auto w = SessionWriter::Open(path);
+  REQUIRE(w.ok());
+  test::SyntheticBase run = data;
+  run.nominal.holes.resize(holes);
+  run.captures.resize(holes);
+  const auto ids = test::StoreBaseDetection(**w, run);
+  HoleList measured;
+  for (const auto& c : run.captures) {
+    Hole h;
+    h.id = c.hole_id;
+    h.p_mm = HoleInBase(c.observation, run.calibration);
+    h.normal = c.normal;
+    measured.push_back(h);
+  }
+  BaseDetectionOptions o;
+  o.method = method;
+  auto s = DetectBase(run.nominal.holes, measured, o);
+  REQUIRE(s.ok());
+  REQUIRE((*w)->AddResult(Step::kBaseDetection, BaseMethodName(method), ToJson(o), ToJson(*s),
+                          AcceptBaseDetection(*s), ids)
+              .ok());
+}
+
+TEST_CASE("a three-hole run followed by a two-hole run re-solves with every stored hole",
+          "[session][resolve]") {
+  test::TempDir dir;
+  const std::string path = dir.File("runs.drillcal");
+  REQUIRE(SessionWriter::Create(path, SessionMetadata{}).ok());
+  // The head was re-calibrated between the runs: each run's captures belong to its own calibration.
+  // The first run as the default virtual cell has it: three fit holes and the check hole P4.
+  auto first = test::MakeSyntheticBase();
+  first.nominal.holes[3].role = HoleRole::kCheck;
+  HeadCalibration recalibrated = first.calibration;
+  recalibrated.laser_zero_mm += 0.4;
+  recalibrated.camera_rotation_deg += 0.05;
+  auto second = test::MakeSyntheticBase(recalibrated);
+  second.nominal.holes[3].role = HoleRole::kCheck;
+  StoreRun(path, first, 4, BaseMethod::kLeastSquares);  // measurements 1..6
+  StoreRun(path, second, 2, BaseMethod::kTwoHole);      // measurements 7..10: P1, P2 again
+
+  auto r = SessionReader::Open(path);
+  REQUIRE(r.ok());
+  auto in = GatherBaseDetectionInputs(**r);
+  REQUIRE(in.ok());
+  REQUIRE(in->nominal.size() == 4);
+  const char* ids[] = {"P1", "P2", "P3", "P4"};
+  for (std::size_t i = 0; i < 4; ++i) CHECK(in->nominal[i].id == ids[i]);
+  REQUIRE(in->measured.size() == 4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    INFO(in->measured[i].id);
+    const Eigen::Vector3d truth = first.truth * first.nominal.holes[i].p_mm;
+    CHECK((in->measured[i].p_mm - truth).norm() < 1e-9);
+  }
+  // P1, P2 from the second run (with its calibration 7 and nominal record 8), P3, P4 from the
+  // first (calibration 1, nominal record 2).
+  CHECK(in->input_ids == std::vector<std::int64_t>{1, 2, 5, 6, 7, 8, 9, 10});
+  CHECK(ToJson(in->calibration) == ToJson(recalibrated));
+  r->reset();
+
+  ResolveRequest req;
+  req.options.method = BaseMethod::kLeastSquares;
+  auto out = ResolveBaseDetection(path, req);
+  INFO((out.ok() ? "" : out.error().message));
+  REQUIRE(out.ok());
+  CHECK(out->summary.fit_ids == std::vector<std::string>{"P1", "P2", "P3"});
+  REQUIRE(out->summary.check_residuals.size() == 1);
+  CHECK(out->summary.check_residuals[0].id == "P4");
+  CHECK(out->summary.check_residuals[0].norm_mm < 1e-6);
+  const FrameDifference diff = CompareFrames(out->summary.actual_from_nominal, first.truth);
+  CHECK(diff.translation_mm < 1e-6);
+  CHECK(diff.rotation_deg < 1e-6);
+  CHECK(out->derived_from == 2);  // the two-hole result of the second run
+  bool said_union = false, said_calibration = false;
+  for (const auto& n : out->notes) {
+    said_union |= n.find("nominal hole(s) P3, P4 from measurement 2") != std::string::npos;
+    said_calibration |= n.find(
+                            "hole P3 (measurement 5) uses the head calibration of its own run "
+                            "(measurement 1)") != std::string::npos;
+  }
+  CHECK(said_union);
+  CHECK(said_calibration);
+  req.options.method = BaseMethod::kDirect;
+  auto direct = ResolveBaseDetection(path, req);
+  REQUIRE(direct.ok());
+  CHECK(CompareFrames(direct->summary.actual_from_nominal, first.truth).translation_mm < 1e-6);
+}
+
 TEST_CASE("resolve failures store nothing", "[session][resolve]") {
   test::TempDir dir;
   auto data = test::MakeSyntheticBase();

@@ -9,17 +9,23 @@
 namespace drillcal::session::test {
 
 SyntheticBase MakeSyntheticBase() {
+  HeadCalibration cal;
+  cal.px_per_mm = 48.5;
+  cal.image_centre_px = {811.25, 602.75};
+  cal.spindle_in_visual_mm = {-109.3, 185.1};
+  cal.camera_mount_deg = 90.0;
+  cal.camera_rotation_deg = 0.42;
+  cal.laser_beam_angle_deg = 74.0;
+  cal.laser_reading_sign = -1.0;
+  cal.laser_zero_mm = 3.25;
+  cal.safety_height_mm = 45.0;
+  cal.camera_standoff_mm = 0.0;
+  return MakeSyntheticBase(cal);
+}
+
+SyntheticBase MakeSyntheticBase(const HeadCalibration& calibration) {
   SyntheticBase s;
-  s.calibration.px_per_mm = 48.5;
-  s.calibration.image_centre_px = {811.25, 602.75};
-  s.calibration.spindle_in_visual_mm = {-109.3, 185.1};
-  s.calibration.camera_mount_deg = 90.0;
-  s.calibration.camera_rotation_deg = 0.42;
-  s.calibration.laser_beam_angle_deg = 74.0;
-  s.calibration.laser_reading_sign = -1.0;
-  s.calibration.laser_zero_mm = 3.25;
-  s.calibration.safety_height_mm = 45.0;
-  s.calibration.camera_standoff_mm = 0.0;
+  s.calibration = calibration;
   s.nominal.source = "synthetic panel";
   // A panel tilted 5 deg about base X; holes in its plane.
   const Eigen::Matrix3d tilt = RotationFromKukaAbc(Abc{0, 0, 5});

@@ -24,6 +24,9 @@ struct SyntheticBase {
 // Four holes on a tilted panel 2 m in front of the robot; C = (1.2, -0.8, 0.5 mm, 0.3, -0.1, 0.05
 // deg).
 SyntheticBase MakeSyntheticBase();
+// The same panel and truth seen by a head with `calibration` (the captures are what that head
+// reports).
+SyntheticBase MakeSyntheticBase(const HeadCalibration& calibration);
 
 // A small 8-bit test image whose pixels all equal `value`.
 std::vector<std::uint8_t> TestPng(int value);
