@@ -144,6 +144,17 @@ Result<std::unique_ptr<SqliteDb>> RecoveredMemoryCopy(const std::string& path) {
   return std::move(*mem);
 }
 
+// True when the database header says WAL journaling (file format bytes 18 and 19 are 2): such a
+// file needs a -wal and a -shm next to it to be read in place, and SQLite creates both when they
+// are missing (and, read-only, cannot remove them afterwards).
+bool WalModeHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::array<unsigned char, 20> header{};
+  in.read(reinterpret_cast<char*>(header.data()), header.size());
+  return in.gcount() == static_cast<std::streamsize>(header.size()) && header[18] == 2 &&
+         header[19] == 2;
+}
+
 }  // namespace
 
 Result<ReadOnlySession> OpenSessionReadOnly(const std::string& path) {
@@ -154,9 +165,19 @@ Result<ReadOnlySession> OpenSessionReadOnly(const std::string& path) {
   std::error_code ec;
   const bool hot_journal = std::filesystem::exists(path + "-journal", ec) &&
                            std::filesystem::file_size(path + "-journal", ec) > 0;
+  const bool has_wal = std::filesystem::exists(path + "-wal", ec);
+  const bool has_shm = std::filesystem::exists(path + "-shm", ec);
+  // Reading must leave the folder as it was: no file created, none removed.
+  // - a -wal without its -shm index: SQLite would create the -shm, so read a private copy;
+  // - no -wal but WAL journaling in the header (a writer left WAL mode without switching back, or
+  //   the file was copied without its journals): the file holds everything, read it immutable;
+  // - otherwise read in place (a rollback-journal file, or a -wal with its -shm).
+  const bool copy_needed = hot_journal || (has_wal && !has_shm);
+  const OpenMode mode =
+      !has_wal && WalModeHeader(path) ? OpenMode::kImmutable : OpenMode::kReadOnly;
   Result<std::int64_t> app_id = MakeError(ErrorCode::kInternal, "not read");
-  if (!hot_journal) {
-    auto db = SqliteDb::Open(path, OpenMode::kReadOnly);
+  if (!copy_needed) {
+    auto db = SqliteDb::Open(path, mode);
     if (!db) return db.error();
     app_id = (*db)->QueryInt("PRAGMA application_id");
     // SQLITE_READONLY: reading in place would need a write (WAL recovery without a writable -shm).

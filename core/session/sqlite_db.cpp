@@ -25,6 +25,7 @@ Result<std::unique_ptr<SqliteDb>> SqliteDb::Open(const std::string& path, OpenMo
   std::string uri;
   switch (mode) {
     case OpenMode::kReadOnly:
+    case OpenMode::kImmutable:
       flags |= SQLITE_OPEN_READONLY;
       break;
     case OpenMode::kReadWrite:
@@ -53,6 +54,7 @@ Result<std::unique_ptr<SqliteDb>> SqliteDb::Open(const std::string& path, OpenMo
       }
     }
     if (mode == OpenMode::kReadOnly) uri += "?mode=ro";
+    if (mode == OpenMode::kImmutable) uri += "?mode=ro&immutable=1";
   }
   sqlite3* db = nullptr;
   const int rc = sqlite3_open_v2(uri.c_str(), &db, flags, nullptr);

@@ -15,7 +15,10 @@ namespace drillcal::session {
 
 // How a database file is opened.
 enum class OpenMode {
-  kReadOnly,   // never writes the file or its -wal journal (SQLite may refresh the -shm index)
+  kReadOnly,   // never writes the file or its -wal journal (SQLite may refresh the -shm index;
+               // on a WAL-mode file without -wal/-shm it creates both: use kImmutable there)
+  kImmutable,  // read-only, and SQLite assumes nobody changes the file while it is open: no locks,
+               // no journal is read or created (for a WAL-mode file at rest without a -wal)
   kReadWrite,  // existing file, read and write
   kCreate,     // read/write, creating the file when missing
   kMemory,     // a private in-memory database (path ignored)

@@ -2,6 +2,7 @@
 #include "core/session/json_codec.h"
 #include "core/session/session_reader.h"
 #include "core/session/session_writer.h"
+#include "core/session/sqlite_db.h"
 #include "tests/app/run_process.h"
 #include "tests/core/session/session_test_util.h"
 #include "tests/core/session/synthetic_session.h"
@@ -9,7 +10,9 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 namespace drillcal::session {
 namespace {
@@ -181,6 +184,113 @@ TEST_CASE("session resolve of a v1 file writes a migrated copy", "[cli][session]
   auto check = RunProgram("drillcal-cli", {"session", "check", dir.File("migrated.drillcal")});
   CHECK(check.exit_code == 0);
   CHECK(check.out.find("2 results") != std::string::npos);
+}
+
+// Names, sizes, hashes and modification times of every file in a folder.
+struct FolderState {
+  std::map<std::string, std::pair<std::uintmax_t, std::uint64_t>> files;
+  std::map<std::string, std::filesystem::file_time_type> mtimes;
+  bool operator==(const FolderState& o) const { return files == o.files && mtimes == o.mtimes; }
+};
+
+FolderState Snapshot(const std::string& dir) {
+  FolderState s;
+  s.files = test::SnapshotDir(dir);
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    s.mtimes[e.path().filename().string()] = std::filesystem::last_write_time(e.path());
+  return s;
+}
+
+std::string Names(const FolderState& s) {
+  std::string out;
+  for (const auto& [name, v] : s.files) out += name + " ";
+  return out;
+}
+
+// The read-only commands, each run twice: the second answer equals the first.
+void RunReadOnlyCommands(const std::string& dir, const std::string& path) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"session", "check", path},
+        std::vector<std::string>{"session", "check", path, "--json"},
+        std::vector<std::string>{"session", "show", path},
+        std::vector<std::string>{"session", "show", path, "--json"},
+        std::vector<std::string>{"session", "list", dir},
+        std::vector<std::string>{"session", "list", dir, "--json"}}) {
+    const auto first = RunProgram("drillcal-cli", args);
+    const auto second = RunProgram("drillcal-cli", args);
+    INFO(args[1] << " " << (args.size() > 3 ? args[3] : "") << "\nfirst: " << first.out << first.err
+                 << "\nsecond: " << second.out << second.err);
+    CHECK(first.exit_code == 0);
+    CHECK(second.exit_code == first.exit_code);
+    CHECK(second.out == first.out);
+    CHECK(second.err == first.err);
+  }
+}
+
+TEST_CASE("session check, show and list leave the folder exactly as they found it",
+          "[cli][session]") {
+  test::TempDir dir;
+  const std::string path = MakeSession(dir, "s.drillcal", "Cell 3");
+
+  SECTION("a session at rest (rollback journal)") {
+    const auto before = Snapshot(dir.path());
+    RunReadOnlyCommands(dir.path(), path);
+    CHECK(Names(Snapshot(dir.path())) == Names(before));
+    CHECK(Snapshot(dir.path()) == before);
+  }
+
+  SECTION("a WAL-mode file without its -wal and -shm (left by a writer, or copied alone)") {
+    {
+      // A writer that leaves WAL mode on: closing the last connection removes -wal and -shm but
+      // the header keeps saying WAL.
+      auto db = SqliteDb::Open(path, OpenMode::kReadWrite);
+      REQUIRE(db.ok());
+      auto mode = (*db)->QueryTextColumn("PRAGMA journal_mode=WAL");
+      REQUIRE(mode.ok());
+      REQUIRE(mode->front() == "wal");
+    }
+    REQUIRE_FALSE(std::filesystem::exists(path + "-wal"));
+    REQUIRE_FALSE(std::filesystem::exists(path + "-shm"));
+    REQUIRE(test::ReadBytes(path)[18] == 2);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // an mtime change would show
+    const auto before = Snapshot(dir.path());
+    RunReadOnlyCommands(dir.path(), path);
+    INFO(Names(Snapshot(dir.path())));
+    CHECK(Snapshot(dir.path()) == before);
+    const auto check = RunProgram("drillcal-cli", {"session", "check", path});
+    CHECK(check.out.find("-wal") == std::string::npos);  // no "open in another program" note
+    CHECK(check.out.find("6 measurements") != std::string::npos);
+  }
+
+  SECTION("a session open in a writer (-wal and -shm present)") {
+    auto w = SessionWriter::Open(path);
+    REQUIRE(w.ok());
+    REQUIRE((*w)->Audit("op", Step::kBaseDetection, "still measuring").ok());
+    REQUIRE(std::filesystem::exists(path + "-wal"));
+    REQUIRE(std::filesystem::exists(path + "-shm"));
+    const auto names = Names(Snapshot(dir.path()));
+    const auto main_bytes = test::HashFile(path);
+    const auto main_mtime = std::filesystem::last_write_time(path);
+    RunReadOnlyCommands(dir.path(), path);
+    CHECK(Names(Snapshot(dir.path())) == names);
+    CHECK(test::HashFile(path) == main_bytes);
+    CHECK(std::filesystem::last_write_time(path) == main_mtime);
+    const auto check = RunProgram("drillcal-cli", {"session", "check", path});
+    CHECK(check.exit_code == 0);
+    CHECK(check.out.find("note: a -wal journal lies next to the file") != std::string::npos);
+
+    SECTION("copied with its -wal but without the -shm") {
+      test::TempDir copy_dir;
+      const std::string copy = copy_dir.File("copy.drillcal");
+      std::filesystem::copy_file(path, copy);
+      std::filesystem::copy_file(path + "-wal", copy + "-wal");
+      const auto before = Snapshot(copy_dir.path());
+      RunReadOnlyCommands(copy_dir.path(), copy);
+      CHECK(Snapshot(copy_dir.path()) == before);
+      auto show = RunProgram("drillcal-cli", {"session", "show", copy});
+      CHECK(show.out.find("still measuring") != std::string::npos);  // the -wal content is read
+    }
+  }
 }
 
 TEST_CASE("session resolve --method lsq after a four-hole run and a two-hole run uses every hole",
