@@ -1,6 +1,7 @@
 // drillcal-cli camera: grab one frame (In-Sight, Aravis GigE/USB3 Vision, image folder) into a PNG.
 #ifdef DRILLCAL_HAVE_DEVICES
 #include "app/cli/cli_io.h"
+#include "app/cli/cli_numbers.h"
 #include "app/cli/command.h"
 #include "app/cli/device_cli.h"
 #include "devices/camera/open_camera.h"
@@ -75,13 +76,13 @@ void Setup(CLI::App& app, int& exit_code) {
   grab->add_option("--camera", args->uri, "camera URI")->required();
   grab->add_option("--out", args->out, "output image, e.g. frame.png")->required();
   grab->add_option("--timeout-ms", args->timeout_ms, "longest wait for the frame, ms")
-      ->check(CLI::Range(1, 600000))
+      ->check(WholeNumberIn(1, 600000, "ms"))
       ->capture_default_str();
   grab->callback([args, &exit_code] { exit_code = RunGrab(*args); });
   CLI::App* info = camera->add_subcommand("info", "Print resolution and pixel format");
   info->add_option("--camera", args->uri, "camera URI")->required();
   info->add_option("--timeout-ms", args->timeout_ms, "longest wait, ms")
-      ->check(CLI::Range(1, 600000))
+      ->check(WholeNumberIn(1, 600000, "ms"))
       ->capture_default_str();
   info->callback([args, &exit_code] { exit_code = RunInfo(*args); });
 }

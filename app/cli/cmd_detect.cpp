@@ -1,5 +1,6 @@
 // drillcal-cli detect: sub-pixel hole detection in one grey image (core/vision, docs/VISION.md).
 #include "app/cli/cli_io.h"
+#include "app/cli/cli_numbers.h"
 #include "app/cli/command.h"
 #include "core/vision/hole_detector.h"
 
@@ -130,8 +131,10 @@ void Setup(CLI::App& app, int& exit_code) {
                   "image file (PNG, JPEG, TIFF, BMP, PGM; colour is converted to grey)")
       ->required();
   sub->add_option("--min-radius", args->min_radius, "smallest hole radius, px")
+      ->check(NonNegative("px"))
       ->capture_default_str();
   sub->add_option("--max-radius", args->max_radius, "largest hole radius, px")
+      ->check(NonNegative("px"))
       ->capture_default_str();
   sub->add_option("--polarity", args->polarity,
                   "dark holes on a bright plate, bright holes, or auto (both)")

@@ -1,6 +1,7 @@
 // drillcal-cli export: the compensation frame in KUKA, ABB, Fanuc, JSON or CSV syntax, from a frame
 // given on the command line or from a session's newest (or chosen) base-detection result.
 #include "app/cli/cli_io.h"
+#include "app/cli/cli_numbers.h"
 #include "app/cli/command.h"
 #include "core/export/frame_export.h"
 #include "core/export/plausibility_gate.h"
@@ -202,11 +203,14 @@ void Setup(CLI::App& app, int& exit_code) {
                   "the correction C as X,Y,Z,A,B,C (mm, deg; KUKA convention)");
   sub->add_option("--session", a->session,
                   "take C from this session's newest base-detection result");
-  sub->add_option("--result", a->result_id, "with --session: the id of the result to export");
+  sub->add_option("--result", a->result_id, "with --session: the id of the result to export")
+      ->check(WholeNumberIn(1, 2147483647));
   sub->add_option("--base-index", a->base_index,
                   "KUKA BASE_DATA[n] (1..32) / Fanuc UFRAME[k] (1..9)")
+      ->check(AnyWholeNumber())
       ->capture_default_str();
-  sub->add_option("--pr-index", a->pr_index, "Fanuc PR[n] (default: the base index)");
+  sub->add_option("--pr-index", a->pr_index, "Fanuc PR[n] (default: the base index)")
+      ->check(AnyWholeNumber());
   sub->add_option("--name", a->name,
                   "base name / wobjdata name / PR comment (default drillcal_base<n>)");
   sub->add_option(
@@ -214,9 +218,11 @@ void Setup(CLI::App& app, int& exit_code) {
       "the programmed base BASE_nominal as X,Y,Z,A,B,C; the robot then gets C * BASE_nominal");
   sub->add_option("--comment", a->comment, "one line written as a comment into the export");
   sub->add_option("--max-translation", a->max_translation_mm, "plausibility limit on |t| of C, mm")
+      ->check(NonNegative("mm"))
       ->capture_default_str();
   sub->add_option("--max-rotation", a->max_rotation_deg,
                   "plausibility limit on the rotation of C, deg")
+      ->check(NonNegative("deg"))
       ->capture_default_str();
   sub->add_option("--override", a->override_reason,
                   "engineer's reason to pass a frame beyond the limits (or a red result)");

@@ -2,6 +2,7 @@
 // RS-232C).
 #ifdef DRILLCAL_HAVE_DEVICES
 #include "app/cli/cli_io.h"
+#include "app/cli/cli_numbers.h"
 #include "app/cli/command.h"
 #include "app/cli/device_cli.h"
 #include "devices/laser/keyence_laser.h"
@@ -64,16 +65,17 @@ void Setup(CLI::App& app, int& exit_code) {
                    "DL-EN1 address HOST[:PORT] (port 64000 by default)");
   read->add_option("--keyence-serial", args->serial, "DL-RS1A serial port, e.g. /dev/ttyUSB0");
   read->add_option("--baud", args->baud, "DL-RS1A baud rate")
+      ->check(AnyWholeNumber())
       ->check(CLI::IsMember({2400, 4800, 9600, 19200, 38400}))
       ->capture_default_str();
   read->add_option("--sensor", args->sensor, "amplifier ID (01 = first)")
-      ->check(CLI::Range(1, 16))
+      ->check(WholeNumberIn(1, 16))
       ->capture_default_str();
   read->add_option("--decimals", args->decimals, "DL-EN1: decimal places set on the amplifier")
-      ->check(CLI::Range(0, 6))
+      ->check(WholeNumberIn(0, 6))
       ->capture_default_str();
   read->add_option("--timeout-ms", args->timeout_ms, "longest wait for the reading, ms")
-      ->check(CLI::Range(1, 600000))
+      ->check(WholeNumberIn(1, 600000, "ms"))
       ->capture_default_str();
   read->callback([args, &exit_code] { exit_code = RunRead(*args); });
 }

@@ -2,6 +2,7 @@
 // move the robot to a pose after the operator confirmed it.
 #ifdef DRILLCAL_HAVE_DEVICES
 #include "app/cli/cli_io.h"
+#include "app/cli/cli_numbers.h"
 #include "app/cli/command.h"
 #include "app/cli/device_cli.h"
 #include "devices/robot/krl_value.h"
@@ -108,7 +109,7 @@ void AddCommon(CLI::App* sub, RobotArgs& a) {
   sub->add_option("--kuka", a.kuka, "KUKAVARPROXY address HOST[:PORT] (port 7000 by default)")
       ->required();
   sub->add_option("--timeout-ms", a.timeout_ms, "longest wait for the controller per command, ms")
-      ->check(CLI::Range(1, 600000))
+      ->check(WholeNumberIn(1, 600000, "ms"))
       ->capture_default_str();
 }
 
@@ -137,11 +138,11 @@ void Setup(CLI::App& app, int& exit_code) {
                    "target X,Y,Z,A,B,C of the TCP in the program's base (mm, deg)")
       ->required();
   move->add_option("--velocity", args->velocity_mm_s, "path velocity, mm/s")
-      ->check(CLI::Range(0.1, 250.0))
+      ->check(NumberIn(0.1, 250.0, "mm/s"))
       ->capture_default_str();
   move->add_option("--motion-timeout-s", args->motion_timeout_s,
                    "longest wait for the end of the motion, s")
-      ->check(CLI::Range(1, 3600))
+      ->check(WholeNumberIn(1, 3600, "s"))
       ->capture_default_str();
   AddCommon(move, *args);
   move->callback([args, &exit_code] { exit_code = RunMove(*args); });

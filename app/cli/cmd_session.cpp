@@ -1,5 +1,6 @@
 // drillcal-cli session: list / show / resolve / check session files (see docs/SESSIONS.md).
 #include "app/cli/cli_io.h"
+#include "app/cli/cli_numbers.h"
 #include "app/cli/command.h"
 #include "core/session/json_codec.h"
 #include "core/session/session_check.h"
@@ -427,11 +428,16 @@ void Setup(CLI::App& app, int& exit_code) {
       resolve->add_flag("--ceres,!--no-ceres", r->ceres, "lsq: refine the closed form with Ceres");
   r->o_loss = resolve->add_option("--loss", r->loss,
                                   "lsq robust loss: none | huber | cauchy (implies --ceres)");
-  r->o_loss_scale = resolve->add_option("--loss-scale", r->loss_scale_mm, "robust loss scale, mm");
-  r->o_sigma = resolve->add_option("--sigma", r->sigma_mm,
-                                   "per-axis uncertainty of each measured hole, mm (covariance)");
-  r->o_normal_sigma = resolve->add_option("--normal-sigma", r->normal_sigma_deg,
-                                          "two-hole: uncertainty of the normal, deg");
+  r->o_loss_scale = resolve->add_option("--loss-scale", r->loss_scale_mm, "robust loss scale, mm")
+                        ->check(AnyNumber());
+  r->o_sigma = resolve
+                   ->add_option("--sigma", r->sigma_mm,
+                                "per-axis uncertainty of each measured hole, mm (covariance)")
+                   ->check(NonNegative("mm"));
+  r->o_normal_sigma = resolve
+                          ->add_option("--normal-sigma", r->normal_sigma_deg,
+                                       "two-hole: uncertainty of the normal, deg")
+                          ->check(NonNegative("deg"));
   r->o_check = resolve->add_option("--check-holes", r->check_holes,
                                    "comma-separated hole ids kept out of the fit (P4,P5)");
   resolve->add_flag("--fresh", r->fresh,

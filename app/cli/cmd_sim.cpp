@@ -2,14 +2,8 @@
 // protocol clients and simulators; and the virtual cell's servers for other programs.
 #ifdef DRILLCAL_HAVE_DEVICES
 
-#include <csignal>
-#include <atomic>
-#include <cstdio>
-#include <iostream>
-
-#include <QTimer>
-
 #include "app/cli/cli_io.h"
+#include "app/cli/cli_numbers.h"
 #include "app/cli/command.h"
 #include "app/cli/device_cli.h"
 #include "core/session/json_codec.h"
@@ -24,6 +18,13 @@
 #include "devices/cell/virtual_cell_host.h"
 #include "devices/laser/keyence_laser.h"
 #include "devices/robot/kuka_robot.h"
+
+#include <QTimer>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
 
 namespace drillcal::cli {
 namespace {
@@ -59,7 +60,8 @@ int RunSimulate(const SimulateArgs& a) {
       return true;
     };
     auto op = [&](const workflow::OperatorRequest& r) -> Status {
-      const double g = r.kind == workflow::OperatorRequest::Kind::kPlaceGauge ? r.gauge_height_mm : -1.0;
+      const double g =
+          r.kind == workflow::OperatorRequest::Kind::kPlaceGauge ? r.gauge_height_mm : -1.0;
       char value[64];
       std::snprintf(value, sizeof(value), "%.4f", g);
       auto w = robot.WriteVariable(devices::kSimGaugeVariable, value).Wait();
@@ -72,15 +74,20 @@ int RunSimulate(const SimulateArgs& a) {
     workflow::NullSink null_sink;
     std::unique_ptr<workflow::SessionSink> session_sink;
     workflow::ProcedureHooks hooks;
-    if (a.verbose) hooks.progress = [](const std::string& s) { std::cerr << "simulate: " << s << "\n"; };
+    if (a.verbose)
+      hooks.progress = [](const std::string& s) { std::cerr << "simulate: " << s << "\n"; };
     if (!a.save.empty()) {
       session::SessionMetadata meta;
       meta.cell = cfg.cell_name;
       meta.workpiece = cfg.workpiece_name;
       meta.operator_name = a.operator_name;
-      meta.device_config = {{"cell_config", workflow::CellConfigToJson(cfg)}, {"scenario", sim::VirtualCellConfigToJson(*vc)},
-                            {"robot", robot.label()}, {"camera", (*camera)->label()}, {"laser", laser.label()}};
-      meta.planned_steps = {session::Step::kPositionCalibration, session::Step::kDirectionCalibration, session::Step::kLaserCalibration,
+      meta.device_config = {{"cell_config", workflow::CellConfigToJson(cfg)},
+                            {"scenario", sim::VirtualCellConfigToJson(*vc)},
+                            {"robot", robot.label()},
+                            {"camera", (*camera)->label()},
+                            {"laser", laser.label()}};
+      meta.planned_steps = {session::Step::kPositionCalibration,
+                            session::Step::kDirectionCalibration, session::Step::kLaserCalibration,
                             session::Step::kLaserZeroing, session::Step::kBaseDetection};
       auto w = session::SessionWriter::Create(a.save, meta);
       if (!w) return ReportError(w.error());
@@ -89,13 +96,24 @@ int RunSimulate(const SimulateArgs& a) {
       const std::string who = a.operator_name;
       auto& w_ref = *writer;
       auto& s_ref = *session_sink;
-      hooks.position = [&, who](const workflow::PositionStepResult& r) { return workflow::StorePosition(w_ref, s_ref, r, who); };
-      hooks.direction = [&, who](const workflow::DirectionStepResult& r) { return workflow::StoreDirection(w_ref, s_ref, r, who); };
-      hooks.laser = [&, who](const workflow::LaserStepResult& r) { return workflow::StoreLaser(w_ref, s_ref, r, who); };
-      hooks.zero = [&, who](const workflow::LaserZeroStepResult& r) { return workflow::StoreLaserZero(w_ref, s_ref, r, who); };
-      hooks.base = [&, who, cfg](const workflow::BaseStepResult& r) { return workflow::StoreBase(w_ref, s_ref, cfg, r, who); };
+      hooks.position = [&, who](const workflow::PositionStepResult& r) {
+        return workflow::StorePosition(w_ref, s_ref, r, who);
+      };
+      hooks.direction = [&, who](const workflow::DirectionStepResult& r) {
+        return workflow::StoreDirection(w_ref, s_ref, r, who);
+      };
+      hooks.laser = [&, who](const workflow::LaserStepResult& r) {
+        return workflow::StoreLaser(w_ref, s_ref, r, who);
+      };
+      hooks.zero = [&, who](const workflow::LaserZeroStepResult& r) {
+        return workflow::StoreLaserZero(w_ref, s_ref, r, who);
+      };
+      hooks.base = [&, who, cfg](const workflow::BaseStepResult& r) {
+        return workflow::StoreBase(w_ref, s_ref, cfg, r, who);
+      };
     }
-    workflow::MeasurementSink& sink = session_sink ? static_cast<workflow::MeasurementSink&>(*session_sink) : null_sink;
+    workflow::MeasurementSink& sink =
+        session_sink ? static_cast<workflow::MeasurementSink&>(*session_sink) : null_sink;
     auto run = workflow::RunWholeProcedure(io, cfg, sink, hooks);
     if (writer) {
       if (auto s = writer->Close(); !s) return ReportError(s.error());
@@ -131,8 +149,10 @@ int RunServe(const ServeArgs& a) {
     want.insight = static_cast<uint16_t>(a.insight);
     auto ports = host.Start(want);
     if (!ports) return ReportDeviceError(ports.error());
-    std::printf("kuka 127.0.0.1:%u\nlaser 127.0.0.1:%u\ninsight 127.0.0.1:%u\n", ports->kuka, ports->laser, ports->insight);
-    std::printf("virtual cell running (gauge block: write %s); stop with Ctrl-C\n", devices::kSimGaugeVariable);
+    std::printf("kuka 127.0.0.1:%u\nlaser 127.0.0.1:%u\ninsight 127.0.0.1:%u\n", ports->kuka,
+                ports->laser, ports->insight);
+    std::printf("virtual cell running (gauge block: write %s); stop with Ctrl-C\n",
+                devices::kSimGaugeVariable);
     std::fflush(stdout);
     std::signal(SIGINT, OnStopSignal);
     std::signal(SIGTERM, OnStopSignal);
@@ -150,8 +170,11 @@ int RunServe(const ServeArgs& a) {
 
 void Setup(CLI::App& app, int& exit_code) {
   auto sa = std::make_shared<SimulateArgs>();
-  CLI::App* sim = app.add_subcommand("simulate", "Run the whole procedure on the virtual cell through the protocol clients, scored against its truth");
-  sim->add_option("--scenario", sa->scenario, "JSON scenario (any field of the virtual cell; default: the embedded one)");
+  CLI::App* sim = app.add_subcommand("simulate",
+                                     "Run the whole procedure on the virtual cell through the "
+                                     "protocol clients, scored against its truth");
+  sim->add_option("--scenario", sa->scenario,
+                  "JSON scenario (any field of the virtual cell; default: the embedded one)");
   sim->add_flag("--json", sa->json, "print {steps, frames} as JSON");
   sim->add_option("--save", sa->save, "store the simulated session in this new file");
   sim->add_option("--operator", sa->operator_name, "operator name stored in the session");
@@ -161,16 +184,23 @@ void Setup(CLI::App& app, int& exit_code) {
   auto va = std::make_shared<ServeArgs>();
   CLI::App* s = app.add_subcommand("sim", "The virtual cell's protocol servers");
   s->require_subcommand(1);
-  CLI::App* serve = s->add_subcommand("serve", "Serve the virtual cell on 127.0.0.1 until SIGINT/SIGTERM, printing the bound ports");
-  serve->add_option("--kuka-port", va->kuka, "KUKAVARPROXY port (0: any free port)")->check(CLI::Range(0, 65535));
-  serve->add_option("--laser-port", va->laser, "Keyence DL-EN1 port (0: any free port)")->check(CLI::Range(0, 65535));
-  serve->add_option("--insight-port", va->insight, "In-Sight Native Mode port (0: any free port)")->check(CLI::Range(0, 65535));
+  CLI::App* serve = s->add_subcommand(
+      "serve",
+      "Serve the virtual cell on 127.0.0.1 until SIGINT/SIGTERM, printing the bound ports");
+  serve->add_option("--kuka-port", va->kuka, "KUKAVARPROXY port (0: any free port)")
+      ->check(WholeNumberIn(0, 65535));
+  serve->add_option("--laser-port", va->laser, "Keyence DL-EN1 port (0: any free port)")
+      ->check(WholeNumberIn(0, 65535));
+  serve->add_option("--insight-port", va->insight, "In-Sight Native Mode port (0: any free port)")
+      ->check(WholeNumberIn(0, 65535));
   serve->add_option("--scenario", va->scenario, "JSON scenario of the virtual cell");
   serve->callback([va, &exit_code] { exit_code = RunServe(*va); });
 
   auto scenario = std::make_shared<std::string>();
-  CLI::App* cc = s->add_subcommand(
-      "cell-config", "Print the virtual cell's cell configuration (plate, taught poses, datum holes) as JSON: a template for a real cell's file");
+  CLI::App* cc =
+      s->add_subcommand("cell-config",
+                        "Print the virtual cell's cell configuration (plate, taught poses, datum "
+                        "holes) as JSON: a template for a real cell's file");
   cc->add_option("--scenario", *scenario, "JSON scenario of the virtual cell");
   cc->callback([scenario, &exit_code] {
     auto vc = Scenario(*scenario);
@@ -179,7 +209,8 @@ void Setup(CLI::App& app, int& exit_code) {
       return;
     }
     const sim::VirtualCell cell(*vc);
-    std::cout << workflow::CellConfigToJson(workflow::CellConfigForVirtualCell(cell)).dump(2) << "\n";
+    std::cout << workflow::CellConfigToJson(workflow::CellConfigForVirtualCell(cell)).dump(2)
+              << "\n";
     exit_code = kExitOk;
   });
 }

@@ -1,14 +1,15 @@
 // drillcal-cli solve: compensation frame from nominal and measured hole CSV files.
-#include <cstdio>
-#include <iostream>
-#include <regex>
-
 #include "app/cli/cli_io.h"
+#include "app/cli/cli_numbers.h"
 #include "app/cli/command.h"
 #include "app/cli/frame_json.h"
 #include "core/basedetect/acceptance.h"
 #include "core/basedetect/base_detection.h"
 #include "core/io/hole_csv.h"
+
+#include <cstdio>
+#include <iostream>
+#include <regex>
 
 namespace drillcal::cli {
 namespace {
@@ -30,12 +31,14 @@ std::string Locate(const std::string& message, const HoleCsv& nominal, const Hol
   std::smatch m;
   if (std::regex_search(message, m, std::regex("'([^']+)'"))) {
     auto it = file.line_of_id.find(m[1].str());
-    if (it != file.line_of_id.end()) return file.source + ": line " + std::to_string(it->second) + ": " + message;
+    if (it != file.line_of_id.end())
+      return file.source + ": line " + std::to_string(it->second) + ": " + message;
   }
   std::smatch list;
   if (std::regex_search(message, list, std::regex("hole\\(s\\) ([^ ]+)"))) {
     auto it = nominal.line_of_id.find(list[1].str().substr(0, list[1].str().find(',')));
-    if (it != nominal.line_of_id.end()) return nominal.source + ": line " + std::to_string(it->second) + ": " + message;
+    if (it != nominal.line_of_id.end())
+      return nominal.source + ": line " + std::to_string(it->second) + ": " + message;
   }
   return file.source + ": " + message;
 }
@@ -44,25 +47,30 @@ void PrintTable(const BaseDetectionSummary& s, const Acceptance& acc) {
   const XyzAbc f = XyzAbcFromRigid(s.actual_from_nominal);
   std::printf("method            %s\n", BaseMethodName(s.method));
   std::printf("actual_from_nominal (p_actual = C * p_nominal, robot base, mm / deg)\n");
-  std::printf("  X %12.4f  Y %12.4f  Z %12.4f\n  A %12.6f  B %12.6f  C %12.6f\n", f.x, f.y, f.z, f.a, f.b, f.c);
-  std::printf("\n%-10s %-5s %10s %10s %10s %10s\n", "hole", "role", "dx mm", "dy mm", "dz mm", "|d| mm");
+  std::printf("  X %12.4f  Y %12.4f  Z %12.4f\n  A %12.6f  B %12.6f  C %12.6f\n", f.x, f.y, f.z,
+              f.a, f.b, f.c);
+  std::printf("\n%-10s %-5s %10s %10s %10s %10s\n", "hole", "role", "dx mm", "dy mm", "dz mm",
+              "|d| mm");
   for (const auto* list : {&s.residuals, &s.check_residuals}) {
     for (const auto& r : *list) {
-      std::printf("%-10s %-5s %10.4f %10.4f %10.4f %10.4f\n", r.id.c_str(), HoleRoleName(r.role), r.d_mm.x(), r.d_mm.y(),
-                  r.d_mm.z(), r.norm_mm);
+      std::printf("%-10s %-5s %10.4f %10.4f %10.4f %10.4f\n", r.id.c_str(), HoleRoleName(r.role),
+                  r.d_mm.x(), r.d_mm.y(), r.d_mm.z(), r.norm_mm);
     }
   }
   std::printf("fit rms %.4f mm, max %.4f mm", s.rms_mm, s.max_mm);
-  if (!s.check_residuals.empty()) std::printf("; check rms %.4f mm, max %.4f mm", s.check_rms_mm, s.check_max_mm);
+  if (!s.check_residuals.empty())
+    std::printf("; check rms %.4f mm, max %.4f mm", s.check_rms_mm, s.check_max_mm);
   std::printf("\n\n%-16s %12s %12s %10s\n", "distance", "nominal mm", "measured mm", "diff mm");
   for (const auto& d : s.distances) {
-    std::printf("%-16s %12.4f %12.4f %10.4f\n", (d.id_a + "-" + d.id_b).c_str(), d.nominal_mm, d.measured_mm, d.diff_mm);
+    std::printf("%-16s %12.4f %12.4f %10.4f\n", (d.id_a + "-" + d.id_b).c_str(), d.nominal_mm,
+                d.measured_mm, d.diff_mm);
   }
   if (!s.target_errors.empty()) {
     std::printf("\npredicted error at targets (1 sigma, mm)\n");
     for (const auto& t : s.target_errors) {
-      std::printf("  (%.1f, %.1f, %.1f): x %.4f y %.4f z %.4f radial %.4f\n", t.p_nominal_mm.x(), t.p_nominal_mm.y(),
-                  t.p_nominal_mm.z(), t.sigma_xyz_mm.x(), t.sigma_xyz_mm.y(), t.sigma_xyz_mm.z(), t.sigma_norm_mm);
+      std::printf("  (%.1f, %.1f, %.1f): x %.4f y %.4f z %.4f radial %.4f\n", t.p_nominal_mm.x(),
+                  t.p_nominal_mm.y(), t.p_nominal_mm.z(), t.sigma_xyz_mm.x(), t.sigma_xyz_mm.y(),
+                  t.sigma_xyz_mm.z(), t.sigma_norm_mm);
     }
   }
   for (const auto& w : s.warnings) std::printf("\nwarning: %s\n", w.c_str());
@@ -72,7 +80,9 @@ void PrintTable(const BaseDetectionSummary& s, const Acceptance& acc) {
 
 int RunSolve(const SolveArgs& a) {
   auto method = ParseBaseMethod(a.method);
-  if (!method) return ReportError(MakeError(ErrorCode::kInvalidArgument, "--method must be direct, lsq or two-hole"));
+  if (!method)
+    return ReportError(
+        MakeError(ErrorCode::kInvalidArgument, "--method must be direct, lsq or two-hole"));
   auto nominal = ReadHoleCsv(a.nominal);
   if (!nominal) return ReportError(nominal.error());
   auto measured = ReadHoleCsv(a.measured);
@@ -81,9 +91,13 @@ int RunSolve(const SolveArgs& a) {
   o.method = *method;
   o.hole_sigma_mm = a.sigma_mm;
   o.ceres_refine = a.ceres || a.loss != "none";
-  if (a.loss == "huber") o.loss = RobustLoss::kHuber;
-  else if (a.loss == "cauchy") o.loss = RobustLoss::kCauchy;
-  else if (a.loss != "none") return ReportError(MakeError(ErrorCode::kInvalidArgument, "--loss must be none, huber or cauchy"));
+  if (a.loss == "huber")
+    o.loss = RobustLoss::kHuber;
+  else if (a.loss == "cauchy")
+    o.loss = RobustLoss::kCauchy;
+  else if (a.loss != "none")
+    return ReportError(
+        MakeError(ErrorCode::kInvalidArgument, "--loss must be none, huber or cauchy"));
   o.loss_scale_mm = a.loss_scale_mm;
   if (!a.targets.empty()) {
     auto t = ReadTargetCsv(a.targets);
@@ -91,10 +105,13 @@ int RunSolve(const SolveArgs& a) {
     o.targets_nominal = *t;
   }
   if (!o.targets_nominal.empty() && a.sigma_mm <= 0) {
-    return ReportError(MakeError(ErrorCode::kInvalidArgument, "--targets needs --sigma MM (the per-hole measurement uncertainty)"));
+    return ReportError(
+        MakeError(ErrorCode::kInvalidArgument,
+                  "--targets needs --sigma MM (the per-hole measurement uncertainty)"));
   }
   auto s = DetectBase(nominal->holes, measured->holes, o);
-  if (!s) return ReportError(MakeError(s.error().code, Locate(s.error().message, *nominal, *measured)));
+  if (!s)
+    return ReportError(MakeError(s.error().code, Locate(s.error().message, *nominal, *measured)));
   const Acceptance acc = AcceptBaseDetection(*s);
   if (a.json) {
     PrintJson(BaseDetectionToJson(*s, acc));
@@ -106,15 +123,28 @@ int RunSolve(const SolveArgs& a) {
 
 void Setup(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<SolveArgs>();
-  CLI::App* sub = app.add_subcommand("solve", "Compensation frame actual_from_nominal from nominal and measured holes");
-  sub->add_option("--method", args->method, "direct | lsq | two-hole")->check(CLI::IsMember({"direct", "lsq", "two-hole"}))->capture_default_str();
-  sub->add_option("--nominal", args->nominal, "CSV: id,x,y,z[,nx,ny,nz][,weight][,role] (mm, robot base)")->required();
-  sub->add_option("--measured", args->measured, "CSV of the measured holes, same columns, matched by id")->required();
-  sub->add_option("--sigma", args->sigma_mm, "per-axis standard uncertainty of each measured hole, mm (enables covariance)")->check(CLI::NonNegativeNumber);
-  sub->add_option("--targets", args->targets, "CSV x,y,z of program holes (nominal) for the predicted error");
+  CLI::App* sub = app.add_subcommand(
+      "solve", "Compensation frame actual_from_nominal from nominal and measured holes");
+  sub->add_option("--method", args->method, "direct | lsq | two-hole")
+      ->check(CLI::IsMember({"direct", "lsq", "two-hole"}))
+      ->capture_default_str();
+  sub->add_option("--nominal", args->nominal,
+                  "CSV: id,x,y,z[,nx,ny,nz][,weight][,role] (mm, robot base)")
+      ->required();
+  sub->add_option("--measured", args->measured,
+                  "CSV of the measured holes, same columns, matched by id")
+      ->required();
+  sub->add_option("--sigma", args->sigma_mm,
+                  "per-axis standard uncertainty of each measured hole, mm (enables covariance)")
+      ->check(NonNegative("mm"));
+  sub->add_option("--targets", args->targets,
+                  "CSV x,y,z of program holes (nominal) for the predicted error");
   sub->add_flag("--ceres", args->ceres, "lsq: refine the closed form with Ceres");
-  sub->add_option("--loss", args->loss, "lsq robust loss: none | huber | cauchy (implies --ceres)")->capture_default_str();
-  sub->add_option("--loss-scale", args->loss_scale_mm, "robust loss scale, mm")->capture_default_str();
+  sub->add_option("--loss", args->loss, "lsq robust loss: none | huber | cauchy (implies --ceres)")
+      ->capture_default_str();
+  sub->add_option("--loss-scale", args->loss_scale_mm, "robust loss scale, mm")
+      ->check(AnyNumber())
+      ->capture_default_str();
   sub->add_flag("--json", args->json, "print one JSON object");
   sub->callback([args, &exit_code] { exit_code = RunSolve(*args); });
 }
