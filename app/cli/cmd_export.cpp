@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace drillcal::cli {
@@ -25,7 +26,9 @@ using robot_export::ExportRequest;
 struct ExportArgs {
   std::string format;
   std::string frame, session, corrected_base, name, comment;
+  bool correction_only = false;
   int base_index = 1, pr_index = 0;
+  CLI::Option* o_base_index = nullptr;
   std::int64_t result_id = 0;
   double max_translation_mm = 50.0, max_rotation_deg = 2.0;
   std::string override_reason, engineer;
@@ -48,6 +51,33 @@ Result<Rigid3> ParseXyzAbcArg(const std::string& option, const std::string& text
   return RigidFromXyzAbc(XyzAbc{v[0], v[1], v[2], v[3], v[4], v[5]});
 }
 
+// What a session stores of the programmed base: device_config.cell_config (written by the GUI and
+// by `simulate --save`) holds nominal_base (BASE_nominal, XYZABC mm/deg) and base_index.
+struct StoredBase {
+  std::optional<Rigid3> nominal_base;
+  std::optional<int> base_index;
+};
+
+Result<StoredBase> StoredBaseOf(const session::SessionMetadata& m, const std::string& file) {
+  StoredBase out;
+  const nlohmann::json& dc = m.device_config;
+  if (!dc.is_object() || !dc.contains("cell_config") || !dc["cell_config"].is_object()) return out;
+  const nlohmann::json& cc = dc["cell_config"];
+  const std::string where = "'" + file + "': device_config.cell_config.";
+  if (cc.contains("nominal_base")) {
+    auto b = session::FromJson<XyzAbc>(cc["nominal_base"], where + "nominal_base");
+    if (!b) return b.error();
+    out.nominal_base = RigidFromXyzAbc(*b);
+  }
+  if (cc.contains("base_index")) {
+    if (!cc["base_index"].is_number_integer()) {
+      return MakeError(ErrorCode::kParse, where + "base_index is not an integer");
+    }
+    out.base_index = cc["base_index"].get<int>();
+  }
+  return out;
+}
+
 // Collects gate entries for an export without a session: they go into the export's comment.
 struct CommentAuditSink : robot_export::AuditSink {
   std::string text;
@@ -68,6 +98,10 @@ int RunExport(const ExportArgs& a) {
   if (a.frame.empty() == a.session.empty()) {
     return ReportError(MakeError(ErrorCode::kInvalidArgument,
                                  "give either --frame X,Y,Z,A,B,C or --session FILE"));
+  }
+  if (a.correction_only && !a.corrected_base.empty()) {
+    return ReportError(MakeError(ErrorCode::kInvalidArgument,
+                                 "--correction-only and --corrected-base exclude each other"));
   }
   if (a.override_reason.empty() != a.engineer.empty()) {
     return ReportError(MakeError(ErrorCode::kInvalidArgument,
@@ -114,11 +148,22 @@ int RunExport(const ExportArgs& a) {
     req.actual_from_nominal = summary->actual_from_nominal;
     verdict = chosen->verdict;
     reasons = chosen->reasons;
+    auto s = (*reader)->Session();
+    if (!s) return ReportError(s.error());
+    // The session's programmed base: exported as C * BASE_nominal, in the base the cell uses, as
+    // the GUI does; --corrected-base replaces it, --correction-only exports C itself.
+    auto stored = StoredBaseOf(s->metadata, a.session);
+    if (!stored) return ReportError(stored.error());
+    std::string base_source;
+    if (stored->nominal_base && a.corrected_base.empty() && !a.correction_only) {
+      req.nominal_base = stored->nominal_base;
+      base_source = "BASE_nominal from the session's cell configuration";
+    }
+    if (stored->base_index && a.o_base_index->count() == 0) req.base_index = *stored->base_index;
     if (req.comment.empty()) {
-      auto s = (*reader)->Session();
-      req.comment = "session " + (s ? s->uuid : a.session) + ", result " +
-                    std::to_string(chosen->id) + " (" + chosen->method + ", " +
-                    VerdictName(chosen->verdict) + ")";
+      req.comment = "session " + s->uuid + ", result " + std::to_string(chosen->id) + " (" +
+                    chosen->method + ", " + VerdictName(chosen->verdict) + ")";
+      if (!base_source.empty()) req.comment += "; " + base_source;
     }
   }
   if (!a.corrected_base.empty()) {
@@ -195,27 +240,31 @@ int RunExport(const ExportArgs& a) {
 void Setup(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<ExportArgs>();
   CLI::App* sub = app.add_subcommand("export",
-                                     "Print the compensation frame C = actual_from_nominal (or the "
-                                     "corrected base C * BASE_nominal) in robot "
-                                     "syntax");
+                                     "Print the corrected base C * BASE_nominal (a session's "
+                                     "stored base, or --corrected-base) or the correction C = "
+                                     "actual_from_nominal in robot syntax");
   sub->add_option("--format", a->format, "kuka | abb | fanuc | json | csv")->required();
   sub->add_option("--frame", a->frame,
                   "the correction C as X,Y,Z,A,B,C (mm, deg; KUKA convention)");
   sub->add_option("--session", a->session,
-                  "take C from this session's newest base-detection result");
+                  "take C from this session's newest base-detection result and BASE_nominal and "
+                  "the base index from its cell configuration");
   sub->add_option("--result", a->result_id, "with --session: the id of the result to export")
       ->check(WholeNumberIn(1, 2147483647));
-  sub->add_option("--base-index", a->base_index,
-                  "KUKA BASE_DATA[n] (1..32) / Fanuc UFRAME[k] (1..9)")
-      ->check(AnyWholeNumber())
-      ->capture_default_str();
+  a->o_base_index = sub->add_option("--base-index", a->base_index,
+                                    "KUKA BASE_DATA[n] (1..32) / Fanuc UFRAME[k] (1..9); default: "
+                                    "the session's base, else 1")
+                        ->check(AnyWholeNumber());
   sub->add_option("--pr-index", a->pr_index, "Fanuc PR[n] (default: the base index)")
       ->check(AnyWholeNumber());
   sub->add_option("--name", a->name,
                   "base name / wobjdata name / PR comment (default drillcal_base<n>)");
-  sub->add_option(
-      "--corrected-base", a->corrected_base,
-      "the programmed base BASE_nominal as X,Y,Z,A,B,C; the robot then gets C * BASE_nominal");
+  sub->add_option("--corrected-base", a->corrected_base,
+                  "the programmed base BASE_nominal as X,Y,Z,A,B,C; the robot then gets C * "
+                  "BASE_nominal (with --session: replaces the session's BASE_nominal)");
+  sub->add_flag("--correction-only", a->correction_only,
+                "with --session: export the correction C itself, not C * the session's "
+                "BASE_nominal (for a program written in robot base coordinates)");
   sub->add_option("--comment", a->comment, "one line written as a comment into the export");
   sub->add_option("--max-translation", a->max_translation_mm, "plausibility limit on |t| of C, mm")
       ->check(NonNegative("mm"))

@@ -156,10 +156,8 @@ Result<std::string> WriteAbb(const ExportRequest& r) {
   out +=
       "! p_actual = C * p_nominal, robot base coordinates; x y z mm; quaternion [q1,q2,q3,q4] "
       "scalar first\n";
-  out += std::string("! uframe below = ") +
-         (r.nominal_base ? "corrected base C * BASE_nominal"
-                         : "correction C (program in robot base coordinates)") +
-         "; oframe = identity\n";
+  out += "! uframe below: " + ExportedFrameMeaning(r) + "\n";
+  out += "! oframe = identity\n";
   if (!r.comment.empty()) out += "! " + r.comment + "\n";
   out += std::string(kMeta) + "frame=" + text::ExportedFrameName(r) + "\n";
   out += std::string(kMeta) + "correction=" + FormatRapidPose(r.actual_from_nominal) + "\n";

@@ -5,6 +5,7 @@
 #include <array>
 #include <map>
 #include <regex>
+#include <sstream>
 #include <vector>
 
 namespace drillcal::robot_export {
@@ -35,7 +36,20 @@ Result<std::string> WriteFanuc(const ExportRequest& r) {
   std::vector<std::string> mn;
   mn.push_back("! drillcal compensation export");
   mn.push_back(std::string("! UF") + std::to_string(k) +
-               (r.nominal_base ? " = C * BASE_nominal" : " = correction C"));
+               (r.nominal_base ? " = corrected base" : " = correction C, no base"));
+  // The plain sentence, in remarks of at most 28 characters cut at blanks.
+  {
+    std::string line;
+    std::istringstream words(ExportedFrameMeaning(r));
+    for (std::string w; words >> w;) {
+      if (!line.empty() && line.size() + 1 + w.size() > 28) {
+        mn.push_back("! " + line);
+        line.clear();
+      }
+      line += (line.empty() ? "" : " ") + w;
+    }
+    if (!line.empty()) mn.push_back("! " + line);
+  }
   mn.push_back(std::string("! frame=") + text::ExportedFrameName(r));
   // TP remarks hold about 32 characters: the comment goes in pieces.
   for (std::size_t i = 0; i < r.comment.size(); i += 28) {

@@ -68,6 +68,16 @@ Rigid3 ExportRequest::ExportedFrame() const {
   return nominal_base ? Rigid3(actual_from_nominal * *nominal_base) : actual_from_nominal;
 }
 
+std::string ExportedFrameMeaning(const ExportRequest& request) {
+  if (request.nominal_base) {
+    return "corrected base = C * BASE_nominal (the programmed base moved by the correction C = "
+           "actual_from_nominal)";
+  }
+  return "correction C = actual_from_nominal (not a base: the corrected base is C * "
+         "BASE_nominal, and C alone is right only for a program written in robot base "
+         "coordinates)";
+}
+
 std::string ExportRequest::EffectiveName() const {
   return name.empty() ? "drillcal_base" + std::to_string(base_index) : name;
 }

@@ -44,6 +44,11 @@ struct ExportRequest {
   Status Validate(ExportFormat format) const;
 };
 
+// One line, written into every export, saying plainly which frame the robot receives: the corrected
+// base ("corrected base = C * BASE_nominal ...") when BASE_nominal is given, else the correction
+// ("correction C = actual_from_nominal (not a base: ...)").
+std::string ExportedFrameMeaning(const ExportRequest& request);
+
 // What a parser read back.
 struct ParsedExport {
   ExportFormat format = ExportFormat::kJson;

@@ -104,6 +104,7 @@ Result<std::string> WriteJsonExport(const ExportRequest& r) {
       {"name", r.EffectiveName()},
       {"comment", r.comment},
       {"exported_frame", text::ExportedFrameName(r)},
+      {"exported_frame_meaning", ExportedFrameMeaning(r)},
       {"actual_from_nominal", FrameJson(r.actual_from_nominal)}};
   if (r.nominal_base) {
     j["nominal_base"] = FrameJson(*r.nominal_base);
@@ -154,7 +155,8 @@ Result<ParsedExport> ParseJsonExport(const std::string& t) {
 }
 
 Result<std::string> WriteCsvExport(const ExportRequest& r) {
-  std::string out = r.comment.empty() ? "" : "# " + r.comment + "\n";
+  std::string out = "# " + ExportedFrameMeaning(r) + "\n";
+  if (!r.comment.empty()) out += "# " + r.comment + "\n";
   out += std::string(kCsvHeader) + "\n";
   out += CsvRow("actual_from_nominal", r, r.actual_from_nominal);
   if (r.nominal_base) {

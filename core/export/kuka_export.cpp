@@ -115,10 +115,7 @@ Result<std::string> WriteKuka(const ExportRequest& r) {
   out +=
       "; p_actual = C * p_nominal, robot base coordinates; X Y Z mm, A B C deg, R = Rz(A) Ry(B) "
       "Rx(C)\n";
-  out += std::string("; BASE_DATA[") + idx + "] below = " +
-         (r.nominal_base ? "corrected base C * BASE_nominal"
-                         : "correction C (program in robot base coordinates)") +
-         "\n";
+  out += std::string("; BASE_DATA[") + idx + "] below: " + ExportedFrameMeaning(r) + "\n";
   if (!r.comment.empty()) out += "; " + r.comment + "\n";
   out += std::string(kMeta) + "frame=" + text::ExportedFrameName(r) + "\n";
   out += std::string(kMeta) +
@@ -133,7 +130,9 @@ Result<std::string> WriteKuka(const ExportRequest& r) {
   out += "BASE_DATA[" + idx + "]=" + frame + "\n";
   out += "BASE_NAME[" + idx + ",]=\"" + r.EffectiveName() + "\"\n";
   out += "; --- KRL snippet (alternative: set and select the base in a program) ---\n";
-  out += ";FOLD drillcal: corrected base " + idx + " \"" + r.EffectiveName() + "\"\n";
+  out += std::string(";FOLD drillcal: ") +
+         (r.nominal_base ? "corrected base " : "correction C (not a corrected base) as base ") +
+         idx + " \"" + r.EffectiveName() + "\"\n";
   out += "BASE_DATA[" + idx + "]=" + frame + "\n";
   out += "$BASE=BASE_DATA[" + idx + "]\n";
   out += ";ENDFOLD\n";

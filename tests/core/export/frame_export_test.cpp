@@ -3,6 +3,7 @@
 #include "core/export/frame_export.h"
 
 #include "core/export/abb_export.h"
+#include "core/export/export_text.h"
 #include "core/export/fanuc_export.h"
 #include "core/export/json_csv_export.h"
 #include "core/export/kuka_export.h"
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <regex>
 
 namespace drillcal::robot_export {
 namespace {
@@ -175,6 +177,61 @@ TEST_CASE("the corrected base is C * BASE_nominal", "[export]") {
   }
 }
 
+TEST_CASE("every export says plainly whether it is the corrected base or the correction",
+          "[export]") {
+  ExportRequest r;
+  r.actual_from_nominal = RigidFromXyzAbc(XyzAbc{1.2, -0.8, 0.5, 0.3, -0.1, 0.05});
+  r.base_index = 3;
+  r.name = "WING_L";
+  for (const bool with_base : {true, false}) {
+    if (with_base)
+      r.nominal_base = RigidFromXyzAbc(XyzAbc{2700, -500, -656, 0, 0, 0});
+    else
+      r.nominal_base.reset();
+    const std::string meaning = ExportedFrameMeaning(r);
+    CHECK(meaning.rfind(with_base ? "corrected base = C * BASE_nominal"
+                                  : "correction C = actual_from_nominal (not a base",
+                        0) == 0);
+    for (ExportFormat f : kAll) {
+      INFO(ExportFormatName(f) << (with_base ? " with" : " without") << " BASE_nominal");
+      const std::string t = WriteExport(f, r).value();
+      INFO(t);
+      if (f == ExportFormat::kFanuc) {
+        // Remarks hold about 32 characters: the sentence is cut at blanks over several lines.
+        std::string remarks;
+        static const std::regex kRemark(R"(^\s*\d+:\s*! (.*) ;$)");
+        for (const auto& line : text::SplitLines(t)) {
+          std::smatch m;
+          if (std::regex_match(line, m, kRemark)) {
+            CHECK(m[1].str().size() <= 28);
+            CHECK(m[1].str().find(';') == std::string::npos);
+            remarks += (remarks.empty() ? "" : " ") + m[1].str();
+          }
+        }
+        CHECK(remarks.find(meaning) != std::string::npos);
+      } else if (f == ExportFormat::kJson) {
+        CHECK(nlohmann::json::parse(t)["exported_frame_meaning"] == meaning);
+      } else {
+        CHECK(t.find(meaning) != std::string::npos);
+      }
+      // Never the other sentence.
+      CHECK(t.find(with_base ? "not a base" : "corrected base =") == std::string::npos);
+      if (f == ExportFormat::kKuka) {
+        // Valid KRL: every line is a comment or an assignment of the base.
+        static const std::regex kCode(
+            R"(^(BASE_DATA\[3\]=\{.*\}|BASE_NAME\[3,\]=".*"|\$BASE=BASE_DATA\[3\])$)");
+        for (const auto& line : text::SplitLines(t)) {
+          INFO(line);
+          CHECK((line.rfind(";", 0) == 0 || std::regex_match(line, kCode)));
+        }
+        CHECK(t.find(with_base ? ";FOLD drillcal: corrected base 3 \"WING_L\""
+                               : ";FOLD drillcal: correction C (not a corrected base) as base 3") !=
+              std::string::npos);
+      }
+    }
+  }
+}
+
 TEST_CASE("KRL FRAME values as controllers print them", "[export]") {
   auto a =
       ParseKukaFrame("{FRAME: X 284.994965, Y -694.39, Z 41.25, A 131.43, B -0.019, C 179.99}");
@@ -287,7 +344,8 @@ TEST_CASE("parsers refuse malformed exports with a reason", "[export]") {
     CHECK(ParseCsvExport("x,y\n").error().message.find("line 1: expected the header") == 0);
     std::string bad = t;
     bad.replace(bad.rfind(','), 1, ",abc,");
-    CHECK(ParseCsvExport(bad).error().message.find("line 2: expected 13 fields") == 0);
+    // Line 1 says which frame is exported, line 2 is the header.
+    CHECK(ParseCsvExport(bad).error().message.find("line 3: expected 13 fields") == 0);
   }
 }
 
