@@ -7,8 +7,11 @@
 #include "core/basedetect/base_detection.h"
 #include "core/io/hole_csv.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <regex>
 
 namespace drillcal::cli {
@@ -43,9 +46,73 @@ std::string Locate(const std::string& message, const HoleCsv& nominal, const Hol
   return file.source + ": " + message;
 }
 
-void PrintTable(const BaseDetectionSummary& s, const Acceptance& acc) {
+// How the per-hole uncertainty used for the covariance was obtained.
+struct SigmaSource {
+  double sigma_mm = 0;
+  bool derived = false;
+  std::string how;  // one sentence
+};
+
+// The per-axis standard uncertainty of one measured hole estimated from the data: a least-squares
+// fit of the fit holes (their weights, no robust loss) leaves 3n - 6 degrees of freedom, so
+// sigma = sqrt(sum |r_i|^2 / (3n - 6)). Derived only from at least four fit holes (6 or more
+// degrees of freedom): the residuals of three holes show little more than the pattern's shape
+// error. The residuals include the part's shape error, so the estimate is an upper bound of the
+// measurement noise alone. nullopt when the holes cannot be fitted at all (the solve says why).
+Result<std::optional<SigmaSource>> DeriveSigma(const HoleList& nominal, const HoleList& measured,
+                                               const BaseDetectionOptions& o) {
+  BaseDetectionOptions lsq = o;
+  lsq.method = BaseMethod::kLeastSquares;
+  lsq.ceres_refine = false;
+  lsq.loss = RobustLoss::kNone;
+  lsq.hole_sigma_mm = 0;
+  lsq.targets_nominal.clear();
+  auto fit = DetectBase(nominal, measured, lsq);
+  std::size_t n = 0;  // fit holes
+  if (fit) {
+    n = fit->residuals.size();
+  } else {
+    for (const auto& h : nominal) {
+      const bool seen = std::any_of(measured.begin(), measured.end(),
+                                    [&](const Hole& m) { return m.id == h.id; });
+      n += seen && h.role == HoleRole::kFit;
+    }
+  }
+  const char* pass = "; pass --sigma MM (the per-axis uncertainty of a measured hole)";
+  if (n < 4) {
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        "--targets needs --sigma MM: the per-hole uncertainty can only be derived from "
+        "the residuals of at least 4 fit holes, these files have " +
+            std::to_string(n) + pass);
+  }
+  if (!fit) return std::optional<SigmaSource>();
+  double ss = 0;
+  for (const auto& r : fit->residuals) ss += r.norm_mm * r.norm_mm;
+  const double dof = 3.0 * static_cast<double>(n) - 6.0;
+  SigmaSource out;
+  out.sigma_mm = std::sqrt(ss / dof);
+  out.derived = true;
+  if (!(out.sigma_mm > 0)) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     std::string("--targets needs --sigma MM: the fit residuals are zero, so no "
+                                 "uncertainty can be derived from them") +
+                         pass);
+  }
+  char buf[300];
+  std::snprintf(buf, sizeof(buf),
+                "hole sigma %.4g mm per axis derived from the residuals of a least-squares fit of "
+                "the %zu fit holes: sqrt(sum |r|^2 / (3n - 6)) with %.0f degrees of freedom "
+                "(includes the part's shape error; pass --sigma MM to use your own)",
+                out.sigma_mm, n, dof);
+  out.how = buf;
+  return std::optional<SigmaSource>(out);
+}
+
+void PrintTable(const BaseDetectionSummary& s, const Acceptance& acc, const SigmaSource& sigma) {
   const XyzAbc f = XyzAbcFromRigid(s.actual_from_nominal);
   std::printf("method            %s\n", BaseMethodName(s.method));
+  if (sigma.derived) std::printf("note: %s\n", sigma.how.c_str());
   std::printf("actual_from_nominal (p_actual = C * p_nominal, robot base, mm / deg)\n");
   std::printf("  X %12.4f  Y %12.4f  Z %12.4f\n  A %12.6f  B %12.6f  C %12.6f\n", f.x, f.y, f.z,
               f.a, f.b, f.c);
@@ -104,19 +171,29 @@ int RunSolve(const SolveArgs& a) {
     if (!t) return ReportError(t.error());
     o.targets_nominal = *t;
   }
+  SigmaSource sigma;
+  sigma.sigma_mm = a.sigma_mm;
   if (!o.targets_nominal.empty() && a.sigma_mm <= 0) {
-    return ReportError(
-        MakeError(ErrorCode::kInvalidArgument,
-                  "--targets needs --sigma MM (the per-hole measurement uncertainty)"));
+    auto derived = DeriveSigma(nominal->holes, measured->holes, o);
+    if (!derived) return ReportError(derived.error());
+    if (*derived) {
+      sigma = **derived;
+      o.hole_sigma_mm = sigma.sigma_mm;
+    }
   }
   auto s = DetectBase(nominal->holes, measured->holes, o);
   if (!s)
     return ReportError(MakeError(s.error().code, Locate(s.error().message, *nominal, *measured)));
   const Acceptance acc = AcceptBaseDetection(*s);
   if (a.json) {
-    PrintJson(BaseDetectionToJson(*s, acc));
+    nlohmann::json j = BaseDetectionToJson(*s, acc);
+    if (o.hole_sigma_mm > 0) {
+      j["hole_sigma_mm"] = o.hole_sigma_mm;
+      j["hole_sigma_source"] = sigma.derived ? sigma.how : "--sigma";
+    }
+    PrintJson(j);
   } else {
-    PrintTable(*s, acc);
+    PrintTable(*s, acc, sigma);
   }
   return kExitOk;
 }
