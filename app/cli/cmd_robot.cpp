@@ -5,8 +5,10 @@
 #include "app/cli/cli_numbers.h"
 #include "app/cli/command.h"
 #include "app/cli/device_cli.h"
+#include "devices/cell/device_cell_io.h"
 #include "devices/robot/krl_value.h"
 #include "devices/robot/kuka_robot.h"
+#include "devices/robot/motion_handshake.h"
 
 #include <cstdio>
 #include <iostream>
@@ -22,6 +24,7 @@ struct RobotArgs {
   std::string to;
   double velocity_mm_s = 20.0;
   int motion_timeout_s = 120;
+  double max_step_mm = devices::DeviceCellIoOptions{}.max_step_mm;  // the GUI's step length
 };
 
 Result<devices::HostPort> Endpoint(const RobotArgs& a) {
@@ -77,6 +80,12 @@ Result<XyzAbc> ParsePose(const std::string& text) {
   return XyzAbc::FromArray(v);
 }
 
+std::string MmText(double mm) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.0f mm", mm);
+  return buf;
+}
+
 int RunMove(const RobotArgs& a) {
   auto ep = Endpoint(a);
   if (!ep) return ReportDeviceError(ep.error());
@@ -84,23 +93,44 @@ int RunMove(const RobotArgs& a) {
   if (!target) return ReportDeviceError(target.error());
   return WithEventLoop([&] {
     devices::KukaRobot robot(*ep, Options(a));
+    auto start = robot.ReadPose(a.timeout_ms).Wait(SafetyMs(a.timeout_ms));
+    if (!start) return ReportDeviceError(start.error());
+    // The KRL helper refuses a straight move longer than its step limit, so a long move is split
+    // into straight steps exactly as the GUI's DeviceCellIo::MoveTo does, and every step is shown
+    // before the operator is asked.
+    const std::vector<XyzAbc> steps =
+        devices::DeviceCellIo::SplitMove(*start, *target, a.max_step_mm);
     auto proposal =
-        robot.ProposeMotion({*target}, a.velocity_mm_s, a.timeout_ms).Wait(SafetyMs(a.timeout_ms));
+        robot.ProposeMotion(steps, a.velocity_mm_s, a.timeout_ms).Wait(SafetyMs(a.timeout_ms));
     if (!proposal) return ReportDeviceError(proposal.error());
-    std::cout << "The robot will move LIN:\n"
+    std::cout << "The robot will move LIN"
+              << (steps.size() > 1 ? " in " + std::to_string(steps.size()) +
+                                         " straight steps of at most " + MmText(a.max_step_mm) +
+                                         " (the KRL helper refuses longer ones), stopping after "
+                                         "each"
+                                   : "")
+              << ":\n"
               << proposal->Describe() << "\n"
               << "Type yes and Enter to start the motion (anything else cancels): " << std::flush;
     std::string answer;
     std::getline(std::cin, answer);
     if (answer != "yes") {
+      robot.CancelProposal();
       PrintError("motion cancelled by the operator; the robot did not move.");
       return kExitFailure;
     }
     const auto approval = devices::MotionApproval::ConfirmedByOperator(*proposal);
     const int bound = a.motion_timeout_s * 1000 + 2 * a.timeout_ms;
-    auto reached = robot.MoveApproved(approval, 0, a.timeout_ms).Wait(SafetyMs(bound));
-    if (!reached) return ReportDeviceError(reached.error());
-    std::cout << "reached " << FormatXyzAbc(*reached, 3) << "\n";
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      auto reached = robot.MoveApproved(approval, i, a.timeout_ms).Wait(SafetyMs(bound));
+      if (!reached) {
+        if (i > 0) std::cout << "stopped after step " << i << " of " << steps.size() << "\n";
+        return ReportDeviceError(reached.error());
+      }
+      if (steps.size() > 1)
+        std::cout << "step " << i + 1 << " of " << steps.size() << " reached\n" << std::flush;
+      if (i + 1 == steps.size()) std::cout << "reached " << FormatXyzAbc(*reached, 3) << "\n";
+    }
     return kExitOk;
   });
 }
@@ -143,6 +173,11 @@ void Setup(CLI::App& app, int& exit_code) {
   move->add_option("--motion-timeout-s", args->motion_timeout_s,
                    "longest wait for the end of the motion, s")
       ->check(WholeNumberIn(1, 3600, "s"))
+      ->capture_default_str();
+  move->add_option("--max-step", args->max_step_mm,
+                   "longer moves are split into straight steps of at most this, mm (the KRL "
+                   "helper refuses longer ones)")
+      ->check(NumberIn(1.0, devices::MoveLimits{}.max_step_mm, "mm"))
       ->capture_default_str();
   AddCommon(move, *args);
   move->callback([args, &exit_code] { exit_code = RunMove(*args); });
