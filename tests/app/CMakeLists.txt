@@ -1,4 +1,4 @@
-drillcal_add_test(NAME app/cli SOURCES cli_solve_test.cpp cli_reproduce_test.cpp cli_usage_test.cpp cli_export_session_test.cpp LINK drillcal_core nlohmann_json::nlohmann_json)
+drillcal_add_test(NAME app/cli SOURCES cli_solve_test.cpp cli_reproduce_test.cpp cli_usage_test.cpp cli_docs_test.cpp cli_export_session_test.cpp LINK drillcal_core nlohmann_json::nlohmann_json)
 add_dependencies(test_app_cli drillcal-cli)
 if(TARGET drillcal_devices)
   drillcal_add_test(NAME app/simulate SOURCES cli_simulate_test.cpp cli_robot_test.cpp LINK drillcal_core nlohmann_json::nlohmann_json TIMEOUT 600)

@@ -1,8 +1,10 @@
 // drillcal-cli robot move against the virtual cell (`sim serve`): a move longer than the KRL
 // helper's step limit is split as the GUI splits it, every step is shown before the operator is
-// asked, and the robot arrives; numeric device options say "not a number".
+// asked, and the robot arrives; numeric device options say "not a number"; the scenario examples of
+// docs/SCENARIO.md are accepted by the CLI.
 #include "core/geometry/pose.h"
 #include "tests/app/run_process.h"
+#include "tests/app/scenario_doc.h"
 #include "tests/app/sim_server.h"
 
 #include <catch2/catch.hpp>
@@ -125,4 +127,17 @@ TEST_CASE(
   const auto high = RunProgram("drillcal-cli", {"sim", "serve", "--kuka-port", "70000"});
   CHECK(high.exit_code == 2);
   CHECK(high.err.find("--kuka-port: 70000 is outside 0..65535") != std::string::npos);
+}
+
+TEST_CASE("the scenario examples of docs/SCENARIO.md are accepted by sim cell-config") {
+  const auto blocks = drillcal::testing::JsonBlocks(drillcal::testing::ReadScenarioDoc());
+  REQUIRE(blocks.size() >= 2);
+  for (const auto& b : blocks) {
+    const std::string file = TempFile(b, ".json");
+    const auto r = RunProgram("drillcal-cli", {"sim", "cell-config", "--scenario", file});
+    INFO(b << "\n" << r.err);
+    CHECK(r.exit_code == 0);
+    CHECK(r.out.find("nominal_base") != std::string::npos);
+    std::remove(file.c_str());
+  }
 }
