@@ -10,9 +10,12 @@ namespace drillcal {
 
 const char* VerdictName(Verdict v) {
   switch (v) {
-    case Verdict::kGreen: return "green";
-    case Verdict::kAmber: return "amber";
-    case Verdict::kRed: return "red";
+    case Verdict::kGreen:
+      return "green";
+    case Verdict::kAmber:
+      return "amber";
+    case Verdict::kRed:
+      return "red";
   }
   return "unknown";
 }
@@ -28,7 +31,8 @@ void Acceptance::Raise(Verdict v, std::string reason) {
 
 namespace {
 // green below `g`, amber below `r`, red at or above `r`.
-void Gate(Acceptance& acc, double value, double g, double r, const std::string& what_amber, const std::string& what_red) {
+void Gate(Acceptance& acc, double value, double g, double r, const std::string& what_amber,
+          const std::string& what_red) {
   if (!std::isfinite(value) || value >= r) {
     acc.Raise(Verdict::kRed, what_red);
   } else if (value >= g) {
@@ -42,50 +46,85 @@ Acceptance AcceptBaseDetection(const BaseDetectionSummary& s, const BaseAcceptan
   const bool exact_fit = s.method != BaseMethod::kLeastSquares || s.residuals.size() <= 3;
   if (!exact_fit) {
     Gate(acc, s.rms_mm, l.rms_green_mm, l.rms_red_mm,
-         Format("fit residual RMS %.3f mm is above %.3f mm: re-measure the holes with the largest residuals", s.rms_mm, l.rms_green_mm),
-         Format("fit residual RMS %.3f mm is above %.3f mm: the measurement or the nominal data is wrong", s.rms_mm, l.rms_red_mm));
+         Format("fit residual RMS %.3f mm is above %.3f mm: re-measure the holes with the largest "
+                "residuals",
+                s.rms_mm, l.rms_green_mm),
+         Format("fit residual RMS %.3f mm is above %.3f mm: the measurement or the nominal data is "
+                "wrong",
+                s.rms_mm, l.rms_red_mm));
   }
   const double worst = std::max(exact_fit ? 0.0 : s.max_mm, s.check_max_mm);
   if (worst > 0) {
     Gate(acc, worst, l.max_green_mm, l.max_red_mm,
          Format("largest hole residual %.3f mm is above %.3f mm", worst, l.max_green_mm),
-         Format("largest hole residual %.3f mm is above %.3f mm: a hole is mis-measured or out of tolerance", worst, l.max_red_mm));
+         Format("largest hole residual %.3f mm is above %.3f mm: a hole is mis-measured or out of "
+                "tolerance",
+                worst, l.max_red_mm));
   }
   for (const auto& d : s.distances) {
     const double a = std::abs(d.diff_mm);
     Gate(acc, a, l.distance_green_mm, l.distance_red_mm,
-         "distance " + d.id_a + "-" + d.id_b + Format(" differs from nominal by %.3f mm (above %.3f mm)", d.diff_mm, l.distance_green_mm),
          "distance " + d.id_a + "-" + d.id_b +
-             Format(" differs from nominal by %.3f mm (above %.3f mm): one of these holes is mis-measured", d.diff_mm,
-               l.distance_red_mm));
+             Format(" differs from nominal by %.3f mm (above %.3f mm)", d.diff_mm,
+                    l.distance_green_mm),
+         "distance " + d.id_a + "-" + d.id_b +
+             Format(" differs from nominal by %.3f mm (above %.3f mm): one of these holes is "
+                    "mis-measured",
+                    d.diff_mm, l.distance_red_mm));
   }
-  for (const auto& t : s.target_errors) {
-    Gate(acc, t.sigma_norm_mm, l.target_sigma_green_mm, l.target_sigma_red_mm,
-         Format("predicted error at a program hole is %.3f mm (1 sigma), above %.3f mm", t.sigma_norm_mm, l.target_sigma_green_mm),
-         Format("predicted error at a program hole is %.3f mm (1 sigma), above %.3f mm: the datum holes do not constrain "
-           "the frame well enough there", t.sigma_norm_mm, l.target_sigma_red_mm));
+  // One line for the program holes: the worst one, named by its number and position (the others
+  // are in the result's table).
+  if (!s.target_errors.empty()) {
+    std::size_t worst_i = 0;
+    for (std::size_t i = 1; i < s.target_errors.size(); ++i)
+      if (s.target_errors[i].sigma_norm_mm > s.target_errors[worst_i].sigma_norm_mm) worst_i = i;
+    const TargetError& w = s.target_errors[worst_i];
+    std::size_t above = 0;
+    for (const auto& t : s.target_errors)
+      above += t.sigma_norm_mm > l.target_sigma_green_mm ? 1 : 0;
+    const std::string where = Format("program hole %zu (X %.1f Y %.1f Z %.1f)", worst_i + 1,
+                                     w.p_nominal_mm.x(), w.p_nominal_mm.y(), w.p_nominal_mm.z());
+    const std::string others = above > 1
+                                   ? Format("; %zu of %zu program holes are above %.3f mm", above,
+                                            s.target_errors.size(), l.target_sigma_green_mm)
+                                   : std::string();
+    Gate(acc, w.sigma_norm_mm, l.target_sigma_green_mm, l.target_sigma_red_mm,
+         Format("predicted error %.3f mm (1 sigma) at ", w.sigma_norm_mm) + where +
+             Format(", above %.3f mm", l.target_sigma_green_mm) + others,
+         Format("predicted error %.3f mm (1 sigma) at ", w.sigma_norm_mm) + where +
+             Format(", above %.3f mm: the datum holes do not constrain the frame well enough there",
+                    l.target_sigma_red_mm) +
+             others);
   }
   const double t = s.actual_from_nominal.translation().norm();
   const double rot = RotationAngleDeg(s.actual_from_nominal.linear());
   if (t > l.plausible_translation_mm) {
-    acc.Raise(Verdict::kRed, Format("the frame shifts the part by %.1f mm, beyond the plausible %.0f mm: check the nominal data and the fixture", t, l.plausible_translation_mm));
+    acc.Raise(Verdict::kRed, Format("the frame shifts the part by %.1f mm, beyond the plausible "
+                                    "%.0f mm: check the nominal data and the fixture",
+                                    t, l.plausible_translation_mm));
   }
   if (rot > l.plausible_rotation_deg) {
-    acc.Raise(Verdict::kRed, Format("the frame turns the part by %.2f deg, beyond the plausible %.1f deg: check the nominal data and the fixture", rot, l.plausible_rotation_deg));
+    acc.Raise(Verdict::kRed, Format("the frame turns the part by %.2f deg, beyond the plausible "
+                                    "%.1f deg: check the nominal data and the fixture",
+                                    rot, l.plausible_rotation_deg));
   }
   if (exact_fit) {
     // Three holes (or the direct / two-hole construction) leave no redundancy for the frame: the
     // fit-hole residuals only show how the measured hole pattern differs from the nominal shape,
     // which the hole distances already gate.
-    acc.reasons.push_back(s.method == BaseMethod::kLeastSquares
-                              ? "three fit holes leave no redundancy: their residuals show only the shape error of the hole "
-                                "pattern (gated by the hole distances); only check holes test the frame itself"
-                              : std::string("the ") + BaseMethodName(s.method) +
-                                    " frame is built from its holes: their residuals show only the shape error of the hole "
-                                    "pattern (gated by the hole distances); only check holes test the frame itself");
+    acc.reasons.push_back(
+        s.method == BaseMethod::kLeastSquares
+            ? "three fit holes leave no redundancy: their residuals show only the shape error of "
+              "the hole "
+              "pattern (gated by the hole distances); only check holes test the frame itself"
+            : std::string("the ") + BaseMethodName(s.method) +
+                  " frame is built from its holes: their residuals show only the shape error of "
+                  "the hole "
+                  "pattern (gated by the hole distances); only check holes test the frame itself");
   }
   if (acc.verdict == Verdict::kGreen && acc.reasons.size() <= 1) {
-    acc.reasons.insert(acc.reasons.begin(), "all residuals, hole distances and predicted errors are within limits");
+    acc.reasons.insert(acc.reasons.begin(),
+                       "all residuals, hole distances and predicted errors are within limits");
   }
   return acc;
 }

@@ -20,8 +20,20 @@ FrameDifference ReadBackTolerance::For(const XyzAbc& f) const {
                          absolute_deg + 3.0 * float_steps * step * a};
 }
 
+Acceptance ExportVerdict(const Acceptance& frame, const PlausibilityCheck& gate,
+                         const std::optional<Override>& override_decision) {
+  Acceptance a = frame;
+  if (!gate.within) {
+    a.Raise(Verdict::kRed, "plausibility gate: " + gate.reason);
+    if (override_decision)
+      a.reasons.push_back("the plausibility gate was overridden by engineer " +
+                          override_decision->engineer + ": " + override_decision->reason);
+  }
+  return a;
+}
+
 Result<RobotWriteOutcome> WriteBaseToRobot(FrameWriter& writer, const RobotWriteRequest& req,
-                                           AuditSink& audit) {
+                                           AuditSink& audit, const ConfirmWrite& confirm) {
   if (auto s = req.frame.Validate(ExportFormat::kKuka); !s.ok()) return s.error();
   const std::string target = writer.Describe();
   const std::string context =
@@ -32,15 +44,52 @@ Result<RobotWriteOutcome> WriteBaseToRobot(FrameWriter& writer, const RobotWrite
     return s.error();
   }
   RobotWriteOutcome out;
-  out.overridden = !CheckPlausibility(req.frame.actual_from_nominal, req.limits).within;
+  const PlausibilityCheck gate = CheckPlausibility(req.frame.actual_from_nominal, req.limits);
+  out.overridden = !gate.within;
+  out.verdict = ExportVerdict(req.frame_acceptance, gate, req.override_decision);
   out.written = XyzAbcFromRigid(req.frame.ExportedFrame());
+  const std::string base = "BASE_DATA[" + std::to_string(req.frame.base_index) + "]";
   nlohmann::json details = {{"target", target},
                             {"base_index", req.frame.base_index},
                             {"name", req.frame.EffectiveName()},
                             {"written", Values(out.written)},
-                            {"correction", Values(XyzAbcFromRigid(req.frame.actual_from_nominal))}};
+                            {"correction", Values(XyzAbcFromRigid(req.frame.actual_from_nominal))},
+                            {"frame", req.frame_description},
+                            {"verdict", VerdictName(out.verdict.verdict)},
+                            {"reasons", out.verdict.reasons}};
   if (req.frame.nominal_base)
     details["nominal_base"] = Values(XyzAbcFromRigid(*req.frame.nominal_base));
+  // The value the controller holds now: shown to the operator and kept in the audit log, so the
+  // write can be undone by hand.
+  auto previous = writer.ReadBase(req.frame.base_index);
+  if (!previous) {
+    Error e = previous.error();
+    if (e.code != ErrorCode::kTimeout) e.code = ErrorCode::kDevice;
+    e.message = "not written: " + base + " could not be read from " + target +
+                " before the write (" + e.message + ")";
+    return e;
+  }
+  out.previous = *previous;
+  details["previous"] = Values(out.previous);
+  if (confirm) {
+    WritePreview preview;
+    preview.target = target;
+    preview.base_index = req.frame.base_index;
+    preview.name = req.frame.EffectiveName();
+    preview.current = out.previous;
+    preview.replacement = out.written;
+    preview.change = CompareFrames(RigidFromXyzAbc(out.previous), RigidFromXyzAbc(out.written));
+    preview.verdict = out.verdict;
+    preview.gate_overridden = out.overridden;
+    preview.frame_description = req.frame_description;
+    if (!confirm(preview)) {
+      (void)audit.Record(
+          req.who, "write of " + base + " to " + target + " cancelled by the operator", details);
+      return MakeError(ErrorCode::kRefused, "not written: the operator cancelled the write of " +
+                                                base + "; the controller still holds " +
+                                                FormatKukaFrame(out.previous));
+    }
+  }
   if (auto s = audit.Record(
           req.who, "writing BASE_DATA[" + std::to_string(req.frame.base_index) + "] to " + target,
           details);
@@ -70,7 +119,6 @@ Result<RobotWriteOutcome> WriteBaseToRobot(FrameWriter& writer, const RobotWrite
   details["difference_deg"] = out.difference.rotation_deg;
   const bool match = out.difference.translation_mm <= tol.translation_mm &&
                      out.difference.rotation_deg <= tol.rotation_deg;
-  const std::string base = "BASE_DATA[" + std::to_string(req.frame.base_index) + "]";
   if (!match) {
     (void)audit.Record(req.who, base + " read back differs from the value written", details);
     return MakeError(ErrorCode::kDevice,

@@ -1,11 +1,11 @@
 #pragma once
 
+#include "core/session/session_writer.h"
+#include "core/workflow/procedure.h"
+
 #include <map>
 #include <string>
 #include <vector>
-
-#include "core/session/session_writer.h"
-#include "core/workflow/procedure.h"
 
 namespace drillcal::workflow {
 
@@ -14,8 +14,8 @@ namespace drillcal::workflow {
 class SessionSink : public MeasurementSink {
  public:
   explicit SessionSink(session::SessionWriter& writer) : writer_(writer) {}
-  Result<std::int64_t> Record(session::Step step, const std::string& kind, const nlohmann::json& payload,
-                              const cv::Mat& image) override;
+  Result<std::int64_t> Record(session::Step step, const std::string& kind,
+                              const nlohmann::json& payload, const cv::Mat& image) override;
   const std::vector<std::int64_t>& ids(session::Step step) { return ids_[step]; }
 
  private:
@@ -25,11 +25,18 @@ class SessionSink : public MeasurementSink {
 
 // Stores a step's computed results (with options, acceptance and input ids) and marks it completed.
 // StoreBase stores the primary frame last (least squares, else direct, else two-hole): the newest
-// result is the session's verdict.
-Status StorePosition(session::SessionWriter& w, SessionSink& sink, const PositionStepResult& r, const std::string& who);
-Status StoreDirection(session::SessionWriter& w, SessionSink& sink, const DirectionStepResult& r, const std::string& who);
-Status StoreLaser(session::SessionWriter& w, SessionSink& sink, const LaserStepResult& r, const std::string& who);
-Status StoreLaserZero(session::SessionWriter& w, SessionSink& sink, const LaserZeroStepResult& r, const std::string& who);
-Status StoreBase(session::SessionWriter& w, SessionSink& sink, const CellConfig& cfg, const BaseStepResult& r, const std::string& who);
+// result is the session's verdict. `result_ids` (optional) receives the stored result id of every
+// method's frame.
+Status StorePosition(session::SessionWriter& w, SessionSink& sink, const PositionStepResult& r,
+                     const std::string& who);
+Status StoreDirection(session::SessionWriter& w, SessionSink& sink, const DirectionStepResult& r,
+                      const std::string& who);
+Status StoreLaser(session::SessionWriter& w, SessionSink& sink, const LaserStepResult& r,
+                  const std::string& who);
+Status StoreLaserZero(session::SessionWriter& w, SessionSink& sink, const LaserZeroStepResult& r,
+                      const std::string& who);
+Status StoreBase(session::SessionWriter& w, SessionSink& sink, const CellConfig& cfg,
+                 const BaseStepResult& r, const std::string& who,
+                 std::map<BaseMethod, std::int64_t>* result_ids = nullptr);
 
 }  // namespace drillcal::workflow

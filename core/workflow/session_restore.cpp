@@ -1,15 +1,48 @@
 #include "core/workflow/session_restore.h"
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "core/session/json_codec.h"
 #include "core/session/measurement_kinds.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
 
 namespace drillcal::workflow {
 
 using session::Step;
 
 namespace {
+
+// The fitted holes of step 1 as stored with its result (sessions before they were stored: none).
+void RestoreIdentifiedHoles(const nlohmann::json& summary, PositionStepResult* p) {
+  if (!summary.contains("identification") || !summary["identification"].is_object()) return;
+  const nlohmann::json& ident = summary["identification"];
+  p->identification.rms_px = ident.value("rms_px", 0.0);
+  p->identification.rotation_deg = ident.value("rotation_deg", 0.0);
+  if (!ident.contains("holes") || !ident["holes"].is_array()) return;
+  for (const auto& e : ident["holes"]) {
+    try {
+      DetectedHole h;
+      const auto c = e.at("centre_px");
+      h.centre_px = Eigen::Vector2d(c.at(0).get<double>(), c.at(1).get<double>());
+      h.semi_major_px = e.at("semi_major_px").get<double>();
+      h.semi_minor_px = e.at("semi_minor_px").get<double>();
+      h.radius_px = std::sqrt(h.semi_major_px * h.semi_minor_px);
+      h.angle_deg = e.at("angle_deg").get<double>();
+      h.sigma_px = e.at("sigma_px").get<double>();
+      const std::string id = e.at("id").get<std::string>();
+      p->identification.detection_index[id] = static_cast<int>(p->capture.detection.holes.size());
+      p->capture.detection.holes.push_back(h);
+      if (e.contains("residual_px")) {
+        const auto rp = e["residual_px"];
+        p->identification.residuals_px[id] =
+            Eigen::Vector2d(rp.at(0).get<double>(), rp.at(1).get<double>());
+      }
+    } catch (const nlohmann::json::exception&) {
+      continue;  // a damaged entry shows as "-" in the table; the stored result stays the truth
+    }
+  }
+}
 
 Acceptance AcceptanceOf(const session::ResultRecord& r) {
   Acceptance a;
@@ -26,7 +59,8 @@ cv::Mat DecodeImage(const session::SessionReader& reader, std::int64_t id) {
 
 template <typename T>
 Result<T> Decode(const nlohmann::json& j, const char* key, const std::string& what) {
-  if (!j.contains(key)) return MakeError(ErrorCode::kCorrupt, what + ": the stored result has no '" + key + "'");
+  if (!j.contains(key))
+    return MakeError(ErrorCode::kCorrupt, what + ": the stored result has no '" + key + "'");
   return session::FromJson<T>(j[key], what + "." + key);
 }
 
@@ -43,7 +77,8 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
   const auto& dc = out.session.metadata.device_config;
   if (dc.is_object() && dc.contains("cell_config")) {
     auto c = CellConfigFromJson(dc["cell_config"]);
-    if (!c) return MakeError(c.error().code, "the session's cell configuration: " + c.error().message);
+    if (!c)
+      return MakeError(c.error().code, "the session's cell configuration: " + c.error().message);
     out.cell_config = *c;
   }
 
@@ -66,6 +101,7 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
       }
       p.capture.image = DecodeImage(reader, m->back().id);
     }
+    RestoreIdentifiedHoles(r->summary, &p);
     out.position = p;
   }
   // Step 2.
@@ -75,7 +111,8 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
     if (!sum) return sum.error();
     d.summary = *sum;
     if (r->summary.contains("plate_only")) {
-      auto po = Decode<DirectionCalibrationSummary>(r->summary, "plate_only", "direction calibration");
+      auto po =
+          Decode<DirectionCalibrationSummary>(r->summary, "plate_only", "direction calibration");
       if (po) d.plate_only = *po;
     }
     d.sighting_used = r->summary.value("sighting_used", false);
@@ -127,11 +164,13 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
   // The head calibration: the snapshot the base detection recorded, else assembled from the steps.
   auto snaps = reader.Measurements(Step::kBaseDetection, session::kinds::kHeadCalibration);
   if (snaps && !snaps->empty()) {
-    auto snap = session::FromJson<session::HeadCalibrationSnapshot>(snaps->back().payload, "head calibration");
+    auto snap = session::FromJson<session::HeadCalibrationSnapshot>(snaps->back().payload,
+                                                                    "head calibration");
     if (!snap) return snap.error();
     out.head = snap->calibration;
   } else if (out.cell_config && out.position && out.direction && out.laser && out.zero) {
-    out.head = AssembleHeadCalibration(*out.cell_config, *out.position, *out.direction, *out.laser, *out.zero);
+    out.head = AssembleHeadCalibration(*out.cell_config, *out.position, *out.direction, *out.laser,
+                                       *out.zero);
   }
   // Datum holes measured so far.
   auto obs = reader.Measurements(Step::kBaseDetection, session::kinds::kHoleObservation);
@@ -146,7 +185,8 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
       dm.p_base = HoleInBase(dm.observation, *out.head);
       dm.image = DecodeImage(reader, rec.id);
       // A hole measured twice (re-measured after a problem) counts with its newest observation.
-      auto same = std::find_if(out.holes.begin(), out.holes.end(), [&](const DatumMeasurement& d) { return d.id == dm.id; });
+      auto same = std::find_if(out.holes.begin(), out.holes.end(),
+                               [&](const DatumMeasurement& d) { return d.id == dm.id; });
       if (same != out.holes.end()) {
         *same = dm;
       } else {
@@ -167,6 +207,8 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
       if (!sum) return sum.error();
       b.frames[*method] = *sum;
       b.acceptance[*method] = AcceptanceOf(r);
+      out.base_result_ids[*method] = r.id;
+      out.base_stored_utc = r.created_utc;
     }
     if (!b.frames.empty()) out.base = b;
   }

@@ -1,11 +1,14 @@
 #pragma once
 
-#include <optional>
-#include <vector>
-
 #include "core/session/session_reader.h"
 #include "core/workflow/cell_config.h"
 #include "core/workflow/procedure.h"
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace drillcal::workflow {
 
@@ -15,14 +18,16 @@ namespace drillcal::workflow {
 struct RestoredSession {
   session::StoredSession session;
   session::ResumePoint resume;
-  std::optional<CellConfig> cell_config;          // the configuration the session was run with
-  std::optional<PositionStepResult> position;     // present when the step was completed
+  std::optional<CellConfig> cell_config;       // the configuration the session was run with
+  std::optional<PositionStepResult> position;  // present when the step was completed
   std::optional<DirectionStepResult> direction;
   std::optional<LaserStepResult> laser;
   std::optional<LaserZeroStepResult> zero;
-  std::optional<HeadCalibration> head;            // the calibration the base detection used (or assembled)
-  std::vector<DatumMeasurement> holes;            // datum holes measured so far (p_base from `head`)
-  std::optional<BaseStepResult> base;             // newest result per method, when the step was completed
+  std::optional<HeadCalibration> head;  // the calibration the base detection used (or assembled)
+  std::vector<DatumMeasurement> holes;  // datum holes measured so far (p_base from `head`)
+  std::optional<BaseStepResult> base;   // newest result per method, when the step was completed
+  std::map<BaseMethod, std::int64_t> base_result_ids;  // the stored result of each method in `base`
+  std::string base_stored_utc;                         // when the newest of them was stored
 };
 
 // Reads everything back (read-only); the step images are decoded from their PNGs.

@@ -1,8 +1,8 @@
 #include "core/basedetect/acceptance.h"
 
-#include <catch2/catch.hpp>
-
 #include "tests/core/basedetect/synthetic.h"
+
+#include <catch2/catch.hpp>
 
 using namespace drillcal;
 using drillcal::testing::Measure;
@@ -52,4 +52,31 @@ TEST_CASE("Acceptance: a frame without redundancy says that its residuals prove 
   // Four fit holes do have redundancy: no such remark.
   const Acceptance four = AcceptBaseDetection(Solve(0.0, Rigid3::Identity(), 4));
   for (const auto& r : four.reasons) CHECK(r.find("redundancy") == std::string::npos);
+}
+
+TEST_CASE(
+    "Acceptance: predicted errors at many program holes give one line naming the worst hole") {
+  BaseDetectionSummary s = Solve(0.0, Rigid3::Identity(), 4);
+  s.target_errors.clear();
+  for (int i = 0; i < 7; ++i) {
+    TargetError t;
+    t.p_nominal_mm = Eigen::Vector3d(100.0 * i, 0, 0);
+    t.sigma_norm_mm = 0.06 + 0.001 * (i == 4 ? 30 : i);  // hole 5 is the worst: 0.090 mm
+    s.target_errors.push_back(t);
+  }
+  const Acceptance a = AcceptBaseDetection(s);
+  CHECK(a.verdict == Verdict::kAmber);
+  int lines = 0;
+  std::string line;
+  for (const auto& r : a.reasons) {
+    if (r.find("program hole") != std::string::npos) {
+      ++lines;
+      line = r;
+    }
+  }
+  CHECK(lines == 1);
+  INFO(line);
+  CHECK(line.find("0.090 mm") != std::string::npos);
+  CHECK(line.find("program hole 5 (X 400.0") != std::string::npos);
+  CHECK(line.find("7 of 7 program holes") != std::string::npos);
 }

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 namespace drillcal::robot_export {
 namespace {
@@ -45,6 +46,12 @@ struct FakeController : FrameWriter {
     auto f = [](double v) { return static_cast<double>(static_cast<float>(v)); };
     stored = XyzAbc{f(base.x), f(base.y), f(base.z), f(base.a), f(base.b), f(base.c)};
     if (mode == Mode::kCorrupt) stored.y += 0.01;
+    return stored;
+  }
+  int reads = 0;
+  Result<XyzAbc> ReadBase(int) override {
+    ++reads;
+    if (mode == Mode::kTimeout) return MakeError(ErrorCode::kTimeout, "no reply within 2 s");
     return stored;
   }
 };
@@ -181,6 +188,49 @@ TEST_CASE("a robot write is gated, read back, compared and audited", "[export][g
     CHECK(forced->overridden);
     CHECK(robot.writes == 1);
     CHECK(audit.entries[1].what.find("plausibility override") == 0);
+  }
+  SECTION("the operator confirms what is written where, old value first; Cancel writes nothing") {
+    robot.stored = XyzAbc{10, 20, 30, 1, 2, 3};
+    req.frame_acceptance.Raise(Verdict::kAmber, "two-hole frame");
+    req.frame_description = "run 2, two-hole";
+    std::optional<WritePreview> seen;
+    auto cancelled = WriteBaseToRobot(robot, req, audit, [&](const WritePreview& p) {
+      seen = p;
+      return false;
+    });
+    REQUIRE_FALSE(cancelled.ok());
+    CHECK(cancelled.error().code == ErrorCode::kRefused);
+    CHECK(cancelled.error().message.find("cancelled") != std::string::npos);
+    CHECK(robot.writes == 0);
+    CHECK(robot.reads == 1);
+    REQUIRE(seen);
+    CHECK(seen->base_index == 3);
+    CHECK(seen->target == "fake KRC 127.0.0.1:7000");
+    CHECK(seen->current.x == 10);
+    CHECK(seen->replacement.x == Approx(XyzAbcFromRigid(req.frame.ExportedFrame()).x));
+    CHECK(seen->change.translation_mm > 1000);
+    CHECK(seen->verdict.verdict == Verdict::kAmber);  // the frame's verdict, not a fresh green
+    CHECK(seen->frame_description == "run 2, two-hole");
+    CHECK(audit.entries.back().what.find("cancelled by the operator") != std::string::npos);
+    CHECK(audit.entries.back().details["previous"][0] == 10.0);
+    auto written = WriteBaseToRobot(robot, req, audit, [](const WritePreview&) { return true; });
+    REQUIRE(written.ok());
+    CHECK(robot.writes == 1);
+    CHECK(written->previous.x == 10);
+    CHECK(written->verdict.verdict == Verdict::kAmber);
+  }
+  SECTION("the export verdict combines the frame's verdict with the gate's") {
+    Acceptance green;
+    PlausibilityCheck within;
+    CHECK(ExportVerdict(green, within, std::nullopt).verdict == Verdict::kGreen);
+    Acceptance amber;
+    amber.Raise(Verdict::kAmber, "predicted error 0.06 mm at hole T3");
+    CHECK(ExportVerdict(amber, within, std::nullopt).verdict == Verdict::kAmber);
+    PlausibilityCheck far = CheckPlausibility(Frame(80, 0), {});
+    const auto red = ExportVerdict(green, far, Override{"E. Engineer", "new fixture"});
+    CHECK(red.verdict == Verdict::kRed);  // an override is recorded, it does not make it green
+    REQUIRE(red.reasons.size() == 2);
+    CHECK(red.reasons[1].find("overridden by engineer E. Engineer") != std::string::npos);
   }
   SECTION("no write when the audit log cannot record it") {
     audit.fail = true;

@@ -1,0 +1,176 @@
+#include "core/workflow/calibration_session.h"
+
+#include <algorithm>
+#include <cctype>
+#include <tuple>
+
+namespace drillcal::workflow {
+
+const char* BaseChoiceName(BaseChoice choice) {
+  return choice == BaseChoice::kTwoHole ? "two-hole" : "three-hole";
+}
+
+BaseMethod PrimaryMethod(BaseChoice choice) {
+  return choice == BaseChoice::kTwoHole ? BaseMethod::kTwoHole : BaseMethod::kLeastSquares;
+}
+
+std::string ExportCandidate::Describe() const {
+  std::string s = "run " + std::to_string(ref.run) + ", " + BaseMethodName(ref.method) + " (" +
+                  BaseChoiceName(choice) + "), stored " + stored_utc + ", result " +
+                  std::to_string(result_id) + ", verdict ";
+  std::string v = VerdictName(acceptance.verdict);
+  std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return std::toupper(c); });
+  return s + v;
+}
+
+CalibrationSession::CalibrationSession(std::string path, CellConfig cfg)
+    : path_(std::move(path)), cfg_(std::move(cfg)) {}
+
+CalibrationSession CalibrationSession::Resumed(std::string path, const RestoredSession& r,
+                                               const CellConfig& fallback) {
+  CalibrationSession s(std::move(path), r.cell_config ? *r.cell_config : fallback);
+  s.position_ = r.position;
+  s.direction_ = r.direction;
+  s.laser_ = r.laser;
+  s.zero_ = r.zero;
+  s.restored_head_ = r.head;
+  if (r.base) {
+    const bool three = r.base->frames.count(BaseMethod::kLeastSquares) > 0 ||
+                       r.base->frames.count(BaseMethod::kDirect) > 0 ||
+                       r.base->errors.count(BaseMethod::kLeastSquares) > 0;
+    s.AddBaseRun(three ? BaseChoice::kThreeHole : BaseChoice::kTwoHole, *r.base, r.base_result_ids,
+                 r.base_stored_utc);
+  }
+  return s;
+}
+
+Status CalibrationSession::CanRun(session::Step step) const {
+  switch (step) {
+    case session::Step::kPositionCalibration:
+    case session::Step::kLaserCalibration:
+    case session::Step::kLaserZeroing:
+      return Ok{};
+    case session::Step::kDirectionCalibration:
+      if (!position_)
+        return MakeError(ErrorCode::kInvalidArgument,
+                         "Run the position calibration (step 1) of this session first.");
+      return Ok{};
+    case session::Step::kBaseDetection:
+      if (!Head())
+        return MakeError(ErrorCode::kInvalidArgument,
+                         "Complete steps 1 to 3 of this session first: base detection needs the "
+                         "head calibration.");
+      return Ok{};
+    case session::Step::kExport:
+      if (ExportCandidates().empty())
+        return MakeError(ErrorCode::kInvalidArgument,
+                         "This session has no base-detection frame to export yet: run step 4 "
+                         "first.");
+      return Ok{};
+  }
+  return Ok{};
+}
+
+void CalibrationSession::MarkRunsOutdated() {
+  for (BaseRun& r : runs_) r.outdated = true;
+  restored_head_.reset();
+}
+
+void CalibrationSession::SetPosition(PositionStepResult r) {
+  position_ = std::move(r);
+  direction_.reset();  // it used the previous position calibration
+  MarkRunsOutdated();
+}
+
+void CalibrationSession::SetDirection(DirectionStepResult r) {
+  direction_ = std::move(r);
+  MarkRunsOutdated();
+}
+
+void CalibrationSession::SetLaser(LaserStepResult laser, LaserZeroStepResult zero) {
+  laser_ = std::move(laser);
+  zero_ = std::move(zero);
+  MarkRunsOutdated();
+}
+
+std::optional<HeadCalibration> CalibrationSession::Head() const {
+  if (position_ && direction_ && laser_ && zero_)
+    return AssembleHeadCalibration(cfg_, *position_, *direction_, *laser_, *zero_);
+  return restored_head_;
+}
+
+CellConfig CalibrationSession::BaseConfig(BaseChoice choice) const {
+  CellConfig cfg = cfg_;
+  if (choice == BaseChoice::kTwoHole && cfg.datum_holes.size() > 2) cfg.datum_holes.resize(2);
+  return cfg;
+}
+
+const BaseRun& CalibrationSession::AddBaseRun(BaseChoice choice, BaseStepResult result,
+                                              std::map<BaseMethod, std::int64_t> result_ids,
+                                              std::string stored_utc) {
+  const CellConfig cfg = BaseConfig(choice);
+  BaseRun run;
+  run.number = static_cast<int>(runs_.size()) + 1;
+  run.choice = choice;
+  run.result = std::move(result);
+  run.nominal_holes = cfg.datum_holes;
+  run.program_holes = cfg.program_holes;
+  run.base_from_workpiece_nominal = RigidFromXyzAbc(cfg.nominal_base);
+  run.base_index = cfg.base_index;
+  run.stored_utc = std::move(stored_utc);
+  run.result_ids = std::move(result_ids);
+  runs_.push_back(std::move(run));
+  return runs_.back();
+}
+
+std::optional<ExportCandidate> CalibrationSession::Candidate(const FrameRef& ref) const {
+  if (ref.run < 1 || ref.run > static_cast<int>(runs_.size())) return std::nullopt;
+  const BaseRun& run = runs_[ref.run - 1];
+  if (run.outdated) return std::nullopt;
+  auto frame = run.result.frames.find(ref.method);
+  auto id = run.result_ids.find(ref.method);
+  // Only a frame stored in this session's file can be exported (its result id proves it).
+  if (frame == run.result.frames.end() || id == run.result_ids.end() || id->second <= 0)
+    return std::nullopt;
+  ExportCandidate c;
+  c.ref = ref;
+  c.choice = run.choice;
+  c.session_path = path_;
+  c.result_id = id->second;
+  c.stored_utc = run.stored_utc;
+  auto acc = run.result.acceptance.find(ref.method);
+  if (acc != run.result.acceptance.end()) {
+    c.acceptance = acc->second;
+  } else {
+    c.acceptance.Raise(Verdict::kRed, "the frame has no stored verdict");
+  }
+  c.actual_from_nominal = frame->second.actual_from_nominal;
+  c.base_from_workpiece_nominal = run.base_from_workpiece_nominal;
+  c.base_index = run.base_index;
+  return c;
+}
+
+std::vector<ExportCandidate> CalibrationSession::ExportCandidates() const {
+  std::vector<ExportCandidate> out;
+  for (auto run = runs_.rbegin(); run != runs_.rend(); ++run) {
+    for (BaseMethod m : {BaseMethod::kLeastSquares, BaseMethod::kDirect, BaseMethod::kTwoHole}) {
+      if (auto c = Candidate({run->number, m})) out.push_back(*c);
+    }
+  }
+  return out;
+}
+
+std::optional<ExportCandidate> CalibrationSession::DefaultExport() const {
+  const auto all = ExportCandidates();
+  if (all.empty()) return std::nullopt;
+  const auto rank = [](BaseMethod m) {
+    return m == BaseMethod::kLeastSquares ? 0 : m == BaseMethod::kDirect ? 1 : 2;
+  };
+  const auto key = [&](const ExportCandidate& c) {
+    return std::make_tuple(static_cast<int>(c.acceptance.verdict), rank(c.ref.method), -c.ref.run);
+  };
+  return *std::min_element(all.begin(), all.end(),
+                           [&](const auto& a, const auto& b) { return key(a) < key(b); });
+}
+
+}  // namespace drillcal::workflow

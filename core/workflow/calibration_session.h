@@ -1,0 +1,127 @@
+#pragma once
+
+// The state of ONE calibration session (3D Slicer's "Logic" object): the results of steps 1-4 as
+// they were measured or restored, the step order, what re-running a step makes out of date, every
+// base-detection run, and which of their frames may be exported or written to a robot. A new
+// session starts from a new, empty object: nothing of an earlier session can be shown, exported or
+// written (the object is the mechanism, not fields cleared by hand). Plain C++, no Qt.
+#include "core/basedetect/acceptance.h"
+#include "core/common/result.h"
+#include "core/workflow/cell_config.h"
+#include "core/workflow/procedure.h"
+#include "core/workflow/session_restore.h"
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace drillcal::workflow {
+
+// Base detection as the operator chose it: all datum holes (three-hole methods: direct and least
+// squares) or the first two (two-hole method).
+enum class BaseChoice { kThreeHole, kTwoHole };
+// "three-hole", "two-hole".
+const char* BaseChoiceName(BaseChoice choice);
+// The frame a choice exports by default: least squares (three-hole) or two-hole.
+BaseMethod PrimaryMethod(BaseChoice choice);
+
+// One base-detection run of the session, as stored.
+struct BaseRun {
+  int number = 0;  // 1, 2, ... in the order of the runs of this session
+  BaseChoice choice = BaseChoice::kThreeHole;
+  BaseStepResult result;
+  HoleList nominal_holes;                      // the datum holes of this run (robot base, mm)
+  std::vector<Eigen::Vector3d> program_holes;  // nominal program holes (robot base, mm)
+  Rigid3 base_from_workpiece_nominal = Rigid3::Identity();  // BASE_DATA[n] nominal
+  int base_index = 1;                                       // BASE_DATA[n]
+  std::string stored_utc;                                   // when it was stored (ISO 8601)
+  std::map<BaseMethod, std::int64_t> result_ids;            // session result id per method
+  bool outdated = false;  // the head calibration changed after this run: not exportable
+};
+
+// Names one frame of the session: a method's result of one run.
+struct FrameRef {
+  int run = 0;
+  BaseMethod method = BaseMethod::kLeastSquares;
+  bool operator==(const FrameRef& o) const { return run == o.run && method == o.method; }
+};
+
+// A frame that may be exported: solved, stored in this session's file, not out of date.
+struct ExportCandidate {
+  FrameRef ref;
+  BaseChoice choice = BaseChoice::kThreeHole;
+  std::string session_path;  // the session file that stores it
+  std::int64_t result_id = 0;
+  std::string stored_utc;
+  Acceptance acceptance;  // the frame's own verdict (base-detection gate)
+  Rigid3 actual_from_nominal = Rigid3::Identity();
+  Rigid3 base_from_workpiece_nominal = Rigid3::Identity();
+  int base_index = 1;
+  // "run 2, least squares (three-hole), stored 2026-12-17T10:31:02Z, result 17, verdict GREEN".
+  std::string Describe() const;
+};
+
+class CalibrationSession {
+ public:
+  // A new session in `path` measured with `cfg` (the limits in `cfg` are those in use).
+  CalibrationSession(std::string path, CellConfig cfg);
+  // A resumed session: what `restored` holds (the cell configuration it was run with, else
+  // `fallback`).
+  static CalibrationSession Resumed(std::string path, const RestoredSession& restored,
+                                    const CellConfig& fallback);
+
+  const std::string& path() const { return path_; }
+  const CellConfig& cfg() const { return cfg_; }
+  // The acceptance limits this session uses (also stored with every result).
+  const BaseAcceptanceLimits& limits() const { return cfg_.limits; }
+
+  const std::optional<PositionStepResult>& position() const { return position_; }
+  const std::optional<DirectionStepResult>& direction() const { return direction_; }
+  const std::optional<LaserStepResult>& laser() const { return laser_; }
+  const std::optional<LaserZeroStepResult>& zero() const { return zero_; }
+  const std::vector<BaseRun>& base_runs() const { return runs_; }
+
+  // Step order: Ok when `step` can run now, else what has to be done first.
+  Status CanRun(session::Step step) const;
+
+  // A completed step. Re-running a calibration step makes what depended on it out of date:
+  // position -> direction and every base run; direction or laser -> every base run.
+  void SetPosition(PositionStepResult r);
+  void SetDirection(DirectionStepResult r);
+  void SetLaser(LaserStepResult laser, LaserZeroStepResult zero);
+
+  // The head calibration base detection uses: assembled from steps 1-3 of this session, or the
+  // one a resumed session stored; nullopt when steps 1-3 are not complete.
+  std::optional<HeadCalibration> Head() const;
+  // The cell configuration of a base-detection run with `choice` (two-hole: the first two
+  // datum holes).
+  CellConfig BaseConfig(BaseChoice choice) const;
+
+  // Adds a stored base-detection run (result ids from StoreBase) and returns it.
+  const BaseRun& AddBaseRun(BaseChoice choice, BaseStepResult result,
+                            std::map<BaseMethod, std::int64_t> result_ids, std::string stored_utc);
+
+  // Every frame that may be exported, newest run first.
+  std::vector<ExportCandidate> ExportCandidates() const;
+  // `ref` when it is exportable (stored in this session, not out of date).
+  std::optional<ExportCandidate> Candidate(const FrameRef& ref) const;
+  // The default frame to export: the best verdict, then least squares over direct over
+  // two-hole, then the newest run.
+  std::optional<ExportCandidate> DefaultExport() const;
+
+ private:
+  void MarkRunsOutdated();
+
+  std::string path_;
+  CellConfig cfg_;
+  std::optional<PositionStepResult> position_;
+  std::optional<DirectionStepResult> direction_;
+  std::optional<LaserStepResult> laser_;
+  std::optional<LaserZeroStepResult> zero_;
+  std::optional<HeadCalibration> restored_head_;  // a resumed session's stored head calibration
+  std::vector<BaseRun> runs_;
+};
+
+}  // namespace drillcal::workflow
