@@ -1,14 +1,15 @@
 #pragma once
 
-#include <Eigen/Core>
-#include <mutex>
-#include <opencv2/core.hpp>
-#include <optional>
-#include <random>
-
 #include "core/common/result.h"
 #include "core/geometry/pose.h"
 #include "core/sim/virtual_cell_config.h"
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <mutex>
+#include <optional>
+#include <random>
 
 namespace drillcal::sim {
 
@@ -40,7 +41,8 @@ class VirtualCell {
   std::optional<double> gauge() const;
 
   // A pose that puts the spindle over the plate's spindle hole at the safety height, rotated so the
-  // plate appears at plate_rotation_in_view_deg (what the operator teaches with the cutter in the hole).
+  // plate appears at plate_rotation_in_view_deg: the taught plate pose (cutter into the hole, then
+  // lifted by the safety height along the tool axis).
   XyzAbc PlateCalibrationPose() const;
 
   // Truth (for scoring only; the procedure never reads it).

@@ -1,12 +1,5 @@
 #pragma once
 
-#include <Eigen/Core>
-#include <map>
-#include <opencv2/core.hpp>
-#include <optional>
-#include <string>
-#include <vector>
-
 #include "core/basedetect/acceptance.h"
 #include "core/basedetect/base_detection.h"
 #include "core/calibration/calibration.h"
@@ -15,6 +8,14 @@
 #include "core/vision/plate_recognition.h"
 #include "core/workflow/cell_config.h"
 #include "core/workflow/cell_io.h"
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace drillcal::workflow {
 
@@ -33,17 +34,19 @@ struct PositionStepResult {
   PositionCalibrationSummary position;
   Acceptance acceptance;
 };
-Result<PositionStepResult> RunPositionCalibration(CellIo& io, const CellConfig& cfg, MeasurementSink& sink);
+Result<PositionStepResult> RunPositionCalibration(CellIo& io, const CellConfig& cfg,
+                                                  MeasurementSink& sink);
 
 // Step 2: direction calibration (camera rotation theta); needs step 1.
 struct DirectionStepResult {
-  std::vector<DirectionMove> moves;           // the plate moves, then the spindle-hole sighting
+  std::vector<DirectionMove> moves;  // the plate moves, then the spindle-hole sighting
   bool sighting_used = false;
-  DirectionCalibrationSummary summary;        // all moves together
-  DirectionCalibrationSummary plate_only;     // the paper's method: short plate moves only
+  DirectionCalibrationSummary summary;     // all moves together
+  DirectionCalibrationSummary plate_only;  // the paper's method: short plate moves only
   Acceptance acceptance;
 };
-Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig& cfg, const PositionStepResult& pos,
+Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig& cfg,
+                                                    const PositionStepResult& pos,
                                                     MeasurementSink& sink);
 
 // Step 3: laser beam angle from the gauge series.
@@ -52,7 +55,8 @@ struct LaserStepResult {
   LaserCalibrationSummary summary;
   Acceptance acceptance;
 };
-Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg, MeasurementSink& sink);
+Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg,
+                                            MeasurementSink& sink);
 
 // Step 3b: laser zero at the safety height over the plate.
 struct LaserZeroStepResult {
@@ -64,26 +68,30 @@ Result<LaserZeroStepResult> RunLaserZero(CellIo& io, const CellConfig& cfg, Meas
 
 // The head calibration assembled from steps 1-3b.
 HeadCalibration AssembleHeadCalibration(const CellConfig& cfg, const PositionStepResult& pos,
-                                        const DirectionStepResult& dir, const LaserStepResult& laser,
+                                        const DirectionStepResult& dir,
+                                        const LaserStepResult& laser,
                                         const LaserZeroStepResult& zero);
 
 // Step 4: one datum hole measured (search, centring, final capture, laser).
 struct DatumMeasurement {
   std::string id;
-  HoleObservation observation;              // final pixel, averaged laser reading, robot pose
+  HoleObservation observation;  // final pixel, averaged laser reading, robot pose
   Eigen::Vector3d p_base = Eigen::Vector3d::Zero();  // HoleInBase(observation)
-  std::optional<Eigen::Vector3d> normal;    // measured surface normal (P1 of the two-hole method)
-  double normal_sigma_deg = 0;              // its 1-sigma uncertainty from the laser plane fit
+  std::optional<Eigen::Vector3d> normal;  // measured surface normal (P1 of the two-hole method)
+  double normal_sigma_deg = 0;            // its 1-sigma uncertainty from the laser plane fit
   DetectedHole detected;
   cv::Mat image;
-  int search_positions = 0;                 // images taken before the hole was found
+  int search_positions = 0;  // images taken before the hole was found
   int centring_moves = 0;
 };
 // Where the procedure expects a datum hole, from the holes measured so far (translation from one,
 // rigid fit from three).
-Eigen::Vector3d PredictHole(const Hole& nominal, const CellConfig& cfg, const std::vector<DatumMeasurement>& done);
-Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg, const HeadCalibration& cal, const Hole& nominal,
-                                          const Eigen::Vector3d& expected_base, bool measure_normal, MeasurementSink& sink);
+Eigen::Vector3d PredictHole(const Hole& nominal, const CellConfig& cfg,
+                            const std::vector<DatumMeasurement>& done);
+Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
+                                          const HeadCalibration& cal, const Hole& nominal,
+                                          const Eigen::Vector3d& expected_base, bool measure_normal,
+                                          MeasurementSink& sink);
 
 // Step 4 complete: every datum hole, then the compensation frame by each method.
 struct BaseStepResult {
@@ -95,12 +103,18 @@ struct BaseStepResult {
 };
 // Solves every method from measured holes (also used to re-solve a stored session).
 void SolveAllMethods(const CellConfig& cfg, BaseStepResult* result);
-Result<BaseStepResult> RunBaseDetection(CellIo& io, const CellConfig& cfg, const HeadCalibration& cal, MeasurementSink& sink);
+Result<BaseStepResult> RunBaseDetection(CellIo& io, const CellConfig& cfg,
+                                        const HeadCalibration& cal, MeasurementSink& sink);
 
 // The measuring pose for a point on the part: camera axis through `p_base`, approach along
 // `approach_base` (into the part), the surface at the safety height, head X along `x_hint_base`.
-XyzAbc MeasurePose(const Eigen::Vector3d& p_base, const Eigen::Vector3d& approach_base, const Eigen::Vector3d& x_hint_base,
-                   const HeadCalibration& cal);
+XyzAbc MeasurePose(const Eigen::Vector3d& p_base, const Eigen::Vector3d& approach_base,
+                   const Eigen::Vector3d& x_hint_base, const HeadCalibration& cal);
+
+// What a move to the taught plate pose is for, in the words every screen uses: "<what>: to the
+// taught plate pose (spindle axis over the plate's spindle centre hole, pressure foot at the 45 mm
+// safety height above the plate)".
+std::string TaughtPlatePoseWhy(const std::string& what, const CellConfig& cfg);
 
 // A pose moved by `d_head` (mm) in the head frame of `pose`.
 XyzAbc OffsetInHead(const XyzAbc& pose, const Eigen::Vector3d& d_head, ToolApproachAxis axis);

@@ -1,13 +1,13 @@
 // Steps 1-3b of the procedure: position, direction and laser calibration, laser zero.
-#include <cmath>
-#include <cstdio>
-
+#include "core/common/format.h"
 #include "core/session/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/workflow/procedure.h"
-#include "core/common/format.h"
 #include "core/workflow/procedure_util.h"
 #include "core/workflow/step_acceptance.h"
+
+#include <cmath>
+#include <cstdio>
 
 namespace drillcal::workflow {
 namespace detail {
@@ -54,6 +54,14 @@ XyzAbc OffsetInHead(const XyzAbc& pose, const Eigen::Vector3d& d_head, ToolAppro
   return out;
 }
 
+std::string TaughtPlatePoseWhy(const std::string& what, const CellConfig& cfg) {
+  return Format(
+      "%s: to the taught plate pose (spindle axis over the plate's spindle centre hole, pressure "
+      "foot at the %.0f mm "
+      "safety height above the plate)",
+      what.c_str(), cfg.safety_height_mm);
+}
+
 namespace {
 
 PlateIdentificationOptions IdOptions(const CellConfig& cfg) {
@@ -69,7 +77,8 @@ Result<std::pair<Capture, PlateIdentification>> CapturePlate(CellIo& io, const C
   if (!cap) return cap.error();
   auto id = IdentifyPlateHoles(cap->detection.holes, cfg.plate, IdOptions(cfg));
   if (!id) {
-    return MakeError(id.error().code, "the calibration plate was not recognised (" + std::to_string(cap->detection.holes.size()) +
+    return MakeError(id.error().code, "the calibration plate was not recognised (" +
+                                          std::to_string(cap->detection.holes.size()) +
                                           " holes detected): " + id.error().message);
   }
   return std::make_pair(std::move(*cap), std::move(*id));
@@ -77,9 +86,12 @@ Result<std::pair<Capture, PlateIdentification>> CapturePlate(CellIo& io, const C
 
 }  // namespace
 
-Result<PositionStepResult> RunPositionCalibration(CellIo& io, const CellConfig& cfg, MeasurementSink& sink) {
+Result<PositionStepResult> RunPositionCalibration(CellIo& io, const CellConfig& cfg,
+                                                  MeasurementSink& sink) {
   if (auto s = cfg.Validate(); !s) return s.error();
-  if (auto s = detail::Move(io, cfg.plate_calibration_pose, "position calibration: camera over the plate, cutter in the spindle hole"); !s) {
+  if (auto s = detail::Move(io, cfg.plate_calibration_pose,
+                            TaughtPlatePoseWhy("position calibration", cfg));
+      !s) {
     return s.error();
   }
   auto cp = CapturePlate(io, cfg);
@@ -88,7 +100,9 @@ Result<PositionStepResult> RunPositionCalibration(CellIo& io, const CellConfig& 
   r.capture = std::move(cp->first);
   r.identification = std::move(cp->second);
   session::PlateCapture rec{r.capture.base_from_tool, r.identification.holes, cfg.plate};
-  if (auto s = sink.Record(session::Step::kPositionCalibration, session::kinds::kPlateImage, session::ToJson(rec), r.capture.image); !s) {
+  if (auto s = sink.Record(session::Step::kPositionCalibration, session::kinds::kPlateImage,
+                           session::ToJson(rec), r.capture.image);
+      !s) {
     return s.error();
   }
   PlateScaleOptions so;
@@ -107,7 +121,8 @@ Result<PositionStepResult> RunPositionCalibration(CellIo& io, const CellConfig& 
   return r;
 }
 
-Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig& cfg, const PositionStepResult& pos,
+Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig& cfg,
+                                                    const PositionStepResult& pos,
                                                     MeasurementSink& sink) {
   if (auto s = cfg.Validate(); !s) return s.error();
   DirectionStepResult r;
@@ -115,24 +130,36 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
   int index = 0;
   auto record = [&](const Capture& c, const PixelHoles& holes, bool after) -> Status {
     session::DirectionCapture rec{index, after, c.base_from_tool, holes};
-    auto s = sink.Record(session::Step::kDirectionCalibration, session::kinds::kDirectionImage, session::ToJson(rec), c.image);
+    auto s = sink.Record(session::Step::kDirectionCalibration, session::kinds::kDirectionImage,
+                         session::ToJson(rec), c.image);
     if (!s) return s.error();
     return Ok{};
   };
   for (const Eigen::Vector2d& m : cfg.direction_moves_mm) {
-    if (auto s = detail::Move(io, p0, Format("direction calibration, move %d: start pose", index + 1)); !s) return s.error();
+    const std::string back =
+        index == 0
+            ? TaughtPlatePoseWhy("direction calibration, start pose", cfg)
+            : Format("direction calibration: back to the start pose after move %d, before move %d",
+                     index, index + 1);
+    if (auto s = detail::Move(io, p0, back); !s) return s.error();
     auto before = CapturePlate(io, cfg);
     if (!before) return before.error();
     if (auto s = record(before->first, before->second.holes, false); !s) return s.error();
     const XyzAbc target = OffsetInHead(p0, Eigen::Vector3d(m.x(), m.y(), 0), cfg.approach_axis);
-    if (auto s = detail::Move(io, target, Format("direction calibration, move %d: %.1f mm along head X, %.1f mm along head Y", index + 1, m.x(), m.y())); !s) {
+    if (auto s = detail::Move(
+            io, target,
+            Format("direction calibration, move %d: %.1f mm along head X, %.1f mm along head Y",
+                   index + 1, m.x(), m.y()));
+        !s) {
       return s.error();
     }
     auto after = CapturePlate(io, cfg);
     if (!after) return after.error();
     if (auto s = record(after->first, after->second.holes, true); !s) return s.error();
     DirectionMove dm;
-    dm.move_in_tool_mm = MoveInHead(before->first.base_from_tool, after->first.base_from_tool, cfg.approach_axis).head<2>();
+    dm.move_in_tool_mm =
+        MoveInHead(before->first.base_from_tool, after->first.base_from_tool, cfg.approach_axis)
+            .head<2>();
     dm.before = before->second.holes;
     dm.after = after->second.holes;
     r.moves.push_back(dm);
@@ -147,7 +174,12 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
 
   if (cfg.spindle_hole_sighting) {
     // Put the camera axis over the spindle centre hole: move by Rz(mount) * d in the head plane.
-    if (auto s = detail::Move(io, p0, "direction calibration, sighting: start pose (cutter in the spindle hole)"); !s) return s.error();
+    if (auto s = detail::Move(io, p0,
+                              Format("direction calibration: back to the start pose after move "
+                                     "%zu, before the spindle-hole sighting",
+                                     r.moves.size()));
+        !s)
+      return s.error();
     auto start_pose = io.ReadPose();
     if (!start_pose) return start_pose.error();
     const double a = DegToRad(cfg.camera_mount_deg + plate_only->camera_rotation_deg);
@@ -155,8 +187,13 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
     rm << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
     const Eigen::Vector2d d = pos.position.spindle_in_visual_mm;
     const Eigen::Vector2d shift = rm * d;
-    const XyzAbc sight = OffsetInHead(p0, Eigen::Vector3d(shift.x(), shift.y(), 0), cfg.approach_axis);
-    if (auto s = detail::Move(io, sight, Format("direction calibration, sighting: camera over the spindle hole (%.1f mm move)", shift.norm())); !s) {
+    const XyzAbc sight =
+        OffsetInHead(p0, Eigen::Vector3d(shift.x(), shift.y(), 0), cfg.approach_axis);
+    if (auto s = detail::Move(
+            io, sight,
+            Format("direction calibration, sighting: camera over the spindle hole (%.1f mm move)",
+                   shift.norm()));
+        !s) {
       return s.error();
     }
     HoleDetectorOptions det = cfg.detector;
@@ -171,8 +208,11 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
       if (!best || (h.centre_px - centre).norm() < (best->centre_px - centre).norm()) best = &h;
     }
     if (!best) {
-      return MakeError(ErrorCode::kNotFound, "direction calibration: the spindle centre hole is not in the image after the sighting move; "
-                                             "check the spindle-hole diameter in the cell configuration and the position calibration");
+      return MakeError(
+          ErrorCode::kNotFound,
+          "direction calibration: the spindle centre hole is not in the image after the sighting "
+          "move; "
+          "check the spindle-hole diameter in the cell configuration and the position calibration");
     }
     DirectionMove dm;
     dm.move_in_tool_mm = MoveInHead(*start_pose, cap->base_from_tool, cfg.approach_axis).head<2>();
@@ -187,16 +227,24 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
   r.summary = *all;
   r.acceptance = AcceptDirection(r.summary, r.sighting_used);
   if (r.sighting_used) {
-    r.acceptance.reasons.push_back(Format("the paper's short moves alone give %.4f +/- %.4f deg", r.plate_only.camera_rotation_deg,
-                                     r.plate_only.sigma_rotation_deg));
+    r.acceptance.reasons.push_back(Format("the paper's short moves alone give %.4f +/- %.4f deg",
+                                          r.plate_only.camera_rotation_deg,
+                                          r.plate_only.sigma_rotation_deg));
   }
   return r;
 }
 
-Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg, MeasurementSink& sink) {
+Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg,
+                                            MeasurementSink& sink) {
   if (auto s = cfg.Validate(); !s) return s.error();
-  const XyzAbc lifted = OffsetInHead(cfg.plate_calibration_pose, Eigen::Vector3d(0, 0, -cfg.laser_calibration_lift_mm), cfg.approach_axis);
-  if (auto s = detail::Move(io, lifted, Format("laser calibration: %.0f mm above the safety height, room for the gauges", cfg.laser_calibration_lift_mm)); !s) {
+  const XyzAbc lifted =
+      OffsetInHead(cfg.plate_calibration_pose,
+                   Eigen::Vector3d(0, 0, -cfg.laser_calibration_lift_mm), cfg.approach_axis);
+  if (auto s = detail::Move(
+          io, lifted,
+          Format("laser calibration: %.0f mm above the safety height, room for the gauges",
+                 cfg.laser_calibration_lift_mm));
+      !s) {
     return s.error();
   }
   LaserStepResult r;
@@ -204,15 +252,22 @@ Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg, M
     OperatorRequest req;
     req.kind = OperatorRequest::Kind::kPlaceGauge;
     req.gauge_height_mm = g;
-    req.instruction = g == 0 ? std::string("Remove every gauge block: the laser spot must fall on the bare plate.")
-                             : Format("Place the %.0f mm gauge block on the plate under the laser spot.", g);
+    req.instruction =
+        g == 0
+            ? std::string("Remove every gauge block: the laser spot must fall on the bare plate.")
+            : Format("Place the %.0f mm gauge block on the plate under the laser spot.", g);
     if (auto s = io.AskOperator(req); !s) return s.error();
     auto v = detail::ReadLaserAveraged(io, cfg.laser_samples);
-    if (!v) return MakeError(v.error().code, Format("laser calibration, gauge %.0f mm: ", g) + v.error().message);
+    if (!v)
+      return MakeError(v.error().code,
+                       Format("laser calibration, gauge %.0f mm: ", g) + v.error().message);
     r.heights_mm.push_back(g);
     r.readings_mm.push_back(*v);
     session::LaserGaugeReading rec{g, *v};
-    if (auto s = sink.Record(session::Step::kLaserCalibration, session::kinds::kLaserGauge, session::ToJson(rec), cv::Mat()); !s) return s.error();
+    if (auto s = sink.Record(session::Step::kLaserCalibration, session::kinds::kLaserGauge,
+                             session::ToJson(rec), cv::Mat());
+        !s)
+      return s.error();
   }
   OperatorRequest done;
   done.kind = OperatorRequest::Kind::kRemoveGauge;
@@ -227,7 +282,8 @@ Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg, M
 
 Result<LaserZeroStepResult> RunLaserZero(CellIo& io, const CellConfig& cfg, MeasurementSink& sink) {
   if (auto s = cfg.Validate(); !s) return s.error();
-  if (auto s = detail::Move(io, cfg.plate_calibration_pose, Format("laser zero: pressure foot at the %.0f mm safety height over the plate", cfg.safety_height_mm)); !s) {
+  if (auto s = detail::Move(io, cfg.plate_calibration_pose, TaughtPlatePoseWhy("laser zero", cfg));
+      !s) {
     return s.error();
   }
   LaserZeroStepResult r;
@@ -236,7 +292,10 @@ Result<LaserZeroStepResult> RunLaserZero(CellIo& io, const CellConfig& cfg, Meas
     if (!v) return MakeError(v.error().code, "laser zero: " + v.error().message);
     r.readings_mm.push_back(*v);
     session::LaserZeroReading rec{*v, cfg.safety_height_mm};
-    if (auto s = sink.Record(session::Step::kLaserZeroing, session::kinds::kLaserZero, session::ToJson(rec), cv::Mat()); !s) return s.error();
+    if (auto s = sink.Record(session::Step::kLaserZeroing, session::kinds::kLaserZero,
+                             session::ToJson(rec), cv::Mat());
+        !s)
+      return s.error();
   }
   auto z = ZeroLaser(r.readings_mm, cfg.safety_height_mm);
   if (!z) return z.error();
@@ -245,8 +304,10 @@ Result<LaserZeroStepResult> RunLaserZero(CellIo& io, const CellConfig& cfg, Meas
   return r;
 }
 
-HeadCalibration AssembleHeadCalibration(const CellConfig& cfg, const PositionStepResult& pos, const DirectionStepResult& dir,
-                                        const LaserStepResult& laser, const LaserZeroStepResult& zero) {
+HeadCalibration AssembleHeadCalibration(const CellConfig& cfg, const PositionStepResult& pos,
+                                        const DirectionStepResult& dir,
+                                        const LaserStepResult& laser,
+                                        const LaserZeroStepResult& zero) {
   HeadCalibration c;
   c.approach_axis = cfg.approach_axis;
   c.px_per_mm = pos.scale.px_per_mm;

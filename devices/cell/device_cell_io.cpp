@@ -4,13 +4,21 @@
 
 namespace drillcal::devices {
 
-DeviceCellIo::DeviceCellIo(Robot& robot, Camera& camera, LaserSensor& laser, ConfirmMotion confirm, OperatorHandler op,
-                           DeviceCellIoOptions options)
-    : robot_(robot), camera_(camera), laser_(laser), confirm_(std::move(confirm)), operator_(std::move(op)), options_(options) {}
+DeviceCellIo::DeviceCellIo(Robot& robot, Camera& camera, LaserSensor& laser, ConfirmMotion confirm,
+                           OperatorHandler op, DeviceCellIoOptions options)
+    : robot_(robot),
+      camera_(camera),
+      laser_(laser),
+      confirm_(std::move(confirm)),
+      operator_(std::move(op)),
+      options_(options) {}
 
-Result<XyzAbc> DeviceCellIo::ReadPose() { return robot_.ReadPose(options_.robot_timeout_ms).Wait(); }
+Result<XyzAbc> DeviceCellIo::ReadPose() {
+  return robot_.ReadPose(options_.robot_timeout_ms).Wait();
+}
 
-std::vector<XyzAbc> DeviceCellIo::SplitMove(const XyzAbc& from, const XyzAbc& to, double max_step_mm) {
+std::vector<XyzAbc> DeviceCellIo::SplitMove(const XyzAbc& from, const XyzAbc& to,
+                                            double max_step_mm) {
   const Eigen::Vector3d a(from.x, from.y, from.z), b(to.x, to.y, to.z);
   const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / max_step_mm)));
   std::vector<XyzAbc> out;
@@ -20,7 +28,8 @@ std::vector<XyzAbc> DeviceCellIo::SplitMove(const XyzAbc& from, const XyzAbc& to
     // Orientation: interpolate along the shortest rotation from `from` to `to`.
     const Eigen::Matrix3d ra = RotationFromKukaAbc({from.a, from.b, from.c});
     const Eigen::Matrix3d rb = RotationFromKukaAbc({to.a, to.b, to.c});
-    const Eigen::Matrix3d r = RotationFromRotationVector(f * RotationVectorFromRotation(rb * ra.transpose())) * ra;
+    const Eigen::Matrix3d r =
+        RotationFromRotationVector(f * RotationVectorFromRotation(rb * ra.transpose())) * ra;
     const Abc abc = KukaAbcFromRotation(r);
     out.push_back(XyzAbc{p.x(), p.y(), p.z(), abc.a_deg, abc.b_deg, abc.c_deg});
   }
@@ -31,8 +40,13 @@ std::vector<XyzAbc> DeviceCellIo::SplitMove(const XyzAbc& from, const XyzAbc& to
 Status DeviceCellIo::MoveTo(const XyzAbc& target, const std::string& why) {
   auto start = ReadPose();
   if (!start) return start.error();
+  // Already there (within the robot's resolution): no motion, so nothing to confirm.
+  const FrameDifference d = CompareFrames(RigidFromXyzAbc(*start), RigidFromXyzAbc(target));
+  if (d.translation_mm < options_.already_there_mm && d.rotation_deg < options_.already_there_deg)
+    return Ok{};
   const std::vector<XyzAbc> steps = SplitMove(*start, target, options_.max_step_mm);
-  auto proposal = robot_.ProposeMotion(steps, options_.velocity_mm_s, options_.robot_timeout_ms).Wait();
+  auto proposal =
+      robot_.ProposeMotion(steps, options_.velocity_mm_s, options_.robot_timeout_ms).Wait();
   if (!proposal) return proposal.error();
   if (!confirm_ || !confirm_(*proposal, why)) {
     robot_.CancelProposal();
@@ -59,7 +73,8 @@ Result<double> DeviceCellIo::ReadLaserMm() {
 }
 
 Status DeviceCellIo::AskOperator(const workflow::OperatorRequest& request) {
-  if (!operator_) return MakeError(ErrorCode::kRefused, "nobody is there to do this: " + request.instruction);
+  if (!operator_)
+    return MakeError(ErrorCode::kRefused, "nobody is there to do this: " + request.instruction);
   return operator_(request);
 }
 
