@@ -1,6 +1,14 @@
 #include "ui/app_settings.h"
 
+#include <QDateTime>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QSettings>
+#include <QStandardPaths>
 
 #include <cmath>
 #include <vector>
@@ -46,6 +54,13 @@ QString AppSettings::Validate() const {
     if (address->trimmed().isEmpty())
       return QStringLiteral("The %1 address is empty; enter HOST:PORT or \"virtual\".")
           .arg(QLatin1String(name));
+  const int virtual_devices = (IsVirtualAddress(robot_address) ? 1 : 0) +
+                              (IsVirtualAddress(camera_address) ? 1 : 0) +
+                              (IsVirtualAddress(laser_address) ? 1 : 0);
+  if (virtual_devices != 0 && virtual_devices != 3)
+    return QStringLiteral(
+        "Robot, camera and laser must be all \"virtual\" (the simulated cell) or all real "
+        "device addresses; mixing them is not supported.");
   for (const ToleranceField& f : ToleranceFields()) {
     const double v = limits.*(f.member);
     if (!std::isfinite(v) || !(v > 0))
@@ -111,6 +126,62 @@ void SaveSettings(const AppSettings& s, QSettings& store) {
   for (const ToleranceField& f : ToleranceFields())
     store.setValue(QStringLiteral("tolerances/") + QLatin1String(f.key), s.limits.*(f.member));
   store.sync();
+}
+
+}  // namespace drillcal::ui
+
+namespace drillcal::ui {
+
+std::vector<ToleranceChange> ToleranceChanges(const BaseAcceptanceLimits& before,
+                                              const BaseAcceptanceLimits& after) {
+  std::vector<ToleranceChange> out;
+  for (const ToleranceField& f : ToleranceFields()) {
+    const double a = before.*(f.member), b = after.*(f.member);
+    if (a != b) out.push_back({&f, a, b});
+  }
+  return out;
+}
+
+QString DescribeToleranceChanges(const std::vector<ToleranceChange>& changes) {
+  QStringList parts;
+  for (const auto& c : changes)
+    parts << QStringLiteral("%1 %2 -> %3 %4")
+                 .arg(QLatin1String(c.field->label))
+                 .arg(c.old_value, 0, 'f', 3)
+                 .arg(c.new_value, 0, 'f', 3)
+                 .arg(QLatin1String(c.field->unit));
+  return parts.join(QStringLiteral("; "));
+}
+
+bool AppendToleranceLog(const QString& path, const QString& who,
+                        const std::vector<ToleranceChange>& changes, QString* error) {
+  QDir().mkpath(QFileInfo(path).absolutePath());
+  QFile f(path);
+  if (!f.open(QIODevice::WriteOnly | QIODevice::Append | QIODevice::Text)) {
+    if (error) *error = QStringLiteral("%1: %2").arg(path, f.errorString());
+    return false;
+  }
+  QJsonArray list;
+  for (const auto& c : changes)
+    list.append(QJsonObject{{QStringLiteral("tolerance"), QLatin1String(c.field->key)},
+                            {QStringLiteral("old"), c.old_value},
+                            {QStringLiteral("new"), c.new_value},
+                            {QStringLiteral("unit"), QLatin1String(c.field->unit)}});
+  const QJsonObject entry{
+      {QStringLiteral("at_utc"), QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs)},
+      {QStringLiteral("who"), who},
+      {QStringLiteral("changes"), list}};
+  const QByteArray line = QJsonDocument(entry).toJson(QJsonDocument::Compact) + '\n';
+  if (f.write(line) != line.size() || !f.flush()) {
+    if (error) *error = QStringLiteral("%1: %2").arg(path, f.errorString());
+    return false;
+  }
+  return true;
+}
+
+QString ToleranceLogPath() {
+  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+         QStringLiteral("/tolerance_changes.jsonl");
 }
 
 }  // namespace drillcal::ui

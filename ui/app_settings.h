@@ -43,6 +43,23 @@ struct ToleranceField {
 // Every tolerance the settings store, in dialog order.
 const std::vector<ToleranceField>& ToleranceFields();
 
+// One tolerance changed in the settings: which, old and new value.
+struct ToleranceChange {
+  const ToleranceField* field = nullptr;
+  double old_value = 0, new_value = 0;
+};
+// The tolerances that differ between `before` and `after`.
+std::vector<ToleranceChange> ToleranceChanges(const BaseAcceptanceLimits& before,
+                                              const BaseAcceptanceLimits& after);
+// "Fit RMS, green below 0.050 -> 0.040 mm; ..." for the audit log and messages.
+QString DescribeToleranceChanges(const std::vector<ToleranceChange>& changes);
+// Appends the change (time, who, old -> new per tolerance) as one JSON line to the PC's tolerance
+// log `path` (created when missing); false with `error` set when it cannot be written.
+bool AppendToleranceLog(const QString& path, const QString& who,
+                        const std::vector<ToleranceChange>& changes, QString* error);
+// The PC's tolerance log: AppDataLocation/tolerance_changes.jsonl.
+QString ToleranceLogPath();
+
 // True for the simulator address ("virtual", any case, surrounding blanks ignored).
 bool IsVirtualAddress(const QString& address);
 // True when at least one device of the cell is simulated.

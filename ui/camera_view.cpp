@@ -106,7 +106,7 @@ void CameraView::collect() {
     emit sourceError(source_error_);
     update();
   }
-  if (auto frame = mailbox_->TakeNewest()) setFrame(std::move(*frame));
+  if (auto frame = mailbox_->TakeNewest(); frame && !holding_still_) setFrame(std::move(*frame));
   const qint64 ms = rate_clock_.elapsed();
   if (ms >= 1000) {
     shown_fps_ = 1000.0 * (displayed_count_ - rate_start_count_) / ms;
@@ -118,6 +118,14 @@ void CameraView::collect() {
 }
 
 void CameraView::showFrame(const CameraFrame& frame) { setFrame(frame); }
+
+void CameraView::showStill(const CameraFrame& frame) {
+  holding_still_ = true;
+  (void)mailbox_->TakeNewest();  // a live frame pushed before the result must not replace it
+  setFrame(frame);
+}
+
+void CameraView::resumeLive() { holding_still_ = false; }
 
 void CameraView::setFrame(CameraFrame frame) {
   const QSize old_size = image_.size();

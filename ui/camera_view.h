@@ -36,6 +36,12 @@ class CameraView : public QWidget {
   FrameSink* sink();
   // Shows one frame now (GUI thread), e.g. a captured still image.
   void showFrame(const CameraFrame& frame);
+  // Shows a captured result (a still image with its overlays) and holds it: frames that reach
+  // the sink afterwards (a live frame already on its way) are dropped until resumeLive().
+  void showStill(const CameraFrame& frame);
+  // Frames from the sink are shown again.
+  void resumeLive();
+  bool holdsStill() const { return holding_still_; }
   // Overlays not tied to a frame (e.g. the detection of a captured image), drawn over every frame.
   void setOverlays(std::vector<HoleOverlay> overlays);
   // Camera-centre crosshair position, image px; default: the image centre ((w-1)/2, (h-1)/2).
@@ -128,6 +134,7 @@ class CameraView : public QWidget {
   double focus_peak_ = 0;
   int paint_count_ = 0;
   int displayed_count_ = 0;
+  bool holding_still_ = false;
   QElapsedTimer rate_clock_;
   double shown_fps_ = 0;
   std::uint64_t rate_start_sequence_ = 0;

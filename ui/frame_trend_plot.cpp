@@ -21,6 +21,16 @@ double Component(const XyzAbc& f, int i) { return f.ToArray()[static_cast<std::s
 
 }  // namespace
 
+TimeAxisStyle TimeAxisFor(const QDateTime& from, const QDateTime& to) {
+  const qint64 span = from.msecsTo(to);
+  if (from.date() == to.date())
+    return {QStringLiteral("HH:mm"),
+            QObject::tr("Session time on %1").arg(from.date().toString(Qt::ISODate))};
+  if (span < 3LL * 24 * 3600 * 1000)
+    return {QStringLiteral("MM-dd HH:mm"), QObject::tr("Session date and time")};
+  return {QStringLiteral("yyyy-MM-dd"), QObject::tr("Session date")};
+}
+
 FrameTrendPlot::FrameTrendPlot(QWidget* parent) : QWidget(parent) {
   auto make_chart = [&](QChart*& chart, QDateTimeAxis*& time, QValueAxis*& value, int first,
                         const QString& unit_title) {
@@ -62,6 +72,10 @@ FrameTrendPlot::FrameTrendPlot(QWidget* parent) : QWidget(parent) {
 
 void FrameTrendPlot::setTitle(const QString& title) { translation_->setTitle(title); }
 
+std::pair<QDateTime, QDateTime> FrameTrendPlot::timeRange() const {
+  return {t_time_->min(), t_time_->max()};
+}
+
 void FrameTrendPlot::setPoints(std::vector<FrameTrendPoint> points) {
   skipped_ = 0;
   std::vector<FrameTrendPoint> ok;
@@ -90,16 +104,19 @@ void FrameTrendPlot::setPoints(std::vector<FrameTrendPoint> points) {
   }
   QDateTime t0 = ok.empty() ? QDateTime::currentDateTime().addDays(-7) : ok.front().when;
   QDateTime t1 = ok.empty() ? QDateTime::currentDateTime() : ok.back().when;
-  if (t1.toMSecsSinceEpoch() - t0.toMSecsSinceEpoch() <
-      2 * 3600 * 1000) {  // one session: a day each side
-    t0 = t0.addDays(-1);
-    t1 = t1.addDays(1);
-  } else {
-    const qint64 pad = (t1.toMSecsSinceEpoch() - t0.toMSecsSinceEpoch()) / 20;
-    t0 = t0.addMSecs(-pad);
-    t1 = t1.addMSecs(pad);
+  // A time axis that shows time: sessions minutes apart are minutes apart on the axis, and the
+  // labels carry the clock time when the sessions are on one day.
+  const qint64 span = t1.toMSecsSinceEpoch() - t0.toMSecsSinceEpoch();
+  const qint64 pad = std::max<qint64>(span / 20, span == 0 ? 30 * 60 * 1000 : 60 * 1000);
+  t0 = t0.addMSecs(-pad);
+  t1 = t1.addMSecs(pad);
+  const TimeAxisStyle style = TimeAxisFor(t0, t1);
+  time_format_ = style.format;
+  for (QDateTimeAxis* a : {t_time_, r_time_}) {
+    a->setRange(t0, t1);
+    a->setFormat(style.format);
+    a->setTitleText(style.title);
   }
-  for (QDateTimeAxis* a : {t_time_, r_time_}) a->setRange(t0, t1);
   PadRange(lo[0], hi[0], 0.1, 0.1);
   PadRange(lo[1], hi[1], 0.1, 0.01);
   t_value_->setRange(lo[0], hi[0]);

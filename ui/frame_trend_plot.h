@@ -7,6 +7,7 @@
 #include <QWidget>
 
 #include <array>
+#include <utility>
 #include <vector>
 
 class QChart;
@@ -22,6 +23,14 @@ struct FrameTrendPoint {
   XyzAbc frame;     // actual_from_nominal as KUKA X, Y, Z (mm), A, B, C (deg)
   QString session;  // session id or name (tooltip)
 };
+
+// Labels of a time axis from `from` to `to`: clock time within one day (the date in the title),
+// date and time within a few days, dates beyond.
+struct TimeAxisStyle {
+  QString format;  // QDateTime format of the tick labels
+  QString title;
+};
+TimeAxisStyle TimeAxisFor(const QDateTime& from, const QDateTime& to);
 
 // Trend of compensation frames across sessions of one cell/workpiece (Qt Charts): X, Y, Z in mm
 // above, A, B, C in degrees below, against the session date.
@@ -39,6 +48,10 @@ class FrameTrendPlot : public QWidget {
   QLineSeries* componentSeries(int i) const { return series_.at(i); }
   // Title shown above the plots.
   void setTitle(const QString& title);
+  // Tick label format of the time axes chosen for the points shown.
+  const QString& timeFormat() const { return time_format_; }
+  // Range of the time axes.
+  std::pair<QDateTime, QDateTime> timeRange() const;
 
  private:
   QChart* translation_ = nullptr;
@@ -49,6 +62,7 @@ class FrameTrendPlot : public QWidget {
   QValueAxis* t_value_ = nullptr;
   QValueAxis* r_value_ = nullptr;
   int skipped_ = 0;
+  QString time_format_;
 };
 
 }  // namespace drillcal::ui

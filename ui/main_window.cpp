@@ -373,6 +373,11 @@ void MainWindow::applySettings(const AppSettings& settings) {
       {DeviceKind::kLaser, &settings_.laser_address}};
   for (const auto& [kind, address] : devices) {
     DeviceStatus s = status_bar_->status(kind);
+    if (s.address != *address) {
+      // Another device: nothing is known of it until it has answered.
+      s.state = DeviceState::kNotConnected;
+      s.detail = tr("not contacted yet (a session start contacts it)");
+    }
     s.address = *address;
     s.simulated = IsVirtualAddress(*address);
     status_bar_->setStatus(kind, s);
@@ -383,9 +388,22 @@ void MainWindow::applySettings(const AppSettings& settings) {
 void MainWindow::openSettings() {
   SettingsDialog dialog(settings_, this);
   if (dialog.exec() != QDialog::Accepted) return;
+  const auto changes = dialog.toleranceChanges();
+  if (!changes.empty()) {
+    // Until roles exist every tolerance change is at least recorded: who, old -> new.
+    QString error;
+    if (!AppendToleranceLog(ToleranceLogPath(), dialog.changedBy(), changes, &error)) {
+      QMessageBox::warning(
+          this, tr("Tolerances not changed"),
+          tr("The change could not be recorded, so it was not applied: %1").arg(error));
+      return;
+    }
+  }
   QSettings store;
   SaveSettings(dialog.settings(), store);
   applySettings(dialog.settings());
+  if (!changes.empty())
+    emit tolerancesChanged(dialog.changedBy(), DescribeToleranceChanges(changes), changes);
   emit settingsChanged(settings_);
 }
 

@@ -5,6 +5,7 @@
 #include <QMainWindow>
 
 #include <array>
+#include <vector>
 
 class QLabel;
 class QListWidget;
@@ -67,6 +68,9 @@ class MainWindow : public QMainWindow {
  signals:
   void currentStepChanged(drillcal::ui::WizardStep step);
   void settingsChanged(const drillcal::ui::AppSettings& settings);
+  // Tolerances were changed in the settings by `who` (already in the PC's tolerance log).
+  void tolerancesChanged(const QString& who, const QString& description,
+                         const std::vector<drillcal::ui::ToleranceChange>& changes);
 
  private:
   void buildMenus();

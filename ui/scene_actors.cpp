@@ -11,7 +11,6 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
-#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 #include <algorithm>
@@ -133,7 +132,8 @@ void SceneActors::AddLabel(const Eigen::Vector3d& p, const QString& text, int fo
 }
 
 void SceneActors::AddFrame(const Rigid3& base_from_frame, double length, double width,
-                           double opacity, const QString& name, int label_offset_px) {
+                           double opacity, const QString& name, int label_offset_px,
+                           int label_offset_x_px) {
   const Eigen::Vector3d o = base_from_frame.translation();
   const Eigen::Matrix3d r = base_from_frame.linear();
   const std::array<std::array<double, 3>, 3> colours{SceneColours::kAxisX, SceneColours::kAxisY,
@@ -144,19 +144,8 @@ void SceneActors::AddFrame(const Rigid3& base_from_frame, double length, double 
     AddArrow(o, tip, width, colours[i], opacity);
     AddLabel(tip, QString::fromLatin1(letters[i]), 13, colours[i], 0, 4);
   }
-  AddLabel(o, name, 15, SceneColours::kText, 0, label_offset_px);
-}
-
-void SceneActors::AddCornerText(const QString& text) {
-  auto actor = vtkSmartPointer<vtkTextActor>::New();
-  actor->SetInput(text.toUtf8().constData());
-  actor->SetDisplayPosition(qRound(12 * dpr_), qRound(12 * dpr_));
-  vtkTextProperty* tp = actor->GetTextProperty();
-  tp->SetFontSize(16);
-  tp->SetColor(SceneColours::kText[0], SceneColours::kText[1], SceneColours::kText[2]);
-  tp->SetShadow(true);
-  renderer_->AddViewProp(actor);
-  props_.push_back(actor);
+  if (!name.isEmpty())
+    AddLabel(o, name, 15, SceneColours::kText, label_offset_x_px, label_offset_px);
 }
 
 void SceneActors::Build(const SceneContent& content, double magnification,
@@ -177,7 +166,8 @@ void SceneActors::Build(const SceneContent& content, double magnification,
   const double centre_distance = box.isEmpty() ? 0.0 : box.center().norm();
 
   AddFrame(Rigid3::Identity(), std::max(0.25 * spread, 0.08 * centre_distance),
-           std::max(0.25 * r, 0.004 * centre_distance), 1.0, QStringLiteral("ROBOT BASE"), -28);
+           std::max(0.25 * r, 0.004 * centre_distance), 1.0, QStringLiteral("ROBOT BASE"), -28,
+           -40);
 
   for (const Hole& h : content.nominal) {
     AddSphere(h.p_mm, 1.5 * r, SceneColours::kNominal, true);
@@ -191,9 +181,21 @@ void SceneActors::Build(const SceneContent& content, double magnification,
       AddLabel(h.p_mm, QString::fromStdString(h.id), 16, SceneColours::kText, 22, 12);
   }
 
+  // The corrected base is usually millimetres from the nominal one: one label for both then
+  // (two labels at one spot overlap).
+  bool bases_together = false;
+  if (content.base_from_workpiece_nominal && content.detection) {
+    const Eigen::Vector3d nominal = content.base_from_workpiece_nominal->translation();
+    const Eigen::Vector3d corrected =
+        (content.detection->actual_from_nominal * *content.base_from_workpiece_nominal)
+            .translation();
+    bases_together = (corrected - nominal).norm() < 0.05 * spread;
+  }
   if (content.base_from_workpiece_nominal) {
     AddFrame(*content.base_from_workpiece_nominal, 0.35 * spread, 0.22 * r, 0.45,
-             QStringLiteral("BASE nominal"), -38);
+             bases_together ? QStringLiteral("BASE nominal / corrected")
+                            : QStringLiteral("BASE nominal"),
+             -38, 60);
   }
   if (content.detection) {
     const BaseDetectionSummary& s = *content.detection;
@@ -210,13 +212,10 @@ void SceneActors::Build(const SceneContent& content, double magnification,
     draw(s.check_residuals);
     if (content.base_from_workpiece_nominal) {
       AddFrame(c * *content.base_from_workpiece_nominal, 0.35 * spread, 0.3 * r, 1.0,
-               QStringLiteral("BASE corrected"), -60);
+               bases_together ? QString() : QStringLiteral("BASE corrected"), -60, 60);
     }
-    AddCornerText(
-        QStringLiteral("Residual vectors x%1 (measured - C * nominal)\nfit RMS %2 mm, max %3 mm")
-            .arg(magnification, 0, 'g', 6)
-            .arg(s.rms_mm, 0, 'f', 4)
-            .arg(s.max_mm, 0, 'f', 4));
+    // The magnification and the fit RMS are in the toolbar and the method panels: no caption
+    // over the scene (in small views it ran over the labels).
   }
 }
 

@@ -42,11 +42,11 @@ class SceneActors {
                  bool wireframe);
   void AddArrow(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double width,
                 const std::array<double, 3>& rgb, double opacity);
+  // `name` (empty: none) is drawn at the origin, offset by the given display pixels.
   void AddFrame(const Rigid3& base_from_frame, double length, double width, double opacity,
-                const QString& name, int label_offset_px);
+                const QString& name, int label_offset_px, int label_offset_x_px = 0);
   void AddLabel(const Eigen::Vector3d& p, const QString& text, int font_px,
                 const std::array<double, 3>& rgb, int offset_x, int offset_y);
-  void AddCornerText(const QString& text);
 
   vtkRenderer* renderer_;
   double dpr_ = 1.0;

@@ -23,6 +23,7 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
   cell_ = new QLineEdit(devices);
   dform->addRow(tr("&Cell name:"), cell_);
   robot_ = new QLineEdit(devices);
+  robot_->setObjectName(QStringLiteral("RobotAddress"));
   robot_->setPlaceholderText(tr("virtual, or HOST:PORT of KUKAVARPROXY (port 7000)"));
   dform->addRow(tr("&Robot:"), robot_);
   camera_ = new QLineEdit(devices);
@@ -63,6 +64,11 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
     tolerances_.push_back(spin);
     connect(spin, &QDoubleSpinBox::valueChanged, this, &SettingsDialog::revalidate);
   }
+  changed_by_ = new QLineEdit(tol);
+  changed_by_->setObjectName(QStringLiteral("ToleranceChangedBy"));
+  changed_by_->setPlaceholderText(tr("your name: required when a tolerance changes (recorded)"));
+  tform->addRow(tr("Changed &by:"), changed_by_);
+  connect(changed_by_, &QLineEdit::textChanged, this, &SettingsDialog::revalidate);
   tabs->addTab(tol, tr("&Tolerances"));
 
   problem_ = new QLabel(this);
@@ -82,6 +88,7 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
   for (QLineEdit* e : {cell_, robot_, camera_, laser_, plate_, sessions_})
     connect(e, &QLineEdit::textChanged, this, &SettingsDialog::revalidate);
   setMinimumWidth(720);
+  initial_ = settings;
   load(settings);
 }
 
@@ -134,7 +141,21 @@ AppSettings SettingsDialog::settings() const {
   return s;
 }
 
-QString SettingsDialog::problem() const { return settings().Validate(); }
+QString SettingsDialog::problem() const {
+  const QString p = settings().Validate();
+  if (!p.isEmpty()) return p;
+  if (!toleranceChanges().empty() && changedBy().isEmpty())
+    return tr(
+        "A tolerance was changed: enter your name in \"Changed by\" on the Tolerances tab "
+        "(every change is recorded with its old and new value).");
+  return {};
+}
+
+std::vector<ToleranceChange> SettingsDialog::toleranceChanges() const {
+  return ToleranceChanges(initial_.limits, settings().limits);
+}
+
+QString SettingsDialog::changedBy() const { return changed_by_->text().trimmed(); }
 
 void SettingsDialog::revalidate() {
   const QString p = problem();

@@ -25,6 +25,10 @@ class SettingsDialog : public QDialog {
   AppSettings settings() const;
   // Empty when OK is enabled, else why not.
   QString problem() const;
+  // The tolerances changed against the settings the dialog opened with (old -> new), and who
+  // changed them ("Changed by", required when any changed).
+  std::vector<ToleranceChange> toleranceChanges() const;
+  QString changedBy() const;
 
  public slots:
   // Puts the defaults into the fields (not saved until OK).
@@ -42,6 +46,8 @@ class SettingsDialog : public QDialog {
   QLineEdit* plate_ = nullptr;
   QLineEdit* sessions_ = nullptr;
   std::vector<QDoubleSpinBox*> tolerances_;
+  QLineEdit* changed_by_ = nullptr;
+  AppSettings initial_;
   QLabel* problem_ = nullptr;
   QDialogButtonBox* buttons_ = nullptr;
 };

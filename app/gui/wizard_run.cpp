@@ -8,6 +8,7 @@
 #include "ui/wizard/step_page.h"
 #include "ui/wizard/wizard.h"
 #include "ui/wizard/workflow_controller.h"
+#include "ui/wizard/write_confirm_dialog.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -45,6 +46,22 @@ bool RunWizardOnVirtualCell(ui::MainWindow& window, ui::Wizard& wizard,
         QStringLiteral("The settings select a real cell; the sample run needs the virtual "
                        "cell."));
   c.setLiveInterval(0);
+  // The sample run writes its frame to the virtual robot: the confirmation is shown (and
+  // photographed) and answered "Write" here, never by auto-confirm.
+  auto write_shown = std::make_shared<bool>(false);
+  wizard.setWriteHandler([&window, on_dialog, write_shown](const robot_export::WritePreview& p) {
+    if (on_dialog && !*write_shown) {
+      *write_shown = true;
+      ui::WriteConfirmDialog d(p, &window);
+      d.show();
+      on_dialog(&d, QStringLiteral("dialog_write"));
+    }
+    return true;
+  });
+  struct ResetWriteHandler {  // the automatic "Write" ends with the sample run
+    ui::Wizard& w;
+    ~ResetWriteHandler() { w.setWriteHandler({}); }
+  } reset_write{wizard};
   if (on_dialog) {
     c.setAutoConfirm(false);
     auto motion_shown = std::make_shared<bool>(false);

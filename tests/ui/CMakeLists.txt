@@ -26,7 +26,7 @@ if(TARGET drillcal)
   add_dependencies(test_ui_app drillcal)
 endif()
 # The operator wizard on the virtual cell (end to end, failure paths, kill and resume).
-add_library(drillcal_wizard_test_util STATIC wizard_test_util.cpp)
+add_library(drillcal_wizard_test_util STATIC wizard_test_util.cpp layout_check.cpp)
 target_link_libraries(drillcal_wizard_test_util PUBLIC drillcal_ui_test_app)
 drillcal_add_test(NAME ui/wizard SOURCES wizard_e2e_test.cpp LINK drillcal_wizard_test_util)
 add_executable(wizard_session_helper wizard_session_helper.cpp)
@@ -35,3 +35,7 @@ target_include_directories(wizard_session_helper PRIVATE ${PROJECT_SOURCE_DIR})
 drillcal_add_test(NAME ui/wizard_resume SOURCES wizard_resume_test.cpp LINK drillcal_wizard_test_util)
 target_compile_definitions(test_ui_wizard_resume PRIVATE WIZARD_HELPER="$<TARGET_FILE:wizard_session_helper>")
 add_dependencies(test_ui_wizard_resume wizard_session_helper)
+# Sessions in a row, the confirmed robot write, the frame choice, the way back after a cancel.
+drillcal_add_test(NAME ui/wizard_sessions SOURCES wizard_sessions_test.cpp LINK drillcal_wizard_test_util)
+# Every screen at 1280x800, 1600x950 and 1920x1080 after a real session: nothing clipped.
+drillcal_add_test(NAME ui/layout SOURCES wizard_layout_test.cpp LINK drillcal_wizard_test_util)

@@ -173,6 +173,28 @@ TEST_CASE("500 frames pushed at once are coalesced: few paints, the last frame s
   CHECK(paints <= 12);  // 300 ms at 40 ms per tick, plus the resize paint
 }
 
+TEST_CASE("a still result is held: a live frame already on its way does not replace it") {
+  test::App();
+  CameraView view;
+  view.resize(640, 480);
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  view.sink()->PushFrame(BlackFrame(320, 240, 7));  // live, waiting for the next tick
+  CameraFrame still = BlackFrame(320, 240, 0);
+  HoleOverlay o;
+  o.id = QStringLiteral("P1");
+  still.holes.push_back(o);
+  view.showStill(still);
+  view.sink()->PushFrame(BlackFrame(320, 240, 8));  // pushed after the result
+  test::Pump(200);
+  CHECK(view.holdsStill());
+  CHECK(view.displayedSequence() == 0);  // still the result, with its overlay
+  view.resumeLive();
+  view.sink()->PushFrame(BlackFrame(320, 240, 9));
+  test::Pump(200);
+  CHECK(view.displayedSequence() == 9);
+}
+
 TEST_CASE("the test pattern streams from its own thread at its rate without flooding the view") {
   test::App();
   TestPatternOptions opt;

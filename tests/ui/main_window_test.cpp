@@ -210,6 +210,13 @@ TEST_CASE("settings dialog keeps OK disabled while a field is invalid") {
   CHECK_FALSE(ok->isEnabled());
   CHECK(dialog.problem().contains("robot address"));
   QTest::keyClicks(robot, "10.1.1.1:7000");
+  // A real robot with a virtual camera and laser: a mixed cell is refused here, not later.
+  CHECK_FALSE(ok->isEnabled());
+  CHECK(dialog.problem().contains("mixing them is not supported"));
+  for (QLineEdit* e : dialog.findChildren<QLineEdit*>()) {
+    if (e->placeholderText().contains("camera name")) e->setText("insight://10.1.1.2:23");
+    if (e->placeholderText().contains("DL-EN1")) e->setText("10.1.1.3:64000");
+  }
   CHECK(ok->isEnabled());
   CHECK(dialog.settings().robot_address == "10.1.1.1:7000");
   dialog.restoreDefaults();
@@ -218,7 +225,6 @@ TEST_CASE("settings dialog keeps OK disabled while a field is invalid") {
 
 }  // namespace
 }  // namespace drillcal::ui
-
 
 namespace drillcal::ui {
 namespace {

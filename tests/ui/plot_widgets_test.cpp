@@ -92,5 +92,29 @@ TEST_CASE("trend plot draws six components sorted by date and skips broken sessi
   test::Dump(plot.grab().toImage(), "plot_frame_trend");
 }
 
+TEST_CASE("trend plot: sessions minutes apart are minutes apart, labelled with the clock time") {
+  test::App();
+  FrameTrendPlot plot;
+  plot.resize(1000, 700);
+  const QDateTime t0(QDate(2026, 12, 17), QTime(9, 0));
+  std::vector<FrameTrendPoint> pts;
+  for (int i = 0; i < 3; ++i)  // ten minutes apart
+    pts.push_back({t0.addSecs(600 * i), XyzAbc{1.0 + 0.1 * i, 0, 0, 0, 0, 0}, QString::number(i)});
+  plot.setPoints(pts);
+  CHECK(plot.timeFormat() == "HH:mm");
+  const auto [from, to] = plot.timeRange();
+  // The 20 minutes of sessions fill most of the axis (not a vertical line in a two-day range).
+  const double span_s = from.secsTo(to);
+  CHECK(span_s < 3600);
+  CHECK(span_s >= 1200);
+  CHECK(from <= t0);
+  CHECK(to >= t0.addSecs(1200));
+  // Sessions over weeks: dates; over two days: date and time.
+  CHECK(TimeAxisFor(t0, t0.addDays(30)).format == "yyyy-MM-dd");
+  CHECK(TimeAxisFor(t0, t0.addSecs(36 * 3600)).format == "MM-dd HH:mm");
+  CHECK(TimeAxisFor(t0, t0.addSecs(3600)).title.contains("2026-12-17"));
+  test::Dump(plot.grab().toImage(), "plot_frame_trend_minutes");
+}
+
 }  // namespace
 }  // namespace drillcal::ui

@@ -35,6 +35,7 @@ using namespace drillcal;
 using namespace drillcal::ui;
 using drillcal::ui::test::ClickAndWait;
 using drillcal::ui::test::FindButton;
+using drillcal::ui::test::StartSession;
 using drillcal::ui::test::WaitUntil;
 
 namespace {
@@ -43,19 +44,6 @@ AppSettings TestSettings(const QTemporaryDir& dir) {
   AppSettings s;
   s.session_directory = dir.path();
   return s;
-}
-
-// Starts a new session from the start page by clicking "Start new session".
-bool StartSession(MainWindow& window, Wizard& wizard) {
-  StartPage* start = window.startPage();
-  start->setRequest(
-      {QStringLiteral("Virtual cell"), QStringLiteral("WP-17"), QStringLiteral("Tester")});
-  bool ready = false;
-  QObject::connect(&wizard, &Wizard::sessionReady, [&] { ready = true; });
-  QPushButton* b = FindButton(start, QStringLiteral("Start new session"));
-  if (b == nullptr) return false;
-  QTest::mouseClick(b, Qt::LeftButton);
-  return WaitUntil([&] { return ready; }, 60000);
 }
 
 }  // namespace
@@ -70,6 +58,7 @@ TEST_CASE("the wizard runs all five steps on the virtual cell and its frame matc
   window.show();
   QApplication::setActiveWindow(&window);
   REQUIRE(wizard.controller().setAutoConfirm(true));
+  wizard.setWriteHandler([](const robot_export::WritePreview&) { return true; });
   // Before a session Next is blocked and the steps are not reachable.
   CHECK_FALSE(window.nextEnabled());
   REQUIRE(StartSession(window, wizard));
@@ -155,7 +144,7 @@ TEST_CASE("the wizard runs all five steps on the virtual cell and its frame matc
   CHECK(ex->exportText().contains("actual_from_nominal"));
   REQUIRE(ClickAndWait(*ex));
   INFO(ex->outcomeText().toStdString());
-  CHECK(ex->acceptance()->verdict == Verdict::kGreen);
+  CHECK(ex->acceptance()->verdict == ex->frame()->acceptance.verdict);  // the frame's own verdict
   CHECK(ex->outcomeText().contains("read back"));
 
   // The session file: complete, and the robot write is in the audit log.
@@ -260,16 +249,26 @@ TEST_CASE("cancelling a motion dialog and a device error leave the page usable w
   CHECK(page->acceptance()->verdict == Verdict::kGreen);
 }
 
-TEST_CASE("an engineer's acceptance of an amber two-hole frame is written to the audit log") {
+TEST_CASE("an engineer's acceptance of a two-hole frame and of a refused robot write are audited") {
   test::App();
   QTemporaryDir dir;
   REQUIRE(dir.isValid());
-  MainWindow window(TestSettings(dir));
+  // A 1 mm plausibility limit (Settings > Tolerances): the session's frame exceeds it.
+  AppSettings strict = TestSettings(dir);
+  strict.limits.plausible_translation_mm = 1.0;
+  MainWindow window(strict);
   Wizard wizard(window);
   window.resize(1600, 950);
   window.show();
   wizard.controller().setLiveInterval(0);
   REQUIRE(wizard.controller().setAutoConfirm(true));
+  int writes_asked = 0;
+  wizard.setWriteHandler([&](const robot_export::WritePreview& p) {
+    ++writes_asked;
+    CHECK(p.gate_overridden);
+    CHECK(p.verdict.verdict == Verdict::kRed);  // confirmed as what it is: red, overridden
+    return true;
+  });
   REQUIRE(StartSession(window, wizard));
   REQUIRE(ClickAndWait(*wizard.positionPage()));
   REQUIRE(ClickAndWait(*wizard.directionPage()));
@@ -285,7 +284,7 @@ TEST_CASE("an engineer's acceptance of an amber two-hole frame is written to the
   CHECK(base->outcome()->result.holes.size() == 2);  // only P1 and P2 were measured
   const Verdict v = base->acceptance()->verdict;
   INFO("two-hole verdict " << VerdictName(v));
-  REQUIRE(v != Verdict::kGreen);  // the virtual cell's two-hole frame is amber (see simulate)
+  REQUIRE(v != Verdict::kGreen);
   REQUIRE(base->overrideButton()->isVisible());
   wizard.setOverrideHandler([](StepPage&, QString* engineer, QString* reason) {
     *engineer = QStringLiteral("E. Ngineer");
@@ -298,43 +297,31 @@ TEST_CASE("an engineer's acceptance of an amber two-hole frame is written to the
   // The export offers the two-hole frame.
   CHECK(wizard.exportPage()->exportText().contains("BASE_DATA[1]"));
   const QString path = wizard.controller().sessionPath();
-  bool audited = false;
-  CHECK(WaitUntil(
-      [&] {
-        auto reader = session::SessionReader::Open(path.toStdString());
-        if (!reader) return false;
-        auto log = (*reader)->AuditLog();
-        if (!log) return false;
-        for (const auto& a : *log)
-          if (a.who == "E. Ngineer" && a.step == session::Step::kBaseDetection &&
-              a.what.find("override") != std::string::npos)
-            audited = true;
-        return audited;
-      },
-      10000));
+  CHECK(WaitUntil([&] { return test::CountAudit(path, "engineer override") == 1; }, 10000));
 
-  // The plausibility gate: with a 1 mm limit the robot write is refused, then an engineer
-  // overrides it and the write goes through (both recorded by the export layer).
-  AppSettings strict = window.settings();
-  strict.limits.plausible_translation_mm = 1.0;
-  window.applySettings(strict);
+  // The plausibility gate refuses the write (red); the engineer's acceptance lets the same
+  // press go through (no second press), confirmed with the red verdict, and both are recorded.
   window.goToStep(WizardStep::kExport);
   ExportPage* ex = wizard.exportPage();
   REQUIRE(ClickAndWait(*ex));  // a result: the refusal, red
   CHECK(ex->acceptance()->verdict == Verdict::kRed);
   INFO(ex->outcomeText().toStdString());
   CHECK(ex->outcomeText().contains("Not written"));
+  CHECK(writes_asked == 0);
   REQUIRE(ex->overrideButton()->isVisible());
   QTest::mouseClick(ex->overrideButton(), Qt::LeftButton);
   REQUIRE(ex->gateOverride().has_value());
-  REQUIRE(ClickAndWait(*ex));
-  CHECK(ex->acceptance()->verdict == Verdict::kGreen);
+  REQUIRE(WaitUntil([&] { return !ex->isBusy() && writes_asked == 1; }, 60000));
+  CHECK(WaitUntil([&] { return ex->outcomeText().contains("Written and verified"); }, 10000));
   CHECK(ex->outcomeText().contains("overridden"));
+  CHECK(ex->acceptance()->verdict == Verdict::kRed);  // never a fresh green
+  CHECK(ex->overridden());
+  CHECK(test::CountAudit(path, "plausibility override") == 1);
 
   // Re-running a calibration step makes the frame out of date: measure the holes again.
   window.goToStep(WizardStep::kLaser);
   REQUIRE(ClickAndWait(*wizard.laserPage()));
-  CHECK_FALSE(base->acceptance().has_value());
+  CHECK(WaitUntil([&] { return !wizard.basePage()->acceptance().has_value(); }, 5000));
   CHECK_FALSE(wizard.exportPage()->hasFrame());
   window.goToStep(WizardStep::kBase);
   CHECK_FALSE(window.nextEnabled());

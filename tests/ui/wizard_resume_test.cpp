@@ -15,6 +15,7 @@
 
 #include <QProcess>
 #include <QPushButton>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <catch2/catch.hpp>
@@ -68,6 +69,7 @@ TEST_CASE("a session killed after step 2 is offered, resumed at step 3 and finis
   CHECK(wizard.offerResumableSession() == path);
   REQUIRE(window.startPage()->offersResume());
   wizard.controller().setAutoConfirm(true);
+  wizard.setWriteHandler([](const robot_export::WritePreview&) { return true; });
   bool ready = false;
   QObject::connect(&wizard, &Wizard::sessionReady, [&] { ready = true; });
   QPushButton* resume = FindButton(window.startPage(), QStringLiteral("Resume session"));
@@ -81,6 +83,15 @@ TEST_CASE("a session killed after step 2 is offered, resumed at step 3 and finis
   REQUIRE(wizard.positionPage()->acceptance().has_value());
   REQUIRE(wizard.directionPage()->acceptance().has_value());
   CHECK(wizard.positionPage()->summaryText().contains("px/mm"));
+  // Step 1's hole table as it was measured: fit residual and sigma per hole, not "-".
+  auto* holes = wizard.positionPage()->findChild<QTableWidget*>();
+  REQUIRE(holes != nullptr);
+  REQUIRE(holes->rowCount() >= 4);
+  for (int r = 0; r < holes->rowCount(); ++r) {
+    INFO("row " << r << " " << holes->item(r, 0)->text().toStdString());
+    CHECK(holes->item(r, 3)->text() != "-");
+    CHECK(holes->item(r, 5)->text() != "-");
+  }
   CHECK_FALSE(wizard.laserPage()->acceptance().has_value());
 
   REQUIRE(ClickAndWait(*wizard.laserPage()));
@@ -94,7 +105,9 @@ TEST_CASE("a session killed after step 2 is offered, resumed at step 3 and finis
   window.goToStep(WizardStep::kExport);
   REQUIRE(ClickAndWait(*wizard.exportPage()));
   INFO(wizard.exportPage()->outcomeText().toStdString());
-  CHECK(wizard.exportPage()->acceptance()->verdict == Verdict::kGreen);
+  CHECK(wizard.exportPage()->outcomeText().contains("Written and verified"));
+  CHECK(wizard.exportPage()->acceptance()->verdict ==
+        wizard.exportPage()->frame()->acceptance.verdict);
 
   // Steps 1 and 2 were not measured again; the session is complete.
   CHECK(CountMeasurements(path, session::Step::kPositionCalibration) == position_before);

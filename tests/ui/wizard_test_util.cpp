@@ -1,11 +1,19 @@
 #include "tests/ui/wizard_test_util.h"
 
 #include "core/session/session_reader.h"
+#include "devices/cell/virtual_cell_host.h"
+#include "ui/start_page.h"
 #include "ui/wizard/step_page.h"
+#include "ui/wizard/wizard.h"
+#include "ui/wizard/workflow_controller.h"
 
 #include <QElapsedTimer>
 #include <QPushButton>
 #include <QTest>
+
+#include <memory>
+#include <mutex>
+#include <optional>
 
 namespace drillcal::ui::test {
 
@@ -40,6 +48,51 @@ int CountMeasurements(const QString& path, session::Step step) {
   auto m = (*reader)->Measurements(step);
   if (!m) return -1;
   return static_cast<int>(m->size());
+}
+
+bool StartSession(MainWindow& window, Wizard& wizard, const QString& workpiece,
+                  const QString& operator_name) {
+  StartPage* start = window.startPage();
+  if (start == nullptr) return false;
+  start->setRequest({QStringLiteral("Virtual cell"), workpiece, operator_name});
+  bool ready = false;
+  auto conn = QObject::connect(&wizard, &Wizard::sessionReady, [&] { ready = true; });
+  QPushButton* b = FindButton(start, QStringLiteral("Start new session"));
+  if (b != nullptr) QTest::mouseClick(b, Qt::LeftButton);
+  const bool ok = b != nullptr && WaitUntil([&] { return ready; }, 60000);
+  QObject::disconnect(conn);
+  return ok;
+}
+
+int CountAudit(const QString& path, const std::string& what) {
+  auto reader = session::SessionReader::Open(path.toStdString());
+  if (!reader) return -1;
+  auto log = (*reader)->AuditLog();
+  if (!log) return -1;
+  int n = 0;
+  for (const auto& a : *log) n += a.what.find(what) != std::string::npos ? 1 : 0;
+  return n;
+}
+
+std::string VirtualBaseData(WorkflowController& controller, int n) {
+  struct Box {
+    std::mutex mutex;
+    std::optional<std::string> value;
+  };
+  auto box = std::make_shared<Box>();
+  controller.withVirtualCell([box, n](devices::VirtualCellHost& host) {
+    auto v = host.simulators().kuka().Variable("BASE_DATA[" + std::to_string(n) + "]");
+    std::lock_guard<std::mutex> lock(box->mutex);
+    box->value = v.value_or(std::string());
+  });
+  WaitUntil(
+      [&] {
+        std::lock_guard<std::mutex> lock(box->mutex);
+        return box->value.has_value();
+      },
+      10000);
+  std::lock_guard<std::mutex> lock(box->mutex);
+  return box->value.value_or(std::string());
 }
 
 }  // namespace drillcal::ui::test

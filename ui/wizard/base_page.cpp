@@ -6,9 +6,11 @@
 
 #include <QButtonGroup>
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
 #include <QRadioButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <nlohmann/json.hpp>
@@ -132,12 +134,26 @@ BasePage::BasePage(QWidget* parent)
   auto* group = new QButtonGroup(this);
   group->addButton(three_);
   group->addButton(two_);
+  // Another method than the one shown: the results below do not answer it (Next waits for a
+  // run of that method, or for the choice to be undone).
+  connect(group, &QButtonGroup::buttonToggled, this, [this](QAbstractButton*, bool on) {
+    if (!on || !outcome_) return;
+    if (this->choice() == outcome_->choice) {
+      setStale(QString());
+      return;
+    }
+    setStale(tr("The results shown are of the %1 run %2; press Measure for a %3 run, or "
+                "choose %1 again.")
+                 .arg(QString::fromLatin1(workflow::BaseChoiceName(outcome_->choice)))
+                 .arg(outcome_->run)
+                 .arg(QString::fromLatin1(workflow::BaseChoiceName(this->choice()))));
+  });
   choice->addWidget(three_);
   choice->addWidget(two_);
   choice->addStretch(1);
   left->addLayout(choice);
   camera_ = new CameraView(this);
-  camera_->setMinimumSize(320, 180);
+  camera_->setMinimumSize(300, 150);
   left->addWidget(camera_, 3);
   progress_ = new QLabel(tr("No datum hole measured yet."), this);
   progress_->setObjectName(QStringLiteral("BaseProgress"));
@@ -146,7 +162,11 @@ BasePage::BasePage(QWidget* parent)
   holes_ = MakeTable({tr("Hole"), tr("X mm"), tr("Y mm"), tr("Z mm"), tr("laser mm"), tr("search"),
                       tr("centring")},
                      this);
-  holes_->setMaximumHeight(170);
+  // Header and at least three rows at any window size (1280x800 included), at most about six.
+  const int row_h = holes_->verticalHeader()->defaultSectionSize();
+  const int head_h = holes_->horizontalHeader()->sizeHint().height() + 2 * holes_->frameWidth();
+  holes_->setMinimumHeight(head_h + 3 * row_h + holes_->horizontalScrollBar()->sizeHint().height());
+  holes_->setMaximumHeight(head_h + 6 * row_h + holes_->horizontalScrollBar()->sizeHint().height());
   left->addWidget(holes_, 1);
   contentLayout()->addLayout(left, 4);
 
@@ -164,7 +184,7 @@ BasePage::BasePage(QWidget* parent)
   truth_->setObjectName(QStringLiteral("TruthComparison"));
   right->addWidget(truth_);
   scene_ = new SceneView(this);
-  scene_->setMinimumHeight(180);
+  scene_->setMinimumHeight(150);
   right->addWidget(scene_, 3);
   contentLayout()->addLayout(right, 5);
 }
@@ -178,8 +198,7 @@ void BasePage::setChoice(BaseChoice c) {
 }
 
 BaseMethod BasePage::primaryMethod() const {
-  const BaseChoice c = outcome_ ? outcome_->choice : choice();
-  return c == BaseChoice::kTwoHole ? BaseMethod::kTwoHole : BaseMethod::kLeastSquares;
+  return workflow::PrimaryMethod(outcome_ ? outcome_->choice : choice());
 }
 
 void BasePage::showProgress(const QString& text) { progress_->setText(text); }
@@ -213,9 +232,13 @@ void BasePage::showResult(const BaseOutcome& o) {
     ov.semi_axes_px = QSizeF(d.semi_major_px, d.semi_minor_px);
     ov.angle_deg = d.angle_deg;
     ov.id = QString::fromStdString(r.holes.back().id);
-    camera_->showFrame(StillFrame(r.holes.back().image, {ov}));
+    camera_->showStill(StillFrame(r.holes.back().image, {ov}));
   }
-  progress_->setText(tr("%1 datum holes measured.").arg(r.holes.size()));
+  progress_->setText(tr("Run %1 (%2): %3 datum holes measured, stored %4.")
+                         .arg(o.run)
+                         .arg(QString::fromLatin1(workflow::BaseChoiceName(o.choice)))
+                         .arg(r.holes.size())
+                         .arg(o.stored_utc));
   if (o.choice == BaseChoice::kThreeHole) {
     left_panel_->setText(BaseMethodHtml(o, BaseMethod::kDirect));
     right_panel_->setText(BaseMethodHtml(o, BaseMethod::kLeastSquares));

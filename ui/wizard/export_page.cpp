@@ -7,24 +7,48 @@
 #include <QComboBox>
 #include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFontDatabase>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QVBoxLayout>
 
 namespace drillcal::ui {
 
 using robot_export::ExportFormat;
 
+namespace {
+
+QString MethodTitle(const workflow::ExportCandidate& c) {
+  const QString method = c.ref.method == BaseMethod::kLeastSquares ? QObject::tr("least squares")
+                         : c.ref.method == BaseMethod::kDirect     ? QObject::tr("direct")
+                                                                   : QObject::tr("two-hole");
+  return QObject::tr("run %1: %2 (%3)")
+      .arg(c.ref.run)
+      .arg(method, QString::fromLatin1(workflow::BaseChoiceName(c.choice)));
+}
+
+}  // namespace
+
 ExportPage::ExportPage(QWidget* parent)
     : StepPage(WizardStep::kExport,
-               tr("Choose the robot's format and press Write to robot: the corrected base is "
-                  "checked against the plausibility limits, written to BASE_DATA[n], read back and "
-                  "compared. Or copy or save the text for the robot program."),
+               tr("Choose the frame and the robot's format, then press Write to robot: the "
+                  "corrected base is checked against the plausibility limits, you confirm the old "
+                  "and the new value, it is written to BASE_DATA[n], read back and compared. Or "
+                  "copy or save the text for the robot program."),
                tr("Write to robot"), parent) {
   auto* left = new QVBoxLayout;
+  auto* pick = new QHBoxLayout;
+  pick->addWidget(new QLabel(tr("Frame:"), this));
+  frame_choice_ = new QComboBox(this);
+  frame_choice_->setObjectName(QStringLiteral("ExportFrameChoice"));
+  frame_choice_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+  frame_choice_->setPlaceholderText(tr("no frame of this session yet"));
+  pick->addWidget(frame_choice_, 1);
+  left->addLayout(pick);
   auto* row = new QHBoxLayout;
   row->addWidget(new QLabel(tr("Format:"), this));
   format_ = new QComboBox(this);
@@ -33,12 +57,12 @@ ExportPage::ExportPage(QWidget* parent)
                          ExportFormat::kJson, ExportFormat::kCsv})
     format_->addItem(QString::fromLatin1(robot_export::ExportFormatName(f)), static_cast<int>(f));
   row->addWidget(format_);
-  auto* copy = new QPushButton(tr("Copy"), this);
-  copy->setObjectName(QStringLiteral("CopyButton"));
-  auto* save = new QPushButton(tr("Save to file..."), this);
-  save->setObjectName(QStringLiteral("SaveButton"));
-  row->addWidget(copy);
-  row->addWidget(save);
+  copy_ = new QPushButton(tr("Copy"), this);
+  copy_->setObjectName(QStringLiteral("CopyButton"));
+  save_ = new QPushButton(tr("Save to file..."), this);
+  save_->setObjectName(QStringLiteral("SaveButton"));
+  row->addWidget(copy_);
+  row->addWidget(save_);
   row->addStretch(1);
   left->addLayout(row);
   text_ = new QPlainTextEdit(this);
@@ -47,23 +71,38 @@ ExportPage::ExportPage(QWidget* parent)
   QFont mono = QFontDatabase::systemFont(QFontDatabase::FixedFont);
   mono.setPointSizeF(std::max(10.5, font().pointSizeF()));
   text_->setFont(mono);
-  text_->setPlaceholderText(tr("Complete the base detection (step 4) first."));
+  text_->setPlaceholderText(tr("Complete the base detection of this session (step 4) first."));
   left->addWidget(text_, 1);
   contentLayout()->addLayout(left, 3);
-  auto* right = new QVBoxLayout;
+  // The frame's description and the outcome scroll when the window is small (1280x800).
+  auto* right_box = new QWidget(this);
+  auto* right = new QVBoxLayout(right_box);
+  right->setContentsMargins(0, 0, 0, 0);
+  auto* right_area = new QScrollArea(this);
+  right_area->setObjectName(QStringLiteral("ExportDetails"));
+  right_area->setWidget(right_box);
+  right_area->setWidgetResizable(true);
+  right_area->setFrameShape(QFrame::NoFrame);
   frame_ = MakeSummaryLabel(this);
+  frame_->setObjectName(QStringLiteral("ExportFrame"));
+  frame_->setText(tr("<i>No frame of this session yet: run the base detection (step 4).</i>"));
   right->addWidget(frame_);
   outcome_ = MakeSummaryLabel(this);
   outcome_->setObjectName(QStringLiteral("ExportOutcome"));
   right->addWidget(outcome_);
   right->addStretch(1);
-  contentLayout()->addLayout(right, 2);
+  contentLayout()->addWidget(right_area, 2);
   connect(format_, &QComboBox::currentIndexChanged, this, [this] { refreshText(); });
-  connect(copy, &QPushButton::clicked, this,
-          [this] { QApplication::clipboard()->setText(text_->toPlainText()); });
-  connect(save, &QPushButton::clicked, this, &ExportPage::saveToFile);
+  connect(frame_choice_, &QComboBox::activated, this, [this](int i) { choose(i); });
+  connect(copy_, &QPushButton::clicked, this, [this] {
+    if (!chosen_) return;
+    QApplication::clipboard()->setText(text_->toPlainText());
+    setBusy(false, tr("Copied the %1 text of %2 to the clipboard.")
+                       .arg(format_->currentText(), MethodTitle(*chosen_)));
+  });
+  connect(save_, &QPushButton::clicked, this, &ExportPage::saveToFile);
   connect(this, &StepPage::measureRequested, this, &ExportPage::writeRequested);
-  measureButton()->setEnabled(false);
+  choose(-1);
 }
 
 ExportFormat ExportPage::format() const {
@@ -74,54 +113,107 @@ void ExportPage::setFormat(ExportFormat f) {
   format_->setCurrentIndex(format_->findData(static_cast<int>(f)));
 }
 
-void ExportPage::setFrame(const BaseOutcome& o, BaseMethod method, const QString& comment) {
-  auto it = o.result.frames.find(method);
-  if (it == o.result.frames.end()) {
-    request_.reset();
-    frame_->setText(tr("<span style='color:#c62828'>No %1 frame to export.</span>")
-                        .arg(QString::fromLatin1(BaseMethodName(method))));
-    measureButton()->setEnabled(false);
+void ExportPage::setFrames(const QString& session_path,
+                           const std::vector<workflow::ExportCandidate>& frames,
+                           const std::optional<workflow::FrameRef>& preferred) {
+  const std::optional<workflow::FrameRef> before =
+      chosen_ && session_path == session_path_ ? std::optional(chosen_->ref) : std::nullopt;
+  session_path_ = session_path;
+  frames_.clear();
+  for (const auto& f : frames)
+    if (QString::fromStdString(f.session_path) == session_path) frames_.push_back(f);
+  frame_choice_->clear();
+  int pick = -1;
+  for (int i = 0; i < static_cast<int>(frames_.size()); ++i) {
+    const auto& f = frames_[i];
+    frame_choice_->addItem(tr("%1, %2").arg(
+        MethodTitle(f), QString::fromLatin1(VerdictName(f.acceptance.verdict)).toUpper()));
+    if (before && f.ref == *before) pick = i;
+  }
+  if (pick < 0 && preferred) {
+    for (int i = 0; i < static_cast<int>(frames_.size()); ++i)
+      if (frames_[i].ref == *preferred) pick = i;
+  }
+  if (pick < 0 && !frames_.empty()) pick = 0;
+  choose(pick);
+}
+
+bool ExportPage::selectFrame(const workflow::FrameRef& ref) {
+  for (int i = 0; i < static_cast<int>(frames_.size()); ++i) {
+    if (frames_[i].ref == ref) {
+      choose(i);
+      return true;
+    }
+  }
+  return false;
+}
+
+void ExportPage::choose(int index) {
+  const bool other = !(chosen_ && index >= 0 && index < static_cast<int>(frames_.size()) &&
+                       frames_[index].ref == chosen_->ref);
+  if (index < 0 || index >= static_cast<int>(frames_.size())) {
+    chosen_.reset();
+  } else {
+    chosen_ = frames_[index];
+  }
+  frame_choice_->setCurrentIndex(chosen_ ? index : -1);
+  if (other) {  // another frame: the earlier outcome and gate override do not apply to it
+    gate_override_.reset();
+    outcome_->clear();
+    setAcceptance(std::nullopt);
+  }
+  const bool have = chosen_.has_value();
+  setActionAvailable(have, tr("No frame of this session to write yet."));
+  copy_->setEnabled(have);
+  save_->setEnabled(have);
+  frame_choice_->setEnabled(!frames_.empty());
+  if (!have) {
+    frame_->setText(tr("<i>No frame of this session yet: run the base detection (step 4).</i>"));
     refreshText();
     return;
   }
-  robot_export::ExportRequest r;
-  r.actual_from_nominal = it->second.actual_from_nominal;
-  r.nominal_base = o.base_from_workpiece_nominal;
-  r.base_index = o.base_index;
-  r.comment = comment.toStdString();
-  request_ = r;
-  const XyzAbc c = XyzAbcFromRigid(r.actual_from_nominal);
-  const XyzAbc b = XyzAbcFromRigid(r.ExportedFrame());
+  const auto& f = *chosen_;
+  const auto r = request();
+  const XyzAbc c = XyzAbcFromRigid(r->actual_from_nominal);
+  const XyzAbc b = XyzAbcFromRigid(r->ExportedFrame());
   frame_->setText(
-      tr("<p><b>Frame (%1)</b></p>"
-         "<table cellpadding='3'><tr><td>Correction C</td><td>X %2 Y %3 Z %4 mm<br>A "
-         "%5 B %6 C %7 deg</td></tr>"
-         "<tr><td><b>BASE_DATA[%8]</b> (C * nominal base)</td><td>X %9 Y %10 Z %11 "
-         "mm<br>A %12 B %13 C %14 deg</td></tr></table>")
-          .arg(QString::fromLatin1(BaseMethodName(method)))
-          .arg(Num(c.x, 4), Num(c.y, 4), Num(c.z, 4), Num(c.a, 5), Num(c.b, 5), Num(c.c, 5))
-          .arg(r.base_index)
+      tr("<p><b>Frame to export:</b> %1<br>session %2, stored %3, result %4</p>"
+         "<p><b>Verdict of this frame:</b> %5</p>"
+         "<table cellpadding='3'><tr><td>Correction C</td><td>X %6 Y %7 Z %8 mm<br>A "
+         "%9 B %10 C %11 deg</td></tr>")
+          .arg(MethodTitle(f).toHtmlEscaped(),
+               QFileInfo(QString::fromStdString(f.session_path)).fileName().toHtmlEscaped(),
+               QString::fromStdString(f.stored_utc).toHtmlEscaped())
+          .arg(f.result_id)
+          .arg(VerdictHtml(f.acceptance))
+          .arg(Num(c.x, 4), Num(c.y, 4), Num(c.z, 4), Num(c.a, 5), Num(c.b, 5), Num(c.c, 5)) +
+      tr("<tr><td><b>BASE_DATA[%1]</b> (corrected base = C * nominal base)</td><td>X %2 Y %3 Z "
+         "%4 mm<br>A %5 B %6 C %7 deg</td></tr></table>")
+          .arg(r->base_index)
           .arg(Num(b.x, 4), Num(b.y, 4), Num(b.z, 4), Num(b.a, 5), Num(b.b, 5), Num(b.c, 5)));
-  measureButton()->setEnabled(true);
   refreshText();
 }
 
-void ExportPage::clearFrame() {
-  request_.reset();
-  gate_override_.reset();
-  frame_->clear();
-  outcome_->clear();
-  measureButton()->setEnabled(false);
-  setAcceptance(std::nullopt);
-  refreshText();
+std::optional<robot_export::ExportRequest> ExportPage::request() const {
+  if (!chosen_) return std::nullopt;
+  robot_export::ExportRequest r;
+  r.actual_from_nominal = chosen_->actual_from_nominal;
+  r.nominal_base = chosen_->base_from_workpiece_nominal;
+  r.base_index = chosen_->base_index;
+  r.comment = tr("drillcal session %1, %2")
+                  .arg(QFileInfo(QString::fromStdString(chosen_->session_path)).fileName(),
+                       QString::fromStdString(chosen_->Describe()))
+                  .toStdString();
+  return r;
 }
 
 void ExportPage::refreshText() {
-  if (!request_) {
+  const auto r = request();
+  if (!r) {
     text_->clear();
     return;
   }
-  auto text = robot_export::WriteExport(format(), *request_);
+  auto text = robot_export::WriteExport(format(), *r);
   text_->setPlainText(text ? QString::fromStdString(*text)
                            : tr("Cannot export in this format: %1")
                                  .arg(QString::fromStdString(text.error().message)));
@@ -129,8 +221,10 @@ void ExportPage::refreshText() {
 
 QString ExportPage::exportText() const { return text_->toPlainText(); }
 
+QString ExportPage::frameText() const { return frame_->text(); }
+
 void ExportPage::saveToFile() {
-  if (!request_) return;
+  if (!chosen_) return;
   const QString fmt = QString::fromLatin1(robot_export::ExportFormatName(format()));
   const QString path = QFileDialog::getSaveFileName(this, tr("Save export"),
                                                     QStringLiteral("drillcal_base.%1").arg(fmt));
@@ -147,10 +241,12 @@ void ExportPage::saveToFile() {
 }
 
 void ExportPage::showSaved(const QString& path) {
-  outcome_->setText(
-      tr("<p style='color:#2e7d32'><b>Saved</b> to %1.</p>").arg(path.toHtmlEscaped()));
-  Acceptance a;
-  setAcceptance(a);
+  // A later success replaces an earlier failure on the message line.
+  setBusy(false, tr("Saved to %1.").arg(path));
+  outcome_->setText(tr("<p style='color:#2e7d32'><b>Saved</b> to %1 (%2).</p>")
+                        .arg(path.toHtmlEscaped(), chosen_ ? MethodTitle(*chosen_) : QString()));
+  // The export's verdict is the frame's, never a fresh green.
+  if (chosen_) setAcceptance(chosen_->acceptance);
 }
 
 void ExportPage::showWriteReport(const RobotWriteReport& r) {
@@ -158,24 +254,34 @@ void ExportPage::showWriteReport(const RobotWriteReport& r) {
   if (!r.ok) {
     outcome_->setText(
         tr("<p style='color:#c62828'><b>Not written:</b> %1</p>").arg(r.message.toHtmlEscaped()));
-    Acceptance a;
+    if (r.cancelled) {  // the operator's choice: nothing changed, no verdict
+      setAcceptance(std::nullopt);
+      return;
+    }
+    Acceptance a = r.verdict;
     a.Raise(Verdict::kRed, r.message.toStdString());
     setAcceptance(a);
     return;
   }
+  const XyzAbc& p = r.outcome.previous;
   const XyzAbc& w = r.outcome.written;
   const XyzAbc& b = r.outcome.read_back;
   outcome_->setText(
       tr("<p style='color:#2e7d32'><b>Written and verified.</b> %1</p>"
-         "<table cellpadding='3'><tr><td>sent</td><td>X %2 Y %3 Z %4 A %5 B %6 C %7</td></tr>"
-         "<tr><td>read back</td><td>X %8 Y %9 Z %10 A %11 B %12 C %13</td></tr></table>%14")
+         "<table cellpadding='3'><tr><td>before</td><td>X %2 Y %3 Z %4 A %5 B %6 C %7</td></tr>")
           .arg(r.message.toHtmlEscaped())
+          .arg(Num(p.x, 4), Num(p.y, 4), Num(p.z, 4), Num(p.a, 5), Num(p.b, 5), Num(p.c, 5)) +
+      tr("<tr><td>sent</td><td>X %1 Y %2 Z %3 A %4 B %5 C %6</td></tr>"
+         "<tr><td>read back</td><td>X %7 Y %8 Z %9 A %10 B %11 C %12</td></tr></table>%13")
           .arg(Num(w.x, 4), Num(w.y, 4), Num(w.z, 4), Num(w.a, 5), Num(w.b, 5), Num(w.c, 5))
           .arg(Num(b.x, 4), Num(b.y, 4), Num(b.z, 4), Num(b.a, 5), Num(b.b, 5), Num(b.c, 5))
           .arg(r.outcome.overridden ? tr("<p style='color:#6a1b9a'>The plausibility gate was "
                                          "overridden by an engineer (recorded).</p>")
                                     : QString()));
-  setAcceptance(Acceptance{});
+  setAcceptance(r.verdict);
+  if (r.outcome.overridden && gate_override_)
+    markOverridden(QString::fromStdString(gate_override_->engineer),
+                   QString::fromStdString(gate_override_->reason));
 }
 
 QString ExportPage::outcomeText() const { return outcome_->text(); }

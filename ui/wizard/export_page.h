@@ -1,17 +1,21 @@
 #pragma once
 
-// Step 5: export. The compensation frame of step 4 as text in the chosen format (KUKA, ABB,
-// Fanuc, JSON, CSV) to copy or save, and "Write to robot": plausibility gate, BASE_DATA[n]
-// write with read-back, recorded in the session's audit log.
+// Step 5: export. One frame stored in THIS session (chosen from the session's exportable frames;
+// default: the best verdict, then least squares) as text in the chosen format (KUKA, ABB, Fanuc,
+// JSON, CSV) to copy or save, and "Write to robot": plausibility gate, the operator's
+// confirmation of old -> new value, BASE_DATA[n] write with read-back, recorded in the session's
+// audit log. The page names the frame's session, run, method, time and verdict.
 #include "core/export/frame_writer.h"
 #include "ui/wizard/step_page.h"
 #include "ui/wizard/workflow_types.h"
 
 #include <optional>
+#include <vector>
 
 class QComboBox;
 class QLabel;
 class QPlainTextEdit;
+class QPushButton;
 
 namespace drillcal::ui {
 
@@ -19,17 +23,25 @@ class ExportPage : public StepPage {
   Q_OBJECT
  public:
   explicit ExportPage(QWidget* parent = nullptr);
-  // The frame to export: `method`'s result of `outcome`; `comment` goes into the text.
-  void setFrame(const BaseOutcome& outcome, BaseMethod method, const QString& comment);
-  bool hasFrame() const { return request_.has_value(); }
-  // Removes the frame (its base detection is out of date) and the outcome shown.
-  void clearFrame();
-  // The export request shown (nullopt before step 4).
-  const std::optional<robot_export::ExportRequest>& request() const { return request_; }
+  // The frames of the session in `session_path` that may be exported (newest run first); the
+  // frame chosen before stays chosen while it is offered, else `preferred` is chosen.
+  void setFrames(const QString& session_path, const std::vector<workflow::ExportCandidate>& frames,
+                 const std::optional<workflow::FrameRef>& preferred);
+  // Chooses `ref` among the offered frames (false when it is not offered).
+  bool selectFrame(const workflow::FrameRef& ref);
+  bool hasFrame() const { return chosen_.has_value(); }
+  // The chosen frame (nullopt: none; Copy, Save and Write are disabled then).
+  const std::optional<workflow::ExportCandidate>& frame() const { return chosen_; }
+  // The session the offered frames belong to.
+  const QString& sessionPath() const { return session_path_; }
+  // Number of frames offered.
+  int frameCount() const { return static_cast<int>(frames_.size()); }
   robot_export::ExportFormat format() const;
   void setFormat(robot_export::ExportFormat f);
   // The text shown for the current format (empty when there is none).
   QString exportText() const;
+  // The description of the chosen frame shown on the page (session, run, method, time, verdict).
+  QString frameText() const;
   // Shows the outcome of "Write to robot".
   void showWriteReport(const RobotWriteReport& report);
   // Marks the export as saved to `path`.
@@ -38,22 +50,31 @@ class ExportPage : public StepPage {
   void setGateOverride(const std::optional<robot_export::Override>& o) { gate_override_ = o; }
   const std::optional<robot_export::Override>& gateOverride() const { return gate_override_; }
   QString outcomeText() const;
+  QPushButton* copyButton() const { return copy_; }
+  QPushButton* saveButton() const { return save_; }
 
  signals:
-  // "Write to robot" pressed (the wizard builds the request).
+  // "Write to robot" pressed (the wizard sends the order).
   void writeRequested();
   // "Save to file..." chose `path` and the text was written there.
   void saved(const QString& path, const QString& format);
 
  private:
+  void choose(int index);
   void refreshText();
   void saveToFile();
+  std::optional<robot_export::ExportRequest> request() const;
 
   QComboBox* format_ = nullptr;
+  QComboBox* frame_choice_ = nullptr;
   QPlainTextEdit* text_ = nullptr;
   QLabel* frame_ = nullptr;
   QLabel* outcome_ = nullptr;
-  std::optional<robot_export::ExportRequest> request_;
+  QPushButton* copy_ = nullptr;
+  QPushButton* save_ = nullptr;
+  QString session_path_;
+  std::vector<workflow::ExportCandidate> frames_;
+  std::optional<workflow::ExportCandidate> chosen_;
   std::optional<robot_export::Override> gate_override_;
 };
 

@@ -13,10 +13,10 @@ namespace drillcal::ui {
 
 PositionPage::PositionPage(QWidget* parent)
     : StepPage(WizardStep::kPosition,
-               tr("Put the calibration plate under the head and bring the cutter into its centre "
-                  "hole (the taught pose). Then press Capture: the robot lifts to the safety "
-                  "height, the camera finds the plate holes P1..P5 and the pixel scale and spindle "
-                  "position are computed."),
+               tr("Put the calibration plate in its fixture. Press Capture: the robot moves to "
+                  "the taught plate pose (spindle over the plate's centre hole, pressure foot at "
+                  "the safety height), the camera finds the plate holes P1..P5 and the pixel "
+                  "scale and spindle position are computed."),
                tr("Capture plate image"), parent) {
   camera_ = new CameraView(this);
   camera_->setMinimumSize(360, 260);
@@ -33,7 +33,7 @@ PositionPage::PositionPage(QWidget* parent)
 }
 
 void PositionPage::showResult(const workflow::PositionStepResult& r) {
-  camera_->showFrame(
+  camera_->showStill(
       StillFrame(r.capture.image, Overlays(r.capture.detection, r.identification.detection_index)));
   const auto& s = r.scale;
   const auto& p = r.position;

@@ -74,7 +74,8 @@ void SetupPicture::paintEvent(QPaintEvent*) {
         p.drawText(QRectF(w - 52, 20, 50, 32), Qt::AlignLeft | Qt::AlignTop, tr("tool\nX, Y"));
       } else {
         p.setPen(kText);
-        p.drawText(QRectF(8, 4, w - 16, 16), tr("cutter in the plate's centre hole"));
+        p.drawText(QRectF(8, 4, w - 16, 16),
+                   tr("spindle over the centre hole, foot at safety height"));
       }
       break;
     }

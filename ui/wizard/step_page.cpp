@@ -9,6 +9,10 @@
 #include <QVBoxLayout>
 
 namespace drillcal::ui {
+namespace {
+// Below this page height the set-up picture is hidden (a 1280x800 window gives about 630 px).
+constexpr int kFullPageHeight = 700;
+}  // namespace
 
 QColor VerdictColour(Verdict v) {
   switch (v) {
@@ -64,9 +68,9 @@ StepPage::StepPage(WizardStep step, const QString& instruction, const QString& a
   f.setPointSizeF(f.pointSizeF() * 1.1);
   text->setFont(f);
   top->addWidget(text, 1);
-  auto* picture = new SetupPicture(step, this);
-  picture->setFixedSize(280, 124);
-  top->addWidget(picture);
+  picture_ = new SetupPicture(step, this);
+  picture_->setFixedSize(280, 124);
+  top->addWidget(picture_);
   outer->addLayout(top);
 
   content_ = new QHBoxLayout;
@@ -93,11 +97,22 @@ StepPage::StepPage(WizardStep step, const QString& instruction, const QString& a
   override_->setObjectName(QStringLiteral("OverrideButton"));
   override_->setMinimumHeight(44);
   override_->setVisible(false);
+  return_ = new QPushButton(tr("Return to start pose"), this);
+  return_->setObjectName(QStringLiteral("ReturnButton"));
+  return_->setMinimumHeight(44);
+  return_->setVisible(false);
   actions->addWidget(measure_);
   actions->addWidget(cancel_);
   actions->addWidget(message_, 1);
+  actions->addWidget(return_);
   actions->addWidget(override_);
   outer->addLayout(actions);
+  away_ = new QLabel(this);
+  away_->setObjectName(QStringLiteral("RobotAway"));
+  away_->setWordWrap(true);
+  away_->setStyleSheet(QStringLiteral("color: #8a5a00;"));
+  away_->setVisible(false);
+  outer->addWidget(away_);
 
   verdict_ = new QLabel(this);
   verdict_->setObjectName(QStringLiteral("Verdict"));
@@ -106,7 +121,8 @@ StepPage::StepPage(WizardStep step, const QString& instruction, const QString& a
   outer->addWidget(verdict_);
 
   // Ctrl+M presses the page's button (keyboard operation; only while this page is shown).
-  measure_->setToolTip(tr("%1 (Ctrl+M)").arg(action));
+  action_tip_ = tr("%1 (Ctrl+M)").arg(action);
+  measure_->setToolTip(action_tip_);
   auto* shortcut = new QShortcut(QKeySequence(Qt::CTRL | Qt::Key_M), this);
   shortcut->setContext(Qt::WindowShortcut);  // hidden pages' shortcuts are inactive
   connect(shortcut, &QShortcut::activated, this, [this] {
@@ -115,12 +131,38 @@ StepPage::StepPage(WizardStep step, const QString& instruction, const QString& a
   connect(measure_, &QPushButton::clicked, this, &StepPage::measureRequested);
   connect(cancel_, &QPushButton::clicked, this, &StepPage::cancelRequested);
   connect(override_, &QPushButton::clicked, this, &StepPage::overrideRequested);
+  connect(return_, &QPushButton::clicked, this, &StepPage::returnRequested);
   refreshVerdict();
+}
+
+void StepPage::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  picture_->setVisible(height() >= kFullPageHeight);
+}
+
+void StepPage::setActionAvailable(bool available, const QString& why) {
+  available_ = available;
+  measure_->setEnabled(!busy_ && available_);
+  measure_->setToolTip(available_ ? action_tip_ : why);
+}
+
+void StepPage::showRobotAway(const std::optional<QString>& where) {
+  away_->setText(where.value_or(QString()));
+  away_->setVisible(where.has_value());
+  return_->setVisible(where.has_value());
+}
+
+void StepPage::setStale(const QString& reason) {
+  if (stale_ == reason) return;
+  stale_ = reason;
+  refreshVerdict();
+  emit acceptabilityChanged();
 }
 
 void StepPage::setBusy(bool busy, const QString& text) {
   busy_ = busy;
-  measure_->setEnabled(!busy);
+  measure_->setEnabled(!busy && available_);
+  return_->setEnabled(!busy);
   cancel_->setEnabled(busy);
   message_->setStyleSheet(QString());
   message_->setText(text);
@@ -129,7 +171,8 @@ void StepPage::setBusy(bool busy, const QString& text) {
 
 void StepPage::showError(const QString& message) {
   busy_ = false;
-  measure_->setEnabled(true);
+  measure_->setEnabled(available_);
+  return_->setEnabled(true);
   cancel_->setEnabled(false);
   message_->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
   message_->setText(message);
@@ -140,6 +183,7 @@ QString StepPage::message() const { return message_->text(); }
 
 void StepPage::setAcceptance(const std::optional<Acceptance>& acceptance) {
   acceptance_ = acceptance;
+  stale_.clear();
   overridden_ = false;
   override_text_.clear();
   refreshVerdict();
@@ -154,13 +198,14 @@ void StepPage::markOverridden(const QString& engineer, const QString& reason) {
 }
 
 bool StepPage::acceptable() const {
-  if (busy_ || !acceptance_) return false;
+  if (busy_ || !acceptance_ || !stale_.isEmpty()) return false;
   return acceptance_->verdict != Verdict::kRed || overridden_;
 }
 
 QString StepPage::blockReason() const {
   if (busy_) return tr("The step is running.");
   if (!acceptance_) return tr("Measure this step first (%1).").arg(measure_->text());
+  if (!stale_.isEmpty()) return stale_;
   if (acceptance_->verdict == Verdict::kRed && !overridden_)
     return tr("The result is red: repeat the step, or an engineer accepts it anyway.");
   return {};
@@ -173,6 +218,9 @@ void StepPage::refreshVerdict() {
     return;
   }
   QString html = tr("<b>Verdict:</b> ") + VerdictHtml(*acceptance_);
+  if (!stale_.isEmpty())
+    html =
+        QStringLiteral("<p style='color:#8a5a00'><b>%1</b></p>").arg(stale_.toHtmlEscaped()) + html;
   if (overridden_)
     html += QStringLiteral("<p style='color:#6a1b9a'><b>%1</b></p>")
                 .arg(override_text_.toHtmlEscaped());

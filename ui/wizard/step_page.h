@@ -31,10 +31,19 @@ class StepPage : public QWidget {
   QBoxLayout* contentLayout() const { return content_; }
   QPushButton* measureButton() const { return measure_; }
   QPushButton* overrideButton() const { return override_; }
+  QPushButton* returnButton() const { return return_; }
   QPushButton* cancelButton() const { return cancel_; }
 
   // While busy the measure button is disabled and `text` shows what the step does.
   void setBusy(bool busy, const QString& text = {});
+  // Whether the measure button can be used at all (e.g. export: only with a frame); `why` is its
+  // tooltip while it cannot.
+  void setActionAvailable(bool available, const QString& why = {});
+  // The result shown no longer answers what the page is set to (e.g. another method chosen):
+  // Next is blocked with `reason` until the step is run again or the choice is undone (empty:
+  // not stale).
+  void setStale(const QString& reason);
+  bool stale() const { return !stale_.isEmpty(); }
   bool isBusy() const { return busy_; }
   // Shows the step's failure (the device's or procedure's sentence); the step can be repeated.
   void showError(const QString& message);
@@ -43,6 +52,9 @@ class StepPage : public QWidget {
   // Shows the verdict (nullopt: no result yet) and clears an earlier override.
   void setAcceptance(const std::optional<Acceptance>& acceptance);
   const std::optional<Acceptance>& acceptance() const { return acceptance_; }
+  // The step stopped with the robot at `now`, `distance_mm` / `rotation_deg` away from where the
+  // step started: says so and offers "Return to start pose" (nullopt hides it).
+  void showRobotAway(const std::optional<QString>& where);
   // Records that `engineer` accepted the verdict (shown on the page).
   void markOverridden(const QString& engineer, const QString& reason);
   bool overridden() const { return overridden_; }
@@ -55,8 +67,14 @@ class StepPage : public QWidget {
   void measureRequested();
   void cancelRequested();
   void overrideRequested();
+  // "Return to start pose" pressed.
+  void returnRequested();
   // acceptable() or blockReason() may have changed.
   void acceptabilityChanged();
+
+ protected:
+  // Short pages (1280x800 windows) hide the set-up picture: the measurement needs the room.
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   void refreshVerdict();
@@ -66,9 +84,15 @@ class StepPage : public QWidget {
   QPushButton* measure_ = nullptr;
   QPushButton* cancel_ = nullptr;
   QPushButton* override_ = nullptr;
+  QPushButton* return_ = nullptr;
   QLabel* message_ = nullptr;
+  QLabel* away_ = nullptr;
+  SetupPicture* picture_ = nullptr;
   QLabel* verdict_ = nullptr;
   bool busy_ = false;
+  bool available_ = true;
+  QString stale_;
+  QString action_tip_;
   bool overridden_ = false;
   QString override_text_;
   std::optional<Acceptance> acceptance_;

@@ -3,6 +3,7 @@
 #include "core/session/session_library.h"
 #include "ui/camera_view.h"
 #include "ui/device_status_bar.h"
+#include "ui/number_text.h"
 #include "ui/review/review_page.h"
 #include "ui/start_page.h"
 #include "ui/wizard/base_page.h"
@@ -20,6 +21,8 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QScrollArea>
+
+#include <algorithm>
 
 namespace drillcal::ui {
 namespace {
@@ -96,25 +99,27 @@ bool OverrideDialog(QWidget* parent, const StepPage& page, QString* engineer, QS
 
 }  // namespace
 
+void FrameRouter::setTarget(FrameSink* target) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  target_ = target;
+}
+
+FrameSink* FrameRouter::target() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return target_;
+}
+
 void FrameRouter::PushFrame(CameraFrame frame) {
-  if (FrameSink* t = target_.load()) t->PushFrame(std::move(frame));
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (target_ != nullptr) target_->PushFrame(std::move(frame));
 }
 
 void FrameRouter::PushError(const QString& message) {
-  if (FrameSink* t = target_.load()) t->PushError(message);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (target_ != nullptr) target_->PushError(message);
 }
 
 Wizard::Wizard(MainWindow& window, QObject* parent) : QObject(parent), window_(window) {
-  position_ = new PositionPage;
-  direction_ = new DirectionPage;
-  laser_ = new LaserPage;
-  base_ = new BasePage;
-  export_ = new ExportPage;
-  window.setStepPage(WizardStep::kPosition, position_);
-  window.setStepPage(WizardStep::kDirection, direction_);
-  window.setStepPage(WizardStep::kLaser, laser_);
-  window.setStepPage(WizardStep::kBase, base_);
-  window.setStepPage(WizardStep::kExport, export_);
   review_ = new ReviewPage;
   // In a scroll area: the review's minimum size must not force the window beyond the screen
   // (1280x800 and 1920x1080 at 2x stay as asked).
@@ -124,21 +129,28 @@ Wizard::Wizard(MainWindow& window, QObject* parent) : QObject(parent), window_(w
   review_area->setWidgetResizable(true);
   review_area->setFrameShape(QFrame::NoFrame);
   window.setStepPage(WizardStep::kReview, review_area);
-  connectPage(position_, WorkflowStep::kPosition);
-  connectPage(direction_, WorkflowStep::kDirection);
-  connectPage(laser_, WorkflowStep::kLaser);
-  connectPage(base_, WorkflowStep::kBase);
-  connectPage(export_, WorkflowStep::kExport);
-  connect(export_, &ExportPage::writeRequested, this, &Wizard::writeToRobot);
-  connect(export_, &ExportPage::saved, this, [this](const QString& file, const QString& format) {
-    controller_->recordExportSaved(file, format);
-  });
+  installSessionPages();
   makeController();
   connect(&window, &MainWindow::settingsChanged, this, [this] {
     settings_changed_ = true;
     offerResumableSession();  // the session folder may have changed
   });
 
+  connect(&window, &MainWindow::tolerancesChanged, this,
+          [this](const QString& who, const QString& description,
+                 const std::vector<ToleranceChange>& changes) {
+            nlohmann::json list = nlohmann::json::array();
+            for (const auto& c : changes)
+              list.push_back({{"tolerance", c.field->key},
+                              {"old", c.old_value},
+                              {"new", c.new_value},
+                              {"unit", c.field->unit}});
+            controller_->recordToleranceChange(
+                who,
+                tr("tolerances changed in Settings (used from the next session on): %1")
+                    .arg(description),
+                {{"changes", list}});
+          });
   connect(&window, &MainWindow::currentStepChanged, this, [this](WizardStep step) {
     updateNext();
     updateRouting();
@@ -148,17 +160,25 @@ Wizard::Wizard(MainWindow& window, QObject* parent) : QObject(parent), window_(w
       review_->setLibraryDirectory(WorkflowController::SessionDirectory(window_.settings()));
   });
   if (StartPage* sp = window.startPage()) {
-    connect(sp, &StartPage::newSessionRequested, this, [this](const NewSessionRequest& r) {
+    // Starting or resuming a session ends the one shown: its pages go at once (the steps are
+    // not reachable) and every result still on its way from the old session is dropped.
+    auto leave_session = [this] {
+      opening_ = true;
+      running_.reset();
+      setSessionSteps(false);
       applyChangedSettings();
-      operator_name_ = r.operator_name;
-      if (StartPage* s = window_.startPage())
-        s->setMessage(tr("Connecting the cell and creating the session..."));
-      controller_->newSession(r);
-    });
+    };
+    connect(sp, &StartPage::newSessionRequested, this,
+            [this, leave_session](const NewSessionRequest& r) {
+              leave_session();
+              if (StartPage* s = window_.startPage())
+                s->setMessage(tr("Connecting the cell and creating the session..."));
+              controller_->newSession(r);
+            });
     connect(sp, &StartPage::reviewRequested, this,
             [this] { window_.goToStep(WizardStep::kReview); });
-    connect(sp, &StartPage::resumeRequested, this, [this](const QString& path) {
-      applyChangedSettings();
+    connect(sp, &StartPage::resumeRequested, this, [this, leave_session](const QString& path) {
+      leave_session();
       if (StartPage* s = window_.startPage())
         s->setMessage(tr("Connecting the cell and opening %1...").arg(path));
       controller_->resumeSession(path);
@@ -166,6 +186,39 @@ Wizard::Wizard(MainWindow& window, QObject* parent) : QObject(parent), window_(w
   }
   setSessionSteps(false);
   updateNext();
+}
+
+void Wizard::setWriteHandler(WriteHandler handler) {
+  write_handler_ = std::move(handler);
+  if (controller_) controller_->setWriteHandler(write_handler_);
+}
+
+void Wizard::installSessionPages() {
+  router_.setTarget(nullptr);  // no frame may reach a page that is being replaced
+  running_.reset();
+  export_gate_refused_ = false;
+  position_ = new PositionPage;
+  direction_ = new DirectionPage;
+  laser_ = new LaserPage;
+  base_ = new BasePage;
+  export_ = new ExportPage;
+  window_.setStepPage(WizardStep::kPosition, position_);
+  window_.setStepPage(WizardStep::kDirection, direction_);
+  window_.setStepPage(WizardStep::kLaser, laser_);
+  window_.setStepPage(WizardStep::kBase, base_);
+  window_.setStepPage(WizardStep::kExport, export_);
+  connectPage(position_, WorkflowStep::kPosition);
+  connectPage(direction_, WorkflowStep::kDirection);
+  connectPage(laser_, WorkflowStep::kLaser);
+  connectPage(base_, WorkflowStep::kBase);
+  connectPage(export_, WorkflowStep::kExport);
+  connect(export_, &ExportPage::writeRequested, this, &Wizard::writeToRobot);
+  connect(export_, &ExportPage::saved, this, [this](const QString& file, const QString& format) {
+    controller_->recordExportSaved(file, format, export_->sessionPath());
+  });
+  for (WizardStep s : {WizardStep::kPosition, WizardStep::kDirection, WizardStep::kLaser,
+                       WizardStep::kBase, WizardStep::kExport})
+    window_.setStepMark(s, StepMark::kNone);
 }
 
 void Wizard::applyChangedSettings() {
@@ -180,33 +233,66 @@ void Wizard::makeController() {
   controller_ = std::make_unique<WorkflowController>(window_.settings());
   controller_->setFrameSink(&router_);
   controller_->setDialogParent(&window_);
+  if (write_handler_) controller_->setWriteHandler(write_handler_);
   WorkflowController* c = controller_.get();
+  // Every handler looks up the CURRENT page: the pages are replaced for every session.
   connect(c, &WorkflowController::deviceStatusChanged, this,
           [this](DeviceKind kind, const DeviceStatus& s) {
             window_.deviceStatusBar()->setStatus(kind, s);
           });
   connect(c, &WorkflowController::sessionOpened, this, &Wizard::onSessionOpened);
   connect(c, &WorkflowController::sessionFailed, this, [this](const QString& msg) {
+    if (opening_) {  // nothing is open now: empty pages, steps not reachable
+      opening_ = false;
+      installSessionPages();
+      setSessionSteps(false);
+      window_.goToStep(WizardStep::kStart);
+    }
     if (StartPage* sp = window_.startPage())
       sp->setMessage(tr("The session could not start: %1").arg(msg), true);
   });
+  connect(c, &WorkflowController::sessionStateChanged, this, &Wizard::applySnapshot);
   connect(c, &WorkflowController::stepStarted, this, [this](WorkflowStep s) {
+    if (!showsResults()) return;
     running_ = s;
+    page(s)->showRobotAway(std::nullopt);
     page(s)->setBusy(true, tr("Running the %1...").arg(WorkflowStepName(s)));
     updateRouting();
   });
-  connect(c, &WorkflowController::stepProgress, this,
-          [this](WorkflowStep s, const QString& t) { page(s)->setBusy(true, t); });
-  connect(c, &WorkflowController::datumHoleMeasured, base_, &BasePage::showProgress);
+  connect(c, &WorkflowController::stepProgress, this, [this](WorkflowStep s, const QString& t) {
+    if (showsResults()) page(s)->setBusy(true, t);
+  });
+  connect(c, &WorkflowController::datumHoleMeasured, this, [this](const QString& text) {
+    if (showsResults()) base_->showProgress(text);
+  });
   connect(c, &WorkflowController::stepFailed, this, [this](WorkflowStep s, const QString& msg) {
+    if (!showsResults()) return;
     running_.reset();
     page(s)->showError(msg);
     updateRouting();
   });
+  connect(c, &WorkflowController::robotAwayFromStepStart, this,
+          [this](WorkflowStep s, const RobotPosition& p) {
+            if (!showsResults()) return;
+            page(s)->showRobotAway(
+                tr("The robot stopped at X %1 Y %2 Z %3 A %4 B %5 C %6, %7 mm and %8 deg from "
+                   "where the step started. Return to start pose moves it back (you confirm the "
+                   "motion).")
+                    .arg(Num(p.now.x, 2), Num(p.now.y, 2), Num(p.now.z, 2), Num(p.now.a, 3),
+                         Num(p.now.b, 3), Num(p.now.c, 3))
+                    .arg(Num(p.distance_mm, 2), Num(p.rotation_deg, 3)));
+          });
+  connect(c, &WorkflowController::robotReturnedToStepStart, this, [this](WorkflowStep s) {
+    if (!showsResults()) return;
+    running_.reset();
+    page(s)->showRobotAway(std::nullopt);
+    page(s)->setBusy(false, tr("The robot is back at the pose where the step started."));
+    updateRouting();
+  });
   connect(c, &WorkflowController::positionDone, this,
           [this](const workflow::PositionStepResult& r) {
+            if (!showsResults()) return;
             running_.reset();
-            invalidateAfter(WorkflowStep::kPosition);
             position_->setBusy(false);
             position_->showResult(r);
             window_.setStepMark(WizardStep::kPosition, MarkOf(r.acceptance.verdict));
@@ -214,36 +300,39 @@ void Wizard::makeController() {
           });
   connect(c, &WorkflowController::directionDone, this,
           [this](const workflow::DirectionStepResult& r) {
+            if (!showsResults()) return;
             running_.reset();
-            invalidateAfter(WorkflowStep::kDirection);
             direction_->setBusy(false);
             direction_->showResult(r);
             window_.setStepMark(WizardStep::kDirection, MarkOf(r.acceptance.verdict));
             updateRouting();
           });
   connect(c, &WorkflowController::laserDone, this, [this](const LaserAndZeroResult& r) {
+    if (!showsResults()) return;
     running_.reset();
-    invalidateAfter(WorkflowStep::kLaser);
     laser_->setBusy(false);
     laser_->showResult(r);
     window_.setStepMark(WizardStep::kLaser, MarkOf(laser_->acceptance()->verdict));
   });
   connect(c, &WorkflowController::baseDone, this, [this](const BaseOutcome& o) {
+    if (!showsResults()) return;
     running_.reset();
     base_->setBusy(false);
     base_->showResult(o);
     window_.setStepMark(WizardStep::kBase, MarkOf(base_->acceptance()->verdict));
-    export_->setFrame(
-        o, base_->primaryMethod(),
-        tr("drillcal session %1").arg(QFileInfo(controller_->sessionPath()).fileName()));
     updateRouting();
   });
   connect(c, &WorkflowController::robotWriteDone, this, [this](const RobotWriteReport& r) {
+    if (!showsResults()) return;
     running_.reset();
+    export_gate_refused_ = r.gate_refused;
     export_->showWriteReport(r);
-    window_.setStepMark(WizardStep::kExport, r.ok ? StepMark::kGreen : StepMark::kRed);
+    window_.setStepMark(WizardStep::kExport, export_->acceptance()
+                                                 ? MarkOf(export_->acceptance()->verdict)
+                                                 : StepMark::kNone);
   });
   connect(c, &WorkflowController::laserReading, this, [this](double mm) {
+    if (!showsResults()) return;
     if (running_ == WorkflowStep::kLaser) laser_->showReading(mm);
     if (running_ == WorkflowStep::kBase) base_->showReading(mm);
   });
@@ -300,6 +389,10 @@ void Wizard::connectPage(StepPage* p, WorkflowStep step) {
     });
   }
   connect(p, &StepPage::cancelRequested, this, [this] { controller_->cancelStep(); });
+  connect(p, &StepPage::returnRequested, this, [this, p] {
+    p->setBusy(true, tr("Returning to the step's start pose..."));
+    controller_->returnToStepStart();
+  });
   connect(p, &StepPage::overrideRequested, this, [this, p, step] { requestOverride(p, step); });
   connect(p, &StepPage::acceptabilityChanged, this, [this, p] {
     if (window_.stepPage(window_.currentStep()) == p) updateNext();
@@ -312,26 +405,34 @@ void Wizard::setSessionSteps(bool enabled) {
     window_.setStepEnabled(s, enabled);
 }
 
-void Wizard::invalidateAfter(WorkflowStep step) {
-  if (step == WorkflowStep::kPosition && direction_->acceptance()) {
-    direction_->setAcceptance(std::nullopt);
-    window_.setStepMark(WizardStep::kDirection, StepMark::kNone);
+void Wizard::applySnapshot(const SessionSnapshot& snap) {
+  if (opening_) return;
+  if (snap.path != controller_->sessionPath()) return;  // not the session the pages show
+  // The core's invalidation rules decide; the pages only show what is no longer current.
+  const std::pair<StepPage*, bool> current[] = {
+      {position_, snap.position}, {direction_, snap.direction}, {laser_, snap.laser}};
+  for (const auto& [p, ok] : current) {
+    if (ok || !p->acceptance() || p->isBusy()) continue;
+    p->setAcceptance(std::nullopt);
+    p->showError(tr("Out of date: an earlier step was repeated. Run this step again."));
+    window_.setStepMark(p->step(), StepMark::kNone);
   }
-  if (base_->acceptance()) {
+  if (base_->outcome() && base_->acceptance() &&
+      std::find(snap.outdated_runs.begin(), snap.outdated_runs.end(), base_->outcome()->run) !=
+          snap.outdated_runs.end()) {
     base_->setAcceptance(std::nullopt);
     base_->showProgress(tr("The head calibration changed: measure the datum holes again."));
     window_.setStepMark(WizardStep::kBase, StepMark::kNone);
   }
-  if (export_->hasFrame()) {
-    export_->clearFrame();
-    window_.setStepMark(WizardStep::kExport, StepMark::kNone);
-  }
+  export_->setFrames(snap.path, snap.frames, snap.default_frame);
+  if (!export_->acceptance()) window_.setStepMark(WizardStep::kExport, StepMark::kNone);
+  if (window_.currentStep() == WizardStep::kExport) updateNext();
 }
 
 void Wizard::updateNext() {
   const WizardStep s = window_.currentStep();
   if (s == WizardStep::kStart) {
-    const bool open = !controller_->sessionPath().isEmpty();
+    const bool open = !opening_ && !controller_->sessionPath().isEmpty();
     window_.setNextEnabled(open, tr("Start a new session or resume one first."));
     return;
   }
@@ -358,6 +459,7 @@ void Wizard::updateRouting() {
   }
   // Live (or step) frames while the page has nothing captured to show, or while it measures.
   const bool live = p != nullptr && (p->isBusy() || !p->acceptance().has_value());
+  if (live) view->resumeLive();
   router_.setTarget(live ? view->sink() : nullptr);
 }
 
@@ -368,41 +470,37 @@ void Wizard::requestOverride(StepPage* p, WorkflowStep step) {
                                     : OverrideDialog(&window_, *p, &engineer, &reason);
   if (!ok || engineer.isEmpty() || reason.isEmpty()) return;
   controller_->recordOverride(step, engineer, reason, *p->acceptance());
-  if (step == WorkflowStep::kExport)
-    export_->setGateOverride(robot_export::Override{engineer.toStdString(), reason.toStdString()});
   p->markOverridden(engineer, reason);
   window_.setStepMark(ToWizard(step), MarkOf(p->acceptance()->verdict));
+  if (step == WorkflowStep::kExport && export_gate_refused_) {
+    // The engineer accepted the refused write: it goes ahead now (still confirmed old -> new).
+    export_->setGateOverride(robot_export::Override{engineer.toStdString(), reason.toStdString()});
+    writeToRobot();
+  }
 }
 
 void Wizard::writeToRobot() {
-  if (!export_->request()) return;
-  robot_export::RobotWriteRequest rq;
-  rq.frame = *export_->request();
-  rq.limits.max_translation_mm = window_.settings().limits.plausible_translation_mm;
-  rq.limits.max_rotation_deg = window_.settings().limits.plausible_rotation_deg;
-  rq.override_decision = export_->gateOverride();
-  rq.who = operator_name_.isEmpty() ? std::string("operator") : operator_name_.toStdString();
-  export_->setBusy(true,
-                   tr("Writing BASE_DATA[%1] and reading it back...").arg(rq.frame.base_index));
+  const auto& f = export_->frame();
+  if (!f) return;
+  RobotWriteOrder order;
+  order.session_path = export_->sessionPath();
+  order.frame = f->ref;
+  order.gate_override = export_->gateOverride();
+  export_->setBusy(
+      true,
+      tr("Reading BASE_DATA[%1] before asking you to confirm the write...").arg(f->base_index));
   running_ = WorkflowStep::kExport;
-  controller_->writeToRobot(rq);
+  controller_->writeToRobot(order);
 }
 
 void Wizard::onSessionOpened(const SessionInfo& info) {
+  // A new set of pages for this session: nothing shown before belongs to it.
+  opening_ = false;
+  installSessionPages();
   setSessionSteps(true);
-  for (StepPage* p : {static_cast<StepPage*>(position_), static_cast<StepPage*>(direction_),
-                      static_cast<StepPage*>(laser_), static_cast<StepPage*>(base_),
-                      static_cast<StepPage*>(export_)}) {
-    p->setAcceptance(std::nullopt);
-    p->setBusy(false);
-  }
-  for (WizardStep s : {WizardStep::kPosition, WizardStep::kDirection, WizardStep::kLaser,
-                       WizardStep::kBase, WizardStep::kExport})
-    window_.setStepMark(s, StepMark::kNone);
   WizardStep first = WizardStep::kPosition;
   if (info.resumed && info.restored) {
     const workflow::RestoredSession& rs = *info.restored;
-    operator_name_ = QString::fromStdString(rs.session.metadata.operator_name);
     if (rs.position) {
       position_->showResult(*rs.position);
       window_.setStepMark(WizardStep::kPosition, MarkOf(rs.position->acceptance.verdict));
@@ -415,23 +513,9 @@ void Wizard::onSessionOpened(const SessionInfo& info) {
       laser_->showResult({*rs.laser, *rs.zero});
       window_.setStepMark(WizardStep::kLaser, MarkOf(laser_->acceptance()->verdict));
     }
-    if (rs.base) {
-      BaseOutcome o;
-      o.result = *rs.base;
-      const bool three = o.result.frames.count(BaseMethod::kLeastSquares) > 0 ||
-                         o.result.errors.count(BaseMethod::kLeastSquares) > 0;
-      o.choice = three ? BaseChoice::kThreeHole : BaseChoice::kTwoHole;
-      if (rs.cell_config) {
-        o.program_holes = rs.cell_config->program_holes;
-        o.nominal_holes = rs.cell_config->datum_holes;
-        if (!three && o.nominal_holes.size() > 2) o.nominal_holes.resize(2);
-        o.base_from_workpiece_nominal = RigidFromXyzAbc(rs.cell_config->nominal_base);
-        o.base_index = rs.cell_config->base_index;
-      }
-      base_->showResult(o);
+    if (info.base) {
+      base_->showResult(*info.base);
       window_.setStepMark(WizardStep::kBase, MarkOf(base_->acceptance()->verdict));
-      export_->setFrame(o, base_->primaryMethod(),
-                        tr("drillcal session %1").arg(QFileInfo(info.path).fileName()));
     }
     first = rs.resume.complete || !rs.resume.step ? WizardStep::kExport
                                                   : FromSessionStep(*rs.resume.step);
@@ -462,7 +546,14 @@ QString Wizard::offerResumableSession() {
         tr("%1 / %2, operator %3: %4")
             .arg(QString::fromStdString(l.cell), QString::fromStdString(l.workpiece),
                  QString::fromStdString(l.operator_name), QString::fromStdString(l.resume.message));
-    r.last_change = QDateTime::fromString(QString::fromStdString(l.created_utc), Qt::ISODateWithMs);
+    // The last change is when the session file (or its journal) was last written, not when the
+    // session was created.
+    const QString file = QString::fromStdString(l.path);
+    QDateTime last = QFileInfo(file).lastModified();
+    for (const QString& journal :
+         {file + QStringLiteral("-wal"), file + QStringLiteral("-journal")})
+      if (QFileInfo::exists(journal)) last = std::max(last, QFileInfo(journal).lastModified());
+    r.last_change = last;
     sp->setResumableSession(r);
     return r.id;
   }

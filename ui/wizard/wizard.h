@@ -13,6 +13,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <mutex>
 
 namespace drillcal::ui {
 
@@ -25,22 +26,25 @@ class ReviewPage;
 class StepPage;
 class WorkflowController;
 
-// A FrameSink that forwards to one target sink chosen in the GUI thread (or drops frames).
+// A FrameSink that forwards to one target sink chosen in the GUI thread (or drops frames). Once
+// setTarget() returned, no frame reaches the previous target (a page can be deleted then).
 class FrameRouter : public FrameSink {
  public:
-  void setTarget(FrameSink* target) { target_.store(target); }
-  FrameSink* target() const { return target_.load(); }
+  void setTarget(FrameSink* target);
+  FrameSink* target() const;
   void PushFrame(CameraFrame frame) override;
   void PushError(const QString& message) override;
 
  private:
-  std::atomic<FrameSink*> target_{nullptr};
+  mutable std::mutex mutex_;
+  FrameSink* target_ = nullptr;
 };
 
 class Wizard : public QObject {
   Q_OBJECT
  public:
-  // Installs the pages into `window` (steps 1-5) using `window.settings()`.
+  // Installs the pages into `window` (steps 1-5) using `window.settings()`. The step pages belong
+  // to one session: every session that opens (new or resumed) gets new, empty page objects.
   explicit Wizard(MainWindow& window, QObject* parent = nullptr);
   ~Wizard() override;
 
@@ -65,6 +69,10 @@ class Wizard : public QObject {
   // dialog. Tests replace it.
   using OverrideHandler = std::function<bool(StepPage& page, QString* engineer, QString* reason)>;
   void setOverrideHandler(OverrideHandler handler) { override_handler_ = std::move(handler); }
+  // Asks the operator to confirm a robot write (default: WriteConfirmDialog); kept for every
+  // controller the wizard creates. Tests replace it.
+  using WriteHandler = std::function<bool(const robot_export::WritePreview& preview)>;
+  void setWriteHandler(WriteHandler handler);
 
  signals:
   // A session is open (new or resumed) and the wizard moved to its first step to do.
@@ -72,6 +80,12 @@ class Wizard : public QObject {
 
  private:
   void connectPage(StepPage* page, WorkflowStep step);
+  // New, empty step pages for a session (the old ones are deleted).
+  void installSessionPages();
+  // Mirrors the worker's session state: results no longer current, exportable frames.
+  void applySnapshot(const SessionSnapshot& snapshot);
+  // True when a result from the controller belongs to the session the pages show.
+  bool showsResults() const { return !opening_; }
   // Creates the controller for the window's current settings and connects it.
   void makeController();
   // After the settings changed: a new controller (devices, session folder) for the next session.
@@ -82,8 +96,6 @@ class Wizard : public QObject {
   void requestOverride(StepPage* page, WorkflowStep step);
   void writeToRobot();
   void setSessionSteps(bool enabled);
-  // A calibration step ran again: the results after `step` that depend on it are out of date.
-  void invalidateAfter(WorkflowStep step);
 
   MainWindow& window_;
   std::unique_ptr<WorkflowController> controller_;
@@ -95,9 +107,11 @@ class Wizard : public QObject {
   ExportPage* export_ = nullptr;
   ReviewPage* review_ = nullptr;
   OverrideHandler override_handler_;
-  QString operator_name_;
+  WriteHandler write_handler_;
   std::optional<WorkflowStep> running_;
   bool settings_changed_ = false;
+  bool opening_ = false;  // a session is being opened: results of the old one are dropped
+  bool export_gate_refused_ = false;  // the last write was refused by the plausibility gate
 };
 
 }  // namespace drillcal::ui

@@ -2,6 +2,7 @@
 
 #include "ui/wizard/motion_dialog.h"
 #include "ui/wizard/workflow_worker.h"
+#include "ui/wizard/write_confirm_dialog.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -27,6 +28,19 @@ QString WorkflowStepName(WorkflowStep step) {
   return {};
 }
 
+BaseOutcome OutcomeOf(const workflow::BaseRun& run) {
+  BaseOutcome o;
+  o.run = run.number;
+  o.result = run.result;
+  o.choice = run.choice;
+  o.program_holes = run.program_holes;
+  o.nominal_holes = run.nominal_holes;
+  o.base_from_workpiece_nominal = run.base_from_workpiece_nominal;
+  o.base_index = run.base_index;
+  o.stored_utc = QString::fromStdString(run.stored_utc);
+  return o;
+}
+
 namespace {
 void RegisterTypes() {
   static const bool done = [] {
@@ -35,6 +49,8 @@ void RegisterTypes() {
     qRegisterMetaType<LaserAndZeroResult>();
     qRegisterMetaType<BaseOutcome>();
     qRegisterMetaType<RobotWriteReport>();
+    qRegisterMetaType<SessionSnapshot>();
+    qRegisterMetaType<RobotPosition>();
     qRegisterMetaType<SessionInfo>();
     qRegisterMetaType<workflow::PositionStepResult>();
     qRegisterMetaType<workflow::DirectionStepResult>();
@@ -158,8 +174,11 @@ void WorkflowController::runLaser() {
 void WorkflowController::runBase(BaseChoice choice) {
   post([choice](WorkflowWorker& w) { w.RunBase(choice); });
 }
-void WorkflowController::writeToRobot(const robot_export::RobotWriteRequest& request) {
-  post([request](WorkflowWorker& w) { w.WriteToRobot(request); });
+void WorkflowController::writeToRobot(const RobotWriteOrder& order) {
+  post([order](WorkflowWorker& w) { w.WriteToRobot(order); });
+}
+void WorkflowController::returnToStepStart() {
+  post([](WorkflowWorker& w) { w.ReturnToStepStart(); });
 }
 
 void WorkflowController::recordOverride(WorkflowStep step, const QString& engineer,
@@ -193,13 +212,18 @@ void WorkflowController::recordOverride(WorkflowStep step, const QString& engine
   });
 }
 
-void WorkflowController::recordExportSaved(const QString& file, const QString& format) {
-  const QString what = QStringLiteral("export (%1) saved to %2").arg(format, file);
-  post([what, format, file](WorkflowWorker& w) {
-    w.RecordAudit(session::Step::kExport, QStringLiteral("operator"), what,
-                  {{"format", format.toStdString()}, {"file", file.toStdString()}});
-    w.MarkExportCompleted(QStringLiteral("operator"));
+void WorkflowController::recordExportSaved(const QString& file, const QString& format,
+                                           const QString& session_path) {
+  post([file, format, session_path](WorkflowWorker& w) {
+    w.RecordExportSaved(file, format, session_path);
   });
+}
+
+void WorkflowController::recordToleranceChange(const QString& who, const QString& what,
+                                               const nlohmann::json& details) {
+  if (session_path_.isEmpty()) return;
+  post(
+      [who, what, details](WorkflowWorker& w) { w.RecordAudit(std::nullopt, who, what, details); });
 }
 
 void WorkflowController::cancelStep() {
@@ -213,6 +237,11 @@ void WorkflowController::withVirtualCell(std::function<void(devices::VirtualCell
 MotionAnswer WorkflowController::askMotion(const MotionRequest& request) {
   if (motion_handler_) return motion_handler_(request);
   return MotionDialog::Ask(request, dialog_parent_);
+}
+
+bool WorkflowController::askWrite(const robot_export::WritePreview& preview) {
+  if (write_handler_) return write_handler_(preview);
+  return WriteConfirmDialog::Ask(preview, dialog_parent_);
 }
 
 bool WorkflowController::askOperator(const workflow::OperatorRequest& request) {

@@ -14,6 +14,7 @@
 
 #include <QObject>
 #include <QPointer>
+#include <nlohmann/json.hpp>
 
 #include <functional>
 #include <memory>
@@ -43,6 +44,10 @@ class WorkflowController : public QObject {
   using OperatorHandler = std::function<bool(const workflow::OperatorRequest& request)>;
   void setMotionHandler(MotionHandler handler) { motion_handler_ = std::move(handler); }
   void setOperatorHandler(OperatorHandler handler) { operator_handler_ = std::move(handler); }
+  // Asks the operator to confirm a robot write (old value -> new value, verdict); true writes.
+  // Default: WriteConfirmDialog. Never answered automatically, not even on the virtual cell.
+  using WriteHandler = std::function<bool(const robot_export::WritePreview& preview)>;
+  void setWriteHandler(WriteHandler handler) { write_handler_ = std::move(handler); }
   // Parent of the default dialogs.
   void setDialogParent(QWidget* parent) { dialog_parent_ = parent; }
 
@@ -77,13 +82,20 @@ class WorkflowController : public QObject {
   void runDirection();
   void runLaser();
   void runBase(drillcal::ui::BaseChoice choice);
-  // Gate, write BASE_DATA[n], read back and audit (KUKA; the virtual cell's robot is a KUKA).
-  void writeToRobot(const drillcal::robot_export::RobotWriteRequest& request);
+  // Writes a frame stored in the open session: gate, read the current BASE_DATA[n], the operator's
+  // confirmation, write, read back, audit (KUKA; the virtual cell's robot is a KUKA).
+  void writeToRobot(const drillcal::ui::RobotWriteOrder& order);
+  // After a step stopped part-way: moves the robot back to where the step started (confirmed).
+  void returnToStepStart();
   // Records an engineer's acceptance of a non-green verdict in the session's audit log.
   void recordOverride(drillcal::ui::WorkflowStep step, const QString& engineer,
                       const QString& reason, const drillcal::Acceptance& acceptance);
-  // Records an export saved to a file and marks the export step completed.
-  void recordExportSaved(const QString& file, const QString& format);
+  // Records an export of the session in `session_path` saved to a file (audited with the session's
+  // operator) and marks the export step completed.
+  void recordExportSaved(const QString& file, const QString& format, const QString& session_path);
+  // Records a change of the tolerances in the open session's audit log (when one is open).
+  void recordToleranceChange(const QString& who, const QString& what,
+                             const nlohmann::json& details);
   // Cancels the running step at its next device call.
   void cancelStep();
 
@@ -106,6 +118,12 @@ class WorkflowController : public QObject {
   void laserDone(const drillcal::ui::LaserAndZeroResult& result);
   void baseDone(const drillcal::ui::BaseOutcome& outcome);
   void robotWriteDone(const drillcal::ui::RobotWriteReport& report);
+  // What the open session holds (after it opened, after every step, when it closed).
+  void sessionStateChanged(const drillcal::ui::SessionSnapshot& snapshot);
+  // A step stopped with the robot away from where the step started.
+  void robotAwayFromStepStart(drillcal::ui::WorkflowStep step,
+                              const drillcal::ui::RobotPosition& position);
+  void robotReturnedToStepStart(drillcal::ui::WorkflowStep step);
   // Step 4: one datum hole measured ("datum hole P2 measured (2 of 4): centre ... laser ...").
   void datumHoleMeasured(const QString& text);
   // A laser reading taken during a step, mm.
@@ -121,6 +139,7 @@ class WorkflowController : public QObject {
   void requestDone();
   MotionAnswer askMotion(const MotionRequest& request);
   bool askOperator(const workflow::OperatorRequest& request);
+  bool askWrite(const robot_export::WritePreview& preview);
 
   AppSettings settings_;
   bool virtual_cell_ = true;
@@ -133,6 +152,7 @@ class WorkflowController : public QObject {
   QString session_path_;
   MotionHandler motion_handler_;
   OperatorHandler operator_handler_;
+  WriteHandler write_handler_;
   QPointer<QWidget> dialog_parent_;
 };
 

@@ -4,6 +4,7 @@
 // through queued signals), and their Qt metatype declarations.
 #include "core/basedetect/acceptance.h"
 #include "core/export/frame_writer.h"
+#include "core/workflow/calibration_session.h"
 #include "core/workflow/procedure.h"
 #include "core/workflow/session_restore.h"
 
@@ -11,6 +12,7 @@
 #include <QString>
 
 #include <memory>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -46,27 +48,59 @@ struct LaserAndZeroResult {
   workflow::LaserZeroStepResult zero;
 };
 
-// Base detection as the operator chose it: all datum holes (three-hole methods) or the first two
-// (two-hole method).
-enum class BaseChoice { kThreeHole, kTwoHole };
+// Base detection as the operator chose it (workflow::BaseChoice: three-hole or two-hole).
+using BaseChoice = workflow::BaseChoice;
 
-// Base detection and, on the virtual cell, the comparison with its truth
+// One base-detection run of the session and, on the virtual cell, the comparison with its truth
 // (workflow::SimulationReportJson as JSON text; empty on a real cell).
 struct BaseOutcome {
+  int run = 0;  // workflow::BaseRun::number in its session
   workflow::BaseStepResult result;
   BaseChoice choice = BaseChoice::kThreeHole;
   std::vector<Eigen::Vector3d> program_holes;  // nominal program holes (robot base, mm)
   HoleList nominal_holes;                      // nominal datum holes used (robot base, mm)
   Rigid3 base_from_workpiece_nominal = Rigid3::Identity();  // BASE_DATA[n] nominal
   int base_index = 1;                                       // BASE_DATA[n]
+  QString stored_utc;                                       // when the run was stored
   QString truth_report_json;
+};
+
+// What the open session holds, as the worker's workflow::CalibrationSession sees it: which
+// calibration results are current, which base runs are out of date, and the frames that may be
+// exported (only frames stored in this session's file).
+struct SessionSnapshot {
+  QString path;  // the session file (empty: no session open)
+  bool position = false, direction = false, laser = false;  // steps 1-3 have a current result
+  std::vector<int> outdated_runs;                   // base runs the head calibration outdated
+  std::vector<workflow::ExportCandidate> frames;    // exportable frames, newest run first
+  std::optional<workflow::FrameRef> default_frame;  // best verdict, then least squares
+};
+
+// "Write to robot" as the GUI asks for it: which stored frame of which session. The worker
+// writes only a frame of ITS open session, rebuilt from its own state.
+struct RobotWriteOrder {
+  QString session_path;
+  workflow::FrameRef frame;
+  std::optional<robot_export::Override> gate_override;  // an engineer's override of the gate
 };
 
 // What "Write to robot" did: the verified write's outcome, or why it failed.
 struct RobotWriteReport {
   bool ok = false;
+  bool gate_refused = false;  // the plausibility gate refused (an engineer may override)
+  bool cancelled = false;     // the operator cancelled in the confirmation
+  workflow::FrameRef frame;
+  Acceptance verdict;  // the export verdict (the frame's combined with the gate's)
   robot_export::RobotWriteOutcome outcome;
   QString message;  // the device's or the gate's sentence when !ok; a summary when ok
+};
+
+// Where the robot is after a step stopped part-way, against where the step started.
+struct RobotPosition {
+  XyzAbc now;
+  XyzAbc step_start;
+  double distance_mm = 0;   // translation from the start
+  double rotation_deg = 0;  // rotation from the start
 };
 
 // A session the controller opened: its file and what was already stored in it.
@@ -74,7 +108,11 @@ struct SessionInfo {
   QString path;
   bool resumed = false;
   std::shared_ptr<const workflow::RestoredSession> restored;  // set when resumed
+  std::optional<BaseOutcome> base;  // a resumed session's stored base detection (its run 1)
 };
+
+// The outcome shown for a stored base-detection run.
+BaseOutcome OutcomeOf(const workflow::BaseRun& run);
 
 }  // namespace drillcal::ui
 
@@ -83,6 +121,8 @@ Q_DECLARE_METATYPE(drillcal::ui::MotionRequest)
 Q_DECLARE_METATYPE(drillcal::ui::LaserAndZeroResult)
 Q_DECLARE_METATYPE(drillcal::ui::BaseOutcome)
 Q_DECLARE_METATYPE(drillcal::ui::RobotWriteReport)
+Q_DECLARE_METATYPE(drillcal::ui::SessionSnapshot)
+Q_DECLARE_METATYPE(drillcal::ui::RobotPosition)
 Q_DECLARE_METATYPE(drillcal::ui::SessionInfo)
 Q_DECLARE_METATYPE(drillcal::workflow::PositionStepResult)
 Q_DECLARE_METATYPE(drillcal::workflow::DirectionStepResult)

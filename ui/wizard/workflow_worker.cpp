@@ -1,9 +1,11 @@
 #include "ui/wizard/workflow_worker.h"
 
+#include "core/export/plausibility_gate.h"
 #include "core/session/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/session/session_audit_sink.h"
 #include "core/session/session_reader.h"
+#include "core/session/session_types.h"
 #include "core/sim/virtual_cell_config.h"
 #include "core/workflow/session_restore.h"
 #include "core/workflow/simulation_report.h"
@@ -64,7 +66,7 @@ std::optional<T> AskGui(WorkflowController* controller, const std::atomic<bool>&
 
 Error Cancelled(const std::string& what) {
   return MakeError(ErrorCode::kRefused, what +
-                                            " Nothing else was moved or measured; press the "
+                                            " The robot made no further motion; press the "
                                             "button again to repeat the step.");
 }
 
@@ -258,6 +260,21 @@ void WorkflowWorker::Post(std::function<void(WorkflowController&)> fn) {
       controller_, [c = controller_, fn] { fn(*c); }, Qt::QueuedConnection);
 }
 
+void WorkflowWorker::PostSnapshot() {
+  SessionSnapshot snap;
+  if (state_) {
+    snap.path = QString::fromStdString(state_->path());
+    snap.position = state_->position().has_value();
+    snap.direction = state_->direction().has_value();
+    snap.laser = state_->laser().has_value() && state_->zero().has_value();
+    for (const auto& run : state_->base_runs())
+      if (run.outdated) snap.outdated_runs.push_back(run.number);
+    snap.frames = state_->ExportCandidates();
+    if (auto d = state_->DefaultExport()) snap.default_frame = d->ref;
+  }
+  Post([snap](WorkflowController& c) { emit c.sessionStateChanged(snap); });
+}
+
 void WorkflowWorker::ReportDevices(const QString& error) {
   const DeviceStatus r = StatusOf(virtual_cell_, robot_ ? robot_->label() : std::string(), error);
   const DeviceStatus c = StatusOf(virtual_cell_, camera_ ? camera_->label() : std::string(), error);
@@ -267,6 +284,36 @@ void WorkflowWorker::ReportDevices(const QString& error) {
     emit ctl.deviceStatusChanged(DeviceKind::kCamera, c);
     emit ctl.deviceStatusChanged(DeviceKind::kLaser, l);
   });
+}
+
+Status WorkflowWorker::ContactDevices() {
+  // Each device is asked once; its entry in the strip turns green only when IT answered, and a
+  // device that does not answer is named (not painted on the others).
+  std::optional<Error> first;
+  auto report = [&](DeviceKind kind, const std::string& label, const std::string& what,
+                    std::optional<Error> err) {
+    QString text;
+    if (err) {
+      text = QString::fromStdString(err->message);
+      if (!first) {
+        first = *err;
+        first->message = label + " (" + what + ") did not answer: " + err->message;
+      }
+    }
+    const DeviceStatus st = StatusOf(virtual_cell_, label, text);
+    Post([kind, st](WorkflowController& c) { emit c.deviceStatusChanged(kind, st); });
+  };
+  auto pose = robot_->ReadPose(3000).Wait();
+  report(DeviceKind::kRobot, robot_->label(), "robot, reading $POS_ACT",
+         pose ? std::nullopt : std::optional<Error>(pose.error()));
+  auto frame = camera_->Grab(5000).Wait();
+  report(DeviceKind::kCamera, camera_->label(), "camera, grabbing one frame",
+         frame ? std::nullopt : std::optional<Error>(frame.error()));
+  auto reading = laser_->Read(1500).Wait();
+  report(DeviceKind::kLaser, laser_->label(), "laser, one reading",
+         reading ? std::nullopt : std::optional<Error>(reading.error()));
+  if (first) return *first;
+  return Ok{};
 }
 
 Status WorkflowWorker::EnsureConnected() {
@@ -325,17 +372,14 @@ Status WorkflowWorker::EnsureConnected() {
       },
       [this](const workflow::OperatorRequest& r) { return HandleOperator(r); });
   io_ = std::make_unique<StepIo>(*this, *device_io_);
-  // A first pose read proves the robot link works before the operator starts.
-  auto pose = robot_->ReadPose(3000).Wait();
-  if (!pose) return pose.error();
+  // Every device answers once before the operator starts.
+  if (auto s = ContactDevices(); !s) return s.error();
   connected_ = true;
-  ReportDevices();
   return Ok{};
 }
 
 void WorkflowWorker::Connect() {
   if (auto s = EnsureConnected(); !s) {
-    ReportDevices(QString::fromStdString(s.error().message));
     const QString msg = QString::fromStdString(s.error().message);
     Post([msg](WorkflowController& c) { emit c.sessionFailed(msg); });
   }
@@ -393,9 +437,19 @@ bool WorkflowWorker::BeginStep(WorkflowStep step) {
   cancel.store(false);
   step_auto_ = false;
   motion_cancelled_ = false;
+  step_start_pose_.reset();
   Post([step](WorkflowController& c) { emit c.stepStarted(step); });
+  if (!state_ || !writer_) {
+    Fail(step, MakeError(ErrorCode::kInvalidArgument,
+                         "Start a new session or resume one first: every measurement is stored "
+                         "in a session."));
+    return false;
+  }
   if (auto s = EnsureConnected(); !s) {
-    ReportDevices(QString::fromStdString(s.error().message));
+    Fail(step, s.error());
+    return false;
+  }
+  if (auto s = state_->CanRun(SessionStep(step)); !s) {
     Fail(step, s.error());
     return false;
   }
@@ -404,11 +458,10 @@ bool WorkflowWorker::BeginStep(WorkflowStep step) {
     ReportDevices();
   }
   io_->step = step;
-  if (writer_) {
-    if (auto s = writer_->MarkStepStarted(SessionStep(step), who()); !s) {
-      Fail(step, s.error());
-      return false;
-    }
+  if (auto pose = robot_->ReadPose(3000).Wait()) step_start_pose_ = *pose;
+  if (auto s = writer_->MarkStepStarted(SessionStep(step), who()); !s) {
+    Fail(step, s.error());
+    return false;
   }
   return true;
 }
@@ -417,10 +470,11 @@ void WorkflowWorker::Fail(WorkflowStep step, const Error& error) {
   QString msg = QString::fromStdString(error.message);
   if (motion_cancelled_ && error.code == ErrorCode::kRefused && !msg.contains("press the button"))
     msg = QStringLiteral(
-              "The step was cancelled: %1. Nothing else was moved; press the button "
+              "The step was cancelled: %1. The robot made no further motion; press the button "
               "again to repeat the step.")
               .arg(msg);
   Post([step, msg](WorkflowController& c) { emit c.stepFailed(step, msg); });
+  ReportRobotPosition(step);
   // The status strip names the device that failed (its messages carry the device's label).
   if (!connected_ || !devices::IsDeviceFailure(error)) return;
   auto mark = [&](DeviceKind kind, const std::string& label) {
@@ -434,133 +488,186 @@ void WorkflowWorker::Fail(WorkflowStep step, const Error& error) {
   if (laser_) mark(DeviceKind::kLaser, laser_->label());
 }
 
+void WorkflowWorker::ReportRobotPosition(WorkflowStep step) {
+  if (!connected_ || !robot_ || !step_start_pose_) return;
+  auto now = robot_->ReadPose(3000).Wait();
+  if (!now) return;
+  RobotPosition p;
+  p.now = *now;
+  p.step_start = *step_start_pose_;
+  const FrameDifference d = CompareFrames(RigidFromXyzAbc(p.step_start), RigidFromXyzAbc(p.now));
+  p.distance_mm = d.translation_mm;
+  p.rotation_deg = d.rotation_deg;
+  if (p.distance_mm < 0.05 && p.rotation_deg < 0.01) return;  // where the step started
+  Post([step, p](WorkflowController& c) { emit c.robotAwayFromStepStart(step, p); });
+}
+
+void WorkflowWorker::ReturnToStepStart() {
+  if (!step_start_pose_ || !io_ || !connected_) return;
+  const XyzAbc target = *step_start_pose_;
+  const WorkflowStep step = io_->step;
+  cancel.store(false);
+  step_auto_ = false;
+  motion_cancelled_ = false;
+  Post([step](WorkflowController& c) { emit c.stepStarted(step); });
+  auto s =
+      io_->MoveTo(target, "back to where the " + WorkflowStepName(step).toStdString() + " started");
+  if (!s) {
+    const QString msg = QStringLiteral("The robot did not return to the step's start pose: %1")
+                            .arg(QString::fromStdString(s.error().message));
+    Post([step, msg](WorkflowController& c) { emit c.stepFailed(step, msg); });
+    ReportRobotPosition(step);
+    return;
+  }
+  if (writer_)
+    (void)writer_->Audit(who(), SessionStep(step),
+                         "robot returned to the start pose of the " +
+                             WorkflowStepName(step).toStdString() + " after it stopped");
+  Post([step](WorkflowController& c) { emit c.robotReturnedToStepStart(step); });
+}
+
 void WorkflowWorker::RunPosition() {
   const WorkflowStep step = WorkflowStep::kPosition;
   if (!BeginStep(step)) return;
-  auto r = workflow::RunPositionCalibration(*io_, cfg_, sink());
+  auto r = workflow::RunPositionCalibration(*io_, state_->cfg(), sink());
   if (!r) return Fail(step, r.error());
-  if (writer_) {
-    if (auto s = workflow::StorePosition(*writer_, *session_sink_, *r, who()); !s)
-      return Fail(step, s.error());
-  }
-  pos_ = *r;
-  dir_.reset();  // the direction calibration used the previous position calibration
-  base_.reset();
-  restored_head_.reset();
+  if (auto s = workflow::StorePosition(*writer_, *session_sink_, *r, who()); !s)
+    return Fail(step, s.error());
+  state_->SetPosition(*r);  // the direction calibration and the base runs are out of date now
   auto copy = *r;
   Post([copy](WorkflowController& c) { emit c.positionDone(copy); });
+  PostSnapshot();
 }
 
 void WorkflowWorker::RunDirection() {
   const WorkflowStep step = WorkflowStep::kDirection;
   if (!BeginStep(step)) return;
-  if (!pos_)
-    return Fail(step, MakeError(ErrorCode::kInvalidArgument,
-                                "Run the position calibration (step 1) first."));
-  auto r = workflow::RunDirectionCalibration(*io_, cfg_, *pos_, sink());
+  auto r = workflow::RunDirectionCalibration(*io_, state_->cfg(), *state_->position(), sink());
   if (!r) return Fail(step, r.error());
-  if (writer_) {
-    if (auto s = workflow::StoreDirection(*writer_, *session_sink_, *r, who()); !s)
-      return Fail(step, s.error());
-  }
-  dir_ = *r;
-  base_.reset();
-  restored_head_.reset();
+  if (auto s = workflow::StoreDirection(*writer_, *session_sink_, *r, who()); !s)
+    return Fail(step, s.error());
+  state_->SetDirection(*r);
   auto copy = *r;
   Post([copy](WorkflowController& c) { emit c.directionDone(copy); });
+  PostSnapshot();
 }
 
 void WorkflowWorker::RunLaser() {
   const WorkflowStep step = WorkflowStep::kLaser;
   if (!BeginStep(step)) return;
-  auto l = workflow::RunLaserCalibration(*io_, cfg_, sink());
+  auto l = workflow::RunLaserCalibration(*io_, state_->cfg(), sink());
   if (!l) return Fail(step, l.error());
-  if (writer_) {
-    if (auto s = workflow::StoreLaser(*writer_, *session_sink_, *l, who()); !s)
-      return Fail(step, s.error());
-    if (auto s = writer_->MarkStepStarted(session::Step::kLaserZeroing, who()); !s)
-      return Fail(step, s.error());
-  }
-  auto z = workflow::RunLaserZero(*io_, cfg_, sink());
+  if (auto s = workflow::StoreLaser(*writer_, *session_sink_, *l, who()); !s)
+    return Fail(step, s.error());
+  if (auto s = writer_->MarkStepStarted(session::Step::kLaserZeroing, who()); !s)
+    return Fail(step, s.error());
+  auto z = workflow::RunLaserZero(*io_, state_->cfg(), sink());
   if (!z) return Fail(step, z.error());
-  if (writer_) {
-    if (auto s = workflow::StoreLaserZero(*writer_, *session_sink_, *z, who()); !s)
-      return Fail(step, s.error());
-  }
-  laser_result_ = *l;
-  zero_ = *z;
-  base_.reset();
-  restored_head_.reset();
+  if (auto s = workflow::StoreLaserZero(*writer_, *session_sink_, *z, who()); !s)
+    return Fail(step, s.error());
+  state_->SetLaser(*l, *z);
   LaserAndZeroResult copy{*l, *z};
   Post([copy](WorkflowController& c) { emit c.laserDone(copy); });
+  PostSnapshot();
 }
 
 void WorkflowWorker::RunBase(BaseChoice choice) {
   const WorkflowStep step = WorkflowStep::kBase;
   if (!BeginStep(step)) return;
-  HeadCalibration head;
-  if (pos_ && dir_ && laser_result_ && zero_) {
-    head = workflow::AssembleHeadCalibration(cfg_, *pos_, *dir_, *laser_result_, *zero_);
-  } else if (restored_head_) {
-    head = *restored_head_;
-  } else {
-    return Fail(step, MakeError(ErrorCode::kInvalidArgument,
-                                "Complete steps 1 to 3 first: base detection needs the head "
-                                "calibration."));
-  }
-  workflow::CellConfig cfg = cfg_;
-  if (choice == BaseChoice::kTwoHole && cfg.datum_holes.size() > 2) cfg.datum_holes.resize(2);
+  const HeadCalibration head = *state_->Head();  // CanRun checked it
+  const workflow::CellConfig cfg = state_->BaseConfig(choice);
   workflow::MeasurementSink& measurements = sink();
   progress_sink_->holes_done = 0;
   progress_sink_->holes_planned = static_cast<int>(cfg.datum_holes.size());
   progress_sink_->hole_radius_px = 0.5 * cfg.datum_hole_diameter_mm * head.px_per_mm;
   auto r = workflow::RunBaseDetection(*io_, cfg, head, measurements);
   if (!r) return Fail(step, r.error());
-  if (writer_) {
-    if (auto s = workflow::StoreBase(*writer_, *session_sink_, cfg, *r, who()); !s)
-      return Fail(step, s.error());
-  }
-  base_ = *r;
-  BaseOutcome out;
-  out.result = *r;
-  out.choice = choice;
-  out.program_holes = cfg.program_holes;
-  out.nominal_holes = cfg.datum_holes;
-  out.base_from_workpiece_nominal = RigidFromXyzAbc(cfg.nominal_base);
-  out.base_index = cfg.base_index;
-  if (virtual_cell_ && host_ && pos_ && dir_ && laser_result_ && zero_) {
-    workflow::ProcedureRun run{*pos_, *dir_, *laser_result_, *zero_, head, *r};
+  std::map<BaseMethod, std::int64_t> ids;
+  if (auto s = workflow::StoreBase(*writer_, *session_sink_, cfg, *r, who(), &ids); !s)
+    return Fail(step, s.error());
+  BaseOutcome out = OutcomeOf(state_->AddBaseRun(choice, *r, ids, session::NowUtc()));
+  if (virtual_cell_ && host_ && state_->position() && state_->direction() && state_->laser() &&
+      state_->zero()) {
+    workflow::ProcedureRun pr{
+        *state_->position(), *state_->direction(), *state_->laser(), *state_->zero(), head, *r};
     out.truth_report_json =
-        QString::fromStdString(workflow::SimulationReportJson(run, cfg, host_->cell()).dump());
+        QString::fromStdString(workflow::SimulationReportJson(pr, cfg, host_->cell()).dump());
   }
   Post([out](WorkflowController& c) { emit c.baseDone(out); });
+  PostSnapshot();
 }
 
-void WorkflowWorker::WriteToRobot(const robot_export::RobotWriteRequest& request) {
+void WorkflowWorker::WriteToRobot(const RobotWriteOrder& order) {
   const WorkflowStep step = WorkflowStep::kExport;
   cancel.store(false);
   Post([step](WorkflowController& c) { emit c.stepStarted(step); });
   RobotWriteReport report;
-  if (auto s = EnsureConnected(); !s) {
-    report.message = QString::fromStdString(s.error().message);
-  } else if (!writer_) {
+  report.frame = order.frame;
+  std::optional<workflow::ExportCandidate> frame;
+  if (!state_ || !writer_) {
     report.message = QStringLiteral("Open a session first: every robot write is audited.");
+  } else if (order.session_path != QString::fromStdString(state_->path())) {
+    // The mechanism that keeps a frame of another session off the robot: the worker writes only
+    // what ITS open session stored, whatever the GUI shows.
+    report.message =
+        QStringLiteral(
+            "Nothing was written: the frame belongs to session %1, but the open session is %2. "
+            "Export a frame of the open session.")
+            .arg(QFileInfo(order.session_path).fileName(),
+                 QFileInfo(QString::fromStdString(state_->path())).fileName());
+  } else if (!(frame = state_->Candidate(order.frame))) {
+    report.message =
+        QStringLiteral(
+            "Nothing was written: this session has no current stored %1 frame of run %2 (run "
+            "the base detection of this session, step 4, first).")
+            .arg(QString::fromLatin1(BaseMethodName(order.frame.method)))
+            .arg(order.frame.run);
+  } else if (auto s = EnsureConnected(); !s) {
+    report.message = QString::fromStdString(s.error().message);
   } else {
+    const std::string file =
+        QFileInfo(QString::fromStdString(state_->path())).fileName().toStdString();
+    robot_export::RobotWriteRequest rq;
+    rq.frame.actual_from_nominal = frame->actual_from_nominal;
+    rq.frame.nominal_base = frame->base_from_workpiece_nominal;
+    rq.frame.base_index = frame->base_index;
+    rq.frame.comment = "drillcal session " + file + ", " + frame->Describe();
+    rq.limits.max_translation_mm = state_->limits().plausible_translation_mm;
+    rq.limits.max_rotation_deg = state_->limits().plausible_rotation_deg;
+    rq.override_decision = order.gate_override;
+    rq.who = who();
+    rq.frame_acceptance = frame->acceptance;
+    rq.frame_description = frame->Describe() + ", session " + file;
+    const robot_export::PlausibilityCheck gate =
+        robot_export::CheckPlausibility(rq.frame.actual_from_nominal, rq.limits);
+    report.verdict = robot_export::ExportVerdict(frame->acceptance, gate, order.gate_override);
     devices::KukaFrameWriter frame_writer(*robot_);
     session::SessionAuditSink audit(*writer_);
-    auto out = robot_export::WriteBaseToRobot(frame_writer, request, audit);
+    bool asked = false;
+    WorkflowController* c = controller_;
+    auto confirm = [&](const robot_export::WritePreview& preview) {
+      asked = true;
+      auto yes = AskGui<bool>(controller_, stopping, cancel,
+                              [c, preview] { return c->askWrite(preview); });
+      return yes.value_or(false);
+    };
+    auto out = robot_export::WriteBaseToRobot(frame_writer, rq, audit, confirm);
     if (!out) {
       report.message = QString::fromStdString(out.error().message);
+      report.gate_refused =
+          out.error().code == ErrorCode::kRefused && !gate.within && !order.gate_override;
+      report.cancelled = out.error().code == ErrorCode::kRefused && asked;
     } else {
       report.ok = true;
       report.outcome = *out;
+      report.verdict = out->verdict;
       report.message =
           QStringLiteral("BASE_DATA[%1] written to %2 and read back (difference %3 mm / %4 deg).")
-              .arg(request.frame.base_index)
+              .arg(rq.frame.base_index)
               .arg(QString::fromStdString(frame_writer.Describe()))
               .arg(out->difference.translation_mm, 0, 'g', 3)
               .arg(out->difference.rotation_deg, 0, 'g', 3);
-      if (auto s = writer_->MarkStepCompleted(session::Step::kExport, request.who); !s)
+      if (auto s = writer_->MarkStepCompleted(session::Step::kExport, who()); !s)
         report.message += QStringLiteral(" The session could not mark the export completed: %1")
                               .arg(QString::fromStdString(s.error().message));
     }

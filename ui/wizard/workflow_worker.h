@@ -6,6 +6,7 @@
 // loop, so jobs are queued and never run nested: a job posted while another one waits for a device
 // runs after it.
 #include "core/session/session_writer.h"
+#include "core/workflow/calibration_session.h"
 #include "core/workflow/cell_config.h"
 #include "core/workflow/session_recording.h"
 #include "ui/app_settings.h"
@@ -53,10 +54,16 @@ class WorkflowWorker : public QObject {
   void RunDirection();
   void RunLaser();
   void RunBase(BaseChoice choice);
-  void WriteToRobot(const robot_export::RobotWriteRequest& request);
+  // Writes a frame stored in the open session (never anything else) after the operator confirmed
+  // the old and new value.
+  void WriteToRobot(const RobotWriteOrder& order);
+  // Moves the robot back to where the last stopped step started (motion confirmed as always).
+  void ReturnToStepStart();
   void RecordAudit(std::optional<session::Step> step, const QString& who, const QString& what,
                    const nlohmann::json& details);
-  void MarkExportCompleted(const QString& who);
+  // An export saved to `file` from the session in `session_path`: audited with the session's
+  // operator, the export step marked completed.
+  void RecordExportSaved(const QString& file, const QString& format, const QString& session_path);
   void CloseSession();
   void Shutdown();
   // Live frames every `interval_ms` while idle (0: off).
@@ -80,7 +87,13 @@ class WorkflowWorker : public QObject {
   bool ConfirmMotion(const devices::MotionProposal& proposal, const std::string& why);
   Status HandleOperator(const workflow::OperatorRequest& request);
   void ReportDevices(const QString& error = {});
+  // Contacts each device once; each status is green only after its device answered.
+  Status ContactDevices();
   void Post(std::function<void(WorkflowController&)> fn);
+  // Sends the session's state (current steps, out-of-date runs, exportable frames) to the GUI.
+  void PostSnapshot();
+  // After a step stopped part-way: reports where the robot is if it is away from the step's start.
+  void ReportRobotPosition(WorkflowStep step);
   std::string who() const { return operator_name_.toStdString(); }
 
   AppSettings settings_;
@@ -111,13 +124,10 @@ class WorkflowWorker : public QObject {
   std::unique_ptr<workflow::SessionSink> session_sink_;
   workflow::NullSink null_sink_;
   QString operator_name_ = QStringLiteral("operator");
-
-  std::optional<workflow::PositionStepResult> pos_;
-  std::optional<workflow::DirectionStepResult> dir_;
-  std::optional<workflow::LaserStepResult> laser_result_;
-  std::optional<workflow::LaserZeroStepResult> zero_;
-  std::optional<HeadCalibration> restored_head_;
-  std::optional<workflow::BaseStepResult> base_;
+  // Everything the open session measured and may export: one object per session, replaced (not
+  // cleared) when another session opens.
+  std::unique_ptr<workflow::CalibrationSession> state_;
+  std::optional<XyzAbc> step_start_pose_;  // TCP pose when the running step started
 };
 
 }  // namespace drillcal::ui

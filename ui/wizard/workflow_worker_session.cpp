@@ -14,8 +14,9 @@
 namespace drillcal::ui {
 
 void WorkflowWorker::CreateSession(const NewSessionRequest& request, const QString& path) {
+  // The previous session ends here, whatever happens next: its state cannot reach the new one.
+  CloseSession();
   if (auto s = EnsureConnected(); !s) {
-    ReportDevices(QString::fromStdString(s.error().message));
     const QString msg = QString::fromStdString(s.error().message);
     Post([msg](WorkflowController& c) { emit c.sessionFailed(msg); });
     return;
@@ -43,29 +44,23 @@ void WorkflowWorker::CreateSession(const NewSessionRequest& request, const QStri
   writer_ = std::move(*w);
   session_sink_ = std::make_unique<workflow::SessionSink>(*writer_);
   operator_name_ = request.operator_name;
-  pos_.reset();
-  dir_.reset();
-  laser_result_.reset();
-  zero_.reset();
-  restored_head_.reset();
-  base_.reset();
+  state_ = std::make_unique<workflow::CalibrationSession>(writer_->path(), cfg_);
   SessionInfo info;
   info.path = QString::fromStdString(writer_->path());
   Post([info](WorkflowController& c) {
     c.session_path_ = info.path;
     emit c.sessionOpened(info);
   });
+  PostSnapshot();
 }
 
 void WorkflowWorker::ResumeSession(const QString& path) {
+  CloseSession();
   auto fail = [this](const std::string& m) {
     const QString msg = QString::fromStdString(m);
     Post([msg](WorkflowController& c) { emit c.sessionFailed(msg); });
   };
-  if (auto s = EnsureConnected(); !s) {
-    ReportDevices(QString::fromStdString(s.error().message));
-    return fail(s.error().message);
-  }
+  if (auto s = EnsureConnected(); !s) return fail(s.error().message);
   std::shared_ptr<workflow::RestoredSession> restored;
   {
     auto reader = session::SessionReader::Open(path.toStdString());
@@ -79,13 +74,8 @@ void WorkflowWorker::ResumeSession(const QString& path) {
   writer_ = std::move(*w);
   session_sink_ = std::make_unique<workflow::SessionSink>(*writer_);
   operator_name_ = QString::fromStdString(restored->session.metadata.operator_name);
-  if (restored->cell_config) cfg_ = *restored->cell_config;
-  pos_ = restored->position;
-  dir_ = restored->direction;
-  laser_result_ = restored->laser;
-  zero_ = restored->zero;
-  restored_head_ = restored->head;
-  base_ = restored->base;
+  state_ = std::make_unique<workflow::CalibrationSession>(
+      workflow::CalibrationSession::Resumed(writer_->path(), *restored, cfg_));
   if (auto a = writer_->Audit(who(), std::nullopt,
                               "session resumed in drillcal " + std::string(kVersion),
                               {{"resume", restored->resume.message}});
@@ -96,10 +86,12 @@ void WorkflowWorker::ResumeSession(const QString& path) {
   info.path = QString::fromStdString(writer_->path());
   info.resumed = true;
   info.restored = restored;
+  if (!state_->base_runs().empty()) info.base = OutcomeOf(state_->base_runs().front());
   Post([info](WorkflowController& c) {
     c.session_path_ = info.path;
     emit c.sessionOpened(info);
   });
+  PostSnapshot();
 }
 
 void WorkflowWorker::RecordAudit(std::optional<session::Step> step, const QString& who_text,
@@ -116,9 +108,20 @@ void WorkflowWorker::RecordAudit(std::optional<session::Step> step, const QStrin
   }
 }
 
-void WorkflowWorker::MarkExportCompleted(const QString& who_text) {
-  if (!writer_) return;
-  if (auto s = writer_->MarkStepCompleted(session::Step::kExport, who_text.toStdString()); !s) {
+void WorkflowWorker::RecordExportSaved(const QString& file, const QString& format,
+                                       const QString& session_path) {
+  if (!writer_ || !state_ || session_path != QString::fromStdString(state_->path())) {
+    Post([](WorkflowController& c) {
+      emit c.auditFailed(
+          QStringLiteral("The export was not of the open session, so it was not recorded."));
+    });
+    return;
+  }
+  const std::string what = "export (" + format.toStdString() + ") saved to " + file.toStdString();
+  auto a = writer_->Audit(who(), session::Step::kExport, what,
+                          {{"format", format.toStdString()}, {"file", file.toStdString()}});
+  Status s = a ? writer_->MarkStepCompleted(session::Step::kExport, who()) : Status(a.error());
+  if (!s) {
     const QString msg = QString::fromStdString(s.error().message);
     Post([msg](WorkflowController& c) { emit c.auditFailed(msg); });
   }
@@ -128,6 +131,10 @@ void WorkflowWorker::CloseSession() {
   if (writer_) (void)writer_->Close();
   session_sink_.reset();
   writer_.reset();
+  state_.reset();
+  step_start_pose_.reset();
+  Post([](WorkflowController& c) { c.session_path_.clear(); });
+  PostSnapshot();
 }
 
 }  // namespace drillcal::ui
