@@ -64,7 +64,7 @@ FrameTrendPlot::FrameTrendPlot(QWidget* parent) : QWidget(parent) {
   for (QChart* c : {translation_, rotation_}) {
     auto* view = new QChartView(c, this);
     view->setRenderHint(QPainter::Antialiasing);
-    view->setMinimumHeight(180);
+    view->setMinimumHeight(130);
     layout->addWidget(view);
   }
   setPoints({});

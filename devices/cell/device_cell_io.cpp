@@ -50,7 +50,8 @@ Status DeviceCellIo::MoveTo(const XyzAbc& target, const std::string& why) {
   if (!proposal) return proposal.error();
   if (!confirm_ || !confirm_(*proposal, why)) {
     robot_.CancelProposal();
-    return MakeError(ErrorCode::kRefused, "the operator did not confirm the motion (" + why + ")");
+    return MakeError(ErrorCode::kRefused,
+                     "the operator did not confirm the motion");  // the caller names it
   }
   const MotionApproval approval = MotionApproval::ConfirmedByOperator(*proposal);
   for (size_t i = 0; i < steps.size(); ++i) {

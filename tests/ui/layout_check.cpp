@@ -6,7 +6,9 @@
 #include <QComboBox>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLayout>
 #include <QLineEdit>
+#include <QScrollArea>
 #include <QScrollBar>
 #include <QTableView>
 #include <QWidget>
@@ -27,6 +29,10 @@ QString Name(const QWidget* w) {
            text.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(text),
            p != nullptr ? p->objectName() : QStringLiteral("?"));
 }
+
+// The least size a layout (or a resizable scroll area) gives `w`: its minimum size, minimum size
+// hint and size policy together (QLayout::closestAcceptableSize to 0 x 0).
+QSize Need(const QWidget* w) { return QLayout::closestAcceptableSize(w, QSize(0, 0)); }
 
 // True when `w` lies in a scroll area's viewport below `root` (it can be scrolled to).
 bool InsideScrollViewport(const QWidget* w, const QWidget* root) {
@@ -106,6 +112,35 @@ QStringList ClippedWidgets(QWidget* root, const LayoutCheckOptions& o) {
                      .arg(rows)
                      .arg(want);
       }
+    } else if (auto* sa = qobject_cast<QScrollArea*>(w);
+               sa != nullptr && sa->widget() != nullptr && sa->widgetResizable() &&
+               (Need(sa->widget()).width() > sa->viewport()->width() + tol ||
+                (o.scroll_areas_fit_height && qobject_cast<QLabel*>(sa->widget()) == nullptr &&
+                 Need(sa->widget()).height() > sa->viewport()->height() + tol))) {
+      // A resizable scroll area that must scroll: its content does not fit. Name the innermost
+      // widget that is too large (hidden tabs count: a tab widget is as large as its largest).
+      // (A scroll area that holds one text label may scroll down: the text is read that way.)
+      const bool wide = Need(sa->widget()).width() > sa->viewport()->width() + tol;
+      auto extent = [&](const QWidget* c) { return wide ? Need(c).width() : Need(c).height(); };
+      const int room = wide ? sa->viewport()->width() : sa->viewport()->height();
+      const QWidget* culprit = sa->widget();
+      int depth = 0;
+      for (QWidget* c : sa->widget()->findChildren<QWidget*>()) {
+        if (c->isWindow() || extent(c) <= room + tol) continue;
+        int d = 0;
+        for (const QWidget* p = c; p != sa->widget(); p = p->parentWidget()) ++d;
+        if (d > depth) {
+          depth = d;
+          culprit = c;
+        }
+      }
+      out << QStringLiteral("%1: its content needs %2 px of %3, it has %4 (largest: %5, %6 px)")
+                 .arg(Name(w))
+                 .arg(extent(sa->widget()))
+                 .arg(wide ? QStringLiteral("width") : QStringLiteral("height"))
+                 .arg(room)
+                 .arg(Name(culprit))
+                 .arg(extent(culprit));
     } else if (auto* a = qobject_cast<QAbstractScrollArea*>(w);
                a != nullptr && qobject_cast<QHeaderView*>(w) == nullptr) {
       if (a->viewport()->height() < o.min_scroll_view_px ||

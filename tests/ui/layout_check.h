@@ -16,6 +16,9 @@ struct LayoutCheckOptions {
   int min_table_rows = 3;       // a table holding rows shows at least this many (or all)
   int min_scroll_view_px = 60;  // a scroll area's view is at least this high and wide
   int tolerance_px = 1;
+  // A resizable scroll area (e.g. the review page's) fits its content's minimum height too; off
+  // where scrolling down is how the content is meant to be read (long result texts).
+  bool scroll_areas_fit_height = true;
 };
 
 // One line per clipped widget: "ClassName 'objectName' (text): what is wrong"; empty when none.

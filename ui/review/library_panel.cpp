@@ -114,10 +114,14 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
   open_ = new QPushButton(tr("&Open session"), this);
   compare_ = new QPushButton(tr("Co&mpare selected (Ctrl+M)"), this);
   trend_ = new QPushButton(tr("T&rend of this cell/workpiece"), this);
+  // The status (it names the folder, which can be long) wraps on its own line: on one line with
+  // the buttons it pushed the Trend button off a 1600 px window.
+  status_->setObjectName(QStringLiteral("LibraryStatus"));
+  status_->setWordWrap(true);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(folder_);
   buttons->addWidget(refresh_);
-  buttons->addWidget(status_, 1);
+  buttons->addStretch(1);
   buttons->addWidget(open_);
   buttons->addWidget(compare_);
   buttons->addWidget(trend_);
@@ -125,6 +129,7 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(filters);
   layout->addWidget(table_, 1);
+  layout->addWidget(status_);
   layout->addLayout(buttons);
 
   setTabOrder(search_, cell_);

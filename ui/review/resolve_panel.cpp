@@ -33,7 +33,8 @@ ResolvePanel::ResolvePanel(QWidget* parent) : QWidget(parent) {
   sigma_->setToolTip(
       tr("Per-axis 1-sigma uncertainty of each measured hole; 0 switches the "
          "uncertainty and the predicted program-hole errors off."));
-  robust_ = new QCheckBox(tr("Robust &loss (Ceres refinement, lsq only)"), box);
+  robust_ = new QCheckBox(tr("Robust &loss (lsq only)"), box);
+  robust_->setToolTip(tr("Ceres refinement of the least-squares frame with a robust loss."));
   loss_ = new QComboBox(box);
   loss_->addItem(QStringLiteral("Huber"), static_cast<int>(RobustLoss::kHuber));
   loss_->addItem(QStringLiteral("Cauchy"), static_cast<int>(RobustLoss::kCauchy));
@@ -43,7 +44,8 @@ ResolvePanel::ResolvePanel(QWidget* parent) : QWidget(parent) {
   loss_scale_->setSingleStep(0.01);
   loss_scale_->setValue(0.05);
   loss_scale_->setSuffix(QStringLiteral(" mm"));
-  program_ = new QCheckBox(tr("Predict the error at the &program's holes"), box);
+  program_ = new QCheckBox(tr("Error at the &program's holes"), box);
+  program_->setToolTip(tr("Predict the error of the frame at the program's holes."));
   holes_box_ = new QWidget(box);
   holes_layout_ = new QGridLayout(holes_box_);
   holes_layout_->setContentsMargins(0, 0, 0, 0);
@@ -52,10 +54,11 @@ ResolvePanel::ResolvePanel(QWidget* parent) : QWidget(parent) {
   run_ = new QPushButton(tr("&Re-solve"), box);
   message_ = new QLabel(box);
   message_->setWordWrap(true);
+  message_->setMinimumWidth(160);  // wraps instead of widening the panel
   message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
+  // Narrow enough for the session view at 1280 px: the loss's settings on their own row.
   auto* loss_row = new QHBoxLayout;
-  loss_row->addWidget(robust_);
   loss_row->addWidget(loss_);
   loss_row->addWidget(new QLabel(tr("scale"), box));
   loss_row->addWidget(loss_scale_);
@@ -63,16 +66,18 @@ ResolvePanel::ResolvePanel(QWidget* parent) : QWidget(parent) {
   auto* form = new QFormLayout;
   form->addRow(tr("&Method:"), method_);
   form->addRow(tr("Hole &sigma:"), sigma_);
-  form->addRow(loss_row);
+  form->addRow(QString(), robust_);
+  form->addRow(tr("Loss:"), loss_row);
   form->addRow(tr("Check holes:"), holes_box_);
   form->addRow(QString(), program_);
   form->addRow(tr("&Engineer:"), engineer_);
   auto* run_row = new QHBoxLayout;
   run_row->addWidget(run_);
-  run_row->addWidget(message_, 1);
+  run_row->addStretch(1);
   auto* v = new QVBoxLayout(box);
   v->addLayout(form);
   v->addLayout(run_row);
+  v->addWidget(message_);
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(0, 0, 0, 0);
   outer->addWidget(box);
@@ -126,7 +131,8 @@ void ResolvePanel::setSession(const QString& path) {
     c->setToolTip(tr("Checked: %1 is measured but kept out of the fit (a check hole).")
                       .arg(QString::fromStdString(id)));
     c->setChecked(std::find(checks.begin(), checks.end(), id) != checks.end());
-    holes_layout_->addWidget(c, 0, col++);
+    holes_layout_->addWidget(c, col / 6, col % 6);  // six per row
+    ++col;
     hole_checks_.push_back(c);
   }
   const QString m = QString::fromLatin1(BaseMethodName(base_.options.method));
@@ -137,10 +143,9 @@ void ResolvePanel::setSession(const QString& path) {
     loss_->setCurrentIndex(loss_->findData(static_cast<int>(base_.options.loss)));
   loss_scale_->setValue(base_.options.loss_scale_mm);
   program_->setChecked(!program_holes_.empty());
-  program_->setText(
-      program_holes_.empty()
-          ? tr("Predict the error at the program's holes (none stored)")
-          : tr("Predict the error at the &program's %1 holes").arg(program_holes_.size()));
+  program_->setText(program_holes_.empty()
+                        ? tr("Error at the program's holes (none stored)")
+                        : tr("Error at the &program's %1 holes").arg(program_holes_.size()));
   updateEnabled();
 }
 

@@ -62,7 +62,7 @@ SessionDetailView::SessionDetailView(QWidget* parent) : QWidget(parent) {
   header_->setWordWrap(true);
   header_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   steps_ = new QListWidget(this);
-  steps_->setMinimumWidth(330);
+  steps_->setMinimumWidth(170);
   steps_->setMaximumWidth(400);
   steps_->setWordWrap(true);
   steps_->setSpacing(2);
@@ -75,11 +75,12 @@ SessionDetailView::SessionDetailView(QWidget* parent) : QWidget(parent) {
   thumbs_->setFixedHeight(180);
   thumbs_->setSpacing(4);
   image_ = new CameraView(this);
-  image_->setMinimumSize(480, 360);
+  image_->setMinimumSize(280, 210);
   laser_ = new LaserFitPlot(this);
   laser_->hide();
   image_caption_ = new QLabel(this);
   image_caption_->setWordWrap(true);
+  image_caption_->setMinimumWidth(120);
   results_ = new QTextBrowser(this);
   results_->setOpenLinks(false);
   side_ = new QTableWidget(this);

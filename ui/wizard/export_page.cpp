@@ -252,8 +252,11 @@ void ExportPage::showSaved(const QString& path) {
 void ExportPage::showWriteReport(const RobotWriteReport& r) {
   setBusy(false);
   if (!r.ok) {
+    QString why = r.message;
+    const QString prefix = QStringLiteral("not written: ");
+    if (why.startsWith(prefix, Qt::CaseInsensitive)) why = why.mid(prefix.size());
     outcome_->setText(
-        tr("<p style='color:#c62828'><b>Not written:</b> %1</p>").arg(r.message.toHtmlEscaped()));
+        tr("<p style='color:#c62828'><b>Not written:</b> %1</p>").arg(why.toHtmlEscaped()));
     if (r.cancelled) {  // the operator's choice: nothing changed, no verdict
       setAcceptance(std::nullopt);
       return;
