@@ -18,6 +18,7 @@
 #include "ui/wizard/workflow_controller.h"
 #include "ui/wizard/write_confirm_dialog.h"
 
+#include <QClipboard>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileInfo>
@@ -307,6 +308,24 @@ TEST_CASE(
   CHECK(ex->acceptance()->verdict == two_verdict);
   auto* verdict = ex->findChild<QLabel*>(QStringLiteral("Verdict"));
   CHECK_FALSE(verdict->text().contains("all checks within their limits"));
+
+  // Housekeeping: Copy says what it copied; a save replaces an earlier error on the page and is
+  // recorded with the session's operator.
+  QTest::mouseClick(ex->copyButton(), Qt::LeftButton);
+  CHECK(ex->message().contains("Copied the kuka text"));
+  CHECK(QApplication::clipboard()->text() == ex->exportText());
+  ex->showError(QStringLiteral("Could not write /nonexistent/x.krl: No such directory"));
+  ex->showSaved(QStringLiteral("/tmp/drillcal_base.kuka"));
+  emit ex->saved(QStringLiteral("/tmp/drillcal_base.kuka"), QStringLiteral("kuka"));
+  CHECK_FALSE(ex->message().contains("Could not write"));
+  const QString path = wizard.controller().sessionPath();
+  REQUIRE(WaitUntil([&] { return CountAudit(path, "export (kuka) saved to") == 1; }, 10000));
+  auto reader = session::SessionReader::Open(path.toStdString());
+  REQUIRE(reader.ok());
+  bool by_operator = false;
+  for (const auto& a : *(*reader)->AuditLog())
+    if (a.what.find("saved to") != std::string::npos) by_operator = a.who == "Tester";
+  CHECK(by_operator);
 }
 
 TEST_CASE("a step cancelled part-way says where the robot is and brings it back on request") {
