@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,15 @@ class VirtualCell;
 }
 
 namespace drillcal::workflow {
+
+// workspace_min_mm / workspace_max_mm of a configuration without a workspace box (a session
+// stored before the box existed): +/- this many mm on every axis, i.e. no limit.
+inline constexpr double kNoWorkspaceBoxMm = 1e6;
+// clearance_height_mm must be at least safety_height_mm + this margin, mm (docs/CELL_CONFIG.md).
+inline constexpr double kMinClearanceMarginMm = 20.0;
+// A datum or program hole farther than this from the nominal base's origin is a unit or frame
+// mistake (the base is taught on the part or its fixture), mm.
+inline constexpr double kMaxHoleDistanceFromBaseMm = 3000.0;
 
 // What the software knows about a cell: plate, taught poses, head mounting, procedure settings and
 // the workpiece's nominal datum holes (robot base coordinates). Stored in every session.
@@ -65,23 +75,80 @@ struct CellConfig {
       40.0;                         // radius of the 8 laser probes around P1 for its surface normal
   double hole_sigma_mm = 0.01;      // per-axis measurement uncertainty of a datum hole
   double normal_sigma_deg = 0.005;  // smallest uncertainty claimed for a measured normal
+  // Robot workspace and paths (robot base frame, mm) ------------------------------------------
+  // Lower corner of the axis-aligned box the TCP must stay in (x, y, z), mm; with
+  // workspace_max_mm required in a cell file (a stored session without it: no box).
+  Eigen::Vector3d workspace_min_mm = Eigen::Vector3d::Constant(-kNoWorkspaceBoxMm);
+  // Upper corner of that box (x, y, z), mm.
+  Eigen::Vector3d workspace_max_mm = Eigen::Vector3d::Constant(kNoWorkspaceBoxMm);
+  // TCP distance from the part surface, along each hole's approach, for moves between holes, mm;
+  // at least safety_height_mm + kMinClearanceMarginMm.
+  double clearance_height_mm = 65.0;
+  // Poses the robot passes in this order from the plate to the part (reverse order back),
+  // base_from_tool, mm/deg; empty: no via pose is needed.
+  std::vector<XyzAbc> via_poses;
   // Vision
   // -----------------------------------------------------------------------------------------
   HoleDetectorOptions detector;
+  // Acceptance limits of base detection: the cell file's when it has `limits`, else the caller
+  // sets the operator's (Settings > Tolerances); see LoadedCellConfig::limits_from_file.
   BaseAcceptanceLimits limits;
 
   // The image centre in px: ((w - 1) / 2, (h - 1) / 2).
   Eigen::Vector2d ImageCentre() const {
     return {(image_width - 1) / 2.0, (image_height - 1) / 2.0};
   }
-  // Checks every field; the message names the bad one.
+  // True when p_mm (robot base, mm) lies inside the workspace box (bounds included).
+  bool InWorkspace(const Eigen::Vector3d& p_mm) const;
+  // False for a configuration without a workspace box (kNoWorkspaceBoxMm).
+  bool HasWorkspaceBox() const;
+  // Checks the structure of every field (what any stored configuration must satisfy); the message
+  // names the bad one. A cell file must also pass CheckCellConfig.
   Status Validate() const;
 };
 
-// JSON of a cell configuration (all fields), and back (missing fields keep their defaults, unknown
-// fields are errors).
+// One problem of a cell configuration: the JSON path of the field ("datum_holes[2].p_mm[2]", ""
+// for the whole configuration) and a sentence saying what is wrong and what to do.
+struct CellConfigProblem {
+  std::string path;
+  std::string message;
+};
+
+// Every problem of a configuration read from a cell file: the structure (Validate) and the range
+// and consistency rules of docs/CELL_CONFIG.md (workspace box, distances, clearance, ...).
+std::vector<CellConfigProblem> CheckCellConfig(const CellConfig& c);
+// The structure alone (every problem Validate would find first).
+std::vector<CellConfigProblem> CheckCellConfigStructure(const CellConfig& c);
+
+// Where a configuration comes from, which decides what a missing field means.
+enum class CellConfigSource {
+  // Written by CellConfigToJson into a session: complete when written by this version; a field
+  // added since (workspace box, clearance_height_mm, via_poses) keeps its documented default.
+  kStoredSession,
+  // A cell configuration file written by a person: every field that can become a robot target or
+  // a measured position is required, and CheckCellConfig runs.
+  kCellFile,
+};
+
+// One key a cell configuration's JSON may hold: its path with "[]" for any array element
+// ("datum_holes[].p_mm"; the keys x..c of a pose object are not listed), and whether a cell file
+// must give it. The parser's own table: docs/CELL_CONFIG.md documents every entry.
+struct CellConfigKey {
+  std::string path;
+  bool required_in_file = false;
+  bool pose = false;  // an {x, y, z, a, b, c} object (mm/deg), or a list of them
+};
+const std::vector<CellConfigKey>& CellConfigKeys();
+
+// JSON of a cell configuration (all fields).
 nlohmann::json CellConfigToJson(const CellConfig& c);
-Result<CellConfig> CellConfigFromJson(const nlohmann::json& j);
+// Decodes `j`, appending every problem found (unknown keys, wrong types, missing required fields,
+// then the checks of `source`) to `problems`; the configuration when there was none.
+std::optional<CellConfig> DecodeCellConfig(const nlohmann::json& j, CellConfigSource source,
+                                           std::vector<CellConfigProblem>* problems);
+// DecodeCellConfig as a Result: the first problem ("cell configuration: path: message").
+Result<CellConfig> CellConfigFromJson(const nlohmann::json& j,
+                                      CellConfigSource source = CellConfigSource::kStoredSession);
 
 // The configuration an operator of the virtual cell would have: its taught plate pose, nominal
 // holes and mounting (nothing of its hidden truth).
