@@ -51,6 +51,14 @@ int RunGet(const RobotArgs& a) {
 }
 
 int RunSet(const RobotArgs& a) {
+  // The motion handshake is not a variable to set: a motion goes through `robot move`, which
+  // shows it, asks, splits it and withdraws what it gives up on.
+  if (devices::IsHandshakeVariable(a.var)) {
+    PrintError("robot set: " + a.var +
+               " belongs to the motion helper's handshake and cannot be set; move the robot with "
+               "`drillcal-cli robot move --to X,Y,Z,A,B,C` (it shows the motion and asks first)");
+    return kExitBadInput;
+  }
   auto ep = Endpoint(a);
   if (!ep) return ReportDeviceError(ep.error());
   return WithEventLoop([&] {

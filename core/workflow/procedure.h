@@ -84,6 +84,9 @@ struct DatumMeasurement {
   int search_positions = 0;  // images taken before the hole was found
   int centring_moves = 0;
 };
+// MeasureDatumHole reaches the hole through the clearance height (and `via`, the cell's via poses
+// for the first hole after the plate); search, centring and normal probes then move at the
+// measuring height.
 // Where the procedure expects a datum hole, from the holes measured so far (translation from one,
 // rigid fit from three).
 Eigen::Vector3d PredictHole(const Hole& nominal, const CellConfig& cfg,
@@ -91,7 +94,8 @@ Eigen::Vector3d PredictHole(const Hole& nominal, const CellConfig& cfg,
 Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
                                           const HeadCalibration& cal, const Hole& nominal,
                                           const Eigen::Vector3d& expected_base, bool measure_normal,
-                                          MeasurementSink& sink);
+                                          MeasurementSink& sink,
+                                          const std::vector<XyzAbc>& via = {});
 
 // Step 4 complete: every datum hole, then the compensation frame by each method.
 struct BaseStepResult {

@@ -1,17 +1,18 @@
-// Step 4 of the procedure: datum holes (search, centring, normal probe) and the compensation frames.
-#include <cmath>
-
+// Step 4 of the procedure: datum holes (search, centring, normal probe) and the compensation
+// frames.
 #include "core/basedetect/hole_frames.h"
+#include "core/common/format.h"
 #include "core/session/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/workflow/procedure.h"
-#include "core/common/format.h"
 #include "core/workflow/procedure_util.h"
+
+#include <cmath>
 
 namespace drillcal::workflow {
 
-XyzAbc MeasurePose(const Eigen::Vector3d& p_base, const Eigen::Vector3d& approach_base, const Eigen::Vector3d& x_hint_base,
-                   const HeadCalibration& cal) {
+XyzAbc MeasurePose(const Eigen::Vector3d& p_base, const Eigen::Vector3d& approach_base,
+                   const Eigen::Vector3d& x_hint_base, const HeadCalibration& cal) {
   const Eigen::Vector3d z = approach_base.normalized();
   Eigen::Vector3d x = x_hint_base - z * z.dot(x_hint_base);
   if (x.norm() < 1e-6) x = z.unitOrthogonal();
@@ -22,13 +23,15 @@ XyzAbc MeasurePose(const Eigen::Vector3d& p_base, const Eigen::Vector3d& approac
   r.col(2) = z;
   // Optical axis in the head XY plane: the spindle sits at d in visual coordinates.
   const Eigen::Vector2d axis = -(HeadFromVisualRotation(cal) * cal.spindle_in_visual_mm);
-  const Eigen::Vector3d tcp = p_base - r * Eigen::Vector3d(axis.x(), axis.y(), cal.safety_height_mm);
+  const Eigen::Vector3d tcp =
+      p_base - r * Eigen::Vector3d(axis.x(), axis.y(), cal.safety_height_mm);
   Rigid3 head_from_tool = Rigid3::Identity();
   head_from_tool.linear() = ToolFromHeadRotation(cal.approach_axis).transpose();
   return XyzAbcFromRigid(MakeRigid(r, tcp) * head_from_tool);
 }
 
-Eigen::Vector3d PredictHole(const Hole& nominal, const CellConfig& cfg, const std::vector<DatumMeasurement>& done) {
+Eigen::Vector3d PredictHole(const Hole& nominal, const CellConfig& cfg,
+                            const std::vector<DatumMeasurement>& done) {
   if (done.empty()) return nominal.p_mm;
   std::vector<Eigen::Vector3d> p, q;
   for (const auto& d : done) {
@@ -66,8 +69,8 @@ struct NormalProbe {
 
 // Surface normal from laser depths on a ring of 8 probes around the hole plus the centre: plane
 // depth = c0 + gx x + gy y in the head frame, normal (-gx, -gy, 1) (into the part).
-Result<NormalProbe> ProbeNormal(CellIo& io, const CellConfig& cfg, const HeadCalibration& cal, const XyzAbc& at,
-                                double centre_reading, const std::string& id) {
+Result<NormalProbe> ProbeNormal(CellIo& io, const CellConfig& cfg, const HeadCalibration& cal,
+                                const XyzAbc& at, double centre_reading, const std::string& id) {
   const int n = 8;
   const double l = cfg.normal_probe_offset_mm;
   Eigen::MatrixXd a(n + 1, 3);
@@ -78,7 +81,11 @@ Result<NormalProbe> ProbeNormal(CellIo& io, const CellConfig& cfg, const HeadCal
     const double ang = 2.0 * kPi * i / n;
     const Eigen::Vector2d o(l * std::cos(ang), l * std::sin(ang));
     const XyzAbc target = OffsetInHead(at, Eigen::Vector3d(o.x(), o.y(), 0), cal.approach_axis);
-    if (auto s = detail::Move(io, target, Format("surface normal at %s: laser probe %d of %d, %.0f mm from the hole", id.c_str(), i + 1, n, l)); !s) {
+    if (auto s =
+            detail::Move(io, target,
+                         Format("surface normal at %s: laser probe %d of %d, %.0f mm from the hole",
+                                id.c_str(), i + 1, n, l));
+        !s) {
       return s.error();
     }
     auto v = detail::ReadLaserAveraged(io, cfg.laser_samples);
@@ -91,16 +98,21 @@ Result<NormalProbe> ProbeNormal(CellIo& io, const CellConfig& cfg, const HeadCal
   const Eigen::Matrix3d cov = s2 * (a.transpose() * a).inverse();
   NormalProbe out;
   const Eigen::Vector3d n_head = Eigen::Vector3d(-c(1), -c(2), 1.0).normalized();
-  out.normal_base = (RigidFromXyzAbc(at).linear() * ToolFromHeadRotation(cal.approach_axis) * n_head).normalized();
+  out.normal_base =
+      (RigidFromXyzAbc(at).linear() * ToolFromHeadRotation(cal.approach_axis) * n_head)
+          .normalized();
   out.sigma_deg = RadToDeg(std::sqrt(0.5 * (cov(1, 1) + cov(2, 2))));
   return out;
 }
 
 }  // namespace
 
-Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg, const HeadCalibration& cal, const Hole& nominal,
-                                          const Eigen::Vector3d& expected_base, bool measure_normal, MeasurementSink& sink) {
-  const Eigen::Vector3d approach = nominal.normal ? *nominal.normal : RigidFromXyzAbc(cfg.nominal_base).linear().col(2);
+Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
+                                          const HeadCalibration& cal, const Hole& nominal,
+                                          const Eigen::Vector3d& expected_base, bool measure_normal,
+                                          MeasurementSink& sink, const std::vector<XyzAbc>& via) {
+  const Eigen::Vector3d approach =
+      nominal.normal ? *nominal.normal : RigidFromXyzAbc(cfg.nominal_base).linear().col(2);
   const Eigen::Vector3d x_hint = RigidFromXyzAbc(cfg.nominal_base).linear().col(0);
   HoleDetectorOptions det = cfg.detector;
   const double r_px = 0.5 * cfg.datum_hole_diameter_mm * cal.px_per_mm;
@@ -114,8 +126,10 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg, con
   std::vector<Eigen::Vector2d> offsets = {{0, 0}};
   for (int ring = 1; ring <= cfg.search_rings; ++ring) {
     const double s = ring * cfg.search_step_mm;
-    for (const Eigen::Vector2d o : {Eigen::Vector2d(s, 0), Eigen::Vector2d(0, s), Eigen::Vector2d(-s, 0), Eigen::Vector2d(0, -s),
-                                    Eigen::Vector2d(s, s), Eigen::Vector2d(-s, s), Eigen::Vector2d(-s, -s), Eigen::Vector2d(s, -s)}) {
+    for (const Eigen::Vector2d o :
+         {Eigen::Vector2d(s, 0), Eigen::Vector2d(0, s), Eigen::Vector2d(-s, 0),
+          Eigen::Vector2d(0, -s), Eigen::Vector2d(s, s), Eigen::Vector2d(-s, s),
+          Eigen::Vector2d(-s, -s), Eigen::Vector2d(s, -s)}) {
       offsets.push_back(o);
     }
   }
@@ -123,9 +137,15 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg, con
   const DetectedHole* hole = nullptr;
   for (const auto& o : offsets) {
     const XyzAbc target = OffsetInHead(pose0, Eigen::Vector3d(o.x(), o.y(), 0), cal.approach_axis);
-    const std::string why = o.norm() == 0 ? Format("datum hole %s: camera over its expected position", m.id.c_str())
-                                          : Format("datum hole %s: search %.0f mm beside the expected position", m.id.c_str(), o.norm());
-    if (auto s = detail::Move(io, target, why); !s) return s.error();
+    const std::string why =
+        o.norm() == 0 ? Format("datum hole %s: camera over its expected position", m.id.c_str())
+                      : Format("datum hole %s: search %.0f mm beside the expected position",
+                               m.id.c_str(), o.norm());
+    // To the hole through the clearance height; the search around it stays at the measuring height.
+    if (auto s = o.norm() == 0 ? detail::MoveViaClearance(io, cfg, target, why, via)
+                               : detail::Move(io, target, why);
+        !s)
+      return s.error();
     auto c = detail::CaptureHere(io, det);
     if (!c) return c.error();
     ++m.search_positions;
@@ -134,9 +154,13 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg, con
     if (hole) break;
   }
   if (!hole) {
-    return MakeError(ErrorCode::kNotFound, Format("datum hole %s was not found within %.0f mm of its expected position; check the part is "
-                                             "loaded, the light, and the hole diameter (%.2f mm) in the cell configuration",
-                                             m.id.c_str(), cfg.search_rings * cfg.search_step_mm * std::sqrt(2.0), cfg.datum_hole_diameter_mm));
+    return MakeError(
+        ErrorCode::kNotFound,
+        Format("datum hole %s was not found within %.0f mm of its expected position; check the "
+               "part is "
+               "loaded, the light, and the hole diameter (%.2f mm) in the cell configuration",
+               m.id.c_str(), cfg.search_rings * cfg.search_step_mm * std::sqrt(2.0),
+               cfg.datum_hole_diameter_mm));
   }
   double reading = 0;
   for (int iter = 0;; ++iter) {
@@ -146,16 +170,24 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg, con
     m.observation = HoleObservation{hole->centre_px, reading, cap.base_from_tool};
     m.p_base = HoleInBase(m.observation, cal);
     const XyzAbc centred = MeasurePose(m.p_base, approach, x_hint, cal);
-    const double off = (Eigen::Vector3d(centred.x, centred.y, centred.z) -
-                        Eigen::Vector3d(cap.base_from_tool.x, cap.base_from_tool.y, cap.base_from_tool.z)).norm();
+    const double off =
+        (Eigen::Vector3d(centred.x, centred.y, centred.z) -
+         Eigen::Vector3d(cap.base_from_tool.x, cap.base_from_tool.y, cap.base_from_tool.z))
+            .norm();
     if (off <= cfg.centring_tolerance_mm || iter >= cfg.max_centring_moves) break;
-    if (auto s = detail::Move(io, centred, Format("datum hole %s: centre the camera on it (%.2f mm)", m.id.c_str(), off)); !s) return s.error();
+    if (auto s = detail::Move(
+            io, centred,
+            Format("datum hole %s: centre the camera on it (%.2f mm)", m.id.c_str(), off));
+        !s)
+      return s.error();
     ++m.centring_moves;
     auto c = detail::CaptureHere(io, det);
     if (!c) return c.error();
     cap = std::move(*c);
     hole = Nearest(cap, centre);
-    if (!hole) return MakeError(ErrorCode::kNotFound, "datum hole " + m.id + " was lost while centring the camera on it");
+    if (!hole)
+      return MakeError(ErrorCode::kNotFound,
+                       "datum hole " + m.id + " was lost while centring the camera on it");
   }
   m.detected = *hole;
   m.image = cap.image;
@@ -166,7 +198,9 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg, con
     m.normal_sigma_deg = n->sigma_deg;
   }
   session::HoleCapture rec{m.id, m.observation, m.normal};
-  if (auto s = sink.Record(session::Step::kBaseDetection, session::kinds::kHoleObservation, session::ToJson(rec), m.image); !s) {
+  if (auto s = sink.Record(session::Step::kBaseDetection, session::kinds::kHoleObservation,
+                           session::ToJson(rec), m.image);
+      !s) {
     return s.error();
   }
   return m;
@@ -189,7 +223,8 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
     o.method = m;
     o.hole_sigma_mm = cfg.hole_sigma_mm;
     o.normal_sigma_deg = cfg.normal_sigma_deg;
-    // A measured normal brings its own uncertainty from the plane fit; never claim better than that.
+    // A measured normal brings its own uncertainty from the plane fit; never claim better than
+    // that.
     for (const auto& d : r->holes) {
       if (d.normal) o.normal_sigma_deg = std::max(o.normal_sigma_deg, d.normal_sigma_deg);
     }
@@ -204,18 +239,27 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
   }
 }
 
-Result<BaseStepResult> RunBaseDetection(CellIo& io, const CellConfig& cfg, const HeadCalibration& cal, MeasurementSink& sink) {
+Result<BaseStepResult> RunBaseDetection(CellIo& io, const CellConfig& cfg,
+                                        const HeadCalibration& cal, MeasurementSink& sink) {
   if (auto s = cfg.Validate(); !s) return s.error();
   if (auto s = cal.Validate(); !s) return s.error();
   BaseStepResult r;
   r.head = cal;
   session::HeadCalibrationSnapshot snap{cal, "this session"};
-  if (auto s = sink.Record(session::Step::kBaseDetection, session::kinds::kHeadCalibration, session::ToJson(snap), cv::Mat()); !s) return s.error();
+  if (auto s = sink.Record(session::Step::kBaseDetection, session::kinds::kHeadCalibration,
+                           session::ToJson(snap), cv::Mat());
+      !s)
+    return s.error();
   session::NominalHoles nom{cfg.datum_holes, cfg.workpiece_name};
-  if (auto s = sink.Record(session::Step::kBaseDetection, session::kinds::kNominalHoles, session::ToJson(nom), cv::Mat()); !s) return s.error();
+  if (auto s = sink.Record(session::Step::kBaseDetection, session::kinds::kNominalHoles,
+                           session::ToJson(nom), cv::Mat());
+      !s)
+    return s.error();
   for (size_t i = 0; i < cfg.datum_holes.size(); ++i) {
     const Hole& h = cfg.datum_holes[i];
-    auto m = MeasureDatumHole(io, cfg, cal, h, PredictHole(h, cfg, r.holes), i == 0, sink);
+    // The first hole after the plate passes the cell's via poses.
+    auto m = MeasureDatumHole(io, cfg, cal, h, PredictHole(h, cfg, r.holes), i == 0, sink,
+                              i == 0 ? cfg.via_poses : std::vector<XyzAbc>{});
     if (!m) return m.error();
     r.holes.push_back(std::move(*m));
   }

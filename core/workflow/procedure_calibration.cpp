@@ -42,6 +42,47 @@ Status Move(CellIo& io, const XyzAbc& target, const std::string& why) {
   return Ok{};
 }
 
+std::vector<XyzAbc> ClearancePath(const XyzAbc& from, const XyzAbc& to, const CellConfig& cfg,
+                                  const std::vector<XyzAbc>& via, double local_mm) {
+  const Rigid3 f = RigidFromXyzAbc(from), t = RigidFromXyzAbc(to);
+  const Eigen::Vector3d d = t.translation() - f.translation();
+  const Eigen::Vector3d axis = f.linear() * ToolFromHeadRotation(cfg.approach_axis).col(2);
+  const double turn = RotationAngleDeg(t.linear() * f.linear().transpose());
+  const bool near = d.norm() < local_mm && turn < 1.0;
+  const bool along_axis = turn < 1.0 && (d - d.dot(axis) * axis).norm() < 0.5;
+  if (via.empty() && (near || along_axis)) return {to};
+  // Up by the difference between clearance and safety height, along each end's own tool axis.
+  const Eigen::Vector3d lift(0, 0, -(cfg.clearance_height_mm - cfg.safety_height_mm));
+  std::vector<XyzAbc> path;
+  path.push_back(OffsetInHead(from, lift, cfg.approach_axis));
+  for (const XyzAbc& v : via) path.push_back(v);
+  path.push_back(OffsetInHead(to, lift, cfg.approach_axis));
+  path.push_back(to);
+  return path;
+}
+
+Status MoveViaClearance(CellIo& io, const CellConfig& cfg, const XyzAbc& to, const std::string& why,
+                        const std::vector<XyzAbc>& via) {
+  auto from = io.ReadPose();
+  if (!from) return from.error();
+  const std::vector<XyzAbc> path = ClearancePath(*from, to, cfg, via);
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    std::string leg = why;
+    if (path.size() > 1) {
+      if (i == 0)
+        leg += Format(": up to the %.0f mm clearance height", cfg.clearance_height_mm);
+      else if (i + 2 < path.size())
+        leg += Format(": via pose %zu of %zu", i, via.size());
+      else if (i + 2 == path.size())
+        leg += ": across at the clearance height";
+      else
+        leg += ": down to the measuring height";
+    }
+    if (auto s = Move(io, path[i], leg); !s) return s;
+  }
+  return Ok{};
+}
+
 }  // namespace detail
 
 XyzAbc OffsetInHead(const XyzAbc& pose, const Eigen::Vector3d& d_head, ToolApproachAxis axis) {
@@ -89,8 +130,11 @@ Result<std::pair<Capture, PlateIdentification>> CapturePlate(CellIo& io, const C
 Result<PositionStepResult> RunPositionCalibration(CellIo& io, const CellConfig& cfg,
                                                   MeasurementSink& sink) {
   if (auto s = cfg.Validate(); !s) return s.error();
-  if (auto s = detail::Move(io, cfg.plate_calibration_pose,
-                            TaughtPlatePoseWhy("position calibration", cfg));
+  // From wherever the robot is (the part, after an earlier session) to the plate: through the
+  // clearance height and the cell's via poses in reverse order.
+  const std::vector<XyzAbc> back_via(cfg.via_poses.rbegin(), cfg.via_poses.rend());
+  if (auto s = detail::MoveViaClearance(io, cfg, cfg.plate_calibration_pose,
+                                        TaughtPlatePoseWhy("position calibration", cfg), back_via);
       !s) {
     return s.error();
   }
@@ -189,8 +233,8 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
     const Eigen::Vector2d shift = rm * d;
     const XyzAbc sight =
         OffsetInHead(p0, Eigen::Vector3d(shift.x(), shift.y(), 0), cfg.approach_axis);
-    if (auto s = detail::Move(
-            io, sight,
+    if (auto s = detail::MoveViaClearance(
+            io, cfg, sight,
             Format("direction calibration, sighting: camera over the spindle hole (%.1f mm move)",
                    shift.norm()));
         !s) {
@@ -240,8 +284,8 @@ Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg,
   const XyzAbc lifted =
       OffsetInHead(cfg.plate_calibration_pose,
                    Eigen::Vector3d(0, 0, -cfg.laser_calibration_lift_mm), cfg.approach_axis);
-  if (auto s = detail::Move(
-          io, lifted,
+  if (auto s = detail::MoveViaClearance(
+          io, cfg, lifted,
           Format("laser calibration: %.0f mm above the safety height, room for the gauges",
                  cfg.laser_calibration_lift_mm));
       !s) {

@@ -1,9 +1,10 @@
 #pragma once
 
 // Helpers shared by the procedure steps (not part of the public API).
-#include <string>
-
 #include "core/workflow/procedure.h"
+
+#include <string>
+#include <vector>
 
 namespace drillcal::workflow::detail {
 
@@ -15,5 +16,16 @@ Result<double> ReadLaserAveraged(CellIo& io, int n);
 
 // Moves and prefixes a failure with what the move was for.
 Status Move(CellIo& io, const XyzAbc& target, const std::string& why);
+
+// Where a move between measuring places goes through (base_from_tool, mm/deg): up from `from`
+// along its tool axis to the clearance height, the via poses (`via`, in order), above `to` at the
+// clearance height (orientation changes happen up there), then down to `to`. A move that stays
+// near (under `local_mm` and 1 deg) or runs along the tool axis goes straight: [to].
+std::vector<XyzAbc> ClearancePath(const XyzAbc& from, const XyzAbc& to, const CellConfig& cfg,
+                                  const std::vector<XyzAbc>& via, double local_mm = 30.0);
+
+// Moves along ClearancePath from the current pose; each leg is a motion of its own with `why`.
+Status MoveViaClearance(CellIo& io, const CellConfig& cfg, const XyzAbc& to, const std::string& why,
+                        const std::vector<XyzAbc>& via = {});
 
 }  // namespace drillcal::workflow::detail

@@ -1,5 +1,6 @@
 #include "devices/cell/device_cell_io.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace drillcal::devices {
@@ -18,9 +19,15 @@ Result<XyzAbc> DeviceCellIo::ReadPose() {
 }
 
 std::vector<XyzAbc> DeviceCellIo::SplitMove(const XyzAbc& from, const XyzAbc& to,
-                                            double max_step_mm) {
+                                            double max_step_mm, double max_step_deg) {
   const Eigen::Vector3d a(from.x, from.y, from.z), b(to.x, to.y, to.z);
-  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / max_step_mm)));
+  // As many steps as the longer of translation and rotation needs: a large wrist swing is split
+  // too (the KRL helper refuses more than ORI_MAX per step).
+  const double angle = RotationAngleDeg(RotationFromKukaAbc({to.a, to.b, to.c}) *
+                                        RotationFromKukaAbc({from.a, from.b, from.c}).transpose());
+  const int by_angle =
+      max_step_deg > 0 ? static_cast<int>(std::ceil(angle / max_step_deg - 1e-9)) : 1;
+  const int n = std::max({1, static_cast<int>(std::ceil((b - a).norm() / max_step_mm)), by_angle});
   std::vector<XyzAbc> out;
   for (int i = 1; i < n; ++i) {
     const double f = static_cast<double>(i) / n;
@@ -44,7 +51,11 @@ Status DeviceCellIo::MoveTo(const XyzAbc& target, const std::string& why) {
   const FrameDifference d = CompareFrames(RigidFromXyzAbc(*start), RigidFromXyzAbc(target));
   if (d.translation_mm < options_.already_there_mm && d.rotation_deg < options_.already_there_deg)
     return Ok{};
-  const std::vector<XyzAbc> steps = SplitMove(*start, target, options_.max_step_mm);
+  // Nothing is shown to the operator while the controller could not carry it out.
+  auto ready = robot_.CheckReadyToMove(options_.robot_timeout_ms).Wait();
+  if (!ready) return ready.error();
+  const std::vector<XyzAbc> steps =
+      SplitMove(*start, target, options_.max_step_mm, options_.max_step_deg);
   auto proposal =
       robot_.ProposeMotion(steps, options_.velocity_mm_s, options_.robot_timeout_ms).Wait();
   if (!proposal) return proposal.error();

@@ -17,6 +17,7 @@ namespace drillcal::devices {
 struct DeviceCellIoOptions {
   double velocity_mm_s = 100.0;    // path velocity of every motion
   double max_step_mm = 400.0;      // longer moves are split into straight steps of at most this
+  double max_step_deg = 25.0;      // and into steps that turn at most this (the helper: ORI_MAX 30)
   int robot_timeout_ms = 3000;     // pose reads and proposals
   int motion_timeout_ms = 120000;  // one motion step
   int camera_timeout_ms = 5000;    // one frame
@@ -42,8 +43,10 @@ class DeviceCellIo : public workflow::CellIo {
   Result<double> ReadLaserMm() override;
   Status AskOperator(const workflow::OperatorRequest& request) override;
 
-  // Straight-line steps from `from` to `to`, none longer than `max_step_mm` (the last is `to`).
-  static std::vector<XyzAbc> SplitMove(const XyzAbc& from, const XyzAbc& to, double max_step_mm);
+  // Straight-line steps from `from` to `to`, none longer than `max_step_mm` and none turning more
+  // than `max_step_deg` (0: no limit); the last is `to`.
+  static std::vector<XyzAbc> SplitMove(const XyzAbc& from, const XyzAbc& to, double max_step_mm,
+                                       double max_step_deg = 25.0);
 
  private:
   Robot& robot_;

@@ -5,8 +5,10 @@
 
 #include <QTimer>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 namespace drillcal::devices {
 namespace {
@@ -103,36 +105,103 @@ Pending<int> KukaRobot::ReadInt(const std::string& name, QDeadlineTimer deadline
   });
 }
 
+Pending<ControllerState> KukaRobot::ReadControllerState(int timeout_ms) {
+  const QDeadlineTimer deadline = client_.Deadline(timeout_ms);
+  auto state = std::make_shared<ControllerState>();
+  auto trim = [](std::string v) {
+    while (!v.empty() && (v.back() == ' ' || v.back() == '\r' || v.back() == '\n')) v.pop_back();
+    while (!v.empty() && v.front() == ' ') v.erase(v.begin());
+    return v;
+  };
+  return client_.Read("$MODE_OP", deadline)
+      .AndThen(this,
+               [this, state, deadline, trim](const std::string& v) {
+                 state->mode = trim(v);
+                 return client_.Read("$OV_PRO", deadline);
+               })
+      .AndThen(this,
+               [this, state, deadline](const std::string& v) {
+                 auto n = ParseKrlReal(v);
+                 state->override_pct = n.ok() ? static_cast<int>(std::lround(*n)) : -1;
+                 return client_.Read("$PERI_RDY", deadline);
+               })
+      .AndThen(this,
+               [this, state, deadline, trim](const std::string& v) {
+                 state->drives_ready = trim(v) == "TRUE";
+                 return client_.Read("$PRO_STATE1", deadline);
+               })
+      .AndThen(this,
+               [this, state, deadline, trim](const std::string& v) {
+                 state->program_state = trim(v);
+                 return client_.Read("$STOPMESS", deadline);
+               })
+      .Map(this, [state, trim](const std::string& v) -> Result<ControllerState> {
+        state->stop_message = trim(v) == "TRUE";
+        return *state;
+      });
+}
+
+Pending<std::string> KukaRobot::CheckReadyToMove(int timeout_ms) {
+  const std::string where = label();
+  return ReadControllerState(timeout_ms)
+      .Map(this, [where](const ControllerState& s) -> Result<std::string> {
+        if (auto ok = CheckMotionPreconditions(s, where); !ok.ok()) return ok.error();
+        return DescribeControllerState(s);
+      });
+}
+
 Pending<XyzAbc> KukaRobot::ExecuteMotion(const XyzAbc& target, double velocity_mm_s,
                                          int timeout_ms) {
   const QDeadlineTimer deadline = client_.Deadline(timeout_ms);
   const std::string where = label();
   Promise<XyzAbc> done;
-  // 1. The helper program must be idle: DRILLCAL_DONE == DRILLCAL_REQ.
-  auto counters =
-      ReadInt(kMoveRequestVar, deadline).AndThen(this, [this, deadline](const int& req) {
-        return ReadInt(kMoveDoneVar, deadline)
-            .Map(this, [req](const int& fin) -> Result<std::pair<int, int>> {
-              return std::make_pair(req, fin);
+  auto mode = std::make_shared<std::string>();
+  auto ack_ms = std::make_shared<int>(options_.ack_timeout_ms);
+  // 1. The controller may move: mode, drives, override, no stop message, the helper running.
+  auto ready = ReadControllerState(timeout_ms)
+                   .Map(this, [this, where, mode, ack_ms](const ControllerState& s) -> Result<int> {
+                     if (auto ok = CheckMotionPreconditions(s, where); !ok.ok()) return ok.error();
+                     *mode = s.mode;
+                     if (s.mode == "#T1" || s.mode == "#T2")
+                       *ack_ms = options_.manual_ack_timeout_ms;
+                     return 0;
+                   });
+  // 2. The helper program must be idle (DRILLCAL_DONE == DRILLCAL_REQ); its clock for the
+  // deadline.
+  auto counters = ready.AndThen(this, [this, deadline](const int&) {
+    return ReadInt(kMoveRequestVar, deadline).AndThen(this, [this, deadline](const int& req) {
+      return ReadInt(kMoveDoneVar, deadline).AndThen(this, [this, deadline, req](const int& fin) {
+        return ReadInt(kMoveBeatVar, deadline)
+            .Map(this, [req, fin](const int& beat) -> Result<std::array<int, 3>> {
+              return std::array<int, 3>{req, fin, beat};
             });
       });
-  // 2. Velocity, target, then the new request number, each verified by read-back.
+    });
+  });
+  // 3. Velocity, target, deadline, then the new request number, each verified by read-back.
   auto requested = counters.AndThen(
       this,
-      [this, deadline, where, target, velocity_mm_s](const std::pair<int, int>& c) -> Pending<int> {
-        if (c.first != c.second) {
+      [this, deadline, where, target, velocity_mm_s,
+       ack_ms](const std::array<int, 3>& c) -> Pending<int> {
+        if (c[0] != c[1]) {
           return Pending<int>::Ready(MakeError(
               ErrorCode::kDevice, where + ": the motion helper has not finished request " +
-                                      std::to_string(c.first) +
-                                      " (DRILLCAL_DONE = " + std::to_string(c.second) +
+                                      std::to_string(c[0]) +
+                                      " (DRILLCAL_DONE = " + std::to_string(c[1]) +
                                       "); check that DRILLCAL_MOVE is running in the robot's "
                                       "program window and the robot is not stopped."));
         }
-        const int next = NextMoveRequest(c.first);
+        const int next = NextMoveRequest(c[0]);
+        const int valid_until = c[2] + (*ack_ms + 1000) / kMoveBeatPeriodMs;
         return WriteVerified(kMoveVelocityVar, FormatKrlReal(velocity_mm_s / 1000.0), deadline)
             .AndThen(this,
                      [this, deadline, target](const std::string&) {
                        return WriteVerified(kMoveTargetVar, FormatKrlFrame(target), deadline);
+                     })
+            .AndThen(this,
+                     [this, deadline, valid_until](const std::string&) {
+                       return WriteVerified(kMoveDeadlineVar, std::to_string(valid_until),
+                                            deadline);
                      })
             .AndThen(this,
                      [this, deadline, next](const std::string&) {
@@ -140,47 +209,132 @@ Pending<XyzAbc> KukaRobot::ExecuteMotion(const XyzAbc& target, double velocity_m
                      })
             .Map(this, [next](const std::string&) -> Result<int> { return next; });
       });
-  // 3. Poll DRILLCAL_DONE until it reaches the request number.
-  requested.Then(this, [this, done, target, timeout_ms](const Result<int>& req) {
+  // 4. The helper takes it (DRILLCAL_ACK) within seconds, or it is withdrawn; 5. DRILLCAL_DONE.
+  requested.Then(this, [this, done, target, timeout_ms, mode, ack_ms](const Result<int>& req) {
     if (!req.ok()) {
       done.Resolve(req.error());
       return;
     }
-    PollDone(done, *req, target, QDeadlineTimer(options_.motion_timeout_ms), timeout_ms);
+    const int request = *req;
+    Promise<int> taken;
+    PollAck(taken, request, QDeadlineTimer(*ack_ms), timeout_ms, *ack_ms);
+    taken.pending().Then(this,
+                         [this, done, request, target, timeout_ms, mode](const Result<int>& ack) {
+                           if (!ack.ok()) return Withdraw(done, request, ack.error());
+                           MotionWatch w;
+                           w.request = request;
+                           w.target = target;
+                           w.motion_deadline = QDeadlineTimer(options_.motion_timeout_ms);
+                           w.timeout_ms = timeout_ms;
+                           w.mode = *mode;
+                           PollDone(done, w);
+                         });
   });
   return done.pending();
 }
 
-void KukaRobot::PollDone(Promise<XyzAbc> done, int request, XyzAbc target,
-                         QDeadlineTimer motion_deadline, int timeout_ms) {
-  if (motion_deadline.hasExpired()) {
-    done.Resolve(MakeError(ErrorCode::kTimeout,
-                           label() + ": the robot did not report the end of motion request " +
-                               std::to_string(request) + " within " +
-                               std::to_string(options_.motion_timeout_ms / 1000) +
-                               " s; look at the controller's message window (error stop, software "
-                               "limit switch, unreachable "
-                               "target) and check that DRILLCAL_MOVE is running."));
-    return;
-  }
+void KukaRobot::PollAck(Promise<int> taken, int request, QDeadlineTimer ack_deadline,
+                        int timeout_ms, int ack_ms) {
   const int read_ms = MinTimeout(timeout_ms < 0 ? options_.timeout_ms : timeout_ms,
-                                 motion_deadline.remainingTime());
+                                 std::max<qint64>(1, ack_deadline.remainingTime()));
+  ReadInt(kMoveAckVar, client_.Deadline(std::max(1, read_ms)))
+      .Then(this, [=, this](const Result<int>& ack) {
+        if (!ack.ok()) {
+          taken.Resolve(ack.error());
+          return;
+        }
+        if (*ack == request) {
+          taken.Resolve(request);
+          return;
+        }
+        if (ack_deadline.hasExpired()) {
+          taken.Resolve(MakeError(
+              ErrorCode::kTimeout,
+              label() + ": the helper program DRILLCAL_MOVE did not take motion request " +
+                  std::to_string(request) + " within " + std::to_string(ack_ms / 1000) +
+                  " s: it is not running or it is stopped (T1: hold the enabling switch and "
+                  "press Start; look at the program window and $PRO_STATE1)"));
+          return;
+        }
+        QTimer::singleShot(options_.poll_interval_ms, this, [=, this] {
+          PollAck(taken, request, ack_deadline, timeout_ms, ack_ms);
+        });
+      });
+}
+
+void KukaRobot::Withdraw(Promise<XyzAbc> done, int request, Error why) {
+  // DRILLCAL_CANCEL = request: the helper drops it if it takes it later and aborts it if it runs.
+  const std::string where = label();
+  WriteVerified(kMoveCancelVar, std::to_string(request), client_.Deadline(options_.timeout_ms))
+      .Then(this, [done, why, where, request](const Result<std::string>& w) {
+        Error e = why;
+        if (w.ok()) {
+          e.message += "; the request was withdrawn (DRILLCAL_CANCEL " + std::to_string(request) +
+                       "): it will not run later.";
+        } else {
+          e.message += "; WITHDRAWING request " + std::to_string(request) + " FAILED (" +
+                       w.error().message +
+                       "): its deadline still drops it, but check the robot before pressing Start.";
+        }
+        done.Resolve(e);
+      });
+}
+
+void KukaRobot::PollDone(Promise<XyzAbc> done, MotionWatch w) {
+  if (w.motion_deadline.hasExpired()) {
+    return Withdraw(
+        done, w.request,
+        MakeError(ErrorCode::kTimeout,
+                  label() + ": the robot did not report the end of motion request " +
+                      std::to_string(w.request) + " within " +
+                      std::to_string(options_.motion_timeout_ms / 1000) +
+                      " s; look at the controller's message window (error stop, software "
+                      "limit switch, unreachable target) and check that DRILLCAL_MOVE is "
+                      "running"));
+  }
+  const int read_ms = MinTimeout(w.timeout_ms < 0 ? options_.timeout_ms : w.timeout_ms,
+                                 w.motion_deadline.remainingTime());
   ReadInt(kMoveDoneVar, client_.Deadline(std::max(1, read_ms)))
-      .Then(this, [=, this](const Result<int>& fin) {
+      .Then(this, [=, this](const Result<int>& fin) mutable {
         if (!fin.ok()) {
           done.Resolve(fin.error());
           return;
         }
-        if (*fin != request) {
-          const int wait = MinTimeout(options_.poll_interval_ms, motion_deadline.remainingTime());
-          QTimer::singleShot(wait, this, [=, this] {
-            PollDone(done, request, target, motion_deadline, timeout_ms);
-          });
+        if (*fin == w.request) {
+          FinishMotion(w.request, w.target, w.timeout_ms)
+              .Then(this, [done](const Result<XyzAbc>& r) { done.Resolve(r); });
           return;
         }
-        FinishMotion(request, target, timeout_ms).Then(this, [done](const Result<XyzAbc>& r) {
-          done.Resolve(r);
-        });
+        auto again = [=, this]() mutable {
+          const int wait = MinTimeout(options_.poll_interval_ms, w.motion_deadline.remainingTime());
+          QTimer::singleShot(wait, this, [=, this] { PollDone(done, w); });
+        };
+        if (++w.polls % std::max(1, options_.state_poll_every) != 0) return again();
+        // A stopped program, another operating mode or override 0 during the motion ends the
+        // step: the request is withdrawn so it cannot continue when Start is pressed again.
+        ReadControllerState(read_ms).Then(
+            this, [=, this](const Result<ControllerState>& s) mutable {
+              if (!s.ok()) {
+                done.Resolve(s.error());
+                return;
+              }
+              std::string why;
+              if (s->program_state != "#P_ACTIVE")
+                why = "the robot program stopped during the motion ($PRO_STATE1 " +
+                      s->program_state + ")";
+              else if (s->mode != w.mode)
+                why = "the operating mode changed from " + w.mode + " to " + s->mode +
+                      " during the motion";
+              else if (s->override_pct <= 0)
+                why = "the program override was set to 0 % during the motion";
+              else if (s->stop_message)
+                why = "a stop message became active during the motion ($STOPMESS)";
+              if (why.empty()) return again();
+              Withdraw(done, w.request,
+                       MakeError(ErrorCode::kRefused,
+                                 label() + ", motion request " + std::to_string(w.request) + ": " +
+                                     why + "; the step stops here, check where the robot is"));
+            });
       });
 }
 

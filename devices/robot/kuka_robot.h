@@ -5,6 +5,7 @@
 
 #include "devices/common/endpoint.h"
 #include "devices/robot/kvp_client.h"
+#include "devices/robot/motion_handshake.h"
 #include "devices/robot/robot.h"
 
 #include <QDeadlineTimer>
@@ -17,6 +18,12 @@ struct KukaRobotOptions {
   int motion_timeout_ms = 120000;     // longest wait for DRILLCAL_DONE after a motion request
   int poll_interval_ms = 50;          // how often DRILLCAL_DONE is read while moving
   double arrival_tolerance_mm = 0.5;  // $POS_ACT after the motion must be this close to the target
+  // DRILLCAL_MOVE must take a request (DRILLCAL_ACK) within this, in AUT/EXT; in T1/T2 the
+  // operator presses Start on the pendant first, so it may take up to manual_ack_timeout_ms. A
+  // request is valid (its deadline) this long plus one second, on the helper's clock.
+  int ack_timeout_ms = 3000;
+  int manual_ack_timeout_ms = 30000;
+  int state_poll_every = 4;  // during a motion, $PRO_STATE1/$MODE_OP/$OV_PRO every N-th poll
   MotionGateOptions gate;
 };
 
@@ -34,9 +41,12 @@ class KukaRobot : public Robot {
   Pending<XyzAbc> WriteFrame(const std::string& name, const XyzAbc& frame,
                              int timeout_ms = -1) override;
   std::string label() const override { return client_.label(); }
+  Pending<std::string> CheckReadyToMove(int timeout_ms = -1) override;
 
   // WriteFrame("BASE_DATA[n]", ...) for n in 1..32 (the base a robot program selects).
   Pending<XyzAbc> WriteBaseData(int n, const XyzAbc& frame, int timeout_ms = -1);
+  // $MODE_OP, $OV_PRO, $PERI_RDY, $PRO_STATE1 and $STOPMESS (one deadline for all five).
+  Pending<ControllerState> ReadControllerState(int timeout_ms = -1);
 
   // The KUKAVARPROXY client underneath.
   KukaVarProxyClient& client() { return client_; }
@@ -50,8 +60,21 @@ class KukaRobot : public Robot {
   Pending<std::string> WriteVerified(const std::string& name, const std::string& value,
                                      QDeadlineTimer deadline);
   Pending<int> ReadInt(const std::string& name, QDeadlineTimer deadline);
-  void PollDone(Promise<XyzAbc> done, int request, XyzAbc target, QDeadlineTimer motion_deadline,
-                int timeout_ms);
+  // Polls DRILLCAL_ACK until the helper took `request`; withdraws it after ack_timeout_ms.
+  void PollAck(Promise<int> taken, int request, QDeadlineTimer ack_deadline, int timeout_ms,
+               int ack_ms);
+  struct MotionWatch {
+    int request = 0;
+    XyzAbc target;
+    QDeadlineTimer motion_deadline;
+    int timeout_ms = -1;
+    std::string mode;  // $MODE_OP when the motion started
+    int polls = 0;
+  };
+  void PollDone(Promise<XyzAbc> done, MotionWatch watch);
+  // Withdraws `request` (DRILLCAL_CANCEL): never taken later, aborted when it runs; then resolves
+  // `done` with `why`.
+  void Withdraw(Promise<XyzAbc> done, int request, Error why);
   Pending<XyzAbc> FinishMotion(int request, XyzAbc target, int timeout_ms);
 
   KukaRobotOptions options_;

@@ -59,6 +59,10 @@ Robot::Robot(MotionGateOptions gate, QObject* parent) : QObject(parent), gate_(g
   next_id_ = (QRandomGenerator::global()->generate64() & 0xffffffff00000000ull) | 1;
 }
 
+Pending<std::string> Robot::CheckReadyToMove(int) {
+  return Pending<std::string>::Ready(std::string());
+}
+
 Error Robot::Refused(const std::string& why) const {
   return MakeError(ErrorCode::kRefused, label() + ": motion refused: " + why + ".");
 }

@@ -73,6 +73,10 @@ class Robot : public QObject {
                                      int timeout_ms = -1) = 0;
   // "KUKA controller HOST:PORT".
   virtual std::string label() const = 0;
+  // Whether the controller may move now (operating mode, drives, override, stop messages, the
+  // helper program); the state in one line, or why not (kRefused). Asked before a motion is even
+  // shown to the operator. Default: no such checks (simulated robots in tests).
+  virtual Pending<std::string> CheckReadyToMove(int timeout_ms = -1);
 
   // Reads the current pose and makes a proposal to show the operator; refuses non-finite
   // targets and velocities outside (0, max_velocity_mm_s]. Replaces any earlier proposal.

@@ -15,10 +15,18 @@ DeviceSimulators::DeviceSimulators(DeviceSimulatorOptions options, QObject* pare
     // $config.dat: DECL CHAR BASE_NAME[32,24]
     kuka_->SetVariable("BASE_NAME[" + std::to_string(n) + ",]", "\" \"");
   }
+  for (int n = 1; n <= 16; ++n) {
+    // $config.dat: DECL FRAME TOOL_DATA[16]; TOOL_DATA[1] is the measuring head the helper selects.
+    kuka_->SetVariable("TOOL_DATA[" + std::to_string(n) + "]",
+                       "{FRAME: X 0.0, Y 0.0, Z 0.0, A 0.0, B 0.0, C 0.0}");
+    kuka_->SetVariable("TOOL_NAME[" + std::to_string(n) + ",]", "\" \"");
+  }
   kuka_->SetVariable("$BASE", "{FRAME: X 0.0, Y 0.0, Z 0.0, A 0.0, B 0.0, C 0.0}");
   kuka_->SetVariable("$TOOL", "{FRAME: X 0.0, Y 0.0, Z 0.0, A 0.0, B 0.0, C 0.0}");
   kuka_->SetReadOnly("$BASE");
   kuka_->SetReadOnly("$TOOL");
+  kuka_->SetVariable("$ROBNAME[]", "\"KR500R2830 MT\"");
+  kuka_->SetReadOnly("$ROBNAME[]");
 }
 
 DeviceSimulators::~DeviceSimulators() { Stop(); }

@@ -9,6 +9,7 @@
 #include "devices/robot/motion_handshake.h"
 #include "devices/sim/kvp_server.h"
 
+#include <QElapsedTimer>
 #include <QObject>
 #include <QTimer>
 
@@ -31,7 +32,9 @@ class KrlMotionSimulator : public QObject {
   using MotionModel = std::function<Outcome(const XyzAbc& current, const XyzAbc& target)>;
 
   struct Options {
-    MoveLimits limits;            // the limits of drillcal_move.src
+    // The limits of drillcal_move.src as a commissioned cell has them (the shipped program has no
+    // workspace box: see MoveLimits); the simulator's default box is +-3000 mm.
+    MoveLimits limits = CommissionedLimits();
     int motion_time_ms = 20;      // fixed part of every motion's duration
     double time_per_mm_ms = 0.0;  // plus this per mm of travel (0: fixed duration only)
     XyzAbc initial_pose{1000.0, 0.0, 1000.0, 0.0, 90.0, 0.0};
@@ -52,9 +55,16 @@ class KrlMotionSimulator : public QObject {
   bool moving() const { return moving_; }
   // Motions completed (arrived or refused) so far.
   int completed_requests() const { return completed_; }
-  // When false the "program" is stopped: requests are never answered (as when the KRL program is
-  // not running or the robot is in an error stop).
+  // When false the "program" is stopped ($PRO_STATE1 #P_STOP): no heartbeat, requests are not
+  // taken, a running motion halts (as when the T1 enabling switch is released or the program is
+  // stopped); when true again a halted motion continues, unless drillcal withdrew it
+  // (DRILLCAL_CANCEL), and a waiting request is taken (dropped when its deadline passed).
   void SetRunning(bool running);
+  bool running() const { return running_; }
+  // The helper's clock in 0.1 s (what DRILLCAL_BEAT is copied from).
+  int Clock() const;
+  // Limits with the workspace box set to +-`half_mm` around the robot base (a commissioned cell).
+  static MoveLimits CommissionedLimits(double half_mm = 3000.0);
 
  signals:
   // A motion started towards `target`.
@@ -64,6 +74,8 @@ class KrlMotionSimulator : public QObject {
 
  private:
   void OnRequestWritten();
+  void OnCancelWritten();
+  void Beat();
   void Finish(int request, const Outcome& outcome);
 
   KukaVarProxyServer* server_;
@@ -72,7 +84,12 @@ class KrlMotionSimulator : public QObject {
   XyzAbc pose_;
   bool moving_ = false;
   bool running_ = true;
+  bool motion_due_ = false;  // the motion time has passed while the program was stopped
+  int moving_request_ = 0;
+  Outcome moving_outcome_;
   int completed_ = 0;
+  QTimer beat_;
+  QElapsedTimer clock_;
 };
 
 // $POS_ACT as the controller prints it, with S, T and E1..E6 (the externals are zero).

@@ -1,10 +1,13 @@
 #include "devices/robot/kuka_robot.h"
 
 #include "devices/robot/krl_value.h"
+#include "devices/robot/motion_handshake.h"
 #include "devices/sim/krl_motion_simulator.h"
 #include "devices/sim/kvp_server.h"
 #include "tests/devices/test_util.h"
 
+#include <QElapsedTimer>
+#include <QTimer>
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -207,12 +210,12 @@ TEST_CASE("Motion: the KRL program's own limits are reported with the error code
   CHECK(cell.motion->pose().x == 1000.0);  // never moved
 }
 
-TEST_CASE("Motion: a stopped helper program or a busy one is reported within the motion timeout") {
+TEST_CASE("Motion: a stopped helper is noticed within seconds and a withdrawn request never runs") {
   KukaRobotOptions o;
-  o.motion_timeout_ms = 400;
+  o.manual_ack_timeout_ms = 500;  // T1: the time the operator has to press Start
   o.poll_interval_ms = 20;
   Cell cell(o);
-  cell.motion->SetRunning(false);
+  cell.motion->SetRunning(false);  // e.g. the T1 enabling switch released
   const std::vector<XyzAbc> t = {{1005.0, 0.0, 1000.0, 0.0, 90.0, 0.0}};
   auto p = Await(cell.robot->ProposeMotion(t, 20.0));
   REQUIRE(p.ok());
@@ -220,20 +223,91 @@ TEST_CASE("Motion: a stopped helper program or a busy one is reported within the
   auto r = AwaitTimed(cell.robot->MoveApproved(MotionApproval::ConfirmedByOperator(*p), 0), ms);
   REQUIRE_FALSE(r.ok());
   CHECK(r.error().code == ErrorCode::kTimeout);
-  CHECK(r.error().message.find("DRILLCAL_MOVE is running") != std::string::npos);
-  CHECK(ms <= 400 + 1000 + kTimeoutSlackMs);  // motion timeout + the setup exchanges' deadline
-  // The request is still pending on the controller: the next motion is refused, not queued.
-  auto p2 = Await(cell.robot->ProposeMotion(t, 20.0));
-  REQUIRE(p2.ok());
-  auto busy = Await(cell.robot->MoveApproved(MotionApproval::ConfirmedByOperator(*p2), 0));
-  REQUIRE_FALSE(busy.ok());
-  CHECK(busy.error().message.find("has not finished request 1") != std::string::npos);
-  // Once the program runs again it executes the pending request; then motions work again.
+  INFO(r.error().message);
+  CHECK(r.error().message.find("did not take motion request 1") != std::string::npos);
+  CHECK(r.error().message.find("withdrawn") != std::string::npos);
+  CHECK(ms <= 500 + 1000 + kTimeoutSlackMs);  // seconds, not the 120 s motion timeout
+  CHECK(cell.server.Variable(kMoveCancelVar) == "1");
+  // The program runs again: it sees the withdrawn request, drops it (error 4) and does not move.
   cell.motion->SetRunning(true);
   REQUIRE(WaitUntil([&] { return cell.motion->completed_requests() == 1; }));
-  auto p3 = Await(cell.robot->ProposeMotion({{1000.0, 0.0, 1000.0, 0.0, 90.0, 0.0}}, 20.0));
+  CHECK(cell.server.Variable(kMoveErrorVar) == "4");
+  CHECK(cell.motion->pose().x == 1000.0);
+  // Motions work again.
+  auto p3 = Await(cell.robot->ProposeMotion(t, 20.0));
   REQUIRE(p3.ok());
   CHECK(Await(cell.robot->MoveApproved(MotionApproval::ConfirmedByOperator(*p3), 0)).ok());
+  CHECK(cell.motion->pose().x == 1005.0);
+}
+
+TEST_CASE("Motion: a request written around drillcal (no fresh deadline) is dropped, not run") {
+  Cell cell;
+  // A third-party KVP tool writes a target and bumps the request counter, as `robot set` did.
+  QElapsedTimer waited;
+  waited.start();
+  WaitUntil([&] { return waited.elapsed() > 300; });  // the helper's clock passed the old deadline
+  cell.server.SetVariable(kMoveTargetVar,
+                          "{E6POS: X 1200.0, Y 0.0, Z 1000.0, A 0.0, B 90.0, C 0.0}");
+  cell.server.SetVariable(kMoveVelocityVar, "0.1");
+  cell.server.SetVariable(kMoveRequestVar, "96");
+  cell.motion->SetRunning(true);  // the write hook fires on client writes; kick the helper loop
+  REQUIRE(WaitUntil([&] { return cell.motion->completed_requests() == 1; }));
+  CHECK(cell.server.Variable(kMoveErrorVar) == "4");
+  CHECK(cell.motion->pose().x == 1000.0);
+}
+
+TEST_CASE("Motion: preconditions are checked before a motion is shown and while it runs") {
+  KukaRobotOptions o;
+  o.poll_interval_ms = 20;
+  o.state_poll_every = 1;
+  KrlMotionSimulator::Options m;
+  m.motion_time_ms = 1500;  // long enough to stop it half-way
+  Cell cell(o, m);
+  auto ready = Await(cell.robot->CheckReadyToMove());
+  REQUIRE(ready.ok());
+  CHECK(ready->find("T1 (hold enabling switch) - override 100 %") == 0);
+  cell.server.SetVariable("$PERI_RDY", "FALSE");
+  auto drives = Await(cell.robot->CheckReadyToMove());
+  REQUIRE_FALSE(drives.ok());
+  CHECK(drives.error().code == ErrorCode::kRefused);
+  CHECK(drives.error().message.find("drives are off") != std::string::npos);
+  cell.server.SetVariable("$PERI_RDY", "TRUE");
+  cell.server.SetVariable("$OV_PRO", "0");
+  CHECK(Await(cell.robot->CheckReadyToMove()).error().message.find("override $OV_PRO is 0") !=
+        std::string::npos);
+  cell.server.SetVariable("$OV_PRO", "30");
+  cell.server.SetVariable("$STOPMESS", "TRUE");
+  CHECK(Await(cell.robot->CheckReadyToMove()).error().message.find("stop message") !=
+        std::string::npos);
+  cell.server.SetVariable("$STOPMESS", "FALSE");
+  cell.server.SetVariable("$MODE_OP", "#AUT");
+  cell.motion->SetRunning(false);
+  CHECK(Await(cell.robot->CheckReadyToMove()).error().message.find("not running") !=
+        std::string::npos);
+  cell.motion->SetRunning(true);
+  // The program stops half-way (T1: Start released): the step ends and the motion is withdrawn;
+  // when Start is pressed again the helper abandons it (error 7) instead of finishing it.
+  cell.server.SetVariable("$MODE_OP", "#T1");
+  const std::vector<XyzAbc> t = {{1005.0, 0.0, 1000.0, 0.0, 90.0, 0.0}};
+  auto p = Await(cell.robot->ProposeMotion(t, 20.0));
+  REQUIRE(p.ok());
+  QTimer::singleShot(400, [&] { cell.motion->SetRunning(false); });
+  auto r = Await(cell.robot->MoveApproved(MotionApproval::ConfirmedByOperator(*p), 0));
+  REQUIRE_FALSE(r.ok());
+  INFO(r.error().message);
+  CHECK(r.error().message.find("program stopped during the motion") != std::string::npos);
+  CHECK(r.error().message.find("withdrawn") != std::string::npos);
+  cell.motion->SetRunning(true);
+  REQUIRE(WaitUntil([&] { return cell.motion->completed_requests() == 1; }));
+  CHECK(cell.server.Variable(kMoveErrorVar) == "7");
+  CHECK(cell.motion->pose().x == 1000.0);
+  // An operating mode change during a motion stops it too.
+  auto p2 = Await(cell.robot->ProposeMotion(t, 20.0));
+  REQUIRE(p2.ok());
+  QTimer::singleShot(400, [&] { cell.server.SetVariable("$MODE_OP", "#T2"); });
+  auto r2 = Await(cell.robot->MoveApproved(MotionApproval::ConfirmedByOperator(*p2), 0));
+  REQUIRE_FALSE(r2.ok());
+  CHECK(r2.error().message.find("operating mode changed from #T1 to #T2") != std::string::npos);
 }
 
 TEST_CASE(

@@ -363,7 +363,8 @@ TEST_CASE("after the settings switch to a real cell a new session says what is m
     real.cell_config_file = f.fileName();
     REQUIRE(start_with(real));
     INFO(start->message().toStdString());
-    CHECK(start->message().contains("not valid JSON"));
+    CHECK(start->message().contains("cell.json:1:"));  // the file and the line
+    CHECK(start->message().contains("JSON syntax error"));
   }
   SECTION("real and virtual devices mixed") {
     real.camera_address = QStringLiteral("virtual");
@@ -388,8 +389,10 @@ TEST_CASE(
   REQUIRE(ports.ok());
   QFile f(dir.filePath(QStringLiteral("cell.json")));
   REQUIRE(f.open(QIODevice::WriteOnly));
-  f.write(QByteArray::fromStdString(
-      workflow::CellConfigToJson(workflow::CellConfigForVirtualCell(host.cell())).dump()));
+  nlohmann::json file = workflow::CellConfigToJson(workflow::CellConfigForVirtualCell(host.cell()));
+  file.erase("limits");  // without the file's own limits, the settings' tolerances apply
+  const QString cell_name = QString::fromStdString(file.at("cell_name").get<std::string>());
+  f.write(QByteArray::fromStdString(file.dump(2)));
   f.close();
   AppSettings real = TestSettings(dir);
   real.robot_address = QStringLiteral("127.0.0.1:%1").arg(ports->kuka);
@@ -413,7 +416,14 @@ TEST_CASE(
     return a;
   });
   StartPage* start = window.startPage();
+  // A session for another cell than the file's is refused, naming both.
   start->setRequest({QStringLiteral("Cell 3"), QStringLiteral("WP-17"), QStringLiteral("Tester")});
+  QTest::mouseClick(FindButton(start, QStringLiteral("Start new session")), Qt::LeftButton);
+  REQUIRE(WaitUntil([&] { return start->message().contains("could not start"); }, 20000));
+  INFO(start->message().toStdString());
+  CHECK(start->message().contains("Cell 3"));
+  CHECK(start->message().contains(cell_name));
+  start->setRequest({cell_name, QStringLiteral("WP-17"), QStringLiteral("Tester")});
   QTest::mouseClick(FindButton(start, QStringLiteral("Start new session")), Qt::LeftButton);
   REQUIRE(WaitUntil([&] { return !wizard.controller().sessionPath().isEmpty(); }, 20000));
   {

@@ -7,6 +7,7 @@
 #include "core/session/session_reader.h"
 #include "core/session/session_types.h"
 #include "core/sim/virtual_cell_config.h"
+#include "core/workflow/cell_config_file.h"
 #include "core/workflow/session_restore.h"
 #include "core/workflow/simulation_report.h"
 #include "devices/camera/camera_uri.h"
@@ -16,8 +17,10 @@
 #include "devices/common/device_error.h"
 #include "devices/common/endpoint.h"
 #include "devices/laser/keyence_laser.h"
+#include "devices/robot/krl_value.h"
 #include "devices/robot/kuka_frame_writer.h"
 #include "devices/robot/kuka_robot.h"
+#include "devices/robot/motion_handshake.h"
 #include "drillcal/version.h"
 #include "ui/wizard/workflow_controller.h"
 
@@ -94,31 +97,6 @@ DeviceStatus StatusOf(bool simulated, const std::string& label, const QString& e
   s.detail = error.isEmpty() ? QString::fromStdString(label) : error;
   s.simulated = simulated;
   return s;
-}
-
-// Reads a real cell's configuration (workflow::CellConfig as JSON); the message names the file
-// and what is wrong with it.
-Result<workflow::CellConfig> LoadCellConfigFile(const QString& path) {
-  if (path.trimmed().isEmpty())
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "A real cell needs its cell configuration file (plate, taught poses, datum "
-                     "holes): set it in File > Settings > Files (`drillcal-cli sim cell-config` "
-                     "prints a template).");
-  const std::string file = path.trimmed().toStdString();
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    return MakeError(ErrorCode::kNotFound, "Cannot read the cell configuration file " + file + ".");
-  std::stringstream text;
-  text << in.rdbuf();
-  const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded())
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "The cell configuration file " + file + " is not valid JSON.");
-  auto cfg = workflow::CellConfigFromJson(j);
-  if (!cfg)
-    return MakeError(cfg.error().code, "The cell configuration file " + file +
-                                           " is not usable: " + cfg.error().message);
-  return cfg;
 }
 
 }  // namespace
@@ -287,33 +265,126 @@ void WorkflowWorker::ReportDevices(const QString& error) {
 }
 
 Status WorkflowWorker::ContactDevices() {
-  // Each device is asked once; its entry in the strip turns green only when IT answered, and a
-  // device that does not answer is named (not painted on the others).
+  // Each device is asked once; its entry in the strip turns green only when IT answered as the
+  // cell configuration expects, and a device that does not is named (not painted on the others).
   std::optional<Error> first;
   auto report = [&](DeviceKind kind, const std::string& label, const std::string& what,
-                    std::optional<Error> err) {
+                    std::optional<Error> err, const std::string& state = {}) {
     QString text;
     if (err) {
       text = QString::fromStdString(err->message);
       if (!first) {
         first = *err;
-        first->message = label + " (" + what + ") did not answer: " + err->message;
+        first->message = label + " (" + what + "): " + err->message;
       }
     }
-    const DeviceStatus st = StatusOf(virtual_cell_, label, text);
+    DeviceStatus st = StatusOf(virtual_cell_, label, text);
+    if (!err && !state.empty()) st.detail += QStringLiteral(" - ") + QString::fromStdString(state);
     Post([kind, st](WorkflowController& c) { emit c.deviceStatusChanged(kind, st); });
   };
+  auto bad = [](const std::string& m) {
+    return std::optional<Error>(MakeError(ErrorCode::kDevice, m));
+  };
+  // Robot: the pose, the controller state, and the frames the targets refer to.
+  std::optional<Error> robot_err;
+  std::string robot_state;
   auto pose = robot_->ReadPose(3000).Wait();
-  report(DeviceKind::kRobot, robot_->label(), "robot, reading $POS_ACT",
-         pose ? std::nullopt : std::optional<Error>(pose.error()));
+  if (!pose) robot_err = pose.error();
+  if (!robot_err) {
+    auto st = robot_->ReadControllerState(3000).Wait();
+    if (!st) {
+      robot_err = st.error();
+    } else {
+      robot_state = devices::DescribeControllerState(*st);
+    }
+  }
+  if (!robot_err) {
+    auto base = robot_->ReadVariable("$BASE", 3000).Wait();
+    auto tool = robot_->ReadVariable("$TOOL", 3000).Wait();
+    auto tool1 = robot_->ReadVariable("TOOL_DATA[1]", 3000).Wait();
+    auto b = base ? devices::ParseKrlFrame(*base) : Result<XyzAbc>(base.error());
+    auto t = tool ? devices::ParseKrlFrame(*tool) : Result<XyzAbc>(tool.error());
+    auto t1 = tool1 ? devices::ParseKrlFrame(*tool1) : Result<XyzAbc>(tool1.error());
+    if (!b || !t || !t1) {
+      robot_err = bad("$BASE, $TOOL or TOOL_DATA[1] cannot be read (" +
+                      (!b   ? b.error().message
+                       : !t ? t.error().message
+                            : t1.error().message) +
+                      "): declare TOOL_DATA in $config.dat and check KUKAVARPROXY");
+    } else if (CompareFrames(RigidFromXyzAbc(*b), Rigid3::Identity()).translation_mm > 0.01 ||
+               CompareFrames(RigidFromXyzAbc(*b), Rigid3::Identity()).rotation_deg > 0.001) {
+      robot_err = bad("the active base $BASE is " + devices::FormatKrlFrame(*b) +
+                      ", not the robot base: drillcal's targets and $POS_ACT are in robot base "
+                      "coordinates; start DRILLCAL_MOVE (BASE_NO = 0 selects the robot base)");
+    } else if (CompareFrames(RigidFromXyzAbc(*t), RigidFromXyzAbc(*t1)).translation_mm > 0.01 ||
+               CompareFrames(RigidFromXyzAbc(*t), RigidFromXyzAbc(*t1)).rotation_deg > 0.001) {
+      robot_err =
+          bad("the active tool $TOOL is not TOOL_DATA[1], the measuring head "
+              "DRILLCAL_MOVE selects (TOOL_NO = 1); start DRILLCAL_MOVE or select tool 1");
+    }
+  }
+  report(DeviceKind::kRobot, robot_->label(), "robot", robot_err, robot_state);
+  // Camera: one frame of the size the cell configuration (and the calibration) assumes.
+  std::optional<Error> camera_err;
   auto frame = camera_->Grab(5000).Wait();
-  report(DeviceKind::kCamera, camera_->label(), "camera, grabbing one frame",
-         frame ? std::nullopt : std::optional<Error>(frame.error()));
+  if (!frame) {
+    camera_err = frame.error();
+  } else if (frame->image.cols != cfg_.image_width || frame->image.rows != cfg_.image_height) {
+    camera_err = bad("it delivers " + std::to_string(frame->image.cols) + " x " +
+                     std::to_string(frame->image.rows) +
+                     " px images, the cell configuration "
+                     "says " +
+                     std::to_string(cfg_.image_width) + " x " + std::to_string(cfg_.image_height) +
+                     " (image_width, image_height): fix the "
+                     "camera's resolution or the configuration before any calibration");
+  }
+  report(DeviceKind::kCamera, camera_->label(), "camera, one frame", camera_err);
+  // Laser: one reading (a reading out of range is still an answer from the sensor).
   auto reading = laser_->Read(1500).Wait();
   report(DeviceKind::kLaser, laser_->label(), "laser, one reading",
          reading ? std::nullopt : std::optional<Error>(reading.error()));
   if (first) return *first;
   return Ok{};
+}
+
+void WorkflowWorker::PollControllerState() {
+  // Idle only: the robot's line in the strip shows mode, override and the helper's heartbeat.
+  if (depth_ > 0 || !queue_.empty() || !connected_ || !robot_) return;
+  ++depth_;
+  auto st = robot_->ReadControllerState(1500).Wait();
+  auto beat = st ? robot_->ReadVariable(devices::kMoveBeatVar, 1500).Wait()
+                 : Result<std::string>(st.error());
+  --depth_;
+  QString detail;
+  bool ok = st.ok() && beat.ok();
+  if (ok) {
+    const bool alive = last_beat_ && *last_beat_ != *beat;
+    last_beat_ = *beat;
+    detail =
+        QString::fromStdString(robot_->label() + " - " + devices::DescribeControllerState(*st)) +
+        (alive ? QStringLiteral(" - helper heartbeat") : QStringLiteral(" - no helper heartbeat"));
+  } else {
+    last_beat_.reset();
+  }
+  DeviceStatus s =
+      StatusOf(virtual_cell_, robot_->label(),
+               ok ? QString() : QString::fromStdString((st ? beat.error() : st.error()).message));
+  if (ok) s.detail = detail;
+  if (s.detail != last_robot_detail_) {
+    last_robot_detail_ = s.detail;
+    Post([s](WorkflowController& c) { emit c.deviceStatusChanged(DeviceKind::kRobot, s); });
+  }
+  RunQueuedJobs();  // jobs posted while the reads waited run now
+}
+
+void WorkflowWorker::RunQueuedJobs() {
+  while (!queue_.empty() && depth_ == 0) {
+    auto next = std::move(queue_.front());
+    queue_.pop_front();
+    ++depth_;
+    next();
+    --depth_;
+  }
 }
 
 Status WorkflowWorker::EnsureConnected() {
@@ -340,10 +411,24 @@ Status WorkflowWorker::EnsureConnected() {
     if (!camera) return camera.error();
     camera_ = std::move(*camera);
     cfg_ = workflow::CellConfigForVirtualCell(host_->cell());
+    // The virtual cell's tolerances are the operator's (Settings > Tolerances).
+    cfg_.limits = settings_.limits;
+    limits_source_ = "Settings";
+    cell_name_.clear();
   } else {
     // A real cell: its configuration file (plate, taught poses, datum holes) and three devices.
-    auto cfg = LoadCellConfigFile(settings_.cell_config_file);
-    if (!cfg) return cfg.error();
+    // Read strictly (docs/CELL_CONFIG.md): no mistake in it can become a motion.
+    if (settings_.cell_config_file.trimmed().isEmpty())
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "A real cell needs its cell configuration file (plate, taught poses, datum "
+                       "holes): set it in File > Settings > Files (`drillcal-cli sim cell-config` "
+                       "prints a template, `drillcal-cli cell-config check FILE` checks one).");
+    auto loaded = workflow::LoadCellConfigFile(settings_.cell_config_file.trimmed().toStdString());
+    if (!loaded) return loaded.error();
+    // The cell file's limits are the cell's; without them, the operator's (Settings).
+    if (!loaded->limits_from_file) (void)workflow::UseSettingsLimits(&*loaded, settings_.limits);
+    limits_source_ = loaded->limits_from_file ? "the cell configuration file" : "Settings";
+    cell_name_ = QString::fromStdString(loaded->cell_name);
     auto kuka = devices::ParseHostPort(settings_.robot_address.trimmed().toStdString());
     if (!kuka)
       return MakeError(kuka.error().code,
@@ -354,6 +439,20 @@ Status WorkflowWorker::EnsureConnected() {
       return MakeError(keyence.error().code,
                        "Laser address \"" + settings_.laser_address.toStdString() +
                            "\" (Keyence DL-EN1 HOST:PORT): " + keyence.error().message);
+    // One address for two devices is a wiring or typing mistake (the laser answering for the
+    // camera looked green until step 3).
+    const auto host_port = [](QString a) {
+      a = a.trimmed();
+      const int scheme = a.indexOf(QStringLiteral("://"));
+      return scheme >= 0 ? a.mid(scheme + 3) : a;
+    };
+    const QString r = host_port(settings_.robot_address), l = host_port(settings_.laser_address),
+                  c = host_port(settings_.camera_address);
+    if (r == l || r == c || l == c)
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "Two devices have the same address (robot " + r.toStdString() + ", camera " +
+                           c.toStdString() + ", laser " + l.toStdString() +
+                           "): each device needs its own; check File > Settings > Devices.");
     auto uri = devices::ParseCameraUri(settings_.camera_address.trimmed().toStdString());
     if (!uri) return uri.error();
     auto camera = devices::OpenCamera(*uri);
@@ -361,10 +460,8 @@ Status WorkflowWorker::EnsureConnected() {
     robot_ = std::make_unique<devices::KukaRobot>(*kuka);
     laser_ = std::make_unique<devices::KeyenceDlEn1Laser>(*keyence);
     camera_ = std::move(*camera);
-    cfg_ = std::move(*cfg);
+    cfg_ = std::move(loaded->config);
   }
-  // The acceptance tolerances are the ones the operator's settings hold (Settings > Tolerances).
-  cfg_.limits = settings_.limits;
   device_io_ = std::make_unique<devices::DeviceCellIo>(
       *robot_, *camera_, *laser_,
       [this](const devices::MotionProposal& p, const std::string& why) {
@@ -375,6 +472,11 @@ Status WorkflowWorker::EnsureConnected() {
   // Every device answers once before the operator starts.
   if (auto s = ContactDevices(); !s) return s.error();
   connected_ = true;
+  if (state_timer_ == nullptr) {
+    state_timer_ = new QTimer(this);
+    connect(state_timer_, &QTimer::timeout, this, &WorkflowWorker::PollControllerState);
+  }
+  state_timer_->start(1000);
   return Ok{};
 }
 
@@ -644,6 +746,16 @@ void WorkflowWorker::WriteToRobot(const RobotWriteOrder& order) {
     devices::KukaFrameWriter frame_writer(*robot_);
     session::SessionAuditSink audit(*writer_);
     bool asked = false;
+    auto state = robot_->ReadControllerState(3000).Wait();
+    Status may_write = state ? devices::CheckWritePreconditions(*state, {}, robot_->label())
+                             : Status(state.error());
+    if (!may_write) {
+      report.message = QString::fromStdString(may_write.error().message);
+      (void)audit.Record(who(), "robot write refused: " + may_write.error().message,
+                         {{"base_index", rq.frame.base_index}});
+      Post([report](WorkflowController& c) { emit c.robotWriteDone(report); });
+      return;
+    }
     WorkflowController* c = controller_;
     auto confirm = [&](const robot_export::WritePreview& preview) {
       asked = true;
@@ -677,6 +789,7 @@ void WorkflowWorker::WriteToRobot(const RobotWriteOrder& order) {
 
 void WorkflowWorker::Shutdown() {
   if (live_timer_) live_timer_->stop();
+  if (state_timer_) state_timer_->stop();
   CloseSession();
   io_.reset();
   device_io_.reset();
@@ -715,14 +828,7 @@ void WorkflowWorker::LiveTick() {
     frame.timestamp_s = f->timestamp_ns / 1e9;
     frames_->PushFrame(std::move(frame));
   }
-  // Jobs posted while the grab waited run now.
-  while (!queue_.empty() && depth_ == 0) {
-    auto next = std::move(queue_.front());
-    queue_.pop_front();
-    ++depth_;
-    next();
-    --depth_;
-  }
+  RunQueuedJobs();  // jobs posted while the grab waited run now
 }
 
 bool WorkflowWorker::WithVirtualCell(const std::function<void(devices::VirtualCellHost&)>& fn) {

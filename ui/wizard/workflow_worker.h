@@ -87,8 +87,14 @@ class WorkflowWorker : public QObject {
   bool ConfirmMotion(const devices::MotionProposal& proposal, const std::string& why);
   Status HandleOperator(const workflow::OperatorRequest& request);
   void ReportDevices(const QString& error = {});
-  // Contacts each device once; each status is green only after its device answered.
+  // Contacts each device once; each status is green only after its device answered as the cell
+  // configuration expects (robot: pose, controller state, $BASE = robot base, $TOOL =
+  // TOOL_DATA[1]; camera: a frame of the configured size; laser: a reading).
   Status ContactDevices();
+  // Idle: the controller state and the helper's heartbeat for the status strip (every second).
+  void PollControllerState();
+  // Runs the jobs that were queued while a device call of a timer waited.
+  void RunQueuedJobs();
   void Post(std::function<void(WorkflowController&)> fn);
   // Sends the session's state (current steps, out-of-date runs, exportable frames) to the GUI.
   void PostSnapshot();
@@ -102,6 +108,9 @@ class WorkflowWorker : public QObject {
   std::deque<std::function<void()>> queue_;
   int depth_ = 0;
   QTimer* live_timer_ = nullptr;
+  QTimer* state_timer_ = nullptr;
+  std::optional<std::string> last_beat_;
+  QString last_robot_detail_;
   bool live_error_shown_ = false;
   std::uint64_t frame_sequence_ = 0;
 
@@ -114,6 +123,8 @@ class WorkflowWorker : public QObject {
   std::unique_ptr<StepIo> io_;
   std::unique_ptr<ProgressSink> progress_sink_;
   workflow::CellConfig cfg_;
+  std::string limits_source_;  // where cfg_.limits come from ("Settings", the cell file)
+  QString cell_name_;          // a real cell file's cell_name (empty: virtual cell)
   bool connected_ = false;
   bool step_auto_ = false;
   bool motion_cancelled_ = false;

@@ -21,6 +21,17 @@ void WorkflowWorker::CreateSession(const NewSessionRequest& request, const QStri
     Post([msg](WorkflowController& c) { emit c.sessionFailed(msg); });
     return;
   }
+  // The session is filed under the cell the configuration file is for.
+  if (!cell_name_.isEmpty() && cell_name_.trimmed() != request.cell.trimmed()) {
+    const QString msg =
+        QStringLiteral(
+            "The cell configuration file is for cell \"%1\", but the session was "
+            "started for cell \"%2\": choose that cell on the start page (File > "
+            "Settings > Devices > Cell name) or use that cell's configuration file.")
+            .arg(cell_name_, request.cell);
+    Post([msg](WorkflowController& c) { emit c.sessionFailed(msg); });
+    return;
+  }
   session::SessionMetadata meta;
   meta.cell = request.cell.toStdString();
   meta.workpiece = request.workpiece.toStdString();
@@ -30,7 +41,8 @@ void WorkflowWorker::CreateSession(const NewSessionRequest& request, const QStri
                         {"robot", robot_->label()},
                         {"camera", camera_->label()},
                         {"laser", laser_->label()},
-                        {"virtual_cell", virtual_cell_}};
+                        {"virtual_cell", virtual_cell_},
+                        {"limits_from", limits_source_}};
   meta.planned_steps = {session::Step::kPositionCalibration, session::Step::kDirectionCalibration,
                         session::Step::kLaserCalibration,    session::Step::kLaserZeroing,
                         session::Step::kBaseDetection,       session::Step::kExport};
