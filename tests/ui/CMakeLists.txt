@@ -39,3 +39,5 @@ add_dependencies(test_ui_wizard_resume wizard_session_helper)
 drillcal_add_test(NAME ui/wizard_sessions SOURCES wizard_sessions_test.cpp LINK drillcal_wizard_test_util)
 # Every screen at 1280x800, 1600x950 and 1920x1080 after a real session: nothing clipped.
 drillcal_add_test(NAME ui/layout SOURCES wizard_layout_test.cpp LINK drillcal_wizard_test_util)
+# Motion safety: controller state in the strip, preconditions, a stopped helper, AUT writes, camera size.
+drillcal_add_test(NAME ui/wizard_safety SOURCES wizard_safety_test.cpp LINK drillcal_wizard_test_util)

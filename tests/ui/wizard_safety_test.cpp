@@ -1,0 +1,233 @@
+// Motion safety end to end on the virtual cell (its KUKAVARPROXY server and KRL helper stand-in):
+// the status strip shows the controller state and the helper's heartbeat; a controller that may
+// not move stops a step before any motion is shown; a stopped helper is noticed in seconds and the
+// request drillcal gave up on never runs later; the robot write is refused in AUT; a camera of
+// another size than the cell file refuses the session.
+#include "core/sim/virtual_cell_config.h"
+#include "core/workflow/cell_config.h"
+#include "devices/cell/virtual_cell_host.h"
+#include "tests/ui/ui_test_app.h"
+#include "tests/ui/wizard_test_util.h"
+#include "ui/device_status_bar.h"
+#include "ui/start_page.h"
+#include "ui/wizard/base_page.h"
+#include "ui/wizard/direction_page.h"
+#include "ui/wizard/export_page.h"
+#include "ui/wizard/laser_page.h"
+#include "ui/wizard/position_page.h"
+#include "ui/wizard/wizard.h"
+#include "ui/wizard/workflow_controller.h"
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QTest>
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <memory>
+
+using namespace drillcal;
+using namespace drillcal::ui;
+using drillcal::ui::test::ClickAndWait;
+using drillcal::ui::test::CountAudit;
+using drillcal::ui::test::FindButton;
+using drillcal::ui::test::StartSession;
+using drillcal::ui::test::WaitUntil;
+
+namespace {
+
+AppSettings TestSettings(const QTemporaryDir& dir) {
+  AppSettings s;
+  s.session_directory = dir.path();
+  return s;
+}
+
+// Sets a controller variable of the virtual cell's KRC (in the worker thread) and waits for it.
+void SetControllerVariable(WorkflowController& c, const std::string& name,
+                           const std::string& value) {
+  auto done = std::make_shared<std::atomic<bool>>(false);
+  c.withVirtualCell([=](devices::VirtualCellHost& h) {
+    h.simulators().kuka().SetVariable(name, value);
+    done->store(true);
+  });
+  REQUIRE(WaitUntil([&] { return done->load(); }, 10000));
+}
+
+void SetHelperRunning(WorkflowController& c, bool running) {
+  auto done = std::make_shared<std::atomic<bool>>(false);
+  c.withVirtualCell([=](devices::VirtualCellHost& h) {
+    h.simulators().motion().SetRunning(running);
+    done->store(true);
+  });
+  REQUIRE(WaitUntil([&] { return done->load(); }, 10000));
+}
+
+XyzAbc HelperPose(WorkflowController& c) {
+  auto pose = std::make_shared<XyzAbc>();
+  auto done = std::make_shared<std::atomic<bool>>(false);
+  c.withVirtualCell([=](devices::VirtualCellHost& h) {
+    *pose = h.simulators().motion().pose();
+    done->store(true);
+  });
+  REQUIRE(WaitUntil([&] { return done->load(); }, 10000));
+  return *pose;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "the strip shows the controller state and the helper's heartbeat; preconditions stop a "
+    "step before any motion is shown") {
+  test::App();
+  QTemporaryDir dir;
+  REQUIRE(dir.isValid());
+  MainWindow window(TestSettings(dir));
+  Wizard wizard(window);
+  window.show();
+  wizard.controller().setLiveInterval(0);
+  REQUIRE(wizard.controller().setAutoConfirm(false));
+  int motions = 0;
+  wizard.controller().setMotionHandler([&](const MotionRequest&) {
+    ++motions;
+    return MotionAnswer{true, true};
+  });
+  REQUIRE(StartSession(window, wizard));
+  DeviceStatusBar* strip = window.deviceStatusBar();
+  REQUIRE(WaitUntil(
+      [&] { return strip->status(DeviceKind::kRobot).detail.contains("helper heartbeat"); },
+      10000));
+  const QString robot = strip->status(DeviceKind::kRobot).detail;
+  INFO(robot.toStdString());
+  CHECK(robot.contains("T1 (hold enabling switch) - override 100 % - drives ready"));
+  CHECK(strip->status(DeviceKind::kRobot).state == DeviceState::kConnected);
+
+  // Drives off: step 1 says so and nothing was shown to the operator.
+  SetControllerVariable(wizard.controller(), "$PERI_RDY", "FALSE");
+  PositionPage* page = wizard.positionPage();
+  CHECK_FALSE(ClickAndWait(*page, 30000));
+  INFO(page->message().toStdString());
+  CHECK(page->message().contains("drives are off"));
+  CHECK(motions == 0);
+  // Override 0, then a stop message: the same, each with its own sentence.
+  SetControllerVariable(wizard.controller(), "$PERI_RDY", "TRUE");
+  SetControllerVariable(wizard.controller(), "$OV_PRO", "0");
+  CHECK_FALSE(ClickAndWait(*page, 30000));
+  CHECK(page->message().contains("override $OV_PRO is 0"));
+  SetControllerVariable(wizard.controller(), "$OV_PRO", "50");
+  SetControllerVariable(wizard.controller(), "$STOPMESS", "TRUE");
+  CHECK_FALSE(ClickAndWait(*page, 30000));
+  CHECK(page->message().contains("stop message"));
+  CHECK(motions == 0);
+  // The strip follows (override 50 %).
+  SetControllerVariable(wizard.controller(), "$STOPMESS", "FALSE");
+  CHECK(WaitUntil(
+      [&] { return strip->status(DeviceKind::kRobot).detail.contains("override 50 %"); }, 10000));
+  // All well again: step 1 runs.
+  REQUIRE(ClickAndWait(*page));
+  CHECK(motions >= 1);
+}
+
+TEST_CASE("a stopped helper is noticed in seconds and the request drillcal gave up on never runs") {
+  test::App();
+  QTemporaryDir dir;
+  REQUIRE(dir.isValid());
+  MainWindow window(TestSettings(dir));
+  Wizard wizard(window);
+  window.show();
+  wizard.controller().setLiveInterval(0);
+  REQUIRE(wizard.controller().setAutoConfirm(true));
+  REQUIRE(StartSession(window, wizard));
+  const XyzAbc home = HelperPose(wizard.controller());
+  // AUT (the helper takes a request within 3 s there), then the program stops.
+  SetControllerVariable(wizard.controller(), "$MODE_OP", "#AUT");
+  SetHelperRunning(wizard.controller(), false);
+  PositionPage* page = wizard.positionPage();
+  // Stopped in AUT: refused before the motion (the program must run in AUT).
+  CHECK_FALSE(ClickAndWait(*page, 30000));
+  CHECK(page->message().contains("DRILLCAL_MOVE is not running"));
+  // T1 with the program stopped is allowed (Start is pressed for the motion), but nobody presses
+  // it: the request is withdrawn after the ack timeout (30 s in T1; here AUT's 3 s by switching
+  // the mode right after the check is not possible, so the T1 wait is used).
+  SetControllerVariable(wizard.controller(), "$MODE_OP", "#T1");
+  QElapsedTimer t;
+  t.start();
+  CHECK_FALSE(ClickAndWait(*page, 90000));
+  INFO(page->message().toStdString());
+  CHECK(page->message().contains("did not take motion request"));
+  CHECK(page->message().contains("withdrawn"));
+  CHECK(t.elapsed() < 45000);  // the ack timeout, not the 120 s motion timeout
+  // Start pressed later: the helper drops the withdrawn request and the robot stays where it was.
+  SetHelperRunning(wizard.controller(), true);
+  test::Pump(500);
+  const XyzAbc after = HelperPose(wizard.controller());
+  CHECK(after.x == home.x);
+  CHECK(after.z == home.z);
+  // And the next attempt moves normally.
+  REQUIRE(ClickAndWait(*page));
+}
+
+TEST_CASE("the robot write is refused in AUT; a camera of another size refuses the session") {
+  test::App();
+  QTemporaryDir dir;
+  REQUIRE(dir.isValid());
+  {
+    MainWindow window(TestSettings(dir));
+    Wizard wizard(window);
+    window.show();
+    wizard.controller().setLiveInterval(0);
+    REQUIRE(wizard.controller().setAutoConfirm(true));
+    int asked = 0;
+    wizard.setWriteHandler([&](const robot_export::WritePreview&) {
+      ++asked;
+      return true;
+    });
+    REQUIRE(StartSession(window, wizard));
+    REQUIRE(ClickAndWait(*wizard.positionPage()));
+    REQUIRE(ClickAndWait(*wizard.directionPage()));
+    REQUIRE(ClickAndWait(*wizard.laserPage()));
+    window.goToStep(WizardStep::kBase);
+    REQUIRE(ClickAndWait(*wizard.basePage()));
+    window.goToStep(WizardStep::kExport);
+    SetControllerVariable(wizard.controller(), "$MODE_OP", "#EX");
+    ExportPage* ex = wizard.exportPage();
+    REQUIRE(ClickAndWait(*ex));  // a result: the refusal
+    INFO(ex->outcomeText().toStdString());
+    CHECK(ex->outcomeText().contains("EXT (automatic)"));
+    CHECK(asked == 0);
+    CHECK(test::VirtualBaseData(wizard.controller(), 1).find("X 0.0,") != std::string::npos);
+    CHECK(CountAudit(wizard.controller().sessionPath(), "robot write refused") == 1);
+  }
+  // A real cell whose file says 1920 x 1080 while the camera delivers 1600 x 1200.
+  devices::VirtualCellHost host(sim::VirtualCellConfig::Default());
+  auto ports = host.Start();
+  REQUIRE(ports.ok());
+  nlohmann::json file = workflow::CellConfigToJson(workflow::CellConfigForVirtualCell(host.cell()));
+  file["image_width"] = 1920;
+  file["image_height"] = 1080;
+  QFile f(dir.filePath(QStringLiteral("cell.json")));
+  REQUIRE(f.open(QIODevice::WriteOnly));
+  f.write(QByteArray::fromStdString(file.dump(2)));
+  f.close();
+  AppSettings real = TestSettings(dir);
+  real.robot_address = QStringLiteral("127.0.0.1:%1").arg(ports->kuka);
+  real.laser_address = QStringLiteral("127.0.0.1:%1").arg(ports->laser);
+  real.camera_address = QString::fromStdString(host.simulators().insight_uri());
+  real.cell_config_file = f.fileName();
+  MainWindow window(real);
+  Wizard wizard(window);
+  window.show();
+  StartPage* start = window.startPage();
+  start->setRequest({QString::fromStdString(file.at("cell_name").get<std::string>()),
+                     QStringLiteral("WP-17"), QStringLiteral("Tester")});
+  QTest::mouseClick(FindButton(start, QStringLiteral("Start new session")), Qt::LeftButton);
+  REQUIRE(WaitUntil([&] { return start->message().contains("could not start"); }, 30000));
+  INFO(start->message().toStdString());
+  CHECK(start->message().contains("1600 x 1200"));
+  CHECK(start->message().contains("1920 x 1080"));
+  CHECK(window.deviceStatusBar()->status(DeviceKind::kCamera).state == DeviceState::kError);
+  CHECK(window.deviceStatusBar()->status(DeviceKind::kRobot).state == DeviceState::kConnected);
+  CHECK(wizard.controller().sessionPath().isEmpty());
+}
