@@ -41,5 +41,8 @@ function(drillcal_add_test)
   if(ARG_LABELS)
     list(APPEND props LABELS "${ARG_LABELS}")
   endif()
-  catch_discover_tests(${exe} TEST_PREFIX "${ARG_NAME}/" PROPERTIES ${props} DISCOVERY_TIMEOUT 60)
+  # -w NoTests: a test name that matches no test case (a ";" in a name splits it) fails
+  # instead of passing with "No tests ran".
+  catch_discover_tests(${exe} TEST_PREFIX "${ARG_NAME}/" EXTRA_ARGS -w NoTests PROPERTIES ${props}
+                       DISCOVERY_TIMEOUT 60)
 endfunction()

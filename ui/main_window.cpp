@@ -221,6 +221,10 @@ void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* settings = file->addAction(tr("&Settings..."), this, &MainWindow::openSettings);
   settings->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Comma));
+  QAction* test =
+      file->addAction(tr("&Test devices..."), this, [this] { emit testDevicesRequested(); });
+  test->setObjectName(QStringLiteral("TestDevicesAction"));
+  test->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Q));

@@ -68,6 +68,8 @@ class MainWindow : public QMainWindow {
  signals:
   void currentStepChanged(drillcal::ui::WizardStep step);
   void settingsChanged(const drillcal::ui::AppSettings& settings);
+  // File > Test devices: read each device once and show what it got.
+  void testDevicesRequested();
   // Tolerances were changed in the settings by `who` (already in the PC's tolerance log).
   void tolerancesChanged(const QString& who, const QString& description,
                          const std::vector<drillcal::ui::ToleranceChange>& changes);

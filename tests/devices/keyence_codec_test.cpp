@@ -77,7 +77,7 @@ TEST_CASE("DL-EN1 ER replies become device errors naming the code") {
   CHECK(EncodeKeyenceError("M0", 31) == "ER,M0,031\r\n");
 }
 
-TEST_CASE("Keyence replies arrive in fragments; garbage fails early") {
+TEST_CASE("Keyence replies arrive in fragments, garbage fails early") {
   const std::string reply = "M0,+000012345\r\n";
   for (size_t cut = 0; cut < reply.size(); ++cut) {
     INFO(cut);
@@ -115,7 +115,7 @@ TEST_CASE("DL-EN1 MS pairs and SR settings") {
   CHECK_FALSE(DecodeKeyenceReadSetting("SR,02,038,+1\r\n", 1, 38).result->ok());
 }
 
-TEST_CASE("DL-RS1A values keep the decimal point; +EEE.EE and nines are special") {
+TEST_CASE("DL-RS1A values keep the decimal point, +EEE.EE and nines are special") {
   auto d = DecodeRs1aM0("M0,+123.45,-001.50\r\n");
   REQUIRE(d.complete());
   REQUIRE(d.result->ok());

@@ -206,7 +206,7 @@ TEST_CASE("KUKAVARPROXY client resends once when a used connection turns out to 
   CHECK(lost.error().code == ErrorCode::kDevice);
 }
 
-TEST_CASE("KUKAVARPROXY simulator allows ten clients; the eleventh gets a clear error") {
+TEST_CASE("KUKAVARPROXY simulator allows ten clients, the eleventh gets a clear error") {
   Rig rig;
   std::vector<std::unique_ptr<KukaVarProxyClient>> clients;
   for (int i = 0; i < 10; ++i) {

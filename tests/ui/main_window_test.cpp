@@ -143,7 +143,7 @@ TEST_CASE("device strip marks the virtual cell and shows state and address") {
   CHECK(bar->text(DeviceKind::kRobot).contains("No reply within 2 s."));
 }
 
-TEST_CASE("settings round-trip through QSettings; bad stored values fall back with a warning") {
+TEST_CASE("settings round-trip through QSettings, bad stored values fall back with a warning") {
   test::App();
   QTemporaryDir dir;
   REQUIRE(dir.isValid());
@@ -151,6 +151,8 @@ TEST_CASE("settings round-trip through QSettings; bad stored values fall back wi
   AppSettings a;
   a.cell_name = "Cell 3";
   a.robot_address = "10.0.0.5:7000";
+  a.camera_address = "10.0.0.6:23";
+  a.laser_address = "10.0.0.7:9004";
   a.cell_config_file = "/etc/drillcal/cell.json";
   a.limits.rms_green_mm = 0.03;
   a.limits.plausible_rotation_deg = 1.5;
@@ -165,11 +167,11 @@ TEST_CASE("settings round-trip through QSettings; bad stored values fall back wi
     CHECK(warnings.isEmpty());
     CHECK(b.cell_name == "Cell 3");
     CHECK(b.robot_address == "10.0.0.5:7000");
-    CHECK(b.camera_address == "virtual");
+    CHECK(b.camera_address == "10.0.0.6:23");
     CHECK(b.cell_config_file == "/etc/drillcal/cell.json");
     CHECK(b.limits.rms_green_mm == 0.03);
     CHECK(b.limits.plausible_rotation_deg == 1.5);
-    CHECK(UsesVirtualCell(b));
+    CHECK_FALSE(UsesVirtualCell(b));
     store.setValue("tolerances/max_red_mm", "lots");
   }
   {
@@ -188,6 +190,15 @@ TEST_CASE("settings round-trip through QSettings; bad stored values fall back wi
     const AppSettings d = LoadSettings(store, &warnings);
     CHECK(warnings.join(" ").contains("green limit must be smaller"));
     CHECK(d.cell_name == AppSettings{}.cell_name);  // inconsistent: all defaults
+    store.setValue("tolerances/rms_green_mm", 0.03);
+    store.setValue("devices/camera", "virtual");  // a stored mixed cell
+  }
+  {
+    QSettings store(file, QSettings::IniFormat);
+    QStringList warnings;
+    const AppSettings e = LoadSettings(store, &warnings);
+    CHECK(warnings.join(" ").contains("mixing them is not supported"));
+    CHECK(UsesVirtualCell(e));  // falls back to the all-virtual defaults
   }
 }
 

@@ -15,12 +15,14 @@
 #include "ui/wizard/export_page.h"
 #include "ui/wizard/laser_page.h"
 #include "ui/wizard/position_page.h"
+#include "ui/wizard/test_devices_dialog.h"
 #include "ui/wizard/wizard.h"
 #include "ui/wizard/workflow_controller.h"
 
 #include <QElapsedTimer>
 #include <QFile>
 #include <QPushButton>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <catch2/catch.hpp>
@@ -79,7 +81,7 @@ XyzAbc HelperPose(WorkflowController& c) {
 }  // namespace
 
 TEST_CASE(
-    "the strip shows the controller state and the helper's heartbeat; preconditions stop a "
+    "the strip shows the controller state and the helper's heartbeat, preconditions stop a "
     "step before any motion is shown") {
   test::App();
   QTemporaryDir dir;
@@ -128,6 +130,30 @@ TEST_CASE(
   // All well again: step 1 runs.
   REQUIRE(ClickAndWait(*page));
   CHECK(motions >= 1);
+
+  // File > Test devices: every check with what it got; the drives switched off show as a note.
+  SetControllerVariable(wizard.controller(), "$PERI_RDY", "FALSE");
+  emit window.testDevicesRequested();
+  REQUIRE(WaitUntil(
+      [&] {
+        return wizard.testDevicesDialog() != nullptr &&
+               wizard.testDevicesDialog()->table()->rowCount() > 0;
+      },
+      20000));
+  TestDevicesDialog* dialog = wizard.testDevicesDialog();
+  QStringList rows;
+  for (int r = 0; r < dialog->table()->rowCount(); ++r)
+    rows << dialog->table()->item(r, 1)->text() + " = " + dialog->table()->item(r, 2)->text();
+  const QString all = rows.join(QStringLiteral("\n"));
+  INFO(all.toStdString());
+  CHECK(all.contains("$BASE = robot base = {X 0.0"));
+  CHECK(all.contains("helper heartbeat (DRILLCAL_BEAT) = advancing"));
+  CHECK(all.contains("frame size = 1600 x 1200 px"));
+  CHECK(all.contains("may move now = KUKA"));  // the reason, with the device
+  CHECK(all.contains("drives are off"));
+  CHECK(all.contains("BASE_DATA[1] against the cell file's nominal base"));
+  CHECK(dialog->summary().contains("note(s)"));
+  dialog->close();
 }
 
 TEST_CASE("a stopped helper is noticed in seconds and the request drillcal gave up on never runs") {
@@ -169,7 +195,7 @@ TEST_CASE("a stopped helper is noticed in seconds and the request drillcal gave 
   REQUIRE(ClickAndWait(*page));
 }
 
-TEST_CASE("the robot write is refused in AUT; a camera of another size refuses the session") {
+TEST_CASE("the robot write is refused in AUT, a camera of another size refuses the session") {
   test::App();
   QTemporaryDir dir;
   REQUIRE(dir.isValid());

@@ -187,7 +187,7 @@ TEST_CASE("a second session shows nothing of the first and cannot export or writ
 }
 
 TEST_CASE(
-    "the robot write shows where, old and new value and the verdict; Cancel changes nothing") {
+    "the robot write shows where, old and new value and the verdict, Cancel changes nothing") {
   test::App();
   QTemporaryDir dir;
   REQUIRE(dir.isValid());
@@ -257,7 +257,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "a later two-hole run does not replace a better frame; the method choice marks the shown "
+    "a later two-hole run does not replace a better frame, the method choice marks the shown "
     "result") {
   test::App();
   QTemporaryDir dir;

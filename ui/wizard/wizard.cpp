@@ -11,6 +11,7 @@
 #include "ui/wizard/export_page.h"
 #include "ui/wizard/laser_page.h"
 #include "ui/wizard/position_page.h"
+#include "ui/wizard/test_devices_dialog.h"
 #include "ui/wizard/workflow_controller.h"
 
 #include <QDialog>
@@ -136,6 +137,21 @@ Wizard::Wizard(MainWindow& window, QObject* parent) : QObject(parent), window_(w
     offerResumableSession();  // the session folder may have changed
   });
 
+  connect(&window, &MainWindow::testDevicesRequested, this, [this] {
+    if (test_dialog_ == nullptr) {
+      test_dialog_ = new TestDevicesDialog(&window_);
+      connect(test_dialog_, &TestDevicesDialog::testRequested, this, [this] {
+        // The devices of the settings in use; an open session keeps its own until it ends.
+        if (controller_->sessionPath().isEmpty()) applyChangedSettings();
+        controller_->testDevices();
+      });
+    }
+    test_dialog_->setRunning();
+    test_dialog_->show();
+    test_dialog_->raise();
+    if (controller_->sessionPath().isEmpty()) applyChangedSettings();
+    controller_->testDevices();
+  });
   connect(&window, &MainWindow::tolerancesChanged, this,
           [this](const QString& who, const QString& description,
                  const std::vector<ToleranceChange>& changes) {
@@ -252,6 +268,9 @@ void Wizard::makeController() {
       sp->setMessage(tr("The session could not start: %1").arg(msg), true);
   });
   connect(c, &WorkflowController::sessionStateChanged, this, &Wizard::applySnapshot);
+  connect(c, &WorkflowController::devicesTested, this, [this](const DeviceTestReport& r) {
+    if (test_dialog_ != nullptr) test_dialog_->showReport(r);
+  });
   connect(c, &WorkflowController::stepStarted, this, [this](WorkflowStep s) {
     if (!showsResults()) return;
     running_ = s;

@@ -69,6 +69,10 @@ class Wizard : public QObject {
   // dialog. Tests replace it.
   using OverrideHandler = std::function<bool(StepPage& page, QString* engineer, QString* reason)>;
   void setOverrideHandler(OverrideHandler handler) { override_handler_ = std::move(handler); }
+  // The Test devices dialog (created on first use; nullptr before).
+  class TestDevicesDialog* testDevicesDialog() const {
+    return test_dialog_;
+  }
   // Asks the operator to confirm a robot write (default: WriteConfirmDialog); kept for every
   // controller the wizard creates. Tests replace it.
   using WriteHandler = std::function<bool(const robot_export::WritePreview& preview)>;
@@ -108,6 +112,7 @@ class Wizard : public QObject {
   ReviewPage* review_ = nullptr;
   OverrideHandler override_handler_;
   WriteHandler write_handler_;
+  class TestDevicesDialog* test_dialog_ = nullptr;
   std::optional<WorkflowStep> running_;
   bool settings_changed_ = false;
   bool opening_ = false;  // a session is being opened: results of the old one are dropped

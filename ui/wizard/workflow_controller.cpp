@@ -51,6 +51,7 @@ void RegisterTypes() {
     qRegisterMetaType<RobotWriteReport>();
     qRegisterMetaType<SessionSnapshot>();
     qRegisterMetaType<RobotPosition>();
+    qRegisterMetaType<DeviceTestReport>();
     qRegisterMetaType<SessionInfo>();
     qRegisterMetaType<workflow::PositionStepResult>();
     qRegisterMetaType<workflow::DirectionStepResult>();
@@ -179,6 +180,9 @@ void WorkflowController::writeToRobot(const RobotWriteOrder& order) {
 }
 void WorkflowController::returnToStepStart() {
   post([](WorkflowWorker& w) { w.ReturnToStepStart(); });
+}
+void WorkflowController::testDevices() {
+  post([](WorkflowWorker& w) { w.TestDevices(); });
 }
 
 void WorkflowController::recordOverride(WorkflowStep step, const QString& engineer,

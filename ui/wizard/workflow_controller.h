@@ -87,6 +87,8 @@ class WorkflowController : public QObject {
   void writeToRobot(const drillcal::ui::RobotWriteOrder& order);
   // After a step stopped part-way: moves the robot back to where the step started (confirmed).
   void returnToStepStart();
+  // Reads each device once and reports what it got (devicesTested).
+  void testDevices();
   // Records an engineer's acceptance of a non-green verdict in the session's audit log.
   void recordOverride(drillcal::ui::WorkflowStep step, const QString& engineer,
                       const QString& reason, const drillcal::Acceptance& acceptance);
@@ -124,6 +126,7 @@ class WorkflowController : public QObject {
   void robotAwayFromStepStart(drillcal::ui::WorkflowStep step,
                               const drillcal::ui::RobotPosition& position);
   void robotReturnedToStepStart(drillcal::ui::WorkflowStep step);
+  void devicesTested(const drillcal::ui::DeviceTestReport& report);
   // Step 4: one datum hole measured ("datum hole P2 measured (2 of 4): centre ... laser ...").
   void datumHoleMeasured(const QString& text);
   // A laser reading taken during a step, mm.

@@ -7,6 +7,7 @@
 #include "core/workflow/calibration_session.h"
 #include "core/workflow/procedure.h"
 #include "core/workflow/session_restore.h"
+#include "ui/device_status_bar.h"
 
 #include <QMetaType>
 #include <QString>
@@ -103,6 +104,21 @@ struct RobotPosition {
   double rotation_deg = 0;  // rotation from the start
 };
 
+// One check of the Test devices page (and of the pre-flight at session start).
+struct DeviceCheck {
+  DeviceKind kind = DeviceKind::kRobot;
+  QString label;  // the device ("KUKA controller 127.0.0.1:7000")
+  QString what;   // what was read ("$BASE = robot base")
+  QString value;  // what it got, or the error
+  bool ok = false;
+  bool blocking = false;  // a failure that keeps a session from starting
+  QString advice;         // what to do when it is not ok
+};
+struct DeviceTestReport {
+  QString error;  // the cell could not be connected at all (then no checks)
+  std::vector<DeviceCheck> checks;
+};
+
 // A session the controller opened: its file and what was already stored in it.
 struct SessionInfo {
   QString path;
@@ -123,6 +139,7 @@ Q_DECLARE_METATYPE(drillcal::ui::BaseOutcome)
 Q_DECLARE_METATYPE(drillcal::ui::RobotWriteReport)
 Q_DECLARE_METATYPE(drillcal::ui::SessionSnapshot)
 Q_DECLARE_METATYPE(drillcal::ui::RobotPosition)
+Q_DECLARE_METATYPE(drillcal::ui::DeviceTestReport)
 Q_DECLARE_METATYPE(drillcal::ui::SessionInfo)
 Q_DECLARE_METATYPE(drillcal::workflow::PositionStepResult)
 Q_DECLARE_METATYPE(drillcal::workflow::DirectionStepResult)

@@ -1,5 +1,6 @@
 #include "ui/wizard/workflow_worker.h"
 
+#include "core/common/format.h"
 #include "core/export/plausibility_gate.h"
 #include "core/session/json_codec.h"
 #include "core/session/measurement_kinds.h"
@@ -264,87 +265,131 @@ void WorkflowWorker::ReportDevices(const QString& error) {
   });
 }
 
+std::vector<DeviceCheck> WorkflowWorker::CheckDevices() {
+  std::vector<DeviceCheck> out;
+  auto add = [&](DeviceKind kind, const std::string& label, const std::string& what,
+                 const std::string& value, bool ok, bool blocking, const std::string& advice = {}) {
+    out.push_back(DeviceCheck{kind, QString::fromStdString(label), QString::fromStdString(what),
+                              QString::fromStdString(value), ok, blocking && !ok,
+                              QString::fromStdString(advice)});
+  };
+  const std::string rl = robot_->label();
+  // Robot: the pose, the controller state, the frames the targets refer to, the helper.
+  auto pose = robot_->ReadPose(3000).Wait();
+  add(DeviceKind::kRobot, rl, "$POS_ACT (TCP pose)",
+      pose ? FormatXyzAbc(*pose, 2) : pose.error().message, pose.ok(), true,
+      "check KUKAVARPROXY runs on the controller and the address in Settings");
+  if (pose) {
+    auto st = robot_->ReadControllerState(3000).Wait();
+    add(DeviceKind::kRobot, rl, "controller state ($MODE_OP, $OV_PRO, $PERI_RDY, $PRO_STATE1)",
+        st ? devices::DescribeControllerState(*st) : st.error().message, st.ok(), true);
+    if (st) {
+      auto may = devices::CheckMotionPreconditions(*st, rl);
+      add(DeviceKind::kRobot, rl, "may move now", may ? std::string("yes") : may.error().message,
+          may.ok(), false);
+    }
+    auto frame_of = [&](const std::string& name) -> Result<XyzAbc> {
+      auto v = robot_->ReadVariable(name, 3000).Wait();
+      if (!v) return v.error();
+      return devices::ParseKrlFrame(*v);
+    };
+    const auto same = [](const XyzAbc& a, const XyzAbc& b) {
+      const FrameDifference d = CompareFrames(RigidFromXyzAbc(a), RigidFromXyzAbc(b));
+      return d.translation_mm <= 0.01 && d.rotation_deg <= 0.001;
+    };
+    auto b = frame_of("$BASE");
+    add(DeviceKind::kRobot, rl, "$BASE = robot base",
+        b ? devices::FormatKrlFrame(*b) : b.error().message, b && same(*b, XyzAbc{}), true,
+        "drillcal's targets and $POS_ACT are in robot base coordinates: start DRILLCAL_MOVE "
+        "(BASE_NO = 0 selects the robot base)");
+    auto t = frame_of("$TOOL");
+    auto t1 = frame_of("TOOL_DATA[1]");
+    add(DeviceKind::kRobot, rl, "$TOOL = TOOL_DATA[1] (measuring head)",
+        t ? devices::FormatKrlFrame(*t) : t.error().message, t && t1 && same(*t, *t1), true,
+        "start DRILLCAL_MOVE (TOOL_NO = 1) or select tool 1; declare TOOL_DATA in $config.dat");
+    auto beat0 = robot_->ReadVariable(devices::kMoveBeatVar, 3000).Wait();
+    QThread::msleep(static_cast<unsigned long>(3 * devices::kMoveBeatPeriodMs));
+    auto beat1 = robot_->ReadVariable(devices::kMoveBeatVar, 3000).Wait();
+    const bool alive = beat0 && beat1 && *beat0 != *beat1;
+    add(DeviceKind::kRobot, rl, "helper heartbeat (DRILLCAL_BEAT)",
+        !beat0 || !beat1 ? (beat0 ? beat1.error().message : beat0.error().message)
+        : alive          ? "advancing (" + *beat0 + " -> " + *beat1 + ")"
+                         : "not advancing (" + *beat0 + ")",
+        alive, false,
+        "DRILLCAL_MOVE is stopped or not running (in T1 it runs while Start is held); install "
+        "drillcal_move.src/.dat (docs/COMMISSIONING.md)");
+    const std::string base_name = "BASE_DATA[" + std::to_string(cfg_.base_index) + "]";
+    auto nb = frame_of(base_name);
+    if (nb) {
+      const FrameDifference d =
+          CompareFrames(RigidFromXyzAbc(*nb), RigidFromXyzAbc(cfg_.nominal_base));
+      add(DeviceKind::kRobot, rl, base_name + " against the cell file's nominal base",
+          Format("%s (%.3f mm, %.4f deg from nominal)", devices::FormatKrlFrame(*nb).c_str(),
+                 d.translation_mm, d.rotation_deg),
+          true, false);
+    } else {
+      add(DeviceKind::kRobot, rl, base_name, nb.error().message, false, false,
+          "declare BASE_DATA in $config.dat");
+    }
+  }
+  // Camera: one frame of the size the cell configuration (and the calibration) assumes.
+  const std::string cl = camera_->label();
+  auto frame = camera_->Grab(5000).Wait();
+  if (!frame) {
+    add(DeviceKind::kCamera, cl, "one frame", frame.error().message, false, true);
+  } else {
+    const bool size_ok =
+        frame->image.cols == cfg_.image_width && frame->image.rows == cfg_.image_height;
+    add(DeviceKind::kCamera, cl, "frame size",
+        size_ok ? Format("%d x %d px", frame->image.cols, frame->image.rows)
+                : Format("it delivers %d x %d px images, the cell configuration says %d x %d "
+                         "(image_width, image_height)",
+                         frame->image.cols, frame->image.rows, cfg_.image_width, cfg_.image_height),
+        size_ok, true, "fix the camera's resolution or the configuration before any calibration");
+  }
+  // Laser: one reading (a reading out of range is still an answer from the sensor).
+  const std::string ll = laser_->label();
+  auto reading = laser_->Read(1500).Wait();
+  std::string value = reading ? std::string("answered") : reading.error().message;
+  if (reading) {
+    auto mm = devices::RequireDistance(*reading, ll);
+    value = mm ? Format("%.4f mm", *mm) : "answered: " + mm.error().message;
+  }
+  add(DeviceKind::kLaser, ll, "one reading", value, reading.ok(), true,
+      "check the DL-EN1's address and port (64000) and the sensor head");
+  return out;
+}
+
 Status WorkflowWorker::ContactDevices() {
   // Each device is asked once; its entry in the strip turns green only when IT answered as the
   // cell configuration expects, and a device that does not is named (not painted on the others).
+  const std::vector<DeviceCheck> checks = CheckDevices();
   std::optional<Error> first;
-  auto report = [&](DeviceKind kind, const std::string& label, const std::string& what,
-                    std::optional<Error> err, const std::string& state = {}) {
-    QString text;
-    if (err) {
-      text = QString::fromStdString(err->message);
-      if (!first) {
-        first = *err;
-        first->message = label + " (" + what + "): " + err->message;
-      }
+  for (DeviceKind kind : {DeviceKind::kRobot, DeviceKind::kCamera, DeviceKind::kLaser}) {
+    QString label, error, state;
+    for (const DeviceCheck& c : checks) {
+      if (c.kind != kind) continue;
+      label = c.label;
+      if (c.blocking && error.isEmpty()) error = c.what + QStringLiteral(": ") + c.value;
+      if (c.what.startsWith(QStringLiteral("controller state")) && c.ok) state = c.value;
     }
-    DeviceStatus st = StatusOf(virtual_cell_, label, text);
-    if (!err && !state.empty()) st.detail += QStringLiteral(" - ") + QString::fromStdString(state);
+    if (!error.isEmpty() && !first)
+      first = MakeError(ErrorCode::kDevice, label.toStdString() + ": " + error.toStdString());
+    DeviceStatus st = StatusOf(virtual_cell_, label.toStdString(), error);
+    if (error.isEmpty() && !state.isEmpty()) st.detail += QStringLiteral(" - ") + state;
     Post([kind, st](WorkflowController& c) { emit c.deviceStatusChanged(kind, st); });
-  };
-  auto bad = [](const std::string& m) {
-    return std::optional<Error>(MakeError(ErrorCode::kDevice, m));
-  };
-  // Robot: the pose, the controller state, and the frames the targets refer to.
-  std::optional<Error> robot_err;
-  std::string robot_state;
-  auto pose = robot_->ReadPose(3000).Wait();
-  if (!pose) robot_err = pose.error();
-  if (!robot_err) {
-    auto st = robot_->ReadControllerState(3000).Wait();
-    if (!st) {
-      robot_err = st.error();
-    } else {
-      robot_state = devices::DescribeControllerState(*st);
-    }
   }
-  if (!robot_err) {
-    auto base = robot_->ReadVariable("$BASE", 3000).Wait();
-    auto tool = robot_->ReadVariable("$TOOL", 3000).Wait();
-    auto tool1 = robot_->ReadVariable("TOOL_DATA[1]", 3000).Wait();
-    auto b = base ? devices::ParseKrlFrame(*base) : Result<XyzAbc>(base.error());
-    auto t = tool ? devices::ParseKrlFrame(*tool) : Result<XyzAbc>(tool.error());
-    auto t1 = tool1 ? devices::ParseKrlFrame(*tool1) : Result<XyzAbc>(tool1.error());
-    if (!b || !t || !t1) {
-      robot_err = bad("$BASE, $TOOL or TOOL_DATA[1] cannot be read (" +
-                      (!b   ? b.error().message
-                       : !t ? t.error().message
-                            : t1.error().message) +
-                      "): declare TOOL_DATA in $config.dat and check KUKAVARPROXY");
-    } else if (CompareFrames(RigidFromXyzAbc(*b), Rigid3::Identity()).translation_mm > 0.01 ||
-               CompareFrames(RigidFromXyzAbc(*b), Rigid3::Identity()).rotation_deg > 0.001) {
-      robot_err = bad("the active base $BASE is " + devices::FormatKrlFrame(*b) +
-                      ", not the robot base: drillcal's targets and $POS_ACT are in robot base "
-                      "coordinates; start DRILLCAL_MOVE (BASE_NO = 0 selects the robot base)");
-    } else if (CompareFrames(RigidFromXyzAbc(*t), RigidFromXyzAbc(*t1)).translation_mm > 0.01 ||
-               CompareFrames(RigidFromXyzAbc(*t), RigidFromXyzAbc(*t1)).rotation_deg > 0.001) {
-      robot_err =
-          bad("the active tool $TOOL is not TOOL_DATA[1], the measuring head "
-              "DRILLCAL_MOVE selects (TOOL_NO = 1); start DRILLCAL_MOVE or select tool 1");
-    }
-  }
-  report(DeviceKind::kRobot, robot_->label(), "robot", robot_err, robot_state);
-  // Camera: one frame of the size the cell configuration (and the calibration) assumes.
-  std::optional<Error> camera_err;
-  auto frame = camera_->Grab(5000).Wait();
-  if (!frame) {
-    camera_err = frame.error();
-  } else if (frame->image.cols != cfg_.image_width || frame->image.rows != cfg_.image_height) {
-    camera_err = bad("it delivers " + std::to_string(frame->image.cols) + " x " +
-                     std::to_string(frame->image.rows) +
-                     " px images, the cell configuration "
-                     "says " +
-                     std::to_string(cfg_.image_width) + " x " + std::to_string(cfg_.image_height) +
-                     " (image_width, image_height): fix the "
-                     "camera's resolution or the configuration before any calibration");
-  }
-  report(DeviceKind::kCamera, camera_->label(), "camera, one frame", camera_err);
-  // Laser: one reading (a reading out of range is still an answer from the sensor).
-  auto reading = laser_->Read(1500).Wait();
-  report(DeviceKind::kLaser, laser_->label(), "laser, one reading",
-         reading ? std::nullopt : std::optional<Error>(reading.error()));
   if (first) return *first;
   return Ok{};
+}
+
+void WorkflowWorker::TestDevices() {
+  DeviceTestReport report;
+  if (!connected_) {
+    if (auto s = EnsureConnected(); !s) report.error = QString::fromStdString(s.error().message);
+  }
+  if (connected_) report.checks = CheckDevices();
+  Post([report](WorkflowController& c) { emit c.devicesTested(report); });
 }
 
 void WorkflowWorker::PollControllerState() {

@@ -59,6 +59,8 @@ class WorkflowWorker : public QObject {
   void WriteToRobot(const RobotWriteOrder& order);
   // Moves the robot back to where the last stopped step started (motion confirmed as always).
   void ReturnToStepStart();
+  // Reads each device once (connecting first) and reports what it got.
+  void TestDevices();
   void RecordAudit(std::optional<session::Step> step, const QString& who, const QString& what,
                    const nlohmann::json& details);
   // An export saved to `file` from the session in `session_path`: audited with the session's
@@ -87,6 +89,8 @@ class WorkflowWorker : public QObject {
   bool ConfirmMotion(const devices::MotionProposal& proposal, const std::string& why);
   Status HandleOperator(const workflow::OperatorRequest& request);
   void ReportDevices(const QString& error = {});
+  // Reads each device once and says what it got (the pre-flight and the Test devices page).
+  std::vector<DeviceCheck> CheckDevices();
   // Contacts each device once; each status is green only after its device answered as the cell
   // configuration expects (robot: pose, controller state, $BASE = robot base, $TOOL =
   // TOOL_DATA[1]; camera: a frame of the configured size; laser: a reading).

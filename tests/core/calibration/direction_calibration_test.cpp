@@ -1,15 +1,16 @@
-#include <catch2/catch.hpp>
-#include <random>
-
 #include "core/calibration/calibration.h"
 #include "core/geometry/rotation.h"
+
+#include <catch2/catch.hpp>
+
+#include <random>
 
 using namespace drillcal;
 
 namespace {
 // Simulates a move of the robot by d_tool with the camera rotated by theta from its mount.
-DirectionMove Simulate(const Eigen::Vector2d& d_tool, double theta_deg, double mount_deg, double s, double noise_px,
-                       std::mt19937_64& rng) {
+DirectionMove Simulate(const Eigen::Vector2d& d_tool, double theta_deg, double mount_deg, double s,
+                       double noise_px, std::mt19937_64& rng) {
   std::normal_distribution<double> g(0, 1);
   const double a = DegToRad(mount_deg + theta_deg);
   Eigen::Matrix2d r;
@@ -18,7 +19,8 @@ DirectionMove Simulate(const Eigen::Vector2d& d_tool, double theta_deg, double m
   m.move_in_tool_mm = d_tool;
   const Eigen::Vector2d dv = -(r.transpose() * d_tool);
   int k = 0;
-  for (const Eigen::Vector2d base : {Eigen::Vector2d(947, 700), Eigen::Vector2d(470, 686), Eigen::Vector2d(959, 224)}) {
+  for (const Eigen::Vector2d base :
+       {Eigen::Vector2d(947, 700), Eigen::Vector2d(470, 686), Eigen::Vector2d(959, 224)}) {
     const std::string id = "P" + std::to_string(++k);
     m.before[id] = base + noise_px * Eigen::Vector2d(g(rng), g(rng));
     m.after[id] = base + s * dv + noise_px * Eigen::Vector2d(g(rng), g(rng));
@@ -48,7 +50,8 @@ TEST_CASE("Direction calibration: the paper's sign convention (move along -Y too
   DirectionMove m;
   m.move_in_tool_mm = {0, -L};
   m.before["P"] = {800, 600};
-  m.after["P"] = Eigen::Vector2d(800, 600) + s * Eigen::Vector2d(L * std::cos(theta), -L * std::sin(theta));
+  m.after["P"] =
+      Eigen::Vector2d(800, 600) + s * Eigen::Vector2d(L * std::cos(theta), -L * std::sin(theta));
   DirectionCalibrationOptions o;
   o.px_per_mm = s;
   auto r = CalibrateDirection({m}, o);
@@ -56,14 +59,16 @@ TEST_CASE("Direction calibration: the paper's sign convention (move along -Y too
   CHECK(r->camera_rotation_deg == Approx(3.0).margin(1e-10));
 }
 
-TEST_CASE("Direction calibration: stated sigma matches the scatter; scale error shows in scale_ratio") {
+TEST_CASE(
+    "Direction calibration: stated sigma matches the scatter, scale error shows in scale_ratio") {
   std::mt19937_64 rng(6);
   DirectionCalibrationOptions o;
   o.px_per_mm = 50.0;
   double ss = 0, sig = 0;
   const int trials = 3000;
   for (int i = 0; i < trials; ++i) {
-    auto s = CalibrateDirection({Simulate({5, 0}, 0.4, 90, 50.0, 0.1, rng), Simulate({0, 10}, 0.4, 90, 50.0, 0.1, rng)}, o);
+    auto s = CalibrateDirection(
+        {Simulate({5, 0}, 0.4, 90, 50.0, 0.1, rng), Simulate({0, 10}, 0.4, 90, 50.0, 0.1, rng)}, o);
     REQUIRE(s.ok());
     ss += (s->camera_rotation_deg - 0.4) * (s->camera_rotation_deg - 0.4);
     sig += s->sigma_rotation_deg;

@@ -60,7 +60,7 @@ TEST_CASE("a new calibration session holds nothing and exports nothing") {
   CHECK(s.BaseConfig(BaseChoice::kThreeHole).datum_holes.size() == 4);
 }
 
-TEST_CASE("only stored, current frames of the session are exportable; the best is the default") {
+TEST_CASE("only stored, current frames of the session are exportable, the best is the default") {
   CalibrationSession s("/tmp/b.drillcal", Cfg());
   // Run 1: three-hole, least squares green, direct amber.
   s.AddBaseRun(
@@ -97,7 +97,7 @@ TEST_CASE("only stored, current frames of the session are exportable; the best i
   CHECK(s.ExportCandidates().size() == 3);
 }
 
-TEST_CASE("a red frame is not the default while a better one exists; ties prefer least squares") {
+TEST_CASE("a red frame is not the default while a better one exists, ties prefer least squares") {
   CalibrationSession s("/tmp/c.drillcal", Cfg());
   s.AddBaseRun(
       BaseChoice::kThreeHole,

@@ -68,7 +68,7 @@ TEST_CASE("the virtual cell's template is a valid cell file, and round-trips") {
   CHECK(parsed->config.datum_holes.size() == 4);
 }
 
-TEST_CASE("a cell file's limits are the cell's; without them the settings' are used") {
+TEST_CASE("a cell file's limits are the cell's, without them the settings' are used") {
   json t = Template();
   t["limits"]["max_green_mm"] = 0.07;
   auto r = ParseCellConfig(t.dump(), "cell.json");

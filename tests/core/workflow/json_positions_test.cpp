@@ -74,7 +74,7 @@ TEST_CASE("syntax errors have a line, a column and a reason") {
   CHECK_FALSE(index.Scan("\xEF\xBB\xBF{\"a\": 1}"));
 }
 
-TEST_CASE("deep nesting is refused without recursion trouble; repeated keys are listed") {
+TEST_CASE("deep nesting is refused without recursion trouble, repeated keys are listed") {
   JsonPositionIndex index;
   const std::string deep(200000, '[');
   auto e = index.Scan(deep);
