@@ -152,6 +152,8 @@ TEST_CASE(
   CHECK(all.contains("may move now = KUKA"));  // the reason, with the device
   CHECK(all.contains("drives are off"));
   CHECK(all.contains("BASE_DATA[1] against the cell file's nominal base"));
+  CHECK(
+      all.contains("(0.000 mm, 0.0000 deg from nominal)"));  // commissioned: BASE_DATA[1] = nominal
   CHECK(dialog->summary().contains("note(s)"));
   dialog->close();
 }
@@ -218,12 +220,13 @@ TEST_CASE("the robot write is refused in AUT, a camera of another size refuses t
     REQUIRE(ClickAndWait(*wizard.basePage()));
     window.goToStep(WizardStep::kExport);
     SetControllerVariable(wizard.controller(), "$MODE_OP", "#EX");
+    const std::string before = test::VirtualBaseData(wizard.controller(), 1);
     ExportPage* ex = wizard.exportPage();
     REQUIRE(ClickAndWait(*ex));  // a result: the refusal
     INFO(ex->outcomeText().toStdString());
     CHECK(ex->outcomeText().contains("EXT (automatic)"));
     CHECK(asked == 0);
-    CHECK(test::VirtualBaseData(wizard.controller(), 1).find("X 0.0,") != std::string::npos);
+    CHECK(test::VirtualBaseData(wizard.controller(), 1) == before);
     CHECK(CountAudit(wizard.controller().sessionPath(), "robot write refused") == 1);
   }
   // A real cell whose file says 1920 x 1080 while the camera delivers 1600 x 1200.

@@ -118,11 +118,13 @@ TEST_CASE("a second session shows nothing of the first and cannot export or writ
   window.goToStep(WizardStep::kExport);
   REQUIRE(wizard.exportPage()->hasFrame());
   const workflow::ExportCandidate frame1 = *wizard.exportPage()->frame();
+  const std::string base_before_1 = VirtualBaseData(wizard.controller(), 1);
+  CHECK(base_before_1.find("X 0.0,") == std::string::npos);  // the nominal base, as commissioned
   CHECK(QString::fromStdString(frame1.session_path) == path1);
   REQUIRE(ClickAndWait(*wizard.exportPage()));
   REQUIRE(asked.size() == 1);
   const std::string base_after_1 = VirtualBaseData(wizard.controller(), 1);
-  CHECK(base_after_1.find("X 0.0,") == std::string::npos);  // session 1 did write
+  CHECK(base_after_1 != base_before_1);  // session 1 did write
   CHECK(CountAudit(path1, "written and verified") == 1);
 
   // Session 2: every page starts empty.
@@ -231,7 +233,9 @@ TEST_CASE(
   CHECK(what.contains("BASE_DATA[1]"));
   CHECK(what.contains("127.0.0.1"));  // the controller
   REQUIRE(cells.size() == 12);
-  CHECK(cells[0] == "0.0000");  // the value read first (the virtual KRC starts at zero)
+  // The value read first: the virtual KRC starts at the nominal base, as a commissioned one.
+  CHECK(cells[0] ==
+        QString::number(ex->frame()->base_from_workpiece_nominal.translation().x(), 'f', 4));
   const XyzAbc sent =
       XyzAbcFromRigid(ex->frame()->actual_from_nominal * ex->frame()->base_from_workpiece_nominal);
   CHECK(cells[6] == QString::number(sent.x, 'f', 4));

@@ -33,7 +33,8 @@ TestDevicesDialog::TestDevicesDialog(QWidget* parent) : QDialog(parent) {
   table_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::Stretch);
   table_->horizontalHeader()->setSectionResizeMode(3, QHeaderView::Stretch);
-  table_->setMinimumSize(980, 360);
+  table_->setMinimumSize(900, 300);
+  resize(1180, 640);
   layout->addWidget(table_, 1);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
   again_ = buttons->addButton(tr("&Test again"), QDialogButtonBox::ActionRole);
@@ -65,15 +66,24 @@ void TestDevicesDialog::showReport(const DeviceTestReport& r) {
   for (int i = 0; i < static_cast<int>(r.checks.size()); ++i) {
     const DeviceCheck& c = r.checks[i];
     if (!c.ok) (c.blocking ? failed : warnings) += 1;
-    const QStringList cells{QStringLiteral("%1\n%2").arg(DeviceKindName(c.kind), c.label), c.what,
-                            c.value, c.ok ? QString() : c.advice};
+    // The device is named on its first row only, so the table reads as one block per device.
+    const bool first_of_device = i == 0 || r.checks[i - 1].label != c.label;
+    const QString device =
+        first_of_device ? QStringLiteral("%1\n%2").arg(DeviceKindName(c.kind), c.label) : QString();
+    const QStringList cells{device, c.what, c.value, c.ok ? QString() : c.advice};
     for (int col = 0; col < 4; ++col) {
       auto* item = new QTableWidgetItem(cells[col]);
       if (!c.ok) item->setBackground(c.blocking ? QColor(255, 205, 210) : QColor(255, 236, 179));
+      item->setToolTip(cells[col]);
       table_->setItem(i, col, item);
     }
   }
   table_->resizeRowsToContents();
+  for (int i = 0; i < table_->rowCount(); ++i)  // show the first problem without scrolling
+    if (!r.checks[i].ok) {
+      table_->scrollToItem(table_->item(i, 0));
+      break;
+    }
   summary_->setText(failed > 0 ? tr("<span style='color:#c62828'><b>%1 check(s) failed</b>: a "
                                     "session cannot start until they pass.</span>")
                                      .arg(failed)

@@ -27,8 +27,10 @@
 
 #include <QDateTime>
 #include <QDir>
+#include <QEventLoop>
 #include <QFileInfo>
 #include <QThread>
+#include <QTimer>
 
 #include <chrono>
 #include <condition_variable>
@@ -308,7 +310,13 @@ std::vector<DeviceCheck> WorkflowWorker::CheckDevices() {
         t ? devices::FormatKrlFrame(*t) : t.error().message, t && t1 && same(*t, *t1), true,
         "start DRILLCAL_MOVE (TOOL_NO = 1) or select tool 1; declare TOOL_DATA in $config.dat");
     auto beat0 = robot_->ReadVariable(devices::kMoveBeatVar, 3000).Wait();
-    QThread::msleep(static_cast<unsigned long>(3 * devices::kMoveBeatPeriodMs));
+    {
+      // Wait three beats with this thread's events running (the virtual cell's helper beats on
+      // this thread, as its replies do while a request waits).
+      QEventLoop wait;
+      QTimer::singleShot(3 * devices::kMoveBeatPeriodMs, &wait, &QEventLoop::quit);
+      wait.exec();
+    }
     auto beat1 = robot_->ReadVariable(devices::kMoveBeatVar, 3000).Wait();
     const bool alive = beat0 && beat1 && *beat0 != *beat1;
     add(DeviceKind::kRobot, rl, "helper heartbeat (DRILLCAL_BEAT)",
@@ -323,10 +331,18 @@ std::vector<DeviceCheck> WorkflowWorker::CheckDevices() {
     if (nb) {
       const FrameDifference d =
           CompareFrames(RigidFromXyzAbc(*nb), RigidFromXyzAbc(cfg_.nominal_base));
+      // The programs taught in base n run in BASE_DATA[n]: far from the nominal base means
+      // another base index, or a base that was never measured (a note, not a refusal).
+      const bool near = d.translation_mm <= cfg_.limits.plausible_translation_mm &&
+                        d.rotation_deg <= cfg_.limits.plausible_rotation_deg;
       add(DeviceKind::kRobot, rl, base_name + " against the cell file's nominal base",
           Format("%s (%.3f mm, %.4f deg from nominal)", devices::FormatKrlFrame(*nb).c_str(),
                  d.translation_mm, d.rotation_deg),
-          true, false);
+          near, false,
+          Format("it is farther from the nominal base than the plausibility limits (%.1f mm, "
+                 "%.2f deg): check base_index in the cell file and that the part's programs use "
+                 "this base",
+                 cfg_.limits.plausible_translation_mm, cfg_.limits.plausible_rotation_deg));
     } else {
       add(DeviceKind::kRobot, rl, base_name, nb.error().message, false, false,
           "declare BASE_DATA in $config.dat");
@@ -456,6 +472,10 @@ Status WorkflowWorker::EnsureConnected() {
     if (!camera) return camera.error();
     camera_ = std::move(*camera);
     cfg_ = workflow::CellConfigForVirtualCell(host_->cell());
+    // As on a commissioned controller, BASE_DATA[n] starts at the nominal base the part's
+    // programs were taught in.
+    host_->simulators().kuka().SetVariable("BASE_DATA[" + std::to_string(cfg_.base_index) + "]",
+                                           devices::FormatKrlFrame(cfg_.nominal_base, "FRAME"));
     // The virtual cell's tolerances are the operator's (Settings > Tolerances).
     cfg_.limits = settings_.limits;
     limits_source_ = "Settings";
