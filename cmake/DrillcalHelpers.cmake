@@ -41,6 +41,11 @@ function(drillcal_add_test)
   if(ARG_LABELS)
     list(APPEND props LABELS "${ARG_LABELS}")
   endif()
+  if(ARG_NAME MATCHES "^ui/")
+    # Each UI test process gets an X server of its own (tests/ui/own_display.sh says why).
+    set_target_properties(${exe} PROPERTIES CROSSCOMPILING_EMULATOR
+                                            "${PROJECT_SOURCE_DIR}/tests/ui/own_display.sh")
+  endif()
   # -w NoTests: a test name that matches no test case (a ";" in a name splits it) fails
   # instead of passing with "No tests ran".
   catch_discover_tests(${exe} TEST_PREFIX "${ARG_NAME}/" EXTRA_ARGS -w NoTests PROPERTIES ${props}

@@ -1,5 +1,6 @@
-# UI tests drive real widgets; they need a display with OpenGL (scripts/test.sh runs ctest under
-# xvfb-run). The no-OpenGL path runs on the offscreen platform on purpose.
+# UI tests drive real widgets; they need a display with OpenGL: every test process runs on an Xvfb
+# server of its own (tests/ui/own_display.sh, set in drillcal_add_test), so parallel tests cannot
+# take each other's keyboard focus. The no-OpenGL path runs on the offscreen platform on purpose.
 if(NOT TARGET drillcal_ui)  # DRILLCAL_BUILD_GUI=OFF
   return()
 endif()
