@@ -61,6 +61,22 @@ QString AppSettings::Validate() const {
     return QStringLiteral(
         "Robot, camera and laser must be all \"virtual\" (the simulated cell) or all real "
         "device addresses; mixing them is not supported.");
+  if (virtual_devices == 0) {
+    // One address for two devices is a typing or wiring mistake (the laser answering for the
+    // camera looked green until step 3): refused here, not at the next session.
+    const auto host_port = [](QString a) {
+      a = a.trimmed();
+      const int scheme = a.indexOf(QStringLiteral("://"));
+      return scheme >= 0 ? a.mid(scheme + 3) : a;
+    };
+    const QString r = host_port(robot_address), c = host_port(camera_address),
+                  l = host_port(laser_address);
+    if (r == c || r == l || c == l)
+      return QStringLiteral(
+                 "Two devices have the same address (robot %1, camera %2, laser %3): "
+                 "each device needs its own.")
+          .arg(r, c, l);
+  }
   for (const ToleranceField& f : ToleranceFields()) {
     const double v = limits.*(f.member);
     if (!std::isfinite(v) || !(v > 0))

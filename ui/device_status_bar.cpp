@@ -94,6 +94,8 @@ void DeviceStatusBar::refresh() {
                  DeviceStateName(s.state));
     if (!s.address.isEmpty()) line += QStringLiteral(" &mdash; %1").arg(s.address.toHtmlEscaped());
     if (s.simulated) line += tr(" (simulated)");
+    if (!s.summary.isEmpty() && s.state == DeviceState::kConnected)
+      line += QStringLiteral(" &mdash; %1").arg(s.summary.toHtmlEscaped());
     if (!s.detail.isEmpty() && s.state == DeviceState::kError)
       line +=
           QStringLiteral(": <span style='color:#c62828'>%1</span>").arg(s.detail.toHtmlEscaped());

@@ -25,6 +25,7 @@ struct DeviceStatus {
   DeviceState state = DeviceState::kNotConnected;
   QString address;         // "192.168.0.10:7000", or "virtual"
   QString detail;          // last error or model, shown as tooltip and after the state
+  QString summary;         // shown after the address while connected ("T1, override 100 %, ...")
   bool simulated = false;  // the device is the virtual cell's simulator
 };
 

@@ -51,12 +51,28 @@ std::vector<XyzAbc> ClearancePath(const XyzAbc& from, const XyzAbc& to, const Ce
   const bool near = d.norm() < local_mm && turn < 1.0;
   const bool along_axis = turn < 1.0 && (d - d.dot(axis) * axis).norm() < 0.5;
   if (via.empty() && (near || along_axis)) return {to};
-  // Up by the difference between clearance and safety height, along each end's own tool axis.
-  const Eigen::Vector3d lift(0, 0, -(cfg.clearance_height_mm - cfg.safety_height_mm));
+  // Up by (at least) the difference between clearance and safety height, along each end's own
+  // tool axis ("up" is head -Z: away from the surface). The lower end goes up further, so both
+  // lifted points sit at one height along the mean up direction and the move across is level:
+  // it neither climbs nor dips between places of different heights.
+  const double lift_mm = cfg.clearance_height_mm - cfg.safety_height_mm;
+  const Eigen::Matrix3d head = ToolFromHeadRotation(cfg.approach_axis);
+  const Eigen::Vector3d up_from = (f.linear() * head * Eigen::Vector3d(0, 0, -1)).normalized();
+  const Eigen::Vector3d up_to = (t.linear() * head * Eigen::Vector3d(0, 0, -1)).normalized();
+  Eigen::Vector3d up = up_from + up_to;
+  up = up.norm() > 1e-6 ? up.normalized() : up_from;
+  double lift_from = lift_mm, lift_to = lift_mm;
+  const double h_from = up.dot(f.translation() + lift_from * up_from);
+  const double h_to = up.dot(t.translation() + lift_to * up_to);
+  // up.dot(up_end) >= cos(90 deg / 2) for ends up to 90 deg apart; 0.1 bounds the extra lift.
+  if (h_from < h_to)
+    lift_from += (h_to - h_from) / std::max(up.dot(up_from), 0.1);
+  else
+    lift_to += (h_from - h_to) / std::max(up.dot(up_to), 0.1);
   std::vector<XyzAbc> path;
-  path.push_back(OffsetInHead(from, lift, cfg.approach_axis));
+  path.push_back(OffsetInHead(from, Eigen::Vector3d(0, 0, -lift_from), cfg.approach_axis));
   for (const XyzAbc& v : via) path.push_back(v);
-  path.push_back(OffsetInHead(to, lift, cfg.approach_axis));
+  path.push_back(OffsetInHead(to, Eigen::Vector3d(0, 0, -lift_to), cfg.approach_axis));
   path.push_back(to);
   return path;
 }
@@ -70,7 +86,8 @@ Status MoveViaClearance(CellIo& io, const CellConfig& cfg, const XyzAbc& to, con
     std::string leg = why;
     if (path.size() > 1) {
       if (i == 0)
-        leg += Format(": up to the %.0f mm clearance height", cfg.clearance_height_mm);
+        leg += Format(": up to the clearance height (%.0f mm above the higher end)",
+                      cfg.clearance_height_mm);
       else if (i + 2 < path.size())
         leg += Format(": via pose %zu of %zu", i, via.size());
       else if (i + 2 == path.size())
@@ -305,6 +322,31 @@ Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg,
     if (!v)
       return MakeError(v.error().code,
                        Format("laser calibration, gauge %.0f mm: ", g) + v.error().message);
+    // A gauge that is not under the spot (or the previous one left in place) reads as the last
+    // one did: a block of another height must change the reading by about that height (by
+    // 1/sin of the beam angle; half of it is a safe bound). Asked again twice, then refused.
+    for (int again = 0; !r.heights_mm.empty(); ++again) {
+      const double dh = std::abs(g - r.heights_mm.back());
+      const double dr = std::abs(*v - r.readings_mm.back());
+      if (dh == 0 || dr >= 0.5 * dh) break;
+      const std::string why = Format(
+          "the laser reads %.3f mm, %.3f mm from its reading with the %.0f mm gauge; a %.0f mm "
+          "difference in height must change it by about %.0f mm",
+          *v, dr, r.heights_mm.back(), dh, dh);
+      if (again == 2)
+        return MakeError(ErrorCode::kInvalidArgument,
+                         Format("laser calibration, gauge %.0f mm: ", g) + why +
+                             ". Check that the gauge block lies flat under the laser spot and "
+                             "repeat the step.");
+      OperatorRequest retry = req;
+      retry.instruction = "The gauge block does not seem to be under the laser spot: " + why +
+                          ". " + req.instruction;
+      if (auto s = io.AskOperator(retry); !s) return s.error();
+      v = detail::ReadLaserAveraged(io, cfg.laser_samples);
+      if (!v)
+        return MakeError(v.error().code,
+                         Format("laser calibration, gauge %.0f mm: ", g) + v.error().message);
+    }
     r.heights_mm.push_back(g);
     r.readings_mm.push_back(*v);
     session::LaserGaugeReading rec{g, *v};

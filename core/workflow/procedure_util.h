@@ -19,7 +19,9 @@ Status Move(CellIo& io, const XyzAbc& target, const std::string& why);
 
 // Where a move between measuring places goes through (base_from_tool, mm/deg): up from `from`
 // along its tool axis to the clearance height, the via poses (`via`, in order), above `to` at the
-// clearance height (orientation changes happen up there), then down to `to`. A move that stays
+// clearance height (orientation changes happen up there), then down to `to`. The clearance height
+// is measured from the higher of the two ends, so the move across is level (the lower end's lift
+// is longer). A move that stays
 // near (under `local_mm` and 1 deg) or runs along the tool axis goes straight: [to].
 std::vector<XyzAbc> ClearancePath(const XyzAbc& from, const XyzAbc& to, const CellConfig& cfg,
                                   const std::vector<XyzAbc>& via, double local_mm = 30.0);

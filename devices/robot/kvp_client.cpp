@@ -13,8 +13,9 @@ ChannelOptions KvpChannelOptions(const KvpClientOptions& o) {
       "controller and that "
       "its port (7000) is open in the controller's NAT settings";
   c.check_timeout =
-      "check that KUKAVARPROXY is still running on the controller and the network is not "
-      "overloaded";
+      "check that the address and port are the controller's (another device may listen there "
+      "without answering KUKAVARPROXY requests), that KUKAVARPROXY is still running on the "
+      "controller and the network is not overloaded";
   c.check_garbage = "check that the address and port belong to KUKAVARPROXY";
   c.default_timeout_ms = o.timeout_ms;
   return c;

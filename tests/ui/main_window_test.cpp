@@ -230,6 +230,14 @@ TEST_CASE("settings dialog keeps OK disabled while a field is invalid") {
   }
   CHECK(ok->isEnabled());
   CHECK(dialog.settings().robot_address == "10.1.1.1:7000");
+  // The laser given the robot's address: refused here, not at the next session.
+  for (QLineEdit* e : dialog.findChildren<QLineEdit*>())
+    if (e->placeholderText().contains("DL-EN1")) e->setText("10.1.1.1:7000");
+  CHECK_FALSE(ok->isEnabled());
+  CHECK(dialog.problem().contains("Two devices have the same address"));
+  for (QLineEdit* e : dialog.findChildren<QLineEdit*>())
+    if (e->placeholderText().contains("DL-EN1")) e->setText("10.1.1.3:64000");
+  CHECK(ok->isEnabled());
   dialog.restoreDefaults();
   CHECK(dialog.settings().robot_address == "virtual");
 }

@@ -105,6 +105,10 @@ TEST_CASE(
   INFO(robot.toStdString());
   CHECK(robot.contains("T1 (hold enabling switch) - override 100 % - drives ready"));
   CHECK(strip->status(DeviceKind::kRobot).state == DeviceState::kConnected);
+  // ... and the visible line says it, not only the tooltip.
+  REQUIRE(
+      WaitUntil([&] { return strip->text(DeviceKind::kRobot).contains("helper running"); }, 10000));
+  CHECK(strip->text(DeviceKind::kRobot).contains("T1, override 100 %"));
 
   // Drives off: step 1 says so and nothing was shown to the operator.
   SetControllerVariable(wizard.controller(), "$PERI_RDY", "FALSE");
@@ -259,4 +263,71 @@ TEST_CASE("the robot write is refused in AUT, a camera of another size refuses t
   CHECK(window.deviceStatusBar()->status(DeviceKind::kCamera).state == DeviceState::kError);
   CHECK(window.deviceStatusBar()->status(DeviceKind::kRobot).state == DeviceState::kConnected);
   CHECK(wizard.controller().sessionPath().isEmpty());
+}
+
+TEST_CASE(
+    "test devices lists every device when one does not answer, pre-flight notes reach step 1") {
+  test::App();
+  QTemporaryDir dir;
+  REQUIRE(dir.isValid());
+  // A cell by address whose controller holds a BASE_DATA[1] far from the nominal base.
+  devices::VirtualCellHost host(sim::VirtualCellConfig::Default());
+  auto ports = host.Start();
+  REQUIRE(ports.ok());
+  host.simulators().kuka().SetVariable("BASE_DATA[1]",
+                                       "{FRAME: X 0.0, Y 0.0, Z 0.0, A 0.0, B 0.0, C 0.0}");
+  const nlohmann::json file =
+      workflow::CellConfigToJson(workflow::CellConfigForVirtualCell(host.cell()));
+  QFile f(dir.filePath(QStringLiteral("cell.json")));
+  REQUIRE(f.open(QIODevice::WriteOnly));
+  f.write(QByteArray::fromStdString(file.dump(2)));
+  f.close();
+  AppSettings real = TestSettings(dir);
+  real.cell_name = QString::fromStdString(file.at("cell_name").get<std::string>());
+  real.robot_address = QStringLiteral("127.0.0.1:%1").arg(ports->kuka);
+  real.camera_address = QString::fromStdString(host.simulators().insight_uri());
+  real.cell_config_file = f.fileName();
+  {
+    // The laser on a port nobody listens on: robot and camera rows are there all the same.
+    real.laser_address = QStringLiteral("127.0.0.1:1");
+    MainWindow window(real);
+    Wizard wizard(window);
+    window.show();
+    emit window.testDevicesRequested();
+    REQUIRE(WaitUntil(
+        [&] {
+          return wizard.testDevicesDialog() != nullptr &&
+                 wizard.testDevicesDialog()->table()->rowCount() > 0;
+        },
+        30000));
+    TestDevicesDialog* dialog = wizard.testDevicesDialog();
+    QStringList rows;
+    for (int r = 0; r < dialog->table()->rowCount(); ++r)
+      rows << dialog->table()->item(r, 1)->text() + " = " + dialog->table()->item(r, 2)->text();
+    const QString all = rows.join(QStringLiteral("\n"));
+    INFO(all.toStdString());
+    CHECK(all.contains("$POS_ACT (TCP pose) = X "));
+    CHECK(all.contains("frame size = 1600 x 1200 px"));
+    CHECK(all.contains("one reading = Keyence DL-EN1 127.0.0.1:1"));
+    CHECK(all.contains("Connection refused"));
+    CHECK(dialog->summary().contains("1 check(s) failed"));
+    dialog->close();
+  }
+  // The right laser port: the session starts, and step 1 shows the BASE_DATA note.
+  real.laser_address = QStringLiteral("127.0.0.1:%1").arg(ports->laser);
+  MainWindow window(real);
+  Wizard wizard(window);
+  window.show();
+  bool ready = false;
+  QObject::connect(&wizard, &Wizard::sessionReady, [&] { ready = true; });
+  window.startPage()->setRequest(
+      {real.cell_name, QStringLiteral("WP-18"), QStringLiteral("Tester")});
+  QTest::mouseClick(FindButton(window.startPage(), QStringLiteral("Start new session")),
+                    Qt::LeftButton);
+  REQUIRE(WaitUntil([&] { return ready; }, 60000));
+  const QString note = wizard.positionPage()->message();
+  INFO(note.toStdString());
+  CHECK(note.contains("Before the robot moves"));
+  CHECK(note.contains("BASE_DATA[1] against the cell file's nominal base"));
+  CHECK(note.contains("check base_index"));
 }

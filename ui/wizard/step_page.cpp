@@ -169,6 +169,11 @@ void StepPage::setBusy(bool busy, const QString& text) {
   emit acceptabilityChanged();
 }
 
+void StepPage::showNote(const QString& message) {
+  message_->setStyleSheet(QStringLiteral("color: #8a5a00; font-weight: bold;"));
+  message_->setText(message);
+}
+
 void StepPage::showError(const QString& message) {
   busy_ = false;
   measure_->setEnabled(available_);

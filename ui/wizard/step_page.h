@@ -47,6 +47,8 @@ class StepPage : public QWidget {
   bool isBusy() const { return busy_; }
   // Shows the step's failure (the device's or procedure's sentence); the step can be repeated.
   void showError(const QString& message);
+  // Shows a note the operator should read before running the step (amber; the step can run).
+  void showNote(const QString& message);
   // The message line (progress, error or empty).
   QString message() const;
   // Shows the verdict (nullopt: no result yet) and clears an earlier override.

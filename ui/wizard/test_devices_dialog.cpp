@@ -55,7 +55,7 @@ void TestDevicesDialog::setRunning() {
 void TestDevicesDialog::showReport(const DeviceTestReport& r) {
   again_->setEnabled(true);
   table_->setRowCount(0);
-  if (!r.error.isEmpty()) {
+  if (!r.error.isEmpty() && r.checks.empty()) {
     summary_->setText(tr("<span style='color:#c62828'><b>The cell could not be connected:</b> "
                          "%1</span>")
                           .arg(r.error.toHtmlEscaped()));

@@ -543,6 +543,11 @@ void Wizard::onSessionOpened(const SessionInfo& info) {
     sp->setMessage(
         tr("Session %1: %2").arg(info.resumed ? tr("resumed") : tr("started"), info.path));
   window_.goToStep(first);
+  for (WorkflowStep ws : {WorkflowStep::kPosition, WorkflowStep::kDirection, WorkflowStep::kLaser,
+                          WorkflowStep::kBase})
+    if (!info.notes.isEmpty() && ToWizard(ws) == first)
+      page(ws)->showNote(
+          tr("Before the robot moves, look at: %1").arg(info.notes.join(QStringLiteral("; "))));
   updateNext();
   updateRouting();
   emit sessionReady(info.path);

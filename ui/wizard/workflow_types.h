@@ -125,6 +125,9 @@ struct SessionInfo {
   bool resumed = false;
   std::shared_ptr<const workflow::RestoredSession> restored;  // set when resumed
   std::optional<BaseOutcome> base;  // a resumed session's stored base detection (its run 1)
+  // The pre-flight's notes (checks that failed without keeping the session from starting, e.g.
+  // "BASE_DATA[1] ... far from the nominal base"), each with what to check.
+  QStringList notes;
 };
 
 // The outcome shown for a stored base-detection run.

@@ -380,6 +380,10 @@ Status WorkflowWorker::ContactDevices() {
   // Each device is asked once; its entry in the strip turns green only when IT answered as the
   // cell configuration expects, and a device that does not is named (not painted on the others).
   const std::vector<DeviceCheck> checks = CheckDevices();
+  preflight_notes_.clear();
+  for (const DeviceCheck& c : checks)
+    if (!c.ok && !c.blocking)
+      preflight_notes_ << QStringLiteral("%1 (%2): %3").arg(c.what, c.value, c.advice);
   std::optional<Error> first;
   for (DeviceKind kind : {DeviceKind::kRobot, DeviceKind::kCamera, DeviceKind::kLaser}) {
     QString label, error, state;
@@ -402,9 +406,17 @@ Status WorkflowWorker::ContactDevices() {
 void WorkflowWorker::TestDevices() {
   DeviceTestReport report;
   if (!connected_) {
+    // Devices left from an earlier attempt are dropped first, so devices that exist after a
+    // failed connection are this attempt's: then each device's checks are shown, the one that did
+    // not answer among them, not only the first error.
+    io_.reset();
+    device_io_.reset();
+    robot_.reset();
+    camera_.reset();
+    laser_.reset();
     if (auto s = EnsureConnected(); !s) report.error = QString::fromStdString(s.error().message);
   }
-  if (connected_) report.checks = CheckDevices();
+  if (robot_ && camera_ && laser_) report.checks = CheckDevices();
   Post([report](WorkflowController& c) { emit c.devicesTested(report); });
 }
 
@@ -416,7 +428,7 @@ void WorkflowWorker::PollControllerState() {
   auto beat = st ? robot_->ReadVariable(devices::kMoveBeatVar, 1500).Wait()
                  : Result<std::string>(st.error());
   --depth_;
-  QString detail;
+  QString detail, summary;
   bool ok = st.ok() && beat.ok();
   if (ok) {
     const bool alive = last_beat_ && *last_beat_ != *beat;
@@ -424,13 +436,24 @@ void WorkflowWorker::PollControllerState() {
     detail =
         QString::fromStdString(robot_->label() + " - " + devices::DescribeControllerState(*st)) +
         (alive ? QStringLiteral(" - helper heartbeat") : QStringLiteral(" - no helper heartbeat"));
+    // The visible part: what the technician checks at a glance before pressing a step button.
+    QString mode = QString::fromStdString(st->mode);
+    if (mode.startsWith(QLatin1Char('#'))) mode.remove(0, 1);
+    if (mode == QStringLiteral("EX")) mode = QStringLiteral("EXT");
+    summary = tr("%1, override %2 %").arg(mode).arg(st->override_pct);
+    if (!st->drives_ready) summary += tr(", drives off");
+    if (st->stop_message) summary += tr(", stop message");
+    summary += alive ? tr(", helper running") : tr(", no helper heartbeat");
   } else {
     last_beat_.reset();
   }
   DeviceStatus s =
       StatusOf(virtual_cell_, robot_->label(),
                ok ? QString() : QString::fromStdString((st ? beat.error() : st.error()).message));
-  if (ok) s.detail = detail;
+  if (ok) {
+    s.detail = detail;
+    s.summary = summary;
+  }
   if (s.detail != last_robot_detail_) {
     last_robot_detail_ = s.detail;
     Post([s](WorkflowController& c) { emit c.deviceStatusChanged(DeviceKind::kRobot, s); });
@@ -472,10 +495,6 @@ Status WorkflowWorker::EnsureConnected() {
     if (!camera) return camera.error();
     camera_ = std::move(*camera);
     cfg_ = workflow::CellConfigForVirtualCell(host_->cell());
-    // As on a commissioned controller, BASE_DATA[n] starts at the nominal base the part's
-    // programs were taught in.
-    host_->simulators().kuka().SetVariable("BASE_DATA[" + std::to_string(cfg_.base_index) + "]",
-                                           devices::FormatKrlFrame(cfg_.nominal_base, "FRAME"));
     // The virtual cell's tolerances are the operator's (Settings > Tolerances).
     cfg_.limits = settings_.limits;
     limits_source_ = "Settings";

@@ -95,6 +95,7 @@ class WorkflowWorker : public QObject {
   // configuration expects (robot: pose, controller state, $BASE = robot base, $TOOL =
   // TOOL_DATA[1]; camera: a frame of the configured size; laser: a reading).
   Status ContactDevices();
+  QStringList preflight_notes_;  // ContactDevices' checks that failed without blocking
   // Idle: the controller state and the helper's heartbeat for the status strip (every second).
   void PollControllerState();
   // Runs the jobs that were queued while a device call of a timer waited.

@@ -59,6 +59,7 @@ void WorkflowWorker::CreateSession(const NewSessionRequest& request, const QStri
   state_ = std::make_unique<workflow::CalibrationSession>(writer_->path(), cfg_);
   SessionInfo info;
   info.path = QString::fromStdString(writer_->path());
+  info.notes = preflight_notes_;
   Post([info](WorkflowController& c) {
     c.session_path_ = info.path;
     emit c.sessionOpened(info);
@@ -96,6 +97,7 @@ void WorkflowWorker::ResumeSession(const QString& path) {
   }
   SessionInfo info;
   info.path = QString::fromStdString(writer_->path());
+  info.notes = preflight_notes_;
   info.resumed = true;
   info.restored = restored;
   if (!state_->base_runs().empty()) info.base = OutcomeOf(state_->base_runs().front());
