@@ -24,10 +24,10 @@ struct CameraArgs {
 
 int RunWithCamera(const CameraArgs& a, const std::function<int(devices::Camera&)>& body) {
   auto uri = devices::ParseCameraUri(a.uri);
-  if (!uri) return ReportDeviceError(uri.error());
+  if (!uri) return ReportError(uri.error());
   const int code = WithEventLoop([&] {
     auto camera = devices::OpenCamera(*uri, a.timeout_ms);
-    if (!camera) return ReportDeviceError(camera.error());
+    if (!camera) return ReportDeviceError(camera.error(), ErrorSource::kCamera);
     return body(**camera);
   });
 #ifdef DRILLCAL_HAVE_ARAVIS
@@ -39,7 +39,7 @@ int RunWithCamera(const CameraArgs& a, const std::function<int(devices::Camera&)
 int RunGrab(const CameraArgs& a) {
   return RunWithCamera(a, [&](devices::Camera& cam) {
     auto f = cam.Grab(a.timeout_ms).Wait(SafetyMs(a.timeout_ms));
-    if (!f) return ReportDeviceError(f.error());
+    if (!f) return ReportDeviceError(f.error(), ErrorSource::kCamera);
     bool written = false;
     try {
       written = cv::imwrite(a.out, f->image);
@@ -60,7 +60,7 @@ int RunGrab(const CameraArgs& a) {
 int RunInfo(const CameraArgs& a) {
   return RunWithCamera(a, [&](devices::Camera& cam) {
     auto i = cam.Describe(a.timeout_ms).Wait(SafetyMs(a.timeout_ms));
-    if (!i) return ReportDeviceError(i.error());
+    if (!i) return ReportDeviceError(i.error(), ErrorSource::kCamera);
     std::printf("%s: %d x %d %s, %s\n", cam.label().c_str(), i->width, i->height,
                 i->pixel_format.c_str(), i->model.c_str());
     return kExitOk;

@@ -24,7 +24,7 @@ struct LaserArgs {
 
 int RunRead(const LaserArgs& a) {
   if (a.keyence.empty() == a.serial.empty()) {
-    return ReportDeviceError(
+    return ReportError(
         MakeError(ErrorCode::kInvalidArgument,
                   "give exactly one of --keyence HOST:PORT and --keyence-serial DEVICE"));
   }
@@ -35,7 +35,7 @@ int RunRead(const LaserArgs& a) {
   std::optional<devices::HostPort> ep;
   if (!a.keyence.empty()) {
     auto parsed = devices::ParseHostPort(a.keyence, 64000);
-    if (!parsed) return ReportDeviceError(parsed.error());
+    if (!parsed) return ReportError(parsed.error());
     ep = *parsed;
   }
   return WithEventLoop([&] {
@@ -47,9 +47,9 @@ int RunRead(const LaserArgs& a) {
           devices::SerialPortSettings{a.serial, a.baud}, o);
     }
     auto r = laser->Read(a.timeout_ms).Wait(SafetyMs(a.timeout_ms));
-    if (!r) return ReportDeviceError(r.error());
+    if (!r) return ReportDeviceError(r.error(), ErrorSource::kLaser);
     auto mm = devices::RequireDistance(*r, laser->label());
-    if (!mm) return ReportDeviceError(mm.error());
+    if (!mm) return ReportDeviceError(mm.error(), ErrorSource::kLaser);
     std::printf("%.*f\n", a.decimals, *mm);
     return kExitOk;
   });

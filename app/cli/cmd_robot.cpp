@@ -40,11 +40,11 @@ devices::KukaRobotOptions Options(const RobotArgs& a) {
 
 int RunGet(const RobotArgs& a) {
   auto ep = Endpoint(a);
-  if (!ep) return ReportDeviceError(ep.error());
+  if (!ep) return ReportError(ep.error());
   return WithEventLoop([&] {
     devices::KukaRobot robot(*ep, Options(a));
     auto v = robot.ReadVariable(a.var, a.timeout_ms).Wait(SafetyMs(a.timeout_ms));
-    if (!v) return ReportDeviceError(v.error());
+    if (!v) return ReportDeviceError(v.error(), ErrorSource::kRobot);
     std::cout << *v << "\n";
     return kExitOk;
   });
@@ -60,11 +60,11 @@ int RunSet(const RobotArgs& a) {
     return kExitBadInput;
   }
   auto ep = Endpoint(a);
-  if (!ep) return ReportDeviceError(ep.error());
+  if (!ep) return ReportError(ep.error());
   return WithEventLoop([&] {
     devices::KukaRobot robot(*ep, Options(a));
     auto v = robot.WriteVariable(a.var, a.value, a.timeout_ms).Wait(SafetyMs(a.timeout_ms));
-    if (!v) return ReportDeviceError(v.error());
+    if (!v) return ReportDeviceError(v.error(), ErrorSource::kRobot);
     std::cout << *v << "\n";
     return kExitOk;
   });
@@ -96,13 +96,13 @@ std::string MmText(double mm) {
 
 int RunMove(const RobotArgs& a) {
   auto ep = Endpoint(a);
-  if (!ep) return ReportDeviceError(ep.error());
+  if (!ep) return ReportError(ep.error());
   auto target = ParsePose(a.to);
-  if (!target) return ReportDeviceError(target.error());
+  if (!target) return ReportError(target.error());
   return WithEventLoop([&] {
     devices::KukaRobot robot(*ep, Options(a));
     auto start = robot.ReadPose(a.timeout_ms).Wait(SafetyMs(a.timeout_ms));
-    if (!start) return ReportDeviceError(start.error());
+    if (!start) return ReportDeviceError(start.error(), ErrorSource::kRobot);
     // The KRL helper refuses a straight move longer than its step limit, so a long move is split
     // into straight steps exactly as the GUI's DeviceCellIo::MoveTo does, and every step is shown
     // before the operator is asked.
@@ -110,7 +110,7 @@ int RunMove(const RobotArgs& a) {
         devices::DeviceCellIo::SplitMove(*start, *target, a.max_step_mm);
     auto proposal =
         robot.ProposeMotion(steps, a.velocity_mm_s, a.timeout_ms).Wait(SafetyMs(a.timeout_ms));
-    if (!proposal) return ReportDeviceError(proposal.error());
+    if (!proposal) return ReportDeviceError(proposal.error(), ErrorSource::kRobot);
     std::cout << "The robot will move LIN"
               << (steps.size() > 1 ? " in " + std::to_string(steps.size()) +
                                          " straight steps of at most " + MmText(a.max_step_mm) +
@@ -133,7 +133,7 @@ int RunMove(const RobotArgs& a) {
       auto reached = robot.MoveApproved(approval, i, a.timeout_ms).Wait(SafetyMs(bound));
       if (!reached) {
         if (i > 0) std::cout << "stopped after step " << i << " of " << steps.size() << "\n";
-        return ReportDeviceError(reached.error());
+        return ReportDeviceError(reached.error(), ErrorSource::kRobot);
       }
       if (steps.size() > 1)
         std::cout << "step " << i + 1 << " of " << steps.size() << " reached\n" << std::flush;

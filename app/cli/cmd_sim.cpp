@@ -45,13 +45,13 @@ int RunSimulate(const SimulateArgs& a) {
   return WithEventLoop([&]() -> int {
     devices::VirtualCellHost host(*vc);
     auto ports = host.Start();
-    if (!ports) return ReportDeviceError(ports.error());
+    if (!ports) return ReportError(ports.error());
     devices::KukaRobot robot(host.simulators().kuka_endpoint());
     devices::KeyenceDlEn1Laser laser(host.simulators().laser_endpoint());
     auto uri = devices::ParseCameraUri(host.simulators().insight_uri());
-    if (!uri) return ReportDeviceError(uri.error());
+    if (!uri) return ReportError(uri.error());
     auto camera = devices::OpenCamera(*uri);
-    if (!camera) return ReportDeviceError(camera.error());
+    if (!camera) return ReportError(camera.error());
     const workflow::CellConfig cfg = workflow::CellConfigForVirtualCell(host.cell());
     // The virtual cell is its own operator: motions are confirmed automatically (this command only
     // ever drives the virtual cell it creates), gauge blocks are placed through DRILLCAL_SIM_GAUGE.
@@ -118,7 +118,7 @@ int RunSimulate(const SimulateArgs& a) {
     if (writer) {
       if (auto s = writer->Close(); !s) return ReportError(s.error());
     }
-    if (!run) return ReportDeviceError(run.error());
+    if (!run) return ReportError(run.error());
     const auto report = workflow::SimulationReportJson(*run, cfg, host.cell());
     if (a.json) {
       PrintJson(report);
@@ -148,7 +148,7 @@ int RunServe(const ServeArgs& a) {
     want.laser = static_cast<uint16_t>(a.laser);
     want.insight = static_cast<uint16_t>(a.insight);
     auto ports = host.Start(want);
-    if (!ports) return ReportDeviceError(ports.error());
+    if (!ports) return ReportError(ports.error());
     std::printf("kuka 127.0.0.1:%u\nlaser 127.0.0.1:%u\ninsight 127.0.0.1:%u\n", ports->kuka,
                 ports->laser, ports->insight);
     std::printf("virtual cell running (gauge block: write %s); stop with Ctrl-C\n",

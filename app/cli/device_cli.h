@@ -23,10 +23,10 @@ inline int WithEventLoop(const std::function<int()>& body) {
   return body();
 }
 
-// Prints the error as one stderr line; device failures exit 3, invalid arguments 2.
-inline int ReportDeviceError(const Error& error) {
-  PrintError(error.message);
-  return devices::IsDeviceFailure(error) ? kExitDevice : kExitBadInput;
+// Prints the error of a command that talks to `source` as one stderr line; the exit code is
+// ExitCodeFor (a device's failure 3, a refusal 1, bad input 2).
+inline int ReportDeviceError(const Error& error, ErrorSource source) {
+  return ReportError(FromDevice(error, source));
 }
 
 // Upper bound for Pending::Wait on top of a command's own timeout (the adapters resolve at the

@@ -277,15 +277,18 @@ static Pending<T> RunOnWorker(AravisCamera* self, AravisCamera::Worker* worker, 
   const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
   worker->Post([promise, job, deadline, where] {
     Result<T> r = job(deadline);
-    if (!r.ok()) r = MakeError(r.error().code, where + ": " + r.error().message + ".");
+    if (!r.ok())
+      r = FromDevice(MakeError(r.error().code, where + ": " + r.error().message + "."),
+                     ErrorSource::kCamera);
     promise.Resolve(std::move(r));
   });
   QTimer::singleShot(timeout_ms, self, [promise, where, timeout_ms] {
-    promise.Resolve(MakeError(
-        ErrorCode::kTimeout,
-        where + ": no answer within " + std::to_string(timeout_ms) +
-            " ms (camera not found or no frame); check the camera name (arv-tool-0.8 lists the "
-            "cameras it sees), its power, network and trigger settings."));
+    promise.Resolve(FromDevice(
+        MakeError(ErrorCode::kTimeout,
+                  where + ": no answer within " + std::to_string(timeout_ms) +
+                      " ms (camera not found or no frame); check the camera name (arv-tool-0.8 "
+                      "lists the cameras it sees), its power, network and trigger settings."),
+        ErrorSource::kCamera));
   });
   return promise.pending();
 }

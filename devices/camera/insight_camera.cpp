@@ -9,6 +9,7 @@ namespace {
 ChannelOptions InSightChannelOptions(const InSightCameraOptions& o) {
   ChannelOptions c;
   c.device = "In-Sight camera";
+  c.source = ErrorSource::kCamera;
   c.check_connection =
       "check the network cable, the camera's IP address and that Native Mode (telnet, port 23) is "
       "enabled";

@@ -14,8 +14,11 @@ DeviceCellIo::DeviceCellIo(Robot& robot, Camera& camera, LaserSensor& laser, Con
       operator_(std::move(op)),
       options_(options) {}
 
+// Every error of a device call is marked with its device (the strip marks it, the CLI exits 3).
 Result<XyzAbc> DeviceCellIo::ReadPose() {
-  return robot_.ReadPose(options_.robot_timeout_ms).Wait();
+  auto pose = robot_.ReadPose(options_.robot_timeout_ms).Wait();
+  if (!pose) return FromDevice(pose.error(), ErrorSource::kRobot);
+  return pose;
 }
 
 std::vector<XyzAbc> DeviceCellIo::SplitMove(const XyzAbc& from, const XyzAbc& to,
@@ -53,12 +56,12 @@ Status DeviceCellIo::MoveTo(const XyzAbc& target, const std::string& why) {
     return Ok{};
   // Nothing is shown to the operator while the controller could not carry it out.
   auto ready = robot_.CheckReadyToMove(options_.robot_timeout_ms).Wait();
-  if (!ready) return ready.error();
+  if (!ready) return FromDevice(ready.error(), ErrorSource::kRobot);
   const std::vector<XyzAbc> steps =
       SplitMove(*start, target, options_.max_step_mm, options_.max_step_deg);
   auto proposal =
       robot_.ProposeMotion(steps, options_.velocity_mm_s, options_.robot_timeout_ms).Wait();
-  if (!proposal) return proposal.error();
+  if (!proposal) return FromDevice(proposal.error(), ErrorSource::kRobot);
   if (!confirm_ || !confirm_(*proposal, why)) {
     robot_.CancelProposal();
     return MakeError(ErrorCode::kRefused,
@@ -67,21 +70,23 @@ Status DeviceCellIo::MoveTo(const XyzAbc& target, const std::string& why) {
   const MotionApproval approval = MotionApproval::ConfirmedByOperator(*proposal);
   for (size_t i = 0; i < steps.size(); ++i) {
     auto reached = robot_.MoveApproved(approval, i, options_.motion_timeout_ms).Wait();
-    if (!reached) return reached.error();
+    if (!reached) return FromDevice(reached.error(), ErrorSource::kRobot);
   }
   return Ok{};
 }
 
 Result<cv::Mat> DeviceCellIo::GrabImage() {
   auto f = camera_.Grab(options_.camera_timeout_ms).Wait();
-  if (!f) return f.error();
+  if (!f) return FromDevice(f.error(), ErrorSource::kCamera);
   return f->image;
 }
 
 Result<double> DeviceCellIo::ReadLaserMm() {
   auto r = laser_.Read(options_.laser_timeout_ms).Wait();
-  if (!r) return r.error();
-  return RequireDistance(*r, laser_.label());
+  if (!r) return FromDevice(r.error(), ErrorSource::kLaser);
+  auto mm = RequireDistance(*r, laser_.label());
+  if (!mm) return FromDevice(mm.error(), ErrorSource::kLaser);
+  return mm;
 }
 
 Status DeviceCellIo::AskOperator(const workflow::OperatorRequest& request) {

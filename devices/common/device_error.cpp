@@ -12,8 +12,6 @@ Error DeviceError(ErrorCode code, const std::string& device, const std::string& 
   return MakeError(code, message);
 }
 
-bool IsDeviceFailure(const Error& error) { return error.code != ErrorCode::kInvalidArgument; }
-
 std::string PrintableBytes(const std::string& bytes, size_t max_chars) {
   std::string out;
   for (unsigned char c : bytes) {

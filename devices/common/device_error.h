@@ -11,10 +11,6 @@ namespace drillcal::devices {
 Error DeviceError(ErrorCode code, const std::string& device, const std::string& what_happened,
                   const std::string& what_to_check);
 
-// True for errors that come from a device or its connection (timeouts, error replies, garbage,
-// refused connections); false for invalid arguments given by the caller.
-bool IsDeviceFailure(const Error& error);
-
 // Printable form of received bytes for messages: ASCII kept, others as \xNN, cut to `max_chars`.
 std::string PrintableBytes(const std::string& bytes, size_t max_chars = 40);
 

@@ -6,6 +6,7 @@ namespace {
 ChannelOptions KeyenceChannelOptions(const std::string& unit, int timeout_ms, bool serial) {
   ChannelOptions c;
   c.device = "Keyence " + unit;
+  c.source = ErrorSource::kLaser;
   c.check_connection = serial ? "check the RS-232C cable, the port name, that your user may open "
                                 "it (group dialout) and the "
                                 "baud rate set on the DL-RS1A"

@@ -77,7 +77,7 @@ Error StreamChannel::Decorate(const Error& e, const std::string& what) const {
   if (e.code == ErrorCode::kParse && !options_.check_garbage.empty())
     msg += "; " + options_.check_garbage;
   if (!msg.empty() && msg.back() != '.') msg += ".";
-  return MakeError(e.code, msg);
+  return FromDevice(MakeError(e.code, msg), options_.source);
 }
 
 Error StreamChannel::TimeoutError(const Job& job) const {

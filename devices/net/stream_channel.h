@@ -34,7 +34,8 @@ using ChannelEndpoint = std::variant<HostPort, SerialPortSettings>;
 
 // Wording of a channel's error messages and its default timeout.
 struct ChannelOptions {
-  std::string device = "device";  // "KUKA controller", starts every message
+  std::string device = "device";            // "KUKA controller", starts every message
+  ErrorSource source = ErrorSource::kNone;  // marks every error of this channel
   // What to check when the connection cannot be made or is lost.
   std::string check_connection = "check the cable, the address and that the device is switched on";
   // What to check when no (complete) reply arrives in time.
@@ -92,7 +93,9 @@ class StreamChannel : public QObject {
       }
       return out;
     };
-    job.fail = [promise](const Error& e) { promise.Resolve(e); };
+    job.fail = [promise, source = options_.source](const Error& e) {
+      promise.Resolve(FromDevice(e, source));
+    };
     Enqueue(std::move(job));
     return promise.pending();
   }

@@ -8,6 +8,7 @@ namespace {
 ChannelOptions KvpChannelOptions(const KvpClientOptions& o) {
   ChannelOptions c;
   c.device = "KUKA controller";
+  c.source = ErrorSource::kRobot;
   c.check_connection =
       "check the network cable and the controller's IP address, that KUKAVARPROXY runs on the "
       "controller and that "

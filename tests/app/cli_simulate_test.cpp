@@ -1,22 +1,24 @@
 // drillcal-cli simulate and sim serve end to end: the virtual cell through the protocol clients.
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <catch2/catch.hpp>
-#include <chrono>
-#include <nlohmann/json.hpp>
-#include <regex>
-#include <thread>
-
 #include "core/sim/virtual_cell.h"
 #include "core/workflow/cell_config.h"
 #include "tests/app/run_process.h"
 
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <regex>
+#include <thread>
+
 using drillcal::testing::RunProgram;
 using drillcal::testing::TempFile;
 
-TEST_CASE("simulate --json recovers the installation error through the protocol clients, --save stores a complete session") {
+TEST_CASE(
+    "simulate --json recovers the installation error through the protocol clients, --save stores a "
+    "complete session") {
   const std::string session = "/tmp/drillcal_sim_test_" + std::to_string(getpid()) + ".drillcal";
   std::remove(session.c_str());
   const auto r = RunProgram("drillcal-cli", {"simulate", "--json", "--save", session});
@@ -27,8 +29,8 @@ TEST_CASE("simulate --json recovers the installation error through the protocol 
   REQUIRE(j.contains("frames"));
   std::vector<std::string> names;
   for (const auto& s : j["steps"]) names.push_back(s["name"]);
-  CHECK(names == std::vector<std::string>{"position_calibration", "direction_calibration", "laser_calibration", "laser_zeroing",
-                                          "base_detection"});
+  CHECK(names == std::vector<std::string>{"position_calibration", "direction_calibration",
+                                          "laser_calibration", "laser_zeroing", "base_detection"});
   for (const auto& s : j["steps"]) {
     if (!s.contains("estimated")) continue;
     for (const char* k : {"estimated", "truth", "error", "verdict"}) CHECK(s.contains(k));
@@ -70,10 +72,12 @@ TEST_CASE("sim cell-config prints the virtual cell's configuration as a usable c
   REQUIRE(cfg.ok());
   // The same configuration as the in-process virtual cell's, and a lossless round trip.
   const drillcal::sim::VirtualCell cell(drillcal::sim::VirtualCellConfig::Default());
-  CHECK(printed == drillcal::workflow::CellConfigToJson(drillcal::workflow::CellConfigForVirtualCell(cell)));
+  CHECK(printed ==
+        drillcal::workflow::CellConfigToJson(drillcal::workflow::CellConfigForVirtualCell(cell)));
   CHECK(drillcal::workflow::CellConfigToJson(*cfg) == printed);
   CHECK(cfg->datum_holes.size() >= 3);
-  r = RunProgram("drillcal-cli", {"sim", "cell-config", "--scenario", "/nonexistent/scenario.json"});
+  r = RunProgram("drillcal-cli",
+                 {"sim", "cell-config", "--scenario", "/nonexistent/scenario.json"});
   CHECK(r.exit_code == 2);
 }
 
@@ -92,6 +96,17 @@ TEST_CASE("simulate: a bad scenario file exits 2 with one line") {
   CHECK(r.err.find("noise") != std::string::npos);
   r = RunProgram("drillcal-cli", {"simulate", "--scenario", "/nonexistent/scenario.json"});
   CHECK(r.exit_code == 2);
+  // Datum holes on one line: degenerate geometry is bad input (2), not a device error (3).
+  const std::string line = TempFile(
+      R"({"datum_holes": [
+           {"id": "P1", "p_mm": [0, 0, 0], "normal": [0, 0, 1], "role": "fit"},
+           {"id": "P2", "p_mm": [600, 0, 0], "normal": [0, 0, 1], "role": "fit"},
+           {"id": "P3", "p_mm": [300, 0, 0], "normal": [0, 0, 1], "role": "fit"}]})",
+      ".json");
+  r = RunProgram("drillcal-cli", {"simulate", "--scenario", line});
+  INFO(r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("drillcal-cli: ") == 0);
 }
 
 TEST_CASE("sim serve prints its ports, answers the real clients and stops on SIGTERM") {
@@ -109,7 +124,8 @@ TEST_CASE("sim serve prints its ports, answers the real clients and stops on SIG
   std::string text;
   char buf[256];
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (text.find("insight") == std::string::npos || text.find('\n', text.find("insight")) == std::string::npos) {
+  while (text.find("insight") == std::string::npos ||
+         text.find('\n', text.find("insight")) == std::string::npos) {
     REQUIRE(std::chrono::steady_clock::now() < deadline);
     const ssize_t n = read(out_pipe[0], buf, sizeof(buf));
     if (n <= 0) break;
@@ -124,11 +140,13 @@ TEST_CASE("sim serve prints its ports, answers the real clients and stops on SIG
   INFO(pose.err);
   CHECK(pose.exit_code == 0);
   CHECK(pose.out.find("E6POS") != std::string::npos);
-  auto gauge = RunProgram("drillcal-cli", {"robot", "set", "DRILLCAL_SIM_GAUGE", "20.0", "--kuka", kuka});
+  auto gauge =
+      RunProgram("drillcal-cli", {"robot", "set", "DRILLCAL_SIM_GAUGE", "20.0", "--kuka", kuka});
   CHECK(gauge.exit_code == 0);
   auto reading = RunProgram("drillcal-cli", {"laser", "read", "--keyence", laser});
   INFO(reading.err);
-  CHECK((reading.exit_code == 0 || reading.exit_code == 3));  // the start pose may see no surface: then a clear device error
+  CHECK((reading.exit_code == 0 ||
+         reading.exit_code == 3));  // the start pose may see no surface: then a clear device error
   kill(pid, SIGTERM);
   int status = 0;
   const auto stop_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);

@@ -158,7 +158,7 @@ TEST_CASE("Aravis camera that does not exist fails within the timeout") {
   qint64 ms = 0;
   auto r = AwaitTimed(cam.Grab(), ms);
   REQUIRE_FALSE(r.ok());
-  CHECK(IsDeviceFailure(r.error()));
+  CHECK(IsDeviceError(r.error()));
   CHECK(r.error().message.find("NoSuchCamera-drillcal") != std::string::npos);
   CHECK(ms <= 1500 + kTimeoutSlackMs);
 }

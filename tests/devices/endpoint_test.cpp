@@ -57,6 +57,16 @@ TEST_CASE("DeviceError composes one sentence and PrintableBytes escapes control 
   CHECK(e.message == "Keyence DL-EN1 1.2.3.4:64000: no reply; check the cable.");
   CHECK(e.message.find('\n') == std::string::npos);
   CHECK(PrintableBytes(std::string("A\r\n\x01", 4)) == "A\\r\\n\\x01");
-  CHECK(IsDeviceFailure(MakeError(ErrorCode::kTimeout, "x")));
-  CHECK_FALSE(IsDeviceFailure(MakeError(ErrorCode::kInvalidArgument, "x")));
+  CHECK(IsDeviceError(MakeError(ErrorCode::kTimeout, "x")));
+  CHECK_FALSE(IsDeviceError(MakeError(ErrorCode::kInvalidArgument, "x")));
+  // A reply that is not the protocol is the device's failure only when it came from a device.
+  CHECK_FALSE(IsDeviceError(MakeError(ErrorCode::kParse, "x")));
+  CHECK(IsDeviceError(FromDevice(MakeError(ErrorCode::kParse, "x"), ErrorSource::kLaser)));
+  // Computed results and refusals never are, whatever the source.
+  CHECK_FALSE(IsDeviceError(MakeError(ErrorCode::kDegenerateGeometry, "collinear")));
+  CHECK_FALSE(IsDeviceError(FromDevice(MakeError(ErrorCode::kRefused, "x"), ErrorSource::kRobot)));
+  // The innermost mark is kept.
+  CHECK(FromDevice(FromDevice(MakeError(ErrorCode::kTimeout, "x"), ErrorSource::kCamera),
+                   ErrorSource::kRobot)
+            .source == ErrorSource::kCamera);
 }

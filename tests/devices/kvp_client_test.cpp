@@ -245,6 +245,6 @@ TEST_CASE("KUKAVARPROXY client reports a refused connection at once, naming what
   auto t = AwaitTimed(far.Read("$POS_ACT"), ms);
   REQUIRE_FALSE(t.ok());
   INFO(t.error().message);
-  CHECK(IsDeviceFailure(t.error()));
+  CHECK(IsDeviceError(t.error()));
   CHECK(ms <= 300 + kTimeoutSlackMs);
 }

@@ -394,7 +394,11 @@ Status WorkflowWorker::ContactDevices() {
       if (c.what.startsWith(QStringLiteral("controller state")) && c.ok) state = c.value;
     }
     if (!error.isEmpty() && !first)
-      first = MakeError(ErrorCode::kDevice, label.toStdString() + ": " + error.toStdString());
+      first = FromDevice(
+          MakeError(ErrorCode::kDevice, label.toStdString() + ": " + error.toStdString()),
+          kind == DeviceKind::kRobot    ? ErrorSource::kRobot
+          : kind == DeviceKind::kCamera ? ErrorSource::kCamera
+                                        : ErrorSource::kLaser);
     DeviceStatus st = StatusOf(virtual_cell_, label.toStdString(), error);
     if (error.isEmpty() && !state.isEmpty()) st.detail += QStringLiteral(" - ") + state;
     Post([kind, st](WorkflowController& c) { emit c.deviceStatusChanged(kind, st); });
@@ -661,17 +665,27 @@ void WorkflowWorker::Fail(WorkflowStep step, const Error& error) {
               .arg(msg);
   Post([step, msg](WorkflowController& c) { emit c.stepFailed(step, msg); });
   ReportRobotPosition(step);
-  // The status strip names the device that failed (its messages carry the device's label).
-  if (!connected_ || !devices::IsDeviceFailure(error)) return;
+  // The status strip marks the device the error came from (Error::source, set where the device's
+  // reply or silence became the error).
+  if (!connected_ || !IsDeviceError(error)) return;
   auto mark = [&](DeviceKind kind, const std::string& label) {
-    if (label.empty() || error.message.find(label) == std::string::npos) return;
     const DeviceStatus d = StatusOf(virtual_cell_, label, msg);
     device_failed_ = true;
     Post([kind, d](WorkflowController& c) { emit c.deviceStatusChanged(kind, d); });
   };
-  if (robot_) mark(DeviceKind::kRobot, robot_->label());
-  if (camera_) mark(DeviceKind::kCamera, camera_->label());
-  if (laser_) mark(DeviceKind::kLaser, laser_->label());
+  switch (error.source) {
+    case ErrorSource::kRobot:
+      if (robot_) mark(DeviceKind::kRobot, robot_->label());
+      break;
+    case ErrorSource::kCamera:
+      if (camera_) mark(DeviceKind::kCamera, camera_->label());
+      break;
+    case ErrorSource::kLaser:
+      if (laser_) mark(DeviceKind::kLaser, laser_->label());
+      break;
+    case ErrorSource::kNone:
+      break;
+  }
 }
 
 void WorkflowWorker::ReportRobotPosition(WorkflowStep step) {
