@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# Language C is needed by VTK's MPI target (see ARCHITECTURE.md).
+# Language C is needed by VTK's MPI target (see docs/ARCHITECTURE.md).
 project(drillcal VERSION 0.1.0 DESCRIPTION "Vision-based base detection for robot drilling cells"
         HOMEPAGE_URL "https://example.invalid/drillcal" LANGUAGES C CXX)
 

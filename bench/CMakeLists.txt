@@ -1,4 +1,4 @@
-# Benchmarks (ARCHITECTURE.md: programs that print ratios against a baseline run in the same process).
+# Benchmarks (docs/ARCHITECTURE.md: programs that print ratios against a baseline run in the same process).
 add_executable(bench_vision bench_vision.cpp vision_sets.cpp)
 target_link_libraries(bench_vision PRIVATE drillcal_core)
 target_include_directories(bench_vision PRIVATE ${PROJECT_SOURCE_DIR})

@@ -8,7 +8,7 @@ endfunction()
 
 # drillcal_add_library(NAME name SOURCES ... [PUBLIC_LINK ...] [PRIVATE_LINK ...])
 # A static library whose include root is the repository root, so headers are included as
-# "core/geometry/frame.h".
+# "core/geometry/pose.h".
 function(drillcal_add_library)
   cmake_parse_arguments(ARG "" "NAME" "SOURCES;PUBLIC_LINK;PRIVATE_LINK" ${ARGN})
   add_library(${ARG_NAME} STATIC ${ARG_SOURCES})
@@ -26,7 +26,6 @@ function(drillcal_add_test)
   add_executable(${exe} ${ARG_SOURCES})
   target_link_libraries(${exe} PRIVATE drillcal_catch_main ${ARG_LINK})
   target_compile_definitions(${exe} PRIVATE DRILLCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                            DRILLCAL_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
                                             DRILLCAL_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
   drillcal_set_warnings(${exe})
   if(NOT ARG_TIMEOUT)

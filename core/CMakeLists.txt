@@ -1,4 +1,4 @@
-# drillcal_core: plain C++20, no Qt (ARCHITECTURE.md). Each sub-folder adds its sources with
+# drillcal_core: plain C++20, no Qt (docs/ARCHITECTURE.md). Each sub-folder adds its sources with
 # target_sources(drillcal_core PRIVATE ...).
 drillcal_add_library(
   NAME drillcal_core

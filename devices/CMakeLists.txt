@@ -1,5 +1,5 @@
 # drillcal_devices: robot / camera / laser interfaces, protocol codecs (pure), Qt socket adapters and
-# loopback simulators. Qt Core + Network + SerialPort only; no widgets (ARCHITECTURE.md).
+# loopback simulators. Qt Core + Network + SerialPort only; no widgets (docs/ARCHITECTURE.md).
 find_package(Qt6 REQUIRED COMPONENTS Core Network SerialPort)
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)

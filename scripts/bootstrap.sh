@@ -14,8 +14,8 @@ PACKAGES=(
   # ui
   qt6-charts-dev libqt6opengl6-dev libqt6svg6-dev libvtk9-dev libgl-dev
   qt6-qpa-plugins libgl1-mesa-dri fonts-dejavu-core
-  # tests
-  catch2 xvfb xauth imagemagick
+  # tests (clang-format-14: the formatting check of scripts/test.sh)
+  catch2 xvfb xauth imagemagick clang-format-14
 )
 
 missing=()

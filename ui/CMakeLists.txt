@@ -1,5 +1,5 @@
 # drillcal_ui: Qt6 widgets that show what core/ computes and devices/ report (no algorithms).
-# VTK: explicit components only, never its Qt module (Debian's is Qt5-only; ARCHITECTURE.md).
+# VTK: explicit components only, never its Qt module (Debian's is Qt5-only; docs/ARCHITECTURE.md, brief: VTK in Qt6).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Charts Svg Concurrent)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonColor CommonDataModel CommonTransforms
              FiltersSources FiltersCore RenderingCore RenderingOpenGL2 RenderingFreeType

@@ -14,12 +14,12 @@ namespace drillcal::ui {
 // Device address meaning "the simulator of the virtual cell".
 inline constexpr const char* kVirtualAddress = "virtual";
 
-// The cell configuration the operator application starts with (stored with QSettings; phase 2
-// also stores a copy in each session).
+// The cell configuration the operator application starts with (stored with QSettings; each
+// session stores the limits it ran with).
 struct AppSettings {
   QString cell_name = QStringLiteral("Virtual cell");
   // Device addresses: "virtual" for the simulator, otherwise HOST:PORT (robot: KUKAVARPROXY,
-  // laser: Keyence DL-EN1) or a camera name; parsed by devices/ in phase 2.
+  // laser: Keyence DL-EN1) or a camera URI; parsed by devices/ when a session starts.
   QString robot_address = QString::fromLatin1(kVirtualAddress);
   QString camera_address = QString::fromLatin1(kVirtualAddress);
   QString laser_address = QString::fromLatin1(kVirtualAddress);

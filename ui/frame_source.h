@@ -40,7 +40,7 @@ class FrameSink {
   virtual void PushError(const QString& message) = 0;
 };
 
-// A live image source (a camera adapter in phase 2, the test pattern, a replay) that delivers
+// A live image source (the test pattern, a replay) that delivers
 // frames to a sink from its own thread, never from the GUI thread.
 class FrameSource {
  public:

@@ -26,13 +26,13 @@ QString WizardStepTitle(WizardStep step);
 // File-name friendly name: "start", "1_position", ..., "review".
 QString WizardStepSlug(WizardStep step);
 
-// Verdict mark of a step in the step list (filled by the workflow in phase 2).
+// Verdict mark of a step in the step list (set by the wizard from each step's result).
 enum class StepMark { kNone, kGreen, kAmber, kRed };
 
 // Application shell: step list on the left, the current step's page, Back/Next, and the device
 // status strip at the bottom. Shortcuts: Alt+N next, Alt+B back, Ctrl+0 start, Ctrl+1..5 steps,
-// Ctrl+6 review, Ctrl+, settings. Pages other than Start are placeholders until phase 2 installs
-// the wizard pages with setStepPage().
+// Ctrl+6 review, Ctrl+, settings, Ctrl+D test devices. Pages other than Start are placeholders
+// until the wizard (ui/wizard) installs its pages with setStepPage().
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:

@@ -30,7 +30,7 @@ struct ResumableSession {
 
 // Start screen: start a new session (cell, workpiece, operator), resume an interrupted one
 // (shown only when one exists) or open a saved session for review. It only emits requests; the
-// workflow (phase 2) acts on them.
+// wizard (ui/wizard/wizard.cpp) acts on them.
 class StartPage : public QWidget {
   Q_OBJECT
  public:

@@ -23,7 +23,7 @@ struct TestPatternOptions {
 };
 
 // A FrameSource that renders a synthetic plate in its own thread (for tests, demos and the
-// screenshots; phase 2 adapts the devices' cameras to FrameSource).
+// screenshots; the wizard shows the devices' cameras through the worker's frames instead).
 class TestPatternSource : public FrameSource {
  public:
   explicit TestPatternSource(TestPatternOptions options = {});

@@ -1,9 +1,10 @@
 #pragma once
 
-#include <nlohmann/json.hpp>
-#include <string>
-
 #include "core/common/result.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
 
 namespace drillcal::cli {
 

@@ -19,7 +19,8 @@ bool RegisterCommand(int order, CommandSetup setup) {
 
 void SetupRegisteredCommands(CLI::App& app, int& exit_code) {
   auto& reg = Registry();
-  std::stable_sort(reg.begin(), reg.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(reg.begin(), reg.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [order, setup] : reg) setup(app, exit_code);
 }
 

@@ -19,7 +19,11 @@ nlohmann::json BaseDetectionToJson(const BaseDetectionSummary& s, const Acceptan
   auto residuals = [](const std::vector<HoleResidual>& list) {
     json a = json::array();
     for (const auto& r : list) {
-      a.push_back({{"id", r.id}, {"dx", r.d_mm.x()}, {"dy", r.d_mm.y()}, {"dz", r.d_mm.z()}, {"norm", r.norm_mm}});
+      a.push_back({{"id", r.id},
+                   {"dx", r.d_mm.x()},
+                   {"dy", r.d_mm.y()},
+                   {"dz", r.d_mm.z()},
+                   {"norm", r.norm_mm}});
     }
     return a;
   };
@@ -31,7 +35,11 @@ nlohmann::json BaseDetectionToJson(const BaseDetectionSummary& s, const Acceptan
   j["check_max_mm"] = s.check_max_mm;
   json d = json::array();
   for (const auto& x : s.distances) {
-    d.push_back({{"a", x.id_a}, {"b", x.id_b}, {"nominal_mm", x.nominal_mm}, {"measured_mm", x.measured_mm}, {"diff_mm", x.diff_mm}});
+    d.push_back({{"a", x.id_a},
+                 {"b", x.id_b},
+                 {"nominal_mm", x.nominal_mm},
+                 {"measured_mm", x.measured_mm},
+                 {"diff_mm", x.diff_mm}});
   }
   j["distances"] = d;
   j["warnings"] = s.warnings;
@@ -42,12 +50,17 @@ nlohmann::json BaseDetectionToJson(const BaseDetectionSummary& s, const Acceptan
       for (int k = 0; k < 6; ++k) row.push_back((*s.covariance)(r, k));
       c.push_back(row);
     }
-    j["covariance"] = {{"order", {"tx_mm", "ty_mm", "tz_mm", "rx_deg", "ry_deg", "rz_deg"}}, {"matrix", c}};
+    j["covariance"] = {{"order", {"tx_mm", "ty_mm", "tz_mm", "rx_deg", "ry_deg", "rz_deg"}},
+                       {"matrix", c}};
     json t = json::array();
     for (const auto& te : s.target_errors) {
-      t.push_back({{"x", te.p_nominal_mm.x()}, {"y", te.p_nominal_mm.y()}, {"z", te.p_nominal_mm.z()},
-                   {"sigma_x_mm", te.sigma_xyz_mm.x()}, {"sigma_y_mm", te.sigma_xyz_mm.y()},
-                   {"sigma_z_mm", te.sigma_xyz_mm.z()}, {"sigma_mm", te.sigma_norm_mm}});
+      t.push_back({{"x", te.p_nominal_mm.x()},
+                   {"y", te.p_nominal_mm.y()},
+                   {"z", te.p_nominal_mm.z()},
+                   {"sigma_x_mm", te.sigma_xyz_mm.x()},
+                   {"sigma_y_mm", te.sigma_xyz_mm.y()},
+                   {"sigma_z_mm", te.sigma_xyz_mm.z()},
+                   {"sigma_mm", te.sigma_norm_mm}});
     }
     j["target_errors"] = t;
   }

@@ -1,10 +1,10 @@
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include "core/basedetect/acceptance.h"
 #include "core/basedetect/base_detection.h"
 #include "core/geometry/pose.h"
+
+#include <nlohmann/json.hpp>
 
 namespace drillcal::cli {
 

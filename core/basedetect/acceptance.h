@@ -1,9 +1,9 @@
 #pragma once
 
+#include "core/basedetect/base_detection.h"
+
 #include <string>
 #include <vector>
-
-#include "core/basedetect/base_detection.h"
 
 namespace drillcal {
 
@@ -23,15 +23,16 @@ struct Acceptance {
 
 // Limits of the base-detection acceptance gate (mm, deg).
 struct BaseAcceptanceLimits {
-  double rms_green_mm = 0.05, rms_red_mm = 0.15;          // fit residual RMS
-  double max_green_mm = 0.08, max_red_mm = 0.25;          // largest fit or check residual
+  double rms_green_mm = 0.05, rms_red_mm = 0.15;            // fit residual RMS
+  double max_green_mm = 0.08, max_red_mm = 0.25;            // largest fit or check residual
   double distance_green_mm = 0.05, distance_red_mm = 0.15;  // |measured - nominal| hole distance
   double target_sigma_green_mm = 0.05, target_sigma_red_mm = 0.15;  // predicted 1-sigma at targets
-  double plausible_translation_mm = 50.0;                 // |t| of C beyond this: red
-  double plausible_rotation_deg = 2.0;                    // rotation of C beyond this: red
+  double plausible_translation_mm = 50.0;                           // |t| of C beyond this: red
+  double plausible_rotation_deg = 2.0;  // rotation of C beyond this: red
 };
 
 // Green/amber/red of a base detection with plain-language reasons.
-Acceptance AcceptBaseDetection(const BaseDetectionSummary& s, const BaseAcceptanceLimits& limits = {});
+Acceptance AcceptBaseDetection(const BaseDetectionSummary& s,
+                               const BaseAcceptanceLimits& limits = {});
 
 }  // namespace drillcal

@@ -1,13 +1,14 @@
 #include "core/basedetect/base_detection.h"
 
+#include "core/basedetect/ceres_refine.h"
+#include "core/basedetect/hole_frames.h"
+
 #include <Eigen/SVD>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
-
-#include "core/basedetect/ceres_refine.h"
-#include "core/basedetect/hole_frames.h"
 
 namespace drillcal {
 
@@ -15,9 +16,12 @@ const char* HoleRoleName(HoleRole role) { return role == HoleRole::kCheck ? "che
 
 const char* BaseMethodName(BaseMethod method) {
   switch (method) {
-    case BaseMethod::kDirect: return "direct";
-    case BaseMethod::kLeastSquares: return "lsq";
-    case BaseMethod::kTwoHole: return "two-hole";
+    case BaseMethod::kDirect:
+      return "direct";
+    case BaseMethod::kLeastSquares:
+      return "lsq";
+    case BaseMethod::kTwoHole:
+      return "two-hole";
   }
   return "unknown";
 }
@@ -31,16 +35,23 @@ std::optional<BaseMethod> ParseBaseMethod(const std::string& name) {
 
 Status BaseDetectionOptions::Validate() const {
   auto bad = [](const std::string& m) { return Status(MakeError(ErrorCode::kInvalidArgument, m)); };
-  if (!(std::isfinite(loss_scale_mm) && loss_scale_mm > 0)) return bad("loss_scale_mm must be a positive number of millimetres");
-  if (!(std::isfinite(hole_sigma_mm) && hole_sigma_mm >= 0)) return bad("hole_sigma_mm must be zero or a positive number of millimetres");
-  if (!(std::isfinite(normal_sigma_deg) && normal_sigma_deg >= 0)) return bad("normal_sigma_deg must be zero or positive");
-  if (!(std::isfinite(collinearity_warn) && collinearity_warn > 0 && collinearity_warn < 1)) return bad("collinearity_warn must be in (0, 1)");
-  if (!(std::isfinite(lever_arm_warn) && lever_arm_warn > 0)) return bad("lever_arm_warn must be positive");
+  if (!(std::isfinite(loss_scale_mm) && loss_scale_mm > 0))
+    return bad("loss_scale_mm must be a positive number of millimetres");
+  if (!(std::isfinite(hole_sigma_mm) && hole_sigma_mm >= 0))
+    return bad("hole_sigma_mm must be zero or a positive number of millimetres");
+  if (!(std::isfinite(normal_sigma_deg) && normal_sigma_deg >= 0))
+    return bad("normal_sigma_deg must be zero or positive");
+  if (!(std::isfinite(collinearity_warn) && collinearity_warn > 0 && collinearity_warn < 1))
+    return bad("collinearity_warn must be in (0, 1)");
+  if (!(std::isfinite(lever_arm_warn) && lever_arm_warn > 0))
+    return bad("lever_arm_warn must be positive");
   for (const auto& t : targets_nominal) {
     if (!t.allFinite()) return bad("a target point has a non-finite coordinate");
   }
-  if (loss != RobustLoss::kNone && !ceres_refine) return bad("a robust loss needs ceres_refine = true");
-  if (ceres_refine && method != BaseMethod::kLeastSquares) return bad("Ceres refinement applies to the lsq method only");
+  if (loss != RobustLoss::kNone && !ceres_refine)
+    return bad("a robust loss needs ceres_refine = true");
+  if (ceres_refine && method != BaseMethod::kLeastSquares)
+    return bad("Ceres refinement applies to the lsq method only");
   return Ok{};
 }
 
@@ -64,14 +75,24 @@ Status ValidateList(const HoleList& holes, const char* which) {
   std::set<std::string> seen;
   for (const auto& h : holes) {
     const std::string where = std::string(which) + " hole '" + h.id + "'";
-    if (h.id.empty()) return MakeError(ErrorCode::kInvalidArgument, std::string(which) + " list has a hole without id");
-    if (!seen.insert(h.id).second) return MakeError(ErrorCode::kInvalidArgument, std::string(which) + " list has duplicate id '" + h.id + "'");
-    if (!h.p_mm.allFinite()) return MakeError(ErrorCode::kInvalidArgument, where + " has a non-finite coordinate");
-    if (!(std::isfinite(h.weight) && h.weight > 0)) return MakeError(ErrorCode::kInvalidArgument, where + " has a weight that is not a positive number");
+    if (h.id.empty())
+      return MakeError(ErrorCode::kInvalidArgument,
+                       std::string(which) + " list has a hole without id");
+    if (!seen.insert(h.id).second)
+      return MakeError(ErrorCode::kInvalidArgument,
+                       std::string(which) + " list has duplicate id '" + h.id + "'");
+    if (!h.p_mm.allFinite())
+      return MakeError(ErrorCode::kInvalidArgument, where + " has a non-finite coordinate");
+    if (!(std::isfinite(h.weight) && h.weight > 0))
+      return MakeError(ErrorCode::kInvalidArgument,
+                       where + " has a weight that is not a positive number");
     if (h.normal) {
-      if (!h.normal->allFinite()) return MakeError(ErrorCode::kInvalidArgument, where + " has a non-finite normal");
+      if (!h.normal->allFinite())
+        return MakeError(ErrorCode::kInvalidArgument, where + " has a non-finite normal");
       if (std::abs(h.normal->norm() - 1.0) > 1e-3) {
-        return MakeError(ErrorCode::kInvalidArgument, where + Fmt(" has a normal of length %.6f; give a unit vector", h.normal->norm()));
+        return MakeError(
+            ErrorCode::kInvalidArgument,
+            where + Fmt(" has a normal of length %.6f; give a unit vector", h.normal->norm()));
       }
     }
   }
@@ -84,7 +105,8 @@ Result<std::vector<Matched>> Match(const HoleList& nominal, const HoleList& meas
   std::vector<Matched> out;
   std::vector<std::string> unmeasured;
   for (const auto& n : nominal) {
-    auto it = std::find_if(measured.begin(), measured.end(), [&](const Hole& m) { return m.id == n.id; });
+    auto it =
+        std::find_if(measured.begin(), measured.end(), [&](const Hole& m) { return m.id == n.id; });
     if (it == measured.end()) {
       unmeasured.push_back(n.id);
       continue;
@@ -96,12 +118,14 @@ Result<std::vector<Matched>> Match(const HoleList& nominal, const HoleList& meas
     if (n.normal) m.n_nominal = n.normal->normalized();
     if (it->normal) m.n_measured = it->normal->normalized();
     m.weight = n.weight * it->weight;
-    m.role = (n.role == HoleRole::kCheck || it->role == HoleRole::kCheck) ? HoleRole::kCheck : HoleRole::kFit;
+    m.role = (n.role == HoleRole::kCheck || it->role == HoleRole::kCheck) ? HoleRole::kCheck
+                                                                          : HoleRole::kFit;
     out.push_back(m);
   }
   for (const auto& m : measured) {
     if (std::none_of(nominal.begin(), nominal.end(), [&](const Hole& n) { return n.id == m.id; })) {
-      return MakeError(ErrorCode::kNotFound, "measured hole '" + m.id + "' has no nominal hole with that id");
+      return MakeError(ErrorCode::kNotFound,
+                       "measured hole '" + m.id + "' has no nominal hole with that id");
     }
   }
   if (!unmeasured.empty()) {
@@ -113,8 +137,9 @@ Result<std::vector<Matched>> Match(const HoleList& nominal, const HoleList& meas
 }
 
 // The estimator itself; `fit` lists indices of the holes that determine C.
-Result<Rigid3> Estimate(BaseMethod method, const std::vector<Matched>& m, const std::vector<size_t>& fit,
-                        const BaseDetectionOptions& o, std::vector<double>* eff_weights, int* iterations) {
+Result<Rigid3> Estimate(BaseMethod method, const std::vector<Matched>& m,
+                        const std::vector<size_t>& fit, const BaseDetectionOptions& o,
+                        std::vector<double>* eff_weights, int* iterations) {
   switch (method) {
     case BaseMethod::kDirect: {
       auto fn = ThreeHoleFrame(m[fit[0]].nominal, m[fit[1]].nominal, m[fit[2]].nominal);
@@ -160,8 +185,9 @@ Eigen::Matrix<double, 6, 1> Delta(const Rigid3& c_new, const Rigid3& c) {
   return v;
 }
 
-void AddConditioningWarnings(const std::vector<Matched>& m, const std::vector<size_t>& fit, BaseMethod method,
-                             const BaseDetectionOptions& o, std::vector<std::string>* warnings) {
+void AddConditioningWarnings(const std::vector<Matched>& m, const std::vector<size_t>& fit,
+                             BaseMethod method, const BaseDetectionOptions& o,
+                             std::vector<std::string>* warnings) {
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   for (size_t i : fit) c += m[i].nominal;
   c /= static_cast<double>(fit.size());
@@ -172,20 +198,24 @@ void AddConditioningWarnings(const std::vector<Matched>& m, const std::vector<si
   const Eigen::Vector3d s = svd.singularValues().cwiseMax(0).cwiseSqrt();  // rms extents
   const double spread = std::sqrt(s.squaredNorm());
   if (method != BaseMethod::kTwoHole && s(0) > 0 && s(1) / s(0) < o.collinearity_warn) {
-    warnings->push_back(Fmt("the fit holes are nearly collinear (width/length %.3f): the rotation about the line "
-                            "through them is poorly determined; add a hole off that line",
-                            s(1) / s(0)));
+    warnings->push_back(
+        Fmt("the fit holes are nearly collinear (width/length %.3f): the rotation about the line "
+            "through them is poorly determined; add a hole off that line",
+            s(1) / s(0)));
   }
   if (spread > 0 && c.norm() / spread > o.lever_arm_warn) {
-    warnings->push_back(Fmt("the fit holes are clustered (rms spread %.1f mm) %.0f mm from the robot base origin "
-                            "(lever arm %.0f:1): the X, Y, Z of the frame are a long extrapolation and vary strongly "
-                            "with tiny rotation changes; judge it by the residuals and predicted errors at the "
-                            "program's holes",
-                            spread, c.norm(), c.norm() / spread));
+    warnings->push_back(Fmt(
+        "the fit holes are clustered (rms spread %.1f mm) %.0f mm from the robot base origin "
+        "(lever arm %.0f:1): the X, Y, Z of the frame are a long extrapolation and vary strongly "
+        "with tiny rotation changes; judge it by the residuals and predicted errors at the "
+        "program's holes",
+        spread, c.norm(), c.norm() / spread));
   }
   if (method == BaseMethod::kTwoHole) {
-    warnings->push_back("two-hole method: the rotation about the P1 normal rests on P1->P2 alone and the tilt on one "
-                        "measured normal; use three holes when the part allows it");
+    warnings->push_back(
+        "two-hole method: the rotation about the P1 normal rests on P1->P2 alone and the tilt on "
+        "one "
+        "measured normal; use three holes when the part allows it");
   }
 }
 
@@ -202,20 +232,35 @@ Result<BaseDetectionSummary> DetectBase(const HoleList& nominal, const HoleList&
   std::vector<size_t> fit;
   switch (options.method) {
     case BaseMethod::kDirect:
-      if (m.size() < 3) return MakeError(ErrorCode::kDegenerateGeometry, "the direct method needs three holes P1, P2, P3; got " + std::to_string(m.size()));
+      if (m.size() < 3)
+        return MakeError(
+            ErrorCode::kDegenerateGeometry,
+            "the direct method needs three holes P1, P2, P3; got " + std::to_string(m.size()));
       fit = {0, 1, 2};
       break;
     case BaseMethod::kTwoHole:
-      if (m.size() < 2) return MakeError(ErrorCode::kDegenerateGeometry, "the two-hole method needs two holes P1, P2; got " + std::to_string(m.size()));
-      if (!m[0].n_nominal) return MakeError(ErrorCode::kInvalidArgument, "the two-hole method needs the nominal surface normal at '" + m[0].id + "'");
-      if (!m[0].n_measured) return MakeError(ErrorCode::kInvalidArgument, "the two-hole method needs the measured surface normal at '" + m[0].id + "'");
+      if (m.size() < 2)
+        return MakeError(
+            ErrorCode::kDegenerateGeometry,
+            "the two-hole method needs two holes P1, P2; got " + std::to_string(m.size()));
+      if (!m[0].n_nominal)
+        return MakeError(
+            ErrorCode::kInvalidArgument,
+            "the two-hole method needs the nominal surface normal at '" + m[0].id + "'");
+      if (!m[0].n_measured)
+        return MakeError(
+            ErrorCode::kInvalidArgument,
+            "the two-hole method needs the measured surface normal at '" + m[0].id + "'");
       fit = {0, 1};
       break;
     case BaseMethod::kLeastSquares:
       for (size_t i = 0; i < m.size(); ++i) {
         if (m[i].role == HoleRole::kFit) fit.push_back(i);
       }
-      if (fit.size() < 3) return MakeError(ErrorCode::kDegenerateGeometry, "least squares needs at least three fit holes; got " + std::to_string(fit.size()));
+      if (fit.size() < 3)
+        return MakeError(
+            ErrorCode::kDegenerateGeometry,
+            "least squares needs at least three fit holes; got " + std::to_string(fit.size()));
       break;
   }
 
@@ -251,7 +296,8 @@ Result<BaseDetectionSummary> DetectBase(const HoleList& nominal, const HoleList&
     }
   }
   s.rms_mm = std::sqrt(ss / static_cast<double>(s.residuals.size()));
-  if (!s.check_residuals.empty()) s.check_rms_mm = std::sqrt(css / static_cast<double>(s.check_residuals.size()));
+  if (!s.check_residuals.empty())
+    s.check_rms_mm = std::sqrt(css / static_cast<double>(s.check_residuals.size()));
 
   for (size_t i = 0; i < m.size(); ++i) {
     for (size_t j = i + 1; j < m.size(); ++j) {
@@ -285,14 +331,18 @@ Result<BaseDetectionSummary> DetectBase(const HoleList& nominal, const HoleList&
       perturb(minus, -h);
       auto cp = Estimate(options.method, plus, fit, lin, nullptr, nullptr);
       auto cm = Estimate(options.method, minus, fit, lin, nullptr, nullptr);
-      if (!cp || !cm) return MakeError(ErrorCode::kDegenerateGeometry, "the covariance could not be linearised");
+      if (!cp || !cm)
+        return MakeError(ErrorCode::kDegenerateGeometry, "the covariance could not be linearised");
       return Eigen::Matrix<double, 6, 1>((Delta(*cp, c) - Delta(*cm, c)) / (2 * h));
     };
     bool ok = true;
     for (size_t i : fit) {
       for (int k = 0; k < 3; ++k) {
         auto col = jac_col([&](std::vector<Matched>& v, double step) { v[i].measured(k) += step; });
-        if (!col) { ok = false; break; }
+        if (!col) {
+          ok = false;
+          break;
+        }
         cov += options.hole_sigma_mm * options.hole_sigma_mm * (*col) * col->transpose();
       }
     }
@@ -303,7 +353,10 @@ Result<BaseDetectionSummary> DetectBase(const HoleList& nominal, const HoleList&
         auto col = jac_col([&](std::vector<Matched>& vv, double step) {
           vv[fit[0]].n_measured = (n + step * dir).normalized();
         });
-        if (!col) { ok = false; break; }
+        if (!col) {
+          ok = false;
+          break;
+        }
         const double sr = DegToRad(options.normal_sigma_deg);
         cov += sr * sr * (*col) * col->transpose();
       }
@@ -324,7 +377,8 @@ Result<BaseDetectionSummary> DetectBase(const HoleList& nominal, const HoleList&
       for (int k = 3; k < 6; ++k) scale(k, k) = 180.0 / kPi;
       s.covariance = scale * cov * scale;
     } else {
-      s.warnings.push_back("the covariance could not be computed: the geometry is too close to degenerate");
+      s.warnings.push_back(
+          "the covariance could not be computed: the geometry is too close to degenerate");
     }
   }
   return s;

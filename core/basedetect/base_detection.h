@@ -1,13 +1,14 @@
 #pragma once
 
-#include <Eigen/Core>
-#include <optional>
-#include <string>
-#include <vector>
-
 #include "core/basedetect/hole.h"
 #include "core/common/result.h"
 #include "core/geometry/pose.h"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace drillcal {
 
@@ -27,15 +28,17 @@ enum class RobustLoss { kNone, kHuber, kCauchy };
 
 struct BaseDetectionOptions {
   BaseMethod method = BaseMethod::kLeastSquares;  // which estimator
-  bool ceres_refine = false;          // lsq only: refine the closed form with Ceres
+  bool ceres_refine = false;                      // lsq only: refine the closed form with Ceres
   RobustLoss loss = RobustLoss::kNone;  // lsq + ceres_refine: robust loss on per-hole residual
-  double loss_scale_mm = 0.05;        // scale of the robust loss, mm (> 0)
-  double hole_sigma_mm = 0.0;         // per-axis standard uncertainty of each measured hole, mm;
-                                      // > 0 enables the covariance and target errors
-  double normal_sigma_deg = 0.0;      // two-hole: standard uncertainty of the measured normal, deg
-  std::vector<Eigen::Vector3d> targets_nominal;  // program holes (nominal, base mm) for error prediction
-  double collinearity_warn = 0.05;    // warn when the 2nd/1st singular value of the fit holes is below
-  double lever_arm_warn = 20.0;       // warn when |centroid| / rms spread of the fit holes is above
+  double loss_scale_mm = 0.05;          // scale of the robust loss, mm (> 0)
+  double hole_sigma_mm = 0.0;           // per-axis standard uncertainty of each measured hole, mm;
+                                        // > 0 enables the covariance and target errors
+  double normal_sigma_deg = 0.0;  // two-hole: standard uncertainty of the measured normal, deg
+  std::vector<Eigen::Vector3d>
+      targets_nominal;  // program holes (nominal, base mm) for error prediction
+  double collinearity_warn =
+      0.05;                      // warn when the 2nd/1st singular value of the fit holes is below
+  double lever_arm_warn = 20.0;  // warn when |centroid| / rms spread of the fit holes is above
   // Checks the fields; the message names the bad one.
   Status Validate() const;
 };
@@ -64,18 +67,18 @@ struct TargetError {
 struct BaseDetectionSummary {
   BaseMethod method = BaseMethod::kLeastSquares;
   Rigid3 actual_from_nominal = Rigid3::Identity();  // p_actual = C * p_nominal, base coordinates
-  std::vector<std::string> fit_ids;                  // holes that determined C
-  std::vector<HoleResidual> residuals;               // fit holes
-  std::vector<HoleResidual> check_residuals;         // check holes (and unused holes of direct/two-hole)
-  double rms_mm = 0, max_mm = 0;                     // over fit residual norms
-  double check_rms_mm = 0, check_max_mm = 0;         // over check residual norms (0 when none)
-  std::vector<DistanceCheck> distances;              // all pairs of measured holes
-  std::vector<std::string> warnings;                 // conditioning and plausibility, plain language
+  std::vector<std::string> fit_ids;                 // holes that determined C
+  std::vector<HoleResidual> residuals;              // fit holes
+  std::vector<HoleResidual> check_residuals;  // check holes (and unused holes of direct/two-hole)
+  double rms_mm = 0, max_mm = 0;              // over fit residual norms
+  double check_rms_mm = 0, check_max_mm = 0;  // over check residual norms (0 when none)
+  std::vector<DistanceCheck> distances;       // all pairs of measured holes
+  std::vector<std::string> warnings;          // conditioning and plausibility, plain language
   // 6x6 covariance of [tx, ty, tz (mm), rx, ry, rz (deg)], where the perturbation is
   // C' = [exp(r) | t] * C in base coordinates; present when hole_sigma_mm > 0.
   std::optional<Eigen::Matrix<double, 6, 6>> covariance;
-  std::vector<TargetError> target_errors;            // one per options.targets_nominal
-  int ceres_iterations = 0;                          // lsq + ceres_refine only
+  std::vector<TargetError> target_errors;  // one per options.targets_nominal
+  int ceres_iterations = 0;                // lsq + ceres_refine only
 };
 
 // Compensation frame actual_from_nominal from nominal and measured holes, matched by id.

@@ -1,16 +1,17 @@
 #include "core/basedetect/ceres_refine.h"
 
+#include "core/geometry/rotation.h"
+
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
-
-#include "core/geometry/rotation.h"
 
 namespace drillcal {
 namespace {
 
 // Residual sqrt(w) * (R(aa) p + t - q), 3 components, mm.
 struct PointResidual {
-  PointResidual(const Eigen::Vector3d& p, const Eigen::Vector3d& q, double sqrt_w) : p_(p), q_(q), sqrt_w_(sqrt_w) {}
+  PointResidual(const Eigen::Vector3d& p, const Eigen::Vector3d& q, double sqrt_w)
+      : p_(p), q_(q), sqrt_w_(sqrt_w) {}
   template <typename T>
   bool operator()(const T* aa, const T* t, T* r) const {
     const T p[3] = {T(p_.x()), T(p_.y()), T(p_.z())};
@@ -25,9 +26,10 @@ struct PointResidual {
 
 }  // namespace
 
-CeresRefineResult RefineRigidCeres(const std::vector<Eigen::Vector3d>& p, const std::vector<Eigen::Vector3d>& q,
-                                   const std::vector<double>& w, const Rigid3& initial, RobustLoss loss,
-                                   double loss_scale_mm) {
+CeresRefineResult RefineRigidCeres(const std::vector<Eigen::Vector3d>& p,
+                                   const std::vector<Eigen::Vector3d>& q,
+                                   const std::vector<double>& w, const Rigid3& initial,
+                                   RobustLoss loss, double loss_scale_mm) {
   // Rotate about the nominal centroid so the angle-axis and translation are well conditioned even
   // when the holes are far from the base origin.
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();

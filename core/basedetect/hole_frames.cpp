@@ -1,21 +1,27 @@
 #include "core/basedetect/hole_frames.h"
 
 #include <Eigen/SVD>
+
 #include <cmath>
 #include <cstdio>
 
 namespace drillcal {
 
-Result<Rigid3> ThreeHoleFrame(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& p3) {
+Result<Rigid3> ThreeHoleFrame(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+                              const Eigen::Vector3d& p3) {
   const Eigen::Vector3d a = p2 - p1, b = p3 - p1;
-  if (a.norm() < kMinHoleSpacingMm || b.norm() < kMinHoleSpacingMm || (p3 - p2).norm() < kMinHoleSpacingMm) {
-    return MakeError(ErrorCode::kDegenerateGeometry, "two of the three datum holes coincide; a frame needs three distinct holes");
+  if (a.norm() < kMinHoleSpacingMm || b.norm() < kMinHoleSpacingMm ||
+      (p3 - p2).norm() < kMinHoleSpacingMm) {
+    return MakeError(ErrorCode::kDegenerateGeometry,
+                     "two of the three datum holes coincide; a frame needs three distinct holes");
   }
   const Eigen::Vector3d n = a.cross(b);
   const double sine = n.norm() / (a.norm() * b.norm());
   if (sine < kMinFrameSine) {
     char buf[200];
-    std::snprintf(buf, sizeof(buf), "the three datum holes are collinear (angle at P1 %.4f deg); pick holes that span a triangle",
+    std::snprintf(buf, sizeof(buf),
+                  "the three datum holes are collinear (angle at P1 %.4f deg); pick holes that "
+                  "span a triangle",
                   std::asin(std::min(1.0, sine)) * 180.0 / kPi);
     return MakeError(ErrorCode::kDegenerateGeometry, buf);
   }
@@ -26,19 +32,23 @@ Result<Rigid3> ThreeHoleFrame(const Eigen::Vector3d& p1, const Eigen::Vector3d& 
   return MakeRigid(r, p1);
 }
 
-Result<Rigid3> TwoHoleFrame(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& normal_at_p1) {
+Result<Rigid3> TwoHoleFrame(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+                            const Eigen::Vector3d& normal_at_p1) {
   const Eigen::Vector3d a = p2 - p1;
   if (a.norm() < kMinHoleSpacingMm) {
-    return MakeError(ErrorCode::kDegenerateGeometry, "P1 and P2 coincide; the two-hole method needs two distinct holes");
+    return MakeError(ErrorCode::kDegenerateGeometry,
+                     "P1 and P2 coincide; the two-hole method needs two distinct holes");
   }
   if (!(normal_at_p1.norm() > 0.5)) {
-    return MakeError(ErrorCode::kInvalidArgument, "the surface normal at P1 is missing or not a unit vector");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "the surface normal at P1 is missing or not a unit vector");
   }
   const Eigen::Vector3d x = normal_at_p1.normalized();
   const Eigen::Vector3d y_raw = a - x * x.dot(a);
   if (y_raw.norm() / a.norm() < kMinFrameSine) {
     return MakeError(ErrorCode::kDegenerateGeometry,
-                     "P1->P2 is parallel to the surface normal at P1; the two-hole method needs P2 beside P1 on the surface");
+                     "P1->P2 is parallel to the surface normal at P1; the two-hole method needs P2 "
+                     "beside P1 on the surface");
   }
   Eigen::Matrix3d r;
   r.col(0) = x;
@@ -47,11 +57,13 @@ Result<Rigid3> TwoHoleFrame(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2
   return MakeRigid(r, p1);
 }
 
-Result<Rigid3> FitRigidWeighted(const std::vector<Eigen::Vector3d>& p, const std::vector<Eigen::Vector3d>& q,
+Result<Rigid3> FitRigidWeighted(const std::vector<Eigen::Vector3d>& p,
+                                const std::vector<Eigen::Vector3d>& q,
                                 const std::vector<double>& w) {
   DRILLCAL_CHECK(p.size() == q.size() && p.size() == w.size());
   if (p.size() < 3) {
-    return MakeError(ErrorCode::kDegenerateGeometry, "a least-squares frame needs at least three holes");
+    return MakeError(ErrorCode::kDegenerateGeometry,
+                     "a least-squares frame needs at least three holes");
   }
   double wsum = 0;
   Eigen::Vector3d pc = Eigen::Vector3d::Zero(), qc = Eigen::Vector3d::Zero();
@@ -71,8 +83,9 @@ Result<Rigid3> FitRigidWeighted(const std::vector<Eigen::Vector3d>& p, const std
   Eigen::JacobiSVD<Eigen::Matrix3d> sv(spread);
   const Eigen::Vector3d s = sv.singularValues();
   if (s(0) <= 0 || std::sqrt(s(1) / s(0)) < kMinFrameSine) {
-    return MakeError(ErrorCode::kDegenerateGeometry,
-                     "the fit holes are collinear or coincide; the rotation about their line is undetermined");
+    return MakeError(
+        ErrorCode::kDegenerateGeometry,
+        "the fit holes are collinear or coincide; the rotation about their line is undetermined");
   }
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d d = Eigen::Matrix3d::Identity();

@@ -1,9 +1,9 @@
 #pragma once
 
-#include <Eigen/Core>
-
 #include "core/common/result.h"
 #include "core/geometry/pose.h"
+
+#include <Eigen/Core>
 
 namespace drillcal {
 
@@ -15,15 +15,18 @@ inline constexpr double kMinHoleSpacingMm = 1e-3;
 
 // Frame of three holes (equations 5-7): origin P1, x along P1->P2, z the normal of the plane
 // P1 P2 P3, y = z x x. Returns base_from_holeframe.
-Result<Rigid3> ThreeHoleFrame(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& p3);
+Result<Rigid3> ThreeHoleFrame(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+                              const Eigen::Vector3d& p3);
 
 // Frame of two holes and the surface normal at P1 (equation 9, orthogonalised): origin P1,
 // x = normal, y = P1->P2 made orthogonal to x, z = x x y. Returns base_from_holeframe.
-Result<Rigid3> TwoHoleFrame(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& normal_at_p1);
+Result<Rigid3> TwoHoleFrame(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+                            const Eigen::Vector3d& normal_at_p1);
 
 // Weighted least-squares rigid transform q = R p + t (det R = +1, closed form via SVD).
 // Needs >= 3 non-collinear points; returns q_from_p.
-Result<Rigid3> FitRigidWeighted(const std::vector<Eigen::Vector3d>& p, const std::vector<Eigen::Vector3d>& q,
+Result<Rigid3> FitRigidWeighted(const std::vector<Eigen::Vector3d>& p,
+                                const std::vector<Eigen::Vector3d>& q,
                                 const std::vector<double>& w);
 
 }  // namespace drillcal

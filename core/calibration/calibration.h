@@ -1,13 +1,14 @@
 #pragma once
 
-#include <Eigen/Core>
-#include <map>
-#include <string>
-#include <vector>
-
 #include "core/calibration/plate.h"
 #include "core/common/result.h"
 #include "core/geometry/pose.h"
+
+#include <Eigen/Core>
+
+#include <map>
+#include <string>
+#include <vector>
 
 namespace drillcal {
 
@@ -18,7 +19,8 @@ using PixelHoles = std::map<std::string, Eigen::Vector2d>;
 // Plate scale (px/mm) from one plate image.
 struct PlateScaleOptions {
   PlateDefinition plate;
-  bool all_pairs = true;  // true: every hole pair; false: only pairs with the first hole (the paper)
+  bool all_pairs =
+      true;  // true: every hole pair; false: only pairs with the first hole (the paper)
   Status Validate() const;
 };
 struct PairResidual {
@@ -33,13 +35,16 @@ struct PlateScaleSummary {
   std::string message;
 };
 // Least squares s = sum(d_px * D_mm) / sum(D_mm^2) over hole pairs.
-Result<PlateScaleSummary> CalibratePlateScale(const PixelHoles& holes, const PlateScaleOptions& options);
+Result<PlateScaleSummary> CalibratePlateScale(const PixelHoles& holes,
+                                              const PlateScaleOptions& options);
 
 // ---------------------------------------------------------------------------------------------
 // Visual coordinates: x_v = (u - cu) / s, y_v = (v - cv) / s, mm, origin at the image centre
 // (paper Table 2). Pixel -> visual and back.
-Eigen::Vector2d VisualFromPixel(const Eigen::Vector2d& px, const Eigen::Vector2d& centre_px, double px_per_mm);
-Eigen::Vector2d PixelFromVisual(const Eigen::Vector2d& v_mm, const Eigen::Vector2d& centre_px, double px_per_mm);
+Eigen::Vector2d VisualFromPixel(const Eigen::Vector2d& px, const Eigen::Vector2d& centre_px,
+                                double px_per_mm);
+Eigen::Vector2d PixelFromVisual(const Eigen::Vector2d& v_mm, const Eigen::Vector2d& centre_px,
+                                double px_per_mm);
 
 // Position calibration: spindle centre hole in visual coordinates (equation 1, generalised).
 struct PositionCalibrationOptions {
@@ -50,29 +55,32 @@ struct PositionCalibrationOptions {
 };
 struct PositionCalibrationSummary {
   Eigen::Vector2d spindle_in_visual_mm = Eigen::Vector2d::Zero();  // least-squares (all holes)
-  Eigen::Vector2d equation1_mm = Eigen::Vector2d::Zero();  // the paper's equation 1 (P1, P4, P2 only)
-  double sigma_spindle_mm = 0;       // 1-sigma radial uncertainty of the spindle position
-  double plate_rotation_deg = 0;     // rotation of the plate frame in the visual frame
+  Eigen::Vector2d equation1_mm =
+      Eigen::Vector2d::Zero();    // the paper's equation 1 (P1, P4, P2 only)
+  double sigma_spindle_mm = 0;    // 1-sigma radial uncertainty of the spindle position
+  double plate_rotation_deg = 0;  // rotation of the plate frame in the visual frame
   std::map<std::string, Eigen::Vector2d> hole_residuals_mm;  // fitted - measured, visual mm
   double rms_mm = 0;
   std::string message;
 };
 // Fits the plate frame to the visual hole positions (2D rotation + translation, known scale) and
 // maps the spindle hole into the visual frame. Needs >= 2 identified holes.
-Result<PositionCalibrationSummary> CalibratePosition(const PixelHoles& holes, const PositionCalibrationOptions& options);
+Result<PositionCalibrationSummary> CalibratePosition(const PixelHoles& holes,
+                                                     const PositionCalibrationOptions& options);
 
 // ---------------------------------------------------------------------------------------------
 // Direction calibration: rotation theta of the visual frame about head +Z (the approach axis,
 // right-hand rule; equal to the paper's "positive clockwise" angle seen in the image).
 // Mount: head_from_visual = Rz(mount + theta); see core/model/measurement_model.h.
 struct DirectionMove {
-  Eigen::Vector2d move_in_tool_mm = Eigen::Vector2d::Zero();  // robot move in the head XY plane, mm (MoveInHead)
-  PixelHoles before, after;                                    // hole centres, px
+  Eigen::Vector2d move_in_tool_mm =
+      Eigen::Vector2d::Zero();  // robot move in the head XY plane, mm (MoveInHead)
+  PixelHoles before, after;     // hole centres, px
 };
 struct DirectionCalibrationOptions {
-  double px_per_mm = 0;             // pixel scale at the plate (> 0)
-  double camera_mount_deg = 90.0;   // nominal rotation of the visual frame in the tool XY plane;
-                                    // 90: visual X = tool +Y, visual Y = tool -X (paper 2.2)
+  double px_per_mm = 0;            // pixel scale at the plate (> 0)
+  double camera_mount_deg = 90.0;  // nominal rotation of the visual frame in the tool XY plane;
+                                   // 90: visual X = tool +Y, visual Y = tool -X (paper 2.2)
   Status Validate() const;
 };
 struct DirectionResidual {
@@ -83,9 +91,9 @@ struct DirectionResidual {
   double length_error_mm = 0;                             // |measured| - |move|
 };
 struct DirectionCalibrationSummary {
-  double camera_rotation_deg = 0;   // theta
+  double camera_rotation_deg = 0;  // theta
   double sigma_rotation_deg = 0;
-  double scale_ratio = 1;           // |measured displacement| / |robot move| (pixel-scale check)
+  double scale_ratio = 1;  // |measured displacement| / |robot move| (pixel-scale check)
   std::vector<DirectionResidual> residuals;
   double rms_mm = 0, max_length_error_mm = 0;
   std::string message;
@@ -99,15 +107,17 @@ Eigen::Vector3d MoveInTool(const XyzAbc& before, const XyzAbc& after);
 // ---------------------------------------------------------------------------------------------
 // Laser beam angle from gauge heights (equation 2 generalised to a least-squares slope).
 struct LaserCalibrationOptions {
-  double min_abs_slope = 1.0;  // |reading/height| below 1 is physically impossible (beam steeper than normal)
+  double min_abs_slope =
+      1.0;  // |reading/height| below 1 is physically impossible (beam steeper than normal)
   Status Validate() const;
 };
 struct LaserCalibrationSummary {
-  double slope = 0;              // reading change per mm of gauge height (paper: -1.04)
-  double intercept_mm = 0;       // reading at gauge height 0
-  double beam_angle_deg = 0;     // theta_z = asin(1/|slope|), angle between beam and pressure-foot plane
+  double slope = 0;         // reading change per mm of gauge height (paper: -1.04)
+  double intercept_mm = 0;  // reading at gauge height 0
+  double beam_angle_deg =
+      0;  // theta_z = asin(1/|slope|), angle between beam and pressure-foot plane
   double sigma_beam_angle_deg = 0;
-  double reading_sign = -1;      // sign of d(reading)/d(height): -1 reading falls as the surface nears
+  double reading_sign = -1;  // sign of d(reading)/d(height): -1 reading falls as the surface nears
   std::vector<double> residuals_mm;
   double rms_mm = 0;
   std::string message;
@@ -118,9 +128,9 @@ Result<LaserCalibrationSummary> CalibrateLaser(const std::vector<double>& gauge_
 
 // Laser zero s_z0: the reading with the pressure-foot tip at the programmed safety height.
 struct LaserZeroSummary {
-  double s_z0_mm = 0;         // mean of the readings
-  double sigma_mm = 0;        // standard deviation of one reading
-  double sigma_mean_mm = 0;   // standard uncertainty of the mean
+  double s_z0_mm = 0;        // mean of the readings
+  double sigma_mm = 0;       // standard deviation of one reading
+  double sigma_mean_mm = 0;  // standard uncertainty of the mean
   int count = 0;
   double safety_height_mm = 0;  // TCP-to-surface distance at which it was taken
 };

@@ -1,16 +1,18 @@
-#include <algorithm>
-#include <cmath>
-
 #include "core/calibration/calibration.h"
 #include "core/geometry/rotation.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace drillcal {
 
 Status DirectionCalibrationOptions::Validate() const {
   if (!(std::isfinite(px_per_mm) && px_per_mm > 0)) {
-    return MakeError(ErrorCode::kInvalidArgument, "direction calibration needs the pixel scale (px/mm > 0)");
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "direction calibration needs the pixel scale (px/mm > 0)");
   }
-  if (!std::isfinite(camera_mount_deg)) return MakeError(ErrorCode::kInvalidArgument, "the camera mount angle is not finite");
+  if (!std::isfinite(camera_mount_deg))
+    return MakeError(ErrorCode::kInvalidArgument, "the camera mount angle is not finite");
   return Ok{};
 }
 
@@ -25,13 +27,17 @@ Eigen::Matrix2d Rot2(double rad) {
   r << std::cos(rad), -std::sin(rad), std::sin(rad), std::cos(rad);
   return r;
 }
-double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 }  // namespace
 
 Result<DirectionCalibrationSummary> CalibrateDirection(const std::vector<DirectionMove>& moves,
                                                        const DirectionCalibrationOptions& o) {
   if (auto s = o.Validate(); !s) return s.error();
-  if (moves.empty()) return MakeError(ErrorCode::kInvalidArgument, "direction calibration needs at least one robot move");
+  if (moves.empty())
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "direction calibration needs at least one robot move");
   // A fixed hole moves opposite to the camera: dv = -R(mount + theta)^T * d_tool = R(-theta) * e,
   // with e = -R(mount)^T * d_tool the displacement expected for theta = 0.
   const Eigen::Matrix2d r_mount_t = Rot2(DegToRad(o.camera_mount_deg)).transpose();
@@ -43,9 +49,13 @@ Result<DirectionCalibrationSummary> CalibrateDirection(const std::vector<Directi
   std::vector<Obs> obs;
   for (size_t k = 0; k < moves.size(); ++k) {
     const auto& mv = moves[k];
-    if (!mv.move_in_tool_mm.allFinite()) return MakeError(ErrorCode::kInvalidArgument, "move " + std::to_string(k + 1) + " has a non-finite length");
+    if (!mv.move_in_tool_mm.allFinite())
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "move " + std::to_string(k + 1) + " has a non-finite length");
     if (mv.move_in_tool_mm.norm() < 0.1) {
-      return MakeError(ErrorCode::kInvalidArgument, "move " + std::to_string(k + 1) + " is shorter than 0.1 mm; use a move of several mm");
+      return MakeError(
+          ErrorCode::kInvalidArgument,
+          "move " + std::to_string(k + 1) + " is shorter than 0.1 mm; use a move of several mm");
     }
     const Eigen::Vector2d e = -(r_mount_t * mv.move_in_tool_mm);
     int used = 0;
@@ -53,13 +63,17 @@ Result<DirectionCalibrationSummary> CalibrateDirection(const std::vector<Directi
       auto it = mv.after.find(id);
       if (it == mv.after.end()) continue;
       if (!before.allFinite() || !it->second.allFinite()) {
-        return MakeError(ErrorCode::kInvalidArgument, "hole '" + id + "' of move " + std::to_string(k + 1) + " has a non-finite pixel position");
+        return MakeError(ErrorCode::kInvalidArgument, "hole '" + id + "' of move " +
+                                                          std::to_string(k + 1) +
+                                                          " has a non-finite pixel position");
       }
       obs.push_back({static_cast<int>(k), id, e, (it->second - before) / o.px_per_mm});
       ++used;
     }
     if (used == 0) {
-      return MakeError(ErrorCode::kNotFound, "move " + std::to_string(k + 1) + ": no hole was found both before and after the move");
+      return MakeError(
+          ErrorCode::kNotFound,
+          "move " + std::to_string(k + 1) + ": no hole was found both before and after the move");
     }
   }
   double sdot = 0, scross = 0, see = 0;
@@ -92,7 +106,8 @@ Result<DirectionCalibrationSummary> CalibrateDirection(const std::vector<Directi
   out.rms_mm = std::sqrt(ss / n);
   if (obs.size() >= 2) {
     out.sigma_rotation_deg = RadToDeg(std::sqrt(sperp / (n - 1) / see));
-    out.message = "camera rotation from " + std::to_string(obs.size()) + " hole displacements in " + std::to_string(moves.size()) + " move(s)";
+    out.message = "camera rotation from " + std::to_string(obs.size()) + " hole displacements in " +
+                  std::to_string(moves.size()) + " move(s)";
   } else {
     out.message = "camera rotation from a single hole displacement: no uncertainty estimate";
   }

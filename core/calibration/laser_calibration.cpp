@@ -1,24 +1,32 @@
-#include <cmath>
-#include <cstdio>
-
 #include "core/calibration/calibration.h"
 #include "core/geometry/rotation.h"
+
+#include <cmath>
+#include <cstdio>
 
 namespace drillcal {
 
 Status LaserCalibrationOptions::Validate() const {
-  if (!(std::isfinite(min_abs_slope) && min_abs_slope > 0)) return MakeError(ErrorCode::kInvalidArgument, "min_abs_slope must be positive");
+  if (!(std::isfinite(min_abs_slope) && min_abs_slope > 0))
+    return MakeError(ErrorCode::kInvalidArgument, "min_abs_slope must be positive");
   return Ok{};
 }
 
-Result<LaserCalibrationSummary> CalibrateLaser(const std::vector<double>& h, const std::vector<double>& s,
+Result<LaserCalibrationSummary> CalibrateLaser(const std::vector<double>& h,
+                                               const std::vector<double>& s,
                                                const LaserCalibrationOptions& o) {
   if (auto st = o.Validate(); !st) return st.error();
-  if (h.size() != s.size()) return MakeError(ErrorCode::kInvalidArgument, "laser calibration: the number of gauge heights and readings differ");
-  if (h.size() < 2) return MakeError(ErrorCode::kInvalidArgument, "laser calibration needs readings at two or more gauge heights");
+  if (h.size() != s.size())
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "laser calibration: the number of gauge heights and readings differ");
+  if (h.size() < 2)
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "laser calibration needs readings at two or more gauge heights");
   for (size_t i = 0; i < h.size(); ++i) {
     if (!std::isfinite(h[i]) || !std::isfinite(s[i])) {
-      return MakeError(ErrorCode::kInvalidArgument, "laser calibration: gauge " + std::to_string(i + 1) + " has a non-finite height or reading");
+      return MakeError(ErrorCode::kInvalidArgument, "laser calibration: gauge " +
+                                                        std::to_string(i + 1) +
+                                                        " has a non-finite height or reading");
     }
   }
   const double n = static_cast<double>(h.size());
@@ -34,15 +42,19 @@ Result<LaserCalibrationSummary> CalibrateLaser(const std::vector<double>& h, con
     shh += (h[i] - hm) * (h[i] - hm);
     shs += (h[i] - hm) * (s[i] - sm);
   }
-  if (shh < 1e-12) return MakeError(ErrorCode::kInvalidArgument, "laser calibration: all gauge heights are equal; use different gauges");
+  if (shh < 1e-12)
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "laser calibration: all gauge heights are equal; use different gauges");
   LaserCalibrationSummary out;
   out.slope = shs / shh;
   out.intercept_mm = sm - out.slope * hm;
   if (!(std::abs(out.slope) >= o.min_abs_slope)) {
     char buf[300];
     std::snprintf(buf, sizeof(buf),
-                  "laser calibration: the reading changes by %.4f mm per mm of gauge height; below 1 the beam would be "
-                  "steeper than perpendicular: check the gauge heights and that the laser spot lands on the gauge",
+                  "laser calibration: the reading changes by %.4f mm per mm of gauge height; below "
+                  "1 the beam would be "
+                  "steeper than perpendicular: check the gauge heights and that the laser spot "
+                  "lands on the gauge",
                   std::abs(out.slope));
     return MakeError(ErrorCode::kDegenerateGeometry, buf);
   }
@@ -60,20 +72,29 @@ Result<LaserCalibrationSummary> CalibrateLaser(const std::vector<double>& h, con
     const double sigma_b = std::sqrt(ss / (n - 2) / shh);
     // d/db asin(1/b) = -1 / (b^2 sqrt(1 - 1/b^2)); infinite at b = 1 (beam perpendicular).
     const double root = std::sqrt(std::max(0.0, 1.0 - 1.0 / (b * b)));
-    out.sigma_beam_angle_deg = root > 1e-9 ? RadToDeg(sigma_b / (b * b * root)) : RadToDeg(std::sqrt(2.0 * sigma_b));
-    out.message = "beam angle from a least-squares slope over " + std::to_string(h.size()) + " gauge heights";
+    out.sigma_beam_angle_deg =
+        root > 1e-9 ? RadToDeg(sigma_b / (b * b * root)) : RadToDeg(std::sqrt(2.0 * sigma_b));
+    out.message =
+        "beam angle from a least-squares slope over " + std::to_string(h.size()) + " gauge heights";
   } else {
-    out.message = "beam angle from two gauge heights (equation 2): no uncertainty estimate; measure three or more";
+    out.message =
+        "beam angle from two gauge heights (equation 2): no uncertainty estimate; measure three or "
+        "more";
   }
   return out;
 }
 
 Result<LaserZeroSummary> ZeroLaser(const std::vector<double>& r, double safety_height_mm) {
-  if (r.empty()) return MakeError(ErrorCode::kInvalidArgument, "laser zero needs at least one reading at the safety height");
-  if (!std::isfinite(safety_height_mm)) return MakeError(ErrorCode::kInvalidArgument, "the safety height is not a number");
+  if (r.empty())
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "laser zero needs at least one reading at the safety height");
+  if (!std::isfinite(safety_height_mm))
+    return MakeError(ErrorCode::kInvalidArgument, "the safety height is not a number");
   double m = 0;
   for (size_t i = 0; i < r.size(); ++i) {
-    if (!std::isfinite(r[i])) return MakeError(ErrorCode::kInvalidArgument, "laser zero: reading " + std::to_string(i + 1) + " is not a number");
+    if (!std::isfinite(r[i]))
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "laser zero: reading " + std::to_string(i + 1) + " is not a number");
     m += r[i];
   }
   const double n = static_cast<double>(r.size());

@@ -1,10 +1,11 @@
 #pragma once
 
+#include "core/common/result.h"
+
 #include <Eigen/Core>
+
 #include <string>
 #include <vector>
-
-#include "core/common/result.h"
 
 namespace drillcal {
 
@@ -12,18 +13,18 @@ namespace drillcal {
 // camera the same way as the visual frame: x to the image right, y to the image bottom when the
 // plate is not rotated.
 struct PlateHole {
-  std::string id;                               // "P1" ...
+  std::string id;  // "P1" ...
   Eigen::Vector2d p_mm = Eigen::Vector2d::Zero();
-  double diameter_mm = 0;                       // 0 = unknown / same as the plate default
+  double diameter_mm = 0;  // 0 = unknown / same as the plate default
 };
 
 // A calibration plate: the holes the camera sees and the spindle centre hole (equation 1).
 struct PlateDefinition {
   std::string name;
-  std::vector<PlateHole> holes;                 // camera holes, P1 first
-  double hole_diameter_mm = 3.0;                // default diameter of the camera holes
+  std::vector<PlateHole> holes;   // camera holes, P1 first
+  double hole_diameter_mm = 3.0;  // default diameter of the camera holes
   Eigen::Vector2d spindle_hole_mm = Eigen::Vector2d::Zero();  // spindle centre hole, plate frame
-  double spacing_tolerance_mm = 0.01;           // manufacturing tolerance of the hole positions
+  double spacing_tolerance_mm = 0.01;  // manufacturing tolerance of the hole positions
   // Checks ids are unique, at least two holes, no coincident holes, finite values.
   Status Validate() const;
   // Index of a hole by id, or -1.

@@ -1,9 +1,9 @@
+#include "core/calibration/calibration.h"
+
 #include <cmath>
 #include <map>
 #include <string>
 #include <vector>
-
-#include "core/calibration/calibration.h"
 
 namespace drillcal {
 
@@ -12,13 +12,16 @@ Status PlateScaleOptions::Validate() const { return plate.Validate(); }
 namespace {
 Status CheckPixels(const PixelHoles& holes) {
   for (const auto& [id, p] : holes) {
-    if (!p.allFinite()) return MakeError(ErrorCode::kInvalidArgument, "hole '" + id + "' has a non-finite pixel position");
+    if (!p.allFinite())
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "hole '" + id + "' has a non-finite pixel position");
   }
   return Ok{};
 }
 }  // namespace
 
-Result<PlateScaleSummary> CalibratePlateScale(const PixelHoles& holes, const PlateScaleOptions& options) {
+Result<PlateScaleSummary> CalibratePlateScale(const PixelHoles& holes,
+                                              const PlateScaleOptions& options) {
   if (auto s = options.Validate(); !s) return s.error();
   if (auto s = CheckPixels(holes); !s) return s.error();
   const auto& ph = options.plate.holes;
@@ -40,10 +43,14 @@ Result<PlateScaleSummary> CalibratePlateScale(const PixelHoles& holes, const Pla
     }
   }
   if (out.pairs.empty()) {
-    return MakeError(ErrorCode::kNotFound, "no pair of plate holes was identified in the image; the scale needs at least two holes");
+    return MakeError(
+        ErrorCode::kNotFound,
+        "no pair of plate holes was identified in the image; the scale needs at least two holes");
   }
   out.px_per_mm = num / den;
-  if (!(out.px_per_mm > 0)) return MakeError(ErrorCode::kDegenerateGeometry, "the identified holes coincide in the image; no scale");
+  if (!(out.px_per_mm > 0))
+    return MakeError(ErrorCode::kDegenerateGeometry,
+                     "the identified holes coincide in the image; no scale");
   double ss = 0;
   for (auto& r : out.pairs) {
     r.residual_px = r.measured_px - out.px_per_mm * r.nominal_mm;
@@ -96,18 +103,22 @@ Result<PlateScaleSummary> CalibratePlateScale(const PixelHoles& holes, const Pla
     double g2 = 0;
     for (const auto& [id, g] : grad) g2 += g.squaredNorm();
     out.sigma_px_per_mm = sigma_px * std::sqrt(g2);
-    out.message = "scale from " + std::to_string(out.pairs.size()) + " hole pairs of " + std::to_string(ids.size()) + " holes";
+    out.message = "scale from " + std::to_string(out.pairs.size()) + " hole pairs of " +
+                  std::to_string(ids.size()) + " holes";
   } else {
-    out.message = "scale from two holes: its uncertainty cannot be estimated; identify three or more";
+    out.message =
+        "scale from two holes: its uncertainty cannot be estimated; identify three or more";
   }
   return out;
 }
 
-Eigen::Vector2d VisualFromPixel(const Eigen::Vector2d& px, const Eigen::Vector2d& centre_px, double px_per_mm) {
+Eigen::Vector2d VisualFromPixel(const Eigen::Vector2d& px, const Eigen::Vector2d& centre_px,
+                                double px_per_mm) {
   return (px - centre_px) / px_per_mm;
 }
 
-Eigen::Vector2d PixelFromVisual(const Eigen::Vector2d& v_mm, const Eigen::Vector2d& centre_px, double px_per_mm) {
+Eigen::Vector2d PixelFromVisual(const Eigen::Vector2d& v_mm, const Eigen::Vector2d& centre_px,
+                                double px_per_mm) {
   return centre_px + v_mm * px_per_mm;
 }
 

@@ -1,33 +1,41 @@
-#include <cmath>
-#include <vector>
-
 #include "core/calibration/calibration.h"
 #include "core/geometry/rotation.h"
+
+#include <cmath>
+#include <vector>
 
 namespace drillcal {
 
 Status PositionCalibrationOptions::Validate() const {
   if (auto s = plate.Validate(); !s) return s;
-  if (!image_centre_px.allFinite()) return MakeError(ErrorCode::kInvalidArgument, "the image centre is not finite");
+  if (!image_centre_px.allFinite())
+    return MakeError(ErrorCode::kInvalidArgument, "the image centre is not finite");
   if (!(std::isfinite(px_per_mm) && px_per_mm > 0)) {
-    return MakeError(ErrorCode::kInvalidArgument, "position calibration needs the pixel scale (px/mm > 0) from the plate-scale step");
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        "position calibration needs the pixel scale (px/mm > 0) from the plate-scale step");
   }
   return Ok{};
 }
 
-Result<PositionCalibrationSummary> CalibratePosition(const PixelHoles& holes, const PositionCalibrationOptions& o) {
+Result<PositionCalibrationSummary> CalibratePosition(const PixelHoles& holes,
+                                                     const PositionCalibrationOptions& o) {
   if (auto s = o.Validate(); !s) return s.error();
   std::vector<Eigen::Vector2d> p, v;
   std::vector<std::string> ids;
   for (const auto& ph : o.plate.holes) {
     auto it = holes.find(ph.id);
     if (it == holes.end()) continue;
-    if (!it->second.allFinite()) return MakeError(ErrorCode::kInvalidArgument, "hole '" + ph.id + "' has a non-finite pixel position");
+    if (!it->second.allFinite())
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "hole '" + ph.id + "' has a non-finite pixel position");
     p.push_back(ph.p_mm);
     v.push_back(VisualFromPixel(it->second, o.image_centre_px, o.px_per_mm));
     ids.push_back(ph.id);
   }
-  if (p.size() < 2) return MakeError(ErrorCode::kNotFound, "position calibration needs at least two identified plate holes");
+  if (p.size() < 2)
+    return MakeError(ErrorCode::kNotFound,
+                     "position calibration needs at least two identified plate holes");
   const double n = static_cast<double>(p.size());
   Eigen::Vector2d pc = Eigen::Vector2d::Zero(), vc = Eigen::Vector2d::Zero();
   for (size_t i = 0; i < p.size(); ++i) {
@@ -43,7 +51,8 @@ Result<PositionCalibrationSummary> CalibratePosition(const PixelHoles& holes, co
     scross += a.x() * b.y() - a.y() * b.x();
     spread += a.squaredNorm();
   }
-  if (spread < 1e-12) return MakeError(ErrorCode::kDegenerateGeometry, "the identified plate holes coincide");
+  if (spread < 1e-12)
+    return MakeError(ErrorCode::kDegenerateGeometry, "the identified plate holes coincide");
   const double ang = std::atan2(scross, sdot);
   Eigen::Matrix2d r;
   r << std::cos(ang), -std::sin(ang), std::sin(ang), std::cos(ang);
@@ -74,9 +83,11 @@ Result<PositionCalibrationSummary> CalibratePosition(const PixelHoles& holes, co
 
   // The paper's equation 1 when P1, P2 and P4 are present: OP1 + u(P1P4) l1 + u(P1P2) l2.
   const int i1 = o.plate.IndexOf("P1"), i2 = o.plate.IndexOf("P2"), i4 = o.plate.IndexOf("P4");
-  if (i1 >= 0 && i2 >= 0 && i4 >= 0 && holes.count("P1") && holes.count("P2") && holes.count("P4")) {
+  if (i1 >= 0 && i2 >= 0 && i4 >= 0 && holes.count("P1") && holes.count("P2") &&
+      holes.count("P4")) {
     const auto& ph = o.plate.holes;
-    const Eigen::Vector2d u14p = (ph[i4].p_mm - ph[i1].p_mm).normalized(), u12p = (ph[i2].p_mm - ph[i1].p_mm).normalized();
+    const Eigen::Vector2d u14p = (ph[i4].p_mm - ph[i1].p_mm).normalized(),
+                          u12p = (ph[i2].p_mm - ph[i1].p_mm).normalized();
     const double l1 = (o.plate.spindle_hole_mm - ph[i1].p_mm).dot(u14p);
     const double l2 = (o.plate.spindle_hole_mm - ph[i1].p_mm).dot(u12p);
     const Eigen::Vector2d v1 = VisualFromPixel(holes.at("P1"), o.image_centre_px, o.px_per_mm);

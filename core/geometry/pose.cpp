@@ -1,12 +1,14 @@
 #include "core/geometry/pose.h"
 
 #include <Eigen/SVD>
+
 #include <cstdio>
 
 namespace drillcal {
 
 Rigid3 RigidFromXyzAbc(const XyzAbc& pose) {
-  return MakeRigid(RotationFromKukaAbc(Abc{pose.a, pose.b, pose.c}), Eigen::Vector3d(pose.x, pose.y, pose.z));
+  return MakeRigid(RotationFromKukaAbc(Abc{pose.a, pose.b, pose.c}),
+                   Eigen::Vector3d(pose.x, pose.y, pose.z));
 }
 
 XyzAbc XyzAbcFromRigid(const Rigid3& parent_from_child) {
@@ -31,8 +33,8 @@ Rigid3 Orthonormalised(const Rigid3& t) {
 
 std::string FormatXyzAbc(const XyzAbc& p, int decimals) {
   char buf[256];
-  std::snprintf(buf, sizeof(buf), "X %.*f Y %.*f Z %.*f A %.*f B %.*f C %.*f", decimals, p.x, decimals, p.y,
-                decimals, p.z, decimals, p.a, decimals, p.b, decimals, p.c);
+  std::snprintf(buf, sizeof(buf), "X %.*f Y %.*f Z %.*f A %.*f B %.*f C %.*f", decimals, p.x,
+                decimals, p.y, decimals, p.z, decimals, p.a, decimals, p.b, decimals, p.c);
   return buf;
 }
 

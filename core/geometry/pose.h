@@ -1,9 +1,9 @@
 #pragma once
 
+#include "core/geometry/rotation.h"
+
 #include <array>
 #include <string>
-
-#include "core/geometry/rotation.h"
 
 namespace drillcal {
 
@@ -12,7 +12,9 @@ struct XyzAbc {
   double x = 0, y = 0, z = 0;  // mm
   double a = 0, b = 0, c = 0;  // degrees
   std::array<double, 6> ToArray() const { return {x, y, z, a, b, c}; }
-  static XyzAbc FromArray(const std::array<double, 6>& v) { return {v[0], v[1], v[2], v[3], v[4], v[5]}; }
+  static XyzAbc FromArray(const std::array<double, 6>& v) {
+    return {v[0], v[1], v[2], v[3], v[4], v[5]};
+  }
 };
 
 // parent_from_child transform of a KUKA XYZABC pose.

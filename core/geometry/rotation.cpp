@@ -1,9 +1,9 @@
 #include "core/geometry/rotation.h"
 
+#include "core/common/result.h"
+
 #include <algorithm>
 #include <cmath>
-
-#include "core/common/result.h"
 
 namespace drillcal {
 
@@ -15,9 +15,12 @@ double WrapDeg180(double deg) {
 }
 
 Eigen::Matrix3d RotationFromKukaAbc(const Abc& abc) {
-  const Eigen::Matrix3d rz = Eigen::AngleAxisd(DegToRad(abc.a_deg), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Matrix3d ry = Eigen::AngleAxisd(DegToRad(abc.b_deg), Eigen::Vector3d::UnitY()).toRotationMatrix();
-  const Eigen::Matrix3d rx = Eigen::AngleAxisd(DegToRad(abc.c_deg), Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d rz =
+      Eigen::AngleAxisd(DegToRad(abc.a_deg), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d ry =
+      Eigen::AngleAxisd(DegToRad(abc.b_deg), Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d rx =
+      Eigen::AngleAxisd(DegToRad(abc.c_deg), Eigen::Vector3d::UnitX()).toRotationMatrix();
   return rz * ry * rx;
 }
 
@@ -32,7 +35,8 @@ Abc KukaAbcFromRotation(const Eigen::Matrix3d& r) {
     a = std::atan2(r(1, 0), r(0, 0));
   }
   // Rz(A)^T * R = Ry(B) * Rx(C) = [[cB, sB sC, sB cC], [0, cC, -sC], [-sB, cB sC, cB cC]].
-  const Eigen::Matrix3d rest = Eigen::AngleAxisd(-a, Eigen::Vector3d::UnitZ()).toRotationMatrix() * r;
+  const Eigen::Matrix3d rest =
+      Eigen::AngleAxisd(-a, Eigen::Vector3d::UnitZ()).toRotationMatrix() * r;
   // cos(B) >= 0 by convention; a rounding-negative rest(0,0) would push |B| past 90.
   const double b = std::atan2(-rest(2, 0), std::max(rest(0, 0), 0.0));
   const double c = std::atan2(-rest(1, 2), rest(1, 1));

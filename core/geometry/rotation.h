@@ -37,7 +37,8 @@ struct QuatWxyz {
 // Normalised scalar-first quaternion of a rotation, sign chosen so that w >= 0.
 QuatWxyz AbbQuaternionFromRotation(const Eigen::Matrix3d& r);
 
-// Rotation of a scalar-first quaternion (normalised first; the zero quaternion is a programmer error).
+// Rotation of a scalar-first quaternion (normalised first; the zero quaternion is a programmer
+// error).
 Eigen::Matrix3d RotationFromAbbQuaternion(const QuatWxyz& q);
 
 // Fanuc orientation W, P, R in degrees: fixed-axis X, Y, Z, R = Rz(R) * Ry(P) * Rx(W); so

@@ -17,7 +17,8 @@ std::string Trim(const std::string& s) {
   return s.substr(b, e - b);
 }
 std::string Lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 }  // namespace
@@ -32,8 +33,8 @@ int CsvTable::Column(const std::string& name) const {
 
 Result<CsvTable> ParseCsv(const std::string& text_in, const std::string& source) {
   std::string text = text_in;
-  if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF && static_cast<unsigned char>(text[1]) == 0xBB &&
-      static_cast<unsigned char>(text[2]) == 0xBF) {
+  if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF &&
+      static_cast<unsigned char>(text[1]) == 0xBB && static_cast<unsigned char>(text[2]) == 0xBF) {
     text.erase(0, 3);
   }
   if (text.find('\0') != std::string::npos) {
@@ -81,7 +82,8 @@ Result<CsvTable> ParseCsv(const std::string& text_in, const std::string& source)
     }
     if (c == '"') {
       if (!Trim(field).empty()) {
-        return MakeError(ErrorCode::kParse, source + ": line " + std::to_string(line) + ": a quote in the middle of a field");
+        return MakeError(ErrorCode::kParse, source + ": line " + std::to_string(line) +
+                                                ": a quote in the middle of a field");
       }
       field.clear();
       in_quotes = true;
@@ -98,15 +100,20 @@ Result<CsvTable> ParseCsv(const std::string& text_in, const std::string& source)
       field += c;
     }
   }
-  if (in_quotes) return MakeError(ErrorCode::kParse, source + ": line " + std::to_string(row_line) + ": unterminated quoted field");
+  if (in_quotes)
+    return MakeError(ErrorCode::kParse,
+                     source + ": line " + std::to_string(row_line) + ": unterminated quoted field");
   if (!field.empty() || !fields.empty()) (void)end_row();
-  if (table.header.empty()) return MakeError(ErrorCode::kParse, source + ": the file is empty (no header row)");
+  if (table.header.empty())
+    return MakeError(ErrorCode::kParse, source + ": the file is empty (no header row)");
   return table;
 }
 
 Result<CsvTable> ReadCsvFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return MakeError(ErrorCode::kIo, path + ": cannot open the file (does it exist and is it readable?)");
+  if (!in)
+    return MakeError(ErrorCode::kIo,
+                     path + ": cannot open the file (does it exist and is it readable?)");
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) return MakeError(ErrorCode::kIo, path + ": read error");
@@ -122,7 +129,9 @@ std::optional<double> ParseFiniteDouble(const std::string& text) {
   if (end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
   // strtod accepts hex floats and "nan"/"inf"; only plain decimals are allowed in our files.
   for (char c : t) {
-    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E')) return std::nullopt;
+    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' ||
+          c == 'e' || c == 'E'))
+      return std::nullopt;
   }
   return v;
 }

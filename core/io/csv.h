@@ -1,10 +1,10 @@
 #pragma once
 
+#include "core/common/result.h"
+
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "core/common/result.h"
 
 namespace drillcal {
 

@@ -1,10 +1,10 @@
 #pragma once
 
-#include <map>
-#include <string>
-
 #include "core/basedetect/hole.h"
 #include "core/common/result.h"
+
+#include <map>
+#include <string>
 
 namespace drillcal {
 

@@ -1,26 +1,35 @@
 #include "core/model/measurement_model.h"
 
-#include <cmath>
-
 #include "core/calibration/calibration.h"
+
+#include <cmath>
 
 namespace drillcal {
 
 Status HeadCalibration::Validate() const {
   auto bad = [](const char* m) { return Status(MakeError(ErrorCode::kInvalidArgument, m)); };
-  if (!(std::isfinite(px_per_mm) && px_per_mm > 0)) return bad("head calibration: the pixel scale must be positive");
-  if (!image_centre_px.allFinite() || !spindle_in_visual_mm.allFinite()) return bad("head calibration: the image centre or spindle position is not finite");
-  if (!std::isfinite(camera_mount_deg) || !std::isfinite(camera_rotation_deg)) return bad("head calibration: a camera angle is not finite");
-  if (!(std::isfinite(laser_beam_angle_deg) && laser_beam_angle_deg > 0 && laser_beam_angle_deg <= 90)) {
+  if (!(std::isfinite(px_per_mm) && px_per_mm > 0))
+    return bad("head calibration: the pixel scale must be positive");
+  if (!image_centre_px.allFinite() || !spindle_in_visual_mm.allFinite())
+    return bad("head calibration: the image centre or spindle position is not finite");
+  if (!std::isfinite(camera_mount_deg) || !std::isfinite(camera_rotation_deg))
+    return bad("head calibration: a camera angle is not finite");
+  if (!(std::isfinite(laser_beam_angle_deg) && laser_beam_angle_deg > 0 &&
+        laser_beam_angle_deg <= 90)) {
     return bad("head calibration: the laser beam angle must be in (0, 90] degrees");
   }
-  if (!(laser_reading_sign == 1.0 || laser_reading_sign == -1.0)) return bad("head calibration: the laser reading sign must be +1 or -1");
-  if (!std::isfinite(laser_zero_mm) || !std::isfinite(safety_height_mm)) return bad("head calibration: the laser zero or safety height is not finite");
-  if (!(std::isfinite(camera_standoff_mm) && camera_standoff_mm >= 0)) return bad("head calibration: the camera standoff must be >= 0");
+  if (!(laser_reading_sign == 1.0 || laser_reading_sign == -1.0))
+    return bad("head calibration: the laser reading sign must be +1 or -1");
+  if (!std::isfinite(laser_zero_mm) || !std::isfinite(safety_height_mm))
+    return bad("head calibration: the laser zero or safety height is not finite");
+  if (!(std::isfinite(camera_standoff_mm) && camera_standoff_mm >= 0))
+    return bad("head calibration: the camera standoff must be >= 0");
   return Ok{};
 }
 
-const char* ToolApproachAxisName(ToolApproachAxis a) { return a == ToolApproachAxis::kX ? "x" : "z"; }
+const char* ToolApproachAxisName(ToolApproachAxis a) {
+  return a == ToolApproachAxis::kX ? "x" : "z";
+}
 
 std::optional<ToolApproachAxis> ParseToolApproachAxis(const std::string& name) {
   if (name == "x") return ToolApproachAxis::kX;
@@ -38,7 +47,8 @@ Eigen::Matrix3d ToolFromHeadRotation(ToolApproachAxis a) {
 
 Eigen::Vector3d MoveInHead(const XyzAbc& before, const XyzAbc& after, ToolApproachAxis axis) {
   const Rigid3 b = RigidFromXyzAbc(before);
-  const Eigen::Vector3d d_tool = b.linear().transpose() * (Eigen::Vector3d(after.x, after.y, after.z) - b.translation());
+  const Eigen::Vector3d d_tool =
+      b.linear().transpose() * (Eigen::Vector3d(after.x, after.y, after.z) - b.translation());
   return ToolFromHeadRotation(axis).transpose() * d_tool;
 }
 
@@ -51,26 +61,30 @@ Eigen::Matrix2d HeadFromVisualRotation(const HeadCalibration& cal) {
 
 double SurfaceDepthMm(double laser_mm, const HeadCalibration& cal) {
   // reading slope vs surface approach is sign / sin(theta_z); approach = -(depth change).
-  return cal.safety_height_mm - cal.laser_reading_sign * (laser_mm - cal.laser_zero_mm) * std::sin(DegToRad(cal.laser_beam_angle_deg));
+  return cal.safety_height_mm - cal.laser_reading_sign * (laser_mm - cal.laser_zero_mm) *
+                                    std::sin(DegToRad(cal.laser_beam_angle_deg));
 }
 
 namespace {
-// Pixel scale at a surface depth: perspective camera with optical centre camera_standoff_mm from the
-// surface at the safety height; telecentric when camera_standoff_mm == 0.
+// Pixel scale at a surface depth: perspective camera with optical centre camera_standoff_mm from
+// the surface at the safety height; telecentric when camera_standoff_mm == 0.
 double ScaleAtDepth(double depth_mm, const HeadCalibration& cal) {
   if (cal.camera_standoff_mm <= 0) return cal.px_per_mm;
-  return cal.px_per_mm * cal.camera_standoff_mm / (cal.camera_standoff_mm + (depth_mm - cal.safety_height_mm));
+  return cal.px_per_mm * cal.camera_standoff_mm /
+         (cal.camera_standoff_mm + (depth_mm - cal.safety_height_mm));
 }
 }  // namespace
 
-Eigen::Vector3d HoleInHead(const Eigen::Vector2d& pixel, double laser_mm, const HeadCalibration& cal) {
+Eigen::Vector3d HoleInHead(const Eigen::Vector2d& pixel, double laser_mm,
+                           const HeadCalibration& cal) {
   const double depth = SurfaceDepthMm(laser_mm, cal);
   const Eigen::Vector2d v = VisualFromPixel(pixel, cal.image_centre_px, ScaleAtDepth(depth, cal));
   const Eigen::Vector2d xy = HeadFromVisualRotation(cal) * (v - cal.spindle_in_visual_mm);
   return Eigen::Vector3d(xy.x(), xy.y(), depth);
 }
 
-Eigen::Vector3d HoleInTool(const Eigen::Vector2d& pixel, double laser_mm, const HeadCalibration& cal) {
+Eigen::Vector3d HoleInTool(const Eigen::Vector2d& pixel, double laser_mm,
+                           const HeadCalibration& cal) {
   return ToolFromHeadRotation(cal.approach_axis) * HoleInHead(pixel, laser_mm, cal);
 }
 
@@ -78,13 +92,16 @@ Eigen::Vector3d HoleInBase(const HoleObservation& obs, const HeadCalibration& ca
   return RigidFromXyzAbc(obs.base_from_tool) * HoleInTool(obs.pixel, obs.laser_mm, cal);
 }
 
-PredictedObservation PredictObservation(const Eigen::Vector3d& p_in_base, const Rigid3& base_from_tool,
-                                        const HeadCalibration& cal) {
-  const Eigen::Vector3d p_head = ToolFromHeadRotation(cal.approach_axis).transpose() * (base_from_tool.inverse() * p_in_base);
+PredictedObservation PredictObservation(const Eigen::Vector3d& p_in_base,
+                                        const Rigid3& base_from_tool, const HeadCalibration& cal) {
+  const Eigen::Vector3d p_head =
+      ToolFromHeadRotation(cal.approach_axis).transpose() * (base_from_tool.inverse() * p_in_base);
   PredictedObservation out;
-  out.laser_mm = cal.laser_zero_mm + (cal.safety_height_mm - p_head.z()) /
-                                         (cal.laser_reading_sign * std::sin(DegToRad(cal.laser_beam_angle_deg)));
-  const Eigen::Vector2d v = HeadFromVisualRotation(cal).transpose() * p_head.head<2>() + cal.spindle_in_visual_mm;
+  out.laser_mm = cal.laser_zero_mm +
+                 (cal.safety_height_mm - p_head.z()) /
+                     (cal.laser_reading_sign * std::sin(DegToRad(cal.laser_beam_angle_deg)));
+  const Eigen::Vector2d v =
+      HeadFromVisualRotation(cal).transpose() * p_head.head<2>() + cal.spindle_in_visual_mm;
   out.pixel = PixelFromVisual(v, cal.image_centre_px, ScaleAtDepth(p_head.z(), cal));
   return out;
 }

@@ -21,7 +21,7 @@ struct ReproductionItem {
   std::vector<double> paper;  // the paper's value(s); empty when the paper states no number
   std::vector<double> ours;   // our value(s), same order
   ReproVerdict verdict = ReproVerdict::kReproduced;
-  std::string reason;         // one line: why this verdict
+  std::string reason;  // one line: why this verdict
 };
 
 // Every number of the paper that can be recomputed from its own tables, in paper order.

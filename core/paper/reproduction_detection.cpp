@@ -1,15 +1,15 @@
 // Paper section 4.2 (base detection): Tables 7-10 and the two compensation frames recomputed.
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <string>
-
 #include "core/basedetect/base_detection.h"
 #include "core/calibration/calibration.h"
 #include "core/common/format.h"
 #include "core/model/measurement_model.h"
 #include "core/paper/paper_data.h"
 #include "core/paper/reproduction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace drillcal::paper {
 namespace {
@@ -62,18 +62,24 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
     std::vector<double> paper, ours;
     double worst = 0;
     for (int i = 0; i < 3; ++i) {
-      const Eigen::Vector3d p = HoleInBase({{kTable7Px[i].u, kTable7Px[i].v}, kTable7Laser[i], kTable7Pose[i]}, cal);
+      const Eigen::Vector3d p =
+          HoleInBase({{kTable7Px[i].u, kTable7Px[i].v}, kTable7Laser[i], kTable7Pose[i]}, cal);
       for (int k = 0; k < 3; ++k) {
         paper.push_back(kTable8[i][k]);
         ours.push_back(p(k));
         worst = std::max(worst, std::abs(p(k) - kTable8[i][k]));
       }
     }
-    ReproductionItem it{"Table 7 -> Table 8 with the stated calibration (50.11 px/mm, theta_z, s_z0 = -34.8): P1..P3 x,y,z (mm)", paper, ours};
+    ReproductionItem it{
+        "Table 7 -> Table 8 with the stated calibration (50.11 px/mm, theta_z, s_z0 = -34.8): "
+        "P1..P3 x,y,z (mm)",
+        paper, ours};
     it.verdict = worst <= 0.011 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
-    it.reason = Format("largest difference %.3f mm; camera-centred TCP looking along tool X, image centre (800, 600), surface at the "
-                  "TCP when the laser reads s_z0",
-                  worst);
+    it.reason = Format(
+        "largest difference %.3f mm; camera-centred TCP looking along tool X, image centre (800, "
+        "600), surface at the "
+        "TCP when the laser reads s_z0",
+        worst);
     out.push_back(it);
   }
 
@@ -94,7 +100,8 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
       reading.push_back(kTable7Laser[i]);
     }
     s_fit = num / den;
-    const double rm = (reading[0] + reading[1] + reading[2]) / 3, dm = (depth[0] + depth[1] + depth[2]) / 3;
+    const double rm = (reading[0] + reading[1] + reading[2]) / 3,
+                 dm = (depth[0] + depth[1] + depth[2]) / 3;
     double sxy = 0, sxx = 0;
     for (int i = 0; i < 3; ++i) {
       sxy += (reading[i] - rm) * (depth[i] - dm);
@@ -109,26 +116,42 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
     // Residual of the fitted conversion in base coordinates.
     HeadCalibration fit = PaperHead(s_fit, theta_z, -a_fit / slope_used);
     for (int i = 0; i < 3; ++i) {
-      const Eigen::Vector3d p = HoleInBase({{kTable7Px[i].u, kTable7Px[i].v}, kTable7Laser[i], kTable7Pose[i]}, fit);
+      const Eigen::Vector3d p =
+          HoleInBase({{kTable7Px[i].u, kTable7Px[i].v}, kTable7Laser[i], kTable7Pose[i]}, fit);
       worst_fit = std::max(worst_fit, (p - P(kTable8[i])).cwiseAbs().maxCoeff());
     }
-    ReproductionItem scale{"Table 7 -> Table 8: pixel scale the conversion actually used (px/mm)", {kScale}, {s_fit}};
-    scale.verdict = std::abs(s_fit - kScale) < 0.05 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
-    scale.reason = Format("fitted to the six lateral offsets of Table 8 from the Table 7 poses; with it (and items below) Table 8 is "
-                     "reproduced to %.3f mm; the calibrated 50.11 px/mm is %.1f%% larger",
-                     worst_fit, (kScale / s_fit - 1) * 100);
+    ReproductionItem scale{
+        "Table 7 -> Table 8: pixel scale the conversion actually used (px/mm)", {kScale}, {s_fit}};
+    scale.verdict =
+        std::abs(s_fit - kScale) < 0.05 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
+    scale.reason = Format(
+        "fitted to the six lateral offsets of Table 8 from the Table 7 poses; with it (and items "
+        "below) Table 8 is "
+        "reproduced to %.3f mm; the calibrated 50.11 px/mm is %.1f%% larger",
+        worst_fit, (kScale / s_fit - 1) * 100);
     out.push_back(scale);
-    ReproductionItem slope{"Table 7 -> Table 8: depth change per mm of laser reading (sin theta_z)", {kBeamD / kBeamS}, {b_fit}};
-    slope.verdict = std::abs(b_fit - kBeamD / kBeamS) < 2 * slope_sigma ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
-    slope.reason = Format("fitted along the tool axis over P1..P3: %.3f +/- %.3f (the printing precision of Tables 7 and 8 allows no "
-                     "better); consistent with sin(theta_z)",
-                     b_fit, slope_sigma);
+    ReproductionItem slope{"Table 7 -> Table 8: depth change per mm of laser reading (sin theta_z)",
+                           {kBeamD / kBeamS},
+                           {b_fit}};
+    slope.verdict = std::abs(b_fit - kBeamD / kBeamS) < 2 * slope_sigma
+                        ? ReproVerdict::kReproduced
+                        : ReproVerdict::kNotReproduced;
+    slope.reason = Format(
+        "fitted along the tool axis over P1..P3: %.3f +/- %.3f (the printing precision of Tables 7 "
+        "and 8 allows no "
+        "better); consistent with sin(theta_z)",
+        b_fit, slope_sigma);
     out.push_back(slope);
-    ReproductionItem zero{"Table 7 -> Table 8: laser zero s_z0 the conversion actually used (mm)", {kLaserZero}, {-a_fit / slope_used}};
-    zero.verdict = std::abs(-a_fit / slope_used - kLaserZero) < 0.05 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
-    zero.reason = Format("the reading at which a hole lies at the TCP depth, with the slope fixed to sin(theta_z); %.2f mm of depth "
-                    "differ from the stated s_z0",
-                    (kLaserZero + a_fit / slope_used) * slope_used);
+    ReproductionItem zero{"Table 7 -> Table 8: laser zero s_z0 the conversion actually used (mm)",
+                          {kLaserZero},
+                          {-a_fit / slope_used}};
+    zero.verdict = std::abs(-a_fit / slope_used - kLaserZero) < 0.05 ? ReproVerdict::kReproduced
+                                                                     : ReproVerdict::kNotReproduced;
+    zero.reason = Format(
+        "the reading at which a hole lies at the TCP depth, with the slope fixed to sin(theta_z); "
+        "%.2f mm of depth "
+        "differ from the stated s_z0",
+        (kLaserZero + a_fit / slope_used) * slope_used);
     out.push_back(zero);
   }
 
@@ -138,7 +161,8 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
     std::vector<double> paper, ours;
     double worst = 0;
     for (int i = 0; i < 3; ++i) {
-      const Eigen::Vector3d p = HoleInBase({{kTable9Px[i].u, kTable9Px[i].v}, kTable9Laser[i], kTable7Pose[i]}, fit);
+      const Eigen::Vector3d p =
+          HoleInBase({{kTable9Px[i].u, kTable9Px[i].v}, kTable9Laser[i], kTable7Pose[i]}, fit);
       for (int k = 0; k < 3; ++k) {
         paper.push_back(kTable10[i][k]);
         ours.push_back(p(k));
@@ -147,13 +171,22 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
     }
     const Rigid3 truth = RigidFromXyzAbc(kTrueError);
     double moved = 0;
-    for (int i = 0; i < 3; ++i) moved = std::max(moved, (truth * RigidFromXyzAbc(kTable7Pose[i]).translation() - RigidFromXyzAbc(kTable7Pose[i]).translation()).norm());
-    ReproductionItem it{"Table 9 -> Table 10 with that conversion and the robot back at the Table 7 poses: P1..P3 x,y,z (mm)", paper, ours};
+    for (int i = 0; i < 3; ++i)
+      moved = std::max(moved, (truth * RigidFromXyzAbc(kTable7Pose[i]).translation() -
+                               RigidFromXyzAbc(kTable7Pose[i]).translation())
+                                  .norm());
+    ReproductionItem it{
+        "Table 9 -> Table 10 with that conversion and the robot back at the Table 7 poses: P1..P3 "
+        "x,y,z (mm)",
+        paper, ours};
     it.verdict = worst <= 0.02 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
-    it.reason = Format("the text gives no poses for Table 9; with the Table 7 poses Table 10 follows to %.3f mm, so the robot "
-                  "stood at practically the same base poses, although the text says it repeated them in a workpiece frame "
-                  "[12, -5, -12, -0.3, -0.05, -0.01] that would have moved it by %.1f mm",
-                  worst, moved);
+    it.reason = Format(
+        "the text gives no poses for Table 9; with the Table 7 poses Table 10 follows to %.3f mm, "
+        "so the robot "
+        "stood at practically the same base poses, although the text says it repeated them in a "
+        "workpiece frame "
+        "[12, -5, -12, -0.3, -0.05, -0.01] that would have moved it by %.1f mm",
+        worst, moved);
     out.push_back(it);
   }
 
@@ -162,7 +195,8 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
   double dist_worst = 0;
   for (int i = 0; i < 3; ++i) {
     for (int j = i + 1; j < 3; ++j) {
-      dist_worst = std::max(dist_worst, std::abs((P(kTable8[i]) - P(kTable8[j])).norm() - (P(kTable10[i]) - P(kTable10[j])).norm()));
+      dist_worst = std::max(dist_worst, std::abs((P(kTable8[i]) - P(kTable8[j])).norm() -
+                                                 (P(kTable10[i]) - P(kTable10[j])).norm()));
     }
   }
   for (BaseMethod m : {BaseMethod::kDirect, BaseMethod::kLeastSquares}) {
@@ -172,15 +206,21 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
     const XyzAbc paper_f = m == BaseMethod::kDirect ? kDirectResult : kLsqResult;
     const Rigid3 pc = RigidFromXyzAbc(paper_f);
     const double paper_miss = std::min(WorstMiss(pc), WorstMiss(pc.inverse()));
-    ReproductionItem it{std::string("Tables 8, 10 -> compensation frame, ") + (m == BaseMethod::kDirect ? "direct" : "least squares") +
+    ReproductionItem it{std::string("Tables 8, 10 -> compensation frame, ") +
+                            (m == BaseMethod::kDirect ? "direct" : "least squares") +
                             " method: X, Y, Z (mm), A, B, C (deg)",
                         Six(paper_f), Six(XyzAbcFromRigid(s->actual_from_nominal))};
     it.verdict = ReproVerdict::kNotReproduced;
-    it.reason = Format("ours is actual_from_nominal (the paper's Tco is its inverse); the paper's frame, applied either way, maps Table 8 "
-                  "%.1f mm or more away from Table 10, ours within %.3f mm; the tables violate rigidity by up to %.3f mm in "
-                  "inter-hole distance, which over 30 mm baselines and a 3.1 m lever arm moves X, Y, Z by tens of mm",
-                  paper_miss, s->max_mm, dist_worst);
-    if (m == BaseMethod::kLeastSquares) it.reason += "; its Z = -12.064 repeats X = 12.064, probably a typo too";
+    it.reason = Format(
+        "ours is actual_from_nominal (the paper's Tco is its inverse); the paper's frame, applied "
+        "either way, maps Table 8 "
+        "%.1f mm or more away from Table 10, ours within %.3f mm; the tables violate rigidity by "
+        "up to %.3f mm in "
+        "inter-hole distance, which over 30 mm baselines and a 3.1 m lever arm moves X, Y, Z by "
+        "tens of mm",
+        paper_miss, s->max_mm, dist_worst);
+    if (m == BaseMethod::kLeastSquares)
+      it.reason += "; its Z = -12.064 repeats X = 12.064, probably a typo too";
     out.push_back(it);
   }
 
@@ -194,12 +234,16 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
       mean_shift += (P(kTable10[i]) - P(kTable8[i])) / 3.0;
       truth_shift += (truth * P(kTable8[i]) - P(kTable8[i])) / 3.0;
     }
-    ReproductionItem it{"Tables 8, 10 -> the set workpiece offset [12, -5, -12, -0.3, -0.05, -0.01] (mm, deg)", Six(kTrueError),
-                        Six(XyzAbcFromRigid(s->actual_from_nominal))};
+    ReproductionItem it{
+        "Tables 8, 10 -> the set workpiece offset [12, -5, -12, -0.3, -0.05, -0.01] (mm, deg)",
+        Six(kTrueError), Six(XyzAbcFromRigid(s->actual_from_nominal))};
     it.verdict = ReproVerdict::kNotReproduced;
-    it.reason = Format("Table 10 - Table 8 is a near-uniform shift of (%.2f, %.2f, %.2f) mm; the set offset would shift these holes by ",
-                  mean_shift.x(), mean_shift.y(), mean_shift.z()) +
-                Format("(%.2f, %.2f, %.2f) mm: the two tables do not come from that offset", truth_shift.x(), truth_shift.y(), truth_shift.z());
+    it.reason = Format(
+                    "Table 10 - Table 8 is a near-uniform shift of (%.2f, %.2f, %.2f) mm; the set "
+                    "offset would shift these holes by ",
+                    mean_shift.x(), mean_shift.y(), mean_shift.z()) +
+                Format("(%.2f, %.2f, %.2f) mm: the two tables do not come from that offset",
+                       truth_shift.x(), truth_shift.y(), truth_shift.z());
     out.push_back(it);
   }
   return out;

@@ -1,12 +1,13 @@
 #include "core/sim/virtual_cell.h"
 
-#include <cmath>
-
 #include "core/vision/render.h"
+
+#include <cmath>
 
 namespace drillcal::sim {
 
-VirtualCell::VirtualCell(VirtualCellConfig config) : config_(std::move(config)), rng_(config_.noise.seed) {
+VirtualCell::VirtualCell(VirtualCellConfig config)
+    : config_(std::move(config)), rng_(config_.noise.seed) {
   reported_ = PlateCalibrationPose();
   reported_.z += 200.0;  // start above the plate, clear of everything
   physical_ = RigidFromXyzAbc(reported_);
@@ -24,18 +25,24 @@ Rigid3 VirtualCell::PhysicalPose() const {
 
 Status VirtualCell::MoveTo(const XyzAbc& target) {
   for (double v : target.ToArray()) {
-    if (!std::isfinite(v)) return MakeError(ErrorCode::kInvalidArgument, "virtual robot: the target pose has a non-finite value");
+    if (!std::isfinite(v))
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "virtual robot: the target pose has a non-finite value");
   }
   const Eigen::Vector3d t(target.x, target.y, target.z);
-  if (t.norm() > 4000.0) return MakeError(ErrorCode::kRefused, "virtual robot: the target is out of reach (more than 4 m from the base)");
+  if (t.norm() > 4000.0)
+    return MakeError(ErrorCode::kRefused,
+                     "virtual robot: the target is out of reach (more than 4 m from the base)");
   std::lock_guard<std::mutex> lock(mu_);
   std::normal_distribution<double> g(0.0, 1.0);
   // ISO 9283 RP = mean + 3 std of the distance: 3.616 sigma for an isotropic Gaussian scatter.
-  const double sp = config_.noise.robot_repeatability_mm / 3.616, so = DegToRad(config_.noise.robot_orientation_deg);
+  const double sp = config_.noise.robot_repeatability_mm / 3.616,
+               so = DegToRad(config_.noise.robot_orientation_deg);
   const Rigid3 commanded = RigidFromXyzAbc(target);
   const Eigen::Vector3d dp(sp * g(rng_), sp * g(rng_), sp * g(rng_));
   const Eigen::Vector3d dr(so * g(rng_), so * g(rng_), so * g(rng_));
-  physical_ = MakeRigid(RotationFromRotationVector(dr) * commanded.linear(), commanded.translation() + dp);
+  physical_ =
+      MakeRigid(RotationFromRotationVector(dr) * commanded.linear(), commanded.translation() + dp);
   reported_ = target;
   return Ok{};
 }
@@ -68,8 +75,9 @@ XyzAbc VirtualCell::PlateCalibrationPose() const {
   const double rho = -DegToRad(config_.plate_rotation_in_view_deg + config_.head.camera_mount_deg);
   Rigid3 plate_from_head = Rigid3::Identity();
   plate_from_head.linear() = Eigen::AngleAxisd(rho, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  plate_from_head.translation() = Eigen::Vector3d(config_.plate.spindle_hole_mm.x(), config_.plate.spindle_hole_mm.y(),
-                                                  -config_.head.safety_height_mm);
+  plate_from_head.translation() =
+      Eigen::Vector3d(config_.plate.spindle_hole_mm.x(), config_.plate.spindle_hole_mm.y(),
+                      -config_.head.safety_height_mm);
   const Rigid3 base_from_head = RigidFromXyzAbc(config_.plate_pose) * plate_from_head;
   Rigid3 head_from_tool = Rigid3::Identity();
   head_from_tool.linear() = ToolFromHeadRotation(config_.head.approach_axis).transpose();
@@ -77,7 +85,8 @@ XyzAbc VirtualCell::PlateCalibrationPose() const {
 }
 
 std::vector<Eigen::Vector3d> VirtualCell::TrueDatumHolesInBase() const {
-  const Rigid3 actual_base = RigidFromXyzAbc(config_.nominal_base) * RigidFromXyzAbc(config_.installation_error);
+  const Rigid3 actual_base =
+      RigidFromXyzAbc(config_.nominal_base) * RigidFromXyzAbc(config_.installation_error);
   std::vector<Eigen::Vector3d> out;
   for (const auto& h : config_.datum_holes) out.push_back(actual_base * h.p_mm);
   return out;
@@ -106,13 +115,18 @@ std::vector<VirtualCell::Circle> VirtualCell::VisibleCircles() const {
   const double r_plate = 0.5 * config_.plate.hole_diameter_mm;
   for (const auto& h : config_.plate.holes) {
     const double r = h.diameter_mm > 0 ? 0.5 * h.diameter_mm : r_plate;
-    out.push_back({plate * Eigen::Vector3d(h.p_mm.x(), h.p_mm.y(), 0.0), plate.linear() * Eigen::Vector3d::UnitZ(), r});
+    out.push_back({plate * Eigen::Vector3d(h.p_mm.x(), h.p_mm.y(), 0.0),
+                   plate.linear() * Eigen::Vector3d::UnitZ(), r});
   }
-  out.push_back({plate * Eigen::Vector3d(config_.plate.spindle_hole_mm.x(), config_.plate.spindle_hole_mm.y(), 0.0),
-                 plate.linear() * Eigen::Vector3d::UnitZ(), 0.5 * config_.spindle_hole_diameter_mm});
-  const Rigid3 actual_base = RigidFromXyzAbc(config_.nominal_base) * RigidFromXyzAbc(config_.installation_error);
+  out.push_back({plate * Eigen::Vector3d(config_.plate.spindle_hole_mm.x(),
+                                         config_.plate.spindle_hole_mm.y(), 0.0),
+                 plate.linear() * Eigen::Vector3d::UnitZ(),
+                 0.5 * config_.spindle_hole_diameter_mm});
+  const Rigid3 actual_base =
+      RigidFromXyzAbc(config_.nominal_base) * RigidFromXyzAbc(config_.installation_error);
   for (const auto& h : config_.datum_holes) {
-    out.push_back({actual_base * h.p_mm, actual_base.linear() * *h.normal, 0.5 * config_.datum_hole_diameter_mm});
+    out.push_back({actual_base * h.p_mm, actual_base.linear() * *h.normal,
+                   0.5 * config_.datum_hole_diameter_mm});
   }
   return out;
 }
@@ -139,19 +153,22 @@ Result<cv::Mat> VirtualCell::GrabImage() {
   spec.vignetting = 0.05;
   spec.seed = config_.noise.seed * 1000003ULL + frame;
   // Optical axis in head XY: the spindle is at spindle_from_camera in visual axes.
-  const Eigen::Vector3d axis_head = -(HeadFromVisual() * Eigen::Vector3d(h.spindle_from_camera_mm.x(), h.spindle_from_camera_mm.y(), 0));
+  const Eigen::Vector3d axis_head =
+      -(HeadFromVisual() *
+        Eigen::Vector3d(h.spindle_from_camera_mm.x(), h.spindle_from_camera_mm.y(), 0));
   for (const Circle& c : VisibleCircles()) {
     const Eigen::Vector3d p = head_from_base * c.centre;  // head coordinates
     if (p.z() <= 1.0) continue;                           // behind or at the lens
     const Eigen::Vector3d n = (head_from_base.linear() * c.normal).normalized();
     double scale = h.px_per_mm;
-    if (h.camera_standoff_mm > 0) scale *= h.camera_standoff_mm / (h.camera_standoff_mm + (p.z() - h.safety_height_mm));
+    if (h.camera_standoff_mm > 0)
+      scale *= h.camera_standoff_mm / (h.camera_standoff_mm + (p.z() - h.safety_height_mm));
     // Weak perspective at the hole's depth: the circle projects to an ellipse.
     const Eigen::Vector3d v = visual_from_head * (p - axis_head);
     const Eigen::Vector2d centre_px = h.principal_point_px + scale * v.head<2>();
     const double rp = c.radius_mm * scale;
-    if (centre_px.x() < -2 * rp || centre_px.y() < -2 * rp || centre_px.x() > h.image_width + 2 * rp ||
-        centre_px.y() > h.image_height + 2 * rp) {
+    if (centre_px.x() < -2 * rp || centre_px.y() < -2 * rp ||
+        centre_px.x() > h.image_width + 2 * rp || centre_px.y() > h.image_height + 2 * rp) {
       continue;
     }
     const Eigen::Vector3d nv = visual_from_head * n;
@@ -184,15 +201,21 @@ SimLaserReading VirtualCell::ReadLaser() {
   const HeadTruth& h = config_.head;
   const Rigid3 base_from_head = BaseFromHead(physical);
   const double el = DegToRad(h.laser_beam_angle_deg), az = DegToRad(h.laser_azimuth_deg);
-  const Eigen::Vector3d b_head(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-  const Eigen::Vector3d axis_head = -(HeadFromVisual() * Eigen::Vector3d(h.spindle_from_camera_mm.x(), h.spindle_from_camera_mm.y(), 0));
-  const Eigen::Vector3d spot_head = axis_head + Eigen::Vector3d(h.laser_spot_mm.x(), h.laser_spot_mm.y(), h.safety_height_mm);
+  const Eigen::Vector3d b_head(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                               std::sin(el));
+  const Eigen::Vector3d axis_head =
+      -(HeadFromVisual() *
+        Eigen::Vector3d(h.spindle_from_camera_mm.x(), h.spindle_from_camera_mm.y(), 0));
+  const Eigen::Vector3d spot_head =
+      axis_head + Eigen::Vector3d(h.laser_spot_mm.x(), h.laser_spot_mm.y(), h.safety_height_mm);
   const Eigen::Vector3d origin = base_from_head * (spot_head - h.laser_spot_distance_mm * b_head);
   const Eigen::Vector3d dir = base_from_head.linear() * b_head;
 
-  // Candidate surfaces: the plate (or the gauge on it) and the panel plane at the nearest datum hole.
+  // Candidate surfaces: the plate (or the gauge on it) and the panel plane at the nearest datum
+  // hole.
   double best_t = std::numeric_limits<double>::infinity();
-  auto hit = [&](const Eigen::Vector3d& p0, const Eigen::Vector3d& n, const Eigen::Vector3d& centre, double radius) {
+  auto hit = [&](const Eigen::Vector3d& p0, const Eigen::Vector3d& n, const Eigen::Vector3d& centre,
+                 double radius) {
     const double denom = n.dot(dir);
     if (std::abs(denom) < 1e-6) return;
     const double t = n.dot(p0 - origin) / denom;
@@ -202,10 +225,13 @@ SimLaserReading VirtualCell::ReadLaser() {
   };
   const Rigid3 plate = RigidFromXyzAbc(config_.plate_pose);
   const Eigen::Vector3d plate_n = plate.linear() * Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d plate_centre = plate * Eigen::Vector3d(config_.plate.spindle_hole_mm.x() / 2, config_.plate.spindle_hole_mm.y() / 2, 0);
+  const Eigen::Vector3d plate_centre =
+      plate * Eigen::Vector3d(config_.plate.spindle_hole_mm.x() / 2,
+                              config_.plate.spindle_hole_mm.y() / 2, 0);
   const double plate_extent = config_.plate.spindle_hole_mm.norm() + 80.0;
   hit(plate * Eigen::Vector3d(0, 0, gauge ? -*gauge : 0.0), plate_n, plate_centre, plate_extent);
-  const Rigid3 actual_base = RigidFromXyzAbc(config_.nominal_base) * RigidFromXyzAbc(config_.installation_error);
+  const Rigid3 actual_base =
+      RigidFromXyzAbc(config_.nominal_base) * RigidFromXyzAbc(config_.installation_error);
   double nearest = std::numeric_limits<double>::infinity();
   const Hole* near_hole = nullptr;
   for (const auto& dh : config_.datum_holes) {
@@ -215,7 +241,9 @@ SimLaserReading VirtualCell::ReadLaser() {
       near_hole = &dh;
     }
   }
-  if (near_hole) hit(actual_base * near_hole->p_mm, actual_base.linear() * *near_hole->normal, actual_base * near_hole->p_mm, 200.0);
+  if (near_hole)
+    hit(actual_base * near_hole->p_mm, actual_base.linear() * *near_hole->normal,
+        actual_base * near_hole->p_mm, 200.0);
 
   SimLaserReading r;
   if (!std::isfinite(best_t)) {

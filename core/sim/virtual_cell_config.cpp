@@ -1,25 +1,35 @@
 #include "core/sim/virtual_cell_config.h"
 
+#include "core/basedetect/hole.h"
+
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 
-#include "core/basedetect/hole.h"
-
 namespace drillcal::sim {
 
 Status HeadTruth::Validate() const {
-  auto bad = [](const std::string& m) { return Status(MakeError(ErrorCode::kInvalidArgument, "scenario: head: " + m)); };
-  if (image_width < 64 || image_height < 64 || image_width > 10000 || image_height > 10000) return bad("image size must be 64..10000 px");
+  auto bad = [](const std::string& m) {
+    return Status(MakeError(ErrorCode::kInvalidArgument, "scenario: head: " + m));
+  };
+  if (image_width < 64 || image_height < 64 || image_width > 10000 || image_height > 10000)
+    return bad("image size must be 64..10000 px");
   if (!(px_per_mm > 1 && px_per_mm < 1000)) return bad("px_per_mm must be in (1, 1000)");
-  if (!principal_point_px.allFinite() || !spindle_from_camera_mm.allFinite() || !laser_spot_mm.allFinite()) return bad("a position is not finite");
-  if (!std::isfinite(camera_mount_deg) || !(std::abs(camera_rotation_deg) < 20)) return bad("camera rotation must be within +/-20 deg");
-  if (!(camera_standoff_mm >= 0 && std::isfinite(camera_standoff_mm))) return bad("camera_standoff_mm must be >= 0");
-  if (!(laser_beam_angle_deg > 30 && laser_beam_angle_deg <= 90)) return bad("laser_beam_angle_deg must be in (30, 90]");
+  if (!principal_point_px.allFinite() || !spindle_from_camera_mm.allFinite() ||
+      !laser_spot_mm.allFinite())
+    return bad("a position is not finite");
+  if (!std::isfinite(camera_mount_deg) || !(std::abs(camera_rotation_deg) < 20))
+    return bad("camera rotation must be within +/-20 deg");
+  if (!(camera_standoff_mm >= 0 && std::isfinite(camera_standoff_mm)))
+    return bad("camera_standoff_mm must be >= 0");
+  if (!(laser_beam_angle_deg > 30 && laser_beam_angle_deg <= 90))
+    return bad("laser_beam_angle_deg must be in (30, 90]");
   if (!std::isfinite(laser_azimuth_deg)) return bad("laser_azimuth_deg is not finite");
-  if (!(laser_spot_distance_mm > 10 && laser_reference_mm > 10 && laser_range_mm > 1)) return bad("laser distances must be positive");
-  if (!(safety_height_mm > 0 && safety_height_mm < 500)) return bad("safety_height_mm must be in (0, 500)");
+  if (!(laser_spot_distance_mm > 10 && laser_reference_mm > 10 && laser_range_mm > 1))
+    return bad("laser distances must be positive");
+  if (!(safety_height_mm > 0 && safety_height_mm < 500))
+    return bad("safety_height_mm must be in (0, 500)");
   return Ok{};
 }
 
@@ -64,8 +74,11 @@ VirtualCellConfig VirtualCellConfig::Default() {
 
 Status VirtualCellConfig::Validate() const {
   if (auto s = head.Validate(); !s) return s;
-  if (auto s = plate.Validate(); !s) return MakeError(s.error().code, "scenario: " + s.error().message);
-  auto bad = [](const std::string& m) { return Status(MakeError(ErrorCode::kInvalidArgument, "scenario: " + m)); };
+  if (auto s = plate.Validate(); !s)
+    return MakeError(s.error().code, "scenario: " + s.error().message);
+  auto bad = [](const std::string& m) {
+    return Status(MakeError(ErrorCode::kInvalidArgument, "scenario: " + m));
+  };
   for (const auto& a : {plate_pose, nominal_base, installation_error}) {
     for (double v : a.ToArray()) {
       if (!std::isfinite(v)) return bad("a pose has a non-finite value");
@@ -74,20 +87,27 @@ Status VirtualCellConfig::Validate() const {
   if (datum_holes.size() < 3) return bad("the workpiece needs at least three datum holes");
   std::set<std::string> ids;
   for (const auto& h : datum_holes) {
-    if (h.id.empty() || !ids.insert(h.id).second) return bad("datum hole ids must be unique and non-empty");
-    if (!h.p_mm.allFinite() || !h.normal || std::abs(h.normal->norm() - 1) > 1e-6) return bad("datum hole '" + h.id + "' needs a finite position and a unit normal");
+    if (h.id.empty() || !ids.insert(h.id).second)
+      return bad("datum hole ids must be unique and non-empty");
+    if (!h.p_mm.allFinite() || !h.normal || std::abs(h.normal->norm() - 1) > 1e-6)
+      return bad("datum hole '" + h.id + "' needs a finite position and a unit normal");
   }
   for (const auto& p : program_holes) {
     if (!p.allFinite()) return bad("a program hole is not finite");
   }
-  if (!(datum_hole_diameter_mm > 0.2 && datum_hole_diameter_mm < 20)) return bad("datum_hole_diameter_mm must be in (0.2, 20)");
-  if (!(spindle_hole_diameter_mm > 0.2 && spindle_hole_diameter_mm < 30)) return bad("spindle_hole_diameter_mm must be in (0.2, 30)");
-  if (gauge_heights_mm.size() < 2) return bad("the laser calibration needs at least two gauge heights");
+  if (!(datum_hole_diameter_mm > 0.2 && datum_hole_diameter_mm < 20))
+    return bad("datum_hole_diameter_mm must be in (0.2, 20)");
+  if (!(spindle_hole_diameter_mm > 0.2 && spindle_hole_diameter_mm < 30))
+    return bad("spindle_hole_diameter_mm must be in (0.2, 30)");
+  if (gauge_heights_mm.size() < 2)
+    return bad("the laser calibration needs at least two gauge heights");
   for (double g : gauge_heights_mm) {
-    if (!(g >= 0 && g < laser_calibration_lift_mm)) return bad("gauge heights must be >= 0 and below laser_calibration_lift_mm");
+    if (!(g >= 0 && g < laser_calibration_lift_mm))
+      return bad("gauge heights must be >= 0 and below laser_calibration_lift_mm");
   }
-  if (!(noise.robot_repeatability_mm >= 0 && noise.robot_orientation_deg >= 0 && noise.image_noise_grey >= 0 &&
-        noise.blur_sigma_px >= 0 && noise.laser_noise_mm >= 0 && noise.illumination_gradient >= 0 && noise.illumination_gradient < 0.9)) {
+  if (!(noise.robot_repeatability_mm >= 0 && noise.robot_orientation_deg >= 0 &&
+        noise.image_noise_grey >= 0 && noise.blur_sigma_px >= 0 && noise.laser_noise_mm >= 0 &&
+        noise.illumination_gradient >= 0 && noise.illumination_gradient < 0.9)) {
     return bad("noise values must be >= 0 (illumination gradient below 0.9)");
   }
   return Ok{};
@@ -99,9 +119,10 @@ HeadCalibration TrueHeadCalibration(const VirtualCellConfig& c) {
   cal.approach_axis = h.approach_axis;
   cal.px_per_mm = h.px_per_mm;
   cal.image_centre_px = {(h.image_width - 1) / 2.0, (h.image_height - 1) / 2.0};
-  // Visual coordinates are measured from the configured image centre, so the principal point's offset
-  // from it is part of the spindle position.
-  cal.spindle_in_visual_mm = h.spindle_from_camera_mm + (h.principal_point_px - cal.image_centre_px) / h.px_per_mm;
+  // Visual coordinates are measured from the configured image centre, so the principal point's
+  // offset from it is part of the spindle position.
+  cal.spindle_in_visual_mm =
+      h.spindle_from_camera_mm + (h.principal_point_px - cal.image_centre_px) / h.px_per_mm;
   cal.camera_mount_deg = h.camera_mount_deg;
   cal.camera_rotation_deg = h.camera_rotation_deg;
   cal.laser_beam_angle_deg = h.laser_beam_angle_deg;
@@ -140,7 +161,9 @@ class ObjectReader {
   void Vec(const char* key, Eigen::Ref<Eigen::VectorXd> v) {
     if (!Has(key)) return;
     const json& a = j_[key];
-    if (!a.is_array() || static_cast<long>(a.size()) != v.size()) return Fail(std::string(key) + " must be an array of " + std::to_string(v.size()) + " numbers");
+    if (!a.is_array() || static_cast<long>(a.size()) != v.size())
+      return Fail(std::string(key) + " must be an array of " + std::to_string(v.size()) +
+                  " numbers");
     for (long i = 0; i < v.size(); ++i) {
       if (!a[i].is_number()) return Fail(std::string(key) + " must contain numbers");
       v(i) = a[i].get<double>();
@@ -205,13 +228,19 @@ nlohmann::json VirtualCellConfigToJson(const VirtualCellConfig& c) {
                {"laser_range_mm", h.laser_range_mm},
                {"safety_height_mm", h.safety_height_mm}};
   const NoiseModel& n = c.noise;
-  json noise = {{"robot_repeatability_mm", n.robot_repeatability_mm}, {"robot_orientation_deg", n.robot_orientation_deg},
-                {"image_noise_grey", n.image_noise_grey},             {"blur_sigma_px", n.blur_sigma_px},
-                {"illumination_gradient", n.illumination_gradient},   {"laser_noise_mm", n.laser_noise_mm},
+  json noise = {{"robot_repeatability_mm", n.robot_repeatability_mm},
+                {"robot_orientation_deg", n.robot_orientation_deg},
+                {"image_noise_grey", n.image_noise_grey},
+                {"blur_sigma_px", n.blur_sigma_px},
+                {"illumination_gradient", n.illumination_gradient},
+                {"laser_noise_mm", n.laser_noise_mm},
                 {"seed", n.seed}};
   json holes = json::array();
   for (const auto& d : c.datum_holes) {
-    holes.push_back({{"id", d.id}, {"p_mm", Arr(d.p_mm)}, {"normal", Arr(*d.normal)}, {"role", HoleRoleName(d.role)}});
+    holes.push_back({{"id", d.id},
+                     {"p_mm", Arr(d.p_mm)},
+                     {"normal", Arr(*d.normal)},
+                     {"role", HoleRoleName(d.role)}});
   }
   json program = json::array();
   for (const auto& p : c.program_holes) program.push_back(Arr(p));
@@ -230,17 +259,23 @@ nlohmann::json VirtualCellConfigToJson(const VirtualCellConfig& c) {
 }
 
 Result<VirtualCellConfig> VirtualCellConfigFromJson(const nlohmann::json& j) {
-  if (!j.is_object()) return MakeError(ErrorCode::kParse, "scenario: the top level must be a JSON object");
+  if (!j.is_object())
+    return MakeError(ErrorCode::kParse, "scenario: the top level must be a JSON object");
   VirtualCellConfig c = VirtualCellConfig::Default();
   ObjectReader top(j, "scenario");
   if (top.Has("head")) {
-    if (!j["head"].is_object()) return MakeError(ErrorCode::kParse, "scenario: head must be an object");
+    if (!j["head"].is_object())
+      return MakeError(ErrorCode::kParse, "scenario: head must be an object");
     ObjectReader r(j["head"], "scenario: head");
     HeadTruth& h = c.head;
     if (r.Has("approach_axis")) {
-      auto a = j["head"]["approach_axis"].is_string() ? ParseToolApproachAxis(j["head"]["approach_axis"].get<std::string>()) : std::nullopt;
-      if (!a) r.Fail("approach_axis must be \"x\" or \"z\"");
-      else h.approach_axis = *a;
+      auto a = j["head"]["approach_axis"].is_string()
+                   ? ParseToolApproachAxis(j["head"]["approach_axis"].get<std::string>())
+                   : std::nullopt;
+      if (!a)
+        r.Fail("approach_axis must be \"x\" or \"z\"");
+      else
+        h.approach_axis = *a;
     }
     r.Num("image_width", h.image_width);
     r.Num("image_height", h.image_height);
@@ -261,7 +296,8 @@ Result<VirtualCellConfig> VirtualCellConfigFromJson(const nlohmann::json& j) {
     if (!r.ok()) return MakeError(ErrorCode::kParse, r.error());
   }
   if (top.Has("noise")) {
-    if (!j["noise"].is_object()) return MakeError(ErrorCode::kParse, "scenario: noise must be an object");
+    if (!j["noise"].is_object())
+      return MakeError(ErrorCode::kParse, "scenario: noise must be an object");
     ObjectReader r(j["noise"], "scenario: noise");
     NoiseModel& n = c.noise;
     r.Num("robot_repeatability_mm", n.robot_repeatability_mm);
@@ -283,19 +319,25 @@ Result<VirtualCellConfig> VirtualCellConfigFromJson(const nlohmann::json& j) {
   top.Num("laser_calibration_lift_mm", c.laser_calibration_lift_mm);
   if (top.Has("gauge_heights_mm")) {
     const json& g = j["gauge_heights_mm"];
-    if (!g.is_array()) return MakeError(ErrorCode::kParse, "scenario: gauge_heights_mm must be an array of numbers");
+    if (!g.is_array())
+      return MakeError(ErrorCode::kParse, "scenario: gauge_heights_mm must be an array of numbers");
     c.gauge_heights_mm.clear();
     for (const auto& v : g) {
-      if (!v.is_number()) return MakeError(ErrorCode::kParse, "scenario: gauge_heights_mm must be an array of numbers");
+      if (!v.is_number())
+        return MakeError(ErrorCode::kParse,
+                         "scenario: gauge_heights_mm must be an array of numbers");
       c.gauge_heights_mm.push_back(v.get<double>());
     }
   }
   if (top.Has("datum_holes")) {
     const json& a = j["datum_holes"];
-    if (!a.is_array()) return MakeError(ErrorCode::kParse, "scenario: datum_holes must be an array");
+    if (!a.is_array())
+      return MakeError(ErrorCode::kParse, "scenario: datum_holes must be an array");
     c.datum_holes.clear();
     for (size_t i = 0; i < a.size(); ++i) {
-      if (!a[i].is_object()) return MakeError(ErrorCode::kParse, "scenario: datum_holes[" + std::to_string(i) + "] must be an object");
+      if (!a[i].is_object())
+        return MakeError(ErrorCode::kParse,
+                         "scenario: datum_holes[" + std::to_string(i) + "] must be an object");
       ObjectReader r(a[i], "scenario: datum_holes[" + std::to_string(i) + "]");
       Hole h;
       if (r.Has("id") && a[i]["id"].is_string()) h.id = a[i]["id"].get<std::string>();
@@ -306,8 +348,10 @@ Result<VirtualCellConfig> VirtualCellConfigFromJson(const nlohmann::json& j) {
       if (n.norm() > 0) h.normal = n.normalized();
       if (r.Has("role")) {
         const std::string role = a[i]["role"].is_string() ? a[i]["role"].get<std::string>() : "";
-        if (role == "check") h.role = HoleRole::kCheck;
-        else if (role != "fit") r.Fail("role must be \"fit\" or \"check\"");
+        if (role == "check")
+          h.role = HoleRole::kCheck;
+        else if (role != "fit")
+          r.Fail("role must be \"fit\" or \"check\"");
       }
       r.CheckUnknown();
       if (!r.ok()) return MakeError(ErrorCode::kParse, r.error());
@@ -316,11 +360,14 @@ Result<VirtualCellConfig> VirtualCellConfigFromJson(const nlohmann::json& j) {
   }
   if (top.Has("program_holes")) {
     const json& a = j["program_holes"];
-    if (!a.is_array()) return MakeError(ErrorCode::kParse, "scenario: program_holes must be an array of [x, y, z]");
+    if (!a.is_array())
+      return MakeError(ErrorCode::kParse, "scenario: program_holes must be an array of [x, y, z]");
     c.program_holes.clear();
     for (const auto& p : a) {
-      if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number()) {
-        return MakeError(ErrorCode::kParse, "scenario: program_holes must be an array of [x, y, z]");
+      if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
+          !p[2].is_number()) {
+        return MakeError(ErrorCode::kParse,
+                         "scenario: program_holes must be an array of [x, y, z]");
       }
       c.program_holes.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
     }

@@ -1,13 +1,14 @@
 #pragma once
 
-#include <nlohmann/json.hpp>
-#include <opencv2/core.hpp>
-#include <optional>
-#include <string>
-
 #include "core/common/result.h"
 #include "core/geometry/pose.h"
 #include "core/session/session_types.h"
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include <optional>
+#include <string>
 
 namespace drillcal::workflow {
 
@@ -26,8 +27,8 @@ class CellIo {
   virtual ~CellIo() = default;
   // The robot's current TCP pose base_from_tool ($POS_ACT), mm/deg.
   virtual Result<XyzAbc> ReadPose() = 0;
-  // Moves the robot to `target` (base_from_tool) and returns when it has arrived; `why` says what the
-  // move is for (shown to the operator with the target before the motion starts).
+  // Moves the robot to `target` (base_from_tool) and returns when it has arrived; `why` says what
+  // the move is for (shown to the operator with the target before the motion starts).
   virtual Status MoveTo(const XyzAbc& target, const std::string& why) = 0;
   // One camera frame (CV_8UC1).
   virtual Result<cv::Mat> GrabImage() = 0;
@@ -42,14 +43,15 @@ class MeasurementSink {
  public:
   virtual ~MeasurementSink() = default;
   // `image` may be empty. Returns the stored id (or 0 when not stored).
-  virtual Result<std::int64_t> Record(session::Step step, const std::string& kind, const nlohmann::json& payload,
-                                      const cv::Mat& image) = 0;
+  virtual Result<std::int64_t> Record(session::Step step, const std::string& kind,
+                                      const nlohmann::json& payload, const cv::Mat& image) = 0;
 };
 
 // A sink that keeps nothing.
 class NullSink : public MeasurementSink {
  public:
-  Result<std::int64_t> Record(session::Step, const std::string&, const nlohmann::json&, const cv::Mat&) override {
+  Result<std::int64_t> Record(session::Step, const std::string&, const nlohmann::json&,
+                              const cv::Mat&) override {
     return std::int64_t{0};
   }
 };

@@ -10,20 +10,28 @@ Status SimCellIo::MoveTo(const XyzAbc& target, const std::string& why) {
 Result<double> SimCellIo::ReadLaserMm() {
   const sim::SimLaserReading r = cell_.ReadLaser();
   switch (r.status) {
-    case sim::SimLaserReading::Status::kOk: return r.mm;
+    case sim::SimLaserReading::Status::kOk:
+      return r.mm;
     case sim::SimLaserReading::Status::kOutOfRange:
-      return MakeError(ErrorCode::kDevice, "laser: the surface is out of the measuring range; move closer to the part");
+      return MakeError(ErrorCode::kDevice,
+                       "laser: the surface is out of the measuring range; move closer to the part");
     case sim::SimLaserReading::Status::kNoSurface:
-      return MakeError(ErrorCode::kDevice, "laser: no surface under the beam; check that the spot falls on the part");
+      return MakeError(ErrorCode::kDevice,
+                       "laser: no surface under the beam; check that the spot falls on the part");
   }
   return MakeError(ErrorCode::kInternal, "laser: unknown status");
 }
 
 Status SimCellIo::AskOperator(const OperatorRequest& request) {
   switch (request.kind) {
-    case OperatorRequest::Kind::kPlaceGauge: cell_.PlaceGauge(request.gauge_height_mm); break;
-    case OperatorRequest::Kind::kRemoveGauge: cell_.PlaceGauge(std::nullopt); break;
-    case OperatorRequest::Kind::kConfirm: break;
+    case OperatorRequest::Kind::kPlaceGauge:
+      cell_.PlaceGauge(request.gauge_height_mm);
+      break;
+    case OperatorRequest::Kind::kRemoveGauge:
+      cell_.PlaceGauge(std::nullopt);
+      break;
+    case OperatorRequest::Kind::kConfirm:
+      break;
   }
   return Ok{};
 }

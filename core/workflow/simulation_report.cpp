@@ -6,7 +6,8 @@
 
 namespace drillcal::workflow {
 
-Result<ProcedureRun> RunWholeProcedure(CellIo& io, const CellConfig& cfg, MeasurementSink& sink, const ProcedureHooks& hooks) {
+Result<ProcedureRun> RunWholeProcedure(CellIo& io, const CellConfig& cfg, MeasurementSink& sink,
+                                       const ProcedureHooks& hooks) {
   auto say = [&](const char* s) {
     if (hooks.progress) hooks.progress(s);
   };
@@ -61,40 +62,58 @@ json Frame(const Rigid3& t) {
 json Step(const std::string& name, const json& est, const json& truth, const Acceptance& acc) {
   json err = json::object();
   for (auto it = est.begin(); it != est.end(); ++it) {
-    if (truth.contains(it.key()) && it->is_number()) err[it.key()] = it->get<double>() - truth[it.key()].get<double>();
+    if (truth.contains(it.key()) && it->is_number())
+      err[it.key()] = it->get<double>() - truth[it.key()].get<double>();
   }
-  return {{"name", name}, {"estimated", est}, {"truth", truth}, {"error", err}, {"verdict", VerdictName(acc.verdict)},
+  return {{"name", name},
+          {"estimated", est},
+          {"truth", truth},
+          {"error", err},
+          {"verdict", VerdictName(acc.verdict)},
           {"reasons", acc.reasons}};
 }
 }  // namespace
 
-nlohmann::json SimulationReportJson(const ProcedureRun& run, const CellConfig& cfg, const sim::VirtualCell& cell) {
+nlohmann::json SimulationReportJson(const ProcedureRun& run, const CellConfig& cfg,
+                                    const sim::VirtualCell& cell) {
   const HeadCalibration t = cell.TrueHead();
   const HeadCalibration& e = run.head;
   json steps = json::array();
   steps.push_back(Step("position_calibration",
-                       {{"px_per_mm", e.px_per_mm}, {"spindle_x_mm", e.spindle_in_visual_mm.x()}, {"spindle_y_mm", e.spindle_in_visual_mm.y()},
+                       {{"px_per_mm", e.px_per_mm},
+                        {"spindle_x_mm", e.spindle_in_visual_mm.x()},
+                        {"spindle_y_mm", e.spindle_in_visual_mm.y()},
                         {"sigma_spindle_mm", run.position.position.sigma_spindle_mm}},
-                       {{"px_per_mm", t.px_per_mm}, {"spindle_x_mm", t.spindle_in_visual_mm.x()}, {"spindle_y_mm", t.spindle_in_visual_mm.y()}},
+                       {{"px_per_mm", t.px_per_mm},
+                        {"spindle_x_mm", t.spindle_in_visual_mm.x()},
+                        {"spindle_y_mm", t.spindle_in_visual_mm.y()}},
                        run.position.acceptance));
   steps.push_back(Step("direction_calibration",
-                       {{"camera_rotation_deg", e.camera_rotation_deg}, {"sigma_deg", run.direction.summary.sigma_rotation_deg},
+                       {{"camera_rotation_deg", e.camera_rotation_deg},
+                        {"sigma_deg", run.direction.summary.sigma_rotation_deg},
                         {"paper_moves_only_deg", run.direction.plate_only.camera_rotation_deg}},
                        {{"camera_rotation_deg", t.camera_rotation_deg}}, run.direction.acceptance));
-  steps.push_back(Step("laser_calibration",
-                       {{"beam_angle_deg", e.laser_beam_angle_deg}, {"sigma_deg", run.laser.summary.sigma_beam_angle_deg},
-                        {"reading_sign", e.laser_reading_sign}},
-                       {{"beam_angle_deg", t.laser_beam_angle_deg}, {"reading_sign", t.laser_reading_sign}}, run.laser.acceptance));
-  steps.push_back(Step("laser_zeroing", {{"s_z0_mm", e.laser_zero_mm}, {"sigma_mm", run.zero.summary.sigma_mm}},
+  steps.push_back(
+      Step("laser_calibration",
+           {{"beam_angle_deg", e.laser_beam_angle_deg},
+            {"sigma_deg", run.laser.summary.sigma_beam_angle_deg},
+            {"reading_sign", e.laser_reading_sign}},
+           {{"beam_angle_deg", t.laser_beam_angle_deg}, {"reading_sign", t.laser_reading_sign}},
+           run.laser.acceptance));
+  steps.push_back(Step("laser_zeroing",
+                       {{"s_z0_mm", e.laser_zero_mm}, {"sigma_mm", run.zero.summary.sigma_mm}},
                        {{"s_z0_mm", t.laser_zero_mm}}, run.zero.acceptance));
   // Datum holes: measured vs true, robot base coordinates.
   const auto actual = cell.TrueDatumHolesInBase();
   json holes = json::array();
   for (size_t i = 0; i < run.base.holes.size() && i < actual.size(); ++i) {
     const auto& h = run.base.holes[i];
-    holes.push_back({{"id", h.id}, {"measured", {h.p_base.x(), h.p_base.y(), h.p_base.z()}},
-                     {"truth", {actual[i].x(), actual[i].y(), actual[i].z()}}, {"error_mm", (h.p_base - actual[i]).norm()},
-                     {"search_images", h.search_positions}, {"centring_moves", h.centring_moves}});
+    holes.push_back({{"id", h.id},
+                     {"measured", {h.p_base.x(), h.p_base.y(), h.p_base.z()}},
+                     {"truth", {actual[i].x(), actual[i].y(), actual[i].z()}},
+                     {"error_mm", (h.p_base - actual[i]).norm()},
+                     {"search_images", h.search_positions},
+                     {"centring_moves", h.centring_moves}});
   }
   steps.push_back({{"name", "base_detection"}, {"holes", holes}});
 
@@ -110,37 +129,48 @@ nlohmann::json SimulationReportJson(const ProcedureRun& run, const CellConfig& c
       worst = std::max(worst, err);
     }
     for (size_t k = 0; k < cfg.program_holes.size(); ++k) {
-      worst_program = std::max(worst_program, (s.actual_from_nominal * cfg.program_holes[k] - c_true * cfg.program_holes[k]).norm());
-      if (k < s.target_errors.size()) worst_pred = std::max(worst_pred, s.target_errors[k].sigma_norm_mm);
+      worst_program = std::max(
+          worst_program,
+          (s.actual_from_nominal * cfg.program_holes[k] - c_true * cfg.program_holes[k]).norm());
+      if (k < s.target_errors.size())
+        worst_pred = std::max(worst_pred, s.target_errors[k].sigma_norm_mm);
     }
     const Acceptance& acc = run.base.acceptance.at(m);
-    frames[BaseMethodName(m)] = {{"actual_from_nominal", Frame(s.actual_from_nominal)},
-                                 {"truth", Frame(c_true)},
-                                 // The same frame expressed in the nominal workpiece base: BASE^-1 * C * BASE,
-                                 // directly comparable with the injected installation error.
-                                 {"in_workpiece_frame", Frame(base_nominal.inverse() * s.actual_from_nominal * base_nominal)},
-                                 {"error_at_holes_mm", at},
-                                 {"max_error_mm", worst},
-                                 {"max_error_at_program_holes_mm", worst_program},
-                                 {"predicted_sigma_at_program_holes_mm", worst_pred},
-                                 {"rms_mm", s.rms_mm},
-                                 {"verdict", VerdictName(acc.verdict)},
-                                 {"reasons", acc.reasons}};
+    frames[BaseMethodName(m)] = {
+        {"actual_from_nominal", Frame(s.actual_from_nominal)},
+        {"truth", Frame(c_true)},
+        // The same frame expressed in the nominal workpiece base: BASE^-1 * C * BASE,
+        // directly comparable with the injected installation error.
+        {"in_workpiece_frame",
+         Frame(base_nominal.inverse() * s.actual_from_nominal * base_nominal)},
+        {"error_at_holes_mm", at},
+        {"max_error_mm", worst},
+        {"max_error_at_program_holes_mm", worst_program},
+        {"predicted_sigma_at_program_holes_mm", worst_pred},
+        {"rms_mm", s.rms_mm},
+        {"verdict", VerdictName(acc.verdict)},
+        {"reasons", acc.reasons}};
   }
   for (const auto& [m, why] : run.base.errors) frames[BaseMethodName(m)] = {{"error", why}};
-  return {{"steps", steps}, {"frames", frames}, {"installation_error_in_workpiece_frame", Frame(RigidFromXyzAbc(cell.config().installation_error))}};
+  return {{"steps", steps},
+          {"frames", frames},
+          {"installation_error_in_workpiece_frame",
+           Frame(RigidFromXyzAbc(cell.config().installation_error))}};
 }
 
 std::string SimulationReportText(const nlohmann::json& r) {
   std::ostringstream o;
   char buf[400];
-  o << "step                     parameter              estimated          truth          error   verdict\n";
+  o << "step                     parameter              estimated          truth          error   "
+       "verdict\n";
   for (const auto& s : r["steps"]) {
     if (!s.contains("estimated")) continue;
     bool first = true;
     for (auto it = s["truth"].begin(); it != s["truth"].end(); ++it) {
-      std::snprintf(buf, sizeof(buf), "%-24s %-20s %14.5f %14.5f %+14.5f   %s\n", first ? s["name"].get<std::string>().c_str() : "",
-                    it.key().c_str(), s["estimated"][it.key()].get<double>(), it->get<double>(), s["error"][it.key()].get<double>(),
+      std::snprintf(buf, sizeof(buf), "%-24s %-20s %14.5f %14.5f %+14.5f   %s\n",
+                    first ? s["name"].get<std::string>().c_str() : "", it.key().c_str(),
+                    s["estimated"][it.key()].get<double>(), it->get<double>(),
+                    s["error"][it.key()].get<double>(),
                     first ? s["verdict"].get<std::string>().c_str() : "");
       o << buf;
       first = false;
@@ -150,15 +180,20 @@ std::string SimulationReportText(const nlohmann::json& r) {
   for (const auto& s : r["steps"]) {
     if (!s.contains("holes")) continue;
     for (const auto& h : s["holes"]) {
-      std::snprintf(buf, sizeof(buf), "%-10s %10.4f   (%d search image(s), %d centring move(s))\n", h["id"].get<std::string>().c_str(),
-                    h["error_mm"].get<double>(), h["search_images"].get<int>(), h["centring_moves"].get<int>());
+      std::snprintf(buf, sizeof(buf), "%-10s %10.4f   (%d search image(s), %d centring move(s))\n",
+                    h["id"].get<std::string>().c_str(), h["error_mm"].get<double>(),
+                    h["search_images"].get<int>(), h["centring_moves"].get<int>());
       o << buf;
     }
   }
   const auto& e = r["installation_error_in_workpiece_frame"];
-  std::snprintf(buf, sizeof(buf), "\ncompensation frame actual_from_nominal (robot base, mm / deg); 'in wp' is the same frame in the\n"
-                "nominal workpiece base, to compare with the injected error X %.4f Y %.4f Z %.4f A %.5f B %.5f C %.5f\n",
-                e["x"].get<double>(), e["y"].get<double>(), e["z"].get<double>(), e["a"].get<double>(), e["b"].get<double>(), e["c"].get<double>());
+  std::snprintf(buf, sizeof(buf),
+                "\ncompensation frame actual_from_nominal (robot base, mm / deg); 'in wp' is the "
+                "same frame in the\n"
+                "nominal workpiece base, to compare with the injected error X %.4f Y %.4f Z %.4f A "
+                "%.5f B %.5f C %.5f\n",
+                e["x"].get<double>(), e["y"].get<double>(), e["z"].get<double>(),
+                e["a"].get<double>(), e["b"].get<double>(), e["c"].get<double>());
   o << buf;
   for (auto it = r["frames"].begin(); it != r["frames"].end(); ++it) {
     const auto& f = *it;
@@ -169,16 +204,22 @@ std::string SimulationReportText(const nlohmann::json& r) {
     for (const char* which : {"actual_from_nominal", "truth", "in_workpiece_frame"}) {
       const auto& x = f[which];
       const std::string w = which;
-      std::snprintf(buf, sizeof(buf), "%-9s %-6s X %10.4f Y %10.4f Z %10.4f A %9.5f B %9.5f C %9.5f\n",
+      std::snprintf(buf, sizeof(buf),
+                    "%-9s %-6s X %10.4f Y %10.4f Z %10.4f A %9.5f B %9.5f C %9.5f\n",
                     w == "actual_from_nominal" ? it.key().c_str() : "",
-                    w == "truth" ? "truth" : w == "in_workpiece_frame" ? "in wp" : "ours",
-                    x["x"].get<double>(), x["y"].get<double>(), x["z"].get<double>(), x["a"].get<double>(), x["b"].get<double>(),
-                    x["c"].get<double>());
+                    w == "truth"                ? "truth"
+                    : w == "in_workpiece_frame" ? "in wp"
+                                                : "ours",
+                    x["x"].get<double>(), x["y"].get<double>(), x["z"].get<double>(),
+                    x["a"].get<double>(), x["b"].get<double>(), x["c"].get<double>());
       o << buf;
     }
-    std::snprintf(buf, sizeof(buf), "          error at datum holes up to %.4f mm, at program holes up to %.4f mm (predicted 1 sigma %.4f); verdict %s\n",
+    std::snprintf(buf, sizeof(buf),
+                  "          error at datum holes up to %.4f mm, at program holes up to %.4f mm "
+                  "(predicted 1 sigma %.4f); verdict %s\n",
                   f["max_error_mm"].get<double>(), f["max_error_at_program_holes_mm"].get<double>(),
-                  f["predicted_sigma_at_program_holes_mm"].get<double>(), f["verdict"].get<std::string>().c_str());
+                  f["predicted_sigma_at_program_holes_mm"].get<double>(),
+                  f["verdict"].get<std::string>().c_str());
     o << buf;
   }
   return o.str();

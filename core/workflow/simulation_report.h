@@ -1,11 +1,12 @@
 #pragma once
 
-#include <functional>
-#include <nlohmann/json.hpp>
-#include <string>
-
 #include "core/sim/virtual_cell.h"
 #include "core/workflow/procedure.h"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
 
 namespace drillcal::workflow {
 
@@ -30,12 +31,14 @@ struct ProcedureHooks {
 };
 
 // Runs position, direction and laser calibration, laser zero and base detection in order.
-Result<ProcedureRun> RunWholeProcedure(CellIo& io, const CellConfig& cfg, MeasurementSink& sink, const ProcedureHooks& hooks = {});
+Result<ProcedureRun> RunWholeProcedure(CellIo& io, const CellConfig& cfg, MeasurementSink& sink,
+                                       const ProcedureHooks& hooks = {});
 
 // The simulate report: each calibrated parameter and each compensation frame next to the virtual
 // cell's truth, with the error. JSON keys: steps [{name, estimated, truth, error, verdict}] and
 // frames {method: {actual_from_nominal, truth, error_at_holes_mm, max_error_mm, ...}}.
-nlohmann::json SimulationReportJson(const ProcedureRun& run, const CellConfig& cfg, const sim::VirtualCell& cell);
+nlohmann::json SimulationReportJson(const ProcedureRun& run, const CellConfig& cfg,
+                                    const sim::VirtualCell& cell);
 
 // The same as a readable table.
 std::string SimulationReportText(const nlohmann::json& report);

@@ -7,63 +7,87 @@
 #include <string>
 
 namespace drillcal::workflow {
-Acceptance AcceptPosition(const PlateIdentification& id, const PlateScaleSummary& scale, const PositionCalibrationSummary& pos,
-                          size_t plate_holes) {
+Acceptance AcceptPosition(const PlateIdentification& id, const PlateScaleSummary& scale,
+                          const PositionCalibrationSummary& pos, size_t plate_holes) {
   Acceptance a;
   const size_t found = id.holes.size();
   if (found < 3) {
-    a.Raise(Verdict::kRed, Format("only %zu of %zu plate holes were identified: clean the plate and check the light", found, plate_holes));
+    a.Raise(
+        Verdict::kRed,
+        Format("only %zu of %zu plate holes were identified: clean the plate and check the light",
+               found, plate_holes));
   } else if (found < plate_holes) {
-    a.Raise(Verdict::kAmber, Format("%zu of %zu plate holes identified (missing: %s)", found, plate_holes,
-                               id.missing_ids.empty() ? "?" : id.missing_ids.front().c_str()));
+    a.Raise(Verdict::kAmber,
+            Format("%zu of %zu plate holes identified (missing: %s)", found, plate_holes,
+                   id.missing_ids.empty() ? "?" : id.missing_ids.front().c_str()));
   }
   // Plate holes are made to +/-0.01 mm: residuals above that mean a bad detection or a dirty hole.
   if (pos.rms_mm > 0.02) {
-    a.Raise(Verdict::kRed, Format("plate holes deviate from the plate drawing by %.4f mm rms (limit 0.02 mm): wrong plate or dirt in a hole", pos.rms_mm));
+    a.Raise(Verdict::kRed, Format("plate holes deviate from the plate drawing by %.4f mm rms "
+                                  "(limit 0.02 mm): wrong plate or dirt in a hole",
+                                  pos.rms_mm));
   } else if (pos.rms_mm > 0.01) {
-    a.Raise(Verdict::kAmber, Format("plate holes deviate from the drawing by %.4f mm rms (above the 0.01 mm plate tolerance)", pos.rms_mm));
+    a.Raise(Verdict::kAmber, Format("plate holes deviate from the drawing by %.4f mm rms (above "
+                                    "the 0.01 mm plate tolerance)",
+                                    pos.rms_mm));
   }
   const double rel = scale.px_per_mm > 0 ? scale.sigma_px_per_mm / scale.px_per_mm : 1.0;
   if (rel > 1e-3) {
-    a.Raise(Verdict::kRed, Format("the pixel scale is uncertain by %.3f%% (limit 0.1%%)", rel * 100));
+    a.Raise(Verdict::kRed,
+            Format("the pixel scale is uncertain by %.3f%% (limit 0.1%%)", rel * 100));
   } else if (rel > 2e-4) {
     a.Raise(Verdict::kAmber, Format("the pixel scale is uncertain by %.3f%%", rel * 100));
   }
   // 0.02 mm at the spindle is 40 % of a 0.05 mm hole budget.
   if (pos.sigma_spindle_mm > 0.05) {
-    a.Raise(Verdict::kRed, Format("the spindle position is uncertain by %.3f mm (limit 0.05 mm)", pos.sigma_spindle_mm));
+    a.Raise(Verdict::kRed, Format("the spindle position is uncertain by %.3f mm (limit 0.05 mm)",
+                                  pos.sigma_spindle_mm));
   } else if (pos.sigma_spindle_mm > 0.02) {
-    a.Raise(Verdict::kAmber, Format("the spindle position is uncertain by %.3f mm", pos.sigma_spindle_mm));
+    a.Raise(Verdict::kAmber,
+            Format("the spindle position is uncertain by %.3f mm", pos.sigma_spindle_mm));
   }
   if (a.verdict == Verdict::kGreen) {
-    a.reasons.insert(a.reasons.begin(), Format("all %zu plate holes identified; scale %.3f px/mm, spindle at (%.3f, %.3f) mm +/- %.3f mm",
-                                          found, scale.px_per_mm, pos.spindle_in_visual_mm.x(), pos.spindle_in_visual_mm.y(),
-                                          pos.sigma_spindle_mm));
+    a.reasons.insert(a.reasons.begin(), Format("all %zu plate holes identified; scale %.3f px/mm, "
+                                               "spindle at (%.3f, %.3f) mm +/- %.3f mm",
+                                               found, scale.px_per_mm, pos.spindle_in_visual_mm.x(),
+                                               pos.spindle_in_visual_mm.y(), pos.sigma_spindle_mm));
   }
   return a;
 }
 
 Acceptance AcceptDirection(const DirectionCalibrationSummary& s, bool sighting_used) {
   Acceptance a;
-  // Every 0.01 deg of camera rotation error moves each measured hole by ~0.04 mm (spindle ~215 mm away).
+  // Every 0.01 deg of camera rotation error moves each measured hole by ~0.04 mm (spindle ~215 mm
+  // away).
   if (s.sigma_rotation_deg > 0.03) {
-    a.Raise(Verdict::kRed, Format("the camera rotation is uncertain by %.3f deg (limit 0.03 deg): use longer moves or the spindle-hole sighting", s.sigma_rotation_deg));
+    a.Raise(Verdict::kRed, Format("the camera rotation is uncertain by %.3f deg (limit 0.03 deg): "
+                                  "use longer moves or the spindle-hole sighting",
+                                  s.sigma_rotation_deg));
   } else if (s.sigma_rotation_deg > 0.01) {
-    a.Raise(Verdict::kAmber, Format("the camera rotation is uncertain by %.3f deg", s.sigma_rotation_deg));
+    a.Raise(Verdict::kAmber,
+            Format("the camera rotation is uncertain by %.3f deg", s.sigma_rotation_deg));
   }
   if (std::abs(s.scale_ratio - 1.0) > 0.01) {
-    a.Raise(Verdict::kRed, Format("image displacements are %.2f%% off the robot moves: the pixel scale or the plate definition is wrong", (s.scale_ratio - 1) * 100));
+    a.Raise(Verdict::kRed, Format("image displacements are %.2f%% off the robot moves: the pixel "
+                                  "scale or the plate definition is wrong",
+                                  (s.scale_ratio - 1) * 100));
   } else if (std::abs(s.scale_ratio - 1.0) > 0.002) {
-    a.Raise(Verdict::kAmber, Format("image displacements are %.2f%% off the robot moves", (s.scale_ratio - 1) * 100));
+    a.Raise(Verdict::kAmber, Format("image displacements are %.2f%% off the robot moves",
+                                    (s.scale_ratio - 1) * 100));
   }
   // The paper accepts displacement errors below 0.06 mm.
   if (s.max_length_error_mm > 0.06) {
-    a.Raise(Verdict::kRed, Format("a hole moved %.3f mm more or less than the robot (limit 0.06 mm)", s.max_length_error_mm));
+    a.Raise(Verdict::kRed,
+            Format("a hole moved %.3f mm more or less than the robot (limit 0.06 mm)",
+                   s.max_length_error_mm));
   }
-  if (!sighting_used) a.reasons.push_back("without the spindle-hole sighting the angle rests on short moves only");
+  if (!sighting_used)
+    a.reasons.push_back("without the spindle-hole sighting the angle rests on short moves only");
   if (a.verdict == Verdict::kGreen) {
-    a.reasons.insert(a.reasons.begin(), Format("camera rotation %.4f +/- %.4f deg; moves match the image to %.2f%%", s.camera_rotation_deg,
-                                          s.sigma_rotation_deg, (s.scale_ratio - 1) * 100));
+    a.reasons.insert(
+        a.reasons.begin(),
+        Format("camera rotation %.4f +/- %.4f deg; moves match the image to %.2f%%",
+               s.camera_rotation_deg, s.sigma_rotation_deg, (s.scale_ratio - 1) * 100));
   }
   return a;
 }
@@ -71,17 +95,24 @@ Acceptance AcceptDirection(const DirectionCalibrationSummary& s, bool sighting_u
 Acceptance AcceptLaser(const LaserCalibrationSummary& s) {
   Acceptance a;
   if (s.rms_mm > 0.05) {
-    a.Raise(Verdict::kRed, Format("laser readings scatter %.3f mm around the fitted line (limit 0.05 mm): check the gauge blocks and the spot", s.rms_mm));
+    a.Raise(Verdict::kRed, Format("laser readings scatter %.3f mm around the fitted line (limit "
+                                  "0.05 mm): check the gauge blocks and the spot",
+                                  s.rms_mm));
   } else if (s.rms_mm > 0.01) {
-    a.Raise(Verdict::kAmber, Format("laser readings scatter %.3f mm around the fitted line", s.rms_mm));
+    a.Raise(Verdict::kAmber,
+            Format("laser readings scatter %.3f mm around the fitted line", s.rms_mm));
   }
   if (s.beam_angle_deg < 45) {
-    a.Raise(Verdict::kRed, Format("a beam angle of %.1f deg is implausibly flat for this mounting", s.beam_angle_deg));
+    a.Raise(Verdict::kRed, Format("a beam angle of %.1f deg is implausibly flat for this mounting",
+                                  s.beam_angle_deg));
   }
-  if (s.residuals_mm.size() < 3) a.Raise(Verdict::kAmber, "only two gauge heights: the fit cannot be checked");
+  if (s.residuals_mm.size() < 3)
+    a.Raise(Verdict::kAmber, "only two gauge heights: the fit cannot be checked");
   if (a.verdict == Verdict::kGreen) {
-    a.reasons.insert(a.reasons.begin(), Format("beam angle %.3f +/- %.3f deg from %zu gauges, residual %.4f mm rms", s.beam_angle_deg,
-                                          s.sigma_beam_angle_deg, s.residuals_mm.size(), s.rms_mm));
+    a.reasons.insert(
+        a.reasons.begin(),
+        Format("beam angle %.3f +/- %.3f deg from %zu gauges, residual %.4f mm rms",
+               s.beam_angle_deg, s.sigma_beam_angle_deg, s.residuals_mm.size(), s.rms_mm));
   }
   return a;
 }
@@ -89,12 +120,16 @@ Acceptance AcceptLaser(const LaserCalibrationSummary& s) {
 Acceptance AcceptLaserZero(const LaserZeroSummary& s) {
   Acceptance a;
   if (s.sigma_mm > 0.05) {
-    a.Raise(Verdict::kRed, Format("the laser readings at the safety height scatter %.3f mm (limit 0.05 mm): the robot or the part is moving", s.sigma_mm));
+    a.Raise(Verdict::kRed, Format("the laser readings at the safety height scatter %.3f mm (limit "
+                                  "0.05 mm): the robot or the part is moving",
+                                  s.sigma_mm));
   } else if (s.sigma_mm > 0.01) {
-    a.Raise(Verdict::kAmber, Format("the laser readings at the safety height scatter %.3f mm", s.sigma_mm));
+    a.Raise(Verdict::kAmber,
+            Format("the laser readings at the safety height scatter %.3f mm", s.sigma_mm));
   }
   if (a.verdict == Verdict::kGreen) {
-    a.reasons.insert(a.reasons.begin(), Format("s_z0 = %.4f mm +/- %.4f mm from %d readings", s.s_z0_mm, s.sigma_mean_mm, s.count));
+    a.reasons.insert(a.reasons.begin(), Format("s_z0 = %.4f mm +/- %.4f mm from %d readings",
+                                               s.s_z0_mm, s.sigma_mean_mm, s.count));
   }
   return a;
 }

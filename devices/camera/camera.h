@@ -29,7 +29,8 @@ struct CameraInfo {
   std::string model;         // vendor / model / serial, when known
 };
 
-// A camera delivering 8-bit grey frames; implementations: InSightCamera, AravisCamera, FolderCamera.
+// A camera delivering 8-bit grey frames; implementations: InSightCamera, AravisCamera,
+// FolderCamera.
 class Camera : public QObject {
   Q_OBJECT
 

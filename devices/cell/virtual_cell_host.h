@@ -4,11 +4,12 @@
 // server running the drillcal motion handshake, its laser behind a Keyence DL-EN1 server and its
 // camera behind a Cognex In-Sight server. Simulation mode connects the real clients to these
 // ports, so it exercises the same client code as a real cell.
-#include <QObject>
-#include <memory>
-
 #include "core/sim/virtual_cell.h"
 #include "devices/sim/device_simulators.h"
+
+#include <QObject>
+
+#include <memory>
 
 namespace drillcal::devices {
 
@@ -19,8 +20,8 @@ inline constexpr const char* kSimGaugeVariable = "DRILLCAL_SIM_GAUGE";
 class VirtualCellHost : public QObject {
   Q_OBJECT
  public:
-  explicit VirtualCellHost(drillcal::sim::VirtualCellConfig config, sim::DeviceSimulatorOptions options = {},
-                           QObject* parent = nullptr);
+  explicit VirtualCellHost(drillcal::sim::VirtualCellConfig config,
+                           sim::DeviceSimulatorOptions options = {}, QObject* parent = nullptr);
   ~VirtualCellHost() override;
   // Starts the three servers on 127.0.0.1 (ports 0: free ports); returns the bound ports.
   Result<sim::SimulatorPorts> Start(const sim::SimulatorPorts& requested = {});

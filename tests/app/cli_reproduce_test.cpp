@@ -1,8 +1,8 @@
 // drillcal-cli reproduce-paper: JSON shape and docs/REPRODUCTION.md agreeing with the code.
+#include "tests/app/run_process.h"
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
-
-#include "tests/app/run_process.h"
 
 using drillcal::testing::ReadAll;
 using drillcal::testing::RunProgram;

@@ -1,10 +1,10 @@
 // The export's verified robot write on the KUKAVARPROXY simulator: gate, write, read back, audit.
 #include "devices/robot/kuka_frame_writer.h"
 
+#include "devices/sim/device_simulators.h"
+
 #include <QCoreApplication>
 #include <catch2/catch.hpp>
-
-#include "devices/sim/device_simulators.h"
 
 using namespace drillcal;
 
@@ -25,7 +25,9 @@ QCoreApplication& App() {
 }
 }  // namespace
 
-TEST_CASE("KukaFrameWriter writes C * BASE_nominal into BASE_DATA[n], reads it back, and the gate refuses implausible frames") {
+TEST_CASE(
+    "KukaFrameWriter writes C * BASE_nominal into BASE_DATA[n], reads it back, and the gate "
+    "refuses implausible frames") {
   App();
   devices::sim::DeviceSimulators sims;
   auto ports = sims.Start();

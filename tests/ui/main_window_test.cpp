@@ -67,7 +67,7 @@ TEST_CASE("Next can be held back with a reason and steps can be locked") {
   CHECK(w.currentStep() == WizardStep::kLaser);  // and cannot be jumped to
   w.back();
   CHECK(w.currentStep() == WizardStep::kPosition);
-  // Phase 2 installs real pages.
+  // The wizard installs its pages the same way.
   auto* page = new QLabel(QStringLiteral("real page"));
   w.setStepPage(WizardStep::kExport, page);
   CHECK(w.stepPage(WizardStep::kExport) == page);

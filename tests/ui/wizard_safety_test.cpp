@@ -78,6 +78,23 @@ XyzAbc HelperPose(WorkflowController& c) {
   return *pose;
 }
 
+// File > Test devices: waits for the report and returns its rows as "check = result" lines.
+QString TestDevices(MainWindow& window, Wizard& wizard) {
+  emit window.testDevicesRequested();
+  const bool shown = WaitUntil(
+      [&] {
+        return wizard.testDevicesDialog() != nullptr &&
+               wizard.testDevicesDialog()->table()->rowCount() > 0;
+      },
+      30000);
+  if (!shown) return QStringLiteral("(no Test devices report within 30 s)");
+  QTableWidget* t = wizard.testDevicesDialog()->table();
+  QStringList rows;
+  for (int r = 0; r < t->rowCount(); ++r)
+    rows << t->item(r, 1)->text() + " = " + t->item(r, 2)->text();
+  return rows.join(QStringLiteral("\n"));
+}
+
 }  // namespace
 
 TEST_CASE(
@@ -137,18 +154,8 @@ TEST_CASE(
 
   // File > Test devices: every check with what it got; the drives switched off show as a note.
   SetControllerVariable(wizard.controller(), "$PERI_RDY", "FALSE");
-  emit window.testDevicesRequested();
-  REQUIRE(WaitUntil(
-      [&] {
-        return wizard.testDevicesDialog() != nullptr &&
-               wizard.testDevicesDialog()->table()->rowCount() > 0;
-      },
-      20000));
+  const QString all = TestDevices(window, wizard);
   TestDevicesDialog* dialog = wizard.testDevicesDialog();
-  QStringList rows;
-  for (int r = 0; r < dialog->table()->rowCount(); ++r)
-    rows << dialog->table()->item(r, 1)->text() + " = " + dialog->table()->item(r, 2)->text();
-  const QString all = rows.join(QStringLiteral("\n"));
   INFO(all.toStdString());
   CHECK(all.contains("$BASE = robot base = {X 0.0"));
   CHECK(all.contains("helper heartbeat (DRILLCAL_BEAT) = advancing"));
@@ -293,18 +300,8 @@ TEST_CASE(
     MainWindow window(real);
     Wizard wizard(window);
     window.show();
-    emit window.testDevicesRequested();
-    REQUIRE(WaitUntil(
-        [&] {
-          return wizard.testDevicesDialog() != nullptr &&
-                 wizard.testDevicesDialog()->table()->rowCount() > 0;
-        },
-        30000));
+    const QString all = TestDevices(window, wizard);
     TestDevicesDialog* dialog = wizard.testDevicesDialog();
-    QStringList rows;
-    for (int r = 0; r < dialog->table()->rowCount(); ++r)
-      rows << dialog->table()->item(r, 1)->text() + " = " + dialog->table()->item(r, 2)->text();
-    const QString all = rows.join(QStringLiteral("\n"));
     INFO(all.toStdString());
     CHECK(all.contains("$POS_ACT (TCP pose) = X "));
     CHECK(all.contains("frame size = 1600 x 1200 px"));

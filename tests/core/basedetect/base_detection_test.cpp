@@ -1,9 +1,9 @@
 #include "core/basedetect/base_detection.h"
 
-#include <catch2/catch.hpp>
-
 #include "core/basedetect/hole_frames.h"
 #include "tests/core/basedetect/synthetic.h"
+
+#include <catch2/catch.hpp>
 
 using namespace drillcal;
 using drillcal::testing::Measure;
@@ -11,14 +11,17 @@ using drillcal::testing::RandomFrame;
 using drillcal::testing::RandomPanel;
 
 namespace {
-double FrameError(const Rigid3& a, const Rigid3& b) { return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff(); }
+double FrameError(const Rigid3& a, const Rigid3& b) {
+  return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
+}
 }  // namespace
 
 TEST_CASE("All three methods recover a random frame exactly from noise-free holes") {
   std::mt19937_64 rng(1);
   for (int trial = 0; trial < 200; ++trial) {
     const Rigid3 truth = RandomFrame(rng, 20.0, 1.5);
-    const HoleList nominal = RandomPanel(rng, 3 + trial % 6, Eigen::Vector3d(1500, -2600, 1200), 800);
+    const HoleList nominal =
+        RandomPanel(rng, 3 + trial % 6, Eigen::Vector3d(1500, -2600, 1200), 800);
     const HoleList measured = Measure(nominal, truth, rng, 0.0);
     for (BaseMethod m : {BaseMethod::kDirect, BaseMethod::kLeastSquares, BaseMethod::kTwoHole}) {
       BaseDetectionOptions o;
@@ -115,7 +118,8 @@ TEST_CASE("Direct method: C = F(actual) * F(nominal)^-1 with the paper's frame a
   CHECK(s2->residuals[0].norm_mm < 1e-9);
 }
 
-TEST_CASE("Two-hole method: x = normal, y = P1->P2 orthogonalised, P2 off the tangent plane tolerated") {
+TEST_CASE(
+    "Two-hole method: x = normal, y = P1->P2 orthogonalised, P2 off the tangent plane tolerated") {
   const Eigen::Vector3d n(0, 1, 0);
   auto f = TwoHoleFrame({0, 0, 0}, {10, 0.3, 0}, n);  // P2 slightly off the tangent plane
   REQUIRE(f.ok());

@@ -1,7 +1,7 @@
-#include <catch2/catch.hpp>
-
 #include "core/basedetect/base_detection.h"
 #include "tests/core/basedetect/synthetic.h"
+
+#include <catch2/catch.hpp>
 
 using namespace drillcal;
 using drillcal::testing::Measure;
@@ -61,7 +61,8 @@ void MonteCarlo(BaseMethod method, const HoleList& nominal, double sigma, double
 void CheckAgreement(const Eigen::Matrix<double, 6, 6>& emp, const Eigen::Matrix<double, 6, 6>& pred,
                     const std::vector<double>& temp, const std::vector<double>& tpred) {
   for (int k = 0; k < 6; ++k) {
-    INFO("component " << k << " empirical sigma " << std::sqrt(emp(k, k)) << " predicted " << std::sqrt(pred(k, k)));
+    INFO("component " << k << " empirical sigma " << std::sqrt(emp(k, k)) << " predicted "
+                      << std::sqrt(pred(k, k)));
     CHECK(std::sqrt(emp(k, k)) == Approx(std::sqrt(pred(k, k))).epsilon(0.08));
   }
   for (size_t k = 0; k < temp.size(); ++k) {
@@ -101,7 +102,8 @@ TEST_CASE("Predicted covariance and target errors match Monte Carlo: two-hole wi
 TEST_CASE("Numeric covariance of the weighted fit equals the analytic sandwich formula") {
   std::mt19937_64 rng(13);
   HoleList nominal = RandomPanel(rng, 7, Eigen::Vector3d(-300, 1800, 900), 500);
-  for (size_t i = 0; i < nominal.size(); ++i) nominal[i].weight = 0.5 + 0.3 * static_cast<double>(i);
+  for (size_t i = 0; i < nominal.size(); ++i)
+    nominal[i].weight = 0.5 + 0.3 * static_cast<double>(i);
   const Rigid3 truth = RigidFromXyzAbc({3, 4, 5, 0.2, 0.1, -0.3});
   HoleList measured = Measure(nominal, truth, rng, 0.0);
   BaseDetectionOptions o;

@@ -1,8 +1,9 @@
-#include <catch2/catch.hpp>
-#include <limits>
-
 #include "core/basedetect/base_detection.h"
 #include "tests/core/basedetect/synthetic.h"
+
+#include <catch2/catch.hpp>
+
+#include <limits>
 
 using namespace drillcal;
 
@@ -24,7 +25,9 @@ Error Fails(const HoleList& n, const HoleList& m, BaseMethod method) {
   REQUIRE_FALSE(s.ok());
   return s.error();
 }
-bool Says(const Error& e, const std::string& what) { return e.message.find(what) != std::string::npos; }
+bool Says(const Error& e, const std::string& what) {
+  return e.message.find(what) != std::string::npos;
+}
 }  // namespace
 
 TEST_CASE("Collinear and coincident holes are refused by every method, with a reason") {

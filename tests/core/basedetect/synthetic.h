@@ -1,10 +1,10 @@
 #pragma once
 
 // Synthetic datum-hole layouts with known ground truth for base-detection tests.
-#include <random>
-
 #include "core/basedetect/base_detection.h"
 #include "core/geometry/pose.h"
+
+#include <random>
 
 namespace drillcal::testing {
 
@@ -14,8 +14,10 @@ inline Rigid3 RandomFrame(std::mt19937_64& rng, double t_mm, double r_deg) {
   return RigidFromXyzAbc({t(rng), t(rng), t(rng), r(rng), r(rng), r(rng)});
 }
 
-// n holes on a gently curved panel patch of size `extent_mm`, centred at `centre`, with surface normals.
-inline HoleList RandomPanel(std::mt19937_64& rng, int n, const Eigen::Vector3d& centre, double extent_mm) {
+// n holes on a gently curved panel patch of size `extent_mm`, centred at `centre`, with surface
+// normals.
+inline HoleList RandomPanel(std::mt19937_64& rng, int n, const Eigen::Vector3d& centre,
+                            double extent_mm) {
   std::uniform_real_distribution<double> u(-0.5 * extent_mm, 0.5 * extent_mm);
   HoleList holes;
   for (int i = 0; i < n; ++i) {
@@ -31,7 +33,8 @@ inline HoleList RandomPanel(std::mt19937_64& rng, int n, const Eigen::Vector3d& 
 }
 
 // Applies C to positions and normals, adds isotropic noise of `sigma_mm` to positions.
-inline HoleList Measure(const HoleList& nominal, const Rigid3& c, std::mt19937_64& rng, double sigma_mm) {
+inline HoleList Measure(const HoleList& nominal, const Rigid3& c, std::mt19937_64& rng,
+                        double sigma_mm) {
   std::normal_distribution<double> noise(0.0, 1.0);
   HoleList out = nominal;
   for (auto& h : out) {

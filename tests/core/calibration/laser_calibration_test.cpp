@@ -1,9 +1,10 @@
-#include <catch2/catch.hpp>
-#include <limits>
-#include <random>
-
 #include "core/calibration/calibration.h"
 #include "core/geometry/rotation.h"
+
+#include <catch2/catch.hpp>
+
+#include <limits>
+#include <random>
 
 using namespace drillcal;
 

@@ -1,22 +1,24 @@
-#include <catch2/catch.hpp>
-#include <limits>
-#include <random>
-
 #include "core/calibration/calibration.h"
 #include "core/geometry/rotation.h"
+
+#include <catch2/catch.hpp>
+
+#include <limits>
+#include <random>
 
 using namespace drillcal;
 
 namespace {
 // Pixel positions of the plate holes for a known scale, rotation and offset, plus noise.
-PixelHoles Project(const PlateDefinition& plate, double s, double rot_deg, const Eigen::Vector2d& origin_px,
-                   double noise_px, std::mt19937_64& rng) {
+PixelHoles Project(const PlateDefinition& plate, double s, double rot_deg,
+                   const Eigen::Vector2d& origin_px, double noise_px, std::mt19937_64& rng) {
   std::normal_distribution<double> g(0, 1);
   const double a = DegToRad(rot_deg);
   Eigen::Matrix2d r;
   r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
   PixelHoles out;
-  for (const auto& h : plate.holes) out[h.id] = origin_px + s * r * h.p_mm + noise_px * Eigen::Vector2d(g(rng), g(rng));
+  for (const auto& h : plate.holes)
+    out[h.id] = origin_px + s * r * h.p_mm + noise_px * Eigen::Vector2d(g(rng), g(rng));
   return out;
 }
 }  // namespace
@@ -59,8 +61,11 @@ TEST_CASE("Plate scale: pairs with the first hole only (the paper's d12..d15)") 
   o.plate = PaperFiveHolePlate();
   o.all_pairs = false;
   // Table 1 of the paper.
-  PixelHoles t1 = {{"P1", {872.5, 594.5}}, {"P2", {437.25, 344.5}}, {"P3", {1120.5, 158.25}},
-                   {"P4", {623.5, 1028.5}}, {"P5", {1307.25, 842}}};
+  PixelHoles t1 = {{"P1", {872.5, 594.5}},
+                   {"P2", {437.25, 344.5}},
+                   {"P3", {1120.5, 158.25}},
+                   {"P4", {623.5, 1028.5}},
+                   {"P5", {1307.25, 842}}};
   auto s = CalibratePlateScale(t1, o);
   REQUIRE(s.ok());
   CHECK(s->pairs.size() == 4);

@@ -1,6 +1,7 @@
 #include "core/geometry/pose.h"
 
 #include <catch2/catch.hpp>
+
 #include <random>
 
 using namespace drillcal;
@@ -13,7 +14,8 @@ TEST_CASE("XYZABC pose maps child points into the parent frame") {
   // Tool X after Rz(-90) points along base -Y.
   CHECK((p_in_base - Eigen::Vector3d(0, -10, 244)).norm() < 1e-12);
   // Tool Z after Rx(180) then Rz(-90) points along base -Z.
-  CHECK((base_from_tool.linear() * Eigen::Vector3d::UnitZ() + Eigen::Vector3d::UnitZ()).norm() < 1e-12);
+  CHECK((base_from_tool.linear() * Eigen::Vector3d::UnitZ() + Eigen::Vector3d::UnitZ()).norm() <
+        1e-12);
 }
 
 TEST_CASE("XYZABC <-> rigid randomised round trip") {
@@ -45,5 +47,6 @@ TEST_CASE("CompareFrames and FormatXyzAbc") {
   const FrameDifference d = CompareFrames(a, b);
   CHECK(d.translation_mm == Approx(5));
   CHECK(d.rotation_deg == Approx(2));
-  CHECK(FormatXyzAbc({12, -5, -12, -0.3, -0.05, -0.01}, 2) == "X 12.00 Y -5.00 Z -12.00 A -0.30 B -0.05 C -0.01");
+  CHECK(FormatXyzAbc({12, -5, -12, -0.3, -0.05, -0.01}, 2) ==
+        "X 12.00 Y -5.00 Z -12.00 A -0.30 B -0.05 C -0.01");
 }

@@ -1,6 +1,7 @@
 #include "core/geometry/rotation.h"
 
 #include <catch2/catch.hpp>
+
 #include <random>
 
 using namespace drillcal;
@@ -12,7 +13,8 @@ double MaxAbs(const Eigen::Matrix3d& m) { return m.cwiseAbs().maxCoeff(); }
 TEST_CASE("KUKA ABC check value from DEVICES.md") {
   const Eigen::Matrix3d r = RotationFromKukaAbc({30, 20, 10});
   Eigen::Matrix3d expected;
-  expected << 0.813798, -0.44097, 0.378522, 0.469846, 0.882564, 0.018028, -0.34202, 0.163176, 0.925417;
+  expected << 0.813798, -0.44097, 0.378522, 0.469846, 0.882564, 0.018028, -0.34202, 0.163176,
+      0.925417;
   CHECK(MaxAbs(r - expected) < 1e-5);
   const Abc back = KukaAbcFromRotation(r);
   CHECK(back.a_deg == Approx(30).margin(1e-12));
@@ -45,7 +47,8 @@ TEST_CASE("ABB quaternion: w >= 0 and non-normalised input is normalised") {
   // 170 deg and -170 deg about Z give w of the same sign.
   const QuatWxyz q = AbbQuaternionFromRotation(RotationFromKukaAbc({-170, 0, 0}));
   CHECK(q.w >= 0.0);
-  const Eigen::Matrix3d r = RotationFromAbbQuaternion({2 * 0.951549, 2 * 0.038135, 2 * 0.189308, 2 * 0.239298});
+  const Eigen::Matrix3d r =
+      RotationFromAbbQuaternion({2 * 0.951549, 2 * 0.038135, 2 * 0.189308, 2 * 0.239298});
   CHECK(MaxAbs(r - RotationFromKukaAbc({30, 20, 10})) < 1e-5);
 }
 
@@ -55,9 +58,10 @@ TEST_CASE("Fanuc WPR equals KUKA C, B, A") {
   CHECK(wpr.p_deg == Approx(20));
   CHECK(wpr.r_deg == Approx(30));
   // Fixed axes X, Y, Z: first W about X, then P about fixed Y, then R about fixed Z.
-  const Eigen::Matrix3d fixed = Eigen::AngleAxisd(DegToRad(30), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
-                                Eigen::AngleAxisd(DegToRad(20), Eigen::Vector3d::UnitY()).toRotationMatrix() *
-                                Eigen::AngleAxisd(DegToRad(10), Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d fixed =
+      Eigen::AngleAxisd(DegToRad(30), Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+      Eigen::AngleAxisd(DegToRad(20), Eigen::Vector3d::UnitY()).toRotationMatrix() *
+      Eigen::AngleAxisd(DegToRad(10), Eigen::Vector3d::UnitX()).toRotationMatrix();
   CHECK(MaxAbs(RotationFromFanucWpr({10, 20, 30}) - fixed) < 1e-15);
 }
 
@@ -69,8 +73,8 @@ TEST_CASE("KUKA ABC at and near B = +/-90 round-trips the matrix exactly") {
           const double bb = b > 0 ? b - eps : b + eps;
           const Eigen::Matrix3d r = RotationFromKukaAbc({a, bb, c});
           const Abc abc = KukaAbcFromRotation(r);
-          INFO("a=" << a << " b=" << bb << " c=" << c << " -> " << abc.a_deg << " " << abc.b_deg << " "
-                    << abc.c_deg);
+          INFO("a=" << a << " b=" << bb << " c=" << c << " -> " << abc.a_deg << " " << abc.b_deg
+                    << " " << abc.c_deg);
           CHECK(MaxAbs(RotationFromKukaAbc(abc) - r) < 1e-13);
           CHECK(std::abs(abc.b_deg) <= 90.0);
         }

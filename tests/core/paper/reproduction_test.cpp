@@ -1,6 +1,7 @@
 #include "core/paper/reproduction.h"
 
 #include <catch2/catch.hpp>
+
 #include <map>
 
 using namespace drillcal::paper;
@@ -20,27 +21,33 @@ TEST_CASE("Number classifier: reproduced, sign typo, digit typo, not reproduced"
   CHECK(why.find("sign") != std::string::npos);
   CHECK(ClassifyNumber(0.5513, 8.5513, 4, 1.5e-4, &why) == ReproVerdict::kTypo);
   CHECK(why.find("digit") != std::string::npos);
-  CHECK(ClassifyNumber(-0.0543, -0.0597, 4, 1.5e-4, &why) == ReproVerdict::kNotReproduced);  // two digits
+  CHECK(ClassifyNumber(-0.0543, -0.0597, 4, 1.5e-4, &why) ==
+        ReproVerdict::kNotReproduced);  // two digits
   CHECK(ClassifyNumber(-186.5838, -185.135, 4, 2e-3, &why) == ReproVerdict::kNotReproduced);
 }
 
 TEST_CASE("The paper's key findings are what the tables give") {
   const auto m = ByItem();
-  CHECK(m.at("Table 1 -> pixel scale from d12, d13, d14, d15 = 10 mm (px/mm)").verdict == ReproVerdict::kReproduced);
+  CHECK(m.at("Table 1 -> pixel scale from d12, d13, d14, d15 = 10 mm (px/mm)").verdict ==
+        ReproVerdict::kReproduced);
   CHECK(m.at("Table 1 -> Table 2: P2 y (mm)").verdict == ReproVerdict::kTypo);
   CHECK(m.at("Table 1 -> Table 2: P4 y (mm)").verdict == ReproVerdict::kTypo);
   CHECK(m.at("Table 1 -> Table 2: P1 x (mm)").verdict == ReproVerdict::kReproduced);
-  CHECK(m.at("Table 6 -> laser beam angle theta_z = arcsin(10/10.4) (deg)").verdict == ReproVerdict::kReproduced);
-  const auto& eq1 = m.at("Equation 1 -> spindle hole (dx, dy) in visual coordinates (mm), l1 = 185, l2 = 109");
+  CHECK(m.at("Table 6 -> laser beam angle theta_z = arcsin(10/10.4) (deg)").verdict ==
+        ReproVerdict::kReproduced);
+  const auto& eq1 =
+      m.at("Equation 1 -> spindle hole (dx, dy) in visual coordinates (mm), l1 = 185, l2 = 109");
   CHECK(eq1.verdict == ReproVerdict::kNotReproduced);
   const auto& scale = m.at("Table 7 -> Table 8: pixel scale the conversion actually used (px/mm)");
   CHECK(scale.ours[0] == Approx(46.42).margin(0.02));
-  const auto& lsq = m.at("Tables 8, 10 -> compensation frame, least squares method: X, Y, Z (mm), A, B, C (deg)");
+  const auto& lsq =
+      m.at("Tables 8, 10 -> compensation frame, least squares method: X, Y, Z (mm), A, B, C (deg)");
   CHECK(lsq.verdict == ReproVerdict::kNotReproduced);
   REQUIRE(lsq.ours.size() == 6);
   for (const auto& it : ReproducePaper()) {
     CHECK_FALSE(it.reason.empty());
-    CHECK((it.paper.empty() || it.paper.size() == it.ours.size() || it.item.find("bound") != std::string::npos ||
+    CHECK((it.paper.empty() || it.paper.size() == it.ours.size() ||
+           it.item.find("bound") != std::string::npos ||
            it.item.find("theta (deg)") != std::string::npos));
   }
 }

@@ -1,11 +1,6 @@
 // The whole procedure on the in-process virtual cell, scored against its hidden truth.
 #include "core/workflow/procedure.h"
 
-#include <catch2/catch.hpp>
-#include <cstdio>
-
-#include <unistd.h>
-
 #include "core/session/session_reader.h"
 #include "core/session/session_writer.h"
 #include "core/sim/virtual_cell.h"
@@ -13,6 +8,11 @@
 #include "core/workflow/session_restore.h"
 #include "core/workflow/sim_cell_io.h"
 #include "core/workflow/simulation_report.h"
+
+#include <catch2/catch.hpp>
+#include <unistd.h>
+
+#include <cstdio>
 
 using namespace drillcal;
 using namespace drillcal::workflow;
@@ -49,11 +49,16 @@ Outcome RunAll(const sim::VirtualCellConfig& vc) {
   if (!base) FAIL(base.error().message);
   const Rigid3 c_true = cell.TrueActualFromNominal();
   const auto actual = cell.TrueDatumHolesInBase();
-  for (size_t i = 0; i < base->holes.size(); ++i) o.hole_errors.push_back((base->holes[i].p_base - actual[i]).norm());
+  for (size_t i = 0; i < base->holes.size(); ++i)
+    o.hole_errors.push_back((base->holes[i].p_base - actual[i]).norm());
   for (const auto& [m, s] : base->frames) {
-    for (const auto& h : cfg.datum_holes) o.worst_datum[m] = std::max(o.worst_datum[m], (s.actual_from_nominal * h.p_mm - c_true * h.p_mm).norm());
+    for (const auto& h : cfg.datum_holes)
+      o.worst_datum[m] =
+          std::max(o.worst_datum[m], (s.actual_from_nominal * h.p_mm - c_true * h.p_mm).norm());
     for (size_t k = 0; k < cfg.program_holes.size(); ++k) {
-      o.worst_program[m] = std::max(o.worst_program[m], (s.actual_from_nominal * cfg.program_holes[k] - c_true * cfg.program_holes[k]).norm());
+      o.worst_program[m] = std::max(
+          o.worst_program[m],
+          (s.actual_from_nominal * cfg.program_holes[k] - c_true * cfg.program_holes[k]).norm());
       o.predicted_program[m] = std::max(o.predicted_program[m], s.target_errors[k].sigma_norm_mm);
     }
     o.verdict[m] = base->acceptance.at(m).verdict;
@@ -64,7 +69,8 @@ Outcome RunAll(const sim::VirtualCellConfig& vc) {
 void CheckCalibration(const Outcome& o) {
   CHECK(o.cal.px_per_mm == Approx(o.truth.px_per_mm).epsilon(1e-4));
   CHECK((o.cal.spindle_in_visual_mm - o.truth.spindle_in_visual_mm).norm() < 0.03);
-  CHECK(std::abs(o.cal.camera_rotation_deg - o.truth.camera_rotation_deg) < 4 * o.theta_sigma + 1e-3);
+  CHECK(std::abs(o.cal.camera_rotation_deg - o.truth.camera_rotation_deg) <
+        4 * o.theta_sigma + 1e-3);
   CHECK(o.cal.laser_beam_angle_deg == Approx(o.truth.laser_beam_angle_deg).margin(0.05));
   CHECK(o.cal.laser_zero_mm == Approx(o.truth.laser_zero_mm).margin(0.01));
   CHECK(o.cal.laser_reading_sign == o.truth.laser_reading_sign);
@@ -72,7 +78,8 @@ void CheckCalibration(const Outcome& o) {
 
 }  // namespace
 
-TEST_CASE("Full procedure on the default virtual cell recovers the head and the installation error") {
+TEST_CASE(
+    "Full procedure on the default virtual cell recovers the head and the installation error") {
   const Outcome o = RunAll(sim::VirtualCellConfig::Default());
   CheckCalibration(o);
   for (double e : o.hole_errors) CHECK(e < 0.05);
@@ -82,8 +89,10 @@ TEST_CASE("Full procedure on the default virtual cell recovers the head and the 
     CHECK(o.verdict.at(m) == Verdict::kGreen);
   }
   // The two-hole frame extrapolates one measured normal: its stated error must be honest.
-  CHECK(o.worst_program.at(BaseMethod::kTwoHole) < 3 * o.predicted_program.at(BaseMethod::kTwoHole));
-  for (const auto& [m, e] : o.worst_datum) std::printf("%s: worst datum-hole error %.4f mm\n", BaseMethodName(m), e);
+  CHECK(o.worst_program.at(BaseMethod::kTwoHole) <
+        3 * o.predicted_program.at(BaseMethod::kTwoHole));
+  for (const auto& [m, e] : o.worst_datum)
+    std::printf("%s: worst datum-hole error %.4f mm\n", BaseMethodName(m), e);
 }
 
 TEST_CASE("Full procedure with KUKA #X tool direction, another camera rotation and another error") {
@@ -115,7 +124,9 @@ TEST_CASE("A recorded session restores every step, the head calibration and the 
   SimCellIo io(cell);
   ProcedureHooks hooks;
   hooks.position = [&](const PositionStepResult& r) { return StorePosition(**w, sink, r, "test"); };
-  hooks.direction = [&](const DirectionStepResult& r) { return StoreDirection(**w, sink, r, "test"); };
+  hooks.direction = [&](const DirectionStepResult& r) {
+    return StoreDirection(**w, sink, r, "test");
+  };
   hooks.laser = [&](const LaserStepResult& r) { return StoreLaser(**w, sink, r, "test"); };
   hooks.zero = [&](const LaserZeroStepResult& r) { return StoreLaserZero(**w, sink, r, "test"); };
   hooks.base = [&](const BaseStepResult& r) { return StoreBase(**w, sink, cfg, r, "test"); };
@@ -133,7 +144,8 @@ TEST_CASE("A recorded session restores every step, the head calibration and the 
   CHECK(restored->position->scale.px_per_mm == run->position.scale.px_per_mm);
   CHECK_FALSE(restored->position->capture.image.empty());
   REQUIRE(restored->direction.has_value());
-  CHECK(restored->direction->summary.camera_rotation_deg == run->direction.summary.camera_rotation_deg);
+  CHECK(restored->direction->summary.camera_rotation_deg ==
+        run->direction.summary.camera_rotation_deg);
   REQUIRE(restored->laser.has_value());
   CHECK(restored->laser->heights_mm == run->laser.heights_mm);
   REQUIRE(restored->zero.has_value());
