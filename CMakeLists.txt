@@ -17,6 +17,18 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 option(DRILLCAL_BUILD_TESTS "Build the test executables" ON)
 option(DRILLCAL_BUILD_GUI "Build the Qt/VTK operator application" ON)
 option(DRILLCAL_BUILD_DEVICES "Build the Qt device layer" ON)
+# libFuzzer harnesses of the input parsers (tests/fuzz, docs/FUZZING.md); clang only. Every target
+# of the build is instrumented (coverage, ASan, UBSan), so use a separate build directory.
+option(DRILLCAL_FUZZ "Build the libFuzzer harnesses (clang; instruments everything)" OFF)
+if(DRILLCAL_FUZZ)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+  else()
+    message(WARNING "DRILLCAL_FUZZ needs clang (CXX=clang++-14); only the corpus replays are built")
+  endif()
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(DrillcalHelpers)

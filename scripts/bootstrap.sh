@@ -16,6 +16,8 @@ PACKAGES=(
   qt6-qpa-plugins libgl1-mesa-dri fonts-dejavu-core
   # tests
   catch2 xvfb xauth imagemagick
+  # fuzzing
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()
