@@ -10,6 +10,11 @@ endif()
 if(TARGET drillcal_ui AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
+# libFuzzer harnesses and the corpus replays (tests/fuzz/CMakeLists.txt: device parsers only when
+# drillcal_devices exists).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
 foreach(layer app installer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
