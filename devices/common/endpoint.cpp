@@ -44,7 +44,10 @@ Result<HostPort> ParseHostPort(std::string_view text, uint16_t default_port) {
   }
   if (out.host.empty()) return bad("the host is missing");
   for (char c : out.host) {
-    if (c <= ' ' || c == '/' || c == '@' || static_cast<unsigned char>(c) >= 0x7f)
+    // '[' and ']' only delimit an IPv6 address: a host holding one ("[[x]:1") would not read back
+    // from its own "host:port" form.
+    if (c <= ' ' || c == '/' || c == '@' || c == '[' || c == ']' ||
+        static_cast<unsigned char>(c) >= 0x7f)
       return bad("the host contains '" + std::string(1, c) + "'");
   }
   if (port_text.empty()) {

@@ -25,7 +25,7 @@ TEST_CASE("ParseHostPort accepts host:port, IPv6 in brackets and a default port"
 
 TEST_CASE("ParseHostPort rejects malformed addresses with a sentence") {
   for (const char* bad : {"", ":7000", "host:", "host:0", "host:65536", "host:70x", "::1:7000",
-                          "[::1", "a b:1", "host"}) {
+                          "[::1", "a b:1", "host", "[[1]:7000", "[a]b]:1", "a]b:1", "[]:1"}) {
     auto r = ParseHostPort(bad);
     INFO(bad);
     REQUIRE_FALSE(r.ok());
