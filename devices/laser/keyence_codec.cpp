@@ -82,8 +82,11 @@ Result<KeyenceValue> ParseEn1Value(std::string_view field, const En1Format& form
     v.kind = KeyenceValueKind::kUnderRange;
   if (raw == -99999998 || (format.short_special_set && raw == -99998))
     v.kind = KeyenceValueKind::kInvalid;
-  if (v.kind == KeyenceValueKind::kValue)
+  if (v.kind == KeyenceValueKind::kValue) {
+    // Beyond the over/under-range codes no reading exists ("+100020000" is not 1000.02 mm).
+    if (raw >= 99999999 || raw <= -99999999) return bad();
     v.value_mm = static_cast<double>(raw) / std::pow(10.0, format.decimal_places);
+  }
   return v;
 }
 

@@ -48,6 +48,26 @@ TEST_CASE("DL-EN1 special values of both sets are never read as distances") {
         KeyenceValueKind::kInvalid);
 }
 
+TEST_CASE("DL-EN1 fields beyond the range codes are refused, not read as distances") {
+  // Found by tests/fuzz/keyence_codec (corpus regress_en1_beyond_range_codes.txt): "+100020000"
+  // was read as 100.02 mm although no reading lies beyond the over-range code.
+  for (const char* field : {"+100020000", "-100000000", "+0999999999", "-0100000001", "+9999999999"}) {
+    INFO(field);
+    for (bool short_set : {true, false}) {
+      auto v = ParseEn1Value(field, En1Format{3, short_set});
+      REQUIRE_FALSE(v.ok());
+      CHECK(v.error().code == ErrorCode::kParse);
+    }
+  }
+  auto m0 = DecodeEn1M0("M0,+000012345,+100020000\r\n", En1Format{});
+  REQUIRE(m0.complete());
+  CHECK_FALSE(m0.result->ok());
+  auto largest = ParseEn1Value("+099999998", En1Format{3, true});
+  REQUIRE(largest.ok());
+  CHECK(largest->kind == KeyenceValueKind::kValue);
+  CHECK(largest->value_mm == Approx(99999.998));
+}
+
 TEST_CASE("DL-EN1 value formatting round-trips and maps unrepresentable values to codes") {
   const En1Format f{3, true};
   CHECK(FormatEn1Value(12.345, f) == "+000012345");
