@@ -1,7 +1,10 @@
 #include "core/sim/virtual_cell_config.h"
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <limits>
+#include <type_traits>
 #include <set>
 #include <sstream>
 
@@ -133,9 +136,35 @@ class ObjectReader {
   void Num(const char* key, T& v) {
     if (!Has(key)) return;
     if (!j_[key].is_number()) return Fail(std::string(key) + " must be a number");
-    const double d = j_[key].get<double>();
-    if (!std::isfinite(d)) return Fail(std::string(key) + " is not finite");
-    v = static_cast<T>(d);
+    if constexpr (std::is_integral_v<T>) {
+      // Whole numbers are checked against T's range: casting 1e111 or -1 to the int image size or
+      // the unsigned seed is undefined behaviour, and a seed of 2^63 + 1 must keep its digits.
+      const json& n = j_[key];
+      const std::string out_of_range = std::string(key) + " is out of range";
+      if (n.is_number_unsigned()) {
+        const uint64_t u = n.get<uint64_t>();
+        if (u > static_cast<uint64_t>(std::numeric_limits<T>::max())) return Fail(out_of_range);
+        v = static_cast<T>(u);
+      } else if (n.is_number_integer()) {
+        const int64_t i = n.get<int64_t>();
+        if (i < static_cast<int64_t>(std::numeric_limits<T>::min()) ||
+            (i > 0 && static_cast<uint64_t>(i) > static_cast<uint64_t>(std::numeric_limits<T>::max())))
+          return Fail(out_of_range);
+        v = static_cast<T>(i);
+      } else {
+        const double d = n.get<double>();
+        if (!(std::isfinite(d) && d == std::floor(d))) return Fail(std::string(key) + " must be a whole number");
+        // [min, max + 1): both bounds are powers of two (or 0), exact as doubles.
+        const double low = static_cast<double>(std::numeric_limits<T>::min());
+        const double high = (static_cast<double>(std::numeric_limits<T>::max() / 2) + 1.0) * 2.0;
+        if (!(d >= low && d < high)) return Fail(out_of_range);
+        v = static_cast<T>(d);
+      }
+    } else {
+      const double d = j_[key].get<double>();
+      if (!std::isfinite(d)) return Fail(std::string(key) + " is not finite");
+      v = static_cast<T>(d);
+    }
   }
   void Vec(const char* key, Eigen::Ref<Eigen::VectorXd> v) {
     if (!Has(key)) return;
