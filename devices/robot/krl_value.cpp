@@ -126,6 +126,9 @@ Result<KrlStruct> ParseKrlStruct(std::string_view text) {
       return ParseError(s, "expected a component name at position " + std::to_string(i));
     KrlField field;
     field.name = Upper(s.substr(name_begin, i - name_begin));
+    // Find() would return the first one: "{X 1, ..., X 5}" must not silently read as X 1.
+    if (out.Find(field.name) != nullptr)
+      return ParseError(s, "component " + field.name + " appears twice");
     skip_ws();
     const size_t value_end = ScanValue(s, i, stop);
     if (value_end == std::string_view::npos) return ParseError(s, "unbalanced braces or quotes");

@@ -72,6 +72,26 @@ TEST_CASE("Malformed KRL values are parse errors, never silently zero") {
   }
 }
 
+TEST_CASE("A component given twice is a parse error, not the first of the two") {
+  // Found by tests/fuzz/krl_value (corpus regress_duplicate_component.txt): "{AXIS: ..., A2 -90.0,
+  // ..., A2 -1.0E1}" read as A2 = -90 and did not even compare equal to itself.
+  for (const char* dup : {"{X 1.0, Y 2.0, Z 3.0, A 0, B 0, C 0, X 5.0}",
+                          "{FRAME: X 1, x 2, Y 0, Z 0, A 0, B 0, C 0}"}) {
+    INFO(dup);
+    auto s = ParseKrlStruct(dup);
+    REQUIRE_FALSE(s.ok());
+    CHECK(s.error().code == ErrorCode::kParse);
+    CHECK(s.error().message.find("appears twice") != std::string::npos);
+    CHECK_FALSE(ParseKrlFrame(dup).ok());
+  }
+  auto axis = ParseKrlAxis("{AXIS: A1 0.0, A2 -90.0, A3 90.0, A4 1.5, A5 45.5, A2 -1.0E1}");
+  CHECK_FALSE(axis.ok());
+  const std::string written = "{X 1.0, X 2.0}";
+  auto cmp = CompareWrittenValue(written, written);
+  REQUIRE_FALSE(cmp.ok());
+  CHECK(cmp.error().code == ErrorCode::kInvalidArgument);
+}
+
 TEST_CASE("ParseKrlStruct keeps nested, string, enum and bool components as text") {
   auto s = ParseKrlStruct(
       "{LDAT: VEL 2.0, ACC 100.0, APO_DIST 100, APO_FAC 50.0, ORI_TYP #VAR, CIRC_TYP #BASE, NAME[] "
