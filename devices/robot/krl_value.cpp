@@ -101,8 +101,11 @@ Result<KrlStruct> ParseKrlStruct(std::string_view text) {
   KrlStruct out;
   size_t i = 1;
   const size_t stop = s.size() - 1;
+  // The blanks Trimmed() removes: a value is scanned from where its trimmed text starts, so that
+  // "Y\n{..." is a structure (unbalanced here) and not the text "{..." (which would not read back).
+  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
   auto skip_ws = [&] {
-    while (i < stop && (s[i] == ' ' || s[i] == '\t')) ++i;
+    while (i < stop && blank(s[i])) ++i;
   };
   skip_ws();
   // Optional "TYPE:" prefix.
@@ -110,7 +113,7 @@ Result<KrlStruct> ParseKrlStruct(std::string_view text) {
     size_t k = i;
     while (k < stop && IsIdentChar(s[k])) ++k;
     size_t after = k;
-    while (after < stop && (s[after] == ' ' || s[after] == '\t')) ++after;
+    while (after < stop && blank(s[after])) ++after;
     if (k > i && after < stop && s[after] == ':') {
       out.type = Upper(s.substr(i, k - i));
       i = after + 1;

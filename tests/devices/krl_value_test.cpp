@@ -92,6 +92,26 @@ TEST_CASE("A component given twice is a parse error, not the first of the two") 
   CHECK(cmp.error().code == ErrorCode::kInvalidArgument);
 }
 
+TEST_CASE("A component value after a line end is scanned like one after a space") {
+  // Found by tests/fuzz/krl_value (corpus regress_value_after_line_end.txt): "{X 1.5,Y\n{ -0 ...}"
+  // gave Y the text "{ -0 ..." (an unbalanced structure), which FormatKrlStruct wrote and
+  // ParseKrlStruct then refused.
+  for (const char* bad : {"{X 1.5,Y\n{ -0 1.0}", "{X 1.5, Y\r\n\"abc, Z 1}"}) {
+    INFO(bad);
+    auto s = ParseKrlStruct(bad);
+    REQUIRE_FALSE(s.ok());
+    CHECK(s.error().code == ErrorCode::kParse);
+  }
+  auto ok = ParseKrlStruct("{FRAME:\r\n X 1.5,\n Y\n{A 1}\r\n, Z\t3}");
+  REQUIRE(ok.ok());
+  CHECK(ok->type == "FRAME");
+  REQUIRE(ok->fields.size() == 3);
+  CHECK(ok->fields[1].text == "{A 1}");
+  auto again = ParseKrlStruct(FormatKrlStruct(*ok));
+  REQUIRE(again.ok());
+  CHECK(again->fields[1].text == "{A 1}");
+}
+
 TEST_CASE("ParseKrlStruct keeps nested, string, enum and bool components as text") {
   auto s = ParseKrlStruct(
       "{LDAT: VEL 2.0, ACC 100.0, APO_DIST 100, APO_FAC 50.0, ORI_TYP #VAR, CIRC_TYP #BASE, NAME[] "
