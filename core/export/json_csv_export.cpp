@@ -6,7 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
 
 namespace drillcal::robot_export {
 namespace {
@@ -113,15 +115,26 @@ Result<std::string> WriteJsonExport(const ExportRequest& r) {
   return j.dump(2) + "\n";
 }
 
+namespace {
+// An integer JSON value that get<int>() returns unchanged (4294967297 would wrap to 1).
+bool IntegerFits(const nlohmann::json& v) {
+  if (v.is_number_unsigned()) return v.get<std::uint64_t>() <= static_cast<std::uint64_t>(INT_MAX);
+  return v.is_number_integer() && v.get<std::int64_t>() >= INT_MIN &&
+         v.get<std::int64_t>() <= INT_MAX;
+}
+}  // namespace
+
 Result<ParsedExport> ParseJsonExport(const std::string& t) {
   const nlohmann::json j = nlohmann::json::parse(t, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return MakeError(ErrorCode::kParse, "not a JSON object");
-  if (j.value("format", "") != kFormat) {
+  // j.value("format", "") would throw for a "format" that is not a string.
+  const auto format = j.find("format");
+  if (format == j.end() || !format->is_string() || format->get<std::string>() != kFormat) {
     return MakeError(
         ErrorCode::kParse,
         std::string("not a drillcal frame export (\"format\" is not \"") + kFormat + "\")");
   }
-  if (!j.contains("format_version") || !j["format_version"].is_number_integer() ||
+  if (!j.contains("format_version") || !IntegerFits(j["format_version"]) ||
       j["format_version"].get<int>() > kFormatVersion) {
     return MakeError(ErrorCode::kUnsupported,
                      "frame export format_version is missing or newer than this build reads");
@@ -146,10 +159,12 @@ Result<ParsedExport> ParseJsonExport(const std::string& t) {
     p.frame = *c;
   }
   p.frame_values = XyzAbcFromRigid(p.frame);
-  if (j.contains("base_index") && j["base_index"].is_number_integer())
-    p.base_index = j["base_index"].get<int>();
-  if (j.contains("pr_index") && j["pr_index"].is_number_integer())
-    p.pr_index = j["pr_index"].get<int>();
+  for (const char* key : {"base_index", "pr_index"}) {
+    if (!j.contains(key) || !j[key].is_number_integer()) continue;
+    if (!IntegerFits(j[key]))
+      return MakeError(ErrorCode::kParse, std::string("'") + key + "' is out of range");
+    (std::string(key) == "base_index" ? p.base_index : p.pr_index) = j[key].get<int>();
+  }
   if (j.contains("name") && j["name"].is_string()) p.name = j["name"].get<std::string>();
   return p;
 }

@@ -334,6 +334,23 @@ TEST_CASE("parsers refuse malformed exports with a reason", "[export]") {
     j = nlohmann::json::parse(t);
     j["format_version"] = 2;
     CHECK(ParseJsonExport(j.dump()).error().code == ErrorCode::kUnsupported);
+    // A "format" that is not a string threw nlohmann's type_error out of the parser (reproduced
+    // with tests/fuzz/frame_export, corpus regress_json_format_not_string.txt).
+    for (const char* other : {R"({"format": 1})", R"({"format": null})", R"({"format": [1]})"}) {
+      INFO(other);
+      auto e = ParseJsonExport(other);
+      REQUIRE_FALSE(e.ok());
+      CHECK(e.error().code == ErrorCode::kParse);
+    }
+    // Integers beyond int wrapped: format_version 2^32 + 1 read as 1, base_index 2^32 + 3 as 3.
+    j = nlohmann::json::parse(t);
+    j["format_version"] = 4294967297ull;
+    CHECK(ParseJsonExport(j.dump()).error().code == ErrorCode::kUnsupported);
+    j = nlohmann::json::parse(t);
+    j["base_index"] = 4294967299ull;
+    CHECK(ParseJsonExport(j.dump()).error().code == ErrorCode::kParse);
+    j["base_index"] = -4294967293ll;
+    CHECK(ParseJsonExport(j.dump()).error().code == ErrorCode::kParse);
   }
   SECTION("CSV") {
     r.name = "Base, \"left\"";
