@@ -23,6 +23,10 @@ std::string Upper(std::string s);
 // Shortest text that reads back to the same double (locale independent).
 std::string ShortestDouble(double v);
 
+// A run of decimal digits (as a regex's (\d+) matched it) as an int; nullopt beyond INT_MAX
+// (std::stoi would throw std::out_of_range).
+std::optional<int> ParseIndex(const std::string& digits);
+
 // "line N: <message>" parse error.
 Error LineError(int line, const std::string& message);
 

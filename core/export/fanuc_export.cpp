@@ -133,17 +133,26 @@ Result<ParsedExport> ParseFanuc(const std::string& t) {
       return text::LineError(line_no, "not a TP line: '" + raw + "'");
     const std::string st = m[1].str();
     std::smatch s;
+    // Register and frame numbers: (\d+) may be longer than an int (std::stoi would throw).
+    const auto number = [&](int group) { return text::ParseIndex(s[group].str()); };
+    const auto out_of_range = [&](int group) {
+      return text::LineError(line_no, "the number " + s[group].str() + " is out of range");
+    };
     if (std::regex_match(st, s, kElement)) {
       auto v = ParseNumber(s[3].str());
       if (!v) return text::LineError(line_no, "'" + s[3].str() + "' is not a number");
-      prs[std::stoi(s[1].str())][std::stoi(s[2].str()) - 1] = v;
+      if (!number(1)) return out_of_range(1);
+      prs[*number(1)][*number(2) - 1] = v;  // ([1-6])
     } else if (std::regex_match(st, s, kZero)) {
-      prs[std::stoi(s[1].str())];
-      if (s[2].matched) comments[std::stoi(s[1].str())] = s[2].str();
+      if (!number(1)) return out_of_range(1);
+      prs[*number(1)];
+      if (s[2].matched) comments[*number(1)] = s[2].str();
     } else if (std::regex_match(st, s, kUframe)) {
       if (uframe != 0) return text::LineError(line_no, "a second UFRAME assignment");
-      uframe = std::stoi(s[1].str());
-      uframe_pr = std::stoi(s[2].str());
+      if (!number(1)) return out_of_range(1);
+      if (!number(2)) return out_of_range(2);
+      uframe = *number(1);
+      uframe_pr = *number(2);
       uframe_line = line_no;
     } else if (std::regex_match(st, s, kRemark)) {
       auto v = ParseNumber(s[3].str());

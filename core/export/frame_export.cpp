@@ -182,6 +182,14 @@ std::optional<double> ParseNumber(const std::string& text) {
 
 namespace text {
 
+std::optional<int> ParseIndex(const std::string& digits) {
+  int v = 0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size() || v < 0)
+    return std::nullopt;
+  return v;
+}
+
 std::vector<std::string> SplitLines(const std::string& t) {
   std::vector<std::string> out;
   std::string cur;

@@ -218,6 +218,8 @@ Result<ParsedExport> ParseCsvExport(const std::string& t) {
     auto index = ParseNumber((*f)[1]);
     if (!index || *index != std::floor(*index))
       return text::LineError(line_no, "base_index is not an integer");
+    if (*index < 0 || *index > INT_MAX)  // the cast below would be undefined
+      return text::LineError(line_no, "base_index is out of range");
     p.base_index = static_cast<int>(*index);
     p.name = (*f)[2];
     const std::string& which = (*f)[0];

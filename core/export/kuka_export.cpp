@@ -81,7 +81,9 @@ Result<std::vector<KukaBase>> ParseKukaBases(const std::string& t) {
     if (std::regex_match(line, m, kData)) {
       auto frame = ParseKukaFrame(m[2].str());
       if (!frame) return LineError(line_no, frame.error().message);
-      const int index = std::stoi(m[1].str());
+      const auto parsed_index = text::ParseIndex(m[1].str());
+      if (!parsed_index) return LineError(line_no, "the base index " + m[1].str() + " is out of range");
+      const int index = *parsed_index;
       bool seen = false;
       for (const auto& b : out) {
         if (b.index != index) continue;
@@ -94,7 +96,9 @@ Result<std::vector<KukaBase>> ParseKukaBases(const std::string& t) {
       }
       if (!seen) out.push_back(KukaBase{index, *frame, "", line_no});
     } else if (std::regex_match(line, m, kName)) {
-      names[std::stoi(m[1].str())] = m[2].str();
+      const auto index = text::ParseIndex(m[1].str());
+      if (!index) return LineError(line_no, "the base index " + m[1].str() + " is out of range");
+      names[*index] = m[2].str();
     } else if (text::Upper(line).rfind("BASE_DATA", 0) == 0 ||
                text::Upper(line).rfind("BASE_NAME", 0) == 0) {
       return LineError(line_no, "malformed line: '" + line + "'");
@@ -162,7 +166,7 @@ Result<ParsedExport> ParseKuka(const std::string& t) {
     const int line_no = static_cast<int>(i + 1);
     const std::string line = text::Trim(lines[i]);
     std::smatch m;
-    if (std::regex_match(line, m, kSelect) && std::stoi(m[1].str()) != p.base_index) {
+    if (std::regex_match(line, m, kSelect) && text::ParseIndex(m[1].str()) != p.base_index) {
       return LineError(line_no, "$BASE selects BASE_DATA[" + m[1].str() +
                                     "], but the text sets BASE_DATA[" +
                                     std::to_string(p.base_index) + "]");

@@ -366,6 +366,42 @@ TEST_CASE("parsers refuse malformed exports with a reason", "[export]") {
   }
 }
 
+TEST_CASE("register, base and frame numbers beyond int are parse errors, never exceptions",
+          "[export]") {
+  // std::stoi threw std::out_of_range out of the KUKA and Fanuc parsers for a (\d+) longer than
+  // an int, and the CSV reader cast base_index 1e300 to int (undefined behaviour); reproduced
+  // with tests/fuzz/frame_export (corpus regress_*_index_out_of_range.txt).
+  ExportRequest r;
+  r.actual_from_nominal = RigidFromXyzAbc(XyzAbc{1, 2, 3, 0.1, 0.2, 0.3});
+  const std::string huge = "99999999999";
+  const std::string kuka = WriteExport(ExportFormat::kKuka, r).value();
+  const std::string fanuc = WriteExport(ExportFormat::kFanuc, r).value();
+  const std::string csv = WriteExport(ExportFormat::kCsv, r).value();
+  auto replace_all = [](std::string t, const std::string& from, const std::string& to) {
+    for (auto at = t.find(from); at != std::string::npos; at = t.find(from, at + to.size()))
+      t.replace(at, from.size(), to);
+    return t;
+  };
+  const std::string bad[][2] = {
+      {"kuka", replace_all(kuka, "BASE_DATA[1]", "BASE_DATA[" + huge + "]")},
+      {"kuka", replace_all(kuka, "BASE_NAME[1,]", "BASE_NAME[" + huge + ",]")},
+      {"kuka", replace_all(kuka, "$BASE=BASE_DATA[1]", "$BASE=BASE_DATA[" + huge + "]")},
+      {"fanuc", replace_all(fanuc, "PR[1,", "PR[" + huge + ",")},
+      {"fanuc", replace_all(fanuc, "UFRAME[1]=PR[1", "UFRAME[" + huge + "]=PR[1")},
+      {"fanuc", replace_all(fanuc, "UFRAME[1]=PR[1", "UFRAME[1]=PR[" + huge)},
+      {"csv", replace_all(csv, "actual_from_nominal,1,", "actual_from_nominal,1e300,")},
+      {"csv", replace_all(csv, "actual_from_nominal,1,", "actual_from_nominal,-4,")}};
+  for (const auto& [format, text] : bad) {
+    INFO(format << ":\n" << text);
+    auto parsed = ParseExport(*ParseExportFormat(format), text);
+    REQUIRE_FALSE(parsed.ok());
+    CHECK(parsed.error().code == ErrorCode::kParse);
+  }
+  CHECK(text::ParseIndex("2147483647") == 2147483647);
+  CHECK_FALSE(text::ParseIndex("2147483648").has_value());
+  CHECK_FALSE(text::ParseIndex("").has_value());
+}
+
 TEST_CASE("invalid export requests are refused before anything is written", "[export]") {
   ExportRequest r;
   r.base_index = 33;
