@@ -13,6 +13,9 @@ void Decode(const nlohmann::json& j, double& out) {
 void Decode(const nlohmann::json& j, int& out) {
   if (!j.is_number_integer())
     throw CodecError(std::string("expected an integer, got ") + j.type_name());
+  // get<int64_t>() wraps an unsigned beyond INT64_MAX (18446744073709551615 would read as -1).
+  if (j.is_number_unsigned() && j.get<std::uint64_t>() > static_cast<std::uint64_t>(INT32_MAX))
+    throw CodecError("integer out of range");
   const auto v = j.get<std::int64_t>();
   if (v < INT32_MIN || v > INT32_MAX) throw CodecError("integer out of range");
   out = static_cast<int>(v);

@@ -212,6 +212,19 @@ TEST_CASE("bad JSON is refused with the path of the bad field", "[session][json]
           "result 4: 'residuals' > [0]: 'd_mm' > [1]: expected a number, got null (NaN or "
           "infinity when written?)");
   }
+  SECTION("an integer beyond int, also one that a signed read would wrap") {
+    // 18446744073709551615 read as -1 (found while writing tests/fuzz/session_payload, corpus
+    // regress_unsigned_integer_wraps.json).
+    for (const char* index : {"18446744073709551615", "9223372036854775808", "2147483648"}) {
+      INFO(index);
+      auto r = FromJson<session::DirectionCapture>(nlohmann::json::parse(
+          std::string(R"({"move_index": )") + index +
+          R"(, "phase": "before", "base_from_tool": {"x": 0, "y": 0, "z": 0, "a": 0, "b": 0, "c": 0},
+              "holes": {}})"));
+      REQUIRE_FALSE(r.ok());
+      CHECK(r.error().message.find("integer out of range") != std::string::npos);
+    }
+  }
   SECTION("a missing field") {
     j.erase("rms_mm");
     auto r = FromJson<BaseDetectionSummary>(j);
