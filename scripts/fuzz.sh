@@ -52,8 +52,16 @@ for n in "${NAMES[@]}"; do
   fi
   printf '%-16s %12s %8s %s\n' "$n" "${execs:-?}" "${secs:-?}" "$result"
   if [ "$rc" -eq 0 ] && [ "${FUZZ_MERGE:-0}" = 1 ]; then
-    nice -n 10 "$BUILD/bin/${n}_fuzz" -merge=1 -rss_limit_mb=2048 "$CORPUS/$n" "$work" \
-      >"$BUILD/fuzz-artifacts/$n.merge.log" 2>&1
+    # Seeds and reproducers stay; of everything else only what adds edge coverage to them.
+    fresh="$BUILD/fuzz-merge/$n"
+    rm -rf "$fresh"
+    mkdir -p "$fresh"
+    find "$CORPUS/$n" -maxdepth 1 -type f \( -name 'seed_*' -o -name 'regress_*' \) \
+      -exec cp {} "$fresh"/ \;
+    nice -n 10 "$BUILD/bin/${n}_fuzz" -merge=1 -use_counters=0 -rss_limit_mb=2048 \
+      "$fresh" "$CORPUS/$n" "$work" >"$BUILD/fuzz-artifacts/$n.merge.log" 2>&1
+    find "$CORPUS/$n" -maxdepth 1 -type f ! -name 'seed_*' ! -name 'regress_*' -delete
+    cp -n "$fresh"/* "$CORPUS/$n"/
   fi
 done
 
