@@ -13,11 +13,16 @@ cd "$(dirname "$0")/.."
 nice -n 10 cmake --preset asan
 nice -n 10 cmake --build --preset asan
 
-# The test preset sends every ASan/UBSan/LSan report to build-asan/sanitizer-report.<pid> (one file
-# per process that reported), so reports from child processes are caught too, even when a test
-# only checks their exit code.
+# Reports are found three ways, so one from a child process (a drillcal-cli a test starts) is
+# caught even when the test only checks its exit code:
+# - the test preset sends every ASan/LSan report to build-asan/sanitizer-report.<pid> (one file per
+#   process that reported);
+# - UBSan (a separate runtime with GCC, it ignores log_path) aborts the process (SIGABRT, not an
+#   exit code a test expects) and writes to stderr, which CTest keeps for every test, passed or
+#   not, in build-asan/Testing/Temporary/LastTest.log: that log is searched for reports too.
 reports=build-asan/sanitizer-report
-rm -f "$reports".*
+ctest_log=build-asan/Testing/Temporary/LastTest.log
+rm -f "$reports".* "$ctest_log"
 
 # Excluded from this run:
 # - installer/deb_unpacks_and_runs: it packages the build tree; a .deb of sanitizer-instrumented
@@ -33,11 +38,18 @@ shopt -s nullglob
 found=("$reports".*)
 if [ ${#found[@]} -gt 0 ]; then
   echo
-  echo "test-sanitizers: ${#found[@]} sanitizer report(s):"
+  echo "test-sanitizers: ${#found[@]} sanitizer report file(s):"
   for f in "${found[@]}"; do
     echo "==== $f"
     cat "$f"
   done
+  status=1
+fi
+pattern='runtime error:|ERROR: (Address|Leak|UndefinedBehavior)Sanitizer|SUMMARY: (Address|Leak|UndefinedBehavior)Sanitizer'
+if [ -f "$ctest_log" ] && grep -Eq "$pattern" "$ctest_log"; then
+  echo
+  echo "test-sanitizers: sanitizer report(s) in the test output ($ctest_log):"
+  grep -En -B2 -A20 "$pattern" "$ctest_log" | head -300
   status=1
 fi
 if [ "$status" -eq 0 ]; then
