@@ -94,13 +94,14 @@ void DeviceStatusBar::refresh() {
                  DeviceStateName(s.state));
     if (!s.address.isEmpty()) line += QStringLiteral(" &mdash; %1").arg(s.address.toHtmlEscaped());
     if (s.simulated) line += tr(" (simulated)");
-    if (!s.summary.isEmpty() && s.state == DeviceState::kConnected)
-      line += QStringLiteral(" &mdash; %1").arg(s.summary.toHtmlEscaped());
     if (!s.detail.isEmpty() && s.state == DeviceState::kError)
       line +=
           QStringLiteral(": <span style='color:#c62828'>%1</span>").arg(s.detail.toHtmlEscaped());
     labels_[i]->setText(line);
-    labels_[i]->setToolTip(s.detail);
+    // The controller state (mode, override, helper) is in the tooltip: in the line it wrapped the
+    // strip to two lines at 1280x800 (ui/layout).
+    labels_[i]->setToolTip(s.summary.isEmpty() ? s.detail
+                                               : s.summary + QStringLiteral("\n") + s.detail);
   }
   banner_->setVisible(any_simulated);
 }

@@ -89,7 +89,10 @@ Result<NormalProbe> ProbeNormal(CellIo& io, const CellConfig& cfg, const HeadCal
       return s.error();
     }
     auto v = detail::ReadLaserAveraged(io, cfg.laser_samples);
-    if (!v) return MakeError(v.error().code, "surface normal at " + id + ": " + v.error().message);
+    if (!v)
+      return FromDevice(
+          MakeError(v.error().code, "surface normal at " + id + ": " + v.error().message),
+          v.error().source);
     a.row(i + 1) << 1, o.x(), o.y();
     z(i + 1) = SurfaceDepthMm(*v, cal);
   }
@@ -165,7 +168,9 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
   double reading = 0;
   for (int iter = 0;; ++iter) {
     auto v = detail::ReadLaserAveraged(io, cfg.laser_samples);
-    if (!v) return MakeError(v.error().code, "datum hole " + m.id + ": " + v.error().message);
+    if (!v)
+      return FromDevice(MakeError(v.error().code, "datum hole " + m.id + ": " + v.error().message),
+                        v.error().source);
     reading = *v;
     m.observation = HoleObservation{hole->centre_px, reading, cap.base_from_tool};
     m.p_base = HoleInBase(m.observation, cal);

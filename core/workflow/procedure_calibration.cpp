@@ -21,7 +21,9 @@ Result<Capture> CaptureHere(CellIo& io, const HoleDetectorOptions& detector) {
   if (!img) return img.error();
   c.image = *img;
   auto det = DetectHoles(c.image, detector);
-  if (!det) return MakeError(det.error().code, "hole detection: " + det.error().message);
+  if (!det)
+    return FromDevice(MakeError(det.error().code, "hole detection: " + det.error().message),
+                      det.error().source);
   c.detection = *det;
   return c;
 }
@@ -38,7 +40,8 @@ Result<double> ReadLaserAveraged(CellIo& io, int n) {
 
 Status Move(CellIo& io, const XyzAbc& target, const std::string& why) {
   auto s = io.MoveTo(target, why);
-  if (!s) return MakeError(s.error().code, why + ": " + s.error().message);
+  if (!s)
+    return FromDevice(MakeError(s.error().code, why + ": " + s.error().message), s.error().source);
   return Ok{};
 }
 
@@ -135,9 +138,10 @@ Result<std::pair<Capture, PlateIdentification>> CapturePlate(CellIo& io, const C
   if (!cap) return cap.error();
   auto id = IdentifyPlateHoles(cap->detection.holes, cfg.plate, IdOptions(cfg));
   if (!id) {
-    return MakeError(id.error().code, "the calibration plate was not recognised (" +
-                                          std::to_string(cap->detection.holes.size()) +
-                                          " holes detected): " + id.error().message);
+    return FromDevice(MakeError(id.error().code, "the calibration plate was not recognised (" +
+                                                     std::to_string(cap->detection.holes.size()) +
+                                                     " holes detected): " + id.error().message),
+                      id.error().source);
   }
   return std::make_pair(std::move(*cap), std::move(*id));
 }
@@ -320,8 +324,9 @@ Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg,
     if (auto s = io.AskOperator(req); !s) return s.error();
     auto v = detail::ReadLaserAveraged(io, cfg.laser_samples);
     if (!v)
-      return MakeError(v.error().code,
-                       Format("laser calibration, gauge %.0f mm: ", g) + v.error().message);
+      return FromDevice(MakeError(v.error().code, Format("laser calibration, gauge %.0f mm: ", g) +
+                                                      v.error().message),
+                        v.error().source);
     // A gauge that is not under the spot (or the previous one left in place) reads as the last
     // one did: a block of another height must change the reading by about that height (by
     // 1/sin of the beam angle; half of it is a safe bound). Asked again twice, then refused.
@@ -344,8 +349,10 @@ Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg,
       if (auto s = io.AskOperator(retry); !s) return s.error();
       v = detail::ReadLaserAveraged(io, cfg.laser_samples);
       if (!v)
-        return MakeError(v.error().code,
-                         Format("laser calibration, gauge %.0f mm: ", g) + v.error().message);
+        return FromDevice(
+            MakeError(v.error().code,
+                      Format("laser calibration, gauge %.0f mm: ", g) + v.error().message),
+            v.error().source);
     }
     r.heights_mm.push_back(g);
     r.readings_mm.push_back(*v);
@@ -375,7 +382,9 @@ Result<LaserZeroStepResult> RunLaserZero(CellIo& io, const CellConfig& cfg, Meas
   LaserZeroStepResult r;
   for (int i = 0; i < cfg.zero_samples; ++i) {
     auto v = io.ReadLaserMm();
-    if (!v) return MakeError(v.error().code, "laser zero: " + v.error().message);
+    if (!v)
+      return FromDevice(MakeError(v.error().code, "laser zero: " + v.error().message),
+                        v.error().source);
     r.readings_mm.push_back(*v);
     session::LaserZeroReading rec{*v, cfg.safety_height_mm};
     if (auto s = sink.Record(session::Step::kLaserZeroing, session::kinds::kLaserZero,

@@ -122,10 +122,10 @@ TEST_CASE(
   INFO(robot.toStdString());
   CHECK(robot.contains("T1 (hold enabling switch) - override 100 % - drives ready"));
   CHECK(strip->status(DeviceKind::kRobot).state == DeviceState::kConnected);
-  // ... and the visible line says it, not only the tooltip.
-  REQUIRE(
-      WaitUntil([&] { return strip->text(DeviceKind::kRobot).contains("helper running"); }, 10000));
-  CHECK(strip->text(DeviceKind::kRobot).contains("T1, override 100 %"));
+  // ... and its short form, in the strip's tooltip.
+  REQUIRE(WaitUntil(
+      [&] { return strip->status(DeviceKind::kRobot).summary.contains("helper running"); }, 10000));
+  CHECK(strip->status(DeviceKind::kRobot).summary.contains("T1, override 100 %"));
 
   // Drives off: step 1 says so and nothing was shown to the operator.
   SetControllerVariable(wizard.controller(), "$PERI_RDY", "FALSE");
