@@ -527,20 +527,10 @@ Status WorkflowWorker::EnsureConnected() {
       return MakeError(keyence.error().code,
                        "Laser address \"" + settings_.laser_address.toStdString() +
                            "\" (Keyence DL-EN1 HOST:PORT): " + keyence.error().message);
-    // One address for two devices is a wiring or typing mistake (the laser answering for the
-    // camera looked green until step 3).
-    const auto host_port = [](QString a) {
-      a = a.trimmed();
-      const int scheme = a.indexOf(QStringLiteral("://"));
-      return scheme >= 0 ? a.mid(scheme + 3) : a;
-    };
-    const QString r = host_port(settings_.robot_address), l = host_port(settings_.laser_address),
-                  c = host_port(settings_.camera_address);
-    if (r == l || r == c || l == c)
+    // One address for two devices (and every other settings rule): the rules Settings applies.
+    if (const QString problem = settings_.Validate(); !problem.isEmpty())
       return MakeError(ErrorCode::kInvalidArgument,
-                       "Two devices have the same address (robot " + r.toStdString() + ", camera " +
-                           c.toStdString() + ", laser " + l.toStdString() +
-                           "): each device needs its own; check File > Settings > Devices.");
+                       problem.toStdString() + " Check File > Settings > Devices.");
     auto uri = devices::ParseCameraUri(settings_.camera_address.trimmed().toStdString());
     if (!uri) return uri.error();
     auto camera = devices::OpenCamera(*uri);
