@@ -2,7 +2,7 @@
 
 #include "ui/main_window.h"
 #include "ui/start_page.h"
-#include "ui/wizard/base_page.h"
+#include "ui/wizard/base_detection_page.h"
 #include "ui/wizard/export_page.h"
 #include "ui/wizard/motion_dialog.h"
 #include "ui/wizard/step_page.h"

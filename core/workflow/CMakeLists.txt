@@ -1,3 +1,3 @@
-target_sources(drillcal_core PRIVATE cell_config.cpp cell_config_json.cpp cell_config_checks.cpp cell_config_file.cpp json_positions.cpp step_acceptance.cpp procedure_calibration.cpp procedure_base.cpp
+target_sources(drillcal_core PRIVATE cell_config.cpp cell_config_json.cpp cell_config_checks.cpp cell_config_file.cpp json_positions.cpp step_acceptance.cpp procedure_calibration.cpp procedure_base_detection.cpp
                                      sim_cell_io.cpp session_recording.cpp simulation_report.cpp
                                      session_restore.cpp calibration_session.cpp)

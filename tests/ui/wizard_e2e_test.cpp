@@ -11,7 +11,7 @@
 #include "ui/camera_view.h"
 #include "ui/device_status_bar.h"
 #include "ui/start_page.h"
-#include "ui/wizard/base_page.h"
+#include "ui/wizard/base_detection_page.h"
 #include "ui/wizard/direction_page.h"
 #include "ui/wizard/export_page.h"
 #include "ui/wizard/laser_page.h"
@@ -105,7 +105,7 @@ TEST_CASE("the wizard runs all five steps on the virtual cell and its frame matc
   REQUIRE(window.currentStep() == WizardStep::kBase);
 
   // Step 4: three-hole, direct and least squares side by side.
-  BasePage* base = wizard.basePage();
+  BaseDetectionPage* base = wizard.baseDetectionPage();
   REQUIRE(base->choice() == BaseChoice::kThreeHole);
   int holes_reported = 0;
   QObject::connect(&wizard.controller(), &WorkflowController::datumHoleMeasured,
@@ -274,7 +274,7 @@ TEST_CASE("an engineer's acceptance of a two-hole frame and of a refused robot w
   REQUIRE(ClickAndWait(*wizard.directionPage()));
   REQUIRE(ClickAndWait(*wizard.laserPage()));
   window.goToStep(WizardStep::kBase);
-  BasePage* base = wizard.basePage();
+  BaseDetectionPage* base = wizard.baseDetectionPage();
   auto* two = base->findChild<QRadioButton*>(QStringLiteral("TwoHole"));
   REQUIRE(two != nullptr);
   QTest::mouseClick(two, Qt::LeftButton, {}, QPoint(8, two->height() / 2));
@@ -321,7 +321,7 @@ TEST_CASE("an engineer's acceptance of a two-hole frame and of a refused robot w
   // Re-running a calibration step makes the frame out of date: measure the holes again.
   window.goToStep(WizardStep::kLaser);
   REQUIRE(ClickAndWait(*wizard.laserPage()));
-  CHECK(WaitUntil([&] { return !wizard.basePage()->acceptance().has_value(); }, 5000));
+  CHECK(WaitUntil([&] { return !wizard.baseDetectionPage()->acceptance().has_value(); }, 5000));
   CHECK_FALSE(wizard.exportPage()->hasFrame());
   window.goToStep(WizardStep::kBase);
   CHECK_FALSE(window.nextEnabled());

@@ -5,7 +5,7 @@
 #include "tests/ui/ui_test_app.h"
 #include "tests/ui/wizard_test_util.h"
 #include "ui/main_window.h"
-#include "ui/wizard/base_page.h"
+#include "ui/wizard/base_detection_page.h"
 #include "ui/wizard/direction_page.h"
 #include "ui/wizard/export_page.h"
 #include "ui/wizard/laser_page.h"
@@ -39,7 +39,7 @@ TEST_CASE("no screen is clipped at 1280x800, 1600x950 and 1920x1080") {
   REQUIRE(test::ClickAndWait(*wizard.directionPage()));
   REQUIRE(test::ClickAndWait(*wizard.laserPage()));
   window.goToStep(WizardStep::kBase);
-  REQUIRE(test::ClickAndWait(*wizard.basePage()));
+  REQUIRE(test::ClickAndWait(*wizard.baseDetectionPage()));
   window.goToStep(WizardStep::kExport);
   REQUIRE(test::ClickAndWait(*wizard.exportPage()));
 

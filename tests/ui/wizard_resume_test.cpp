@@ -5,7 +5,7 @@
 #include "tests/ui/ui_test_app.h"
 #include "tests/ui/wizard_test_util.h"
 #include "ui/start_page.h"
-#include "ui/wizard/base_page.h"
+#include "ui/wizard/base_detection_page.h"
 #include "ui/wizard/direction_page.h"
 #include "ui/wizard/export_page.h"
 #include "ui/wizard/laser_page.h"
@@ -96,9 +96,9 @@ TEST_CASE("a session killed after step 2 is offered, resumed at step 3 and finis
 
   REQUIRE(ClickAndWait(*wizard.laserPage()));
   window.goToStep(WizardStep::kBase);
-  REQUIRE(ClickAndWait(*wizard.basePage()));
+  REQUIRE(ClickAndWait(*wizard.baseDetectionPage()));
   const auto report =
-      nlohmann::json::parse(wizard.basePage()->outcome()->truth_report_json.toStdString());
+      nlohmann::json::parse(wizard.baseDetectionPage()->outcome()->truth_report_json.toStdString());
   const double lsq_error = report.at("frames").at("lsq").at("max_error_mm").get<double>();
   INFO("lsq error at the holes after resuming " << lsq_error << " mm");
   CHECK(lsq_error < 0.1);

@@ -10,7 +10,7 @@
 #include "tests/ui/wizard_test_util.h"
 #include "ui/device_status_bar.h"
 #include "ui/start_page.h"
-#include "ui/wizard/base_page.h"
+#include "ui/wizard/base_detection_page.h"
 #include "ui/wizard/direction_page.h"
 #include "ui/wizard/export_page.h"
 #include "ui/wizard/laser_page.h"
@@ -228,7 +228,7 @@ TEST_CASE("the robot write is refused in AUT, a camera of another size refuses t
     REQUIRE(ClickAndWait(*wizard.directionPage()));
     REQUIRE(ClickAndWait(*wizard.laserPage()));
     window.goToStep(WizardStep::kBase);
-    REQUIRE(ClickAndWait(*wizard.basePage()));
+    REQUIRE(ClickAndWait(*wizard.baseDetectionPage()));
     window.goToStep(WizardStep::kExport);
     SetControllerVariable(wizard.controller(), "$MODE_OP", "#EX");
     const std::string before = test::VirtualBaseData(wizard.controller(), 1);

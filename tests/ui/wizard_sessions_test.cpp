@@ -9,7 +9,7 @@
 #include "ui/device_status_bar.h"
 #include "ui/settings_dialog.h"
 #include "ui/start_page.h"
-#include "ui/wizard/base_page.h"
+#include "ui/wizard/base_detection_page.h"
 #include "ui/wizard/direction_page.h"
 #include "ui/wizard/export_page.h"
 #include "ui/wizard/laser_page.h"
@@ -62,7 +62,7 @@ void Calibrate(Wizard& wizard) {
 // Step 4 with `choice`.
 void MeasureBase(MainWindow& window, Wizard& wizard, BaseChoice choice) {
   window.goToStep(WizardStep::kBase);
-  BasePage* base = wizard.basePage();
+  BaseDetectionPage* base = wizard.baseDetectionPage();
   auto* button = base->findChild<QRadioButton*>(
       choice == BaseChoice::kTwoHole ? QStringLiteral("TwoHole") : QStringLiteral("ThreeHole"));
   REQUIRE(button != nullptr);
@@ -135,10 +135,11 @@ TEST_CASE("a second session shows nothing of the first and cannot export or writ
   for (StepPage* p :
        {static_cast<StepPage*>(wizard.positionPage()),
         static_cast<StepPage*>(wizard.directionPage()), static_cast<StepPage*>(wizard.laserPage()),
-        static_cast<StepPage*>(wizard.basePage()), static_cast<StepPage*>(wizard.exportPage())})
+        static_cast<StepPage*>(wizard.baseDetectionPage()),
+        static_cast<StepPage*>(wizard.exportPage())})
     CheckEmpty(p);
   CHECK(wizard.positionPage()->summaryText().contains("No capture yet"));
-  CHECK_FALSE(wizard.basePage()->outcome().has_value());
+  CHECK_FALSE(wizard.baseDetectionPage()->outcome().has_value());
   ExportPage* ex = wizard.exportPage();
   CHECK_FALSE(ex->hasFrame());
   CHECK(ex->frameCount() == 0);
@@ -276,7 +277,7 @@ TEST_CASE(
   REQUIRE(StartSession(window, wizard));
   Calibrate(wizard);
   MeasureBase(window, wizard, BaseChoice::kThreeHole);
-  BasePage* base = wizard.basePage();
+  BaseDetectionPage* base = wizard.baseDetectionPage();
   REQUIRE(window.nextEnabled());
 
   // Choosing two-hole: the three-hole results shown do not answer it.

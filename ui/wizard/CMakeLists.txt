@@ -6,6 +6,6 @@ if(NOT TARGET drillcal_devices)
 endif()
 target_sources(drillcal_ui PRIVATE
   workflow_controller.cpp workflow_worker.cpp workflow_worker_session.cpp motion_dialog.cpp step_page.cpp setup_picture.cpp
-  page_util.cpp position_page.cpp direction_page.cpp laser_page.cpp base_page.cpp export_page.cpp
+  page_util.cpp position_page.cpp direction_page.cpp laser_page.cpp base_detection_page.cpp export_page.cpp
   wizard.cpp write_confirm_dialog.cpp test_devices_dialog.cpp)
 target_link_libraries(drillcal_ui PUBLIC drillcal_devices)

@@ -6,7 +6,7 @@
 #include "ui/number_text.h"
 #include "ui/review/review_page.h"
 #include "ui/start_page.h"
-#include "ui/wizard/base_page.h"
+#include "ui/wizard/base_detection_page.h"
 #include "ui/wizard/direction_page.h"
 #include "ui/wizard/export_page.h"
 #include "ui/wizard/laser_page.h"
@@ -216,7 +216,7 @@ void Wizard::installSessionPages() {
   position_ = new PositionPage;
   direction_ = new DirectionPage;
   laser_ = new LaserPage;
-  base_ = new BasePage;
+  base_ = new BaseDetectionPage;
   export_ = new ExportPage;
   window_.setStepPage(WizardStep::kPosition, position_);
   window_.setStepPage(WizardStep::kDirection, direction_);

@@ -17,7 +17,7 @@
 
 namespace drillcal::ui {
 
-class BasePage;
+class BaseDetectionPage;
 class DirectionPage;
 class ExportPage;
 class LaserPage;
@@ -54,7 +54,7 @@ class Wizard : public QObject {
   PositionPage* positionPage() const { return position_; }
   DirectionPage* directionPage() const { return direction_; }
   LaserPage* laserPage() const { return laser_; }
-  BasePage* basePage() const { return base_; }
+  BaseDetectionPage* baseDetectionPage() const { return base_; }
   ExportPage* exportPage() const { return export_; }
   // The session review screen (Review step), listing the session folder of the current settings.
   ReviewPage* reviewPage() const { return review_; }
@@ -107,7 +107,7 @@ class Wizard : public QObject {
   PositionPage* position_ = nullptr;
   DirectionPage* direction_ = nullptr;
   LaserPage* laser_ = nullptr;
-  BasePage* base_ = nullptr;
+  BaseDetectionPage* base_ = nullptr;
   ExportPage* export_ = nullptr;
   ReviewPage* review_ = nullptr;
   OverrideHandler override_handler_;

@@ -18,10 +18,10 @@ namespace drillcal::ui {
 class CameraView;
 class SceneView;
 
-class BasePage : public StepPage {
+class BaseDetectionPage : public StepPage {
   Q_OBJECT
  public:
-  explicit BasePage(QWidget* parent = nullptr);
+  explicit BaseDetectionPage(QWidget* parent = nullptr);
   CameraView* cameraView() const { return camera_; }
   SceneView* sceneView() const { return scene_; }
   // The method set the operator chose.

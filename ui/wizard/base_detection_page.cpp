@@ -1,4 +1,4 @@
-#include "ui/wizard/base_page.h"
+#include "ui/wizard/base_detection_page.h"
 
 #include "ui/camera_view.h"
 #include "ui/scene_view.h"
@@ -118,7 +118,7 @@ QString BaseMethodHtml(const BaseOutcome& outcome, BaseMethod m) {
   return html;
 }
 
-BasePage::BasePage(QWidget* parent)
+BaseDetectionPage::BaseDetectionPage(QWidget* parent)
     : StepPage(WizardStep::kBase,
                tr("Choose the method, then press Measure: the camera is centred on each datum hole "
                   "in turn, the laser measures its height, and the compensation frame is fitted. "
@@ -189,32 +189,32 @@ BasePage::BasePage(QWidget* parent)
   contentLayout()->addLayout(right, 5);
 }
 
-BaseChoice BasePage::choice() const {
+BaseChoice BaseDetectionPage::choice() const {
   return two_->isChecked() ? BaseChoice::kTwoHole : BaseChoice::kThreeHole;
 }
 
-void BasePage::setChoice(BaseChoice c) {
+void BaseDetectionPage::setChoice(BaseChoice c) {
   (c == BaseChoice::kTwoHole ? two_ : three_)->setChecked(true);
 }
 
-BaseMethod BasePage::primaryMethod() const {
+BaseMethod BaseDetectionPage::primaryMethod() const {
   return workflow::PrimaryMethod(outcome_ ? outcome_->choice : choice());
 }
 
-void BasePage::showProgress(const QString& text) { progress_->setText(text); }
+void BaseDetectionPage::showProgress(const QString& text) { progress_->setText(text); }
 
-void BasePage::showReading(double mm) {
+void BaseDetectionPage::showReading(double mm) {
   last_laser_mm_ = mm;
   progress_->setText(progress_->text().section(QStringLiteral(" | laser"), 0, 0) +
                      tr(" | laser %1 mm").arg(Num(mm, 4)));
 }
 
-QString BasePage::methodText(BaseMethod m) const {
+QString BaseDetectionPage::methodText(BaseMethod m) const {
   if (!outcome_) return {};
   return BaseMethodHtml(*outcome_, m);
 }
 
-void BasePage::showResult(const BaseOutcome& o) {
+void BaseDetectionPage::showResult(const BaseOutcome& o) {
   outcome_ = o;
   setChoice(o.choice);
   const auto& r = o.result;
