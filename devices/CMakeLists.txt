@@ -1,4 +1,4 @@
-# drillcal_devices: robot / camera / laser interfaces, protocol codecs (pure), Qt socket adapters and
+# drillcal_devices: robot / camera / laser interfaces, Qt socket clients on drillcal_protocols and
 # loopback simulators. Qt Core + Network + SerialPort only; no widgets (docs/ARCHITECTURE.md).
 find_package(Qt6 REQUIRED COMPONENTS Core Network SerialPort)
 find_package(PkgConfig QUIET)
@@ -6,27 +6,28 @@ if(PkgConfig_FOUND)
   pkg_check_modules(ARAVIS QUIET IMPORTED_TARGET aravis-0.8)
 endif()
 
+# drillcal_protocols: the byte-level codecs of the devices (bytes in, values or Decoded<T> out), with
+# no Qt: the Qt clients below and the fuzzers (tests/fuzz) use them. Not linking Qt is what keeps
+# them Qt-free: a Qt include here does not compile.
+drillcal_add_library(
+  NAME drillcal_protocols
+  SOURCES common/device_error.cpp common/endpoint.cpp common/line_reader.cpp robot/krl_value.cpp
+          robot/kvp_codec.cpp laser/keyence_codec.cpp camera/insight_codec.cpp camera/bmp_codec.cpp
+          camera/camera_uri.cpp
+  PUBLIC_LINK drillcal_core_common drillcal_core_geometry)
+
 set(DRILLCAL_DEVICES_SOURCES
-    common/device_error.cpp
-    common/endpoint.cpp
-    common/line_reader.cpp
     net/stream_channel.cpp
-    robot/krl_value.cpp
-    robot/kvp_codec.cpp
     robot/kvp_client.cpp
     robot/robot.cpp
     robot/kuka_robot.cpp
     robot/kuka_frame_writer.cpp
     robot/motion_handshake.cpp
     laser/laser_sensor.cpp
-    laser/keyence_codec.cpp
     laser/keyence_laser.cpp
     camera/camera.cpp
-    camera/bmp_codec.cpp
-    camera/insight_codec.cpp
     camera/insight_camera.cpp
     camera/folder_camera.cpp
-    camera/camera_uri.cpp
     camera/open_camera.cpp
     sim/fault_injector.cpp
     sim/kvp_server.cpp
@@ -45,7 +46,7 @@ endif()
 drillcal_add_library(
   NAME drillcal_devices
   SOURCES ${DRILLCAL_DEVICES_SOURCES}
-  PUBLIC_LINK drillcal_core Qt6::Core Qt6::Network Qt6::SerialPort)
+  PUBLIC_LINK drillcal_protocols drillcal_core Qt6::Core Qt6::Network Qt6::SerialPort)
 set_target_properties(drillcal_devices PROPERTIES AUTOMOC ON)
 if(ARAVIS_FOUND)
   target_link_libraries(drillcal_devices PRIVATE PkgConfig::ARAVIS)

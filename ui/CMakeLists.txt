@@ -17,7 +17,7 @@ drillcal_add_library(
   PRIVATE_LINK Qt6::Concurrent Qt6::Svg)
 set_target_properties(drillcal_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 vtk_module_autoinit(TARGETS drillcal_ui MODULES ${VTK_LIBRARIES})
-# Wizard (operator workflow) and review screens add their sources to drillcal_ui.
+# The review screens add their sources to drillcal_ui; the wizard is its own library (wizard/).
 foreach(area wizard review)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})

@@ -1,11 +1,13 @@
 #include "ui/main_window.h"
 
+#include "core/session/session_types.h"
 #include "ui/device_status_bar.h"
 #include "ui/settings_dialog.h"
 #include "ui/start_page.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QCoreApplication>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
@@ -82,30 +84,28 @@ QIcon MarkIcon(StepMark mark, qreal dpr) {
 
 }  // namespace
 
-QString WizardStepTitle(WizardStep step) {
-  switch (step) {
-    case WizardStep::kStart:
-      return QObject::tr("Start");
-    case WizardStep::kPosition:
-      return QObject::tr("1  Position calibration");
-    case WizardStep::kDirection:
-      return QObject::tr("2  Direction calibration");
-    case WizardStep::kLaser:
-      return QObject::tr("3  Laser calibration & zero");
-    case WizardStep::kBase:
-      return QObject::tr("4  Base detection");
-    case WizardStep::kExport:
-      return QObject::tr("5  Export");
-    case WizardStep::kReview:
-      return QObject::tr("Review");
+namespace {
+// The step table's entry of a step screen (1-5): its first session step.
+const session::StepInfo* InfoOfScreen(WizardStep screen) {
+  for (session::Step st : session::AllSteps()) {
+    if (session::InfoOf(st).operator_step == Index(screen)) return &session::InfoOf(st);
   }
-  return {};
+  return nullptr;  // Start, Review
+}
+}  // namespace
+
+QString WizardStepTitle(WizardStep step) {
+  if (const session::StepInfo* i = InfoOfScreen(step)) {
+    return QStringLiteral("%1  %2")
+        .arg(i->operator_step)
+        .arg(QCoreApplication::translate("drillcal::session", i->operator_title));
+  }
+  return step == WizardStep::kStart ? QObject::tr("Start") : QObject::tr("Review");
 }
 
 QString WizardStepSlug(WizardStep step) {
-  static const char* kSlugs[kWizardStepCount] = {"start",  "1_position", "2_direction", "3_laser",
-                                                 "4_base", "5_export",   "review"};
-  return QString::fromLatin1(kSlugs[Index(step)]);
+  if (const session::StepInfo* i = InfoOfScreen(step)) return QString::fromLatin1(i->slug);
+  return step == WizardStep::kStart ? QStringLiteral("start") : QStringLiteral("review");
 }
 
 MainWindow::MainWindow(const AppSettings& settings, QWidget* parent) : QMainWindow(parent) {

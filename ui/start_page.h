@@ -1,5 +1,7 @@
 #pragma once
 
+#include "ui/session_request.h"
+
 #include <QDateTime>
 #include <QString>
 #include <QWidget>
@@ -13,13 +15,6 @@ class QLineEdit;
 class QPushButton;
 
 namespace drillcal::ui {
-
-// What the operator entered to start a new session.
-struct NewSessionRequest {
-  QString cell;
-  QString workpiece;
-  QString operator_name;
-};
 
 // An interrupted session that can be resumed.
 struct ResumableSession {
@@ -75,5 +70,3 @@ class StartPage : public QWidget {
 };
 
 }  // namespace drillcal::ui
-
-Q_DECLARE_METATYPE(drillcal::ui::NewSessionRequest)

@@ -1,6 +1,6 @@
 # drillcal-cli: one file per sub-command (cmd_*.cpp), each registering itself in command.h.
 file(GLOB DRILLCAL_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(drillcal-cli main.cpp command.cpp cli_io.cpp frame_json.cpp ${DRILLCAL_CLI_COMMANDS})
+add_executable(drillcal-cli main.cpp command.cpp cli_io.cpp ${DRILLCAL_CLI_COMMANDS})
 target_link_libraries(drillcal-cli PRIVATE drillcal_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET drillcal_devices)
   target_link_libraries(drillcal-cli PRIVATE drillcal_devices)

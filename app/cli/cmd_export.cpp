@@ -3,9 +3,9 @@
 #include "app/cli/cli_io.h"
 #include "app/cli/cli_numbers.h"
 #include "app/cli/command.h"
+#include "core/codec/json_codec.h"
 #include "core/export/frame_export.h"
 #include "core/export/plausibility_gate.h"
-#include "core/session/json_codec.h"
 #include "core/session/session_audit_sink.h"
 #include "core/session/session_reader.h"
 #include "core/session/session_writer.h"
@@ -65,7 +65,7 @@ Result<StoredBase> StoredBaseOf(const session::SessionMetadata& m, const std::st
   const nlohmann::json& cc = dc["cell_config"];
   const std::string where = "'" + file + "': device_config.cell_config.";
   if (cc.contains("nominal_base")) {
-    auto b = session::FromJson<XyzAbc>(cc["nominal_base"], where + "nominal_base");
+    auto b = codec::FromJson<XyzAbc>(cc["nominal_base"], where + "nominal_base");
     if (!b) return b.error();
     out.nominal_base = RigidFromXyzAbc(*b);
   }
@@ -79,7 +79,7 @@ Result<StoredBase> StoredBaseOf(const session::SessionMetadata& m, const std::st
 }
 
 // Collects gate entries for an export without a session: they go into the export's comment.
-struct CommentAuditSink : robot_export::AuditSink {
+struct CommentAuditSink : AuditSink {
   std::string text;
   Status Record(const std::string& who, const std::string& what,
                 const nlohmann::json& details) override {
@@ -142,8 +142,8 @@ int RunExport(const ExportArgs& a) {
                       chosen.error().message + "; run `drillcal-cli session resolve` first"));
       }
     }
-    auto summary = session::FromJson<BaseDetectionSummary>(chosen->summary,
-                                                           "result " + std::to_string(chosen->id));
+    auto summary = codec::FromJson<BaseDetectionSummary>(chosen->summary,
+                                                         "result " + std::to_string(chosen->id));
     if (!summary) return ReportError(summary.error());
     req.actual_from_nominal = summary->actual_from_nominal;
     verdict = chosen->verdict;

@@ -2,7 +2,7 @@
 #include "app/cli/cli_io.h"
 #include "app/cli/cli_numbers.h"
 #include "app/cli/command.h"
-#include "core/session/json_codec.h"
+#include "core/codec/json_codec.h"
 #include "core/session/session_check.h"
 #include "core/session/session_library.h"
 #include "core/session/session_reader.h"
@@ -213,7 +213,7 @@ int RunShow(const ShowArgs& a) {
     if (x.derived_from) std::printf(" (re-solves %lld)", static_cast<long long>(*x.derived_from));
     std::printf("\n");
     if (x.step == Step::kBaseDetection) {
-      auto sum = FromJson<BaseDetectionSummary>(x.summary);
+      auto sum = codec::FromJson<BaseDetectionSummary>(x.summary);
       if (sum) {
         const XyzAbc c = XyzAbcFromRigid(sum->actual_from_nominal);
         std::printf(
@@ -255,20 +255,11 @@ int RunResolve(const ResolveArgs& a) {
     auto reader = SessionReader::Open(a.file);
     if (!reader) return ReportError(reader.error());
     if (auto latest = (*reader)->LatestResult(Step::kBaseDetection)) {
-      auto o = BaseDetectionOptionsOf(*latest);
-      if (!o) return ReportError(o.error());
-      req.options = *o;
-      if (latest->options.contains("check_ids") && latest->options["check_ids"].is_array()) {
-        for (const auto& id : latest->options["check_ids"]) {
-          if (id.is_string()) req.check_ids.push_back(id.get<std::string>());
-        }
-      }
-      if (latest->options.contains("acceptance_limits")) {
-        auto lim = FromJson<BaseAcceptanceLimits>(latest->options["acceptance_limits"],
-                                                  "acceptance limits");
-        if (!lim) return ReportError(lim.error());
-        req.limits = *lim;
-      }
+      std::vector<std::string> notes;
+      auto inherit = ResolveRequestFor(*latest, &notes);
+      if (!inherit) return ReportError(inherit.error());
+      req = *inherit;
+      for (const auto& n : notes) std::fprintf(stderr, "note: %s\n", n.c_str());
       inherited = "options of result " + std::to_string(latest->id);
     }
   }
@@ -324,7 +315,7 @@ int RunResolve(const ResolveArgs& a) {
          {"verdict", VerdictName(out->acceptance.verdict)},
          {"reasons", out->acceptance.reasons},
          {"notes", out->notes},
-         {"summary", ToJson(out->summary)}});
+         {"summary", codec::ToJson(out->summary)}});
   } else {
     if (!out->migrated_from.empty()) {
       std::printf(

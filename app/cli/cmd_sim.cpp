@@ -6,11 +6,12 @@
 #include "app/cli/cli_numbers.h"
 #include "app/cli/command.h"
 #include "app/cli/device_cli.h"
-#include "core/session/json_codec.h"
+#include "core/codec/json_codec.h"
 #include "core/session/session_writer.h"
 #include "core/sim/virtual_cell_config.h"
 #include "core/workflow/cell_config.h"
 #include "core/workflow/session_recording.h"
+#include "core/workflow/session_runner.h"
 #include "core/workflow/simulation_report.h"
 #include "devices/camera/camera_uri.h"
 #include "devices/camera/open_camera.h"
@@ -71,11 +72,8 @@ int RunSimulate(const SimulateArgs& a) {
     devices::DeviceCellIo io(robot, **camera, laser, confirm, op);
 
     std::unique_ptr<session::SessionWriter> writer;
-    workflow::NullSink null_sink;
-    std::unique_ptr<workflow::SessionSink> session_sink;
-    workflow::ProcedureHooks hooks;
-    if (a.verbose)
-      hooks.progress = [](const std::string& s) { std::cerr << "simulate: " << s << "\n"; };
+    std::function<void(const std::string&)> progress;
+    if (a.verbose) progress = [](const std::string& s) { std::cerr << "simulate: " << s << "\n"; };
     if (!a.save.empty()) {
       session::SessionMetadata meta;
       meta.cell = cfg.cell_name;
@@ -92,29 +90,10 @@ int RunSimulate(const SimulateArgs& a) {
       auto w = session::SessionWriter::Create(a.save, meta);
       if (!w) return ReportError(w.error());
       writer = std::move(*w);
-      session_sink = std::make_unique<workflow::SessionSink>(*writer);
-      const std::string who = a.operator_name;
-      auto& w_ref = *writer;
-      auto& s_ref = *session_sink;
-      hooks.position = [&, who](const workflow::PositionStepResult& r) {
-        return workflow::StorePosition(w_ref, s_ref, r, who);
-      };
-      hooks.direction = [&, who](const workflow::DirectionStepResult& r) {
-        return workflow::StoreDirection(w_ref, s_ref, r, who);
-      };
-      hooks.laser = [&, who](const workflow::LaserStepResult& r) {
-        return workflow::StoreLaser(w_ref, s_ref, r, who);
-      };
-      hooks.zero = [&, who](const workflow::LaserZeroStepResult& r) {
-        return workflow::StoreLaserZero(w_ref, s_ref, r, who);
-      };
-      hooks.base = [&, who, cfg](const workflow::BaseStepResult& r) {
-        return workflow::StoreBase(w_ref, s_ref, cfg, r, who);
-      };
     }
-    workflow::MeasurementSink& sink =
-        session_sink ? static_cast<workflow::MeasurementSink&>(*session_sink) : null_sink;
-    auto run = workflow::RunWholeProcedure(io, cfg, sink, hooks);
+    // The same SessionRunner as the GUI's worker: the same started/completed events, options and
+    // limits in the session file.
+    auto run = workflow::RunWholeProcedure(io, cfg, writer.get(), a.operator_name, progress);
     if (writer) {
       if (auto s = writer->Close(); !s) return ReportError(s.error());
     }

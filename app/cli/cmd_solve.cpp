@@ -2,9 +2,9 @@
 #include "app/cli/cli_io.h"
 #include "app/cli/cli_numbers.h"
 #include "app/cli/command.h"
-#include "app/cli/frame_json.h"
 #include "core/basedetect/acceptance.h"
 #include "core/basedetect/base_detection.h"
+#include "core/codec/json_codec.h"
 #include "core/io/hole_csv.h"
 
 #include <algorithm>
@@ -186,7 +186,13 @@ int RunSolve(const SolveArgs& a) {
     return ReportError(MakeError(s.error().code, Locate(s.error().message, *nominal, *measured)));
   const Acceptance acc = AcceptBaseDetection(*s);
   if (a.json) {
-    nlohmann::json j = BaseDetectionToJson(*s, acc);
+    // The same schema as a base-detection result in a session file (`session show --json`):
+    // method, options, summary (core/codec/json_tables.h), verdict, reasons.
+    nlohmann::json j = {{"method", BaseMethodName(s->method)},
+                        {"options", codec::ToJson(o)},
+                        {"summary", codec::ToJson(*s)},
+                        {"verdict", VerdictName(acc.verdict)},
+                        {"reasons", acc.reasons}};
     if (o.hole_sigma_mm > 0) {
       j["hole_sigma_mm"] = o.hole_sigma_mm;
       j["hole_sigma_source"] = sigma.derived ? sigma.how : "--sigma";

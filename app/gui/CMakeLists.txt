@@ -1,6 +1,6 @@
 # drillcal: the operator application (GUI), with its desktop entry and icon for the .deb.
 add_executable(drillcal main.cpp screenshots.cpp demo_content.cpp wizard_run.cpp)
-target_link_libraries(drillcal PRIVATE drillcal_ui drillcal_core)
+target_link_libraries(drillcal PRIVATE drillcal_wizard drillcal_ui drillcal_core)
 if(TARGET drillcal_devices)
   target_link_libraries(drillcal PRIVATE drillcal_devices)
   target_compile_definitions(drillcal PRIVATE DRILLCAL_HAVE_DEVICES=1)

@@ -1,1 +1,4 @@
-target_sources(drillcal_core PRIVATE hole_frames.cpp base_detection.cpp ceres_refine.cpp acceptance.cpp)
+drillcal_core_module(
+  NAME basedetect
+  SOURCES hole_frames.cpp base_detection.cpp ceres_refine.cpp acceptance.cpp
+  DEPENDS common geometry PRIVATE_LINK Ceres::ceres)

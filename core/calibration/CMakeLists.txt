@@ -1,2 +1,4 @@
-target_sources(drillcal_core PRIVATE plate.cpp plate_scale.cpp position_calibration.cpp direction_calibration.cpp
-                                     laser_calibration.cpp)
+drillcal_core_module(
+  NAME calibration
+  SOURCES plate.cpp plate_scale.cpp position_calibration.cpp direction_calibration.cpp laser_calibration.cpp
+  DEPENDS common geometry)

@@ -1,7 +1,7 @@
 #include "core/export/json_csv_export.h"
 
+#include "core/codec/json_codec.h"
 #include "core/export/export_text.h"
-#include "core/session/json_codec.h"
 #include "drillcal/version.h"
 
 #include <climits>
@@ -19,7 +19,7 @@ constexpr const char* kCsvHeader =
     "frame,base_index,name,x_mm,y_mm,z_mm,a_deg,b_deg,c_deg,qw,qx,qy,qz";
 
 nlohmann::json FrameJson(const Rigid3& f) {
-  nlohmann::json j = session::JsonFromRigid(f);  // R, t_mm (authoritative), xyzabc
+  nlohmann::json j = codec::JsonFromRigid(f);  // R, t_mm (authoritative), xyzabc
   const QuatWxyz q = AbbQuaternionFromRotation(f.linear());
   j["quaternion_wxyz"] = {q.w, q.x, q.y, q.z};
   return j;
@@ -28,10 +28,10 @@ nlohmann::json FrameJson(const Rigid3& f) {
 // Exact frame from R and t; checks the XYZABC copy agrees so that a hand edit of only one is
 // caught.
 Result<Rigid3> FrameFromJson(const nlohmann::json& j, const std::string& what) {
-  auto f = session::RigidFromJson(j);
+  auto f = codec::RigidFromJson(j);
   if (!f) return MakeError(ErrorCode::kParse, what + ": " + f.error().message);
   if (j.contains("R") && j.contains("xyzabc")) {
-    auto p = session::FromJson<XyzAbc>(j["xyzabc"], what + " xyzabc");
+    auto p = codec::FromJson<XyzAbc>(j["xyzabc"], what + " xyzabc");
     if (!p) return p.error();
     const FrameDifference d = CompareFrames(*f, RigidFromXyzAbc(*p));
     if (d.translation_mm > 1e-6 || d.rotation_deg > 1e-6) {

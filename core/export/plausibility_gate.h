@@ -4,6 +4,7 @@
 // (default 50 mm / 2 deg) is refused with the reason unless an engineer overrides it, and the
 // override is recorded in the audit log.
 
+#include "core/common/audit_sink.h"
 #include "core/common/result.h"
 #include "core/geometry/pose.h"
 
@@ -41,15 +42,6 @@ PlausibilityCheck CheckPlausibility(const Rigid3& actual_from_nominal,
 struct Override {
   std::string engineer;  // who takes responsibility (non-empty)
   std::string reason;    // why the large correction is right (non-empty)
-};
-
-// Where audit entries go (SessionAuditSink writes them to a session; tests use a fake).
-class AuditSink {
- public:
-  virtual ~AuditSink() = default;
-  // Appends one entry; a failure means the action must not proceed.
-  virtual Status Record(const std::string& who, const std::string& what,
-                        const nlohmann::json& details) = 0;
 };
 
 // The gate: Ok when within the limits; Ok after recording an audit entry when an override is given;

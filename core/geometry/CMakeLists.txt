@@ -1,1 +1,4 @@
-target_sources(drillcal_core PRIVATE rotation.cpp pose.cpp)
+drillcal_core_module(
+  NAME geometry
+  SOURCES rotation.cpp pose.cpp
+  DEPENDS common)

@@ -1,1 +1,4 @@
-target_sources(drillcal_core PRIVATE csv.cpp hole_csv.cpp)
+drillcal_core_module(
+  NAME io
+  SOURCES csv.cpp hole_csv.cpp
+  DEPENDS common basedetect)

@@ -1,1 +1,4 @@
-target_sources(drillcal_core PRIVATE measurement_model.cpp)
+drillcal_core_module(
+  NAME model
+  SOURCES measurement_model.cpp
+  DEPENDS common geometry calibration)

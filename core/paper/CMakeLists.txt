@@ -1,1 +1,4 @@
-target_sources(drillcal_core PRIVATE reproduction.cpp reproduction_calibration.cpp reproduction_detection.cpp)
+drillcal_core_module(
+  NAME paper
+  SOURCES reproduction.cpp reproduction_calibration.cpp reproduction_detection.cpp
+  DEPENDS common geometry calibration model basedetect)

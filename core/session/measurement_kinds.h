@@ -1,7 +1,7 @@
 #pragma once
 
 // The measurement kinds a session stores, with their typed payloads (JSON via to_json/from_json;
-// decode with session::FromJson<T>). Kinds are open-ended strings; these are the ones the
+// decode with codec::FromJson<T>). Kinds are open-ended strings; these are the ones the
 // workflow writes and `session resolve` reads.
 
 #include "core/basedetect/hole.h"

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/export/plausibility_gate.h"
+#include "core/common/audit_sink.h"
 #include "core/session/session_writer.h"
 
 #include <optional>
@@ -8,8 +8,9 @@
 
 namespace drillcal::session {
 
-// Sends audit entries of the export layer (plausibility gate, robot writes) to a session's log.
-class SessionAuditSink : public robot_export::AuditSink {
+// Sends audit entries (core/common/audit_sink.h) of the export layer (plausibility gate, robot
+// writes) to a session's log.
+class SessionAuditSink : public AuditSink {
  public:
   // Entries go to `writer` under `step` (default: the export step).
   explicit SessionAuditSink(SessionWriter& writer, std::optional<Step> step = Step::kExport)

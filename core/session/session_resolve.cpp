@@ -1,6 +1,6 @@
 #include "core/session/session_resolve.h"
 
-#include "core/session/json_codec.h"
+#include "core/codec/json_codec.h"
 #include "core/session/measurement_kinds.h"
 
 #include <algorithm>
@@ -45,15 +45,15 @@ Result<BaseDetectionInputs> GatherBaseDetectionInputs(const SessionReader& reade
   for (const auto& m : *all) {
     const std::string where = "measurement " + std::to_string(m.id);
     if (m.kind == kinds::kHeadCalibration) {
-      auto cal = FromJson<HeadCalibrationSnapshot>(m.payload, where);
+      auto cal = codec::FromJson<HeadCalibrationSnapshot>(m.payload, where);
       if (!cal) return cal.error();
       calibrations.push_back({m.id, cal->calibration});
     } else if (m.kind == kinds::kNominalHoles) {
-      auto nominal = FromJson<NominalHoles>(m.payload, where);
+      auto nominal = codec::FromJson<NominalHoles>(m.payload, where);
       if (!nominal) return nominal.error();
       nominals.push_back({m.id, nominal->holes});
     } else if (m.kind == kinds::kHoleObservation) {
-      auto c = FromJson<HoleCapture>(m.payload, where);
+      auto c = codec::FromJson<HoleCapture>(m.payload, where);
       if (!c) return c.error();
       if (newest.count(c->hole_id)) {
         in.notes.push_back("hole " + c->hole_id + ": measurement " +
@@ -128,7 +128,7 @@ Result<BaseDetectionInputs> GatherBaseDetectionInputs(const SessionReader& reade
   }
   for (const auto& id : order) {
     const MeasurementRecord* m = newest[id];
-    auto c = FromJson<HoleCapture>(m->payload, "measurement " + std::to_string(m->id));
+    auto c = codec::FromJson<HoleCapture>(m->payload, "measurement " + std::to_string(m->id));
     if (!c) return c.error();
     auto nom = std::find_if(in.nominal.begin(), in.nominal.end(),
                             [&](const Hole& h) { return h.id == id; });
@@ -145,7 +145,7 @@ Result<BaseDetectionInputs> GatherBaseDetectionInputs(const SessionReader& reade
     }
     if (auto v = valid(*cal); !v.ok()) return v.error();
     if (cal != &calibrations.back() &&
-        ToJson(cal->calibration) != ToJson(calibrations.back().calibration)) {
+        codec::ToJson(cal->calibration) != codec::ToJson(calibrations.back().calibration)) {
       in.notes.push_back("hole " + id + " (measurement " + std::to_string(m->id) +
                          ") uses the head calibration of its own run (measurement " +
                          std::to_string(cal->id) + "), not the newest (measurement " +
@@ -172,11 +172,43 @@ Result<BaseDetectionOptions> BaseDetectionOptionsOf(const ResultRecord& result) 
     return MakeError(ErrorCode::kInvalidArgument,
                      "result " + std::to_string(result.id) + " is not a base detection");
   }
-  auto o = FromJson<BaseDetectionOptions>(result.options,
-                                          "options of result " + std::to_string(result.id));
+  auto o = codec::FromJson<BaseDetectionOptions>(result.options,
+                                                 "options of result " + std::to_string(result.id));
   if (!o) return o.error();
   o->method = ParseBaseMethod(result.method).value_or(o->method);
   return *o;
+}
+
+Result<ResolveRequest> ResolveRequestFor(const ResultRecord& result,
+                                         std::vector<std::string>* notes) {
+  auto o = BaseDetectionOptionsOf(result);
+  if (!o) return o.error();
+  ResolveRequest req;
+  req.options = *o;
+  const std::string of = "result " + std::to_string(result.id);
+  const nlohmann::json& opt = result.options;
+  if (opt.is_object() && opt.contains("acceptance_limits")) {
+    auto lim = codec::FromJson<BaseAcceptanceLimits>(opt["acceptance_limits"],
+                                                     "acceptance limits of " + of);
+    if (!lim) return lim.error();
+    req.limits = *lim;
+  } else if (notes != nullptr) {
+    notes->push_back(of +
+                     " did not store the acceptance limits it was judged by; the default "
+                     "limits are used");
+  }
+  if (opt.is_object() && opt.contains("check_ids")) {
+    const nlohmann::json& ids = opt["check_ids"];
+    if (!ids.is_array())
+      return MakeError(ErrorCode::kParse, "check_ids of " + of + ": not an array");
+    for (size_t i = 0; i < ids.size(); ++i) {
+      if (!ids[i].is_string())
+        return MakeError(ErrorCode::kParse,
+                         "check_ids[" + std::to_string(i) + "] of " + of + ": not a hole id");
+      req.check_ids.push_back(ids[i].get<std::string>());
+    }
+  }
+  return req;
 }
 
 Result<ResolveOutcome> ResolveBaseDetection(const std::string& path,
@@ -207,13 +239,13 @@ Result<ResolveOutcome> ResolveBaseDetection(const std::string& path,
   NewResult r;
   r.step = Step::kBaseDetection;
   r.method = BaseMethodName(request.options.method);
-  // The options are stored as BaseDetectionOptions JSON (what FromJson<BaseDetectionOptions>
+  // The options are stored as BaseDetectionOptions JSON (what codec::FromJson<BaseDetectionOptions>
   // reads), with the acceptance limits and check holes of the re-solve alongside.
-  r.options = ToJson(request.options);
-  r.options["acceptance_limits"] = ToJson(request.limits);
+  r.options = codec::ToJson(request.options);
+  r.options["acceptance_limits"] = codec::ToJson(request.limits);
   r.options["check_ids"] = request.check_ids;
   r.options["resolved"] = true;
-  r.summary = ToJson(out.summary);
+  r.summary = codec::ToJson(out.summary);
   r.verdict = out.acceptance.verdict;
   r.reasons = out.acceptance.reasons;
   r.input_ids = inputs.input_ids;

@@ -35,7 +35,8 @@ Result<BaseDetectionInputs> GatherBaseDetectionInputs(
     const SessionReader& reader, const std::vector<std::string>& check_ids = {});
 
 // The options a stored base-detection result was computed with (missing fields: defaults), to start
-// a re-solve from. Extra keys stored by a re-solve ("acceptance_limits", "check_ids") are ignored.
+// a re-solve from. The extra keys "acceptance_limits" and "check_ids" are read by
+// ResolveRequestFor.
 Result<BaseDetectionOptions> BaseDetectionOptionsOf(const ResultRecord& result);
 
 // What `session resolve` does.
@@ -56,6 +57,15 @@ struct ResolveOutcome {
   std::string migrated_from;  // set when an older file was migrated first
   std::vector<std::string> notes;
 };
+
+// The request that re-solves `result` as it was computed and judged: its options (method, hole
+// and normal uncertainties actually used, program holes, solver), the acceptance limits it was
+// judged by and its check holes. Both `session resolve` and the review's re-solve panel start from
+// it, so they behave alike on bad stored data: limits or check ids that are present but malformed
+// are an Error naming the result; a result stored before limits were recorded gets the default
+// limits and a note in `notes` (optional) saying so.
+Result<ResolveRequest> ResolveRequestFor(const ResultRecord& result,
+                                         std::vector<std::string>* notes = nullptr);
 
 // Re-computes the base detection of a stored session from its raw data with other options and
 // stores it as a NEW result (never overwriting), with an audit entry. Failures of the solver

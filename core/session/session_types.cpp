@@ -6,30 +6,39 @@
 
 namespace drillcal::session {
 
+namespace {
+// The one table of the steps: session/JSON name, title, the operator's step (laser calibration
+// and zeroing are one step and one screen for the operator), that step's title and file slug.
+const StepInfo kSteps[] = {
+    {Step::kPositionCalibration, "position_calibration", "position calibration", 1,
+     "Position calibration", "1_position"},
+    {Step::kDirectionCalibration, "direction_calibration", "direction calibration", 2,
+     "Direction calibration", "2_direction"},
+    {Step::kLaserCalibration, "laser_calibration", "laser calibration", 3,
+     "Laser calibration & zero", "3_laser"},
+    {Step::kLaserZeroing, "laser_zeroing", "laser zero", 3, "Laser calibration & zero", "3_laser"},
+    {Step::kBaseDetection, "base_detection", "base detection", 4, "Base detection", "4_base"},
+    {Step::kExport, "export", "export", 5, "Export", "5_export"},
+};
+}  // namespace
+
 const std::vector<Step>& AllSteps() {
-  static const std::vector<Step> kAll = {Step::kPositionCalibration, Step::kDirectionCalibration,
-                                         Step::kLaserCalibration,    Step::kLaserZeroing,
-                                         Step::kBaseDetection,       Step::kExport};
+  static const std::vector<Step> kAll = [] {
+    std::vector<Step> all;
+    for (const StepInfo& i : kSteps) all.push_back(i.step);
+    return all;
+  }();
   return kAll;
 }
 
-const char* StepName(Step step) {
-  switch (step) {
-    case Step::kPositionCalibration:
-      return "position_calibration";
-    case Step::kDirectionCalibration:
-      return "direction_calibration";
-    case Step::kLaserCalibration:
-      return "laser_calibration";
-    case Step::kLaserZeroing:
-      return "laser_zeroing";
-    case Step::kBaseDetection:
-      return "base_detection";
-    case Step::kExport:
-      return "export";
+const StepInfo& InfoOf(Step step) {
+  for (const StepInfo& i : kSteps) {
+    if (i.step == step) return i;
   }
-  return "unknown";
+  return kSteps[0];  // unreachable for a valid Step
 }
+
+const char* StepName(Step step) { return InfoOf(step).name; }
 
 std::optional<Step> ParseStep(const std::string& name) {
   for (Step s : AllSteps()) {

@@ -24,6 +24,17 @@ enum class Step {
 // All steps in workflow order.
 const std::vector<Step>& AllSteps();
 
+// What every front end calls a step (one table in session_types.cpp).
+struct StepInfo {
+  Step step;
+  const char* name;            // in session files and JSON: "laser_zeroing"
+  const char* title;           // in sentences: "laser zero"
+  int operator_step;           // the operator's step 1-5 (laser calibration and zero are both 3)
+  const char* operator_title;  // that step's title: "Laser calibration & zero"
+  const char* slug;            // that step in file names: "3_laser"
+};
+const StepInfo& InfoOf(Step step);
+
 // "position_calibration", "direction_calibration", "laser_calibration", "laser_zeroing",
 // "base_detection", "export"; and back (nullopt for an unknown name).
 const char* StepName(Step step);

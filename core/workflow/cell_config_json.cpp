@@ -1,6 +1,6 @@
 // The JSON form of a cell configuration: writing (CellConfigToJson) and the strict reader that
 // names every problem by its JSON path (DecodeCellConfig), with the table of every key.
-#include "core/session/json_codec.h"
+#include "core/codec/json_codec.h"
 #include "core/workflow/cell_config.h"
 #include "core/workflow/json_positions.h"
 
@@ -42,7 +42,7 @@ nlohmann::json CellConfigToJson(const CellConfig& c) {
     holes.push_back(jh);
   }
   json via = json::array();
-  for (const auto& v : c.via_poses) via.push_back(session::ToJson(v));
+  for (const auto& v : c.via_poses) via.push_back(codec::ToJson(v));
   json plate, plate_pose, base;
   to_json(plate, c.plate);
   to_json(plate_pose, c.plate_calibration_pose);
@@ -80,8 +80,8 @@ nlohmann::json CellConfigToJson(const CellConfig& c) {
           {"normal_sigma_deg", c.normal_sigma_deg},
           {"detector", DetectorJson(c.detector)},
           {"limits", LimitsJson(c.limits)},
-          {"workspace_min_mm", session::JsonFromVector3(c.workspace_min_mm)},
-          {"workspace_max_mm", session::JsonFromVector3(c.workspace_max_mm)},
+          {"workspace_min_mm", codec::JsonFromVector3(c.workspace_min_mm)},
+          {"workspace_max_mm", codec::JsonFromVector3(c.workspace_max_mm)},
           {"clearance_height_mm", c.clearance_height_mm},
           {"via_poses", via}};
 }

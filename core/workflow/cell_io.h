@@ -12,6 +12,8 @@
 
 namespace drillcal::workflow {
 
+struct DatumMeasurement;  // core/workflow/procedure.h
+
 // Something the operator has to do by hand (the virtual cell does it itself).
 struct OperatorRequest {
   enum class Kind { kPlaceGauge, kRemoveGauge, kConfirm } kind = Kind::kConfirm;
@@ -45,6 +47,13 @@ class MeasurementSink {
   // `image` may be empty. Returns the stored id (or 0 when not stored).
   virtual Result<std::int64_t> Record(session::Step step, const std::string& kind,
                                       const nlohmann::json& payload, const cv::Mat& image) = 0;
+  // Step 4's progress, typed: datum hole `done` of `planned` is measured (its records went to
+  // Record before). Default: nothing.
+  virtual void DatumHoleMeasured(const DatumMeasurement& hole, int done, int planned) {
+    (void)hole;
+    (void)done;
+    (void)planned;
+  }
 };
 
 // A sink that keeps nothing.

@@ -104,11 +104,25 @@ struct BaseStepResult {
   std::map<BaseMethod, BaseDetectionSummary> frames;
   std::map<BaseMethod, Acceptance> acceptance;
   std::map<BaseMethod, std::string> errors;  // a method that could not run, and why
+  // What each frame was solved with (the hole and normal uncertainties actually used) and judged
+  // by: stored with every result, so a re-solve of the stored session gives the same verdict.
+  std::map<BaseMethod, BaseDetectionOptions> options;
+  BaseAcceptanceLimits limits;
 };
 // Solves every method from measured holes (also used to re-solve a stored session).
 void SolveAllMethods(const CellConfig& cfg, BaseStepResult* result);
 Result<BaseStepResult> RunBaseDetection(CellIo& io, const CellConfig& cfg,
                                         const HeadCalibration& cal, MeasurementSink& sink);
+
+// Everything one run of the whole procedure produced (SessionRunner::RunAll).
+struct ProcedureRun {
+  PositionStepResult position;
+  DirectionStepResult direction;
+  LaserStepResult laser;
+  LaserZeroStepResult zero;
+  HeadCalibration head;
+  BaseStepResult base;
+};
 
 // The measuring pose for a point on the part: camera axis through `p_base`, approach along
 // `approach_base` (into the part), the surface at the safety height, head X along `x_hint_base`.

@@ -1,8 +1,8 @@
 // Step 4 of the procedure: datum holes (search, centring, normal probe) and the compensation
 // frames.
 #include "core/basedetect/hole_frames.h"
+#include "core/codec/json_codec.h"
 #include "core/common/format.h"
-#include "core/session/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/workflow/procedure.h"
 #include "core/workflow/procedure_util.h"
@@ -129,7 +129,7 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
   std::vector<Eigen::Vector2d> offsets = {{0, 0}};
   for (int ring = 1; ring <= cfg.search_rings; ++ring) {
     const double s = ring * cfg.search_step_mm;
-    for (const Eigen::Vector2d o :
+    for (const Eigen::Vector2d& o :
          {Eigen::Vector2d(s, 0), Eigen::Vector2d(0, s), Eigen::Vector2d(-s, 0),
           Eigen::Vector2d(0, -s), Eigen::Vector2d(s, s), Eigen::Vector2d(-s, s),
           Eigen::Vector2d(-s, -s), Eigen::Vector2d(s, -s)}) {
@@ -204,7 +204,7 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
   }
   session::HoleCapture rec{m.id, m.observation, m.normal};
   if (auto s = sink.Record(session::Step::kBaseDetection, session::kinds::kHoleObservation,
-                           session::ToJson(rec), m.image);
+                           codec::ToJson(rec), m.image);
       !s) {
     return s.error();
   }
@@ -223,6 +223,8 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
   r->frames.clear();
   r->acceptance.clear();
   r->errors.clear();
+  r->options.clear();
+  r->limits = cfg.limits;
   for (BaseMethod m : {BaseMethod::kDirect, BaseMethod::kLeastSquares, BaseMethod::kTwoHole}) {
     BaseDetectionOptions o;
     o.method = m;
@@ -234,6 +236,7 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
       if (d.normal) o.normal_sigma_deg = std::max(o.normal_sigma_deg, d.normal_sigma_deg);
     }
     o.targets_nominal = cfg.program_holes;
+    r->options[m] = o;
     auto s = DetectBase(cfg.datum_holes, measured, o);
     if (!s) {
       r->errors[m] = s.error().message;
@@ -252,12 +255,12 @@ Result<BaseStepResult> RunBaseDetection(CellIo& io, const CellConfig& cfg,
   r.head = cal;
   session::HeadCalibrationSnapshot snap{cal, "this session"};
   if (auto s = sink.Record(session::Step::kBaseDetection, session::kinds::kHeadCalibration,
-                           session::ToJson(snap), cv::Mat());
+                           codec::ToJson(snap), cv::Mat());
       !s)
     return s.error();
   session::NominalHoles nom{cfg.datum_holes, cfg.workpiece_name};
   if (auto s = sink.Record(session::Step::kBaseDetection, session::kinds::kNominalHoles,
-                           session::ToJson(nom), cv::Mat());
+                           codec::ToJson(nom), cv::Mat());
       !s)
     return s.error();
   for (size_t i = 0; i < cfg.datum_holes.size(); ++i) {
@@ -267,6 +270,8 @@ Result<BaseStepResult> RunBaseDetection(CellIo& io, const CellConfig& cfg,
                               i == 0 ? cfg.via_poses : std::vector<XyzAbc>{});
     if (!m) return m.error();
     r.holes.push_back(std::move(*m));
+    sink.DatumHoleMeasured(r.holes.back(), static_cast<int>(r.holes.size()),
+                           static_cast<int>(cfg.datum_holes.size()));
   }
   SolveAllMethods(cfg, &r);
   return r;

@@ -1,6 +1,6 @@
 // Steps 1-3b of the procedure: position, direction and laser calibration, laser zero.
+#include "core/codec/json_codec.h"
 #include "core/common/format.h"
-#include "core/session/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/workflow/procedure.h"
 #include "core/workflow/procedure_util.h"
@@ -166,7 +166,7 @@ Result<PositionStepResult> RunPositionCalibration(CellIo& io, const CellConfig& 
   r.identification = std::move(cp->second);
   session::PlateCapture rec{r.capture.base_from_tool, r.identification.holes, cfg.plate};
   if (auto s = sink.Record(session::Step::kPositionCalibration, session::kinds::kPlateImage,
-                           session::ToJson(rec), r.capture.image);
+                           codec::ToJson(rec), r.capture.image);
       !s) {
     return s.error();
   }
@@ -196,7 +196,7 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
   auto record = [&](const Capture& c, const PixelHoles& holes, bool after) -> Status {
     session::DirectionCapture rec{index, after, c.base_from_tool, holes};
     auto s = sink.Record(session::Step::kDirectionCalibration, session::kinds::kDirectionImage,
-                         session::ToJson(rec), c.image);
+                         codec::ToJson(rec), c.image);
     if (!s) return s.error();
     return Ok{};
   };
@@ -358,7 +358,7 @@ Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg,
     r.readings_mm.push_back(*v);
     session::LaserGaugeReading rec{g, *v};
     if (auto s = sink.Record(session::Step::kLaserCalibration, session::kinds::kLaserGauge,
-                             session::ToJson(rec), cv::Mat());
+                             codec::ToJson(rec), cv::Mat());
         !s)
       return s.error();
   }
@@ -388,7 +388,7 @@ Result<LaserZeroStepResult> RunLaserZero(CellIo& io, const CellConfig& cfg, Meas
     r.readings_mm.push_back(*v);
     session::LaserZeroReading rec{*v, cfg.safety_height_mm};
     if (auto s = sink.Record(session::Step::kLaserZeroing, session::kinds::kLaserZero,
-                             session::ToJson(rec), cv::Mat());
+                             codec::ToJson(rec), cv::Mat());
         !s)
       return s.error();
   }

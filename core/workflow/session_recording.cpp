@@ -1,6 +1,6 @@
 #include "core/workflow/session_recording.h"
 
-#include "core/session/json_codec.h"
+#include "core/codec/json_codec.h"
 
 #include <algorithm>
 
@@ -46,8 +46,8 @@ Status StorePosition(session::SessionWriter& w, SessionSink& sink, const Positio
       e["residual_px"] = {res->second.x(), res->second.y()};
     holes.push_back(e);
   }
-  nlohmann::json summary = {{"scale", session::ToJson(r.scale)},
-                            {"position", session::ToJson(r.position)},
+  nlohmann::json summary = {{"scale", codec::ToJson(r.scale)},
+                            {"position", codec::ToJson(r.position)},
                             {"identification",
                              {{"rms_px", r.identification.rms_px},
                               {"rotation_deg", r.identification.rotation_deg},
@@ -61,9 +61,9 @@ Status StorePosition(session::SessionWriter& w, SessionSink& sink, const Positio
 Status StoreDirection(session::SessionWriter& w, SessionSink& sink, const DirectionStepResult& r,
                       const std::string& who) {
   nlohmann::json moves = nlohmann::json::array();
-  for (const auto& m : r.moves) moves.push_back(session::ToJson(m));
-  nlohmann::json summary = {{"summary", session::ToJson(r.summary)},
-                            {"plate_only", session::ToJson(r.plate_only)},
+  for (const auto& m : r.moves) moves.push_back(codec::ToJson(m));
+  nlohmann::json summary = {{"summary", codec::ToJson(r.summary)},
+                            {"plate_only", codec::ToJson(r.plate_only)},
                             {"sighting_used", r.sighting_used},
                             {"moves", moves}};
   return Store(w, sink, Step::kDirectionCalibration, r.sighting_used ? "moves+sighting" : "moves",
@@ -73,18 +73,17 @@ Status StoreDirection(session::SessionWriter& w, SessionSink& sink, const Direct
 Status StoreLaser(session::SessionWriter& w, SessionSink& sink, const LaserStepResult& r,
                   const std::string& who) {
   return Store(w, sink, Step::kLaserCalibration, "lsq_slope", nlohmann::json::object(),
-               session::ToJson(r.summary), r.acceptance, who);
+               codec::ToJson(r.summary), r.acceptance, who);
 }
 
 Status StoreLaserZero(session::SessionWriter& w, SessionSink& sink, const LaserZeroStepResult& r,
                       const std::string& who) {
   return Store(w, sink, Step::kLaserZeroing, "mean", nlohmann::json::object(),
-               session::ToJson(r.summary), r.acceptance, who);
+               codec::ToJson(r.summary), r.acceptance, who);
 }
 
-Status StoreBase(session::SessionWriter& w, SessionSink& sink, const CellConfig& cfg,
-                 const BaseStepResult& r, const std::string& who,
-                 std::map<BaseMethod, std::int64_t>* result_ids) {
+Status StoreBase(session::SessionWriter& w, SessionSink& sink, const BaseStepResult& r,
+                 const std::string& who, std::map<BaseMethod, std::int64_t>* result_ids) {
   // The session's verdict and the default of a re-solve are its newest base-detection result, so
   // the primary frame (the one exported) is stored last: least squares when it was solved, else
   // direct, else two-hole.
@@ -97,14 +96,12 @@ Status StoreBase(session::SessionWriter& w, SessionSink& sink, const CellConfig&
                    [&](BaseMethod a, BaseMethod b) { return rank(a) < rank(b); });
   for (const BaseMethod method : order) {
     const BaseDetectionSummary& s = r.frames.at(method);
-    BaseDetectionOptions o;
-    o.method = method;
-    o.hole_sigma_mm = cfg.hole_sigma_mm;
-    o.normal_sigma_deg = cfg.normal_sigma_deg;
-    o.targets_nominal = cfg.program_holes;
-    auto id = w.AddResult(Step::kBaseDetection, BaseMethodName(method), session::ToJson(o),
-                          session::ToJson(s), r.acceptance.at(method),
-                          sink.ids(Step::kBaseDetection), who);
+    // The options the frame was solved with and the limits it was judged by (the layout
+    // session::StoredBaseRunOf reads back).
+    nlohmann::json options = codec::ToJson(r.options.at(method));
+    options["acceptance_limits"] = codec::ToJson(r.limits);
+    auto id = w.AddResult(Step::kBaseDetection, BaseMethodName(method), options, codec::ToJson(s),
+                          r.acceptance.at(method), sink.ids(Step::kBaseDetection), who);
     if (!id) return id.error();
     if (result_ids != nullptr) (*result_ids)[method] = *id;
   }

@@ -35,8 +35,7 @@ Status StoreLaser(session::SessionWriter& w, SessionSink& sink, const LaserStepR
                   const std::string& who);
 Status StoreLaserZero(session::SessionWriter& w, SessionSink& sink, const LaserZeroStepResult& r,
                       const std::string& who);
-Status StoreBase(session::SessionWriter& w, SessionSink& sink, const CellConfig& cfg,
-                 const BaseStepResult& r, const std::string& who,
-                 std::map<BaseMethod, std::int64_t>* result_ids = nullptr);
+Status StoreBase(session::SessionWriter& w, SessionSink& sink, const BaseStepResult& r,
+                 const std::string& who, std::map<BaseMethod, std::int64_t>* result_ids = nullptr);
 
 }  // namespace drillcal::workflow

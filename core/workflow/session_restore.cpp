@@ -1,6 +1,6 @@
 #include "core/workflow/session_restore.h"
 
-#include "core/session/json_codec.h"
+#include "core/codec/json_codec.h"
 #include "core/session/measurement_kinds.h"
 
 #include <opencv2/imgcodecs.hpp>
@@ -61,7 +61,7 @@ template <typename T>
 Result<T> Decode(const nlohmann::json& j, const char* key, const std::string& what) {
   if (!j.contains(key))
     return MakeError(ErrorCode::kCorrupt, what + ": the stored result has no '" + key + "'");
-  return session::FromJson<T>(j[key], what + "." + key);
+  return codec::FromJson<T>(j[key], what + "." + key);
 }
 
 }  // namespace
@@ -94,7 +94,7 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
     p.acceptance = AcceptanceOf(*r);
     auto m = reader.Measurements(Step::kPositionCalibration, session::kinds::kPlateImage);
     if (m && !m->empty()) {
-      auto cap = session::FromJson<session::PlateCapture>(m->back().payload, "plate image");
+      auto cap = codec::FromJson<session::PlateCapture>(m->back().payload, "plate image");
       if (cap) {
         p.capture.base_from_tool = cap->base_from_tool;
         p.identification.holes = cap->holes;
@@ -118,7 +118,7 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
     d.sighting_used = r->summary.value("sighting_used", false);
     if (r->summary.contains("moves") && r->summary["moves"].is_array()) {
       for (const auto& mj : r->summary["moves"]) {
-        auto mv = session::FromJson<DirectionMove>(mj, "direction move");
+        auto mv = codec::FromJson<DirectionMove>(mj, "direction move");
         if (!mv) return mv.error();
         d.moves.push_back(*mv);
       }
@@ -129,14 +129,14 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
   // Step 3.
   if (auto r = reader.LatestResult(Step::kLaserCalibration); r) {
     LaserStepResult l;
-    auto sum = session::FromJson<LaserCalibrationSummary>(r->summary, "laser calibration");
+    auto sum = codec::FromJson<LaserCalibrationSummary>(r->summary, "laser calibration");
     if (!sum) return sum.error();
     l.summary = *sum;
     l.acceptance = AcceptanceOf(*r);
     auto m = reader.Measurements(Step::kLaserCalibration, session::kinds::kLaserGauge);
     if (m) {
       for (const auto& rec : *m) {
-        auto g = session::FromJson<session::LaserGaugeReading>(rec.payload, "laser gauge");
+        auto g = codec::FromJson<session::LaserGaugeReading>(rec.payload, "laser gauge");
         if (!g) return g.error();
         l.heights_mm.push_back(g->gauge_height_mm);
         l.readings_mm.push_back(g->reading_mm);
@@ -147,14 +147,14 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
   // Step 3b.
   if (auto r = reader.LatestResult(Step::kLaserZeroing); r) {
     LaserZeroStepResult z;
-    auto sum = session::FromJson<LaserZeroSummary>(r->summary, "laser zero");
+    auto sum = codec::FromJson<LaserZeroSummary>(r->summary, "laser zero");
     if (!sum) return sum.error();
     z.summary = *sum;
     z.acceptance = AcceptanceOf(*r);
     auto m = reader.Measurements(Step::kLaserZeroing, session::kinds::kLaserZero);
     if (m) {
       for (const auto& rec : *m) {
-        auto v = session::FromJson<session::LaserZeroReading>(rec.payload, "laser zero");
+        auto v = codec::FromJson<session::LaserZeroReading>(rec.payload, "laser zero");
         if (!v) return v.error();
         z.readings_mm.push_back(v->reading_mm);
       }
@@ -164,8 +164,8 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
   // The head calibration: the snapshot the base detection recorded, else assembled from the steps.
   auto snaps = reader.Measurements(Step::kBaseDetection, session::kinds::kHeadCalibration);
   if (snaps && !snaps->empty()) {
-    auto snap = session::FromJson<session::HeadCalibrationSnapshot>(snaps->back().payload,
-                                                                    "head calibration");
+    auto snap = codec::FromJson<session::HeadCalibrationSnapshot>(snaps->back().payload,
+                                                                  "head calibration");
     if (!snap) return snap.error();
     out.head = snap->calibration;
   } else if (out.cell_config && out.position && out.direction && out.laser && out.zero) {
@@ -176,7 +176,7 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
   auto obs = reader.Measurements(Step::kBaseDetection, session::kinds::kHoleObservation);
   if (obs && out.head) {
     for (const auto& rec : *obs) {
-      auto hc = session::FromJson<session::HoleCapture>(rec.payload, "hole observation");
+      auto hc = codec::FromJson<session::HoleCapture>(rec.payload, "hole observation");
       if (!hc) return hc.error();
       DatumMeasurement dm;
       dm.id = hc->hole_id;
@@ -203,7 +203,7 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
     for (const auto& r : *results) {
       auto method = ParseBaseMethod(r.method);
       if (!method) continue;
-      auto sum = session::FromJson<BaseDetectionSummary>(r.summary, "base detection");
+      auto sum = codec::FromJson<BaseDetectionSummary>(r.summary, "base detection");
       if (!sum) return sum.error();
       b.frames[*method] = *sum;
       b.acceptance[*method] = AcceptanceOf(r);

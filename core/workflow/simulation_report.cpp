@@ -6,51 +6,6 @@
 
 namespace drillcal::workflow {
 
-Result<ProcedureRun> RunWholeProcedure(CellIo& io, const CellConfig& cfg, MeasurementSink& sink,
-                                       const ProcedureHooks& hooks) {
-  auto say = [&](const char* s) {
-    if (hooks.progress) hooks.progress(s);
-  };
-  ProcedureRun run;
-  say("1/5 position calibration");
-  auto pos = RunPositionCalibration(io, cfg, sink);
-  if (!pos) return pos.error();
-  run.position = std::move(*pos);
-  if (hooks.position) {
-    if (auto s = hooks.position(run.position); !s) return s.error();
-  }
-  say("2/5 direction calibration");
-  auto dir = RunDirectionCalibration(io, cfg, run.position, sink);
-  if (!dir) return dir.error();
-  run.direction = std::move(*dir);
-  if (hooks.direction) {
-    if (auto s = hooks.direction(run.direction); !s) return s.error();
-  }
-  say("3/5 laser calibration");
-  auto laser = RunLaserCalibration(io, cfg, sink);
-  if (!laser) return laser.error();
-  run.laser = std::move(*laser);
-  if (hooks.laser) {
-    if (auto s = hooks.laser(run.laser); !s) return s.error();
-  }
-  say("4/5 laser zero");
-  auto zero = RunLaserZero(io, cfg, sink);
-  if (!zero) return zero.error();
-  run.zero = std::move(*zero);
-  if (hooks.zero) {
-    if (auto s = hooks.zero(run.zero); !s) return s.error();
-  }
-  run.head = AssembleHeadCalibration(cfg, run.position, run.direction, run.laser, run.zero);
-  say("5/5 base detection");
-  auto base = RunBaseDetection(io, cfg, run.head, sink);
-  if (!base) return base.error();
-  run.base = std::move(*base);
-  if (hooks.base) {
-    if (auto s = hooks.base(run.base); !s) return s.error();
-  }
-  return run;
-}
-
 namespace {
 using nlohmann::json;
 

@@ -1,8 +1,8 @@
 // drillcal-cli export --session exports what the GUI writes: the corrected base C * BASE_nominal
 // with the session's nominal base and base index; the correction C only with --frame,
 // --correction-only or a session without a nominal base; every text says which it is.
+#include "core/codec/json_codec.h"
 #include "core/export/frame_export.h"
-#include "core/session/json_codec.h"
 #include "core/session/session_writer.h"
 #include "core/workflow/cell_config.h"
 #include "tests/app/run_process.h"
@@ -36,9 +36,8 @@ std::string MakeSession(bool with_cell_config) {
   REQUIRE(w.ok());
   BaseDetectionSummary s;
   s.actual_from_nominal = kC;
-  REQUIRE(
-      (*w)->AddResult(session::Step::kBaseDetection, "lsq", {}, session::ToJson(s), Acceptance{})
-          .ok());
+  REQUIRE((*w)->AddResult(session::Step::kBaseDetection, "lsq", {}, codec::ToJson(s), Acceptance{})
+              .ok());
   return path;
 }
 

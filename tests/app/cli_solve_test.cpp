@@ -1,4 +1,5 @@
 // drillcal-cli solve: end-to-end through the binary, including every bad-input path (exit 2).
+#include "core/codec/json_codec.h"
 #include "core/geometry/pose.h"
 #include "tests/app/run_process.h"
 
@@ -61,23 +62,29 @@ TEST_CASE("solve --json recovers the truth with every method and prints the docu
                                     measured, "--json", "--sigma", "0.02", "--targets", targets});
     INFO(method << " stderr: " << r.err);
     REQUIRE(r.exit_code == 0);
-    const auto j = nlohmann::json::parse(r.out);
-    const auto& f = j["actual_from_nominal"];
+    const auto all = nlohmann::json::parse(r.out);
+    // The session files' schema: the summary decodes as a BaseDetectionSummary.
+    REQUIRE(drillcal::codec::FromJson<drillcal::BaseDetectionSummary>(all["summary"]).ok());
+    CHECK(all["method"] == method);
+    CHECK(all["options"]["hole_sigma_mm"].get<double>() == 0.02);
+    CHECK(all["verdict"].is_string());
+    const auto& j = all["summary"];
+    const auto& f = j["actual_from_nominal"]["xyzabc"];
     CHECK(f["x"].get<double>() == Approx(12).margin(1e-6));
     CHECK(f["y"].get<double>() == Approx(-5).margin(1e-6));
     CHECK(f["z"].get<double>() == Approx(-12).margin(1e-6));
     CHECK(f["a"].get<double>() == Approx(-0.3).margin(1e-8));
     CHECK(f["b"].get<double>() == Approx(-0.05).margin(1e-8));
     CHECK(f["c"].get<double>() == Approx(-0.01).margin(1e-8));
-    CHECK(j["matrix"].size() == 16);
-    CHECK(j["matrix"][15].get<double>() == 1.0);
+    CHECK(j["actual_from_nominal"]["R"].size() == 3);
+    CHECK(j["actual_from_nominal"]["t_mm"].size() == 3);
     CHECK(j["rms_mm"].get<double>() < 1e-6);
     CHECK(j["max_mm"].get<double>() < 1e-6);
     CHECK(j["warnings"].is_array());
-    CHECK(j["covariance"]["matrix"].size() == 6);
+    CHECK(j["covariance"].size() == 6);
     CHECK(j["target_errors"].size() == 2);
     for (const auto& r0 : j["residuals"]) {
-      for (const char* k : {"id", "dx", "dy", "dz", "norm"}) CHECK(r0.contains(k));
+      for (const char* k : {"id", "role", "d_mm", "norm_mm"}) CHECK(r0.contains(k));
     }
     // P4 is a check hole in every method.
     bool p4_check = false;

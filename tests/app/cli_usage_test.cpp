@@ -122,14 +122,14 @@ TEST_CASE("solve --targets derives the hole sigma from redundant residuals, or a
   REQUIRE(j.contains("hole_sigma_mm"));
   // sigma = sqrt(sum |r|^2 / (3n - 6)) over the 5 residuals of the least-squares fit.
   double ss = 0;
-  for (const auto& r : j["residuals"]) ss += std::pow(r["norm"].get<double>(), 2);
+  for (const auto& r : j["summary"]["residuals"]) ss += std::pow(r["norm_mm"].get<double>(), 2);
   const double sigma = j["hole_sigma_mm"].get<double>();
   CHECK(sigma == Approx(std::sqrt(ss / 9.0)).epsilon(1e-12));
   CHECK(sigma > 0.005);
   CHECK(sigma < 0.03);
   CHECK(j["hole_sigma_source"].get<std::string>().find("derived from the residuals") !=
         std::string::npos);
-  REQUIRE(j["target_errors"].size() == 2);
+  REQUIRE(j["summary"]["target_errors"].size() == 2);
 
   // The same numbers as passing that sigma by hand.
   char given[64];
@@ -141,8 +141,8 @@ TEST_CASE("solve --targets derives the hole sigma from redundant residuals, or a
   const auto m = nlohmann::json::parse(manual.out);
   CHECK(m["hole_sigma_source"] == "--sigma");
   for (int i = 0; i < 2; ++i) {
-    CHECK(m["target_errors"][i]["sigma_mm"].get<double>() ==
-          Approx(j["target_errors"][i]["sigma_mm"].get<double>()).epsilon(1e-9));
+    CHECK(m["summary"]["target_errors"][i]["sigma_norm_mm"].get<double>() ==
+          Approx(j["summary"]["target_errors"][i]["sigma_norm_mm"].get<double>()).epsilon(1e-9));
   }
 
   // The table says it was derived and how.

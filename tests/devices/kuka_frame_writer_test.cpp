@@ -9,7 +9,7 @@
 using namespace drillcal;
 
 namespace {
-struct MemoryAudit : robot_export::AuditSink {
+struct MemoryAudit : AuditSink {
   std::vector<std::string> entries;
   Status Record(const std::string& who, const std::string& what, const nlohmann::json&) override {
     entries.push_back(who + ": " + what);

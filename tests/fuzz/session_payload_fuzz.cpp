@@ -5,7 +5,7 @@
 // Invariants: decoding never throws (errors are kParse Results); a decoded value encoded with
 // ToJson decodes again and encodes to the same JSON (the codec promises exact round trips).
 
-#include "core/session/json_codec.h"
+#include "core/codec/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/workflow/cell_config.h"
 #include "tests/fuzz/fuzz_util.h"
@@ -17,38 +17,38 @@ using namespace drillcal;
 
 template <typename T>
 void RoundTrip(const json& j) {
-  auto v = session::FromJson<T>(j, "fuzz");
+  auto v = codec::FromJson<T>(j, "fuzz");
   if (!v.ok()) {
     FUZZ_CHECK(v.error().code == ErrorCode::kParse);
     return;
   }
-  const json j1 = session::ToJson(*v);
-  auto v2 = session::FromJson<T>(json::parse(j1.dump()), "again");
+  const json j1 = codec::ToJson(*v);
+  auto v2 = codec::FromJson<T>(json::parse(j1.dump()), "again");
   if (!v2.ok())
     std::fprintf(stderr, "re-read: %s\n%s\n", v2.error().message.c_str(), j1.dump().c_str());
   FUZZ_CHECK(v2.ok());
-  const json j2 = session::ToJson(*v2);
+  const json j2 = codec::ToJson(*v2);
   if (j1 != j2) std::fprintf(stderr, "%s\n%s\n", j1.dump().c_str(), j2.dump().c_str());
   FUZZ_CHECK(j1 == j2);
 }
 
 void Rigid(const json& j) {
-  auto r = session::RigidFromJson(j);
+  auto r = codec::RigidFromJson(j);
   if (!r.ok()) return;
   FUZZ_CHECK(r->matrix().allFinite());
-  const json j1 = session::JsonFromRigid(*r);
-  auto r2 = session::RigidFromJson(json::parse(j1.dump()));
+  const json j1 = codec::JsonFromRigid(*r);
+  auto r2 = codec::RigidFromJson(json::parse(j1.dump()));
   FUZZ_CHECK(r2.ok());
-  FUZZ_CHECK(session::JsonFromRigid(*r2) == j1);
+  FUZZ_CHECK(codec::JsonFromRigid(*r2) == j1);
 }
 
 void Pixels(const json& j) {
-  auto p = session::PixelHolesFromJson(j);
+  auto p = codec::PixelHolesFromJson(j);
   if (!p.ok()) return;
-  const json j1 = session::JsonFromPixelHoles(*p);
-  auto p2 = session::PixelHolesFromJson(json::parse(j1.dump()));
+  const json j1 = codec::JsonFromPixelHoles(*p);
+  auto p2 = codec::PixelHolesFromJson(json::parse(j1.dump()));
   FUZZ_CHECK(p2.ok());
-  FUZZ_CHECK(session::JsonFromPixelHoles(*p2) == j1);
+  FUZZ_CHECK(codec::JsonFromPixelHoles(*p2) == j1);
 }
 
 void StoredCellConfig(const json& j) {

@@ -28,7 +28,7 @@ if(TARGET drillcal)
 endif()
 # The operator wizard on the virtual cell (end to end, failure paths, kill and resume).
 add_library(drillcal_wizard_test_util STATIC wizard_test_util.cpp layout_check.cpp)
-target_link_libraries(drillcal_wizard_test_util PUBLIC drillcal_ui_test_app)
+target_link_libraries(drillcal_wizard_test_util PUBLIC drillcal_ui_test_app drillcal_wizard)
 drillcal_add_test(NAME ui/wizard SOURCES wizard_e2e_test.cpp LINK drillcal_wizard_test_util)
 add_executable(wizard_session_helper wizard_session_helper.cpp)
 target_link_libraries(wizard_session_helper PRIVATE drillcal_wizard_test_util)

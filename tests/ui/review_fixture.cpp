@@ -3,6 +3,7 @@
 #include "core/session/session_writer.h"
 #include "core/sim/virtual_cell.h"
 #include "core/workflow/session_recording.h"
+#include "core/workflow/session_runner.h"
 #include "core/workflow/sim_cell_io.h"
 #include "core/workflow/simulation_report.h"
 #include "tests/ui/ui_test_app.h"
@@ -63,27 +64,17 @@ void MakeSession(const QString& path, const Plan& plan, std::uint64_t seed) {
   meta.device_config = {{"cell_config", CellConfigToJson(cfg)}};
   auto w = session::SessionWriter::Create(path.toStdString(), meta);
   if (!w) FAIL(w.error().message);
-  SessionSink sink(**w);
   SimCellIo io(cell);
-  const std::string who = plan.who;
+  CalibrationSession state((*w)->path(), cfg);
+  SessionRunner runner(state, w->get(), plan.who);
   if (plan.complete) {
-    ProcedureHooks hooks;
-    hooks.position = [&](const PositionStepResult& r) { return StorePosition(**w, sink, r, who); };
-    hooks.direction = [&](const DirectionStepResult& r) {
-      return StoreDirection(**w, sink, r, who);
-    };
-    hooks.laser = [&](const LaserStepResult& r) { return StoreLaser(**w, sink, r, who); };
-    hooks.zero = [&](const LaserZeroStepResult& r) { return StoreLaserZero(**w, sink, r, who); };
-    hooks.base = [&](const BaseStepResult& r) { return StoreBase(**w, sink, cfg, r, who); };
-    auto run = RunWholeProcedure(io, cfg, sink, hooks);
+    auto run = runner.RunAll(io);
     if (!run) FAIL(run.error().message);
   } else {
-    auto pos = RunPositionCalibration(io, cfg, sink);
+    auto pos = runner.RunPosition(io);
     if (!pos) FAIL(pos.error().message);
-    REQUIRE(StorePosition(**w, sink, *pos, who).ok());
-    auto dir = RunDirectionCalibration(io, cfg, *pos, sink);
+    auto dir = runner.RunDirection(io);
     if (!dir) FAIL(dir.error().message);
-    REQUIRE(StoreDirection(**w, sink, *dir, who).ok());
   }
   auto closed = (*w)->Close();
   if (!closed.ok()) FAIL(closed.error().message);

@@ -1,6 +1,6 @@
 // The engineer's session review on real session files made by the procedure on the virtual cell.
+#include "core/codec/json_codec.h"
 #include "core/geometry/pose.h"
-#include "core/session/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/session/session_reader.h"
 #include "tests/ui/review_fixture.h"
@@ -55,7 +55,7 @@ std::pair<session::ResultRecord, BaseDetectionSummary> StoredResult(const QStrin
   for (const auto& r : *results)
     if (r.method == method) pick = &r;
   REQUIRE(pick != nullptr);
-  auto s = session::FromJson<BaseDetectionSummary>(pick->summary);
+  auto s = codec::FromJson<BaseDetectionSummary>(pick->summary);
   REQUIRE(s.ok());
   return {*pick, *s};
 }
@@ -279,7 +279,7 @@ TEST_CASE("review detail shows each step with its images, results, diagnostics a
   CHECK(d->laserPlot()->problem().isEmpty());
   REQUIRE(d->laserPlot()->pointSeries()->count() == static_cast<int>(gauges->size()));
   for (std::size_t i = 0; i < gauges->size(); ++i) {
-    auto g = session::FromJson<session::LaserGaugeReading>((*gauges)[i].payload);
+    auto g = codec::FromJson<session::LaserGaugeReading>((*gauges)[i].payload);
     REQUIRE(g.ok());
     CHECK(d->laserPlot()->pointSeries()->at(static_cast<int>(i)) ==
           QPointF(g->gauge_height_mm, g->reading_mm));
@@ -298,7 +298,7 @@ TEST_CASE("review detail shows each step with its images, results, diagnostics a
     auto plate = reader->Measurements(Step::kPositionCalibration, "plate_image");
     REQUIRE(plate.ok());
     REQUIRE(plate->size() == 1);
-    auto cap = session::FromJson<session::PlateCapture>(plate->front().payload);
+    auto cap = codec::FromJson<session::PlateCapture>(plate->front().payload);
     REQUIRE(cap.ok());
     REQUIRE(cap->holes.size() >= 3);
     test::Pump(50);

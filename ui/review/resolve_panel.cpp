@@ -1,6 +1,6 @@
 #include "ui/review/resolve_panel.h"
 
-#include "core/session/json_codec.h"
+#include "core/codec/json_codec.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -100,21 +100,22 @@ void ResolvePanel::setSession(const QString& path) {
   for (QCheckBox* c : hole_checks_) delete c;
   hole_checks_.clear();
   std::vector<std::string> ids, checks;
+  inherit_error_.clear();
+  QStringList inherit_notes;
   if (!path.isEmpty()) {
     auto reader = session::SessionReader::Open(path.toStdString());
     if (reader) {
       if (auto latest = (*reader)->LatestResult(session::Step::kBaseDetection)) {
-        if (auto o = session::BaseDetectionOptionsOf(*latest)) base_.options = *o;
-        const auto& opt = latest->options;
-        if (opt.contains("check_ids") && opt["check_ids"].is_array()) {
-          for (const auto& id : opt["check_ids"])
-            if (id.is_string()) checks.push_back(id.get<std::string>());
+        // The same starting point as `session resolve`; bad stored data is said, not ignored.
+        std::vector<std::string> notes;
+        if (auto inherit = session::ResolveRequestFor(*latest, &notes)) {
+          base_ = *inherit;
+          checks = base_.check_ids;
+        } else {
+          inherit_error_ = QString::fromStdString(inherit.error().message);
         }
-        if (opt.contains("acceptance_limits")) {
-          auto lim = session::FromJson<BaseAcceptanceLimits>(opt["acceptance_limits"], "limits");
-          if (lim) base_.limits = *lim;
-        }
-        if (auto s = session::FromJson<BaseDetectionSummary>(latest->summary, "summary")) {
+        for (const auto& n : notes) inherit_notes << QString::fromStdString(n);
+        if (auto s = codec::FromJson<BaseDetectionSummary>(latest->summary, "summary")) {
           for (const auto& r : s->residuals) ids.push_back(r.id);
           for (const auto& r : s->check_residuals) ids.push_back(r.id);
         }
@@ -146,6 +147,10 @@ void ResolvePanel::setSession(const QString& path) {
   program_->setText(program_holes_.empty()
                         ? tr("Error at the program's holes (none stored)")
                         : tr("Error at the &program's %1 holes").arg(program_holes_.size()));
+  if (!inherit_error_.isEmpty())
+    message_->setText(tr("This session's result cannot be re-solved: %1").arg(inherit_error_));
+  else if (!inherit_notes.isEmpty() && message_->text().isEmpty())
+    message_->setText(inherit_notes.join(QLatin1Char('\n')));
   updateEnabled();
 }
 
@@ -188,8 +193,10 @@ void ResolvePanel::updateEnabled() {
   loss_->setEnabled(have && lsq && robust_->isChecked() && !busy());
   loss_scale_->setEnabled(loss_->isEnabled());
   program_->setEnabled(have && !program_holes_.empty() && sigma_->value() > 0 && !busy());
-  run_->setEnabled(have && !busy() && !engineer_->text().trimmed().isEmpty());
-  run_->setToolTip(engineer_->text().trimmed().isEmpty()
+  run_->setEnabled(have && !busy() && inherit_error_.isEmpty() &&
+                   !engineer_->text().trimmed().isEmpty());
+  run_->setToolTip(!inherit_error_.isEmpty() ? inherit_error_
+                   : engineer_->text().trimmed().isEmpty()
                        ? tr("Enter your name first: the re-solve is recorded in the audit log.")
                        : QString());
 }

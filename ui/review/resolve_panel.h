@@ -73,6 +73,7 @@ class ResolvePanel : public QWidget {
   QString path_;
   std::vector<Eigen::Vector3d> program_holes_;  // inherited targets_nominal
   session::ResolveRequest base_;                // inherited request (limits, loss scale, ...)
+  QString inherit_error_;  // the stored result could not be read back: no re-solve from it
   QComboBox* method_ = nullptr;
   QDoubleSpinBox* sigma_ = nullptr;
   QCheckBox* robust_ = nullptr;

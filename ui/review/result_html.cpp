@@ -1,7 +1,7 @@
 #include "ui/review/result_html.h"
 
+#include "core/codec/json_codec.h"
 #include "core/geometry/rotation.h"
-#include "core/session/json_codec.h"
 #include "ui/number_text.h"
 #include "ui/review/review_data.h"
 
@@ -97,7 +97,7 @@ QString BaseHtml(const BaseDetectionSummary& s) {
 template <typename T>
 std::optional<T> Field(const nlohmann::json& j, const char* key) {
   if (!j.is_object() || !j.contains(key)) return std::nullopt;
-  auto v = session::FromJson<T>(j[key], key);
+  auto v = codec::FromJson<T>(j[key], key);
   if (!v) return std::nullopt;
   return *v;
 }
@@ -152,7 +152,7 @@ QString DirectionHtml(const nlohmann::json& j) {
 }
 
 QString LaserHtml(const nlohmann::json& j) {
-  auto s = session::FromJson<LaserCalibrationSummary>(j, "laser calibration");
+  auto s = codec::FromJson<LaserCalibrationSummary>(j, "laser calibration");
   if (!s) return {};
   QString h = QStringLiteral(
                   "<p><b>Beam angle</b> %1 deg (1 sigma %2); slope %3, intercept %4 mm, "
@@ -166,7 +166,7 @@ QString LaserHtml(const nlohmann::json& j) {
 }
 
 QString ZeroHtml(const nlohmann::json& j) {
-  auto s = session::FromJson<LaserZeroSummary>(j, "laser zero");
+  auto s = codec::FromJson<LaserZeroSummary>(j, "laser zero");
   if (!s) return {};
   return QStringLiteral(
              "<p><b>Laser zero</b> s_z0 = %1 mm (1 sigma of the mean %2 mm, of one "
@@ -199,7 +199,7 @@ QString ResultHtml(const session::ResultRecord& r) {
   QString body;
   switch (r.step) {
     case session::Step::kBaseDetection: {
-      auto s = session::FromJson<BaseDetectionSummary>(r.summary, "base detection");
+      auto s = codec::FromJson<BaseDetectionSummary>(r.summary, "base detection");
       body = s ? BaseHtml(*s)
                : QStringLiteral("<p>The stored summary cannot be decoded: %1</p>")
                      .arg(Esc(s.error().message));

@@ -1,6 +1,6 @@
 #include "ui/review/review_data.h"
 
-#include "core/session/json_codec.h"
+#include "core/codec/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/session/session_reader.h"
 
@@ -33,13 +33,13 @@ Result<StoredFrame> LoadStoredFrame(const std::string& path, MethodChoice method
                          "base-detection result");
   }
   out.result = *pick;
-  auto sum = session::FromJson<BaseDetectionSummary>(pick->summary, "base detection result");
+  auto sum = codec::FromJson<BaseDetectionSummary>(pick->summary, "base detection result");
   if (!sum) return sum.error();
   out.summary = *sum;
   auto snaps = (*reader)->Measurements(Step::kBaseDetection, session::kinds::kHeadCalibration);
   if (snaps && !snaps->empty()) {
-    auto snap = session::FromJson<session::HeadCalibrationSnapshot>(snaps->back().payload,
-                                                                    "head calibration");
+    auto snap = codec::FromJson<session::HeadCalibrationSnapshot>(snaps->back().payload,
+                                                                  "head calibration");
     if (snap) out.head = snap->calibration;
   }
   return out;

@@ -1,7 +1,7 @@
 #include "ui/review/session_detail_view.h"
 
+#include "core/codec/json_codec.h"
 #include "core/geometry/pose.h"
-#include "core/session/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/session/session_reader.h"
 #include "core/workflow/cell_config.h"
@@ -188,16 +188,16 @@ bool SessionDetailView::openSession(const QString& path, QString* error) {
   plate_diameter_mm_ = 0;
   for (const auto& r : all_results_) {
     if (r.step == Step::kPositionCalibration && r.summary.contains("scale")) {
-      auto sc = session::FromJson<PlateScaleSummary>(r.summary["scale"], "scale");
+      auto sc = codec::FromJson<PlateScaleSummary>(r.summary["scale"], "scale");
       if (sc) px_per_mm_ = sc->px_per_mm;
     }
   }
   for (const auto& x : measurements_) {
     if (x.kind == session::kinds::kHeadCalibration) {
-      auto snap = session::FromJson<session::HeadCalibrationSnapshot>(x.payload, "head");
+      auto snap = codec::FromJson<session::HeadCalibrationSnapshot>(x.payload, "head");
       if (snap) px_per_mm_ = snap->calibration.px_per_mm;
     } else if (x.kind == session::kinds::kPlateImage) {
-      auto cap = session::FromJson<session::PlateCapture>(x.payload, "plate image");
+      auto cap = codec::FromJson<session::PlateCapture>(x.payload, "plate image");
       if (cap) plate_diameter_mm_ = cap->plate.hole_diameter_mm;
     }
   }
@@ -275,7 +275,7 @@ void SessionDetailView::fillSideBySide() {
     const auto& r = *base[static_cast<std::size_t>(c)];
     side_->setHorizontalHeaderItem(
         c, new QTableWidgetItem(tr("#%1 %2").arg(r.id).arg(QString::fromStdString(r.method))));
-    auto s = session::FromJson<BaseDetectionSummary>(r.summary, "base detection");
+    auto s = codec::FromJson<BaseDetectionSummary>(r.summary, "base detection");
     QStringList v;
     if (s) {
       const XyzAbc f = XyzAbcFromRigid(s->actual_from_nominal);
@@ -378,7 +378,7 @@ void SessionDetailView::showStep(int row) {
     std::vector<double> heights, readings;
     for (const auto& x : measurements_) {
       if (x.step != st || x.kind != session::kinds::kLaserGauge) continue;
-      auto g = session::FromJson<session::LaserGaugeReading>(x.payload, "laser gauge");
+      auto g = codec::FromJson<session::LaserGaugeReading>(x.payload, "laser gauge");
       if (!g) continue;
       heights.push_back(g->gauge_height_mm);
       readings.push_back(g->reading_mm);
@@ -386,7 +386,7 @@ void SessionDetailView::showStep(int row) {
     std::optional<LaserCalibrationSummary> fit;
     for (const auto& r : all_results_) {
       if (r.step != st) continue;
-      auto f = session::FromJson<LaserCalibrationSummary>(r.summary, "laser calibration");
+      auto f = codec::FromJson<LaserCalibrationSummary>(r.summary, "laser calibration");
       if (f) fit = *f;
     }
     laser_->setData(heights, readings, fit);
@@ -448,7 +448,7 @@ bool SessionDetailView::showImage(int index) {
   };
   QString caption = im.caption;
   if (im.kind == session::kinds::kPlateImage) {
-    auto cap = session::FromJson<session::PlateCapture>(im.payload, "plate image");
+    auto cap = codec::FromJson<session::PlateCapture>(im.payload, "plate image");
     if (cap) {
       for (const auto& [id, px] : cap->holes) add(id, px, plate_diameter_mm_);
       caption += tr(": %1 plate holes identified, pose %2")
@@ -456,7 +456,7 @@ bool SessionDetailView::showImage(int index) {
                      .arg(QString::fromStdString(FormatXyzAbc(cap->base_from_tool, 2)));
     }
   } else if (im.kind == session::kinds::kDirectionImage) {
-    auto cap = session::FromJson<session::DirectionCapture>(im.payload, "direction image");
+    auto cap = codec::FromJson<session::DirectionCapture>(im.payload, "direction image");
     if (cap) {
       for (const auto& [id, px] : cap->holes) add(id, px, plate_diameter_mm_);
       caption += tr(": %1 holes, pose %2")
@@ -464,7 +464,7 @@ bool SessionDetailView::showImage(int index) {
                      .arg(QString::fromStdString(FormatXyzAbc(cap->base_from_tool, 2)));
     }
   } else if (im.kind == session::kinds::kHoleObservation) {
-    auto cap = session::FromJson<session::HoleCapture>(im.payload, "hole observation");
+    auto cap = codec::FromJson<session::HoleCapture>(im.payload, "hole observation");
     if (cap) {
       add(cap->hole_id, cap->observation.pixel, datum_diameter_mm_);
       caption += tr(": centre (%1, %2) px, laser %3 mm, pose %4")

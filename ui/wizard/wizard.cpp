@@ -28,37 +28,9 @@
 namespace drillcal::ui {
 namespace {
 
-WizardStep ToWizard(WorkflowStep s) {
-  switch (s) {
-    case WorkflowStep::kPosition:
-      return WizardStep::kPosition;
-    case WorkflowStep::kDirection:
-      return WizardStep::kDirection;
-    case WorkflowStep::kLaser:
-      return WizardStep::kLaser;
-    case WorkflowStep::kBase:
-      return WizardStep::kBase;
-    case WorkflowStep::kExport:
-      return WizardStep::kExport;
-  }
-  return WizardStep::kStart;
-}
-
-WizardStep FromSessionStep(session::Step s) {
-  switch (s) {
-    case session::Step::kPositionCalibration:
-      return WizardStep::kPosition;
-    case session::Step::kDirectionCalibration:
-      return WizardStep::kDirection;
-    case session::Step::kLaserCalibration:
-    case session::Step::kLaserZeroing:
-      return WizardStep::kLaser;
-    case session::Step::kBaseDetection:
-      return WizardStep::kBase;
-    case session::Step::kExport:
-      return WizardStep::kExport;
-  }
-  return WizardStep::kPosition;
+// The screen of a step: the operator's step number (laser calibration and zero share screen 3).
+WizardStep ScreenOf(session::Step s) {
+  return static_cast<WizardStep>(session::InfoOf(s).operator_step);
 }
 
 // The engineer's name and reason for accepting a verdict.
@@ -223,11 +195,11 @@ void Wizard::installSessionPages() {
   window_.setStepPage(WizardStep::kLaser, laser_);
   window_.setStepPage(WizardStep::kBase, base_);
   window_.setStepPage(WizardStep::kExport, export_);
-  connectPage(position_, WorkflowStep::kPosition);
-  connectPage(direction_, WorkflowStep::kDirection);
-  connectPage(laser_, WorkflowStep::kLaser);
-  connectPage(base_, WorkflowStep::kBase);
-  connectPage(export_, WorkflowStep::kExport);
+  connectPage(position_, session::Step::kPositionCalibration);
+  connectPage(direction_, session::Step::kDirectionCalibration);
+  connectPage(laser_, session::Step::kLaserCalibration);
+  connectPage(base_, session::Step::kBaseDetection);
+  connectPage(export_, session::Step::kExport);
   connect(export_, &ExportPage::writeRequested, this, &Wizard::writeToRobot);
   connect(export_, &ExportPage::saved, this, [this](const QString& file, const QString& format) {
     controller_->recordExportSaved(file, format, export_->sessionPath());
@@ -271,27 +243,27 @@ void Wizard::makeController() {
   connect(c, &WorkflowController::devicesTested, this, [this](const DeviceTestReport& r) {
     if (test_dialog_ != nullptr) test_dialog_->showReport(r);
   });
-  connect(c, &WorkflowController::stepStarted, this, [this](WorkflowStep s) {
+  connect(c, &WorkflowController::stepStarted, this, [this](session::Step s) {
     if (!showsResults()) return;
     running_ = s;
     page(s)->showRobotAway(std::nullopt);
     page(s)->setBusy(true, tr("Running the %1...").arg(WorkflowStepName(s)));
     updateRouting();
   });
-  connect(c, &WorkflowController::stepProgress, this, [this](WorkflowStep s, const QString& t) {
+  connect(c, &WorkflowController::stepProgress, this, [this](session::Step s, const QString& t) {
     if (showsResults()) page(s)->setBusy(true, t);
   });
   connect(c, &WorkflowController::datumHoleMeasured, this, [this](const QString& text) {
     if (showsResults()) base_->showProgress(text);
   });
-  connect(c, &WorkflowController::stepFailed, this, [this](WorkflowStep s, const QString& msg) {
+  connect(c, &WorkflowController::stepFailed, this, [this](session::Step s, const QString& msg) {
     if (!showsResults()) return;
     running_.reset();
     page(s)->showError(msg);
     updateRouting();
   });
   connect(c, &WorkflowController::robotAwayFromStepStart, this,
-          [this](WorkflowStep s, const RobotPosition& p) {
+          [this](session::Step s, const RobotPosition& p) {
             if (!showsResults()) return;
             page(s)->showRobotAway(
                 tr("The robot stopped at X %1 Y %2 Z %3 A %4 B %5 C %6, %7 mm and %8 deg from "
@@ -301,7 +273,7 @@ void Wizard::makeController() {
                          Num(p.now.b, 3), Num(p.now.c, 3))
                     .arg(Num(p.distance_mm, 2), Num(p.rotation_deg, 3)));
           });
-  connect(c, &WorkflowController::robotReturnedToStepStart, this, [this](WorkflowStep s) {
+  connect(c, &WorkflowController::robotReturnedToStepStart, this, [this](session::Step s) {
     if (!showsResults()) return;
     running_.reset();
     page(s)->showRobotAway(std::nullopt);
@@ -352,8 +324,8 @@ void Wizard::makeController() {
   });
   connect(c, &WorkflowController::laserReading, this, [this](double mm) {
     if (!showsResults()) return;
-    if (running_ == WorkflowStep::kLaser) laser_->showReading(mm);
-    if (running_ == WorkflowStep::kBase) base_->showReading(mm);
+    if (running_ == session::Step::kLaserCalibration) laser_->showReading(mm);
+    if (running_ == session::Step::kBaseDetection) base_->showReading(mm);
   });
   connect(c, &WorkflowController::auditFailed, this, [this](const QString& msg) {
     if (auto* p = qobject_cast<StepPage*>(window_.stepPage(window_.currentStep())))
@@ -366,43 +338,43 @@ Wizard::~Wizard() {
   controller_.reset();  // joins the worker before the pages (and their frame sinks) go
 }
 
-StepPage* Wizard::page(WorkflowStep step) const {
+StepPage* Wizard::page(session::Step step) const {
   switch (step) {
-    case WorkflowStep::kPosition:
+    case session::Step::kPositionCalibration:
       return position_;
-    case WorkflowStep::kDirection:
+    case session::Step::kDirectionCalibration:
       return direction_;
-    case WorkflowStep::kLaser:
+    case session::Step::kLaserCalibration:
       return laser_;
-    case WorkflowStep::kBase:
+    case session::Step::kBaseDetection:
       return base_;
-    case WorkflowStep::kExport:
+    case session::Step::kExport:
       return export_;
   }
   return position_;
 }
 
-void Wizard::connectPage(StepPage* p, WorkflowStep step) {
-  if (step != WorkflowStep::kExport) {
+void Wizard::connectPage(StepPage* p, session::Step step) {
+  if (step != session::Step::kExport) {
     connect(p, &StepPage::measureRequested, this, [this, p, step] {
       WorkflowController* c = controller_.get();
       p->setBusy(true, tr("Starting the %1...").arg(WorkflowStepName(step)));
       running_ = step;
       updateRouting();
       switch (step) {
-        case WorkflowStep::kPosition:
+        case session::Step::kPositionCalibration:
           c->runPosition();
           break;
-        case WorkflowStep::kDirection:
+        case session::Step::kDirectionCalibration:
           c->runDirection();
           break;
-        case WorkflowStep::kLaser:
+        case session::Step::kLaserCalibration:
           c->runLaser();
           break;
-        case WorkflowStep::kBase:
+        case session::Step::kBaseDetection:
           c->runBase(base_->choice());
           break;
-        case WorkflowStep::kExport:
+        case session::Step::kExport:
           break;
       }
     });
@@ -482,7 +454,7 @@ void Wizard::updateRouting() {
   router_.setTarget(live ? view->sink() : nullptr);
 }
 
-void Wizard::requestOverride(StepPage* p, WorkflowStep step) {
+void Wizard::requestOverride(StepPage* p, session::Step step) {
   if (!p->acceptance()) return;
   QString engineer, reason;
   const bool ok = override_handler_ ? override_handler_(*p, &engineer, &reason)
@@ -490,8 +462,8 @@ void Wizard::requestOverride(StepPage* p, WorkflowStep step) {
   if (!ok || engineer.isEmpty() || reason.isEmpty()) return;
   controller_->recordOverride(step, engineer, reason, *p->acceptance());
   p->markOverridden(engineer, reason);
-  window_.setStepMark(ToWizard(step), MarkOf(p->acceptance()->verdict));
-  if (step == WorkflowStep::kExport && export_gate_refused_) {
+  window_.setStepMark(ScreenOf(step), MarkOf(p->acceptance()->verdict));
+  if (step == session::Step::kExport && export_gate_refused_) {
     // The engineer accepted the refused write: it goes ahead now (still confirmed old -> new).
     export_->setGateOverride(robot_export::Override{engineer.toStdString(), reason.toStdString()});
     writeToRobot();
@@ -508,7 +480,7 @@ void Wizard::writeToRobot() {
   export_->setBusy(
       true,
       tr("Reading BASE_DATA[%1] before asking you to confirm the write...").arg(f->base_index));
-  running_ = WorkflowStep::kExport;
+  running_ = session::Step::kExport;
   controller_->writeToRobot(order);
 }
 
@@ -536,16 +508,16 @@ void Wizard::onSessionOpened(const SessionInfo& info) {
       base_->showResult(*info.base);
       window_.setStepMark(WizardStep::kBase, MarkOf(base_->acceptance()->verdict));
     }
-    first = rs.resume.complete || !rs.resume.step ? WizardStep::kExport
-                                                  : FromSessionStep(*rs.resume.step);
+    first = rs.resume.complete || !rs.resume.step ? WizardStep::kExport : ScreenOf(*rs.resume.step);
   }
   if (StartPage* sp = window_.startPage())
     sp->setMessage(
         tr("Session %1: %2").arg(info.resumed ? tr("resumed") : tr("started"), info.path));
   window_.goToStep(first);
-  for (WorkflowStep ws : {WorkflowStep::kPosition, WorkflowStep::kDirection, WorkflowStep::kLaser,
-                          WorkflowStep::kBase})
-    if (!info.notes.isEmpty() && ToWizard(ws) == first)
+  for (session::Step ws :
+       {session::Step::kPositionCalibration, session::Step::kDirectionCalibration,
+        session::Step::kLaserCalibration, session::Step::kBaseDetection})
+    if (!info.notes.isEmpty() && ScreenOf(ws) == first)
       page(ws)->showNote(
           tr("Before the robot moves, look at: %1").arg(info.notes.join(QStringLiteral("; "))));
   updateNext();

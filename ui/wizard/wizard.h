@@ -59,7 +59,7 @@ class Wizard : public QObject {
   // The session review screen (Review step), listing the session folder of the current settings.
   ReviewPage* reviewPage() const { return review_; }
   // The page of a workflow step.
-  StepPage* page(WorkflowStep step) const;
+  StepPage* page(session::Step step) const;
 
   // Looks for the newest incomplete session in the session folder and offers it on the start
   // page (returns its path, empty when none).
@@ -83,7 +83,7 @@ class Wizard : public QObject {
   void sessionReady(const QString& path);
 
  private:
-  void connectPage(StepPage* page, WorkflowStep step);
+  void connectPage(StepPage* page, session::Step step);
   // New, empty step pages for a session (the old ones are deleted).
   void installSessionPages();
   // Mirrors the worker's session state: results no longer current, exportable frames.
@@ -97,7 +97,7 @@ class Wizard : public QObject {
   void onSessionOpened(const SessionInfo& info);
   void updateNext();
   void updateRouting();
-  void requestOverride(StepPage* page, WorkflowStep step);
+  void requestOverride(StepPage* page, session::Step step);
   void writeToRobot();
   void setSessionSteps(bool enabled);
 
@@ -113,7 +113,7 @@ class Wizard : public QObject {
   OverrideHandler override_handler_;
   WriteHandler write_handler_;
   class TestDevicesDialog* test_dialog_ = nullptr;
-  std::optional<WorkflowStep> running_;
+  std::optional<session::Step> running_;
   bool settings_changed_ = false;
   bool opening_ = false;  // a session is being opened: results of the old one are dropped
   bool export_gate_refused_ = false;  // the last write was refused by the plausibility gate

@@ -4,6 +4,7 @@
 #include "ui/wizard/workflow_worker.h"
 #include "ui/wizard/write_confirm_dialog.h"
 
+#include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
 #include <QRegularExpression>
@@ -12,20 +13,11 @@
 
 namespace drillcal::ui {
 
-QString WorkflowStepName(WorkflowStep step) {
-  switch (step) {
-    case WorkflowStep::kPosition:
-      return QObject::tr("position calibration");
-    case WorkflowStep::kDirection:
-      return QObject::tr("direction calibration");
-    case WorkflowStep::kLaser:
-      return QObject::tr("laser calibration and zero");
-    case WorkflowStep::kBase:
-      return QObject::tr("base detection");
-    case WorkflowStep::kExport:
-      return QObject::tr("export");
-  }
-  return {};
+QString WorkflowStepName(session::Step step) {
+  // The operator runs laser calibration and zero as one step.
+  const session::StepInfo& i = session::InfoOf(step);
+  if (step == session::Step::kLaserCalibration) return QObject::tr("laser calibration and zero");
+  return QCoreApplication::translate("drillcal::session", i.title);
 }
 
 BaseOutcome OutcomeOf(const workflow::BaseRun& run) {
@@ -44,7 +36,7 @@ BaseOutcome OutcomeOf(const workflow::BaseRun& run) {
 namespace {
 void RegisterTypes() {
   static const bool done = [] {
-    qRegisterMetaType<WorkflowStep>();
+    qRegisterMetaType<session::Step>();
     qRegisterMetaType<MotionRequest>();
     qRegisterMetaType<LaserAndZeroResult>();
     qRegisterMetaType<BaseOutcome>();
@@ -185,26 +177,9 @@ void WorkflowController::testDevices() {
   post([](WorkflowWorker& w) { w.TestDevices(); });
 }
 
-void WorkflowController::recordOverride(WorkflowStep step, const QString& engineer,
+void WorkflowController::recordOverride(session::Step step, const QString& engineer,
                                         const QString& reason, const Acceptance& acceptance) {
-  std::optional<session::Step> s;
-  switch (step) {
-    case WorkflowStep::kPosition:
-      s = session::Step::kPositionCalibration;
-      break;
-    case WorkflowStep::kDirection:
-      s = session::Step::kDirectionCalibration;
-      break;
-    case WorkflowStep::kLaser:
-      s = session::Step::kLaserCalibration;
-      break;
-    case WorkflowStep::kBase:
-      s = session::Step::kBaseDetection;
-      break;
-    case WorkflowStep::kExport:
-      s = session::Step::kExport;
-      break;
-  }
+  const std::optional<session::Step> s = step;  // the audit entry's step
   const nlohmann::json details = {{"verdict", VerdictName(acceptance.verdict)},
                                   {"reasons", acceptance.reasons},
                                   {"override_reason", reason.toStdString()}};

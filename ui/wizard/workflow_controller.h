@@ -9,7 +9,7 @@
 #include "ui/app_settings.h"
 #include "ui/device_status_bar.h"
 #include "ui/frame_source.h"
-#include "ui/start_page.h"
+#include "ui/session_request.h"
 #include "ui/wizard/workflow_types.h"
 
 #include <QObject>
@@ -90,8 +90,8 @@ class WorkflowController : public QObject {
   // Reads each device once and reports what it got (devicesTested).
   void testDevices();
   // Records an engineer's acceptance of a non-green verdict in the session's audit log.
-  void recordOverride(drillcal::ui::WorkflowStep step, const QString& engineer,
-                      const QString& reason, const drillcal::Acceptance& acceptance);
+  void recordOverride(drillcal::session::Step step, const QString& engineer, const QString& reason,
+                      const drillcal::Acceptance& acceptance);
   // Records an export of the session in `session_path` saved to a file (audited with the session's
   // operator) and marks the export step completed.
   void recordExportSaved(const QString& file, const QString& format, const QString& session_path);
@@ -110,11 +110,11 @@ class WorkflowController : public QObject {
   void deviceStatusChanged(drillcal::ui::DeviceKind kind, const drillcal::ui::DeviceStatus& status);
   void sessionOpened(const drillcal::ui::SessionInfo& info);
   void sessionFailed(const QString& message);
-  void stepStarted(drillcal::ui::WorkflowStep step);
+  void stepStarted(drillcal::session::Step step);
   // One line about what the step is doing ("moving: search for P2").
-  void stepProgress(drillcal::ui::WorkflowStep step, const QString& text);
+  void stepProgress(drillcal::session::Step step, const QString& text);
   // The step stopped; `message` is the device's or procedure's sentence.
-  void stepFailed(drillcal::ui::WorkflowStep step, const QString& message);
+  void stepFailed(drillcal::session::Step step, const QString& message);
   void positionDone(const drillcal::workflow::PositionStepResult& result);
   void directionDone(const drillcal::workflow::DirectionStepResult& result);
   void laserDone(const drillcal::ui::LaserAndZeroResult& result);
@@ -123,9 +123,9 @@ class WorkflowController : public QObject {
   // What the open session holds (after it opened, after every step, when it closed).
   void sessionStateChanged(const drillcal::ui::SessionSnapshot& snapshot);
   // A step stopped with the robot away from where the step started.
-  void robotAwayFromStepStart(drillcal::ui::WorkflowStep step,
+  void robotAwayFromStepStart(drillcal::session::Step step,
                               const drillcal::ui::RobotPosition& position);
-  void robotReturnedToStepStart(drillcal::ui::WorkflowStep step);
+  void robotReturnedToStepStart(drillcal::session::Step step);
   void devicesTested(const drillcal::ui::DeviceTestReport& report);
   // Step 4: one datum hole measured ("datum hole P2 measured (2 of 4): centre ... laser ...").
   void datumHoleMeasured(const QString& text);

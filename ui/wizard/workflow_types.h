@@ -19,12 +19,10 @@
 
 namespace drillcal::ui {
 
-// The steps the controller runs, one at a time.
-enum class WorkflowStep { kPosition, kDirection, kLaser, kBase, kExport };
-
-// "position calibration", "direction calibration", "laser calibration and zero", "base
-// detection", "export".
-QString WorkflowStepName(WorkflowStep step);
+// The controller runs one session::Step at a time (laser calibration runs laser zero too).
+// Its name in sentences, from the step table (session::InfoOf): "position calibration", ...,
+// "laser calibration and zero" (the operator's step 3), "base detection", "export".
+QString WorkflowStepName(session::Step step);
 
 // A motion the worker wants to make, shown to the operator before the robot moves.
 struct MotionRequest {
@@ -135,7 +133,7 @@ BaseOutcome OutcomeOf(const workflow::BaseRun& run);
 
 }  // namespace drillcal::ui
 
-Q_DECLARE_METATYPE(drillcal::ui::WorkflowStep)
+Q_DECLARE_METATYPE(drillcal::session::Step)
 Q_DECLARE_METATYPE(drillcal::ui::MotionRequest)
 Q_DECLARE_METATYPE(drillcal::ui::LaserAndZeroResult)
 Q_DECLARE_METATYPE(drillcal::ui::BaseOutcome)

@@ -1,8 +1,8 @@
 #include "ui/wizard/workflow_worker.h"
 
+#include "core/codec/json_codec.h"
 #include "core/common/format.h"
 #include "core/export/plausibility_gate.h"
-#include "core/session/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/session/session_audit_sink.h"
 #include "core/session/session_reader.h"
@@ -76,22 +76,6 @@ Error Cancelled(const std::string& what) {
                                             "button again to repeat the step.");
 }
 
-session::Step SessionStep(WorkflowStep s) {
-  switch (s) {
-    case WorkflowStep::kPosition:
-      return session::Step::kPositionCalibration;
-    case WorkflowStep::kDirection:
-      return session::Step::kDirectionCalibration;
-    case WorkflowStep::kLaser:
-      return session::Step::kLaserCalibration;
-    case WorkflowStep::kBase:
-      return session::Step::kBaseDetection;
-    case WorkflowStep::kExport:
-      return session::Step::kExport;
-  }
-  return session::Step::kExport;
-}
-
 // The status-strip entry of one device: connected (empty `error`) or failed with `error`.
 DeviceStatus StatusOf(bool simulated, const std::string& label, const QString& error) {
   DeviceStatus s;
@@ -109,7 +93,7 @@ DeviceStatus StatusOf(bool simulated, const std::string& label, const QString& e
 class WorkflowWorker::StepIo : public workflow::CellIo {
  public:
   StepIo(WorkflowWorker& w, workflow::CellIo& inner) : w_(w), inner_(inner) {}
-  WorkflowStep step = WorkflowStep::kPosition;
+  session::Step step = session::Step::kPositionCalibration;
 
   Result<XyzAbc> ReadPose() override {
     if (auto s = Check(); !s) return s.error();
@@ -155,7 +139,7 @@ class WorkflowWorker::StepIo : public workflow::CellIo {
     return Ok{};
   }
   void Progress(const QString& text) {
-    const WorkflowStep s = step;
+    const session::Step s = step;
     QMetaObject::invokeMethod(
         w_.controller_, [c = w_.controller_, s, text] { emit c->stepProgress(s, text); },
         Qt::QueuedConnection);
@@ -171,41 +155,32 @@ class WorkflowWorker::ProgressSink : public workflow::MeasurementSink {
   explicit ProgressSink(WorkflowWorker& w) : w_(w) {}
   workflow::MeasurementSink* inner = nullptr;
   double hole_radius_px = 0;  // drawn radius of a datum hole
-  int holes_done = 0, holes_planned = 0;
 
   Result<std::int64_t> Record(session::Step step, const std::string& kind,
                               const nlohmann::json& payload, const cv::Mat& image) override {
-    auto id = inner->Record(step, kind, payload, image);
-    if (!id || step != session::Step::kBaseDetection || kind != session::kinds::kHoleObservation)
-      return id;
-    session::HoleCapture cap;
-    try {
-      cap = payload.get<session::HoleCapture>();
-    } catch (const std::exception&) {
-      return id;  // display only; the stored record is what counts
-    }
-    ++holes_done;
+    return inner->Record(step, kind, payload, image);
+  }
+  void DatumHoleMeasured(const workflow::DatumMeasurement& hole, int done, int planned) override {
     const QString text =
         QObject::tr("datum hole %1 measured (%2 of %3): centre (%4, %5) px, laser %6 mm")
-            .arg(QString::fromStdString(cap.hole_id))
-            .arg(holes_done)
-            .arg(holes_planned)
-            .arg(cap.observation.pixel.x(), 0, 'f', 2)
-            .arg(cap.observation.pixel.y(), 0, 'f', 2)
-            .arg(cap.observation.laser_mm, 0, 'f', 4);
-    if (w_.frames_ != nullptr && !image.empty()) {
+            .arg(QString::fromStdString(hole.id))
+            .arg(done)
+            .arg(planned)
+            .arg(hole.observation.pixel.x(), 0, 'f', 2)
+            .arg(hole.observation.pixel.y(), 0, 'f', 2)
+            .arg(hole.observation.laser_mm, 0, 'f', 4);
+    if (w_.frames_ != nullptr && !hole.image.empty()) {
       CameraFrame f;
-      f.image = image.clone();
+      f.image = hole.image.clone();
       f.sequence = ++w_.frame_sequence_;
       HoleOverlay o;
-      o.centre_px = QPointF(cap.observation.pixel.x(), cap.observation.pixel.y());
+      o.centre_px = QPointF(hole.observation.pixel.x(), hole.observation.pixel.y());
       o.semi_axes_px = QSizeF(hole_radius_px, hole_radius_px);
-      o.id = QString::fromStdString(cap.hole_id);
+      o.id = QString::fromStdString(hole.id);
       f.holes.push_back(o);
       w_.frames_->PushFrame(std::move(f));
     }
     w_.Post([text](WorkflowController& c) { emit c.datumHoleMeasured(text); });
-    return id;
   }
 
  private:
@@ -608,18 +583,17 @@ Status WorkflowWorker::HandleOperator(const workflow::OperatorRequest& r) {
 
 workflow::MeasurementSink& WorkflowWorker::sink() {
   if (!progress_sink_) progress_sink_ = std::make_unique<ProgressSink>(*this);
-  progress_sink_->inner =
-      session_sink_ ? static_cast<workflow::MeasurementSink*>(session_sink_.get()) : &null_sink_;
+  progress_sink_->inner = &runner_->sink();  // a step runs only in an open session
   return *progress_sink_;
 }
 
-bool WorkflowWorker::BeginStep(WorkflowStep step) {
+bool WorkflowWorker::BeginStep(session::Step step) {
   cancel.store(false);
   step_auto_ = false;
   motion_cancelled_ = false;
   step_start_pose_.reset();
   Post([step](WorkflowController& c) { emit c.stepStarted(step); });
-  if (!state_ || !writer_) {
+  if (!state_ || !writer_ || !runner_) {
     Fail(step, MakeError(ErrorCode::kInvalidArgument,
                          "Start a new session or resume one first: every measurement is stored "
                          "in a session."));
@@ -629,7 +603,7 @@ bool WorkflowWorker::BeginStep(WorkflowStep step) {
     Fail(step, s.error());
     return false;
   }
-  if (auto s = state_->CanRun(SessionStep(step)); !s) {
+  if (auto s = state_->CanRun(step); !s) {
     Fail(step, s.error());
     return false;
   }
@@ -639,14 +613,10 @@ bool WorkflowWorker::BeginStep(WorkflowStep step) {
   }
   io_->step = step;
   if (auto pose = robot_->ReadPose(3000).Wait()) step_start_pose_ = *pose;
-  if (auto s = writer_->MarkStepStarted(SessionStep(step), who()); !s) {
-    Fail(step, s.error());
-    return false;
-  }
-  return true;
+  return true;  // the runner records the step's start
 }
 
-void WorkflowWorker::Fail(WorkflowStep step, const Error& error) {
+void WorkflowWorker::Fail(session::Step step, const Error& error) {
   QString msg = QString::fromStdString(error.message);
   if (motion_cancelled_ && error.code == ErrorCode::kRefused && !msg.contains("press the button"))
     msg = QStringLiteral(
@@ -678,7 +648,7 @@ void WorkflowWorker::Fail(WorkflowStep step, const Error& error) {
   }
 }
 
-void WorkflowWorker::ReportRobotPosition(WorkflowStep step) {
+void WorkflowWorker::ReportRobotPosition(session::Step step) {
   if (!connected_ || !robot_ || !step_start_pose_) return;
   auto now = robot_->ReadPose(3000).Wait();
   if (!now) return;
@@ -695,7 +665,7 @@ void WorkflowWorker::ReportRobotPosition(WorkflowStep step) {
 void WorkflowWorker::ReturnToStepStart() {
   if (!step_start_pose_ || !io_ || !connected_) return;
   const XyzAbc target = *step_start_pose_;
-  const WorkflowStep step = io_->step;
+  const session::Step step = io_->step;
   cancel.store(false);
   step_auto_ = false;
   motion_cancelled_ = false;
@@ -710,76 +680,54 @@ void WorkflowWorker::ReturnToStepStart() {
     return;
   }
   if (writer_)
-    (void)writer_->Audit(who(), SessionStep(step),
+    (void)writer_->Audit(who(), step,
                          "robot returned to the start pose of the " +
                              WorkflowStepName(step).toStdString() + " after it stopped");
   Post([step](WorkflowController& c) { emit c.robotReturnedToStepStart(step); });
 }
 
 void WorkflowWorker::RunPosition() {
-  const WorkflowStep step = WorkflowStep::kPosition;
+  const session::Step step = session::Step::kPositionCalibration;
   if (!BeginStep(step)) return;
-  auto r = workflow::RunPositionCalibration(*io_, state_->cfg(), sink());
+  auto r = runner_->RunPosition(*io_, &sink());
   if (!r) return Fail(step, r.error());
-  if (auto s = workflow::StorePosition(*writer_, *session_sink_, *r, who()); !s)
-    return Fail(step, s.error());
-  state_->SetPosition(*r);  // the direction calibration and the base runs are out of date now
-  auto copy = *r;
-  Post([copy](WorkflowController& c) { emit c.positionDone(copy); });
+  Post([copy = *r](WorkflowController& c) { emit c.positionDone(copy); });
   PostSnapshot();
 }
 
 void WorkflowWorker::RunDirection() {
-  const WorkflowStep step = WorkflowStep::kDirection;
+  const session::Step step = session::Step::kDirectionCalibration;
   if (!BeginStep(step)) return;
-  auto r = workflow::RunDirectionCalibration(*io_, state_->cfg(), *state_->position(), sink());
+  auto r = runner_->RunDirection(*io_, &sink());
   if (!r) return Fail(step, r.error());
-  if (auto s = workflow::StoreDirection(*writer_, *session_sink_, *r, who()); !s)
-    return Fail(step, s.error());
-  state_->SetDirection(*r);
-  auto copy = *r;
-  Post([copy](WorkflowController& c) { emit c.directionDone(copy); });
+  Post([copy = *r](WorkflowController& c) { emit c.directionDone(copy); });
   PostSnapshot();
 }
 
 void WorkflowWorker::RunLaser() {
-  const WorkflowStep step = WorkflowStep::kLaser;
+  const session::Step step = session::Step::kLaserCalibration;
   if (!BeginStep(step)) return;
-  auto l = workflow::RunLaserCalibration(*io_, state_->cfg(), sink());
-  if (!l) return Fail(step, l.error());
-  if (auto s = workflow::StoreLaser(*writer_, *session_sink_, *l, who()); !s)
-    return Fail(step, s.error());
-  if (auto s = writer_->MarkStepStarted(session::Step::kLaserZeroing, who()); !s)
-    return Fail(step, s.error());
-  auto z = workflow::RunLaserZero(*io_, state_->cfg(), sink());
-  if (!z) return Fail(step, z.error());
-  if (auto s = workflow::StoreLaserZero(*writer_, *session_sink_, *z, who()); !s)
-    return Fail(step, s.error());
-  state_->SetLaser(*l, *z);
-  LaserAndZeroResult copy{*l, *z};
+  if (auto s = runner_->RunLaser(*io_, &sink()); !s) return Fail(step, s.error());
+  LaserAndZeroResult copy{*state_->laser(), *state_->zero()};
   Post([copy](WorkflowController& c) { emit c.laserDone(copy); });
   PostSnapshot();
 }
 
 void WorkflowWorker::RunBase(BaseChoice choice) {
-  const WorkflowStep step = WorkflowStep::kBase;
+  const session::Step step = session::Step::kBaseDetection;
   if (!BeginStep(step)) return;
   const HeadCalibration head = *state_->Head();  // CanRun checked it
   const workflow::CellConfig cfg = state_->BaseConfig(choice);
   workflow::MeasurementSink& measurements = sink();
-  progress_sink_->holes_done = 0;
-  progress_sink_->holes_planned = static_cast<int>(cfg.datum_holes.size());
   progress_sink_->hole_radius_px = 0.5 * cfg.datum_hole_diameter_mm * head.px_per_mm;
-  auto r = workflow::RunBaseDetection(*io_, cfg, head, measurements);
-  if (!r) return Fail(step, r.error());
-  std::map<BaseMethod, std::int64_t> ids;
-  if (auto s = workflow::StoreBase(*writer_, *session_sink_, cfg, *r, who(), &ids); !s)
-    return Fail(step, s.error());
-  BaseOutcome out = OutcomeOf(state_->AddBaseRun(choice, *r, ids, session::NowUtc()));
+  auto run = runner_->RunBase(*io_, choice, &measurements);
+  if (!run) return Fail(step, run.error());
+  BaseOutcome out = OutcomeOf(*run);
   if (virtual_cell_ && host_ && state_->position() && state_->direction() && state_->laser() &&
       state_->zero()) {
     workflow::ProcedureRun pr{
-        *state_->position(), *state_->direction(), *state_->laser(), *state_->zero(), head, *r};
+        *state_->position(), *state_->direction(), *state_->laser(), *state_->zero(), head,
+        run->result};
     out.truth_report_json =
         QString::fromStdString(workflow::SimulationReportJson(pr, cfg, host_->cell()).dump());
   }
@@ -788,7 +736,7 @@ void WorkflowWorker::RunBase(BaseChoice choice) {
 }
 
 void WorkflowWorker::WriteToRobot(const RobotWriteOrder& order) {
-  const WorkflowStep step = WorkflowStep::kExport;
+  const session::Step step = session::Step::kExport;
   cancel.store(false);
   Post([step](WorkflowController& c) { emit c.stepStarted(step); });
   RobotWriteReport report;

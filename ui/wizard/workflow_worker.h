@@ -9,9 +9,10 @@
 #include "core/workflow/calibration_session.h"
 #include "core/workflow/cell_config.h"
 #include "core/workflow/session_recording.h"
+#include "core/workflow/session_runner.h"
 #include "ui/app_settings.h"
 #include "ui/frame_source.h"
-#include "ui/start_page.h"
+#include "ui/session_request.h"
 #include "ui/wizard/workflow_types.h"
 
 #include <QObject>
@@ -83,8 +84,8 @@ class WorkflowWorker : public QObject {
   class ProgressSink;
   Status EnsureConnected();
   void LiveTick();
-  bool BeginStep(WorkflowStep step);
-  void Fail(WorkflowStep step, const Error& error);
+  bool BeginStep(session::Step step);
+  void Fail(session::Step step, const Error& error);
   workflow::MeasurementSink& sink();
   bool ConfirmMotion(const devices::MotionProposal& proposal, const std::string& why);
   Status HandleOperator(const workflow::OperatorRequest& request);
@@ -104,7 +105,7 @@ class WorkflowWorker : public QObject {
   // Sends the session's state (current steps, out-of-date runs, exportable frames) to the GUI.
   void PostSnapshot();
   // After a step stopped part-way: reports where the robot is if it is away from the step's start.
-  void ReportRobotPosition(WorkflowStep step);
+  void ReportRobotPosition(session::Step step);
   std::string who() const { return operator_name_.toStdString(); }
 
   AppSettings settings_;
@@ -137,12 +138,12 @@ class WorkflowWorker : public QObject {
       false;  // a step failed on a device: the status strip shows it until the next step
 
   std::unique_ptr<session::SessionWriter> writer_;
-  std::unique_ptr<workflow::SessionSink> session_sink_;
-  workflow::NullSink null_sink_;
   QString operator_name_ = QStringLiteral("operator");
   // Everything the open session measured and may export: one object per session, replaced (not
   // cleared) when another session opens.
   std::unique_ptr<workflow::CalibrationSession> state_;
+  // Runs and records the steps of state_ into writer_ (declared after both: destroyed first).
+  std::unique_ptr<workflow::SessionRunner> runner_;
   std::optional<XyzAbc> step_start_pose_;  // TCP pose when the running step started
 };
 

@@ -54,9 +54,9 @@ void WorkflowWorker::CreateSession(const NewSessionRequest& request, const QStri
     return;
   }
   writer_ = std::move(*w);
-  session_sink_ = std::make_unique<workflow::SessionSink>(*writer_);
   operator_name_ = request.operator_name;
   state_ = std::make_unique<workflow::CalibrationSession>(writer_->path(), cfg_);
+  runner_ = std::make_unique<workflow::SessionRunner>(*state_, writer_.get(), who());
   SessionInfo info;
   info.path = QString::fromStdString(writer_->path());
   info.notes = preflight_notes_;
@@ -85,10 +85,10 @@ void WorkflowWorker::ResumeSession(const QString& path) {
   auto w = session::SessionWriter::Open(path.toStdString());
   if (!w) return fail(w.error().message);
   writer_ = std::move(*w);
-  session_sink_ = std::make_unique<workflow::SessionSink>(*writer_);
   operator_name_ = QString::fromStdString(restored->session.metadata.operator_name);
   state_ = std::make_unique<workflow::CalibrationSession>(
       workflow::CalibrationSession::Resumed(writer_->path(), *restored, cfg_));
+  runner_ = std::make_unique<workflow::SessionRunner>(*state_, writer_.get(), who());
   if (auto a = writer_->Audit(who(), std::nullopt,
                               "session resumed in drillcal " + std::string(kVersion),
                               {{"resume", restored->resume.message}});
@@ -142,8 +142,8 @@ void WorkflowWorker::RecordExportSaved(const QString& file, const QString& forma
 }
 
 void WorkflowWorker::CloseSession() {
+  runner_.reset();
   if (writer_) (void)writer_->Close();
-  session_sink_.reset();
   writer_.reset();
   state_.reset();
   step_start_pose_.reset();

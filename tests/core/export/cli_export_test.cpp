@@ -1,7 +1,7 @@
 // drillcal-cli export end to end: every format reads back, the gate refuses and records overrides,
 // bad input exits 2 with one line.
+#include "core/codec/json_codec.h"
 #include "core/export/frame_export.h"
-#include "core/session/json_codec.h"
 #include "core/session/session_reader.h"
 #include "core/session/session_writer.h"
 #include "tests/app/run_process.h"
@@ -104,12 +104,12 @@ TEST_CASE("export --session takes the newest or a chosen base-detection result",
     s.actual_from_nominal = kC;
     Acceptance green;
     REQUIRE(
-        (*w)->AddResult(session::Step::kBaseDetection, "lsq", {}, session::ToJson(s), green).ok());
+        (*w)->AddResult(session::Step::kBaseDetection, "lsq", {}, codec::ToJson(s), green).ok());
     s.actual_from_nominal = RigidFromXyzAbc(XyzAbc{3, 0, 0, 0, 0, 0});
     Acceptance red;
     red.Raise(Verdict::kRed, "rms 0.3 mm above 0.15 mm");
     REQUIRE(
-        (*w)->AddResult(session::Step::kBaseDetection, "direct", {}, session::ToJson(s), red).ok());
+        (*w)->AddResult(session::Step::kBaseDetection, "direct", {}, codec::ToJson(s), red).ok());
   }
   auto newest = RunProgram("drillcal-cli", {"export", "--format", "json", "--session", path});
   CHECK(newest.exit_code == 1);

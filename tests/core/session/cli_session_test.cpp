@@ -1,5 +1,5 @@
 // drillcal-cli session list / show / resolve / check end to end.
-#include "core/session/json_codec.h"
+#include "core/codec/json_codec.h"
 #include "core/session/session_reader.h"
 #include "core/session/session_writer.h"
 #include "core/session/sqlite_db.h"
@@ -312,7 +312,7 @@ TEST_CASE("session resolve --method lsq after a four-hole run and a two-hole run
   REQUIRE(lsq.exit_code == 0);
   const auto j = nlohmann::json::parse(lsq.out);
   CHECK(j["summary"]["fit_ids"].size() == 4);
-  auto c = FromJson<BaseDetectionSummary>(j["summary"]);
+  auto c = codec::FromJson<BaseDetectionSummary>(j["summary"]);
   REQUIRE(c.ok());
   CHECK(CompareFrames(c->actual_from_nominal, data.truth).translation_mm < 1e-6);
 }

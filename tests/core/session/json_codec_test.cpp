@@ -1,5 +1,5 @@
 // JSON codec: every type round-trips bit-exactly through text, and bad JSON names the bad field.
-#include "core/session/json_codec.h"
+#include "core/codec/json_codec.h"
 
 #include "core/session/measurement_kinds.h"
 
@@ -31,12 +31,12 @@ struct Doubles {
 
 template <typename T>
 void RoundTrip(const T& value) {
-  const nlohmann::json j = ToJson(value);
+  const nlohmann::json j = codec::ToJson(value);
   const std::string text = j.dump();
-  auto back = FromJson<T>(nlohmann::json::parse(text));
+  auto back = codec::FromJson<T>(nlohmann::json::parse(text));
   INFO(text);
   REQUIRE(back.ok());
-  CHECK(ToJson(*back).dump() == text);
+  CHECK(codec::ToJson(*back).dump() == text);
 }
 
 bool SameBits(double a, double b) {
@@ -180,19 +180,19 @@ TEST_CASE("rigid frames keep R and t exactly, XYZABC is informative", "[session]
   std::uniform_real_distribution<double> mm(-5000, 5000), deg(-180, 180), b(-90, 90);
   for (int k = 0; k < 200; ++k) {
     const Rigid3 t = RigidFromXyzAbc(XyzAbc{mm(rng), mm(rng), mm(rng), deg(rng), b(rng), deg(rng)});
-    auto back = RigidFromJson(nlohmann::json::parse(JsonFromRigid(t).dump()));
+    auto back = codec::RigidFromJson(nlohmann::json::parse(codec::JsonFromRigid(t).dump()));
     REQUIRE(back.ok());
     CHECK(back->matrix() == t.matrix());  // bit-exact
   }
   // Hand-written frames with only XYZABC are accepted.
-  auto hand = RigidFromJson(
+  auto hand = codec::RigidFromJson(
       nlohmann::json::parse(R"({"xyzabc": {"x": 1, "y": 2, "z": 3, "a": 30, "b": 20, "c": 10}})"));
   REQUIRE(hand.ok());
   CHECK(hand->linear()(0, 0) == Approx(0.813798).margin(1e-6));
   // A matrix that is not a rotation is refused.
-  nlohmann::json bad = JsonFromRigid(Rigid3::Identity());
+  nlohmann::json bad = codec::JsonFromRigid(Rigid3::Identity());
   bad["R"][0][0] = 1.001;
-  auto refused = RigidFromJson(bad);
+  auto refused = codec::RigidFromJson(bad);
   REQUIRE_FALSE(refused.ok());
   CHECK(refused.error().message.find("not a rotation matrix") != std::string::npos);
 }
@@ -200,12 +200,12 @@ TEST_CASE("rigid frames keep R and t exactly, XYZABC is informative", "[session]
 TEST_CASE("bad JSON is refused with the path of the bad field", "[session][json]") {
   BaseDetectionSummary s;
   s.residuals = {HoleResidual{"P1", HoleRole::kFit, Eigen::Vector3d(1, 2, 3), 3.7}};
-  nlohmann::json j = ToJson(s);
+  nlohmann::json j = codec::ToJson(s);
 
   SECTION("a NaN that was written as null") {
     j["residuals"][0]["d_mm"][1] =
         std::numeric_limits<double>::quiet_NaN();  // nlohmann writes null
-    auto r = FromJson<BaseDetectionSummary>(nlohmann::json::parse(j.dump()), "result 4");
+    auto r = codec::FromJson<BaseDetectionSummary>(nlohmann::json::parse(j.dump()), "result 4");
     REQUIRE_FALSE(r.ok());
     CHECK(r.error().code == ErrorCode::kParse);
     CHECK(r.error().message ==
@@ -217,7 +217,7 @@ TEST_CASE("bad JSON is refused with the path of the bad field", "[session][json]
     // regress_unsigned_integer_wraps.json).
     for (const char* index : {"18446744073709551615", "9223372036854775808", "2147483648"}) {
       INFO(index);
-      auto r = FromJson<session::DirectionCapture>(nlohmann::json::parse(
+      auto r = codec::FromJson<session::DirectionCapture>(nlohmann::json::parse(
           std::string(R"({"move_index": )") + index +
           R"(, "phase": "before", "base_from_tool": {"x": 0, "y": 0, "z": 0, "a": 0, "b": 0, "c": 0},
               "holes": {}})"));
@@ -227,36 +227,37 @@ TEST_CASE("bad JSON is refused with the path of the bad field", "[session][json]
   }
   SECTION("a missing field") {
     j.erase("rms_mm");
-    auto r = FromJson<BaseDetectionSummary>(j);
+    auto r = codec::FromJson<BaseDetectionSummary>(j);
     REQUIRE_FALSE(r.ok());
     CHECK(r.error().message.find("'rms_mm' is missing") != std::string::npos);
   }
   SECTION("a wrong type") {
     j["fit_ids"] = "P1,P2";
-    auto r = FromJson<BaseDetectionSummary>(j);
+    auto r = codec::FromJson<BaseDetectionSummary>(j);
     REQUIRE_FALSE(r.ok());
     CHECK(r.error().message.find("'fit_ids': expected a list") != std::string::npos);
   }
   SECTION("an unknown enum name") {
     j["method"] = "magic";
-    auto r = FromJson<BaseDetectionSummary>(j);
+    auto r = codec::FromJson<BaseDetectionSummary>(j);
     REQUIRE_FALSE(r.ok());
     CHECK(r.error().message.find("unknown base detection method 'magic'") != std::string::npos);
   }
   SECTION("a vector of the wrong length") {
-    auto r = FromJson<Hole>(nlohmann::json::parse(R"({"id": "P1", "p_mm": [1, 2]})"));
+    auto r = codec::FromJson<Hole>(nlohmann::json::parse(R"({"id": "P1", "p_mm": [1, 2]})"));
     REQUIRE_FALSE(r.ok());
     CHECK(r.error().message.find("'p_mm': expected a list of 3 numbers") != std::string::npos);
   }
   SECTION("options are lenient: missing fields keep their defaults") {
-    auto r = FromJson<BaseDetectionOptions>(nlohmann::json::parse(R"({"method": "direct"})"));
+    auto r =
+        codec::FromJson<BaseDetectionOptions>(nlohmann::json::parse(R"({"method": "direct"})"));
     REQUIRE(r.ok());
     CHECK(r->method == BaseMethod::kDirect);
     CHECK(r->loss_scale_mm == BaseDetectionOptions{}.loss_scale_mm);
   }
   SECTION("not an object at all") {
-    CHECK_FALSE(FromJson<HeadCalibration>(nlohmann::json::array()).ok());
-    CHECK_FALSE(FromJson<XyzAbc>(nlohmann::json(3.0)).ok());
+    CHECK_FALSE(codec::FromJson<HeadCalibration>(nlohmann::json::array()).ok());
+    CHECK_FALSE(codec::FromJson<XyzAbc>(nlohmann::json(3.0)).ok());
   }
 }
 

@@ -2,7 +2,7 @@
 // an in-memory migration and continued through a migrated COPY; the original never changes.
 #include "core/session/migration.h"
 
-#include "core/session/json_codec.h"
+#include "core/codec/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/session/schema.h"
 #include "core/session/session_check.h"
@@ -40,7 +40,7 @@ void CheckV1Content(const SessionReader& r) {
   REQUIRE(captures.ok());
   REQUIRE(captures->size() == truth.captures.size());
   for (std::size_t i = 0; i < captures->size(); ++i) {
-    auto c = FromJson<HoleCapture>((*captures)[i].payload);
+    auto c = codec::FromJson<HoleCapture>((*captures)[i].payload);
     REQUIRE(c.ok());
     CHECK(c->hole_id == truth.captures[i].hole_id);
     CHECK(c->observation.pixel == truth.captures[i].observation.pixel);  // exact doubles
@@ -56,7 +56,7 @@ void CheckV1Content(const SessionReader& r) {
   REQUIRE(cal.ok());
   REQUIRE(cal->size() == 1);
   CHECK_FALSE(cal->front().payload["calibration"].contains("approach_axis"));
-  auto snap = FromJson<HeadCalibrationSnapshot>(cal->front().payload);
+  auto snap = codec::FromJson<HeadCalibrationSnapshot>(cal->front().payload);
   REQUIRE(snap.ok());
   CHECK(snap->calibration.approach_axis == ToolApproachAxis::kZ);
   CHECK(snap->calibration.px_per_mm == truth.calibration.px_per_mm);
@@ -71,7 +71,7 @@ void CheckV1Content(const SessionReader& r) {
   // v1 recorded no inputs: the migration links the measurements of the step taken before the
   // result.
   CHECK(res.input_ids == std::vector<std::int64_t>{2, 3, 4, 5, 6, 7});
-  auto summary = FromJson<BaseDetectionSummary>(res.summary);
+  auto summary = codec::FromJson<BaseDetectionSummary>(res.summary);
   REQUIRE(summary.ok());
   CHECK(CompareFrames(summary->actual_from_nominal, truth.truth).translation_mm == 0.0);
   auto audit = r.AuditLog();

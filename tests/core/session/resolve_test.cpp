@@ -2,7 +2,7 @@
 // back, a new result is added (never overwriting), and failures store nothing.
 #include "core/basedetect/acceptance.h"
 #include "core/basedetect/base_detection.h"
-#include "core/session/json_codec.h"
+#include "core/codec/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/session/session_check.h"
 #include "core/session/session_reader.h"
@@ -70,7 +70,7 @@ TEST_CASE("resolve recovers the true frame with each method and keeps every earl
     CHECK(out->migrated_from.empty());
     if (!ids.empty()) REQUIRE(out->derived_from == ids.back());
     ids.push_back(out->result_id);
-    summaries.push_back(ToJson(out->summary).dump());
+    summaries.push_back(codec::ToJson(out->summary).dump());
   }
   auto r = SessionReader::Open(path);
   REQUIRE(r.ok());
@@ -120,7 +120,7 @@ TEST_CASE("a result computed at capture time is reproduced bit for bit from the 
   {
     auto w = SessionWriter::Open(path);
     REQUIRE(w.ok());
-    REQUIRE((*w)->AddResult(Step::kBaseDetection, "lsq", ToJson(o), ToJson(*live),
+    REQUIRE((*w)->AddResult(Step::kBaseDetection, "lsq", codec::ToJson(o), codec::ToJson(*live),
                             AcceptBaseDetection(*live))
                 .ok());
   }
@@ -134,7 +134,7 @@ TEST_CASE("a result computed at capture time is reproduced bit for bit from the 
   req.options = *inherited;
   auto again = ResolveBaseDetection(path, req);
   REQUIRE(again.ok());
-  CHECK(ToJson(again->summary).dump() == stored->summary.dump());
+  CHECK(codec::ToJson(again->summary).dump() == stored->summary.dump());
   CHECK(again->summary.covariance.has_value());
   CHECK(again->summary.target_errors.size() == 2);
 }
@@ -149,9 +149,10 @@ TEST_CASE("check holes and re-measured holes are honoured", "[session][resolve]"
     REQUIRE(w.ok());
     HoleCapture bad = data.captures[3];
     bad.observation.pixel += Eigen::Vector2d(25, 0);  // half a millimetre off
-    REQUIRE((*w)->AddMeasurement(Step::kBaseDetection, kinds::kHoleObservation, ToJson(bad)).ok());
+    REQUIRE((*w)->AddMeasurement(Step::kBaseDetection, kinds::kHoleObservation, codec::ToJson(bad))
+                .ok());
     REQUIRE((*w)->AddMeasurement(Step::kBaseDetection, kinds::kHoleObservation,
-                                 ToJson(data.captures[3]))
+                                 codec::ToJson(data.captures[3]))
                 .ok());
   }
   ResolveRequest req;
@@ -202,8 +203,8 @@ void StoreRun(const std::string& path, const test::SyntheticBase& data, std::siz
   o.method = method;
   auto s = DetectBase(run.nominal.holes, measured, o);
   REQUIRE(s.ok());
-  REQUIRE((*w)->AddResult(Step::kBaseDetection, BaseMethodName(method), ToJson(o), ToJson(*s),
-                          AcceptBaseDetection(*s), ids)
+  REQUIRE((*w)->AddResult(Step::kBaseDetection, BaseMethodName(method), codec::ToJson(o),
+                          codec::ToJson(*s), AcceptBaseDetection(*s), ids)
               .ok());
 }
 
@@ -240,7 +241,7 @@ TEST_CASE("a three-hole run followed by a two-hole run re-solves with every stor
   // P1, P2 from the second run (with its calibration 7 and nominal record 8), P3, P4 from the
   // first (calibration 1, nominal record 2).
   CHECK(in->input_ids == std::vector<std::int64_t>{1, 2, 5, 6, 7, 8, 9, 10});
-  CHECK(ToJson(in->calibration) == ToJson(recalibrated));
+  CHECK(codec::ToJson(in->calibration) == codec::ToJson(recalibrated));
   r->reset();
 
   ResolveRequest req;
@@ -279,7 +280,8 @@ TEST_CASE("resolve failures store nothing", "[session][resolve]") {
     const std::string path = dir.File("nocal.drillcal");
     auto w = SessionWriter::Create(path, SessionMetadata{});
     REQUIRE(w.ok());
-    REQUIRE((*w)->AddMeasurement(Step::kBaseDetection, kinds::kNominalHoles, ToJson(data.nominal))
+    REQUIRE((*w)->AddMeasurement(Step::kBaseDetection, kinds::kNominalHoles,
+                                 codec::ToJson(data.nominal))
                 .ok());
     w->reset();
     const auto hash = test::HashFile(path);

@@ -1,6 +1,6 @@
 #include "tests/core/session/synthetic_session.h"
 
-#include "core/session/json_codec.h"
+#include "core/codec/json_codec.h"
 #include "core/session/schema.h"
 #include "core/session/sqlite_db.h"
 
@@ -71,14 +71,16 @@ std::vector<std::uint8_t> TestPng(int value) {
 
 std::vector<std::int64_t> StoreBaseDetection(SessionWriter& w, const SyntheticBase& data) {
   std::vector<std::int64_t> ids;
-  ids.push_back(w.AddMeasurement(Step::kBaseDetection, kinds::kHeadCalibration,
-                                 ToJson(HeadCalibrationSnapshot{data.calibration, "synthetic"}))
-                    .value());
   ids.push_back(
-      w.AddMeasurement(Step::kBaseDetection, kinds::kNominalHoles, ToJson(data.nominal)).value());
+      w.AddMeasurement(Step::kBaseDetection, kinds::kHeadCalibration,
+                       codec::ToJson(HeadCalibrationSnapshot{data.calibration, "synthetic"}))
+          .value());
+  ids.push_back(
+      w.AddMeasurement(Step::kBaseDetection, kinds::kNominalHoles, codec::ToJson(data.nominal))
+          .value());
   int k = 0;
   for (const auto& c : data.captures) {
-    ids.push_back(w.AddMeasurement(Step::kBaseDetection, kinds::kHoleObservation, ToJson(c),
+    ids.push_back(w.AddMeasurement(Step::kBaseDetection, kinds::kHoleObservation, codec::ToJson(c),
                                    TestPng(40 + k++))
                       .value());
   }
@@ -122,7 +124,8 @@ Status WriteV1Session(const std::string& path, const SyntheticBase& data) {
     return m->Run();
   };
   // v1 had no approach axis in the head calibration.
-  nlohmann::json cal = ToJson(HeadCalibrationSnapshot{data.calibration, "calibrated 2023-11-01"});
+  nlohmann::json cal =
+      codec::ToJson(HeadCalibrationSnapshot{data.calibration, "calibrated 2023-11-01"});
   cal["calibration"].erase("approach_axis");
   Status s = add("laser_zeroing", "laser_zero", "2023-11-02T08:16:00.000Z",
                  {{"reading_mm", 3.25}, {"safety_height_mm", 45.0}}, {});
@@ -130,12 +133,12 @@ Status WriteV1Session(const std::string& path, const SyntheticBase& data) {
     s = add("base_detection", kinds::kHeadCalibration, "2023-11-02T08:20:00.000Z", cal, {});
   if (s.ok())
     s = add("base_detection", kinds::kNominalHoles, "2023-11-02T08:20:01.000Z",
-            ToJson(data.nominal), {});
+            codec::ToJson(data.nominal), {});
   int k = 0;
   for (const auto& c : data.captures) {
     if (!s.ok()) break;
     s = add("base_detection", kinds::kHoleObservation,
-            "2023-11-02T08:21:0" + std::to_string(k) + ".000Z", ToJson(c), TestPng(40 + k));
+            "2023-11-02T08:21:0" + std::to_string(k) + ".000Z", codec::ToJson(c), TestPng(40 + k));
     ++k;
   }
   if (!s.ok()) return s;
@@ -157,7 +160,7 @@ Status WriteV1Session(const std::string& path, const SyntheticBase& data) {
   summary.method = BaseMethod::kLeastSquares;
   summary.actual_from_nominal = data.truth;
   for (const auto& h : data.nominal.holes) summary.fit_ids.push_back(h.id);
-  r->Bind(1, ToJson(BaseDetectionOptions{}).dump()).Bind(2, ToJson(summary).dump());
+  r->Bind(1, codec::ToJson(BaseDetectionOptions{}).dump()).Bind(2, codec::ToJson(summary).dump());
   return r->Run();
 }
 

@@ -3,6 +3,7 @@
 // a cell file, also for a displaced and tilted scenario.
 #include "core/sim/virtual_cell.h"
 #include "core/workflow/cell_config.h"
+#include "core/workflow/session_runner.h"
 #include "core/workflow/sim_cell_io.h"
 #include "core/workflow/simulation_report.h"
 
@@ -35,8 +36,7 @@ void RunAndCheck(const sim::VirtualCellConfig& vc) {
   const XyzAbc start = cell.ReportedPose();
   CHECK(cfg.InWorkspace({start.x, start.y, start.z}));
   RecordingIo io(cell);
-  NullSink sink;
-  auto run = RunWholeProcedure(io, cfg, sink);
+  auto run = RunWholeProcedure(io, cfg);
   if (!run) FAIL(run.error().message);
   REQUIRE(io.targets.size() > 20);
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;

@@ -6,6 +6,7 @@
 #include "core/sim/virtual_cell.h"
 #include "core/workflow/session_recording.h"
 #include "core/workflow/session_restore.h"
+#include "core/workflow/session_runner.h"
 #include "core/workflow/sim_cell_io.h"
 #include "core/workflow/simulation_report.h"
 
@@ -120,17 +121,8 @@ TEST_CASE("A recorded session restores every step, the head calibration and the 
   meta.device_config = {{"cell_config", CellConfigToJson(cfg)}};
   auto w = session::SessionWriter::Create(path, meta);
   REQUIRE(w.ok());
-  SessionSink sink(**w);
   SimCellIo io(cell);
-  ProcedureHooks hooks;
-  hooks.position = [&](const PositionStepResult& r) { return StorePosition(**w, sink, r, "test"); };
-  hooks.direction = [&](const DirectionStepResult& r) {
-    return StoreDirection(**w, sink, r, "test");
-  };
-  hooks.laser = [&](const LaserStepResult& r) { return StoreLaser(**w, sink, r, "test"); };
-  hooks.zero = [&](const LaserZeroStepResult& r) { return StoreLaserZero(**w, sink, r, "test"); };
-  hooks.base = [&](const BaseStepResult& r) { return StoreBase(**w, sink, cfg, r, "test"); };
-  auto run = RunWholeProcedure(io, cfg, sink, hooks);
+  auto run = RunWholeProcedure(io, cfg, w->get(), "test");
   REQUIRE(run.ok());
   REQUIRE((*w)->Close().ok());
 

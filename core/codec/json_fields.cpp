@@ -1,0 +1,54 @@
+#include "core/codec/json_fields.h"
+
+#include "core/codec/json_codec.h"
+
+namespace drillcal::codec::detail {
+
+UnknownKeys& CurrentUnknownKeys() {
+  // initial-exec: the libraries are linked into executables, never dlopen()ed; the default model
+  // of position-independent code would call __tls_get_addr and make every binary need ld.so.
+  static thread_local UnknownKeys mode __attribute__((tls_model("initial-exec"))) =
+      UnknownKeys::kIgnore;
+  return mode;
+}
+
+void RethrowUnder(const std::string& key, const CodecError& e) {
+  const char* msg = e.what();
+  const bool nested = msg[0] == '\'' || msg[0] == '[';
+  throw CodecError("'" + key + "'" + (nested ? std::string(" > ") : std::string(": ")) + msg);
+}
+
+void RethrowAt(std::size_t index, const CodecError& e) {
+  throw CodecError("[" + std::to_string(index) + "]" + (e.what()[0] == '[' ? "" : ": ") +
+                   e.what());
+}
+
+nlohmann::json WriteValue(const Rigid3& v) { return JsonFromRigid(v); }
+
+nlohmann::json WriteValue(const Eigen::Matrix<double, 6, 6>& v) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 6; ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < 6; ++c) row.push_back(v(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void ReadValue(const nlohmann::json& j, Rigid3& out) {
+  auto r = RigidFromJson(j);
+  if (!r) throw CodecError(r.error().message);
+  out = *r;
+}
+
+void ReadValue(const nlohmann::json& j, Eigen::Matrix<double, 6, 6>& out) {
+  std::vector<std::vector<double>> rows;
+  Decode(j, rows);
+  if (rows.size() != 6) throw CodecError("expected 6 rows of 6 numbers");
+  for (int r = 0; r < 6; ++r) {
+    if (rows[r].size() != 6) throw CodecError("expected 6 rows of 6 numbers");
+    for (int c = 0; c < 6; ++c) out(r, c) = rows[r][c];
+  }
+}
+
+}  // namespace drillcal::codec::detail

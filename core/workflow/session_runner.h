@@ -1,0 +1,67 @@
+#pragma once
+
+// Runs the steps of ONE calibration session and records them (3D Slicer's Logic, the part that
+// acts): checks the step order (CalibrationSession::CanRun), marks the step started in the session
+// file, measures through a CellIo, stores the result with the options and limits it was computed
+// with, marks the step completed, then updates the CalibrationSession (what the step makes out of
+// date). The GUI worker, `drillcal-cli simulate` and the tests all run steps through this object,
+// so a session stores the same events, options and limits whichever front end ran it.
+#include "core/common/result.h"
+#include "core/session/session_writer.h"
+#include "core/workflow/calibration_session.h"
+#include "core/workflow/cell_io.h"
+#include "core/workflow/procedure.h"
+#include "core/workflow/session_recording.h"
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace drillcal::workflow {
+
+class SessionRunner {
+ public:
+  // Steps of `state` recorded into `writer` by `who`. Without a writer (nullptr) the steps are
+  // measured and kept in `state` only (`simulate` without --save).
+  SessionRunner(CalibrationSession& state, session::SessionWriter* writer, std::string who);
+
+  CalibrationSession& state() { return state_; }
+  const std::string& who() const { return who_; }
+  // Where raw measurements go: the session file (ids kept per step), or nowhere without a writer.
+  MeasurementSink& sink();
+
+  // Each step: Ok (the result, also held by state()) or why it did not run / failed. A step that
+  // fails leaves the session file with its started event and the measurements it took, and
+  // `state()` unchanged. `measurements` (optional) sees every raw measurement on its way to sink()
+  // (the GUI shows the datum holes from it); it must pass them on to sink().
+  Result<PositionStepResult> RunPosition(CellIo& io, MeasurementSink* measurements = nullptr);
+  Result<DirectionStepResult> RunDirection(CellIo& io, MeasurementSink* measurements = nullptr);
+  // Laser calibration, then laser zero (two session steps, one operator step).
+  Status RunLaser(CellIo& io, MeasurementSink* measurements = nullptr);
+  Result<BaseRun> RunBase(CellIo& io, BaseChoice choice, MeasurementSink* measurements = nullptr);
+
+  // Steps 1-4 in order, the base detection with all datum holes; `progress` gets one line per
+  // step started ("1/5 position calibration").
+  Result<ProcedureRun> RunAll(CellIo& io,
+                              const std::function<void(const std::string&)>& progress = {});
+
+  // Checks the order of `step` and records that it starts.
+  Status Begin(session::Step step);
+
+ private:
+  CalibrationSession& state_;
+  session::SessionWriter* writer_;
+  std::string who_;
+  std::unique_ptr<SessionSink> session_sink_;
+  NullSink null_sink_;
+};
+
+// A whole new session measured with `cfg` (SessionRunner::RunAll), recorded into `writer` by
+// `who` when a writer is given, else only measured.
+Result<ProcedureRun> RunWholeProcedure(CellIo& io, const CellConfig& cfg,
+                                       session::SessionWriter* writer = nullptr,
+                                       const std::string& who = "operator",
+                                       const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace drillcal::workflow
