@@ -1,5 +1,6 @@
 #include "core/calibration/calibration.h"
 #include "core/geometry/rotation.h"
+#include "core/geometry/similarity2d.h"
 
 #include <algorithm>
 #include <cmath>
@@ -76,16 +77,19 @@ Result<DirectionCalibrationSummary> CalibrateDirection(const std::vector<Directi
           "move " + std::to_string(k + 1) + ": no hole was found both before and after the move");
     }
   }
-  double sdot = 0, scross = 0, see = 0;
+  // dv = R(-theta) e: the rotation of the least-squares similarity of the displacements (about
+  // the origin: displacements have no translation).
+  std::vector<Eigen::Vector2d> expected, seen;
   for (const auto& ob : obs) {
-    sdot += ob.e.dot(ob.dv);
-    scross += Cross2(ob.e, ob.dv);
-    see += ob.e.squaredNorm();
+    expected.push_back(ob.e);
+    seen.push_back(ob.dv);
   }
-  const double minus_theta = std::atan2(scross, sdot);
+  auto fit = FitSimilarity2d(expected, seen, SimilarityCentre::kOrigin);
+  if (!fit) return fit.error();
+  const double see = fit->spread;
   DirectionCalibrationSummary out;
-  out.camera_rotation_deg = -RadToDeg(minus_theta);
-  const Eigen::Matrix2d r = Rot2(minus_theta);
+  out.camera_rotation_deg = -RadToDeg(fit->angle_rad);
+  const Eigen::Matrix2d r = fit->Rotation();
   double sproj = 0, ss = 0, sperp = 0;
   for (const auto& ob : obs) {
     DirectionResidual res;

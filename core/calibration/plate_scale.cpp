@@ -1,4 +1,5 @@
 #include "core/calibration/calibration.h"
+#include "core/geometry/similarity2d.h"
 
 #include <cmath>
 #include <map>
@@ -72,26 +73,12 @@ Result<PlateScaleSummary> CalibratePlateScale(const PixelHoles& holes,
   }
   const double m = static_cast<double>(ids.size());
   if (ids.size() >= 3) {
-    Eigen::Vector2d cm = Eigen::Vector2d::Zero(), cx = Eigen::Vector2d::Zero();
-    for (size_t i = 0; i < ids.size(); ++i) {
-      cm += pm[i];
-      cx += px[i];
-    }
-    cm /= m;
-    cx /= m;
-    double a = 0, b = 0, spread = 0;
-    for (size_t i = 0; i < ids.size(); ++i) {
-      const Eigen::Vector2d p = pm[i] - cm, q = px[i] - cx;
-      a += p.dot(q);
-      b += p.x() * q.y() - p.y() * q.x();
-      spread += p.squaredNorm();
-    }
-    // q = [a -b; b a] / spread * p (scale * rotation).
-    Eigen::Matrix2d sr;
-    sr << a, -b, b, a;
-    sr /= spread;
+    auto fit = FitSimilarity2d(pm, px);
+    if (!fit) return fit.error();
+    const Eigen::Matrix2d sr = fit->ScaledRotation();  // scale * rotation, about the centroids
     double rss = 0;
-    for (size_t i = 0; i < ids.size(); ++i) rss += (px[i] - cx - sr * (pm[i] - cm)).squaredNorm();
+    for (size_t i = 0; i < ids.size(); ++i)
+      rss += (px[i] - fit->centre_q - sr * (pm[i] - fit->centre_p)).squaredNorm();
     const double sigma_px = std::sqrt(rss / (2.0 * m - 4.0));
     std::map<std::string, Eigen::Vector2d> grad;
     for (const auto& id : ids) grad[id] = Eigen::Vector2d::Zero();

@@ -1,5 +1,6 @@
 #include "core/calibration/calibration.h"
 #include "core/geometry/rotation.h"
+#include "core/geometry/similarity2d.h"
 
 #include <cmath>
 #include <vector>
@@ -37,29 +38,16 @@ Result<PositionCalibrationSummary> CalibratePosition(const PixelHoles& holes,
     return MakeError(ErrorCode::kNotFound,
                      "position calibration needs at least two identified plate holes");
   const double n = static_cast<double>(p.size());
-  Eigen::Vector2d pc = Eigen::Vector2d::Zero(), vc = Eigen::Vector2d::Zero();
-  for (size_t i = 0; i < p.size(); ++i) {
-    pc += p[i];
-    vc += v[i];
-  }
-  pc /= n;
-  vc /= n;
-  double sdot = 0, scross = 0, spread = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Eigen::Vector2d a = p[i] - pc, b = v[i] - vc;
-    sdot += a.dot(b);
-    scross += a.x() * b.y() - a.y() * b.x();
-    spread += a.squaredNorm();
-  }
-  if (spread < 1e-12)
-    return MakeError(ErrorCode::kDegenerateGeometry, "the identified plate holes coincide");
-  const double ang = std::atan2(scross, sdot);
-  Eigen::Matrix2d r;
-  r << std::cos(ang), -std::sin(ang), std::sin(ang), std::cos(ang);
-  const Eigen::Vector2d t = vc - r * pc;
+  // The rotation of the least-squares similarity is that of the rigid fit (the scale is known).
+  auto fit = FitSimilarity2d(p, v);
+  if (!fit) return MakeError(ErrorCode::kDegenerateGeometry, "the identified plate holes coincide");
+  const double spread = fit->spread;
+  const Eigen::Vector2d pc = fit->centre_p;
+  const Eigen::Matrix2d r = fit->Rotation();
+  const Eigen::Vector2d t = fit->centre_q - r * pc;
 
   PositionCalibrationSummary out;
-  out.plate_rotation_deg = RadToDeg(ang);
+  out.plate_rotation_deg = RadToDeg(fit->angle_rad);
   out.spindle_in_visual_mm = r * o.plate.spindle_hole_mm + t;
   double ss = 0;
   for (size_t i = 0; i < p.size(); ++i) {
