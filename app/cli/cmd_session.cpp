@@ -100,29 +100,17 @@ struct ShowArgs {
 };
 
 int RunShow(const ShowArgs& a) {
-  auto r = SessionReader::Open(a.file);
-  if (!r) return ReportError(r.error());
-  auto s = (*r)->Session();
-  auto ms = (*r)->Measurements();
-  auto results = (*r)->Results();
-  auto audit = (*r)->AuditLog();
-  auto events = (*r)->StepEvents();
-  auto resume = (*r)->Resume();
-  for (const Error* e : {s ? nullptr : &s.error(), ms ? nullptr : &ms.error(),
-                         results ? nullptr : &results.error(), audit ? nullptr : &audit.error(),
-                         events ? nullptr : &events.error(), resume ? nullptr : &resume.error()}) {
-    if (e)
-      return ReportError(
-          MakeError(ErrorCode::kCorrupt, "'" + a.file + "' cannot be read: " + e->message));
-  }
-  const SessionMetadata& m = s->metadata;
+  auto all = SessionReader::ReadAll(a.file);
+  if (!all) return ReportError(all.error());
+  const SessionContents& c = *all;
+  const SessionMetadata& m = c.session.metadata;
   if (a.json) {
     nlohmann::json planned = nlohmann::json::array();
     for (Step st : m.planned_steps) planned.push_back(StepName(st));
     nlohmann::json j = {{"path", a.file},
-                        {"schema_version", (*r)->stored_schema_version()},
+                        {"schema_version", c.stored_schema_version},
                         {"session",
-                         {{"uuid", s->uuid},
+                         {{"uuid", c.session.uuid},
                           {"created_utc", m.created_utc},
                           {"cell", m.cell},
                           {"workpiece", m.workpiece},
@@ -131,9 +119,9 @@ int RunShow(const ShowArgs& a) {
                           {"device_config", m.device_config},
                           {"planned_steps", planned},
                           {"notes", m.notes}}},
-                        {"resume", ResumeJson(*resume)}};
+                        {"resume", ResumeJson(c.resume)}};
     nlohmann::json jm = nlohmann::json::array();
-    for (const auto& x : *ms) {
+    for (const auto& x : c.measurements) {
       jm.push_back({{"id", x.id},
                     {"step", StepName(x.step)},
                     {"kind", x.kind},
@@ -144,7 +132,7 @@ int RunShow(const ShowArgs& a) {
     }
     j["measurements"] = jm;
     nlohmann::json jr = nlohmann::json::array();
-    for (const auto& x : *results) {
+    for (const auto& x : c.results) {
       jr.push_back({{"id", x.id},
                     {"step", StepName(x.step)},
                     {"method", x.method},
@@ -161,7 +149,7 @@ int RunShow(const ShowArgs& a) {
     }
     j["results"] = jr;
     nlohmann::json ja = nlohmann::json::array();
-    for (const auto& x : *audit) {
+    for (const auto& x : c.audit) {
       ja.push_back({{"id", x.id},
                     {"at_utc", x.at_utc},
                     {"who", x.who},
@@ -171,7 +159,7 @@ int RunShow(const ShowArgs& a) {
     }
     j["audit"] = ja;
     nlohmann::json je = nlohmann::json::array();
-    for (const auto& x : *events) {
+    for (const auto& x : c.step_events) {
       je.push_back({{"id", x.id},
                     {"step", StepName(x.step)},
                     {"event", x.completed ? "completed" : "started"},
@@ -185,28 +173,28 @@ int RunShow(const ShowArgs& a) {
   std::printf(
       "session   %s\nfile      %s (schema v%d)\ncreated   %s by %s\ncell      %s\nworkpiece %s\n"
       "software  %s\nstatus    %s\n",
-      s->uuid.c_str(), a.file.c_str(), (*r)->stored_schema_version(), m.created_utc.c_str(),
+      c.session.uuid.c_str(), a.file.c_str(), c.stored_schema_version, m.created_utc.c_str(),
       m.operator_name.c_str(), m.cell.c_str(), m.workpiece.c_str(), m.software_version.c_str(),
-      resume->message.c_str());
+      c.resume.message.c_str());
   std::printf("\nsteps\n");
   for (Step st : m.planned_steps) {
     int n = 0;
-    for (const auto& x : *ms) n += x.step == st;
+    for (const auto& x : c.measurements) n += x.step == st;
     std::string state = "not started";
-    for (const auto& e : *events) {
+    for (const auto& e : c.step_events) {
       if (e.step == st)
         state = std::string(e.completed ? "completed " : "started ") + e.at_utc + " by " + e.who;
     }
     std::printf("  %-22s %3d measurement(s)  %s\n", StepName(st), n, state.c_str());
   }
-  std::printf("\nmeasurements (%zu)\n", ms->size());
-  for (const auto& x : *ms) {
+  std::printf("\nmeasurements (%zu)\n", c.measurements.size());
+  for (const auto& x : c.measurements) {
     std::printf("  %4lld %-22s %-18s %s%s\n", static_cast<long long>(x.id), StepName(x.step),
                 x.kind.c_str(), x.captured_utc.c_str(),
                 x.image_bytes ? (" image " + std::to_string(x.image_bytes) + " B").c_str() : "");
   }
-  std::printf("\nresults (%zu)\n", results->size());
-  for (const auto& x : *results) {
+  std::printf("\nresults (%zu)\n", c.results.size());
+  for (const auto& x : c.results) {
     std::printf("  %4lld %-22s %-10s %-6s %s by %s", static_cast<long long>(x.id), StepName(x.step),
                 x.method.c_str(), VerdictName(x.verdict), x.created_utc.c_str(),
                 x.created_by.c_str());
@@ -224,8 +212,8 @@ int RunShow(const ShowArgs& a) {
     }
     for (const auto& reason : x.reasons) std::printf("       - %s\n", reason.c_str());
   }
-  std::printf("\naudit log (%zu)\n", audit->size());
-  for (const auto& x : *audit) {
+  std::printf("\naudit log (%zu)\n", c.audit.size());
+  for (const auto& x : c.audit) {
     std::printf("  %s %-14s %-22s %s\n", x.at_utc.c_str(), x.who.c_str(),
                 x.step ? StepName(*x.step) : "-", x.what.c_str());
   }

@@ -33,6 +33,32 @@ Result<std::unique_ptr<SessionReader>> SessionReader::Open(const std::string& pa
   return r;
 }
 
+Result<SessionContents> SessionReader::ReadAll(const std::string& path) {
+  auto r = Open(path);
+  if (!r) return r.error();
+  auto s = (*r)->Session();
+  auto ms = (*r)->Measurements();
+  auto results = (*r)->Results();
+  auto audit = (*r)->AuditLog();
+  auto events = (*r)->StepEvents();
+  auto resume = (*r)->Resume();
+  for (const Error* e : {s ? nullptr : &s.error(), ms ? nullptr : &ms.error(),
+                         results ? nullptr : &results.error(), audit ? nullptr : &audit.error(),
+                         events ? nullptr : &events.error(), resume ? nullptr : &resume.error()}) {
+    if (e) return MakeError(ErrorCode::kCorrupt, "'" + path + "' cannot be read: " + e->message);
+  }
+  SessionContents c;
+  c.path = path;
+  c.stored_schema_version = (*r)->stored_schema_version();
+  c.session = std::move(*s);
+  c.measurements = std::move(*ms);
+  c.results = std::move(*results);
+  c.audit = std::move(*audit);
+  c.step_events = std::move(*events);
+  c.resume = std::move(*resume);
+  return c;
+}
+
 Result<ResultRecord> SessionReader::LatestResult(Step step) const {
   auto all = LoadResults(*db_, step);
   if (!all) return all.error();

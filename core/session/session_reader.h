@@ -14,12 +14,28 @@
 
 namespace drillcal::session {
 
+// Everything a session file holds but the image bytes, read in one go (SessionReader::ReadAll):
+// what `drillcal-cli session show` prints and the review's session detail shows.
+struct SessionContents {
+  std::string path;
+  int stored_schema_version = 0;  // as stored (an older file is read through a migrated copy)
+  StoredSession session;          // uuid and metadata
+  std::vector<MeasurementRecord> measurements;  // capture order
+  std::vector<ResultRecord> results;            // order of creation
+  std::vector<AuditRecord> audit;
+  std::vector<StepEvent> step_events;
+  ResumePoint resume;
+};
+
 // Read-only view of a session file; never modifies the file or its -wal journal. A file with an
 // older schema is migrated into a private in-memory copy, so it reads like a current one.
 class SessionReader {
  public:
   // Opens `path` (see ProbeSessionFile for the errors); does not run the full integrity check.
   static Result<std::unique_ptr<SessionReader>> Open(const std::string& path);
+  // Opens `path` and reads all its tables (not the images): the errors of Open, or kCorrupt
+  // "'<path>' cannot be read: <why>" when a table of the opened file cannot be read.
+  static Result<SessionContents> ReadAll(const std::string& path);
 
   // The file, its schema version as stored and whether it was migrated in memory for reading.
   const std::string& path() const { return path_; }

@@ -153,24 +153,13 @@ bool SessionDetailView::openSession(const QString& path, QString* error) {
                          .arg(QFileInfo(path).fileName().toHtmlEscaped(), why.toHtmlEscaped()));
     return false;
   };
-  auto reader = session::SessionReader::Open(path.toStdString());
-  if (!reader) return fail(QString::fromStdString(reader.error().message));
-  auto s = (*reader)->Session();
-  auto ms = (*reader)->Measurements();
-  auto results = (*reader)->Results();
-  auto audit = (*reader)->AuditLog();
-  auto events = (*reader)->StepEvents();
-  auto resume = (*reader)->Resume();
-  for (const Error* e : {s ? nullptr : &s.error(), ms ? nullptr : &ms.error(),
-                         results ? nullptr : &results.error(), audit ? nullptr : &audit.error(),
-                         events ? nullptr : &events.error(), resume ? nullptr : &resume.error()}) {
-    if (e) return fail(QString::fromStdString(e->message));
-  }
+  auto all = session::SessionReader::ReadAll(path.toStdString());
+  if (!all) return fail(QString::fromStdString(all.error().message));
   if (path != path_) highlight_result_.reset();
   path_ = path;
-  measurements_ = *ms;
-  all_results_ = *results;
-  const auto& m = s->metadata;
+  measurements_ = all->measurements;
+  all_results_ = all->results;
+  const auto& m = all->session.metadata;
   header_->setText(tr("<b>%1</b> &middot; cell <b>%2</b> &middot; workpiece <b>%3</b> &middot; "
                       "operator %4 &middot; created %5 &middot; drillcal %6<br>%7 &middot; %8")
                        .arg(QFileInfo(path).fileName().toHtmlEscaped(),
@@ -179,8 +168,8 @@ bool SessionDetailView::openSession(const QString& path, QString* error) {
                             QString::fromStdString(m.operator_name).toHtmlEscaped(),
                             QString::fromStdString(m.created_utc),
                             QString::fromStdString(m.software_version).toHtmlEscaped(),
-                            QString::fromStdString(resume->message).toHtmlEscaped(),
-                            QString::fromStdString(s->uuid)));
+                            QString::fromStdString(all->resume.message).toHtmlEscaped(),
+                            QString::fromStdString(all->session.uuid)));
 
   // Scales for the drawn hole circles: the calibration the session used.
   px_per_mm_ = 0;
@@ -221,7 +210,7 @@ bool SessionDetailView::openSession(const QString& path, QString* error) {
         images += x.step == st && x.image_bytes > 0;
       }
       QString state = tr("not started");
-      for (const auto& e : *events)
+      for (const auto& e : all->step_events)
         if (e.step == st) state = e.completed ? tr("completed") : tr("started");
       std::optional<Verdict> verdict;
       for (const auto& r : all_results_)
@@ -237,7 +226,7 @@ bool SessionDetailView::openSession(const QString& path, QString* error) {
       }
     }
   }
-  fillAudit(*audit);
+  fillAudit(all->audit);
   resolve_->setSession(path);
   fillSideBySide();
   steps_->setCurrentRow(0);
