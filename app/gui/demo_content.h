@@ -1,6 +1,7 @@
 #pragma once
-// Sample content for the --screenshots command and the widget gallery: every number comes from
-// the real core algorithms run on synthetic data with known truth (no hard-coded results).
+// Sample content for the --screenshots command, the widget gallery and the ui/scene test
+// (library drillcal_gui_demo): every number comes from the real core algorithms run on synthetic
+// data with known truth (no hard-coded results).
 
 #include "core/calibration/calibration.h"
 #include "ui/frame_source.h"

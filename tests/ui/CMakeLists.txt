@@ -15,7 +15,8 @@ vtk_module_autoinit(TARGETS test_ui_vtk MODULES ${VTK_LIBRARIES})
 drillcal_add_test(NAME ui/vtk_unshared SOURCES vtk_gl_widget_test.cpp LINK drillcal_ui_test_app ${VTK_LIBRARIES}
                   ENV DRILLCAL_TEST_GL_SHARING=0)
 vtk_module_autoinit(TARGETS test_ui_vtk_unshared MODULES ${VTK_LIBRARIES})
-drillcal_add_test(NAME ui/scene SOURCES scene_view_test.cpp LINK drillcal_ui_test_app)
+# The scene is the app's demo scene (app/gui/demo_content.h).
+drillcal_add_test(NAME ui/scene SOURCES scene_view_test.cpp LINK drillcal_ui_test_app drillcal_gui_demo)
 # Selects the offscreen platform without GLX itself (before its QApplication exists).
 drillcal_add_test(NAME ui/no_opengl SOURCES no_opengl_test.cpp LINK drillcal_ui_test_app)
 drillcal_add_test(NAME ui/camera SOURCES camera_view_test.cpp LINK drillcal_ui_test_app)

@@ -1,7 +1,7 @@
 #include "ui/scene_view.h"
 
+#include "app/gui/demo_content.h"
 #include "core/basedetect/base_detection.h"
-#include "core/geometry/pose.h"
 #include "tests/ui/ui_test_app.h"
 #include "ui/scene_actors.h"
 #include "ui/vtk_gl_widget.h"
@@ -35,31 +35,14 @@ int CountNear(const QImage& img, QRgb want, int tol) {
   return n;
 }
 
-// Four datum holes on a plate 1.2 m in front of the robot, measured through a known compensation
-// frame with small per-hole errors, solved by the real DetectBase.
+// The app's demo scene: four datum holes on a plate 1.2 m in front of the robot, measured through
+// a known compensation frame with small per-hole errors, solved by the real DetectBase.
 SceneContent MakeContent() {
-  SceneContent c;
-  const Rigid3 base_from_workpiece = RigidFromXyzAbc({1200, -200, 300, 90, 0, 0});
-  const Eigen::Vector3d in_wp[] = {{0, 0, 0}, {400, 0, 0}, {400, 300, 0}, {0, 300, 0}};
-  const Rigid3 truth = RigidFromXyzAbc({1.5, -0.8, 0.4, 0.05, -0.02, 0.03});
-  const Eigen::Vector3d err[] = {
-      {0.02, -0.01, 0.0}, {-0.015, 0.02, 0.01}, {0.01, 0.01, -0.02}, {-0.02, -0.015, 0.01}};
-  for (int i = 0; i < 4; ++i) {
-    Hole n;
-    n.id = "P" + std::to_string(i + 1);
-    n.p_mm = base_from_workpiece * in_wp[i];
-    Hole m = n;
-    m.p_mm = truth * n.p_mm + err[i];
-    if (i == 3) m.role = HoleRole::kCheck;
-    c.nominal.push_back(n);
-    c.measured.push_back(m);
-  }
-  c.base_from_workpiece_nominal = base_from_workpiece;
-  BaseDetectionOptions opt;
-  opt.method = BaseMethod::kLeastSquares;
-  auto r = DetectBase(c.nominal, c.measured, opt);
-  REQUIRE(r.ok());
-  c.detection = r.value();
+  QString error;
+  SceneContent c = gui::DemoScene(&error);
+  INFO(error.toStdString());
+  REQUIRE(error.isEmpty());
+  REQUIRE(c.detection.has_value());
   return c;
 }
 
