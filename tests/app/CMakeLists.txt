@@ -9,3 +9,17 @@ add_dependencies(test_app_cell_config drillcal-cli)
 if(TARGET drillcal_devices)
   target_compile_definitions(test_app_cell_config PRIVATE DRILLCAL_HAVE_DEVICES=1)
 endif()
+# drillcal-cli export, session and detect end to end, each linking what it reads back.
+drillcal_add_test(NAME app/cli_export SOURCES cli_export_test.cpp LINK drillcal_core)
+add_dependencies(test_app_cli_export drillcal-cli)
+drillcal_add_test(NAME app/cli_session SOURCES cli_session_test.cpp LINK drillcal_core drillcal_session_testdata)
+target_compile_definitions(test_app_cli_session PRIVATE
+  DRILLCAL_SESSION_FIXTURE_DIR="${PROJECT_SOURCE_DIR}/tests/core/session/data")
+add_dependencies(test_app_cli_session drillcal-cli)
+drillcal_add_test(NAME app/cli_detect SOURCES cli_detect_test.cpp LINK drillcal_core nlohmann_json::nlohmann_json)
+add_dependencies(test_app_cli_detect drillcal-cli)
+if(TARGET drillcal_devices)
+  # robot / laser / camera as processes against simulators served by the test's own event loop.
+  drillcal_add_test(NAME app/cli_devices SOURCES cli_devices_test.cpp LINK drillcal_devices TIMEOUT 180)
+  add_dependencies(test_app_cli_devices drillcal-cli)
+endif()

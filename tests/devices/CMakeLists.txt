@@ -1,5 +1,5 @@
 # devices/: protocol codecs byte by byte, clients against the loopback simulators with every
-# fault, the Aravis fake camera, and the device commands of drillcal-cli.
+# fault and the Aravis fake camera (the device commands of drillcal-cli: tests/app, app/cli_devices).
 drillcal_add_test(NAME devices/codecs
                   SOURCES krl_value_test.cpp kvp_codec_test.cpp keyence_codec_test.cpp bmp_codec_test.cpp
                           insight_codec_test.cpp endpoint_test.cpp camera_uri_test.cpp krl_program_test.cpp
@@ -13,8 +13,4 @@ get_property(DRILLCAL_HAVE_ARAVIS GLOBAL PROPERTY DRILLCAL_HAVE_ARAVIS)
 if(DRILLCAL_HAVE_ARAVIS)
   # One test case drives arv-fake-gv-camera-0.8; a machine-wide lock in the test serialises runs.
   drillcal_add_test(NAME devices/aravis SOURCES aravis_camera_test.cpp LINK drillcal_devices TIMEOUT 120)
-endif()
-if(TARGET drillcal-cli)
-  drillcal_add_test(NAME devices/cli SOURCES cli_test.cpp LINK drillcal_devices TIMEOUT 180)
-  add_dependencies(test_devices_cli drillcal-cli)
 endif()

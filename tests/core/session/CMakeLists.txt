@@ -21,10 +21,3 @@ drillcal_add_test(NAME core/session
 target_compile_definitions(test_core_session PRIVATE
   DRILLCAL_SESSION_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(test_core_session session_crash_writer)
-
-# drillcal-cli session ... end to end (kept with the session tests; CTest names app/cli_session/...).
-if(TARGET drillcal-cli)
-  drillcal_add_test(NAME app/cli_session SOURCES cli_session_test.cpp LINK drillcal_core drillcal_session_testdata)
-  target_compile_definitions(test_app_cli_session PRIVATE DRILLCAL_SESSION_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  add_dependencies(test_app_cli_session drillcal-cli)
-endif()
