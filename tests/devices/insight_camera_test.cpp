@@ -1,6 +1,7 @@
 #include "devices/camera/insight_camera.h"
 
 #include "devices/sim/insight_server.h"
+#include "tests/devices/fault_matrix.h"
 #include "tests/devices/test_util.h"
 
 #include <catch2/catch.hpp>
@@ -81,29 +82,12 @@ TEST_CASE("In-Sight camera reports a refused login and a failed trigger") {
 }
 
 TEST_CASE("In-Sight camera survives every injected fault within its timeout") {
-  struct Case {
-    const char* name;
-    FaultPlan plan;
-    bool ok;
-    ErrorCode code;
-  };
   const int timeout = 2000;
-  const Case cases[] = {
-      {"short delay", {FaultKind::kDelay, 0, 2, 50}, true, ErrorCode::kInternal},
-      {"long delay", {FaultKind::kDelay, 0, 1, 5000}, false, ErrorCode::kTimeout},
-      {"drop mid-reply", {FaultKind::kDropMidReply, 1, 1}, false, ErrorCode::kDevice},
-      {"garbage", {FaultKind::kGarbage, 1, 1}, false, ErrorCode::kParse},
-      {"error reply", {FaultKind::kErrorReply, 0, 1}, false, ErrorCode::kDevice},
-      {"slow partial, in time",
-       {FaultKind::kSlowPartial, 1, 1, 0, 32768, 2},
-       true,
-       ErrorCode::kInternal},
-      {"slow partial, too slow",
-       {FaultKind::kSlowPartial, 1, 1, 0, 64, 20},
-       false,
-       ErrorCode::kTimeout},
-      {"silence", {FaultKind::kSilence, 1, 1}, false, ErrorCode::kTimeout},
-  };
+  const std::vector<FaultCase> cases = FaultMatrix({.skip = 1,
+                                                    .short_delay_count = 2,
+                                                    .long_delay_ms = 5000,
+                                                    .in_time = {32768, 2},
+                                                    .too_slow = {64, 20}});
   for (const auto& c : cases) {
     SECTION(c.name) {
       InSightCameraOptions co;
@@ -114,12 +98,7 @@ TEST_CASE("In-Sight camera survives every injected fault within its timeout") {
       qint64 ms = 0;
       auto r = AwaitTimed(rig.camera->Grab(), ms);
       INFO(c.name << ": " << (r.ok() ? "ok" : r.error().message));
-      CHECK(ms <= timeout + kTimeoutSlackMs);
-      CHECK(r.ok() == c.ok);
-      if (!c.ok && !r.ok()) {
-        CHECK(r.error().code == c.code);
-        CHECK(r.error().message.find("In-Sight camera") == 0);
-      }
+      CheckFaultOutcome(c, r, ms, timeout, "In-Sight camera");
       if (c.ok && r.ok()) CHECK(MaxDiff(r->image, InSightTestPattern(1)) == 0);
       auto after = Await(rig.camera->Grab());
       REQUIRE(after.ok());

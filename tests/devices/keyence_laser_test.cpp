@@ -2,6 +2,7 @@
 
 #include "devices/common/line_reader.h"
 #include "devices/sim/keyence_server.h"
+#include "tests/devices/fault_matrix.h"
 #include "tests/devices/test_util.h"
 
 #include <QSocketNotifier>
@@ -134,29 +135,9 @@ TEST_CASE("DL-EN1 laser picks its amplifier ID and reports a missing one") {
 }
 
 TEST_CASE("DL-EN1 laser survives every injected fault within its timeout") {
-  struct Case {
-    const char* name;
-    FaultPlan plan;
-    bool ok;
-    ErrorCode code;
-  };
   const int timeout = 1000;
-  const Case cases[] = {
-      {"short delay", {FaultKind::kDelay, 0, 1, 50}, true, ErrorCode::kInternal},
-      {"long delay", {FaultKind::kDelay, 0, 1, 3000}, false, ErrorCode::kTimeout},
-      {"drop mid-reply", {FaultKind::kDropMidReply, 0, 1}, false, ErrorCode::kDevice},
-      {"garbage", {FaultKind::kGarbage, 0, 1}, false, ErrorCode::kParse},
-      {"error reply", {FaultKind::kErrorReply, 0, 1}, false, ErrorCode::kDevice},
-      {"slow partial, in time",
-       {FaultKind::kSlowPartial, 0, 1, 0, 2, 3},
-       true,
-       ErrorCode::kInternal},
-      {"slow partial, too slow",
-       {FaultKind::kSlowPartial, 0, 1, 0, 1, 150},
-       false,
-       ErrorCode::kTimeout},
-      {"silence", {FaultKind::kSilence, 0, 1}, false, ErrorCode::kTimeout},
-  };
+  const std::vector<FaultCase> cases =
+      FaultMatrix({.long_delay_ms = 3000, .in_time = {2, 3}, .too_slow = {1, 150}});
   for (const auto& c : cases) {
     SECTION(c.name) {
       KeyenceLaserOptions lo;
@@ -167,12 +148,7 @@ TEST_CASE("DL-EN1 laser survives every injected fault within its timeout") {
       qint64 ms = 0;
       auto r = AwaitTimed(rig.laser->Read(), ms);
       INFO(c.name << ": " << (r.ok() ? "ok" : r.error().message));
-      CHECK(ms <= timeout + kTimeoutSlackMs);
-      CHECK(r.ok() == c.ok);
-      if (!c.ok && !r.ok()) {
-        CHECK(r.error().code == c.code);
-        CHECK(r.error().message.find("Keyence DL-EN1") == 0);
-      }
+      CheckFaultOutcome(c, r, ms, timeout, "Keyence DL-EN1");
       if (c.plan.kind == FaultKind::kErrorReply && !r.ok())
         CHECK(r.error().message.find("mode error (031)") != std::string::npos);
       if (c.ok && r.ok()) CHECK(r->distance_mm == Approx(123.456));

@@ -2,6 +2,7 @@
 
 #include "devices/common/device_error.h"
 #include "devices/sim/kvp_server.h"
+#include "tests/devices/fault_matrix.h"
 #include "tests/devices/test_util.h"
 
 #include <QTcpServer>
@@ -99,46 +100,20 @@ TEST_CASE("KUKAVARPROXY client reads replies longer than 255 bytes") {
 }
 
 TEST_CASE("KUKAVARPROXY client survives every injected fault within its timeout") {
-  struct Case {
-    const char* name;
-    FaultPlan plan;
-    bool ok;
-    ErrorCode code;
-  };
   const int timeout = 1000;
-  const Case cases[] = {
-      {"short delay", {FaultKind::kDelay, 0, 1, 50}, true, ErrorCode::kInternal},
-      {"long delay", {FaultKind::kDelay, 0, 1, 3000}, false, ErrorCode::kTimeout},
-      {"drop mid-reply", {FaultKind::kDropMidReply, 0, 1}, false, ErrorCode::kDevice},
-      {"garbage", {FaultKind::kGarbage, 0, 1}, false, ErrorCode::kParse},
-      {"error reply", {FaultKind::kErrorReply, 0, 1}, false, ErrorCode::kDevice},
-      {"slow partial, in time",
-       {FaultKind::kSlowPartial, 0, 1, 0, 16, 2},
-       true,
-       ErrorCode::kInternal},
-      {"slow partial, too slow",
-       {FaultKind::kSlowPartial, 0, 1, 0, 1, 100},
-       false,
-       ErrorCode::kTimeout},
-      {"silence", {FaultKind::kSilence, 0, 1}, false, ErrorCode::kTimeout},
-  };
+  const std::vector<FaultCase> cases =
+      FaultMatrix({.long_delay_ms = 3000, .in_time = {16, 2}, .too_slow = {1, 100}});
   for (const auto& c : cases) {
     SECTION(c.name) {
       Rig rig(timeout);
       // One good exchange first, so the fault hits an established connection.
       REQUIRE(Await(rig.client->Read("$POS_ACT.X")).ok());
-      rig.server.faults().Set(FaultPlan{c.plan.kind, 0, 1, c.plan.delay_ms, c.plan.chunk_bytes,
-                                        c.plan.chunk_interval_ms});
+      rig.server.faults().Set(c.plan);
       qint64 ms = 0;
       auto r = AwaitTimed(rig.client->Read("$POS_ACT"), ms);
       INFO(c.name << ": " << (r.ok() ? *r : r.error().message));
-      CHECK(ms <= timeout + kTimeoutSlackMs);
-      CHECK(r.ok() == c.ok);
-      if (!c.ok && !r.ok()) {
-        CHECK(r.error().code == c.code);
-        CHECK(r.error().message.find("KUKA controller") == 0);
-        CHECK(r.error().message.find("check") != std::string::npos);
-      }
+      CheckFaultOutcome(c, r, ms, timeout, "KUKA controller");
+      if (!c.ok && !r.ok()) CHECK(r.error().message.find("check") != std::string::npos);
       if (c.ok && r.ok()) CHECK(r->rfind("{E6POS:", 0) == 0);
       // The next call works again (on a new connection if the old one could not be trusted).
       auto after = Await(rig.client->Read("$POS_ACT.Y"));
