@@ -3,8 +3,6 @@
 // complete; and the failure paths (motion dialog cancelled, a device error) leave the page usable.
 #include "core/session/session_check.h"
 #include "core/session/session_reader.h"
-#include "core/sim/virtual_cell_config.h"
-#include "core/workflow/cell_config.h"
 #include "devices/cell/virtual_cell_host.h"
 #include "tests/ui/ui_test_app.h"
 #include "tests/ui/wizard_test_util.h"
@@ -24,7 +22,6 @@
 #include <QFile>
 #include <QLabel>
 #include <QPushButton>
-#include <QRadioButton>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -33,29 +30,21 @@
 
 using namespace drillcal;
 using namespace drillcal::ui;
-using drillcal::ui::test::ClickAndWait;
-using drillcal::ui::test::FindButton;
-using drillcal::ui::test::StartSession;
-using drillcal::ui::test::WaitUntil;
+using namespace drillcal::ui::test;
 
 namespace {
 
-AppSettings TestSettings(const QTemporaryDir& dir) {
-  AppSettings s;
-  s.session_directory = dir.path();
-  return s;
-}
+// A 1 mm plausibility limit (Settings > Tolerances): the session's frame exceeds it.
+struct StrictWizardWindow : WizardWindow {
+  StrictWizardWindow()
+      : WizardWindow([](AppSettings& s) { s.limits.plausible_translation_mm = 1.0; }) {}
+};
 
 }  // namespace
 
-TEST_CASE("the wizard runs all five steps on the virtual cell and its frame matches the truth") {
-  test::App();
-  QTemporaryDir dir;
-  REQUIRE(dir.isValid());
-  MainWindow window(TestSettings(dir));
-  Wizard wizard(window);
-  window.resize(1600, 950);
-  window.show();
+TEST_CASE_METHOD(WizardWindow,
+                 "the wizard runs all five steps on the virtual cell and its frame matches the "
+                 "truth") {
   QApplication::setActiveWindow(&window);
   REQUIRE(wizard.controller().setAutoConfirm(true));
   wizard.setWriteHandler([](const robot_export::WritePreview&) { return true; });
@@ -162,14 +151,9 @@ TEST_CASE("the wizard runs all five steps on the virtual cell and its frame matc
   CHECK(write_audited);
 }
 
-TEST_CASE("cancelling a motion dialog and a device error leave the page usable with a message") {
-  test::App();
-  QTemporaryDir dir;
-  REQUIRE(dir.isValid());
-  MainWindow window(TestSettings(dir));
-  Wizard wizard(window);
-  window.resize(1600, 950);
-  window.show();
+TEST_CASE_METHOD(WizardWindow,
+                 "cancelling a motion dialog and a device error leave the page usable with a "
+                 "message") {
   QApplication::setActiveWindow(&window);
   wizard.controller().setLiveInterval(0);
   REQUIRE(StartSession(window, wizard));
@@ -249,17 +233,9 @@ TEST_CASE("cancelling a motion dialog and a device error leave the page usable w
   CHECK(page->acceptance()->verdict == Verdict::kGreen);
 }
 
-TEST_CASE("an engineer's acceptance of a two-hole frame and of a refused robot write are audited") {
-  test::App();
-  QTemporaryDir dir;
-  REQUIRE(dir.isValid());
-  // A 1 mm plausibility limit (Settings > Tolerances): the session's frame exceeds it.
-  AppSettings strict = TestSettings(dir);
-  strict.limits.plausible_translation_mm = 1.0;
-  MainWindow window(strict);
-  Wizard wizard(window);
-  window.resize(1600, 950);
-  window.show();
+TEST_CASE_METHOD(StrictWizardWindow,
+                 "an engineer's acceptance of a two-hole frame and of a refused robot write are "
+                 "audited") {
   wizard.controller().setLiveInterval(0);
   REQUIRE(wizard.controller().setAutoConfirm(true));
   int writes_asked = 0;
@@ -270,16 +246,9 @@ TEST_CASE("an engineer's acceptance of a two-hole frame and of a refused robot w
     return true;
   });
   REQUIRE(StartSession(window, wizard));
-  REQUIRE(ClickAndWait(*wizard.positionPage()));
-  REQUIRE(ClickAndWait(*wizard.directionPage()));
-  REQUIRE(ClickAndWait(*wizard.laserPage()));
-  window.goToStep(WizardStep::kBase);
+  REQUIRE(test::Calibrate(wizard));
+  REQUIRE(test::MeasureBase(window, wizard, BaseChoice::kTwoHole));
   BaseDetectionPage* base = wizard.baseDetectionPage();
-  auto* two = base->findChild<QRadioButton*>(QStringLiteral("TwoHole"));
-  REQUIRE(two != nullptr);
-  QTest::mouseClick(two, Qt::LeftButton, {}, QPoint(8, two->height() / 2));
-  REQUIRE(base->choice() == BaseChoice::kTwoHole);
-  REQUIRE(ClickAndWait(*base));
   REQUIRE(base->outcome()->result.frames.count(BaseMethod::kTwoHole) == 1);
   CHECK(base->outcome()->result.holes.size() == 2);  // only P1 and P2 were measured
   const Verdict v = base->acceptance()->verdict;
@@ -327,13 +296,8 @@ TEST_CASE("an engineer's acceptance of a two-hole frame and of a refused robot w
   CHECK_FALSE(window.nextEnabled());
 }
 
-TEST_CASE("after the settings switch to a real cell a new session says what is missing") {
-  test::App();
-  QTemporaryDir dir;
-  REQUIRE(dir.isValid());
-  MainWindow window(TestSettings(dir));
-  Wizard wizard(window);
-  window.show();
+TEST_CASE_METHOD(WizardWindow,
+                 "after the settings switch to a real cell a new session says what is missing") {
   REQUIRE(wizard.controller().isVirtualCell());
   AppSettings real = TestSettings(dir);
   real.robot_address = QStringLiteral("192.0.2.10:7000");
@@ -344,10 +308,7 @@ TEST_CASE("after the settings switch to a real cell a new session says what is m
     window.applySettings(s);
     emit window.settingsChanged(s);
     start->setMessage(QString());
-    start->setRequest(
-        {QStringLiteral("Cell 3"), QStringLiteral("WP-17"), QStringLiteral("Tester")});
-    QTest::mouseClick(FindButton(start, QStringLiteral("Start new session")), Qt::LeftButton);
-    return WaitUntil([&] { return start->message().contains("could not start"); }, 20000);
+    return test::StartRefused(*start, QStringLiteral("Cell 3"), 20000);
   };
   SECTION("no cell configuration file") {
     REQUIRE(start_with(real));
@@ -384,21 +345,13 @@ TEST_CASE(
   REQUIRE(dir.isValid());
   // Stand-in for the plant's hardware: the virtual cell's servers, reached by address like any
   // real KUKAVARPROXY, DL-EN1 and In-Sight, and its configuration written as the cell's file.
-  devices::VirtualCellHost host(sim::VirtualCellConfig::Default());
-  auto ports = host.Start();
-  REQUIRE(ports.ok());
-  QFile f(dir.filePath(QStringLiteral("cell.json")));
-  REQUIRE(f.open(QIODevice::WriteOnly));
-  nlohmann::json file = workflow::CellConfigToJson(workflow::CellConfigForVirtualCell(host.cell()));
+  test::LoopbackCell cell;
+  nlohmann::json file = cell.ConfigJson();
   file.erase("limits");  // without the file's own limits, the settings' tolerances apply
   const QString cell_name = QString::fromStdString(file.at("cell_name").get<std::string>());
-  f.write(QByteArray::fromStdString(file.dump(2)));
-  f.close();
-  AppSettings real = TestSettings(dir);
-  real.robot_address = QStringLiteral("127.0.0.1:%1").arg(ports->kuka);
-  real.laser_address = QStringLiteral("127.0.0.1:%1").arg(ports->laser);
-  real.camera_address = QString::fromStdString(host.simulators().insight_uri());
-  real.cell_config_file = f.fileName();
+  const QString cell_file = test::WriteCellFile(dir, file);
+  REQUIRE_FALSE(cell_file.isEmpty());
+  AppSettings real = cell.Settings(TestSettings(dir), cell_file);
   real.limits.max_green_mm = 0.0777;  // the settings' tolerances reach the session's gate
   MainWindow window(real);
   Wizard wizard(window);
@@ -417,9 +370,7 @@ TEST_CASE(
   });
   StartPage* start = window.startPage();
   // A session for another cell than the file's is refused, naming both.
-  start->setRequest({QStringLiteral("Cell 3"), QStringLiteral("WP-17"), QStringLiteral("Tester")});
-  QTest::mouseClick(FindButton(start, QStringLiteral("Start new session")), Qt::LeftButton);
-  REQUIRE(WaitUntil([&] { return start->message().contains("could not start"); }, 20000));
+  REQUIRE(test::StartRefused(*start, QStringLiteral("Cell 3"), 20000));
   INFO(start->message().toStdString());
   CHECK(start->message().contains("Cell 3"));
   CHECK(start->message().contains(cell_name));

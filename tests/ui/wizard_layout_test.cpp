@@ -13,7 +13,6 @@
 #include "ui/wizard/wizard.h"
 #include "ui/wizard/workflow_controller.h"
 
-#include <QTemporaryDir>
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -21,23 +20,12 @@
 using namespace drillcal;
 using namespace drillcal::ui;
 
-TEST_CASE("no screen is clipped at 1280x800, 1600x950 and 1920x1080") {
-  test::App();
-  QTemporaryDir dir;
-  REQUIRE(dir.isValid());
-  AppSettings settings;
-  settings.session_directory = dir.path();
-  MainWindow window(settings);
-  Wizard wizard(window);
-  window.resize(1600, 950);
-  window.show();
+TEST_CASE_METHOD(test::WizardWindow, "no screen is clipped at 1280x800, 1600x950 and 1920x1080") {
   wizard.setWriteHandler([](const robot_export::WritePreview&) { return true; });
   REQUIRE(wizard.controller().setAutoConfirm(true));
   wizard.controller().setLiveInterval(0);
   REQUIRE(test::StartSession(window, wizard));
-  REQUIRE(test::ClickAndWait(*wizard.positionPage()));
-  REQUIRE(test::ClickAndWait(*wizard.directionPage()));
-  REQUIRE(test::ClickAndWait(*wizard.laserPage()));
+  REQUIRE(test::Calibrate(wizard));
   window.goToStep(WizardStep::kBase);
   REQUIRE(test::ClickAndWait(*wizard.baseDetectionPage()));
   window.goToStep(WizardStep::kExport);

@@ -24,10 +24,7 @@
 
 using namespace drillcal;
 using namespace drillcal::ui;
-using drillcal::ui::test::ClickAndWait;
-using drillcal::ui::test::CountMeasurements;
-using drillcal::ui::test::FindButton;
-using drillcal::ui::test::WaitUntil;
+using namespace drillcal::ui::test;
 
 TEST_CASE("a session killed after step 2 is offered, resumed at step 3 and finished") {
   test::App();
@@ -59,9 +56,7 @@ TEST_CASE("a session killed after step 2 is offered, resumed at step 3 and finis
   REQUIRE(position_before > 0);
   REQUIRE(direction_before > 0);
 
-  AppSettings settings;
-  settings.session_directory = dir.path();
-  MainWindow window(settings);
+  MainWindow window(test::TestSettings(dir));
   Wizard wizard(window);
   window.resize(1600, 950);
   window.show();

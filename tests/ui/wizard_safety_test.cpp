@@ -3,8 +3,6 @@
 // not move stops a step before any motion is shown; a stopped helper is noticed in seconds and the
 // request drillcal gave up on never runs later; the robot write is refused in AUT; a camera of
 // another size than the cell file refuses the session.
-#include "core/sim/virtual_cell_config.h"
-#include "core/workflow/cell_config.h"
 #include "devices/cell/virtual_cell_host.h"
 #include "tests/ui/ui_test_app.h"
 #include "tests/ui/wizard_test_util.h"
@@ -20,7 +18,6 @@
 #include "ui/wizard/workflow_controller.h"
 
 #include <QElapsedTimer>
-#include <QFile>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -28,53 +25,30 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include <atomic>
 #include <memory>
 
 using namespace drillcal;
 using namespace drillcal::ui;
-using drillcal::ui::test::ClickAndWait;
-using drillcal::ui::test::CountAudit;
-using drillcal::ui::test::FindButton;
-using drillcal::ui::test::StartSession;
-using drillcal::ui::test::WaitUntil;
+using namespace drillcal::ui::test;
 
 namespace {
-
-AppSettings TestSettings(const QTemporaryDir& dir) {
-  AppSettings s;
-  s.session_directory = dir.path();
-  return s;
-}
 
 // Sets a controller variable of the virtual cell's KRC (in the worker thread) and waits for it.
 void SetControllerVariable(WorkflowController& c, const std::string& name,
                            const std::string& value) {
-  auto done = std::make_shared<std::atomic<bool>>(false);
-  c.withVirtualCell([=](devices::VirtualCellHost& h) {
-    h.simulators().kuka().SetVariable(name, value);
-    done->store(true);
-  });
-  REQUIRE(WaitUntil([&] { return done->load(); }, 10000));
+  REQUIRE(InVirtualCell(
+      c, [=](devices::VirtualCellHost& h) { h.simulators().kuka().SetVariable(name, value); }));
 }
 
 void SetHelperRunning(WorkflowController& c, bool running) {
-  auto done = std::make_shared<std::atomic<bool>>(false);
-  c.withVirtualCell([=](devices::VirtualCellHost& h) {
-    h.simulators().motion().SetRunning(running);
-    done->store(true);
-  });
-  REQUIRE(WaitUntil([&] { return done->load(); }, 10000));
+  REQUIRE(InVirtualCell(
+      c, [=](devices::VirtualCellHost& h) { h.simulators().motion().SetRunning(running); }));
 }
 
 XyzAbc HelperPose(WorkflowController& c) {
   auto pose = std::make_shared<XyzAbc>();
-  auto done = std::make_shared<std::atomic<bool>>(false);
-  c.withVirtualCell([=](devices::VirtualCellHost& h) {
-    *pose = h.simulators().motion().pose();
-    done->store(true);
-  });
-  REQUIRE(WaitUntil([&] { return done->load(); }, 10000));
+  REQUIRE(InVirtualCell(
+      c, [=](devices::VirtualCellHost& h) { *pose = h.simulators().motion().pose(); }));
   return *pose;
 }
 
@@ -97,15 +71,9 @@ QString TestDevices(MainWindow& window, Wizard& wizard) {
 
 }  // namespace
 
-TEST_CASE(
-    "the strip shows the controller state and the helper's heartbeat, preconditions stop a "
-    "step before any motion is shown") {
-  test::App();
-  QTemporaryDir dir;
-  REQUIRE(dir.isValid());
-  MainWindow window(TestSettings(dir));
-  Wizard wizard(window);
-  window.show();
+TEST_CASE_METHOD(WizardWindow,
+                 "the strip shows the controller state and the helper's heartbeat, preconditions "
+                 "stop a step before any motion is shown") {
   wizard.controller().setLiveInterval(0);
   REQUIRE(wizard.controller().setAutoConfirm(false));
   int motions = 0;
@@ -169,13 +137,9 @@ TEST_CASE(
   dialog->close();
 }
 
-TEST_CASE("a stopped helper is noticed in seconds and the request drillcal gave up on never runs") {
-  test::App();
-  QTemporaryDir dir;
-  REQUIRE(dir.isValid());
-  MainWindow window(TestSettings(dir));
-  Wizard wizard(window);
-  window.show();
+TEST_CASE_METHOD(
+    WizardWindow,
+    "a stopped helper is noticed in seconds and the request drillcal gave up on never runs") {
   wizard.controller().setLiveInterval(0);
   REQUIRE(wizard.controller().setAutoConfirm(true));
   REQUIRE(StartSession(window, wizard));
@@ -224,9 +188,7 @@ TEST_CASE("the robot write is refused in AUT, a camera of another size refuses t
       return true;
     });
     REQUIRE(StartSession(window, wizard));
-    REQUIRE(ClickAndWait(*wizard.positionPage()));
-    REQUIRE(ClickAndWait(*wizard.directionPage()));
-    REQUIRE(ClickAndWait(*wizard.laserPage()));
+    REQUIRE(test::Calibrate(wizard));
     window.goToStep(WizardStep::kBase);
     REQUIRE(ClickAndWait(*wizard.baseDetectionPage()));
     window.goToStep(WizardStep::kExport);
@@ -241,29 +203,18 @@ TEST_CASE("the robot write is refused in AUT, a camera of another size refuses t
     CHECK(CountAudit(wizard.controller().sessionPath(), "robot write refused") == 1);
   }
   // A real cell whose file says 1920 x 1080 while the camera delivers 1600 x 1200.
-  devices::VirtualCellHost host(sim::VirtualCellConfig::Default());
-  auto ports = host.Start();
-  REQUIRE(ports.ok());
-  nlohmann::json file = workflow::CellConfigToJson(workflow::CellConfigForVirtualCell(host.cell()));
+  test::LoopbackCell cell;
+  nlohmann::json file = cell.ConfigJson();
   file["image_width"] = 1920;
   file["image_height"] = 1080;
-  QFile f(dir.filePath(QStringLiteral("cell.json")));
-  REQUIRE(f.open(QIODevice::WriteOnly));
-  f.write(QByteArray::fromStdString(file.dump(2)));
-  f.close();
-  AppSettings real = TestSettings(dir);
-  real.robot_address = QStringLiteral("127.0.0.1:%1").arg(ports->kuka);
-  real.laser_address = QStringLiteral("127.0.0.1:%1").arg(ports->laser);
-  real.camera_address = QString::fromStdString(host.simulators().insight_uri());
-  real.cell_config_file = f.fileName();
-  MainWindow window(real);
+  const QString cell_file = test::WriteCellFile(dir, file);
+  REQUIRE_FALSE(cell_file.isEmpty());
+  MainWindow window(cell.Settings(TestSettings(dir), cell_file));
   Wizard wizard(window);
   window.show();
   StartPage* start = window.startPage();
-  start->setRequest({QString::fromStdString(file.at("cell_name").get<std::string>()),
-                     QStringLiteral("WP-17"), QStringLiteral("Tester")});
-  QTest::mouseClick(FindButton(start, QStringLiteral("Start new session")), Qt::LeftButton);
-  REQUIRE(WaitUntil([&] { return start->message().contains("could not start"); }, 30000));
+  REQUIRE(test::StartRefused(
+      *start, QString::fromStdString(file.at("cell_name").get<std::string>()), 30000));
   INFO(start->message().toStdString());
   CHECK(start->message().contains("1600 x 1200"));
   CHECK(start->message().contains("1920 x 1080"));
@@ -278,22 +229,14 @@ TEST_CASE(
   QTemporaryDir dir;
   REQUIRE(dir.isValid());
   // A cell by address whose controller holds a BASE_DATA[1] far from the nominal base.
-  devices::VirtualCellHost host(sim::VirtualCellConfig::Default());
-  auto ports = host.Start();
-  REQUIRE(ports.ok());
-  host.simulators().kuka().SetVariable("BASE_DATA[1]",
-                                       "{FRAME: X 0.0, Y 0.0, Z 0.0, A 0.0, B 0.0, C 0.0}");
-  const nlohmann::json file =
-      workflow::CellConfigToJson(workflow::CellConfigForVirtualCell(host.cell()));
-  QFile f(dir.filePath(QStringLiteral("cell.json")));
-  REQUIRE(f.open(QIODevice::WriteOnly));
-  f.write(QByteArray::fromStdString(file.dump(2)));
-  f.close();
-  AppSettings real = TestSettings(dir);
+  test::LoopbackCell cell;
+  cell.host.simulators().kuka().SetVariable("BASE_DATA[1]",
+                                            "{FRAME: X 0.0, Y 0.0, Z 0.0, A 0.0, B 0.0, C 0.0}");
+  const nlohmann::json file = cell.ConfigJson();
+  const QString cell_file = test::WriteCellFile(dir, file);
+  REQUIRE_FALSE(cell_file.isEmpty());
+  AppSettings real = cell.Settings(TestSettings(dir), cell_file);
   real.cell_name = QString::fromStdString(file.at("cell_name").get<std::string>());
-  real.robot_address = QStringLiteral("127.0.0.1:%1").arg(ports->kuka);
-  real.camera_address = QString::fromStdString(host.simulators().insight_uri());
-  real.cell_config_file = f.fileName();
   {
     // The laser on a port nobody listens on: robot and camera rows are there all the same.
     real.laser_address = QStringLiteral("127.0.0.1:1");
@@ -311,17 +254,12 @@ TEST_CASE(
     dialog->close();
   }
   // The right laser port: the session starts, and step 1 shows the BASE_DATA note.
-  real.laser_address = QStringLiteral("127.0.0.1:%1").arg(ports->laser);
+  real.laser_address = QStringLiteral("127.0.0.1:%1").arg(cell.ports.laser);
   MainWindow window(real);
   Wizard wizard(window);
   window.show();
-  bool ready = false;
-  QObject::connect(&wizard, &Wizard::sessionReady, [&] { ready = true; });
-  window.startPage()->setRequest(
-      {real.cell_name, QStringLiteral("WP-18"), QStringLiteral("Tester")});
-  QTest::mouseClick(FindButton(window.startPage(), QStringLiteral("Start new session")),
-                    Qt::LeftButton);
-  REQUIRE(WaitUntil([&] { return ready; }, 60000));
+  REQUIRE(StartSession(window, wizard, QStringLiteral("WP-18"), QStringLiteral("Tester"),
+                       real.cell_name));
   const QString note = wizard.positionPage()->message();
   INFO(note.toStdString());
   CHECK(note.contains("Before the robot moves"));

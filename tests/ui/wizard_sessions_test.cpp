@@ -38,38 +38,9 @@
 
 using namespace drillcal;
 using namespace drillcal::ui;
-using drillcal::ui::test::ClickAndWait;
-using drillcal::ui::test::CountAudit;
-using drillcal::ui::test::StartSession;
-using drillcal::ui::test::VirtualBaseData;
-using drillcal::ui::test::WaitUntil;
+using namespace drillcal::ui::test;
 
 namespace {
-
-AppSettings TestSettings(const QTemporaryDir& dir) {
-  AppSettings s;
-  s.session_directory = dir.path();
-  return s;
-}
-
-// Steps 1-3 of the open session, each by its Measure button.
-void Calibrate(Wizard& wizard) {
-  REQUIRE(ClickAndWait(*wizard.positionPage()));
-  REQUIRE(ClickAndWait(*wizard.directionPage()));
-  REQUIRE(ClickAndWait(*wizard.laserPage()));
-}
-
-// Step 4 with `choice`.
-void MeasureBase(MainWindow& window, Wizard& wizard, BaseChoice choice) {
-  window.goToStep(WizardStep::kBase);
-  BaseDetectionPage* base = wizard.baseDetectionPage();
-  auto* button = base->findChild<QRadioButton*>(
-      choice == BaseChoice::kTwoHole ? QStringLiteral("TwoHole") : QStringLiteral("ThreeHole"));
-  REQUIRE(button != nullptr);
-  QTest::mouseClick(button, Qt::LeftButton, {}, QPoint(8, button->height() / 2));
-  REQUIRE(base->choice() == choice);
-  REQUIRE(ClickAndWait(*base));
-}
 
 // Nothing on `page` comes from a result: no verdict, empty tables.
 void CheckEmpty(StepPage* page) {
@@ -94,14 +65,9 @@ std::optional<RobotWriteReport> WriteThrough(WorkflowController& c, const RobotW
 
 }  // namespace
 
-TEST_CASE("a second session shows nothing of the first and cannot export or write its frame") {
-  test::App();
-  QTemporaryDir dir;
-  REQUIRE(dir.isValid());
-  MainWindow window(TestSettings(dir));
-  Wizard wizard(window);
-  window.resize(1600, 950);
-  window.show();
+TEST_CASE_METHOD(
+    WizardWindow,
+    "a second session shows nothing of the first and cannot export or write its frame") {
   std::vector<robot_export::WritePreview> asked;
   wizard.setWriteHandler([&](const robot_export::WritePreview& p) {
     asked.push_back(p);
@@ -113,8 +79,8 @@ TEST_CASE("a second session shows nothing of the first and cannot export or writ
   // Session 1: all five steps, its frame written to BASE_DATA[1].
   REQUIRE(StartSession(window, wizard, QStringLiteral("WP-1"), QStringLiteral("Anna")));
   const QString path1 = wizard.controller().sessionPath();
-  Calibrate(wizard);
-  MeasureBase(window, wizard, BaseChoice::kThreeHole);
+  REQUIRE(Calibrate(wizard));
+  REQUIRE(MeasureBase(window, wizard, BaseChoice::kThreeHole));
   window.goToStep(WizardStep::kExport);
   REQUIRE(wizard.exportPage()->hasFrame());
   const workflow::ExportCandidate frame1 = *wizard.exportPage()->frame();
@@ -176,8 +142,8 @@ TEST_CASE("a second session shows nothing of the first and cannot export or writ
 
   // Session 2's own run: only its frames are offered, named with its file.
   window.goToStep(WizardStep::kPosition);
-  Calibrate(wizard);
-  MeasureBase(window, wizard, BaseChoice::kThreeHole);
+  REQUIRE(Calibrate(wizard));
+  REQUIRE(MeasureBase(window, wizard, BaseChoice::kThreeHole));
   window.goToStep(WizardStep::kExport);
   REQUIRE(ex->hasFrame());
   CHECK(ex->frameCount() == 3);  // least squares, direct and two-hole of run 1
@@ -189,21 +155,15 @@ TEST_CASE("a second session shows nothing of the first and cannot export or writ
   CHECK(CountAudit(path1, "written and verified") == 1);
 }
 
-TEST_CASE(
+TEST_CASE_METHOD(
+    WizardWindow,
     "the robot write shows where, old and new value and the verdict, Cancel changes nothing") {
-  test::App();
-  QTemporaryDir dir;
-  REQUIRE(dir.isValid());
-  MainWindow window(TestSettings(dir));
-  Wizard wizard(window);
-  window.resize(1600, 950);
-  window.show();
   REQUIRE(wizard.controller().setAutoConfirm(true));  // motions only; a write is always asked
   wizard.controller().setLiveInterval(0);
   REQUIRE(StartSession(window, wizard));
   const QString path = wizard.controller().sessionPath();
-  Calibrate(wizard);
-  MeasureBase(window, wizard, BaseChoice::kThreeHole);
+  REQUIRE(Calibrate(wizard));
+  REQUIRE(MeasureBase(window, wizard, BaseChoice::kThreeHole));
   window.goToStep(WizardStep::kExport);
   ExportPage* ex = wizard.exportPage();
   REQUIRE(ex->hasFrame());
@@ -261,22 +221,16 @@ TEST_CASE(
   CHECK(CountAudit(path, "written and verified") == 1);
 }
 
-TEST_CASE(
+TEST_CASE_METHOD(
+    WizardWindow,
     "a later two-hole run does not replace a better frame, the method choice marks the shown "
     "result") {
-  test::App();
-  QTemporaryDir dir;
-  REQUIRE(dir.isValid());
-  MainWindow window(TestSettings(dir));
-  Wizard wizard(window);
-  window.resize(1600, 950);
-  window.show();
   wizard.setWriteHandler([](const robot_export::WritePreview&) { return true; });
   REQUIRE(wizard.controller().setAutoConfirm(true));
   wizard.controller().setLiveInterval(0);
   REQUIRE(StartSession(window, wizard));
-  Calibrate(wizard);
-  MeasureBase(window, wizard, BaseChoice::kThreeHole);
+  REQUIRE(Calibrate(wizard));
+  REQUIRE(MeasureBase(window, wizard, BaseChoice::kThreeHole));
   BaseDetectionPage* base = wizard.baseDetectionPage();
   REQUIRE(window.nextEnabled());
 
@@ -291,7 +245,7 @@ TEST_CASE(
   CHECK_FALSE(base->stale());
   CHECK(window.nextEnabled());
 
-  MeasureBase(window, wizard, BaseChoice::kTwoHole);
+  REQUIRE(MeasureBase(window, wizard, BaseChoice::kTwoHole));
   REQUIRE(base->outcome()->run == 2);
   const Verdict two_verdict = base->acceptance()->verdict;
   CHECK(two_verdict != Verdict::kGreen);
@@ -333,14 +287,9 @@ TEST_CASE(
   CHECK(by_operator);
 }
 
-TEST_CASE("a step cancelled part-way says where the robot is and brings it back on request") {
-  test::App();
-  QTemporaryDir dir;
-  REQUIRE(dir.isValid());
-  MainWindow window(TestSettings(dir));
-  Wizard wizard(window);
-  window.resize(1600, 950);
-  window.show();
+TEST_CASE_METHOD(
+    WizardWindow,
+    "a step cancelled part-way says where the robot is and brings it back on request") {
   wizard.controller().setLiveInterval(0);
   REQUIRE(wizard.controller().setAutoConfirm(false));
   std::vector<MotionRequest> motions;
@@ -385,10 +334,8 @@ TEST_CASE("a step cancelled part-way says where the robot is and brings it back 
   CHECK(page->message().contains("back at the pose"));
 }
 
-TEST_CASE("settings refuse a mixed cell, a tolerance change needs a name and is audited") {
-  test::App();
-  QTemporaryDir dir;
-  REQUIRE(dir.isValid());
+TEST_CASE_METHOD(WizardWindow,
+                 "settings refuse a mixed cell, a tolerance change needs a name and is audited") {
   {
     AppSettings s = TestSettings(dir);
     SettingsDialog d(s);
@@ -396,9 +343,6 @@ TEST_CASE("settings refuse a mixed cell, a tolerance change needs a name and is 
     INFO(d.problem().toStdString());
     CHECK(d.problem().contains("mixing them is not supported"));
   }
-  MainWindow window(TestSettings(dir));
-  Wizard wizard(window);
-  window.show();
   REQUIRE(wizard.controller().setAutoConfirm(true));
   wizard.controller().setLiveInterval(0);
   REQUIRE(StartSession(window, wizard));
