@@ -4,6 +4,7 @@
 #include "core/session/json_codec.h"
 #include "core/session/session_reader.h"
 #include "core/session/session_writer.h"
+#include "tests/app/bad_input.h"
 #include "tests/app/run_process.h"
 
 #include <catch2/catch.hpp>
@@ -13,25 +14,11 @@
 namespace drillcal::robot_export {
 namespace {
 
+using testing::ExpectBadInput;
 using testing::RunProgram;
 
 const Rigid3 kC = RigidFromXyzAbc(XyzAbc{1.234567891, -0.8, 0.5, 0.3, -0.1, 0.05});
 const std::string kCArg = "1.234567891,-0.8,0.5,0.3,-0.1,0.05";
-
-void ExpectBadInput(const std::vector<std::string>& args, const std::string& says) {
-  const auto r = RunProgram("drillcal-cli", args);
-  INFO("stdout: " << r.out << "\nstderr: " << r.err);
-  CHECK(r.exit_code == 2);
-  CHECK(r.out.empty());
-  CHECK(r.err.find(says) != std::string::npos);
-  // One line (CLI11's own usage errors add its "Run with --help" hint).
-  std::string err = r.err;
-  const std::string hint = "Run with --help for more information.\n";
-  if (err.size() > hint.size() && err.compare(err.size() - hint.size(), hint.size(), hint) == 0) {
-    err.resize(err.size() - hint.size());
-  }
-  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
-}
 
 TEST_CASE("export --frame prints text that reads back in every format", "[cli][export]") {
   for (const char* f : {"kuka", "abb", "fanuc", "json", "csv"}) {

@@ -3,6 +3,7 @@
 #include "core/session/session_reader.h"
 #include "core/session/session_writer.h"
 #include "core/session/sqlite_db.h"
+#include "tests/app/bad_input.h"
 #include "tests/app/run_process.h"
 #include "tests/core/session/session_test_util.h"
 #include "tests/core/session/synthetic_session.h"
@@ -17,6 +18,7 @@
 namespace drillcal::session {
 namespace {
 
+using drillcal::testing::ExpectBadInput;
 using drillcal::testing::RunProgram;
 
 std::string MakeSession(const test::TempDir& dir, const std::string& name,
@@ -31,20 +33,6 @@ std::string MakeSession(const test::TempDir& dir, const std::string& name,
   REQUIRE(w.ok());
   test::StoreBaseDetection(**w, test::MakeSyntheticBase());
   return path;
-}
-
-void ExpectBadInput(const std::vector<std::string>& args, const std::string& says) {
-  const auto r = RunProgram("drillcal-cli", args);
-  INFO("stdout: " << r.out << "\nstderr: " << r.err);
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find(says) != std::string::npos);
-  // One line (CLI11's own usage errors add its "Run with --help" hint).
-  std::string err = r.err;
-  const std::string hint = "Run with --help for more information.\n";
-  if (err.size() > hint.size() && err.compare(err.size() - hint.size(), hint.size(), hint) == 0) {
-    err.resize(err.size() - hint.size());
-  }
-  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
 }
 
 TEST_CASE("session check: exit 0 with the resume step, 1 for damage, never modifies",

@@ -87,14 +87,11 @@ TEST_CASE("files that are not sessions get a clear message and stay untouched",
     ExpectRefusedUnchanged(dir, path, {ErrorCode::kParse, "not an SQLite database"});
   }
   SECTION("a foreign SQLite database") {
-    {
-      auto db = SqliteDb::Open(path, OpenMode::kCreate);
-      REQUIRE(db.ok());
-      REQUIRE((*db)
-                  ->Exec("CREATE TABLE parts(id INTEGER PRIMARY KEY, name TEXT); INSERT INTO "
-                         "parts(name) VALUES ('x');")
-                  .ok());
-    }
+    REQUIRE(test::ExecOnFile(path,
+                             "CREATE TABLE parts(id INTEGER PRIMARY KEY, name TEXT); INSERT INTO "
+                             "parts(name) VALUES ('x');",
+                             OpenMode::kCreate)
+                .ok());
     ExpectRefusedUnchanged(
         dir, path, {ErrorCode::kParse, "not a drillcal session (application id 0x00000000)"});
   }
@@ -149,36 +146,24 @@ TEST_CASE("damaged and truncated sessions are reported and never modified", "[se
   }
   SECTION("a required table dropped") {
     test::WriteBytes(path, bytes);
-    {
-      auto db = SqliteDb::Open(path, OpenMode::kReadWrite);
-      REQUIRE(db.ok());
-      REQUIRE(
-          (*db)
-              ->Exec(
-                  "DROP TRIGGER audit_no_delete; DROP TRIGGER audit_no_update; DROP TABLE audit;")
-              .ok());
-    }
+    REQUIRE(
+        test::ExecOnFile(
+            path, "DROP TRIGGER audit_no_delete; DROP TRIGGER audit_no_update; DROP TABLE audit;")
+            .ok());
     ExpectRefusedUnchanged(dir, path, {ErrorCode::kCorrupt, "table 'audit' is missing"});
   }
   SECTION("the session row removed behind the triggers' back") {
     test::WriteBytes(path, bytes);
-    {
-      auto db = SqliteDb::Open(path, OpenMode::kReadWrite);
-      REQUIRE(db.ok());
-      REQUIRE((*db)->Exec("DROP TRIGGER session_no_delete; DELETE FROM session;").ok());
-    }
+    REQUIRE(test::ExecOnFile(path, "DROP TRIGGER session_no_delete; DELETE FROM session;").ok());
     ExpectRefusedUnchanged(dir, path, {ErrorCode::kCorrupt, "no session record"});
   }
   SECTION("a stored payload that is not JSON") {
     test::WriteBytes(path, bytes);
-    {
-      auto db = SqliteDb::Open(path, OpenMode::kReadWrite);
-      REQUIRE(db.ok());
-      REQUIRE((*db)
-                  ->Exec("PRAGMA ignore_check_constraints = ON; DROP TRIGGER measurement_no_update;"
+    REQUIRE(
+        test::ExecOnFile(path,
+                         "PRAGMA ignore_check_constraints = ON; DROP TRIGGER measurement_no_update;"
                          "UPDATE measurement SET payload_json = '{not json' WHERE id = 3;")
-                  .ok());
-    }
+            .ok());
     ExpectRefusedUnchanged(dir, path, {ErrorCode::kCorrupt, "measurement 3 is not valid JSON"});
   }
 }
@@ -187,13 +172,9 @@ TEST_CASE("a session written by a newer drillcal is refused and left alone", "[s
   test::TempDir dir;
   const std::string path = dir.File("future.drillcal");
   WriteGoodSession(path);
-  {
-    auto db = SqliteDb::Open(path, OpenMode::kReadWrite);
-    REQUIRE(db.ok());
-    REQUIRE((*db)
-                ->Exec("PRAGMA user_version = 3; CREATE TABLE hologram(id INTEGER PRIMARY KEY);")
-                .ok());
-  }
+  REQUIRE(test::ExecOnFile(
+              path, "PRAGMA user_version = 3; CREATE TABLE hologram(id INTEGER PRIMARY KEY);")
+              .ok());
   ExpectRefusedUnchanged(dir, path,
                          {ErrorCode::kUnsupported, "newer drillcal (session schema v3)"});
 }

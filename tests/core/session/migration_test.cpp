@@ -187,15 +187,12 @@ TEST_CASE("migration of a v1 file with a broken row fails cleanly", "[session][m
   test::TempDir dir;
   const std::string original = dir.File("bad.drillcal");
   REQUIRE(test::WriteV1Session(original, test::MakeSyntheticBase()).ok());
-  {
-    auto db = SqliteDb::Open(original, OpenMode::kReadWrite);
-    REQUIRE(db.ok());
-    // A step name v2 does not know: the copy cannot be made consistent.
-    REQUIRE((*db)
-                ->Exec("INSERT INTO measurement(step, kind, taken_at, data) VALUES ('calibrate', "
+  // A step name v2 does not know: the copy cannot be made consistent.
+  REQUIRE(
+      test::ExecOnFile(original,
+                       "INSERT INTO measurement(step, kind, taken_at, data) VALUES ('calibrate', "
                        "'x', 't', '{}')")
-                .ok());
-  }
+          .ok());
   const auto hash = test::HashFile(original);
   auto w = SessionWriter::Open(original);
   REQUIRE_FALSE(w.ok());

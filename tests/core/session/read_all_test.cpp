@@ -2,7 +2,6 @@
 #include "core/session/schema.h"
 #include "core/session/session_reader.h"
 #include "core/session/session_writer.h"
-#include "core/session/sqlite_db.h"
 #include "tests/core/session/session_test_util.h"
 #include "tests/core/session/synthetic_session.h"
 
@@ -117,14 +116,11 @@ TEST_CASE("ReadAll reports a file it cannot open as Open does, a damaged table a
   SECTION("a stored payload that is not JSON") {
     const std::string path = dir.File("s.drillcal");
     WriteSession(path);
-    {
-      auto db = SqliteDb::Open(path, OpenMode::kReadWrite);
-      REQUIRE(db.ok());
-      REQUIRE((*db)
-                  ->Exec("PRAGMA ignore_check_constraints = ON; DROP TRIGGER measurement_no_update;"
+    REQUIRE(
+        test::ExecOnFile(path,
+                         "PRAGMA ignore_check_constraints = ON; DROP TRIGGER measurement_no_update;"
                          "UPDATE measurement SET payload_json = '{not json' WHERE id = 2;")
-                  .ok());
-    }
+            .ok());
     REQUIRE(SessionReader::Open(path).ok());  // the session row is fine
     auto all = SessionReader::ReadAll(path);
     REQUIRE_FALSE(all.ok());

@@ -1,6 +1,9 @@
 #pragma once
 
-// Helpers shared by the session tests: a temporary folder and file fingerprints.
+// Helpers shared by the session tests: a temporary folder, file fingerprints, raw SQL on a file.
+
+#include "core/common/result.h"
+#include "core/session/sqlite_db.h"
 
 #include <cstdint>
 #include <cstdlib>
@@ -69,6 +72,15 @@ inline std::map<std::string, std::pair<std::uintmax_t, std::uint64_t>> SnapshotD
       out[e.path().filename().string()] = {e.file_size(), HashFile(e.path().string())};
   }
   return out;
+}
+
+// Runs `sql` on the database file at `path` (opened with `mode`, closed again): how a test damages
+// or fakes a file behind the session code's back.
+inline Status ExecOnFile(const std::string& path, const std::string& sql,
+                         OpenMode mode = OpenMode::kReadWrite) {
+  auto db = SqliteDb::Open(path, mode);
+  if (!db) return db.error();
+  return (*db)->Exec(sql);
 }
 
 }  // namespace drillcal::session::test
