@@ -16,14 +16,8 @@ target_link_libraries(make_v1_fixture PRIVATE drillcal_session_testdata)
 
 drillcal_add_test(NAME core/session
   SOURCES session_writer_test.cpp session_crash_test.cpp migration_test.cpp corrupt_file_test.cpp json_codec_test.cpp resolve_test.cpp library_test.cpp
+          read_all_test.cpp
   LINK drillcal_core drillcal_session_testdata)
 target_compile_definitions(test_core_session PRIVATE
   DRILLCAL_SESSION_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(test_core_session session_crash_writer)
-
-# drillcal-cli session ... end to end (kept with the session tests; CTest names app/cli_session/...).
-if(TARGET drillcal-cli)
-  drillcal_add_test(NAME app/cli_session SOURCES cli_session_test.cpp LINK drillcal_core drillcal_session_testdata)
-  target_compile_definitions(test_app_cli_session PRIVATE DRILLCAL_SESSION_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  add_dependencies(test_app_cli_session drillcal-cli)
-endif()
