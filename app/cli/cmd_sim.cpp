@@ -98,6 +98,16 @@ int RunSimulate(const SimulateArgs& a) {
       if (auto s = writer->Close(); !s) return ReportError(s.error());
     }
     if (!run) return ReportError(run.error());
+    if (run->base.frames.empty()) {
+      // Degenerate datum holes (collinear, coincident): the measurements are stored, but there is
+      // no frame to report; a bad input, not a device failure (exit 2).
+      std::string why;
+      for (const auto& [method, e] : run->base.errors)
+        why += std::string(why.empty() ? "" : "; ") + BaseMethodName(method) + ": " + e;
+      return ReportError(
+          MakeError(ErrorCode::kInvalidArgument,
+                    "no compensation frame could be solved from the datum holes (" + why + ")"));
+    }
     const auto report = workflow::SimulationReportJson(*run, cfg, host.cell());
     if (a.json) {
       PrintJson(report);

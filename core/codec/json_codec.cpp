@@ -1,6 +1,7 @@
 // JSON codec of the core types (json_codec.h): the to_json/from_json pair of every type is made
 // from its table in json_tables.h; below, the helpers for vectors, frames and pixel holes.
 #include "core/codec/json_codec.h"
+
 #include "core/codec/json_codec_util.h"
 #include "core/codec/json_tables.h"
 
@@ -78,7 +79,7 @@ Result<Rigid3> RigidFromJson(const nlohmann::json& j) {
     const double ortho = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
     if (ortho > 1e-9 || r.determinant() < 0) {
       throw codec::detail::CodecError("'R' is not a rotation matrix (orthonormality error " +
-                       std::to_string(ortho) + ")");
+                                      std::to_string(ortho) + ")");
     }
     return MakeRigid(r, t);
   } catch (const std::exception& e) {
@@ -86,7 +87,9 @@ Result<Rigid3> RigidFromJson(const nlohmann::json& j) {
   }
 }
 
-nlohmann::json JsonFromPixelHoles(const PixelHoles& holes) { return codec::detail::PointMap(holes); }
+nlohmann::json JsonFromPixelHoles(const PixelHoles& holes) {
+  return codec::detail::PointMap(holes);
+}
 
 Result<PixelHoles> PixelHolesFromJson(const nlohmann::json& j) {
   return codec::detail::FromJsonVia<PixelHoles>(j);

@@ -19,8 +19,7 @@ void RethrowUnder(const std::string& key, const CodecError& e) {
 }
 
 void RethrowAt(std::size_t index, const CodecError& e) {
-  throw CodecError("[" + std::to_string(index) + "]" + (e.what()[0] == '[' ? "" : ": ") +
-                   e.what());
+  throw CodecError("[" + std::to_string(index) + "]" + (e.what()[0] == '[' ? "" : ": ") + e.what());
 }
 
 nlohmann::json WriteValue(const Rigid3& v) { return JsonFromRigid(v); }

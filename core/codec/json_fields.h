@@ -59,9 +59,13 @@ template <class E>
 struct NamesOf;
 
 template <class T>
-concept HasFields = requires { FieldsOf<T>::fields; };
+concept HasFields = requires {
+  FieldsOf<T>::fields;
+};
 template <class E>
-concept HasNames = requires { NamesOf<E>::names; };
+concept HasNames = requires {
+  NamesOf<E>::names;
+};
 
 namespace detail {
 
@@ -88,8 +92,8 @@ struct IsOptional<std::optional<T>> : std::true_type {};
 template <class M>
 nlohmann::json Write(const M& v);
 
-nlohmann::json WriteValue(const Rigid3& v);                     // json_fields.cpp
-nlohmann::json WriteValue(const Eigen::Matrix<double, 6, 6>& v);           // rows
+nlohmann::json WriteValue(const Rigid3& v);                       // json_fields.cpp
+nlohmann::json WriteValue(const Eigen::Matrix<double, 6, 6>& v);  // rows
 inline nlohmann::json WriteValue(const Eigen::Vector2d& v) { return Vec(v); }
 inline nlohmann::json WriteValue(const Eigen::Vector3d& v) { return Vec(v); }
 
@@ -122,7 +126,11 @@ nlohmann::json Write(const M& v) {
                        std::is_same_v<M, Eigen::Vector3d> ||
                        std::is_same_v<M, Eigen::Matrix<double, 6, 6>>) {
     return WriteValue(v);
-  } else if constexpr (requires { v.begin(); v.end(); typename M::value_type; } &&
+  } else if constexpr (requires {
+                         v.begin();
+                         v.end();
+                         typename M::value_type;
+                       } &&
                        !std::is_same_v<M, std::string>) {
     using V = typename M::value_type;
     if constexpr (requires { typename M::mapped_type; }) {
@@ -147,7 +155,7 @@ nlohmann::json Write(const M& v) {
 template <class M>
 void Read(const nlohmann::json& j, M& out);
 
-void ReadValue(const nlohmann::json& j, Rigid3& out);                         // json_fields.cpp
+void ReadValue(const nlohmann::json& j, Rigid3& out);                       // json_fields.cpp
 void ReadValue(const nlohmann::json& j, Eigen::Matrix<double, 6, 6>& out);  // 6 rows of 6
 
 // "'key' > inner" / "'key': message", the path format of every decoding error.
@@ -165,10 +173,11 @@ void Read(const nlohmann::json& j, M& out) {
                    FieldsOf<M>::fields);
         if (!known) {
           std::string names;
-          std::apply([&](const auto&... f) { ((names += (names.empty() ? "" : ", ") +
-                                                        std::string(f.key)),
-                                              ...); },
-                     FieldsOf<M>::fields);
+          std::apply(
+              [&](const auto&... f) {
+                ((names += (names.empty() ? "" : ", ") + std::string(f.key)), ...);
+              },
+              FieldsOf<M>::fields);
           throw CodecError("unknown key '" + it.key() + "' (known: " + names + ")");
         }
       }
@@ -237,7 +246,10 @@ void Read(const nlohmann::json& j, M& out) {
         RethrowUnder(it.key(), e);
       }
     }
-  } else if constexpr (requires { typename M::value_type; out.push_back(typename M::value_type{}); }) {
+  } else if constexpr (requires {
+                         typename M::value_type;
+                         out.push_back(typename M::value_type{});
+                       }) {
     if (!j.is_array()) throw CodecError("expected a list");
     out.clear();
     out.reserve(j.size());
@@ -260,6 +272,6 @@ void Read(const nlohmann::json& j, M& out) {
 
 // The to_json/from_json pair of a type with a field or name table (declare in the type's
 // namespace, define in a .cpp after the table).
-#define DRILLCAL_JSON_FIELDS_CODEC(Type)                                               \
+#define DRILLCAL_JSON_FIELDS_CODEC(Type)                                                      \
   void to_json(nlohmann::json& j, const Type& v) { j = ::drillcal::codec::detail::Write(v); } \
   void from_json(const nlohmann::json& j, Type& v) { ::drillcal::codec::detail::Read(j, v); }

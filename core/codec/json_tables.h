@@ -41,7 +41,9 @@ template <>
 struct NamesOf<RobustLoss> {
   static constexpr const char* what = "robust loss";
   static constexpr std::array<std::pair<RobustLoss, const char*>, 3> names = {
-      {{RobustLoss::kNone, "none"}, {RobustLoss::kHuber, "huber"}, {RobustLoss::kCauchy, "cauchy"}}};
+      {{RobustLoss::kNone, "none"},
+       {RobustLoss::kHuber, "huber"},
+       {RobustLoss::kCauchy, "cauchy"}}};
 };
 template <>
 struct NamesOf<Verdict> {
@@ -70,24 +72,23 @@ struct FieldsOf<XyzAbc> {
 template <>
 struct FieldsOf<Hole> {
   using T = Hole;
-  static constexpr auto fields =
-      std::make_tuple(Required("id", &T::id), Required("p_mm", &T::p_mm),
-                      Optional("normal", &T::normal), Optional("weight", &T::weight),
-                      Optional("role", &T::role));
+  static constexpr auto fields = std::make_tuple(
+      Required("id", &T::id), Required("p_mm", &T::p_mm), Optional("normal", &T::normal),
+      Optional("weight", &T::weight), Optional("role", &T::role));
 };
 
 // ---- base detection ----
 template <>
 struct FieldsOf<BaseDetectionOptions> {
   using T = BaseDetectionOptions;
-  static constexpr auto fields = std::make_tuple(
-      Optional("method", &T::method), Optional("ceres_refine", &T::ceres_refine),
-      Optional("loss", &T::loss), Optional("loss_scale_mm", &T::loss_scale_mm),
-      Optional("hole_sigma_mm", &T::hole_sigma_mm),
-      Optional("normal_sigma_deg", &T::normal_sigma_deg),
-      Optional("targets_nominal", &T::targets_nominal),
-      Optional("collinearity_warn", &T::collinearity_warn),
-      Optional("lever_arm_warn", &T::lever_arm_warn));
+  static constexpr auto fields =
+      std::make_tuple(Optional("method", &T::method), Optional("ceres_refine", &T::ceres_refine),
+                      Optional("loss", &T::loss), Optional("loss_scale_mm", &T::loss_scale_mm),
+                      Optional("hole_sigma_mm", &T::hole_sigma_mm),
+                      Optional("normal_sigma_deg", &T::normal_sigma_deg),
+                      Optional("targets_nominal", &T::targets_nominal),
+                      Optional("collinearity_warn", &T::collinearity_warn),
+                      Optional("lever_arm_warn", &T::lever_arm_warn));
 };
 template <>
 struct FieldsOf<HoleResidual> {
@@ -176,8 +177,8 @@ struct FieldsOf<HoleObservation> {
 template <>
 struct FieldsOf<PlateHole> {
   using T = PlateHole;
-  static constexpr auto fields = std::make_tuple(
-      Required("id", &T::id), Required("p_mm", &T::p_mm), Optional("diameter_mm", &T::diameter_mm));
+  static constexpr auto fields = std::make_tuple(Required("id", &T::id), Required("p_mm", &T::p_mm),
+                                                 Optional("diameter_mm", &T::diameter_mm));
 };
 template <>
 struct FieldsOf<PlateDefinition> {
@@ -213,19 +214,20 @@ struct FieldsOf<PlateScaleSummary> {
 template <>
 struct FieldsOf<PositionCalibrationOptions> {
   using T = PositionCalibrationOptions;
-  static constexpr auto fields =
-      std::make_tuple(Required("plate", &T::plate), Optional("image_centre_px", &T::image_centre_px),
-                      Optional("px_per_mm", &T::px_per_mm));
+  static constexpr auto fields = std::make_tuple(Required("plate", &T::plate),
+                                                 Optional("image_centre_px", &T::image_centre_px),
+                                                 Optional("px_per_mm", &T::px_per_mm));
 };
 template <>
 struct FieldsOf<PositionCalibrationSummary> {
   using T = PositionCalibrationSummary;
-  static constexpr auto fields = std::make_tuple(
-      Required("spindle_in_visual_mm", &T::spindle_in_visual_mm),
-      Required("equation1_mm", &T::equation1_mm), Required("sigma_spindle_mm", &T::sigma_spindle_mm),
-      Required("plate_rotation_deg", &T::plate_rotation_deg),
-      Required("hole_residuals_mm", &T::hole_residuals_mm), Required("rms_mm", &T::rms_mm),
-      Optional("message", &T::message));
+  static constexpr auto fields =
+      std::make_tuple(Required("spindle_in_visual_mm", &T::spindle_in_visual_mm),
+                      Required("equation1_mm", &T::equation1_mm),
+                      Required("sigma_spindle_mm", &T::sigma_spindle_mm),
+                      Required("plate_rotation_deg", &T::plate_rotation_deg),
+                      Required("hole_residuals_mm", &T::hole_residuals_mm),
+                      Required("rms_mm", &T::rms_mm), Optional("message", &T::message));
 };
 template <>
 struct FieldsOf<DirectionMove> {
@@ -237,8 +239,8 @@ struct FieldsOf<DirectionMove> {
 template <>
 struct FieldsOf<DirectionCalibrationOptions> {
   using T = DirectionCalibrationOptions;
-  static constexpr auto fields = std::make_tuple(Optional("px_per_mm", &T::px_per_mm),
-                                                 Optional("camera_mount_deg", &T::camera_mount_deg));
+  static constexpr auto fields = std::make_tuple(
+      Optional("px_per_mm", &T::px_per_mm), Optional("camera_mount_deg", &T::camera_mount_deg));
 };
 template <>
 struct FieldsOf<DirectionResidual> {
@@ -276,10 +278,10 @@ struct FieldsOf<LaserCalibrationSummary> {
 template <>
 struct FieldsOf<LaserZeroSummary> {
   using T = LaserZeroSummary;
-  static constexpr auto fields = std::make_tuple(
-      Required("s_z0_mm", &T::s_z0_mm), Required("sigma_mm", &T::sigma_mm),
-      Required("sigma_mean_mm", &T::sigma_mean_mm), Required("count", &T::count),
-      Required("safety_height_mm", &T::safety_height_mm));
+  static constexpr auto fields =
+      std::make_tuple(Required("s_z0_mm", &T::s_z0_mm), Required("sigma_mm", &T::sigma_mm),
+                      Required("sigma_mean_mm", &T::sigma_mean_mm), Required("count", &T::count),
+                      Required("safety_height_mm", &T::safety_height_mm));
 };
 
 }  // namespace drillcal::codec

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -100,6 +101,18 @@ Status VirtualCellConfig::Validate() const {
   }
   if (!(datum_hole_diameter_mm > 0.2 && datum_hole_diameter_mm < 20))
     return bad("datum_hole_diameter_mm must be in (0.2, 20)");
+  // Two datum holes closer than a hole diameter would overlap: not two holes of a real part.
+  for (size_t i = 0; i < datum_holes.size(); ++i) {
+    for (size_t k = i + 1; k < datum_holes.size(); ++k) {
+      const double d = (datum_holes[i].p_mm - datum_holes[k].p_mm).norm();
+      if (d < datum_hole_diameter_mm) {
+        char text[64];
+        std::snprintf(text, sizeof(text), "%.3g mm", d);
+        return bad("datum holes '" + datum_holes[i].id + "' and '" + datum_holes[k].id + "' are " +
+                   text + " apart, less than a hole diameter: they would overlap");
+      }
+    }
+  }
   if (!(spindle_hole_diameter_mm > 0.2 && spindle_hole_diameter_mm < 30))
     return bad("spindle_hole_diameter_mm must be in (0.2, 30)");
   if (gauge_heights_mm.size() < 2)

@@ -173,4 +173,45 @@ std::optional<ExportCandidate> CalibrationSession::DefaultExport() const {
                            [&](const auto& a, const auto& b) { return key(a) < key(b); });
 }
 
+namespace {
+std::string FileName(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+}  // namespace
+
+Result<robot_export::RobotWriteRequest> CalibrationSession::RobotWriteRequestFor(
+    const std::string& session_path, const FrameRef& ref,
+    const std::optional<robot_export::Override>& gate_override, const std::string& who) const {
+  if (session_path != path_) {
+    // The mechanism that keeps a frame of another session off the robot: only what THIS session
+    // stored is written.
+    return MakeError(ErrorCode::kRefused, "Nothing was written: the frame belongs to session " +
+                                              FileName(session_path) +
+                                              ", but the open session is " + FileName(path_) +
+                                              ". Export a frame of the open session.");
+  }
+  const std::optional<ExportCandidate> frame = Candidate(ref);
+  if (!frame) {
+    return MakeError(ErrorCode::kRefused,
+                     "Nothing was written: this session has no current stored " +
+                         std::string(BaseMethodName(ref.method)) + " frame of run " +
+                         std::to_string(ref.run) +
+                         " (run the base detection of this session, step 4, first).");
+  }
+  const std::string file = FileName(path_);
+  robot_export::RobotWriteRequest rq;
+  rq.frame.actual_from_nominal = frame->actual_from_nominal;
+  rq.frame.nominal_base = frame->base_from_workpiece_nominal;
+  rq.frame.base_index = frame->base_index;
+  rq.frame.comment = "drillcal session " + file + ", " + frame->Describe();
+  rq.limits.max_translation_mm = limits().plausible_translation_mm;
+  rq.limits.max_rotation_deg = limits().plausible_rotation_deg;
+  rq.override_decision = gate_override;
+  rq.who = who;
+  rq.frame_acceptance = frame->acceptance;
+  rq.frame_description = frame->Describe() + ", session " + file;
+  return rq;
+}
+
 }  // namespace drillcal::workflow

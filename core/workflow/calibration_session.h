@@ -7,6 +7,7 @@
 // written (the object is the mechanism, not fields cleared by hand). Plain C++, no Qt.
 #include "core/basedetect/acceptance.h"
 #include "core/common/result.h"
+#include "core/export/frame_writer.h"
 #include "core/workflow/cell_config.h"
 #include "core/workflow/procedure.h"
 #include "core/workflow/session_restore.h"
@@ -110,6 +111,14 @@ class CalibrationSession {
   // The default frame to export: the best verdict, then least squares over direct over
   // two-hole, then the newest run.
   std::optional<ExportCandidate> DefaultExport() const;
+
+  // The robot write of frame `ref`, asked for by a screen that shows session `session_path`:
+  // refused (kRefused, "Nothing was written: ...") unless that is this session's file and `ref`
+  // one of its export candidates, whatever the screen shows. The request carries the frame, its
+  // verdict and description, this session's plausibility limits, `gate_override` and `who`.
+  Result<robot_export::RobotWriteRequest> RobotWriteRequestFor(
+      const std::string& session_path, const FrameRef& ref,
+      const std::optional<robot_export::Override>& gate_override, const std::string& who) const;
 
  private:
   void MarkRunsOutdated();

@@ -43,11 +43,10 @@ Result<PositionStepResult> SessionRunner::RunPosition(CellIo& io, MeasurementSin
   return r;
 }
 
-Result<DirectionStepResult> SessionRunner::RunDirection(CellIo& io,
-                                                        MeasurementSink* measurements) {
+Result<DirectionStepResult> SessionRunner::RunDirection(CellIo& io, MeasurementSink* measurements) {
   if (auto s = Begin(Step::kDirectionCalibration); !s) return s.error();
-  auto r = RunDirectionCalibration(io, state_.cfg(), *state_.position(),
-                                   Through(measurements, sink()));
+  auto r =
+      RunDirectionCalibration(io, state_.cfg(), *state_.position(), Through(measurements, sink()));
   if (!r) return r.error();
   if (writer_ != nullptr) {
     if (auto s = StoreDirection(*writer_, *session_sink_, *r, who_); !s) return s.error();
@@ -87,8 +86,8 @@ Result<BaseRun> SessionRunner::RunBase(CellIo& io, BaseChoice choice,
   return state_.AddBaseRun(choice, std::move(*r), std::move(ids), session::NowUtc());
 }
 
-Result<ProcedureRun> SessionRunner::RunAll(CellIo& io,
-                                           const std::function<void(const std::string&)>& progress) {
+Result<ProcedureRun> SessionRunner::RunAll(
+    CellIo& io, const std::function<void(const std::string&)>& progress) {
   auto say = [&](const char* s) {
     if (progress) progress(s);
   };

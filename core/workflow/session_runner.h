@@ -59,9 +59,9 @@ class SessionRunner {
 
 // A whole new session measured with `cfg` (SessionRunner::RunAll), recorded into `writer` by
 // `who` when a writer is given, else only measured.
-Result<ProcedureRun> RunWholeProcedure(CellIo& io, const CellConfig& cfg,
-                                       session::SessionWriter* writer = nullptr,
-                                       const std::string& who = "operator",
-                                       const std::function<void(const std::string&)>& progress = {});
+Result<ProcedureRun> RunWholeProcedure(
+    CellIo& io, const CellConfig& cfg, session::SessionWriter* writer = nullptr,
+    const std::string& who = "operator",
+    const std::function<void(const std::string&)>& progress = {});
 
 }  // namespace drillcal::workflow

@@ -96,7 +96,8 @@ TEST_CASE("simulate: a bad scenario file exits 2 with one line") {
   CHECK(r.err.find("noise") != std::string::npos);
   r = RunProgram("drillcal-cli", {"simulate", "--scenario", "/nonexistent/scenario.json"});
   CHECK(r.exit_code == 2);
-  // Datum holes on one line: not a device error (3).
+  // Datum holes on one line: direct and least squares cannot be solved and say why; the two-hole
+  // method (P1, P2 and the probed normal) still gives a frame, so the run succeeds.
   const std::string line = TempFile(
       R"({"datum_holes": [
            {"id": "P1", "p_mm": [0, 0, 0], "normal": [0, 0, 1], "role": "fit"},
@@ -105,7 +106,20 @@ TEST_CASE("simulate: a bad scenario file exits 2 with one line") {
       ".json");
   r = RunProgram("drillcal-cli", {"simulate", "--scenario", line});
   INFO(r.err);
-  CHECK(r.exit_code != 3);
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("lsq: not solved: the fit holes are collinear") != std::string::npos);
+  CHECK(r.out.find("direct: not solved") != std::string::npos);
+  // Coincident datum holes: refused before anything moves (2), not a camera failure (3).
+  const std::string same = TempFile(
+      R"({"datum_holes": [
+           {"id": "P1", "p_mm": [0, 0, 0], "normal": [0, 0, 1], "role": "fit"},
+           {"id": "P2", "p_mm": [0, 0, 0], "normal": [0, 0, 1], "role": "fit"},
+           {"id": "P3", "p_mm": [300, 0, 0], "normal": [0, 0, 1], "role": "fit"}]})",
+      ".json");
+  r = RunProgram("drillcal-cli", {"simulate", "--scenario", same});
+  INFO(r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("datum holes 'P1' and 'P2' are 0 mm apart") != std::string::npos);
 }
 
 TEST_CASE("sim serve prints its ports, answers the real clients and stops on SIGTERM") {

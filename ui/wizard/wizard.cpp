@@ -345,6 +345,7 @@ StepPage* Wizard::page(session::Step step) const {
     case session::Step::kDirectionCalibration:
       return direction_;
     case session::Step::kLaserCalibration:
+    case session::Step::kLaserZeroing:  // one page: laser calibration and zero
       return laser_;
     case session::Step::kBaseDetection:
       return base_;
@@ -369,7 +370,8 @@ void Wizard::connectPage(StepPage* p, session::Step step) {
           c->runDirection();
           break;
         case session::Step::kLaserCalibration:
-          c->runLaser();
+        case session::Step::kLaserZeroing:
+          c->runLaser();  // calibration, then zero
           break;
         case session::Step::kBaseDetection:
           c->runBase(base_->choice());

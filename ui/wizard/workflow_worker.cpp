@@ -741,44 +741,20 @@ void WorkflowWorker::WriteToRobot(const RobotWriteOrder& order) {
   Post([step](WorkflowController& c) { emit c.stepStarted(step); });
   RobotWriteReport report;
   report.frame = order.frame;
-  std::optional<workflow::ExportCandidate> frame;
-  if (!state_ || !writer_) {
-    report.message = QStringLiteral("Open a session first: every robot write is audited.");
-  } else if (order.session_path != QString::fromStdString(state_->path())) {
-    // The mechanism that keeps a frame of another session off the robot: the worker writes only
-    // what ITS open session stored, whatever the GUI shows.
-    report.message =
-        QStringLiteral(
-            "Nothing was written: the frame belongs to session %1, but the open session is %2. "
-            "Export a frame of the open session.")
-            .arg(QFileInfo(order.session_path).fileName(),
-                 QFileInfo(QString::fromStdString(state_->path())).fileName());
-  } else if (!(frame = state_->Candidate(order.frame))) {
-    report.message =
-        QStringLiteral(
-            "Nothing was written: this session has no current stored %1 frame of run %2 (run "
-            "the base detection of this session, step 4, first).")
-            .arg(QString::fromLatin1(BaseMethodName(order.frame.method)))
-            .arg(order.frame.run);
+  Result<robot_export::RobotWriteRequest> request =
+      MakeError(ErrorCode::kRefused, "Open a session first: every robot write is audited.");
+  if (state_ && writer_)
+    request = state_->RobotWriteRequestFor(order.session_path.toStdString(), order.frame,
+                                           order.gate_override, who());
+  if (!request) {
+    report.message = QString::fromStdString(request.error().message);
   } else if (auto s = EnsureConnected(); !s) {
     report.message = QString::fromStdString(s.error().message);
   } else {
-    const std::string file =
-        QFileInfo(QString::fromStdString(state_->path())).fileName().toStdString();
-    robot_export::RobotWriteRequest rq;
-    rq.frame.actual_from_nominal = frame->actual_from_nominal;
-    rq.frame.nominal_base = frame->base_from_workpiece_nominal;
-    rq.frame.base_index = frame->base_index;
-    rq.frame.comment = "drillcal session " + file + ", " + frame->Describe();
-    rq.limits.max_translation_mm = state_->limits().plausible_translation_mm;
-    rq.limits.max_rotation_deg = state_->limits().plausible_rotation_deg;
-    rq.override_decision = order.gate_override;
-    rq.who = who();
-    rq.frame_acceptance = frame->acceptance;
-    rq.frame_description = frame->Describe() + ", session " + file;
+    const robot_export::RobotWriteRequest& rq = *request;
     const robot_export::PlausibilityCheck gate =
         robot_export::CheckPlausibility(rq.frame.actual_from_nominal, rq.limits);
-    report.verdict = robot_export::ExportVerdict(frame->acceptance, gate, order.gate_override);
+    report.verdict = robot_export::ExportVerdict(rq.frame_acceptance, gate, order.gate_override);
     devices::KukaFrameWriter frame_writer(*robot_);
     session::SessionAuditSink audit(*writer_);
     bool asked = false;

@@ -45,25 +45,49 @@ struct Rng {
 #define SAME_V(member) CHECK((a.member - b.member).cwiseAbs().maxCoeff() == 0.0)
 
 void Same(const XyzAbc& a, const XyzAbc& b) {
-  SAME(x); SAME(y); SAME(z); SAME(a); SAME(b); SAME(c);
+  SAME(x);
+  SAME(y);
+  SAME(z);
+  SAME(a);
+  SAME(b);
+  SAME(c);
 }
 void Same(const Hole& a, const Hole& b) {
-  SAME(id); SAME_V(p_mm); SAME(weight); SAME(role);
+  SAME(id);
+  SAME_V(p_mm);
+  SAME(weight);
+  SAME(role);
   REQUIRE(a.normal.has_value() == b.normal.has_value());
   if (a.normal) CHECK(*a.normal == *b.normal);
 }
 void Same(const BaseDetectionOptions& a, const BaseDetectionOptions& b) {
-  SAME(method); SAME(ceres_refine); SAME(loss); SAME(loss_scale_mm); SAME(hole_sigma_mm);
-      SAME(normal_sigma_deg); SAME(targets_nominal); SAME(collinearity_warn); SAME(lever_arm_warn);
+  SAME(method);
+  SAME(ceres_refine);
+  SAME(loss);
+  SAME(loss_scale_mm);
+  SAME(hole_sigma_mm);
+  SAME(normal_sigma_deg);
+  SAME(targets_nominal);
+  SAME(collinearity_warn);
+  SAME(lever_arm_warn);
 }
 void Same(const HoleResidual& a, const HoleResidual& b) {
-  SAME(id); SAME(role); SAME_V(d_mm); SAME(norm_mm);
+  SAME(id);
+  SAME(role);
+  SAME_V(d_mm);
+  SAME(norm_mm);
 }
 void Same(const DistanceCheck& a, const DistanceCheck& b) {
-  SAME(id_a); SAME(id_b); SAME(nominal_mm); SAME(measured_mm); SAME(diff_mm);
+  SAME(id_a);
+  SAME(id_b);
+  SAME(nominal_mm);
+  SAME(measured_mm);
+  SAME(diff_mm);
 }
 void Same(const TargetError& a, const TargetError& b) {
-  SAME_V(p_nominal_mm); SAME_V(sigma_xyz_mm); SAME(sigma_norm_mm);
+  SAME_V(p_nominal_mm);
+  SAME_V(sigma_xyz_mm);
+  SAME(sigma_norm_mm);
 }
 void Same(const PlateHole& a, const PlateHole& b);
 void Same(const PairResidual& a, const PairResidual& b);
@@ -75,8 +99,14 @@ void SameList(const std::vector<T>& a, const std::vector<T>& b) {
   for (std::size_t i = 0; i < a.size(); ++i) Same(a[i], b[i]);
 }
 void Same(const BaseDetectionSummary& a, const BaseDetectionSummary& b) {
-  SAME(method); SAME(fit_ids); SAME(rms_mm); SAME(max_mm); SAME(check_rms_mm); SAME(check_max_mm);
-      SAME(warnings); SAME(ceres_iterations);
+  SAME(method);
+  SAME(fit_ids);
+  SAME(rms_mm);
+  SAME(max_mm);
+  SAME(check_rms_mm);
+  SAME(check_max_mm);
+  SAME(warnings);
+  SAME(ceres_iterations);
   CHECK((a.actual_from_nominal.matrix() - b.actual_from_nominal.matrix()).cwiseAbs().maxCoeff() <
         1e-12);
   SameList(a.residuals, b.residuals);
@@ -86,25 +116,50 @@ void Same(const BaseDetectionSummary& a, const BaseDetectionSummary& b) {
   REQUIRE(a.covariance.has_value() == b.covariance.has_value());
   if (a.covariance) CHECK(*a.covariance == *b.covariance);
 }
-void Same(const Acceptance& a, const Acceptance& b) { SAME(verdict); SAME(reasons); }
+void Same(const Acceptance& a, const Acceptance& b) {
+  SAME(verdict);
+  SAME(reasons);
+}
 void Same(const BaseAcceptanceLimits& a, const BaseAcceptanceLimits& b) {
-  SAME(rms_green_mm); SAME(rms_red_mm); SAME(max_green_mm); SAME(max_red_mm);
-      SAME(distance_green_mm); SAME(distance_red_mm); SAME(target_sigma_green_mm);
-      SAME(target_sigma_red_mm); SAME(plausible_translation_mm); SAME(plausible_rotation_deg);
+  SAME(rms_green_mm);
+  SAME(rms_red_mm);
+  SAME(max_green_mm);
+  SAME(max_red_mm);
+  SAME(distance_green_mm);
+  SAME(distance_red_mm);
+  SAME(target_sigma_green_mm);
+  SAME(target_sigma_red_mm);
+  SAME(plausible_translation_mm);
+  SAME(plausible_rotation_deg);
 }
 void Same(const HeadCalibration& a, const HeadCalibration& b) {
-  SAME(approach_axis); SAME(px_per_mm); SAME_V(image_centre_px); SAME_V(spindle_in_visual_mm);
-      SAME(camera_mount_deg); SAME(camera_rotation_deg); SAME(laser_beam_angle_deg);
-      SAME(laser_reading_sign); SAME(laser_zero_mm); SAME(safety_height_mm);
-      SAME(camera_standoff_mm);
+  SAME(approach_axis);
+  SAME(px_per_mm);
+  SAME_V(image_centre_px);
+  SAME_V(spindle_in_visual_mm);
+  SAME(camera_mount_deg);
+  SAME(camera_rotation_deg);
+  SAME(laser_beam_angle_deg);
+  SAME(laser_reading_sign);
+  SAME(laser_zero_mm);
+  SAME(safety_height_mm);
+  SAME(camera_standoff_mm);
 }
 void Same(const HoleObservation& a, const HoleObservation& b) {
-  SAME_V(pixel); SAME(laser_mm);
+  SAME_V(pixel);
+  SAME(laser_mm);
   Same(a.base_from_tool, b.base_from_tool);
 }
-void Same(const PlateHole& a, const PlateHole& b) { SAME(id); SAME_V(p_mm); SAME(diameter_mm); }
+void Same(const PlateHole& a, const PlateHole& b) {
+  SAME(id);
+  SAME_V(p_mm);
+  SAME(diameter_mm);
+}
 void Same(const PlateDefinition& a, const PlateDefinition& b) {
-  SAME(name); SAME(hole_diameter_mm); SAME_V(spindle_hole_mm); SAME(spacing_tolerance_mm);
+  SAME(name);
+  SAME(hole_diameter_mm);
+  SAME_V(spindle_hole_mm);
+  SAME(spacing_tolerance_mm);
   SameList(a.holes, b.holes);
 }
 void Same(const PlateScaleOptions& a, const PlateScaleOptions& b) {
@@ -112,43 +167,77 @@ void Same(const PlateScaleOptions& a, const PlateScaleOptions& b) {
   Same(a.plate, b.plate);
 }
 void Same(const PairResidual& a, const PairResidual& b) {
-  SAME(id_a); SAME(id_b); SAME(nominal_mm); SAME(measured_px); SAME(residual_px);
+  SAME(id_a);
+  SAME(id_b);
+  SAME(nominal_mm);
+  SAME(measured_px);
+  SAME(residual_px);
 }
 void Same(const PlateScaleSummary& a, const PlateScaleSummary& b) {
-  SAME(px_per_mm); SAME(sigma_px_per_mm); SAME(rms_px); SAME(message);
+  SAME(px_per_mm);
+  SAME(sigma_px_per_mm);
+  SAME(rms_px);
+  SAME(message);
   SameList(a.pairs, b.pairs);
 }
 void Same(const PositionCalibrationOptions& a, const PositionCalibrationOptions& b) {
-  SAME_V(image_centre_px); SAME(px_per_mm);
+  SAME_V(image_centre_px);
+  SAME(px_per_mm);
   Same(a.plate, b.plate);
 }
 void Same(const PositionCalibrationSummary& a, const PositionCalibrationSummary& b) {
-  SAME_V(spindle_in_visual_mm); SAME_V(equation1_mm); SAME(sigma_spindle_mm);
-      SAME(plate_rotation_deg); SAME(hole_residuals_mm); SAME(rms_mm); SAME(message);
+  SAME_V(spindle_in_visual_mm);
+  SAME_V(equation1_mm);
+  SAME(sigma_spindle_mm);
+  SAME(plate_rotation_deg);
+  SAME(hole_residuals_mm);
+  SAME(rms_mm);
+  SAME(message);
 }
 void Same(const DirectionMove& a, const DirectionMove& b) {
-  SAME_V(move_in_tool_mm); SAME(before); SAME(after);
+  SAME_V(move_in_tool_mm);
+  SAME(before);
+  SAME(after);
 }
 void Same(const DirectionCalibrationOptions& a, const DirectionCalibrationOptions& b) {
-  SAME(px_per_mm); SAME(camera_mount_deg);
+  SAME(px_per_mm);
+  SAME(camera_mount_deg);
 }
 void Same(const DirectionResidual& a, const DirectionResidual& b) {
-  SAME(move_index); SAME(id); SAME_V(measured_mm); SAME_V(residual_mm); SAME(length_error_mm);
+  SAME(move_index);
+  SAME(id);
+  SAME_V(measured_mm);
+  SAME_V(residual_mm);
+  SAME(length_error_mm);
 }
 void Same(const DirectionCalibrationSummary& a, const DirectionCalibrationSummary& b) {
-  SAME(camera_rotation_deg); SAME(sigma_rotation_deg); SAME(scale_ratio); SAME(rms_mm);
-      SAME(max_length_error_mm); SAME(message);
+  SAME(camera_rotation_deg);
+  SAME(sigma_rotation_deg);
+  SAME(scale_ratio);
+  SAME(rms_mm);
+  SAME(max_length_error_mm);
+  SAME(message);
   SameList(a.residuals, b.residuals);
 }
 void Same(const LaserCalibrationOptions& a, const LaserCalibrationOptions& b) {
   SAME(min_abs_slope);
 }
 void Same(const LaserCalibrationSummary& a, const LaserCalibrationSummary& b) {
-  SAME(slope); SAME(intercept_mm); SAME(beam_angle_deg); SAME(sigma_beam_angle_deg);
-      SAME(reading_sign); SAME(residuals_mm); SAME(rms_mm); SAME(message);
+  SAME(slope);
+  SAME(intercept_mm);
+  SAME(beam_angle_deg);
+  SAME(sigma_beam_angle_deg);
+  SAME(reading_sign);
+  SAME(residuals_mm);
+  SAME(rms_mm);
+  SAME(message);
 }
 void Same(const LaserZeroSummary& a, const LaserZeroSummary& b) {
-  SAME(s_z0_mm); SAME(sigma_mm); SAME(sigma_mean_mm); SAME(count); SAME(safety_height_mm);
+  SAME(s_z0_mm);
+  SAME(sigma_mm);
+  SAME(sigma_mean_mm);
+  SAME(count);
+  SAME(safety_height_mm);
 }
 void Same(const session::PlateCapture& a, const session::PlateCapture& b) {
   SAME(holes);
@@ -156,14 +245,18 @@ void Same(const session::PlateCapture& a, const session::PlateCapture& b) {
   Same(a.plate, b.plate);
 }
 void Same(const session::DirectionCapture& a, const session::DirectionCapture& b) {
-  SAME(move_index); SAME(after); SAME(holes);
+  SAME(move_index);
+  SAME(after);
+  SAME(holes);
   Same(a.base_from_tool, b.base_from_tool);
 }
 void Same(const session::LaserGaugeReading& a, const session::LaserGaugeReading& b) {
-  SAME(gauge_height_mm); SAME(reading_mm);
+  SAME(gauge_height_mm);
+  SAME(reading_mm);
 }
 void Same(const session::LaserZeroReading& a, const session::LaserZeroReading& b) {
-  SAME(reading_mm); SAME(safety_height_mm);
+  SAME(reading_mm);
+  SAME(safety_height_mm);
 }
 void Same(const session::HeadCalibrationSnapshot& a, const session::HeadCalibrationSnapshot& b) {
   SAME(source);
@@ -232,7 +325,8 @@ TEST_CASE("Every core type and measurement kind survives a round trip, member by
     RoundTrip(r.Pose());
     RoundTrip(RandomHole(r));
     BaseDetectionOptions o;
-    o.method = r.Pick(std::array{BaseMethod::kDirect, BaseMethod::kLeastSquares, BaseMethod::kTwoHole});
+    o.method =
+        r.Pick(std::array{BaseMethod::kDirect, BaseMethod::kLeastSquares, BaseMethod::kTwoHole});
     o.ceres_refine = r.B();
     o.loss = r.Pick(std::array{RobustLoss::kNone, RobustLoss::kHuber, RobustLoss::kCauchy});
     o.loss_scale_mm = r.D();
@@ -260,8 +354,8 @@ TEST_CASE("Every core type and measurement kind survives a round trip, member by
     RoundTrip(s);
     RoundTrip(Acceptance{r.Pick(std::array{Verdict::kGreen, Verdict::kAmber, Verdict::kRed}),
                          r.Strings()});
-    RoundTrip(BaseAcceptanceLimits{r.D(), r.D(), r.D(), r.D(), r.D(), r.D(), r.D(), r.D(), r.D(),
-                                   r.D()});
+    RoundTrip(
+        BaseAcceptanceLimits{r.D(), r.D(), r.D(), r.D(), r.D(), r.D(), r.D(), r.D(), r.D(), r.D()});
     RoundTrip(RandomHead(r));
     RoundTrip(RandomObservation(r));
     RoundTrip(RandomPlate(r));

@@ -97,6 +97,30 @@ TEST_CASE("only stored, current frames of the session are exportable, the best i
   CHECK(s.ExportCandidates().size() == 3);
 }
 
+TEST_CASE("a robot write is built only for a stored frame of this very session") {
+  CalibrationSession s("/tmp/w.drillcal", Cfg());
+  s.AddBaseRun(BaseChoice::kThreeHole, Frames({{BaseMethod::kLeastSquares, Verdict::kAmber}}, 1.5),
+               Ids({BaseMethod::kLeastSquares}, 30), "2026-12-17T09:00:00Z");
+  const FrameRef lsq{1, BaseMethod::kLeastSquares};
+  auto other = s.RobotWriteRequestFor("/tmp/earlier.drillcal", lsq, std::nullopt, "op");
+  REQUIRE_FALSE(other.ok());
+  CHECK(other.error().code == ErrorCode::kRefused);
+  CHECK_THAT(other.error().message,
+             Catch::Contains("belongs to session earlier.drillcal, but the open session is "
+                             "w.drillcal"));
+  auto missing = s.RobotWriteRequestFor("/tmp/w.drillcal", {1, BaseMethod::kDirect}, {}, "op");
+  REQUIRE_FALSE(missing.ok());
+  CHECK_THAT(missing.error().message, Catch::Contains("no current stored direct frame of run 1"));
+  auto rq = s.RobotWriteRequestFor("/tmp/w.drillcal", lsq, std::nullopt, "op");
+  REQUIRE(rq.ok());
+  CHECK(rq->frame.actual_from_nominal.translation().x() == Approx(1.5));
+  CHECK(rq->frame.base_index == 3);
+  CHECK(rq->frame_acceptance.verdict == Verdict::kAmber);
+  CHECK(rq->limits.max_translation_mm == s.limits().plausible_translation_mm);
+  CHECK(rq->who == "op");
+  CHECK_THAT(rq->frame.comment, Catch::StartsWith("drillcal session w.drillcal, run 1, lsq"));
+}
+
 TEST_CASE("a red frame is not the default while a better one exists, ties prefer least squares") {
   CalibrationSession s("/tmp/c.drillcal", Cfg());
   s.AddBaseRun(

@@ -62,11 +62,10 @@ TEST_CASE("A recorded session has each step's start and completion in order") {
   for (const auto& e : *events)
     seen.push_back(std::string(session::StepName(e.step)) + (e.completed ? " done" : " started"));
   const std::vector<std::string> expected = {
-      "position_calibration started", "position_calibration done",
-      "direction_calibration started", "direction_calibration done",
-      "laser_calibration started",     "laser_calibration done",
-      "laser_zeroing started",         "laser_zeroing done",
-      "base_detection started",        "base_detection done"};
+      "position_calibration started", "position_calibration done", "direction_calibration started",
+      "direction_calibration done",   "laser_calibration started", "laser_calibration done",
+      "laser_zeroing started",        "laser_zeroing done",        "base_detection started",
+      "base_detection done"};
   CHECK(seen == expected);
   std::remove(path.c_str());
 }
@@ -95,13 +94,14 @@ TEST_CASE("Every stored frame re-solved with its stored options and limits gives
   // Tight limits (so that verdicts other than green occur) and a normal uncertainty the
   // two-hole run raises from its plane fit: both must come back from the file, not from defaults.
   for (const bool tight : {false, true}) {
-    const std::string path = RecordSession(tight ? "resolve_tight" : "resolve", 21, [&](CellConfig& c) {
-      if (tight) {
-        c.limits.rms_green_mm = 0.001;
-        c.limits.max_green_mm = 0.001;
-        c.limits.target_sigma_green_mm = 0.001;
-      }
-    });
+    const std::string path =
+        RecordSession(tight ? "resolve_tight" : "resolve", 21, [&](CellConfig& c) {
+          if (tight) {
+            c.limits.rms_green_mm = 0.001;
+            c.limits.max_green_mm = 0.001;
+            c.limits.target_sigma_green_mm = 0.001;
+          }
+        });
     std::vector<session::ResultRecord> stored;
     {
       auto reader = session::SessionReader::Open(path);
