@@ -426,7 +426,9 @@ TEST_CASE("Strict reading names the path of an unknown key, a wrong type or a mi
     CHECK(codec::FromJson<BaseAcceptanceLimits>(j, "limits").ok());
   }
   SECTION("an unknown key deep inside is named with its path") {
-    nlohmann::json holes = codec::ToJson(session::NominalHoles{{Hole{"P1"}, Hole{"P2"}}, "cad"});
+    Rng rng(3);
+    nlohmann::json holes =
+        codec::ToJson(session::NominalHoles{{RandomHole(rng), RandomHole(rng)}, "cad"});
     holes["holes"][1]["normall"] = {0, 0, 1};
     auto r = codec::FromJson<session::NominalHoles>(holes, "nominal", codec::UnknownKeys::kReject);
     REQUIRE_FALSE(r.ok());
