@@ -2,6 +2,16 @@
 
 namespace drillcal::codec::detail {
 
+void RethrowUnder(const std::string& key, const CodecError& e) {
+  const char* msg = e.what();
+  const bool nested = msg[0] == '\'' || msg[0] == '[';
+  throw CodecError("'" + key + "'" + (nested ? std::string(" > ") : std::string(": ")) + msg);
+}
+
+void RethrowAt(std::size_t index, const CodecError& e) {
+  throw CodecError("[" + std::to_string(index) + "]" + (e.what()[0] == '[' ? "" : ": ") + e.what());
+}
+
 void Decode(const nlohmann::json& j, double& out) {
   if (!j.is_number())
     throw CodecError(j.is_null() ? "expected a number, got null (NaN or infinity when written?)"

@@ -22,6 +22,10 @@ struct CodecError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The path format of every decoding error: "'key' > inner" / "'key': message", "[i]: message".
+[[noreturn]] void RethrowUnder(const std::string& key, const CodecError& e);
+[[noreturn]] void RethrowAt(std::size_t index, const CodecError& e);
+
 // Decoders for value types without ADL hooks.
 void Decode(const nlohmann::json& j, double& out);
 void Decode(const nlohmann::json& j, int& out);
@@ -47,7 +51,7 @@ void Decode(const nlohmann::json& j, std::vector<T>& out) {
     try {
       Decode(j[i], item);
     } catch (const CodecError& e) {
-      throw CodecError("[" + std::to_string(i) + "]" + (e.what()[0] == '[' ? "" : ": ") + e.what());
+      RethrowAt(i, e);
     }
     out.push_back(std::move(item));
   }
@@ -66,10 +70,7 @@ void Get(const nlohmann::json& j, const char* key, T& out) {
   try {
     Decode(*it, out);
   } catch (const CodecError& e) {
-    const char* msg = e.what();
-    const bool nested = msg[0] == '\'' || msg[0] == '[';
-    throw CodecError(std::string("'") + key + "'" +
-                     (nested ? std::string(" > ") : std::string(": ")) + msg);
+    RethrowUnder(key, e);
   }
 }
 

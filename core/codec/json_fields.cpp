@@ -12,16 +12,6 @@ UnknownKeys& CurrentUnknownKeys() {
   return mode;
 }
 
-void RethrowUnder(const std::string& key, const CodecError& e) {
-  const char* msg = e.what();
-  const bool nested = msg[0] == '\'' || msg[0] == '[';
-  throw CodecError("'" + key + "'" + (nested ? std::string(" > ") : std::string(": ")) + msg);
-}
-
-void RethrowAt(std::size_t index, const CodecError& e) {
-  throw CodecError("[" + std::to_string(index) + "]" + (e.what()[0] == '[' ? "" : ": ") + e.what());
-}
-
 nlohmann::json WriteValue(const Rigid3& v) { return JsonFromRigid(v); }
 
 nlohmann::json WriteValue(const Eigen::Matrix<double, 6, 6>& v) {

@@ -158,10 +158,6 @@ void Read(const nlohmann::json& j, M& out);
 void ReadValue(const nlohmann::json& j, Rigid3& out);                       // json_fields.cpp
 void ReadValue(const nlohmann::json& j, Eigen::Matrix<double, 6, 6>& out);  // 6 rows of 6
 
-// "'key' > inner" / "'key': message", the path format of every decoding error.
-[[noreturn]] void RethrowUnder(const std::string& key, const CodecError& e);
-[[noreturn]] void RethrowAt(std::size_t index, const CodecError& e);
-
 template <class M>
 void Read(const nlohmann::json& j, M& out) {
   if constexpr (HasFields<M>) {
