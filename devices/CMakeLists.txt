@@ -36,7 +36,8 @@ set(DRILLCAL_DEVICES_SOURCES
     sim/insight_server.cpp
     sim/device_simulators.cpp
     cell/virtual_cell_host.cpp
-    cell/device_cell_io.cpp)
+    cell/device_cell_io.cpp
+    cell/cell_devices.cpp)
 if(ARAVIS_FOUND)
   list(APPEND DRILLCAL_DEVICES_SOURCES camera/aravis_camera.cpp)
 else()

@@ -15,6 +15,7 @@
 #include "core/workflow/simulation_report.h"
 #include "devices/camera/camera_uri.h"
 #include "devices/camera/open_camera.h"
+#include "devices/cell/cell_devices.h"
 #include "devices/cell/device_cell_io.h"
 #include "devices/cell/virtual_cell_host.h"
 #include "devices/laser/keyence_laser.h"
@@ -44,32 +45,17 @@ int RunSimulate(const SimulateArgs& a) {
   auto vc = Scenario(a.scenario);
   if (!vc) return ReportError(vc.error());
   return WithEventLoop([&]() -> int {
-    devices::VirtualCellHost host(*vc);
-    auto ports = host.Start();
-    if (!ports) return ReportError(ports.error());
-    devices::KukaRobot robot(host.simulators().kuka_endpoint());
-    devices::KeyenceDlEn1Laser laser(host.simulators().laser_endpoint());
-    auto uri = devices::ParseCameraUri(host.simulators().insight_uri());
-    if (!uri) return ReportError(uri.error());
-    auto camera = devices::OpenCamera(*uri);
-    if (!camera) return ReportError(camera.error());
-    const workflow::CellConfig cfg = workflow::CellConfigForVirtualCell(host.cell());
+    auto cell = devices::CellDevices::OpenVirtual(*vc);
+    if (!cell) return ReportError(cell.error());
+    const workflow::CellConfig cfg = (*cell)->config();
     // The virtual cell is its own operator: motions are confirmed automatically (this command only
     // ever drives the virtual cell it creates), gauge blocks are placed through DRILLCAL_SIM_GAUGE.
-    auto confirm = [&](const devices::MotionProposal& p, const std::string& why) {
-      if (a.verbose) std::cerr << "move: " << why << "\n" << p.Describe() << "\n";
-      return true;
-    };
-    auto op = [&](const workflow::OperatorRequest& r) -> Status {
-      const double g =
-          r.kind == workflow::OperatorRequest::Kind::kPlaceGauge ? r.gauge_height_mm : -1.0;
-      char value[64];
-      std::snprintf(value, sizeof(value), "%.4f", g);
-      auto w = robot.WriteVariable(devices::kSimGaugeVariable, value).Wait();
-      if (!w) return w.error();
-      return Ok{};
-    };
-    devices::DeviceCellIo io(robot, **camera, laser, confirm, op);
+    auto io = (*cell)->MakeIo(
+        [&](const devices::MotionProposal& p, const std::string& why) {
+          if (a.verbose) std::cerr << "move: " << why << "\n" << p.Describe() << "\n";
+          return true;
+        },
+        [&](const workflow::OperatorRequest& r) { return (*cell)->ActAsOperator(r); });
 
     std::unique_ptr<session::SessionWriter> writer;
     std::function<void(const std::string&)> progress;
@@ -79,11 +65,7 @@ int RunSimulate(const SimulateArgs& a) {
       meta.cell = cfg.cell_name;
       meta.workpiece = cfg.workpiece_name;
       meta.operator_name = a.operator_name;
-      meta.device_config = {{"cell_config", workflow::CellConfigToJson(cfg)},
-                            {"scenario", sim::VirtualCellConfigToJson(*vc)},
-                            {"robot", robot.label()},
-                            {"camera", (*camera)->label()},
-                            {"laser", laser.label()}};
+      meta.device_config = (*cell)->SessionDeviceConfig();
       meta.planned_steps = {session::Step::kPositionCalibration,
                             session::Step::kDirectionCalibration, session::Step::kLaserCalibration,
                             session::Step::kLaserZeroing, session::Step::kBaseDetection};
@@ -93,7 +75,7 @@ int RunSimulate(const SimulateArgs& a) {
     }
     // The same SessionRunner as the GUI's worker: the same started/completed events, options and
     // limits in the session file.
-    auto run = workflow::RunWholeProcedure(io, cfg, writer.get(), a.operator_name, progress);
+    auto run = workflow::RunWholeProcedure(*io, cfg, writer.get(), a.operator_name, progress);
     if (writer) {
       if (auto s = writer->Close(); !s) return ReportError(s.error());
     }
@@ -108,7 +90,7 @@ int RunSimulate(const SimulateArgs& a) {
           MakeError(ErrorCode::kInvalidArgument,
                     "no compensation frame could be solved from the datum holes (" + why + ")"));
     }
-    const auto report = workflow::SimulationReportJson(*run, cfg, host.cell());
+    const auto report = workflow::SimulationReportJson(*run, cfg, (*cell)->host()->cell());
     if (a.json) {
       PrintJson(report);
     } else {

@@ -99,6 +99,12 @@ std::optional<HeadCalibration> CalibrationSession::Head() const {
   return restored_head_;
 }
 
+std::optional<ProcedureRun> CalibrationSession::ProcedureRunOf(const BaseRun& run) const {
+  const std::optional<HeadCalibration> head = Head();
+  if (!position_ || !direction_ || !laser_ || !zero_ || !head) return std::nullopt;
+  return ProcedureRun{*position_, *direction_, *laser_, *zero_, *head, run.result};
+}
+
 CellConfig CalibrationSession::BaseConfig(BaseChoice choice) const {
   CellConfig cfg = cfg_;
   if (choice == BaseChoice::kTwoHole && cfg.datum_holes.size() > 2) cfg.datum_holes.resize(2);

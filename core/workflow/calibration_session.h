@@ -96,6 +96,9 @@ class CalibrationSession {
   // The head calibration base detection uses: assembled from steps 1-3 of this session, or the
   // one a resumed session stored; nullopt when steps 1-3 are not complete.
   std::optional<HeadCalibration> Head() const;
+  // Steps 1-3 of this session with `run`'s result, as one whole procedure (what the virtual cell's
+  // truth report compares); nullopt when steps 1-3 were not all measured in this session.
+  std::optional<ProcedureRun> ProcedureRunOf(const BaseRun& run) const;
   // The cell configuration of a base-detection run with `choice` (two-hole: the first two
   // datum holes).
   CellConfig BaseConfig(BaseChoice choice) const;

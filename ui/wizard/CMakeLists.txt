@@ -7,7 +7,7 @@ if(NOT TARGET drillcal_devices)
 endif()
 drillcal_add_library(
   NAME drillcal_wizard
-  SOURCES workflow_controller.cpp workflow_worker.cpp workflow_worker_session.cpp motion_dialog.cpp
+  SOURCES workflow_controller.cpp workflow_worker.cpp workflow_worker_session.cpp worker_io.cpp motion_dialog.cpp
           step_page.cpp setup_picture.cpp page_util.cpp position_page.cpp direction_page.cpp
           laser_page.cpp base_detection_page.cpp export_page.cpp wizard.cpp write_confirm_dialog.cpp
           test_devices_dialog.cpp

@@ -1,10 +1,10 @@
 #pragma once
 
-// The worker side of the workflow controller: lives in the controller's QThread and owns
-// everything that talks to devices (the virtual cell's servers, the robot, camera and laser
-// clients, DeviceCellIo) and the session writer. Device clients block by spinning a local event
-// loop, so jobs are queued and never run nested: a job posted while another one waits for a device
-// runs after it.
+// The worker side of the workflow controller: a thread shell. It lives in the controller's QThread,
+// runs the job queue and owns the cell's devices (devices::CellDevices) and the open session
+// (core/workflow: CalibrationSession, SessionRunner, the writer); each job calls them and posts
+// the outcome to the controller. Device clients block by spinning a local event loop, so jobs are
+// queued and never run nested: a job posted while another one waits for a device runs after it.
 #include "core/session/session_writer.h"
 #include "core/workflow/calibration_session.h"
 #include "core/workflow/cell_config.h"
@@ -13,6 +13,7 @@
 #include "ui/app_settings.h"
 #include "ui/frame_source.h"
 #include "ui/session_request.h"
+#include "ui/wizard/worker_io.h"
 #include "ui/wizard/workflow_types.h"
 
 #include <QObject>
@@ -25,10 +26,8 @@
 #include <optional>
 
 namespace drillcal::devices {
-class Camera;
+class CellDevices;
 class DeviceCellIo;
-class KeyenceDlEn1Laser;
-class KukaRobot;
 struct MotionProposal;
 class VirtualCellHost;
 }  // namespace drillcal::devices
@@ -80,8 +79,6 @@ class WorkflowWorker : public QObject {
   std::atomic<bool> stopping{false};      // the controller is shutting down
 
  private:
-  class StepIo;
-  class ProgressSink;
   Status EnsureConnected();
   void LiveTick();
   bool BeginStep(session::Step step);
@@ -90,13 +87,10 @@ class WorkflowWorker : public QObject {
   bool ConfirmMotion(const devices::MotionProposal& proposal, const std::string& why);
   Status HandleOperator(const workflow::OperatorRequest& request);
   void ReportDevices(const QString& error = {});
-  // Reads each device once and says what it got (the pre-flight and the Test devices page).
-  std::vector<DeviceCheck> CheckDevices();
-  // Contacts each device once; each status is green only after its device answered as the cell
-  // configuration expects (robot: pose, controller state, $BASE = robot base, $TOOL =
-  // TOOL_DATA[1]; camera: a frame of the configured size; laser: a reading).
+  // Contacts each device once (CellDevices::Contact) and shows each device's status.
   Status ContactDevices();
   QStringList preflight_notes_;  // ContactDevices' checks that failed without blocking
+  StepDisplay display();
   // Idle: the controller state and the helper's heartbeat for the status strip (every second).
   void PollControllerState();
   // Runs the jobs that were queued while a device call of a timer waited.
@@ -121,16 +115,10 @@ class WorkflowWorker : public QObject {
   std::uint64_t frame_sequence_ = 0;
 
   bool virtual_cell_ = true;
-  std::unique_ptr<devices::VirtualCellHost> host_;
-  std::unique_ptr<devices::KukaRobot> robot_;
-  std::unique_ptr<devices::KeyenceDlEn1Laser> laser_;
-  std::unique_ptr<devices::Camera> camera_;
+  std::unique_ptr<devices::CellDevices> cell_;  // the devices (null until connected)
   std::unique_ptr<devices::DeviceCellIo> device_io_;
   std::unique_ptr<StepIo> io_;
   std::unique_ptr<ProgressSink> progress_sink_;
-  workflow::CellConfig cfg_;
-  std::string limits_source_;  // where cfg_.limits come from ("Settings", the cell file)
-  QString cell_name_;          // a real cell file's cell_name (empty: virtual cell)
   bool connected_ = false;
   bool step_auto_ = false;
   bool motion_cancelled_ = false;

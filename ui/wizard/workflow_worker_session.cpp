@@ -1,9 +1,7 @@
 // WorkflowWorker's session file: create, resume (restore what was stored), audit entries, close.
 #include "core/session/session_reader.h"
 #include "core/workflow/session_restore.h"
-#include "devices/camera/camera.h"
-#include "devices/laser/keyence_laser.h"
-#include "devices/robot/kuka_robot.h"
+#include "devices/cell/cell_devices.h"
 #include "drillcal/version.h"
 #include "ui/wizard/workflow_controller.h"
 #include "ui/wizard/workflow_worker.h"
@@ -22,13 +20,14 @@ void WorkflowWorker::CreateSession(const NewSessionRequest& request, const QStri
     return;
   }
   // The session is filed under the cell the configuration file is for.
-  if (!cell_name_.isEmpty() && cell_name_.trimmed() != request.cell.trimmed()) {
+  const QString cell_name = QString::fromStdString(cell_->cell_name());
+  if (!cell_name.isEmpty() && cell_name.trimmed() != request.cell.trimmed()) {
     const QString msg =
         QStringLiteral(
             "The cell configuration file is for cell \"%1\", but the session was "
             "started for cell \"%2\": choose that cell on the start page (File > "
             "Settings > Devices > Cell name) or use that cell's configuration file.")
-            .arg(cell_name_, request.cell);
+            .arg(cell_name, request.cell);
     Post([msg](WorkflowController& c) { emit c.sessionFailed(msg); });
     return;
   }
@@ -37,12 +36,7 @@ void WorkflowWorker::CreateSession(const NewSessionRequest& request, const QStri
   meta.workpiece = request.workpiece.toStdString();
   meta.operator_name = request.operator_name.toStdString();
   meta.software_version = kVersion;
-  meta.device_config = {{"cell_config", workflow::CellConfigToJson(cfg_)},
-                        {"robot", robot_->label()},
-                        {"camera", camera_->label()},
-                        {"laser", laser_->label()},
-                        {"virtual_cell", virtual_cell_},
-                        {"limits_from", limits_source_}};
+  meta.device_config = cell_->SessionDeviceConfig();
   meta.planned_steps = {session::Step::kPositionCalibration, session::Step::kDirectionCalibration,
                         session::Step::kLaserCalibration,    session::Step::kLaserZeroing,
                         session::Step::kBaseDetection,       session::Step::kExport};
@@ -55,7 +49,7 @@ void WorkflowWorker::CreateSession(const NewSessionRequest& request, const QStri
   }
   writer_ = std::move(*w);
   operator_name_ = request.operator_name;
-  state_ = std::make_unique<workflow::CalibrationSession>(writer_->path(), cfg_);
+  state_ = std::make_unique<workflow::CalibrationSession>(writer_->path(), cell_->config());
   runner_ = std::make_unique<workflow::SessionRunner>(*state_, writer_.get(), who());
   SessionInfo info;
   info.path = QString::fromStdString(writer_->path());
@@ -87,7 +81,7 @@ void WorkflowWorker::ResumeSession(const QString& path) {
   writer_ = std::move(*w);
   operator_name_ = QString::fromStdString(restored->session.metadata.operator_name);
   state_ = std::make_unique<workflow::CalibrationSession>(
-      workflow::CalibrationSession::Resumed(writer_->path(), *restored, cfg_));
+      workflow::CalibrationSession::Resumed(writer_->path(), *restored, cell_->config()));
   runner_ = std::make_unique<workflow::SessionRunner>(*state_, writer_.get(), who());
   if (auto a = writer_->Audit(who(), std::nullopt,
                               "session resumed in drillcal " + std::string(kVersion),

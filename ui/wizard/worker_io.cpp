@@ -1,0 +1,147 @@
+#include "ui/wizard/worker_io.h"
+
+#include "devices/robot/motion_handshake.h"
+
+#include <QDateTime>
+
+namespace drillcal::ui {
+
+void StepDisplay::ShowImage(const cv::Mat& image, std::vector<HoleOverlay> holes,
+                            double timestamp_s) const {
+  if (frames == nullptr || image.empty()) return;
+  CameraFrame f;
+  f.image = image.clone();
+  f.sequence = ++*frame_sequence;
+  f.timestamp_s = timestamp_s >= 0 ? timestamp_s : QDateTime::currentMSecsSinceEpoch() / 1000.0;
+  f.holes = std::move(holes);
+  frames->PushFrame(std::move(f));
+}
+
+Error Cancelled(const std::string& what) {
+  return MakeError(ErrorCode::kRefused, what +
+                                            " The robot made no further motion; press the "
+                                            "button again to repeat the step.");
+}
+
+Status StepIo::Check() const {
+  if (d_.stopping->load()) return Cancelled("The application is closing.");
+  if (d_.cancel->load()) return Cancelled("The step was cancelled by the operator.");
+  return Ok{};
+}
+
+Result<XyzAbc> StepIo::ReadPose() {
+  if (auto s = Check(); !s) return s.error();
+  return inner_.ReadPose();
+}
+
+Status StepIo::MoveTo(const XyzAbc& target, const std::string& why) {
+  if (auto s = Check(); !s) return s.error();
+  const session::Step s = step;
+  const QString text = QStringLiteral("moving: %1").arg(QString::fromStdString(why));
+  QMetaObject::invokeMethod(
+      d_.controller, [c = d_.controller, s, text] { emit c->stepProgress(s, text); },
+      Qt::QueuedConnection);
+  return inner_.MoveTo(target, why);
+}
+
+Result<cv::Mat> StepIo::GrabImage() {
+  if (auto s = Check(); !s) return s.error();
+  auto r = inner_.GrabImage();
+  if (r) d_.ShowImage(*r);
+  return r;
+}
+
+Result<double> StepIo::ReadLaserMm() {
+  if (auto s = Check(); !s) return s.error();
+  auto r = inner_.ReadLaserMm();
+  if (r) {
+    const double mm = *r;
+    QMetaObject::invokeMethod(
+        d_.controller, [c = d_.controller, mm] { emit c->laserReading(mm); }, Qt::QueuedConnection);
+  }
+  return r;
+}
+
+Status StepIo::AskOperator(const workflow::OperatorRequest& request) {
+  if (auto s = Check(); !s) return s.error();
+  return inner_.AskOperator(request);
+}
+
+Result<std::int64_t> ProgressSink::Record(session::Step step, const std::string& kind,
+                                          const nlohmann::json& payload, const cv::Mat& image) {
+  return inner->Record(step, kind, payload, image);
+}
+
+void ProgressSink::DatumHoleMeasured(const workflow::DatumMeasurement& hole, int done,
+                                     int planned) {
+  const QString text =
+      QObject::tr("datum hole %1 measured (%2 of %3): centre (%4, %5) px, laser %6 mm")
+          .arg(QString::fromStdString(hole.id))
+          .arg(done)
+          .arg(planned)
+          .arg(hole.observation.pixel.x(), 0, 'f', 2)
+          .arg(hole.observation.pixel.y(), 0, 'f', 2)
+          .arg(hole.observation.laser_mm, 0, 'f', 4);
+  HoleOverlay o;
+  o.centre_px = QPointF(hole.observation.pixel.x(), hole.observation.pixel.y());
+  o.semi_axes_px = QSizeF(hole_radius_px, hole_radius_px);
+  o.id = QString::fromStdString(hole.id);
+  d_.ShowImage(hole.image, {o}, -1);
+  QMetaObject::invokeMethod(
+      d_.controller, [c = d_.controller, text] { emit c->datumHoleMeasured(text); },
+      Qt::QueuedConnection);
+}
+
+DeviceStatus StatusOf(bool simulated, const std::string& label, const QString& error) {
+  DeviceStatus s;
+  s.state = error.isEmpty() ? DeviceState::kConnected : DeviceState::kError;
+  s.address = simulated ? QString::fromLatin1(kVirtualAddress) : QString::fromStdString(label);
+  s.detail = error.isEmpty() ? QString::fromStdString(label) : error;
+  s.simulated = simulated;
+  return s;
+}
+
+DeviceKind KindOf(ErrorSource device) {
+  switch (device) {
+    case ErrorSource::kCamera:
+      return DeviceKind::kCamera;
+    case ErrorSource::kLaser:
+      return DeviceKind::kLaser;
+    case ErrorSource::kRobot:
+    case ErrorSource::kNone:
+      break;
+  }
+  return DeviceKind::kRobot;
+}
+
+std::vector<DeviceCheck> ChecksForDisplay(const std::vector<devices::DeviceCheck>& checks) {
+  std::vector<DeviceCheck> out;
+  for (const devices::DeviceCheck& c : checks)
+    out.push_back(DeviceCheck{KindOf(c.device), QString::fromStdString(c.label),
+                              QString::fromStdString(c.what), QString::fromStdString(c.value), c.ok,
+                              c.blocking, QString::fromStdString(c.advice)});
+  return out;
+}
+
+DeviceStatus RobotStatusOf(bool simulated, const std::string& label,
+                           const Result<devices::ControllerPoll>& poll, bool helper_alive) {
+  DeviceStatus s =
+      StatusOf(simulated, label, poll ? QString() : QString::fromStdString(poll.error().message));
+  if (!poll) return s;
+  const devices::ControllerState& st = poll->state;
+  s.detail = QString::fromStdString(label + " - " + devices::DescribeControllerState(st)) +
+             (helper_alive ? QStringLiteral(" - helper heartbeat")
+                           : QStringLiteral(" - no helper heartbeat"));
+  // The visible part: what the technician checks at a glance before pressing a step button.
+  QString mode = QString::fromStdString(st.mode);
+  if (mode.startsWith(QLatin1Char('#'))) mode.remove(0, 1);
+  if (mode == QStringLiteral("EX")) mode = QStringLiteral("EXT");
+  s.summary = QObject::tr("%1, override %2 %").arg(mode).arg(st.override_pct);
+  if (!st.drives_ready) s.summary += QObject::tr(", drives off");
+  if (st.stop_message) s.summary += QObject::tr(", stop message");
+  s.summary +=
+      helper_alive ? QObject::tr(", helper running") : QObject::tr(", no helper heartbeat");
+  return s;
+}
+
+}  // namespace drillcal::ui
