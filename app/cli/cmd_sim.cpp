@@ -10,6 +10,7 @@
 #include "core/session/session_writer.h"
 #include "core/sim/virtual_cell_config.h"
 #include "core/workflow/cell_config.h"
+#include "core/workflow/open_session.h"
 #include "core/workflow/session_recording.h"
 #include "core/workflow/session_runner.h"
 #include "core/workflow/simulation_report.h"
@@ -57,27 +58,24 @@ int RunSimulate(const SimulateArgs& a) {
         },
         [&](const workflow::OperatorRequest& r) { return (*cell)->ActAsOperator(r); });
 
-    std::unique_ptr<session::SessionWriter> writer;
     std::function<void(const std::string&)> progress;
     if (a.verbose) progress = [](const std::string& s) { std::cerr << "simulate: " << s << "\n"; };
+    std::unique_ptr<workflow::OpenSession> session;
     if (!a.save.empty()) {
-      session::SessionMetadata meta;
-      meta.cell = cfg.cell_name;
-      meta.workpiece = cfg.workpiece_name;
-      meta.operator_name = a.operator_name;
-      meta.device_config = (*cell)->SessionDeviceConfig();
-      meta.planned_steps = {session::Step::kPositionCalibration,
-                            session::Step::kDirectionCalibration, session::Step::kLaserCalibration,
-                            session::Step::kLaserZeroing, session::Step::kBaseDetection};
-      auto w = session::SessionWriter::Create(a.save, meta);
-      if (!w) return ReportError(w.error());
-      writer = std::move(*w);
+      // The GUI's session plan without its export step (simulate exports nothing).
+      workflow::NewSession n{cfg.cell_name, cfg.workpiece_name, a.operator_name,
+                             (*cell)->SessionDeviceConfig()};
+      n.planned_steps.pop_back();
+      auto opened = workflow::OpenSession::Create(a.save, n, cfg);
+      if (!opened) return ReportError(opened.error());
+      session = std::move(*opened);
     }
     // The same SessionRunner as the GUI's worker: the same started/completed events, options and
     // limits in the session file.
-    auto run = workflow::RunWholeProcedure(*io, cfg, writer.get(), a.operator_name, progress);
-    if (writer) {
-      if (auto s = writer->Close(); !s) return ReportError(s.error());
+    auto run = session ? session->runner().RunAll(*io, progress)
+                       : workflow::RunWholeProcedure(*io, cfg, nullptr, a.operator_name, progress);
+    if (session) {
+      if (auto s = session->Close(); !s) return ReportError(s.error());
     }
     if (!run) return ReportError(run.error());
     if (run->base.frames.empty()) {

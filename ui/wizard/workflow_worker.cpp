@@ -44,15 +44,15 @@ void WorkflowWorker::Post(std::function<void(WorkflowController&)> fn) {
 
 void WorkflowWorker::PostSnapshot() {
   SessionSnapshot snap;
-  if (state_) {
-    snap.path = QString::fromStdString(state_->path());
-    snap.position = state_->position().has_value();
-    snap.direction = state_->direction().has_value();
-    snap.laser = state_->laser().has_value() && state_->zero().has_value();
-    for (const auto& run : state_->base_runs())
+  if (session_) {
+    snap.path = QString::fromStdString(session_->state().path());
+    snap.position = session_->state().position().has_value();
+    snap.direction = session_->state().direction().has_value();
+    snap.laser = session_->state().laser().has_value() && session_->state().zero().has_value();
+    for (const auto& run : session_->state().base_runs())
       if (run.outdated) snap.outdated_runs.push_back(run.number);
-    snap.frames = state_->ExportCandidates();
-    if (auto d = state_->DefaultExport()) snap.default_frame = d->ref;
+    snap.frames = session_->state().ExportCandidates();
+    if (auto d = session_->state().DefaultExport()) snap.default_frame = d->ref;
   }
   Post([snap](WorkflowController& c) { emit c.sessionStateChanged(snap); });
 }
@@ -208,7 +208,7 @@ Status WorkflowWorker::HandleOperator(const workflow::OperatorRequest& r) {
 
 workflow::MeasurementSink& WorkflowWorker::sink() {
   if (!progress_sink_) progress_sink_ = std::make_unique<ProgressSink>(display());
-  progress_sink_->inner = &runner_->sink();  // a step runs only in an open session
+  progress_sink_->inner = &session_->runner().sink();  // a step runs only in an open session
   return *progress_sink_;
 }
 
@@ -218,12 +218,12 @@ bool WorkflowWorker::BeginStep(session::Step step) {
   motion_cancelled_ = false;
   step_start_pose_.reset();
   Post([step](WorkflowController& c) { emit c.stepStarted(step); });
-  Status ready = state_ && writer_ && runner_
+  Status ready = session_
                      ? EnsureConnected()
                      : MakeError(ErrorCode::kInvalidArgument,
                                  "Start a new session or resume one first: every measurement is "
                                  "stored in a session.");
-  if (ready) ready = state_->CanRun(step);
+  if (ready) ready = session_->state().CanRun(step);
   if (!ready) {
     Fail(step, ready.error());
     return false;
@@ -280,16 +280,17 @@ void WorkflowWorker::ReturnToStepStart() {
     ReportRobotPosition(step);
     return;
   }
-  if (writer_)
-    (void)writer_->Audit(who(), step,
-                         "robot returned to the start pose of the " + name + " after it stopped");
+  if (session_)
+    (void)session_->writer().Audit(
+        session_->who(), step,
+        "robot returned to the start pose of the " + name + " after it stopped");
   Post([step](WorkflowController& c) { emit c.robotReturnedToStepStart(step); });
 }
 
 void WorkflowWorker::RunPosition() {
   const session::Step step = session::Step::kPositionCalibration;
   if (!BeginStep(step)) return;
-  auto r = runner_->RunPosition(*io_, &sink());
+  auto r = session_->runner().RunPosition(*io_, &sink());
   if (!r) return Fail(step, r.error());
   Post([copy = *r](WorkflowController& c) { emit c.positionDone(copy); });
   PostSnapshot();
@@ -298,7 +299,7 @@ void WorkflowWorker::RunPosition() {
 void WorkflowWorker::RunDirection() {
   const session::Step step = session::Step::kDirectionCalibration;
   if (!BeginStep(step)) return;
-  auto r = runner_->RunDirection(*io_, &sink());
+  auto r = session_->runner().RunDirection(*io_, &sink());
   if (!r) return Fail(step, r.error());
   Post([copy = *r](WorkflowController& c) { emit c.directionDone(copy); });
   PostSnapshot();
@@ -307,8 +308,8 @@ void WorkflowWorker::RunDirection() {
 void WorkflowWorker::RunLaser() {
   const session::Step step = session::Step::kLaserCalibration;
   if (!BeginStep(step)) return;
-  if (auto s = runner_->RunLaser(*io_, &sink()); !s) return Fail(step, s.error());
-  LaserAndZeroResult copy{*state_->laser(), *state_->zero()};
+  if (auto s = session_->runner().RunLaser(*io_, &sink()); !s) return Fail(step, s.error());
+  LaserAndZeroResult copy{*session_->state().laser(), *session_->state().zero()};
   Post([copy](WorkflowController& c) { emit c.laserDone(copy); });
   PostSnapshot();
 }
@@ -316,13 +317,14 @@ void WorkflowWorker::RunLaser() {
 void WorkflowWorker::RunBase(BaseChoice choice) {
   const session::Step step = session::Step::kBaseDetection;
   if (!BeginStep(step)) return;
-  const workflow::CellConfig cfg = state_->BaseConfig(choice);
+  const workflow::CellConfig cfg = session_->state().BaseConfig(choice);
   workflow::MeasurementSink& measurements = sink();
-  progress_sink_->hole_radius_px = 0.5 * cfg.datum_hole_diameter_mm * state_->Head()->px_per_mm;
-  auto run = runner_->RunBase(*io_, choice, &measurements);
+  progress_sink_->hole_radius_px =
+      0.5 * cfg.datum_hole_diameter_mm * session_->state().Head()->px_per_mm;
+  auto run = session_->runner().RunBase(*io_, choice, &measurements);
   if (!run) return Fail(step, run.error());
   BaseOutcome out = OutcomeOf(*run);
-  if (auto pr = state_->ProcedureRunOf(*run); pr && cell_->host())
+  if (auto pr = session_->state().ProcedureRunOf(*run); pr && cell_->host())
     out.truth_report_json = QString::fromStdString(
         workflow::SimulationReportJson(*pr, cfg, cell_->host()->cell()).dump());
   Post([out](WorkflowController& c) { emit c.baseDone(out); });
@@ -337,9 +339,9 @@ void WorkflowWorker::WriteToRobot(const RobotWriteOrder& order) {
   report.frame = order.frame;
   Result<robot_export::RobotWriteRequest> request =
       MakeError(ErrorCode::kRefused, "Open a session first: every robot write is audited.");
-  if (state_ && writer_)
-    request = state_->RobotWriteRequestFor(order.session_path.toStdString(), order.frame,
-                                           order.gate_override, who());
+  if (session_)
+    request = session_->state().RobotWriteRequestFor(order.session_path.toStdString(), order.frame,
+                                                     order.gate_override, session_->who());
   Status connected = request ? EnsureConnected() : Status(request.error());
   if (!connected) {
     report.message = QString::fromStdString(connected.error().message);
@@ -350,14 +352,14 @@ void WorkflowWorker::WriteToRobot(const RobotWriteOrder& order) {
   const robot_export::PlausibilityCheck gate =
       robot_export::CheckPlausibility(rq.frame.actual_from_nominal, rq.limits);
   report.verdict = robot_export::ExportVerdict(rq.frame_acceptance, gate, order.gate_override);
-  session::SessionAuditSink audit(*writer_);
+  session::SessionAuditSink audit(session_->writer());
   bool asked = false;
   WorkflowController* c = controller_;
   auto confirm = [&](const robot_export::WritePreview& preview) {
     asked = true;
     return AskGui<bool>(display(), [c, preview] { return c->askWrite(preview); }).value_or(false);
   };
-  auto out = cell_->WriteBase(rq, audit, who(), confirm);
+  auto out = cell_->WriteBase(rq, audit, session_->who(), confirm);
   if (!out) {
     report.message = QString::fromStdString(out.error().message);
     report.gate_refused =
@@ -373,7 +375,7 @@ void WorkflowWorker::WriteToRobot(const RobotWriteOrder& order) {
             .arg(QString::fromStdString(cell_->LabelOf(ErrorSource::kRobot)))
             .arg(out->difference.translation_mm, 0, 'g', 3)
             .arg(out->difference.rotation_deg, 0, 'g', 3);
-    if (auto s = writer_->MarkStepCompleted(session::Step::kExport, who()); !s)
+    if (auto s = session_->writer().MarkStepCompleted(session::Step::kExport, session_->who()); !s)
       report.message += QStringLiteral(" The session could not mark the export completed: %1")
                             .arg(QString::fromStdString(s.error().message));
   }

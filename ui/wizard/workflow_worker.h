@@ -5,11 +5,7 @@
 // (core/workflow: CalibrationSession, SessionRunner, the writer); each job calls them and posts
 // the outcome to the controller. Device clients block by spinning a local event loop, so jobs are
 // queued and never run nested: a job posted while another one waits for a device runs after it.
-#include "core/session/session_writer.h"
-#include "core/workflow/calibration_session.h"
-#include "core/workflow/cell_config.h"
-#include "core/workflow/session_recording.h"
-#include "core/workflow/session_runner.h"
+#include "core/workflow/open_session.h"
 #include "ui/app_settings.h"
 #include "ui/frame_source.h"
 #include "ui/session_request.h"
@@ -96,11 +92,12 @@ class WorkflowWorker : public QObject {
   // Runs the jobs that were queued while a device call of a timer waited.
   void RunQueuedJobs();
   void Post(std::function<void(WorkflowController&)> fn);
+  // A session created or resumed (or why not): kept and announced to the controller.
+  void OpenedSession(Result<std::unique_ptr<workflow::OpenSession>> opened);
   // Sends the session's state (current steps, out-of-date runs, exportable frames) to the GUI.
   void PostSnapshot();
   // After a step stopped part-way: reports where the robot is if it is away from the step's start.
   void ReportRobotPosition(session::Step step);
-  std::string who() const { return operator_name_.toStdString(); }
 
   AppSettings settings_;
   WorkflowController* controller_;
@@ -125,13 +122,9 @@ class WorkflowWorker : public QObject {
   bool device_failed_ =
       false;  // a step failed on a device: the status strip shows it until the next step
 
-  std::unique_ptr<session::SessionWriter> writer_;
-  QString operator_name_ = QStringLiteral("operator");
-  // Everything the open session measured and may export: one object per session, replaced (not
-  // cleared) when another session opens.
-  std::unique_ptr<workflow::CalibrationSession> state_;
-  // Runs and records the steps of state_ into writer_ (declared after both: destroyed first).
-  std::unique_ptr<workflow::SessionRunner> runner_;
+  // The open session (writer, state, runner): one object per session, replaced (not cleared)
+  // when another session opens.
+  std::unique_ptr<workflow::OpenSession> session_;
   std::optional<XyzAbc> step_start_pose_;  // TCP pose when the running step started
 };
 

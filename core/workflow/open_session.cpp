@@ -1,0 +1,101 @@
+#include "core/workflow/open_session.h"
+
+#include "core/session/session_reader.h"
+
+#include <filesystem>
+#include <system_error>
+
+namespace drillcal::workflow {
+namespace {
+
+std::string Trimmed(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return s.substr(b, e - b + 1);
+}
+
+}  // namespace
+
+OpenSession::~OpenSession() {
+  runner_.reset();
+  if (writer_) (void)writer_->Close();
+}
+
+Result<std::unique_ptr<OpenSession>> OpenSession::Create(const std::string& path,
+                                                         const NewSession& request,
+                                                         const CellConfig& cfg,
+                                                         const std::string& config_cell) {
+  // The session is filed under the cell the configuration file is for.
+  if (!Trimmed(config_cell).empty() && Trimmed(config_cell) != Trimmed(request.cell))
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "The cell configuration file is for cell \"" + config_cell +
+                         "\", but the session was started for cell \"" + request.cell +
+                         "\": choose that cell on the start page (File > Settings > Devices > "
+                         "Cell name) or use that cell's configuration file.");
+  session::SessionMetadata meta;
+  meta.cell = request.cell;
+  meta.workpiece = request.workpiece;
+  meta.operator_name = request.operator_name;
+  meta.device_config = request.device_config;
+  meta.planned_steps = request.planned_steps;
+  const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);  // a failure is the writer's error below
+  auto w = session::SessionWriter::Create(path, meta);
+  if (!w) return w.error();
+  std::unique_ptr<OpenSession> s(new OpenSession());
+  s->writer_ = std::move(*w);
+  s->who_ = request.operator_name;
+  s->state_ = std::make_unique<CalibrationSession>(s->writer_->path(), cfg);
+  s->runner_ = std::make_unique<SessionRunner>(*s->state_, s->writer_.get(), s->who_);
+  return s;
+}
+
+Result<std::unique_ptr<OpenSession>> OpenSession::Resume(const std::string& path,
+                                                         const CellConfig& cfg,
+                                                         const std::string& software_version) {
+  std::shared_ptr<RestoredSession> restored;
+  {
+    auto reader = session::SessionReader::Open(path);
+    if (!reader) return reader.error();
+    auto r = RestoreSession(**reader);
+    if (!r) return r.error();
+    restored = std::make_shared<RestoredSession>(std::move(*r));
+  }
+  auto w = session::SessionWriter::Open(path);
+  if (!w) return w.error();
+  std::unique_ptr<OpenSession> s(new OpenSession());
+  s->writer_ = std::move(*w);
+  s->who_ = restored->session.metadata.operator_name;
+  s->state_ = std::make_unique<CalibrationSession>(
+      CalibrationSession::Resumed(s->writer_->path(), *restored, cfg));
+  s->runner_ = std::make_unique<SessionRunner>(*s->state_, s->writer_.get(), s->who_);
+  if (auto a = s->writer_->Audit(s->who_, std::nullopt,
+                                 "session resumed in drillcal " + software_version,
+                                 {{"resume", restored->resume.message}});
+      !a)
+    return a.error();
+  s->restored_ = std::move(restored);
+  return s;
+}
+
+Status OpenSession::RecordExportSaved(const std::string& file, const std::string& format,
+                                      const std::string& session_path) {
+  if (session_path != path())
+    return MakeError(ErrorCode::kRefused,
+                     "The export was not of the open session, so it was not recorded.");
+  auto a = writer_->Audit(who_, session::Step::kExport, "export (" + format + ") saved to " + file,
+                          {{"format", format}, {"file", file}});
+  if (!a) return a.error();
+  return writer_->MarkStepCompleted(session::Step::kExport, who_);
+}
+
+Status OpenSession::Close() {
+  runner_.reset();
+  if (!writer_) return Ok{};
+  Status s = writer_->Close();
+  return s;
+}
+
+}  // namespace drillcal::workflow
