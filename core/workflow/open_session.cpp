@@ -1,5 +1,7 @@
 #include "core/workflow/open_session.h"
 
+#include "core/export/plausibility_gate.h"
+#include "core/session/session_audit_sink.h"
 #include "core/session/session_reader.h"
 
 #include <filesystem>
@@ -89,6 +91,46 @@ Status OpenSession::RecordExportSaved(const std::string& file, const std::string
                           {{"format", format}, {"file", file}});
   if (!a) return a.error();
   return writer_->MarkStepCompleted(session::Step::kExport, who_);
+}
+
+RobotWriteAttempt OpenSession::WriteToRobot(
+    robot_export::FrameWriter& writer, const std::string& session_path, const FrameRef& ref,
+    const std::optional<robot_export::Override>& gate_override,
+    const robot_export::ConfirmWrite& confirm, const std::function<Status()>& may_write) {
+  RobotWriteAttempt a;
+  auto request = state_->RobotWriteRequestFor(session_path, ref, gate_override, who_);
+  if (!request) {
+    a.outcome = request.error();
+    return a;
+  }
+  const robot_export::RobotWriteRequest& rq = *request;
+  a.base_index = rq.frame.base_index;
+  const robot_export::PlausibilityCheck gate =
+      robot_export::CheckPlausibility(rq.frame.actual_from_nominal, rq.limits);
+  a.verdict = robot_export::ExportVerdict(rq.frame_acceptance, gate, gate_override);
+  session::SessionAuditSink audit(*writer_);
+  if (Status may = may_write ? may_write() : Status(Ok{}); !may) {
+    (void)audit.Record(who_, "robot write refused: " + may.error().message,
+                       {{"base_index", rq.frame.base_index}});
+    a.outcome = may.error();
+    return a;
+  }
+  bool asked = false;
+  auto ask = [&](const robot_export::WritePreview& preview) {
+    asked = true;
+    return confirm ? confirm(preview) : false;
+  };
+  a.outcome = robot_export::WriteBaseToRobot(writer, rq, audit, ask);
+  if (!a.outcome) {
+    const bool refused = a.outcome.error().code == ErrorCode::kRefused;
+    a.gate_refused = refused && !gate.within && !gate_override;
+    a.cancelled = refused && asked;
+    return a;
+  }
+  a.verdict = a.outcome->verdict;
+  if (auto s = writer_->MarkStepCompleted(session::Step::kExport, who_); !s)
+    a.session_note = "The session could not mark the export completed: " + s.error().message;
+  return a;
 }
 
 Status OpenSession::Close() {

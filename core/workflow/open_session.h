@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,6 +32,17 @@ struct NewSession {
       session::Step::kPositionCalibration, session::Step::kDirectionCalibration,
       session::Step::kLaserCalibration,    session::Step::kLaserZeroing,
       session::Step::kBaseDetection,       session::Step::kExport};
+};
+
+// What a robot write of a stored frame did.
+struct RobotWriteAttempt {
+  Result<robot_export::RobotWriteOutcome> outcome =
+      MakeError(ErrorCode::kRefused, "Nothing was written.");
+  int base_index = 0;         // BASE_DATA[n] of the frame (0 when the request was refused)
+  Acceptance verdict;         // the export verdict (the frame's with the plausibility gate's)
+  bool gate_refused = false;  // the plausibility gate refused (an engineer may override)
+  bool cancelled = false;     // the operator cancelled in the confirmation
+  std::string session_note;   // the write succeeded but the session could not record it
 };
 
 class OpenSession {
@@ -62,6 +74,15 @@ class OpenSession {
   // Refused when `session_path` (what the exporting screen shows) is not this session.
   Status RecordExportSaved(const std::string& file, const std::string& format,
                            const std::string& session_path);
+  // Writes frame `ref` of this session (refused unless `session_path`, what the screen shows, is
+  // this session and `ref` one of its export candidates) through `writer`: first `may_write` (the
+  // controller allows a write now; a refusal is audited), then the verified write (gate, value held
+  // now, `confirm`, write, read back, all audited); on success the export step is completed.
+  RobotWriteAttempt WriteToRobot(robot_export::FrameWriter& writer, const std::string& session_path,
+                                 const FrameRef& ref,
+                                 const std::optional<robot_export::Override>& gate_override,
+                                 const robot_export::ConfirmWrite& confirm,
+                                 const std::function<Status()>& may_write);
   // Closes the file (every row is already committed).
   Status Close();
 

@@ -262,19 +262,14 @@ Status CellDevices::ActAsOperator(const workflow::OperatorRequest& r) {
   return Ok{};
 }
 
-Result<robot_export::RobotWriteOutcome> CellDevices::WriteBase(
-    const robot_export::RobotWriteRequest& rq, AuditSink& audit, const std::string& who,
-    const robot_export::ConfirmWrite& confirm) {
+Status CellDevices::MayWriteNow() {
   auto state = robot_->ReadControllerState(3000).Wait();
-  Status may_write =
-      state ? CheckWritePreconditions(*state, {}, robot_->label()) : Status(state.error());
-  if (!may_write) {
-    (void)audit.Record(who, "robot write refused: " + may_write.error().message,
-                       {{"base_index", rq.frame.base_index}});
-    return may_write.error();
-  }
-  KukaFrameWriter writer(*robot_);
-  return robot_export::WriteBaseToRobot(writer, rq, audit, confirm);
+  if (!state) return state.error();
+  return CheckWritePreconditions(*state, {}, robot_->label());
+}
+
+std::unique_ptr<robot_export::FrameWriter> CellDevices::MakeFrameWriter() {
+  return std::make_unique<KukaFrameWriter>(*robot_);
 }
 
 Result<FrameDifference> CellDevices::DistanceFrom(const XyzAbc& start, XyzAbc* now) {

@@ -114,11 +114,10 @@ class CellDevices {
   // The virtual cell's stand-in for the operator's hands (as the technician would place or remove
   // the gauge block); nothing to do on a real cell.
   Status ActAsOperator(const workflow::OperatorRequest& request);
-  // Writes BASE_DATA[n] from `request` when the controller allows a write now (refusals audited),
-  // through the verified write (gate, current value, `confirm`, write, read back).
-  Result<robot_export::RobotWriteOutcome> WriteBase(const robot_export::RobotWriteRequest& request,
-                                                    AuditSink& audit, const std::string& who,
-                                                    const robot_export::ConfirmWrite& confirm);
+  // Ok when the controller allows a BASE_DATA write now (no motion runs, not in AUT/EXT).
+  Status MayWriteNow();
+  // The robot's base frames (BASE_DATA[n] written and read back through KUKAVARPROXY).
+  std::unique_ptr<robot_export::FrameWriter> MakeFrameWriter();
   // The robot's pose against `start` (translation mm, rotation deg).
   Result<FrameDifference> DistanceFrom(const XyzAbc& start, XyzAbc* now = nullptr);
 

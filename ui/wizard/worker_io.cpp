@@ -92,6 +92,42 @@ void ProgressSink::DatumHoleMeasured(const workflow::DatumMeasurement& hole, int
       Qt::QueuedConnection);
 }
 
+SessionSnapshot SnapshotOf(const workflow::CalibrationSession& state) {
+  SessionSnapshot snap;
+  snap.path = QString::fromStdString(state.path());
+  snap.position = state.position().has_value();
+  snap.direction = state.direction().has_value();
+  snap.laser = state.laser().has_value() && state.zero().has_value();
+  for (const auto& run : state.base_runs())
+    if (run.outdated) snap.outdated_runs.push_back(run.number);
+  snap.frames = state.ExportCandidates();
+  if (auto d = state.DefaultExport()) snap.default_frame = d->ref;
+  return snap;
+}
+
+RobotWriteReport ReportOf(const workflow::RobotWriteAttempt& a, const workflow::FrameRef& frame,
+                          const std::string& target) {
+  RobotWriteReport report;
+  report.frame = frame;
+  report.verdict = a.verdict;
+  report.gate_refused = a.gate_refused;
+  report.cancelled = a.cancelled;
+  if (!a.outcome) {
+    report.message = QString::fromStdString(a.outcome.error().message);
+    return report;
+  }
+  report.ok = true;
+  report.outcome = *a.outcome;
+  report.message =
+      QStringLiteral("BASE_DATA[%1] written to %2 and read back (difference %3 mm / %4 deg).")
+          .arg(a.base_index)
+          .arg(QString::fromStdString(target))
+          .arg(a.outcome->difference.translation_mm, 0, 'g', 3)
+          .arg(a.outcome->difference.rotation_deg, 0, 'g', 3);
+  if (!a.session_note.empty()) report.message += " " + QString::fromStdString(a.session_note);
+  return report;
+}
+
 DeviceStatus StatusOf(bool simulated, const std::string& label, const QString& error) {
   DeviceStatus s;
   s.state = error.isEmpty() ? DeviceState::kConnected : DeviceState::kError;

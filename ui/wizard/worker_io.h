@@ -6,6 +6,7 @@
 // texts of the devices. No workflow logic (that is core/workflow) and no device logic (that is
 // devices/cell/CellDevices).
 #include "core/workflow/cell_io.h"
+#include "core/workflow/open_session.h"
 #include "devices/cell/cell_devices.h"
 #include "ui/device_status_bar.h"
 #include "ui/frame_source.h"
@@ -102,6 +103,13 @@ class ProgressSink : public workflow::MeasurementSink {
  private:
   StepDisplay d_;
 };
+
+// What the GUI shows of a session's state (which steps are current, the frames it may export).
+SessionSnapshot SnapshotOf(const workflow::CalibrationSession& state);
+
+// What the export page shows of a robot write of `frame` to `target`.
+RobotWriteReport ReportOf(const workflow::RobotWriteAttempt& attempt,
+                          const workflow::FrameRef& frame, const std::string& target);
 
 // The status strip's entry of a device: connected (empty `error`) or failed with `error`.
 DeviceStatus StatusOf(bool simulated, const std::string& label, const QString& error);

@@ -1,7 +1,5 @@
 #include "ui/wizard/workflow_worker.h"
 
-#include "core/export/plausibility_gate.h"
-#include "core/session/session_audit_sink.h"
 #include "core/workflow/simulation_report.h"
 #include "devices/cell/cell_devices.h"
 #include "devices/cell/device_cell_io.h"
@@ -27,14 +25,7 @@ void WorkflowWorker::Enqueue(std::function<void()> job) {
     connect(live_timer_, &QTimer::timeout, this, &WorkflowWorker::LiveTick);
   }
   queue_.push_back(std::move(job));
-  if (depth_ > 0) return;  // a device call of a running job spins the event loop; run after it
-  while (!queue_.empty()) {
-    auto next = std::move(queue_.front());
-    queue_.pop_front();
-    ++depth_;
-    next();
-    --depth_;
-  }
+  RunQueuedJobs();  // unless a device call of a running job spins the event loop: then after it
 }
 
 void WorkflowWorker::Post(std::function<void(WorkflowController&)> fn) {
@@ -43,17 +34,7 @@ void WorkflowWorker::Post(std::function<void(WorkflowController&)> fn) {
 }
 
 void WorkflowWorker::PostSnapshot() {
-  SessionSnapshot snap;
-  if (session_) {
-    snap.path = QString::fromStdString(session_->state().path());
-    snap.position = session_->state().position().has_value();
-    snap.direction = session_->state().direction().has_value();
-    snap.laser = session_->state().laser().has_value() && session_->state().zero().has_value();
-    for (const auto& run : session_->state().base_runs())
-      if (run.outdated) snap.outdated_runs.push_back(run.number);
-    snap.frames = session_->state().ExportCandidates();
-    if (auto d = session_->state().DefaultExport()) snap.default_frame = d->ref;
-  }
+  const SessionSnapshot snap = session_ ? SnapshotOf(session_->state()) : SessionSnapshot{};
   Post([snap](WorkflowController& c) { emit c.sessionStateChanged(snap); });
 }
 
@@ -332,52 +313,25 @@ void WorkflowWorker::RunBase(BaseChoice choice) {
 }
 
 void WorkflowWorker::WriteToRobot(const RobotWriteOrder& order) {
-  const session::Step step = session::Step::kExport;
   cancel.store(false);
-  Post([step](WorkflowController& c) { emit c.stepStarted(step); });
+  Post([](WorkflowController& c) { emit c.stepStarted(session::Step::kExport); });
   RobotWriteReport report;
   report.frame = order.frame;
-  Result<robot_export::RobotWriteRequest> request =
-      MakeError(ErrorCode::kRefused, "Open a session first: every robot write is audited.");
-  if (session_)
-    request = session_->state().RobotWriteRequestFor(order.session_path.toStdString(), order.frame,
-                                                     order.gate_override, session_->who());
-  Status connected = request ? EnsureConnected() : Status(request.error());
-  if (!connected) {
-    report.message = QString::fromStdString(connected.error().message);
-    Post([report](WorkflowController& c) { emit c.robotWriteDone(report); });
-    return;
-  }
-  const robot_export::RobotWriteRequest& rq = *request;
-  const robot_export::PlausibilityCheck gate =
-      robot_export::CheckPlausibility(rq.frame.actual_from_nominal, rq.limits);
-  report.verdict = robot_export::ExportVerdict(rq.frame_acceptance, gate, order.gate_override);
-  session::SessionAuditSink audit(session_->writer());
-  bool asked = false;
-  WorkflowController* c = controller_;
-  auto confirm = [&](const robot_export::WritePreview& preview) {
-    asked = true;
-    return AskGui<bool>(display(), [c, preview] { return c->askWrite(preview); }).value_or(false);
-  };
-  auto out = cell_->WriteBase(rq, audit, session_->who(), confirm);
-  if (!out) {
-    report.message = QString::fromStdString(out.error().message);
-    report.gate_refused =
-        out.error().code == ErrorCode::kRefused && !gate.within && !order.gate_override;
-    report.cancelled = out.error().code == ErrorCode::kRefused && asked;
+  Status ready = session_ ? EnsureConnected()
+                          : MakeError(ErrorCode::kRefused,
+                                      "Open a session first: every robot write is audited.");
+  if (ready) {
+    WorkflowController* c = controller_;
+    auto confirm = [&](const robot_export::WritePreview& preview) {
+      return AskGui<bool>(display(), [c, preview] { return c->askWrite(preview); }).value_or(false);
+    };
+    auto writer = cell_->MakeFrameWriter();
+    const workflow::RobotWriteAttempt a = session_->WriteToRobot(
+        *writer, order.session_path.toStdString(), order.frame, order.gate_override, confirm,
+        [this] { return cell_->MayWriteNow(); });
+    report = ReportOf(a, order.frame, writer->Describe());
   } else {
-    report.ok = true;
-    report.outcome = *out;
-    report.verdict = out->verdict;
-    report.message =
-        QStringLiteral("BASE_DATA[%1] written to %2 and read back (difference %3 mm / %4 deg).")
-            .arg(rq.frame.base_index)
-            .arg(QString::fromStdString(cell_->LabelOf(ErrorSource::kRobot)))
-            .arg(out->difference.translation_mm, 0, 'g', 3)
-            .arg(out->difference.rotation_deg, 0, 'g', 3);
-    if (auto s = session_->writer().MarkStepCompleted(session::Step::kExport, session_->who()); !s)
-      report.message += QStringLiteral(" The session could not mark the export completed: %1")
-                            .arg(QString::fromStdString(s.error().message));
+    report.message = QString::fromStdString(ready.error().message);
   }
   Post([report](WorkflowController& c) { emit c.robotWriteDone(report); });
 }
