@@ -43,3 +43,9 @@ drillcal_add_test(NAME ui/wizard_sessions SOURCES wizard_sessions_test.cpp LINK 
 drillcal_add_test(NAME ui/layout SOURCES wizard_layout_test.cpp LINK drillcal_wizard_test_util)
 # Motion safety: controller state in the strip, preconditions, a stopped helper, AUT writes, camera size.
 drillcal_add_test(NAME ui/wizard_safety SOURCES wizard_safety_test.cpp LINK drillcal_wizard_test_util)
+# A GUI session and `drillcal-cli simulate --save` store the same events, options and limits.
+if(TARGET drillcal-cli)
+  drillcal_add_test(NAME ui/gui_cli_same_session SOURCES gui_cli_same_session_test.cpp LINK drillcal_wizard_test_util)
+  target_compile_definitions(test_ui_gui_cli_same_session PRIVATE DRILLCAL_CLI="$<TARGET_FILE:drillcal-cli>")
+  add_dependencies(test_ui_gui_cli_same_session drillcal-cli)
+endif()
