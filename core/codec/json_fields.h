@@ -51,6 +51,29 @@ constexpr Field<T, M> Optional(const char* key, M T::*member) {
   return {key, member, Presence::kOptional};
 }
 
+// A field whose JSON form is not its type's (a pose as [x, y, z, a, b, c] in a scenario, a whole
+// number written as 2448.0): `C` has `static nlohmann::json Write(const M&)` and
+// `static void Read(const nlohmann::json&, M&)` (throwing CodecError).
+template <class T, class M, class C>
+struct FieldWith {
+  using Codec = C;
+  const char* key;
+  M T::*member;
+  Presence presence;
+};
+template <class C, class T, class M>
+constexpr FieldWith<T, M, C> OptionalWith(const char* key, M T::*member) {
+  return {key, member, Presence::kOptional};
+}
+template <class C, class T, class M>
+constexpr FieldWith<T, M, C> RequiredWith(const char* key, M T::*member) {
+  return {key, member, Presence::kRequired};
+}
+template <class F>
+concept HasCodec = requires {
+  typename F::Codec;
+};
+
 // Specialised per struct (fields) and per enum (names: std::array of {value, "name"}, and what
 // the enum is, for messages: "unknown robust loss 'l2' (none, huber, cauchy)").
 template <class T>
@@ -107,7 +130,9 @@ nlohmann::json Write(const M& v) {
               [&] {
                 const auto& m = v.*(f.member);
                 using MT = std::remove_cvref_t<decltype(m)>;
-                if constexpr (IsOptional<MT>::value) {
+                if constexpr (HasCodec<std::remove_cvref_t<decltype(f)>>) {
+                  j[f.key] = std::remove_cvref_t<decltype(f)>::Codec::Write(m);
+                } else if constexpr (IsOptional<MT>::value) {
                   if (m) j[f.key] = Write(*m);
                 } else {
                   j[f.key] = Write(m);
@@ -187,7 +212,18 @@ void Read(const nlohmann::json& j, M& out) {
                 auto it = j.find(f.key);
                 // Absent, or null in an optional field: the default (std::optional: nullopt).
                 // Null in a required field is read (and refused with the reason).
-                if constexpr (IsOptional<MT>::value) {
+                if constexpr (HasCodec<std::remove_cvref_t<decltype(f)>>) {
+                  if (it == j.end() || (f.presence == Presence::kOptional && it->is_null())) {
+                    if (f.presence == Presence::kRequired)
+                      throw CodecError(std::string("'") + f.key + "' is missing");
+                    return;
+                  }
+                  try {
+                    std::remove_cvref_t<decltype(f)>::Codec::Read(*it, m);
+                  } catch (const CodecError& e) {
+                    RethrowUnder(f.key, e);
+                  }
+                } else if constexpr (IsOptional<MT>::value) {
                   m.reset();
                   if (it == j.end() || it->is_null()) return;
                   typename MT::value_type v{};

@@ -1,6 +1,7 @@
 #include "core/sim/virtual_cell_config.h"
 
 #include "core/basedetect/hole.h"
+#include "core/codec/json_tables.h"
 
 #include <cmath>
 #include <cstdint>
@@ -155,269 +156,189 @@ Rigid3 TrueActualFromNominal(const VirtualCellConfig& c) {
 }
 
 // ------------------------------------------------------------------------------------------------
-// JSON
+// JSON: one field table per struct (core/codec), every field optional (the default is kept),
+// unknown keys refused. Scenario files keep their own forms where they differ from the session
+// files': poses are [x, y, z, a, b, c], whole numbers may be written 2448.0, a datum hole is
+// {id, p_mm, normal, role} with the normal (default [0, 0, 1]) made unit.
+}  // namespace drillcal::sim
+
+namespace drillcal::codec {
 namespace {
 
+using detail::CodecError;
 using nlohmann::json;
 
-// Reads fields of one JSON object and reports unknown keys.
-class ObjectReader {
- public:
-  ObjectReader(const json& j, std::string where) : j_(j), where_(std::move(where)) {}
-  bool ok() const { return error_.empty(); }
-  const std::string& error() const { return error_; }
-  template <typename T>
-  void Num(const char* key, T& v) {
-    if (!Has(key)) return;
-    if (!j_[key].is_number()) return Fail(std::string(key) + " must be a number");
-    if constexpr (std::is_integral_v<T>) {
-      // Whole numbers are checked against T's range: casting 1e111 or -1 to the int image size or
-      // the unsigned seed is undefined behaviour, and a seed of 2^63 + 1 must keep its digits.
-      const json& n = j_[key];
-      const std::string out_of_range = std::string(key) + " is out of range";
-      if (n.is_number_unsigned()) {
-        const uint64_t u = n.get<uint64_t>();
-        if (u > static_cast<uint64_t>(std::numeric_limits<T>::max())) return Fail(out_of_range);
-        v = static_cast<T>(u);
-      } else if (n.is_number_integer()) {
-        const int64_t i = n.get<int64_t>();
-        if (i < static_cast<int64_t>(std::numeric_limits<T>::min()) ||
-            (i > 0 &&
-             static_cast<uint64_t>(i) > static_cast<uint64_t>(std::numeric_limits<T>::max())))
-          return Fail(out_of_range);
-        v = static_cast<T>(i);
-      } else {
-        const double d = n.get<double>();
-        if (!(std::isfinite(d) && d == std::floor(d)))
-          return Fail(std::string(key) + " must be a whole number");
-        // [min, max + 1): both bounds are powers of two (or 0), exact as doubles.
-        const double low = static_cast<double>(std::numeric_limits<T>::min());
-        const double high = (static_cast<double>(std::numeric_limits<T>::max() / 2) + 1.0) * 2.0;
-        if (!(d >= low && d < high)) return Fail(out_of_range);
-        v = static_cast<T>(d);
-      }
+// A whole number of T's range, written as an integer or as a float with no fraction; never cast
+// out of range (1e111 or -1 as the unsigned seed, 4294967296 as the int image size).
+template <class T>
+struct WholeNumber {
+  static json Write(const T& v) { return v; }
+  static void Read(const json& n, T& v) {
+    if (!n.is_number()) throw CodecError(std::string("expected a number, got ") + n.type_name());
+    if (n.is_number_unsigned()) {
+      const uint64_t u = n.get<uint64_t>();
+      if (u > static_cast<uint64_t>(std::numeric_limits<T>::max()))
+        throw CodecError("is out of range");
+      v = static_cast<T>(u);
+    } else if (n.is_number_integer()) {
+      const int64_t i = n.get<int64_t>();
+      if (i < static_cast<int64_t>(std::numeric_limits<T>::min()) ||
+          (i > 0 &&
+           static_cast<uint64_t>(i) > static_cast<uint64_t>(std::numeric_limits<T>::max())))
+        throw CodecError("is out of range");
+      v = static_cast<T>(i);
     } else {
-      const double d = j_[key].get<double>();
-      if (!std::isfinite(d)) return Fail(std::string(key) + " is not finite");
+      const double d = n.get<double>();
+      if (!(std::isfinite(d) && d == std::floor(d))) throw CodecError("must be a whole number");
+      // [min, max + 1): both bounds are powers of two (or 0), exact as doubles.
+      const double low = static_cast<double>(std::numeric_limits<T>::min());
+      const double high = (static_cast<double>(std::numeric_limits<T>::max() / 2) + 1.0) * 2.0;
+      if (!(d >= low && d < high)) throw CodecError("is out of range");
       v = static_cast<T>(d);
     }
   }
-  void Vec(const char* key, Eigen::Ref<Eigen::VectorXd> v) {
-    if (!Has(key)) return;
-    const json& a = j_[key];
-    if (!a.is_array() || static_cast<long>(a.size()) != v.size())
-      return Fail(std::string(key) + " must be an array of " + std::to_string(v.size()) +
-                  " numbers");
-    for (long i = 0; i < v.size(); ++i) {
-      if (!a[i].is_number()) return Fail(std::string(key) + " must contain numbers");
-      v(i) = a[i].get<double>();
-    }
-  }
-  void Pose(const char* key, XyzAbc& p) {
-    Eigen::Matrix<double, 6, 1> v;
-    const auto a = p.ToArray();
-    for (int i = 0; i < 6; ++i) v(i) = a[i];
-    Vec(key, v);
-    p = XyzAbc{v(0), v(1), v(2), v(3), v(4), v(5)};
-  }
-  bool Has(const char* key) {
-    used_.insert(key);
-    return j_.contains(key);
-  }
-  void Fail(const std::string& m) {
-    if (error_.empty()) error_ = where_ + ": " + m;
-  }
-  void CheckUnknown() {
-    for (auto it = j_.begin(); it != j_.end(); ++it) {
-      if (!used_.count(it.key())) Fail("unknown key '" + it.key() + "'");
-    }
-  }
-  const json& j() const { return j_; }
-
- private:
-  const json& j_;
-  std::string where_;
-  std::string error_;
-  std::set<std::string> used_;
 };
 
-json Arr(const Eigen::VectorXd& v) {
-  json a = json::array();
-  for (long i = 0; i < v.size(); ++i) a.push_back(v(i));
-  return a;
-}
-json PoseJson(const XyzAbc& p) {
-  const auto a = p.ToArray();
-  return json(std::vector<double>(a.begin(), a.end()));
-}
+// A pose as [x, y, z, a, b, c] (mm, deg).
+struct PoseArray {
+  static json Write(const XyzAbc& p) {
+    const auto a = p.ToArray();
+    return json(std::vector<double>(a.begin(), a.end()));
+  }
+  static void Read(const json& j, XyzAbc& p) {
+    if (!j.is_array() || j.size() != 6) throw CodecError("expected a list of 6 numbers");
+    std::array<double, 6> v{};
+    for (std::size_t i = 0; i < 6; ++i) {
+      try {
+        detail::Decode(j[i], v[i]);
+      } catch (const CodecError& e) {
+        detail::RethrowAt(i, e);
+      }
+    }
+    p = XyzAbc{v[0], v[1], v[2], v[3], v[4], v[5]};
+  }
+};
+
+// A scenario's datum hole as written in the file.
+struct ScenarioHole {
+  std::string id;
+  Eigen::Vector3d p_mm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal{0, 0, 1};
+  HoleRole role = HoleRole::kFit;
+};
 
 }  // namespace
 
-nlohmann::json VirtualCellConfigToJson(const VirtualCellConfig& c) {
-  const HeadTruth& h = c.head;
-  json head = {{"approach_axis", ToolApproachAxisName(h.approach_axis)},
-               {"image_width", h.image_width},
-               {"image_height", h.image_height},
-               {"px_per_mm", h.px_per_mm},
-               {"principal_point_px", Arr(h.principal_point_px)},
-               {"spindle_from_camera_mm", Arr(h.spindle_from_camera_mm)},
-               {"camera_mount_deg", h.camera_mount_deg},
-               {"camera_rotation_deg", h.camera_rotation_deg},
-               {"camera_standoff_mm", h.camera_standoff_mm},
-               {"laser_beam_angle_deg", h.laser_beam_angle_deg},
-               {"laser_azimuth_deg", h.laser_azimuth_deg},
-               {"laser_spot_mm", Arr(h.laser_spot_mm)},
-               {"laser_spot_distance_mm", h.laser_spot_distance_mm},
-               {"laser_reference_mm", h.laser_reference_mm},
-               {"laser_range_mm", h.laser_range_mm},
-               {"safety_height_mm", h.safety_height_mm}};
-  const NoiseModel& n = c.noise;
-  json noise = {{"robot_repeatability_mm", n.robot_repeatability_mm},
-                {"robot_orientation_deg", n.robot_orientation_deg},
-                {"image_noise_grey", n.image_noise_grey},
-                {"blur_sigma_px", n.blur_sigma_px},
-                {"illumination_gradient", n.illumination_gradient},
-                {"laser_noise_mm", n.laser_noise_mm},
-                {"seed", n.seed}};
-  json holes = json::array();
-  for (const auto& d : c.datum_holes) {
-    holes.push_back({{"id", d.id},
-                     {"p_mm", Arr(d.p_mm)},
-                     {"normal", Arr(*d.normal)},
-                     {"role", HoleRoleName(d.role)}});
+template <>
+struct FieldsOf<ScenarioHole> {
+  using T = ScenarioHole;
+  static constexpr auto fields =
+      std::make_tuple(Optional("id", &T::id), Optional("p_mm", &T::p_mm),
+                      Optional("normal", &T::normal), Optional("role", &T::role));
+};
+
+namespace {
+
+// The datum holes: ScenarioHole items, each normal made unit (a zero normal stays unset and is
+// refused by Validate).
+struct ScenarioHoles {
+  static json Write(const HoleList& holes) {
+    json a = json::array();
+    for (const Hole& h : holes)
+      a.push_back(detail::Write(
+          ScenarioHole{h.id, h.p_mm, h.normal.value_or(Eigen::Vector3d(0, 0, 1)), h.role}));
+    return a;
   }
-  json program = json::array();
-  for (const auto& p : c.program_holes) program.push_back(Arr(p));
-  return {{"head", head},
-          {"noise", noise},
-          {"plate_pose", PoseJson(c.plate_pose)},
-          {"plate_rotation_in_view_deg", c.plate_rotation_in_view_deg},
-          {"spindle_hole_diameter_mm", c.spindle_hole_diameter_mm},
-          {"nominal_base", PoseJson(c.nominal_base)},
-          {"installation_error", PoseJson(c.installation_error)},
-          {"datum_holes", holes},
-          {"program_holes", program},
-          {"datum_hole_diameter_mm", c.datum_hole_diameter_mm},
-          {"gauge_heights_mm", c.gauge_heights_mm},
-          {"laser_calibration_lift_mm", c.laser_calibration_lift_mm}};
+  static void Read(const json& j, HoleList& holes) {
+    std::vector<ScenarioHole> items;
+    detail::Read(j, items);
+    holes.clear();
+    for (const ScenarioHole& s : items) {
+      Hole h;
+      h.id = s.id;
+      h.p_mm = s.p_mm;
+      h.role = s.role;
+      if (s.normal.norm() > 0) h.normal = s.normal.normalized();
+      holes.push_back(h);
+    }
+  }
+};
+
+}  // namespace
+
+template <>
+struct FieldsOf<sim::HeadTruth> {
+  using T = sim::HeadTruth;
+  static constexpr auto fields = std::make_tuple(
+      Optional("approach_axis", &T::approach_axis),
+      OptionalWith<WholeNumber<int>>("image_width", &T::image_width),
+      OptionalWith<WholeNumber<int>>("image_height", &T::image_height),
+      Optional("px_per_mm", &T::px_per_mm), Optional("principal_point_px", &T::principal_point_px),
+      Optional("spindle_from_camera_mm", &T::spindle_from_camera_mm),
+      Optional("camera_mount_deg", &T::camera_mount_deg),
+      Optional("camera_rotation_deg", &T::camera_rotation_deg),
+      Optional("camera_standoff_mm", &T::camera_standoff_mm),
+      Optional("laser_beam_angle_deg", &T::laser_beam_angle_deg),
+      Optional("laser_azimuth_deg", &T::laser_azimuth_deg),
+      Optional("laser_spot_mm", &T::laser_spot_mm),
+      Optional("laser_spot_distance_mm", &T::laser_spot_distance_mm),
+      Optional("laser_reference_mm", &T::laser_reference_mm),
+      Optional("laser_range_mm", &T::laser_range_mm),
+      Optional("safety_height_mm", &T::safety_height_mm));
+};
+
+template <>
+struct FieldsOf<sim::NoiseModel> {
+  using T = sim::NoiseModel;
+  static constexpr auto fields =
+      std::make_tuple(Optional("robot_repeatability_mm", &T::robot_repeatability_mm),
+                      Optional("robot_orientation_deg", &T::robot_orientation_deg),
+                      Optional("image_noise_grey", &T::image_noise_grey),
+                      Optional("blur_sigma_px", &T::blur_sigma_px),
+                      Optional("illumination_gradient", &T::illumination_gradient),
+                      Optional("laser_noise_mm", &T::laser_noise_mm),
+                      OptionalWith<WholeNumber<uint64_t>>("seed", &T::seed));
+};
+
+template <>
+struct FieldsOf<sim::VirtualCellConfig> {
+  using T = sim::VirtualCellConfig;
+  static constexpr auto fields =
+      std::make_tuple(Optional("head", &T::head), Optional("noise", &T::noise),
+                      OptionalWith<PoseArray>("plate_pose", &T::plate_pose),
+                      Optional("plate_rotation_in_view_deg", &T::plate_rotation_in_view_deg),
+                      Optional("spindle_hole_diameter_mm", &T::spindle_hole_diameter_mm),
+                      OptionalWith<PoseArray>("nominal_base", &T::nominal_base),
+                      OptionalWith<PoseArray>("installation_error", &T::installation_error),
+                      OptionalWith<ScenarioHoles>("datum_holes", &T::datum_holes),
+                      Optional("program_holes", &T::program_holes),
+                      Optional("datum_hole_diameter_mm", &T::datum_hole_diameter_mm),
+                      Optional("gauge_heights_mm", &T::gauge_heights_mm),
+                      Optional("laser_calibration_lift_mm", &T::laser_calibration_lift_mm));
+};
+
+}  // namespace drillcal::codec
+
+namespace drillcal::sim {
+
+nlohmann::json VirtualCellConfigToJson(const VirtualCellConfig& c) {
+  return codec::detail::Write(c);
 }
 
 Result<VirtualCellConfig> VirtualCellConfigFromJson(const nlohmann::json& j) {
   if (!j.is_object())
     return MakeError(ErrorCode::kParse, "scenario: the top level must be a JSON object");
   VirtualCellConfig c = VirtualCellConfig::Default();
-  ObjectReader top(j, "scenario");
-  if (top.Has("head")) {
-    if (!j["head"].is_object())
-      return MakeError(ErrorCode::kParse, "scenario: head must be an object");
-    ObjectReader r(j["head"], "scenario: head");
-    HeadTruth& h = c.head;
-    if (r.Has("approach_axis")) {
-      auto a = j["head"]["approach_axis"].is_string()
-                   ? ParseToolApproachAxis(j["head"]["approach_axis"].get<std::string>())
-                   : std::nullopt;
-      if (!a)
-        r.Fail("approach_axis must be \"x\" or \"z\"");
-      else
-        h.approach_axis = *a;
-    }
-    r.Num("image_width", h.image_width);
-    r.Num("image_height", h.image_height);
-    r.Num("px_per_mm", h.px_per_mm);
-    r.Vec("principal_point_px", h.principal_point_px);
-    r.Vec("spindle_from_camera_mm", h.spindle_from_camera_mm);
-    r.Num("camera_mount_deg", h.camera_mount_deg);
-    r.Num("camera_rotation_deg", h.camera_rotation_deg);
-    r.Num("camera_standoff_mm", h.camera_standoff_mm);
-    r.Num("laser_beam_angle_deg", h.laser_beam_angle_deg);
-    r.Num("laser_azimuth_deg", h.laser_azimuth_deg);
-    r.Vec("laser_spot_mm", h.laser_spot_mm);
-    r.Num("laser_spot_distance_mm", h.laser_spot_distance_mm);
-    r.Num("laser_reference_mm", h.laser_reference_mm);
-    r.Num("laser_range_mm", h.laser_range_mm);
-    r.Num("safety_height_mm", h.safety_height_mm);
-    r.CheckUnknown();
-    if (!r.ok()) return MakeError(ErrorCode::kParse, r.error());
-  }
-  if (top.Has("noise")) {
-    if (!j["noise"].is_object())
-      return MakeError(ErrorCode::kParse, "scenario: noise must be an object");
-    ObjectReader r(j["noise"], "scenario: noise");
-    NoiseModel& n = c.noise;
-    r.Num("robot_repeatability_mm", n.robot_repeatability_mm);
-    r.Num("robot_orientation_deg", n.robot_orientation_deg);
-    r.Num("image_noise_grey", n.image_noise_grey);
-    r.Num("blur_sigma_px", n.blur_sigma_px);
-    r.Num("illumination_gradient", n.illumination_gradient);
-    r.Num("laser_noise_mm", n.laser_noise_mm);
-    r.Num("seed", n.seed);
-    r.CheckUnknown();
-    if (!r.ok()) return MakeError(ErrorCode::kParse, r.error());
-  }
-  top.Pose("plate_pose", c.plate_pose);
-  top.Num("plate_rotation_in_view_deg", c.plate_rotation_in_view_deg);
-  top.Num("spindle_hole_diameter_mm", c.spindle_hole_diameter_mm);
-  top.Pose("nominal_base", c.nominal_base);
-  top.Pose("installation_error", c.installation_error);
-  top.Num("datum_hole_diameter_mm", c.datum_hole_diameter_mm);
-  top.Num("laser_calibration_lift_mm", c.laser_calibration_lift_mm);
-  if (top.Has("gauge_heights_mm")) {
-    const json& g = j["gauge_heights_mm"];
-    if (!g.is_array())
-      return MakeError(ErrorCode::kParse, "scenario: gauge_heights_mm must be an array of numbers");
-    c.gauge_heights_mm.clear();
-    for (const auto& v : g) {
-      if (!v.is_number())
-        return MakeError(ErrorCode::kParse,
-                         "scenario: gauge_heights_mm must be an array of numbers");
-      c.gauge_heights_mm.push_back(v.get<double>());
+  {
+    codec::detail::UnknownKeysScope strict(codec::UnknownKeys::kReject);
+    try {
+      codec::detail::Read(j, c);
+    } catch (const codec::detail::CodecError& e) {
+      return MakeError(ErrorCode::kParse, std::string("scenario: ") + e.what());
+    } catch (const nlohmann::json::exception& e) {
+      return MakeError(ErrorCode::kParse, std::string("scenario: ") + e.what());
     }
   }
-  if (top.Has("datum_holes")) {
-    const json& a = j["datum_holes"];
-    if (!a.is_array())
-      return MakeError(ErrorCode::kParse, "scenario: datum_holes must be an array");
-    c.datum_holes.clear();
-    for (size_t i = 0; i < a.size(); ++i) {
-      if (!a[i].is_object())
-        return MakeError(ErrorCode::kParse,
-                         "scenario: datum_holes[" + std::to_string(i) + "] must be an object");
-      ObjectReader r(a[i], "scenario: datum_holes[" + std::to_string(i) + "]");
-      Hole h;
-      if (r.Has("id") && a[i]["id"].is_string()) h.id = a[i]["id"].get<std::string>();
-      Eigen::Vector3d p = Eigen::Vector3d::Zero(), n(0, 0, 1);
-      r.Vec("p_mm", p);
-      r.Vec("normal", n);
-      h.p_mm = p;
-      if (n.norm() > 0) h.normal = n.normalized();
-      if (r.Has("role")) {
-        const std::string role = a[i]["role"].is_string() ? a[i]["role"].get<std::string>() : "";
-        if (role == "check")
-          h.role = HoleRole::kCheck;
-        else if (role != "fit")
-          r.Fail("role must be \"fit\" or \"check\"");
-      }
-      r.CheckUnknown();
-      if (!r.ok()) return MakeError(ErrorCode::kParse, r.error());
-      c.datum_holes.push_back(h);
-    }
-  }
-  if (top.Has("program_holes")) {
-    const json& a = j["program_holes"];
-    if (!a.is_array())
-      return MakeError(ErrorCode::kParse, "scenario: program_holes must be an array of [x, y, z]");
-    c.program_holes.clear();
-    for (const auto& p : a) {
-      if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
-          !p[2].is_number()) {
-        return MakeError(ErrorCode::kParse,
-                         "scenario: program_holes must be an array of [x, y, z]");
-      }
-      c.program_holes.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
-    }
-  }
-  top.CheckUnknown();
-  if (!top.ok()) return MakeError(ErrorCode::kParse, top.error());
   if (auto s = c.Validate(); !s) return s.error();
   return c;
 }
@@ -427,7 +348,7 @@ Result<VirtualCellConfig> LoadScenarioFile(const std::string& path) {
   if (!f) return MakeError(ErrorCode::kIo, path + ": cannot open the scenario file");
   std::stringstream ss;
   ss << f.rdbuf();
-  json j = json::parse(ss.str(), nullptr, false);
+  nlohmann::json j = nlohmann::json::parse(ss.str(), nullptr, false);
   if (j.is_discarded()) return MakeError(ErrorCode::kParse, path + ": is not valid JSON");
   auto c = VirtualCellConfigFromJson(j);
   if (!c) return MakeError(c.error().code, path + ": " + c.error().message);
