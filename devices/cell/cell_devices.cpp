@@ -245,10 +245,15 @@ ContactReport CellDevices::Contact() {
 
 Result<ControllerPoll> CellDevices::Poll(int timeout_ms) {
   auto st = robot_->ReadControllerState(timeout_ms).Wait();
-  if (!st) return st.error();
-  auto beat = robot_->ReadVariable(kMoveBeatVar, timeout_ms).Wait();
-  if (!beat) return beat.error();
-  return ControllerPoll{*st, *beat};
+  auto beat =
+      st ? robot_->ReadVariable(kMoveBeatVar, timeout_ms).Wait() : Result<std::string>(st.error());
+  if (!beat) {
+    last_beat_.reset();
+    return beat.error();
+  }
+  const bool alive = last_beat_ && *last_beat_ != *beat;
+  last_beat_ = *beat;
+  return ControllerPoll{*st, *beat, alive};
 }
 
 Status CellDevices::ActAsOperator(const workflow::OperatorRequest& r) {

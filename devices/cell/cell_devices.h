@@ -63,7 +63,8 @@ struct ContactReport {
 // The robot's controller state and the helper program's heartbeat, read once.
 struct ControllerPoll {
   ControllerState state;
-  std::string beat;  // DRILLCAL_BEAT's value
+  std::string beat;           // DRILLCAL_BEAT's value
+  bool helper_alive = false;  // the beat advanced since the previous poll
 };
 
 class CellDevices {
@@ -109,7 +110,8 @@ class CellDevices {
   std::vector<DeviceCheck> Check();
   // Check() per device: each is green only after it answered as the configuration expects.
   ContactReport Contact();
-  // The controller state and the helper heartbeat (the status strip's idle poll).
+  // The controller state and the helper heartbeat (the status strip's idle poll); the helper is
+  // alive when its beat changed since the previous successful poll.
   Result<ControllerPoll> Poll(int timeout_ms = 1500);
   // The virtual cell's stand-in for the operator's hands (as the technician would place or remove
   // the gauge block); nothing to do on a real cell.
@@ -130,6 +132,7 @@ class CellDevices {
   workflow::CellConfig config_;
   std::string limits_source_;
   std::string cell_name_;
+  std::optional<std::string> last_beat_;  // of the previous successful Poll
 };
 
 }  // namespace drillcal::devices

@@ -160,11 +160,12 @@ std::vector<DeviceCheck> ChecksForDisplay(const std::vector<devices::DeviceCheck
 }
 
 DeviceStatus RobotStatusOf(bool simulated, const std::string& label,
-                           const Result<devices::ControllerPoll>& poll, bool helper_alive) {
+                           const Result<devices::ControllerPoll>& poll) {
   DeviceStatus s =
       StatusOf(simulated, label, poll ? QString() : QString::fromStdString(poll.error().message));
   if (!poll) return s;
   const devices::ControllerState& st = poll->state;
+  const bool helper_alive = poll->helper_alive;
   s.detail = QString::fromStdString(label + " - " + devices::DescribeControllerState(st)) +
              (helper_alive ? QStringLiteral(" - helper heartbeat")
                            : QStringLiteral(" - no helper heartbeat"));
@@ -178,6 +179,29 @@ DeviceStatus RobotStatusOf(bool simulated, const std::string& label,
   s.summary +=
       helper_alive ? QObject::tr(", helper running") : QObject::tr(", no helper heartbeat");
   return s;
+}
+
+Result<std::unique_ptr<devices::CellDevices>> OpenCellDevices(const AppSettings& settings) {
+  const bool virtual_cell = UsesVirtualCell(settings);
+  const bool all_virtual = IsVirtualAddress(settings.robot_address) &&
+                           IsVirtualAddress(settings.camera_address) &&
+                           IsVirtualAddress(settings.laser_address);
+  if (virtual_cell && !all_virtual)
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "Robot, camera and laser must be all \"virtual\" (the simulated cell) or all "
+                     "real device addresses; mixing them is not supported. Check File > Settings > "
+                     "Devices.");
+  if (virtual_cell)
+    return devices::CellDevices::OpenVirtual(sim::VirtualCellConfig::Default(), settings.limits);
+  // One address for two devices (and every other settings rule): the rules Settings applies.
+  if (const QString problem = settings.Validate(); !problem.isEmpty())
+    return MakeError(ErrorCode::kInvalidArgument,
+                     problem.toStdString() + " Check File > Settings > Devices.");
+  return devices::CellDevices::OpenReal({settings.robot_address.trimmed().toStdString(),
+                                         settings.camera_address.trimmed().toStdString(),
+                                         settings.laser_address.trimmed().toStdString(),
+                                         settings.cell_config_file.trimmed().toStdString()},
+                                        settings.limits);
 }
 
 }  // namespace drillcal::ui

@@ -119,6 +119,11 @@ std::vector<DeviceCheck> ChecksForDisplay(const std::vector<devices::DeviceCheck
 // The robot's entry while idle: mode, override, drives, the helper's heartbeat ("T1, override
 // 100 %, helper running"), with the full controller state as its detail.
 DeviceStatus RobotStatusOf(bool simulated, const std::string& label,
-                           const Result<devices::ControllerPoll>& poll, bool helper_alive);
+                           const Result<devices::ControllerPoll>& poll);
+
+// The cell's devices as the operator's settings name them: the virtual cell, or a real cell's
+// file and addresses; refused (kInvalidArgument, with where to fix it) when the settings mix
+// virtual and real devices or break a rule of Settings > Devices.
+Result<std::unique_ptr<devices::CellDevices>> OpenCellDevices(const AppSettings& settings);
 
 }  // namespace drillcal::ui

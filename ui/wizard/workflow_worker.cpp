@@ -83,14 +83,7 @@ void WorkflowWorker::PollControllerState() {
   ++depth_;
   const Result<devices::ControllerPoll> poll = cell_->Poll();
   --depth_;
-  const bool alive = poll && last_beat_ && *last_beat_ != poll->beat;
-  if (poll) {
-    last_beat_ = poll->beat;
-  } else {
-    last_beat_.reset();
-  }
-  const DeviceStatus s =
-      RobotStatusOf(virtual_cell_, cell_->LabelOf(ErrorSource::kRobot), poll, alive);
+  const DeviceStatus s = RobotStatusOf(virtual_cell_, cell_->LabelOf(ErrorSource::kRobot), poll);
   if (s.detail != last_robot_detail_) {
     last_robot_detail_ = s.detail;
     Post([s](WorkflowController& c) { emit c.deviceStatusChanged(DeviceKind::kRobot, s); });
@@ -113,27 +106,7 @@ Status WorkflowWorker::EnsureConnected() {
   io_.reset();  // what an earlier, failed attempt left (it refers to that attempt's devices)
   device_io_.reset();
   cell_.reset();
-  const bool all_virtual = IsVirtualAddress(settings_.robot_address) &&
-                           IsVirtualAddress(settings_.camera_address) &&
-                           IsVirtualAddress(settings_.laser_address);
-  if (virtual_cell_ && !all_virtual) {
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "Robot, camera and laser must be all \"virtual\" (the simulated cell) or all "
-                     "real device addresses; mixing them is not supported. Check File > Settings > "
-                     "Devices.");
-  }
-  // One address for two devices (and every other settings rule): the rules Settings applies.
-  if (const QString problem = settings_.Validate(); !virtual_cell_ && !problem.isEmpty())
-    return MakeError(ErrorCode::kInvalidArgument,
-                     problem.toStdString() + " Check File > Settings > Devices.");
-  auto cell =
-      virtual_cell_
-          ? devices::CellDevices::OpenVirtual(sim::VirtualCellConfig::Default(), settings_.limits)
-          : devices::CellDevices::OpenReal({settings_.robot_address.trimmed().toStdString(),
-                                            settings_.camera_address.trimmed().toStdString(),
-                                            settings_.laser_address.trimmed().toStdString(),
-                                            settings_.cell_config_file.trimmed().toStdString()},
-                                           settings_.limits);
+  auto cell = OpenCellDevices(settings_);
   if (!cell) return cell.error();
   cell_ = std::move(*cell);
   device_io_ =

@@ -106,7 +106,6 @@ class WorkflowWorker : public QObject {
   int depth_ = 0;
   QTimer* live_timer_ = nullptr;
   QTimer* state_timer_ = nullptr;
-  std::optional<std::string> last_beat_;
   QString last_robot_detail_;
   bool live_error_shown_ = false;
   std::uint64_t frame_sequence_ = 0;
