@@ -18,6 +18,9 @@ double Distance(const XyzAbc& a, const XyzAbc& b) {
                    (a.z - b.z) * (a.z - b.z));
 }
 
+// The shortest wait for one reading of DRILLCAL_ACK (a KVP round trip on a busy controller).
+constexpr qint64 kMinAckReadMs = 500;
+
 int MinTimeout(int a_ms, qint64 b_ms) {
   return static_cast<int>(std::max<qint64>(0, std::min<qint64>(a_ms, b_ms)));
 }
@@ -235,12 +238,31 @@ Pending<XyzAbc> KukaRobot::ExecuteMotion(const XyzAbc& target, double velocity_m
 
 void KukaRobot::PollAck(Promise<int> taken, int request, QDeadlineTimer ack_deadline,
                         int timeout_ms, int ack_ms) {
+  // Each read gets a whole reply time, also the last one of the window: cut to the few ms left
+  // of the window it timed out on a slow controller, and the operator read "no reply" where the
+  // answer is that the helper did not take the request.
   const int read_ms = MinTimeout(timeout_ms < 0 ? options_.timeout_ms : timeout_ms,
-                                 std::max<qint64>(1, ack_deadline.remainingTime()));
+                                 std::max<qint64>(kMinAckReadMs, ack_deadline.remainingTime()));
+  const auto not_taken = [this, request, ack_ms] {
+    return MakeError(ErrorCode::kTimeout,
+                     label() + ": the helper program DRILLCAL_MOVE did not take motion request " +
+                         std::to_string(request) + " within " + std::to_string(ack_ms / 1000) +
+                         " s: it is not running or it is stopped (T1: hold the enabling switch "
+                         "and press Start; look at the program window and $PRO_STATE1)");
+  };
   ReadInt(kMoveAckVar, client_.Deadline(std::max(1, read_ms)))
       .Then(this, [=, this](const Result<int>& ack) {
         if (!ack.ok()) {
-          taken.Resolve(ack.error());
+          // The window is over and the controller was slow to answer: the request was not
+          // taken in time (said first), and why the last look could not tell.
+          if (ack.error().code == ErrorCode::kTimeout && ack_deadline.hasExpired()) {
+            Error e = not_taken();
+            e.message +=
+                " (the last read of DRILLCAL_ACK got no reply either: " + ack.error().message + ")";
+            taken.Resolve(e);
+          } else {
+            taken.Resolve(ack.error());
+          }
           return;
         }
         if (*ack == request) {
@@ -248,12 +270,7 @@ void KukaRobot::PollAck(Promise<int> taken, int request, QDeadlineTimer ack_dead
           return;
         }
         if (ack_deadline.hasExpired()) {
-          taken.Resolve(MakeError(
-              ErrorCode::kTimeout,
-              label() + ": the helper program DRILLCAL_MOVE did not take motion request " +
-                  std::to_string(request) + " within " + std::to_string(ack_ms / 1000) +
-                  " s: it is not running or it is stopped (T1: hold the enabling switch and "
-                  "press Start; look at the program window and $PRO_STATE1)"));
+          taken.Resolve(not_taken());
           return;
         }
         QTimer::singleShot(options_.poll_interval_ms, this, [=, this] {

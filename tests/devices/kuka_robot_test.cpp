@@ -240,6 +240,37 @@ TEST_CASE("Motion: a stopped helper is noticed within seconds and a withdrawn re
   CHECK(cell.motion->pose().x == 1005.0);
 }
 
+TEST_CASE(
+    "Motion: a slow controller near the end of the ack window still says the helper did not "
+    "take the request") {
+  // Seen once under load: the last read of DRILLCAL_ACK got only the few ms left of the 0.5 s
+  // window, timed out, and the operator was told "no reply" instead of "the helper did not take
+  // the request". Every reply here takes 80 ms, so the window's last read always has less.
+  KukaRobotOptions o;
+  o.manual_ack_timeout_ms = 500;
+  o.poll_interval_ms = 20;
+  o.timeout_ms = 4000;  // one deadline for the ~16 round trips before the request is taken
+  Cell cell(o);
+  cell.motion->SetRunning(false);
+  const std::vector<XyzAbc> t = {{1005.0, 0.0, 1000.0, 0.0, 90.0, 0.0}};
+  auto p = Await(cell.robot->ProposeMotion(t, 20.0));
+  REQUIRE(p.ok());
+  FaultPlan slow;
+  slow.kind = FaultKind::kDelay;
+  slow.delay_ms = 80;
+  cell.server.faults().Set(slow);
+  qint64 ms = 0;
+  auto r = AwaitTimed(cell.robot->MoveApproved(MotionApproval::ConfirmedByOperator(*p), 0), ms);
+  REQUIRE_FALSE(r.ok());
+  INFO(r.error().message);
+  CHECK(r.error().code == ErrorCode::kTimeout);
+  CHECK(r.error().message.find("did not take motion request 1") != std::string::npos);
+  CHECK(r.error().message.find("withdrawn") != std::string::npos);
+  CHECK(ms <= 4000 + 500 + 1000 + kTimeoutSlackMs);  // still seconds
+  cell.server.faults().Clear();
+  CHECK(cell.server.Variable(kMoveCancelVar) == "1");
+}
+
 TEST_CASE("Motion: a request written around drillcal (no fresh deadline) is dropped, not run") {
   Cell cell;
   // A third-party KVP tool writes a target and bumps the request counter, as `robot set` did.
