@@ -1,5 +1,6 @@
 #include "core/workflow/open_session.h"
 
+#include "core/export/export_text.h"
 #include "core/export/plausibility_gate.h"
 #include "core/session/session_audit_sink.h"
 #include "core/session/session_reader.h"
@@ -8,17 +9,6 @@
 #include <system_error>
 
 namespace drillcal::workflow {
-namespace {
-
-std::string Trimmed(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
-
-}  // namespace
-
 OpenSession::~OpenSession() {
   runner_.reset();
   if (writer_) (void)writer_->Close();
@@ -29,7 +19,8 @@ Result<std::unique_ptr<OpenSession>> OpenSession::Create(const std::string& path
                                                          const CellConfig& cfg,
                                                          const std::string& config_cell) {
   // The session is filed under the cell the configuration file is for.
-  if (!Trimmed(config_cell).empty() && Trimmed(config_cell) != Trimmed(request.cell))
+  const std::string for_cell = robot_export::text::Trim(config_cell);
+  if (!for_cell.empty() && for_cell != robot_export::text::Trim(request.cell))
     return MakeError(ErrorCode::kInvalidArgument,
                      "The cell configuration file is for cell \"" + config_cell +
                          "\", but the session was started for cell \"" + request.cell +
@@ -135,9 +126,7 @@ RobotWriteAttempt OpenSession::WriteToRobot(
 
 Status OpenSession::Close() {
   runner_.reset();
-  if (!writer_) return Ok{};
-  Status s = writer_->Close();
-  return s;
+  return writer_ ? writer_->Close() : Status(Ok{});
 }
 
 }  // namespace drillcal::workflow

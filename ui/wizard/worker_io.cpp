@@ -6,11 +6,11 @@
 
 namespace drillcal::ui {
 
-void StepDisplay::ShowImage(const cv::Mat& image, std::vector<HoleOverlay> holes,
+void StepDisplay::ShowImage(cv::Mat image, std::vector<HoleOverlay> holes,
                             double timestamp_s) const {
   if (frames == nullptr || image.empty()) return;
   CameraFrame f;
-  f.image = image.clone();
+  f.image = std::move(image);
   f.sequence = ++*frame_sequence;
   f.timestamp_s = timestamp_s >= 0 ? timestamp_s : QDateTime::currentMSecsSinceEpoch() / 1000.0;
   f.holes = std::move(holes);
@@ -47,7 +47,7 @@ Status StepIo::MoveTo(const XyzAbc& target, const std::string& why) {
 Result<cv::Mat> StepIo::GrabImage() {
   if (auto s = Check(); !s) return s.error();
   auto r = inner_.GrabImage();
-  if (r) d_.ShowImage(*r);
+  if (r) d_.ShowImage(r->clone());  // the step keeps measuring on its own copy
   return r;
 }
 
@@ -86,7 +86,7 @@ void ProgressSink::DatumHoleMeasured(const workflow::DatumMeasurement& hole, int
   o.centre_px = QPointF(hole.observation.pixel.x(), hole.observation.pixel.y());
   o.semi_axes_px = QSizeF(hole_radius_px, hole_radius_px);
   o.id = QString::fromStdString(hole.id);
-  d_.ShowImage(hole.image, {o}, -1);
+  d_.ShowImage(hole.image.clone(), {o}, -1);
   QMetaObject::invokeMethod(
       d_.controller, [c = d_.controller, text] { emit c->datumHoleMeasured(text); },
       Qt::QueuedConnection);

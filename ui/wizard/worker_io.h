@@ -33,9 +33,9 @@ struct StepDisplay {
   std::uint64_t* frame_sequence = nullptr;
   const std::atomic<bool>* stopping = nullptr;
   const std::atomic<bool>* cancel = nullptr;
-  // Pushes `image` (and its hole overlays) to the live view with the next sequence number.
-  void ShowImage(const cv::Mat& image, std::vector<HoleOverlay> holes = {},
-                 double timestamp_s = -1) const;
+  // Pushes `image` (and its hole overlays) to the live view with the next sequence number; the
+  // view keeps `image`, so a caller that goes on using its pixels passes a clone.
+  void ShowImage(cv::Mat image, std::vector<HoleOverlay> holes = {}, double timestamp_s = -1) const;
 };
 
 // A step that stopped on the operator's cancel or on the application closing: the robot made no
