@@ -39,6 +39,7 @@ find_package(Ceres 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math distributions (chi-square test)
 
 if(DRILLCAL_BUILD_TESTS)
   enable_testing()

@@ -8,7 +8,7 @@ PACKAGES=(
   cmake ninja-build g++ pkg-config file dpkg-dev
   # core
   libeigen3-dev libopencv-dev libceres-dev libsqlite3-dev libsqlitecpp-dev
-  nlohmann-json3-dev libcli11-dev
+  nlohmann-json3-dev libcli11-dev libboost-dev
   # devices
   qt6-base-dev qt6-serialport-dev libaravis-dev aravis-tools libusb-1.0-0-dev
   # ui

@@ -2,8 +2,11 @@
 
 #include "core/basedetect/ceres_refine.h"
 #include "core/basedetect/hole_frames.h"
+#include "core/geometry/gaussian_radius.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <boost/math/distributions/chi_squared.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -33,6 +36,44 @@ std::optional<BaseMethod> ParseBaseMethod(const std::string& name) {
   return std::nullopt;
 }
 
+Eigen::MatrixXd HoleCovariance::Total() const {
+  const Eigen::Index n = 3 * static_cast<Eigen::Index>(ids.size());
+  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(n, n);
+  for (const auto& p : parts) {
+    if (p.mm2.rows() == n && p.mm2.cols() == n) t += p.mm2;
+  }
+  return t;
+}
+
+Status HoleCovariance::Validate() const {
+  auto bad = [](const std::string& m) {
+    return Status(MakeError(ErrorCode::kInvalidArgument, "hole covariance: " + m));
+  };
+  if (ids.empty()) return bad("it lists no holes");
+  for (size_t i = 0; i < ids.size(); ++i) {
+    for (size_t j = i + 1; j < ids.size(); ++j) {
+      if (ids[i] == ids[j]) return bad("hole '" + ids[i] + "' is listed twice");
+    }
+  }
+  if (parts.empty()) return bad("it has no contributions");
+  const Eigen::Index n = 3 * static_cast<Eigen::Index>(ids.size());
+  for (const auto& p : parts) {
+    const std::string what = "'" + p.input + "'";
+    if (p.mm2.rows() != n || p.mm2.cols() != n)
+      return bad(what + " is " + std::to_string(p.mm2.rows()) + " x " +
+                 std::to_string(p.mm2.cols()) + ", expected " + std::to_string(n) + " x " +
+                 std::to_string(n) + " (3 rows per hole)");
+    if (!p.mm2.allFinite()) return bad(what + " has a non-finite entry");
+    const double scale = std::max(1e-30, p.mm2.cwiseAbs().maxCoeff());
+    if ((p.mm2 - p.mm2.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale)
+      return bad(what + " is not symmetric");
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (p.mm2(i, i) < 0) return bad(what + " has a negative variance");
+    }
+  }
+  return Ok{};
+}
+
 Status BaseDetectionOptions::Validate() const {
   auto bad = [](const std::string& m) { return Status(MakeError(ErrorCode::kInvalidArgument, m)); };
   if (!(std::isfinite(loss_scale_mm) && loss_scale_mm > 0))
@@ -47,6 +88,9 @@ Status BaseDetectionOptions::Validate() const {
     return bad("lever_arm_warn must be positive");
   for (const auto& t : targets_nominal) {
     if (!t.allFinite()) return bad("a target point has a non-finite coordinate");
+  }
+  if (hole_covariance) {
+    if (auto v = hole_covariance->Validate(); !v) return v;
   }
   if (loss != RobustLoss::kNone && !ceres_refine)
     return bad("a robust loss needs ceres_refine = true");
@@ -219,6 +263,221 @@ void AddConditioningWarnings(const std::vector<Matched>& m, const std::vector<si
   }
 }
 
+// P(chi2_dof >= x).
+double ChiSquareSurvival(double x, int dof) {
+  if (!(x > 0)) return 1.0;
+  boost::math::chi_squared_distribution<double> d(dof);
+  return boost::math::cdf(boost::math::complement(d, x));
+}
+
+// Covariance of the fit holes' measured coordinates (3F x 3F, fit order) from one covariance over
+// `ids`; an error names a fit hole the covariance has no rows for.
+Result<Eigen::MatrixXd> FitBlock(const Eigen::MatrixXd& full, const std::vector<std::string>& ids,
+                                 const std::vector<Matched>& m, const std::vector<size_t>& fit) {
+  std::vector<int> row(fit.size(), -1);
+  for (size_t k = 0; k < fit.size(); ++k) {
+    for (size_t i = 0; i < ids.size(); ++i) {
+      if (ids[i] == m[fit[k]].id) row[k] = static_cast<int>(i);
+    }
+    if (row[k] < 0)
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "the hole covariance has no rows for fit hole '" + m[fit[k]].id + "'");
+  }
+  const int n = static_cast<int>(fit.size());
+  Eigen::MatrixXd out(3 * n, 3 * n);
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b)
+      out.block<3, 3>(3 * a, 3 * b) = full.block<3, 3>(3 * row[a], 3 * row[b]);
+  }
+  return out;
+}
+
+// Frame covariance, program-hole errors, budget and residual test (linear propagation of the
+// estimator: its Jacobian by central differences w.r.t. every measured input it uses).
+Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& fit,
+                     const std::vector<double>& eff_w, const Rigid3& c,
+                     const BaseDetectionOptions& options, BaseDetectionSummary* s) {
+  const double h = 1e-4;  // mm (and rad for normals)
+  BaseDetectionOptions lin = options;
+  // Linearise the robust fit as a weighted fit with its final effective weights.
+  std::vector<Matched> base = m;
+  if (options.method == BaseMethod::kLeastSquares) {
+    lin.ceres_refine = false;
+    lin.loss = RobustLoss::kNone;
+    for (size_t k = 0; k < fit.size(); ++k) base[fit[k]].weight = std::max(eff_w[k], 1e-12);
+  }
+  const bool with_normal = options.method == BaseMethod::kTwoHole && options.normal_sigma_deg > 0;
+  const int nf = static_cast<int>(fit.size());
+  const int n_in = 3 * nf + (with_normal ? 2 : 0);
+  auto fail = [&] {
+    s->warnings.push_back(
+        "the covariance could not be computed: the geometry is too close to degenerate");
+    return Status(Ok{});
+  };
+  // J: d[t, r](frame) / d input, 6 x n_in.
+  Eigen::MatrixXd jac(6, n_in);
+  auto jac_col = [&](auto perturb) -> std::optional<Eigen::Matrix<double, 6, 1>> {
+    std::vector<Matched> plus = base, minus = base;
+    perturb(plus, +h);
+    perturb(minus, -h);
+    auto cp = Estimate(options.method, plus, fit, lin, nullptr, nullptr);
+    auto cm = Estimate(options.method, minus, fit, lin, nullptr, nullptr);
+    if (!cp || !cm) return std::nullopt;
+    return Eigen::Matrix<double, 6, 1>((Delta(*cp, c) - Delta(*cm, c)) / (2 * h));
+  };
+  for (int k = 0; k < nf; ++k) {
+    for (int a = 0; a < 3; ++a) {
+      auto col =
+          jac_col([&](std::vector<Matched>& v, double step) { v[fit[k]].measured(a) += step; });
+      if (!col) return fail();
+      jac.col(3 * k + a) = *col;
+    }
+  }
+  if (with_normal) {
+    const Eigen::Vector3d n = *m[fit[0]].n_measured;
+    const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
+    int col_index = 3 * nf;
+    for (const Eigen::Vector3d& dir : {u, v}) {
+      auto col = jac_col([&](std::vector<Matched>& vv, double step) {
+        vv[fit[0]].n_measured = (n + step * dir).normalized();
+      });
+      if (!col) return fail();
+      jac.col(col_index++) = *col;
+    }
+  }
+
+  // The input covariance, as named parts (their sum is the total).
+  struct Part {
+    BudgetLine line;
+    Eigen::MatrixXd in;  // n_in x n_in
+  };
+  std::vector<Part> parts;
+  if (options.hole_covariance) {
+    for (const auto& p : options.hole_covariance->parts) {
+      auto block = FitBlock(p.mm2, options.hole_covariance->ids, m, fit);
+      if (!block) return block.error();
+      Part part;
+      part.line.input = p.input;
+      part.line.source = p.source;
+      part.line.common = p.common;
+      part.in = Eigen::MatrixXd::Zero(n_in, n_in);
+      part.in.topLeftCorner(3 * nf, 3 * nf) = *block;
+      parts.push_back(std::move(part));
+    }
+  } else {
+    Part part;
+    part.line.input = "measured hole position (typed-in per-axis value)";
+    part.line.source = "hole_sigma_mm = " + Fmt("%.4g mm", options.hole_sigma_mm);
+    part.in = Eigen::MatrixXd::Zero(n_in, n_in);
+    part.in.topLeftCorner(3 * nf, 3 * nf)
+        .diagonal()
+        .setConstant(options.hole_sigma_mm * options.hole_sigma_mm);
+    parts.push_back(std::move(part));
+  }
+  if (with_normal) {
+    Part part;
+    part.line.input = "surface normal at " + m[fit[0]].id;
+    part.line.source = "normal_sigma_deg = " + Fmt("%.4g deg", options.normal_sigma_deg);
+    part.in = Eigen::MatrixXd::Zero(n_in, n_in);
+    const double sr = DegToRad(options.normal_sigma_deg);
+    part.in.bottomRightCorner(2, 2).diagonal().setConstant(sr * sr);
+    parts.push_back(std::move(part));
+  }
+  Eigen::MatrixXd sigma_in = Eigen::MatrixXd::Zero(n_in, n_in);
+  for (const auto& p : parts) sigma_in += p.in;
+  const Eigen::Matrix<double, 6, 6> cov = jac * sigma_in * jac.transpose();
+
+  auto at_target = [&](const Eigen::Vector3d& t, const Eigen::Matrix<double, 6, 6>& frame_cov) {
+    const Eigen::Vector3d pa = c * t;
+    Eigen::Matrix<double, 3, 6> j;
+    j << Eigen::Matrix3d::Identity(), -Skew(pa);
+    return Eigen::Matrix3d(j * frame_cov * j.transpose());
+  };
+  double worst = -1;
+  for (size_t k = 0; k < options.targets_nominal.size(); ++k) {
+    const Eigen::Vector3d& t = options.targets_nominal[k];
+    const Eigen::Matrix3d ct = at_target(t, cov);
+    TargetError te;
+    te.p_nominal_mm = t;
+    te.sigma_xyz_mm = ct.diagonal().cwiseMax(0).cwiseSqrt();
+    te.sigma_norm_mm = std::sqrt(std::max(0.0, ct.trace()));
+    te.radius95_mm = GaussianRadius(ct, 0.95);
+    s->target_errors.push_back(te);
+    if (te.sigma_norm_mm > worst) {
+      worst = te.sigma_norm_mm;
+      s->budget_target = static_cast<int>(k);
+    }
+  }
+  if (s->budget_target >= 0) {
+    const Eigen::Vector3d& t = options.targets_nominal[s->budget_target];
+    const double total = at_target(t, cov).trace();
+    for (const auto& p : parts) {
+      BudgetLine line = p.line;
+      const double v = std::max(0.0, at_target(t, jac * p.in * jac.transpose()).trace());
+      line.sigma_norm_mm = std::sqrt(v);
+      line.share = total > 0 ? v / total : 0;
+      s->budget.push_back(line);
+    }
+    std::stable_sort(s->budget.begin(), s->budget.end(),
+                     [](const BudgetLine& a, const BudgetLine& b) { return a.share > b.share; });
+  }
+
+  // Residual test: r = measured - C(inputs) * nominal over the fit holes; Cov(r) = A S A' with
+  // A = [I 0] - G J, G = d(C n_i)/d[t, r] = [I, -[C n_i]x].
+  {
+    Eigen::VectorXd r(3 * nf);
+    Eigen::MatrixXd g(3 * nf, 6);
+    for (int k = 0; k < nf; ++k) {
+      const Eigen::Vector3d cn = c * m[fit[k]].nominal;
+      r.segment<3>(3 * k) = m[fit[k]].measured - cn;
+      g.block<3, 3>(3 * k, 0) = Eigen::Matrix3d::Identity();
+      g.block<3, 3>(3 * k, 3) = -Skew(cn);
+    }
+    Eigen::MatrixXd a = -g * jac;
+    a.leftCols(3 * nf) += Eigen::MatrixXd::Identity(3 * nf, 3 * nf);
+    const Eigen::MatrixXd cr = a * sigma_in * a.transpose();
+    // Degrees of freedom of the residuals: lsq 3 N - 6; direct: the 3 coordinates of P2 and P3
+    // the frame does not fix; two-hole: the P1-P2 distance. Cov(r) has that rank; its other
+    // eigenvalues are zero up to the Jacobian's rounding, so the largest `dof` are used.
+    int dof = 0;
+    switch (options.method) {
+      case BaseMethod::kLeastSquares:
+        dof = 3 * nf - 6;
+        break;
+      case BaseMethod::kDirect:
+        dof = 3;
+        break;
+      case BaseMethod::kTwoHole:
+        dof = 1;
+        break;
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (cr + cr.transpose()));
+    const Eigen::Index dim = es.eigenvalues().size();
+    if (dof > 0 && dof <= dim && es.eigenvalues()(dim - 1) > 0) {
+      ResidualTest test;
+      double chi = 0;
+      for (Eigen::Index i = dim - dof; i < dim; ++i) {
+        const double l = es.eigenvalues()(i);
+        if (!(l > 0)) continue;
+        const double proj = es.eigenvectors().col(i).dot(r);
+        chi += proj * proj / l;
+        ++test.dof;
+      }
+      if (test.dof > 0) {
+        test.chi_square = chi;
+        test.variance_factor = chi / test.dof;
+        test.p_value = ChiSquareSurvival(chi, test.dof);
+        s->residual_test = test;
+      }
+    }
+  }
+
+  Eigen::Matrix<double, 6, 6> scale = Eigen::Matrix<double, 6, 6>::Identity();
+  for (int k = 3; k < 6; ++k) scale(k, k) = 180.0 / kPi;
+  s->covariance = scale * cov * scale;
+  return Ok{};
+}
+
 }  // namespace
 
 Result<BaseDetectionSummary> DetectBase(const HoleList& nominal, const HoleList& measured,
@@ -313,73 +572,8 @@ Result<BaseDetectionSummary> DetectBase(const HoleList& nominal, const HoleList&
 
   AddConditioningWarnings(m, fit, options.method, options, &s.warnings);
 
-  // Covariance by central differences of the estimator w.r.t. every measured input it uses.
-  if (options.hole_sigma_mm > 0) {
-    const double h = 1e-4;  // mm (and rad for normals)
-    Eigen::Matrix<double, 6, 6> cov = Eigen::Matrix<double, 6, 6>::Zero();
-    BaseDetectionOptions lin = options;
-    // Linearise the robust fit as a weighted fit with its final effective weights.
-    std::vector<Matched> base = m;
-    if (options.method == BaseMethod::kLeastSquares) {
-      lin.ceres_refine = false;
-      lin.loss = RobustLoss::kNone;
-      for (size_t k = 0; k < fit.size(); ++k) base[fit[k]].weight = std::max(eff_w[k], 1e-12);
-    }
-    auto jac_col = [&](auto perturb) -> Result<Eigen::Matrix<double, 6, 1>> {
-      std::vector<Matched> plus = base, minus = base;
-      perturb(plus, +h);
-      perturb(minus, -h);
-      auto cp = Estimate(options.method, plus, fit, lin, nullptr, nullptr);
-      auto cm = Estimate(options.method, minus, fit, lin, nullptr, nullptr);
-      if (!cp || !cm)
-        return MakeError(ErrorCode::kDegenerateGeometry, "the covariance could not be linearised");
-      return Eigen::Matrix<double, 6, 1>((Delta(*cp, c) - Delta(*cm, c)) / (2 * h));
-    };
-    bool ok = true;
-    for (size_t i : fit) {
-      for (int k = 0; k < 3; ++k) {
-        auto col = jac_col([&](std::vector<Matched>& v, double step) { v[i].measured(k) += step; });
-        if (!col) {
-          ok = false;
-          break;
-        }
-        cov += options.hole_sigma_mm * options.hole_sigma_mm * (*col) * col->transpose();
-      }
-    }
-    if (options.method == BaseMethod::kTwoHole && options.normal_sigma_deg > 0 && ok) {
-      const Eigen::Vector3d n = *m[fit[0]].n_measured;
-      const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
-      for (const Eigen::Vector3d& dir : {u, v}) {
-        auto col = jac_col([&](std::vector<Matched>& vv, double step) {
-          vv[fit[0]].n_measured = (n + step * dir).normalized();
-        });
-        if (!col) {
-          ok = false;
-          break;
-        }
-        const double sr = DegToRad(options.normal_sigma_deg);
-        cov += sr * sr * (*col) * col->transpose();
-      }
-    }
-    if (ok) {
-      for (const auto& t : options.targets_nominal) {
-        const Eigen::Vector3d pa = c * t;
-        Eigen::Matrix<double, 3, 6> j;
-        j << Eigen::Matrix3d::Identity(), -Skew(pa);
-        const Eigen::Matrix3d ct = j * cov * j.transpose();
-        TargetError te;
-        te.p_nominal_mm = t;
-        te.sigma_xyz_mm = ct.diagonal().cwiseMax(0).cwiseSqrt();
-        te.sigma_norm_mm = std::sqrt(std::max(0.0, ct.trace()));
-        s.target_errors.push_back(te);
-      }
-      Eigen::Matrix<double, 6, 6> scale = Eigen::Matrix<double, 6, 6>::Identity();
-      for (int k = 3; k < 6; ++k) scale(k, k) = 180.0 / kPi;
-      s.covariance = scale * cov * scale;
-    } else {
-      s.warnings.push_back(
-          "the covariance could not be computed: the geometry is too close to degenerate");
-    }
+  if (options.hole_sigma_mm > 0 || options.hole_covariance) {
+    if (auto st = AddCovariance(m, fit, eff_w, c, options, &s); !st) return st.error();
   }
   return s;
 }

@@ -23,6 +23,25 @@ enum class BaseMethod {
 const char* BaseMethodName(BaseMethod method);
 std::optional<BaseMethod> ParseBaseMethod(const std::string& name);
 
+// One input of the uncertainty budget and its contribution to the covariance of the measured holes
+// (docs/UNCERTAINTY.md): an input common to all holes (a calibration value) fills the off-diagonal
+// blocks, a per-hole input (robot pose, laser reading, detector centre) only the hole's own block.
+struct CovarianceContribution {
+  std::string input;    // "robot position repeatability", ...
+  std::string source;   // where its value came from, with the value
+  Eigen::MatrixXd mm2;  // 3N x 3N, rows/columns (x, y, z) of each hole in HoleCovariance::ids
+  bool common = false;  // shared by all holes (correlated), else independent per hole
+};
+
+// Covariance of the measured hole positions (robot base, mm^2), as a sum of named contributions.
+struct HoleCovariance {
+  std::vector<std::string> ids;               // hole order of the rows, 3 rows per hole
+  std::vector<CovarianceContribution> parts;  // their sum is the covariance
+  Eigen::MatrixXd Total() const;
+  // Checks sizes (3 ids.size() square, every part), finiteness and symmetry; unique ids.
+  Status Validate() const;
+};
+
 // Robust loss of the optional Ceres refinement.
 enum class RobustLoss { kNone, kHuber, kCauchy };
 
@@ -32,8 +51,12 @@ struct BaseDetectionOptions {
   RobustLoss loss = RobustLoss::kNone;  // lsq + ceres_refine: robust loss on per-hole residual
   double loss_scale_mm = 0.05;          // scale of the robust loss, mm (> 0)
   double hole_sigma_mm = 0.0;           // per-axis standard uncertainty of each measured hole, mm;
-                                        // > 0 enables the covariance and target errors
+                                        // > 0 (or hole_covariance) enables the covariance
+                                        // and target errors
   double normal_sigma_deg = 0.0;  // two-hole: standard uncertainty of the measured normal, deg
+  // The full covariance of the measured holes from the uncertainty budget; when present it
+  // replaces hole_sigma_mm (which then only describes a typed-in, independent per-axis value).
+  std::optional<HoleCovariance> hole_covariance;
   std::vector<Eigen::Vector3d>
       targets_nominal;  // program holes (nominal, base mm) for error prediction
   double collinearity_warn =
@@ -57,11 +80,29 @@ struct DistanceCheck {
   double nominal_mm = 0, measured_mm = 0, diff_mm = 0;  // diff = measured - nominal
 };
 
-// Predicted position error of a program hole after compensation (1 sigma, base axes, mm).
+// Predicted position error of a program hole after compensation (base axes, mm).
 struct TargetError {
   Eigen::Vector3d p_nominal_mm = Eigen::Vector3d::Zero();
-  Eigen::Vector3d sigma_xyz_mm = Eigen::Vector3d::Zero();
-  double sigma_norm_mm = 0;  // sqrt(trace of the 3x3 covariance): radial 1-sigma
+  Eigen::Vector3d sigma_xyz_mm =
+      Eigen::Vector3d::Zero();  // standard uncertainty per axis (1 sigma)
+  double sigma_norm_mm = 0;     // sqrt(trace of the 3x3 covariance): rms radial error (holds ~61 %)
+  double radius95_mm = 0;       // radius of the sphere holding 95 % of the 3D error distribution
+};
+
+// One line of the uncertainty budget at the worst program hole.
+struct BudgetLine {
+  std::string input, source;
+  bool common = false;       // shared by all holes
+  double sigma_norm_mm = 0;  // sqrt(trace) of this input's share of the error covariance there
+  double share = 0;          // its fraction of the total variance (trace) there, 0..1
+};
+
+// The a-posteriori test of the fit against the budget (needs redundancy: dof > 0).
+struct ResidualTest {
+  double chi_square = 0;       // r' pinv(Cov(r)) r over the fit holes' residuals
+  int dof = 0;                 // rank of Cov(r): 3 N - 6 for lsq
+  double variance_factor = 0;  // chi_square / dof (expected 1)
+  double p_value = 0;          // P(chi2_dof >= chi_square): small = residuals larger than budgeted
 };
 
 struct BaseDetectionSummary {
@@ -78,7 +119,12 @@ struct BaseDetectionSummary {
   // C' = [exp(r) | t] * C in base coordinates; present when hole_sigma_mm > 0.
   std::optional<Eigen::Matrix<double, 6, 6>> covariance;
   std::vector<TargetError> target_errors;  // one per options.targets_nominal
-  int ceres_iterations = 0;                // lsq + ceres_refine only
+  // Each budget input's share of the predicted error at the worst program hole (largest
+  // sigma_norm_mm); present with hole_covariance (or the one typed-in hole_sigma_mm line).
+  std::vector<BudgetLine> budget;
+  int budget_target = -1;  // index into target_errors of that hole
+  std::optional<ResidualTest> residual_test;
+  int ceres_iterations = 0;  // lsq + ceres_refine only
 };
 
 // Compensation frame actual_from_nominal from nominal and measured holes, matched by id.

@@ -24,6 +24,30 @@ nlohmann::json WriteValue(const Eigen::Matrix<double, 6, 6>& v) {
   return rows;
 }
 
+nlohmann::json WriteValue(const Eigen::MatrixXd& v) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < v.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index c = 0; c < v.cols(); ++c) row.push_back(v(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+void ReadValue(const nlohmann::json& j, Eigen::MatrixXd& out) {
+  std::vector<std::vector<double>> rows;
+  Decode(j, rows);
+  const size_t cols = rows.empty() ? 0 : rows[0].size();
+  for (const auto& r : rows) {
+    if (r.size() != cols) throw CodecError("expected rows of equal length");
+  }
+  out.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(cols));
+  for (size_t r = 0; r < rows.size(); ++r) {
+    for (size_t c = 0; c < cols; ++c)
+      out(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = rows[r][c];
+  }
+}
+
 void ReadValue(const nlohmann::json& j, Rigid3& out) {
   auto r = RigidFromJson(j);
   if (!r) throw CodecError(r.error().message);

@@ -117,6 +117,7 @@ nlohmann::json Write(const M& v);
 
 nlohmann::json WriteValue(const Rigid3& v);                       // json_fields.cpp
 nlohmann::json WriteValue(const Eigen::Matrix<double, 6, 6>& v);  // rows
+nlohmann::json WriteValue(const Eigen::MatrixXd& v);              // rows
 inline nlohmann::json WriteValue(const Eigen::Vector2d& v) { return Vec(v); }
 inline nlohmann::json WriteValue(const Eigen::Vector3d& v) { return Vec(v); }
 
@@ -149,7 +150,8 @@ nlohmann::json Write(const M& v) {
     return nullptr;
   } else if constexpr (std::is_same_v<M, Rigid3> || std::is_same_v<M, Eigen::Vector2d> ||
                        std::is_same_v<M, Eigen::Vector3d> ||
-                       std::is_same_v<M, Eigen::Matrix<double, 6, 6>>) {
+                       std::is_same_v<M, Eigen::Matrix<double, 6, 6>> ||
+                       std::is_same_v<M, Eigen::MatrixXd>) {
     return WriteValue(v);
   } else if constexpr (requires {
                          v.begin();
@@ -182,6 +184,7 @@ void Read(const nlohmann::json& j, M& out);
 
 void ReadValue(const nlohmann::json& j, Rigid3& out);                       // json_fields.cpp
 void ReadValue(const nlohmann::json& j, Eigen::Matrix<double, 6, 6>& out);  // 6 rows of 6
+void ReadValue(const nlohmann::json& j, Eigen::MatrixXd& out);              // rows of equal length
 
 template <class M>
 void Read(const nlohmann::json& j, M& out) {
@@ -262,7 +265,8 @@ void Read(const nlohmann::json& j, M& out) {
     }
     throw CodecError("unknown " + std::string(NamesOf<M>::what) + " '" + s + "' (" + names + ")");
   } else if constexpr (std::is_same_v<M, Rigid3> ||
-                       std::is_same_v<M, Eigen::Matrix<double, 6, 6>>) {
+                       std::is_same_v<M, Eigen::Matrix<double, 6, 6>> ||
+                       std::is_same_v<M, Eigen::MatrixXd>) {
     ReadValue(j, out);
   } else if constexpr (std::is_same_v<M, double> || std::is_same_v<M, int> ||
                        std::is_same_v<M, bool> || std::is_same_v<M, std::string> ||

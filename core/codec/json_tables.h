@@ -79,6 +79,19 @@ struct FieldsOf<Hole> {
 
 // ---- base detection ----
 template <>
+struct FieldsOf<CovarianceContribution> {
+  using T = CovarianceContribution;
+  static constexpr auto fields =
+      std::make_tuple(Required("input", &T::input), Optional("source", &T::source),
+                      Required("mm2", &T::mm2), Optional("common", &T::common));
+};
+template <>
+struct FieldsOf<HoleCovariance> {
+  using T = HoleCovariance;
+  static constexpr auto fields =
+      std::make_tuple(Required("ids", &T::ids), Required("parts", &T::parts));
+};
+template <>
 struct FieldsOf<BaseDetectionOptions> {
   using T = BaseDetectionOptions;
   static constexpr auto fields =
@@ -88,7 +101,8 @@ struct FieldsOf<BaseDetectionOptions> {
                       Optional("normal_sigma_deg", &T::normal_sigma_deg),
                       Optional("targets_nominal", &T::targets_nominal),
                       Optional("collinearity_warn", &T::collinearity_warn),
-                      Optional("lever_arm_warn", &T::lever_arm_warn));
+                      Optional("lever_arm_warn", &T::lever_arm_warn),
+                      Optional("hole_covariance", &T::hole_covariance));
 };
 template <>
 struct FieldsOf<HoleResidual> {
@@ -108,9 +122,23 @@ struct FieldsOf<DistanceCheck> {
 template <>
 struct FieldsOf<TargetError> {
   using T = TargetError;
-  static constexpr auto fields = std::make_tuple(Required("p_nominal_mm", &T::p_nominal_mm),
-                                                 Required("sigma_xyz_mm", &T::sigma_xyz_mm),
-                                                 Required("sigma_norm_mm", &T::sigma_norm_mm));
+  static constexpr auto fields = std::make_tuple(
+      Required("p_nominal_mm", &T::p_nominal_mm), Required("sigma_xyz_mm", &T::sigma_xyz_mm),
+      Required("sigma_norm_mm", &T::sigma_norm_mm), Optional("radius95_mm", &T::radius95_mm));
+};
+template <>
+struct FieldsOf<BudgetLine> {
+  using T = BudgetLine;
+  static constexpr auto fields = std::make_tuple(
+      Required("input", &T::input), Optional("source", &T::source), Optional("common", &T::common),
+      Required("sigma_norm_mm", &T::sigma_norm_mm), Required("share", &T::share));
+};
+template <>
+struct FieldsOf<ResidualTest> {
+  using T = ResidualTest;
+  static constexpr auto fields = std::make_tuple(
+      Required("chi_square", &T::chi_square), Required("dof", &T::dof),
+      Required("variance_factor", &T::variance_factor), Required("p_value", &T::p_value));
 };
 // One schema for a base-detection result everywhere: session files, `solve --json`,
 // `session show --json` and the JSON export (docs/SESSIONS.md, "Base-detection result").
@@ -125,7 +153,8 @@ struct FieldsOf<BaseDetectionSummary> {
       Required("check_max_mm", &T::check_max_mm), Required("distances", &T::distances),
       Required("warnings", &T::warnings), Optional("covariance", &T::covariance),
       Optional("target_errors", &T::target_errors),
-      Optional("ceres_iterations", &T::ceres_iterations));
+      Optional("ceres_iterations", &T::ceres_iterations), Optional("budget", &T::budget),
+      Optional("budget_target", &T::budget_target), Optional("residual_test", &T::residual_test));
 };
 template <>
 struct FieldsOf<Acceptance> {
@@ -149,6 +178,16 @@ struct FieldsOf<BaseAcceptanceLimits> {
 
 // ---- measuring head ----
 template <>
+struct FieldsOf<HeadUncertainty> {
+  using T = HeadUncertainty;
+  static constexpr auto fields =
+      std::make_tuple(Optional("px_per_mm", &T::px_per_mm), Optional("spindle_mm", &T::spindle_mm),
+                      Optional("camera_rotation_deg", &T::camera_rotation_deg),
+                      Optional("laser_beam_angle_deg", &T::laser_beam_angle_deg),
+                      Optional("laser_zero_mm", &T::laser_zero_mm),
+                      Optional("laser_reading_mm", &T::laser_reading_mm));
+};
+template <>
 struct FieldsOf<HeadCalibration> {
   using T = HeadCalibration;
   // A stored calibration is data: every field is required, except the approach axis that files
@@ -163,7 +202,8 @@ struct FieldsOf<HeadCalibration> {
       Required("laser_reading_sign", &T::laser_reading_sign),
       Required("laser_zero_mm", &T::laser_zero_mm),
       Required("safety_height_mm", &T::safety_height_mm),
-      Required("camera_standoff_mm", &T::camera_standoff_mm));
+      Required("camera_standoff_mm", &T::camera_standoff_mm),
+      Optional("uncertainty", &T::uncertainty));
 };
 template <>
 struct FieldsOf<HoleObservation> {

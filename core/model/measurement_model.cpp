@@ -6,6 +6,11 @@
 
 namespace drillcal {
 
+bool HeadUncertainty::Known() const {
+  return px_per_mm > 0 || spindle_mm > 0 || camera_rotation_deg > 0 || laser_beam_angle_deg > 0 ||
+         laser_zero_mm > 0 || laser_reading_mm > 0;
+}
+
 Status HeadCalibration::Validate() const {
   auto bad = [](const char* m) { return Status(MakeError(ErrorCode::kInvalidArgument, m)); };
   if (!(std::isfinite(px_per_mm) && px_per_mm > 0))
@@ -24,6 +29,12 @@ Status HeadCalibration::Validate() const {
     return bad("head calibration: the laser zero or safety height is not finite");
   if (!(std::isfinite(camera_standoff_mm) && camera_standoff_mm >= 0))
     return bad("head calibration: the camera standoff must be >= 0");
+  const HeadUncertainty& u = uncertainty;
+  for (double v : {u.px_per_mm, u.spindle_mm, u.camera_rotation_deg, u.laser_beam_angle_deg,
+                   u.laser_zero_mm, u.laser_reading_mm}) {
+    if (!(std::isfinite(v) && v >= 0))
+      return bad("head calibration: an uncertainty is negative or not finite");
+  }
   return Ok{};
 }
 

@@ -23,6 +23,19 @@ std::optional<ToolApproachAxis> ParseToolApproachAxis(const std::string& name);
 // frame.
 Eigen::Matrix3d ToolFromHeadRotation(ToolApproachAxis a);
 
+// Standard uncertainties (1 sigma) of a calibrated head's parameters; the same for every hole
+// measured with it, so they correlate the holes (docs/UNCERTAINTY.md). Zero = not known.
+struct HeadUncertainty {
+  double px_per_mm = 0;   // pixel scale, px/mm
+  double spindle_mm = 0;  // spindle_in_visual_mm, per visual axis (isotropic in the plane), mm
+  double camera_rotation_deg = 0;   // theta
+  double laser_beam_angle_deg = 0;  // theta_z
+  double laser_zero_mm = 0;         // s_z0, reading units (mm)
+  double laser_reading_mm = 0;      // one laser reading (its noise)
+  // True when any value is set (a calibration stored before the budget existed has none).
+  bool Known() const;
+};
+
 // Calibrated parameters of the measuring head (see docs/MODEL.md for every frame and sign).
 // Tool frame: the robot's TCP (pressure-foot tip on the spindle axis). Head frame: the tool frame
 // turned so that +Z points along the spindle towards the workpiece. Visual frame: origin on the
@@ -40,6 +53,7 @@ struct HeadCalibration {
   double safety_height_mm = 0.0;               // TCP-to-surface distance at s_z0, along tool +Z
   double camera_standoff_mm = 0.0;             // optical centre to surface at the safety height;
                                                // > 0 corrects the scale for depth, 0 = telecentric
+  HeadUncertainty uncertainty;                 // of the values above, from the calibration steps
   // Checks the fields (finite, positive scale, beam angle in (0, 90]).
   Status Validate() const;
 };

@@ -1,0 +1,74 @@
+#pragma once
+
+// The uncertainty budget of the measured datum holes (GUM, docs/UNCERTAINTY.md): every input of
+// HoleInBase with its standard uncertainty, propagated with the model's Jacobian into the
+// covariance of all measured holes together. Calibration inputs are common to all holes (their
+// contributions fill the off-diagonal blocks); robot, laser and detector inputs are per hole.
+
+#include "core/basedetect/base_detection.h"
+#include "core/common/result.h"
+#include "core/model/measurement_model.h"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace drillcal {
+
+// ISO 9283 pose repeatability RP = mean + 3 std of the distances to the barycentre; for an
+// isotropic Gaussian scatter with per-axis sigma that is (2 sqrt(2/pi) + 3 sqrt(3 - 8/pi)) sigma.
+inline constexpr double kRpPerSigma = 3.616;
+
+// What the cell declares about its robot (datasheet or acceptance test), per move.
+struct RobotUncertainty {
+  double repeatability_mm = 0;       // ISO 9283 RP, mm
+  double orientation_sigma_deg = 0;  // 1-sigma orientation scatter about each base axis, deg
+  double PositionSigmaMm() const { return repeatability_mm / kRpPerSigma; }
+};
+
+// One measured hole: what the head reported and how well the detector and laser did.
+struct BudgetHole {
+  std::string id;
+  HoleObservation observation;
+  double pixel_sigma_px = 0;  // detector: standard uncertainty of each centre coordinate, px
+  double laser_sigma_mm = 0;  // the (averaged) laser reading of this capture, mm
+};
+
+// Names of the budget inputs (one spelling in the GUI, CLI, sessions and docs).
+namespace budget_input {
+inline constexpr const char* kDetector = "hole centre in the image (detector fit)";
+inline constexpr const char* kLaserReading = "laser reading at the hole";
+inline constexpr const char* kRobotPosition = "robot position repeatability at the hole";
+inline constexpr const char* kRobotOrientation = "robot orientation repeatability at the hole";
+inline constexpr const char* kPixelScale = "pixel scale (plate scale)";
+inline constexpr const char* kSpindle = "spindle offset (position calibration)";
+inline constexpr const char* kCameraRotation = "camera rotation (direction calibration)";
+inline constexpr const char* kBeamAngle = "laser beam angle (laser calibration)";
+inline constexpr const char* kLaserZero = "laser zero s_z0";
+}  // namespace budget_input
+
+// d HoleInBase / d input for one hole (3 x 1 per scalar input), by central differences with
+// steps scaled to each input (truncation error below 1e-9 of the value; tests check it against
+// closed-form partials). Robot pose columns are exact: position -> I, orientation about the base
+// axes at the TCP -> -[R p_tool]x.
+struct HoleJacobian {
+  Eigen::Matrix<double, 3, 2> pixel;                // per px
+  Eigen::Vector3d laser = Eigen::Vector3d::Zero();  // per mm of reading
+  Eigen::Matrix3d robot_position = Eigen::Matrix3d::Identity();  // per mm
+  Eigen::Matrix3d robot_orientation = Eigen::Matrix3d::Zero();   // per rad
+  Eigen::Vector3d px_per_mm = Eigen::Vector3d::Zero();           // per px/mm
+  Eigen::Matrix<double, 3, 2> spindle;                           // per mm (visual x, y)
+  Eigen::Vector3d camera_rotation = Eigen::Vector3d::Zero();     // per deg
+  Eigen::Vector3d beam_angle = Eigen::Vector3d::Zero();          // per deg
+  Eigen::Vector3d laser_zero = Eigen::Vector3d::Zero();          // per mm
+};
+HoleJacobian HoleInBaseJacobian(const HoleObservation& obs, const HeadCalibration& cal);
+
+// The covariance of the measured holes (in `holes` order) as one part per budget input; inputs
+// with zero uncertainty are left out. Error when a value is negative or not finite, or no hole.
+Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
+                                           const HeadCalibration& cal,
+                                           const RobotUncertainty& robot);
+
+}  // namespace drillcal

@@ -1,0 +1,214 @@
+#include "core/uncertainty/hole_budget.h"
+
+#include "core/basedetect/base_detection.h"
+#include "core/geometry/rotation.h"
+
+#include <Eigen/Dense>
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+using namespace drillcal;
+
+namespace {
+
+HeadCalibration Head() {
+  HeadCalibration c;
+  c.approach_axis = ToolApproachAxis::kZ;
+  c.px_per_mm = 50.11;
+  c.image_centre_px = {799.5, 599.5};
+  c.spindle_in_visual_mm = {-186.6, 106.2};
+  c.camera_mount_deg = 90;
+  c.camera_rotation_deg = 0.35;
+  c.laser_beam_angle_deg = 74.2;
+  c.laser_reading_sign = -1;
+  c.laser_zero_mm = 1.2;
+  c.safety_height_mm = 45;
+  c.uncertainty.px_per_mm = 0.02;
+  c.uncertainty.spindle_mm = 0.01;
+  c.uncertainty.camera_rotation_deg = 0.01;
+  c.uncertainty.laser_beam_angle_deg = 0.05;
+  c.uncertainty.laser_zero_mm = 0.004;
+  return c;
+}
+
+// Four holes on a panel, seen from poses with the tool pointing down (A, B, C in degrees).
+std::vector<BudgetHole> Holes() {
+  const std::vector<XyzAbc> poses = {{1650, 250, 565, 0, 180, 0},
+                                     {1950, 260, 560, 10, 179, 0.5},
+                                     {1660, 650, 570, -20, 180.5, -0.3},
+                                     {2000, 640, 566, 35, 179.5, 0.2}};
+  std::vector<BudgetHole> out;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    BudgetHole h;
+    h.id = "P" + std::to_string(i + 1);
+    h.observation.pixel = {812.0 + 7 * i, 590.0 - 5 * i};
+    h.observation.laser_mm = 1.0 + 0.3 * i;
+    h.observation.base_from_tool = poses[i];
+    h.pixel_sigma_px = 0.05 + 0.01 * i;
+    h.laser_sigma_mm = 0.003;
+    out.push_back(h);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("HoleInBaseJacobian: agrees with the closed-form partials of the model") {
+  const HeadCalibration cal = Head();
+  const auto h = Holes()[1];
+  const auto j = HoleInBaseJacobian(h.observation, cal);
+  const Eigen::Matrix3d r = RigidFromXyzAbc(h.observation.base_from_tool).linear();
+  const double a = DegToRad(cal.camera_mount_deg + cal.camera_rotation_deg);
+  Eigen::Matrix<double, 3, 2> rot = Eigen::Matrix<double, 3, 2>::Zero();
+  rot << std::cos(a), -std::sin(a), std::sin(a), std::cos(a), 0, 0;
+  // telecentric: p_head = (R2 ((px - c) / s - spindle), h - sign (l - z0) sin(theta_z))
+  CHECK((j.spindle - r * -rot).norm() < 1e-8);
+  CHECK((j.pixel - r * rot / cal.px_per_mm).norm() < 1e-8);
+  const double st = std::sin(DegToRad(cal.laser_beam_angle_deg));
+  CHECK((j.laser - r * Eigen::Vector3d(0, 0, -cal.laser_reading_sign * st)).norm() < 1e-8);
+  CHECK((j.laser_zero + j.laser).norm() < 1e-8);
+  const Eigen::Vector2d v = (h.observation.pixel - cal.image_centre_px) / cal.px_per_mm;
+  CHECK((j.px_per_mm - r * rot * (-v / cal.px_per_mm)).norm() < 1e-7);
+  const double ct = std::cos(DegToRad(cal.laser_beam_angle_deg)) * DegToRad(1.0);
+  CHECK((j.beam_angle -
+         r * Eigen::Vector3d(0, 0,
+                             -cal.laser_reading_sign *
+                                 (h.observation.laser_mm - cal.laser_zero_mm) * ct))
+            .norm() < 1e-8);
+}
+
+TEST_CASE("PropagateHoleBudget: covariance and cross-covariance agree with sampling every input") {
+  const HeadCalibration cal = Head();
+  const auto holes = Holes();
+  const RobotUncertainty robot{0.08, 0.005};
+  auto cov = PropagateHoleBudget(holes, cal, robot);
+  REQUIRE(cov.ok());
+  REQUIRE(cov->Validate().ok());
+  const Eigen::MatrixXd predicted = cov->Total();
+  // Every input drawn independently; the calibration once per trial (shared by the holes).
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g;
+  const int trials = 40000;
+  const Eigen::Index n = static_cast<Eigen::Index>(holes.size());
+  Eigen::MatrixXd acc = Eigen::MatrixXd::Zero(3 * n, 3 * n);
+  Eigen::VectorXd mean_ref(3 * n);
+  for (Eigen::Index i = 0; i < n; ++i) mean_ref.segment<3>(3 * i) = HoleInBase(holes[i].observation, cal);
+  const double sp = robot.PositionSigmaMm(), so = DegToRad(robot.orientation_sigma_deg);
+  for (int t = 0; t < trials; ++t) {
+    HeadCalibration c = cal;
+    const auto& u = cal.uncertainty;
+    c.px_per_mm += u.px_per_mm * g(rng);
+    c.spindle_in_visual_mm += u.spindle_mm * Eigen::Vector2d(g(rng), g(rng));
+    c.camera_rotation_deg += u.camera_rotation_deg * g(rng);
+    c.laser_beam_angle_deg += u.laser_beam_angle_deg * g(rng);
+    c.laser_zero_mm += u.laser_zero_mm * g(rng);
+    Eigen::VectorXd x(3 * n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      HoleObservation o = holes[i].observation;
+      o.pixel += holes[i].pixel_sigma_px * Eigen::Vector2d(g(rng), g(rng));
+      o.laser_mm += holes[i].laser_sigma_mm * g(rng);
+      const Rigid3 pose = RigidFromXyzAbc(o.base_from_tool);
+      const Rigid3 moved = MakeRigid(
+          RotationFromRotationVector(so * Eigen::Vector3d(g(rng), g(rng), g(rng))) * pose.linear(),
+          pose.translation() + sp * Eigen::Vector3d(g(rng), g(rng), g(rng)));
+      x.segment<3>(3 * i) = moved * HoleInTool(o.pixel, o.laser_mm, c);
+    }
+    const Eigen::VectorXd d = x - mean_ref;
+    acc += d * d.transpose();
+  }
+  const Eigen::MatrixXd sampled = acc / trials;
+  // Standard error of a sampled covariance entry: ~ sqrt((s_ii s_jj + s_ij^2) / trials).
+  for (Eigen::Index a = 0; a < 3 * n; ++a) {
+    for (Eigen::Index b = 0; b < 3 * n; ++b) {
+      const double se =
+          std::sqrt((predicted(a, a) * predicted(b, b) + predicted(a, b) * predicted(a, b)) /
+                    trials);
+      INFO("entry " << a << "," << b << ": predicted " << predicted(a, b) << " sampled "
+                    << sampled(a, b));
+      CHECK(std::abs(sampled(a, b) - predicted(a, b)) < 5 * se + 1e-9);
+    }
+  }
+  // The calibration inputs correlate the holes: the cross block of P1/P2 is not zero.
+  CHECK(predicted.block<3, 3>(0, 3).cwiseAbs().maxCoeff() > 1e-5);
+  // Inputs: the four per-hole ones and the five calibration ones.
+  CHECK(cov->parts.size() == 9);
+}
+
+TEST_CASE("PropagateHoleBudget: bad input gets a clear message") {
+  auto holes = Holes();
+  const HeadCalibration cal = Head();
+  CHECK(!PropagateHoleBudget({}, cal, {0.06, 0}).ok());
+  CHECK(!PropagateHoleBudget(holes, cal, {-1, 0}).ok());
+  holes[2].pixel_sigma_px = std::nan("");
+  auto r = PropagateHoleBudget(holes, cal, {0.06, 0});
+  REQUIRE(!r.ok());
+  CHECK(r.error().message.find("P3") != std::string::npos);
+  HeadCalibration zero = Head();
+  zero.uncertainty = {};
+  auto none = PropagateHoleBudget(Holes(), zero, {});
+  for (auto& h : holes) h.pixel_sigma_px = 0, h.laser_sigma_mm = 0;
+  CHECK(!PropagateHoleBudget(holes, zero, {}).ok());
+}
+
+TEST_CASE("DetectBase with the budget's covariance: 95 % radius covers 95 % of frames and the "
+          "residual test has variance factor 1") {
+  // Truth: nominal holes moved by C; the measured holes are the truth plus an error drawn from the
+  // budget's covariance (Cholesky), so the frame's prediction can be checked by sampling.
+  const HeadCalibration cal = Head();
+  auto budget_holes = Holes();
+  auto cov = PropagateHoleBudget(budget_holes, cal, {0.08, 0.005});
+  REQUIRE(cov.ok());
+  const Eigen::MatrixXd total = cov->Total();
+  const Eigen::MatrixXd l = total.llt().matrixL();
+  const Rigid3 truth = RigidFromXyzAbc({12, -5, -12, -0.3, -0.05, -0.01});
+  HoleList nominal;
+  for (const auto& h : budget_holes) {
+    Hole x;
+    x.id = h.id;
+    x.p_mm = truth.inverse() * HoleInBase(h.observation, cal);
+    nominal.push_back(x);
+  }
+  BaseDetectionOptions o;
+  o.method = BaseMethod::kLeastSquares;
+  o.hole_covariance = *cov;
+  o.targets_nominal = {nominal[0].p_mm + Eigen::Vector3d(200, 100, 0),
+                       nominal[0].p_mm + Eigen::Vector3d(900, -400, 30)};
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g;
+  const int trials = 2000;
+  int inside = 0, count = 0;
+  double chi_sum = 0;
+  for (int t = 0; t < trials; ++t) {
+    Eigen::VectorXd z(total.rows());
+    for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = g(rng);
+    const Eigen::VectorXd e = l * z;
+    HoleList measured = nominal;
+    for (size_t i = 0; i < measured.size(); ++i)
+      measured[i].p_mm = truth * nominal[i].p_mm + e.segment<3>(3 * static_cast<Eigen::Index>(i));
+    auto r = DetectBase(nominal, measured, o);
+    REQUIRE(r.ok());
+    REQUIRE(r->residual_test);
+    CHECK(r->residual_test->dof == 6);
+    chi_sum += r->residual_test->variance_factor;
+    for (size_t k = 0; k < o.targets_nominal.size(); ++k) {
+      const double err =
+          (r->actual_from_nominal * o.targets_nominal[k] - truth * o.targets_nominal[k]).norm();
+      inside += err <= r->target_errors[k].radius95_mm;
+      ++count;
+    }
+    if (t == 0) {
+      double share = 0;
+      for (const auto& b : r->budget) share += b.share;
+      CHECK(share == Approx(1.0).epsilon(1e-9));
+      CHECK(r->budget.size() == cov->parts.size());
+      CHECK(r->budget_target >= 0);
+    }
+  }
+  const double coverage = static_cast<double>(inside) / count;
+  INFO("coverage " << coverage << ", mean variance factor " << chi_sum / trials);
+  CHECK(coverage == Approx(0.95).margin(0.015));
+  CHECK(chi_sum / trials == Approx(1.0).margin(0.08));
+}
