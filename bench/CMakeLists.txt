@@ -9,3 +9,8 @@ if(DRILLCAL_BUILD_TESTS)
   add_test(NAME bench/vision_smoke COMMAND bench_vision --quick)
   set_tests_properties(bench/vision_smoke PROPERTIES TIMEOUT 120)
 endif()
+
+add_executable(bench_uncertainty bench_uncertainty.cpp)
+target_link_libraries(bench_uncertainty PRIVATE drillcal_core)
+target_include_directories(bench_uncertainty PRIVATE ${PROJECT_SOURCE_DIR})
+drillcal_set_warnings(bench_uncertainty)

@@ -133,11 +133,11 @@ void PrintTable(const BaseDetectionSummary& s, const Acceptance& acc, const Sigm
                 d.measured_mm, d.diff_mm);
   }
   if (!s.target_errors.empty()) {
-    std::printf("\npredicted error at targets (1 sigma, mm)\n");
+    std::printf("\npredicted error at targets (1 sigma per axis, rms radial, 95 %% radius; mm)\n");
     for (const auto& t : s.target_errors) {
-      std::printf("  (%.1f, %.1f, %.1f): x %.4f y %.4f z %.4f radial %.4f\n", t.p_nominal_mm.x(),
-                  t.p_nominal_mm.y(), t.p_nominal_mm.z(), t.sigma_xyz_mm.x(), t.sigma_xyz_mm.y(),
-                  t.sigma_xyz_mm.z(), t.sigma_norm_mm);
+      std::printf("  (%.1f, %.1f, %.1f): x %.4f y %.4f z %.4f rms radial %.4f r95 %.4f\n",
+                  t.p_nominal_mm.x(), t.p_nominal_mm.y(), t.p_nominal_mm.z(), t.sigma_xyz_mm.x(),
+                  t.sigma_xyz_mm.y(), t.sigma_xyz_mm.z(), t.sigma_norm_mm, t.radius95_mm);
     }
   }
   for (const auto& w : s.warnings) std::printf("\nwarning: %s\n", w.c_str());

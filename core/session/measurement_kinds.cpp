@@ -40,9 +40,10 @@ struct FieldsOf<NominalHoles> {
 template <>
 struct FieldsOf<HoleCapture> {
   using T = HoleCapture;
-  static constexpr auto fields =
-      std::make_tuple(Required("hole_id", &T::hole_id), Required("observation", &T::observation),
-                      Optional("normal", &T::normal));
+  static constexpr auto fields = std::make_tuple(
+      Required("hole_id", &T::hole_id), Required("observation", &T::observation),
+      Optional("normal", &T::normal), Optional("pixel_sigma_px", &T::pixel_sigma_px),
+      Optional("laser_sigma_mm", &T::laser_sigma_mm));
 };
 }  // namespace drillcal::codec
 

@@ -75,6 +75,9 @@ struct HoleCapture {
   std::string hole_id;                    // nominal hole id ("P1")
   HoleObservation observation;            // pixel centre, laser reading, robot pose
   std::optional<Eigen::Vector3d> normal;  // measured unit surface normal, robot base coordinates
+  // Budget inputs of this capture (docs/UNCERTAINTY.md); 0 in files stored before the budget.
+  double pixel_sigma_px = 0;  // detector: standard uncertainty of each centre coordinate, px
+  double laser_sigma_mm = 0;  // standard uncertainty of the averaged laser reading, mm
 };
 
 #define DRILLCAL_KIND_CODEC(Type)                 \

@@ -29,6 +29,10 @@ CellConfig CellConfigForVirtualCell(const sim::VirtualCell& cell) {
   c.datum_holes = cell.NominalDatumHolesInBase();
   c.program_holes = cell.NominalProgramHolesInBase();
   c.datum_hole_diameter_mm = v.datum_hole_diameter_mm;
+  // The virtual robot's declared repeatability is its true one (a real cell declares the
+  // datasheet's; docs/UNCERTAINTY.md says what a wrong declaration does).
+  c.robot_repeatability_mm = v.noise.robot_repeatability_mm;
+  c.robot_orientation_deg = v.noise.robot_orientation_deg;
   c.detector.min_radius_px = 10;
   c.detector.max_radius_px = 200;
   c.detector.polarity = HolePolarity::kDark;

@@ -72,8 +72,15 @@ struct CellConfig {
   double centring_tolerance_mm = 0.2;  // re-centre until the hole is this close to the view centre
   int max_centring_moves = 3;
   double normal_probe_offset_mm =
-      40.0;                         // radius of the 8 laser probes around P1 for its surface normal
-  double hole_sigma_mm = 0.01;      // per-axis measurement uncertainty of a datum hole
+      40.0;  // radius of the 8 laser probes around P1 for its surface normal
+  // Per-axis uncertainty of a datum hole, used only when the head calibration carries no
+  // uncertainty (one stored before the budget existed); otherwise the budget gives it.
+  double hole_sigma_mm = 0.01;
+  // The robot as declared (datasheet or acceptance test): ISO 9283 pose repeatability RP and the
+  // 1-sigma orientation scatter per base axis. Inputs of the uncertainty budget
+  // (docs/UNCERTAINTY.md); 0.06 mm is a KR 210-class datasheet value, used when a file has none.
+  double robot_repeatability_mm = 0.06;
+  double robot_orientation_deg = 0.002;
   double normal_sigma_deg = 0.005;  // smallest uncertainty claimed for a measured normal
   // Robot workspace and paths (robot base frame, mm) ------------------------------------------
   // Lower corner of the axis-aligned box the TCP must stay in (x, y, z), mm; with

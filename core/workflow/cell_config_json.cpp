@@ -77,6 +77,8 @@ nlohmann::json CellConfigToJson(const CellConfig& c) {
           {"max_centring_moves", c.max_centring_moves},
           {"normal_probe_offset_mm", c.normal_probe_offset_mm},
           {"hole_sigma_mm", c.hole_sigma_mm},
+          {"robot_repeatability_mm", c.robot_repeatability_mm},
+          {"robot_orientation_deg", c.robot_orientation_deg},
           {"normal_sigma_deg", c.normal_sigma_deg},
           {"detector", DetectorJson(c.detector)},
           {"limits", LimitsJson(c.limits)},
@@ -160,7 +162,12 @@ const KeySpec kKeys[] = {
     {"max_centring_moves", Need::kOptional, "the most re-centring moves per hole"},
     {"normal_probe_offset_mm", Need::kInFile,
      "the radius of the laser probes around the first datum hole, mm"},
-    {"hole_sigma_mm", Need::kOptional, "a measured hole's per-axis uncertainty, mm"},
+    {"hole_sigma_mm", Need::kOptional,
+     "a measured hole's per-axis uncertainty when the calibration has none, mm"},
+    {"robot_repeatability_mm", Need::kOptional,
+     "the robot's ISO 9283 pose repeatability RP (datasheet), mm"},
+    {"robot_orientation_deg", Need::kOptional,
+     "the robot's 1-sigma orientation scatter per axis, deg"},
     {"normal_sigma_deg", Need::kOptional, "the smallest uncertainty of a measured normal, deg"},
     {"detector", Need::kOptional, "the hole detector's settings"},
     {"detector.min_radius_px", Need::kOptional, "smallest hole radius, px"},
@@ -586,6 +593,8 @@ bool DecodeTop(Decoder& d, const json& j, CellConfig& c) {
     integer("max_centring_moves", c.max_centring_moves);
     num("normal_probe_offset_mm", c.normal_probe_offset_mm);
     num("hole_sigma_mm", c.hole_sigma_mm);
+    num("robot_repeatability_mm", c.robot_repeatability_mm);
+    num("robot_orientation_deg", c.robot_orientation_deg);
     num("normal_sigma_deg", c.normal_sigma_deg);
     f.Read("detector",
            [&](const json& v, const std::string& p) { DecodeDetector(d, v, p, c.detector); });

@@ -4,6 +4,7 @@
 #include "core/basedetect/base_detection.h"
 #include "core/calibration/calibration.h"
 #include "core/model/measurement_model.h"
+#include "core/uncertainty/hole_budget.h"
 #include "core/vision/hole_detector.h"
 #include "core/vision/plate_recognition.h"
 #include "core/workflow/cell_config.h"
@@ -72,6 +73,13 @@ HeadCalibration AssembleHeadCalibration(const CellConfig& cfg, const PositionSte
                                         const LaserStepResult& laser,
                                         const LaserZeroStepResult& zero);
 
+// The standard uncertainties of that calibration (the budget's common inputs): each step's own
+// sigma, combined with the robot's declared scatter at the poses the step measured from.
+HeadUncertainty AssembleHeadUncertainty(const CellConfig& cfg, const PositionStepResult& pos,
+                                        const DirectionStepResult& dir,
+                                        const LaserStepResult& laser,
+                                        const LaserZeroStepResult& zero);
+
 // Step 4: one datum hole measured (search, centring, final capture, laser).
 struct DatumMeasurement {
   std::string id;
@@ -79,6 +87,7 @@ struct DatumMeasurement {
   Eigen::Vector3d p_base = Eigen::Vector3d::Zero();  // HoleInBase(observation)
   std::optional<Eigen::Vector3d> normal;  // measured surface normal (P1 of the two-hole method)
   double normal_sigma_deg = 0;            // its 1-sigma uncertainty from the laser plane fit
+  double laser_sigma_mm = 0;              // standard uncertainty of the averaged laser reading
   DetectedHole detected;
   cv::Mat image;
   int search_positions = 0;  // images taken before the hole was found
@@ -108,6 +117,7 @@ struct BaseStepResult {
   // by: stored with every result, so a re-solve of the stored session gives the same verdict.
   std::map<BaseMethod, BaseDetectionOptions> options;
   BaseAcceptanceLimits limits;
+  std::string budget_note;  // why the budget could not be used (empty when it was)
 };
 // Solves every method from measured holes (also used to re-solve a stored session).
 void SolveAllMethods(const CellConfig& cfg, BaseStepResult* result);

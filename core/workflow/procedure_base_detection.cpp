@@ -196,13 +196,15 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
   }
   m.detected = *hole;
   m.image = cap.image;
+  m.laser_sigma_mm = cal.uncertainty.laser_reading_mm /
+                     std::sqrt(static_cast<double>(std::max(1, cfg.laser_samples)));
   if (measure_normal) {
     auto n = ProbeNormal(io, cfg, cal, cap.base_from_tool, reading, m.id);
     if (!n) return n.error();
     m.normal = n->normal_base;
     m.normal_sigma_deg = n->sigma_deg;
   }
-  session::HoleCapture rec{m.id, m.observation, m.normal};
+  session::HoleCapture rec{m.id, m.observation, m.normal, m.detected.sigma_px, m.laser_sigma_mm};
   if (auto s = sink.Record(session::Step::kBaseDetection, session::kinds::kHoleObservation,
                            codec::ToJson(rec), m.image);
       !s) {
@@ -225,10 +227,31 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
   r->errors.clear();
   r->options.clear();
   r->limits = cfg.limits;
+  // The measured holes' covariance from the budget; a calibration without uncertainties (stored
+  // before the budget existed) falls back to the typed-in hole_sigma_mm.
+  std::optional<HoleCovariance> budget;
+  r->budget_note.clear();
+  if (r->head.uncertainty.Known()) {
+    std::vector<BudgetHole> bh;
+    for (const auto& d : r->holes)
+      bh.push_back({d.id, d.observation, d.detected.sigma_px, d.laser_sigma_mm});
+    auto cov =
+        PropagateHoleBudget(bh, r->head, {cfg.robot_repeatability_mm, cfg.robot_orientation_deg});
+    if (cov)
+      budget = std::move(*cov);
+    else
+      r->budget_note = cov.error().message + "; the typed-in hole_sigma_mm is used instead";
+  } else {
+    r->budget_note =
+        "the head calibration carries no uncertainties (stored before the budget "
+        "existed): the typed-in hole_sigma_mm = " +
+        Format("%.3g", cfg.hole_sigma_mm) + " mm per axis is used instead";
+  }
   for (BaseMethod m : {BaseMethod::kDirect, BaseMethod::kLeastSquares, BaseMethod::kTwoHole}) {
     BaseDetectionOptions o;
     o.method = m;
     o.hole_sigma_mm = cfg.hole_sigma_mm;
+    o.hole_covariance = budget;
     o.normal_sigma_deg = cfg.normal_sigma_deg;
     // A measured normal brings its own uncertainty from the plane fit; never claim better than
     // that.

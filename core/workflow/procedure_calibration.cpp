@@ -415,7 +415,39 @@ HeadCalibration AssembleHeadCalibration(const CellConfig& cfg, const PositionSte
   c.laser_zero_mm = zero.summary.s_z0_mm;
   c.safety_height_mm = cfg.safety_height_mm;
   c.camera_standoff_mm = cfg.camera_standoff_mm;
+  c.uncertainty = AssembleHeadUncertainty(cfg, pos, dir, laser, zero);
   return c;
+}
+
+HeadUncertainty AssembleHeadUncertainty(const CellConfig& cfg, const PositionStepResult& pos,
+                                        const DirectionStepResult& dir,
+                                        const LaserStepResult& laser,
+                                        const LaserZeroStepResult& zero) {
+  // The robot's own scatter enters every calibration value measured from a robot pose; the
+  // steps' sigmas come from their image or reading residuals only (docs/UNCERTAINTY.md).
+  const RobotUncertainty robot{cfg.robot_repeatability_mm, cfg.robot_orientation_deg};
+  const double sp = robot.PositionSigmaMm(), so = DegToRad(robot.orientation_sigma_deg);
+  HeadUncertainty u;
+  u.px_per_mm = pos.scale.sigma_px_per_mm;
+  // The plate image fixes the spindle in the view: a robot position error at that pose moves the
+  // plate in the image by as much (per axis), a tilt by the safety height times the angle.
+  const double tilt = cfg.safety_height_mm * so;
+  u.spindle_mm = std::sqrt(0.5 * pos.position.sigma_spindle_mm * pos.position.sigma_spindle_mm +
+                           sp * sp + tilt * tilt);
+  // Each move's displacement carries two poses' scatter (sqrt(2) sp per axis): the angle of a
+  // least-squares fit over moves of length L_i is uncertain by sqrt(2) sp / sqrt(sum L_i^2).
+  double l2 = 0;
+  for (const auto& m : dir.moves) l2 += m.move_in_tool_mm.squaredNorm();
+  const double robot_theta = l2 > 0 ? RadToDeg(std::sqrt(2.0) * sp / std::sqrt(l2)) : 0.0;
+  u.camera_rotation_deg = std::max(dir.summary.sigma_rotation_deg,
+                                   std::hypot(robot_theta, robot.orientation_sigma_deg));
+  u.laser_beam_angle_deg = laser.summary.sigma_beam_angle_deg;
+  // s_z0 is read at one pose: the robot's error along the approach axis shifts it by sp / sin.
+  const double st =
+      std::sin(DegToRad(laser.summary.beam_angle_deg > 0 ? laser.summary.beam_angle_deg : 90.0));
+  u.laser_zero_mm = std::hypot(zero.summary.sigma_mean_mm, sp / st);
+  u.laser_reading_mm = zero.summary.sigma_mm;
+  return u;
 }
 
 }  // namespace drillcal::workflow

@@ -182,6 +182,8 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
       dm.id = hc->hole_id;
       dm.observation = hc->observation;
       dm.normal = hc->normal;
+      dm.detected.sigma_px = hc->pixel_sigma_px;
+      dm.laser_sigma_mm = hc->laser_sigma_mm;
       dm.p_base = HoleInBase(dm.observation, *out.head);
       dm.image = DecodeImage(reader, rec.id);
       // A hole measured twice (re-measured after a problem) counts with its newest observation.

@@ -1,5 +1,7 @@
 #include "core/workflow/simulation_report.h"
 
+#include "core/codec/json_codec.h"
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -77,7 +79,7 @@ nlohmann::json SimulationReportJson(const ProcedureRun& run, const CellConfig& c
   json frames = json::object();
   for (const auto& [m, s] : run.base.frames) {
     json at = json::object();
-    double worst = 0, worst_program = 0, worst_pred = 0;
+    double worst = 0, worst_program = 0, worst_pred = 0, worst_r95 = 0;
     for (const auto& h : cfg.datum_holes) {
       const double err = (s.actual_from_nominal * h.p_mm - c_true * h.p_mm).norm();
       at[h.id] = err;
@@ -87,8 +89,10 @@ nlohmann::json SimulationReportJson(const ProcedureRun& run, const CellConfig& c
       worst_program = std::max(
           worst_program,
           (s.actual_from_nominal * cfg.program_holes[k] - c_true * cfg.program_holes[k]).norm());
-      if (k < s.target_errors.size())
+      if (k < s.target_errors.size()) {
         worst_pred = std::max(worst_pred, s.target_errors[k].sigma_norm_mm);
+        worst_r95 = std::max(worst_r95, s.target_errors[k].radius95_mm);
+      }
     }
     const Acceptance& acc = run.base.acceptance.at(m);
     frames[BaseMethodName(m)] = {
@@ -102,6 +106,9 @@ nlohmann::json SimulationReportJson(const ProcedureRun& run, const CellConfig& c
         {"max_error_mm", worst},
         {"max_error_at_program_holes_mm", worst_program},
         {"predicted_sigma_at_program_holes_mm", worst_pred},
+        {"predicted_radius95_at_program_holes_mm", worst_r95},
+        {"budget", json(s.budget)},
+        {"residual_test", s.residual_test ? codec::ToJson(*s.residual_test) : json()},
         {"rms_mm", s.rms_mm},
         {"verdict", VerdictName(acc.verdict)},
         {"reasons", acc.reasons}};
@@ -171,11 +178,32 @@ std::string SimulationReportText(const nlohmann::json& r) {
     }
     std::snprintf(buf, sizeof(buf),
                   "          error at datum holes up to %.4f mm, at program holes up to %.4f mm "
-                  "(predicted 1 sigma %.4f); verdict %s\n",
+                  "(predicted: u %.4f mm rms radial, 95 %% radius %.4f mm); verdict %s\n",
                   f["max_error_mm"].get<double>(), f["max_error_at_program_holes_mm"].get<double>(),
                   f["predicted_sigma_at_program_holes_mm"].get<double>(),
+                  f.value("predicted_radius95_at_program_holes_mm", 0.0),
                   f["verdict"].get<std::string>().c_str());
     o << buf;
+    if (f.contains("residual_test") && f["residual_test"].is_object()) {
+      const auto& t = f["residual_test"];
+      std::snprintf(buf, sizeof(buf),
+                    "          residuals vs budget: chi2 %.2f on %d dof, variance factor %.2f, "
+                    "p = %.3f\n",
+                    t["chi_square"].get<double>(), t["dof"].get<int>(),
+                    t["variance_factor"].get<double>(), t["p_value"].get<double>());
+      o << buf;
+    }
+    if (f.contains("budget") && f["budget"].is_array() && !f["budget"].empty()) {
+      o << "          budget at the worst program hole (share of variance, u of the input):\n";
+      for (const auto& b : f["budget"]) {
+        std::snprintf(buf, sizeof(buf), "            %5.1f %%  %.4f mm  %s%s  [%s]\n",
+                      100 * b["share"].get<double>(), b["sigma_norm_mm"].get<double>(),
+                      b["input"].get<std::string>().c_str(),
+                      b.value("common", false) ? " (common to all holes)" : "",
+                      b.value("source", std::string()).c_str());
+        o << buf;
+      }
+    }
   }
   return o.str();
 }

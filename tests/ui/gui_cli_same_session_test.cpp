@@ -47,7 +47,9 @@ std::map<std::string, std::vector<std::string>> Kinds(const session::SessionCont
 // "step/method" -> (options, number of inputs) of the newest result of each. The base detection's
 // normal_sigma_deg is raised to the largest σ of the normals measured (SolveAllMethods), so it is
 // a measured value like the summary: the two runs measure different noise (the GUI's pre-flight
-// draws from the virtual cell's generator too). It is checked apart, not compared.
+// draws from the virtual cell's generator too). It is checked apart, not compared; so is the
+// hole covariance of the uncertainty budget (measured values): both runs store one with the same
+// holes and the same named inputs.
 std::map<std::string, std::pair<nlohmann::json, std::size_t>> Results(
     const session::SessionContents& c) {
   std::map<std::string, std::pair<nlohmann::json, std::size_t>> out;
@@ -56,6 +58,10 @@ std::map<std::string, std::pair<nlohmann::json, std::size_t>> Results(
     if (r.step == session::Step::kBaseDetection) {
       CHECK(options.at("normal_sigma_deg").get<double>() >= 0.005);  // the cell's floor
       options.erase("normal_sigma_deg");
+      const auto& cov = options.at("hole_covariance");
+      nlohmann::json inputs = nlohmann::json::array();
+      for (const auto& p : cov.at("parts")) inputs.push_back(p.at("input"));
+      options["hole_covariance"] = {{"ids", cov.at("ids")}, {"inputs", inputs}};
     }
     out[std::string(session::StepName(r.step)) + "/" + r.method] = {options, r.input_ids.size()};
   }

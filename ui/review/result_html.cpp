@@ -78,17 +78,38 @@ QString BaseHtml(const BaseDetectionSummary& s) {
     h += QStringLiteral("<p><b>Uncertainty</b>: not computed (no hole sigma given).</p>");
   }
   if (!s.target_errors.empty()) {
-    QString rows =
-        Row({"program hole (nominal, mm)", "sigma x", "sigma y", "sigma z", "radial"}, true);
+    QString rows = Row({"program hole (nominal, mm)", "sigma x", "sigma y", "sigma z", "rms radial",
+                        "95 % radius"},
+                       true);
     for (const auto& t : s.target_errors) {
       rows += Row({QStringLiteral("%1, %2, %3")
                        .arg(Num(t.p_nominal_mm.x(), 1), Num(t.p_nominal_mm.y(), 1),
                             Num(t.p_nominal_mm.z(), 1)),
                    Num(t.sigma_xyz_mm.x(), 4), Num(t.sigma_xyz_mm.y(), 4),
-                   Num(t.sigma_xyz_mm.z(), 4), Num(t.sigma_norm_mm, 4)});
+                   Num(t.sigma_xyz_mm.z(), 4), Num(t.sigma_norm_mm, 4),
+                   t.radius95_mm > 0 ? Num(t.radius95_mm, 4) : QStringLiteral("-")});
     }
-    h += QStringLiteral("<p><b>Predicted error at the program's holes</b> (1 sigma, mm)</p>") +
+    h += QStringLiteral(
+             "<p><b>Predicted error at the program's holes</b> (1 sigma per axis, "
+             "rms radial, radius holding 95 %, mm)</p>") +
          Table(rows);
+  }
+  if (s.residual_test) {
+    h += QStringLiteral(
+             "<p>Residuals against the budget: chi&sup2; %1 on %2 dof, variance factor "
+             "%3, p = %4</p>")
+             .arg(Num(s.residual_test->chi_square, 2))
+             .arg(s.residual_test->dof)
+             .arg(Num(s.residual_test->variance_factor, 2), Num(s.residual_test->p_value, 3));
+  }
+  if (!s.budget.empty()) {
+    QString rows = Row({"budget input (at the worst program hole)", "share", "u mm", "from"}, true);
+    for (const auto& b : s.budget) {
+      rows += Row({QString::fromStdString(b.input) + (b.common ? " (all holes)" : ""),
+                   Num(100 * b.share, 1) + " %", Num(b.sigma_norm_mm, 4),
+                   QString::fromStdString(b.source)});
+    }
+    h += QStringLiteral("<p><b>Uncertainty budget</b></p>") + Table(rows);
   }
   for (const auto& w : s.warnings) h += QStringLiteral("<p>&#9888; %1</p>").arg(Esc(w));
   return h;

@@ -74,16 +74,39 @@ QString BaseMethodHtml(const BaseOutcome& outcome, BaseMethod m) {
                  Num(std::sqrt(cov(4, 4)), 5), Num(std::sqrt(cov(5, 5)), 5));
   }
   if (!s.target_errors.empty()) {
-    double worst = 0, sum = 0;
+    double worst = 0, sum = 0, worst95 = 0;
     for (const auto& t : s.target_errors) {
       worst = std::max(worst, t.sigma_norm_mm);
+      worst95 = std::max(worst95, t.radius95_mm);
       sum += t.sigma_norm_mm;
     }
     html += QObject::tr(
-                "<p><b>Predicted error at the %1 program holes</b>: mean %2 mm, worst %3 "
-                "mm (1 sigma)</p>")
+                "<p><b>Predicted error at the %1 program holes</b>: worst %2 mm rms radial "
+                "(mean %3 mm); 95 %% of the error within %4 mm</p>")
                 .arg(s.target_errors.size())
-                .arg(Num(sum / s.target_errors.size(), 4), Num(worst, 4));
+                .arg(Num(worst, 4), Num(sum / s.target_errors.size(), 4), Num(worst95, 4));
+  }
+  if (s.residual_test) {
+    const ResidualTest& t = *s.residual_test;
+    html += QObject::tr(
+                "<p>Residuals against the budget: chi&sup2; %1 on %2 dof, variance "
+                "factor %3 (p = %4)</p>")
+                .arg(Num(t.chi_square, 2))
+                .arg(t.dof)
+                .arg(Num(t.variance_factor, 2), Num(t.p_value, 3));
+  }
+  if (!s.budget.empty()) {
+    // Lines, not a table: the three method panels share a 1280 px screen.
+    html += QObject::tr(
+        "<p><b>Uncertainty budget</b> at the worst program hole (share of the "
+        "variance, u):");
+    for (const auto& b : s.budget) {
+      if (b.share < 0.005) continue;  // the full table is in the review and the CLI
+      html += QStringLiteral("<br>%1 % %2%3 (%4 mm)")
+                  .arg(Num(100 * b.share, 1), QString::fromStdString(b.input),
+                       b.common ? QObject::tr(", all holes") : QString(), Num(b.sigma_norm_mm, 3));
+    }
+    html += QStringLiteral("</p>");
   }
   html += QObject::tr("<p>Fit RMS %1 mm, max %2 mm").arg(Num(s.rms_mm, 4), Num(s.max_mm, 4));
   if (!s.check_residuals.empty())
