@@ -14,3 +14,11 @@ add_executable(bench_uncertainty bench_uncertainty.cpp)
 target_link_libraries(bench_uncertainty PRIVATE drillcal_core)
 target_include_directories(bench_uncertainty PRIVATE ${PROJECT_SOURCE_DIR})
 drillcal_set_warnings(bench_uncertainty)
+if(DRILLCAL_BUILD_TESTS)
+  # The loose coverage check of docs/UNCERTAINTY.md: 20 seeds of the KR 500-like cell; every
+  # method's 95 % radius must hold at least 80 % of the program holes' actual errors (the full
+  # 200-seed run is the benchmark, not a test).
+  add_test(NAME bench/uncertainty_coverage
+           COMMAND bench_uncertainty --seeds 20 --scenario kr500 --min-coverage 0.80)
+  set_tests_properties(bench/uncertainty_coverage PROPERTIES TIMEOUT 600)
+endif()

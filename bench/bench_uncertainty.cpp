@@ -126,7 +126,8 @@ int Run(int argc, char** argv) {
       for (BaseMethod m : {BaseMethod::kDirect, BaseMethod::kLeastSquares, BaseMethod::kTwoHole}) {
         Tally& t = tally[m];
         auto f = run->base.frames.find(m);
-        if (f == run->base.frames.end() || f->second.target_errors.size() != cfg.program_holes.size()) {
+        if (f == run->base.frames.end() ||
+            f->second.target_errors.size() != cfg.program_holes.size()) {
           ++t.failed;
           continue;
         }
@@ -164,8 +165,9 @@ int Run(int argc, char** argv) {
         ok = false;
       }
     }
-    std::printf("(u = predicted rms radial error sqrt(trace); a calibrated prediction gives a median "
-                "|e|/u of 0.89 and 95 %% in r95)\n");
+    std::printf(
+        "(u = predicted rms radial error sqrt(trace); a calibrated prediction gives a median "
+        "|e|/u of 0.89 and 95 %% in r95)\n");
   }
   return ok ? 0 : 1;
 }

@@ -88,13 +88,35 @@ Acceptance AcceptBaseDetection(const BaseDetectionSummary& s, const BaseAcceptan
                                    ? Format("; %zu of %zu program holes are above %.3f mm", above,
                                             s.target_errors.size(), l.target_sigma_green_mm)
                                    : std::string();
+    const std::string pred = Format("predicted error %.3f mm rms radial (95 %% within %.3f mm) at ",
+                                    w.sigma_norm_mm, w.radius95_mm);
     Gate(acc, w.sigma_norm_mm, l.target_sigma_green_mm, l.target_sigma_red_mm,
-         Format("predicted error %.3f mm (1 sigma) at ", w.sigma_norm_mm) + where +
-             Format(", above %.3f mm", l.target_sigma_green_mm) + others,
-         Format("predicted error %.3f mm (1 sigma) at ", w.sigma_norm_mm) + where +
+         pred + where + Format(", above %.3f mm", l.target_sigma_green_mm) + others,
+         pred + where +
              Format(", above %.3f mm: the datum holes do not constrain the frame well enough there",
                     l.target_sigma_red_mm) +
              others);
+  }
+  // The residuals against the budget (redundant fits only): residuals far larger than the budget
+  // says mean a mis-measured hole or an understated input, and the predicted errors above are
+  // then too small.
+  if (s.residual_test && s.residual_test->dof > 0) {
+    const ResidualTest& r = *s.residual_test;
+    const std::string what = Format(
+        "the residuals are %.1fx the uncertainty budget's (chi-square %.1f on %d degrees of "
+        "freedom, p = %.2g)",
+        std::sqrt(r.variance_factor), r.chi_square, r.dof, r.p_value);
+    if (r.p_value < kResidualTestRedP) {
+      acc.Raise(Verdict::kRed,
+                what +
+                    ": a hole is mis-measured, or the budget understates an input (the "
+                    "robot's declared repeatability, a calibration); the predicted errors do "
+                    "not hold");
+    } else if (r.p_value < kResidualTestAmberP) {
+      acc.Raise(Verdict::kAmber, what +
+                                     ": check the holes with the largest residuals and the "
+                                     "robot's declared repeatability");
+    }
   }
   const double t = s.actual_from_nominal.translation().norm();
   const double rot = RotationAngleDeg(s.actual_from_nominal.linear());

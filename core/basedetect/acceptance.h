@@ -31,6 +31,11 @@ struct BaseAcceptanceLimits {
   double plausible_rotation_deg = 2.0;  // rotation of C beyond this: red
 };
 
+// The residual test of a redundant fit against its uncertainty budget: amber below this p value
+// (1 in 100 good measurements is flagged), red below the second (1 in 10 000).
+inline constexpr double kResidualTestAmberP = 0.01;
+inline constexpr double kResidualTestRedP = 1e-4;
+
 // Green/amber/red of a base detection with plain-language reasons.
 Acceptance AcceptBaseDetection(const BaseDetectionSummary& s,
                                const BaseAcceptanceLimits& limits = {});

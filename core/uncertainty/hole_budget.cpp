@@ -34,18 +34,17 @@ HoleJacobian HoleInBaseJacobian(const HoleObservation& obs, const HeadCalibratio
     };
   };
   for (int a = 0; a < 2; ++a) {
-    j.pixel.col(a) =
-        Central(with([a](HoleObservation& o, HeadCalibration&, double d) { o.pixel(a) += d; }),
-                1e-3);
+    j.pixel.col(a) = Central(
+        with([a](HoleObservation& o, HeadCalibration&, double d) { o.pixel(a) += d; }), 1e-3);
     j.spindle.col(a) = Central(with([a](HoleObservation&, HeadCalibration& c, double d) {
                                  c.spindle_in_visual_mm(a) += d;
                                }),
                                1e-4);
   }
-  j.laser = Central(with([](HoleObservation& o, HeadCalibration&, double d) { o.laser_mm += d; }),
-                    1e-4);
-  j.px_per_mm = Central(
-      with([](HoleObservation&, HeadCalibration& c, double d) { c.px_per_mm += d; }), 1e-5);
+  j.laser =
+      Central(with([](HoleObservation& o, HeadCalibration&, double d) { o.laser_mm += d; }), 1e-4);
+  j.px_per_mm =
+      Central(with([](HoleObservation&, HeadCalibration& c, double d) { c.px_per_mm += d; }), 1e-5);
   j.camera_rotation = Central(
       with([](HoleObservation&, HeadCalibration& c, double d) { c.camera_rotation_deg += d; }),
       1e-5);
@@ -129,8 +128,8 @@ Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
            });
   const double sp = robot.PositionSigmaMm();
   per_hole(budget_input::kRobotPosition,
-           "declared RP " + Num("%.3g mm", robot.repeatability_mm) + " (ISO 9283) = " +
-               Num("%.3g mm", sp) + " per axis",
+           "declared RP " + Num("%.3g mm", robot.repeatability_mm) +
+               " (ISO 9283) = " + Num("%.3g mm", sp) + " per axis",
            [&](Eigen::Index) -> Eigen::Matrix3d { return sp * sp * Eigen::Matrix3d::Identity(); });
   const double so = DegToRad(robot.orientation_sigma_deg);
   per_hole(budget_input::kRobotOrientation,
@@ -140,21 +139,24 @@ Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
            });
 
   const HeadUncertainty& u = cal.uncertainty;
-  common(budget_input::kPixelScale, "plate scale: " + Num("%.3g px/mm", u.px_per_mm),
-         [&](Eigen::Index i) -> Eigen::MatrixXd { return jac[i].px_per_mm; }, 1, u.px_per_mm);
-  common(budget_input::kSpindle, "position calibration: " + Num("%.3g mm", u.spindle_mm) +
-                                     " per axis",
-         [&](Eigen::Index i) -> Eigen::MatrixXd { return jac[i].spindle; }, 2, u.spindle_mm);
-  common(budget_input::kCameraRotation,
-         "direction calibration: " + Num("%.3g deg", u.camera_rotation_deg),
-         [&](Eigen::Index i) -> Eigen::MatrixXd { return jac[i].camera_rotation; }, 1,
-         u.camera_rotation_deg);
-  common(budget_input::kBeamAngle, "laser calibration: " + Num("%.3g deg", u.laser_beam_angle_deg),
-         [&](Eigen::Index i) -> Eigen::MatrixXd { return jac[i].beam_angle; }, 1,
-         u.laser_beam_angle_deg);
-  common(budget_input::kLaserZero, "laser zero: " + Num("%.3g mm", u.laser_zero_mm),
-         [&](Eigen::Index i) -> Eigen::MatrixXd { return jac[i].laser_zero; }, 1,
-         u.laser_zero_mm);
+  common(
+      budget_input::kPixelScale, "plate scale: " + Num("%.3g px/mm", u.px_per_mm),
+      [&](Eigen::Index i) -> Eigen::MatrixXd { return jac[i].px_per_mm; }, 1, u.px_per_mm);
+  common(
+      budget_input::kSpindle, "position calibration: " + Num("%.3g mm", u.spindle_mm) + " per axis",
+      [&](Eigen::Index i) -> Eigen::MatrixXd { return jac[i].spindle; }, 2, u.spindle_mm);
+  common(
+      budget_input::kCameraRotation,
+      "direction calibration: " + Num("%.3g deg", u.camera_rotation_deg),
+      [&](Eigen::Index i) -> Eigen::MatrixXd { return jac[i].camera_rotation; }, 1,
+      u.camera_rotation_deg);
+  common(
+      budget_input::kBeamAngle, "laser calibration: " + Num("%.3g deg", u.laser_beam_angle_deg),
+      [&](Eigen::Index i) -> Eigen::MatrixXd { return jac[i].beam_angle; }, 1,
+      u.laser_beam_angle_deg);
+  common(
+      budget_input::kLaserZero, "laser zero: " + Num("%.3g mm", u.laser_zero_mm),
+      [&](Eigen::Index i) -> Eigen::MatrixXd { return jac[i].laser_zero; }, 1, u.laser_zero_mm);
   if (out.parts.empty()) return bad("every input has zero uncertainty");
   return out;
 }

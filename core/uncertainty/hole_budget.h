@@ -53,8 +53,8 @@ inline constexpr const char* kLaserZero = "laser zero s_z0";
 // closed-form partials). Robot pose columns are exact: position -> I, orientation about the base
 // axes at the TCP -> -[R p_tool]x.
 struct HoleJacobian {
-  Eigen::Matrix<double, 3, 2> pixel;                // per px
-  Eigen::Vector3d laser = Eigen::Vector3d::Zero();  // per mm of reading
+  Eigen::Matrix<double, 3, 2> pixel;                             // per px
+  Eigen::Vector3d laser = Eigen::Vector3d::Zero();               // per mm of reading
   Eigen::Matrix3d robot_position = Eigen::Matrix3d::Identity();  // per mm
   Eigen::Matrix3d robot_orientation = Eigen::Matrix3d::Zero();   // per rad
   Eigen::Vector3d px_per_mm = Eigen::Vector3d::Zero();           // per px/mm

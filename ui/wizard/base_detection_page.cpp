@@ -82,7 +82,7 @@ QString BaseMethodHtml(const BaseOutcome& outcome, BaseMethod m) {
     }
     html += QObject::tr(
                 "<p><b>Predicted error at the %1 program holes</b>: worst %2 mm rms radial "
-                "(mean %3 mm); 95 %% of the error within %4 mm</p>")
+                "(mean %3 mm); 95 % of the error within %4 mm</p>")
                 .arg(s.target_errors.size())
                 .arg(Num(worst, 4), Num(sum / s.target_errors.size(), 4), Num(worst95, 4));
   }

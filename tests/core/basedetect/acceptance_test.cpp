@@ -9,13 +9,14 @@ using drillcal::testing::Measure;
 using drillcal::testing::RandomPanel;
 
 namespace {
-BaseDetectionSummary Solve(double noise, const Rigid3& truth, int n = 6, double extra = 0.0) {
+BaseDetectionSummary Solve(double noise, const Rigid3& truth, int n = 6, double extra = 0.0,
+                           double claimed_sigma = 0.01) {
   std::mt19937_64 rng(20);
   HoleList nominal = RandomPanel(rng, n, Eigen::Vector3d(500, -2000, 1200), 600);
   HoleList measured = Measure(nominal, truth, rng, noise);
   measured[0].p_mm.x() += extra;
   BaseDetectionOptions o;
-  o.hole_sigma_mm = std::max(noise, 0.01);
+  o.hole_sigma_mm = std::max(noise, claimed_sigma);
   o.targets_nominal = {nominal[0].p_mm};
   auto s = DetectBase(nominal, measured, o);
   REQUIRE(s.ok());
@@ -26,8 +27,16 @@ BaseDetectionSummary Solve(double noise, const Rigid3& truth, int n = 6, double 
 TEST_CASE("Acceptance: green for a clean fit, amber and red as residuals grow") {
   const Rigid3 truth = RigidFromXyzAbc({12, -5, -12, -0.3, -0.05, -0.01});
   CHECK(AcceptBaseDetection(Solve(0.005, truth)).verdict == Verdict::kGreen);
-  const Acceptance amber = AcceptBaseDetection(Solve(0.005, truth, 6, 0.12));
+  // A 0.12 mm outlier where each hole claims 0.06 mm: within the budget, amber by its residual.
+  const Acceptance amber = AcceptBaseDetection(Solve(0.005, truth, 6, 0.12, 0.06));
   CHECK(amber.verdict == Verdict::kAmber);
+  // The same outlier where each hole claims 0.01 mm: 12 sigma, red by the residual test.
+  const Acceptance tight = AcceptBaseDetection(Solve(0.005, truth, 6, 0.12));
+  CHECK(tight.verdict == Verdict::kRed);
+  bool names_budget = false;
+  for (const auto& r : tight.reasons)
+    names_budget = names_budget || r.find("uncertainty budget") != std::string::npos;
+  CHECK(names_budget);
   const Acceptance red = AcceptBaseDetection(Solve(0.005, truth, 6, 0.6));
   CHECK(red.verdict == Verdict::kRed);
   REQUIRE_FALSE(red.reasons.empty());

@@ -70,6 +70,19 @@ void Same(const BaseDetectionOptions& a, const BaseDetectionOptions& b) {
   SAME(targets_nominal);
   SAME(collinearity_warn);
   SAME(lever_arm_warn);
+  REQUIRE(a.hole_covariance.has_value() == b.hole_covariance.has_value());
+  if (a.hole_covariance) {
+    CHECK(a.hole_covariance->ids == b.hole_covariance->ids);
+    REQUIRE(a.hole_covariance->parts.size() == b.hole_covariance->parts.size());
+    for (std::size_t i = 0; i < a.hole_covariance->parts.size(); ++i) {
+      const auto& pa = a.hole_covariance->parts[i];
+      const auto& pb = b.hole_covariance->parts[i];
+      CHECK(pa.input == pb.input);
+      CHECK(pa.source == pb.source);
+      CHECK(pa.common == pb.common);
+      CHECK(pa.mm2 == pb.mm2);
+    }
+  }
 }
 void Same(const HoleResidual& a, const HoleResidual& b) {
   SAME(id);
@@ -88,6 +101,14 @@ void Same(const TargetError& a, const TargetError& b) {
   SAME_V(p_nominal_mm);
   SAME_V(sigma_xyz_mm);
   SAME(sigma_norm_mm);
+  SAME(radius95_mm);
+}
+void Same(const BudgetLine& a, const BudgetLine& b) {
+  SAME(input);
+  SAME(source);
+  SAME(common);
+  SAME(sigma_norm_mm);
+  SAME(share);
 }
 void Same(const PlateHole& a, const PlateHole& b);
 void Same(const PairResidual& a, const PairResidual& b);
@@ -115,6 +136,15 @@ void Same(const BaseDetectionSummary& a, const BaseDetectionSummary& b) {
   SameList(a.target_errors, b.target_errors);
   REQUIRE(a.covariance.has_value() == b.covariance.has_value());
   if (a.covariance) CHECK(*a.covariance == *b.covariance);
+  SameList(a.budget, b.budget);
+  SAME(budget_target);
+  REQUIRE(a.residual_test.has_value() == b.residual_test.has_value());
+  if (a.residual_test) {
+    CHECK(a.residual_test->chi_square == b.residual_test->chi_square);
+    CHECK(a.residual_test->dof == b.residual_test->dof);
+    CHECK(a.residual_test->variance_factor == b.residual_test->variance_factor);
+    CHECK(a.residual_test->p_value == b.residual_test->p_value);
+  }
 }
 void Same(const Acceptance& a, const Acceptance& b) {
   SAME(verdict);
@@ -144,6 +174,12 @@ void Same(const HeadCalibration& a, const HeadCalibration& b) {
   SAME(laser_zero_mm);
   SAME(safety_height_mm);
   SAME(camera_standoff_mm);
+  SAME(uncertainty.px_per_mm);
+  SAME(uncertainty.spindle_mm);
+  SAME(uncertainty.camera_rotation_deg);
+  SAME(uncertainty.laser_beam_angle_deg);
+  SAME(uncertainty.laser_zero_mm);
+  SAME(uncertainty.laser_reading_mm);
 }
 void Same(const HoleObservation& a, const HoleObservation& b) {
   SAME_V(pixel);
@@ -271,6 +307,8 @@ void Same(const session::HoleCapture& a, const session::HoleCapture& b) {
   Same(a.observation, b.observation);
   REQUIRE(a.normal.has_value() == b.normal.has_value());
   if (a.normal) CHECK(*a.normal == *b.normal);
+  SAME(pixel_sigma_px);
+  SAME(laser_sigma_mm);
 }
 
 // Random values for every member (listed here, independently of the tables).
@@ -304,6 +342,7 @@ HeadCalibration RandomHead(Rng& r) {
   h.laser_zero_mm = r.D();
   h.safety_height_mm = r.D();
   h.camera_standoff_mm = r.D();
+  h.uncertainty = {r.D(), r.D(), r.D(), r.D(), r.D(), r.D()};
   return h;
 }
 HoleObservation RandomObservation(Rng& r) { return {r.V2(), r.D(), r.Pose()}; }
@@ -335,6 +374,13 @@ TEST_CASE("Every core type and measurement kind survives a round trip, member by
     o.targets_nominal = {r.V3(), r.V3()};
     o.collinearity_warn = r.D();
     o.lever_arm_warn = r.D();
+    if (r.B()) {
+      HoleCovariance hc;
+      hc.ids = {r.S(), r.S()};
+      hc.parts = {{r.S(), r.S(), Eigen::MatrixXd::Random(6, 6), r.B()},
+                  {r.S(), r.S(), Eigen::MatrixXd::Random(6, 6), r.B()}};
+      o.hole_covariance = hc;
+    }
     RoundTrip(o);
     BaseDetectionSummary s;
     s.method = o.method;
@@ -349,7 +395,10 @@ TEST_CASE("Every core type and measurement kind survives a round trip, member by
     s.distances = {{r.S(), r.S(), r.D(), r.D(), r.D()}};
     s.warnings = r.Strings();
     if (r.B()) s.covariance = Eigen::Matrix<double, 6, 6>::Random();
-    s.target_errors = {{r.V3(), r.V3(), r.D()}};
+    s.target_errors = {{r.V3(), r.V3(), r.D(), r.D()}};
+    s.budget = {{r.S(), r.S(), r.B(), r.D(), r.D()}};
+    s.budget_target = r.I();
+    if (r.B()) s.residual_test = ResidualTest{r.D(), r.I(), r.D(), r.D()};
     s.ceres_iterations = r.I();
     RoundTrip(s);
     RoundTrip(Acceptance{r.Pick(std::array{Verdict::kGreen, Verdict::kAmber, Verdict::kRed}),
@@ -409,7 +458,7 @@ TEST_CASE("Every core type and measurement kind survives a round trip, member by
     RoundTrip(session::LaserZeroReading{r.D(), r.D()});
     RoundTrip(session::HeadCalibrationSnapshot{RandomHead(r), r.S()});
     RoundTrip(session::NominalHoles{{RandomHole(r), RandomHole(r)}, r.S()});
-    session::HoleCapture hc{r.S(), RandomObservation(r), std::nullopt};
+    session::HoleCapture hc{r.S(), RandomObservation(r), std::nullopt, r.D(), r.D()};
     if (r.B()) hc.normal = r.V3();
     RoundTrip(hc);
   }

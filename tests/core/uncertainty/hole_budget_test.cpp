@@ -1,5 +1,6 @@
 #include "core/uncertainty/hole_budget.h"
 
+#include "core/basedetect/acceptance.h"
 #include "core/basedetect/base_detection.h"
 #include "core/geometry/rotation.h"
 
@@ -74,9 +75,8 @@ TEST_CASE("HoleInBaseJacobian: agrees with the closed-form partials of the model
   CHECK((j.px_per_mm - r * rot * (-v / cal.px_per_mm)).norm() < 1e-7);
   const double ct = std::cos(DegToRad(cal.laser_beam_angle_deg)) * DegToRad(1.0);
   CHECK((j.beam_angle -
-         r * Eigen::Vector3d(0, 0,
-                             -cal.laser_reading_sign *
-                                 (h.observation.laser_mm - cal.laser_zero_mm) * ct))
+         r * Eigen::Vector3d(
+                 0, 0, -cal.laser_reading_sign * (h.observation.laser_mm - cal.laser_zero_mm) * ct))
             .norm() < 1e-8);
 }
 
@@ -95,7 +95,8 @@ TEST_CASE("PropagateHoleBudget: covariance and cross-covariance agree with sampl
   const Eigen::Index n = static_cast<Eigen::Index>(holes.size());
   Eigen::MatrixXd acc = Eigen::MatrixXd::Zero(3 * n, 3 * n);
   Eigen::VectorXd mean_ref(3 * n);
-  for (Eigen::Index i = 0; i < n; ++i) mean_ref.segment<3>(3 * i) = HoleInBase(holes[i].observation, cal);
+  for (Eigen::Index i = 0; i < n; ++i)
+    mean_ref.segment<3>(3 * i) = HoleInBase(holes[i].observation, cal);
   const double sp = robot.PositionSigmaMm(), so = DegToRad(robot.orientation_sigma_deg);
   for (int t = 0; t < trials; ++t) {
     HeadCalibration c = cal;
@@ -123,9 +124,8 @@ TEST_CASE("PropagateHoleBudget: covariance and cross-covariance agree with sampl
   // Standard error of a sampled covariance entry: ~ sqrt((s_ii s_jj + s_ij^2) / trials).
   for (Eigen::Index a = 0; a < 3 * n; ++a) {
     for (Eigen::Index b = 0; b < 3 * n; ++b) {
-      const double se =
-          std::sqrt((predicted(a, a) * predicted(b, b) + predicted(a, b) * predicted(a, b)) /
-                    trials);
+      const double se = std::sqrt(
+          (predicted(a, a) * predicted(b, b) + predicted(a, b) * predicted(a, b)) / trials);
       INFO("entry " << a << "," << b << ": predicted " << predicted(a, b) << " sampled "
                     << sampled(a, b));
       CHECK(std::abs(sampled(a, b) - predicted(a, b)) < 5 * se + 1e-9);
@@ -153,8 +153,9 @@ TEST_CASE("PropagateHoleBudget: bad input gets a clear message") {
   CHECK(!PropagateHoleBudget(holes, zero, {}).ok());
 }
 
-TEST_CASE("DetectBase with the budget's covariance: 95 % radius covers 95 % of frames and the "
-          "residual test has variance factor 1") {
+TEST_CASE(
+    "DetectBase with the budget's covariance: 95 % radius covers 95 % of frames and the "
+    "residual test has variance factor 1") {
   // Truth: nominal holes moved by C; the measured holes are the truth plus an error drawn from the
   // budget's covariance (Cholesky), so the frame's prediction can be checked by sampling.
   const HeadCalibration cal = Head();
@@ -211,4 +212,59 @@ TEST_CASE("DetectBase with the budget's covariance: 95 % radius covers 95 % of f
   INFO("coverage " << coverage << ", mean variance factor " << chi_sum / trials);
   CHECK(coverage == Approx(0.95).margin(0.015));
   CHECK(chi_sum / trials == Approx(1.0).margin(0.08));
+}
+
+TEST_CASE(
+    "A robot 3x less repeatable than declared fails the residual test, declared right it "
+    "passes 99 % of the time") {
+  const HeadCalibration cal = Head();
+  const auto holes = Holes();
+  const RobotUncertainty declared{0.08, 0.005};
+  auto cov = PropagateHoleBudget(holes, cal, declared);
+  REQUIRE(cov.ok());
+  // What happens: the declared budget, or the robot's position scatter 3x the declared.
+  RobotUncertainty worse = declared;
+  worse.repeatability_mm *= 3;
+  auto cov_worse = PropagateHoleBudget(holes, cal, worse);
+  REQUIRE(cov_worse.ok());
+  const Rigid3 truth = RigidFromXyzAbc({12, -5, -12, -0.3, -0.05, -0.01});
+  HoleList nominal;
+  for (const auto& h : holes) {
+    Hole x;
+    x.id = h.id;
+    x.p_mm = truth.inverse() * HoleInBase(h.observation, cal);
+    nominal.push_back(x);
+  }
+  BaseDetectionOptions o;
+  o.method = BaseMethod::kLeastSquares;
+  o.hole_covariance = *cov;  // always the declared budget
+  o.targets_nominal = {nominal[0].p_mm + Eigen::Vector3d(200, 100, 0)};
+  auto flagged = [&](const Eigen::MatrixXd& actual, uint64_t seed) {
+    const Eigen::MatrixXd l = actual.llt().matrixL();
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> g;
+    int amber = 0;
+    const int trials = 600;
+    for (int t = 0; t < trials; ++t) {
+      Eigen::VectorXd z(actual.rows());
+      for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = g(rng);
+      const Eigen::VectorXd e = l * z;
+      HoleList measured = nominal;
+      for (size_t i = 0; i < measured.size(); ++i)
+        measured[i].p_mm = truth * nominal[i].p_mm + e.segment<3>(3 * static_cast<Eigen::Index>(i));
+      auto r = DetectBase(nominal, measured, o);
+      REQUIRE(r.ok());
+      const Acceptance a = AcceptBaseDetection(*r, BaseAcceptanceLimits{});
+      bool residual_reason = false;
+      for (const auto& why : a.reasons)
+        residual_reason = residual_reason || why.find("uncertainty budget") != std::string::npos;
+      amber += residual_reason;
+    }
+    return static_cast<double>(amber) / trials;
+  };
+  const double right = flagged(cov->Total(), 21);
+  const double wrong = flagged(cov_worse->Total(), 22);
+  INFO("flagged: declared right " << right << ", robot 3x worse " << wrong);
+  CHECK(right < 0.03);  // p < 0.01 by construction: ~1 %
+  CHECK(wrong > 0.7);   // measured 0.80: the robot line is about half of the per-hole variance
 }
