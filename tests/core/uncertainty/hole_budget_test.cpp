@@ -55,6 +55,32 @@ std::vector<BudgetHole> Holes() {
   return out;
 }
 
+const Rigid3 kTruth = RigidFromXyzAbc({12, -5, -12, -0.3, -0.05, -0.01});
+
+// The nominal holes: the measured holes' true positions moved back by kTruth.
+HoleList NominalOf(const std::vector<BudgetHole>& holes, const HeadCalibration& cal) {
+  HoleList nominal;
+  for (const auto& h : holes) {
+    Hole x;
+    x.id = h.id;
+    x.p_mm = kTruth.inverse() * HoleInBase(h.observation, cal);
+    nominal.push_back(x);
+  }
+  return nominal;
+}
+
+// Measured holes: kTruth * nominal plus an error L z (L the Cholesky factor of the covariance).
+HoleList Draw(const HoleList& nominal, const Eigen::MatrixXd& l, std::mt19937_64& rng) {
+  std::normal_distribution<double> g;
+  Eigen::VectorXd z(l.rows());
+  for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = g(rng);
+  const Eigen::VectorXd e = l * z;
+  HoleList measured = nominal;
+  for (size_t i = 0; i < measured.size(); ++i)
+    measured[i].p_mm = kTruth * nominal[i].p_mm + e.segment<3>(3 * static_cast<Eigen::Index>(i));
+  return measured;
+}
+
 }  // namespace
 
 TEST_CASE("HoleInBaseJacobian: agrees with the closed-form partials of the model") {
@@ -148,7 +174,7 @@ TEST_CASE("PropagateHoleBudget: bad input gets a clear message") {
   CHECK(r.error().message.find("P3") != std::string::npos);
   HeadCalibration zero = Head();
   zero.uncertainty = {};
-  auto none = PropagateHoleBudget(Holes(), zero, {});
+  CHECK(PropagateHoleBudget(Holes(), zero, {}).ok());  // the per-hole inputs remain
   for (auto& h : holes) h.pixel_sigma_px = 0, h.laser_sigma_mm = 0;
   CHECK(!PropagateHoleBudget(holes, zero, {}).ok());
 }
@@ -164,32 +190,19 @@ TEST_CASE(
   REQUIRE(cov.ok());
   const Eigen::MatrixXd total = cov->Total();
   const Eigen::MatrixXd l = total.llt().matrixL();
-  const Rigid3 truth = RigidFromXyzAbc({12, -5, -12, -0.3, -0.05, -0.01});
-  HoleList nominal;
-  for (const auto& h : budget_holes) {
-    Hole x;
-    x.id = h.id;
-    x.p_mm = truth.inverse() * HoleInBase(h.observation, cal);
-    nominal.push_back(x);
-  }
+  const Rigid3& truth = kTruth;
+  const HoleList nominal = NominalOf(budget_holes, cal);
   BaseDetectionOptions o;
   o.method = BaseMethod::kLeastSquares;
   o.hole_covariance = *cov;
   o.targets_nominal = {nominal[0].p_mm + Eigen::Vector3d(200, 100, 0),
                        nominal[0].p_mm + Eigen::Vector3d(900, -400, 30)};
   std::mt19937_64 rng(5);
-  std::normal_distribution<double> g;
   const int trials = 2000;
   int inside = 0, count = 0;
   double chi_sum = 0;
   for (int t = 0; t < trials; ++t) {
-    Eigen::VectorXd z(total.rows());
-    for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = g(rng);
-    const Eigen::VectorXd e = l * z;
-    HoleList measured = nominal;
-    for (size_t i = 0; i < measured.size(); ++i)
-      measured[i].p_mm = truth * nominal[i].p_mm + e.segment<3>(3 * static_cast<Eigen::Index>(i));
-    auto r = DetectBase(nominal, measured, o);
+    auto r = DetectBase(nominal, Draw(nominal, l, rng), o);
     REQUIRE(r.ok());
     REQUIRE(r->residual_test);
     CHECK(r->residual_test->dof == 6);
@@ -227,14 +240,7 @@ TEST_CASE(
   worse.repeatability_mm *= 3;
   auto cov_worse = PropagateHoleBudget(holes, cal, worse);
   REQUIRE(cov_worse.ok());
-  const Rigid3 truth = RigidFromXyzAbc({12, -5, -12, -0.3, -0.05, -0.01});
-  HoleList nominal;
-  for (const auto& h : holes) {
-    Hole x;
-    x.id = h.id;
-    x.p_mm = truth.inverse() * HoleInBase(h.observation, cal);
-    nominal.push_back(x);
-  }
+  const HoleList nominal = NominalOf(holes, cal);
   BaseDetectionOptions o;
   o.method = BaseMethod::kLeastSquares;
   o.hole_covariance = *cov;  // always the declared budget
@@ -242,17 +248,10 @@ TEST_CASE(
   auto flagged = [&](const Eigen::MatrixXd& actual, uint64_t seed) {
     const Eigen::MatrixXd l = actual.llt().matrixL();
     std::mt19937_64 rng(seed);
-    std::normal_distribution<double> g;
     int amber = 0;
     const int trials = 600;
     for (int t = 0; t < trials; ++t) {
-      Eigen::VectorXd z(actual.rows());
-      for (Eigen::Index i = 0; i < z.size(); ++i) z(i) = g(rng);
-      const Eigen::VectorXd e = l * z;
-      HoleList measured = nominal;
-      for (size_t i = 0; i < measured.size(); ++i)
-        measured[i].p_mm = truth * nominal[i].p_mm + e.segment<3>(3 * static_cast<Eigen::Index>(i));
-      auto r = DetectBase(nominal, measured, o);
+      auto r = DetectBase(nominal, Draw(nominal, l, rng), o);
       REQUIRE(r.ok());
       const Acceptance a = AcceptBaseDetection(*r, BaseAcceptanceLimits{});
       bool residual_reason = false;
