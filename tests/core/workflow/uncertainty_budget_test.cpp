@@ -16,8 +16,9 @@
 using namespace drillcal;
 using namespace drillcal::workflow;
 
-TEST_CASE("Budget in step 4: a 3x declared robot repeatability moves the predicted error and the "
-          "verdict as the budget table says") {
+TEST_CASE(
+    "Budget in step 4: a 3x declared robot repeatability moves the predicted error and the "
+    "verdict as the budget table says") {
   sim::VirtualCellConfig vc = sim::VirtualCellConfig::Default();
   vc.noise.robot_repeatability_mm = 0.08;
   vc.noise.robot_orientation_deg = 0.005;
