@@ -393,7 +393,7 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
     j << Eigen::Matrix3d::Identity(), -Skew(pa);
     return Eigen::Matrix3d(j * frame_cov * j.transpose());
   };
-  double worst = -1;
+  double worst = -1, worst_trace = 0;
   for (size_t k = 0; k < options.targets_nominal.size(); ++k) {
     const Eigen::Vector3d& t = options.targets_nominal[k];
     const Eigen::Matrix3d ct = at_target(t, cov);
@@ -405,12 +405,13 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
     s->target_errors.push_back(te);
     if (te.sigma_norm_mm > worst) {
       worst = te.sigma_norm_mm;
+      worst_trace = ct.trace();
       s->budget_target = static_cast<int>(k);
     }
   }
   if (s->budget_target >= 0) {
     const Eigen::Vector3d& t = options.targets_nominal[s->budget_target];
-    const double total = at_target(t, cov).trace();
+    const double total = worst_trace;
     for (const auto& p : parts) {
       BudgetLine line = p.line;
       const double v = std::max(0.0, at_target(t, jac * p.in * jac.transpose()).trace());

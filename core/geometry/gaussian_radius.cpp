@@ -16,6 +16,7 @@ constexpr int kNodes = 32;  // Gauss-Legendre nodes per direction angle
 // Gauss-Legendre nodes and weights on [0, 1] (Newton on the Legendre polynomial).
 struct GaussLegendre {
   std::array<double, kNodes> x{}, w{};
+  std::array<double, kNodes> cos2{}, sin2{};  // of the azimuth nodes phi = pi/2 x
   GaussLegendre() {
     for (int i = 0; i < kNodes; ++i) {
       double z = std::cos(kPi * (i + 0.75) / (kNodes + 0.5));
@@ -34,6 +35,11 @@ struct GaussLegendre {
       }
       x[i] = 0.5 * (1 - z);
       w[i] = 1.0 / ((1 - z * z) * dp * dp);  // 2 / ((1 - z^2) P'^2), halved for [0, 1]
+    }
+    for (int j = 0; j < kNodes; ++j) {
+      const double phi = 0.5 * kPi * x[j];
+      cos2[j] = std::cos(phi) * std::cos(phi);
+      sin2[j] = std::sin(phi) * std::sin(phi);
     }
   }
 };
@@ -60,9 +66,7 @@ double SphereProbability(const Eigen::Vector3d& lambda, double r) {
   for (int i = 0; i < kNodes; ++i) {
     const double c = g.x[i], s2 = 1 - c * c;
     for (int j = 0; j < kNodes; ++j) {
-      const double phi = 0.5 * kPi * g.x[j];
-      const double q = lambda(0) * c * c + s2 * (lambda(1) * std::cos(phi) * std::cos(phi) +
-                                                 lambda(2) * std::sin(phi) * std::sin(phi));
+      const double q = lambda(0) * c * c + s2 * (lambda(1) * g.cos2[j] + lambda(2) * g.sin2[j]);
       sum += g.w[i] * g.w[j] * (q > 0 ? ChiSquare3Cdf(r * r / q) : 1.0);
     }
   }

@@ -235,8 +235,7 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
     std::vector<BudgetHole> bh;
     for (const auto& d : r->holes)
       bh.push_back({d.id, d.observation, d.detected.sigma_px, d.laser_sigma_mm});
-    auto cov =
-        PropagateHoleBudget(bh, r->head, {cfg.robot_repeatability_mm, cfg.robot_orientation_deg});
+    auto cov = PropagateHoleBudget(bh, r->head, detail::DeclaredRobot(cfg));
     if (cov)
       budget = std::move(*cov);
     else

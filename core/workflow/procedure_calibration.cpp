@@ -425,7 +425,7 @@ HeadUncertainty AssembleHeadUncertainty(const CellConfig& cfg, const PositionSte
                                         const LaserZeroStepResult& zero) {
   // The robot's own scatter enters every calibration value measured from a robot pose; the
   // steps' sigmas come from their image or reading residuals only (docs/UNCERTAINTY.md).
-  const RobotUncertainty robot{cfg.robot_repeatability_mm, cfg.robot_orientation_deg};
+  const RobotUncertainty robot = detail::DeclaredRobot(cfg);
   const double sp = robot.PositionSigmaMm(), so = DegToRad(robot.orientation_sigma_deg);
   HeadUncertainty u;
   u.px_per_mm = pos.scale.sigma_px_per_mm;

@@ -14,6 +14,11 @@ Result<Capture> CaptureHere(CellIo& io, const HoleDetectorOptions& detector);
 // Mean of n laser readings (each must succeed).
 Result<double> ReadLaserAveraged(CellIo& io, int n);
 
+// The robot as the cell declares it: the uncertainty budget's robot inputs.
+inline RobotUncertainty DeclaredRobot(const CellConfig& cfg) {
+  return {cfg.robot_repeatability_mm, cfg.robot_orientation_deg};
+}
+
 // Moves and prefixes a failure with what the move was for.
 Status Move(CellIo& io, const XyzAbc& target, const std::string& why);
 
