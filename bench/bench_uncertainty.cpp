@@ -16,6 +16,7 @@
 #include "core/workflow/sim_cell_io.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -108,6 +109,10 @@ int Run(int argc, char** argv) {
   for (const Scenario& sc : Scenarios()) {
     if (!only.empty() && sc.name != only) continue;
     std::map<BaseMethod, Tally> tally;
+    // The calibration steps' verdicts (green, amber, red) per step, and how often the direction
+    // step would be red by the paper's fixed 0.06 mm limit.
+    std::map<std::string, std::array<int, 3>> steps;
+    int paper_direction_red = 0, runs = 0;
     for (int k = 0; k < seeds; ++k) {
       sim::VirtualCellConfig vc = sc.config;
       vc.noise.seed = first + static_cast<uint64_t>(k);
@@ -122,6 +127,12 @@ int Run(int argc, char** argv) {
           ++tally[m].failed;
         continue;
       }
+      ++runs;
+      ++steps["position"][static_cast<int>(run->position.acceptance.verdict)];
+      ++steps["direction"][static_cast<int>(run->direction.acceptance.verdict)];
+      ++steps["laser"][static_cast<int>(run->laser.acceptance.verdict)];
+      ++steps["laser zero"][static_cast<int>(run->zero.acceptance.verdict)];
+      paper_direction_red += run->direction.summary.max_length_error_mm > 0.06;
       const Rigid3 truth = cell.TrueActualFromNominal();
       for (BaseMethod m : {BaseMethod::kDirect, BaseMethod::kLeastSquares, BaseMethod::kTwoHole}) {
         Tally& t = tally[m];
@@ -168,6 +179,11 @@ int Run(int argc, char** argv) {
     std::printf(
         "(u = predicted rms radial error sqrt(trace); a calibrated prediction gives a median "
         "|e|/u of 0.89 and 95 %% in r95)\n");
+    std::printf("step verdicts (green/amber/red of %d runs):", runs);
+    for (const auto& [name, v] : steps)
+      std::printf("  %s %d/%d/%d", name.c_str(), v[0], v[1], v[2]);
+    std::printf("\ndirection step red by the paper's fixed 0.06 mm limit: %d of %d runs\n",
+                paper_direction_red, runs);
   }
   return ok ? 0 : 1;
 }

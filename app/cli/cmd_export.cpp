@@ -9,6 +9,7 @@
 #include "core/session/session_audit_sink.h"
 #include "core/session/session_reader.h"
 #include "core/session/session_writer.h"
+#include "core/workflow/cell_config.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -56,6 +57,9 @@ Result<Rigid3> ParseXyzAbcArg(const std::string& option, const std::string& text
 struct StoredBase {
   std::optional<Rigid3> nominal_base;
   std::optional<int> base_index;
+  // The part's datum and program holes, where the plausibility gate judges the correction (empty
+  // when the stored configuration cannot be read: the gate then judges |t|).
+  std::vector<NamedPoint> part_points;
 };
 
 Result<StoredBase> StoredBaseOf(const session::SessionMetadata& m, const std::string& file) {
@@ -74,6 +78,9 @@ Result<StoredBase> StoredBaseOf(const session::SessionMetadata& m, const std::st
       return MakeError(ErrorCode::kParse, where + "base_index is not an integer");
     }
     out.base_index = cc["base_index"].get<int>();
+  }
+  if (auto cfg = workflow::CellConfigFromJson(cc)) {
+    out.part_points = PartPoints(cfg->datum_holes, cfg->program_holes);
   }
   return out;
 }
@@ -114,6 +121,7 @@ int RunExport(const ExportArgs& a) {
   req.comment = a.comment;
   std::optional<Verdict> verdict;
   std::vector<std::string> reasons;
+  std::vector<NamedPoint> part_points;
   if (!a.frame.empty()) {
     auto c = ParseXyzAbcArg("--frame", a.frame);
     if (!c) return ReportError(c.error());
@@ -160,6 +168,7 @@ int RunExport(const ExportArgs& a) {
       base_source = "BASE_nominal from the session's cell configuration";
     }
     if (stored->base_index && a.o_base_index->count() == 0) req.base_index = *stored->base_index;
+    part_points = stored->part_points;
     if (req.comment.empty()) {
       req.comment = "session " + s->uuid + ", result " + std::to_string(chosen->id) + " (" +
                     chosen->method + ", " + VerdictName(chosen->verdict) + ")";
@@ -176,6 +185,7 @@ int RunExport(const ExportArgs& a) {
   robot_export::PlausibilityLimits limits;
   limits.max_translation_mm = a.max_translation_mm;
   limits.max_rotation_deg = a.max_rotation_deg;
+  limits.points = part_points;
   std::optional<robot_export::Override> decision;
   if (!a.override_reason.empty()) decision = robot_export::Override{a.engineer, a.override_reason};
   const std::string context = std::string("export ") + a.format;

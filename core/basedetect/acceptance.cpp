@@ -118,12 +118,31 @@ Acceptance AcceptBaseDetection(const BaseDetectionSummary& s, const BaseAcceptan
                                      "robot's declared repeatability");
     }
   }
-  const double t = s.actual_from_nominal.translation().norm();
+  // The likeliest outlier: the fit hole whose own residual is least likely under the budget,
+  // flagged when it stays unlikely across all fit holes (Bonferroni at 1 %).
+  if (!s.residuals.empty()) {
+    const auto worst = std::min_element(
+        s.residuals.begin(), s.residuals.end(),
+        [](const HoleResidual& a, const HoleResidual& b) { return a.p_value < b.p_value; });
+    const double n = static_cast<double>(s.residuals.size());
+    if (worst->normalised > 0 && worst->p_value * n < kResidualTestAmberP) {
+      acc.Raise(Verdict::kAmber,
+                Format("hole %s is the likely outlier: its residual %.3f mm is %.1fx its "
+                       "predicted sigma (p = %.2g over %d fit holes): re-measure it, or exclude it "
+                       "and re-solve",
+                       worst->id.c_str(), worst->norm_mm, worst->normalised,
+                       std::min(1.0, worst->p_value * n), static_cast<int>(n)));
+    }
+  }
+  // The shift where the part is (its datum and program holes); a result stored before that was
+  // kept: |t| of C, its shift at the robot-base origin.
+  const double t = s.part_shift ? s.part_shift->mm : s.actual_from_nominal.translation().norm();
+  const std::string at = s.part_shift ? " at " + s.part_shift->at : " (at the robot-base origin)";
   const double rot = RotationAngleDeg(s.actual_from_nominal.linear());
-  if (t > l.plausible_translation_mm) {
-    acc.Raise(Verdict::kRed, Format("the frame shifts the part by %.1f mm, beyond the plausible "
+  if (!(t <= l.plausible_translation_mm)) {
+    acc.Raise(Verdict::kRed, Format("the frame shifts the part by %.1f mm%s, beyond the plausible "
                                     "%.0f mm: check the nominal data and the fixture",
-                                    t, l.plausible_translation_mm));
+                                    t, at.c_str(), l.plausible_translation_mm));
   }
   if (rot > l.plausible_rotation_deg) {
     acc.Raise(Verdict::kRed, Format("the frame turns the part by %.2f deg, beyond the plausible "

@@ -2,6 +2,7 @@
 
 #include "core/basedetect/ceres_refine.h"
 #include "core/basedetect/hole_frames.h"
+#include "core/common/format.h"
 #include "core/geometry/gaussian_radius.h"
 
 #include <Eigen/Eigenvalues>
@@ -183,7 +184,8 @@ Result<std::vector<Matched>> Match(const HoleList& nominal, const HoleList& meas
 // The estimator itself; `fit` lists indices of the holes that determine C.
 Result<Rigid3> Estimate(BaseMethod method, const std::vector<Matched>& m,
                         const std::vector<size_t>& fit, const BaseDetectionOptions& o,
-                        std::vector<double>* eff_weights, int* iterations) {
+                        std::vector<double>* eff_weights, int* iterations,
+                        std::string* note = nullptr) {
   switch (method) {
     case BaseMethod::kDirect: {
       auto fn = ThreeHoleFrame(m[fit[0]].nominal, m[fit[1]].nominal, m[fit[2]].nominal);
@@ -213,8 +215,22 @@ Result<Rigid3> Estimate(BaseMethod method, const std::vector<Matched>& m,
         return closed;
       }
       const CeresRefineResult r = RefineRigidCeres(p, q, w, *closed, o.loss, o.loss_scale_mm);
-      if (eff_weights) *eff_weights = r.effective_weights;
       if (iterations) *iterations = r.iterations;
+      if (!r.converged) {
+        // Not a minimum Ceres could confirm: the closed-form least-squares fit is kept, and said.
+        if (note) {
+          *note = Format(
+              "the Ceres refinement (%s loss) stopped after %d iterations without "
+              "converging (%s): the frame is the plain least-squares fit",
+              o.loss == RobustLoss::kHuber    ? "Huber"
+              : o.loss == RobustLoss::kCauchy ? "Cauchy"
+                                              : "no",
+              r.iterations, r.termination.c_str());
+        }
+        if (eff_weights) *eff_weights = w;
+        return closed;
+      }
+      if (eff_weights) *eff_weights = r.effective_weights;
       return r.q_from_p;
     }
   }
@@ -471,6 +487,23 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
         s->residual_test = test;
       }
     }
+    // Per hole (least squares, 4+ holes: with 3 the frame absorbs a single hole's error into all
+    // three): its residual against its own 3x3 block of Cov(r).
+    if (options.method == BaseMethod::kLeastSquares && nf >= 4) {
+      for (int k = 0; k < nf; ++k) {
+        const Eigen::Matrix3d block = cr.block<3, 3>(3 * k, 3 * k);
+        const Eigen::Vector3d rk = r.segment<3>(3 * k);
+        const Eigen::LDLT<Eigen::Matrix3d> ldlt(0.5 * (block + block.transpose()));
+        if (ldlt.info() != Eigen::Success || !(block.trace() > 0)) continue;
+        const double chi_k = rk.dot(ldlt.solve(rk));
+        if (!std::isfinite(chi_k) || chi_k < 0) continue;
+        for (HoleResidual& hr : s->residuals) {
+          if (hr.id != m[fit[k]].id) continue;
+          hr.normalised = std::sqrt(chi_k / 3.0);
+          hr.p_value = ChiSquareSurvival(chi_k, 3);
+        }
+      }
+    }
   }
 
   Eigen::Matrix<double, 6, 6> scale = Eigen::Matrix<double, 6, 6>::Identity();
@@ -480,6 +513,15 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
 }
 
 }  // namespace
+
+std::vector<NamedPoint> PartPoints(const HoleList& datum,
+                                   const std::vector<Eigen::Vector3d>& program) {
+  std::vector<NamedPoint> out;
+  for (const Hole& h : datum) out.push_back({"datum hole " + h.id, h.p_mm});
+  for (size_t k = 0; k < program.size(); ++k)
+    out.push_back({"program hole " + std::to_string(k + 1), program[k]});
+  return out;
+}
 
 Result<BaseDetectionSummary> DetectBase(const HoleList& nominal, const HoleList& measured,
                                         const BaseDetectionOptions& options) {
@@ -526,13 +568,15 @@ Result<BaseDetectionSummary> DetectBase(const HoleList& nominal, const HoleList&
 
   std::vector<double> eff_w;
   int iterations = 0;
-  auto c_or = Estimate(options.method, m, fit, options, &eff_w, &iterations);
+  std::string ceres_note;
+  auto c_or = Estimate(options.method, m, fit, options, &eff_w, &iterations, &ceres_note);
   if (!c_or) return c_or.error();
 
   BaseDetectionSummary s;
   s.method = options.method;
   s.actual_from_nominal = *c_or;
   s.ceres_iterations = iterations;
+  if (!ceres_note.empty()) s.warnings.push_back(ceres_note);
   const Rigid3& c = s.actual_from_nominal;
 
   std::vector<bool> in_fit(m.size(), false);
@@ -570,6 +614,10 @@ Result<BaseDetectionSummary> DetectBase(const HoleList& nominal, const HoleList&
       s.distances.push_back(d);
     }
   }
+
+  // How far C moves the part where it matters: at its datum holes and program holes (|t| of C is
+  // its displacement at the robot-base origin, metres away: 1 deg there reads 52 mm at 3 m).
+  s.part_shift = LargestShift(c, PartPoints(nominal, options.targets_nominal));
 
   AddConditioningWarnings(m, fit, options.method, options, &s.warnings);
 

@@ -72,6 +72,11 @@ struct HoleResidual {
   HoleRole role = HoleRole::kFit;
   Eigen::Vector3d d_mm = Eigen::Vector3d::Zero();
   double norm_mm = 0;
+  // Against the budget (least squares with 4 or more fit holes and a budget; else 0 / 1): the
+  // normalised residual sqrt(d' Cov(d)^-1 d / 3), about 1 for a hole measured as budgeted, and
+  // P(chi2_3 >= d' Cov(d)^-1 d). The hole with the smallest p is the likely outlier.
+  double normalised = 0;
+  double p_value = 1;
 };
 
 // Measured vs nominal distance between two holes (independent of any fit).
@@ -115,6 +120,9 @@ struct BaseDetectionSummary {
   double check_rms_mm = 0, check_max_mm = 0;  // over check residual norms (0 when none)
   std::vector<DistanceCheck> distances;       // all pairs of measured holes
   std::vector<std::string> warnings;          // conditioning and plausibility, plain language
+  // The largest displacement C makes at a datum hole or program hole (nominal), and where:
+  // what the plausibility gate judges (absent in results stored before it existed).
+  std::optional<PointShift> part_shift;
   // 6x6 covariance of [tx, ty, tz (mm), rx, ry, rz (deg)], where the perturbation is
   // C' = [exp(r) | t] * C in base coordinates; present when hole_sigma_mm > 0.
   std::optional<Eigen::Matrix<double, 6, 6>> covariance;
@@ -126,6 +134,11 @@ struct BaseDetectionSummary {
   std::optional<ResidualTest> residual_test;
   int ceres_iterations = 0;  // lsq + ceres_refine only
 };
+
+// The part's nominal datum holes ("datum hole H1") and program holes ("program hole 2", counted
+// from 1): where the plausibility gates judge a correction's displacement.
+std::vector<NamedPoint> PartPoints(const HoleList& datum,
+                                   const std::vector<Eigen::Vector3d>& program);
 
 // Compensation frame actual_from_nominal from nominal and measured holes, matched by id.
 // direct: P1, P2, P3 are the first three nominal holes; two-hole: P1, P2 are the first two and

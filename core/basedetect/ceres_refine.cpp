@@ -65,6 +65,7 @@ CeresRefineResult RefineRigidCeres(const std::vector<Eigen::Vector3d>& p,
   out.q_from_p = MakeRigid(r, Eigen::Vector3d(t[0], t[1], t[2]) - r * centroid);
   out.iterations = static_cast<int>(summary.iterations.size());
   out.converged = summary.termination_type == ceres::CONVERGENCE;
+  if (!out.converged) out.termination = summary.message;
   out.effective_weights.resize(p.size());
   for (size_t i = 0; i < p.size(); ++i) {
     const double s = w[i] * (out.q_from_p * p[i] - q[i]).squaredNorm();

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <string>
 #include <vector>
 
 namespace drillcal {
@@ -16,6 +17,7 @@ struct CeresRefineResult {
   std::vector<double> effective_weights;
   int iterations = 0;
   bool converged = false;
+  std::string termination;  // Ceres' termination message when not converged
 };
 CeresRefineResult RefineRigidCeres(const std::vector<Eigen::Vector3d>& p,
                                    const std::vector<Eigen::Vector3d>& q,

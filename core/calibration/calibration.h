@@ -75,12 +75,26 @@ Result<PositionCalibrationSummary> CalibratePosition(const PixelHoles& holes,
 struct DirectionMove {
   Eigen::Vector2d move_in_tool_mm =
       Eigen::Vector2d::Zero();  // robot move in the head XY plane, mm (MoveInHead)
-  PixelHoles before, after;     // hole centres, px
+  // The head's turn over the move as the robot reports it: rotation vector (deg) of
+  // head_before_from_head_after, in head axes. A turn about head Z of 0.01 deg moves a hole
+  // 215 mm from the spindle axis by 0.04 mm: it is part of the move the image sees.
+  Eigen::Vector3d turn_in_head_deg = Eigen::Vector3d::Zero();
+  PixelHoles before, after;  // hole centres, px
 };
 struct DirectionCalibrationOptions {
   double px_per_mm = 0;            // pixel scale at the plate (> 0)
   double camera_mount_deg = 90.0;  // nominal rotation of the visual frame in the tool XY plane;
                                    // 90: visual X = tool +Y, visual Y = tool -X (paper 2.2)
+  // Where the holes are relative to the spindle axis, for moves that turn the head: the image
+  // centre (px), the spindle in visual coordinates (position calibration, mm) and the plate
+  // surface's depth along head +Z (the safety height, mm). Unused when no move turns.
+  Eigen::Vector2d image_centre_px = Eigen::Vector2d::Zero();
+  Eigen::Vector2d spindle_in_visual_mm = Eigen::Vector2d::Zero();
+  double surface_depth_mm = 0;
+  // The robot's per-axis position scatter (ISO 9283 RP / 3.616, mm; 0: not known). Every hole of
+  // one move shares that move's error (sqrt(2) times it: two poses), so the angle's uncertainty
+  // cannot fall below what this scatter gives per move.
+  double robot_sigma_mm = 0;
   Status Validate() const;
 };
 struct DirectionResidual {
@@ -96,6 +110,9 @@ struct DirectionCalibrationSummary {
   double scale_ratio = 1;  // |measured displacement| / |robot move| (pixel-scale check)
   std::vector<DirectionResidual> residuals;
   double rms_mm = 0, max_length_error_mm = 0;
+  // The components of sigma_rotation_deg's variance per perpendicular residual (mm): within a
+  // move (detection, per hole) and between moves (robot, shared by a move's holes).
+  double sigma_within_mm = 0, sigma_move_mm = 0;
   std::string message;
 };
 // Least squares over every hole of every move.

@@ -109,7 +109,8 @@ struct FieldsOf<HoleResidual> {
   using T = HoleResidual;
   static constexpr auto fields =
       std::make_tuple(Required("id", &T::id), Required("role", &T::role),
-                      Required("d_mm", &T::d_mm), Required("norm_mm", &T::norm_mm));
+                      Required("d_mm", &T::d_mm), Required("norm_mm", &T::norm_mm),
+                      Optional("normalised", &T::normalised), Optional("p_value", &T::p_value));
 };
 template <>
 struct FieldsOf<DistanceCheck> {
@@ -143,6 +144,11 @@ struct FieldsOf<ResidualTest> {
 // One schema for a base-detection result everywhere: session files, `solve --json`,
 // `session show --json` and the JSON export (docs/SESSIONS.md, "Base-detection result").
 template <>
+struct FieldsOf<PointShift> {
+  using T = PointShift;
+  static constexpr auto fields = std::make_tuple(Required("mm", &T::mm), Required("at", &T::at));
+};
+template <>
 struct FieldsOf<BaseDetectionSummary> {
   using T = BaseDetectionSummary;
   static constexpr auto fields = std::make_tuple(
@@ -154,7 +160,8 @@ struct FieldsOf<BaseDetectionSummary> {
       Required("warnings", &T::warnings), Optional("covariance", &T::covariance),
       Optional("target_errors", &T::target_errors),
       Optional("ceres_iterations", &T::ceres_iterations), Optional("budget", &T::budget),
-      Optional("budget_target", &T::budget_target), Optional("residual_test", &T::residual_test));
+      Optional("budget_target", &T::budget_target), Optional("residual_test", &T::residual_test),
+      Optional("part_shift", &T::part_shift));
 };
 template <>
 struct FieldsOf<Acceptance> {
@@ -274,13 +281,18 @@ struct FieldsOf<DirectionMove> {
   using T = DirectionMove;
   static constexpr auto fields =
       std::make_tuple(Required("move_in_tool_mm", &T::move_in_tool_mm),
+                      Optional("turn_in_head_deg", &T::turn_in_head_deg),
                       Required("before", &T::before), Required("after", &T::after));
 };
 template <>
 struct FieldsOf<DirectionCalibrationOptions> {
   using T = DirectionCalibrationOptions;
   static constexpr auto fields = std::make_tuple(
-      Optional("px_per_mm", &T::px_per_mm), Optional("camera_mount_deg", &T::camera_mount_deg));
+      Optional("px_per_mm", &T::px_per_mm), Optional("camera_mount_deg", &T::camera_mount_deg),
+      Optional("image_centre_px", &T::image_centre_px),
+      Optional("spindle_in_visual_mm", &T::spindle_in_visual_mm),
+      Optional("surface_depth_mm", &T::surface_depth_mm),
+      Optional("robot_sigma_mm", &T::robot_sigma_mm));
 };
 template <>
 struct FieldsOf<DirectionResidual> {
@@ -298,7 +310,8 @@ struct FieldsOf<DirectionCalibrationSummary> {
       Required("sigma_rotation_deg", &T::sigma_rotation_deg),
       Required("scale_ratio", &T::scale_ratio), Required("residuals", &T::residuals),
       Required("rms_mm", &T::rms_mm), Required("max_length_error_mm", &T::max_length_error_mm),
-      Optional("message", &T::message));
+      Optional("sigma_within_mm", &T::sigma_within_mm),
+      Optional("sigma_move_mm", &T::sigma_move_mm), Optional("message", &T::message));
 };
 template <>
 struct FieldsOf<LaserCalibrationOptions> {

@@ -12,8 +12,10 @@ Status PlausibilityLimits::Validate() const {
     return MakeError(ErrorCode::kInvalidArgument,
                      "plausibility limits must be positive numbers (mm, deg)");
   }
-  if (reference_point_mm && !reference_point_mm->allFinite()) {
-    return MakeError(ErrorCode::kInvalidArgument, "the plausibility reference point is not finite");
+  for (const NamedPoint& p : points) {
+    if (!p.p_mm.allFinite())
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "the plausibility gate's point '" + p.name + "' is not finite");
   }
   return Ok{};
 }
@@ -21,20 +23,22 @@ Status PlausibilityLimits::Validate() const {
 PlausibilityCheck CheckPlausibility(const Rigid3& c, const PlausibilityLimits& limits) {
   PlausibilityCheck out;
   out.rotation_deg = RotationAngleDeg(c.linear());
-  out.translation_mm = limits.reference_point_mm
-                           ? (c * *limits.reference_point_mm - *limits.reference_point_mm).norm()
-                           : c.translation().norm();
+  if (const auto shift = LargestShift(c, limits.points)) {
+    out.translation_mm = shift->mm;
+    out.at = shift->at;
+  } else {
+    out.translation_mm = c.translation().norm();
+  }
   if (!c.matrix().allFinite()) {
     out.within = false;
     out.reason = "the correction frame has non-finite values";
     return out;
   }
-  const char* where =
-      limits.reference_point_mm ? "displacement at the reference point" : "translation";
+  const std::string where = out.at.empty() ? "translation" : "displacement at " + out.at;
   if (!(out.translation_mm <= limits.max_translation_mm)) {
     out.within = false;
-    out.reason = std::string("the correction ") + where + " of " +
-                 FormatFixed(out.translation_mm, 3) + " mm exceeds the plausibility limit of " +
+    out.reason = "the correction " + where + " of " + FormatFixed(out.translation_mm, 3) +
+                 " mm exceeds the plausibility limit of " +
                  FormatFixed(limits.max_translation_mm, 3) + " mm";
   }
   if (!(out.rotation_deg <= limits.max_rotation_deg)) {
@@ -62,6 +66,7 @@ Status ApplyPlausibilityGate(const Rigid3& c, const PlausibilityLimits& limits,
   const XyzAbc f = XyzAbcFromRigid(c);
   nlohmann::json details = {{"context", context},
                             {"translation_mm", check.translation_mm},
+                            {"translation_at", check.at.empty() ? "robot-base origin" : check.at},
                             {"rotation_deg", check.rotation_deg},
                             {"limit_translation_mm", limits.max_translation_mm},
                             {"limit_rotation_deg", limits.max_rotation_deg},

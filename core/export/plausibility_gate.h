@@ -12,16 +12,18 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace drillcal::robot_export {
 
 // Limits on the correction C = actual_from_nominal.
 struct PlausibilityLimits {
-  double max_translation_mm = 50.0;  // |t| of C, or with reference_point_mm the displacement there
+  double max_translation_mm = 50.0;  // the largest |C p - p| over `points` (|t| of C without)
   double max_rotation_deg = 2.0;     // rotation angle of C
-  // Optional point (robot base, mm) at which the displacement |C p - p| is judged instead of |t|:
-  // |t| includes the lever arm of the rotation about the base origin (1 deg at 3 m is 52 mm).
-  std::optional<Eigen::Vector3d> reference_point_mm;
+  // Where the displacement |C p - p| is judged (robot base, mm): the datum and program holes of
+  // the part. |t| of C, used when there are none, is the displacement at the base origin and
+  // includes the lever arm of the rotation about it (1 deg at 3 m is 52 mm).
+  std::vector<NamedPoint> points;
   // Checks the limits are positive and finite.
   Status Validate() const;
 };
@@ -29,7 +31,8 @@ struct PlausibilityLimits {
 // How large a correction is, and whether it is within the limits.
 struct PlausibilityCheck {
   bool within = true;
-  double translation_mm = 0;  // |t| or the displacement at the reference point
+  double translation_mm = 0;  // the largest displacement at the points, or |t| without points
+  std::string at;             // the point where it is largest (empty: |t|)
   double rotation_deg = 0;
   std::string reason;  // empty when within; else which limit and by how much
 };

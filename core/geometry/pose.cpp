@@ -2,6 +2,7 @@
 
 #include <Eigen/SVD>
 
+#include <cmath>
 #include <cstdio>
 
 namespace drillcal {
@@ -41,6 +42,16 @@ std::string FormatXyzAbc(const XyzAbc& p, int decimals) {
 FrameDifference CompareFrames(const Rigid3& a, const Rigid3& b) {
   const Rigid3 d = a.inverse() * b;
   return FrameDifference{d.translation().norm(), RotationAngleDeg(d.linear())};
+}
+
+std::optional<PointShift> LargestShift(const Rigid3& t, const std::vector<NamedPoint>& points) {
+  std::optional<PointShift> out;
+  for (const NamedPoint& p : points) {
+    const double d = (t * p.p_mm - p.p_mm).norm();
+    // A NaN displacement wins, so it cannot hide behind a finite one.
+    if (!out || (!std::isnan(out->mm) && !(d <= out->mm))) out = PointShift{d, p.name};
+  }
+  return out;
 }
 
 }  // namespace drillcal

@@ -3,7 +3,9 @@
 #include "core/geometry/rotation.h"
 
 #include <array>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace drillcal {
 
@@ -38,5 +40,18 @@ struct FrameDifference {
   double rotation_deg = 0;
 };
 FrameDifference CompareFrames(const Rigid3& a, const Rigid3& b);
+
+// A named point (a datum or program hole), mm in the frame the transform acts in.
+struct NamedPoint {
+  std::string name;
+  Eigen::Vector3d p_mm = Eigen::Vector3d::Zero();
+};
+// How far a transform moves a point: the largest |T p - p| over `points` and where.
+struct PointShift {
+  double mm = 0;
+  std::string at;  // the name of that point
+};
+// Empty when `points` is.
+std::optional<PointShift> LargestShift(const Rigid3& t, const std::vector<NamedPoint>& points);
 
 }  // namespace drillcal

@@ -63,6 +63,14 @@ Eigen::Vector3d MoveInHead(const XyzAbc& before, const XyzAbc& after, ToolApproa
   return ToolFromHeadRotation(axis).transpose() * d_tool;
 }
 
+Eigen::Vector3d TurnInHeadDeg(const XyzAbc& before, const XyzAbc& after, ToolApproachAxis axis) {
+  const Eigen::Matrix3d th = ToolFromHeadRotation(axis);
+  const Eigen::Matrix3d turn = th.transpose() * RigidFromXyzAbc(before).linear().transpose() *
+                               RigidFromXyzAbc(after).linear() * th;
+  const Eigen::AngleAxisd aa(turn);
+  return aa.axis() * RadToDeg(aa.angle());
+}
+
 Eigen::Matrix2d HeadFromVisualRotation(const HeadCalibration& cal) {
   const double a = DegToRad(cal.camera_mount_deg + cal.camera_rotation_deg);
   Eigen::Matrix2d r;

@@ -94,5 +94,8 @@ Eigen::Matrix2d HeadFromVisualRotation(const HeadCalibration& cal);
 
 // A robot move expressed in the head frame of the first pose (mm).
 Eigen::Vector3d MoveInHead(const XyzAbc& before, const XyzAbc& after, ToolApproachAxis axis);
+// The head's turn between two poses: rotation vector (deg, head axes of the first pose) of
+// head_before_from_head_after.
+Eigen::Vector3d TurnInHeadDeg(const XyzAbc& before, const XyzAbc& after, ToolApproachAxis axis);
 
 }  // namespace drillcal

@@ -153,6 +153,7 @@ std::optional<ExportCandidate> CalibrationSession::Candidate(const FrameRef& ref
   c.actual_from_nominal = frame->second.actual_from_nominal;
   c.base_from_workpiece_nominal = run.base_from_workpiece_nominal;
   c.base_index = run.base_index;
+  c.part_points = PartPoints(run.nominal_holes, run.program_holes);
   return c;
 }
 
@@ -213,6 +214,7 @@ Result<robot_export::RobotWriteRequest> CalibrationSession::RobotWriteRequestFor
   rq.frame.comment = "drillcal session " + file + ", " + frame->Describe();
   rq.limits.max_translation_mm = limits().plausible_translation_mm;
   rq.limits.max_rotation_deg = limits().plausible_rotation_deg;
+  rq.limits.points = frame->part_points;
   rq.override_decision = gate_override;
   rq.who = who;
   rq.frame_acceptance = frame->acceptance;

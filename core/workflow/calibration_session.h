@@ -60,6 +60,7 @@ struct ExportCandidate {
   Rigid3 actual_from_nominal = Rigid3::Identity();
   Rigid3 base_from_workpiece_nominal = Rigid3::Identity();
   int base_index = 1;
+  std::vector<NamedPoint> part_points;  // where the plausibility gate judges the correction
   // "run 2, least squares (three-hole), stored 2026-12-17T10:31:02Z, result 17, verdict GREEN".
   std::string Describe() const;
 };

@@ -24,6 +24,9 @@ namespace drillcal::workflow {
 // workspace_min_mm / workspace_max_mm of a configuration without a workspace box (a session
 // stored before the box existed): +/- this many mm on every axis, i.e. no limit.
 inline constexpr double kNoWorkspaceBoxMm = 1e6;
+// The budget's robot repeatability (ISO 9283 RP) when a cell file declares none: a KR 210-class
+// datasheet value.
+inline constexpr double kDefaultRobotRepeatabilityMm = 0.06;
 // clearance_height_mm must be at least safety_height_mm + this margin, mm (docs/CELL_CONFIG.md).
 inline constexpr double kMinClearanceMarginMm = 20.0;
 // A datum or program hole farther than this from the nominal base's origin is a unit or frame
@@ -78,9 +81,15 @@ struct CellConfig {
   double hole_sigma_mm = 0.01;
   // The robot as declared (datasheet or acceptance test): ISO 9283 pose repeatability RP and the
   // 1-sigma orientation scatter per base axis. Inputs of the uncertainty budget
-  // (docs/UNCERTAINTY.md); 0.06 mm is a KR 210-class datasheet value, used when a file has none.
-  double robot_repeatability_mm = 0.06;
+  // (docs/UNCERTAINTY.md). Empty when the cell file declares none: the budget then uses
+  // kDefaultRobotRepeatabilityMm and the step gates the paper's fixed limits (docs/UNCERTAINTY.md
+  // "Gates").
+  std::optional<double> robot_repeatability_mm;
   double robot_orientation_deg = 0.002;
+  // The declared RP, or kDefaultRobotRepeatabilityMm when none is declared.
+  double RobotRepeatabilityMm() const {
+    return robot_repeatability_mm.value_or(kDefaultRobotRepeatabilityMm);
+  }
   double normal_sigma_deg = 0.005;  // smallest uncertainty claimed for a measured normal
   // Robot workspace and paths (robot base frame, mm) ------------------------------------------
   // Lower corner of the axis-aligned box the TCP must stay in (x, y, z), mm; with

@@ -132,10 +132,11 @@ void CheckStructure(const CellConfig& c, Collector& p) {
   if (!(c.normal_probe_offset_mm > 1))
     p.Add("normal_probe_offset_mm", "must be above 1 mm, is " + G(c.normal_probe_offset_mm));
   if (!(c.hole_sigma_mm > 0)) p.Add("hole_sigma_mm", "must be positive, is " + G(c.hole_sigma_mm));
-  if (!(c.robot_repeatability_mm >= 0 && c.robot_repeatability_mm <= 5))
+  if (c.robot_repeatability_mm &&
+      !(*c.robot_repeatability_mm >= 0 && *c.robot_repeatability_mm <= 5))
     p.Add("robot_repeatability_mm",
           "must be 0..5 mm (ISO 9283 RP from the robot's datasheet), is " +
-              G(c.robot_repeatability_mm));
+              G(*c.robot_repeatability_mm));
   if (!(c.robot_orientation_deg >= 0 && c.robot_orientation_deg <= 1))
     p.Add("robot_orientation_deg", "must be 0..1 deg, is " + G(c.robot_orientation_deg));
   if (!(c.normal_sigma_deg >= 0))

@@ -47,45 +47,47 @@ nlohmann::json CellConfigToJson(const CellConfig& c) {
   to_json(plate, c.plate);
   to_json(plate_pose, c.plate_calibration_pose);
   to_json(base, c.nominal_base);
-  return {{"cell_name", c.cell_name},
-          {"workpiece_name", c.workpiece_name},
-          {"approach_axis", ToolApproachAxisName(c.approach_axis)},
-          {"image_width", c.image_width},
-          {"image_height", c.image_height},
-          {"camera_mount_deg", c.camera_mount_deg},
-          {"camera_standoff_mm", c.camera_standoff_mm},
-          {"safety_height_mm", c.safety_height_mm},
-          {"plate", plate},
-          {"plate_calibration_pose", plate_pose},
-          {"plate_rotation_in_view_deg", c.plate_rotation_in_view_deg},
-          {"plate_rotation_tolerance_deg", c.plate_rotation_tolerance_deg},
-          {"direction_moves_mm", moves},
-          {"spindle_hole_sighting", c.spindle_hole_sighting},
-          {"spindle_hole_diameter_mm", c.spindle_hole_diameter_mm},
-          {"gauge_heights_mm", c.gauge_heights_mm},
-          {"laser_calibration_lift_mm", c.laser_calibration_lift_mm},
-          {"laser_samples", c.laser_samples},
-          {"zero_samples", c.zero_samples},
-          {"base_index", c.base_index},
-          {"nominal_base", base},
-          {"datum_holes", holes},
-          {"program_holes", program},
-          {"datum_hole_diameter_mm", c.datum_hole_diameter_mm},
-          {"search_step_mm", c.search_step_mm},
-          {"search_rings", c.search_rings},
-          {"centring_tolerance_mm", c.centring_tolerance_mm},
-          {"max_centring_moves", c.max_centring_moves},
-          {"normal_probe_offset_mm", c.normal_probe_offset_mm},
-          {"hole_sigma_mm", c.hole_sigma_mm},
-          {"robot_repeatability_mm", c.robot_repeatability_mm},
-          {"robot_orientation_deg", c.robot_orientation_deg},
-          {"normal_sigma_deg", c.normal_sigma_deg},
-          {"detector", DetectorJson(c.detector)},
-          {"limits", LimitsJson(c.limits)},
-          {"workspace_min_mm", codec::JsonFromVector3(c.workspace_min_mm)},
-          {"workspace_max_mm", codec::JsonFromVector3(c.workspace_max_mm)},
-          {"clearance_height_mm", c.clearance_height_mm},
-          {"via_poses", via}};
+  json out = {{"cell_name", c.cell_name},
+              {"workpiece_name", c.workpiece_name},
+              {"approach_axis", ToolApproachAxisName(c.approach_axis)},
+              {"image_width", c.image_width},
+              {"image_height", c.image_height},
+              {"camera_mount_deg", c.camera_mount_deg},
+              {"camera_standoff_mm", c.camera_standoff_mm},
+              {"safety_height_mm", c.safety_height_mm},
+              {"plate", plate},
+              {"plate_calibration_pose", plate_pose},
+              {"plate_rotation_in_view_deg", c.plate_rotation_in_view_deg},
+              {"plate_rotation_tolerance_deg", c.plate_rotation_tolerance_deg},
+              {"direction_moves_mm", moves},
+              {"spindle_hole_sighting", c.spindle_hole_sighting},
+              {"spindle_hole_diameter_mm", c.spindle_hole_diameter_mm},
+              {"gauge_heights_mm", c.gauge_heights_mm},
+              {"laser_calibration_lift_mm", c.laser_calibration_lift_mm},
+              {"laser_samples", c.laser_samples},
+              {"zero_samples", c.zero_samples},
+              {"base_index", c.base_index},
+              {"nominal_base", base},
+              {"datum_holes", holes},
+              {"program_holes", program},
+              {"datum_hole_diameter_mm", c.datum_hole_diameter_mm},
+              {"search_step_mm", c.search_step_mm},
+              {"search_rings", c.search_rings},
+              {"centring_tolerance_mm", c.centring_tolerance_mm},
+              {"max_centring_moves", c.max_centring_moves},
+              {"normal_probe_offset_mm", c.normal_probe_offset_mm},
+              {"hole_sigma_mm", c.hole_sigma_mm},
+              {"robot_orientation_deg", c.robot_orientation_deg},
+              {"normal_sigma_deg", c.normal_sigma_deg},
+              {"detector", DetectorJson(c.detector)},
+              {"limits", LimitsJson(c.limits)},
+              {"workspace_min_mm", codec::JsonFromVector3(c.workspace_min_mm)},
+              {"workspace_max_mm", codec::JsonFromVector3(c.workspace_max_mm)},
+              {"clearance_height_mm", c.clearance_height_mm},
+              {"via_poses", via}};
+  // Written only when declared: a stored session keeps "nothing declared" (the paper's gates).
+  if (c.robot_repeatability_mm) out["robot_repeatability_mm"] = *c.robot_repeatability_mm;
+  return out;
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -593,7 +595,10 @@ bool DecodeTop(Decoder& d, const json& j, CellConfig& c) {
     integer("max_centring_moves", c.max_centring_moves);
     num("normal_probe_offset_mm", c.normal_probe_offset_mm);
     num("hole_sigma_mm", c.hole_sigma_mm);
-    num("robot_repeatability_mm", c.robot_repeatability_mm);
+    f.Read("robot_repeatability_mm", [&](const json& v, const std::string& p) {
+      double rp = 0;
+      if (d.Number(v, p, rp)) c.robot_repeatability_mm = rp;
+    });
     num("robot_orientation_deg", c.robot_orientation_deg);
     num("normal_sigma_deg", c.normal_sigma_deg);
     f.Read("detector",

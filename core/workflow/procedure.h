@@ -119,6 +119,8 @@ struct BaseStepResult {
   BaseAcceptanceLimits limits;
   std::string budget_note;  // why the budget could not be used (empty when it was)
 };
+// From this many fit holes on, step 4's least-squares frame uses the robust (Huber) loss.
+inline constexpr int kRobustFitMinHoles = 5;
 // Solves every method from measured holes (also used to re-solve a stored session).
 void SolveAllMethods(const CellConfig& cfg, BaseStepResult* result);
 Result<BaseStepResult> RunBaseDetection(CellIo& io, const CellConfig& cfg,

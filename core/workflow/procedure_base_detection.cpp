@@ -7,6 +7,7 @@
 #include "core/workflow/procedure.h"
 #include "core/workflow/procedure_util.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace drillcal::workflow {
@@ -213,6 +214,31 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
   return m;
 }
 
+namespace {
+// With 5 or more fit holes the least-squares fit is robust (Ceres, Huber loss): a hole beyond 3x
+// the largest per-hole radial sigma of the budget weighs linearly, not quadratically, so one
+// mis-measured hole cannot drag the frame; the acceptance names it (normalised residuals). With 4
+// or fewer a single bad hole cannot be told from the others' errors, and plain least squares is
+// kept.
+void SetRobustLoss(const CellConfig& cfg, const std::optional<HoleCovariance>& budget,
+                   BaseDetectionOptions* o) {
+  const auto fit_holes = std::count_if(cfg.datum_holes.begin(), cfg.datum_holes.end(),
+                                       [](const Hole& h) { return h.role == HoleRole::kFit; });
+  if (fit_holes < kRobustFitMinHoles) return;
+  double sigma = std::sqrt(3.0) * cfg.hole_sigma_mm;
+  if (budget) {
+    const Eigen::MatrixXd total = budget->Total();
+    sigma = 0;
+    for (Eigen::Index k = 0; k + 2 < total.rows(); k += 3)
+      sigma = std::max(sigma, std::sqrt(total.block<3, 3>(k, k).trace()));
+  }
+  if (!(sigma > 0)) return;
+  o->ceres_refine = true;
+  o->loss = RobustLoss::kHuber;
+  o->loss_scale_mm = 3.0 * sigma;
+}
+}  // namespace
+
 void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
   HoleList measured;
   for (const auto& d : r->holes) {
@@ -258,6 +284,7 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
       if (d.normal) o.normal_sigma_deg = std::max(o.normal_sigma_deg, d.normal_sigma_deg);
     }
     o.targets_nominal = cfg.program_holes;
+    if (m == BaseMethod::kLeastSquares) SetRobustLoss(cfg, budget, &o);
     r->options[m] = o;
     auto s = DetectBase(cfg.datum_holes, measured, o);
     if (!s) {

@@ -225,6 +225,8 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
     dm.move_in_tool_mm =
         MoveInHead(before->first.base_from_tool, after->first.base_from_tool, cfg.approach_axis)
             .head<2>();
+    dm.turn_in_head_deg =
+        TurnInHeadDeg(before->first.base_from_tool, after->first.base_from_tool, cfg.approach_axis);
     dm.before = before->second.holes;
     dm.after = after->second.holes;
     r.moves.push_back(dm);
@@ -233,6 +235,10 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
   DirectionCalibrationOptions o;
   o.px_per_mm = pos.scale.px_per_mm;
   o.camera_mount_deg = cfg.camera_mount_deg;
+  o.image_centre_px = cfg.ImageCentre();
+  o.spindle_in_visual_mm = pos.position.spindle_in_visual_mm;
+  o.surface_depth_mm = cfg.safety_height_mm;
+  o.robot_sigma_mm = detail::DeclaredRobot(cfg).PositionSigmaMm();
   auto plate_only = CalibrateDirection(r.moves, o);
   if (!plate_only) return plate_only.error();
   r.plate_only = *plate_only;
@@ -281,6 +287,7 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
     }
     DirectionMove dm;
     dm.move_in_tool_mm = MoveInHead(*start_pose, cap->base_from_tool, cfg.approach_axis).head<2>();
+    dm.turn_in_head_deg = TurnInHeadDeg(*start_pose, cap->base_from_tool, cfg.approach_axis);
     dm.before["S"] = PixelFromVisual(d, centre, pos.scale.px_per_mm);
     dm.after["S"] = best->centre_px;
     if (auto s = record(*cap, dm.after, true); !s) return s.error();
@@ -290,7 +297,11 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
   auto all = CalibrateDirection(r.moves, o);
   if (!all) return all.error();
   r.summary = *all;
-  r.acceptance = AcceptDirection(r.summary, r.sighting_used);
+  const double lever = std::hypot(pos.position.spindle_in_visual_mm.norm(), cfg.safety_height_mm);
+  r.acceptance =
+      AcceptDirection(r.summary, r.sighting_used,
+                      GatesFor(cfg.robot_repeatability_mm, cfg.robot_orientation_deg, lever,
+                               static_cast<int>(r.moves.size()), cfg.laser_samples));
   if (r.sighting_used) {
     r.acceptance.reasons.push_back(Format("the paper's short moves alone give %.4f +/- %.4f deg",
                                           r.plate_only.camera_rotation_deg,
@@ -395,7 +406,9 @@ Result<LaserZeroStepResult> RunLaserZero(CellIo& io, const CellConfig& cfg, Meas
   auto z = ZeroLaser(r.readings_mm, cfg.safety_height_mm);
   if (!z) return z.error();
   r.summary = *z;
-  r.acceptance = AcceptLaserZero(r.summary);
+  r.acceptance = AcceptLaserZero(
+      r.summary, GatesFor(cfg.robot_repeatability_mm, cfg.robot_orientation_deg, 0,
+                          static_cast<int>(cfg.direction_moves_mm.size()), cfg.laser_samples));
   return r;
 }
 

@@ -16,7 +16,7 @@ Result<double> ReadLaserAveraged(CellIo& io, int n);
 
 // The robot as the cell declares it: the uncertainty budget's robot inputs.
 inline RobotUncertainty DeclaredRobot(const CellConfig& cfg) {
-  return {cfg.robot_repeatability_mm, cfg.robot_orientation_deg};
+  return {cfg.RobotRepeatabilityMm(), cfg.robot_orientation_deg};
 }
 
 // Moves and prefixes a failure with what the move was for.

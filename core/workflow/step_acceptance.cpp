@@ -1,12 +1,54 @@
 #include "core/workflow/step_acceptance.h"
 
 #include "core/common/format.h"
+#include "core/geometry/rotation.h"
+#include "core/uncertainty/hole_budget.h"
 
+#include <boost/math/distributions/normal.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 namespace drillcal::workflow {
+
+namespace {
+// The two-sided normal quantile that keeps the family-wise false-alarm rate of `m` tests at
+// `alpha` (Bonferroni).
+double FamilyWiseK(double alpha, int m) {
+  const boost::math::normal unit;
+  return boost::math::quantile(unit, 1.0 - alpha / (2.0 * std::max(m, 1)));
+}
+}  // namespace
+
+StepGates GatesFor(std::optional<double> declared_rp_mm, double orientation_deg, double lever_mm,
+                   int moves, int laser_samples) {
+  StepGates g;
+  if (!declared_rp_mm || !(*declared_rp_mm > 0)) {
+    g.basis = "the paper's fixed limit (the cell declares no robot_repeatability_mm)";
+    return g;
+  }
+  // One axis of the robot's position scatter (ISO 9283 RP is the 3D radius holding ~99.7 %).
+  const double sigma_r = *declared_rp_mm / kRpPerSigma;
+  // The head's orientation scatter moves a hole `lever_mm` from the TCP by up to angle x lever.
+  const double sigma_turn = DegToRad(std::max(orientation_deg, 0.0)) * std::max(lever_mm, 0.0);
+  // A move's length error is the difference of two poses' errors along it:
+  // sqrt(2 (sigma_r^2 + sigma_turn^2)). All holes of one move share it, so the family is the
+  // moves: amber at 1 %, red at 0.1 % of good steps.
+  const double sigma_len = std::sqrt(2.0 * (sigma_r * sigma_r + sigma_turn * sigma_turn));
+  g.direction_amber_mm = FamilyWiseK(0.01, moves) * sigma_len;
+  g.direction_red_mm = FamilyWiseK(0.001, moves) * sigma_len;
+  // The zero scatter enters every datum hole's depth as sigma / sqrt(laser_samples): amber when
+  // that exceeds half the robot's per-axis sigma (the laser then adds over 12 % to the depth
+  // error), red when it exceeds the robot's sigma (the laser dominates it).
+  const double root_n = std::sqrt(static_cast<double>(std::max(laser_samples, 1)));
+  g.zero_amber_mm = 0.5 * sigma_r * root_n;
+  g.zero_red_mm = sigma_r * root_n;
+  g.basis = Format("from the declared robot repeatability RP %.3f mm", *declared_rp_mm);
+  return g;
+}
+
 Acceptance AcceptPosition(const PlateIdentification& id, const PlateScaleSummary& scale,
                           const PositionCalibrationSummary& pos, size_t plate_holes) {
   Acceptance a;
@@ -55,7 +97,8 @@ Acceptance AcceptPosition(const PlateIdentification& id, const PlateScaleSummary
   return a;
 }
 
-Acceptance AcceptDirection(const DirectionCalibrationSummary& s, bool sighting_used) {
+Acceptance AcceptDirection(const DirectionCalibrationSummary& s, bool sighting_used,
+                           const StepGates& g) {
   Acceptance a;
   // Every 0.01 deg of camera rotation error moves each measured hole by ~0.04 mm (spindle ~215 mm
   // away).
@@ -75,11 +118,17 @@ Acceptance AcceptDirection(const DirectionCalibrationSummary& s, bool sighting_u
     a.Raise(Verdict::kAmber, Format("image displacements are %.2f%% off the robot moves",
                                     (s.scale_ratio - 1) * 100));
   }
-  // The paper accepts displacement errors below 0.06 mm.
-  if (s.max_length_error_mm > 0.06) {
+  // The paper accepts displacement errors below 0.06 mm; with a declared RP the limits follow
+  // from the robot's scatter at the two poses of a move (GatesFor).
+  if (s.max_length_error_mm > g.direction_red_mm) {
     a.Raise(Verdict::kRed,
-            Format("a hole moved %.3f mm more or less than the robot (limit 0.06 mm)",
-                   s.max_length_error_mm));
+            Format("a hole moved %.3f mm more or less than the robot (limit %.3f mm, %s): the "
+                   "robot scatters more than declared, or a hole was mis-detected",
+                   s.max_length_error_mm, g.direction_red_mm, g.basis.c_str()));
+  } else if (g.direction_amber_mm > 0 && s.max_length_error_mm > g.direction_amber_mm) {
+    a.Raise(Verdict::kAmber,
+            Format("a hole moved %.3f mm more or less than the robot (amber above %.3f mm, %s)",
+                   s.max_length_error_mm, g.direction_amber_mm, g.basis.c_str()));
   }
   if (!sighting_used)
     a.reasons.push_back("without the spindle-hole sighting the angle rests on short moves only");
@@ -117,15 +166,18 @@ Acceptance AcceptLaser(const LaserCalibrationSummary& s) {
   return a;
 }
 
-Acceptance AcceptLaserZero(const LaserZeroSummary& s) {
+Acceptance AcceptLaserZero(const LaserZeroSummary& s, const StepGates& g) {
   Acceptance a;
-  if (s.sigma_mm > 0.05) {
+  if (s.sigma_mm > g.zero_red_mm) {
     a.Raise(Verdict::kRed, Format("the laser readings at the safety height scatter %.3f mm (limit "
-                                  "0.05 mm): the robot or the part is moving",
-                                  s.sigma_mm));
-  } else if (s.sigma_mm > 0.01) {
+                                  "%.3f mm, %s): the robot or the part is moving, or the spot "
+                                  "is on a bad surface",
+                                  s.sigma_mm, g.zero_red_mm, g.basis.c_str()));
+  } else if (s.sigma_mm > g.zero_amber_mm) {
     a.Raise(Verdict::kAmber,
-            Format("the laser readings at the safety height scatter %.3f mm", s.sigma_mm));
+            Format("the laser readings at the safety height scatter %.3f mm (amber above %.3f mm, "
+                   "%s)",
+                   s.sigma_mm, g.zero_amber_mm, g.basis.c_str()));
   }
   if (a.verdict == Verdict::kGreen) {
     a.reasons.insert(a.reasons.begin(), Format("s_z0 = %.4f mm +/- %.4f mm from %d readings",

@@ -37,6 +37,11 @@ TEST_CASE("Acceptance: green for a clean fit, amber and red as residuals grow") 
   for (const auto& r : tight.reasons)
     names_budget = names_budget || r.find("uncertainty budget") != std::string::npos;
   CHECK(names_budget);
+  // ... and the hole it comes from is named by its normalised residual.
+  bool names_hole = false;
+  for (const auto& r : tight.reasons)
+    names_hole = names_hole || r.find("hole H1 is the likely outlier") != std::string::npos;
+  CHECK(names_hole);
   const Acceptance red = AcceptBaseDetection(Solve(0.005, truth, 6, 0.6));
   CHECK(red.verdict == Verdict::kRed);
   REQUIRE_FALSE(red.reasons.empty());
@@ -49,7 +54,40 @@ TEST_CASE("Acceptance: implausible frames are red with the reason") {
   CHECK(far.reasons.front().find("plausible 50 mm") != std::string::npos);
   const Acceptance turned = AcceptBaseDetection(Solve(0.0, RigidFromXyzAbc({0, 0, 0, 3, 0, 0})));
   CHECK(turned.verdict == Verdict::kRed);
-  CHECK(turned.reasons.front().find("deg") != std::string::npos);
+  bool says_turn = false;
+  for (const auto& r : turned.reasons)
+    says_turn = says_turn || r.find("turns the part by 3.00 deg") != std::string::npos;
+  CHECK(says_turn);
+}
+
+TEST_CASE(
+    "Acceptance: the plausibility gate judges the shift at the part, not at the base origin") {
+  // A 1.5 deg turn (about base Z) through the panel's centre, 2.06 m from the base's Z axis: |t|
+  // of C is 2 r sin(0.75 deg) = 54 mm, but no hole of the 600 mm panel moves more than
+  // 0.6 * sqrt(0.5) m * 2 sin(0.75 deg) = 11.1 mm (computed here, not by the solver).
+  const Eigen::Vector3d centre(500, -2000, 1200);
+  const Eigen::Matrix3d r = RotationFromKukaAbc(Abc{1.5, 0, 0});
+  const Rigid3 about_centre = MakeRigid(r, centre - r * centre);
+  REQUIRE(about_centre.translation().norm() ==
+          Approx(2 * centre.head<2>().norm() * std::sin(DegToRad(0.75))).epsilon(1e-9));
+  REQUIRE(about_centre.translation().norm() > 50);
+  const BaseDetectionSummary s = Solve(0.0, about_centre);
+  REQUIRE(s.part_shift);
+  CHECK(s.part_shift->mm < 600 * std::sqrt(0.5) * 2 * std::sin(DegToRad(0.75)) + 1.0);
+  CHECK(s.part_shift->at.rfind("datum hole H", 0) == 0);
+  const Acceptance a = AcceptBaseDetection(s);
+  for (const auto& reason : a.reasons) CHECK(reason.find("plausible") == std::string::npos);
+  // The same turn about the base origin moves the part by ~54 mm: red, and the reason names the
+  // hole.
+  const Acceptance far = AcceptBaseDetection(Solve(0.0, MakeRigid(r, Eigen::Vector3d::Zero())));
+  CHECK(far.verdict == Verdict::kRed);
+  CHECK(far.reasons.front().find("mm at datum hole H") != std::string::npos);
+  // A result stored before the part shift existed is judged by |t|, and says so.
+  BaseDetectionSummary old = s;
+  old.part_shift.reset();
+  const Acceptance legacy = AcceptBaseDetection(old);
+  CHECK(legacy.verdict == Verdict::kRed);
+  CHECK(legacy.reasons.front().find("at the robot-base origin") != std::string::npos);
 }
 
 TEST_CASE("Acceptance: a frame without redundancy says that its residuals prove nothing") {

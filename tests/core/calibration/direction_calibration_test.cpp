@@ -1,6 +1,7 @@
 #include "core/calibration/calibration.h"
 #include "core/geometry/rotation.h"
 
+#include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 
 #include <random>
@@ -102,4 +103,120 @@ TEST_CASE("MoveInTool expresses a base move in the tool frame of the first pose"
   const XyzAbc after{100, 205, 300, 90, 0, 0};
   const Eigen::Vector3d d = MoveInTool(before, after);
   CHECK((d - Eigen::Vector3d(5, 0, 0)).norm() < 1e-12);
+}
+
+namespace {
+Eigen::Matrix2d R2(double deg) {
+  const double a = DegToRad(deg);
+  Eigen::Matrix2d r;
+  r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+  return r;
+}
+}  // namespace
+
+TEST_CASE("Direction calibration uses the head's turn over a move, not only its translation") {
+  // Forward geometry written here: holes fixed on the plate at head coordinates q (before the
+  // move) = [R(mount + theta) (v - s), h]; after the head pose changes by (R, t) =
+  // head_before_from_head_after they are at R^T (q - t); the camera sees v = R(mount + theta)^T
+  // q_xy + s. The paper's position 1 turns A by 0.01 deg.
+  const double theta = 0.3, mount = 90, px = 20, h = 45;
+  const Eigen::Vector2d centre(800, 600), s(-150, 150);
+  DirectionCalibrationOptions o;
+  o.px_per_mm = px;
+  o.camera_mount_deg = mount;
+  o.image_centre_px = centre;
+  o.spindle_in_visual_mm = s;
+  o.surface_depth_mm = h;
+  std::vector<DirectionMove> moves;
+  const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector3d>> poses = {
+      {{5, 0}, {0.002, -0.001, 0.01}}, {{0, 5}, {-0.001, 0.002, -0.008}}, {{-4, 3}, {0, 0, 0.012}}};
+  for (const auto& [t2, turn_deg] : poses) {
+    DirectionMove m;
+    m.move_in_tool_mm = t2;
+    m.turn_in_head_deg = turn_deg;
+    const Eigen::Vector3d w = turn_deg * DegToRad(1.0);
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
+    const Eigen::Vector3d t(t2.x(), t2.y(), 0);
+    int k = 0;
+    for (const Eigen::Vector2d v : {Eigen::Vector2d(-6, -4), Eigen::Vector2d(5, -5),
+                                    Eigen::Vector2d(4, 6), Eigen::Vector2d(-3, 5)}) {
+      const Eigen::Vector2d qxy = R2(mount + theta) * (v - s);
+      const Eigen::Vector3d q(qxy.x(), qxy.y(), h);
+      const Eigen::Vector3d q_after = r.transpose() * (q - t);
+      const Eigen::Vector2d v_after = R2(mount + theta).transpose() * q_after.head<2>() + s;
+      const std::string id = "P" + std::to_string(++k);
+      m.before[id] = centre + px * v;
+      m.after[id] = centre + px * v_after;
+    }
+    moves.push_back(m);
+  }
+  auto with_turn = CalibrateDirection(moves, o);
+  REQUIRE(with_turn.ok());
+  CHECK(with_turn->camera_rotation_deg == Approx(theta).margin(1e-6));
+  CHECK(with_turn->rms_mm < 1e-6);
+  // The same images read as pure translations: the 0.01 deg turns, 212 mm from the spindle axis,
+  // move the holes by ~0.04 mm across 5 mm moves and bias theta by hundredths of a degree (a
+  // camera-rotation error that moves a hole 215 mm from the spindle by ~0.08 mm).
+  for (auto& m : moves) m.turn_in_head_deg.setZero();
+  auto translation_only = CalibrateDirection(moves, o);
+  REQUIRE(translation_only.ok());
+  CHECK(std::abs(translation_only->camera_rotation_deg - theta) > 0.01);
+  CHECK(translation_only->rms_mm > 0.01);
+  // A move that is not a translation at all is refused with the reason.
+  moves[0].turn_in_head_deg = {0, 0, 2.0};
+  auto turned = CalibrateDirection(moves, o);
+  REQUIRE_FALSE(turned.ok());
+  CHECK(turned.error().message.find("turned") != std::string::npos);
+}
+
+TEST_CASE("Direction calibration: holes of one move share its robot error in the stated sigma") {
+  // Each move's robot error (0.01 mm per axis) displaces all its holes alike; detection adds
+  // 0.001 mm per hole. An independent-holes sigma would be ~sqrt(5) too small.
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0, 1);
+  const double px = 25, theta = -0.2, sigma_move = 0.01, sigma_hole = 0.001;
+  DirectionCalibrationOptions o;
+  o.px_per_mm = px;
+  const std::vector<Eigen::Vector2d> dirs = {{5, 0},  {0, 5},     {-5, 0},
+                                             {0, -5}, {3.5, 3.5}, {-3.5, 3.5}};
+  double ss = 0, stated = 0, move_est = 0;
+  const int trials = 1500;
+  for (int trial = 0; trial < trials; ++trial) {
+    std::vector<DirectionMove> moves;
+    for (const Eigen::Vector2d& d : dirs) {
+      DirectionMove m;
+      m.move_in_tool_mm = d;
+      const Eigen::Vector2d dv = -(R2(90 + theta).transpose() * d);
+      const Eigen::Vector2d shared = sigma_move * Eigen::Vector2d(g(rng), g(rng));
+      for (int k = 0; k < 5; ++k) {
+        const Eigen::Vector2d base(300 + 100 * k, 400 + 37 * k);
+        const std::string id = "P" + std::to_string(k);
+        m.before[id] = base;
+        m.after[id] = base + px * (dv + shared + sigma_hole * Eigen::Vector2d(g(rng), g(rng)));
+      }
+      moves.push_back(m);
+    }
+    auto s = CalibrateDirection(moves, o);
+    REQUIRE(s.ok());
+    ss += (s->camera_rotation_deg - theta) * (s->camera_rotation_deg - theta);
+    stated += s->sigma_rotation_deg;
+    move_est += s->sigma_move_mm;
+  }
+  const double rms = std::sqrt(ss / trials);
+  INFO("rms " << rms << " stated " << stated / trials << " move sigma " << move_est / trials);
+  CHECK(stated / trials / rms == Approx(1.0).epsilon(0.25));
+  CHECK(move_est / trials == Approx(sigma_move).epsilon(0.25));
+  // The declared robot is a floor: a robot declared 5x worse per move raises the stated sigma.
+  o.robot_sigma_mm = 5 * sigma_move / std::sqrt(2.0);
+  std::vector<DirectionMove> one;
+  for (const Eigen::Vector2d& d : dirs) {
+    DirectionMove m;
+    m.move_in_tool_mm = d;
+    m.before["P"] = {500, 500};
+    m.after["P"] = Eigen::Vector2d(500, 500) - px * (R2(90 + theta).transpose() * d);
+    one.push_back(m);
+  }
+  auto floored = CalibrateDirection(one, o);
+  REQUIRE(floored.ok());
+  CHECK(floored->sigma_move_mm == Approx(5 * sigma_move).epsilon(1e-9));
 }

@@ -89,6 +89,8 @@ void Same(const HoleResidual& a, const HoleResidual& b) {
   SAME(role);
   SAME_V(d_mm);
   SAME(norm_mm);
+  SAME(normalised);
+  SAME(p_value);
 }
 void Same(const DistanceCheck& a, const DistanceCheck& b) {
   SAME(id_a);
@@ -144,6 +146,11 @@ void Same(const BaseDetectionSummary& a, const BaseDetectionSummary& b) {
     CHECK(a.residual_test->dof == b.residual_test->dof);
     CHECK(a.residual_test->variance_factor == b.residual_test->variance_factor);
     CHECK(a.residual_test->p_value == b.residual_test->p_value);
+  }
+  REQUIRE(a.part_shift.has_value() == b.part_shift.has_value());
+  if (a.part_shift) {
+    CHECK(a.part_shift->mm == b.part_shift->mm);
+    CHECK(a.part_shift->at == b.part_shift->at);
   }
 }
 void Same(const Acceptance& a, const Acceptance& b) {
@@ -232,12 +239,17 @@ void Same(const PositionCalibrationSummary& a, const PositionCalibrationSummary&
 }
 void Same(const DirectionMove& a, const DirectionMove& b) {
   SAME_V(move_in_tool_mm);
+  SAME_V(turn_in_head_deg);
   SAME(before);
   SAME(after);
 }
 void Same(const DirectionCalibrationOptions& a, const DirectionCalibrationOptions& b) {
   SAME(px_per_mm);
   SAME(camera_mount_deg);
+  SAME_V(image_centre_px);
+  SAME_V(spindle_in_visual_mm);
+  SAME(surface_depth_mm);
+  SAME(robot_sigma_mm);
 }
 void Same(const DirectionResidual& a, const DirectionResidual& b) {
   SAME(move_index);
@@ -252,6 +264,8 @@ void Same(const DirectionCalibrationSummary& a, const DirectionCalibrationSummar
   SAME(scale_ratio);
   SAME(rms_mm);
   SAME(max_length_error_mm);
+  SAME(sigma_within_mm);
+  SAME(sigma_move_mm);
   SAME(message);
   SameList(a.residuals, b.residuals);
 }
@@ -318,7 +332,7 @@ Hole RandomHole(Rng& r) {
   return h;
 }
 HoleResidual RandomResidual(Rng& r) {
-  return {r.S(), r.Pick(std::array{HoleRole::kFit, HoleRole::kCheck}), r.V3(), r.D()};
+  return {r.S(), r.Pick(std::array{HoleRole::kFit, HoleRole::kCheck}), r.V3(), r.D(), r.D(), r.D()};
 }
 PlateDefinition RandomPlate(Rng& r) {
   PlateDefinition p;
@@ -399,6 +413,7 @@ TEST_CASE("Every core type and measurement kind survives a round trip, member by
     s.budget = {{r.S(), r.S(), r.B(), r.D(), r.D()}};
     s.budget_target = r.I();
     if (r.B()) s.residual_test = ResidualTest{r.D(), r.I(), r.D(), r.D()};
+    if (r.B()) s.part_shift = PointShift{r.D(), r.S()};
     s.ceres_iterations = r.I();
     RoundTrip(s);
     RoundTrip(Acceptance{r.Pick(std::array{Verdict::kGreen, Verdict::kAmber, Verdict::kRed}),
@@ -424,10 +439,14 @@ TEST_CASE("Every core type and measurement kind survives a round trip, member by
     ps.rms_mm = r.D();
     ps.message = r.S();
     RoundTrip(ps);
-    RoundTrip(DirectionMove{r.V2(), r.Points(), r.Points()});
+    RoundTrip(DirectionMove{r.V2(), r.V3(), r.Points(), r.Points()});
     DirectionCalibrationOptions dopt;
     dopt.px_per_mm = r.D();
     dopt.camera_mount_deg = r.D();
+    dopt.image_centre_px = r.V2();
+    dopt.spindle_in_visual_mm = r.V2();
+    dopt.surface_depth_mm = r.D();
+    dopt.robot_sigma_mm = r.D();
     RoundTrip(dopt);
     DirectionCalibrationSummary ds;
     ds.camera_rotation_deg = r.D();
@@ -436,6 +455,8 @@ TEST_CASE("Every core type and measurement kind survives a round trip, member by
     ds.residuals = {{r.I(), r.S(), r.V2(), r.V2(), r.D()}};
     ds.rms_mm = r.D();
     ds.max_length_error_mm = r.D();
+    ds.sigma_within_mm = r.D();
+    ds.sigma_move_mm = r.D();
     ds.message = r.S();
     RoundTrip(ds);
     LaserCalibrationOptions lo;

@@ -79,10 +79,24 @@ TEST_CASE("the plausibility measure and its limits", "[export][gate]") {
   const Rigid3 about_p =
       MakeRigid(RotationFromKukaAbc(Abc{1, 0, 0}), p - RotationFromKukaAbc(Abc{1, 0, 0}) * p);
   CHECK_FALSE(CheckPlausibility(about_p, lim).within);
-  lim.reference_point_mm = p;
+  lim.points = {{"datum hole H1", p}};
   auto at_p = CheckPlausibility(about_p, lim);
   CHECK(at_p.within);
   CHECK(at_p.translation_mm < 1e-9);
+  CHECK(at_p.at == "datum hole H1");
+  // The largest displacement over the points is judged and named: a point 100 mm from the pivot
+  // moves by 100 * sin(1 deg) = 1.745 mm (independently: 2 * 100 * sin(0.5 deg)).
+  lim.points.push_back({"program hole 2", p + Eigen::Vector3d(0, 100, 0)});
+  auto two = CheckPlausibility(about_p, lim);
+  CHECK(two.at == "program hole 2");
+  CHECK(two.translation_mm == Approx(200 * std::sin(0.5 * M_PI / 180)).epsilon(1e-9));
+  lim.max_translation_mm = 1.0;
+  auto over = CheckPlausibility(about_p, lim);
+  CHECK_FALSE(over.within);
+  CHECK(over.reason.find("displacement at program hole 2 of 1.745 mm") != std::string::npos);
+  lim.max_translation_mm = 50;
+  lim.points.push_back({"bad", Eigen::Vector3d(std::nan(""), 0, 0)});
+  CHECK_FALSE(lim.Validate().ok());
   Rigid3 nan = Rigid3::Identity();
   nan.translation().x() = std::nan("");
   CHECK_FALSE(CheckPlausibility(nan, PlausibilityLimits{}).within);

@@ -138,7 +138,10 @@ TEST_CASE("every core type round-trips through JSON", "[session][json]") {
     pos.rms_mm = d();
     pos.message = "ok";
     RoundTrip(pos);
-    RoundTrip(DirectionMove{d.v2(), {{"P1", d.v2()}}, {{"P1", d.v2()}, {"P2", d.v2()}}});
+    RoundTrip(DirectionMove{d.v2(),
+                            Eigen::Vector3d(1.0 / 3.0, -1e-17, 0.01),
+                            {{"P1", d.v2()}},
+                            {{"P1", d.v2()}, {"P2", d.v2()}}});
     RoundTrip(DirectionCalibrationOptions{d(), d()});
     DirectionCalibrationSummary dir;
     dir.camera_rotation_deg = d();

@@ -66,6 +66,15 @@ TEST_CASE("the virtual cell's template is a valid cell file, and round-trips") {
   auto parsed = ParseCellConfig(t.dump(), "cell.json");
   REQUIRE(parsed.ok());
   CHECK(parsed->config.datum_holes.size() == 4);
+  // The virtual cell declares its robot; a file without the key declares none, and stays so.
+  REQUIRE(parsed->config.robot_repeatability_mm);
+  json undeclared = t;
+  undeclared.erase("robot_repeatability_mm");
+  auto none = ParseCellConfig(undeclared.dump(), "cell.json");
+  REQUIRE(none.ok());
+  CHECK_FALSE(none->config.robot_repeatability_mm);
+  CHECK(none->config.RobotRepeatabilityMm() == kDefaultRobotRepeatabilityMm);
+  CHECK_FALSE(CellConfigToJson(none->config).contains("robot_repeatability_mm"));
 }
 
 TEST_CASE("a cell file's limits are the cell's, without them the settings' are used") {

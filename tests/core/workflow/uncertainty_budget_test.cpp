@@ -53,7 +53,7 @@ TEST_CASE(
   // per-hole robot line grows (x9 in variance), so u^2 grows by 8 x its share.
   const TargetError before = s.target_errors.at(static_cast<size_t>(s.budget_target));
   CellConfig worse = cfg;
-  worse.robot_repeatability_mm *= 3;
+  worse.robot_repeatability_mm = 3 * cfg.RobotRepeatabilityMm();
   const double expected = before.sigma_norm_mm * std::sqrt(1 + 8 * robot_share);
   // Limits between the two predictions: the budget says the target gate turns amber.
   worse.limits.target_sigma_green_mm = 0.5 * (before.sigma_norm_mm + expected);
