@@ -113,6 +113,13 @@ int Run(int argc, char** argv) {
     // step would be red by the paper's fixed 0.06 mm limit.
     std::map<std::string, std::array<int, 3>> steps;
     int paper_direction_red = 0, runs = 0;
+    // Why a step was not green: its first reason up to the first number, counted.
+    std::map<std::string, int> why;
+    const auto note = [&](const char* step, const Acceptance& a) {
+      if (a.verdict == Verdict::kGreen || a.reasons.empty()) return;
+      const std::string& r = a.reasons.front();
+      ++why[std::string(step) + ": " + r.substr(0, r.find_first_of("0123456789"))];
+    };
     for (int k = 0; k < seeds; ++k) {
       sim::VirtualCellConfig vc = sc.config;
       vc.noise.seed = first + static_cast<uint64_t>(k);
@@ -133,6 +140,10 @@ int Run(int argc, char** argv) {
       ++steps["laser"][static_cast<int>(run->laser.acceptance.verdict)];
       ++steps["laser zero"][static_cast<int>(run->zero.acceptance.verdict)];
       paper_direction_red += run->direction.summary.max_length_error_mm > 0.06;
+      note("position", run->position.acceptance);
+      note("direction", run->direction.acceptance);
+      note("laser", run->laser.acceptance);
+      note("laser zero", run->zero.acceptance);
       const Rigid3 truth = cell.TrueActualFromNominal();
       for (BaseMethod m : {BaseMethod::kDirect, BaseMethod::kLeastSquares, BaseMethod::kTwoHole}) {
         Tally& t = tally[m];
@@ -184,6 +195,7 @@ int Run(int argc, char** argv) {
       std::printf("  %s %d/%d/%d", name.c_str(), v[0], v[1], v[2]);
     std::printf("\ndirection step red by the paper's fixed 0.06 mm limit: %d of %d runs\n",
                 paper_direction_red, runs);
+    for (const auto& [reason, count] : why) std::printf("  %3d x %s...\n", count, reason.c_str());
   }
   return ok ? 0 : 1;
 }

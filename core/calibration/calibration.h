@@ -91,9 +91,10 @@ struct DirectionCalibrationOptions {
   Eigen::Vector2d image_centre_px = Eigen::Vector2d::Zero();
   Eigen::Vector2d spindle_in_visual_mm = Eigen::Vector2d::Zero();
   double surface_depth_mm = 0;
-  // The robot's per-axis position scatter (ISO 9283 RP / 3.616, mm; 0: not known). Every hole of
-  // one move shares that move's error (sqrt(2) times it: two poses), so the angle's uncertainty
-  // cannot fall below what this scatter gives per move.
+  // The robot's per-axis scatter at the plate holes (mm; 0: not known): its position sigma
+  // (ISO 9283 RP / 3.616) with its turn about the TCP over the holes' lever. Every hole of one move
+  // shares that move's error (sqrt(2) times it: two poses), so the angle's uncertainty cannot fall
+  // below what this scatter gives per move.
   double robot_sigma_mm = 0;
   Status Validate() const;
 };
@@ -113,6 +114,9 @@ struct DirectionCalibrationSummary {
   // The components of sigma_rotation_deg's variance per perpendicular residual (mm): within a
   // move (detection, per hole) and between moves (robot, shared by a move's holes).
   double sigma_within_mm = 0, sigma_move_mm = 0;
+  // What the robot's declared scatter alone gives for sigma_rotation_deg (0: none given): the
+  // floor the camera rotation cannot beat with these moves.
+  double sigma_rotation_robot_deg = 0;
   std::string message;
 };
 // Least squares over every hole of every move.

@@ -209,9 +209,13 @@ Result<DirectionCalibrationSummary> CalibrateDirection(const std::vector<Directi
   }
   // Never below what the declared robot gives: two poses per move.
   var_move = std::max(var_move, 2.0 * o.robot_sigma_mm * o.robot_sigma_mm);
-  double var_theta = 0;
-  for (const MoveSums& m : per_move) var_theta += m.sum_l * m.sum_l * var_move + m.sum_l2 * var_w;
+  double var_theta = 0, var_robot = 0;
+  for (const MoveSums& m : per_move) {
+    var_theta += m.sum_l * m.sum_l * var_move + m.sum_l2 * var_w;
+    var_robot += m.sum_l * m.sum_l * 2.0 * o.robot_sigma_mm * o.robot_sigma_mm;
+  }
   var_theta /= see * see;
+  out.sigma_rotation_robot_deg = RadToDeg(std::sqrt(var_robot) / see);
   out.sigma_rotation_deg = RadToDeg(std::sqrt(var_theta));
   out.sigma_within_mm = std::sqrt(var_w);
   out.sigma_move_mm = std::sqrt(var_move);

@@ -311,7 +311,9 @@ struct FieldsOf<DirectionCalibrationSummary> {
       Required("scale_ratio", &T::scale_ratio), Required("residuals", &T::residuals),
       Required("rms_mm", &T::rms_mm), Required("max_length_error_mm", &T::max_length_error_mm),
       Optional("sigma_within_mm", &T::sigma_within_mm),
-      Optional("sigma_move_mm", &T::sigma_move_mm), Optional("message", &T::message));
+      Optional("sigma_move_mm", &T::sigma_move_mm),
+      Optional("sigma_rotation_robot_deg", &T::sigma_rotation_robot_deg),
+      Optional("message", &T::message));
 };
 template <>
 struct FieldsOf<LaserCalibrationOptions> {

@@ -238,7 +238,11 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
   o.image_centre_px = cfg.ImageCentre();
   o.spindle_in_visual_mm = pos.position.spindle_in_visual_mm;
   o.surface_depth_mm = cfg.safety_height_mm;
-  o.robot_sigma_mm = detail::DeclaredRobot(cfg).PositionSigmaMm();
+  // The robot's scatter where the plate holes are: its position sigma and its turn about the TCP
+  // over the holes' lever (the spindle offset and the safety height).
+  const double lever = std::hypot(pos.position.spindle_in_visual_mm.norm(), cfg.safety_height_mm);
+  o.robot_sigma_mm = std::hypot(detail::DeclaredRobot(cfg).PositionSigmaMm(),
+                                DegToRad(cfg.robot_orientation_deg) * lever);
   auto plate_only = CalibrateDirection(r.moves, o);
   if (!plate_only) return plate_only.error();
   r.plate_only = *plate_only;
@@ -297,7 +301,6 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
   auto all = CalibrateDirection(r.moves, o);
   if (!all) return all.error();
   r.summary = *all;
-  const double lever = std::hypot(pos.position.spindle_in_visual_mm.norm(), cfg.safety_height_mm);
   r.acceptance =
       AcceptDirection(r.summary, r.sighting_used,
                       GatesFor(cfg.robot_repeatability_mm, cfg.robot_orientation_deg, lever,

@@ -101,14 +101,21 @@ Acceptance AcceptDirection(const DirectionCalibrationSummary& s, bool sighting_u
                            const StepGates& g) {
   Acceptance a;
   // Every 0.01 deg of camera rotation error moves each measured hole by ~0.04 mm (spindle ~215 mm
-  // away).
-  if (s.sigma_rotation_deg > 0.03) {
-    a.Raise(Verdict::kRed, Format("the camera rotation is uncertain by %.3f deg (limit 0.03 deg): "
-                                  "use longer moves or the spindle-hole sighting",
-                                  s.sigma_rotation_deg));
-  } else if (s.sigma_rotation_deg > 0.01) {
-    a.Raise(Verdict::kAmber,
-            Format("the camera rotation is uncertain by %.3f deg", s.sigma_rotation_deg));
+  // away): amber above 0.01 deg, red above 0.03 deg, unless the robot's declared scatter alone
+  // explains that much (then 1.5x and 3x what it explains: more means the moves scatter more than
+  // the robot should; the budget carries the rest).
+  const double robot = s.sigma_rotation_robot_deg;
+  const double amber_deg = std::max(0.01, 1.5 * robot), red_deg = std::max(0.03, 3.0 * robot);
+  const std::string explained =
+      robot > 0 ? Format(" (the robot's declared repeatability alone gives %.4f deg)", robot) : "";
+  if (s.sigma_rotation_deg > red_deg) {
+    a.Raise(Verdict::kRed, Format("the camera rotation is uncertain by %.3f deg (limit %.3f "
+                                  "deg)%s: use longer moves or the spindle-hole sighting",
+                                  s.sigma_rotation_deg, red_deg, explained.c_str()));
+  } else if (s.sigma_rotation_deg > amber_deg) {
+    a.Raise(Verdict::kAmber, Format("the camera rotation is uncertain by %.3f deg (amber above "
+                                    "%.3f deg)%s",
+                                    s.sigma_rotation_deg, amber_deg, explained.c_str()));
   }
   if (std::abs(s.scale_ratio - 1.0) > 0.01) {
     a.Raise(Verdict::kRed, Format("image displacements are %.2f%% off the robot moves: the pixel "

@@ -266,6 +266,7 @@ void Same(const DirectionCalibrationSummary& a, const DirectionCalibrationSummar
   SAME(max_length_error_mm);
   SAME(sigma_within_mm);
   SAME(sigma_move_mm);
+  SAME(sigma_rotation_robot_deg);
   SAME(message);
   SameList(a.residuals, b.residuals);
 }
@@ -457,6 +458,7 @@ TEST_CASE("Every core type and measurement kind survives a round trip, member by
     ds.max_length_error_mm = r.D();
     ds.sigma_within_mm = r.D();
     ds.sigma_move_mm = r.D();
+    ds.sigma_rotation_robot_deg = r.D();
     ds.message = r.S();
     RoundTrip(ds);
     LaserCalibrationOptions lo;

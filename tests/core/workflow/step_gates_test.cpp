@@ -48,6 +48,20 @@ TEST_CASE("Step gates follow from the declared robot repeatability") {
   d.max_length_error_mm = 0.13;
   CHECK(AcceptDirection(d, true, g).verdict == Verdict::kRed);
 
+  // The camera rotation's own gate: 0.01 / 0.03 deg, or 1.5x / 3x what the declared robot alone
+  // explains when that is more (a KR 500's sighting gives ~0.01 deg by itself).
+  DirectionCalibrationSummary rot;
+  rot.sigma_rotation_deg = 0.012;
+  CHECK(AcceptDirection(rot, true).verdict == Verdict::kAmber);
+  rot.sigma_rotation_robot_deg = 0.010;
+  CHECK(AcceptDirection(rot, true).verdict == Verdict::kGreen);
+  rot.sigma_rotation_deg = 0.020;
+  const Acceptance more = AcceptDirection(rot, true);
+  CHECK(more.verdict == Verdict::kAmber);
+  CHECK(more.reasons.front().find("alone gives 0.0100 deg") != std::string::npos);
+  rot.sigma_rotation_deg = 0.031;
+  CHECK(AcceptDirection(rot, true).verdict == Verdict::kRed);
+
   LaserZeroSummary z;
   z.sigma_mm = 0.02;  // the KR-500-like scenario's laser noise
   CHECK(AcceptLaserZero(z).verdict == Verdict::kAmber);
