@@ -241,8 +241,8 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
   // The robot's scatter where the plate holes are: its position sigma and its turn about the TCP
   // over the holes' lever (the spindle offset and the safety height).
   const double lever = std::hypot(pos.position.spindle_in_visual_mm.norm(), cfg.safety_height_mm);
-  o.robot_sigma_mm = std::hypot(detail::DeclaredRobot(cfg).PositionSigmaMm(),
-                                DegToRad(cfg.robot_orientation_deg) * lever);
+  o.robot_sigma_mm =
+      RobotSigmaAtLeverMm(cfg.RobotRepeatabilityMm(), cfg.robot_orientation_deg, lever);
   auto plate_only = CalibrateDirection(r.moves, o);
   if (!plate_only) return plate_only.error();
   r.plate_only = *plate_only;

@@ -22,6 +22,11 @@ double FamilyWiseK(double alpha, int m) {
 }
 }  // namespace
 
+double RobotSigmaAtLeverMm(double rp_mm, double orientation_deg, double lever_mm) {
+  return std::hypot(std::max(rp_mm, 0.0) / kRpPerSigma,
+                    DegToRad(std::max(orientation_deg, 0.0)) * std::max(lever_mm, 0.0));
+}
+
 StepGates GatesFor(std::optional<double> declared_rp_mm, double orientation_deg, double lever_mm,
                    int moves, int laser_samples) {
   StepGates g;
@@ -31,12 +36,11 @@ StepGates GatesFor(std::optional<double> declared_rp_mm, double orientation_deg,
   }
   // One axis of the robot's position scatter (ISO 9283 RP is the 3D radius holding ~99.7 %).
   const double sigma_r = *declared_rp_mm / kRpPerSigma;
-  // The head's orientation scatter moves a hole `lever_mm` from the TCP by up to angle x lever.
-  const double sigma_turn = DegToRad(std::max(orientation_deg, 0.0)) * std::max(lever_mm, 0.0);
-  // A move's length error is the difference of two poses' errors along it:
-  // sqrt(2 (sigma_r^2 + sigma_turn^2)). All holes of one move share it, so the family is the
-  // moves: amber at 1 %, red at 0.1 % of good steps.
-  const double sigma_len = std::sqrt(2.0 * (sigma_r * sigma_r + sigma_turn * sigma_turn));
+  // A move's length error is the difference of two poses' errors along it, each the robot's
+  // position and turn scatter at the holes: sqrt(2) times it. All holes of one move share it, so
+  // the family is the moves: amber at 1 %, red at 0.1 % of good steps.
+  const double sigma_len =
+      std::sqrt(2.0) * RobotSigmaAtLeverMm(*declared_rp_mm, orientation_deg, lever_mm);
   g.direction_amber_mm = FamilyWiseK(0.01, moves) * sigma_len;
   g.direction_red_mm = FamilyWiseK(0.001, moves) * sigma_len;
   // The zero scatter enters every datum hole's depth as sigma / sqrt(laser_samples): amber when

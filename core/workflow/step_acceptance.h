@@ -20,6 +20,10 @@ struct StepGates {
   double zero_amber_mm = 0.01, zero_red_mm = 0.05;
   std::string basis;  // where the limits come from, for the reasons
 };
+// The robot's per-axis scatter at a point `lever_mm` from the TCP: its position sigma
+// (RP / 3.616) with its turn (1-sigma `orientation_deg` per axis) over the lever, mm.
+double RobotSigmaAtLeverMm(double rp_mm, double orientation_deg, double lever_mm);
+
 // `orientation_deg`: the robot's declared 1-sigma orientation scatter per axis; `lever_mm`: how far
 // the plate holes seen in the direction step are from the TCP (the head's turn moves them by
 // angle x lever). `moves`: the direction step's robot moves (one family-wise test: the limits grow
