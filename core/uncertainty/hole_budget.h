@@ -46,6 +46,7 @@ inline constexpr const char* kSpindle = "spindle offset (position calibration)";
 inline constexpr const char* kCameraRotation = "camera rotation (direction calibration)";
 inline constexpr const char* kBeamAngle = "laser beam angle (laser calibration)";
 inline constexpr const char* kLaserZero = "laser zero s_z0";
+inline constexpr const char* kDatumTolerance = "datum hole position tolerance (nominal data)";
 }  // namespace budget_input
 
 // d HoleInBase / d input for one hole (3 x 1 per scalar input), by central differences with

@@ -91,6 +91,15 @@ struct CellConfig {
     return robot_repeatability_mm.value_or(kDefaultRobotRepeatabilityMm);
   }
   double normal_sigma_deg = 0.005;  // smallest uncertainty claimed for a measured normal
+  // The nominal data's own error (docs/UNCERTAINTY.md, "The independent cell"). Position tolerance
+  // of every datum hole on the part (+/-, taken as 2 sigma per axis), mm: a per-hole budget input.
+  double datum_hole_tolerance_mm = 0.0;
+  // The part's temperature above the 20 degC of its CAD data, K, and its linear expansion
+  // coefficient, 1/K: the solver scales the nominal datum and program holes by 1 + alpha dT about
+  // the nominal base's origin (ThermalScale). 0 = not declared, no scaling.
+  double part_delta_t_k = 0.0;
+  double part_alpha_per_k = 0.0;
+  double ThermalScale() const { return 1.0 + part_alpha_per_k * part_delta_t_k; }
   // Robot workspace and paths (robot base frame, mm) ------------------------------------------
   // Lower corner of the axis-aligned box the TCP must stay in (x, y, z), mm; with
   // workspace_max_mm required in a cell file (a stored session without it: no box).

@@ -141,6 +141,17 @@ void CheckStructure(const CellConfig& c, Collector& p) {
     p.Add("robot_orientation_deg", "must be 0..1 deg, is " + G(c.robot_orientation_deg));
   if (!(c.normal_sigma_deg >= 0))
     p.Add("normal_sigma_deg", "must be >= 0, is " + G(c.normal_sigma_deg));
+  if (!(c.datum_hole_tolerance_mm >= 0 && c.datum_hole_tolerance_mm <= 5))
+    p.Add("datum_hole_tolerance_mm",
+          "must be 0..5 mm (the drawing's position tolerance, +/-), is " +
+              G(c.datum_hole_tolerance_mm));
+  if (!(c.part_delta_t_k >= -40 && c.part_delta_t_k <= 60))
+    p.Add("part_delta_t_k",
+          "must be -40..60 K (the part's temperature minus 20 degC), is " + G(c.part_delta_t_k));
+  if (!(c.part_alpha_per_k >= 0 && c.part_alpha_per_k <= 1e-4))
+    p.Add("part_alpha_per_k",
+          "must be 0..1e-4 per K (aluminium 23e-6, steel 12e-6, CFRP about 2e-6), is " +
+              G(c.part_alpha_per_k));
   if (auto s = c.detector.Validate(); !s) p.Add("detector", s.error().message);
   for (int k = 0; k < 3; ++k) {
     const bool a = p.Finite(JsonElementPath("workspace_min_mm", k), c.workspace_min_mm[k]);

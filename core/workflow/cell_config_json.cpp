@@ -87,6 +87,10 @@ nlohmann::json CellConfigToJson(const CellConfig& c) {
               {"via_poses", via}};
   // Written only when declared: a stored session keeps "nothing declared" (the paper's gates).
   if (c.robot_repeatability_mm) out["robot_repeatability_mm"] = *c.robot_repeatability_mm;
+  // The nominal data's tolerance and the part temperature likewise (0 = not declared).
+  if (c.datum_hole_tolerance_mm != 0) out["datum_hole_tolerance_mm"] = c.datum_hole_tolerance_mm;
+  if (c.part_delta_t_k != 0) out["part_delta_t_k"] = c.part_delta_t_k;
+  if (c.part_alpha_per_k != 0) out["part_alpha_per_k"] = c.part_alpha_per_k;
   return out;
 }
 
@@ -171,6 +175,10 @@ const KeySpec kKeys[] = {
     {"robot_orientation_deg", Need::kOptional,
      "the robot's 1-sigma orientation scatter per axis, deg"},
     {"normal_sigma_deg", Need::kOptional, "the smallest uncertainty of a measured normal, deg"},
+    {"datum_hole_tolerance_mm", Need::kOptional,
+     "the datum holes' position tolerance on the part (+/-, 2 sigma), mm"},
+    {"part_delta_t_k", Need::kOptional, "the part's temperature above 20 degC, K"},
+    {"part_alpha_per_k", Need::kOptional, "the part's linear expansion coefficient, 1/K"},
     {"detector", Need::kOptional, "the hole detector's settings"},
     {"detector.min_radius_px", Need::kOptional, "smallest hole radius, px"},
     {"detector.max_radius_px", Need::kOptional, "largest hole radius, px"},
@@ -601,6 +609,9 @@ bool DecodeTop(Decoder& d, const json& j, CellConfig& c) {
     });
     num("robot_orientation_deg", c.robot_orientation_deg);
     num("normal_sigma_deg", c.normal_sigma_deg);
+    num("datum_hole_tolerance_mm", c.datum_hole_tolerance_mm);
+    num("part_delta_t_k", c.part_delta_t_k);
+    num("part_alpha_per_k", c.part_alpha_per_k);
     f.Read("detector",
            [&](const json& v, const std::string& p) { DecodeDetector(d, v, p, c.detector); });
     f.Read("limits", [&](const json& v, const std::string& p) { DecodeLimits(d, v, p, c.limits); });

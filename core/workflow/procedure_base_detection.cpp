@@ -237,9 +237,40 @@ void SetRobustLoss(const CellConfig& cfg, const std::optional<HoleCovariance>& b
   o->loss = RobustLoss::kHuber;
   o->loss_scale_mm = 3.0 * sigma;
 }
+
+// The nominal holes at the part's declared temperature: scaled by cfg.ThermalScale() about the
+// nominal base's origin (where the scaling is centred only moves the frame's translation, which
+// the fit finds anyway; datum and program holes are scaled alike).
+void ScaleNominalForTemperature(const CellConfig& cfg, HoleList* datum,
+                                std::vector<Eigen::Vector3d>* program) {
+  const double s = cfg.ThermalScale();
+  if (s == 1.0) return;
+  const Eigen::Vector3d o = RigidFromXyzAbc(cfg.nominal_base).translation();
+  for (Hole& h : *datum) h.p_mm = o + s * (h.p_mm - o);
+  for (Eigen::Vector3d& p : *program) p = o + s * (p - o);
+}
+
+// The datum holes' own tolerance as a per-hole budget input: the measured hole is where the hole
+// was drilled, not where the CAD says; the fit sees that as noise of sigma = tolerance / 2 per
+// axis, independent from hole to hole.
+void AddDatumTolerance(const CellConfig& cfg, HoleCovariance* cov) {
+  if (!(cfg.datum_hole_tolerance_mm > 0)) return;
+  const double sigma = cfg.datum_hole_tolerance_mm / 2.0;
+  const auto n = static_cast<Eigen::Index>(cov->ids.size());
+  CovarianceContribution c;
+  c.input = budget_input::kDatumTolerance;
+  c.source = "cell configuration: datum_hole_tolerance_mm = +/-" +
+             Format("%.3g", cfg.datum_hole_tolerance_mm) + " mm (2 sigma per axis)";
+  c.mm2 = Eigen::MatrixXd::Identity(3 * n, 3 * n) * sigma * sigma;
+  c.common = false;
+  cov->parts.push_back(std::move(c));
+}
 }  // namespace
 
 void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
+  HoleList nominal = cfg.datum_holes;
+  std::vector<Eigen::Vector3d> program = cfg.program_holes;
+  ScaleNominalForTemperature(cfg, &nominal, &program);
   HoleList measured;
   for (const auto& d : r->holes) {
     Hole h;
@@ -262,9 +293,10 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
     for (const auto& d : r->holes)
       bh.push_back({d.id, d.observation, d.detected.sigma_px, d.laser_sigma_mm});
     auto cov = PropagateHoleBudget(bh, r->head, detail::DeclaredRobot(cfg));
-    if (cov)
+    if (cov) {
       budget = std::move(*cov);
-    else
+      AddDatumTolerance(cfg, &*budget);
+    } else
       r->budget_note = cov.error().message + "; the typed-in hole_sigma_mm is used instead";
   } else {
     r->budget_note =
@@ -283,10 +315,10 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
     for (const auto& d : r->holes) {
       if (d.normal) o.normal_sigma_deg = std::max(o.normal_sigma_deg, d.normal_sigma_deg);
     }
-    o.targets_nominal = cfg.program_holes;
+    o.targets_nominal = program;
     if (m == BaseMethod::kLeastSquares) SetRobustLoss(cfg, budget, &o);
     r->options[m] = o;
-    auto s = DetectBase(cfg.datum_holes, measured, o);
+    auto s = DetectBase(nominal, measured, o);
     if (!s) {
       r->errors[m] = s.error().message;
       continue;

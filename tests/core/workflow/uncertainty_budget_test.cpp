@@ -75,3 +75,37 @@ TEST_CASE(
   CHECK(names_target(a_after));
   CHECK(a_after.verdict != Verdict::kGreen);
 }
+
+TEST_CASE("Budget in step 4: a declared datum hole tolerance is one more per-hole line") {
+  sim::VirtualCellConfig vc = sim::VirtualCellConfig::Default();
+  vc.noise.seed = 4243;
+  sim::VirtualCell cell(vc);
+  CellConfig cfg = CellConfigForVirtualCell(cell);
+  SimCellIo io(cell);
+  auto run = RunWholeProcedure(io, cfg);
+  REQUIRE(run.ok());
+  const BaseDetectionSummary& s = run->base.frames.at(BaseMethod::kLeastSquares);
+  for (const auto& b : s.budget) CHECK(b.input != std::string(budget_input::kDatumTolerance));
+
+  CellConfig toleranced = cfg;
+  toleranced.datum_hole_tolerance_mm = 0.1;  // +/-0.1 mm: 0.05 mm per axis
+  BaseStepResult again = run->base;
+  SolveAllMethods(toleranced, &again);
+  const auto& cov = *again.options.at(BaseMethod::kLeastSquares).hole_covariance;
+  const CovarianceContribution* tol = nullptr;
+  for (const auto& c : cov.parts)
+    if (c.input == budget_input::kDatumTolerance) tol = &c;
+  REQUIRE(tol);
+  CHECK_FALSE(tol->common);
+  CHECK(tol->mm2.isApprox(
+      Eigen::MatrixXd::Identity(tol->mm2.rows(), tol->mm2.cols()) * (0.05 * 0.05), 1e-12));
+  CHECK(tol->source.find("0.1") != std::string::npos);
+  const BaseDetectionSummary& s2 = again.frames.at(BaseMethod::kLeastSquares);
+  double share = 0;
+  for (const auto& b : s2.budget)
+    if (b.input == budget_input::kDatumTolerance) share = b.share;
+  // 0.05 mm per axis is larger than the whole ideal-cell budget at a hole: it dominates.
+  CHECK(share > 0.5);
+  const size_t k = static_cast<size_t>(s.budget_target);
+  CHECK(s2.target_errors.at(k).sigma_norm_mm > s.target_errors.at(k).sigma_norm_mm);
+}
