@@ -12,6 +12,7 @@
 #include "core/sim/virtual_cell.h"
 #include "core/sim/virtual_cell_config.h"
 #include "core/workflow/cell_config.h"
+#include "core/workflow/physical_cell_io.h"
 #include "core/workflow/session_runner.h"
 #include "core/workflow/sim_cell_io.h"
 
@@ -21,7 +22,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,30 +34,94 @@ namespace {
 struct Scenario {
   std::string name, what;
   sim::VirtualCellConfig config;
+  // Set: the run is on the independent physical cell (core/physcell) built from `config` with these
+  // imperfections, and scored by where a drill lands against where the hole really is.
+  std::optional<workflow::PhysicalEffects> physical;
 };
+
+sim::VirtualCellConfig Kr500Scene() {
+  sim::VirtualCellConfig c = sim::VirtualCellConfig::Default();
+  c.noise.robot_repeatability_mm = 0.08;
+  c.noise.robot_orientation_deg = 0.005;
+  c.noise.laser_noise_mm = 0.02;
+  c.noise.image_noise_grey = 5;
+  c.noise.blur_sigma_px = 1.5;
+  c.head.camera_standoff_mm = 250;
+  c.installation_error = {8, 4, -6, 0.2, -0.1, 0.15};
+  return c;
+}
+
+// The real cell's imperfections (docs/UNCERTAINTY.md, "The independent cell"): a machine-vision
+// lens with about 3 px barrel distortion in the image corner, its sensor and optical axis tilted by
+// a few tenths of a degree; plate holes within +/-0.01 mm, datum holes within +/-0.05 mm of the
+// drawing; an aluminium part 4 K above 20 degC; a large robot's absolute accuracy (+/-0.5 mm,
+// 0.02 deg over the workspace); the plate pose taught within 0.02 mm.
+workflow::PhysicalEffects RealCellEffects() {
+  workflow::PhysicalEffects e;
+  e.k1 = -0.45;
+  e.k2 = 0.8;
+  e.p1 = 1.5e-4;
+  e.p2 = -1.0e-4;
+  e.sensor_tilt_x_deg = 0.3;
+  e.sensor_tilt_y_deg = -0.2;
+  e.optical_axis_tilt_deg = 0.3;
+  e.optical_axis_tilt_dir_deg = 40;
+  e.plate_tolerance_mm = 0.01;
+  e.part_tolerance_mm = 0.05;
+  e.delta_t_k = 4.0;
+  e.abs_position_mm = 0.5;
+  e.abs_orientation_deg = 0.02;
+  e.teach_sigma_mm = 0.02;
+  return e;
+}
 
 std::vector<Scenario> Scenarios() {
   std::vector<Scenario> out;
   {
     Scenario s{"ideal", "the embedded virtual cell (RP 0.02 mm, laser 0.005 mm, telecentric)",
-               sim::VirtualCellConfig::Default()};
+               sim::VirtualCellConfig::Default(), std::nullopt};
     out.push_back(s);
   }
-  {
-    // The noisier cell of issue 13: a KR 500-class robot, a noisier laser and camera, a
-    // perspective lens at 250 mm and another installation error.
-    Scenario s{"kr500",
-               "RP 0.08 mm, 0.005 deg, laser 0.02 mm, image noise 5, blur 1.5 px, standoff 250 mm",
-               sim::VirtualCellConfig::Default()};
-    s.config.noise.robot_repeatability_mm = 0.08;
-    s.config.noise.robot_orientation_deg = 0.005;
-    s.config.noise.laser_noise_mm = 0.02;
-    s.config.noise.image_noise_grey = 5;
-    s.config.noise.blur_sigma_px = 1.5;
-    s.config.head.camera_standoff_mm = 250;
-    s.config.installation_error = {8, 4, -6, 0.2, -0.1, 0.15};
-    out.push_back(s);
-  }
+  out.push_back(
+      {"kr500", "RP 0.08 mm, 0.005 deg, laser 0.02 mm, image noise 5, blur 1.5 px, standoff 250 mm",
+       Kr500Scene(), std::nullopt});
+  // The independent cell with the kr500 noise: perfect (the two forward models should agree), all
+  // imperfections together, and each imperfection alone (to size it).
+  out.push_back({"physical-perfect", "independent pinhole cell, kr500 noise, no imperfection",
+                 Kr500Scene(), workflow::PhysicalEffects{}});
+  out.push_back({"physical",
+                 "independent cell, kr500 noise + distortion, tilts, plate/part tolerance, +4 K, "
+                 "absolute accuracy 0.5 mm / 0.02 deg, teach 0.02 mm",
+                 Kr500Scene(), RealCellEffects()});
+  const workflow::PhysicalEffects all = RealCellEffects();
+  workflow::PhysicalEffects lens;
+  lens.k1 = all.k1;
+  lens.k2 = all.k2;
+  lens.p1 = all.p1;
+  lens.p2 = all.p2;
+  lens.sensor_tilt_x_deg = all.sensor_tilt_x_deg;
+  lens.sensor_tilt_y_deg = all.sensor_tilt_y_deg;
+  lens.optical_axis_tilt_deg = all.optical_axis_tilt_deg;
+  lens.optical_axis_tilt_dir_deg = all.optical_axis_tilt_dir_deg;
+  out.push_back({"physical-lens", "independent cell, kr500 noise + distortion and tilts only",
+                 Kr500Scene(), lens});
+  workflow::PhysicalEffects tol;
+  tol.plate_tolerance_mm = all.plate_tolerance_mm;
+  tol.part_tolerance_mm = all.part_tolerance_mm;
+  tol.teach_sigma_mm = all.teach_sigma_mm;
+  out.push_back({"physical-tolerance",
+                 "independent cell, kr500 noise + plate/part tolerance and teach error only",
+                 Kr500Scene(), tol});
+  workflow::PhysicalEffects thermal;
+  thermal.delta_t_k = all.delta_t_k;
+  out.push_back({"physical-thermal", "independent cell, kr500 noise + part at +4 K only",
+                 Kr500Scene(), thermal});
+  workflow::PhysicalEffects absacc;
+  absacc.abs_position_mm = all.abs_position_mm;
+  absacc.abs_orientation_deg = all.abs_orientation_deg;
+  out.push_back({"physical-absolute",
+                 "independent cell, kr500 noise + robot absolute accuracy only", Kr500Scene(),
+                 absacc});
   return out;
 }
 
@@ -123,10 +190,43 @@ int Run(int argc, char** argv) {
     for (int k = 0; k < seeds; ++k) {
       sim::VirtualCellConfig vc = sc.config;
       vc.noise.seed = first + static_cast<uint64_t>(k);
-      sim::VirtualCell cell(vc);
-      const workflow::CellConfig cfg = workflow::CellConfigForVirtualCell(cell);
-      workflow::SimCellIo io(cell);
-      auto run = workflow::RunWholeProcedure(io, cfg);
+      // The cell, what the software knows of it, the run, and the actual error of a frame at
+      // program hole h: on the virtual cell against its true frame; on the physical cell where a
+      // drill lands (commanded to C p, moved by the robot's absolute error there) against where
+      // the hole really is (the part placed and warm).
+      std::optional<sim::VirtualCell> vcell;
+      std::optional<physcell::PhysicalCell> pcell;
+      workflow::CellConfig cfg;
+      Result<workflow::ProcedureRun> run = MakeError(ErrorCode::kInternal, "not run");
+      std::function<double(const Rigid3&, const Eigen::Vector3d&, size_t)> actual_error;
+      if (sc.physical) {
+        auto pc = workflow::PhysicalCellConfigFromScene(vc, *sc.physical);
+        if (!pc) {
+          std::fprintf(stderr, "bench_uncertainty: %s: %s\n", sc.name.c_str(),
+                       pc.error().message.c_str());
+          return 2;
+        }
+        pcell.emplace(*pc);
+        cfg = workflow::CellConfigForScene(vc, pcell->TaughtPlatePose());
+        workflow::DeclareEffects(*sc.physical, &cfg);
+        workflow::PhysicalCellIo io(*pcell);
+        run = workflow::RunWholeProcedure(io, cfg);
+        const std::vector<Eigen::Vector3d> holes = pcell->TrueProgramHolesInBase();
+        // The drill goes to C times the program hole the solver used (scaled for the declared
+        // temperature).
+        actual_error = [&pcell, holes](const Rigid3& c, const Eigen::Vector3d& p, size_t h) {
+          return (pcell->DrillPoint(c * p) - holes[h]).norm();
+        };
+      } else {
+        vcell.emplace(vc);
+        cfg = workflow::CellConfigForVirtualCell(*vcell);
+        workflow::SimCellIo io(*vcell);
+        run = workflow::RunWholeProcedure(io, cfg);
+        const Rigid3 truth = vcell->TrueActualFromNominal();
+        actual_error = [truth](const Rigid3& c, const Eigen::Vector3d& p, size_t) {
+          return (c * p - truth * p).norm();
+        };
+      }
       if (!run) {
         std::fprintf(stderr, "bench_uncertainty: %s seed %llu: %s\n", sc.name.c_str(),
                      static_cast<unsigned long long>(vc.noise.seed), run.error().message.c_str());
@@ -144,7 +244,6 @@ int Run(int argc, char** argv) {
       note("direction", run->direction.acceptance);
       note("laser", run->laser.acceptance);
       note("laser zero", run->zero.acceptance);
-      const Rigid3 truth = cell.TrueActualFromNominal();
       for (BaseMethod m : {BaseMethod::kDirect, BaseMethod::kLeastSquares, BaseMethod::kTwoHole}) {
         Tally& t = tally[m];
         auto f = run->base.frames.find(m);
@@ -156,8 +255,8 @@ int Run(int argc, char** argv) {
         ++t.seeds;
         double worst = 0, worst_r = 0;
         for (size_t h = 0; h < cfg.program_holes.size(); ++h) {
-          const Eigen::Vector3d p = cfg.program_holes[h];
-          const double e = (f->second.actual_from_nominal * p - truth * p).norm();
+          const double e = actual_error(f->second.actual_from_nominal,
+                                        run->base.options.at(m).targets_nominal[h], h);
           const TargetError& te = f->second.target_errors[h];
           t.ratio.push_back(e / te.sigma_norm_mm);
           t.inside += e <= te.radius95_mm;

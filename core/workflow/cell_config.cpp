@@ -1,6 +1,7 @@
 #include "core/workflow/cell_config.h"
 
 #include "core/sim/virtual_cell.h"
+#include "core/workflow/physical_cell_io.h"
 #include "core/workflow/procedure.h"
 
 #include <cmath>
@@ -9,7 +10,10 @@
 namespace drillcal::workflow {
 
 CellConfig CellConfigForVirtualCell(const sim::VirtualCell& cell) {
-  const sim::VirtualCellConfig& v = cell.config();
+  return CellConfigForScene(cell.config(), cell.PlateCalibrationPose());
+}
+
+CellConfig CellConfigForScene(const sim::VirtualCellConfig& v, const XyzAbc& taught_plate_pose) {
   CellConfig c;
   c.cell_name = "virtual cell (simulation)";
   c.workpiece_name = "demo panel, 4 datum holes";
@@ -20,14 +24,19 @@ CellConfig CellConfigForVirtualCell(const sim::VirtualCell& cell) {
   c.camera_standoff_mm = v.head.camera_standoff_mm;
   c.safety_height_mm = v.head.safety_height_mm;
   c.plate = v.plate;
-  c.plate_calibration_pose = cell.PlateCalibrationPose();
+  c.plate_calibration_pose = taught_plate_pose;
   c.plate_rotation_in_view_deg = v.plate_rotation_in_view_deg;
   c.spindle_hole_diameter_mm = v.spindle_hole_diameter_mm;
   c.gauge_heights_mm = v.gauge_heights_mm;
   c.laser_calibration_lift_mm = v.laser_calibration_lift_mm;
   c.nominal_base = v.nominal_base;
-  c.datum_holes = cell.NominalDatumHolesInBase();
-  c.program_holes = cell.NominalProgramHolesInBase();
+  const Rigid3 base = RigidFromXyzAbc(v.nominal_base);
+  c.datum_holes = v.datum_holes;
+  for (Hole& h : c.datum_holes) {
+    h.p_mm = base * h.p_mm;
+    if (h.normal) h.normal = base.linear() * *h.normal;
+  }
+  for (const auto& p : v.program_holes) c.program_holes.push_back(base * p);
   c.datum_hole_diameter_mm = v.datum_hole_diameter_mm;
   // The virtual robot's declared repeatability is its true one (a real cell declares the
   // datasheet's; docs/UNCERTAINTY.md says what a wrong declaration does).
