@@ -209,6 +209,8 @@ int Run(int argc, char** argv) {
         pcell.emplace(*pc);
         cfg = workflow::CellConfigForScene(vc, pcell->TaughtPlatePose());
         workflow::DeclareEffects(*sc.physical, &cfg);
+        if (sc.physical->abs_position_mm > 0 || sc.physical->abs_orientation_deg > 0)
+          workflow::DeclareAbsoluteAccuracySurvey(*pcell, &cfg);
         workflow::PhysicalCellIo io(*pcell);
         run = workflow::RunWholeProcedure(io, cfg);
         const std::vector<Eigen::Vector3d> holes = pcell->TrueProgramHolesInBase();

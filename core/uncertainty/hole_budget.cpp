@@ -72,6 +72,9 @@ Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
   if (!(std::isfinite(robot.repeatability_mm) && robot.repeatability_mm >= 0 &&
         std::isfinite(robot.orientation_sigma_deg) && robot.orientation_sigma_deg >= 0))
     return bad("the robot repeatability must be zero or a positive number");
+  if (!(std::isfinite(robot.abs_orientation_sigma_deg) && robot.abs_orientation_sigma_deg >= 0 &&
+        std::isfinite(robot.abs_gradient_mm_per_m) && robot.abs_gradient_mm_per_m >= 0))
+    return bad("the robot's absolute accuracy must be zero or a positive number");
   for (const auto& h : holes) {
     if (!(std::isfinite(h.pixel_sigma_px) && h.pixel_sigma_px >= 0 &&
           std::isfinite(h.laser_sigma_mm) && h.laser_sigma_mm >= 0))
@@ -137,6 +140,24 @@ Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
            [&](Eigen::Index i) -> Eigen::Matrix3d {
              return so * so * jac[i].robot_orientation * jac[i].robot_orientation.transpose();
            });
+
+  // Absolute accuracy: common to all holes (the error field is smooth over a part).
+  common(
+      budget_input::kRobotAbsOrientation,
+      "declared absolute orientation error " + Num("%.3g deg", robot.abs_orientation_sigma_deg) +
+          " per axis (1 sigma)",
+      [&](Eigen::Index i) -> Eigen::MatrixXd { return jac[i].robot_orientation; }, 3,
+      DegToRad(robot.abs_orientation_sigma_deg));
+  // The lever |R q| is the length of the skew-symmetric column block's axis vector.
+  common(
+      budget_input::kRobotAbsGradient,
+      "declared absolute error gradient " + Num("%.3g mm/m", robot.abs_gradient_mm_per_m) +
+          " (1 sigma per component) over the measuring lever",
+      [&](Eigen::Index i) -> Eigen::MatrixXd {
+        const double lever = jac[i].robot_orientation.norm() / std::sqrt(2.0);
+        return lever * Eigen::Matrix3d::Identity();
+      },
+      3, robot.abs_gradient_mm_per_m / 1000.0);
 
   const HeadUncertainty& u = cal.uncertainty;
   common(

@@ -24,6 +24,14 @@ inline constexpr double kRpPerSigma = 3.616;
 struct RobotUncertainty {
   double repeatability_mm = 0;       // ISO 9283 RP, mm
   double orientation_sigma_deg = 0;  // 1-sigma orientation scatter about each base axis, deg
+  // Absolute accuracy (a laser-tracker survey of the robot; 0 = not declared). Both vary slowly
+  // over the workspace, so they are common to the holes of one part: the absolute orientation
+  // error (1 sigma per base axis, deg), which the measuring lever (TCP to the hole in view) turns
+  // into a position error of the measured hole; and the change of the absolute position error with
+  // position (1 sigma per component of its gradient, mm per m), which makes the robot's error at
+  // the measuring pose differ from its error at the hole (the drilling pose) by gradient x lever.
+  double abs_orientation_sigma_deg = 0;
+  double abs_gradient_mm_per_m = 0;
   double PositionSigmaMm() const { return repeatability_mm / kRpPerSigma; }
 };
 
@@ -46,6 +54,10 @@ inline constexpr const char* kSpindle = "spindle offset (position calibration)";
 inline constexpr const char* kCameraRotation = "camera rotation (direction calibration)";
 inline constexpr const char* kBeamAngle = "laser beam angle (laser calibration)";
 inline constexpr const char* kLaserZero = "laser zero s_z0";
+inline constexpr const char* kRobotAbsOrientation =
+    "robot absolute orientation error over the measuring lever";
+inline constexpr const char* kRobotAbsGradient =
+    "robot absolute position error, measuring pose against the hole";
 inline constexpr const char* kDatumTolerance = "datum hole position tolerance (nominal data)";
 }  // namespace budget_input
 

@@ -90,6 +90,12 @@ struct CellConfig {
   double RobotRepeatabilityMm() const {
     return robot_repeatability_mm.value_or(kDefaultRobotRepeatabilityMm);
   }
+  // The robot's absolute accuracy as a laser-tracker survey gives it (budget inputs, common to the
+  // holes; RobotUncertainty says how they enter): the absolute orientation error, 1 sigma per base
+  // axis, deg, and the gradient of the absolute position error, 1 sigma per component, mm per m.
+  // 0 = not declared (not in the budget).
+  double robot_abs_orientation_deg = 0.0;
+  double robot_abs_gradient_mm_per_m = 0.0;
   double normal_sigma_deg = 0.005;  // smallest uncertainty claimed for a measured normal
   // The nominal data's own error (docs/UNCERTAINTY.md, "The independent cell"). Position tolerance
   // of every datum hole on the part (+/-, taken as 2 sigma per axis), mm: a per-hole budget input.

@@ -141,6 +141,14 @@ void CheckStructure(const CellConfig& c, Collector& p) {
     p.Add("robot_orientation_deg", "must be 0..1 deg, is " + G(c.robot_orientation_deg));
   if (!(c.normal_sigma_deg >= 0))
     p.Add("normal_sigma_deg", "must be >= 0, is " + G(c.normal_sigma_deg));
+  if (!(c.robot_abs_orientation_deg >= 0 && c.robot_abs_orientation_deg <= 1))
+    p.Add("robot_abs_orientation_deg",
+          "must be 0..1 deg (1 sigma, from a laser-tracker survey), is " +
+              G(c.robot_abs_orientation_deg));
+  if (!(c.robot_abs_gradient_mm_per_m >= 0 && c.robot_abs_gradient_mm_per_m <= 10))
+    p.Add("robot_abs_gradient_mm_per_m",
+          "must be 0..10 mm per m (1 sigma, from a laser-tracker survey), is " +
+              G(c.robot_abs_gradient_mm_per_m));
   if (!(c.datum_hole_tolerance_mm >= 0 && c.datum_hole_tolerance_mm <= 5))
     p.Add("datum_hole_tolerance_mm",
           "must be 0..5 mm (the drawing's position tolerance, +/-), is " +

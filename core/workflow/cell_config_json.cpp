@@ -89,6 +89,10 @@ nlohmann::json CellConfigToJson(const CellConfig& c) {
   if (c.robot_repeatability_mm) out["robot_repeatability_mm"] = *c.robot_repeatability_mm;
   // The nominal data's tolerance and the part temperature likewise (0 = not declared).
   if (c.datum_hole_tolerance_mm != 0) out["datum_hole_tolerance_mm"] = c.datum_hole_tolerance_mm;
+  if (c.robot_abs_orientation_deg != 0)
+    out["robot_abs_orientation_deg"] = c.robot_abs_orientation_deg;
+  if (c.robot_abs_gradient_mm_per_m != 0)
+    out["robot_abs_gradient_mm_per_m"] = c.robot_abs_gradient_mm_per_m;
   if (c.part_delta_t_k != 0) out["part_delta_t_k"] = c.part_delta_t_k;
   if (c.part_alpha_per_k != 0) out["part_alpha_per_k"] = c.part_alpha_per_k;
   return out;
@@ -175,6 +179,10 @@ const KeySpec kKeys[] = {
     {"robot_orientation_deg", Need::kOptional,
      "the robot's 1-sigma orientation scatter per axis, deg"},
     {"normal_sigma_deg", Need::kOptional, "the smallest uncertainty of a measured normal, deg"},
+    {"robot_abs_orientation_deg", Need::kOptional,
+     "the robot's absolute orientation error, 1 sigma per axis (laser-tracker survey), deg"},
+    {"robot_abs_gradient_mm_per_m", Need::kOptional,
+     "how fast the robot's absolute position error changes, 1 sigma per component, mm per m"},
     {"datum_hole_tolerance_mm", Need::kOptional,
      "the datum holes' position tolerance on the part (+/-, 2 sigma), mm"},
     {"part_delta_t_k", Need::kOptional, "the part's temperature above 20 degC, K"},
@@ -609,6 +617,8 @@ bool DecodeTop(Decoder& d, const json& j, CellConfig& c) {
     });
     num("robot_orientation_deg", c.robot_orientation_deg);
     num("normal_sigma_deg", c.normal_sigma_deg);
+    num("robot_abs_orientation_deg", c.robot_abs_orientation_deg);
+    num("robot_abs_gradient_mm_per_m", c.robot_abs_gradient_mm_per_m);
     num("datum_hole_tolerance_mm", c.datum_hole_tolerance_mm);
     num("part_delta_t_k", c.part_delta_t_k);
     num("part_alpha_per_k", c.part_alpha_per_k);

@@ -113,4 +113,35 @@ void DeclareEffects(const PhysicalEffects& e, CellConfig* c) {
   c->datum_hole_tolerance_mm = e.part_tolerance_mm;
 }
 
+void DeclareAbsoluteAccuracySurvey(const physcell::PhysicalCell& cell, CellConfig* c,
+                                   double margin_mm, int n) {
+  Eigen::Vector3d lo = RigidFromXyzAbc(c->plate_calibration_pose).translation(), hi = lo;
+  auto extend = [&](const Eigen::Vector3d& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  };
+  for (const Hole& h : c->datum_holes) extend(h.p_mm);
+  for (const auto& p : c->program_holes) extend(p);
+  lo.array() -= margin_mm;
+  hi.array() += margin_mm;
+  const double step = 10.0;  // mm, for the gradient's central differences
+  double rot2 = 0, grad2 = 0;
+  int points = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const Eigen::Vector3d f(i / (n - 1.0), j / (n - 1.0), k / (n - 1.0));
+        const Eigen::Vector3d p = lo + (hi - lo).cwiseProduct(f);
+        rot2 += cell.AbsRotationError(p).squaredNorm();
+        for (int a = 0; a < 3; ++a) {
+          const Eigen::Vector3d d = Eigen::Vector3d::Unit(a) * step;
+          grad2 += ((cell.AbsPositionError(p + d) - cell.AbsPositionError(p - d)) / (2 * step))
+                       .squaredNorm();
+        }
+        ++points;
+      }
+  c->robot_abs_orientation_deg = RadToDeg(std::sqrt(rot2 / (3.0 * points)));
+  c->robot_abs_gradient_mm_per_m = 1000.0 * std::sqrt(grad2 / (9.0 * points));
+}
+
 }  // namespace drillcal::workflow

@@ -57,4 +57,11 @@ CellConfig CellConfigForScene(const sim::VirtualCellConfig& scene, const XyzAbc&
 // not declared (docs/UNCERTAINTY.md, "The independent cell", says what drillcal does about each).
 void DeclareEffects(const PhysicalEffects& effects, CellConfig* config);
 
+// A laser-tracker survey of the cell's robot, as an integrator makes one at commissioning: the
+// absolute orientation error and the gradient of the absolute position error, each as the rms of
+// its components over a grid (n per axis) spanning the plate pose and the part's holes plus
+// `margin_mm`. Written into the configuration's robot_abs_* budget inputs.
+void DeclareAbsoluteAccuracySurvey(const physcell::PhysicalCell& cell, CellConfig* config,
+                                   double margin_mm = 300.0, int n = 6);
+
 }  // namespace drillcal::workflow

@@ -315,6 +315,10 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
     for (const auto& d : r->holes) {
       if (d.normal) o.normal_sigma_deg = std::max(o.normal_sigma_deg, d.normal_sigma_deg);
     }
+    // The probes' depths are taken in the head frame and turned into the base by the reported
+    // orientation: the robot's absolute orientation error there (common to the nine probe poses,
+    // so invisible in the plane fit's residuals) tilts the measured normal one to one.
+    o.normal_sigma_deg = std::hypot(o.normal_sigma_deg, cfg.robot_abs_orientation_deg);
     o.targets_nominal = program;
     if (m == BaseMethod::kLeastSquares) SetRobustLoss(cfg, budget, &o);
     r->options[m] = o;

@@ -16,7 +16,8 @@ Result<double> ReadLaserAveraged(CellIo& io, int n);
 
 // The robot as the cell declares it: the uncertainty budget's robot inputs.
 inline RobotUncertainty DeclaredRobot(const CellConfig& cfg) {
-  return {cfg.RobotRepeatabilityMm(), cfg.robot_orientation_deg};
+  return {cfg.RobotRepeatabilityMm(), cfg.robot_orientation_deg, cfg.robot_abs_orientation_deg,
+          cfg.robot_abs_gradient_mm_per_m};
 }
 
 // Moves and prefixes a failure with what the move was for.

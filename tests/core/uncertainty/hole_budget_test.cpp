@@ -267,3 +267,50 @@ TEST_CASE(
   CHECK(right < 0.03);  // p < 0.01 by construction: ~1 %
   CHECK(wrong > 0.7);   // measured 0.80: the robot line is about half of the per-hole variance
 }
+
+TEST_CASE("PropagateHoleBudget: the robot's absolute accuracy is common to the holes") {
+  const auto holes = Holes();
+  const HeadCalibration cal = Head();
+  RobotUncertainty robot{0.08, 0.005};
+  robot.abs_orientation_sigma_deg = 0.01;
+  robot.abs_gradient_mm_per_m = 0.4;
+  auto cov = PropagateHoleBudget(holes, cal, robot);
+  REQUIRE(cov);
+  const CovarianceContribution *rot = nullptr, *grad = nullptr;
+  for (const auto& c : cov->parts) {
+    if (c.input == budget_input::kRobotAbsOrientation) rot = &c;
+    if (c.input == budget_input::kRobotAbsGradient) grad = &c;
+  }
+  REQUIRE(rot);
+  REQUIRE(grad);
+  CHECK(rot->common);
+  CHECK(grad->common);
+  // Independently: the lever from the TCP to the hole in view, from the head model's hole in the
+  // tool frame turned into the base frame, and a turn w about the TCP moving the hole by w x lever.
+  const double s_rad = DegToRad(0.01), g = 0.4e-3;
+  for (size_t i = 0; i < holes.size(); ++i) {
+    const Rigid3 pose = RigidFromXyzAbc(holes[i].observation.base_from_tool);
+    const Eigen::Vector3d lever =
+        pose.linear() * HoleInTool(holes[i].observation.pixel, holes[i].observation.laser_mm, cal);
+    for (size_t k = 0; k < holes.size(); ++k) {
+      const Rigid3 pose_k = RigidFromXyzAbc(holes[k].observation.base_from_tool);
+      const Eigen::Vector3d lever_k =
+          pose_k.linear() *
+          HoleInTool(holes[k].observation.pixel, holes[k].observation.laser_mm, cal);
+      Eigen::Matrix3d expected_rot = Eigen::Matrix3d::Zero();
+      for (int a = 0; a < 3; ++a) {
+        const Eigen::Vector3d w = Eigen::Vector3d::Unit(a) * s_rad;
+        expected_rot += w.cross(lever) * w.cross(lever_k).transpose();
+      }
+      const auto bi = static_cast<Eigen::Index>(3 * i), bk = static_cast<Eigen::Index>(3 * k);
+      CHECK((rot->mm2.block<3, 3>(bi, bk) - expected_rot).norm() < 1e-12);
+      const Eigen::Matrix3d expected_grad =
+          g * g * lever.norm() * lever_k.norm() * Eigen::Matrix3d::Identity();
+      CHECK((grad->mm2.block<3, 3>(bi, bk) - expected_grad).norm() < 1e-12);
+    }
+  }
+  robot.abs_gradient_mm_per_m = std::nan("");
+  auto bad = PropagateHoleBudget(holes, cal, robot);
+  REQUIRE_FALSE(bad);
+  CHECK(bad.error().message.find("absolute accuracy") != std::string::npos);
+}

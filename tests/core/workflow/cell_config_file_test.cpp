@@ -415,12 +415,16 @@ TEST_CASE("the virtual cell's workspace box holds every pose the procedure comma
   for (int k = 0; k < 3; ++k) CHECK(c.workspace_max_mm[k] - c.workspace_min_mm[k] < 2000.0);
 }
 
-TEST_CASE("the part's temperature and datum tolerance: read, written, range-checked") {
+TEST_CASE(
+    "the part's temperature, datum tolerance and the robot's absolute accuracy: read, written, "
+    "range-checked") {
   json t = Template();
   CHECK_FALSE(t.contains("part_delta_t_k"));  // none declared: not written
   t["datum_hole_tolerance_mm"] = 0.05;
   t["part_delta_t_k"] = 4.5;
   t["part_alpha_per_k"] = 23.1e-6;
+  t["robot_abs_orientation_deg"] = 0.008;
+  t["robot_abs_gradient_mm_per_m"] = 0.5;
   auto r = Check(t);
   INFO(AllLines(r));
   REQUIRE(r.ok());
@@ -429,11 +433,14 @@ TEST_CASE("the part's temperature and datum tolerance: read, written, range-chec
   CHECK(c.part_delta_t_k == 4.5);
   CHECK(c.part_alpha_per_k == 23.1e-6);
   CHECK(c.ThermalScale() == Approx(1 + 4.5 * 23.1e-6).epsilon(1e-15));
+  CHECK(c.robot_abs_orientation_deg == 0.008);
+  CHECK(c.robot_abs_gradient_mm_per_m == 0.5);
   CHECK(CellConfigToJson(c) == t);
 
   for (const auto& [key, value] :
        {std::pair{"datum_hole_tolerance_mm", -0.01}, std::pair{"part_delta_t_k", 250.0},
-        std::pair{"part_alpha_per_k", 0.01}}) {
+        std::pair{"part_alpha_per_k", 0.01}, std::pair{"robot_abs_orientation_deg", -1.0},
+        std::pair{"robot_abs_gradient_mm_per_m", 50.0}}) {
     json bad = t;
     bad[key] = value;
     const auto b = Check(bad);
