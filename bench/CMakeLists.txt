@@ -21,4 +21,9 @@ if(DRILLCAL_BUILD_TESTS)
   add_test(NAME bench/uncertainty_coverage
            COMMAND bench_uncertainty --seeds 20 --scenario kr500 --min-coverage 0.80)
   set_tests_properties(bench/uncertainty_coverage PROPERTIES TIMEOUT 600)
+  # The same on the independent physical cell with every real-cell effect (docs/UNCERTAINTY.md,
+  # "The independent cell"): scored where a drill lands against where the hole really is.
+  add_test(NAME bench/uncertainty_coverage_physical
+           COMMAND bench_uncertainty --seeds 20 --scenario physical --min-coverage 0.80)
+  set_tests_properties(bench/uncertainty_coverage_physical PROPERTIES TIMEOUT 600)
 endif()

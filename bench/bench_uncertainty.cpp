@@ -37,6 +37,10 @@ struct Scenario {
   // Set: the run is on the independent physical cell (core/physcell) built from `config` with these
   // imperfections, and scored by where a drill lands against where the hole really is.
   std::optional<workflow::PhysicalEffects> physical;
+  // The cell file declares what a technician knows of the effects (the part's temperature, the
+  // datum tolerance, the robot survey); false: it declares none of them (what the declarations
+  // buy).
+  bool declared = true;
 };
 
 sim::VirtualCellConfig Kr500Scene() {
@@ -122,6 +126,12 @@ std::vector<Scenario> Scenarios() {
   out.push_back({"physical-absolute",
                  "independent cell, kr500 noise + robot absolute accuracy only", Kr500Scene(),
                  absacc});
+  Scenario undeclared{"physical-undeclared",
+                      "as physical, but the cell file declares neither the part's temperature, "
+                      "the datum tolerance nor the robot survey",
+                      Kr500Scene(), all};
+  undeclared.declared = false;
+  out.push_back(undeclared);
   return out;
 }
 
@@ -168,6 +178,19 @@ int Run(int argc, char** argv) {
       return 2;
     }
   }
+  if (!only.empty()) {
+    bool known = false;
+    std::string names;
+    for (const Scenario& sc : Scenarios()) {
+      known = known || sc.name == only;
+      names += " " + sc.name;
+    }
+    if (!known) {
+      std::fprintf(stderr, "bench_uncertainty: no scenario '%s'; there are:%s\n", only.c_str(),
+                   names.c_str());
+      return 2;
+    }
+  }
   if (seeds < 1) {
     std::fprintf(stderr, "bench_uncertainty: --seeds must be at least 1\n");
     return 2;
@@ -182,6 +205,8 @@ int Run(int argc, char** argv) {
     int paper_direction_red = 0, runs = 0;
     // Why a step was not green: its first reason up to the first number, counted.
     std::map<std::string, int> why;
+    // The physical cells' robot survey (declared absolute accuracy), per seed.
+    std::vector<double> survey_rot, survey_grad;
     const auto note = [&](const char* step, const Acceptance& a) {
       if (a.verdict == Verdict::kGreen || a.reasons.empty()) return;
       const std::string& r = a.reasons.front();
@@ -208,9 +233,13 @@ int Run(int argc, char** argv) {
         }
         pcell.emplace(*pc);
         cfg = workflow::CellConfigForScene(vc, pcell->TaughtPlatePose());
-        workflow::DeclareEffects(*sc.physical, &cfg);
-        if (sc.physical->abs_position_mm > 0 || sc.physical->abs_orientation_deg > 0)
+        if (sc.declared) workflow::DeclareEffects(*sc.physical, &cfg);
+        if (sc.declared &&
+            (sc.physical->abs_position_mm > 0 || sc.physical->abs_orientation_deg > 0)) {
           workflow::DeclareAbsoluteAccuracySurvey(*pcell, &cfg);
+          survey_rot.push_back(cfg.robot_abs_orientation_deg);
+          survey_grad.push_back(cfg.robot_abs_gradient_mm_per_m);
+        }
         workflow::PhysicalCellIo io(*pcell);
         run = workflow::RunWholeProcedure(io, cfg);
         const std::vector<Eigen::Vector3d> holes = pcell->TrueProgramHolesInBase();
@@ -297,6 +326,16 @@ int Run(int argc, char** argv) {
     std::printf("\ndirection step red by the paper's fixed 0.06 mm limit: %d of %d runs\n",
                 paper_direction_red, runs);
     for (const auto& [reason, count] : why) std::printf("  %3d x %s...\n", count, reason.c_str());
+    if (!survey_rot.empty()) {
+      auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+      };
+      std::printf(
+          "declared robot survey (median over seeds): absolute orientation %.4f deg, gradient "
+          "%.3f mm/m (1 sigma per component)\n",
+          median(survey_rot), median(survey_grad));
+    }
   }
   return ok ? 0 : 1;
 }
