@@ -43,7 +43,18 @@ Eigen::MatrixXd HoleCovariance::Total() const {
   for (const auto& p : parts) {
     if (p.mm2.rows() == n && p.mm2.cols() == n) t += p.mm2;
   }
+  for (const auto& f : fields) {
+    if (f.holes.rows() == n && f.holes.cols() == 9)
+      t += f.sigma * f.sigma * f.holes * f.holes.transpose();
+  }
   return t;
+}
+
+Eigen::Matrix<double, 3, 9> CommonFieldContribution::AtDrillPoint(const Eigen::Vector3d& x) const {
+  const Eigen::Vector3d d = x - origin;
+  Eigen::Matrix<double, 3, 9> out;
+  for (int l = 0; l < 3; ++l) out.block<3, 3>(0, 3 * l) = d(l) * Eigen::Matrix3d::Identity();
+  return out;
 }
 
 Status HoleCovariance::Validate() const {
@@ -56,7 +67,16 @@ Status HoleCovariance::Validate() const {
       if (ids[i] == ids[j]) return bad("hole '" + ids[i] + "' is listed twice");
     }
   }
-  if (parts.empty()) return bad("it has no contributions");
+  if (parts.empty() && fields.empty()) return bad("it has no contributions");
+  for (const auto& f : fields) {
+    const std::string what = "'" + f.input + "'";
+    if (f.holes.rows() != 3 * static_cast<Eigen::Index>(ids.size()) || f.holes.cols() != 9)
+      return bad(what + " is " + std::to_string(f.holes.rows()) + " x " +
+                 std::to_string(f.holes.cols()) + ", expected " + std::to_string(3 * ids.size()) +
+                 " x 9 (3 rows per hole, one column per gradient component)");
+    if (!f.holes.allFinite() || !f.origin.allFinite()) return bad(what + " has a non-finite entry");
+    if (!(std::isfinite(f.sigma) && f.sigma >= 0)) return bad(what + " has a bad sigma");
+  }
   const Eigen::Index n = 3 * static_cast<Eigen::Index>(ids.size());
   for (const auto& p : parts) {
     const std::string what = "'" + p.input + "'";
@@ -366,8 +386,33 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
   struct Part {
     BudgetLine line;
     Eigen::MatrixXd in;  // n_in x n_in
+    // A field (CommonFieldContribution): its measured-hole rows of the fit holes, 3 nf x 9.
+    const CommonFieldContribution* field = nullptr;
+    Eigen::MatrixXd field_fit;
   };
   std::vector<Part> parts;
+  if (options.hole_covariance) {
+    const auto& ids = options.hole_covariance->ids;
+    for (const auto& f : options.hole_covariance->fields) {
+      Part part;
+      part.line.input = f.input;
+      part.line.source = f.source;
+      part.line.common = true;
+      part.field = &f;
+      part.field_fit = Eigen::MatrixXd::Zero(3 * nf, 9);
+      for (int k = 0; k < nf; ++k) {
+        const auto at = std::find(ids.begin(), ids.end(), m[fit[k]].id);
+        if (at == ids.end())
+          return MakeError(ErrorCode::kInvalidArgument,
+                           "the hole covariance has no rows for fit hole '" + m[fit[k]].id + "'");
+        part.field_fit.block(3 * k, 0, 3, 9) = f.holes.block(3 * (at - ids.begin()), 0, 3, 9);
+      }
+      part.in = Eigen::MatrixXd::Zero(n_in, n_in);
+      part.in.topLeftCorner(3 * nf, 3 * nf) =
+          f.sigma * f.sigma * part.field_fit * part.field_fit.transpose();
+      parts.push_back(std::move(part));
+    }
+  }
   if (options.hole_covariance) {
     for (const auto& p : options.hole_covariance->parts) {
       auto block = FitBlock(p.mm2, options.hole_covariance->ids, m, fit);
@@ -409,10 +454,28 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
     j << Eigen::Matrix3d::Identity(), -Skew(pa);
     return Eigen::Matrix3d(j * frame_cov * j.transpose());
   };
+  // One part's covariance at a program hole: through the frame, and for a field also where the
+  // drill lands (the frame's response and the field at the drill point are one input, so they
+  // are added before squaring: the field's rigid part cancels).
+  auto part_at_target = [&](const Eigen::Vector3d& t, const Part& p) -> Eigen::Matrix3d {
+    if (!p.field) return at_target(t, jac * p.in * jac.transpose());
+    const Eigen::Vector3d pa = c * t;
+    Eigen::Matrix<double, 3, 6> j;
+    j << Eigen::Matrix3d::Identity(), -Skew(pa);
+    const Eigen::Matrix<double, 3, 9> mm =
+        j * jac.leftCols(3 * nf) * p.field_fit + p.field->AtDrillPoint(pa);
+    return p.field->sigma * p.field->sigma * mm * mm.transpose();
+  };
+  Eigen::MatrixXd sigma_frame_only = Eigen::MatrixXd::Zero(n_in, n_in);
+  for (const auto& p : parts)
+    if (!p.field) sigma_frame_only += p.in;
+  const Eigen::Matrix<double, 6, 6> cov_frame_only = jac * sigma_frame_only * jac.transpose();
   double worst = -1, worst_trace = 0;
   for (size_t k = 0; k < options.targets_nominal.size(); ++k) {
     const Eigen::Vector3d& t = options.targets_nominal[k];
-    const Eigen::Matrix3d ct = at_target(t, cov);
+    Eigen::Matrix3d ct = at_target(t, cov_frame_only);
+    for (const auto& p : parts)
+      if (p.field) ct += part_at_target(t, p);
     TargetError te;
     te.p_nominal_mm = t;
     te.sigma_xyz_mm = ct.diagonal().cwiseMax(0).cwiseSqrt();
@@ -430,7 +493,7 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
     const double total = worst_trace;
     for (const auto& p : parts) {
       BudgetLine line = p.line;
-      const double v = std::max(0.0, at_target(t, jac * p.in * jac.transpose()).trace());
+      const double v = std::max(0.0, part_at_target(t, p).trace());
       line.sigma_norm_mm = std::sqrt(v);
       line.share = total > 0 ? v / total : 0;
       s->budget.push_back(line);

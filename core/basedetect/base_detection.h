@@ -33,10 +33,28 @@ struct CovarianceContribution {
   bool common = false;  // shared by all holes (correlated), else independent per hole
 };
 
+// A smooth error field shared by the measured holes and the drill points: the robot's absolute
+// position error, linearised over the part as d(x) = a + G (x - origin). Its input is G's nine
+// components (independent, `sigma` each, mm per mm; column 3 l + k is G(k, l)). The error it puts
+// on measured hole i is holes.block(3 i, 0, 3, 9) g; a drill commanded to x lands off by
+// D(x) g = G (x - origin), D(x) = [(x - origin)_0 I, (x - origin)_1 I, (x - origin)_2 I]. The frame
+// takes up the field's rigid part (and any constant a); a program hole keeps the rest.
+struct CommonFieldContribution {
+  std::string input;
+  std::string source;
+  Eigen::MatrixXd holes;  // 3N x 9, rows (x, y, z) of each hole in HoleCovariance::ids
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  double sigma = 0;
+  // D(x), 3 x 9.
+  Eigen::Matrix<double, 3, 9> AtDrillPoint(const Eigen::Vector3d& x) const;
+};
+
 // Covariance of the measured hole positions (robot base, mm^2), as a sum of named contributions.
 struct HoleCovariance {
   std::vector<std::string> ids;               // hole order of the rows, 3 rows per hole
-  std::vector<CovarianceContribution> parts;  // their sum is the covariance
+  std::vector<CovarianceContribution> parts;  // their sum (with the fields') is the covariance
+  std::vector<CommonFieldContribution> fields;
+  // The measured holes' covariance: the parts plus sigma^2 holes holes' of every field.
   Eigen::MatrixXd Total() const;
   // Checks sizes (3 ids.size() square, every part), finiteness and symmetry; unique ids.
   Status Validate() const;

@@ -86,10 +86,17 @@ struct FieldsOf<CovarianceContribution> {
                       Required("mm2", &T::mm2), Optional("common", &T::common));
 };
 template <>
+struct FieldsOf<CommonFieldContribution> {
+  using T = CommonFieldContribution;
+  static constexpr auto fields = std::make_tuple(
+      Required("input", &T::input), Optional("source", &T::source), Required("holes", &T::holes),
+      Required("origin", &T::origin), Required("sigma", &T::sigma));
+};
+template <>
 struct FieldsOf<HoleCovariance> {
   using T = HoleCovariance;
-  static constexpr auto fields =
-      std::make_tuple(Required("ids", &T::ids), Required("parts", &T::parts));
+  static constexpr auto fields = std::make_tuple(
+      Required("ids", &T::ids), Required("parts", &T::parts), Optional("fields", &T::fields));
 };
 template <>
 struct FieldsOf<BaseDetectionOptions> {

@@ -148,16 +148,25 @@ Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
           " per axis (1 sigma)",
       [&](Eigen::Index i) -> Eigen::MatrixXd { return jac[i].robot_orientation; }, 3,
       DegToRad(robot.abs_orientation_sigma_deg));
-  // The lever |R q| is the length of the skew-symmetric column block's axis vector.
-  common(
-      budget_input::kRobotAbsGradient,
-      "declared absolute error gradient " + Num("%.3g mm/m", robot.abs_gradient_mm_per_m) +
-          " (1 sigma per component) over the measuring lever",
-      [&](Eigen::Index i) -> Eigen::MatrixXd {
-        const double lever = jac[i].robot_orientation.norm() / std::sqrt(2.0);
-        return lever * Eigen::Matrix3d::Identity();
-      },
-      3, robot.abs_gradient_mm_per_m / 1000.0);
+  // The absolute position error's gradient: a field over the part (CommonFieldContribution),
+  // seen at the TCP of each capture (the measured hole moves with the TCP) and again where the
+  // drill lands; the frame takes up its rigid part.
+  if (robot.abs_gradient_mm_per_m > 0) {
+    CommonFieldContribution f;
+    f.input = budget_input::kRobotAbsGradient;
+    f.source = "declared absolute error gradient " + Num("%.3g mm/m", robot.abs_gradient_mm_per_m) +
+               " (1 sigma per component)";
+    f.sigma = robot.abs_gradient_mm_per_m / 1000.0;
+    std::vector<Eigen::Vector3d> tcp;
+    for (const auto& h : holes)
+      tcp.push_back(RigidFromXyzAbc(h.observation.base_from_tool).translation());
+    f.origin = Eigen::Vector3d::Zero();
+    for (const auto& q : tcp) f.origin += q / static_cast<double>(tcp.size());
+    f.holes = Eigen::MatrixXd::Zero(3 * n, 9);
+    for (Eigen::Index i = 0; i < n; ++i)
+      f.holes.block(3 * i, 0, 3, 9) = -f.AtDrillPoint(tcp[static_cast<size_t>(i)]);
+    out.fields.push_back(std::move(f));
+  }
 
   const HeadUncertainty& u = cal.uncertainty;
   common(
@@ -178,7 +187,7 @@ Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
   common(
       budget_input::kLaserZero, "laser zero: " + Num("%.3g mm", u.laser_zero_mm),
       [&](Eigen::Index i) -> Eigen::MatrixXd { return jac[i].laser_zero; }, 1, u.laser_zero_mm);
-  if (out.parts.empty()) return bad("every input has zero uncertainty");
+  if (out.parts.empty() && out.fields.empty()) return bad("every input has zero uncertainty");
   return out;
 }
 

@@ -28,8 +28,9 @@ struct RobotUncertainty {
   // over the workspace, so they are common to the holes of one part: the absolute orientation
   // error (1 sigma per base axis, deg), which the measuring lever (TCP to the hole in view) turns
   // into a position error of the measured hole; and the change of the absolute position error with
-  // position (1 sigma per component of its gradient, mm per m), which makes the robot's error at
-  // the measuring pose differ from its error at the hole (the drilling pose) by gradient x lever.
+  // position (1 sigma per component of its gradient, mm per m): a field over the part
+  // (CommonFieldContribution) seen at every capture's TCP and where the drill lands; the frame
+  // takes up its rigid part, the program holes keep the rest.
   double abs_orientation_sigma_deg = 0;
   double abs_gradient_mm_per_m = 0;
   double PositionSigmaMm() const { return repeatability_mm / kRpPerSigma; }
@@ -57,7 +58,7 @@ inline constexpr const char* kLaserZero = "laser zero s_z0";
 inline constexpr const char* kRobotAbsOrientation =
     "robot absolute orientation error over the measuring lever";
 inline constexpr const char* kRobotAbsGradient =
-    "robot absolute position error, measuring pose against the hole";
+    "robot absolute position error over the part (its non-rigid part)";
 inline constexpr const char* kDatumTolerance = "datum hole position tolerance (nominal data)";
 }  // namespace budget_input
 

@@ -276,22 +276,37 @@ TEST_CASE("PropagateHoleBudget: the robot's absolute accuracy is common to the h
   robot.abs_gradient_mm_per_m = 0.4;
   auto cov = PropagateHoleBudget(holes, cal, robot);
   REQUIRE(cov);
-  const CovarianceContribution *rot = nullptr, *grad = nullptr;
-  for (const auto& c : cov->parts) {
+  const CovarianceContribution* rot = nullptr;
+  for (const auto& c : cov->parts)
     if (c.input == budget_input::kRobotAbsOrientation) rot = &c;
-    if (c.input == budget_input::kRobotAbsGradient) grad = &c;
-  }
   REQUIRE(rot);
-  REQUIRE(grad);
   CHECK(rot->common);
-  CHECK(grad->common);
-  // Independently: the lever from the TCP to the hole in view, from the head model's hole in the
-  // tool frame turned into the base frame, and a turn w about the TCP moving the hole by w x lever.
-  const double s_rad = DegToRad(0.01), g = 0.4e-3;
+  REQUIRE(cov->fields.size() == 1);
+  const CommonFieldContribution& field = cov->fields[0];
+  CHECK(field.input == std::string(budget_input::kRobotAbsGradient));
+  CHECK(field.sigma == Approx(0.4e-3).epsilon(1e-12));
+  REQUIRE(cov->Validate());
+  // Independently: a turn w about the TCP moves the hole in view by w x lever (the lever from the
+  // TCP to the hole, in the base frame); a gradient G moves it with the TCP by -G (q - origin),
+  // origin = the captures' mean TCP.
+  const double s_rad = DegToRad(0.01);
+  Eigen::Vector3d mean_tcp = Eigen::Vector3d::Zero();
+  for (const auto& h : holes)
+    mean_tcp += RigidFromXyzAbc(h.observation.base_from_tool).translation() / 4.0;
+  CHECK((field.origin - mean_tcp).norm() < 1e-9);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> gauss;
+  Eigen::Matrix3d g;
+  for (int k = 0; k < 9; ++k) g(k % 3, k / 3) = gauss(rng);
+  Eigen::Matrix<double, 9, 1> gv;
+  for (int k = 0; k < 9; ++k) gv(k) = g(k % 3, k / 3);
   for (size_t i = 0; i < holes.size(); ++i) {
     const Rigid3 pose = RigidFromXyzAbc(holes[i].observation.base_from_tool);
     const Eigen::Vector3d lever =
         pose.linear() * HoleInTool(holes[i].observation.pixel, holes[i].observation.laser_mm, cal);
+    const auto bi = static_cast<Eigen::Index>(3 * i);
+    CHECK((field.holes.block(bi, 0, 3, 9) * gv + g * (pose.translation() - mean_tcp)).norm() <
+          1e-9);
     for (size_t k = 0; k < holes.size(); ++k) {
       const Rigid3 pose_k = RigidFromXyzAbc(holes[k].observation.base_from_tool);
       const Eigen::Vector3d lever_k =
@@ -302,15 +317,76 @@ TEST_CASE("PropagateHoleBudget: the robot's absolute accuracy is common to the h
         const Eigen::Vector3d w = Eigen::Vector3d::Unit(a) * s_rad;
         expected_rot += w.cross(lever) * w.cross(lever_k).transpose();
       }
-      const auto bi = static_cast<Eigen::Index>(3 * i), bk = static_cast<Eigen::Index>(3 * k);
+      const auto bk = static_cast<Eigen::Index>(3 * k);
       CHECK((rot->mm2.block<3, 3>(bi, bk) - expected_rot).norm() < 1e-12);
-      const Eigen::Matrix3d expected_grad =
-          g * g * lever.norm() * lever_k.norm() * Eigen::Matrix3d::Identity();
-      CHECK((grad->mm2.block<3, 3>(bi, bk) - expected_grad).norm() < 1e-12);
     }
   }
   robot.abs_gradient_mm_per_m = std::nan("");
   auto bad = PropagateHoleBudget(holes, cal, robot);
   REQUIRE_FALSE(bad);
   CHECK(bad.error().message.find("absolute accuracy") != std::string::npos);
+}
+
+TEST_CASE(
+    "DetectBase with an error field: the predicted error where the drill lands matches "
+    "sampling the field") {
+  // The robot's absolute error as a random linear field d(x) = a + G x: the measured holes move
+  // with the capture TCP by -d(q_i), the drill lands off by +d(C t). Sampled G (and a), the frame
+  // solved, the drill error at two program holes compared with the prediction.
+  HeadCalibration cal = Head();
+  cal.uncertainty = HeadUncertainty{};  // only the field: no other input
+  auto budget_holes = Holes();
+  for (auto& h : budget_holes) {
+    h.pixel_sigma_px = 0;
+    h.laser_sigma_mm = 0;
+  }
+  RobotUncertainty robot;
+  robot.abs_gradient_mm_per_m = 0.3;
+  auto cov = PropagateHoleBudget(budget_holes, cal, robot);
+  REQUIRE(cov);
+  REQUIRE(cov->parts.empty());
+  REQUIRE(cov->fields.size() == 1);
+  const HoleList nominal = NominalOf(budget_holes, cal);
+  for (BaseMethod method : {BaseMethod::kLeastSquares, BaseMethod::kDirect}) {
+    INFO(BaseMethodName(method));
+    BaseDetectionOptions o;
+    o.method = method;
+    o.hole_covariance = *cov;
+    o.targets_nominal = {nominal[0].p_mm + Eigen::Vector3d(200, 100, 0),
+                         nominal[0].p_mm + Eigen::Vector3d(900, -400, 30)};
+    std::mt19937_64 rng(17);
+    std::normal_distribution<double> gauss;
+    const int trials = 3000;
+    std::vector<double> sum2(o.targets_nominal.size(), 0.0);
+    std::vector<double> predicted(o.targets_nominal.size(), 0.0);
+    int inside = 0, count = 0;
+    for (int t = 0; t < trials; ++t) {
+      Eigen::Matrix3d g;
+      for (int k = 0; k < 9; ++k) g(k % 3, k / 3) = 0.3e-3 * gauss(rng);
+      const Eigen::Vector3d a(gauss(rng), gauss(rng), gauss(rng));  // any offset: taken up
+      HoleList measured = nominal;
+      for (size_t i = 0; i < measured.size(); ++i) {
+        const Eigen::Vector3d q =
+            RigidFromXyzAbc(budget_holes[i].observation.base_from_tool).translation();
+        measured[i].p_mm = kTruth * nominal[i].p_mm - (a + g * q);
+      }
+      auto r = DetectBase(nominal, measured, o);
+      REQUIRE(r.ok());
+      for (size_t k = 0; k < o.targets_nominal.size(); ++k) {
+        const Eigen::Vector3d drill = r->actual_from_nominal * o.targets_nominal[k];
+        const Eigen::Vector3d landed = drill + a + g * drill;
+        const double e = (landed - kTruth * o.targets_nominal[k]).norm();
+        sum2[k] += e * e;
+        predicted[k] = r->target_errors[k].sigma_norm_mm;
+        inside += e <= r->target_errors[k].radius95_mm;
+        ++count;
+      }
+    }
+    for (size_t k = 0; k < sum2.size(); ++k) {
+      const double rms = std::sqrt(sum2[k] / trials);
+      INFO("program hole " << k << ": rms " << rms << " mm, predicted " << predicted[k] << " mm");
+      CHECK(rms == Approx(predicted[k]).epsilon(0.05));
+    }
+    CHECK(static_cast<double>(inside) / count == Approx(0.95).margin(0.015));
+  }
 }
