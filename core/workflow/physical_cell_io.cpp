@@ -1,21 +1,13 @@
 #include "core/workflow/physical_cell_io.h"
 
+#include "core/workflow/simulated_operator.h"
+
 #include <cmath>
 
 namespace drillcal::workflow {
 
 Status PhysicalCellIo::AskOperator(const OperatorRequest& request) {
-  switch (request.kind) {
-    case OperatorRequest::Kind::kPlaceGauge:
-      cell_.PlaceGauge(request.gauge_height_mm);
-      break;
-    case OperatorRequest::Kind::kRemoveGauge:
-      cell_.PlaceGauge(std::nullopt);
-      break;
-    case OperatorRequest::Kind::kConfirm:
-      break;
-  }
-  return Ok{};
+  return AnswerAsSimulatedOperator(cell_, request);
 }
 
 Result<physcell::PhysicalCellConfig> PhysicalCellConfigFromScene(const sim::VirtualCellConfig& v,

@@ -1,5 +1,7 @@
 #include "core/workflow/sim_cell_io.h"
 
+#include "core/workflow/simulated_operator.h"
+
 namespace drillcal::workflow {
 
 Status SimCellIo::MoveTo(const XyzAbc& target, const std::string& why) {
@@ -23,17 +25,7 @@ Result<double> SimCellIo::ReadLaserMm() {
 }
 
 Status SimCellIo::AskOperator(const OperatorRequest& request) {
-  switch (request.kind) {
-    case OperatorRequest::Kind::kPlaceGauge:
-      cell_.PlaceGauge(request.gauge_height_mm);
-      break;
-    case OperatorRequest::Kind::kRemoveGauge:
-      cell_.PlaceGauge(std::nullopt);
-      break;
-    case OperatorRequest::Kind::kConfirm:
-      break;
-  }
-  return Ok{};
+  return AnswerAsSimulatedOperator(cell_, request);
 }
 
 }  // namespace drillcal::workflow
