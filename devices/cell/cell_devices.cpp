@@ -277,11 +277,4 @@ std::unique_ptr<robot_export::FrameWriter> CellDevices::MakeFrameWriter() {
   return std::make_unique<KukaFrameWriter>(*robot_);
 }
 
-Result<FrameDifference> CellDevices::DistanceFrom(const XyzAbc& start, XyzAbc* now) {
-  auto pose = robot_->ReadPose(3000).Wait();
-  if (!pose) return pose.error();
-  if (now != nullptr) *now = *pose;
-  return CompareFrames(RigidFromXyzAbc(start), RigidFromXyzAbc(*pose));
-}
-
 }  // namespace drillcal::devices

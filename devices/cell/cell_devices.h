@@ -120,8 +120,6 @@ class CellDevices {
   Status MayWriteNow();
   // The robot's base frames (BASE_DATA[n] written and read back through KUKAVARPROXY).
   std::unique_ptr<robot_export::FrameWriter> MakeFrameWriter();
-  // The robot's pose against `start` (translation mm, rotation deg).
-  Result<FrameDifference> DistanceFrom(const XyzAbc& start, XyzAbc* now = nullptr);
 
  private:
   CellDevices();

@@ -150,6 +150,17 @@ DeviceKind KindOf(ErrorSource device) {
   return DeviceKind::kRobot;
 }
 
+std::vector<std::pair<DeviceKind, DeviceStatus>> ContactStatuses(
+    bool simulated, const devices::ContactReport& report) {
+  std::vector<std::pair<DeviceKind, DeviceStatus>> out;
+  for (const devices::DeviceContact& d : report.devices) {
+    DeviceStatus st = StatusOf(simulated, d.label, QString::fromStdString(d.error));
+    if (d.error.empty() && !d.state.empty()) st.detail += QString::fromStdString(" - " + d.state);
+    out.emplace_back(KindOf(d.device), st);
+  }
+  return out;
+}
+
 std::vector<DeviceCheck> ChecksForDisplay(const std::vector<devices::DeviceCheck>& checks) {
   std::vector<DeviceCheck> out;
   for (const devices::DeviceCheck& c : checks)

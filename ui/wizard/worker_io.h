@@ -23,6 +23,8 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace drillcal::ui {
 
@@ -114,6 +116,10 @@ RobotWriteReport ReportOf(const workflow::RobotWriteAttempt& attempt,
 // The status strip's entry of a device: connected (empty `error`) or failed with `error`.
 DeviceStatus StatusOf(bool simulated, const std::string& label, const QString& error);
 DeviceKind KindOf(ErrorSource device);
+// The strip's entry of each device after the pre-flight contact: connected (with the robot's
+// controller state) or what failed.
+std::vector<std::pair<DeviceKind, DeviceStatus>> ContactStatuses(
+    bool simulated, const devices::ContactReport& report);
 // The checks of the Test devices page as the dialog shows them.
 std::vector<DeviceCheck> ChecksForDisplay(const std::vector<devices::DeviceCheck>& checks);
 // The robot's entry while idle: mode, override, drives, the helper's heartbeat ("T1, override

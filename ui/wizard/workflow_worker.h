@@ -6,6 +6,7 @@
 // the outcome to the controller. Device clients block by spinning a local event loop, so jobs are
 // queued and never run nested: a job posted while another one waits for a device runs after it.
 #include "core/workflow/open_session.h"
+#include "core/workflow/step_attempt.h"
 #include "ui/app_settings.h"
 #include "ui/frame_source.h"
 #include "ui/session_request.h"
@@ -77,21 +78,32 @@ class WorkflowWorker : public QObject {
  private:
   Status EnsureConnected();
   void LiveTick();
-  bool BeginStep(session::Step step);
+  // One step: connects, checks that the session may run it, begins the attempt, runs `run` (which
+  // posts its result) and posts the session's new state; Fail on any error.
+  void RunStep(session::Step step, const std::function<Status()>& run);
   void Fail(session::Step step, const Error& error);
   workflow::MeasurementSink& sink();
   bool ConfirmMotion(const devices::MotionProposal& proposal, const std::string& why);
   Status HandleOperator(const workflow::OperatorRequest& request);
-  void ReportDevices(const QString& error = {});
-  // Contacts each device once (CellDevices::Contact) and shows each device's status.
-  Status ContactDevices();
-  QStringList preflight_notes_;  // ContactDevices' checks that failed without blocking
+  // The strip's entry of `device`: connected, or failed with `error`.
+  void ShowDevice(ErrorSource device, const QString& error = {});
+  // Closes the clients (and the virtual cell's servers): not connected.
+  void DropDevices();
+  QStringList preflight_notes_;  // pre-flight checks that failed without blocking
   StepDisplay display();
   // Idle: the controller state and the helper's heartbeat for the status strip (every second).
   void PollControllerState();
-  // Runs the jobs that were queued while a device call of a timer waited.
+  // Runs the queued jobs unless one is running (a device call of it waits).
   void RunQueuedJobs();
+  // A timer's device call, only while connected and no job runs or waits; then the queued jobs.
+  void WhenIdle(const std::function<void()>& device_call);
   void Post(std::function<void(WorkflowController&)> fn);
+  // Emits the controller's `signal` with copies of `args` in the GUI thread.
+  template <typename... Params, typename... Args>
+  void Emit(void (WorkflowController::*signal)(Params...), Args... args) {
+    Post([signal, args...](WorkflowController& c) { (c.*signal)(args...); });
+  }
+  static QString Text(const Error& e) { return QString::fromStdString(e.message); }
   // A session created or resumed (or why not): kept and announced to the controller.
   void OpenedSession(Result<std::unique_ptr<workflow::OpenSession>> opened);
   // Sends the session's state (current steps, out-of-date runs, exportable frames) to the GUI.
@@ -116,15 +128,14 @@ class WorkflowWorker : public QObject {
   std::unique_ptr<StepIo> io_;
   std::unique_ptr<ProgressSink> progress_sink_;
   bool connected_ = false;
-  bool step_auto_ = false;
-  bool motion_cancelled_ = false;
   bool device_failed_ =
       false;  // a step failed on a device: the status strip shows it until the next step
 
   // The open session (writer, state, runner): one object per session, replaced (not cleared)
   // when another session opens.
   std::unique_ptr<workflow::OpenSession> session_;
-  std::optional<XyzAbc> step_start_pose_;  // TCP pose when the running step started
+  // The running (or last stopped) step: its confirmations, a declined motion, its start pose.
+  workflow::StepAttempt attempt_;
 };
 
 }  // namespace drillcal::ui

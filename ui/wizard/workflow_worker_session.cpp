@@ -29,11 +29,7 @@ void WorkflowWorker::ResumeSession(const QString& path) {
 }
 
 void WorkflowWorker::OpenedSession(Result<std::unique_ptr<workflow::OpenSession>> opened) {
-  if (!opened) {
-    const QString msg = QString::fromStdString(opened.error().message);
-    Post([msg](WorkflowController& c) { emit c.sessionFailed(msg); });
-    return;
-  }
+  if (!opened) return Emit(&WorkflowController::sessionFailed, Text(opened.error()));
   session_ = std::move(*opened);
   SessionInfo info;
   info.path = QString::fromStdString(session_->path());
@@ -56,10 +52,7 @@ void WorkflowWorker::RecordAudit(std::optional<session::Step> step, const QStrin
     auto a = session_->writer().Audit(who_text.toStdString(), step, what.toStdString(), details);
     s = a ? Status(Ok{}) : Status(a.error());
   }
-  if (!s) {
-    const QString msg = QString::fromStdString(s.error().message);
-    Post([msg](WorkflowController& c) { emit c.auditFailed(msg); });
-  }
+  if (!s) Emit(&WorkflowController::auditFailed, Text(s.error()));
 }
 
 void WorkflowWorker::RecordExportSaved(const QString& file, const QString& format,
@@ -69,16 +62,13 @@ void WorkflowWorker::RecordExportSaved(const QString& file, const QString& forma
                                                session_path.toStdString())
                  : MakeError(ErrorCode::kRefused,
                              "The export was not of the open session, so it was not recorded.");
-  if (!s) {
-    const QString msg = QString::fromStdString(s.error().message);
-    Post([msg](WorkflowController& c) { emit c.auditFailed(msg); });
-  }
+  if (!s) Emit(&WorkflowController::auditFailed, Text(s.error()));
 }
 
 void WorkflowWorker::CloseSession() {
   if (session_) (void)session_->Close();
   session_.reset();
-  step_start_pose_.reset();
+  attempt_.Clear();
   Post([](WorkflowController& c) { c.session_path_.clear(); });
   PostSnapshot();
 }
