@@ -7,6 +7,9 @@
 #include "core/workflow/procedure.h"
 #include "core/workflow/procedure_util.h"
 
+#include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/fisher_f.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -105,11 +108,22 @@ Result<NormalProbe> ProbeNormal(CellIo& io, const CellConfig& cfg, const HeadCal
   out.normal_base =
       (RigidFromXyzAbc(at).linear() * ToolFromHeadRotation(cal.approach_axis) * n_head)
           .normalized();
-  out.sigma_deg = RadToDeg(std::sqrt(0.5 * (cov(1, 1) + cov(2, 2))));
+  // The fit's sigma is estimated from n + 1 - 3 = 6 degrees of freedom: a Gaussian 95 % radius in
+  // 2-D drawn with it holds only 87 % of the normal's errors (docs/UNCERTAINTY.md). Widened so that
+  // the budget's 2.448 sigma is the F(2, 6) radius, sqrt(2 F_0.95(2, 6) / chi2_0.95(2)) = 1.31.
+  out.sigma_deg =
+      RadToDeg(std::sqrt(0.5 * (cov(1, 1) + cov(2, 2)))) * detail::SmallSampleWidening(n + 1 - 3);
   return out;
 }
 
 }  // namespace
+
+double detail::SmallSampleWidening(int dof) {
+  namespace bm = boost::math;
+  const double f = bm::quantile(bm::fisher_f_distribution<double>(2.0, dof), 0.95);
+  const double c = bm::quantile(bm::chi_squared_distribution<double>(2.0), 0.95);
+  return std::sqrt(2.0 * f / c);
+}
 
 Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
                                           const HeadCalibration& cal, const Hole& nominal,

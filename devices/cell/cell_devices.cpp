@@ -2,6 +2,7 @@
 
 #include "core/common/format.h"
 #include "core/workflow/cell_config_file.h"
+#include "core/workflow/open_session.h"
 #include "devices/camera/camera_uri.h"
 #include "devices/camera/open_camera.h"
 #include "devices/cell/virtual_cell_host.h"
@@ -267,14 +268,18 @@ Status CellDevices::ActAsOperator(const workflow::OperatorRequest& r) {
   return Ok{};
 }
 
-Status CellDevices::MayWriteNow() {
-  auto state = robot_->ReadControllerState(3000).Wait();
-  if (!state) return state.error();
-  return CheckWritePreconditions(*state, {}, robot_->label());
-}
-
-std::unique_ptr<robot_export::FrameWriter> CellDevices::MakeFrameWriter() {
-  return std::make_unique<KukaFrameWriter>(*robot_);
+workflow::RobotWriteAttempt CellDevices::WriteFrame(
+    workflow::OpenSession& session, const std::string& session_path, const workflow::FrameRef& ref,
+    const std::optional<robot_export::Override>& gate_override,
+    const robot_export::ConfirmWrite& confirm, std::string* target) {
+  KukaFrameWriter writer(*robot_);
+  if (target != nullptr) *target = writer.Describe();
+  return session.WriteToRobot(writer, session_path, ref, gate_override, confirm,
+                              [this]() -> Status {
+                                auto state = robot_->ReadControllerState(3000).Wait();
+                                if (!state) return state.error();
+                                return CheckWritePreconditions(*state, {}, robot_->label());
+                              });
 }
 
 }  // namespace drillcal::devices

@@ -21,6 +21,12 @@
 #include <string>
 #include <vector>
 
+namespace drillcal::workflow {
+class OpenSession;
+struct RobotWriteAttempt;
+struct FrameRef;
+}  // namespace drillcal::workflow
+
 namespace drillcal::devices {
 
 class Camera;
@@ -116,10 +122,16 @@ class CellDevices {
   // The virtual cell's stand-in for the operator's hands (as the technician would place or remove
   // the gauge block); nothing to do on a real cell.
   Status ActAsOperator(const workflow::OperatorRequest& request);
-  // Ok when the controller allows a BASE_DATA write now (no motion runs, not in AUT/EXT).
-  Status MayWriteNow();
-  // The robot's base frames (BASE_DATA[n] written and read back through KUKAVARPROXY).
-  std::unique_ptr<robot_export::FrameWriter> MakeFrameWriter();
+  // Writes frame `ref` of `session` to the robot's BASE_DATA[n] (OpenSession::WriteToRobot: gate,
+  // value held now, `confirm`, write, read back through KUKAVARPROXY, all audited), only while the
+  // controller allows a write (no motion runs, not in AUT/EXT). `target` receives the controller
+  // written to ("KUKA controller 127.0.0.1:7000").
+  workflow::RobotWriteAttempt WriteFrame(workflow::OpenSession& session,
+                                         const std::string& session_path,
+                                         const workflow::FrameRef& ref,
+                                         const std::optional<robot_export::Override>& gate_override,
+                                         const robot_export::ConfirmWrite& confirm,
+                                         std::string* target);
 
  private:
   CellDevices();

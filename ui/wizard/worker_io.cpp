@@ -1,5 +1,7 @@
 #include "ui/wizard/worker_io.h"
 
+#include "core/workflow/simulation_report.h"
+#include "devices/cell/virtual_cell_host.h"
 #include "devices/robot/motion_handshake.h"
 
 #include <QDateTime>
@@ -126,6 +128,16 @@ RobotWriteReport ReportOf(const workflow::RobotWriteAttempt& a, const workflow::
           .arg(a.outcome->difference.rotation_deg, 0, 'g', 3);
   if (!a.session_note.empty()) report.message += " " + QString::fromStdString(a.session_note);
   return report;
+}
+
+BaseOutcome OutcomeWithTruth(const workflow::BaseRun& run,
+                             const workflow::CalibrationSession& state,
+                             const workflow::CellConfig& cfg, devices::VirtualCellHost* host) {
+  BaseOutcome out = OutcomeOf(run);
+  if (auto pr = state.ProcedureRunOf(run); pr && host != nullptr)
+    out.truth_report_json =
+        QString::fromStdString(workflow::SimulationReportJson(*pr, cfg, host->cell()).dump());
+  return out;
 }
 
 DeviceStatus StatusOf(bool simulated, const std::string& label, const QString& error) {

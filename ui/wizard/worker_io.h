@@ -109,6 +109,12 @@ class ProgressSink : public workflow::MeasurementSink {
 // What the GUI shows of a session's state (which steps are current, the frames it may export).
 SessionSnapshot SnapshotOf(const workflow::CalibrationSession& state);
 
+// What the base page shows of a run of `state` measured with `cfg`; on the virtual cell (`host` not
+// null) with the truth report (how far the frame is from the cell's true base).
+BaseOutcome OutcomeWithTruth(const workflow::BaseRun& run,
+                             const workflow::CalibrationSession& state,
+                             const workflow::CellConfig& cfg, devices::VirtualCellHost* host);
+
 // What the export page shows of a robot write of `frame` to `target`.
 RobotWriteReport ReportOf(const workflow::RobotWriteAttempt& attempt,
                           const workflow::FrameRef& frame, const std::string& target);

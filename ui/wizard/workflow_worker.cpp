@@ -1,6 +1,5 @@
 #include "ui/wizard/workflow_worker.h"
 
-#include "core/workflow/simulation_report.h"
 #include "devices/cell/cell_devices.h"
 #include "devices/cell/device_cell_io.h"
 #include "devices/cell/virtual_cell_host.h"
@@ -222,18 +221,14 @@ void WorkflowWorker::ReturnToStepStart() {
 }
 
 void WorkflowWorker::RunPosition() {
-  RunStep(session::Step::kPositionCalibration, [this]() -> Status {
-    auto r = session_->runner().RunPosition(*io_, &sink());
-    if (r) Emit(&C::positionDone, *r);
-    return r ? Status(Ok{}) : Status(r.error());
+  RunStep(session::Step::kPositionCalibration, [this] {
+    return Announce(session_->runner().RunPosition(*io_, &sink()), &C::positionDone);
   });
 }
 
 void WorkflowWorker::RunDirection() {
-  RunStep(session::Step::kDirectionCalibration, [this]() -> Status {
-    auto r = session_->runner().RunDirection(*io_, &sink());
-    if (r) Emit(&C::directionDone, *r);
-    return r ? Status(Ok{}) : Status(r.error());
+  RunStep(session::Step::kDirectionCalibration, [this] {
+    return Announce(session_->runner().RunDirection(*io_, &sink()), &C::directionDone);
   });
 }
 
@@ -253,11 +248,7 @@ void WorkflowWorker::RunBase(BaseChoice choice) {
         0.5 * cfg.datum_hole_diameter_mm * session_->state().Head()->px_per_mm;
     auto run = session_->runner().RunBase(*io_, choice, &measurements);
     if (!run) return run.error();
-    BaseOutcome out = OutcomeOf(*run);
-    if (auto pr = session_->state().ProcedureRunOf(*run); pr && cell_->host())
-      out.truth_report_json = QString::fromStdString(
-          workflow::SimulationReportJson(*pr, cfg, cell_->host()->cell()).dump());
-    Emit(&C::baseDone, out);
+    Emit(&C::baseDone, OutcomeWithTruth(*run, session_->state(), cfg, cell_->host()));
     return Ok{};
   });
 }
@@ -278,11 +269,11 @@ void WorkflowWorker::WriteToRobot(const RobotWriteOrder& order) {
   auto confirm = [&](const robot_export::WritePreview& preview) {
     return AskGui<bool>(display(), [c, preview] { return c->askWrite(preview); }).value_or(false);
   };
-  auto writer = cell_->MakeFrameWriter();
+  std::string target;
   const workflow::RobotWriteAttempt a =
-      session_->WriteToRobot(*writer, order.session_path.toStdString(), order.frame,
-                             order.gate_override, confirm, [this] { return cell_->MayWriteNow(); });
-  Emit(&C::robotWriteDone, ReportOf(a, order.frame, writer->Describe()));
+      cell_->WriteFrame(*session_, order.session_path.toStdString(), order.frame,
+                        order.gate_override, confirm, &target);
+  Emit(&C::robotWriteDone, ReportOf(a, order.frame, target));
 }
 
 void WorkflowWorker::Shutdown() {

@@ -104,6 +104,13 @@ class WorkflowWorker : public QObject {
     Post([signal, args...](WorkflowController& c) { (c.*signal)(args...); });
   }
   static QString Text(const Error& e) { return QString::fromStdString(e.message); }
+  // A step's result announced with `done` (or its error, for Fail).
+  template <typename T, typename... Params>
+  Status Announce(Result<T> result, void (WorkflowController::*done)(Params...)) {
+    if (!result) return result.error();
+    Emit(done, *result);
+    return Ok{};
+  }
   // A session created or resumed (or why not): kept and announced to the controller.
   void OpenedSession(Result<std::unique_ptr<workflow::OpenSession>> opened);
   // Sends the session's state (current steps, out-of-date runs, exportable frames) to the GUI.
