@@ -448,10 +448,14 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
   for (const auto& p : parts) sigma_in += p.in;
   const Eigen::Matrix<double, 6, 6> cov = jac * sigma_in * jac.transpose();
 
-  auto at_target = [&](const Eigen::Vector3d& t, const Eigen::Matrix<double, 6, 6>& frame_cov) {
-    const Eigen::Vector3d pa = c * t;
+  // How a program hole t (where the frame puts it: c t) moves with the frame's (dt, dtheta).
+  auto target_jacobian = [&](const Eigen::Vector3d& t) {
     Eigen::Matrix<double, 3, 6> j;
-    j << Eigen::Matrix3d::Identity(), -Skew(pa);
+    j << Eigen::Matrix3d::Identity(), -Skew(c * t);
+    return j;
+  };
+  auto at_target = [&](const Eigen::Vector3d& t, const Eigen::Matrix<double, 6, 6>& frame_cov) {
+    const Eigen::Matrix<double, 3, 6> j = target_jacobian(t);
     return Eigen::Matrix3d(j * frame_cov * j.transpose());
   };
   // One part's covariance at a program hole: through the frame, and for a field also where the
@@ -459,11 +463,8 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
   // are added before squaring: the field's rigid part cancels).
   auto part_at_target = [&](const Eigen::Vector3d& t, const Part& p) -> Eigen::Matrix3d {
     if (!p.field) return at_target(t, jac * p.in * jac.transpose());
-    const Eigen::Vector3d pa = c * t;
-    Eigen::Matrix<double, 3, 6> j;
-    j << Eigen::Matrix3d::Identity(), -Skew(pa);
     const Eigen::Matrix<double, 3, 9> mm =
-        j * jac.leftCols(3 * nf) * p.field_fit + p.field->AtDrillPoint(pa);
+        target_jacobian(t) * jac.leftCols(3 * nf) * p.field_fit + p.field->AtDrillPoint(c * t);
     return p.field->sigma * p.field->sigma * mm * mm.transpose();
   };
   Eigen::MatrixXd sigma_frame_only = Eigen::MatrixXd::Zero(n_in, n_in);
