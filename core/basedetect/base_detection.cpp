@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <set>
 
 namespace drillcal {
@@ -103,6 +104,8 @@ Status BaseDetectionOptions::Validate() const {
     return bad("hole_sigma_mm must be zero or a positive number of millimetres");
   if (!(std::isfinite(normal_sigma_deg) && normal_sigma_deg >= 0))
     return bad("normal_sigma_deg must be zero or positive");
+  if (!(std::isfinite(normal_dof) && normal_dof >= 0))
+    return bad("normal_dof must be zero (a declared normal sigma) or positive");
   if (!(std::isfinite(collinearity_warn) && collinearity_warn > 0 && collinearity_warn < 1))
     return bad("collinearity_warn must be in (0, 1)");
   if (!(std::isfinite(lever_arm_warn) && lever_arm_warn > 0))
@@ -389,6 +392,7 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
     // A field (CommonFieldContribution): its measured-hole rows of the fit holes, 3 nf x 9.
     const CommonFieldContribution* field = nullptr;
     Eigen::MatrixXd field_fit;
+    double dof = 0;  // degrees of freedom of an estimated input (0: declared, known)
   };
   std::vector<Part> parts;
   if (options.hole_covariance) {
@@ -440,6 +444,7 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
     part.line.input = "surface normal at " + m[fit[0]].id;
     part.line.source = "normal_sigma_deg = " + Fmt("%.4g deg", options.normal_sigma_deg);
     part.in = Eigen::MatrixXd::Zero(n_in, n_in);
+    part.dof = options.normal_dof;
     const double sr = DegToRad(options.normal_sigma_deg);
     part.in.bottomRightCorner(2, 2).diagonal().setConstant(sr * sr);
     parts.push_back(std::move(part));
@@ -481,7 +486,18 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
     te.p_nominal_mm = t;
     te.sigma_xyz_mm = ct.diagonal().cwiseMax(0).cwiseSqrt();
     te.sigma_norm_mm = std::sqrt(std::max(0.0, ct.trace()));
-    te.radius95_mm = GaussianRadius(ct, 0.95);
+    // An estimated input (the plane fit's normal) widens the 95 % radius by its share of the
+    // variance there (Welch-Satterthwaite), as a t factor widens a 1-D interval.
+    std::vector<double> v, dof;
+    for (const auto& p : parts)
+      if (p.dof > 0) {
+        v.push_back(part_at_target(t, p).trace());
+        dof.push_back(p.dof);
+      }
+    v.push_back(ct.trace() - std::accumulate(v.begin(), v.end(), 0.0));  // the known rest
+    dof.push_back(0);
+    const double nu = EffectiveDegreesOfFreedom(v.data(), dof.data(), static_cast<int>(v.size()));
+    te.radius95_mm = GaussianRadius(ct, 0.95) * EstimatedScaleRadiusFactor(nu, 2, 0.95);
     s->target_errors.push_back(te);
     if (te.sigma_norm_mm > worst) {
       worst = te.sigma_norm_mm;

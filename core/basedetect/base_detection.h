@@ -72,6 +72,10 @@ struct BaseDetectionOptions {
                                         // > 0 (or hole_covariance) enables the covariance
                                         // and target errors
   double normal_sigma_deg = 0.0;  // two-hole: standard uncertainty of the measured normal, deg
+  // Its degrees of freedom when it was estimated (a plane fit's 6); 0: declared (known). The
+  // program holes' 95 % radius widens by it (Welch-Satterthwaite over the budget's inputs, then
+  // EstimatedScaleRadiusFactor), the 1-sigma values do not.
+  double normal_dof = 0.0;
   // The full covariance of the measured holes from the uncertainty budget; when present it
   // replaces hole_sigma_mm (which then only describes a typed-in, independent per-axis value).
   std::optional<HoleCovariance> hole_covariance;

@@ -106,6 +106,7 @@ struct FieldsOf<BaseDetectionOptions> {
                       Optional("loss", &T::loss), Optional("loss_scale_mm", &T::loss_scale_mm),
                       Optional("hole_sigma_mm", &T::hole_sigma_mm),
                       Optional("normal_sigma_deg", &T::normal_sigma_deg),
+                      Optional("normal_dof", &T::normal_dof),
                       Optional("targets_nominal", &T::targets_nominal),
                       Optional("collinearity_warn", &T::collinearity_warn),
                       Optional("lever_arm_warn", &T::lever_arm_warn),

@@ -1,10 +1,13 @@
 #include "core/geometry/gaussian_radius.h"
 
 #include <Eigen/Eigenvalues>
+#include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/fisher_f.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace drillcal {
 
@@ -103,6 +106,25 @@ double GaussianRadius(const Eigen::Matrix3d& cov, double p) {
     (SphereProbability(ln, mid) < p ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi) * std::sqrt(l(0));
+}
+
+double EstimatedScaleRadiusFactor(double dof, int p, double prob) {
+  if (!(dof > 0) || !std::isfinite(dof) || p < 1 || !(prob > 0 && prob < 1)) return 1.0;
+  namespace bm = boost::math;
+  const double f = bm::quantile(bm::fisher_f_distribution<double>(p, dof), prob);
+  const double c = bm::quantile(bm::chi_squared_distribution<double>(p), prob);
+  return std::sqrt(p * f / c);
+}
+
+double EffectiveDegreesOfFreedom(const double* variance, const double* dof, int n) {
+  double total = 0, denominator = 0;
+  for (int i = 0; i < n; ++i) {
+    const double v = std::max(0.0, variance[i]);
+    total += v;
+    if (dof[i] > 0 && std::isfinite(dof[i])) denominator += v * v / dof[i];
+  }
+  if (!(denominator > 0)) return std::numeric_limits<double>::infinity();
+  return total * total / denominator;
 }
 
 }  // namespace drillcal

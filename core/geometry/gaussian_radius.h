@@ -15,4 +15,16 @@ double GaussianRadius(const Eigen::Matrix3d& cov, double p = 0.95);
 // P(|x| <= r) for x ~ N(0, cov): the inverse of GaussianRadius.
 double GaussianSphereProbability(const Eigen::Matrix3d& cov, double r);
 
+// How much a coverage radius drawn with GaussianRadius widens when the covariance's scale is not
+// known but estimated with `dof` degrees of freedom (a fit's a-posteriori sigma; GUM G.3 and G.6):
+// the error over the estimated sigma follows F(p, dof) instead of chi2(p) / p, so the factor is
+// sqrt(p F_prob(p, dof) / chi2_prob(p)) for an error of `p` dimensions. 1.310 for the 6 degrees of
+// freedom of a 9-point plane fit in 2-D at 95 %; 1 for dof <= 0 or infinite (a known sigma).
+double EstimatedScaleRadiusFactor(double dof, int p = 2, double prob = 0.95);
+
+// Welch-Satterthwaite: the effective degrees of freedom of a sum of variance contributions
+// `variance[i]`, each known with `dof[i]` degrees of freedom (<= 0 or infinite: known exactly).
+// Infinite when every contribution is known.
+double EffectiveDegreesOfFreedom(const double* variance, const double* dof, int n);
+
 }  // namespace drillcal

@@ -37,17 +37,33 @@ ReproVerdict ClassifyNumber(double paper, double ours, int decimals, double tol,
     return ReproVerdict::kTypo;
   }
   const std::string p = Printed(paper, decimals), o = Printed(ours, decimals);
-  // A single mistyped digit: changing one digit of the printed value makes it agree with ours to
-  // within one unit of its last decimal.
-  const double unit = std::pow(10.0, -decimals) * 1.01;
+  // A typo is one mistyped digit or two swapped neighbouring digits of the printed value, after
+  // whose correction it agrees with ours within `tol`. A difference in the last printed digit alone
+  // is a numerical disagreement, not evidence of a typo (1.4468 against 1.4461 is not a typo): a
+  // mistyped digit must stand at least one place before the last, a swap must change the value by
+  // more than the printed rounding allows.
+  auto agrees = [&](const std::string& q) { return std::abs(std::stod(q) - ours) <= tol; };
+  size_t last = std::string::npos;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p[i] >= '0' && p[i] <= '9') last = i;
   for (size_t i = 0; i < p.size(); ++i) {
     if (p[i] < '0' || p[i] > '9') continue;
-    for (char d = '0'; d <= '9'; ++d) {
+    for (char d = '0'; d <= '9' && i != last; ++d) {
       if (d == p[i]) continue;
       std::string q = p;
       q[i] = d;
-      if (std::abs(std::stod(q) - ours) <= unit) {
+      if (agrees(q)) {
         if (why) *why = "digit typo: the paper prints " + p + ", the tables give " + o;
+        return ReproVerdict::kTypo;
+      }
+    }
+    size_t k = i + 1;
+    while (k < p.size() && p[k] == '.') ++k;  // a swap across the decimal point counts
+    if (k < p.size() && p[k] >= '0' && p[k] <= '9' && p[k] != p[i]) {
+      std::string q = p;
+      std::swap(q[i], q[k]);
+      if (agrees(q)) {
+        if (why) *why = "swapped digits: the paper prints " + p + ", the tables give " + o;
         return ReproVerdict::kTypo;
       }
     }

@@ -32,7 +32,9 @@ std::vector<ReproductionItem> ReproduceCalibration();
 std::vector<ReproductionItem> ReproduceBaseDetection();
 
 // Classifies `ours` against a paper value printed with `decimals` decimals: reproduced when
-// |diff| <= tol, typo when the printed strings differ only in sign or one digit.
+// |diff| <= tol; a typo when flipping the sign, correcting one digit other than the last, or
+// swapping two neighbouring digits makes the printed value agree within `tol`; otherwise not
+// reproduced.
 ReproVerdict ClassifyNumber(double paper, double ours, int decimals, double tol, std::string* why);
 
 // The Markdown document docs/REPRODUCTION.md (generated, not typed).

@@ -7,9 +7,6 @@
 #include "core/workflow/procedure.h"
 #include "core/workflow/procedure_util.h"
 
-#include <boost/math/distributions/chi_squared.hpp>
-#include <boost/math/distributions/fisher_f.hpp>
-
 #include <algorithm>
 #include <cmath>
 
@@ -66,6 +63,10 @@ const DetectedHole* Nearest(const Capture& c, const Eigen::Vector2d& centre) {
   return best;
 }
 
+// The normal's plane fit: 8 probes on a ring and the centre reading, 3 parameters.
+constexpr int kNormalProbes = 8;
+constexpr int kNormalFitDof = kNormalProbes + 1 - 3;
+
 struct NormalProbe {
   Eigen::Vector3d normal_base;
   double sigma_deg = 0;  // from the plane-fit residuals
@@ -75,7 +76,7 @@ struct NormalProbe {
 // depth = c0 + gx x + gy y in the head frame, normal (-gx, -gy, 1) (into the part).
 Result<NormalProbe> ProbeNormal(CellIo& io, const CellConfig& cfg, const HeadCalibration& cal,
                                 const XyzAbc& at, double centre_reading, const std::string& id) {
-  const int n = 8;
+  const int n = kNormalProbes;
   const double l = cfg.normal_probe_offset_mm;
   Eigen::MatrixXd a(n + 1, 3);
   Eigen::VectorXd z(n + 1);
@@ -108,22 +109,13 @@ Result<NormalProbe> ProbeNormal(CellIo& io, const CellConfig& cfg, const HeadCal
   out.normal_base =
       (RigidFromXyzAbc(at).linear() * ToolFromHeadRotation(cal.approach_axis) * n_head)
           .normalized();
-  // The fit's sigma is estimated from n + 1 - 3 = 6 degrees of freedom: a Gaussian 95 % radius in
-  // 2-D drawn with it holds only 87 % of the normal's errors (docs/UNCERTAINTY.md). Widened so that
-  // the budget's 2.448 sigma is the F(2, 6) radius, sqrt(2 F_0.95(2, 6) / chi2_0.95(2)) = 1.31.
-  out.sigma_deg =
-      RadToDeg(std::sqrt(0.5 * (cov(1, 1) + cov(2, 2)))) * detail::SmallSampleWidening(n + 1 - 3);
+  // Estimated from the residuals with kNormalFitDof degrees of freedom (SolveAllMethods widens
+  // the program holes' 95 % radius for it).
+  out.sigma_deg = RadToDeg(std::sqrt(0.5 * (cov(1, 1) + cov(2, 2))));
   return out;
 }
 
 }  // namespace
-
-double detail::SmallSampleWidening(int dof) {
-  namespace bm = boost::math;
-  const double f = bm::quantile(bm::fisher_f_distribution<double>(2.0, dof), 0.95);
-  const double c = bm::quantile(bm::chi_squared_distribution<double>(2.0), 0.95);
-  return std::sqrt(2.0 * f / c);
-}
 
 Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
                                           const HeadCalibration& cal, const Hole& nominal,
@@ -325,14 +317,21 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
     o.hole_covariance = budget;
     o.normal_sigma_deg = cfg.normal_sigma_deg;
     // A measured normal brings its own uncertainty from the plane fit; never claim better than
-    // that.
+    // that. A fit's sigma is an estimate with kNormalFitDof degrees of freedom, the declared floor
+    // is known.
     for (const auto& d : r->holes) {
-      if (d.normal) o.normal_sigma_deg = std::max(o.normal_sigma_deg, d.normal_sigma_deg);
+      if (d.normal && d.normal_sigma_deg > o.normal_sigma_deg) {
+        o.normal_sigma_deg = d.normal_sigma_deg;
+        o.normal_dof = kNormalFitDof;
+      }
     }
     // The probes' depths are taken in the head frame and turned into the base by the reported
     // orientation: the robot's absolute orientation error there (common to the nine probe poses,
-    // so invisible in the plane fit's residuals) tilts the measured normal one to one.
-    o.normal_sigma_deg = std::hypot(o.normal_sigma_deg, cfg.robot_abs_orientation_deg);
+    // so invisible in the plane fit's residuals) tilts the measured normal one to one. A declared
+    // input: the sum's degrees of freedom by Welch-Satterthwaite.
+    const double fit = o.normal_sigma_deg;
+    o.normal_sigma_deg = std::hypot(fit, cfg.robot_abs_orientation_deg);
+    if (o.normal_dof > 0 && fit > 0) o.normal_dof *= std::pow(o.normal_sigma_deg / fit, 4);
     o.targets_nominal = program;
     if (m == BaseMethod::kLeastSquares) SetRobustLoss(cfg, budget, &o);
     r->options[m] = o;

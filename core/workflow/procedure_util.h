@@ -20,11 +20,6 @@ inline RobotUncertainty DeclaredRobot(const CellConfig& cfg) {
           cfg.robot_abs_gradient_mm_per_m};
 }
 
-// The factor that turns a sigma estimated from `dof` residual degrees of freedom into one whose
-// Gaussian 95 % radius in 2-D (2.448 sigma) is the exact radius, sqrt(2 F_0.95(2, dof) /
-// chi2_0.95(2)): 1.31 for the 6 of the surface normal's 9-probe plane fit.
-double SmallSampleWidening(int dof);
-
 // Moves and prefixes a failure with what the move was for.
 Status Move(CellIo& io, const XyzAbc& target, const std::string& why);
 

@@ -24,6 +24,18 @@ TEST_CASE("Number classifier: reproduced, sign typo, digit typo, not reproduced"
   CHECK(ClassifyNumber(-0.0543, -0.0597, 4, 1.5e-4, &why) ==
         ReproVerdict::kNotReproduced);  // two digits
   CHECK(ClassifyNumber(-186.5838, -185.135, 4, 2e-3, &why) == ReproVerdict::kNotReproduced);
+  // Only the last digit differs: a numerical disagreement, not a typo.
+  CHECK(ClassifyNumber(1.4468, 1.4461, 4, 1.5e-4, &why) == ReproVerdict::kNotReproduced);
+  CHECK(ClassifyNumber(12.37, 12.31, 2, 0.005, &why) == ReproVerdict::kNotReproduced);
+  // One digit before the last: a typo (the corrected value agrees within the tolerance).
+  CHECK(ClassifyNumber(1.4768, 1.4468, 4, 1.5e-4, &why) == ReproVerdict::kTypo);
+  // Two swapped neighbours, also across the decimal point.
+  CHECK(ClassifyNumber(1.4486, 1.4468, 4, 1.5e-4, &why) == ReproVerdict::kTypo);
+  CHECK(why.find("swapped") != std::string::npos);
+  CHECK(ClassifyNumber(21.5, 12.5, 1, 0.05, &why) == ReproVerdict::kTypo);
+  CHECK(ClassifyNumber(1.25, 12.5, 2, 0.005, &why) == ReproVerdict::kNotReproduced);  // a shift
+  // The correction must agree within the tolerance, not within one unit of the last digit.
+  CHECK(ClassifyNumber(1.4768, 1.4466, 4, 1.5e-4, &why) == ReproVerdict::kNotReproduced);
 }
 
 TEST_CASE("The paper's key findings are what the tables give") {
