@@ -101,16 +101,15 @@ struct FieldsOf<HoleCovariance> {
 template <>
 struct FieldsOf<BaseDetectionOptions> {
   using T = BaseDetectionOptions;
-  static constexpr auto fields =
-      std::make_tuple(Optional("method", &T::method), Optional("ceres_refine", &T::ceres_refine),
-                      Optional("loss", &T::loss), Optional("loss_scale_mm", &T::loss_scale_mm),
-                      Optional("hole_sigma_mm", &T::hole_sigma_mm),
-                      Optional("normal_sigma_deg", &T::normal_sigma_deg),
-                      Optional("normal_dof", &T::normal_dof),
-                      Optional("targets_nominal", &T::targets_nominal),
-                      Optional("collinearity_warn", &T::collinearity_warn),
-                      Optional("lever_arm_warn", &T::lever_arm_warn),
-                      Optional("hole_covariance", &T::hole_covariance));
+  static constexpr auto fields = std::make_tuple(
+      Optional("method", &T::method), Optional("ceres_refine", &T::ceres_refine),
+      Optional("loss", &T::loss), Optional("loss_scale_mm", &T::loss_scale_mm),
+      Optional("hole_sigma_mm", &T::hole_sigma_mm),
+      Optional("normal_sigma_deg", &T::normal_sigma_deg), Optional("normal_dof", &T::normal_dof),
+      Optional("targets_nominal", &T::targets_nominal),
+      Optional("collinearity_warn", &T::collinearity_warn),
+      Optional("lever_arm_warn", &T::lever_arm_warn),
+      Optional("hole_covariance", &T::hole_covariance));
 };
 template <>
 struct FieldsOf<HoleResidual> {
