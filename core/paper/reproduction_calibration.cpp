@@ -170,11 +170,8 @@ std::vector<ReproductionItem> ReproduceCalibration() {
     it.reason = "with KUKA's R = Rz(A) Ry(B) Rx(C) the printed poses move along tool " +
                 axis_name(MoveInTool(kDirBefore[0], kDirAfter[0])) + " and " +
                 axis_name(MoveInTool(kDirBefore[1], kDirAfter[1])) +
-                Format(
-                    ", not +X and +Y as stated (%.0f deg apart for position 2); the image "
-                    "displacements fit a camera "
-                    "looking along tool X (KUKA #X)",
-                    worst_deg);
+                Format(", not +X and +Y as stated (%.0f deg apart for position 2, threshold 5 deg)",
+                       worst_deg);
     out.push_back(it);
   }
 
@@ -295,8 +292,12 @@ std::vector<ReproductionItem> ReproduceCalibration() {
                     "%.3f deg, position 2 alone %.3f deg",
                     both->camera_rotation_deg, both->sigma_rotation_deg, d1->camera_rotation_deg,
                     d2->camera_rotation_deg) +
-                (negligible ? " (opposite signs: not distinguishable from zero)"
-                            : " (significant: should be calibrated)");
+                Format(" (|theta| = %.1f sigma, threshold 2: %s",
+                       std::abs(both->camera_rotation_deg) / both->sigma_rotation_deg,
+                       negligible ? "not distinguishable from zero" : "significant") +
+                (d1->camera_rotation_deg * d2->camera_rotation_deg < 0
+                     ? "; the two positions alone give opposite signs)"
+                     : ")");
     out.push_back(it);
   }
 

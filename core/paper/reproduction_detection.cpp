@@ -76,9 +76,9 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
         paper, ours};
     it.verdict = worst <= 0.011 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
     it.reason = Format(
-        "largest difference %.3f mm; camera-centred TCP looking along tool X, image centre (800, "
-        "600), surface at the "
-        "TCP when the laser reads s_z0",
+        "largest difference %.3f mm (threshold 0.011 mm: the 0.01 mm print plus rounding); "
+        "computed with a camera-centred TCP looking along tool X, the image centre at (800, 600) "
+        "and the surface at the TCP when the laser reads s_z0",
         worst);
     out.push_back(it);
   }
@@ -108,9 +108,12 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
       sxx += (reading[i] - rm) * (reading[i] - rm);
     }
     b_fit = sxy / sxx;  // depth = a + b * reading (free slope, for the record)
-    // Table 8 is printed to 0.01 mm (rounding sigma 0.0029 mm) and the readings to 0.1 mm: the
-    // slope is only known to about +/- 0.02, so the zero is fitted with the paper's sin(theta_z).
-    slope_sigma = 0.01 / std::sqrt(12.0) / std::sqrt(sxx);
+    // Table 8 is printed to 0.01 mm and Table 7's readings to 0.1 mm: uniform rounding errors of
+    // sigma 0.01 / sqrt(12) in depth and 0.1 / sqrt(12) in the reading (the latter through the
+    // slope, errors in variables) leave the slope known only to sqrt(sd^2 + b^2 sr^2) / sqrt(Sxx),
+    // so the zero is fitted with the paper's sin(theta_z).
+    const double sd = 0.01 / std::sqrt(12.0), sr = 0.1 / std::sqrt(12.0);
+    slope_sigma = std::sqrt(sd * sd + b_fit * b_fit * sr * sr) / std::sqrt(sxx);
     slope_used = kBeamD / kBeamS;
     a_fit = dm - slope_used * rm;
     // Residual of the fitted conversion in base coordinates.
@@ -136,11 +139,20 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
     slope.verdict = std::abs(b_fit - kBeamD / kBeamS) < 2 * slope_sigma
                         ? ReproVerdict::kReproduced
                         : ReproVerdict::kNotReproduced;
-    slope.reason = Format(
-        "fitted along the tool axis over P1..P3: %.3f +/- %.3f (the printing precision of Tables 7 "
-        "and 8 allows no "
-        "better); consistent with sin(theta_z)",
-        b_fit, slope_sigma);
+    const double z = (b_fit - kBeamD / kBeamS) / slope_sigma;
+    slope.reason =
+        Format(
+            "fitted along the tool axis over P1..P3: %.3f +/- %.3f (1 sigma of the printed "
+            "rounding: Table 8 to 0.01 mm, Table 7's readings to 0.1 mm over a %.2f mm span); "
+            "sin(theta_z) = %.4f lies %.2f sigma away (threshold 2)",
+            b_fit, slope_sigma,
+            *std::max_element(reading.begin(), reading.end()) -
+                *std::min_element(reading.begin(), reading.end()),
+            kBeamD / kBeamS, std::abs(z)) +
+        (slope_sigma > 0.05 * kBeamD / kBeamS
+             ? Format("; the tables pin the slope only to +/- %.0f %%, so this does not test it",
+                      100 * slope_sigma / (kBeamD / kBeamS))
+             : std::string());
     out.push_back(slope);
     ReproductionItem zero{"Table 7 -> Table 8: laser zero s_z0 the conversion actually used (mm)",
                           {kLaserZero},
@@ -181,11 +193,9 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
         paper, ours};
     it.verdict = worst <= 0.02 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
     it.reason = Format(
-        "the text gives no poses for Table 9; with the Table 7 poses Table 10 follows to %.3f mm, "
-        "so the robot "
-        "stood at practically the same base poses, although the text says it repeated them in a "
-        "workpiece frame "
-        "[12, -5, -12, -0.3, -0.05, -0.01] that would have moved it by %.1f mm",
+        "the text gives no poses for Table 9; with the Table 7 poses Table 10 follows to %.3f mm "
+        "(threshold 0.02 mm); the text says the poses were repeated in a workpiece frame "
+        "[12, -5, -12, -0.3, -0.05, -0.01], which would have moved the robot by %.1f mm",
         worst, moved);
     out.push_back(it);
   }
@@ -210,17 +220,30 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
                             (m == BaseMethod::kDirect ? "direct" : "least squares") +
                             " method: X, Y, Z (mm), A, B, C (deg)",
                         Six(paper_f), Six(XyzAbcFromRigid(s->actual_from_nominal))};
-    it.verdict = ReproVerdict::kNotReproduced;
+    // Reproduced when the paper's frame maps Table 8 onto Table 10 as well as ours does (within
+    // 0.02 mm of our worst residual).
+    const double threshold = s->max_mm + 0.02;
+    it.verdict = paper_miss <= threshold ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
     it.reason = Format(
-        "ours is actual_from_nominal (the paper's Tco is its inverse); the paper's frame, applied "
-        "either way, maps Table 8 "
-        "%.1f mm or more away from Table 10, ours within %.3f mm; the tables violate rigidity by "
-        "up to %.3f mm in "
-        "inter-hole distance, which over 30 mm baselines and a 3.1 m lever arm moves X, Y, Z by "
-        "tens of mm",
-        paper_miss, s->max_mm, dist_worst);
-    if (m == BaseMethod::kLeastSquares)
-      it.reason += "; its Z = -12.064 repeats X = 12.064, probably a typo too";
+                    "threshold: the paper's frame within %.3f mm of Table 10 (our worst residual + "
+                    "0.02 mm); ",
+                    threshold) +
+                Format(
+                    "ours is actual_from_nominal (the paper's Tco is its inverse); the paper's "
+                    "frame, applied "
+                    "either way, maps Table 8 "
+                    "%.1f mm or more away from Table 10, ours within %.3f mm; the tables violate "
+                    "rigidity by "
+                    "up to %.3f mm in "
+                    "inter-hole distance, which over 30 mm baselines and a 3.1 m lever arm moves "
+                    "X, Y, Z by "
+                    "tens of mm",
+                    paper_miss, s->max_mm, dist_worst);
+    // A printed value that repeats another one's digits with the opposite sign (the lsq frame's
+    // Z = -X) is noted as such, from the numbers.
+    if (std::abs(paper_f.z + paper_f.x) < 5e-4 && std::abs(paper_f.x) > 1)
+      it.reason += Format("; its printed Z = %.3f is -X (X = %.3f) to every printed digit",
+                          paper_f.z, paper_f.x);
     out.push_back(it);
   }
 
@@ -237,13 +260,16 @@ std::vector<ReproductionItem> ReproduceBaseDetection() {
     ReproductionItem it{
         "Tables 8, 10 -> the set workpiece offset [12, -5, -12, -0.3, -0.05, -0.01] (mm, deg)",
         Six(kTrueError), Six(XyzAbcFromRigid(s->actual_from_nominal))};
-    it.verdict = ReproVerdict::kNotReproduced;
+    // Reproduced when the set offset moves the three holes on average as the tables show, to
+    // 0.05 mm (Tables 8 and 10 are printed to 0.01 mm; the holes' own scatter is ~0.2 mm).
+    const double gap = (mean_shift - truth_shift).norm();
+    it.verdict = gap <= 0.05 ? ReproVerdict::kReproduced : ReproVerdict::kNotReproduced;
     it.reason = Format(
-                    "Table 10 - Table 8 is a near-uniform shift of (%.2f, %.2f, %.2f) mm; the set "
+                    "Table 10 - Table 8 is a mean shift of (%.2f, %.2f, %.2f) mm; the set "
                     "offset would shift these holes by ",
                     mean_shift.x(), mean_shift.y(), mean_shift.z()) +
-                Format("(%.2f, %.2f, %.2f) mm: the two tables do not come from that offset",
-                       truth_shift.x(), truth_shift.y(), truth_shift.z());
+                Format("(%.2f, %.2f, %.2f) mm: %.1f mm apart (threshold 0.05 mm)", truth_shift.x(),
+                       truth_shift.y(), truth_shift.z(), gap);
     out.push_back(it);
   }
   return out;

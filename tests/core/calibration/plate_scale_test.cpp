@@ -69,7 +69,9 @@ TEST_CASE("Plate scale: pairs with the first hole only (the paper's d12..d15)") 
   auto s = CalibratePlateScale(t1, o);
   REQUIRE(s.ok());
   CHECK(s->pairs.size() == 4);
-  CHECK(s->px_per_mm == Approx(50.109).margin(0.001));
+  // 50.10935: the mean of |P1 Pk| / 10 mm, computed without drillcal's code by
+  // tests/core/paper/independent_values.py.
+  CHECK(s->px_per_mm == Approx(50.10935).margin(2e-4));
 }
 
 TEST_CASE("Plate scale: bad input") {

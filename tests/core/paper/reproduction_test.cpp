@@ -51,7 +51,8 @@ TEST_CASE("The paper's key findings are what the tables give") {
       m.at("Equation 1 -> spindle hole (dx, dy) in visual coordinates (mm), l1 = 185, l2 = 109");
   CHECK(eq1.verdict == ReproVerdict::kNotReproduced);
   const auto& scale = m.at("Table 7 -> Table 8: pixel scale the conversion actually used (px/mm)");
-  CHECK(scale.ours[0] == Approx(46.42).margin(0.02));
+  // 46.42085: computed without drillcal's code by tests/core/paper/independent_values.py.
+  CHECK(scale.ours[0] == Approx(46.42085).margin(2e-4));
   const auto& lsq =
       m.at("Tables 8, 10 -> compensation frame, least squares method: X, Y, Z (mm), A, B, C (deg)");
   CHECK(lsq.verdict == ReproVerdict::kNotReproduced);
