@@ -63,7 +63,8 @@ HoleJacobian HoleInBaseJacobian(const HoleObservation& obs, const HeadCalibratio
 
 Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
                                            const HeadCalibration& cal,
-                                           const RobotUncertainty& robot) {
+                                           const RobotUncertainty& robot,
+                                           const NominalUncertainty& nominal) {
   auto bad = [](const std::string& m) {
     return MakeError(ErrorCode::kInvalidArgument, "uncertainty budget: " + m);
   };
@@ -75,6 +76,8 @@ Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
   if (!(std::isfinite(robot.abs_orientation_sigma_deg) && robot.abs_orientation_sigma_deg >= 0 &&
         std::isfinite(robot.abs_gradient_mm_per_m) && robot.abs_gradient_mm_per_m >= 0))
     return bad("the robot's absolute accuracy must be zero or a positive number");
+  if (!(std::isfinite(nominal.datum_hole_tolerance_mm) && nominal.datum_hole_tolerance_mm >= 0))
+    return bad("the datum hole tolerance must be zero or a positive number");
   for (const auto& h : holes) {
     if (!(std::isfinite(h.pixel_sigma_px) && h.pixel_sigma_px >= 0 &&
           std::isfinite(h.laser_sigma_mm) && h.laser_sigma_mm >= 0))
@@ -187,6 +190,13 @@ Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
   common(
       budget_input::kLaserZero, "laser zero: " + Num("%.3g mm", u.laser_zero_mm),
       [&](Eigen::Index i) -> Eigen::MatrixXd { return jac[i].laser_zero; }, 1, u.laser_zero_mm);
+  const double tol_sigma = nominal.datum_hole_tolerance_mm / 2.0;
+  per_hole(budget_input::kDatumTolerance,
+           "datum_hole_tolerance_mm = +/-" + Num("%.3g mm", nominal.datum_hole_tolerance_mm) +
+               " (2 sigma per axis)",
+           [&](Eigen::Index) -> Eigen::Matrix3d {
+             return Eigen::Matrix3d::Identity() * tol_sigma * tol_sigma;
+           });
   if (out.parts.empty() && out.fields.empty()) return bad("every input has zero uncertainty");
   return out;
 }

@@ -36,6 +36,13 @@ struct RobotUncertainty {
   double PositionSigmaMm() const { return repeatability_mm / kRpPerSigma; }
 };
 
+// The nominal data's own uncertainty: the datum holes' position tolerance (+/-, taken as 2 sigma
+// per axis, independent from hole to hole): the measured hole is where it was drilled, not where
+// the CAD says, and the fit sees that as per-hole noise.
+struct NominalUncertainty {
+  double datum_hole_tolerance_mm = 0;
+};
+
 // One measured hole: what the head reported and how well the detector and laser did.
 struct BudgetHole {
   std::string id;
@@ -83,6 +90,7 @@ HoleJacobian HoleInBaseJacobian(const HoleObservation& obs, const HeadCalibratio
 // with zero uncertainty are left out. Error when a value is negative or not finite, or no hole.
 Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
                                            const HeadCalibration& cal,
-                                           const RobotUncertainty& robot);
+                                           const RobotUncertainty& robot,
+                                           const NominalUncertainty& nominal = {});
 
 }  // namespace drillcal

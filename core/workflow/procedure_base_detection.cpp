@@ -256,21 +256,6 @@ void ScaleNominalForTemperature(const CellConfig& cfg, HoleList* datum,
   for (Eigen::Vector3d& p : *program) p = o + s * (p - o);
 }
 
-// The datum holes' own tolerance as a per-hole budget input: the measured hole is where the hole
-// was drilled, not where the CAD says; the fit sees that as noise of sigma = tolerance / 2 per
-// axis, independent from hole to hole.
-void AddDatumTolerance(const CellConfig& cfg, HoleCovariance* cov) {
-  if (!(cfg.datum_hole_tolerance_mm > 0)) return;
-  const double sigma = cfg.datum_hole_tolerance_mm / 2.0;
-  const auto n = static_cast<Eigen::Index>(cov->ids.size());
-  CovarianceContribution c;
-  c.input = budget_input::kDatumTolerance;
-  c.source = "cell configuration: datum_hole_tolerance_mm = +/-" +
-             Format("%.3g", cfg.datum_hole_tolerance_mm) + " mm (2 sigma per axis)";
-  c.mm2 = Eigen::MatrixXd::Identity(3 * n, 3 * n) * sigma * sigma;
-  c.common = false;
-  cov->parts.push_back(std::move(c));
-}
 }  // namespace
 
 void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
@@ -298,11 +283,11 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
     std::vector<BudgetHole> bh;
     for (const auto& d : r->holes)
       bh.push_back({d.id, d.observation, d.detected.sigma_px, d.laser_sigma_mm});
-    auto cov = PropagateHoleBudget(bh, r->head, detail::DeclaredRobot(cfg));
-    if (cov) {
+    auto cov =
+        PropagateHoleBudget(bh, r->head, detail::DeclaredRobot(cfg), {cfg.datum_hole_tolerance_mm});
+    if (cov)
       budget = std::move(*cov);
-      AddDatumTolerance(cfg, &*budget);
-    } else
+    else
       r->budget_note = cov.error().message + "; the typed-in hole_sigma_mm is used instead";
   } else {
     r->budget_note =

@@ -179,6 +179,28 @@ TEST_CASE("PropagateHoleBudget: bad input gets a clear message") {
   CHECK(!PropagateHoleBudget(holes, zero, {}).ok());
 }
 
+TEST_CASE("PropagateHoleBudget: the datum hole tolerance is a per-hole input of tolerance / 2") {
+  const auto holes = Holes();
+  const HeadCalibration cal = Head();
+  auto without = PropagateHoleBudget(holes, cal, {0.06, 0});
+  auto with = PropagateHoleBudget(holes, cal, {0.06, 0}, {0.1});
+  REQUIRE(without.ok());
+  REQUIRE(with.ok());
+  REQUIRE(with->parts.size() == without->parts.size() + 1);
+  const CovarianceContribution& t = with->parts.back();
+  CHECK(t.input == std::string(budget_input::kDatumTolerance));
+  CHECK_FALSE(t.common);
+  CHECK(t.source.find("+/-0.1 mm") != std::string::npos);
+  const auto n = static_cast<Eigen::Index>(holes.size());
+  // sigma 0.05 mm per axis on the diagonal, nothing between holes or axes.
+  CHECK((t.mm2 - Eigen::MatrixXd::Identity(3 * n, 3 * n) * 0.05 * 0.05).cwiseAbs().maxCoeff() <
+        1e-15);
+  auto bad = PropagateHoleBudget(holes, cal, {0.06, 0}, {-0.1});
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.error().message.find("datum hole tolerance") != std::string::npos);
+  CHECK_FALSE(PropagateHoleBudget(holes, cal, {0.06, 0}, {std::nan("")}).ok());
+}
+
 TEST_CASE(
     "DetectBase with the budget's covariance: 95 % radius covers 95 % of frames and the "
     "residual test has variance factor 1") {
