@@ -58,6 +58,7 @@ std::map<std::string, std::pair<nlohmann::json, std::size_t>> Results(
     if (r.step == session::Step::kBaseDetection) {
       CHECK(options.at("normal_sigma_deg").get<double>() >= 0.005);  // the cell's floor
       options.erase("normal_sigma_deg");
+      options.erase("normal_dof");  // 6 when a measured normal beat the declared floor
       const auto& cov = options.at("hole_covariance");
       nlohmann::json inputs = nlohmann::json::array();
       for (const auto& p : cov.at("parts")) inputs.push_back(p.at("input"));
