@@ -190,7 +190,17 @@ TEST_CASE("the robot write is refused in AUT, a camera of another size refuses t
     REQUIRE(StartSession(window, wizard));
     REQUIRE(test::Calibrate(wizard));
     window.goToStep(WizardStep::kBase);
+    // When the base page shows its result, the export page already has the frames it made
+    // exportable (the session's state is posted before the result): a write pressed at once is
+    // never a silent no-op. Once the order was the other way, and this test failed under load.
+    int done = 0, with_frame = 0;
+    QObject::connect(&wizard.controller(), &WorkflowController::baseDone, &window, [&] {
+      ++done;
+      with_frame += wizard.exportPage()->frame().has_value();
+    });
     REQUIRE(ClickAndWait(*wizard.baseDetectionPage()));
+    CHECK(done == 1);
+    CHECK(with_frame == 1);
     window.goToStep(WizardStep::kExport);
     SetControllerVariable(wizard.controller(), "$MODE_OP", "#EX");
     const std::string before = test::VirtualBaseData(wizard.controller(), 1);

@@ -187,7 +187,6 @@ void WorkflowWorker::RunStep(session::Step step, const std::function<Status()>& 
   io_->step = step;
   attempt_.Begin(step, *device_io_);
   if (auto s = run(); !s) return Fail(step, s.error());  // the runner records start and end
-  PostSnapshot();
 }
 
 void WorkflowWorker::Fail(session::Step step, const Error& error) {
@@ -235,6 +234,7 @@ void WorkflowWorker::RunDirection() {
 void WorkflowWorker::RunLaser() {
   RunStep(session::Step::kLaserCalibration, [this]() -> Status {
     if (auto s = session_->runner().RunLaser(*io_, &sink()); !s) return s;
+    PostSnapshot();
     Emit(&C::laserDone, LaserAndZeroResult{*session_->state().laser(), *session_->state().zero()});
     return Ok{};
   });
@@ -248,6 +248,7 @@ void WorkflowWorker::RunBase(BaseChoice choice) {
         0.5 * cfg.datum_hole_diameter_mm * session_->state().Head()->px_per_mm;
     auto run = session_->runner().RunBase(*io_, choice, &measurements);
     if (!run) return run.error();
+    PostSnapshot();
     Emit(&C::baseDone, OutcomeWithTruth(*run, session_->state(), cfg, cell_->host()));
     return Ok{};
   });

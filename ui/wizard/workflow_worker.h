@@ -78,8 +78,8 @@ class WorkflowWorker : public QObject {
  private:
   Status EnsureConnected();
   void LiveTick();
-  // One step: connects, checks that the session may run it, begins the attempt, runs `run` (which
-  // posts its result) and posts the session's new state; Fail on any error.
+  // One step: connects, checks that the session may run it, begins the attempt and runs `run`
+  // (which posts the session's new state, then its result); Fail on any error.
   void RunStep(session::Step step, const std::function<Status()>& run);
   void Fail(session::Step step, const Error& error);
   workflow::MeasurementSink& sink();
@@ -104,10 +104,12 @@ class WorkflowWorker : public QObject {
     Post([signal, args...](WorkflowController& c) { (c.*signal)(args...); });
   }
   static QString Text(const Error& e) { return QString::fromStdString(e.message); }
-  // A step's result announced with `done` (or its error, for Fail).
+  // A step's result announced with `done` (or its error, for Fail), after the session's new state:
+  // when the page shows the result, the frames it made exportable are already there.
   template <typename T, typename... Params>
   Status Announce(Result<T> result, void (WorkflowController::*done)(Params...)) {
     if (!result) return result.error();
+    PostSnapshot();
     Emit(done, *result);
     return Ok{};
   }
