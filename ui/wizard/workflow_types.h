@@ -7,6 +7,7 @@
 #include "core/workflow/calibration_session.h"
 #include "core/workflow/procedure.h"
 #include "core/workflow/session_restore.h"
+#include "core/workflow/step_attempt.h"
 #include "ui/device_status_bar.h"
 
 #include <QMetaType>
@@ -95,12 +96,7 @@ struct RobotWriteReport {
 };
 
 // Where the robot is after a step stopped part-way, against where the step started.
-struct RobotPosition {
-  XyzAbc now;
-  XyzAbc step_start;
-  double distance_mm = 0;   // translation from the start
-  double rotation_deg = 0;  // rotation from the start
-};
+using RobotPosition = workflow::RobotAwayFromStart;
 
 // One check of the Test devices page (and of the pre-flight at session start).
 struct DeviceCheck {

@@ -202,9 +202,7 @@ void WorkflowWorker::Fail(session::Step step, const Error& error) {
 
 void WorkflowWorker::ReportRobotPosition(session::Step step) {
   if (!connected_) return;
-  if (auto a = attempt_.AwayFromStart(*device_io_))
-    Emit(&C::robotAwayFromStepStart, step,
-         RobotPosition{a->now, a->step_start, a->distance_mm, a->rotation_deg});
+  if (auto a = attempt_.AwayFromStart(*device_io_)) Emit(&C::robotAwayFromStepStart, step, *a);
 }
 
 void WorkflowWorker::ReturnToStepStart() {
