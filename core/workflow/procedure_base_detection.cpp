@@ -295,28 +295,30 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
         "existed): the typed-in hole_sigma_mm = " +
         Format("%.3g", cfg.hole_sigma_mm) + " mm per axis is used instead";
   }
+  double normal_sigma_deg = cfg.normal_sigma_deg, normal_dof = 0;
+  // A measured normal brings its own uncertainty from the plane fit; never claim better than
+  // that. A fit's sigma is an estimate with kNormalFitDof degrees of freedom, the declared floor
+  // is known.
+  for (const auto& d : r->holes) {
+    if (d.normal && d.normal_sigma_deg > normal_sigma_deg) {
+      normal_sigma_deg = d.normal_sigma_deg;
+      normal_dof = kNormalFitDof;
+    }
+  }
+  // The probes' depths are taken in the head frame and turned into the base by the reported
+  // orientation: the robot's absolute orientation error there (common to the nine probe poses,
+  // so invisible in the plane fit's residuals) tilts the measured normal one to one. A declared
+  // input: the sum's degrees of freedom by Welch-Satterthwaite.
+  const double fit = normal_sigma_deg;
+  normal_sigma_deg = std::hypot(fit, cfg.robot_abs_orientation_deg);
+  if (normal_dof > 0 && fit > 0) normal_dof *= std::pow(normal_sigma_deg / fit, 4);
   for (BaseMethod m : {BaseMethod::kDirect, BaseMethod::kLeastSquares, BaseMethod::kTwoHole}) {
     BaseDetectionOptions o;
     o.method = m;
     o.hole_sigma_mm = cfg.hole_sigma_mm;
     o.hole_covariance = budget;
-    o.normal_sigma_deg = cfg.normal_sigma_deg;
-    // A measured normal brings its own uncertainty from the plane fit; never claim better than
-    // that. A fit's sigma is an estimate with kNormalFitDof degrees of freedom, the declared floor
-    // is known.
-    for (const auto& d : r->holes) {
-      if (d.normal && d.normal_sigma_deg > o.normal_sigma_deg) {
-        o.normal_sigma_deg = d.normal_sigma_deg;
-        o.normal_dof = kNormalFitDof;
-      }
-    }
-    // The probes' depths are taken in the head frame and turned into the base by the reported
-    // orientation: the robot's absolute orientation error there (common to the nine probe poses,
-    // so invisible in the plane fit's residuals) tilts the measured normal one to one. A declared
-    // input: the sum's degrees of freedom by Welch-Satterthwaite.
-    const double fit = o.normal_sigma_deg;
-    o.normal_sigma_deg = std::hypot(fit, cfg.robot_abs_orientation_deg);
-    if (o.normal_dof > 0 && fit > 0) o.normal_dof *= std::pow(o.normal_sigma_deg / fit, 4);
+    o.normal_sigma_deg = normal_sigma_deg;
+    o.normal_dof = normal_dof;
     o.targets_nominal = program;
     if (m == BaseMethod::kLeastSquares) SetRobustLoss(cfg, budget, &o);
     r->options[m] = o;

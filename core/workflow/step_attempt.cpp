@@ -10,10 +10,8 @@ std::string OperatorStepName(session::Step step) {
 }
 
 void StepAttempt::Begin(session::Step step, CellIo& io) {
+  Clear();
   step_ = step;
-  rest_confirmed_ = false;
-  declined_ = false;
-  start_.reset();
   if (auto pose = io.ReadPose()) start_ = *pose;
 }
 
