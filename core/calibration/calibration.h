@@ -91,11 +91,17 @@ struct DirectionCalibrationOptions {
   Eigen::Vector2d image_centre_px = Eigen::Vector2d::Zero();
   Eigen::Vector2d spindle_in_visual_mm = Eigen::Vector2d::Zero();
   double surface_depth_mm = 0;
-  // The robot's per-axis scatter at the plate holes (mm; 0: not known): its position sigma
-  // (ISO 9283 RP / 3.616) with its turn about the TCP over the holes' lever. Every hole of one move
-  // shares that move's error (sqrt(2) times it: two poses), so the angle's uncertainty cannot fall
-  // below what this scatter gives per move.
+  // The robot's declared scatter per pose (0: not known): its position sigma per axis (ISO 9283
+  // RP / 3.616, mm) and its turn about the TCP per axis (deg). Every hole of one move shares that
+  // move's error (two poses: before and after), so the angle's uncertainty cannot fall below what
+  // this scatter gives per move. The turn's effect is taken at each hole's own place relative to
+  // the TCP and along its residual's direction (a turn about head Z moves a hole 215 mm from the
+  // spindle axis sideways, a tilt moves it by the safety height): for the long sighting move that
+  // is sqrt((s^2 + 2 h^2) / (2 (s^2 + h^2))) ~ 0.72 of a lever-length bound, which over-stated the
+  // rotation's sigma by 20-30 % in the Monte-Carlo runs. Sessions stored before
+  // robot_orientation_sigma_deg existed carry the turn inside robot_sigma_mm (as a lever bound).
   double robot_sigma_mm = 0;
+  double robot_orientation_sigma_deg = 0;
   Status Validate() const;
 };
 struct DirectionResidual {

@@ -3,6 +3,7 @@
 #include "core/geometry/similarity2d.h"
 
 #include <Eigen/Geometry>
+#include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/fisher_f.hpp>
 
 #include <algorithm>
@@ -25,6 +26,9 @@ Status DirectionCalibrationOptions::Validate() const {
   if (!(std::isfinite(robot_sigma_mm) && robot_sigma_mm >= 0))
     return MakeError(ErrorCode::kInvalidArgument,
                      "direction calibration: the robot's position sigma must be >= 0 mm");
+  if (!(std::isfinite(robot_orientation_sigma_deg) && robot_orientation_sigma_deg >= 0))
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "direction calibration: the robot's orientation sigma must be >= 0 deg");
   return Ok{};
 }
 
@@ -145,8 +149,14 @@ Result<DirectionCalibrationSummary> CalibrateDirection(const std::vector<Directi
   struct MoveSums {
     int n = 0;
     double sum_p = 0, sum_p2 = 0, sum_l = 0, sum_l2 = 0;
+    // sum L_i u_i and sum L_i (q_i x u_i) at the poses before and after: what the robot's error
+    // at the move's two poses does to sum L_i p_i (head axes; u_i the residual's direction, q_i
+    // the hole relative to the TCP).
+    Eigen::Vector3d lu = Eigen::Vector3d::Zero(), lqb = Eigen::Vector3d::Zero(),
+                    lqa = Eigen::Vector3d::Zero();
   };
   std::vector<MoveSums> per_move(moves.size());
+  const Eigen::Matrix2d head_from_visual = Rot2(DegToRad(o.camera_mount_deg + theta_deg));
   for (const auto& ob : obs) {
     DirectionResidual res;
     res.move_index = ob.move;
@@ -163,6 +173,27 @@ Result<DirectionCalibrationSummary> CalibrateDirection(const std::vector<Directi
     m.sum_p2 += perp * perp;
     m.sum_l += ob.e.norm();
     m.sum_l2 += ob.e.squaredNorm();
+    {
+      const Eigen::Vector2d n_vis = (r * ob.e).normalized();
+      const Eigen::Vector2d u_xy = head_from_visual * Eigen::Vector2d(-n_vis.y(), n_vis.x());
+      const Eigen::Vector3d u(u_xy.x(), u_xy.y(), 0);
+      const Eigen::Vector2d q_xy =
+          head_from_visual *
+          (VisualFromPixel(ob.before_px, o.image_centre_px, o.px_per_mm) - o.spindle_in_visual_mm);
+      const Eigen::Vector3d qb(q_xy.x(), q_xy.y(), o.surface_depth_mm);
+      const DirectionMove& mv = moves[static_cast<size_t>(ob.move)];
+      const Eigen::Vector3d w = mv.turn_in_head_deg * DegToRad(1.0);
+      const Eigen::Matrix3d turn =
+          w.norm() > 0 ? Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix()
+                       : Eigen::Matrix3d::Identity();
+      const Eigen::Vector3d qa =
+          turn.transpose() *
+          (qb - Eigen::Vector3d(mv.move_in_tool_mm.x(), mv.move_in_tool_mm.y(), 0));
+      const double l = ob.e.norm();
+      m.lu += l * u;
+      m.lqb += l * qb.cross(u);
+      m.lqa += l * qa.cross(u);
+    }
     out.max_length_error_mm = std::max(out.max_length_error_mm, std::abs(res.length_error_mm));
     out.residuals.push_back(res);
   }
@@ -207,18 +238,45 @@ Result<DirectionCalibrationSummary> CalibrateDirection(const std::vector<Directi
     // One hole per move: every residual carries both levels; they cannot be told apart.
     var_move = ss_means / std::max(m_used - 1, 1);
   }
-  // Never below what the declared robot gives: two poses per move.
-  var_move = std::max(var_move, 2.0 * o.robot_sigma_mm * o.robot_sigma_mm);
-  double var_theta = 0, var_robot = 0;
-  for (const MoveSums& m : per_move) {
-    var_theta += m.sum_l * m.sum_l * var_move + m.sum_l2 * var_w;
-    var_robot += m.sum_l * m.sum_l * 2.0 * o.robot_sigma_mm * o.robot_sigma_mm;
+  // What the declared robot gives per move: its position error at the two poses along each
+  // hole's residual direction, and its turn about the TCP at each hole's place. When the robot is
+  // declared, that is the move's variance unless the moves' mean residuals scatter significantly
+  // more than it says (chi-square over the moves, 5 %): a 4-move estimate taken whenever it is
+  // larger would raise the stated sigma by ~10 % on average for nothing.
+  const double sp2 = o.robot_sigma_mm * o.robot_sigma_mm,
+               so2 = std::pow(DegToRad(o.robot_orientation_sigma_deg), 2);
+  std::vector<double> robot_var(per_move.size(), 0.0);
+  double chi2 = 0;
+  bool declared = false;
+  for (size_t k = 0; k < per_move.size(); ++k) {
+    const MoveSums& m = per_move[k];
+    if (m.n == 0) continue;
+    robot_var[k] =
+        2.0 * sp2 * m.lu.squaredNorm() + so2 * (m.lqb.squaredNorm() + m.lqa.squaredNorm());
+    declared = declared || robot_var[k] > 0;
+    const double mean = m.sum_p / m.n;
+    const double expected = (m.sum_l > 0 ? robot_var[k] / (m.sum_l * m.sum_l) : 0.0) + var_w / m.n;
+    if (expected > 0) chi2 += mean * mean / expected;
+  }
+  if (declared && m_used >= 2) {
+    const boost::math::chi_squared dist(m_used - 1);
+    if (chi2 <= boost::math::quantile(boost::math::complement(dist, 0.05))) var_move = 0;
+  }
+  double var_theta = 0, var_robot = 0, var_move_shown = var_move;
+  for (size_t k = 0; k < per_move.size(); ++k) {
+    const MoveSums& m = per_move[k];
+    if (m.n == 0) continue;
+    const double robot = robot_var[k];
+    const double move = std::max(m.sum_l * m.sum_l * var_move, robot);
+    var_theta += move + m.sum_l2 * var_w;
+    var_robot += robot;
+    if (m.sum_l > 0) var_move_shown = std::max(var_move_shown, move / (m.sum_l * m.sum_l));
   }
   var_theta /= see * see;
   out.sigma_rotation_robot_deg = RadToDeg(std::sqrt(var_robot) / see);
   out.sigma_rotation_deg = RadToDeg(std::sqrt(var_theta));
   out.sigma_within_mm = std::sqrt(var_w);
-  out.sigma_move_mm = std::sqrt(var_move);
+  out.sigma_move_mm = std::sqrt(var_move_shown);
   out.message = "camera rotation from " + std::to_string(obs.size()) + " hole displacements in " +
                 std::to_string(moves.size()) + " move(s)";
   return out;

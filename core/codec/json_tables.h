@@ -299,7 +299,8 @@ struct FieldsOf<DirectionCalibrationOptions> {
       Optional("image_centre_px", &T::image_centre_px),
       Optional("spindle_in_visual_mm", &T::spindle_in_visual_mm),
       Optional("surface_depth_mm", &T::surface_depth_mm),
-      Optional("robot_sigma_mm", &T::robot_sigma_mm));
+      Optional("robot_sigma_mm", &T::robot_sigma_mm),
+      Optional("robot_orientation_sigma_deg", &T::robot_orientation_sigma_deg));
 };
 template <>
 struct FieldsOf<DirectionResidual> {

@@ -238,11 +238,12 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
   o.image_centre_px = cfg.ImageCentre();
   o.spindle_in_visual_mm = pos.position.spindle_in_visual_mm;
   o.surface_depth_mm = cfg.safety_height_mm;
-  // The robot's scatter where the plate holes are: its position sigma and its turn about the TCP
-  // over the holes' lever (the spindle offset and the safety height).
+  // The robot's declared scatter per pose: its position sigma and its turn about the TCP (taken
+  // at each hole's place by the calibration).
+  o.robot_sigma_mm = RobotSigmaAtLeverMm(cfg.RobotRepeatabilityMm(), 0, 0);
+  o.robot_orientation_sigma_deg = cfg.robot_orientation_deg;
+  // The gates' lever: the holes' distance from the TCP (the spindle offset and the safety height).
   const double lever = std::hypot(pos.position.spindle_in_visual_mm.norm(), cfg.safety_height_mm);
-  o.robot_sigma_mm =
-      RobotSigmaAtLeverMm(cfg.RobotRepeatabilityMm(), cfg.robot_orientation_deg, lever);
   auto plate_only = CalibrateDirection(r.moves, o);
   if (!plate_only) return plate_only.error();
   r.plate_only = *plate_only;
@@ -450,13 +451,20 @@ HeadUncertainty AssembleHeadUncertainty(const CellConfig& cfg, const PositionSte
   const double tilt = cfg.safety_height_mm * so;
   u.spindle_mm = std::sqrt(0.5 * pos.position.sigma_spindle_mm * pos.position.sigma_spindle_mm +
                            sp * sp + tilt * tilt);
-  // Each move's displacement carries two poses' scatter (sqrt(2) sp per axis): the angle of a
-  // least-squares fit over moves of length L_i is uncertain by sqrt(2) sp / sqrt(sum L_i^2).
-  double l2 = 0;
-  for (const auto& m : dir.moves) l2 += m.move_in_tool_mm.squaredNorm();
-  const double robot_theta = l2 > 0 ? RadToDeg(std::sqrt(2.0) * sp / std::sqrt(l2)) : 0.0;
-  u.camera_rotation_deg = std::max(dir.summary.sigma_rotation_deg,
-                                   std::hypot(robot_theta, robot.orientation_sigma_deg));
+  // The direction step's sigma already holds the declared robot per move (its position error at
+  // the move's two poses and its turn at each hole's place). Only when it has none (a single hole
+  // displacement): each move's displacement carries two poses' scatter (sqrt(2) sp per axis), so
+  // the angle of a fit over moves of length L_i is uncertain by sqrt(2) sp / sqrt(sum L_i^2).
+  // (Before 2026-12-22 the robot's turn was added here as well, as a bound over the whole lever:
+  // 1.2-1.4x the camera rotation's actual scatter in the Monte-Carlo runs.)
+  if (dir.summary.sigma_rotation_deg > 0) {
+    u.camera_rotation_deg = dir.summary.sigma_rotation_deg;
+  } else {
+    double l2 = 0;
+    for (const auto& m : dir.moves) l2 += m.move_in_tool_mm.squaredNorm();
+    const double robot_theta = l2 > 0 ? RadToDeg(std::sqrt(2.0) * sp / std::sqrt(l2)) : 0.0;
+    u.camera_rotation_deg = std::hypot(robot_theta, robot.orientation_sigma_deg);
+  }
   u.laser_beam_angle_deg = laser.summary.sigma_beam_angle_deg;
   // s_z0 is read at one pose: the robot's error along the approach axis shifts it by sp / sin.
   const double st =

@@ -220,3 +220,99 @@ TEST_CASE("Direction calibration: holes of one move share its robot error in the
   REQUIRE(floored.ok());
   CHECK(floored->sigma_move_mm == Approx(5 * sigma_move).epsilon(1e-9));
 }
+
+namespace {
+// One trial of the workflow's direction step made physically, without the calibration's own
+// formulas: plate holes near the camera axis and the spindle hole under the TCP, fixed in the
+// world; the head at each pose off its commanded place by a fresh position error (sigma_p per
+// axis) and a fresh turn about the TCP (sigma_o per axis), shared by every hole of that image; a
+// hole's image is its place in the actual head (orthographic along head Z) seen through the
+// camera's rotation. Four 5 mm plate moves and the long sighting move whose "before" is where the
+// spindle hole was seen at another pose (the position calibration).
+struct PhysicalDirectionCell {
+  double px = 50, mount = 90, theta = 0.35, depth = 45, sigma_p = 0, sigma_o_deg = 0;
+  Eigen::Vector2d centre{800, 600}, spindle_visual{106.2, -186.6};
+
+  struct Pose {
+    Eigen::Matrix3d turn;
+    Eigen::Vector3d at;
+  };
+  Pose Reach(const Eigen::Vector2d& commanded, std::mt19937_64& rng) const {
+    std::normal_distribution<double> g(0, 1);
+    const Eigen::Vector3d w = DegToRad(sigma_o_deg) * Eigen::Vector3d(g(rng), g(rng), g(rng));
+    Pose p;
+    p.turn = w.norm() > 0 ? Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix()
+                          : Eigen::Matrix3d::Identity();
+    p.at = Eigen::Vector3d(commanded.x(), commanded.y(), 0) +
+           sigma_p * Eigen::Vector3d(g(rng), g(rng), g(rng));
+    return p;
+  }
+  Eigen::Vector2d Pixel(const Eigen::Vector3d& world, const Pose& head) const {
+    const Eigen::Vector3d q = head.turn.transpose() * (world - head.at);  // in the actual head
+    return centre + px * (R2(mount + theta).transpose() * q.head<2>() + spindle_visual);
+  }
+  std::vector<DirectionMove> Trial(std::mt19937_64& rng) const {
+    const Eigen::Vector2d axis = -(R2(mount + theta) * spindle_visual);  // camera axis, head XY
+    std::vector<Eigen::Vector3d> plate;
+    for (const Eigen::Vector2d off :
+         {Eigen::Vector2d(-4, -3), Eigen::Vector2d(5, 1), Eigen::Vector2d(0.5, 6)})
+      plate.emplace_back(axis.x() + off.x(), axis.y() + off.y(), depth);
+    std::vector<DirectionMove> moves;
+    for (const Eigen::Vector2d d : {Eigen::Vector2d(5, 0), Eigen::Vector2d(0, 5),
+                                    Eigen::Vector2d(-5, 0), Eigen::Vector2d(0, -5)}) {
+      DirectionMove m;
+      m.move_in_tool_mm = d;
+      const Pose before = Reach(Eigen::Vector2d::Zero(), rng), after = Reach(d, rng);
+      for (size_t k = 0; k < plate.size(); ++k) {
+        const std::string id = "P" + std::to_string(k + 1);
+        m.before[id] = Pixel(plate[k], before);
+        m.after[id] = Pixel(plate[k], after);
+      }
+      moves.push_back(m);
+    }
+    DirectionMove sight;
+    const Eigen::Vector3d spindle_hole(0, 0, depth);
+    sight.move_in_tool_mm = -axis;
+    sight.before["S"] = Pixel(spindle_hole, Reach(Eigen::Vector2d::Zero(), rng));
+    sight.after["S"] = Pixel(spindle_hole, Reach(-axis, rng));
+    moves.push_back(sight);
+    return moves;
+  }
+};
+}  // namespace
+
+TEST_CASE(
+    "Direction calibration: the robot's turn is taken at each hole's place, so the stated "
+    "sigma matches a physically simulated cell") {
+  // The robot of the ideal virtual cell (RP 0.02 mm: 0.0055 mm per axis; 0.002 deg per axis) and
+  // its turn alone: the stated sigma of the camera rotation against the rms of its actual error
+  // over 3000 trials. A bound with the whole lever (hypot(215, 45) mm) for every direction
+  // states 1.2x (both) to 1.4x (turn alone) the actual scatter.
+  for (const auto& [sp, so] :
+       {std::pair{0.02 / 3.616, 0.002}, std::pair{0.0, 0.002}, std::pair{0.02 / 3.616, 0.0}}) {
+    PhysicalDirectionCell cell;
+    cell.sigma_p = sp;
+    cell.sigma_o_deg = so;
+    DirectionCalibrationOptions o;
+    o.px_per_mm = cell.px;
+    o.camera_mount_deg = cell.mount;
+    o.image_centre_px = cell.centre;
+    o.spindle_in_visual_mm = cell.spindle_visual;
+    o.surface_depth_mm = cell.depth;
+    o.robot_sigma_mm = sp;
+    o.robot_orientation_sigma_deg = so;
+    std::mt19937_64 rng(77);
+    const int trials = 3000;
+    double ss = 0, stated = 0;
+    for (int k = 0; k < trials; ++k) {
+      auto s = CalibrateDirection(cell.Trial(rng), o);
+      REQUIRE(s.ok());
+      ss += std::pow(s->camera_rotation_deg - cell.theta, 2);
+      stated += s->sigma_rotation_deg;
+    }
+    const double rms = std::sqrt(ss / trials), mean_stated = stated / trials;
+    INFO("sigma_p " << sp << " sigma_o " << so << ": rms " << rms << " deg, stated " << mean_stated
+                    << " deg");
+    CHECK(mean_stated / rms == Approx(1.0).epsilon(0.1));
+  }
+}

@@ -250,6 +250,7 @@ void Same(const DirectionCalibrationOptions& a, const DirectionCalibrationOption
   SAME_V(spindle_in_visual_mm);
   SAME(surface_depth_mm);
   SAME(robot_sigma_mm);
+  SAME(robot_orientation_sigma_deg);
 }
 void Same(const DirectionResidual& a, const DirectionResidual& b) {
   SAME(move_index);
@@ -448,6 +449,7 @@ TEST_CASE("Every core type and measurement kind survives a round trip, member by
     dopt.spindle_in_visual_mm = r.V2();
     dopt.surface_depth_mm = r.D();
     dopt.robot_sigma_mm = r.D();
+    dopt.robot_orientation_sigma_deg = r.D();
     RoundTrip(dopt);
     DirectionCalibrationSummary ds;
     ds.camera_rotation_deg = r.D();
