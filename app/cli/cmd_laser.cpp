@@ -71,7 +71,9 @@ void Setup(CLI::App& app, int& exit_code) {
   read->add_option("--sensor", args->sensor, "amplifier ID (01 = first)")
       ->check(WholeNumberIn(1, 16))
       ->capture_default_str();
-  read->add_option("--decimals", args->decimals, "DL-EN1: decimal places set on the amplifier")
+  read->add_option("--decimals", args->decimals,
+                   "decimals printed; DL-RS1A: also the decimal places set on the amplifier (the "
+                   "DL-EN1 reads its own with FR)")
       ->check(WholeNumberIn(0, 6))
       ->capture_default_str();
   read->add_option("--timeout-ms", args->timeout_ms, "longest wait for the reading, ms")

@@ -3,6 +3,7 @@
 #include "devices/common/device_error.h"
 #include "devices/common/line_reader.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -58,17 +59,56 @@ std::string EncodeKeyenceReadSetting(int sensor_id, int data_number) {
   return buf;
 }
 
+std::string KeyenceSpecialValueMessage(KeyenceValueKind kind, std::string_view field) {
+  const std::string f = " (" + PrintableBytes(std::string(field)) + ")";
+  switch (kind) {
+    case KeyenceValueKind::kValue:
+      return "a measured value" + f;
+    case KeyenceValueKind::kError:
+      return "sensor error / alarm" + f +
+             ": the amplifier reports an error instead of a distance; check the sensor head, its "
+             "cable and connector on the amplifier, and the amplifier's display for an alarm or "
+             "error code (head disconnected or faulty, laser emission stopped)";
+    case KeyenceValueKind::kOverRange:
+      return "over range" + f +
+             ": the surface is too far from the sensor head, beyond its measuring range; move the "
+             "sensor closer to the surface and check that the laser spot falls on the part";
+    case KeyenceValueKind::kUnderRange:
+      return "under range" + f +
+             ": the surface is too close to the sensor head, below its measuring range; move the "
+             "sensor away from the surface";
+    case KeyenceValueKind::kInvalid:
+      return "invalid value, not measured yet" + f +
+             ": the amplifier has no valid measurement: it is still warming up after power-on, no "
+             "light returns from the surface (nothing in front of the head, or a dark, "
+             "transparent, steep or mirror-like surface) or the laser is stopped; wait a few "
+             "seconds after power-on, check that the laser spot falls on the part, that the sensor "
+             "head is connected and that the amplifier is measuring";
+  }
+  return "unknown value kind" + f;
+}
+
 Result<KeyenceValue> ParseEn1Value(std::string_view field, const En1Format& format) {
   const std::string text(field);
-  auto bad = [&] {
-    return MakeError(ErrorCode::kParse,
-                     "'" + PrintableBytes(text) + "' is not a DL-EN1 value (sign and 9 digits)");
+  auto bad = [&](const std::string& why) {
+    return MakeError(
+        ErrorCode::kParse,
+        "'" + PrintableBytes(text) + "' is not a DL-EN1 value (sign and 9 digits" + why + ")");
   };
-  if (field.size() < 2 || field.size() > 11 || (field[0] != '+' && field[0] != '-')) return bad();
+  if (field.empty() || (field[0] != '+' && field[0] != '-')) return bad("");
   long long digits = 0;
   for (size_t i = 1; i < field.size(); ++i) {
-    if (!std::isdigit(static_cast<unsigned char>(field[i]))) return bad();
-    digits = digits * 10 + (field[i] - '0');
+    if (!std::isdigit(static_cast<unsigned char>(field[i]))) return bad("");
+    if (i <= 10) digits = digits * 10 + (field[i] - '0');
+  }
+  if (field.size() != 10) {
+    return bad("; it has " + std::to_string(field.size() - 1) +
+               ": a truncated or corrupted reply, never read as a distance");
+  }
+  if (format.decimal_places < 0 || format.decimal_places > 8) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "internal: " + std::to_string(format.decimal_places) +
+                         " decimal places do not fit a DL-EN1 value of 9 digits");
   }
   const long long raw = field[0] == '-' ? -digits : digits;
   KeyenceValue v;
@@ -84,7 +124,8 @@ Result<KeyenceValue> ParseEn1Value(std::string_view field, const En1Format& form
     v.kind = KeyenceValueKind::kInvalid;
   if (v.kind == KeyenceValueKind::kValue) {
     // Beyond the over/under-range codes no reading exists ("+100020000" is not 1000.02 mm).
-    if (raw >= 99999999 || raw <= -99999999) return bad();
+    if (raw >= 99999999 || raw <= -99999999)
+      return bad("; beyond the range codes no reading exists");
     v.value_mm = static_cast<double>(raw) / std::pow(10.0, format.decimal_places);
   }
   return v;
@@ -197,12 +238,20 @@ Decoded<std::vector<std::string>> DecodeKeyenceLine(std::string_view bytes,
     return D::More();
   }
   std::vector<std::string> fields = SplitTrimmedFields(line->text);
-  if (fields.size() >= 3 && fields[0] == "ER") {
+  if (!fields.empty() && fields[0] == "ER") {
     int code = -1;
-    ParseInt(fields[2], code);
-    return D::Done(MakeError(ErrorCode::kDevice, "the unit answered " + std::string(line->text) +
-                                                     ": " + KeyenceErrorMeaning(code)),
-                   line->end);
+    if (fields.size() != 3 || !ParseInt(fields[2], code) || code < 0) {
+      return D::Fail(MakeError(ErrorCode::kParse, "the reply to " + std::string(command) +
+                                                      " is a malformed error reply ('" +
+                                                      PrintableBytes(std::string(line->text)) +
+                                                      "', expected ER,<command>,<code>)"),
+                     line->end);
+    }
+    std::string message =
+        "the unit answered " + std::string(line->text) + ": " + KeyenceErrorMeaning(code);
+    if (fields[1] != command)
+      message += " (the error names " + fields[1] + ", not " + std::string(command) + ")";
+    return D::Done(MakeError(ErrorCode::kDevice, message), line->end);
   }
   if (fields.empty() || fields[0] != command)
     return D::Fail(Garbage(line->text, command), line->end);
@@ -279,6 +328,55 @@ Decoded<std::string> DecodeKeyenceReadSetting(std::string_view bytes, int sensor
   return D::Done(f[2], line.consumed);
 }
 
+std::string EncodeKeyenceDecimalQuery(int sensor_id, int data_number) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "FR,%02d,%03d\r\n", sensor_id, data_number);
+  return buf;
+}
+
+Decoded<int> DecodeKeyenceDecimalPoint(std::string_view bytes, int sensor_id, int data_number) {
+  using D = Decoded<int>;
+  auto line = DecodeKeyenceLine(bytes, "FR");
+  if (!line.complete() || !line.result->ok()) return Convert<int>(std::move(line));
+  const auto& f = line.result->value();
+  int id = -1, no = -1;
+  if (f.size() != 3 || !ParseInt(f[0], id) || !ParseInt(f[1], no) || id != sensor_id ||
+      no != data_number) {
+    return D::Fail(
+        MakeError(ErrorCode::kParse, "the FR reply does not echo ID " + std::to_string(sensor_id) +
+                                         " and data number " + std::to_string(data_number) +
+                                         " followed by the decimal position"),
+        line.consumed);
+  }
+  std::string_view places = f[2];
+  if (!places.empty() && places[0] == '+') places.remove_prefix(1);
+  int n = -1;
+  const bool digits_only = !places.empty() && places.size() <= 9 &&
+                           std::all_of(places.begin(), places.end(), [](char c) {
+                             return std::isdigit(static_cast<unsigned char>(c)) != 0;
+                           });
+  if (!digits_only || !ParseInt(places, n)) {
+    return D::Fail(MakeError(ErrorCode::kParse, "the FR reply's decimal position '" +
+                                                    PrintableBytes(f[2]) + "' is not a number"),
+                   line.consumed);
+  }
+  if (n > kEn1MaxDecimalPlaces) {
+    return D::Fail(MakeError(ErrorCode::kParse,
+                             "the FR reply gives " + std::to_string(n) +
+                                 " decimal places for sensor ID " + std::to_string(sensor_id) +
+                                 "; amplifiers have 0 to " + std::to_string(kEn1MaxDecimalPlaces) +
+                                 ", so no value of this unit can be trusted"),
+                   line.consumed);
+  }
+  return D::Done(n, line.consumed);
+}
+
+std::string EncodeKeyenceDecimalReply(int sensor_id, int data_number, int decimal_places) {
+  char buf[48];
+  std::snprintf(buf, sizeof(buf), "FR,%02d,%03d,+%09d\r\n", sensor_id, data_number, decimal_places);
+  return buf;
+}
+
 std::string EncodeKeyenceError(std::string_view command, int code) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "ER,%.*s,%03d\r\n", static_cast<int>(command.size()),
@@ -286,19 +384,55 @@ std::string EncodeKeyenceError(std::string_view command, int code) {
   return buf;
 }
 
+const std::vector<KeyenceErrorInfo>& KeyenceErrorCodes() {
+  static const std::vector<KeyenceErrorInfo> codes = {
+      {0, "invalid command error", "the unit does not know the command",
+       "check that the address belongs to a DL-EN1 and that its firmware supports the command"},
+      {20, "data length error", "the command did not arrive with the expected length",
+       "check that nothing else writes to the unit's connection (commands end with CR LF)"},
+      {21, "number of parameters error", "the command had the wrong number of parameters",
+       "the command format is wrong; report it with the command shown"},
+      {22, "parameter error",
+       "no amplifier with that ID or no such data number (also sent while the amplifiers start "
+       "up or are being reset)",
+       "check the IDs on the amplifiers and the sensor ID configured in drillcal; after a power-on "
+       "wait until the amplifiers show values and retry"},
+      {29, "communication error", "the unit detected a communication error",
+       "check the network cable and that the amplifiers are firmly attached to the unit"},
+      {31, "mode error", "the amplifier refuses the command in its current mode",
+       "put it back into measuring mode (leave the setting menu on the amplifier)"},
+      {65, "ID number error", "the ID in the command names no connected amplifier",
+       "check the IDs on the amplifiers and the sensor ID configured in drillcal"},
+      {66, "expansion line error", "the unit cannot reach the amplifiers over the expansion line",
+       "check that the amplifiers are attached to the unit and are of a series it supports"},
+      {67, "write control error", "the unit is not in a writable state",
+       "set the unit's read/write switch to R/W before writing settings"},
+      {255, "command format error", "the unit did not accept the command",
+       "check that the address belongs to a DL-EN1 and not to another device"},
+  };
+  return codes;
+}
+
+const KeyenceErrorInfo* FindKeyenceError(int code) {
+  for (const auto& e : KeyenceErrorCodes())
+    if (e.code == code) return &e;
+  return nullptr;
+}
+
+std::string KeyenceErrorName(int code) {
+  const KeyenceErrorInfo* e = FindKeyenceError(code);
+  return e != nullptr ? e->name : "unknown error";
+}
+
 std::string KeyenceErrorMeaning(int code) {
-  switch (code) {
-    case 255:
-      return "command format error (255): the unit did not accept the command";
-    case 22:
-      return "parameter error (022): no amplifier with that ID or no such data number; check the "
-             "IDs on the amplifiers";
-    case 31:
-      return "mode error (031): the amplifier refuses the command in its current mode; put it back "
-             "into measuring mode";
-    default:
-      return "error code " + std::to_string(code) + " (see the unit's manual)";
+  char number[16];
+  std::snprintf(number, sizeof(number), "%03d", code);
+  const KeyenceErrorInfo* e = FindKeyenceError(code);
+  if (e == nullptr) {
+    return "error code " + std::string(number) +
+           " (not in drillcal's list of DL-EN1 codes; look it up in the unit's manual)";
   }
+  return std::string(e->name) + " (" + number + "): " + e->cause + "; " + e->check;
 }
 
 }  // namespace drillcal::devices

@@ -1,5 +1,8 @@
 #include "devices/laser/keyence_laser.h"
 
+#include <cmath>
+#include <cstdio>
+
 namespace drillcal::devices {
 namespace {
 
@@ -33,25 +36,22 @@ Result<LaserReading> PickKeyenceReading(const std::vector<KeyenceValue>& values,
                                                " was configured; check the amplifier IDs");
   }
   const KeyenceValue& v = values[sensor_id - 1];
+  LaserReading r;
   switch (v.kind) {
     case KeyenceValueKind::kValue:
+      if (!std::isfinite(v.value_mm)) break;
       return LaserReading::Ok(v.value_mm, sensor_id);
     case KeyenceValueKind::kOverRange:
-      return LaserReading::OutOfRange(true, sensor_id);
     case KeyenceValueKind::kUnderRange:
-      return LaserReading::OutOfRange(false, sensor_id);
+      r = LaserReading::OutOfRange(v.kind == KeyenceValueKind::kOverRange, sensor_id);
+      r.detail = KeyenceSpecialValueMessage(v.kind, v.text);
+      return r;
     case KeyenceValueKind::kInvalid:
-      return LaserReading::Failure(
-          "the amplifier reports an invalid value (" + v.text +
-              "); check that the sensor head is connected and the amplifier is measuring",
-          sensor_id);
     case KeyenceValueKind::kError:
-      break;
+      return LaserReading::Failure(KeyenceSpecialValueMessage(v.kind, v.text), sensor_id);
   }
-  return LaserReading::Failure(
-      "the amplifier reports an error (" + v.text +
-          "); check the sensor head, its cable and the amplifier's display for an alarm",
-      sensor_id);
+  return LaserReading::Failure(KeyenceSpecialValueMessage(KeyenceValueKind::kError, v.text),
+                               sensor_id);
 }
 
 KeyenceDlEn1Laser::KeyenceDlEn1Laser(HostPort endpoint, KeyenceLaserOptions options,
@@ -62,23 +62,33 @@ KeyenceDlEn1Laser::KeyenceDlEn1Laser(HostPort endpoint, KeyenceLaserOptions opti
                this) {}
 
 Pending<LaserReading> KeyenceDlEn1Laser::Read(int timeout_ms) {
-  const En1Format format = options_.format;
   const int id = options_.sensor_id;
-  const std::string where = label();
-  std::function<Decoded<LaserReading>(std::string_view)> decode = [format, id,
-                                                                   where](std::string_view bytes) {
-    auto d = DecodeEn1M0(bytes, format);
-    if (!d.complete()) return Decoded<LaserReading>::More();
-    if (!d.result->ok()) return Decoded<LaserReading>::Fail(d.result->error(), d.consumed);
-    auto r = PickKeyenceReading(d.result->value(), id);
-    if (!r.ok())
-      return Decoded<LaserReading>::Done(MakeError(ErrorCode::kDevice, r.error().message),
-                                         d.consumed);
-    return Decoded<LaserReading>::Done(*r, d.consumed);
+  const QDeadlineTimer deadline = channel_.Deadline(timeout_ms);
+  std::function<Decoded<int>(std::string_view)> decode_places = [id](std::string_view bytes) {
+    return DecodeKeyenceDecimalPoint(bytes, id);
   };
-  return channel_.Exchange<LaserReading>(EncodeKeyenceCommand("M0"), std::move(decode),
-                                         "reading the distance (M0)",
-                                         channel_.Deadline(timeout_ms));
+  char what[64];
+  std::snprintf(what, sizeof(what), "reading the decimal position of sensor ID %d (FR)", id);
+  Pending<int> places = channel_.Exchange<int>(EncodeKeyenceDecimalQuery(id),
+                                               std::move(decode_places), what, deadline);
+  const En1Format base = options_.format;
+  return places.AndThen(this, [this, id, base, deadline](const int& decimal_places) {
+    En1Format format = base;
+    format.decimal_places = decimal_places;
+    std::function<Decoded<LaserReading>(std::string_view)> decode = [format,
+                                                                     id](std::string_view bytes) {
+      auto d = DecodeEn1M0(bytes, format);
+      if (!d.complete()) return Decoded<LaserReading>::More();
+      if (!d.result->ok()) return Decoded<LaserReading>::Fail(d.result->error(), d.consumed);
+      auto r = PickKeyenceReading(d.result->value(), id);
+      if (!r.ok())
+        return Decoded<LaserReading>::Done(MakeError(ErrorCode::kDevice, r.error().message),
+                                           d.consumed);
+      return Decoded<LaserReading>::Done(*r, d.consumed);
+    };
+    return channel_.Exchange<LaserReading>(EncodeKeyenceCommand("M0"), std::move(decode),
+                                           "reading the distance (M0)", deadline);
+  });
 }
 
 KeyenceDlRs1aLaser::KeyenceDlRs1aLaser(SerialPortSettings port, KeyenceLaserOptions options,

@@ -1,6 +1,9 @@
 #pragma once
 // Keyence IL laser sensors through a DL-EN1 (TCP, default port 64000) or a DL-RS1A (RS-232C,
-// 9600 8N1 by default) unit; each Read sends M0 and picks the configured amplifier's value.
+// 9600 8N1 by default) unit; each Read sends M0 and picks the configured amplifier's value. The
+// DL-EN1 values carry no decimal point: before every M0 the DL-EN1 client asks the unit for the
+// decimal position of the amplifier's value ("FR,<id>,037"), so a changed display resolution on the
+// amplifier can never scale a reading silently.
 
 #include "devices/common/endpoint.h"
 #include "devices/laser/keyence_codec.h"
@@ -15,7 +18,9 @@ namespace drillcal::devices {
 struct KeyenceLaserOptions {
   int sensor_id = 1;      // amplifier ID 01.. (position of the value in the M0 reply)
   int timeout_ms = 1000;  // the units answer within ~1 s
-  En1Format format;       // DL-EN1 only: decimal places of the values
+  // DL-EN1 only: which special-value sets count. `format.decimal_places` is NOT used by the
+  // DL-EN1 client: it reads the decimal position from the unit (FR) for every reading.
+  En1Format format;
 };
 
 // An IL sensor behind a DL-EN1 Ethernet unit (TCP).
@@ -50,6 +55,8 @@ class KeyenceDlRs1aLaser : public LaserSensor {
 };
 
 // The reading of amplifier `sensor_id` among the values of an M0 reply; a missing ID is an error.
+// Special values become statuses whose detail names the code and what to check
+// (KeyenceSpecialValueMessage), never a distance.
 Result<LaserReading> PickKeyenceReading(const std::vector<KeyenceValue>& values, int sensor_id);
 
 }  // namespace drillcal::devices

@@ -1,6 +1,12 @@
 #include "devices/laser/keyence_codec.h"
 
+#include "devices/common/device_error.h"
+
 #include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 using namespace drillcal;
 using namespace drillcal::devices;
@@ -161,5 +167,173 @@ TEST_CASE("DL-RS1A values keep the decimal point, +EEE.EE and nines are special"
     auto back = ParseRs1aValue(FormatRs1aValue(mm, 3, 2));
     REQUIRE(back.ok());
     CHECK(back->value_mm == Approx(mm).margin(1e-9));
+  }
+}
+
+TEST_CASE("DL-EN1 FR query reads the decimal position of a sensor's value") {
+  CHECK(EncodeKeyenceDecimalQuery(1) == "FR,01,037\r\n");
+  CHECK(EncodeKeyenceDecimalQuery(12, 38) == "FR,12,038\r\n");
+  CHECK(EncodeKeyenceDecimalReply(1, 37, 3) == "FR,01,037,+000000003\r\n");
+  for (auto [reply, places] :
+       {std::pair{"FR,01,037,+000000003\r\n", 3}, std::pair{"FR,01,037,2\r\n", 2},
+        std::pair{"FR,01,037,01\r\n", 1}, std::pair{"FR,1,37,0\r\n", 0},
+        std::pair{"FR,01,037,+000000005\r\n", 5}}) {
+    INFO(reply);
+    auto d = DecodeKeyenceDecimalPoint(reply, 1);
+    REQUIRE(d.complete());
+    REQUIRE(d.result->ok());
+    CHECK(d.result->value() == places);
+    CHECK(d.consumed == std::string(reply).size());
+  }
+  const std::string reply = EncodeKeyenceDecimalReply(2, 37, 2);
+  for (size_t cut = 0; cut < reply.size(); ++cut) {
+    INFO(cut);
+    CHECK_FALSE(DecodeKeyenceDecimalPoint(reply.substr(0, cut), 2).complete());
+  }
+  REQUIRE(DecodeKeyenceDecimalPoint(reply, 2).result->value() == 2);
+}
+
+TEST_CASE("DL-EN1 FR replies that cannot be trusted are errors, never a decimal position") {
+  struct Case {
+    const char* reply;
+    ErrorCode code;
+    const char* words;
+  };
+  const Case cases[] = {
+      {"FR,01,037,+000000007\r\n", ErrorCode::kParse, "7 decimal places"},
+      {"FR,01,037,9\r\n", ErrorCode::kParse, "0 to 5"},
+      {"FR,01,037,x\r\n", ErrorCode::kParse, "'x' is not a number"},
+      {"FR,01,037,-1\r\n", ErrorCode::kParse, "not a number"},
+      {"FR,01,037,\r\n", ErrorCode::kParse, "not a number"},
+      {"FR,01,037,+0000000003\r\n", ErrorCode::kParse, "not a number"},
+      {"FR,01,037\r\n", ErrorCode::kParse, "does not echo"},  // truncated: no value
+      {"FR,02,037,3\r\n", ErrorCode::kParse, "does not echo ID 1"},
+      {"FR,01,038,3\r\n", ErrorCode::kParse, "data number 37"},
+      {"M0,+000012345\r\n", ErrorCode::kParse, "not a Keyence reply"},
+      {"ER,FR,022\r\n", ErrorCode::kDevice, "parameter error (022)"},
+      {"ER,FR,031\r\n", ErrorCode::kDevice, "mode error (031)"},
+      {"\xff\xfe#?", ErrorCode::kParse, "not a Keyence reply"},
+  };
+  for (const auto& c : cases) {
+    INFO(PrintableBytes(c.reply));
+    auto d = DecodeKeyenceDecimalPoint(c.reply, 1);
+    REQUIRE(d.complete());
+    REQUIRE_FALSE(d.result->ok());
+    CHECK(d.result->error().code == c.code);
+    INFO(d.result->error().message);
+    CHECK(d.result->error().message.find(c.words) != std::string::npos);
+  }
+}
+
+TEST_CASE("DL-EN1 values scale with the decimal position the unit reports") {
+  const std::string reply = "M0,+000012345\r\n";
+  const double expected[] = {12345.0, 1234.5, 123.45, 12.345, 1.2345, 0.12345};
+  for (int places = 0; places <= kEn1MaxDecimalPlaces; ++places) {
+    INFO(places);
+    auto d = DecodeEn1M0(reply, En1Format{places, true});
+    REQUIRE(d.result->ok());
+    CHECK(d.result->value()[0].value_mm == Approx(expected[places]).epsilon(1e-12));
+    const double mm = 123.456;
+    auto back = ParseEn1Value(FormatEn1Value(mm, En1Format{places, true}), En1Format{places, true});
+    REQUIRE(back.ok());
+    CHECK(back->value_mm == Approx(mm).margin(0.5 * std::pow(10.0, -places) + 1e-12));
+  }
+}
+
+TEST_CASE("DL-EN1 special values carry a message saying what to check and no number") {
+  struct Case {
+    const char* field;
+    KeyenceValueKind kind;
+    const char* words;
+  };
+  const Case cases[] = {
+      {"+100000000", KeyenceValueKind::kError, "alarm"},
+      {"+099999999", KeyenceValueKind::kOverRange, "too far"},
+      {"-099999999", KeyenceValueKind::kUnderRange, "too close"},
+      {"-099999998", KeyenceValueKind::kInvalid, "warming up"},
+      {"+000099999", KeyenceValueKind::kOverRange, "measuring range"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.field);
+    for (int places : {0, 2, 3, 5}) {
+      auto v = ParseEn1Value(c.field, En1Format{places, true});
+      REQUIRE(v.ok());
+      CHECK(v->kind == c.kind);
+      CHECK(std::isnan(v->value_mm));  // 99999.999 mm would be a silently wrong reading
+    }
+    const std::string m = KeyenceSpecialValueMessage(c.kind, c.field);
+    CHECK(m.find(c.field) != std::string::npos);
+    CHECK(m.find(c.words) != std::string::npos);
+    CHECK(m.find(KeyenceValueKindName(c.kind)) == 0);
+  }
+  CHECK(KeyenceSpecialValueMessage(KeyenceValueKind::kInvalid, "-099999998")
+            .find("no light returns") != std::string::npos);
+  CHECK(KeyenceSpecialValueMessage(KeyenceValueKind::kError, "+100000000").find("sensor head") !=
+        std::string::npos);
+}
+
+TEST_CASE("DL-EN1 truncated or malformed value fields are refused with the reason") {
+  for (const char* field : {"+0000123", "-00001", "+", "+00001234567"}) {
+    INFO(field);
+    auto v = ParseEn1Value(field, En1Format{});
+    REQUIRE_FALSE(v.ok());
+    CHECK(v.error().code == ErrorCode::kParse);
+    CHECK(v.error().message.find("truncated or corrupted") != std::string::npos);
+  }
+  for (const char* field : {"", "000012345", "+00001.345", "+0000x2345", " +000012345"}) {
+    INFO(field);
+    auto v = ParseEn1Value(field, En1Format{});
+    REQUIRE_FALSE(v.ok());
+    CHECK(v.error().message.find("sign and 9 digits") != std::string::npos);
+  }
+  auto m0 = DecodeEn1M0("M0,+000012345,+00001\r\n", En1Format{});
+  REQUIRE(m0.complete());
+  REQUIRE_FALSE(m0.result->ok());
+  CHECK(m0.result->error().message.find("'+00001'") != std::string::npos);
+  auto beyond = ParseEn1Value("+100020000", En1Format{});
+  REQUIRE_FALSE(beyond.ok());
+  CHECK(beyond.error().message.find("beyond the range codes") != std::string::npos);
+}
+
+TEST_CASE("DL-EN1 ER codes each have a name and a message, unknown codes keep their number") {
+  std::vector<int> seen;
+  for (const auto& e : KeyenceErrorCodes()) {
+    INFO(e.code);
+    seen.push_back(e.code);
+    char line[32];
+    std::snprintf(line, sizeof(line), "ER,M0,%03d\r\n", e.code);
+    CHECK(EncodeKeyenceError("M0", e.code) == line);
+    auto d = DecodeEn1M0(line, En1Format{});
+    REQUIRE(d.complete());
+    REQUIRE_FALSE(d.result->ok());
+    CHECK(d.result->error().code == ErrorCode::kDevice);
+    const std::string& m = d.result->error().message;
+    char number[8];
+    std::snprintf(number, sizeof(number), "(%03d)", e.code);
+    CHECK(m.find(std::string(e.name) + " " + number) != std::string::npos);
+    CHECK(m.find(e.check) != std::string::npos);
+    CHECK(KeyenceErrorName(e.code) == e.name);
+    CHECK(FindKeyenceError(e.code) == &e);
+  }
+  for (int code : {0, 20, 21, 22, 29, 31, 65, 66, 67, 255})
+    CHECK(std::find(seen.begin(), seen.end(), code) != seen.end());
+  CHECK(KeyenceErrorName(31) == "mode error");
+  CHECK(KeyenceErrorName(99) == "unknown error");
+  CHECK(FindKeyenceError(99) == nullptr);
+  auto unknown = DecodeEn1M0("ER,M0,099\r\n", En1Format{});
+  REQUIRE_FALSE(unknown.result->ok());
+  CHECK(unknown.result->error().code == ErrorCode::kDevice);
+  CHECK(unknown.result->error().message.find("error code 099") != std::string::npos);
+  CHECK(unknown.result->error().message.find("manual") != std::string::npos);
+  auto other = DecodeEn1M0("ER,SR,022\r\n", En1Format{});
+  REQUIRE_FALSE(other.result->ok());
+  CHECK(other.result->error().message.find("names SR, not M0") != std::string::npos);
+  for (const char* bad : {"ER\r\n", "ER,M0\r\n", "ER,M0,abc\r\n", "ER,M0,-1\r\n", "ER,M0,\r\n"}) {
+    INFO(bad);
+    auto d = DecodeEn1M0(bad, En1Format{});
+    REQUIRE(d.complete());
+    REQUIRE_FALSE(d.result->ok());
+    CHECK(d.result->error().code == ErrorCode::kParse);
+    CHECK(d.result->error().message.find("malformed error reply") != std::string::npos);
   }
 }
