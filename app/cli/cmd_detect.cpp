@@ -22,6 +22,10 @@ struct Args {
   double max_radius = HoleDetectorOptions{}.max_radius_px;
   std::string polarity = "auto";
   std::string roi;
+  double min_contrast = HoleDetectorOptions{}.min_contrast_grey;
+  double min_axis_ratio = HoleDetectorOptions{}.min_axis_ratio;
+  double max_model_error = HoleDetectorOptions{}.max_model_error;
+  bool circle = false;
   bool json = false;
 };
 
@@ -70,6 +74,10 @@ int Run(const Args& a) {
   auto pol = ParseHolePolarity(a.polarity);
   if (!pol) return ReportError(pol.error());
   o.polarity = *pol;
+  o.min_contrast_grey = a.min_contrast;
+  o.min_axis_ratio = a.min_axis_ratio;
+  o.max_model_error = a.max_model_error;
+  o.fit_ellipse = !a.circle;
   if (!a.roi.empty()) {
     auto roi = ParseRoi(a.roi);
     if (!roi) return ReportError(roi.error());
@@ -142,6 +150,22 @@ void Setup(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   sub->add_option("--roi", args->roi,
                   "region of interest X,Y,W,H in pixels (default: whole image)");
+  sub->add_option("--min-contrast", args->min_contrast,
+                  "smallest grey difference between a hole and the plate around it")
+      ->check(NonNegative("grey levels"))
+      ->capture_default_str();
+  sub->add_option("--min-axis-ratio", args->min_axis_ratio,
+                  "smallest minor/major axis ratio of a hole's ellipse, in (0, 1] (an anamorphic "
+                  "or half-height frame needs about 0.45, a view tilted by t degrees cos(t))")
+      ->check(CLI::Range(1e-6, 1.0))
+      ->capture_default_str();
+  sub->add_option("--max-model-error", args->max_model_error,
+                  "largest RMS misfit of a hole's edge beyond the image noise, as a fraction of "
+                  "its contrast (higher admits rougher holes)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  sub->add_flag("--circle", args->circle,
+                "refine each hole as a circle (3 parameters) instead of a general ellipse");
   sub->add_flag("--json", args->json,
                 "print one JSON object: holes [{x, y, r, score, sigma, ...}] in px (centre of the "
                 "top-left pixel "

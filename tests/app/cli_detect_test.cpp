@@ -6,6 +6,9 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 namespace drillcal {
 namespace {
 
@@ -87,6 +90,48 @@ TEST_CASE("detect prints an empty list for no hole and exits 2 on bad files and 
   CHECK(pol.exit_code == 2);
   std::remove(empty.c_str());
   std::remove(text.c_str());
+}
+
+TEST_CASE("detect on an anamorphic frame: half-height holes need --min-axis-ratio", "[cli]") {
+  // A frame squeezed to half its height (interlaced or anamorphic capture): round holes are
+  // ellipses of axis ratio 0.5, just outside the default 0.5 once blur widens the minor axis less
+  // than the major; --min-axis-ratio 0.4 admits them, --circle refuses to bend them.
+  RenderSpec s;
+  s.width = 320;
+  s.height = 120;
+  s.noise_sigma = 2;
+  s.holes.push_back({{80.4, 60.2}, 24, 11, 0, 40});
+  s.holes.push_back({{230.6, 58.7}, 24, 11, 0, 40});
+  const std::string png = WriteImage(s, "anamorphic.png");
+  auto def = testing::RunProgram("drillcal-cli", {"detect", png, "--json"});
+  REQUIRE(def.exit_code == 0);
+  CHECK(nlohmann::json::parse(def.out)["holes"].empty());
+  auto r =
+      testing::RunProgram("drillcal-cli", {"detect", png, "--min-axis-ratio", "0.4", "--json"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["holes"].size() == 2);
+  for (const RenderHole& t : s.holes) {
+    double best = 1e9;
+    for (const auto& h : j["holes"])
+      best = std::min(best, std::hypot(h["x"].get<double>() - t.centre_px.x(),
+                                       h["y"].get<double>() - t.centre_px.y()));
+    CHECK(best < 0.05);
+  }
+  // Out of range and malformed values are refused by name.
+  auto bad = testing::RunProgram("drillcal-cli", {"detect", png, "--min-axis-ratio", "1.5"});
+  CHECK(bad.exit_code != 0);
+  CHECK(bad.err.find("min-axis-ratio") != std::string::npos);
+  auto nan = testing::RunProgram("drillcal-cli", {"detect", png, "--max-model-error", "nan"});
+  CHECK(nan.exit_code != 0);
+  // The other detector options are accepted.
+  auto all = testing::RunProgram("drillcal-cli",
+                                 {"detect", png, "--min-axis-ratio", "0.4", "--min-contrast", "20",
+                                  "--max-model-error", "0.06", "--json"});
+  REQUIRE(all.exit_code == 0);
+  CHECK(nlohmann::json::parse(all.out)["holes"].size() == 2);
+  std::remove(png.c_str());
 }
 
 }  // namespace drillcal

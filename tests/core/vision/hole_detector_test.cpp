@@ -5,7 +5,9 @@
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace drillcal {
 namespace {
@@ -327,6 +329,67 @@ TEST_CASE("holes close to each other do not disturb each other", "[detector]") {
     const DetectedHole* h = Near(*r, t.centre_px);
     REQUIRE(h);
     CHECK((h->centre_px - t.centre_px).norm() < 0.05);
+  }
+}
+
+TEST_CASE("crisp dots on a saturated background: clipped pixels do not make a hole 'not circular'",
+          "[detector]") {
+  // Black dots on a white background exposed beyond 255 (clipped at 0 and 255) with edges sharper
+  // than a pixel, as a crisp anti-aliased render or an over-exposed back-lit plate gives: a 7 x 5
+  // grid of radius 9 px, also gamma-encoded (2.2) as image tools write anti-aliased edges. Issue
+  // 14 reports 0 of 44 found on a third-party render of this kind; these renders do not reproduce
+  // it (all found, centres within 0.01 px): the test pins that.
+  for (const auto& [blur, bg, hole, gamma] :
+       {std::tuple{0.2, 330.0, -60.0, 1.0}, std::tuple{0.3, 255.0, 0.0, 1.0},
+        std::tuple{0.5, 400.0, -100.0, 1.0}, std::tuple{0.7, 900.0, -400.0, 1.0},
+        std::tuple{0.2, 255.0, 0.0, 2.2}, std::tuple{0.5, 255.0, 0.0, 2.2},
+        std::tuple{1.0, 255.0, 0.0, 2.2}}) {
+    RenderSpec s = Plate(420, 320);
+    s.blur_sigma_px = blur;
+    s.background = bg;
+    s.noise_sigma = 0;
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; j < 5; ++j)
+        s.holes.push_back({{40.37 + 55.1 * i, 42.81 + 58.3 * j}, 9.0, 9.0, 0, hole});
+    double worst_residual = 0, worst_error = 0;
+    cv::Mat img = Render(s);
+    if (gamma != 1.0) {
+      // An sRGB-like encoding of the linear render (as image tools write anti-aliased edges).
+      auto lin = RenderExpectedImage(s);
+      REQUIRE(lin.ok());
+      img.create(lin->size(), CV_8UC1);
+      for (int y = 0; y < img.rows; ++y)
+        for (int x = 0; x < img.cols; ++x) {
+          const double v = std::clamp(lin->at<double>(y, x) / 255.0, 0.0, 1.0);
+          img.at<uint8_t>(y, x) =
+              static_cast<uint8_t>(std::lround(255.0 * std::pow(v, 1.0 / gamma)));
+        }
+    }
+    auto r = DetectHoles(img, Range(5, 15));
+    REQUIRE(r.ok());
+    INFO("gamma " << gamma << " blur " << blur << " background " << bg << " hole " << hole
+                  << ": found " << r->holes.size() << ", rejected " << r->rejected.size());
+    CHECK(r->holes.size() == s.holes.size());
+    for (const RenderHole& t : s.holes) {
+      const DetectedHole* h = Near(*r, t.centre_px);
+      REQUIRE(h);
+      CHECK((h->centre_px - t.centre_px).norm() < 0.05);
+      // Gamma and an asymmetric clip move the 50 % grey level of an edge: the radius is as the
+      // image shows it (8.79 px at 900 / -400, 8.56 px with gamma 2.2 and blur 0.5).
+      CHECK(h->radius_px == Approx(t.a_px).margin(gamma == 1.0 ? 0.3 : 1.0));
+      CHECK(std::isfinite(h->sigma_px));
+      worst_residual = std::max(worst_residual, h->residual_grey);
+      worst_error = std::max(worst_error, (h->centre_px - t.centre_px).norm());
+    }
+    // The edge model is not clipped; a clipped edge is fitted as a sharper one (residual up to
+    // ~4 grey at 400 / -100). Censoring the clipped pixels in the fit was tried (2026-12-22): it
+    // lowered that residual to 0.4 grey but lost 6 of 35 holes at 900 / -400, where almost every
+    // band pixel is clipped and the levels and the blur are no longer determined.
+    // Measured (2026-12-22): worst residual 3.7 / 0.5 / 4.0 / 3.6 grey and worst centre error
+    // 0.009 / 0.002 / 0.008 / 0.034 px for the linear cases, 1.8 / 0.7 / 0.8 grey and <= 0.002 px
+    // with gamma.
+    CHECK(worst_residual < 6.0);
+    CHECK(worst_error < 0.05);
   }
 }
 
