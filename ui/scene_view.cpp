@@ -119,10 +119,12 @@ void SceneView::updateMagnificationLabel() {
         std::abs(magnification_box_->itemData(best).toDouble() - magnification_))
       best = i;
   magnification_box_->setCurrentIndex(best);
-  legend_->setText(tr("<span style='color:%1'>&#9679;</span> measured (fit) &nbsp; "
-                      "<span style='color:%2'>&#9679;</span> measured (check) &nbsp; "
-                      "<span style='color:%3'>&#9675;</span> nominal &nbsp; "
-                      "<span style='color:%4'>&#10132;</span> residuals x%5")
+  // Each legend item is kept on one line (non-breaking spaces): a narrow view wraps between
+  // items, never inside one (the magnification alone on a line read as a stray label).
+  legend_->setText(tr("<span style='color:%1'>&#9679;</span>&nbsp;measured&nbsp;(fit) &nbsp; "
+                      "<span style='color:%2'>&#9679;</span>&nbsp;measured&nbsp;(check) &nbsp; "
+                      "<span style='color:%3'>&#9675;</span>&nbsp;nominal &nbsp; "
+                      "<span style='color:%4'>&#10132;</span>&nbsp;residuals&nbsp;x%5")
                        .arg(ColourHex(SceneColours::kMeasuredFit),
                             ColourHex(SceneColours::kMeasuredCheck),
                             ColourHex(SceneColours::kNominal), ColourHex(SceneColours::kResidual))

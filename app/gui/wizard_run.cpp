@@ -103,6 +103,19 @@ bool RunWizardOnVirtualCell(ui::MainWindow& window, ui::Wizard& wizard,
     window.goToStep(steps[i]);
     auto* page = qobject_cast<ui::StepPage*>(window.stepPage(steps[i]));
     if (page == nullptr) return fail(QStringLiteral("Step %1 has no wizard page.").arg(i + 1));
+    auto* base = qobject_cast<ui::BaseDetectionPage*>(page);
+    if (base != nullptr && on_dialog) {
+      // The two-hole frame's page too (photographed as the window), then the three-hole run the
+      // export uses.
+      base->setChoice(workflow::BaseChoice::kTwoHole);
+      page->measureButton()->click();
+      if (!WaitFor([&] { return !page->isBusy(); }, step_timeout_ms))
+        return fail(QStringLiteral("Step 4 (two-hole) did not finish in time."));
+      if (!page->acceptance())
+        return fail(QStringLiteral("Step 4 (two-hole) failed: %1").arg(page->message()));
+      on_dialog(&window, QStringLiteral("04_4_base_two_hole"));
+      base->setChoice(workflow::BaseChoice::kThreeHole);
+    }
     page->measureButton()->click();
     if (!WaitFor([&] { return !page->isBusy(); }, step_timeout_ms))
       return fail(QStringLiteral("Step %1 did not finish in time.").arg(i + 1));

@@ -29,11 +29,14 @@ TEST_CASE("drillcal --screenshots DIR writes a PNG of every screen and exits") {
   REQUIRE(p.exitCode() == 0);
   const QStringList listed =
       QString::fromLocal8Bit(p.readAllStandardOutput()).split('\n', Qt::SkipEmptyParts);
-  const QStringList expected = {
-      "00_start",           "01_1_position",         "02_2_direction",     "03_3_laser",
-      "04_4_base",          "05_5_export",           "06_review",          "00_start_with_resume",
-      "settings_devices",   "widget_scene_view",     "widget_camera_view", "widget_laser_fit",
-      "widget_frame_trend", "widget_scene_no_opengl"};
+  const QStringList expected = {"00_start",           "01_1_position",
+                                "02_2_direction",     "03_3_laser",
+                                "04_4_base",          "05_5_export",
+                                "06_review",          "00_start_with_resume",
+                                "settings_devices",   "widget_scene_view",
+                                "widget_camera_view", "widget_laser_fit",
+                                "widget_frame_trend", "widget_scene_no_opengl",
+                                "04_4_base_two_hole"};
   for (const QString& name : expected) {
     const QString path = QDir(dir.path()).filePath(name + ".png");
     INFO(path.toStdString());
