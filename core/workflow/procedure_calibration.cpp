@@ -148,6 +148,19 @@ Result<std::pair<Capture, PlateIdentification>> CapturePlate(CellIo& io, const C
 
 }  // namespace
 
+namespace {
+// The spindle offset's standard uncertainty per axis in the budget: the plate image fixes the
+// spindle in the view, so a robot position error at that pose moves the plate in the image by as
+// much (per axis) and a tilt by the safety height times the angle, on top of the fit's own sigma
+// (radial, so / sqrt(2) per axis).
+double SpindleSigmaPerAxisMm(const CellConfig& cfg, const PositionCalibrationSummary& pos) {
+  const RobotUncertainty robot = detail::DeclaredRobot(cfg);
+  const double sp = robot.PositionSigmaMm(),
+               tilt = cfg.safety_height_mm * DegToRad(robot.orientation_sigma_deg);
+  return std::sqrt(0.5 * pos.sigma_spindle_mm * pos.sigma_spindle_mm + sp * sp + tilt * tilt);
+}
+}  // namespace
+
 Result<PositionStepResult> RunPositionCalibration(CellIo& io, const CellConfig& cfg,
                                                   MeasurementSink& sink) {
   if (auto s = cfg.Validate(); !s) return s.error();
@@ -183,6 +196,13 @@ Result<PositionStepResult> RunPositionCalibration(CellIo& io, const CellConfig& 
   if (!pos) return pos.error();
   r.position = *pos;
   r.acceptance = AcceptPosition(r.identification, r.scale, r.position, cfg.plate.holes.size());
+  // What the budget carries for the spindle offset is more than the image fit's sigma: the robot's
+  // error at this one pose enters it in full. Said here, so the number the technician reads with
+  // the step is the one the frame's prediction uses.
+  r.acceptance.reasons.push_back(
+      Format("in the uncertainty budget the spindle offset is uncertain by %.4f mm per axis (the "
+             "image fit with the robot's repeatability and tilt at the plate pose)",
+             SpindleSigmaPerAxisMm(cfg, r.position)));
   return r;
 }
 
@@ -443,14 +463,10 @@ HeadUncertainty AssembleHeadUncertainty(const CellConfig& cfg, const PositionSte
   // The robot's own scatter enters every calibration value measured from a robot pose; the
   // steps' sigmas come from their image or reading residuals only (docs/UNCERTAINTY.md).
   const RobotUncertainty robot = detail::DeclaredRobot(cfg);
-  const double sp = robot.PositionSigmaMm(), so = DegToRad(robot.orientation_sigma_deg);
+  const double sp = robot.PositionSigmaMm();
   HeadUncertainty u;
   u.px_per_mm = pos.scale.sigma_px_per_mm;
-  // The plate image fixes the spindle in the view: a robot position error at that pose moves the
-  // plate in the image by as much (per axis), a tilt by the safety height times the angle.
-  const double tilt = cfg.safety_height_mm * so;
-  u.spindle_mm = std::sqrt(0.5 * pos.position.sigma_spindle_mm * pos.position.sigma_spindle_mm +
-                           sp * sp + tilt * tilt);
+  u.spindle_mm = SpindleSigmaPerAxisMm(cfg, pos.position);
   // The direction step's sigma already holds the declared robot per move (its position error at
   // the move's two poses and its turn at each hole's place). Only when it has none (a single hole
   // displacement): each move's displacement carries two poses' scatter (sqrt(2) sp per axis), so

@@ -93,10 +93,11 @@ Acceptance AcceptPosition(const PlateIdentification& id, const PlateScaleSummary
             Format("the spindle position is uncertain by %.3f mm", pos.sigma_spindle_mm));
   }
   if (a.verdict == Verdict::kGreen) {
-    a.reasons.insert(a.reasons.begin(), Format("all %zu plate holes identified; scale %.3f px/mm, "
-                                               "spindle at (%.3f, %.3f) mm +/- %.3f mm",
-                                               found, scale.px_per_mm, pos.spindle_in_visual_mm.x(),
-                                               pos.spindle_in_visual_mm.y(), pos.sigma_spindle_mm));
+    a.reasons.insert(a.reasons.begin(),
+                     Format("all %zu plate holes identified; scale %.3f px/mm, "
+                            "spindle at (%.3f, %.3f) mm +/- %.4f mm from the image fit",
+                            found, scale.px_per_mm, pos.spindle_in_visual_mm.x(),
+                            pos.spindle_in_visual_mm.y(), pos.sigma_spindle_mm));
   }
   return a;
 }

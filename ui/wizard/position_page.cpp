@@ -41,7 +41,7 @@ void PositionPage::showResult(const workflow::PositionStepResult& r) {
       tr("<table cellpadding='3'>"
          "<tr><td><b>Pixel scale</b></td><td>%1 &plusmn; %2 px/mm</td></tr>"
          "<tr><td><b>Spindle position</b> (visual frame)</td><td>X %3 &nbsp;Y %4 mm &plusmn; %5 "
-         "mm</td></tr>"
+         "mm (image fit)</td></tr>"
          "<tr><td>Spindle by the paper's eq. 1</td><td>X %6 &nbsp;Y %7 mm</td></tr>"
          "<tr><td>Plate rotation in view</td><td>%8 deg</td></tr>"
          "<tr><td>Fit RMS</td><td>%9 mm (scale pairs %10 px)</td></tr>"
