@@ -25,7 +25,20 @@ ChannelOptions KvpChannelOptions(const KvpClientOptions& o) {
 }  // namespace
 
 KukaVarProxyClient::KukaVarProxyClient(HostPort endpoint, KvpClientOptions options, QObject* parent)
-    : QObject(parent), channel_(std::move(endpoint), KvpChannelOptions(options), this) {}
+    : QObject(parent),
+      options_(options),
+      channel_(std::move(endpoint), KvpChannelOptions(options), this) {
+  keepalive_.setSingleShot(true);
+  connect(&keepalive_, &QTimer::timeout, this, &KukaVarProxyClient::OnKeepalive);
+}
+
+void KukaVarProxyClient::OnKeepalive() {
+  // Only an open connection is kept alive: a PING never opens one (nor takes a client slot).
+  if (!channel_.IsConnected()) return;
+  ++keepalives_sent_;
+  // The answer is not needed: a failed PING drops the connection and the next request reopens it.
+  (void)Exchange(KvpRequest{0, KvpFunction::kRead, "PING", ""}, Deadline());
+}
 
 Pending<std::string> KukaVarProxyClient::Read(const std::string& name, QDeadlineTimer deadline) {
   return Exchange(KvpRequest{0, KvpFunction::kRead, name, ""}, deadline);
@@ -49,6 +62,7 @@ Pending<std::string> KukaVarProxyClient::Exchange(KvpRequest request, QDeadlineT
         ErrorCode::kInvalidArgument, "an empty value cannot be written to " + request.name));
   }
   request.id = next_id_++;
+  if (options_.keepalive_ms > 0) keepalive_.start(options_.keepalive_ms);
   auto bytes = EncodeKvpRequest(request);
   if (!bytes.ok()) return Pending<std::string>::Ready(bytes.error());
   const uint16_t id = request.id;
@@ -65,9 +79,9 @@ Pending<std::string> KukaVarProxyClient::Exchange(KvpRequest request, QDeadlineT
               ErrorCode::kDevice,
               is_write
                   ? "the controller refused the write (status 0): the variable does not exist, is "
-                    "write-protected "
-                    "(e.g. $POS_ACT) or the value does not fit its type; check the name and the "
-                    "value"
+                    "write-protected (e.g. $POS_ACT, $MODE_OP, $BASE outside a program) or the "
+                    "value does not fit its type or range (e.g. $OV_PRO 0..100); check the name "
+                    "and the value"
                   : "the controller reported a failed read (status 0); check the variable name"),
           d.consumed);
     }

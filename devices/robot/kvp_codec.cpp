@@ -20,6 +20,17 @@ Error Malformed(const std::string& why, std::string_view bytes) {
                                           PrintableBytes(std::string(bytes.substr(0, 32))) + "')");
 }
 
+std::string HexBytes(std::string_view b) {
+  static const char kDigits[] = "0123456789ABCDEF";
+  std::string out;
+  for (unsigned char c : b) {
+    if (!out.empty()) out += ' ';
+    out += kDigits[c >> 4];
+    out += kDigits[c & 15];
+  }
+  return out;
+}
+
 }  // namespace
 
 Result<std::string> EncodeKvpRequest(const KvpRequest& r) {
@@ -48,8 +59,9 @@ Result<std::string> EncodeKvpRequest(const KvpRequest& r) {
 
 std::string EncodeKvpReply(const KvpReply& r) {
   std::string out;
-  const size_t length = 1 + 2 + r.value.size() + 3;
-  DRILLCAL_CHECK(length <= 65535);
+  const size_t tail = r.length == KvpReplyLength::kCountsTail ? 3 : 0;
+  const size_t length = 1 + 2 + r.value.size() + tail;
+  DRILLCAL_CHECK(1 + 2 + r.value.size() + 3 <= 65535);
   PutU16(out, r.id);
   PutU16(out, length);
   out.push_back(static_cast<char>(r.function));
@@ -113,7 +125,7 @@ Decoded<KvpReply> DecodeKvpReply(std::string_view b, uint16_t expected_id,
   }
   if (b.size() < 5) return D::More();
   const size_t length = GetU16(b, 2);
-  if (length < 6)
+  if (length < 3)
     return D::Fail(Malformed("length field " + std::to_string(length) + " is too small", b),
                    b.size());
   if (static_cast<uint8_t>(b[4]) != static_cast<uint8_t>(expected_function)) {
@@ -123,26 +135,38 @@ Decoded<KvpReply> DecodeKvpReply(std::string_view b, uint16_t expected_id,
                   b),
         b.size());
   }
-  if (b.size() >= 7) {
-    const size_t value_len = GetU16(b, 5);
-    if (1 + 2 + value_len + 3 != length) {
-      return D::Fail(Malformed("value length " + std::to_string(value_len) +
-                                   " disagrees with message length " + std::to_string(length),
-                               b),
-                     b.size());
-    }
+  if (b.size() < 7) return D::More();
+  // The value length decides which convention the length field follows.
+  const size_t value_len = GetU16(b, 5);
+  if (length != 1 + 2 + value_len + 3 && length != 1 + 2 + value_len) {
+    return D::Fail(
+        Malformed("value length " + std::to_string(value_len) + " disagrees with message length " +
+                      std::to_string(length) + " (with or without the 3-byte tail counted)",
+                  b),
+        b.size());
   }
-  if (b.size() < 4 + length) return D::More();
+  const size_t tail = 7 + value_len;
+  const size_t total = tail + 3;
+  if (b.size() < total) return D::More();
   KvpReply r;
   r.id = expected_id;
   r.function = static_cast<uint8_t>(b[4]);
-  const size_t value_len = GetU16(b, 5);
   r.value = std::string(b.substr(7, value_len));
-  const size_t tail = 7 + value_len;
   r.tail_hi = static_cast<uint8_t>(b[tail]);
   r.tail_lo = static_cast<uint8_t>(b[tail + 1]);
   r.status = static_cast<uint8_t>(b[tail + 2]);
-  return D::Done(std::move(r), 4 + length);
+  r.length =
+      length == 1 + 2 + value_len ? KvpReplyLength::kWithoutTail : KvpReplyLength::kCountsTail;
+  // 00 01 01 (OK), 00 01 00 or 00 00 00 (failed); anything else means the framing is lost.
+  const bool known_tail =
+      r.tail_hi == 0 && (r.tail_lo == 1 ? r.status <= 1 : r.tail_lo == 0 && r.status == 0);
+  if (!known_tail) {
+    return D::Fail(Malformed("reply tail " + HexBytes(b.substr(tail, 3)) +
+                                 " instead of 00 01 01, 00 01 00 or 00 00 00",
+                             b),
+                   total);
+  }
+  return D::Done(std::move(r), total);
 }
 
 }  // namespace drillcal::devices

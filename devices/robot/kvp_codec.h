@@ -4,6 +4,9 @@
 //          [write: value length + value].
 // Reply:   id, length of the rest, function, value length + value, then 00 01 <status>
 //          (status 1 = OK, 0 = failed; a write echoes the value).
+// Servers differ: the reply's length field counts the 3-byte tail in some (the capture from a
+// real controller) and not in others, and a failure tail is 00 01 00 in some and 00 00 00 in
+// others. The decoder accepts all four combinations.
 
 #include "core/common/result.h"
 #include "devices/common/decoded.h"
@@ -16,6 +19,12 @@ namespace drillcal::devices {
 
 // KUKAVARPROXY function codes.
 enum class KvpFunction : uint8_t { kRead = 0, kWrite = 1 };
+
+// How a server fills the reply's length field.
+enum class KvpReplyLength {
+  kCountsTail,   // 1 + 2 + value + 3 (the capture from a real controller)
+  kWithoutTail,  // 1 + 2 + value (the tail follows, uncounted)
+};
 
 // One request to the proxy.
 struct KvpRequest {
@@ -32,6 +41,7 @@ struct KvpReply {
   std::string value;
   uint8_t tail_hi = 0, tail_lo = 1;  // the two bytes before the status (00 01 in every capture)
   uint8_t status = 0;                // 1 = OK, 0 = failed
+  KvpReplyLength length = KvpReplyLength::kCountsTail;  // as the server filled the length field
   bool ok() const { return status == 1; }
 };
 
@@ -48,8 +58,10 @@ std::string EncodeKvpReply(const KvpReply& reply);
 Decoded<KvpRequest> DecodeKvpRequest(std::string_view bytes);
 
 // Decodes the reply to the request with id `expected_id` and function `expected_function` from the
-// start of `bytes`; loops over the full u16 length (replies may exceed 255 bytes). A wrong id or
-// function, or length fields that disagree, is a parse error as soon as the header shows it.
+// start of `bytes`; loops over the full u16 length (replies may exceed 255 bytes). Both length
+// conventions are accepted (the value length decides which one the server used); the tail must be
+// 00 01 <status> or 00 00 00 (failed). A wrong id or function, length fields that fit neither
+// convention, or another tail is a parse error as soon as the bytes show it.
 Decoded<KvpReply> DecodeKvpReply(std::string_view bytes, uint16_t expected_id,
                                  KvpFunction expected_function);
 

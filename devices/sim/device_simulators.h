@@ -28,6 +28,8 @@ struct SimulatorPorts {
 
 // Options of every simulator.
 struct DeviceSimulatorOptions {
+  KukaVarProxyServer::Options kuka;          // client limit, idle timeout, the proxy's variant
+  std::string robot_name = "KR500R2830 MT";  // $ROBNAME[]
   KrlMotionSimulator::Options motion;
   KeyenceServer::Options laser;
   InSightServer::Options insight;

@@ -6,6 +6,7 @@
 #include "tests/devices/test_util.h"
 
 #include <QTcpServer>
+#include <QTcpSocket>
 #include <catch2/catch.hpp>
 
 using namespace drillcal;
@@ -222,4 +223,201 @@ TEST_CASE("KUKAVARPROXY client reports a refused connection at once, naming what
   INFO(t.error().message);
   CHECK(IsDeviceError(t.error()));
   CHECK(ms <= 300 + kTimeoutSlackMs);
+}
+
+TEST_CASE("KUKAVARPROXY client works with both reply lengths and both failure tails") {
+  for (auto length : {KvpReplyLength::kCountsTail, KvpReplyLength::kWithoutTail}) {
+    for (bool zero_tail : {false, true}) {
+      INFO("tail counted " << (length == KvpReplyLength::kCountsTail) << ", failure tail "
+                           << (zero_tail ? "00 00 00" : "00 01 00"));
+      Rig rig;
+      KukaVarProxyServer::Options o;
+      o.reply_length = length;
+      o.zero_failure_tail = zero_tail;
+      rig.server.SetOptions(o);
+      auto x = Await(rig.client->Read("$POS_ACT.X"));
+      REQUIRE(x.ok());
+      CHECK(*x == "284.994965");
+      auto w = Await(rig.client->Write("COUNTER", "7"));
+      REQUIRE(w.ok());
+      CHECK(*w == "7");
+      auto ro = Await(rig.client->Write("$POS_ACT", "{X 0.0}"));
+      REQUIRE_FALSE(ro.ok());
+      CHECK(ro.error().code == ErrorCode::kDevice);
+      CHECK(ro.error().message.find("refused the write") != std::string::npos);
+      auto unknown = Await(rig.client->Read("NO_SUCH_VAR"));
+      REQUIRE_FALSE(unknown.ok());
+      CHECK(unknown.error().code == ErrorCode::kNotFound);
+      // The injected error reply uses the same variant.
+      rig.server.faults().Set({FaultKind::kErrorReply, 0, 1});
+      auto failed = Await(rig.client->Read("$POS_ACT.Y"));
+      REQUIRE_FALSE(failed.ok());
+      CHECK(failed.error().code == ErrorCode::kDevice);
+      CHECK(Await(rig.client->Read("$POS_ACT.Y")).ok());
+      CHECK(rig.client->channel().connection_count() == 1);  // nothing was taken for garbage
+    }
+  }
+}
+
+TEST_CASE("KUKAVARPROXY client reports malformed replies clearly and recovers") {
+  struct Case {
+    KvpReplyFault fault;
+    ErrorCode code;
+    const char* text;
+  };
+  const int timeout = 600;
+  for (const Case& c : {Case{KvpReplyFault::kWrongId, ErrorCode::kParse, "message id"},
+                        Case{KvpReplyFault::kBadLength, ErrorCode::kParse, "message length"},
+                        Case{KvpReplyFault::kBadTail, ErrorCode::kParse, "reply tail 00 07 05"},
+                        Case{KvpReplyFault::kTruncated, ErrorCode::kTimeout, "check"}}) {
+    INFO(static_cast<int>(c.fault));
+    Rig rig(timeout);
+    REQUIRE(Await(rig.client->Read("$POS_ACT.X")).ok());
+    rig.server.InjectReplyFault(c.fault, 1);
+    qint64 ms = 0;
+    auto r = AwaitTimed(rig.client->Read("$POS_ACT.X"), ms);
+    REQUIRE_FALSE(r.ok());
+    INFO(r.error().message);
+    CHECK(r.error().code == c.code);
+    CHECK(r.error().message.find(c.text) != std::string::npos);
+    CHECK(r.error().message.find("KUKA controller") == 0);
+    CHECK(ms <= timeout + kTimeoutSlackMs);
+    // The connection that carried a malformed reply is not trusted: the next call reconnects.
+    auto after = Await(rig.client->Read("$POS_ACT.Y"));
+    REQUIRE(after.ok());
+    CHECK(*after == "-694.390015");
+    CHECK(rig.client->channel().connection_count() == 2);
+  }
+}
+
+namespace {
+
+// A raw TCP peer for framing tests: sends bytes as given and decodes replies in order.
+struct RawPeer {
+  QTcpSocket socket;
+  std::string received;
+  explicit RawPeer(uint16_t port) {
+    socket.connectToHost(QHostAddress::LocalHost, port);
+    REQUIRE(socket.waitForConnected(3000));
+  }
+  void Send(const std::string& bytes) {
+    socket.write(bytes.data(), static_cast<qint64>(bytes.size()));
+    socket.flush();
+    // Let the server see these bytes on their own before anything else is sent.
+    WaitUntil([] { return false; }, 40);
+  }
+  // Waits for the reply to request `id` (the next one in the stream).
+  Result<KvpReply> Next(uint16_t id, KvpFunction fn) {
+    Decoded<KvpReply> d;
+    WaitUntil(
+        [&] {
+          const QByteArray b = socket.readAll();
+          received.append(b.constData(), static_cast<size_t>(b.size()));
+          d = DecodeKvpReply(received, id, fn);
+          return d.complete();
+        },
+        3000);
+    if (!d.complete()) return MakeError(ErrorCode::kTimeout, "no reply");
+    received.erase(0, d.consumed);
+    return *d.result;
+  }
+};
+
+std::string Request(uint16_t id, const std::string& name, const std::string* value = nullptr) {
+  auto r = EncodeKvpRequest(
+      {id, value ? KvpFunction::kWrite : KvpFunction::kRead, name, value ? *value : std::string()});
+  REQUIRE(r.ok());
+  return *r;
+}
+
+}  // namespace
+
+TEST_CASE("KUKAVARPROXY simulator answers requests joined in one segment in order") {
+  Rig rig;
+  RawPeer peer(rig.server.port());
+  const std::string five = "5";
+  peer.Send(Request(1, "$POS_ACT.X") + Request(2, "COUNTER", &five) + Request(3, "COUNTER") +
+            Request(4, "PING") + Request(5, "NO_SUCH_VAR"));
+  const auto x = peer.Next(1, KvpFunction::kRead);
+  const auto w = peer.Next(2, KvpFunction::kWrite);
+  const auto c = peer.Next(3, KvpFunction::kRead);
+  const auto p = peer.Next(4, KvpFunction::kRead);
+  const auto u = peer.Next(5, KvpFunction::kRead);
+  REQUIRE(x.ok());
+  REQUIRE(w.ok());
+  REQUIRE(c.ok());
+  REQUIRE(p.ok());
+  REQUIRE(u.ok());
+  CHECK(x->value == "284.994965");
+  CHECK(w->value == "5");
+  CHECK(c->value == "5");  // the write before it was applied first
+  CHECK(p->value == "PONG");
+  CHECK(u->value.empty());
+  CHECK(u->ok());
+  CHECK(rig.server.split_requests() == 0);
+}
+
+TEST_CASE("KUKAVARPROXY simulator reassembles a request split over several segments") {
+  Rig rig;
+  RawPeer peer(rig.server.port());
+  const std::string req = Request(7, "$POS_ACT.Y");
+  peer.Send(req.substr(0, 1));
+  peer.Send(req.substr(1, 5));
+  peer.Send(req.substr(6) + Request(8, "$POS_ACT.X").substr(0, 3));
+  peer.Send(Request(8, "$POS_ACT.X").substr(3));
+  const auto y = peer.Next(7, KvpFunction::kRead);
+  const auto x = peer.Next(8, KvpFunction::kRead);
+  REQUIRE(y.ok());
+  REQUIRE(x.ok());
+  CHECK(y->value == "-694.390015");
+  CHECK(x->value == "284.994965");
+  CHECK(rig.server.split_requests() >= 3);
+  // Like the original proxy (fault option): a split request loses the client; joined requests
+  // that arrive complete are still answered.
+  KukaVarProxyServer::Options strict;
+  strict.reassemble_split_requests = false;
+  rig.server.SetOptions(strict);
+  RawPeer joined(rig.server.port());
+  joined.Send(Request(1, "PING") + Request(2, "PING"));
+  CHECK(joined.Next(1, KvpFunction::kRead).ok());
+  CHECK(joined.Next(2, KvpFunction::kRead).ok());
+  RawPeer split(rig.server.port());
+  split.Send(req.substr(0, 5));
+  split.Send(req.substr(5));
+  CHECK(WaitUntil([&] { return split.socket.state() == QAbstractSocket::UnconnectedState; }, 3000));
+  CHECK_FALSE(split.Next(7, KvpFunction::kRead).ok());
+  // drillcal's client sends each request in one write, so it works with that proxy too.
+  REQUIRE(Await(rig.client->Read("$POS_ACT.X")).ok());
+}
+
+TEST_CASE("KUKAVARPROXY client does not notice the proxy dropping it while idle") {
+  Rig rig;
+  KukaVarProxyServer::Options o;
+  o.idle_timeout_ms = 150;  // 30 s on a real proxy
+  rig.server.SetOptions(o);
+  REQUIRE(Await(rig.client->Read("$POS_ACT.X")).ok());
+  for (int round = 0; round < 3; ++round) {
+    // Idle past the timeout: the proxy closes the session, the next read and write still work.
+    WaitUntil([] { return false; }, 300);
+    CHECK(rig.server.open_sessions() == 0);
+    auto r = Await(rig.client->Read("$POS_ACT.Y"));
+    REQUIRE(r.ok());
+    CHECK(*r == "-694.390015");
+    REQUIRE(Await(rig.client->Write("COUNTER", std::to_string(round))).ok());
+  }
+  CHECK(rig.client->channel().connection_count() == 4);
+  // With the keep-alive the connection stays open past the idle timeout.
+  KvpClientOptions keep;
+  keep.timeout_ms = 1000;
+  keep.keepalive_ms = 50;
+  KukaVarProxyClient kept(HostPort{"127.0.0.1", rig.server.port()}, keep);
+  CHECK(kept.keepalives_sent() == 0);
+  WaitUntil([] { return false; }, 200);
+  CHECK(kept.keepalives_sent() == 0);  // no connection opened just to PING
+  REQUIRE(Await(kept.Read("$POS_ACT.X")).ok());
+  WaitUntil([] { return false; }, 600);
+  CHECK(kept.keepalives_sent() >= 3);
+  CHECK(kept.channel().IsConnected());
+  REQUIRE(Await(kept.Read("$POS_ACT.X")).ok());
+  CHECK(kept.channel().connection_count() == 1);
 }

@@ -110,3 +110,77 @@ TEST_CASE("KUKAVARPROXY encoder refuses empty names and oversized messages") {
   REQUIRE(bad.complete());
   CHECK_FALSE(bad.result->ok());
 }
+
+TEST_CASE("KUKAVARPROXY replies are decoded with and without the 3-byte tail in the length") {
+  // The capture counts the tail (0x10 = 1 + 2 + 10 + 3); other servers send 0x0D (1 + 2 + 10).
+  const std::string counted = Hex("00 05 00 10 00 00 0A") + "284.994965" + Hex("00 01 01");
+  const std::string uncounted = Hex("00 05 00 0D 00 00 0A") + "284.994965" + Hex("00 01 01");
+  CHECK(EncodeKvpReply({5, 0, "284.994965", 0, 1, 1}) == counted);
+  CHECK(EncodeKvpReply({5, 0, "284.994965", 0, 1, 1, KvpReplyLength::kWithoutTail}) == uncounted);
+  for (const std::string& reply : {counted, uncounted}) {
+    INFO(Hex("00") + reply);
+    for (size_t cut = 0; cut < reply.size(); ++cut) {
+      INFO(cut);
+      CHECK_FALSE(
+          DecodeKvpReply(std::string_view(reply).substr(0, cut), 5, KvpFunction::kRead).complete());
+    }
+    // The next reply's bytes are never taken for this one's tail.
+    auto d = DecodeKvpReply(reply + Hex("00 06 00 10"), 5, KvpFunction::kRead);
+    REQUIRE(d.complete());
+    REQUIRE(d.result->ok());
+    CHECK(d.consumed == reply.size());
+    CHECK(d.result->value().value == "284.994965");
+    CHECK(d.result->value().ok());
+    // The decoded reply knows the convention: re-encoded it is the same bytes.
+    CHECK(EncodeKvpReply(d.result->value()) == reply);
+  }
+  // An empty value (unknown variable) in both conventions.
+  for (const char* empty : {"00 03 00 06 00 00 00 00 01 01", "00 03 00 03 00 00 00 00 01 01"}) {
+    auto d = DecodeKvpReply(Hex(empty), 3, KvpFunction::kRead);
+    REQUIRE(d.complete());
+    REQUIRE(d.result->ok());
+    CHECK(d.result->value().value.empty());
+    CHECK(d.consumed == 10);
+  }
+  // A length that fits neither convention names both.
+  auto off = DecodeKvpReply(Hex("00 05 00 0E 00 00 0A") + "284.994965" + Hex("00 01 01"), 5,
+                            KvpFunction::kRead);
+  REQUIRE(off.complete());
+  REQUIRE_FALSE(off.result->ok());
+  CHECK(off.result->error().code == ErrorCode::kParse);
+  CHECK(off.result->error().message.find("with or without the 3-byte tail") != std::string::npos);
+}
+
+TEST_CASE("KUKAVARPROXY failure tails 00 01 00 and 00 00 00 are both a failed write") {
+  for (auto length : {KvpReplyLength::kCountsTail, KvpReplyLength::kWithoutTail}) {
+    for (uint8_t tail_lo : {1, 0}) {
+      INFO(static_cast<int>(length) << " " << static_cast<int>(tail_lo));
+      const std::string bytes = EncodeKvpReply({9, 1, "", 0, tail_lo, 0, length});
+      CHECK(bytes.substr(bytes.size() - 3) ==
+            Hex("00") + std::string(1, char(tail_lo)) + Hex("00"));
+      auto d = DecodeKvpReply(bytes, 9, KvpFunction::kWrite);
+      REQUIRE(d.complete());
+      REQUIRE(d.result->ok());
+      CHECK_FALSE(d.result->value().ok());
+      CHECK(d.consumed == bytes.size());
+      // A refusal that still echoes the value is a refusal.
+      auto echoed = DecodeKvpReply(EncodeKvpReply({9, 1, "100", 0, tail_lo, 0, length}), 9,
+                                   KvpFunction::kWrite);
+      REQUIRE(echoed.complete());
+      REQUIRE(echoed.result->ok());
+      CHECK_FALSE(echoed.result->value().ok());
+    }
+  }
+}
+
+TEST_CASE("KUKAVARPROXY tails that are no status are a parse error, not a value") {
+  for (const char* tail : {"00 07 05", "00 00 01", "01 01 01", "00 01 02", "FF FF FF"}) {
+    INFO(tail);
+    const std::string reply = Hex("00 05 00 10 00 00 0A") + "284.994965" + Hex(tail);
+    auto d = DecodeKvpReply(reply, 5, KvpFunction::kRead);
+    REQUIRE(d.complete());
+    REQUIRE_FALSE(d.result->ok());
+    CHECK(d.result->error().code == ErrorCode::kParse);
+    CHECK(d.result->error().message.find(std::string("reply tail ") + tail) != std::string::npos);
+  }
+}
