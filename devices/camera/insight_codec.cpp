@@ -12,6 +12,13 @@ namespace {
 
 constexpr size_t kMaxBmpBytes = 64u << 20;  // 64 MiB (a 5 MP mono BMP is 5 MB)
 constexpr size_t kMaxPreamble = 2048;       // welcome text before a prompt / status line
+constexpr size_t kMaxPreambleLines = 8;     // lines of welcome text before a prompt
+
+// A byte no login text contains: control characters other than CR, LF, TAB and NUL, DEL, 0xFF.
+bool IsBinary(char ch) {
+  const auto c = static_cast<unsigned char>(ch);
+  return (c < 0x20 && c != '\r' && c != '\n' && c != '\t' && c != 0) || c == 0x7F || c == 0xFF;
+}
 
 int HexValue(char c) {
   if (c >= '0' && c <= '9') return c - '0';
@@ -53,17 +60,38 @@ uint16_t InSightCrc16(std::string_view data, uint16_t crc) {
 std::string EncodeInSightCommand(std::string_view command) { return std::string(command) + "\r\n"; }
 
 Decoded<Ok> DecodeInSightPrompt(std::string_view bytes, std::string_view prompt) {
-  for (size_t i = 0; i + prompt.size() <= bytes.size(); ++i) {
-    if (StartsWithNoCase(bytes.substr(i), prompt)) {
+  const std::string name(prompt);
+  const bool password = StartsWithNoCase(prompt, "Password");
+  size_t lines = 0;
+  for (size_t i = 0; i < bytes.size(); ++i) {
+    const std::string_view rest = bytes.substr(i);
+    if (StartsWithNoCase(rest, prompt)) {
       size_t end = i + prompt.size();
       if (end < bytes.size() && bytes[end] == ' ') ++end;
       return Decoded<Ok>::Done(Ok{}, end);
     }
+    if (password && StartsWithNoCase(rest, "User:")) {
+      return Decoded<Ok>::Fail(
+          MakeError(ErrorCode::kDevice,
+                    "the camera refused the user name (it asked for the user name again instead "
+                    "of the password); check the user name (factory default: admin)"),
+          bytes.size());
+    }
+    if (IsBinary(bytes[i])) {
+      return Decoded<Ok>::Fail(
+          Garbage("the camera sent binary bytes instead of the '" + name + "' prompt", bytes),
+          bytes.size());
+    }
+    if (bytes[i] == '\n' && ++lines > kMaxPreambleLines) {
+      return Decoded<Ok>::Fail(Garbage("the camera sent " + std::to_string(lines) +
+                                           " lines but no '" + name + "' prompt",
+                                       bytes),
+                               bytes.size());
+    }
   }
   if (bytes.size() > kMaxPreamble) {
-    return Decoded<Ok>::Fail(
-        Garbage("the camera did not send the '" + std::string(prompt) + "' prompt", bytes),
-        bytes.size());
+    return Decoded<Ok>::Fail(Garbage("the camera did not send the '" + name + "' prompt", bytes),
+                             bytes.size());
   }
   return Decoded<Ok>::More();
 }
@@ -73,7 +101,19 @@ Decoded<Ok> DecodeInSightLoginResult(std::string_view bytes) {
   while (from < bytes.size() && (bytes[from] == ' ' || bytes[from] == '\r' || bytes[from] == '\n'))
     ++from;
   const auto line = NextLine(bytes, from);
+  const std::string_view text = line ? line->text : bytes.substr(from);
+  for (char c : text) {
+    if (IsBinary(c))
+      return Decoded<Ok>::Fail(Garbage("the answer to the login is not text", text), bytes.size());
+  }
   if (!line) {
+    if (StartsWithNoCase(text, "User:")) {
+      return Decoded<Ok>::Fail(
+          MakeError(ErrorCode::kDevice,
+                    "the camera refused the login (it asked for the user name again); check the "
+                    "user name and password (factory default: admin, empty password)"),
+          bytes.size());
+    }
     if (bytes.size() > kMaxPreamble)
       return Decoded<Ok>::Fail(Garbage("no answer to the login", bytes), bytes.size());
     return Decoded<Ok>::More();
@@ -162,8 +202,9 @@ Decoded<std::string> InSightImageDecoder::Feed(std::string_view bytes) {
                            bytes.size());
           return D::More();
         }
-        int size = 0;
-        if (!ParseStatus(line->text, size) || size < 0) {
+        const std::string_view text = Trimmed(line->text);
+        const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), size_line_);
+        if (text.empty() || ec != std::errc() || p != text.data() + text.size()) {
           return D::Fail(Garbage("the image size line is not a number", line->text), bytes.size());
         }
         pos_ = line->end;
@@ -175,6 +216,22 @@ Decoded<std::string> InSightImageDecoder::Feed(std::string_view bytes) {
           const char c = bytes[pos_];
           if (c == '\r' || c == '\n') {
             ++pos_;
+            if (line_chars_ == 0) continue;
+            if (line_width_ == 0) {
+              line_width_ = line_chars_;
+            } else if (line_chars_ < line_width_) {
+              // Only the last data line may be short: the data stopped early and what follows
+              // (the checksum line) was read as image data.
+              return D::Fail(
+                  MakeError(ErrorCode::kParse,
+                            "the image is truncated: a line of " + std::to_string(line_chars_) +
+                                " hex characters (the first had " + std::to_string(line_width_) +
+                                ") ends the data after " + std::to_string(bmp_.size()) + " of " +
+                                (expected_bytes_ ? std::to_string(expected_bytes_) : "?") +
+                                " bytes (the BMP header's size)"),
+                  bytes.size());
+            }
+            line_chars_ = 0;
             continue;
           }
           const int v = HexValue(c);
@@ -184,6 +241,7 @@ Decoded<std::string> InSightImageDecoder::Feed(std::string_view bytes) {
                 bytes.size());
           crc_ = InSightCrc16(std::string_view(&c, 1), crc_);
           ++hex_chars_;
+          ++line_chars_;
           ++pos_;
           if (pending_nibble_ < 0) {
             pending_nibble_ = v;
@@ -203,6 +261,15 @@ Decoded<std::string> InSightImageDecoder::Feed(std::string_view bytes) {
                   MakeError(ErrorCode::kParse, "the BMP header gives an implausible size of " +
                                                    std::to_string(expected_bytes_) + " bytes"),
                   bytes.size());
+            }
+            if (size_line_ != expected_bytes_ && size_line_ != 2 * uint64_t{expected_bytes_}) {
+              return D::Fail(MakeError(ErrorCode::kParse,
+                                       "the image size line says " + std::to_string(size_line_) +
+                                           ", which is neither the BMP header's " +
+                                           std::to_string(expected_bytes_) + " bytes nor its " +
+                                           std::to_string(2 * expected_bytes_) +
+                                           " hex characters (truncated or corrupt image)"),
+                             bytes.size());
             }
             bmp_.reserve(expected_bytes_);
           }
@@ -239,7 +306,15 @@ Decoded<std::string> InSightImageDecoder::Feed(std::string_view bytes) {
   }
 }
 
-std::string EncodeInSightImageReply(std::string_view bmp) {
+std::string InSightSizeLine(size_t bmp_bytes, InSightSizeUnit unit) {
+  return std::to_string(unit == InSightSizeUnit::kHexChars ? 2 * bmp_bytes : bmp_bytes);
+}
+
+std::string EncodeInSightImageReply(std::string_view bmp, InSightSizeUnit unit) {
+  return EncodeInSightImageReply(bmp, InSightSizeLine(bmp.size(), unit));
+}
+
+std::string EncodeInSightImageReply(std::string_view bmp, std::string_view size_line) {
   static const char* kHex = "0123456789ABCDEF";
   std::string hex;
   hex.reserve(bmp.size() * 2);
@@ -247,7 +322,7 @@ std::string EncodeInSightImageReply(std::string_view bmp) {
     hex.push_back(kHex[b >> 4]);
     hex.push_back(kHex[b & 15]);
   }
-  std::string out = "1\r\n" + std::to_string(bmp.size()) + "\r\n";
+  std::string out = "1\r\n" + std::string(size_line) + "\r\n";
   out.reserve(out.size() + hex.size() + hex.size() / 40 + 16);
   for (size_t i = 0; i < hex.size(); i += 80) {
     out.append(hex, i, 80);

@@ -4,6 +4,11 @@
 #include "devices/camera/insight_codec.h"
 #include "devices/common/line_reader.h"
 
+#include <QPointer>
+#include <QTcpSocket>
+#include <QTimer>
+
+#include <algorithm>
 #include <cctype>
 
 namespace drillcal::devices::sim {
@@ -37,10 +42,73 @@ InSightServer::InSightServer(Options options, QObject* parent)
 
 void InSightServer::OnSessionStarted(Session& s) {
   s.stage = kUser;
-  SendUnsolicited(s,
-                  "Welcome to In-Sight(TM) " + options_.model + " Session " +
-                      std::to_string(session_counter_++) + "\r\nUser: ",
-                  options_.split_prompts);
+  const int session = session_counter_++;
+  if (options_.login_fault == LoginFault::kGarbageUserPrompt) {
+    SendLogin(s, std::string(kGarbageReply));
+    return;
+  }
+  std::string greeting;
+  if (options_.banner)
+    greeting = "Welcome to In-Sight(tm) " + options_.model + " Session " + std::to_string(session) +
+               "\r\n";
+  SendLogin(s, greeting + "User: ");
+}
+
+void InSightServer::SendLogin(Session& s, const std::string& bytes) {
+  if (!s.socket) return;
+  if (options_.segments == Segments::kJoined || bytes.size() <= 3) {
+    s.socket->write(bytes.data(), static_cast<qint64>(bytes.size()));
+    s.socket->flush();
+    return;
+  }
+  // Each piece in its own write, the next one after 1 ms: the client sees them in separate reads.
+  // Pieces of consecutive steps queue behind each other, so they never interleave.
+  Outbox& box = outbox_[s.socket.data()];
+  box.socket = s.socket;
+  const bool idle = box.pieces.empty();
+  for (size_t i = 0; i < bytes.size(); i += 3) box.pieces.push_back(bytes.substr(i, 3));
+  if (idle) SendNextPiece(s.socket.data());
+}
+
+void InSightServer::SendNextPiece(const QTcpSocket* key) {
+  for (auto it = outbox_.begin(); it != outbox_.end();)  // queues of closed sessions go
+    it = it->second.socket ? std::next(it) : outbox_.erase(it);
+  auto it = outbox_.find(key);
+  if (it == outbox_.end()) return;
+  Outbox& box = it->second;
+  if (!box.pieces.empty()) {
+    const std::string piece = std::move(box.pieces.front());
+    box.pieces.pop_front();
+    box.socket->write(piece.data(), static_cast<qint64>(piece.size()));
+    box.socket->flush();
+  }
+  if (box.pieces.empty()) {
+    outbox_.erase(it);
+    return;
+  }
+  QTimer::singleShot(1, this, [this, key] { SendNextPiece(key); });
+}
+
+std::string InSightServer::ImageReply(const std::string& bmp) const {
+  std::string size;
+  switch (options_.size_line) {
+    case SizeLine::kBytes:
+      size = InSightSizeLine(bmp.size(), InSightSizeUnit::kBytes);
+      break;
+    case SizeLine::kHexChars:
+      size = InSightSizeLine(bmp.size(), InSightSizeUnit::kHexChars);
+      break;
+    case SizeLine::kNeither:
+      size = std::to_string(bmp.size() + 7);
+      break;
+    case SizeLine::kNotANumber:
+      size = "12AB?";
+      break;
+  }
+  const size_t sent = options_.truncate_image_bytes > 0
+                          ? std::min(options_.truncate_image_bytes, bmp.size())
+                          : bmp.size();
+  return EncodeInSightImageReply(std::string_view(bmp).substr(0, sent), size);
 }
 
 bool InSightServer::Acquire() {
@@ -58,21 +126,32 @@ std::optional<SimulatorServer::Reply> InSightServer::TakeRequest(Session& s) {
   s.buffer.erase(0, line->end);
   Reply reply;
   reply.error_bytes = Status(options_.error_status);
+  // Login text goes out through SendLogin (split or joined); the reply itself is empty.
+  const bool joined = options_.segments == Segments::kJoined;
   if (s.stage == kUser) {
     s.user = text;
     s.stage = kPassword;
-    reply.bytes = "Password: ";
     reply.faultable = false;
+    if (options_.login_fault == LoginFault::kGarbagePasswordPrompt) {
+      SendLogin(s, std::string(kGarbageReply));
+    } else {
+      SendLogin(s, (joined ? text + "\r\n" : std::string()) + "Password: ");
+    }
     return reply;
   }
   if (s.stage == kPassword) {
     reply.faultable = false;
-    if (s.user == options_.user && text == options_.password) {
+    const std::string echo = joined ? "\r\n" : "";
+    const bool right = s.user == options_.user && text == options_.password;
+    const bool refuse = options_.login_fault == LoginFault::kRefuse ||
+                        options_.login_fault == LoginFault::kRefuseByPrompt;
+    if (right && !refuse) {
       s.stage = kLoggedIn;
-      reply.bytes = "User Logged In\r\n";
+      SendLogin(s, echo + "User Logged In\r\n");
     } else {
       s.stage = kUser;
-      reply.bytes = "Invalid Password\r\nUser: ";
+      const bool bare = options_.login_fault == LoginFault::kRefuseByPrompt;
+      SendLogin(s, echo + (bare ? "" : "Invalid Password\r\n") + "User: ");
     }
     return reply;
   }
@@ -89,7 +168,7 @@ std::optional<SimulatorServer::Reply> InSightServer::TakeRequest(Session& s) {
       reply.bytes = Status(-2);
     } else {
       auto bmp = EncodeBmpGray8(current_);
-      reply.bytes = bmp.ok() ? EncodeInSightImageReply(*bmp) : Status(-4);
+      reply.bytes = bmp.ok() ? ImageReply(*bmp) : Status(-4);
       ++images_sent_;
     }
   } else {

@@ -1,5 +1,6 @@
 #include "devices/camera/insight_camera.h"
 
+#include "devices/camera/bmp_codec.h"
 #include "devices/sim/insight_server.h"
 #include "tests/devices/fault_matrix.h"
 #include "tests/devices/test_util.h"
@@ -128,4 +129,177 @@ TEST_CASE("In-Sight camera streams frames until stopped") {
   rig.camera->StartStream(0);
   REQUIRE(WaitUntil([&] { return !errors.empty(); }));
   CHECK_FALSE(rig.camera->streaming());
+}
+
+namespace {
+
+using Segments = InSightServer::Segments;
+using SizeLine = InSightServer::SizeLine;
+using LoginFault = InSightServer::LoginFault;
+
+struct Variant {
+  std::string name;
+  bool banner;
+  Segments segments;
+  SizeLine size_line;
+};
+
+std::vector<Variant> FirmwareVariants() {
+  std::vector<Variant> out;
+  for (bool banner : {true, false}) {
+    for (Segments seg : {Segments::kSplit, Segments::kJoined}) {
+      for (SizeLine size : {SizeLine::kBytes, SizeLine::kHexChars}) {
+        out.push_back({std::string(banner ? "welcome line" : "no welcome line") +
+                           (seg == Segments::kSplit ? ", prompts split" : ", prompts joined") +
+                           (size == SizeLine::kBytes ? ", size in bytes" : ", size in hex chars"),
+                       banner, seg, size});
+      }
+    }
+  }
+  return out;
+}
+
+InSightServer::Options With(const Variant& v) {
+  InSightServer::Options so;
+  so.banner = v.banner;
+  so.segments = v.segments;
+  so.size_line = v.size_line;
+  return so;
+}
+
+// A bad-input grab: fails with `code` and a message containing `what`, well within the timeout,
+// and the next grab with the fault removed succeeds.
+void CheckBadInput(InSightServer::Options so, ErrorCode code, const std::string& what,
+                   const std::string& step) {
+  const int timeout = 3000;
+  InSightCameraOptions co;
+  co.timeout_ms = timeout;
+  Rig rig(co, so);
+  rig.server.SetImageProvider([] { return InSightTestPattern(3, 321, 203); });
+  qint64 ms = 0;
+  auto r = AwaitTimed(rig.camera->Grab(), ms);
+  REQUIRE_FALSE(r.ok());
+  INFO(r.error().message);
+  CHECK(r.error().code == code);
+  CHECK(r.error().message.find(what) != std::string::npos);
+  CHECK(r.error().message.find("In-Sight camera 127.0.0.1:") == 0);
+  CHECK(r.error().message.find(step) != std::string::npos);
+  CHECK(r.error().source == ErrorSource::kCamera);
+  CHECK(ms < timeout / 2);  // a specific error, not the timeout
+  rig.server.options() = InSightServer::Options{};
+  auto after = Await(rig.camera->Grab());
+  REQUIRE(after.ok());
+  CHECK(MaxDiff(after->image, InSightTestPattern(3, 321, 203)) == 0);
+}
+
+}  // namespace
+
+TEST_CASE("In-Sight camera works with every firmware login and size line variant") {
+  for (const Variant& v : FirmwareVariants()) {
+    SECTION(v.name) {
+      Rig rig({}, With(v));
+      int n = 0;
+      rig.server.SetImageProvider([&] { return InSightTestPattern(n++, 321, 203); });
+      auto f0 = Await(rig.camera->Grab());
+      INFO(v.name << ": " << (f0.ok() ? "ok" : f0.error().message));
+      REQUIRE(f0.ok());
+      CHECK(MaxDiff(f0->image, InSightTestPattern(0, 321, 203)) == 0);
+      auto f1 = Await(rig.camera->Grab());
+      REQUIRE(f1.ok());
+      CHECK(MaxDiff(f1->image, InSightTestPattern(1, 321, 203)) == 0);
+      CHECK(rig.camera->channel().connection_count() == 1);
+      auto info = Await(rig.camera->Describe());
+      REQUIRE(info.ok());
+      CHECK(info->width == 321);
+      // A new session (the camera dropped us) logs in again in the same variant.
+      rig.server.DropSessions();
+      auto f2 = Await(rig.camera->Grab());
+      REQUIRE(f2.ok());
+      CHECK(MaxDiff(f2->image, InSightTestPattern(2, 321, 203)) == 0);
+      CHECK(rig.camera->channel().connection_count() == 2);
+    }
+  }
+}
+
+TEST_CASE("In-Sight camera reports a refused login in every login variant") {
+  for (const Variant& v : FirmwareVariants()) {
+    if (v.size_line != SizeLine::kBytes) continue;  // the size line plays no part in the login
+    for (bool bare : {false, true}) {
+      SECTION(v.name + (bare ? ", refused by a bare User: prompt" : ", refused with a message")) {
+        InSightServer::Options so = With(v);
+        if (bare) so.login_fault = LoginFault::kRefuseByPrompt;
+        InSightCameraOptions co;
+        co.timeout_ms = 3000;
+        if (!bare) co.password = "secret";
+        Rig rig(co, so);
+        qint64 ms = 0;
+        auto r = AwaitTimed(rig.camera->Grab(), ms);
+        REQUIRE_FALSE(r.ok());
+        INFO(r.error().message);
+        CHECK(r.error().code == ErrorCode::kDevice);
+        CHECK(r.error().message.find("refused the login") != std::string::npos);
+        CHECK(r.error().message.find(bare ? "asked for the user name again" : "Invalid Password") !=
+              std::string::npos);
+        CHECK(ms < 1500);
+        CHECK(rig.server.triggers() == 0);
+      }
+    }
+  }
+}
+
+TEST_CASE("In-Sight camera rejects bad login input with a specific message") {
+  InSightServer::Options so;
+  SECTION("garbage instead of the User prompt") {
+    so.login_fault = LoginFault::kGarbageUserPrompt;
+    CheckBadInput(so, ErrorCode::kParse, "binary bytes instead of the 'User:' prompt",
+                  "waiting for the User: prompt");
+  }
+  SECTION("garbage instead of the User prompt, no welcome line, joined") {
+    so.login_fault = LoginFault::kGarbageUserPrompt;
+    so.banner = false;
+    so.segments = Segments::kJoined;
+    CheckBadInput(so, ErrorCode::kParse, "binary bytes instead of the 'User:' prompt",
+                  "waiting for the User: prompt");
+  }
+  SECTION("garbage instead of the Password prompt") {
+    so.login_fault = LoginFault::kGarbagePasswordPrompt;
+    CheckBadInput(so, ErrorCode::kParse, "binary bytes instead of the 'Password:' prompt",
+                  "waiting for the Password: prompt");
+  }
+  SECTION("a refusal of the right password") {
+    so.login_fault = LoginFault::kRefuse;
+    CheckBadInput(so, ErrorCode::kDevice, "refused the login ('Invalid Password')", "logging in");
+  }
+}
+
+TEST_CASE("In-Sight camera rejects bad image replies with a specific message") {
+  for (SizeLine unit : {SizeLine::kBytes, SizeLine::kHexChars}) {
+    const std::string u = unit == SizeLine::kBytes ? " (size in bytes)" : " (size in hex chars)";
+    for (size_t keep : {size_t{1000}, size_t{1001}, size_t{20}}) {
+      SECTION("truncated image, " + std::to_string(keep) + " bytes" + u) {
+        InSightServer::Options so;
+        so.size_line = unit;
+        so.truncate_image_bytes = keep;
+        CheckBadInput(so, ErrorCode::kParse, "the image is truncated", "reading the image (RB)");
+      }
+    }
+  }
+  SECTION("size line that fits neither interpretation") {
+    InSightServer::Options so;
+    so.size_line = SizeLine::kNeither;
+    const size_t bmp = EncodeBmpGray8(InSightTestPattern(0, 321, 203))->size();
+    CheckBadInput(so, ErrorCode::kParse,
+                  "size line says " + std::to_string(bmp + 7) +
+                      ", which is neither the BMP "
+                      "header's " +
+                      std::to_string(bmp) + " bytes nor its " + std::to_string(2 * bmp) +
+                      " hex characters",
+                  "reading the image (RB)");
+  }
+  SECTION("size line that is not a number") {
+    InSightServer::Options so;
+    so.size_line = SizeLine::kNotANumber;
+    CheckBadInput(so, ErrorCode::kParse, "the image size line is not a number ('12AB?')",
+                  "reading the image (RB)");
+  }
 }

@@ -192,3 +192,135 @@ TEST_CASE("In-Sight login prompts have no line end and may arrive in pieces") {
   CHECK(DecodeInSightPrompt(std::string(3000, 'x'), "User:").complete());
   CHECK(EncodeInSightCommand("SW8") == "SW8\r\n");
 }
+
+TEST_CASE("In-Sight size line: bytes and hex characters accepted, anything else an error") {
+  const std::string bmp = SampleBmp(31, 9);
+  CHECK(InSightSizeLine(bmp.size(), InSightSizeUnit::kBytes) == std::to_string(bmp.size()));
+  CHECK(InSightSizeLine(bmp.size(), InSightSizeUnit::kHexChars) == std::to_string(2 * bmp.size()));
+  for (auto unit : {InSightSizeUnit::kBytes, InSightSizeUnit::kHexChars}) {
+    const std::string reply = EncodeInSightImageReply(bmp, unit);
+    CHECK(reply.rfind("1\r\n" + InSightSizeLine(bmp.size(), unit) + "\r\n", 0) == 0);
+    InSightImageDecoder inc;
+    Decoded<std::string> d;
+    for (size_t n = 1; n <= reply.size() && !d.complete(); ++n)
+      d = inc.Feed(std::string_view(reply).substr(0, n));
+    REQUIRE(d.complete());
+    REQUIRE(d.result->ok());
+    CHECK(d.result->value() == bmp);
+    CHECK(d.consumed == reply.size());
+  }
+  for (size_t wrong : {bmp.size() - 1, bmp.size() + 1, 2 * bmp.size() + 2, bmp.size() / 2,
+                       size_t{0}, 4 * bmp.size()}) {
+    INFO(wrong);
+    auto d = DecodeAll(EncodeInSightImageReply(bmp, std::to_string(wrong)));
+    REQUIRE(d.complete());
+    REQUIRE_FALSE(d.result->ok());
+    CHECK(d.result->error().code == ErrorCode::kParse);
+    CHECK(d.result->error().message.find(
+              "size line says " + std::to_string(wrong) + ", which is neither the BMP header's " +
+              std::to_string(bmp.size()) + " bytes") != std::string::npos);
+  }
+  // The mismatch is reported as soon as the BMP header has arrived, not after the whole image.
+  const std::string wrong = EncodeInSightImageReply(bmp, std::to_string(bmp.size() + 7));
+  const size_t header_end = wrong.find("\r\n", 3) + 2 + 12;
+  CHECK(DecodeAll(wrong.substr(0, header_end)).complete());
+  CHECK_FALSE(DecodeAll(wrong.substr(0, header_end - 1)).complete());
+  for (const char* text : {"12AB?", "", "-5", "1 2", "0x40", "99999999999999999999999"}) {
+    INFO(text);
+    auto d = DecodeAll(EncodeInSightImageReply(bmp, text));
+    REQUIRE(d.complete());
+    REQUIRE_FALSE(d.result->ok());
+    CHECK(d.result->error().message.find("the image size line is not a number") !=
+          std::string::npos);
+  }
+}
+
+TEST_CASE("In-Sight truncated image data is an error, never a wait for more") {
+  const std::string bmp = SampleBmp(31, 9);
+  for (size_t keep : {size_t{3}, size_t{20}, size_t{40}, size_t{41}, size_t{200}, bmp.size() - 1}) {
+    for (auto unit : {InSightSizeUnit::kBytes, InSightSizeUnit::kHexChars}) {
+      INFO(keep);
+      // The size line and the BMP header give the full size; the data and CRC stop early.
+      const std::string reply = EncodeInSightImageReply(std::string_view(bmp).substr(0, keep),
+                                                        InSightSizeLine(bmp.size(), unit));
+      InSightImageDecoder inc;
+      Decoded<std::string> d;
+      for (size_t n = 1; n <= reply.size() && !d.complete(); ++n)
+        d = inc.Feed(std::string_view(reply).substr(0, n));
+      REQUIRE(d.complete());
+      REQUIRE_FALSE(d.result->ok());
+      CHECK(d.result->error().code == ErrorCode::kParse);
+      INFO(d.result->error().message);
+      CHECK((d.result->error().message.find("the image is truncated") != std::string::npos ||
+             d.result->error().message.find("neither the BMP header's") != std::string::npos ||
+             d.result->error().message.find("not a BMP") != std::string::npos));
+      if (keep >= 20) CHECK(d.result->error().message.find("the image is truncated") == 0);
+    }
+  }
+  // One unbroken hex line (no 80-character lines) still decodes.
+  std::string hex;
+  for (unsigned char b : bmp) {
+    char two[3];
+    std::snprintf(two, sizeof(two), "%02X", b);
+    hex += two;
+  }
+  char crc[8];
+  std::snprintf(crc, sizeof(crc), "%04X", TableCrc(hex));
+  auto one = DecodeAll("1\r\n" + std::to_string(bmp.size()) + "\r\n" + hex + "\r\n" + crc + "\r\n");
+  REQUIRE(one.complete());
+  REQUIRE(one.result->ok());
+  CHECK(one.result->value() == bmp);
+}
+
+TEST_CASE("In-Sight login: welcome line optional, prompts joined with other text, bad input") {
+  // Without the welcome line, joined with an echo, after blank lines.
+  CHECK(DecodeInSightPrompt("User: ", "User:").consumed == 6);
+  auto echoed = DecodeInSightPrompt("admin\r\nPassword: ", "Password:");
+  REQUIRE(echoed.complete());
+  CHECK(echoed.result->ok());
+  CHECK(echoed.consumed == 17);
+  CHECK(DecodeInSightPrompt("\r\n\r\nWelcome to In-Sight(tm) 5403 Session 7\r\nUser:", "User:")
+            .result->ok());
+  // The space after a prompt arriving with the next step's text.
+  auto logged = DecodeInSightLoginResult(" \r\nUser Logged In\r\n");
+  REQUIRE(logged.complete());
+  CHECK(logged.result->ok());
+  CHECK(logged.consumed == 19);
+  for (const std::string part : {"User", "User Log", "User Logged In", "User Logged In\r"}) {
+    INFO(part);
+    CHECK_FALSE(DecodeInSightLoginResult(part).complete());
+  }
+  // Binary bytes instead of a prompt fail at once, whatever the prompt.
+  for (const char* prompt : {"User:", "Password:"}) {
+    auto g = DecodeInSightPrompt(std::string("\xFF\xFE\x13garbage"), prompt);
+    REQUIRE(g.complete());
+    CHECK(g.result->error().code == ErrorCode::kParse);
+    CHECK(g.result->error().message.find("binary bytes instead of the '" + std::string(prompt) +
+                                         "' prompt") != std::string::npos);
+  }
+  // Text that goes on for lines without a prompt.
+  std::string lines;
+  for (int i = 0; i < 9; ++i) lines += "HTTP/1.1 400 Bad Request\r\n";
+  auto many = DecodeInSightPrompt(lines, "User:");
+  REQUIRE(many.complete());
+  CHECK(many.result->error().message.find("9 lines but no 'User:' prompt") != std::string::npos);
+  CHECK_FALSE(DecodeInSightPrompt(lines.substr(0, 8 * 26), "User:").complete());
+  // A new User: prompt instead of Password: refuses the user name.
+  auto user = DecodeInSightPrompt("Unknown user\r\nUser: ", "Password:");
+  REQUIRE(user.complete());
+  CHECK(user.result->error().code == ErrorCode::kDevice);
+  CHECK(user.result->error().message.find("refused the user name") != std::string::npos);
+  // Refusals: a message line, a bare new prompt; a binary answer is garbage.
+  auto bare = DecodeInSightLoginResult("User: ");
+  REQUIRE(bare.complete());
+  CHECK(bare.result->error().code == ErrorCode::kDevice);
+  CHECK(bare.result->error().message.find("asked for the user name again") != std::string::npos);
+  auto denied = DecodeInSightLoginResult("Access Denied\r\n");
+  REQUIRE(denied.complete());
+  CHECK(denied.result->error().message.find("'Access Denied'") != std::string::npos);
+  auto binary = DecodeInSightLoginResult(std::string("\xFF\xFE\x13garbage#~\x7F\r\n"));
+  REQUIRE(binary.complete());
+  CHECK(binary.result->error().code == ErrorCode::kParse);
+  CHECK(binary.result->error().message.find("not text") != std::string::npos);
+  CHECK(DecodeInSightLoginResult(std::string(1, '\x01')).result->error().code == ErrorCode::kParse);
+}
