@@ -38,6 +38,14 @@ Result<double> ReadLaserAveraged(CellIo& io, int n) {
   return sum / n;
 }
 
+double LaserZeroSigmaMm(const CellConfig& cfg, const LaserZeroSummary& zero,
+                        double beam_angle_deg) {
+  // s_z0 is read at one pose: the robot's error along the approach axis shifts it by sp / sin.
+  const double sp = DeclaredRobot(cfg).PositionSigmaMm();
+  const double st = std::sin(DegToRad(beam_angle_deg > 0 ? beam_angle_deg : 90.0));
+  return std::hypot(zero.sigma_mean_mm, sp / st);
+}
+
 Status Move(CellIo& io, const XyzAbc& target, const std::string& why) {
   auto s = io.MoveTo(target, why);
   if (!s)
@@ -482,10 +490,7 @@ HeadUncertainty AssembleHeadUncertainty(const CellConfig& cfg, const PositionSte
     u.camera_rotation_deg = std::hypot(robot_theta, robot.orientation_sigma_deg);
   }
   u.laser_beam_angle_deg = laser.summary.sigma_beam_angle_deg;
-  // s_z0 is read at one pose: the robot's error along the approach axis shifts it by sp / sin.
-  const double st =
-      std::sin(DegToRad(laser.summary.beam_angle_deg > 0 ? laser.summary.beam_angle_deg : 90.0));
-  u.laser_zero_mm = std::hypot(zero.summary.sigma_mean_mm, sp / st);
+  u.laser_zero_mm = detail::LaserZeroSigmaMm(cfg, zero.summary, laser.summary.beam_angle_deg);
   u.laser_reading_mm = zero.summary.sigma_mm;
   return u;
 }

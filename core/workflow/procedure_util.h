@@ -20,6 +20,10 @@ inline RobotUncertainty DeclaredRobot(const CellConfig& cfg) {
           cfg.robot_abs_gradient_mm_per_m};
 }
 
+// The laser zero's standard uncertainty in the budget: the mean of the zero readings with the
+// robot's position error along the approach axis at the zero pose (s_p / sin theta_z).
+double LaserZeroSigmaMm(const CellConfig& cfg, const LaserZeroSummary& zero, double beam_angle_deg);
+
 // Moves and prefixes a failure with what the move was for.
 Status Move(CellIo& io, const XyzAbc& target, const std::string& why);
 

@@ -1,6 +1,8 @@
 #include "core/workflow/session_runner.h"
 
+#include "core/common/format.h"
 #include "core/session/session_types.h"
+#include "core/workflow/procedure_util.h"
 
 #include <utility>
 
@@ -65,6 +67,11 @@ Status SessionRunner::RunLaser(CellIo& io, MeasurementSink* measurements) {
   }
   auto z = RunLaserZero(io, state_.cfg(), Through(measurements, sink()));
   if (!z) return z.error();
+  // The number the frame's prediction uses, beside the readings' own scatter.
+  z->acceptance.reasons.push_back(
+      Format("in the uncertainty budget s_z0 is uncertain by %.4f mm (the readings' mean with the "
+             "robot's error along the approach axis at the zero pose)",
+             detail::LaserZeroSigmaMm(state_.cfg(), z->summary, l->summary.beam_angle_deg)));
   if (writer_ != nullptr) {
     if (auto s = StoreLaserZero(*writer_, *session_sink_, *z, who_); !s) return s;
   }
