@@ -89,8 +89,10 @@ Status ExportRequest::Validate(ExportFormat format) const {
     if (auto s = CheckFrame(ExportedFrame(), "the corrected base"); !s.ok()) return s;
   }
   auto bad = [](const std::string& m) { return Status(MakeError(ErrorCode::kInvalidArgument, m)); };
-  if (!Printable(comment) || comment.size() > 200)
-    return bad("the comment must be one line of at most 200 characters");
+  // 400: the session, run, method, result, verdict and predicted error of the frame fit with
+  // room to spare (Fanuc writes it as 28-character remark lines).
+  if (!Printable(comment) || comment.size() > 400)
+    return bad("the comment must be one line of at most 400 characters");
   const std::string n = EffectiveName();
   if (!Printable(n)) return bad("the name must not contain control characters");
   switch (format) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <tuple>
 
 namespace drillcal::workflow {
@@ -20,8 +21,26 @@ std::string ExportCandidate::Describe() const {
                   std::to_string(result_id) + ", verdict ";
   std::string v = VerdictName(acceptance.verdict);
   std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return std::toupper(c); });
-  return s + v;
+  return s + v + (predicted.empty() ? std::string() : "; " + predicted);
 }
+
+namespace {
+// The worst program hole's rms radial error and 95 % radius, as the base page and the CLI say it.
+std::string PredictedAtProgramHoles(const std::vector<TargetError>& errors) {
+  if (errors.empty()) return {};
+  double worst = 0, worst95 = 0;
+  for (const TargetError& t : errors) {
+    worst = std::max(worst, t.sigma_norm_mm);
+    worst95 = std::max(worst95, t.radius95_mm);
+  }
+  char buf[160];
+  std::snprintf(buf, sizeof(buf),
+                "predicted error at the %zu program holes up to %.4f mm rms radial, 95 %% within "
+                "%.4f mm",
+                errors.size(), worst, worst95);
+  return buf;
+}
+}  // namespace
 
 CalibrationSession::CalibrationSession(std::string path, CellConfig cfg)
     : path_(std::move(path)), cfg_(std::move(cfg)) {}
@@ -154,6 +173,7 @@ std::optional<ExportCandidate> CalibrationSession::Candidate(const FrameRef& ref
   c.base_from_workpiece_nominal = run.base_from_workpiece_nominal;
   c.base_index = run.base_index;
   c.part_points = PartPoints(run.nominal_holes, run.program_holes);
+  c.predicted = PredictedAtProgramHoles(frame->second.target_errors);
   return c;
 }
 

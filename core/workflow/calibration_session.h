@@ -61,7 +61,12 @@ struct ExportCandidate {
   Rigid3 base_from_workpiece_nominal = Rigid3::Identity();
   int base_index = 1;
   std::vector<NamedPoint> part_points;  // where the plausibility gate judges the correction
-  // "run 2, least squares (three-hole), stored 2026-12-17T10:31:02Z, result 17, verdict GREEN".
+  // The frame's predicted error at the program holes, labelled as everywhere else ("predicted
+  // error at the 12 program holes up to 0.0209 mm rms radial, 95 % within 0.0348 mm"); empty
+  // when the frame has no program holes.
+  std::string predicted;
+  // "run 2, least squares (three-hole), stored 2026-12-17T10:31:02Z, result 17, verdict GREEN"
+  // and, when known, "; predicted error ...".
   std::string Describe() const;
 };
 

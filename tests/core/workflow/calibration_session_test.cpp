@@ -15,6 +15,13 @@ BaseStepResult Frames(std::map<BaseMethod, Verdict> verdicts, double shift_mm) {
     BaseDetectionSummary s;
     s.method = m;
     s.actual_from_nominal = RigidFromXyzAbc(XyzAbc{shift_mm, 0, 0, 0, 0, 0});
+    // Two program holes: the export comment names the worst one's rms radial error and radius.
+    TargetError near, far;
+    near.sigma_norm_mm = 0.0123;
+    near.radius95_mm = 0.0211;
+    far.sigma_norm_mm = 0.0209;
+    far.radius95_mm = 0.0348;
+    s.target_errors = {near, far};
     r.frames[m] = s;
     Acceptance a;
     if (v != Verdict::kGreen) a.Raise(v, "test");
@@ -83,6 +90,8 @@ TEST_CASE("only stored, current frames of the session are exportable, the best i
   CHECK(d->session_path == "/tmp/b.drillcal");
   CHECK(d->Describe().find("run 1, lsq (three-hole)") == 0);
   CHECK(d->Describe().find("verdict GREEN") != std::string::npos);
+  CHECK(d->Describe().find("predicted error at the 2 program holes up to 0.0209 mm rms radial, "
+                           "95 % within 0.0348 mm") != std::string::npos);
   const auto two = s.Candidate({2, BaseMethod::kTwoHole});
   REQUIRE(two);
   CHECK(two->acceptance.verdict == Verdict::kAmber);
