@@ -54,6 +54,21 @@ Result<LaserReading> PickKeyenceReading(const std::vector<KeyenceValue>& values,
                                sensor_id);
 }
 
+namespace {
+// The reading of sensor `id` in a decoded M0 reply (DL-EN1 or DL-RS1A): more bytes needed, the
+// reply's own error, the amplifier's status for that sensor, or its distance.
+template <typename DecodedValues>
+Decoded<LaserReading> ReadingOf(const DecodedValues& d, int id) {
+  if (!d.complete()) return Decoded<LaserReading>::More();
+  if (!d.result->ok()) return Decoded<LaserReading>::Fail(d.result->error(), d.consumed);
+  auto r = PickKeyenceReading(d.result->value(), id);
+  if (!r.ok())
+    return Decoded<LaserReading>::Done(MakeError(ErrorCode::kDevice, r.error().message),
+                                       d.consumed);
+  return Decoded<LaserReading>::Done(*r, d.consumed);
+}
+}  // namespace
+
 KeyenceDlEn1Laser::KeyenceDlEn1Laser(HostPort endpoint, KeyenceLaserOptions options,
                                      QObject* parent)
     : LaserSensor(parent),
@@ -75,17 +90,8 @@ Pending<LaserReading> KeyenceDlEn1Laser::Read(int timeout_ms) {
   return places.AndThen(this, [this, id, base, deadline](const int& decimal_places) {
     En1Format format = base;
     format.decimal_places = decimal_places;
-    std::function<Decoded<LaserReading>(std::string_view)> decode = [format,
-                                                                     id](std::string_view bytes) {
-      auto d = DecodeEn1M0(bytes, format);
-      if (!d.complete()) return Decoded<LaserReading>::More();
-      if (!d.result->ok()) return Decoded<LaserReading>::Fail(d.result->error(), d.consumed);
-      auto r = PickKeyenceReading(d.result->value(), id);
-      if (!r.ok())
-        return Decoded<LaserReading>::Done(MakeError(ErrorCode::kDevice, r.error().message),
-                                           d.consumed);
-      return Decoded<LaserReading>::Done(*r, d.consumed);
-    };
+    std::function<Decoded<LaserReading>(std::string_view)> decode =
+        [format, id](std::string_view bytes) { return ReadingOf(DecodeEn1M0(bytes, format), id); };
     return channel_.Exchange<LaserReading>(EncodeKeyenceCommand("M0"), std::move(decode),
                                            "reading the distance (M0)", deadline);
   });
@@ -100,14 +106,7 @@ KeyenceDlRs1aLaser::KeyenceDlRs1aLaser(SerialPortSettings port, KeyenceLaserOpti
 Pending<LaserReading> KeyenceDlRs1aLaser::Read(int timeout_ms) {
   const int id = options_.sensor_id;
   std::function<Decoded<LaserReading>(std::string_view)> decode = [id](std::string_view bytes) {
-    auto d = DecodeRs1aM0(bytes);
-    if (!d.complete()) return Decoded<LaserReading>::More();
-    if (!d.result->ok()) return Decoded<LaserReading>::Fail(d.result->error(), d.consumed);
-    auto r = PickKeyenceReading(d.result->value(), id);
-    if (!r.ok())
-      return Decoded<LaserReading>::Done(MakeError(ErrorCode::kDevice, r.error().message),
-                                         d.consumed);
-    return Decoded<LaserReading>::Done(*r, d.consumed);
+    return ReadingOf(DecodeRs1aM0(bytes), id);
   };
   return channel_.Exchange<LaserReading>(EncodeKeyenceCommand("M0"), std::move(decode),
                                          "reading the distance (M0)",
