@@ -109,20 +109,27 @@ Result<DirectionCalibrationSummary> CalibrateDirection(const std::vector<Directi
   // e = -R(mount)^T d, the displacement expected for theta = 0. q needs theta (the hole's place
   // relative to the spindle axis), so the fit is repeated once with the first estimate.
   const Eigen::Matrix2d r_mount_t = Rot2(DegToRad(o.camera_mount_deg)).transpose();
+  // The hole relative to the TCP in head axes before the move (q) and after it (R^T (q - t)).
+  struct HeadPlaces {
+    Eigen::Vector3d before, after;
+  };
+  const auto places = [&](const Obs& ob, double theta_deg) -> HeadPlaces {
+    const DirectionMove& mv = moves[static_cast<size_t>(ob.move)];
+    const Eigen::Vector2d v = VisualFromPixel(ob.before_px, o.image_centre_px, o.px_per_mm);
+    const Eigen::Vector2d q_xy =
+        Rot2(DegToRad(o.camera_mount_deg + theta_deg)) * (v - o.spindle_in_visual_mm);
+    const Eigen::Vector3d q(q_xy.x(), q_xy.y(), o.surface_depth_mm);
+    const Eigen::Vector3d t(mv.move_in_tool_mm.x(), mv.move_in_tool_mm.y(), 0);
+    const Eigen::Vector3d w = mv.turn_in_head_deg * DegToRad(1.0);
+    if (!(w.norm() > 0)) return {q, q - t};
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
+    return {q, r.transpose() * (q - t)};
+  };
   const auto expected = [&](const Obs& ob, double theta_deg) -> Eigen::Vector2d {
     const DirectionMove& mv = moves[static_cast<size_t>(ob.move)];
-    Eigen::Vector2d d = mv.move_in_tool_mm;
-    const Eigen::Vector3d w = mv.turn_in_head_deg * DegToRad(1.0);
-    if (w.norm() > 0) {
-      const Eigen::Matrix3d r = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
-      const Eigen::Vector2d v = VisualFromPixel(ob.before_px, o.image_centre_px, o.px_per_mm);
-      const Eigen::Vector2d q_xy =
-          Rot2(DegToRad(o.camera_mount_deg + theta_deg)) * (v - o.spindle_in_visual_mm);
-      const Eigen::Vector3d q(q_xy.x(), q_xy.y(), o.surface_depth_mm);
-      const Eigen::Vector3d t(d.x(), d.y(), 0);
-      d = (q - r.transpose() * (q - t)).head<2>();
-    }
-    return -(r_mount_t * d);
+    if (!(mv.turn_in_head_deg.norm() > 0)) return -(r_mount_t * mv.move_in_tool_mm);
+    const HeadPlaces h = places(ob, theta_deg);
+    return -(r_mount_t * (h.before - h.after).head<2>());
   };
   double theta_deg = 0;
   Result<Similarity2> fit = MakeError(ErrorCode::kInternal, "direction fit not run");
@@ -177,22 +184,11 @@ Result<DirectionCalibrationSummary> CalibrateDirection(const std::vector<Directi
       const Eigen::Vector2d n_vis = (r * ob.e).normalized();
       const Eigen::Vector2d u_xy = head_from_visual * Eigen::Vector2d(-n_vis.y(), n_vis.x());
       const Eigen::Vector3d u(u_xy.x(), u_xy.y(), 0);
-      const Eigen::Vector2d q_xy =
-          head_from_visual *
-          (VisualFromPixel(ob.before_px, o.image_centre_px, o.px_per_mm) - o.spindle_in_visual_mm);
-      const Eigen::Vector3d qb(q_xy.x(), q_xy.y(), o.surface_depth_mm);
-      const DirectionMove& mv = moves[static_cast<size_t>(ob.move)];
-      const Eigen::Vector3d w = mv.turn_in_head_deg * DegToRad(1.0);
-      const Eigen::Matrix3d turn =
-          w.norm() > 0 ? Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix()
-                       : Eigen::Matrix3d::Identity();
-      const Eigen::Vector3d qa =
-          turn.transpose() *
-          (qb - Eigen::Vector3d(mv.move_in_tool_mm.x(), mv.move_in_tool_mm.y(), 0));
+      const HeadPlaces h = places(ob, theta_deg);
       const double l = ob.e.norm();
       m.lu += l * u;
-      m.lqb += l * qb.cross(u);
-      m.lqa += l * qa.cross(u);
+      m.lqb += l * h.before.cross(u);
+      m.lqa += l * h.after.cross(u);
     }
     out.max_length_error_mm = std::max(out.max_length_error_mm, std::abs(res.length_error_mm));
     out.residuals.push_back(res);
