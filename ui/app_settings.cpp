@@ -106,6 +106,7 @@ AppSettings LoadSettings(QSettings& store, QStringList* warnings) {
   text("devices/camera", s.camera_address);
   text("devices/laser", s.laser_address);
   text("cell/config_file", s.cell_config_file);
+  text("cell/virtual_scenario", s.virtual_scenario_file);
   text("sessions/directory", s.session_directory);
   for (const ToleranceField& f : ToleranceFields()) {
     const QString key = QStringLiteral("tolerances/") + QLatin1String(f.key);
@@ -138,6 +139,7 @@ void SaveSettings(const AppSettings& s, QSettings& store) {
   store.setValue(QStringLiteral("devices/camera"), s.camera_address);
   store.setValue(QStringLiteral("devices/laser"), s.laser_address);
   store.setValue(QStringLiteral("cell/config_file"), s.cell_config_file);
+  store.setValue(QStringLiteral("cell/virtual_scenario"), s.virtual_scenario_file);
   store.setValue(QStringLiteral("sessions/directory"), s.session_directory);
   for (const ToleranceField& f : ToleranceFields())
     store.setValue(QStringLiteral("tolerances/") + QLatin1String(f.key), s.limits.*(f.member));

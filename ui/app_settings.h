@@ -26,6 +26,9 @@ struct AppSettings {
   // JSON cell configuration (CellConfig: plate, taught poses, head mounting, datum and program
   // holes); required for a real cell, ignored by the virtual cell (which has its own).
   QString cell_config_file;
+  // The virtual cell's scenario (docs/SCENARIO.md, as `drillcal-cli simulate --scenario`): its
+  // datum holes, errors and noise; empty: the default virtual cell. Ignored by a real cell.
+  QString virtual_scenario_file;
   QString session_directory;    // empty: the default data location
   BaseAcceptanceLimits limits;  // green/amber/red limits of the base-detection gate, mm and deg
 

@@ -155,6 +155,8 @@ struct BaseDetectionSummary {
   int budget_target = -1;  // index into target_errors of that hole
   std::optional<ResidualTest> residual_test;
   int ceres_iterations = 0;  // lsq + ceres_refine only
+  // Holes excluded from every fit by the technician, against this frame (not judged).
+  std::vector<HoleResidual> excluded_residuals;
 };
 
 // The part's nominal datum holes ("datum hole H1") and program holes ("program hole 2", counted

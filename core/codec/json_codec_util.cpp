@@ -20,6 +20,14 @@ void Decode(const nlohmann::json& j, double& out) {
   if (!std::isfinite(out)) throw CodecError("number is not finite");
 }
 
+void Decode(const nlohmann::json& j, std::int64_t& out) {
+  if (!j.is_number_integer())
+    throw CodecError(std::string("expected an integer, got ") + j.type_name());
+  if (j.is_number_unsigned() && j.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))
+    throw CodecError("integer out of range");
+  out = j.get<std::int64_t>();
+}
+
 void Decode(const nlohmann::json& j, int& out) {
   if (!j.is_number_integer())
     throw CodecError(std::string("expected an integer, got ") + j.type_name());

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -29,6 +30,7 @@ struct CodecError : std::runtime_error {
 // Decoders for value types without ADL hooks.
 void Decode(const nlohmann::json& j, double& out);
 void Decode(const nlohmann::json& j, int& out);
+void Decode(const nlohmann::json& j, std::int64_t& out);  // ids
 void Decode(const nlohmann::json& j, bool& out);
 void Decode(const nlohmann::json& j, std::string& out);
 void Decode(const nlohmann::json& j, Eigen::Vector2d& out);

@@ -269,8 +269,9 @@ void Read(const nlohmann::json& j, M& out) {
                        std::is_same_v<M, Eigen::MatrixXd>) {
     ReadValue(j, out);
   } else if constexpr (std::is_same_v<M, double> || std::is_same_v<M, int> ||
-                       std::is_same_v<M, bool> || std::is_same_v<M, std::string> ||
-                       std::is_same_v<M, Eigen::Vector2d> || std::is_same_v<M, Eigen::Vector3d>) {
+                       std::is_same_v<M, std::int64_t> || std::is_same_v<M, bool> ||
+                       std::is_same_v<M, std::string> || std::is_same_v<M, Eigen::Vector2d> ||
+                       std::is_same_v<M, Eigen::Vector3d>) {
     Decode(j, out);
   } else if constexpr (requires { typename M::mapped_type; }) {
     RequireObject(j);

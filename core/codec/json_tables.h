@@ -168,7 +168,8 @@ struct FieldsOf<BaseDetectionSummary> {
       Optional("target_errors", &T::target_errors),
       Optional("ceres_iterations", &T::ceres_iterations), Optional("budget", &T::budget),
       Optional("budget_target", &T::budget_target), Optional("residual_test", &T::residual_test),
-      Optional("part_shift", &T::part_shift));
+      Optional("part_shift", &T::part_shift),
+      Optional("excluded_residuals", &T::excluded_residuals));
 };
 template <>
 struct FieldsOf<Acceptance> {

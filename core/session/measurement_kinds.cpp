@@ -43,7 +43,9 @@ struct FieldsOf<HoleCapture> {
   static constexpr auto fields = std::make_tuple(
       Required("hole_id", &T::hole_id), Required("observation", &T::observation),
       Optional("normal", &T::normal), Optional("pixel_sigma_px", &T::pixel_sigma_px),
-      Optional("laser_sigma_mm", &T::laser_sigma_mm));
+      Optional("laser_sigma_mm", &T::laser_sigma_mm),
+      Optional("normal_sigma_deg", &T::normal_sigma_deg), Optional("supersedes", &T::supersedes),
+      Optional("reason", &T::reason));
 };
 }  // namespace drillcal::codec
 

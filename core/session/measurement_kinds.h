@@ -76,8 +76,12 @@ struct HoleCapture {
   HoleObservation observation;            // pixel centre, laser reading, robot pose
   std::optional<Eigen::Vector3d> normal;  // measured unit surface normal, robot base coordinates
   // Budget inputs of this capture (docs/UNCERTAINTY.md); 0 in files stored before the budget.
-  double pixel_sigma_px = 0;  // detector: standard uncertainty of each centre coordinate, px
-  double laser_sigma_mm = 0;  // standard uncertainty of the averaged laser reading, mm
+  double pixel_sigma_px = 0;    // detector: standard uncertainty of each centre coordinate, px
+  double laser_sigma_mm = 0;    // standard uncertainty of the averaged laser reading, mm
+  double normal_sigma_deg = 0;  // the measured normal's plane-fit uncertainty, deg (0: none)
+  // A re-measurement: the observation it supersedes (that one stays stored) and why.
+  std::int64_t supersedes = 0;
+  std::string reason;
 };
 
 #define DRILLCAL_KIND_CODEC(Type)                 \

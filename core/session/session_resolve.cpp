@@ -208,6 +208,13 @@ Result<ResolveRequest> ResolveRequestFor(const ResultRecord& result,
       req.check_ids.push_back(ids[i].get<std::string>());
     }
   }
+  if (opt.is_object() && opt.contains("excluded_holes")) {
+    const nlohmann::json& ex = opt["excluded_holes"];
+    if (!ex.is_object())
+      return MakeError(ErrorCode::kParse, "excluded_holes of " + of + ": not an object");
+    for (auto it = ex.begin(); it != ex.end(); ++it)
+      req.excluded[it.key()] = it->is_string() ? it->get<std::string>() : std::string();
+  }
   return req;
 }
 
@@ -224,6 +231,17 @@ Result<ResolveOutcome> ResolveBaseDetection(const std::string& path,
     inputs = std::move(*gathered);
     auto previous = (*reader)->LatestResult(Step::kBaseDetection);
     if (previous) out.derived_from = previous->id;
+  }
+  for (const auto& [id, why] : request.excluded) {
+    auto drop = [&](HoleList& list) {
+      list.erase(
+          std::remove_if(list.begin(), list.end(), [&](const Hole& h) { return h.id == id; }),
+          list.end());
+    };
+    drop(inputs.nominal);
+    drop(inputs.measured);
+    inputs.notes.push_back("hole " + id + " left out (excluded" +
+                           (why.empty() ? std::string() : ": " + why) + ")");
   }
   auto summary = DetectBase(inputs.nominal, inputs.measured, request.options);
   if (!summary) return summary.error();
@@ -244,6 +262,7 @@ Result<ResolveOutcome> ResolveBaseDetection(const std::string& path,
   r.options = codec::ToJson(request.options);
   r.options["acceptance_limits"] = codec::ToJson(request.limits);
   r.options["check_ids"] = request.check_ids;
+  if (!request.excluded.empty()) r.options["excluded_holes"] = request.excluded;
   r.options["resolved"] = true;
   r.summary = codec::ToJson(out.summary);
   r.verdict = out.acceptance.verdict;

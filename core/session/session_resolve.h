@@ -8,6 +8,7 @@
 #include "core/session/session_writer.h"
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,8 +45,11 @@ struct ResolveRequest {
   BaseDetectionOptions options;        // method and solver options of the re-solve
   BaseAcceptanceLimits limits;         // acceptance gate
   std::vector<std::string> check_ids;  // holes to keep out of the fit
-  std::string who = "engineer";        // recorded as author and in the audit log
-  OpenOptions open;                    // older files: where the migrated copy goes
+  // Holes the technician excluded (id -> reason): left out of the solve altogether, as in the
+  // result the request was made from ("excluded_holes" of its options).
+  std::map<std::string, std::string> excluded;
+  std::string who = "engineer";  // recorded as author and in the audit log
+  OpenOptions open;              // older files: where the migrated copy goes
 };
 
 struct ResolveOutcome {

@@ -1,5 +1,8 @@
 #include "core/workflow/calibration_session.h"
 
+#include "core/codec/json_codec.h"
+#include "core/common/format.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -53,6 +56,20 @@ CalibrationSession CalibrationSession::Resumed(std::string path, const RestoredS
   s.laser_ = r.laser;
   s.zero_ = r.zero;
   s.restored_head_ = r.head;
+  if (!r.resume_holes.empty() && r.resume_head) {
+    // Kept only when the head calibration in use is the one they were measured with (compared as
+    // stored: the same numbers, field by field).
+    const std::optional<HeadCalibration> now = s.Head();
+    if (now && codec::ToJson(*now) == codec::ToJson(*r.resume_head)) {
+      s.kept_holes_ = r.resume_holes;
+      s.kept_input_ids_ = r.resume_input_ids;
+    } else {
+      s.kept_holes_note_ = Format(
+          "%d datum hole(s) measured before the interruption are not kept: they were measured "
+          "with another head calibration than the session's steps 1-3 give now",
+          static_cast<int>(r.resume_holes.size()));
+    }
+  }
   if (r.base) {
     const bool three = r.base->frames.count(BaseMethod::kLeastSquares) > 0 ||
                        r.base->frames.count(BaseMethod::kDirect) > 0 ||
@@ -96,20 +113,45 @@ void CalibrationSession::MarkRunsOutdated() {
 }
 
 void CalibrationSession::SetPosition(PositionStepResult r) {
+  DropKeptHoles();
   position_ = std::move(r);
   direction_.reset();  // it used the previous position calibration
   MarkRunsOutdated();
 }
 
 void CalibrationSession::SetDirection(DirectionStepResult r) {
+  DropKeptHoles();
   direction_ = std::move(r);
   MarkRunsOutdated();
 }
 
 void CalibrationSession::SetLaser(LaserStepResult laser, LaserZeroStepResult zero) {
+  DropKeptHoles();
   laser_ = std::move(laser);
   zero_ = std::move(zero);
   MarkRunsOutdated();
+}
+
+std::string CalibrationSession::KeptHolesSummary() const {
+  if (kept_holes_.empty()) return kept_holes_note_;
+  std::string kept, rest;
+  for (const DatumMeasurement& d : kept_holes_) kept += (kept.empty() ? "" : ", ") + d.id;
+  for (const Hole& h : cfg_.datum_holes) {
+    const bool done = std::any_of(kept_holes_.begin(), kept_holes_.end(),
+                                  [&](const DatumMeasurement& d) { return d.id == h.id; });
+    if (!done) rest += (rest.empty() ? "" : ", ") + h.id;
+  }
+  return Format(
+      "Datum hole%s %s %s measured before the interruption and %s kept; measuring "
+      "continues with %s.",
+      kept_holes_.size() > 1 ? "s" : "", kept.c_str(), kept_holes_.size() > 1 ? "were" : "was",
+      kept_holes_.size() > 1 ? "are" : "is",
+      rest.empty() ? "the frames (every hole is measured)" : rest.c_str());
+}
+
+void CalibrationSession::DropKeptHoles() {
+  kept_holes_.clear();
+  kept_input_ids_.clear();
 }
 
 std::optional<HeadCalibration> CalibrationSession::Head() const {
@@ -132,7 +174,8 @@ CellConfig CalibrationSession::BaseConfig(BaseChoice choice) const {
 
 const BaseRun& CalibrationSession::AddBaseRun(BaseChoice choice, BaseStepResult result,
                                               std::map<BaseMethod, std::int64_t> result_ids,
-                                              std::string stored_utc) {
+                                              std::string stored_utc, BaseRunOrigin origin) {
+  DropKeptHoles();
   const CellConfig cfg = BaseConfig(choice);
   BaseRun run;
   run.number = static_cast<int>(runs_.size()) + 1;
@@ -144,8 +187,15 @@ const BaseRun& CalibrationSession::AddBaseRun(BaseChoice choice, BaseStepResult 
   run.base_index = cfg.base_index;
   run.stored_utc = std::move(stored_utc);
   run.result_ids = std::move(result_ids);
+  run.derived_from = origin.derived_from;
+  run.change = std::move(origin.change);
   runs_.push_back(std::move(run));
   return runs_.back();
+}
+
+const BaseRun* CalibrationSession::Run(int number) const {
+  if (number < 1 || number > static_cast<int>(runs_.size())) return nullptr;
+  return &runs_[number - 1];
 }
 
 std::optional<ExportCandidate> CalibrationSession::Candidate(const FrameRef& ref) const {

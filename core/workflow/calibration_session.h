@@ -40,6 +40,17 @@ struct BaseRun {
   std::string stored_utc;                                   // when it was stored (ISO 8601)
   std::map<BaseMethod, std::int64_t> result_ids;            // session result id per method
   bool outdated = false;  // the head calibration changed after this run: not exportable
+  // A re-solve of an earlier run (a datum hole re-measured, excluded or included again): the run
+  // it was made from (0: measured as a whole) and what changed ("P2 re-measured: burr on the
+  // edge"). Excluded holes are in result.excluded.
+  int derived_from = 0;
+  std::string change;
+};
+
+// How a base run came about, when it is a re-solve of another one.
+struct BaseRunOrigin {
+  int derived_from = 0;
+  std::string change;
 };
 
 // Names one frame of the session: a method's result of one run.
@@ -109,9 +120,24 @@ class CalibrationSession {
   // datum holes).
   CellConfig BaseConfig(BaseChoice choice) const;
 
+  // A resumed, interrupted step 4: the datum holes it had measured (with their measurement ids)
+  // and the ids of the head calibration and nominal holes stored with them. The next base run keeps
+  // them while the head calibration is the one they were measured with; re-running step 1, 2 or 3
+  // or storing a base run drops them.
+  const std::vector<DatumMeasurement>& kept_holes() const { return kept_holes_; }
+  const std::vector<std::int64_t>& kept_input_ids() const { return kept_input_ids_; }
+  // Why kept holes were dropped on resuming (empty when none were or they are kept).
+  const std::string& kept_holes_note() const { return kept_holes_note_; }
+  // What the operator is told on resuming: "Datum holes P1, P2 were measured before the
+  // interruption and are kept; measuring continues with P3, P4.", the note, or empty.
+  std::string KeptHolesSummary() const;
+
   // Adds a stored base-detection run (result ids from StoreBase) and returns it.
   const BaseRun& AddBaseRun(BaseChoice choice, BaseStepResult result,
-                            std::map<BaseMethod, std::int64_t> result_ids, std::string stored_utc);
+                            std::map<BaseMethod, std::int64_t> result_ids, std::string stored_utc,
+                            BaseRunOrigin origin = {});
+  // Run `number` (1, 2, ...), or nullptr.
+  const BaseRun* Run(int number) const;
 
   // Every frame that may be exported, newest run first.
   std::vector<ExportCandidate> ExportCandidates() const;
@@ -131,6 +157,7 @@ class CalibrationSession {
 
  private:
   void MarkRunsOutdated();
+  void DropKeptHoles();
 
   std::string path_;
   CellConfig cfg_;
@@ -140,6 +167,9 @@ class CalibrationSession {
   std::optional<LaserZeroStepResult> zero_;
   std::optional<HeadCalibration> restored_head_;  // a resumed session's stored head calibration
   std::vector<BaseRun> runs_;
+  std::vector<DatumMeasurement> kept_holes_;
+  std::vector<std::int64_t> kept_input_ids_;
+  std::string kept_holes_note_;
 };
 
 }  // namespace drillcal::workflow

@@ -69,6 +69,16 @@ Result<std::unique_ptr<OpenSession>> OpenSession::Resume(const std::string& path
                                  {{"resume", restored->resume.message}});
       !a)
     return a.error();
+  // What an interrupted step 4 keeps (or why it does not).
+  const CalibrationSession& st = *s->state_;
+  if (const std::string kept = st.KeptHolesSummary(); !kept.empty()) {
+    std::vector<std::int64_t> kept_ids;
+    for (const DatumMeasurement& d : st.kept_holes()) kept_ids.push_back(d.measurement_id);
+    if (auto a = s->writer_->Audit(s->who_, session::Step::kBaseDetection, kept,
+                                   {{"kept_measurements", kept_ids}});
+        !a)
+      return a.error();
+  }
   s->restored_ = std::move(restored);
   return s;
 }

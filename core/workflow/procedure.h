@@ -92,6 +92,8 @@ struct DatumMeasurement {
   cv::Mat image;
   int search_positions = 0;  // images taken before the hole was found
   int centring_moves = 0;
+  std::int64_t measurement_id = 0;  // its stored hole observation (0: not stored)
+  std::int64_t supersedes = 0;      // a re-measurement: the observation it replaces
 };
 // MeasureDatumHole reaches the hole through the clearance height (and `via`, the cell's via poses
 // for the first hole after the plate); search, centring and normal probes then move at the
@@ -100,11 +102,13 @@ struct DatumMeasurement {
 // rigid fit from three).
 Eigen::Vector3d PredictHole(const Hole& nominal, const CellConfig& cfg,
                             const std::vector<DatumMeasurement>& done);
+// `supersedes`: the stored observation this one replaces (a re-measurement; 0: none) and why.
 Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
                                           const HeadCalibration& cal, const Hole& nominal,
                                           const Eigen::Vector3d& expected_base, bool measure_normal,
                                           MeasurementSink& sink,
-                                          const std::vector<XyzAbc>& via = {});
+                                          const std::vector<XyzAbc>& via = {},
+                                          std::int64_t supersedes = 0, const std::string& why = {});
 
 // Step 4 complete: every datum hole, then the compensation frame by each method.
 struct BaseStepResult {
@@ -118,13 +122,21 @@ struct BaseStepResult {
   std::map<BaseMethod, BaseDetectionOptions> options;
   BaseAcceptanceLimits limits;
   std::string budget_note;  // why the budget could not be used (empty when it was)
+  // Datum holes the technician excluded (id -> reason): measured and kept in `holes`, used by no
+  // frame; each frame's excluded_residuals says where they lie against it.
+  std::map<std::string, std::string> excluded;
 };
 // From this many fit holes on, step 4's least-squares frame uses the robust (Huber) loss.
 inline constexpr int kRobustFitMinHoles = 5;
-// Solves every method from measured holes (also used to re-solve a stored session).
+// Solves every method from measured holes (also used to re-solve a stored session), leaving out
+// the holes in result->excluded.
 void SolveAllMethods(const CellConfig& cfg, BaseStepResult* result);
+// `measured` (a resumed step 4): datum holes of cfg already measured and stored with this head
+// calibration; they are used as they are (not measured again) and `sink` gets their progress. With
+// any, the head calibration and nominal holes are not recorded again (the stored ones are theirs).
 Result<BaseStepResult> RunBaseDetection(CellIo& io, const CellConfig& cfg,
-                                        const HeadCalibration& cal, MeasurementSink& sink);
+                                        const HeadCalibration& cal, MeasurementSink& sink,
+                                        const std::vector<DatumMeasurement>& measured = {});
 
 // Everything one run of the whole procedure produced (SessionRunner::RunAll).
 struct ProcedureRun {

@@ -120,7 +120,8 @@ Result<NormalProbe> ProbeNormal(CellIo& io, const CellConfig& cfg, const HeadCal
 Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
                                           const HeadCalibration& cal, const Hole& nominal,
                                           const Eigen::Vector3d& expected_base, bool measure_normal,
-                                          MeasurementSink& sink, const std::vector<XyzAbc>& via) {
+                                          MeasurementSink& sink, const std::vector<XyzAbc>& via,
+                                          std::int64_t supersedes, const std::string& why) {
   const Eigen::Vector3d approach =
       nominal.normal ? *nominal.normal : RigidFromXyzAbc(cfg.nominal_base).linear().col(2);
   const Eigen::Vector3d x_hint = RigidFromXyzAbc(cfg.nominal_base).linear().col(0);
@@ -211,12 +212,19 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
     m.normal = n->normal_base;
     m.normal_sigma_deg = n->sigma_deg;
   }
-  session::HoleCapture rec{m.id, m.observation, m.normal, m.detected.sigma_px, m.laser_sigma_mm};
-  if (auto s = sink.Record(session::Step::kBaseDetection, session::kinds::kHoleObservation,
-                           codec::ToJson(rec), m.image);
-      !s) {
-    return s.error();
-  }
+  session::HoleCapture rec{m.id,
+                           m.observation,
+                           m.normal,
+                           m.detected.sigma_px,
+                           m.laser_sigma_mm,
+                           m.normal_sigma_deg,
+                           supersedes,
+                           why};
+  auto stored = sink.Record(session::Step::kBaseDetection, session::kinds::kHoleObservation,
+                            codec::ToJson(rec), m.image);
+  if (!stored) return stored.error();
+  m.measurement_id = *stored;
+  m.supersedes = supersedes;
   return m;
 }
 
@@ -259,11 +267,19 @@ void ScaleNominalForTemperature(const CellConfig& cfg, HoleList* datum,
 }  // namespace
 
 void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
-  HoleList nominal = cfg.datum_holes;
+  HoleList all_nominal = cfg.datum_holes;
   std::vector<Eigen::Vector3d> program = cfg.program_holes;
-  ScaleNominalForTemperature(cfg, &nominal, &program);
+  ScaleNominalForTemperature(cfg, &all_nominal, &program);
+  auto excluded = [&](const std::string& id) { return r->excluded.count(id) > 0; };
+  HoleList nominal;
+  for (const Hole& h : all_nominal)
+    if (!excluded(h.id)) nominal.push_back(h);
+  // The holes the frames are solved from: every measured one the technician did not exclude.
+  std::vector<DatumMeasurement> used;
+  for (const auto& d : r->holes)
+    if (!excluded(d.id)) used.push_back(d);
   HoleList measured;
-  for (const auto& d : r->holes) {
+  for (const auto& d : used) {
     Hole h;
     h.id = d.id;
     h.p_mm = d.p_base;
@@ -281,7 +297,7 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
   r->budget_note.clear();
   if (r->head.uncertainty.Known()) {
     std::vector<BudgetHole> bh;
-    for (const auto& d : r->holes)
+    for (const auto& d : used)
       bh.push_back({d.id, d.observation, d.detected.sigma_px, d.laser_sigma_mm});
     auto cov =
         PropagateHoleBudget(bh, r->head, detail::DeclaredRobot(cfg), {cfg.datum_hole_tolerance_mm});
@@ -299,7 +315,7 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
   // A measured normal brings its own uncertainty from the plane fit; never claim better than
   // that. A fit's sigma is an estimate with kNormalFitDof degrees of freedom, the declared floor
   // is known.
-  for (const auto& d : r->holes) {
+  for (const auto& d : used) {
     if (d.normal && d.normal_sigma_deg > normal_sigma_deg) {
       normal_sigma_deg = d.normal_sigma_deg;
       normal_dof = kNormalFitDof;
@@ -327,34 +343,63 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
       r->errors[m] = s.error().message;
       continue;
     }
+    // Where each excluded hole lies against this frame (shown, not judged).
+    for (const auto& d : r->holes) {
+      if (!excluded(d.id)) continue;
+      auto n = std::find_if(all_nominal.begin(), all_nominal.end(),
+                            [&](const Hole& h) { return h.id == d.id; });
+      if (n == all_nominal.end()) continue;
+      HoleResidual e;
+      e.id = d.id;
+      e.role = n->role;
+      e.d_mm = d.p_base - s->actual_from_nominal * n->p_mm;
+      e.norm_mm = e.d_mm.norm();
+      s->excluded_residuals.push_back(e);
+    }
     r->acceptance[m] = AcceptBaseDetection(*s, cfg.limits);
     r->frames[m] = *s;
   }
 }
 
 Result<BaseStepResult> RunBaseDetection(CellIo& io, const CellConfig& cfg,
-                                        const HeadCalibration& cal, MeasurementSink& sink) {
+                                        const HeadCalibration& cal, MeasurementSink& sink,
+                                        const std::vector<DatumMeasurement>& measured) {
   if (auto s = cfg.Validate(); !s) return s.error();
   if (auto s = cal.Validate(); !s) return s.error();
   BaseStepResult r;
   r.head = cal;
-  session::HeadCalibrationSnapshot snap{cal, "this session"};
-  if (auto s = sink.Record(session::Step::kBaseDetection, session::kinds::kHeadCalibration,
-                           codec::ToJson(snap), cv::Mat());
-      !s)
-    return s.error();
-  session::NominalHoles nom{cfg.datum_holes, cfg.workpiece_name};
-  if (auto s = sink.Record(session::Step::kBaseDetection, session::kinds::kNominalHoles,
-                           codec::ToJson(nom), cv::Mat());
-      !s)
-    return s.error();
+  auto before = [&](const std::string& id) {
+    return std::find_if(measured.begin(), measured.end(),
+                        [&](const DatumMeasurement& d) { return d.id == id; });
+  };
+  const bool resumed = std::any_of(cfg.datum_holes.begin(), cfg.datum_holes.end(),
+                                   [&](const Hole& h) { return before(h.id) != measured.end(); });
+  if (!resumed) {
+    session::HeadCalibrationSnapshot snap{cal, "this session"};
+    if (auto s = sink.Record(session::Step::kBaseDetection, session::kinds::kHeadCalibration,
+                             codec::ToJson(snap), cv::Mat());
+        !s)
+      return s.error();
+    session::NominalHoles nom{cfg.datum_holes, cfg.workpiece_name};
+    if (auto s = sink.Record(session::Step::kBaseDetection, session::kinds::kNominalHoles,
+                             codec::ToJson(nom), cv::Mat());
+        !s)
+      return s.error();
+  }
   for (size_t i = 0; i < cfg.datum_holes.size(); ++i) {
     const Hole& h = cfg.datum_holes[i];
-    // The first hole after the plate passes the cell's via poses.
-    auto m = MeasureDatumHole(io, cfg, cal, h, PredictHole(h, cfg, r.holes), i == 0, sink,
-                              i == 0 ? cfg.via_poses : std::vector<XyzAbc>{});
-    if (!m) return m.error();
-    r.holes.push_back(std::move(*m));
+    if (auto kept = before(h.id); kept != measured.end()) {
+      DatumMeasurement d = *kept;
+      d.p_base = HoleInBase(d.observation, cal);  // the raw observation with this calibration
+      r.holes.push_back(std::move(d));
+    } else {
+      // The first hole after the plate passes the cell's via poses; a resumed step starts at a
+      // later hole from wherever the robot is, through the clearance height.
+      auto m = MeasureDatumHole(io, cfg, cal, h, PredictHole(h, cfg, r.holes), i == 0, sink,
+                                i == 0 ? cfg.via_poses : std::vector<XyzAbc>{});
+      if (!m) return m.error();
+      r.holes.push_back(std::move(*m));
+    }
     sink.DatumHoleMeasured(r.holes.back(), static_cast<int>(r.holes.size()),
                            static_cast<int>(cfg.datum_holes.size()));
   }

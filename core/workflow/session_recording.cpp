@@ -17,6 +17,15 @@ Result<std::int64_t> SessionSink::Record(Step step, const std::string& kind,
   return *id;
 }
 
+void SessionSink::Adopt(Step step, const std::vector<std::int64_t>& ids) {
+  std::vector<std::int64_t> merged;
+  for (const std::int64_t id : ids)
+    if (std::find(merged.begin(), merged.end(), id) == merged.end()) merged.push_back(id);
+  for (const std::int64_t id : ids_[step])
+    if (std::find(merged.begin(), merged.end(), id) == merged.end()) merged.push_back(id);
+  ids_[step] = std::move(merged);
+}
+
 namespace {
 Status Store(session::SessionWriter& w, SessionSink& sink, Step step, const std::string& method,
              const nlohmann::json& options, const nlohmann::json& summary, const Acceptance& acc,
@@ -83,7 +92,8 @@ Status StoreLaserZero(session::SessionWriter& w, SessionSink& sink, const LaserZ
 }
 
 Status StoreBase(session::SessionWriter& w, SessionSink& sink, const BaseStepResult& r,
-                 const std::string& who, std::map<BaseMethod, std::int64_t>* result_ids) {
+                 const std::string& who, std::map<BaseMethod, std::int64_t>* result_ids,
+                 const DerivedBase* derived) {
   // The session's verdict and the default of a re-solve are its newest base-detection result, so
   // the primary frame (the one exported) is stored last: least squares when it was solved, else
   // direct, else two-hole.
@@ -100,8 +110,21 @@ Status StoreBase(session::SessionWriter& w, SessionSink& sink, const BaseStepRes
     // session::StoredBaseRunOf reads back).
     nlohmann::json options = codec::ToJson(r.options.at(method));
     options["acceptance_limits"] = codec::ToJson(r.limits);
-    auto id = w.AddResult(Step::kBaseDetection, BaseMethodName(method), options, codec::ToJson(s),
-                          r.acceptance.at(method), sink.ids(Step::kBaseDetection), who);
+    if (!r.excluded.empty()) options["excluded_holes"] = r.excluded;
+    session::NewResult nr;
+    nr.step = Step::kBaseDetection;
+    nr.method = BaseMethodName(method);
+    nr.summary = codec::ToJson(s);
+    nr.verdict = r.acceptance.at(method).verdict;
+    nr.reasons = r.acceptance.at(method).reasons;
+    nr.input_ids = derived != nullptr ? derived->inputs : sink.ids(Step::kBaseDetection);
+    nr.created_by = who;
+    if (derived != nullptr) {
+      if (derived->derived_from > 0) nr.derived_from = derived->derived_from;
+      options["change"] = derived->change;
+    }
+    nr.options = std::move(options);
+    auto id = w.AddResult(nr);
     if (!id) return id.error();
     if (result_ids != nullptr) (*result_ids)[method] = *id;
   }

@@ -17,6 +17,9 @@ class SessionSink : public MeasurementSink {
   Result<std::int64_t> Record(session::Step step, const std::string& kind,
                               const nlohmann::json& payload, const cv::Mat& image) override;
   const std::vector<std::int64_t>& ids(session::Step step) { return ids_[step]; }
+  // Measurements stored before this sink existed (a resumed step's) count as inputs of `step`,
+  // ahead of the new ones; an id already listed is not added twice.
+  void Adopt(session::Step step, const std::vector<std::int64_t>& ids);
 
  private:
   session::SessionWriter& writer_;
@@ -35,7 +38,15 @@ Status StoreLaser(session::SessionWriter& w, SessionSink& sink, const LaserStepR
                   const std::string& who);
 Status StoreLaserZero(session::SessionWriter& w, SessionSink& sink, const LaserZeroStepResult& r,
                       const std::string& who);
+// A base run re-solved from an earlier one: its inputs (instead of the sink's), the result it
+// derives from and what changed (stored in each result's options with result.excluded).
+struct DerivedBase {
+  std::vector<std::int64_t> inputs;
+  std::int64_t derived_from = 0;
+  std::string change;
+};
 Status StoreBase(session::SessionWriter& w, SessionSink& sink, const BaseStepResult& r,
-                 const std::string& who, std::map<BaseMethod, std::int64_t>* result_ids = nullptr);
+                 const std::string& who, std::map<BaseMethod, std::int64_t>* result_ids = nullptr,
+                 const DerivedBase* derived = nullptr);
 
 }  // namespace drillcal::workflow

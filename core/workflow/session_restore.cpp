@@ -174,6 +174,19 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
   }
   // Datum holes measured so far.
   auto obs = reader.Measurements(Step::kBaseDetection, session::kinds::kHoleObservation);
+  const std::int64_t snapshot_id = snaps && !snaps->empty() ? snaps->back().id : 0;
+  // A hole measured twice (re-measured after a problem) counts with its newest observation.
+  auto keep_newest = [](std::vector<DatumMeasurement>& holes, const DatumMeasurement& dm) {
+    auto same = std::find_if(holes.begin(), holes.end(),
+                             [&](const DatumMeasurement& d) { return d.id == dm.id; });
+    if (same != holes.end()) {
+      *same = dm;
+    } else {
+      holes.push_back(dm);
+    }
+  };
+  const bool step4_interrupted =
+      !out.resume.complete && out.resume.step == Step::kBaseDetection && snapshot_id > 0;
   if (obs && out.head) {
     for (const auto& rec : *obs) {
       auto hc = codec::FromJson<session::HoleCapture>(rec.payload, "hole observation");
@@ -182,18 +195,25 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
       dm.id = hc->hole_id;
       dm.observation = hc->observation;
       dm.normal = hc->normal;
+      dm.normal_sigma_deg = hc->normal_sigma_deg;
       dm.detected.sigma_px = hc->pixel_sigma_px;
+      dm.detected.centre_px = hc->observation.pixel;
       dm.laser_sigma_mm = hc->laser_sigma_mm;
       dm.p_base = HoleInBase(dm.observation, *out.head);
       dm.image = DecodeImage(reader, rec.id);
-      // A hole measured twice (re-measured after a problem) counts with its newest observation.
-      auto same = std::find_if(out.holes.begin(), out.holes.end(),
-                               [&](const DatumMeasurement& d) { return d.id == dm.id; });
-      if (same != out.holes.end()) {
-        *same = dm;
-      } else {
-        out.holes.push_back(dm);
-      }
+      dm.measurement_id = rec.id;
+      dm.supersedes = hc->supersedes;
+      keep_newest(out.holes, dm);
+      if (step4_interrupted && rec.id > snapshot_id) keep_newest(out.resume_holes, dm);
+    }
+  }
+  if (step4_interrupted && !out.resume_holes.empty()) {
+    out.resume_head = out.head;
+    out.resume_input_ids.push_back(snapshot_id);
+    auto nominal = reader.Measurements(Step::kBaseDetection, session::kinds::kNominalHoles);
+    if (nominal) {
+      for (const auto& rec : *nominal)
+        if (rec.id > snapshot_id) out.resume_input_ids.push_back(rec.id);
     }
   }
   // Step 4 results: newest per method.
@@ -209,6 +229,13 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
       if (!sum) return sum.error();
       b.frames[*method] = *sum;
       b.acceptance[*method] = AcceptanceOf(r);
+      // The exclusions the newest result was solved with (they hold for its whole run).
+      b.excluded.clear();
+      if (r.options.contains("excluded_holes") && r.options["excluded_holes"].is_object()) {
+        for (auto it = r.options["excluded_holes"].begin(); it != r.options["excluded_holes"].end();
+             ++it)
+          b.excluded[it.key()] = it->is_string() ? it->get<std::string>() : std::string();
+      }
       out.base_result_ids[*method] = r.id;
       out.base_stored_utc = r.created_utc;
     }

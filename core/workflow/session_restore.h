@@ -28,6 +28,13 @@ struct RestoredSession {
   std::optional<BaseStepResult> base;   // newest result per method, when the step was completed
   std::map<BaseMethod, std::int64_t> base_result_ids;  // the stored result of each method in `base`
   std::string base_stored_utc;                         // when the newest of them was stored
+  // An interrupted step 4 (the resume point is base detection): the datum holes measured after its
+  // head calibration was recorded, newest per id, with their measurement ids, and that head
+  // calibration; resuming the step keeps them. `resume_input_ids` are the ids of that calibration
+  // and of the nominal holes recorded with it (the inputs of the result besides the holes).
+  std::vector<DatumMeasurement> resume_holes;
+  std::optional<HeadCalibration> resume_head;
+  std::vector<std::int64_t> resume_input_ids;
 };
 
 // Reads everything back (read-only); the step images are decoded from their PNGs.

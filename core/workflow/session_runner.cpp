@@ -4,6 +4,7 @@
 #include "core/session/session_types.h"
 #include "core/workflow/procedure_util.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace drillcal::workflow {
@@ -84,13 +85,179 @@ Result<BaseRun> SessionRunner::RunBase(CellIo& io, BaseChoice choice,
   if (auto s = Begin(Step::kBaseDetection); !s) return s.error();
   const HeadCalibration head = *state_.Head();  // CanRun checked steps 1-3
   const CellConfig cfg = state_.BaseConfig(choice);
-  auto r = RunBaseDetection(io, cfg, head, Through(measurements, sink()));
+  // A resumed step 4 keeps the holes it had measured (those of this choice's datum holes); their
+  // stored observations and the calibration they were measured with are inputs of the result.
+  std::vector<DatumMeasurement> kept;
+  for (const DatumMeasurement& d : state_.kept_holes()) {
+    if (std::any_of(cfg.datum_holes.begin(), cfg.datum_holes.end(),
+                    [&](const Hole& h) { return h.id == d.id; }))
+      kept.push_back(d);
+  }
+  if (!kept.empty() && session_sink_) {
+    std::vector<std::int64_t> ids = state_.kept_input_ids();
+    for (const DatumMeasurement& d : kept)
+      if (d.measurement_id > 0) ids.push_back(d.measurement_id);
+    session_sink_->Adopt(Step::kBaseDetection, ids);
+  }
+  auto r = RunBaseDetection(io, cfg, head, Through(measurements, sink()), kept);
   if (!r) return r.error();
   std::map<BaseMethod, std::int64_t> ids;
   if (writer_ != nullptr) {
     if (auto s = StoreBase(*writer_, *session_sink_, *r, who_, &ids); !s) return s.error();
   }
   return state_.AddBaseRun(choice, std::move(*r), std::move(ids), session::NowUtc());
+}
+
+namespace {
+std::string Trimmed(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+}  // namespace
+
+Result<const BaseRun*> SessionRunner::Editable(int run, const std::string& id,
+                                               const std::string& why) const {
+  const BaseRun* r = state_.Run(run);
+  if (r == nullptr)
+    return MakeError(ErrorCode::kInvalidArgument,
+                     Format("There is no base-detection run %d in this session.", run));
+  if (r->outdated)
+    return MakeError(ErrorCode::kRefused,
+                     Format("Run %d is out of date (steps 1-3 were measured again after it): "
+                            "measure step 4 again instead.",
+                            run));
+  if (r->result_ids.empty() || writer_ == nullptr)
+    return MakeError(
+        ErrorCode::kRefused,
+        Format("Run %d is not stored in a session file, so it cannot be re-solved.", run));
+  if (std::none_of(r->result.holes.begin(), r->result.holes.end(),
+                   [&](const DatumMeasurement& d) { return d.id == id; }))
+    return MakeError(ErrorCode::kInvalidArgument,
+                     Format("'%s' is not a datum hole measured in run %d.", id.c_str(), run));
+  if (Trimmed(why).empty())
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "Say why: the reason is stored with the session and shown in its report.");
+  return r;
+}
+
+Result<BaseRun> SessionRunner::StoreDerived(const BaseRun& from, BaseStepResult r,
+                                            const std::string& change) {
+  const CellConfig cfg = state_.BaseConfig(from.choice);
+  SolveAllMethods(cfg, &r);
+  if (r.frames.empty()) {
+    std::string why;
+    for (const auto& [m, e] : r.errors)
+      why += std::string(why.empty() ? "" : "; ") + BaseMethodName(m) + ": " + e;
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        "No frame could be solved after this change, so nothing was stored (" + why + ").");
+  }
+  // The step stays completed: a re-solve amends it (StoreBase marks it completed again).
+  DerivedBase derived;
+  for (const DatumMeasurement& d : r.holes)
+    if (d.measurement_id > 0) derived.inputs.push_back(d.measurement_id);
+  const auto primary = from.result_ids.find(PrimaryMethod(from.choice));
+  derived.derived_from =
+      primary != from.result_ids.end() ? primary->second : from.result_ids.begin()->second;
+  derived.change = change;
+  std::map<BaseMethod, std::int64_t> ids;
+  if (auto s = StoreBase(*writer_, *session_sink_, r, who_, &ids, &derived); !s) return s.error();
+  if (auto a = writer_->Audit(who_, Step::kBaseDetection,
+                              Format("%s (run %d from run %d)", change.c_str(),
+                                     static_cast<int>(state_.base_runs().size()) + 1, from.number),
+                              {{"derived_from_run", from.number}, {"change", change}});
+      !a)
+    return a.error();
+  return state_.AddBaseRun(from.choice, std::move(r), std::move(ids), session::NowUtc(),
+                           {from.number, change});
+}
+
+Result<BaseRun> SessionRunner::RemeasureHole(CellIo& io, int run, const std::string& id,
+                                             const std::string& why,
+                                             MeasurementSink* measurements) {
+  auto from = Editable(run, id, why);
+  if (!from) return from.error();
+  const BaseRun& f = **from;
+  const CellConfig cfg = state_.BaseConfig(f.choice);
+  auto nominal = std::find_if(cfg.datum_holes.begin(), cfg.datum_holes.end(),
+                              [&](const Hole& h) { return h.id == id; });
+  if (nominal == cfg.datum_holes.end())
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "'" + id + "' is not a datum hole of this session's cell configuration.");
+  auto old = std::find_if(f.result.holes.begin(), f.result.holes.end(),
+                          [&](const DatumMeasurement& d) { return d.id == id; });
+  const HeadCalibration head = f.result.head;
+  auto m = MeasureDatumHole(io, cfg, head, *nominal, old->p_base, old->normal.has_value(),
+                            Through(measurements, sink()), {}, old->measurement_id, Trimmed(why));
+  if (!m) {
+    (void)writer_->Audit(who_, Step::kBaseDetection,
+                         Format("%s could not be re-measured (%s); run %d is unchanged", id.c_str(),
+                                m.error().message.c_str(), run));
+    return m.error();
+  }
+  BaseStepResult r = f.result;
+  for (DatumMeasurement& d : r.holes)
+    if (d.id == id) d = *m;
+  const std::string change =
+      Format("%s re-measured by %s: %s (measurement %lld supersedes %lld)", id.c_str(),
+             who_.c_str(), Trimmed(why).c_str(), static_cast<long long>(m->measurement_id),
+             static_cast<long long>(old->measurement_id));
+  const BaseRun copy = f;  // AddBaseRun may move the runs
+  return StoreDerived(copy, std::move(r), change);
+}
+
+Result<BaseRun> SessionRunner::ExcludeHole(int run, const std::string& id, const std::string& why) {
+  auto from = Editable(run, id, why);
+  if (!from) return from.error();
+  const BaseRun& f = **from;
+  if (f.result.excluded.count(id))
+    return MakeError(ErrorCode::kInvalidArgument,
+                     Format("%s is already excluded from run %d's frames.", id.c_str(), run));
+  const CellConfig cfg = state_.BaseConfig(f.choice);
+  auto nominal = std::find_if(cfg.datum_holes.begin(), cfg.datum_holes.end(),
+                              [&](const Hole& h) { return h.id == id; });
+  if (nominal != cfg.datum_holes.end() && nominal->role == HoleRole::kCheck)
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        id + " is a check hole: it is not in the fit, so it cannot be excluded from it.");
+  if (f.choice == BaseChoice::kTwoHole)
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "The two-hole method uses both of its holes; re-measure " + id + " instead.");
+  int fit_left = 0;
+  for (const Hole& h : cfg.datum_holes) {
+    if (h.role != HoleRole::kFit || h.id == id || f.result.excluded.count(h.id)) continue;
+    if (std::any_of(f.result.holes.begin(), f.result.holes.end(),
+                    [&](const DatumMeasurement& d) { return d.id == h.id; }))
+      ++fit_left;
+  }
+  if (fit_left < 3)
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        Format("Excluding %s would leave %d fit hole%s; the three-hole methods need at "
+               "least 3. Re-measure %s instead.",
+               id.c_str(), fit_left, fit_left == 1 ? "" : "s", id.c_str()));
+  BaseStepResult r = f.result;
+  r.excluded[id] = Trimmed(why);
+  const BaseRun copy = f;
+  return StoreDerived(
+      copy, std::move(r),
+      Format("%s excluded from the fit by %s: %s", id.c_str(), who_.c_str(), Trimmed(why).c_str()));
+}
+
+Result<BaseRun> SessionRunner::IncludeHole(int run, const std::string& id, const std::string& why) {
+  auto from = Editable(run, id, why);
+  if (!from) return from.error();
+  const BaseRun& f = **from;
+  if (!f.result.excluded.count(id))
+    return MakeError(ErrorCode::kInvalidArgument,
+                     Format("%s is not excluded from run %d's frames.", id.c_str(), run));
+  BaseStepResult r = f.result;
+  r.excluded.erase(id);
+  const BaseRun copy = f;
+  return StoreDerived(copy, std::move(r),
+                      Format("%s included in the fit again by %s: %s", id.c_str(), who_.c_str(),
+                             Trimmed(why).c_str()));
 }
 
 Result<ProcedureRun> SessionRunner::RunAll(

@@ -41,6 +41,20 @@ class SessionRunner {
   Status RunLaser(CellIo& io, MeasurementSink* measurements = nullptr);
   Result<BaseRun> RunBase(CellIo& io, BaseChoice choice, MeasurementSink* measurements = nullptr);
 
+  // Re-solves of a stored base run (the technician's recovery in step 4). Each stores a new run
+  // derived from run `run` - its frames by every method, the observations it used as inputs, the
+  // change in each result's options - audits who did it and why, and returns it; on any refusal
+  // or failure nothing is stored and the session is unchanged. `why` is required.
+  // Datum hole `id` measured again (the robot drives back to it through the clearance height; the
+  // old observation stays stored, superseded by the new one).
+  Result<BaseRun> RemeasureHole(CellIo& io, int run, const std::string& id, const std::string& why,
+                                MeasurementSink* measurements = nullptr);
+  // Fit hole `id` left out of every frame (check holes are never in the fit; at least three fit
+  // holes must stay for the three-hole methods, the two-hole method needs both of its holes).
+  Result<BaseRun> ExcludeHole(int run, const std::string& id, const std::string& why);
+  // An excluded hole back in the fit.
+  Result<BaseRun> IncludeHole(int run, const std::string& id, const std::string& why);
+
   // Steps 1-4 in order, the base detection with all datum holes; `progress` gets one line per
   // step started ("1/5 position calibration").
   Result<ProcedureRun> RunAll(CellIo& io,
@@ -50,6 +64,11 @@ class SessionRunner {
   Status Begin(session::Step step);
 
  private:
+  // Run `run` when it may be re-solved (stored in this session, not out of date).
+  Result<const BaseRun*> Editable(int run, const std::string& id, const std::string& why) const;
+  // Solves `r` (holes and exclusions set) with run `from`'s configuration and stores it.
+  Result<BaseRun> StoreDerived(const BaseRun& from, BaseStepResult r, const std::string& change);
+
   CalibrationSession& state_;
   session::SessionWriter* writer_;
   std::string who_;

@@ -154,6 +154,7 @@ TEST_CASE("settings round-trip through QSettings, bad stored values fall back wi
   a.camera_address = "10.0.0.6:23";
   a.laser_address = "10.0.0.7:9004";
   a.cell_config_file = "/etc/drillcal/cell.json";
+  a.virtual_scenario_file = "/srv/scenarios/five_holes.json";
   a.limits.rms_green_mm = 0.03;
   a.limits.plausible_rotation_deg = 1.5;
   {
@@ -169,6 +170,7 @@ TEST_CASE("settings round-trip through QSettings, bad stored values fall back wi
     CHECK(b.robot_address == "10.0.0.5:7000");
     CHECK(b.camera_address == "10.0.0.6:23");
     CHECK(b.cell_config_file == "/etc/drillcal/cell.json");
+    CHECK(b.virtual_scenario_file == "/srv/scenarios/five_holes.json");
     CHECK(b.limits.rms_green_mm == 0.03);
     CHECK(b.limits.plausible_rotation_deg == 1.5);
     CHECK_FALSE(UsesVirtualCell(b));

@@ -7,7 +7,10 @@
 #include <QButtonGroup>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
 #include <QRadioButton>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -182,15 +185,46 @@ BaseDetectionPage::BaseDetectionPage(QWidget* parent)
   progress_->setObjectName(QStringLiteral("BaseProgress"));
   progress_->setWordWrap(true);
   left->addWidget(progress_);
-  holes_ = MakeTable({tr("Hole"), tr("X mm"), tr("Y mm"), tr("Z mm"), tr("laser mm"), tr("search"),
-                      tr("centring")},
+  holes_ = MakeTable({tr("Hole"), tr("state"), tr("residual mm"), tr("|d|/sigma"),
+                      tr("3 sigma used"), tr("X mm"), tr("Y mm"), tr("Z mm"), tr("laser mm")},
                      this);
+  holes_->setObjectName(QStringLiteral("DatumHoleTable"));
+  holes_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  holes_->setSelectionMode(QAbstractItemView::SingleSelection);
+  holes_->setToolTip(
+      tr("Datum holes, most suspect first: the residual against the frame over what the "
+         "uncertainty budget predicts for it. Beyond 100 % of its 3-sigma envelope a hole is "
+         "flagged; select it to re-measure or exclude it."));
   // Header and at least three rows at any window size (1280x800 included), at most about six.
   const int row_h = holes_->verticalHeader()->defaultSectionSize();
   const int head_h = holes_->horizontalHeader()->sizeHint().height() + 2 * holes_->frameWidth();
   holes_->setMinimumHeight(head_h + 3 * row_h + holes_->horizontalScrollBar()->sizeHint().height());
   holes_->setMaximumHeight(head_h + 6 * row_h + holes_->horizontalScrollBar()->sizeHint().height());
   left->addWidget(holes_, 1);
+  auto* edits = new QHBoxLayout;
+  remeasure_ = new QPushButton(tr("Re-measure hole..."), this);
+  remeasure_->setObjectName(QStringLiteral("RemeasureHole"));
+  remeasure_->setToolTip(
+      tr("The robot drives back to the selected datum hole and measures it "
+         "again; the frames are re-solved. The old observation stays stored."));
+  exclude_ = new QPushButton(tr("Exclude from fit..."), this);
+  exclude_->setObjectName(QStringLiteral("ExcludeHole"));
+  exclude_->setToolTip(
+      tr("Leaves the selected fit hole out of every frame and re-solves; "
+         "reversible (Include in fit)."));
+  edits->addWidget(remeasure_);
+  edits->addWidget(exclude_);
+  edits->addStretch(1);
+  left->addLayout(edits);
+  connect(remeasure_, &QPushButton::clicked, this,
+          [this] { requestEdit(HoleEdit::Kind::kRemeasure); });
+  connect(exclude_, &QPushButton::clicked, this, [this] {
+    const QString id = selectedHole();
+    const bool excluded = outcome_ && outcome_->result.excluded.count(id.toStdString()) > 0;
+    requestEdit(excluded ? HoleEdit::Kind::kInclude : HoleEdit::Kind::kExclude);
+  });
+  connect(holes_, &QTableWidget::itemSelectionChanged, this, [this] { updateEditButtons(); });
+  updateEditButtons();
   contentLayout()->addLayout(left, 4);
 
   auto* right = new QVBoxLayout;
@@ -203,6 +237,10 @@ BaseDetectionPage::BaseDetectionPage(QWidget* parent)
   panels->addWidget(Scrolled(left_panel_, this), 1);
   panels->addWidget(Scrolled(right_panel_, this), 1);
   right->addLayout(panels, 4);
+  comparison_ = MakeSummaryLabel(this);
+  comparison_->setObjectName(QStringLiteral("RunComparison"));
+  comparison_->hide();
+  right->addWidget(comparison_);
   truth_ = MakeSummaryLabel(this);
   truth_->setObjectName(QStringLiteral("TruthComparison"));
   right->addWidget(truth_);
@@ -237,17 +275,113 @@ QString BaseDetectionPage::methodText(BaseMethod m) const {
   return BaseMethodHtml(*outcome_, m);
 }
 
+QString BaseDetectionPage::selectedHole() const {
+  const auto rows = holes_->selectionModel()->selectedRows();
+  if (rows.isEmpty()) return {};
+  const QTableWidgetItem* item = holes_->item(rows.front().row(), 0);
+  return item ? item->data(Qt::UserRole).toString() : QString();
+}
+
+bool BaseDetectionPage::selectHole(const QString& id) {
+  for (int r = 0; r < holes_->rowCount(); ++r) {
+    if (holes_->item(r, 0) && holes_->item(r, 0)->data(Qt::UserRole).toString() == id) {
+      holes_->selectRow(r);
+      return true;
+    }
+  }
+  return false;
+}
+
+QString BaseDetectionPage::comparisonText() const { return comparison_->text(); }
+
+void BaseDetectionPage::updateEditButtons() {
+  const QString id = selectedHole();
+  const bool can = outcome_.has_value() && !id.isEmpty();
+  remeasure_->setEnabled(can);
+  exclude_->setEnabled(can);
+  const bool excluded = can && outcome_->result.excluded.count(id.toStdString()) > 0;
+  exclude_->setText(excluded ? tr("Include in fit...") : tr("Exclude from fit..."));
+}
+
+void BaseDetectionPage::requestEdit(HoleEdit::Kind kind) {
+  const QString id = selectedHole();
+  if (!outcome_ || id.isEmpty()) return;
+  const QString title = kind == HoleEdit::Kind::kRemeasure ? tr("Re-measure %1").arg(id)
+                        : kind == HoleEdit::Kind::kExclude ? tr("Exclude %1 from the fit").arg(id)
+                                                           : tr("Include %1 in the fit").arg(id);
+  const QString prompt = tr("Why? The reason is stored in the session's audit log with your name.");
+  std::optional<QString> why;
+  if (ask_reason_) {
+    why = ask_reason_(title, prompt);
+  } else {
+    bool ok = false;
+    const QString text =
+        QInputDialog::getText(this, title, prompt, QLineEdit::Normal, QString(), &ok);
+    if (ok) why = text;
+  }
+  if (!why) return;
+  if (why->trimmed().isEmpty()) {
+    showError(tr("Nothing was changed: say why %1 is %2.")
+                  .arg(id, kind == HoleEdit::Kind::kRemeasure ? tr("re-measured")
+                           : kind == HoleEdit::Kind::kExclude ? tr("excluded")
+                                                              : tr("included again")));
+    return;
+  }
+  HoleEdit edit;
+  edit.kind = kind;
+  edit.run = outcome_->run;
+  edit.hole = id;
+  edit.why = why->trimmed();
+  emit holeEditRequested(edit);
+}
+
 void BaseDetectionPage::showResult(const BaseOutcome& o) {
   outcome_ = o;
   setChoice(o.choice);
   const auto& r = o.result;
   std::vector<QStringList> rows;
-  for (const auto& h : r.holes) {
-    rows.push_back({QString::fromStdString(h.id), Num(h.p_base.x(), 3), Num(h.p_base.y(), 3),
-                    Num(h.p_base.z(), 3), Num(h.observation.laser_mm, 4),
-                    QString::number(h.search_positions), QString::number(h.centring_moves)});
+  std::vector<const workflow::HoleReview*> order;
+  for (const auto& v : o.review) order.push_back(&v);
+  for (const workflow::HoleReview* v : order) {
+    auto m = std::find_if(r.holes.begin(), r.holes.end(),
+                          [&](const workflow::DatumMeasurement& d) { return d.id == v->id; });
+    if (m == r.holes.end()) continue;
+    QString state = v->excluded ? tr("excluded") : v->flagged ? tr("OUTLIER?") : tr("in fit");
+    if (v->role == HoleRole::kCheck) state = v->flagged ? tr("check, OUTLIER?") : tr("check");
+    if (v->remeasured) state += tr(", re-measured");
+    rows.push_back(
+        {QString::fromStdString(v->id), state,
+         v->has_residual ? Num(v->residual_mm, 4) : QStringLiteral("-"),
+         v->has_residual && v->normalised > 0 ? Num(v->normalised, 2) : QStringLiteral("-"),
+         v->has_residual && v->normalised > 0
+             ? QStringLiteral("%1 %").arg(Num(100 * v->envelope_share, 0))
+             : QStringLiteral("-"),
+         Num(m->p_base.x(), 3), Num(m->p_base.y(), 3), Num(m->p_base.z(), 3),
+         Num(m->observation.laser_mm, 4)});
   }
   SetRows(holes_, rows);
+  for (int i = 0; i < holes_->rowCount() && i < static_cast<int>(order.size()); ++i) {
+    const workflow::HoleReview& v = *order[i];
+    QString tip = tr("measurement %1").arg(v.measurement_id);
+    if (auto m = std::find_if(r.holes.begin(), r.holes.end(),
+                              [&](const workflow::DatumMeasurement& d) { return d.id == v.id; });
+        m != r.holes.end())
+      tip = tr("measurement %1; search %2 images, %3 centring moves")
+                .arg(v.measurement_id)
+                .arg(m->search_positions)
+                .arg(m->centring_moves);
+    if (v.excluded) tip += tr("\nexcluded: %1").arg(QString::fromStdString(v.exclusion_reason));
+    if (v.flagged) tip += tr("\nflagged: %1").arg(QString::fromStdString(v.reason));
+    for (int c = 0; c < holes_->columnCount(); ++c) {
+      QTableWidgetItem* item = holes_->item(i, c);
+      if (!item) continue;
+      item->setToolTip(tip);
+      if (v.flagged && !v.excluded) item->setBackground(QColor(0xff, 0xe0, 0xb2));
+      if (v.excluded) item->setForeground(QColor(0x75, 0x75, 0x75));
+    }
+    if (holes_->item(i, 0)) holes_->item(i, 0)->setData(Qt::UserRole, QString::fromStdString(v.id));
+  }
+  updateEditButtons();
   if (!r.holes.empty() && !r.holes.back().image.empty()) {
     HoleOverlay ov;
     const DetectedHole& d = r.holes.back().detected;
@@ -262,7 +396,20 @@ void BaseDetectionPage::showResult(const BaseOutcome& o) {
                          .arg(QString::fromLatin1(workflow::BaseChoiceName(o.choice)))
                          .arg(r.holes.size())
                          .arg(o.stored_utc));
-  if (o.choice == BaseChoice::kThreeHole) {
+  comparison_->setVisible(o.before.has_value());
+  if (o.before) {
+    // A re-solve: the frame before and after the change side by side (the primary method).
+    BaseOutcome before = o;
+    before.result = *o.before;
+    before.run = o.before_run;
+    const BaseMethod m = primaryMethod();
+    left_panel_->setText(tr("<p><b>Before: run %1</b></p>").arg(o.before_run) +
+                         BaseMethodHtml(before, m));
+    right_panel_->setText(
+        tr("<p><b>After: run %1</b> (%2)</p>").arg(o.run).arg(o.change.toHtmlEscaped()) +
+        BaseMethodHtml(o, m));
+    comparison_->setText(o.comparison.toHtmlEscaped());
+  } else if (o.choice == BaseChoice::kThreeHole) {
     left_panel_->setText(BaseMethodHtml(o, BaseMethod::kDirect));
     right_panel_->setText(BaseMethodHtml(o, BaseMethod::kLeastSquares));
   } else {

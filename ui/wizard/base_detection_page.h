@@ -7,9 +7,11 @@
 #include "ui/wizard/step_page.h"
 #include "ui/wizard/workflow_types.h"
 
+#include <functional>
 #include <optional>
 
 class QLabel;
+class QPushButton;
 class QRadioButton;
 class QTableWidget;
 
@@ -38,7 +40,27 @@ class BaseDetectionPage : public StepPage {
   const std::optional<BaseOutcome>& outcome() const { return outcome_; }
   QString methodText(BaseMethod m) const;
 
+  // The datum hole table (most suspect first) and the buttons that change one hole of the run
+  // shown: re-measure, exclude from the fit, include again. Each asks why (the reason is stored).
+  QTableWidget* holeTable() const { return holes_; }
+  QPushButton* remeasureButton() const { return remeasure_; }
+  QPushButton* excludeButton() const { return exclude_; }
+  // Asks the technician why (title, prompt); nullopt when cancelled. Default: a text dialog.
+  using ReasonAsker = std::function<std::optional<QString>(const QString&, const QString&)>;
+  void setReasonAsker(ReasonAsker asker) { ask_reason_ = std::move(asker); }
+  // Selects the row of hole `id` in the table (false when it is not there).
+  bool selectHole(const QString& id);
+  // The comparison shown for a re-solved run (empty for a measured one).
+  QString comparisonText() const;
+
+ signals:
+  void holeEditRequested(const drillcal::ui::HoleEdit& edit);
+
  private:
+  void requestEdit(HoleEdit::Kind kind);
+  void updateEditButtons();
+  QString selectedHole() const;
+
   CameraView* camera_ = nullptr;
   SceneView* scene_ = nullptr;
   QRadioButton* three_ = nullptr;
@@ -48,6 +70,10 @@ class BaseDetectionPage : public StepPage {
   QLabel* right_panel_ = nullptr;
   QLabel* truth_ = nullptr;
   QTableWidget* holes_ = nullptr;
+  QPushButton* remeasure_ = nullptr;
+  QPushButton* exclude_ = nullptr;
+  QLabel* comparison_ = nullptr;
+  ReasonAsker ask_reason_;
   std::optional<BaseOutcome> outcome_;
   double last_laser_mm_ = 0;
 };

@@ -200,6 +200,17 @@ void Wizard::installSessionPages() {
   connectPage(laser_, session::Step::kLaserCalibration);
   connectPage(base_, session::Step::kBaseDetection);
   connectPage(export_, session::Step::kExport);
+  connect(base_, &BaseDetectionPage::holeEditRequested, this, [this](const HoleEdit& e) {
+    if (running_) {
+      base_->showNote(tr("Wait until the %1 has finished.").arg(WorkflowStepName(*running_)));
+      return;
+    }
+    base_->setBusy(true, e.kind == HoleEdit::Kind::kRemeasure ? tr("Re-measuring %1...").arg(e.hole)
+                                                              : tr("Re-solving the frames..."));
+    running_ = session::Step::kBaseDetection;
+    updateRouting();
+    controller_->editHole(e);
+  });
   connect(export_, &ExportPage::writeRequested, this, &Wizard::writeToRobot);
   connect(export_, &ExportPage::saved, this, [this](const QString& file, const QString& format) {
     controller_->recordExportSaved(file, format, export_->sessionPath());
@@ -518,10 +529,14 @@ void Wizard::onSessionOpened(const SessionInfo& info) {
   window_.goToStep(first);
   for (session::Step ws :
        {session::Step::kPositionCalibration, session::Step::kDirectionCalibration,
-        session::Step::kLaserCalibration, session::Step::kBaseDetection})
-    if (!info.notes.isEmpty() && ScreenOf(ws) == first)
-      page(ws)->showNote(
-          tr("Before the robot moves, look at: %1").arg(info.notes.join(QStringLiteral("; "))));
+        session::Step::kLaserCalibration, session::Step::kBaseDetection}) {
+    if (ScreenOf(ws) != first) continue;
+    QStringList lines;
+    if (ws == session::Step::kBaseDetection && !info.kept_holes.isEmpty()) lines << info.kept_holes;
+    if (!info.notes.isEmpty())
+      lines << tr("Before the robot moves, look at: %1").arg(info.notes.join(QStringLiteral("; ")));
+    if (!lines.isEmpty()) page(ws)->showNote(lines.join(QStringLiteral("\n")));
+  }
   updateNext();
   updateRouting();
   emit sessionReady(info.path);

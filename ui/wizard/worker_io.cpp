@@ -1,5 +1,6 @@
 #include "ui/wizard/worker_io.h"
 
+#include "core/sim/virtual_cell_config.h"
 #include "core/workflow/simulation_report.h"
 #include "devices/cell/virtual_cell_host.h"
 #include "devices/robot/motion_handshake.h"
@@ -134,6 +135,10 @@ BaseOutcome OutcomeWithTruth(const workflow::BaseRun& run,
                              const workflow::CalibrationSession& state,
                              const workflow::CellConfig& cfg, devices::VirtualCellHost* host) {
   BaseOutcome out = OutcomeOf(run);
+  if (const workflow::BaseRun* before = state.Run(run.derived_from)) {
+    out.before = before->result;
+    out.comparison = QString::fromStdString(workflow::CompareRuns(*before, run));
+  }
   if (auto pr = state.ProcedureRunOf(run); pr && host != nullptr)
     out.truth_report_json =
         QString::fromStdString(workflow::SimulationReportJson(*pr, cfg, host->cell()).dump());
@@ -214,8 +219,18 @@ Result<std::unique_ptr<devices::CellDevices>> OpenCellDevices(const AppSettings&
                      "Robot, camera and laser must be all \"virtual\" (the simulated cell) or all "
                      "real device addresses; mixing them is not supported. Check File > Settings > "
                      "Devices.");
-  if (virtual_cell)
-    return devices::CellDevices::OpenVirtual(sim::VirtualCellConfig::Default(), settings.limits);
+  if (virtual_cell) {
+    sim::VirtualCellConfig vc = sim::VirtualCellConfig::Default();
+    if (const QString file = settings.virtual_scenario_file.trimmed(); !file.isEmpty()) {
+      auto loaded = sim::LoadScenarioFile(file.toStdString());
+      if (!loaded)
+        return MakeError(loaded.error().code, "The virtual cell's scenario " + file.toStdString() +
+                                                  ": " + loaded.error().message +
+                                                  ". Check File > Settings or the scenario.");
+      vc = *loaded;
+    }
+    return devices::CellDevices::OpenVirtual(vc, settings.limits);
+  }
   // One address for two devices (and every other settings rule): the rules Settings applies.
   if (const QString problem = settings.Validate(); !problem.isEmpty())
     return MakeError(ErrorCode::kInvalidArgument,

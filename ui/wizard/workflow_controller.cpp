@@ -30,6 +30,9 @@ BaseOutcome OutcomeOf(const workflow::BaseRun& run) {
   o.base_from_workpiece_nominal = run.base_from_workpiece_nominal;
   o.base_index = run.base_index;
   o.stored_utc = QString::fromStdString(run.stored_utc);
+  o.review = workflow::ReviewHoles(run);
+  o.change = QString::fromStdString(run.change);
+  o.before_run = run.derived_from;
   return o;
 }
 
@@ -40,6 +43,7 @@ void RegisterTypes() {
     qRegisterMetaType<MotionRequest>();
     qRegisterMetaType<LaserAndZeroResult>();
     qRegisterMetaType<BaseOutcome>();
+    qRegisterMetaType<HoleEdit>();
     qRegisterMetaType<RobotWriteReport>();
     qRegisterMetaType<SessionSnapshot>();
     qRegisterMetaType<RobotPosition>();
@@ -166,6 +170,9 @@ void WorkflowController::runLaser() {
 }
 void WorkflowController::runBase(BaseChoice choice) {
   post([choice](WorkflowWorker& w) { w.RunBase(choice); });
+}
+void WorkflowController::editHole(const HoleEdit& edit) {
+  post([edit](WorkflowWorker& w) { w.EditHole(edit); });
 }
 void WorkflowController::writeToRobot(const RobotWriteOrder& order) {
   post([order](WorkflowWorker& w) { w.WriteToRobot(order); });

@@ -82,6 +82,9 @@ class WorkflowController : public QObject {
   void runDirection();
   void runLaser();
   void runBase(drillcal::ui::BaseChoice choice);
+  // Re-measures, excludes or includes one datum hole of a stored base run and re-solves it (a new
+  // run; baseDone with it, or stepFailed with why nothing changed).
+  void editHole(const drillcal::ui::HoleEdit& edit);
   // Writes a frame stored in the open session: gate, read the current BASE_DATA[n], the operator's
   // confirmation, write, read back, audit (KUKA; the virtual cell's robot is a KUKA).
   void writeToRobot(const drillcal::ui::RobotWriteOrder& order);

@@ -5,6 +5,7 @@
 #include "core/basedetect/acceptance.h"
 #include "core/export/frame_writer.h"
 #include "core/workflow/calibration_session.h"
+#include "core/workflow/hole_review.h"
 #include "core/workflow/procedure.h"
 #include "core/workflow/session_restore.h"
 #include "core/workflow/step_attempt.h"
@@ -63,6 +64,23 @@ struct BaseOutcome {
   int base_index = 1;                                       // BASE_DATA[n]
   QString stored_utc;                                       // when the run was stored
   QString truth_report_json;
+  // Its datum holes, most suspect first (workflow::ReviewHoles).
+  std::vector<workflow::HoleReview> review;
+  // A re-solve (a hole re-measured, excluded or included): what changed, the run it was made from
+  // and that run's result, shown side by side, and the comparison in words (CompareRuns).
+  QString change;
+  int before_run = 0;
+  std::optional<workflow::BaseStepResult> before;
+  QString comparison;
+};
+
+// A technician's change to a stored base run from the base page.
+struct HoleEdit {
+  enum class Kind { kRemeasure, kExclude, kInclude };
+  Kind kind = Kind::kRemeasure;
+  int run = 0;
+  QString hole;
+  QString why;
 };
 
 // What the open session holds, as the worker's workflow::CalibrationSession sees it: which
@@ -122,6 +140,8 @@ struct SessionInfo {
   // The pre-flight's notes (checks that failed without keeping the session from starting, e.g.
   // "BASE_DATA[1] ... far from the nominal base"), each with what to check.
   QStringList notes;
+  // A resumed step 4: which datum holes it keeps (CalibrationSession::KeptHolesSummary), or empty.
+  QString kept_holes;
 };
 
 // The outcome shown for a stored base-detection run.
@@ -130,6 +150,7 @@ BaseOutcome OutcomeOf(const workflow::BaseRun& run);
 }  // namespace drillcal::ui
 
 Q_DECLARE_METATYPE(drillcal::session::Step)
+Q_DECLARE_METATYPE(drillcal::ui::HoleEdit)
 Q_DECLARE_METATYPE(drillcal::ui::MotionRequest)
 Q_DECLARE_METATYPE(drillcal::ui::LaserAndZeroResult)
 Q_DECLARE_METATYPE(drillcal::ui::BaseOutcome)

@@ -252,6 +252,36 @@ void WorkflowWorker::RunBase(BaseChoice choice) {
   });
 }
 
+void WorkflowWorker::EditHole(const HoleEdit& edit) {
+  RunStep(session::Step::kBaseDetection, [this, edit]() -> Status {
+    const workflow::BaseRun* from = session_->state().Run(edit.run);
+    const workflow::CellConfig cfg =
+        session_->state().BaseConfig(from ? from->choice : BaseChoice::kThreeHole);
+    const std::string id = edit.hole.toStdString(), why = edit.why.toStdString();
+    workflow::SessionRunner& runner = session_->runner();
+    Result<workflow::BaseRun> run = MakeError(ErrorCode::kInvalidArgument, "unknown change");
+    switch (edit.kind) {
+      case HoleEdit::Kind::kRemeasure: {
+        workflow::MeasurementSink& measurements = sink();
+        if (const auto head = session_->state().Head())
+          progress_sink_->hole_radius_px = 0.5 * cfg.datum_hole_diameter_mm * head->px_per_mm;
+        run = runner.RemeasureHole(*io_, edit.run, id, why, &measurements);
+        break;
+      }
+      case HoleEdit::Kind::kExclude:
+        run = runner.ExcludeHole(edit.run, id, why);
+        break;
+      case HoleEdit::Kind::kInclude:
+        run = runner.IncludeHole(edit.run, id, why);
+        break;
+    }
+    if (!run) return run.error();
+    PostSnapshot();
+    Emit(&C::baseDone, OutcomeWithTruth(*run, session_->state(), cfg, cell_->host()));
+    return Ok{};
+  });
+}
+
 void WorkflowWorker::WriteToRobot(const RobotWriteOrder& order) {
   cancel.store(false);
   Emit(&C::stepStarted, session::Step::kExport);

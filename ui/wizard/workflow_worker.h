@@ -51,6 +51,7 @@ class WorkflowWorker : public QObject {
   void RunDirection();
   void RunLaser();
   void RunBase(BaseChoice choice);
+  void EditHole(const HoleEdit& edit);
   // Writes a frame stored in the open session (never anything else) after the operator confirmed
   // the old and new value.
   void WriteToRobot(const RobotWriteOrder& order);

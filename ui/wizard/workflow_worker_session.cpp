@@ -36,6 +36,7 @@ void WorkflowWorker::OpenedSession(Result<std::unique_ptr<workflow::OpenSession>
   info.notes = preflight_notes_;
   info.restored = session_->restored();
   info.resumed = info.restored != nullptr;
+  info.kept_holes = QString::fromStdString(session_->state().KeptHolesSummary());
   if (info.resumed && !session_->state().base_runs().empty())
     info.base = OutcomeOf(session_->state().base_runs().front());
   Post([info](WorkflowController& c) {

@@ -3,15 +3,21 @@
 #include "core/workflow/session_runner.h"
 
 #include "core/codec/json_codec.h"
+#include "core/session/measurement_kinds.h"
+#include "core/session/session_check.h"
 #include "core/session/session_reader.h"
 #include "core/session/session_resolve.h"
 #include "core/session/session_writer.h"
 #include "core/sim/virtual_cell.h"
+#include "core/workflow/open_session.h"
 #include "core/workflow/sim_cell_io.h"
 
 #include <catch2/catch.hpp>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -159,4 +165,163 @@ TEST_CASE("Malformed stored limits or check holes stop a re-solve with the resul
     REQUIRE(notes.size() == 1);
     CHECK_THAT(notes[0], Catch::Contains("default limits"));
   }
+}
+
+namespace {
+
+// Passes every measurement on to the session; after the `kill_after`-th datum hole observation is
+// committed the process is killed (SIGKILL: no destructor, no close, as a power cut or crash).
+class KillAfterHoles : public MeasurementSink {
+ public:
+  KillAfterHoles(MeasurementSink& next, int kill_after) : next_(next), kill_after_(kill_after) {}
+  Result<std::int64_t> Record(session::Step step, const std::string& kind,
+                              const nlohmann::json& payload, const cv::Mat& image) override {
+    auto id = next_.Record(step, kind, payload, image);
+    if (kind == session::kinds::kHoleObservation && ++holes_ == kill_after_) ::raise(SIGKILL);
+    return id;
+  }
+
+ private:
+  MeasurementSink& next_;
+  int kill_after_;
+  int holes_ = 0;
+};
+
+std::vector<std::int64_t> HoleObservationIds(const std::string& path) {
+  auto reader = session::SessionReader::Open(path);
+  REQUIRE(reader.ok());
+  auto m = (*reader)->Measurements(session::Step::kBaseDetection, session::kinds::kHoleObservation);
+  REQUIRE(m.ok());
+  std::vector<std::int64_t> ids;
+  for (const auto& rec : *m) ids.push_back(rec.id);
+  return ids;
+}
+
+}  // namespace
+
+TEST_CASE("A step 4 killed after two of four datum holes resumes with those two kept") {
+  sim::VirtualCellConfig vc = sim::VirtualCellConfig::Default();
+  vc.noise.seed = 23;
+  const CellConfig cfg = CellConfigForVirtualCell(sim::VirtualCell(vc));
+  REQUIRE(cfg.datum_holes.size() == 4);
+  const std::string path = TempSession("resume4");
+  NewSession request;
+  request.cell = cfg.cell_name;
+  request.workpiece = "WP-RESUME";
+  request.operator_name = "runner test";
+
+  // The first process: steps 1-3, then step 4 until it dies after the second hole.
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    sim::VirtualCell cell(vc);
+    SimCellIo io(cell);
+    auto s = OpenSession::Create(path, request, cfg);
+    if (!s) ::_exit(10);
+    SessionRunner& runner = (*s)->runner();
+    if (!runner.RunPosition(io) || !runner.RunDirection(io) || !runner.RunLaser(io)) ::_exit(11);
+    KillAfterHoles killer(runner.sink(), 2);
+    (void)runner.RunBase(io, BaseChoice::kThreeHole, &killer);
+    ::_exit(12);  // not reached: killed inside RunBase
+  }
+  int status = 0;
+  REQUIRE(::waitpid(child, &status, 0) == child);
+  REQUIRE(WIFSIGNALED(status));
+  CHECK(WTERMSIG(status) == SIGKILL);
+  const std::vector<std::int64_t> before = HoleObservationIds(path);
+  REQUIRE(before.size() == 2);
+
+  // A new process resumes: two holes kept, the other two measured, each hole once.
+  sim::VirtualCell cell(vc);
+  SimCellIo io(cell);
+  auto s = OpenSession::Resume(path, cfg, "test");
+  REQUIRE(s.ok());
+  CalibrationSession& state = (*s)->state();
+  REQUIRE(state.kept_holes().size() == 2);
+  CHECK(state.kept_holes()[0].id == cfg.datum_holes[0].id);
+  CHECK(state.kept_holes()[1].id == cfg.datum_holes[1].id);
+  CHECK(state.kept_holes()[0].normal.has_value());  // the first hole's normal, with its sigma
+  CHECK(state.kept_holes()[0].normal_sigma_deg > 0);
+  auto run = (*s)->runner().RunBase(io, BaseChoice::kThreeHole);
+  REQUIRE(run.ok());
+  const std::vector<std::int64_t> after = HoleObservationIds(path);
+  CHECK(after.size() == 4);
+  CHECK(std::vector<std::int64_t>(after.begin(), after.begin() + 2) == before);
+  CHECK(state.kept_holes().empty());  // used by the stored run
+
+  // The stored result's inputs are all four observations (the kept two first), its calibration
+  // and nominal holes.
+  auto reader = session::SessionReader::Open(path);
+  REQUIRE(reader.ok());
+  auto results = (*reader)->Results(session::Step::kBaseDetection);
+  REQUIRE(results.ok());
+  REQUIRE_FALSE(results->empty());
+  const auto& inputs = results->back().input_ids;
+  for (const std::int64_t id : after)
+    CHECK(std::find(inputs.begin(), inputs.end(), id) != inputs.end());
+  auto snaps =
+      (*reader)->Measurements(session::Step::kBaseDetection, session::kinds::kHeadCalibration);
+  REQUIRE(snaps.ok());
+  CHECK(snaps->size() == 1);  // the calibration is not recorded a second time
+  CHECK(std::find(inputs.begin(), inputs.end(), snaps->front().id) != inputs.end());
+  auto audit = (*reader)->AuditLog();
+  REQUIRE(audit.ok());
+  bool said = false;
+  for (const auto& a : *audit)
+    said =
+        said || a.what.find("measured before the interruption and are kept") != std::string::npos;
+  CHECK(said);
+  reader->reset();  // a reader open beside the writer keeps it from switching journal modes
+
+  // The frame is as good as an uninterrupted one: within 0.05 mm of the truth at the holes.
+  const auto& frame = run->result.frames.at(BaseMethod::kLeastSquares);
+  const Rigid3 truth = cell.TrueActualFromNominal();
+  for (const auto& h : cfg.datum_holes) {
+    const double e = (frame.actual_from_nominal * h.p_mm - truth * h.p_mm).norm();
+    INFO(h.id << " error " << e << " mm");
+    CHECK(e < 0.05);
+  }
+  const Status closed = (*s)->Close();
+  INFO((closed.ok() ? std::string() : closed.error().message));
+  REQUIRE(closed.ok());
+  auto check = session::CheckSession(path);
+  REQUIRE(check.ok());
+  std::remove(path.c_str());
+}
+
+TEST_CASE("A resumed step 4 whose steps 1-3 are run again measures every hole again") {
+  sim::VirtualCellConfig vc = sim::VirtualCellConfig::Default();
+  vc.noise.seed = 29;
+  const CellConfig cfg = CellConfigForVirtualCell(sim::VirtualCell(vc));
+  const std::string path = TempSession("resume4_rerun");
+  NewSession request;
+  request.cell = cfg.cell_name;
+  request.operator_name = "runner test";
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    sim::VirtualCell cell(vc);
+    SimCellIo io(cell);
+    auto s = OpenSession::Create(path, request, cfg);
+    if (!s) ::_exit(10);
+    SessionRunner& runner = (*s)->runner();
+    if (!runner.RunPosition(io) || !runner.RunDirection(io) || !runner.RunLaser(io)) ::_exit(11);
+    KillAfterHoles killer(runner.sink(), 3);
+    (void)runner.RunBase(io, BaseChoice::kThreeHole, &killer);
+    ::_exit(12);
+  }
+  int status = 0;
+  REQUIRE(::waitpid(child, &status, 0) == child);
+  REQUIRE(WIFSIGNALED(status));
+  sim::VirtualCell cell(vc);
+  SimCellIo io(cell);
+  auto s = OpenSession::Resume(path, cfg, "test");
+  REQUIRE(s.ok());
+  REQUIRE((*s)->state().kept_holes().size() == 3);
+  REQUIRE((*s)->runner().RunLaser(io).ok());  // the head changes: the kept holes are dropped
+  CHECK((*s)->state().kept_holes().empty());
+  REQUIRE((*s)->runner().RunBase(io, BaseChoice::kThreeHole).ok());
+  CHECK(HoleObservationIds(path).size() == 3 + 4);
+  REQUIRE((*s)->Close().ok());
+  std::remove(path.c_str());
 }

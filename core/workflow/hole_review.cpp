@@ -1,0 +1,151 @@
+#include "core/workflow/hole_review.h"
+
+#include "core/common/format.h"
+
+#include <Eigen/Cholesky>
+#include <boost/math/distributions/chi_squared.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace drillcal::workflow {
+
+namespace {
+
+const HoleResidual* Find(const std::vector<HoleResidual>& v, const std::string& id) {
+  auto it = std::find_if(v.begin(), v.end(), [&](const HoleResidual& r) { return r.id == id; });
+  return it == v.end() ? nullptr : &*it;
+}
+
+// The hole's 3x3 covariance from the budget the frame was solved with, else the typed-in sigma.
+std::optional<Eigen::Matrix3d> HoleCov(const BaseDetectionOptions& o, const std::string& id) {
+  if (o.hole_covariance) {
+    const auto& ids = o.hole_covariance->ids;
+    auto it = std::find(ids.begin(), ids.end(), id);
+    if (it != ids.end()) {
+      const Eigen::Index k = 3 * static_cast<Eigen::Index>(it - ids.begin());
+      const Eigen::MatrixXd total = o.hole_covariance->Total();
+      if (total.rows() >= k + 3) return Eigen::Matrix3d(total.block<3, 3>(k, k));
+    }
+  }
+  if (o.hole_sigma_mm > 0) return Eigen::Matrix3d::Identity() * o.hole_sigma_mm * o.hole_sigma_mm;
+  return std::nullopt;
+}
+
+double ChiSquare3Tail(double q) {
+  if (!(q > 0) || !std::isfinite(q)) return std::isfinite(q) ? 1.0 : 0.0;
+  return boost::math::cdf(boost::math::complement(boost::math::chi_squared(3), q));
+}
+
+}  // namespace
+
+std::optional<BaseMethod> ReviewMethod(const BaseRun& run) {
+  for (BaseMethod m : {BaseMethod::kLeastSquares, BaseMethod::kDirect, BaseMethod::kTwoHole})
+    if (run.result.frames.count(m)) return m;
+  return std::nullopt;
+}
+
+std::vector<HoleReview> ReviewHoles(const BaseRun& run) {
+  std::vector<HoleReview> out;
+  const std::optional<BaseMethod> method = ReviewMethod(run);
+  const BaseDetectionSummary* frame = method ? &run.result.frames.at(*method) : nullptr;
+  const BaseDetectionOptions* options = nullptr;
+  if (method) {
+    auto o = run.result.options.find(*method);
+    if (o != run.result.options.end()) options = &o->second;
+  }
+  for (const DatumMeasurement& d : run.result.holes) {
+    HoleReview h;
+    h.id = d.id;
+    h.measurement_id = d.measurement_id;
+    h.remeasured = d.supersedes > 0;
+    auto nominal = std::find_if(run.nominal_holes.begin(), run.nominal_holes.end(),
+                                [&](const Hole& n) { return n.id == d.id; });
+    if (nominal != run.nominal_holes.end()) h.role = nominal->role;
+    auto ex = run.result.excluded.find(d.id);
+    h.excluded = ex != run.result.excluded.end();
+    if (h.excluded) h.exclusion_reason = ex->second;
+    const HoleResidual* r = nullptr;
+    if (frame) {
+      r = Find(frame->residuals, d.id);
+      if (!r) r = Find(frame->check_residuals, d.id);
+      if (!r) r = Find(frame->excluded_residuals, d.id);
+    }
+    // An exact fit (direct's P1-P3, two-hole's P1-P2) leaves a zero residual: nothing to judge.
+    const bool fit_by_construction = frame && frame->method != BaseMethod::kLeastSquares &&
+                                     r != nullptr && Find(frame->residuals, d.id) != nullptr;
+    if (r && !fit_by_construction) {
+      h.has_residual = true;
+      h.residual_mm = r->norm_mm;
+      if (r->normalised > 0) {  // the least-squares residual covariance (4+ fit holes)
+        h.normalised = r->normalised;
+        h.p_value = r->p_value;
+        if (h.residual_mm > 0)  // the per-axis sigma that gives this normalised residual
+          h.sigma_mm = h.residual_mm / (std::sqrt(3.0) * h.normalised);
+      } else if (auto c = options ? HoleCov(*options, d.id) : std::nullopt) {
+        Eigen::LDLT<Eigen::Matrix3d> ldlt(*c);
+        const double q = ldlt.info() == Eigen::Success ? r->d_mm.dot(ldlt.solve(r->d_mm)) : 0;
+        h.normalised = std::sqrt(std::max(0.0, q) / 3.0);
+        h.p_value = ChiSquare3Tail(q);
+        h.sigma_mm = std::sqrt(c->trace() / 3.0);
+      }
+      h.envelope_share = h.normalised / kHoleEnvelopeSigma;
+      if (h.envelope_share > 1.0) {
+        h.flagged = true;
+        h.reason = Format(
+            "its residual %.3f mm is %.1f times its predicted sigma (%.4f mm per axis), beyond "
+            "the 3-sigma envelope (chance %.2g if it were measured as budgeted)",
+            h.residual_mm, h.normalised, h.sigma_mm, h.p_value);
+      }
+    }
+    out.push_back(std::move(h));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const HoleReview& a, const HoleReview& b) {
+    if (a.has_residual != b.has_residual) return a.has_residual;
+    return a.normalised > b.normalised;
+  });
+  return out;
+}
+
+std::string CompareRuns(const BaseRun& before, const BaseRun& after) {
+  std::string out = Format("Run %d", after.number);
+  if (!after.change.empty()) out += " (" + after.change + ")";
+  out += Format(" against run %d", before.number);
+  const std::optional<BaseMethod> m = ReviewMethod(after);
+  if (!m || !before.result.frames.count(*m))
+    return out + ": no frame of the same method to compare.";
+  const BaseDetectionSummary& a = before.result.frames.at(*m);
+  const BaseDetectionSummary& b = after.result.frames.at(*m);
+  out += std::string(", ") + BaseMethodName(*m);
+  std::vector<Eigen::Vector3d> points = after.program_holes;
+  const char* where = "program holes";
+  if (points.empty()) {
+    for (const Hole& h : after.nominal_holes) points.push_back(h.p_mm);
+    where = "datum holes";
+  }
+  double worst = 0, sum = 0;
+  for (const Eigen::Vector3d& p : points) {
+    const double d = (b.actual_from_nominal * p - a.actual_from_nominal * p).norm();
+    worst = std::max(worst, d);
+    sum += d;
+  }
+  if (!points.empty())
+    out += Format(": the frame moves the %d %s by up to %.4f mm (mean %.4f mm)",
+                  static_cast<int>(points.size()), where, worst, sum / points.size());
+  out += Format("; fit RMS %.4f -> %.4f mm", a.rms_mm, b.rms_mm);
+  auto worst_sigma = [](const BaseDetectionSummary& s) {
+    double w = 0;
+    for (const auto& t : s.target_errors) w = std::max(w, t.sigma_norm_mm);
+    return w;
+  };
+  if (!a.target_errors.empty() && !b.target_errors.empty())
+    out += Format("; predicted error %.4f -> %.4f mm rms radial", worst_sigma(a), worst_sigma(b));
+  auto va = before.result.acceptance.find(*m);
+  auto vb = after.result.acceptance.find(*m);
+  if (va != before.result.acceptance.end() && vb != after.result.acceptance.end())
+    out += std::string("; verdict ") + VerdictName(va->second.verdict) + " -> " +
+           VerdictName(vb->second.verdict);
+  return out + ".";
+}
+
+}  // namespace drillcal::workflow

@@ -1,0 +1,153 @@
+// Recovery in step 4 on the virtual cell, through the base page's buttons: one datum hole
+// re-measured, another excluded from the fit with a reason and included again; the frames before
+// and after side by side; the session holds every observation with its state, who and why.
+#include "core/session/measurement_kinds.h"
+#include "core/session/session_reader.h"
+#include "tests/ui/ui_test_app.h"
+#include "tests/ui/wizard_test_util.h"
+#include "ui/wizard/base_detection_page.h"
+#include "ui/wizard/wizard.h"
+#include "ui/wizard/workflow_controller.h"
+
+#include <QFile>
+#include <QPushButton>
+#include <QTableWidget>
+#include <catch2/catch.hpp>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+using namespace drillcal;
+using namespace drillcal::ui;
+using namespace drillcal::ui::test;
+
+namespace {
+
+struct Observation {
+  std::int64_t id = 0;
+  std::string hole;
+  std::int64_t supersedes = 0;
+  std::string reason;
+};
+
+std::vector<Observation> Observations(const QString& path) {
+  std::vector<Observation> out;
+  auto reader = session::SessionReader::Open(path.toStdString());
+  REQUIRE(reader.ok());
+  auto m = (*reader)->Measurements(session::Step::kBaseDetection, session::kinds::kHoleObservation);
+  REQUIRE(m.ok());
+  for (const auto& rec : *m)
+    out.push_back({rec.id, rec.payload.at("hole_id").get<std::string>(),
+                   rec.payload.value("supersedes", std::int64_t{0}),
+                   rec.payload.value("reason", std::string())});
+  return out;
+}
+
+// Clicks `button` with hole `id` selected, answering the reason dialog with `why`, and waits for
+// the step to stop; true when a new run is shown.
+bool EditAndWait(BaseDetectionPage& page, QPushButton* button, const QString& id,
+                 const QString& why) {
+  const int run = page.outcome() ? page.outcome()->run : 0;
+  if (!page.selectHole(id) || !button->isEnabled()) return false;
+  page.setReasonAsker(
+      [why](const QString&, const QString&) { return std::optional<QString>(why); });
+  button->click();
+  WaitUntil([&] { return !page.busy(); }, 120000);  // set at the click, cleared at the end
+  return page.outcome() && page.outcome()->run > run;
+}
+
+}  // namespace
+
+namespace {
+// The default virtual cell with P4 in the fit (four fit holes, so one may be excluded), as a
+// scenario file in the test's session folder.
+struct FourFitHoles : WizardWindow {
+  FourFitHoles()
+      : WizardWindow([](AppSettings& s) {
+          s.virtual_scenario_file = s.session_directory + QStringLiteral("/four_fit.json");
+          QFile f(s.virtual_scenario_file);
+          if (!f.open(QIODevice::WriteOnly)) throw std::runtime_error("cannot write the scenario");
+          f.write(R"({"datum_holes": [
+            {"id": "P1", "p_mm": [0.0, 0.0, 0.0], "role": "fit"},
+            {"id": "P2", "p_mm": [600.0, 0.0, 0.0], "role": "fit"},
+            {"id": "P3", "p_mm": [0.0, 400.0, 0.0], "role": "fit"},
+            {"id": "P4", "p_mm": [600.0, 400.0, 1.5], "role": "fit"}]})");
+        }) {}
+};
+}  // namespace
+
+TEST_CASE_METHOD(
+    FourFitHoles,
+    "base page: re-measure one hole, exclude another with a reason, include it again") {
+  REQUIRE(StartSession(window, wizard));
+  wizard.controller().setAutoConfirm(true);
+  REQUIRE(Calibrate(wizard));
+  REQUIRE(MeasureBase(window, wizard, BaseChoice::kThreeHole));
+  BaseDetectionPage& page = *wizard.baseDetectionPage();
+  const QString path = wizard.controller().sessionPath();
+  REQUIRE(page.outcome()->run == 1);
+  // The table lists every hole, most suspect first, with its share of the 3-sigma envelope.
+  QTableWidget* table = page.holeTable();
+  REQUIRE(table->rowCount() == 4);
+  CHECK(page.outcome()->review.size() == 4);
+  const std::vector<Observation> first = Observations(path);
+  REQUIRE(first.size() == 4);
+  const QString remeasured = QString::fromStdString(first[1].hole);
+  const QString excluded = QString::fromStdString(first[2].hole);
+
+  // An empty reason changes nothing.
+  CHECK_FALSE(EditAndWait(page, page.remeasureButton(), remeasured, QStringLiteral("   ")));
+  CHECK(page.message().contains(QStringLiteral("say why")));
+  CHECK(Observations(path).size() == 4);
+
+  // Re-measure: the robot drives back, a fifth observation supersedes the old one.
+  REQUIRE(
+      EditAndWait(page, page.remeasureButton(), remeasured, QStringLiteral("chip on the edge")));
+  CHECK(page.outcome()->run == 2);
+  CHECK(page.outcome()->before_run == 1);
+  INFO(page.comparisonText().toStdString());
+  CHECK(page.comparisonText().contains(QStringLiteral("against run 1")));
+  const std::vector<Observation> second = Observations(path);
+  REQUIRE(second.size() == 5);
+  CHECK(second.back().hole == remeasured.toStdString());
+  CHECK(second.back().supersedes == first[1].id);
+  CHECK(second.back().reason == "chip on the edge");
+
+  // Exclude another hole with a reason: run 3 solves without it, the button offers to include it.
+  REQUIRE(EditAndWait(page, page.excludeButton(), excluded, QStringLiteral("burr ring")));
+  CHECK(page.outcome()->run == 3);
+  CHECK(page.outcome()->result.excluded.count(excluded.toStdString()) == 1);
+  const auto& lsq = page.outcome()->result.frames.at(BaseMethod::kLeastSquares);
+  CHECK(std::find(lsq.fit_ids.begin(), lsq.fit_ids.end(), excluded.toStdString()) ==
+        lsq.fit_ids.end());
+  REQUIRE(lsq.excluded_residuals.size() == 1);
+  REQUIRE(page.selectHole(excluded));
+  CHECK(page.excludeButton()->text().contains(QStringLiteral("Include")));
+  // A second exclusion would leave two fit holes: refused, nothing stored.
+  const QString another = QString::fromStdString(first[0].hole);
+  CHECK_FALSE(EditAndWait(page, page.excludeButton(), another, QStringLiteral("test")));
+  CHECK(page.message().contains(QStringLiteral("at least 3")));
+  CHECK(page.outcome()->run == 3);
+  // Include it again: run 4 fits all four.
+  REQUIRE(EditAndWait(page, page.excludeButton(), excluded, QStringLiteral("burr removed")));
+  CHECK(page.outcome()->run == 4);
+  CHECK(page.outcome()->result.excluded.empty());
+
+  // The session holds every observation (none deleted) and who did what and why.
+  CHECK(Observations(path).size() == 5);
+  CHECK(CountAudit(path, "re-measured by Tester: chip on the edge") == 1);
+  CHECK(CountAudit(path, "excluded from the fit by Tester: burr ring") == 1);
+  CHECK(CountAudit(path, "included in the fit again by Tester: burr removed") == 1);
+  auto reader = session::SessionReader::Open(path.toStdString());
+  REQUIRE(reader.ok());
+  auto results = (*reader)->Results(session::Step::kBaseDetection);
+  REQUIRE(results.ok());
+  bool stored_exclusion = false;
+  for (const auto& r : *results)
+    stored_exclusion =
+        stored_exclusion || (r.options.contains("excluded_holes") &&
+                             r.options["excluded_holes"].contains(excluded.toStdString()));
+  CHECK(stored_exclusion);
+  CHECK(results->back().derived_from.has_value());
+}
