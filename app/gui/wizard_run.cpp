@@ -121,6 +121,21 @@ bool RunWizardOnVirtualCell(ui::MainWindow& window, ui::Wizard& wizard,
       return fail(QStringLiteral("Step %1 did not finish in time.").arg(i + 1));
     if (!page->acceptance())
       return fail(QStringLiteral("Step %1 failed: %2").arg(i + 1).arg(page->message()));
+    if (base != nullptr && on_dialog && base->outcome() &&
+        base->outcome()->result.holes.size() > 1) {
+      // Recovery: the second datum hole re-measured, the frames before and after side by side.
+      const QString id = QString::fromStdString(base->outcome()->result.holes[1].id);
+      base->setReasonAsker([](const QString&, const QString&) {
+        return std::optional<QString>(QStringLiteral("chip on the hole edge"));
+      });
+      if (base->selectHole(id)) {
+        base->remeasureButton()->click();
+        if (!WaitFor([&] { return !page->isBusy(); }, step_timeout_ms))
+          return fail(QStringLiteral("Re-measuring %1 did not finish in time.").arg(id));
+        on_dialog(&window, QStringLiteral("04_5_base_remeasured"));
+      }
+      base->setReasonAsker({});
+    }
     if (after_step && !after_step(i + 1)) return false;
   }
   return true;

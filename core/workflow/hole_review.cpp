@@ -6,6 +6,7 @@
 #include <boost/math/distributions/chi_squared.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 namespace drillcal::workflow {
@@ -30,6 +31,11 @@ std::optional<Eigen::Matrix3d> HoleCov(const BaseDetectionOptions& o, const std:
   }
   if (o.hole_sigma_mm > 0) return Eigen::Matrix3d::Identity() * o.hole_sigma_mm * o.hole_sigma_mm;
   return std::nullopt;
+}
+
+std::string Upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
 }
 
 double ChiSquare3Tail(double q) {
@@ -143,8 +149,8 @@ std::string CompareRuns(const BaseRun& before, const BaseRun& after) {
   auto va = before.result.acceptance.find(*m);
   auto vb = after.result.acceptance.find(*m);
   if (va != before.result.acceptance.end() && vb != after.result.acceptance.end())
-    out += std::string("; verdict ") + VerdictName(va->second.verdict) + " -> " +
-           VerdictName(vb->second.verdict);
+    out += "; verdict " + Upper(VerdictName(va->second.verdict)) + " -> " +
+           Upper(VerdictName(vb->second.verdict));
   return out + ".";
 }
 

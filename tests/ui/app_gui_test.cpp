@@ -36,7 +36,7 @@ TEST_CASE("drillcal --screenshots DIR writes a PNG of every screen and exits") {
                                 "settings_devices",   "widget_scene_view",
                                 "widget_camera_view", "widget_laser_fit",
                                 "widget_frame_trend", "widget_scene_no_opengl",
-                                "04_4_base_two_hole"};
+                                "04_4_base_two_hole", "04_5_base_remeasured"};
   for (const QString& name : expected) {
     const QString path = QDir(dir.path()).filePath(name + ".png");
     INFO(path.toStdString());

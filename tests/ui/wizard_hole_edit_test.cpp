@@ -53,7 +53,7 @@ bool EditAndWait(BaseDetectionPage& page, QPushButton* button, const QString& id
   page.setReasonAsker(
       [why](const QString&, const QString&) { return std::optional<QString>(why); });
   button->click();
-  WaitUntil([&] { return !page.busy(); }, 120000);  // set at the click, cleared at the end
+  WaitUntil([&] { return !page.isBusy(); }, 120000);  // set at the click, cleared at the end
   return page.outcome() && page.outcome()->run > run;
 }
 

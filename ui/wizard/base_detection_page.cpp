@@ -382,14 +382,21 @@ void BaseDetectionPage::showResult(const BaseOutcome& o) {
     if (holes_->item(i, 0)) holes_->item(i, 0)->setData(Qt::UserRole, QString::fromStdString(v.id));
   }
   updateEditButtons();
-  if (!r.holes.empty() && !r.holes.back().image.empty()) {
+  // The newest image of the run: the last hole measured (a re-measured one after a re-measure).
+  auto newest = std::max_element(
+      r.holes.begin(), r.holes.end(),
+      [](const workflow::DatumMeasurement& a, const workflow::DatumMeasurement& b) {
+        return a.measurement_id < b.measurement_id;
+      });
+  if (newest != r.holes.end() && newest->measurement_id == 0) newest = std::prev(r.holes.end());
+  if (newest != r.holes.end() && !newest->image.empty()) {
     HoleOverlay ov;
-    const DetectedHole& d = r.holes.back().detected;
+    const DetectedHole& d = newest->detected;
     ov.centre_px = QPointF(d.centre_px.x(), d.centre_px.y());
     ov.semi_axes_px = QSizeF(d.semi_major_px, d.semi_minor_px);
     ov.angle_deg = d.angle_deg;
-    ov.id = QString::fromStdString(r.holes.back().id);
-    camera_->showStill(StillFrame(r.holes.back().image, {ov}));
+    ov.id = QString::fromStdString(newest->id);
+    camera_->showStill(StillFrame(newest->image, {ov}));
   }
   progress_->setText(tr("Run %1 (%2): %3 datum holes measured, stored %4.")
                          .arg(o.run)

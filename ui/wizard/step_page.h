@@ -36,8 +36,6 @@ class StepPage : public QWidget {
 
   // While busy the measure button is disabled and `text` shows what the step does.
   void setBusy(bool busy, const QString& text = {});
-  // True between setBusy(true) and the step's end.
-  bool busy() const { return busy_; }
   // Whether the measure button can be used at all (e.g. export: only with a frame); `why` is its
   // tooltip while it cannot.
   void setActionAvailable(bool available, const QString& why = {});
