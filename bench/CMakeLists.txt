@@ -27,3 +27,20 @@ if(DRILLCAL_BUILD_TESTS)
            COMMAND bench_uncertainty --seeds 20 --scenario physical --min-coverage 0.80)
   set_tests_properties(bench/uncertainty_coverage_physical PROPERTIES TIMEOUT 600)
 endif()
+
+if(TARGET drillcal_devices)
+  # Frames per second a live view with detection overlay receives from each camera source, and
+  # the detector's time against HoughCircles on the same frames (docs/DEVICES.md, "Live
+  # streaming").
+  find_package(Qt6 REQUIRED COMPONENTS Gui)
+  add_executable(bench_live bench_live.cpp)
+  target_link_libraries(bench_live PRIVATE drillcal_devices drillcal_core Qt6::Gui)
+  target_include_directories(bench_live PRIVATE ${PROJECT_SOURCE_DIR})
+  drillcal_set_warnings(bench_live)
+  if(DRILLCAL_BUILD_TESTS)
+    # Smoke run (2 s per source): every source streams and the table is printed; the numbers are
+    # not judged. The fake camera's machine-wide lock serialises it with devices/aravis.
+    add_test(NAME bench/live_smoke COMMAND bench_live --quick)
+    set_tests_properties(bench/live_smoke PROPERTIES TIMEOUT 180)
+  endif()
+endif()

@@ -16,6 +16,7 @@ void Camera::StartStream(int min_interval_ms) {
   min_interval_ms_ = std::max(0, min_interval_ms);
   if (streaming_) return;
   streaming_ = true;
+  stats_ = StreamStats{};
   ++stream_generation_;
   GrabNext();
 }
@@ -36,6 +37,8 @@ void Camera::GrabNext() {
       emit streamFailed(frame.error());
       return;
     }
+    ++stats_.received;
+    ++stats_.delivered;
     emit frameReady(*frame);
     const int wait = std::max<int>(0, min_interval_ms_ - static_cast<int>(started->elapsed()));
     QTimer::singleShot(wait, this, [this, generation] {

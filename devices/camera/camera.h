@@ -21,6 +21,17 @@ struct CameraFrame {
   std::string source;        // camera label / file name
 };
 
+// Counters of a camera's current (or last) stream, reset by StartStream.
+struct StreamStats {
+  uint64_t received = 0;    // complete frames the source produced while streaming
+  uint64_t delivered = 0;   // frames emitted through frameReady
+  uint64_t dropped = 0;     // complete frames replaced before the consumer took them (the consumer
+                            // was slower than the source: latest-frame mailbox, missed ticks)
+  uint64_t incomplete = 0;  // frames the camera sent incompletely (lost packets), never delivered
+  uint64_t underruns = 0;   // frames the camera sent while no buffer of the pool was free
+  double source_fps = 0;    // the rate the source was set to or reports (0: not known)
+};
+
 // Resolution and format a camera delivers.
 struct CameraInfo {
   int width = 0;
@@ -45,19 +56,31 @@ class Camera : public QObject {
   // "In-Sight camera 10.0.0.3:23", "Aravis camera Aravis-GV01", "image folder /data/run1".
   virtual std::string label() const = 0;
 
-  // Grabs frames back to back (at least `min_interval_ms` apart) and emits frameReady for each
-  // until StopStream() or an error (then streamFailed is emitted and streaming stops).
+  // Streams frames and emits frameReady for each (in this object's thread) until StopStream() or
+  // an error (then streamFailed is emitted once and streaming stops). This default grabs frames
+  // back to back (at least `min_interval_ms` apart); AravisCamera streams continuously from a
+  // buffer pool, FolderCamera replays at its set rate, InSightCamera pipelines trigger and read
+  // (docs/DEVICES.md, "Live streaming"). A Grab() while streaming returns a frame taken after the
+  // call and does not stop the stream.
   virtual void StartStream(int min_interval_ms = 0);
-  // Stops streaming; a grab in progress completes but is not emitted.
+  // Stops streaming at once: no frameReady is emitted after this call (a grab in progress
+  // completes but is not emitted; a camera's own acquisition stops shortly after).
   virtual void StopStream();
   // True while streaming.
   bool streaming() const { return streaming_; }
+  // Counters of the current (or last) stream.
+  virtual StreamStats streamStats() const { return stats_; }
 
  signals:
   // A streamed frame.
   void frameReady(const drillcal::devices::CameraFrame& frame);
   // Streaming stopped because of this error.
   void streamFailed(const drillcal::Error& error);
+
+ protected:
+  // For subclasses that stream natively.
+  void set_streaming(bool on) { streaming_ = on; }
+  StreamStats stats_;
 
  private:
   void GrabNext();

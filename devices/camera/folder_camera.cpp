@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <system_error>
 
@@ -16,6 +18,12 @@ bool IsImageFile(const std::filesystem::path& p) {
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   static const char* kExt[] = {".png", ".bmp", ".tif", ".tiff", ".jpg", ".jpeg", ".pgm", ".pnm"};
   return std::any_of(std::begin(kExt), std::end(kExt), [&](const char* e) { return ext == e; });
+}
+
+int64_t SteadyNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
 
 }  // namespace
@@ -53,7 +61,10 @@ Result<cv::Mat> ToGray8(const cv::Mat& image, const std::string& what) {
 }
 
 FolderCamera::FolderCamera(std::string folder, FolderCameraOptions options, QObject* parent)
-    : Camera(parent), folder_(std::move(folder)), options_(options) {}
+    : Camera(parent), folder_(std::move(folder)), options_(options) {
+  timer_.setSingleShot(true);
+  timer_.setTimerType(Qt::PreciseTimer);
+}
 
 Status FolderCamera::List() {
   if (listed_) return Ok{};
@@ -127,6 +138,79 @@ Pending<CameraInfo> FolderCamera::Describe(int) {
   info.pixel_format = "Mono8";
   info.model = "image folder (" + std::to_string(files_.size()) + " images)";
   return Pending<CameraInfo>::Ready(info);
+}
+
+}  // namespace drillcal::devices
+
+namespace drillcal::devices {
+
+void FolderCamera::StartStream(int min_interval_ms) {
+  if (streaming()) return;
+  set_streaming(true);
+  stats_ = StreamStats{};
+  const uint64_t generation = ++generation_;
+  if (options_.frame_rate_hz > 0 && std::isfinite(options_.frame_rate_hz)) {
+    period_ns_ = static_cast<int64_t>(std::llround(1e9 / options_.frame_rate_hz));
+  } else {
+    period_ns_ = static_cast<int64_t>(std::max(0, min_interval_ms)) * 1000000;
+  }
+  stats_.source_fps = period_ns_ > 0 ? 1e9 / static_cast<double>(period_ns_) : 0;
+  start_ns_ = SteadyNs();
+  next_tick_ = 0;
+  timer_.disconnect();
+  connect(&timer_, &QTimer::timeout, this, [this, generation] { Tick(generation); });
+  timer_.start(0);
+}
+
+void FolderCamera::StopStream() {
+  set_streaming(false);
+  ++generation_;
+  timer_.stop();
+}
+
+void FolderCamera::Fail(const Error& error) {
+  set_streaming(false);
+  ++generation_;
+  timer_.stop();
+  emit streamFailed(error);
+}
+
+void FolderCamera::Tick(uint64_t generation) {
+  if (!streaming() || generation != generation_) return;
+  Status st = List();
+  if (!st.ok()) return Fail(st.error());
+  if (period_ns_ > 0) {
+    // Frame times that passed while the consumer was busy are skipped, with their images.
+    const uint64_t due = static_cast<uint64_t>(std::max<int64_t>(0, SteadyNs() - start_ns_)) /
+                         static_cast<uint64_t>(period_ns_);
+    if (due > next_tick_) {
+      const uint64_t missed = due - next_tick_;
+      stats_.dropped += missed;
+      stats_.received += missed;
+      next_tick_ = due;
+      if (options_.loop) {
+        next_ = (next_ + missed % files_.size()) % files_.size();
+      } else {
+        next_ = static_cast<size_t>(std::min<uint64_t>(files_.size(), next_ + missed));
+      }
+    }
+  }
+  Pending<CameraFrame> grabbed = Grab();
+  const Result<CameraFrame>& r = grabbed.result();  // the folder's grab is synchronous
+  if (!r.ok()) return Fail(r.error());
+  CameraFrame f = r.value();
+  f.frame_id = next_tick_;
+  ++next_tick_;
+  ++stats_.received;
+  ++stats_.delivered;
+  emit frameReady(f);
+  if (!streaming() || generation != generation_) return;  // a slot stopped or restarted it
+  int delay_ms = 0;
+  if (period_ns_ > 0) {
+    const int64_t wait_ns = start_ns_ + static_cast<int64_t>(next_tick_) * period_ns_ - SteadyNs();
+    delay_ms = wait_ns > 0 ? static_cast<int>((wait_ns + 999999) / 1000000) : 0;
+  }
+  timer_.start(delay_ms);
 }
 
 }  // namespace drillcal::devices

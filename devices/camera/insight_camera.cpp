@@ -60,18 +60,76 @@ Pending<CameraFrame> InSightCamera::Grab(int timeout_ms) {
   const std::string where = label();
   Pending<int> triggered = options_.trigger ? Command("SW8", deadline) : Pending<int>::Ready(1);
   return triggered.AndThen(this, [this, deadline](const int&) { return ReadBmp(deadline); })
-      .Map(this, [this, where](const std::string& bmp) -> Result<CameraFrame> {
-        auto img = DecodeBmp(bmp);
-        if (!img.ok())
-          return MakeError(img.error().code,
-                           where + ", reading the image (RB): " + img.error().message + ".");
-        CameraFrame f;
-        f.image = *img;
-        f.frame_id = frames_++;
-        f.timestamp_ns = HostTimeNs();
-        f.source = where;
-        return f;
-      });
+      .Map(this, [this, where](const std::string& bmp) { return ToFrame(bmp, where); });
+}
+
+Result<CameraFrame> InSightCamera::ToFrame(const std::string& bmp, const std::string& where) {
+  auto img = DecodeBmp(bmp);
+  if (!img.ok())
+    return MakeError(img.error().code,
+                     where + ", reading the image (RB): " + img.error().message + ".");
+  CameraFrame f;
+  f.image = *img;
+  f.frame_id = frames_++;
+  f.timestamp_ns = HostTimeNs();
+  f.source = where;
+  return f;
+}
+
+void InSightCamera::StartStream(int min_interval_ms) {
+  if (streaming()) return;
+  if (min_interval_ms > 0) {
+    pipelined_ = false;
+    Camera::StartStream(min_interval_ms);
+    return;
+  }
+  pipelined_ = true;
+  set_streaming(true);
+  stats_ = StreamStats{};
+  const uint64_t generation = ++generation_;
+  // Two grabs in flight: while one image is read, the next trigger already waits in the channel.
+  IssueStreamGrab(generation);
+  IssueStreamGrab(generation);
+}
+
+void InSightCamera::StopStream() {
+  if (!pipelined_) {
+    Camera::StopStream();
+    return;
+  }
+  set_streaming(false);
+  ++generation_;  // the requests still in the channel complete and are ignored
+}
+
+void InSightCamera::IssueStreamGrab(uint64_t generation) {
+  const QDeadlineTimer deadline = channel_.Deadline(-1);
+  const std::string where = label();
+  // Both requests are queued now: the channel sends RB right after SW8's reply, and the next
+  // grab's SW8 right after this RB.
+  Pending<int> triggered = options_.trigger ? Command("SW8", deadline) : Pending<int>::Ready(1);
+  Pending<std::string> bmp = ReadBmp(deadline);
+  bmp.Then(this, [this, generation, triggered, where](const Result<std::string>& b) {
+    if (!streaming() || generation != generation_) return;
+    // SW8 was answered before RB (one request at a time), so its result is known here.
+    Result<CameraFrame> f = MakeError(ErrorCode::kInternal, "SW8 unanswered before RB");
+    if (triggered.done() && !triggered.result().ok()) {
+      f = triggered.result().error();
+    } else if (!b.ok()) {
+      f = b.error();
+    } else if (triggered.done()) {
+      f = ToFrame(b.value(), where);
+    }
+    if (!f.ok()) {
+      set_streaming(false);
+      ++generation_;
+      emit streamFailed(f.error());
+      return;
+    }
+    ++stats_.received;
+    ++stats_.delivered;
+    IssueStreamGrab(generation);  // before the slots run: the link stays busy meanwhile
+    emit frameReady(*f);
+  });
 }
 
 Pending<CameraInfo> InSightCamera::Describe(int timeout_ms) {

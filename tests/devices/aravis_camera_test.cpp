@@ -11,7 +11,10 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <csignal>
+#include <thread>
+#include <vector>
 
 using namespace drillcal;
 using namespace drillcal::devices;
@@ -81,6 +84,31 @@ int PatternErrors(const CameraFrame& f) {
       bad += row[x] != static_cast<uint8_t>((x + y + f.frame_id) % 255);
   }
   return bad;
+}
+
+// What a stream delivered, recorded by its slots.
+struct StreamLog {
+  std::vector<uint64_t> ids;
+  int pattern_errors = 0;
+  std::vector<std::string> errors;
+  void Attach(Camera& cam, bool check_pattern = true) {
+    QObject::connect(&cam, &Camera::frameReady, [this, check_pattern](const CameraFrame& f) {
+      ids.push_back(f.frame_id);
+      if (check_pattern) pattern_errors += PatternErrors(f);
+    });
+    QObject::connect(&cam, &Camera::streamFailed,
+                     [this](const Error& e) { errors.push_back(e.message); });
+  }
+  bool Increasing() const {
+    for (size_t i = 1; i < ids.size(); ++i)
+      if (ids[i] <= ids[i - 1]) return false;
+    return true;
+  }
+};
+
+// Runs the event loop for `ms` (lets queued deliveries arrive; nothing is judged by time).
+void Settle(int ms) {
+  WaitUntil([] { return false; }, ms);
 }
 
 }  // namespace
@@ -161,4 +189,191 @@ TEST_CASE("Aravis camera that does not exist fails within the timeout") {
   CHECK(IsDeviceError(r.error()));
   CHECK(r.error().message.find("NoSuchCamera-drillcal") != std::string::npos);
   CHECK(ms <= 1500 + kTimeoutSlackMs);
+}
+
+TEST_CASE("Aravis camera that does not exist ends a stream with streamFailed, not a hang") {
+  App();
+  AravisCameraOptions options;
+  options.timeout_ms = 1500;
+  AravisCamera cam("NoSuchCamera-drillcal", options);
+  StreamLog log;
+  log.Attach(cam);
+  cam.StartStream();
+  REQUIRE(WaitUntil([&] { return !log.errors.empty(); }, 30000));
+  INFO(log.errors[0]);
+  CHECK(log.errors[0].find("Aravis camera NoSuchCamera-drillcal, streaming: no camera found") == 0);
+  CHECK_FALSE(cam.streaming());
+  CHECK(log.ids.empty());
+  CHECK(WaitUntil([&] { return !cam.acquiring(); }, 10000));
+}
+
+TEST_CASE(
+    "Aravis camera streams continuously from its buffer pool, serves a grab and Describe from the "
+    "stream, and stops") {
+  App();
+  MachineLock lock;
+  FakeGvCamera fake;
+  REQUIRE(fake.Start());
+  AravisCameraOptions options;
+  options.timeout_ms = 3000;
+  options.width = 320;
+  options.height = 240;
+  options.frame_rate_hz = 50;
+  options.buffer_count = 6;
+  AravisCamera cam("127.0.0.1", options);
+  REQUIRE(WaitForCamera(cam));
+  auto info = Await(cam.Describe());
+  REQUIRE(info.ok());
+  CHECK(info->width == 320);
+  CHECK(info->height == 240);
+
+  StreamLog log;
+  log.Attach(cam);
+  cam.StartStream();
+  CHECK(cam.streaming());
+  REQUIRE(WaitUntil([&] { return log.ids.size() >= 10; }, 30000));
+  CHECK(cam.acquiring());
+  CHECK(log.Increasing());
+  CHECK(log.pattern_errors == 0);
+  // The fake's AcquisitionFrameRate is 1e6 / AcquisitionFramePeriod (us): 50 Hz exactly.
+  CHECK(cam.streamStats().source_fps == Approx(50).epsilon(0.01));
+
+  // A grab while streaming is the next complete frame of the stream, taken after the call.
+  const uint64_t last_before = log.ids.back();
+  const size_t n_before = log.ids.size();
+  auto grabbed = Await(cam.Grab());
+  INFO((grabbed.ok() ? std::string("ok") : grabbed.error().message));
+  REQUIRE(grabbed.ok());
+  CHECK(grabbed->frame_id > last_before);
+  CHECK(grabbed->image.cols == 320);
+  CHECK(PatternErrors(*grabbed) == 0);
+  auto during = Await(cam.Describe());
+  REQUIRE(during.ok());
+  CHECK(during->width == 320);
+  // ... and the stream goes on, on the same opening of the camera.
+  REQUIRE(WaitUntil([&] { return log.ids.size() >= n_before + 5; }, 30000));
+  CHECK(cam.streaming());
+  CHECK(cam.opens() == 1);
+  CHECK(log.errors.empty());
+
+  // StopStream: nothing is emitted after it and the acquisition ends (bound generous for a
+  // loaded machine: a poll interval plus one AcquisitionStop).
+  cam.StopStream();
+  const size_t at_stop = log.ids.size();
+  CHECK_FALSE(cam.streaming());
+  CHECK(WaitUntil([&] { return !cam.acquiring(); }, 10000));
+  Settle(200);
+  CHECK(log.ids.size() == at_stop);
+  const StreamStats stats = cam.streamStats();
+  CHECK(stats.delivered == at_stop);
+  CHECK(stats.received >= stats.delivered + stats.dropped);
+  CHECK(log.Increasing());
+
+  // Single grabs work again after the stream, and a new stream starts.
+  auto after = Await(cam.Grab());
+  REQUIRE(after.ok());
+  CHECK(PatternErrors(*after) == 0);
+  cam.StartStream();
+  REQUIRE(WaitUntil([&] { return log.ids.size() >= at_stop + 3; }, 30000));
+  cam.StopStream();
+  CHECK(log.errors.empty());
+  CHECK(log.pattern_errors == 0);
+  CHECK(cam.opens() == 1);
+}
+
+TEST_CASE("Aravis camera stream replaces a frame the consumer has not taken instead of queueing") {
+  App();
+  MachineLock lock;
+  FakeGvCamera fake;
+  REQUIRE(fake.Start());
+  AravisCameraOptions options;
+  options.timeout_ms = 3000;
+  options.width = 256;
+  options.height = 128;
+  options.frame_rate_hz = 50;
+  AravisCamera cam("127.0.0.1", options);
+  REQUIRE(WaitForCamera(cam));
+  std::vector<uint64_t> ids;
+  uint64_t received_while_busy = 0;
+  // The first frame's slot blocks the event loop until the camera has sent 5 more frames (however
+  // long that takes): every one of them arrives while the consumer is busy.
+  QObject::connect(&cam, &Camera::frameReady, [&](const CameraFrame& f) {
+    ids.push_back(f.frame_id);
+    if (ids.size() != 1) return;
+    const uint64_t start = cam.streamStats().received;
+    for (int i = 0; i < 3000 && cam.streamStats().received < start + 5; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    received_while_busy = cam.streamStats().received - start;
+  });
+  cam.StartStream();
+  REQUIRE(WaitUntil([&] { return ids.size() >= 3; }, 30000));
+  cam.StopStream();
+  REQUIRE(WaitUntil([&] { return !cam.acquiring(); }, 10000));
+  REQUIRE(received_while_busy >= 5);
+  const StreamStats stats = cam.streamStats();
+  INFO("received " << stats.received << ", delivered " << stats.delivered << ", dropped "
+                   << stats.dropped);
+  // At most one frame waited in the mailbox; the others were replaced.
+  CHECK(stats.dropped >= 4);
+  // Nothing queued: every received frame was delivered or dropped, except the one in the mailbox
+  // at StopStream and one received while the loop noticed the stop.
+  CHECK(stats.received <= stats.delivered + stats.dropped + 2);
+  CHECK(stats.delivered == ids.size());
+  for (size_t i = 1; i < ids.size(); ++i) CHECK(ids[i] > ids[i - 1]);
+  // The frame after the busy slot is a newer one: the frames in between were skipped.
+  CHECK(ids[1] >= ids[0] + 4);
+}
+
+TEST_CASE(
+    "Aravis camera killed mid-stream ends the stream with streamFailed, and a streaming camera is "
+    "destroyed cleanly") {
+  App();
+  MachineLock lock;
+  {
+    FakeGvCamera fake;
+    REQUIRE(fake.Start());
+    AravisCameraOptions options;
+    options.timeout_ms = 1500;
+    options.width = 256;
+    options.height = 256;
+    AravisCamera cam("127.0.0.1", options);
+    REQUIRE(WaitForCamera(cam));
+    StreamLog log;
+    log.Attach(cam);
+    cam.StartStream();
+    REQUIRE(WaitUntil([&] { return log.ids.size() >= 3; }, 30000));
+    fake.Stop();
+    REQUIRE(WaitUntil([&] { return !log.errors.empty(); }, 30000));
+    INFO(log.errors[0]);
+    CHECK(log.errors[0].find("Aravis camera 127.0.0.1, streaming: ") == 0);
+    const bool clear = log.errors[0].find("no complete frame for") != std::string::npos ||
+                       log.errors[0].find("lost control of the camera") != std::string::npos;
+    CHECK(clear);
+    CHECK_FALSE(cam.streaming());
+    CHECK(WaitUntil([&] { return !cam.acquiring(); }, 15000));
+    Settle(100);
+    CHECK(log.errors.size() == 1);
+    // A grab now fails within its timeout with a sentence (the camera is gone).
+    auto gone = Await(cam.Grab(1000));
+    REQUIRE_FALSE(gone.ok());
+    CHECK(gone.error().message.find("Aravis camera 127.0.0.1") == 0);
+  }
+  FakeGvCamera again;
+  REQUIRE(again.Start());
+  {
+    AravisCamera cam("127.0.0.1");
+    REQUIRE(WaitForCamera(cam));
+    StreamLog log;
+    log.Attach(cam);
+    cam.StartStream();
+    REQUIRE(WaitUntil([&] { return log.ids.size() >= 2; }, 30000));
+    // Destroyed while streaming (and with a grab waiting on the stream).
+    (void)cam.Grab();
+  }
+  // The camera was released: a new object controls it.
+  AravisCamera next("127.0.0.1");
+  REQUIRE(WaitForCamera(next));
+  auto f = Await(next.Grab());
+  REQUIRE(f.ok());
+  CHECK(PatternErrors(*f) == 0);
 }

@@ -303,3 +303,65 @@ TEST_CASE("In-Sight camera rejects bad image replies with a specific message") {
                   "reading the image (RB)");
   }
 }
+
+TEST_CASE(
+    "In-Sight camera streams pipelined on one login, serves a grab during the stream and stops at "
+    "once") {
+  Rig rig;
+  int n = 0;
+  rig.server.SetImageProvider([&] { return InSightTestPattern(n++, 96, 64); });
+  std::vector<uint64_t> ids;
+  int wrong = 0;
+  bool grab_in_stream = false;
+  QObject::connect(rig.camera.get(), &Camera::frameReady, [&](const CameraFrame& f) {
+    ids.push_back(f.frame_id);
+    // Before the grab below, frame k is the image of trigger k.
+    if (!grab_in_stream)
+      wrong += MaxDiff(f.image, InSightTestPattern(static_cast<int>(f.frame_id), 96, 64)) != 0;
+  });
+  std::vector<std::string> errors;
+  QObject::connect(rig.camera.get(), &Camera::streamFailed,
+                   [&](const Error& e) { errors.push_back(e.message); });
+  rig.camera->StartStream(0);
+  REQUIRE(WaitUntil([&] { return ids.size() >= 10; }, 30000));
+  CHECK(wrong == 0);
+  for (size_t i = 1; i < ids.size(); ++i) CHECK(ids[i] == ids[i - 1] + 1);
+  grab_in_stream = true;
+  const size_t before = ids.size();
+  auto g = Await(rig.camera->Grab());
+  REQUIRE(g.ok());
+  CHECK(g->image.cols == 96);
+  REQUIRE(WaitUntil([&] { return ids.size() >= before + 5; }, 30000));
+  CHECK(rig.camera->streaming());
+  CHECK(rig.camera->channel().connection_count() == 1);  // the login is kept
+  rig.camera->StopStream();
+  const size_t at_stop = ids.size();
+  WaitUntil([] { return false; }, 200);
+  CHECK(ids.size() == at_stop);
+  CHECK(errors.empty());
+  const StreamStats s = rig.camera->streamStats();
+  CHECK(s.delivered == at_stop);
+  CHECK(s.dropped == 0);
+  // The pipeline had at most two grabs in flight: the server saw at most two triggers more.
+  CHECK(rig.server.triggers() <= static_cast<int>(at_stop) + 1 + 2);
+  // Streaming again on the same connection.
+  rig.camera->StartStream(0);
+  REQUIRE(WaitUntil([&] { return ids.size() >= at_stop + 3; }, 30000));
+  rig.camera->StopStream();
+  CHECK(rig.camera->channel().connection_count() == 1);
+}
+
+TEST_CASE("In-Sight camera stream with a minimum interval grabs one frame at a time") {
+  Rig rig;
+  std::vector<uint64_t> ids;
+  QObject::connect(rig.camera.get(), &Camera::frameReady,
+                   [&](const CameraFrame& f) { ids.push_back(f.frame_id); });
+  rig.camera->StartStream(20);
+  REQUIRE(WaitUntil([&] { return ids.size() >= 3; }, 30000));
+  rig.camera->StopStream();
+  const size_t n = ids.size();
+  WaitUntil([] { return false; }, 100);
+  CHECK(ids.size() <= n + 1);
+  CHECK_FALSE(rig.camera->streaming());
+  CHECK(rig.camera->streamStats().delivered >= 3);
+}
