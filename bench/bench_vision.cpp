@@ -86,6 +86,7 @@ struct Stats {
   int truth = 0, matched = 0, misses = 0, false_det = 0, frames = 0;
   double sum_e2 = 0, max_e = 0, sum_s2 = 0, sum_z2 = 0, sum_crb = 0;
   double total_ms = 0, total_cpu_ms = 0;
+  double worst_vs_hough = 0;  // largest per-frame time / HoughCircles' time on the same frame
   bool has_sigma = true;
 };
 
@@ -156,6 +157,8 @@ int main(int argc, char** argv) {
       "best of the\n"
       "timed runs); cpu ms = process CPU time of the best run (all threads)\n\n");
   bool all_targets = true;
+  double worst_ratio = 0;
+  std::vector<std::string> failed;
   for (const BenchSet& set : MakeBenchSets(plates, seed)) {
     std::vector<Stats> st(methods.size());
     for (size_t m = 0; m < methods.size(); ++m) st[m].has_sigma = m == 0;
@@ -168,7 +171,7 @@ int main(int argc, char** argv) {
       const cv::Mat& img = *rendered;
       std::vector<double> crb(bi.spec.holes.size(), 0);
       for (size_t k = 0; k < bi.spec.holes.size(); ++k) {
-        if (!bi.complete[k]) continue;
+        if (!bi.complete[k] || !set.crb_applies) continue;
         auto b = HoleCentreCramerRaoBound(bi.spec, static_cast<int>(k));
         crb[k] = b ? b->trace() : NAN;
       }
@@ -189,6 +192,7 @@ int main(int argc, char** argv) {
         Stats& s = st[m];
         s.total_ms += best[m];
         s.total_cpu_ms += best_cpu[m];
+        s.worst_vs_hough = std::max(s.worst_vs_hough, best[m] / best[1]);
         ++s.frames;
         std::vector<bool> used(found.size(), false);
         for (size_t k = 0; k < bi.spec.holes.size(); ++k) {
@@ -222,6 +226,7 @@ int main(int argc, char** argv) {
       }
     }
     const double hough_ms = st[1].total_ms / std::max(1, st[1].frames);
+    std::string drillcal_line;
     std::printf("set %s (%zu images: %s)\n", set.name.c_str(), set.images.size(),
                 set.description.c_str());
     std::printf(
@@ -238,7 +243,7 @@ int main(int argc, char** argv) {
       const Stats& s = st[m];
       const bool any = s.matched > 0;
       const double rms = any ? std::sqrt(s.sum_e2 / s.matched) : NAN;
-      const double crb = any ? std::sqrt(s.sum_crb / s.matched) : NAN;
+      const double crb = any && set.crb_applies ? std::sqrt(s.sum_crb / s.matched) : NAN;
       const double ratio = any && s.sum_s2 > 0 ? std::sqrt(s.sum_e2 / (2 * s.matched)) /
                                                      std::sqrt(s.sum_s2 / s.matched)
                                                : NAN;
@@ -248,23 +253,43 @@ int main(int argc, char** argv) {
           "| %-18s | %5d | %5d | %5d | %9s | %9s | %9s | %9s | %11s | %6s | %8s | %6s | %7s |\n",
           methods[m].first.c_str(), s.truth, s.misses, s.false_det, Cell(rms, "%.4f", any).c_str(),
           Cell(s.max_e, "%.4f", any).c_str(), Cell(crb, "%.4f", any).c_str(),
-          Cell(rms / crb, "%.2f", any).c_str(), Cell(ratio, "%.2f", s.has_sigma && any).c_str(),
+          Cell(rms / crb, "%.2f", any && set.crb_applies).c_str(),
+          Cell(ratio, "%.2f", s.has_sigma && any).c_str(),
           Cell(z, "%.2f", s.has_sigma && any).c_str(), Cell(ms, "%.1f").c_str(),
           Cell(hough_ms / ms, "%.1fx").c_str(),
           Cell(s.total_cpu_ms / std::max(1, s.frames), "%.1f").c_str());
       if (m == 0) {
         const double target = set.name == "clean" ? 0.01 : 0.03;
-        const bool ok = s.misses == 0 && s.false_det == 0 && (!any || rms <= target) &&
-                        ms < hough_ms && (!any || (ratio >= 1 / 1.5 && ratio <= 1.5 && z <= 1.5));
+        const bool calibrated = !any || (ratio >= 1 / 1.5 && ratio <= 1.5 && z <= 1.5);
+        bool ok;
+        if (set.issue14) {
+          // Every complete hole, no false detection, sigma honest, within 1.2x the CRB where
+          // the bound applies.
+          ok = s.misses == 0 && s.false_det == 0 && calibrated &&
+               (!any || !set.crb_applies || rms / crb <= 1.2);
+        } else {
+          ok = s.misses == 0 && s.false_det == 0 && (!any || rms <= target) && ms < hough_ms &&
+               calibrated;
+        }
+        if (!ok) failed.push_back(set.name);
         all_targets = all_targets && ok;
+        worst_ratio = std::max(worst_ratio, s.worst_vs_hough);
+        drillcal_line =
+            Cell(ms / hough_ms, "%.2f") + ", worst frame " + Cell(s.worst_vs_hough, "%.2f");
       }
     }
-    std::printf("\n");
+    if (!set.crb_applies) std::printf("(no CRB: %s)\n", set.crb_note.c_str());
+    std::printf("drillcal / HoughCircles time: %s\n\n", drillcal_line.c_str());
   }
+  std::string failed_list;
+  for (const std::string& f : failed) failed_list += " " + f;
   std::printf(
       "drillcal targets (RMS <= 0.01 px clean, <= 0.03 px others; no miss, no false detection; "
       "faster than\n"
-      "HoughCircles; sigma ratio and z within 1.5): %s\n",
-      all_targets ? "all met" : "NOT all met");
+      "HoughCircles; sigma ratio and z within 1.5; issue 14 sets: RMS <= 1.2 CRB where it "
+      "applies): %s%s\n",
+      all_targets ? "all met" : "NOT met on", failed_list.c_str());
+  std::printf("drillcal / HoughCircles time, worst frame of all sets: %.2f (target <= 0.5)\n",
+              worst_ratio);
   return 0;
 }

@@ -106,9 +106,7 @@ int Run(const Args& a) {
                        {"polarity", HolePolarityName(h.polarity)}});
     }
     nlohmann::json rejected = nlohmann::json::object();
-    for (RejectReason why :
-         {RejectReason::kPartialAtBorder, RejectReason::kNotCircular,
-          RejectReason::kRadiusOutOfRange, RejectReason::kLowContrast, RejectReason::kFitFailed}) {
+    for (RejectReason why : kAllRejectReasons) {
       rejected[RejectReasonName(why)] = r->RejectedCount(why);
     }
     PrintJson({{"image", a.image},

@@ -23,6 +23,12 @@ struct EdgeModel {
   Eigen::Vector2d gain_slope = Eigen::Vector2d::Zero();   // relative gain change per gain_scale
   Eigen::Vector2d gain_origin = Eigen::Vector2d::Zero();  // fixed reference point, px
   double gain_scale = 1.0;                                // fixed length, px (> 0)
+  // Chamfer / burr ring: grey `ring_grey` between the hole edge and a parallel edge
+  // `ring_width_px` outside it (d = ring_width_px), same blur:
+  //   grey = G (background + (ring - background) Phi(-(d - w) / s) + (hole - ring) Phi(-d / s)).
+  bool ring = false;
+  double ring_grey = 0;
+  double ring_width_px = 0;
 
   // A circle of radius r px centred at c.
   static EdgeModel Circle(const Eigen::Vector2d& c, double r_px);
@@ -45,6 +51,22 @@ struct EdgeFitOptions {
   double band_margin_px = 1.0;  // extra band half-width, px
   double initial_error_px = 0;  // expected error of the initial boundary, widens the first band, px
   int passes = 2;               // band re-selections around the current fit
+  // Pixels at 0 or 255 are censored: the model is clamped to 0..255 there (a clipped pixel only
+  // says the light was at least 255 or at most 0), so saturation does not bias the fit. Used when
+  // the band has clipped pixels; the plate and hole levels then get a weak prior at their initial
+  // values (they are not determined when nearly every band pixel is clipped).
+  bool model_clipping = true;
+  // Return as soon as the last pass's band is found cut by `bounds` (band_clipped set, no final
+  // Levenberg-Marquardt pass and no covariance): the caller rejects such a hole anyway.
+  bool stop_if_band_clipped = false;
+  // Return after an early pass whose edge blur exceeds this (gave_up set; 0 = never): a spot far
+  // softer than a hole edge (a specular highlight) is not worth the final pass.
+  double give_up_edge_sigma_px = 0;
+  // Return after an early pass whose RMS misfit r satisfies
+  // r^2 > give_up_noise_grey^2 + (give_up_misfit_fraction * |hole - background|)^2
+  // (gave_up_misfit set; 0 = never): a shape that is far from an ellipse (a glyph).
+  double give_up_noise_grey = 0;
+  double give_up_misfit_fraction = 0;
   // Checks finite, positive values.
   Status Validate() const;
 };
@@ -56,11 +78,15 @@ struct EdgeFitSummary {
       Eigen::Matrix2d::Zero();  // sigma_hat^2 (J^T J)^-1, centre block
   double centre_sigma_px =
       0;  // sqrt(trace(centre_covariance) / 2): per-coordinate standard uncertainty
-  double residual_rms = 0;    // RMS of grey - model over the band, grey levels
-  double explained = 0;       // 1 - SSR / SST over the band (fit quality in [0, 1])
-  int pixels = 0;             // pixels in the final band
-  int iterations = 0;         // total Levenberg-Marquardt iterations
-  bool band_clipped = false;  // part of the band fell outside `bounds`
+  double residual_rms = 0;      // RMS of grey - model over the band, grey levels
+  double explained = 0;         // 1 - SSR / SST over the band (fit quality in [0, 1])
+  int pixels = 0;               // pixels in the final band
+  int iterations = 0;           // total Levenberg-Marquardt iterations
+  bool band_clipped = false;    // part of the band fell outside `bounds`
+  int saturated_pixels = 0;     // band pixels at 0 or 255
+  bool clip_model = false;      // the clamped (censored) model was used
+  bool gave_up_soft = false;    // stopped early: edge softer than give_up_edge_sigma_px
+  bool gave_up_misfit = false;  // stopped early: misfit beyond the give-up limit
 };
 
 // Least-squares fit of EdgeModel to the grey levels of `grey` (CV_8UC1) in a band around the edge,
@@ -70,12 +96,27 @@ Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initia
                                     const cv::Rect& bounds, const cv::Mat& exclude,
                                     const EdgeFitOptions& options);
 
+// Fit of the ring model (EdgeModel::ring) starting from a converged single-edge fit `single` of the
+// same blob: the inner (hole) edge, the ring's grey and width are found by a grid search on the
+// radial grey profile around `single`, then refined by FitEdgeModel.
+Result<EdgeFitSummary> FitRingEdgeModel(const cv::Mat& grey, const EdgeModel& single,
+                                        const cv::Rect& bounds, const cv::Mat& exclude,
+                                        const EdgeFitOptions& options);
+
+// Share of the sum of squared residuals of `model` over its final band that is radial: the
+// residuals' means in 0.5 px bins of the distance to the edge, squared and weighted by the bin
+// counts, over their total (about bins / pixels for noise alone; near 1 when a ring or a second
+// edge is missing from the model).
+double RadialMisfitShare(const cv::Mat& grey, const EdgeModel& model, const cv::Rect& bounds,
+                         const cv::Mat& exclude, const EdgeFitOptions& options);
+
 // Residual and Jacobian of the model at one pixel for the parameter vector used by the fit
 // (exposed for the numeric-vs-analytic Jacobian test). `ellipse` selects the parametrisation:
 // ellipse [cx, cy, A, B, C, s, background, hole, gx, gy] with shape = [[A, B], [B, C]] / r0^2,
-// circle [cx, cy, r, s, background, hole, gx, gy].
+// circle [cx, cy, r, s, background, hole, gx, gy]; with a ring, [..., ring grey, ring width] after.
 struct EdgeModelParams {
   bool ellipse = true;
+  bool ring = false;
   double r0 = 1.0;  // shape scale, px
   Eigen::Vector2d gain_origin = Eigen::Vector2d::Zero();
   double gain_scale = 1.0;

@@ -11,10 +11,14 @@ namespace drillcal {
 namespace {
 
 // Background of the plate at working resolution: a median filter on a coarse copy (a hole of the
-// largest radius is 2.5 px there), 4 hole radii wide, which removes dark and bright holes alike
+// largest radius is 1 px there), 4 hole radii wide, which removes dark and bright holes alike
 // while keeping large structures. 8-bit in, 8-bit out.
 cv::Mat EstimateBackground(const cv::Mat& work, double max_radius_work) {
-  const int f = std::max(1, static_cast<int>(std::round(max_radius_work / 2.5)));
+  // A coarse pixel per largest hole radius: the 5 x 5 median (OpenCV's fast sorting network;
+  // larger kernels take most of the coarse stage's time) spans 4 radii.
+  // (At least 16 coarse pixels across the smaller side, so that small images keep a background.)
+  const int f = std::max(1, std::min(static_cast<int>(std::ceil(max_radius_work)),
+                                     std::min(work.cols, work.rows) / 16));
   cv::Mat coarse;
   if (f > 1) {
     cv::resize(work, coarse, cv::Size(std::max(1, work.cols / f), std::max(1, work.rows / f)), 0, 0,
@@ -44,6 +48,16 @@ double InverseNormal(double p) {
     (0.5 * std::erfc(-mid / std::numbers::sqrt2) < p ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
+}
+
+// A blob that is clearly not a hole: holes in it (more than 3 % of its area) or a concave outline
+// (area under 85 % of its convex hull's), as printed glyphs have.
+bool Glyph(const std::vector<cv::Point>& contour, double area, double holes_area) {
+  if (holes_area > 0.03 * area) return true;
+  std::vector<cv::Point> hull;
+  cv::convexHull(contour, hull);
+  const double hull_area = cv::contourArea(hull);
+  return hull_area > 0 && area < 0.85 * hull_area;
 }
 
 }  // namespace
@@ -80,9 +94,10 @@ CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOpti
   const cv::Mat bg = EstimateBackground(smooth, max_r_work);
   // Examines one blob outline; a blob that is not elliptical is split once at half its depth
   // (neighbouring holes whose blurred edges merge at the low threshold).
-  std::function<void(const std::vector<cv::Point>&, HolePolarity, const cv::Mat&, bool)> consider;
+  std::function<void(const std::vector<cv::Point>&, HolePolarity, const cv::Mat&, bool, double)>
+      consider;
   consider = [&](const std::vector<cv::Point>& contour, HolePolarity pol, const cv::Mat& diff,
-                 bool may_split) {
+                 bool may_split, double holes_area) {
     const double area = cv::contourArea(contour);
     if (area < min_area_work || contour.size() < 6) return;  // noise speck
     HoleCandidate c;
@@ -143,12 +158,17 @@ CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOpti
           std::vector<std::vector<cv::Point>> parts;
           cv::findContours(inner, parts, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, box.tl());
           if (parts.size() > 1) {
-            for (const auto& part : parts) consider(part, pol, diff, false);
+            for (const auto& part : parts) consider(part, pol, diff, false, 0.0);
             return;
           }
         }
         c.rejected = true;
-        c.reason = RejectReason::kNotCircular;
+        c.reason =
+            Glyph(contour, area, holes_area) ? RejectReason::kNotAHole : RejectReason::kNotCircular;
+      } else if (holes_area > 0.03 * area) {
+        // Round outline with a hole in it ('O', '0', a washer): not a hole.
+        c.rejected = true;
+        c.reason = RejectReason::kNotAHole;
       } else if (r_init < 0.7 * options.min_radius_px - d ||
                  r_init > 1.3 * options.max_radius_px + 2 * d) {
         c.rejected = true;
@@ -193,9 +213,18 @@ CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOpti
     cv::subtract(pol == HolePolarity::kDark ? bg : smooth, pol == HolePolarity::kDark ? smooth : bg,
                  diff);
     cv::Mat mask = diff > threshold;
+    // Outer outlines and the holes inside them (a glyph like 'o' or 'B' has holes, a hole has
+    // none).
     std::vector<std::vector<cv::Point>> contours;
-    cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-    for (const auto& contour : contours) consider(contour, pol, diff, true);
+    std::vector<cv::Vec4i> hierarchy;
+    cv::findContours(mask, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+    for (size_t k = 0; k < contours.size(); ++k) {
+      if (hierarchy[k][3] >= 0) continue;  // a hole of another blob
+      double holes_area = 0;
+      for (int ch = hierarchy[k][2]; ch >= 0; ch = hierarchy[ch][0])
+        holes_area += cv::contourArea(contours[ch]);
+      consider(contours[k], pol, diff, true, holes_area);
+    }
   }
   return out;
 }

@@ -58,10 +58,23 @@ enum class RejectReason {
   kNotCircular,
   kRadiusOutOfRange,
   kLowContrast,
-  kFitFailed
+  kFitFailed,
+  kNotAHole,  // a glyph or other shape that is not a hole: a blob with holes in it, a concave
+              // outline, or a soft spot (a specular highlight) whose edge is not an optics edge
+  kRing       // a chamfer or burr ring around a detected hole (the hole inside is reported)
 };
 
-// "partial_at_border", "not_circular", "radius_out_of_range", "low_contrast", "fit_failed".
+// Every reason, in enum order (for counts and JSON).
+inline constexpr RejectReason kAllRejectReasons[] = {RejectReason::kPartialAtBorder,
+                                                     RejectReason::kNotCircular,
+                                                     RejectReason::kRadiusOutOfRange,
+                                                     RejectReason::kLowContrast,
+                                                     RejectReason::kFitFailed,
+                                                     RejectReason::kNotAHole,
+                                                     RejectReason::kRing};
+
+// "partial_at_border", "not_circular", "radius_out_of_range", "low_contrast", "fit_failed",
+// "not_a_hole", "ring".
 const char* RejectReasonName(RejectReason r);
 
 // One rejected candidate, for diagnostics and overlays.

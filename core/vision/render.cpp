@@ -1,5 +1,8 @@
 #include "core/vision/render.h"
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -94,11 +97,46 @@ Status RenderSpec::Validate() const {
           ErrorCode::kInvalidArgument,
           name + " semi-axes must be in (0, 1e5) px, got " + Num(h.a_px) + ", " + Num(h.b_px));
     }
+    if (!(Finite(h.ring_width_px) && h.ring_width_px >= 0 && h.ring_width_px < 1e4 &&
+          Finite(h.ring_grey))) {
+      return MakeError(ErrorCode::kInvalidArgument,
+                       name + " ring width must be in [0, 1e4) px and its grey level finite, got " +
+                           Num(h.ring_width_px));
+    }
+  }
+  for (size_t i = 0; i < highlights.size(); ++i) {
+    const RenderHighlight& g = highlights[i];
+    if (!g.centre_px.allFinite() || !Finite(g.amplitude) ||
+        !(Finite(g.sigma_px) && g.sigma_px > 0 && g.sigma_px < 1e4)) {
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "render: highlight " + std::to_string(i) +
+                           " needs a finite centre and amplitude and a sigma in (0, 1e4) px");
+    }
+  }
+  for (size_t i = 0; i < texts.size(); ++i) {
+    const RenderText& t = texts[i];
+    if (!t.origin_px.allFinite() || !Finite(t.grey) ||
+        !(Finite(t.scale) && t.scale > 0 && t.scale <= 50) || t.thickness < 1 ||
+        t.thickness > 100) {
+      return MakeError(ErrorCode::kInvalidArgument,
+                       "render: text " + std::to_string(i) +
+                           " needs a finite origin and grey, a scale in (0, 50] and a thickness "
+                           "in 1..100 px");
+    }
+  }
+  if (!(Finite(gamma) && gamma >= 0.1 && gamma <= 10)) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "render: gamma must be in 0.1..10, got " + Num(gamma));
+  }
+  if (jpeg_quality < 0 || jpeg_quality > 100) {
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "render: JPEG quality must be 1..100 (0 = no compression), got " +
+                         std::to_string(jpeg_quality));
   }
   for (size_t i = 0; i < holes.size(); ++i) {
     for (size_t j = i + 1; j < holes.size(); ++j) {
-      const double ri = std::max(holes[i].a_px, holes[i].b_px),
-                   rj = std::max(holes[j].a_px, holes[j].b_px);
+      const double ri = std::max(holes[i].a_px, holes[i].b_px) + holes[i].ring_width_px,
+                   rj = std::max(holes[j].a_px, holes[j].b_px) + holes[j].ring_width_px;
       if ((holes[i].centre_px - holes[j].centre_px).norm() < ri + rj) {
         return MakeError(ErrorCode::kInvalidArgument,
                          "render: holes " + std::to_string(i) + " and " + std::to_string(j) +
@@ -122,11 +160,12 @@ double IlluminationGain(const RenderSpec& spec, double x_px, double y_px) {
   return (1.0 + spec.gradient_fraction * proj) * (1.0 - spec.vignetting * rho2);
 }
 
-cv::Mat RenderHoleCoverage(const RenderSpec& spec, int index, const cv::Rect& window) {
-  DRILLCAL_CHECK(index >= 0 && index < static_cast<int>(spec.holes.size()));
+namespace {
+
+// Coverage of the ellipse of `h` (its ring ignored) through a PSF of `blur` px over `window`.
+cv::Mat EllipseCoverage(const RenderHole& h, double blur, const cv::Rect& window) {
   cv::Mat cov(window.height, window.width, CV_64FC1, cv::Scalar(0));
-  const RenderHole& h = spec.holes[index];
-  const PixelKernel ker{spec.blur_sigma_px};
+  const PixelKernel ker{blur};
   const double reach = ker.reach();
 
   // Quadratic form of the ellipse: q(v) = A vx^2 + 2 B vx vy + C vy^2 = 1 on the boundary.
@@ -211,6 +250,13 @@ cv::Mat RenderHoleCoverage(const RenderSpec& spec, int index, const cv::Rect& wi
   return cov;
 }
 
+}  // namespace
+
+cv::Mat RenderHoleCoverage(const RenderSpec& spec, int index, const cv::Rect& window) {
+  DRILLCAL_CHECK(index >= 0 && index < static_cast<int>(spec.holes.size()));
+  return EllipseCoverage(spec.holes[index], spec.blur_sigma_px, window);
+}
+
 double HoleCoverage(const RenderSpec& spec, int index, int x, int y) {
   return RenderHoleCoverage(spec, index, cv::Rect(x, y, 1, 1)).at<double>(0, 0);
 }
@@ -222,20 +268,68 @@ Result<cv::Mat> RenderExpectedImage(const RenderSpec& spec) {
   const double reach = PixelKernel{spec.blur_sigma_px}.reach();
   for (int i = 0; i < static_cast<int>(spec.holes.size()); ++i) {
     const RenderHole& h = spec.holes[i];
-    const double r = std::max(h.a_px, h.b_px) + reach + 1;
+    const double r = std::max(h.a_px, h.b_px) + h.ring_width_px + reach + 1;
     const cv::Rect box(static_cast<int>(std::floor(h.centre_px.x() - r)),
                        static_cast<int>(std::floor(h.centre_px.y() - r)),
                        static_cast<int>(2 * r + 3), static_cast<int>(2 * r + 3));
     const cv::Rect win = box & image_rect;
     if (win.empty()) continue;
-    const cv::Mat cov = RenderHoleCoverage(spec, i, win);
     cv::Mat roi = img(win);
-    roi += (h.grey - spec.background) * cov;
+    if (h.ring_width_px > 0) {
+      // Scene: ring grey inside the outer ellipse, hole grey inside the hole.
+      RenderHole outer = h;
+      outer.a_px += h.ring_width_px;
+      outer.b_px += h.ring_width_px;
+      roi += (h.ring_grey - spec.background) * EllipseCoverage(outer, spec.blur_sigma_px, win);
+      roi += (h.grey - h.ring_grey) * EllipseCoverage(h, spec.blur_sigma_px, win);
+    } else {
+      const cv::Mat cov = RenderHoleCoverage(spec, i, win);
+      roi += (h.grey - spec.background) * cov;
+    }
+  }
+  // Printed text: antialiased glyph coverage (cv::putText), blurred by the same PSF.
+  for (const RenderText& t : spec.texts) {
+    int base = 0;
+    const cv::Size ts =
+        cv::getTextSize(t.text, cv::FONT_HERSHEY_SIMPLEX, t.scale, t.thickness, &base);
+    const int m = t.thickness + 2 + static_cast<int>(std::ceil(kTailSigmas * spec.blur_sigma_px));
+    const cv::Point org(static_cast<int>(std::lround(t.origin_px.x())),
+                        static_cast<int>(std::lround(t.origin_px.y())));
+    const cv::Rect box =
+        cv::Rect(org.x - m, org.y - ts.height - m, ts.width + 2 * m, ts.height + base + 2 * m) &
+        image_rect;
+    if (box.empty()) continue;
+    cv::Mat mask(box.size(), CV_8UC1, cv::Scalar(0));
+    cv::putText(mask, t.text, org - box.tl(), cv::FONT_HERSHEY_SIMPLEX, t.scale, cv::Scalar(255),
+                t.thickness, cv::LINE_AA);
+    cv::Mat c;
+    mask.convertTo(c, CV_64FC1, 1.0 / 255.0);
+    if (spec.blur_sigma_px > 0)
+      cv::GaussianBlur(c, c, cv::Size(0, 0), spec.blur_sigma_px, spec.blur_sigma_px,
+                       cv::BORDER_CONSTANT);
+    cv::Mat roi = img(box);
+    roi += c.mul(t.grey - roi);
   }
   if (spec.gradient_fraction != 0 || spec.vignetting != 0) {
     for (int y = 0; y < spec.height; ++y) {
       double* row = img.ptr<double>(y);
       for (int x = 0; x < spec.width; ++x) row[x] *= IlluminationGain(spec, x, y);
+    }
+  }
+  for (const RenderHighlight& g : spec.highlights) {
+    const double r = kTailSigmas * g.sigma_px + 1;
+    const cv::Rect box = cv::Rect(static_cast<int>(std::floor(g.centre_px.x() - r)),
+                                  static_cast<int>(std::floor(g.centre_px.y() - r)),
+                                  static_cast<int>(2 * r + 2), static_cast<int>(2 * r + 2)) &
+                         image_rect;
+    const double k = -0.5 / (g.sigma_px * g.sigma_px);
+    for (int y = box.y; y < box.y + box.height; ++y) {
+      double* row = img.ptr<double>(y);
+      const double dy = y - g.centre_px.y();
+      for (int x = box.x; x < box.x + box.width; ++x) {
+        const double dx = x - g.centre_px.x();
+        row[x] += g.amplitude * std::exp(k * (dx * dx + dy * dy));
+      }
     }
   }
   return img;
@@ -263,14 +357,28 @@ Result<cv::Mat> RenderHoleImage(const RenderSpec& spec) {
     have_spare = true;
     return r * std::cos(a);
   };
+  const bool gamma = spec.gamma != 1.0;
+  const double inv_gamma = 1.0 / spec.gamma;
   for (int y = 0; y < spec.height; ++y) {
     const double* src = expected->ptr<double>(y);
     uint8_t* dst = out.ptr<uint8_t>(y);
     for (int x = 0; x < spec.width; ++x) {
       double v = src[x];
+      if (gamma) v = 255.0 * std::pow(std::max(v, 0.0) / 255.0, inv_gamma);
       if (spec.noise_sigma > 0) v += spec.noise_sigma * normal();
       dst[x] = static_cast<uint8_t>(std::clamp(std::nearbyint(v), 0.0, 255.0));
     }
+  }
+  if (spec.jpeg_quality > 0) {
+    std::vector<uint8_t> buf;
+    if (!cv::imencode(".jpg", out, buf, {cv::IMWRITE_JPEG_QUALITY, spec.jpeg_quality})) {
+      return MakeError(ErrorCode::kInternal, "render: JPEG encoding failed");
+    }
+    cv::Mat dec = cv::imdecode(buf, cv::IMREAD_GRAYSCALE);
+    if (dec.empty() || dec.size() != out.size()) {
+      return MakeError(ErrorCode::kInternal, "render: JPEG decoding failed");
+    }
+    out = dec;
   }
   return out;
 }

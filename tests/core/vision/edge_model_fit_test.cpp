@@ -9,7 +9,8 @@
 namespace drillcal {
 
 TEST_CASE("edge model Jacobian matches central differences", "[edge_fit]") {
-  for (bool ellipse : {true, false}) {
+  for (auto [ellipse, ring] : {std::pair{true, false}, std::pair{false, false},
+                               std::pair{true, true}, std::pair{false, true}}) {
     EdgeModel m = EdgeModel::Ellipse({40.3, 31.7}, 14.0, ellipse ? 10.5 : 14.0, 27.0);
     m.edge_sigma_px = 1.3;
     m.background = 170;
@@ -17,10 +18,14 @@ TEST_CASE("edge model Jacobian matches central differences", "[edge_fit]") {
     m.gain_slope = {0.03, -0.02};
     m.gain_origin = {40, 32};
     m.gain_scale = 12;
+    m.ring = ring;  // chamfer / burr ring model: two more parameters
+    m.ring_grey = 120;
+    m.ring_width_px = 2.5;
     const EdgeModelParams prm = EdgeModelParams::FromModel(m, ellipse, 12.0);
+    CHECK(prm.theta.size() == (ellipse ? 10 : 8) + (ring ? 2 : 0));
     for (const Eigen::Vector2d& p :
          {Eigen::Vector2d(54, 31), Eigen::Vector2d(45, 22), Eigen::Vector2d(30, 40),
-          Eigen::Vector2d(38, 43), Eigen::Vector2d(27, 24)}) {
+          Eigen::Vector2d(38, 43), Eigen::Vector2d(27, 24), Eigen::Vector2d(56, 33)}) {
       Eigen::VectorXd jac;
       prm.Evaluate(p, &jac);
       for (int k = 0; k < prm.theta.size(); ++k) {
@@ -29,7 +34,8 @@ TEST_CASE("edge model Jacobian matches central differences", "[edge_fit]") {
         lo.theta(k) -= h;
         hi.theta(k) += h;
         const double num = (hi.Evaluate(p, nullptr) - lo.Evaluate(p, nullptr)) / (2 * h);
-        INFO("ellipse " << ellipse << " param " << k << " at " << p.transpose());
+        INFO("ellipse " << ellipse << " ring " << ring << " param " << k << " at "
+                        << p.transpose());
         CHECK(jac(k) == Approx(num).margin(1e-5 * std::max(1.0, std::abs(num))));
       }
     }
@@ -96,6 +102,68 @@ TEST_CASE("edge fit rejects bad input", "[edge_fit]") {
   auto flat = FitEdgeModel(cv::Mat(40, 40, CV_8U, cv::Scalar(100)), EdgeModel::Circle({20, 20}, 8),
                            cv::Rect(0, 0, 40, 40), cv::Mat(), {});
   if (flat.ok()) CHECK(flat->explained < 0.5);
+}
+
+TEST_CASE("ring model fit: inner edge, ring grey and width of a chamfered hole", "[edge_fit]") {
+  RenderSpec spec;
+  spec.width = 100;
+  spec.height = 90;
+  spec.blur_sigma_px = 0.8;
+  spec.holes.push_back({{49.371, 44.912}, 22.0, 22.0, 0, 40});
+  spec.holes[0].ring_width_px = 3.0;
+  spec.holes[0].ring_grey = 115;
+  auto img = RenderHoleImage(spec);
+  REQUIRE(img.ok());
+  EdgeModel single = EdgeModel::Circle({49.6, 44.5}, 23.5);
+  single.background = 180;
+  single.hole = 45;
+  single.edge_sigma_px = 1.5;
+  EdgeFitOptions fo;
+  fo.ellipse = false;
+  auto fit = FitRingEdgeModel(*img, single, cv::Rect(0, 0, 100, 90), cv::Mat(), fo);
+  REQUIRE(fit.ok());
+  const EdgeModel& m = fit->model;
+  REQUIRE(m.ring);
+  CHECK((m.centre_px - spec.holes[0].centre_px).norm() < 2e-3);
+  double a, b, ang;
+  REQUIRE(m.Axes(a, b, ang));
+  CHECK(a + m.edge_sigma_px * m.edge_sigma_px / (2 * a) == Approx(22.0).margin(0.05));
+  CHECK(m.ring_width_px == Approx(3.0).margin(0.1));
+  CHECK(m.ring_grey == Approx(115).margin(2));
+  CHECK(m.background == Approx(180).margin(1));
+  CHECK(m.hole == Approx(40).margin(1));
+  CHECK(fit->residual_rms < 0.5);
+}
+
+TEST_CASE("clipped band: the clamped model ignores saturated pixels", "[edge_fit]") {
+  // Plate at 330 (clipped to 255 in the image): the plain model sees a 255 plate; the clamped
+  // model lets the plate level exceed 255 and fits the unclipped edge pixels exactly.
+  RenderSpec spec;
+  spec.width = 90;
+  spec.height = 80;
+  spec.blur_sigma_px = 1.0;
+  spec.background = 330;
+  spec.holes.push_back({{44.371, 38.912}, 21.3, 21.3, 0, 40});
+  auto img = RenderHoleImage(spec);
+  REQUIRE(img.ok());
+  EdgeModel init = EdgeModel::Circle({45.2, 38.1}, 22.0);
+  init.background = 250;
+  init.hole = 45;
+  EdgeFitOptions fo;
+  fo.initial_error_px = 3;
+  auto fit = FitEdgeModel(*img, init, cv::Rect(0, 0, 90, 80), cv::Mat(), fo);
+  REQUIRE(fit.ok());
+  CHECK(fit->clip_model);
+  CHECK(fit->saturated_pixels > 100);
+  // Rounding alone: sigma about 1e-3 px.
+  CHECK((fit->model.centre_px - spec.holes[0].centre_px).norm() < 5e-3);
+  CHECK((fit->model.centre_px - spec.holes[0].centre_px).norm() < 4 * fit->centre_sigma_px);
+  CHECK(fit->residual_rms < 0.5);
+  fo.model_clipping = false;
+  auto plain = FitEdgeModel(*img, init, cv::Rect(0, 0, 90, 80), cv::Mat(), fo);
+  REQUIRE(plain.ok());
+  CHECK_FALSE(plain->clip_model);
+  CHECK(plain->residual_rms > fit->residual_rms);
 }
 
 }  // namespace drillcal

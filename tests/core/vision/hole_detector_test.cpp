@@ -393,4 +393,246 @@ TEST_CASE("crisp dots on a saturated background: clipped pixels do not make a ho
   }
 }
 
+namespace {
+
+// Issue 14 conditions on a small plate (see bench/vision_sets.cpp for the benchmark versions).
+enum class Effect {
+  kBlur02,
+  kGamma,
+  kJpeg75,
+  kJpeg50,
+  kHighlight,
+  kText,
+  kRing,
+  kBurr,
+  kCrisp,
+  kAnamorphic
+};
+
+const char* EffectName(Effect e) {
+  switch (e) {
+    case Effect::kBlur02:
+      return "blur 0.2";
+    case Effect::kGamma:
+      return "gamma 2.2";
+    case Effect::kJpeg75:
+      return "jpeg 75";
+    case Effect::kJpeg50:
+      return "jpeg 50";
+    case Effect::kHighlight:
+      return "highlight";
+    case Effect::kText:
+      return "text";
+    case Effect::kRing:
+      return "chamfer ring";
+    case Effect::kBurr:
+      return "burr ring";
+    case Effect::kCrisp:
+      return "crisp saturated";
+    case Effect::kAnamorphic:
+      return "anamorphic";
+  }
+  return "?";
+}
+
+RenderSpec EffectPlate(Effect e, uint64_t seed) {
+  RenderSpec s = Plate(340, 240);
+  s.seed = seed;
+  const double jx = 0.113 * seed, jy = -0.071 * seed;
+  s.holes.push_back({{90.3 + jx, 120.6 + jy}, 24.0, 24.0, 0, 40});
+  s.holes.push_back({{250.8 - jy, 110.2 + jx}, 21.0, 21.0, 0, 50});
+  switch (e) {
+    case Effect::kBlur02:
+      s.blur_sigma_px = 0.2;
+      break;
+    case Effect::kGamma:
+      s.gamma = 2.2;
+      break;
+    case Effect::kJpeg75:
+      s.jpeg_quality = 75;
+      break;
+    case Effect::kJpeg50:
+      s.jpeg_quality = 50;
+      break;
+    case Effect::kHighlight:
+      s.highlights.push_back({{170.0, 60.0 + seed}, 9.0, 110.0});  // clips at 255
+      s.highlights.push_back({{150.0, 190.0}, 6.0, 60.0});
+      break;
+    case Effect::kText:
+      s.texts.push_back({"P1 O8", {125.0, 205.0}, 1.3, 3, 35.0});
+      s.texts.push_back({"B0", {130.0, 60.0}, 1.6, 4, 40.0});
+      break;
+    case Effect::kRing:
+    case Effect::kBurr:
+      for (RenderHole& h : s.holes) {
+        h.ring_width_px = 3.0 + 0.3 * seed;
+        h.ring_grey = e == Effect::kRing ? 110 : 225;
+      }
+      break;
+    case Effect::kCrisp:
+      s.blur_sigma_px = 0.3;
+      s.background = 330;
+      for (RenderHole& h : s.holes) h.grey = -60;
+      break;
+    case Effect::kAnamorphic:
+      for (RenderHole& h : s.holes) h.b_px *= 0.5;
+      break;
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("issue 14 effects: every complete hole is found within 4 sigma of its true centre",
+          "[detector][issue14]") {
+  for (Effect e :
+       {Effect::kBlur02, Effect::kGamma, Effect::kJpeg75, Effect::kJpeg50, Effect::kHighlight,
+        Effect::kText, Effect::kRing, Effect::kBurr, Effect::kCrisp, Effect::kAnamorphic}) {
+    for (uint64_t seed = 1; seed <= 3; ++seed) {
+      const RenderSpec s = EffectPlate(e, seed);
+      HoleDetectorOptions o = Range(8, 40);
+      if (e == Effect::kAnamorphic) o.min_axis_ratio = 0.4;
+      auto r = DetectHoles(Render(s), o);
+      REQUIRE(r.ok());
+      INFO(EffectName(e) << " seed " << seed << ": " << r->message);
+      CHECK(r->holes.size() == s.holes.size());
+      for (const RenderHole& t : s.holes) {
+        const DetectedHole* h = Near(*r, t.centre_px);
+        REQUIRE(h);
+        const Eigen::Vector2d err = h->centre_px - t.centre_px;
+        INFO("error " << err.transpose() << " sigma " << h->sigma_px);
+        CHECK(h->sigma_px > 0);
+        CHECK(h->sigma_px < 0.05);
+        // 4 sigma plus a small bias bound (model errors the sigma cannot see: JPEG blocks,
+        // gamma, clipping).
+        CHECK(std::abs(err.x()) < 4 * h->sigma_px + 0.01);
+        CHECK(std::abs(err.y()) < 4 * h->sigma_px + 0.01);
+        if (e == Effect::kRing || e == Effect::kBurr) {
+          // The hole inside the ring, not the ring.
+          CHECK(h->radius_px == Approx(t.a_px).margin(0.3));
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("printed glyphs beside holes are rejected as not a hole", "[detector][issue14]") {
+  RenderSpec s = Plate(420, 200);
+  s.holes.push_back({{60.4, 100.3}, 22.0, 22.0, 0, 40});
+  // Round glyphs of hole size, with holes in them (O, 0, 8, B, D, P) or concave (C, S, 2).
+  s.texts.push_back({"O0 8B", {110.0, 80.0}, 1.6, 4, 40.0});
+  s.texts.push_back({"DP C2", {110.0, 170.0}, 1.6, 4, 40.0});
+  auto r = DetectHoles(Render(s), Range(8, 40));
+  REQUIRE(r.ok());
+  INFO(r->message);
+  REQUIRE(r->holes.size() == 1);
+  CHECK((r->holes[0].centre_px - s.holes[0].centre_px).norm() < 0.05);
+  int not_a_hole = r->RejectedCount(RejectReason::kNotAHole);
+  CHECK(not_a_hole >= 6);
+  CHECK(std::string(RejectReasonName(RejectReason::kNotAHole)) == "not_a_hole");
+}
+
+TEST_CASE("chamfer and burr rings: the hole inside is found, the ring rejected as a ring",
+          "[detector][issue14]") {
+  for (double ring_grey : {110.0, 140.0, 230.0}) {
+    RenderSpec s = Plate(300, 160);
+    s.holes.push_back({{80.37, 80.61}, 25.0, 25.0, 0, 40});
+    s.holes.push_back({{210.2, 79.4}, 22.0, 18.0, 30, 40});
+    for (RenderHole& h : s.holes) {
+      h.ring_width_px = 3.5;
+      h.ring_grey = ring_grey;
+    }
+    auto r = DetectHoles(Render(s), Range(8, 40));
+    REQUIRE(r.ok());
+    INFO("ring grey " << ring_grey << ": " << r->message);
+    REQUIRE(r->holes.size() == 2);
+    CHECK(r->RejectedCount(RejectReason::kRing) >= 2);
+    CHECK(std::string(RejectReasonName(RejectReason::kRing)) == "ring");
+    for (const RenderHole& t : s.holes) {
+      const DetectedHole* h = Near(*r, t.centre_px);
+      REQUIRE(h);
+      CHECK((h->centre_px - t.centre_px).norm() < 0.03);
+      CHECK(h->semi_major_px == Approx(t.a_px).margin(0.3));
+      CHECK(h->semi_minor_px == Approx(t.b_px).margin(0.3));
+    }
+  }
+}
+
+TEST_CASE("clipped pixels: a saturated background biases neither the centre nor the sigma",
+          "[detector][issue14]") {
+  // Noisy holes on a plate exposed at 1.3x full scale: nearly the whole plate side of every edge
+  // is clipped at 255. Over 12 seeds the errors scatter as the stated sigma says, around zero.
+  double sum_e2 = 0, sum_s2 = 0;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    RenderSpec s = Plate(140, 140);
+    s.background = 330;
+    s.noise_sigma = 6;
+    s.blur_sigma_px = 1.2;
+    s.seed = seed;
+    s.holes.push_back({{69.0 + 0.137 * seed, 71.0 - 0.071 * seed}, 24.0, 24.0, 0, 30});
+    auto r = DetectHoles(Render(s), Range(8, 40));
+    REQUIRE(r.ok());
+    REQUIRE(r->holes.size() == 1);
+    const Eigen::Vector2d e = r->holes[0].centre_px - s.holes[0].centre_px;
+    mean += e;
+    sum_e2 += e.squaredNorm() / 2;
+    sum_s2 += r->holes[0].sigma_px * r->holes[0].sigma_px;
+    ++n;
+  }
+  mean /= n;
+  const double spread = std::sqrt(sum_e2 / n), sigma = std::sqrt(sum_s2 / n);
+  INFO("mean error " << mean.transpose() << " spread " << spread << " sigma " << sigma);
+  CHECK(mean.norm() < 3 * sigma / std::sqrt(n) + 0.005);
+  CHECK(spread / sigma > 0.6);
+  CHECK(spread / sigma < 1.6);
+}
+
+TEST_CASE("JPEG and gamma: the stated sigma matches the scatter over seeds",
+          "[detector][issue14]") {
+  for (Effect e : {Effect::kJpeg75, Effect::kJpeg50, Effect::kGamma}) {
+    double sum_e2 = 0, sum_s2 = 0;
+    int n = 0;
+    for (uint64_t seed = 1; seed <= 12; ++seed) {
+      RenderSpec s = Plate(120, 120);
+      s.noise_sigma = 4;
+      s.seed = seed;
+      s.gamma = e == Effect::kGamma ? 2.2 : 1.0;
+      s.jpeg_quality = e == Effect::kJpeg75 ? 75 : e == Effect::kJpeg50 ? 50 : 0;
+      s.holes.push_back({{59.0 + 0.137 * seed, 61.0 - 0.071 * seed}, 22.0, 22.0, 0, 40});
+      auto r = DetectHoles(Render(s), Range(8, 40));
+      REQUIRE(r.ok());
+      REQUIRE(r->holes.size() == 1);
+      const Eigen::Vector2d err = r->holes[0].centre_px - s.holes[0].centre_px;
+      sum_e2 += err.squaredNorm() / 2;
+      sum_s2 += r->holes[0].sigma_px * r->holes[0].sigma_px;
+      ++n;
+    }
+    const double spread = std::sqrt(sum_e2 / n), sigma = std::sqrt(sum_s2 / n);
+    INFO(EffectName(e) << ": spread " << spread << " sigma " << sigma);
+    CHECK(spread < 0.03);
+    CHECK(spread / sigma > 0.5);
+    CHECK(spread / sigma < 1.7);
+  }
+}
+
+TEST_CASE("specular highlights are not reported as bright holes", "[detector][issue14]") {
+  RenderSpec s = Plate(300, 200);
+  s.holes.push_back({{80.3, 100.6}, 22.0, 22.0, 0, 40});
+  for (auto [x, y, sg, amp] :
+       {std::tuple{200.0, 60.0, 8.0, 120.0}, std::tuple{220.0, 150.0, 12.0, 70.0},
+        std::tuple{150.0, 100.0, 6.0, 200.0}}) {
+    s.highlights.push_back({{x, y}, sg, amp});
+  }
+  HoleDetectorOptions o = Range(5, 40);
+  o.polarity = HolePolarity::kAuto;
+  auto r = DetectHoles(Render(s), o);
+  REQUIRE(r.ok());
+  INFO(r->message);
+  REQUIRE(r->holes.size() == 1);
+  CHECK(r->holes[0].polarity == HolePolarity::kDark);
+  CHECK((r->holes[0].centre_px - s.holes[0].centre_px).norm() < 0.03);
+}
+
 }  // namespace drillcal

@@ -1,6 +1,7 @@
 #include "core/vision/render.h"
 
 #include <catch2/catch.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <numbers>
@@ -172,6 +173,172 @@ TEST_CASE("render spec validation rejects bad values with a message", "[render]"
   s = ok;
   s.holes.push_back({{70, 50}, 10, 10, 0, 40});  // overlaps hole 0
   expect_bad(s);
+}
+
+TEST_CASE("new render effects default off: today's images stay bit-identical", "[render]") {
+  // FNV-1a of a render made with the renderer before gamma, JPEG, highlights, rings and text
+  // existed (same spec, same seed).
+  RenderSpec s;
+  s.width = 160;
+  s.height = 120;
+  s.background = 175;
+  s.blur_sigma_px = 1.3;
+  s.noise_sigma = 3;
+  s.gradient_fraction = 0.2;
+  s.gradient_direction_deg = 40;
+  s.vignetting = 0.1;
+  s.seed = 77;
+  s.holes.push_back({{50.3, 60.7}, 20.0, 14.0, 25.0, 40});
+  s.holes.push_back({{120.1, 55.2}, 15.0, 15.0, 0.0, 220});
+  auto img = RenderHoleImage(s);
+  REQUIRE(img.ok());
+  uint64_t h = 1469598103934665603ULL;
+  for (int y = 0; y < img->rows; ++y) {
+    for (int x = 0; x < img->cols; ++x) {
+      h ^= img->at<uint8_t>(y, x);
+      h *= 1099511628211ULL;
+    }
+  }
+  CHECK(h == 16466031258225860619ULL);
+}
+
+TEST_CASE("coverage stays exact for edges sharper than a pixel (blur 0.2 px)", "[render]") {
+  // Independent integration: fine midpoint rule along x of the pixel kernel k(px - x) times the
+  // analytic y integral of the kernel over the chord, for pixels on the edge.
+  const double cx = 30.37, cy = 40.61, R = 8.3, sigma = 0.2;
+  const RenderSpec spec = OneHole(cx, cy, R, R, 0.0, sigma);
+  auto Phi = [](double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); };
+  auto k = [&](double u) { return Phi((u + 0.5) / sigma) - Phi((u - 0.5) / sigma); };
+  auto Hint = [&](double u) {  // integral of k from -inf to u
+    auto psi = [&](double z) { return z * Phi(z) + std::exp(-0.5 * z * z) / std::sqrt(2 * M_PI); };
+    return sigma * (psi((u + 0.5) / sigma) - psi((u - 0.5) / sigma));
+  };
+  for (auto [x, y] : {std::pair{22, 40}, std::pair{30, 32}, std::pair{36, 35}, std::pair{38, 41},
+                      std::pair{25, 46}, std::pair{34, 47}}) {
+    const int n = 400000;
+    const double x0 = x - 0.5 - 6 * sigma, x1 = x + 0.5 + 6 * sigma;
+    double ref = 0;
+    for (int i = 0; i < n; ++i) {
+      const double sx = x0 + (x1 - x0) * (i + 0.5) / n, dx = sx - cx;
+      if (std::abs(dx) >= R) continue;
+      const double hh = std::sqrt(R * R - dx * dx);
+      ref += k(x - sx) * (Hint(y - (cy - hh)) - Hint(y - (cy + hh)));
+    }
+    ref *= (x1 - x0) / n;
+    INFO("pixel " << x << "," << y);
+    CHECK(HoleCoverage(spec, 0, x, y) == Approx(ref).margin(2e-6));
+  }
+  double area;
+  Eigen::Vector2d centroid;
+  Moments(spec, area, centroid);
+  CHECK(area == Approx(std::numbers::pi * R * R).epsilon(1e-8));
+}
+
+TEST_CASE("gamma encodes the expected image before noise and rounding", "[render]") {
+  RenderSpec s = OneHole(60, 50, 15, 15, 0, 1.0);
+  s.gamma = 2.2;
+  auto lin = RenderExpectedImage(s);
+  auto img = RenderHoleImage(s);
+  REQUIRE(lin.ok());
+  REQUIRE(img.ok());
+  for (auto [x, y] : {std::pair{0, 0}, std::pair{60, 50}, std::pair{75, 50}, std::pair{60, 36}}) {
+    const double v = 255.0 * std::pow(lin->at<double>(y, x) / 255.0, 1 / 2.2);
+    CHECK(img->at<uint8_t>(y, x) == static_cast<int>(std::lround(v)));
+  }
+  CHECK(cv::norm(*img, *RenderHoleImage(s), cv::NORM_INF) == 0);
+  s.gamma = 0.05;
+  CHECK_FALSE(s.Validate().ok());
+}
+
+TEST_CASE("JPEG compression: deterministic, close to the uncompressed image", "[render]") {
+  RenderSpec s = OneHole(60, 50, 15, 15, 0, 1.0);
+  s.noise_sigma = 2;
+  auto raw = RenderHoleImage(s);
+  REQUIRE(raw.ok());
+  for (int q : {90, 75, 50}) {
+    s.jpeg_quality = q;
+    auto a = RenderHoleImage(s), b = RenderHoleImage(s);
+    REQUIRE(a.ok());
+    REQUIRE(b.ok());
+    CHECK(a->type() == CV_8UC1);
+    CHECK(a->size() == raw->size());
+    CHECK(cv::norm(*a, *b, cv::NORM_INF) == 0);
+    const double mad = cv::norm(*a, *raw, cv::NORM_L1) / a->total();
+    INFO("quality " << q << " mean |jpeg - raw| " << mad);
+    CHECK(mad > 0.1);
+    CHECK(mad < 3.0);
+  }
+  s.jpeg_quality = 101;
+  CHECK_FALSE(s.Validate().ok());
+}
+
+TEST_CASE("specular highlight: a Gaussian spot added after the gain, clipped at 255", "[render]") {
+  RenderSpec s = OneHole(30, 50, 12, 12, 0, 1.0);
+  s.highlights.push_back({{90.0, 40.0}, 6.0, 50.0});
+  auto e = RenderExpectedImage(s);
+  REQUIRE(e.ok());
+  CHECK(e->at<double>(40, 90) == Approx(230).margin(1e-9));
+  CHECK(e->at<double>(40, 96) == Approx(180 + 50 * std::exp(-0.5)).margin(1e-9));
+  s.highlights[0].amplitude = 150;
+  auto img = RenderHoleImage(s);
+  REQUIRE(img.ok());
+  CHECK(img->at<uint8_t>(40, 90) == 255);
+  CHECK(img->at<uint8_t>(40, 112) == 180);
+  CHECK(cv::norm(*img, *RenderHoleImage(s), cv::NORM_INF) == 0);
+  s.highlights[0].sigma_px = 0;
+  CHECK_FALSE(s.Validate().ok());
+}
+
+TEST_CASE("chamfer ring: outer ellipse minus the hole, with exact coverage", "[render]") {
+  RenderSpec s = OneHole(57.3, 48.8, 14.0, 11.0, 20.0, 1.0);
+  s.holes[0].ring_width_px = 3.0;
+  s.holes[0].ring_grey = 110;
+  auto e = RenderExpectedImage(s);
+  REQUIRE(e.ok());
+  // Total grey deficit: (ring - B) pi (a + w)(b + w) + (hole - ring) pi a b.
+  double sum = 0;
+  for (int y = 0; y < e->rows; ++y)
+    for (int x = 0; x < e->cols; ++x) sum += e->at<double>(y, x) - 180.0;
+  const double expect = (110.0 - 180.0) * std::numbers::pi * 17.0 * 14.0 +
+                        (40.0 - 110.0) * std::numbers::pi * 14.0 * 11.0;
+  CHECK(sum == Approx(expect).epsilon(1e-8));
+  // In the middle of the ring (along the a axis, 1.5 px outside the hole) the grey is the ring's.
+  const double th = 20.0 * std::numbers::pi / 180.0;
+  const int rx = static_cast<int>(std::lround(57.3 + 15.5 * std::cos(th)));
+  const int ry = static_cast<int>(std::lround(48.8 + 15.5 * std::sin(th)));
+  CHECK(e->at<double>(ry, rx) == Approx(110).margin(12));
+  CHECK(e->at<double>(49, 57) == Approx(40).margin(1e-6));
+  auto a = RenderHoleImage(s), b = RenderHoleImage(s);
+  REQUIRE(a.ok());
+  CHECK(cv::norm(*a, *b, cv::NORM_INF) == 0);
+  // The ring counts for the disjointness check.
+  RenderSpec t = OneHole(30, 50, 10, 10, 0, 1.0);
+  t.holes.push_back({{52, 50}, 10, 10, 0, 40});
+  REQUIRE(t.Validate().ok());
+  t.holes[0].ring_width_px = 3;
+  CHECK_FALSE(t.Validate().ok());
+}
+
+TEST_CASE("printed text: antialiased glyphs at their place, scale and grey", "[render]") {
+  RenderSpec s = OneHole(20, 50, 10, 10, 0, 0.5);
+  s.texts.push_back({"P8", {45.0, 70.0}, 1.0, 3, 30.0});
+  auto e = RenderExpectedImage(s);
+  REQUIRE(e.ok());
+  double lo = 255;
+  int dark = 0;
+  for (int y = 40; y < 80; ++y)
+    for (int x = 40; x < 100; ++x) {
+      lo = std::min(lo, e->at<double>(y, x));
+      dark += e->at<double>(y, x) < 105;
+    }
+  CHECK(lo == Approx(30).margin(3));
+  CHECK(dark > 80);
+  CHECK(e->at<double>(10, 110) == Approx(180));
+  auto a = RenderHoleImage(s), b = RenderHoleImage(s);
+  REQUIRE(a.ok());
+  CHECK(cv::norm(*a, *b, cv::NORM_INF) == 0);
+  s.texts[0].scale = 0;
+  CHECK_FALSE(s.Validate().ok());
 }
 
 }  // namespace drillcal
