@@ -197,6 +197,33 @@ std::vector<std::int64_t> HoleObservationIds(const std::string& path) {
   return ids;
 }
 
+// A first process (forked) that records steps 1-3 of a new session at `path` and is killed
+// (SIGKILL) in step 4 right after its `kill_after`-th datum hole was committed; true when it died
+// that way.
+bool RecordUntilKilled(const sim::VirtualCellConfig& vc, const CellConfig& cfg,
+                       const std::string& path, int kill_after) {
+  NewSession request;
+  request.cell = cfg.cell_name;
+  request.workpiece = "WP-RESUME";
+  request.operator_name = "runner test";
+  const pid_t child = ::fork();
+  if (child < 0) return false;
+  if (child == 0) {
+    sim::VirtualCell cell(vc);
+    SimCellIo io(cell);
+    auto s = OpenSession::Create(path, request, cfg);
+    if (!s) ::_exit(10);
+    SessionRunner& runner = (*s)->runner();
+    if (!runner.RunPosition(io) || !runner.RunDirection(io) || !runner.RunLaser(io)) ::_exit(11);
+    KillAfterHoles killer(runner.sink(), kill_after);
+    (void)runner.RunBase(io, BaseChoice::kThreeHole, &killer);
+    ::_exit(12);  // not reached: killed inside RunBase
+  }
+  int status = 0;
+  return ::waitpid(child, &status, 0) == child && WIFSIGNALED(status) &&
+         WTERMSIG(status) == SIGKILL;
+}
+
 }  // namespace
 
 TEST_CASE("A step 4 killed after two of four datum holes resumes with those two kept") {
@@ -205,29 +232,8 @@ TEST_CASE("A step 4 killed after two of four datum holes resumes with those two 
   const CellConfig cfg = CellConfigForVirtualCell(sim::VirtualCell(vc));
   REQUIRE(cfg.datum_holes.size() == 4);
   const std::string path = TempSession("resume4");
-  NewSession request;
-  request.cell = cfg.cell_name;
-  request.workpiece = "WP-RESUME";
-  request.operator_name = "runner test";
-
   // The first process: steps 1-3, then step 4 until it dies after the second hole.
-  const pid_t child = ::fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    sim::VirtualCell cell(vc);
-    SimCellIo io(cell);
-    auto s = OpenSession::Create(path, request, cfg);
-    if (!s) ::_exit(10);
-    SessionRunner& runner = (*s)->runner();
-    if (!runner.RunPosition(io) || !runner.RunDirection(io) || !runner.RunLaser(io)) ::_exit(11);
-    KillAfterHoles killer(runner.sink(), 2);
-    (void)runner.RunBase(io, BaseChoice::kThreeHole, &killer);
-    ::_exit(12);  // not reached: killed inside RunBase
-  }
-  int status = 0;
-  REQUIRE(::waitpid(child, &status, 0) == child);
-  REQUIRE(WIFSIGNALED(status));
-  CHECK(WTERMSIG(status) == SIGKILL);
+  REQUIRE(RecordUntilKilled(vc, cfg, path, 2));
   const std::vector<std::int64_t> before = HoleObservationIds(path);
   REQUIRE(before.size() == 2);
 
@@ -294,25 +300,7 @@ TEST_CASE("A resumed step 4 whose steps 1-3 are run again measures every hole ag
   vc.noise.seed = 29;
   const CellConfig cfg = CellConfigForVirtualCell(sim::VirtualCell(vc));
   const std::string path = TempSession("resume4_rerun");
-  NewSession request;
-  request.cell = cfg.cell_name;
-  request.operator_name = "runner test";
-  const pid_t child = ::fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    sim::VirtualCell cell(vc);
-    SimCellIo io(cell);
-    auto s = OpenSession::Create(path, request, cfg);
-    if (!s) ::_exit(10);
-    SessionRunner& runner = (*s)->runner();
-    if (!runner.RunPosition(io) || !runner.RunDirection(io) || !runner.RunLaser(io)) ::_exit(11);
-    KillAfterHoles killer(runner.sink(), 3);
-    (void)runner.RunBase(io, BaseChoice::kThreeHole, &killer);
-    ::_exit(12);
-  }
-  int status = 0;
-  REQUIRE(::waitpid(child, &status, 0) == child);
-  REQUIRE(WIFSIGNALED(status));
+  REQUIRE(RecordUntilKilled(vc, cfg, path, 3));
   sim::VirtualCell cell(vc);
   SimCellIo io(cell);
   auto s = OpenSession::Resume(path, cfg, "test");
