@@ -6,6 +6,7 @@
 #include "tests/ui/ui_test_app.h"
 #include "tests/ui/wizard_test_util.h"
 #include "ui/wizard/base_detection_page.h"
+#include "ui/wizard/export_page.h"
 #include "ui/wizard/wizard.h"
 #include "ui/wizard/workflow_controller.h"
 
@@ -150,4 +151,8 @@ TEST_CASE_METHOD(
                              r.options["excluded_holes"].contains(excluded.toStdString()));
   CHECK(stored_exclusion);
   CHECK(results->back().derived_from.has_value());
+  // The export offers the newest run by default (the operator did not pick another).
+  window.goToStep(WizardStep::kExport);
+  REQUIRE(WaitUntil([&] { return wizard.exportPage()->frame().has_value(); }, 10000));
+  CHECK(wizard.exportPage()->frame()->ref.run == 4);
 }

@@ -93,7 +93,10 @@ ExportPage::ExportPage(QWidget* parent)
   right->addStretch(1);
   contentLayout()->addWidget(right_area, 2);
   connect(format_, &QComboBox::currentIndexChanged, this, [this] { refreshText(); });
-  connect(frame_choice_, &QComboBox::activated, this, [this](int i) { choose(i); });
+  connect(frame_choice_, &QComboBox::activated, this, [this](int i) {
+    operator_chose_ = true;
+    choose(i);
+  });
   connect(copy_, &QPushButton::clicked, this, [this] {
     if (!chosen_) return;
     QApplication::clipboard()->setText(text_->toPlainText());
@@ -116,8 +119,12 @@ void ExportPage::setFormat(ExportFormat f) {
 void ExportPage::setFrames(const QString& session_path,
                            const std::vector<workflow::ExportCandidate>& frames,
                            const std::optional<workflow::FrameRef>& preferred) {
+  // The operator's own pick stays chosen while it is offered; otherwise the session's default
+  // (after a re-solve: the newest run of the best verdict).
+  if (session_path != session_path_) operator_chose_ = false;
   const std::optional<workflow::FrameRef> before =
-      chosen_ && session_path == session_path_ ? std::optional(chosen_->ref) : std::nullopt;
+      chosen_ && operator_chose_ && session_path == session_path_ ? std::optional(chosen_->ref)
+                                                                  : std::nullopt;
   session_path_ = session_path;
   frames_.clear();
   for (const auto& f : frames)
@@ -141,6 +148,7 @@ void ExportPage::setFrames(const QString& session_path,
 bool ExportPage::selectFrame(const workflow::FrameRef& ref) {
   for (int i = 0; i < static_cast<int>(frames_.size()); ++i) {
     if (frames_[i].ref == ref) {
+      operator_chose_ = true;
       choose(i);
       return true;
     }

@@ -75,6 +75,7 @@ class ExportPage : public StepPage {
   QString session_path_;
   std::vector<workflow::ExportCandidate> frames_;
   std::optional<workflow::ExportCandidate> chosen_;
+  bool operator_chose_ = false;  // chosen_ was picked by the operator (kept across new runs)
   std::optional<robot_export::Override> gate_override_;
 };
 
