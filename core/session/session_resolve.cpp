@@ -208,14 +208,22 @@ Result<ResolveRequest> ResolveRequestFor(const ResultRecord& result,
       req.check_ids.push_back(ids[i].get<std::string>());
     }
   }
-  if (opt.is_object() && opt.contains("excluded_holes")) {
-    const nlohmann::json& ex = opt["excluded_holes"];
-    if (!ex.is_object())
-      return MakeError(ErrorCode::kParse, "excluded_holes of " + of + ": not an object");
-    for (auto it = ex.begin(); it != ex.end(); ++it)
-      req.excluded[it.key()] = it->is_string() ? it->get<std::string>() : std::string();
-  }
+  auto excluded = ExcludedHolesOf(opt, of);
+  if (!excluded) return excluded.error();
+  req.excluded = std::move(*excluded);
   return req;
+}
+
+Result<std::map<std::string, std::string>> ExcludedHolesOf(const nlohmann::json& options,
+                                                           const std::string& of) {
+  std::map<std::string, std::string> out;
+  if (!options.is_object() || !options.contains("excluded_holes")) return out;
+  const nlohmann::json& ex = options["excluded_holes"];
+  if (!ex.is_object())
+    return MakeError(ErrorCode::kParse, "excluded_holes of " + of + ": not an object");
+  for (auto it = ex.begin(); it != ex.end(); ++it)
+    out[it.key()] = it->is_string() ? it->get<std::string>() : std::string();
+  return out;
 }
 
 Result<ResolveOutcome> ResolveBaseDetection(const std::string& path,

@@ -35,6 +35,11 @@ struct BaseDetectionInputs {
 Result<BaseDetectionInputs> GatherBaseDetectionInputs(
     const SessionReader& reader, const std::vector<std::string>& check_ids = {});
 
+// The holes a stored base-detection result was solved without ("excluded_holes" of its options:
+// id -> reason); empty when it has none, an error when the entry is not an object.
+Result<std::map<std::string, std::string>> ExcludedHolesOf(const nlohmann::json& options,
+                                                           const std::string& of);
+
 // The options a stored base-detection result was computed with (missing fields: defaults), to start
 // a re-solve from. The extra keys "acceptance_limits" and "check_ids" are read by
 // ResolveRequestFor.

@@ -1,12 +1,12 @@
 #include "core/workflow/hole_review.h"
 
 #include "core/common/format.h"
+#include "core/export/export_text.h"
 
 #include <Eigen/Cholesky>
 #include <boost/math/distributions/chi_squared.hpp>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 
 namespace drillcal::workflow {
@@ -18,25 +18,32 @@ const HoleResidual* Find(const std::vector<HoleResidual>& v, const std::string& 
   return it == v.end() ? nullptr : &*it;
 }
 
-// The hole's 3x3 covariance from the budget the frame was solved with, else the typed-in sigma.
-std::optional<Eigen::Matrix3d> HoleCov(const BaseDetectionOptions& o, const std::string& id) {
-  if (o.hole_covariance) {
-    const auto& ids = o.hole_covariance->ids;
-    auto it = std::find(ids.begin(), ids.end(), id);
-    if (it != ids.end()) {
-      const Eigen::Index k = 3 * static_cast<Eigen::Index>(it - ids.begin());
-      const Eigen::MatrixXd total = o.hole_covariance->Total();
-      if (total.rows() >= k + 3) return Eigen::Matrix3d(total.block<3, 3>(k, k));
-    }
+// The holes' covariance the frame was solved with: the budget's total (summed once per run), else
+// the typed-in per-axis sigma.
+class HoleCovariances {
+ public:
+  explicit HoleCovariances(const BaseDetectionOptions* o) : options_(o) {
+    if (o != nullptr && o->hole_covariance) total_ = o->hole_covariance->Total();
   }
-  if (o.hole_sigma_mm > 0) return Eigen::Matrix3d::Identity() * o.hole_sigma_mm * o.hole_sigma_mm;
-  return std::nullopt;
-}
+  // The hole's 3x3 block, or nullopt when neither is known.
+  std::optional<Eigen::Matrix3d> Of(const std::string& id) const {
+    if (options_ == nullptr) return std::nullopt;
+    if (options_->hole_covariance) {
+      const auto& ids = options_->hole_covariance->ids;
+      auto it = std::find(ids.begin(), ids.end(), id);
+      const Eigen::Index k = 3 * static_cast<Eigen::Index>(it - ids.begin());
+      if (it != ids.end() && total_.rows() >= k + 3)
+        return Eigen::Matrix3d(total_.block<3, 3>(k, k));
+    }
+    const double s = options_->hole_sigma_mm;
+    if (s > 0) return Eigen::Matrix3d(Eigen::Matrix3d::Identity() * s * s);
+    return std::nullopt;
+  }
 
-std::string Upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
+ private:
+  const BaseDetectionOptions* options_;
+  Eigen::MatrixXd total_;
+};
 
 double ChiSquare3Tail(double q) {
   if (!(q > 0) || !std::isfinite(q)) return std::isfinite(q) ? 1.0 : 0.0;
@@ -60,6 +67,7 @@ std::vector<HoleReview> ReviewHoles(const BaseRun& run) {
     auto o = run.result.options.find(*method);
     if (o != run.result.options.end()) options = &o->second;
   }
+  const HoleCovariances cov(options);
   for (const DatumMeasurement& d : run.result.holes) {
     HoleReview h;
     h.id = d.id;
@@ -88,7 +96,7 @@ std::vector<HoleReview> ReviewHoles(const BaseRun& run) {
         h.p_value = r->p_value;
         if (h.residual_mm > 0)  // the per-axis sigma that gives this normalised residual
           h.sigma_mm = h.residual_mm / (std::sqrt(3.0) * h.normalised);
-      } else if (auto c = options ? HoleCov(*options, d.id) : std::nullopt) {
+      } else if (auto c = cov.Of(d.id)) {
         Eigen::LDLT<Eigen::Matrix3d> ldlt(*c);
         const double q = ldlt.info() == Eigen::Success ? r->d_mm.dot(ldlt.solve(r->d_mm)) : 0;
         h.normalised = std::sqrt(std::max(0.0, q) / 3.0);
@@ -149,8 +157,8 @@ std::string CompareRuns(const BaseRun& before, const BaseRun& after) {
   auto va = before.result.acceptance.find(*m);
   auto vb = after.result.acceptance.find(*m);
   if (va != before.result.acceptance.end() && vb != after.result.acceptance.end())
-    out += "; verdict " + Upper(VerdictName(va->second.verdict)) + " -> " +
-           Upper(VerdictName(vb->second.verdict));
+    out += "; verdict " + robot_export::text::Upper(VerdictName(va->second.verdict)) + " -> " +
+           robot_export::text::Upper(VerdictName(vb->second.verdict));
   return out + ".";
 }
 

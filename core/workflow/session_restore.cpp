@@ -2,6 +2,7 @@
 
 #include "core/codec/json_codec.h"
 #include "core/session/measurement_kinds.h"
+#include "core/session/session_resolve.h"
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -229,13 +230,10 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
       if (!sum) return sum.error();
       b.frames[*method] = *sum;
       b.acceptance[*method] = AcceptanceOf(r);
-      // The exclusions the newest result was solved with (they hold for its whole run).
-      b.excluded.clear();
-      if (r.options.contains("excluded_holes") && r.options["excluded_holes"].is_object()) {
-        for (auto it = r.options["excluded_holes"].begin(); it != r.options["excluded_holes"].end();
-             ++it)
-          b.excluded[it.key()] = it->is_string() ? it->get<std::string>() : std::string();
-      }
+      // The exclusions the newest result was solved with (they hold for its whole run; a malformed
+      // entry reads as none, the stored frames stay the truth).
+      auto excluded = session::ExcludedHolesOf(r.options, "result " + std::to_string(r.id));
+      b.excluded = excluded ? std::move(*excluded) : std::map<std::string, std::string>();
       out.base_result_ids[*method] = r.id;
       out.base_stored_utc = r.created_utc;
     }

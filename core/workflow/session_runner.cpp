@@ -1,6 +1,7 @@
 #include "core/workflow/session_runner.h"
 
 #include "core/common/format.h"
+#include "core/export/export_text.h"
 #include "core/session/session_types.h"
 #include "core/workflow/procedure_util.h"
 
@@ -9,6 +10,7 @@
 
 namespace drillcal::workflow {
 
+using robot_export::text::Trim;
 using session::Step;
 
 namespace {
@@ -108,14 +110,6 @@ Result<BaseRun> SessionRunner::RunBase(CellIo& io, BaseChoice choice,
   return state_.AddBaseRun(choice, std::move(*r), std::move(ids), session::NowUtc());
 }
 
-namespace {
-std::string Trimmed(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return {};
-  return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-}
-}  // namespace
-
 Result<const BaseRun*> SessionRunner::Editable(int run, const std::string& id,
                                                const std::string& why) const {
   const BaseRun* r = state_.Run(run);
@@ -135,7 +129,7 @@ Result<const BaseRun*> SessionRunner::Editable(int run, const std::string& id,
                    [&](const DatumMeasurement& d) { return d.id == id; }))
     return MakeError(ErrorCode::kInvalidArgument,
                      Format("'%s' is not a datum hole measured in run %d.", id.c_str(), run));
-  if (Trimmed(why).empty())
+  if (Trim(why).empty())
     return MakeError(ErrorCode::kInvalidArgument,
                      "Say why: the reason is stored with the session and shown in its report.");
   return r;
@@ -169,6 +163,7 @@ Result<BaseRun> SessionRunner::StoreDerived(const BaseRun& from, BaseStepResult 
                               {{"derived_from_run", from.number}, {"change", change}});
       !a)
     return a.error();
+  // `from` is a run of state_: its fields are read before AddBaseRun appends (and may move) runs.
   return state_.AddBaseRun(from.choice, std::move(r), std::move(ids), session::NowUtc(),
                            {from.number, change});
 }
@@ -189,7 +184,7 @@ Result<BaseRun> SessionRunner::RemeasureHole(CellIo& io, int run, const std::str
                           [&](const DatumMeasurement& d) { return d.id == id; });
   const HeadCalibration head = f.result.head;
   auto m = MeasureDatumHole(io, cfg, head, *nominal, old->p_base, old->normal.has_value(),
-                            Through(measurements, sink()), {}, old->measurement_id, Trimmed(why));
+                            Through(measurements, sink()), {}, old->measurement_id, Trim(why));
   if (!m) {
     (void)writer_->Audit(who_, Step::kBaseDetection,
                          Format("%s could not be re-measured (%s); run %d is unchanged", id.c_str(),
@@ -201,10 +196,9 @@ Result<BaseRun> SessionRunner::RemeasureHole(CellIo& io, int run, const std::str
     if (d.id == id) d = *m;
   const std::string change =
       Format("%s re-measured by %s: %s (measurement %lld supersedes %lld)", id.c_str(),
-             who_.c_str(), Trimmed(why).c_str(), static_cast<long long>(m->measurement_id),
+             who_.c_str(), Trim(why).c_str(), static_cast<long long>(m->measurement_id),
              static_cast<long long>(old->measurement_id));
-  const BaseRun copy = f;  // AddBaseRun may move the runs
-  return StoreDerived(copy, std::move(r), change);
+  return StoreDerived(f, std::move(r), change);
 }
 
 Result<BaseRun> SessionRunner::ExcludeHole(int run, const std::string& id, const std::string& why) {
@@ -238,11 +232,10 @@ Result<BaseRun> SessionRunner::ExcludeHole(int run, const std::string& id, const
                "least 3. Re-measure %s instead.",
                id.c_str(), fit_left, fit_left == 1 ? "" : "s", id.c_str()));
   BaseStepResult r = f.result;
-  r.excluded[id] = Trimmed(why);
-  const BaseRun copy = f;
+  r.excluded[id] = Trim(why);
   return StoreDerived(
-      copy, std::move(r),
-      Format("%s excluded from the fit by %s: %s", id.c_str(), who_.c_str(), Trimmed(why).c_str()));
+      f, std::move(r),
+      Format("%s excluded from the fit by %s: %s", id.c_str(), who_.c_str(), Trim(why).c_str()));
 }
 
 Result<BaseRun> SessionRunner::IncludeHole(int run, const std::string& id, const std::string& why) {
@@ -254,10 +247,9 @@ Result<BaseRun> SessionRunner::IncludeHole(int run, const std::string& id, const
                      Format("%s is not excluded from run %d's frames.", id.c_str(), run));
   BaseStepResult r = f.result;
   r.excluded.erase(id);
-  const BaseRun copy = f;
-  return StoreDerived(copy, std::move(r),
+  return StoreDerived(f, std::move(r),
                       Format("%s included in the fit again by %s: %s", id.c_str(), who_.c_str(),
-                             Trimmed(why).c_str()));
+                             Trim(why).c_str()));
 }
 
 Result<ProcedureRun> SessionRunner::RunAll(

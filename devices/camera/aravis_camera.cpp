@@ -26,6 +26,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// `error` said by the camera at `where` ("Aravis camera X, grabbing a frame: ... ."), marked as the
+// camera's.
+Error CameraError(const std::string& where, const Error& error) {
+  return FromDevice(MakeError(error.code, where + ": " + error.message + "."),
+                    ErrorSource::kCamera);
+}
+
 std::string Take(GError*& error, const std::string& fallback) {
   std::string s = error != nullptr && error->message != nullptr ? error->message : fallback;
   g_clear_error(&error);
@@ -409,14 +416,8 @@ class AravisCamera::Worker {
     if (Quitting()) return;  // the camera object goes: the waiting grabs are abandoned
     if (failure) {
       Close();
-      const Error e =
-          FromDevice(MakeError(failure->code, label_ + ", streaming: " + failure->message + "."),
-                     ErrorSource::kCamera);
-      for (auto& w : waiters) {
-        w.promise.Resolve(
-            FromDevice(MakeError(failure->code, w.where + ": " + failure->message + "."),
-                       ErrorSource::kCamera));
-      }
+      const Error e = CameraError(label_ + ", streaming", *failure);
+      for (auto& w : waiters) w.promise.Resolve(CameraError(w.where, *failure));
       stream_failed_(generation, e);
       return;
     }
@@ -426,8 +427,7 @@ class AravisCamera::Worker {
       if (r.ok()) {
         r->source = w.source;
       } else {
-        r = FromDevice(MakeError(r.error().code, w.where + ": " + r.error().message + "."),
-                       ErrorSource::kCamera);
+        r = CameraError(w.where, r.error());
       }
       w.promise.Resolve(std::move(r));
     }
@@ -678,9 +678,7 @@ static Pending<T> RunOnWorker(AravisCamera* self, AravisCamera::Worker* worker, 
   worker->Post(
       [promise, job, deadline, where] {
         Result<T> r = job(deadline);
-        if (!r.ok())
-          r = FromDevice(MakeError(r.error().code, where + ": " + r.error().message + "."),
-                         ErrorSource::kCamera);
+        if (!r.ok()) r = CameraError(where, r.error());
         promise.Resolve(std::move(r));
       },
       between_frames);

@@ -339,37 +339,40 @@ void BaseDetectionPage::showResult(const BaseOutcome& o) {
   outcome_ = o;
   setChoice(o.choice);
   const auto& r = o.result;
-  std::vector<QStringList> rows;
-  std::vector<const workflow::HoleReview*> order;
-  for (const auto& v : o.review) order.push_back(&v);
-  for (const workflow::HoleReview* v : order) {
+  // One row per reviewed hole (most suspect first), with its measurement.
+  struct Row {
+    const workflow::HoleReview* review;
+    const workflow::DatumMeasurement* hole;
+  };
+  std::vector<Row> shown;
+  for (const auto& v : o.review) {
     auto m = std::find_if(r.holes.begin(), r.holes.end(),
-                          [&](const workflow::DatumMeasurement& d) { return d.id == v->id; });
-    if (m == r.holes.end()) continue;
-    QString state = v->excluded ? tr("excluded") : v->flagged ? tr("OUTLIER?") : tr("in fit");
-    if (v->role == HoleRole::kCheck) state = v->flagged ? tr("check, OUTLIER?") : tr("check");
-    if (v->remeasured) state += tr(", re-measured");
+                          [&](const workflow::DatumMeasurement& d) { return d.id == v.id; });
+    if (m != r.holes.end()) shown.push_back({&v, &*m});
+  }
+  std::vector<QStringList> rows;
+  for (const Row& row : shown) {
+    const workflow::HoleReview& v = *row.review;
+    const workflow::DatumMeasurement& m = *row.hole;
+    QString state = v.excluded ? tr("excluded") : v.flagged ? tr("OUTLIER?") : tr("in fit");
+    if (v.role == HoleRole::kCheck) state = v.flagged ? tr("check, OUTLIER?") : tr("check");
+    if (v.remeasured) state += tr(", re-measured");
+    const bool judged = v.has_residual && v.normalised > 0;
     rows.push_back(
-        {QString::fromStdString(v->id), state,
-         v->has_residual ? Num(v->residual_mm, 4) : QStringLiteral("-"),
-         v->has_residual && v->normalised > 0 ? Num(v->normalised, 2) : QStringLiteral("-"),
-         v->has_residual && v->normalised > 0
-             ? QStringLiteral("%1 %").arg(Num(100 * v->envelope_share, 0))
-             : QStringLiteral("-"),
-         Num(m->p_base.x(), 3), Num(m->p_base.y(), 3), Num(m->p_base.z(), 3),
-         Num(m->observation.laser_mm, 4)});
+        {QString::fromStdString(v.id), state,
+         v.has_residual ? Num(v.residual_mm, 4) : QStringLiteral("-"),
+         judged ? Num(v.normalised, 2) : QStringLiteral("-"),
+         judged ? QStringLiteral("%1 %").arg(Num(100 * v.envelope_share, 0)) : QStringLiteral("-"),
+         Num(m.p_base.x(), 3), Num(m.p_base.y(), 3), Num(m.p_base.z(), 3),
+         Num(m.observation.laser_mm, 4)});
   }
   SetRows(holes_, rows);
-  for (int i = 0; i < holes_->rowCount() && i < static_cast<int>(order.size()); ++i) {
-    const workflow::HoleReview& v = *order[i];
-    QString tip = tr("measurement %1").arg(v.measurement_id);
-    if (auto m = std::find_if(r.holes.begin(), r.holes.end(),
-                              [&](const workflow::DatumMeasurement& d) { return d.id == v.id; });
-        m != r.holes.end())
-      tip = tr("measurement %1; search %2 images, %3 centring moves")
-                .arg(v.measurement_id)
-                .arg(m->search_positions)
-                .arg(m->centring_moves);
+  for (int i = 0; i < holes_->rowCount() && i < static_cast<int>(shown.size()); ++i) {
+    const workflow::HoleReview& v = *shown[i].review;
+    QString tip = tr("measurement %1; search %2 images, %3 centring moves")
+                      .arg(v.measurement_id)
+                      .arg(shown[i].hole->search_positions)
+                      .arg(shown[i].hole->centring_moves);
     if (v.excluded) tip += tr("\nexcluded: %1").arg(QString::fromStdString(v.exclusion_reason));
     if (v.flagged) tip += tr("\nflagged: %1").arg(QString::fromStdString(v.reason));
     for (int c = 0; c < holes_->columnCount(); ++c) {
