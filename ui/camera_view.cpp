@@ -361,6 +361,31 @@ void CameraView::drawOverlay(QPainter& p, const HoleOverlay& h) const {
   }
 }
 
+void CameraView::drawGuide(QPainter& p, const GuideMark& g) const {
+  const QPointF c = transform_.WidgetFromImage(g.centre_px);
+  const bool spindle = g.kind == GuideMark::Kind::kSpindle;
+  const QColor colour = spindle ? QColor(255, 150, 0) : QColor(255, 80, 220);
+  // Fixed screen sizes (readable at every zoom); the expected hole at its size when larger.
+  const double r = std::max(spindle ? 12.0 : 8.0, g.radius_px * transform_.scale);
+  const double arm = spindle ? 20.0 : 6.0;
+  p.save();
+  p.setBrush(Qt::NoBrush);
+  for (int pass = 0; pass < 2; ++pass) {
+    QPen pen = pass == 0 ? QPen(QColor(0, 0, 0, 160), 4) : QPen(colour, 2);
+    if (!spindle) pen.setStyle(Qt::DashLine);  // expected, not found: dashed
+    p.setPen(pen);
+    p.drawEllipse(c, r, r);
+    // The spindle: a cross through its circle; the target: a small cross at its centre.
+    pen.setStyle(Qt::SolidLine);
+    p.setPen(pen);
+    p.drawLine(c - QPointF(arm, 0), c + QPointF(arm, 0));
+    p.drawLine(c - QPointF(0, arm), c + QPointF(0, arm));
+  }
+  if (!g.label.isEmpty())
+    DrawHaloText(p, c + QPointF(r * 0.7071 + 4, r * 0.7071 + 14), g.label, colour);
+  p.restore();
+}
+
 void CameraView::drawCrosshair(QPainter& p) const {
   const QPointF centre_px =
       camera_centre_.value_or(QPointF((image_.width() - 1) / 2.0, (image_.height() - 1) / 2.0));
@@ -466,6 +491,7 @@ void CameraView::paintEvent(QPaintEvent*) {
     p.drawRect(QRectF(tl, br));
     DrawHaloText(p, tl + QPointF(4, -6), tr("ROI"), QColor(255, 220, 0));
   }
+  for (const GuideMark& g : frame_.guides) drawGuide(p, g);
   for (const HoleOverlay& h : frame_.holes) drawOverlay(p, h);
   for (const HoleOverlay& h : overlays_) drawOverlay(p, h);
   if (drag_ == Drag::kRoi) {

@@ -70,6 +70,8 @@ class CameraView : public QWidget {
   int displayedFrameCount() const { return displayed_count_; }
   // Sequence number of the frame on screen (0 before the first).
   std::uint64_t displayedSequence() const { return frame_.sequence; }
+  // The step's marks drawn over the frame on screen (spindle, expected target).
+  const std::vector<GuideMark>& displayedGuides() const { return frame_.guides; }
   // Focus indicator of the frame on screen (VarianceOfLaplacian over the ROI or whole image), -1 if
   // none.
   double focusMeasure() const { return focus_; }
@@ -114,6 +116,7 @@ class CameraView : public QWidget {
   // Recomputes the focus measure; a new region restarts the best-so-far.
   void refreshFocus(bool new_region);
   void drawOverlay(QPainter& p, const HoleOverlay& h) const;
+  void drawGuide(QPainter& p, const GuideMark& g) const;
   void drawCrosshair(QPainter& p) const;
   void drawInfo(QPainter& p) const;
   QPointF pointer(const QPointF& event_pos) const;

@@ -21,12 +21,22 @@ struct HoleOverlay {
   QColor colour = QColor(40, 220, 90);
 };
 
+// A mark a running step asked for (workflow::LiveGuidance): where the spindle axis meets the
+// surface, where the step expects its next target. Image px, OpenCV convention.
+struct GuideMark {
+  enum class Kind { kSpindle, kTarget } kind = Kind::kTarget;
+  QPointF centre_px;
+  double radius_px = 0;  // the expected hole's radius (0: a mark only)
+  QString label;         // "P2 expected"
+};
+
 // One camera image with the detections that belong to it.
 struct CameraFrame {
   cv::Mat image;               // CV_8UC1 grey (CV_8UC3 BGR also shown); never written after push
   std::uint64_t sequence = 0;  // frame number from the source, increasing
   double timestamp_s = 0;      // source clock, seconds
   std::vector<HoleOverlay> holes;  // holes detected in this very image (may be empty)
+  std::vector<GuideMark> guides;   // what the step expected when it grabbed this image
 };
 
 // Receives frames from a source's own thread. Implementations are thread-safe and return quickly

@@ -23,6 +23,18 @@ struct OperatorRequest {
   std::string instruction;     // one or two sentences for the technician
 };
 
+// What the live image should show besides the holes detected in it, in image pixels (OpenCV
+// convention), predicted by the procedure from the calibration it measures with: where the spindle
+// axis meets the surface (the spindle position of step 1) and where the procedure expects its next
+// target to appear (a datum hole while searching for or centring on it, a plate hole after a
+// direction move, the spindle hole before the sighting). Drawn over the frames grabbed after it.
+struct LiveGuidance {
+  std::optional<Eigen::Vector2d> spindle_px;
+  std::optional<Eigen::Vector2d> target_px;
+  double target_radius_px = 0;  // the expected hole's radius (0: a mark only)
+  std::string target_label;     // "P2 expected"
+};
+
 // Seconds of the steady (monotonic) wall clock since this process first asked.
 inline double WallClockS() {
   static const std::chrono::steady_clock::time_point epoch = std::chrono::steady_clock::now();
@@ -46,6 +58,9 @@ class CellIo {
   virtual Result<double> ReadLaserMm() = 0;
   // Asks the operator to do something and waits until it is done (or refused).
   virtual Status AskOperator(const OperatorRequest& request) = 0;
+  // What the live view draws over the frames grabbed from now on (until the next call); an
+  // empty LiveGuidance clears it. Default: no live view, nothing to do.
+  virtual void ShowGuidance(const LiveGuidance& guidance) { (void)guidance; }
   // The cell's clock, seconds (only differences mean anything): a real cell's measured wall time
   // (steady clock, the default); the virtual cell's modelled time of its moves, images and laser
   // readings (CellClockKind() "modelled").

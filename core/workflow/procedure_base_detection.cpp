@@ -4,6 +4,7 @@
 #include "core/codec/json_codec.h"
 #include "core/common/format.h"
 #include "core/session/measurement_kinds.h"
+#include "core/workflow/live_guidance.h"
 #include "core/workflow/procedure.h"
 #include "core/workflow/procedure_util.h"
 
@@ -159,6 +160,8 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
         !s)
       return s.error();
     commanded = target;
+    io.ShowGuidance(
+        DatumGuidance(cal, target, expected_base, cfg.datum_hole_diameter_mm, m.id + " expected"));
     auto c = detail::CaptureHere(io, det);
     if (!c) return c.error();
     ++m.search_positions;
@@ -197,6 +200,8 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
       return s.error();
     commanded = centred;
     ++m.centring_moves;
+    io.ShowGuidance(
+        DatumGuidance(cal, centred, m.p_base, cfg.datum_hole_diameter_mm, m.id + " centred"));
     auto c = detail::CaptureHere(io, det);
     if (!c) return c.error();
     cap = std::move(*c);
@@ -231,6 +236,8 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
                                        m.id.c_str(), k, captures));
           !s)
         return s.error();
+      io.ShowGuidance(DatumGuidance(cal, commanded, m.p_base, cfg.datum_hole_diameter_mm,
+                                    Format("%s capture %d", m.id.c_str(), k)));
       auto c = detail::CaptureHere(io, det);
       if (!c) return c.error();
       const DetectedHole* again = Nearest(*c, centre);

@@ -2,6 +2,7 @@
 #include "core/codec/json_codec.h"
 #include "core/common/format.h"
 #include "core/session/measurement_kinds.h"
+#include "core/workflow/live_guidance.h"
 #include "core/workflow/procedure.h"
 #include "core/workflow/procedure_util.h"
 #include "core/workflow/step_acceptance.h"
@@ -235,6 +236,23 @@ Result<PositionStepResult> RunPositionCalibration(CellIo& io, const CellConfig& 
   return r;
 }
 
+namespace {
+DirectionCalibrationOptions DirectionOptionsFor(const CellConfig& cfg,
+                                                const PositionStepResult& pos) {
+  DirectionCalibrationOptions o;
+  o.px_per_mm = pos.scale.px_per_mm;
+  o.camera_mount_deg = cfg.camera_mount_deg;
+  o.image_centre_px = cfg.ImageCentre();
+  o.spindle_in_visual_mm = pos.position.spindle_in_visual_mm;
+  o.surface_depth_mm = cfg.safety_height_mm;
+  // The robot's declared scatter per pose: its position sigma and its turn about the TCP (taken
+  // at each hole's place by the calibration).
+  o.robot_sigma_mm = RobotSigmaAtLeverMm(cfg.RobotRepeatabilityMm(), 0, 0);
+  o.robot_orientation_sigma_deg = cfg.robot_orientation_deg;
+  return o;
+}
+}  // namespace
+
 Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig& cfg,
                                                     const PositionStepResult& pos,
                                                     MeasurementSink& sink) {
@@ -242,6 +260,26 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
   DirectionStepResult r;
   const XyzAbc p0 = cfg.plate_calibration_pose;
   int index = 0;
+  double rotation_so_far = 0;  // theta from the moves measured so far (the live view's guess)
+  // What the live view expects: the spindle from step 1 and the hole of `holes` nearest the image
+  // centre.
+  auto PlateGuidance = [&cfg](const PositionStepResult& p, const PixelHoles& holes,
+                              const std::string& when) {
+    LiveGuidance g;
+    g.spindle_px =
+        PixelFromVisual(p.position.spindle_in_visual_mm, cfg.ImageCentre(), p.scale.px_per_mm);
+    std::string id;
+    Eigen::Vector2d px;
+    if (NearestHole(holes, cfg.ImageCentre(), &id, &px)) {
+      g.target_px = px;
+      g.target_label = id + " " + when;
+      double diameter = cfg.plate.hole_diameter_mm;
+      for (const auto& h : cfg.plate.holes)
+        if (h.id == id && h.diameter_mm > 0) diameter = h.diameter_mm;
+      g.target_radius_px = 0.5 * diameter * p.scale.px_per_mm;
+    }
+    return g;
+  };
   auto record = [&](const Capture& c, const PixelHoles& holes, bool after) -> Status {
     session::DirectionCapture rec{index, after, c.base_from_tool, holes};
     auto s = sink.Record(session::Step::kDirectionCalibration, session::kinds::kDirectionImage,
@@ -256,6 +294,8 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
             : Format("direction calibration: back to the start pose after move %d, before move %d",
                      index, index + 1);
     if (auto s = detail::Move(io, p0, back); !s) return s.error();
+    // The plate where step 1 saw it (the same taught pose).
+    io.ShowGuidance(PlateGuidance(pos, pos.identification.holes, "expected"));
     auto before = CapturePlate(io, cfg);
     if (!before) return before.error();
     if (auto s = record(before->first, before->second.holes, false); !s) return s.error();
@@ -266,6 +306,15 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
                    index + 1, m.x(), m.y()));
         !s) {
       return s.error();
+    }
+    // The plate shifted by the move, with the nominal camera mount and the rotation measured so
+    // far (none before the first move).
+    {
+      PixelHoles shifted;
+      for (const auto& [id, px] : before->second.holes)
+        shifted[id] =
+            PixelAfterHeadMove(px, m, pos.scale.px_per_mm, cfg.camera_mount_deg, rotation_so_far);
+      io.ShowGuidance(PlateGuidance(pos, shifted, Format("after move %d", index + 1)));
     }
     auto after = CapturePlate(io, cfg);
     if (!after) return after.error();
@@ -280,17 +329,10 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
     dm.after = after->second.holes;
     r.moves.push_back(dm);
     ++index;
+    if (auto so_far = CalibrateDirection(r.moves, DirectionOptionsFor(cfg, pos)))
+      rotation_so_far = so_far->camera_rotation_deg;
   }
-  DirectionCalibrationOptions o;
-  o.px_per_mm = pos.scale.px_per_mm;
-  o.camera_mount_deg = cfg.camera_mount_deg;
-  o.image_centre_px = cfg.ImageCentre();
-  o.spindle_in_visual_mm = pos.position.spindle_in_visual_mm;
-  o.surface_depth_mm = cfg.safety_height_mm;
-  // The robot's declared scatter per pose: its position sigma and its turn about the TCP (taken
-  // at each hole's place by the calibration).
-  o.robot_sigma_mm = RobotSigmaAtLeverMm(cfg.RobotRepeatabilityMm(), 0, 0);
-  o.robot_orientation_sigma_deg = cfg.robot_orientation_deg;
+  const DirectionCalibrationOptions o = DirectionOptionsFor(cfg, pos);
   // The gates' lever: the holes' distance from the TCP (the spindle offset and the safety height).
   const double lever = std::hypot(pos.position.spindle_in_visual_mm.norm(), cfg.safety_height_mm);
   auto plate_only = CalibrateDirection(r.moves, o);
@@ -322,6 +364,14 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
     const double r_px = 0.5 * cfg.spindle_hole_diameter_mm * pos.scale.px_per_mm;
     det.min_radius_px = 0.7 * r_px;
     det.max_radius_px = 1.3 * r_px;
+    {
+      LiveGuidance g;
+      g.spindle_px = PixelFromVisual(d, cfg.ImageCentre(), pos.scale.px_per_mm);
+      g.target_px = cfg.ImageCentre();  // the sighting puts the camera axis over the hole
+      g.target_radius_px = r_px;
+      g.target_label = "spindle hole expected";
+      io.ShowGuidance(g);
+    }
     auto cap = detail::CaptureHere(io, det);
     if (!cap) return cap.error();
     const Eigen::Vector2d centre = cfg.ImageCentre();

@@ -38,6 +38,7 @@ class VirtualClockCellIo : public CellIo {
   Result<cv::Mat> GrabImage() override { return io_.GrabImage(); }
   Result<double> ReadLaserMm() override { return io_.ReadLaserMm(); }
   Status AskOperator(const OperatorRequest& request) override { return io_.AskOperator(request); }
+  void ShowGuidance(const LiveGuidance& guidance) override { io_.ShowGuidance(guidance); }
   double CellTimeS() override { return cell_.ClockS(); }
   const char* CellClockKind() const override { return "modelled"; }
 

@@ -253,5 +253,39 @@ TEST_CASE("bad frames and source failures show a message instead of crashing") {
   CHECK(view.message().contains("invalid"));
 }
 
+TEST_CASE("a step's marks are drawn where they are expected: the spindle and the next target") {
+  test::App();
+  CameraView view;
+  view.resize(640, 480);
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  CameraFrame f = BlackFrame(160, 120);
+  f.guides.push_back(GuideMark{GuideMark::Kind::kSpindle, QPointF(40, 30), 0, "spindle"});
+  f.guides.push_back(GuideMark{GuideMark::Kind::kTarget, QPointF(120, 90), 5, "P2 expected"});
+  view.showFrame(f);
+  view.setViewTransform({2.0, QPointF(0, 0)});
+  REQUIRE(view.displayedGuides().size() == 2);
+  const QImage shot = view.grab().toImage();
+  test::Dump(shot, "camera_guides");
+  const qreal dpr = shot.devicePixelRatio();
+  auto at = [&](QPointF image_px, QPointF widget_offset) {
+    const QPointF w = view.viewTransform().WidgetFromImage(image_px) + widget_offset;
+    return QColor(shot.pixel(int(w.x() * dpr), int(w.y() * dpr)));
+  };
+  // The spindle's cross arm 15 px right of its centre: orange (red high, blue low).
+  const QColor arm = at(QPointF(40, 30), QPointF(15, 0));
+  CHECK(arm.red() > 200);
+  CHECK(arm.blue() < 80);
+  // The target's circle: radius max(8, 5 px * 2) = 10 px on screen, magenta; its centre cross.
+  const QColor ring = at(QPointF(120, 90), QPointF(0, -10));
+  const QColor centre = at(QPointF(120, 90), QPointF(3, 0));
+  CHECK(ring.red() > 200);
+  CHECK(ring.blue() > 150);
+  CHECK(centre.red() > 200);
+  CHECK(centre.blue() > 150);
+  // Away from both marks the image stays black.
+  CHECK(qGray(at(QPointF(80, 60), QPointF(0, 0)).rgb()) < 30);
+}
+
 }  // namespace
 }  // namespace drillcal::ui

@@ -165,3 +165,35 @@ TEST_CASE_METHOD(WizardWindow,
   WaitUntil([] { return false; }, 1500);
   CHECK(next->displayedFrameCount() == shown);
 }
+
+TEST_CASE_METHOD(WizardWindow,
+                 "during step 2 the live image shows the spindle and where the step expects the "
+                 "plate after each move") {
+  REQUIRE(wizard.controller().setAutoConfirm(true));
+  REQUIRE(StartSession(window, wizard));
+  window.goToStep(WizardStep::kPosition);
+  REQUIRE(ClickAndWait(*wizard.positionPage()));
+  window.goToStep(WizardStep::kDirection);
+  CameraView* view = wizard.directionPage()->cameraView();
+  REQUIRE(view != nullptr);
+  // Between steps the stream's frames carry no step marks (step 1's are gone).
+  REQUIRE(WaitUntil([&] { return view->displayedFrameCount() >= 2; }, 30000));
+  CHECK(view->displayedGuides().empty());
+  // Every frame the view shows during the step, with the marks it carried.
+  std::vector<std::vector<GuideMark>> shown;
+  QObject::connect(view, &CameraView::frameDisplayed, view,
+                   [&](std::uint64_t) { shown.push_back(view->displayedGuides()); });
+  REQUIRE(ClickAndWait(*wizard.directionPage()));
+  int spindle = 0, after_move = 0, sighting = 0;
+  for (const auto& marks : shown) {
+    for (const GuideMark& g : marks) {
+      if (g.kind == GuideMark::Kind::kSpindle) ++spindle;
+      if (g.kind == GuideMark::Kind::kTarget && g.label.contains("after move")) ++after_move;
+      if (g.kind == GuideMark::Kind::kTarget && g.label.contains("spindle hole")) ++sighting;
+    }
+  }
+  INFO("frames shown during step 2: " << shown.size());
+  CHECK(spindle >= 1);
+  CHECK(after_move >= 1);
+  CHECK(sighting >= 1);
+}

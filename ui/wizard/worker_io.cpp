@@ -9,14 +9,15 @@
 
 namespace drillcal::ui {
 
-void StepDisplay::ShowImage(cv::Mat image, std::vector<HoleOverlay> holes,
-                            double timestamp_s) const {
+void StepDisplay::ShowImage(cv::Mat image, std::vector<HoleOverlay> holes, double timestamp_s,
+                            std::vector<GuideMark> guides) const {
   if (frames == nullptr || image.empty()) return;
   CameraFrame f;
   f.image = std::move(image);
   f.sequence = ++*frame_sequence;
   f.timestamp_s = timestamp_s >= 0 ? timestamp_s : QDateTime::currentMSecsSinceEpoch() / 1000.0;
   f.holes = std::move(holes);
+  f.guides = std::move(guides);
   frames->PushFrame(std::move(f));
 }
 
@@ -50,8 +51,20 @@ Status StepIo::MoveTo(const XyzAbc& target, const std::string& why) {
 Result<cv::Mat> StepIo::GrabImage() {
   if (auto s = Check(); !s) return s.error();
   auto r = inner_.GrabImage();
-  if (r) d_.ShowImage(r->clone());  // the step keeps measuring on its own copy
+  if (r) d_.ShowImage(r->clone(), {}, -1, guides_);  // the step measures on its own copy
   return r;
+}
+
+void StepIo::ShowGuidance(const workflow::LiveGuidance& guidance) {
+  guides_.clear();
+  if (guidance.spindle_px)
+    guides_.push_back(GuideMark{GuideMark::Kind::kSpindle,
+                                QPointF(guidance.spindle_px->x(), guidance.spindle_px->y()), 0,
+                                QObject::tr("spindle")});
+  if (guidance.target_px)
+    guides_.push_back(GuideMark{
+        GuideMark::Kind::kTarget, QPointF(guidance.target_px->x(), guidance.target_px->y()),
+        guidance.target_radius_px, QString::fromStdString(guidance.target_label)});
 }
 
 Result<double> StepIo::ReadLaserMm() {

@@ -37,7 +37,8 @@ struct StepDisplay {
   const std::atomic<bool>* cancel = nullptr;
   // Pushes `image` (and its hole overlays) to the live view with the next sequence number; the
   // view keeps `image`, so a caller that goes on using its pixels passes a clone.
-  void ShowImage(cv::Mat image, std::vector<HoleOverlay> holes = {}, double timestamp_s = -1) const;
+  void ShowImage(cv::Mat image, std::vector<HoleOverlay> holes = {}, double timestamp_s = -1,
+                 std::vector<GuideMark> guides = {}) const;
 };
 
 // A step that stopped on the operator's cancel or on the application closing: the robot made no
@@ -83,9 +84,14 @@ class StepIo : public workflow::CellIo {
   Result<cv::Mat> GrabImage() override;
   Result<double> ReadLaserMm() override;
   Status AskOperator(const workflow::OperatorRequest& request) override;
+  // Drawn over every frame this step grabs from now on (the spindle, the expected target).
+  void ShowGuidance(const workflow::LiveGuidance& guidance) override;
+  // A new step starts without the last one's marks.
+  void ClearGuidance() { guides_.clear(); }
 
  private:
   Status Check() const;
+  std::vector<GuideMark> guides_;
   StepDisplay d_;
   workflow::CellIo& inner_;
 };

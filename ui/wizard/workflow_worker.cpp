@@ -215,6 +215,7 @@ void WorkflowWorker::RunStep(session::Step step, const std::function<Status()>& 
       ShowDevice(d);
   }
   io_->step = step;
+  io_->ClearGuidance();
   attempt_.Begin(step, *device_io_);
   if (auto s = run(); !s) return Fail(step, s.error());  // the runner records start and end
 }
