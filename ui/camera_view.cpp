@@ -7,6 +7,7 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QPolygonF>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -365,11 +366,41 @@ void CameraView::drawGuide(QPainter& p, const GuideMark& g) const {
   const QPointF c = transform_.WidgetFromImage(g.centre_px);
   const bool spindle = g.kind == GuideMark::Kind::kSpindle;
   const QColor colour = spindle ? QColor(255, 150, 0) : QColor(255, 80, 220);
-  // Fixed screen sizes (readable at every zoom); the expected hole at its size when larger.
-  const double r = std::max(spindle ? 12.0 : 8.0, g.radius_px * transform_.scale);
-  const double arm = spindle ? 20.0 : 6.0;
   p.save();
   p.setBrush(Qt::NoBrush);
+  // A mark outside the visible image (the spindle is usually some 200 mm beside the camera): an
+  // arrow at the edge pointing at it.
+  const QRectF visible = transform_.WidgetRectOfImage(image_.size())
+                             .intersected(QRectF(rect()))
+                             .adjusted(24, 24, -24, -24);
+  if (!visible.isEmpty() && !visible.contains(c)) {
+    const QPointF o = visible.center();
+    const QPointF d = c - o;
+    const double tx = std::abs(d.x()) > 1e-9 ? (visible.width() / 2) / std::abs(d.x()) : 1e18;
+    const double ty = std::abs(d.y()) > 1e-9 ? (visible.height() / 2) / std::abs(d.y()) : 1e18;
+    const QPointF tip = o + std::min(tx, ty) * d;
+    const double len = std::hypot(d.x(), d.y());
+    const QPointF u = d / len, n(-u.y(), u.x());
+    const QPolygonF arrow({tip, tip - 24 * u + 11 * n, tip - 24 * u - 11 * n});
+    p.setPen(QPen(QColor(0, 0, 0, 160), 3));
+    p.setBrush(colour);
+    p.drawPolygon(arrow);
+    // The label inside the image, behind the arrow (its box centred on the arrow's line).
+    const QString text = tr("%1 (outside the image)").arg(g.label);
+    const double w = p.fontMetrics().horizontalAdvance(text), h = p.fontMetrics().height();
+    const double behind = 30 + std::abs(u.x()) * w / 2 + std::abs(u.y()) * h / 2;
+    const QPointF box = tip - behind * u;
+    QPointF at = box + QPointF(-w / 2, h / 2 - p.fontMetrics().descent());
+    at.setX(std::clamp(at.x(), visible.left(), std::max(visible.left(), visible.right() - w)));
+    at.setY(std::clamp(at.y(), visible.top() + h, std::max(visible.top() + h, visible.bottom())));
+    DrawHaloText(p, at, text, colour);
+    p.restore();
+    return;
+  }
+  // Fixed screen sizes (readable at every zoom). The expected hole's ring is drawn a little
+  // outside the hole's size, so a detection on it (drawn at the hole's edge) leaves it visible.
+  const double r = spindle ? 12.0 : std::max(10.0, 1.3 * g.radius_px * transform_.scale + 6);
+  const double arm = spindle ? 20.0 : 6.0;
   for (int pass = 0; pass < 2; ++pass) {
     QPen pen = pass == 0 ? QPen(QColor(0, 0, 0, 160), 4) : QPen(colour, 2);
     if (!spindle) pen.setStyle(Qt::DashLine);  // expected, not found: dashed

@@ -276,8 +276,9 @@ TEST_CASE("a step's marks are drawn where they are expected: the spindle and the
   const QColor arm = at(QPointF(40, 30), QPointF(15, 0));
   CHECK(arm.red() > 200);
   CHECK(arm.blue() < 80);
-  // The target's circle: radius max(8, 5 px * 2) = 10 px on screen, magenta; its centre cross.
-  const QColor ring = at(QPointF(120, 90), QPointF(0, -10));
+  // The target's ring: radius max(10, 1.3 * 5 px * 2 + 6) = 19 px on screen, magenta; its centre
+  // cross.
+  const QColor ring = at(QPointF(120, 90), QPointF(0, -19));
   const QColor centre = at(QPointF(120, 90), QPointF(3, 0));
   CHECK(ring.red() > 200);
   CHECK(ring.blue() > 150);
@@ -285,6 +286,19 @@ TEST_CASE("a step's marks are drawn where they are expected: the spindle and the
   CHECK(centre.blue() > 150);
   // Away from both marks the image stays black.
   CHECK(qGray(at(QPointF(80, 60), QPointF(0, 0)).rgb()) < 30);
+
+  // A spindle far outside the image: an orange arrow at the image's edge on its side (right).
+  CameraFrame far = BlackFrame(160, 120, 2);
+  far.guides.push_back(GuideMark{GuideMark::Kind::kSpindle, QPointF(5000, 60), 0, "spindle"});
+  view.showFrame(far);
+  const QImage shot2 = view.grab().toImage();
+  test::Dump(shot2, "camera_guide_outside");
+  const QRectF img = view.viewTransform().WidgetRectOfImage(QSize(160, 120));
+  // The arrow's tip sits 24 px inside the image's right edge, on the image's middle row.
+  const QPointF tip(img.right() - 24 - 8, view.viewTransform().WidgetFromImage(QPointF(0, 60)).y());
+  const QColor a = QColor(shot2.pixel(int(tip.x() * dpr), int(tip.y() * dpr)));
+  CHECK(a.red() > 200);
+  CHECK(a.blue() < 80);
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 // view, the stream stops for a step (which grabs its own frames) and comes back after it; the live
 // detector passes on each frame with the holes found in that very frame and never shows an older
 // detection over a step's result.
+#include "core/session/session_reader.h"
 #include "core/vision/render.h"
+#include "core/workflow/session_recording.h"
 #include "tests/ui/ui_test_app.h"
 #include "tests/ui/wizard_test_util.h"
 #include "ui/camera_view.h"
@@ -181,8 +183,13 @@ TEST_CASE_METHOD(WizardWindow,
   CHECK(view->displayedGuides().empty());
   // Every frame the view shows during the step, with the marks it carried.
   std::vector<std::vector<GuideMark>> shown;
-  QObject::connect(view, &CameraView::frameDisplayed, view,
-                   [&](std::uint64_t) { shown.push_back(view->displayedGuides()); });
+  QObject::connect(view, &CameraView::frameDisplayed, view, [&](std::uint64_t) {
+    shown.push_back(view->displayedGuides());
+    // What the technician sees mid-step (DRILLCAL_UI_TEST_DUMP): one of each.
+    const auto& g = view->displayedGuides();
+    if (g.size() == 2 && shown.size() % 3 == 0)
+      Dump(view->grab().toImage(), ("step2_guides_" + std::to_string(shown.size())).c_str());
+  });
   REQUIRE(ClickAndWait(*wizard.directionPage()));
   int spindle = 0, after_move = 0, sighting = 0;
   for (const auto& marks : shown) {
@@ -196,4 +203,12 @@ TEST_CASE_METHOD(WizardWindow,
   CHECK(spindle >= 1);
   CHECK(after_move >= 1);
   CHECK(sighting >= 1);
+  // On the virtual cell the GUI's session keeps the cell's modelled cycle time (what a KR 500
+  // would take), not the wall time of this machine, as `simulate` does.
+  auto all = session::SessionReader::ReadAll(wizard.controller().sessionPath().toStdString());
+  REQUIRE(all.ok());
+  const workflow::SessionTimes times = workflow::StoredSessionTimes(all->audit);
+  CHECK(times.clock == "modelled");
+  REQUIRE(times.steps.count(session::Step::kDirectionCalibration) == 1);
+  CHECK(times.steps.at(session::Step::kDirectionCalibration).duration_s > 1.0);
 }

@@ -60,7 +60,7 @@ void StepIo::ShowGuidance(const workflow::LiveGuidance& guidance) {
   if (guidance.spindle_px)
     guides_.push_back(GuideMark{GuideMark::Kind::kSpindle,
                                 QPointF(guidance.spindle_px->x(), guidance.spindle_px->y()), 0,
-                                QObject::tr("spindle")});
+                                QObject::tr("spindle axis")});
   if (guidance.target_px)
     guides_.push_back(GuideMark{
         GuideMark::Kind::kTarget, QPointF(guidance.target_px->x(), guidance.target_px->y()),

@@ -88,6 +88,9 @@ class StepIo : public workflow::CellIo {
   void ShowGuidance(const workflow::LiveGuidance& guidance) override;
   // A new step starts without the last one's marks.
   void ClearGuidance() { guides_.clear(); }
+  // The devices' clock (the virtual cell's modelled time, a real cell's wall time).
+  double CellTimeS() override { return inner_.CellTimeS(); }
+  const char* CellClockKind() const override { return inner_.CellClockKind(); }
 
  private:
   Status Check() const;

@@ -1,5 +1,6 @@
 #include "ui/wizard/workflow_worker.h"
 
+#include "core/workflow/sim_cell_io.h"
 #include "devices/cell/cell_devices.h"
 #include "devices/cell/device_cell_io.h"
 #include "devices/cell/virtual_cell_host.h"
@@ -72,6 +73,7 @@ void WorkflowWorker::DropDevices() {
   if (live_detector_) live_detector_->SetOptions(std::nullopt);
   connected_ = false;
   io_.reset();  // each refers to the one below it
+  clocked_io_.reset();
   device_io_.reset();
   cell_.reset();  // clients, then the virtual cell's servers
 }
@@ -86,7 +88,14 @@ Status WorkflowWorker::EnsureConnected() {
       cell_->MakeIo([this](const devices::MotionProposal& p,
                            const std::string& why) { return ConfirmMotion(p, why); },
                     [this](const workflow::OperatorRequest& r) { return HandleOperator(r); });
-  io_ = std::make_unique<StepIo>(display(), *device_io_);
+  // The virtual cell's steps run on its modelled clock (the cycle time a real KR 500 would take);
+  // a real cell's on the measured wall time.
+  if (cell_->host() != nullptr)
+    clocked_io_ =
+        std::make_unique<workflow::VirtualClockCellIo>(*device_io_, cell_->host()->cell());
+  io_ = std::make_unique<StepIo>(display(), clocked_io_
+                                                ? static_cast<workflow::CellIo&>(*clocked_io_)
+                                                : static_cast<workflow::CellIo&>(*device_io_));
   // Every device answers once before the operator starts; the strip shows what each answered.
   const devices::ContactReport report = cell_->Contact();
   preflight_notes_.clear();
@@ -216,6 +225,9 @@ void WorkflowWorker::RunStep(session::Step step, const std::function<Status()>& 
   }
   io_->step = step;
   io_->ClearGuidance();
+  // The session stamps this step's measurements and times with the cell's clock.
+  session_->runner().sink().UseClock(
+      [this] { return io_ ? io_->CellTimeS() : workflow::WallClockS(); }, io_->CellClockKind());
   attempt_.Begin(step, *device_io_);
   if (auto s = run(); !s) return Fail(step, s.error());  // the runner records start and end
 }

@@ -23,6 +23,10 @@
 #include <memory>
 #include <optional>
 
+namespace drillcal::workflow {
+class VirtualClockCellIo;
+}  // namespace drillcal::workflow
+
 namespace drillcal::devices {
 class Camera;
 class CellDevices;
@@ -145,6 +149,7 @@ class WorkflowWorker : public QObject {
   bool virtual_cell_ = true;
   std::unique_ptr<devices::CellDevices> cell_;  // the devices (null until connected)
   std::unique_ptr<devices::DeviceCellIo> device_io_;
+  std::unique_ptr<workflow::VirtualClockCellIo> clocked_io_;  // the virtual cell's clock (or null)
   std::unique_ptr<StepIo> io_;
   std::unique_ptr<ProgressSink> progress_sink_;
   bool connected_ = false;
