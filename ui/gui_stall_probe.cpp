@@ -2,8 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace drillcal::ui {
+
+namespace {
+QByteArray& CurrentCallName() {
+  static QByteArray name;
+  return name;
+}
+}  // namespace
+
+void NoteGuiCallName(const QByteArray& name) { CurrentCallName() = name; }
+
+QByteArray TakeGuiCallName() {
+  QByteArray name;
+  std::swap(name, CurrentCallName());
+  return name;
+}
 
 QString StallReport::Text() const {
   return QStringLiteral(

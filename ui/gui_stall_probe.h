@@ -5,6 +5,7 @@
 // stall (0 when on time). Anything that blocks the GUI thread - a slow paint, a 3D render, a
 // synchronous file or device call - shows up as a stall as long as the block. Used by
 // `drillcal --stall-report` over a whole virtual-cell session (docs/GUI.md, "Responsiveness").
+#include <QByteArray>
 #include <QElapsedTimer>
 #include <QObject>
 #include <QString>
@@ -29,6 +30,12 @@ struct StallReport {
 
 // The percentiles of `stalls_ms` measured over `seconds`.
 StallReport SummariseStalls(std::vector<double> stalls_ms, double seconds);
+
+// The signal a queued call from the workflow worker emits in the GUI thread now ("baseDone"), so
+// the stall report can name a slow call (a MetaCall event says only whom it was for). GUI thread
+// only; TakeGuiCallName clears it.
+void NoteGuiCallName(const QByteArray& name);
+QByteArray TakeGuiCallName();
 
 class GuiStallProbe : public QObject {
  public:

@@ -129,21 +129,30 @@ class TimedApplication : public QApplication {
     if (!timing || QThread::currentThread() != thread())
       return QApplication::notify(receiver, event);
     const int type = event->type();  // the event may be deleted while delivered
+    // And so may the receiver (a single-shot timer deletes itself): what names it is read before.
+    const char* class_name = receiver ? receiver->metaObject()->className() : "?";
+    const QString object_name = receiver ? receiver->objectName() : QString();
     ++depth_;
+    if (depth_ == 1) (void)drillcal::ui::TakeGuiCallName();
     const Clock::time_point t0 = Clock::now();
     const bool r = QApplication::notify(receiver, event);
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     --depth_;
-    if (depth_ == 0 && ms > 16.0) slow.push_back({ms, Describe(receiver, type)});
+    if (depth_ == 0) {
+      const QByteArray call = drillcal::ui::TakeGuiCallName();  // a worker's signal, if one ran
+      if (ms > 16.0)
+        slow.push_back({ms, Describe(class_name, object_name, type) +
+                                (call.isEmpty() ? QString() : " " + QString::fromLatin1(call))});
+    }
     if (type == QEvent::Paint && ms > 4.0 && receiver)
-      paints.push_back({ms, QString::fromLatin1(receiver->metaObject()->className()) + " Paint"});
+      paints.push_back({ms, QString::fromLatin1(class_name) + " Paint"});
     return r;
   }
 
  private:
-  static QString Describe(QObject* receiver, int type) {
-    QString name = receiver ? QString::fromLatin1(receiver->metaObject()->className()) : "?";
-    if (receiver && !receiver->objectName().isEmpty()) name += "#" + receiver->objectName();
+  static QString Describe(const char* class_name, const QString& object_name, int type) {
+    QString name = QString::fromLatin1(class_name);
+    if (!object_name.isEmpty()) name += "#" + object_name;
     const char* event_name = QMetaEnum::fromType<QEvent::Type>().valueToKey(type);
     return name + " " + (event_name ? QString::fromLatin1(event_name) : QString::number(type));
   }

@@ -34,7 +34,11 @@ TEST_CASE("The base page shows the plan the core predicts, and its options") {
 
   BaseDetectionPage page;
   CHECK(page.planText().contains("steps 1-3"));
+  const QString before = page.planText();
   page.setPlanInputs(cfg, run->head);
+  // Not predicted in the GUI thread: nothing changes until the background prediction reports.
+  CHECK(page.planText() == before);
+  REQUIRE(page.waitForPlan());
   CHECK(page.planRepeatsBox()->value() == 1);
   auto want = workflow::PredictBasePlanOptions(cfg, run->head, 1);
   REQUIRE(want.ok());
@@ -52,6 +56,7 @@ TEST_CASE("The base page shows the plan the core predicts, and its options") {
 
   // Another number of captures: the prediction for it, said to be a comparison.
   page.planRepeatsBox()->setValue(3);
+  REQUIRE(page.waitForPlan());
   auto three = workflow::PredictBasePlanOptions(cfg, run->head, 3);
   REQUIRE(three.ok());
   CHECK(page.planText().contains(QString::number(three->chosen.worst_radius99_mm, 'f', 4)));
@@ -61,11 +66,13 @@ TEST_CASE("The base page shows the plan the core predicts, and its options") {
   workflow::CellConfig loose = cfg;
   loose.program_hole_tolerance_mm = 1.0;
   page.setPlanInputs(loose, run->head);
+  REQUIRE(page.waitForPlan());
   CHECK(page.planText().contains(green));
   CHECK(page.planText().contains("meets the tolerance"));
   workflow::CellConfig tight = cfg;
   tight.program_hole_tolerance_mm = 0.005;
   page.setPlanInputs(tight, run->head);
+  REQUIRE(page.waitForPlan());
   CHECK(page.planText().contains(amber));
   CHECK(page.planText().contains("No number of captures up to 10"));
 }
@@ -92,6 +99,7 @@ TEST_CASE("The plan panel reads its inputs from a session file") {
   BaseDetectionPage page;
   CHECK_FALSE(page.loadPlanFromSession(QStringLiteral("/nonexistent/x.drillcal")));
   REQUIRE(page.loadPlanFromSession(QString::fromStdString(path)));
+  REQUIRE(page.waitForPlan());
   CHECK(page.planRepeatsBox()->value() == 2);
   CHECK(page.planText().contains("2 capture(s) per hole"));
   CHECK(page.planText().contains("(8 captures)"));

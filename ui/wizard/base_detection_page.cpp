@@ -8,6 +8,8 @@
 #include "ui/wizard/page_util.h"
 
 #include <QButtonGroup>
+#include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QInputDialog>
@@ -21,6 +23,7 @@
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -249,6 +252,8 @@ BaseDetectionPage::BaseDetectionPage(QWidget* parent)
   left->addLayout(choice);
   auto* plan_row = new QHBoxLayout;
   plan_row->addWidget(new QLabel(tr("Plan: captures per hole"), this));
+  plan_watcher_ = new QFutureWatcher<PlanPrediction>(this);
+  connect(plan_watcher_, &QFutureWatcherBase::finished, this, &BaseDetectionPage::planPredicted);
   plan_repeats_ = new QSpinBox(this);
   plan_repeats_->setObjectName(QStringLiteral("PlanRepeats"));
   plan_repeats_->setRange(1, workflow::kMaxRepeatsPerHole);
@@ -383,7 +388,7 @@ QString BaseDetectionPage::comparisonText() const { return comparison_->text(); 
 void BaseDetectionPage::setPlanInputs(const workflow::CellConfig& cfg,
                                       const HeadCalibration& head) {
   // Every snapshot brings the inputs again: predict only when they changed (the prediction draws
-  // 20 000 samples per option in the GUI thread).
+  // 20 000 samples per option, in a background thread).
   if (plan_cfg_ && plan_head_ &&
       workflow::CellConfigToJson(*plan_cfg_) == workflow::CellConfigToJson(cfg) &&
       codec::ToJson(*plan_head_) == codec::ToJson(head))
@@ -411,12 +416,48 @@ QString BaseDetectionPage::planText() const { return plan_html_; }
 
 void BaseDetectionPage::updatePlan() {
   if (!plan_cfg_ || !plan_head_) return;
-  auto o = workflow::PredictBasePlanOptions(*plan_cfg_, *plan_head_, plan_repeats_->value(),
-                                            workflow::PrimaryMethod(choice()));
-  plan_html_ =
-      o ? PlanHtml(*o, plan_cfg_->repeats_per_hole, plan_cfg_->RobotRepeatabilityMm())
-        : tr("<i>Plan: %1</i>").arg(QString::fromStdString(o.error().message).toHtmlEscaped());
+  if (plan_watcher_->isRunning()) {  // predicted again with the newest inputs when it is done
+    plan_again_ = true;
+    return;
+  }
+  plan_again_ = false;
+  const workflow::CellConfig cfg = *plan_cfg_;
+  const HeadCalibration head = *plan_head_;
+  const int repeats = plan_repeats_->value();
+  const BaseMethod method = workflow::PrimaryMethod(choice());
+  plan_watcher_->setFuture(QtConcurrent::run([cfg, head, repeats, method] {
+    PlanPrediction p;
+    p.file_repeats = cfg.repeats_per_hole;
+    p.robot_repeatability_mm = cfg.RobotRepeatabilityMm();
+    auto o = workflow::PredictBasePlanOptions(cfg, head, repeats, method);
+    if (o)
+      p.options = std::move(*o);
+    else
+      p.error = QString::fromStdString(o.error().message);
+    return p;
+  }));
+}
+
+void BaseDetectionPage::planPredicted() {
+  if (plan_again_) {  // the inputs changed meanwhile: this prediction is already out of date
+    updatePlan();
+    return;
+  }
+  const PlanPrediction p = plan_watcher_->result();
+  plan_html_ = p.options ? PlanHtml(*p.options, p.file_repeats, p.robot_repeatability_mm)
+                         : tr("<i>Plan: %1</i>").arg(p.error.toHtmlEscaped());
   if (!outcome_) left_panel_->setText(tr("<i>No frame yet.</i><p>%1</p>").arg(plan_html_));
+}
+
+bool BaseDetectionPage::waitForPlan(int timeout_ms) {
+  QElapsedTimer t;
+  t.start();
+  while (plan_watcher_->isRunning() || plan_again_) {
+    if (t.elapsed() > timeout_ms) return false;
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  }
+  QCoreApplication::processEvents();  // the finished signal of the last one
+  return !plan_watcher_->isRunning() && !plan_again_;
 }
 
 void BaseDetectionPage::updateEditButtons() {

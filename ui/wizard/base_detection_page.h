@@ -7,6 +7,8 @@
 #include "ui/wizard/step_page.h"
 #include "ui/wizard/workflow_types.h"
 
+#include <QFutureWatcher>
+
 #include <functional>
 #include <optional>
 
@@ -65,6 +67,9 @@ class BaseDetectionPage : public StepPage {
   bool loadPlanFromSession(const QString& path);
   QString planText() const;
   QSpinBox* planRepeatsBox() const { return plan_repeats_; }
+  // The prediction runs off the GUI thread (20 000 draws per option): true once the plan shown is
+  // the one for the current inputs, processing events for at most `timeout_ms` (tests).
+  bool waitForPlan(int timeout_ms = 60000);
 
  signals:
   void holeEditRequested(const drillcal::ui::HoleEdit& edit);
@@ -72,6 +77,7 @@ class BaseDetectionPage : public StepPage {
  private:
   void requestEdit(HoleEdit::Kind kind);
   void updatePlan();
+  void planPredicted();
   void updateEditButtons();
   QString selectedHole() const;
 
@@ -91,6 +97,15 @@ class BaseDetectionPage : public StepPage {
   QSpinBox* plan_repeats_ = nullptr;
   std::optional<workflow::CellConfig> plan_cfg_;
   std::optional<HeadCalibration> plan_head_;
+  // What the background prediction returns (QFuture needs a default-constructible value).
+  struct PlanPrediction {
+    std::optional<workflow::BasePlanOptions> options;
+    QString error;
+    int file_repeats = 1;
+    double robot_repeatability_mm = 0;
+  };
+  QFutureWatcher<PlanPrediction>* plan_watcher_ = nullptr;
+  bool plan_again_ = false;  // the inputs changed while a prediction ran
   ReasonAsker ask_reason_;
   std::optional<BaseOutcome> outcome_;
   double last_laser_mm_ = 0;

@@ -9,11 +9,13 @@
 #include "core/workflow/step_attempt.h"
 #include "ui/app_settings.h"
 #include "ui/frame_source.h"
+#include "ui/gui_stall_probe.h"
 #include "ui/session_request.h"
 #include "ui/wizard/live_detector.h"
 #include "ui/wizard/worker_io.h"
 #include "ui/wizard/workflow_types.h"
 
+#include <QMetaMethod>
 #include <QObject>
 #include <QTimer>
 
@@ -113,7 +115,10 @@ class WorkflowWorker : public QObject {
   // Emits the controller's `signal` with copies of `args` in the GUI thread.
   template <typename... Params, typename... Args>
   void Emit(void (WorkflowController::*signal)(Params...), Args... args) {
-    Post([signal, args...](WorkflowController& c) { (c.*signal)(args...); });
+    Post([signal, args...](WorkflowController& c) {
+      NoteGuiCallName(QMetaMethod::fromSignal(signal).name());  // for the stall report
+      (c.*signal)(args...);
+    });
   }
   static QString Text(const Error& e) { return QString::fromStdString(e.message); }
   // A step's result announced with `done` (or its error, for Fail), after the session's new state:
