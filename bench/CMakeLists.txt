@@ -42,6 +42,17 @@ if(DRILLCAL_BUILD_TESTS)
   set_tests_properties(bench/plan_coverage PROPERTIES TIMEOUT 600)
 endif()
 
+add_executable(bench_zones bench_zones.cpp)
+target_link_libraries(bench_zones PRIVATE drillcal_core)
+target_include_directories(bench_zones PRIVATE ${PROJECT_SOURCE_DIR})
+drillcal_set_warnings(bench_zones)
+if(DRILLCAL_BUILD_TESTS)
+  # Smoke run of the zones table (docs/UNCERTAINTY.md, "Zones"): 3 seeds of the bent 3 m part;
+  # the zones' median worst hole must beat the one rigid frame's.
+  add_test(NAME bench/zones_smoke COMMAND bench_zones --seeds 3 --check)
+  set_tests_properties(bench/zones_smoke PROPERTIES TIMEOUT 300)
+endif()
+
 if(TARGET drillcal_devices)
   # Frames per second a live view with detection overlay receives from each camera source, and
   # the detector's time against HoughCircles on the same frames (docs/DEVICES.md, "Live

@@ -72,6 +72,13 @@ Status PhysicalCellConfig::Validate() const {
         std::isfinite(part.delta_t_k) && std::abs(part.delta_t_k) < 100 &&
         std::isfinite(part.alpha_per_k) && std::abs(part.alpha_per_k) < 1e-3))
     return Bad("tolerances, temperature or expansion coefficient out of range");
+  const PartBending& bend = part.bending;
+  if (!(std::isfinite(bend.sag_mm) && std::abs(bend.sag_mm) <= 50 && bend.length_mm >= 100 &&
+        bend.length_mm <= 50000 && std::isfinite(bend.direction_deg) &&
+        std::isfinite(bend.centre_x_mm)))
+    return Bad(
+        "the part's bending: |sag_mm| <= 50, length_mm 100..50000, finite direction "
+        "and centre");
   if (!(imaging.noise_grey >= 0 && imaging.blur_sigma_px >= 0 && imaging.gradient >= 0 &&
         imaging.gradient < 0.9))
     return Bad("imaging noise, blur or gradient out of range");
@@ -94,9 +101,11 @@ PhysicalCell::PhysicalCell(PhysicalCellConfig config)
                             config_.plate.spindle_hole_diameter_mm});
   const double scale = 1 + config_.part.alpha_per_k * config_.part.delta_t_k;
   const double sd = 0.5 * config_.part.tolerance_mm;
-  for (const auto& h : config_.part.datum_holes)
-    datum_as_made_.push_back(scale * h.nominal_mm +
-                             sd * Eigen::Vector3d(g(made), g(made), g(made)));
+  for (const auto& h : config_.part.datum_holes) {
+    const Eigen::Vector3d warm = scale * h.nominal_mm;
+    datum_as_made_.push_back(Bent(warm) + sd * Eigen::Vector3d(g(made), g(made), g(made)));
+    datum_normal_.push_back(BentTurn(warm) * h.normal);
+  }
 
   // The absolute-accuracy field: per component three plane waves, each at most a third of the
   // component's bound A / sqrt(3), so |dp| <= A everywhere.
@@ -138,6 +147,39 @@ PhysicalCell::PhysicalCell(PhysicalCellConfig config)
   reported_ = taught_plate_pose_;
   reported_.z += 200.0;  // start above the plate, clear of everything
   physical_ = PhysicalFromCommanded(reported_);
+}
+
+// The arc: radius R = L^2 / (8 s) (a chord L with sagitta s), centre of curvature R along the
+// bending direction d from the chord's middle. A point at arc length u = x - x0 along the surface
+// and at w = p.d off it lands at angle u / R on the arc of radius R - w; the component across
+// (along x cross d) is kept.
+Eigen::Vector3d PhysicalCell::Bent(const Eigen::Vector3d& p) const {
+  const PartBending& b = config_.part.bending;
+  if (b.sag_mm == 0.0) return p;
+  const double r = b.length_mm * b.length_mm / (8.0 * b.sag_mm);
+  const double phi = DegToRad(b.direction_deg);
+  const Eigen::Vector3d d(0.0, std::sin(phi), std::cos(phi));
+  const Eigen::Vector3d e = Eigen::Vector3d::UnitX().cross(d);
+  const double u = p.x() - b.centre_x_mm, w = p.dot(d), across = p.dot(e);
+  const double t = u / r;
+  return (b.centre_x_mm + (r - w) * std::sin(t)) * Eigen::Vector3d::UnitX() +
+         (r - (r - w) * std::cos(t)) * d + across * e;
+}
+
+Eigen::Matrix3d PhysicalCell::BentTurn(const Eigen::Vector3d& p) const {
+  const PartBending& b = config_.part.bending;
+  if (b.sag_mm == 0.0) return Eigen::Matrix3d::Identity();
+  const double r = b.length_mm * b.length_mm / (8.0 * b.sag_mm);
+  const double phi = DegToRad(b.direction_deg);
+  const Eigen::Vector3d d(0.0, std::sin(phi), std::cos(phi));
+  const Eigen::Vector3d e = Eigen::Vector3d::UnitX().cross(d);
+  const double t = (p.x() - b.centre_x_mm) / r;
+  // x turns into the arc's tangent, d into the arc's inward normal, e stays.
+  Eigen::Matrix3d from, to;
+  from << Eigen::Vector3d::UnitX(), d, e;
+  to << std::cos(t) * Eigen::Vector3d::UnitX() + std::sin(t) * d,
+      -std::sin(t) * Eigen::Vector3d::UnitX() + std::cos(t) * d, e;
+  return to * from.transpose();
 }
 
 double PhysicalCell::Field(const std::vector<Wave>& w, const Eigen::Vector3d& p) {
@@ -211,7 +253,7 @@ std::vector<Eigen::Vector3d> PhysicalCell::TrueProgramHolesInBase() const {
   const Rigid3 a = ActualPartFromWorkpiece();
   const double scale = 1 + config_.part.alpha_per_k * config_.part.delta_t_k;
   std::vector<Eigen::Vector3d> out;
-  for (const auto& p : config_.part.program_holes) out.push_back(a * (scale * p));
+  for (const auto& p : config_.part.program_holes) out.push_back(a * Bent(scale * p));
   return out;
 }
 
@@ -228,7 +270,7 @@ std::vector<PhysicalCell::Circle> PhysicalCell::Circles() const {
                    0.5 * h.diameter_mm});
   const Rigid3 part = ActualPartFromWorkpiece();
   for (size_t i = 0; i < datum_as_made_.size(); ++i) {
-    out.push_back({part * datum_as_made_[i], part.linear() * config_.part.datum_holes[i].normal,
+    out.push_back({part * datum_as_made_[i], part.linear() * datum_normal_[i],
                    0.5 * config_.part.datum_hole_diameter_mm});
   }
   return out;
@@ -368,7 +410,7 @@ Result<double> PhysicalCell::ReadLaserMm() {
   }
   if (k_near >= 0) {
     const Eigen::Vector3d c = part * datum_as_made_[k_near];
-    hit(c, part.linear() * config_.part.datum_holes[k_near].normal, c, 200.0);
+    hit(c, part.linear() * datum_normal_[k_near], c, 200.0);
   }
   if (!std::isfinite(best))
     return MakeError(ErrorCode::kDevice,

@@ -72,6 +72,19 @@ struct PartHoleTruth {
   Eigen::Vector3d normal{0, 0, 1};                       // into the part
 };
 
+// A smooth bending of a long part (a wing skin metres long): its surface (taken as the neutral
+// surface of a thin skin, so lengths along it are kept) bent onto a circular arc along the part's
+// x axis. The ends of a chord of `length_mm` centred at x = `centre_x_mm` stand `sag_mm` off the
+// straight line through its middle, towards `direction_deg` (about workpiece x, from +z towards
+// +y: 0 = a bow along the normal, 90 = in the part's plane); sections across x stay straight and
+// turn with the arc. 0 = a rigid part.
+struct PartBending {
+  double sag_mm = 0.0;
+  double length_mm = 3000.0;
+  double direction_deg = 0.0;
+  double centre_x_mm = 0.0;
+};
+
 struct PhysicalPart {
   XyzAbc nominal_base{1650.0, 250.0, 520.0, 0.0, 180.0, 0.0};        // where the program assumes it
   XyzAbc installation_error{12.0, -5.0, -12.0, -0.3, -0.05, -0.01};  // actual = nominal * error
@@ -81,6 +94,7 @@ struct PhysicalPart {
   double tolerance_mm = 0.0;     // datum hole position tolerance (+/-, = 2 sigma per axis)
   double delta_t_k = 0.0;        // part temperature above 20 degC
   double alpha_per_k = 23.1e-6;  // thermal expansion (aluminium)
+  PartBending bending;           // how the part really lies bent (workpiece frame)
 };
 
 struct PhysicalImaging {
@@ -156,10 +170,15 @@ class PhysicalCell {
   std::vector<Circle> Circles() const;
   Rigid3 ActualPartFromWorkpiece() const;
   static double Field(const std::vector<Wave>& w, const Eigen::Vector3d& p);
+  // A point of the straight part (workpiece frame) where the bent part has it, and the turn of
+  // its neighbourhood (for the surface normal).
+  Eigen::Vector3d Bent(const Eigen::Vector3d& p) const;
+  Eigen::Matrix3d BentTurn(const Eigen::Vector3d& p) const;
 
   PhysicalCellConfig config_;
   std::vector<PlateHoleTruth> plate_as_made_;
-  std::vector<Eigen::Vector3d> datum_as_made_;  // workpiece frame, warm, with tolerance
+  std::vector<Eigen::Vector3d> datum_as_made_;  // workpiece frame, warm, bent, with tolerance
+  std::vector<Eigen::Vector3d> datum_normal_;   // their surface normals (workpiece, bent)
   std::vector<Wave> abs_pos_[3], abs_rot_[3];
   XyzAbc taught_plate_pose_;
   mutable std::mutex mu_;

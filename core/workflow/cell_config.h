@@ -7,6 +7,7 @@
 #include "core/geometry/pose.h"
 #include "core/model/measurement_model.h"
 #include "core/vision/hole_detector.h"
+#include "core/workflow/compensation_zone.h"
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -86,6 +87,8 @@ struct CellConfig {
   double program_hole_tolerance_mm = 0.1;
   double normal_probe_offset_mm =
       40.0;  // radius of the 8 laser probes around P1 for its surface normal
+  // Local compensation zones (docs/CELL_CONFIG.md, "Zones"); empty: one frame for the whole part.
+  std::vector<CompensationZone> zones;
   // Per-axis uncertainty of a datum hole, used only when the head calibration carries no
   // uncertainty (one stored before the budget existed); otherwise the budget gives it.
   double hole_sigma_mm = 0.01;

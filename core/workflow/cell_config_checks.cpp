@@ -5,6 +5,7 @@
 #include "core/workflow/cell_config.h"
 #include "core/workflow/json_positions.h"
 #include "core/workflow/procedure.h"
+#include "core/workflow/zones.h"
 
 #include <cmath>
 #include <functional>
@@ -180,6 +181,7 @@ void CheckStructure(const CellConfig& c, Collector& p) {
     p.Add("clearance_height_mm", "must be positive, is " + G(c.clearance_height_mm));
   for (std::size_t i = 0; i < c.via_poses.size(); ++i)
     pose_finite(JsonElementPath("via_poses", i), c.via_poses[i]);
+  for (auto& z : CheckZones(c)) p.Add(std::move(z.path), std::move(z.message));
 }
 
 // `value` at most `hi` (a plausibility bound of a cell file; the lower bound is structural).

@@ -97,6 +97,20 @@ nlohmann::json CellConfigToJson(const CellConfig& c) {
     out["robot_abs_gradient_mm_per_m"] = c.robot_abs_gradient_mm_per_m;
   if (c.part_delta_t_k != 0) out["part_delta_t_k"] = c.part_delta_t_k;
   if (c.part_alpha_per_k != 0) out["part_alpha_per_k"] = c.part_alpha_per_k;
+  // Written only when there are zones: a single-frame configuration stays as it was.
+  if (!c.zones.empty()) {
+    json zones = json::array();
+    for (const CompensationZone& z : c.zones) {
+      json jz = {{"name", z.name},
+                 {"base_index", z.base_index},
+                 {"datum_holes", z.datum_hole_ids},
+                 {"program_holes", z.program_holes},
+                 {"method", BaseMethodName(z.method)}};
+      if (z.nominal_base) jz["nominal_base"] = codec::ToJson(*z.nominal_base);
+      zones.push_back(jz);
+    }
+    out["zones"] = zones;
+  }
   return out;
 }
 
@@ -193,6 +207,16 @@ const KeySpec kKeys[] = {
      "the datum holes' position tolerance on the part (+/-, 2 sigma), mm"},
     {"part_delta_t_k", Need::kOptional, "the part's temperature above 20 degC, K"},
     {"part_alpha_per_k", Need::kOptional, "the part's linear expansion coefficient, 1/K"},
+    {"zones", Need::kOptional,
+     "the part's local compensation zones [{name, base_index, datum_holes, program_holes}, ...]"},
+    {"zones[].name", Need::kAlways, "the zone's name"},
+    {"zones[].base_index", Need::kAlways, "n of the zone's BASE_DATA[n], 1..32"},
+    {"zones[].datum_holes", Need::kAlways, "the ids of the zone's datum holes [\"P1\", ...]"},
+    {"zones[].program_holes", Need::kAlways,
+     "the zone's program holes as indices into program_holes [0, 1, ...]"},
+    {"zones[].method", Need::kOptional, "\"lsq\", \"direct\" or \"two-hole\": the zone's frame"},
+    {"zones[].nominal_base", Need::kOptional,
+     "the zone's programmed base {x, y, z, a, b, c} (robot base, mm/deg)", true},
     {"detector", Need::kOptional, "the hole detector's settings"},
     {"detector.min_radius_px", Need::kOptional, "smallest hole radius, px"},
     {"detector.max_radius_px", Need::kOptional, "largest hole radius, px"},
@@ -493,6 +517,37 @@ void DecodePlate(Decoder& d, const json& j, const std::string& path, PlateDefini
          [&](const json& v, const std::string& p) { d.Number(v, p, plate.spacing_tolerance_mm); });
 }
 
+bool DecodeZone(Decoder& d, const json& j, const std::string& path, CompensationZone& z) {
+  const std::size_t before = d.count();
+  Fields f(d, j, path);
+  f.Read("name", [&](const json& v, const std::string& p) { d.String(v, p, z.name); });
+  f.Read("base_index", [&](const json& v, const std::string& p) { d.Integer(v, p, z.base_index); });
+  f.Read("datum_holes", [&](const json& v, const std::string& p) {
+    List(d, v, p, z.datum_hole_ids, [&](const json& e, const std::string& ep, std::string& id) {
+      return d.String(e, ep, id);
+    });
+  });
+  f.Read("program_holes", [&](const json& v, const std::string& p) {
+    List(d, v, p, z.program_holes,
+         [&](const json& e, const std::string& ep, int& i) { return d.Integer(e, ep, i); });
+  });
+  f.Read("method", [&](const json& v, const std::string& p) {
+    std::string s;
+    if (!d.String(v, p, s)) return;
+    auto m = ParseBaseMethod(s);
+    if (!m) {
+      d.Add(p, "must be \"lsq\", \"direct\" or \"two-hole\", is \"" + s + "\"");
+    } else {
+      z.method = *m;
+    }
+  });
+  f.Read("nominal_base", [&](const json& v, const std::string& p) {
+    XyzAbc b;
+    if (d.Pose(v, p, b)) z.nominal_base = b;
+  });
+  return f.ok() && d.count() == before;
+}
+
 void DecodeDetector(Decoder& d, const json& j, const std::string& path, HoleDetectorOptions& o) {
   Fields f(d, j, path);
   const auto num = [&](const char* key, double& out) {
@@ -630,6 +685,11 @@ bool DecodeTop(Decoder& d, const json& j, CellConfig& c) {
     num("datum_hole_tolerance_mm", c.datum_hole_tolerance_mm);
     num("part_delta_t_k", c.part_delta_t_k);
     num("part_alpha_per_k", c.part_alpha_per_k);
+    f.Read("zones", [&](const json& v, const std::string& p) {
+      List(d, v, p, c.zones, [&](const json& e, const std::string& ep, CompensationZone& z) {
+        return DecodeZone(d, e, ep, z);
+      });
+    });
     f.Read("detector",
            [&](const json& v, const std::string& p) { DecodeDetector(d, v, p, c.detector); });
     f.Read("limits", [&](const json& v, const std::string& p) { DecodeLimits(d, v, p, c.limits); });

@@ -85,6 +85,7 @@ Result<physcell::PhysicalCellConfig> PhysicalCellConfigFromScene(const sim::Virt
   p.part.tolerance_mm = e.part_tolerance_mm;
   p.part.delta_t_k = e.delta_t_k;
   p.part.alpha_per_k = e.alpha_per_k;
+  p.part.bending = e.bending;
 
   p.imaging.noise_grey = v.noise.image_noise_grey;
   p.imaging.blur_sigma_px = v.noise.blur_sigma_px;

@@ -36,8 +36,9 @@ struct PhysicalEffects {
   double abs_position_mm = 0;            // robot absolute accuracy, bound of |dp|
   double abs_orientation_deg = 0;        // bound of the turn
   double abs_wavelength_mm = 2500;
-  double teach_sigma_mm = 0;  // the plate pose's teach error, 1 sigma per axis
-  double laser_scale = 1.0;   // reading per mm of beam length
+  double teach_sigma_mm = 0;      // the plate pose's teach error, 1 sigma per axis
+  double laser_scale = 1.0;       // reading per mm of beam length
+  physcell::PartBending bending;  // the part bent along its length (none: rigid)
 };
 
 // The scene's head, plate, part and robot described physically (where the optical centre, the

@@ -84,6 +84,8 @@ Status SessionRunner::RunLaser(CellIo& io, MeasurementSink* measurements) {
 
 Result<BaseRun> SessionRunner::RunBase(CellIo& io, BaseChoice choice,
                                        MeasurementSink* measurements) {
+  if (auto s = state_.CanRun(Step::kBaseDetection); !s) return s.error();
+  if (auto s = GateBaseDetection(writer_, who_, head_override_); !s) return s.error();
   if (auto s = Begin(Step::kBaseDetection); !s) return s.error();
   const HeadCalibration head = *state_.Head();  // CanRun checked steps 1-3
   const CellConfig cfg = state_.BaseConfig(choice);

@@ -10,6 +10,7 @@
 #include "core/session/session_writer.h"
 #include "core/workflow/calibration_session.h"
 #include "core/workflow/cell_io.h"
+#include "core/workflow/head_check_gate.h"
 #include "core/workflow/procedure.h"
 #include "core/workflow/session_recording.h"
 
@@ -40,6 +41,9 @@ class SessionRunner {
   // Laser calibration, then laser zero (two session steps, one operator step).
   Status RunLaser(CellIo& io, MeasurementSink* measurements = nullptr);
   Result<BaseRun> RunBase(CellIo& io, BaseChoice choice, MeasurementSink* measurements = nullptr);
+  // RunBase starts only past the head-check gate (GateBaseDetection); an engineer's override
+  // (audited) lets the following runs start although a head check refuses them.
+  void OverrideHeadCheck(std::optional<HeadCheckOverride> o) { head_override_ = std::move(o); }
 
   // Re-solves of a stored base run (the technician's recovery in step 4). Each stores a new run
   // derived from run `run` - its frames by every method, the observations it used as inputs, the
@@ -74,6 +78,7 @@ class SessionRunner {
   std::string who_;
   std::unique_ptr<SessionSink> session_sink_;
   NullSink null_sink_;
+  std::optional<HeadCheckOverride> head_override_;
 };
 
 // A whole new session measured with `cfg` (SessionRunner::RunAll), recorded into `writer` by

@@ -23,3 +23,8 @@ if(TARGET drillcal_devices)
   drillcal_add_test(NAME app/cli_devices SOURCES cli_devices_test.cpp LINK drillcal_devices TIMEOUT 180)
   add_dependencies(test_app_cli_devices drillcal-cli)
 endif()
+if(TARGET drillcal_devices)
+  # drillcal-cli headcheck on the virtual cell and against an unreachable real cell.
+  drillcal_add_test(NAME app/cli_headcheck SOURCES cli_headcheck_test.cpp LINK drillcal_core nlohmann_json::nlohmann_json TIMEOUT 300)
+  add_dependencies(test_app_cli_headcheck drillcal-cli)
+endif()

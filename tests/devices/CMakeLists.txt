@@ -9,6 +9,8 @@ drillcal_add_test(NAME devices/clients
                   SOURCES kvp_client_test.cpp kuka_robot_test.cpp keyence_laser_test.cpp insight_camera_test.cpp
                           folder_camera_test.cpp pending_test.cpp device_simulators_test.cpp kuka_frame_writer_test.cpp
                   LINK drillcal_devices)
+# A zoned part's bases on the KUKAVARPROXY simulator (docs/CELL_CONFIG.md, "Zones").
+drillcal_add_test(NAME devices/zone_writer SOURCES zone_frame_writer_test.cpp LINK drillcal_devices)
 get_property(DRILLCAL_HAVE_ARAVIS GLOBAL PROPERTY DRILLCAL_HAVE_ARAVIS)
 if(DRILLCAL_HAVE_ARAVIS)
   # One test case drives arv-fake-gv-camera-0.8; a machine-wide lock in the test serialises runs.

@@ -23,6 +23,7 @@ drillcal_add_test(NAME ui/camera SOURCES camera_view_test.cpp LINK drillcal_ui_t
 drillcal_add_test(NAME ui/plots SOURCES plot_widgets_test.cpp LINK drillcal_ui_test_app)
 drillcal_add_test(NAME ui/shell SOURCES main_window_test.cpp LINK drillcal_ui_test_app)
 drillcal_add_test(NAME ui/review SOURCES review_test.cpp review_fixture.cpp review_cycle_time_test.cpp LINK drillcal_ui_test_app)
+drillcal_add_test(NAME ui/head_check_view SOURCES head_check_view_test.cpp LINK drillcal_ui_test_app)
 if(TARGET drillcal)
   drillcal_add_test(NAME ui/app SOURCES app_gui_test.cpp LINK drillcal_ui_test_app)
   add_dependencies(test_ui_app drillcal)

@@ -2,6 +2,7 @@
 
 #include "core/session/session_reader.h"
 #include "ui/review/compare_view.h"
+#include "ui/review/head_check_view.h"
 #include "ui/review/library_panel.h"
 #include "ui/review/session_detail_view.h"
 #include "ui/review/trend_view.h"
@@ -23,6 +24,8 @@ ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
   tabs_->addTab(detail_, tr("Session (Ctrl+2)"));
   tabs_->addTab(compare_, tr("Compare (Ctrl+3)"));
   tabs_->addTab(trend_, tr("Trend (Ctrl+4)"));
+  head_checks_ = new HeadCheckView(tabs_);
+  tabs_->addTab(head_checks_, tr("Head checks (Ctrl+5)"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(tabs_);
@@ -36,6 +39,7 @@ ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
   shortcut(QKeySequence(Qt::CTRL | Qt::Key_2), [this] { showTab(kDetailTab); });
   shortcut(QKeySequence(Qt::CTRL | Qt::Key_3), [this] { showTab(kCompareTab); });
   shortcut(QKeySequence(Qt::CTRL | Qt::Key_4), [this] { showTab(kTrendTab); });
+  shortcut(QKeySequence(Qt::CTRL | Qt::Key_5), [this] { showTab(kHeadCheckTab); });
   shortcut(QKeySequence(Qt::Key_F5), [this] { library_->refresh(); });
   shortcut(QKeySequence(Qt::CTRL | Qt::Key_M), [this] { compareSelected(); });
   shortcut(QKeySequence(Qt::CTRL | Qt::Key_R), [this] {
@@ -73,6 +77,7 @@ void ReviewPage::setLibraryDirectory(const QString& dir) { library_->setDirector
 void ReviewPage::refreshChoosers() {
   compare_->setSessions(library_->allSessions());
   trend_->setSessions(library_->allSessions());
+  head_checks_->setDirectory(library_->directory());
 }
 
 bool ReviewPage::openSession(const QString& path, QString* error) {

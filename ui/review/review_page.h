@@ -8,6 +8,7 @@ class QTabWidget;
 namespace drillcal::ui {
 
 class CompareView;
+class HeadCheckView;
 class LibraryPanel;
 class SessionDetailView;
 class TrendView;
@@ -34,7 +35,7 @@ class ReviewPage : public QWidget {
   bool showTrendOf(const QString& path);
 
   // Tab indices.
-  enum Tab { kLibraryTab, kDetailTab, kCompareTab, kTrendTab };
+  enum Tab { kLibraryTab, kDetailTab, kCompareTab, kTrendTab, kHeadCheckTab };
   // Shows one tab.
   void showTab(Tab tab);
 
@@ -44,6 +45,8 @@ class ReviewPage : public QWidget {
   SessionDetailView* detail() const { return detail_; }
   CompareView* compareView() const { return compare_; }
   TrendView* trendView() const { return trend_; }
+  // The head checks of the library's folder (Ctrl+5), reloaded with every listing.
+  HeadCheckView* headCheckView() const { return head_checks_; }
 
  signals:
   // A session was opened in the detail view.
@@ -58,6 +61,7 @@ class ReviewPage : public QWidget {
   SessionDetailView* detail_ = nullptr;
   CompareView* compare_ = nullptr;
   TrendView* trend_ = nullptr;
+  HeadCheckView* head_checks_ = nullptr;
 };
 
 }  // namespace drillcal::ui

@@ -1,1 +1,2 @@
 drillcal_add_test(NAME core/uncertainty SOURCES hole_budget_test.cpp measurement_plan_test.cpp LINK drillcal_core)
+drillcal_add_test(NAME core/control_chart SOURCES control_chart_test.cpp LINK drillcal_core_uncertainty)

@@ -1,0 +1,586 @@
+#include "core/workflow/head_check.h"
+
+#include "core/common/format.h"
+#include "core/export/export_text.h"
+#include "core/geometry/rotation.h"
+#include "core/session/file_util.h"
+#include "core/session/schema.h"
+#include "core/session/session_reader.h"
+#include "core/session/session_writer.h"
+#include "core/workflow/session_recording.h"
+#include "core/workflow/session_restore.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+
+namespace drillcal::workflow {
+
+using robot_export::text::Trim;
+using session::Step;
+
+namespace {
+
+constexpr const char* kResultKey = "head_check";       // audit details of a finished check
+constexpr const char* kErrorKey = "head_check_error";  // audit details of one that did not finish
+constexpr const char* kFilePrefix = "headcheck_";
+
+double WrapDeg(double d) {
+  while (d > 180.0) d -= 360.0;
+  while (d <= -180.0) d += 360.0;
+  return d;
+}
+
+bool SameCell(const std::string& a, const std::string& b) { return Trim(a) == Trim(b); }
+
+// Fills limit, verdict and reason of a quantity whose values and sigmas are set.
+void Judge(QuantityDrift& q, const char* title, int decimals) {
+  const bool finite = std::isfinite(q.calibrated) && std::isfinite(q.measured) &&
+                      std::isfinite(q.drift) && std::isfinite(q.sigma_calibration) &&
+                      std::isfinite(q.sigma_check);
+  if (!finite) {
+    q.verdict = DriftVerdict::kNotJudged;
+    q.reason = Format("%s: not judged, a value or sigma is not a finite number", title);
+    return;
+  }
+  if (!(q.sigma_calibration > 0)) {
+    q.verdict = DriftVerdict::kNotJudged;
+    q.reason = Format(
+        "%s: not judged, the calibration in use carries no uncertainty for it (stored before the "
+        "uncertainty budget): no limit can be derived",
+        title);
+    return;
+  }
+  if (!(q.sigma_check > 0)) {
+    q.verdict = DriftVerdict::kNotJudged;
+    q.reason = Format("%s: not judged, the check's own uncertainty of it is not known", title);
+    return;
+  }
+  q.limit = q.k * std::hypot(q.sigma_calibration, q.sigma_check);
+  const bool drift = std::abs(q.drift) > q.limit;
+  q.verdict = drift ? DriftVerdict::kDrift : DriftVerdict::kWithin;
+  const int d = decimals;
+  q.reason = Format(
+      "%s: %s, changed by %+.*f %s (calibrated %.*f, now %.*f), %s its limit %.*f %s = %.2f x "
+      "sqrt(%.*f^2 + %.*f^2) (the calibration's and the check's sigma)",
+      title, drift ? "DRIFT" : "within", d, q.drift, q.unit.c_str(), d, q.calibrated, d, q.measured,
+      drift ? "beyond" : "inside", d, q.limit, q.unit.c_str(), q.k, d + 1, q.sigma_calibration,
+      d + 1, q.sigma_check);
+}
+
+nlohmann::json QuantityToJson(const QuantityDrift& q) {
+  return {{"quantity", q.quantity},
+          {"unit", q.unit},
+          {"calibrated", q.calibrated},
+          {"measured", q.measured},
+          {"drift", q.drift},
+          {"drift_xy", {q.drift_xy.x(), q.drift_xy.y()}},
+          {"sigma_calibration", q.sigma_calibration},
+          {"sigma_check", q.sigma_check},
+          {"k", q.k},
+          {"limit", q.limit},
+          {"verdict", DriftVerdictName(q.verdict)},
+          {"reason", q.reason}};
+}
+
+std::optional<DriftVerdict> ParseVerdict(const std::string& s) {
+  for (DriftVerdict v : {DriftVerdict::kWithin, DriftVerdict::kDrift, DriftVerdict::kNotJudged})
+    if (s == DriftVerdictName(v)) return v;
+  return std::nullopt;
+}
+
+// The newest result of `step` in `reader`: its time, or empty.
+std::string ResultUtc(const session::SessionReader& reader, Step step) {
+  auto r = reader.LatestResult(step);
+  return r ? r->created_utc : std::string();
+}
+
+std::vector<std::string> SessionFiles(const std::string& folder, std::string* error) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) {
+    *error = "'" + folder + "' is not a folder";
+    return files;
+  }
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code ec2;
+    if (it->is_regular_file(ec2) && it->path().extension() == session::kSessionExtension)
+      files.push_back(it->path().string());
+  }
+  if (ec) *error = "cannot list '" + folder + "': " + ec.message();
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// A file name part of a cell name: letters and digits, others as '-'.
+std::string FileSafe(const std::string& s) {
+  std::string out;
+  for (unsigned char c : Trim(s)) out += std::isalnum(c) ? static_cast<char>(c) : '-';
+  return out.empty() ? std::string("cell") : out;
+}
+
+// "20261224T031502Z" of NowUtc's "2026-12-24T03:15:02.123Z".
+std::string CompactUtc(const std::string& utc) {
+  std::string out;
+  for (char c : utc.substr(0, 19))
+    if (c != '-' && c != ':') out += c;
+  return out + "Z";
+}
+
+}  // namespace
+
+const char* DriftVerdictName(DriftVerdict v) {
+  switch (v) {
+    case DriftVerdict::kWithin:
+      return "within";
+    case DriftVerdict::kDrift:
+      return "drift";
+    case DriftVerdict::kNotJudged:
+      return "not judged";
+  }
+  return "not judged";
+}
+
+const QuantityDrift* HeadCheckResult::Find(const std::string& quantity) const {
+  for (const QuantityDrift& q : quantities)
+    if (q.quantity == quantity) return &q;
+  return nullptr;
+}
+
+double PlateRotationSigmaDeg(const CellConfig& cfg, const PositionCalibrationSummary& pos) {
+  // A rigid 2D fit (rotation and translation, known scale) of n holes: the residuals have 2n - 3
+  // degrees of freedom; the rotation's sigma is the point sigma over the holes' spread.
+  std::vector<Eigen::Vector2d> at;
+  double ss = 0;
+  for (const auto& [id, res] : pos.hole_residuals_mm) {
+    const int i = cfg.plate.IndexOf(id);
+    if (i < 0) continue;
+    at.push_back(cfg.plate.holes[i].p_mm);
+    ss += res.squaredNorm();
+  }
+  double fit_deg = 0;
+  const int dof = 2 * static_cast<int>(at.size()) - 3;
+  if (dof > 0) {
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (const auto& p : at) c += p;
+    c /= static_cast<double>(at.size());
+    double spread = 0;
+    for (const auto& p : at) spread += (p - c).squaredNorm();
+    if (spread > 0) fit_deg = RadToDeg(std::sqrt(ss / dof) / std::sqrt(spread));
+  }
+  return std::hypot(fit_deg, cfg.robot_orientation_deg);
+}
+
+HeadCheckReference HeadCheckReferenceOf(const CellConfig& cfg, const PositionStepResult& pos,
+                                        const HeadCalibration& head) {
+  HeadCheckReference r;
+  r.head = head;
+  r.plate_rotation_deg = pos.position.plate_rotation_deg;
+  r.plate_rotation_sigma_deg = PlateRotationSigmaDeg(cfg, pos.position);
+  return r;
+}
+
+Result<HeadCheckReference> HeadCheckReferenceFromSession(const std::string& path,
+                                                         const CellConfig& fallback) {
+  auto reader = session::SessionReader::Open(path);
+  if (!reader) return reader.error();
+  auto s = (*reader)->Session();
+  if (!s) return s.error();
+  if (IsHeadCheckSession(s->metadata.device_config))
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "'" + path +
+                         "' is a head check, not a calibration session: name the session "
+                         "whose head calibration (steps 1-3) is in use");
+  auto restored = RestoreSession(**reader);
+  if (!restored) return restored.error();
+  if (!restored->position || !restored->direction || !restored->laser || !restored->zero)
+    return MakeError(ErrorCode::kNotFound,
+                     "'" + path +
+                         "' holds no complete head calibration (steps 1-3: position, direction, "
+                         "laser calibration and laser zero): nothing to check the head against");
+  const CellConfig cfg = restored->cell_config.value_or(fallback);
+  HeadCheckReference r =
+      HeadCheckReferenceOf(cfg, *restored->position,
+                           AssembleHeadCalibration(cfg, *restored->position, *restored->direction,
+                                                   *restored->laser, *restored->zero));
+  r.session_path = path;
+  r.session_uuid = s->uuid;
+  r.position_utc = ResultUtc(**reader, Step::kPositionCalibration);
+  r.direction_utc = ResultUtc(**reader, Step::kDirectionCalibration);
+  r.laser_zero_utc = ResultUtc(**reader, Step::kLaserZeroing);
+  return r;
+}
+
+Result<std::string> NewestCalibrationSession(const std::string& folder, const std::string& cell) {
+  std::string error;
+  const std::vector<std::string> files = SessionFiles(folder, &error);
+  if (!error.empty()) return MakeError(ErrorCode::kIo, error);
+  std::string best, best_utc;
+  for (const std::string& f : files) {
+    auto reader = session::SessionReader::Open(f);
+    if (!reader) continue;  // unreadable: not a calibration this check can use
+    auto s = (*reader)->Session();
+    if (!s || IsHeadCheckSession(s->metadata.device_config) || !SameCell(s->metadata.cell, cell))
+      continue;
+    std::string newest;
+    bool complete = true;
+    for (Step step : {Step::kPositionCalibration, Step::kDirectionCalibration,
+                      Step::kLaserCalibration, Step::kLaserZeroing}) {
+      const std::string utc = ResultUtc(**reader, step);
+      if (utc.empty()) complete = false;
+      newest = std::max(newest, utc);
+    }
+    if (complete && newest > best_utc) {
+      best = f;
+      best_utc = newest;
+    }
+  }
+  if (best.empty())
+    return MakeError(ErrorCode::kNotFound, "no calibration session of cell \"" + cell +
+                                               "\" with steps 1-3 in '" + folder +
+                                               "': calibrate the head first (or name the session)");
+  return best;
+}
+
+Result<HeadCheckMeasurement> MeasureHeadCheck(CellIo& io, const CellConfig& cfg,
+                                              MeasurementSink& sink) {
+  const double t0 = io.CellTimeS();
+  HeadCheckMeasurement m;
+  auto pos = RunPositionCalibration(io, cfg, sink);
+  if (!pos) return pos.error();
+  m.position = std::move(*pos);
+  auto zero = RunLaserZero(io, cfg, sink);
+  if (!zero) return zero.error();
+  m.zero = std::move(*zero);
+  m.duration_s = io.CellTimeS() - t0;
+  m.clock = io.CellClockKind();
+  return m;
+}
+
+HeadCheckResult CompareHeadCheck(const HeadCheckReference& ref, const HeadCheckMeasurement& m,
+                                 const CellConfig& cfg) {
+  // The check's own sigmas as the calibration steps compute theirs (the same robot terms at the
+  // same pose); the beam angle is the calibration's (the check does not measure it).
+  LaserStepResult laser;
+  laser.summary.beam_angle_deg = ref.head.laser_beam_angle_deg;
+  const HeadUncertainty u =
+      AssembleHeadUncertainty(cfg, m.position, DirectionStepResult{}, laser, m.zero);
+  const HeadUncertainty& uc = ref.head.uncertainty;
+  HeadCheckResult r;
+  r.px_per_mm = m.position.scale.px_per_mm;
+  r.spindle_mm = m.position.position.spindle_in_visual_mm;
+  r.plate_rotation_deg = m.position.position.plate_rotation_deg;
+  r.laser_zero_mm = m.zero.summary.s_z0_mm;
+  r.duration_s = m.duration_s;
+  r.clock = m.clock;
+  r.reference_path = ref.session_path;
+  r.reference_uuid = ref.session_uuid;
+
+  QuantityDrift scale;
+  scale.quantity = kQuantityPixelScale;
+  scale.unit = "px/mm";
+  scale.calibrated = ref.head.px_per_mm;
+  scale.measured = r.px_per_mm;
+  scale.drift = scale.measured - scale.calibrated;
+  scale.sigma_calibration = uc.px_per_mm;
+  scale.sigma_check = u.px_per_mm;
+  Judge(scale, "pixel scale", 5);
+
+  QuantityDrift spindle;
+  spindle.quantity = kQuantitySpindle;
+  spindle.unit = "mm";
+  spindle.k = kHeadCheckRadialK;
+  spindle.calibrated = ref.head.spindle_in_visual_mm.norm();
+  spindle.measured = r.spindle_mm.norm();
+  spindle.drift_xy = r.spindle_mm - ref.head.spindle_in_visual_mm;
+  spindle.drift = spindle.drift_xy.norm();
+  spindle.sigma_calibration = uc.spindle_mm;
+  spindle.sigma_check = u.spindle_mm;
+  Judge(spindle, "spindle offset (radial, visual frame)", 4);
+  if (spindle.verdict != DriftVerdict::kNotJudged)
+    spindle.reason += Format(" (moved by %+.4f, %+.4f mm in visual x, y)", spindle.drift_xy.x(),
+                             spindle.drift_xy.y());
+
+  // The camera turned by delta in the head turns the plate by -delta in the view (the robot at the
+  // same taught pose, the plate where it was).
+  QuantityDrift rot;
+  rot.quantity = kQuantityCameraRotation;
+  rot.unit = "deg";
+  rot.drift = -WrapDeg(r.plate_rotation_deg - ref.plate_rotation_deg);
+  rot.calibrated = ref.head.camera_rotation_deg;
+  rot.measured = rot.calibrated + rot.drift;
+  rot.sigma_calibration = ref.plate_rotation_sigma_deg;
+  rot.sigma_check = PlateRotationSigmaDeg(cfg, m.position.position);
+  Judge(rot, "camera rotation (from the plate's rotation in the view)", 4);
+
+  QuantityDrift zero;
+  zero.quantity = kQuantityLaserZero;
+  zero.unit = "mm";
+  zero.calibrated = ref.head.laser_zero_mm;
+  zero.measured = r.laser_zero_mm;
+  zero.drift = zero.measured - zero.calibrated;
+  // The laser spot lies in the camera's view, |spindle offset| from the TCP: the robot's turn at
+  // the zero pose moves the surface there along the beam by that lever times the angle. The step's
+  // sigma (LaserZeroSigmaMm) holds only the position term; on the default virtual cell that gives
+  // 0.0059 mm where repeated checks scatter by 0.0099 mm, so both sides get the turn's term.
+  const double tilt_mm = DegToRad(cfg.robot_orientation_deg) * ref.head.spindle_in_visual_mm.norm();
+  zero.sigma_calibration = uc.laser_zero_mm > 0 ? std::hypot(uc.laser_zero_mm, tilt_mm) : 0.0;
+  zero.sigma_check = std::hypot(u.laser_zero_mm, tilt_mm);
+  Judge(zero, "laser zero s_z0", 4);
+
+  r.quantities = {scale, spindle, rot, zero};
+  std::string drifted, unjudged;
+  int within = 0;
+  for (const QuantityDrift& q : r.quantities) {
+    if (q.verdict == DriftVerdict::kDrift)
+      drifted += (drifted.empty() ? "" : "; ") + q.reason;
+    else if (q.verdict == DriftVerdict::kNotJudged)
+      unjudged += (unjudged.empty() ? "" : "; ") + q.reason;
+    else
+      ++within;
+  }
+  if (!drifted.empty()) {
+    r.verdict = DriftVerdict::kDrift;
+    r.summary = "head check: the head has drifted since its calibration: " + drifted +
+                ". Recalibrate the head (steps 1-3) before base detection.";
+  } else if (unjudged.empty()) {
+    r.verdict = DriftVerdict::kWithin;
+    r.summary = Format("head check: all %d quantities within their limits", within);
+  } else {
+    r.verdict = DriftVerdict::kNotJudged;
+    r.summary = "head check: not judged: " + unjudged;
+  }
+  return r;
+}
+
+nlohmann::json HeadCheckResultToJson(const HeadCheckResult& r) {
+  nlohmann::json q = nlohmann::json::array();
+  for (const QuantityDrift& d : r.quantities) q.push_back(QuantityToJson(d));
+  return {{"verdict", DriftVerdictName(r.verdict)},
+          {"summary", r.summary},
+          {"quantities", q},
+          {"px_per_mm", r.px_per_mm},
+          {"spindle_mm", {r.spindle_mm.x(), r.spindle_mm.y()}},
+          {"plate_rotation_deg", r.plate_rotation_deg},
+          {"laser_zero_mm", r.laser_zero_mm},
+          {"duration_s", r.duration_s},
+          {"clock", r.clock},
+          {"reference_path", r.reference_path},
+          {"reference_uuid", r.reference_uuid}};
+}
+
+Result<HeadCheckResult> HeadCheckResultFromJson(const nlohmann::json& j) {
+  try {
+    HeadCheckResult r;
+    auto v = ParseVerdict(j.at("verdict").get<std::string>());
+    if (!v) return MakeError(ErrorCode::kCorrupt, "head check: unknown verdict");
+    r.verdict = *v;
+    r.summary = j.at("summary").get<std::string>();
+    for (const auto& e : j.at("quantities")) {
+      QuantityDrift q;
+      q.quantity = e.at("quantity").get<std::string>();
+      q.unit = e.at("unit").get<std::string>();
+      q.calibrated = e.at("calibrated").get<double>();
+      q.measured = e.at("measured").get<double>();
+      q.drift = e.at("drift").get<double>();
+      q.drift_xy = {e.at("drift_xy").at(0).get<double>(), e.at("drift_xy").at(1).get<double>()};
+      q.sigma_calibration = e.at("sigma_calibration").get<double>();
+      q.sigma_check = e.at("sigma_check").get<double>();
+      q.k = e.at("k").get<double>();
+      q.limit = e.at("limit").get<double>();
+      auto qv = ParseVerdict(e.at("verdict").get<std::string>());
+      if (!qv)
+        return MakeError(ErrorCode::kCorrupt, "head check: unknown verdict of " + q.quantity);
+      q.verdict = *qv;
+      q.reason = e.at("reason").get<std::string>();
+      r.quantities.push_back(q);
+    }
+    r.px_per_mm = j.at("px_per_mm").get<double>();
+    r.spindle_mm = {j.at("spindle_mm").at(0).get<double>(), j.at("spindle_mm").at(1).get<double>()};
+    r.plate_rotation_deg = j.at("plate_rotation_deg").get<double>();
+    r.laser_zero_mm = j.at("laser_zero_mm").get<double>();
+    r.duration_s = j.value("duration_s", 0.0);
+    r.clock = j.value("clock", std::string());
+    r.reference_path = j.value("reference_path", std::string());
+    r.reference_uuid = j.value("reference_uuid", std::string());
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    return MakeError(ErrorCode::kCorrupt,
+                     std::string("head check: stored verdict unreadable (") + e.what() + ")");
+  }
+}
+
+Result<HeadCheckRun> RunHeadCheck(CellIo& io, const CellConfig& cfg, const HeadCheckReference& ref,
+                                  const HeadCheckRequest& request) {
+  namespace fs = std::filesystem;
+  if (Trim(request.cell).empty())
+    return MakeError(ErrorCode::kInvalidArgument, "head check: the cell has no name");
+  if (!ref.head.uncertainty.Known())
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "head check: the calibration in use carries no uncertainty (stored before "
+                     "the uncertainty budget), so no drift limit can be derived from it: "
+                     "recalibrate the head (steps 1-3) first");
+  std::error_code ec;
+  fs::create_directories(request.folder, ec);
+  const std::string now = session::NowUtc();
+  const std::string path =
+      (fs::path(request.folder) / (kFilePrefix + FileSafe(request.cell) + "_" + CompactUtc(now) +
+                                   "_" + session::NewUuid().substr(0, 8) + ".drillcal"))
+          .string();
+  session::SessionMetadata meta;
+  meta.cell = request.cell;
+  meta.workpiece = "head check";
+  meta.operator_name = request.operator_name;
+  meta.device_config =
+      request.device_config.is_object() ? request.device_config : nlohmann::json::object();
+  meta.device_config[kSessionKindKey] = kHeadCheckKind;
+  meta.device_config["head_check_reference"] = {{"session_path", ref.session_path},
+                                                {"session_uuid", ref.session_uuid},
+                                                {"position_utc", ref.position_utc},
+                                                {"direction_utc", ref.direction_utc},
+                                                {"laser_zero_utc", ref.laser_zero_utc}};
+  meta.planned_steps = {Step::kPositionCalibration, Step::kLaserZeroing};
+  meta.notes = "head check of the measuring head against the calibration in " +
+               (ref.session_path.empty() ? std::string("use") : ref.session_path);
+  auto w = session::SessionWriter::Create(path, meta);
+  if (!w) return w.error();
+  session::SessionWriter& writer = **w;
+  const std::string& who = request.operator_name;
+  SessionSink sink(writer);
+  UseCellClock(sink, io);
+  // A check that stops half way keeps what it measured and says why.
+  auto fail = [&](const Error& e) -> Error {
+    (void)writer.Audit(who, std::nullopt, "head check could not be completed: " + e.message,
+                       {{kErrorKey, e.message}});
+    (void)writer.Close();
+    Error out = e;
+    out.message = "head check: " + e.message + " (what was measured is stored in '" + path + "')";
+    return out;
+  };
+  const double t0 = io.CellTimeS();
+  HeadCheckRun run;
+  run.path = path;
+  if (auto s = writer.MarkStepStarted(Step::kPositionCalibration, who); !s) return fail(s.error());
+  auto pos = RunPositionCalibration(io, cfg, sink);
+  if (!pos) return fail(pos.error());
+  if (auto s = StorePosition(writer, sink, *pos, who); !s) return fail(s.error());
+  if (auto s = writer.MarkStepStarted(Step::kLaserZeroing, who); !s) return fail(s.error());
+  auto zero = RunLaserZero(io, cfg, sink);
+  if (!zero) return fail(zero.error());
+  if (auto s = StoreLaserZero(writer, sink, *zero, who); !s) return fail(s.error());
+  run.measurement.position = std::move(*pos);
+  run.measurement.zero = std::move(*zero);
+  run.measurement.duration_s = io.CellTimeS() - t0;
+  run.measurement.clock = io.CellClockKind();
+  run.result = CompareHeadCheck(ref, run.measurement, cfg);
+  if (auto a = writer.Audit(who, std::nullopt, run.result.summary,
+                            {{kResultKey, HeadCheckResultToJson(run.result)}});
+      !a)
+    return fail(a.error());
+  if (auto s = writer.Close(); !s) return s.error();
+  return run;
+}
+
+bool IsHeadCheckSession(const nlohmann::json& device_config) {
+  return device_config.is_object() && device_config.contains(kSessionKindKey) &&
+         device_config[kSessionKindKey].is_string() &&
+         device_config[kSessionKindKey].get<std::string>() == kHeadCheckKind;
+}
+
+Result<std::vector<StoredHeadCheck>> ListHeadChecks(const std::string& folder,
+                                                    const std::string& cell) {
+  std::string error;
+  const std::vector<std::string> files = SessionFiles(folder, &error);
+  if (!error.empty()) return MakeError(ErrorCode::kIo, error);
+  std::vector<StoredHeadCheck> out;
+  for (const std::string& f : files) {
+    StoredHeadCheck c;
+    c.path = f;
+    auto reader = session::SessionReader::Open(f);
+    auto s = reader ? (*reader)->Session() : Result<session::StoredSession>(reader.error());
+    if (!s) {
+      // Unreadable: only a file named as a head check is one this list can claim.
+      if (std::filesystem::path(f).filename().string().rfind(kFilePrefix, 0) == 0) {
+        c.cell = cell;
+        c.error = "the head check's file cannot be read: " + s.error().message;
+        out.push_back(c);
+      }
+      continue;
+    }
+    if (!IsHeadCheckSession(s->metadata.device_config) ||
+        (!Trim(cell).empty() && !SameCell(s->metadata.cell, cell)))
+      continue;
+    c.cell = s->metadata.cell;
+    c.operator_name = s->metadata.operator_name;
+    c.checked_utc = s->metadata.created_utc;
+    c.error = "the check did not finish (no verdict stored)";
+    auto audit = (*reader)->AuditLog();
+    if (!audit) {
+      c.error = "the head check's audit log cannot be read: " + audit.error().message;
+      out.push_back(c);
+      continue;
+    }
+    for (auto it = audit->rbegin(); it != audit->rend(); ++it) {
+      if (!it->details.is_object()) continue;
+      if (it->details.contains(kResultKey)) {
+        auto r = HeadCheckResultFromJson(it->details[kResultKey]);
+        if (r) {
+          c.result = *r;
+          c.complete = true;
+          c.error.clear();
+        } else {
+          c.error = r.error().message;
+        }
+        c.checked_utc = it->at_utc;
+        break;
+      }
+      if (it->details.contains(kErrorKey)) {
+        c.error = "the check did not finish: " + it->details[kErrorKey].dump();
+        if (it->details[kErrorKey].is_string())
+          c.error = "the check did not finish: " + it->details[kErrorKey].get<std::string>();
+        c.checked_utc = it->at_utc;
+        break;
+      }
+    }
+    out.push_back(c);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const StoredHeadCheck& a, const StoredHeadCheck& b) {
+    return a.checked_utc < b.checked_utc;
+  });
+  return out;
+}
+
+Result<HeadCheckTrend> TrendOfHeadChecks(const std::vector<StoredHeadCheck>& stored) {
+  HeadCheckTrend t;
+  for (const StoredHeadCheck& c : stored) (c.complete ? t.checks : t.incomplete).push_back(c);
+  struct Def {
+    const char* key;
+    const char* title;
+    double (*value)(const HeadCheckResult&);
+  };
+  static const Def kDefs[] = {
+      {"px_per_mm", "pixel scale (px/mm)", [](const HeadCheckResult& r) { return r.px_per_mm; }},
+      {"spindle_x_mm", "spindle offset x (visual mm)",
+       [](const HeadCheckResult& r) { return r.spindle_mm.x(); }},
+      {"spindle_y_mm", "spindle offset y (visual mm)",
+       [](const HeadCheckResult& r) { return r.spindle_mm.y(); }},
+      {"plate_rotation_deg", "plate rotation in the view (deg; camera rotation turns it back)",
+       [](const HeadCheckResult& r) { return r.plate_rotation_deg; }},
+      {"laser_zero_mm", "laser zero s_z0 (mm)",
+       [](const HeadCheckResult& r) { return r.laser_zero_mm; }},
+  };
+  for (const Def& d : kDefs) {
+    std::vector<double> v;
+    for (const StoredHeadCheck& c : t.checks) v.push_back(d.value(c.result));
+    auto chart = BuildControlChart(v);
+    if (!chart)
+      return MakeError(chart.error().code,
+                       std::string("head check trend, ") + d.title + ": " + chart.error().message);
+    t.series.push_back({d.key, d.title, std::move(*chart)});
+  }
+  return t;
+}
+
+}  // namespace drillcal::workflow
