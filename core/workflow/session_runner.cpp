@@ -82,13 +82,29 @@ Status SessionRunner::RunLaser(CellIo& io, MeasurementSink* measurements) {
   return Ok{};
 }
 
-Result<BaseRun> SessionRunner::RunBase(CellIo& io, BaseChoice choice,
-                                       MeasurementSink* measurements) {
+Result<BaseRun> SessionRunner::RunBase(CellIo& io, BaseChoice choice, MeasurementSink* measurements,
+                                       int repeats_per_hole) {
+  if (repeats_per_hole < 0 || repeats_per_hole > kMaxRepeatsPerHole)
+    return MakeError(ErrorCode::kInvalidArgument,
+                     Format("Captures per datum hole must be 1..%d, not %d.", kMaxRepeatsPerHole,
+                            repeats_per_hole));
   if (auto s = state_.CanRun(Step::kBaseDetection); !s) return s.error();
   if (auto s = GateBaseDetection(writer_, who_, head_override_); !s) return s.error();
   if (auto s = Begin(Step::kBaseDetection); !s) return s.error();
   const HeadCalibration head = *state_.Head();  // CanRun checked steps 1-3
-  const CellConfig cfg = state_.BaseConfig(choice);
+  CellConfig cfg = state_.BaseConfig(choice);
+  if (repeats_per_hole > 0 && repeats_per_hole != cfg.repeats_per_hole) {
+    if (writer_ != nullptr) {
+      auto a = writer_->Audit(
+          who_, Step::kBaseDetection,
+          Format("captures per datum hole: %d, chosen on the plan panel (the cell file says %d)",
+                 repeats_per_hole, cfg.repeats_per_hole),
+          {{"repeats_per_hole", repeats_per_hole},
+           {"cell_file_repeats_per_hole", cfg.repeats_per_hole}});
+      if (!a) return a.error();
+    }
+    cfg.repeats_per_hole = repeats_per_hole;
+  }
   // A resumed step 4 keeps the holes it had measured (those of this choice's datum holes); their
   // stored observations and the calibration they were measured with are inputs of the result.
   std::vector<DatumMeasurement> kept;

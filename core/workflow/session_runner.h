@@ -40,7 +40,10 @@ class SessionRunner {
   Result<DirectionStepResult> RunDirection(CellIo& io, MeasurementSink* measurements = nullptr);
   // Laser calibration, then laser zero (two session steps, one operator step).
   Status RunLaser(CellIo& io, MeasurementSink* measurements = nullptr);
-  Result<BaseRun> RunBase(CellIo& io, BaseChoice choice, MeasurementSink* measurements = nullptr);
+  // `repeats_per_hole` > 0: that many captures per datum hole instead of the cell file's (the
+  // plan panel's choice; audited with the cell file's value); 0: the cell file's.
+  Result<BaseRun> RunBase(CellIo& io, BaseChoice choice, MeasurementSink* measurements = nullptr,
+                          int repeats_per_hole = 0);
   // RunBase starts only past the head-check gate (GateBaseDetection); an engineer's override
   // (audited) lets the following runs start although a head check refuses them.
   void OverrideHeadCheck(std::optional<HeadCheckOverride> o) { head_override_ = std::move(o); }

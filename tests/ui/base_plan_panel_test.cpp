@@ -52,7 +52,7 @@ TEST_CASE("The base page shows the plan the core predicts, and its options") {
   const QString green = VerdictColour(Verdict::kGreen).name();
   const QString amber = VerdictColour(Verdict::kAmber).name();
   CHECK(text.contains(want->chosen.meets_tolerance ? green : amber));
-  CHECK_FALSE(text.contains("compared"));
+  CHECK_FALSE(text.contains("the cell file's repeats_per_hole is"));
 
   // Another number of captures: the prediction for it, said to be a comparison.
   page.planRepeatsBox()->setValue(3);
@@ -60,7 +60,8 @@ TEST_CASE("The base page shows the plan the core predicts, and its options") {
   auto three = workflow::PredictBasePlanOptions(cfg, run->head, 3);
   REQUIRE(three.ok());
   CHECK(page.planText().contains(QString::number(three->chosen.worst_radius99_mm, 'f', 4)));
-  CHECK(page.planText().contains("compared: the step measures 1 per hole"));
+  CHECK(page.planText().contains(
+      "the step measures this many; the cell file's repeats_per_hole is 1"));
 
   // A generous tolerance is green, an impossible one amber with no number of captures meeting it.
   workflow::CellConfig loose = cfg;

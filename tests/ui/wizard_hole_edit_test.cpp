@@ -12,6 +12,7 @@
 
 #include <QFile>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <catch2/catch.hpp>
 
@@ -155,4 +156,36 @@ TEST_CASE_METHOD(
   window.goToStep(WizardStep::kExport);
   REQUIRE(WaitUntil([&] { return wizard.exportPage()->frame().has_value(); }, 10000));
   CHECK(wizard.exportPage()->frame()->ref.run == 4);
+}
+
+TEST_CASE_METHOD(WizardWindow,
+                 "step 4 measures with the plan panel's captures per hole and audits the choice") {
+  REQUIRE(wizard.controller().setAutoConfirm(true));
+  REQUIRE(StartSession(window, wizard));
+  REQUIRE(Calibrate(wizard));
+  window.goToStep(WizardStep::kBase);
+  BaseDetectionPage* base = wizard.baseDetectionPage();
+  REQUIRE(base != nullptr);
+  REQUIRE(WaitUntil([&] { return base->planText().contains("capture(s) per hole"); }, 60000));
+  CHECK(base->planRepeatsBox()->value() == 1);  // the virtual cell's file says 1
+  base->planRepeatsBox()->setValue(2);
+  REQUIRE(base->waitForPlan());
+  CHECK(base->planText().contains("the step measures this many"));
+  REQUIRE(MeasureBase(window, wizard, BaseChoice::kThreeHole));
+  const QString path = wizard.controller().sessionPath();
+  CHECK(CountAudit(path, "captures per datum hole: 2, chosen on the plan panel") == 1);
+  // Two stored observations per datum hole: each second one names its first.
+  auto reader = session::SessionReader::Open(path.toStdString());
+  REQUIRE(reader.ok());
+  auto m = (*reader)->Measurements(session::Step::kBaseDetection, session::kinds::kHoleObservation);
+  REQUIRE(m.ok());
+  int firsts = 0, repeats = 0;
+  for (const auto& rec : *m) {
+    if (rec.payload.value("repeat_of", std::int64_t{0}) > 0)
+      ++repeats;
+    else
+      ++firsts;
+  }
+  CHECK(firsts >= 3);
+  CHECK(repeats == firsts);
 }

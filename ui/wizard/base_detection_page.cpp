@@ -176,10 +176,9 @@ QString PlanHtml(const workflow::BasePlanOptions& o, int cell_repeats, double rp
           .arg(p.repeats)
           .arg(p.captures);
   if (p.repeats != cell_repeats)
-    html += QObject::tr(
-                " <i>(compared: the step measures %1 per hole, the cell file's "
-                "repeats_per_hole)</i>")
-                .arg(cell_repeats);
+    html +=
+        QObject::tr(" <i>(the step measures this many; the cell file's repeats_per_hole is %1)</i>")
+            .arg(cell_repeats);
   html += QStringLiteral("<br><span style='color:%1; font-weight:bold'>").arg(colour);
   html += QObject::tr(
               "Predicted error at the %1 program holes: worst %2 mm rms radial, 99 % within %3 "
@@ -258,8 +257,9 @@ BaseDetectionPage::BaseDetectionPage(QWidget* parent)
   plan_repeats_->setObjectName(QStringLiteral("PlanRepeats"));
   plan_repeats_->setRange(1, workflow::kMaxRepeatsPerHole);
   plan_repeats_->setToolTip(
-      tr("The plan: compare the predicted error with another number of captures per hole. The "
-         "step measures with the cell file's repeats_per_hole."));
+      tr("Captures per datum hole, each from an independent approach: the plan shows the "
+         "predicted error for it and the step measures with it (a value other than the cell "
+         "file's repeats_per_hole is written to the audit log)."));
   plan_row->addWidget(plan_repeats_);
   plan_row->addStretch(1);
   connect(plan_repeats_, qOverload<int>(&QSpinBox::valueChanged), this, [this] { updatePlan(); });

@@ -59,8 +59,8 @@ class BaseDetectionPage : public StepPage {
   // The plan panel, shown before measuring (docs/UNCERTAINTY.md, "Plan for the tolerance"): the
   // core's PredictBasePlanOptions for the cell's datum holes and roles, the captures per hole and
   // the chosen method, against the cell's program_hole_tolerance_mm, with the effect of one
-  // capture more and of making the check holes fit holes. The step measures with the cell file's
-  // repeats_per_hole; the spin box compares other values (what the cell file could be set to).
+  // capture more and of making the check holes fit holes. The spin box starts at the cell file's
+  // repeats_per_hole; the step measures with its value (another value is audited).
   void setPlanInputs(const workflow::CellConfig& cfg, const HeadCalibration& head);
   // The same from a session file: its cell configuration and the head calibration its steps 1-3
   // give (false, panel unchanged, when it has neither yet).

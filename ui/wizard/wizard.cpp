@@ -22,6 +22,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSpinBox>
 
 #include <algorithm>
 
@@ -385,7 +386,7 @@ void Wizard::connectPage(StepPage* p, session::Step step) {
           c->runLaser();  // calibration, then zero
           break;
         case session::Step::kBaseDetection:
-          c->runBase(base_->choice());
+          c->runBase(base_->choice(), base_->planRepeatsBox()->value());
           break;
         case session::Step::kExport:
           break;

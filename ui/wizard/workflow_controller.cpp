@@ -167,8 +167,8 @@ void WorkflowController::runDirection() {
 void WorkflowController::runLaser() {
   post([](WorkflowWorker& w) { w.RunLaser(); });
 }
-void WorkflowController::runBase(BaseChoice choice) {
-  post([choice](WorkflowWorker& w) { w.RunBase(choice); });
+void WorkflowController::runBase(BaseChoice choice, int repeats_per_hole) {
+  post([choice, repeats_per_hole](WorkflowWorker& w) { w.RunBase(choice, repeats_per_hole); });
 }
 void WorkflowController::editHole(const HoleEdit& edit) {
   post([edit](WorkflowWorker& w) { w.EditHole(edit); });

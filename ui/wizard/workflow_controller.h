@@ -82,7 +82,8 @@ class WorkflowController : public QObject {
   void runPosition();
   void runDirection();
   void runLaser();
-  void runBase(drillcal::ui::BaseChoice choice);
+  // `repeats_per_hole`: captures per datum hole (the plan panel's; 0: the cell file's).
+  void runBase(drillcal::ui::BaseChoice choice, int repeats_per_hole = 0);
   // Re-measures, excludes or includes one datum hole of a stored base run and re-solves it (a new
   // run; baseDone with it, or stepFailed with why nothing changed).
   void editHole(const drillcal::ui::HoleEdit& edit);

@@ -281,13 +281,13 @@ void WorkflowWorker::RunLaser() {
   });
 }
 
-void WorkflowWorker::RunBase(BaseChoice choice) {
-  RunStep(session::Step::kBaseDetection, [this, choice]() -> Status {
+void WorkflowWorker::RunBase(BaseChoice choice, int repeats_per_hole) {
+  RunStep(session::Step::kBaseDetection, [this, choice, repeats_per_hole]() -> Status {
     const workflow::CellConfig cfg = session_->state().BaseConfig(choice);
     workflow::MeasurementSink& measurements = sink();
     progress_sink_->hole_radius_px =
         0.5 * cfg.datum_hole_diameter_mm * session_->state().Head()->px_per_mm;
-    auto run = session_->runner().RunBase(*io_, choice, &measurements);
+    auto run = session_->runner().RunBase(*io_, choice, &measurements, repeats_per_hole);
     if (!run) return run.error();
     PostSnapshot();
     Emit(&C::baseDone, OutcomeWithTruth(*run, session_->state(), cfg, cell_->host()));

@@ -58,7 +58,7 @@ class WorkflowWorker : public QObject {
   void RunPosition();
   void RunDirection();
   void RunLaser();
-  void RunBase(BaseChoice choice);
+  void RunBase(BaseChoice choice, int repeats_per_hole = 0);
   void EditHole(const HoleEdit& edit);
   // Writes a frame stored in the open session (never anything else) after the operator confirmed
   // the old and new value.

@@ -221,3 +221,34 @@ TEST_CASE("repeats_per_hole and program_hole_tolerance_mm: checked and stored") 
   c.program_hole_tolerance_mm = 0;
   CHECK(has(c, "program_hole_tolerance_mm"));
 }
+
+TEST_CASE("The plan panel's captures per hole: step 4 measures with them and the audit says so") {
+  Session s(31, 1);  // the cell file says 1; RunAll measured one run with it
+  REQUIRE(s.Base().holes.front().repeats.empty());
+  // Out of range: refused before anything moves or is stored.
+  auto bad = s.session->runner().RunBase(*s.io, BaseChoice::kThreeHole, nullptr, 11);
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.error().message.find("1..10") != std::string::npos);
+  const std::size_t runs = s.session->state().base_runs().size();
+  CHECK(runs == 1);
+  auto two = s.session->runner().RunBase(*s.io, BaseChoice::kThreeHole, nullptr, 2);
+  REQUIRE(two.ok());
+  CHECK(s.session->state().base_runs().size() == runs + 1);
+  for (const DatumMeasurement& d : two->result.holes) CHECK(d.repeats.size() == 1);
+  // The choice is in the audit log next to the cell file's value.
+  auto reader = session::SessionReader::Open(s.path);
+  REQUIRE(reader.ok());
+  auto audit = (*reader)->AuditLog();
+  REQUIRE(audit.ok());
+  int said = 0;
+  for (const auto& a : *audit)
+    if (a.what.find(
+            "captures per datum hole: 2, chosen on the plan panel (the cell file says 1)") !=
+        std::string::npos)
+      ++said;
+  CHECK(said == 1);
+  // 0: the cell file's value again.
+  auto again = s.session->runner().RunBase(*s.io, BaseChoice::kThreeHole, nullptr, 0);
+  REQUIRE(again.ok());
+  CHECK(again->result.holes.front().repeats.empty());
+}
