@@ -89,7 +89,11 @@ Result<BaseRun> SessionRunner::RunBase(CellIo& io, BaseChoice choice, Measuremen
                      Format("Captures per datum hole must be 1..%d, not %d.", kMaxRepeatsPerHole,
                             repeats_per_hole));
   if (auto s = state_.CanRun(Step::kBaseDetection); !s) return s.error();
-  if (auto s = GateBaseDetection(writer_, who_, head_override_); !s) return s.error();
+  head_check_refused_ = false;
+  if (auto s = GateBaseDetection(writer_, who_, head_override_); !s) {
+    head_check_refused_ = s.error().code == ErrorCode::kRefused;
+    return s.error();
+  }
   if (auto s = Begin(Step::kBaseDetection); !s) return s.error();
   const HeadCalibration head = *state_.Head();  // CanRun checked steps 1-3
   CellConfig cfg = state_.BaseConfig(choice);

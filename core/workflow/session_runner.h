@@ -47,6 +47,8 @@ class SessionRunner {
   // RunBase starts only past the head-check gate (GateBaseDetection); an engineer's override
   // (audited) lets the following runs start although a head check refuses them.
   void OverrideHeadCheck(std::optional<HeadCheckOverride> o) { head_override_ = std::move(o); }
+  // True when the last RunBase was refused by the head-check gate (an engineer may override).
+  bool head_check_refused() const { return head_check_refused_; }
 
   // Re-solves of a stored base run (the technician's recovery in step 4). Each stores a new run
   // derived from run `run` - its frames by every method, the observations it used as inputs, the
@@ -82,6 +84,7 @@ class SessionRunner {
   std::unique_ptr<SessionSink> session_sink_;
   NullSink null_sink_;
   std::optional<HeadCheckOverride> head_override_;
+  bool head_check_refused_ = false;
 };
 
 // A whole new session measured with `cfg` (SessionRunner::RunAll), recorded into `writer` by

@@ -3,6 +3,9 @@
 // and after side by side; the session holds every observation with its state, who and why.
 #include "core/session/measurement_kinds.h"
 #include "core/session/session_reader.h"
+#include "core/sim/virtual_cell.h"
+#include "core/workflow/head_check.h"
+#include "core/workflow/sim_cell_io.h"
 #include "tests/ui/ui_test_app.h"
 #include "tests/ui/wizard_test_util.h"
 #include "ui/wizard/base_detection_page.h"
@@ -11,6 +14,7 @@
 #include "ui/wizard/workflow_controller.h"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTableWidget>
@@ -188,4 +192,61 @@ TEST_CASE_METHOD(WizardWindow,
   }
   CHECK(firsts >= 3);
   CHECK(repeats == firsts);
+}
+
+TEST_CASE_METHOD(WizardWindow,
+                 "a drifted head check refuses step 4 until an engineer overrides it with a "
+                 "reason, which is audited") {
+  REQUIRE(wizard.controller().setAutoConfirm(true));
+  REQUIRE(StartSession(window, wizard));
+  REQUIRE(Calibrate(wizard));
+  const QString path = wizard.controller().sessionPath();
+  // A shift check of this cell, newer than the calibration, found the camera turned by 0.1 deg.
+  std::string cell_name;
+  {
+    auto reader = session::SessionReader::Open(path.toStdString());
+    REQUIRE(reader.ok());
+    auto s = (*reader)->Session();
+    REQUIRE(s.ok());
+    cell_name = s->metadata.cell;
+  }
+  sim::VirtualCellConfig vc = sim::VirtualCellConfig::Default();
+  vc.noise.seed = 77;
+  const workflow::CellConfig cfg = workflow::CellConfigForVirtualCell(sim::VirtualCell(vc));
+  auto ref = workflow::HeadCheckReferenceFromSession(path.toStdString(), cfg);
+  if (!ref) FAIL(ref.error().message);
+  vc.head.camera_rotation_deg += 0.1;
+  sim::VirtualCell turned(vc);
+  workflow::SimCellIo io(turned);
+  workflow::HeadCheckRequest req;
+  req.folder = QFileInfo(path).absolutePath().toStdString();
+  req.cell = cell_name;
+  auto check = workflow::RunHeadCheck(io, workflow::CellConfigForVirtualCell(turned), *ref, req);
+  if (!check) FAIL(check.error().message);
+  REQUIRE(check->result.verdict == workflow::DriftVerdict::kDrift);
+
+  BaseDetectionPage* base = wizard.baseDetectionPage();
+  REQUIRE_FALSE(base->headCheckOverrideButton()->isVisible());
+  CHECK_FALSE(MeasureBase(window, wizard, BaseChoice::kThreeHole));
+  REQUIRE(WaitUntil([&] { return base->headCheckOverrideButton()->isVisible(); }, 10000));
+  CHECK(CountMeasurements(path, session::Step::kBaseDetection) == 0);  // nothing moved or measured
+
+  // Without a reason: no override.
+  std::vector<QString> answers = {QStringLiteral("E. Engineer"), QStringLiteral("  ")};
+  base->setReasonAsker([&](const QString&, const QString&) -> std::optional<QString> {
+    if (answers.empty()) return std::nullopt;
+    QString a = answers.front();
+    answers.erase(answers.begin());
+    return a;
+  });
+  base->headCheckOverrideButton()->click();
+  CHECK(base->headCheckOverrideButton()->isVisible());
+  CHECK_FALSE(MeasureBase(window, wizard, BaseChoice::kThreeHole));
+  // With the engineer's name and a reason: step 4 runs and the override is in the audit log.
+  answers = {QStringLiteral("E. Engineer"), QStringLiteral("plate re-clamped, rotation checked")};
+  REQUIRE(WaitUntil([&] { return base->headCheckOverrideButton()->isVisible(); }, 10000));
+  base->headCheckOverrideButton()->click();
+  CHECK_FALSE(base->headCheckOverrideButton()->isVisible());
+  REQUIRE(MeasureBase(window, wizard, BaseChoice::kThreeHole));
+  CHECK(CountAudit(path, "head-check gate overridden by E. Engineer: plate re-clamped") == 1);
 }

@@ -304,6 +304,16 @@ BaseDetectionPage::BaseDetectionPage(QWidget* parent)
   edits->addWidget(exclude_);
   edits->addStretch(1);
   left->addLayout(edits);
+  head_override_ = new QPushButton(tr("Engineer override of the head check..."), this);
+  head_override_->setObjectName(QStringLiteral("HeadCheckOverride"));
+  head_override_->setToolTip(
+      tr("A head check found the measuring head drifted since its calibration. Recalibrate "
+         "(steps 1-3); or an engineer lets base detection run with this head, with a reason "
+         "(both are written to the audit log)."));
+  head_override_->setVisible(false);
+  connect(head_override_, &QPushButton::clicked, this,
+          &BaseDetectionPage::requestHeadCheckOverride);
+  left->addWidget(head_override_);
   connect(remeasure_, &QPushButton::clicked, this,
           [this] { requestEdit(HoleEdit::Kind::kRemeasure); });
   connect(exclude_, &QPushButton::clicked, this, [this] {
@@ -469,6 +479,38 @@ void BaseDetectionPage::updateEditButtons() {
   exclude_->setText(excluded ? tr("Include in fit...") : tr("Exclude from fit..."));
 }
 
+std::optional<QString> BaseDetectionPage::askText(const QString& title, const QString& prompt) {
+  if (ask_reason_) return ask_reason_(title, prompt);
+  bool ok = false;
+  const QString text =
+      QInputDialog::getText(this, title, prompt, QLineEdit::Normal, QString(), &ok);
+  if (!ok) return std::nullopt;
+  return text;
+}
+
+void BaseDetectionPage::showHeadCheckRefusal(const QString& reason) {
+  head_override_->setVisible(true);
+  head_override_->setToolTip(reason);
+}
+
+void BaseDetectionPage::requestHeadCheckOverride() {
+  const QString title = tr("Engineer override of the head check");
+  const std::optional<QString> engineer =
+      askText(title, tr("Engineer's name (written to the audit log):"));
+  if (!engineer) return;
+  const std::optional<QString> why =
+      askText(title, tr("Why may base detection run with this head? (written to the audit log)"));
+  if (!why) return;
+  if (engineer->trimmed().isEmpty() || why->trimmed().isEmpty()) {
+    showError(tr("No override: it needs the engineer's name and a reason."));
+    return;
+  }
+  head_override_->setVisible(false);
+  emit headCheckOverrideRequested(engineer->trimmed(), why->trimmed());
+  showNote(tr("Override by %1 recorded for this session: press Measure to run base detection.")
+               .arg(engineer->trimmed()));
+}
+
 void BaseDetectionPage::requestEdit(HoleEdit::Kind kind) {
   const QString id = selectedHole();
   if (!outcome_ || id.isEmpty()) return;
@@ -476,15 +518,7 @@ void BaseDetectionPage::requestEdit(HoleEdit::Kind kind) {
                         : kind == HoleEdit::Kind::kExclude ? tr("Exclude %1 from the fit").arg(id)
                                                            : tr("Include %1 in the fit").arg(id);
   const QString prompt = tr("Why? The reason is stored in the session's audit log with your name.");
-  std::optional<QString> why;
-  if (ask_reason_) {
-    why = ask_reason_(title, prompt);
-  } else {
-    bool ok = false;
-    const QString text =
-        QInputDialog::getText(this, title, prompt, QLineEdit::Normal, QString(), &ok);
-    if (ok) why = text;
-  }
+  const std::optional<QString> why = askText(title, prompt);
   if (!why) return;
   if (why->trimmed().isEmpty()) {
     showError(tr("Nothing was changed: say why %1 is %2.")

@@ -48,6 +48,10 @@ class BaseDetectionPage : public StepPage {
   QTableWidget* holeTable() const { return holes_; }
   QPushButton* remeasureButton() const { return remeasure_; }
   QPushButton* excludeButton() const { return exclude_; }
+  // Base detection was refused by a head check: the engineer's override button is offered (it asks
+  // for the engineer's name and a reason, both stored in the audit log when the step runs).
+  void showHeadCheckRefusal(const QString& reason);
+  QPushButton* headCheckOverrideButton() const { return head_override_; }
   // Asks the technician why (title, prompt); nullopt when cancelled. Default: a text dialog.
   using ReasonAsker = std::function<std::optional<QString>(const QString&, const QString&)>;
   void setReasonAsker(ReasonAsker asker) { ask_reason_ = std::move(asker); }
@@ -73,9 +77,12 @@ class BaseDetectionPage : public StepPage {
 
  signals:
   void holeEditRequested(const drillcal::ui::HoleEdit& edit);
+  void headCheckOverrideRequested(const QString& engineer, const QString& reason);
 
  private:
   void requestEdit(HoleEdit::Kind kind);
+  void requestHeadCheckOverride();
+  std::optional<QString> askText(const QString& title, const QString& prompt);
   void updatePlan();
   void planPredicted();
   void updateEditButtons();
@@ -92,6 +99,7 @@ class BaseDetectionPage : public StepPage {
   QTableWidget* holes_ = nullptr;
   QPushButton* remeasure_ = nullptr;
   QPushButton* exclude_ = nullptr;
+  QPushButton* head_override_ = nullptr;
   QLabel* comparison_ = nullptr;
   QString plan_html_;  // the plan panel's text (shown in the left panel before measuring)
   QSpinBox* plan_repeats_ = nullptr;

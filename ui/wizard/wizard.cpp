@@ -212,6 +212,10 @@ void Wizard::installSessionPages() {
     updateRouting();
     controller_->editHole(e);
   });
+  connect(base_, &BaseDetectionPage::headCheckOverrideRequested, this,
+          [this](const QString& engineer, const QString& reason) {
+            controller_->overrideHeadCheck(engineer, reason);
+          });
   connect(export_, &ExportPage::writeRequested, this, &Wizard::writeToRobot);
   connect(export_, &ExportPage::saved, this, [this](const QString& file, const QString& format) {
     controller_->recordExportSaved(file, format, export_->sessionPath());
@@ -317,6 +321,8 @@ void Wizard::makeController() {
     laser_->showResult(r);
     window_.setStepMark(WizardStep::kLaser, MarkOf(laser_->acceptance()->verdict));
   });
+  connect(c, &WorkflowController::headCheckRefused, this,
+          [this](const QString& reason) { base_->showHeadCheckRefusal(reason); });
   connect(c, &WorkflowController::baseDone, this, [this](const BaseOutcome& o) {
     if (!showsResults()) return;
     running_.reset();

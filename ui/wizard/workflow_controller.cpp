@@ -170,6 +170,11 @@ void WorkflowController::runLaser() {
 void WorkflowController::runBase(BaseChoice choice, int repeats_per_hole) {
   post([choice, repeats_per_hole](WorkflowWorker& w) { w.RunBase(choice, repeats_per_hole); });
 }
+void WorkflowController::overrideHeadCheck(const QString& engineer, const QString& reason) {
+  post([e = engineer.toStdString(), r = reason.toStdString()](WorkflowWorker& w) {
+    w.OverrideHeadCheck(e, r);
+  });
+}
 void WorkflowController::editHole(const HoleEdit& edit) {
   post([edit](WorkflowWorker& w) { w.EditHole(edit); });
 }

@@ -87,6 +87,9 @@ class WorkflowController : public QObject {
   // Re-measures, excludes or includes one datum hole of a stored base run and re-solves it (a new
   // run; baseDone with it, or stepFailed with why nothing changed).
   void editHole(const drillcal::ui::HoleEdit& edit);
+  // An engineer lets base detection run although a head check refused it (this session's
+  // following runs; audited when used).
+  void overrideHeadCheck(const QString& engineer, const QString& reason);
   // Writes a frame stored in the open session: gate, read the current BASE_DATA[n], the operator's
   // confirmation, write, read back, audit (KUKA; the virtual cell's robot is a KUKA).
   void writeToRobot(const drillcal::ui::RobotWriteOrder& order);
@@ -124,6 +127,8 @@ class WorkflowController : public QObject {
   void directionDone(const drillcal::workflow::DirectionStepResult& result);
   void laserDone(const drillcal::ui::LaserAndZeroResult& result);
   void baseDone(const drillcal::ui::BaseOutcome& outcome);
+  // Base detection was refused by the head-check gate (`reason`: the checks and quantities).
+  void headCheckRefused(const QString& reason);
   void robotWriteDone(const drillcal::ui::RobotWriteReport& report);
   // What the open session holds (after it opened, after every step, when it closed).
   void sessionStateChanged(const drillcal::ui::SessionSnapshot& snapshot);

@@ -288,11 +288,17 @@ void WorkflowWorker::RunBase(BaseChoice choice, int repeats_per_hole) {
     progress_sink_->hole_radius_px =
         0.5 * cfg.datum_hole_diameter_mm * session_->state().Head()->px_per_mm;
     auto run = session_->runner().RunBase(*io_, choice, &measurements, repeats_per_hole);
+    if (!run && session_->runner().head_check_refused())
+      Emit(&C::headCheckRefused, Text(run.error()));
     if (!run) return run.error();
     PostSnapshot();
     Emit(&C::baseDone, OutcomeWithTruth(*run, session_->state(), cfg, cell_->host()));
     return Ok{};
   });
+}
+
+void WorkflowWorker::OverrideHeadCheck(const std::string& engineer, const std::string& reason) {
+  if (session_) session_->runner().OverrideHeadCheck(workflow::HeadCheckOverride{engineer, reason});
 }
 
 void WorkflowWorker::EditHole(const HoleEdit& edit) {

@@ -60,6 +60,7 @@ class WorkflowWorker : public QObject {
   void RunLaser();
   void RunBase(BaseChoice choice, int repeats_per_hole = 0);
   void EditHole(const HoleEdit& edit);
+  void OverrideHeadCheck(const std::string& engineer, const std::string& reason);
   // Writes a frame stored in the open session (never anything else) after the operator confirmed
   // the old and new value.
   void WriteToRobot(const RobotWriteOrder& order);
