@@ -6,7 +6,7 @@
 // (docs/DEVICES.md, "Live streaming"). Timing is printed, never judged.
 //
 //   build/bin/bench_live [--seconds S] [--quick] [--folder-fps F] [--aravis-fps F]
-//                        [--packet-size BYTES] [--skip aravis,insight,folder]
+//                        [--packet-size BYTES] [--skip aravis,insight,folder] [--save-samples DIR]
 //
 // Sources: arv-fake-gv-camera-0.8 on 127.0.0.1 at 1600 x 1200 Mono8 (its frame rate set as high
 // as it goes), the In-Sight Native Mode simulator (in its own thread, 1600 x 1200 rendered plates)
@@ -32,12 +32,14 @@
 #include <QThread>
 #include <QTimer>
 #include <fcntl.h>
+#include <malloc.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -54,6 +56,8 @@ using namespace drillcal::devices;
 namespace {
 
 using SteadyClock = std::chrono::steady_clock;
+
+std::string g_save_dir;  // --save-samples: where the sampled frames are written (empty: not)
 
 double MsSince(SteadyClock::time_point t0) {
   return std::chrono::duration<double, std::milli>(SteadyClock::now() - t0).count();
@@ -236,10 +240,10 @@ bool Measure(Camera& cam, double seconds, const HoleDetectorOptions& options, Ro
   row.holes = consumer.holes_per_frame();
   row.view_ms = consumer.median_view_ms();
   if (!row.detect) return true;
-  // Detector against HoughCircles on the same frames, back to back, 3 runs each per frame.
+  // Detector against HoughCircles on the same frames, back to back, 5 runs each per frame.
   std::vector<double> det, hough;
   for (const cv::Mat& img : consumer.samples()) {
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 5; ++k) {
       auto t = SteadyClock::now();
       (void)DetectHoles(img, options);
       det.push_back(MsSince(t));
@@ -250,6 +254,16 @@ bool Measure(Camera& cam, double seconds, const HoleDetectorOptions& options, Ro
   }
   row.det_ms = Median(det);
   row.hough_ms = Median(hough);
+  if (!g_save_dir.empty()) {
+    // The sampled frames, for profiling the detector on what the source really sends.
+    std::string key;
+    for (char ch : row.source) {
+      if (ch == ' ' || ch == '(') break;
+      key += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    }
+    for (size_t i = 0; i < consumer.samples().size(); ++i)
+      cv::imwrite(g_save_dir + "/" + key + "_" + std::to_string(i) + ".png", consumer.samples()[i]);
+  }
   return true;
 }
 
@@ -418,7 +432,7 @@ void PrintTable(const std::vector<Row>& rows) {
 int Usage() {
   std::fprintf(stderr,
                "usage: bench_live [--seconds S] [--quick] [--folder-fps F] [--aravis-fps F] "
-               "[--packet-size BYTES] [--skip aravis,insight,folder]\n");
+               "[--packet-size BYTES] [--skip aravis,insight,folder] [--save-samples DIR]\n");
   return 2;
 }
 
@@ -450,10 +464,19 @@ int main(int argc, char** argv) {
       if (!value(packet_size)) return Usage();
     } else if (a == "--skip" && i + 1 < argc) {
       skip = argv[++i];
+    } else if (a == "--save-samples" && i + 1 < argc) {
+      g_save_dir = argv[++i];
     } else {
       return Usage();
     }
   }
+  // Large blocks from the heap for both methods: glibc otherwise maps every block over its
+  // dynamic threshold anew (page faults on first touch) until a larger one has been freed, so
+  // HoughCircles' time depended on which buffers the detector had freed before it (12 ms with
+  // this, 22-55 ms without, on the same fake-camera frame). The same as running with
+  // GLIBC_TUNABLES=glibc.malloc.mmap_threshold=67108864:glibc.malloc.trim_threshold=268435456.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   // QImage and QPainter paint without a window system: the overlay needs no QGuiApplication.
   QCoreApplication app(argc, argv);
   qRegisterMetaType<CameraFrame>();
@@ -466,7 +489,7 @@ int main(int argc, char** argv) {
   std::printf(
       "source fps: complete frames the source produced per second; view fps: frames the consumer "
       "processed per second;\nview ms/frame: median consumer time per frame; detector / "
-      "HoughCircles: median ms on up to 8 frames of the stream, 3 runs each, back to back\n\n");
+      "HoughCircles: median ms on up to 8 frames of the stream, 5 runs each, back to back\n\n");
   std::fflush(stdout);
   const std::vector<cv::Mat> plates = RenderPlates(4);
   std::vector<Row> rows;

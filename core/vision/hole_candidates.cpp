@@ -1,5 +1,6 @@
 #include "core/vision/hole_candidates.h"
 
+#include <climits>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -19,9 +20,13 @@ cv::Mat EstimateBackground(const cv::Mat& work, double max_radius_work) {
   // (At least 16 coarse pixels across the smaller side, so that small images keep a background.)
   const int f = std::max(1, std::min(static_cast<int>(std::ceil(max_radius_work)),
                                      std::min(work.cols, work.rows) / 16));
+  // Block means over whole f x f blocks (OpenCV's integer-factor area resize; a non-integer
+  // factor takes its general path, 10x slower); the last partial blocks are covered by
+  // replicating the border when the background is resized back.
+  const int cw = std::max(1, work.cols / f), ch = std::max(1, work.rows / f);
   cv::Mat coarse;
   if (f > 1) {
-    cv::resize(work, coarse, cv::Size(std::max(1, work.cols / f), std::max(1, work.rows / f)), 0, 0,
+    cv::resize(work(cv::Rect(0, 0, cw * f, ch * f)), coarse, cv::Size(cw, ch), 0, 0,
                cv::INTER_AREA);
   } else {
     coarse = work;
@@ -36,7 +41,15 @@ cv::Mat EstimateBackground(const cv::Mat& work, double max_radius_work) {
     bg = coarse8.clone();
   }
   cv::blur(bg, bg, cv::Size(3, 3), cv::Point(-1, -1), cv::BORDER_REPLICATE);
-  if (f > 1) cv::resize(bg, bg, work.size(), 0, 0, cv::INTER_LINEAR);
+  if (f > 1) {
+    cv::Mat full;
+    cv::resize(bg, full, cv::Size(cw * f, ch * f), 0, 0, cv::INTER_LINEAR);
+    if (full.size() != work.size()) {
+      cv::copyMakeBorder(full, full, 0, work.rows - full.rows, 0, work.cols - full.cols,
+                         cv::BORDER_REPLICATE);
+    }
+    bg = full;
+  }
   return bg;
 }
 
@@ -60,33 +73,67 @@ bool Glyph(const std::vector<cv::Point>& contour, double area, double holes_area
   return hull_area > 0 && area < 0.85 * hull_area;
 }
 
+// A blob whose outline's second moments are those of a far too elongated or far too long shape:
+// axis ratio under 0.35 of the smallest allowed (two or three merged holes have 0.45 and 0.29;
+// they are split below), or a major semi-axis over 4.5 of the largest radius (four merged
+// holes in a row). O(outline) instead of cv::fitEllipse's SVD and the split's blob masks.
+bool FarFromEllipse(const std::vector<cv::Point>& contour, double min_axis_ratio,
+                    double max_r_work) {
+  const cv::Moments mo = cv::moments(contour);
+  if (!(mo.m00 > 0)) return false;
+  const double sxx = mo.mu20 / mo.m00, syy = mo.mu02 / mo.m00, sxy = mo.mu11 / mo.m00;
+  const double mean = 0.5 * (sxx + syy), dev = std::hypot(0.5 * (sxx - syy), sxy);
+  const double l1 = mean + dev, l2 = std::max(mean - dev, 0.0);
+  if (!(l1 > 0)) return false;
+  return std::sqrt(l2 / l1) < 0.35 * min_axis_ratio ||
+         2.0 * std::sqrt(l1) > 4.5 * (1.3 * max_r_work + 2.0);
+}
+
 }  // namespace
+
+int WorkingScale(double min_radius_px) {
+  // At least 3 working px of radius for the smallest hole, at least 2.5 with the 2x reduction
+  // (the default 5 px minimum: a full-resolution coarse stage would cost more than the fits).
+  const int d = std::clamp(static_cast<int>(std::floor(min_radius_px / 3.0)), 1, 4);
+  return min_radius_px >= 5.0 ? std::max(d, 2) : d;
+}
+
+cv::Mat CandidateSet::LabelsIn(const cv::Rect& window) const {
+  cv::Mat local(window.size(), CV_32SC1, cv::Scalar(0));
+  for (const HoleCandidate& c : candidates) {
+    if (!c.masks || (c.box & window).empty()) continue;
+    cv::drawContours(local, std::vector<std::vector<cv::Point>>{c.outline}, 0, cv::Scalar(c.label),
+                     cv::FILLED, cv::LINE_8, cv::noArray(), INT_MAX, -window.tl());
+  }
+  return local;
+}
 
 CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOptions& options,
                                 double noise_sigma) {
   CandidateSet out;
-  const int d = std::clamp(static_cast<int>(std::floor(options.min_radius_px / 3.0)), 1, 4);
-  out.scale = d;
+  out.scale = WorkingScale(options.min_radius_px);
+  const int d = out.scale;
   const int ww = roi_image.cols / d, wh = roi_image.rows / d;
+  out.working_size = cv::Size(std::max(ww, 0), std::max(wh, 0));
   if (ww < 3 || wh < 3) return out;
   cv::Mat work;
   if (d > 1) {
     cv::resize(roi_image(cv::Rect(0, 0, ww * d, wh * d)), work, cv::Size(ww, wh), 0, 0,
                cv::INTER_AREA);
   } else {
-    work = roi_image.clone();
+    work = roi_image;  // read only; the filters below see the ROI alone (BORDER_ISOLATED)
   }
   // 8-bit throughout the coarse stage (fast fixed-point filters); the refinement uses the full
   // image.
   cv::Mat smooth;
-  cv::GaussianBlur(work, smooth, cv::Size(7, 7), 1.0, 1.0, cv::BORDER_REPLICATE);
+  cv::GaussianBlur(work, smooth, cv::Size(7, 7), 1.0, 1.0,
+                   cv::BORDER_REPLICATE | cv::BORDER_ISOLATED);
   // Noise of the smoothed working image: block mean over d x d, a Gaussian of sigma 1 px, rounding.
   const double noise_work = std::hypot(noise_sigma / d * 0.2821, 0.29);
   const double threshold = std::max(0.5 * options.min_contrast_grey, 5.0 * noise_work);
   const double max_r_work = options.max_radius_px / d;
   const double min_area_work =
       std::max(4.0, std::numbers::pi * std::pow(0.5 * options.min_radius_px / d, 2));
-  out.labels = cv::Mat(wh, ww, CV_32SC1, cv::Scalar(0));
 
   std::vector<HolePolarity> passes;
   if (options.polarity != HolePolarity::kBright) passes.push_back(HolePolarity::kDark);
@@ -125,6 +172,12 @@ CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOpti
       }
     }
     const std::vector<cv::Point>& outline = touching ? free_points : contour;
+    if (!c.rejected && FarFromEllipse(contour, options.min_axis_ratio, max_r_work)) {
+      // A stripe, a plate edge, a wire or a row of many holes: neither fitted nor split.
+      c.rejected = true;
+      c.reason =
+          Glyph(contour, area, holes_area) ? RejectReason::kNotAHole : RejectReason::kNotCircular;
+    }
     if (!c.rejected) {
       const cv::RotatedRect e = cv::fitEllipse(outline);
       const double aw = 0.5 * std::max(e.size.width, e.size.height),
@@ -202,11 +255,10 @@ CandidateSet FindHoleCandidates(const cv::Mat& roi_image, const HoleDetectorOpti
     }
     c.label = static_cast<int>(out.candidates.size()) + 1;
     // Large structures (plate edges, shadows) are not masked out of the neighbours' fits.
-    if (r_eq <= 1.5 * options.max_radius_px + 2 * d) {
-      cv::drawContours(out.labels, std::vector<std::vector<cv::Point>>{contour}, 0,
-                       cv::Scalar(c.label), cv::FILLED);
-    }
-    out.candidates.push_back(c);
+    c.masks = r_eq <= 1.5 * options.max_radius_px + 2 * d;
+    c.box = box;
+    c.outline = contour;
+    out.candidates.push_back(std::move(c));
   };
   for (HolePolarity pol : passes) {
     cv::Mat diff;  // saturating: only the polarity's side is kept

@@ -89,11 +89,12 @@ Outcome Refine(const cv::Mat& img, const CandidateSet& cs, const HoleCandidate& 
                static_cast<int>(2 * reach + 2), static_cast<int>(2 * reach + 2));
   win &= cv::Rect(0, 0, img.cols, img.rows);
   // Working pixels under the window (the label image may stop up to d - 1 px short of the ROI).
-  const int lx0 = std::min(win.x / d, cs.labels.cols - 1),
-            ly0 = std::min(win.y / d, cs.labels.rows - 1);
-  const int lx1 = std::min((win.x + win.width - 1) / d, cs.labels.cols - 1);
-  const int ly1 = std::min((win.y + win.height - 1) / d, cs.labels.rows - 1);
+  const int lx0 = std::min(win.x / d, cs.working_size.width - 1),
+            ly0 = std::min(win.y / d, cs.working_size.height - 1);
+  const int lx1 = std::min((win.x + win.width - 1) / d, cs.working_size.width - 1);
+  const int ly1 = std::min((win.y + win.height - 1) / d, cs.working_size.height - 1);
   const cv::Rect wwin(lx0, ly0, lx1 - lx0 + 1, ly1 - ly0 + 1);
+  const cv::Mat labels = cs.LabelsIn(wwin);
   // Other blobs are masked out, except one concentric with this candidate: its own ring (a bright
   // burr around a dark hole is a blob of the other polarity).
   cv::Mat others(wwin.size(), CV_8UC1);
@@ -101,7 +102,7 @@ Outcome Refine(const cv::Mat& img, const CandidateSet& cs, const HoleCandidate& 
     const double near = std::max(2.0 * d, 0.2 * std::sqrt(c.a_px * c.b_px));
     std::vector<std::pair<int, uint8_t>> seen;  // label -> mask value
     for (int y = 0; y < wwin.height; ++y) {
-      const int* lab = cs.labels.ptr<int>(wwin.y + y) + wwin.x;
+      const int* lab = labels.ptr<int>(y);
       uint8_t* dst = others.ptr<uint8_t>(y);
       for (int x = 0; x < wwin.width; ++x) {
         const int l = lab[x];
@@ -242,7 +243,10 @@ Outcome Refine(const cv::Mat& img, const CandidateSet& cs, const HoleCandidate& 
           std::pow(1.2 * noise, 2) +
               std::pow(0.01 * std::abs(fit->model.hole - fit->model.background), 2) &&
       RadialMisfitShare(local, fit->model, bounds, exclude, fo) > 0.3;
-  if (!o.accepted || excess) {
+  // (Not for a candidate whose first pass already gave up, its misfit three times the limit: a
+  // glyph or a shape; the burr rings of the benchmark and the tests fail the single edge
+  // otherwise. This was most of the `text` set's time.)
+  if ((!o.accepted && !(fit && fit->gave_up_misfit)) || excess) {
     const EdgeModel& start = o.reason == RejectReason::kFitFailed || !fit ? init : fit->model;
     Result<EdgeFitSummary> ring = FitRingEdgeModel(local, start, bounds, exclude, fo);
     if (ring && (!o.accepted || ring->residual_rms < 0.8 * fit->residual_rms)) {

@@ -635,4 +635,46 @@ TEST_CASE("specular highlights are not reported as bright holes", "[detector][is
   CHECK((r->holes[0].centre_px - s.holes[0].centre_px).norm() < 0.03);
 }
 
+TEST_CASE("default options: small holes found with the coarse stage at half resolution",
+          "[detector][issue14]") {
+  // The default minimum radius of 5 px: the coarse stage works on 2x2 block means (2.5 working
+  // px for the smallest hole); the fit is at full resolution.
+  RenderSpec s = Plate(320, 240);
+  s.holes.push_back({{60.37, 70.81}, 5.4, 5.4, 0, 40});
+  s.holes.push_back({{160.12, 120.55}, 7.0, 6.3, 25, 50});
+  s.holes.push_back({{250.71, 170.26}, 40.0, 40.0, 0, 40});
+  auto r = DetectHoles(Render(s), HoleDetectorOptions{});
+  REQUIRE(r.ok());
+  INFO(r->message);
+  REQUIRE(r->holes.size() == 3);
+  for (const RenderHole& t : s.holes) {
+    const DetectedHole* h = Near(*r, t.centre_px);
+    REQUIRE(h);
+    CHECK((h->centre_px - t.centre_px).norm() < 0.05);
+    CHECK(h->radius_px == Approx(std::sqrt(t.a_px * t.b_px)).margin(0.1));
+  }
+}
+
+TEST_CASE("stripes and a ramp (the fake GigE camera's frame) give no hole", "[detector][issue14]") {
+  // The diagonal ramp arv-fake-gv-camera sends: (x + y + frame) % 255. Its dark and bright
+  // stripes are blobs far from any ellipse: rejected from their outline moments.
+  cv::Mat ramp(600, 800, CV_8UC1);
+  for (int y = 0; y < ramp.rows; ++y)
+    for (int x = 0; x < ramp.cols; ++x)
+      ramp.at<uint8_t>(y, x) = static_cast<uint8_t>((x + y) % 255);
+  auto r = DetectHoles(ramp, HoleDetectorOptions{});
+  REQUIRE(r.ok());
+  CHECK(r->holes.empty());
+  // A hole beside a long dark stripe (a plate edge) is found; the stripe is not circular.
+  RenderSpec s = Plate(400, 300);
+  s.holes.push_back({{300.4, 150.7}, 30.0, 30.0, 0, 40});
+  cv::Mat img = Render(s);
+  cv::rectangle(img, cv::Rect(20, 20, 12, 260), cv::Scalar(40), cv::FILLED);
+  auto r2 = DetectHoles(img, Range(8, 40));
+  REQUIRE(r2.ok());
+  REQUIRE(r2->holes.size() == 1);
+  CHECK((r2->holes[0].centre_px - s.holes[0].centre_px).norm() < 0.05);
+  CHECK(r2->RejectedCount(RejectReason::kNotCircular) >= 1);
+}
+
 }  // namespace drillcal
