@@ -98,6 +98,21 @@ StartPage::StartPage(QWidget* parent) : QWidget(parent) {
   vl->addWidget(review_text, 1);
   vl->addWidget(review);
   outer->addWidget(review_box);
+
+  auto* check_box = new QGroupBox(tr("Shift check of the measuring head"), column);
+  auto* cl = new QHBoxLayout(check_box);
+  auto* check_text = new QLabel(
+      tr("At the start of a shift: a plate capture and the laser zero at the taught plate pose, "
+         "compared with the chosen cell's calibration in use (about a minute). A drifted head "
+         "blocks base detection until it is recalibrated."),
+      check_box);
+  check_text->setWordWrap(true);
+  head_check_ = new QPushButton(tr("Run &head check..."), check_box);
+  head_check_->setObjectName(QStringLiteral("HeadCheckButton"));
+  head_check_->setMinimumHeight(40);
+  cl->addWidget(check_text, 1);
+  cl->addWidget(head_check_);
+  outer->addWidget(check_box);
   outer->addStretch(1);
 
   connect(workpiece_, &QLineEdit::textChanged, this, &StartPage::updateStartEnabled);
@@ -110,6 +125,8 @@ StartPage::StartPage(QWidget* parent) : QWidget(parent) {
     if (!resume_id_.isEmpty()) emit resumeRequested(resume_id_);
   });
   connect(review, &QPushButton::clicked, this, &StartPage::reviewRequested);
+  connect(head_check_, &QPushButton::clicked, this,
+          [this] { emit headCheckRequested(cell_->currentText(), operator_->text().trimmed()); });
   setTabOrder(cell_, workpiece_);
   setTabOrder(workpiece_, operator_);
   setTabOrder(operator_, start_);

@@ -45,6 +45,8 @@ class StartPage : public QWidget {
   // (`error` shows it in red); empty hides it.
   void setMessage(const QString& text, bool error = false);
   QString message() const;
+  // "Run head check" (disabled while one runs).
+  QPushButton* headCheckButton() const { return head_check_; }
 
  signals:
   // "Start new session" with all three fields filled.
@@ -53,10 +55,13 @@ class StartPage : public QWidget {
   void resumeRequested(const QString& session_id);
   // "Open a saved session for review".
   void reviewRequested();
+  // "Run head check" for the chosen cell (by the operator typed in, if any).
+  void headCheckRequested(const QString& cell, const QString& operator_name);
 
  private:
   void updateStartEnabled();
 
+  QPushButton* head_check_ = nullptr;
   QComboBox* cell_ = nullptr;
   QLineEdit* workpiece_ = nullptr;
   QLineEdit* operator_ = nullptr;

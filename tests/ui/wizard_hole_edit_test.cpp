@@ -8,6 +8,7 @@
 #include "core/workflow/sim_cell_io.h"
 #include "tests/ui/ui_test_app.h"
 #include "tests/ui/wizard_test_util.h"
+#include "ui/start_page.h"
 #include "ui/wizard/base_detection_page.h"
 #include "ui/wizard/export_page.h"
 #include "ui/wizard/wizard.h"
@@ -249,4 +250,29 @@ TEST_CASE_METHOD(WizardWindow,
   CHECK_FALSE(base->headCheckOverrideButton()->isVisible());
   REQUIRE(MeasureBase(window, wizard, BaseChoice::kThreeHole));
   CHECK(CountAudit(path, "head-check gate overridden by E. Engineer: plate re-clamped") == 1);
+}
+
+TEST_CASE_METHOD(WizardWindow,
+                 "the start page runs a shift head check against the cell's calibration in use") {
+  REQUIRE(wizard.controller().setAutoConfirm(true));
+  StartPage* start = window.startPage();
+  REQUIRE(start != nullptr);
+  // No calibration of this cell yet: a clear message, nothing measured.
+  start->headCheckButton()->click();
+  REQUIRE(WaitUntil([&] { return start->message().contains("Head check not done"); }, 60000));
+  CHECK(start->message().contains("Calibrate the head"));
+  CHECK(start->headCheckButton()->isEnabled());
+  // After steps 1-3 of a session the check compares with them and is stored as its own file.
+  REQUIRE(StartSession(window, wizard));
+  REQUIRE(Calibrate(wizard));
+  window.goToStep(WizardStep::kStart);
+  start = window.startPage();
+  REQUIRE(start != nullptr);
+  start->headCheckButton()->click();
+  REQUIRE(WaitUntil([&] { return start->message().contains("Stored in"); }, 120000));
+  INFO(start->message().toStdString());
+  CHECK(start->message().contains("within"));
+  const QString stored = start->message().section(QStringLiteral("Stored in "), 1).chopped(1);
+  CHECK(QFileInfo::exists(stored));
+  CHECK(QFileInfo(stored).fileName().startsWith(QStringLiteral("headcheck_")));
 }

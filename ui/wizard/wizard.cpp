@@ -166,6 +166,14 @@ Wizard::Wizard(MainWindow& window, QObject* parent) : QObject(parent), window_(w
             });
     connect(sp, &StartPage::reviewRequested, this,
             [this] { window_.goToStep(WizardStep::kReview); });
+    connect(sp, &StartPage::headCheckRequested, this,
+            [this](const QString& cell, const QString& who) {
+              if (StartPage* s = window_.startPage()) {
+                s->headCheckButton()->setEnabled(false);
+                s->setMessage(tr("Head check of %1: connecting and measuring...").arg(cell));
+              }
+              controller_->runHeadCheck(cell, who);
+            });
     connect(sp, &StartPage::resumeRequested, this, [this, leave_session](const QString& path) {
       leave_session();
       if (StartPage* s = window_.startPage())
@@ -320,6 +328,18 @@ void Wizard::makeController() {
     laser_->setBusy(false);
     laser_->showResult(r);
     window_.setStepMark(WizardStep::kLaser, MarkOf(laser_->acceptance()->verdict));
+  });
+  connect(c, &WorkflowController::headCheckDone, this, [this](const HeadCheckReport& r) {
+    StartPage* s = window_.startPage();
+    if (s == nullptr) return;
+    s->headCheckButton()->setEnabled(true);
+    if (!r.error.isEmpty()) {
+      s->setMessage(tr("Head check not done: %1").arg(r.error), true);
+      return;
+    }
+    s->setMessage(r.summary + QStringLiteral("\n") + r.lines.join(QStringLiteral("\n")) +
+                      QStringLiteral("\n") + tr("Stored in %1.").arg(r.path),
+                  r.drift || !r.judged);
   });
   connect(c, &WorkflowController::headCheckRefused, this,
           [this](const QString& reason) { base_->showHeadCheckRefusal(reason); });

@@ -175,6 +175,9 @@ void WorkflowController::overrideHeadCheck(const QString& engineer, const QStrin
     w.OverrideHeadCheck(e, r);
   });
 }
+void WorkflowController::runHeadCheck(const QString& cell, const QString& operator_name) {
+  post([cell, operator_name](WorkflowWorker& w) { w.RunHeadCheck(cell, operator_name); });
+}
 void WorkflowController::editHole(const HoleEdit& edit) {
   post([edit](WorkflowWorker& w) { w.EditHole(edit); });
 }

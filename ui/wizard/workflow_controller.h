@@ -90,6 +90,7 @@ class WorkflowController : public QObject {
   // An engineer lets base detection run although a head check refused it (this session's
   // following runs; audited when used).
   void overrideHeadCheck(const QString& engineer, const QString& reason);
+  void runHeadCheck(const QString& cell, const QString& operator_name);
   // Writes a frame stored in the open session: gate, read the current BASE_DATA[n], the operator's
   // confirmation, write, read back, audit (KUKA; the virtual cell's robot is a KUKA).
   void writeToRobot(const drillcal::ui::RobotWriteOrder& order);
@@ -129,6 +130,7 @@ class WorkflowController : public QObject {
   void baseDone(const drillcal::ui::BaseOutcome& outcome);
   // Base detection was refused by the head-check gate (`reason`: the checks and quantities).
   void headCheckRefused(const QString& reason);
+  void headCheckDone(const drillcal::ui::HeadCheckReport& report);
   void robotWriteDone(const drillcal::ui::RobotWriteReport& report);
   // What the open session holds (after it opened, after every step, when it closed).
   void sessionStateChanged(const drillcal::ui::SessionSnapshot& snapshot);

@@ -151,6 +151,16 @@ struct SessionInfo {
 // The outcome shown for a stored base-detection run.
 BaseOutcome OutcomeOf(const workflow::BaseRun& run);
 
+// A shift check of the measuring head as the start page shows it.
+struct HeadCheckReport {
+  QString error;  // it did not run or stopped (then nothing else is set)
+  bool judged = false;
+  bool drift = false;
+  QString summary;    // the check's one-line verdict
+  QStringList lines;  // one sentence per quantity, with its numbers and limit
+  QString path;       // the head-check session file
+};
+
 }  // namespace drillcal::ui
 
 Q_DECLARE_METATYPE(drillcal::session::Step)

@@ -1,5 +1,6 @@
 #include "ui/wizard/workflow_worker.h"
 
+#include "core/workflow/head_check.h"
 #include "core/workflow/sim_cell_io.h"
 #include "devices/cell/cell_devices.h"
 #include "devices/cell/device_cell_io.h"
@@ -299,6 +300,44 @@ void WorkflowWorker::RunBase(BaseChoice choice, int repeats_per_hole) {
 
 void WorkflowWorker::OverrideHeadCheck(const std::string& engineer, const std::string& reason) {
   if (session_) session_->runner().OverrideHeadCheck(workflow::HeadCheckOverride{engineer, reason});
+}
+
+void WorkflowWorker::RunHeadCheck(const QString& cell, const QString& operator_name) {
+  cancel.store(false);
+  auto report = [&]() -> Result<workflow::HeadCheckRun> {
+    if (auto s = EnsureConnected(); !s) return s.error();
+    const std::string folder = WorkflowController::SessionDirectory(settings_).toStdString();
+    auto calibration = workflow::NewestCalibrationSession(folder, cell.toStdString());
+    if (!calibration && calibration.error().code == ErrorCode::kNotFound)
+      return MakeError(ErrorCode::kNotFound,
+                       "no session of cell \"" + cell.toStdString() + "\" in " + folder +
+                           " holds steps 1-3 to compare with. Calibrate the head (steps 1-3) in "
+                           "a session of this cell first.");
+    if (!calibration) return calibration.error();
+    auto ref = workflow::HeadCheckReferenceFromSession(*calibration, cell_->config());
+    if (!ref) return ref.error();
+    workflow::HeadCheckRequest req;
+    req.folder = folder;
+    req.cell = cell.toStdString();
+    req.operator_name = operator_name.isEmpty() ? "operator" : operator_name.toStdString();
+    req.device_config = cell_->SessionDeviceConfig();
+    io_->step = session::Step::kPositionCalibration;  // the check's moves are step 1's
+    io_->ClearGuidance();
+    attempt_.Begin(session::Step::kPositionCalibration, *device_io_);
+    return workflow::RunHeadCheck(*io_, cell_->config(), *ref, req);
+  }();
+  HeadCheckReport r;
+  if (!report) {
+    r.error = Text(report.error());
+  } else {
+    r.drift = report->result.verdict == workflow::DriftVerdict::kDrift;
+    r.judged = report->result.verdict != workflow::DriftVerdict::kNotJudged;
+    r.summary = QString::fromStdString(report->result.summary);
+    r.path = QString::fromStdString(report->path);
+    for (const workflow::QuantityDrift& q : report->result.quantities)
+      r.lines << QString::fromStdString(q.reason);
+  }
+  Emit(&C::headCheckDone, r);
 }
 
 void WorkflowWorker::EditHole(const HoleEdit& edit) {

@@ -61,6 +61,9 @@ class WorkflowWorker : public QObject {
   void RunBase(BaseChoice choice, int repeats_per_hole = 0);
   void EditHole(const HoleEdit& edit);
   void OverrideHeadCheck(const std::string& engineer, const std::string& reason);
+  // The shift check of the measuring head of `cell` (as its sessions are filed) against the
+  // newest calibration of that cell in the sessions folder; stored as its own head-check session.
+  void RunHeadCheck(const QString& cell, const QString& operator_name);
   // Writes a frame stored in the open session (never anything else) after the operator confirmed
   // the old and new value.
   void WriteToRobot(const RobotWriteOrder& order);
