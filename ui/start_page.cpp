@@ -2,6 +2,7 @@
 
 #include <QComboBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -86,8 +87,8 @@ StartPage::StartPage(QWidget* parent) : QWidget(parent) {
   outer->addWidget(resume_box_);
   resume_box_->hide();
 
-  auto* review_box = new QGroupBox(tr("Review"), column);
-  auto* vl = new QHBoxLayout(review_box);
+  auto* review_box = new QGroupBox(tr("Review and shift check"), column);
+  auto* vl = new QGridLayout(review_box);
   auto* review_text =
       new QLabel(tr("Look at a saved session: its steps, images and results, re-solve it, "
                     "or compare sessions."),
@@ -95,24 +96,21 @@ StartPage::StartPage(QWidget* parent) : QWidget(parent) {
   review_text->setWordWrap(true);
   auto* review = new QPushButton(tr("Open saved session for re&view..."), review_box);
   review->setMinimumHeight(40);
-  vl->addWidget(review_text, 1);
-  vl->addWidget(review);
-  outer->addWidget(review_box);
-
-  auto* check_box = new QGroupBox(tr("Shift check of the measuring head"), column);
-  auto* cl = new QHBoxLayout(check_box);
+  vl->addWidget(review_text, 0, 0);
+  vl->addWidget(review, 0, 1);
+  // The shift check: the head against the chosen cell's calibration in use.
   auto* check_text = new QLabel(
-      tr("At the start of a shift: a plate capture and the laser zero at the taught plate pose, "
-         "compared with the chosen cell's calibration in use (about a minute). A drifted head "
-         "blocks base detection until it is recalibrated."),
-      check_box);
+      tr("Start of a shift: check the measuring head against the cell's calibration (plate "
+         "and laser zero, about a minute); a drifted head blocks base detection."),
+      review_box);
   check_text->setWordWrap(true);
-  head_check_ = new QPushButton(tr("Run &head check..."), check_box);
+  head_check_ = new QPushButton(tr("Run &head check..."), review_box);
   head_check_->setObjectName(QStringLiteral("HeadCheckButton"));
   head_check_->setMinimumHeight(40);
-  cl->addWidget(check_text, 1);
-  cl->addWidget(head_check_);
-  outer->addWidget(check_box);
+  vl->addWidget(check_text, 1, 0);
+  vl->addWidget(head_check_, 1, 1);
+  vl->setColumnStretch(0, 1);
+  outer->addWidget(review_box);
   outer->addStretch(1);
 
   connect(workpiece_, &QLineEdit::textChanged, this, &StartPage::updateStartEnabled);
