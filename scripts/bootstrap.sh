@@ -16,6 +16,8 @@ PACKAGES=(
   qt6-qpa-plugins libgl1-mesa-dri fonts-dejavu-core
   # tests (clang-format-14: the formatting check of scripts/test.sh)
   catch2 xvfb xauth imagemagick clang-format-14
+  # tests: the session result JSON against its schema (tests/app/validate_json_schema.py)
+  python3 python3-jsonschema
   # fuzzing (scripts/fuzz.sh; the normal build only replays the corpora)
   clang-14 libclang-rt-14-dev
 )

@@ -28,3 +28,7 @@ if(TARGET drillcal_devices)
   drillcal_add_test(NAME app/cli_headcheck SOURCES cli_headcheck_test.cpp LINK drillcal_core nlohmann_json::nlohmann_json TIMEOUT 300)
   add_dependencies(test_app_cli_headcheck drillcal-cli)
 endif()
+# Exports for quality systems (core/quality, drillcal-cli export-quality); the JSON is validated
+# with python3-jsonschema against docs/session-result.schema.json.
+drillcal_add_test(NAME app/quality_export SOURCES quality_export_test.cpp LINK drillcal_core nlohmann_json::nlohmann_json TIMEOUT 600)
+add_dependencies(test_app_quality_export drillcal-cli)
