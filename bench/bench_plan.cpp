@@ -20,26 +20,17 @@
 #include "core/workflow/sim_cell_io.h"
 
 #include "bench/bench_scenes.h"
+#include "bench/bench_stats.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <string>
 #include <vector>
 
 namespace drillcal::bench {
 namespace {
-
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const size_t i = static_cast<size_t>(pos);
-  const double f = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
 
 struct Plan {
   int repeats = 1;
@@ -76,35 +67,21 @@ int Run(int argc, char** argv) {
   double tolerance = 0.1;
   int check_k = 0, check_fit = 0;
   double check_min = 0;
-  for (int i = 1; i < argc; ++i) {
-    auto next = [&]() -> const char* {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "bench_plan: %s needs a value\n", argv[i]);
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (!std::strcmp(argv[i], "--seeds"))
-      seeds = std::atoi(next());
-    else if (!std::strcmp(argv[i], "--first-seed"))
-      first = std::strtoull(next(), nullptr, 10);
-    else if (!std::strcmp(argv[i], "--max-repeats"))
-      max_repeats = std::atoi(next());
-    else if (!std::strcmp(argv[i], "--tolerance"))
-      tolerance = std::atof(next());
-    else if (!std::strcmp(argv[i], "--holes"))
-      holes = std::atoi(next());
-    else if (!std::strcmp(argv[i], "--check-plan")) {
-      if (std::sscanf(next(), "%d,%d,%lf", &check_k, &check_fit, &check_min) != 3) {
-        std::fprintf(stderr, "bench_plan: --check-plan wants K,FITS,MIN (e.g. 2,4,0.9)\n");
-        return 2;
-      }
-    } else {
-      std::fprintf(stderr,
-                   "usage: bench_plan [--seeds N] [--first-seed S] [--max-repeats K] "
-                   "[--tolerance MM] [--holes 4|6] [--check-plan K,FITS,MIN]\n");
-      return 2;
-    }
+  std::string check_plan;
+  CLI::App app{"The measurement plan's predicted error at the program holes against Monte Carlo",
+               "bench_plan"};
+  app.add_option("--seeds", seeds, "seeds to run");
+  app.add_option("--first-seed", first, "first seed");
+  app.add_option("--max-repeats", max_repeats, "captures per hole up to");
+  app.add_option("--tolerance", tolerance, "program-hole tolerance, mm");
+  app.add_option("--holes", holes, "datum holes (4 or 6)");
+  app.add_option("--check-plan", check_plan,
+                 "K,FITS,MIN: exit 1 unless that plan keeps MIN of the seeds within tolerance");
+  if (auto code = ParseBenchArgs(app, argc, argv)) return *code;
+  if (!check_plan.empty() &&
+      std::sscanf(check_plan.c_str(), "%d,%d,%lf", &check_k, &check_fit, &check_min) != 3) {
+    std::fprintf(stderr, "bench_plan: --check-plan wants K,FITS,MIN (e.g. 2,4,0.9)\n");
+    return 2;
   }
   if (seeds < 1 || max_repeats < 1 || max_repeats > workflow::kMaxRepeatsPerHole ||
       !(tolerance > 0) || (holes != 4 && holes != 6)) {

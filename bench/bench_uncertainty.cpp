@@ -17,13 +17,13 @@
 #include "core/workflow/sim_cell_io.h"
 
 #include "bench/bench_scenes.h"
+#include "bench/bench_stats.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <functional>
 #include <map>
 #include <optional>
@@ -131,43 +131,18 @@ struct Tally {
   std::vector<double> worst_actual, worst_r95;
 };
 
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const size_t i = static_cast<size_t>(pos);
-  const double f = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
-
 int Run(int argc, char** argv) {
   int seeds = 200;
   uint64_t first = 1000;
   std::string only;
   double min_coverage = -1;
-  for (int i = 1; i < argc; ++i) {
-    auto next = [&]() -> const char* {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "bench_uncertainty: %s needs a value\n", argv[i]);
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (!std::strcmp(argv[i], "--seeds"))
-      seeds = std::atoi(next());
-    else if (!std::strcmp(argv[i], "--first-seed"))
-      first = std::strtoull(next(), nullptr, 10);
-    else if (!std::strcmp(argv[i], "--scenario"))
-      only = next();
-    else if (!std::strcmp(argv[i], "--min-coverage"))
-      min_coverage = std::atof(next());
-    else {
-      std::fprintf(stderr,
-                   "usage: bench_uncertainty [--seeds N] [--first-seed S] [--scenario NAME] "
-                   "[--min-coverage C]\n");
-      return 2;
-    }
-  }
+  CLI::App app{"Monte Carlo of the whole procedure over seeds: predicted vs actual error, coverage",
+               "bench_uncertainty"};
+  app.add_option("--seeds", seeds, "seeds to run");
+  app.add_option("--first-seed", first, "first seed");
+  app.add_option("--scenario", only, "run only this scenario");
+  app.add_option("--min-coverage", min_coverage, "exit 1 when a coverage is below this share");
+  if (auto code = ParseBenchArgs(app, argc, argv)) return *code;
   if (!only.empty()) {
     bool known = false;
     std::string names;

@@ -15,28 +15,19 @@
 #include "core/workflow/zones.h"
 
 #include "bench/bench_scenes.h"
+#include "bench/bench_stats.h"
 #include "bench/zone_scene.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <map>
 #include <string>
 #include <vector>
 
 namespace drillcal::bench {
 namespace {
-
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const size_t i = static_cast<size_t>(pos);
-  const double f = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
 
 // One row of the table: a frame over the seeds.
 struct Row {
@@ -71,37 +62,18 @@ int Run(int argc, char** argv) {
   std::string noise = "kr500";
   double sag = 0.4, direction = 45, tolerance = 0.1;
   bool check = false;
-  for (int i = 1; i < argc; ++i) {
-    auto next = [&]() -> const char* {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "bench_zones: %s needs a value\n", argv[i]);
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (!std::strcmp(argv[i], "--seeds"))
-      seeds = std::atoi(next());
-    else if (!std::strcmp(argv[i], "--first-seed"))
-      first = std::strtoull(next(), nullptr, 10);
-    else if (!std::strcmp(argv[i], "--noise"))
-      noise = next();
-    else if (!std::strcmp(argv[i], "--sag"))
-      sag = std::atof(next());
-    else if (!std::strcmp(argv[i], "--direction"))
-      direction = std::atof(next());
-    else if (!std::strcmp(argv[i], "--repeats"))
-      repeats = std::atoi(next());
-    else if (!std::strcmp(argv[i], "--tolerance"))
-      tolerance = std::atof(next());
-    else if (!std::strcmp(argv[i], "--check"))
-      check = true;
-    else {
-      std::fprintf(stderr,
-                   "usage: bench_zones [--seeds N] [--first-seed S] [--noise ideal|kr500] [--sag "
-                   "MM] [--direction DEG] [--repeats K] [--tolerance MM] [--check]\n");
-      return 2;
-    }
-  }
+  CLI::App app{
+      "Local compensation zones on the independent cell's bent 3 m part against one rigid frame",
+      "bench_zones"};
+  app.add_option("--seeds", seeds, "seeds to run");
+  app.add_option("--first-seed", first, "first seed");
+  app.add_option("--noise", noise, "the cell's noise")->check(CLI::IsMember({"ideal", "kr500"}));
+  app.add_option("--sag", sag, "the part's bow over its length, mm");
+  app.add_option("--direction", direction, "bending direction from the surface normal, deg");
+  app.add_option("--repeats", repeats, "captures per datum hole");
+  app.add_option("--tolerance", tolerance, "program-hole tolerance, mm");
+  app.add_flag("--check", check, "exit 1 unless the zones' worst hole beats the rigid frame's");
+  if (auto code = ParseBenchArgs(app, argc, argv)) return *code;
   if (seeds < 1 || repeats < 1 || repeats > workflow::kMaxRepeatsPerHole || !(tolerance > 0) ||
       !std::isfinite(sag) || !std::isfinite(direction)) {
     std::fprintf(stderr,
