@@ -1,5 +1,7 @@
 #include "core/workflow/head_check.h"
 
+#include "core/codec/json_codec.h"
+#include "core/codec/json_fields.h"
 #include "core/common/format.h"
 #include "core/export/export_text.h"
 #include "core/geometry/rotation.h"
@@ -14,6 +16,42 @@
 #include <cmath>
 #include <filesystem>
 #include <system_error>
+
+namespace drillcal::codec {
+template <>
+struct NamesOf<workflow::DriftVerdict> {
+  static constexpr const char* what = "head-check verdict";
+  static inline const std::array<std::pair<workflow::DriftVerdict, const char*>, 3> names = {
+      {{workflow::DriftVerdict::kWithin,
+        workflow::DriftVerdictName(workflow::DriftVerdict::kWithin)},
+       {workflow::DriftVerdict::kDrift, workflow::DriftVerdictName(workflow::DriftVerdict::kDrift)},
+       {workflow::DriftVerdict::kNotJudged,
+        workflow::DriftVerdictName(workflow::DriftVerdict::kNotJudged)}}};
+};
+template <>
+struct FieldsOf<workflow::QuantityDrift> {
+  using T = workflow::QuantityDrift;
+  static constexpr auto fields = std::make_tuple(
+      Required("quantity", &T::quantity), Required("unit", &T::unit),
+      Required("calibrated", &T::calibrated), Required("measured", &T::measured),
+      Required("drift", &T::drift), Required("drift_xy", &T::drift_xy),
+      Required("sigma_calibration", &T::sigma_calibration),
+      Required("sigma_check", &T::sigma_check), Required("k", &T::k), Required("limit", &T::limit),
+      Required("verdict", &T::verdict), Required("reason", &T::reason));
+};
+template <>
+struct FieldsOf<workflow::HeadCheckResult> {
+  using T = workflow::HeadCheckResult;
+  static constexpr auto fields = std::make_tuple(
+      Required("verdict", &T::verdict), Required("summary", &T::summary),
+      Required("quantities", &T::quantities), Required("px_per_mm", &T::px_per_mm),
+      Required("spindle_mm", &T::spindle_mm),
+      Required("plate_rotation_deg", &T::plate_rotation_deg),
+      Required("laser_zero_mm", &T::laser_zero_mm), Optional("duration_s", &T::duration_s),
+      Optional("clock", &T::clock), Optional("reference_path", &T::reference_path),
+      Optional("reference_uuid", &T::reference_uuid));
+};
+}  // namespace drillcal::codec
 
 namespace drillcal::workflow {
 
@@ -67,27 +105,6 @@ void Judge(QuantityDrift& q, const char* title, int decimals) {
       title, drift ? "DRIFT" : "within", d, q.drift, q.unit.c_str(), d, q.calibrated, d, q.measured,
       drift ? "beyond" : "inside", d, q.limit, q.unit.c_str(), q.k, d + 1, q.sigma_calibration,
       d + 1, q.sigma_check);
-}
-
-nlohmann::json QuantityToJson(const QuantityDrift& q) {
-  return {{"quantity", q.quantity},
-          {"unit", q.unit},
-          {"calibrated", q.calibrated},
-          {"measured", q.measured},
-          {"drift", q.drift},
-          {"drift_xy", {q.drift_xy.x(), q.drift_xy.y()}},
-          {"sigma_calibration", q.sigma_calibration},
-          {"sigma_check", q.sigma_check},
-          {"k", q.k},
-          {"limit", q.limit},
-          {"verdict", DriftVerdictName(q.verdict)},
-          {"reason", q.reason}};
-}
-
-std::optional<DriftVerdict> ParseVerdict(const std::string& s) {
-  for (DriftVerdict v : {DriftVerdict::kWithin, DriftVerdict::kDrift, DriftVerdict::kNotJudged})
-    if (s == DriftVerdictName(v)) return v;
-  return std::nullopt;
 }
 
 // The newest result of `step` in `reader`: its time, or empty.
@@ -355,61 +372,16 @@ HeadCheckResult CompareHeadCheck(const HeadCheckReference& ref, const HeadCheckM
   return r;
 }
 
-nlohmann::json HeadCheckResultToJson(const HeadCheckResult& r) {
-  nlohmann::json q = nlohmann::json::array();
-  for (const QuantityDrift& d : r.quantities) q.push_back(QuantityToJson(d));
-  return {{"verdict", DriftVerdictName(r.verdict)},
-          {"summary", r.summary},
-          {"quantities", q},
-          {"px_per_mm", r.px_per_mm},
-          {"spindle_mm", {r.spindle_mm.x(), r.spindle_mm.y()}},
-          {"plate_rotation_deg", r.plate_rotation_deg},
-          {"laser_zero_mm", r.laser_zero_mm},
-          {"duration_s", r.duration_s},
-          {"clock", r.clock},
-          {"reference_path", r.reference_path},
-          {"reference_uuid", r.reference_uuid}};
-}
+DRILLCAL_JSON_FIELDS_CODEC(DriftVerdict)
+DRILLCAL_JSON_FIELDS_CODEC(QuantityDrift)
+DRILLCAL_JSON_FIELDS_CODEC(HeadCheckResult)
+
+nlohmann::json HeadCheckResultToJson(const HeadCheckResult& r) { return codec::ToJson(r); }
 
 Result<HeadCheckResult> HeadCheckResultFromJson(const nlohmann::json& j) {
-  try {
-    HeadCheckResult r;
-    auto v = ParseVerdict(j.at("verdict").get<std::string>());
-    if (!v) return MakeError(ErrorCode::kCorrupt, "head check: unknown verdict");
-    r.verdict = *v;
-    r.summary = j.at("summary").get<std::string>();
-    for (const auto& e : j.at("quantities")) {
-      QuantityDrift q;
-      q.quantity = e.at("quantity").get<std::string>();
-      q.unit = e.at("unit").get<std::string>();
-      q.calibrated = e.at("calibrated").get<double>();
-      q.measured = e.at("measured").get<double>();
-      q.drift = e.at("drift").get<double>();
-      q.drift_xy = {e.at("drift_xy").at(0).get<double>(), e.at("drift_xy").at(1).get<double>()};
-      q.sigma_calibration = e.at("sigma_calibration").get<double>();
-      q.sigma_check = e.at("sigma_check").get<double>();
-      q.k = e.at("k").get<double>();
-      q.limit = e.at("limit").get<double>();
-      auto qv = ParseVerdict(e.at("verdict").get<std::string>());
-      if (!qv)
-        return MakeError(ErrorCode::kCorrupt, "head check: unknown verdict of " + q.quantity);
-      q.verdict = *qv;
-      q.reason = e.at("reason").get<std::string>();
-      r.quantities.push_back(q);
-    }
-    r.px_per_mm = j.at("px_per_mm").get<double>();
-    r.spindle_mm = {j.at("spindle_mm").at(0).get<double>(), j.at("spindle_mm").at(1).get<double>()};
-    r.plate_rotation_deg = j.at("plate_rotation_deg").get<double>();
-    r.laser_zero_mm = j.at("laser_zero_mm").get<double>();
-    r.duration_s = j.value("duration_s", 0.0);
-    r.clock = j.value("clock", std::string());
-    r.reference_path = j.value("reference_path", std::string());
-    r.reference_uuid = j.value("reference_uuid", std::string());
-    return r;
-  } catch (const nlohmann::json::exception& e) {
-    return MakeError(ErrorCode::kCorrupt,
-                     std::string("head check: stored verdict unreadable (") + e.what() + ")");
-  }
+  auto r = codec::FromJson<HeadCheckResult>(j, "head check: stored verdict unreadable");
+  if (!r) return MakeError(ErrorCode::kCorrupt, r.error().message);
+  return r;
 }
 
 Result<HeadCheckRun> RunHeadCheck(CellIo& io, const CellConfig& cfg, const HeadCheckReference& ref,

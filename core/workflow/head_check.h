@@ -120,6 +120,13 @@ struct HeadCheckResult {
 HeadCheckResult CompareHeadCheck(const HeadCheckReference& ref, const HeadCheckMeasurement& m,
                                  const CellConfig& cfg);
 
+// The JSON forms (core/codec field tables, in head_check.cpp).
+void to_json(nlohmann::json& j, const DriftVerdict& v);
+void from_json(const nlohmann::json& j, DriftVerdict& v);
+void to_json(nlohmann::json& j, const QuantityDrift& v);
+void from_json(const nlohmann::json& j, QuantityDrift& v);
+void to_json(nlohmann::json& j, const HeadCheckResult& v);
+void from_json(const nlohmann::json& j, HeadCheckResult& v);
 nlohmann::json HeadCheckResultToJson(const HeadCheckResult& r);
 Result<HeadCheckResult> HeadCheckResultFromJson(const nlohmann::json& j);
 
