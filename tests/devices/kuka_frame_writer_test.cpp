@@ -2,28 +2,15 @@
 #include "devices/robot/kuka_frame_writer.h"
 
 #include "devices/sim/device_simulators.h"
+#include "tests/devices/frame_writer_fixture.h"
 
 #include <QCoreApplication>
 #include <catch2/catch.hpp>
 
 using namespace drillcal;
 
-namespace {
-struct MemoryAudit : AuditSink {
-  std::vector<std::string> entries;
-  Status Record(const std::string& who, const std::string& what, const nlohmann::json&) override {
-    entries.push_back(who + ": " + what);
-    return Ok{};
-  }
-};
-QCoreApplication& App() {
-  static int argc = 1;
-  static char name[] = "test";
-  static char* argv[] = {name, nullptr};
-  static QCoreApplication app(argc, argv);
-  return app;
-}
-}  // namespace
+using test::App;
+using test::MemoryAudit;
 
 TEST_CASE(
     "KukaFrameWriter writes C * BASE_nominal into BASE_DATA[n], reads it back, and the gate "

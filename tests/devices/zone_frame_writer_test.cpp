@@ -4,28 +4,15 @@
 #include "core/export/zone_export.h"
 #include "devices/robot/kuka_frame_writer.h"
 #include "devices/sim/device_simulators.h"
+#include "tests/devices/frame_writer_fixture.h"
 
 #include <QCoreApplication>
 #include <catch2/catch.hpp>
 
 using namespace drillcal;
 
-namespace {
-struct MemoryAudit : AuditSink {
-  std::vector<std::string> entries;
-  Status Record(const std::string& who, const std::string& what, const nlohmann::json&) override {
-    entries.push_back(who + ": " + what);
-    return Ok{};
-  }
-};
-QCoreApplication& App() {
-  static int argc = 1;
-  static char name[] = "test";
-  static char* argv[] = {name, nullptr};
-  static QCoreApplication app(argc, argv);
-  return app;
-}
-}  // namespace
+using test::App;
+using test::MemoryAudit;
 
 TEST_CASE("every zone's BASE_DATA[n] is written to the controller and read back from it") {
   App();
