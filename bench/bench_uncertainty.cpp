@@ -172,6 +172,18 @@ int Run(int argc, char** argv) {
     std::map<std::string, int> why;
     // The physical cells' robot survey (declared absolute accuracy), per seed.
     std::vector<double> survey_rot, survey_grad;
+    // The head calibration's values against their truth (virtual cell only: the physical cell's
+    // head is an emitter, optics and a reference length, with no calibration values of its own):
+    // actual error over the budget's sigma for each, per seed.
+    struct InputCheck {
+      const char* name;
+      const char* unit;
+      std::vector<double> error, sigma;
+    };
+    std::vector<InputCheck> inputs = {
+        {"pixel scale", "px/mm", {}, {}},    {"spindle offset x", "mm", {}, {}},
+        {"spindle offset y", "mm", {}, {}},  {"camera rotation", "deg", {}, {}},
+        {"laser beam angle", "deg", {}, {}}, {"laser zero s_z0", "mm", {}, {}}};
     const auto note = [&](const char* step, const Acceptance& a) {
       if (a.verdict == Verdict::kGreen || a.reasons.empty()) return;
       const std::string& r = a.reasons.front();
@@ -219,6 +231,22 @@ int Run(int argc, char** argv) {
         workflow::SimCellIo io(*vcell);
         run = workflow::RunWholeProcedure(io, cfg);
         const Rigid3 truth = vcell->TrueActualFromNominal();
+        if (run) {
+          const HeadCalibration t = vcell->TrueHead(), &h = run->head;
+          const HeadUncertainty& u = h.uncertainty;
+          const double e[] = {h.px_per_mm - t.px_per_mm,
+                              h.spindle_in_visual_mm.x() - t.spindle_in_visual_mm.x(),
+                              h.spindle_in_visual_mm.y() - t.spindle_in_visual_mm.y(),
+                              h.camera_rotation_deg - t.camera_rotation_deg,
+                              h.laser_beam_angle_deg - t.laser_beam_angle_deg,
+                              h.laser_zero_mm - t.laser_zero_mm};
+          const double sg[] = {u.px_per_mm,           u.spindle_mm,           u.spindle_mm,
+                               u.camera_rotation_deg, u.laser_beam_angle_deg, u.laser_zero_mm};
+          for (std::size_t i = 0; i < inputs.size(); ++i) {
+            inputs[i].error.push_back(e[i]);
+            inputs[i].sigma.push_back(sg[i]);
+          }
+        }
         actual_error = [truth](const Rigid3& c, const Eigen::Vector3d& p, size_t) {
           return (c * p - truth * p).norm();
         };
@@ -291,6 +319,33 @@ int Run(int argc, char** argv) {
     std::printf("\ndirection step red by the paper's fixed 0.06 mm limit: %d of %d runs\n",
                 paper_direction_red, runs);
     for (const auto& [reason, count] : why) std::printf("  %3d x %s...\n", count, reason.c_str());
+    // A calibrated sigma gives rms(error / sigma) 1 and 95 % within 1.96 sigma.
+    bool header = false;
+    for (const InputCheck& in : inputs) {
+      if (in.error.empty()) continue;
+      if (!header) {
+        std::printf(
+            "head calibration against its truth (rms(error / sigma) is 1 when calibrated):\n");
+        std::printf("  %-18s %14s %14s %14s %12s\n", "value", "rms error", "median sigma",
+                    "rms(e/sigma)", "in 1.96 s");
+        header = true;
+      }
+      double ss = 0, zz = 0;
+      int within = 0, judged = 0;
+      for (std::size_t i = 0; i < in.error.size(); ++i) {
+        ss += in.error[i] * in.error[i];
+        if (!(in.sigma[i] > 0)) continue;
+        const double z = in.error[i] / in.sigma[i];
+        zz += z * z;
+        within += std::abs(z) <= 1.96;
+        ++judged;
+      }
+      const double n = static_cast<double>(in.error.size());
+      std::printf("  %-18s %10.5f %-3s %10.5f %-3s %14.2f %11.1f%%\n", in.name, std::sqrt(ss / n),
+                  in.unit, Quantile(in.sigma, 0.5), in.unit,
+                  judged ? std::sqrt(zz / judged) : std::nan(""),
+                  judged ? 100.0 * within / judged : std::nan(""));
+    }
     if (!survey_rot.empty()) {
       auto median = [](std::vector<double> v) {
         std::sort(v.begin(), v.end());

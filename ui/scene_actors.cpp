@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <string>
 
 namespace drillcal::ui {
 namespace {
@@ -173,11 +175,21 @@ void SceneActors::Build(const SceneContent& content, double magnification,
     AddSphere(h.p_mm, 1.5 * r, SceneColours::kNominal, true);
     AddLabel(h.p_mm, QString::fromStdString(h.id), 16, SceneColours::kText, 22, 12);
   }
+  // Holes excluded from the fit are drawn as excluded (their own colour, "excluded" by the id),
+  // not as fit or check holes.
+  std::set<std::string> excluded;
+  if (content.detection)
+    for (const HoleResidual& e : content.detection->excluded_residuals) excluded.insert(e.id);
   for (const Hole& h : content.measured) {
+    const bool out = excluded.count(h.id) > 0;
     AddSphere(h.p_mm, r,
-              h.role == HoleRole::kFit ? SceneColours::kMeasuredFit : SceneColours::kMeasuredCheck,
+              out                        ? SceneColours::kExcluded
+              : h.role == HoleRole::kFit ? SceneColours::kMeasuredFit
+                                         : SceneColours::kMeasuredCheck,
               false);
-    if (FindHole(content.nominal, h.id) == nullptr)
+    if (out)
+      AddLabel(h.p_mm, QStringLiteral("excluded"), 14, SceneColours::kExcludedText, 52, -12);
+    else if (FindHole(content.nominal, h.id) == nullptr)
       AddLabel(h.p_mm, QString::fromStdString(h.id), 16, SceneColours::kText, 22, 12);
   }
 
@@ -200,16 +212,17 @@ void SceneActors::Build(const SceneContent& content, double magnification,
   if (content.detection) {
     const BaseDetectionSummary& s = *content.detection;
     const Rigid3& c = s.actual_from_nominal;
-    auto draw = [&](const std::vector<HoleResidual>& list) {
+    auto draw = [&](const std::vector<HoleResidual>& list, const std::array<double, 3>& colour) {
       for (const HoleResidual& res : list) {
         const Hole* n = FindHole(content.nominal, res.id);
         if (n == nullptr || !res.d_mm.allFinite()) continue;
         const Eigen::Vector3d from = c * n->p_mm;
-        AddArrow(from, from + magnification * res.d_mm, 0.45 * r, SceneColours::kResidual, 1.0);
+        AddArrow(from, from + magnification * res.d_mm, 0.45 * r, colour, 1.0);
       }
     };
-    draw(s.residuals);
-    draw(s.check_residuals);
+    draw(s.residuals, SceneColours::kResidual);
+    draw(s.check_residuals, SceneColours::kResidual);
+    draw(s.excluded_residuals, SceneColours::kExcluded);
     if (content.base_from_workpiece_nominal) {
       AddFrame(c * *content.base_from_workpiece_nominal, 0.35 * spread, 0.3 * r, 1.0,
                bases_together ? QString() : QStringLiteral("BASE corrected"), -60, 60);

@@ -17,6 +17,10 @@ struct SceneColours {
   static constexpr std::array<double, 3> kBackground{0.118, 0.141, 0.173};
   static constexpr std::array<double, 3> kMeasuredFit{0.180, 0.800, 0.250};
   static constexpr std::array<double, 3> kMeasuredCheck{0.250, 0.550, 1.000};
+  // A hole the technician excluded from the fit (and its residual): muted, so it does not read as
+  // a fit or check hole.
+  static constexpr std::array<double, 3> kExcluded{0.600, 0.330, 0.600};
+  static constexpr std::array<double, 3> kExcludedText{0.880, 0.700, 0.950};
   static constexpr std::array<double, 3> kNominal{0.700, 0.700, 0.700};
   static constexpr std::array<double, 3> kResidual{1.000, 0.450, 0.000};
   static constexpr std::array<double, 3> kAxisX{0.900, 0.200, 0.200};

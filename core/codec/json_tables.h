@@ -200,7 +200,8 @@ struct FieldsOf<HeadUncertainty> {
                       Optional("camera_rotation_deg", &T::camera_rotation_deg),
                       Optional("laser_beam_angle_deg", &T::laser_beam_angle_deg),
                       Optional("laser_zero_mm", &T::laser_zero_mm),
-                      Optional("laser_reading_mm", &T::laser_reading_mm));
+                      Optional("laser_reading_mm", &T::laser_reading_mm),
+                      Optional("laser_zero_tilt_mm", &T::laser_zero_tilt_mm));
 };
 template <>
 struct FieldsOf<HeadCalibration> {

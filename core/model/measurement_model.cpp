@@ -31,7 +31,7 @@ Status HeadCalibration::Validate() const {
     return bad("head calibration: the camera standoff must be >= 0");
   const HeadUncertainty& u = uncertainty;
   for (double v : {u.px_per_mm, u.spindle_mm, u.camera_rotation_deg, u.laser_beam_angle_deg,
-                   u.laser_zero_mm, u.laser_reading_mm}) {
+                   u.laser_zero_mm, u.laser_zero_tilt_mm, u.laser_reading_mm}) {
     if (!(std::isfinite(v) && v >= 0))
       return bad("head calibration: an uncertainty is negative or not finite");
   }

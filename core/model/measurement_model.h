@@ -31,7 +31,11 @@ struct HeadUncertainty {
   double camera_rotation_deg = 0;   // theta
   double laser_beam_angle_deg = 0;  // theta_z
   double laser_zero_mm = 0;         // s_z0, reading units (mm)
-  double laser_reading_mm = 0;      // one laser reading (its noise)
+  // The part of laser_zero_mm that is the robot's turn at the zero pose times the lever from the
+  // TCP to the laser spot (mm; 0 in calibrations stored before 2026-12-24, whose s_z0 sigma has no
+  // such term: a head check adds it for them).
+  double laser_zero_tilt_mm = 0;
+  double laser_reading_mm = 0;  // one laser reading (its noise)
   // True when any value is set (a calibration stored before the budget existed has none).
   bool Known() const;
 };

@@ -35,6 +35,10 @@ struct SessionListing {
   std::optional<Verdict> verdict;  // newest base-detection result, if any
   std::optional<std::int64_t> verdict_result_id;
   ResumePoint resume;
+  // Set by workflow::AnnotateHeadChecks for a shift head check's file (ListSessions leaves them
+  // empty): kind "head check", its verdict as a colour (within green, not judged amber, drift red)
+  // and summary its one-line result or why it did not finish.
+  std::string kind, summary;
 };
 
 // Session files ("*.drillcal") in `dir`, newest first, matching `filter`; files that cannot be read

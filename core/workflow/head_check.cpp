@@ -9,12 +9,16 @@
 #include "core/session/schema.h"
 #include "core/session/session_reader.h"
 #include "core/session/session_writer.h"
+#include "core/workflow/procedure_util.h"
 #include "core/workflow/session_recording.h"
 #include "core/workflow/session_restore.h"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <mutex>
+#include <optional>
 #include <system_error>
 
 namespace drillcal::codec {
@@ -338,13 +342,16 @@ HeadCheckResult CompareHeadCheck(const HeadCheckReference& ref, const HeadCheckM
   zero.calibrated = ref.head.laser_zero_mm;
   zero.measured = r.laser_zero_mm;
   zero.drift = zero.measured - zero.calibrated;
-  // The laser spot lies in the camera's view, |spindle offset| from the TCP: the robot's turn at
-  // the zero pose moves the surface there along the beam by that lever times the angle. The step's
-  // sigma (LaserZeroSigmaMm) holds only the position term; on the default virtual cell that gives
-  // 0.0059 mm where repeated checks scatter by 0.0099 mm, so both sides get the turn's term.
-  const double tilt_mm = DegToRad(cfg.robot_orientation_deg) * ref.head.spindle_in_visual_mm.norm();
-  zero.sigma_calibration = uc.laser_zero_mm > 0 ? std::hypot(uc.laser_zero_mm, tilt_mm) : 0.0;
-  zero.sigma_check = std::hypot(u.laser_zero_mm, tilt_mm);
+  // Both sides hold the robot's turn at the zero pose times the lever to the laser spot
+  // (LaserZeroSigmaMm). A calibration stored before that term existed (laser_zero_tilt_mm 0) gets
+  // it here: without it its s_z0 sigma is 0.0059 mm on the default virtual cell where repeated
+  // checks scatter by 0.0099 mm.
+  const double old_tilt_mm =
+      uc.laser_zero_tilt_mm > 0
+          ? 0.0
+          : detail::LaserZeroTiltSigmaMm(cfg, ref.head.spindle_in_visual_mm.norm());
+  zero.sigma_calibration = uc.laser_zero_mm > 0 ? std::hypot(uc.laser_zero_mm, old_tilt_mm) : 0.0;
+  zero.sigma_check = u.laser_zero_mm;
   Judge(zero, "laser zero s_z0", 4);
 
   r.quantities = {scale, spindle, rot, zero};
@@ -461,6 +468,124 @@ bool IsHeadCheckSession(const nlohmann::json& device_config) {
          device_config[kSessionKindKey].get<std::string>() == kHeadCheckKind;
 }
 
+namespace {
+
+// What one session file says about head checks, read once per version of the file.
+struct ReadHeadCheck {
+  bool head_check = false;  // a head-check session (or a file named as one that cannot be read)
+  bool unreadable = false;  // named as a head check but cannot be read: listed for any cell
+  StoredHeadCheck check;
+};
+
+ReadHeadCheck ReadOneHeadCheck(const std::string& f) {
+  ReadHeadCheck out;
+  StoredHeadCheck& c = out.check;
+  c.path = f;
+  auto reader = session::SessionReader::Open(f);
+  auto s = reader ? (*reader)->Session() : Result<session::StoredSession>(reader.error());
+  if (!s) {
+    // Unreadable: only a file named as a head check is one this list can claim.
+    if (std::filesystem::path(f).filename().string().rfind(kFilePrefix, 0) == 0) {
+      out.head_check = out.unreadable = true;
+      c.error = "the head check's file cannot be read: " + s.error().message;
+    }
+    return out;
+  }
+  if (!IsHeadCheckSession(s->metadata.device_config)) return out;
+  out.head_check = true;
+  c.cell = s->metadata.cell;
+  c.operator_name = s->metadata.operator_name;
+  c.checked_utc = s->metadata.created_utc;
+  c.error = "the check did not finish (no verdict stored)";
+  auto audit = (*reader)->AuditLog();
+  if (!audit) {
+    c.error = "the head check's audit log cannot be read: " + audit.error().message;
+    return out;
+  }
+  for (auto it = audit->rbegin(); it != audit->rend(); ++it) {
+    if (!it->details.is_object()) continue;
+    if (it->details.contains(kResultKey)) {
+      auto r = HeadCheckResultFromJson(it->details[kResultKey]);
+      if (r) {
+        c.result = *r;
+        c.complete = true;
+        c.error.clear();
+      } else {
+        c.error = r.error().message;
+      }
+      c.checked_utc = it->at_utc;
+      break;
+    }
+    if (it->details.contains(kErrorKey)) {
+      c.error = "the check did not finish: " + it->details[kErrorKey].dump();
+      if (it->details[kErrorKey].is_string())
+        c.error = "the check did not finish: " + it->details[kErrorKey].get<std::string>();
+      c.checked_utc = it->at_utc;
+      break;
+    }
+  }
+  return out;
+}
+
+// A version of a session file: its size and modification time and those of its -wal journal (a
+// commit in WAL mode changes only the journal until a checkpoint).
+struct FileVersion {
+  std::uintmax_t size = 0, wal_size = 0;
+  std::filesystem::file_time_type mtime{}, wal_mtime{};
+  bool operator==(const FileVersion&) const = default;
+};
+
+std::optional<FileVersion> VersionOf(const std::string& f) {
+  std::error_code ec;
+  FileVersion v;
+  v.size = std::filesystem::file_size(f, ec);
+  if (ec) return std::nullopt;
+  v.mtime = std::filesystem::last_write_time(f, ec);
+  if (ec) return std::nullopt;
+  const std::string wal = f + "-wal";
+  if (std::filesystem::exists(wal, ec)) {
+    v.wal_size = std::filesystem::file_size(wal, ec);
+    if (ec) return std::nullopt;
+    v.wal_mtime = std::filesystem::last_write_time(wal, ec);
+    if (ec) return std::nullopt;
+  }
+  return v;
+}
+
+// The gate runs at every step-4 start and the review lists the checks on every refresh: each
+// file of a folder is opened once per version, not once per call (a plant's folder holds
+// thousands of sessions). Process-wide, guarded by a mutex (the GUI worker and the review may
+// list at once).
+class HeadCheckFileCache {
+ public:
+  ReadHeadCheck Get(const std::string& f) {
+    const std::optional<FileVersion> v = VersionOf(f);
+    if (v) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      auto it = entries_.find(f);
+      if (it != entries_.end() && it->second.first == *v) return it->second.second;
+    }
+    ReadHeadCheck r = ReadOneHeadCheck(f);
+    // Cached only when the file did not change while it was read.
+    if (v && VersionOf(f) == v) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      entries_[f] = {*v, r};
+    }
+    return r;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::pair<FileVersion, ReadHeadCheck>> entries_;
+};
+
+HeadCheckFileCache& FileCache() {
+  static HeadCheckFileCache cache;
+  return cache;
+}
+
+}  // namespace
+
 Result<std::vector<StoredHeadCheck>> ListHeadChecks(const std::string& folder,
                                                     const std::string& cell) {
   std::string error;
@@ -468,60 +593,42 @@ Result<std::vector<StoredHeadCheck>> ListHeadChecks(const std::string& folder,
   if (!error.empty()) return MakeError(ErrorCode::kIo, error);
   std::vector<StoredHeadCheck> out;
   for (const std::string& f : files) {
-    StoredHeadCheck c;
-    c.path = f;
-    auto reader = session::SessionReader::Open(f);
-    auto s = reader ? (*reader)->Session() : Result<session::StoredSession>(reader.error());
-    if (!s) {
-      // Unreadable: only a file named as a head check is one this list can claim.
-      if (std::filesystem::path(f).filename().string().rfind(kFilePrefix, 0) == 0) {
-        c.cell = cell;
-        c.error = "the head check's file cannot be read: " + s.error().message;
-        out.push_back(c);
-      }
+    ReadHeadCheck r = FileCache().Get(f);
+    if (!r.head_check) continue;
+    if (r.unreadable) {
+      r.check.cell = cell;
+    } else if (!Trim(cell).empty() && !SameCell(r.check.cell, cell)) {
       continue;
     }
-    if (!IsHeadCheckSession(s->metadata.device_config) ||
-        (!Trim(cell).empty() && !SameCell(s->metadata.cell, cell)))
-      continue;
-    c.cell = s->metadata.cell;
-    c.operator_name = s->metadata.operator_name;
-    c.checked_utc = s->metadata.created_utc;
-    c.error = "the check did not finish (no verdict stored)";
-    auto audit = (*reader)->AuditLog();
-    if (!audit) {
-      c.error = "the head check's audit log cannot be read: " + audit.error().message;
-      out.push_back(c);
-      continue;
-    }
-    for (auto it = audit->rbegin(); it != audit->rend(); ++it) {
-      if (!it->details.is_object()) continue;
-      if (it->details.contains(kResultKey)) {
-        auto r = HeadCheckResultFromJson(it->details[kResultKey]);
-        if (r) {
-          c.result = *r;
-          c.complete = true;
-          c.error.clear();
-        } else {
-          c.error = r.error().message;
-        }
-        c.checked_utc = it->at_utc;
-        break;
-      }
-      if (it->details.contains(kErrorKey)) {
-        c.error = "the check did not finish: " + it->details[kErrorKey].dump();
-        if (it->details[kErrorKey].is_string())
-          c.error = "the check did not finish: " + it->details[kErrorKey].get<std::string>();
-        c.checked_utc = it->at_utc;
-        break;
-      }
-    }
-    out.push_back(c);
+    out.push_back(std::move(r.check));
   }
   std::stable_sort(out.begin(), out.end(), [](const StoredHeadCheck& a, const StoredHeadCheck& b) {
     return a.checked_utc < b.checked_utc;
   });
   return out;
+}
+
+void AnnotateHeadChecks(const std::string& folder, std::vector<session::SessionListing>* rows) {
+  auto checks = ListHeadChecks(folder, std::string());
+  if (!checks || rows == nullptr) return;
+  std::map<std::string, const StoredHeadCheck*> by_path;
+  for (const StoredHeadCheck& c : *checks) by_path[c.path] = &c;
+  for (session::SessionListing& l : *rows) {
+    auto it = by_path.find(l.path);
+    if (it == by_path.end()) continue;
+    const StoredHeadCheck& c = *it->second;
+    l.kind = "head check";
+    l.verdict_result_id.reset();
+    if (!c.complete) {
+      l.verdict.reset();
+      l.summary = c.error;
+      continue;
+    }
+    l.verdict = c.result.verdict == DriftVerdict::kWithin  ? Verdict::kGreen
+                : c.result.verdict == DriftVerdict::kDrift ? Verdict::kRed
+                                                           : Verdict::kAmber;
+    l.summary = c.result.summary;
+  }
 }
 
 Result<HeadCheckTrend> TrendOfHeadChecks(const std::vector<StoredHeadCheck>& stored) {

@@ -8,6 +8,7 @@
 // as a session file of its own kind in the sessions folder (docs/SESSIONS.md "Head checks") and
 // trended per cell with a control chart (core/uncertainty/control_chart.h).
 #include "core/common/result.h"
+#include "core/session/session_library.h"
 #include "core/uncertainty/control_chart.h"
 #include "core/workflow/cell_config.h"
 #include "core/workflow/cell_io.h"
@@ -165,6 +166,11 @@ bool IsHeadCheckSession(const nlohmann::json& device_config);
 // complete with the reason. kIo when `folder` is not a folder.
 Result<std::vector<StoredHeadCheck>> ListHeadChecks(const std::string& folder,
                                                     const std::string& cell);
+
+// Marks the head checks among `rows` (a ListSessions listing of `folder`): kind "head check",
+// verdict green (within its limits) / amber (not judged) / red (drifted) or none (did not finish),
+// summary the check's one-line result or why it did not finish. Rows of other sessions unchanged.
+void AnnotateHeadChecks(const std::string& folder, std::vector<session::SessionListing>* rows);
 
 // The trend of a cell's head checks: one control chart per measured value over the complete
 // checks (oldest first).

@@ -41,12 +41,18 @@ Result<double> ReadLaserAveraged(CellIo& io, int n) {
   return sum / n;
 }
 
-double LaserZeroSigmaMm(const CellConfig& cfg, const LaserZeroSummary& zero,
-                        double beam_angle_deg) {
-  // s_z0 is read at one pose: the robot's error along the approach axis shifts it by sp / sin.
+double LaserZeroTiltSigmaMm(const CellConfig& cfg, double lever_mm) {
+  return DegToRad(DeclaredRobot(cfg).orientation_sigma_deg) * std::abs(lever_mm);
+}
+
+double LaserZeroSigmaMm(const CellConfig& cfg, const LaserZeroSummary& zero, double beam_angle_deg,
+                        double lever_mm) {
+  // s_z0 is read at one pose: the robot's error along the approach axis shifts it by sp / sin,
+  // its turn there by the lever to the spot times the angle (issue 15: 30 repeated head checks
+  // scattered 0.0099 mm where the position term alone claimed 0.0059 mm).
   const double sp = DeclaredRobot(cfg).PositionSigmaMm();
   const double st = std::sin(DegToRad(beam_angle_deg > 0 ? beam_angle_deg : 90.0));
-  return std::hypot(zero.sigma_mean_mm, sp / st);
+  return std::hypot(std::hypot(zero.sigma_mean_mm, sp / st), LaserZeroTiltSigmaMm(cfg, lever_mm));
 }
 
 Status Move(CellIo& io, const XyzAbc& target, const std::string& why) {
@@ -566,7 +572,10 @@ HeadUncertainty AssembleHeadUncertainty(const CellConfig& cfg, const PositionSte
     u.camera_rotation_deg = std::hypot(robot_theta, robot.orientation_sigma_deg);
   }
   u.laser_beam_angle_deg = laser.summary.sigma_beam_angle_deg;
-  u.laser_zero_mm = detail::LaserZeroSigmaMm(cfg, zero.summary, laser.summary.beam_angle_deg);
+  const double lever_mm = pos.position.spindle_in_visual_mm.norm();
+  u.laser_zero_mm =
+      detail::LaserZeroSigmaMm(cfg, zero.summary, laser.summary.beam_angle_deg, lever_mm);
+  u.laser_zero_tilt_mm = detail::LaserZeroTiltSigmaMm(cfg, lever_mm);
   u.laser_reading_mm = zero.summary.sigma_mm;
   return u;
 }

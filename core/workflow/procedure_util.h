@@ -20,9 +20,16 @@ inline RobotUncertainty DeclaredRobot(const CellConfig& cfg) {
           cfg.robot_abs_gradient_mm_per_m};
 }
 
-// The laser zero's standard uncertainty in the budget: the mean of the zero readings with the
-// robot's position error along the approach axis at the zero pose (s_p / sin theta_z).
-double LaserZeroSigmaMm(const CellConfig& cfg, const LaserZeroSummary& zero, double beam_angle_deg);
+// The robot's turn at the zero pose moves the surface under the laser spot along the beam by the
+// lever from the TCP to the spot (the spot lies in the camera's view, so about |spindle offset|
+// from the TCP) times the angle: sigma_orientation * lever (mm).
+double LaserZeroTiltSigmaMm(const CellConfig& cfg, double lever_mm);
+
+// The laser zero's standard uncertainty in the budget: the mean of the zero readings, the robot's
+// position error along the approach axis at the zero pose (s_p / sin theta_z) and its turn there
+// (LaserZeroTiltSigmaMm with `lever_mm`).
+double LaserZeroSigmaMm(const CellConfig& cfg, const LaserZeroSummary& zero, double beam_angle_deg,
+                        double lever_mm);
 
 // Moves and prefixes a failure with what the move was for.
 Status Move(CellIo& io, const XyzAbc& target, const std::string& why);

@@ -73,8 +73,11 @@ Status SessionRunner::RunLaser(CellIo& io, MeasurementSink* measurements) {
   // The number the frame's prediction uses, beside the readings' own scatter.
   z->acceptance.reasons.push_back(
       Format("in the uncertainty budget s_z0 is uncertain by %.4f mm (the readings' mean with the "
-             "robot's error along the approach axis at the zero pose)",
-             detail::LaserZeroSigmaMm(state_.cfg(), z->summary, l->summary.beam_angle_deg)));
+             "robot's position error along the approach axis and its turn at the zero pose)",
+             detail::LaserZeroSigmaMm(state_.cfg(), z->summary, l->summary.beam_angle_deg,
+                                      state_.position().has_value()
+                                          ? state_.position()->position.spindle_in_visual_mm.norm()
+                                          : 0.0)));
   if (writer_ != nullptr) {
     if (auto s = StoreLaserZero(*writer_, *session_sink_, *z, who_); !s) return s;
   }

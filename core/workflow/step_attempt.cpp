@@ -36,10 +36,9 @@ bool StepAttempt::Answer(bool answered, bool move, bool rest_of_step, bool virtu
 
 std::string StepAttempt::FailureMessage(const Error& error) const {
   if (!declined_ || error.code != ErrorCode::kRefused ||
-      error.message.find("press the button") != std::string::npos)
+      error.message.find("no further motion") != std::string::npos)
     return error.message;
-  return "The step was cancelled: " + error.message +
-         ". The robot made no further motion; press the button again to repeat the step.";
+  return "The step was cancelled: " + error.message + ". The robot made no further motion.";
 }
 
 std::optional<RobotAwayFromStart> StepAttempt::AwayFromStart(CellIo& io) const {

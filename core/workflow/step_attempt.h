@@ -52,7 +52,8 @@ class StepAttempt {
   void Decline() { declined_ = true; }
 
   // What the operator reads of a failed step: a refusal after a declined motion says that the robot
-  // made no further motion and how to repeat the step.
+  // made no further motion (the page adds which of its buttons repeats the step: core does not
+  // know the screen's labels).
   std::string FailureMessage(const Error& error) const;
 
   // Where the robot is (read through `io`) against the step's start; nullopt when there is no start

@@ -72,6 +72,46 @@ TEST_CASE("the 3D view renders holes, frames and residual vectors under xvfb") {
   CHECK(view.residualMagnification() >= 100);
 }
 
+TEST_CASE("a hole excluded from the fit is drawn as excluded, not as a fit or check hole") {
+  test::App();
+  SceneContent content = MakeContent();
+  // Exclude the first measured hole: its residual moves to excluded_residuals as DetectBase
+  // stores it.
+  REQUIRE_FALSE(content.measured.empty());
+  const std::string id = content.measured.front().id;
+  BaseDetectionSummary& s = *content.detection;
+  auto take = [&](std::vector<HoleResidual>& list) {
+    for (auto it = list.begin(); it != list.end(); ++it)
+      if (it->id == id) {
+        s.excluded_residuals.push_back(*it);
+        list.erase(it);
+        return;
+      }
+  };
+  take(s.residuals);
+  take(s.check_residuals);
+  REQUIRE(s.excluded_residuals.size() == 1);
+  SceneView view;
+  view.resize(900, 700);
+  view.setContent(content);
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  test::Pump(100);
+  const QImage img = view.renderedImage();
+  REQUIRE_FALSE(img.isNull());
+  test::Dump(img, "scene_excluded");
+  CHECK(CountNear(img, ToRgb(SceneColours::kExcluded), 10) > 20);
+
+  // Without the exclusion nothing is drawn in that colour.
+  SceneView plain;
+  plain.resize(900, 700);
+  plain.setContent(MakeContent());
+  plain.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&plain));
+  test::Pump(100);
+  CHECK(CountNear(plain.renderedImage(), ToRgb(SceneColours::kExcluded), 10) == 0);
+}
+
 TEST_CASE("changing the residual magnification changes the drawn vectors") {
   test::App();
   SceneView view;

@@ -178,6 +178,9 @@ TEST_CASE_METHOD(WizardWindow,
   CHECK(virtual_box);
   INFO(page->message().toStdString());
   CHECK(page->message().contains("cancelled"));
+  // It names the button that repeats the step (not "the button").
+  CHECK(page->message().endsWith(QStringLiteral("Press \"%1\" to repeat the step.")
+                                     .arg(page->measureButton()->text().remove(QLatin1Char('&')))));
   CHECK_FALSE(page->acceptance().has_value());
   CHECK(page->measureButton()->isEnabled());
   CHECK_FALSE(window.nextEnabled());
@@ -198,6 +201,9 @@ TEST_CASE_METHOD(WizardWindow,
   CHECK(asked == 1);
   INFO(wizard.laserPage()->message().toStdString());
   CHECK(wizard.laserPage()->message().contains("cancelled"));
+  CHECK(wizard.laserPage()->message().contains(
+      QStringLiteral("Press \"%1\"")
+          .arg(wizard.laserPage()->measureButton()->text().remove(QLatin1Char('&')))));
   CHECK(wizard.laserPage()->measureButton()->isEnabled());
 
   // A device error: the laser answers every request with its error reply.

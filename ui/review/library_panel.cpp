@@ -1,6 +1,7 @@
 #include "ui/review/library_panel.h"
 
 #include "core/session/session_store.h"
+#include "core/workflow/head_check.h"
 #include "ui/review/session_table_model.h"
 
 #include <QCheckBox>
@@ -246,12 +247,16 @@ void LibraryPanel::startListing() {
         return out;
       }
       out.all = std::move(*all);
+      workflow::AnnotateHeadChecks(dir.toStdString(), &out.all);
     }
     auto shown = session::ListSessions(dir.toStdString(), filter);
-    if (!shown)
+    if (!shown) {
       out.error = QString::fromStdString(shown.error().message);
-    else
+    } else {
       out.shown = std::move(*shown);
+      // Head checks show their own verdict (within / not judged / drift) and summary.
+      workflow::AnnotateHeadChecks(dir.toStdString(), &out.shown);
+    }
     return out;
   }));
 }

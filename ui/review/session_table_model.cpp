@@ -40,6 +40,8 @@ void SessionTableModel::setListing(std::vector<session::SessionListing> listing)
 
 QString SessionTableModel::StateText(const session::SessionListing& l) {
   if (!l.readable) return tr("damaged");
+  // A head check is not resumed: it finished with a verdict or it did not.
+  if (!l.kind.empty()) return l.verdict ? tr("complete") : tr("did not finish");
   return l.resume.complete ? tr("complete") : tr("resumable");
 }
 
@@ -83,6 +85,13 @@ QVariant SessionTableModel::data(const QModelIndex& index, int role) const {
     case kOperator:
       return QString::fromStdString(l.operator_name);
     case kVerdict:
+      if (!l.kind.empty()) {
+        // A shift head check: its own verdict, named as such.
+        if (!l.verdict) return tr("head check: did not finish");
+        return *l.verdict == Verdict::kGreen   ? tr("head check: within")
+               : *l.verdict == Verdict::kAmber ? tr("head check: not judged")
+                                               : tr("head check: drift");
+      }
       return l.verdict ? VerdictText(*l.verdict) : QStringLiteral("-");
     case kState:
       return StateText(l);
@@ -92,6 +101,7 @@ QVariant SessionTableModel::data(const QModelIndex& index, int role) const {
         return QString::fromStdString(l.error).replace(
             QStringLiteral("'%1'").arg(QString::fromStdString(l.path)), tr("The file"));
       }
+      if (!l.summary.empty()) return QString::fromStdString(l.summary);
       return l.resume.complete ? QString() : QString::fromStdString(l.resume.message);
     case kFile:
       return QFileInfo(QString::fromStdString(l.path)).fileName();

@@ -174,13 +174,15 @@ void StepPage::showNote(const QString& message) {
   message_->setText(message);
 }
 
-void StepPage::showError(const QString& message) {
+void StepPage::showError(const QString& message, bool cancelled) {
   busy_ = false;
   measure_->setEnabled(available_);
   return_->setEnabled(true);
   cancel_->setEnabled(false);
   message_->setStyleSheet(QStringLiteral("color: #c62828; font-weight: bold;"));
-  message_->setText(message);
+  message_->setText(cancelled ? tr("%1 Press \"%2\" to repeat the step.")
+                                    .arg(message, measure_->text().remove(QLatin1Char('&')))
+                              : message);
   emit acceptabilityChanged();
 }
 

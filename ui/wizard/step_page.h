@@ -46,7 +46,9 @@ class StepPage : public QWidget {
   bool stale() const { return !stale_.isEmpty(); }
   bool isBusy() const { return busy_; }
   // Shows the step's failure (the device's or procedure's sentence); the step can be repeated.
-  void showError(const QString& message);
+  // `cancelled`: the step was cancelled (or a motion declined); the message then ends with which
+  // button repeats it.
+  void showError(const QString& message, bool cancelled = false);
   // Shows a note the operator should read before running the step (amber; the step can run).
   void showNote(const QString& message);
   // The message line (progress, error or empty).

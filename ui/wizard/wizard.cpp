@@ -280,12 +280,13 @@ void Wizard::makeController() {
   connect(c, &WorkflowController::datumHoleMeasured, this, [this](const QString& text) {
     if (showsResults()) base_->showProgress(text);
   });
-  connect(c, &WorkflowController::stepFailed, this, [this](session::Step s, const QString& msg) {
-    if (!showsResults()) return;
-    running_.reset();
-    page(s)->showError(msg);
-    updateRouting();
-  });
+  connect(c, &WorkflowController::stepFailed, this,
+          [this](session::Step s, const QString& msg, bool cancelled) {
+            if (!showsResults()) return;
+            running_.reset();
+            page(s)->showError(msg, cancelled);
+            updateRouting();
+          });
   connect(c, &WorkflowController::robotAwayFromStepStart, this,
           [this](session::Step s, const RobotPosition& p) {
             if (!showsResults()) return;

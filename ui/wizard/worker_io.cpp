@@ -22,9 +22,7 @@ void StepDisplay::ShowImage(cv::Mat image, std::vector<HoleOverlay> holes, doubl
 }
 
 Error Cancelled(const std::string& what) {
-  return MakeError(ErrorCode::kRefused, what +
-                                            " The robot made no further motion; press the "
-                                            "button again to repeat the step.");
+  return MakeError(ErrorCode::kRefused, what + " The robot made no further motion.");
 }
 
 Status StepIo::Check() const {

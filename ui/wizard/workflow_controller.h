@@ -123,7 +123,9 @@ class WorkflowController : public QObject {
   // One line about what the step is doing ("moving: search for P2").
   void stepProgress(drillcal::session::Step step, const QString& text);
   // The step stopped; `message` is the device's or procedure's sentence.
-  void stepFailed(drillcal::session::Step step, const QString& message);
+  // `cancelled`: the operator cancelled the step or declined one of its motions (the page says
+  // which button repeats it).
+  void stepFailed(drillcal::session::Step step, const QString& message, bool cancelled = false);
   void positionDone(const drillcal::workflow::PositionStepResult& result);
   void directionDone(const drillcal::workflow::DirectionStepResult& result);
   void laserDone(const drillcal::ui::LaserAndZeroResult& result);

@@ -235,7 +235,9 @@ void WorkflowWorker::RunStep(session::Step step, const std::function<Status()>& 
 
 void WorkflowWorker::Fail(session::Step step, const Error& error) {
   const QString msg = QString::fromStdString(attempt_.FailureMessage(error));
-  Emit(&C::stepFailed, step, msg);
+  const bool cancelled =
+      error.code == ErrorCode::kRefused && (attempt_.declined() || cancel.load());
+  Emit(&C::stepFailed, step, msg, cancelled);
   ReportRobotPosition(step);
   // The status strip marks the device the error came from (Error::source, set where the device's
   // reply or silence became the error).
@@ -255,7 +257,7 @@ void WorkflowWorker::ReturnToStepStart() {
   cancel.store(false);
   Emit(&C::stepStarted, step);
   if (auto s = attempt_.ReturnToStart(*io_, session_.get()); !s) {
-    Emit(&C::stepFailed, step, Text(s.error()));
+    Emit(&C::stepFailed, step, Text(s.error()), false);
     return ReportRobotPosition(step);
   }
   Emit(&C::robotReturnedToStepStart, step);

@@ -290,6 +290,49 @@ TEST_CASE("Every head check is stored as its own session and trended per cell") 
   auto none = ListHeadChecks(folder + "/missing", "virtual cell");
   REQUIRE_FALSE(none.ok());
   CHECK(none.error().message.find("is not a folder") != std::string::npos);
+
+  // The library lists them with their own verdict and summary (not as sessions without one).
+  auto listed = session::ListSessions(folder);
+  REQUIRE(listed.ok());
+  REQUIRE(listed->size() == 6);
+  AnnotateHeadChecks(folder, &*listed);
+  int green = 0, red = 0, unfinished = 0;
+  for (const session::SessionListing& l : *listed) {
+    CHECK(l.kind == "head check");
+    CHECK_FALSE(l.summary.empty());
+    if (!l.verdict) {
+      ++unfinished;
+      CHECK(l.summary.find("did not answer within 2000 ms") != std::string::npos);
+    } else if (*l.verdict == Verdict::kGreen) {
+      ++green;
+    } else if (*l.verdict == Verdict::kRed) {
+      ++red;
+      CHECK(l.summary == drifted->result.summary);
+    }
+  }
+  CHECK(green == 4);
+  CHECK(red == 1);
+  CHECK(unfinished == 1);
+
+  // Listed again after a file changed: the changed file is read again (the list keeps each file's
+  // reading per version of the file, not forever).
+  REQUIRE(fs::exists(drifted->path));
+  {
+    auto w = session::SessionWriter::Open(drifted->path);
+    REQUIRE(w.ok());
+    nlohmann::json details = {{"head_check", {{"not", "a verdict"}}}};
+    REQUIRE((*w)->Audit("test", std::nullopt, "a damaged verdict", details).ok());
+    REQUIRE((*w)->Close().ok());
+  }
+  auto again = ListHeadChecks(folder, "virtual cell");
+  REQUIRE(again.ok());
+  bool seen = false;
+  for (const StoredHeadCheck& c : *again) {
+    if (c.path != drifted->path) continue;
+    seen = true;
+    CHECK_FALSE(c.complete);
+  }
+  CHECK(seen);
   fs::remove_all(folder);
 }
 

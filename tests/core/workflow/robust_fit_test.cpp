@@ -45,7 +45,12 @@ TEST_CASE("Step 4 fits five or more holes robustly and names the outlier") {
   plain.ceres_refine = false;
   plain.loss = RobustLoss::kNone;
   HoleList measured;
-  for (const auto& d : r.holes) measured.push_back({d.id, d.p_base});
+  for (const auto& d : r.holes) {
+    Hole h;
+    h.id = d.id;
+    h.p_mm = d.p_base;
+    measured.push_back(h);
+  }
   auto ls = DetectBase(cfg.datum_holes, measured, plain);
   REQUIRE(ls.ok());
   // The good holes fit better when the outlier weighs linearly.

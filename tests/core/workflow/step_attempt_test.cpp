@@ -73,7 +73,8 @@ TEST_CASE("A refusal after a declined motion says the robot made no further moti
   // Other errors are not dressed as a cancellation, nor a refusal that already says what to do.
   const Error timeout = MakeError(ErrorCode::kTimeout, "The camera did not answer.");
   CHECK(a.FailureMessage(timeout) == timeout.message);
-  const Error done = MakeError(ErrorCode::kRefused, "Cancelled; press the button to repeat.");
+  const Error done = MakeError(ErrorCode::kRefused,
+                               "Cancelled by the operator. The robot made no further motion.");
   CHECK(a.FailureMessage(done) == done.message);
 
   StepAttempt b;
