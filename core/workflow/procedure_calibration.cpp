@@ -556,6 +556,15 @@ HeadUncertainty AssembleHeadUncertainty(const CellConfig& cfg, const PositionSte
   const double sp = robot.PositionSigmaMm();
   HeadUncertainty u;
   u.px_per_mm = pos.scale.sigma_px_per_mm;
+  // With a perspective lens the scale is read at whatever depth the robot put the plate: its
+  // position error along the approach axis and its turn over the lever to the view move the plate
+  // by delta and the scale by px_per_mm * delta / standoff (issue 15: on the kr500 cell, 250 mm
+  // standoff, the measured scale's error was 16x the plate fit's sigma, 0.0058 px/mm rms).
+  if (cfg.camera_standoff_mm > 0) {
+    const double depth_mm = std::hypot(
+        sp, DegToRad(robot.orientation_sigma_deg) * pos.position.spindle_in_visual_mm.norm());
+    u.px_per_mm = std::hypot(u.px_per_mm, pos.scale.px_per_mm * depth_mm / cfg.camera_standoff_mm);
+  }
   u.spindle_mm = SpindleSigmaPerAxisMm(cfg, pos.position);
   // The direction step's sigma already holds the declared robot per move (its position error at
   // the move's two poses and its turn at each hole's place). Only when it has none (a single hole

@@ -74,8 +74,10 @@ void SetupPicture::paintEvent(QPaintEvent*) {
         p.drawText(QRectF(w - 52, 20, 50, 32), Qt::AlignLeft | Qt::AlignTop, tr("tool\nX, Y"));
       } else {
         p.setPen(kText);
-        p.drawText(QRectF(8, 4, w - 16, 16),
-                   tr("spindle over the centre hole, foot at safety height"));
+        // One line (a second one ran under the head's labels), elided if the picture is narrow.
+        const QString caption = tr("spindle over centre hole, foot at safety height");
+        p.drawText(QRectF(8, 4, w - 16, 16), Qt::AlignLeft | Qt::AlignTop | Qt::TextSingleLine,
+                   p.fontMetrics().elidedText(caption, Qt::ElideRight, int(w - 16)));
       }
       break;
     }

@@ -134,6 +134,46 @@ TEST_CASE("A head check of an unchanged head takes under a minute and stays with
   CHECK(drifts == 0);
 }
 
+TEST_CASE("A head check with a perspective lens does not read the robot's depth error as drift") {
+  // A kr500-like cell: 250 mm standoff, RP 0.08 mm, 0.005 deg. The robot puts the plate off its
+  // depth by its error along the approach axis and its turn over the 215 mm lever to the view, and
+  // the scale seen changes by px_per_mm * delta / standoff (0.006 px/mm rms, 16x the plate fit's
+  // sigma): both sigmas carry that term, so an unchanged head is not flagged.
+  auto perspective = [](std::uint64_t seed) {
+    sim::VirtualCellConfig vc = Cell(seed);
+    vc.head.camera_standoff_mm = 250.0;
+    vc.noise.robot_repeatability_mm = 0.08;
+    vc.noise.robot_orientation_deg = 0.005;
+    return vc;
+  };
+  sim::VirtualCell ref_cell(perspective(7));
+  const CellConfig ref_cfg = CellConfigForVirtualCell(ref_cell);
+  CalibrationSession state("", ref_cfg);
+  SessionRunner runner(state, nullptr, "test");
+  SimCellIo ref_io(ref_cell);
+  Calibrate(runner, ref_io);
+  const HeadCheckReference ref = HeadCheckReferenceOf(ref_cfg, *state.position(), *state.Head());
+  int drifts = 0;
+  double worst = 0;
+  for (std::uint64_t seed = 201; seed <= 208; ++seed) {
+    sim::VirtualCell cell(perspective(seed));
+    const CellConfig cfg = CellConfigForVirtualCell(cell);
+    SimCellIo io(cell);
+    NullSink sink;
+    auto m = MeasureHeadCheck(io, cfg, sink);
+    if (!m) FAIL(m.error().message);
+    const HeadCheckResult r = CompareHeadCheck(ref, *m, cfg);
+    const QuantityDrift* scale = r.Find(kQuantityPixelScale);
+    REQUIRE(scale != nullptr);
+    INFO(scale->reason);
+    worst = std::max(worst, std::abs(scale->drift) / scale->limit);
+    for (const QuantityDrift& q : r.quantities) drifts += q.verdict == DriftVerdict::kDrift;
+  }
+  WARN("perspective lens: worst |d| / limit of the pixel scale over 8 checks " << worst);
+  CHECK(drifts == 0);
+  CHECK(worst > 0.02);  // the term is not so large that nothing could ever drift
+}
+
 TEST_CASE(
     "A head check from the part, after a whole session, takes under a minute of cell "
     "time") {
