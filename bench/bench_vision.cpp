@@ -2,7 +2,7 @@
 // cv::HoughCircles and threshold + contour + cv::fitEllipse on the same seeded synthetic plates
 // (docs/VISION.md, "Benchmark"). Not part of CI's pass/fail.
 //
-//   build/bin/bench_vision [--plates N] [--seed S] [--repeat K] [--quick]
+//   build/bin/bench_vision [--plates N] [--seed S] [--repeat K] [--sets A,B] [--quick]
 #include "core/vision/cramer_rao.h"
 #include "core/vision/hole_detector.h"
 #include "core/vision/render.h"
@@ -116,6 +116,7 @@ int main(int argc, char** argv) {
   using namespace drillcal::bench;
   int plates = 20, repeat = 10;
   uint64_t seed = 20261212;
+  std::string only;  // ",name,name," or empty: every set
   for (int i = 1; i < argc; ++i) {
     auto next = [&](const char* what) {
       if (i + 1 >= argc) {
@@ -130,11 +131,15 @@ int main(int argc, char** argv) {
       seed = std::strtoull(next("--seed"), nullptr, 10);
     } else if (!std::strcmp(argv[i], "--repeat")) {
       repeat = std::atoi(next("--repeat"));
+    } else if (!std::strcmp(argv[i], "--sets")) {
+      only = std::string(",") + next("--sets") + ",";
     } else if (!std::strcmp(argv[i], "--quick")) {
       plates = 2;
       repeat = 1;
     } else {
-      std::fprintf(stderr, "usage: bench_vision [--plates N] [--seed S] [--repeat K] [--quick]\n");
+      std::fprintf(
+          stderr,
+          "usage: bench_vision [--plates N] [--seed S] [--repeat K] [--sets A,B] [--quick]\n");
       return 2;
     }
   }
@@ -160,6 +165,7 @@ int main(int argc, char** argv) {
   double worst_ratio = 0;
   std::vector<std::string> failed;
   for (const BenchSet& set : MakeBenchSets(plates, seed)) {
+    if (!only.empty() && only.find("," + set.name + ",") == std::string::npos) continue;
     std::vector<Stats> st(methods.size());
     for (size_t m = 0; m < methods.size(); ++m) st[m].has_sigma = m == 0;
     for (const BenchImage& bi : set.images) {
@@ -274,8 +280,12 @@ int main(int argc, char** argv) {
         if (!ok) failed.push_back(set.name);
         all_targets = all_targets && ok;
         worst_ratio = std::max(worst_ratio, s.worst_vs_hough);
-        drillcal_line =
-            Cell(ms / hough_ms, "%.2f") + ", worst frame " + Cell(s.worst_vs_hough, "%.2f");
+        drillcal_line = Cell(ms / hough_ms, "%.2f") + ", worst frame " +
+                        Cell(s.worst_vs_hough, "%.2f") + "; 4 digits: RMS/CRB " +
+                        Cell(rms / crb, "%.4f", any && set.crb_applies) + ", sigma ratio " +
+                        Cell(ratio, "%.4f", any) + ", z " + Cell(z, "%.4f", any) + ", sigma/CRB " +
+                        Cell(std::sqrt(2 * s.sum_s2 / std::max(1, s.matched)) / crb, "%.4f",
+                             any && set.crb_applies);
       }
     }
     if (!set.crb_applies) std::printf("(no CRB: %s)\n", set.crb_note.c_str());

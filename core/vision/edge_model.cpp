@@ -49,6 +49,12 @@ bool EdgeModel::Axes(double& a_px, double& b_px, double& angle_deg) const {
 
 double EdgeModel::Distance(const Eigen::Vector2d& p) const {
   const Eigen::Vector2d v = p - centre_px;
+  if (exact_distance) {
+    const edge_internal::EllipseFrame<double> f(shape(0, 0), shape(0, 1), shape(1, 1));
+    double d, nx, ny, ex, ey, ime;
+    edge_internal::EllipseFoot(f, v.x(), v.y(), d, nx, ny, ex, ey, ime);
+    return d;
+  }
   const Eigen::Vector2d g = shape * v;
   const double q = v.dot(g), n = g.norm();
   if (!(q > 0) || !(n > 0)) return 0;
@@ -58,17 +64,32 @@ double EdgeModel::Distance(const Eigen::Vector2d& p) const {
 double EdgeModel::Grey(const Eigen::Vector2d& p) const {
   const double G = 1.0 + gain_slope.dot(p - gain_origin) / gain_scale;
   const double d = Distance(p);
+  auto edge = [&](double dist) {
+    if (!box_profile) return Phi(-dist / edge_sigma_px);
+    const Eigen::Vector2d g = shape * (p - centre_px);
+    const double n = g.norm();
+    const double nx = n > 0 ? g.x() / n : 1.0, ny = n > 0 ? g.y() / n : 0.0;
+    const double s = edge_sigma_px;
+    const double o =
+        std::sqrt(std::max(s * s - edge_internal::kPixelVariance,
+                           edge_internal::kMinOpticsSigma * edge_internal::kMinOpticsSigma));
+    double E, Ed, Es, Enx, Eny;
+    edge_internal::BoxEdge(dist, s, o, 1.0 / o, nx, ny, E, Ed, Es, Enx, Eny);
+    return E;
+  };
   if (ring) {
-    return G * (background + (ring_grey - background) * Phi(-(d - ring_width_px) / edge_sigma_px) +
-                (hole - ring_grey) * Phi(-d / edge_sigma_px));
+    return G * (background + (ring_grey - background) * edge(d - ring_width_px) +
+                (hole - ring_grey) * edge(d));
   }
-  return G * (background + (hole - background) * Phi(-d / edge_sigma_px));
+  return G * (background + (hole - background) * edge(d));
 }
 
 EdgeModelParams EdgeModelParams::FromModel(const EdgeModel& m, bool ellipse, double r0) {
   EdgeModelParams p;
   p.ellipse = ellipse;
   p.ring = m.ring;
+  p.box_profile = m.box_profile;
+  p.exact_distance = ellipse && m.exact_distance;
   p.r0 = r0;
   p.gain_origin = m.gain_origin;
   p.gain_scale = m.gain_scale;
@@ -105,6 +126,8 @@ EdgeModel EdgeModelParams::ToModel() const {
   m.hole = theta(k + 2);
   m.gain_slope = theta.segment<2>(k + 3);
   m.ring = ring;
+  m.box_profile = box_profile;
+  m.exact_distance = ellipse && exact_distance;
   if (ring) {
     m.ring_grey = theta(k + 5);
     m.ring_width_px = theta(k + 6);

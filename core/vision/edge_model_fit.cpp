@@ -5,9 +5,12 @@
 #include "core/vision/edge_model_internal.h"
 
 #include <Eigen/Cholesky>
+#include <climits>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace drillcal {
 namespace {
@@ -29,6 +32,9 @@ struct Normal {
   MatP JtJ = MatP::Zero();
   VecP Jtr = VecP::Zero();
   double total() const { return ssr + ssr_prior; }
+  // Per band pixel (when asked for): residual and distance to the edge; NaN distance for a
+  // censored pixel.
+  std::vector<float> residual, distance;
 };
 
 // Weak prior on the plate and hole grey levels (clipped bands only).
@@ -41,8 +47,13 @@ struct LevelPrior {
 // vectorises and independent pixels overlap (the same formulas as Evaluator).
 constexpr int kBlock = 64;
 template <int P>
-void AccumulateData(const EdgeModelParams& prm, const BandPixels& band, bool clip, Normal& nrm) {
+void AccumulateData(const EdgeModelParams& prm, const BandPixels& band, bool clip, bool pixels,
+                    Normal& nrm) {
   const Evaluator ev(prm);
+  if (pixels) {
+    nrm.residual.resize(band.p.size());
+    nrm.distance.resize(band.p.size());
+  }
   // Single precision inside a block (4 lanes; the block sums of 64 terms are accurate to ~1e-6
   // relative, far below what the step or the covariance need), double across blocks.
   Eigen::Matrix<float, kBlock, P> Jb;
@@ -52,16 +63,24 @@ void AccumulateData(const EdgeModelParams& prm, const BandPixels& band, bool cli
   // The distance to the edge and its derivatives in single precision (4 lanes; the distance is
   // good to ~1e-6 px, its effect on the model below 1e-3 grey), everything else in double.
   alignas(16) float d[kBlock], ddx[kBlock], ddy[kBlock], dm0[kBlock], dm1[kBlock], dm2[kBlock];
-  alignas(16) float z[kBlock];
-  alignas(16) double E[kBlock], pdf[kBlock], zo[kBlock], Eo[kBlock], pdfo[kBlock];
+  alignas(16) float nxs[kBlock], nys[kBlock], igs[kBlock];
+  alignas(16) double E[kBlock], Ed[kBlock], Es[kBlock], Kt[kBlock];
+  alignas(16) double Eo[kBlock], Eod[kBlock], Eos[kBlock], Kto[kBlock];
   alignas(16) float vxs[kBlock], vys[kBlock];
   double ssr = 0;
   int used = 0;
   const int k = ev.k;
   const int n = static_cast<int>(band.p.size());
-  const float m11 = static_cast<float>(ev.m11), m12 = static_cast<float>(ev.m12),
-              m22 = static_cast<float>(ev.m22), inv_r0sq = static_cast<float>(ev.inv_r0sq),
-              inv_s = static_cast<float>(ev.inv_s), radius = static_cast<float>(ev.radius);
+  edge_internal::GeometryConsts<float> geo;
+  geo.ellipse = ev.geo.ellipse;
+  geo.exact = ev.geo.exact;
+  geo.m11 = static_cast<float>(ev.m11);
+  geo.m12 = static_cast<float>(ev.m12);
+  geo.m22 = static_cast<float>(ev.m22);
+  geo.inv_r0sq = static_cast<float>(ev.inv_r0sq);
+  geo.radius = static_cast<float>(ev.radius);
+  if (geo.exact) geo.frame = edge_internal::EllipseFrame<float>(ev.m11, ev.m12, ev.m22);
+  const bool box = ev.box;
   for (int i0 = 0; i0 < n; i0 += kBlock) {
     const int m = std::min(kBlock, n - i0);
     const Eigen::Vector2d* pts = band.p.data() + i0;
@@ -70,80 +89,78 @@ void AccumulateData(const EdgeModelParams& prm, const BandPixels& band, bool cli
       vxs[i] = static_cast<float>(pts[i].x() - ev.cx);
       vys[i] = static_cast<float>(pts[i].y() - ev.cy);
     }
-    if (ev.ellipse) {
-      for (int i = 0; i < m; ++i) {
-        const float vx = vxs[i], vy = vys[i];
-        const float gx = m11 * vx + m12 * vy, gy = m12 * vx + m22 * vy;
-        const float q = vx * gx + vy * gy, n2 = gx * gx + gy * gy;
-        const bool ok = q > 0 && n2 > 0;
-        const float qs = ok ? q : 1.0f, ns = ok ? n2 : 1.0f;
-        const float rho = std::sqrt(qs), nn = std::sqrt(ns), x = 1.0f / (rho * nn);
-        const float inv_rho = x * nn, inv_n = x * rho;
-        const float dd = ok ? (qs - rho) * inv_n : 0.0f;
-        const float a = ok ? (1.0f - 0.5f * inv_rho) * inv_n : 0.0f, b = dd * inv_n;
-        const float mgx = m11 * gx + m12 * gy, mgy = m12 * gx + m22 * gy;
-        ddx[i] = -2.0f * a * gx + b * mgx * inv_n;
-        ddy[i] = -2.0f * a * gy + b * mgy * inv_n;
-        const float bn = b * inv_n;
-        dm0[i] = (a * vx * vx - bn * gx * vx) * inv_r0sq;
-        dm1[i] = (a * 2 * vx * vy - bn * (gx * vy + gy * vx)) * inv_r0sq;
-        dm2[i] = (a * vy * vy - bn * gy * vy) * inv_r0sq;
-        d[i] = dd;
-        z[i] = dd * inv_s;
+    for (int i = 0; i < m; ++i) {
+      edge_internal::PixelGeometry<float> pg;
+      edge_internal::Geometry(geo, vxs[i], vys[i], pg);
+      d[i] = pg.d;
+      ddx[i] = pg.ddx;
+      ddy[i] = pg.ddy;
+      dm0[i] = pg.dm0;
+      dm1[i] = pg.dm1;
+      dm2[i] = pg.dm2;
+      nxs[i] = pg.nx;
+      nys[i] = pg.ny;
+      igs[i] = pg.ign;
+    }
+    if (box) {
+      for (int i = 0; i < m; ++i) ev.Profile(d[i], nxs[i], nys[i], E[i], Ed[i], Es[i], Kt[i]);
+      if (ev.ring) {
+        for (int i = 0; i < m; ++i)
+          ev.Profile(d[i] - ev.w, nxs[i], nys[i], Eo[i], Eod[i], Eos[i], Kto[i]);
       }
     } else {
-      for (int i = 0; i < m; ++i) {
-        const float vx = vxs[i], vy = vys[i];
-        const float r2 = vx * vx + vy * vy;
-        const float nn = std::sqrt(r2 > 0 ? r2 : 1.0f), inv = r2 > 0 ? 1.0f / nn : 0.0f;
-        const float dd = (r2 > 0 ? nn : 0.0f) - radius;
-        ddx[i] = -vx * inv;
-        ddy[i] = -vy * inv;
-        d[i] = dd;
-        z[i] = dd * inv_s;
-      }
-    }
-    for (int i = 0; i < m; ++i) FastEdge(z[i], E[i], pdf[i]);
-    if (ev.ring) {
-      for (int i = 0; i < m; ++i) {
-        zo[i] = (d[i] - ev.w) * ev.inv_s;
-        FastEdge(zo[i], Eo[i], pdfo[i]);
+      for (int i = 0; i < m; ++i) edge_internal::GaussEdge(d[i], ev.inv_s, E[i], Ed[i], Es[i]);
+      if (ev.ring) {
+        for (int i = 0; i < m; ++i)
+          edge_internal::GaussEdge(d[i] - ev.w, ev.inv_s, Eo[i], Eod[i], Eos[i]);
       }
     }
     for (int i = 0; i < m; ++i) {
       const double px = pts[i].x(), py = pts[i].y();
       const double ux = (px - ev.ox) * ev.inv_gs, uy = (py - ev.oy) * ev.inv_gs;
       const double G = 1.0 + ev.g1 * ux + ev.g2 * uy;
-      double L, dmu_dd, ds, dbg;
+      double L, dLd, dLs, dLK = 0, dbg;
       if (ev.ring) {
         L = ev.bg + (ev.R - ev.bg) * Eo[i] + (ev.ho - ev.R) * E[i];
-        dmu_dd = -G * ((ev.R - ev.bg) * pdfo[i] + (ev.ho - ev.R) * pdf[i]) * ev.inv_s;
-        ds = G * ((ev.R - ev.bg) * pdfo[i] * zo[i] + (ev.ho - ev.R) * pdf[i] * z[i]) * ev.inv_s;
+        dLd = (ev.R - ev.bg) * Eod[i] + (ev.ho - ev.R) * Ed[i];
+        dLs = (ev.R - ev.bg) * Eos[i] + (ev.ho - ev.R) * Es[i];
+        if (box) dLK = (ev.R - ev.bg) * Kto[i] + (ev.ho - ev.R) * Kt[i];
         dbg = G * (1.0 - Eo[i]);
       } else {
         L = ev.bg + (ev.ho - ev.bg) * E[i];
-        dmu_dd = -G * (ev.ho - ev.bg) * pdf[i] * ev.inv_s;
-        ds = -dmu_dd * z[i];
+        dLd = (ev.ho - ev.bg) * Ed[i];
+        dLs = (ev.ho - ev.bg) * Es[i];
+        if (box) dLK = (ev.ho - ev.bg) * Kt[i];
         dbg = G * (1.0 - E[i]);
       }
       const double mu = G * L, g = grey[i];
       // Censored pixels: a pixel at 255 whose model is at or above 255 fits exactly (and
       // likewise at 0); the model is clamped there, so its gradient is zero.
       const double keep = clip && ((g >= 255 && mu >= 255) || (g <= 0 && mu <= 0)) ? 0.0 : 1.0;
-      const double r = keep * (mu - g), dk = keep * dmu_dd, Gk = keep * G;
+      const double r = keep * (mu - g), dk = keep * G * dLd, Gk = keep * G;
       used += keep != 0.0;
       ssr += r * r;
       rb(i) = static_cast<float>(r);
-      Jb(i, 0) = static_cast<float>(dk * ddx[i]);
-      Jb(i, 1) = static_cast<float>(dk * ddy[i]);
+      if (pixels) {
+        nrm.residual[i0 + i] = static_cast<float>(r);
+        nrm.distance[i0 + i] = keep != 0.0 ? d[i] : std::numeric_limits<float>::quiet_NaN();
+      }
+      double T[5] = {0, 0, 0, 0, 0};
+      double cK = 0;
+      if (box) {
+        cK = Gk * dLK * igs[i];
+        ev.NormalTurn(vxs[i], vys[i], nxs[i], nys[i], T);
+      }
+      Jb(i, 0) = static_cast<float>(dk * ddx[i] + cK * T[0]);
+      Jb(i, 1) = static_cast<float>(dk * ddy[i] + cK * T[1]);
       if (ev.ellipse) {
-        Jb(i, 2) = static_cast<float>(dk * dm0[i]);
-        Jb(i, 3) = static_cast<float>(dk * dm1[i]);
-        Jb(i, 4) = static_cast<float>(dk * dm2[i]);
+        Jb(i, 2) = static_cast<float>(dk * dm0[i] + cK * T[2]);
+        Jb(i, 3) = static_cast<float>(dk * dm1[i] + cK * T[3]);
+        Jb(i, 4) = static_cast<float>(dk * dm2[i] + cK * T[4]);
       } else {
         Jb(i, 2) = static_cast<float>(-dk);
       }
-      Jb(i, k) = static_cast<float>(keep * ds);
+      Jb(i, k) = static_cast<float>(Gk * dLs);
       Jb(i, k + 1) = static_cast<float>(keep * dbg);
       Jb(i, k + 2) = static_cast<float>(Gk * E[i]);
       Jb(i, k + 3) = static_cast<float>(keep * ux * L);
@@ -151,7 +168,7 @@ void AccumulateData(const EdgeModelParams& prm, const BandPixels& band, bool cli
       if constexpr (P >= 10) {
         if (ev.ring) {
           Jb(i, k + 5) = static_cast<float>(Gk * (Eo[i] - E[i]));
-          Jb(i, k + 6) = static_cast<float>(Gk * (ev.R - ev.bg) * pdfo[i] * ev.inv_s);
+          Jb(i, k + 6) = static_cast<float>(-Gk * (ev.R - ev.bg) * Eod[i]);
         }
       }
     }
@@ -174,18 +191,18 @@ void AccumulateData(const EdgeModelParams& prm, const BandPixels& band, bool cli
 }
 
 Normal Accumulate(const EdgeModelParams& prm, const BandPixels& band, bool clip,
-                  const LevelPrior& prior) {
+                  const LevelPrior& prior, bool pixels = false) {
   Normal nrm;
   const int P = static_cast<int>(prm.theta.size());
   switch (P) {
     case 8:
-      AccumulateData<8>(prm, band, clip, nrm);
+      AccumulateData<8>(prm, band, clip, pixels, nrm);
       break;
     case 10:
-      AccumulateData<10>(prm, band, clip, nrm);
+      AccumulateData<10>(prm, band, clip, pixels, nrm);
       break;
     case 12:
-      AccumulateData<12>(prm, band, clip, nrm);
+      AccumulateData<12>(prm, band, clip, pixels, nrm);
       break;
     default:
       DRILLCAL_CHECK(false);
@@ -211,6 +228,11 @@ bool Plausible(const EdgeModelParams& prm) {
   if (!prm.theta.allFinite()) return false;
   const int k = prm.ellipse ? 5 : 3;
   if (!(prm.theta(k) > 0.05)) return false;
+  if (prm.box_profile && !(prm.theta(k) * prm.theta(k) >
+                           edge_internal::kPixelVariance +
+                               edge_internal::kMinOpticsSigma * edge_internal::kMinOpticsSigma)) {
+    return false;
+  }
   if (prm.ellipse) {
     const double A = prm.theta(2), B = prm.theta(3), C = prm.theta(4);
     if (!(A > 0 && C > 0 && A * C - B * B > 0)) return false;
@@ -218,6 +240,153 @@ bool Plausible(const EdgeModelParams& prm) {
     return false;
   }
   if (prm.ring && !(prm.theta(k + 6) > 0.2 && prm.theta(k + 6) < 1e3)) return false;
+  return true;
+}
+
+// Centre covariance for spatially correlated residuals (JPEG's 8x8 blocks; docs/VISION.md,
+// "Sigma model"). The Gauss-Newton covariance sigma^2 (J^T J)^-1 assumes independent pixels; with
+// u_i = [(J^T J)^-1 J_i]_centre the influence of pixel i on the centre, the sandwich estimate is
+//   C_cc = sum_ij u_i u_j^T c(p_i - p_j) = sigma^2 [(J^T J)^-1]_cc + sum_{lag != 0} c(lag) S(lag),
+// S(lag) = sum over pixel pairs at that lag of u_i u_j^T, c(lag) the residuals' own
+// autocovariance over the band (after removing their mean per 0.5 px of edge distance: a radial
+// misfit is not noise and does not move the centre). Applied only when the autocorrelation at
+// the lags |dx|, |dy| <= kLag is significant (a chi-square test at about 1e-4 for white noise),
+// so white noise keeps the plain covariance. Returns false when not applied.
+constexpr int kLag = 3;
+bool CorrelatedCentreCovariance(const EdgeModelParams& prm, const BandPixels& band,
+                                const Normal& nrm, const Eigen::MatrixXd& Ainv, double sigma2,
+                                int P, Eigen::Matrix2d& cov) {
+  const int n = static_cast<int>(band.p.size());
+  if (n < 50 || static_cast<int>(nrm.residual.size()) != n) return false;
+  std::vector<double> r(n), dist(n);
+  std::vector<char> keep(n, 1);
+  int x0 = INT_MAX, y0 = INT_MAX, x1 = INT_MIN, y1 = INT_MIN;
+  double dmin = 1e300, dmax = -1e300;
+  for (int i = 0; i < n; ++i) {
+    keep[i] = !std::isnan(nrm.distance[i]);
+    r[i] = nrm.residual[i];
+    dist[i] = keep[i] ? nrm.distance[i] : 0.0;
+    dmin = std::min(dmin, dist[i]);
+    dmax = std::max(dmax, dist[i]);
+    const int x = static_cast<int>(band.p[i].x()), y = static_cast<int>(band.p[i].y());
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  }
+  // Residuals minus their mean per 0.25 px bin of the edge distance.
+  constexpr double kBin = 0.25;
+  const int bins = static_cast<int>((dmax - dmin) / kBin) + 1;
+  std::vector<double> bsum(bins, 0.0), bcnt(bins, 0.0);
+  std::vector<int> bin(n);
+  for (int i = 0; i < n; ++i) {
+    bin[i] = std::clamp(static_cast<int>((dist[i] - dmin) / kBin), 0, bins - 1);
+    if (!keep[i]) continue;
+    bsum[bin[i]] += r[i];
+    bcnt[bin[i]] += 1;
+  }
+  for (int i = 0; i < n; ++i)
+    r[i] = keep[i] ? r[i] - bsum[bin[i]] / std::max(1.0, bcnt[bin[i]]) : 0.0;
+  const int W = x1 - x0 + 1, H = y1 - y0 + 1;
+  std::vector<int> grid(static_cast<size_t>(W) * H, -1);
+  double c0 = 0;
+  int n0 = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!keep[i]) continue;
+    grid[static_cast<size_t>(static_cast<int>(band.p[i].y()) - y0) * W +
+         (static_cast<int>(band.p[i].x()) - x0)] = i;
+    c0 += r[i] * r[i];
+    ++n0;
+  }
+  if (n0 < 50 || !(c0 > 0)) return false;
+  c0 /= n0;
+  // The lags of one half plane ((dx, dy) and (-dx, -dy) are the same pairs).
+  struct Lag {
+    int dx, dy;
+    double rho;
+  };
+  auto lag_rho = [&](int dx, int dy, int& cnt) {
+    double crr = 0;
+    cnt = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!keep[i]) continue;
+      const int x = static_cast<int>(band.p[i].x()) - x0 + dx,
+                y = static_cast<int>(band.p[i].y()) - y0 + dy;
+      if (x < 0 || x >= W || y >= H) continue;
+      const int j = grid[static_cast<size_t>(y) * W + x];
+      if (j < 0) continue;
+      crr += r[i] * r[j];
+      ++cnt;
+    }
+    return cnt > 0 ? crr / (cnt * c0) : 0.0;
+  };
+  // The test on the four nearest lags (cheap, where correlated noise shows first); white noise:
+  // chi2 ~ chi-square(4), 30 is beyond its 1e-5 quantile.
+  {
+    double chi2 = 0;
+    for (auto [dx, dy] : {std::pair{1, 0}, std::pair{0, 1}, std::pair{1, 1}, std::pair{-1, 1}}) {
+      int cnt;
+      const double rho = lag_rho(dx, dy, cnt);
+      chi2 += cnt * rho * rho;
+    }
+    if (!(chi2 > 30.0)) return false;
+  }
+  std::vector<Lag> lags;
+  double chi2 = 0;
+  for (int dy = 0; dy <= kLag; ++dy) {
+    for (int dx = -kLag; dx <= kLag; ++dx) {
+      if (dy == 0 && dx <= 0) continue;
+      double crr = 0;
+      int cnt = 0;
+      for (int i = 0; i < n; ++i) {
+        if (!keep[i]) continue;
+        const int x = static_cast<int>(band.p[i].x()) - x0 + dx,
+                  y = static_cast<int>(band.p[i].y()) - y0 + dy;
+        if (x < 0 || x >= W || y >= H) continue;
+        const int j = grid[static_cast<size_t>(y) * W + x];
+        if (j < 0) continue;
+        crr += r[i] * r[j];
+        ++cnt;
+      }
+      if (cnt < 10) continue;
+      const double rho = crr / (cnt * c0);
+      chi2 += cnt * rho * rho;
+      lags.push_back({dx, dy, rho});
+    }
+  }
+  // White noise: chi2 ~ chi-square(lags); lags + 6 sqrt(2 lags) is about its 1e-4 quantile for
+  // 24 lags. Only then the pixels' influences on the centre are computed.
+  const int m = static_cast<int>(lags.size());
+  if (m == 0 || !(chi2 > m + 6.0 * std::sqrt(2.0 * m))) return false;
+  const Evaluator ev(prm);
+  std::vector<Eigen::Vector2d> u(n);
+  const Eigen::Matrix<double, 2, Eigen::Dynamic> A2 = Ainv.topRows(2);
+  double jac[kMaxP];
+  for (int i = 0; i < n; ++i) {
+    ev(band.p[i].x(), band.p[i].y(), jac);
+    u[i] = A2 * Eigen::Map<const Eigen::VectorXd>(jac, P);
+  }
+  Eigen::Matrix2d extra = Eigen::Matrix2d::Zero();
+  for (const Lag& l : lags) {
+    Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
+    for (int i = 0; i < n; ++i) {
+      if (!keep[i]) continue;
+      const int x = static_cast<int>(band.p[i].x()) - x0 + l.dx,
+                y = static_cast<int>(band.p[i].y()) - y0 + l.dy;
+      if (x < 0 || x >= W || y >= H) continue;
+      const int j = grid[static_cast<size_t>(y) * W + x];
+      if (j < 0) continue;
+      S.noalias() += u[i] * u[j].transpose();
+    }
+    extra += l.rho * sigma2 * (S + S.transpose());
+  }
+  const Eigen::Matrix2d c = sigma2 * Ainv.topLeftCorner<2, 2>() + extra;
+  const Eigen::Matrix2d sym = 0.5 * (c + c.transpose());
+  if (!sym.allFinite() || !(sym(0, 0) > 0) || !(sym(1, 1) > 0) ||
+      !(sym(0, 0) * sym(1, 1) - sym(0, 1) * sym(1, 0) > 0)) {
+    return false;
+  }
+  cov = sym;
   return true;
 }
 
@@ -229,7 +398,8 @@ Status EdgeFitOptions::Validate() const {
                      "edge fit: iterations must be 1..1000 and passes 1..10");
   }
   if (!(std::isfinite(band_sigmas) && band_sigmas > 0.5 && std::isfinite(band_margin_px) &&
-        band_margin_px >= 0 && std::isfinite(initial_error_px) && initial_error_px >= 0)) {
+        band_margin_px >= 0 && std::isfinite(final_band_margin_px) && final_band_margin_px >= 0 &&
+        std::isfinite(initial_error_px) && initial_error_px >= 0)) {
     return MakeError(ErrorCode::kInvalidArgument,
                      "edge fit: band sizes must be finite and positive");
   }
@@ -260,6 +430,19 @@ Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initia
   bool clip_model = false;
   LevelPrior prior;
   for (int pass = 0; pass < options.passes; ++pass) {
+    // The profile and the distance for this pass, from where the fit stands (fixed within a
+    // pass so that the model stays smooth in its parameters).
+    {
+      const int k = prm.ellipse ? 5 : 3;
+      // Not in the plain model of a clipped band (model_clipping off: the fallback that fits a
+      // clipped edge as a sharper one, sharper than the pixel box itself can be).
+      prm.box_profile = options.model_clipping && prm.theta(k) < edge_internal::kBoxProfileBelow;
+      const double floor_s = std::sqrt(edge_internal::kPixelVariance + 0.01);
+      if (prm.box_profile && prm.theta(k) < floor_s) prm.theta(k) = floor_s;
+      double a, b, ang;
+      prm.exact_distance = prm.ellipse && prm.ToModel().Axes(a, b, ang) &&
+                           b < edge_internal::kExactDistanceBelow * a;
+    }
     const EdgeModel m = prm.ToModel();
     if (pass > 0 && options.give_up_edge_sigma_px > 0 &&
         m.edge_sigma_px > options.give_up_edge_sigma_px) {
@@ -279,12 +462,13 @@ Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initia
         return sum;
       }
     }
-    const double width = options.band_sigmas * m.edge_sigma_px + options.band_margin_px +
-                         (pass == 0 ? options.initial_error_px : 0.0);
-    const double outside = m.ring ? std::max(0.0, m.ring_width_px) : 0.0;
     // Early passes only bring the model close: every other pixel in x and y is enough when the
     // band is large; the last pass uses every pixel.
     const bool last = pass + 1 == options.passes;
+    const double width = options.band_sigmas * m.edge_sigma_px +
+                         (last ? options.final_band_margin_px : options.band_margin_px) +
+                         (pass == 0 ? options.initial_error_px : 0.0);
+    const double outside = m.ring ? std::max(0.0, m.ring_width_px) : 0.0;
     band = SelectBand(grey, m, width, outside, clip, exclude, last ? 1 : 3);
     if (!last && static_cast<int>(band.p.size()) < 40 * P)
       band = SelectBand(grey, m, width, outside, clip, exclude, 2);
@@ -310,7 +494,7 @@ Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initia
     }
     // Levenberg-Marquardt; each iteration evaluates residuals and Jacobian once, at the trial
     // point.
-    cur = Accumulate(prm, band, clip_model, prior);
+    cur = Accumulate(prm, band, clip_model, prior, last);
     double lambda = 1e-3;
     for (int it = 0; it < options.max_iterations; ++it) {
       ++sum.iterations;
@@ -339,7 +523,7 @@ Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initia
           break;
         }
       }
-      Normal next = Accumulate(trial, band, clip_model, prior);
+      Normal next = Accumulate(trial, band, clip_model, prior, last);
       if (next.total() < cur.total()) {
         const double rel = (cur.total() - next.total()) / std::max(cur.total(), 1e-300);
         prm = trial;
@@ -364,15 +548,18 @@ Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initia
   if (ldlt.info() != Eigen::Success || !Plausible(prm) || cur.used < 2 * P) {
     return MakeError(ErrorCode::kNotFound, "edge fit: the fit is degenerate");
   }
-  const Eigen::MatrixXd cov =
-      ldlt.solve(Eigen::MatrixXd::Identity(P, P)) * (ssr / std::max(1, N - P));
+  const Eigen::MatrixXd Ainv = ldlt.solve(Eigen::MatrixXd::Identity(P, P));
+  const double sigma2 = ssr / std::max(1, N - P);
   sum.model = prm.ToModel();
-  sum.centre_covariance_px2 = cov.topLeftCorner<2, 2>();
+  sum.centre_covariance_px2 = sigma2 * Ainv.topLeftCorner<2, 2>();
+  sum.correlated_residuals =
+      CorrelatedCentreCovariance(prm, band, cur, Ainv, sigma2, P, sum.centre_covariance_px2);
   if (!sum.centre_covariance_px2.allFinite() || sum.centre_covariance_px2(0, 0) < 0 ||
       sum.centre_covariance_px2(1, 1) < 0) {
     return MakeError(ErrorCode::kNotFound, "edge fit: the centre covariance is not defined");
   }
   sum.centre_sigma_px = std::sqrt(0.5 * sum.centre_covariance_px2.trace());
+  sum.independent_sigma_px = std::sqrt(0.5 * sigma2 * Ainv.topLeftCorner<2, 2>().trace());
   sum.residual_rms = std::sqrt(ssr / N);
   sum.explained = sst > 0 ? std::clamp(1.0 - ssr / sst, 0.0, 1.0) : 0.0;
   sum.pixels = N;

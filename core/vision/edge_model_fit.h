@@ -14,7 +14,8 @@ namespace drillcal {
 //   grey(p) = G(p) * (background + (hole - background) * Phi(-d(p) / edge_sigma)),
 //   G(p) = 1 + gain_slope . (p - gain_origin) / gain_scale,
 // d(p) the signed distance of p to the ellipse (p - c)^T shape (p - c) = 1 (positive outside),
-// to first order: d = (q - sqrt(q)) / |shape (p - c)|, q = (p - c)^T shape (p - c).
+// to first order: d = (q - sqrt(q)) / |shape (p - c)|, q = (p - c)^T shape (p - c), or exact
+// (exact_distance); Phi(-d / s) is replaced by the exact pixel-box profile when box_profile is set.
 struct EdgeModel {
   Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();    // c, px
   Eigen::Matrix2d shape = Eigen::Matrix2d::Identity();    // symmetric positive definite, px^-2
@@ -29,6 +30,14 @@ struct EdgeModel {
   bool ring = false;
   double ring_grey = 0;
   double ring_width_px = 0;
+  // Edge profile (docs/VISION.md, "Refinement"). false: Phi(-d / s), the pixel box approximated by
+  // a Gaussian (s^2 = optics^2 + 1/12). true: the exact pixel-box profile, the unit pixel square
+  // projected on the edge normal (a trapezoid of bases |nx| + |ny| and ||nx| - |ny||) convolved
+  // with the optics Gaussian of sigma sqrt(s^2 - 1/12), so s > sqrt(1/12) (sharp edges).
+  bool box_profile = false;
+  // Distance d(p). false: the first-order distance below. true: the exact orthogonal distance to
+  // the ellipse (its foot point by Newton steps; for strongly elongated ellipses).
+  bool exact_distance = false;
 
   // A circle of radius r px centred at c.
   static EdgeModel Circle(const Eigen::Vector2d& c, double r_px);
@@ -37,7 +46,8 @@ struct EdgeModel {
   // Semi-axes (a >= b) and direction of a (degrees in [0, 180)); false if shape is not positive
   // definite.
   bool Axes(double& a_px, double& b_px, double& angle_deg) const;
-  // Signed first-order distance to the boundary, px (positive outside).
+  // Signed distance to the boundary, px (positive outside): first order, or exact when
+  // exact_distance is set.
   double Distance(const Eigen::Vector2d& p) const;
   // Model grey level at p.
   double Grey(const Eigen::Vector2d& p) const;
@@ -49,6 +59,11 @@ struct EdgeFitOptions {
   int max_iterations = 40;   // Levenberg-Marquardt iterations per pass
   double band_sigmas = 3.0;  // band half-width in edge sigmas, plus band_margin_px
   double band_margin_px = 1.0;  // extra band half-width, px
+  // Extra band half-width of the last pass, px: the flat plate and hole pixels beyond the edge
+  // pin the local gain; with 1 px the gain's estimate costs 20 % of the centre's precision (at
+  // blur 1, against the bound with a known gain), with 2 px 13-14 % (docs/VISION.md, "Issue 14
+  // item 3").
+  double final_band_margin_px = 2.0;
   double initial_error_px = 0;  // expected error of the initial boundary, widens the first band, px
   int passes = 2;               // band re-selections around the current fit
   // Pixels at 0 or 255 are censored: the model is clamped to 0..255 there (a clipped pixel only
@@ -75,18 +90,23 @@ struct EdgeFitOptions {
 struct EdgeFitSummary {
   EdgeModel model;
   Eigen::Matrix2d centre_covariance_px2 =
-      Eigen::Matrix2d::Zero();  // sigma_hat^2 (J^T J)^-1, centre block
+      Eigen::Matrix2d::Zero();  // sigma_hat^2 (J^T J)^-1, centre block (or the sandwich)
   double centre_sigma_px =
       0;  // sqrt(trace(centre_covariance) / 2): per-coordinate standard uncertainty
-  double residual_rms = 0;      // RMS of grey - model over the band, grey levels
-  double explained = 0;         // 1 - SSR / SST over the band (fit quality in [0, 1])
-  int pixels = 0;               // pixels in the final band
-  int iterations = 0;           // total Levenberg-Marquardt iterations
-  bool band_clipped = false;    // part of the band fell outside `bounds`
-  int saturated_pixels = 0;     // band pixels at 0 or 255
-  bool clip_model = false;      // the clamped (censored) model was used
-  bool gave_up_soft = false;    // stopped early: edge softer than give_up_edge_sigma_px
-  bool gave_up_misfit = false;  // stopped early: misfit beyond the give-up limit
+  double residual_rms = 0;    // RMS of grey - model over the band, grey levels
+  double explained = 0;       // 1 - SSR / SST over the band (fit quality in [0, 1])
+  int pixels = 0;             // pixels in the final band
+  int iterations = 0;         // total Levenberg-Marquardt iterations
+  bool band_clipped = false;  // part of the band fell outside `bounds`
+  int saturated_pixels = 0;   // band pixels at 0 or 255
+  bool clip_model = false;    // the clamped (censored) model was used
+  // The residuals were significantly correlated between neighbouring pixels (JPEG blocks): the
+  // centre covariance is the sandwich estimate with their own autocorrelation, not the plain
+  // sigma_hat^2 (J^T J)^-1 (docs/VISION.md, "Sigma model").
+  bool correlated_residuals = false;
+  double independent_sigma_px = 0;  // centre_sigma_px of the plain covariance (independent pixels)
+  bool gave_up_soft = false;        // stopped early: edge softer than give_up_edge_sigma_px
+  bool gave_up_misfit = false;      // stopped early: misfit beyond the give-up limit
 };
 
 // Least-squares fit of EdgeModel to the grey levels of `grey` (CV_8UC1) in a band around the edge,
@@ -117,7 +137,9 @@ double RadialMisfitShare(const cv::Mat& grey, const EdgeModel& model, const cv::
 struct EdgeModelParams {
   bool ellipse = true;
   bool ring = false;
-  double r0 = 1.0;  // shape scale, px
+  bool box_profile = false;     // EdgeModel::box_profile
+  bool exact_distance = false;  // EdgeModel::exact_distance (ellipse only)
+  double r0 = 1.0;              // shape scale, px
   Eigen::Vector2d gain_origin = Eigen::Vector2d::Zero();
   double gain_scale = 1.0;
   Eigen::VectorXd theta;

@@ -83,7 +83,7 @@ Outcome Refine(const cv::Mat& img, const CandidateSet& cs, const HoleCandidate& 
                const HoleDetectorOptions& options, double noise, const cv::Point& offset) {
   const int d = cs.scale;
   // Local window around the candidate; other blobs are masked out (dilated by one working px).
-  const double reach = c.a_px + 8.0 + 3.0 * d;
+  const double reach = c.a_px + 9.0 + 3.0 * d;  // the final band's 2 px margin
   cv::Rect win(static_cast<int>(std::floor(c.centre_px.x() - reach)),
                static_cast<int>(std::floor(c.centre_px.y() - reach)),
                static_cast<int>(2 * reach + 2), static_cast<int>(2 * reach + 2));
