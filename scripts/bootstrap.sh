@@ -9,6 +9,8 @@ PACKAGES=(
   # core
   libeigen3-dev libopencv-dev libceres-dev libsqlite3-dev libsqlitecpp-dev
   nlohmann-json3-dev libcli11-dev libboost-dev
+  # core/plant: the plant library's client (libpq, OpenSSL's SHA-256); its tests start a server
+  libpq-dev libssl-dev postgresql-15
   # devices
   qt6-base-dev qt6-serialport-dev libaravis-dev aravis-tools libusb-1.0-0-dev
   # ui
@@ -18,6 +20,8 @@ PACKAGES=(
   catch2 xvfb xauth imagemagick clang-format-14
   # tests: the session result JSON against its schema (tests/app/validate_json_schema.py)
   python3 python3-jsonschema
+  # tests: the session report PDF's text and pages (tests/report: pdftotext, pdftoppm)
+  poppler-utils
   # fuzzing (scripts/fuzz.sh; the normal build only replays the corpora)
   clang-14 libclang-rt-14-dev
 )

@@ -10,6 +10,9 @@ endif()
 if(TARGET drillcal_ui AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
+if(TARGET drillcal_report AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report/CMakeLists.txt)
+  add_subdirectory(report)
+endif()
 # libFuzzer harnesses and the corpus replays (tests/fuzz/CMakeLists.txt: device parsers only when
 # drillcal_devices exists).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)

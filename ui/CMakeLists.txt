@@ -16,6 +16,8 @@ drillcal_add_library(
   PUBLIC_LINK drillcal_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts ${VTK_LIBRARIES}
   PRIVATE_LINK Qt6::Concurrent Qt6::Svg)
 set_target_properties(drillcal_ui PROPERTIES AUTOMOC ON AUTORCC ON)
+# The review's "Report (PDF)..." (report/, QtGui only).
+target_link_libraries(drillcal_ui PRIVATE drillcal_report)
 vtk_module_autoinit(TARGETS drillcal_ui MODULES ${VTK_LIBRARIES})
 # The review screens add their sources to drillcal_ui; the wizard is its own library (wizard/).
 foreach(area wizard review)

@@ -32,3 +32,7 @@ endif()
 # with python3-jsonschema against docs/session-result.schema.json.
 drillcal_add_test(NAME app/quality_export SOURCES quality_export_test.cpp LINK drillcal_core nlohmann_json::nlohmann_json TIMEOUT 600)
 add_dependencies(test_app_quality_export drillcal-cli)
+# drillcal-cli library against a real PostgreSQL 15 server in a temporary folder (core/plant).
+drillcal_add_test(NAME app/cli_library SOURCES cli_library_test.cpp
+  LINK drillcal_core drillcal_plant_testserver drillcal_session_testdata nlohmann_json::nlohmann_json TIMEOUT 300)
+add_dependencies(test_app_cli_library drillcal-cli)

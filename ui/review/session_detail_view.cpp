@@ -11,13 +11,17 @@
 #include "ui/review/result_html.h"
 #include "ui/review/review_data.h"
 
+#include "report/session_report.h"
 #include <QComboBox>
+#include <QDir>
+#include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QImage>
 #include <QLabel>
 #include <QListWidget>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
 #include <QTabWidget>
@@ -130,6 +134,13 @@ SessionDetailView::SessionDetailView(QWidget* parent) : QWidget(parent) {
   audit_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   audit_->setWordWrap(true);
   resolve_ = new ResolvePanel(this);
+  report_button_ = new QPushButton(tr("Report (PDF)..."), this);
+  report_button_->setToolTip(tr("The session report as a PDF, from the session file alone"));
+  report_button_->setEnabled(false);
+  report_status_ = new QLabel(this);
+  report_status_->setWordWrap(true);
+  report_status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  report_status_->hide();
 
   auto* base_page = new QWidget(this);
   auto* base_layout = new QVBoxLayout(base_page);
@@ -162,13 +173,26 @@ SessionDetailView::SessionDetailView(QWidget* parent) : QWidget(parent) {
   body->addLayout(left);
   body->addWidget(split, 1);
   auto* layout = new QVBoxLayout(this);
-  layout->addWidget(header_);
+  auto* top = new QHBoxLayout;
+  top->addWidget(header_, 1);
+  top->addWidget(report_button_, 0, Qt::AlignTop);
+  layout->addLayout(top);
+  layout->addWidget(report_status_);
   layout->addLayout(body, 1);
 
   setTabOrder(steps_, thumbs_);
   setTabOrder(thumbs_, image_);
   setTabOrder(image_, tabs_);
 
+  connect(report_button_, &QPushButton::clicked, this, [this] {
+    const QFileInfo session(path_);
+    const QString suggested = session.dir().filePath(session.completeBaseName() + "_report.pdf");
+    const QString out = report_chooser_
+                            ? report_chooser_(suggested)
+                            : QFileDialog::getSaveFileName(this, tr("Session report (PDF)"),
+                                                           suggested, tr("PDF documents (*.pdf)"));
+    if (!out.isEmpty()) writeReport(out, nullptr);
+  });
   connect(steps_, &QListWidget::currentRowChanged, this, &SessionDetailView::showStep);
   connect(thumbs_, &QListWidget::currentRowChanged, this, [this](int row) { showImage(row); });
   connect(resolve_, &ResolvePanel::resolved, this, [this](const QString& path, qint64 id) {
@@ -183,6 +207,20 @@ SessionDetailView::SessionDetailView(QWidget* parent) : QWidget(parent) {
   });
 }
 
+bool SessionDetailView::writeReport(const QString& pdf_path, QString* error) {
+  report_status_->show();
+  auto written = report::WriteSessionReport(path_.toStdString(), pdf_path.toStdString());
+  if (!written) {
+    const QString why = QString::fromStdString(written.error().message);
+    if (error) *error = why;
+    report_status_->setText(tr("The report was not written: %1").arg(why.toHtmlEscaped()));
+    return false;
+  }
+  report_status_->setText(
+      tr("Report written to %1 (%2 pages).").arg(pdf_path.toHtmlEscaped()).arg(written->pages));
+  return true;
+}
+
 bool SessionDetailView::openSession(const QString& path, QString* error) {
   auto fail = [&](const QString& why) {
     if (error) *error = why;
@@ -194,6 +232,8 @@ bool SessionDetailView::openSession(const QString& path, QString* error) {
   if (!all) return fail(QString::fromStdString(all.error().message));
   if (path != path_) highlight_result_.reset();
   path_ = path;
+  report_button_->setEnabled(true);
+  report_status_->hide();
   measurements_ = all->measurements;
   all_results_ = all->results;
   times_ = workflow::StoredSessionTimes(all->audit);

@@ -7,11 +7,13 @@
 #include <QWidget>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
 class QLabel;
 class QListWidget;
+class QPushButton;
 class QTabWidget;
 class QTableWidget;
 class QTextBrowser;
@@ -41,6 +43,13 @@ class SessionDetailView : public QWidget {
   bool selectStep(session::Step step);
   // The step on screen.
   std::optional<session::Step> currentStep() const;
+  // Writes the report (PDF, report/) of the session on screen to `pdf_path` and says so under
+  // the header; false with `error` set (and shown) when it cannot be written.
+  bool writeReport(const QString& pdf_path, QString* error);
+  // How "Report (PDF)..." asks for the file name (default: a save dialog; empty: cancelled).
+  void setReportFileChooser(std::function<QString(const QString& suggested)> chooser) {
+    report_chooser_ = std::move(chooser);
+  }
   // Shows thumbnail `index` of the current step large; false when out of range.
   bool showImage(int index);
   // Images of the current step (thumbnails).
@@ -60,6 +69,8 @@ class SessionDetailView : public QWidget {
   // The session's stored cycle times as shown (steps list, header, results of each step).
   const workflow::SessionTimes& cycleTimes() const { return times_; }
   QTabWidget* tabs() const { return tabs_; }
+  QPushButton* reportButton() const { return report_button_; }
+  QLabel* reportStatus() const { return report_status_; }
   ResolvePanel* resolvePanel() const { return resolve_; }
 
  public slots:
@@ -103,6 +114,9 @@ class SessionDetailView : public QWidget {
   QTableWidget* side_ = nullptr;
   QTableWidget* audit_ = nullptr;
   ResolvePanel* resolve_ = nullptr;
+  QPushButton* report_button_ = nullptr;
+  QLabel* report_status_ = nullptr;
+  std::function<QString(const QString&)> report_chooser_;
 };
 
 }  // namespace drillcal::ui
