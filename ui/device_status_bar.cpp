@@ -93,7 +93,10 @@ void DeviceStatusBar::refresh() {
             .arg(StateColour(s.state), DeviceKindName(static_cast<DeviceKind>(i)).toHtmlEscaped(),
                  DeviceStateName(s.state));
     if (!s.address.isEmpty()) line += QStringLiteral(" &mdash; %1").arg(s.address.toHtmlEscaped());
-    if (s.simulated) line += tr(" (simulated)");
+    // "virtual" already says simulated (the banner says it too): "connected - virtual", one line
+    // at 1280 px with the application's 11 pt font.
+    if (s.simulated && !s.address.contains(QLatin1String("virtual"), Qt::CaseInsensitive))
+      line += tr(" (simulated)");
     if (!s.detail.isEmpty() && s.state == DeviceState::kError)
       line +=
           QStringLiteral(": <span style='color:#c62828'>%1</span>").arg(s.detail.toHtmlEscaped());

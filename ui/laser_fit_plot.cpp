@@ -18,7 +18,7 @@ namespace {
 QChartView* MakeView(QChart* chart, QWidget* parent) {
   auto* view = new QChartView(chart, parent);
   view->setRenderHint(QPainter::Antialiasing);
-  view->setMinimumHeight(160);
+  view->setMinimumHeight(130);  // two of them fit a 1280x800 window at the 11 pt font
   return view;
 }
 

@@ -12,6 +12,12 @@ namespace drillcal::ui {
 
 void InitUiResources() { InitDrillcalQrc(); }
 
+void UseReadableFont(QApplication& app) {
+  QFont f = app.font();
+  if (f.pointSizeF() < 11.0) f.setPointSizeF(11.0);
+  app.setFont(f);
+}
+
 QIcon AppIcon() {
   QSvgRenderer svg(QStringLiteral(":/drillcal/drillcal.svg"));
   QIcon icon;

@@ -105,13 +105,6 @@ class AfterFirstPaint : public QObject {
   std::function<void()> fn_;
 };
 
-// A readable base font for a shop-floor screen: at least 11 pt.
-void UseReadableFont(QApplication& app) {
-  QFont f = app.font();
-  if (f.pointSizeF() < 11.0) f.setPointSizeF(11.0);
-  app.setFont(f);
-}
-
 // A QApplication that, when asked, times every event it delivers in the GUI thread and keeps the
 // slow ones (longer than one 60 Hz frame): who received which event, how long it took. Only the
 // outermost delivery of a nested one is kept (it contains the inner ones).
@@ -242,7 +235,7 @@ int main(int argc, char** argv) {
   QCoreApplication::setApplicationVersion(QString::fromLatin1(drillcal::kVersion));
   drillcal::ui::InitUiResources();
   QApplication::setWindowIcon(drillcal::ui::AppIcon());
-  UseReadableFont(app);
+  drillcal::ui::UseReadableFont(app);
 
   QCommandLineParser parser;
   parser.setApplicationDescription(

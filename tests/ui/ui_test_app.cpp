@@ -16,6 +16,11 @@ QApplication& App() {
     static char name[] = "drillcal-ui-test";
     static char* argv[] = {name, nullptr};
     // Deliberately never deleted: it must outlive every widget a test leaves behind.
+    // Not yet with the application's 11 pt font (ui::UseReadableFont): at that size the layout
+    // test finds, at 1280x800, the window's minimum height 827 px (> 800), the base page's method
+    // panels 263 / 282 px wide in 247, the export details 727 px high in 426 and the review's
+    // session view 969 px wide in 926 (docs/GUI.md, "Known layout gaps"). Until those are fixed
+    // the tests lay out with Qt's default font.
     return new QApplication(argc, argv);
   }();
   return *app;

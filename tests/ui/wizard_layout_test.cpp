@@ -43,6 +43,9 @@ TEST_CASE_METHOD(test::WizardWindow, "no screen is clipped at 1280x800, 1600x950
                                     .arg(size.height())
                                     .toStdString();
       INFO(where);
+      INFO("window " << window.width() << "x" << window.height() << ", its minimum "
+                     << window.minimumSizeHint().width() << "x"
+                     << window.minimumSizeHint().height());
       CHECK(window.size() == size);  // no page forces the window larger
       const QStringList clipped = test::ClippedWidgets(&window);
       INFO(clipped.join(QStringLiteral("\n")).toStdString());

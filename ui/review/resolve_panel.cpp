@@ -132,7 +132,7 @@ void ResolvePanel::setSession(const QString& path) {
     c->setToolTip(tr("Checked: %1 is measured but kept out of the fit (a check hole).")
                       .arg(QString::fromStdString(id)));
     c->setChecked(std::find(checks.begin(), checks.end(), id) != checks.end());
-    holes_layout_->addWidget(c, col / 6, col % 6);  // six per row
+    holes_layout_->addWidget(c, col / 4, col % 4);  // four per row: the panel fits at 1280 px
     ++col;
     hole_checks_.push_back(c);
   }

@@ -323,7 +323,7 @@ BaseDetectionPage::BaseDetectionPage(QWidget* parent)
   });
   connect(holes_, &QTableWidget::itemSelectionChanged, this, [this] { updateEditButtons(); });
   updateEditButtons();
-  contentLayout()->addLayout(left, 4);
+  contentLayout()->addLayout(left, 4);  // (4:6: the method panels fit side by side at 1280 px)
 
   auto* right = new QVBoxLayout;
   right->addLayout(plan_row);
@@ -348,7 +348,7 @@ BaseDetectionPage::BaseDetectionPage(QWidget* parent)
   scene_ = new SceneView(this);
   scene_->setMinimumHeight(150);
   right->addWidget(scene_, 3);
-  contentLayout()->addLayout(right, 5);
+  contentLayout()->addLayout(right, 6);
 }
 
 BaseChoice BaseDetectionPage::choice() const {
