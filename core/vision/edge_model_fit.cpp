@@ -336,20 +336,9 @@ bool CorrelatedCentreCovariance(const EdgeModelParams& prm, const BandPixels& ba
   for (int dy = 0; dy <= kLag; ++dy) {
     for (int dx = -kLag; dx <= kLag; ++dx) {
       if (dy == 0 && dx <= 0) continue;
-      double crr = 0;
       int cnt = 0;
-      for (int i = 0; i < n; ++i) {
-        if (!keep[i]) continue;
-        const int x = static_cast<int>(band.p[i].x()) - x0 + dx,
-                  y = static_cast<int>(band.p[i].y()) - y0 + dy;
-        if (x < 0 || x >= W || y >= H) continue;
-        const int j = grid[static_cast<size_t>(y) * W + x];
-        if (j < 0) continue;
-        crr += r[i] * r[j];
-        ++cnt;
-      }
+      const double rho = lag_rho(dx, dy, cnt);
       if (cnt < 10) continue;
-      const double rho = crr / (cnt * c0);
       chi2 += cnt * rho * rho;
       lags.push_back({dx, dy, rho});
     }
