@@ -2,6 +2,7 @@
 
 #include "core/plant/plant_schema.h"
 
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include <string>
@@ -222,11 +223,33 @@ Result<PublishOutcome> PublishSession(PgConnection& db, const SessionDocument& d
   if (inserted->rows() == 0) {
     // Known: the row is locked until commit, so two publishers of one session take turns.
     auto known = db.Exec(
-        "SELECT content_hash FROM drillcal.sessions WHERE uuid = $1::uuid FOR UPDATE", {uuid});
+        "SELECT content_hash, counts::text FROM drillcal.sessions WHERE uuid = $1::uuid FOR "
+        "UPDATE",
+        {uuid});
     if (!known) return fail(known.error());
     if (known->rows() == 1 && known->Text(0, 0) == doc.content_hash) {
       if (auto s = db.Run("ROLLBACK"); !s) return s.error();
       return PublishOutcome::kUnchanged;
+    }
+    // A session only grows (nothing measured is ever deleted): a copy with fewer rows than the
+    // library holds is an older copy (a stale file elsewhere) and does not replace the newer one.
+    // Images are left out: whether they are published is a setting.
+    if (known->rows() == 1) {
+      const nlohmann::json stored = nlohmann::json::parse(known->Text(0, 1), nullptr, false);
+      const nlohmann::json& now = doc.content.at("counts");
+      if (stored.is_object()) {
+        for (const auto& [table, n] : stored.items()) {
+          if (table == "images" || !n.is_number_integer() || !now.contains(table) ||
+              !now[table].is_number_integer() || now[table].get<long>() >= n.get<long>())
+            continue;
+          return fail(MakeError(
+              ErrorCode::kRefused,
+              "the library holds a newer copy of this session (" + table + ": " +
+                  std::to_string(n.get<long>()) + " there, " +
+                  std::to_string(now[table].get<long>()) +
+                  " in this file): an older copy does not replace it; publish the newest file"));
+        }
+      }
     }
     outcome = PublishOutcome::kReplaced;
     stage("replace");

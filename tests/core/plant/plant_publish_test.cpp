@@ -174,6 +174,15 @@ TEST_CASE("a session is published whole and unchanged again and replaced once gr
   CHECK(s.Query(db, "SELECT revision FROM drillcal.sessions") == "2");
   CheckComplete(s, db, *grown);  // also: the images of the first copy are gone with it
   CHECK(Count(s, db, "frames") == 2);
+
+  // The older copy again (a stale file on another PC): refused, the newer copy stays whole.
+  auto stale = PublishSession(*c, *doc, "pc-2");
+  REQUIRE_FALSE(stale.ok());
+  CHECK(stale.error().code == ErrorCode::kRefused);
+  CHECK(stale.error().message.find("holds a newer copy of this session") != std::string::npos);
+  CHECK(s.Query(db, "SELECT revision FROM drillcal.sessions") == "2");
+  CheckComplete(s, db, *grown);
+  CHECK(Count(s, db, "frames") == 2);
 }
 
 TEST_CASE("the library lists with a folder's filters and trends the frames the review shows") {
