@@ -42,7 +42,7 @@ Result<double> ReadLaserAveraged(CellIo& io, int n) {
 }
 
 double LaserZeroTiltSigmaMm(const CellConfig& cfg, double lever_mm) {
-  return DegToRad(DeclaredRobot(cfg).orientation_sigma_deg) * std::abs(lever_mm);
+  return RobotSigmaAtLeverMm(0.0, DeclaredRobot(cfg).orientation_sigma_deg, lever_mm);
 }
 
 double LaserZeroSigmaMm(const CellConfig& cfg, const LaserZeroSummary& zero, double beam_angle_deg,
@@ -561,8 +561,9 @@ HeadUncertainty AssembleHeadUncertainty(const CellConfig& cfg, const PositionSte
   // by delta and the scale by px_per_mm * delta / standoff (issue 15: on the kr500 cell, 250 mm
   // standoff, the measured scale's error was 16x the plate fit's sigma, 0.0058 px/mm rms).
   if (cfg.camera_standoff_mm > 0) {
-    const double depth_mm = std::hypot(
-        sp, DegToRad(robot.orientation_sigma_deg) * pos.position.spindle_in_visual_mm.norm());
+    const double depth_mm =
+        RobotSigmaAtLeverMm(cfg.RobotRepeatabilityMm(), robot.orientation_sigma_deg,
+                            pos.position.spindle_in_visual_mm.norm());
     u.px_per_mm = std::hypot(u.px_per_mm, pos.scale.px_per_mm * depth_mm / cfg.camera_standoff_mm);
   }
   u.spindle_mm = SpindleSigmaPerAxisMm(cfg, pos.position);

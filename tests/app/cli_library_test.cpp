@@ -25,13 +25,7 @@ namespace {
 using plant::test::PgTestServer;
 using testing::RunProgram;
 
-PgTestServer& Server() {
-  PgTestServer& s = PgTestServer::Shared();
-  INFO(s.error());
-  REQUIRE(s.ok());
-  if (!s.running()) REQUIRE(s.Start().empty());
-  return s;
-}
+using plant::test::Server;
 
 testing::ProcessResult Cli(const std::vector<std::string>& args) {
   auto r = RunProgram("drillcal-cli", args);

@@ -28,13 +28,7 @@ namespace {
 
 using test::PgTestServer;
 
-PgTestServer& Server() {
-  PgTestServer& s = PgTestServer::Shared();
-  INFO(s.error());
-  REQUIRE(s.ok());
-  if (!s.running()) REQUIRE(s.Start().empty());
-  return s;
-}
+using test::Server;
 
 long Count(const PgTestServer& s, const std::string& db, const std::string& table,
            const std::string& where = "") {

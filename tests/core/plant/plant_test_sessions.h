@@ -6,6 +6,7 @@
 
 #include "core/session/session_resolve.h"
 #include "core/session/session_writer.h"
+#include "tests/core/plant/pg_test_server.h"
 #include "tests/core/session/synthetic_session.h"
 
 #include <catch2/catch.hpp>
@@ -67,6 +68,15 @@ inline void Resolve(const std::string& path, BaseMethod method) {
   req.who = "engineer E";
   auto out = session::ResolveBaseDetection(path, req);
   REQUIRE(out.ok());
+}
+
+// The shared test server, started if it is not running (REQUIREs that it can be).
+inline PgTestServer& Server() {
+  PgTestServer& s = PgTestServer::Shared();
+  INFO(s.error());
+  REQUIRE(s.ok());
+  if (!s.running()) REQUIRE(s.Start().empty());
+  return s;
 }
 
 }  // namespace drillcal::plant::test
