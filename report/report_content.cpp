@@ -307,6 +307,13 @@ std::string Vec3(const json& v, std::string (*f)(double), size_t k) { return Opt
 Result<Section> RunSection(const SessionContents& c, const ResultRecord& r, const json& run) {
   Section s;
   s.title = "Base detection: result " + std::to_string(r.id) + " (" + r.method + ")";
+  // A result of one compensation zone (its options' "zone", written by workflow::StoreBase).
+  const json zone = r.options.is_object() ? r.options.value("zone", json()) : json();
+  if (zone.is_object() && zone.value("name", json()).is_string() &&
+      zone.value("base_index", json()).is_number_integer()) {
+    s.title += ", zone " + zone["name"].get<std::string>() + " (base " +
+               std::to_string(zone["base_index"].get<int>()) + ")";
+  }
   s.new_page = true;
   AddResult(s, &r);
   auto sum = codec::FromJson<BaseDetectionSummary>(

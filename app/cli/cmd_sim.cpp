@@ -31,13 +31,15 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 namespace drillcal::cli {
 namespace {
 
 struct SimulateArgs {
-  std::string scenario, save, operator_name = "simulation";
+  std::string scenario, save, zones, operator_name = "simulation";
   bool json = false, verbose = false;
 };
 
@@ -46,13 +48,39 @@ Result<sim::VirtualCellConfig> Scenario(const std::string& path) {
   return sim::LoadScenarioFile(path);
 }
 
+// The virtual cell's configuration with the compensation zones of `path` (a JSON file: the cell
+// configuration's "zones" list, or an object holding it), read and checked by the cell
+// configuration's own reader (every problem named by its path).
+Result<workflow::CellConfig> WithZones(const workflow::CellConfig& cfg, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return MakeError(ErrorCode::kNotFound, "cannot read the zones file " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
+  if (j.is_discarded())
+    return MakeError(ErrorCode::kParse, "the zones file " + path + " is not JSON");
+  if (j.is_object() && (j.size() != 1 || !j.contains("zones")))
+    return MakeError(ErrorCode::kParse,
+                     "the zones file " + path + " must be a list of zones or {\"zones\": [...]}");
+  nlohmann::json merged = workflow::CellConfigToJson(cfg);
+  merged["zones"] = j.is_object() ? j["zones"] : j;
+  auto out = workflow::CellConfigFromJson(merged);
+  if (!out) return Error{out.error().code, path + ": " + out.error().message, out.error().source};
+  return out;
+}
+
 int RunSimulate(const SimulateArgs& a) {
   auto vc = Scenario(a.scenario);
   if (!vc) return ReportError(vc.error());
   return WithEventLoop([&]() -> int {
     auto cell = devices::CellDevices::OpenVirtual(*vc);
     if (!cell) return ReportError(cell.error());
-    const workflow::CellConfig cfg = (*cell)->config();
+    workflow::CellConfig cfg = (*cell)->config();
+    if (!a.zones.empty()) {
+      auto zoned = WithZones(cfg, a.zones);
+      if (!zoned) return ReportError(zoned.error());
+      cfg = std::move(*zoned);
+    }
     // The virtual cell is its own operator: motions are confirmed automatically (this command only
     // ever drives the virtual cell it creates), gauge blocks are placed through DRILLCAL_SIM_GAUGE.
     auto io = (*cell)->MakeIo(
@@ -99,7 +127,13 @@ int RunSimulate(const SimulateArgs& a) {
     auto stored = session::SessionReader::ReadAll(path);
     if (!stored) return ReportError(stored.error());
     const workflow::SessionTimes times = workflow::StoredSessionTimes(stored->audit);
-    if (run->base.frames.empty()) {
+    for (const auto& z : run->zones) {
+      if (z.base.frames.empty())
+        return ReportError(MakeError(
+            ErrorCode::kInvalidArgument,
+            "no compensation frame of zone '" + z.name + "' could be solved from its datum holes"));
+    }
+    if (run->zones.empty() && run->base.frames.empty()) {
       // Degenerate datum holes (collinear, coincident): the measurements are stored, but there is
       // no frame to report; a bad input, not a device failure (exit 2).
       std::string why;
@@ -167,6 +201,9 @@ void Setup(CLI::App& app, int& exit_code) {
                   "JSON scenario (any field of the virtual cell; default: the embedded one)");
   sim->add_flag("--json", sa->json, "print {steps, frames} as JSON");
   sim->add_option("--save", sa->save, "store the simulated session in this new file");
+  sim->add_option("--zones", sa->zones,
+                  "JSON file of compensation zones over the scenario's datum holes (the cell "
+                  "configuration's \"zones\" list): step 4 zone by zone, one frame per zone");
   sim->add_option("--operator", sa->operator_name, "operator name stored in the session");
   sim->add_flag("--verbose", sa->verbose, "print every step and motion on stderr");
   sim->callback([sa, &exit_code] { exit_code = RunSimulate(*sa); });

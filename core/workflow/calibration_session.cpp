@@ -2,6 +2,7 @@
 
 #include "core/codec/json_codec.h"
 #include "core/common/format.h"
+#include "core/workflow/zones.h"
 
 #include <algorithm>
 #include <cctype>
@@ -20,8 +21,8 @@ BaseMethod PrimaryMethod(BaseChoice choice) {
 
 std::string ExportCandidate::Describe() const {
   std::string s = "run " + std::to_string(ref.run) + ", " + BaseMethodName(ref.method) + " (" +
-                  BaseChoiceName(choice) + "), stored " + stored_utc + ", result " +
-                  std::to_string(result_id) + ", verdict ";
+                  BaseChoiceName(choice) + ")" + (zone.empty() ? "" : ", zone '" + zone + "'") +
+                  ", stored " + stored_utc + ", result " + std::to_string(result_id) + ", verdict ";
   std::string v = VerdictName(acceptance.verdict);
   std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return std::toupper(c); });
   return s + v + (predicted.empty() ? std::string() : "; " + predicted);
@@ -69,6 +70,11 @@ CalibrationSession CalibrationSession::Resumed(std::string path, const RestoredS
           "with another head calibration than the session's steps 1-3 give now",
           static_cast<int>(r.resume_holes.size()));
     }
+  }
+  for (const RestoredZoneRun& z : r.zone_runs) {
+    BaseRunOrigin origin;
+    origin.zone = z.zone;
+    s.AddBaseRun(BaseChoice::kThreeHole, z.base, z.result_ids, z.stored_utc, origin);
   }
   if (r.base) {
     const bool three = r.base->frames.count(BaseMethod::kLeastSquares) > 0 ||
@@ -172,14 +178,34 @@ CellConfig CalibrationSession::BaseConfig(BaseChoice choice) const {
   return cfg;
 }
 
+CellConfig CalibrationSession::RunConfig(const BaseRun& run) const {
+  if (run.zone >= 0) {
+    auto z = ZoneConfig(cfg_, static_cast<std::size_t>(run.zone));
+    if (z) return *z;
+  }
+  return BaseConfig(run.choice);
+}
+
+std::vector<const BaseRun*> CalibrationSession::NewestZoneRuns() const {
+  std::vector<const BaseRun*> out(cfg_.zones.size(), nullptr);
+  for (const BaseRun& r : runs_) {
+    if (r.zone < 0 || r.zone >= static_cast<int>(out.size()) || r.outdated) continue;
+    out[r.zone] = &r;  // runs_ is oldest first
+  }
+  return out;
+}
+
 const BaseRun& CalibrationSession::AddBaseRun(BaseChoice choice, BaseStepResult result,
                                               std::map<BaseMethod, std::int64_t> result_ids,
                                               std::string stored_utc, BaseRunOrigin origin) {
   DropKeptHoles();
-  const CellConfig cfg = BaseConfig(choice);
   BaseRun run;
-  run.number = static_cast<int>(runs_.size()) + 1;
   run.choice = choice;
+  run.zone = origin.zone;
+  if (run.zone >= 0 && run.zone < static_cast<int>(cfg_.zones.size()))
+    run.zone_name = cfg_.zones[run.zone].name;
+  const CellConfig cfg = RunConfig(run);
+  run.number = static_cast<int>(runs_.size()) + 1;
   run.result = std::move(result);
   run.nominal_holes = cfg.datum_holes;
   run.program_holes = cfg.program_holes;
@@ -222,6 +248,7 @@ std::optional<ExportCandidate> CalibrationSession::Candidate(const FrameRef& ref
   c.actual_from_nominal = frame->second.actual_from_nominal;
   c.base_from_workpiece_nominal = run.base_from_workpiece_nominal;
   c.base_index = run.base_index;
+  c.zone = run.zone_name;
   c.part_points = PartPoints(run.nominal_holes, run.program_holes);
   c.predicted = PredictedAtProgramHoles(frame->second.target_errors);
   return c;

@@ -45,12 +45,18 @@ struct BaseRun {
   // edge"). Excluded holes are in result.excluded.
   int derived_from = 0;
   std::string change;
+  // A run of one compensation zone (issue 15 item 6): its index into cfg().zones and its name
+  // (-1 and empty: the whole part). Its holes, program holes, base index and nominal base are the
+  // zone's (ZoneConfig).
+  int zone = -1;
+  std::string zone_name;
 };
 
 // How a base run came about, when it is a re-solve of another one.
 struct BaseRunOrigin {
   int derived_from = 0;
   std::string change;
+  int zone = -1;  // the zone of the run (-1: the whole part)
 };
 
 // Names one frame of the session: a method's result of one run.
@@ -71,13 +77,14 @@ struct ExportCandidate {
   Rigid3 actual_from_nominal = Rigid3::Identity();
   Rigid3 base_from_workpiece_nominal = Rigid3::Identity();
   int base_index = 1;
+  std::string zone;  // the compensation zone the frame is of (empty: the whole part)
   std::vector<NamedPoint> part_points;  // where the plausibility gate judges the correction
   // The frame's predicted error at the program holes, labelled as everywhere else ("predicted
   // error at the 12 program holes up to 0.0209 mm rms radial, 95 % within 0.0348 mm"); empty
   // when the frame has no program holes.
   std::string predicted;
-  // "run 2, least squares (three-hole), stored 2026-12-17T10:31:02Z, result 17, verdict GREEN"
-  // and, when known, "; predicted error ...".
+  // "run 2, least squares (three-hole), zone 'mid', stored 2026-12-17T10:31:02Z, result 17, verdict
+  // GREEN" and, when known, "; predicted error ...".
   std::string Describe() const;
 };
 
@@ -119,6 +126,12 @@ class CalibrationSession {
   // The cell configuration of a base-detection run with `choice` (two-hole: the first two
   // datum holes).
   CellConfig BaseConfig(BaseChoice choice) const;
+  // The cell configuration base run `run` was measured and is re-solved with: BaseConfig of its
+  // choice, or its zone's (ZoneConfig; the whole cell's when the zone is gone from cfg()).
+  CellConfig RunConfig(const BaseRun& run) const;
+  // The newest exportable run of each zone of cfg() (in the zones' order), nullptr for a zone
+  // without one: what "write every zone" exports. Empty without zones.
+  std::vector<const BaseRun*> NewestZoneRuns() const;
 
   // A resumed, interrupted step 4: the datum holes it had measured (with their measurement ids)
   // and the ids of the head calibration and nominal holes stored with them. The next base run keeps

@@ -191,7 +191,14 @@ struct ProcedureRun {
   LaserStepResult laser;
   LaserZeroStepResult zero;
   HeadCalibration head;
-  BaseStepResult base;
+  BaseStepResult base;  // the whole part's (empty with zones)
+  // A cell with compensation zones: each zone's step 4, in the zones' order.
+  struct Zone {
+    int index = 0;
+    std::string name;
+    BaseStepResult base;
+  };
+  std::vector<Zone> zones;
 };
 
 // The measuring pose for a point on the part: camera axis through `p_base`, approach along

@@ -205,7 +205,7 @@ Status StoreLaserZero(session::SessionWriter& w, SessionSink& sink, const LaserZ
 
 Status StoreBase(session::SessionWriter& w, SessionSink& sink, const BaseStepResult& r,
                  const std::string& who, std::map<BaseMethod, std::int64_t>* result_ids,
-                 const DerivedBase* derived) {
+                 const DerivedBase* derived, const StoredZone* zone) {
   // The session's verdict and the default of a re-solve are its newest base-detection result, so
   // the primary frame (the one exported) is stored last: least squares when it was solved, else
   // direct, else two-hole.
@@ -223,13 +223,18 @@ Status StoreBase(session::SessionWriter& w, SessionSink& sink, const BaseStepRes
     nlohmann::json options = codec::ToJson(r.options.at(method));
     options["acceptance_limits"] = codec::ToJson(r.limits);
     if (!r.excluded.empty()) options["excluded_holes"] = r.excluded;
+    if (zone != nullptr)
+      options["zone"] = {
+          {"index", zone->index}, {"name", zone->name}, {"base_index", zone->base_index}};
     session::NewResult nr;
     nr.step = Step::kBaseDetection;
     nr.method = BaseMethodName(method);
     nr.summary = codec::ToJson(s);
     nr.verdict = r.acceptance.at(method).verdict;
     nr.reasons = r.acceptance.at(method).reasons;
-    nr.input_ids = derived != nullptr ? derived->inputs : sink.ids(Step::kBaseDetection);
+    nr.input_ids = derived != nullptr                         ? derived->inputs
+                   : zone != nullptr && !zone->inputs.empty() ? zone->inputs
+                                                              : sink.ids(Step::kBaseDetection);
     nr.created_by = who;
     if (derived != nullptr) {
       if (derived->derived_from > 0) nr.derived_from = derived->derived_from;
@@ -246,12 +251,31 @@ Status StoreBase(session::SessionWriter& w, SessionSink& sink, const BaseStepRes
         !a)
       return a.error();
   }
+  // The zones of one step 4 complete it together, with the last one.
+  if (zone != nullptr && !zone->last) return Ok{};
   // A re-solve of a stored run measures nothing new (or one hole again): the run keeps the cycle
   // time it was measured in.
   if (derived == nullptr) {
     if (auto s = sink.StoreStepTime(Step::kBaseDetection, who); !s) return s;
   }
   return w.MarkStepCompleted(Step::kBaseDetection, who);
+}
+
+Result<std::optional<StoredZone>> StoredZoneOf(const nlohmann::json& options,
+                                               const std::string& of) {
+  if (!options.is_object() || !options.contains("zone")) return std::optional<StoredZone>();
+  const nlohmann::json& z = options["zone"];
+  if (!z.is_object() || !z.contains("index") || !z["index"].is_number_integer() ||
+      !z.contains("name") || !z["name"].is_string() || !z.contains("base_index") ||
+      !z["base_index"].is_number_integer() || z["index"].get<int>() < 0)
+    return MakeError(
+        ErrorCode::kParse,
+        "zone of " + of + ": not {\"index\": n >= 0, \"name\": text, \"base_index\": n}");
+  StoredZone out;
+  out.index = z["index"].get<int>();
+  out.name = z["name"].get<std::string>();
+  out.base_index = z["base_index"].get<int>();
+  return std::optional<StoredZone>(std::move(out));
 }
 
 }  // namespace drillcal::workflow

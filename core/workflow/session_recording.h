@@ -103,8 +103,23 @@ struct DerivedBase {
   std::int64_t derived_from = 0;
   std::string change;
 };
+// A base run of one compensation zone (issue 15 item 6): stored in each result's options as
+// {"zone": {"index", "name", "base_index"}}; `inputs` (when not empty) instead of the sink's (the
+// zone's own holes, not the other zones'); the step is marked completed (and its cycle time stored)
+// only with the last zone.
+struct StoredZone {
+  int index = 0;  // into the cell configuration's zones
+  std::string name;
+  int base_index = 1;
+  std::vector<std::int64_t> inputs;
+  bool last = true;
+};
 Status StoreBase(session::SessionWriter& w, SessionSink& sink, const BaseStepResult& r,
                  const std::string& who, std::map<BaseMethod, std::int64_t>* result_ids = nullptr,
-                 const DerivedBase* derived = nullptr);
+                 const DerivedBase* derived = nullptr, const StoredZone* zone = nullptr);
+// The zone a stored base-detection result belongs to (its options' "zone"), nullopt for a
+// whole-part result; kParse naming `of` when the entry is malformed.
+Result<std::optional<StoredZone>> StoredZoneOf(const nlohmann::json& options,
+                                               const std::string& of);
 
 }  // namespace drillcal::workflow

@@ -3,9 +3,11 @@
 #include "core/codec/json_codec.h"
 #include "core/session/measurement_kinds.h"
 #include "core/session/session_resolve.h"
+#include "core/workflow/session_recording.h"
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace drillcal::workflow {
@@ -234,21 +236,44 @@ Result<RestoredSession> RestoreSession(const session::SessionReader& reader) {
     BaseStepResult b;
     b.head = *out.head;
     b.holes = out.holes;
+    std::map<int, RestoredZoneRun> zones;
     for (const auto& r : *results) {
       auto method = ParseBaseMethod(r.method);
       if (!method) continue;
       auto sum = codec::FromJson<BaseDetectionSummary>(r.summary, "base detection");
       if (!sum) return sum.error();
-      b.frames[*method] = *sum;
-      b.acceptance[*method] = AcceptanceOf(r);
+      const std::string of = "result " + std::to_string(r.id);
+      auto zone = StoredZoneOf(r.options, of);
+      if (!zone) return zone.error();
+      BaseStepResult* into = &b;
+      if (*zone) {
+        RestoredZoneRun& z = zones[(*zone)->index];
+        z.zone = (*zone)->index;
+        z.name = (*zone)->name;
+        z.base.head = *out.head;
+        into = &z.base;
+        z.result_ids[*method] = r.id;
+        z.stored_utc = r.created_utc;
+        z.inputs = r.input_ids;
+      } else {
+        out.base_result_ids[*method] = r.id;
+        out.base_stored_utc = r.created_utc;
+      }
+      into->frames[*method] = *sum;
+      into->acceptance[*method] = AcceptanceOf(r);
       // The exclusions the newest result was solved with (they hold for its whole run; a malformed
       // entry reads as none, the stored frames stay the truth).
-      auto excluded = session::ExcludedHolesOf(r.options, "result " + std::to_string(r.id));
-      b.excluded = excluded ? std::move(*excluded) : std::map<std::string, std::string>();
-      out.base_result_ids[*method] = r.id;
-      out.base_stored_utc = r.created_utc;
+      auto excluded = session::ExcludedHolesOf(r.options, of);
+      into->excluded = excluded ? std::move(*excluded) : std::map<std::string, std::string>();
     }
     if (!b.frames.empty()) out.base = b;
+    for (auto& [index, z] : zones) {
+      // The zone's holes: those its newest result was solved from (its inputs).
+      for (const DatumMeasurement& d : out.holes)
+        if (std::find(z.inputs.begin(), z.inputs.end(), d.measurement_id) != z.inputs.end())
+          z.base.holes.push_back(d);
+      out.zone_runs.push_back(std::move(z));
+    }
   }
   return out;
 }

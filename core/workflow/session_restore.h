@@ -12,6 +12,16 @@
 
 namespace drillcal::workflow {
 
+// The newest stored base-detection run of one compensation zone (issue 15 item 6).
+struct RestoredZoneRun {
+  int zone = 0;  // into the cell configuration's zones
+  std::string name;
+  BaseStepResult base;  // newest result per method of the zone; holes: those of its inputs
+  std::map<BaseMethod, std::int64_t> result_ids;
+  std::string stored_utc;
+  std::vector<std::int64_t> inputs;  // the newest result's input measurements
+};
+
 // What a stored session already holds, decoded back into the procedure's result types so that an
 // interrupted session continues where it stopped (completed steps are not repeated, datum holes
 // already measured are not measured again) and a finished one can be reviewed.
@@ -28,6 +38,9 @@ struct RestoredSession {
   std::optional<BaseStepResult> base;   // newest result per method, when the step was completed
   std::map<BaseMethod, std::int64_t> base_result_ids;  // the stored result of each method in `base`
   std::string base_stored_utc;                         // when the newest of them was stored
+  // A zoned step 4: the newest run of each zone (in the zones' order); `base` then holds only
+  // whole-part results stored besides them (none, usually).
+  std::vector<RestoredZoneRun> zone_runs;
   // An interrupted step 4 (the resume point is base detection): the datum holes measured after its
   // head calibration was recorded, newest per id, with their measurement ids, and that head
   // calibration; resuming the step keeps them. `resume_input_ids` are the ids of that calibration

@@ -4,6 +4,7 @@
 #include "core/export/export_text.h"
 #include "core/session/session_types.h"
 #include "core/workflow/procedure_util.h"
+#include "core/workflow/zones.h"
 
 #include <algorithm>
 #include <utility>
@@ -85,8 +86,7 @@ Status SessionRunner::RunLaser(CellIo& io, MeasurementSink* measurements) {
   return Ok{};
 }
 
-Result<BaseRun> SessionRunner::RunBase(CellIo& io, BaseChoice choice, MeasurementSink* measurements,
-                                       int repeats_per_hole) {
+Result<HeadCalibration> SessionRunner::BeginBase(CellConfig& cfg, int repeats_per_hole) {
   if (repeats_per_hole < 0 || repeats_per_hole > kMaxRepeatsPerHole)
     return MakeError(ErrorCode::kInvalidArgument,
                      Format("Captures per datum hole must be 1..%d, not %d.", kMaxRepeatsPerHole,
@@ -98,8 +98,6 @@ Result<BaseRun> SessionRunner::RunBase(CellIo& io, BaseChoice choice, Measuremen
     return s.error();
   }
   if (auto s = Begin(Step::kBaseDetection); !s) return s.error();
-  const HeadCalibration head = *state_.Head();  // CanRun checked steps 1-3
-  CellConfig cfg = state_.BaseConfig(choice);
   if (repeats_per_hole > 0 && repeats_per_hole != cfg.repeats_per_hole) {
     if (writer_ != nullptr) {
       auto a = writer_->Audit(
@@ -112,6 +110,20 @@ Result<BaseRun> SessionRunner::RunBase(CellIo& io, BaseChoice choice, Measuremen
     }
     cfg.repeats_per_hole = repeats_per_hole;
   }
+  return *state_.Head();  // CanRun checked steps 1-3
+}
+
+Result<BaseRun> SessionRunner::RunBase(CellIo& io, BaseChoice choice, MeasurementSink* measurements,
+                                       int repeats_per_hole) {
+  if (!state_.cfg().zones.empty())
+    return MakeError(ErrorCode::kInvalidArgument,
+                     Format("This cell's configuration splits the part into %zu compensation "
+                            "zones: step 4 measures them zone by zone (each with its own frame).",
+                            state_.cfg().zones.size()));
+  CellConfig cfg = state_.BaseConfig(choice);
+  auto began = BeginBase(cfg, repeats_per_hole);
+  if (!began) return began.error();
+  const HeadCalibration head = *began;
   // A resumed step 4 keeps the holes it had measured (those of this choice's datum holes); their
   // stored observations and the calibration they were measured with are inputs of the result.
   std::vector<DatumMeasurement> kept;
@@ -133,6 +145,60 @@ Result<BaseRun> SessionRunner::RunBase(CellIo& io, BaseChoice choice, Measuremen
     if (auto s = StoreBase(*writer_, *session_sink_, *r, who_, &ids); !s) return s.error();
   }
   return state_.AddBaseRun(choice, std::move(*r), std::move(ids), session::NowUtc());
+}
+
+Result<std::vector<BaseRun>> SessionRunner::RunZones(CellIo& io, MeasurementSink* measurements,
+                                                     int repeats_per_hole) {
+  if (state_.cfg().zones.empty())
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "This cell's configuration defines no compensation zones: the whole part is "
+                     "one frame (run step 4 as usual).");
+  if (auto problems = CheckZones(state_.cfg()); !problems.empty())
+    return MakeError(ErrorCode::kInvalidArgument, "cell configuration: " + problems.front().path +
+                                                      ": " + problems.front().message);
+  CellConfig cfg = state_.cfg();
+  auto began = BeginBase(cfg, repeats_per_hole);
+  if (!began) return began.error();
+  auto zones = RunZonedBaseDetection(io, cfg, *began, Through(measurements, sink()));
+  if (!zones) return zones.error();
+  // Each zone's inputs: everything step 4 recorded except the other zones' hole observations.
+  std::vector<std::int64_t> all;
+  if (session_sink_) all = session_sink_->ids(Step::kBaseDetection);
+  auto hole_ids = [](const BaseStepResult& b) {
+    std::vector<std::int64_t> ids;
+    for (const DatumMeasurement& d : b.holes) {
+      if (d.measurement_id > 0) ids.push_back(d.measurement_id);
+      for (const DatumRepeat& r : d.repeats)
+        if (r.measurement_id > 0) ids.push_back(r.measurement_id);
+    }
+    return ids;
+  };
+  std::vector<std::vector<std::int64_t>> zone_holes;  // before the results move into the state
+  for (const ZoneStepResult& z : *zones) zone_holes.push_back(hole_ids(z.base));
+  std::vector<BaseRun> out;
+  for (std::size_t i = 0; i < zones->size(); ++i) {
+    ZoneStepResult& z = (*zones)[i];
+    std::map<BaseMethod, std::int64_t> ids;
+    if (writer_ != nullptr) {
+      StoredZone sz;
+      sz.index = static_cast<int>(i);
+      sz.name = z.zone.name;
+      sz.base_index = z.zone.base_index;
+      sz.last = i + 1 == zones->size();
+      std::vector<std::int64_t> others;
+      for (std::size_t k = 0; k < zones->size(); ++k)
+        if (k != i) others.insert(others.end(), zone_holes[k].begin(), zone_holes[k].end());
+      for (std::int64_t id : all)
+        if (std::find(others.begin(), others.end(), id) == others.end()) sz.inputs.push_back(id);
+      if (auto s = StoreBase(*writer_, *session_sink_, z.base, who_, &ids, nullptr, &sz); !s)
+        return s.error();
+    }
+    BaseRunOrigin origin;
+    origin.zone = static_cast<int>(i);
+    out.push_back(state_.AddBaseRun(BaseChoice::kThreeHole, std::move(z.base), std::move(ids),
+                                    session::NowUtc(), origin));
+  }
+  return out;
 }
 
 Result<const BaseRun*> SessionRunner::Editable(int run, const std::string& id,
@@ -162,7 +228,7 @@ Result<const BaseRun*> SessionRunner::Editable(int run, const std::string& id,
 
 Result<BaseRun> SessionRunner::StoreDerived(const BaseRun& from, BaseStepResult r,
                                             const std::string& change) {
-  const CellConfig cfg = state_.BaseConfig(from.choice);
+  const CellConfig cfg = state_.RunConfig(from);
   SolveAllMethods(cfg, &r);
   if (r.frames.empty()) {
     std::string why;
@@ -181,7 +247,12 @@ Result<BaseRun> SessionRunner::StoreDerived(const BaseRun& from, BaseStepResult 
       primary != from.result_ids.end() ? primary->second : from.result_ids.begin()->second;
   derived.change = change;
   std::map<BaseMethod, std::int64_t> ids;
-  if (auto s = StoreBase(*writer_, *session_sink_, r, who_, &ids, &derived); !s) return s.error();
+  std::optional<StoredZone> zone;
+  if (from.zone >= 0) zone = StoredZone{from.zone, from.zone_name, from.base_index, {}, true};
+  if (auto s =
+          StoreBase(*writer_, *session_sink_, r, who_, &ids, &derived, zone ? &*zone : nullptr);
+      !s)
+    return s.error();
   if (auto a = writer_->Audit(who_, Step::kBaseDetection,
                               Format("%s (run %d from run %d)", change.c_str(),
                                      static_cast<int>(state_.base_runs().size()) + 1, from.number),
@@ -190,7 +261,7 @@ Result<BaseRun> SessionRunner::StoreDerived(const BaseRun& from, BaseStepResult 
     return a.error();
   // `from` is a run of state_: its fields are read before AddBaseRun appends (and may move) runs.
   return state_.AddBaseRun(from.choice, std::move(r), std::move(ids), session::NowUtc(),
-                           {from.number, change});
+                           {from.number, change, from.zone});
 }
 
 Result<BaseRun> SessionRunner::RemeasureHole(CellIo& io, int run, const std::string& id,
@@ -199,7 +270,7 @@ Result<BaseRun> SessionRunner::RemeasureHole(CellIo& io, int run, const std::str
   auto from = Editable(run, id, why);
   if (!from) return from.error();
   const BaseRun& f = **from;
-  const CellConfig cfg = state_.BaseConfig(f.choice);
+  const CellConfig cfg = state_.RunConfig(f);
   auto nominal = std::find_if(cfg.datum_holes.begin(), cfg.datum_holes.end(),
                               [&](const Hole& h) { return h.id == id; });
   if (nominal == cfg.datum_holes.end())
@@ -233,7 +304,7 @@ Result<BaseRun> SessionRunner::ExcludeHole(int run, const std::string& id, const
   if (f.result.excluded.count(id))
     return MakeError(ErrorCode::kInvalidArgument,
                      Format("%s is already excluded from run %d's frames.", id.c_str(), run));
-  const CellConfig cfg = state_.BaseConfig(f.choice);
+  const CellConfig cfg = state_.RunConfig(f);
   auto nominal = std::find_if(cfg.datum_holes.begin(), cfg.datum_holes.end(),
                               [&](const Hole& h) { return h.id == id; });
   if (nominal != cfg.datum_holes.end() && nominal->role == HoleRole::kCheck)
@@ -288,16 +359,23 @@ Result<ProcedureRun> SessionRunner::RunAll(
   if (auto r = RunDirection(io); !r) return r.error();
   say("3/5 laser calibration and 4/5 laser zero");
   if (auto s = RunLaser(io); !s) return s.error();
-  say("5/5 base detection");
-  auto base = RunBase(io, BaseChoice::kThreeHole);
-  if (!base) return base.error();
   ProcedureRun run;
+  if (!state_.cfg().zones.empty()) {
+    say("5/5 base detection, zone by zone");
+    auto zones = RunZones(io);
+    if (!zones) return zones.error();
+    for (BaseRun& z : *zones) run.zones.push_back({z.zone, z.zone_name, std::move(z.result)});
+  } else {
+    say("5/5 base detection");
+    auto base = RunBase(io, BaseChoice::kThreeHole);
+    if (!base) return base.error();
+    run.base = std::move(base->result);
+  }
   run.position = *state_.position();
   run.direction = *state_.direction();
   run.laser = *state_.laser();
   run.zero = *state_.zero();
   run.head = *state_.Head();
-  run.base = std::move(base->result);
   return run;
 }
 

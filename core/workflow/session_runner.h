@@ -44,6 +44,13 @@ class SessionRunner {
   // plan panel's choice; audited with the cell file's value); 0: the cell file's.
   Result<BaseRun> RunBase(CellIo& io, BaseChoice choice, MeasurementSink* measurements = nullptr,
                           int repeats_per_hole = 0);
+  // Step 4 of a cell with compensation zones (cfg().zones; issue 15 item 6): every zone's datum
+  // holes measured in the zones' order (RunZonedBaseDetection), then each zone's frames stored as
+  // its own base run (its result options name the zone; its inputs are its own holes), the step
+  // completed with the last zone. Past the same gate as RunBase; on a fault nothing is stored (the
+  // measurements taken stay in the file) and the state is unchanged. Returns the zones' runs.
+  Result<std::vector<BaseRun>> RunZones(CellIo& io, MeasurementSink* measurements = nullptr,
+                                        int repeats_per_hole = 0);
   // RunBase starts only past the head-check gate (GateBaseDetection); an engineer's override
   // (audited) lets the following runs start although a head check refuses them.
   void OverrideHeadCheck(std::optional<HeadCheckOverride> o) { head_override_ = std::move(o); }
@@ -64,8 +71,9 @@ class SessionRunner {
   // An excluded hole back in the fit.
   Result<BaseRun> IncludeHole(int run, const std::string& id, const std::string& why);
 
-  // Steps 1-4 in order, the base detection with all datum holes; `progress` gets one line per
-  // step started ("1/5 position calibration").
+  // Steps 1-4 in order, the base detection with all datum holes (zone by zone when the cell has
+  // zones: ProcedureRun::zones); `progress` gets one line per step started ("1/5 position
+  // calibration").
   Result<ProcedureRun> RunAll(CellIo& io,
                               const std::function<void(const std::string&)>& progress = {});
 
@@ -73,6 +81,9 @@ class SessionRunner {
   Status Begin(session::Step step);
 
  private:
+  // Checks the plan's repeats, the step order and the head-check gate, marks step 4 started and
+  // returns the head calibration it uses and `cfg` with the repeats applied (audited).
+  Result<HeadCalibration> BeginBase(CellConfig& cfg, int repeats_per_hole);
   // Run `run` when it may be re-solved (stored in this session, not out of date).
   Result<const BaseRun*> Editable(int run, const std::string& id, const std::string& why) const;
   // Solves `r` (holes and exclusions set) with run `from`'s configuration and stores it.

@@ -1,6 +1,7 @@
 #include "core/workflow/simulation_report.h"
 
 #include "core/codec/json_codec.h"
+#include "core/workflow/zones.h"
 
 #include <cmath>
 #include <cstdio>
@@ -15,6 +16,8 @@ json Frame(const Rigid3& t) {
   const XyzAbc f = XyzAbcFromRigid(t);
   return {{"x", f.x}, {"y", f.y}, {"z", f.z}, {"a", f.a}, {"b", f.b}, {"c", f.c}};
 }
+
+json FramesJson(const BaseStepResult& base, const CellConfig& cfg, const Rigid3& c_true);
 
 json Step(const std::string& name, const json& est, const json& truth, const Acceptance& acc) {
   json err = json::object();
@@ -88,23 +91,53 @@ nlohmann::json SimulationReportJson(const ProcedureRun& run, const CellConfig& c
                        {{"s_z0_mm", e.laser_zero_mm}, {"sigma_mm", run.zero.summary.sigma_mm}},
                        {{"s_z0_mm", t.laser_zero_mm}}, run.zero.acceptance));
   // Datum holes: measured vs true, robot base coordinates.
+  // (Matched by id: with zones the holes are measured zone by zone, not in the cell's order.)
   const auto actual = cell.TrueDatumHolesInBase();
+  const HoleList& ids = cell.config().datum_holes;
   json holes = json::array();
-  for (size_t i = 0; i < run.base.holes.size() && i < actual.size(); ++i) {
-    const auto& h = run.base.holes[i];
-    holes.push_back({{"id", h.id},
-                     {"measured", {h.p_base.x(), h.p_base.y(), h.p_base.z()}},
+  std::vector<const DatumMeasurement*> measured;
+  for (const DatumMeasurement& h : run.base.holes) measured.push_back(&h);
+  for (const ProcedureRun::Zone& z : run.zones)
+    for (const DatumMeasurement& h : z.base.holes) measured.push_back(&h);
+  for (const DatumMeasurement* h : measured) {
+    std::size_t i = 0;
+    while (i < ids.size() && ids[i].id != h->id) ++i;
+    if (i >= ids.size() || i >= actual.size()) continue;
+    holes.push_back({{"id", h->id},
+                     {"measured", {h->p_base.x(), h->p_base.y(), h->p_base.z()}},
                      {"truth", {actual[i].x(), actual[i].y(), actual[i].z()}},
-                     {"error_mm", (h.p_base - actual[i]).norm()},
-                     {"search_images", h.search_positions},
-                     {"centring_moves", h.centring_moves}});
+                     {"error_mm", (h->p_base - actual[i]).norm()},
+                     {"search_images", h->search_positions},
+                     {"centring_moves", h->centring_moves}});
   }
   steps.push_back({{"name", "base_detection"}, {"holes", holes}});
-
   const Rigid3 c_true = cell.TrueActualFromNominal();
+  json report = {{"steps", steps},
+                 {"frames", FramesJson(run.base, cfg, c_true)},
+                 {"installation_error_in_workpiece_frame",
+                  Frame(RigidFromXyzAbc(cell.config().installation_error))}};
+  if (!run.zones.empty()) {
+    json zones = json::array();
+    for (const ProcedureRun::Zone& z : run.zones) {
+      auto zc = ZoneConfig(cfg, static_cast<std::size_t>(z.index));
+      if (!zc) continue;  // the run was measured with these zones: not reached
+      zones.push_back({{"name", z.name},
+                       {"base_index", zc->base_index},
+                       {"method", BaseMethodName(cfg.zones[z.index].method)},
+                       {"frames", FramesJson(z.base, *zc, c_true)}});
+    }
+    report["zones"] = zones;
+  }
+  if (times != nullptr) report["cycle_time"] = CycleTimeJson(*times, cell.Tally(), cell.ClockS());
+  return report;
+}
+
+namespace {
+// Each frame of `base` scored against the truth at `cfg`'s datum and program holes.
+json FramesJson(const BaseStepResult& base, const CellConfig& cfg, const Rigid3& c_true) {
   const Rigid3 base_nominal = RigidFromXyzAbc(cfg.nominal_base);
   json frames = json::object();
-  for (const auto& [m, s] : run.base.frames) {
+  for (const auto& [m, s] : base.frames) {
     json at = json::object();
     double worst = 0, worst_program = 0, worst_pred = 0, worst_r95 = 0;
     for (const auto& h : cfg.datum_holes) {
@@ -121,7 +154,7 @@ nlohmann::json SimulationReportJson(const ProcedureRun& run, const CellConfig& c
         worst_r95 = std::max(worst_r95, s.target_errors[k].radius95_mm);
       }
     }
-    const Acceptance& acc = run.base.acceptance.at(m);
+    const Acceptance& acc = base.acceptance.at(m);
     frames[BaseMethodName(m)] = {
         {"actual_from_nominal", Frame(s.actual_from_nominal)},
         {"truth", Frame(c_true)},
@@ -140,14 +173,10 @@ nlohmann::json SimulationReportJson(const ProcedureRun& run, const CellConfig& c
         {"verdict", VerdictName(acc.verdict)},
         {"reasons", acc.reasons}};
   }
-  for (const auto& [m, why] : run.base.errors) frames[BaseMethodName(m)] = {{"error", why}};
-  json report = {{"steps", steps},
-                 {"frames", frames},
-                 {"installation_error_in_workpiece_frame",
-                  Frame(RigidFromXyzAbc(cell.config().installation_error))}};
-  if (times != nullptr) report["cycle_time"] = CycleTimeJson(*times, cell.Tally(), cell.ClockS());
-  return report;
+  for (const auto& [m, why] : base.errors) frames[BaseMethodName(m)] = {{"error", why}};
+  return frames;
 }
+}  // namespace
 
 std::string SimulationReportText(const nlohmann::json& r) {
   std::ostringstream o;
@@ -186,52 +215,65 @@ std::string SimulationReportText(const nlohmann::json& r) {
                 e["x"].get<double>(), e["y"].get<double>(), e["z"].get<double>(),
                 e["a"].get<double>(), e["b"].get<double>(), e["c"].get<double>());
   o << buf;
-  for (auto it = r["frames"].begin(); it != r["frames"].end(); ++it) {
-    const auto& f = *it;
-    if (f.contains("error")) {
-      o << it.key() << ": not solved: " << f["error"].get<std::string>() << "\n";
-      continue;
-    }
-    for (const char* which : {"actual_from_nominal", "truth", "in_workpiece_frame"}) {
-      const auto& x = f[which];
-      const std::string w = which;
-      std::snprintf(buf, sizeof(buf),
-                    "%-9s %-6s X %10.4f Y %10.4f Z %10.4f A %9.5f B %9.5f C %9.5f\n",
-                    w == "actual_from_nominal" ? it.key().c_str() : "",
-                    w == "truth"                ? "truth"
-                    : w == "in_workpiece_frame" ? "in wp"
-                                                : "ours",
-                    x["x"].get<double>(), x["y"].get<double>(), x["z"].get<double>(),
-                    x["a"].get<double>(), x["b"].get<double>(), x["c"].get<double>());
-      o << buf;
-    }
-    std::snprintf(buf, sizeof(buf),
-                  "          error at datum holes up to %.4f mm, at program holes up to %.4f mm "
-                  "(predicted: u %.4f mm rms radial, 95 %% radius %.4f mm); verdict %s\n",
-                  f["max_error_mm"].get<double>(), f["max_error_at_program_holes_mm"].get<double>(),
-                  f["predicted_sigma_at_program_holes_mm"].get<double>(),
-                  f.value("predicted_radius95_at_program_holes_mm", 0.0),
-                  f["verdict"].get<std::string>().c_str());
-    o << buf;
-    if (f.contains("residual_test") && f["residual_test"].is_object()) {
-      const auto& t = f["residual_test"];
-      std::snprintf(buf, sizeof(buf),
-                    "          residuals vs budget: chi2 %.2f on %d dof, variance factor %.2f, "
-                    "p = %.3f\n",
-                    t["chi_square"].get<double>(), t["dof"].get<int>(),
-                    t["variance_factor"].get<double>(), t["p_value"].get<double>());
-      o << buf;
-    }
-    if (f.contains("budget") && f["budget"].is_array() && !f["budget"].empty()) {
-      o << "          budget at the worst program hole (share of variance, u of the input):\n";
-      for (const auto& b : f["budget"]) {
-        std::snprintf(buf, sizeof(buf), "            %5.1f %%  %.4f mm  %s%s  [%s]\n",
-                      100 * b["share"].get<double>(), b["sigma_norm_mm"].get<double>(),
-                      b["input"].get<std::string>().c_str(),
-                      b.value("common", false) ? " (common to all holes)" : "",
-                      b.value("source", std::string()).c_str());
+  const auto print_frames = [&](const nlohmann::json& frames) {
+    for (auto it = frames.begin(); it != frames.end(); ++it) {
+      const auto& f = *it;
+      if (f.contains("error")) {
+        o << it.key() << ": not solved: " << f["error"].get<std::string>() << "\n";
+        continue;
+      }
+      for (const char* which : {"actual_from_nominal", "truth", "in_workpiece_frame"}) {
+        const auto& x = f[which];
+        const std::string w = which;
+        std::snprintf(buf, sizeof(buf),
+                      "%-9s %-6s X %10.4f Y %10.4f Z %10.4f A %9.5f B %9.5f C %9.5f\n",
+                      w == "actual_from_nominal" ? it.key().c_str() : "",
+                      w == "truth"                ? "truth"
+                      : w == "in_workpiece_frame" ? "in wp"
+                                                  : "ours",
+                      x["x"].get<double>(), x["y"].get<double>(), x["z"].get<double>(),
+                      x["a"].get<double>(), x["b"].get<double>(), x["c"].get<double>());
         o << buf;
       }
+      std::snprintf(buf, sizeof(buf),
+                    "          error at datum holes up to %.4f mm, at program holes up to %.4f mm "
+                    "(predicted: u %.4f mm rms radial, 95 %% radius %.4f mm); verdict %s\n",
+                    f["max_error_mm"].get<double>(),
+                    f["max_error_at_program_holes_mm"].get<double>(),
+                    f["predicted_sigma_at_program_holes_mm"].get<double>(),
+                    f.value("predicted_radius95_at_program_holes_mm", 0.0),
+                    f["verdict"].get<std::string>().c_str());
+      o << buf;
+      if (f.contains("residual_test") && f["residual_test"].is_object()) {
+        const auto& t = f["residual_test"];
+        std::snprintf(buf, sizeof(buf),
+                      "          residuals vs budget: chi2 %.2f on %d dof, variance factor %.2f, "
+                      "p = %.3f\n",
+                      t["chi_square"].get<double>(), t["dof"].get<int>(),
+                      t["variance_factor"].get<double>(), t["p_value"].get<double>());
+        o << buf;
+      }
+      if (f.contains("budget") && f["budget"].is_array() && !f["budget"].empty()) {
+        o << "          budget at the worst program hole (share of variance, u of the input):\n";
+        for (const auto& b : f["budget"]) {
+          std::snprintf(buf, sizeof(buf), "            %5.1f %%  %.4f mm  %s%s  [%s]\n",
+                        100 * b["share"].get<double>(), b["sigma_norm_mm"].get<double>(),
+                        b["input"].get<std::string>().c_str(),
+                        b.value("common", false) ? " (common to all holes)" : "",
+                        b.value("source", std::string()).c_str());
+          o << buf;
+        }
+      }
+    }
+  };
+  print_frames(r["frames"]);
+  if (r.contains("zones")) {
+    for (const auto& z : r["zones"]) {
+      std::snprintf(buf, sizeof(buf), "\nzone %s (base %d, exported: %s)\n",
+                    z["name"].get<std::string>().c_str(), z["base_index"].get<int>(),
+                    z["method"].get<std::string>().c_str());
+      o << buf;
+      print_frames(z["frames"]);
     }
   }
   if (r.contains("cycle_time")) {

@@ -174,3 +174,48 @@ TEST_CASE("sim serve prints its ports, answers the real clients and stops on SIG
   CHECK(WEXITSTATUS(status) == 0);
   close(out_pipe[0]);
 }
+
+TEST_CASE("simulate --zones measures the long part zone by zone, one frame per zone") {
+  const std::string dir = std::string(DRILLCAL_SOURCE_DIR) + "/docs/examples/";
+  const std::string session = "/tmp/drillcal_sim_zones_" + std::to_string(getpid()) + ".drillcal";
+  std::remove(session.c_str());
+  const auto r = RunProgram("drillcal-cli",
+                            {"simulate", "--json", "--scenario", dir + "long_part_scenario.json",
+                             "--zones", dir + "long_part_zones.json", "--save", session});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["frames"].empty());  // no whole-part frame: one per zone
+  REQUIRE(j["zones"].size() == 3);
+  int k = 0;
+  for (const auto& z : j["zones"]) {
+    INFO("zone " << z["name"]);
+    CHECK(z["name"] == std::string(1, static_cast<char>('A' + k)));
+    CHECK(z["base_index"] == 2 + k);
+    const auto& f = z["frames"]["lsq"];
+    // Each zone's frame from its own four holes, scored at its own nine program holes.
+    CHECK(f["error_at_holes_mm"].size() == 4);
+    CHECK(f["max_error_at_program_holes_mm"].get<double>() < 0.05);
+    CHECK(f["in_workpiece_frame"]["x"].get<double>() == Approx(12).margin(0.05));
+    ++k;
+  }
+  // Every datum hole of every zone measured once, scored against its own truth.
+  CHECK(j["steps"].back()["holes"].size() == 12);
+  const auto show = RunProgram("drillcal-cli", {"session", "check", session});
+  INFO(show.out << show.err);
+  CHECK(show.exit_code == 0);
+  std::remove(session.c_str());
+
+  // A zones file that breaks a rule: exit 2, the problem named by its path, nothing run.
+  const std::string bad = TempFile(
+      "[{\"name\": \"A\", \"base_index\": 2, \"datum_holes\": [\"A1\", \"A2\", \"A3\", \"B1\"], "
+      "\"program_holes\": [0]}]",
+      ".json");
+  const auto b = RunProgram(
+      "drillcal-cli", {"simulate", "--scenario", dir + "long_part_scenario.json", "--zones", bad});
+  CHECK(b.exit_code == 2);
+  CHECK(b.err.find("zones") != std::string::npos);
+  const auto n = RunProgram("drillcal-cli", {"simulate", "--zones", TempFile("{ nope", ".json")});
+  CHECK(n.exit_code == 2);
+  CHECK(n.err.find("is not JSON") != std::string::npos);
+}

@@ -290,6 +290,19 @@ void WorkflowWorker::RunBase(BaseChoice choice, int repeats_per_hole) {
     workflow::MeasurementSink& measurements = sink();
     progress_sink_->hole_radius_px =
         0.5 * cfg.datum_hole_diameter_mm * session_->state().Head()->px_per_mm;
+    if (!cfg.zones.empty()) {
+      // A part split into compensation zones: every zone measured, one run (and frame) per zone,
+      // each shown as it is and exportable to its own base.
+      auto runs = session_->runner().RunZones(*io_, &measurements, repeats_per_hole);
+      if (!runs && session_->runner().head_check_refused())
+        Emit(&C::headCheckRefused, Text(runs.error()));
+      if (!runs) return runs.error();
+      PostSnapshot();
+      for (const workflow::BaseRun& run : *runs)
+        Emit(&C::baseDone, OutcomeWithTruth(run, session_->state(),
+                                            session_->state().RunConfig(run), cell_->host()));
+      return Ok{};
+    }
     auto run = session_->runner().RunBase(*io_, choice, &measurements, repeats_per_hole);
     if (!run && session_->runner().head_check_refused())
       Emit(&C::headCheckRefused, Text(run.error()));
@@ -386,7 +399,14 @@ void WorkflowWorker::WriteToRobot(const RobotWriteOrder& order) {
   }
   WorkflowController* c = controller_;
   auto confirm = [&](const robot_export::WritePreview& preview) {
-    return AskGui<bool>(display(), [c, preview] { return c->askWrite(preview); }).value_or(false);
+    if (!AskGui<bool>(display(), [c, preview] { return c->askWrite(preview); }).value_or(false))
+      return false;
+    // The electronic sign-off, audited before anything is written (docs/ROLES.md).
+    const std::optional<auth::SignedInUser> signer =
+        AskGui<std::optional<auth::SignedInUser>>(display(), [c, preview] {
+          return c->askSignOff(preview);
+        }).value_or(std::nullopt);
+    return signer.has_value() && RecordSignOff(*signer, preview);
   };
   std::string target;
   const workflow::RobotWriteAttempt a =
