@@ -17,6 +17,7 @@
 #include "core/workflow/session_runner.h"
 #include "core/workflow/sim_cell_io.h"
 #include "core/workflow/simulation_report.h"
+#include "core/workflow/zones.h"
 #include "devices/camera/camera_uri.h"
 #include "devices/camera/open_camera.h"
 #include "devices/cell/cell_devices.h"
@@ -31,9 +32,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 namespace drillcal::cli {
 namespace {
@@ -48,27 +47,6 @@ Result<sim::VirtualCellConfig> Scenario(const std::string& path) {
   return sim::LoadScenarioFile(path);
 }
 
-// The virtual cell's configuration with the compensation zones of `path` (a JSON file: the cell
-// configuration's "zones" list, or an object holding it), read and checked by the cell
-// configuration's own reader (every problem named by its path).
-Result<workflow::CellConfig> WithZones(const workflow::CellConfig& cfg, const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return MakeError(ErrorCode::kNotFound, "cannot read the zones file " + path);
-  std::stringstream text;
-  text << in.rdbuf();
-  const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
-  if (j.is_discarded())
-    return MakeError(ErrorCode::kParse, "the zones file " + path + " is not JSON");
-  if (j.is_object() && (j.size() != 1 || !j.contains("zones")))
-    return MakeError(ErrorCode::kParse,
-                     "the zones file " + path + " must be a list of zones or {\"zones\": [...]}");
-  nlohmann::json merged = workflow::CellConfigToJson(cfg);
-  merged["zones"] = j.is_object() ? j["zones"] : j;
-  auto out = workflow::CellConfigFromJson(merged);
-  if (!out) return Error{out.error().code, path + ": " + out.error().message, out.error().source};
-  return out;
-}
-
 int RunSimulate(const SimulateArgs& a) {
   auto vc = Scenario(a.scenario);
   if (!vc) return ReportError(vc.error());
@@ -77,7 +55,7 @@ int RunSimulate(const SimulateArgs& a) {
     if (!cell) return ReportError(cell.error());
     workflow::CellConfig cfg = (*cell)->config();
     if (!a.zones.empty()) {
-      auto zoned = WithZones(cfg, a.zones);
+      auto zoned = workflow::WithZonesFile(cfg, a.zones);
       if (!zoned) return ReportError(zoned.error());
       cfg = std::move(*zoned);
     }

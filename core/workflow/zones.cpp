@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <map>
+#include <sstream>
 
 namespace drillcal::workflow {
 
@@ -273,6 +275,24 @@ Result<std::vector<robot_export::ZoneFrame>> ZoneFrames(const std::vector<ZoneSt
     zf.request.comment = comment;
     out.push_back(std::move(zf));
   }
+  return out;
+}
+
+Result<CellConfig> WithZonesFile(const CellConfig& cfg, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return MakeError(ErrorCode::kNotFound, "cannot read the zones file " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, false);
+  if (j.is_discarded())
+    return MakeError(ErrorCode::kParse, "the zones file " + path + " is not JSON");
+  if (j.is_object() && (j.size() != 1 || !j.contains("zones")))
+    return MakeError(ErrorCode::kParse,
+                     "the zones file " + path + " must be a list of zones or {\"zones\": [...]}");
+  nlohmann::json merged = CellConfigToJson(cfg);
+  merged["zones"] = j.is_object() ? j["zones"] : j;
+  auto out = CellConfigFromJson(merged);
+  if (!out) return Error{out.error().code, path + ": " + out.error().message, out.error().source};
   return out;
 }
 

@@ -34,6 +34,12 @@ std::vector<CellConfigProblem> CheckZones(const CellConfig& c);
 // the index is out of range or the zones break a rule (the first problem).
 Result<CellConfig> ZoneConfig(const CellConfig& c, std::size_t index);
 
+// `cfg` with the compensation zones of the JSON file `path` (the cell configuration's "zones"
+// list, or {"zones": [...]}), read and checked by the cell configuration's reader (every problem
+// named by its path, the file's name in front): what `drillcal-cli simulate --zones` and the GUI's
+// virtual-cell zones setting put on the virtual cell's configuration.
+Result<CellConfig> WithZonesFile(const CellConfig& cfg, const std::string& path);
+
 // Step 4 of one zone.
 struct ZoneStepResult {
   CompensationZone zone;
