@@ -6,8 +6,12 @@
 #include <vtkArrowSource.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
 #include <vtkMatrix4x4.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyLine.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
@@ -55,6 +59,33 @@ SceneActors::SceneActors(vtkRenderer* renderer) : renderer_(renderer) {
 
 SceneActors::~SceneActors() {
   for (auto& p : props_) renderer_->RemoveViewProp(p);
+}
+
+void SceneActors::AddLoop(const std::vector<Eigen::Vector3d>& points,
+                          const std::array<double, 3>& rgb, double width) {
+  if (points.size() < 2) return;
+  auto pts = vtkSmartPointer<vtkPoints>::New();
+  for (const Eigen::Vector3d& p : points) pts->InsertNextPoint(p.x(), p.y(), p.z());
+  auto line = vtkSmartPointer<vtkPolyLine>::New();
+  const vtkIdType n = static_cast<vtkIdType>(points.size());
+  line->GetPointIds()->SetNumberOfIds(n + 1);
+  for (vtkIdType i = 0; i < n; ++i) line->GetPointIds()->SetId(i, i);
+  line->GetPointIds()->SetId(n, 0);  // closed
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->InsertNextCell(line);
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(pts);
+  poly->SetLines(cells);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(poly);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  Matte(actor->GetProperty(), rgb);
+  actor->GetProperty()->SetAmbient(1.0);
+  actor->GetProperty()->SetDiffuse(0.0);
+  actor->GetProperty()->SetLineWidth(static_cast<float>(width * dpr_));
+  renderer_->AddActor(actor);
+  props_.push_back(actor);
 }
 
 void SceneActors::AddSphere(const Eigen::Vector3d& p, double radius,
@@ -191,6 +222,20 @@ void SceneActors::Build(const SceneContent& content, double magnification,
       AddLabel(h.p_mm, QStringLiteral("excluded"), 14, SceneColours::kExcludedText, 52, -12);
     else if (FindHole(content.nominal, h.id) == nullptr)
       AddLabel(h.p_mm, QString::fromStdString(h.id), 16, SceneColours::kText, 22, 12);
+  }
+
+  // Compensation zones: each outline in its colour, the zone measured last drawn thicker, its name
+  // and base at the outline's centre.
+  for (std::size_t k = 0; k < content.zones.size(); ++k) {
+    const SceneContent::Zone& z = content.zones[k];
+    if (z.outline.empty()) continue;
+    const auto& colour = SceneColours::kZones[k % SceneColours::kZones.size()];
+    AddLoop(z.outline, colour, z.current ? 3.0 : 1.5);
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& p : z.outline) centre += p;
+    centre /= static_cast<double>(z.outline.size());
+    AddLabel(centre, QStringLiteral("zone %1 · base %2").arg(z.name).arg(z.base_index), 15, colour,
+             -40, 0);
   }
 
   // The corrected base is usually millimetres from the nominal one: one label for both then

@@ -27,6 +27,9 @@ struct SceneColours {
   static constexpr std::array<double, 3> kAxisY{0.200, 0.850, 0.200};
   static constexpr std::array<double, 3> kAxisZ{0.250, 0.450, 1.000};
   static constexpr std::array<double, 3> kText{0.950, 0.950, 0.950};
+  // Compensation zones' outlines, in turn (a fourth zone takes the first colour again).
+  static constexpr std::array<std::array<double, 3>, 3> kZones{
+      {{0.950, 0.780, 0.200}, {0.300, 0.850, 0.900}, {0.950, 0.450, 0.700}}};
 };
 
 // Builds the VTK actors of a SceneContent into one renderer (the VTK half of SceneView).
@@ -49,6 +52,9 @@ class SceneActors {
   // `name` (empty: none) is drawn at the origin, offset by the given display pixels.
   void AddFrame(const Rigid3& base_from_frame, double length, double width, double opacity,
                 const QString& name, int label_offset_px, int label_offset_x_px = 0);
+  // A closed line through `points` (in order), `width` display pixels wide.
+  void AddLoop(const std::vector<Eigen::Vector3d>& points, const std::array<double, 3>& rgb,
+               double width);
   void AddLabel(const Eigen::Vector3d& p, const QString& text, int font_px,
                 const std::array<double, 3>& rgb, int offset_x, int offset_y);
 

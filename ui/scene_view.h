@@ -5,10 +5,12 @@
 #include "core/geometry/rotation.h"
 
 #include <QImage>
+#include <QString>
 #include <QWidget>
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 class QComboBox;
 class QLabel;
@@ -29,6 +31,16 @@ struct SceneContent {
   // The nominal workpiece frame (the robot's BASE) base_from_workpiece; the corrected one is
   // detection->actual_from_nominal * base_from_workpiece.
   std::optional<Rigid3> base_from_workpiece_nominal;
+  // A part split into compensation zones: each zone's outline (closed, robot base mm: the hull of
+  // its measured datum holes, workflow::ZoneOutline) with its name and base; `current` is the zone
+  // whose frame and residuals are drawn.
+  struct Zone {
+    QString name;
+    int base_index = 0;
+    std::vector<Eigen::Vector3d> outline;
+    bool current = false;
+  };
+  std::vector<Zone> zones;
 };
 
 // Residual magnification that draws the largest residual of `s` at about `target_mm` long,

@@ -3,6 +3,8 @@
 #include "core/common/format.h"
 #include "core/workflow/json_positions.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -293,6 +295,47 @@ Result<CellConfig> WithZonesFile(const CellConfig& cfg, const std::string& path)
   merged["zones"] = j.is_object() ? j["zones"] : j;
   auto out = CellConfigFromJson(merged);
   if (!out) return Error{out.error().code, path + ": " + out.error().message, out.error().source};
+  return out;
+}
+
+std::vector<Eigen::Vector3d> ZoneOutline(const std::vector<Eigen::Vector3d>& points) {
+  if (points.size() < 3) return points;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) cov += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  // The plane's axes: the two largest principal directions (eigenvalues ascending).
+  const Eigen::Vector3d u = eig.eigenvectors().col(2), v = eig.eigenvectors().col(1);
+  if (!(eig.eigenvalues()(1) > 1e-12 * std::max(1.0, eig.eigenvalues()(2)))) return points;
+  // Andrew's monotone chain on the points' plane coordinates.
+  std::vector<std::size_t> idx(points.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  const auto uv = [&](std::size_t i) {
+    return Eigen::Vector2d((points[i] - mean).dot(u), (points[i] - mean).dot(v));
+  };
+  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) {
+    const Eigen::Vector2d pa = uv(a), pb = uv(b);
+    return pa.x() < pb.x() || (pa.x() == pb.x() && pa.y() < pb.y());
+  });
+  const auto cross = [&](std::size_t o, std::size_t a, std::size_t b) {
+    const Eigen::Vector2d po = uv(o), pa = uv(a) - po, pb = uv(b) - po;
+    return pa.x() * pb.y() - pa.y() * pb.x();
+  };
+  std::vector<std::size_t> hull(2 * idx.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < idx.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], idx[i]) <= 0) --k;
+    hull[k++] = idx[i];
+  }
+  for (std::size_t i = idx.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], idx[i]) <= 0) --k;
+    hull[k++] = idx[i];
+  }
+  hull.resize(k - 1);  // the last is the first again
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t i : hull) out.push_back(points[i]);
   return out;
 }
 

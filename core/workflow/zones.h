@@ -10,6 +10,8 @@
 #include "core/workflow/cell_io.h"
 #include "core/workflow/procedure.h"
 
+#include <Eigen/Core>
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -39,6 +41,11 @@ Result<CellConfig> ZoneConfig(const CellConfig& c, std::size_t index);
 // named by its path, the file's name in front): what `drillcal-cli simulate --zones` and the GUI's
 // virtual-cell zones setting put on the virtual cell's configuration.
 Result<CellConfig> WithZonesFile(const CellConfig& cfg, const std::string& path);
+
+// The outline the 3D view draws around a zone: the convex hull of `points` (its datum holes, robot
+// base mm) in their best-fit plane, in order around it (closed: the last point joins the first).
+// Fewer than three points, or points on one line: the points themselves (two: a segment).
+std::vector<Eigen::Vector3d> ZoneOutline(const std::vector<Eigen::Vector3d>& points);
 
 // Step 4 of one zone.
 struct ZoneStepResult {

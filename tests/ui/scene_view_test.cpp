@@ -2,6 +2,7 @@
 
 #include "app/gui/demo_content.h"
 #include "core/basedetect/base_detection.h"
+#include "core/workflow/zones.h"
 #include "tests/ui/ui_test_app.h"
 #include "ui/scene_actors.h"
 #include "ui/vtk_gl_widget.h"
@@ -110,6 +111,41 @@ TEST_CASE("a hole excluded from the fit is drawn as excluded, not as a fit or ch
   REQUIRE(QTest::qWaitForWindowExposed(&plain));
   test::Pump(100);
   CHECK(CountNear(plain.renderedImage(), ToRgb(SceneColours::kExcluded), 10) == 0);
+}
+
+TEST_CASE("the zones of a zoned part are drawn as outlines in their own colours") {
+  test::App();
+  SceneContent content = MakeContent();
+  REQUIRE(content.nominal.size() >= 4);
+  // Two zones over the demo's holes: the first three, and the last three.
+  std::vector<Eigen::Vector3d> a, b;
+  for (std::size_t i = 0; i < content.nominal.size(); ++i) {
+    if (i < 3) a.push_back(content.nominal[i].p_mm);
+    if (i + 3 >= content.nominal.size()) b.push_back(content.nominal[i].p_mm);
+  }
+  content.zones.push_back({QStringLiteral("A"), 2, workflow::ZoneOutline(a), true});
+  content.zones.push_back({QStringLiteral("B"), 3, workflow::ZoneOutline(b), false});
+  SceneView view;
+  view.resize(900, 700);
+  view.setContent(content);
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  test::Pump(100);
+  const QImage img = view.renderedImage();
+  REQUIRE_FALSE(img.isNull());
+  test::Dump(img, "scene_zones");
+  CHECK(CountNear(img, ToRgb(SceneColours::kZones[0]), 12) > 20);
+  CHECK(CountNear(img, ToRgb(SceneColours::kZones[1]), 12) > 20);
+  // Without zones neither colour is drawn.
+  SceneView plain;
+  plain.resize(900, 700);
+  plain.setContent(MakeContent());
+  plain.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&plain));
+  test::Pump(100);
+  const QImage none = plain.renderedImage();
+  CHECK(CountNear(none, ToRgb(SceneColours::kZones[0]), 12) == 0);
+  CHECK(CountNear(none, ToRgb(SceneColours::kZones[1]), 12) == 0);
 }
 
 TEST_CASE("changing the residual magnification changes the drawn vectors") {

@@ -3,6 +3,7 @@
 #include "core/codec/json_codec.h"
 #include "core/session/session_reader.h"
 #include "core/workflow/session_restore.h"
+#include "core/workflow/zones.h"
 #include "ui/camera_view.h"
 #include "ui/scene_view.h"
 #include "ui/wizard/page_util.h"
@@ -659,6 +660,15 @@ void BaseDetectionPage::showResult(const BaseOutcome& o) {
   auto it = r.frames.find(primaryMethod());
   if (it != r.frames.end()) scene.detection = it->second;
   scene.base_from_workpiece_nominal = o.base_from_workpiece_nominal;
+  // A zoned part: the other zones' holes beside this zone's, each zone's outline and base.
+  for (const ZoneOutcome& z : o.zones) {
+    std::vector<Eigen::Vector3d> corners;
+    for (const Hole& m : z.measured) corners.push_back(m.p_mm);
+    scene.zones.push_back({z.name, z.base_index, workflow::ZoneOutline(corners), z.current});
+    if (z.current) continue;
+    scene.nominal.insert(scene.nominal.end(), z.nominal.begin(), z.nominal.end());
+    scene.measured.insert(scene.measured.end(), z.measured.begin(), z.measured.end());
+  }
   scene_->setContent(scene);
   auto acc = r.acceptance.find(primaryMethod());
   if (acc != r.acceptance.end()) {

@@ -152,6 +152,26 @@ BaseOutcome OutcomeWithTruth(const workflow::BaseRun& run,
                              const workflow::CalibrationSession& state,
                              const workflow::CellConfig& cfg, devices::VirtualCellHost* host) {
   BaseOutcome out = OutcomeOf(run);
+  if (run.zone >= 0) {
+    for (const workflow::BaseRun* z : state.NewestZoneRuns()) {
+      if (z == nullptr) continue;
+      ZoneOutcome zo;
+      zo.name = QString::fromStdString(z->zone_name);
+      zo.base_index = z->base_index;
+      zo.current = z->zone == run.zone;
+      zo.nominal = z->nominal_holes;
+      for (const workflow::DatumMeasurement& d : z->result.holes) {
+        Hole m;
+        m.id = d.id;
+        m.p_mm = d.p_base;
+        m.normal = d.normal;
+        for (const Hole& n : z->nominal_holes)
+          if (n.id == d.id) m.role = n.role;
+        zo.measured.push_back(m);
+      }
+      out.zones.push_back(std::move(zo));
+    }
+  }
   if (const workflow::BaseRun* before = state.Run(run.derived_from)) {
     out.before = before->result;
     out.comparison = QString::fromStdString(workflow::CompareRuns(*before, run));

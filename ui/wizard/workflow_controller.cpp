@@ -33,6 +33,7 @@ BaseOutcome OutcomeOf(const workflow::BaseRun& run) {
   o.review = workflow::ReviewHoles(run);
   o.change = QString::fromStdString(run.change);
   o.before_run = run.derived_from;
+  o.zone = QString::fromStdString(run.zone_name);
   return o;
 }
 
@@ -235,6 +236,12 @@ MotionAnswer WorkflowController::askMotion(const MotionRequest& request) {
 bool WorkflowController::askWrite(const robot_export::WritePreview& preview) {
   if (write_handler_) return write_handler_(preview);
   return WriteConfirmDialog::Ask(preview, dialog_parent_);
+}
+
+std::optional<auth::SignedInUser> WorkflowController::askSignOff(
+    const robot_export::WritePreview& preview) {
+  if (!sign_off_handler_) return std::nullopt;
+  return sign_off_handler_(preview);
 }
 
 bool WorkflowController::askOperator(const workflow::OperatorRequest& request) {

@@ -54,8 +54,21 @@ using BaseChoice = workflow::BaseChoice;
 
 // One base-detection run of the session and, on the virtual cell, the comparison with its truth
 // (workflow::SimulationReportJson as JSON text; empty on a real cell).
+// One compensation zone's newest run, as the base page draws it beside the others.
+struct ZoneOutcome {
+  QString name;
+  int base_index = 0;
+  bool current = false;  // the zone of the outcome it is part of
+  HoleList nominal;      // its datum holes (robot base, mm)
+  HoleList measured;     // where they were measured (robot base, mm; roles from nominal)
+};
+
 struct BaseOutcome {
   int run = 0;  // workflow::BaseRun::number in its session
+  // A run of one compensation zone: its name (empty: the whole part) and every zone's newest run
+  // so far (in the zones' order).
+  QString zone;
+  std::vector<ZoneOutcome> zones;
   workflow::BaseStepResult result;
   BaseChoice choice = BaseChoice::kThreeHole;
   std::vector<Eigen::Vector3d> program_holes;  // nominal program holes (robot base, mm)

@@ -178,3 +178,22 @@ TEST_CASE("The whole procedure on a zoned cell runs step 4 zone by zone") {
     CHECK(run->zones[z].base.frames.count(BaseMethod::kLeastSquares) == 1);
   }
 }
+
+TEST_CASE("A zone's outline is the hull of its holes in their plane, in order") {
+  // Four corners and one inside, on a tilted plane: the outline is the four corners, in order.
+  const Eigen::Vector3d o(1000, 200, 500), u = Eigen::Vector3d(1, 0, 0.2).normalized(),
+                                           v = Eigen::Vector3d(0, 1, -0.1).normalized();
+  const std::vector<Eigen::Vector3d> pts = {o, o + 900 * u, o + 50 * u + 40 * v,
+                                            o + 900 * u + 400 * v, o + 400 * v};
+  const auto hull = ZoneOutline(pts);
+  REQUIRE(hull.size() == 4);
+  for (const auto& p : hull) CHECK((p - pts[2]).norm() > 1.0);  // the inner point is not on it
+  // Consecutive corners are neighbours (no diagonal): each edge is 900 or 400 mm long.
+  for (std::size_t i = 0; i < 4; ++i) {
+    const double len = (hull[(i + 1) % 4] - hull[i]).norm();
+    CHECK((std::abs(len - 900) < 1e-6 || std::abs(len - 400) < 1e-6));
+  }
+  // Too few points or a line: the points themselves.
+  CHECK(ZoneOutline({o, o + u}).size() == 2);
+  CHECK(ZoneOutline({o, o + u, o + 2 * u}).size() == 3);
+}
