@@ -32,7 +32,7 @@ function(drillcal_core_module)
 endfunction()
 
 # Bottom to top; each folder's CMakeLists.txt declares its module.
-foreach(area common geometry physcell calibration model basedetect uncertainty io vision codec paper session export quality sim workflow plant)
+foreach(area common geometry physcell calibration model basedetect uncertainty io vision codec auth paper session export quality sim workflow plant)
   add_subdirectory(${area})
 endforeach()
 

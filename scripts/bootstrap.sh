@@ -11,6 +11,8 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev libboost-dev
   # core/plant: the plant library's client (libpq, OpenSSL's SHA-256); its tests start a server
   libpq-dev libssl-dev postgresql-15
+  # core/auth: the user store's password hashes (argon2id)
+  libsodium-dev
   # devices
   qt6-base-dev qt6-serialport-dev libaravis-dev aravis-tools libusb-1.0-0-dev
   # ui

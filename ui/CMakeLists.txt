@@ -10,6 +10,7 @@ drillcal_add_library(
   SOURCES vtk_gl_widget.cpp scene_actors.cpp scene_view.cpp image_view_transform.cpp
           latest_frame_mailbox.cpp camera_view.cpp test_pattern_source.cpp
           number_text.cpp chart_style.cpp laser_fit_plot.cpp frame_trend_plot.cpp app_settings.cpp settings_dialog.cpp
+          plant_publisher.cpp
           device_status_bar.cpp start_page.cpp main_window.cpp ui_resources.cpp gui_stall_probe.cpp
           ${PROJECT_SOURCE_DIR}/resources/drillcal.qrc
   # VTK is public: VtkGlWidget hands out its render window and interactor.
@@ -20,7 +21,7 @@ set_target_properties(drillcal_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_link_libraries(drillcal_ui PRIVATE drillcal_report)
 vtk_module_autoinit(TARGETS drillcal_ui MODULES ${VTK_LIBRARIES})
 # The review screens add their sources to drillcal_ui; the wizard is its own library (wizard/).
-foreach(area wizard review)
+foreach(area auth wizard review)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,5 +1,7 @@
 #include "ui/app_settings.h"
 
+#include "core/plant/library_session_file.h"
+
 #include <QDateTime>
 #include <QDir>
 #include <QFile>
@@ -45,6 +47,13 @@ bool UsesVirtualCell(const AppSettings& s) {
          IsVirtualAddress(s.laser_address);
 }
 
+QString PlantUriProblem(const QString& uri) {
+  if (uri.trimmed().isEmpty()) return {};
+  const Status s = plant::CheckPlantUri(uri.trimmed().toStdString());
+  if (s.ok()) return {};
+  return QStringLiteral("Plant database URI: %1.").arg(QString::fromStdString(s.error().message));
+}
+
 QString AppSettings::Validate() const {
   if (cell_name.trimmed().isEmpty())
     return QStringLiteral("The cell name is empty; give the cell a name.");
@@ -77,6 +86,7 @@ QString AppSettings::Validate() const {
                  "each device needs its own.")
           .arg(r, c, l);
   }
+  if (const QString p = PlantUriProblem(plant_database_uri); !p.isEmpty()) return p;
   if (live_max_fps < 0 || live_max_fps > kMaxLiveFps)
     return QStringLiteral(
                "The live view rate must be 0 (the camera's rate) to %1 frames per second.")
@@ -112,6 +122,15 @@ AppSettings LoadSettings(QSettings& store, QStringList* warnings) {
   text("cell/config_file", s.cell_config_file);
   text("cell/virtual_scenario", s.virtual_scenario_file);
   text("sessions/directory", s.session_directory);
+  text("auth/users_file", s.users_file);
+  text("plant/database_uri", s.plant_database_uri);
+  if (const QString p = PlantUriProblem(s.plant_database_uri); !p.isEmpty()) {
+    // Only this setting is dropped (the rest of the cell's settings stay).
+    if (warnings)
+      warnings->append(p + QStringLiteral(" The plant library is off until it is set again."));
+    s.plant_database_uri.clear();
+  }
+  s.plant_publish_images = store.value(QStringLiteral("plant/publish_images"), false).toBool();
   if (store.contains(QStringLiteral("camera/live_max_fps"))) {
     bool ok = false;
     const int fps = store.value(QStringLiteral("camera/live_max_fps")).toInt(&ok);
@@ -158,6 +177,9 @@ void SaveSettings(const AppSettings& s, QSettings& store) {
   store.setValue(QStringLiteral("cell/config_file"), s.cell_config_file);
   store.setValue(QStringLiteral("cell/virtual_scenario"), s.virtual_scenario_file);
   store.setValue(QStringLiteral("sessions/directory"), s.session_directory);
+  store.setValue(QStringLiteral("auth/users_file"), s.users_file);
+  store.setValue(QStringLiteral("plant/database_uri"), s.plant_database_uri);
+  store.setValue(QStringLiteral("plant/publish_images"), s.plant_publish_images);
   store.setValue(QStringLiteral("camera/live_max_fps"), s.live_max_fps);
   for (const ToleranceField& f : ToleranceFields())
     store.setValue(QStringLiteral("tolerances/") + QLatin1String(f.key), s.limits.*(f.member));

@@ -33,10 +33,19 @@ struct AppSettings {
   // datum holes, errors and noise; empty: the default virtual cell. Ignored by a real cell.
   QString virtual_scenario_file;
   QString session_directory;  // empty: the default data location
+  // The PC's user store for sign-in and sign-off (docs/ROLES.md); empty: the default,
+  // ~/.config/drillcal/users.json. Stored as auth/users_file.
+  QString users_file;
   // The live view's highest frame rate between steps (each frame rendered, sent and searched for
   // holes costs CPU); 0: as fast as the camera delivers. Stored as camera/live_max_fps.
   int live_max_fps = 15;
   BaseAcceptanceLimits limits;  // green/amber/red limits of the base-detection gate, mm and deg
+  // The plant library (docs/PLANT_LIBRARY.md): the one setting that points this PC at the plant's
+  // PostgreSQL server, a libpq URI ("postgresql://cell3_pc@db.plant/drillcal"; the password in
+  // ~/.pgpass, never here). Empty: no plant library (sessions are not published, the review reads
+  // folders only). Stored as plant/database_uri. plant/publish_images: publish the images too.
+  QString plant_database_uri;
+  bool plant_publish_images = false;
 
   // Empty when every field is usable, else one sentence naming the first bad field.
   QString Validate() const;
@@ -73,6 +82,10 @@ QString ToleranceLogPath();
 bool IsVirtualAddress(const QString& address);
 // True when at least one device of the cell is simulated.
 bool UsesVirtualCell(const AppSettings& settings);
+
+// Empty for an empty or usable plant database URI, else one sentence (a bad URI, a password in
+// it: the settings file is plain text, the password belongs in ~/.pgpass).
+QString PlantUriProblem(const QString& uri);
 
 // Reads the settings; a stored value that is missing keeps its default, one that is unreadable
 // or invalid keeps its default and adds a sentence to `warnings` (when given).

@@ -2,6 +2,8 @@
 
 #include "core/session/session_types.h"
 #include "ui/device_status_bar.h"
+#include "ui/plant_publisher.h"
+#include "ui/review/review_page.h"
 #include "ui/settings_dialog.h"
 #include "ui/start_page.h"
 
@@ -17,6 +19,8 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QStackedWidget>
+#include <QStandardPaths>
+#include <QStatusBar>
 #include <QVBoxLayout>
 
 namespace drillcal::ui {
@@ -192,6 +196,18 @@ MainWindow::MainWindow(const AppSettings& settings, QWidget* parent) : QMainWind
   connect(back_, &QPushButton::clicked, this, &MainWindow::back);
   connect(next_, &QPushButton::clicked, this, &MainWindow::next);
   buildMenus();
+  // The plant library's background publishing; its line appears in a status bar from the first
+  // run on (none without a plant database, so the layout stays as it was).
+  publisher_ = new PlantPublisher(this);
+  connect(publisher_, &PlantPublisher::stateChanged, this, [this](const QString& text) {
+    if (text.isEmpty() && plant_state_ == nullptr) return;
+    if (plant_state_ == nullptr) {
+      plant_state_ = new QLabel(this);
+      plant_state_->setObjectName(QStringLiteral("PlantPublishState"));
+      statusBar()->addPermanentWidget(plant_state_, 1);
+    }
+    plant_state_->setText(text);
+  });
   applySettings(settings);
   for (int i = 0; i < kWizardStepCount; ++i) refreshStepItem(static_cast<WizardStep>(i));
   steps_->setCurrentRow(0);
@@ -278,6 +294,15 @@ void MainWindow::setStepPage(WizardStep step, QWidget* page) {
   if (old == start_page_) start_page_ = nullptr;
   old->deleteLater();
   if (current) stack_->setCurrentIndex(i);
+  if (step == WizardStep::kReview) applyPlantSettings();
+}
+
+void MainWindow::applyPlantSettings() {
+  publisher_->setDatabase(settings_.plant_database_uri, settings_.plant_publish_images);
+  const QString cache =
+      QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + QStringLiteral("/plant");
+  if (auto* review = stack_->widget(Index(WizardStep::kReview))->findChild<ReviewPage*>())
+    review->setPlantDatabase(settings_.plant_database_uri, cache);
 }
 
 QWidget* MainWindow::stepPage(WizardStep step) const { return stack_->widget(Index(step)); }
@@ -387,6 +412,7 @@ void MainWindow::applySettings(const AppSettings& settings) {
     status_bar_->setStatus(kind, s);
   }
   if (start_page_ != nullptr) start_page_->setCells({settings_.cell_name}, settings_.cell_name);
+  applyPlantSettings();
 }
 
 void MainWindow::openSettings() {

@@ -15,6 +15,7 @@ class QStackedWidget;
 namespace drillcal::ui {
 
 class DeviceStatusBar;
+class PlantPublisher;
 class StartPage;
 
 // The screens of the operator application, in wizard order.
@@ -55,6 +56,11 @@ class MainWindow : public QMainWindow {
   void setStepMark(WizardStep step, StepMark mark);
 
   const AppSettings& settings() const { return settings_; }
+  // Publishes closed sessions to the plant library in the background (Settings > Plant library);
+  // the app queues each closed session with it. Its line is plantStateLabel() (null until the
+  // first run said something).
+  PlantPublisher* plantPublisher() const { return publisher_; }
+  QLabel* plantStateLabel() const { return plant_state_; }
   // Replaces the settings in use (does not save them) and updates the status strip.
   void applySettings(const AppSettings& settings);
 
@@ -79,6 +85,8 @@ class MainWindow : public QMainWindow {
   void updateNavigation();
   void refreshStepItem(WizardStep step);
   QWidget* makePlaceholder(WizardStep step);
+  // Gives the publisher and the review the plant database of the settings.
+  void applyPlantSettings();
 
   AppSettings settings_;
   QListWidget* steps_ = nullptr;
@@ -89,6 +97,8 @@ class MainWindow : public QMainWindow {
   QPushButton* next_ = nullptr;
   StartPage* start_page_ = nullptr;
   DeviceStatusBar* status_bar_ = nullptr;
+  PlantPublisher* publisher_ = nullptr;
+  QLabel* plant_state_ = nullptr;
   bool next_allowed_ = true;
   std::array<StepMark, kWizardStepCount> marks_{};
 };

@@ -1,5 +1,6 @@
 #include "ui/settings_dialog.h"
 
+#include <QCheckBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -50,6 +51,25 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
   sessions_->setPlaceholderText(tr("empty: the default data folder"));
   tabs->addTab(files, tr("&Files"));
 
+  auto* plant = new QWidget(tabs);
+  auto* pform = new QFormLayout(plant);
+  plant_uri_ = new QLineEdit(plant);
+  plant_uri_->setObjectName(QStringLiteral("PlantDatabaseUri"));
+  plant_uri_->setPlaceholderText(
+      tr("empty: no plant library; e.g. postgresql://cell3_pc@db.plant/drillcal"));
+  pform->addRow(tr("Plant &database URI:"), plant_uri_);
+  plant_images_ = new QCheckBox(tr("Publish the &images too (about 12 MB per session)"), plant);
+  pform->addRow(QString(), plant_images_);
+  auto* plant_hint = new QLabel(
+      tr("The one setting that points this PC at the plant's PostgreSQL server "
+         "(docs/PLANT_LIBRARY.md). Closed sessions are queued and published in the background; "
+         "the review can list the library beside a folder. The password belongs in ~/.pgpass, "
+         "not here. Reviewers use a login of the read-only role drillcal_reviewer."),
+      plant);
+  plant_hint->setWordWrap(true);
+  pform->addRow(QString(), plant_hint);
+  tabs->addTab(plant, tr("&Plant library"));
+
   auto* tol = new QWidget(tabs);
   auto* tform = new QFormLayout(tol);
   for (const ToleranceField& f : ToleranceFields()) {
@@ -85,7 +105,7 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
   layout->addWidget(tabs);
   layout->addWidget(problem_);
   layout->addWidget(buttons_);
-  for (QLineEdit* e : {cell_, robot_, camera_, laser_, plate_, sessions_})
+  for (QLineEdit* e : {cell_, robot_, camera_, laser_, plate_, sessions_, plant_uri_})
     connect(e, &QLineEdit::textChanged, this, &SettingsDialog::revalidate);
   setMinimumWidth(720);
   initial_ = settings;
@@ -119,6 +139,8 @@ void SettingsDialog::load(const AppSettings& s) {
   laser_->setText(s.laser_address);
   plate_->setText(s.cell_config_file);
   sessions_->setText(s.session_directory);
+  plant_uri_->setText(s.plant_database_uri);
+  plant_images_->setChecked(s.plant_publish_images);
   const auto& fields = ToleranceFields();
   for (std::size_t i = 0; i < fields.size(); ++i)
     tolerances_[i]->setValue(s.limits.*(fields[i].member));
@@ -128,13 +150,17 @@ void SettingsDialog::load(const AppSettings& s) {
 void SettingsDialog::restoreDefaults() { load(AppSettings{}); }
 
 AppSettings SettingsDialog::settings() const {
-  AppSettings s;
+  // The settings the dialog has no field for (the users file, the virtual cell's scenario, the
+  // live view's rate) are kept as they were, not reset to their defaults.
+  AppSettings s = initial_;
   s.cell_name = cell_->text().trimmed();
   s.robot_address = robot_->text().trimmed();
   s.camera_address = camera_->text().trimmed();
   s.laser_address = laser_->text().trimmed();
   s.cell_config_file = plate_->text().trimmed();
   s.session_directory = sessions_->text().trimmed();
+  s.plant_database_uri = plant_uri_->text().trimmed();
+  s.plant_publish_images = plant_images_->isChecked();
   const auto& fields = ToleranceFields();
   for (std::size_t i = 0; i < fields.size(); ++i)
     s.limits.*(fields[i].member) = tolerances_[i]->value();

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+class QCheckBox;
 class QDialogButtonBox;
 class QFormLayout;
 class QDoubleSpinBox;
@@ -29,6 +30,8 @@ class SettingsDialog : public QDialog {
   // changed them ("Changed by", required when any changed).
   std::vector<ToleranceChange> toleranceChanges() const;
   QString changedBy() const;
+  // The plant library's URI field (tests).
+  QLineEdit* plantUriEdit() const { return plant_uri_; }
 
  public slots:
   // Puts the defaults into the fields (not saved until OK).
@@ -45,6 +48,8 @@ class SettingsDialog : public QDialog {
   QLineEdit* laser_ = nullptr;
   QLineEdit* plate_ = nullptr;
   QLineEdit* sessions_ = nullptr;
+  QLineEdit* plant_uri_ = nullptr;
+  QCheckBox* plant_images_ = nullptr;
   std::vector<QDoubleSpinBox*> tolerances_;
   QLineEdit* changed_by_ = nullptr;
   AppSettings initial_;

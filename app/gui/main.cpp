@@ -8,10 +8,12 @@
 #include "ui/app_settings.h"
 #include "ui/gui_stall_probe.h"
 #include "ui/main_window.h"
+#include "ui/plant_publisher.h"
 #include "ui/start_page.h"
 #include "ui/ui_resources.h"
 #include "ui/vtk_gl_widget.h"
 #include "ui/wizard/wizard.h"
+#include "ui/wizard/workflow_controller.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -151,6 +153,28 @@ class TimedApplication : public QApplication {
   }
   int depth_ = 0;
 };
+
+// The plant library's background publishing (docs/PLANT_LIBRARY.md): every session the wizard
+// closes (its session path changes away from it) is queued with the window's publisher, which
+// retries in the background; the session folder's queue of earlier runs is worked too, and a
+// session still open when the application quits is queued for the next start.
+void WirePlantPublishing(drillcal::ui::MainWindow& window, drillcal::ui::Wizard& wizard) {
+  drillcal::ui::PlantPublisher* publisher = window.plantPublisher();
+  drillcal::ui::WorkflowController& controller = wizard.controller();
+  publisher->watchQueue(QDir(controller.sessionDirectory())
+                            .filePath(QStringLiteral("drillcal-publish-queue.sqlite")));
+  auto open = std::make_shared<QString>();
+  QObject::connect(&controller, &drillcal::ui::WorkflowController::sessionStateChanged, publisher,
+                   [publisher, open](const drillcal::ui::SessionSnapshot& s) {
+                     if (s.path == *open) return;
+                     if (!open->isEmpty()) publisher->enqueueSession(*open);
+                     *open = s.path;
+                   });
+  QObject::connect(qApp, &QCoreApplication::aboutToQuit, publisher, [publisher, open] {
+    if (!open->isEmpty()) publisher->queueForLater(*open);
+  });
+  publisher->publishNow();
+}
 
 // --stall-report: the window shown, a whole virtual-cell session driven like an operator with the
 // live view on, the GUI thread's stalls measured from the session's first click to its export.
@@ -311,6 +335,7 @@ int main(int argc, char** argv) {
   // the virtual cell and the worker thread start only when a session is started or resumed.
   AfterFirstPaint build_wizard([&] {
     wizard = std::make_unique<drillcal::ui::Wizard>(window);
+    WirePlantPublishing(window, *wizard);
     wizard->offerResumableSession();
     if (parser.isSet(startup)) {
       std::printf("drillcal: wizard ready %.0f ms after process start\n", MsSinceProcessStart());

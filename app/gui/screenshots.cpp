@@ -127,8 +127,11 @@ QStringList WriteScreenshots(ui::MainWindow& window, ui::Wizard* wizard, const Q
     auto* tabs = dialog.findChild<QTabWidget*>();
     for (int t = 1; tabs != nullptr && t < tabs->count(); ++t) {
       tabs->setCurrentIndex(t);
-      const QString name =
-          QStringLiteral("settings_%1").arg(tabs->tabText(t).remove(QLatin1Char('&')).toLower());
+      const QString name = QStringLiteral("settings_%1")
+                               .arg(tabs->tabText(t)
+                                        .remove(QLatin1Char('&'))
+                                        .toLower()
+                                        .replace(QLatin1Char(' '), QLatin1Char('_')));
       if (!Save(&dialog, dir, name, &written, error)) return written;
     }
   }

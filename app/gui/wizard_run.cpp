@@ -1,5 +1,7 @@
 #include "app/gui/wizard_run.h"
 
+#include "core/auth/user_store.h"
+#include "ui/auth/sign_in.h"
 #include "ui/main_window.h"
 #include "ui/start_page.h"
 #include "ui/wizard/base_detection_page.h"
@@ -15,7 +17,9 @@
 #include <QEventLoop>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QTemporaryDir>
 #include <QTimer>
+#include <QUuid>
 
 #include <memory>
 
@@ -66,10 +70,39 @@ bool RunWizardOnVirtualCell(ui::MainWindow& window, ui::Wizard& wizard,
     }
     return true;
   });
-  struct ResetWriteHandler {  // the automatic "Write" ends with the sample run
+  // The write's electronic sign-off (docs/ROLES.md) by the user "Sample run" (operator) of a
+  // user store of its own that lives as long as the run, never the PC's.
+  QTemporaryDir users_dir;
+  const QString users_file = users_dir.filePath(QStringLiteral("users.json"));
+  const std::string admin_pw = QUuid::createUuid().toString().toStdString();
+  const std::string sample_pw = QUuid::createUuid().toString().toStdString();
+  {
+    auth::UserStore store(users_file.toStdString());
+    Status made = users_dir.isValid()
+                      ? store.AddFirstAdministrator("Sample run administrator", admin_pw)
+                      : MakeError(ErrorCode::kIo, "no temporary folder");
+    if (made)
+      made = store.AddUser({"Sample run administrator", admin_pw}, "Sample run",
+                           auth::Role::kOperator, sample_pw);
+    if (!made)
+      return fail(QStringLiteral("No user store for the sample run's sign-off: %1")
+                      .arg(QString::fromStdString(made.error().message)));
+  }
+  const QString previous_users_file = ui::UsersFile();
+  ui::SetUsersFile(users_file);
+  wizard.setSignOffHandler([sample_pw](const ui::SignInRequest&) {
+    return std::optional<ui::SignInAnswer>(ui::SignInAnswer{
+        QStringLiteral("Sample run"), QString::fromStdString(sample_pw), QString()});
+  });
+  struct ResetWriteHandler {  // the automatic "Write" and its sign-off end with the sample run
     ui::Wizard& w;
-    ~ResetWriteHandler() { w.setWriteHandler({}); }
-  } reset_write{wizard};
+    QString users_file;
+    ~ResetWriteHandler() {
+      w.setWriteHandler({});
+      w.setSignOffHandler({});
+      ui::SetUsersFile(users_file);
+    }
+  } reset_write{wizard, previous_users_file};
   if (on_dialog) {
     c.setAutoConfirm(false);
     auto motion_shown = std::make_shared<bool>(false);

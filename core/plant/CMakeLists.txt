@@ -6,5 +6,6 @@ find_package(OpenSSL REQUIRED)
 drillcal_core_module(
   NAME plant
   SOURCES pg_connection.cpp plant_schema.cpp session_document.cpp publisher.cpp publish_queue.cpp plant_library.cpp
+    library_session_file.cpp
   DEPENDS common geometry calibration model basedetect codec session quality workflow
   PRIVATE_LINK PostgreSQL::PostgreSQL OpenSSL::Crypto)

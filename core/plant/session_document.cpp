@@ -39,6 +39,17 @@ std::string KindOf(const json& device_config) {
   return k.is_string() ? k.get<std::string>() : std::string("calibration");
 }
 
+// The library keeps JSON as jsonb, whose numbers are PostgreSQL numerics: they have no negative
+// zero. -0.0 (a rotation of "-0" degrees, say) is published as 0.0, so that the hash is of what
+// the library holds and a session read back from it has the same hash (library_session_file.h).
+void PositiveZeros(json& j) {
+  if (j.is_number_float()) {
+    if (j.get<double>() == 0.0) j = 0.0;
+  } else if (j.is_structured()) {
+    for (auto& x : j) PositiveZeros(x);
+  }
+}
+
 }  // namespace
 
 std::string Sha256Hex(const std::string& bytes) {
@@ -218,6 +229,7 @@ Result<SessionDocument> BuildSessionDocument(const session::SessionContents& c, 
                    {"holes", holes.size()},
                    {"audit", audit.size()}};
   out["document"] = *doc;
+  PositiveZeros(out);
 
   SessionDocument d;
   d.uuid = c.session.uuid;

@@ -1,4 +1,4 @@
-foreach(area common geometry physcell io calibration model basedetect uncertainty paper vision codec session export sim workflow plant layers)
+foreach(area common geometry physcell io calibration model basedetect uncertainty paper vision codec auth session export sim workflow plant layers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -23,6 +23,9 @@ drillcal_add_test(NAME ui/camera SOURCES camera_view_test.cpp LINK drillcal_ui_t
 drillcal_add_test(NAME ui/plots SOURCES plot_widgets_test.cpp LINK drillcal_ui_test_app)
 drillcal_add_test(NAME ui/shell SOURCES main_window_test.cpp LINK drillcal_ui_test_app)
 drillcal_add_test(NAME ui/review SOURCES review_test.cpp review_fixture.cpp review_cycle_time_test.cpp LINK drillcal_ui_test_app)
+# The review reading the plant library and the background publisher, on a real PostgreSQL server.
+drillcal_add_test(NAME ui/review_plant SOURCES review_plant_test.cpp
+  LINK drillcal_ui_test_app drillcal_plant_testserver drillcal_session_testdata TIMEOUT 300)
 drillcal_add_test(NAME ui/head_check_view SOURCES head_check_view_test.cpp LINK drillcal_ui_test_app)
 if(TARGET drillcal)
   drillcal_add_test(NAME ui/app SOURCES app_gui_test.cpp LINK drillcal_ui_test_app)
@@ -44,6 +47,8 @@ drillcal_add_test(NAME ui/wizard_hole_edit SOURCES wizard_hole_edit_test.cpp LIN
 drillcal_add_test(NAME ui/base_plan SOURCES base_plan_panel_test.cpp LINK drillcal_wizard_test_util)
 # The live view: the camera streams between steps, the live hole detector, the stream stops for a step.
 drillcal_add_test(NAME ui/live_view SOURCES live_view_test.cpp LINK drillcal_wizard_test_util)
+# Roles and sign-off: an engineer's sign-in for a red override, the robot write's sign-off (docs/ROLES.md).
+drillcal_add_test(NAME ui/wizard_sign_in SOURCES wizard_sign_in_test.cpp LINK drillcal_wizard_test_util)
 # Sessions in a row, the confirmed robot write, the frame choice, the way back after a cancel.
 drillcal_add_test(NAME ui/wizard_sessions SOURCES wizard_sessions_test.cpp LINK drillcal_wizard_test_util)
 # Every screen at 1280x800, 1600x950 and 1920x1080 after a real session: nothing clipped.

@@ -383,13 +383,23 @@ TEST_CASE("review re-solve with another method appends a new result and keeps th
   QTest::keyClick(page.get(), Qt::Key_R, Qt::ControlModifier);
   CHECK(d->currentStep() == Step::kBaseDetection);
   ResolvePanel* rp = d->resolvePanel();
-  CHECK_FALSE(rp->resolveButton()->isEnabled());  // no engineer name yet
+  CHECK(rp->engineerEdit()->isReadOnly());  // the name is the signed-in engineer's, not typed
   rp->methodCombo()->setCurrentIndex(rp->methodCombo()->findData(QStringLiteral("direct")));
   rp->sigmaSpin()->setValue(0.02);
-  QTest::keyClicks(rp->engineerEdit(), QStringLiteral("Eva Engineer"));
   REQUIRE(rp->resolveButton()->isEnabled());
   QSignalSpy done(rp, &ResolvePanel::resolved);
   QSignalSpy failed(rp, &ResolvePanel::failed);
+  // An operator's sign-in is refused: nothing is re-solved.
+  QString refusal;
+  rp->setSignInHandler(
+      test::SignInOnce(test::kOperator, test::kOperatorPassword, QString(), &refusal));
+  rp->resolveButton()->click();
+  CHECK_FALSE(rp->busy());
+  CHECK(refusal.contains(QStringLiteral("only an engineer or an administrator may re-solve")));
+  CHECK(rp->message().contains(QStringLiteral("Not re-solved")));
+  REQUIRE(Reader(path)->Results()->size() == before->size());
+  // The engineer's is accepted.
+  rp->setSignInHandler(test::SignInAsEngineer());
   rp->resolveButton()->click();
   CHECK(rp->busy());  // the solve runs off the GUI thread
   REQUIRE(done.wait(30000));
@@ -407,14 +417,15 @@ TEST_CASE("review re-solve with another method appends a new result and keeps th
   const auto& added = after->back();
   CHECK(added.id == id);
   CHECK(added.method == "direct");
-  CHECK(added.created_by == "Eva Engineer");
+  CHECK(added.created_by == "E. Engineer (engineer)");
   CHECK(added.derived_from.has_value());
   auto o = session::BaseDetectionOptionsOf(added);
   REQUIRE(o.ok());
   CHECK(o->hole_sigma_mm == 0.02);
   auto audit = Reader(path)->AuditLog();
   REQUIRE(audit.ok());
-  CHECK(audit->back().who == "Eva Engineer");
+  CHECK(audit->back().who == "E. Engineer (engineer)");
+  CHECK(rp->engineerEdit()->text() == QStringLiteral("E. Engineer (engineer)"));
   // Shown next to the old ones: one column per base-detection result.
   int base_results = 0;
   for (const auto& r : *after) base_results += r.step == Step::kBaseDetection;

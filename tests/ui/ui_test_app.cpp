@@ -1,9 +1,15 @@
 #include "tests/ui/ui_test_app.h"
 
+#include "core/auth/user_store.h"
 #include "ui/vtk_gl_widget.h"
 
 #include <QElapsedTimer>
 #include <QStandardPaths>
+#include <QTemporaryDir>
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
 
 namespace drillcal::ui::test {
 
@@ -24,6 +30,51 @@ QApplication& App() {
     return new QApplication(argc, argv);
   }();
   return *app;
+}
+
+QString TestUsersFile() {
+  static const QString path = [] {
+    static QTemporaryDir dir;  // removed when the process ends
+    const QString file = dir.filePath(QStringLiteral("users.json"));
+    auth::UserStore store(file.toStdString());
+    const auth::Credentials admin{kAdministrator, kAdministratorPassword};
+    Status s = store.AddFirstAdministrator(admin.name, admin.password);
+    if (s) s = store.AddUser(admin, kEngineer, auth::Role::kEngineer, kEngineerPassword);
+    if (s) s = store.AddUser(admin, kOperator, auth::Role::kOperator, kOperatorPassword);
+    if (!dir.isValid() || !s) {
+      std::fprintf(stderr, "no test user store: %s\n",
+                   s ? "no temporary folder" : s.error().message.c_str());
+      std::abort();
+    }
+    return file;
+  }();
+  SetUsersFile(path);
+  return path;
+}
+
+SignInHandler SignInAs(const QString& name, const QString& password, const QString& reason,
+                       int* asked) {
+  TestUsersFile();
+  return [=](const SignInRequest&) -> std::optional<SignInAnswer> {
+    if (asked) ++*asked;
+    return SignInAnswer{name, password, reason};
+  };
+}
+
+SignInHandler SignInOnce(const QString& name, const QString& password, const QString& reason,
+                         QString* refusal) {
+  TestUsersFile();
+  refusal->clear();
+  auto asked = std::make_shared<int>(0);
+  return [=](const SignInRequest& r) -> std::optional<SignInAnswer> {
+    if ((*asked)++ == 0) return SignInAnswer{name, password, reason};
+    *refusal = r.refusal;
+    return std::nullopt;
+  };
+}
+
+SignInHandler SignInAsEngineer(const QString& reason) {
+  return SignInAs(kEngineer, kEngineerPassword, reason);
 }
 
 void Pump(int ms) {

@@ -261,11 +261,8 @@ TEST_CASE_METHOD(StrictWizardWindow,
   INFO("two-hole verdict " << VerdictName(v));
   REQUIRE(v != Verdict::kGreen);
   REQUIRE(base->overrideButton()->isVisible());
-  wizard.setOverrideHandler([](StepPage&, QString* engineer, QString* reason) {
-    *engineer = QStringLiteral("E. Ngineer");
-    *reason = QStringLiteral("two-hole uncertainty acceptable for this panel");
-    return true;
-  });
+  wizard.setOverrideHandler(
+      test::SignInAsEngineer(QStringLiteral("two-hole uncertainty acceptable for this panel")));
   QTest::mouseClick(base->overrideButton(), Qt::LeftButton);
   CHECK(base->overridden());
   CHECK(window.nextEnabled());

@@ -232,24 +232,28 @@ TEST_CASE_METHOD(WizardWindow,
   REQUIRE(WaitUntil([&] { return base->headCheckOverrideButton()->isVisible(); }, 10000));
   CHECK(CountMeasurements(path, session::Step::kBaseDetection) == 0);  // nothing moved or measured
 
-  // Without a reason: no override.
-  std::vector<QString> answers = {QStringLiteral("E. Engineer"), QStringLiteral("  ")};
-  base->setReasonAsker([&](const QString&, const QString&) -> std::optional<QString> {
-    if (answers.empty()) return std::nullopt;
-    QString a = answers.front();
-    answers.erase(answers.begin());
-    return a;
-  });
+  // Without a reason: no override (the sign-in asks again until it gives up).
+  wizard.setOverrideHandler(test::SignInAsEngineer(QStringLiteral("  ")));
   base->headCheckOverrideButton()->click();
   CHECK(base->headCheckOverrideButton()->isVisible());
   CHECK_FALSE(MeasureBase(window, wizard, BaseChoice::kThreeHole));
-  // With the engineer's name and a reason: step 4 runs and the override is in the audit log.
-  answers = {QStringLiteral("E. Engineer"), QStringLiteral("plate re-clamped, rotation checked")};
+  // An operator may not override it.
+  wizard.setOverrideHandler(test::SignInAs(test::kOperator, test::kOperatorPassword,
+                                           QStringLiteral("plate re-clamped, rotation checked")));
+  REQUIRE(WaitUntil([&] { return base->headCheckOverrideButton()->isVisible(); }, 10000));
+  base->headCheckOverrideButton()->click();
+  CHECK(base->headCheckOverrideButton()->isVisible());
+  // With an engineer's sign-in and a reason: step 4 runs and the override is in the audit log
+  // with the verified name and role.
+  wizard.setOverrideHandler(
+      test::SignInAsEngineer(QStringLiteral("plate re-clamped, rotation checked")));
   REQUIRE(WaitUntil([&] { return base->headCheckOverrideButton()->isVisible(); }, 10000));
   base->headCheckOverrideButton()->click();
   CHECK_FALSE(base->headCheckOverrideButton()->isVisible());
   REQUIRE(MeasureBase(window, wizard, BaseChoice::kThreeHole));
-  CHECK(CountAudit(path, "head-check gate overridden by E. Engineer: plate re-clamped") == 1);
+  CHECK(CountAudit(path,
+                   "head-check gate overridden by E. Engineer (engineer): plate re-clamped") == 1);
+  CHECK(CountAudit(path, "overridden by O. Perator") == 0);
 }
 
 TEST_CASE_METHOD(WizardWindow,

@@ -71,6 +71,7 @@ TEST_CASE("a session killed after step 2 is offered, resumed at step 3 and finis
   REQUIRE(window.startPage()->offersResume());
   wizard.controller().setAutoConfirm(true);
   wizard.setWriteHandler([](const robot_export::WritePreview&) { return true; });
+  wizard.setSignOffHandler(test::SignInAs(test::kOperator, test::kOperatorPassword, QString()));
   bool ready = false;
   QObject::connect(&wizard, &Wizard::sessionReady, [&] { ready = true; });
   QPushButton* resume = FindButton(window.startPage(), QStringLiteral("Resume session"));

@@ -29,6 +29,7 @@ namespace drillcal::ui::test {
 AppSettings TestSettings(const QTemporaryDir& dir) {
   AppSettings s;
   s.session_directory = dir.path();
+  s.users_file = TestUsersFile();
   return s;
 }
 
@@ -46,6 +47,8 @@ AppSettings WindowSettings(const QTemporaryDir& dir,
 
 WizardWindow::WizardWindow(const std::function<void(AppSettings&)>& adjust)
     : window(WindowSettings(dir, adjust)), wizard(window) {
+  // Robot writes are signed by the test operator (tests of the sign-off answer otherwise).
+  wizard.setSignOffHandler(SignInAs(kOperator, kOperatorPassword, QString()));
   window.resize(1600, 950);
   window.show();
 }

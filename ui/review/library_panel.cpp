@@ -1,5 +1,8 @@
 #include "ui/review/library_panel.h"
 
+#include "core/plant/library_session_file.h"
+#include "core/plant/plant_library.h"
+#include "core/session/schema.h"
 #include "core/session/session_store.h"
 #include "core/workflow/head_check.h"
 #include "ui/review/session_table_model.h"
@@ -37,6 +40,100 @@ QComboBox* MakeChoice(QWidget* parent, const QString& all) {
   return c;
 }
 
+// "db.plant:5432/drillcal" for the status line (never the user or a password).
+QString DatabaseLabel(const QString& uri) {
+  auto a = plant::ParseServerAddress(uri.trimmed().toStdString());
+  if (!a) return QObject::tr("(bad URI)");
+  return QString::fromStdString(a->Label() + "/" + a->dbname);
+}
+
+// The plant database's sessions matching `filter` (every session when `with_all`), each read
+// back into a session file of the cache folder (worker thread).
+LibraryListing ListPlantDatabase(const QString& key, const std::string& uri,
+                                 const std::string& cache_root,
+                                 const session::SessionFilter& filter, bool with_all) {
+  LibraryListing out;
+  out.dir = key;
+  out.with_all = with_all;
+  auto folder = plant::LibraryCacheFolder(cache_root, uri);
+  if (!folder) {
+    out.error =
+        QObject::tr("plant database: %1").arg(QString::fromStdString(folder.error().message));
+    return out;
+  }
+  out.folder = QString::fromStdString(*folder);
+  auto db = plant::ConnectReadOnly(uri);
+  if (!db) {
+    const QString why = QString::fromStdString(db.error().message);
+    out.error = plant::IsUnreachable(db.error())
+                    ? QObject::tr("plant database unreachable: %1").arg(why)
+                    : QObject::tr("plant database: %1").arg(why);
+    return out;
+  }
+  std::map<std::string, session::SessionListing> fetched;  // by uuid: all and shown share files
+  auto to_listings = [&](const std::vector<plant::LibrarySession>& sessions) {
+    std::vector<session::SessionListing> rows;
+    for (const plant::LibrarySession& l : sessions) {
+      if (auto it = fetched.find(l.uuid); it != fetched.end()) {
+        rows.push_back(it->second);
+        continue;
+      }
+      session::SessionListing x;
+      auto f = plant::FetchSessionFile(**db, l.uuid, *folder);
+      x.path = f ? f->path : *folder + "/" + l.uuid + session::kSessionExtension;
+      x.readable = f.ok();
+      if (!f) x.error = f.error().message;
+      x.uuid = l.uuid;
+      x.created_utc = l.started_utc;
+      x.cell = l.cell;
+      x.workpiece = l.workpiece;
+      x.operator_name = l.operator_name;
+      x.software_version = l.software_version;
+      x.schema_version = session::kSchemaVersion;
+      x.measurements = l.measurements;
+      x.results = l.results;
+      x.verdict = l.verdict;
+      x.resume.complete = l.complete;
+      x.resume.message = l.status;
+      if (f) {
+        QString note =
+            QObject::tr(
+                "From the plant database (read-only copy), published by %1 from "
+                "%2, revision %3.")
+                .arg(QString::fromStdString(l.source_host), QString::fromStdString(l.source_path))
+                .arg(l.revision);
+        if (f->images_missing > 0)
+          note += QObject::tr(" Its %1 images were not published: the image views are empty.")
+                      .arg(f->images_missing);
+        out.notes[QString::fromStdString(f->path)] = note;
+      }
+      fetched[l.uuid] = x;
+      rows.push_back(std::move(x));
+    }
+    workflow::AnnotateHeadChecks(*folder, &rows);
+    return rows;
+  };
+  auto fail = [&](const Error& e) {
+    out.error =
+        plant::IsUnreachable(e)
+            ? QObject::tr("plant database unreachable: %1").arg(QString::fromStdString(e.message))
+            : QObject::tr("plant database: %1").arg(QString::fromStdString(e.message));
+    return out;
+  };
+  if (with_all) {
+    auto all = plant::ListLibrary(**db);
+    if (!all) return fail(all.error());
+    out.all = to_listings(*all);
+    std::vector<std::string> keep;
+    for (const auto& l : *all) keep.push_back(l.uuid);
+    plant::PruneSessionCache(*folder, keep);
+  }
+  auto shown = plant::ListLibrary(**db, filter);
+  if (!shown) return fail(shown.error());
+  out.shown = to_listings(*shown);
+  return out;
+}
+
 }  // namespace
 
 LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
@@ -67,6 +164,14 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
   to_->setDisplayFormat(QStringLiteral("yyyy-MM-dd"));
   clear_ = new QPushButton(tr("Cl&ear filters"), this);
 
+  source_ = new QComboBox(this);
+  source_->setObjectName(QStringLiteral("LibrarySource"));
+  source_->addItem(tr("Folder"), static_cast<int>(LibrarySource::kFolder));
+  source_->addItem(tr("Plant database"), static_cast<int>(LibrarySource::kPlantDatabase));
+  source_->setToolTip(
+      tr("Folder: the session files of one folder. Plant database: every cell's sessions in the "
+         "plant library (Settings > Plant library), read-only."));
+
   auto* filters = new QGridLayout;
   auto label = [&](const QString& text, QWidget* buddy) {
     auto* l = new QLabel(text, this);
@@ -76,7 +181,11 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
   // Three rows, so the panel fits beside the step list in a 1280 px window (two rows made the
   // review scroll sideways there): search; cell, workpiece, operator; verdict, dates, clear.
   filters->addWidget(label(tr("&Search:"), search_), 0, 0);
-  filters->addWidget(search_, 0, 1, 1, 5);
+  filters->addWidget(search_, 0, 1, 1, 3);
+  // The source beside the search (on the button row it pushed the buttons out of a 1280 px
+  // window): the folder of the Folder... button, or the plant database.
+  filters->addWidget(label(tr("So&urce:"), source_), 0, 4);
+  filters->addWidget(source_, 0, 5);
   filters->addWidget(label(tr("Ce&ll:"), cell_), 1, 0);
   filters->addWidget(cell_, 1, 1);
   filters->addWidget(label(tr("&Workpiece:"), workpiece_), 1, 2);
@@ -145,7 +254,9 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
   setTabOrder(from_, to_on_);
   setTabOrder(to_on_, to_);
   setTabOrder(to_, clear_);
-  setTabOrder(clear_, table_);
+  // The source after the filters (it changes what the filters select from), then the table.
+  setTabOrder(clear_, source_);
+  setTabOrder(source_, table_);
   setTabOrder(table_, folder_);
   setTabOrder(folder_, refresh_);
   setTabOrder(refresh_, open_);
@@ -174,6 +285,7 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
       if (from_on_->isChecked() || to_on_->isChecked()) applyFilters();
     });
   }
+  connect(source_, &QComboBox::currentIndexChanged, this, [this] { setSource(source()); });
   connect(clear_, &QPushButton::clicked, this, &LibraryPanel::clearFilters);
   connect(refresh_, &QPushButton::clicked, this, &LibraryPanel::refresh);
   connect(folder_, &QPushButton::clicked, this, [this] {
@@ -205,8 +317,55 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
   updateButtons();
 }
 
+LibrarySource LibraryPanel::source() const {
+  return static_cast<LibrarySource>(source_->currentData().toInt());
+}
+
+QString LibraryPanel::sourceKey() const {
+  return source() == LibrarySource::kPlantDatabase ? QStringLiteral("plant:") + plant_uri_ : dir_;
+}
+
+void LibraryPanel::setSource(LibrarySource source) {
+  const int i = source_->findData(static_cast<int>(source));
+  if (source_->currentIndex() != i) {
+    source_->setCurrentIndex(i);  // comes back here through currentIndexChanged
+    return;
+  }
+  folder_->setEnabled(source == LibrarySource::kFolder);
+  all_.clear();
+  model_->setListing({});
+  listed_folder_.clear();
+  if (source == LibrarySource::kFolder) {
+    error_.clear();
+    if (dir_.isEmpty()) {
+      updateButtons();
+      emit listingChanged();
+    } else {
+      setDirectory(dir_);
+    }
+    return;
+  }
+  requestListing(true);
+}
+
+void LibraryPanel::setPlantDatabase(const QString& uri, const QString& cache_root) {
+  const bool changed = uri.trimmed() != plant_uri_ || cache_root != cache_root_;
+  plant_uri_ = uri.trimmed();
+  cache_root_ = cache_root;
+  if (changed && source() == LibrarySource::kPlantDatabase) setSource(source());
+}
+
+QString LibraryPanel::plantNote(const QString& path) const {
+  const auto it = plant_notes_.find(path);
+  return it == plant_notes_.end() ? QString() : it->second;
+}
+
 bool LibraryPanel::setDirectory(const QString& dir) {
   dir_ = dir;
+  if (source() == LibrarySource::kPlantDatabase) {
+    requestListing(true);  // a visit refreshes what is shown: the database
+    return true;
+  }
   if (!QFileInfo(dir).isDir()) {
     all_.clear();
     model_->setListing({});
@@ -223,6 +382,14 @@ bool LibraryPanel::isListing() const { return debounce_.isActive() || running_ |
 
 void LibraryPanel::requestListing(bool with_all) {
   debounce_.stop();
+  if (source() == LibrarySource::kPlantDatabase && plant_uri_.isEmpty() && !running_) {
+    all_.clear();
+    model_->setListing({});
+    error_ = tr("No plant database set: enter its URI in Settings > Plant library.");
+    updateButtons();
+    emit listingChanged();
+    return;
+  }
   pending_all_ = pending_all_ || with_all;
   if (running_) {
     pending_ = true;  // started again when the running one ends
@@ -237,11 +404,21 @@ void LibraryPanel::startListing() {
   pending_all_ = false;
   const QString dir = dir_;
   const session::SessionFilter filter = currentFilter();
-  status_->setText(tr("Reading %1 ...").arg(dir));
   running_ = true;
+  if (source() == LibrarySource::kPlantDatabase) {
+    status_->setText(tr("Reading the plant database %1 ...").arg(DatabaseLabel(plant_uri_)));
+    const QString key = sourceKey();
+    const std::string uri = plant_uri_.toStdString(), root = cache_root_.toStdString();
+    watcher_.setFuture(QtConcurrent::run([key, uri, root, filter, with_all]() {
+      return ListPlantDatabase(key, uri, root, filter, with_all);
+    }));
+    return;
+  }
+  status_->setText(tr("Reading %1 ...").arg(dir));
   watcher_.setFuture(QtConcurrent::run([dir, filter, with_all]() {
     LibraryListing out;
     out.dir = dir;
+    out.folder = dir;
     out.with_all = with_all;
     if (with_all) {
       auto all = session::ListSessions(dir.toStdString());
@@ -267,13 +444,17 @@ void LibraryPanel::startListing() {
 void LibraryPanel::listed() {
   running_ = false;  // (the future ends before this queued call: isRunning() is not enough)
   LibraryListing r = watcher_.result();
-  if (r.dir == dir_) {
+  if (r.dir == sourceKey()) {
     const QStringList keep = selectedPaths();
     error_ = r.error;
+    listed_folder_ = r.error.isEmpty() ? r.folder : QString();
     if (r.with_all) {
       all_ = std::move(r.all);
       fillChoices();
+      plant_notes_.clear();
     }
+    if (!r.error.isEmpty()) all_.clear();
+    for (auto& [path, note] : r.notes) plant_notes_[path] = note;
     model_->setListing(std::move(r.shown));
     table_->resizeColumnsToContents();
     for (int c = 0; c < SessionTableModel::kRemark; ++c)
@@ -292,7 +473,10 @@ void LibraryPanel::listed() {
 }
 
 void LibraryPanel::refresh() {
-  if (!dir_.isEmpty()) setDirectory(dir_);
+  if (source() == LibrarySource::kPlantDatabase)
+    requestListing(true);
+  else if (!dir_.isEmpty())
+    setDirectory(dir_);
 }
 
 void LibraryPanel::fillChoices() {
@@ -329,7 +513,7 @@ session::SessionFilter LibraryPanel::currentFilter() const {
 }
 
 void LibraryPanel::applyFilters() {
-  if (!dir_.isEmpty()) debounce_.start();
+  if (!dir_.isEmpty() || source() == LibrarySource::kPlantDatabase) debounce_.start();
 }
 
 void LibraryPanel::clearFilters() {
@@ -342,7 +526,7 @@ void LibraryPanel::clearFilters() {
   to_on_->setChecked(false);
   verdict_->setCurrentIndex(0);
   filling_ = false;
-  if (!dir_.isEmpty()) requestListing(false);
+  if (!dir_.isEmpty() || source() == LibrarySource::kPlantDatabase) requestListing(false);
 }
 
 QStringList LibraryPanel::visiblePaths() const {
@@ -396,6 +580,15 @@ void LibraryPanel::updateButtons() {
   trend_->setEnabled(sel.size() >= 1);
   if (!error_.isEmpty()) {
     status_->setText(error_);
+  } else if (source() == LibrarySource::kPlantDatabase) {
+    int damaged = 0;
+    for (const auto& l : model_->listings()) damaged += !l.readable;
+    QString text = tr("%1 of %2 sessions in the plant database %3 (read-only)")
+                       .arg(proxy_->rowCount())
+                       .arg(all_.size())
+                       .arg(DatabaseLabel(plant_uri_));
+    if (damaged > 0) text += tr(" (%1 cannot be read)").arg(damaged);
+    status_->setText(text);
   } else if (dir_.isEmpty()) {
     status_->setText(tr("No session folder chosen."));
   } else {

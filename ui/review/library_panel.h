@@ -8,6 +8,8 @@
 #include <QTimer>
 #include <QWidget>
 
+#include <map>
+
 class QCheckBox;
 class QComboBox;
 class QDateEdit;
@@ -23,15 +25,25 @@ class SessionTableModel;
 
 // What one listing of the folder on the worker thread produced.
 struct LibraryListing {
-  QString dir;                                      // the folder listed
+  QString dir;                                      // the folder listed (or the database's key)
   bool with_all = false;                            // `all` was listed too (unfiltered)
   std::vector<session::SessionListing> all, shown;  // unfiltered; matching the filter
   QString error;                                    // why the folder could not be listed
+  QString folder;  // where the listed files are (the folder, or the database's cache folder)
+  std::map<QString, QString> notes;  // the database's sessions: cache file -> what to say about it
 };
+
+// Where the library lists from.
+enum class LibrarySource { kFolder, kPlantDatabase };
 
 // The session library: every session file of a folder in a table (core ListSessions), with
 // filters for cell, workpiece, operator, verdict and date range (core SessionFilter) and a text
-// search over all columns. Damaged or foreign files are listed with their reason.
+// search over all columns. Damaged or foreign files are listed with their reason. Beside the
+// folder, the source chooser offers the plant database (docs/PLANT_LIBRARY.md): the same filters
+// then select among every cell's sessions in the library (core plant::ListLibrary), and each
+// listed session is read back into a read-only session file of a cache folder
+// (plant::FetchSessionFile), so opening, compare and trend read it as they read a folder's files.
+// The review's connection is read-only.
 class LibraryPanel : public QWidget {
   Q_OBJECT
  public:
@@ -44,6 +56,18 @@ class LibraryPanel : public QWidget {
   // True while a listing is pending or runs (filter changes are collected for 150 ms first).
   bool isListing() const;
   QString directory() const { return dir_; }
+  // The plant database the source chooser offers (a libpq URI; empty: none set) and the folder
+  // under which its sessions are cached; lists again when the database is the source.
+  void setPlantDatabase(const QString& uri, const QString& cache_root);
+  QString plantDatabase() const { return plant_uri_; }
+  // Lists from the folder or the plant database (again: refreshes).
+  void setSource(LibrarySource source);
+  LibrarySource source() const;
+  // The folder that holds the listed session files: the folder, or the database's cache folder.
+  QString listedFolder() const { return listed_folder_; }
+  // For a session file of the database's cache: what the view should say about it ("from the
+  // plant database ...; its images were not published"); empty for a folder's file.
+  QString plantNote(const QString& path) const;
 
   // Paths of the rows shown now (after filters and search), top to bottom.
   QStringList visiblePaths() const;
@@ -61,6 +85,7 @@ class LibraryPanel : public QWidget {
   QString statusText() const;
 
   // Filter widgets, for keyboard focus and tests.
+  QComboBox* sourceCombo() const { return source_; }
   QLineEdit* searchEdit() const { return search_; }
   QComboBox* cellCombo() const { return cell_; }
   QComboBox* workpieceCombo() const { return workpiece_; }
@@ -95,8 +120,12 @@ class LibraryPanel : public QWidget {
   void listed();
   void fillChoices();
   void updateButtons();
+  QString sourceKey() const;
 
   QString dir_;
+  QString plant_uri_, cache_root_, listed_folder_;
+  std::map<QString, QString> plant_notes_;  // cache file -> its note
+  QComboBox* source_ = nullptr;
   std::vector<session::SessionListing> all_;
   SessionTableModel* model_ = nullptr;
   QSortFilterProxyModel* proxy_ = nullptr;

@@ -5,6 +5,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -50,7 +51,8 @@ ResolvePanel::ResolvePanel(QWidget* parent) : QWidget(parent) {
   holes_layout_ = new QGridLayout(holes_box_);
   holes_layout_->setContentsMargins(0, 0, 0, 0);
   engineer_ = new QLineEdit(box);
-  engineer_->setPlaceholderText(tr("required: recorded in the audit log"));
+  engineer_->setReadOnly(true);
+  engineer_->setPlaceholderText(tr("signed in when you re-solve (audit log)"));
   run_ = new QPushButton(tr("&Re-solve"), box);
   message_ = new QLabel(box);
   message_->setWordWrap(true);
@@ -85,8 +87,6 @@ ResolvePanel::ResolvePanel(QWidget* parent) : QWidget(parent) {
   connect(method_, &QComboBox::currentIndexChanged, this, &ResolvePanel::updateEnabled);
   connect(robust_, &QCheckBox::toggled, this, &ResolvePanel::updateEnabled);
   connect(sigma_, &QDoubleSpinBox::valueChanged, this, &ResolvePanel::updateEnabled);
-  connect(engineer_, &QLineEdit::textChanged, this, &ResolvePanel::updateEnabled);
-  connect(engineer_, &QLineEdit::returnPressed, this, &ResolvePanel::start);
   connect(run_, &QPushButton::clicked, this, &ResolvePanel::start);
   connect(&watcher_, &QFutureWatcher<ResolveJobResult>::finished, this, &ResolvePanel::finished);
   setSession(QString());
@@ -193,21 +193,31 @@ void ResolvePanel::updateEnabled() {
   loss_->setEnabled(have && lsq && robust_->isChecked() && !busy());
   loss_scale_->setEnabled(loss_->isEnabled());
   program_->setEnabled(have && !program_holes_.empty() && sigma_->value() > 0 && !busy());
-  run_->setEnabled(have && !busy() && inherit_error_.isEmpty() &&
-                   !engineer_->text().trimmed().isEmpty());
-  run_->setToolTip(!inherit_error_.isEmpty() ? inherit_error_
-                   : engineer_->text().trimmed().isEmpty()
-                       ? tr("Enter your name first: the re-solve is recorded in the audit log.")
-                       : QString());
+  run_->setEnabled(have && !busy() && inherit_error_.isEmpty());
+  run_->setToolTip(!inherit_error_.isEmpty()
+                       ? inherit_error_
+                       : tr("Asks for an engineer's sign-in: the re-solve is recorded in the audit "
+                            "log with the name and role."));
 }
 
 void ResolvePanel::start() {
   if (path_.isEmpty() || busy()) return;
-  if (engineer_->text().trimmed().isEmpty()) {
-    message_->setText(tr("Enter your name first: the re-solve is recorded in the audit log."));
-    engineer_->setFocus();
+  SignInRequest sign;
+  sign.action = auth::Action::kResolve;
+  sign.title = tr("Re-solve (engineer)");
+  sign.text = tr("Re-solve the base detection of %1 with %2; the new result is stored in the "
+                 "session.")
+                  .arg(QFileInfo(path_).fileName().toHtmlEscaped(), method_->currentText());
+  QString refusal;
+  const std::optional<SignedIn> s = AskSignIn(this, sign, sign_in_handler_, &refusal);
+  if (!s) {
+    engineer_->clear();
+    message_->setText(refusal.isEmpty() ? tr("Not re-solved: it needs an engineer's sign-in.")
+                                        : tr("Not re-solved: %1").arg(refusal));
     return;
   }
+  // The verified user and role, never typed text.
+  engineer_->setText(QString::fromStdString(auth::AuditName(s->user)));
   const session::ResolveRequest req = request();
   const std::string path = path_.toStdString();
   message_->setText(tr("Re-solving..."));

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/session/session_resolve.h"
+#include "ui/auth/sign_in.h"
 
 #include <QFutureWatcher>
 #include <QString>
@@ -27,8 +28,9 @@ struct ResolveJobResult {
 
 // Re-solve of a stored base detection with other options (core ResolveBaseDetection, run off the
 // GUI thread): method, hole sigma, robust loss, which datum holes are check holes and whether the
-// program holes' errors are predicted. The engineer's name goes into the audit record. The new
-// result is appended to the session; the old ones stay.
+// program holes' errors are predicted. Each re-solve asks for an engineer's sign-in
+// (docs/ROLES.md); the verified name and role go into the audit record. The new result is appended
+// to the session; the old ones stay.
 class ResolvePanel : public QWidget {
   Q_OBJECT
  public:
@@ -51,13 +53,17 @@ class ResolvePanel : public QWidget {
   QCheckBox* robustCheck() const { return robust_; }
   QDoubleSpinBox* lossScaleSpin() const { return loss_scale_; }
   QCheckBox* programCheck() const { return program_; }
+  // The engineer who signed in for the last re-solve (read-only; empty before).
   QLineEdit* engineerEdit() const { return engineer_; }
+  // Answers the sign-in instead of the login dialog (tests).
+  void setSignInHandler(SignInHandler handler) { sign_in_handler_ = std::move(handler); }
   QPushButton* resolveButton() const { return run_; }
   // The check-box of hole `id` ("check hole"), nullptr when the session has no such hole.
   QCheckBox* checkHoleBox(const QString& id) const;
 
  public slots:
-  // Runs the re-solve (off the GUI thread); ignored while one runs or without an engineer name.
+  // Asks for an engineer's sign-in, then runs the re-solve (off the GUI thread); ignored while one
+  // runs; nothing is re-solved without a verified engineer or administrator.
   void start();
 
  signals:
@@ -84,6 +90,7 @@ class ResolvePanel : public QWidget {
   QGridLayout* holes_layout_ = nullptr;
   std::vector<QCheckBox*> hole_checks_;
   QLineEdit* engineer_ = nullptr;
+  SignInHandler sign_in_handler_;
   QPushButton* run_ = nullptr;
   QLabel* message_ = nullptr;
   QFutureWatcher<ResolveJobResult> watcher_;

@@ -7,6 +7,7 @@
 #include "ui/review/session_detail_view.h"
 #include "ui/review/trend_view.h"
 
+#include <QLabel>
 #include <QMessageBox>
 #include <QShortcut>
 #include <QTabWidget>
@@ -26,8 +27,14 @@ ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
   tabs_->addTab(trend_, tr("Trend (Ctrl+4)"));
   head_checks_ = new HeadCheckView(tabs_);
   tabs_->addTab(head_checks_, tr("Head checks (Ctrl+5)"));
+  plant_note_ = new QLabel(this);
+  plant_note_->setObjectName(QStringLiteral("PlantNote"));
+  plant_note_->setWordWrap(true);
+  plant_note_->setStyleSheet(QStringLiteral("background: #e8f0fe; padding: 4px;"));
+  plant_note_->hide();
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
+  layout->addWidget(plant_note_);
   layout->addWidget(tabs_);
 
   auto shortcut = [&](const QKeySequence& keys, auto slot) {
@@ -74,14 +81,31 @@ ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
 
 void ReviewPage::setLibraryDirectory(const QString& dir) { library_->setDirectory(dir); }
 
+void ReviewPage::setPlantDatabase(const QString& uri, const QString& cache_root) {
+  library_->setPlantDatabase(uri, cache_root);
+}
+
 void ReviewPage::refreshChoosers() {
   compare_->setSessions(library_->allSessions());
   trend_->setSessions(library_->allSessions());
-  head_checks_->setDirectory(library_->directory());
+  const QString folder = library_->listedFolder();
+  if (!folder.isEmpty() || library_->source() == LibrarySource::kFolder)
+    head_checks_->setDirectory(folder.isEmpty() ? library_->directory() : folder);
+}
+
+void ReviewPage::showPlantNote(const QStringList& paths) {
+  QStringList notes;
+  for (const QString& p : paths) {
+    const QString n = library_->plantNote(p);
+    if (!n.isEmpty() && !notes.contains(n)) notes << n;
+  }
+  plant_note_->setText(notes.join(QLatin1Char('\n')));
+  plant_note_->setVisible(!notes.isEmpty());
 }
 
 bool ReviewPage::openSession(const QString& path, QString* error) {
   if (!detail_->openSession(path, error)) return false;
+  showPlantNote({path});
   showTab(kDetailTab);
   emit sessionOpened(path);
   return true;
@@ -89,6 +113,7 @@ bool ReviewPage::openSession(const QString& path, QString* error) {
 
 bool ReviewPage::compareSessions(const QString& a, const QString& b, QString* error) {
   showTab(kCompareTab);
+  showPlantNote({a, b});
   return compare_->compare(a, b, error);
 }
 

@@ -3,6 +3,7 @@
 #include <QString>
 #include <QWidget>
 
+class QLabel;
 class QTabWidget;
 
 namespace drillcal::ui {
@@ -27,6 +28,12 @@ class ReviewPage : public QWidget {
   // Lists the sessions of `dir` in the library, off the GUI thread (call again to refresh); the
   // compare and trend choosers follow when the listing is in (LibraryPanel::listingChanged).
   void setLibraryDirectory(const QString& dir);
+  // The plant database the library's source chooser offers (Settings > Plant library; empty:
+  // none) and the folder under which its sessions are cached as read-only files.
+  void setPlantDatabase(const QString& uri, const QString& cache_root);
+  // The line above the tabs that says when the open or compared sessions come from the plant
+  // database (and whether their images were published); hidden for a folder's files.
+  QLabel* plantNoteLabel() const { return plant_note_; }
   // Shows that session's detail; false with `error` set when it cannot be read.
   bool openSession(const QString& path, QString* error);
   // Compares two sessions (shows the compare tab); false with `error` set when one cannot be read.
@@ -55,6 +62,7 @@ class ReviewPage : public QWidget {
  private:
   void refreshChoosers();
   void compareSelected();
+  void showPlantNote(const QStringList& paths);
 
   QTabWidget* tabs_ = nullptr;
   LibraryPanel* library_ = nullptr;
@@ -62,6 +70,7 @@ class ReviewPage : public QWidget {
   CompareView* compare_ = nullptr;
   TrendView* trend_ = nullptr;
   HeadCheckView* head_checks_ = nullptr;
+  QLabel* plant_note_ = nullptr;
 };
 
 }  // namespace drillcal::ui

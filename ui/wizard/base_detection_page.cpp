@@ -495,21 +495,27 @@ void BaseDetectionPage::showHeadCheckRefusal(const QString& reason) {
 }
 
 void BaseDetectionPage::requestHeadCheckOverride() {
-  const QString title = tr("Engineer override of the head check");
-  const std::optional<QString> engineer =
-      askText(title, tr("Engineer's name (written to the audit log):"));
-  if (!engineer) return;
-  const std::optional<QString> why =
-      askText(title, tr("Why may base detection run with this head? (written to the audit log)"));
-  if (!why) return;
-  if (engineer->trimmed().isEmpty() || why->trimmed().isEmpty()) {
-    showError(tr("No override: it needs the engineer's name and a reason."));
+  SignInRequest r;
+  r.action = auth::Action::kOverrideHeadCheck;
+  r.title = tr("Engineer override of the head check");
+  r.text = tr("The head check refused base detection: %1<p>Why may base detection run with this "
+              "head?")
+               .arg(head_override_->toolTip().toHtmlEscaped());
+  r.needs_reason = true;
+  QString refusal;
+  const std::optional<SignedIn> s =
+      sign_in_ ? sign_in_(r, &refusal) : AskSignIn(this, r, {}, &refusal);
+  if (!s) {
+    showError(refusal.isEmpty() ? tr("No override: it needs an engineer's sign-in and a reason.")
+                                : tr("No override: %1").arg(refusal));
     return;
   }
+  // The verified user and role, never typed text.
+  const QString who = QString::fromStdString(auth::AuditName(s->user));
   head_override_->setVisible(false);
-  emit headCheckOverrideRequested(engineer->trimmed(), why->trimmed());
+  emit headCheckOverrideRequested(who, s->reason);
   showNote(tr("Override by %1 recorded for this session: press Measure to run base detection.")
-               .arg(engineer->trimmed()));
+               .arg(who));
 }
 
 void BaseDetectionPage::requestEdit(HoleEdit::Kind kind) {

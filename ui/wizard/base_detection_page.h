@@ -4,6 +4,7 @@
 // side) or two-hole; while the datum holes are measured the camera view shows every image; then
 // each method's compensation frame with its residuals, inter-hole distance checks, uncertainty
 // and predicted error at the program's holes, and a 3D view of nominal vs measured holes.
+#include "ui/auth/sign_in.h"
 #include "ui/wizard/step_page.h"
 #include "ui/wizard/workflow_types.h"
 
@@ -49,12 +50,18 @@ class BaseDetectionPage : public StepPage {
   QPushButton* remeasureButton() const { return remeasure_; }
   QPushButton* excludeButton() const { return exclude_; }
   // Base detection was refused by a head check: the engineer's override button is offered (it asks
-  // for the engineer's name and a reason, both stored in the audit log when the step runs).
+  // for an engineer's sign-in and a reason; the verified name, role and the reason are stored in
+  // the audit log when the step runs).
   void showHeadCheckRefusal(const QString& reason);
   QPushButton* headCheckOverrideButton() const { return head_override_; }
   // Asks the technician why (title, prompt); nullopt when cancelled. Default: a text dialog.
   using ReasonAsker = std::function<std::optional<QString>(const QString&, const QString&)>;
   void setReasonAsker(ReasonAsker asker) { ask_reason_ = std::move(asker); }
+  // Asks for a verified sign-in (ui/auth/sign_in.h); nullopt when none, with the last refusal in
+  // `refusal`. Default: AskSignIn with the login dialog. The wizard sets its own.
+  using SignInAsker =
+      std::function<std::optional<SignedIn>(const SignInRequest& request, QString* refusal)>;
+  void setSignInAsker(SignInAsker asker) { sign_in_ = std::move(asker); }
   // Selects the row of hole `id` in the table (false when it is not there).
   bool selectHole(const QString& id);
   // The comparison shown for a re-solved run (empty for a measured one).
@@ -115,6 +122,7 @@ class BaseDetectionPage : public StepPage {
   QFutureWatcher<PlanPrediction>* plan_watcher_ = nullptr;
   bool plan_again_ = false;  // the inputs changed while a prediction ran
   ReasonAsker ask_reason_;
+  SignInAsker sign_in_;
   std::optional<BaseOutcome> outcome_;
   double last_laser_mm_ = 0;
 };

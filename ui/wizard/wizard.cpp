@@ -1,5 +1,7 @@
 #include "ui/wizard/wizard.h"
 
+#include "core/auth/roles.h"
+#include "core/common/format.h"
 #include "core/session/session_library.h"
 #include "ui/camera_view.h"
 #include "ui/device_status_bar.h"
@@ -14,12 +16,7 @@
 #include "ui/wizard/test_devices_dialog.h"
 #include "ui/wizard/workflow_controller.h"
 
-#include <QDialog>
-#include <QDialogButtonBox>
 #include <QFileInfo>
-#include <QFormLayout>
-#include <QLabel>
-#include <QLineEdit>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSpinBox>
@@ -32,43 +29,6 @@ namespace {
 // The screen of a step: the operator's step number (laser calibration and zero share screen 3).
 WizardStep ScreenOf(session::Step s) {
   return static_cast<WizardStep>(session::InfoOf(s).operator_step);
-}
-
-// The engineer's name and reason for accepting a verdict.
-bool OverrideDialog(QWidget* parent, const StepPage& page, QString* engineer, QString* reason) {
-  QDialog d(parent);
-  d.setObjectName(QStringLiteral("OverrideDialog"));
-  d.setWindowTitle(QObject::tr("Accept anyway (engineer)"));
-  auto* form = new QFormLayout(&d);
-  auto* text = new QLabel(
-      QObject::tr("The result of %1 is not green. Accepting it is recorded in the session's audit "
-                  "log with your name and reason.")
-          .arg(WizardStepTitle(page.step())),
-      &d);
-  text->setWordWrap(true);
-  form->addRow(text);
-  auto* name = new QLineEdit(&d);
-  name->setObjectName(QStringLiteral("OverrideEngineer"));
-  auto* why = new QLineEdit(&d);
-  why->setObjectName(QStringLiteral("OverrideReason"));
-  why->setMinimumWidth(420);
-  form->addRow(QObject::tr("Engineer:"), name);
-  form->addRow(QObject::tr("Reason:"), why);
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &d);
-  QPushButton* ok = buttons->button(QDialogButtonBox::Ok);
-  ok->setEnabled(false);
-  auto check = [=] {
-    ok->setEnabled(!name->text().trimmed().isEmpty() && !why->text().trimmed().isEmpty());
-  };
-  QObject::connect(name, &QLineEdit::textChanged, &d, check);
-  QObject::connect(why, &QLineEdit::textChanged, &d, check);
-  QObject::connect(buttons, &QDialogButtonBox::accepted, &d, &QDialog::accept);
-  QObject::connect(buttons, &QDialogButtonBox::rejected, &d, &QDialog::reject);
-  form->addRow(buttons);
-  if (d.exec() != QDialog::Accepted) return false;
-  *engineer = name->text().trimmed();
-  *reason = why->text().trimmed();
-  return true;
 }
 
 }  // namespace
@@ -103,9 +63,11 @@ Wizard::Wizard(MainWindow& window, QObject* parent) : QObject(parent), window_(w
   review_area->setWidgetResizable(true);
   review_area->setFrameShape(QFrame::NoFrame);
   window.setStepPage(WizardStep::kReview, review_area);
+  SetUsersFile(window.settings().users_file);
   installSessionPages();
   makeController();
   connect(&window, &MainWindow::settingsChanged, this, [this] {
+    SetUsersFile(window_.settings().users_file);  // sign-in follows the settings at once
     settings_changed_ = true;
     offerResumableSession();  // the session folder may have changed
   });
@@ -224,6 +186,9 @@ void Wizard::installSessionPages() {
           [this](const QString& engineer, const QString& reason) {
             controller_->overrideHeadCheck(engineer, reason);
           });
+  base_->setSignInAsker([this](const SignInRequest& r, QString* refusal) {
+    return AskSignIn(&window_, r, override_handler_, refusal);
+  });
   connect(export_, &ExportPage::writeRequested, this, &Wizard::writeToRobot);
   connect(export_, &ExportPage::saved, this, [this](const QString& file, const QString& format) {
     controller_->recordExportSaved(file, format, export_->sessionPath());
@@ -246,6 +211,25 @@ void Wizard::makeController() {
   controller_->setFrameSink(&router_);
   controller_->setDialogParent(&window_);
   if (write_handler_) controller_->setWriteHandler(write_handler_);
+  controller_->setSignOffHandler(
+      [this](const robot_export::WritePreview& p) -> std::optional<auth::SignedInUser> {
+        const XyzAbc& v = p.replacement;
+        SignInRequest r;
+        r.action = auth::Action::kSignRobotWrite;
+        r.title = tr("Sign the robot write");
+        r.text = tr("I sign the writing of BASE_DATA[%1] = {%2} (%3 verdict) to %4.")
+                     .arg(p.base_index)
+                     .arg(QString::fromStdString(
+                         Format("X %.3f, Y %.3f, Z %.3f mm, A %.4f, B %.4f, C %.4f deg", v.x, v.y,
+                                v.z, v.a, v.b, v.c)))
+                     .arg(QString::fromLatin1(VerdictName(p.verdict.verdict)),
+                          QString::fromStdString(p.target));
+        QString refusal;
+        auto s = AskSignIn(&window_, r, sign_off_handler_, &refusal);
+        if (!s && !refusal.isEmpty()) export_->showNote(tr("Not signed: %1").arg(refusal));
+        if (!s) return std::nullopt;
+        return s->user;
+      });
   WorkflowController* c = controller_.get();
   // Every handler looks up the CURRENT page: the pages are replaced for every session.
   connect(c, &WorkflowController::deviceStatusChanged, this,
@@ -499,10 +483,24 @@ void Wizard::updateRouting() {
 
 void Wizard::requestOverride(StepPage* p, session::Step step) {
   if (!p->acceptance()) return;
-  QString engineer, reason;
-  const bool ok = override_handler_ ? override_handler_(*p, &engineer, &reason)
-                                    : OverrideDialog(&window_, *p, &engineer, &reason);
-  if (!ok || engineer.isEmpty() || reason.isEmpty()) return;
+  const bool gate = step == session::Step::kExport && export_gate_refused_;
+  SignInRequest r;
+  r.action = gate ? auth::Action::kOverridePlausibilityGate : auth::Action::kAcceptResult;
+  r.title = tr("Accept anyway (engineer)");
+  r.text = tr("The result of %1 is %2, not green. Accepting it is recorded in the session's audit "
+              "log with your name, role and reason.")
+               .arg(WizardStepTitle(p->step()),
+                    QString::fromLatin1(VerdictName(p->acceptance()->verdict)));
+  r.needs_reason = true;
+  QString refusal;
+  const std::optional<SignedIn> s = AskSignIn(&window_, r, override_handler_, &refusal);
+  if (!s) {
+    if (!refusal.isEmpty()) p->showNote(tr("Not accepted: %1").arg(refusal));
+    return;
+  }
+  // The audit log names the verified user and role, never typed text.
+  const QString engineer = QString::fromStdString(auth::AuditName(s->user));
+  const QString reason = s->reason;
   controller_->recordOverride(step, engineer, reason, *p->acceptance());
   p->markOverridden(engineer, reason);
   window_.setStepMark(ScreenOf(step), MarkOf(p->acceptance()->verdict));

@@ -4,6 +4,7 @@
 // WorkflowController (sessions, steps, dialogs, live camera frames) and gates Next on each page's
 // verdict. Create it after the MainWindow and destroy it before (it joins the worker thread,
 // which pushes frames into the pages' camera views).
+#include "ui/auth/sign_in.h"
 #include "ui/frame_source.h"
 #include "ui/main_window.h"
 #include "ui/wizard/workflow_types.h"
@@ -65,10 +66,15 @@ class Wizard : public QObject {
   // page (returns its path, empty when none).
   QString offerResumableSession();
 
-  // Asks for the engineer's name and reason of an override; false when cancelled. Default: a
-  // dialog. Tests replace it.
-  using OverrideHandler = std::function<bool(StepPage& page, QString* engineer, QString* reason)>;
+  // Asks for an engineer's sign-in (name, password, reason) for an override: accepting a result
+  // that is not green, the plausibility gate, the head check (docs/ROLES.md). Each answer is
+  // verified against the users file of the settings; a refusal is shown with the next question.
+  // Default: LoginDialog. Tests replace it.
+  using OverrideHandler = SignInHandler;
   void setOverrideHandler(OverrideHandler handler) { override_handler_ = std::move(handler); }
+  // Asks for the electronic sign-off of a robot write (any user's name and password), after the
+  // write was confirmed and before anything is written. Default: LoginDialog. Tests replace it.
+  void setSignOffHandler(SignInHandler handler) { sign_off_handler_ = std::move(handler); }
   // The Test devices dialog (created on first use; nullptr before).
   class TestDevicesDialog* testDevicesDialog() const {
     return test_dialog_;
@@ -111,6 +117,7 @@ class Wizard : public QObject {
   ExportPage* export_ = nullptr;
   ReviewPage* review_ = nullptr;
   OverrideHandler override_handler_;
+  SignInHandler sign_off_handler_;
   WriteHandler write_handler_;
   class TestDevicesDialog* test_dialog_ = nullptr;
   std::optional<session::Step> running_;

@@ -5,6 +5,7 @@
 // on request and reports the results back as queued signals (copies). Motions and manual actions
 // the worker needs are asked in the GUI thread through the handlers below (dialogs by default);
 // nothing is started before the first request, so start-up stays fast.
+#include "core/auth/roles.h"
 #include "core/export/frame_writer.h"
 #include "ui/app_settings.h"
 #include "ui/device_status_bar.h"
@@ -48,6 +49,11 @@ class WorkflowController : public QObject {
   // Default: WriteConfirmDialog. Never answered automatically, not even on the virtual cell.
   using WriteHandler = std::function<bool(const robot_export::WritePreview& preview)>;
   void setWriteHandler(WriteHandler handler) { write_handler_ = std::move(handler); }
+  // After the confirmation, the electronic sign-off of the write (docs/ROLES.md): the verified
+  // user who signs it, nullopt refuses the write. Without a handler nothing is written.
+  using SignOffHandler =
+      std::function<std::optional<auth::SignedInUser>(const robot_export::WritePreview& preview)>;
+  void setSignOffHandler(SignOffHandler handler) { sign_off_handler_ = std::move(handler); }
   // Parent of the default dialogs.
   void setDialogParent(QWidget* parent) { dialog_parent_ = parent; }
 
@@ -157,6 +163,7 @@ class WorkflowController : public QObject {
   MotionAnswer askMotion(const MotionRequest& request);
   bool askOperator(const workflow::OperatorRequest& request);
   bool askWrite(const robot_export::WritePreview& preview);
+  std::optional<auth::SignedInUser> askSignOff(const robot_export::WritePreview& preview);
 
   AppSettings settings_;
   bool virtual_cell_ = true;
@@ -170,6 +177,7 @@ class WorkflowController : public QObject {
   MotionHandler motion_handler_;
   OperatorHandler operator_handler_;
   WriteHandler write_handler_;
+  SignOffHandler sign_off_handler_;
   QPointer<QWidget> dialog_parent_;
 };
 

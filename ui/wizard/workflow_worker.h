@@ -5,6 +5,7 @@
 // (core/workflow: CalibrationSession, SessionRunner, the writer); each job calls them and posts
 // the outcome to the controller. Device clients block by spinning a local event loop, so jobs are
 // queued and never run nested: a job posted while another one waits for a device runs after it.
+#include "core/auth/roles.h"
 #include "core/workflow/open_session.h"
 #include "core/workflow/step_attempt.h"
 #include "ui/app_settings.h"
@@ -71,6 +72,9 @@ class WorkflowWorker : public QObject {
   void ReturnToStepStart();
   // Reads each device once (connecting first) and reports what it got.
   void TestDevices();
+  // The sign-off of a robot write in the audit log (who, role, what is written where); false (and
+  // auditFailed) when it could not be recorded: then nothing is written.
+  bool RecordSignOff(const auth::SignedInUser& signer, const robot_export::WritePreview& preview);
   void RecordAudit(std::optional<session::Step> step, const QString& who, const QString& what,
                    const nlohmann::json& details);
   // An export saved to `file` from the session in `session_path`: audited with the session's

@@ -1,4 +1,5 @@
 // WorkflowWorker's session file (workflow::OpenSession): create, resume, audit entries, close.
+#include "core/common/format.h"
 #include "devices/cell/cell_devices.h"
 #include "drillcal/version.h"
 #include "ui/wizard/workflow_controller.h"
@@ -54,6 +55,34 @@ void WorkflowWorker::RecordAudit(std::optional<session::Step> step, const QStrin
     s = a ? Status(Ok{}) : Status(a.error());
   }
   if (!s) Emit(&WorkflowController::auditFailed, Text(s.error()));
+}
+
+bool WorkflowWorker::RecordSignOff(const auth::SignedInUser& signer,
+                                   const robot_export::WritePreview& preview) {
+  const XyzAbc& v = preview.replacement;
+  const std::string what =
+      "electronic sign-off by " + auth::AuditName(signer) + ": writing BASE_DATA[" +
+      std::to_string(preview.base_index) + "] = {" +
+      Format("X %.3f, Y %.3f, Z %.3f, A %.4f, B %.4f, C %.4f", v.x, v.y, v.z, v.a, v.b, v.c) +
+      "} to " + preview.target;
+  const nlohmann::json details = {{"signed_by", signer.name},
+                                  {"role", auth::RoleName(signer.role)},
+                                  {"target", preview.target},
+                                  {"base_index", preview.base_index},
+                                  {"base_name", preview.name},
+                                  {"value", v.ToArray()},
+                                  {"previous", preview.current.ToArray()},
+                                  {"verdict", VerdictName(preview.verdict.verdict)},
+                                  {"gate_overridden", preview.gate_overridden}};
+  Status s =
+      MakeError(ErrorCode::kRefused, "No session is open, so the sign-off was not recorded.");
+  if (session_) {
+    auto a =
+        session_->writer().Audit(auth::AuditName(signer), session::Step::kExport, what, details);
+    s = a ? Status(Ok{}) : Status(a.error());
+  }
+  if (!s) Emit(&WorkflowController::auditFailed, Text(s.error()));
+  return s.ok();
 }
 
 void WorkflowWorker::RecordExportSaved(const QString& file, const QString& format,

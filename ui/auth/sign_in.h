@@ -1,0 +1,57 @@
+#pragma once
+
+// Sign-in for the actions that need a role (docs/ROLES.md): the person types a name and a
+// password (and, where asked, a reason); core/auth's UserStore verifies them against the PC's
+// user store and says whether the role may do the action. The GUI only asks and shows; the name
+// recorded in an audit entry is the verified user's (auth::AuditName), never typed text.
+
+#include "core/auth/roles.h"
+
+#include <QString>
+
+#include <functional>
+#include <optional>
+
+class QWidget;
+
+namespace drillcal::ui {
+
+// What a sign-in asks for.
+struct SignInRequest {
+  auth::Action action = auth::Action::kSignRobotWrite;
+  QString title;              // the dialog's title ("Accept anyway (engineer)")
+  QString text;               // what is signed, in a sentence
+  bool needs_reason = false;  // a reason is asked and required too
+  QString refusal;            // why the previous attempt was refused (empty the first time)
+};
+
+// What the person typed.
+struct SignInAnswer {
+  QString name;
+  QString password;
+  QString reason;
+};
+
+// Asks once; nullopt when cancelled. The default is LoginDialog; tests answer instead.
+using SignInHandler = std::function<std::optional<SignInAnswer>(const SignInRequest& request)>;
+
+// A verified sign-in: who, and the reason given (empty when none was asked).
+struct SignedIn {
+  auth::SignedInUser user;
+  QString reason;
+};
+
+// The users file the GUI signs in against (the users_file setting; empty: the default,
+// ~/.config/drillcal/users.json). Set by the wizard from the settings, for every screen.
+void SetUsersFile(const QString& path);
+// The users file in use (never empty).
+QString UsersFile();
+
+// Asks (with `handler`, or the dialog when it is empty) until a user whose role may do
+// `request.action` signed in, or the person cancels (nullopt; `last_refusal`, when given, holds
+// the last refusal). Each refusal is shown with the next question: unknown user, wrong password,
+// locked for N s, role too low, no or a damaged users file. At most 10 questions per call.
+std::optional<SignedIn> AskSignIn(QWidget* parent, SignInRequest request,
+                                  const SignInHandler& handler, QString* last_refusal = nullptr);
+
+}  // namespace drillcal::ui
