@@ -60,7 +60,7 @@ int Run(int argc, char** argv) {
   int seeds = 20, repeats = 1;
   uint64_t first = 1000;
   std::string noise = "kr500";
-  double sag = 0.4, direction = 45, tolerance = 0.1;
+  double sag = 0.4, direction = 45, tolerance = 0.1, form = 0;
   bool check = false;
   CLI::App app{
       "Local compensation zones on the independent cell's bent 3 m part against one rigid frame",
@@ -72,13 +72,15 @@ int Run(int argc, char** argv) {
   app.add_option("--direction", direction, "bending direction from the surface normal, deg");
   app.add_option("--repeats", repeats, "captures per datum hole");
   app.add_option("--tolerance", tolerance, "program-hole tolerance, mm");
+  app.add_option("--form", form,
+                 "each zone's declared form (zones[].form_mm, +/- mm; 0: none declared)");
   app.add_flag("--check", check, "exit 1 unless the zones' worst hole beats the rigid frame's");
   if (auto code = ParseBenchArgs(app, argc, argv)) return *code;
   if (seeds < 1 || repeats < 1 || repeats > workflow::kMaxRepeatsPerHole || !(tolerance > 0) ||
-      !std::isfinite(sag) || !std::isfinite(direction)) {
+      !std::isfinite(sag) || !std::isfinite(direction) || !(form >= 0 && form <= 5)) {
     std::fprintf(stderr,
                  "bench_zones: --seeds >= 1, --repeats 1..%d, --tolerance > 0, finite --sag and "
-                 "--direction\n",
+                 "--direction, --form 0..5\n",
                  workflow::kMaxRepeatsPerHole);
     return 2;
   }
@@ -111,6 +113,7 @@ int Run(int argc, char** argv) {
     physcell::PhysicalCell cell(*pc);
     workflow::CellConfig cfg = workflow::CellConfigForScene(scene, cell.TaughtPlatePose());
     cfg.zones = LongPartZones();
+    for (auto& z : cfg.zones) z.form_mm = form;
     cfg.repeats_per_hole = repeats;
     auto run = RunLongPart(cell, cfg);
     if (!run) {
@@ -151,8 +154,8 @@ int Run(int argc, char** argv) {
   }
   std::printf(
       "bench_zones: %d seeds from %llu, %s noise, the 3 m part bent %.3g mm (direction %.3g deg "
-      "from the normal), %d capture(s) per hole; %d failed\n",
-      seeds, static_cast<unsigned long long>(first), noise.c_str(), sag, direction, repeats,
+      "from the normal), %d capture(s) per hole, zones' declared form +/-%.3g mm; %d failed\n",
+      seeds, static_cast<unsigned long long>(first), noise.c_str(), sag, direction, repeats, form,
       failed);
   std::printf("%-32s %6s %9s %9s %9s %9s %9s %9s %8s %8s %8s %9s\n", "frame", "holes", "max |e|",
               "max |e|", "rms |e|", "u worst", "r99 worst", "resid p", "all<=tol", "hole<=tol",

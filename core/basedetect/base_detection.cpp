@@ -370,12 +370,14 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
   for (const auto& p : parts)
     if (!p.field) sigma_frame_only += p.in;
   const Eigen::Matrix<double, 6, 6> cov_frame_only = jac * sigma_frame_only * jac.transpose();
+  const double form_var = options.target_form_sigma_mm * options.target_form_sigma_mm;
   double worst = -1, worst_trace = 0;
   for (size_t k = 0; k < options.targets_nominal.size(); ++k) {
     const Eigen::Vector3d& t = options.targets_nominal[k];
     Eigen::Matrix3d ct = at_target(t, cov_frame_only);
     for (const auto& p : parts)
       if (p.field) ct += part_at_target(t, p);
+    ct += form_var * Eigen::Matrix3d::Identity();  // the hole's own form, not through the frame
     TargetError te;
     te.p_nominal_mm = t;
     te.sigma_xyz_mm = ct.diagonal().cwiseMax(0).cwiseSqrt();
@@ -409,6 +411,15 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
       const double v = std::max(0.0, part_at_target(t, p).trace());
       line.sigma_norm_mm = std::sqrt(v);
       line.share = total > 0 ? v / total : 0;
+      s->budget.push_back(line);
+    }
+    if (form_var > 0) {
+      BudgetLine line;
+      line.input = "part form at the program hole (declared)";
+      line.source =
+          "program_hole_form_mm: " + std::to_string(options.target_form_sigma_mm) + " mm per axis";
+      line.sigma_norm_mm = std::sqrt(3 * form_var);
+      line.share = total > 0 ? 3 * form_var / total : 0;
       s->budget.push_back(line);
     }
     std::stable_sort(s->budget.begin(), s->budget.end(),

@@ -81,6 +81,10 @@ struct BaseDetectionOptions {
   std::optional<HoleCovariance> hole_covariance;
   std::vector<Eigen::Vector3d>
       targets_nominal;  // program holes (nominal, base mm) for error prediction
+  // The part's declared form at the program holes: how far a program hole may lie from the rigid
+  // body the frame fits to the datum holes (a bent skin inside a zone), 1 sigma per axis, mm; added
+  // to every program hole's covariance (0: a rigid part).
+  double target_form_sigma_mm = 0.0;
   double collinearity_warn =
       0.05;                      // warn when the 2nd/1st singular value of the fit holes is below
   double lever_arm_warn = 20.0;  // warn when |centroid| / rms spread of the fit holes is above

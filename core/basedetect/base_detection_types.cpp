@@ -98,6 +98,8 @@ Status BaseDetectionOptions::Validate() const {
     return bad("normal_sigma_deg must be zero or positive");
   if (!(std::isfinite(normal_dof) && normal_dof >= 0))
     return bad("normal_dof must be zero (a declared normal sigma) or positive");
+  if (!(std::isfinite(target_form_sigma_mm) && target_form_sigma_mm >= 0))
+    return bad("target_form_sigma_mm must be zero or a positive number of millimetres");
   if (!(std::isfinite(collinearity_warn) && collinearity_warn > 0 && collinearity_warn < 1))
     return bad("collinearity_warn must be in (0, 1)");
   if (!(std::isfinite(lever_arm_warn) && lever_arm_warn > 0))

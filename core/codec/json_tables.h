@@ -107,6 +107,7 @@ struct FieldsOf<BaseDetectionOptions> {
       Optional("hole_sigma_mm", &T::hole_sigma_mm),
       Optional("normal_sigma_deg", &T::normal_sigma_deg), Optional("normal_dof", &T::normal_dof),
       Optional("targets_nominal", &T::targets_nominal),
+      Optional("target_form_sigma_mm", &T::target_form_sigma_mm),
       Optional("collinearity_warn", &T::collinearity_warn),
       Optional("lever_arm_warn", &T::lever_arm_warn),
       Optional("hole_covariance", &T::hole_covariance));

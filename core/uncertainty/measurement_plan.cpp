@@ -55,6 +55,7 @@ Result<PlanPrediction> PredictPlan(const PlanInput& in, int repeats) {
   o.normal_sigma_deg = in.normal_sigma_deg;
   o.normal_dof = in.normal_dof;
   o.targets_nominal = in.program;
+  o.target_form_sigma_mm = in.program_form_sigma_mm;
   auto s = DetectBase(in.datum, measured, o);
   if (!s) return bad(s.error().message);
   if (s->target_errors.size() != in.program.size() || s->budget_target < 0)

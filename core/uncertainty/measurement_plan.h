@@ -44,6 +44,7 @@ struct PlanInput {
   double normal_sigma_deg = 0;  // two-hole: the measured normal's expected sigma and its dof
   double normal_dof = 0;
   double tolerance_mm = kDefaultProgramHoleToleranceMm;  // radial, at every program hole
+  double program_form_sigma_mm = 0;  // the part's form at the program holes, 1 sigma per axis
 };
 
 struct PlanPrediction {

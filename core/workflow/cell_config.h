@@ -113,6 +113,10 @@ struct CellConfig {
   // The nominal data's own error (docs/UNCERTAINTY.md, "The independent cell"). Position tolerance
   // of every datum hole on the part (+/-, taken as 2 sigma per axis), mm: a per-hole budget input.
   double datum_hole_tolerance_mm = 0.0;
+  // The part's form at the program holes (+/-, taken as 2 sigma per axis), mm: how far a program
+  // hole may lie from the rigid body fitted to the datum holes (a long skin's bend; with zones,
+  // each zone's `form_mm`). A per-program-hole budget input; 0 = a rigid part.
+  double program_hole_form_mm = 0.0;
   // The part's temperature above the 20 degC of its CAD data, K, and its linear expansion
   // coefficient, 1/K: the solver scales the nominal datum and program holes by 1 + alpha dT about
   // the nominal base's origin (ThermalScale). 0 = not declared, no scaling.

@@ -160,6 +160,10 @@ void CheckStructure(const CellConfig& c, Collector& p) {
     p.Add("datum_hole_tolerance_mm",
           "must be 0..5 mm (the drawing's position tolerance, +/-), is " +
               G(c.datum_hole_tolerance_mm));
+  if (!(c.program_hole_form_mm >= 0 && c.program_hole_form_mm <= 5))
+    p.Add("program_hole_form_mm",
+          "must be 0..5 mm (the part's form deviation from a rigid body, +/-), is " +
+              G(c.program_hole_form_mm));
   if (!(c.part_delta_t_k >= -40 && c.part_delta_t_k <= 60))
     p.Add("part_delta_t_k",
           "must be -40..60 K (the part's temperature minus 20 degC), is " + G(c.part_delta_t_k));

@@ -91,6 +91,7 @@ nlohmann::json CellConfigToJson(const CellConfig& c) {
   if (c.robot_repeatability_mm) out["robot_repeatability_mm"] = *c.robot_repeatability_mm;
   // The nominal data's tolerance and the part temperature likewise (0 = not declared).
   if (c.datum_hole_tolerance_mm != 0) out["datum_hole_tolerance_mm"] = c.datum_hole_tolerance_mm;
+  if (c.program_hole_form_mm != 0) out["program_hole_form_mm"] = c.program_hole_form_mm;
   if (c.robot_abs_orientation_deg != 0)
     out["robot_abs_orientation_deg"] = c.robot_abs_orientation_deg;
   if (c.robot_abs_gradient_mm_per_m != 0)
@@ -107,6 +108,7 @@ nlohmann::json CellConfigToJson(const CellConfig& c) {
                  {"program_holes", z.program_holes},
                  {"method", BaseMethodName(z.method)}};
       if (z.nominal_base) jz["nominal_base"] = codec::ToJson(*z.nominal_base);
+      if (z.form_mm != 0) jz["form_mm"] = z.form_mm;
       zones.push_back(jz);
     }
     out["zones"] = zones;
@@ -205,6 +207,8 @@ const KeySpec kKeys[] = {
      "how fast the robot's absolute position error changes, 1 sigma per component, mm per m"},
     {"datum_hole_tolerance_mm", Need::kOptional,
      "the datum holes' position tolerance on the part (+/-, 2 sigma), mm"},
+    {"program_hole_form_mm", Need::kOptional,
+     "the part's form at the program holes, off a rigid body (+/-, 2 sigma), mm"},
     {"part_delta_t_k", Need::kOptional, "the part's temperature above 20 degC, K"},
     {"part_alpha_per_k", Need::kOptional, "the part's linear expansion coefficient, 1/K"},
     {"zones", Need::kOptional,
@@ -217,6 +221,8 @@ const KeySpec kKeys[] = {
     {"zones[].method", Need::kOptional, "\"lsq\", \"direct\" or \"two-hole\": the zone's frame"},
     {"zones[].nominal_base", Need::kOptional,
      "the zone's programmed base {x, y, z, a, b, c} (robot base, mm/deg)", true},
+    {"zones[].form_mm", Need::kOptional,
+     "the part's form inside the zone, off a rigid body (+/-, 2 sigma), mm"},
     {"detector", Need::kOptional, "the hole detector's settings"},
     {"detector.min_radius_px", Need::kOptional, "smallest hole radius, px"},
     {"detector.max_radius_px", Need::kOptional, "largest hole radius, px"},
@@ -545,6 +551,7 @@ bool DecodeZone(Decoder& d, const json& j, const std::string& path, Compensation
     XyzAbc b;
     if (d.Pose(v, p, b)) z.nominal_base = b;
   });
+  f.Read("form_mm", [&](const json& v, const std::string& p) { d.Number(v, p, z.form_mm); });
   return f.ok() && d.count() == before;
 }
 
@@ -683,6 +690,7 @@ bool DecodeTop(Decoder& d, const json& j, CellConfig& c) {
     num("robot_abs_orientation_deg", c.robot_abs_orientation_deg);
     num("robot_abs_gradient_mm_per_m", c.robot_abs_gradient_mm_per_m);
     num("datum_hole_tolerance_mm", c.datum_hole_tolerance_mm);
+    num("program_hole_form_mm", c.program_hole_form_mm);
     num("part_delta_t_k", c.part_delta_t_k);
     num("part_alpha_per_k", c.part_alpha_per_k);
     f.Read("zones", [&](const json& v, const std::string& p) {

@@ -22,6 +22,9 @@ struct CompensationZone {
   BaseMethod method = BaseMethod::kLeastSquares;  // the frame exported for the zone
   // The zone's programmed base (robot base, mm/deg); empty: the workpiece's nominal_base.
   std::optional<XyzAbc> nominal_base;
+  // The part's form inside the zone (+/-, 2 sigma per axis), mm: how far its holes may lie from one
+  // rigid body (a bend the zone's frame cannot follow); 0: the cell's program_hole_form_mm.
+  double form_mm = 0.0;
 };
 
 }  // namespace drillcal::workflow

@@ -419,6 +419,7 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
     o.normal_sigma_deg = normal_sigma_deg;
     o.normal_dof = normal_dof;
     o.targets_nominal = program;
+    o.target_form_sigma_mm = cfg.program_hole_form_mm / 2;  // the drawing's +/- as 2 sigma
     if (m == BaseMethod::kLeastSquares) SetRobustLoss(cfg, budget, &o);
     r->options[m] = o;
     auto s = DetectBase(nominal, measured, o);
@@ -534,6 +535,7 @@ Result<PlanPrediction> PredictBasePlan(const CellConfig& cfg, const HeadCalibrat
   in.head = cal;
   in.robot = detail::DeclaredRobot(cfg);
   in.nominal = {cfg.datum_hole_tolerance_mm};
+  in.program_form_sigma_mm = cfg.program_hole_form_mm / 2;
   in.method = method;
   in.tolerance_mm = cfg.program_hole_tolerance_mm;
   if (method == BaseMethod::kTwoHole) {

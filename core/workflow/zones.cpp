@@ -101,6 +101,10 @@ std::vector<CellConfigProblem> CheckZones(const CellConfig& c) {
                 "' needs its nominal surface normal in datum_holes (the zone's normal is probed "
                 "there): give it one or put a hole with a normal first");
     }
+    if (!(z.form_mm >= 0 && z.form_mm <= 5))
+      add(at + ".form_mm",
+          "must be 0..5 mm (the part's form inside the zone off a rigid body, +/-), is " +
+              Format("%g", z.form_mm));
     // Program holes.
     if (z.program_holes.empty())
       add(at + ".program_holes",
@@ -169,6 +173,12 @@ Result<CellConfig> ZoneConfig(const CellConfig& c, std::size_t index) {
   CellConfig out = c;
   out.zones.clear();
   out.base_index = z.base_index;
+  // The zone's form: its program holes off the zone's rigid frame, and its datum holes too (with
+  // their drawing tolerance: independent, added in quadrature).
+  if (z.form_mm > 0) {
+    out.program_hole_form_mm = z.form_mm;
+    out.datum_hole_tolerance_mm = std::hypot(c.datum_hole_tolerance_mm, z.form_mm);
+  }
   if (z.nominal_base) out.nominal_base = *z.nominal_base;
   out.datum_holes.clear();
   for (const std::string& id : z.datum_hole_ids) out.datum_holes.push_back(*FindHole(c, id));

@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <limits>
+
 using namespace drillcal;
 using drillcal::testing::Measure;
 using drillcal::testing::RandomPanel;
@@ -126,4 +128,56 @@ TEST_CASE("Numeric covariance of the weighted fit equals the analytic sandwich f
   const double rel = (analytic - *s->covariance).norm() / analytic.norm();
   INFO("relative difference " << rel);
   CHECK(rel < 1e-5);
+}
+
+TEST_CASE("A declared part form widens every program hole's error as Monte Carlo does") {
+  // The truth: each program hole lies off the rigid part by its own form offset (sigma_f per axis,
+  // independent of the datum holes); the drill lands at C * nominal.
+  std::mt19937_64 rng(12);
+  const HoleList nominal = RandomPanel(rng, 5, Eigen::Vector3d(600, -2400, 1300), 700);
+  const Rigid3 truth = RigidFromXyzAbc({12, -5, -12, -0.3, -0.05, -0.01});
+  const std::vector<Eigen::Vector3d> targets = {nominal[0].p_mm + Eigen::Vector3d(300, 0, 0),
+                                                nominal[0].p_mm + Eigen::Vector3d(-500, 0, 400)};
+  const double sigma = 0.02, sigma_f = 0.03;
+  BaseDetectionOptions o;
+  o.hole_sigma_mm = sigma;
+  o.targets_nominal = targets;
+  BaseDetectionOptions rigid = o;
+  o.target_form_sigma_mm = sigma_f;
+  std::normal_distribution<double> g(0, 1);
+  std::vector<double> acc(targets.size(), 0.0);
+  const int trials = 3000;
+  std::vector<TargetError> pred, pred_rigid;
+  for (int i = 0; i < trials; ++i) {
+    auto r = DetectBase(nominal, Measure(nominal, truth, rng, sigma), o);
+    REQUIRE(r.ok());
+    for (size_t k = 0; k < targets.size(); ++k) {
+      const Eigen::Vector3d form(sigma_f * g(rng), sigma_f * g(rng), sigma_f * g(rng));
+      acc[k] += (r->actual_from_nominal * targets[k] - (truth * targets[k] + form)).squaredNorm();
+    }
+    if (i == 0) {
+      pred = r->target_errors;
+      auto rr = DetectBase(nominal, Measure(nominal, truth, rng, sigma), rigid);
+      REQUIRE(rr.ok());
+      pred_rigid = rr->target_errors;
+      // The budget names the form as an input of its own.
+      bool named = false;
+      for (const auto& line : r->budget)
+        named = named || line.input.find("part form") != std::string::npos;
+      CHECK(named);
+    }
+  }
+  REQUIRE(pred.size() == targets.size());
+  for (size_t k = 0; k < targets.size(); ++k) {
+    const double emp = std::sqrt(acc[k] / trials);
+    INFO("target " << k << " empirical " << emp << " predicted " << pred[k].sigma_norm_mm
+                   << " rigid " << pred_rigid[k].sigma_norm_mm);
+    CHECK(emp == Approx(pred[k].sigma_norm_mm).epsilon(0.08));
+    CHECK(pred[k].sigma_norm_mm * pred[k].sigma_norm_mm ==
+          Approx(pred_rigid[k].sigma_norm_mm * pred_rigid[k].sigma_norm_mm + 3 * sigma_f * sigma_f)
+              .epsilon(1e-3));  // (the rigid frame is of another draw: its Jacobian differs)
+  }
+  BaseDetectionOptions nan = o;
+  nan.target_form_sigma_mm = std::numeric_limits<double>::quiet_NaN();
+  CHECK(nan.Validate().error().message.find("target_form_sigma_mm") != std::string::npos);
 }

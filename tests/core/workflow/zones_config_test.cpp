@@ -249,3 +249,33 @@ TEST_CASE("a cell file's zone problem is reported with its line") {
   }
   CHECK(found);
 }
+
+TEST_CASE("a zone's declared form reaches its program holes' and datum holes' budget") {
+  CellConfig c = ZonedConfig();
+  c.datum_hole_tolerance_mm = 0.03;
+  c.zones[1].form_mm = 0.04;
+  // Read and written as the other keys; a form out of range is refused with its path.
+  json j = CellConfigToJson(c);
+  CHECK(j["zones"][1]["form_mm"] == 0.04);
+  CHECK_FALSE(j["zones"][0].contains("form_mm"));
+  auto back = CellConfigFromJson(j, CellConfigSource::kCellFile);
+  REQUIRE(back.ok());
+  CHECK(back->zones[1].form_mm == 0.04);
+  CellConfig bad = c;
+  bad.zones[2].form_mm = std::numeric_limits<double>::quiet_NaN();
+  CHECK(At(CheckCellConfig(bad), "zones[2].form_mm").find("must be 0..5 mm") != std::string::npos);
+  bad = c;
+  bad.program_hole_form_mm = -1;
+  CHECK(At(CheckCellConfig(bad), "program_hole_form_mm").find("must be 0..5 mm") !=
+        std::string::npos);
+  // The zone's configuration carries it: its program holes' form, its datum holes' tolerance with
+  // the drawing's (in quadrature); a zone without a declared form keeps the cell's values.
+  auto b = ZoneConfig(c, 1);
+  REQUIRE(b.ok());
+  CHECK(b->program_hole_form_mm == 0.04);
+  CHECK(b->datum_hole_tolerance_mm == Approx(0.05));
+  auto a = ZoneConfig(c, 0);
+  REQUIRE(a.ok());
+  CHECK(a->program_hole_form_mm == 0);
+  CHECK(a->datum_hole_tolerance_mm == 0.03);
+}
