@@ -193,8 +193,7 @@ std::vector<BenchSet> MakeBenchSets(int plates, uint64_t seed) {
   crisp.saturated = true;
   sets.push_back(MakeSet("crisp", "plate 300-360, holes -80..-40, clipped at 255 / 0, blur 0.3",
                          plates, rng, crisp, true, 20, 50));
-  sets.back().crb_applies = false;
-  sets.back().crb_note = "clipped pixels";
+  // The bound models the clipping (censored Gaussian pixels: docs/VISION.md, "Cramer-Rao bound").
   Conditions sharp;
   sharp.blur = 0.2;
   sets.push_back(MakeSet("blur0.2", "noise 2, blur 0.2 (edges sharper than a pixel), r 30-40 px",

@@ -2,10 +2,31 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 namespace drillcal {
+
+namespace {
+
+// Fisher information about the mean mu of one pixel (in units of 1 / var) when the value is
+// clipped: y = clamp(mu + e, lo, hi), e ~ N(0, var) (the censored, "Tobit" normal). With a = (lo -
+// mu) / s and b = (hi - mu) / s: the unclipped part gives Phi(b) - Phi(a) - (b phi(b) - a phi(a)),
+// the clipped ends phi(a)^2 / Phi(a) and phi(b)^2 / (1 - Phi(b)) (what the probability of being
+// clipped says about mu). 1 far from both limits, 0 deep in clipping.
+double CensoredInformation(double mu, double sd, double lo, double hi) {
+  const double a = (lo - mu) / sd, b = (hi - mu) / sd;
+  auto pdf = [](double z) { return std::exp(-0.5 * z * z) * 0.3989422804014327; };
+  auto lower = [](double z) { return 0.5 * std::erfc(-z * 0.7071067811865476); };  // Phi(z)
+  const double pa = pdf(a), pb = pdf(b), Pa = lower(a), Qb = lower(-b);
+  double f = (1.0 - Qb) - Pa - (b * pb - a * pa);
+  if (Pa > 1e-300) f += pa * pa / Pa;
+  if (Qb > 1e-300) f += pb * pb / Qb;
+  return std::clamp(f, 0.0, 1.0);
+}
+
+}  // namespace
 
 Result<Eigen::Matrix2d> HoleCentreCramerRaoBound(const RenderSpec& spec, int index) {
   if (Status st = spec.Validate(); !st) return st.error();
@@ -13,7 +34,7 @@ Result<Eigen::Matrix2d> HoleCentreCramerRaoBound(const RenderSpec& spec, int ind
     return MakeError(ErrorCode::kInvalidArgument,
                      "Cramer-Rao bound: hole index " + std::to_string(index) + " is out of range");
   }
-  const double var = spec.noise_sigma * spec.noise_sigma + 1.0 / 12.0;
+  const double var = spec.noise_sigma * spec.noise_sigma + 1.0 / 12.0, sd = std::sqrt(var);
   const RenderHole& h = spec.holes[index];
   const bool circle = h.a_px == h.b_px;
   const double reach = std::max(h.a_px, h.b_px) + 0.5 + 6.0 * spec.blur_sigma_px + 2.0;
@@ -67,7 +88,10 @@ Result<Eigen::Matrix2d> HoleCentreCramerRaoBound(const RenderSpec& spec, int ind
       for (int k = 0; k < G; ++k) j(k) = gain * contrast * d[k].at<double>(y, x);
       j(G) = gain * c;              // d/d hole grey
       j(G + 1) = gain * (1.0 - c);  // d/d plate grey
-      F.selfadjointView<Eigen::Lower>().rankUpdate(j, 1.0 / var);
+      // Pixels rounded to 0 or 255 are clipped: below 0.5 and from 254.5 on.
+      const double mu = gain * (spec.background + contrast * c);
+      const double info = CensoredInformation(mu, sd, 0.5, 254.5);
+      if (info > 0) F.selfadjointView<Eigen::Lower>().rankUpdate(j, info / var);
     }
   }
   F = F.selfadjointView<Eigen::Lower>();

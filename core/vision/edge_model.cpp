@@ -203,5 +203,73 @@ BandPixels SelectBand(const cv::Mat& grey, const EdgeModel& m, double band, doub
   return out;
 }
 
+FlatPixels SelectFlat(const cv::Mat& grey, const EdgeModel& m, double band, double outside,
+                      double extra, const cv::Rect& bounds, const cv::Mat& exclude) {
+  FlatPixels out;
+  double a, b, ang;
+  if (!m.Axes(a, b, ang) || !(extra > 0)) return out;
+  const double lo = band + extra, hi = band + outside + extra;
+  const double reach = a + hi + 1;
+  const double cx = m.centre_px.x(), cy = m.centre_px.y();
+  const cv::Rect r = bounds & cv::Rect(0, 0, grey.cols, grey.rows);
+  const int x0 = std::max(r.x, static_cast<int>(std::floor(cx - reach))),
+            x1 = std::min(r.x + r.width - 1, static_cast<int>(std::ceil(cx + reach)));
+  const int y0 = std::max(r.y, static_cast<int>(std::floor(cy - reach))),
+            y1 = std::min(r.y + r.height - 1, static_cast<int>(std::ceil(cy + reach)));
+  const double inner = b - lo, outer = a + hi;
+  const double m11 = m.shape(0, 0), m12 = m.shape(0, 1), m21 = m.shape(1, 0), m22 = m.shape(1, 1);
+  const double ox = m.gain_origin.x(), oy = m.gain_origin.y(), igs = 1.0 / m.gain_scale;
+  // Sums in local variables (q = (1, ux, uy)), moved into the matrices at the end.
+  double s[2][10] = {};  // n, ux, uy, ux^2, ux uy, uy^2, g, g ux, g uy, g^2
+  for (int y = y0; y <= y1; ++y) {
+    const double vy = y - cy, vy2 = vy * vy;
+    if (vy2 > outer * outer) continue;
+    const double hw = std::sqrt(outer * outer - vy2);
+    const int xa = std::max(x0, static_cast<int>(std::floor(cx - hw))),
+              xb = std::min(x1, static_cast<int>(std::ceil(cx + hw)));
+    const bool skip_inner = inner > 0 && vy2 < inner * inner;
+    const uint8_t* row = grey.ptr<uint8_t>(y);
+    const uint8_t* ex = exclude.empty() ? nullptr : exclude.ptr<uint8_t>(y);
+    const double uy = (y - oy) * igs;
+    for (int x = xa; x <= xb; ++x) {
+      const double vx = x - cx, r2 = vx * vx + vy2;
+      if (skip_inner && r2 < inner * inner) continue;
+      if (ex && ex[x]) continue;
+      const double gx = m11 * vx + m12 * vy, gy = m21 * vx + m22 * vy;
+      const double q = vx * gx + vy * gy, n = std::sqrt(gx * gx + gy * gy);
+      const double d = q > 0 && n > 0 ? (q - std::sqrt(q)) / n : 0.0;
+      int w;
+      if (d >= -lo && d < -band) {
+        w = 0;
+      } else if (d > band + outside && d <= hi) {
+        w = 1;
+      } else {
+        continue;
+      }
+      const double ux = (x - ox) * igs, g = row[x];
+      double* t = s[w];
+      t[0] += 1;
+      t[1] += ux;
+      t[2] += uy;
+      t[3] += ux * ux;
+      t[4] += ux * uy;
+      t[5] += uy * uy;
+      t[6] += g;
+      t[7] += g * ux;
+      t[8] += g * uy;
+      t[9] += g * g;
+    }
+  }
+  for (int w = 0; w < 2; ++w) {
+    FlatMoments& f = w == 0 ? out.inner : out.outer;
+    const double* t = s[w];
+    f.n = static_cast<int>(t[0]);
+    f.Q << t[0], t[1], t[2], t[1], t[3], t[4], t[2], t[4], t[5];
+    f.Gm << t[6], t[7], t[8];
+    f.gg = t[9];
+  }
+  return out;
+}
+
 }  // namespace edge_internal
 }  // namespace drillcal

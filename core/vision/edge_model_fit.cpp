@@ -28,10 +28,11 @@ using VecP = Eigen::Matrix<double, kMaxP, 1>;
 struct Normal {
   double ssr = 0;        // data only
   double ssr_prior = 0;  // prior terms
+  double ssr_flat = 0;   // flat pixels beyond the band (EdgeFitOptions::flat_margin_px)
   int used = 0;          // pixels that contributed (censored ones at their clip do not)
   MatP JtJ = MatP::Zero();
   VecP Jtr = VecP::Zero();
-  double total() const { return ssr + ssr_prior; }
+  double total() const { return ssr + ssr_prior + ssr_flat; }
   // Per band pixel (when asked for): residual and distance to the edge; NaN distance for a
   // censored pixel.
   std::vector<float> residual, distance;
@@ -190,8 +191,25 @@ void AccumulateData(const EdgeModelParams& prm, const BandPixels& band, bool cli
   }
 }
 
+// Adds the flat pixels beyond the band (edge_internal::FlatTerms) at the indices of their level
+// li and of the gain slopes k + 3, k + 4 (lower triangle of J^T J).
+void AddFlat(const edge_internal::FlatMoments& f, int k, int li, const Eigen::VectorXd& theta,
+             Normal& nrm) {
+  double ssr;
+  Eigen::Matrix3d A;
+  Eigen::Vector3d b;
+  edge_internal::FlatTerms(f, theta(li), theta(k + 3), theta(k + 4), ssr, A, b);
+  nrm.ssr_flat += ssr;
+  const int idx[3] = {li, k + 3, k + 4};
+  for (int i = 0; i < 3; ++i) {
+    nrm.Jtr(idx[i]) += b(i);
+    for (int j = 0; j <= i; ++j) nrm.JtJ(idx[i], idx[j]) += A(i, j);
+  }
+}
+
 Normal Accumulate(const EdgeModelParams& prm, const BandPixels& band, bool clip,
-                  const LevelPrior& prior, bool pixels = false) {
+                  const LevelPrior& prior, bool pixels = false,
+                  const edge_internal::FlatPixels* flat = nullptr) {
   Normal nrm;
   const int P = static_cast<int>(prm.theta.size());
   switch (P) {
@@ -206,6 +224,11 @@ Normal Accumulate(const EdgeModelParams& prm, const BandPixels& band, bool clip,
       break;
     default:
       DRILLCAL_CHECK(false);
+  }
+  if (flat) {
+    const int k = prm.ellipse ? 5 : 3;
+    AddFlat(flat->outer, k, k + 1, prm.theta, nrm);
+    AddFlat(flat->inner, k, k + 2, prm.theta, nrm);
   }
   if (prior.on) {
     const int k = prm.ellipse ? 5 : 3;
@@ -287,38 +310,47 @@ bool CorrelatedCentreCovariance(const EdgeModelParams& prm, const BandPixels& ba
   }
   for (int i = 0; i < n; ++i)
     r[i] = keep[i] ? r[i] - bsum[bin[i]] / std::max(1.0, bcnt[bin[i]]) : 0.0;
-  const int W = x1 - x0 + 1, H = y1 - y0 + 1;
-  std::vector<int> grid(static_cast<size_t>(W) * H, -1);
+  // Dense grids over the band's bounding box, padded by kLag columns on both sides and kLag rows
+  // below so that every lag's partner is inside (zero where there is no kept pixel): residual,
+  // kept mask and, below, the influences. A lag's sums are then row dot products (vectorised, no
+  // look-up per pixel pair); float within a row, double across rows.
+  const int W = x1 - x0 + 1, H = y1 - y0 + 1, Wp = W + 2 * kLag;
+  const size_t cells = static_cast<size_t>(Wp) * (H + kLag);
+  std::vector<float> R(cells, 0.0f), K(cells, 0.0f);
+  auto cell = [&](int i) {
+    return static_cast<size_t>(static_cast<int>(band.p[i].y()) - y0) * Wp +
+           (static_cast<int>(band.p[i].x()) - x0 + kLag);
+  };
   double c0 = 0;
   int n0 = 0;
   for (int i = 0; i < n; ++i) {
     if (!keep[i]) continue;
-    grid[static_cast<size_t>(static_cast<int>(band.p[i].y()) - y0) * W +
-         (static_cast<int>(band.p[i].x()) - x0)] = i;
+    R[cell(i)] = static_cast<float>(r[i]);
+    K[cell(i)] = 1.0f;
     c0 += r[i] * r[i];
     ++n0;
   }
   if (n0 < 50 || !(c0 > 0)) return false;
   c0 /= n0;
+  // Sum over the grid of a(p) b(p + lag).
+  auto lag_sum = [&](const std::vector<float>& a, const std::vector<float>& b, int dx, int dy) {
+    double acc = 0;
+    for (int y = 0; y < H; ++y) {
+      const size_t o = static_cast<size_t>(y) * Wp + kLag;
+      const size_t q = static_cast<size_t>(y + dy) * Wp + kLag + dx;
+      acc += Eigen::Map<const Eigen::VectorXf>(a.data() + o, W)
+                 .dot(Eigen::Map<const Eigen::VectorXf>(b.data() + q, W));
+    }
+    return acc;
+  };
   // The lags of one half plane ((dx, dy) and (-dx, -dy) are the same pairs).
   struct Lag {
     int dx, dy;
     double rho;
   };
   auto lag_rho = [&](int dx, int dy, int& cnt) {
-    double crr = 0;
-    cnt = 0;
-    for (int i = 0; i < n; ++i) {
-      if (!keep[i]) continue;
-      const int x = static_cast<int>(band.p[i].x()) - x0 + dx,
-                y = static_cast<int>(band.p[i].y()) - y0 + dy;
-      if (x < 0 || x >= W || y >= H) continue;
-      const int j = grid[static_cast<size_t>(y) * W + x];
-      if (j < 0) continue;
-      crr += r[i] * r[j];
-      ++cnt;
-    }
-    return cnt > 0 ? crr / (cnt * c0) : 0.0;
+    cnt = static_cast<int>(std::lround(lag_sum(K, K, dx, dy)));
+    return cnt > 0 ? lag_sum(R, R, dx, dy) / (cnt * c0) : 0.0;
   };
   // The test on the four nearest lags (cheap, where correlated noise shows first); white noise:
   // chi2 ~ chi-square(4), 30 is beyond its 1e-5 quantile.
@@ -348,25 +380,21 @@ bool CorrelatedCentreCovariance(const EdgeModelParams& prm, const BandPixels& ba
   const int m = static_cast<int>(lags.size());
   if (m == 0 || !(chi2 > m + 6.0 * std::sqrt(2.0 * m))) return false;
   const Evaluator ev(prm);
-  std::vector<Eigen::Vector2d> u(n);
+  std::vector<float> U0(cells, 0.0f), U1(cells, 0.0f);
   const Eigen::Matrix<double, 2, Eigen::Dynamic> A2 = Ainv.topRows(2);
   double jac[kMaxP];
   for (int i = 0; i < n; ++i) {
+    if (!keep[i]) continue;
     ev(band.p[i].x(), band.p[i].y(), jac);
-    u[i] = A2 * Eigen::Map<const Eigen::VectorXd>(jac, P);
+    const Eigen::Vector2d u = A2 * Eigen::Map<const Eigen::VectorXd>(jac, P);
+    U0[cell(i)] = static_cast<float>(u.x());
+    U1[cell(i)] = static_cast<float>(u.y());
   }
   Eigen::Matrix2d extra = Eigen::Matrix2d::Zero();
   for (const Lag& l : lags) {
-    Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
-    for (int i = 0; i < n; ++i) {
-      if (!keep[i]) continue;
-      const int x = static_cast<int>(band.p[i].x()) - x0 + l.dx,
-                y = static_cast<int>(band.p[i].y()) - y0 + l.dy;
-      if (x < 0 || x >= W || y >= H) continue;
-      const int j = grid[static_cast<size_t>(y) * W + x];
-      if (j < 0) continue;
-      S.noalias() += u[i] * u[j].transpose();
-    }
+    Eigen::Matrix2d S;
+    S << lag_sum(U0, U0, l.dx, l.dy), lag_sum(U0, U1, l.dx, l.dy), lag_sum(U1, U0, l.dx, l.dy),
+        lag_sum(U1, U1, l.dx, l.dy);
     extra += l.rho * sigma2 * (S + S.transpose());
   }
   const Eigen::Matrix2d c = sigma2 * Ainv.topLeftCorner<2, 2>() + extra;
@@ -388,7 +416,8 @@ Status EdgeFitOptions::Validate() const {
   }
   if (!(std::isfinite(band_sigmas) && band_sigmas > 0.5 && std::isfinite(band_margin_px) &&
         band_margin_px >= 0 && std::isfinite(final_band_margin_px) && final_band_margin_px >= 0 &&
-        std::isfinite(initial_error_px) && initial_error_px >= 0)) {
+        std::isfinite(initial_error_px) && initial_error_px >= 0 && std::isfinite(flat_margin_px) &&
+        flat_margin_px >= 0)) {
     return MakeError(ErrorCode::kInvalidArgument,
                      "edge fit: band sizes must be finite and positive");
   }
@@ -433,8 +462,9 @@ Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initia
                            b < edge_internal::kExactDistanceBelow * a;
     }
     const EdgeModel m = prm.ToModel();
-    if (pass > 0 && options.give_up_edge_sigma_px > 0 &&
-        m.edge_sigma_px > options.give_up_edge_sigma_px) {
+    if (pass > 0 &&
+        ((options.give_up_edge_sigma_px > 0 && m.edge_sigma_px > options.give_up_edge_sigma_px) ||
+         (options.give_up_if && options.give_up_if(m)))) {
       sum.model = m;
       sum.gave_up_soft = true;
       sum.pixels = static_cast<int>(band.p.size());
@@ -450,6 +480,14 @@ Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initia
         sum.pixels = cur.used;
         return sum;
       }
+    }
+    if (pass > 0 && pass + 1 == options.passes && options.stop_before_last_if && cur.used > 0 &&
+        options.stop_before_last_if(m, std::sqrt(cur.ssr / cur.used))) {
+      sum.model = m;
+      sum.stopped_before_last = true;
+      sum.residual_rms = std::sqrt(cur.ssr / cur.used);
+      sum.pixels = cur.used;
+      return sum;
     }
     // Early passes only bring the model close: every other pixel in x and y is enough when the
     // band is large; the last pass uses every pixel.
@@ -483,7 +521,15 @@ Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initia
     }
     // Levenberg-Marquardt; each iteration evaluates residuals and Jacobian once, at the trial
     // point.
-    cur = Accumulate(prm, band, clip_model, prior, last);
+    // The last pass's flat pixels beyond the band (not with the clamped model: which of them are
+    // censored depends on the model).
+    edge_internal::FlatPixels flat;
+    const bool use_flat = last && !clip_model && options.flat_margin_px > 0;
+    if (use_flat)
+      flat =
+          edge_internal::SelectFlat(grey, m, width, outside, options.flat_margin_px, clip, exclude);
+    const edge_internal::FlatPixels* fp = use_flat ? &flat : nullptr;
+    cur = Accumulate(prm, band, clip_model, prior, last, fp);
     double lambda = 1e-3;
     for (int it = 0; it < options.max_iterations; ++it) {
       ++sum.iterations;
@@ -512,7 +558,7 @@ Result<EdgeFitSummary> FitEdgeModel(const cv::Mat& grey, const EdgeModel& initia
           break;
         }
       }
-      Normal next = Accumulate(trial, band, clip_model, prior, last);
+      Normal next = Accumulate(trial, band, clip_model, prior, last, fp);
       if (next.total() < cur.total()) {
         const double rel = (cur.total() - next.total()) / std::max(cur.total(), 1e-300);
         prm = trial;

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include <functional>
 #include <vector>
 
 namespace drillcal {
@@ -64,6 +65,12 @@ struct EdgeFitOptions {
   // blur 1, against the bound with a known gain), with 2 px 13-14 % (docs/VISION.md, "Issue 14
   // item 3").
   double final_band_margin_px = 2.0;
+  // Flat pixels of the last pass, px: those up to this far beyond the band on both sides, where
+  // the model is the gain times one level, also pin the gain (through their moments alone, no
+  // per-pixel evaluation per iteration; not with the clamped model). They enter the fit and its
+  // covariance, not residual_rms, explained, pixels or sigma_hat (docs/VISION.md, "Issue 14 item
+  // 3"). 0 = none.
+  double flat_margin_px = 4.0;
   double initial_error_px = 0;  // expected error of the initial boundary, widens the first band, px
   int passes = 2;               // band re-selections around the current fit
   // Pixels at 0 or 255 are censored: the model is clamped to 0..255 there (a clipped pixel only
@@ -77,6 +84,13 @@ struct EdgeFitOptions {
   // Return after an early pass whose edge blur exceeds this (gave_up set; 0 = never): a spot far
   // softer than a hole edge (a specular highlight) is not worth the final pass.
   double give_up_edge_sigma_px = 0;
+  // Return after an early pass when this says so for the pass's model (gave_up_soft set; empty =
+  // never): the caller's own test of an edge too soft for a hole, on the fit's current radius.
+  std::function<bool(const EdgeModel&)> give_up_if;
+  // Return before the last pass when this says so for the model and the RMS misfit (grey) of the
+  // pass before (stopped_before_last set; empty = never): the caller tries another model first
+  // (the ring model for a misfit that looks like a ring) and saves the last pass.
+  std::function<bool(const EdgeModel&, double rms)> stop_before_last_if;
   // Return after an early pass whose RMS misfit r satisfies
   // r^2 > give_up_noise_grey^2 + (give_up_misfit_fraction * |hole - background|)^2
   // (gave_up_misfit set; 0 = never): a shape that is far from an ellipse (a glyph).
@@ -104,9 +118,10 @@ struct EdgeFitSummary {
   // centre covariance is the sandwich estimate with their own autocorrelation, not the plain
   // sigma_hat^2 (J^T J)^-1 (docs/VISION.md, "Sigma model").
   bool correlated_residuals = false;
-  double independent_sigma_px = 0;  // centre_sigma_px of the plain covariance (independent pixels)
-  bool gave_up_soft = false;        // stopped early: edge softer than give_up_edge_sigma_px
-  bool gave_up_misfit = false;      // stopped early: misfit beyond the give-up limit
+  double independent_sigma_px = 0;   // centre_sigma_px of the plain covariance (independent pixels)
+  bool gave_up_soft = false;         // stopped early: edge softer than give_up_edge_sigma_px
+  bool gave_up_misfit = false;       // stopped early: misfit beyond the give-up limit
+  bool stopped_before_last = false;  // stopped before the last pass: stop_before_last_if said so
 };
 
 // Least-squares fit of EdgeModel to the grey levels of `grey` (CV_8UC1) in a band around the edge,

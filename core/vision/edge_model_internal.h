@@ -201,7 +201,8 @@ struct GeometryConsts {
 };
 
 template <class T>
-inline void Geometry(const GeometryConsts<T>& k, T vx, T vy, PixelGeometry<T>& o) {
+[[gnu::always_inline]] inline void Geometry(const GeometryConsts<T>& k, T vx, T vy,
+                                            PixelGeometry<T>& o) {
   if (!k.ellipse) {
     const T r2 = vx * vx + vy * vy;
     const T nn = std::sqrt(r2 > 0 ? r2 : T(1)), inv = r2 > 0 ? T(1) / nn : T(0);
@@ -387,5 +388,42 @@ struct BandPixels {
 // left out.
 BandPixels SelectBand(const cv::Mat& grey, const EdgeModel& m, double band, double outside,
                       const cv::Rect& bounds, const cv::Mat& exclude, int stride);
+
+// Sums over flat pixels (beyond an edge band, where the profile is 0 or 1 and the model is
+// G(p) times one level): q = (1, ux, uy) with u = (p - gain_origin) / gain_scale, Q = sum q q^T,
+// Gm = sum grey q, gg = sum grey^2.
+struct FlatMoments {
+  int n = 0;
+  Eigen::Matrix3d Q = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d Gm = Eigen::Vector3d::Zero();
+  double gg = 0;
+};
+struct FlatPixels {
+  FlatMoments inner, outer;  // inside the hole (level `hole`), outside the edge(s) (`background`)
+};
+
+// The flat pixels' share of the fit for their level l and the gain slopes (gx, gy): there the
+// model is G l with G = c . q, c = (1, gx, gy), so the SSR, J^T J and J^T r (parameters l, gx,
+// gy; residual model - grey) follow from the moments alone.
+inline void FlatTerms(const FlatMoments& f, double l, double gx, double gy, double& ssr,
+                      Eigen::Matrix3d& JtJ, Eigen::Vector3d& Jtr) {
+  const Eigen::Vector3d c(1.0, gx, gy);
+  const Eigen::Vector3d Qc = f.Q * c;
+  const double cQc = c.dot(Qc), cG = c.dot(f.Gm);
+  ssr = l * l * cQc - 2.0 * l * cG + f.gg;
+  JtJ(0, 0) = cQc;
+  JtJ(1, 0) = JtJ(0, 1) = l * Qc(1);
+  JtJ(2, 0) = JtJ(0, 2) = l * Qc(2);
+  JtJ(1, 1) = l * l * f.Q(1, 1);
+  JtJ(2, 1) = JtJ(1, 2) = l * l * f.Q(2, 1);
+  JtJ(2, 2) = l * l * f.Q(2, 2);
+  Jtr << l * cQc - cG, l * l * Qc(1) - l * f.Gm(1), l * l * Qc(2) - l * f.Gm(2);
+}
+
+// Pixels whose signed distance d to the model's (hole) edge is in [-band - extra, -band) (inner)
+// or (band + outside, band + outside + extra] (outer); those outside `bounds` or with exclude != 0
+// are left out (not flagged: they are not needed).
+FlatPixels SelectFlat(const cv::Mat& grey, const EdgeModel& m, double band, double outside,
+                      double extra, const cv::Rect& bounds, const cv::Mat& exclude);
 
 }  // namespace drillcal::edge_internal

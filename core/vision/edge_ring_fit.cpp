@@ -25,8 +25,12 @@ double RadialMisfitShare(const cv::Mat& grey, const EdgeModel& model, const cv::
   const int bins = static_cast<int>(std::ceil((2 * width + outside) / kBin)) + 1;
   std::vector<double> sum(bins, 0.0), cnt(bins, 0.0);
   double ssr = 0;
+  // The model by the fit's evaluator (tabulated profile, the same model as EdgeModel::Grey).
+  double a, b, ang;
+  if (!model.Axes(a, b, ang)) return 0.0;
+  const edge_internal::Evaluator ev(EdgeModelParams::FromModel(model, true, std::sqrt(a * b)));
   for (size_t i = 0; i < band.p.size(); ++i) {
-    const double r = model.Grey(band.p[i]) - band.grey[i];
+    const double r = ev(band.p[i].x(), band.p[i].y(), nullptr) - band.grey[i];
     const int k =
         std::clamp(static_cast<int>((model.Distance(band.p[i]) + width) / kBin), 0, bins - 1);
     sum[k] += r;
@@ -73,33 +77,68 @@ Result<EdgeFitSummary> FitRingEdgeModel(const cv::Mat& grey, const EdgeModel& si
   std::vector<double> phi_tab(kMHi - kMLo + 1);
   for (int m = kMLo; m <= kMHi; ++m) phi_tab[m - kMLo] = Phi(-(m * kStep) / s0);
   auto phi_of = [&](double t) { return phi_tab[static_cast<int>(std::lround(t / kStep)) - kMLo]; };
+  // The profile's bins that hold pixels: distance, count, count x grey.
+  std::vector<double> bd, bc, bg;
+  double gg = 0, c1 = 0, g1 = 0;
+  for (int k = 0; k < kBins; ++k) {
+    if (cnt[k] == 0) continue;
+    const double g = sum_g[k] / cnt[k];
+    bd.push_back(kLo + (k + 0.5) * kBin);
+    bc.push_back(cnt[k]);
+    bg.push_back(cnt[k] * g);
+    gg += cnt[k] * g * g;
+    c1 += cnt[k];
+    g1 += cnt[k] * g;
+  }
+  const int nb = static_cast<int>(bd.size());
+  // The model grey is b . (1, Eo, Ei) with Eo = Phi(-(d - off - w) / s0), Ei = Phi(-(d - off) /
+  // s0); the levels are (background, ring, hole) = (b0, b0 + b1, b0 + b1 + b2) (the basis
+  // (1 - Eo, Eo - Ei, Ei) of the three levels, changed to (1, Eo, Ei)). The sums of Eo depend on
+  // off + w only and those of Ei on off only: only the cross term is summed per (off, w).
+  struct Edge {
+    std::vector<double> E;        // per bin
+    double c = 0, cc = 0, g = 0;  // sum count E, count E^2, count grey E
+  };
+  auto edge_at = [&](double shift) {
+    Edge e;
+    e.E.resize(nb);
+    for (int k = 0; k < nb; ++k) {
+      const double E = phi_of(bd[k] - shift);
+      e.E[k] = E;
+      e.c += bc[k] * E;
+      e.cc += bc[k] * E * E;
+      e.g += bg[k] * E;
+    }
+    return e;
+  };
+  constexpr double kOffLo = -8.0, kOffHi = 3.0, kWLo = 1.0, kWHi = 9.0, kGrid = 0.5;
+  std::vector<Edge> outer;  // shift off + w = kOffLo + kWLo + j kGrid
+  for (double t = kOffLo + kWLo; t <= kOffHi + kWHi; t += kGrid) outer.push_back(edge_at(t));
   double best = 1e300, best_off = 0, best_w = 0, best_lv[3] = {0, 0, 0};
-  for (double off = -8.0; off <= 3.0; off += 0.5) {
+  for (double off = kOffLo; off <= kOffHi; off += kGrid) {
     if (off <= -0.8 * b) continue;
-    for (double w = 1.0; w <= 9.0; w += 0.5) {
-      Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
-      Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-      double gg = 0;
-      for (int k = 0; k < kBins; ++k) {
-        if (cnt[k] == 0) continue;
-        const double d = kLo + (k + 0.5) * kBin;
-        const double Ei = phi_of(d - off), Eo = phi_of(d - off - w);
-        const Eigen::Vector3d f(1.0 - Eo, Eo - Ei, Ei);  // background, ring, hole
-        const double g = sum_g[k] / cnt[k];
-        N += cnt[k] * f * f.transpose();
-        rhs += cnt[k] * g * f;
-        gg += cnt[k] * g * g;
-      }
+    const Edge in = edge_at(off);
+    std::vector<double> cin(nb);
+    for (int k = 0; k < nb; ++k) cin[k] = bc[k] * in.E[k];
+    for (double w = kWLo; w <= kWHi; w += kGrid) {
+      const Edge& o = outer[static_cast<size_t>(std::lround((off + w - kOffLo - kWLo) / kGrid))];
+      double cross = 0;
+      for (int k = 0; k < nb; ++k) cross += cin[k] * o.E[k];
+      Eigen::Matrix3d N;
+      N << c1, o.c, in.c, o.c, o.cc, cross, in.c, cross, in.cc;
+      const Eigen::Vector3d rhs(g1, o.g, in.g);
       Eigen::LDLT<Eigen::Matrix3d> ld(N);
       if (ld.info() != Eigen::Success) continue;
-      const Eigen::Vector3d lv = ld.solve(rhs);
-      if (!lv.allFinite()) continue;
-      const double ssr = gg - 2 * lv.dot(rhs) + lv.dot(N * lv);
+      const Eigen::Vector3d beta = ld.solve(rhs);
+      if (!beta.allFinite()) continue;
+      const double ssr = gg - 2 * beta.dot(rhs) + beta.dot(N * beta);
       if (ssr < best) {
         best = ssr;
         best_off = off;
         best_w = w;
-        for (int q = 0; q < 3; ++q) best_lv[q] = lv(q);
+        best_lv[0] = beta(0);
+        best_lv[1] = beta(0) + beta(1);
+        best_lv[2] = beta(0) + beta(1) + beta(2);
       }
     }
   }

@@ -145,6 +145,15 @@ Outcome Refine(const cv::Mat& img, const CandidateSet& cs, const HoleCandidate& 
   fo.initial_error_px = 0.5 * d + 1.5;
   fo.stop_if_band_clipped = true;  // a hole whose edge band leaves the ROI is partial anyway
   fo.give_up_edge_sigma_px = 0.5 * std::sqrt(c.a_px * c.b_px);  // a soft spot, not a hole edge
+  // The acceptance's softness test below (s > min(0.5 r, max(3, r / 4))) on the first pass's
+  // model with a margin of 1.5: a specular spot (edge blur 5-12 px) is not worth the final pass
+  // and the plain model's refit (most of the `specular` set's time).
+  fo.give_up_if = [](const EdgeModel& m) {
+    double a, b, ang;
+    if (!m.Axes(a, b, ang)) return false;
+    const double s = m.edge_sigma_px, r = std::sqrt(a * b) + s * s / (2.0 * std::sqrt(a * b));
+    return s > 1.5 * std::min(0.5 * r, std::max(3.0, 0.25 * r));
+  };
   // Far beyond the acceptance limit after the first pass: no final pass (glyphs, shapes).
   fo.give_up_noise_grey = 3.0 * 1.2 * noise;
   fo.give_up_misfit_fraction = 3.0 * std::max(options.max_model_error, 0.02);
@@ -206,7 +215,26 @@ Outcome Refine(const cv::Mat& img, const CandidateSet& cs, const HoleCandidate& 
     if (m.ring) o.ring_radius_px = r + m.ring_width_px;
     return o;
   };
-  Result<EdgeFitSummary> fit = FitEdgeModel(local, init, bounds, exclude, fo);
+  // A misfit well above the noise that is mostly radial asks for the ring model (below).
+  auto ring_like = [&](const EdgeModel& m, double rms) {
+    return rms * rms >
+               std::pow(1.2 * noise, 2) + std::pow(0.01 * std::abs(m.hole - m.background), 2) &&
+           RadialMisfitShare(local, m, bounds, exclude, fo) > 0.3;
+  };
+  // When the single edge's first pass already looks like a ring, the ring model is tried from it
+  // before the single edge's last pass (the widest band of a chamfer's soft-looking edge: most
+  // of the `ring` set's time); kept on the same terms as below, else the single edge is finished.
+  EdgeFitOptions first = fo;
+  first.stop_before_last_if = ring_like;
+  Result<EdgeFitSummary> fit = FitEdgeModel(local, init, bounds, exclude, first);
+  if (fit && fit->stopped_before_last) {
+    Result<EdgeFitSummary> ring = FitRingEdgeModel(local, fit->model, bounds, exclude, fo);
+    if (ring && ring->residual_rms < 0.8 * fit->residual_rms) {
+      Outcome o2 = judge(*ring);
+      if (o2.accepted) return o2;
+    }
+    fit = FitEdgeModel(local, init, bounds, exclude, fo);
+  }
   Outcome o = fit ? judge(*fit) : Reject(RejectReason::kFitFailed);
   if (!o.accepted && (!fit || fit->clip_model)) {
     // Nearly every band pixel clipped leaves the levels and the blur undetermined in the clamped
@@ -237,12 +265,7 @@ Outcome Refine(const cv::Mat& img, const CandidateSet& cs, const HoleCandidate& 
   // edge). Fit the ring model and keep it when it explains the edge clearly better.
   // (JPEG's block errors also raise the residual, and its smoothing hides the noise from the
   // noise estimate: only a misfit that is mostly radial asks for the ring model.)
-  const bool excess =
-      o.accepted &&
-      fit->residual_rms * fit->residual_rms >
-          std::pow(1.2 * noise, 2) +
-              std::pow(0.01 * std::abs(fit->model.hole - fit->model.background), 2) &&
-      RadialMisfitShare(local, fit->model, bounds, exclude, fo) > 0.3;
+  const bool excess = o.accepted && ring_like(fit->model, fit->residual_rms);
   // (Not for a candidate whose first pass already gave up, its misfit three times the limit: a
   // glyph or a shape; the burr rings of the benchmark and the tests fail the single edge
   // otherwise. This was most of the `text` set's time.)

@@ -38,4 +38,46 @@ TEST_CASE("Cramer-Rao bound of a circle matches the edge-integral approximation"
   CHECK_FALSE(HoleCentreCramerRaoBound(s, 3).ok());
 }
 
+TEST_CASE("Cramer-Rao bound with clipped pixels: a clipped plate carries no information", "[crb]") {
+  // Unclipped, the bound scales as 1 / contrast^2. A plate at 330 clipped to 255 leaves only the
+  // edge pixels below 255 (coverage above (330 - 254.5) / 290 = 0.26) and what the chance of
+  // being clipped says near the limit: 1.23x what 1 / contrast^2 says (1.0x if clipping were
+  // ignored), less than the unclipped plate at 180 with half the contrast.
+  RenderSpec s;
+  s.width = 100;
+  s.height = 100;
+  s.background = 180;
+  s.blur_sigma_px = 1.0;
+  s.noise_sigma = 2.0;
+  s.holes.push_back({{50.3, 49.6}, 25.0, 25.0, 0, 40});
+  auto b180 = HoleCentreCramerRaoBound(s, 0);
+  REQUIRE(b180.ok());
+  RenderSpec hot = s;
+  hot.background = 330;
+  auto b330 = HoleCentreCramerRaoBound(hot, 0);
+  REQUIRE(b330.ok());
+  const double scaled = (*b180)(0, 0) * std::pow(140.0 / 290.0, 2);
+  CHECK((*b330)(0, 0) > 1.15 * scaled);
+  CHECK((*b330)(0, 0) < 1.35 * scaled);
+  CHECK((*b330)(0, 0) < (*b180)(0, 0));
+  // Far from both limits nothing changes: a plate at 200 and a hole at 60 against 180 / 40 (the
+  // same contrast) give the same bound.
+  RenderSpec mid = s;
+  mid.background = 200;
+  mid.holes[0].grey = 60;
+  auto b200 = HoleCentreCramerRaoBound(mid, 0);
+  REQUIRE(b200.ok());
+  CHECK((*b200)(0, 0) == Approx((*b180)(0, 0)).epsilon(1e-9));
+  // Clipped on both sides (plate above 255, hole below 0) with a sharp edge: the bound exists
+  // and is finite (the levels are pinned by the few edge pixels only).
+  RenderSpec both = s;
+  both.background = 340;
+  both.holes[0].grey = -60;
+  both.blur_sigma_px = 0.3;
+  auto bb = HoleCentreCramerRaoBound(both, 0);
+  REQUIRE(bb.ok());
+  CHECK(std::isfinite((*bb)(0, 0)));
+  CHECK((*bb)(0, 0) > 0);
+}
+
 }  // namespace drillcal

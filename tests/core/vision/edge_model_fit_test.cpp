@@ -166,4 +166,55 @@ TEST_CASE("clipped band: the clamped model ignores saturated pixels", "[edge_fit
   CHECK(plain->residual_rms > fit->residual_rms);
 }
 
+TEST_CASE("flat pixels beyond the band: the same fit as evaluating them pixel by pixel",
+          "[edge_fit]") {
+  // EdgeFitOptions::flat_margin_px adds the pixels up to 4 px beyond the last band through their
+  // moments (the model there is the gain times one level). Widening the band itself by 4 px
+  // evaluates the same pixels one by one: the centre, the gain and the information about the
+  // centre (covariance / sigma_hat^2) must agree. A tilted hole under an illumination gradient,
+  // with noise.
+  RenderSpec spec;
+  spec.width = 110;
+  spec.height = 100;
+  spec.blur_sigma_px = 1.0;
+  spec.noise_sigma = 2.0;
+  spec.gradient_fraction = 0.3;
+  spec.gradient_direction_deg = 35;
+  spec.seed = 7;
+  spec.holes.push_back({{54.37, 49.91}, 26.0, 17.0, 23, 40});
+  auto img = RenderHoleImage(spec);
+  REQUIRE(img.ok());
+  EdgeModel init = EdgeModel::Ellipse({55.0, 49.3}, 26.5, 17.5, 20);
+  init.background = 175;
+  init.hole = 45;
+  EdgeFitOptions flat;
+  flat.initial_error_px = 2;
+  flat.flat_margin_px = 4;
+  EdgeFitOptions wide = flat;
+  wide.flat_margin_px = 0;
+  wide.final_band_margin_px = flat.final_band_margin_px + 4;
+  auto a = FitEdgeModel(*img, init, cv::Rect(0, 0, 110, 100), cv::Mat(), flat);
+  auto b = FitEdgeModel(*img, init, cv::Rect(0, 0, 110, 100), cv::Mat(), wide);
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  CHECK((a->model.centre_px - b->model.centre_px).norm() < 2e-4);
+  CHECK((a->model.gain_slope - b->model.gain_slope).norm() < 1e-4);
+  CHECK(a->model.background == Approx(b->model.background).margin(0.01));
+  CHECK(a->model.hole == Approx(b->model.hole).margin(0.01));
+  // Centre information: covariance over sigma_hat^2 (sigma_hat from the band alone in `a`).
+  auto info = [](const EdgeFitSummary& f) {
+    const double s2 = f.residual_rms * f.residual_rms * f.pixels / (f.pixels - 10.0);
+    return f.centre_covariance_px2.trace() / s2;
+  };
+  CHECK(info(*a) == Approx(info(*b)).epsilon(0.005));
+  // The flat pixels are in the fit, not in its band statistics.
+  CHECK(a->pixels < b->pixels);
+  // Without them the gain costs centre information (docs/VISION.md, "Issue 14 item 3").
+  EdgeFitOptions none = flat;
+  none.flat_margin_px = 0;
+  auto c = FitEdgeModel(*img, init, cv::Rect(0, 0, 110, 100), cv::Mat(), none);
+  REQUIRE(c.ok());
+  CHECK(info(*c) > 1.05 * info(*a));
+}
+
 }  // namespace drillcal

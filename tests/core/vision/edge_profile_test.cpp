@@ -292,4 +292,63 @@ TEST_CASE("centre sigma is honest for JPEG-correlated residuals and unchanged fo
   CHECK(jpeg.ratio < 1.2);
 }
 
+TEST_CASE("flat pixels: the moments give the SSR, J^T J and J^T r of the pixels themselves",
+          "[edge_fit]") {
+  // edge_internal::SelectFlat / FlatTerms against the per-pixel sums of the model's own residual
+  // and analytic Jacobian (EdgeModelParams::Evaluate) over the same pixels.
+  RenderSpec spec;
+  spec.width = 100;
+  spec.height = 90;
+  spec.noise_sigma = 3.0;
+  spec.gradient_fraction = 0.4;
+  spec.holes.push_back({{50.3, 44.8}, 24.0, 16.0, 30, 40});
+  auto img = RenderHoleImage(spec);
+  REQUIRE(img.ok());
+  EdgeModel m = EdgeModel::Ellipse({50.1, 45.0}, 24.2, 15.8, 31);
+  m.edge_sigma_px = 1.0;
+  m.background = 178;
+  m.hole = 42;
+  m.gain_slope = {0.04, -0.03};
+  const EdgeModelParams prm = EdgeModelParams::FromModel(m, true, std::sqrt(24.2 * 15.8));
+  const double band = 5.0, extra = 4.0;
+  cv::Mat exclude(img->size(), CV_8UC1, cv::Scalar(0));
+  exclude(cv::Rect(70, 10, 20, 20)).setTo(255);  // left out
+  const cv::Rect bounds(0, 0, 95, 90);           // the last columns are outside
+  const edge_internal::FlatPixels flat =
+      edge_internal::SelectFlat(*img, m, band, 0.0, extra, bounds, exclude);
+  for (int side = 0; side < 2; ++side) {
+    const edge_internal::FlatMoments& f = side == 0 ? flat.inner : flat.outer;
+    const int li = side == 0 ? 7 : 6;  // hole, background
+    double ssr = 0;
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (int y = 0; y < 90; ++y) {
+      for (int x = 0; x < 95; ++x) {
+        if (exclude.at<uint8_t>(y, x)) continue;
+        const double d = m.Distance(Eigen::Vector2d(x, y));
+        const bool in = side == 0 ? d >= -band - extra && d < -band : d > band && d <= band + extra;
+        if (!in) continue;
+        Eigen::VectorXd jac;
+        const double r = prm.Evaluate(Eigen::Vector2d(x, y), &jac) - img->at<uint8_t>(y, x);
+        const Eigen::Vector3d j(jac(li), jac(8), jac(9));
+        ssr += r * r;
+        A += j * j.transpose();
+        b += j * r;
+        ++n;
+      }
+    }
+    REQUIRE(n > 200);
+    CHECK(f.n == n);
+    double ssr_m;
+    Eigen::Matrix3d A_m;
+    Eigen::Vector3d b_m;
+    edge_internal::FlatTerms(f, prm.theta(li), prm.theta(8), prm.theta(9), ssr_m, A_m, b_m);
+    INFO("side " << side);
+    CHECK(ssr_m == Approx(ssr).epsilon(1e-6));
+    CHECK((A_m - A).norm() < 1e-6 * A.norm());
+    CHECK((b_m - b).norm() < 1e-6 * b.norm() + 1e-6);
+  }
+}
+
 }  // namespace drillcal
