@@ -47,6 +47,20 @@ SceneContent MakeContent() {
   return c;
 }
 
+// `content` rendered in a 900 x 700 view (kept in `view` while the image is used), dumped as
+// `dump` when given.
+QImage Render(SceneView& view, const SceneContent& content, const char* dump = nullptr) {
+  view.resize(900, 700);
+  view.setContent(content);
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  test::Pump(100);
+  const QImage img = view.renderedImage();
+  REQUIRE_FALSE(img.isNull());
+  if (dump != nullptr) test::Dump(img, dump);
+  return img;
+}
+
 TEST_CASE("the 3D view renders holes, frames and residual vectors under xvfb") {
   test::App();
   SceneView view;
@@ -93,24 +107,12 @@ TEST_CASE("a hole excluded from the fit is drawn as excluded, not as a fit or ch
   take(s.check_residuals);
   REQUIRE(s.excluded_residuals.size() == 1);
   SceneView view;
-  view.resize(900, 700);
-  view.setContent(content);
-  view.show();
-  REQUIRE(QTest::qWaitForWindowExposed(&view));
-  test::Pump(100);
-  const QImage img = view.renderedImage();
-  REQUIRE_FALSE(img.isNull());
-  test::Dump(img, "scene_excluded");
+  const QImage img = Render(view, content, "scene_excluded");
   CHECK(CountNear(img, ToRgb(SceneColours::kExcluded), 10) > 20);
 
   // Without the exclusion nothing is drawn in that colour.
   SceneView plain;
-  plain.resize(900, 700);
-  plain.setContent(MakeContent());
-  plain.show();
-  REQUIRE(QTest::qWaitForWindowExposed(&plain));
-  test::Pump(100);
-  CHECK(CountNear(plain.renderedImage(), ToRgb(SceneColours::kExcluded), 10) == 0);
+  CHECK(CountNear(Render(plain, MakeContent()), ToRgb(SceneColours::kExcluded), 10) == 0);
 }
 
 TEST_CASE("the zones of a zoned part are drawn as outlines in their own colours") {
@@ -126,24 +128,12 @@ TEST_CASE("the zones of a zoned part are drawn as outlines in their own colours"
   content.zones.push_back({QStringLiteral("A"), 2, workflow::ZoneOutline(a), true});
   content.zones.push_back({QStringLiteral("B"), 3, workflow::ZoneOutline(b), false});
   SceneView view;
-  view.resize(900, 700);
-  view.setContent(content);
-  view.show();
-  REQUIRE(QTest::qWaitForWindowExposed(&view));
-  test::Pump(100);
-  const QImage img = view.renderedImage();
-  REQUIRE_FALSE(img.isNull());
-  test::Dump(img, "scene_zones");
+  const QImage img = Render(view, content, "scene_zones");
   CHECK(CountNear(img, ToRgb(SceneColours::kZones[0]), 12) > 20);
   CHECK(CountNear(img, ToRgb(SceneColours::kZones[1]), 12) > 20);
   // Without zones neither colour is drawn.
   SceneView plain;
-  plain.resize(900, 700);
-  plain.setContent(MakeContent());
-  plain.show();
-  REQUIRE(QTest::qWaitForWindowExposed(&plain));
-  test::Pump(100);
-  const QImage none = plain.renderedImage();
+  const QImage none = Render(plain, MakeContent());
   CHECK(CountNear(none, ToRgb(SceneColours::kZones[0]), 12) == 0);
   CHECK(CountNear(none, ToRgb(SceneColours::kZones[1]), 12) == 0);
 }
