@@ -367,14 +367,19 @@ Status UserStore::SignInAdministrator(const Credentials& admin) {
   return MakeError(code, r.message);
 }
 
+Result<std::string> UserStore::HashByAdministrator(const Credentials& admin,
+                                                   const std::string& password) {
+  if (std::string p = PasswordProblem(password); !p.empty())
+    return MakeError(ErrorCode::kInvalidArgument, p);
+  if (Status s = SignInAdministrator(admin); !s) return s.error();
+  return HashPassword(password);
+}
+
 Status UserStore::AddUser(const Credentials& admin, const std::string& name, Role role,
                           const std::string& password) {
   if (std::string p = UserNameProblem(name); !p.empty())
     return MakeError(ErrorCode::kInvalidArgument, p);
-  if (std::string p = PasswordProblem(password); !p.empty())
-    return MakeError(ErrorCode::kInvalidArgument, p);
-  if (Status s = SignInAdministrator(admin); !s) return s;
-  auto hash = HashPassword(password);
+  auto hash = HashByAdministrator(admin, password);
   if (!hash) return hash.error();
   FileLock lock(path_);
   auto loaded = Load(path_);
@@ -406,10 +411,7 @@ Status UserStore::RemoveUser(const Credentials& admin, const std::string& name) 
 
 Status UserStore::SetPassword(const Credentials& admin, const std::string& name,
                               const std::string& password) {
-  if (std::string p = PasswordProblem(password); !p.empty())
-    return MakeError(ErrorCode::kInvalidArgument, p);
-  if (Status s = SignInAdministrator(admin); !s) return s;
-  auto hash = HashPassword(password);
+  auto hash = HashByAdministrator(admin, password);
   if (!hash) return hash.error();
   FileLock lock(path_);
   auto loaded = Load(path_);

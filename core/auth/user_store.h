@@ -94,6 +94,8 @@ class UserStore {
 
  private:
   Status SignInAdministrator(const Credentials& admin);
+  // A new password checked, the administrator signed in, then its hash (AddUser, SetPassword).
+  Result<std::string> HashByAdministrator(const Credentials& admin, const std::string& password);
 
   std::string path_;
   Clock clock_;

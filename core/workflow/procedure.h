@@ -110,6 +110,9 @@ struct DatumMeasurement {
   // that mean's covariance (the random inputs / K).
   std::vector<DatumRepeat> repeats;
 };
+// The measured datum holes as holes (id, p_base, measured normal; the role of the same id in
+// `nominal`, else Hole's default): what the solver and the 3D view take.
+HoleList MeasuredHoles(const std::vector<DatumMeasurement>& holes, const HoleList& nominal = {});
 // Where a datum hole's captures put it: HoleInBase of its observation, or the mean over it and
 // its repeats.
 Eigen::Vector3d DatumHoleInBase(const DatumMeasurement& d, const HeadCalibration& cal);

@@ -341,6 +341,20 @@ void ScaleNominalForTemperature(const CellConfig& cfg, HoleList* datum,
 
 }  // namespace
 
+HoleList MeasuredHoles(const std::vector<DatumMeasurement>& holes, const HoleList& nominal) {
+  HoleList out;
+  for (const DatumMeasurement& d : holes) {
+    Hole h;
+    h.id = d.id;
+    h.p_mm = d.p_base;
+    h.normal = d.normal;
+    for (const Hole& n : nominal)
+      if (n.id == d.id) h.role = n.role;
+    out.push_back(h);
+  }
+  return out;
+}
+
 void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
   // A hole captured several times is where the mean of its captures puts it (also when p_base was
   // set from the first capture alone, as a restored session does).
@@ -357,14 +371,7 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
   std::vector<DatumMeasurement> used;
   for (const auto& d : r->holes)
     if (!excluded(d.id)) used.push_back(d);
-  HoleList measured;
-  for (const auto& d : used) {
-    Hole h;
-    h.id = d.id;
-    h.p_mm = d.p_base;
-    h.normal = d.normal;
-    measured.push_back(h);
-  }
+  const HoleList measured = MeasuredHoles(used);
   r->frames.clear();
   r->acceptance.clear();
   r->errors.clear();

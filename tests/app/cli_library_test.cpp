@@ -77,13 +77,8 @@ TEST_CASE("publish and publish again and list and trend through the command line
   auto tj = nlohmann::json::parse(trend.out);
   REQUIRE(tj.size() == 2);
   for (size_t i = 0; i < 2; ++i) {
-    auto r = session::SessionReader::Open(dir.File(std::to_string(i + 1) + ".drillcal"));
-    REQUIRE(r.ok());
-    auto newest = (*r)->LatestResult(session::Step::kBaseDetection);
-    REQUIRE(newest.ok());
-    auto sum = codec::FromJson<BaseDetectionSummary>(newest->summary, "summary");
-    REQUIRE(sum.ok());
-    const XyzAbc want = XyzAbcFromRigid(sum->actual_from_nominal);
+    const XyzAbc want =
+        plant::test::NewestFrame(dir.File(std::to_string(i + 1) + ".drillcal")).frame;
     const auto& f = tj[i]["actual_from_nominal"];
     CHECK(f["x_mm"].get<double>() == Approx(want.x).margin(1e-12));
     CHECK(f["y_mm"].get<double>() == Approx(want.y).margin(1e-12));

@@ -654,15 +654,7 @@ void BaseDetectionPage::showResult(const BaseOutcome& o) {
   }
   SceneContent scene;
   scene.nominal = o.nominal_holes;
-  for (const auto& h : r.holes) {
-    Hole m;
-    m.id = h.id;
-    m.p_mm = h.p_base;
-    m.normal = h.normal;
-    for (const auto& n : o.nominal_holes)
-      if (n.id == h.id) m.role = n.role;
-    scene.measured.push_back(m);
-  }
+  scene.measured = workflow::MeasuredHoles(r.holes, o.nominal_holes);
   auto it = r.frames.find(primaryMethod());
   if (it != r.frames.end()) scene.detection = it->second;
   scene.base_from_workpiece_nominal = o.base_from_workpiece_nominal;

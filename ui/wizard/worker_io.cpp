@@ -160,15 +160,7 @@ BaseOutcome OutcomeWithTruth(const workflow::BaseRun& run,
       zo.base_index = z->base_index;
       zo.current = z->zone == run.zone;
       zo.nominal = z->nominal_holes;
-      for (const workflow::DatumMeasurement& d : z->result.holes) {
-        Hole m;
-        m.id = d.id;
-        m.p_mm = d.p_base;
-        m.normal = d.normal;
-        for (const Hole& n : z->nominal_holes)
-          if (n.id == d.id) m.role = n.role;
-        zo.measured.push_back(m);
-      }
+      zo.measured = workflow::MeasuredHoles(z->result.holes, z->nominal_holes);
       out.zones.push_back(std::move(zo));
     }
   }

@@ -164,14 +164,10 @@ TEST_CASE("a library session read back into a file has the library's content has
   auto trend = LibraryTrend(**c, "Cell 3");
   REQUIRE(trend.ok());
   REQUIRE(trend->size() == 1);
-  auto r = session::SessionReader::Open((*cache) + "/" + trend->front().session_uuid + ".drillcal");
-  REQUIRE(r.ok());
-  auto newest = (*r)->LatestResult(session::Step::kBaseDetection);
-  REQUIRE(newest.ok());
-  auto sum = codec::FromJson<BaseDetectionSummary>(newest->summary, "summary");
-  REQUIRE(sum.ok());
-  const XyzAbc want = XyzAbcFromRigid(sum->actual_from_nominal);
-  CHECK(trend->front().result_id == newest->id);
+  const test::StoredFrame newest =
+      test::NewestFrame((*cache) + "/" + trend->front().session_uuid + ".drillcal");
+  const XyzAbc& want = newest.frame;
+  CHECK(trend->front().result_id == newest.result_id);
   CHECK(trend->front().frame.x == Approx(want.x).margin(1e-12));
   CHECK(trend->front().frame.c == Approx(want.c).margin(1e-12));
 

@@ -4,6 +4,9 @@
 // session::ResolveBaseDetection, so each file holds measurements with images, a result with a
 // covariance, step markers and audit entries, like a real session.
 
+#include "core/codec/json_codec.h"
+#include "core/geometry/pose.h"
+#include "core/session/session_reader.h"
 #include "core/session/session_resolve.h"
 #include "core/session/session_writer.h"
 #include "tests/core/plant/pg_test_server.h"
@@ -71,6 +74,21 @@ inline void Resolve(const std::string& path, BaseMethod method) {
 }
 
 // The shared test server, started if it is not running (REQUIREs that it can be).
+// The newest base-detection frame stored in session file `path` and its result id.
+struct StoredFrame {
+  std::int64_t result_id = 0;
+  XyzAbc frame;
+};
+inline StoredFrame NewestFrame(const std::string& path) {
+  auto r = session::SessionReader::Open(path);
+  REQUIRE(r.ok());
+  auto newest = (*r)->LatestResult(session::Step::kBaseDetection);
+  REQUIRE(newest.ok());
+  auto sum = codec::FromJson<BaseDetectionSummary>(newest->summary, "summary");
+  REQUIRE(sum.ok());
+  return {newest->id, XyzAbcFromRigid(sum->actual_from_nominal)};
+}
+
 inline PgTestServer& Server() {
   PgTestServer& s = PgTestServer::Shared();
   INFO(s.error());
