@@ -4,18 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace drillcal {
 
-namespace {
-
-// Fisher information about the mean mu of one pixel (in units of 1 / var) when the value is
-// clipped: y = clamp(mu + e, lo, hi), e ~ N(0, var) (the censored, "Tobit" normal). With a = (lo -
-// mu) / s and b = (hi - mu) / s: the unclipped part gives Phi(b) - Phi(a) - (b phi(b) - a phi(a)),
-// the clipped ends phi(a)^2 / Phi(a) and phi(b)^2 / (1 - Phi(b)) (what the probability of being
-// clipped says about mu). 1 far from both limits, 0 deep in clipping.
-double CensoredInformation(double mu, double sd, double lo, double hi) {
+// With a = (lo - mu) / sd and b = (hi - mu) / sd: the unclipped part gives Phi(b) - Phi(a) -
+// (b phi(b) - a phi(a)), the clipped ends phi(a)^2 / Phi(a) and phi(b)^2 / (1 - Phi(b)) (what the
+// probability of being clipped says about mu).
+double CensoredGaussianInformation(double mu, double sd, double lo, double hi) {
+  if (!(sd > 0) || !(hi > lo) || !std::isfinite(mu))
+    return std::numeric_limits<double>::quiet_NaN();
   const double a = (lo - mu) / sd, b = (hi - mu) / sd;
   auto pdf = [](double z) { return std::exp(-0.5 * z * z) * 0.3989422804014327; };
   auto lower = [](double z) { return 0.5 * std::erfc(-z * 0.7071067811865476); };  // Phi(z)
@@ -26,9 +25,8 @@ double CensoredInformation(double mu, double sd, double lo, double hi) {
   return std::clamp(f, 0.0, 1.0);
 }
 
-}  // namespace
-
-Result<Eigen::Matrix2d> HoleCentreCramerRaoBound(const RenderSpec& spec, int index) {
+Result<Eigen::Matrix2d> HoleCentreCramerRaoBound(const RenderSpec& spec, int index,
+                                                 const CramerRaoOptions& options) {
   if (Status st = spec.Validate(); !st) return st.error();
   if (index < 0 || index >= static_cast<int>(spec.holes.size())) {
     return MakeError(ErrorCode::kInvalidArgument,
@@ -77,7 +75,11 @@ Result<Eigen::Matrix2d> HoleCentreCramerRaoBound(const RenderSpec& spec, int ind
     diff([](RenderHole& x, double e) { x.angle_deg += e; }, 1e-3);
   }
   const cv::Mat cov = coverage(h);
-  const int G = static_cast<int>(d.size()), P = G + 2;
+  // Parameters: geometry, hole grey, plate grey and, when asked, the gain slopes gx, gy of
+  // mu = G(p) (1 + gx ux + gy uy) (B + (g - B) c), u = (p - centre) / sqrt(a b) (their common
+  // level is the levels' scale).
+  const int G = static_cast<int>(d.size()), P = G + 2 + (options.estimate_gain_slopes ? 2 : 0);
+  const double inv_r = 1.0 / std::sqrt(h.a_px * h.b_px);
   Eigen::MatrixXd F = Eigen::MatrixXd::Zero(P, P);
   Eigen::VectorXd j(P);
   const double contrast = h.grey - spec.background;
@@ -88,9 +90,13 @@ Result<Eigen::Matrix2d> HoleCentreCramerRaoBound(const RenderSpec& spec, int ind
       for (int k = 0; k < G; ++k) j(k) = gain * contrast * d[k].at<double>(y, x);
       j(G) = gain * c;              // d/d hole grey
       j(G + 1) = gain * (1.0 - c);  // d/d plate grey
-      // Pixels rounded to 0 or 255 are clipped: below 0.5 and from 254.5 on.
       const double mu = gain * (spec.background + contrast * c);
-      const double info = CensoredInformation(mu, sd, 0.5, 254.5);
+      if (options.estimate_gain_slopes) {
+        j(G + 2) = mu * (w.x + x - h.centre_px.x()) * inv_r;
+        j(G + 3) = mu * (w.y + y - h.centre_px.y()) * inv_r;
+      }
+      // Pixels rounded to 0 or 255 are clipped: below 0.5 and from 254.5 on.
+      const double info = CensoredGaussianInformation(mu, sd, 0.5, 254.5);
       if (info > 0) F.selfadjointView<Eigen::Lower>().rankUpdate(j, info / var);
     }
   }

@@ -1,5 +1,6 @@
 #include "core/vision/hole_detector.h"
 
+#include "core/vision/cramer_rao.h"
 #include "core/vision/render.h"
 
 #include <catch2/catch.hpp>
@@ -587,6 +588,50 @@ TEST_CASE("clipped pixels: a saturated background biases neither the centre nor 
   CHECK(mean.norm() < 3 * sigma / std::sqrt(n) + 0.005);
   CHECK(spread / sigma > 0.6);
   CHECK(spread / sigma < 1.6);
+}
+
+TEST_CASE(
+    "crisp saturated dots: the centre reaches the bound of a detector that estimates the gain",
+    "[detector][issue14]") {
+  // The benchmark's crisp set in small: plate 300-360 and hole -80..-40 before clipping, blur
+  // 0.3, noise 2, 16 seeds. Only edge pixels are unclipped, so the local gain the fit estimates
+  // is told from a centre shift by them alone: the bound with the gain slopes estimated (CRB_g)
+  // is about 1.9x the known-gain one, and the fit reaches CRB_g (docs/VISION.md, "Cramer-Rao
+  // bound"). The RMS of 32 coordinates has a standard error of about 13 %.
+  double sum_e2 = 0, sum_s2 = 0, sum_crb = 0, sum_crb_g = 0;
+  int n = 0;
+  for (uint64_t seed = 1; seed <= 16; ++seed) {
+    RenderSpec s = Plate(140, 140);
+    s.background = 300 + 3.7 * seed;
+    s.blur_sigma_px = 0.3;
+    s.seed = seed;
+    s.holes.push_back({{69.0 + 0.137 * seed, 71.0 - 0.071 * seed},
+                       28.0 + 0.5 * seed,
+                       28.0 + 0.5 * seed,
+                       0,
+                       -80.0 + 2.5 * seed});
+    auto r = DetectHoles(Render(s), Range(15, 50));
+    REQUIRE(r.ok());
+    REQUIRE(r->holes.size() == 1);
+    auto crb = HoleCentreCramerRaoBound(s, 0);
+    auto crb_g = HoleCentreCramerRaoBound(s, 0, {.estimate_gain_slopes = true});
+    REQUIRE(crb.ok());
+    REQUIRE(crb_g.ok());
+    sum_e2 += (r->holes[0].centre_px - s.holes[0].centre_px).squaredNorm();
+    sum_s2 += 2 * r->holes[0].sigma_px * r->holes[0].sigma_px;
+    sum_crb += crb->trace();
+    sum_crb_g += crb_g->trace();
+    ++n;
+  }
+  const double rms = std::sqrt(sum_e2 / n), sigma = std::sqrt(sum_s2 / n);
+  const double bound = std::sqrt(sum_crb / n), bound_g = std::sqrt(sum_crb_g / n);
+  INFO("radial RMS " << rms << " sigma " << sigma << " CRB " << bound << " CRB_g " << bound_g);
+  CHECK(bound_g / bound > 1.5);
+  CHECK(rms / bound_g < 1.45);
+  CHECK(rms / bound_g > 0.6);
+  // What the fit says it can reach is the bound it reaches (within 15 %).
+  CHECK(sigma / bound_g > 0.9);
+  CHECK(sigma / bound_g < 1.15);
 }
 
 TEST_CASE("JPEG and gamma: the stated sigma matches the scatter over seeds",
