@@ -3,6 +3,7 @@
 #include "core/common/format.h"
 #include "core/workflow/cell_config_file.h"
 #include "core/workflow/open_session.h"
+#include "core/workflow/zones.h"
 #include "devices/camera/camera_uri.h"
 #include "devices/camera/open_camera.h"
 #include "devices/cell/virtual_cell_host.h"
@@ -46,6 +47,16 @@ Result<std::unique_ptr<CellDevices>> CellDevices::OpenVirtual(
   if (operator_limits) d->config_.limits = *operator_limits;
   d->limits_source_ = operator_limits ? "Settings" : "defaults";
   return d;
+}
+
+Status CellDevices::UseZonesFile(const std::string& path) {
+  if (!host_)
+    return MakeError(ErrorCode::kRefused,
+                     "a real cell's zones are the ones of its cell configuration file");
+  auto zoned = workflow::WithZonesFile(config_, path);
+  if (!zoned) return zoned.error();
+  config_ = std::move(*zoned);
+  return Ok{};
 }
 
 Result<std::unique_ptr<CellDevices>> CellDevices::OpenReal(
@@ -280,6 +291,20 @@ workflow::RobotWriteAttempt CellDevices::WriteFrame(
                                 if (!state) return state.error();
                                 return CheckWritePreconditions(*state, {}, robot_->label());
                               });
+}
+
+workflow::ZoneWriteAttempt CellDevices::WriteZones(
+    workflow::OpenSession& session, const std::string& session_path,
+    const std::optional<robot_export::Override>& gate_override,
+    const workflow::ConfirmZoneWrites& confirm, std::string* target) {
+  KukaFrameWriter writer(*robot_);
+  if (target != nullptr) *target = writer.Describe();
+  return workflow::WriteZonesToRobot(session, writer, session_path, gate_override, confirm,
+                                     [this]() -> Status {
+                                       auto state = robot_->ReadControllerState(3000).Wait();
+                                       if (!state) return state.error();
+                                       return CheckWritePreconditions(*state, {}, robot_->label());
+                                     });
 }
 
 }  // namespace drillcal::devices

@@ -13,6 +13,7 @@
 #include "core/sim/virtual_cell_config.h"
 #include "core/workflow/cell_config.h"
 #include "core/workflow/cell_io.h"
+#include "core/workflow/zone_write.h"
 #include "devices/cell/device_cell_io.h"
 #include "devices/robot/motion_handshake.h"
 
@@ -85,6 +86,11 @@ class CellDevices {
   // them, `operator_limits`. Nothing is contacted yet (Contact does).
   static Result<std::unique_ptr<CellDevices>> OpenReal(const RealCellAddresses& addresses,
                                                        const BaseAcceptanceLimits& operator_limits);
+  // The virtual cell only: its configuration with the compensation zones of the JSON file `path`
+  // (workflow::WithZonesFile: every problem named with the file and the zone's path). kRefused on a
+  // real cell (its cell configuration file holds its zones); the configuration is unchanged on
+  // any error.
+  Status UseZonesFile(const std::string& path);
   ~CellDevices();
   CellDevices(const CellDevices&) = delete;
   CellDevices& operator=(const CellDevices&) = delete;
@@ -132,6 +138,14 @@ class CellDevices {
                                          const std::optional<robot_export::Override>& gate_override,
                                          const robot_export::ConfirmWrite& confirm,
                                          std::string* target);
+  // Writes the newest frame of every compensation zone of `session` to its own BASE_DATA[n]
+  // (workflow::WriteZonesToRobot: one confirmation of every zone, then zone after zone written
+  // and read back, all audited) under the same preconditions as WriteFrame.
+  workflow::ZoneWriteAttempt WriteZones(workflow::OpenSession& session,
+                                        const std::string& session_path,
+                                        const std::optional<robot_export::Override>& gate_override,
+                                        const workflow::ConfirmZoneWrites& confirm,
+                                        std::string* target);
 
  private:
   CellDevices();
