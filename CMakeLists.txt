@@ -54,6 +54,13 @@ add_subdirectory(core)
 if(DRILLCAL_BUILD_DEVICES AND EXISTS ${CMAKE_SOURCE_DIR}/devices/CMakeLists.txt)
   add_subdirectory(devices)
 endif()
+# The interface language (Qt Linguist translations, the core messages' catalogue; docs/TRANSLATION.md).
+if((DRILLCAL_BUILD_DEVICES OR DRILLCAL_BUILD_GUI) AND EXISTS ${CMAKE_SOURCE_DIR}/i18n/CMakeLists.txt)
+  # Found here, not in i18n/: its compiled-in translations (resource objects) name Qt's targets in
+  # every directory that links it.
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core LinguistTools)
+  add_subdirectory(i18n)
+endif()
 # The session report (PDF, QtGui; docs/REPORT.md): for drillcal-cli report and the review.
 if((DRILLCAL_BUILD_DEVICES OR DRILLCAL_BUILD_GUI) AND EXISTS ${CMAKE_SOURCE_DIR}/report/CMakeLists.txt)
   add_subdirectory(report)

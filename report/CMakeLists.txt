@@ -5,4 +5,4 @@ find_package(Qt6 REQUIRED COMPONENTS Gui)
 drillcal_add_library(
   NAME drillcal_report
   SOURCES report_content.cpp report_graphics.cpp session_report.cpp
-  PUBLIC_LINK drillcal_core Qt6::Gui)
+  PUBLIC_LINK drillcal_core drillcal_i18n Qt6::Gui)

@@ -3,6 +3,7 @@
 #include "core/basedetect/base_detection.h"
 #include "core/codec/json_codec.h"
 #include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/quality/quality_export.h"
 #include "core/session/measurement_kinds.h"
 
@@ -65,9 +66,9 @@ std::string Plain(double v) { return Format("%.6g", v); }
 std::string Percent(double v) { return Format("%.1f", 100 * v); }
 
 std::string StatusOf(const SessionContents& c, Step st) {
-  std::string status = "not started";
+  std::string status = DRILLCAL_TEXT("not started");
   for (const auto& e : c.step_events) {
-    if (e.step == st) status = e.completed ? "completed" : "started";
+    if (e.step == st) status = e.completed ? DRILLCAL_TEXT("completed") : DRILLCAL_TEXT("started");
   }
   return status;
 }
@@ -81,13 +82,17 @@ const ResultRecord* LatestOf(const SessionContents& c, Step st) {
 }
 
 std::string ResultLine(const ResultRecord& r) {
-  return "result " + std::to_string(r.id) + " (" + r.method + "), " + r.created_utc +
-         (r.created_by.empty() ? "" : ", by " + r.created_by);
+  const std::string id = std::to_string(r.id);
+  if (r.created_by.empty())
+    return Format(DRILLCAL_TEXT("result %s (%s), %s"), id.c_str(), r.method.c_str(),
+                  r.created_utc.c_str());
+  return Format(DRILLCAL_TEXT("result %s (%s), %s, by %s"), id.c_str(), r.method.c_str(),
+                r.created_utc.c_str(), r.created_by.c_str());
 }
 
 void AddResult(Section& s, const ResultRecord* r) {
   if (!r) {
-    s.notes.push_back("No result is stored for this step.");
+    s.notes.push_back(DRILLCAL_TEXT("No result is stored for this step."));
     return;
   }
   s.verdict = VerdictName(r->verdict);
@@ -136,7 +141,8 @@ Section PositionSection(const SessionContents& c, const ResultRecord* r) {
     if (m->image_bytes > 0) {
       ReportImage img{
           m->id,
-          "plate image (measurement " + std::to_string(m->id) + ") with the detected hole centres",
+          Format(DRILLCAL_TEXT("plate image (measurement %s) with the detected hole centres"),
+                 std::to_string(m->id).c_str()),
           MarksOf(m->payload.value("holes", json::object())), 0};
       const auto d = Num(m->payload, {"plate", "hole_diameter_mm"});
       const auto scale = PxPerMm(c);
@@ -146,21 +152,26 @@ Section PositionSection(const SessionContents& c, const ResultRecord* r) {
   }
   if (!r) return s;
   const json& sum = r->summary;
-  Add(s.quantities, "pixel scale", Num(sum, {"scale", "px_per_mm"}), &Plain,
+  Add(s.quantities, DRILLCAL_TEXT("pixel scale"), Num(sum, {"scale", "px_per_mm"}), &Plain,
       Num(sum, {"scale", "sigma_px_per_mm"}), "px/mm");
-  Add(s.quantities, "scale fit rms", Num(sum, {"scale", "rms_px"}), &Px, std::nullopt, "px");
+  Add(s.quantities, DRILLCAL_TEXT("scale fit rms"), Num(sum, {"scale", "rms_px"}), &Px,
+      std::nullopt, "px");
   const json& pos = sum.value("position", json::object());
   const json& sp = pos.value("spindle_in_visual_mm", json::array());
   const auto sigma = Num(pos, {"sigma_spindle_mm"});
-  Add(s.quantities, "spindle offset x (image fit)", At(sp, 0), &Mm, sigma, "mm");
-  Add(s.quantities, "spindle offset y (image fit)", At(sp, 1), &Mm, sigma, "mm");
-  Add(s.quantities, "plate rotation in the image", Num(pos, {"plate_rotation_deg"}), &Deg,
-      std::nullopt, "deg");
-  Add(s.quantities, "hole position fit rms", Num(pos, {"rms_mm"}), &Mm, std::nullopt, "mm");
-  Table t{"Plate holes: detected centre, its uncertainty and the residuals (image px, plate mm)",
-          {"hole", "centre x px", "centre y px", "1σ px", "residual x px", "residual y px",
-           "position residual x mm", "position residual y mm"},
-          {}};
+  Add(s.quantities, DRILLCAL_TEXT("spindle offset x (image fit)"), At(sp, 0), &Mm, sigma, "mm");
+  Add(s.quantities, DRILLCAL_TEXT("spindle offset y (image fit)"), At(sp, 1), &Mm, sigma, "mm");
+  Add(s.quantities, DRILLCAL_TEXT("plate rotation in the image"), Num(pos, {"plate_rotation_deg"}),
+      &Deg, std::nullopt, "deg");
+  Add(s.quantities, DRILLCAL_TEXT("hole position fit rms"), Num(pos, {"rms_mm"}), &Mm, std::nullopt,
+      "mm");
+  Table t{
+      DRILLCAL_TEXT(
+          "Plate holes: detected centre, its uncertainty and the residuals (image px, plate mm)"),
+      {DRILLCAL_TEXT("hole"), DRILLCAL_TEXT("centre x px"), DRILLCAL_TEXT("centre y px"),
+       DRILLCAL_TEXT("1σ px"), DRILLCAL_TEXT("residual x px"), DRILLCAL_TEXT("residual y px"),
+       DRILLCAL_TEXT("position residual x mm"), DRILLCAL_TEXT("position residual y mm")},
+      {}};
   const json& holes = sum.value("identification", json::object()).value("holes", json::array());
   const json& pres = pos.value("hole_residuals_mm", json::object());
   for (const auto& h : holes) {
@@ -186,15 +197,16 @@ Section DirectionSection(const SessionContents& c, const ResultRecord* r) {
     if (shown == 2 || m->image_bytes <= 0) continue;
     const std::string phase = Str(m->payload, "phase");
     s.images.push_back({m->id,
-                        "direction image (measurement " + std::to_string(m->id) + "), move " +
-                            Count(Num(m->payload, {"move_index"}).value_or(0) + 1) +
+                        Format(DRILLCAL_TEXT("direction image (measurement %s), move %s"),
+                               std::to_string(m->id).c_str(),
+                               Count(Num(m->payload, {"move_index"}).value_or(0) + 1).c_str()) +
                             (phase.empty() ? "" : ", " + phase),
                         MarksOf(m->payload.value("holes", json::object())), 0});
     ++shown;
   }
   if (images.size() > 2) {
-    s.notes.push_back(std::to_string(images.size()) +
-                      " direction images are stored; the first two are shown.");
+    s.notes.push_back(Format(
+        DRILLCAL_TEXT("%zu direction images are stored; the first two are shown."), images.size()));
   }
   if (!r) return s;
   const json& sum = r->summary.value("summary", json::object());
@@ -204,12 +216,14 @@ Section DirectionSection(const SessionContents& c, const ResultRecord* r) {
     if (m.kind == session::kinds::kHeadCalibration)
       u = Num(m.payload, {"calibration", "uncertainty", "camera_rotation_deg"});
   }
-  Add(s.quantities, "camera rotation", Num(sum, {"camera_rotation_deg"}), &Deg, u, "deg");
-  Add(s.quantities, "largest move length error", Num(sum, {"max_length_error_mm"}), &Mm,
-      std::nullopt, "mm");
-  Table t{"Hole displacements of the moves: residuals (mm)",
-          {"move", "hole", "measured x mm", "measured y mm", "residual x mm", "residual y mm",
-           "length error mm"},
+  Add(s.quantities, DRILLCAL_TEXT("camera rotation"), Num(sum, {"camera_rotation_deg"}), &Deg, u,
+      "deg");
+  Add(s.quantities, DRILLCAL_TEXT("largest move length error"), Num(sum, {"max_length_error_mm"}),
+      &Mm, std::nullopt, "mm");
+  Table t{DRILLCAL_TEXT("Hole displacements of the moves: residuals (mm)"),
+          {DRILLCAL_TEXT("move"), DRILLCAL_TEXT("hole"), DRILLCAL_TEXT("measured x mm"),
+           DRILLCAL_TEXT("measured y mm"), DRILLCAL_TEXT("residual x mm"),
+           DRILLCAL_TEXT("residual y mm"), DRILLCAL_TEXT("length error mm")},
           {}};
   for (const auto& h : sum.value("residuals", json::array())) {
     const json& me = h.value("measured_mm", json::array());
@@ -238,16 +252,19 @@ Section LaserSection(const SessionContents& c, const ResultRecord* r) {
   }
   if (!r) return s;
   const json& sum = r->summary;
-  Add(s.quantities, "laser beam angle", Num(sum, {"beam_angle_deg"}), &Deg,
+  Add(s.quantities, DRILLCAL_TEXT("laser beam angle"), Num(sum, {"beam_angle_deg"}), &Deg,
       Num(sum, {"sigma_beam_angle_deg"}), "deg");
-  Add(s.quantities, "slope of reading over gauge height", Num(sum, {"slope"}), &Plain, std::nullopt,
-      "mm/mm");
-  Add(s.quantities, "intercept", Num(sum, {"intercept_mm"}), &Mm, std::nullopt, "mm");
-  Add(s.quantities, "reading sign", Num(sum, {"reading_sign"}), &Plain, std::nullopt, "");
-  Add(s.quantities, "fit residual rms", Num(sum, {"rms_mm"}), &Mm, std::nullopt, "mm");
+  Add(s.quantities, DRILLCAL_TEXT("slope of reading over gauge height"), Num(sum, {"slope"}),
+      &Plain, std::nullopt, "mm/mm");
+  Add(s.quantities, DRILLCAL_TEXT("intercept"), Num(sum, {"intercept_mm"}), &Mm, std::nullopt, "mm");
+  Add(s.quantities, DRILLCAL_TEXT("reading sign"), Num(sum, {"reading_sign"}), &Plain, std::nullopt,
+      "");
+  Add(s.quantities, DRILLCAL_TEXT("fit residual rms"), Num(sum, {"rms_mm"}), &Mm, std::nullopt,
+      "mm");
   const json& res = sum.value("residuals_mm", json::array());
-  Table t{"Gauge readings and the fit's residuals",
-          {"gauge", "gauge height mm", "reading mm", "residual mm"},
+  Table t{DRILLCAL_TEXT("Gauge readings and the fit's residuals"),
+          {DRILLCAL_TEXT("gauge"), DRILLCAL_TEXT("gauge height mm"), DRILLCAL_TEXT("reading mm"),
+           DRILLCAL_TEXT("residual mm")},
           {}};
   std::vector<double> rx, ry;
   for (size_t i = 0; i < heights.size(); ++i) {
@@ -260,9 +277,9 @@ Section LaserSection(const SessionContents& c, const ResultRecord* r) {
   }
   if (!t.rows.empty()) s.tables.push_back(std::move(t));
   if (!heights.empty()) {
-    Plot fit{"Laser fit: reading over gauge height",
-             "gauge height (mm)",
-             "laser reading (mm)",
+    Plot fit{DRILLCAL_TEXT("Laser fit: reading over gauge height"),
+             DRILLCAL_TEXT("gauge height (mm)"),
+             DRILLCAL_TEXT("laser reading (mm)"),
              heights,
              readings,
              Num(sum, {"intercept_mm"}),
@@ -271,8 +288,8 @@ Section LaserSection(const SessionContents& c, const ResultRecord* r) {
     s.plots.push_back(std::move(fit));
   }
   if (!rx.empty()) {
-    s.plots.push_back({"Laser fit residuals", "gauge height (mm)", "residual (µm)", rx, ry,
-                       std::nullopt, std::nullopt, true});
+    s.plots.push_back({DRILLCAL_TEXT("Laser fit residuals"), DRILLCAL_TEXT("gauge height (mm)"),
+                       DRILLCAL_TEXT("residual (µm)"), rx, ry, std::nullopt, std::nullopt, true});
   }
   return s;
 }
@@ -289,14 +306,17 @@ Section ZeroSection(const SessionContents& c, const ResultRecord* r) {
   }
   if (!r) return s;
   const json& sum = r->summary;
-  Add(s.quantities, "laser zero s_z0 (mean)", Num(sum, {"s_z0_mm"}), &Mm,
+  Add(s.quantities, DRILLCAL_TEXT("laser zero s_z0 (mean)"), Num(sum, {"s_z0_mm"}), &Mm,
       Num(sum, {"sigma_mean_mm"}), "mm");
-  Add(s.quantities, "scatter of one reading", Num(sum, {"sigma_mm"}), &Mm, std::nullopt, "mm");
+  Add(s.quantities, DRILLCAL_TEXT("scatter of one reading"), Num(sum, {"sigma_mm"}), &Mm,
+      std::nullopt, "mm");
   Add(s.quantities, "readings", Num(sum, {"count"}), &Count, std::nullopt, "");
-  Add(s.quantities, "safety height", Num(sum, {"safety_height_mm"}), &Mm, std::nullopt, "mm");
+  Add(s.quantities, DRILLCAL_TEXT("safety height"), Num(sum, {"safety_height_mm"}), &Mm,
+      std::nullopt, "mm");
   if (!x.empty()) {
-    s.plots.push_back({"Laser zero readings", "reading", "laser reading (mm)", x, y,
-                       Num(sum, {"s_z0_mm"}), 0.0, false});
+    s.plots.push_back({DRILLCAL_TEXT("Laser zero readings"), DRILLCAL_TEXT("reading"),
+                       DRILLCAL_TEXT("laser reading (mm)"), x, y, Num(sum, {"s_z0_mm"}), 0.0,
+                       false});
   }
   return s;
 }
@@ -306,60 +326,73 @@ std::string Vec3(const json& v, std::string (*f)(double), size_t k) { return Opt
 // One base-detection result (its run of the session result JSON and its decoded summary).
 Result<Section> RunSection(const SessionContents& c, const ResultRecord& r, const json& run) {
   Section s;
-  s.title = "Base detection: result " + std::to_string(r.id) + " (" + r.method + ")";
+  s.title = Format(DRILLCAL_TEXT("Base detection: result %s (%s)"), std::to_string(r.id).c_str(),
+                   r.method.c_str());
   // A result of one compensation zone (its options' "zone", written by workflow::StoreBase).
   const json zone = r.options.is_object() ? r.options.value("zone", json()) : json();
   if (zone.is_object() && zone.value("name", json()).is_string() &&
       zone.value("base_index", json()).is_number_integer()) {
-    s.title += ", zone " + zone["name"].get<std::string>() + " (base " +
-               std::to_string(zone["base_index"].get<int>()) + ")";
+    s.title += Format(DRILLCAL_TEXT(", zone %s (base %d)"), zone["name"].get<std::string>().c_str(),
+                      zone["base_index"].get<int>());
   }
   s.new_page = true;
   AddResult(s, &r);
   auto sum = codec::FromJson<BaseDetectionSummary>(
       r.summary, "'" + c.path + "' result " + std::to_string(r.id) + " summary");
   if (!sum) return MakeError(ErrorCode::kCorrupt, sum.error().message);
-  if (r.derived_from) s.notes.push_back("re-solve of result " + std::to_string(*r.derived_from));
+  if (r.derived_from)
+    s.notes.push_back(
+        Format(DRILLCAL_TEXT("re-solve of result %s"), std::to_string(*r.derived_from).c_str()));
   const json& f = run.value("actual_from_nominal", json::object());
   const json& sig = run.value("uncertainty", json::object()).value("sigma", json());
-  Table frame{"Compensation frame actual_from_nominal (p_actual = C · p_nominal, robot base)",
-              {"", "X mm", "Y mm", "Z mm", "A deg", "B deg", "C deg"},
+  Table frame{DRILLCAL_TEXT(
+                  "Compensation frame actual_from_nominal (p_actual = C · p_nominal, robot base)"),
+              {"", DRILLCAL_TEXT("X mm"), DRILLCAL_TEXT("Y mm"), DRILLCAL_TEXT("Z mm"),
+               DRILLCAL_TEXT("A deg"), DRILLCAL_TEXT("B deg"), DRILLCAL_TEXT("C deg")},
               {}};
-  frame.rows.push_back({"value", Opt(Num(f, {"x_mm"}), &Mm), Opt(Num(f, {"y_mm"}), &Mm),
-                        Opt(Num(f, {"z_mm"}), &Mm), Opt(Num(f, {"a_deg"}), &Deg),
-                        Opt(Num(f, {"b_deg"}), &Deg), Opt(Num(f, {"c_deg"}), &Deg)});
+  frame.rows.push_back({DRILLCAL_TEXT("value"), Opt(Num(f, {"x_mm"}), &Mm),
+                        Opt(Num(f, {"y_mm"}), &Mm), Opt(Num(f, {"z_mm"}), &Mm),
+                        Opt(Num(f, {"a_deg"}), &Deg), Opt(Num(f, {"b_deg"}), &Deg),
+                        Opt(Num(f, {"c_deg"}), &Deg)});
   if (sig.is_object()) {
     // The covariance is of a small rotation about the base axes z, y, x: A, B and C near zero.
     auto u = [&](const char* k) { return Num(sig, {k}) ? Unc(*Num(sig, {k})) : ""; };
     frame.rows.push_back(
         {"1σ", u("tx_mm"), u("ty_mm"), u("tz_mm"), u("rz_deg"), u("ry_deg"), u("rx_deg")});
   } else {
-    s.notes.push_back("This result has no covariance: the frame's uncertainty is not known.");
+    s.notes.push_back(
+        DRILLCAL_TEXT("This result has no covariance: the frame's uncertainty is not known."));
   }
   s.tables.push_back(std::move(frame));
   const BaseDetectionSummary& bs = *sum;
-  s.quantities.push_back({"fit holes", Format("%zu", bs.fit_ids.size()), "", ""});
-  Add(s.quantities, "fit residual rms", bs.rms_mm, &Mm, std::nullopt, "mm");
-  Add(s.quantities, "largest fit residual", bs.max_mm, &Mm, std::nullopt, "mm");
+  s.quantities.push_back({DRILLCAL_TEXT("fit holes"), Format("%zu", bs.fit_ids.size()), "", ""});
+  Add(s.quantities, DRILLCAL_TEXT("fit residual rms"), bs.rms_mm, &Mm, std::nullopt, "mm");
+  Add(s.quantities, DRILLCAL_TEXT("largest fit residual"), bs.max_mm, &Mm, std::nullopt, "mm");
   if (!bs.check_residuals.empty()) {
-    Add(s.quantities, "check residual rms", bs.check_rms_mm, &Mm, std::nullopt, "mm");
-    Add(s.quantities, "largest check residual", bs.check_max_mm, &Mm, std::nullopt, "mm");
+    Add(s.quantities, DRILLCAL_TEXT("check residual rms"), bs.check_rms_mm, &Mm, std::nullopt,
+        "mm");
+    Add(s.quantities, DRILLCAL_TEXT("largest check residual"), bs.check_max_mm, &Mm, std::nullopt,
+        "mm");
   }
   if (bs.part_shift) {
-    s.quantities.push_back({"largest displacement of the part (" + bs.part_shift->at + ")",
-                            Mm(bs.part_shift->mm), "", "mm"});
+    s.quantities.push_back(
+        {Format(DRILLCAL_TEXT("largest displacement of the part (%s)"), bs.part_shift->at.c_str()),
+         Mm(bs.part_shift->mm), "", "mm"});
   }
   if (bs.residual_test) {
     s.quantities.push_back(
-        {"residual test: chi-square on " + std::to_string(bs.residual_test->dof) + " dof",
+        {Format(DRILLCAL_TEXT("residual test: chi-square on %d dof"), bs.residual_test->dof),
          Format("%.3f", bs.residual_test->chi_square), "", ""});
+    s.quantities.push_back({DRILLCAL_TEXT("variance factor"),
+                            Format("%.3f", bs.residual_test->variance_factor), "", ""});
     s.quantities.push_back(
-        {"variance factor", Format("%.3f", bs.residual_test->variance_factor), "", ""});
-    s.quantities.push_back({"p-value", Format("%.4f", bs.residual_test->p_value), "", ""});
+        {DRILLCAL_TEXT("p-value"), Format("%.4f", bs.residual_test->p_value), "", ""});
   }
   Table holes{
-      "Datum holes: nominal, measured and residual (robot base, mm); 1σ of the measured hole",
-      {"hole", "kind", "nominal X Y Z", "measured X Y Z", "residual dX dY dZ", "|r| mm",
+      DRILLCAL_TEXT(
+          "Datum holes: nominal, measured and residual (robot base, mm); 1σ of the measured hole"),
+      {DRILLCAL_TEXT("hole"), DRILLCAL_TEXT("kind"), DRILLCAL_TEXT("nominal X Y Z"),
+       DRILLCAL_TEXT("measured X Y Z"), DRILLCAL_TEXT("residual dX dY dZ"), DRILLCAL_TEXT("|r| mm"),
        "1σ X Y Z"},
       {}};
   auto triple = [](const json& v) {
@@ -379,9 +412,11 @@ Result<Section> RunSection(const SessionContents& c, const ResultRecord& r, cons
          Opt(Num(h, {"residual_norm_mm"}), &Mm), utriple(h.value("sigma_mm", json()))});
   }
   if (!holes.rows.empty()) s.tables.push_back(std::move(holes));
-  Table prog{"Program holes: predicted error after compensation",
-             {"hole", "nominal X Y Z mm", "1σ X Y Z mm", "rms radial mm", "95 % radius mm"},
-             {}};
+  Table prog{
+      DRILLCAL_TEXT("Program holes: predicted error after compensation"),
+      {DRILLCAL_TEXT("hole"), DRILLCAL_TEXT("nominal X Y Z mm"), DRILLCAL_TEXT("1σ X Y Z mm"),
+       DRILLCAL_TEXT("rms radial mm"), DRILLCAL_TEXT("95 % radius mm")},
+      {}};
   for (const auto& h : run.value("program_holes", json::array())) {
     prog.rows.push_back({Str(h, "id"), triple(h.value("nominal_mm", json())),
                          utriple(h.value("sigma_mm", json())), Opt(Num(h, {"sigma_norm_mm"}), &Mm),
@@ -389,28 +424,33 @@ Result<Section> RunSection(const SessionContents& c, const ResultRecord& r, cons
   }
   if (!prog.rows.empty()) s.tables.push_back(std::move(prog));
   if (!bs.budget.empty()) {
-    std::string where = "the worst program hole";
+    std::string where = DRILLCAL_TEXT("the worst program hole");
     if (bs.budget_target >= 0 && static_cast<size_t>(bs.budget_target) < bs.target_errors.size())
-      where = "program hole " + std::to_string(bs.budget_target + 1);
-    Table budget{"Uncertainty budget at " + where + " (share of the variance)",
-                 {"input", "source", "common", "u mm", "share %"},
-                 {}};
+      where = Format(DRILLCAL_TEXT("program hole %d"), static_cast<int>(bs.budget_target + 1));
+    Table budget{
+        Format(DRILLCAL_TEXT("Uncertainty budget at %s (share of the variance)"), where.c_str()),
+        {DRILLCAL_TEXT("input"), DRILLCAL_TEXT("source"), DRILLCAL_TEXT("common"),
+         DRILLCAL_TEXT("u mm"), DRILLCAL_TEXT("share %")},
+        {}};
     for (const auto& b : bs.budget) {
-      budget.rows.push_back({b.input, b.source, b.common ? "all holes" : "per hole",
+      budget.rows.push_back({b.input, b.source,
+                             b.common ? DRILLCAL_TEXT("all holes") : DRILLCAL_TEXT("per hole"),
                              Mm(b.sigma_norm_mm), Percent(b.share)});
     }
     s.tables.push_back(std::move(budget));
   }
   if (!bs.distances.empty()) {
-    Table d{"Hole distances (independent of the fit)",
-            {"holes", "nominal mm", "measured mm", "difference mm"},
+    Table d{DRILLCAL_TEXT("Hole distances (independent of the fit)"),
+            {"holes", DRILLCAL_TEXT("nominal mm"), DRILLCAL_TEXT("measured mm"),
+             DRILLCAL_TEXT("difference mm")},
             {}};
     for (const auto& x : bs.distances) {
       d.rows.push_back({x.id_a + "–" + x.id_b, Mm(x.nominal_mm), Mm(x.measured_mm), Mm(x.diff_mm)});
     }
     s.tables.push_back(std::move(d));
   }
-  for (const auto& w : bs.warnings) s.notes.push_back("warning: " + w);
+  for (const auto& w : bs.warnings)
+    s.notes.push_back(Format(DRILLCAL_TEXT("warning: %s"), w.c_str()));
   return s;
 }
 
@@ -422,24 +462,24 @@ std::vector<ReportImage> HoleImages(const SessionContents& c, double radius_px) 
     if (m->image_bytes <= 0) continue;
     const json& obs = m->payload.value("observation", json::object());
     const json& px = obs.value("pixel", json::array());
-    ReportImage img{
-        m->id,
-        "datum hole " + Str(m->payload, "hole_id") + " (measurement " + std::to_string(m->id) + ")",
-        {},
-        radius_px};
+    ReportImage img{m->id,
+                    Format(DRILLCAL_TEXT("datum hole %s (measurement %s)"),
+                           Str(m->payload, "hole_id").c_str(), std::to_string(m->id).c_str()),
+                    {},
+                    radius_px};
     if (auto x = At(px, 0), y = At(px, 1); x && y) {
       img.marks.push_back({Str(m->payload, "hole_id"), *x, *y});
-      img.caption += ": centre " + Px(*x) + ", " + Px(*y) + " px";
+      img.caption += Format(DRILLCAL_TEXT(": centre %s, %s px"), Px(*x).c_str(), Px(*y).c_str());
       if (auto u = Num(m->payload, {"pixel_sigma_px"}); u && *u > 0)
         img.caption += " ± " + Unc(*u) + " px";
     }
     if (auto l = Num(obs, {"laser_mm"})) {
-      img.caption += ", laser " + Mm(*l) + " mm";
+      img.caption += Format(DRILLCAL_TEXT(", laser %s mm"), Mm(*l).c_str());
       if (auto u = Num(m->payload, {"laser_sigma_mm"}); u && *u > 0)
         img.caption += " ± " + Unc(*u) + " mm";
     }
     const std::string reason = Str(m->payload, "reason");
-    if (!reason.empty()) img.caption += " (re-measured: " + reason + ")";
+    if (!reason.empty()) img.caption += Format(DRILLCAL_TEXT(" (re-measured: %s)"), reason.c_str());
     out.push_back(std::move(img));
   }
   return out;
@@ -455,8 +495,11 @@ bool IsOverride(const session::AuditRecord& a) {
 
 Section ExportSection(const SessionContents& c) {
   Section s;
-  s.title = "Frame exported and its read-back";
-  Table files{"Exports saved to a file", {"time", "who", "format", "file"}, {}};
+  s.title = DRILLCAL_TEXT("Frame exported and its read-back");
+  Table files{
+      DRILLCAL_TEXT("Exports saved to a file"),
+      {DRILLCAL_TEXT("time"), DRILLCAL_TEXT("who"), DRILLCAL_TEXT("format"), DRILLCAL_TEXT("file")},
+      {}};
   int writes = 0;
   for (size_t i = 0; i < c.audit.size(); ++i) {
     const auto& a = c.audit[i];
@@ -474,9 +517,14 @@ Section ExportSection(const SessionContents& c) {
       ++writes;
       std::string caption = a.what + " (" + a.at_utc + ", " + a.who + ")";
       if (auto mm = Num(d, {"difference_mm"}), deg = Num(d, {"difference_deg"}); mm && deg)
-        caption += Format("; read back %.6f mm, %.6f deg from the value written", *mm, *deg);
-      if (d.contains("error")) caption += "; not written: " + Str(d, "error");
-      Table t{caption, {"", "X mm", "Y mm", "Z mm", "A deg", "B deg", "C deg"}, {}};
+        caption += Format(DRILLCAL_TEXT("; read back %.6f mm, %.6f deg from the value written"),
+                          *mm, *deg);
+      if (d.contains("error"))
+        caption += Format(DRILLCAL_TEXT("; not written: %s"), Str(d, "error").c_str());
+      Table t{caption,
+              {"", DRILLCAL_TEXT("X mm"), DRILLCAL_TEXT("Y mm"), DRILLCAL_TEXT("Z mm"),
+               DRILLCAL_TEXT("A deg"), DRILLCAL_TEXT("B deg"), DRILLCAL_TEXT("C deg")},
+              {}};
       auto row = [&](const char* name, const char* key) {
         const json& v = d.value(key, json());
         if (!v.is_array() || v.size() != 6) return;
@@ -485,10 +533,10 @@ Section ExportSection(const SessionContents& c) {
         t.rows.push_back(std::move(cells));
       };
       row("written", "written");
-      row("read back", "read_back");
-      row("held before", "previous");
-      row("nominal base", "nominal_base");
-      row("correction C", "correction");
+      row(DRILLCAL_TEXT("read back"), "read_back");
+      row(DRILLCAL_TEXT("held before"), "previous");
+      row(DRILLCAL_TEXT("nominal base"), "nominal_base");
+      row(DRILLCAL_TEXT("correction C"), "correction");
       const std::string frame = Str(d, "frame");
       if (!frame.empty()) t.caption += "; " + frame;
       s.tables.push_back(std::move(t));
@@ -497,7 +545,8 @@ Section ExportSection(const SessionContents& c) {
     }
   }
   if (writes == 0 && files.rows.empty())
-    s.notes.push_back("No frame was exported or written to a robot in this session.");
+    s.notes.push_back(
+        DRILLCAL_TEXT("No frame was exported or written to a robot in this session."));
   if (!files.rows.empty()) s.tables.push_back(std::move(files));
   s.status = StatusOf(c, Step::kExport);
   if (const ResultRecord* r = LatestOf(c, Step::kExport)) AddResult(s, r);
@@ -535,27 +584,35 @@ Result<ReportContent> BuildReportContent(const SessionContents& c) {
     const json& cal = snap->payload.value("calibration", json::object());
     const json& u = cal.value("uncertainty", json::object());
     const std::string src = Str(snap->payload, "source");
-    out.calibration_source = src == "this session" ? "this session (" + c.session.uuid + ")" : src;
+    out.calibration_source =
+        src == "this session" ? Format(DRILLCAL_TEXT("this session (%s)"), c.session.uuid.c_str())
+                              : src;
     out.calibration_date = snap->captured_utc;
     if (src == "this session") {
       if (const ResultRecord* r = LatestOf(c, Step::kLaserZeroing))
         out.calibration_date = r->created_utc;
     }
     auto& q = out.calibration;
-    Add(q, "pixel scale", Num(cal, {"px_per_mm"}), &Plain, Num(u, {"px_per_mm"}), "px/mm");
+    Add(q, DRILLCAL_TEXT("pixel scale"), Num(cal, {"px_per_mm"}), &Plain, Num(u, {"px_per_mm"}),
+        "px/mm");
     const json& sp = cal.value("spindle_in_visual_mm", json::array());
-    Add(q, "spindle offset x", At(sp, 0), &Mm, Num(u, {"spindle_mm"}), "mm");
-    Add(q, "spindle offset y", At(sp, 1), &Mm, Num(u, {"spindle_mm"}), "mm");
-    Add(q, "camera rotation", Num(cal, {"camera_rotation_deg"}), &Deg,
+    Add(q, DRILLCAL_TEXT("spindle offset x"), At(sp, 0), &Mm, Num(u, {"spindle_mm"}), "mm");
+    Add(q, DRILLCAL_TEXT("spindle offset y"), At(sp, 1), &Mm, Num(u, {"spindle_mm"}), "mm");
+    Add(q, DRILLCAL_TEXT("camera rotation"), Num(cal, {"camera_rotation_deg"}), &Deg,
         Num(u, {"camera_rotation_deg"}), "deg");
-    Add(q, "laser beam angle", Num(cal, {"laser_beam_angle_deg"}), &Deg,
+    Add(q, DRILLCAL_TEXT("laser beam angle"), Num(cal, {"laser_beam_angle_deg"}), &Deg,
         Num(u, {"laser_beam_angle_deg"}), "deg");
-    Add(q, "laser zero s_z0", Num(cal, {"laser_zero_mm"}), &Mm, Num(u, {"laser_zero_mm"}), "mm");
-    Add(q, "laser reading (one reading)", std::nullopt, &Mm, Num(u, {"laser_reading_mm"}), "mm");
-    Add(q, "safety height", Num(cal, {"safety_height_mm"}), &Mm, std::nullopt, "mm");
+    Add(q, DRILLCAL_TEXT("laser zero s_z0"), Num(cal, {"laser_zero_mm"}), &Mm,
+        Num(u, {"laser_zero_mm"}), "mm");
+    Add(q, DRILLCAL_TEXT("laser reading (one reading)"), std::nullopt, &Mm,
+        Num(u, {"laser_reading_mm"}), "mm");
+    Add(q, DRILLCAL_TEXT("safety height"), Num(cal, {"safety_height_mm"}), &Mm, std::nullopt, "mm");
   }
 
-  out.steps = Table{"Steps", {"step", "status", "verdict", "results", "measurements"}, {}};
+  out.steps = Table{DRILLCAL_TEXT("Steps"),
+                    {DRILLCAL_TEXT("step"), DRILLCAL_TEXT("status"), DRILLCAL_TEXT("verdict"),
+                     DRILLCAL_TEXT("results"), DRILLCAL_TEXT("measurements")},
+                    {}};
   const std::vector<Step>& list = m.planned_steps.empty() ? session::AllSteps() : m.planned_steps;
   const json& runs = (*doc)["base_detection_runs"];
   const auto scale = PxPerMm(c);
@@ -589,16 +646,17 @@ Result<ReportContent> BuildReportContent(const SessionContents& c) {
       default:
         break;
     }
-    s.title = Format("Step %d: ", info.operator_step) + info.title;
+    s.title = Format(DRILLCAL_TEXT("Step %d: %s"), info.operator_step, info.title);
     s.status = StatusOf(c, st);
     if (st == Step::kBaseDetection) {
       s.images = HoleImages(c, datum_radius);
       int n = 0;
       for (const auto& r : c.results) n += r.step == st;
-      s.notes.push_back(std::to_string(n) + " base-detection result(s) stored, each below.");
+      s.notes.push_back(
+          Format(DRILLCAL_TEXT("%d base-detection result(s) stored, each below."), n));
       if (latest) {
         s.verdict = VerdictName(latest->verdict);
-        s.result = "newest: " + ResultLine(*latest);
+        s.result = Format(DRILLCAL_TEXT("newest: %s"), ResultLine(*latest).c_str());
       }
       out.sections.push_back(std::move(s));
       size_t k = 0;
@@ -616,15 +674,18 @@ Result<ReportContent> BuildReportContent(const SessionContents& c) {
   }
   out.export_section = ExportSection(c);
 
-  out.audit = Table{"Audit log", {"#", "time (UTC)", "who", "step", "what"}, {}};
+  out.audit = Table{DRILLCAL_TEXT("Audit log"),
+                    {"#", DRILLCAL_TEXT("time (UTC)"), DRILLCAL_TEXT("who"), DRILLCAL_TEXT("step"),
+                     DRILLCAL_TEXT("what")},
+                    {}};
   for (const auto& a : c.audit) {
     std::string what = a.what;
     if (IsOverride(a)) {
       ++out.overrides;
-      what = "OVERRIDE: " + what;
+      what = Format(DRILLCAL_TEXT("OVERRIDE: %s"), what.c_str());
       if (a.details.is_object()) {
         const std::string reason = Str(a.details, "override_reason");
-        if (!reason.empty()) what += " (reason: " + reason + ")";
+        if (!reason.empty()) what += Format(DRILLCAL_TEXT(" (reason: %s)"), reason.c_str());
       }
     }
     out.audit.rows.push_back({std::to_string(a.id), a.at_utc, a.who,

@@ -1,5 +1,6 @@
 #include "report/report_graphics.h"
 
+#include "i18n/language.h"
 #include <QFont>
 #include <QPainter>
 #include <QPainterPath>
@@ -143,14 +144,14 @@ QImage DrawPlot(const Plot& plot) {
   p.setClipping(false);
   p.setPen(Qt::black);
   p.setFont(f);
-  p.drawText(QRectF(0, 10, w, 40), Qt::AlignHCenter, QString::fromStdString(plot.title));
+  p.drawText(QRectF(0, 10, w, 40), Qt::AlignHCenter, i18n::CoreText(plot.title));
   p.drawText(QRectF(area.left(), h - 55, area.width(), 40), Qt::AlignHCenter,
-             QString::fromStdString(plot.x_label));
+             i18n::CoreText(plot.x_label));
   p.save();
   p.translate(28, area.center().y());
   p.rotate(-90);
   p.drawText(QRectF(-area.height() / 2, -20, area.height(), 40), Qt::AlignHCenter,
-             QString::fromStdString(plot.y_label));
+             i18n::CoreText(plot.y_label));
   p.restore();
   return out;
 }

@@ -3,9 +3,11 @@
 #include "core/session/session_reader.h"
 #include "drillcal/version.h"
 
+#include "i18n/language.h"
 #include "report/report_content.h"
 #include "report/report_graphics.h"
 #include <QAbstractTextDocumentLayout>
+#include <QCoreApplication>
 #include <QCryptographicHash>
 #include <QFile>
 #include <QFileInfo>
@@ -24,25 +26,43 @@
 namespace drillcal::report {
 namespace {
 
+// The report's own texts (its layout: headings, labels) have the context "SessionReport".
+struct SessionReport {
+  Q_DECLARE_TR_FUNCTIONS(SessionReport)
+};
+
+// Data as it is stored (names, ids, numbers, paths).
 QString H(const std::string& s) { return QString::fromStdString(s).toHtmlEscaped(); }
+// A text of the report's content or of the core (a title, a reason, a table header) in the
+// installed language (i18n/language.h; English when none is).
+QString T(const std::string& s) { return i18n::CoreText(s).toHtmlEscaped(); }
+
+QString VerdictWord(const std::string& v) {
+  if (v == "green") return SessionReport::tr("green");
+  if (v == "amber") return SessionReport::tr("amber");
+  if (v == "red") return SessionReport::tr("red");
+  return T(v);
+}
 
 QString VerdictHtml(const std::string& v) {
   if (v.empty()) return "–";
   const char* colour = v == "green" ? "#1b7f3b" : v == "amber" ? "#a05f00" : "#b00020";
-  return QString("<b><span style=\"color:%1\">%2</span></b>").arg(colour, H(v));
+  return QString("<b><span style=\"color:%1\">%2</span></b>").arg(colour, VerdictWord(v));
 }
 
 QString TableHtml(const Table& t, bool small = true) {
   QString out;
-  if (!t.caption.empty()) out += "<p class=\"caption\"><b>" + H(t.caption) + "</b></p>";
+  if (!t.caption.empty()) out += "<p class=\"caption\"><b>" + T(t.caption) + "</b></p>";
   out += QString("<table class=\"%1\" width=\"100%\" cellspacing=\"0\" cellpadding=\"3\">")
              .arg(small ? "grid small" : "grid");
   out += "<tr>";
-  for (const auto& h : t.header) out += "<th align=\"left\">" + H(h) + "</th>";
+  for (const auto& h : t.header) out += "<th align=\"left\">" + T(h) + "</th>";
   out += "</tr>";
   for (const auto& row : t.rows) {
     out += "<tr>";
-    for (const auto& cell : row) out += "<td>" + H(cell) + "</td>";
+    // A cell is a value, a name or a stored English text (a step, a status, an audit entry):
+    // the catalogue translates the texts and leaves the rest as it is.
+    for (const auto& cell : row) out += "<td>" + T(cell) + "</td>";
     out += "</tr>";
   }
   return out + "</table>";
@@ -50,12 +70,14 @@ QString TableHtml(const Table& t, bool small = true) {
 
 QString QuantitiesHtml(const std::vector<Quantity>& q) {
   if (q.empty()) return {};
-  QString out =
-      "<table class=\"grid\" cellspacing=\"0\" cellpadding=\"3\"><tr><th align=\"left\">"
-      "quantity</th><th align=\"right\">value</th><th align=\"right\">± 1σ</th>"
-      "<th align=\"left\">unit</th></tr>";
+  QString out = QString(
+                    "<table class=\"grid\" cellspacing=\"0\" cellpadding=\"3\"><tr><th "
+                    "align=\"left\">%1</th><th align=\"right\">%2</th><th align=\"right\">± "
+                    "1σ</th><th align=\"left\">%3</th></tr>")
+                    .arg(SessionReport::tr("quantity"), SessionReport::tr("value"),
+                         SessionReport::tr("unit"));
   for (const auto& x : q) {
-    out += "<tr><td>" + H(x.name) + "</td><td align=\"right\">" + H(x.value) +
+    out += "<tr><td>" + T(x.name) + "</td><td align=\"right\">" + H(x.value) +
            "</td><td align=\"right\">" + (x.uncertainty.empty() ? "–" : H(x.uncertainty)) +
            "</td><td>" + H(x.unit) + "</td></tr>";
   }
@@ -92,24 +114,25 @@ struct Layout {
 
 QString SectionHtml(Layout& l, const Section& s) {
   QString out =
-      (s.new_page ? "<h2 style=\"page-break-before: always\">" : "<h2>") + H(s.title) + "</h2><p>";
-  if (!s.status.empty()) out += "status: <b>" + H(s.status) + "</b>";
-  if (!s.verdict.empty()) out += " &nbsp; verdict: " + VerdictHtml(s.verdict);
-  if (!s.result.empty()) out += " &nbsp; (" + H(s.result) + ")";
+      (s.new_page ? "<h2 style=\"page-break-before: always\">" : "<h2>") + T(s.title) + "</h2><p>";
+  if (!s.status.empty()) out += SessionReport::tr("status: <b>%1</b>").arg(T(s.status));
+  if (!s.verdict.empty())
+    out += " &nbsp; " + SessionReport::tr("verdict: %1").arg(VerdictHtml(s.verdict));
+  if (!s.result.empty()) out += " &nbsp; (" + T(s.result) + ")";
   out += "</p>";
   if (!s.reasons.empty()) {
     out += "<ul>";
-    for (const auto& r : s.reasons) out += "<li>" + H(r) + "</li>";
+    for (const auto& r : s.reasons) out += "<li>" + T(r) + "</li>";
     out += "</ul>";
   }
   out += QuantitiesHtml(s.quantities);
-  for (const auto& n : s.notes) out += "<p class=\"small\">" + H(n) + "</p>";
+  for (const auto& n : s.notes) out += "<p class=\"small\">" + T(n) + "</p>";
   for (const auto& t : s.tables) out += TableHtml(t);
   std::vector<std::pair<QString, QString>> plots;
   for (const auto& p : s.plots) {
     const QString url = QString("drillcal://plot/%1").arg(++l.plot_count);
     l.doc.addResource(QTextDocument::ImageResource, QUrl(url), DrawPlot(p));
-    plots.push_back({url, H(p.title)});
+    plots.push_back({url, T(p.title)});
   }
   if (!plots.empty()) {
     out += FiguresHtml(plots, l.figure_width,
@@ -117,7 +140,7 @@ QString SectionHtml(Layout& l, const Section& s) {
   }
   std::vector<std::pair<QString, QString>> figures;
   for (const auto& im : s.images) {
-    QString caption = H(im.caption);
+    QString caption = T(im.caption);
     QImage img;
     if (l.images) {
       auto bytes = l.images->Image(im.measurement_id);
@@ -126,7 +149,8 @@ QString SectionHtml(Layout& l, const Section& s) {
       }
     }
     if (img.isNull()) {
-      out += "<p class=\"small\">" + caption + ": the stored image cannot be decoded.</p>";
+      out += "<p class=\"small\">" +
+             SessionReport::tr("%1: the stored image cannot be decoded.").arg(caption) + "</p>";
       continue;
     }
     const QString url = QString("drillcal://image/%1").arg(++l.image_count);
@@ -151,49 +175,61 @@ QString ReportHtml(Layout& l, const ReportContent& c, const std::string& sha256)
       "th { background-color: #e8e8e8; } .small { font-size: 7pt; } .caption { margin-top: 8px; }"
       ".mono { font-family: 'DejaVu Sans Mono'; }"
       "</style></head><body>";
-  out += "<h1>drillcal session report</h1>";
+  out += "<h1>" + SessionReport::tr("drillcal session report") + "</h1>";
   out += "<table class=\"grid\" width=\"100%\" cellspacing=\"0\" cellpadding=\"3\">";
-  auto row = [&](const char* k, const QString& v) {
+  auto row = [&](const QString& k, const QString& v) {
     out += QString("<tr><th align=\"left\" width=\"22%\">%1</th><td>%2</td></tr>").arg(k, v);
   };
-  row("cell", H(c.cell));
-  row("workpiece", H(c.workpiece));
-  row("operator", H(c.operator_name));
-  row("software version",
-      H(c.software_version) + " (session)  ·  report by drillcal " + H(kVersion));
-  row("session", H(c.uuid) + "  ·  created " + H(c.created_utc));
-  row("status", H(c.status));
-  row("file", H(c.session_path));
-  row("SHA-256 of the file", "<span class=\"mono\">" + H(sha256) + "</span>");
-  if (!c.notes.empty()) row("notes", H(c.notes));
+  row(SessionReport::tr("cell"), H(c.cell));
+  row(SessionReport::tr("workpiece"), H(c.workpiece));
+  row(SessionReport::tr("operator"), H(c.operator_name));
+  row(SessionReport::tr("software version"),
+      SessionReport::tr("%1 (session)  ·  report by drillcal %2")
+          .arg(H(c.software_version), H(kVersion)));
+  row(SessionReport::tr("session"),
+      SessionReport::tr("%1  ·  created %2").arg(H(c.uuid), H(c.created_utc)));
+  row(SessionReport::tr("status"), T(c.status));
+  row(SessionReport::tr("file"), H(c.session_path));
+  row(SessionReport::tr("SHA-256 of the file"), "<span class=\"mono\">" + H(sha256) + "</span>");
+  if (!c.notes.empty()) row(SessionReport::tr("notes"), H(c.notes));
   out += "</table>";
 
-  out += "<h2>Calibration in use</h2>";
+  out += "<h2>" + SessionReport::tr("Calibration in use") + "</h2>";
   if (c.calibration_source.empty()) {
-    out += "<p>This session stores no head calibration (no base detection was run).</p>";
+    out +=
+        "<p>" +
+        SessionReport::tr("This session stores no head calibration (no base detection was run).") +
+        "</p>";
   } else {
-    out += "<p>from " + H(c.calibration_source) + ", dated " + H(c.calibration_date) + "</p>";
+    out +=
+        "<p>" +
+        SessionReport::tr("from %1, dated %2").arg(T(c.calibration_source), H(c.calibration_date)) +
+        "</p>";
     out += QuantitiesHtml(c.calibration);
   }
-  out += "<h2>Steps</h2>";
+  out += "<h2>" + SessionReport::tr("Steps") + "</h2>";
   {
     Table t = c.steps;
     t.caption.clear();
     QString steps = TableHtml(t, false);
     // The verdict column in colour.
     for (const char* v : {"green", "amber", "red"}) {
-      steps.replace(QString("<td>%1</td>").arg(v), "<td>" + VerdictHtml(v) + "</td>");
+      steps.replace(QString("<td>%1</td>").arg(T(v)), "<td>" + VerdictHtml(v) + "</td>");
     }
     out += steps;
   }
   for (const auto& s : c.sections) out += SectionHtml(l, s);
   out += SectionHtml(l, c.export_section);
-  out += "<h2>Audit log</h2><p>" + QString::number(c.audit.rows.size()) + " entries, " +
-         QString::number(c.overrides) + " override(s) or acceptance(s).</p>";
+  out += "<h2>" + SessionReport::tr("Audit log") + "</h2><p>" +
+         SessionReport::tr("%1 entries, %2 override(s) or acceptance(s).")
+             .arg(c.audit.rows.size())
+             .arg(c.overrides) +
+         "</p>";
   Table audit = c.audit;
   audit.caption.clear();
   out += TableHtml(audit);
-  out += "<p class=\"small\">End of the report of session " + H(c.uuid) + ".</p>";
+  out += "<p class=\"small\">" +
+         SessionReport::tr("End of the report of session %1.").arg(H(c.uuid)) + "</p>";
   return out + "</body></html>";
 }
 
@@ -282,11 +318,12 @@ Result<ReportFile> WriteSessionReport(const std::string& session_path,
     p.setPen(QColor(90, 90, 90));
     const QRectF line(0, body + footer * 0.2, width, footer * 0.8);
     p.drawLine(QPointF(0, body + footer * 0.1), QPointF(width, body + footer * 0.1));
-    p.drawText(line, Qt::AlignLeft | Qt::AlignVCenter,
-               QString::fromStdString("drillcal session report · " + content->cell + " · " +
-                                      content->uuid));
+    p.drawText(
+        line, Qt::AlignLeft | Qt::AlignVCenter,
+        SessionReport::tr("drillcal session report · %1 · %2")
+            .arg(QString::fromStdString(content->cell), QString::fromStdString(content->uuid)));
     p.drawText(line, Qt::AlignRight | Qt::AlignVCenter,
-               QString("Page %1 of %2").arg(i + 1).arg(pages));
+               SessionReport::tr("Page %1 of %2").arg(i + 1).arg(pages));
   }
   if (!p.end()) {
     file.cancelWriting();

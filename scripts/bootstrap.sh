@@ -18,6 +18,8 @@ PACKAGES=(
   # ui
   qt6-charts-dev libqt6opengl6-dev libqt6svg6-dev libvtk9-dev libgl-dev
   qt6-qpa-plugins libgl1-mesa-dri fonts-dejavu-core
+  # i18n: Qt Linguist's lupdate/lrelease (translations/*.ts -> .qm) and Qt's own German texts
+  qt6-l10n-tools qt6-tools-dev qt6-translations-l10n
   # tests (clang-format-14: the formatting check of scripts/test.sh)
   catch2 xvfb xauth imagemagick clang-format-14
   # tests: the session result JSON against its schema (tests/app/validate_json_schema.py)

@@ -13,6 +13,11 @@ endif()
 if(TARGET drillcal_report AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report/CMakeLists.txt)
   add_subdirectory(report)
 endif()
+# The translations (docs/TRANSLATION.md): the German catalogue of the core's messages.
+if(TARGET drillcal_i18n)
+  drillcal_add_test(NAME i18n SOURCES i18n/core_messages_test.cpp i18n/core_catalogue_test.cpp
+                    LINK drillcal_i18n)
+endif()
 # libFuzzer harnesses and the corpus replays (tests/fuzz/CMakeLists.txt: device parsers only when
 # drillcal_devices exists).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)

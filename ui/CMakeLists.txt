@@ -12,9 +12,10 @@ drillcal_add_library(
           number_text.cpp chart_style.cpp laser_fit_plot.cpp frame_trend_plot.cpp app_settings.cpp settings_dialog.cpp
           plant_publisher.cpp
           device_status_bar.cpp start_page.cpp main_window.cpp ui_resources.cpp gui_stall_probe.cpp
+          visible_text.cpp
           ${PROJECT_SOURCE_DIR}/resources/drillcal.qrc
   # VTK is public: VtkGlWidget hands out its render window and interactor.
-  PUBLIC_LINK drillcal_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts ${VTK_LIBRARIES}
+  PUBLIC_LINK drillcal_core drillcal_i18n Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Charts ${VTK_LIBRARIES}
   PRIVATE_LINK Qt6::Concurrent Qt6::Svg)
 set_target_properties(drillcal_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 # The review's "Report (PDF)..." (report/, QtGui only).

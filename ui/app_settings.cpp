@@ -2,6 +2,8 @@
 
 #include "core/plant/library_session_file.h"
 
+#include "i18n/language.h"
+#include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
 #include <QFile>
@@ -18,21 +20,28 @@
 namespace drillcal::ui {
 const std::vector<ToleranceField>& ToleranceFields() {
   static const std::vector<ToleranceField> fields = {
-      {"rms_green_mm", "Fit RMS, green below", "mm", &BaseAcceptanceLimits::rms_green_mm},
-      {"rms_red_mm", "Fit RMS, red above", "mm", &BaseAcceptanceLimits::rms_red_mm},
-      {"max_green_mm", "Largest residual, green below", "mm", &BaseAcceptanceLimits::max_green_mm},
-      {"max_red_mm", "Largest residual, red above", "mm", &BaseAcceptanceLimits::max_red_mm},
-      {"distance_green_mm", "Hole distance error, green below", "mm",
-       &BaseAcceptanceLimits::distance_green_mm},
-      {"distance_red_mm", "Hole distance error, red above", "mm",
+      {"rms_green_mm", QT_TRANSLATE_NOOP("AppSettings", "Fit RMS, green below"), "mm",
+       &BaseAcceptanceLimits::rms_green_mm},
+      {"rms_red_mm", QT_TRANSLATE_NOOP("AppSettings", "Fit RMS, red above"), "mm",
+       &BaseAcceptanceLimits::rms_red_mm},
+      {"max_green_mm", QT_TRANSLATE_NOOP("AppSettings", "Largest residual, green below"), "mm",
+       &BaseAcceptanceLimits::max_green_mm},
+      {"max_red_mm", QT_TRANSLATE_NOOP("AppSettings", "Largest residual, red above"), "mm",
+       &BaseAcceptanceLimits::max_red_mm},
+      {"distance_green_mm", QT_TRANSLATE_NOOP("AppSettings", "Hole distance error, green below"),
+       "mm", &BaseAcceptanceLimits::distance_green_mm},
+      {"distance_red_mm", QT_TRANSLATE_NOOP("AppSettings", "Hole distance error, red above"), "mm",
        &BaseAcceptanceLimits::distance_red_mm},
-      {"target_sigma_green_mm", "Predicted target error, green below", "mm",
+      {"target_sigma_green_mm",
+       QT_TRANSLATE_NOOP("AppSettings", "Predicted target error, green below"), "mm",
        &BaseAcceptanceLimits::target_sigma_green_mm},
-      {"target_sigma_red_mm", "Predicted target error, red above", "mm",
-       &BaseAcceptanceLimits::target_sigma_red_mm},
-      {"plausible_translation_mm", "Plausible frame translation, red above", "mm",
+      {"target_sigma_red_mm", QT_TRANSLATE_NOOP("AppSettings", "Predicted target error, red above"),
+       "mm", &BaseAcceptanceLimits::target_sigma_red_mm},
+      {"plausible_translation_mm",
+       QT_TRANSLATE_NOOP("AppSettings", "Plausible frame translation, red above"), "mm",
        &BaseAcceptanceLimits::plausible_translation_mm},
-      {"plausible_rotation_deg", "Plausible frame rotation, red above", "deg",
+      {"plausible_rotation_deg",
+       QT_TRANSLATE_NOOP("AppSettings", "Plausible frame rotation, red above"), "deg",
        &BaseAcceptanceLimits::plausible_rotation_deg},
   };
   return fields;
@@ -51,23 +60,29 @@ QString PlantUriProblem(const QString& uri) {
   if (uri.trimmed().isEmpty()) return {};
   const Status s = plant::CheckPlantUri(uri.trimmed().toStdString());
   if (s.ok()) return {};
-  return QStringLiteral("Plant database URI: %1.").arg(QString::fromStdString(s.error().message));
+  return QCoreApplication::translate("AppSettings", "Plant database URI: %1.")
+      .arg(i18n::CoreText(s.error().message));
 }
 
 QString AppSettings::Validate() const {
   if (cell_name.trimmed().isEmpty())
-    return QStringLiteral("The cell name is empty; give the cell a name.");
+    return QCoreApplication::translate("AppSettings",
+                                       "The cell name is empty; give the cell a name.");
   const std::pair<const char*, const QString*> devices[] = {
-      {"robot", &robot_address}, {"camera", &camera_address}, {"laser", &laser_address}};
+      {QT_TRANSLATE_NOOP("AppSettings", "robot"), &robot_address},
+      {QT_TRANSLATE_NOOP("AppSettings", "camera"), &camera_address},
+      {QT_TRANSLATE_NOOP("AppSettings", "laser"), &laser_address}};
   for (const auto& [name, address] : devices)
     if (address->trimmed().isEmpty())
-      return QStringLiteral("The %1 address is empty; enter HOST:PORT or \"virtual\".")
-          .arg(QLatin1String(name));
+      return QCoreApplication::translate("AppSettings",
+                                         "The %1 address is empty; enter HOST:PORT or \"virtual\".")
+          .arg(QCoreApplication::translate("AppSettings", name));
   const int virtual_devices = (IsVirtualAddress(robot_address) ? 1 : 0) +
                               (IsVirtualAddress(camera_address) ? 1 : 0) +
                               (IsVirtualAddress(laser_address) ? 1 : 0);
   if (virtual_devices != 0 && virtual_devices != 3)
-    return QStringLiteral(
+    return QCoreApplication::translate(
+        "AppSettings",
         "Robot, camera and laser must be all \"virtual\" (the simulated cell) or all real "
         "device addresses; mixing them is not supported.");
   if (virtual_devices == 0) {
@@ -81,32 +96,43 @@ QString AppSettings::Validate() const {
     const QString r = host_port(robot_address), c = host_port(camera_address),
                   l = host_port(laser_address);
     if (r == c || r == l || c == l)
-      return QStringLiteral(
+      return QCoreApplication::translate(
+                 "AppSettings",
                  "Two devices have the same address (robot %1, camera %2, laser %3): "
                  "each device needs its own.")
           .arg(r, c, l);
   }
   if (const QString p = PlantUriProblem(plant_database_uri); !p.isEmpty()) return p;
+  if (!i18n::IsKnownLanguage(language))
+    return QCoreApplication::translate("AppSettings",
+                                       "The language \"%1\" is not one drillcal speaks (en, de).")
+        .arg(language);
   if (live_max_fps < 0 || live_max_fps > kMaxLiveFps)
-    return QStringLiteral(
+    return QCoreApplication::translate(
+               "AppSettings",
                "The live view rate must be 0 (the camera's rate) to %1 frames per second.")
         .arg(kMaxLiveFps);
   for (const ToleranceField& f : ToleranceFields()) {
     const double v = limits.*(f.member);
     if (!std::isfinite(v) || !(v > 0))
-      return QStringLiteral("The tolerance \"%1\" must be a positive number of %2.")
-          .arg(QLatin1String(f.label), QLatin1String(f.unit));
+      return QCoreApplication::translate("AppSettings",
+                                         "The tolerance \"%1\" must be a positive number of %2.")
+          .arg(QCoreApplication::translate("AppSettings", f.label), QLatin1String(f.unit));
   }
   const std::pair<double, double> pairs[] = {
       {limits.rms_green_mm, limits.rms_red_mm},
       {limits.max_green_mm, limits.max_red_mm},
       {limits.distance_green_mm, limits.distance_red_mm},
       {limits.target_sigma_green_mm, limits.target_sigma_red_mm}};
-  const char* names[] = {"fit RMS", "largest residual", "hole distance", "predicted target error"};
+  const char* names[] = {QT_TRANSLATE_NOOP("AppSettings", "fit RMS"),
+                         QT_TRANSLATE_NOOP("AppSettings", "largest residual"),
+                         QT_TRANSLATE_NOOP("AppSettings", "hole distance"),
+                         QT_TRANSLATE_NOOP("AppSettings", "predicted target error")};
   for (int i = 0; i < 4; ++i)
     if (!(pairs[i].first < pairs[i].second))
-      return QStringLiteral("The %1 green limit must be smaller than its red limit.")
-          .arg(QLatin1String(names[i]));
+      return QCoreApplication::translate("AppSettings",
+                                         "The %1 green limit must be smaller than its red limit.")
+          .arg(QCoreApplication::translate("AppSettings", names[i]));
   return {};
 }
 
@@ -121,13 +147,16 @@ AppSettings LoadSettings(QSettings& store, QStringList* warnings) {
   text("devices/laser", s.laser_address);
   text("cell/config_file", s.cell_config_file);
   text("cell/virtual_scenario", s.virtual_scenario_file);
+  text("cell/virtual_zones", s.virtual_zones_file);
   text("sessions/directory", s.session_directory);
   text("auth/users_file", s.users_file);
   text("plant/database_uri", s.plant_database_uri);
+  text("ui/language", s.language);
   if (const QString p = PlantUriProblem(s.plant_database_uri); !p.isEmpty()) {
     // Only this setting is dropped (the rest of the cell's settings stay).
     if (warnings)
-      warnings->append(p + QStringLiteral(" The plant library is off until it is set again."));
+      warnings->append(p + QCoreApplication::translate(
+                               "AppSettings", " The plant library is off until it is set again."));
     s.plant_database_uri.clear();
   }
   s.plant_publish_images = store.value(QStringLiteral("plant/publish_images"), false).toBool();
@@ -137,11 +166,13 @@ AppSettings LoadSettings(QSettings& store, QStringList* warnings) {
     if (ok && fps >= 0 && fps <= kMaxLiveFps) {
       s.live_max_fps = fps;
     } else if (warnings) {
-      warnings->append(QStringLiteral("Stored live view rate \"%1\" is not a whole number of "
+      warnings->append(
+          QCoreApplication::translate("AppSettings",
+                                      "Stored live view rate \"%1\" is not a whole number of "
                                       "frames per second from 0 to %2; using %3.")
-                           .arg(store.value(QStringLiteral("camera/live_max_fps")).toString())
-                           .arg(kMaxLiveFps)
-                           .arg(s.live_max_fps));
+              .arg(store.value(QStringLiteral("camera/live_max_fps")).toString())
+              .arg(kMaxLiveFps)
+              .arg(s.live_max_fps));
     }
   }
   for (const ToleranceField& f : ToleranceFields()) {
@@ -153,17 +184,20 @@ AppSettings LoadSettings(QSettings& store, QStringList* warnings) {
       s.limits.*(f.member) = v;
     } else if (warnings) {
       warnings->append(
-          QStringLiteral(
+          QCoreApplication::translate(
+              "AppSettings",
               "Stored tolerance \"%1\" (%2) is not a positive number; using the default %3.")
-              .arg(QLatin1String(f.label), store.value(key).toString())
+              .arg(QCoreApplication::translate("AppSettings", f.label), store.value(key).toString())
               .arg(s.limits.*(f.member)));
     }
   }
   const QString problem = s.Validate();
   if (!problem.isEmpty()) {
     if (warnings)
-      warnings->append(QStringLiteral("Stored settings are inconsistent (%1); using the defaults.")
-                           .arg(problem));
+      warnings->append(
+          QCoreApplication::translate("AppSettings",
+                                      "Stored settings are inconsistent (%1); using the defaults.")
+              .arg(problem));
     return AppSettings{};
   }
   return s;
@@ -176,10 +210,12 @@ void SaveSettings(const AppSettings& s, QSettings& store) {
   store.setValue(QStringLiteral("devices/laser"), s.laser_address);
   store.setValue(QStringLiteral("cell/config_file"), s.cell_config_file);
   store.setValue(QStringLiteral("cell/virtual_scenario"), s.virtual_scenario_file);
+  store.setValue(QStringLiteral("cell/virtual_zones"), s.virtual_zones_file);
   store.setValue(QStringLiteral("sessions/directory"), s.session_directory);
   store.setValue(QStringLiteral("auth/users_file"), s.users_file);
   store.setValue(QStringLiteral("plant/database_uri"), s.plant_database_uri);
   store.setValue(QStringLiteral("plant/publish_images"), s.plant_publish_images);
+  store.setValue(QStringLiteral("ui/language"), s.language);
   store.setValue(QStringLiteral("camera/live_max_fps"), s.live_max_fps);
   for (const ToleranceField& f : ToleranceFields())
     store.setValue(QStringLiteral("tolerances/") + QLatin1String(f.key), s.limits.*(f.member));

@@ -32,6 +32,11 @@ struct AppSettings {
   // The virtual cell's scenario (docs/SCENARIO.md, as `drillcal-cli simulate --scenario`): its
   // datum holes, errors and noise; empty: the default virtual cell. Ignored by a real cell.
   QString virtual_scenario_file;
+  // The virtual cell's compensation zones (docs/CELL_CONFIG.md, "Zones"; as `drillcal-cli simulate
+  // --zones`): a JSON file of zones over the scenario's datum holes, put on the virtual cell's
+  // configuration; empty: no zones. Stored as cell/virtual_zones. Ignored by a real cell (its cell
+  // configuration file holds its zones).
+  QString virtual_zones_file;
   QString session_directory;  // empty: the default data location
   // The PC's user store for sign-in and sign-off (docs/ROLES.md); empty: the default,
   // ~/.config/drillcal/users.json. Stored as auth/users_file.
@@ -46,6 +51,9 @@ struct AppSettings {
   // folders only). Stored as plant/database_uri. plant/publish_images: publish the images too.
   QString plant_database_uri;
   bool plant_publish_images = false;
+  // The interface language ("en", "de"; i18n/language.h). Stored as ui/language; it takes effect
+  // at the next start (the screens are built in one language).
+  QString language = QStringLiteral("en");
 
   // Empty when every field is usable, else one sentence naming the first bad field.
   QString Validate() const;

@@ -7,6 +7,7 @@
 #include "ui/settings_dialog.h"
 #include "ui/start_page.h"
 
+#include "i18n/language.h"
 #include <QAction>
 #include <QApplication>
 #include <QCoreApplication>
@@ -102,7 +103,7 @@ QString WizardStepTitle(WizardStep step) {
   if (const session::StepInfo* i = InfoOfScreen(step)) {
     return QStringLiteral("%1  %2")
         .arg(i->operator_step)
-        .arg(QCoreApplication::translate("drillcal::session", i->operator_title));
+        .arg(i18n::CoreText(std::string(i->operator_title)));
   }
   return step == WizardStep::kStart ? QObject::tr("Start") : QObject::tr("Review");
 }

@@ -2,6 +2,7 @@
 
 #include "core/plant/publish_queue.h"
 
+#include "i18n/language.h"
 #include <QDir>
 #include <QFileInfo>
 #include <QtConcurrent/QtConcurrentRun>
@@ -30,14 +31,14 @@ PlantPublishRun Work(const std::string& uri, bool images, bool force,
     if (it == adds.end() && !QFileInfo::exists(q)) continue;  // watched, never made
     auto queue = plant::PublishQueue::Open(q.toStdString());
     if (!queue) {
-      lines << QString::fromStdString(queue.error().message);
+      lines << i18n::CoreText(queue.error().message);
       ok = false;
       continue;
     }
     if (it != adds.end()) {
       for (const std::string& s : it->second) {
         if (auto st = (*queue)->Add(s); !st) {
-          lines << QString::fromStdString(st.error().message);
+          lines << i18n::CoreText(st.error().message);
           ok = false;
         }
       }
@@ -52,7 +53,7 @@ PlantPublishRun Work(const std::string& uri, bool images, bool force,
     options.force = force;
     auto report = (*queue)->Drain(uri, options);
     if (!report) {
-      lines << QString::fromStdString(report.error().message);
+      lines << i18n::CoreText(report.error().message);
       ok = false;
       continue;
     }
@@ -61,7 +62,7 @@ PlantPublishRun Work(const std::string& uri, bool images, bool force,
     ok = ok && report->failed == 0 && !report->server_error;
     if (report->server_error || report->failed > 0 ||
         (report->inserted + report->replaced + report->unchanged) > 0)
-      lines << QString::fromStdString(report->message);
+      lines << i18n::CoreText(report->message);
   }
   if (uri.empty()) {
     run.remaining = queued_unpublished;

@@ -1,5 +1,6 @@
 #include "ui/scene_actors.h"
 
+#include <QCoreApplication>
 #include <QString>
 #include <QtGlobal>
 #include <vtkActor.h>
@@ -199,8 +200,8 @@ void SceneActors::Build(const SceneContent& content, double magnification,
   const double centre_distance = box.isEmpty() ? 0.0 : box.center().norm();
 
   AddFrame(Rigid3::Identity(), std::max(0.25 * spread, 0.08 * centre_distance),
-           std::max(0.25 * r, 0.004 * centre_distance), 1.0, QStringLiteral("ROBOT BASE"), -28,
-           -40);
+           std::max(0.25 * r, 0.004 * centre_distance), 1.0,
+           QCoreApplication::translate("SceneActors", "ROBOT BASE"), -28, -40);
 
   for (const Hole& h : content.nominal) {
     AddSphere(h.p_mm, 1.5 * r, SceneColours::kNominal, true);
@@ -219,7 +220,8 @@ void SceneActors::Build(const SceneContent& content, double magnification,
                                          : SceneColours::kMeasuredCheck,
               false);
     if (out)
-      AddLabel(h.p_mm, QStringLiteral("excluded"), 14, SceneColours::kExcludedText, 52, -12);
+      AddLabel(h.p_mm, QCoreApplication::translate("SceneActors", "excluded"), 14,
+               SceneColours::kExcludedText, 52, -12);
     else if (FindHole(content.nominal, h.id) == nullptr)
       AddLabel(h.p_mm, QString::fromStdString(h.id), 16, SceneColours::kText, 22, 12);
   }
@@ -234,8 +236,11 @@ void SceneActors::Build(const SceneContent& content, double magnification,
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (const Eigen::Vector3d& p : z.outline) centre += p;
     centre /= static_cast<double>(z.outline.size());
-    AddLabel(centre, QStringLiteral("zone %1 · base %2").arg(z.name).arg(z.base_index), 15, colour,
-             -40, 0);
+    AddLabel(centre,
+             QCoreApplication::translate("SceneActors", "zone %1 · base %2")
+                 .arg(z.name)
+                 .arg(z.base_index),
+             15, colour, -40, 0);
   }
 
   // The corrected base is usually millimetres from the nominal one: one label for both then
@@ -250,8 +255,8 @@ void SceneActors::Build(const SceneContent& content, double magnification,
   }
   if (content.base_from_workpiece_nominal) {
     AddFrame(*content.base_from_workpiece_nominal, 0.35 * spread, 0.22 * r, 0.45,
-             bases_together ? QStringLiteral("BASE nominal / corrected")
-                            : QStringLiteral("BASE nominal"),
+             bases_together ? QCoreApplication::translate("SceneActors", "BASE nominal / corrected")
+                            : QCoreApplication::translate("SceneActors", "BASE nominal"),
              -38, 60);
   }
   if (content.detection) {
@@ -269,8 +274,10 @@ void SceneActors::Build(const SceneContent& content, double magnification,
     draw(s.check_residuals, SceneColours::kResidual);
     draw(s.excluded_residuals, SceneColours::kExcluded);
     if (content.base_from_workpiece_nominal) {
-      AddFrame(c * *content.base_from_workpiece_nominal, 0.35 * spread, 0.3 * r, 1.0,
-               bases_together ? QString() : QStringLiteral("BASE corrected"), -60, 60);
+      AddFrame(
+          c * *content.base_from_workpiece_nominal, 0.35 * spread, 0.3 * r, 1.0,
+          bases_together ? QString() : QCoreApplication::translate("SceneActors", "BASE corrected"),
+          -60, 60);
     }
     // The magnification and the fit RMS are in the toolbar and the method panels: no caption
     // over the scene (in small views it ran over the labels).

@@ -1,6 +1,9 @@
 #include "ui/settings_dialog.h"
 
+#include "i18n/language.h"
 #include <QCheckBox>
+#include <QComboBox>
+#include <QCoreApplication>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -12,6 +15,8 @@
 #include <QPushButton>
 #include <QTabWidget>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace drillcal::ui {
 
@@ -47,6 +52,14 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
   plate_ = addPath(fform, tr("&Cell configuration file:"), false);
   plate_->setPlaceholderText(
       tr("JSON with plate, taught poses and datum holes; needed for a real cell"));
+  scenario_ = addPath(fform, tr("Virtual cell sce&nario:"), false);
+  scenario_->setObjectName(QStringLiteral("VirtualScenarioFile"));
+  scenario_->setPlaceholderText(
+      tr("empty: the default virtual cell; e.g. docs/examples/long_part_scenario.json"));
+  zones_ = addPath(fform, tr("Virtual cell &zones:"), false);
+  zones_->setObjectName(QStringLiteral("VirtualZonesFile"));
+  zones_->setPlaceholderText(
+      tr("empty: no zones; e.g. docs/examples/long_part_zones.json (step 4 zone by zone)"));
   sessions_ = addPath(fform, tr("&Session folder:"), true);
   sessions_->setPlaceholderText(tr("empty: the default data folder"));
   tabs->addTab(files, tr("&Files"));
@@ -80,7 +93,7 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
     spin->setSingleStep(deg ? 0.1 : 0.01);
     spin->setSuffix(deg ? tr(" deg") : tr(" mm"));
     spin->setMinimumWidth(140);
-    tform->addRow(tr(f.label) + QLatin1Char(':'), spin);
+    tform->addRow(QCoreApplication::translate("AppSettings", f.label) + QLatin1Char(':'), spin);
     tolerances_.push_back(spin);
     connect(spin, &QDoubleSpinBox::valueChanged, this, &SettingsDialog::revalidate);
   }
@@ -90,6 +103,20 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
   tform->addRow(tr("Changed &by:"), changed_by_);
   connect(changed_by_, &QLineEdit::textChanged, this, &SettingsDialog::revalidate);
   tabs->addTab(tol, tr("&Tolerances"));
+
+  auto* lang = new QWidget(tabs);
+  auto* lform = new QFormLayout(lang);
+  language_ = new QComboBox(lang);
+  language_->setObjectName(QStringLiteral("Language"));
+  for (const i18n::Language& l : i18n::Languages()) language_->addItem(l.name, l.code);
+  lform->addRow(tr("&Language:"), language_);
+  auto* lang_hint = new QLabel(tr("The screens, messages and session reports in this language. "
+                                  "The change takes effect when drillcal is started again. "
+                                  "Session files and exports stay the same in every language."),
+                               lang);
+  lang_hint->setWordWrap(true);
+  lform->addRow(QString(), lang_hint);
+  tabs->addTab(lang, tr("L&anguage"));
 
   problem_ = new QLabel(this);
   problem_->setWordWrap(true);
@@ -105,7 +132,8 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
   layout->addWidget(tabs);
   layout->addWidget(problem_);
   layout->addWidget(buttons_);
-  for (QLineEdit* e : {cell_, robot_, camera_, laser_, plate_, sessions_, plant_uri_})
+  for (QLineEdit* e :
+       {cell_, robot_, camera_, laser_, plate_, scenario_, zones_, sessions_, plant_uri_})
     connect(e, &QLineEdit::textChanged, this, &SettingsDialog::revalidate);
   setMinimumWidth(720);
   initial_ = settings;
@@ -138,9 +166,12 @@ void SettingsDialog::load(const AppSettings& s) {
   camera_->setText(s.camera_address);
   laser_->setText(s.laser_address);
   plate_->setText(s.cell_config_file);
+  scenario_->setText(s.virtual_scenario_file);
+  zones_->setText(s.virtual_zones_file);
   sessions_->setText(s.session_directory);
   plant_uri_->setText(s.plant_database_uri);
   plant_images_->setChecked(s.plant_publish_images);
+  language_->setCurrentIndex(std::max(0, language_->findData(s.language)));
   const auto& fields = ToleranceFields();
   for (std::size_t i = 0; i < fields.size(); ++i)
     tolerances_[i]->setValue(s.limits.*(fields[i].member));
@@ -150,17 +181,20 @@ void SettingsDialog::load(const AppSettings& s) {
 void SettingsDialog::restoreDefaults() { load(AppSettings{}); }
 
 AppSettings SettingsDialog::settings() const {
-  // The settings the dialog has no field for (the users file, the virtual cell's scenario, the
-  // live view's rate) are kept as they were, not reset to their defaults.
+  // The settings the dialog has no field for (the users file, the live view's rate) are kept as
+  // they were, not reset to their defaults.
   AppSettings s = initial_;
   s.cell_name = cell_->text().trimmed();
   s.robot_address = robot_->text().trimmed();
   s.camera_address = camera_->text().trimmed();
   s.laser_address = laser_->text().trimmed();
   s.cell_config_file = plate_->text().trimmed();
+  s.virtual_scenario_file = scenario_->text().trimmed();
+  s.virtual_zones_file = zones_->text().trimmed();
   s.session_directory = sessions_->text().trimmed();
   s.plant_database_uri = plant_uri_->text().trimmed();
   s.plant_publish_images = plant_images_->isChecked();
+  s.language = language_->currentData().toString();
   const auto& fields = ToleranceFields();
   for (std::size_t i = 0; i < fields.size(); ++i)
     s.limits.*(fields[i].member) = tolerances_[i]->value();

@@ -7,6 +7,7 @@
 #include <vector>
 
 class QCheckBox;
+class QComboBox;
 class QDialogButtonBox;
 class QFormLayout;
 class QDoubleSpinBox;
@@ -32,6 +33,10 @@ class SettingsDialog : public QDialog {
   QString changedBy() const;
   // The plant library's URI field (tests).
   QLineEdit* plantUriEdit() const { return plant_uri_; }
+  // The virtual cell's scenario and zones file fields (tests).
+  QLineEdit* virtualScenarioEdit() const { return scenario_; }
+  QLineEdit* virtualZonesEdit() const { return zones_; }
+  QComboBox* languageBox() const { return language_; }
 
  public slots:
   // Puts the defaults into the fields (not saved until OK).
@@ -47,9 +52,12 @@ class SettingsDialog : public QDialog {
   QLineEdit* camera_ = nullptr;
   QLineEdit* laser_ = nullptr;
   QLineEdit* plate_ = nullptr;
+  QLineEdit* scenario_ = nullptr;  // the virtual cell's scenario file
+  QLineEdit* zones_ = nullptr;     // the virtual cell's zones file
   QLineEdit* sessions_ = nullptr;
   QLineEdit* plant_uri_ = nullptr;
   QCheckBox* plant_images_ = nullptr;
+  QComboBox* language_ = nullptr;
   std::vector<QDoubleSpinBox*> tolerances_;
   QLineEdit* changed_by_ = nullptr;
   AppSettings initial_;

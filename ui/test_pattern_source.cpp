@@ -2,6 +2,9 @@
 
 #include "core/vision/render.h"
 
+#include "i18n/language.h"
+#include <QCoreApplication>
+
 #include <chrono>
 #include <cmath>
 
@@ -24,11 +27,11 @@ TestPatternSource::TestPatternSource(TestPatternOptions options) : options_(opti
 TestPatternSource::~TestPatternSource() { Stop(); }
 
 QString TestPatternSource::Describe() const {
-  return QStringLiteral("test pattern %1x%2 at %3")
+  return QCoreApplication::translate("TestPatternSource", "test pattern %1x%2 at %3")
       .arg(options_.width)
       .arg(options_.height)
       .arg(options_.rate_hz > 0 ? QStringLiteral("%1 Hz").arg(options_.rate_hz)
-                                : QStringLiteral("full speed"));
+                                : QCoreApplication::translate("TestPatternSource", "full speed"));
 }
 
 CameraFrame TestPatternSource::RenderFrame(std::uint64_t index, QString* error) const {
@@ -60,7 +63,7 @@ CameraFrame TestPatternSource::RenderFrame(std::uint64_t index, QString* error) 
   }
   auto image = RenderHoleImage(spec);
   if (!image.ok()) {
-    if (error) *error = QString::fromStdString(image.error().message);
+    if (error) *error = i18n::CoreText(image.error().message);
     frame.holes.clear();
     return frame;
   }
@@ -72,17 +75,22 @@ CameraFrame TestPatternSource::RenderFrame(std::uint64_t index, QString* error) 
 bool TestPatternSource::Start(FrameSink* sink, QString* error) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (sink == nullptr) {
-    if (error) *error = QStringLiteral("The test pattern needs a place to send its frames.");
+    if (error)
+      *error = QCoreApplication::translate("TestPatternSource",
+                                           "The test pattern needs a place to send its frames.");
     return false;
   }
   if (thread_.joinable()) {
-    if (error) *error = QStringLiteral("The test pattern is already running; stop it first.");
+    if (error)
+      *error = QCoreApplication::translate("TestPatternSource",
+                                           "The test pattern is already running; stop it first.");
     return false;
   }
   if (options_.width < 16 || options_.height < 16 || !(options_.rate_hz >= 0) ||
       !(options_.px_per_mm > 0)) {
     if (error)
-      *error = QStringLiteral(
+      *error = QCoreApplication::translate(
+          "TestPatternSource",
           "The test pattern options are invalid (size >= 16 px, rate >= 0, scale > 0).");
     return false;
   }
@@ -105,7 +113,8 @@ void TestPatternSource::Run(std::stop_token stop, FrameSink* sink) {
     QString error;
     CameraFrame f = RenderFrame(i, &error);
     if (f.image.empty()) {
-      sink->PushError(QStringLiteral("Test pattern: %1").arg(error));
+      sink->PushError(
+          QCoreApplication::translate("TestPatternSource", "Test pattern: %1").arg(error));
       return;
     }
     cycle.push_back(std::move(f));

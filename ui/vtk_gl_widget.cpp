@@ -1,6 +1,7 @@
 #include "ui/vtk_gl_widget.h"
 
 #include <QApplication>
+#include <QCoreApplication>
 #include <QMouseEvent>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
@@ -62,14 +63,16 @@ QString ProbeOpenGl(const QSurfaceFormat& required) {
   QOpenGLContext context;
   context.setFormat(required);
   if (!context.create()) {
-    return QStringLiteral(
+    return QCoreApplication::translate(
+               "VtkGlWidget",
                "The 3D view needs OpenGL %1, but no OpenGL context can be created on this display "
                "(platform \"%2\"). Install or update the graphics driver; everything else works.")
         .arg(need, QGuiApplication::platformName());
   }
   const QSurfaceFormat got = context.format();
   if (!AtLeast(got, required.majorVersion(), required.minorVersion())) {
-    return QStringLiteral(
+    return QCoreApplication::translate(
+               "VtkGlWidget",
                "The 3D view needs OpenGL %1, but the graphics driver offers only OpenGL %2. "
                "Install or update the graphics driver; everything else works.")
         .arg(need, VersionText(got));
@@ -78,7 +81,8 @@ QString ProbeOpenGl(const QSurfaceFormat& required) {
   surface.setFormat(got);
   surface.create();
   if (!surface.isValid() || !context.makeCurrent(&surface)) {
-    return QStringLiteral(
+    return QCoreApplication::translate(
+               "VtkGlWidget",
                "The 3D view needs OpenGL %1, but the OpenGL context cannot be used on this display "
                "(platform \"%2\"). Install or update the graphics driver; everything else works.")
         .arg(need, QGuiApplication::platformName());
@@ -176,12 +180,12 @@ bool VtkGlWidget::ensureContext() {
   context_ = std::make_unique<QOpenGLContext>();
   context_->setFormat(VtkSurfaceFormat());
   if (!context_->create()) {
-    fail(QStringLiteral("The 3D view could not create its OpenGL context. Everything else works."));
+    fail(tr("The 3D view could not create its OpenGL context. Everything else works."));
     return false;
   }
   if (!AtLeast(context_->format(), kMinMajor, kMinMinor)) {
-    fail(QStringLiteral("The 3D view needs OpenGL %1.%2, but the driver offers only OpenGL %3. "
-                        "Install or update the graphics driver; everything else works.")
+    fail(tr("The 3D view needs OpenGL %1.%2, but the driver offers only OpenGL %3. "
+            "Install or update the graphics driver; everything else works.")
              .arg(kMinMajor)
              .arg(kMinMinor)
              .arg(VersionText(context_->format())));
@@ -191,7 +195,7 @@ bool VtkGlWidget::ensureContext() {
   surface_->setFormat(context_->format());
   surface_->create();
   if (!surface_->isValid() || !makeCurrent()) {
-    fail(QStringLiteral("The 3D view could not use its OpenGL context. Everything else works."));
+    fail(tr("The 3D view could not use its OpenGL context. Everything else works."));
     return false;
   }
   render_window_->SetMapped(true);
@@ -199,7 +203,7 @@ bool VtkGlWidget::ensureContext() {
   render_window_->SetDPI(qRound(72 * devicePixelRatioF()));
   if (!render_window_->InitializeFromCurrentContext()) {
     context_->doneCurrent();
-    fail(QStringLiteral("VTK could not initialise OpenGL in this context. Everything else works."));
+    fail(tr("VTK could not initialise OpenGL in this context. Everything else works."));
     return false;
   }
   gl_initialized_ = true;

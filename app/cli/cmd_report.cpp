@@ -2,6 +2,7 @@
 #include "app/cli/cli_io.h"
 #include "app/cli/command.h"
 
+#include "i18n/language.h"
 #include "report/session_report.h"
 #include <QByteArray>
 #include <QGuiApplication>
@@ -17,6 +18,7 @@ namespace {
 
 struct ReportArgs {
   std::string file, out;
+  std::string language = "en";
 };
 
 // Qt's own notes (a missing XDG_RUNTIME_DIR under the offscreen platform) are not the command's
@@ -36,6 +38,11 @@ int RunReport(const ReportArgs& a) {
   static char* argv[] = {name, nullptr};
   std::unique_ptr<QGuiApplication> app;
   if (!QGuiApplication::instance()) app = std::make_unique<QGuiApplication>(argc, argv);
+  // The report's language (docs/TRANSLATION.md); the session file itself is the same in every one.
+  if (auto installed = i18n::SetLanguage(QString::fromStdString(a.language)); !installed) {
+    PrintError("report: " + installed.error().message);
+    return kExitBadInput;
+  }
   auto written = report::WriteSessionReport(a.file, a.out);
   if (!written) {
     // A damaged, foreign or missing session (or a report file that cannot be written) is bad
@@ -58,6 +65,8 @@ void Setup(CLI::App& app, int& exit_code) {
       "(docs/REPORT.md)");
   cmd->add_option("SESSION", r->file, "session file (opened read-only)")->required();
   cmd->add_option("--out", r->out, "the PDF to write (replaced only when complete)")->required();
+  cmd->add_option("--language", r->language,
+                  "the report's language: en (default) or de (docs/TRANSLATION.md)");
   cmd->callback([r, &exit_code] { exit_code = RunReport(*r); });
 }
 

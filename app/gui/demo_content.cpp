@@ -7,6 +7,8 @@
 #include "core/vision/plate_recognition.h"
 #include "ui/test_pattern_source.h"
 
+#include "i18n/language.h"
+
 #include <cmath>
 
 namespace drillcal::gui {
@@ -35,7 +37,7 @@ ui::SceneContent DemoScene(QString* error) {
   if (r.ok())
     c.detection = r.value();
   else if (error)
-    *error = QString::fromStdString(r.error().message);
+    *error = i18n::CoreText(r.error().message);
   return c;
 }
 
@@ -49,7 +51,7 @@ ui::CameraFrame DemoCameraFrame(QString* error) {
   det.polarity = HolePolarity::kDark;
   auto found = DetectHoles(frame.image, det);
   if (!found.ok()) {
-    if (error) *error = QString::fromStdString(found.error().message);
+    if (error) *error = i18n::CoreText(found.error().message);
     return frame;
   }
   PlateIdentificationOptions idopt;
@@ -59,7 +61,7 @@ ui::CameraFrame DemoCameraFrame(QString* error) {
   if (ids.ok())
     for (const auto& [id, index] : ids->detection_index) id_of[index] = id;
   else if (error)
-    *error = QString::fromStdString(ids.error().message);
+    *error = i18n::CoreText(ids.error().message);
   for (int i = 0; i < int(found->holes.size()); ++i) {
     const DetectedHole& h = found->holes[static_cast<std::size_t>(i)];
     ui::HoleOverlay o;
@@ -86,7 +88,7 @@ DemoLaser DemoLaserCalibration(QString* error) {
   if (fit.ok())
     d.fit = fit.value();
   else if (error)
-    *error = QString::fromStdString(fit.error().message);
+    *error = i18n::CoreText(fit.error().message);
   return d;
 }
 

@@ -15,9 +15,11 @@
 #include "ui/wizard/wizard.h"
 #include "ui/wizard/workflow_controller.h"
 
+#include "i18n/language.h"
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QFile>
 #include <QFont>
 #include <QIcon>
 #include <QMetaEnum>
@@ -287,7 +289,18 @@ int main(int argc, char** argv) {
       QStringLiteral(
           "Run a whole session on the virtual cell with the live view on, print how long "
           "the GUI thread stalled (p50, p99, max) and exit (temporary session folder)."));
-  parser.addOptions({screenshots, size, startup, quit_after, session_dir, stall_report});
+  QCommandLineOption language(
+      QStringLiteral("language"),
+      QStringLiteral("Interface language for this run: en, de (default: the Settings' language); "
+                     "pseudo marks every translated text (tests)."),
+      QStringLiteral("CODE"));
+  QCommandLineOption untranslated(
+      QStringLiteral("untranslated-report"),
+      QStringLiteral("With --screenshots and --language pseudo: write every visible text that is "
+                     "not translated into FILE (empty when all are)."),
+      QStringLiteral("FILE"));
+  parser.addOptions(
+      {screenshots, size, startup, quit_after, session_dir, stall_report, language, untranslated});
   parser.process(app);
 
   QSettings store;
@@ -299,6 +312,12 @@ int main(int argc, char** argv) {
   if (parser.isSet(screenshots) || parser.isSet(stall_report))
     settings.session_directory = screenshot_sessions.path();
   if (parser.isSet(session_dir)) settings.session_directory = parser.value(session_dir);
+  // The language before the first window: every screen is built in it.
+  const QString language_code = parser.isSet(language) ? parser.value(language) : settings.language;
+  if (auto installed = drillcal::i18n::SetLanguage(language_code); !installed) {
+    std::fprintf(stderr, "drillcal: %s\n", installed.error().message.c_str());
+    if (parser.isSet(language)) return 2;
+  }
 
   drillcal::ui::MainWindow window(settings);
   std::unique_ptr<drillcal::ui::Wizard> wizard;  // destroyed before the window
@@ -316,10 +335,30 @@ int main(int argc, char** argv) {
       return 2;
     }
     QString error;
+    QStringList untranslated_texts;
+    if (parser.isSet(untranslated))
+      drillcal::gui::SetUntranslatedLog(
+          &untranslated_texts,
+          // The sample session's names (drillcal::gui::RunWizardOnVirtualCell) are data.
+          {QStringLiteral("Wing panel WP-17"), QStringLiteral("J. Doe"),
+           QStringLiteral("Sample run"), QStringLiteral("Virtual cell"),
+           QStringLiteral("\u2014 virtual"),
+           QStringLiteral("lsq"),                    // the method id as the files write it
+           QStringLiteral("chip on the hole edge"),  // the re-measure's typed reason
+           // The language names in their own language (Settings > Language).
+           QStringLiteral("English"), QStringLiteral("Deutsch")});
     wizard = std::make_unique<drillcal::ui::Wizard>(window);
     const QStringList files = drillcal::gui::WriteScreenshots(
         window, wizard.get(), parser.value(screenshots), w, h, &error);
     for (const QString& f : files) std::printf("%s\n", qPrintable(QDir::toNativeSeparators(f)));
+    if (parser.isSet(untranslated)) {
+      QFile log(parser.value(untranslated));
+      if (!log.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) {
+        std::fprintf(stderr, "drillcal: cannot write %s\n", qPrintable(log.fileName()));
+        return 1;
+      }
+      for (const QString& line : untranslated_texts) log.write((line + QLatin1Char('\n')).toUtf8());
+    }
     if (!error.isEmpty()) {
       std::fprintf(stderr, "drillcal: %s\n", qPrintable(error));
       return 1;

@@ -8,13 +8,18 @@
 #include "ui/scene_view.h"
 #include "ui/settings_dialog.h"
 #include "ui/start_page.h"
+#include "ui/visible_text.h"
 #include "ui/wizard/wizard.h"
 
+#include "i18n/language.h"
 #include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QRegularExpression>
 #include <QTabWidget>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace drillcal::gui {
 namespace {
@@ -28,9 +33,28 @@ void Settle(int ms) {
   } while (t.elapsed() < ms);
 }
 
+// With SetUntranslatedLog: every visible text of each screen that the pseudo language left
+// (partly) unmarked, once per screen and text.
+QStringList* g_untranslated = nullptr;
+QStringList g_allowed_words;  // data phrases: names of the sample session
+
+void LogUntranslated(const QWidget* w, const QString& screen) {
+  if (g_untranslated == nullptr) return;
+  for (const ui::VisibleText& t : ui::CollectVisibleTexts(w)) {
+    QString text = t.text;
+    for (const QString& data : g_allowed_words) text.replace(data, QStringLiteral(" "));
+    const QStringList words = i18n::UncoveredWords(text);
+    if (words.isEmpty()) continue;
+    const QString line = QStringLiteral("%1: %2: \"%3\" -> %4")
+                             .arg(screen, t.where, t.text.left(160), words.join(QLatin1Char(' ')));
+    if (!g_untranslated->contains(line)) g_untranslated->append(line);
+  }
+}
+
 bool Save(QWidget* w, const QDir& dir, const QString& name, QStringList* written, QString* error,
           int settle_ms = 150) {
   Settle(settle_ms);
+  LogUntranslated(w, name);
   const QString path = dir.filePath(name + QStringLiteral(".png"));
   if (!w->grab().save(path, "PNG")) {
     if (error)
@@ -55,6 +79,11 @@ struct Gallery {
 };
 
 }  // namespace
+
+void SetUntranslatedLog(QStringList* log, const QStringList& allowed_words) {
+  g_untranslated = log;
+  g_allowed_words = allowed_words;
+}
 
 QStringList WriteScreenshots(ui::MainWindow& window, ui::Wizard* wizard, const QString& dir_path,
                              int width, int height, QString* error) {
@@ -112,9 +141,12 @@ QStringList WriteScreenshots(ui::MainWindow& window, ui::Wizard* wizard, const Q
                        QStringLiteral("J. Doe")});
     start->setResumableSession(ui::ResumableSession{
         QStringLiteral("2026-11-03T09-12-44"),
-        QStringLiteral(
-            "%1 / Wing panel WP-17, stopped in step 4 of 5 (base detection), operator J. Doe")
-            .arg(window.settings().cell_name),
+        // As the wizard describes a resumable session (Wizard::offerResumableSession).
+        QCoreApplication::translate("Wizard", "%1 / %2, operator %3: %4")
+            .arg(window.settings().cell_name, QStringLiteral("Wing panel WP-17"),
+                 QStringLiteral("J. Doe"),
+                 i18n::CoreText(std::string(
+                     "resume at base_detection (2 measurements already taken in this step)"))),
         QDateTime(QDate(2026, 11, 3), QTime(9, 40))});
     if (!Save(&window, dir, QStringLiteral("00_start_with_resume"), &written, error))
       return written;
@@ -127,11 +159,11 @@ QStringList WriteScreenshots(ui::MainWindow& window, ui::Wizard* wizard, const Q
     auto* tabs = dialog.findChild<QTabWidget*>();
     for (int t = 1; tabs != nullptr && t < tabs->count(); ++t) {
       tabs->setCurrentIndex(t);
-      const QString name = QStringLiteral("settings_%1")
-                               .arg(tabs->tabText(t)
-                                        .remove(QLatin1Char('&'))
-                                        .toLower()
-                                        .replace(QLatin1Char(' '), QLatin1Char('_')));
+      // The file name from the tab's title in letters, digits and '_' ("settings_plant_library").
+      QString slug = tabs->tabText(t).remove(QLatin1Char('&')).toLower();
+      slug.replace(QLatin1Char(' '), QLatin1Char('_'));
+      slug.remove(QRegularExpression(QStringLiteral("[^a-z0-9_]")));
+      const QString name = QStringLiteral("settings_%1").arg(slug);
       if (!Save(&dialog, dir, name, &written, error)) return written;
     }
   }
@@ -148,9 +180,12 @@ QStringList WriteScreenshots(ui::MainWindow& window, ui::Wizard* wizard, const Q
   {
     auto* view = new ui::SceneView;
     // What an operator sees on a machine whose driver is too old (the text of VtkGlWidget's check).
-    view->setOpenGlUnavailable(QStringLiteral(
-        "The 3D view needs OpenGL 3.2, but the graphics driver offers only OpenGL 2.1. Install or "
-        "update the graphics driver; everything else works."));
+    view->setOpenGlUnavailable(
+        QCoreApplication::translate("VtkGlWidget",
+                                    "The 3D view needs OpenGL %1, but the graphics driver offers "
+                                    "only OpenGL %2. Install or update the graphics driver; "
+                                    "everything else works.")
+            .arg(QStringLiteral("3.2"), QStringLiteral("2.1")));
     Gallery g(view, 1000, 600);
     if (!Save(&g.frame, dir, QStringLiteral("widget_scene_no_opengl"), &written, error))
       return written;
@@ -177,8 +212,9 @@ QStringList WriteScreenshots(ui::MainWindow& window, ui::Wizard* wizard, const Q
   {
     auto* plot = new ui::FrameTrendPlot;
     plot->setPoints(DemoTrend());
-    plot->setTitle(QStringLiteral("Compensation frame across sessions: %1, Wing panel WP-17")
-                       .arg(window.settings().cell_name));
+    plot->setTitle(
+        QCoreApplication::translate("Screenshots", "Compensation frame of %1 / %2 across sessions")
+            .arg(window.settings().cell_name, QStringLiteral("Wing panel WP-17")));
     Gallery g(plot, 1400, 900);
     if (!Save(&g.frame, dir, QStringLiteral("widget_frame_trend"), &written, error)) return written;
   }

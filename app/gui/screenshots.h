@@ -15,6 +15,11 @@ namespace drillcal::gui {
 // fit, trend, no-OpenGL message) into `dir`, sized `width` x `height` logical pixels. With a
 // `wizard`, the pages of steps 1-5 are taken after each step ran for real on the virtual cell.
 // Returns the files written; on failure returns what was written and sets `error`.
+// With a log, WriteScreenshots appends each visible text that is not (wholly) translated in the
+// pseudo language (i18n/language.h): "screen: widget: "text" -> words". `allowed_words` are data
+// phrases the check ignores (the sample session's cell, workpiece and operator names).
+void SetUntranslatedLog(QStringList* log, const QStringList& allowed_words = {});
+
 QStringList WriteScreenshots(ui::MainWindow& window, ui::Wizard* wizard, const QString& dir,
                              int width, int height, QString* error);
 

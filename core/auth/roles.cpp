@@ -1,15 +1,17 @@
 #include "core/auth/roles.h"
 
+#include "core/common/text.h"
+
 namespace drillcal::auth {
 
 const char* RoleName(Role role) {
   switch (role) {
     case Role::kOperator:
-      return "operator";
+      return DRILLCAL_TEXT("operator");
     case Role::kEngineer:
-      return "engineer";
+      return DRILLCAL_TEXT("engineer");
     case Role::kAdministrator:
-      return "administrator";
+      return DRILLCAL_TEXT("administrator");
   }
   return "operator";
 }
@@ -43,21 +45,21 @@ bool Allows(Role role, Action action) {
 const char* ActionText(Action action) {
   switch (action) {
     case Action::kAcceptResult:
-      return "accept a result that is not green";
+      return DRILLCAL_TEXT("accept a result that is not green");
     case Action::kOverrideHeadCheck:
-      return "override the head check";
+      return DRILLCAL_TEXT("override the head check");
     case Action::kOverridePlausibilityGate:
-      return "override the plausibility gate";
+      return DRILLCAL_TEXT("override the plausibility gate");
     case Action::kResolve:
-      return "re-solve a base detection";
+      return DRILLCAL_TEXT("re-solve a base detection");
     case Action::kChangeTolerances:
-      return "change the tolerances";
+      return DRILLCAL_TEXT("change the tolerances");
     case Action::kSignRobotWrite:
-      return "sign the writing of a frame to the robot";
+      return DRILLCAL_TEXT("sign the writing of a frame to the robot");
     case Action::kManageUsers:
-      return "manage users";
+      return DRILLCAL_TEXT("manage users");
   }
-  return "do this";
+  return DRILLCAL_TEXT("do this");
 }
 
 std::string AuditName(const SignedInUser& user) {

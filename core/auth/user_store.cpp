@@ -2,6 +2,8 @@
 
 #include "core/auth/password_hash.h"
 #include "core/codec/json_fields.h"
+#include "core/common/format.h"
+#include "core/common/text.h"
 
 #include <fcntl.h>
 #include <nlohmann/json.hpp>
@@ -77,14 +79,17 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string NoUsersMessage(const std::string& path) {
-  return "No user is set up on this PC (users file " + path +
-         "): nobody can sign in. An administrator adds the first user with "
-         "'drillcal-cli users add --role administrator NAME'.";
+  return Format(DRILLCAL_TEXT("No user is set up on this PC (users file %s): nobody can sign in. "
+                              "An administrator adds the first user with 'drillcal-cli users add "
+                              "--role administrator NAME'."),
+                path.c_str());
 }
 
 std::string DamagedMessage(const std::string& path, const std::string& why) {
-  return "The users file " + path + " is damaged (" + why +
-         "): nobody can sign in until an administrator restores it from a backup (docs/ROLES.md).";
+  return Format(DRILLCAL_TEXT("The users file %s is damaged ("), path.c_str()) + why +
+         DRILLCAL_TEXT(
+             "): nobody can sign in until an administrator restores it from a backup "
+             "(docs/ROLES.md).");
 }
 
 // What a read found: no file, a file (possibly without users), or a damaged file (Error).
@@ -101,7 +106,8 @@ Result<Loaded> Load(const std::string& path) {
     return out;
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) return MakeError(ErrorCode::kCorrupt, DamagedMessage(path, "it cannot be read"));
+  if (!in)
+    return MakeError(ErrorCode::kCorrupt, DamagedMessage(path, DRILLCAL_TEXT("it cannot be read")));
   std::stringstream buf;
   buf << in.rdbuf();
   nlohmann::json j;
@@ -151,14 +157,17 @@ Status Save(const std::string& path, const UsersFile& file) {
   const fs::path p(path);
   if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
   if (ec)
-    return MakeError(ErrorCode::kIo, "Cannot create the folder of the users file " + path + ": " +
-                                         ec.message() + ".");
+    return MakeError(
+        ErrorCode::kIo,
+        Format(DRILLCAL_TEXT("Cannot create the folder of the users file %s: "), path.c_str()) +
+            ec.message() + ".");
   const std::string tmp = path + ".tmp";
   const std::string text = codec::detail::Write(file).dump(2) + "\n";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
   if (fd < 0)
     return MakeError(ErrorCode::kIo,
-                     "Cannot write the users file " + tmp + ": " + std::strerror(errno) + ".");
+                     Format(DRILLCAL_TEXT("Cannot write the users file %s: "), tmp.c_str()) +
+                         std::strerror(errno) + ".");
   std::size_t done = 0;
   while (done < text.size()) {
     const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
@@ -167,7 +176,9 @@ Status Save(const std::string& path, const UsersFile& file) {
       const std::string why = std::strerror(errno);
       ::close(fd);
       ::unlink(tmp.c_str());
-      return MakeError(ErrorCode::kIo, "Cannot write the users file " + tmp + ": " + why + ".");
+      return MakeError(
+          ErrorCode::kIo,
+          Format(DRILLCAL_TEXT("Cannot write the users file %s: "), tmp.c_str()) + why + ".");
     }
     done += static_cast<std::size_t>(n);
   }
@@ -175,13 +186,15 @@ Status Save(const std::string& path, const UsersFile& file) {
   ::close(fd);
   if (!synced) {
     ::unlink(tmp.c_str());
-    return MakeError(ErrorCode::kIo, "Cannot write the users file " + tmp + " to disk.");
+    return MakeError(ErrorCode::kIo,
+                     Format(DRILLCAL_TEXT("Cannot write the users file %s to disk."), tmp.c_str()));
   }
   fs::rename(tmp, path, ec);
   if (ec) {
     ::unlink(tmp.c_str());
     return MakeError(ErrorCode::kIo,
-                     "Cannot replace the users file " + path + ": " + ec.message() + ".");
+                     Format(DRILLCAL_TEXT("Cannot replace the users file %s: "), path.c_str()) +
+                         ec.message() + ".");
   }
   return Ok{};
 }
@@ -216,8 +229,6 @@ UserRecord* Find(UsersFile& f, const std::string& name) {
   return it == f.users.end() ? nullptr : &*it;
 }
 
-std::string Seconds(std::int64_t s) { return std::to_string(s) + " s"; }
-
 std::string Lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
@@ -239,12 +250,13 @@ std::string DefaultUsersFile() {
 }
 
 std::string UserNameProblem(const std::string& name) {
-  if (name.empty()) return "A user's name may not be empty.";
-  if (name.size() > 64) return "A user's name may have at most 64 characters.";
+  if (name.empty()) return DRILLCAL_TEXT("A user's name may not be empty.");
+  if (name.size() > 64) return DRILLCAL_TEXT("A user's name may have at most 64 characters.");
   for (unsigned char c : name)
-    if (c < 0x20 || c == 0x7f) return "A user's name may not contain control characters.";
+    if (c < 0x20 || c == 0x7f)
+      return DRILLCAL_TEXT("A user's name may not contain control characters.");
   if (name.front() == ' ' || name.back() == ' ')
-    return "A user's name may not begin or end with a blank.";
+    return DRILLCAL_TEXT("A user's name may not begin or end with a blank.");
   return {};
 }
 
@@ -280,15 +292,16 @@ SignInResult UserStore::SignIn(const std::string& name, const std::string& passw
   UserRecord* u = Find(file, name);
   if (u == nullptr) {
     r.status = SignInStatus::kUnknownUser;
-    r.message = "There is no user '" + name + "' on this PC.";
+    r.message = Format(DRILLCAL_TEXT("There is no user '%s' on this PC."), name.c_str());
     return r;
   }
   const std::int64_t now = clock_();
   if (u->locked_until_unix_s > now) {
     r.status = SignInStatus::kLocked;
     r.locked_for_s = u->locked_until_unix_s - now;
-    r.message = u->name + " is locked for " + Seconds(r.locked_for_s) + " more after " +
-                std::to_string(u->failed_attempts) + " wrong passwords.";
+    r.message = Format(DRILLCAL_TEXT("%s is locked for %lld s more after %d wrong passwords."),
+                       u->name.c_str(), static_cast<long long>(r.locked_for_s),
+                       static_cast<int>(u->failed_attempts));
     return r;
   }
   if (!VerifyPassword(u->password_hash, password)) {
@@ -301,16 +314,22 @@ SignInResult UserStore::SignIn(const std::string& name, const std::string& passw
       lock_s = std::min(lock_s, policy_.max_lock_s);
       u->locked_until_unix_s = now + lock_s;
       r.locked_for_s = lock_s;
-      r.message = "Wrong password for " + u->name + ": locked for " + Seconds(lock_s) + " after " +
-                  std::to_string(u->failed_attempts) + " wrong passwords.";
+      r.message = Format(DRILLCAL_TEXT("Wrong password for %s: locked for %lld s after %d wrong "
+                                       "passwords."),
+                         u->name.c_str(), static_cast<long long>(lock_s),
+                         static_cast<int>(u->failed_attempts));
     } else {
       const int left = -over;
-      r.message = "Wrong password for " + u->name + " (" + std::to_string(left) +
-                  (left == 1 ? " try" : " tries") + " left before a lockout).";
+      r.message = Format(left == 1 ? DRILLCAL_TEXT("Wrong password for %s (%d try left before a "
+                                                   "lockout).")
+                                   : DRILLCAL_TEXT("Wrong password for %s (%d tries left before a "
+                                                   "lockout)."),
+                         u->name.c_str(), static_cast<int>(left));
     }
     if (Status s = Save(path_, file); !s) {
       r.status = SignInStatus::kStoreWriteFailed;
-      r.message = "Refused: the wrong password could not be recorded. " + s.error().message;
+      r.message =
+          DRILLCAL_TEXT("Refused: the wrong password could not be recorded. ") + s.error().message;
     }
     return r;
   }
@@ -320,16 +339,17 @@ SignInResult UserStore::SignIn(const std::string& name, const std::string& passw
     u->locked_until_unix_s = 0;
     if (Status s = Save(path_, file); !s) {
       r.status = SignInStatus::kStoreWriteFailed;
-      r.message = "Refused: the sign-in could not be recorded. " + s.error().message;
+      r.message = DRILLCAL_TEXT("Refused: the sign-in could not be recorded. ") + s.error().message;
       return r;
     }
   }
   if (!Allows(who.role, action)) {
     r.status = SignInStatus::kRoleTooLow;
     const Role need = RequiredRole(action);
-    r.message = who.name + " is an " + RoleName(who.role) + ": only an " + RoleName(need) +
-                (need == Role::kAdministrator ? "" : " or an administrator") + " may " +
-                ActionText(action) + ".";
+    r.message = Format(need == Role::kAdministrator
+                           ? DRILLCAL_TEXT("%s is an %s: only an %s may %s.")
+                           : DRILLCAL_TEXT("%s is an %s: only an %s or an administrator may %s."),
+                       who.name.c_str(), RoleName(who.role), RoleName(need), ActionText(action));
     return r;
   }
   r.status = SignInStatus::kOk;
@@ -347,8 +367,9 @@ Status UserStore::AddFirstAdministrator(const std::string& name, const std::stri
   if (!loaded) return loaded.error();
   if (loaded->exists && !loaded->file.users.empty())
     return MakeError(ErrorCode::kRefused,
-                     "The users file " + path_ +
-                         " has users already: only an administrator adds users (--admin NAME).");
+                     Format(DRILLCAL_TEXT("The users file %s has users already: only an "
+                                          "administrator adds users (--admin NAME)."),
+                            path_.c_str()));
   auto hash = HashPassword(password);
   if (!hash) return hash.error();
   UsersFile file;
@@ -386,7 +407,8 @@ Status UserStore::AddUser(const Credentials& admin, const std::string& name, Rol
   if (!loaded) return loaded.error();
   for (const UserRecord& u : loaded->file.users)
     if (Lower(u.name) == Lower(name))
-      return MakeError(ErrorCode::kRefused, "There is a user '" + u.name + "' already.");
+      return MakeError(ErrorCode::kRefused,
+                       Format(DRILLCAL_TEXT("There is a user '%s' already."), u.name.c_str()));
   loaded->file.users.push_back({name, role, *hash, 0, 0});
   return Save(path_, loaded->file);
 }
@@ -398,13 +420,16 @@ Status UserStore::RemoveUser(const Credentials& admin, const std::string& name) 
   if (!loaded) return loaded.error();
   UsersFile& f = loaded->file;
   UserRecord* u = Find(f, name);
-  if (u == nullptr) return MakeError(ErrorCode::kNotFound, "There is no user '" + name + "'.");
+  if (u == nullptr)
+    return MakeError(ErrorCode::kNotFound,
+                     Format(DRILLCAL_TEXT("There is no user '%s'."), name.c_str()));
   const auto admins = std::count_if(f.users.begin(), f.users.end(), [](const UserRecord& x) {
     return x.role == Role::kAdministrator;
   });
   if (u->role == Role::kAdministrator && admins <= 1)
     return MakeError(ErrorCode::kRefused,
-                     "'" + name + "' is the last administrator: add another one first.");
+                     Format(DRILLCAL_TEXT("'%s' is the last administrator: add another one first."),
+                            name.c_str()));
   f.users.erase(f.users.begin() + (u - f.users.data()));
   return Save(path_, f);
 }
@@ -417,7 +442,9 @@ Status UserStore::SetPassword(const Credentials& admin, const std::string& name,
   auto loaded = Load(path_);
   if (!loaded) return loaded.error();
   UserRecord* u = Find(loaded->file, name);
-  if (u == nullptr) return MakeError(ErrorCode::kNotFound, "There is no user '" + name + "'.");
+  if (u == nullptr)
+    return MakeError(ErrorCode::kNotFound,
+                     Format(DRILLCAL_TEXT("There is no user '%s'."), name.c_str()));
   u->password_hash = *hash;
   u->failed_attempts = 0;
   u->locked_until_unix_s = 0;

@@ -1,6 +1,7 @@
 #include "core/basedetect/acceptance.h"
 
 #include "core/common/format.h"
+#include "core/common/text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -45,32 +46,32 @@ Acceptance AcceptBaseDetection(const BaseDetectionSummary& s, const BaseAcceptan
   Acceptance acc;
   const bool exact_fit = s.method != BaseMethod::kLeastSquares || s.residuals.size() <= 3;
   if (!exact_fit) {
-    Gate(acc, s.rms_mm, l.rms_green_mm, l.rms_red_mm,
-         Format("fit residual RMS %.3f mm is above %.3f mm: re-measure the holes with the largest "
-                "residuals",
-                s.rms_mm, l.rms_green_mm),
-         Format("fit residual RMS %.3f mm is above %.3f mm: the measurement or the nominal data is "
-                "wrong",
-                s.rms_mm, l.rms_red_mm));
+    Gate(
+        acc, s.rms_mm, l.rms_green_mm, l.rms_red_mm,
+        Format(DRILLCAL_TEXT("fit residual RMS %.3f mm is above %.3f mm: re-measure the holes with "
+                             "the largest residuals"),
+               s.rms_mm, l.rms_green_mm),
+        Format(DRILLCAL_TEXT("fit residual RMS %.3f mm is above %.3f mm: the measurement or the "
+                             "nominal data is wrong"),
+               s.rms_mm, l.rms_red_mm));
   }
   const double worst = std::max(exact_fit ? 0.0 : s.max_mm, s.check_max_mm);
   if (worst > 0) {
     Gate(acc, worst, l.max_green_mm, l.max_red_mm,
-         Format("largest hole residual %.3f mm is above %.3f mm", worst, l.max_green_mm),
-         Format("largest hole residual %.3f mm is above %.3f mm: a hole is mis-measured or out of "
-                "tolerance",
+         Format(DRILLCAL_TEXT("largest hole residual %.3f mm is above %.3f mm"), worst,
+                l.max_green_mm),
+         Format(DRILLCAL_TEXT("largest hole residual %.3f mm is above %.3f mm: a hole is "
+                              "mis-measured or out of tolerance"),
                 worst, l.max_red_mm));
   }
   for (const auto& d : s.distances) {
     const double a = std::abs(d.diff_mm);
     Gate(acc, a, l.distance_green_mm, l.distance_red_mm,
-         "distance " + d.id_a + "-" + d.id_b +
-             Format(" differs from nominal by %.3f mm (above %.3f mm)", d.diff_mm,
-                    l.distance_green_mm),
-         "distance " + d.id_a + "-" + d.id_b +
-             Format(" differs from nominal by %.3f mm (above %.3f mm): one of these holes is "
-                    "mis-measured",
-                    d.diff_mm, l.distance_red_mm));
+         Format(DRILLCAL_TEXT("distance %s-%s differs from nominal by %.3f mm (above %.3f mm)"),
+                d.id_a.c_str(), d.id_b.c_str(), d.diff_mm, l.distance_green_mm),
+         Format(DRILLCAL_TEXT("distance %s-%s differs from nominal by %.3f mm (above %.3f mm): one "
+                              "of these holes is mis-measured"),
+                d.id_a.c_str(), d.id_b.c_str(), d.diff_mm, l.distance_red_mm));
   }
   // One line for the program holes: the worst one, named by its number and position (the others
   // are in the result's table).
@@ -82,40 +83,44 @@ Acceptance AcceptBaseDetection(const BaseDetectionSummary& s, const BaseAcceptan
     std::size_t above = 0;
     for (const auto& t : s.target_errors)
       above += t.sigma_norm_mm > l.target_sigma_green_mm ? 1 : 0;
-    const std::string where = Format("program hole %zu (X %.1f Y %.1f Z %.1f)", worst_i + 1,
-                                     w.p_nominal_mm.x(), w.p_nominal_mm.y(), w.p_nominal_mm.z());
-    const std::string others = above > 1
-                                   ? Format("; %zu of %zu program holes are above %.3f mm", above,
-                                            s.target_errors.size(), l.target_sigma_green_mm)
-                                   : std::string();
-    const std::string pred = Format("predicted error %.3f mm rms radial (95 %% within %.3f mm) at ",
-                                    w.sigma_norm_mm, w.radius95_mm);
-    Gate(acc, w.sigma_norm_mm, l.target_sigma_green_mm, l.target_sigma_red_mm,
-         pred + where + Format(", above %.3f mm", l.target_sigma_green_mm) + others,
-         pred + where +
-             Format(", above %.3f mm: the datum holes do not constrain the frame well enough there",
-                    l.target_sigma_red_mm) +
-             others);
+    const std::string others =
+        above > 1 ? "; " + Format(DRILLCAL_TEXT("%zu of %zu program holes are above %.3f mm"),
+                                  above, s.target_errors.size(), l.target_sigma_green_mm)
+                  : std::string();
+    Gate(
+        acc, w.sigma_norm_mm, l.target_sigma_green_mm, l.target_sigma_red_mm,
+        Format(DRILLCAL_TEXT("predicted error %.3f mm rms radial (95 %% within %.3f mm) at program "
+                             "hole %zu (X %.1f Y %.1f Z %.1f), above %.3f mm"),
+               w.sigma_norm_mm, w.radius95_mm, worst_i + 1, w.p_nominal_mm.x(), w.p_nominal_mm.y(),
+               w.p_nominal_mm.z(), l.target_sigma_green_mm) +
+            others,
+        Format(DRILLCAL_TEXT("predicted error %.3f mm rms radial (95 %% within %.3f mm) at program "
+                             "hole %zu (X %.1f Y %.1f Z %.1f), above %.3f mm: the datum holes do "
+                             "not constrain the frame well enough there"),
+               w.sigma_norm_mm, w.radius95_mm, worst_i + 1, w.p_nominal_mm.x(), w.p_nominal_mm.y(),
+               w.p_nominal_mm.z(), l.target_sigma_red_mm) +
+            others);
   }
   // The residuals against the budget (redundant fits only): residuals far larger than the budget
   // says mean a mis-measured hole or an understated input, and the predicted errors above are
   // then too small.
   if (s.residual_test && s.residual_test->dof > 0) {
     const ResidualTest& r = *s.residual_test;
-    const std::string what = Format(
-        "the residuals are %.1fx the uncertainty budget's (chi-square %.1f on %d degrees of "
-        "freedom, p = %.2g)",
-        std::sqrt(r.variance_factor), r.chi_square, r.dof, r.p_value);
     if (r.p_value < kResidualTestRedP) {
       acc.Raise(Verdict::kRed,
-                what +
-                    ": a hole is mis-measured, or the budget understates an input (the "
-                    "robot's declared repeatability, a calibration); the predicted errors do "
-                    "not hold");
+                Format(DRILLCAL_TEXT("the residuals are %.1fx the uncertainty budget's (chi-square "
+                                     "%.1f on %d degrees of freedom, p = %.2g): a hole is "
+                                     "mis-measured, or the budget understates an input (the "
+                                     "robot's declared repeatability, a calibration)"),
+                       std::sqrt(r.variance_factor), r.chi_square, r.dof, r.p_value) +
+                    "; " + DRILLCAL_TEXT("the predicted errors do not hold"));
     } else if (r.p_value < kResidualTestAmberP) {
-      acc.Raise(Verdict::kAmber, what +
-                                     ": check the holes with the largest residuals and the "
-                                     "robot's declared repeatability");
+      acc.Raise(Verdict::kAmber,
+                Format(DRILLCAL_TEXT("the residuals are %.1fx the uncertainty budget's (chi-square "
+                                     "%.1f on %d degrees of freedom, p = %.2g): check the holes "
+                                     "with the largest residuals and the robot's declared "
+                                     "repeatability"),
+                       std::sqrt(r.variance_factor), r.chi_square, r.dof, r.p_value));
     }
   }
   // The likeliest outlier: the fit hole whose own residual is least likely under the budget,
@@ -127,9 +132,9 @@ Acceptance AcceptBaseDetection(const BaseDetectionSummary& s, const BaseAcceptan
     const double n = static_cast<double>(s.residuals.size());
     if (worst->normalised > 0 && worst->p_value * n < kResidualTestAmberP) {
       acc.Raise(Verdict::kAmber,
-                Format("hole %s is the likely outlier: its residual %.3f mm is %.1fx its "
-                       "predicted sigma (p = %.2g over %d fit holes): re-measure it, or exclude it "
-                       "and re-solve",
+                Format(DRILLCAL_TEXT("hole %s is the likely outlier: its residual %.3f mm is %.1fx "
+                                     "its predicted sigma (p = %.2g over %d fit holes): re-measure "
+                                     "it, or exclude it and re-solve"),
                        worst->id.c_str(), worst->norm_mm, worst->normalised,
                        std::min(1.0, worst->p_value * n), static_cast<int>(n)));
     }
@@ -137,16 +142,23 @@ Acceptance AcceptBaseDetection(const BaseDetectionSummary& s, const BaseAcceptan
   // The shift where the part is (its datum and program holes); a result stored before that was
   // kept: |t| of C, its shift at the robot-base origin.
   const double t = s.part_shift ? s.part_shift->mm : s.actual_from_nominal.translation().norm();
-  const std::string at = s.part_shift ? " at " + s.part_shift->at : " (at the robot-base origin)";
   const double rot = RotationAngleDeg(s.actual_from_nominal.linear());
   if (!(t <= l.plausible_translation_mm)) {
-    acc.Raise(Verdict::kRed, Format("the frame shifts the part by %.1f mm%s, beyond the plausible "
-                                    "%.0f mm: check the nominal data and the fixture",
-                                    t, at.c_str(), l.plausible_translation_mm));
+    acc.Raise(Verdict::kRed,
+              s.part_shift
+                  ? Format(DRILLCAL_TEXT("the frame shifts the part by %.1f mm at %s, beyond the "
+                                         "plausible %.0f mm: check the nominal data and the "
+                                         "fixture"),
+                           t, s.part_shift->at.c_str(), l.plausible_translation_mm)
+                  : Format(DRILLCAL_TEXT("the frame shifts the part by %.1f mm (at the robot-base "
+                                         "origin), beyond the plausible %.0f mm: check the nominal "
+                                         "data and the fixture"),
+                           t, l.plausible_translation_mm));
   }
   if (rot > l.plausible_rotation_deg) {
-    acc.Raise(Verdict::kRed, Format("the frame turns the part by %.2f deg, beyond the plausible "
-                                    "%.1f deg: check the nominal data and the fixture",
+    acc.Raise(Verdict::kRed, Format(DRILLCAL_TEXT("the frame turns the part by %.2f deg, beyond "
+                                                  "the plausible %.1f deg: check the nominal data "
+                                                  "and the fixture"),
                                     rot, l.plausible_rotation_deg));
   }
   if (exact_fit) {
@@ -155,17 +167,22 @@ Acceptance AcceptBaseDetection(const BaseDetectionSummary& s, const BaseAcceptan
     // which the hole distances already gate.
     acc.reasons.push_back(
         s.method == BaseMethod::kLeastSquares
-            ? "three fit holes leave no redundancy: their residuals show only the shape error of "
-              "the hole "
-              "pattern (gated by the hole distances); only check holes test the frame itself"
-            : std::string("the ") + BaseMethodName(s.method) +
-                  " frame is built from its holes: their residuals show only the shape error of "
-                  "the hole "
-                  "pattern (gated by the hole distances); only check holes test the frame itself");
+            ? DRILLCAL_TEXT("three fit holes leave no redundancy: their residuals show only the "
+                            "shape error of the hole pattern (gated by the hole distances); only "
+                            "check holes test the frame itself")
+        : s.method == BaseMethod::kTwoHole
+            ? DRILLCAL_TEXT("the two-hole frame is built from its holes: their residuals show "
+                            "only the shape error of the hole pattern (gated by the hole "
+                            "distances); only check holes test the frame itself")
+            : DRILLCAL_TEXT("the direct frame is built from its holes: their residuals show only "
+                            "the shape error of the hole pattern (gated by the hole distances); "
+                            "only check holes test the frame itself"));
   }
   if (acc.verdict == Verdict::kGreen && acc.reasons.size() <= 1) {
-    acc.reasons.insert(acc.reasons.begin(),
-                       "all residuals, hole distances and predicted errors are within limits");
+    acc.reasons.insert(
+        acc.reasons.begin(),
+        DRILLCAL_TEXT("all residuals, hole distances and predicted errors are within "
+                      "limits"));
   }
   return acc;
 }

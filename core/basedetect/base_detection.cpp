@@ -3,6 +3,7 @@
 #include "core/basedetect/ceres_refine.h"
 #include "core/basedetect/hole_frames.h"
 #include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/geometry/gaussian_radius.h"
 
 #include <Eigen/Eigenvalues>
@@ -176,23 +177,24 @@ void AddConditioningWarnings(const std::vector<Matched>& m, const std::vector<si
   const double spread = std::sqrt(s.squaredNorm());
   if (method != BaseMethod::kTwoHole && s(0) > 0 && s(1) / s(0) < o.collinearity_warn) {
     warnings->push_back(
-        Fmt("the fit holes are nearly collinear (width/length %.3f): the rotation about the line "
-            "through them is poorly determined; add a hole off that line",
+        Fmt(DRILLCAL_TEXT("the fit holes are nearly collinear (width/length %.3f): the rotation "
+                          "about the line through them is poorly determined; add a hole off that "
+                          "line"),
             s(1) / s(0)));
   }
   if (spread > 0 && c.norm() / spread > o.lever_arm_warn) {
-    warnings->push_back(Fmt(
-        "the fit holes are clustered (rms spread %.1f mm) %.0f mm from the robot base origin "
-        "(lever arm %.0f:1): the X, Y, Z of the frame are a long extrapolation and vary strongly "
-        "with tiny rotation changes; judge it by the residuals and predicted errors at the "
-        "program's holes",
-        spread, c.norm(), c.norm() / spread));
+    warnings->push_back(
+        Fmt(DRILLCAL_TEXT(
+                "the fit holes are clustered (rms spread %.1f mm) %.0f mm from the robot base "
+                "origin (lever arm %.0f:1): the X, Y, Z of the frame are a long "
+                "extrapolation and vary strongly with tiny rotation changes; judge it by "
+                "the residuals and predicted errors at the program's holes"),
+            spread, c.norm(), c.norm() / spread));
   }
   if (method == BaseMethod::kTwoHole) {
     warnings->push_back(
-        "two-hole method: the rotation about the P1 normal rests on P1->P2 alone and the tilt on "
-        "one "
-        "measured normal; use three holes when the part allows it");
+        DRILLCAL_TEXT("two-hole method: the rotation about the P1 normal rests on P1->P2 alone and "
+                      "the tilt on one measured normal; use three holes when the part allows it"));
   }
 }
 
@@ -335,7 +337,7 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
   }
   if (with_normal) {
     Part part;
-    part.line.input = "surface normal at " + m[fit[0]].id;
+    part.line.input = Format(DRILLCAL_TEXT("surface normal at %s"), m[fit[0]].id.c_str());
     part.line.source = "normal_sigma_deg = " + Fmt("%.4g deg", options.normal_sigma_deg);
     part.in = Eigen::MatrixXd::Zero(n_in, n_in);
     part.dof = options.normal_dof;
@@ -504,9 +506,10 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
 std::vector<NamedPoint> PartPoints(const HoleList& datum,
                                    const std::vector<Eigen::Vector3d>& program) {
   std::vector<NamedPoint> out;
-  for (const Hole& h : datum) out.push_back({"datum hole " + h.id, h.p_mm});
+  for (const Hole& h : datum)
+    out.push_back({Format(DRILLCAL_TEXT("datum hole %s"), h.id.c_str()), h.p_mm});
   for (size_t k = 0; k < program.size(); ++k)
-    out.push_back({"program hole " + std::to_string(k + 1), program[k]});
+    out.push_back({Format(DRILLCAL_TEXT("program hole %zu"), k + 1), program[k]});
   return out;
 }
 

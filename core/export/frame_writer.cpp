@@ -1,5 +1,7 @@
 #include "core/export/frame_writer.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/export/kuka_export.h"
 
 #include <algorithm>
@@ -24,10 +26,12 @@ Acceptance ExportVerdict(const Acceptance& frame, const PlausibilityCheck& gate,
                          const std::optional<Override>& override_decision) {
   Acceptance a = frame;
   if (!gate.within) {
-    a.Raise(Verdict::kRed, "plausibility gate: " + gate.reason);
+    a.Raise(Verdict::kRed, DRILLCAL_TEXT("plausibility gate: ") + gate.reason);
     if (override_decision)
-      a.reasons.push_back("the plausibility gate was overridden by engineer " +
-                          override_decision->engineer + ": " + override_decision->reason);
+      a.reasons.push_back(
+          Format(DRILLCAL_TEXT("the plausibility gate was overridden by engineer %s: "),
+                 override_decision->engineer.c_str()) +
+          override_decision->reason);
   }
   return a;
 }
@@ -65,8 +69,10 @@ Result<RobotWriteOutcome> WriteBaseToRobot(FrameWriter& writer, const RobotWrite
   if (!previous) {
     Error e = previous.error();
     if (e.code != ErrorCode::kTimeout) e.code = ErrorCode::kDevice;
-    e.message = "not written: " + base + " could not be read from " + target +
-                " before the write (" + e.message + ")";
+    e.message = Format(DRILLCAL_TEXT("not written: %s could not be read from %s before the write "
+                                     "("),
+                       base.c_str(), target.c_str()) +
+                e.message + ")";
     return e;
   }
   out.previous = *previous;
@@ -85,9 +91,12 @@ Result<RobotWriteOutcome> WriteBaseToRobot(FrameWriter& writer, const RobotWrite
     if (!confirm(preview)) {
       (void)audit.Record(
           req.who, "write of " + base + " to " + target + " cancelled by the operator", details);
-      return MakeError(ErrorCode::kRefused, "not written: the operator cancelled the write of " +
-                                                base + "; the controller still holds " +
-                                                FormatKukaFrame(out.previous));
+      return MakeError(ErrorCode::kRefused,
+                       Format(DRILLCAL_TEXT("not written: the operator cancelled the write of %s"),
+                              base.c_str()) +
+                           "; " +
+                           Format(DRILLCAL_TEXT("the controller still holds %s"),
+                                  FormatKukaFrame(out.previous).c_str()));
     }
   }
   if (auto s = audit.Record(
@@ -95,7 +104,8 @@ Result<RobotWriteOutcome> WriteBaseToRobot(FrameWriter& writer, const RobotWrite
           details);
       !s.ok()) {
     return MakeError(ErrorCode::kRefused,
-                     "not written: the audit log could not be written (" + s.error().message + ")");
+                     DRILLCAL_TEXT("not written: the audit log could not be written (") +
+                         s.error().message + ")");
   }
   auto back = writer.WriteBase(req.frame.base_index, out.written, req.frame.EffectiveName());
   if (!back) {
@@ -105,10 +115,12 @@ Result<RobotWriteOutcome> WriteBaseToRobot(FrameWriter& writer, const RobotWrite
                        details);
     Error e = back.error();
     if (e.code != ErrorCode::kTimeout) e.code = ErrorCode::kDevice;
-    e.message =
-        "writing BASE_DATA[" + std::to_string(req.frame.base_index) + "] to " + target +
-        " failed: " + e.message +
-        "; the controller may hold the old or the new value, read it before running the program";
+    e.message = Format(DRILLCAL_TEXT("writing BASE_DATA[%d] to %s failed: "), req.frame.base_index,
+                       target.c_str()) +
+                e.message + "; " +
+                DRILLCAL_TEXT(
+                    "the controller may hold the old or the new value, read it before "
+                    "running the program");
     return e;
   }
   out.read_back = *back;
@@ -122,16 +134,19 @@ Result<RobotWriteOutcome> WriteBaseToRobot(FrameWriter& writer, const RobotWrite
   if (!match) {
     (void)audit.Record(req.who, base + " read back differs from the value written", details);
     return MakeError(ErrorCode::kDevice,
-                     base + " on " + target + " reads back " + FormatKukaFrame(out.read_back) +
-                         ", not the value written (" +
-                         FormatFixed(out.difference.translation_mm, 6) + " mm, " +
-                         FormatFixed(out.difference.rotation_deg, 6) +
-                         " deg apart); do not run the program until it is corrected");
+                     Format(DRILLCAL_TEXT("%s on %s reads back %s, not the value written (%s mm, "
+                                          "%s deg apart)"),
+                            base.c_str(), target.c_str(), FormatKukaFrame(out.read_back).c_str(),
+                            FormatFixed(out.difference.translation_mm, 6).c_str(),
+                            FormatFixed(out.difference.rotation_deg, 6).c_str()) +
+                         "; " + DRILLCAL_TEXT("do not run the program until it is corrected"));
   }
   if (auto s = audit.Record(req.who, base + " written and verified by read-back", details);
       !s.ok()) {
     return MakeError(ErrorCode::kIo,
-                     base + " was written and verified, but the audit log could not record it: " +
+                     Format(DRILLCAL_TEXT("%s was written and verified, but the audit log could "
+                                          "not record it: "),
+                            base.c_str()) +
                          s.error().message);
   }
   return out;

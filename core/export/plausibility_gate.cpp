@@ -1,5 +1,7 @@
 #include "core/export/plausibility_gate.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/export/frame_export.h"
 
 #include <cmath>
@@ -10,12 +12,13 @@ Status PlausibilityLimits::Validate() const {
   if (!(std::isfinite(max_translation_mm) && max_translation_mm > 0) ||
       !(std::isfinite(max_rotation_deg) && max_rotation_deg > 0)) {
     return MakeError(ErrorCode::kInvalidArgument,
-                     "plausibility limits must be positive numbers (mm, deg)");
+                     DRILLCAL_TEXT("plausibility limits must be positive numbers (mm, deg)"));
   }
   for (const NamedPoint& p : points) {
     if (!p.p_mm.allFinite())
       return MakeError(ErrorCode::kInvalidArgument,
-                       "the plausibility gate's point '" + p.name + "' is not finite");
+                       Format(DRILLCAL_TEXT("the plausibility gate's point '%s' is not finite"),
+                              p.name.c_str()));
   }
   return Ok{};
 }
@@ -31,28 +34,48 @@ PlausibilityCheck CheckPlausibility(const Rigid3& c, const PlausibilityLimits& l
   }
   if (!c.matrix().allFinite()) {
     out.within = false;
-    out.reason = "the correction frame has non-finite values";
+    out.reason = DRILLCAL_TEXT("the correction frame has non-finite values");
     return out;
   }
-  const std::string where = out.at.empty() ? "translation" : "displacement at " + out.at;
-  if (!(out.translation_mm <= limits.max_translation_mm)) {
-    out.within = false;
-    out.reason = "the correction " + where + " of " + FormatFixed(out.translation_mm, 3) +
-                 " mm exceeds the plausibility limit of " +
-                 FormatFixed(limits.max_translation_mm, 3) + " mm";
+  const bool translation_over = !(out.translation_mm <= limits.max_translation_mm);
+  const bool rotation_over = !(out.rotation_deg <= limits.max_rotation_deg);
+  out.within = !translation_over && !rotation_over;
+  // The last sentence carries the advice, in one template with it: a hole's name inside a
+  // sentence that the advice follows would otherwise be read as running into the advice by the
+  // catalogue of the translations (i18n/core_catalogue.h).
+  const std::string moved = FormatFixed(out.translation_mm, 3),
+                    limit_mm = FormatFixed(limits.max_translation_mm, 3),
+                    turned = FormatFixed(out.rotation_deg, 4),
+                    limit_deg = FormatFixed(limits.max_rotation_deg, 4);
+  if (translation_over) {
+    const bool last = !rotation_over;
+    if (out.at.empty()) {
+      out.reason = Format(
+          last ? DRILLCAL_TEXT("the correction translation of %s mm exceeds the plausibility limit "
+                               "of %s mm (a wrong hole, wrong nominal data or a wrong base is more "
+                               "likely than a real offset; check the measurement, or have an "
+                               "engineer override)")
+               : DRILLCAL_TEXT("the correction translation of %s mm exceeds the plausibility limit "
+                               "of %s mm"),
+          moved.c_str(), limit_mm.c_str());
+    } else {
+      out.reason = Format(
+          last ? DRILLCAL_TEXT("the correction displacement at %s of %s mm exceeds the "
+                               "plausibility limit of %s mm (a wrong hole, wrong nominal data or a "
+                               "wrong base is more likely than a real offset; check the "
+                               "measurement, or have an engineer override)")
+               : DRILLCAL_TEXT("the correction displacement at %s of %s mm exceeds the "
+                               "plausibility limit of %s mm"),
+          out.at.c_str(), moved.c_str(), limit_mm.c_str());
+    }
   }
-  if (!(out.rotation_deg <= limits.max_rotation_deg)) {
+  if (rotation_over) {
     if (!out.reason.empty()) out.reason += "; ";
-    out.within = false;
-    out.reason += "the correction rotation of " + FormatFixed(out.rotation_deg, 4) +
-                  " deg exceeds the plausibility limit of " +
-                  FormatFixed(limits.max_rotation_deg, 4) + " deg";
-  }
-  if (!out.within) {
-    out.reason +=
-        " (a wrong hole, wrong nominal data or a wrong base is more likely than a real offset; "
-        "check the "
-        "measurement, or have an engineer override)";
+    out.reason += Format(DRILLCAL_TEXT("the correction rotation of %s deg exceeds the plausibility "
+                                       "limit of %s deg (a wrong hole, wrong nominal data or a "
+                                       "wrong base is more likely than a real offset; check the "
+                                       "measurement, or have an engineer override)"),
+                         turned.c_str(), limit_deg.c_str());
   }
   return out;
 }
@@ -78,23 +101,28 @@ Status ApplyPlausibilityGate(const Rigid3& c, const PlausibilityLimits& limits,
       // Recording a refusal is best effort: the refusal stands either way.
       (void)audit->Record(who, "plausibility gate refused " + context, details);
     }
-    std::string msg = "refused: " + check.reason;
-    if (decision) msg += "; an override needs both the engineer's name and a reason";
+    std::string msg = DRILLCAL_TEXT("refused: ") + check.reason;
+    if (decision)
+      msg += std::string("; ") +
+             DRILLCAL_TEXT("an override needs both the engineer's name and a reason");
     return MakeError(ErrorCode::kRefused, msg);
   }
   if (!c.matrix().allFinite())
-    return MakeError(ErrorCode::kRefused, "refused: " + check.reason + "; cannot be overridden");
+    return MakeError(ErrorCode::kRefused, DRILLCAL_TEXT("refused: ") + check.reason + "; " +
+                                              DRILLCAL_TEXT("cannot be overridden"));
   details["override_engineer"] = decision->engineer;
   details["override_reason"] = decision->reason;
   if (!audit) {
     return MakeError(
         ErrorCode::kRefused,
-        "refused: an override must be recorded in an audit log, and none is available");
+        DRILLCAL_TEXT(
+            "refused: an override must be recorded in an audit log, and none is available"));
   }
   if (auto s = audit->Record(decision->engineer, "plausibility override for " + context, details);
       !s.ok()) {
-    return MakeError(ErrorCode::kRefused,
-                     "refused: the override could not be recorded (" + s.error().message + ")");
+    return MakeError(
+        ErrorCode::kRefused,
+        DRILLCAL_TEXT("refused: the override could not be recorded (") + s.error().message + ")");
   }
   return Ok{};
 }

@@ -1,5 +1,7 @@
 #include "core/export/zone_export.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/geometry/rotation.h"
 
 #include <cmath>
@@ -11,32 +13,34 @@ namespace drillcal::robot_export {
 Result<std::vector<ZoneExportText>> WriteZoneExports(ExportFormat format,
                                                      const std::vector<ZoneFrame>& zones) {
   const auto bad = [](const std::string& m) { return MakeError(ErrorCode::kInvalidArgument, m); };
-  if (zones.empty()) return bad("no zones to export");
+  if (zones.empty()) return bad(DRILLCAL_TEXT("no zones to export"));
   std::set<std::string> names;
   std::map<int, std::string> bases, registers;
   for (const ZoneFrame& z : zones) {
-    if (z.zone.empty()) return bad("a zone to export has no name");
-    if (!names.insert(z.zone).second) return bad("two zones to export are named '" + z.zone + "'");
+    if (z.zone.empty()) return bad(DRILLCAL_TEXT("a zone to export has no name"));
+    if (!names.insert(z.zone).second)
+      return bad(Format(DRILLCAL_TEXT("two zones to export are named '%s'"), z.zone.c_str()));
     if (auto s = z.request.Validate(format); !s)
-      return bad("zone '" + z.zone + "': " + s.error().message);
+      return bad(Format(DRILLCAL_TEXT("zone '%s': "), z.zone.c_str()) + s.error().message);
     if (format != ExportFormat::kAbb) {
       if (auto [it, fresh] = bases.emplace(z.request.base_index, z.zone); !fresh)
-        return bad("zones '" + it->second + "' and '" + z.zone + "' are both base " +
-                   std::to_string(z.request.base_index) +
-                   ": one frame would overwrite the other in the robot");
+        return bad(Format(DRILLCAL_TEXT("zones '%s' and '%s' are both base %d: one frame would "
+                                        "overwrite the other in the robot"),
+                          it->second.c_str(), z.zone.c_str(), z.request.base_index));
     }
     if (format == ExportFormat::kFanuc) {
       if (auto [it, fresh] = registers.emplace(z.request.EffectivePrIndex(), z.zone); !fresh)
-        return bad("zones '" + it->second + "' and '" + z.zone + "' both use PR[" +
-                   std::to_string(z.request.EffectivePrIndex()) + "]");
+        return bad(Format(DRILLCAL_TEXT("zones '%s' and '%s' both use PR[%d]"), it->second.c_str(),
+                          z.zone.c_str(), z.request.EffectivePrIndex()));
     }
   }
   if (format == ExportFormat::kAbb) {
     std::set<std::string> ids;
     for (const ZoneFrame& z : zones)
       if (!ids.insert(z.request.EffectiveName()).second)
-        return bad("two zones would declare wobjdata '" + z.request.EffectiveName() +
-                   "': give each zone its own name");
+        return bad(Format(DRILLCAL_TEXT("two zones would declare wobjdata '%s': give each zone its "
+                                        "own name"),
+                          z.request.EffectiveName().c_str()));
   }
   std::vector<ZoneExportText> out;
   for (const ZoneFrame& z : zones) {
@@ -45,13 +49,15 @@ Result<std::vector<ZoneExportText>> WriteZoneExports(ExportFormat format,
     t.base_index = z.request.base_index;
     auto text = WriteExport(format, z.request);
     if (!text)
-      return MakeError(text.error().code, "zone '" + z.zone + "': " + text.error().message);
+      return MakeError(text.error().code,
+                       Format(DRILLCAL_TEXT("zone '%s': "), z.zone.c_str()) + text.error().message);
     t.text = std::move(*text);
     auto parsed = ParseExport(format, t.text);
     if (!parsed)
       return MakeError(ErrorCode::kInternal,
-                       "zone '" + z.zone + "': its " + ExportFormatName(format) +
-                           " text does not read back: " + parsed.error().message);
+                       Format(DRILLCAL_TEXT("zone '%s': its %s text does not read back: "),
+                              z.zone.c_str(), ExportFormatName(format)) +
+                           parsed.error().message);
     t.read_back = std::move(*parsed);
     const Rigid3 want = z.request.ExportedFrame();
     t.read_back_mm = (t.read_back.frame.translation() - want.translation()).norm();
@@ -60,11 +66,12 @@ Result<std::vector<ZoneExportText>> WriteZoneExports(ExportFormat format,
     const bool index_ok =
         format == ExportFormat::kAbb || t.read_back.base_index == z.request.base_index;
     if (!(t.read_back_mm <= kZoneReadBackMm && t.read_back_deg <= kZoneReadBackDeg) || !index_ok)
-      return MakeError(ErrorCode::kInternal,
-                       "zone '" + z.zone + "': its " + ExportFormatName(format) +
-                           " text reads back as base " + std::to_string(t.read_back.base_index) +
-                           ", " + std::to_string(t.read_back_mm) + " mm and " +
-                           std::to_string(t.read_back_deg) + " deg off the frame written");
+      return MakeError(
+          ErrorCode::kInternal,
+          Format(DRILLCAL_TEXT("zone '%s': its %s text reads back as base %d, %s mm "
+                               "and %s deg off the frame written"),
+                 z.zone.c_str(), ExportFormatName(format), t.read_back.base_index,
+                 std::to_string(t.read_back_mm).c_str(), std::to_string(t.read_back_deg).c_str()));
     out.push_back(std::move(t));
   }
   return out;
@@ -84,10 +91,12 @@ Result<std::vector<RobotWriteOutcome>> WriteZoneBasesToRobot(FrameWriter& writer
     auto r = WriteBaseToRobot(writer, z.request, audit, confirm);
     if (!r) {
       Error e = r.error();
-      e.message = "zone '" + z.zone + "' (BASE_DATA[" + std::to_string(z.request.frame.base_index) +
-                  "]): " + e.message +
-                  (written.empty() ? "; no zone's base was written"
-                                   : "; the bases of " + written + " were written before");
+      e.message = Format(DRILLCAL_TEXT("zone '%s' (BASE_DATA[%d]): "), z.zone.c_str(),
+                         z.request.frame.base_index) +
+                  e.message + "; " +
+                  (written.empty() ? std::string(DRILLCAL_TEXT("no zone's base was written"))
+                                   : Format(DRILLCAL_TEXT("the bases of %s were written before"),
+                                            written.c_str()));
       return e;
     }
     written += (written.empty() ? "zone '" : ", zone '") + z.zone + "'";

@@ -2,6 +2,8 @@
 
 #include "core/basedetect/base_detection.h"
 #include "core/codec/json_codec.h"
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/geometry/pose.h"
 #include "core/session/measurement_kinds.h"
 #include "core/session/session_resolve.h"
@@ -442,14 +444,17 @@ Status WriteFileAtomically(const std::string& path, const std::string& text) {
       target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(rd()));
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) return MakeError(ErrorCode::kIo, "'" + path + "' cannot be written");
+    if (!f)
+      return MakeError(ErrorCode::kIo,
+                       Format(DRILLCAL_TEXT("'%s' cannot be written"), path.c_str()));
     f.write(text.data(), static_cast<std::streamsize>(text.size()));
     f.flush();
     if (!f) {
       f.close();
       std::error_code ec;
       fs::remove(tmp, ec);
-      return MakeError(ErrorCode::kIo, "'" + path + "' cannot be written (disk full?)");
+      return MakeError(ErrorCode::kIo,
+                       Format(DRILLCAL_TEXT("'%s' cannot be written (disk full?)"), path.c_str()));
     }
   }
   std::error_code ec;
@@ -457,7 +462,9 @@ Status WriteFileAtomically(const std::string& path, const std::string& text) {
   if (ec) {
     std::error_code ignored;
     fs::remove(tmp, ignored);
-    return MakeError(ErrorCode::kIo, "'" + path + "' cannot be written: " + ec.message());
+    return MakeError(
+        ErrorCode::kIo,
+        Format(DRILLCAL_TEXT("'%s' cannot be written: "), path.c_str()) + ec.message());
   }
   return Ok{};
 }

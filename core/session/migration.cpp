@@ -1,5 +1,7 @@
 #include "core/session/migration.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/session/file_util.h"
 #include "core/session/schema.h"
 #include "core/session/session_types.h"
@@ -81,7 +83,7 @@ Status MigrateV1ToV2(SqliteDb& db) {
 Status MigrateDatabase(SqliteDb& db, int from_version, const std::string& who) {
   if (from_version < kOldestSchemaVersion || from_version >= kSchemaVersion) {
     return MakeError(ErrorCode::kUnsupported,
-                     "no migration from session schema v" + std::to_string(from_version));
+                     Format(DRILLCAL_TEXT("no migration from session schema v%d"), from_version));
   }
   SqliteTransaction tx(db);
   if (!tx.begin_status().ok()) return tx.begin_status();
@@ -91,8 +93,10 @@ Status MigrateDatabase(SqliteDb& db, int from_version, const std::string& who) {
     if (!s.ok()) {
       return MakeError(
           s.error().code == ErrorCode::kInvalidArgument ? ErrorCode::kCorrupt : s.error().code,
-          "migrating session schema v" + std::to_string(v) + " to v" + std::to_string(v + 1) +
-              " failed (the original file is unchanged): " + s.error().message);
+          Format(DRILLCAL_TEXT("migrating session schema v%d to v%d failed (the original file is "
+                               "unchanged): "),
+                 v, v + 1) +
+              s.error().message);
     }
   }
   auto meta = db.Prepare("INSERT OR REPLACE INTO meta(key, value) VALUES (?1, ?2)");

@@ -1,5 +1,7 @@
 #include "core/session/session_reader.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/session/migration.h"
 #include "core/session/schema.h"
 
@@ -45,7 +47,9 @@ Result<SessionContents> SessionReader::ReadAll(const std::string& path) {
   for (const Error* e : {s ? nullptr : &s.error(), ms ? nullptr : &ms.error(),
                          results ? nullptr : &results.error(), audit ? nullptr : &audit.error(),
                          events ? nullptr : &events.error(), resume ? nullptr : &resume.error()}) {
-    if (e) return MakeError(ErrorCode::kCorrupt, "'" + path + "' cannot be read: " + e->message);
+    if (e)
+      return MakeError(ErrorCode::kCorrupt,
+                       Format(DRILLCAL_TEXT("'%s' cannot be read: "), path.c_str()) + e->message);
   }
   SessionContents c;
   c.path = path;
@@ -63,7 +67,8 @@ Result<ResultRecord> SessionReader::LatestResult(Step step) const {
   auto all = LoadResults(*db_, step);
   if (!all) return all.error();
   if (all->empty()) {
-    return MakeError(ErrorCode::kNotFound, "'" + path_ + "' has no " + StepName(step) + " result");
+    return MakeError(ErrorCode::kNotFound,
+                     Format(DRILLCAL_TEXT("'%s' has no %s result"), path_.c_str(), StepName(step)));
   }
   return all->back();
 }

@@ -1,5 +1,7 @@
 #include "core/session/session_store.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/session/schema.h"
 
 #include <algorithm>
@@ -37,7 +39,9 @@ Result<StoredSession> LoadSession(SqliteDb& db) {
   if (!st) return st.error();
   auto row = st->Step();
   if (!row) return row.error();
-  if (!*row) return MakeError(ErrorCode::kCorrupt, "the session has no session record (damaged)");
+  if (!*row)
+    return MakeError(ErrorCode::kCorrupt,
+                     DRILLCAL_TEXT("the session has no session record (damaged)"));
   StoredSession s;
   s.uuid = st->Text(0);
   s.metadata.created_utc = st->Text(1);
@@ -236,7 +240,7 @@ Result<ResumePoint> ComputeResume(SqliteDb& db) {
   if (!last) return last.error();
   rp.last_measurement_id = *last;
   if (rp.complete) {
-    rp.message = "complete: every planned step is completed";
+    rp.message = DRILLCAL_TEXT("complete: every planned step is completed");
     return rp;
   }
   auto st = db.Prepare("SELECT count(*) FROM measurement WHERE step = ?1");
@@ -245,10 +249,12 @@ Result<ResumePoint> ComputeResume(SqliteDb& db) {
   auto row = st->Step();
   if (!row) return row.error();
   rp.measurements_in_step = static_cast<int>(st->Int(0));
-  rp.message = std::string("resume at ") + StepName(*rp.step) + " (" +
-               std::to_string(rp.measurements_in_step) +
-               (rp.measurements_in_step == 1 ? " measurement" : " measurements") +
-               " already taken in this step)";
+  rp.message =
+      rp.measurements_in_step == 1
+          ? Format(DRILLCAL_TEXT("resume at %s (%d measurement already taken in this step)"),
+                   StepName(*rp.step), rp.measurements_in_step)
+          : Format(DRILLCAL_TEXT("resume at %s (%d measurements already taken in this step)"),
+                   StepName(*rp.step), rp.measurements_in_step);
   return rp;
 }
 

@@ -1,5 +1,7 @@
 #include "core/session/session_types.h"
 
+#include "core/common/text.h"
+
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -10,15 +12,17 @@ namespace {
 // The one table of the steps: session/JSON name, title, the operator's step (laser calibration
 // and zeroing are one step and one screen for the operator), that step's title and file slug.
 const StepInfo kSteps[] = {
-    {Step::kPositionCalibration, "position_calibration", "position calibration", 1,
-     "Position calibration", "1_position"},
-    {Step::kDirectionCalibration, "direction_calibration", "direction calibration", 2,
-     "Direction calibration", "2_direction"},
-    {Step::kLaserCalibration, "laser_calibration", "laser calibration", 3,
-     "Laser calibration & zero", "3_laser"},
-    {Step::kLaserZeroing, "laser_zeroing", "laser zero", 3, "Laser calibration & zero", "3_laser"},
-    {Step::kBaseDetection, "base_detection", "base detection", 4, "Base detection", "4_base"},
-    {Step::kExport, "export", "export", 5, "Export", "5_export"},
+    {Step::kPositionCalibration, "position_calibration", DRILLCAL_TEXT("position calibration"), 1,
+     DRILLCAL_TEXT("Position calibration"), "1_position"},
+    {Step::kDirectionCalibration, "direction_calibration", DRILLCAL_TEXT("direction calibration"),
+     2, DRILLCAL_TEXT("Direction calibration"), "2_direction"},
+    {Step::kLaserCalibration, "laser_calibration", DRILLCAL_TEXT("laser calibration"), 3,
+     DRILLCAL_TEXT("Laser calibration & zero"), "3_laser"},
+    {Step::kLaserZeroing, "laser_zeroing", DRILLCAL_TEXT("laser zero"), 3,
+     DRILLCAL_TEXT("Laser calibration & zero"), "3_laser"},
+    {Step::kBaseDetection, "base_detection", DRILLCAL_TEXT("base detection"), 4,
+     DRILLCAL_TEXT("Base detection"), "4_base"},
+    {Step::kExport, "export", DRILLCAL_TEXT("export"), 5, DRILLCAL_TEXT("Export"), "5_export"},
 };
 }  // namespace
 

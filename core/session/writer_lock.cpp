@@ -1,5 +1,7 @@
 #include "core/session/writer_lock.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/session/session_types.h"
 
 #include <fcntl.h>
@@ -51,22 +53,30 @@ Result<WriterLock> WriterLock::Acquire(const std::string& session_path) {
   for (int attempt = 0; attempt < 8; ++attempt) {
     const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd < 0) {
-      return MakeError(ErrorCode::kIo, "cannot write session '" + session_path +
-                                           "': its lock file '" + lock_path +
-                                           "' cannot be created (" + std::strerror(errno) + ")");
+      return MakeError(ErrorCode::kIo,
+                       Format(DRILLCAL_TEXT("cannot write session '%s': its lock file '%s' cannot "
+                                            "be created ("),
+                              session_path.c_str(), lock_path.c_str()) +
+                           std::strerror(errno) + ")");
     }
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
       const int err = errno;
       const std::string holder = HolderOf(fd);
       ::close(fd);
       if (err != EWOULDBLOCK) {
-        return MakeError(ErrorCode::kIo, "cannot lock session '" + session_path +
-                                             "' for writing (" + std::strerror(err) + ")");
+        return MakeError(
+            ErrorCode::kIo,
+            Format(DRILLCAL_TEXT("cannot lock session '%s' for writing ("), session_path.c_str()) +
+                std::strerror(err) + ")");
       }
-      return MakeError(ErrorCode::kRefused,
-                       "session '" + session_path + "' is open for writing " +
-                           (holder.empty() ? std::string("in another program") : "by " + holder) +
-                           "; close it there first (it was not changed)");
+      return MakeError(
+          ErrorCode::kRefused,
+          (holder.empty()
+               ? Format(DRILLCAL_TEXT("session '%s' is open for writing in another program"),
+                        session_path.c_str())
+               : Format(DRILLCAL_TEXT("session '%s' is open for writing by %s"),
+                        session_path.c_str(), holder.c_str())) +
+              "; " + DRILLCAL_TEXT("close it there first (it was not changed)"));
     }
     struct stat held {};
     struct stat named {};
@@ -83,8 +93,10 @@ Result<WriterLock> WriterLock::Acquire(const std::string& session_path) {
     lock.lock_path_ = lock_path;
     return lock;
   }
-  return MakeError(ErrorCode::kIo, "cannot lock session '" + session_path +
-                                       "' for writing: its lock file keeps being replaced");
+  return MakeError(ErrorCode::kIo,
+                   Format(DRILLCAL_TEXT("cannot lock session '%s' for writing: its lock file keeps "
+                                        "being replaced"),
+                          session_path.c_str()));
 }
 
 WriterLock::~WriterLock() { Release(); }

@@ -1,6 +1,7 @@
 #include "core/uncertainty/control_chart.h"
 
 #include "core/common/format.h"
+#include "core/common/text.h"
 
 #include <cmath>
 
@@ -17,8 +18,6 @@ int CountBeyond(const std::vector<double>& values, std::size_t first, std::size_
   return n;
 }
 
-const char* SideWord(double side) { return side > 0 ? "above" : "below"; }
-
 }  // namespace
 
 std::vector<RuleFlag> WesternElectricFlags(const std::vector<double>& values, std::size_t index,
@@ -32,23 +31,35 @@ std::vector<RuleFlag> WesternElectricFlags(const std::vector<double>& values, st
   auto bound = [&](double k) { return l.centre + side * k * l.sigma; };
   // Rule 1: beyond the control limit.
   if (std::abs(z) > 3) {
-    out.push_back({1, Format("beyond %c3 sigma: %.6g is %s the control limit %.6g (%.1f sigma)",
-                             sign, values[index], SideWord(side), bound(3), z)});
+    out.push_back(
+        {1, Format(side > 0 ? DRILLCAL_TEXT("beyond %c3 sigma: %.6g is above the control limit "
+                                            "%.6g (%.1f sigma)")
+                            : DRILLCAL_TEXT("beyond %c3 sigma: %.6g is below the control limit "
+                                            "%.6g (%.1f sigma)"),
+                   sign, values[index], bound(3), z)});
   }
   // Rule 2: two of three beyond 2 sigma on one side, this point one of them.
   if (index >= 2 && side * z > 2 && CountBeyond(values, index - 2, index, l, side, 2) >= 2) {
-    out.push_back({2, Format("2 of the last 3 points beyond %c2 sigma (%s %.6g)", sign,
-                             SideWord(side), bound(2))});
+    out.push_back({2, Format(side > 0 ? DRILLCAL_TEXT("2 of the last 3 points beyond %c2 sigma "
+                                                      "(above %.6g)")
+                                      : DRILLCAL_TEXT("2 of the last 3 points beyond %c2 sigma "
+                                                      "(below %.6g)"),
+                             sign, bound(2))});
   }
   // Rule 3: four of five beyond 1 sigma on one side, this point one of them.
   if (index >= 4 && side * z > 1 && CountBeyond(values, index - 4, index, l, side, 1) >= 4) {
-    out.push_back({3, Format("4 of the last 5 points beyond %c1 sigma (%s %.6g)", sign,
-                             SideWord(side), bound(1))});
+    out.push_back({3, Format(side > 0 ? DRILLCAL_TEXT("4 of the last 5 points beyond %c1 sigma "
+                                                      "(above %.6g)")
+                                      : DRILLCAL_TEXT("4 of the last 5 points beyond %c1 sigma "
+                                                      "(below %.6g)"),
+                             sign, bound(1))});
   }
   // Rule 4: eight in a row on one side of the centre line.
   if (index >= 7 && CountBeyond(values, index - 7, index, l, side, 0) == 8) {
     out.push_back(
-        {4, Format("the last 8 points all %s the centre line %.6g", SideWord(side), l.centre)});
+        {4, Format(side > 0 ? DRILLCAL_TEXT("the last 8 points all above the centre line %.6g")
+                            : DRILLCAL_TEXT("the last 8 points all below the centre line %.6g"),
+                   l.centre)});
   }
   return out;
 }
@@ -57,12 +68,14 @@ Result<ControlChart> BuildControlChart(const std::vector<double>& values, int ba
   if (baseline_count < 2)
     return MakeError(
         ErrorCode::kInvalidArgument,
-        Format("a control chart needs a baseline of at least 2 points (got %d)", baseline_count));
+        Format(DRILLCAL_TEXT("a control chart needs a baseline of at least 2 points (got %d)"),
+               baseline_count));
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i]))
       return MakeError(
           ErrorCode::kInvalidArgument,
-          Format("control chart: point %zu of %zu is not a finite number", i + 1, values.size()));
+          Format(DRILLCAL_TEXT("control chart: point %zu of %zu is not a finite number"), i + 1,
+                 values.size()));
   }
   ControlChart chart;
   for (std::size_t i = 0; i < values.size(); ++i) {
@@ -73,8 +86,8 @@ Result<ControlChart> BuildControlChart(const std::vector<double>& values, int ba
   }
   const int n = static_cast<int>(values.size());
   if (n < baseline_count) {
-    chart.note =
-        Format("limits not yet established: %d of the %d checks they need", n, baseline_count);
+    chart.note = Format(DRILLCAL_TEXT("limits not yet established: %d of the %d checks they need"),
+                        n, baseline_count);
     return chart;
   }
   double mean = 0;
@@ -85,7 +98,8 @@ Result<ControlChart> BuildControlChart(const std::vector<double>& values, int ba
   const double sigma = std::sqrt(ss / (baseline_count - 1));
   if (!(sigma > 0)) {
     chart.note = Format(
-        "limits not established: the first %d checks are all %.6g (no scatter to judge against)",
+        DRILLCAL_TEXT("limits not established: the first %d checks are all %.6g (no scatter to "
+                      "judge against)"),
         baseline_count, mean);
     return chart;
   }

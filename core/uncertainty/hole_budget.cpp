@@ -1,5 +1,7 @@
 #include "core/uncertainty/hole_budget.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/geometry/rotation.h"
 
 #include <cmath>
@@ -13,12 +15,6 @@ namespace {
 // Central difference of f at step h (3-vector valued).
 Eigen::Vector3d Central(const std::function<Eigen::Vector3d(double)>& f, double h) {
   return (f(+h) - f(-h)) / (2 * h);
-}
-
-std::string Num(const char* fmt, double v) {
-  char buf[96];
-  std::snprintf(buf, sizeof(buf), fmt, v);
-  return buf;
 }
 
 }  // namespace
@@ -66,18 +62,18 @@ Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
                                            const RobotUncertainty& robot,
                                            const NominalUncertainty& nominal) {
   auto bad = [](const std::string& m) {
-    return MakeError(ErrorCode::kInvalidArgument, "uncertainty budget: " + m);
+    return MakeError(ErrorCode::kInvalidArgument, DRILLCAL_TEXT("uncertainty budget: ") + m);
   };
-  if (holes.empty()) return bad("no measured hole");
+  if (holes.empty()) return bad(DRILLCAL_TEXT("no measured hole"));
   if (auto v = cal.Validate(); !v) return v.error();
   if (!(std::isfinite(robot.repeatability_mm) && robot.repeatability_mm >= 0 &&
         std::isfinite(robot.orientation_sigma_deg) && robot.orientation_sigma_deg >= 0))
-    return bad("the robot repeatability must be zero or a positive number");
+    return bad(DRILLCAL_TEXT("the robot repeatability must be zero or a positive number"));
   if (!(std::isfinite(robot.abs_orientation_sigma_deg) && robot.abs_orientation_sigma_deg >= 0 &&
         std::isfinite(robot.abs_gradient_mm_per_m) && robot.abs_gradient_mm_per_m >= 0))
-    return bad("the robot's absolute accuracy must be zero or a positive number");
+    return bad(DRILLCAL_TEXT("the robot's absolute accuracy must be zero or a positive number"));
   if (!(std::isfinite(nominal.datum_hole_tolerance_mm) && nominal.datum_hole_tolerance_mm >= 0))
-    return bad("the datum hole tolerance must be zero or a positive number");
+    return bad(DRILLCAL_TEXT("the datum hole tolerance must be zero or a positive number"));
   // Every capture of every hole: the first, then its repeats.
   std::vector<std::vector<BudgetCapture>> caps;
   for (const auto& h : holes) {
@@ -86,9 +82,10 @@ Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
     for (const auto& k : c) {
       if (!(std::isfinite(k.pixel_sigma_px) && k.pixel_sigma_px >= 0 &&
             std::isfinite(k.laser_sigma_mm) && k.laser_sigma_mm >= 0))
-        return bad("hole '" + h.id + "' has a negative or non-finite uncertainty");
+        return bad(Format(DRILLCAL_TEXT("hole '%s' has a negative or non-finite uncertainty"),
+                          h.id.c_str()));
       if (!k.observation.pixel.allFinite() || !std::isfinite(k.observation.laser_mm))
-        return bad("hole '" + h.id + "' has a non-finite observation");
+        return bad(Format(DRILLCAL_TEXT("hole '%s' has a non-finite observation"), h.id.c_str()));
     }
     caps.push_back(std::move(c));
   }
@@ -143,27 +140,28 @@ Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
       max_laser = std::max(max_laser, c.laser_sigma_mm);
     }
   per_capture(budget_input::kDetector,
-              "detector fit, up to " + Num("%.3g px", max_px) + " per axis",
+              Format(DRILLCAL_TEXT("detector fit, up to %.3g px per axis"), max_px),
               [&](const BudgetCapture& c, const HoleJacobian& j) -> Eigen::Matrix3d {
                 const double s = c.pixel_sigma_px;
                 return s * s * j.pixel * j.pixel.transpose();
               });
-  per_capture(budget_input::kLaserReading,
-              "laser noise of the averaged reading, up to " + Num("%.3g mm", max_laser),
-              [&](const BudgetCapture& c, const HoleJacobian& j) -> Eigen::Matrix3d {
-                const double s = c.laser_sigma_mm;
-                return s * s * j.laser * j.laser.transpose();
-              });
+  per_capture(
+      budget_input::kLaserReading,
+      Format(DRILLCAL_TEXT("laser noise of the averaged reading, up to %.3g mm"), max_laser),
+      [&](const BudgetCapture& c, const HoleJacobian& j) -> Eigen::Matrix3d {
+        const double s = c.laser_sigma_mm;
+        return s * s * j.laser * j.laser.transpose();
+      });
   const double sp = robot.PositionSigmaMm();
   per_capture(budget_input::kRobotPosition,
-              "declared RP " + Num("%.3g mm", robot.repeatability_mm) +
-                  " (ISO 9283) = " + Num("%.3g mm", sp) + " per axis",
+              Format(DRILLCAL_TEXT("declared RP %.3g mm (ISO 9283) = %.3g mm per axis"),
+                     robot.repeatability_mm, sp),
               [&](const BudgetCapture&, const HoleJacobian&) -> Eigen::Matrix3d {
                 return sp * sp * Eigen::Matrix3d::Identity();
               });
   const double so = DegToRad(robot.orientation_sigma_deg);
   per_capture(budget_input::kRobotOrientation,
-              "declared " + Num("%.3g deg", robot.orientation_sigma_deg) + " per axis",
+              Format(DRILLCAL_TEXT("declared %.3g deg per axis"), robot.orientation_sigma_deg),
               [&](const BudgetCapture&, const HoleJacobian& j) -> Eigen::Matrix3d {
                 return so * so * j.robot_orientation * j.robot_orientation.transpose();
               });
@@ -171,8 +169,8 @@ Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
   // Absolute accuracy: common to all holes (the error field is smooth over a part).
   common(
       budget_input::kRobotAbsOrientation,
-      "declared absolute orientation error " + Num("%.3g deg", robot.abs_orientation_sigma_deg) +
-          " per axis (1 sigma)",
+      Format(DRILLCAL_TEXT("declared absolute orientation error %.3g deg per axis (1 sigma)"),
+             robot.abs_orientation_sigma_deg),
       [&](const HoleJacobian& j) -> Eigen::MatrixXd { return j.robot_orientation; }, 3,
       DegToRad(robot.abs_orientation_sigma_deg));
   // The absolute position error's gradient: a field over the part (CommonFieldContribution),
@@ -181,8 +179,9 @@ Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
   if (robot.abs_gradient_mm_per_m > 0) {
     CommonFieldContribution f;
     f.input = budget_input::kRobotAbsGradient;
-    f.source = "declared absolute error gradient " + Num("%.3g mm/m", robot.abs_gradient_mm_per_m) +
-               " (1 sigma per component)";
+    f.source = Format(DRILLCAL_TEXT("declared absolute error gradient %.3g mm/m (1 sigma per "
+                                    "component)"),
+                      robot.abs_gradient_mm_per_m);
     f.sigma = robot.abs_gradient_mm_per_m / 1000.0;
     std::vector<std::vector<Eigen::Vector3d>> tcp(holes.size());
     f.origin = Eigen::Vector3d::Zero();
@@ -205,32 +204,35 @@ Result<HoleCovariance> PropagateHoleBudget(const std::vector<BudgetHole>& holes,
 
   const HeadUncertainty& u = cal.uncertainty;
   common(
-      budget_input::kPixelScale, "plate scale: " + Num("%.3g px/mm", u.px_per_mm),
+      budget_input::kPixelScale, Format(DRILLCAL_TEXT("plate scale: %.3g px/mm"), u.px_per_mm),
       [&](const HoleJacobian& j) -> Eigen::MatrixXd { return j.px_per_mm; }, 1, u.px_per_mm);
   common(
-      budget_input::kSpindle, "position calibration: " + Num("%.3g mm", u.spindle_mm) + " per axis",
+      budget_input::kSpindle,
+      Format(DRILLCAL_TEXT("position calibration: %.3g mm per axis"), u.spindle_mm),
       [&](const HoleJacobian& j) -> Eigen::MatrixXd { return j.spindle; }, 2, u.spindle_mm);
   common(
       budget_input::kCameraRotation,
-      "direction calibration: " + Num("%.3g deg", u.camera_rotation_deg),
+      Format(DRILLCAL_TEXT("direction calibration: %.3g deg"), u.camera_rotation_deg),
       [&](const HoleJacobian& j) -> Eigen::MatrixXd { return j.camera_rotation; }, 1,
       u.camera_rotation_deg);
   common(
-      budget_input::kBeamAngle, "laser calibration: " + Num("%.3g deg", u.laser_beam_angle_deg),
+      budget_input::kBeamAngle,
+      Format(DRILLCAL_TEXT("laser calibration: %.3g deg"), u.laser_beam_angle_deg),
       [&](const HoleJacobian& j) -> Eigen::MatrixXd { return j.beam_angle; }, 1,
       u.laser_beam_angle_deg);
   common(
-      budget_input::kLaserZero, "laser zero: " + Num("%.3g mm", u.laser_zero_mm),
+      budget_input::kLaserZero, Format(DRILLCAL_TEXT("laser zero: %.3g mm"), u.laser_zero_mm),
       [&](const HoleJacobian& j) -> Eigen::MatrixXd { return j.laser_zero; }, 1, u.laser_zero_mm);
   const double tol_sigma = nominal.datum_hole_tolerance_mm / 2.0;
   // Per hole, the same for all its captures (not reduced by repeats).
   CovarianceContribution tol;
   tol.input = budget_input::kDatumTolerance;
-  tol.source = "datum_hole_tolerance_mm = +/-" + Num("%.3g mm", nominal.datum_hole_tolerance_mm) +
-               " (2 sigma per axis)";
+  tol.source = Format(DRILLCAL_TEXT("datum_hole_tolerance_mm = +/-%.3g mm (2 sigma per axis)"),
+                      nominal.datum_hole_tolerance_mm);
   tol.mm2 = Eigen::MatrixXd::Identity(3 * n, 3 * n) * tol_sigma * tol_sigma;
   if (tol.mm2.trace() > 0) out.parts.push_back(std::move(tol));
-  if (out.parts.empty() && out.fields.empty()) return bad("every input has zero uncertainty");
+  if (out.parts.empty() && out.fields.empty())
+    return bad(DRILLCAL_TEXT("every input has zero uncertainty"));
   return out;
 }
 

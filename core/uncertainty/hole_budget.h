@@ -7,6 +7,7 @@
 
 #include "core/basedetect/base_detection.h"
 #include "core/common/result.h"
+#include "core/common/text.h"
 #include "core/model/measurement_model.h"
 
 #include <Eigen/Core>
@@ -67,20 +68,24 @@ struct BudgetHole {
 
 // Names of the budget inputs (one spelling in the GUI, CLI, sessions and docs).
 namespace budget_input {
-inline constexpr const char* kDetector = "hole centre in the image (detector fit)";
-inline constexpr const char* kLaserReading = "laser reading at the hole";
-inline constexpr const char* kRobotPosition = "robot position repeatability at the hole";
-inline constexpr const char* kRobotOrientation = "robot orientation repeatability at the hole";
-inline constexpr const char* kPixelScale = "pixel scale (plate scale)";
-inline constexpr const char* kSpindle = "spindle offset (position calibration)";
-inline constexpr const char* kCameraRotation = "camera rotation (direction calibration)";
-inline constexpr const char* kBeamAngle = "laser beam angle (laser calibration)";
-inline constexpr const char* kLaserZero = "laser zero s_z0";
+inline constexpr const char* kDetector = DRILLCAL_TEXT("hole centre in the image (detector fit)");
+inline constexpr const char* kLaserReading = DRILLCAL_TEXT("laser reading at the hole");
+inline constexpr const char* kRobotPosition =
+    DRILLCAL_TEXT("robot position repeatability at the hole");
+inline constexpr const char* kRobotOrientation =
+    DRILLCAL_TEXT("robot orientation repeatability at the hole");
+inline constexpr const char* kPixelScale = DRILLCAL_TEXT("pixel scale (plate scale)");
+inline constexpr const char* kSpindle = DRILLCAL_TEXT("spindle offset (position calibration)");
+inline constexpr const char* kCameraRotation =
+    DRILLCAL_TEXT("camera rotation (direction calibration)");
+inline constexpr const char* kBeamAngle = DRILLCAL_TEXT("laser beam angle (laser calibration)");
+inline constexpr const char* kLaserZero = DRILLCAL_TEXT("laser zero s_z0");
 inline constexpr const char* kRobotAbsOrientation =
-    "robot absolute orientation error over the measuring lever";
+    DRILLCAL_TEXT("robot absolute orientation error over the measuring lever");
 inline constexpr const char* kRobotAbsGradient =
-    "robot absolute position error over the part (its non-rigid part)";
-inline constexpr const char* kDatumTolerance = "datum hole position tolerance (nominal data)";
+    DRILLCAL_TEXT("robot absolute position error over the part (its non-rigid part)");
+inline constexpr const char* kDatumTolerance =
+    DRILLCAL_TEXT("datum hole position tolerance (nominal data)");
 }  // namespace budget_input
 
 // d HoleInBase / d input for one hole (3 x 1 per scalar input), by central differences with

@@ -1,5 +1,6 @@
 #include "core/uncertainty/measurement_plan.h"
 
+#include "core/common/text.h"
 #include "core/geometry/gaussian_radius.h"
 #include "core/geometry/rotation.h"
 
@@ -18,14 +19,15 @@ bool ReducedByRepeats(const std::string& input) {
 
 Result<PlanPrediction> PredictPlan(const PlanInput& in, int repeats) {
   auto bad = [](const std::string& m) {
-    return MakeError(ErrorCode::kInvalidArgument, "measurement plan: " + m);
+    return MakeError(ErrorCode::kInvalidArgument, DRILLCAL_TEXT("measurement plan: ") + m);
   };
-  if (repeats < 1) return bad("the repeats per hole must be at least 1");
+  if (repeats < 1) return bad(DRILLCAL_TEXT("the repeats per hole must be at least 1"));
   if (in.captures.size() != in.datum.size())
-    return bad("one predicted capture per datum hole is needed");
-  if (in.program.empty()) return bad("there are no program holes to predict the error at");
+    return bad(DRILLCAL_TEXT("one predicted capture per datum hole is needed"));
+  if (in.program.empty())
+    return bad(DRILLCAL_TEXT("there are no program holes to predict the error at"));
   if (!(std::isfinite(in.tolerance_mm) && in.tolerance_mm > 0))
-    return bad("the program hole tolerance must be a positive number");
+    return bad(DRILLCAL_TEXT("the program hole tolerance must be a positive number"));
   PlanPrediction out;
   out.repeats = repeats;
   out.tolerance_mm = in.tolerance_mm;
@@ -33,7 +35,7 @@ Result<PlanPrediction> PredictPlan(const PlanInput& in, int repeats) {
   HoleList measured;
   for (size_t i = 0; i < in.datum.size(); ++i) {
     if (in.captures[i].id != in.datum[i].id)
-      return bad("the predicted captures are not in the datum holes' order");
+      return bad(DRILLCAL_TEXT("the predicted captures are not in the datum holes' order"));
     BudgetHole h = in.captures[i];
     h.repeats.assign(static_cast<size_t>(repeats - 1),
                      BudgetCapture{h.observation, h.pixel_sigma_px, h.laser_sigma_mm});
@@ -59,8 +61,9 @@ Result<PlanPrediction> PredictPlan(const PlanInput& in, int repeats) {
   auto s = DetectBase(in.datum, measured, o);
   if (!s) return bad(s.error().message);
   if (s->target_errors.size() != in.program.size() || s->budget_target < 0)
-    return bad("the frame's covariance could not be computed for this plan (" +
-               (s->warnings.empty() ? std::string("degenerate geometry") : s->warnings.back()) +
+    return bad(DRILLCAL_TEXT("the frame's covariance could not be computed for this plan (") +
+               (s->warnings.empty() ? std::string(DRILLCAL_TEXT("degenerate geometry"))
+                                    : s->warnings.back()) +
                ")");
   out.program = s->target_errors;
   out.worst = s->budget_target;

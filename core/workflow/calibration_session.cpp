@@ -2,6 +2,7 @@
 
 #include "core/codec/json_codec.h"
 #include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/workflow/zones.h"
 
 #include <algorithm>
@@ -12,7 +13,7 @@
 namespace drillcal::workflow {
 
 const char* BaseChoiceName(BaseChoice choice) {
-  return choice == BaseChoice::kTwoHole ? "two-hole" : "three-hole";
+  return choice == BaseChoice::kTwoHole ? DRILLCAL_TEXT("two-hole") : DRILLCAL_TEXT("three-hole");
 }
 
 BaseMethod PrimaryMethod(BaseChoice choice) {
@@ -20,12 +21,14 @@ BaseMethod PrimaryMethod(BaseChoice choice) {
 }
 
 std::string ExportCandidate::Describe() const {
-  std::string s = "run " + std::to_string(ref.run) + ", " + BaseMethodName(ref.method) + " (" +
-                  BaseChoiceName(choice) + ")" + (zone.empty() ? "" : ", zone '" + zone + "'") +
-                  ", stored " + stored_utc + ", result " + std::to_string(result_id) + ", verdict ";
   std::string v = VerdictName(acceptance.verdict);
   std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return std::toupper(c); });
-  return s + v + (predicted.empty() ? std::string() : "; " + predicted);
+  std::string s = Format(DRILLCAL_TEXT("run %d, %s (%s)"), ref.run, BaseMethodName(ref.method),
+                         BaseChoiceName(choice));
+  if (!zone.empty()) s += Format(DRILLCAL_TEXT(", zone '%s'"), zone.c_str());
+  s += Format(DRILLCAL_TEXT(", stored %s, result %lld, verdict %s"), stored_utc.c_str(),
+              static_cast<long long>(result_id), v.c_str());
+  return s + (predicted.empty() ? std::string() : "; " + predicted);
 }
 
 namespace {
@@ -37,12 +40,9 @@ std::string PredictedAtProgramHoles(const std::vector<TargetError>& errors) {
     worst = std::max(worst, t.sigma_norm_mm);
     worst95 = std::max(worst95, t.radius95_mm);
   }
-  char buf[160];
-  std::snprintf(buf, sizeof(buf),
-                "predicted error at the %zu program holes up to %.4f mm rms radial, 95 %% within "
-                "%.4f mm",
+  return Format(DRILLCAL_TEXT("predicted error at the %zu program holes up to %.4f mm rms radial, "
+                              "95 %% within %.4f mm"),
                 errors.size(), worst, worst95);
-  return buf;
 }
 }  // namespace
 
@@ -66,8 +66,9 @@ CalibrationSession CalibrationSession::Resumed(std::string path, const RestoredS
       s.kept_input_ids_ = r.resume_input_ids;
     } else {
       s.kept_holes_note_ = Format(
-          "%d datum hole(s) measured before the interruption are not kept: they were measured "
-          "with another head calibration than the session's steps 1-3 give now",
+          DRILLCAL_TEXT(
+              "%d datum hole(s) measured before the interruption are not kept: they were measured "
+              "with another head calibration than the session's steps 1-3 give now"),
           static_cast<int>(r.resume_holes.size()));
     }
   }
@@ -147,12 +148,20 @@ std::string CalibrationSession::KeptHolesSummary() const {
                                   [&](const DatumMeasurement& d) { return d.id == h.id; });
     if (!done) rest += (rest.empty() ? "" : ", ") + h.id;
   }
-  return Format(
-      "Datum hole%s %s %s measured before the interruption and %s kept; measuring "
-      "continues with %s.",
-      kept_holes_.size() > 1 ? "s" : "", kept.c_str(), kept_holes_.size() > 1 ? "were" : "was",
-      kept_holes_.size() > 1 ? "are" : "is",
-      rest.empty() ? "the frames (every hole is measured)" : rest.c_str());
+  const bool many = kept_holes_.size() > 1;
+  if (rest.empty())
+    return Format(many ? DRILLCAL_TEXT("Datum holes %s were measured before the interruption and "
+                                       "are kept; measuring continues with the frames (every hole "
+                                       "is measured).")
+                       : DRILLCAL_TEXT("Datum hole %s was measured before the interruption and is "
+                                       "kept; measuring continues with the frames (every hole is "
+                                       "measured)."),
+                  kept.c_str());
+  return Format(many ? DRILLCAL_TEXT("Datum holes %s were measured before the interruption and are "
+                                     "kept; measuring continues with %s.")
+                     : DRILLCAL_TEXT("Datum hole %s was measured before the interruption and is "
+                                     "kept; measuring continues with %s."),
+                kept.c_str(), rest.c_str());
 }
 
 void CalibrationSession::DropKeptHoles() {
@@ -315,7 +324,7 @@ Result<robot_export::RobotWriteRequest> CalibrationSession::RobotWriteRequestFor
   rq.override_decision = gate_override;
   rq.who = who;
   rq.frame_acceptance = frame->acceptance;
-  rq.frame_description = frame->Describe() + ", session " + file;
+  rq.frame_description = frame->Describe() + Format(DRILLCAL_TEXT(", session %s"), file.c_str());
   return rq;
 }
 

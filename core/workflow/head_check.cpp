@@ -3,6 +3,7 @@
 #include "core/codec/json_codec.h"
 #include "core/codec/json_fields.h"
 #include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/export/export_text.h"
 #include "core/geometry/rotation.h"
 #include "core/session/file_util.h"
@@ -83,32 +84,45 @@ void Judge(QuantityDrift& q, const char* title, int decimals) {
                       std::isfinite(q.sigma_check);
   if (!finite) {
     q.verdict = DriftVerdict::kNotJudged;
-    q.reason = Format("%s: not judged, a value or sigma is not a finite number", title);
+    q.reason =
+        std::string(title) + DRILLCAL_TEXT(": not judged, a value or sigma is not a finite number");
     return;
   }
   if (!(q.sigma_calibration > 0)) {
     q.verdict = DriftVerdict::kNotJudged;
-    q.reason = Format(
-        "%s: not judged, the calibration in use carries no uncertainty for it (stored before the "
-        "uncertainty budget): no limit can be derived",
-        title);
+    q.reason = std::string(title) +
+               DRILLCAL_TEXT(
+                   ": not judged, the calibration in use carries no uncertainty for it "
+                   "(stored before the uncertainty budget): no limit can be derived");
     return;
   }
   if (!(q.sigma_check > 0)) {
     q.verdict = DriftVerdict::kNotJudged;
-    q.reason = Format("%s: not judged, the check's own uncertainty of it is not known", title);
+    q.reason = std::string(title) +
+               DRILLCAL_TEXT(": not judged, the check's own uncertainty of it is not known");
     return;
   }
   q.limit = q.k * std::hypot(q.sigma_calibration, q.sigma_check);
   const bool drift = std::abs(q.drift) > q.limit;
   q.verdict = drift ? DriftVerdict::kDrift : DriftVerdict::kWithin;
   const int d = decimals;
-  q.reason = Format(
-      "%s: %s, changed by %+.*f %s (calibrated %.*f, now %.*f), %s its limit %.*f %s = %.2f x "
-      "sqrt(%.*f^2 + %.*f^2) (the calibration's and the check's sigma)",
-      title, drift ? "DRIFT" : "within", d, q.drift, q.unit.c_str(), d, q.calibrated, d, q.measured,
-      drift ? "beyond" : "inside", d, q.limit, q.unit.c_str(), q.k, d + 1, q.sigma_calibration,
-      d + 1, q.sigma_check);
+  // The numbers printed first (their decimals vary by quantity; the catalogue of the translations
+  // takes no '*' precision).
+  const std::string changed = Format("%+.*f", d, q.drift),
+                    calibrated = Format("%.*f", d, q.calibrated),
+                    measured = Format("%.*f", d, q.measured), limit = Format("%.*f", d, q.limit),
+                    sigma_cal = Format("%.*f", d + 1, q.sigma_calibration),
+                    sigma_check = Format("%.*f", d + 1, q.sigma_check);
+  q.reason =
+      std::string(title) +
+      Format(drift ? DRILLCAL_TEXT(": DRIFT, changed by %s %s (calibrated %s, now %s), beyond its "
+                                   "limit %s %s = %.2f x sqrt(%s^2 + %s^2) (the calibration's and "
+                                   "the check's sigma)")
+                   : DRILLCAL_TEXT(": within, changed by %s %s (calibrated %s, now %s), inside its "
+                                   "limit %s %s = %.2f x sqrt(%s^2 + %s^2) (the calibration's and "
+                                   "the check's sigma)"),
+             changed.c_str(), q.unit.c_str(), calibrated.c_str(), measured.c_str(), limit.c_str(),
+             q.unit.c_str(), q.k, sigma_cal.c_str(), sigma_check.c_str());
 }
 
 // The newest result of `step` in `reader`: its time, or empty.
@@ -307,7 +321,7 @@ HeadCheckResult CompareHeadCheck(const HeadCheckReference& ref, const HeadCheckM
   scale.drift = scale.measured - scale.calibrated;
   scale.sigma_calibration = uc.px_per_mm;
   scale.sigma_check = u.px_per_mm;
-  Judge(scale, "pixel scale", 5);
+  Judge(scale, DRILLCAL_TEXT("pixel scale"), 5);
 
   QuantityDrift spindle;
   spindle.quantity = kQuantitySpindle;
@@ -319,10 +333,10 @@ HeadCheckResult CompareHeadCheck(const HeadCheckReference& ref, const HeadCheckM
   spindle.drift = spindle.drift_xy.norm();
   spindle.sigma_calibration = uc.spindle_mm;
   spindle.sigma_check = u.spindle_mm;
-  Judge(spindle, "spindle offset (radial, visual frame)", 4);
+  Judge(spindle, DRILLCAL_TEXT("spindle offset (radial, visual frame)"), 4);
   if (spindle.verdict != DriftVerdict::kNotJudged)
-    spindle.reason += Format(" (moved by %+.4f, %+.4f mm in visual x, y)", spindle.drift_xy.x(),
-                             spindle.drift_xy.y());
+    spindle.reason += Format(DRILLCAL_TEXT(" (moved by %+.4f, %+.4f mm in visual x, y)"),
+                             spindle.drift_xy.x(), spindle.drift_xy.y());
 
   // The camera turned by delta in the head turns the plate by -delta in the view (the robot at the
   // same taught pose, the plate where it was).
@@ -334,7 +348,7 @@ HeadCheckResult CompareHeadCheck(const HeadCheckReference& ref, const HeadCheckM
   rot.measured = rot.calibrated + rot.drift;
   rot.sigma_calibration = ref.plate_rotation_sigma_deg;
   rot.sigma_check = PlateRotationSigmaDeg(cfg, m.position.position);
-  Judge(rot, "camera rotation (from the plate's rotation in the view)", 4);
+  Judge(rot, DRILLCAL_TEXT("camera rotation (from the plate's rotation in the view)"), 4);
 
   QuantityDrift zero;
   zero.quantity = kQuantityLaserZero;
@@ -352,7 +366,7 @@ HeadCheckResult CompareHeadCheck(const HeadCheckReference& ref, const HeadCheckM
           : detail::LaserZeroTiltSigmaMm(cfg, ref.head.spindle_in_visual_mm.norm());
   zero.sigma_calibration = uc.laser_zero_mm > 0 ? std::hypot(uc.laser_zero_mm, old_tilt_mm) : 0.0;
   zero.sigma_check = u.laser_zero_mm;
-  Judge(zero, "laser zero s_z0", 4);
+  Judge(zero, DRILLCAL_TEXT("laser zero s_z0"), 4);
 
   r.quantities = {scale, spindle, rot, zero};
   std::string drifted, unjudged;
@@ -371,7 +385,7 @@ HeadCheckResult CompareHeadCheck(const HeadCheckReference& ref, const HeadCheckM
                 ". Recalibrate the head (steps 1-3) before base detection.";
   } else if (unjudged.empty()) {
     r.verdict = DriftVerdict::kWithin;
-    r.summary = Format("head check: all %d quantities within their limits", within);
+    r.summary = Format(DRILLCAL_TEXT("head check: all %d quantities within their limits"), within);
   } else {
     r.verdict = DriftVerdict::kNotJudged;
     r.summary = "head check: not judged: " + unjudged;

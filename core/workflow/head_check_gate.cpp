@@ -1,6 +1,7 @@
 #include "core/workflow/head_check_gate.h"
 
 #include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/export/export_text.h"
 #include "core/session/measurement_kinds.h"
 #include "core/session/session_reader.h"
@@ -22,9 +23,9 @@ const std::string& TimeOf(const std::string& quantity, const CalibrationTimes& t
 }
 
 const char* StepFor(const std::string& quantity) {
-  if (quantity == kQuantityCameraRotation) return "step 2 (direction calibration)";
-  if (quantity == kQuantityLaserZero) return "step 3 (laser calibration and zero)";
-  return "step 1 (position calibration, then step 2)";
+  if (quantity == kQuantityCameraRotation) return DRILLCAL_TEXT("step 2 (direction calibration)");
+  if (quantity == kQuantityLaserZero) return DRILLCAL_TEXT("step 3 (laser calibration and zero)");
+  return DRILLCAL_TEXT("step 1 (position calibration, then step 2)");
 }
 
 }  // namespace
@@ -46,17 +47,21 @@ HeadGateDecision JudgeHeadChecks(const std::vector<StoredHeadCheck>& checks,
     }
     if (quantities.empty()) continue;
     d.checks.push_back(c.path);
-    found += Format("%sthe head check of %s ('%s') found %s", found.empty() ? "" : "; and ",
-                    c.checked_utc.c_str(), c.path.c_str(), quantities.c_str());
+    found += Format(found.empty() ? DRILLCAL_TEXT("the head check of %s ('%s') found ")
+                                  : DRILLCAL_TEXT("; and the head check of %s ('%s') found "),
+                    c.checked_utc.c_str(), c.path.c_str()) +
+             quantities;
   }
   if (d.checks.empty()) return d;
   d.refused = true;
   d.reason =
-      "Base detection is refused: the measuring head has drifted since the calibration in "
-      "use: " +
-      found + ". Recalibrate the head (" + steps +
-      ") and run base detection again; an engineer may override with name and reason "
-      "(audited).";
+      DRILLCAL_TEXT(
+          "Base detection is refused: the measuring head has drifted since the "
+          "calibration in use: ") +
+      found +
+      Format(DRILLCAL_TEXT(". Recalibrate the head (%s) and run base detection again; an engineer "
+                           "may override with name and reason (audited)."),
+             steps.c_str());
   return d;
 }
 
@@ -85,20 +90,24 @@ Status GateBaseDetection(session::SessionWriter* writer, const std::string& who,
   const std::string& path = writer->path();
   auto reader = session::SessionReader::Open(path);
   if (!reader)
-    return MakeError(reader.error().code,
-                     "base detection: the head-check gate cannot read this session's file: " +
-                         reader.error().message);
+    return MakeError(
+        reader.error().code,
+        DRILLCAL_TEXT("base detection: the head-check gate cannot read this session's file: ") +
+            reader.error().message);
   auto s = (*reader)->Session();
   if (!s)
-    return MakeError(s.error().code,
-                     "base detection: the head-check gate cannot read this session's cell: " +
-                         s.error().message);
+    return MakeError(
+        s.error().code,
+        DRILLCAL_TEXT("base detection: the head-check gate cannot read this session's cell: ") +
+            s.error().message);
   const std::string folder = std::filesystem::absolute(path).parent_path().string();
   auto checks = ListHeadChecks(folder, s->metadata.cell);
   if (!checks)
-    return MakeError(checks.error().code, "base detection: the head checks of cell \"" +
-                                              s->metadata.cell +
-                                              "\" cannot be listed: " + checks.error().message);
+    return MakeError(checks.error().code,
+                     Format(DRILLCAL_TEXT("base detection: the head checks of cell \"%s\" cannot "
+                                          "be listed: "),
+                            s->metadata.cell.c_str()) +
+                         checks.error().message);
   const HeadGateDecision d = JudgeHeadChecks(*checks, CalibrationTimesOf(**reader));
   if (!d.refused) return Ok{};
   const nlohmann::json files = d.checks;
@@ -109,8 +118,8 @@ Status GateBaseDetection(session::SessionWriter* writer, const std::string& who,
   const std::string engineer = Trim(override_->engineer), why = Trim(override_->reason);
   if (engineer.empty() || why.empty())
     return MakeError(ErrorCode::kInvalidArgument,
-                     "an override of the head-check gate needs the engineer's name and a reason "
-                     "(both are written to the audit log): " +
+                     DRILLCAL_TEXT("an override of the head-check gate needs the engineer's name "
+                                   "and a reason (both are written to the audit log): ") +
                          d.reason);
   auto a = writer->Audit(
       engineer, Step::kBaseDetection,
@@ -119,8 +128,8 @@ Status GateBaseDetection(session::SessionWriter* writer, const std::string& who,
       {{"head_check_override", {{"engineer", engineer}, {"reason", why}, {"head_checks", files}}}});
   if (!a)
     return MakeError(a.error().code,
-                     "the override could not be audited, so base detection is "
-                     "refused: " +
+                     DRILLCAL_TEXT("the override could not be audited, so base detection is "
+                                   "refused: ") +
                          a.error().message);
   return Ok{};
 }

@@ -1,6 +1,7 @@
 #include "core/workflow/hole_review.h"
 
 #include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/export/export_text.h"
 
 #include <Eigen/Cholesky>
@@ -107,8 +108,9 @@ std::vector<HoleReview> ReviewHoles(const BaseRun& run) {
       if (h.envelope_share > 1.0) {
         h.flagged = true;
         h.reason = Format(
-            "its residual %.3f mm is %.1f times its predicted sigma (%.4f mm per axis), beyond "
-            "the 3-sigma envelope (chance %.2g if it were measured as budgeted)",
+            DRILLCAL_TEXT(
+                "its residual %.3f mm is %.1f times its predicted sigma (%.4f mm per axis), beyond "
+                "the 3-sigma envelope (chance %.2g if it were measured as budgeted)"),
             h.residual_mm, h.normalised, h.sigma_mm, h.p_value);
       }
     }
@@ -121,21 +123,38 @@ std::vector<HoleReview> ReviewHoles(const BaseRun& run) {
   return out;
 }
 
+namespace {
+// The verdict in capitals, as the comparison line shows it.
+const char* VerdictWord(Verdict v) {
+  switch (v) {
+    case Verdict::kGreen:
+      return DRILLCAL_TEXT("GREEN");
+    case Verdict::kAmber:
+      return DRILLCAL_TEXT("AMBER");
+    case Verdict::kRed:
+      return DRILLCAL_TEXT("RED");
+  }
+  return "UNKNOWN";
+}
+}  // namespace
+
 std::string CompareRuns(const BaseRun& before, const BaseRun& after) {
-  std::string out = Format("Run %d", after.number);
-  if (!after.change.empty()) out += " (" + after.change + ")";
-  out += Format(" against run %d", before.number);
+  std::string out =
+      after.change.empty()
+          ? Format(DRILLCAL_TEXT("Run %d against run %d"), after.number, before.number)
+          : Format(DRILLCAL_TEXT("Run %d (%s) against run %d"), after.number, after.change.c_str(),
+                   before.number);
   const std::optional<BaseMethod> m = ReviewMethod(after);
   if (!m || !before.result.frames.count(*m))
-    return out + ": no frame of the same method to compare.";
+    return out + DRILLCAL_TEXT(": no frame of the same method to compare.");
   const BaseDetectionSummary& a = before.result.frames.at(*m);
   const BaseDetectionSummary& b = after.result.frames.at(*m);
   out += std::string(", ") + BaseMethodName(*m);
   std::vector<Eigen::Vector3d> points = after.program_holes;
-  const char* where = "program holes";
+  const char* where = DRILLCAL_TEXT("program holes");
   if (points.empty()) {
     for (const Hole& h : after.nominal_holes) points.push_back(h.p_mm);
-    where = "datum holes";
+    where = DRILLCAL_TEXT("datum holes");
   }
   double worst = 0, sum = 0;
   for (const Eigen::Vector3d& p : points) {
@@ -144,21 +163,22 @@ std::string CompareRuns(const BaseRun& before, const BaseRun& after) {
     sum += d;
   }
   if (!points.empty())
-    out += Format(": the frame moves the %d %s by up to %.4f mm (mean %.4f mm)",
+    out += Format(DRILLCAL_TEXT(": the frame moves the %d %s by up to %.4f mm (mean %.4f mm)"),
                   static_cast<int>(points.size()), where, worst, sum / points.size());
-  out += Format("; fit RMS %.4f -> %.4f mm", a.rms_mm, b.rms_mm);
+  out += Format(DRILLCAL_TEXT("; fit RMS %.4f -> %.4f mm"), a.rms_mm, b.rms_mm);
   auto worst_sigma = [](const BaseDetectionSummary& s) {
     double w = 0;
     for (const auto& t : s.target_errors) w = std::max(w, t.sigma_norm_mm);
     return w;
   };
   if (!a.target_errors.empty() && !b.target_errors.empty())
-    out += Format("; predicted error %.4f -> %.4f mm rms radial", worst_sigma(a), worst_sigma(b));
+    out += Format(DRILLCAL_TEXT("; predicted error %.4f -> %.4f mm rms radial"), worst_sigma(a),
+                  worst_sigma(b));
   auto va = before.result.acceptance.find(*m);
   auto vb = after.result.acceptance.find(*m);
   if (va != before.result.acceptance.end() && vb != after.result.acceptance.end())
-    out += "; verdict " + robot_export::text::Upper(VerdictName(va->second.verdict)) + " -> " +
-           robot_export::text::Upper(VerdictName(vb->second.verdict));
+    return out + Format(DRILLCAL_TEXT("; verdict %s -> %s."), VerdictWord(va->second.verdict),
+                        VerdictWord(vb->second.verdict));
   return out + ".";
 }
 

@@ -3,6 +3,7 @@
 #include "core/basedetect/hole_frames.h"
 #include "core/codec/json_codec.h"
 #include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/session/measurement_kinds.h"
 #include "core/workflow/live_guidance.h"
 #include "core/workflow/procedure.h"
@@ -87,17 +88,19 @@ Result<NormalProbe> ProbeNormal(CellIo& io, const CellConfig& cfg, const HeadCal
     const double ang = 2.0 * kPi * i / n;
     const Eigen::Vector2d o(l * std::cos(ang), l * std::sin(ang));
     const XyzAbc target = OffsetInHead(at, Eigen::Vector3d(o.x(), o.y(), 0), cal.approach_axis);
-    if (auto s =
-            detail::Move(io, target,
-                         Format("surface normal at %s: laser probe %d of %d, %.0f mm from the hole",
-                                id.c_str(), i + 1, n, l));
+    if (auto s = detail::Move(
+            io, target,
+            Format(
+                DRILLCAL_TEXT("surface normal at %s: laser probe %d of %d, %.0f mm from the hole"),
+                id.c_str(), i + 1, n, l));
         !s) {
       return s.error();
     }
     auto v = detail::ReadLaserAveraged(io, cfg.laser_samples);
     if (!v)
       return FromDevice(
-          MakeError(v.error().code, "surface normal at " + id + ": " + v.error().message),
+          MakeError(v.error().code, Format(DRILLCAL_TEXT("surface normal at %s: "), id.c_str()) +
+                                        v.error().message),
           v.error().source);
     a.row(i + 1) << 1, o.x(), o.y();
     z(i + 1) = SurfaceDepthMm(*v, cal);
@@ -151,9 +154,11 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
   for (const auto& o : offsets) {
     const XyzAbc target = OffsetInHead(pose0, Eigen::Vector3d(o.x(), o.y(), 0), cal.approach_axis);
     const std::string why =
-        o.norm() == 0 ? Format("datum hole %s: camera over its expected position", m.id.c_str())
-                      : Format("datum hole %s: search %.0f mm beside the expected position",
-                               m.id.c_str(), o.norm());
+        o.norm() == 0
+            ? Format(DRILLCAL_TEXT("datum hole %s: camera over its expected position"),
+                     m.id.c_str())
+            : Format(DRILLCAL_TEXT("datum hole %s: search %.0f mm beside the expected position"),
+                     m.id.c_str(), o.norm());
     // To the hole through the clearance height; the search around it stays at the measuring height.
     if (auto s = o.norm() == 0 ? detail::MoveViaClearance(io, cfg, target, why, via)
                                : detail::Move(io, target, why);
@@ -172,9 +177,10 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
   if (!hole) {
     return MakeError(
         ErrorCode::kNotFound,
-        Format("datum hole %s was not found within %.0f mm of its expected position; check the "
-               "part is "
-               "loaded, the light, and the hole diameter (%.2f mm) in the cell configuration",
+        Format(DRILLCAL_TEXT(
+                   "datum hole %s was not found within %.0f mm of its expected position; check the "
+                   "part is "
+                   "loaded, the light, and the hole diameter (%.2f mm) in the cell configuration"),
                m.id.c_str(), cfg.search_rings * cfg.search_step_mm * std::sqrt(2.0),
                cfg.datum_hole_diameter_mm));
   }
@@ -182,8 +188,10 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
   for (int iter = 0;; ++iter) {
     auto v = detail::ReadLaserAveraged(io, cfg.laser_samples);
     if (!v)
-      return FromDevice(MakeError(v.error().code, "datum hole " + m.id + ": " + v.error().message),
-                        v.error().source);
+      return FromDevice(
+          MakeError(v.error().code,
+                    Format(DRILLCAL_TEXT("datum hole %s: "), m.id.c_str()) + v.error().message),
+          v.error().source);
     reading = *v;
     m.observation = HoleObservation{hole->centre_px, reading, cap.base_from_tool};
     m.p_base = HoleInBase(m.observation, cal);
@@ -193,9 +201,10 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
          Eigen::Vector3d(cap.base_from_tool.x, cap.base_from_tool.y, cap.base_from_tool.z))
             .norm();
     if (off <= cfg.centring_tolerance_mm || iter >= cfg.max_centring_moves) break;
-    if (auto s = detail::Move(
-            io, centred,
-            Format("datum hole %s: centre the camera on it (%.2f mm)", m.id.c_str(), off));
+    if (auto s =
+            detail::Move(io, centred,
+                         Format(DRILLCAL_TEXT("datum hole %s: centre the camera on it (%.2f mm)"),
+                                m.id.c_str(), off));
         !s)
       return s.error();
     commanded = centred;
@@ -207,8 +216,10 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
     cap = std::move(*c);
     hole = Nearest(cap, centre);
     if (!hole)
-      return MakeError(ErrorCode::kNotFound,
-                       "datum hole " + m.id + " was lost while centring the camera on it");
+      return MakeError(
+          ErrorCode::kNotFound,
+          Format(DRILLCAL_TEXT("datum hole %s was lost while centring the camera on it"),
+                 m.id.c_str()));
   }
   m.detected = *hole;
   m.image = cap.image;
@@ -225,15 +236,17 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
         commanded, Eigen::Vector3d(0, 0, -(cfg.clearance_height_mm - cfg.safety_height_mm)),
         cal.approach_axis);
     for (int k = 2; k <= captures; ++k) {
-      if (auto s = detail::Move(io, retreat,
-                                Format("datum hole %s: capture %d of %d, up to the clearance "
-                                       "height for an independent approach",
-                                       m.id.c_str(), k, captures));
+      if (auto s = detail::Move(
+              io, retreat,
+              Format(DRILLCAL_TEXT("datum hole %s: capture %d of %d, up to the clearance "
+                                   "height for an independent approach"),
+                     m.id.c_str(), k, captures));
           !s)
         return s.error();
-      if (auto s = detail::Move(io, commanded,
-                                Format("datum hole %s: capture %d of %d, down to the centred pose",
-                                       m.id.c_str(), k, captures));
+      if (auto s = detail::Move(
+              io, commanded,
+              Format(DRILLCAL_TEXT("datum hole %s: capture %d of %d, down to the centred pose"),
+                     m.id.c_str(), k, captures));
           !s)
         return s.error();
       io.ShowGuidance(DatumGuidance(cal, commanded, m.p_base, cfg.datum_hole_diameter_mm,
@@ -242,14 +255,16 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
       if (!c) return c.error();
       const DetectedHole* again = Nearest(*c, centre);
       if (!again)
-        return MakeError(ErrorCode::kNotFound,
-                         Format("datum hole %s was not found again on capture %d of %d; check "
-                                "the light and that the part has not moved",
-                                m.id.c_str(), k, captures));
+        return MakeError(
+            ErrorCode::kNotFound,
+            Format(DRILLCAL_TEXT("datum hole %s was not found again on capture %d of %d; check "
+                                 "the light and that the part has not moved"),
+                   m.id.c_str(), k, captures));
       auto v = detail::ReadLaserAveraged(io, cfg.laser_samples);
       if (!v)
         return FromDevice(
-            MakeError(v.error().code, "datum hole " + m.id + ": " + v.error().message),
+            MakeError(v.error().code,
+                      Format(DRILLCAL_TEXT("datum hole %s: "), m.id.c_str()) + v.error().message),
             v.error().source);
       m.repeats.push_back(DatumRepeat{HoleObservation{again->centre_px, *v, c->base_from_tool},
                                       again->sigma_px, m.laser_sigma_mm, 0});
@@ -277,17 +292,18 @@ Result<DatumMeasurement> MeasureDatumHole(CellIo& io, const CellConfig& cfg,
   m.supersedes = supersedes;
   for (size_t k = 0; k < m.repeats.size(); ++k) {
     DatumRepeat& rep = m.repeats[k];
-    session::HoleCapture r{m.id,
-                           rep.observation,
-                           std::nullopt,
-                           rep.pixel_sigma_px,
-                           rep.laser_sigma_mm,
-                           0.0,
-                           0,
-                           Format("capture %zu of %d from an independent approach, averaged with "
-                                  "measurement %lld",
-                                  k + 2, captures, static_cast<long long>(m.measurement_id)),
-                           m.measurement_id};
+    session::HoleCapture r{
+        m.id,
+        rep.observation,
+        std::nullopt,
+        rep.pixel_sigma_px,
+        rep.laser_sigma_mm,
+        0.0,
+        0,
+        Format(DRILLCAL_TEXT("capture %zu of %d from an independent approach, averaged with "
+                             "measurement %lld"),
+               k + 2, captures, static_cast<long long>(m.measurement_id)),
+        m.measurement_id};
     auto again = sink.Record(session::Step::kBaseDetection, session::kinds::kHoleObservation,
                              codec::ToJson(r), repeat_images[k]);
     if (!again) return again.error();
@@ -394,12 +410,14 @@ void SolveAllMethods(const CellConfig& cfg, BaseStepResult* r) {
     if (cov)
       budget = std::move(*cov);
     else
-      r->budget_note = cov.error().message + "; the typed-in hole_sigma_mm is used instead";
+      r->budget_note =
+          cov.error().message + "; " + DRILLCAL_TEXT("the typed-in hole_sigma_mm is used instead");
   } else {
     r->budget_note =
-        "the head calibration carries no uncertainties (stored before the budget "
-        "existed): the typed-in hole_sigma_mm = " +
-        Format("%.3g", cfg.hole_sigma_mm) + " mm per axis is used instead";
+        Format(DRILLCAL_TEXT("the head calibration carries no uncertainties (stored before the "
+                             "budget existed): the typed-in hole_sigma_mm = %.3g mm per axis is "
+                             "used instead"),
+               cfg.hole_sigma_mm);
   }
   double normal_sigma_deg = cfg.normal_sigma_deg, normal_dof = 0;
   // A measured normal brings its own uncertainty from the plane fit; never claim better than
@@ -529,11 +547,13 @@ Result<PlanPrediction> PredictBasePlan(const CellConfig& cfg, const HeadCalibrat
                                        int repeats, BaseMethod method, double pixel_sigma_px) {
   if (auto s = cal.Validate(); !s) return s.error();
   if (!cal.uncertainty.Known())
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "the head calibration carries no uncertainties: no plan can be predicted");
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        DRILLCAL_TEXT("the head calibration carries no uncertainties: no plan can be predicted"));
   if (repeats < 1 || repeats > kMaxRepeatsPerHole)
-    return MakeError(ErrorCode::kInvalidArgument,
-                     Format("the repeats per hole must be 1..%d", kMaxRepeatsPerHole));
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        Format(DRILLCAL_TEXT("the repeats per hole must be 1..%d"), kMaxRepeatsPerHole));
   PlanInput in;
   in.datum = cfg.datum_holes;
   for (const Hole& h : cfg.datum_holes)

@@ -1,6 +1,7 @@
 // Steps 1-3b of the procedure: position, direction and laser calibration, laser zero.
 #include "core/codec/json_codec.h"
 #include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/session/measurement_kinds.h"
 #include "core/workflow/live_guidance.h"
 #include "core/workflow/procedure.h"
@@ -25,8 +26,9 @@ Result<Capture> CaptureHere(CellIo& io, const HoleDetectorOptions& detector) {
   c.image = *img;
   auto det = DetectHoles(c.image, detector);
   if (!det)
-    return FromDevice(MakeError(det.error().code, "hole detection: " + det.error().message),
-                      det.error().source);
+    return FromDevice(
+        MakeError(det.error().code, DRILLCAL_TEXT("hole detection: ") + det.error().message),
+        det.error().source);
   c.detection = *det;
   return c;
 }
@@ -106,10 +108,10 @@ Status MoveViaClearance(CellIo& io, const CellConfig& cfg, const XyzAbc& to, con
     std::string leg = why;
     if (path.size() > 1) {
       if (i == 0)
-        leg += Format(": up to the clearance height (%.0f mm above the higher end)",
+        leg += Format(DRILLCAL_TEXT(": up to the clearance height (%.0f mm above the higher end)"),
                       cfg.clearance_height_mm);
       else if (i + 2 < path.size())
-        leg += Format(": via pose %zu of %zu", i, via.size());
+        leg += Format(DRILLCAL_TEXT(": via pose %zu of %zu"), i, via.size());
       else if (i + 2 == path.size())
         leg += ": across at the clearance height";
       else
@@ -133,11 +135,10 @@ XyzAbc OffsetInHead(const XyzAbc& pose, const Eigen::Vector3d& d_head, ToolAppro
 }
 
 std::string TaughtPlatePoseWhy(const std::string& what, const CellConfig& cfg) {
-  return Format(
-      "%s: to the taught plate pose (spindle axis over the plate's spindle centre hole, pressure "
-      "foot at the %.0f mm "
-      "safety height above the plate)",
-      what.c_str(), cfg.safety_height_mm);
+  return what + Format(DRILLCAL_TEXT(": to the taught plate pose (spindle axis over the plate's "
+                                     "spindle centre hole, pressure foot at the %.0f mm safety "
+                                     "height above the plate)"),
+                       cfg.safety_height_mm);
 }
 
 namespace {
@@ -155,10 +156,13 @@ Result<std::pair<Capture, PlateIdentification>> CapturePlate(CellIo& io, const C
   if (!cap) return cap.error();
   auto id = IdentifyPlateHoles(cap->detection.holes, cfg.plate, IdOptions(cfg));
   if (!id) {
-    return FromDevice(MakeError(id.error().code, "the calibration plate was not recognised (" +
-                                                     std::to_string(cap->detection.holes.size()) +
-                                                     " holes detected): " + id.error().message),
-                      id.error().source);
+    return FromDevice(
+        MakeError(id.error().code,
+                  Format(DRILLCAL_TEXT("the calibration plate was not recognised (%zu "
+                                       "holes detected): "),
+                         cap->detection.holes.size()) +
+                      id.error().message),
+        id.error().source);
   }
   return std::make_pair(std::move(*cap), std::move(*id));
 }
@@ -203,8 +207,9 @@ Result<PositionStepResult> RunPositionCalibration(CellIo& io, const CellConfig& 
   // From wherever the robot is (the part, after an earlier session) to the plate: through the
   // clearance height and the cell's via poses in reverse order.
   const std::vector<XyzAbc> back_via(cfg.via_poses.rbegin(), cfg.via_poses.rend());
-  if (auto s = detail::MoveViaClearance(io, cfg, cfg.plate_calibration_pose,
-                                        TaughtPlatePoseWhy("position calibration", cfg), back_via);
+  if (auto s = detail::MoveViaClearance(
+          io, cfg, cfg.plate_calibration_pose,
+          TaughtPlatePoseWhy(DRILLCAL_TEXT("position calibration"), cfg), back_via);
       !s) {
     return s.error();
   }
@@ -235,10 +240,11 @@ Result<PositionStepResult> RunPositionCalibration(CellIo& io, const CellConfig& 
   // What the budget carries for the spindle offset is more than the image fit's sigma: the robot's
   // error at this one pose enters it in full. Said here, so the number the technician reads with
   // the step is the one the frame's prediction uses.
-  r.acceptance.reasons.push_back(
-      Format("in the uncertainty budget the spindle offset is uncertain by %.4f mm per axis (the "
-             "image fit with the robot's repeatability and tilt at the plate pose)",
-             SpindleSigmaPerAxisMm(cfg, r.position)));
+  r.acceptance.reasons.push_back(Format(
+      DRILLCAL_TEXT(
+          "in the uncertainty budget the spindle offset is uncertain by %.4f mm per axis (the "
+          "image fit with the robot's repeatability and tilt at the plate pose)"),
+      SpindleSigmaPerAxisMm(cfg, r.position)));
   return r;
 }
 
@@ -295,10 +301,10 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
   };
   for (const Eigen::Vector2d& m : cfg.direction_moves_mm) {
     const std::string back =
-        index == 0
-            ? TaughtPlatePoseWhy("direction calibration, start pose", cfg)
-            : Format("direction calibration: back to the start pose after move %d, before move %d",
-                     index, index + 1);
+        index == 0 ? TaughtPlatePoseWhy(DRILLCAL_TEXT("direction calibration, start pose"), cfg)
+                   : Format(DRILLCAL_TEXT("direction calibration: back to the start "
+                                          "pose after move %d, before move %d"),
+                            index, index + 1);
     if (auto s = detail::Move(io, p0, back); !s) return s.error();
     // The plate where step 1 saw it (the same taught pose).
     io.ShowGuidance(PlateGuidance(pos, pos.identification.holes, "expected"));
@@ -308,8 +314,10 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
     const XyzAbc target = OffsetInHead(p0, Eigen::Vector3d(m.x(), m.y(), 0), cfg.approach_axis);
     if (auto s = detail::Move(
             io, target,
-            Format("direction calibration, move %d: %.1f mm along head X, %.1f mm along head Y",
-                   index + 1, m.x(), m.y()));
+            Format(
+                DRILLCAL_TEXT(
+                    "direction calibration, move %d: %.1f mm along head X, %.1f mm along head Y"),
+                index + 1, m.x(), m.y()));
         !s) {
       return s.error();
     }
@@ -320,7 +328,8 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
       for (const auto& [id, px] : before->second.holes)
         shifted[id] =
             PixelAfterHeadMove(px, m, pos.scale.px_per_mm, cfg.camera_mount_deg, rotation_so_far);
-      io.ShowGuidance(PlateGuidance(pos, shifted, Format("after move %d", index + 1)));
+      io.ShowGuidance(
+          PlateGuidance(pos, shifted, Format(DRILLCAL_TEXT("after move %d"), index + 1)));
     }
     auto after = CapturePlate(io, cfg);
     if (!after) return after.error();
@@ -361,8 +370,10 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
         OffsetInHead(p0, Eigen::Vector3d(shift.x(), shift.y(), 0), cfg.approach_axis);
     if (auto s = detail::MoveViaClearance(
             io, cfg, sight,
-            Format("direction calibration, sighting: camera over the spindle hole (%.1f mm move)",
-                   shift.norm()));
+            Format(
+                DRILLCAL_TEXT(
+                    "direction calibration, sighting: camera over the spindle hole (%.1f mm move)"),
+                shift.norm()));
         !s) {
       return s.error();
     }
@@ -375,7 +386,7 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
       g.spindle_px = PixelFromVisual(d, cfg.ImageCentre(), pos.scale.px_per_mm);
       g.target_px = cfg.ImageCentre();  // the sighting puts the camera axis over the hole
       g.target_radius_px = r_px;
-      g.target_label = "spindle hole expected";
+      g.target_label = DRILLCAL_TEXT("spindle hole expected");
       io.ShowGuidance(g);
     }
     auto cap = detail::CaptureHere(io, det);
@@ -388,9 +399,9 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
     if (!best) {
       return MakeError(
           ErrorCode::kNotFound,
-          "direction calibration: the spindle centre hole is not in the image after the sighting "
-          "move; "
-          "check the spindle-hole diameter in the cell configuration and the position calibration");
+          DRILLCAL_TEXT("direction calibration: the spindle centre hole is not in the image after "
+                        "the sighting move; check the spindle-hole diameter in the cell "
+                        "configuration and the position calibration"));
     }
     DirectionMove dm;
     dm.move_in_tool_mm = MoveInHead(start_pose, cap->base_from_tool, cfg.approach_axis).head<2>();
@@ -409,9 +420,9 @@ Result<DirectionStepResult> RunDirectionCalibration(CellIo& io, const CellConfig
                       GatesFor(cfg.robot_repeatability_mm, cfg.robot_orientation_deg, lever,
                                static_cast<int>(r.moves.size()), cfg.laser_samples));
   if (r.sighting_used) {
-    r.acceptance.reasons.push_back(Format("the paper's short moves alone give %.4f +/- %.4f deg",
-                                          r.plate_only.camera_rotation_deg,
-                                          r.plate_only.sigma_rotation_deg));
+    r.acceptance.reasons.push_back(
+        Format(DRILLCAL_TEXT("the paper's short moves alone give %.4f +/- %.4f deg"),
+               r.plate_only.camera_rotation_deg, r.plate_only.sigma_rotation_deg));
   }
   return r;
 }
@@ -422,17 +433,18 @@ Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg,
   const XyzAbc lifted =
       OffsetInHead(cfg.plate_calibration_pose,
                    Eigen::Vector3d(0, 0, -cfg.laser_calibration_lift_mm), cfg.approach_axis);
-  const std::string why =
-      Format("laser calibration: %.0f mm above the safety height, room for the gauges",
-             cfg.laser_calibration_lift_mm);
+  const std::string why = Format(
+      DRILLCAL_TEXT("laser calibration: %.0f mm above the safety height, room for the gauges"),
+      cfg.laser_calibration_lift_mm);
   auto here = io.ReadPose();
   if (!here) return here.error();
   if (const std::optional<XyzAbc> up = LiftOverPlate(*here, cfg)) {
     // From a measuring pose over the plate (the spindle-hole sighting): straight up to the gauge
     // height, which is above the clearance height, then across at it: no climb to the clearance
     // height above the gauge pose and down again.
-    if (auto s = detail::Move(io, *up, why + ": up to the gauge height"); !s) return s.error();
-    if (auto s = detail::Move(io, lifted, why + ": across at the gauge height"); !s)
+    if (auto s = detail::Move(io, *up, why + DRILLCAL_TEXT(": up to the gauge height")); !s)
+      return s.error();
+    if (auto s = detail::Move(io, lifted, why + DRILLCAL_TEXT(": across at the gauge height")); !s)
       return s.error();
   } else if (auto s = detail::MoveViaClearance(io, cfg, lifted, why); !s) {
     return s.error();
@@ -444,14 +456,18 @@ Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg,
     req.gauge_height_mm = g;
     req.instruction =
         g == 0
-            ? std::string("Remove every gauge block: the laser spot must fall on the bare plate.")
-            : Format("Place the %.0f mm gauge block on the plate under the laser spot.", g);
+            ? std::string(DRILLCAL_TEXT(
+                  "Remove every gauge block: the laser spot must fall on the bare plate."))
+            : Format(
+                  DRILLCAL_TEXT("Place the %.0f mm gauge block on the plate under the laser spot."),
+                  g);
     if (auto s = io.AskOperator(req); !s) return s.error();
     auto v = detail::ReadLaserAveraged(io, cfg.laser_samples);
     if (!v)
-      return FromDevice(MakeError(v.error().code, Format("laser calibration, gauge %.0f mm: ", g) +
-                                                      v.error().message),
-                        v.error().source);
+      return FromDevice(
+          MakeError(v.error().code, Format(DRILLCAL_TEXT("laser calibration, gauge %.0f mm: "), g) +
+                                        v.error().message),
+          v.error().source);
     // A gauge that is not under the spot (or the previous one left in place) reads as the last
     // one did: a block of another height must change the reading by about that height (by
     // 1/sin of the beam angle; half of it is a safe bound). Asked again twice, then refused.
@@ -460,24 +476,26 @@ Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg,
       const double dr = std::abs(*v - r.readings_mm.back());
       if (dh == 0 || dr >= 0.5 * dh) break;
       const std::string why = Format(
-          "the laser reads %.3f mm, %.3f mm from its reading with the %.0f mm gauge; a %.0f mm "
-          "difference in height must change it by about %.0f mm",
+          DRILLCAL_TEXT(
+              "the laser reads %.3f mm, %.3f mm from its reading with the %.0f mm gauge; a %.0f mm "
+              "difference in height must change it by about %.0f mm"),
           *v, dr, r.heights_mm.back(), dh, dh);
       if (again == 2)
         return MakeError(ErrorCode::kInvalidArgument,
-                         Format("laser calibration, gauge %.0f mm: ", g) + why +
-                             ". Check that the gauge block lies flat under the laser spot and "
-                             "repeat the step.");
+                         Format(DRILLCAL_TEXT("laser calibration, gauge %.0f mm: "), g) + why +
+                             DRILLCAL_TEXT(". Check that the gauge block lies flat under the "
+                                           "laser spot and repeat the step."));
       OperatorRequest retry = req;
-      retry.instruction = "The gauge block does not seem to be under the laser spot: " + why +
-                          ". " + req.instruction;
+      retry.instruction =
+          DRILLCAL_TEXT("The gauge block does not seem to be under the laser spot: ") + why + ". " +
+          req.instruction;
       if (auto s = io.AskOperator(retry); !s) return s.error();
       v = detail::ReadLaserAveraged(io, cfg.laser_samples);
       if (!v)
-        return FromDevice(
-            MakeError(v.error().code,
-                      Format("laser calibration, gauge %.0f mm: ", g) + v.error().message),
-            v.error().source);
+        return FromDevice(MakeError(v.error().code,
+                                    Format(DRILLCAL_TEXT("laser calibration, gauge %.0f mm: "), g) +
+                                        v.error().message),
+                          v.error().source);
     }
     r.heights_mm.push_back(g);
     r.readings_mm.push_back(*v);
@@ -489,7 +507,7 @@ Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg,
   }
   OperatorRequest done;
   done.kind = OperatorRequest::Kind::kRemoveGauge;
-  done.instruction = "Remove the gauge block from the plate.";
+  done.instruction = DRILLCAL_TEXT("Remove the gauge block from the plate.");
   if (auto s = io.AskOperator(done); !s) return s.error();
   auto lc = CalibrateLaser(r.heights_mm, r.readings_mm);
   if (!lc) return lc.error();
@@ -500,7 +518,8 @@ Result<LaserStepResult> RunLaserCalibration(CellIo& io, const CellConfig& cfg,
 
 Result<LaserZeroStepResult> RunLaserZero(CellIo& io, const CellConfig& cfg, MeasurementSink& sink) {
   if (auto s = cfg.Validate(); !s) return s.error();
-  if (auto s = detail::Move(io, cfg.plate_calibration_pose, TaughtPlatePoseWhy("laser zero", cfg));
+  if (auto s = detail::Move(io, cfg.plate_calibration_pose,
+                            TaughtPlatePoseWhy(DRILLCAL_TEXT("laser zero"), cfg));
       !s) {
     return s.error();
   }
@@ -508,8 +527,9 @@ Result<LaserZeroStepResult> RunLaserZero(CellIo& io, const CellConfig& cfg, Meas
   for (int i = 0; i < cfg.zero_samples; ++i) {
     auto v = io.ReadLaserMm();
     if (!v)
-      return FromDevice(MakeError(v.error().code, "laser zero: " + v.error().message),
-                        v.error().source);
+      return FromDevice(
+          MakeError(v.error().code, DRILLCAL_TEXT("laser zero: ") + v.error().message),
+          v.error().source);
     r.readings_mm.push_back(*v);
     session::LaserZeroReading rec{*v, cfg.safety_height_mm};
     if (auto s = sink.Record(session::Step::kLaserZeroing, session::kinds::kLaserZero,

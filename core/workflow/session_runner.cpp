@@ -1,6 +1,7 @@
 #include "core/workflow/session_runner.h"
 
 #include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/export/export_text.h"
 #include "core/session/session_types.h"
 #include "core/workflow/procedure_util.h"
@@ -72,13 +73,14 @@ Status SessionRunner::RunLaser(CellIo& io, MeasurementSink* measurements) {
   auto z = RunLaserZero(io, state_.cfg(), Through(measurements, sink()));
   if (!z) return z.error();
   // The number the frame's prediction uses, beside the readings' own scatter.
-  z->acceptance.reasons.push_back(
-      Format("in the uncertainty budget s_z0 is uncertain by %.4f mm (the readings' mean with the "
-             "robot's position error along the approach axis and its turn at the zero pose)",
-             detail::LaserZeroSigmaMm(state_.cfg(), z->summary, l->summary.beam_angle_deg,
-                                      state_.position().has_value()
-                                          ? state_.position()->position.spindle_in_visual_mm.norm()
-                                          : 0.0)));
+  z->acceptance.reasons.push_back(Format(
+      DRILLCAL_TEXT(
+          "in the uncertainty budget s_z0 is uncertain by %.4f mm (the readings' mean with the "
+          "robot's position error along the approach axis and its turn at the zero pose)"),
+      detail::LaserZeroSigmaMm(state_.cfg(), z->summary, l->summary.beam_angle_deg,
+                               state_.position().has_value()
+                                   ? state_.position()->position.spindle_in_visual_mm.norm()
+                                   : 0.0)));
   if (writer_ != nullptr) {
     if (auto s = StoreLaserZero(*writer_, *session_sink_, *z, who_); !s) return s;
   }
@@ -89,8 +91,8 @@ Status SessionRunner::RunLaser(CellIo& io, MeasurementSink* measurements) {
 Result<HeadCalibration> SessionRunner::BeginBase(CellConfig& cfg, int repeats_per_hole) {
   if (repeats_per_hole < 0 || repeats_per_hole > kMaxRepeatsPerHole)
     return MakeError(ErrorCode::kInvalidArgument,
-                     Format("Captures per datum hole must be 1..%d, not %d.", kMaxRepeatsPerHole,
-                            repeats_per_hole));
+                     Format(DRILLCAL_TEXT("Captures per datum hole must be 1..%d, not %d."),
+                            kMaxRepeatsPerHole, repeats_per_hole));
   if (auto s = state_.CanRun(Step::kBaseDetection); !s) return s.error();
   head_check_refused_ = false;
   if (auto s = GateBaseDetection(writer_, who_, head_override_); !s) {
@@ -102,8 +104,10 @@ Result<HeadCalibration> SessionRunner::BeginBase(CellConfig& cfg, int repeats_pe
     if (writer_ != nullptr) {
       auto a = writer_->Audit(
           who_, Step::kBaseDetection,
-          Format("captures per datum hole: %d, chosen on the plan panel (the cell file says %d)",
-                 repeats_per_hole, cfg.repeats_per_hole),
+          Format(
+              DRILLCAL_TEXT(
+                  "captures per datum hole: %d, chosen on the plan panel (the cell file says %d)"),
+              repeats_per_hole, cfg.repeats_per_hole),
           {{"repeats_per_hole", repeats_per_hole},
            {"cell_file_repeats_per_hole", cfg.repeats_per_hole}});
       if (!a) return a.error();
@@ -116,10 +120,11 @@ Result<HeadCalibration> SessionRunner::BeginBase(CellConfig& cfg, int repeats_pe
 Result<BaseRun> SessionRunner::RunBase(CellIo& io, BaseChoice choice, MeasurementSink* measurements,
                                        int repeats_per_hole) {
   if (!state_.cfg().zones.empty())
-    return MakeError(ErrorCode::kInvalidArgument,
-                     Format("This cell's configuration splits the part into %zu compensation "
-                            "zones: step 4 measures them zone by zone (each with its own frame).",
-                            state_.cfg().zones.size()));
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        Format(DRILLCAL_TEXT("This cell's configuration splits the part into %zu compensation "
+                             "zones: step 4 measures them zone by zone (each with its own frame)."),
+               state_.cfg().zones.size()));
   CellConfig cfg = state_.BaseConfig(choice);
   auto began = BeginBase(cfg, repeats_per_hole);
   if (!began) return began.error();
@@ -151,11 +156,12 @@ Result<std::vector<BaseRun>> SessionRunner::RunZones(CellIo& io, MeasurementSink
                                                      int repeats_per_hole) {
   if (state_.cfg().zones.empty())
     return MakeError(ErrorCode::kInvalidArgument,
-                     "This cell's configuration defines no compensation zones: the whole part is "
-                     "one frame (run step 4 as usual).");
+                     DRILLCAL_TEXT("This cell's configuration defines no compensation zones: the "
+                                   "whole part is one frame (run step 4 as usual)."));
   if (auto problems = CheckZones(state_.cfg()); !problems.empty())
-    return MakeError(ErrorCode::kInvalidArgument, "cell configuration: " + problems.front().path +
-                                                      ": " + problems.front().message);
+    return MakeError(ErrorCode::kInvalidArgument, Format(DRILLCAL_TEXT("cell configuration: %s: "),
+                                                         problems.front().path.c_str()) +
+                                                      problems.front().message);
   CellConfig cfg = state_.cfg();
   auto began = BeginBase(cfg, repeats_per_hole);
   if (!began) return began.error();
@@ -205,21 +211,25 @@ Result<const BaseRun*> SessionRunner::Editable(int run, const std::string& id,
                                                const std::string& why) const {
   const BaseRun* r = state_.Run(run);
   if (r == nullptr)
-    return MakeError(ErrorCode::kInvalidArgument,
-                     Format("There is no base-detection run %d in this session.", run));
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        Format(DRILLCAL_TEXT("There is no base-detection run %d in this session."), run));
   if (r->outdated)
-    return MakeError(ErrorCode::kRefused,
-                     Format("Run %d is out of date (steps 1-3 were measured again after it): "
-                            "measure step 4 again instead.",
-                            run));
+    return MakeError(
+        ErrorCode::kRefused,
+        Format(DRILLCAL_TEXT("Run %d is out of date (steps 1-3 were measured again after it): "
+                             "measure step 4 again instead."),
+               run));
   if (r->result_ids.empty() || writer_ == nullptr)
     return MakeError(
         ErrorCode::kRefused,
-        Format("Run %d is not stored in a session file, so it cannot be re-solved.", run));
+        Format(DRILLCAL_TEXT("Run %d is not stored in a session file, so it cannot be re-solved."),
+               run));
   if (std::none_of(r->result.holes.begin(), r->result.holes.end(),
                    [&](const DatumMeasurement& d) { return d.id == id; }))
-    return MakeError(ErrorCode::kInvalidArgument,
-                     Format("'%s' is not a datum hole measured in run %d.", id.c_str(), run));
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        Format(DRILLCAL_TEXT("'%s' is not a datum hole measured in run %d."), id.c_str(), run));
   if (Trim(why).empty())
     return MakeError(ErrorCode::kInvalidArgument,
                      "Say why: the reason is stored with the session and shown in its report.");
@@ -236,7 +246,8 @@ Result<BaseRun> SessionRunner::StoreDerived(const BaseRun& from, BaseStepResult 
       why += std::string(why.empty() ? "" : "; ") + BaseMethodName(m) + ": " + e;
     return MakeError(
         ErrorCode::kInvalidArgument,
-        "No frame could be solved after this change, so nothing was stored (" + why + ").");
+        DRILLCAL_TEXT("No frame could be solved after this change, so nothing was stored (") + why +
+            ").");
   }
   // The step stays completed: a re-solve amends it (StoreBase marks it completed again).
   DerivedBase derived;
@@ -254,7 +265,7 @@ Result<BaseRun> SessionRunner::StoreDerived(const BaseRun& from, BaseStepResult 
       !s)
     return s.error();
   if (auto a = writer_->Audit(who_, Step::kBaseDetection,
-                              Format("%s (run %d from run %d)", change.c_str(),
+                              Format(DRILLCAL_TEXT("%s (run %d from run %d)"), change.c_str(),
                                      static_cast<int>(state_.base_runs().size()) + 1, from.number),
                               {{"derived_from_run", from.number}, {"change", change}});
       !a)
@@ -275,24 +286,27 @@ Result<BaseRun> SessionRunner::RemeasureHole(CellIo& io, int run, const std::str
                               [&](const Hole& h) { return h.id == id; });
   if (nominal == cfg.datum_holes.end())
     return MakeError(ErrorCode::kInvalidArgument,
-                     "'" + id + "' is not a datum hole of this session's cell configuration.");
+                     Format(DRILLCAL_TEXT("'%s' is not a datum hole of this session's cell "
+                                          "configuration."),
+                            id.c_str()));
   auto old = std::find_if(f.result.holes.begin(), f.result.holes.end(),
                           [&](const DatumMeasurement& d) { return d.id == id; });
   const HeadCalibration head = f.result.head;
   auto m = MeasureDatumHole(io, cfg, head, *nominal, old->p_base, old->normal.has_value(),
                             Through(measurements, sink()), {}, old->measurement_id, Trim(why));
   if (!m) {
-    (void)writer_->Audit(who_, Step::kBaseDetection,
-                         Format("%s could not be re-measured (%s); run %d is unchanged", id.c_str(),
-                                m.error().message.c_str(), run));
+    (void)writer_->Audit(
+        who_, Step::kBaseDetection,
+        Format(DRILLCAL_TEXT("%s could not be re-measured (%s); run %d is unchanged"), id.c_str(),
+               m.error().message.c_str(), run));
     return m.error();
   }
   BaseStepResult r = f.result;
   for (DatumMeasurement& d : r.holes)
     if (d.id == id) d = *m;
   const std::string change =
-      Format("%s re-measured by %s: %s (measurement %lld supersedes %lld)", id.c_str(),
-             who_.c_str(), Trim(why).c_str(), static_cast<long long>(m->measurement_id),
+      Format(DRILLCAL_TEXT("%s re-measured by %s: %s (measurement %lld supersedes %lld)"),
+             id.c_str(), who_.c_str(), Trim(why).c_str(), static_cast<long long>(m->measurement_id),
              static_cast<long long>(old->measurement_id));
   return StoreDerived(f, std::move(r), change);
 }
@@ -302,18 +316,24 @@ Result<BaseRun> SessionRunner::ExcludeHole(int run, const std::string& id, const
   if (!from) return from.error();
   const BaseRun& f = **from;
   if (f.result.excluded.count(id))
-    return MakeError(ErrorCode::kInvalidArgument,
-                     Format("%s is already excluded from run %d's frames.", id.c_str(), run));
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        Format(DRILLCAL_TEXT("%s is already excluded from run %d's frames."), id.c_str(), run));
   const CellConfig cfg = state_.RunConfig(f);
   auto nominal = std::find_if(cfg.datum_holes.begin(), cfg.datum_holes.end(),
                               [&](const Hole& h) { return h.id == id; });
   if (nominal != cfg.datum_holes.end() && nominal->role == HoleRole::kCheck)
     return MakeError(
         ErrorCode::kInvalidArgument,
-        id + " is a check hole: it is not in the fit, so it cannot be excluded from it.");
+        Format(DRILLCAL_TEXT("%s is a check hole: it is not in the fit, so it cannot be excluded "
+                             "from it."),
+               id.c_str()));
   if (f.choice == BaseChoice::kTwoHole)
-    return MakeError(ErrorCode::kInvalidArgument,
-                     "The two-hole method uses both of its holes; re-measure " + id + " instead.");
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        Format(DRILLCAL_TEXT("The two-hole method uses both of its holes; re-measure %s "
+                             "instead."),
+               id.c_str()));
   int fit_left = 0;
   for (const Hole& h : cfg.datum_holes) {
     if (h.role != HoleRole::kFit || h.id == id || f.result.excluded.count(h.id)) continue;
@@ -324,14 +344,17 @@ Result<BaseRun> SessionRunner::ExcludeHole(int run, const std::string& id, const
   if (fit_left < 3)
     return MakeError(
         ErrorCode::kInvalidArgument,
-        Format("Excluding %s would leave %d fit hole%s; the three-hole methods need at "
-               "least 3. Re-measure %s instead.",
-               id.c_str(), fit_left, fit_left == 1 ? "" : "s", id.c_str()));
+        Format(fit_left == 1
+                   ? DRILLCAL_TEXT("Excluding %s would leave %d fit hole; the three-hole "
+                                   "methods need at least 3. Re-measure %s instead.")
+                   : DRILLCAL_TEXT("Excluding %s would leave %d fit holes; the three-hole "
+                                   "methods need at least 3. Re-measure %s instead."),
+               id.c_str(), fit_left, id.c_str()));
   BaseStepResult r = f.result;
   r.excluded[id] = Trim(why);
-  return StoreDerived(
-      f, std::move(r),
-      Format("%s excluded from the fit by %s: %s", id.c_str(), who_.c_str(), Trim(why).c_str()));
+  return StoreDerived(f, std::move(r),
+                      Format(DRILLCAL_TEXT("%s excluded from the fit by %s: %s"), id.c_str(),
+                             who_.c_str(), Trim(why).c_str()));
 }
 
 Result<BaseRun> SessionRunner::IncludeHole(int run, const std::string& id, const std::string& why) {
@@ -339,13 +362,14 @@ Result<BaseRun> SessionRunner::IncludeHole(int run, const std::string& id, const
   if (!from) return from.error();
   const BaseRun& f = **from;
   if (!f.result.excluded.count(id))
-    return MakeError(ErrorCode::kInvalidArgument,
-                     Format("%s is not excluded from run %d's frames.", id.c_str(), run));
+    return MakeError(
+        ErrorCode::kInvalidArgument,
+        Format(DRILLCAL_TEXT("%s is not excluded from run %d's frames."), id.c_str(), run));
   BaseStepResult r = f.result;
   r.excluded.erase(id);
   return StoreDerived(f, std::move(r),
-                      Format("%s included in the fit again by %s: %s", id.c_str(), who_.c_str(),
-                             Trim(why).c_str()));
+                      Format(DRILLCAL_TEXT("%s included in the fit again by %s: %s"), id.c_str(),
+                             who_.c_str(), Trim(why).c_str()));
 }
 
 Result<ProcedureRun> SessionRunner::RunAll(

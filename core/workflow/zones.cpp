@@ -1,6 +1,7 @@
 #include "core/workflow/zones.h"
 
 #include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/workflow/json_positions.h"
 
 #include <Eigen/Eigenvalues>
@@ -87,10 +88,12 @@ std::vector<CellConfigProblem> CheckZones(const CellConfig& c) {
     const int have = z.method == BaseMethod::kLeastSquares ? fit : known;
     if (have < need) {
       add(at + ".datum_holes",
-          Format("%s has %d %s, the %s method needs at least %d: add datum holes to the zone "
-                 "or choose another method",
+          Format(DRILLCAL_TEXT(
+                     "%s has %d %s, the %s method needs at least %d: add datum holes to the zone "
+                     "or choose another method"),
                  ZoneName(c, i).c_str(), have,
-                 z.method == BaseMethod::kLeastSquares ? "fit holes" : "datum holes",
+                 z.method == BaseMethod::kLeastSquares ? DRILLCAL_TEXT("fit holes")
+                                                       : DRILLCAL_TEXT("datum holes"),
                  BaseMethodName(z.method), need));
     }
     if (!z.datum_hole_ids.empty()) {
@@ -114,15 +117,17 @@ std::vector<CellConfigProblem> CheckZones(const CellConfig& c) {
       const int p = z.program_holes[k];
       const std::string pp = JsonElementPath(at + ".program_holes", k);
       if (p < 0 || p >= n_program) {
-        add(pp, Format("program hole %d does not exist: program_holes has %d entries (0..%d)", p,
-                       n_program, n_program - 1));
+        add(pp, Format(DRILLCAL_TEXT(
+                           "program hole %d does not exist: program_holes has %d entries (0..%d)"),
+                       p, n_program, n_program - 1));
         continue;
       }
       if (auto [it, fresh] = program_zone.emplace(p, i); !fresh)
         add(pp, it->second == i
-                    ? Format("program hole %d is listed twice in this zone", p)
-                    : Format("program hole %d is already in %s: a program hole is drilled in "
-                             "one zone's frame",
+                    ? Format(DRILLCAL_TEXT("program hole %d is listed twice in this zone"), p)
+                    : Format(DRILLCAL_TEXT(
+                                 "program hole %d is already in %s: a program hole is drilled in "
+                                 "one zone's frame"),
                              p, ZoneName(c, it->second).c_str()));
     }
     if (z.nominal_base) {
@@ -141,10 +146,12 @@ std::vector<CellConfigProblem> CheckZones(const CellConfig& c) {
         const double d = (h->p_mm - o).norm();
         if (d > kMaxHoleDistanceFromBaseMm) {
           add(at + ".nominal_base",
-              Format("is %.1f mm from the zone's datum hole '%s', more than %.0f mm: the zone's "
-                     "base lies on the part near its holes; check the units (mm) and that it is "
-                     "in robot base coordinates",
-                     d, h->id.c_str(), kMaxHoleDistanceFromBaseMm));
+              Format(
+                  DRILLCAL_TEXT(
+                      "is %.1f mm from the zone's datum hole '%s', more than %.0f mm: the zone's "
+                      "base lies on the part near its holes; check the units (mm) and that it is "
+                      "in robot base coordinates"),
+                  d, h->id.c_str(), kMaxHoleDistanceFromBaseMm));
           break;
         }
       }
@@ -154,18 +161,20 @@ std::vector<CellConfigProblem> CheckZones(const CellConfig& c) {
     for (int p = 0; p < n_program; ++p)
       if (!program_zone.count(p))
         add(JsonElementPath("program_holes", static_cast<std::size_t>(p)),
-            Format("program hole %d is in no zone: with zones, every program hole is drilled in "
-                   "one zone's frame (add it to a zone's program_holes)",
-                   p));
+            Format(
+                DRILLCAL_TEXT(
+                    "program hole %d is in no zone: with zones, every program hole is drilled in "
+                    "one zone's frame (add it to a zone's program_holes)"),
+                p));
   }
   return out;
 }
 
 Result<CellConfig> ZoneConfig(const CellConfig& c, std::size_t index) {
   if (index >= c.zones.size())
-    return MakeError(
-        ErrorCode::kInvalidArgument,
-        Format("there is no zone %zu: the cell configuration has %zu", index, c.zones.size()));
+    return MakeError(ErrorCode::kInvalidArgument,
+                     Format(DRILLCAL_TEXT("there is no zone %zu: the cell configuration has %zu"),
+                            index, c.zones.size()));
   if (auto problems = CheckZones(c); !problems.empty())
     return MakeError(ErrorCode::kInvalidArgument, "cell configuration: " + problems.front().path +
                                                       ": " + problems.front().message);

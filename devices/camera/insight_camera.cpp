@@ -1,5 +1,6 @@
 #include "devices/camera/insight_camera.h"
 
+#include "core/common/text.h"
 #include "devices/camera/bmp_codec.h"
 #include "devices/camera/insight_codec.h"
 
@@ -8,15 +9,16 @@ namespace {
 
 ChannelOptions InSightChannelOptions(const InSightCameraOptions& o) {
   ChannelOptions c;
-  c.device = "In-Sight camera";
+  c.device = DRILLCAL_TEXT("In-Sight camera");
   c.source = ErrorSource::kCamera;
-  c.check_connection =
+  c.check_connection = DRILLCAL_TEXT(
       "check the network cable, the camera's IP address and that Native Mode (telnet, port 23) is "
-      "enabled";
-  c.check_timeout =
+      "enabled");
+  c.check_timeout = DRILLCAL_TEXT(
       "check that the camera is online, its job is loaded and its trigger is set to Manual or "
-      "Network";
-  c.check_garbage = "check that the address belongs to an In-Sight camera's Native Mode port";
+      "Network");
+  c.check_garbage =
+      DRILLCAL_TEXT("check that the address belongs to an In-Sight camera's Native Mode port");
   c.default_timeout_ms = o.timeout_ms;
   return c;
 }

@@ -1,5 +1,7 @@
 #include "devices/laser/keyence_laser.h"
 
+#include "core/common/text.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -10,18 +12,23 @@ ChannelOptions KeyenceChannelOptions(const std::string& unit, int timeout_ms, bo
   ChannelOptions c;
   c.device = "Keyence " + unit;
   c.source = ErrorSource::kLaser;
-  c.check_connection = serial ? "check the RS-232C cable, the port name, that your user may open "
-                                "it (group dialout) and the "
-                                "baud rate set on the DL-RS1A"
-                              : "check the network cable, the DL-EN1's IP address and port (64000 "
-                                "by default) and that no "
-                                "other program holds its only connection";
+  c.check_connection = serial
+                           ? DRILLCAL_TEXT(
+                                 "check the RS-232C cable, the port name, that your user may open "
+                                 "it (group dialout) and the "
+                                 "baud rate set on the DL-RS1A")
+                           : DRILLCAL_TEXT(
+                                 "check the network cable, the DL-EN1's IP address and port (64000 "
+                                 "by default) and that no "
+                                 "other program holds its only connection");
   c.check_timeout =
-      serial
-          ? "check the cable, the baud rate (9600 8N1 by default) and that the DL-RS1A is powered"
-          : "check that the DL-EN1 is powered and its amplifiers are connected";
-  c.check_garbage = serial ? "check the baud rate and that the port belongs to the DL-RS1A"
-                           : "check that the address belongs to a DL-EN1";
+      serial ? DRILLCAL_TEXT(
+                   "check the cable, the baud rate (9600 8N1 by default) and that the DL-RS1A is "
+                   "powered")
+             : DRILLCAL_TEXT("check that the DL-EN1 is powered and its amplifiers are connected");
+  c.check_garbage =
+      serial ? DRILLCAL_TEXT("check the baud rate and that the port belongs to the DL-RS1A")
+             : DRILLCAL_TEXT("check that the address belongs to a DL-EN1");
   c.default_timeout_ms = timeout_ms;
   return c;
 }

@@ -1,5 +1,8 @@
 #include "devices/laser/laser_sensor.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
+
 namespace drillcal::devices {
 
 const char* LaserStatusName(LaserStatus status) {
@@ -28,8 +31,10 @@ LaserReading LaserReading::OutOfRange(bool above, int sensor_id) {
   r.above_range = above;
   r.sensor_id = sensor_id;
   r.detail =
-      above ? "the surface is beyond the far end of the measuring range; move the sensor closer"
-            : "the surface is nearer than the measuring range; move the sensor away";
+      above ? DRILLCAL_TEXT(
+                  "the surface is beyond the far end of the measuring range; move the "
+                  "sensor closer")
+            : DRILLCAL_TEXT("the surface is nearer than the measuring range; move the sensor away");
   return r;
 }
 
@@ -44,9 +49,13 @@ LaserReading LaserReading::Failure(std::string detail, int sensor_id) {
 Result<double> RequireDistance(const LaserReading& reading, const std::string& label) {
   if (reading.status == LaserStatus::kOk && std::isfinite(reading.distance_mm))
     return reading.distance_mm;
-  return MakeError(ErrorCode::kDevice, label + " (sensor " + std::to_string(reading.sensor_id) +
-                                           "): " + std::string(LaserStatusName(reading.status)) +
-                                           ": " + reading.detail + ".");
+  const std::string status =
+      reading.status == LaserStatus::kOutOfRange
+          ? Format(DRILLCAL_TEXT(" (sensor %d): out of range: "), reading.sensor_id)
+      : reading.status == LaserStatus::kError
+          ? Format(DRILLCAL_TEXT(" (sensor %d): error: "), reading.sensor_id)
+          : Format(" (sensor %d): %s: ", reading.sensor_id, LaserStatusName(reading.status));
+  return MakeError(ErrorCode::kDevice, label + status + reading.detail + ".");
 }
 
 }  // namespace drillcal::devices

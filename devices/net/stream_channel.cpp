@@ -1,5 +1,8 @@
 #include "devices/net/stream_channel.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
+
 #include <QSerialPort>
 #include <QTcpSocket>
 
@@ -32,7 +35,8 @@ StreamChannel::StreamChannel(ChannelEndpoint endpoint, ChannelOptions options, Q
 StreamChannel::~StreamChannel() {
   const Error closed = MakeError(
       ErrorCode::kInternal,
-      label_ + ": the connection was closed by drillcal before the reply arrived; retry the step.");
+      label_ + DRILLCAL_TEXT(": the connection was closed by drillcal before the reply arrived; "
+                             "retry the step."));
   if (in_flight_) {
     in_flight_->fail(closed);
     in_flight_.reset();
@@ -59,7 +63,8 @@ void StreamChannel::Disconnect() {
   DropConnection();
   const Error closed = MakeError(
       ErrorCode::kInternal,
-      label_ + ": the connection was closed by drillcal before the reply arrived; retry the step.");
+      label_ + DRILLCAL_TEXT(": the connection was closed by drillcal before the reply arrived; "
+                             "retry the step."));
   if (in_flight_) {
     Job job = std::move(*in_flight_);
     in_flight_.reset();
@@ -81,10 +86,10 @@ Error StreamChannel::Decorate(const Error& e, const std::string& what) const {
 }
 
 Error StreamChannel::TimeoutError(const Job& job) const {
-  std::string what = buffer_.empty()
-                         ? "no reply within " + std::to_string(job.timeout_ms) + " ms"
-                         : "incomplete reply within " + std::to_string(job.timeout_ms) + " ms (" +
-                               std::to_string(buffer_.size()) + " bytes received)";
+  std::string what =
+      buffer_.empty() ? Format(DRILLCAL_TEXT("no reply within %d ms"), job.timeout_ms)
+                      : Format(DRILLCAL_TEXT("incomplete reply within %d ms (%zu bytes received)"),
+                               job.timeout_ms, buffer_.size());
   return MakeError(ErrorCode::kTimeout,
                    label_ + ", " + job.what + ": " + what + "; " + options_.check_timeout + ".");
 }
@@ -120,10 +125,11 @@ void StreamChannel::Pump() {
       Job job = std::move(queue_.front());
       queue_.pop_front();
       job.fail(MakeError(ErrorCode::kTimeout,
-                         label_ + ", " + job.what + ": not sent because its " +
-                             std::to_string(job.timeout_ms) +
-                             " ms ran out while earlier requests were being answered; " +
-                             options_.check_timeout + "."));
+                         label_ + ", " + job.what + ": " +
+                             Format(DRILLCAL_TEXT("not sent because its %d ms ran out while "
+                                                  "earlier requests were being answered"),
+                                    job.timeout_ms) +
+                             "; " + options_.check_timeout + "."));
     }
     if (queue_.empty()) {
       timer_.stop();
@@ -320,9 +326,10 @@ void StreamChannel::OnTimer() {
   } else if (state_ == State::kConnecting && !queue_.empty()) {
     DropConnection();
     const Job& head = queue_.front();
-    FailHead(MakeError(ErrorCode::kTimeout, label_ + ", " + head.what + ": no connection within " +
-                                                std::to_string(head.timeout_ms) + " ms; " +
-                                                options_.check_connection + "."));
+    FailHead(MakeError(ErrorCode::kTimeout,
+                       label_ + ", " + head.what + ": " +
+                           Format(DRILLCAL_TEXT("no connection within %d ms"), head.timeout_ms) +
+                           "; " + options_.check_connection + "."));
   }
   Pump();
 }

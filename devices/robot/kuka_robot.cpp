@@ -1,5 +1,7 @@
 #include "devices/robot/kuka_robot.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "devices/robot/krl_value.h"
 #include "devices/robot/motion_handshake.h"
 
@@ -188,11 +190,12 @@ Pending<XyzAbc> KukaRobot::ExecuteMotion(const XyzAbc& target, double velocity_m
        ack_ms](const std::array<int, 3>& c) -> Pending<int> {
         if (c[0] != c[1]) {
           return Pending<int>::Ready(MakeError(
-              ErrorCode::kDevice, where + ": the motion helper has not finished request " +
-                                      std::to_string(c[0]) +
-                                      " (DRILLCAL_DONE = " + std::to_string(c[1]) +
-                                      "); check that DRILLCAL_MOVE is running in the robot's "
-                                      "program window and the robot is not stopped."));
+              ErrorCode::kDevice,
+              where + Format(DRILLCAL_TEXT(": the motion helper has not finished request %d "
+                                           "(DRILLCAL_DONE = %d); check that DRILLCAL_MOVE is "
+                                           "running in the robot's program window and the robot "
+                                           "is not stopped."),
+                             c[0], c[1])));
         }
         const int next = NextMoveRequest(c[0]);
         const int valid_until = c[2] + (*ack_ms + 1000) / kMoveBeatPeriodMs;
@@ -245,10 +248,12 @@ void KukaRobot::PollAck(Promise<int> taken, int request, QDeadlineTimer ack_dead
                                  std::max<qint64>(kMinAckReadMs, ack_deadline.remainingTime()));
   const auto not_taken = [this, request, ack_ms] {
     return MakeError(ErrorCode::kTimeout,
-                     label() + ": the helper program DRILLCAL_MOVE did not take motion request " +
-                         std::to_string(request) + " within " + std::to_string(ack_ms / 1000) +
-                         " s: it is not running or it is stopped (T1: hold the enabling switch "
-                         "and press Start; look at the program window and $PRO_STATE1)");
+                     label() + Format(DRILLCAL_TEXT(": the helper program DRILLCAL_MOVE did not "
+                                                    "take motion request %d within %d s: it is "
+                                                    "not running or it is stopped (T1: hold the "
+                                                    "enabling switch and press Start; look at the "
+                                                    "program window and $PRO_STATE1)"),
+                                      request, ack_ms / 1000));
   };
   ReadInt(kMoveAckVar, client_.Deadline(std::max(1, read_ms)))
       .Then(this, [=, this](const Result<int>& ack) {
@@ -257,8 +262,8 @@ void KukaRobot::PollAck(Promise<int> taken, int request, QDeadlineTimer ack_dead
           // taken in time (said first), and why the last look could not tell.
           if (ack.error().code == ErrorCode::kTimeout && ack_deadline.hasExpired()) {
             Error e = not_taken();
-            e.message +=
-                " (the last read of DRILLCAL_ACK got no reply either: " + ack.error().message + ")";
+            e.message += DRILLCAL_TEXT(" (the last read of DRILLCAL_ACK got no reply either: ") +
+                         ack.error().message + ")";
             taken.Resolve(e);
           } else {
             taken.Resolve(ack.error());
@@ -302,12 +307,12 @@ void KukaRobot::PollDone(Promise<XyzAbc> done, MotionWatch w) {
     return Withdraw(
         done, w.request,
         MakeError(ErrorCode::kTimeout,
-                  label() + ": the robot did not report the end of motion request " +
-                      std::to_string(w.request) + " within " +
-                      std::to_string(options_.motion_timeout_ms / 1000) +
-                      " s; look at the controller's message window (error stop, software "
-                      "limit switch, unreachable target) and check that DRILLCAL_MOVE is "
-                      "running"));
+                  label() + Format(DRILLCAL_TEXT(": the robot did not report the end of motion "
+                                                 "request %d within %d s; look at the "
+                                                 "controller's message window (error stop, "
+                                                 "software limit switch, unreachable target) and "
+                                                 "check that DRILLCAL_MOVE is running"),
+                                   w.request, options_.motion_timeout_ms / 1000)));
   }
   const int read_ms = MinTimeout(w.timeout_ms < 0 ? options_.timeout_ms : w.timeout_ms,
                                  w.motion_deadline.remainingTime());
@@ -329,29 +334,32 @@ void KukaRobot::PollDone(Promise<XyzAbc> done, MotionWatch w) {
         if (++w.polls % std::max(1, options_.state_poll_every) != 0) return again();
         // A stopped program, another operating mode or override 0 during the motion ends the
         // step: the request is withdrawn so it cannot continue when Start is pressed again.
-        ReadControllerState(read_ms).Then(
-            this, [=, this](const Result<ControllerState>& s) mutable {
-              if (!s.ok()) {
-                done.Resolve(s.error());
-                return;
-              }
-              std::string why;
-              if (s->program_state != "#P_ACTIVE")
-                why = "the robot program stopped during the motion ($PRO_STATE1 " +
-                      s->program_state + ")";
-              else if (s->mode != w.mode)
-                why = "the operating mode changed from " + w.mode + " to " + s->mode +
-                      " during the motion";
-              else if (s->override_pct <= 0)
-                why = "the program override was set to 0 % during the motion";
-              else if (s->stop_message)
-                why = "a stop message became active during the motion ($STOPMESS)";
-              if (why.empty()) return again();
-              Withdraw(done, w.request,
-                       MakeError(ErrorCode::kRefused,
-                                 label() + ", motion request " + std::to_string(w.request) + ": " +
-                                     why + "; the step stops here, check where the robot is"));
-            });
+        ReadControllerState(read_ms).Then(this, [=,
+                                                 this](const Result<ControllerState>& s) mutable {
+          if (!s.ok()) {
+            done.Resolve(s.error());
+            return;
+          }
+          std::string why;
+          if (s->program_state != "#P_ACTIVE")
+            why = Format(DRILLCAL_TEXT("the robot program stopped during the motion "
+                                       "($PRO_STATE1 %s)"),
+                         s->program_state.c_str());
+          else if (s->mode != w.mode)
+            why = Format(DRILLCAL_TEXT("the operating mode changed from %s to %s during the "
+                                       "motion"),
+                         w.mode.c_str(), s->mode.c_str());
+          else if (s->override_pct <= 0)
+            why = "the program override was set to 0 % during the motion";
+          else if (s->stop_message)
+            why = DRILLCAL_TEXT("a stop message became active during the motion ($STOPMESS)");
+          if (why.empty()) return again();
+          Withdraw(
+              done, w.request,
+              MakeError(ErrorCode::kRefused,
+                        label() + Format(DRILLCAL_TEXT(", motion request %d: "), w.request) + why +
+                            "; " + DRILLCAL_TEXT("the step stops here, check where the robot is")));
+        });
       });
 }
 
@@ -363,21 +371,22 @@ Pending<XyzAbc> KukaRobot::FinishMotion(int request, XyzAbc target, int timeout_
       .AndThen(this,
                [this, deadline, where, request](const int& err) -> Pending<XyzAbc> {
                  if (err != 0) {
-                   return Pending<XyzAbc>::Ready(MakeError(
-                       ErrorCode::kDevice, where + ", motion request " + std::to_string(request) +
-                                               ": " + MoveErrorMeaning(err) + "."));
+                   return Pending<XyzAbc>::Ready(
+                       MakeError(ErrorCode::kDevice,
+                                 where + Format(DRILLCAL_TEXT(", motion request %d: "), request) +
+                                     MoveErrorMeaning(err) + "."));
                  }
                  return ReadPose(static_cast<int>(std::max<qint64>(1, deadline.remainingTime())));
                })
       .Map(this, [where, target, tolerance](const XyzAbc& reached) -> Result<XyzAbc> {
         const double off = Distance(reached, target);
         if (off > tolerance) {
-          char buf[64];
-          std::snprintf(buf, sizeof(buf), "%.2f mm", off);
           return MakeError(
               ErrorCode::kDevice,
-              where + ": the robot reported the motion as finished but stands " + std::string(buf) +
-                  " from the target; check the tool and base selected in DRILLCAL_MOVE.");
+              where + Format(DRILLCAL_TEXT(": the robot reported the motion as finished but stands "
+                                           "%.2f mm from the target; check the tool and base "
+                                           "selected in DRILLCAL_MOVE."),
+                             off));
         }
         return reached;
       });

@@ -1,5 +1,7 @@
 #include "devices/robot/kvp_client.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "devices/robot/krl_value.h"
 
 namespace drillcal::devices {
@@ -7,17 +9,17 @@ namespace {
 
 ChannelOptions KvpChannelOptions(const KvpClientOptions& o) {
   ChannelOptions c;
-  c.device = "KUKA controller";
+  c.device = DRILLCAL_TEXT("KUKA controller");
   c.source = ErrorSource::kRobot;
-  c.check_connection =
+  c.check_connection = DRILLCAL_TEXT(
       "check the network cable and the controller's IP address, that KUKAVARPROXY runs on the "
       "controller and that "
-      "its port (7000) is open in the controller's NAT settings";
-  c.check_timeout =
+      "its port (7000) is open in the controller's NAT settings");
+  c.check_timeout = DRILLCAL_TEXT(
       "check that the address and port are the controller's (another device may listen there "
       "without answering KUKAVARPROXY requests), that KUKAVARPROXY is still running on the "
-      "controller and the network is not overloaded";
-  c.check_garbage = "check that the address and port belong to KUKAVARPROXY";
+      "controller and the network is not overloaded");
+  c.check_garbage = DRILLCAL_TEXT("check that the address and port belong to KUKAVARPROXY");
   c.default_timeout_ms = o.timeout_ms;
   return c;
 }
@@ -55,11 +57,13 @@ Pending<std::string> KukaVarProxyClient::Exchange(KvpRequest request, QDeadlineT
   if (!IsValidKrlVariableName(request.name)) {
     return Pending<std::string>::Ready(MakeError(
         ErrorCode::kInvalidArgument,
-        "'" + request.name + "' is not a KRL variable name (e.g. $POS_ACT, BASE_DATA[3])"));
+        Format(DRILLCAL_TEXT("'%s' is not a KRL variable name (e.g. $POS_ACT, BASE_DATA[3])"),
+               request.name.c_str())));
   }
   if (is_write && request.value.empty()) {
     return Pending<std::string>::Ready(MakeError(
-        ErrorCode::kInvalidArgument, "an empty value cannot be written to " + request.name));
+        ErrorCode::kInvalidArgument,
+        Format(DRILLCAL_TEXT("an empty value cannot be written to %s"), request.name.c_str())));
   }
   request.id = next_id_++;
   if (options_.keepalive_ms > 0) keepalive_.start(options_.keepalive_ms);
@@ -78,19 +82,20 @@ Pending<std::string> KukaVarProxyClient::Exchange(KvpRequest request, QDeadlineT
           MakeError(
               ErrorCode::kDevice,
               is_write
-                  ? "the controller refused the write (status 0): the variable does not exist, is "
-                    "write-protected (e.g. $POS_ACT, $MODE_OP, $BASE outside a program) or the "
-                    "value does not fit its type or range (e.g. $OV_PRO 0..100); check the name "
-                    "and the value"
-                  : "the controller reported a failed read (status 0); check the variable name"),
+                  ? DRILLCAL_TEXT("the controller refused the write (status 0): the variable does "
+                                  "not exist, is write-protected (e.g. $POS_ACT, $MODE_OP, $BASE "
+                                  "outside a program) or the value does not fit its type or range "
+                                  "(e.g. $OV_PRO 0..100); check the name and the value")
+                  : DRILLCAL_TEXT("the controller reported a failed read (status 0); check the "
+                                  "variable name")),
           d.consumed);
     }
     if (!is_write && r.value.empty()) {
       return Decoded<std::string>::Done(
           MakeError(ErrorCode::kNotFound,
-                    "the controller returned an empty value: the variable does not exist, is not "
-                    "declared GLOBAL or its "
-                    "name is misspelt; check the name in the robot program's .dat file"),
+                    DRILLCAL_TEXT("the controller returned an empty value: the variable does not "
+                                  "exist, is not declared GLOBAL or its name is misspelt; check "
+                                  "the name in the robot program's .dat file")),
           d.consumed);
     }
     return Decoded<std::string>::Done(r.value, d.consumed);

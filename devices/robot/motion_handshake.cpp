@@ -1,5 +1,8 @@
 #include "devices/robot/motion_handshake.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -10,31 +13,38 @@ namespace drillcal::devices {
 std::string MoveErrorMeaning(int code) {
   switch (static_cast<MoveErrorCode>(code)) {
     case MoveErrorCode::kNone:
-      return "the robot arrived at the target";
+      return DRILLCAL_TEXT("the robot arrived at the target");
     case MoveErrorCode::kTooFar:
-      return "the robot program refused the target because it is farther from the current position "
-             "than its step limit "
-             "(error 1); move the robot closer by hand or check the target";
+      return DRILLCAL_TEXT(
+          "the robot program refused the target because it is farther from the current position "
+          "than its step limit "
+          "(error 1); move the robot closer by hand or check the target");
     case MoveErrorCode::kBadVelocity:
-      return "the robot program refused the velocity (error 2); choose a velocity within the limit "
-             "set in drillcal_move.src";
+      return DRILLCAL_TEXT(
+          "the robot program refused the velocity (error 2); choose a velocity within the limit "
+          "set in drillcal_move.src");
     case MoveErrorCode::kOutsideLimits:
-      return "the robot program refused the target because it is outside its workspace limits "
-             "(error 3); check the target";
+      return DRILLCAL_TEXT(
+          "the robot program refused the target because it is outside its workspace limits "
+          "(error 3); check the target");
     case MoveErrorCode::kExpired:
-      return "the robot program dropped the request because its deadline had passed (error 4): "
-             "it was given up on by drillcal and is never run; repeat the step";
+      return DRILLCAL_TEXT(
+          "the robot program dropped the request because its deadline had passed (error 4): "
+          "it was given up on by drillcal and is never run; repeat the step");
     case MoveErrorCode::kOrientation:
-      return "the robot program refused the target because its orientation change is larger than "
-             "the program's limit ORI_MAX (error 5); check the target";
+      return DRILLCAL_TEXT(
+          "the robot program refused the target because its orientation change is larger than "
+          "the program's limit ORI_MAX (error 5); check the target");
     case MoveErrorCode::kBoxNotSet:
-      return "the robot program refuses every motion until the workspace box X_MIN..Z_MAX is set "
-             "in drillcal_move.src (error 6); see docs/COMMISSIONING.md";
+      return DRILLCAL_TEXT(
+          "the robot program refuses every motion until the workspace box X_MIN..Z_MAX is set "
+          "in drillcal_move.src (error 6); see docs/COMMISSIONING.md");
     case MoveErrorCode::kCancelled:
-      return "the motion was aborted because drillcal withdrew the request (error 7); the robot "
-             "stopped on its way, check where it is";
+      return DRILLCAL_TEXT(
+          "the motion was aborted because drillcal withdrew the request (error 7); the robot "
+          "stopped on its way, check where it is");
   }
-  return "the robot program reported error " + std::to_string(code) + " (see drillcal_move.src)";
+  return Format(DRILLCAL_TEXT("the robot program reported error %d (see drillcal_move.src)"), code);
 }
 
 bool IsHandshakeVariable(const std::string& name) {
@@ -85,57 +95,68 @@ std::string ModeName(const std::string& mode) {
 
 std::string DescribeOperatingMode(const std::string& mode) {
   if (mode == "#T1")
-    return "T1: manual reduced speed (at most 250 mm/s): hold the enabling switch and press Start "
-           "on the pendant for every motion";
+    return DRILLCAL_TEXT(
+        "T1: manual reduced speed (at most 250 mm/s): hold the enabling switch and press Start "
+        "on the pendant for every motion");
   if (mode == "#T2")
-    return "T2: manual at programmed speed: hold the enabling switch and press Start; only for "
-           "trained staff, keep clear";
+    return DRILLCAL_TEXT(
+        "T2: manual at programmed speed: hold the enabling switch and press Start; only for "
+        "trained staff, keep clear");
   if (mode == "#AUT")
-    return "AUT: automatic from the pendant: the robot moves without the enabling switch; the "
-           "cell must be closed";
+    return DRILLCAL_TEXT(
+        "AUT: automatic from the pendant: the robot moves without the enabling switch; the "
+        "cell must be closed");
   if (mode == "#EX")
-    return "EXT: automatic from the cell PLC (CELL.SRC): the robot moves without the enabling "
-           "switch; the cell must be closed";
-  return "unknown operating mode '" + mode + "'";
+    return DRILLCAL_TEXT(
+        "EXT: automatic from the cell PLC (CELL.SRC): the robot moves without the enabling "
+        "switch; the cell must be closed");
+  return Format(DRILLCAL_TEXT("unknown operating mode '%s'"), mode.c_str());
 }
 
 std::string DescribeControllerState(const ControllerState& s) {
   std::string out = ModeName(s.mode);
-  if (s.mode == "#T1" || s.mode == "#T2") out += " (hold enabling switch)";
-  out += " - override " + (s.override_pct >= 0 ? std::to_string(s.override_pct) + " %" : "?");
-  out += s.drives_ready ? " - drives ready" : " - drives OFF";
-  out += s.program_state == "#P_ACTIVE" ? " - program running" : " - program not running";
-  if (s.stop_message) out += " - STOP message";
+  if (s.mode == "#T1" || s.mode == "#T2") out += DRILLCAL_TEXT(" (hold enabling switch)");
+  out += s.override_pct >= 0 ? Format(DRILLCAL_TEXT(" - override %d %%"), s.override_pct)
+                             : std::string(DRILLCAL_TEXT(" - override ?"));
+  out += s.drives_ready ? DRILLCAL_TEXT(" - drives ready") : DRILLCAL_TEXT(" - drives OFF");
+  out += s.program_state == "#P_ACTIVE" ? DRILLCAL_TEXT(" - program running")
+                                        : DRILLCAL_TEXT(" - program not running");
+  if (s.stop_message) out += DRILLCAL_TEXT(" - STOP message");
   return out;
 }
 
 Status CheckMotionPreconditions(const ControllerState& s, const std::string& where) {
   auto no = [&](const std::string& why) {
-    return Status(MakeError(ErrorCode::kRefused, where + ": the robot cannot move: " + why));
+    return Status(
+        MakeError(ErrorCode::kRefused, where + DRILLCAL_TEXT(": the robot cannot move: ") + why));
   };
   if (s.mode != "#T1" && s.mode != "#T2" && s.mode != "#AUT" && s.mode != "#EX")
-    return no("its operating mode $MODE_OP reads '" + s.mode +
-              "'; select T1 on the pendant's mode selector");
+    return no(Format(DRILLCAL_TEXT("its operating mode $MODE_OP reads '%s'; select T1 on the "
+                                   "pendant's mode selector"),
+                     s.mode.c_str()));
   if (!s.drives_ready)
     return no(
-        "the drives are off ($PERI_RDY FALSE): close the safety circuit, acknowledge the "
-        "messages and switch the drives on");
+        DRILLCAL_TEXT("the drives are off ($PERI_RDY FALSE): close the safety circuit, "
+                      "acknowledge the messages and switch the drives on"));
   if (s.stop_message)
     return no(
-        "a stop message is active ($STOPMESS): read the controller's message window, remove "
-        "the cause and acknowledge it");
+        DRILLCAL_TEXT("a stop message is active ($STOPMESS): read the controller's message "
+                      "window, remove the cause and acknowledge it"));
   if (s.override_pct <= 0)
-    return no("the program override $OV_PRO is " + std::to_string(s.override_pct) +
-              " %: raise it on the pendant (T1: 10 to 100 %)");
+    return no(Format(DRILLCAL_TEXT("the program override $OV_PRO is %d %%: raise it on the "
+                                   "pendant (T1: 10 to 100 %%)"),
+                     s.override_pct));
   // In T1/T2 the selected program runs only while Start is held: stopped (#P_STOP) is its state
   // until the operator presses Start for the motion. In AUT/EXT it must be running.
   const bool manual = s.mode == "#T1" || s.mode == "#T2";
   const bool selected = s.program_state == "#P_ACTIVE" || s.program_state == "#P_STOP";
   if (!(manual ? selected : s.program_state == "#P_ACTIVE"))
-    return no("the helper program DRILLCAL_MOVE is not " +
-              std::string(manual ? "selected" : "running") + " ($PRO_STATE1 " +
-              (s.program_state.empty() ? std::string("unknown") : s.program_state) +
-              "): select it and start it (" + DescribeOperatingMode(s.mode) + ")");
+    return no(Format(manual ? DRILLCAL_TEXT("the helper program DRILLCAL_MOVE is not selected "
+                                            "($PRO_STATE1 %s): select it and start it (")
+                            : DRILLCAL_TEXT("the helper program DRILLCAL_MOVE is not running "
+                                            "($PRO_STATE1 %s): select it and start it ("),
+                     s.program_state.empty() ? "unknown" : s.program_state.c_str()) +
+              DescribeOperatingMode(s.mode) + ")");
   return Ok{};
 }
 
@@ -143,12 +164,15 @@ Status CheckWritePreconditions(const ControllerState& s, const PreconditionOptio
                                const std::string& where) {
   if ((s.mode == "#AUT" || s.mode == "#EX") && !o.allow_write_in_automatic)
     return MakeError(ErrorCode::kRefused,
-                     where + ": not written: the controller is in " + ModeName(s.mode) +
-                         " (automatic); a base is only written in T1 or T2, with the program "
-                         "stopped (or allow it in the cell configuration)");
+                     where + Format(DRILLCAL_TEXT(": not written: the controller is in %s "
+                                                  "(automatic); a base is only written in T1 or "
+                                                  "T2, with the program stopped (or allow it in "
+                                                  "the cell configuration)"),
+                                    ModeName(s.mode).c_str()));
   if (s.mode.empty())
     return MakeError(ErrorCode::kRefused,
-                     where + ": not written: the controller's operating mode could not be read");
+                     where + DRILLCAL_TEXT(": not written: the controller's operating mode could "
+                                           "not be read"));
   return Ok{};
 }
 

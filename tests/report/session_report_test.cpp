@@ -311,6 +311,43 @@ TEST_CASE("drillcal-cli report writes the PDF and reads the session only") {
   CHECK(Has(PdfText(pdf), kOperator));
 }
 
+TEST_CASE("drillcal-cli report --language de writes the same numbers in German") {
+  const std::string en = TempPath("en.pdf"), de = TempPath("de.pdf");
+  auto r = RunProgram("drillcal-cli", {"report", SessionFile(), "--out", en});
+  REQUIRE(r.exit_code == 0);
+  auto g = RunProgram("drillcal-cli", {"report", SessionFile(), "--out", de, "--language", "de"});
+  INFO(g.err);
+  REQUIRE(g.exit_code == 0);
+  const std::string en_text = PdfText(en), de_text = PdfText(de);
+  // The report's own words in German (docs/TRANSLATION.md) ...
+  for (const char* word : {"drillcal-Sitzungsbericht", "Verwendete Kalibrierung", "Schritte",
+                           "Prüfprotokoll", "Seite 1 von", "Bezugsbohrungen", "Werkstück"}) {
+    INFO(word);
+    CHECK(Has(de_text, word));
+  }
+  for (const char* word : {"Calibration in use", "Audit log", "Page 1 of"}) {
+    INFO(word);
+    CHECK_FALSE(Has(de_text, word));
+  }
+  // ... and the same session: the SHA-256, the names and the frame's numbers as in English.
+  auto contents = session::SessionReader::ReadAll(SessionFile());
+  REQUIRE(contents.ok());
+  CHECK(Has(de_text, contents->session.uuid));
+  CHECK(Has(de_text, kOperator));
+  CHECK(Has(de_text, g.out.substr(g.out.find("SHA-256 ") + 8, 64)));
+  const std::string en_frame = OneSpace(LineStarting(en_text, "value"));
+  const std::string de_frame = OneSpace(LineStarting(de_text, "Wert"));
+  REQUIRE_FALSE(en_frame.empty());
+  CHECK(en_frame.substr(en_frame.find("value") + 5) == de_frame.substr(de_frame.find("Wert") + 4));
+  CHECK(PdfPages(de) == PdfPages(en));
+
+  auto bad = RunProgram("drillcal-cli",
+                        {"report", SessionFile(), "--out", TempPath("xx.pdf"), "--language", "xx"});
+  CHECK(bad.exit_code == 2);
+  CHECK(Has(bad.err, "unknown language \"xx\""));
+  CHECK_FALSE(std::filesystem::exists(TempPath("xx.pdf")));
+}
+
 TEST_CASE("a damaged, foreign or missing session gives a clear error and no file") {
   App();
   const std::string good = ReadAll(SessionFile());

@@ -23,6 +23,8 @@ drillcal_add_test(NAME ui/camera SOURCES camera_view_test.cpp LINK drillcal_ui_t
 drillcal_add_test(NAME ui/plots SOURCES plot_widgets_test.cpp LINK drillcal_ui_test_app)
 drillcal_add_test(NAME ui/shell SOURCES main_window_test.cpp LINK drillcal_ui_test_app)
 drillcal_add_test(NAME ui/review SOURCES review_test.cpp review_fixture.cpp review_cycle_time_test.cpp LINK drillcal_ui_test_app)
+# The review and the settings in German (translations/ui_review_de.ts, ui_main_de.ts).
+drillcal_add_test(NAME ui/review_german SOURCES review_german_test.cpp LINK drillcal_ui_test_app)
 # The review reading the plant library and the background publisher, on a real PostgreSQL server.
 drillcal_add_test(NAME ui/review_plant SOURCES review_plant_test.cpp
   LINK drillcal_ui_test_app drillcal_plant_testserver drillcal_session_testdata TIMEOUT 300)
@@ -30,6 +32,9 @@ drillcal_add_test(NAME ui/head_check_view SOURCES head_check_view_test.cpp LINK 
 if(TARGET drillcal)
   drillcal_add_test(NAME ui/app SOURCES app_gui_test.cpp LINK drillcal_ui_test_app)
   add_dependencies(test_ui_app drillcal)
+  # The whole sample session in the pseudo language and in German (docs/TRANSLATION.md).
+  drillcal_add_test(NAME ui/translation SOURCES translation_test.cpp LINK Qt6::Core TIMEOUT 600)
+  add_dependencies(test_ui_translation drillcal)
 endif()
 # The operator wizard on the virtual cell (end to end, failure paths, kill and resume).
 add_library(drillcal_wizard_test_util STATIC wizard_test_util.cpp layout_check.cpp)
@@ -43,6 +48,11 @@ target_compile_definitions(test_ui_wizard_resume PRIVATE WIZARD_HELPER="$<TARGET
 add_dependencies(test_ui_wizard_resume wizard_session_helper)
 # Step 4 recovery: re-measure one datum hole, exclude and include another (base page buttons).
 drillcal_add_test(NAME ui/wizard_hole_edit SOURCES wizard_hole_edit_test.cpp LINK drillcal_wizard_test_util)
+# The wizard's own messages in German (ui/wizard/worker_text.h).
+drillcal_add_test(NAME ui/wizard_text SOURCES wizard_text_test.cpp LINK drillcal_wizard_test_util)
+# Compensation zones (issue 15 item 6): step 4 zone by zone on the long part, the zone overview,
+# "Write every zone" read back from the virtual robot, the zones setting.
+drillcal_add_test(NAME ui/wizard_zones SOURCES wizard_zones_test.cpp LINK drillcal_wizard_test_util)
 # Step 4's plan panel: the predicted error of the measurement plan before measuring.
 drillcal_add_test(NAME ui/base_plan SOURCES base_plan_panel_test.cpp LINK drillcal_wizard_test_util)
 # The live view: the camera streams between steps, the live hole detector, the stream stops for a step.

@@ -271,7 +271,7 @@ TEST_CASE_METHOD(
   // Housekeeping: Copy says what it copied; a save replaces an earlier error on the page and is
   // recorded with the session's operator.
   QTest::mouseClick(ex->copyButton(), Qt::LeftButton);
-  CHECK(ex->message().contains("Copied the kuka text"));
+  CHECK(ex->message().contains("Copied the KUKA (KRL) text"));
   CHECK(QApplication::clipboard()->text() == ex->exportText());
   ex->showError(QStringLiteral("Could not write /nonexistent/x.krl: No such directory"));
   ex->showSaved(QStringLiteral("/tmp/drillcal_base.kuka"));

@@ -3,6 +3,8 @@
 #include "core/auth/user_store.h"
 #include "ui/auth/login_dialog.h"
 
+#include "i18n/language.h"
+
 #include <mutex>
 
 namespace drillcal::ui {
@@ -48,7 +50,7 @@ std::optional<SignedIn> AskSignIn(QWidget* parent, SignInRequest request,
     const auth::SignInResult r =
         store.SignIn(name.toStdString(), a->password.toStdString(), request.action);
     if (r.ok()) return SignedIn{*r.user, a->reason.trimmed()};
-    request.refusal = QString::fromStdString(r.message);
+    request.refusal = i18n::CoreText(r.message);
   }
   if (last_refusal) *last_refusal = request.refusal;
   return std::nullopt;

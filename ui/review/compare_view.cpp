@@ -3,6 +3,7 @@
 #include "core/geometry/pose.h"
 #include "ui/number_text.h"
 
+#include "i18n/language.h"
 #include <QComboBox>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -174,7 +175,7 @@ void CompareView::recompare() {
   auto fb = LoadStoredFrame(pb.toStdString(), method);
   if (!fa || !fb) {
     clearTables(tr("Cannot compare: %1")
-                    .arg(QString::fromStdString(!fa ? fa.error().message : fb.error().message)));
+                    .arg(i18n::CoreText(!fa ? fa.error().message : fb.error().message)));
     return;
   }
   a_ = *fa;
@@ -184,9 +185,8 @@ void CompareView::recompare() {
   const XyzAbc xa = XyzAbcFromRigid(a_->summary.actual_from_nominal);
   const XyzAbc xb = XyzAbcFromRigid(b_->summary.actual_from_nominal);
   const auto va = xa.ToArray(), vb = xb.ToArray();
-  const QStringList names = {QStringLiteral("X (mm)"),  QStringLiteral("Y (mm)"),
-                             QStringLiteral("Z (mm)"),  QStringLiteral("A (deg)"),
-                             QStringLiteral("B (deg)"), QStringLiteral("C (deg)")};
+  const QStringList names = {tr("X (mm)"),  tr("Y (mm)"),  tr("Z (mm)"),
+                             tr("A (deg)"), tr("B (deg)"), tr("C (deg)")};
   frames_->setRowCount(6);
   frames_->setVerticalHeaderLabels(names);
   for (int i = 0; i < 6; ++i) {

@@ -2,9 +2,11 @@
 
 #include "ui/chart_style.h"
 
+#include "i18n/language.h"
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QFormLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -24,14 +26,28 @@ namespace drillcal::ui {
 namespace {
 
 QString Q(const std::string& s) { return QString::fromStdString(s); }
+// A message or title the core formats in English, in the interface language.
+QString C(const std::string& s) { return i18n::CoreText(s); }
+
+QString DriftText(workflow::DriftVerdict v) {
+  switch (v) {
+    case workflow::DriftVerdict::kWithin:
+      return QCoreApplication::translate("HeadCheckView", "within");
+    case workflow::DriftVerdict::kDrift:
+      return QCoreApplication::translate("HeadCheckView", "drift");
+    case workflow::DriftVerdict::kNotJudged:
+      break;
+  }
+  return QCoreApplication::translate("HeadCheckView", "not judged");
+}
 
 // "drift +0.0540 / 0.0085" of one quantity of a check.
 QString QuantityCell(const workflow::HeadCheckResult& r, const char* quantity) {
   const workflow::QuantityDrift* q = r.Find(quantity);
   if (q == nullptr) return QStringLiteral("-");
-  if (q->verdict == workflow::DriftVerdict::kNotJudged) return QObject::tr("not judged");
+  if (q->verdict == workflow::DriftVerdict::kNotJudged) return DriftText(q->verdict);
   return QStringLiteral("%1 %2 / %3")
-      .arg(Q(workflow::DriftVerdictName(q->verdict)))
+      .arg(DriftText(q->verdict))
       .arg(q->drift, 0, 'g', 4)
       .arg(q->limit, 0, 'g', 3);
 }
@@ -122,7 +138,7 @@ void HeadCheckView::setDirectory(const QString& dir) {
     if (checks)
       l.checks = std::move(*checks);
     else
-      l.error = Q(checks.error().message);
+      l.error = C(checks.error().message);
     return l;
   }));
 }
@@ -160,7 +176,7 @@ bool HeadCheckView::showCell(const QString& cell) {
   auto t = workflow::TrendOfHeadChecks(mine);
   if (!t) {
     trend_ = {};
-    status_->setText(Q(t.error().message));
+    status_->setText(C(t.error().message));
     redraw();
     return false;
   }
@@ -169,7 +185,7 @@ bool HeadCheckView::showCell(const QString& cell) {
   if (cell_->currentText() != cell) cell_->setCurrentIndex(cell_->findText(cell));
   const int series = std::max(0, series_->currentIndex());
   series_->clear();
-  for (const auto& s : trend_.series) series_->addItem(Q(s.title), Q(s.key));
+  for (const auto& s : trend_.series) series_->addItem(C(s.title), Q(s.key));
   series_->setCurrentIndex(std::min(series, series_->count() - 1));
   filling_ = false;
   redraw();
@@ -205,7 +221,7 @@ void HeadCheckView::redraw() {
     status_->setText(tr("%1 checks of cell %2; %3: centre %4, limits %5 .. %6 (mean +/- 3 sigma "
                         "of the first %7); %8 point(s) break a Western Electric rule.")
                          .arg(trend_.checks.size())
-                         .arg(cell_->currentText(), Q(s.title))
+                         .arg(cell_->currentText(), C(s.title))
                          .arg(l.centre, 0, 'g', 8)
                          .arg(l.lower, 0, 'g', 8)
                          .arg(l.upper, 0, 'g', 8)
@@ -214,7 +230,7 @@ void HeadCheckView::redraw() {
   } else {
     status_->setText(tr("%1 checks of cell %2; %3: %4.")
                          .arg(trend_.checks.size())
-                         .arg(cell_->currentText(), Q(s.title), Q(s.chart.note)));
+                         .arg(cell_->currentText(), C(s.title), C(s.chart.note)));
   }
   PadRange(lo, hi, 0.1, 1e-6);
   auto axes = chart_->axes();
@@ -226,7 +242,7 @@ void HeadCheckView::redraw() {
     else
       v->setRange(lo, hi);
   }
-  chart_->setTitle(Q(s.title));
+  chart_->setTitle(C(s.title));
   table_->setRowCount(static_cast<int>(trend_.checks.size() + trend_.incomplete.size()));
   int row = 0;
   for (std::size_t i = 0; i < trend_.checks.size(); ++i, ++row) {
@@ -235,11 +251,11 @@ void HeadCheckView::redraw() {
     if (i < pts.size()) {
       for (const RuleFlag& f : pts[i].flags)
         rules += (rules.isEmpty() ? QString() : QStringLiteral("; ")) +
-                 tr("rule %1: %2").arg(f.rule).arg(Q(f.reason));
+                 tr("rule %1: %2").arg(f.rule).arg(C(f.reason));
     }
     const QStringList cells = {Q(c.checked_utc),
                                Q(c.operator_name),
-                               Q(workflow::DriftVerdictName(c.result.verdict)),
+                               DriftText(c.result.verdict),
                                QuantityCell(c.result, workflow::kQuantityPixelScale),
                                QuantityCell(c.result, workflow::kQuantitySpindle),
                                QuantityCell(c.result, workflow::kQuantityCameraRotation),
@@ -248,7 +264,7 @@ void HeadCheckView::redraw() {
                                Q(c.path)};
     for (int col = 0; col < cells.size(); ++col) {
       auto* item = new QTableWidgetItem(cells[col]);
-      if (col == 2) item->setToolTip(Q(c.result.summary));
+      if (col == 2) item->setToolTip(C(c.result.summary));
       table_->setItem(row, col, item);
     }
   }
@@ -256,7 +272,7 @@ void HeadCheckView::redraw() {
     table_->setItem(row, 0, new QTableWidgetItem(Q(c.checked_utc)));
     table_->setItem(row, 1, new QTableWidgetItem(Q(c.operator_name)));
     table_->setItem(row, 2, new QTableWidgetItem(tr("did not finish")));
-    table_->setItem(row, 7, new QTableWidgetItem(Q(c.error)));
+    table_->setItem(row, 7, new QTableWidgetItem(C(c.error)));
     table_->setItem(row, 8, new QTableWidgetItem(Q(c.path)));
     ++row;
   }

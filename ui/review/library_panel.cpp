@@ -7,6 +7,7 @@
 #include "core/workflow/head_check.h"
 #include "ui/review/session_table_model.h"
 
+#include "i18n/language.h"
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateEdit>
@@ -57,14 +58,13 @@ LibraryListing ListPlantDatabase(const QString& key, const std::string& uri,
   out.with_all = with_all;
   auto folder = plant::LibraryCacheFolder(cache_root, uri);
   if (!folder) {
-    out.error =
-        QObject::tr("plant database: %1").arg(QString::fromStdString(folder.error().message));
+    out.error = QObject::tr("plant database: %1").arg(i18n::CoreText(folder.error().message));
     return out;
   }
   out.folder = QString::fromStdString(*folder);
   auto db = plant::ConnectReadOnly(uri);
   if (!db) {
-    const QString why = QString::fromStdString(db.error().message);
+    const QString why = i18n::CoreText(db.error().message);
     out.error = plant::IsUnreachable(db.error())
                     ? QObject::tr("plant database unreachable: %1").arg(why)
                     : QObject::tr("plant database: %1").arg(why);
@@ -114,10 +114,9 @@ LibraryListing ListPlantDatabase(const QString& key, const std::string& uri,
     return rows;
   };
   auto fail = [&](const Error& e) {
-    out.error =
-        plant::IsUnreachable(e)
-            ? QObject::tr("plant database unreachable: %1").arg(QString::fromStdString(e.message))
-            : QObject::tr("plant database: %1").arg(QString::fromStdString(e.message));
+    out.error = plant::IsUnreachable(e)
+                    ? QObject::tr("plant database unreachable: %1").arg(i18n::CoreText(e.message))
+                    : QObject::tr("plant database: %1").arg(i18n::CoreText(e.message));
     return out;
   };
   if (with_all) {
@@ -423,7 +422,7 @@ void LibraryPanel::startListing() {
     if (with_all) {
       auto all = session::ListSessions(dir.toStdString());
       if (!all) {
-        out.error = QString::fromStdString(all.error().message);
+        out.error = i18n::CoreText(all.error().message);
         return out;
       }
       out.all = std::move(*all);
@@ -431,7 +430,7 @@ void LibraryPanel::startListing() {
     }
     auto shown = session::ListSessions(dir.toStdString(), filter);
     if (!shown) {
-      out.error = QString::fromStdString(shown.error().message);
+      out.error = i18n::CoreText(shown.error().message);
     } else {
       out.shown = std::move(*shown);
       // Head checks show their own verdict (within / not judged / drift) and summary.

@@ -2,6 +2,7 @@
 
 #include "core/codec/json_codec.h"
 
+#include "i18n/language.h"
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -112,9 +113,9 @@ void ResolvePanel::setSession(const QString& path) {
           base_ = *inherit;
           checks = base_.check_ids;
         } else {
-          inherit_error_ = QString::fromStdString(inherit.error().message);
+          inherit_error_ = i18n::CoreText(inherit.error().message);
         }
-        for (const auto& n : notes) inherit_notes << QString::fromStdString(n);
+        for (const auto& n : notes) inherit_notes << i18n::CoreText(n);
         if (auto s = codec::FromJson<BaseDetectionSummary>(latest->summary, "summary")) {
           for (const auto& r : s->residuals) ids.push_back(r.id);
           for (const auto& r : s->check_residuals) ids.push_back(r.id);
@@ -228,7 +229,7 @@ void ResolvePanel::start() {
     if (r)
       out.outcome = *r;
     else
-      out.error = QString::fromStdString(r.error().message);
+      out.error = i18n::CoreText(r.error().message);
     return out;
   }));
   updateEnabled();

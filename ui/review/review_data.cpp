@@ -4,6 +4,8 @@
 #include "core/session/measurement_kinds.h"
 #include "core/session/session_reader.h"
 
+#include <QCoreApplication>
+
 namespace drillcal::ui::review {
 
 using session::Step;
@@ -64,7 +66,17 @@ QColor VerdictBackground(Verdict v) {
   return QColor(Qt::white);
 }
 
-QString VerdictText(Verdict v) { return QString::fromLatin1(VerdictName(v)); }
+QString VerdictText(Verdict v) {
+  switch (v) {
+    case Verdict::kGreen:
+      return QCoreApplication::translate("ReviewData", "green");
+    case Verdict::kAmber:
+      return QCoreApplication::translate("ReviewData", "amber");
+    case Verdict::kRed:
+      return QCoreApplication::translate("ReviewData", "red");
+  }
+  return QString::fromLatin1(VerdictName(v));
+}
 
 QString StepTitle(Step step) {
   switch (step) {

@@ -11,6 +11,7 @@
 #include "ui/review/result_html.h"
 #include "ui/review/review_data.h"
 
+#include "i18n/language.h"
 #include "report/session_report.h"
 #include <QComboBox>
 #include <QDir>
@@ -29,6 +30,8 @@
 #include <QTextBrowser>
 #include <QVBoxLayout>
 #include <opencv2/core.hpp>
+
+#include <map>
 
 namespace drillcal::ui {
 
@@ -74,6 +77,47 @@ QString CycleTimeHtml(session::Step step, const workflow::SessionTimes& times) {
 }  // namespace
 
 namespace {
+
+// A zoned session (issue 15 item 6): the newest stored result of every zone and method, in the
+// zones' order (the zone as the result's options name it); empty when no result is of a zone.
+QString ZoneOverviewHtml(const std::vector<session::ResultRecord>& results) {
+  struct Zone {
+    QString name;
+    int base_index = 0;
+    std::map<std::string, const session::ResultRecord*> newest;  // per method
+  };
+  std::map<int, Zone> zones;
+  for (const session::ResultRecord& r : results) {
+    if (r.step != Step::kBaseDetection || !r.options.is_object()) continue;
+    const auto z = r.options.find("zone");
+    if (z == r.options.end() || !z->is_object() || !z->contains("index") || !z->contains("name") ||
+        !(*z)["index"].is_number_integer() || !(*z)["name"].is_string())
+      continue;
+    Zone& zone = zones[(*z)["index"].get<int>()];
+    zone.name = QString::fromStdString((*z)["name"].get<std::string>());
+    if (z->contains("base_index") && (*z)["base_index"].is_number_integer())
+      zone.base_index = (*z)["base_index"].get<int>();
+    const session::ResultRecord*& newest = zone.newest[r.method];
+    if (newest == nullptr || r.id > newest->id) newest = &r;
+  }
+  if (zones.empty()) return {};
+  QString html = SessionDetailView::tr(
+      "<p><b>Compensation zones</b>: the newest result of every zone (each its own frame and "
+      "base)</p><table cellpadding='2'><tr><th align='left'>Zone</th><th>Base</th>"
+      "<th>Method</th><th>Verdict</th><th>Result</th><th>Stored</th></tr>");
+  for (const auto& [index, zone] : zones) {
+    for (const auto& [method, r] : zone.newest)
+      html += QStringLiteral(
+                  "<tr><td>%1</td><td>BASE_DATA[%2]</td><td>%3</td><td>%4</td><td>%5</td>"
+                  "<td>%6</td></tr>")
+                  .arg(zone.name.toHtmlEscaped())
+                  .arg(zone.base_index)
+                  .arg(QString::fromStdString(method).toHtmlEscaped(), VerdictBadgeHtml(r->verdict))
+                  .arg(r->id)
+                  .arg(QString::fromStdString(r->created_utc).toHtmlEscaped());
+  }
+  return html + QStringLiteral("</table>");
+}
 
 QTableWidgetItem* Item(const QString& text) {
   auto* i = new QTableWidgetItem(text);
@@ -211,7 +255,7 @@ bool SessionDetailView::writeReport(const QString& pdf_path, QString* error) {
   report_status_->show();
   auto written = report::WriteSessionReport(path_.toStdString(), pdf_path.toStdString());
   if (!written) {
-    const QString why = QString::fromStdString(written.error().message);
+    const QString why = i18n::CoreText(written.error().message);
     if (error) *error = why;
     report_status_->setText(tr("The report was not written: %1").arg(why.toHtmlEscaped()));
     return false;
@@ -229,7 +273,7 @@ bool SessionDetailView::openSession(const QString& path, QString* error) {
     return false;
   };
   auto all = session::SessionReader::ReadAll(path.toStdString());
-  if (!all) return fail(QString::fromStdString(all.error().message));
+  if (!all) return fail(i18n::CoreText(all.error().message));
   if (path != path_) highlight_result_.reset();
   path_ = path;
   report_button_->setEnabled(true);
@@ -247,7 +291,7 @@ bool SessionDetailView::openSession(const QString& path, QString* error) {
                             QString::fromStdString(m.operator_name).toHtmlEscaped(),
                             QString::fromStdString(m.created_utc),
                             QString::fromStdString(m.software_version).toHtmlEscaped(),
-                            QString::fromStdString(all->resume.message).toHtmlEscaped(),
+                            i18n::CoreText(all->resume.message).toHtmlEscaped(),
                             QString::fromStdString(all->session.uuid))
                        .arg(times_.steps.empty() ? tr("cycle time not recorded")
                                                  : tr("cycle time %1 s of the recorded steps (%2)")
@@ -327,7 +371,7 @@ void SessionDetailView::fillAudit(const std::vector<session::AuditRecord>& audit
     audit_->setItem(r, 0, Item(QString::fromStdString(a.at_utc)));
     audit_->setItem(r, 1, Item(QString::fromStdString(a.who)));
     audit_->setItem(r, 2, Item(a.step ? StepTitle(*a.step) : QStringLiteral("-")));
-    audit_->setItem(r, 3, Item(QString::fromStdString(a.what)));
+    audit_->setItem(r, 3, Item(i18n::CoreText(a.what)));
   }
   audit_->resizeColumnsToContents();
   audit_->horizontalHeader()->setStretchLastSection(true);
@@ -469,7 +513,7 @@ void SessionDetailView::showStep(int row) {
     image_caption_->setText(tr("This step stores no images."));
   }
 
-  QString html;
+  QString html = st == Step::kBaseDetection ? ZoneOverviewHtml(all_results_) : QString();
   for (const auto& r : all_results_) {
     if (r.step != st) continue;
     step_results_.push_back(r);

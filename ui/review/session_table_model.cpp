@@ -2,6 +2,7 @@
 
 #include "ui/review/review_data.h"
 
+#include "i18n/language.h"
 #include <QBrush>
 #include <QFileInfo>
 #include <QIcon>
@@ -58,8 +59,8 @@ QVariant SessionTableModel::data(const QModelIndex& index, int role) const {
   const auto& l = rows_[static_cast<std::size_t>(index.row())];
   if (role == kPathRole) return QString::fromStdString(l.path);
   if (role == Qt::ToolTipRole) {
-    if (!l.readable) return QString::fromStdString(l.error);
-    return QString::fromStdString(l.path + "\n" + l.resume.message);
+    if (!l.readable) return i18n::CoreText(l.error);
+    return QString::fromStdString(l.path) + QLatin1Char('\n') + i18n::CoreText(l.resume.message);
   }
   if (role == Qt::BackgroundRole) {
     if (index.column() == kVerdict && l.verdict) return QBrush(VerdictBackground(*l.verdict));
@@ -98,11 +99,11 @@ QVariant SessionTableModel::data(const QModelIndex& index, int role) const {
     case kRemark:
       if (!l.readable) {
         // The reason names the file by its full path; the File column already shows it.
-        return QString::fromStdString(l.error).replace(
+        return i18n::CoreText(l.error).replace(
             QStringLiteral("'%1'").arg(QString::fromStdString(l.path)), tr("The file"));
       }
-      if (!l.summary.empty()) return QString::fromStdString(l.summary);
-      return l.resume.complete ? QString() : QString::fromStdString(l.resume.message);
+      if (!l.summary.empty()) return i18n::CoreText(l.summary);
+      return l.resume.complete ? QString() : i18n::CoreText(l.resume.message);
     case kFile:
       return QFileInfo(QString::fromStdString(l.path)).fileName();
     default:

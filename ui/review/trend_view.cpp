@@ -3,6 +3,7 @@
 #include "core/geometry/pose.h"
 #include "ui/frame_trend_plot.h"
 
+#include "i18n/language.h"
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFileInfo>
@@ -116,7 +117,7 @@ void TrendView::redraw() {
         continue;
       auto f = LoadStoredFrame(l.path, method);
       if (!f) {
-        problems << QString::fromStdString(f.error().message);
+        problems << i18n::CoreText(f.error().message);
         continue;
       }
       frames_.push_back(*f);

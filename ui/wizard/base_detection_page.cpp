@@ -7,7 +7,9 @@
 #include "ui/camera_view.h"
 #include "ui/scene_view.h"
 #include "ui/wizard/page_util.h"
+#include "ui/wizard/worker_text.h"
 
+#include "i18n/language.h"
 #include <QButtonGroup>
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -36,13 +38,19 @@ namespace {
 QString MethodTitle(BaseMethod m) {
   switch (m) {
     case BaseMethod::kDirect:
-      return QObject::tr("Three-hole direct");
+      return BaseDetectionPage::tr("Three-hole direct");
     case BaseMethod::kLeastSquares:
-      return QObject::tr("Three-hole least squares");
+      return BaseDetectionPage::tr("Three-hole least squares");
     case BaseMethod::kTwoHole:
-      return QObject::tr("Two-hole (P1 normal)");
+      return BaseDetectionPage::tr("Two-hole (P1 normal)");
   }
   return {};
+}
+
+// The method the operator chose, in the interface language (BaseChoiceName is the session's word).
+QString ChoiceTitle(workflow::BaseChoice c) {
+  return c == workflow::BaseChoice::kTwoHole ? BaseDetectionPage::tr("two-hole")
+                                             : BaseDetectionPage::tr("three-hole");
 }
 
 QScrollArea* Scrolled(QLabel* label, QWidget* parent) {
@@ -61,9 +69,9 @@ QString BaseMethodHtml(const BaseOutcome& outcome, BaseMethod m) {
   auto err = r.errors.find(m);
   auto it = r.frames.find(m);
   if (it == r.frames.end()) {
-    html += QObject::tr("<p style='color:#c62828'>Could not run: %1</p>")
-                .arg(err != r.errors.end() ? QString::fromStdString(err->second).toHtmlEscaped()
-                                           : QObject::tr("no result"));
+    html += BaseDetectionPage::tr("<p style='color:#c62828'>Could not run: %1</p>")
+                .arg(err != r.errors.end() ? i18n::CoreText(err->second).toHtmlEscaped()
+                                           : BaseDetectionPage::tr("no result"));
     return html;
   }
   const BaseDetectionSummary& s = it->second;
@@ -71,19 +79,19 @@ QString BaseMethodHtml(const BaseOutcome& outcome, BaseMethod m) {
   if (acc != r.acceptance.end())
     html += QStringLiteral("<span style='color:%1; font-weight:bold'>%2</span>")
                 .arg(VerdictColour(acc->second.verdict).name(),
-                     QString::fromLatin1(VerdictName(acc->second.verdict)).toUpper());
+                     VerdictText(acc->second.verdict).toUpper());
   const XyzAbc c = XyzAbcFromRigid(s.actual_from_nominal);
-  html += QObject::tr(
+  html += BaseDetectionPage::tr(
               "<p><b>Correction C = actual_from_nominal</b> (robot base)<br>"
               "X %1 &nbsp;Y %2 &nbsp;Z %3 mm<br>A %4 &nbsp;B %5 &nbsp;C %6 deg</p>")
               .arg(Num(c.x, 4), Num(c.y, 4), Num(c.z, 4), Num(c.a, 5), Num(c.b, 5), Num(c.c, 5));
   if (s.covariance) {
     const auto& cov = *s.covariance;
-    html +=
-        QObject::tr("<p><b>Uncertainty (1 sigma)</b>: t %1 / %2 / %3 mm, r %4 / %5 / %6 deg</p>")
-            .arg(Num(std::sqrt(cov(0, 0)), 4), Num(std::sqrt(cov(1, 1)), 4),
-                 Num(std::sqrt(cov(2, 2)), 4), Num(std::sqrt(cov(3, 3)), 5),
-                 Num(std::sqrt(cov(4, 4)), 5), Num(std::sqrt(cov(5, 5)), 5));
+    html += BaseDetectionPage::tr(
+                "<p><b>Uncertainty (1 sigma)</b>: t %1 / %2 / %3 mm, r %4 / %5 / %6 deg</p>")
+                .arg(Num(std::sqrt(cov(0, 0)), 4), Num(std::sqrt(cov(1, 1)), 4),
+                     Num(std::sqrt(cov(2, 2)), 4), Num(std::sqrt(cov(3, 3)), 5),
+                     Num(std::sqrt(cov(4, 4)), 5), Num(std::sqrt(cov(5, 5)), 5));
   }
   if (!s.target_errors.empty()) {
     double worst = 0, sum = 0, worst95 = 0;
@@ -92,7 +100,7 @@ QString BaseMethodHtml(const BaseOutcome& outcome, BaseMethod m) {
       worst95 = std::max(worst95, t.radius95_mm);
       sum += t.sigma_norm_mm;
     }
-    html += QObject::tr(
+    html += BaseDetectionPage::tr(
                 "<p><b>Predicted error at the %1 program holes</b>: worst %2 mm rms radial "
                 "(mean %3 mm); 95 % of the error within %4 mm</p>")
                 .arg(s.target_errors.size())
@@ -100,7 +108,7 @@ QString BaseMethodHtml(const BaseOutcome& outcome, BaseMethod m) {
   }
   if (s.residual_test) {
     const ResidualTest& t = *s.residual_test;
-    html += QObject::tr(
+    html += BaseDetectionPage::tr(
                 "<p>Residuals against the budget: chi&sup2; %1 on %2 dof, variance "
                 "factor %3 (p = %4)</p>")
                 .arg(Num(t.chi_square, 2))
@@ -109,23 +117,25 @@ QString BaseMethodHtml(const BaseOutcome& outcome, BaseMethod m) {
   }
   if (!s.budget.empty()) {
     // Lines, not a table: the three method panels share a 1280 px screen.
-    html += QObject::tr(
+    html += BaseDetectionPage::tr(
         "<p><b>Uncertainty budget</b> at the worst program hole (share of the "
         "variance, u):");
     for (const auto& b : s.budget) {
       if (b.share < 0.005) continue;  // the full table is in the review and the CLI
       html += QStringLiteral("<br>%1 % %2%3 (%4 mm)")
-                  .arg(Num(100 * b.share, 1), QString::fromStdString(b.input),
-                       b.common ? QObject::tr(", all holes") : QString(), Num(b.sigma_norm_mm, 3));
+                  .arg(Num(100 * b.share, 1), i18n::CoreText(b.input),
+                       b.common ? BaseDetectionPage::tr(", all holes") : QString(),
+                       Num(b.sigma_norm_mm, 3));
     }
     html += QStringLiteral("</p>");
   }
-  html += QObject::tr("<p>Fit RMS %1 mm, max %2 mm").arg(Num(s.rms_mm, 4), Num(s.max_mm, 4));
+  html +=
+      BaseDetectionPage::tr("<p>Fit RMS %1 mm, max %2 mm").arg(Num(s.rms_mm, 4), Num(s.max_mm, 4));
   if (!s.check_residuals.empty())
-    html += QObject::tr("; check holes RMS %1, max %2 mm")
+    html += BaseDetectionPage::tr("; check holes RMS %1, max %2 mm")
                 .arg(Num(s.check_rms_mm, 4), Num(s.check_max_mm, 4));
   html += QStringLiteral("</p>");
-  html += QObject::tr(
+  html += BaseDetectionPage::tr(
       "<table cellpadding='1' cellspacing='0' border='0'><tr><th align='left'>Hole</th><th>dX</th>"
       "<th>dY</th><th>dZ</th><th>|d| mm</th></tr>");
   auto row = [&](const HoleResidual& h, const QString& tag) {
@@ -136,10 +146,10 @@ QString BaseMethodHtml(const BaseOutcome& outcome, BaseMethod m) {
                      Num(h.d_mm.z(), 4), Num(h.norm_mm, 4));
   };
   for (const auto& h : s.residuals) row(h, QString());
-  for (const auto& h : s.check_residuals) row(h, QObject::tr(" (check)"));
+  for (const auto& h : s.check_residuals) row(h, BaseDetectionPage::tr(" (check)"));
   html += QStringLiteral("</table>");
   if (!s.distances.empty()) {
-    html += QObject::tr("<p><b>Hole distances</b> measured - nominal:<br>");
+    html += BaseDetectionPage::tr("<p><b>Hole distances</b> measured - nominal:<br>");
     QStringList parts;
     for (const auto& d : s.distances)
       parts << QStringLiteral("%1-%2 %3 mm")
@@ -148,8 +158,8 @@ QString BaseMethodHtml(const BaseOutcome& outcome, BaseMethod m) {
     html += parts.join(QStringLiteral(", ")) + QStringLiteral("</p>");
   }
   for (const auto& w : s.warnings)
-    html += QStringLiteral("<p style='color:#8a5a00'>%1</p>")
-                .arg(QString::fromStdString(w).toHtmlEscaped());
+    html +=
+        QStringLiteral("<p style='color:#8a5a00'>%1</p>").arg(i18n::CoreText(w).toHtmlEscaped());
   return html;
 }
 
@@ -159,16 +169,16 @@ QString PlanHtml(const workflow::BasePlanOptions& o, int cell_repeats, double rp
   auto ids = [](const std::vector<std::string>& v) {
     QStringList l;
     for (const auto& id : v) l << QString::fromStdString(id);
-    return l.isEmpty() ? QObject::tr("none") : l.join(QStringLiteral(", "));
+    return l.isEmpty() ? BaseDetectionPage::tr("none") : l.join(QStringLiteral(", "));
   };
   auto within = [](const PlanPrediction& q) {
-    return q.p_within ? QObject::tr("%1 %").arg(Num(100 * *q.p_within, 1))
-                      : QObject::tr("at least %1 %").arg(Num(100 * q.p_within_low, 1));
+    return q.p_within ? BaseDetectionPage::tr("%1 %").arg(Num(100 * *q.p_within, 1))
+                      : BaseDetectionPage::tr("at least %1 %").arg(Num(100 * q.p_within_low, 1));
   };
   const QString colour =
       VerdictColour(p.meets_tolerance ? Verdict::kGreen : Verdict::kAmber).name();
   QString html =
-      QObject::tr(
+      BaseDetectionPage::tr(
           "<b>Plan</b> (predicted before measuring from the uncertainty budget, the head "
           "calibration and the declared robot RP %1 mm)<br>"
           "Fit holes: %2; check holes: %3; %4 capture(s) per hole, each from an "
@@ -177,39 +187,40 @@ QString PlanHtml(const workflow::BasePlanOptions& o, int cell_repeats, double rp
           .arg(p.repeats)
           .arg(p.captures);
   if (p.repeats != cell_repeats)
-    html +=
-        QObject::tr(" <i>(the step measures this many; the cell file's repeats_per_hole is %1)</i>")
-            .arg(cell_repeats);
+    html += BaseDetectionPage::tr(
+                " <i>(the step measures this many; the cell file's repeats_per_hole is %1)</i>")
+                .arg(cell_repeats);
   html += QStringLiteral("<br><span style='color:%1; font-weight:bold'>").arg(colour);
-  html += QObject::tr(
+  html += BaseDetectionPage::tr(
               "Predicted error at the %1 program holes: worst %2 mm rms radial, 99 % within %3 "
               "mm; all within the tolerance %4 mm: %5 (target %6 %) - %7")
               .arg(p.program.size())
               .arg(Num(p.worst_sigma_norm_mm, 4), Num(p.worst_radius99_mm, 4),
                    Num(p.tolerance_mm, 3), within(p), Num(100 * kPlanConfidence, 0),
-                   p.meets_tolerance ? QObject::tr("meets the tolerance")
-                                     : QObject::tr("does not meet the tolerance"));
+                   p.meets_tolerance ? BaseDetectionPage::tr("meets the tolerance")
+                                     : BaseDetectionPage::tr("does not meet the tolerance"));
   html += QStringLiteral("</span>");
-  html += QObject::tr(
+  html += BaseDetectionPage::tr(
               "<br>Repeats reduce %1 % of that variance (robot repeatability, laser and "
               "detector noise); the calibration and the datum tolerance stay.")
               .arg(Num(100 * p.random_share, 0));
   if (o.one_more_repeat)
-    html += QObject::tr(
+    html += BaseDetectionPage::tr(
                 "<br>Option: %1 captures per hole: 99 % within %2 mm, all within "
                 "tolerance %3")
                 .arg(o.one_more_repeat->repeats)
                 .arg(Num(o.one_more_repeat->worst_radius99_mm, 4), within(*o.one_more_repeat));
   for (const auto& m : o.more_holes)
-    html += QObject::tr(
+    html += BaseDetectionPage::tr(
                 "<br>Option: %1 as fit hole(s): 99 % within %2 mm, all within tolerance "
                 "%3")
                 .arg(ids(m.added), Num(m.prediction.worst_radius99_mm, 4), within(m.prediction));
   if (!p.meets_tolerance)
     html += o.repeats_to_meet > 0
-                ? QObject::tr("<br>The holes shown meet the tolerance from %1 captures per hole.")
+                ? BaseDetectionPage::tr(
+                      "<br>The holes shown meet the tolerance from %1 captures per hole.")
                       .arg(o.repeats_to_meet)
-                : QObject::tr(
+                : BaseDetectionPage::tr(
                       "<br>No number of captures up to %1 meets the tolerance with these "
                       "holes: the calibration's share dominates.")
                       .arg(workflow::kMaxRepeatsPerHole);
@@ -242,9 +253,9 @@ BaseDetectionPage::BaseDetectionPage(QWidget* parent)
     }
     setStale(tr("The results shown are of the %1 run %2; press Measure for a %3 run, or "
                 "choose %1 again.")
-                 .arg(QString::fromLatin1(workflow::BaseChoiceName(outcome_->choice)))
+                 .arg(ChoiceTitle(outcome_->choice))
                  .arg(outcome_->run)
-                 .arg(QString::fromLatin1(workflow::BaseChoiceName(this->choice()))));
+                 .arg(ChoiceTitle(this->choice())));
   });
   choice->addWidget(three_);
   choice->addWidget(two_);
@@ -328,6 +339,20 @@ BaseDetectionPage::BaseDetectionPage(QWidget* parent)
 
   auto* right = new QVBoxLayout;
   right->addLayout(plan_row);
+  zone_table_ = MakeTable({tr("Zone"), tr("Base"), tr("Datum holes"), tr("Verdict"), tr("Measured"),
+                           tr("Predicted error")},
+                          this);
+  zone_table_->setObjectName(QStringLiteral("ZoneOverview"));
+  zone_table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  zone_table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  zone_table_->setToolTip(
+      tr("Every compensation zone of the part: each has its own datum holes, its own frame and "
+         "base. Click a measured zone to show its frame below."));
+  zone_table_->hide();
+  connect(zone_table_, &QTableWidget::cellClicked, this, [this](int row, int) {
+    if (const QTableWidgetItem* item = zone_table_->item(row, 0)) showZone(item->text());
+  });
+  right->addWidget(zone_table_);
   auto* panels = new QHBoxLayout;
   left_panel_ = MakeSummaryLabel(this);
   left_panel_->setObjectName(QStringLiteral("MethodPanelLeft"));
@@ -368,8 +393,9 @@ void BaseDetectionPage::showProgress(const QString& text) { progress_->setText(t
 
 void BaseDetectionPage::showReading(double mm) {
   last_laser_mm_ = mm;
-  progress_->setText(progress_->text().section(QStringLiteral(" | laser"), 0, 0) +
-                     tr(" | laser %1 mm").arg(Num(mm, 4)));
+  const QString reading = tr(" | laser %1 mm");  // the previous reading goes
+  progress_->setText(progress_->text().section(reading.section(QStringLiteral("%1"), 0, 0), 0, 0) +
+                     reading.arg(Num(mm, 4)));
 }
 
 QString BaseDetectionPage::methodText(BaseMethod m) const {
@@ -444,7 +470,7 @@ void BaseDetectionPage::updatePlan() {
     if (o)
       p.options = std::move(*o);
     else
-      p.error = QString::fromStdString(o.error().message);
+      p.error = i18n::CoreText(o.error().message);
     return p;
   }));
 }
@@ -542,8 +568,63 @@ void BaseDetectionPage::requestEdit(HoleEdit::Kind kind) {
   emit holeEditRequested(edit);
 }
 
+bool BaseDetectionPage::showZone(const QString& name) {
+  const auto it = zone_runs_.find(name);
+  if (it == zone_runs_.end()) return false;
+  const BaseOutcome o = it->second;  // showResult replaces the map's entry
+  showResult(o);
+  return true;
+}
+
+void BaseDetectionPage::showZoneOverview(const BaseOutcome& o) {
+  zone_table_->setVisible(!o.zones.empty());
+  if (o.zones.empty()) return;
+  if (!o.zone.isEmpty()) zone_runs_[o.zone] = o;
+  std::vector<QStringList> rows;
+  for (const ZoneOutcome& z : o.zones) {
+    QString predicted = tr("-");
+    if (z.worst_sigma_mm && z.worst_radius95_mm)
+      predicted = tr("%1 mm rms, 95 % within %2 mm")
+                      .arg(Num(*z.worst_sigma_mm, 4), Num(*z.worst_radius95_mm, 4));
+    rows.push_back({z.name, QStringLiteral("BASE_DATA[%1]").arg(z.base_index),
+                    z.datum_ids.join(QStringLiteral(", ")),
+                    z.verdict ? VerdictText(z.verdict->verdict).toUpper() : tr("-"),
+                    z.measured_now ? tr("run %1").arg(z.run) : tr("not yet"), predicted});
+  }
+  SetRows(zone_table_, rows);
+  zone_table_->clearSelection();
+  for (int i = 0; i < zone_table_->rowCount() && i < static_cast<int>(o.zones.size()); ++i) {
+    const ZoneOutcome& z = o.zones[i];
+    if (z.verdict && zone_table_->item(i, 3))
+      zone_table_->item(i, 3)->setForeground(VerdictColour(z.verdict->verdict));
+    for (int c = 0; c < zone_table_->columnCount(); ++c) {
+      QTableWidgetItem* item = zone_table_->item(i, c);
+      if (item == nullptr) continue;
+      if (z.current) {
+        QFont f = item->font();
+        f.setBold(true);
+        item->setFont(f);
+        item->setSelected(true);  // the zone whose run is shown below
+      }
+      QString tip =
+          tr("Predicted error of the zone's frame at its %1 program holes: the worst hole's rms "
+             "radial error and the radius holding 95 % of its error.")
+              .arg(z.program_holes);
+      if (z.verdict && !z.verdict->reasons.empty())
+        tip += QStringLiteral("\n") + i18n::CoreText(z.verdict->reasons.front());
+      item->setToolTip(tip);
+    }
+  }
+  const int row_h = zone_table_->verticalHeader()->defaultSectionSize();
+  const int head_h =
+      zone_table_->horizontalHeader()->sizeHint().height() + 2 * zone_table_->frameWidth();
+  zone_table_->setFixedHeight(head_h + zone_table_->rowCount() * row_h +
+                              zone_table_->horizontalScrollBar()->sizeHint().height());
+}
+
 void BaseDetectionPage::showResult(const BaseOutcome& o) {
   outcome_ = o;
+  showZoneOverview(o);
   setChoice(o.choice);
   const auto& r = o.result;
   // One row per reviewed hole (most suspect first), with its measurement.
@@ -581,7 +662,7 @@ void BaseDetectionPage::showResult(const BaseOutcome& o) {
                       .arg(shown[i].hole->search_positions)
                       .arg(shown[i].hole->centring_moves);
     if (v.excluded) tip += tr("\nexcluded: %1").arg(QString::fromStdString(v.exclusion_reason));
-    if (v.flagged) tip += tr("\nflagged: %1").arg(QString::fromStdString(v.reason));
+    if (v.flagged) tip += tr("\nflagged: %1").arg(i18n::CoreText(v.reason));
     for (int c = 0; c < holes_->columnCount(); ++c) {
       QTableWidgetItem* item = holes_->item(i, c);
       if (!item) continue;
@@ -608,9 +689,12 @@ void BaseDetectionPage::showResult(const BaseOutcome& o) {
     ov.id = QString::fromStdString(newest->id);
     camera_->showStill(StillFrame(newest->image, {ov}));
   }
-  progress_->setText(tr("Run %1 (%2): %3 datum holes measured, stored %4.")
+  progress_->setText((o.zone.isEmpty()
+                          ? QString()
+                          : tr("Zone %1, BASE_DATA[%2]: ").arg(o.zone).arg(o.base_index)) +
+                     tr("Run %1 (%2): %3 datum holes measured, stored %4.")
                          .arg(o.run)
-                         .arg(QString::fromLatin1(workflow::BaseChoiceName(o.choice)))
+                         .arg(ChoiceTitle(o.choice))
                          .arg(r.holes.size())
                          .arg(o.stored_utc));
   comparison_->setVisible(o.before.has_value());
@@ -622,9 +706,10 @@ void BaseDetectionPage::showResult(const BaseOutcome& o) {
     const BaseMethod m = primaryMethod();
     left_panel_->setText(tr("<p><b>Before: run %1</b></p>").arg(o.before_run) +
                          BaseMethodHtml(before, m));
-    right_panel_->setText(
-        tr("<p><b>After: run %1</b> (%2)</p>").arg(o.run).arg(o.change.toHtmlEscaped()) +
-        BaseMethodHtml(o, m));
+    right_panel_->setText(tr("<p><b>After: run %1</b> (%2)</p>")
+                              .arg(o.run)
+                              .arg(i18n::CoreText(o.change).toHtmlEscaped()) +
+                          BaseMethodHtml(o, m));
     comparison_->setText(o.comparison.toHtmlEscaped());
   } else if (o.choice == BaseChoice::kThreeHole) {
     left_panel_->setText(BaseMethodHtml(o, BaseMethod::kDirect));
@@ -643,9 +728,13 @@ void BaseDetectionPage::showResult(const BaseOutcome& o) {
     if (!j.is_discarded() && j.contains("frames")) {
       QStringList parts;
       for (const auto& [name, f] : j["frames"].items()) {
-        if (f.contains("max_error_mm"))
-          parts << QStringLiteral("%1 %2 mm")
-                       .arg(QString::fromStdString(name), Num(f["max_error_mm"].get<double>(), 4));
+        if (!f.contains("max_error_mm")) continue;
+        QString title = QString::fromStdString(name);  // the report names a frame by its method
+        if (name == BaseMethodName(BaseMethod::kDirect)) title = tr("direct");
+        if (name == BaseMethodName(BaseMethod::kLeastSquares)) title = tr("least squares");
+        if (name == BaseMethodName(BaseMethod::kTwoHole))
+          title = ChoiceTitle(workflow::BaseChoice::kTwoHole);
+        parts << QStringLiteral("%1 %2 mm").arg(title, Num(f["max_error_mm"].get<double>(), 4));
       }
       truth_->setText(tr("<span style='color:#6a1b9a'><b>Virtual cell truth:</b> largest error "
                          "at the datum holes: %1</span>")
@@ -660,6 +749,7 @@ void BaseDetectionPage::showResult(const BaseOutcome& o) {
   scene.base_from_workpiece_nominal = o.base_from_workpiece_nominal;
   // A zoned part: the other zones' holes beside this zone's, each zone's outline and base.
   for (const ZoneOutcome& z : o.zones) {
+    if (!z.measured_now) continue;  // nothing measured to draw yet
     std::vector<Eigen::Vector3d> corners;
     for (const Hole& m : z.measured) corners.push_back(m.p_mm);
     scene.zones.push_back({z.name, z.base_index, workflow::ZoneOutline(corners), z.current});
@@ -674,7 +764,7 @@ void BaseDetectionPage::showResult(const BaseOutcome& o) {
   } else {
     Acceptance a;
     auto e = r.errors.find(primaryMethod());
-    a.Raise(Verdict::kRed, e != r.errors.end() ? e->second : std::string("no frame was computed"));
+    a.Raise(Verdict::kRed, e != r.errors.end() ? e->second : std::string(worker_text::kNoFrame));
     setAcceptance(a);
   }
 }

@@ -11,6 +11,7 @@
 #include <QFutureWatcher>
 
 #include <functional>
+#include <map>
 #include <optional>
 
 class QLabel;
@@ -66,6 +67,12 @@ class BaseDetectionPage : public StepPage {
   bool selectHole(const QString& id);
   // The comparison shown for a re-solved run (empty for a measured one).
   QString comparisonText() const;
+  // A zoned part (docs/CELL_CONFIG.md, "Zones"): one row per zone of the cell (name, base index,
+  // datum holes, verdict, predicted error at its program holes, measured or not yet); hidden on a
+  // part without zones. Clicking a measured zone's row shows that zone's run.
+  QTableWidget* zoneTable() const { return zone_table_; }
+  // Shows the newest run of zone `name` received on this page (false when there is none).
+  bool showZone(const QString& name);
 
   // The plan panel, shown before measuring (docs/UNCERTAINTY.md, "Plan for the tolerance"): the
   // core's PredictBasePlanOptions for the cell's datum holes and roles, the captures per hole and
@@ -108,6 +115,9 @@ class BaseDetectionPage : public StepPage {
   QPushButton* exclude_ = nullptr;
   QPushButton* head_override_ = nullptr;
   QLabel* comparison_ = nullptr;
+  QTableWidget* zone_table_ = nullptr;
+  std::map<QString, BaseOutcome> zone_runs_;  // the newest run of each zone shown on this page
+  void showZoneOverview(const BaseOutcome& o);
   QString plan_html_;  // the plan panel's text (shown in the left panel before measuring)
   QSpinBox* plan_repeats_ = nullptr;
   std::optional<workflow::CellConfig> plan_cfg_;

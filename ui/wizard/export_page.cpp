@@ -1,7 +1,10 @@
 #include "ui/wizard/export_page.h"
 
+#include "core/common/format.h"
 #include "ui/wizard/page_util.h"
+#include "ui/wizard/worker_text.h"
 
+#include "i18n/language.h"
 #include <QApplication>
 #include <QClipboard>
 #include <QComboBox>
@@ -16,19 +19,39 @@
 #include <QScrollArea>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace drillcal::ui {
 
 using robot_export::ExportFormat;
 
 namespace {
 
+// The controller's or the file's name as its maker writes it (not translated).
+QString FormatLabel(ExportFormat f) {
+  switch (f) {
+    case ExportFormat::kKuka:
+      return QStringLiteral("KUKA (KRL)");
+    case ExportFormat::kAbb:
+      return QStringLiteral("ABB (RAPID)");
+    case ExportFormat::kFanuc:
+      return QStringLiteral("FANUC (TP)");
+    case ExportFormat::kJson:
+      return QStringLiteral("JSON");
+    case ExportFormat::kCsv:
+      return QStringLiteral("CSV");
+  }
+  return QString::fromLatin1(robot_export::ExportFormatName(f));
+}
+
 QString MethodTitle(const workflow::ExportCandidate& c) {
-  const QString method = c.ref.method == BaseMethod::kLeastSquares ? QObject::tr("least squares")
-                         : c.ref.method == BaseMethod::kDirect     ? QObject::tr("direct")
-                                                                   : QObject::tr("two-hole");
-  return QObject::tr("run %1: %2 (%3)")
+  const QString method = c.ref.method == BaseMethod::kLeastSquares ? ExportPage::tr("least squares")
+                         : c.ref.method == BaseMethod::kDirect     ? ExportPage::tr("direct")
+                                                                   : ExportPage::tr("two-hole");
+  return ExportPage::tr("run %1: %2 (%3)")
       .arg(c.ref.run)
-      .arg(method, QString::fromLatin1(workflow::BaseChoiceName(c.choice)));
+      .arg(method, c.choice == workflow::BaseChoice::kTwoHole ? ExportPage::tr("two-hole")
+                                                              : ExportPage::tr("three-hole"));
 }
 
 }  // namespace
@@ -48,6 +71,18 @@ ExportPage::ExportPage(QWidget* parent)
   frame_choice_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   frame_choice_->setPlaceholderText(tr("no frame of this session yet"));
   pick->addWidget(frame_choice_, 1);
+  write_zones_ = new QPushButton(tr("Write every zone..."), this);
+  write_zones_->setObjectName(QStringLiteral("WriteEveryZone"));
+  write_zones_->setToolTip(
+      tr("Writes the newest frame of every compensation zone to its own BASE_DATA[n]: each zone's "
+         "old and new value is confirmed, one sign-off names every zone and base, then each is "
+         "written and read back."));
+  write_zones_->hide();
+  connect(write_zones_, &QPushButton::clicked, this, [this] {
+    setBusy(true, tr("Reading every zone's BASE_DATA[n] before asking you to confirm..."));
+    emit zonesWriteRequested();
+  });
+  pick->addWidget(write_zones_);
   left->addLayout(pick);
   auto* row = new QHBoxLayout;
   row->addWidget(new QLabel(tr("Format:"), this));
@@ -55,7 +90,7 @@ ExportPage::ExportPage(QWidget* parent)
   format_->setObjectName(QStringLiteral("ExportFormat"));
   for (ExportFormat f : {ExportFormat::kKuka, ExportFormat::kAbb, ExportFormat::kFanuc,
                          ExportFormat::kJson, ExportFormat::kCsv})
-    format_->addItem(QString::fromLatin1(robot_export::ExportFormatName(f)), static_cast<int>(f));
+    format_->addItem(FormatLabel(f), static_cast<int>(f));
   row->addWidget(format_);
   copy_ = new QPushButton(tr("Copy"), this);
   copy_->setObjectName(QStringLiteral("CopyButton"));
@@ -133,8 +168,8 @@ void ExportPage::setFrames(const QString& session_path,
   int pick = -1;
   for (int i = 0; i < static_cast<int>(frames_.size()); ++i) {
     const auto& f = frames_[i];
-    frame_choice_->addItem(tr("%1, %2").arg(
-        MethodTitle(f), QString::fromLatin1(VerdictName(f.acceptance.verdict)).toUpper()));
+    frame_choice_->addItem(
+        tr("%1, %2").arg(MethodTitle(f), VerdictText(f.acceptance.verdict).toUpper()));
     if (before && f.ref == *before) pick = i;
   }
   if (pick < 0 && preferred) {
@@ -143,6 +178,10 @@ void ExportPage::setFrames(const QString& session_path,
   }
   if (pick < 0 && !frames_.empty()) pick = 0;
   choose(pick);
+  const bool zoned =
+      std::any_of(frames_.begin(), frames_.end(),
+                  [](const workflow::ExportCandidate& f) { return !f.zone.empty(); });
+  write_zones_->setVisible(zoned);
 }
 
 bool ExportPage::selectFrame(const workflow::FrameRef& ref) {
@@ -208,7 +247,8 @@ std::optional<robot_export::ExportRequest> ExportPage::request() const {
   r.actual_from_nominal = chosen_->actual_from_nominal;
   r.nominal_base = chosen_->base_from_workpiece_nominal;
   r.base_index = chosen_->base_index;
-  r.comment = tr("drillcal session %1, %2")
+  // In the robot program's text: English, as every export (docs/TRANSLATION.md).
+  r.comment = QStringLiteral("drillcal session %1, %2")
                   .arg(QFileInfo(QString::fromStdString(chosen_->session_path)).fileName(),
                        QString::fromStdString(chosen_->Describe()))
                   .toStdString();
@@ -222,9 +262,9 @@ void ExportPage::refreshText() {
     return;
   }
   auto text = robot_export::WriteExport(format(), *r);
-  text_->setPlainText(text ? QString::fromStdString(*text)
-                           : tr("Cannot export in this format: %1")
-                                 .arg(QString::fromStdString(text.error().message)));
+  text_->setPlainText(
+      text ? QString::fromStdString(*text)
+           : tr("Cannot export in this format: %1").arg(i18n::CoreText(text.error().message)));
 }
 
 QString ExportPage::exportText() const { return text_->toPlainText(); }
@@ -293,6 +333,56 @@ void ExportPage::showWriteReport(const RobotWriteReport& r) {
   if (r.outcome.overridden && gate_override_)
     markOverridden(QString::fromStdString(gate_override_->engineer),
                    QString::fromStdString(gate_override_->reason));
+}
+
+void ExportPage::showZoneWriteReport(const ZoneWriteReport& r) {
+  setBusy(false);
+  QString html = r.ok
+                     ? tr("<p style='color:#2e7d32'><b>Every zone written and verified.</b> %1</p>")
+                           .arg(r.message.toHtmlEscaped())
+                     : tr("<p style='color:#c62828'><b>Not every zone was written:</b> %1</p>")
+                           .arg(r.message.toHtmlEscaped());
+  // Every zone whose base was read before the write: before, sent and read back, one row each.
+  const bool previewed =
+      !r.zones.empty() && std::all_of(r.zones.begin(), r.zones.end(),
+                                      [](const auto& z) { return !z.preview.target.empty(); });
+  if (previewed) {
+    html +=
+        tr("<table cellpadding='1' cellspacing='0'><tr><th></th><th>X</th><th>Y</th>"
+           "<th>Z mm</th><th>A</th><th>B</th><th>C deg</th></tr>");
+    const auto row = [](const QString& label, const XyzAbc& v) {
+      return QStringLiteral(
+                 "<tr><td>%1</td><td align='right'>%2</td><td align='right'>%3</td>"
+                 "<td align='right'>%4</td><td align='right'>%5</td><td align='right'>%6</td>"
+                 "<td align='right'>%7</td></tr>")
+          .arg(label, Num(v.x, 3), Num(v.y, 3), Num(v.z, 3), Num(v.a, 4), Num(v.b, 4), Num(v.c, 4));
+    };
+    for (const workflow::ZoneWriteLine& z : r.zones) {
+      html += tr("<tr><td colspan='7'><b>Zone %1: BASE_DATA[%2]</b>%3</td></tr>")
+                  .arg(QString::fromStdString(z.zone).toHtmlEscaped())
+                  .arg(z.base_index)
+                  .arg(z.written ? QString() : tr(" - <i>not written</i>"));
+      html += row(tr("before"), z.preview.current) + row(tr("sent"), z.preview.replacement);
+      if (z.written) html += row(tr("read back"), z.read_back);
+    }
+    html += QStringLiteral("</table>");
+  }
+  outcome_->setText(html);
+  if (r.cancelled) {
+    setAcceptance(std::nullopt);
+    return;
+  }
+  // The export's verdict: the worst of the zones' frames (never a fresh green).
+  Acceptance a;
+  for (const workflow::ZoneWriteLine& z : r.zones)
+    if (z.preview.verdict.verdict != Verdict::kGreen) {
+      std::string why;
+      for (const std::string& w : z.preview.verdict.reasons) why += (why.empty() ? "" : "; ") + w;
+      a.Raise(z.preview.verdict.verdict,
+              Format(worker_text::kZoneReason, z.zone.c_str(), why.c_str()));
+    }
+  if (!r.ok) a.Raise(Verdict::kRed, r.message.toStdString());
+  setAcceptance(a);
 }
 
 QString ExportPage::outcomeText() const { return outcome_->text(); }

@@ -51,11 +51,19 @@ class ExportPage : public StepPage {
   const std::optional<robot_export::Override>& gateOverride() const { return gate_override_; }
   QString outcomeText() const;
   QPushButton* copyButton() const { return copy_; }
+  // "Write every zone" (a zoned part only: shown when the session's frames are of zones): the
+  // newest frame of every zone, each to its own BASE_DATA[n], one sign-off for all.
+  QPushButton* writeZonesButton() const { return write_zones_; }
+  // Shows the outcome of "Write every zone": per zone its base, value before, value written and
+  // read-back, or which zone failed and which were written.
+  void showZoneWriteReport(const ZoneWriteReport& report);
   QPushButton* saveButton() const { return save_; }
 
  signals:
   // "Write to robot" pressed (the wizard sends the order).
   void writeRequested();
+  // "Write every zone" pressed.
+  void zonesWriteRequested();
   // "Save to file..." chose `path` and the text was written there.
   void saved(const QString& path, const QString& format);
 
@@ -72,6 +80,7 @@ class ExportPage : public StepPage {
   QLabel* outcome_ = nullptr;
   QPushButton* copy_ = nullptr;
   QPushButton* save_ = nullptr;
+  QPushButton* write_zones_ = nullptr;
   QString session_path_;
   std::vector<workflow::ExportCandidate> frames_;
   std::optional<workflow::ExportCandidate> chosen_;

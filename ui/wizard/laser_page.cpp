@@ -69,8 +69,7 @@ void LaserPage::showResult(const LaserAndZeroResult& r) {
           .arg(Num(z.s_z0_mm, 4), Num(z.sigma_mean_mm, 4))
           .arg(z.count)
           .arg(Num(z.sigma_mm, 4), Num(z.safety_height_mm, 1))
-          .arg(QString::fromLatin1(VerdictName(l.acceptance.verdict)),
-               QString::fromLatin1(VerdictName(r.zero.acceptance.verdict))));
+          .arg(VerdictText(l.acceptance.verdict), VerdictText(r.zero.acceptance.verdict)));
   Acceptance a = l.acceptance;
   for (const auto& reason : r.zero.acceptance.reasons) a.reasons.push_back(reason);
   if (static_cast<int>(r.zero.acceptance.verdict) > static_cast<int>(a.verdict))

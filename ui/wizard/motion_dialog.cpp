@@ -1,5 +1,6 @@
 #include "ui/wizard/motion_dialog.h"
 
+#include "i18n/language.h"
 #include <QCheckBox>
 #include <QDialogButtonBox>
 #include <QHeaderView>
@@ -90,10 +91,10 @@ std::unique_ptr<QMessageBox> MakeOperatorBox(const workflow::OperatorRequest& re
                                              bool virtual_cell, QWidget* parent) {
   auto box = std::make_unique<QMessageBox>(parent);
   box->setObjectName(QStringLiteral("OperatorDialog"));
-  box->setWindowTitle(QObject::tr("Manual action"));
-  QString text = QString::fromStdString(request.instruction).toHtmlEscaped();
+  box->setWindowTitle(MotionDialog::tr("Manual action"));
+  QString text = i18n::CoreText(request.instruction).toHtmlEscaped();
   if (virtual_cell)
-    text += QObject::tr(
+    text += MotionDialog::tr(
         "<br><br><i>Virtual cell: OK places or removes the simulated gauge "
         "block.</i>");
   box->setText(text);

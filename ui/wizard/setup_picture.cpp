@@ -21,10 +21,10 @@ void DrawHead(QPainter& p, double x, double bottom) {
   p.drawRect(QRectF(x - 4, bottom - 18, 8, 18));  // cutter
   p.setBrush(kCamera);
   p.drawRect(QRectF(x + 28, bottom - 56, 22, 34));  // camera
-  p.drawText(QRectF(x + 24, bottom - 76, 60, 16), QObject::tr("camera"));
+  p.drawText(QRectF(x + 24, bottom - 76, 60, 16), SetupPicture::tr("camera"));
   p.setBrush(kLaser);
   p.drawRect(QRectF(x - 50, bottom - 52, 18, 26));  // laser
-  p.drawText(QRectF(x - 82, bottom - 76, 60, 16), QObject::tr("laser"));
+  p.drawText(QRectF(x - 82, bottom - 76, 60, 16), SetupPicture::tr("laser"));
 }
 
 void Arrow(QPainter& p, QPointF a, QPointF b) {

@@ -1,6 +1,7 @@
 #include "ui/wizard/step_page.h"
 
 #include "ui/wizard/setup_picture.h"
+#include "ui/wizard/worker_text.h"
 
 #include <QHBoxLayout>
 #include <QLabel>
@@ -26,6 +27,18 @@ QColor VerdictColour(Verdict v) {
   return Qt::gray;
 }
 
+QString VerdictText(Verdict v) {
+  switch (v) {
+    case Verdict::kGreen:
+      return StepPage::tr("green");
+    case Verdict::kAmber:
+      return StepPage::tr("amber");
+    case Verdict::kRed:
+      return StepPage::tr("red");
+  }
+  return QString::fromLatin1(VerdictName(v));
+}
+
 StepMark MarkOf(Verdict v) {
   switch (v) {
     case Verdict::kGreen:
@@ -41,14 +54,13 @@ StepMark MarkOf(Verdict v) {
 QString VerdictHtml(const Acceptance& a) {
   QString html =
       QStringLiteral("<span style='color:%1; font-weight:bold; font-size:14pt'>%2</span>")
-          .arg(VerdictColour(a.verdict).name(),
-               QString::fromLatin1(VerdictName(a.verdict)).toUpper());
+          .arg(VerdictColour(a.verdict).name(), VerdictText(a.verdict).toUpper());
   if (a.reasons.empty()) {
-    html += QObject::tr(" &nbsp;all checks within their limits");
+    html += StepPage::tr(" &nbsp;all checks within their limits");
   } else {
     html += QStringLiteral("<ul style='margin:0'>");
     for (const auto& r : a.reasons)
-      html += QStringLiteral("<li>%1</li>").arg(QString::fromStdString(r).toHtmlEscaped());
+      html += QStringLiteral("<li>%1</li>").arg(WorkerText(r).toHtmlEscaped());
     html += QStringLiteral("</ul>");
   }
   return html;

@@ -106,6 +106,9 @@ class StepPage : public QWidget {
 QString VerdictHtml(const Acceptance& a);
 // Colour of a verdict (green, amber, red).
 QColor VerdictColour(Verdict v);
+// The name of a verdict in the interface language ("green", "amber", "red"; the session and the
+// audit log keep VerdictName's English word).
+QString VerdictText(Verdict v);
 // The step-list mark of a verdict.
 StepMark MarkOf(Verdict v);
 

@@ -16,6 +16,7 @@
 #include "ui/wizard/test_devices_dialog.h"
 #include "ui/wizard/workflow_controller.h"
 
+#include "i18n/language.h"
 #include <QFileInfo>
 #include <QPushButton>
 #include <QScrollArea>
@@ -98,7 +99,8 @@ Wizard::Wizard(MainWindow& window, QObject* parent) : QObject(parent), window_(w
                               {"unit", c.field->unit}});
             controller_->recordToleranceChange(
                 who,
-                tr("tolerances changed in Settings (used from the next session on): %1")
+                // The audit log stays English (docs/TRANSLATION.md).
+                QStringLiteral("tolerances changed in Settings (used from the next session on): %1")
                     .arg(description),
                 {{"changes", list}});
           });
@@ -190,6 +192,11 @@ void Wizard::installSessionPages() {
     return AskSignIn(&window_, r, override_handler_, refusal);
   });
   connect(export_, &ExportPage::writeRequested, this, &Wizard::writeToRobot);
+  connect(export_, &ExportPage::zonesWriteRequested, this, [this] {
+    // A zoned part: every zone's newest frame, each to its own BASE_DATA[n].
+    running_ = session::Step::kExport;
+    controller_->writeZonesToRobot(ZoneWriteOrder{export_->sessionPath(), export_->gateOverride()});
+  });
   connect(export_, &ExportPage::saved, this, [this](const QString& file, const QString& format) {
     controller_->recordExportSaved(file, format, export_->sessionPath());
   });
@@ -222,14 +229,40 @@ void Wizard::makeController() {
                      .arg(QString::fromStdString(
                          Format("X %.3f, Y %.3f, Z %.3f mm, A %.4f, B %.4f, C %.4f deg", v.x, v.y,
                                 v.z, v.a, v.b, v.c)))
-                     .arg(QString::fromLatin1(VerdictName(p.verdict.verdict)),
-                          QString::fromStdString(p.target));
+                     .arg(VerdictText(p.verdict.verdict), i18n::CoreText(p.target));
         QString refusal;
         auto s = AskSignIn(&window_, r, sign_off_handler_, &refusal);
         if (!s && !refusal.isEmpty()) export_->showNote(tr("Not signed: %1").arg(refusal));
         if (!s) return std::nullopt;
         return s->user;
       });
+  controller_->setZoneSignOffHandler([this](const std::vector<workflow::ZoneWriteLine>& zones)
+                                         -> std::optional<auth::SignedInUser> {
+    // One sign-off naming every zone, its base index and the value written to it.
+    QStringList lines;
+    for (const workflow::ZoneWriteLine& z : zones) {
+      const XyzAbc& v = z.preview.replacement;
+      lines << tr("zone %1: BASE_DATA[%2] = {%3} (%4)")
+                   .arg(QString::fromStdString(z.zone))
+                   .arg(z.base_index)
+                   .arg(QString::fromStdString(
+                       Format("X %.3f, Y %.3f, Z %.3f mm, A %.4f, B %.4f, C %.4f deg", v.x, v.y,
+                              v.z, v.a, v.b, v.c)))
+                   .arg(VerdictText(z.preview.verdict.verdict));
+    }
+    SignInRequest r;
+    r.action = auth::Action::kSignRobotWrite;
+    r.title = tr("Sign the robot write of every zone");
+    r.text =
+        tr("I sign the writing of every zone's base to %1:<br>%2")
+            .arg(zones.empty() ? QString() : i18n::CoreText(zones.front().preview.target),
+                 lines.join(QStringLiteral("<br>")));
+    QString refusal;
+    auto s = AskSignIn(&window_, r, sign_off_handler_, &refusal);
+    if (!s && !refusal.isEmpty()) export_->showNote(tr("Not signed: %1").arg(refusal));
+    if (!s) return std::nullopt;
+    return s->user;
+  });
   WorkflowController* c = controller_.get();
   // Every handler looks up the CURRENT page: the pages are replaced for every session.
   connect(c, &WorkflowController::deviceStatusChanged, this,
@@ -341,6 +374,16 @@ void Wizard::makeController() {
     running_.reset();
     export_gate_refused_ = r.gate_refused;
     export_->showWriteReport(r);
+    window_.setStepMark(WizardStep::kExport, export_->acceptance()
+                                                 ? MarkOf(export_->acceptance()->verdict)
+                                                 : StepMark::kNone);
+  });
+  connect(c, &WorkflowController::zoneWriteDone, this, [this](const ZoneWriteReport& r) {
+    if (!showsResults()) return;
+    running_.reset();
+    // (An engineer's override of the gate goes with a single frame's write, not every zone's.)
+    export_gate_refused_ = false;
+    export_->showZoneWriteReport(r);
     window_.setStepMark(WizardStep::kExport, export_->acceptance()
                                                  ? MarkOf(export_->acceptance()->verdict)
                                                  : StepMark::kNone);
@@ -489,8 +532,7 @@ void Wizard::requestOverride(StepPage* p, session::Step step) {
   r.title = tr("Accept anyway (engineer)");
   r.text = tr("The result of %1 is %2, not green. Accepting it is recorded in the session's audit "
               "log with your name, role and reason.")
-               .arg(WizardStepTitle(p->step()),
-                    QString::fromLatin1(VerdictName(p->acceptance()->verdict)));
+               .arg(WizardStepTitle(p->step()), VerdictText(p->acceptance()->verdict));
   r.needs_reason = true;
   QString refusal;
   const std::optional<SignedIn> s = AskSignIn(&window_, r, override_handler_, &refusal);
@@ -586,7 +628,7 @@ QString Wizard::offerResumableSession() {
     r.description =
         tr("%1 / %2, operator %3: %4")
             .arg(QString::fromStdString(l.cell), QString::fromStdString(l.workpiece),
-                 QString::fromStdString(l.operator_name), QString::fromStdString(l.resume.message));
+                 QString::fromStdString(l.operator_name), i18n::CoreText(l.resume.message));
     // The last change is when the session file (or its journal) was last written, not when the
     // session was created.
     const QString file = QString::fromStdString(l.path);

@@ -124,6 +124,9 @@ BaseOutcome OutcomeWithTruth(const workflow::BaseRun& run,
                              const workflow::CalibrationSession& state,
                              const workflow::CellConfig& cfg, devices::VirtualCellHost* host);
 
+// What the export page shows of "write every zone" to `target`.
+ZoneWriteReport ZoneReportOf(const workflow::ZoneWriteAttempt& attempt, const std::string& target);
+
 // What the export page shows of a robot write of `frame` to `target`.
 RobotWriteReport ReportOf(const workflow::RobotWriteAttempt& attempt,
                           const workflow::FrameRef& frame, const std::string& target);

@@ -14,10 +14,21 @@
 namespace drillcal::ui {
 
 QString WorkflowStepName(session::Step step) {
-  // The operator runs laser calibration and zero as one step.
-  const session::StepInfo& i = session::InfoOf(step);
-  if (step == session::Step::kLaserCalibration) return QObject::tr("laser calibration and zero");
-  return QCoreApplication::translate("drillcal::session", i.title);
+  switch (step) {
+    case session::Step::kPositionCalibration:
+      return WorkflowController::tr("position calibration");
+    case session::Step::kDirectionCalibration:
+      return WorkflowController::tr("direction calibration");
+    case session::Step::kLaserCalibration:  // the operator runs calibration and zero as one step
+      return WorkflowController::tr("laser calibration and zero");
+    case session::Step::kLaserZeroing:
+      return WorkflowController::tr("laser zero");
+    case session::Step::kBaseDetection:
+      return WorkflowController::tr("base detection");
+    case session::Step::kExport:
+      return WorkflowController::tr("export");
+  }
+  return QString::fromLatin1(session::InfoOf(step).title);
 }
 
 BaseOutcome OutcomeOf(const workflow::BaseRun& run) {
@@ -46,6 +57,7 @@ void RegisterTypes() {
     qRegisterMetaType<BaseOutcome>();
     qRegisterMetaType<HoleEdit>();
     qRegisterMetaType<RobotWriteReport>();
+    qRegisterMetaType<ZoneWriteReport>();
     qRegisterMetaType<SessionSnapshot>();
     qRegisterMetaType<RobotPosition>();
     qRegisterMetaType<DeviceTestReport>();
@@ -185,6 +197,9 @@ void WorkflowController::editHole(const HoleEdit& edit) {
 void WorkflowController::writeToRobot(const RobotWriteOrder& order) {
   post([order](WorkflowWorker& w) { w.WriteToRobot(order); });
 }
+void WorkflowController::writeZonesToRobot(const ZoneWriteOrder& order) {
+  post([order](WorkflowWorker& w) { w.WriteZonesToRobot(order); });
+}
 void WorkflowController::returnToStepStart() {
   post([](WorkflowWorker& w) { w.ReturnToStepStart(); });
 }
@@ -200,7 +215,11 @@ void WorkflowController::recordOverride(session::Step step, const QString& engin
                                   {"override_reason", reason.toStdString()}};
   const QString what = QStringLiteral("engineer override: %1 verdict of the %2 accepted (%3)")
                            .arg(QString::fromLatin1(VerdictName(acceptance.verdict)),
-                                WorkflowStepName(step), reason);
+                                // the audit log stays English (docs/TRANSLATION.md)
+                                step == session::Step::kLaserCalibration
+                                    ? QStringLiteral("laser calibration and zero")
+                                    : QString::fromLatin1(session::InfoOf(step).title),
+                                reason);
   post([s, engineer, what, details](WorkflowWorker& w) {
     w.RecordAudit(s, engineer, what, details);
   });
@@ -242,6 +261,12 @@ std::optional<auth::SignedInUser> WorkflowController::askSignOff(
     const robot_export::WritePreview& preview) {
   if (!sign_off_handler_) return std::nullopt;
   return sign_off_handler_(preview);
+}
+
+std::optional<auth::SignedInUser> WorkflowController::askZoneSignOff(
+    const std::vector<workflow::ZoneWriteLine>& zones) {
+  if (!zone_sign_off_handler_) return std::nullopt;
+  return zone_sign_off_handler_(zones);
 }
 
 bool WorkflowController::askOperator(const workflow::OperatorRequest& request) {

@@ -54,6 +54,13 @@ class WorkflowController : public QObject {
   using SignOffHandler =
       std::function<std::optional<auth::SignedInUser>(const robot_export::WritePreview& preview)>;
   void setSignOffHandler(SignOffHandler handler) { sign_off_handler_ = std::move(handler); }
+  // The one sign-off of "write every zone" (every zone's preview, in the zones' order). Without a
+  // handler nothing is written.
+  using ZoneSignOffHandler = std::function<std::optional<auth::SignedInUser>(
+      const std::vector<workflow::ZoneWriteLine>& zones)>;
+  void setZoneSignOffHandler(ZoneSignOffHandler handler) {
+    zone_sign_off_handler_ = std::move(handler);
+  }
   // Parent of the default dialogs.
   void setDialogParent(QWidget* parent) { dialog_parent_ = parent; }
 
@@ -100,6 +107,11 @@ class WorkflowController : public QObject {
   // Writes a frame stored in the open session: gate, read the current BASE_DATA[n], the operator's
   // confirmation, write, read back, audit (KUKA; the virtual cell's robot is a KUKA).
   void writeToRobot(const drillcal::ui::RobotWriteOrder& order);
+  // Writes the newest frame of every compensation zone of the open session to its own
+  // BASE_DATA[n]: every zone's current value read, each zone confirmed (the write handler, before
+  // anything is written), one sign-off naming every zone and base index, then zone after zone
+  // written and read back, all audited (zoneWriteDone).
+  void writeZonesToRobot(const drillcal::ui::ZoneWriteOrder& order);
   // After a step stopped part-way: moves the robot back to where the step started (confirmed).
   void returnToStepStart();
   // Reads each device once and reports what it got (devicesTested).
@@ -140,6 +152,7 @@ class WorkflowController : public QObject {
   void headCheckRefused(const QString& reason);
   void headCheckDone(const drillcal::ui::HeadCheckReport& report);
   void robotWriteDone(const drillcal::ui::RobotWriteReport& report);
+  void zoneWriteDone(const drillcal::ui::ZoneWriteReport& report);
   // What the open session holds (after it opened, after every step, when it closed).
   void sessionStateChanged(const drillcal::ui::SessionSnapshot& snapshot);
   // A step stopped with the robot away from where the step started.
@@ -164,6 +177,8 @@ class WorkflowController : public QObject {
   bool askOperator(const workflow::OperatorRequest& request);
   bool askWrite(const robot_export::WritePreview& preview);
   std::optional<auth::SignedInUser> askSignOff(const robot_export::WritePreview& preview);
+  std::optional<auth::SignedInUser> askZoneSignOff(
+      const std::vector<workflow::ZoneWriteLine>& zones);
 
   AppSettings settings_;
   bool virtual_cell_ = true;
@@ -178,6 +193,7 @@ class WorkflowController : public QObject {
   OperatorHandler operator_handler_;
   WriteHandler write_handler_;
   SignOffHandler sign_off_handler_;
+  ZoneSignOffHandler zone_sign_off_handler_;
   QPointer<QWidget> dialog_parent_;
 };
 

@@ -9,10 +9,12 @@
 #include "core/workflow/procedure.h"
 #include "core/workflow/session_restore.h"
 #include "core/workflow/step_attempt.h"
+#include "core/workflow/zone_write.h"
 #include "ui/device_status_bar.h"
 
 #include <QMetaType>
 #include <QString>
+#include <QStringList>
 
 #include <memory>
 #include <optional>
@@ -61,6 +63,16 @@ struct ZoneOutcome {
   bool current = false;  // the zone of the outcome it is part of
   HoleList nominal;      // its datum holes (robot base, mm)
   HoleList measured;     // where they were measured (robot base, mm; roles from nominal)
+  // The zone overview: its datum holes (the cell's zone, in measuring order), whether it has a
+  // current run, that run's number and, of the zone's method, the frame's verdict and its predicted
+  // error at the zone's program holes (worst rms radial and worst 95 % radius, mm).
+  QStringList datum_ids;
+  bool measured_now = false;
+  int run = 0;
+  BaseMethod method = BaseMethod::kLeastSquares;
+  std::optional<Acceptance> verdict;
+  int program_holes = 0;
+  std::optional<double> worst_sigma_mm, worst_radius95_mm;
 };
 
 struct BaseOutcome {
@@ -130,6 +142,24 @@ struct RobotWriteReport {
   QString message;  // the device's or the gate's sentence when !ok; a summary when ok
 };
 
+// "Write every zone" as the GUI asks for it: the newest frame of every zone of the session shown.
+struct ZoneWriteOrder {
+  QString session_path;
+  std::optional<robot_export::Override> gate_override;  // an engineer's override of the gate
+};
+
+// What "Write every zone" did: per zone its base, the value before, the value written and the
+// read-back (when written), and the overall outcome.
+struct ZoneWriteReport {
+  bool ok = false;
+  bool gate_refused = false;
+  bool cancelled = false;
+  QString target;                              // the controller written to
+  std::vector<workflow::ZoneWriteLine> zones;  // every zone, in the zones' order
+  QString
+      message;  // why it stopped (names the zone that failed and the zones written) or a summary
+};
+
 // Where the robot is after a step stopped part-way, against where the step started.
 using RobotPosition = workflow::RobotAwayFromStart;
 
@@ -182,6 +212,7 @@ Q_DECLARE_METATYPE(drillcal::ui::MotionRequest)
 Q_DECLARE_METATYPE(drillcal::ui::LaserAndZeroResult)
 Q_DECLARE_METATYPE(drillcal::ui::BaseOutcome)
 Q_DECLARE_METATYPE(drillcal::ui::RobotWriteReport)
+Q_DECLARE_METATYPE(drillcal::ui::ZoneWriteReport)
 Q_DECLARE_METATYPE(drillcal::ui::SessionSnapshot)
 Q_DECLARE_METATYPE(drillcal::ui::RobotPosition)
 Q_DECLARE_METATYPE(drillcal::ui::DeviceTestReport)

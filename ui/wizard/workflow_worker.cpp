@@ -1,5 +1,6 @@
 #include "ui/wizard/workflow_worker.h"
 
+#include "core/common/format.h"
 #include "core/workflow/head_check.h"
 #include "core/workflow/sim_cell_io.h"
 #include "devices/cell/cell_devices.h"
@@ -100,7 +101,7 @@ Status WorkflowWorker::EnsureConnected() {
   // Every device answers once before the operator starts; the strip shows what each answered.
   const devices::ContactReport report = cell_->Contact();
   preflight_notes_.clear();
-  for (const std::string& n : report.notes) preflight_notes_ << QString::fromStdString(n);
+  for (const std::string& n : report.notes) preflight_notes_ << i18n::CoreText(n);
   for (const auto& [kind, status] : ContactStatuses(virtual_cell_, report))
     Emit(&C::deviceStatusChanged, kind, status);
   if (report.first_error) return *report.first_error;
@@ -165,7 +166,7 @@ void WorkflowWorker::UpdateLiveStream() {
       display().ShowImage(f.image, {}, f.timestamp_ns / 1e9);  // the frame owns its pixels
     });
     connect(&camera, &devices::Camera::streamFailed, this, [this](const Error& e) {
-      if (!live_error_shown_) frames_->PushError("Live view: " + Text(e));
+      if (!live_error_shown_) frames_->PushError(tr("Live view: %1").arg(Text(e)));
       live_error_shown_ = true;
       if (live_retry_ == nullptr) {
         live_retry_ = new QTimer(this);
@@ -182,9 +183,8 @@ void WorkflowWorker::UpdateLiveStream() {
 
 bool WorkflowWorker::ConfirmMotion(const devices::MotionProposal& p, const std::string& why) {
   if (!attempt_.MustAsk(virtual_cell_, auto_confirm.load())) return true;
-  MotionRequest req{
-      p.targets,    p.start, p.velocity_mm_s, p.LargestStepMm(), QString::fromStdString(why),
-      virtual_cell_};
+  MotionRequest req{p.targets,           p.start,      p.velocity_mm_s, p.LargestStepMm(),
+                    i18n::CoreText(why), virtual_cell_};
   WorkflowController* c = controller_;
   auto a = AskGui<MotionAnswer>(display(), [c, req] { return c->askMotion(req); });
   return attempt_.Answer(a.has_value(), a && a->move, a && a->confirm_rest_of_step, virtual_cell_);
@@ -196,8 +196,7 @@ Status WorkflowWorker::HandleOperator(const workflow::OperatorRequest& r) {
     auto done = AskGui<bool>(display(), [c, r] { return c->askOperator(r); });
     if (!done || !*done) {
       attempt_.Decline();
-      return Cancelled("The step was cancelled: the operator did not confirm \"" + r.instruction +
-                       "\".");
+      return Cancelled(Format(worker_text::kNotConfirmed, r.instruction.c_str()));
     }
   }
   return cell_->ActAsOperator(r);  // the virtual cell's stand-in for the operator's hands
@@ -214,9 +213,7 @@ void WorkflowWorker::RunStep(session::Step step, const std::function<Status()>& 
   attempt_.Clear();
   Emit(&C::stepStarted, step);
   Status ready = session_ ? EnsureConnected()
-                          : MakeError(ErrorCode::kInvalidArgument,
-                                      "Start a new session or resume one first: every measurement "
-                                      "is stored in a session.");
+                          : MakeError(ErrorCode::kInvalidArgument, worker_text::kNoSession);
   if (ready) ready = session_->state().CanRun(step);
   if (!ready) return Fail(step, ready.error());
   if (device_failed_) {  // a new attempt: back to "connected" until a device fails again
@@ -234,7 +231,7 @@ void WorkflowWorker::RunStep(session::Step step, const std::function<Status()>& 
 }
 
 void WorkflowWorker::Fail(session::Step step, const Error& error) {
-  const QString msg = QString::fromStdString(attempt_.FailureMessage(error));
+  const QString msg = WorkerText(attempt_.FailureMessage(error));
   const bool cancelled =
       error.code == ErrorCode::kRefused && (attempt_.declined() || cancel.load());
   Emit(&C::stepFailed, step, msg, cancelled);
@@ -324,10 +321,8 @@ void WorkflowWorker::RunHeadCheck(const QString& cell, const QString& operator_n
     const std::string folder = WorkflowController::SessionDirectory(settings_).toStdString();
     auto calibration = workflow::NewestCalibrationSession(folder, cell.toStdString());
     if (!calibration && calibration.error().code == ErrorCode::kNotFound)
-      return MakeError(ErrorCode::kNotFound,
-                       "no session of cell \"" + cell.toStdString() + "\" in " + folder +
-                           " holds steps 1-3 to compare with. Calibrate the head (steps 1-3) in "
-                           "a session of this cell first.");
+      return MakeError(ErrorCode::kNotFound, Format(worker_text::kNoHeadSession,
+                                                    cell.toStdString().c_str(), folder.c_str()));
     if (!calibration) return calibration.error();
     auto ref = workflow::HeadCheckReferenceFromSession(*calibration, cell_->config());
     if (!ref) return ref.error();
@@ -347,10 +342,10 @@ void WorkflowWorker::RunHeadCheck(const QString& cell, const QString& operator_n
   } else {
     r.drift = report->result.verdict == workflow::DriftVerdict::kDrift;
     r.judged = report->result.verdict != workflow::DriftVerdict::kNotJudged;
-    r.summary = QString::fromStdString(report->result.summary);
+    r.summary = i18n::CoreText(report->result.summary);
     r.path = QString::fromStdString(report->path);
     for (const workflow::QuantityDrift& q : report->result.quantities)
-      r.lines << QString::fromStdString(q.reason);
+      r.lines << i18n::CoreText(q.reason);
   }
   Emit(&C::headCheckDone, r);
 }
@@ -391,8 +386,7 @@ void WorkflowWorker::WriteToRobot(const RobotWriteOrder& order) {
   RobotWriteReport report;
   report.frame = order.frame;
   Status ready = session_ ? EnsureConnected()
-                          : MakeError(ErrorCode::kRefused,
-                                      "Open a session first: every robot write is audited.");
+                          : MakeError(ErrorCode::kRefused, worker_text::kWriteNeedsSession);
   if (!ready) {
     report.message = Text(ready.error());
     return Emit(&C::robotWriteDone, report);
@@ -413,6 +407,37 @@ void WorkflowWorker::WriteToRobot(const RobotWriteOrder& order) {
       cell_->WriteFrame(*session_, order.session_path.toStdString(), order.frame,
                         order.gate_override, confirm, &target);
   Emit(&C::robotWriteDone, ReportOf(a, order.frame, target));
+}
+
+void WorkflowWorker::WriteZonesToRobot(const ZoneWriteOrder& order) {
+  cancel.store(false);
+  Emit(&C::stepStarted, session::Step::kExport);
+  Status ready = session_ ? EnsureConnected()
+                          : MakeError(ErrorCode::kRefused, worker_text::kWriteNeedsSession);
+  if (!ready) {
+    ZoneWriteReport report;
+    report.message = Text(ready.error());
+    return Emit(&C::zoneWriteDone, report);
+  }
+  WorkflowController* c = controller_;
+  auto confirm = [&](const std::vector<workflow::ZoneWriteLine>& zones) {
+    // Every zone's old -> new value, each confirmed before anything is written.
+    for (const workflow::ZoneWriteLine& z : zones) {
+      const robot_export::WritePreview p = z.preview;
+      if (!AskGui<bool>(display(), [c, p] { return c->askWrite(p); }).value_or(false)) return false;
+    }
+    // One electronic sign-off for every zone, audited before the first write (docs/ROLES.md).
+    const std::optional<auth::SignedInUser> signer =
+        AskGui<std::optional<auth::SignedInUser>>(display(), [c, zones] {
+          return c->askZoneSignOff(zones);
+        }).value_or(std::nullopt);
+    return signer.has_value() && RecordZoneSignOff(*signer, zones);
+  };
+  std::string target;
+  const workflow::ZoneWriteAttempt a = cell_->WriteZones(
+      *session_, order.session_path.toStdString(), order.gate_override, confirm, &target);
+  PostSnapshot();
+  Emit(&C::zoneWriteDone, ZoneReportOf(a, target));
 }
 
 void WorkflowWorker::Shutdown() {

@@ -14,8 +14,10 @@
 #include "ui/session_request.h"
 #include "ui/wizard/live_detector.h"
 #include "ui/wizard/worker_io.h"
+#include "ui/wizard/worker_text.h"
 #include "ui/wizard/workflow_types.h"
 
+#include "i18n/language.h"
 #include <QMetaMethod>
 #include <QObject>
 #include <QTimer>
@@ -68,6 +70,9 @@ class WorkflowWorker : public QObject {
   // Writes a frame stored in the open session (never anything else) after the operator confirmed
   // the old and new value.
   void WriteToRobot(const RobotWriteOrder& order);
+  // Writes the newest frame of every zone of the open session (CellDevices::WriteZones): each
+  // zone's old -> new value confirmed, then one sign-off naming every zone and base index.
+  void WriteZonesToRobot(const ZoneWriteOrder& order);
   // Moves the robot back to where the last stopped step started (motion confirmed as always).
   void ReturnToStepStart();
   // Reads each device once (connecting first) and reports what it got.
@@ -75,6 +80,9 @@ class WorkflowWorker : public QObject {
   // The sign-off of a robot write in the audit log (who, role, what is written where); false (and
   // auditFailed) when it could not be recorded: then nothing is written.
   bool RecordSignOff(const auth::SignedInUser& signer, const robot_export::WritePreview& preview);
+  // The one sign-off of "write every zone": every zone, base index and value in one audit entry.
+  bool RecordZoneSignOff(const auth::SignedInUser& signer,
+                         const std::vector<workflow::ZoneWriteLine>& zones);
   void RecordAudit(std::optional<session::Step> step, const QString& who, const QString& what,
                    const nlohmann::json& details);
   // An export saved to `file` from the session in `session_path`: audited with the session's
@@ -128,7 +136,8 @@ class WorkflowWorker : public QObject {
       (c.*signal)(args...);
     });
   }
-  static QString Text(const Error& e) { return QString::fromStdString(e.message); }
+  // The message in the interface language (the Error itself stays English).
+  static QString Text(const Error& e) { return WorkerText(e.message); }
   // A step's result announced with `done` (or its error, for Fail), after the session's new state:
   // when the page shows the result, the frames it made exportable are already there.
   template <typename T, typename... Params>

@@ -3,6 +3,7 @@
 #include "ui/number_text.h"
 #include "ui/wizard/step_page.h"
 
+#include "i18n/language.h"
 #include <QDialogButtonBox>
 #include <QHeaderView>
 #include <QLabel>
@@ -21,9 +22,9 @@ WriteConfirmDialog::WriteConfirmDialog(const robot_export::WritePreview& p, QWid
   auto* what = new QLabel(
       tr("<b>%1 on %2 is about to be changed.</b> The robot program will use the new base at "
          "its next motion in this base. Name: %3.<br>Frame: %4")
-          .arg(base, QString::fromStdString(p.target).toHtmlEscaped(),
+          .arg(base, i18n::CoreText(p.target).toHtmlEscaped(),
                QString::fromStdString(p.name).toHtmlEscaped(),
-               QString::fromStdString(p.frame_description).toHtmlEscaped()),
+               i18n::CoreText(p.frame_description).toHtmlEscaped()),
       this);
   what->setObjectName(QStringLiteral("WriteWhat"));
   what->setWordWrap(true);
