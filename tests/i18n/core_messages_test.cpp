@@ -47,12 +47,15 @@ QStringList Uncovered(const std::string& english) {
 }
 
 // `english` in German: every word covered by a template, the text changed, and each of
-// `values` (numbers, ids) still in it.
+// `values` (numbers, ids, names) still in it.
 QString CheckGerman(const std::string& english, const std::vector<QString>& values) {
   INFO("English: " << english);
   const QString german = German().Translate(english);
   INFO("German: " << german.toStdString());
-  CHECK(Uncovered(english).join(QLatin1Char(' ')).toStdString() == "");
+  // The values are data (a user's name stands outside the markers like a number).
+  QStringList uncovered = Uncovered(english);
+  for (const QString& v : values) uncovered.removeAll(v);
+  CHECK(uncovered.join(QLatin1Char(' ')).toStdString() == "");
   CHECK(german != QString::fromStdString(english));
   for (const QString& v : values) CHECK(german.contains(v));
   return german;
