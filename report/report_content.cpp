@@ -256,7 +256,8 @@ Section LaserSection(const SessionContents& c, const ResultRecord* r) {
       Num(sum, {"sigma_beam_angle_deg"}), "deg");
   Add(s.quantities, DRILLCAL_TEXT("slope of reading over gauge height"), Num(sum, {"slope"}),
       &Plain, std::nullopt, "mm/mm");
-  Add(s.quantities, DRILLCAL_TEXT("intercept"), Num(sum, {"intercept_mm"}), &Mm, std::nullopt, "mm");
+  Add(s.quantities, DRILLCAL_TEXT("intercept"), Num(sum, {"intercept_mm"}), &Mm, std::nullopt,
+      "mm");
   Add(s.quantities, DRILLCAL_TEXT("reading sign"), Num(sum, {"reading_sign"}), &Plain, std::nullopt,
       "");
   Add(s.quantities, DRILLCAL_TEXT("fit residual rms"), Num(sum, {"rms_mm"}), &Mm, std::nullopt,

@@ -253,10 +253,9 @@ void Wizard::makeController() {
     SignInRequest r;
     r.action = auth::Action::kSignRobotWrite;
     r.title = tr("Sign the robot write of every zone");
-    r.text =
-        tr("I sign the writing of every zone's base to %1:<br>%2")
-            .arg(zones.empty() ? QString() : i18n::CoreText(zones.front().preview.target),
-                 lines.join(QStringLiteral("<br>")));
+    r.text = tr("I sign the writing of every zone's base to %1:<br>%2")
+                 .arg(zones.empty() ? QString() : i18n::CoreText(zones.front().preview.target),
+                      lines.join(QStringLiteral("<br>")));
     QString refusal;
     auto s = AskSignIn(&window_, r, sign_off_handler_, &refusal);
     if (!s && !refusal.isEmpty()) export_->showNote(tr("Not signed: %1").arg(refusal));
