@@ -105,6 +105,7 @@ HeadCheckView::HeadCheckView(QWidget* parent) : QWidget(parent) {
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->verticalHeader()->hide();
   table_->horizontalHeader()->setStretchLastSection(true);
+  table_->resizeColumnsToContents();  // the headers readable while the table is empty
   auto* form = new QFormLayout;
   form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);
   form->addRow(tr("&Cell:"), cell_);
@@ -276,6 +277,7 @@ void HeadCheckView::redraw() {
     table_->setItem(row, 8, new QTableWidgetItem(Q(c.path)));
     ++row;
   }
+  table_->resizeColumnsToContents();
 }
 
 }  // namespace drillcal::ui
