@@ -62,6 +62,11 @@ class ClassContextTranslator : public QTranslator {
   }
 };
 
+struct QtTemplates {
+  const char* context;
+  std::vector<const char*> templates;
+};
+
 struct State {
   QString code = QStringLiteral("en");
   std::vector<std::unique_ptr<QTranslator>> translators;
@@ -71,6 +76,25 @@ struct State {
 State& Current() {
   static State s;
   return s;
+}
+
+std::vector<QtTemplates>& Registered() {
+  static std::vector<QtTemplates> all;
+  return all;
+}
+
+// The registered Qt templates into the catalogue, in the installed language: as written in the
+// pseudo language (its catalogue marks them), else as the translators give them. A translation
+// that does not take the template's values is left out (the English text is shown instead).
+void AddTranslated(CoreCatalogue& catalogue, const QString& code, const QtTemplates& r) {
+  if (code == QLatin1String("en")) return;
+  for (const char* t : r.templates) {
+    const QString source = QString::fromUtf8(t);
+    const QString translation =
+        code == QLatin1String(kPseudoLanguage) ? source : QCoreApplication::translate(r.context, t);
+    if (translation != source || code == QLatin1String(kPseudoLanguage))
+      (void)catalogue.Add(source, translation);
+  }
 }
 
 // The catalogue of the plain C++ messages: the core's and devices' (core_<code>.ts) and the
@@ -139,10 +163,16 @@ Status SetLanguage(const QString& requested) {
   for (auto& t : s.translators) QCoreApplication::removeTranslator(t.get());
   s = std::move(next);
   for (auto& t : s.translators) QCoreApplication::installTranslator(t.get());
+  for (const QtTemplates& r : Registered()) AddTranslated(s.catalogue, s.code, r);
   return Ok{};
 }
 
 QString CurrentLanguage() { return Current().code; }
+
+void AddQtTemplates(const char* context, const std::vector<const char*>& templates) {
+  Registered().push_back({context, templates});
+  AddTranslated(Current().catalogue, Current().code, Registered().back());
+}
 
 QString CoreText(const std::string& english) { return CoreText(QString::fromStdString(english)); }
 

@@ -37,6 +37,12 @@ Status SetLanguage(const QString& code);
 // The code installed by SetLanguage ("en" before any call).
 QString CurrentLanguage();
 
+// Adds the printf templates of a Qt layer that formats English messages like the core (the
+// wizard's worker: its Errors are recorded in the session) to the catalogue CoreText uses,
+// translated by the installed Qt translators under `context`; they stay through later
+// SetLanguage calls. Call it from the GUI thread before the messages are shown.
+void AddQtTemplates(const char* context, const std::vector<const char*>& templates);
+
 // A core or device message (English, as the core formats it) in the current language.
 QString CoreText(const std::string& english);
 QString CoreText(const QString& english);

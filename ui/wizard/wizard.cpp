@@ -14,6 +14,7 @@
 #include "ui/wizard/laser_page.h"
 #include "ui/wizard/position_page.h"
 #include "ui/wizard/test_devices_dialog.h"
+#include "ui/wizard/worker_text.h"
 #include "ui/wizard/workflow_controller.h"
 
 #include "i18n/language.h"
@@ -55,6 +56,7 @@ void FrameRouter::PushError(const QString& message) {
 }
 
 Wizard::Wizard(MainWindow& window, QObject* parent) : QObject(parent), window_(window) {
+  AddWorkerTemplates();  // in the GUI thread, before the worker reports anything
   review_ = new ReviewPage;
   // In a scroll area: the review's minimum size must not force the window beyond the screen
   // (1280x800 and 1920x1080 at 2x stay as asked).

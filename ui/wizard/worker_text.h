@@ -66,4 +66,8 @@ QString WorkerText(const std::string& english);
 // Every template of worker_text (for the test that each has a translation taking its values).
 const std::vector<const char*>& WorkerTemplates();
 
+// Adds the worker's templates to the interface's catalogue (i18n::AddQtTemplates), once; the
+// wizard calls it in the GUI thread before the worker starts, WorkerText on first use.
+void AddWorkerTemplates();
+
 }  // namespace drillcal::ui
