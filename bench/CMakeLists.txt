@@ -69,3 +69,16 @@ if(TARGET drillcal_devices)
     set_tests_properties(bench/live_smoke PROPERTIES TIMEOUT 180)
   endif()
 endif()
+
+if(TARGET drillcal_i18n)
+  # What showing a core message in German costs (docs/TRANSLATION.md, "Cost"): i18n::CoreText
+  # against Qt's own lookup of a screen text and a plain copy, in the same process.
+  add_executable(bench_i18n bench_i18n.cpp)
+  target_link_libraries(bench_i18n PRIVATE drillcal_i18n CLI11::CLI11)
+  target_include_directories(bench_i18n PRIVATE ${PROJECT_SOURCE_DIR})
+  drillcal_set_warnings(bench_i18n)
+  if(DRILLCAL_BUILD_TESTS)
+    add_test(NAME bench/i18n_smoke COMMAND bench_i18n --repeat 20)
+    set_tests_properties(bench/i18n_smoke PROPERTIES TIMEOUT 120)
+  endif()
+endif()

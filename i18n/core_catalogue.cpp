@@ -91,8 +91,8 @@ Result<std::vector<Spec>> ParseSpecs(const QString& f) {
 }
 
 // The text a conversion printed, as a capturing group. A %s takes as little as it can before the
-// text that follows it; first in a template it is one word (an id), last it runs to the end of
-// the sentence (";" or the end).
+// text that follows it, never across the "; " that joins two messages; first in a template it is
+// one word (an id), last it runs to the end of the sentence (";" or the end).
 QString GroupFor(const Spec& s, bool first, bool last) {
   const QString pad = s.padded ? QStringLiteral(" *") : QString();
   switch (CategoryOf(s.conversion.kind)) {
@@ -109,7 +109,7 @@ QString GroupFor(const Spec& s, bool first, bool last) {
     case Category::kText:
       if (first) return QStringLiteral("([^\\s;:,]+)");
       if (last) return QStringLiteral("(.+?)(?=;|\\n|$)");
-      return QStringLiteral("(.+?)");
+      return QStringLiteral("([^;\\n]+?)");
   }
   return QStringLiteral("(.+?)");
 }

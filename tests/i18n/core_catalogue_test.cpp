@@ -56,6 +56,21 @@ TEST_CASE("i18n/catalogue translates joined messages piece by piece and a reason
         "something new; Objektiv prüfen");
 }
 
+TEST_CASE("i18n/catalogue keeps a value in the middle of a template inside its own message") {
+  // "datum hole %s was lost..." must not take "B4: centre ...; datum hole B5" as its %s: a value
+  // never runs across the "; " that joins two messages (seen in bench_i18n's joined sample).
+  CoreCatalogue c;
+  REQUIRE(c.Add("datum hole %s: centre the camera on it (%.2f mm)",
+                "Bezugsbohrung %s: Kamera darauf zentrieren (%.2f mm)"));
+  REQUIRE(c.Add("datum hole %s was lost while centring the camera on it",
+                "Bezugsbohrung %s ging beim Zentrieren der Kamera verloren"));
+  CHECK(c.Translate(std::string("datum hole B4: centre the camera on it (0.42 mm); datum hole B5 "
+                                "was lost while centring the camera on it"))
+            .toStdString() ==
+        "Bezugsbohrung B4: Kamera darauf zentrieren (0.42 mm); Bezugsbohrung B5 ging beim "
+        "Zentrieren der Kamera verloren");
+}
+
 TEST_CASE("i18n/catalogue leaves words inside longer words and short templates alone") {
   const CoreCatalogue c = Sample();
   // "red" is a one-word template: only a whole message is translated.

@@ -83,6 +83,8 @@ class WorkflowWorker : public QObject {
   // The one sign-off of "write every zone": every zone, base index and value in one audit entry.
   bool RecordZoneSignOff(const auth::SignedInUser& signer,
                          const std::vector<workflow::ZoneWriteLine>& zones);
+  // True when the sign-off was recorded; else the failure is shown (auditFailed).
+  bool SignOffRecorded(const Status& s);
   void RecordAudit(std::optional<session::Step> step, const QString& who, const QString& what,
                    const nlohmann::json& details);
   // An export saved to `file` from the session in `session_path`: audited with the session's

@@ -1,5 +1,5 @@
 // WorkflowWorker's session file (workflow::OpenSession): create, resume, audit entries, close.
-#include "core/common/format.h"
+#include "core/workflow/sign_off.h"
 #include "devices/cell/cell_devices.h"
 #include "drillcal/version.h"
 #include "ui/wizard/worker_text.h"
@@ -60,65 +60,19 @@ void WorkflowWorker::RecordAudit(std::optional<session::Step> step, const QStrin
 
 bool WorkflowWorker::RecordSignOff(const auth::SignedInUser& signer,
                                    const robot_export::WritePreview& preview) {
-  const XyzAbc& v = preview.replacement;
-  const std::string what =
-      "electronic sign-off by " + auth::AuditName(signer) + ": writing BASE_DATA[" +
-      std::to_string(preview.base_index) + "] = {" +
-      Format("X %.3f, Y %.3f, Z %.3f, A %.4f, B %.4f, C %.4f", v.x, v.y, v.z, v.a, v.b, v.c) +
-      "} to " + preview.target;
-  const nlohmann::json details = {{"signed_by", signer.name},
-                                  {"role", auth::RoleName(signer.role)},
-                                  {"target", preview.target},
-                                  {"base_index", preview.base_index},
-                                  {"base_name", preview.name},
-                                  {"value", v.ToArray()},
-                                  {"previous", preview.current.ToArray()},
-                                  {"verdict", VerdictName(preview.verdict.verdict)},
-                                  {"gate_overridden", preview.gate_overridden}};
-  Status s = MakeError(ErrorCode::kRefused, worker_text::kSignOffNotRecorded);
-  if (session_) {
-    auto a =
-        session_->writer().Audit(auth::AuditName(signer), session::Step::kExport, what, details);
-    s = a ? Status(Ok{}) : Status(a.error());
-  }
-  if (!s) Emit(&WorkflowController::auditFailed, Text(s.error()));
-  return s.ok();
+  return SignOffRecorded(
+      session_ ? workflow::RecordRobotWriteSignOff(session_->writer(), signer, preview)
+               : MakeError(ErrorCode::kRefused, worker_text::kSignOffNotRecorded));
 }
 
 bool WorkflowWorker::RecordZoneSignOff(const auth::SignedInUser& signer,
                                        const std::vector<workflow::ZoneWriteLine>& zones) {
-  std::string bases;
-  nlohmann::json list = nlohmann::json::array();
-  for (const workflow::ZoneWriteLine& z : zones) {
-    const robot_export::WritePreview& p = z.preview;
-    const XyzAbc& v = p.replacement;
-    bases +=
-        (bases.empty() ? "" : "; ") + std::string("zone '") + z.zone + "' BASE_DATA[" +
-        std::to_string(p.base_index) + "] = {" +
-        Format("X %.3f, Y %.3f, Z %.3f, A %.4f, B %.4f, C %.4f", v.x, v.y, v.z, v.a, v.b, v.c) +
-        "}";
-    list.push_back({{"zone", z.zone},
-                    {"base_index", p.base_index},
-                    {"base_name", p.name},
-                    {"frame", p.frame_description},
-                    {"value", v.ToArray()},
-                    {"previous", p.current.ToArray()},
-                    {"verdict", VerdictName(p.verdict.verdict)},
-                    {"gate_overridden", p.gate_overridden}});
-  }
-  const std::string target = zones.empty() ? std::string() : zones.front().preview.target;
-  const std::string what = "electronic sign-off by " + auth::AuditName(signer) +
-                           ": writing every zone's base: " + bases + " to " + target;
-  const nlohmann::json details = {{"signed_by", signer.name},
-                                  {"role", auth::RoleName(signer.role)},
-                                  {"target", target},
-                                  {"zones", list}};
-  Status s = MakeError(ErrorCode::kRefused, worker_text::kSignOffNotRecorded);
-  if (session_) {
-    auto a =
-        session_->writer().Audit(auth::AuditName(signer), session::Step::kExport, what, details);
-    s = a ? Status(Ok{}) : Status(a.error());
-  }
+  return SignOffRecorded(session_
+                             ? workflow::RecordZoneWriteSignOff(session_->writer(), signer, zones)
+                             : MakeError(ErrorCode::kRefused, worker_text::kSignOffNotRecorded));
+}
+
+bool WorkflowWorker::SignOffRecorded(const Status& s) {
   if (!s) Emit(&WorkflowController::auditFailed, Text(s.error()));
   return s.ok();
 }

@@ -3,5 +3,5 @@ drillcal_add_test(NAME core/workflow_session SOURCES calibration_session_test.cp
 drillcal_add_test(NAME core/workflow_cell_config SOURCES cell_config_file_test.cpp json_positions_test.cpp cell_config_fuzz_test.cpp LINK drillcal_core)
 drillcal_add_test(NAME core/workflow_cell_config_virtual SOURCES cell_config_virtual_test.cpp physical_cell_test.cpp LINK drillcal_core TIMEOUT 600)
 drillcal_add_test(NAME core/workflow_plan SOURCES measurement_plan_test.cpp LINK drillcal_core TIMEOUT 600)
-drillcal_add_test(NAME core/workflow_zones SOURCES zones_config_test.cpp zones_solve_test.cpp zones_session_test.cpp zone_write_test.cpp LINK drillcal_core TIMEOUT 600)
+drillcal_add_test(NAME core/workflow_zones SOURCES zones_config_test.cpp zones_solve_test.cpp zones_session_test.cpp zone_write_test.cpp sign_off_test.cpp LINK drillcal_core TIMEOUT 600)
 drillcal_add_test(NAME core/head_check SOURCES head_check_test.cpp LINK drillcal_core TIMEOUT 600)
