@@ -118,6 +118,8 @@ ExportPage::ExportPage(QWidget* parent)
   right_area->setWidget(right_box);
   right_area->setWidgetResizable(true);
   right_area->setFrameShape(QFrame::NoFrame);
+  // It wraps to its width and scrolls down, never sideways (a cut line is a wrong reading).
+  right_area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   frame_ = MakeSummaryLabel(this);
   frame_->setObjectName(QStringLiteral("ExportFrame"));
   frame_->setText(tr("<i>No frame of this session yet: run the base detection (step 4).</i>"));
@@ -223,19 +225,22 @@ void ExportPage::choose(int index) {
   const auto r = request();
   const XyzAbc c = XyzAbcFromRigid(r->actual_from_nominal);
   const XyzAbc b = XyzAbcFromRigid(r->ExportedFrame());
+  // Paragraphs, not a table: the panel is about 350 px wide at 1280x800 and a pose line needs
+  // its width; the session's file name may break after '_' and '-'.
   frame_->setText(
       tr("<p><b>Frame to export:</b> %1<br>session %2, stored %3, result %4</p>"
          "<p><b>Verdict of this frame:</b> %5</p>"
-         "<table cellpadding='3'><tr><td>Correction C</td><td>X %6 Y %7 Z %8 mm<br>A "
-         "%9 B %10 C %11 deg</td></tr>")
+         "<p><b>Correction C</b><br>X %6 &nbsp;Y %7 &nbsp;Z %8 mm<br>A %9 &nbsp;B %10 &nbsp;C %11 "
+         "deg</p>")
           .arg(MethodTitle(f).toHtmlEscaped(),
-               QFileInfo(QString::fromStdString(f.session_path)).fileName().toHtmlEscaped(),
+               BreakableName(QFileInfo(QString::fromStdString(f.session_path)).fileName())
+                   .toHtmlEscaped(),
                QString::fromStdString(f.stored_utc).toHtmlEscaped())
           .arg(f.result_id)
           .arg(VerdictHtml(f.acceptance))
           .arg(Num(c.x, 4), Num(c.y, 4), Num(c.z, 4), Num(c.a, 5), Num(c.b, 5), Num(c.c, 5)) +
-      tr("<tr><td><b>BASE_DATA[%1]</b> (corrected base = C * nominal base)</td><td>X %2 Y %3 Z "
-         "%4 mm<br>A %5 B %6 C %7 deg</td></tr></table>")
+      tr("<p><b>BASE_DATA[%1]</b> (corrected base = C * nominal base)<br>X %2 &nbsp;Y %3 "
+         "&nbsp;Z %4 mm<br>A %5 &nbsp;B %6 &nbsp;C %7 deg</p>")
           .arg(r->base_index)
           .arg(Num(b.x, 4), Num(b.y, 4), Num(b.z, 4), Num(b.a, 5), Num(b.b, 5), Num(b.c, 5)));
   refreshText();
@@ -269,7 +274,12 @@ void ExportPage::refreshText() {
 
 QString ExportPage::exportText() const { return text_->toPlainText(); }
 
-QString ExportPage::frameText() const { return frame_->text(); }
+QString ExportPage::frameText() const {
+  // As read: without the break opportunities of BreakableName.
+  QString t = frame_->text();
+  t.remove(QChar(0x200B));
+  return t;
+}
 
 void ExportPage::saveToFile() {
   if (!chosen_) return;

@@ -34,6 +34,17 @@ void SetRows(QTableWidget* table, const std::vector<QStringList>& rows) {
   table->resizeColumnsToContents();
 }
 
+QString BreakableName(const QString& name) {
+  QString out;
+  out.reserve(name.size() + name.size() / 4);
+  for (const QChar c : name) {
+    out += c;
+    if (c == QLatin1Char('_') || c == QLatin1Char('-') || c == QLatin1Char('.'))
+      out += QChar(0x200B);
+  }
+  return out;
+}
+
 QLabel* MakeSummaryLabel(QWidget* parent) {
   auto* l = new QLabel(parent);
   l->setWordWrap(true);

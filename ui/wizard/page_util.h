@@ -24,6 +24,9 @@ QTableWidget* MakeTable(const QStringList& headers, QWidget* parent);
 void SetRows(QTableWidget* table, const std::vector<QStringList>& rows);
 // A word-wrapped rich-text label for a result summary.
 QLabel* MakeSummaryLabel(QWidget* parent);
+// `name` (a file name, an id) with a break opportunity (U+200B) after each '_', '-' and '.', so a
+// word-wrapped label can break it instead of running past its edge.
+QString BreakableName(const QString& name);
 // The detected holes as overlays; holes named in `ids` (id -> detection index) get their id.
 std::vector<HoleOverlay> Overlays(const HoleDetectionSummary& detection,
                                   const std::map<std::string, int>& ids = {});
