@@ -107,13 +107,26 @@ void CameraView::collect() {
     emit sourceError(source_error_);
     update();
   }
-  if (auto frame = mailbox_->TakeNewest(); frame && !holding_still_) setFrame(std::move(*frame));
+  if (auto frame = mailbox_->TakeNewest(); frame && !holding_still_) {
+    // The camera's rate counts the live frames' sequence numbers only: a still image shown in
+    // between (a capture, sequence 0) or another source (its own numbering) starts a new window,
+    // else the jump between the numberings read as hundreds of frames per second.
+    if (!live_window_ || frame->sequence < last_live_sequence_) {
+      live_window_ = true;
+      rate_start_sequence_ = frame->sequence;
+      rate_start_count_ = displayed_count_;
+      rate_clock_.restart();
+    }
+    last_live_sequence_ = frame->sequence;
+    setFrame(std::move(*frame));
+  }
   const qint64 ms = rate_clock_.elapsed();
   if (ms >= 1000) {
     shown_fps_ = 1000.0 * (displayed_count_ - rate_start_count_) / ms;
-    source_fps_ = 1000.0 * double(frame_.sequence - rate_start_sequence_) / ms;
+    source_fps_ =
+        live_window_ ? 1000.0 * double(last_live_sequence_ - rate_start_sequence_) / ms : 0.0;
     rate_start_count_ = displayed_count_;
-    rate_start_sequence_ = frame_.sequence;
+    rate_start_sequence_ = last_live_sequence_;
     rate_clock_.restart();
   }
 }
@@ -122,6 +135,7 @@ void CameraView::showFrame(const CameraFrame& frame) { setFrame(frame); }
 
 void CameraView::showStill(const CameraFrame& frame) {
   holding_still_ = true;
+  live_window_ = false;
   (void)mailbox_->TakeNewest();  // a live frame pushed before the result must not replace it
   setFrame(frame);
 }

@@ -68,6 +68,9 @@ class CameraView : public QWidget {
   int paintCount() const { return paint_count_; }
   // Frames taken from the mailbox and shown so far.
   int displayedFrameCount() const { return displayed_count_; }
+  // The camera's frame rate and the rate shown, over the last whole second (0 before it).
+  double sourceFps() const { return source_fps_; }
+  double shownFps() const { return shown_fps_; }
   // Sequence number of the frame on screen (0 before the first).
   std::uint64_t displayedSequence() const { return frame_.sequence; }
   // The step's marks drawn over the frame on screen (spindle, expected target).
@@ -141,6 +144,8 @@ class CameraView : public QWidget {
   QElapsedTimer rate_clock_;
   double shown_fps_ = 0;
   std::uint64_t rate_start_sequence_ = 0;
+  std::uint64_t last_live_sequence_ = 0;
+  bool live_window_ = false;  // the rate window began with a live frame of the current numbering
   int rate_start_count_ = 0;
   double source_fps_ = 0;
   // Interaction state.

@@ -148,6 +148,7 @@ void LaserFitPlot::setData(const std::vector<double>& h, const std::vector<doubl
   fit_y_->setRange(rlo, rhi);
   fit_y_->applyNiceNumbers();
   res_x_->setRange(hlo, hhi);
+  res_x_->setTickCount(fit_x_->tickCount());  // the same ticks as the fit above it
   zero_->append(hlo, 0);
   zero_->append(hhi, 0);
   double ulo = 0, uhi = 0;

@@ -5,12 +5,14 @@
 #include "ui/latest_frame_mailbox.h"
 #include "ui/test_pattern_source.h"
 
+#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTest>
 #include <QWheelEvent>
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <thread>
 
@@ -299,6 +301,41 @@ TEST_CASE("a step's marks are drawn where they are expected: the spindle and the
   const QColor a = QColor(shot2.pixel(int(tip.x() * dpr), int(tip.y() * dpr)));
   CHECK(a.red() > 200);
   CHECK(a.blue() < 80);
+}
+
+TEST_CASE("the camera's frame rate counts live frames only, not a still image's numbering") {
+  // Seen on the wizard's step 4: "camera 456.4 fps" after step 3's still images (sequence 0)
+  // when the live stream (sequence ~500) came back. The rate must be that of the live frames.
+  test::App();
+  CameraView view;
+  view.resize(320, 240);
+  view.setCoalesceIntervalMs(10);
+  view.show();
+  std::uint64_t seq = 5000;
+  // Pushes live frames (at most 40 a second, the sequence one apart) for `ms`; the highest rate
+  // the view showed meanwhile.
+  auto stream = [&](int ms) {
+    double highest = 0;
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < ms) {
+      view.sink()->PushFrame(BlackFrame(64, 48, ++seq));
+      QTest::qWait(25);
+      highest = std::max(highest, view.sourceFps());
+    }
+    return highest;
+  };
+  const double before = stream(1300);
+  CHECK(before > 0);
+  CHECK(before < 60);
+  view.showStill(BlackFrame(64, 48, 0));
+  QTest::qWait(1100);  // a whole rate window over the still image
+  view.resumeLive();
+  seq = 90000;  // the stream's numbering goes on far from the still's
+  const double after = stream(2300);
+  // The rate is that of the frames pushed, never the jump 0 -> 90000 (or 5000 -> 0).
+  CHECK(after > 0);
+  CHECK(after < 60);
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ LaserPage::LaserPage(QWidget* parent)
   f.setBold(true);
   live_->setFont(f);
   left->addWidget(live_);
-  table_ = MakeTable({tr("Gauge mm"), tr("Reading mm"), tr("Fit residual um")}, this);
+  table_ = MakeTable({tr("Gauge mm"), tr("Reading mm"), tr("Fit residual µm")}, this);
   table_->setMinimumHeight(160);
   table_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
   left->addWidget(table_);
@@ -58,7 +58,7 @@ void LaserPage::showResult(const LaserAndZeroResult& r) {
       tr("<table cellpadding='3'>"
          "<tr><td><b>Beam angle</b></td><td>%1 &plusmn; %2 deg</td></tr>"
          "<tr><td>Slope / intercept</td><td>%3 / %4 mm (reading sign %5)</td></tr>"
-         "<tr><td>Fit RMS</td><td>%6 um</td></tr>"
+         "<tr><td>Fit RMS</td><td>%6 µm</td></tr>"
          "<tr><td><b>Laser zero s_z0</b></td><td>%7 &plusmn; %8 mm (%9 readings, one reading "
          "&sigma; %10 mm, at %11 mm)</td></tr></table>"
          "<p>Laser calibration: %12<br>Laser zero: %13</p>")

@@ -3,6 +3,8 @@
 #include <QPainter>
 #include <QPainterPath>
 
+#include <algorithm>
+
 namespace drillcal::ui {
 namespace {
 
@@ -68,10 +70,15 @@ void SetupPicture::paintEvent(QPaintEvent*) {
       p.setPen(QPen(kCamera, 1, Qt::DashLine));
       p.drawLine(QPointF(head_x + 39, ground - 22), QPointF(head_x + 39, ground));
       if (step_ == WizardStep::kDirection) {
+        // The axes' corner moves left as far as its label needs ("Werkzeug" is longer than
+        // "tool").
+        const QString axes = tr("tool\nX, Y");
+        const double label_w = p.fontMetrics().boundingRect(QRect(0, 0, 400, 60), 0, axes).width();
+        const double x0 = w - std::max(58.0, label_w + 14);
         p.setPen(QPen(QColor(0, 120, 0), 2));
-        Arrow(p, QPointF(w - 58, 14), QPointF(w - 12, 14));
-        Arrow(p, QPointF(w - 58, 14), QPointF(w - 58, 52));
-        p.drawText(QRectF(w - 52, 20, 50, 32), Qt::AlignLeft | Qt::AlignTop, tr("tool\nX, Y"));
+        Arrow(p, QPointF(x0, 14), QPointF(w - 12, 14));
+        Arrow(p, QPointF(x0, 14), QPointF(x0, 52));
+        p.drawText(QRectF(x0 + 6, 20, w - x0 - 6, 32), Qt::AlignLeft | Qt::AlignTop, axes);
       } else {
         p.setPen(kText);
         // One line (a second one ran under the head's labels), elided if the picture is narrow.

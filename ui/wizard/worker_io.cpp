@@ -67,9 +67,9 @@ void StepIo::ShowGuidance(const workflow::LiveGuidance& guidance) {
                                 QPointF(guidance.spindle_px->x(), guidance.spindle_px->y()), 0,
                                 QCoreApplication::translate("WorkflowWorker", "spindle axis")});
   if (guidance.target_px)
-    guides_.push_back(GuideMark{
-        GuideMark::Kind::kTarget, QPointF(guidance.target_px->x(), guidance.target_px->y()),
-        guidance.target_radius_px, QString::fromStdString(guidance.target_label)});
+    guides_.push_back(GuideMark{GuideMark::Kind::kTarget,
+                                QPointF(guidance.target_px->x(), guidance.target_px->y()),
+                                guidance.target_radius_px, i18n::CoreText(guidance.target_label)});
 }
 
 Result<double> StepIo::ReadLaserMm() {
