@@ -31,6 +31,9 @@ const std::vector<Sample>& Samples() {
        "datum hole B4: centre the camera on it (0.42 mm); datum hole B5 was lost while "
        "centring the camera on it"},
       {"reason inside", "surface normal at B2: laser probe 3 of 4, 12 mm from the hole"},
+      {"motion",
+       "datum hole P1: camera over its expected position: up to the clearance height "
+       "(100 mm above the higher end)"},
       {"not covered", "the quick brown fox jumps over the lazy dog near cell 7"},
       {"a number", "0.0123"},
       {"empty", ""},
@@ -89,7 +92,7 @@ int Run(int argc, char** argv) {
     const double q = NsPerCall(repeat, one, qt_lookup);
     const double p = NsPerCall(repeat, one, copy);
     std::printf("%-16s %12.0f %12.0f %12.0f %10.1f %10.1f  %s\n", s.kind, c, q, p, c / q, c / p,
-                i18n::CoreText(s.message).left(60).toStdString().c_str());
+                i18n::CoreText(s.message).left(110).toStdString().c_str());
     all.push_back(s.message);
   }
   const double c = NsPerCall(repeat, all, core_text);

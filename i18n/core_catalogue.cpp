@@ -193,6 +193,7 @@ Status CoreCatalogue::Add(const QString& source, const QString& translation) {
       return Error(ErrorCode::kInvalidArgument, "template \"" + source.toStdString() +
                                                     "\": " + e.pattern.errorString().toStdString());
   }
+  if (e.conversions.empty() && !whole_.contains(source)) whole_.insert(source, translation);
   entries_.push_back(std::move(e));
   Sort();
   return Ok{};
@@ -245,24 +246,33 @@ Result<CoreCatalogue> CoreCatalogue::FromTs(const QByteArray& ts) {
 
 void CoreCatalogue::Merge(const CoreCatalogue& other) {
   entries_.insert(entries_.end(), other.entries_.begin(), other.entries_.end());
+  for (auto it = other.whole_.constBegin(); it != other.whole_.constEnd(); ++it)
+    if (!whole_.contains(it.key())) whole_.insert(it.key(), it.value());
   Sort();
 }
 
 CoreCatalogue CoreCatalogue::Pseudo(const CoreCatalogue& templates) {
   CoreCatalogue out = templates;
   for (Entry& e : out.entries_) e.translation = e.source;
+  for (auto it = out.whole_.begin(); it != out.whole_.end(); ++it) it.value() = it.key();
   out.pseudo_ = true;
   return out;
 }
 
-QString CoreCatalogue::Fill(const Entry& e, const QRegularExpressionMatch& m, int depth) const {
+CoreCatalogue::Translated CoreCatalogue::Fill(const Entry& e, const QRegularExpressionMatch& m,
+                                              int depth, Memo& memo) const {
   // Captured values by argument number (the source's conversions are numbered 1..n in order or
   // by their "%n$").
-  if (e.plain) return pseudo_ ? kOpen + e.translation + kClose : e.translation;
+  if (e.plain) return {pseudo_ ? kOpen + e.translation + kClose : e.translation, e.literal_length};
+  int covered = e.literal_length;
   QHash<int, QString> value;
   for (std::size_t k = 0; k < e.conversions.size(); ++k) {
     QString v = m.captured(static_cast<int>(k) + 1);
-    if (e.conversions[k].kind == 's') v = TranslateDepth(v, depth + 1);
+    if (e.conversions[k].kind == 's') {
+      const Translated inner = Best(v, depth + 1, true, memo);
+      v = inner.text;
+      covered += inner.covered;
+    }
     value.insert(e.conversions[k].argument, v);
   }
   // The pseudo language marks the template's own words only: a value (a name, a number, a text
@@ -281,7 +291,7 @@ QString CoreCatalogue::Fill(const Entry& e, const QRegularExpressionMatch& m, in
     }
   }
   out += words(Unescape(e.translation.mid(pos)));
-  return out;
+  return {out, covered};
 }
 
 QString CoreCatalogue::Translate(const std::string& english) const {
@@ -289,60 +299,63 @@ QString CoreCatalogue::Translate(const std::string& english) const {
 }
 
 QString CoreCatalogue::Translate(const QString& english) const {
-  return TranslateDepth(english, 0);
+  if (entries_.empty() || english.isEmpty()) return english;
+  Memo memo;
+  for (const Entry& e : entries_)
+    if (!e.pattern.pattern().isEmpty() && english.contains(e.anchor)) memo.shortlist.push_back(&e);
+  return Best(english, 0, true, memo).text;
 }
 
-QString CoreCatalogue::TranslateDepth(const QString& english, int depth) const {
-  if (entries_.empty() || english.isEmpty() || depth > kMaxDepth) return english;
-  // The whole message first (one-word and short templates are only translated so).
-  for (const Entry& e : entries_) {
-    if (e.conversions.empty() && e.source == english)
-      return pseudo_ ? kOpen + e.translation + kClose : e.translation;
+CoreCatalogue::Translated CoreCatalogue::Best(const QString& piece, int depth, bool whole,
+                                              Memo& memo) const {
+  if (piece.isEmpty() || depth > kMaxDepth) return {piece, 0};
+  // A one-word or short template is translated only as a message of its own.
+  if (whole) {
+    if (auto it = whole_.constFind(piece); it != whole_.constEnd())
+      return {pseudo_ ? kOpen + *it + kClose : *it, static_cast<int>(piece.size())};
   }
-  struct Piece {
-    QString text;
-    bool done;
+  const QString key =
+      QString::number(depth) + (whole ? QLatin1Char('w') : QLatin1Char('p')) + piece;
+  if (auto it = memo.best.constFind(key); it != memo.best.constEnd()) return *it;
+  // Every template found in the piece, the longest matches first; the few longest are tried.
+  struct Candidate {
+    const Entry* entry;
+    QRegularExpressionMatch match;
   };
-  // The match that covers the most text goes first (a template around a message is found before
-  // the message inside it, which its %s then translates), then the next, until none is left.
-  std::vector<Piece> pieces{{english, false}};
-  for (int round = 0; round < 64; ++round) {
-    const Entry* best = nullptr;
-    QRegularExpressionMatch best_match;
-    std::size_t best_piece = 0;
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
-      if (pieces[i].done) continue;
-      for (const Entry& e : entries_) {
-        if (e.pattern.pattern().isEmpty() || !pieces[i].text.contains(e.anchor)) continue;
-        auto it = e.pattern.globalMatch(pieces[i].text);
-        while (it.hasNext()) {
-          const auto m = it.next();
-          if (m.capturedLength() == 0) continue;
-          if (best == nullptr || m.capturedLength() > best_match.capturedLength() ||
-              (m.capturedLength() == best_match.capturedLength() &&
-               e.literal_length > best->literal_length)) {
-            best = &e;
-            best_match = m;
-            best_piece = i;
-          }
-        }
-      }
+  std::vector<Candidate> candidates;
+  for (const Entry* e : memo.shortlist) {
+    if (!piece.contains(e->anchor)) continue;
+    auto it = e->pattern.globalMatch(piece);
+    while (it.hasNext()) {
+      const auto m = it.next();
+      if (m.capturedLength() > 0) candidates.push_back({e, m});
     }
-    if (best == nullptr) break;
-    const QString text = pieces[best_piece].text;
-    std::vector<Piece> split;
-    if (best_match.capturedStart() > 0)
-      split.push_back({text.left(best_match.capturedStart()), false});
-    split.push_back({Fill(*best, best_match, depth), true});
-    if (best_match.capturedEnd() < text.size())
-      split.push_back({text.mid(best_match.capturedEnd()), false});
-    pieces.erase(pieces.begin() + static_cast<std::ptrdiff_t>(best_piece));
-    pieces.insert(pieces.begin() + static_cast<std::ptrdiff_t>(best_piece), split.begin(),
-                  split.end());
   }
-  QString out;
-  for (const Piece& p : pieces) out += p.text;
-  return out;
+  Translated best{piece, 0};
+  if (candidates.empty()) {
+    memo.best.insert(key, best);
+    return best;
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) {
+                     if (a.match.capturedLength() != b.match.capturedLength())
+                       return a.match.capturedLength() > b.match.capturedLength();
+                     return a.entry->literal_length > b.entry->literal_length;
+                   });
+  constexpr std::size_t kTried = 6;
+  if (candidates.size() > kTried) candidates.resize(kTried);
+  // The one whose translation, with the pieces beside it translated too, covers the most words
+  // ("datum hole %s: camera over its expected position" and the motion after it, not "datum hole
+  // %s: %s" around an uncovered rest); on a tie the longer match (the first).
+  for (const Candidate& c : candidates) {
+    const Translated left = Best(piece.left(c.match.capturedStart()), depth, false, memo);
+    const Translated mid = Fill(*c.entry, c.match, depth, memo);
+    const Translated right = Best(piece.mid(c.match.capturedEnd()), depth, false, memo);
+    const int covered = left.covered + mid.covered + right.covered;
+    if (covered > best.covered) best = {left.text + mid.text + right.text, covered};
+  }
+  memo.best.insert(key, best);
+  return best;
 }
 
 }  // namespace drillcal::i18n

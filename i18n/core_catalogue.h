@@ -10,6 +10,7 @@
 // matches stays as it is.
 #include "core/common/result.h"
 
+#include <QHash>
 #include <QRegularExpression>
 #include <QString>
 
@@ -66,11 +67,27 @@ class CoreCatalogue {
     bool plain = false;  // not a printf template: matched and shown as written
     QString anchor;      // the longest literal piece: a message without it cannot match
   };
-  QString TranslateDepth(const QString& english, int depth) const;
-  QString Fill(const Entry& e, const QRegularExpressionMatch& m, int depth) const;
+  // A piece of a message translated, and how many of its characters templates' own words cover.
+  struct Translated {
+    QString text;
+    int covered = 0;
+  };
+  // What one Translate call keeps: the templates whose longest literal piece occurs in the
+  // message (every piece looked at is part of it, so no other template can match one), and each
+  // piece's best translation once found.
+  struct Memo {
+    std::vector<const Entry*> shortlist;
+    QHash<QString, Translated> best;
+  };
+  // The translation of `piece` that covers the most template words: every template match found
+  // in it is tried with the pieces left and right of it translated in turn (`whole`: `piece` is a
+  // message of its own, so a one-word template may match it).
+  Translated Best(const QString& piece, int depth, bool whole, Memo& memo) const;
+  Translated Fill(const Entry& e, const QRegularExpressionMatch& m, int depth, Memo& memo) const;
   void Sort();
 
   std::vector<Entry> entries_;
+  QHash<QString, QString> whole_;  // templates without values, matched only as a whole message
   bool pseudo_ = false;
 };
 
