@@ -15,8 +15,9 @@ if(TARGET drillcal_report AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report/CMakeLis
 endif()
 # The translations (docs/TRANSLATION.md): the German catalogue of the core's messages.
 if(TARGET drillcal_i18n)
+  # drillcal_protocols: the device codecs' messages (no Qt, always built with drillcal_i18n).
   drillcal_add_test(NAME i18n SOURCES i18n/core_messages_test.cpp i18n/core_catalogue_test.cpp
-                    LINK drillcal_i18n)
+                    LINK drillcal_i18n drillcal_protocols)
 endif()
 # libFuzzer harnesses and the corpus replays (tests/fuzz/CMakeLists.txt: device parsers only when
 # drillcal_devices exists).

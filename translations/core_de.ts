@@ -29,6 +29,27 @@
     </message>
 </context>
 <context>
+    <name>CellConfig</name>
+    <message>
+        <source>cell configuration: </source>
+        <translation>Zellkonfiguration: </translation>
+    </message>
+</context>
+<context>
+    <name>CellConfigFileProblem</name>
+    <message>
+        <source> (line unknown)</source>
+        <translation> (Zeile unbekannt)</translation>
+    </message>
+</context>
+<context>
+    <name>DeviceCellIo</name>
+    <message>
+        <source>the operator did not confirm the motion</source>
+        <translation>der Bediener hat die Bewegung nicht bestätigt</translation>
+    </message>
+</context>
+<context>
     <name>ExportCandidate</name>
     <message>
         <source>run %d, %s (%s)</source>
@@ -41,6 +62,68 @@
     <message>
         <source>, stored %s, result %lld, verdict %s</source>
         <translation>, gespeichert %s, Ergebnis %lld, Bewertung %s</translation>
+    </message>
+</context>
+<context>
+    <name>InSightImageDecoder</name>
+    <message>
+        <source>the image size line is missing</source>
+        <translation>die Zeile mit der Bildgröße fehlt</translation>
+    </message>
+    <message>
+        <source>the image size line is not a number</source>
+        <translation>die Zeile mit der Bildgröße ist keine Zahl</translation>
+    </message>
+    <message>
+        <source>the image is truncated: a line of %llu hex characters (the first had %llu) ends the data after %llu of %s bytes (the BMP header&apos;s size)</source>
+        <translation>das Bild ist abgeschnitten: eine Zeile mit %llu Hex-Zeichen (die erste hatte %llu) beendet die Daten nach %llu von %s Bytes (Größe laut BMP-Kopf)</translation>
+    </message>
+    <message>
+        <source>the image data contains a non-hex character</source>
+        <translation>die Bilddaten enthalten ein Zeichen, das keine Hex-Ziffer ist</translation>
+    </message>
+    <message>
+        <source>the image data is not a BMP (it does not start with &apos;BM&apos;)</source>
+        <translation>die Bilddaten sind kein BMP (sie beginnen nicht mit &apos;BM&apos;)</translation>
+    </message>
+    <message>
+        <source>the BMP header gives an implausible size of %llu bytes</source>
+        <translation>der BMP-Kopf nennt eine unplausible Größe von %llu Bytes</translation>
+    </message>
+    <message>
+        <source>the image size line says %llu, which is neither the BMP header&apos;s %llu bytes nor its %llu hex characters (truncated or corrupt image)</source>
+        <translation>die Zeile mit der Bildgröße nennt %llu, weder die %llu Bytes des BMP-Kopfs noch seine %llu Hex-Zeichen (Bild abgeschnitten oder beschädigt)</translation>
+    </message>
+    <message>
+        <source>the checksum line is malformed</source>
+        <translation>die Prüfsummenzeile ist fehlerhaft</translation>
+    </message>
+    <message>
+        <source>the checksum line is not 4 hex digits</source>
+        <translation>die Prüfsummenzeile besteht nicht aus 4 Hex-Ziffern</translation>
+    </message>
+    <message>
+        <source>the image checksum does not match (camera %04X, computed %04X)</source>
+        <translation>die Prüfsumme des Bildes stimmt nicht (Kamera %04X, berechnet %04X)</translation>
+    </message>
+</context>
+<context>
+    <name>KrlStruct</name>
+    <message>
+        <source>the structure value has no component %s</source>
+        <translation>der Strukturwert hat keine Komponente %s</translation>
+    </message>
+    <message>
+        <source>the %s value has no component %s</source>
+        <translation>der %s-Wert hat keine Komponente %s</translation>
+    </message>
+    <message>
+        <source>component %s of the structure value is not a number (&apos;%s&apos;)</source>
+        <translation>die Komponente %s des Strukturwerts ist keine Zahl (&apos;%s&apos;)</translation>
+    </message>
+    <message>
+        <source>component %s of the %s value is not a number (&apos;%s&apos;)</source>
+        <translation>die Komponente %s des %s-Werts ist keine Zahl (&apos;%s&apos;)</translation>
     </message>
 </context>
 <context>
@@ -121,6 +204,69 @@
     </message>
 </context>
 <context>
+    <name>PlantUsers</name>
+    <message>
+        <source>plant user database at %s</source>
+        <translation>Werks-Benutzerdatenbank unter %s</translation>
+    </message>
+    <message>
+        <source>plant user database at %s unreachable: </source>
+        <translation>Werks-Benutzerdatenbank unter %s nicht erreichbar: </translation>
+    </message>
+    <message>
+        <source>; nobody can sign in until it answers.</source>
+        <translation>; niemand kann sich anmelden, bis sie antwortet.</translation>
+    </message>
+    <message>
+        <source>plant user database: </source>
+        <translation>Werks-Benutzerdatenbank: </translation>
+    </message>
+    <message>
+        <source>The plant database at %s has no users table yet (schema version %d): nobody can sign in until its owner runs &apos;drillcal-cli library migrate&apos;.</source>
+        <translation>Die Werksdatenbank unter %s hat noch keine Benutzertabelle (Schemaversion %d): niemand kann sich anmelden, bis ihr Verantwortlicher &apos;drillcal-cli library migrate&apos; ausführt.</translation>
+    </message>
+    <message>
+        <source>The plant database at %s has schema version %d, newer than this drillcal&apos;s %d: update drillcal.</source>
+        <translation>Die Werksdatenbank unter %s hat die Schemaversion %d, neuer als die %d dieses drillcal: aktualisieren Sie drillcal.</translation>
+    </message>
+    <message>
+        <source>No user is set up in the plant user database at %s: nobody can sign in. An administrator adds the first user with &apos;drillcal-cli users add --role administrator NAME --db URI&apos;.</source>
+        <translation>In der Werks-Benutzerdatenbank unter %s ist kein Benutzer eingerichtet: niemand kann sich anmelden. Ein Administrator legt den ersten Benutzer mit &apos;drillcal-cli users add --role administrator NAME --db URI&apos; an.</translation>
+    </message>
+    <message>
+        <source>There is no user &apos;%s&apos; in the plant user database.</source>
+        <translation>Es gibt keinen Benutzer &apos;%s&apos; in der Werks-Benutzerdatenbank.</translation>
+    </message>
+    <message>
+        <source>The plant user database holds a damaged row for &apos;%s&apos; (role or password hash): an administrator sets its password again.</source>
+        <translation>Die Werks-Benutzerdatenbank enthält einen beschädigten Eintrag für &apos;%s&apos; (Rolle oder Passwort-Hash): ein Administrator setzt sein Passwort neu.</translation>
+    </message>
+    <message>
+        <source>Refused: the wrong password could not be recorded. </source>
+        <translation>Abgelehnt: das falsche Passwort konnte nicht aufgezeichnet werden. </translation>
+    </message>
+    <message>
+        <source>Refused: the sign-in could not be recorded. </source>
+        <translation>Abgelehnt: die Anmeldung konnte nicht aufgezeichnet werden. </translation>
+    </message>
+    <message>
+        <source>The plant user database at %s has users already: only an administrator adds users (--admin NAME).</source>
+        <translation>Die Werks-Benutzerdatenbank unter %s hat bereits Benutzer: nur ein Administrator legt Benutzer an (--admin NAME).</translation>
+    </message>
+    <message>
+        <source>There is a user &apos;%s&apos; already.</source>
+        <translation>Es gibt bereits einen Benutzer &apos;%s&apos;.</translation>
+    </message>
+    <message>
+        <source>There is no user &apos;%s&apos;.</source>
+        <translation>Es gibt keinen Benutzer &apos;%s&apos;.</translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; is the last administrator: add another one first.</source>
+        <translation>&apos;%s&apos; ist der letzte Administrator: legen Sie zuerst einen weiteren an.</translation>
+    </message>
+</context>
+<context>
     <name>PlausibilityLimits</name>
     <message>
         <source>plausibility limits must be positive numbers (mm, deg)</source>
@@ -140,6 +286,10 @@
     <message>
         <source>&apos;%s&apos; has no %s result</source>
         <translation>&apos;%s&apos; hat kein Ergebnis für %s</translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; is damaged or not a complete session: </source>
+        <translation>&apos;%s&apos; ist beschädigt oder keine vollständige Sitzung: </translation>
     </message>
 </context>
 <context>
@@ -238,6 +388,13 @@
     </message>
 </context>
 <context>
+    <name>StepAttempt</name>
+    <message>
+        <source>The step was cancelled: %s. The robot made no further motion.</source>
+        <translation>Der Schritt wurde abgebrochen: %s. Der Roboter hat keine weitere Bewegung ausgeführt.</translation>
+    </message>
+</context>
+<context>
     <name>StreamChannel</name>
     <message>
         <source>: the connection was closed by drillcal before the reply arrived; retry the step.</source>
@@ -267,36 +424,12 @@
         <translation>Auf diesem PC gibt es keinen Benutzer &apos;%s&apos;.</translation>
     </message>
     <message>
-        <source>%s is locked for %lld s more after %d wrong passwords.</source>
-        <translation>%1$s ist nach %3$d falschen Passwörtern noch %2$lld s gesperrt.</translation>
-    </message>
-    <message>
-        <source>Wrong password for %s: locked for %lld s after %d wrong passwords.</source>
-        <translation>Falsches Passwort für %1$s: nach %3$d falschen Passwörtern für %2$lld s gesperrt.</translation>
-    </message>
-    <message>
-        <source>Wrong password for %s (%d try left before a lockout).</source>
-        <translation>Falsches Passwort für %s (noch %d Versuch bis zur Sperre).</translation>
-    </message>
-    <message>
-        <source>Wrong password for %s (%d tries left before a lockout).</source>
-        <translation>Falsches Passwort für %s (noch %d Versuche bis zur Sperre).</translation>
-    </message>
-    <message>
         <source>Refused: the wrong password could not be recorded. </source>
         <translation>Abgelehnt: das falsche Passwort konnte nicht aufgezeichnet werden. </translation>
     </message>
     <message>
         <source>Refused: the sign-in could not be recorded. </source>
         <translation>Abgelehnt: die Anmeldung konnte nicht aufgezeichnet werden. </translation>
-    </message>
-    <message>
-        <source>%s is an %s: only an %s may %s.</source>
-        <translation>%s ist %s: nur ein %s darf %s.</translation>
-    </message>
-    <message>
-        <source>%s is an %s: only an %s or an administrator may %s.</source>
-        <translation>%s ist %s: nur ein %s oder ein Administrator darf %s.</translation>
     </message>
     <message>
         <source>The users file %s has users already: only an administrator adds users (--admin NAME).</source>
@@ -608,6 +741,126 @@
         <source>surface normal at %s</source>
         <translation>Flächennormale in %s</translation>
     </message>
+    <message>
+        <source>two of the three datum holes coincide; a frame needs three distinct holes</source>
+        <translation>zwei der drei Bezugsbohrungen fallen zusammen; ein Rahmen braucht drei verschiedene Bohrungen</translation>
+    </message>
+    <message>
+        <source>the three datum holes are collinear (angle at P1 %.4f deg); pick holes that span a triangle</source>
+        <translation>die drei Bezugsbohrungen liegen auf einer Geraden (Winkel an P1 %.4f deg); wählen Sie Bohrungen, die ein Dreieck aufspannen</translation>
+    </message>
+    <message>
+        <source>P1 and P2 coincide; the two-hole method needs two distinct holes</source>
+        <translation>P1 und P2 fallen zusammen; das Zweilochverfahren braucht zwei verschiedene Bohrungen</translation>
+    </message>
+    <message>
+        <source>the surface normal at P1 is missing or not a unit vector</source>
+        <translation>die Flächennormale an P1 fehlt oder ist kein Einheitsvektor</translation>
+    </message>
+    <message>
+        <source>P1-&gt;P2 is parallel to the surface normal at P1; the two-hole method needs P2 beside P1 on the surface</source>
+        <translation>P1-&gt;P2 ist parallel zur Flächennormale an P1; das Zweilochverfahren braucht P2 neben P1 auf der Oberfläche</translation>
+    </message>
+    <message>
+        <source>a least-squares frame needs at least three holes</source>
+        <translation>ein Ausgleichsrahmen braucht mindestens drei Bohrungen</translation>
+    </message>
+    <message>
+        <source>the fit holes are collinear or coincide; the rotation about their line is undetermined</source>
+        <translation>die Ausgleichsbohrungen liegen auf einer Geraden oder fallen zusammen; die Drehung um ihre Gerade ist unbestimmt</translation>
+    </message>
+    <message>
+        <source>nominal hole &apos;%s&apos;</source>
+        <translation>Sollbohrung &apos;%s&apos;</translation>
+    </message>
+    <message>
+        <source>measured hole &apos;%s&apos;</source>
+        <translation>gemessene Bohrung &apos;%s&apos;</translation>
+    </message>
+    <message>
+        <source>nominal list has a hole without id</source>
+        <translation>die Sollliste hat eine Bohrung ohne Kennung</translation>
+    </message>
+    <message>
+        <source>measured list has a hole without id</source>
+        <translation>die Messliste hat eine Bohrung ohne Kennung</translation>
+    </message>
+    <message>
+        <source>nominal list has duplicate id &apos;%s&apos;</source>
+        <translation>die Sollliste hat die Kennung &apos;%s&apos; doppelt</translation>
+    </message>
+    <message>
+        <source>measured list has duplicate id &apos;%s&apos;</source>
+        <translation>die Messliste hat die Kennung &apos;%s&apos; doppelt</translation>
+    </message>
+    <message>
+        <source> has a non-finite coordinate</source>
+        <translation> hat eine nicht endliche Koordinate</translation>
+    </message>
+    <message>
+        <source> has a weight that is not a positive number</source>
+        <translation> hat ein Gewicht, das keine positive Zahl ist</translation>
+    </message>
+    <message>
+        <source> has a non-finite normal</source>
+        <translation> hat eine nicht endliche Normale</translation>
+    </message>
+    <message>
+        <source> has a normal of length %.6f; give a unit vector</source>
+        <translation> hat eine Normale der Länge %.6f; geben Sie einen Einheitsvektor an</translation>
+    </message>
+    <message>
+        <source>measured hole &apos;%s&apos; has no nominal hole with that id</source>
+        <translation>die gemessene Bohrung &apos;%s&apos; hat keine Sollbohrung mit dieser Kennung</translation>
+    </message>
+    <message>
+        <source>nominal hole(s) %s were not measured</source>
+        <translation>Sollbohrung(en) %s wurden nicht gemessen</translation>
+    </message>
+    <message>
+        <source>nominal holes: </source>
+        <translation>Sollbohrungen: </translation>
+    </message>
+    <message>
+        <source>measured holes: </source>
+        <translation>gemessene Bohrungen: </translation>
+    </message>
+    <message>
+        <source>the Ceres refinement (no loss) stopped after %d iterations without converging (%s): the frame is the plain least-squares fit</source>
+        <translation>die Ceres-Verfeinerung (ohne Verlustfunktion) endete nach %d Iterationen ohne Konvergenz (%s): der Rahmen ist die einfache Ausgleichslösung</translation>
+    </message>
+    <message>
+        <source>the Ceres refinement (%s loss) stopped after %d iterations without converging (%s): the frame is the plain least-squares fit</source>
+        <translation>die Ceres-Verfeinerung (Verlustfunktion %s) endete nach %d Iterationen ohne Konvergenz (%s): der Rahmen ist die einfache Ausgleichslösung</translation>
+    </message>
+    <message>
+        <source>the hole covariance has no rows for fit hole &apos;%s&apos;</source>
+        <translation>die Bohrungskovarianz hat keine Zeilen für die Ausgleichsbohrung &apos;%s&apos;</translation>
+    </message>
+    <message>
+        <source>the covariance could not be computed: the geometry is too close to degenerate</source>
+        <translation>die Kovarianz konnte nicht berechnet werden: die Geometrie ist zu nahe an der Entartung</translation>
+    </message>
+    <message>
+        <source>the direct method needs three holes P1, P2, P3; got %zu</source>
+        <translation>das direkte Verfahren braucht drei Bohrungen P1, P2, P3; vorhanden: %zu</translation>
+    </message>
+    <message>
+        <source>the two-hole method needs two holes P1, P2; got %zu</source>
+        <translation>das Zweilochverfahren braucht zwei Bohrungen P1, P2; vorhanden: %zu</translation>
+    </message>
+    <message>
+        <source>the two-hole method needs the nominal surface normal at &apos;%s&apos;</source>
+        <translation>das Zweilochverfahren braucht die Soll-Flächennormale an &apos;%s&apos;</translation>
+    </message>
+    <message>
+        <source>the two-hole method needs the measured surface normal at &apos;%s&apos;</source>
+        <translation>das Zweilochverfahren braucht die gemessene Flächennormale an &apos;%s&apos;</translation>
+    </message>
+    <message>
+        <source>least squares needs at least three fit holes; got %zu</source>
+        <translation>die Ausgleichsrechnung braucht mindestens drei Ausgleichsbohrungen; vorhanden: %zu</translation>
+    </message>
 </context>
 <context>
     <name>drillcal::auth</name>
@@ -837,6 +1090,342 @@
         <source>In-Sight camera</source>
         <translation>In-Sight-Kamera</translation>
     </message>
+    <message>
+        <source>the reply to %s is not a Keyence reply (&apos;%s&apos;)</source>
+        <translation>die Antwort auf %s ist keine Keyence-Antwort (&apos;%s&apos;)</translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; is not a DL-EN1 value (sign and 9 digits)</source>
+        <translation>&apos;%s&apos; ist kein DL-EN1-Wert (Vorzeichen und 9 Ziffern)</translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; is not a DL-EN1 value (sign and 9 digits; it has %zu: a truncated or corrupted reply, never read as a distance)</source>
+        <translation>&apos;%s&apos; ist kein DL-EN1-Wert (Vorzeichen und 9 Ziffern; er hat %zu: eine abgeschnittene oder verfälschte Antwort, nie als Abstand gelesen)</translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; is not a DL-EN1 value (sign and 9 digits; beyond the range codes no reading exists)</source>
+        <translation>&apos;%s&apos; ist kein DL-EN1-Wert (Vorzeichen und 9 Ziffern; jenseits der Bereichscodes gibt es keinen Messwert)</translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; is not a DL-RS1A value (e.g. +123.45)</source>
+        <translation>&apos;%s&apos; ist kein DL-RS1A-Wert (z. B. +123.45)</translation>
+    </message>
+    <message>
+        <source>the reply to %s is a malformed error reply (&apos;%s&apos;, expected ER,&lt;command&gt;,&lt;code&gt;)</source>
+        <translation>die Antwort auf %s ist eine fehlerhafte Fehlerantwort (&apos;%s&apos;, erwartet ER,&lt;Befehl&gt;,&lt;Code&gt;)</translation>
+    </message>
+    <message>
+        <source>the unit answered %s: </source>
+        <translation>das Gerät antwortete %s: </translation>
+    </message>
+    <message>
+        <source> (the error names %s, not %s)</source>
+        <translation> (der Fehler nennt %s, nicht %s)</translation>
+    </message>
+    <message>
+        <source>the M0 reply carries no values</source>
+        <translation>die M0-Antwort enthält keine Werte</translation>
+    </message>
+    <message>
+        <source>the MS reply does not hold status/value pairs</source>
+        <translation>die MS-Antwort enthält keine Status/Wert-Paare</translation>
+    </message>
+    <message>
+        <source>the SR reply does not echo ID %d and data number %d</source>
+        <translation>die SR-Antwort wiederholt nicht ID %d und Datennummer %d</translation>
+    </message>
+    <message>
+        <source>the FR reply does not echo ID %d and data number %d followed by the decimal position</source>
+        <translation>die FR-Antwort wiederholt nicht ID %d und Datennummer %d, gefolgt von der Dezimalstelle</translation>
+    </message>
+    <message>
+        <source>the FR reply&apos;s decimal position &apos;%s&apos; is not a number</source>
+        <translation>die Dezimalstelle &apos;%s&apos; der FR-Antwort ist keine Zahl</translation>
+    </message>
+    <message>
+        <source>the FR reply gives %d decimal places for sensor ID %d; amplifiers have 0 to %d, so no value of this unit can be trusted</source>
+        <translation>die FR-Antwort nennt %d Nachkommastellen für Sensor-ID %d; Verstärker haben 0 bis %d, daher ist kein Wert dieses Geräts vertrauenswürdig</translation>
+    </message>
+    <message>
+        <source>invalid command error</source>
+        <translation>Fehler: ungültiger Befehl</translation>
+    </message>
+    <message>
+        <source>the unit does not know the command</source>
+        <translation>das Gerät kennt den Befehl nicht</translation>
+    </message>
+    <message>
+        <source>check that the address belongs to a DL-EN1 and that its firmware supports the command</source>
+        <translation>prüfen Sie, dass die Adresse zu einem DL-EN1 gehört und seine Firmware den Befehl kennt</translation>
+    </message>
+    <message>
+        <source>data length error</source>
+        <translation>Datenlängenfehler</translation>
+    </message>
+    <message>
+        <source>the command did not arrive with the expected length</source>
+        <translation>der Befehl kam nicht mit der erwarteten Länge an</translation>
+    </message>
+    <message>
+        <source>check that nothing else writes to the unit&apos;s connection (commands end with CR LF)</source>
+        <translation>prüfen Sie, dass nichts anderes auf die Verbindung des Geräts schreibt (Befehle enden mit CR LF)</translation>
+    </message>
+    <message>
+        <source>number of parameters error</source>
+        <translation>Fehler in der Parameteranzahl</translation>
+    </message>
+    <message>
+        <source>the command had the wrong number of parameters</source>
+        <translation>der Befehl hatte die falsche Anzahl Parameter</translation>
+    </message>
+    <message>
+        <source>the command format is wrong; report it with the command shown</source>
+        <translation>das Befehlsformat ist falsch; melden Sie es mit dem angezeigten Befehl</translation>
+    </message>
+    <message>
+        <source>parameter error</source>
+        <translation>Parameterfehler</translation>
+    </message>
+    <message>
+        <source>no amplifier with that ID or no such data number (also sent while the amplifiers start up or are being reset)</source>
+        <translation>kein Verstärker mit dieser ID oder keine solche Datennummer (auch gemeldet, während die Verstärker starten oder zurückgesetzt werden)</translation>
+    </message>
+    <message>
+        <source>check the IDs on the amplifiers and the sensor ID configured in drillcal; after a power-on wait until the amplifiers show values and retry</source>
+        <translation>prüfen Sie die IDs an den Verstärkern und die in drillcal eingestellte Sensor-ID; warten Sie nach dem Einschalten, bis die Verstärker Werte zeigen, und wiederholen Sie</translation>
+    </message>
+    <message>
+        <source>communication error</source>
+        <translation>Kommunikationsfehler</translation>
+    </message>
+    <message>
+        <source>the unit detected a communication error</source>
+        <translation>das Gerät hat einen Kommunikationsfehler erkannt</translation>
+    </message>
+    <message>
+        <source>check the network cable and that the amplifiers are firmly attached to the unit</source>
+        <translation>prüfen Sie das Netzwerkkabel und dass die Verstärker fest am Gerät sitzen</translation>
+    </message>
+    <message>
+        <source>mode error</source>
+        <translation>Betriebsartfehler</translation>
+    </message>
+    <message>
+        <source>the amplifier refuses the command in its current mode</source>
+        <translation>der Verstärker lehnt den Befehl in seiner aktuellen Betriebsart ab</translation>
+    </message>
+    <message>
+        <source>put it back into measuring mode (leave the setting menu on the amplifier)</source>
+        <translation>schalten Sie ihn zurück in den Messbetrieb (Einstellmenü am Verstärker verlassen)</translation>
+    </message>
+    <message>
+        <source>ID number error</source>
+        <translation>ID-Nummernfehler</translation>
+    </message>
+    <message>
+        <source>the ID in the command names no connected amplifier</source>
+        <translation>die ID im Befehl nennt keinen angeschlossenen Verstärker</translation>
+    </message>
+    <message>
+        <source>check the IDs on the amplifiers and the sensor ID configured in drillcal</source>
+        <translation>prüfen Sie die IDs an den Verstärkern und die in drillcal eingestellte Sensor-ID</translation>
+    </message>
+    <message>
+        <source>expansion line error</source>
+        <translation>Erweiterungsleitungsfehler</translation>
+    </message>
+    <message>
+        <source>the unit cannot reach the amplifiers over the expansion line</source>
+        <translation>das Gerät erreicht die Verstärker über die Erweiterungsleitung nicht</translation>
+    </message>
+    <message>
+        <source>check that the amplifiers are attached to the unit and are of a series it supports</source>
+        <translation>prüfen Sie, dass die Verstärker am Gerät sitzen und zu einer unterstützten Baureihe gehören</translation>
+    </message>
+    <message>
+        <source>write control error</source>
+        <translation>Schreibsteuerungsfehler</translation>
+    </message>
+    <message>
+        <source>the unit is not in a writable state</source>
+        <translation>das Gerät ist nicht beschreibbar</translation>
+    </message>
+    <message>
+        <source>set the unit&apos;s read/write switch to R/W before writing settings</source>
+        <translation>stellen Sie den Lese/Schreib-Schalter des Geräts vor dem Schreiben von Einstellungen auf R/W</translation>
+    </message>
+    <message>
+        <source>command format error</source>
+        <translation>Befehlsformatfehler</translation>
+    </message>
+    <message>
+        <source>the unit did not accept the command</source>
+        <translation>das Gerät hat den Befehl nicht angenommen</translation>
+    </message>
+    <message>
+        <source>check that the address belongs to a DL-EN1 and not to another device</source>
+        <translation>prüfen Sie, dass die Adresse zu einem DL-EN1 gehört und nicht zu einem anderen Gerät</translation>
+    </message>
+    <message>
+        <source>malformed KUKAVARPROXY reply (%s; received &apos;%s&apos;)</source>
+        <translation>fehlerhafte KUKAVARPROXY-Antwort (%s; empfangen &apos;%s&apos;)</translation>
+    </message>
+    <message>
+        <source>a KRL variable name is required</source>
+        <translation>ein KRL-Variablenname ist erforderlich</translation>
+    </message>
+    <message>
+        <source>the variable name and value are too long for one KUKAVARPROXY message (at most 65535 bytes)</source>
+        <translation>Variablenname und Wert sind zu lang für eine KUKAVARPROXY-Nachricht (höchstens 65535 Bytes)</translation>
+    </message>
+    <message>
+        <source>message id %u instead of %u</source>
+        <translation>Nachrichtennummer %u statt %u</translation>
+    </message>
+    <message>
+        <source>length field %zu is too small</source>
+        <translation>Längenfeld %zu ist zu klein</translation>
+    </message>
+    <message>
+        <source>function %d instead of %d</source>
+        <translation>Funktion %d statt %d</translation>
+    </message>
+    <message>
+        <source>value length %zu disagrees with message length %zu (with or without the 3-byte tail counted)</source>
+        <translation>Wertlänge %zu passt nicht zur Nachrichtenlänge %zu (mit oder ohne den 3-Byte-Schluss gezählt)</translation>
+    </message>
+    <message>
+        <source>reply tail %s instead of 00 01 01, 00 01 00 or 00 00 00</source>
+        <translation>Antwortschluss %s statt 00 01 01, 00 01 00 oder 00 00 00</translation>
+    </message>
+    <message>
+        <source>the KRL value &apos;%s&apos; could not be read: </source>
+        <translation>der KRL-Wert &apos;%s&apos; konnte nicht gelesen werden: </translation>
+    </message>
+    <message>
+        <source>the controller returned an empty value (the variable does not exist, is not declared GLOBAL, or its name is misspelt)</source>
+        <translation>die Steuerung lieferte einen leeren Wert (die Variable existiert nicht, ist nicht GLOBAL deklariert oder ihr Name ist falsch geschrieben)</translation>
+    </message>
+    <message>
+        <source>a structure must be written {...}</source>
+        <translation>eine Struktur wird {...} geschrieben</translation>
+    </message>
+    <message>
+        <source>the structure has no components</source>
+        <translation>die Struktur hat keine Komponenten</translation>
+    </message>
+    <message>
+        <source>expected a component name at position %zu</source>
+        <translation>Komponentenname an Position %zu erwartet</translation>
+    </message>
+    <message>
+        <source>component %s appears twice</source>
+        <translation>die Komponente %s kommt zweimal vor</translation>
+    </message>
+    <message>
+        <source>unbalanced braces or quotes</source>
+        <translation>unausgeglichene Klammern oder Anführungszeichen</translation>
+    </message>
+    <message>
+        <source>component %s has no value</source>
+        <translation>die Komponente %s hat keinen Wert</translation>
+    </message>
+    <message>
+        <source>expected &apos;,&apos; at position %zu</source>
+        <translation>&apos;,&apos; an Position %zu erwartet</translation>
+    </message>
+    <message>
+        <source>a &apos;,&apos; is followed by no component</source>
+        <translation>auf ein &apos;,&apos; folgt keine Komponente</translation>
+    </message>
+    <message>
+        <source>it is empty</source>
+        <translation>er ist leer</translation>
+    </message>
+    <message>
+        <source>it is not a number</source>
+        <translation>er ist keine Zahl</translation>
+    </message>
+    <message>
+        <source>the number is out of range</source>
+        <translation>die Zahl liegt außerhalb des Wertebereichs</translation>
+    </message>
+    <message>
+        <source>it is not a finite number</source>
+        <translation>er ist keine endliche Zahl</translation>
+    </message>
+    <message>
+        <source>expected a FRAME, POS or E6POS value but the controller sent a %s value; check the variable name</source>
+        <translation>ein FRAME-, POS- oder E6POS-Wert erwartet, aber die Steuerung sandte einen %s-Wert; prüfen Sie den Variablennamen</translation>
+    </message>
+    <message>
+        <source>: component %s is not a finite number</source>
+        <translation>: die Komponente %s ist keine endliche Zahl</translation>
+    </message>
+    <message>
+        <source>: component %s = %f is outside any robot&apos;s range</source>
+        <translation>: die Komponente %s = %f liegt außerhalb des Bereichs jedes Roboters</translation>
+    </message>
+    <message>
+        <source>expected an AXIS or E6AXIS value but the controller sent a %s value</source>
+        <translation>ein AXIS- oder E6AXIS-Wert erwartet, aber die Steuerung sandte einen %s-Wert</translation>
+    </message>
+    <message>
+        <source>the value read back differs from the value written: wrote %s, the controller holds %s</source>
+        <translation>der zurückgelesene Wert weicht vom geschriebenen ab: geschrieben %s, die Steuerung hält %s</translation>
+    </message>
+    <message>
+        <source>the value read back differs from the value written in component %s: wrote %s, the controller holds %s</source>
+        <translation>der zurückgelesene Wert weicht in der Komponente %s vom geschriebenen ab: geschrieben %s, die Steuerung hält %s</translation>
+    </message>
+    <message>
+        <source>the value read back has no component %s although it was written</source>
+        <translation>der zurückgelesene Wert hat keine Komponente %s, obwohl sie geschrieben wurde</translation>
+    </message>
+    <message>
+        <source>the controller returned an empty value when the variable was read back (it does not exist or is not declared GLOBAL)</source>
+        <translation>die Steuerung lieferte beim Rücklesen der Variablen einen leeren Wert (sie existiert nicht oder ist nicht GLOBAL deklariert)</translation>
+    </message>
+    <message>
+        <source>the camera refused the user name (it asked for the user name again instead of the password); check the user name (factory default: admin)</source>
+        <translation>die Kamera hat den Benutzernamen abgelehnt (sie fragte erneut nach dem Benutzernamen statt nach dem Passwort); prüfen Sie den Benutzernamen (Werkseinstellung: admin)</translation>
+    </message>
+    <message>
+        <source>the camera sent binary bytes instead of the &apos;%s&apos; prompt</source>
+        <translation>die Kamera sandte Binärbytes statt der Eingabeaufforderung &apos;%s&apos;</translation>
+    </message>
+    <message>
+        <source>the camera sent %zu lines but no &apos;%s&apos; prompt</source>
+        <translation>die Kamera sandte %zu Zeilen, aber keine Eingabeaufforderung &apos;%s&apos;</translation>
+    </message>
+    <message>
+        <source>the camera did not send the &apos;%s&apos; prompt</source>
+        <translation>die Kamera sandte die Eingabeaufforderung &apos;%s&apos; nicht</translation>
+    </message>
+    <message>
+        <source>the answer to the login is not text</source>
+        <translation>die Antwort auf die Anmeldung ist kein Text</translation>
+    </message>
+    <message>
+        <source>the camera refused the login (it asked for the user name again); check the user name and password (factory default: admin, empty password)</source>
+        <translation>die Kamera hat die Anmeldung abgelehnt (sie fragte erneut nach dem Benutzernamen); prüfen Sie Benutzername und Passwort (Werkseinstellung: admin, leeres Passwort)</translation>
+    </message>
+    <message>
+        <source>no answer to the login</source>
+        <translation>keine Antwort auf die Anmeldung</translation>
+    </message>
+    <message>
+        <source>the camera refused the login (&apos;%s&apos;); check the user name and password (factory default: admin, empty password)</source>
+        <translation>die Kamera hat die Anmeldung abgelehnt (&apos;%s&apos;); prüfen Sie Benutzername und Passwort (Werkseinstellung: admin, leeres Passwort)</translation>
+    </message>
+    <message>
+        <source>the reply to %s is not a status line</source>
+        <translation>die Antwort auf %s ist keine Statuszeile</translation>
+    </message>
+    <message>
+        <source>the status line is too long</source>
+        <translation>die Statuszeile ist zu lang</translation>
+    </message>
 </context>
 <context>
     <name>drillcal::quality</name>
@@ -1061,6 +1650,150 @@
     <message>
         <source>resume at %s (%d measurements already taken in this step)</source>
         <translation>fortsetzen bei %s (%d Messungen in diesem Schritt bereits erfasst)</translation>
+    </message>
+    <message>
+        <source>stored JSON of %s is not valid JSON</source>
+        <translation>das gespeicherte JSON für %s ist kein gültiges JSON</translation>
+    </message>
+    <message>
+        <source> has an unknown step &apos;%s&apos;</source>
+        <translation>: unbekannter Schritt &apos;%s&apos;</translation>
+    </message>
+    <message>
+        <source>unknown verdict &apos;%s&apos; (green, amber or red)</source>
+        <translation>unbekannte Bewertung &apos;%s&apos; (green, amber oder red)</translation>
+    </message>
+    <message>
+        <source>the device configuration</source>
+        <translation>die Gerätekonfiguration</translation>
+    </message>
+    <message>
+        <source>the planned steps</source>
+        <translation>die geplanten Schritte</translation>
+    </message>
+    <message>
+        <source>the planned steps are not a list</source>
+        <translation>die geplanten Schritte sind keine Liste</translation>
+    </message>
+    <message>
+        <source>a planned step is not a name</source>
+        <translation>ein geplanter Schritt ist kein Name</translation>
+    </message>
+    <message>
+        <source>measurement %lld</source>
+        <translation>Messung %lld</translation>
+    </message>
+    <message>
+        <source>no measurement with id %lld</source>
+        <translation>keine Messung mit der Nummer %lld</translation>
+    </message>
+    <message>
+        <source>result %lld</source>
+        <translation>Ergebnis %lld</translation>
+    </message>
+    <message>
+        <source>result %lld (options)</source>
+        <translation>Ergebnis %lld (Optionen)</translation>
+    </message>
+    <message>
+        <source>result %lld (summary)</source>
+        <translation>Ergebnis %lld (Zusammenfassung)</translation>
+    </message>
+    <message>
+        <source>result %lld (reasons)</source>
+        <translation>Ergebnis %lld (Gründe)</translation>
+    </message>
+    <message>
+        <source>audit entry %lld</source>
+        <translation>Protokolleintrag %lld</translation>
+    </message>
+    <message>
+        <source>step marker %lld</source>
+        <translation>Schrittmarke %lld</translation>
+    </message>
+    <message>
+        <source>integrity check could not run: </source>
+        <translation>die Integritätsprüfung konnte nicht laufen: </translation>
+    </message>
+    <message>
+        <source>integrity check: </source>
+        <translation>Integritätsprüfung: </translation>
+    </message>
+    <message>
+        <source>table &apos;%s&apos; is missing</source>
+        <translation>die Tabelle &apos;%s&apos; fehlt</translation>
+    </message>
+    <message>
+        <source>table &apos;%s&apos; row %s refers to a missing &apos;%s&apos; row</source>
+        <translation>Tabelle &apos;%s&apos;, Zeile %s verweist auf eine fehlende Zeile in &apos;%s&apos;</translation>
+    </message>
+    <message>
+        <source>the session record is missing</source>
+        <translation>der Sitzungsdatensatz fehlt</translation>
+    </message>
+    <message>
+        <source>cannot create a temporary folder to read &apos;%s&apos; without changing it</source>
+        <translation>kann keinen temporären Ordner anlegen, um &apos;%s&apos; ohne Änderung zu lesen</translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; is an SQLite database but not a drillcal session (application id %s)</source>
+        <translation>&apos;%s&apos; ist eine SQLite-Datenbank, aber keine drillcal-Sitzung (Anwendungskennung %s)</translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; was written by a newer drillcal (session schema v%d); this build reads schema v%d to v%d. Open it with a newer drillcal; the file was not changed</source>
+        <translation>&apos;%s&apos; wurde von einem neueren drillcal geschrieben (Sitzungsschema v%d); diese Version liest Schema v%d bis v%d. Öffnen Sie sie mit einem neueren drillcal; die Datei wurde nicht verändert</translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; has the drillcal application id but no schema version (%d): damaged</source>
+        <translation>&apos;%s&apos; hat die drillcal-Anwendungskennung, aber keine Schemaversion (%d): beschädigt</translation>
+    </message>
+    <message>
+        <source>no such file: &apos;%s&apos;</source>
+        <translation>Datei nicht gefunden: &apos;%s&apos;</translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; is not a regular file</source>
+        <translation>&apos;%s&apos; ist keine reguläre Datei</translation>
+    </message>
+    <message>
+        <source>cannot read the size of &apos;%s&apos;: </source>
+        <translation>kann die Größe von &apos;%s&apos; nicht lesen: </translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; is empty: not a drillcal session (or its creation was interrupted before anything was stored)</source>
+        <translation>&apos;%s&apos; ist leer: keine drillcal-Sitzung (oder ihr Anlegen wurde abgebrochen, bevor etwas gespeichert war)</translation>
+    </message>
+    <message>
+        <source>cannot open &apos;%s&apos; for reading</source>
+        <translation>kann &apos;%s&apos; nicht zum Lesen öffnen</translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; is not a drillcal session (it is not an SQLite database file)</source>
+        <translation>&apos;%s&apos; ist keine drillcal-Sitzung (keine SQLite-Datenbankdatei)</translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; is truncated: %lld bytes, shorter than the 100-byte database header</source>
+        <translation>&apos;%s&apos; ist abgeschnitten: %lld Bytes, kürzer als der 100-Byte-Datenbankkopf</translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; is damaged: invalid page size in the header</source>
+        <translation>&apos;%s&apos; ist beschädigt: ungültige Seitengröße im Kopf</translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; is truncated or damaged: %lld bytes, but its header describes %u pages of %u bytes; restore it from a backup</source>
+        <translation>&apos;%s&apos; ist abgeschnitten oder beschädigt: %lld Bytes, aber ihr Kopf beschreibt %u Seiten zu %u Bytes; stellen Sie sie aus einer Sicherung wieder her</translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; is damaged: </source>
+        <translation>&apos;%s&apos; ist beschädigt: </translation>
+    </message>
+    <message>
+        <source>&apos;%s&apos; is damaged (integrity check:%s) restore it from a backup</source>
+        <translation>&apos;%s&apos; ist beschädigt (Integritätsprüfung:%s) stellen Sie sie aus einer Sicherung wieder her</translation>
+    </message>
+    <message>
+        <source>cannot switch &apos;%s&apos; to WAL journaling (file system without shared memory support?)</source>
+        <translation>kann &apos;%s&apos; nicht auf WAL-Journal umstellen (Dateisystem ohne Shared-Memory-Unterstützung?)</translation>
     </message>
 </context>
 <context>
@@ -1489,6 +2222,591 @@
         <source>three-hole</source>
         <translation>Dreiloch</translation>
     </message>
+    <message>
+        <source>must be at least 64 px, is %.6g</source>
+        <translation>muss mindestens 64 px sein, ist %.6g</translation>
+    </message>
+    <message>
+        <source>must be positive, is %.6g</source>
+        <translation>muss positiv sein, ist %.6g</translation>
+    </message>
+    <message>
+        <source>must be &gt;= 0 (0: telecentric lens), is %.6g</source>
+        <translation>muss &gt;= 0 sein (0: telezentrisches Objektiv), ist %.6g</translation>
+    </message>
+    <message>
+        <source>direction calibration needs at least one move</source>
+        <translation>die Richtungskalibrierung braucht mindestens eine Fahrt</translation>
+    </message>
+    <message>
+        <source>every move must be at least 0.5 mm long</source>
+        <translation>jede Fahrt muss mindestens 0.5 mm lang sein</translation>
+    </message>
+    <message>
+        <source>must be above 0.2 mm, is %.6g</source>
+        <translation>muss über 0.2 mm liegen, ist %.6g</translation>
+    </message>
+    <message>
+        <source>laser calibration needs at least two gauge heights</source>
+        <translation>die Laserkalibrierung braucht mindestens zwei Endmaßhöhen</translation>
+    </message>
+    <message>
+        <source>a gauge height must be &gt;= 0 and below laser_calibration_lift_mm (%.6g mm), is %.6g</source>
+        <translation>eine Endmaßhöhe muss &gt;= 0 und unter laser_calibration_lift_mm (%.6g mm) liegen, ist %.6g</translation>
+    </message>
+    <message>
+        <source>must be 1..1000, is %.6g</source>
+        <translation>muss 1..1000 sein, ist %.6g</translation>
+    </message>
+    <message>
+        <source>must be 1..32 (KUKA BASE_DATA[1..32]), is %.6g</source>
+        <translation>muss 1..32 sein (KUKA BASE_DATA[1..32]), ist %.6g</translation>
+    </message>
+    <message>
+        <source>the workpiece needs at least two datum holes, has %.6g</source>
+        <translation>das Werkstück braucht mindestens zwei Bezugsbohrungen, hat %.6g</translation>
+    </message>
+    <message>
+        <source>a datum hole needs an id (&quot;P1&quot;, ...)</source>
+        <translation>eine Bezugsbohrung braucht eine Kennung (&quot;P1&quot;, ...)</translation>
+    </message>
+    <message>
+        <source>the id &apos;%s&apos; is already used by datum_holes[%zu]: every datum hole needs its own id</source>
+        <translation>die Kennung &apos;%s&apos; ist schon von datum_holes[%zu] belegt: jede Bezugsbohrung braucht ihre eigene Kennung</translation>
+    </message>
+    <message>
+        <source>datum hole &apos;%s&apos; needs a unit normal, |n| = %.6g (divide by the length)</source>
+        <translation>die Bezugsbohrung &apos;%s&apos; braucht eine Einheitsnormale, |n| = %.6g (durch die Länge teilen)</translation>
+    </message>
+    <message>
+        <source>the first datum hole needs its nominal surface normal (unit vector into the part, robot base; the two-hole method and the normal probe use it)</source>
+        <translation>die erste Bezugsbohrung braucht ihre Soll-Flächennormale (Einheitsvektor ins Teil, Roboterbasis; Zweilochverfahren und Normalenantastung verwenden sie)</translation>
+    </message>
+    <message>
+        <source>must be 0..10, is %.6g</source>
+        <translation>muss 0..10 sein, ist %.6g</translation>
+    </message>
+    <message>
+        <source>must be &gt;= 0, is %.6g</source>
+        <translation>muss &gt;= 0 sein, ist %.6g</translation>
+    </message>
+    <message>
+        <source>must be 1..%.6g, is %.6g</source>
+        <translation>muss 1..%.6g sein, ist %.6g</translation>
+    </message>
+    <message>
+        <source>must be a positive number of mm, is %.6g</source>
+        <translation>muss eine positive Zahl in mm sein, ist %.6g</translation>
+    </message>
+    <message>
+        <source>must be above 1 mm, is %.6g</source>
+        <translation>muss über 1 mm liegen, ist %.6g</translation>
+    </message>
+    <message>
+        <source>must be 0..5 mm (ISO 9283 RP from the robot&apos;s datasheet), is %.6g</source>
+        <translation>muss 0..5 mm sein (ISO 9283 RP aus dem Datenblatt des Roboters), ist %.6g</translation>
+    </message>
+    <message>
+        <source>must be 0..1 deg, is %.6g</source>
+        <translation>muss 0..1 deg sein, ist %.6g</translation>
+    </message>
+    <message>
+        <source>must be 0..1 deg (1 sigma, from a laser-tracker survey), is %.6g</source>
+        <translation>muss 0..1 deg sein (1 sigma, aus einer Lasertracker-Vermessung), ist %.6g</translation>
+    </message>
+    <message>
+        <source>must be 0..10 mm per m (1 sigma, from a laser-tracker survey), is %.6g</source>
+        <translation>muss 0..10 mm pro m sein (1 sigma, aus einer Lasertracker-Vermessung), ist %.6g</translation>
+    </message>
+    <message>
+        <source>must be 0..5 mm (the drawing&apos;s position tolerance, +/-), is %.6g</source>
+        <translation>muss 0..5 mm sein (die Positionstoleranz der Zeichnung, +/-), ist %.6g</translation>
+    </message>
+    <message>
+        <source>must be 0..5 mm (the part&apos;s form deviation from a rigid body, +/-), is %.6g</source>
+        <translation>muss 0..5 mm sein (die Formabweichung des Teils von einem starren Körper, +/-), ist %.6g</translation>
+    </message>
+    <message>
+        <source>must be -40..60 K (the part&apos;s temperature minus 20 degC), is %.6g</source>
+        <translation>muss -40..60 K sein (die Temperatur des Teils minus 20 °C), ist %.6g</translation>
+    </message>
+    <message>
+        <source>must be 0..1e-4 per K (aluminium 23e-6, steel 12e-6, CFRP about 2e-6), is %.6g</source>
+        <translation>muss 0..1e-4 pro K sein (Aluminium 23e-6, Stahl 12e-6, CFK etwa 2e-6), ist %.6g</translation>
+    </message>
+    <message>
+        <source>%s of the upper corner (%.6g mm) must be above the lower corner&apos;s (workspace_min_mm[%d] = %.6g mm)</source>
+        <translation>%s der oberen Ecke (%.6g mm) muss über dem der unteren Ecke liegen (workspace_min_mm[%d] = %.6g mm)</translation>
+    </message>
+    <message>
+        <source>is %.6g mm, more than %.6g mm: </source>
+        <translation>ist %.6g mm, mehr als %.6g mm: </translation>
+    </message>
+    <message>
+        <source>is %.6g deg, outside %.6g..%.6g deg: </source>
+        <translation>ist %.6g deg, außerhalb %.6g..%.6g deg: </translation>
+    </message>
+    <message>
+        <source>is %.6g mm, outside %.6g..%.6g mm: </source>
+        <translation>ist %.6g mm, außerhalb %.6g..%.6g mm: </translation>
+    </message>
+    <message>
+        <source>%s = %.6g mm of </source>
+        <translation>%s = %.6g mm: </translation>
+    </message>
+    <message>
+        <source> is below the workspace box (workspace_min_mm[%d] = %.6g mm): check the value (mm, robot base coordinates) or the box</source>
+        <translation> liegt unter dem Arbeitsraum (workspace_min_mm[%d] = %.6g mm): prüfen Sie den Wert (mm, Roboterbasis-Koordinaten) oder den Arbeitsraum</translation>
+    </message>
+    <message>
+        <source> is above the workspace box (workspace_max_mm[%d] = %.6g mm): check the value (mm, robot base coordinates) or the box</source>
+        <translation> liegt über dem Arbeitsraum (workspace_max_mm[%d] = %.6g mm): prüfen Sie den Wert (mm, Roboterbasis-Koordinaten) oder den Arbeitsraum</translation>
+    </message>
+    <message>
+        <source> is %.3f mm from </source>
+        <translation> liegt %.3f mm von </translation>
+    </message>
+    <message>
+        <source> (%s), less than 2 x datum_hole_diameter_mm = %.6g mm: one hole entered twice, or a typing error in a position</source>
+        <translation> (%s) entfernt, weniger als 2 x datum_hole_diameter_mm = %.6g mm: eine Bohrung doppelt eingetragen oder ein Tippfehler in einer Position</translation>
+    </message>
+    <message>
+        <source>must not be empty: the name of the cell this file describes</source>
+        <translation>darf nicht leer sein: der Name der Zelle, die diese Datei beschreibt</translation>
+    </message>
+    <message>
+        <source>must not be empty: the workpiece (part number) of the datum holes</source>
+        <translation>darf nicht leer sein: das Werkstück (Teilenummer) der Bezugsbohrungen</translation>
+    </message>
+    <message>
+        <source>is %.6g px, more than %.6g px: the camera&apos;s resolution in pixels</source>
+        <translation>ist %.6g px, mehr als %.6g px: die Auflösung der Kamera in Pixeln</translation>
+    </message>
+    <message>
+        <source>an angle in degrees</source>
+        <translation>ein Winkel in Grad</translation>
+    </message>
+    <message>
+        <source>the optical centre&apos;s distance from the surface (0: telecentric)</source>
+        <translation>der Abstand des optischen Zentrums von der Oberfläche (0: telezentrisch)</translation>
+    </message>
+    <message>
+        <source>the pressure foot&apos;s distance from the surface when measuring</source>
+        <translation>der Abstand des Druckfußes von der Oberfläche beim Messen</translation>
+    </message>
+    <message>
+        <source>is %.6g deg, must be in (0, 45]: more than 45 deg cannot tell the holes of a symmetric plate apart</source>
+        <translation>ist %.6g deg, muss in (0, 45] liegen: mit mehr als 45 deg sind die Bohrungen einer symmetrischen Platte nicht zu unterscheiden</translation>
+    </message>
+    <message>
+        <source>a direction move must keep the plate in view</source>
+        <translation>eine Richtungsfahrt muss die Platte im Bild halten</translation>
+    </message>
+    <message>
+        <source>the lift above the taught plate pose for the gauge series</source>
+        <translation>der Hub über der geteachten Plattenpose für die Endmaßreihe</translation>
+    </message>
+    <message>
+        <source>a spiral search step is a fraction of the camera&apos;s view</source>
+        <translation>ein Spiralsuchschritt ist ein Bruchteil des Kamerabilds</translation>
+    </message>
+    <message>
+        <source>the probes around the first datum hole must stay on the part</source>
+        <translation>die Antastungen um die erste Bezugsbohrung müssen auf dem Teil bleiben</translation>
+    </message>
+    <message>
+        <source>the datum holes&apos; diameter</source>
+        <translation>der Durchmesser der Bezugsbohrungen</translation>
+    </message>
+    <message>
+        <source>the plate&apos;s spindle centre hole&apos;s diameter</source>
+        <translation>der Durchmesser der Spindelmittenbohrung der Platte</translation>
+    </message>
+    <message>
+        <source>is %.6g mm, beyond +/-%.6g mm: give the box the robot&apos;s TCP must stay in (robot base coordinates, mm)</source>
+        <translation>ist %.6g mm, jenseits von +/-%.6g mm: geben Sie den Arbeitsraum an, in dem der TCP des Roboters bleiben muss (Roboterbasis-Koordinaten, mm)</translation>
+    </message>
+    <message>
+        <source>the box is only %.6g mm long in %s, less than %.6g mm: it cannot hold the plate and the part</source>
+        <translation>der Arbeitsraum ist in %2$s nur %1$.6g mm lang, weniger als %3$.6g mm: er fasst Platte und Teil nicht</translation>
+    </message>
+    <message>
+        <source>is %.6g mm, must be at least safety_height_mm + %.6g mm = %.6g mm: moves between holes pass this high above the part</source>
+        <translation>ist %.6g mm, muss mindestens safety_height_mm + %.6g mm = %.6g mm sein: Fahrten zwischen Bohrungen verlaufen so hoch über dem Teil</translation>
+    </message>
+    <message>
+        <source>is %.6g mm, more than %.6g mm above the part</source>
+        <translation>ist %.6g mm, mehr als %.6g mm über dem Teil</translation>
+    </message>
+    <message>
+        <source>the taught plate pose</source>
+        <translation>die geteachte Plattenpose</translation>
+    </message>
+    <message>
+        <source>the plate pose lifted by laser_calibration_lift_mm</source>
+        <translation>die um laser_calibration_lift_mm angehobene Plattenpose</translation>
+    </message>
+    <message>
+        <source>the nominal base&apos;s origin</source>
+        <translation>der Ursprung der Sollbasis</translation>
+    </message>
+    <message>
+        <source>the point clearance_height_mm above datum hole &apos;%s&apos;</source>
+        <translation>der Punkt clearance_height_mm über der Bezugsbohrung &apos;%s&apos;</translation>
+    </message>
+    <message>
+        <source>via pose %zu</source>
+        <translation>Zwischenpose %zu</translation>
+    </message>
+    <message>
+        <source> is %.1f mm from the nominal base&apos;s origin, more than %.6g mm: the holes lie on the part near its base; check the units (mm) and that the hole and nominal_base are both in robot base coordinates</source>
+        <translation> liegt %.1f mm vom Ursprung der Sollbasis entfernt, mehr als %.6g mm: die Bohrungen liegen auf dem Teil nahe seiner Basis; prüfen Sie die Einheiten (mm) und dass Bohrung und nominal_base beide in Roboterbasis-Koordinaten stehen</translation>
+    </message>
+    <message>
+        <source>is %.6g mm, above limits.%s (%.6g mm): green must not exceed red</source>
+        <translation>ist %.6g mm, über limits.%s (%.6g mm): grün darf rot nicht überschreiten</translation>
+    </message>
+    <message>
+        <source>the file has %zu bytes, more than a cell configuration can have (%zu): is it the right file?</source>
+        <translation>die Datei hat %zu Bytes, mehr als eine Zellkonfiguration haben kann (%zu): ist es die richtige Datei?</translation>
+    </message>
+    <message>
+        <source>JSON syntax error: </source>
+        <translation>JSON-Syntaxfehler: </translation>
+    </message>
+    <message>
+        <source>JSON error: </source>
+        <translation>JSON-Fehler: </translation>
+    </message>
+    <message>
+        <source>this key appears twice in its object (lines %d and %d); only the last would be read: remove one</source>
+        <translation>dieser Schlüssel steht zweimal in seinem Objekt (Zeilen %d und %d); nur der letzte würde gelesen: entfernen Sie einen</translation>
+    </message>
+    <message>
+        <source>... and %zu more problems (drillcal-cli cell-config check %s lists them all)</source>
+        <translation>... und %zu weitere Probleme (drillcal-cli cell-config check %s listet alle auf)</translation>
+    </message>
+    <message>
+        <source>could not be read: </source>
+        <translation>konnte nicht gelesen werden: </translation>
+    </message>
+    <message>
+        <source>cannot read the cell configuration file (does it exist?)</source>
+        <translation>kann die Zellkonfigurationsdatei nicht lesen (existiert sie?)</translation>
+    </message>
+    <message>
+        <source>reading the cell configuration file failed</source>
+        <translation>das Lesen der Zellkonfigurationsdatei ist fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>The cell configuration file %1$s is for cell &apos;%2$s&apos;, but the session is started for cell &apos;%3$s&apos; (sessions are filed under the start page&apos;s cell name): enter &apos;%2$s&apos; on the start page, or correct cell_name in the file.</source>
+        <translation>Die Zellkonfigurationsdatei %1$s gilt für die Zelle &apos;%2$s&apos;, die Sitzung wird aber für die Zelle &apos;%3$s&apos; gestartet (Sitzungen werden unter dem Zellennamen der Startseite abgelegt): geben Sie &apos;%2$s&apos; auf der Startseite ein oder korrigieren Sie cell_name in der Datei.</translation>
+    </message>
+    <message>
+        <source>null</source>
+        <translation>null</translation>
+    </message>
+    <message>
+        <source>true/false</source>
+        <translation>true/false</translation>
+    </message>
+    <message>
+        <source>a string</source>
+        <translation>ein Text</translation>
+    </message>
+    <message>
+        <source>a list [...]</source>
+        <translation>eine Liste [...]</translation>
+    </message>
+    <message>
+        <source>an object {...}</source>
+        <translation>ein Objekt {...}</translation>
+    </message>
+    <message>
+        <source>a number</source>
+        <translation>eine Zahl</translation>
+    </message>
+    <message>
+        <source>a value of another kind</source>
+        <translation>ein Wert anderer Art</translation>
+    </message>
+    <message>
+        <source>must be &quot;fit&quot; or &quot;check&quot;, is &quot;%s&quot;</source>
+        <translation>muss &quot;fit&quot; oder &quot;check&quot; sein, ist &quot;%s&quot;</translation>
+    </message>
+    <message>
+        <source>must be &quot;lsq&quot;, &quot;direct&quot; or &quot;two-hole&quot;, is &quot;%s&quot;</source>
+        <translation>muss &quot;lsq&quot;, &quot;direct&quot; oder &quot;two-hole&quot; sein, ist &quot;%s&quot;</translation>
+    </message>
+    <message>
+        <source>must be &quot;dark&quot;, &quot;bright&quot; or &quot;auto&quot;, is &quot;%s&quot;</source>
+        <translation>muss &quot;dark&quot;, &quot;bright&quot; oder &quot;auto&quot; sein, ist &quot;%s&quot;</translation>
+    </message>
+    <message>
+        <source>must be &quot;z&quot; or &quot;x&quot;, is &quot;%s&quot;</source>
+        <translation>muss &quot;z&quot; oder &quot;x&quot; sein, ist &quot;%s&quot;</translation>
+    </message>
+    <message>
+        <source>the name of the cell this file describes</source>
+        <translation>der Name der Zelle, die diese Datei beschreibt</translation>
+    </message>
+    <message>
+        <source>the workpiece (part number) of the datum holes</source>
+        <translation>das Werkstück (Teilenummer) der Bezugsbohrungen</translation>
+    </message>
+    <message>
+        <source>&quot;z&quot; or &quot;x&quot;: the tool axis that lies along the spindle</source>
+        <translation>&quot;z&quot; oder &quot;x&quot;: die Werkzeugachse, die entlang der Spindel liegt</translation>
+    </message>
+    <message>
+        <source>the camera&apos;s image width, px</source>
+        <translation>die Bildbreite der Kamera, px</translation>
+    </message>
+    <message>
+        <source>the camera&apos;s image height, px</source>
+        <translation>die Bildhöhe der Kamera, px</translation>
+    </message>
+    <message>
+        <source>the camera&apos;s nominal rotation about head +Z, deg</source>
+        <translation>die Solldrehung der Kamera um Kopf +Z, deg</translation>
+    </message>
+    <message>
+        <source>the optical centre&apos;s distance from the surface, mm (0: telecentric lens)</source>
+        <translation>der Abstand des optischen Zentrums von der Oberfläche, mm (0: telezentrisches Objektiv)</translation>
+    </message>
+    <message>
+        <source>the TCP-to-surface distance when measuring, mm</source>
+        <translation>der Abstand TCP-Oberfläche beim Messen, mm</translation>
+    </message>
+    <message>
+        <source>the TCP&apos;s distance from the part surface for moves between holes, mm</source>
+        <translation>der Abstand des TCP von der Teiloberfläche bei Fahrten zwischen Bohrungen, mm</translation>
+    </message>
+    <message>
+        <source>the lower corner [x, y, z] of the box the TCP must stay in (robot base, mm)</source>
+        <translation>die untere Ecke [x, y, z] des Arbeitsraums, in dem der TCP bleiben muss (Roboterbasis, mm)</translation>
+    </message>
+    <message>
+        <source>the upper corner [x, y, z] of the box the TCP must stay in (robot base, mm)</source>
+        <translation>die obere Ecke [x, y, z] des Arbeitsraums, in dem der TCP bleiben muss (Roboterbasis, mm)</translation>
+    </message>
+    <message>
+        <source>the calibration plate {name, holes, spindle_hole_mm, ...}</source>
+        <translation>die Kalibrierplatte {name, holes, spindle_hole_mm, ...}</translation>
+    </message>
+    <message>
+        <source>the plate&apos;s name</source>
+        <translation>der Name der Platte</translation>
+    </message>
+    <message>
+        <source>the plate&apos;s camera holes [{id, p_mm}, ...], P1 first</source>
+        <translation>die Kamerabohrungen der Platte [{id, p_mm}, ...], P1 zuerst</translation>
+    </message>
+    <message>
+        <source>the hole&apos;s id (&quot;P1&quot;, ...)</source>
+        <translation>die Kennung der Bohrung (&quot;P1&quot;, ...)</translation>
+    </message>
+    <message>
+        <source>the hole&apos;s position [x, y] in the plate frame, mm</source>
+        <translation>die Position der Bohrung [x, y] im Plattenrahmen, mm</translation>
+    </message>
+    <message>
+        <source>the spindle centre hole&apos;s position [x, y] in the plate frame, mm</source>
+        <translation>die Position der Spindelmittenbohrung [x, y] im Plattenrahmen, mm</translation>
+    </message>
+    <message>
+        <source>the taught plate pose {x, y, z, a, b, c} (base_from_tool, mm/deg)</source>
+        <translation>die geteachte Plattenpose {x, y, z, a, b, c} (base_from_tool, mm/deg)</translation>
+    </message>
+    <message>
+        <source>the plate&apos;s rotation in the camera image at the taught plate pose, deg</source>
+        <translation>die Drehung der Platte im Kamerabild an der geteachten Plattenpose, deg</translation>
+    </message>
+    <message>
+        <source>the direction calibration&apos;s moves [[x, y], ...], mm</source>
+        <translation>die Fahrten der Richtungskalibrierung [[x, y], ...], mm</translation>
+    </message>
+    <message>
+        <source>true or false: also sight the spindle centre hole with the camera</source>
+        <translation>true oder false: auch die Spindelmittenbohrung mit der Kamera anvisieren</translation>
+    </message>
+    <message>
+        <source>the gauge block heights of the laser calibration, mm</source>
+        <translation>die Endmaßhöhen der Laserkalibrierung, mm</translation>
+    </message>
+    <message>
+        <source>the lift above the taught plate pose for the gauge series, mm</source>
+        <translation>der Hub über der geteachten Plattenpose für die Endmaßreihe, mm</translation>
+    </message>
+    <message>
+        <source>n of the program&apos;s BASE_DATA[n], 1..32</source>
+        <translation>n von BASE_DATA[n] des Programms, 1..32</translation>
+    </message>
+    <message>
+        <source>BASE_DATA[n] of the robot program {x, y, z, a, b, c} (robot base, mm/deg)</source>
+        <translation>BASE_DATA[n] des Roboterprogramms {x, y, z, a, b, c} (Roboterbasis, mm/deg)</translation>
+    </message>
+    <message>
+        <source>the nominal datum holes [{id, p_mm, normal}, ...] in robot base coordinates</source>
+        <translation>die Soll-Bezugsbohrungen [{id, p_mm, normal}, ...] in Roboterbasis-Koordinaten</translation>
+    </message>
+    <message>
+        <source>the hole&apos;s position [x, y, z], robot base, mm</source>
+        <translation>die Position der Bohrung [x, y, z], Roboterbasis, mm</translation>
+    </message>
+    <message>
+        <source>the spiral search&apos;s step, mm</source>
+        <translation>der Schritt der Spiralsuche, mm</translation>
+    </message>
+    <message>
+        <source>the spiral search&apos;s rings, 0..10</source>
+        <translation>die Ringe der Spiralsuche, 0..10</translation>
+    </message>
+    <message>
+        <source>the radius of the laser probes around the first datum hole, mm</source>
+        <translation>der Radius der Laserantastungen um die erste Bezugsbohrung, mm</translation>
+    </message>
+    <message>
+        <source>the zone&apos;s name</source>
+        <translation>der Name der Zone</translation>
+    </message>
+    <message>
+        <source>n of the zone&apos;s BASE_DATA[n], 1..32</source>
+        <translation>n von BASE_DATA[n] der Zone, 1..32</translation>
+    </message>
+    <message>
+        <source>the ids of the zone&apos;s datum holes [&quot;P1&quot;, ...]</source>
+        <translation>die Kennungen der Bezugsbohrungen der Zone [&quot;P1&quot;, ...]</translation>
+    </message>
+    <message>
+        <source>the zone&apos;s program holes as indices into program_holes [0, 1, ...]</source>
+        <translation>die Programmbohrungen der Zone als Indizes in program_holes [0, 1, ...]</translation>
+    </message>
+    <message>
+        <source>green limit of the fit residual RMS, mm</source>
+        <translation>Grüngrenze des RMS der Ausgleichs-Residuen, mm</translation>
+    </message>
+    <message>
+        <source>red limit of the fit residual RMS, mm</source>
+        <translation>Rotgrenze des RMS der Ausgleichs-Residuen, mm</translation>
+    </message>
+    <message>
+        <source>green limit of the largest residual, mm</source>
+        <translation>Grüngrenze des größten Residuums, mm</translation>
+    </message>
+    <message>
+        <source>red limit of the largest residual, mm</source>
+        <translation>Rotgrenze des größten Residuums, mm</translation>
+    </message>
+    <message>
+        <source>green limit of the hole-distance error, mm</source>
+        <translation>Grüngrenze des Bohrungsabstandsfehlers, mm</translation>
+    </message>
+    <message>
+        <source>red limit of the hole-distance error, mm</source>
+        <translation>Rotgrenze des Bohrungsabstandsfehlers, mm</translation>
+    </message>
+    <message>
+        <source>green limit of the predicted error at the program&apos;s holes, mm</source>
+        <translation>Grüngrenze des vorhergesagten Fehlers an den Programmbohrungen, mm</translation>
+    </message>
+    <message>
+        <source>red limit of the predicted error at the program&apos;s holes, mm</source>
+        <translation>Rotgrenze des vorhergesagten Fehlers an den Programmbohrungen, mm</translation>
+    </message>
+    <message>
+        <source>largest plausible correction, mm</source>
+        <translation>größte plausible Korrektur, mm</translation>
+    </message>
+    <message>
+        <source>largest plausible correction, deg</source>
+        <translation>größte plausible Korrektur, deg</translation>
+    </message>
+</context>
+<context>
+    <name>drillcal::workflow::Collector</name>
+    <message>
+        <source>must be a finite number</source>
+        <translation>muss eine endliche Zahl sein</translation>
+    </message>
+</context>
+<context>
+    <name>drillcal::workflow::Decoder</name>
+    <message>
+        <source>must be %s, found %s</source>
+        <translation>muss %s sein, ist aber %s</translation>
+    </message>
+    <message>
+        <source>a number</source>
+        <translation>eine Zahl</translation>
+    </message>
+    <message>
+        <source>must be a finite number</source>
+        <translation>muss eine endliche Zahl sein</translation>
+    </message>
+    <message>
+        <source>a whole number</source>
+        <translation>eine ganze Zahl</translation>
+    </message>
+    <message>
+        <source>must be a whole number, is %s</source>
+        <translation>muss eine ganze Zahl sein, ist %s</translation>
+    </message>
+    <message>
+        <source>true or false</source>
+        <translation>true oder false</translation>
+    </message>
+    <message>
+        <source>a string in double quotes</source>
+        <translation>ein Text in doppelten Anführungszeichen</translation>
+    </message>
+    <message>
+        <source>a list of %d numbers [x, y]</source>
+        <translation>eine Liste von %d Zahlen [x, y]</translation>
+    </message>
+    <message>
+        <source>a list of %d numbers [x, y, z]</source>
+        <translation>eine Liste von %d Zahlen [x, y, z]</translation>
+    </message>
+    <message>
+        <source> (it has %zu)</source>
+        <translation> (sie hat %zu)</translation>
+    </message>
+    <message>
+        <source>a pose {&quot;x&quot;: .., &quot;y&quot;: .., &quot;z&quot;: .., &quot;a&quot;: .., &quot;b&quot;: .., &quot;c&quot;: ..}</source>
+        <translation>eine Pose {&quot;x&quot;: .., &quot;y&quot;: .., &quot;z&quot;: .., &quot;a&quot;: .., &quot;b&quot;: .., &quot;c&quot;: ..}</translation>
+    </message>
+    <message>
+        <source>missing: the pose&apos;s %s (mm); a pose has x, y, z, a, b, c</source>
+        <translation>fehlt: die Komponente %s der Pose (mm); eine Pose hat x, y, z, a, b, c</translation>
+    </message>
+    <message>
+        <source>missing: the pose&apos;s %s (deg); a pose has x, y, z, a, b, c</source>
+        <translation>fehlt: die Komponente %s der Pose (deg); eine Pose hat x, y, z, a, b, c</translation>
+    </message>
+    <message>
+        <source>unknown key &apos;%s&apos;: a pose has x, y, z (mm) and a, b, c (deg)</source>
+        <translation>unbekannter Schlüssel &apos;%s&apos;: eine Pose hat x, y, z (mm) und a, b, c (deg)</translation>
+    </message>
+</context>
+<context>
+    <name>drillcal::workflow::Fields</name>
+    <message>
+        <source>an object {...}</source>
+        <translation>ein Objekt {...}</translation>
+    </message>
+    <message>
+        <source>unknown key &apos;%s&apos;</source>
+        <translation>unbekannter Schlüssel &apos;%s&apos;</translation>
+    </message>
+    <message>
+        <source>missing: %s; a cell file must give it (docs/CELL_CONFIG.md)</source>
+        <translation>fehlt: %s; eine Zelldatei muss es angeben (docs/CELL_CONFIG.md)</translation>
+    </message>
+    <message>
+        <source>missing: %s</source>
+        <translation>fehlt: %s</translation>
+    </message>
 </context>
 <context>
     <name>drillcal::workflow::detail</name>
@@ -1674,6 +2992,110 @@
     <message>
         <source>predicted error at the %zu program holes up to %.4f mm rms radial, 95 %% within %.4f mm</source>
         <translation>vorhergesagter Fehler an den %zu Programmbohrungen bis %.4f mm rms radial, 95 %% innerhalb %.4f mm</translation>
+    </message>
+    <message>
+        <source>%s is locked for %lld s more after %d wrong passwords.</source>
+        <translation>%1$s ist nach %3$d falschen Passwörtern noch %2$lld s gesperrt.</translation>
+    </message>
+    <message>
+        <source>Wrong password for %s: locked for %lld s after %d wrong passwords.</source>
+        <translation>Falsches Passwort für %1$s: nach %3$d falschen Passwörtern für %2$lld s gesperrt.</translation>
+    </message>
+    <message>
+        <source>Wrong password for %s (%d try left before a lockout).</source>
+        <translation>Falsches Passwort für %s (noch %d Versuch bis zur Sperre).</translation>
+    </message>
+    <message>
+        <source>Wrong password for %s (%d tries left before a lockout).</source>
+        <translation>Falsches Passwort für %s (noch %d Versuche bis zur Sperre).</translation>
+    </message>
+    <message>
+        <source>%s is an %s: only an %s may %s.</source>
+        <translation>%s ist %s: nur ein %s darf %s.</translation>
+    </message>
+    <message>
+        <source>%s is an %s: only an %s or an administrator may %s.</source>
+        <translation>%s ist %s: nur ein %s oder ein Administrator darf %s.</translation>
+    </message>
+    <message>
+        <source>datum hole &apos;%s&apos;</source>
+        <translation>Bezugsbohrung &apos;%s&apos;</translation>
+    </message>
+    <message>
+        <source>program hole %zu</source>
+        <translation>Programmbohrung %zu</translation>
+    </message>
+    <message>
+        <source>a measured value (%s)</source>
+        <translation>ein Messwert (%s)</translation>
+    </message>
+    <message>
+        <source>sensor error / alarm (%s): the amplifier reports an error instead of a distance; check the sensor head, its cable and connector on the amplifier, and the amplifier&apos;s display for an alarm or error code (head disconnected or faulty, laser emission stopped)</source>
+        <translation>Sensorfehler / Alarm (%s): der Verstärker meldet einen Fehler statt eines Abstands; prüfen Sie den Sensorkopf, sein Kabel und den Stecker am Verstärker sowie die Anzeige des Verstärkers auf einen Alarm- oder Fehlercode (Kopf getrennt oder defekt, Laseremission gestoppt)</translation>
+    </message>
+    <message>
+        <source>over range (%s): the surface is too far from the sensor head, beyond its measuring range; move the sensor closer to the surface and check that the laser spot falls on the part</source>
+        <translation>Messbereich überschritten (%s): die Oberfläche ist zu weit vom Sensorkopf entfernt, jenseits seines Messbereichs; bringen Sie den Sensor näher an die Oberfläche und prüfen Sie, dass der Laserpunkt auf das Teil fällt</translation>
+    </message>
+    <message>
+        <source>under range (%s): the surface is too close to the sensor head, below its measuring range; move the sensor away from the surface</source>
+        <translation>Messbereich unterschritten (%s): die Oberfläche ist zu nahe am Sensorkopf, unterhalb seines Messbereichs; bewegen Sie den Sensor von der Oberfläche weg</translation>
+    </message>
+    <message>
+        <source>invalid value, not measured yet (%s): the amplifier has no valid measurement: it is still warming up after power-on, no light returns from the surface (nothing in front of the head, or a dark, transparent, steep or mirror-like surface) or the laser is stopped; wait a few seconds after power-on, check that the laser spot falls on the part, that the sensor head is connected and that the amplifier is measuring</source>
+        <translation>ungültiger Wert, noch nicht gemessen (%s): der Verstärker hat keine gültige Messung: er wärmt nach dem Einschalten noch auf, von der Oberfläche kommt kein Licht zurück (nichts vor dem Kopf oder eine dunkle, transparente, steile oder spiegelnde Oberfläche) oder der Laser ist gestoppt; warten Sie nach dem Einschalten einige Sekunden, prüfen Sie, dass der Laserpunkt auf das Teil fällt, der Sensorkopf angeschlossen ist und der Verstärker misst</translation>
+    </message>
+    <message>
+        <source>unknown value kind (%s)</source>
+        <translation>unbekannte Wertart (%s)</translation>
+    </message>
+    <message>
+        <source>error code %s (not in drillcal&apos;s list of DL-EN1 codes; look it up in the unit&apos;s manual)</source>
+        <translation>Fehlercode %s (nicht in drillcals Liste der DL-EN1-Codes; schlagen Sie ihn im Handbuch des Geräts nach)</translation>
+    </message>
+    <message>
+        <source>%s succeeded</source>
+        <translation>%s erfolgreich</translation>
+    </message>
+    <message>
+        <source>the camera did not recognise the command %s (status 0); check the camera firmware supports Native Mode %s</source>
+        <translation>die Kamera hat den Befehl %s nicht erkannt (Status 0); prüfen Sie, dass die Kamera-Firmware Native Mode %s unterstützt</translation>
+    </message>
+    <message>
+        <source>the camera could not execute %s (status -1, e.g. an invalid spreadsheet cell or trigger setting)</source>
+        <translation>die Kamera konnte %s nicht ausführen (Status -1, z. B. eine ungültige Tabellenzelle oder Triggereinstellung)</translation>
+    </message>
+    <message>
+        <source>the camera could not execute %s (status -2); check that the job is loaded and the trigger is set to Manual/Network</source>
+        <translation>die Kamera konnte %s nicht ausführen (Status -2); prüfen Sie, dass der Job geladen und der Trigger auf Manual/Network gestellt ist</translation>
+    </message>
+    <message>
+        <source>the camera is out of memory (status -4 to %s); restart the job or reduce the image size</source>
+        <translation>die Kamera hat keinen Speicher mehr (Status -4 auf %s); starten Sie den Job neu oder verkleinern Sie das Bild</translation>
+    </message>
+    <message>
+        <source>the user has no Full Access (status -6 to %s); log in as admin or grant Full Access in the camera&apos;s user list</source>
+        <translation>der Benutzer hat keinen Full Access (Status -6 auf %s); melden Sie sich als admin an oder gewähren Sie Full Access in der Benutzerliste der Kamera</translation>
+    </message>
+    <message>
+        <source>the camera answered %s with status %d (see the In-Sight manual)</source>
+        <translation>die Kamera beantwortete %s mit Status %d (siehe In-Sight-Handbuch)</translation>
+    </message>
+    <message>
+        <source>acceptance limits from the cell file %s (its `limits`; Settings &gt; Tolerances are not used for this cell)</source>
+        <translation>Annahmegrenzen aus der Zelldatei %s (ihre `limits`; Einstellungen &gt; Toleranzen gelten für diese Zelle nicht)</translation>
+    </message>
+    <message>
+        <source>acceptance limits from Settings &gt; Tolerances (the cell file %s has no `limits`)</source>
+        <translation>Annahmegrenzen aus Einstellungen &gt; Toleranzen (die Zelldatei %s hat keine `limits`)</translation>
+    </message>
+    <message>
+        <source> (docs/CELL_CONFIG.md lists every key)</source>
+        <translation> (docs/CELL_CONFIG.md listet jeden Schlüssel auf)</translation>
+    </message>
+    <message>
+        <source> (did you mean &apos;%s&apos;?)</source>
+        <translation> (meinten Sie &apos;%s&apos;?)</translation>
     </message>
 </context>
 </TS>

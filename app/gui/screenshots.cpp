@@ -2,19 +2,25 @@
 
 #include "app/gui/demo_content.h"
 #include "app/gui/wizard_run.h"
+#include "ui/auth/login_dialog.h"
 #include "ui/camera_view.h"
 #include "ui/laser_fit_plot.h"
 #include "ui/main_window.h"
+#include "ui/review/review_page.h"
+#include "ui/review/session_detail_view.h"
 #include "ui/scene_view.h"
 #include "ui/settings_dialog.h"
 #include "ui/start_page.h"
 #include "ui/visible_text.h"
+#include "ui/wizard/step_page.h"
 #include "ui/wizard/wizard.h"
 
 #include "i18n/language.h"
 #include <QApplication>
 #include <QDir>
+#include <QDirIterator>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QRegularExpression>
 #include <QTabWidget>
 #include <QVBoxLayout>
@@ -78,6 +84,73 @@ struct Gallery {
   }
 };
 
+// The review's tabs with the sessions of the session folder (the sample run's, and any others
+// given with --session-dir): the newest session's detail (each of its tabs), the newest two
+// compared (the newest with itself when it is alone), the trend of its cell and workpiece, and the
+// folder's head checks; then the sign-in dialog as a refused attempt shows it.
+bool SaveReviewTabs(ui::MainWindow& window, const QDir& dir, const QString& prefix,
+                    QStringList* written, QString* error) {
+  auto* review = window.stepPage(ui::WizardStep::kReview)->findChild<ui::ReviewPage*>();
+  if (review == nullptr) return true;
+  QStringList sessions;
+  QFileInfoList found;
+  QDirIterator it(window.settings().session_directory, {QStringLiteral("*.drillcal")}, QDir::Files,
+                  QDirIterator::Subdirectories);
+  while (it.hasNext()) found.append(QFileInfo(it.next()));
+  std::sort(found.begin(), found.end(), [](const QFileInfo& a, const QFileInfo& b) {
+    return a.lastModified() > b.lastModified();
+  });
+  // A head check is a session file too ("headcheck_...", core/workflow/head_check.h): it shows in
+  // the head-check tab, not as a calibration session.
+  for (const QFileInfo& f : found)
+    if (!f.fileName().startsWith(QLatin1String("headcheck_")))
+      sessions.append(f.absoluteFilePath());
+  QString ignored;
+  if (!sessions.isEmpty() && review->openSession(sessions[0], &ignored)) {
+    if (auto* tabs = review->detail()->findChild<QTabWidget*>()) {
+      // Not checked for untranslated text yet: the session's stored records (the audit log's
+      // entries, the result list's method ids, the file's uuid) are shown as the file holds them
+      // (docs/TRANSLATION.md).
+      QStringList* log = g_untranslated;
+      g_untranslated = nullptr;
+      bool saved = true;
+      for (int t = 0; t < tabs->count() && saved; ++t) {
+        tabs->setCurrentIndex(t);
+        const QString name = QStringLiteral("%1_session_%2").arg(prefix).arg(t + 1);
+        saved = Save(&window, dir, name, written, error, 300);
+      }
+      g_untranslated = log;
+      if (!saved) return false;
+      tabs->setCurrentIndex(0);
+    }
+    review->compareSessions(sessions.size() > 1 ? sessions[1] : sessions[0], sessions[0], &ignored);
+    if (!Save(&window, dir, prefix + QStringLiteral("_compare"), written, error, 300)) return false;
+    review->showTrendOf(sessions[0]);
+    if (!Save(&window, dir, prefix + QStringLiteral("_trend"), written, error, 300)) return false;
+  }
+  review->showTab(ui::ReviewPage::kHeadCheckTab);
+  if (!Save(&window, dir, prefix + QStringLiteral("_head_checks"), written, error, 300))
+    return false;
+  review->showTab(ui::ReviewPage::kLibraryTab);
+
+  // As the wizard asks to accept an amber result (Wizard, "Accept anyway"), after a refusal.
+  ui::SignInRequest request;
+  request.action = auth::Action::kAcceptResult;
+  request.title = QCoreApplication::translate("Wizard", "Accept anyway (engineer)");
+  request.text =
+      QCoreApplication::translate(
+          "Wizard",
+          "The result of %1 is %2, not green. Accepting it is recorded in the session's "
+          "audit log with your name, role and reason.")
+          .arg(ui::WizardStepTitle(ui::WizardStep::kBase), ui::VerdictText(Verdict::kAmber));
+  request.needs_reason = true;
+  request.refusal =
+      QCoreApplication::translate("QObject", "Say why: the reason is written to the audit log.");
+  ui::LoginDialog login(request, &window);
+  login.show();
+  return Save(&login, dir, QStringLiteral("sign_in"), written, error);
+}
+
 }  // namespace
 
 void SetUntranslatedLog(QStringList* log, const QStringList& allowed_words) {
@@ -133,6 +206,8 @@ QStringList WriteScreenshots(ui::MainWindow& window, ui::Wizard* wizard, const Q
   }
   window.goToStep(ui::WizardStep::kReview);
   if (!Save(&window, dir, name_of(ui::WizardStep::kReview), &written, error)) return written;
+  if (!SaveReviewTabs(window, dir, name_of(ui::WizardStep::kReview), &written, error))
+    return written;
   // The start screen as it looks when an interrupted session exists.
   window.goToStep(ui::WizardStep::kStart);
   if (ui::StartPage* start = window.startPage()) {

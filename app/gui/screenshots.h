@@ -10,8 +10,9 @@ class Wizard;
 
 namespace drillcal::gui {
 
-// Writes a PNG of every screen of `window` (each step, the start screen with a resumable session,
-// the settings dialog tabs) and of each widget with sample content (3D view, camera view, laser
+// Writes a PNG of every screen of `window` (each step, the review's tabs with the sessions of the
+// session folder, the sign-in dialog, the start screen with a resumable session, the settings
+// dialog tabs) and of each widget with sample content (3D view, camera view, laser
 // fit, trend, no-OpenGL message) into `dir`, sized `width` x `height` logical pixels. With a
 // `wizard`, the pages of steps 1-5 are taken after each step ran for real on the virtual cell.
 // Returns the files written; on failure returns what was written and sets `error`.

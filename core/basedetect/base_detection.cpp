@@ -34,28 +34,37 @@ std::string Fmt(const char* fmt, double a, double b = 0, double c = 0) {
   return buf;
 }
 
-Status ValidateList(const HoleList& holes, const char* which) {
+// `nominal`: the nominal list, else the measured one (two templates: the word is translated).
+Status ValidateList(const HoleList& holes, bool nominal) {
   std::set<std::string> seen;
   for (const auto& h : holes) {
-    const std::string where = std::string(which) + " hole '" + h.id + "'";
+    const std::string where =
+        Format(nominal ? DRILLCAL_TEXT("nominal hole '%s'") : DRILLCAL_TEXT("measured hole '%s'"),
+               h.id.c_str());
     if (h.id.empty())
       return MakeError(ErrorCode::kInvalidArgument,
-                       std::string(which) + " list has a hole without id");
+                       nominal ? DRILLCAL_TEXT("nominal list has a hole without id")
+                               : DRILLCAL_TEXT("measured list has a hole without id"));
     if (!seen.insert(h.id).second)
       return MakeError(ErrorCode::kInvalidArgument,
-                       std::string(which) + " list has duplicate id '" + h.id + "'");
+                       Format(nominal ? DRILLCAL_TEXT("nominal list has duplicate id '%s'")
+                                      : DRILLCAL_TEXT("measured list has duplicate id '%s'"),
+                              h.id.c_str()));
     if (!h.p_mm.allFinite())
-      return MakeError(ErrorCode::kInvalidArgument, where + " has a non-finite coordinate");
+      return MakeError(ErrorCode::kInvalidArgument,
+                       where + DRILLCAL_TEXT(" has a non-finite coordinate"));
     if (!(std::isfinite(h.weight) && h.weight > 0))
       return MakeError(ErrorCode::kInvalidArgument,
-                       where + " has a weight that is not a positive number");
+                       where + DRILLCAL_TEXT(" has a weight that is not a positive number"));
     if (h.normal) {
       if (!h.normal->allFinite())
-        return MakeError(ErrorCode::kInvalidArgument, where + " has a non-finite normal");
+        return MakeError(ErrorCode::kInvalidArgument,
+                         where + DRILLCAL_TEXT(" has a non-finite normal"));
       if (std::abs(h.normal->norm() - 1.0) > 1e-3) {
-        return MakeError(
-            ErrorCode::kInvalidArgument,
-            where + Fmt(" has a normal of length %.6f; give a unit vector", h.normal->norm()));
+        return MakeError(ErrorCode::kInvalidArgument,
+                         where + Fmt(DRILLCAL_TEXT(" has a normal of length %.6f; give a unit "
+                                                   "vector"),
+                                     h.normal->norm()));
       }
     }
   }
@@ -63,8 +72,8 @@ Status ValidateList(const HoleList& holes, const char* which) {
 }
 
 Result<std::vector<Matched>> Match(const HoleList& nominal, const HoleList& measured) {
-  if (auto s = ValidateList(nominal, "nominal"); !s) return s.error();
-  if (auto s = ValidateList(measured, "measured"); !s) return s.error();
+  if (auto s = ValidateList(nominal, true); !s) return s.error();
+  if (auto s = ValidateList(measured, false); !s) return s.error();
   std::vector<Matched> out;
   std::vector<std::string> unmeasured;
   for (const auto& n : nominal) {
@@ -88,13 +97,15 @@ Result<std::vector<Matched>> Match(const HoleList& nominal, const HoleList& meas
   for (const auto& m : measured) {
     if (std::none_of(nominal.begin(), nominal.end(), [&](const Hole& n) { return n.id == m.id; })) {
       return MakeError(ErrorCode::kNotFound,
-                       "measured hole '" + m.id + "' has no nominal hole with that id");
+                       Format(DRILLCAL_TEXT("measured hole '%s' has no nominal hole with that id"),
+                              m.id.c_str()));
     }
   }
   if (!unmeasured.empty()) {
     std::string list;
     for (const auto& id : unmeasured) list += (list.empty() ? "" : ", ") + id;
-    return MakeError(ErrorCode::kNotFound, "nominal hole(s) " + list + " were not measured");
+    return MakeError(ErrorCode::kNotFound,
+                     Format(DRILLCAL_TEXT("nominal hole(s) %s were not measured"), list.c_str()));
   }
   return out;
 }
@@ -107,16 +118,20 @@ Result<Rigid3> Estimate(BaseMethod method, const std::vector<Matched>& m,
   switch (method) {
     case BaseMethod::kDirect: {
       auto fn = ThreeHoleFrame(m[fit[0]].nominal, m[fit[1]].nominal, m[fit[2]].nominal);
-      if (!fn) return MakeError(fn.error().code, "nominal holes: " + fn.error().message);
+      if (!fn)
+        return MakeError(fn.error().code, DRILLCAL_TEXT("nominal holes: ") + fn.error().message);
       auto fa = ThreeHoleFrame(m[fit[0]].measured, m[fit[1]].measured, m[fit[2]].measured);
-      if (!fa) return MakeError(fa.error().code, "measured holes: " + fa.error().message);
+      if (!fa)
+        return MakeError(fa.error().code, DRILLCAL_TEXT("measured holes: ") + fa.error().message);
       return Rigid3(*fa * fn->inverse());
     }
     case BaseMethod::kTwoHole: {
       auto fn = TwoHoleFrame(m[fit[0]].nominal, m[fit[1]].nominal, *m[fit[0]].n_nominal);
-      if (!fn) return MakeError(fn.error().code, "nominal holes: " + fn.error().message);
+      if (!fn)
+        return MakeError(fn.error().code, DRILLCAL_TEXT("nominal holes: ") + fn.error().message);
       auto fa = TwoHoleFrame(m[fit[0]].measured, m[fit[1]].measured, *m[fit[0]].n_measured);
-      if (!fa) return MakeError(fa.error().code, "measured holes: " + fa.error().message);
+      if (!fa)
+        return MakeError(fa.error().code, DRILLCAL_TEXT("measured holes: ") + fa.error().message);
       return Rigid3(*fa * fn->inverse());
     }
     case BaseMethod::kLeastSquares: {
@@ -137,13 +152,17 @@ Result<Rigid3> Estimate(BaseMethod method, const std::vector<Matched>& m,
       if (!r.converged) {
         // Not a minimum Ceres could confirm: the closed-form least-squares fit is kept, and said.
         if (note) {
-          *note = Format(
-              "the Ceres refinement (%s loss) stopped after %d iterations without "
-              "converging (%s): the frame is the plain least-squares fit",
-              o.loss == RobustLoss::kHuber    ? "Huber"
-              : o.loss == RobustLoss::kCauchy ? "Cauchy"
-                                              : "no",
-              r.iterations, r.termination.c_str());
+          // The loss is a name (Huber, Cauchy) or none; the solver's termination stays English.
+          *note = o.loss == RobustLoss::kNone
+                      ? Format(DRILLCAL_TEXT("the Ceres refinement (no loss) stopped after %d "
+                                             "iterations without converging (%s): the frame is "
+                                             "the plain least-squares fit"),
+                               r.iterations, r.termination.c_str())
+                      : Format(DRILLCAL_TEXT("the Ceres refinement (%s loss) stopped after %d "
+                                             "iterations without converging (%s): the frame is "
+                                             "the plain least-squares fit"),
+                               o.loss == RobustLoss::kHuber ? "Huber" : "Cauchy", r.iterations,
+                               r.termination.c_str());
         }
         if (eff_weights) *eff_weights = w;
         return closed;
@@ -216,7 +235,8 @@ Result<Eigen::MatrixXd> FitBlock(const Eigen::MatrixXd& full, const std::vector<
     }
     if (row[k] < 0)
       return MakeError(ErrorCode::kInvalidArgument,
-                       "the hole covariance has no rows for fit hole '" + m[fit[k]].id + "'");
+                       Format(DRILLCAL_TEXT("the hole covariance has no rows for fit hole '%s'"),
+                              m[fit[k]].id.c_str()));
   }
   const int n = static_cast<int>(fit.size());
   Eigen::MatrixXd out(3 * n, 3 * n);
@@ -245,8 +265,8 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
   const int nf = static_cast<int>(fit.size());
   const int n_in = 3 * nf + (with_normal ? 2 : 0);
   auto fail = [&] {
-    s->warnings.push_back(
-        "the covariance could not be computed: the geometry is too close to degenerate");
+    s->warnings.push_back(DRILLCAL_TEXT(
+        "the covariance could not be computed: the geometry is too close to degenerate"));
     return Status(Ok{});
   };
   // J: d[t, r](frame) / d input, 6 x n_in.
@@ -303,8 +323,10 @@ Status AddCovariance(const std::vector<Matched>& m, const std::vector<size_t>& f
       for (int k = 0; k < nf; ++k) {
         const auto at = std::find(ids.begin(), ids.end(), m[fit[k]].id);
         if (at == ids.end())
-          return MakeError(ErrorCode::kInvalidArgument,
-                           "the hole covariance has no rows for fit hole '" + m[fit[k]].id + "'");
+          return MakeError(
+              ErrorCode::kInvalidArgument,
+              Format(DRILLCAL_TEXT("the hole covariance has no rows for fit hole '%s'"),
+                     m[fit[k]].id.c_str()));
         part.field_fit.block(3 * k, 0, 3, 9) = f.holes.block(3 * (at - ids.begin()), 0, 3, 9);
       }
       part.in = Eigen::MatrixXd::Zero(n_in, n_in);
@@ -527,22 +549,25 @@ Result<BaseDetectionSummary> DetectBase(const HoleList& nominal, const HoleList&
       if (m.size() < 3)
         return MakeError(
             ErrorCode::kDegenerateGeometry,
-            "the direct method needs three holes P1, P2, P3; got " + std::to_string(m.size()));
+            Format(DRILLCAL_TEXT("the direct method needs three holes P1, P2, P3; got %zu"),
+                   m.size()));
       fit = {0, 1, 2};
       break;
     case BaseMethod::kTwoHole:
       if (m.size() < 2)
         return MakeError(
             ErrorCode::kDegenerateGeometry,
-            "the two-hole method needs two holes P1, P2; got " + std::to_string(m.size()));
+            Format(DRILLCAL_TEXT("the two-hole method needs two holes P1, P2; got %zu"), m.size()));
       if (!m[0].n_nominal)
         return MakeError(
             ErrorCode::kInvalidArgument,
-            "the two-hole method needs the nominal surface normal at '" + m[0].id + "'");
+            Format(DRILLCAL_TEXT("the two-hole method needs the nominal surface normal at '%s'"),
+                   m[0].id.c_str()));
       if (!m[0].n_measured)
         return MakeError(
             ErrorCode::kInvalidArgument,
-            "the two-hole method needs the measured surface normal at '" + m[0].id + "'");
+            Format(DRILLCAL_TEXT("the two-hole method needs the measured surface normal at '%s'"),
+                   m[0].id.c_str()));
       fit = {0, 1};
       break;
     case BaseMethod::kLeastSquares:
@@ -552,7 +577,8 @@ Result<BaseDetectionSummary> DetectBase(const HoleList& nominal, const HoleList&
       if (fit.size() < 3)
         return MakeError(
             ErrorCode::kDegenerateGeometry,
-            "least squares needs at least three fit holes; got " + std::to_string(fit.size()));
+            Format(DRILLCAL_TEXT("least squares needs at least three fit holes; got %zu"),
+                   fit.size()));
       break;
   }
 

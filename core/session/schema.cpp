@@ -1,5 +1,7 @@
 #include "core/session/schema.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/session/file_util.h"
 
 #include <array>
@@ -119,8 +121,10 @@ Result<std::unique_ptr<SqliteDb>> RecoveredMemoryCopy(const std::string& path) {
   std::error_code ec;
   const fs::path dir = fs::temp_directory_path(ec) / ("drillcal-ro-" + NewUuid());
   if (ec || !fs::create_directory(dir, ec)) {
-    return MakeError(ErrorCode::kIo,
-                     "cannot create a temporary folder to read '" + path + "' without changing it");
+    return MakeError(
+        ErrorCode::kIo,
+        Format(DRILLCAL_TEXT("cannot create a temporary folder to read '%s' without changing it"),
+               path.c_str()));
   }
   struct Cleanup {
     fs::path d;
@@ -201,24 +205,25 @@ Result<ReadOnlySession> OpenSessionReadOnly(const std::string& path) {
   if (static_cast<std::int32_t>(*app_id) != kApplicationId) {
     char buf[32];
     std::snprintf(buf, sizeof(buf), "0x%08X", static_cast<unsigned>(*app_id));
-    return MakeError(ErrorCode::kParse, "'" + path +
-                                            "' is an SQLite database but not a drillcal session "
-                                            "(application id " +
-                                            buf + ")");
+    return MakeError(ErrorCode::kParse,
+                     Format(DRILLCAL_TEXT("'%s' is an SQLite database but not a drillcal session "
+                                          "(application id %s)"),
+                            path.c_str(), buf));
   }
   out.probe.schema_version = static_cast<int>(*version);
   if (out.probe.schema_version > kSchemaVersion) {
-    return MakeError(ErrorCode::kUnsupported,
-                     "'" + path + "' was written by a newer drillcal (session schema v" +
-                         std::to_string(out.probe.schema_version) + "); this build reads schema v" +
-                         std::to_string(kOldestSchemaVersion) + " to v" +
-                         std::to_string(kSchemaVersion) +
-                         ". Open it with a newer drillcal; the file was not changed");
+    return MakeError(
+        ErrorCode::kUnsupported,
+        Format(DRILLCAL_TEXT("'%s' was written by a newer drillcal (session schema "
+                             "v%d); this build reads schema v%d to v%d. Open it with "
+                             "a newer drillcal; the file was not changed"),
+               path.c_str(), out.probe.schema_version, kOldestSchemaVersion, kSchemaVersion));
   }
   if (out.probe.schema_version < kOldestSchemaVersion) {
     return MakeError(ErrorCode::kCorrupt,
-                     "'" + path + "' has the drillcal application id but no schema version (" +
-                         std::to_string(out.probe.schema_version) + "): damaged");
+                     Format(DRILLCAL_TEXT("'%s' has the drillcal application id but no schema "
+                                          "version (%d): damaged"),
+                            path.c_str(), out.probe.schema_version));
   }
   return out;
 }
@@ -233,23 +238,29 @@ Result<FileProbe> ProbeHeader(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const auto status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) return MakeError(ErrorCode::kIo, "no such file: '" + path + "'");
+  if (ec || !fs::exists(status))
+    return MakeError(ErrorCode::kIo, Format(DRILLCAL_TEXT("no such file: '%s'"), path.c_str()));
   if (!fs::is_regular_file(status))
-    return MakeError(ErrorCode::kIo, "'" + path + "' is not a regular file");
+    return MakeError(ErrorCode::kIo,
+                     Format(DRILLCAL_TEXT("'%s' is not a regular file"), path.c_str()));
   FileProbe probe;
   probe.size_bytes = static_cast<std::int64_t>(fs::file_size(path, ec));
   if (ec)
-    return MakeError(ErrorCode::kIo, "cannot read the size of '" + path + "': " + ec.message());
+    return MakeError(
+        ErrorCode::kIo,
+        Format(DRILLCAL_TEXT("cannot read the size of '%s': "), path.c_str()) + ec.message());
   probe.has_wal = fs::exists(path + "-wal", ec);
   const bool has_journal = fs::exists(path + "-journal", ec);
   if (probe.size_bytes == 0) {
     return MakeError(ErrorCode::kParse,
-                     "'" + path +
-                         "' is empty: not a drillcal session (or its creation was "
-                         "interrupted before anything was stored)");
+                     Format(DRILLCAL_TEXT("'%s' is empty: not a drillcal session (or its creation "
+                                          "was interrupted before anything was stored)"),
+                            path.c_str()));
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) return MakeError(ErrorCode::kIo, "cannot open '" + path + "' for reading");
+  if (!in)
+    return MakeError(ErrorCode::kIo,
+                     Format(DRILLCAL_TEXT("cannot open '%s' for reading"), path.c_str()));
   std::array<unsigned char, 100> header{};
   in.read(reinterpret_cast<char*>(header.data()), header.size());
   const auto got = in.gcount();
@@ -259,17 +270,21 @@ Result<FileProbe> ProbeHeader(const std::string& path) {
   if (!magic) {
     return MakeError(
         ErrorCode::kParse,
-        "'" + path + "' is not a drillcal session (it is not an SQLite database file)");
+        Format(DRILLCAL_TEXT("'%s' is not a drillcal session (it is not an SQLite database file)"),
+               path.c_str()));
   }
   if (got < 100) {
-    return MakeError(ErrorCode::kCorrupt, "'" + path + "' is truncated: " + std::to_string(got) +
-                                              " bytes, shorter than the 100-byte database header");
+    return MakeError(ErrorCode::kCorrupt,
+                     Format(DRILLCAL_TEXT("'%s' is truncated: %lld bytes, shorter than the "
+                                          "100-byte database header"),
+                            path.c_str(), static_cast<long long>(got)));
   }
   std::uint32_t page_size = (std::uint32_t(header[16]) << 8) | header[17];
   if (page_size == 1) page_size = 65536;
   if (page_size < 512 || (page_size & (page_size - 1)) != 0) {
-    return MakeError(ErrorCode::kCorrupt,
-                     "'" + path + "' is damaged: invalid page size in the header");
+    return MakeError(
+        ErrorCode::kCorrupt,
+        Format(DRILLCAL_TEXT("'%s' is damaged: invalid page size in the header"), path.c_str()));
   }
   const std::uint32_t header_pages = BigEndian32(&header[28]);
   const bool size_valid = BigEndian32(&header[24]) == BigEndian32(&header[92]) && header_pages > 0;
@@ -279,11 +294,13 @@ Result<FileProbe> ProbeHeader(const std::string& path) {
   if (!probe.has_wal && !has_journal &&
       (probe.size_bytes % page_size != 0 ||
        (size_valid && probe.size_bytes < std::int64_t(header_pages) * page_size))) {
-    return MakeError(ErrorCode::kCorrupt,
-                     "'" + path + "' is truncated or damaged: " + std::to_string(probe.size_bytes) +
-                         " bytes, but its header describes " + std::to_string(header_pages) +
-                         " pages of " + std::to_string(page_size) +
-                         " bytes; restore it from a backup");
+    return MakeError(
+        ErrorCode::kCorrupt,
+        Format(DRILLCAL_TEXT("'%s' is truncated or damaged: %lld bytes, but its header "
+                             "describes %u pages of %u bytes; restore it from a "
+                             "backup"),
+               path.c_str(), static_cast<long long>(probe.size_bytes),
+               static_cast<unsigned>(header_pages), static_cast<unsigned>(page_size)));
   }
   return probe;
 }
@@ -291,13 +308,17 @@ Result<FileProbe> ProbeHeader(const std::string& path) {
 Status CheckSqliteIntegrity(SqliteDb& db) {
   auto lines = db.QueryTextColumn("PRAGMA integrity_check(5)");
   if (!lines) {
-    return MakeError(ErrorCode::kCorrupt,
-                     "'" + db.path() + "' is damaged: " + lines.error().message);
+    return MakeError(
+        ErrorCode::kCorrupt,
+        Format(DRILLCAL_TEXT("'%s' is damaged: "), db.path().c_str()) + lines.error().message);
   }
   if (lines->size() == 1 && (*lines)[0] == "ok") return Ok{};
-  std::string msg = "'" + db.path() + "' is damaged (integrity check:";
-  for (const auto& l : *lines) msg += " " + l + ";";
-  msg += ") restore it from a backup";
+  // SQLite's own lines stay as it writes them.
+  std::string lines_text;
+  for (const auto& l : *lines) lines_text += " " + l + ";";
+  const std::string msg =
+      Format(DRILLCAL_TEXT("'%s' is damaged (integrity check:%s) restore it from a backup"),
+             db.path().c_str(), lines_text.c_str());
   return MakeError(ErrorCode::kCorrupt, msg);
 }
 
@@ -307,9 +328,10 @@ Status ConfigureForWriting(SqliteDb& db) {
   auto mode = db.QueryTextColumn("PRAGMA journal_mode=WAL");
   if (!mode) return mode.error();
   if (mode->empty() || (*mode)[0] != "wal") {
-    return MakeError(ErrorCode::kIo, "cannot switch '" + db.path() +
-                                         "' to WAL journaling (file system without "
-                                         "shared memory support?)");
+    return MakeError(ErrorCode::kIo,
+                     Format(DRILLCAL_TEXT("cannot switch '%s' to WAL journaling (file system "
+                                          "without shared memory support?)"),
+                            db.path().c_str()));
   }
   return db.Exec("PRAGMA synchronous=FULL; PRAGMA foreign_keys=ON;");
 }

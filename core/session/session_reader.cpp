@@ -28,7 +28,8 @@ Result<std::unique_ptr<SessionReader>> SessionReader::Open(const std::string& pa
   auto session = LoadSession(*r->db_);
   if (!session) {
     Error e = session.error();
-    e.message = "'" + path + "' is damaged or not a complete session: " + e.message;
+    e.message = Format(DRILLCAL_TEXT("'%s' is damaged or not a complete session: "), path.c_str()) +
+                e.message;
     e.code = ErrorCode::kCorrupt;
     return e;
   }

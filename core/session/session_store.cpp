@@ -13,13 +13,16 @@ namespace {
 Result<nlohmann::json> ParseStoredJson(const std::string& text, const std::string& where) {
   nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded())
-    return MakeError(ErrorCode::kCorrupt, "stored JSON of " + where + " is not valid JSON");
+    return MakeError(ErrorCode::kCorrupt,
+                     Format(DRILLCAL_TEXT("stored JSON of %s is not valid JSON"), where.c_str()));
   return j;
 }
 
 Result<Step> ParseStoredStep(const std::string& name, const std::string& where) {
   auto step = ParseStep(name);
-  if (!step) return MakeError(ErrorCode::kCorrupt, where + " has an unknown step '" + name + "'");
+  if (!step)
+    return MakeError(ErrorCode::kCorrupt,
+                     where + Format(DRILLCAL_TEXT(" has an unknown step '%s'"), name.c_str()));
   return *step;
 }
 
@@ -29,7 +32,9 @@ Result<Verdict> ParseVerdict(const std::string& name) {
   for (Verdict v : {Verdict::kGreen, Verdict::kAmber, Verdict::kRed}) {
     if (name == VerdictName(v)) return v;
   }
-  return MakeError(ErrorCode::kParse, "unknown verdict '" + name + "' (green, amber or red)");
+  return MakeError(
+      ErrorCode::kParse,
+      Format(DRILLCAL_TEXT("unknown verdict '%s' (green, amber or red)"), name.c_str()));
 }
 
 Result<StoredSession> LoadSession(SqliteDb& db) {
@@ -49,16 +54,17 @@ Result<StoredSession> LoadSession(SqliteDb& db) {
   s.metadata.workpiece = st->Text(3);
   s.metadata.operator_name = st->Text(4);
   s.metadata.software_version = st->Text(5);
-  auto config = ParseStoredJson(st->Text(6), "the device configuration");
+  auto config = ParseStoredJson(st->Text(6), DRILLCAL_TEXT("the device configuration"));
   if (!config) return config.error();
   s.metadata.device_config = std::move(*config);
-  auto planned = ParseStoredJson(st->Text(7), "the planned steps");
+  auto planned = ParseStoredJson(st->Text(7), DRILLCAL_TEXT("the planned steps"));
   if (!planned) return planned.error();
   if (!planned->is_array())
-    return MakeError(ErrorCode::kCorrupt, "the planned steps are not a list");
+    return MakeError(ErrorCode::kCorrupt, DRILLCAL_TEXT("the planned steps are not a list"));
   for (const auto& p : *planned) {
-    if (!p.is_string()) return MakeError(ErrorCode::kCorrupt, "a planned step is not a name");
-    auto step = ParseStoredStep(p.get<std::string>(), "the planned steps");
+    if (!p.is_string())
+      return MakeError(ErrorCode::kCorrupt, DRILLCAL_TEXT("a planned step is not a name"));
+    auto step = ParseStoredStep(p.get<std::string>(), DRILLCAL_TEXT("the planned steps"));
     if (!step) return step.error();
     s.metadata.planned_steps.push_back(*step);
   }
@@ -87,7 +93,8 @@ Result<std::vector<MeasurementRecord>> LoadMeasurements(SqliteDb& db, std::optio
     if (!*row) break;
     MeasurementRecord m;
     m.id = st->Int(0);
-    const std::string where = "measurement " + std::to_string(m.id);
+    const std::string where =
+        Format(DRILLCAL_TEXT("measurement %lld"), static_cast<long long>(m.id));
     auto s = ParseStoredStep(st->Text(1), where);
     if (!s) return s.error();
     m.step = *s;
@@ -110,8 +117,8 @@ Result<std::vector<std::uint8_t>> LoadImage(SqliteDb& db, std::int64_t measureme
   auto row = st->Step();
   if (!row) return row.error();
   if (!*row)
-    return MakeError(ErrorCode::kNotFound,
-                     "no measurement with id " + std::to_string(measurement_id));
+    return MakeError(ErrorCode::kNotFound, Format(DRILLCAL_TEXT("no measurement with id %lld"),
+                                                  static_cast<long long>(measurement_id)));
   return st->IsNull(0) ? std::vector<std::uint8_t>() : st->Blob(0);
 }
 
@@ -145,7 +152,7 @@ Result<std::vector<ResultRecord>> LoadResults(SqliteDb& db, std::optional<Step> 
     if (!*row) break;
     ResultRecord r;
     r.id = st->Int(0);
-    const std::string where = "result " + std::to_string(r.id);
+    const std::string where = Format(DRILLCAL_TEXT("result %lld"), static_cast<long long>(r.id));
     auto s = ParseStoredStep(st->Text(1), where);
     if (!s) return s.error();
     r.step = *s;
@@ -153,16 +160,19 @@ Result<std::vector<ResultRecord>> LoadResults(SqliteDb& db, std::optional<Step> 
     r.created_utc = st->Text(3);
     r.created_by = st->Text(4);
     r.software_version = st->Text(5);
-    auto options = ParseStoredJson(st->Text(6), where + " (options)");
+    auto options = ParseStoredJson(
+        st->Text(6), Format(DRILLCAL_TEXT("result %lld (options)"), static_cast<long long>(r.id)));
     if (!options) return options.error();
     r.options = std::move(*options);
-    auto summary = ParseStoredJson(st->Text(7), where + " (summary)");
+    auto summary = ParseStoredJson(
+        st->Text(7), Format(DRILLCAL_TEXT("result %lld (summary)"), static_cast<long long>(r.id)));
     if (!summary) return summary.error();
     r.summary = std::move(*summary);
     auto verdict = ParseVerdict(st->Text(8));
     if (!verdict) return MakeError(ErrorCode::kCorrupt, where + ": " + verdict.error().message);
     r.verdict = *verdict;
-    auto reasons = ParseStoredJson(st->Text(9), where + " (reasons)");
+    auto reasons = ParseStoredJson(
+        st->Text(9), Format(DRILLCAL_TEXT("result %lld (reasons)"), static_cast<long long>(r.id)));
     if (!reasons) return reasons.error();
     for (const auto& reason : *reasons) {
       if (reason.is_string()) r.reasons.push_back(reason.get<std::string>());
@@ -187,12 +197,14 @@ Result<std::vector<AuditRecord>> LoadAudit(SqliteDb& db) {
     a.at_utc = st->Text(1);
     a.who = st->Text(2);
     if (!st->IsNull(3)) {
-      auto s = ParseStoredStep(st->Text(3), "audit entry " + std::to_string(a.id));
+      auto s = ParseStoredStep(
+          st->Text(3), Format(DRILLCAL_TEXT("audit entry %lld"), static_cast<long long>(a.id)));
       if (!s) return s.error();
       a.step = *s;
     }
     a.what = st->Text(4);
-    auto details = ParseStoredJson(st->Text(5), "audit entry " + std::to_string(a.id));
+    auto details = ParseStoredJson(
+        st->Text(5), Format(DRILLCAL_TEXT("audit entry %lld"), static_cast<long long>(a.id)));
     if (!details) return details.error();
     a.details = std::move(*details);
     out.push_back(std::move(a));
@@ -210,7 +222,8 @@ Result<std::vector<StepEvent>> LoadStepEvents(SqliteDb& db) {
     if (!*row) break;
     StepEvent e;
     e.id = st->Int(0);
-    auto s = ParseStoredStep(st->Text(1), "step marker " + std::to_string(e.id));
+    auto s = ParseStoredStep(
+        st->Text(1), Format(DRILLCAL_TEXT("step marker %lld"), static_cast<long long>(e.id)));
     if (!s) return s.error();
     e.step = *s;
     e.completed = st->Text(2) == "completed";
@@ -280,18 +293,20 @@ Result<std::vector<std::string>> FindDamage(SqliteDb& db) {
   std::vector<std::string> problems;
   auto integrity = db.QueryTextColumn("PRAGMA integrity_check(20)");
   if (!integrity) {
-    problems.push_back("integrity check could not run: " + integrity.error().message);
+    problems.push_back(DRILLCAL_TEXT("integrity check could not run: ") +
+                       integrity.error().message);
     return problems;
   }
   if (!(integrity->size() == 1 && (*integrity)[0] == "ok")) {
-    for (const auto& line : *integrity) problems.push_back("integrity check: " + line);
+    for (const auto& line : *integrity)
+      problems.push_back(DRILLCAL_TEXT("integrity check: ") + line);
     return problems;
   }
   auto tables = db.QueryTextColumn("SELECT name FROM sqlite_schema WHERE type = 'table'");
   if (!tables) return tables.error();
   for (const char* const* t = RequiredTables(); *t; ++t) {
     if (std::find(tables->begin(), tables->end(), *t) == tables->end()) {
-      problems.push_back(std::string("table '") + *t + "' is missing");
+      problems.push_back(Format(DRILLCAL_TEXT("table '%s' is missing"), *t));
     }
   }
   if (!problems.empty()) return problems;
@@ -301,12 +316,12 @@ Result<std::vector<std::string>> FindDamage(SqliteDb& db) {
     auto row = fk->Step();
     if (!row) return row.error();
     if (!*row) break;
-    problems.push_back("table '" + fk->Text(0) + "' row " + fk->Text(1) + " refers to a missing '" +
-                       fk->Text(2) + "' row");
+    problems.push_back(Format(DRILLCAL_TEXT("table '%s' row %s refers to a missing '%s' row"),
+                              fk->Text(0).c_str(), fk->Text(1).c_str(), fk->Text(2).c_str()));
   }
   auto sessions = db.QueryInt("SELECT count(*) FROM session");
   if (!sessions) return sessions.error();
-  if (*sessions != 1) problems.push_back("the session record is missing");
+  if (*sessions != 1) problems.push_back(DRILLCAL_TEXT("the session record is missing"));
   if (!problems.empty()) return problems;
   // Every stored record must parse: a row a reader cannot interpret is damage too.
   if (auto x = LoadSession(db); !x) problems.push_back(x.error().message);

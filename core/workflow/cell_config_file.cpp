@@ -1,5 +1,7 @@
 #include "core/workflow/cell_config_file.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/workflow/json_positions.h"
 
 #include <nlohmann/json.hpp>
@@ -32,15 +34,16 @@ void Check(std::string_view text, CellConfigFileReport* r) {
   auto& problems = r->problems;
   if (text.size() > kMaxCellConfigFileBytes) {
     problems.push_back({"",
-                        "the file has " + std::to_string(text.size()) +
-                            " bytes, more than a cell configuration can have (" +
-                            std::to_string(kMaxCellConfigFileBytes) + "): is it the right file?",
+                        Format(DRILLCAL_TEXT("the file has %zu bytes, more than a cell "
+                                             "configuration can have (%zu): is it the right file?"),
+                               text.size(), static_cast<std::size_t>(kMaxCellConfigFileBytes)),
                         0, 0});
     return;
   }
   JsonPositionIndex index;
   if (auto e = index.Scan(text, kMaxDepth)) {
-    problems.push_back({"", "JSON syntax error: " + e->message, e->at.line, e->at.column});
+    problems.push_back(
+        {"", DRILLCAL_TEXT("JSON syntax error: ") + e->message, e->at.line, e->at.column});
     return;
   }
   nlohmann::json j;
@@ -49,10 +52,11 @@ void Check(std::string_view text, CellConfigFileReport* r) {
   } catch (const nlohmann::json::parse_error& e) {
     // The scanner accepted it: what nlohmann refuses beyond that (invalid UTF-8 in a string).
     const JsonPosition at = JsonPositionOfOffset(text, e.byte > 0 ? e.byte - 1 : 0);
-    problems.push_back({"", "JSON syntax error: " + NlohmannReason(e.what()), at.line, at.column});
+    problems.push_back(
+        {"", DRILLCAL_TEXT("JSON syntax error: ") + NlohmannReason(e.what()), at.line, at.column});
     return;
   } catch (const std::exception& e) {
-    problems.push_back({"", std::string("JSON error: ") + NlohmannReason(e.what()), 0, 0});
+    problems.push_back({"", DRILLCAL_TEXT("JSON error: ") + NlohmannReason(e.what()), 0, 0});
     return;
   }
   const auto line_of = [&](const std::string& path) {
@@ -61,9 +65,9 @@ void Check(std::string_view text, CellConfigFileReport* r) {
   };
   for (const auto& d : index.duplicates()) {
     problems.push_back({d.path,
-                        "this key appears twice in its object (lines " +
-                            std::to_string(d.first.line) + " and " + std::to_string(d.second.line) +
-                            "); only the last would be read: remove one",
+                        Format(DRILLCAL_TEXT("this key appears twice in its object (lines %d and "
+                                             "%d); only the last would be read: remove one"),
+                               d.first.line, d.second.line),
                         d.second.line, 0});
   }
   std::vector<CellConfigProblem> found;
@@ -98,8 +102,9 @@ Result<LoadedCellConfig> AsResult(CellConfigFileReport r) {
   for (std::size_t i = 0; i < lines.size() && i < kMaxListedProblems; ++i)
     text += (i ? "\n" : "") + lines[i];
   if (lines.size() > kMaxListedProblems)
-    text += "\n... and " + std::to_string(lines.size() - kMaxListedProblems) +
-            " more problems (drillcal-cli cell-config check " + r.file + " lists them all)";
+    text += "\n" + Format(DRILLCAL_TEXT("... and %zu more problems (drillcal-cli cell-config "
+                                        "check %s lists them all)"),
+                          lines.size() - kMaxListedProblems, r.file.c_str());
   return MakeError(code, text);
 }
 
@@ -107,7 +112,8 @@ Result<LoadedCellConfig> AsResult(CellConfigFileReport r) {
 
 std::string CellConfigFileProblem::Describe(const std::string& file) const {
   const std::string where = path.empty() ? "" : path + ": ";
-  if (line <= 0) return file + ": " + where + message + (path.empty() ? "" : " (line unknown)");
+  if (line <= 0)
+    return file + ": " + where + message + (path.empty() ? "" : DRILLCAL_TEXT(" (line unknown)"));
   std::string s = file + ":" + std::to_string(line);
   if (column > 0) s += ":" + std::to_string(column);
   return s + ": " + where + message;
@@ -127,7 +133,7 @@ CellConfigFileReport CheckCellConfigText(std::string_view text, const std::strin
   } catch (const std::exception& e) {
     // Not expected (the readers above do not throw on any input); reported, never propagated.
     r.loaded.reset();
-    r.problems.push_back({"", std::string("could not be read: ") + e.what(), 0, 0});
+    r.problems.push_back({"", DRILLCAL_TEXT("could not be read: ") + std::string(e.what()), 0, 0});
   }
   return r;
 }
@@ -137,7 +143,8 @@ CellConfigFileReport CheckCellConfigFile(const std::string& path) {
   if (!in) {
     CellConfigFileReport r;
     r.file = path;
-    r.problems.push_back({"", "cannot read the cell configuration file (does it exist?)", 0, 0});
+    r.problems.push_back(
+        {"", DRILLCAL_TEXT("cannot read the cell configuration file (does it exist?)"), 0, 0});
     return r;
   }
   std::string text;
@@ -149,7 +156,7 @@ CellConfigFileReport CheckCellConfigFile(const std::string& path) {
   if (in.bad()) {
     CellConfigFileReport r;
     r.file = path;
-    r.problems.push_back({"", "reading the cell configuration file failed", 0, 0});
+    r.problems.push_back({"", DRILLCAL_TEXT("reading the cell configuration file failed"), 0, 0});
     return r;
   }
   return CheckCellConfigText(text, path);
@@ -165,21 +172,24 @@ Result<LoadedCellConfig> LoadCellConfigFile(const std::string& path) {
 
 std::string UseSettingsLimits(LoadedCellConfig* loaded, const BaseAcceptanceLimits& settings) {
   if (loaded->limits_from_file)
-    return "acceptance limits from the cell file " + loaded->path +
-           " (its `limits`; Settings > Tolerances are not used for this cell)";
+    return Format(DRILLCAL_TEXT("acceptance limits from the cell file %s (its `limits`; Settings > "
+                                "Tolerances are not used for this cell)"),
+                  loaded->path.c_str());
   loaded->config.limits = settings;
-  return "acceptance limits from Settings > Tolerances (the cell file " + loaded->path +
-         " has no `limits`)";
+  return Format(DRILLCAL_TEXT("acceptance limits from Settings > Tolerances (the cell file %s has "
+                              "no `limits`)"),
+                loaded->path.c_str());
 }
 
 Status CheckCellName(const LoadedCellConfig& loaded, const std::string& session_cell_name) {
   const std::string file = Trim(loaded.cell_name), session = Trim(session_cell_name);
   if (file == session) return Ok{};
   return MakeError(ErrorCode::kInvalidArgument,
-                   "The cell configuration file " + loaded.path + " is for cell '" + file +
-                       "', but the session is started for cell '" + session +
-                       "' (sessions are filed under the start page's cell name): enter '" + file +
-                       "' on the start page, or correct cell_name in the file.");
+                   Format(DRILLCAL_TEXT("The cell configuration file %1$s is for cell '%2$s', but "
+                                        "the session is started for cell '%3$s' (sessions are "
+                                        "filed under the start page's cell name): enter '%2$s' on "
+                                        "the start page, or correct cell_name in the file."),
+                          loaded.path.c_str(), file.c_str(), session.c_str()));
 }
 
 }  // namespace drillcal::workflow

@@ -1,6 +1,8 @@
 // The JSON form of a cell configuration: writing (CellConfigToJson) and the strict reader that
 // names every problem by its JSON path (DecodeCellConfig), with the table of every key.
 #include "core/codec/json_codec.h"
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/workflow/cell_config.h"
 #include "core/workflow/json_positions.h"
 
@@ -132,60 +134,71 @@ struct KeySpec {
 
 // Every key of a cell configuration (docs/CELL_CONFIG.md documents each one).
 const KeySpec kKeys[] = {
-    {"cell_name", Need::kInFile, "the name of the cell this file describes"},
-    {"workpiece_name", Need::kInFile, "the workpiece (part number) of the datum holes"},
-    {"approach_axis", Need::kInFile, "\"z\" or \"x\": the tool axis that lies along the spindle"},
-    {"image_width", Need::kInFile, "the camera's image width, px"},
-    {"image_height", Need::kInFile, "the camera's image height, px"},
-    {"camera_mount_deg", Need::kInFile, "the camera's nominal rotation about head +Z, deg"},
+    {"cell_name", Need::kInFile, DRILLCAL_TEXT("the name of the cell this file describes")},
+    {"workpiece_name", Need::kInFile,
+     DRILLCAL_TEXT("the workpiece (part number) of the datum holes")},
+    {"approach_axis", Need::kInFile,
+     DRILLCAL_TEXT("\"z\" or \"x\": the tool axis that lies along the spindle")},
+    {"image_width", Need::kInFile, DRILLCAL_TEXT("the camera's image width, px")},
+    {"image_height", Need::kInFile, DRILLCAL_TEXT("the camera's image height, px")},
+    {"camera_mount_deg", Need::kInFile,
+     DRILLCAL_TEXT("the camera's nominal rotation about head +Z, deg")},
     {"camera_standoff_mm", Need::kInFile,
-     "the optical centre's distance from the surface, mm (0: telecentric lens)"},
-    {"safety_height_mm", Need::kInFile, "the TCP-to-surface distance when measuring, mm"},
+     DRILLCAL_TEXT("the optical centre's distance from the surface, mm (0: telecentric lens)")},
+    {"safety_height_mm", Need::kInFile,
+     DRILLCAL_TEXT("the TCP-to-surface distance when measuring, mm")},
     {"clearance_height_mm", Need::kInFile,
-     "the TCP's distance from the part surface for moves between holes, mm"},
+     DRILLCAL_TEXT("the TCP's distance from the part surface for moves between holes, mm")},
     {"workspace_min_mm", Need::kInFile,
-     "the lower corner [x, y, z] of the box the TCP must stay in (robot base, mm)"},
+     DRILLCAL_TEXT("the lower corner [x, y, z] of the box the TCP must stay in (robot base, mm)")},
     {"workspace_max_mm", Need::kInFile,
-     "the upper corner [x, y, z] of the box the TCP must stay in (robot base, mm)"},
+     DRILLCAL_TEXT("the upper corner [x, y, z] of the box the TCP must stay in (robot base, mm)")},
     {"via_poses", Need::kOptional, "poses between the plate and the part", true},
-    {"plate", Need::kInFile, "the calibration plate {name, holes, spindle_hole_mm, ...}"},
-    {"plate.name", Need::kAlways, "the plate's name"},
-    {"plate.holes", Need::kAlways, "the plate's camera holes [{id, p_mm}, ...], P1 first"},
-    {"plate.holes[].id", Need::kAlways, "the hole's id (\"P1\", ...)"},
-    {"plate.holes[].p_mm", Need::kAlways, "the hole's position [x, y] in the plate frame, mm"},
+    {"plate", Need::kInFile,
+     DRILLCAL_TEXT("the calibration plate {name, holes, spindle_hole_mm, ...}")},
+    {"plate.name", Need::kAlways, DRILLCAL_TEXT("the plate's name")},
+    {"plate.holes", Need::kAlways,
+     DRILLCAL_TEXT("the plate's camera holes [{id, p_mm}, ...], P1 first")},
+    {"plate.holes[].id", Need::kAlways, DRILLCAL_TEXT("the hole's id (\"P1\", ...)")},
+    {"plate.holes[].p_mm", Need::kAlways,
+     DRILLCAL_TEXT("the hole's position [x, y] in the plate frame, mm")},
     {"plate.holes[].diameter_mm", Need::kOptional, "the hole's diameter, mm"},
     {"plate.hole_diameter_mm", Need::kOptional, "the camera holes' diameter, mm"},
     {"plate.spindle_hole_mm", Need::kAlways,
-     "the spindle centre hole's position [x, y] in the plate frame, mm"},
+     DRILLCAL_TEXT("the spindle centre hole's position [x, y] in the plate frame, mm")},
     {"plate.spacing_tolerance_mm", Need::kOptional, "the hole positions' tolerance, mm"},
     {"plate_calibration_pose", Need::kInFile,
-     "the taught plate pose {x, y, z, a, b, c} (base_from_tool, mm/deg)", true},
+     DRILLCAL_TEXT("the taught plate pose {x, y, z, a, b, c} (base_from_tool, mm/deg)"), true},
     {"plate_rotation_in_view_deg", Need::kInFile,
-     "the plate's rotation in the camera image at the taught plate pose, deg"},
+     DRILLCAL_TEXT("the plate's rotation in the camera image at the taught plate pose, deg")},
     {"plate_rotation_tolerance_deg", Need::kOptional, "tolerance of that rotation, deg"},
-    {"direction_moves_mm", Need::kInFile, "the direction calibration's moves [[x, y], ...], mm"},
+    {"direction_moves_mm", Need::kInFile,
+     DRILLCAL_TEXT("the direction calibration's moves [[x, y], ...], mm")},
     {"spindle_hole_sighting", Need::kInFile,
-     "true or false: also sight the spindle centre hole with the camera"},
+     DRILLCAL_TEXT("true or false: also sight the spindle centre hole with the camera")},
     {"spindle_hole_diameter_mm", Need::kOptional, "the spindle centre hole's diameter, mm"},
-    {"gauge_heights_mm", Need::kInFile, "the gauge block heights of the laser calibration, mm"},
+    {"gauge_heights_mm", Need::kInFile,
+     DRILLCAL_TEXT("the gauge block heights of the laser calibration, mm")},
     {"laser_calibration_lift_mm", Need::kInFile,
-     "the lift above the taught plate pose for the gauge series, mm"},
+     DRILLCAL_TEXT("the lift above the taught plate pose for the gauge series, mm")},
     {"laser_samples", Need::kOptional, "readings averaged per laser measurement"},
     {"zero_samples", Need::kOptional, "readings averaged for the laser zero"},
-    {"base_index", Need::kInFile, "n of the program's BASE_DATA[n], 1..32"},
+    {"base_index", Need::kInFile, DRILLCAL_TEXT("n of the program's BASE_DATA[n], 1..32")},
     {"nominal_base", Need::kInFile,
-     "BASE_DATA[n] of the robot program {x, y, z, a, b, c} (robot base, mm/deg)", true},
+     DRILLCAL_TEXT("BASE_DATA[n] of the robot program {x, y, z, a, b, c} (robot base, mm/deg)"),
+     true},
     {"datum_holes", Need::kInFile,
-     "the nominal datum holes [{id, p_mm, normal}, ...] in robot base coordinates"},
-    {"datum_holes[].id", Need::kAlways, "the hole's id (\"P1\", ...)"},
-    {"datum_holes[].p_mm", Need::kAlways, "the hole's position [x, y, z], robot base, mm"},
+     DRILLCAL_TEXT("the nominal datum holes [{id, p_mm, normal}, ...] in robot base coordinates")},
+    {"datum_holes[].id", Need::kAlways, DRILLCAL_TEXT("the hole's id (\"P1\", ...)")},
+    {"datum_holes[].p_mm", Need::kAlways,
+     DRILLCAL_TEXT("the hole's position [x, y, z], robot base, mm")},
     {"datum_holes[].normal", Need::kOptional, "the unit surface normal into the part"},
     {"datum_holes[].weight", Need::kOptional, "the hole's weight in least squares"},
     {"datum_holes[].role", Need::kOptional, "\"fit\" or \"check\""},
     {"program_holes", Need::kOptional, "the program's holes [[x, y, z], ...], robot base, mm"},
     {"datum_hole_diameter_mm", Need::kOptional, "the datum holes' diameter, mm"},
-    {"search_step_mm", Need::kInFile, "the spiral search's step, mm"},
-    {"search_rings", Need::kInFile, "the spiral search's rings, 0..10"},
+    {"search_step_mm", Need::kInFile, DRILLCAL_TEXT("the spiral search's step, mm")},
+    {"search_rings", Need::kInFile, DRILLCAL_TEXT("the spiral search's rings, 0..10")},
     {"centring_tolerance_mm", Need::kOptional, "re-centre until the hole is this close, mm"},
     {"max_centring_moves", Need::kOptional, "the most re-centring moves per hole"},
     {"repeats_per_hole", Need::kOptional,
@@ -193,7 +206,7 @@ const KeySpec kKeys[] = {
     {"program_hole_tolerance_mm", Need::kOptional,
      "the part's tolerance at the program holes (radial), mm: what the plan is judged against"},
     {"normal_probe_offset_mm", Need::kInFile,
-     "the radius of the laser probes around the first datum hole, mm"},
+     DRILLCAL_TEXT("the radius of the laser probes around the first datum hole, mm")},
     {"hole_sigma_mm", Need::kOptional,
      "a measured hole's per-axis uncertainty when the calibration has none, mm"},
     {"robot_repeatability_mm", Need::kOptional,
@@ -213,11 +226,12 @@ const KeySpec kKeys[] = {
     {"part_alpha_per_k", Need::kOptional, "the part's linear expansion coefficient, 1/K"},
     {"zones", Need::kOptional,
      "the part's local compensation zones [{name, base_index, datum_holes, program_holes}, ...]"},
-    {"zones[].name", Need::kAlways, "the zone's name"},
-    {"zones[].base_index", Need::kAlways, "n of the zone's BASE_DATA[n], 1..32"},
-    {"zones[].datum_holes", Need::kAlways, "the ids of the zone's datum holes [\"P1\", ...]"},
+    {"zones[].name", Need::kAlways, DRILLCAL_TEXT("the zone's name")},
+    {"zones[].base_index", Need::kAlways, DRILLCAL_TEXT("n of the zone's BASE_DATA[n], 1..32")},
+    {"zones[].datum_holes", Need::kAlways,
+     DRILLCAL_TEXT("the ids of the zone's datum holes [\"P1\", ...]")},
     {"zones[].program_holes", Need::kAlways,
-     "the zone's program holes as indices into program_holes [0, 1, ...]"},
+     DRILLCAL_TEXT("the zone's program holes as indices into program_holes [0, 1, ...]")},
     {"zones[].method", Need::kOptional, "\"lsq\", \"direct\" or \"two-hole\": the zone's frame"},
     {"zones[].nominal_base", Need::kOptional,
      "the zone's programmed base {x, y, z, a, b, c} (robot base, mm/deg)", true},
@@ -233,18 +247,24 @@ const KeySpec kKeys[] = {
     {"detector.fit_ellipse", Need::kOptional, "true: fit ellipses, false: circles"},
     {"limits", Need::kOptional, "the base detection's acceptance limits"},
     // Inside `limits`: a cell file that has `limits` gives all of them.
-    {"limits.rms_green_mm", Need::kInFile, "green limit of the fit residual RMS, mm"},
-    {"limits.rms_red_mm", Need::kInFile, "red limit of the fit residual RMS, mm"},
-    {"limits.max_green_mm", Need::kInFile, "green limit of the largest residual, mm"},
-    {"limits.max_red_mm", Need::kInFile, "red limit of the largest residual, mm"},
-    {"limits.distance_green_mm", Need::kInFile, "green limit of the hole-distance error, mm"},
-    {"limits.distance_red_mm", Need::kInFile, "red limit of the hole-distance error, mm"},
+    {"limits.rms_green_mm", Need::kInFile,
+     DRILLCAL_TEXT("green limit of the fit residual RMS, mm")},
+    {"limits.rms_red_mm", Need::kInFile, DRILLCAL_TEXT("red limit of the fit residual RMS, mm")},
+    {"limits.max_green_mm", Need::kInFile,
+     DRILLCAL_TEXT("green limit of the largest residual, mm")},
+    {"limits.max_red_mm", Need::kInFile, DRILLCAL_TEXT("red limit of the largest residual, mm")},
+    {"limits.distance_green_mm", Need::kInFile,
+     DRILLCAL_TEXT("green limit of the hole-distance error, mm")},
+    {"limits.distance_red_mm", Need::kInFile,
+     DRILLCAL_TEXT("red limit of the hole-distance error, mm")},
     {"limits.target_sigma_green_mm", Need::kInFile,
-     "green limit of the predicted error at the program's holes, mm"},
+     DRILLCAL_TEXT("green limit of the predicted error at the program's holes, mm")},
     {"limits.target_sigma_red_mm", Need::kInFile,
-     "red limit of the predicted error at the program's holes, mm"},
-    {"limits.plausible_translation_mm", Need::kInFile, "largest plausible correction, mm"},
-    {"limits.plausible_rotation_deg", Need::kInFile, "largest plausible correction, deg"},
+     DRILLCAL_TEXT("red limit of the predicted error at the program's holes, mm")},
+    {"limits.plausible_translation_mm", Need::kInFile,
+     DRILLCAL_TEXT("largest plausible correction, mm")},
+    {"limits.plausible_rotation_deg", Need::kInFile,
+     DRILLCAL_TEXT("largest plausible correction, deg")},
 };
 
 const KeySpec* FindSpec(const std::string& generic_path) {
@@ -269,21 +289,21 @@ std::string Generic(const std::string& path) {
 const char* TypeName(const json& j) {
   switch (j.type()) {
     case json::value_t::null:
-      return "null";
+      return DRILLCAL_TEXT("null");
     case json::value_t::boolean:
-      return "true/false";
+      return DRILLCAL_TEXT("true/false");
     case json::value_t::string:
-      return "a string";
+      return DRILLCAL_TEXT("a string");
     case json::value_t::array:
-      return "a list [...]";
+      return DRILLCAL_TEXT("a list [...]");
     case json::value_t::object:
-      return "an object {...}";
+      return DRILLCAL_TEXT("an object {...}");
     case json::value_t::number_integer:
     case json::value_t::number_unsigned:
     case json::value_t::number_float:
-      return "a number";
+      return DRILLCAL_TEXT("a number");
     default:
-      return "a value of another kind";
+      return DRILLCAL_TEXT("a value of another kind");
   }
 }
 
@@ -313,37 +333,37 @@ class Decoder {
     out_->push_back({path, message});
   }
   bool WrongType(const std::string& path, const json& j, const std::string& expected) {
-    Add(path, "must be " + expected + ", found " + TypeName(j));
+    Add(path, Format(DRILLCAL_TEXT("must be %s, found %s"), expected.c_str(), TypeName(j)));
     return false;
   }
 
   bool Number(const json& j, const std::string& path, double& out) {
-    if (!j.is_number()) return WrongType(path, j, "a number");
+    if (!j.is_number()) return WrongType(path, j, DRILLCAL_TEXT("a number"));
     const double v = j.get<double>();
     if (!std::isfinite(v)) {
-      Add(path, "must be a finite number");
+      Add(path, DRILLCAL_TEXT("must be a finite number"));
       return false;
     }
     out = v;
     return true;
   }
   bool Integer(const json& j, const std::string& path, int& out) {
-    if (!j.is_number()) return WrongType(path, j, "a whole number");
+    if (!j.is_number()) return WrongType(path, j, DRILLCAL_TEXT("a whole number"));
     const double v = j.get<double>();
     if (!(std::isfinite(v) && v == std::floor(v) && std::abs(v) <= 1e9)) {
-      Add(path, "must be a whole number, is " + j.dump());
+      Add(path, Format(DRILLCAL_TEXT("must be a whole number, is %s"), j.dump().c_str()));
       return false;
     }
     out = static_cast<int>(v);
     return true;
   }
   bool Bool(const json& j, const std::string& path, bool& out) {
-    if (!j.is_boolean()) return WrongType(path, j, "true or false");
+    if (!j.is_boolean()) return WrongType(path, j, DRILLCAL_TEXT("true or false"));
     out = j.get<bool>();
     return true;
   }
   bool String(const json& j, const std::string& path, std::string& out) {
-    if (!j.is_string()) return WrongType(path, j, "a string in double quotes");
+    if (!j.is_string()) return WrongType(path, j, DRILLCAL_TEXT("a string in double quotes"));
     out = j.get<std::string>();
     return true;
   }
@@ -353,8 +373,10 @@ class Decoder {
     if (!j.is_array() || j.size() != N)
       return WrongType(
           path, j,
-          "a list of " + std::to_string(N) + " numbers [" + (N == 2 ? "x, y" : "x, y, z") + "]" +
-              (j.is_array() ? " (it has " + std::to_string(j.size()) + ")" : std::string()));
+          Format(N == 2 ? DRILLCAL_TEXT("a list of %d numbers [x, y]")
+                        : DRILLCAL_TEXT("a list of %d numbers [x, y, z]"),
+                 N) +
+              (j.is_array() ? Format(DRILLCAL_TEXT(" (it has %zu)"), j.size()) : std::string()));
     Eigen::Matrix<double, N, 1> v;
     bool ok = true;
     for (int k = 0; k < N; ++k) ok = Number(j[k], JsonElementPath(path, k), v[k]) && ok;
@@ -365,7 +387,8 @@ class Decoder {
   bool Pose(const json& j, const std::string& path, XyzAbc& out) {
     if (!j.is_object())
       return WrongType(path, j,
-                       "a pose {\"x\": .., \"y\": .., \"z\": .., \"a\": .., \"b\": .., \"c\": ..}");
+                       DRILLCAL_TEXT("a pose {\"x\": .., \"y\": .., \"z\": .., \"a\": .., \"b\": "
+                                     ".., \"c\": ..}"));
     static const char* kNames[6] = {"x", "y", "z", "a", "b", "c"};
     double v[6] = {0, 0, 0, 0, 0, 0};
     bool ok = true;
@@ -373,8 +396,11 @@ class Decoder {
       const std::string at = JsonChildPath(path, kNames[k]);
       auto it = j.find(kNames[k]);
       if (it == j.end()) {
-        Add(at, std::string("missing: the pose's ") + kNames[k] + (k < 3 ? " (mm)" : " (deg)") +
-                    "; a pose has x, y, z, a, b, c");
+        Add(at, Format(k < 3 ? DRILLCAL_TEXT("missing: the pose's %s (mm); a pose has x, y, z, a, "
+                                             "b, c")
+                             : DRILLCAL_TEXT("missing: the pose's %s (deg); a pose has x, y, z, "
+                                             "a, b, c"),
+                       kNames[k]));
         ok = false;
       } else {
         ok = Number(*it, at, v[k]) && ok;
@@ -383,7 +409,8 @@ class Decoder {
     for (auto it = j.begin(); it != j.end(); ++it) {
       if (std::string("xyzabc").find(it.key()) == std::string::npos || it.key().size() != 1) {
         Add(JsonChildPath(path, it.key()),
-            "unknown key '" + it.key() + "': a pose has x, y, z (mm) and a, b, c (deg)");
+            Format(DRILLCAL_TEXT("unknown key '%s': a pose has x, y, z (mm) and a, b, c (deg)"),
+                   it.key().c_str()));
         ok = false;
       }
     }
@@ -402,13 +429,16 @@ class Fields {
   Fields(Decoder& d, const json& j, std::string path)
       : d_(d), j_(j), path_(std::move(path)), generic_(Generic(path_)) {
     ok_ = j.is_object();
-    if (!ok_) d_.WrongType(path_.empty() ? std::string("(file)") : path_, j, "an object {...}");
+    if (!ok_)
+      d_.WrongType(path_.empty() ? std::string("(file)") : path_, j,
+                   DRILLCAL_TEXT("an object {...}"));
   }
   ~Fields() {
     if (!ok_) return;
     for (auto it = j_.begin(); it != j_.end(); ++it) {
       if (FindSpec(JsonChildPath(generic_, it.key()))) continue;
-      d_.Add(JsonChildPath(path_, it.key()), "unknown key '" + it.key() + "'" + Suggest(it.key()));
+      d_.Add(JsonChildPath(path_, it.key()),
+             Format(DRILLCAL_TEXT("unknown key '%s'"), it.key().c_str()) + Suggest(it.key()));
     }
   }
   bool ok() const { return ok_; }
@@ -421,8 +451,10 @@ class Fields {
     auto it = j_.find(key);
     if (it != j_.end()) return &*it;
     if (spec->need == Need::kAlways || (spec->need == Need::kInFile && d_.file())) {
-      d_.Add(Path(key), std::string("missing: ") + spec->hint +
-                            (d_.file() ? "; a cell file must give it (docs/CELL_CONFIG.md)" : ""));
+      d_.Add(Path(key), Format(d_.file() ? DRILLCAL_TEXT("missing: %s; a cell file must give it "
+                                                         "(docs/CELL_CONFIG.md)")
+                                         : DRILLCAL_TEXT("missing: %s"),
+                               spec->hint));
     }
     return nullptr;
   }
@@ -445,8 +477,8 @@ class Fields {
       const std::size_t d = EditDistance(key.substr(0, 64), rest);
       if (d < best_d) best_d = d, best = rest;
     }
-    return best.empty() ? " (docs/CELL_CONFIG.md lists every key)"
-                        : " (did you mean '" + best + "'?)";
+    return best.empty() ? std::string(DRILLCAL_TEXT(" (docs/CELL_CONFIG.md lists every key)"))
+                        : Format(DRILLCAL_TEXT(" (did you mean '%s'?)"), best.c_str());
   }
   Decoder& d_;
   const json& j_;
@@ -457,7 +489,7 @@ class Fields {
 // [item, ...] decoded by `item(value, path, out)`.
 template <typename T, typename F>
 bool List(Decoder& d, const json& j, const std::string& path, std::vector<T>& out, F&& item) {
-  if (!j.is_array()) return d.WrongType(path, j, "a list [...]");
+  if (!j.is_array()) return d.WrongType(path, j, DRILLCAL_TEXT("a list [...]"));
   std::vector<T> v;
   bool ok = true;
   for (std::size_t i = 0; i < j.size(); ++i) {
@@ -491,7 +523,7 @@ bool DecodeHole(Decoder& d, const json& j, const std::string& path, Hole& h) {
     } else if (r == HoleRoleName(HoleRole::kCheck)) {
       h.role = HoleRole::kCheck;
     } else {
-      d.Add(p, "must be \"fit\" or \"check\", is \"" + r + "\"");
+      d.Add(p, Format(DRILLCAL_TEXT("must be \"fit\" or \"check\", is \"%s\""), r.c_str()));
     }
   });
   return f.ok() && d.count() == before;
@@ -542,7 +574,8 @@ bool DecodeZone(Decoder& d, const json& j, const std::string& path, Compensation
     if (!d.String(v, p, s)) return;
     auto m = ParseBaseMethod(s);
     if (!m) {
-      d.Add(p, "must be \"lsq\", \"direct\" or \"two-hole\", is \"" + s + "\"");
+      d.Add(p, Format(DRILLCAL_TEXT("must be \"lsq\", \"direct\" or \"two-hole\", is \"%s\""),
+                      s.c_str()));
     } else {
       z.method = *m;
     }
@@ -567,7 +600,8 @@ void DecodeDetector(Decoder& d, const json& j, const std::string& path, HoleDete
     if (!d.String(v, p, s)) return;
     auto pol = ParseHolePolarity(s);
     if (!pol) {
-      d.Add(p, "must be \"dark\", \"bright\" or \"auto\", is \"" + s + "\"");
+      d.Add(p, Format(DRILLCAL_TEXT("must be \"dark\", \"bright\" or \"auto\", is \"%s\""),
+                      s.c_str()));
     } else {
       o.polarity = *pol;
     }
@@ -619,7 +653,7 @@ bool DecodeTop(Decoder& d, const json& j, CellConfig& c) {
       if (!d.String(v, p, s)) return;
       auto a = ParseToolApproachAxis(s);
       if (!a) {
-        d.Add(p, "must be \"z\" or \"x\", is \"" + s + "\"");
+        d.Add(p, Format(DRILLCAL_TEXT("must be \"z\" or \"x\", is \"%s\""), s.c_str()));
       } else {
         c.approach_axis = *a;
       }

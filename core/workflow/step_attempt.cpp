@@ -1,5 +1,7 @@
 #include "core/workflow/step_attempt.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/workflow/open_session.h"
 
 namespace drillcal::workflow {
@@ -38,7 +40,8 @@ std::string StepAttempt::FailureMessage(const Error& error) const {
   if (!declined_ || error.code != ErrorCode::kRefused ||
       error.message.find("no further motion") != std::string::npos)
     return error.message;
-  return "The step was cancelled: " + error.message + ". The robot made no further motion.";
+  return Format(DRILLCAL_TEXT("The step was cancelled: %s. The robot made no further motion."),
+                error.message.c_str());
 }
 
 std::optional<RobotAwayFromStart> StepAttempt::AwayFromStart(CellIo& io) const {

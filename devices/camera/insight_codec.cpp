@@ -1,5 +1,7 @@
 #include "devices/camera/insight_codec.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "devices/common/device_error.h"
 #include "devices/common/line_reader.h"
 
@@ -73,25 +75,31 @@ Decoded<Ok> DecodeInSightPrompt(std::string_view bytes, std::string_view prompt)
     if (password && StartsWithNoCase(rest, "User:")) {
       return Decoded<Ok>::Fail(
           MakeError(ErrorCode::kDevice,
-                    "the camera refused the user name (it asked for the user name again instead "
-                    "of the password); check the user name (factory default: admin)"),
+                    DRILLCAL_TEXT("the camera refused the user name (it asked for the user name "
+                                  "again instead of the password); check the user name (factory "
+                                  "default: admin)")),
           bytes.size());
     }
     if (IsBinary(bytes[i])) {
       return Decoded<Ok>::Fail(
-          Garbage("the camera sent binary bytes instead of the '" + name + "' prompt", bytes),
+          Garbage(Format(DRILLCAL_TEXT("the camera sent binary bytes instead of the '%s' prompt"),
+                         name.c_str()),
+                  bytes),
           bytes.size());
     }
     if (bytes[i] == '\n' && ++lines > kMaxPreambleLines) {
-      return Decoded<Ok>::Fail(Garbage("the camera sent " + std::to_string(lines) +
-                                           " lines but no '" + name + "' prompt",
-                                       bytes),
-                               bytes.size());
+      return Decoded<Ok>::Fail(
+          Garbage(Format(DRILLCAL_TEXT("the camera sent %zu lines but no '%s' prompt"), lines,
+                         name.c_str()),
+                  bytes),
+          bytes.size());
     }
   }
   if (bytes.size() > kMaxPreamble) {
-    return Decoded<Ok>::Fail(Garbage("the camera did not send the '" + name + "' prompt", bytes),
-                             bytes.size());
+    return Decoded<Ok>::Fail(
+        Garbage(Format(DRILLCAL_TEXT("the camera did not send the '%s' prompt"), name.c_str()),
+                bytes),
+        bytes.size());
   }
   return Decoded<Ok>::More();
 }
@@ -104,28 +112,31 @@ Decoded<Ok> DecodeInSightLoginResult(std::string_view bytes) {
   const std::string_view text = line ? line->text : bytes.substr(from);
   for (char c : text) {
     if (IsBinary(c))
-      return Decoded<Ok>::Fail(Garbage("the answer to the login is not text", text), bytes.size());
+      return Decoded<Ok>::Fail(Garbage(DRILLCAL_TEXT("the answer to the login is not text"), text),
+                               bytes.size());
   }
   if (!line) {
     if (StartsWithNoCase(text, "User:")) {
       return Decoded<Ok>::Fail(
           MakeError(ErrorCode::kDevice,
-                    "the camera refused the login (it asked for the user name again); check the "
-                    "user name and password (factory default: admin, empty password)"),
+                    DRILLCAL_TEXT("the camera refused the login (it asked for the user name "
+                                  "again); check the user name and password (factory default: "
+                                  "admin, empty password)")),
           bytes.size());
     }
     if (bytes.size() > kMaxPreamble)
-      return Decoded<Ok>::Fail(Garbage("no answer to the login", bytes), bytes.size());
+      return Decoded<Ok>::Fail(Garbage(DRILLCAL_TEXT("no answer to the login"), bytes),
+                               bytes.size());
     return Decoded<Ok>::More();
   }
   if (StartsWithNoCase(Trimmed(line->text), "User Logged In"))
     return Decoded<Ok>::Done(Ok{}, line->end);
   // A refused login is followed by a new "User:" prompt; swallow whatever else has arrived.
   return Decoded<Ok>::Fail(
-      MakeError(
-          ErrorCode::kDevice,
-          "the camera refused the login ('" + PrintableBytes(std::string(Trimmed(line->text))) +
-              "'); check the user name and password (factory default: admin, empty password)"),
+      MakeError(ErrorCode::kDevice,
+                Format(DRILLCAL_TEXT("the camera refused the login ('%s'); check the user name and "
+                                     "password (factory default: admin, empty password)"),
+                       PrintableBytes(std::string(Trimmed(line->text))).c_str())),
       bytes.size());
 }
 
@@ -135,19 +146,23 @@ Decoded<int> DecodeInSightStatus(std::string_view bytes, std::string_view comman
     for (char c : bytes) {
       if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '\r' || c == ' ')) {
         return Decoded<int>::Fail(
-            Garbage("the reply to " + std::string(command) + " is not a status line", bytes),
+            Garbage(Format(DRILLCAL_TEXT("the reply to %s is not a status line"),
+                           std::string(command).c_str()),
+                    bytes),
             bytes.size());
       }
     }
     if (bytes.size() > 16)
-      return Decoded<int>::Fail(Garbage("the status line is too long", bytes), bytes.size());
+      return Decoded<int>::Fail(Garbage(DRILLCAL_TEXT("the status line is too long"), bytes),
+                                bytes.size());
     return Decoded<int>::More();
   }
   int status = 0;
   if (!ParseStatus(line->text, status)) {
-    return Decoded<int>::Fail(
-        Garbage("the reply to " + std::string(command) + " is not a status line", line->text),
-        line->end);
+    return Decoded<int>::Fail(Garbage(Format(DRILLCAL_TEXT("the reply to %s is not a status line"),
+                                             std::string(command).c_str()),
+                                      line->text),
+                              line->end);
   }
   if (status != 1) {
     return Decoded<int>::Done(MakeError(ErrorCode::kDevice, InSightStatusMeaning(status, command)),
@@ -157,28 +172,35 @@ Decoded<int> DecodeInSightStatus(std::string_view bytes, std::string_view comman
 }
 
 std::string InSightStatusMeaning(int status, std::string_view command) {
-  const std::string c(command);
+  const std::string cs(command);
+  const char* c = cs.c_str();
   switch (status) {
     case 1:
-      return c + " succeeded";
+      return Format(DRILLCAL_TEXT("%s succeeded"), c);
     case 0:
-      return "the camera did not recognise the command " + c +
-             " (status 0); check the camera firmware supports Native Mode " + c;
+      return Format(DRILLCAL_TEXT("the camera did not recognise the command %s (status 0); check "
+                                  "the camera firmware supports Native Mode %s"),
+                    c, c);
     case -1:
-      return "the camera could not execute " + c +
-             " (status -1, e.g. an invalid spreadsheet cell or trigger setting)";
+      return Format(DRILLCAL_TEXT("the camera could not execute %s (status -1, e.g. an invalid "
+                                  "spreadsheet cell or trigger setting)"),
+                    c);
     case -2:
-      return "the camera could not execute " + c +
-             " (status -2); check that the job is loaded and the trigger is set to Manual/Network";
+      return Format(DRILLCAL_TEXT("the camera could not execute %s (status -2); check that the job "
+                                  "is loaded and the trigger is set to Manual/Network"),
+                    c);
     case -4:
-      return "the camera is out of memory (status -4 to " + c +
-             "); restart the job or reduce the image size";
+      return Format(DRILLCAL_TEXT("the camera is out of memory (status -4 to %s); restart the job "
+                                  "or reduce the image size"),
+                    c);
     case -6:
-      return "the user has no Full Access (status -6 to " + c +
-             "); log in as admin or grant Full Access in the camera's user list";
+      return Format(DRILLCAL_TEXT("the user has no Full Access (status -6 to %s); log in as admin "
+                                  "or grant Full Access in the camera's user list"),
+                    c);
     default:
-      return "the camera answered " + c + " with status " + std::to_string(status) +
-             " (see the In-Sight manual)";
+      return Format(
+          DRILLCAL_TEXT("the camera answered %s with status %d (see the In-Sight manual)"), c,
+          status);
   }
 }
 
@@ -198,14 +220,16 @@ Decoded<std::string> InSightImageDecoder::Feed(std::string_view bytes) {
         const auto line = NextLine(bytes, pos_);
         if (!line) {
           if (bytes.size() - pos_ > 24)
-            return D::Fail(Garbage("the image size line is missing", bytes.substr(pos_)),
-                           bytes.size());
+            return D::Fail(
+                Garbage(DRILLCAL_TEXT("the image size line is missing"), bytes.substr(pos_)),
+                bytes.size());
           return D::More();
         }
         const std::string_view text = Trimmed(line->text);
         const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), size_line_);
         if (text.empty() || ec != std::errc() || p != text.data() + text.size()) {
-          return D::Fail(Garbage("the image size line is not a number", line->text), bytes.size());
+          return D::Fail(Garbage(DRILLCAL_TEXT("the image size line is not a number"), line->text),
+                         bytes.size());
         }
         pos_ = line->end;
         stage_ = Stage::kHex;
@@ -223,12 +247,15 @@ Decoded<std::string> InSightImageDecoder::Feed(std::string_view bytes) {
               // Only the last data line may be short: the data stopped early and what follows
               // (the checksum line) was read as image data.
               return D::Fail(
-                  MakeError(ErrorCode::kParse,
-                            "the image is truncated: a line of " + std::to_string(line_chars_) +
-                                " hex characters (the first had " + std::to_string(line_width_) +
-                                ") ends the data after " + std::to_string(bmp_.size()) + " of " +
-                                (expected_bytes_ ? std::to_string(expected_bytes_) : "?") +
-                                " bytes (the BMP header's size)"),
+                  MakeError(
+                      ErrorCode::kParse,
+                      Format(DRILLCAL_TEXT("the image is truncated: a line of %llu hex "
+                                           "characters (the first had %llu) ends the data "
+                                           "after %llu of %s bytes (the BMP header's size)"),
+                             static_cast<unsigned long long>(line_chars_),
+                             static_cast<unsigned long long>(line_width_),
+                             static_cast<unsigned long long>(bmp_.size()),
+                             expected_bytes_ ? std::to_string(expected_bytes_).c_str() : "?")),
                   bytes.size());
             }
             line_chars_ = 0;
@@ -236,9 +263,9 @@ Decoded<std::string> InSightImageDecoder::Feed(std::string_view bytes) {
           }
           const int v = HexValue(c);
           if (v < 0)
-            return D::Fail(
-                Garbage("the image data contains a non-hex character", bytes.substr(pos_)),
-                bytes.size());
+            return D::Fail(Garbage(DRILLCAL_TEXT("the image data contains a non-hex character"),
+                                   bytes.substr(pos_)),
+                           bytes.size());
           crc_ = InSightCrc16(std::string_view(&c, 1), crc_);
           ++hex_chars_;
           ++line_chars_;
@@ -250,26 +277,33 @@ Decoded<std::string> InSightImageDecoder::Feed(std::string_view bytes) {
           bmp_.push_back(static_cast<char>(pending_nibble_ << 4 | v));
           pending_nibble_ = -1;
           if (bmp_.size() == 2 && (bmp_[0] != 'B' || bmp_[1] != 'M')) {
-            return D::Fail(MakeError(ErrorCode::kParse,
-                                     "the image data is not a BMP (it does not start with 'BM')"),
-                           bytes.size());
+            return D::Fail(
+                MakeError(
+                    ErrorCode::kParse,
+                    DRILLCAL_TEXT("the image data is not a BMP (it does not start with 'BM')")),
+                bytes.size());
           }
           if (bmp_.size() == 6) {
             expected_bytes_ = LeU32(bmp_, 2);
             if (expected_bytes_ < 54 || expected_bytes_ > kMaxBmpBytes) {
               return D::Fail(
-                  MakeError(ErrorCode::kParse, "the BMP header gives an implausible size of " +
-                                                   std::to_string(expected_bytes_) + " bytes"),
+                  MakeError(ErrorCode::kParse,
+                            Format(DRILLCAL_TEXT("the BMP header gives an implausible size of %llu "
+                                                 "bytes"),
+                                   static_cast<unsigned long long>(expected_bytes_))),
                   bytes.size());
             }
             if (size_line_ != expected_bytes_ && size_line_ != 2 * uint64_t{expected_bytes_}) {
-              return D::Fail(MakeError(ErrorCode::kParse,
-                                       "the image size line says " + std::to_string(size_line_) +
-                                           ", which is neither the BMP header's " +
-                                           std::to_string(expected_bytes_) + " bytes nor its " +
-                                           std::to_string(2 * expected_bytes_) +
-                                           " hex characters (truncated or corrupt image)"),
-                             bytes.size());
+              return D::Fail(
+                  MakeError(ErrorCode::kParse,
+                            Format(DRILLCAL_TEXT("the image size line says %llu, which "
+                                                 "is neither the BMP header's %llu "
+                                                 "bytes nor its %llu hex characters "
+                                                 "(truncated or corrupt image)"),
+                                   static_cast<unsigned long long>(size_line_),
+                                   static_cast<unsigned long long>(expected_bytes_),
+                                   static_cast<unsigned long long>(2 * expected_bytes_))),
+                  bytes.size());
             }
             bmp_.reserve(expected_bytes_);
           }
@@ -283,22 +317,26 @@ Decoded<std::string> InSightImageDecoder::Feed(std::string_view bytes) {
         const auto line = NextLine(bytes, pos_);
         if (!line) {
           if (bytes.size() - pos_ > 8)
-            return D::Fail(Garbage("the checksum line is malformed", bytes.substr(pos_)),
-                           bytes.size());
+            return D::Fail(
+                Garbage(DRILLCAL_TEXT("the checksum line is malformed"), bytes.substr(pos_)),
+                bytes.size());
           return D::More();
         }
         const std::string_view text = Trimmed(line->text);
         unsigned value = 0;
         const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), value, 16);
         if (text.size() != 4 || ec != std::errc() || p != text.data() + text.size()) {
-          return D::Fail(Garbage("the checksum line is not 4 hex digits", line->text), line->end);
+          return D::Fail(
+              Garbage(DRILLCAL_TEXT("the checksum line is not 4 hex digits"), line->text),
+              line->end);
         }
         if (value != crc_) {
-          char buf[96];
-          std::snprintf(buf, sizeof(buf),
-                        "the image checksum does not match (camera %04X, computed %04X)", value,
-                        crc_);
-          return D::Fail(MakeError(ErrorCode::kCorrupt, buf), line->end);
+          return D::Fail(
+              MakeError(ErrorCode::kCorrupt,
+                        Format(DRILLCAL_TEXT("the image checksum does not match (camera %04X, "
+                                             "computed %04X)"),
+                               value, static_cast<unsigned>(crc_))),
+              line->end);
         }
         return D::Done(std::move(bmp_), line->end);
       }

@@ -1,5 +1,7 @@
 #include "devices/cell/device_cell_io.h"
 
+#include "core/common/text.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -65,7 +67,7 @@ Status DeviceCellIo::MoveTo(const XyzAbc& target, const std::string& why) {
   if (!confirm_ || !confirm_(*proposal, why)) {
     robot_.CancelProposal();
     return MakeError(ErrorCode::kRefused,
-                     "the operator did not confirm the motion");  // the caller names it
+                     DRILLCAL_TEXT("the operator did not confirm the motion"));  // named by caller
   }
   const MotionApproval approval = MotionApproval::ConfirmedByOperator(*proposal);
   for (size_t i = 0; i < steps.size(); ++i) {

@@ -1,5 +1,7 @@
 #include "devices/laser/keyence_codec.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "devices/common/device_error.h"
 #include "devices/common/line_reader.h"
 
@@ -17,9 +19,9 @@ namespace {
 constexpr size_t kMaxLine = 4096;
 
 Error Garbage(std::string_view line, std::string_view command) {
-  return MakeError(ErrorCode::kParse, "the reply to " + std::string(command) +
-                                          " is not a Keyence reply ('" +
-                                          PrintableBytes(std::string(line)) + "')");
+  return MakeError(ErrorCode::kParse,
+                   Format(DRILLCAL_TEXT("the reply to %s is not a Keyence reply ('%s')"),
+                          std::string(command).c_str(), PrintableBytes(std::string(line)).c_str()));
 }
 
 template <typename T>
@@ -60,50 +62,60 @@ std::string EncodeKeyenceReadSetting(int sensor_id, int data_number) {
 }
 
 std::string KeyenceSpecialValueMessage(KeyenceValueKind kind, std::string_view field) {
-  const std::string f = " (" + PrintableBytes(std::string(field)) + ")";
+  const std::string f = PrintableBytes(std::string(field));
   switch (kind) {
     case KeyenceValueKind::kValue:
-      return "a measured value" + f;
+      return Format(DRILLCAL_TEXT("a measured value (%s)"), f.c_str());
     case KeyenceValueKind::kError:
-      return "sensor error / alarm" + f +
-             ": the amplifier reports an error instead of a distance; check the sensor head, its "
-             "cable and connector on the amplifier, and the amplifier's display for an alarm or "
-             "error code (head disconnected or faulty, laser emission stopped)";
+      return Format(
+          DRILLCAL_TEXT("sensor error / alarm (%s): the amplifier reports an error instead of a "
+                        "distance; check the sensor head, its cable and connector on the "
+                        "amplifier, and the amplifier's display for an alarm or error code (head "
+                        "disconnected or faulty, laser emission stopped)"),
+          f.c_str());
     case KeyenceValueKind::kOverRange:
-      return "over range" + f +
-             ": the surface is too far from the sensor head, beyond its measuring range; move the "
-             "sensor closer to the surface and check that the laser spot falls on the part";
+      return Format(
+          DRILLCAL_TEXT("over range (%s): the surface is too far from the sensor head, beyond its "
+                        "measuring range; move the sensor closer to the surface and check that "
+                        "the laser spot falls on the part"),
+          f.c_str());
     case KeyenceValueKind::kUnderRange:
-      return "under range" + f +
-             ": the surface is too close to the sensor head, below its measuring range; move the "
-             "sensor away from the surface";
+      return Format(
+          DRILLCAL_TEXT("under range (%s): the surface is too close to the sensor head, below its "
+                        "measuring range; move the sensor away from the surface"),
+          f.c_str());
     case KeyenceValueKind::kInvalid:
-      return "invalid value, not measured yet" + f +
-             ": the amplifier has no valid measurement: it is still warming up after power-on, no "
-             "light returns from the surface (nothing in front of the head, or a dark, "
-             "transparent, steep or mirror-like surface) or the laser is stopped; wait a few "
-             "seconds after power-on, check that the laser spot falls on the part, that the sensor "
-             "head is connected and that the amplifier is measuring";
+      return Format(
+          DRILLCAL_TEXT("invalid value, not measured yet (%s): the amplifier has no valid "
+                        "measurement: it is still warming up after power-on, no light returns "
+                        "from the surface (nothing in front of the head, or a dark, transparent, "
+                        "steep or mirror-like surface) or the laser is stopped; wait a few "
+                        "seconds after power-on, check that the laser spot falls on the part, "
+                        "that the sensor head is connected and that the amplifier is measuring"),
+          f.c_str());
   }
-  return "unknown value kind" + f;
+  return Format(DRILLCAL_TEXT("unknown value kind (%s)"), f.c_str());
 }
 
 Result<KeyenceValue> ParseEn1Value(std::string_view field, const En1Format& format) {
   const std::string text(field);
-  auto bad = [&](const std::string& why) {
-    return MakeError(
-        ErrorCode::kParse,
-        "'" + PrintableBytes(text) + "' is not a DL-EN1 value (sign and 9 digits" + why + ")");
+  // `why`: a template taking the received text.
+  auto bad = [&](const char* why) {
+    return MakeError(ErrorCode::kParse, Format(why, PrintableBytes(text).c_str()));
   };
-  if (field.empty() || (field[0] != '+' && field[0] != '-')) return bad("");
+  const char* kNotEn1 = DRILLCAL_TEXT("'%s' is not a DL-EN1 value (sign and 9 digits)");
+  if (field.empty() || (field[0] != '+' && field[0] != '-')) return bad(kNotEn1);
   long long digits = 0;
   for (size_t i = 1; i < field.size(); ++i) {
-    if (!std::isdigit(static_cast<unsigned char>(field[i]))) return bad("");
+    if (!std::isdigit(static_cast<unsigned char>(field[i]))) return bad(kNotEn1);
     if (i <= 10) digits = digits * 10 + (field[i] - '0');
   }
   if (field.size() != 10) {
-    return bad("; it has " + std::to_string(field.size() - 1) +
-               ": a truncated or corrupted reply, never read as a distance");
+    return MakeError(ErrorCode::kParse,
+                     Format(DRILLCAL_TEXT("'%s' is not a DL-EN1 value (sign and 9 digits; it has "
+                                          "%zu: a truncated or corrupted reply, never read as a "
+                                          "distance)"),
+                            PrintableBytes(text).c_str(), field.size() - 1));
   }
   if (format.decimal_places < 0 || format.decimal_places > 8) {
     return MakeError(ErrorCode::kInvalidArgument,
@@ -125,7 +137,9 @@ Result<KeyenceValue> ParseEn1Value(std::string_view field, const En1Format& form
   if (v.kind == KeyenceValueKind::kValue) {
     // Beyond the over/under-range codes no reading exists ("+100020000" is not 1000.02 mm).
     if (raw >= 99999999 || raw <= -99999999)
-      return bad("; beyond the range codes no reading exists");
+      return bad(DRILLCAL_TEXT(
+          "'%s' is not a DL-EN1 value (sign and 9 digits; beyond the range codes no reading "
+          "exists)"));
     v.value_mm = static_cast<double>(raw) / std::pow(10.0, format.decimal_places);
   }
   return v;
@@ -159,7 +173,8 @@ Result<KeyenceValue> ParseRs1aValue(std::string_view field) {
   const std::string text(field);
   auto bad = [&] {
     return MakeError(ErrorCode::kParse,
-                     "'" + PrintableBytes(text) + "' is not a DL-RS1A value (e.g. +123.45)");
+                     Format(DRILLCAL_TEXT("'%s' is not a DL-RS1A value (e.g. +123.45)"),
+                            PrintableBytes(text).c_str()));
   };
   if (field.size() < 2 || field.size() > 16 || (field[0] != '+' && field[0] != '-')) return bad();
   const std::string_view body = field.substr(1);
@@ -241,16 +256,20 @@ Decoded<std::vector<std::string>> DecodeKeyenceLine(std::string_view bytes,
   if (!fields.empty() && fields[0] == "ER") {
     int code = -1;
     if (fields.size() != 3 || !ParseInt(fields[2], code) || code < 0) {
-      return D::Fail(MakeError(ErrorCode::kParse, "the reply to " + std::string(command) +
-                                                      " is a malformed error reply ('" +
-                                                      PrintableBytes(std::string(line->text)) +
-                                                      "', expected ER,<command>,<code>)"),
-                     line->end);
+      return D::Fail(
+          MakeError(ErrorCode::kParse,
+                    Format(DRILLCAL_TEXT("the reply to %s is a malformed error reply ('%s', "
+                                         "expected ER,<command>,<code>)"),
+                           std::string(command).c_str(),
+                           PrintableBytes(std::string(line->text)).c_str())),
+          line->end);
     }
     std::string message =
-        "the unit answered " + std::string(line->text) + ": " + KeyenceErrorMeaning(code);
+        Format(DRILLCAL_TEXT("the unit answered %s: "), std::string(line->text).c_str()) +
+        KeyenceErrorMeaning(code);
     if (fields[1] != command)
-      message += " (the error names " + fields[1] + ", not " + std::string(command) + ")";
+      message += Format(DRILLCAL_TEXT(" (the error names %s, not %s)"), fields[1].c_str(),
+                        std::string(command).c_str());
     return D::Done(MakeError(ErrorCode::kDevice, message), line->end);
   }
   if (fields.empty() || fields[0] != command)
@@ -271,7 +290,8 @@ Decoded<std::vector<KeyenceValue>> DecodeEn1M0(std::string_view bytes, const En1
     out.push_back(*v);
   }
   if (out.empty())
-    return D::Fail(MakeError(ErrorCode::kParse, "the M0 reply carries no values"), line.consumed);
+    return D::Fail(MakeError(ErrorCode::kParse, DRILLCAL_TEXT("the M0 reply carries no values")),
+                   line.consumed);
   return D::Done(std::move(out), line.consumed);
 }
 
@@ -283,7 +303,8 @@ Decoded<std::vector<KeyenceOutputValue>> DecodeEn1Ms(std::string_view bytes,
     return Convert<std::vector<KeyenceOutputValue>>(std::move(line));
   const auto& f = line.result->value();
   if (f.empty() || f.size() % 2 != 0) {
-    return D::Fail(MakeError(ErrorCode::kParse, "the MS reply does not hold status/value pairs"),
+    return D::Fail(MakeError(ErrorCode::kParse,
+                             DRILLCAL_TEXT("the MS reply does not hold status/value pairs")),
                    line.consumed);
   }
   std::vector<KeyenceOutputValue> out;
@@ -307,7 +328,8 @@ Decoded<std::vector<KeyenceValue>> DecodeRs1aM0(std::string_view bytes) {
     out.push_back(*v);
   }
   if (out.empty())
-    return D::Fail(MakeError(ErrorCode::kParse, "the M0 reply carries no values"), line.consumed);
+    return D::Fail(MakeError(ErrorCode::kParse, DRILLCAL_TEXT("the M0 reply carries no values")),
+                   line.consumed);
   return D::Done(std::move(out), line.consumed);
 }
 
@@ -321,8 +343,9 @@ Decoded<std::string> DecodeKeyenceReadSetting(std::string_view bytes, int sensor
   if (f.size() != 3 || !ParseInt(f[0], id) || !ParseInt(f[1], no) || id != sensor_id ||
       no != data_number) {
     return D::Fail(
-        MakeError(ErrorCode::kParse, "the SR reply does not echo ID " + std::to_string(sensor_id) +
-                                         " and data number " + std::to_string(data_number)),
+        MakeError(ErrorCode::kParse,
+                  Format(DRILLCAL_TEXT("the SR reply does not echo ID %d and data number %d"),
+                         sensor_id, data_number)),
         line.consumed);
   }
   return D::Done(f[2], line.consumed);
@@ -343,9 +366,10 @@ Decoded<int> DecodeKeyenceDecimalPoint(std::string_view bytes, int sensor_id, in
   if (f.size() != 3 || !ParseInt(f[0], id) || !ParseInt(f[1], no) || id != sensor_id ||
       no != data_number) {
     return D::Fail(
-        MakeError(ErrorCode::kParse, "the FR reply does not echo ID " + std::to_string(sensor_id) +
-                                         " and data number " + std::to_string(data_number) +
-                                         " followed by the decimal position"),
+        MakeError(ErrorCode::kParse,
+                  Format(DRILLCAL_TEXT("the FR reply does not echo ID %d and data number %d "
+                                       "followed by the decimal position"),
+                         sensor_id, data_number)),
         line.consumed);
   }
   std::string_view places = f[2];
@@ -356,16 +380,18 @@ Decoded<int> DecodeKeyenceDecimalPoint(std::string_view bytes, int sensor_id, in
                              return std::isdigit(static_cast<unsigned char>(c)) != 0;
                            });
   if (!digits_only || !ParseInt(places, n)) {
-    return D::Fail(MakeError(ErrorCode::kParse, "the FR reply's decimal position '" +
-                                                    PrintableBytes(f[2]) + "' is not a number"),
-                   line.consumed);
+    return D::Fail(
+        MakeError(ErrorCode::kParse,
+                  Format(DRILLCAL_TEXT("the FR reply's decimal position '%s' is not a number"),
+                         PrintableBytes(f[2]).c_str())),
+        line.consumed);
   }
   if (n > kEn1MaxDecimalPlaces) {
     return D::Fail(MakeError(ErrorCode::kParse,
-                             "the FR reply gives " + std::to_string(n) +
-                                 " decimal places for sensor ID " + std::to_string(sensor_id) +
-                                 "; amplifiers have 0 to " + std::to_string(kEn1MaxDecimalPlaces) +
-                                 ", so no value of this unit can be trusted"),
+                             Format(DRILLCAL_TEXT("the FR reply gives %d decimal places for sensor "
+                                                  "ID %d; amplifiers have 0 to %d, so no value of "
+                                                  "this unit can be trusted"),
+                                    n, sensor_id, kEn1MaxDecimalPlaces)),
                    line.consumed);
   }
   return D::Done(n, line.consumed);
@@ -386,29 +412,44 @@ std::string EncodeKeyenceError(std::string_view command, int code) {
 
 const std::vector<KeyenceErrorInfo>& KeyenceErrorCodes() {
   static const std::vector<KeyenceErrorInfo> codes = {
-      {0, "invalid command error", "the unit does not know the command",
-       "check that the address belongs to a DL-EN1 and that its firmware supports the command"},
-      {20, "data length error", "the command did not arrive with the expected length",
-       "check that nothing else writes to the unit's connection (commands end with CR LF)"},
-      {21, "number of parameters error", "the command had the wrong number of parameters",
-       "the command format is wrong; report it with the command shown"},
-      {22, "parameter error",
-       "no amplifier with that ID or no such data number (also sent while the amplifiers start "
-       "up or are being reset)",
-       "check the IDs on the amplifiers and the sensor ID configured in drillcal; after a power-on "
-       "wait until the amplifiers show values and retry"},
-      {29, "communication error", "the unit detected a communication error",
-       "check the network cable and that the amplifiers are firmly attached to the unit"},
-      {31, "mode error", "the amplifier refuses the command in its current mode",
-       "put it back into measuring mode (leave the setting menu on the amplifier)"},
-      {65, "ID number error", "the ID in the command names no connected amplifier",
-       "check the IDs on the amplifiers and the sensor ID configured in drillcal"},
-      {66, "expansion line error", "the unit cannot reach the amplifiers over the expansion line",
-       "check that the amplifiers are attached to the unit and are of a series it supports"},
-      {67, "write control error", "the unit is not in a writable state",
-       "set the unit's read/write switch to R/W before writing settings"},
-      {255, "command format error", "the unit did not accept the command",
-       "check that the address belongs to a DL-EN1 and not to another device"},
+      {0, DRILLCAL_TEXT("invalid command error"),
+       DRILLCAL_TEXT("the unit does not know the command"),
+       DRILLCAL_TEXT("check that the address belongs to a DL-EN1 and that its firmware supports "
+                     "the command")},
+      {20, DRILLCAL_TEXT("data length error"),
+       DRILLCAL_TEXT("the command did not arrive with the expected length"),
+       DRILLCAL_TEXT(
+           "check that nothing else writes to the unit's connection (commands end with CR LF)")},
+      {21, DRILLCAL_TEXT("number of parameters error"),
+       DRILLCAL_TEXT("the command had the wrong number of parameters"),
+       DRILLCAL_TEXT("the command format is wrong; report it with the command shown")},
+      {22, DRILLCAL_TEXT("parameter error"),
+       DRILLCAL_TEXT(
+           "no amplifier with that ID or no such data number (also sent while the amplifiers start "
+           "up or are being reset)"),
+       DRILLCAL_TEXT("check the IDs on the amplifiers and the sensor ID configured in drillcal; "
+                     "after a power-on "
+                     "wait until the amplifiers show values and retry")},
+      {29, DRILLCAL_TEXT("communication error"),
+       DRILLCAL_TEXT("the unit detected a communication error"),
+       DRILLCAL_TEXT(
+           "check the network cable and that the amplifiers are firmly attached to the unit")},
+      {31, DRILLCAL_TEXT("mode error"),
+       DRILLCAL_TEXT("the amplifier refuses the command in its current mode"),
+       DRILLCAL_TEXT("put it back into measuring mode (leave the setting menu on the amplifier)")},
+      {65, DRILLCAL_TEXT("ID number error"),
+       DRILLCAL_TEXT("the ID in the command names no connected amplifier"),
+       DRILLCAL_TEXT("check the IDs on the amplifiers and the sensor ID configured in drillcal")},
+      {66, DRILLCAL_TEXT("expansion line error"),
+       DRILLCAL_TEXT("the unit cannot reach the amplifiers over the expansion line"),
+       DRILLCAL_TEXT(
+           "check that the amplifiers are attached to the unit and are of a series it supports")},
+      {67, DRILLCAL_TEXT("write control error"),
+       DRILLCAL_TEXT("the unit is not in a writable state"),
+       DRILLCAL_TEXT("set the unit's read/write switch to R/W before writing settings")},
+      {255, DRILLCAL_TEXT("command format error"),
+       DRILLCAL_TEXT("the unit did not accept the command"),
+       DRILLCAL_TEXT("check that the address belongs to a DL-EN1 and not to another device")},
   };
   return codes;
 }
@@ -429,8 +470,9 @@ std::string KeyenceErrorMeaning(int code) {
   std::snprintf(number, sizeof(number), "%03d", code);
   const KeyenceErrorInfo* e = FindKeyenceError(code);
   if (e == nullptr) {
-    return "error code " + std::string(number) +
-           " (not in drillcal's list of DL-EN1 codes; look it up in the unit's manual)";
+    return Format(DRILLCAL_TEXT("error code %s (not in drillcal's list of DL-EN1 codes; look it up "
+                                "in the unit's manual)"),
+                  number);
   }
   return std::string(e->name) + " (" + number + "): " + e->cause + "; " + e->check;
 }

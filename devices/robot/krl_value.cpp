@@ -1,5 +1,7 @@
 #include "devices/robot/krl_value.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "devices/common/line_reader.h"
 
 #include <cctype>
@@ -27,7 +29,9 @@ std::string Upper(std::string_view s) {
 Error ParseError(std::string_view text, const std::string& why) {
   std::string shown(text.substr(0, 80));
   if (text.size() > 80) shown += "...";
-  return MakeError(ErrorCode::kParse, "the KRL value '" + shown + "' could not be read: " + why);
+  return MakeError(
+      ErrorCode::kParse,
+      Format(DRILLCAL_TEXT("the KRL value '%s' could not be read: "), shown.c_str()) + why);
 }
 
 // Reads one field value starting at i (after the name): balanced braces, a quoted string, or
@@ -76,15 +80,23 @@ const KrlField* KrlStruct::Find(std::string_view name) const {
 
 Result<double> KrlStruct::Number(std::string_view name) const {
   const KrlField* f = Find(name);
-  const std::string what = type.empty() ? std::string("structure") : type;
+  const std::string component(name);
   if (f == nullptr) {
     return MakeError(ErrorCode::kParse,
-                     "the " + what + " value has no component " + std::string(name));
+                     type.empty() ? Format(DRILLCAL_TEXT("the structure value has no component %s"),
+                                           component.c_str())
+                                  : Format(DRILLCAL_TEXT("the %s value has no component %s"),
+                                           type.c_str(), component.c_str()));
   }
   auto v = ParseKrlReal(f->text);
   if (!v.ok()) {
-    return MakeError(ErrorCode::kParse, "component " + std::string(name) + " of the " + what +
-                                            " value is not a number ('" + f->text + "')");
+    return MakeError(
+        ErrorCode::kParse,
+        type.empty()
+            ? Format(DRILLCAL_TEXT("component %s of the structure value is not a number ('%s')"),
+                     component.c_str(), f->text.c_str())
+            : Format(DRILLCAL_TEXT("component %s of the %s value is not a number ('%s')"),
+                     component.c_str(), type.c_str(), f->text.c_str()));
   }
   return v;
 }
@@ -93,11 +105,11 @@ Result<KrlStruct> ParseKrlStruct(std::string_view text) {
   const std::string_view s = Trimmed(text);
   if (s.empty()) {
     return MakeError(ErrorCode::kNotFound,
-                     "the controller returned an empty value (the variable does not exist, is not "
-                     "declared GLOBAL, or its name is misspelt)");
+                     DRILLCAL_TEXT("the controller returned an empty value (the variable does not "
+                                   "exist, is not declared GLOBAL, or its name is misspelt)"));
   }
   if (s.front() != '{' || s.back() != '}')
-    return ParseError(s, "a structure must be written {...}");
+    return ParseError(s, DRILLCAL_TEXT("a structure must be written {...}"));
   KrlStruct out;
   size_t i = 1;
   const size_t stop = s.size() - 1;
@@ -120,31 +132,34 @@ Result<KrlStruct> ParseKrlStruct(std::string_view text) {
     }
   }
   skip_ws();
-  if (i >= stop) return ParseError(s, "the structure has no components");
+  if (i >= stop) return ParseError(s, DRILLCAL_TEXT("the structure has no components"));
   while (i < stop) {
     skip_ws();
     const size_t name_begin = i;
     while (i < stop && (IsIdentChar(s[i]) || s[i] == '[' || s[i] == ']')) ++i;
     if (i == name_begin)
-      return ParseError(s, "expected a component name at position " + std::to_string(i));
+      return ParseError(s, Format(DRILLCAL_TEXT("expected a component name at position %zu"), i));
     KrlField field;
     field.name = Upper(s.substr(name_begin, i - name_begin));
     // Find() would return the first one: "{X 1, ..., X 5}" must not silently read as X 1.
     if (out.Find(field.name) != nullptr)
-      return ParseError(s, "component " + field.name + " appears twice");
+      return ParseError(s, Format(DRILLCAL_TEXT("component %s appears twice"), field.name.c_str()));
     skip_ws();
     const size_t value_end = ScanValue(s, i, stop);
-    if (value_end == std::string_view::npos) return ParseError(s, "unbalanced braces or quotes");
+    if (value_end == std::string_view::npos)
+      return ParseError(s, DRILLCAL_TEXT("unbalanced braces or quotes"));
     field.text = std::string(Trimmed(s.substr(i, value_end - i)));
-    if (field.text.empty()) return ParseError(s, "component " + field.name + " has no value");
+    if (field.text.empty())
+      return ParseError(s, Format(DRILLCAL_TEXT("component %s has no value"), field.name.c_str()));
     out.fields.push_back(std::move(field));
     i = value_end;
     skip_ws();
     if (i < stop) {
-      if (s[i] != ',') return ParseError(s, "expected ',' at position " + std::to_string(i));
+      if (s[i] != ',')
+        return ParseError(s, Format(DRILLCAL_TEXT("expected ',' at position %zu"), i));
       ++i;
       skip_ws();
-      if (i >= stop) return ParseError(s, "a ',' is followed by no component");
+      if (i >= stop) return ParseError(s, DRILLCAL_TEXT("a ',' is followed by no component"));
     }
   }
   return out;
@@ -162,15 +177,16 @@ std::string FormatKrlStruct(const KrlStruct& s) {
 
 Result<double> ParseKrlReal(std::string_view text) {
   std::string_view s = Trimmed(text);
-  if (s.empty()) return ParseError(text, "it is empty");
+  if (s.empty()) return ParseError(text, DRILLCAL_TEXT("it is empty"));
   if (s.front() == '+') s.remove_prefix(1);
-  if (s.empty() || s.front() == '+') return ParseError(text, "it is not a number");
+  if (s.empty() || s.front() == '+') return ParseError(text, DRILLCAL_TEXT("it is not a number"));
   double value = 0;
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-  if (ec == std::errc::result_out_of_range) return ParseError(text, "the number is out of range");
+  if (ec == std::errc::result_out_of_range)
+    return ParseError(text, DRILLCAL_TEXT("the number is out of range"));
   if (ec != std::errc() || ptr != s.data() + s.size())
-    return ParseError(text, "it is not a number");
-  if (!std::isfinite(value)) return ParseError(text, "it is not a finite number");
+    return ParseError(text, DRILLCAL_TEXT("it is not a number"));
+  if (!std::isfinite(value)) return ParseError(text, DRILLCAL_TEXT("it is not a finite number"));
   return value;
 }
 
@@ -208,8 +224,9 @@ Result<XyzAbc> ParseKrlFrame(std::string_view text) {
   const std::string& t = s->type;
   if (!t.empty() && t != "FRAME" && t != "POS" && t != "E6POS") {
     return MakeError(ErrorCode::kParse,
-                     "expected a FRAME, POS or E6POS value but the controller sent a " + t +
-                         " value; check the variable name");
+                     Format(DRILLCAL_TEXT("expected a FRAME, POS or E6POS value but the controller "
+                                          "sent a %s value; check the variable name"),
+                            t.c_str()));
   }
   std::array<double, 6> v{};
   const char* names[] = {"X", "Y", "Z", "A", "B", "C"};
@@ -238,13 +255,15 @@ Status ValidateFrame(const XyzAbc& frame, const std::string& what) {
   const char* names[] = {"X", "Y", "Z", "A", "B", "C"};
   for (int k = 0; k < 6; ++k) {
     if (!std::isfinite(v[k])) {
-      return MakeError(ErrorCode::kInvalidArgument,
-                       what + ": component " + names[k] + " is not a finite number");
+      return MakeError(
+          ErrorCode::kInvalidArgument,
+          what + Format(DRILLCAL_TEXT(": component %s is not a finite number"), names[k]));
     }
     if (std::abs(v[k]) > 1e7) {
-      return MakeError(ErrorCode::kInvalidArgument, what + ": component " + names[k] + " = " +
-                                                        std::to_string(v[k]) +
-                                                        " is outside any robot's range");
+      return MakeError(ErrorCode::kInvalidArgument,
+                       what + Format(DRILLCAL_TEXT(": component %s = %f is outside any robot's "
+                                                   "range"),
+                                     names[k], v[k]));
     }
   }
   return Ok{};
@@ -256,7 +275,8 @@ Result<std::array<double, 6>> ParseKrlAxis(std::string_view text) {
   if (!s->type.empty() && s->type != "AXIS" && s->type != "E6AXIS") {
     return MakeError(
         ErrorCode::kParse,
-        "expected an AXIS or E6AXIS value but the controller sent a " + s->type + " value");
+        Format(DRILLCAL_TEXT("expected an AXIS or E6AXIS value but the controller sent a %s value"),
+               s->type.c_str()));
   }
   std::array<double, 6> out{};
   for (int k = 0; k < 6; ++k) {
@@ -279,10 +299,16 @@ namespace {
 
 Status CompareField(const std::string& where, std::string_view w, std::string_view r, bool angle) {
   auto mismatch = [&] {
-    return MakeError(ErrorCode::kDevice,
-                     "the value read back differs from the value written" +
-                         (where.empty() ? std::string() : " in component " + where) + ": wrote " +
-                         std::string(w) + ", the controller holds " + std::string(r));
+    const std::string wrote(w), holds(r);
+    return MakeError(
+        ErrorCode::kDevice,
+        where.empty()
+            ? Format(DRILLCAL_TEXT("the value read back differs from the value written: wrote %s, "
+                                   "the controller holds %s"),
+                     wrote.c_str(), holds.c_str())
+            : Format(DRILLCAL_TEXT("the value read back differs from the value written in "
+                                   "component %s: wrote %s, the controller holds %s"),
+                     where.c_str(), wrote.c_str(), holds.c_str()));
   };
   w = Trimmed(w);
   r = Trimmed(r);
@@ -295,8 +321,10 @@ Status CompareField(const std::string& where, std::string_view w, std::string_vi
       const KrlField* g = rs->Find(f.name);
       const std::string sub = where.empty() ? f.name : where + "." + f.name;
       if (g == nullptr) {
-        return MakeError(ErrorCode::kDevice, "the value read back has no component " + sub +
-                                                 " although it was written");
+        return MakeError(
+            ErrorCode::kDevice,
+            Format(DRILLCAL_TEXT("the value read back has no component %s although it was written"),
+                   sub.c_str()));
       }
       Status st = CompareField(sub, f.text, g->text, IsAngleField(f.name));
       if (!st.ok()) return st;
@@ -323,8 +351,8 @@ Status CompareWrittenValue(std::string_view written, std::string_view read_back)
   if (Trimmed(read_back).empty()) {
     return MakeError(
         ErrorCode::kNotFound,
-        "the controller returned an empty value when the variable was read back (it does not "
-        "exist or is not declared GLOBAL)");
+        DRILLCAL_TEXT("the controller returned an empty value when the variable was read back "
+                      "(it does not exist or is not declared GLOBAL)"));
   }
   return CompareField("", written, read_back, false);
 }

@@ -1,5 +1,7 @@
 #include "devices/robot/kvp_codec.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "devices/common/device_error.h"
 
 namespace drillcal::devices {
@@ -16,8 +18,9 @@ uint16_t GetU16(std::string_view b, size_t at) {
 }
 
 Error Malformed(const std::string& why, std::string_view bytes) {
-  return MakeError(ErrorCode::kParse, "malformed KUKAVARPROXY reply (" + why + "; received '" +
-                                          PrintableBytes(std::string(bytes.substr(0, 32))) + "')");
+  return MakeError(ErrorCode::kParse,
+                   Format(DRILLCAL_TEXT("malformed KUKAVARPROXY reply (%s; received '%s')"),
+                          why.c_str(), PrintableBytes(std::string(bytes.substr(0, 32))).c_str()));
 }
 
 std::string HexBytes(std::string_view b) {
@@ -35,13 +38,13 @@ std::string HexBytes(std::string_view b) {
 
 Result<std::string> EncodeKvpRequest(const KvpRequest& r) {
   if (r.name.empty())
-    return MakeError(ErrorCode::kInvalidArgument, "a KRL variable name is required");
+    return MakeError(ErrorCode::kInvalidArgument, DRILLCAL_TEXT("a KRL variable name is required"));
   const size_t value_part = r.function == KvpFunction::kWrite ? 2 + r.value.size() : 0;
   const size_t length = 1 + 2 + r.name.size() + value_part;
   if (length > 65535) {
     return MakeError(ErrorCode::kInvalidArgument,
-                     "the variable name and value are too long for one KUKAVARPROXY "
-                     "message (at most 65535 bytes)");
+                     DRILLCAL_TEXT("the variable name and value are too long for one KUKAVARPROXY "
+                                   "message (at most 65535 bytes)"));
   }
   std::string out;
   out.reserve(4 + length);
@@ -118,20 +121,21 @@ Decoded<KvpReply> DecodeKvpReply(std::string_view b, uint16_t expected_id,
                                  KvpFunction expected_function) {
   using D = Decoded<KvpReply>;
   if (b.size() >= 2 && GetU16(b, 0) != expected_id) {
-    return D::Fail(Malformed("message id " + std::to_string(GetU16(b, 0)) + " instead of " +
-                                 std::to_string(expected_id),
-                             b),
-                   b.size());
+    return D::Fail(
+        Malformed(Format(DRILLCAL_TEXT("message id %u instead of %u"),
+                         static_cast<unsigned>(GetU16(b, 0)), static_cast<unsigned>(expected_id)),
+                  b),
+        b.size());
   }
   if (b.size() < 5) return D::More();
   const size_t length = GetU16(b, 2);
   if (length < 3)
-    return D::Fail(Malformed("length field " + std::to_string(length) + " is too small", b),
+    return D::Fail(Malformed(Format(DRILLCAL_TEXT("length field %zu is too small"), length), b),
                    b.size());
   if (static_cast<uint8_t>(b[4]) != static_cast<uint8_t>(expected_function)) {
     return D::Fail(
-        Malformed("function " + std::to_string(static_cast<uint8_t>(b[4])) + " instead of " +
-                      std::to_string(static_cast<int>(expected_function)),
+        Malformed(Format(DRILLCAL_TEXT("function %d instead of %d"), static_cast<uint8_t>(b[4]),
+                         static_cast<int>(expected_function)),
                   b),
         b.size());
   }
@@ -140,8 +144,9 @@ Decoded<KvpReply> DecodeKvpReply(std::string_view b, uint16_t expected_id,
   const size_t value_len = GetU16(b, 5);
   if (length != 1 + 2 + value_len + 3 && length != 1 + 2 + value_len) {
     return D::Fail(
-        Malformed("value length " + std::to_string(value_len) + " disagrees with message length " +
-                      std::to_string(length) + " (with or without the 3-byte tail counted)",
+        Malformed(Format(DRILLCAL_TEXT("value length %zu disagrees with message length %zu (with "
+                                       "or without the 3-byte tail counted)"),
+                         value_len, length),
                   b),
         b.size());
   }
@@ -161,10 +166,11 @@ Decoded<KvpReply> DecodeKvpReply(std::string_view b, uint16_t expected_id,
   const bool known_tail =
       r.tail_hi == 0 && (r.tail_lo == 1 ? r.status <= 1 : r.tail_lo == 0 && r.status == 0);
   if (!known_tail) {
-    return D::Fail(Malformed("reply tail " + HexBytes(b.substr(tail, 3)) +
-                                 " instead of 00 01 01, 00 01 00 or 00 00 00",
-                             b),
-                   total);
+    return D::Fail(
+        Malformed(Format(DRILLCAL_TEXT("reply tail %s instead of 00 01 01, 00 01 00 or 00 00 00"),
+                         HexBytes(b.substr(tail, 3)).c_str()),
+                  b),
+        total);
   }
   return D::Done(std::move(r), total);
 }
