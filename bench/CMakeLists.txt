@@ -82,3 +82,15 @@ if(TARGET drillcal_i18n)
     set_tests_properties(bench/i18n_smoke PROPERTIES TIMEOUT 120)
   endif()
 endif()
+
+if(DRILLCAL_BUILD_TESTS)
+  # The review's plant-database listing, first page against every session (docs/PLANT_LIBRARY.md);
+  # starts its own PostgreSQL server (the plant tests' pg_test_server). Smoke run: 30 sessions.
+  add_executable(bench_plant bench_plant.cpp)
+  target_link_libraries(bench_plant PRIVATE drillcal_core drillcal_plant_testserver
+                        drillcal_session_testdata CLI11::CLI11)
+  target_include_directories(bench_plant PRIVATE ${PROJECT_SOURCE_DIR})
+  drillcal_set_warnings(bench_plant)
+  add_test(NAME bench/plant_paging_smoke COMMAND bench_plant --sessions 30 --page 10)
+  set_tests_properties(bench/plant_paging_smoke PROPERTIES TIMEOUT 300)
+endif()

@@ -397,6 +397,18 @@
         <source>%1 of %2 session files in %3</source>
         <translation>%1 von %2 Sitzungsdateien in %3</translation>
     </message>
+    <message>
+        <source>Load &amp;more</source>
+        <translation>&amp;Mehr laden</translation>
+    </message>
+    <message>
+        <source>Loads the next older sessions of the plant database that match the filters.</source>
+        <translation>Lädt die nächsten älteren Sitzungen der Werksdatenbank, die zu den Filtern passen.</translation>
+    </message>
+    <message>
+        <source>; the newest %1 of the %2 that match are loaded</source>
+        <translation>; die neuesten %1 der %2 passenden sind geladen</translation>
+    </message>
 </context>
 <context>
     <name>QObject</name>
@@ -872,6 +884,10 @@
         <source>Session cannot be opened</source>
         <translation>Sitzung kann nicht geöffnet werden</translation>
     </message>
+    <message>
+        <source>This session was opened from the plant database (read-only copy): a re-solve cannot be stored into it. To re-solve, open the session file on the PC that made it (%1: %2).</source>
+        <translation>Diese Sitzung wurde aus der Werksdatenbank geöffnet (schreibgeschützte Kopie): eine Neuberechnung kann nicht darin gespeichert werden. Zum Neuberechnen die Sitzungsdatei auf dem PC öffnen, der sie erstellt hat (%1: %2).</translation>
+    </message>
 </context>
 <context>
     <name>SessionDetailView</name>
@@ -909,7 +925,7 @@
     </message>
     <message>
         <source>Base detection: results side by side, re-solve</source>
-        <translation>Basiserkennung: Ergebnisse nebeneinander, neu berechnen</translation>
+        <translation>Basiserkennung: Vergleich, neu berechnen</translation>
     </message>
     <message>
         <source>Audit log</source>

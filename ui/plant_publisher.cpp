@@ -74,6 +74,7 @@ PlantPublishRun Work(const std::string& uri, bool images, bool force,
     return run;
   }
   run.ok = ok;
+  run.idle = ok && lines.isEmpty();
   if (lines.isEmpty()) lines << QObject::tr("%1 session(s) queued").arg(run.remaining);
   run.text = QObject::tr("Plant library: %1").arg(lines.join(QStringLiteral("; ")));
   return run;
@@ -143,8 +144,13 @@ void PlantPublisher::publishNow() {
 
 void PlantPublisher::finished() {
   running_ = false;
-  last_ = watcher_.result();
-  emit stateChanged(last_.text);
+  const PlantPublishRun run = watcher_.result();
+  // A tick that found nothing due keeps the line of the last attempt ("server ... unreachable:
+  // ..., 2 sessions queued", "1 session published ...") rather than a bare count.
+  if (!(run.idle && run.remaining == last_.remaining && !last_.text.isEmpty())) {
+    last_ = run;
+    emit stateChanged(last_.text);
+  }
   if (again_) publishNow();
 }
 

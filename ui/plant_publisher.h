@@ -16,6 +16,7 @@ struct PlantPublishRun {
   bool ok = false;    // every due entry was published (nothing failed, server reached)
   int remaining = 0;  // entries still queued in the queues worked
   int published = 0;  // inserted + replaced + unchanged
+  bool idle = false;  // nothing was due and nothing failed: the last attempt's line still holds
 };
 
 // Publishes closed sessions to the plant library in the background (docs/PLANT_LIBRARY.md,

@@ -2,13 +2,13 @@
 // every screen and exits; --startup-time prints the time to the first paint of the start screen
 // and until the wizard is ready; --session-dir DIR keeps the session files in DIR; --stall-report
 // runs a whole virtual-cell session and prints the GUI thread's stalls.
+#include "app/gui/plant_wiring.h"
 #include "app/gui/screenshots.h"
 #include "app/gui/wizard_run.h"
 #include "drillcal/version.h"
 #include "ui/app_settings.h"
 #include "ui/gui_stall_probe.h"
 #include "ui/main_window.h"
-#include "ui/plant_publisher.h"
 #include "ui/start_page.h"
 #include "ui/ui_resources.h"
 #include "ui/vtk_gl_widget.h"
@@ -155,28 +155,6 @@ class TimedApplication : public QApplication {
   }
   int depth_ = 0;
 };
-
-// The plant library's background publishing (docs/PLANT_LIBRARY.md): every session the wizard
-// closes (its session path changes away from it) is queued with the window's publisher, which
-// retries in the background; the session folder's queue of earlier runs is worked too, and a
-// session still open when the application quits is queued for the next start.
-void WirePlantPublishing(drillcal::ui::MainWindow& window, drillcal::ui::Wizard& wizard) {
-  drillcal::ui::PlantPublisher* publisher = window.plantPublisher();
-  drillcal::ui::WorkflowController& controller = wizard.controller();
-  publisher->watchQueue(QDir(controller.sessionDirectory())
-                            .filePath(QStringLiteral("drillcal-publish-queue.sqlite")));
-  auto open = std::make_shared<QString>();
-  QObject::connect(&controller, &drillcal::ui::WorkflowController::sessionStateChanged, publisher,
-                   [publisher, open](const drillcal::ui::SessionSnapshot& s) {
-                     if (s.path == *open) return;
-                     if (!open->isEmpty()) publisher->enqueueSession(*open);
-                     *open = s.path;
-                   });
-  QObject::connect(qApp, &QCoreApplication::aboutToQuit, publisher, [publisher, open] {
-    if (!open->isEmpty()) publisher->queueForLater(*open);
-  });
-  publisher->publishNow();
-}
 
 // --stall-report: the window shown, a whole virtual-cell session driven like an operator with the
 // live view on, the GUI thread's stalls measured from the session's first click to its export.
@@ -374,7 +352,8 @@ int main(int argc, char** argv) {
   // the virtual cell and the worker thread start only when a session is started or resumed.
   AfterFirstPaint build_wizard([&] {
     wizard = std::make_unique<drillcal::ui::Wizard>(window);
-    WirePlantPublishing(window, *wizard);
+    // The plant library's background publishing (a child of the wizard, docs/PLANT_LIBRARY.md).
+    new drillcal::gui::PlantPublishing(window, *wizard);
     wizard->offerResumableSession();
     if (parser.isSet(startup)) {
       std::printf("drillcal: wizard ready %.0f ms after process start\n", MsSinceProcessStart());

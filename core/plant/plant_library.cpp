@@ -18,29 +18,42 @@ std::optional<double> Number(const PgRows& r, int row, int col) {
   return std::stod(r.Text(row, col));
 }
 
+// The WHERE clause of a filtered listing: $1 from, $2 to (a prefix: a date includes its whole
+// day), $3 cell, $4 workpiece, $5 operator, $6 verdict; an empty parameter matches everything.
+std::string FilterWhere() {
+  const std::string started = Iso("started_utc");
+  return " WHERE ($1 = '' OR " + started + " >= $1) AND ($2 = '' OR left(" + started +
+         ", length($2)) <= $2) AND strpos(lower(cell), lower($3)) > 0 "
+         "AND strpos(lower(workpiece), lower($4)) > 0 AND strpos(lower(operator_name), "
+         "lower($5)) > 0 AND ($6 = '' OR verdict = $6)";
+}
+
+std::vector<PgParam> FilterParams(const session::SessionFilter& filter) {
+  return {filter.from_date,     filter.to_date,
+          filter.cell,          filter.workpiece,
+          filter.operator_name, filter.verdict ? std::string(VerdictName(*filter.verdict)) : ""};
+}
+
 }  // namespace
 
 Result<std::vector<LibrarySession>> ListLibrary(PgConnection& db,
-                                                const session::SessionFilter& filter) {
+                                                const session::SessionFilter& filter,
+                                                const LibraryPaging& paging) {
   if (auto s = filter.Validate(); !s) return s.error();
+  if (paging.limit < 0 || paging.offset < 0)
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "a library page needs a limit and an offset of 0 or more");
   if (auto s = CheckPlantSchema(db); !s) return s.error();
-  const std::string started = Iso("started_utc");
-  // $1 from, $2 to (a prefix: a date includes its whole day), $3 cell, $4 workpiece, $5 operator,
-  // $6 verdict; an empty parameter matches everything.
-  const std::string sql =
-      "SELECT uuid, kind, cell, workpiece, operator_name, software_version, " + started + ", " +
-      Iso("finished_utc") +
-      ", complete, status, verdict, content_hash, source_host, source_path, " +
-      Iso("published_utc") +
-      ", revision, counts->>'measurements', counts->>'results', counts->>'audit' "
-      "FROM drillcal.sessions WHERE ($1 = '' OR " +
-      started + " >= $1) AND ($2 = '' OR left(" + started +
-      ", length($2)) <= $2) AND strpos(lower(cell), lower($3)) > 0 "
-      "AND strpos(lower(workpiece), lower($4)) > 0 AND strpos(lower(operator_name), lower($5)) > 0 "
-      "AND ($6 = '' OR verdict = $6) ORDER BY started_utc DESC, uuid";
-  auto rows = db.Exec(
-      sql, {filter.from_date, filter.to_date, filter.cell, filter.workpiece, filter.operator_name,
-            filter.verdict ? std::string(VerdictName(*filter.verdict)) : ""});
+  std::string sql = "SELECT uuid, kind, cell, workpiece, operator_name, software_version, " +
+                    Iso("started_utc") + ", " + Iso("finished_utc") +
+                    ", complete, status, verdict, content_hash, source_host, source_path, " +
+                    Iso("published_utc") +
+                    ", revision, counts->>'measurements', counts->>'results', counts->>'audit' "
+                    "FROM drillcal.sessions" +
+                    FilterWhere() + " ORDER BY started_utc DESC, uuid";
+  if (paging.limit > 0) sql += " LIMIT " + std::to_string(paging.limit);
+  if (paging.offset > 0) sql += " OFFSET " + std::to_string(paging.offset);
+  auto rows = db.Exec(sql, FilterParams(filter));
   if (!rows) return rows.error();
   std::vector<LibrarySession> out;
   for (int i = 0; i < rows->rows(); ++i) {
@@ -70,6 +83,32 @@ Result<std::vector<LibrarySession>> ListLibrary(PgConnection& db,
     s.audit = std::stoll("0" + rows->Text(i, c++));
     out.push_back(std::move(s));
   }
+  return out;
+}
+
+Result<std::int64_t> CountLibrary(PgConnection& db, const session::SessionFilter& filter) {
+  if (auto s = filter.Validate(); !s) return s.error();
+  if (auto s = CheckPlantSchema(db); !s) return s.error();
+  auto rows =
+      db.Exec("SELECT count(*) FROM drillcal.sessions" + FilterWhere(), FilterParams(filter));
+  if (!rows) return rows.error();
+  return std::stoll(rows->Text(0, 0));
+}
+
+Result<LibraryNames> ListLibraryNames(PgConnection& db) {
+  if (auto s = CheckPlantSchema(db); !s) return s.error();
+  LibraryNames out;
+  for (auto [column, names] :
+       {std::pair{"cell", &out.cells}, std::pair{"workpiece", &out.workpieces},
+        std::pair{"operator_name", &out.operators}}) {
+    auto rows = db.Exec(std::string("SELECT DISTINCT ") + column +
+                        " FROM drillcal.sessions WHERE " + column + " <> '' ORDER BY 1");
+    if (!rows) return rows.error();
+    for (int i = 0; i < rows->rows(); ++i) names->push_back(rows->Text(i, 0));
+  }
+  auto count = db.Exec("SELECT count(*) FROM drillcal.sessions");
+  if (!count) return count.error();
+  out.sessions = std::stoll(count->Text(0, 0));
   return out;
 }
 

@@ -31,11 +31,31 @@ struct LibrarySession {
   std::int64_t measurements = 0, results = 0, audit = 0;
 };
 
+// Which part of a listing: at most `limit` sessions (0: every one) after the first `offset`, in
+// the listing's order (newest first).
+struct LibraryPaging {
+  std::int64_t limit = 0;
+  std::int64_t offset = 0;
+};
+
 // Sessions matching `filter` (cell, workpiece, operator: case-insensitive substrings; dates as in
-// a folder; verdict of the newest base-detection result), newest first. filter.recursive is
-// meaningless here and ignored. Bad dates are kInvalidArgument (SessionFilter::Validate).
+// a folder; verdict of the newest base-detection result), newest first, the part `paging` asks
+// for (filter and paging are applied by the server). filter.recursive is meaningless here and
+// ignored. Bad dates and a negative limit or offset are kInvalidArgument.
 Result<std::vector<LibrarySession>> ListLibrary(PgConnection& db,
-                                                const session::SessionFilter& filter = {});
+                                                const session::SessionFilter& filter = {},
+                                                const LibraryPaging& paging = {});
+
+// How many sessions match `filter` (as ListLibrary), counted by the server.
+Result<std::int64_t> CountLibrary(PgConnection& db, const session::SessionFilter& filter = {});
+
+// Every cell, workpiece and operator name of the library (sorted, distinct, none empty) and the
+// number of sessions: what the review's filter choosers offer without listing every session.
+struct LibraryNames {
+  std::vector<std::string> cells, workpieces, operators;
+  std::int64_t sessions = 0;
+};
+Result<LibraryNames> ListLibraryNames(PgConnection& db);
 
 // One session's frame on the trend.
 struct LibraryFramePoint {

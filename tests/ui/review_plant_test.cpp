@@ -17,12 +17,15 @@
 #include "ui/plant_publisher.h"
 #include "ui/review/compare_view.h"
 #include "ui/review/library_panel.h"
+#include "ui/review/resolve_panel.h"
 #include "ui/review/review_page.h"
+#include "ui/review/session_detail_view.h"
 #include "ui/review/trend_view.h"
 
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QLabel>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -130,6 +133,35 @@ TEST_CASE("the library switched to the plant database lists, opens, compares and
   CHECK(page.plantNoteLabel()->text().contains(QStringLiteral("not published")));
   Screenshot(&page, "review_plant_session");
 
+  // A re-solve of the read-only copy says why it cannot be stored and where to re-solve; no
+  // sign-in is asked and the copy keeps its content.
+  ResolvePanel* resolve = page.detail()->resolvePanel();
+  int asked = 0;
+  resolve->setSignInHandler([&asked](const SignInRequest&) -> std::optional<SignInAnswer> {
+    ++asked;
+    return std::nullopt;
+  });
+  const std::string hash_before = plant::ReadSessionDocument(cell3[0].toStdString())->content_hash;
+  CHECK_FALSE(resolve->resolveButton()->isEnabledTo(resolve));
+  resolve->start();
+  CHECK(asked == 0);
+  CHECK_FALSE(resolve->busy());
+  INFO(resolve->message().toStdString());
+  CHECK(resolve->message().startsWith(
+      QStringLiteral("This session was opened from the plant database (read-only copy)")));
+  CHECK(
+      resolve->message().contains(QStringLiteral("open the session file on the PC that made it")));
+  CHECK(
+      resolve->message().contains(QStringLiteral("cell-pc: ")));  // the publishing PC and its path
+  CHECK(resolve->message().contains(QString::fromStdString(published.path())));
+  CHECK(resolve->resolveButton()->toolTip() == resolve->message());
+  CHECK(plant::ReadSessionDocument(cell3[0].toStdString())->content_hash == hash_before);
+  // A folder's session stays re-solvable.
+  REQUIRE(page.openSession(QString::fromStdString(local.File("local.drillcal")), &error));
+  CHECK(resolve->readOnlyReason().isEmpty());
+  CHECK(resolve->resolveButton()->isEnabledTo(resolve));
+  REQUIRE(page.openSession(cell3[0], &error));
+
   // Compare and trend from the database's sessions: the trend's numbers are the library's.
   REQUIRE(page.compareSessions(cell3[1], cell3[0], &error));
   CHECK(page.compareView()->frameA().has_value());
@@ -159,6 +191,81 @@ TEST_CASE("the library switched to the plant database lists, opens, compares and
   Listed(lib);
   REQUIRE(lib->visiblePaths().size() == 1);
   CHECK(CellOf(lib->visiblePaths().front()) == "Cell 9");
+}
+
+TEST_CASE("the plant database is listed a page at a time with Load more") {
+  test::App();
+  PgTestServer& s = Server();
+  const std::string db = s.NewDatabase();
+  plant::test::TempFolder published, cache;
+  // Five sessions, newest last: Cell 3 on March 1, 3 and 5, Cell 7 on March 2 and 4.
+  for (int day = 1; day <= 5; ++day) {
+    const std::string file = published.File(std::to_string(day) + ".drillcal");
+    plant::test::MakeSession(file, day % 2 ? "Cell 3" : "Cell 7", "WING-1",
+                             "2026-03-0" + std::to_string(day) + "T08:00:00.000Z");
+    Publish(s.Uri(db), file);
+  }
+  auto cached = [&] {  // session files fetched into the cache so far
+    int n = 0;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(cache.path()))
+      n += e.path().extension() == ".drillcal";
+    return n;
+  };
+  ReviewPage page;
+  page.resize(1600, 950);
+  page.show();
+  LibraryPanel* lib = page.library();
+  lib->setPageSize(2);
+  page.setPlantDatabase(QString::fromStdString(s.Uri(db)), QString::fromStdString(cache.path()));
+  lib->setSource(LibrarySource::kPlantDatabase);
+  Listed(lib);
+  INFO(lib->statusText().toStdString());
+  // The newest two only, and only they were read out of the library.
+  REQUIRE(lib->visiblePaths().size() == 2);
+  CHECK(CellOf(lib->visiblePaths()[0]) == "Cell 3");  // March 5
+  CHECK(CellOf(lib->visiblePaths()[1]) == "Cell 7");  // March 4
+  CHECK(cached() == 2);
+  CHECK(lib->matchedSessions() == 5);
+  CHECK(lib->statusText().startsWith(QStringLiteral("2 of 5 sessions in the plant database")));
+  CHECK(lib->statusText().endsWith(QStringLiteral("the newest 2 of the 5 that match are loaded")));
+  CHECK(lib->loadMoreButton()->isVisibleTo(lib));
+  CHECK(lib->loadMoreButton()->isEnabled());
+  // The choosers offer every cell of the library, also one of no loaded session.
+  CHECK(lib->cellCombo()->findText(QStringLiteral("Cell 7")) >= 0);
+  CHECK(lib->cellCombo()->findText(QStringLiteral("Cell 3")) >= 0);
+  Screenshot(&page, "review_plant_paged");
+
+  QTest::mouseClick(lib->loadMoreButton(), Qt::LeftButton);
+  Listed(lib);
+  CHECK(lib->visiblePaths().size() == 4);
+  CHECK(cached() == 4);
+  CHECK(lib->loadMoreButton()->isVisibleTo(lib));
+  QTest::mouseClick(lib->loadMoreButton(), Qt::LeftButton);
+  Listed(lib);
+  CHECK(lib->visiblePaths().size() == 5);
+  CHECK(cached() == 5);
+  CHECK_FALSE(lib->loadMoreButton()->isVisibleTo(lib));
+  CHECK(lib->statusText().startsWith(QStringLiteral("5 of 5 sessions in the plant database")));
+  CHECK_FALSE(lib->statusText().contains(QStringLiteral("that match")));
+  // Compare and trend choose among the loaded sessions.
+  CHECK(lib->allSessions().size() == 5);
+
+  // A filter is applied by the server and starts again with its newest page.
+  lib->cellCombo()->setCurrentText(QStringLiteral("cell 3"));
+  Listed(lib);
+  REQUIRE(lib->visiblePaths().size() == 2);
+  for (const QString& p : lib->visiblePaths()) CHECK(CellOf(p) == "Cell 3");
+  CHECK(lib->matchedSessions() == 3);
+  CHECK(lib->statusText().startsWith(QStringLiteral("2 of 5 sessions in the plant database")));
+  CHECK(lib->statusText().endsWith(QStringLiteral("the newest 2 of the 3 that match are loaded")));
+  QTest::mouseClick(lib->loadMoreButton(), Qt::LeftButton);
+  Listed(lib);
+  CHECK(lib->visiblePaths().size() == 3);
+  CHECK_FALSE(lib->loadMoreButton()->isVisibleTo(lib));
+  // The folder has no pages.
+  lib->setSource(LibrarySource::kFolder);
+  Listed(lib);
+  CHECK_FALSE(lib->loadMoreButton()->isVisibleTo(lib));
 }
 
 TEST_CASE("an unreachable plant database is a status line and the folder stays usable") {

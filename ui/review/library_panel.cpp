@@ -19,6 +19,7 @@
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QPushButton>
 #include <QSortFilterProxyModel>
 #include <QTableView>
@@ -48,11 +49,13 @@ QString DatabaseLabel(const QString& uri) {
   return QString::fromStdString(a->Label() + "/" + a->dbname);
 }
 
-// The plant database's sessions matching `filter` (every session when `with_all`), each read
-// back into a session file of the cache folder (worker thread).
+// The newest `limit` of the plant database's sessions matching `filter`, each read back into a
+// session file of the cache folder, and how many match; with `with_all` also the library's names
+// for the choosers, and the cache loses the files of sessions the library no longer holds
+// (worker thread).
 LibraryListing ListPlantDatabase(const QString& key, const std::string& uri,
                                  const std::string& cache_root,
-                                 const session::SessionFilter& filter, bool with_all) {
+                                 const session::SessionFilter& filter, bool with_all, int limit) {
   LibraryListing out;
   out.dir = key;
   out.with_all = with_all;
@@ -105,7 +108,8 @@ LibraryListing ListPlantDatabase(const QString& key, const std::string& uri,
         if (f->images_missing > 0)
           note += QObject::tr(" Its %1 images were not published: the image views are empty.")
                       .arg(f->images_missing);
-        out.notes[QString::fromStdString(f->path)] = note;
+        out.copies[QString::fromStdString(f->path)] = PlantCopy{
+            note, QString::fromStdString(l.source_host), QString::fromStdString(l.source_path)};
       }
       fetched[l.uuid] = x;
       rows.push_back(std::move(x));
@@ -120,16 +124,25 @@ LibraryListing ListPlantDatabase(const QString& key, const std::string& uri,
     return out;
   };
   if (with_all) {
-    auto all = plant::ListLibrary(**db);
+    auto names = plant::ListLibraryNames(**db);
+    if (!names) return fail(names.error());
+    out.cells = std::move(names->cells);
+    out.workpieces = std::move(names->workpieces);
+    out.operators = std::move(names->operators);
+    out.library_total = names->sessions;
+    auto all = plant::ListLibrary(**db);  // the rows only (no file is fetched): for the prune
     if (!all) return fail(all.error());
-    out.all = to_listings(*all);
     std::vector<std::string> keep;
     for (const auto& l : *all) keep.push_back(l.uuid);
     plant::PruneSessionCache(*folder, keep);
   }
-  auto shown = plant::ListLibrary(**db, filter);
+  auto matched = plant::CountLibrary(**db, filter);
+  if (!matched) return fail(matched.error());
+  out.matched = *matched;
+  auto shown = plant::ListLibrary(**db, filter, plant::LibraryPaging{limit, 0});
   if (!shown) return fail(shown.error());
   out.shown = to_listings(*shown);
+  out.all = out.shown;  // compare and trend choose among the sessions loaded
   return out;
 }
 
@@ -220,6 +233,12 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
 
   status_ = new QLabel(this);
+  more_ = new QPushButton(tr("Load &more"), this);
+  more_->setObjectName(QStringLiteral("LibraryLoadMore"));
+  more_->setToolTip(
+      tr("Loads the next older sessions of the plant database that match the "
+         "filters."));
+  more_->hide();
   folder_ = new QPushButton(tr("Fol&der..."), this);
   folder_->setToolTip(tr("Choose the folder that holds the session files (*.drillcal)."));
   refresh_ = new QPushButton(tr("Refresh (F5)"), this);
@@ -241,7 +260,12 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(filters);
   layout->addWidget(table_, 1);
-  layout->addWidget(status_);
+  // "Load more" beside the status line that counts what is loaded (the button row is full at
+  // 1280 px).
+  auto* status_row = new QHBoxLayout;
+  status_row->addWidget(status_, 1);
+  status_row->addWidget(more_);
+  layout->addLayout(status_row);
   layout->addLayout(buttons);
 
   setTabOrder(search_, cell_);
@@ -287,6 +311,7 @@ LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
   connect(source_, &QComboBox::currentIndexChanged, this, [this] { setSource(source()); });
   connect(clear_, &QPushButton::clicked, this, &LibraryPanel::clearFilters);
   connect(refresh_, &QPushButton::clicked, this, &LibraryPanel::refresh);
+  connect(more_, &QPushButton::clicked, this, &LibraryPanel::loadMore);
   connect(folder_, &QPushButton::clicked, this, [this] {
     const QString dir =
         QFileDialog::getExistingDirectory(this, tr("Folder of session files"), dir_);
@@ -331,6 +356,8 @@ void LibraryPanel::setSource(LibrarySource source) {
     return;
   }
   folder_->setEnabled(source == LibrarySource::kFolder);
+  page_limit_ = page_size_;
+  matched_ = library_total_ = -1;
   all_.clear();
   model_->setListing({});
   listed_folder_.clear();
@@ -355,8 +382,13 @@ void LibraryPanel::setPlantDatabase(const QString& uri, const QString& cache_roo
 }
 
 QString LibraryPanel::plantNote(const QString& path) const {
-  const auto it = plant_notes_.find(path);
-  return it == plant_notes_.end() ? QString() : it->second;
+  const PlantCopy* c = plantCopy(path);
+  return c ? c->note : QString();
+}
+
+const PlantCopy* LibraryPanel::plantCopy(const QString& path) const {
+  const auto it = plant_copies_.find(path);
+  return it == plant_copies_.end() ? nullptr : &it->second;
 }
 
 bool LibraryPanel::setDirectory(const QString& dir) {
@@ -375,6 +407,18 @@ bool LibraryPanel::setDirectory(const QString& dir) {
   }
   requestListing(true);
   return true;
+}
+
+void LibraryPanel::setPageSize(int sessions) {
+  page_size_ = std::max(1, sessions);
+  page_limit_ = page_size_;
+  if (source() == LibrarySource::kPlantDatabase) requestListing(false);
+}
+
+void LibraryPanel::loadMore() {
+  if (source() != LibrarySource::kPlantDatabase) return;
+  page_limit_ += page_size_;
+  requestListing(false);
 }
 
 bool LibraryPanel::isListing() const { return debounce_.isActive() || running_ || pending_; }
@@ -404,12 +448,14 @@ void LibraryPanel::startListing() {
   const QString dir = dir_;
   const session::SessionFilter filter = currentFilter();
   running_ = true;
+  more_->setEnabled(false);
   if (source() == LibrarySource::kPlantDatabase) {
     status_->setText(tr("Reading the plant database %1 ...").arg(DatabaseLabel(plant_uri_)));
     const QString key = sourceKey();
     const std::string uri = plant_uri_.toStdString(), root = cache_root_.toStdString();
-    watcher_.setFuture(QtConcurrent::run([key, uri, root, filter, with_all]() {
-      return ListPlantDatabase(key, uri, root, filter, with_all);
+    const int limit = page_limit_;
+    watcher_.setFuture(QtConcurrent::run([key, uri, root, filter, with_all, limit]() {
+      return ListPlantDatabase(key, uri, root, filter, with_all, limit);
     }));
     return;
   }
@@ -447,13 +493,22 @@ void LibraryPanel::listed() {
     const QStringList keep = selectedPaths();
     error_ = r.error;
     listed_folder_ = r.error.isEmpty() ? r.folder : QString();
+    const bool database = source() == LibrarySource::kPlantDatabase;
     if (r.with_all) {
       all_ = std::move(r.all);
-      fillChoices();
-      plant_notes_.clear();
+      if (database) {
+        setChoices(r.cells, r.workpieces, r.operators);
+        library_total_ = r.library_total;
+      } else {
+        fillChoices();
+      }
+      plant_copies_.clear();
+    } else if (database) {
+      all_ = std::move(r.all);  // the sessions loaded now
     }
+    matched_ = database ? r.matched : -1;
     if (!r.error.isEmpty()) all_.clear();
-    for (auto& [path, note] : r.notes) plant_notes_[path] = note;
+    for (auto& [path, copy] : r.copies) plant_copies_[path] = copy;
     model_->setListing(std::move(r.shown));
     table_->resizeColumnsToContents();
     for (int c = 0; c < SessionTableModel::kRemark; ++c)
@@ -479,20 +534,30 @@ void LibraryPanel::refresh() {
 }
 
 void LibraryPanel::fillChoices() {
-  filling_ = true;
-  auto fill = [&](QComboBox* c, auto field) {
-    const QString keep = c->currentText();
-    std::set<std::string> names;
+  auto names = [&](auto field) {
+    std::set<std::string> set;
     for (const auto& l : all_)
-      if (l.readable && !(l.*field).empty()) names.insert(l.*field);
+      if (l.readable && !(l.*field).empty()) set.insert(l.*field);
+    return std::vector<std::string>(set.begin(), set.end());
+  };
+  setChoices(names(&session::SessionListing::cell), names(&session::SessionListing::workpiece),
+             names(&session::SessionListing::operator_name));
+}
+
+void LibraryPanel::setChoices(const std::vector<std::string>& cells,
+                              const std::vector<std::string>& workpieces,
+                              const std::vector<std::string>& operators) {
+  filling_ = true;
+  auto fill = [&](QComboBox* c, const std::vector<std::string>& names) {
+    const QString keep = c->currentText();
     c->clear();
     c->addItem(QString());
     for (const auto& n : names) c->addItem(QString::fromStdString(n));
     c->setCurrentText(keep);
   };
-  fill(cell_, &session::SessionListing::cell);
-  fill(workpiece_, &session::SessionListing::workpiece);
-  fill(operator_, &session::SessionListing::operator_name);
+  fill(cell_, cells);
+  fill(workpiece_, workpieces);
+  fill(operator_, operators);
   filling_ = false;
 }
 
@@ -512,6 +577,7 @@ session::SessionFilter LibraryPanel::currentFilter() const {
 }
 
 void LibraryPanel::applyFilters() {
+  page_limit_ = page_size_;  // a new selection starts with its newest page
   if (!dir_.isEmpty() || source() == LibrarySource::kPlantDatabase) debounce_.start();
 }
 
@@ -525,6 +591,7 @@ void LibraryPanel::clearFilters() {
   to_on_->setChecked(false);
   verdict_->setCurrentIndex(0);
   filling_ = false;
+  page_limit_ = page_size_;
   if (!dir_.isEmpty() || source() == LibrarySource::kPlantDatabase) requestListing(false);
 }
 
@@ -577,16 +644,25 @@ void LibraryPanel::updateButtons() {
   open_->setEnabled(sel.size() >= 1);
   compare_->setEnabled(sel.size() == 2);
   trend_->setEnabled(sel.size() >= 1);
+  const qint64 loaded = static_cast<qint64>(model_->listings().size());
+  const bool more =
+      source() == LibrarySource::kPlantDatabase && error_.isEmpty() && matched_ > loaded;
+  more_->setVisible(more);
+  more_->setEnabled(more && !running_);
   if (!error_.isEmpty()) {
     status_->setText(error_);
   } else if (source() == LibrarySource::kPlantDatabase) {
     int damaged = 0;
     for (const auto& l : model_->listings()) damaged += !l.readable;
+    const QLocale locale;
     QString text = tr("%1 of %2 sessions in the plant database %3 (read-only)")
-                       .arg(proxy_->rowCount())
-                       .arg(all_.size())
+                       .arg(locale.toString(proxy_->rowCount()))
+                       .arg(locale.toString(library_total_ >= 0 ? library_total_ : loaded))
                        .arg(DatabaseLabel(plant_uri_));
     if (damaged > 0) text += tr(" (%1 cannot be read)").arg(damaged);
+    if (more)
+      text += tr("; the newest %1 of the %2 that match are loaded")
+                  .arg(locale.toString(loaded), locale.toString(matched_));
     status_->setText(text);
   } else if (dir_.isEmpty()) {
     status_->setText(tr("No session folder chosen."));

@@ -8,7 +8,10 @@
 #include <QTimer>
 #include <QWidget>
 
+#include <cstdint>
 #include <map>
+#include <string>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
@@ -23,6 +26,13 @@ namespace drillcal::ui {
 
 class SessionTableModel;
 
+// A session file of the database's cache: a read-only copy of a library session.
+struct PlantCopy {
+  QString note;         // what the view says about it ("From the plant database ...")
+  QString source_host;  // the PC that published it
+  QString source_path;  // the session file on that PC
+};
+
 // What one listing of the folder on the worker thread produced.
 struct LibraryListing {
   QString dir;                                      // the folder listed (or the database's key)
@@ -30,7 +40,11 @@ struct LibraryListing {
   std::vector<session::SessionListing> all, shown;  // unfiltered; matching the filter
   QString error;                                    // why the folder could not be listed
   QString folder;  // where the listed files are (the folder, or the database's cache folder)
-  std::map<QString, QString> notes;  // the database's sessions: cache file -> what to say about it
+  std::map<QString, PlantCopy> copies;  // the database's sessions: cache file -> its origin
+  // The database only: how many sessions match the filter (`shown` holds the newest of them, at
+  // most the page limit) and, with `with_all`, the library's size and names for the choosers.
+  std::int64_t matched = -1, library_total = -1;
+  std::vector<std::string> cells, workpieces, operators;
 };
 
 // Where the library lists from.
@@ -43,7 +57,9 @@ enum class LibrarySource { kFolder, kPlantDatabase };
 // then select among every cell's sessions in the library (core plant::ListLibrary), and each
 // listed session is read back into a read-only session file of a cache folder
 // (plant::FetchSessionFile), so opening, compare and trend read it as they read a folder's files.
-// The review's connection is read-only.
+// The database is listed a page at a time: the newest 200 sessions that match the filters (the
+// filters and the count applied by the server), "Load more" adds the next 200; compare, trend and
+// the text search work on the sessions loaded. The review's connection is read-only.
 class LibraryPanel : public QWidget {
   Q_OBJECT
  public:
@@ -68,6 +84,17 @@ class LibraryPanel : public QWidget {
   // For a session file of the database's cache: what the view should say about it ("from the
   // plant database ...; its images were not published"); empty for a folder's file.
   QString plantNote(const QString& path) const;
+  // For a session file of the database's cache: where it came from; nullptr for a folder's file.
+  const PlantCopy* plantCopy(const QString& path) const;
+
+  // Sessions of the database loaded per page (default 200; tests choose fewer). Lists again.
+  void setPageSize(int sessions);
+  int pageSize() const { return page_size_; }
+  // The database: loads the next page of the sessions that match (off the GUI thread).
+  void loadMore();
+  // The database: how many sessions match the filters (-1 before the first listing, and for a
+  // folder); the loaded ones are the newest of them.
+  std::int64_t matchedSessions() const { return matched_; }
 
   // Paths of the rows shown now (after filters and search), top to bottom.
   QStringList visiblePaths() const;
@@ -96,6 +123,8 @@ class LibraryPanel : public QWidget {
   QCheckBox* toCheck() const { return to_on_; }
   QDateEdit* toEdit() const { return to_; }
   QTableView* table() const { return table_; }
+  // "Load more": shown with the database while more sessions match than are loaded.
+  QPushButton* loadMoreButton() const { return more_; }
 
  public slots:
   // Re-reads the folder with the current filters.
@@ -119,12 +148,14 @@ class LibraryPanel : public QWidget {
   void startListing();
   void listed();
   void fillChoices();
+  void setChoices(const std::vector<std::string>& cells, const std::vector<std::string>& workpieces,
+                  const std::vector<std::string>& operators);
   void updateButtons();
   QString sourceKey() const;
 
   QString dir_;
   QString plant_uri_, cache_root_, listed_folder_;
-  std::map<QString, QString> plant_notes_;  // cache file -> its note
+  std::map<QString, PlantCopy> plant_copies_;  // cache file -> its note and origin
   QComboBox* source_ = nullptr;
   std::vector<session::SessionListing> all_;
   SessionTableModel* model_ = nullptr;
@@ -136,7 +167,10 @@ class LibraryPanel : public QWidget {
   QTableView* table_ = nullptr;
   QLabel* status_ = nullptr;
   QPushButton *open_ = nullptr, *compare_ = nullptr, *trend_ = nullptr, *clear_ = nullptr;
-  QPushButton *folder_ = nullptr, *refresh_ = nullptr;
+  QPushButton *folder_ = nullptr, *refresh_ = nullptr, *more_ = nullptr;
+  int page_size_ = 200;
+  int page_limit_ = 200;  // sessions of the database asked for (pages loaded x page size)
+  std::int64_t matched_ = -1, library_total_ = -1;
   bool filling_ = false;
   QString error_;
   QFutureWatcher<LibraryListing> watcher_;

@@ -94,7 +94,10 @@ ResolvePanel::ResolvePanel(QWidget* parent) : QWidget(parent) {
 }
 
 void ResolvePanel::setSession(const QString& path) {
-  if (path != path_) message_->clear();  // a reload after a re-solve keeps its outcome shown
+  if (path != path_) {
+    message_->clear();  // a reload after a re-solve keeps its outcome shown
+    read_only_.clear();
+  }
   path_ = path;
   base_ = session::ResolveRequest{};
   program_holes_.clear();
@@ -148,7 +151,9 @@ void ResolvePanel::setSession(const QString& path) {
   program_->setText(program_holes_.empty()
                         ? tr("Error at the program's holes (none stored)")
                         : tr("Error at the &program's %1 holes").arg(program_holes_.size()));
-  if (!inherit_error_.isEmpty())
+  if (!read_only_.isEmpty())
+    message_->setText(read_only_);
+  else if (!inherit_error_.isEmpty())
     message_->setText(tr("This session's result cannot be re-solved: %1").arg(inherit_error_));
   else if (!inherit_notes.isEmpty() && message_->text().isEmpty())
     message_->setText(inherit_notes.join(QLatin1Char('\n')));
@@ -194,15 +199,27 @@ void ResolvePanel::updateEnabled() {
   loss_->setEnabled(have && lsq && robust_->isChecked() && !busy());
   loss_scale_->setEnabled(loss_->isEnabled());
   program_->setEnabled(have && !program_holes_.empty() && sigma_->value() > 0 && !busy());
-  run_->setEnabled(have && !busy() && inherit_error_.isEmpty());
-  run_->setToolTip(!inherit_error_.isEmpty()
+  run_->setEnabled(have && !busy() && inherit_error_.isEmpty() && read_only_.isEmpty());
+  run_->setToolTip(!read_only_.isEmpty() ? read_only_
+                   : !inherit_error_.isEmpty()
                        ? inherit_error_
                        : tr("Asks for an engineer's sign-in: the re-solve is recorded in the audit "
                             "log with the name and role."));
 }
 
+void ResolvePanel::setReadOnly(const QString& reason) {
+  read_only_ = reason;
+  if (!reason.isEmpty()) message_->setText(reason);
+  updateEnabled();
+}
+
 void ResolvePanel::start() {
   if (path_.isEmpty() || busy()) return;
+  if (!read_only_.isEmpty()) {  // (Ctrl+R, or a caller that did not look at the button)
+    message_->setText(read_only_);
+    emit failed(read_only_);
+    return;
+  }
   SignInRequest sign;
   sign.action = auth::Action::kResolve;
   sign.title = tr("Re-solve (engineer)");

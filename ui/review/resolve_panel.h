@@ -42,6 +42,11 @@ class ResolvePanel : public QWidget {
   void setSession(const QString& path);
   // The request the widgets describe now (method, options, check holes, engineer).
   session::ResolveRequest request() const;
+  // The open session cannot take a new result (a read-only copy from the plant database):
+  // `reason` says why and what to do; the panel shows it and re-solves nothing. Kept while the
+  // same session is reloaded; an empty reason lifts it.
+  void setReadOnly(const QString& reason);
+  QString readOnlyReason() const { return read_only_; }
   // True while a re-solve runs.
   bool busy() const { return running_; }
   // The last outcome message (success or the reason it failed).
@@ -80,6 +85,7 @@ class ResolvePanel : public QWidget {
   std::vector<Eigen::Vector3d> program_holes_;  // inherited targets_nominal
   session::ResolveRequest base_;                // inherited request (limits, loss scale, ...)
   QString inherit_error_;  // the stored result could not be read back: no re-solve from it
+  QString read_only_;      // why the session cannot be written (empty: it can)
   QComboBox* method_ = nullptr;
   QDoubleSpinBox* sigma_ = nullptr;
   QCheckBox* robust_ = nullptr;

@@ -4,6 +4,7 @@
 #include "ui/review/compare_view.h"
 #include "ui/review/head_check_view.h"
 #include "ui/review/library_panel.h"
+#include "ui/review/resolve_panel.h"
 #include "ui/review/session_detail_view.h"
 #include "ui/review/trend_view.h"
 
@@ -106,6 +107,14 @@ void ReviewPage::showPlantNote(const QStringList& paths) {
 bool ReviewPage::openSession(const QString& path, QString* error) {
   if (!detail_->openSession(path, error)) return false;
   showPlantNote({path});
+  // A copy from the plant database is read-only, also for a user whom the file system would
+  // let write it (root): a re-solve belongs into the session file on the PC that made it.
+  if (const PlantCopy* copy = library_->plantCopy(path))
+    detail_->resolvePanel()->setReadOnly(
+        tr("This session was opened from the plant database (read-only copy): a re-solve cannot "
+           "be stored into it. To re-solve, open the session file on the PC that made it (%1: "
+           "%2).")
+            .arg(copy->source_host, copy->source_path));
   showTab(kDetailTab);
   emit sessionOpened(path);
   return true;

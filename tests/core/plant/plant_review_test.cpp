@@ -238,3 +238,69 @@ TEST_CASE("the review's connection cannot write even with a writer's login") {
 }
 
 }  // namespace drillcal::plant
+
+namespace drillcal::plant {
+
+TEST_CASE("the library lists a page at a time with the filters and counts applied by the server") {
+  PgTestServer& s = test::Server();
+  const std::string db = s.NewDatabase();
+  test::TempFolder dir;
+  auto c = PgConnection::Connect(s.Uri(db));
+  REQUIRE(c.ok());
+  // Five sessions: three of Cell 3 (March 1, 3, 5), two of Cell 7 (March 2, 4).
+  std::vector<std::string> uuids;  // newest first
+  for (int day = 1; day <= 5; ++day) {
+    const std::string file = dir.File(std::to_string(day) + ".drillcal");
+    test::MakeSession(file, day % 2 ? "Cell 3" : "Cell 7", day % 2 ? "WING-1" : "FLAP-2",
+                      "2026-03-0" + std::to_string(day) + "T08:00:00.000Z");
+    auto doc = ReadSessionDocument(file);
+    REQUIRE(doc.ok());
+    REQUIRE(PublishSession(**c, *doc, "pc").ok());
+    uuids.insert(uuids.begin(), doc->uuid);
+  }
+  auto page = [&](const session::SessionFilter& f, std::int64_t limit, std::int64_t offset) {
+    auto l = ListLibrary(**c, f, LibraryPaging{limit, offset});
+    INFO((l ? std::string() : l.error().message));
+    REQUIRE(l.ok());
+    std::vector<std::string> out;
+    for (const auto& x : *l) out.push_back(x.uuid);
+    return out;
+  };
+  // Pages of two, newest first, together the whole listing once.
+  CHECK(page({}, 2, 0) == std::vector<std::string>{uuids[0], uuids[1]});
+  CHECK(page({}, 2, 2) == std::vector<std::string>{uuids[2], uuids[3]});
+  CHECK(page({}, 2, 4) == std::vector<std::string>{uuids[4]});
+  CHECK(page({}, 2, 6).empty());
+  CHECK(page({}, 0, 0) == uuids);  // no limit: every session
+  // The filter is applied before the page: the newest two of Cell 3's three.
+  session::SessionFilter cell3;
+  cell3.cell = "cell 3";
+  CHECK(page(cell3, 2, 0) == std::vector<std::string>{uuids[0], uuids[2]});
+  auto n = CountLibrary(**c, cell3);
+  REQUIRE(n.ok());
+  CHECK(*n == 3);
+  auto all = CountLibrary(**c);
+  REQUIRE(all.ok());
+  CHECK(*all == 5);
+  session::SessionFilter early;
+  early.to_date = "2026-03-02";
+  auto e = CountLibrary(**c, early);
+  REQUIRE(e.ok());
+  CHECK(*e == 2);
+  // The choosers' names without listing every session.
+  auto names = ListLibraryNames(**c);
+  REQUIRE(names.ok());
+  CHECK(names->cells == std::vector<std::string>{"Cell 3", "Cell 7"});
+  CHECK(names->workpieces == std::vector<std::string>{"FLAP-2", "WING-1"});
+  CHECK(names->operators == std::vector<std::string>{"A. Meyer"});
+  CHECK(names->sessions == 5);
+  // A bad page or date is said.
+  auto bad = ListLibrary(**c, {}, LibraryPaging{-1, 0});
+  REQUIRE_FALSE(bad.ok());
+  CHECK(bad.error().message.find("limit and an offset") != std::string::npos);
+  session::SessionFilter bad_date;
+  bad_date.from_date = "March";
+  CHECK_FALSE(CountLibrary(**c, bad_date).ok());
+}
+
+}  // namespace drillcal::plant
