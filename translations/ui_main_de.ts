@@ -123,6 +123,18 @@
         <source>Stored settings are inconsistent (%1); using the defaults.</source>
         <translation>Die gespeicherten Einstellungen sind widersprüchlich (%1); verwendet werden die Standardwerte.</translation>
     </message>
+    <message>
+        <source>The users are in &quot;%1&quot;: that is neither the users file (file) nor the plant database (plant).</source>
+        <translation>Die Benutzer sind in „%1“: das ist weder die Benutzerdatei (file) noch die Werksdatenbank (plant).</translation>
+    </message>
+    <message>
+        <source>The users are in the plant database, but no plant database URI is set.</source>
+        <translation>Die Benutzer sind in der Werksdatenbank, aber es ist keine URI der Werksdatenbank eingestellt.</translation>
+    </message>
+    <message>
+        <source> Nobody can sign in until it is set again in the settings.</source>
+        <translation> Niemand kann sich anmelden, bis das in den Einstellungen wieder eingestellt ist.</translation>
+    </message>
 </context>
 <context>
     <name>CameraView</name>
@@ -508,6 +520,14 @@
         <source>Plant library: %1</source>
         <translation>Werksbibliothek: %1</translation>
     </message>
+    <message>
+        <source>The settings say the users are in the plant database, but no plant database URI is set: nobody can sign in until Settings &gt; Plant library names it.</source>
+        <translation>Laut Einstellungen sind die Benutzer in der Werksdatenbank, aber es ist keine URI der Werksdatenbank eingestellt: niemand kann sich anmelden, bis Einstellungen &gt; Werksbibliothek sie nennt.</translation>
+    </message>
+    <message>
+        <source>The settings name an unknown place for the users (&quot;%1&quot;): nobody can sign in until Settings &gt; Plant library says where they are.</source>
+        <translation>Die Einstellungen nennen einen unbekannten Ort für die Benutzer („%1“): niemand kann sich anmelden, bis Einstellungen &gt; Werksbibliothek sagt, wo sie sind.</translation>
+    </message>
 </context>
 <context>
     <name>SceneActors</name>
@@ -673,14 +693,6 @@
         <translation> mm</translation>
     </message>
     <message>
-        <source>your name: required when a tolerance changes (recorded)</source>
-        <translation>Ihr Name: Pflicht bei Toleranzänderung (protokolliert)</translation>
-    </message>
-    <message>
-        <source>Changed &amp;by:</source>
-        <translation>Geändert &amp;von:</translation>
-    </message>
-    <message>
         <source>&amp;Tolerances</source>
         <translation>&amp;Toleranzen</translation>
     </message>
@@ -701,10 +713,6 @@
         <translation>Zellkonfigurationen (*.json);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <source>A tolerance was changed: enter your name in &quot;Changed by&quot; on the Tolerances tab (every change is recorded with its old and new value).</source>
-        <translation>Eine Toleranz wurde geändert: geben Sie auf der Registerkarte Toleranzen Ihren Namen unter &quot;Geändert von&quot; ein (jede Änderung wird mit altem und neuem Wert protokolliert).</translation>
-    </message>
-    <message>
         <source>&amp;Language:</source>
         <translation>&amp;Sprache:</translation>
     </message>
@@ -715,6 +723,46 @@
     <message>
         <source>L&amp;anguage</source>
         <translation>S&amp;prache</translation>
+    </message>
+    <message>
+        <source>This PC&apos;s users file</source>
+        <translation>Benutzerdatei dieses PCs</translation>
+    </message>
+    <message>
+        <source>The plant database (every cell PC&apos;s users)</source>
+        <translation>Die Werksdatenbank (die Benutzer aller Zellen-PCs)</translation>
+    </message>
+    <message>
+        <source>Where sign-in and sign-off look for users and passwords. With the plant database, nobody can sign in while its server does not answer: there is no fallback to the PC&apos;s file (docs/ROLES.md).</source>
+        <translation>Wo Anmeldung und Freigabe Benutzer und Passwörter suchen. Mit der Werksdatenbank kann sich niemand anmelden, solange ihr Server nicht antwortet: es gibt keinen Rückgriff auf die Datei des PCs (docs/ROLES.md).</translation>
+    </message>
+    <message>
+        <source>&amp;Users and passwords:</source>
+        <translation>&amp;Benutzer und Passwörter:</translation>
+    </message>
+    <message>
+        <source>Changing a tolerance is an engineer&apos;s action: OK asks for an engineer&apos;s sign-in, and the change is recorded with the engineer&apos;s name and role and every old and new value.</source>
+        <translation>Eine Toleranz ändert nur ein Ingenieur: OK fragt nach der Anmeldung eines Ingenieurs, und die Änderung wird mit Name und Rolle des Ingenieurs und jedem alten und neuen Wert festgehalten.</translation>
+    </message>
+    <message>
+        <source>%1: %2 -&gt; %3 %4</source>
+        <translation>%1: %2 -&gt; %3 %4</translation>
+    </message>
+    <message>
+        <source>Change the tolerances (engineer)</source>
+        <translation>Toleranzen ändern (Ingenieur)</translation>
+    </message>
+    <message>
+        <source>I change the tolerances of the base detection (used from the next session on):&lt;br&gt;%1</source>
+        <translation>Ich ändere die Toleranzen der Basiserkennung (gültig ab der nächsten Sitzung):&lt;br&gt;%1</translation>
+    </message>
+    <message>
+        <source>Nothing was applied or saved: changing the tolerances needs an engineer&apos;s sign-in. Press OK to sign in, or Cancel.</source>
+        <translation>Nichts wurde übernommen oder gespeichert: Für das Ändern der Toleranzen ist die Anmeldung eines Ingenieurs nötig. OK zum Anmelden, oder Abbrechen.</translation>
+    </message>
+    <message>
+        <source>Nothing was applied or saved: %1 Press OK to sign in again, or Cancel.</source>
+        <translation>Nichts wurde übernommen oder gespeichert: %1 OK zum erneuten Anmelden, oder Abbrechen.</translation>
     </message>
 </context>
 <context>
@@ -867,6 +915,14 @@
     <message>
         <source>%1 / %2, operator %3: %4</source>
         <translation>%1 / %2, Bediener %3: %4</translation>
+    </message>
+    <message>
+        <source>Accept anyway (engineer)</source>
+        <translation>Trotzdem annehmen (Ingenieur)</translation>
+    </message>
+    <message>
+        <source>The result of %1 is %2, not green. Accepting it is recorded in the session&apos;s audit log with your name, role and reason.</source>
+        <translation>Das Ergebnis von %1 ist %2, nicht grün. Die Annahme wird mit Ihrem Namen, Ihrer Rolle und der Begründung im Prüfprotokoll der Sitzung vermerkt.</translation>
     </message>
 </context>
 </TS>

@@ -29,7 +29,7 @@
     </message>
     <message>
         <source>Captures per datum hole, each from an independent approach: the plan shows the predicted error for it and the step measures with it (a value other than the cell file&apos;s repeats_per_hole is written to the audit log).</source>
-        <translation>Aufnahmen je Bezugsbohrung, jede aus einer unabhängigen Anfahrt: Der Plan zeigt den dafür vorhergesagten Fehler, und der Schritt misst damit (ein anderer Wert als repeats_per_hole der Zellendatei wird im Auditprotokoll vermerkt).</translation>
+        <translation>Aufnahmen je Bezugsbohrung, jede aus einer unabhängigen Anfahrt: Der Plan zeigt den dafür vorhergesagten Fehler, und der Schritt misst damit (ein anderer Wert als repeats_per_hole der Zellendatei wird im Prüfprotokoll vermerkt).</translation>
     </message>
     <message>
         <source>No datum hole measured yet.</source>
@@ -97,7 +97,7 @@
     </message>
     <message>
         <source>A head check found the measuring head drifted since its calibration. Recalibrate (steps 1-3); or an engineer lets base detection run with this head, with a reason (both are written to the audit log).</source>
-        <translation>Eine Kopfprüfung hat ergeben, dass der Messkopf seit seiner Kalibrierung gedriftet ist. Neu kalibrieren (Schritte 1-3); oder ein Ingenieur lässt die Basiserkennung mit diesem Kopf laufen, mit Begründung (beides wird im Auditprotokoll vermerkt).</translation>
+        <translation>Eine Kopfprüfung hat ergeben, dass der Messkopf seit seiner Kalibrierung gedriftet ist. Neu kalibrieren (Schritte 1-3); oder ein Ingenieur lässt die Basiserkennung mit diesem Kopf laufen, mit Begründung (beides wird im Prüfprotokoll vermerkt).</translation>
     </message>
     <message>
         <source>&lt;i&gt;Plan: known once steps 1-3 are done.&lt;/i&gt;</source>
@@ -144,16 +144,8 @@
         <translation>%1 nachmessen</translation>
     </message>
     <message>
-        <source>Exclude %1 from the fit</source>
-        <translation>%1 aus der Anpassung ausschließen</translation>
-    </message>
-    <message>
-        <source>Include %1 in the fit</source>
-        <translation>%1 wieder in die Anpassung aufnehmen</translation>
-    </message>
-    <message>
         <source>Why? The reason is stored in the session&apos;s audit log with your name.</source>
-        <translation>Warum? Die Begründung wird mit Ihrem Namen im Auditprotokoll der Sitzung gespeichert.</translation>
+        <translation>Warum? Die Begründung wird mit Ihrem Namen im Prüfprotokoll der Sitzung gespeichert.</translation>
     </message>
     <message>
         <source>Nothing was changed: say why %1 is %2.</source>
@@ -411,6 +403,30 @@ markiert: %1</translation>
         <source>Predicted error of the zone&apos;s frame at its %1 program holes: the worst hole&apos;s rms radial error and the radius holding 95 % of its error.</source>
         <translation>Vorhergesagter Fehler des Zonenrahmens an seinen %1 Programmbohrungen: der RMS-Radialfehler der schlechtesten Bohrung und der Radius, in dem 95 % ihres Fehlers liegen.</translation>
     </message>
+    <message>
+        <source>Exclude %1 from the fit (engineer)</source>
+        <translation>%1 aus der Anpassung ausschließen (Ingenieur)</translation>
+    </message>
+    <message>
+        <source>Include %1 in the fit (engineer)</source>
+        <translation>%1 wieder in die Anpassung aufnehmen (Ingenieur)</translation>
+    </message>
+    <message>
+        <source>Leaving %1 out of the fit changes the compensation frame: an engineer signs it.&lt;p&gt;Why is %1 excluded?</source>
+        <translation>Wird %1 aus der Anpassung weggelassen, ändert sich der Kompensationsrahmen: ein Ingenieur zeichnet das ab.&lt;p&gt;Warum wird %1 ausgeschlossen?</translation>
+    </message>
+    <message>
+        <source>Taking %1 into the fit again changes the compensation frame: an engineer signs it.&lt;p&gt;Why is %1 included again?</source>
+        <translation>Wird %1 wieder in die Anpassung aufgenommen, ändert sich der Kompensationsrahmen: ein Ingenieur zeichnet das ab.&lt;p&gt;Warum wird %1 wieder aufgenommen?</translation>
+    </message>
+    <message>
+        <source>Nothing was changed: %1 is %2 only with an engineer&apos;s sign-in and a reason.</source>
+        <translation>Nichts geändert: %1 wird nur mit der Anmeldung eines Ingenieurs und einer Begründung %2.</translation>
+    </message>
+    <message>
+        <source>Nothing was changed: %1</source>
+        <translation>Nichts geändert: %1</translation>
+    </message>
 </context>
 <context>
     <name>DirectionPage</name>
@@ -518,14 +534,6 @@ markiert: %1</translation>
         <translation>Noch kein Rahmen dieser Sitzung zum Schreiben.</translation>
     </message>
     <message>
-        <source>&lt;p&gt;&lt;b&gt;Frame to export:&lt;/b&gt; %1&lt;br&gt;session %2, stored %3, result %4&lt;/p&gt;&lt;p&gt;&lt;b&gt;Verdict of this frame:&lt;/b&gt; %5&lt;/p&gt;&lt;table cellpadding=&apos;3&apos;&gt;&lt;tr&gt;&lt;td&gt;Correction C&lt;/td&gt;&lt;td&gt;X %6 Y %7 Z %8 mm&lt;br&gt;A %9 B %10 C %11 deg&lt;/td&gt;&lt;/tr&gt;</source>
-        <translation>&lt;p&gt;&lt;b&gt;Zu exportierender Rahmen:&lt;/b&gt; %1&lt;br&gt;Sitzung %2, gespeichert %3, Ergebnis %4&lt;/p&gt;&lt;p&gt;&lt;b&gt;Bewertung dieses Rahmens:&lt;/b&gt; %5&lt;/p&gt;&lt;table cellpadding=&apos;3&apos;&gt;&lt;tr&gt;&lt;td&gt;Korrektur C&lt;/td&gt;&lt;td&gt;X %6 Y %7 Z %8 mm&lt;br&gt;A %9 B %10 C %11 deg&lt;/td&gt;&lt;/tr&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;tr&gt;&lt;td&gt;&lt;b&gt;BASE_DATA[%1]&lt;/b&gt; (corrected base = C * nominal base)&lt;/td&gt;&lt;td&gt;X %2 Y %3 Z %4 mm&lt;br&gt;A %5 B %6 C %7 deg&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
-        <translation>&lt;tr&gt;&lt;td&gt;&lt;b&gt;BASE_DATA[%1]&lt;/b&gt; (korrigierte Basis = C * Nennbasis)&lt;/td&gt;&lt;td&gt;X %2 Y %3 Z %4 mm&lt;br&gt;A %5 B %6 C %7 deg&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
-    </message>
-    <message>
         <source>Cannot export in this format: %1</source>
         <translation>Export in diesem Format nicht möglich: %1</translation>
     </message>
@@ -587,7 +595,7 @@ markiert: %1</translation>
     </message>
     <message>
         <source>Reading every zone&apos;s BASE_DATA[n] before asking you to confirm...</source>
-        <translation>BASE_DATA[n] aller Zonen wird gelesen, bevor Sie bestätigen...</translation>
+        <translation>BASE_DATA[n] jeder Zone wird gelesen, bevor Sie bestätigen...</translation>
     </message>
     <message>
         <source>&lt;p style=&apos;color:#2e7d32&apos;&gt;&lt;b&gt;Every zone written and verified.&lt;/b&gt; %1&lt;/p&gt;</source>
@@ -625,6 +633,14 @@ markiert: %1</translation>
         <source>&lt;table cellpadding=&apos;1&apos; cellspacing=&apos;0&apos;&gt;&lt;tr&gt;&lt;th&gt;&lt;/th&gt;&lt;th&gt;X&lt;/th&gt;&lt;th&gt;Y&lt;/th&gt;&lt;th&gt;Z mm&lt;/th&gt;&lt;th&gt;A&lt;/th&gt;&lt;th&gt;B&lt;/th&gt;&lt;th&gt;C deg&lt;/th&gt;&lt;/tr&gt;</source>
         <translation>&lt;table cellpadding=&apos;1&apos; cellspacing=&apos;0&apos;&gt;&lt;tr&gt;&lt;th&gt;&lt;/th&gt;&lt;th&gt;X&lt;/th&gt;&lt;th&gt;Y&lt;/th&gt;&lt;th&gt;Z mm&lt;/th&gt;&lt;th&gt;A&lt;/th&gt;&lt;th&gt;B&lt;/th&gt;&lt;th&gt;C deg&lt;/th&gt;&lt;/tr&gt;</translation>
     </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;Frame to export:&lt;/b&gt; %1&lt;br&gt;session %2, stored %3, result %4&lt;/p&gt;&lt;p&gt;&lt;b&gt;Verdict of this frame:&lt;/b&gt; %5&lt;/p&gt;&lt;p&gt;&lt;b&gt;Correction C&lt;/b&gt;&lt;br&gt;X %6 &amp;nbsp;Y %7 &amp;nbsp;Z %8 mm&lt;br&gt;A %9 &amp;nbsp;B %10 &amp;nbsp;C %11 deg&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Zu exportierender Rahmen:&lt;/b&gt; %1&lt;br&gt;Sitzung %2, gespeichert %3, Ergebnis %4&lt;/p&gt;&lt;p&gt;&lt;b&gt;Bewertung dieses Rahmens:&lt;/b&gt; %5&lt;/p&gt;&lt;p&gt;&lt;b&gt;Korrektur C&lt;/b&gt;&lt;br&gt;X %6 &amp;nbsp;Y %7 &amp;nbsp;Z %8 mm&lt;br&gt;A %9 &amp;nbsp;B %10 &amp;nbsp;C %11 deg&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;&lt;b&gt;BASE_DATA[%1]&lt;/b&gt; (corrected base = C * nominal base)&lt;br&gt;X %2 &amp;nbsp;Y %3 &amp;nbsp;Z %4 mm&lt;br&gt;A %5 &amp;nbsp;B %6 &amp;nbsp;C %7 deg&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;BASE_DATA[%1]&lt;/b&gt; (korrigierte Basis = C * Nennbasis)&lt;br&gt;X %2 &amp;nbsp;Y %3 &amp;nbsp;Z %4 mm&lt;br&gt;A %5 &amp;nbsp;B %6 &amp;nbsp;C %7 deg&lt;/p&gt;</translation>
+    </message>
 </context>
 <context>
     <name>LaserPage</name>
@@ -649,10 +665,6 @@ markiert: %1</translation>
         <translation>Messwert mm</translation>
     </message>
     <message>
-        <source>Fit residual um</source>
-        <translation>Residuum um</translation>
-    </message>
-    <message>
         <source>&lt;i&gt;No gauge series measured yet.&lt;/i&gt;</source>
         <translation>&lt;i&gt;Noch keine Endmaßreihe gemessen.&lt;/i&gt;</translation>
     </message>
@@ -661,8 +673,12 @@ markiert: %1</translation>
         <translation>Laser: %1 mm (Messwert %2)</translation>
     </message>
     <message>
-        <source>&lt;table cellpadding=&apos;3&apos;&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Beam angle&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1 &amp;plusmn; %2 deg&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Slope / intercept&lt;/td&gt;&lt;td&gt;%3 / %4 mm (reading sign %5)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Fit RMS&lt;/td&gt;&lt;td&gt;%6 um&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Laser zero s_z0&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%7 &amp;plusmn; %8 mm (%9 readings, one reading &amp;sigma; %10 mm, at %11 mm)&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;&lt;p&gt;Laser calibration: %12&lt;br&gt;Laser zero: %13&lt;/p&gt;</source>
-        <translation>&lt;table cellpadding=&apos;3&apos;&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Strahlwinkel&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1 &amp;plusmn; %2 deg&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Steigung / Abschnitt&lt;/td&gt;&lt;td&gt;%3 / %4 mm (Vorzeichen %5)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Anpassung RMS&lt;/td&gt;&lt;td&gt;%6 um&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Nullpunkt s_z0&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%7 &amp;plusmn; %8 mm (%9 Messwerte, einzeln &amp;sigma; %10 mm, bei %11 mm)&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;&lt;p&gt;Laserkalibrierung: %12&lt;br&gt;Laser-Nullabgleich: %13&lt;/p&gt;</translation>
+        <source>Fit residual µm</source>
+        <translation>Residuum µm</translation>
+    </message>
+    <message>
+        <source>&lt;table cellpadding=&apos;3&apos;&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Beam angle&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1 &amp;plusmn; %2 deg&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Slope / intercept&lt;/td&gt;&lt;td&gt;%3 / %4 mm (reading sign %5)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Fit RMS&lt;/td&gt;&lt;td&gt;%6 µm&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Laser zero s_z0&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%7 &amp;plusmn; %8 mm (%9 readings, one reading &amp;sigma; %10 mm, at %11 mm)&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;&lt;p&gt;Laser calibration: %12&lt;br&gt;Laser zero: %13&lt;/p&gt;</source>
+        <translation>&lt;table cellpadding=&apos;3&apos;&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Strahlwinkel&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%1 &amp;plusmn; %2 deg&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Steigung / Abschnitt&lt;/td&gt;&lt;td&gt;%3 / %4 mm (Vorzeichen %5)&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;Anpassung RMS&lt;/td&gt;&lt;td&gt;%6 µm&lt;/td&gt;&lt;/tr&gt;&lt;tr&gt;&lt;td&gt;&lt;b&gt;Nullpunkt s_z0&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%7 &amp;plusmn; %8 mm (%9 Messwerte, einzeln &amp;sigma; %10 mm, bei %11 mm)&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;&lt;p&gt;Laserkalibrierung: %12&lt;br&gt;Laser-Nullabgleich: %13&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -1042,7 +1058,7 @@ X Y Z A B C</translation>
     </message>
     <message>
         <source>The result of %1 is %2, not green. Accepting it is recorded in the session&apos;s audit log with your name, role and reason.</source>
-        <translation>Das Ergebnis von %1 ist %2, nicht grün. Die Annahme wird mit Ihrem Namen, Ihrer Rolle und der Begründung im Auditprotokoll der Sitzung vermerkt.</translation>
+        <translation>Das Ergebnis von %1 ist %2, nicht grün. Die Annahme wird mit Ihrem Namen, Ihrer Rolle und der Begründung im Prüfprotokoll der Sitzung vermerkt.</translation>
     </message>
     <message>
         <source>Not accepted: %1</source>
@@ -1083,6 +1099,10 @@ X Y Z A B C</translation>
     <message>
         <source>I sign the writing of every zone&apos;s base to %1:&lt;br&gt;%2</source>
         <translation>Ich gebe das Schreiben der Basis jeder Zone auf %1 frei:&lt;br&gt;%2</translation>
+    </message>
+    <message>
+        <source>Reading every zone&apos;s BASE_DATA[n] before asking you to confirm...</source>
+        <translation>BASE_DATA[n] jeder Zone wird gelesen, bevor Sie bestätigen...</translation>
     </message>
 </context>
 <context>

@@ -103,6 +103,16 @@ QString AppSettings::Validate() const {
           .arg(r, c, l);
   }
   if (const QString p = PlantUriProblem(plant_database_uri); !p.isEmpty()) return p;
+  if (users_source != QLatin1String(kUsersFromFile) &&
+      users_source != QLatin1String(kUsersFromPlant))
+    return QCoreApplication::translate("AppSettings",
+                                       "The users are in \"%1\": that is neither the users file "
+                                       "(file) nor the plant database (plant).")
+        .arg(users_source);
+  if (users_source == QLatin1String(kUsersFromPlant) && plant_database_uri.trimmed().isEmpty())
+    return QCoreApplication::translate("AppSettings",
+                                       "The users are in the plant database, but no plant "
+                                       "database URI is set.");
   if (!i18n::IsKnownLanguage(language))
     return QCoreApplication::translate("AppSettings",
                                        "The language \"%1\" is not one drillcal speaks (en, de).")
@@ -150,6 +160,7 @@ AppSettings LoadSettings(QSettings& store, QStringList* warnings) {
   text("cell/virtual_zones", s.virtual_zones_file);
   text("sessions/directory", s.session_directory);
   text("auth/users_file", s.users_file);
+  text("auth/users_source", s.users_source);
   text("plant/database_uri", s.plant_database_uri);
   text("ui/language", s.language);
   if (const QString p = PlantUriProblem(s.plant_database_uri); !p.isEmpty()) {
@@ -191,15 +202,25 @@ AppSettings LoadSettings(QSettings& store, QStringList* warnings) {
               .arg(s.limits.*(f.member)));
     }
   }
-  const QString problem = s.Validate();
+  // Where the users are is checked on its own: an unknown source, or the plant without a URI, is
+  // kept as it is, so sign-in refuses and says why (never a fallback to the users file).
+  AppSettings rest = s;
+  rest.users_source = QString::fromLatin1(kUsersFromFile);
+  const QString problem = rest.Validate();
   if (!problem.isEmpty()) {
     if (warnings)
       warnings->append(
           QCoreApplication::translate("AppSettings",
                                       "Stored settings are inconsistent (%1); using the defaults.")
               .arg(problem));
-    return AppSettings{};
+    AppSettings defaults;
+    defaults.users_source = s.users_source;
+    return defaults;
   }
+  if (const QString users = s.Validate(); !users.isEmpty() && warnings)
+    warnings->append(
+        users + QCoreApplication::translate(
+                    "AppSettings", " Nobody can sign in until it is set again in the settings."));
   return s;
 }
 
@@ -213,6 +234,7 @@ void SaveSettings(const AppSettings& s, QSettings& store) {
   store.setValue(QStringLiteral("cell/virtual_zones"), s.virtual_zones_file);
   store.setValue(QStringLiteral("sessions/directory"), s.session_directory);
   store.setValue(QStringLiteral("auth/users_file"), s.users_file);
+  store.setValue(QStringLiteral("auth/users_source"), s.users_source);
   store.setValue(QStringLiteral("plant/database_uri"), s.plant_database_uri);
   store.setValue(QStringLiteral("plant/publish_images"), s.plant_publish_images);
   store.setValue(QStringLiteral("ui/language"), s.language);
@@ -247,7 +269,7 @@ QString DescribeToleranceChanges(const std::vector<ToleranceChange>& changes) {
   return parts.join(QStringLiteral("; "));
 }
 
-bool AppendToleranceLog(const QString& path, const QString& who,
+bool AppendToleranceLog(const QString& path, const auth::SignedInUser& who,
                         const std::vector<ToleranceChange>& changes, QString* error) {
   QDir().mkpath(QFileInfo(path).absolutePath());
   QFile f(path);
@@ -263,7 +285,9 @@ bool AppendToleranceLog(const QString& path, const QString& who,
                             {QStringLiteral("unit"), QLatin1String(c.field->unit)}});
   const QJsonObject entry{
       {QStringLiteral("at_utc"), QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs)},
-      {QStringLiteral("who"), who},
+      {QStringLiteral("who"), QString::fromStdString(auth::AuditName(who))},
+      {QStringLiteral("signed_by"), QString::fromStdString(who.name)},
+      {QStringLiteral("role"), QLatin1String(auth::RoleName(who.role))},
       {QStringLiteral("changes"), list}};
   const QByteArray line = QJsonDocument(entry).toJson(QJsonDocument::Compact) + '\n';
   if (f.write(line) != line.size() || !f.flush()) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/auth/roles.h"
 #include "core/basedetect/acceptance.h"
 
 #include <QString>
@@ -13,6 +14,10 @@ namespace drillcal::ui {
 
 // The highest live_max_fps the settings accept.
 inline constexpr int kMaxLiveFps = 240;
+
+// The values of AppSettings::users_source.
+inline constexpr const char* kUsersFromFile = "file";
+inline constexpr const char* kUsersFromPlant = "plant";
 
 // Device address meaning "the simulator of the virtual cell".
 inline constexpr const char* kVirtualAddress = "virtual";
@@ -41,6 +46,10 @@ struct AppSettings {
   // The PC's user store for sign-in and sign-off (docs/ROLES.md); empty: the default,
   // ~/.config/drillcal/users.json. Stored as auth/users_file.
   QString users_file;
+  // Where the users are (docs/ROLES.md): kUsersFromFile (users_file) or kUsersFromPlant (the
+  // plant database of plant_database_uri, docs/PLANT_LIBRARY.md "Users"; never a fallback to the
+  // file). Stored as auth/users_source.
+  QString users_source = QString::fromLatin1("file");
   // The live view's highest frame rate between steps (each frame rendered, sent and searched for
   // holes costs CPU); 0: as fast as the camera delivers. Stored as camera/live_max_fps.
   int live_max_fps = 15;
@@ -79,9 +88,11 @@ std::vector<ToleranceChange> ToleranceChanges(const BaseAcceptanceLimits& before
                                               const BaseAcceptanceLimits& after);
 // "Fit RMS, green below 0.050 -> 0.040 mm; ..." for the audit log and messages.
 QString DescribeToleranceChanges(const std::vector<ToleranceChange>& changes);
-// Appends the change (time, who, old -> new per tolerance) as one JSON line to the PC's tolerance
-// log `path` (created when missing); false with `error` set when it cannot be written.
-bool AppendToleranceLog(const QString& path, const QString& who,
+// Appends the change (time, who signed it - auth::AuditName "Eva Engineer (engineer)" as "who",
+// the name and role as "signed_by" and "role" -, old -> new per tolerance) as one JSON line to the
+// PC's tolerance log `path` (created when missing); false with `error` set when it cannot be
+// written.
+bool AppendToleranceLog(const QString& path, const auth::SignedInUser& who,
                         const std::vector<ToleranceChange>& changes, QString* error);
 // The PC's tolerance log: AppDataLocation/tolerance_changes.jsonl.
 QString ToleranceLogPath();

@@ -418,12 +418,15 @@ void MainWindow::applySettings(const AppSettings& settings) {
 
 void MainWindow::openSettings() {
   SettingsDialog dialog(settings_, this);
+  dialog.setSignInHandler(sign_in_handler_);
   if (dialog.exec() != QDialog::Accepted) return;
   const auto changes = dialog.toleranceChanges();
   if (!changes.empty()) {
-    // Until roles exist every tolerance change is at least recorded: who, old -> new.
+    // The dialog accepts changed tolerances only with an engineer's sign-in; the change is
+    // recorded (who, old -> new) before anything is saved.
+    if (!dialog.toleranceSigner()) return;
     QString error;
-    if (!AppendToleranceLog(ToleranceLogPath(), dialog.changedBy(), changes, &error)) {
+    if (!AppendToleranceLog(ToleranceLogPath(), *dialog.toleranceSigner(), changes, &error)) {
       QMessageBox::warning(
           this, tr("Tolerances not changed"),
           tr("The change could not be recorded, so it was not applied: %1").arg(error));
@@ -434,7 +437,7 @@ void MainWindow::openSettings() {
   SaveSettings(dialog.settings(), store);
   applySettings(dialog.settings());
   if (!changes.empty())
-    emit tolerancesChanged(dialog.changedBy(), DescribeToleranceChanges(changes), changes);
+    emit tolerancesChanged(*dialog.toleranceSigner(), DescribeToleranceChanges(changes), changes);
   emit settingsChanged(settings_);
 }
 

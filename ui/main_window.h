@@ -1,6 +1,7 @@
 #pragma once
 
 #include "ui/app_settings.h"
+#include "ui/auth/sign_in.h"
 
 #include <QMainWindow>
 
@@ -63,12 +64,17 @@ class MainWindow : public QMainWindow {
   QLabel* plantStateLabel() const { return plant_state_; }
   // Replaces the settings in use (does not save them) and updates the status strip.
   void applySettings(const AppSettings& settings);
+  // Answers the settings dialog's sign-in for a tolerance change (default: the login dialog).
+  // Tests answer instead.
+  void setSignInHandler(SignInHandler handler) { sign_in_handler_ = std::move(handler); }
 
  public slots:
   void goToStep(drillcal::ui::WizardStep step);
   void next();
   void back();
-  // Opens the settings dialog; on OK saves to QSettings and emits settingsChanged.
+  // Opens the settings dialog; on OK saves to QSettings and emits settingsChanged. A tolerance
+  // change is accepted only with an engineer's sign-in (SettingsDialog), then recorded in the PC's
+  // tolerance log before anything is saved.
   void openSettings();
 
  signals:
@@ -76,8 +82,9 @@ class MainWindow : public QMainWindow {
   void settingsChanged(const drillcal::ui::AppSettings& settings);
   // File > Test devices: read each device once and show what it got.
   void testDevicesRequested();
-  // Tolerances were changed in the settings by `who` (already in the PC's tolerance log).
-  void tolerancesChanged(const QString& who, const QString& description,
+  // Tolerances were changed in the settings, signed by the engineer `who` (already in the PC's
+  // tolerance log).
+  void tolerancesChanged(const drillcal::auth::SignedInUser& who, const QString& description,
                          const std::vector<drillcal::ui::ToleranceChange>& changes);
 
  private:
@@ -100,6 +107,7 @@ class MainWindow : public QMainWindow {
   PlantPublisher* publisher_ = nullptr;
   QLabel* plant_state_ = nullptr;
   bool next_allowed_ = true;
+  SignInHandler sign_in_handler_;
   std::array<StepMark, kWizardStepCount> marks_{};
 };
 

@@ -13,6 +13,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QStringList>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
@@ -73,6 +74,16 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
   pform->addRow(tr("Plant &database URI:"), plant_uri_);
   plant_images_ = new QCheckBox(tr("Publish the &images too (about 12 MB per session)"), plant);
   pform->addRow(QString(), plant_images_);
+  users_source_ = new QComboBox(plant);
+  users_source_->setObjectName(QStringLiteral("UsersSource"));
+  users_source_->addItem(tr("This PC's users file"), QString::fromLatin1(kUsersFromFile));
+  users_source_->addItem(tr("The plant database (every cell PC's users)"),
+                         QString::fromLatin1(kUsersFromPlant));
+  users_source_->setToolTip(
+      tr("Where sign-in and sign-off look for users and passwords. With the plant database, "
+         "nobody can sign in while its server does not answer: there is no fallback to the "
+         "PC's file (docs/ROLES.md)."));
+  pform->addRow(tr("&Users and passwords:"), users_source_);
   auto* plant_hint = new QLabel(
       tr("The one setting that points this PC at the plant's PostgreSQL server "
          "(docs/PLANT_LIBRARY.md). Closed sessions are queued and published in the background; "
@@ -97,11 +108,13 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
     tolerances_.push_back(spin);
     connect(spin, &QDoubleSpinBox::valueChanged, this, &SettingsDialog::revalidate);
   }
-  changed_by_ = new QLineEdit(tol);
-  changed_by_->setObjectName(QStringLiteral("ToleranceChangedBy"));
-  changed_by_->setPlaceholderText(tr("your name: required when a tolerance changes (recorded)"));
-  tform->addRow(tr("Changed &by:"), changed_by_);
-  connect(changed_by_, &QLineEdit::textChanged, this, &SettingsDialog::revalidate);
+  auto* tol_hint =
+      new QLabel(tr("Changing a tolerance is an engineer's action: OK asks for an engineer's "
+                    "sign-in, and the change is recorded with the engineer's name and role and "
+                    "every old and new value."),
+                 tol);
+  tol_hint->setWordWrap(true);
+  tform->addRow(QString(), tol_hint);
   tabs->addTab(tol, tr("&Tolerances"));
 
   auto* lang = new QWidget(tabs);
@@ -135,6 +148,7 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
   for (QLineEdit* e :
        {cell_, robot_, camera_, laser_, plate_, scenario_, zones_, sessions_, plant_uri_})
     connect(e, &QLineEdit::textChanged, this, &SettingsDialog::revalidate);
+  connect(users_source_, &QComboBox::currentIndexChanged, this, &SettingsDialog::revalidate);
   setMinimumWidth(720);
   initial_ = settings;
   load(settings);
@@ -171,6 +185,8 @@ void SettingsDialog::load(const AppSettings& s) {
   sessions_->setText(s.session_directory);
   plant_uri_->setText(s.plant_database_uri);
   plant_images_->setChecked(s.plant_publish_images);
+  // An unknown stored value (LoadSettings warned about it) shows as the users file.
+  users_source_->setCurrentIndex(std::max(0, users_source_->findData(s.users_source)));
   language_->setCurrentIndex(std::max(0, language_->findData(s.language)));
   const auto& fields = ToleranceFields();
   for (std::size_t i = 0; i < fields.size(); ++i)
@@ -194,6 +210,7 @@ AppSettings SettingsDialog::settings() const {
   s.session_directory = sessions_->text().trimmed();
   s.plant_database_uri = plant_uri_->text().trimmed();
   s.plant_publish_images = plant_images_->isChecked();
+  s.users_source = users_source_->currentData().toString();
   s.language = language_->currentData().toString();
   const auto& fields = ToleranceFields();
   for (std::size_t i = 0; i < fields.size(); ++i)
@@ -201,27 +218,60 @@ AppSettings SettingsDialog::settings() const {
   return s;
 }
 
-QString SettingsDialog::problem() const {
-  const QString p = settings().Validate();
-  if (!p.isEmpty()) return p;
-  if (!toleranceChanges().empty() && changedBy().isEmpty())
-    return tr(
-        "A tolerance was changed: enter your name in \"Changed by\" on the Tolerances tab "
-        "(every change is recorded with its old and new value).");
-  return {};
-}
+QString SettingsDialog::problem() const { return settings().Validate(); }
 
 std::vector<ToleranceChange> SettingsDialog::toleranceChanges() const {
   return ToleranceChanges(initial_.limits, settings().limits);
 }
 
-QString SettingsDialog::changedBy() const { return changed_by_->text().trimmed(); }
-
 void SettingsDialog::revalidate() {
+  refusal_.clear();  // an edit answers the last refusal
+  showProblem();
+}
+
+void SettingsDialog::showProblem() {
   const QString p = problem();
-  problem_->setText(p);
-  problem_->setVisible(!p.isEmpty());
+  const QString shown = p.isEmpty() ? refusal_ : p;
+  problem_->setText(shown);
+  problem_->setVisible(!shown.isEmpty());
   buttons_->button(QDialogButtonBox::Ok)->setEnabled(p.isEmpty());
+}
+
+void SettingsDialog::accept() {
+  if (!problem().isEmpty()) return;
+  signer_.reset();
+  const std::vector<ToleranceChange> changes = toleranceChanges();
+  if (changes.empty()) {
+    QDialog::accept();
+    return;
+  }
+  QStringList lines;
+  for (const ToleranceChange& c : changes)
+    lines << tr("%1: %2 -> %3 %4")
+                 .arg(QCoreApplication::translate("AppSettings", c.field->label))
+                 .arg(c.old_value, 0, 'f', 3)
+                 .arg(c.new_value, 0, 'f', 3)
+                 .arg(QLatin1String(c.field->unit))
+                 .toHtmlEscaped();
+  SignInRequest r;
+  r.action = auth::Action::kChangeTolerances;
+  r.title = tr("Change the tolerances (engineer)");
+  r.text = tr("I change the tolerances of the base detection (used from the next session on):"
+              "<br>%1")
+               .arg(lines.join(QStringLiteral("<br>")));
+  QString last;
+  const std::optional<SignedIn> s = AskSignIn(this, r, sign_in_handler_, &last);
+  if (!s) {
+    refusal_ = last.isEmpty()
+                   ? tr("Nothing was applied or saved: changing the tolerances needs an "
+                        "engineer's sign-in. Press OK to sign in, or Cancel.")
+                   : tr("Nothing was applied or saved: %1 Press OK to sign in again, or Cancel.")
+                         .arg(last);
+    showProblem();
+    return;
+  }
+  signer_ = s->user;
+  QDialog::accept();
 }
 
 }  // namespace drillcal::ui

@@ -3,7 +3,7 @@ file(GLOB DRILLCAL_CLI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cm
 if(NOT TARGET drillcal_report)
   list(FILTER DRILLCAL_CLI_COMMANDS EXCLUDE REGEX "cmd_report\\.cpp$")
 endif()
-add_executable(drillcal-cli main.cpp command.cpp cli_io.cpp ${DRILLCAL_CLI_COMMANDS})
+add_executable(drillcal-cli main.cpp command.cpp cli_io.cpp cli_sign_in.cpp ${DRILLCAL_CLI_COMMANDS})
 target_link_libraries(drillcal-cli PRIVATE drillcal_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET drillcal_devices)
   target_link_libraries(drillcal-cli PRIVATE drillcal_devices)

@@ -2,6 +2,7 @@
 // given on the command line or from a session's newest (or chosen) base-detection result.
 #include "app/cli/cli_io.h"
 #include "app/cli/cli_numbers.h"
+#include "app/cli/cli_sign_in.h"
 #include "app/cli/command.h"
 #include "core/codec/json_codec.h"
 #include "core/export/frame_export.h"
@@ -32,7 +33,7 @@ struct ExportArgs {
   CLI::Option* o_base_index = nullptr;
   std::int64_t result_id = 0;
   double max_translation_mm = 50.0, max_rotation_deg = 2.0;
-  std::string override_reason, engineer;
+  std::string override_reason, engineer, users_file, users_db;
 };
 
 // "X,Y,Z,A,B,C" (mm, deg) -> frame.
@@ -186,23 +187,34 @@ int RunExport(const ExportArgs& a) {
   limits.max_translation_mm = a.max_translation_mm;
   limits.max_rotation_deg = a.max_rotation_deg;
   limits.points = part_points;
-  std::optional<robot_export::Override> decision;
-  if (!a.override_reason.empty()) decision = robot_export::Override{a.engineer, a.override_reason};
   const std::string context = std::string("export ") + a.format;
-  if (verdict == Verdict::kRed && !decision) {
+  if (verdict == Verdict::kRed && a.override_reason.empty()) {
     std::string why = reasons.empty() ? "" : ": " + reasons.front();
     return ReportError(
         MakeError(ErrorCode::kRefused,
                   "refused: the base-detection result has verdict red" + why +
                       "; re-measure, or have an engineer pass --override and --engineer"));
   }
-  const bool needs_override =
-      !robot_export::CheckPlausibility(req.actual_from_nominal, limits).within ||
-      verdict == Verdict::kRed;
+  const bool beyond_limits =
+      !robot_export::CheckPlausibility(req.actual_from_nominal, limits).within;
+  const bool needs_override = beyond_limits || verdict == Verdict::kRed;
+  // The engineer signs the override with the password from stdin (docs/ROLES.md); the audit and
+  // the export name the verified user and role, never the typed name.
+  std::optional<robot_export::Override> decision;
+  std::string engineer;
+  if (!a.override_reason.empty()) {
+    const auth::Action action = !beyond_limits && verdict == Verdict::kRed
+                                    ? auth::Action::kAcceptResult
+                                    : auth::Action::kOverridePlausibilityGate;
+    auto user = SignInWithPassword({a.users_file, a.users_db}, a.engineer, action);
+    if (!user) return ReportError(user.error());
+    engineer = auth::AuditName(*user);
+    decision = robot_export::Override{engineer, a.override_reason};
+  }
   if (!a.session.empty() && needs_override && decision) {
     // The override goes into the session's audit log (an older file: into its migrated copy).
     session::OpenOptions open;
-    open.who = a.engineer;
+    open.who = engineer;
     auto w = session::SessionWriter::Open(a.session, open);
     if (!w) return ReportError(w.error());
     if (!(*w)->migrated_from().empty()) {
@@ -212,25 +224,25 @@ int RunExport(const ExportArgs& a) {
     }
     session::SessionAuditSink sink(**w);
     if (verdict == Verdict::kRed) {
-      auto id = (*w)->Audit(a.engineer, session::Step::kExport,
+      auto id = (*w)->Audit(engineer, session::Step::kExport,
                             "export of a red result overridden: " + a.override_reason);
       if (!id) return ReportError(id.error());
     }
     if (auto s = robot_export::ApplyPlausibilityGate(req.actual_from_nominal, limits, decision,
-                                                     &sink, context, a.engineer);
+                                                     &sink, context, engineer);
         !s.ok()) {
       return ReportError(s.error());
     }
   } else {
     CommentAuditSink sink;
-    if (auto s = robot_export::ApplyPlausibilityGate(req.actual_from_nominal, limits, decision,
-                                                     &sink, context,
-                                                     a.engineer.empty() ? "operator" : a.engineer);
+    if (auto s =
+            robot_export::ApplyPlausibilityGate(req.actual_from_nominal, limits, decision, &sink,
+                                                context, engineer.empty() ? "operator" : engineer);
         !s.ok()) {
       return ReportError(s.error());
     }
     if (verdict == Verdict::kRed)
-      sink.text = "export of a red result overridden by " + a.engineer + ": " + a.override_reason;
+      sink.text = "export of a red result overridden by " + engineer + ": " + a.override_reason;
     if (!sink.text.empty()) {
       req.comment = req.comment.empty() ? sink.text : req.comment + "; " + sink.text;
       if (req.comment.size() > 200) req.comment = req.comment.substr(0, 200);
@@ -286,7 +298,14 @@ void Setup(CLI::App& app, int& exit_code) {
   sub->add_option("--override", a->override_reason,
                   "engineer's reason to pass a frame beyond the limits (or a red result)");
   sub->add_option("--engineer", a->engineer,
-                  "name of the engineer who overrides (recorded in the audit log)");
+                  "the engineer who signs the override: signed in against the users file, the "
+                  "password read from stdin (recorded in the audit log as NAME (role))");
+  sub->add_option("--users", a->users_file,
+                  "users file for --engineer (default $XDG_CONFIG_HOME or ~/.config: "
+                  "drillcal/users.json)");
+  sub->add_option("--users-db", a->users_db,
+                  "the plant database's users for --engineer instead of a file (libpq URI, "
+                  "docs/ROLES.md)");
   sub->callback([a, &exit_code] { exit_code = RunExport(*a); });
 }
 

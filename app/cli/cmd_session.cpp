@@ -1,6 +1,7 @@
 // drillcal-cli session: list / show / resolve / check session files (see docs/SESSIONS.md).
 #include "app/cli/cli_io.h"
 #include "app/cli/cli_numbers.h"
+#include "app/cli/cli_sign_in.h"
 #include "app/cli/command.h"
 #include "core/codec/json_codec.h"
 #include "core/session/session_check.h"
@@ -222,7 +223,8 @@ int RunShow(const ShowArgs& a) {
 
 // ---------------------------------------------------------------------------------------------
 struct ResolveArgs {
-  std::string file, method, loss = "none", check_holes, who = "engineer", copy_to;
+  std::string file, method, loss = "none", check_holes, engineer, users_file, users_db, who,
+                            copy_to;
   bool ceres = false, json = false, fresh = false;
   double loss_scale_mm = 0.05, sigma_mm = 0, normal_sigma_deg = 0;
   // Which options were given (the others are inherited from the newest base-detection result).
@@ -231,6 +233,10 @@ struct ResolveArgs {
 };
 
 int RunResolve(const ResolveArgs& a) {
+  if (!a.who.empty())
+    return ReportError(MakeError(ErrorCode::kInvalidArgument,
+                                 "--who is gone: name the engineer with --engineer NAME (signed "
+                                 "in, the password read from stdin)"));
   ResolveRequest req;
   auto method = ParseBaseMethod(a.method);
   if (!method)
@@ -286,8 +292,13 @@ int RunResolve(const ResolveArgs& a) {
       if (!id.empty()) req.check_ids.push_back(id);
     }
   }
-  req.who = a.who;
-  req.open.who = a.who;
+  // A re-solve is an engineer's action (docs/ROLES.md): NAME signs in with the password from stdin;
+  // the new result's author and the audit entry are the verified user and role.
+  auto engineer =
+      SignInWithPassword({a.users_file, a.users_db}, a.engineer, auth::Action::kResolve);
+  if (!engineer) return ReportError(engineer.error());
+  req.who = auth::AuditName(*engineer);
+  req.open.who = req.who;
   req.open.migrated_copy_path = a.copy_to;
   auto out = ResolveBaseDetection(a.file, req);
   if (!out) return ReportError(out.error());
@@ -421,7 +432,17 @@ void Setup(CLI::App& app, int& exit_code) {
                                    "comma-separated hole ids kept out of the fit (P4,P5)");
   resolve->add_flag("--fresh", r->fresh,
                     "start from the default options instead of those of the newest result");
-  resolve->add_option("--who", r->who, "engineer recorded as the author")->capture_default_str();
+  resolve
+      ->add_option("--engineer", r->engineer,
+                   "the engineer who re-solves: signed in against the users file, the password "
+                   "read from stdin (recorded as the author, NAME (role))")
+      ->required();
+  resolve->add_option("--users", r->users_file,
+                      "users file (default $XDG_CONFIG_HOME or ~/.config: drillcal/users.json)");
+  resolve->add_option("--users-db", r->users_db,
+                      "the plant database's users instead of a file (libpq URI, docs/ROLES.md)");
+  // The typed author of older versions: refused with the way to sign in.
+  resolve->add_option("--who", r->who)->group("");
   resolve->add_option("--copy-to", r->copy_to,
                       "older files: path of the migrated copy (default <stem>.v2.drillcal)");
   resolve->add_flag("--json", r->json, "print one JSON object");

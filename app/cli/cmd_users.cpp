@@ -1,9 +1,12 @@
-// drillcal-cli users add|list|passwd|remove: the PC's user store (core/auth, docs/ROLES.md).
+// drillcal-cli users add|list|passwd|remove: the PC's user store (core/auth, docs/ROLES.md), or
+// with --db URI the plant database's users (core/plant/plant_users.*, docs/PLANT_LIBRARY.md).
 // Passwords are read from the terminal without echo (asked twice) or, when stdin is not a
 // terminal, one per line from stdin; never from the command line.
 #include "app/cli/cli_io.h"
+#include "app/cli/cli_sign_in.h"
 #include "app/cli/command.h"
 #include "core/auth/user_store.h"
+#include "core/plant/plant_users.h"
 
 #include <termios.h>
 #include <unistd.h>
@@ -19,38 +22,22 @@ namespace {
 
 struct UsersOptions {
   std::string file;  // --users (empty: the default store)
+  std::string db;    // --db: the plant database's users instead of a file
   std::string name;  // the user acted on
   std::string role = "operator";
   std::string admin;  // --admin: the administrator who signs the change
   bool json = false;
 };
 
-std::string StorePath(const UsersOptions& o) {
-  return o.file.empty() ? auth::DefaultUsersFile() : o.file;
-}
-
-// One line from stdin; on a terminal the prompt goes to stderr and nothing is echoed.
-std::optional<std::string> ReadSecret(const std::string& prompt) {
-  const bool tty = ::isatty(STDIN_FILENO) != 0;
-  termios saved{};
-  if (tty) {
-    std::fprintf(stderr, "%s", prompt.c_str());
-    std::fflush(stderr);
-    if (::tcgetattr(STDIN_FILENO, &saved) == 0) {
-      termios quiet = saved;
-      quiet.c_lflag &= ~static_cast<tcflag_t>(ECHO);
-      ::tcsetattr(STDIN_FILENO, TCSAFLUSH, &quiet);
-    }
+// The store the options name: the plant database (--db) or the users file (--users, default).
+Result<std::unique_ptr<auth::UserDirectory>> OpenStore(const UsersOptions& o) {
+  if (!o.db.empty() && !o.file.empty())
+    return MakeError(ErrorCode::kInvalidArgument,
+                     "users: give --users FILE or --db URI, not both.");
+  if (!o.db.empty()) {
+    if (auto a = plant::ParseServerAddress(o.db); !a) return a.error();
   }
-  std::string line;
-  const bool got = static_cast<bool>(std::getline(std::cin, line));
-  if (tty) {
-    ::tcsetattr(STDIN_FILENO, TCSAFLUSH, &saved);
-    std::fprintf(stderr, "\n");
-  }
-  if (!got) return std::nullopt;
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  return line;
+  return plant::OpenUserDirectory(o.db, o.file);
 }
 
 // A new password: twice on a terminal (they must match), once from a pipe.
@@ -85,16 +72,20 @@ int RunAdd(const UsersOptions& o) {
     return ReportError(
         MakeError(ErrorCode::kInvalidArgument,
                   "Unknown role '" + o.role + "' (operator, engineer, administrator)."));
-  auth::UserStore store(StorePath(o));
+  auto opened = OpenStore(o);
+  if (!opened) return ReportError(opened.error());
+  auth::UserDirectory& store = **opened;
   auto users = store.List();
-  const bool first = !users && users.error().code == ErrorCode::kNotFound;
+  // No file yet is a new store; a plant database without the users table is an error (migrate).
+  const bool first = !users && users.error().code == ErrorCode::kNotFound && o.db.empty();
   if (!users && !first) return ReportError(users.error());
   if (first || users->empty()) {
     if (*role != auth::Role::kAdministrator)
       return ReportError(
-          MakeError(ErrorCode::kInvalidArgument, "The users file " + store.path() +
-                                                     " has no users yet: the first user must be an "
-                                                     "administrator (--role administrator)."));
+          MakeError(ErrorCode::kInvalidArgument,
+                    (o.db.empty() ? "The users file " : "The ") + store.Where() +
+                        " has no users yet: the first user must be an administrator (--role "
+                        "administrator)."));
     auto pw = ReadNewPassword(o.name);
     if (!pw) return ReportError(pw.error());
     if (Status s = store.AddFirstAdministrator(o.name, *pw); !s) return ReportError(s.error());
@@ -105,12 +96,14 @@ int RunAdd(const UsersOptions& o) {
     if (!pw) return ReportError(pw.error());
     if (Status s = store.AddUser(*admin, o.name, *role, *pw); !s) return ReportError(s.error());
   }
-  std::printf("%s: added %s (%s)\n", store.path().c_str(), o.name.c_str(), auth::RoleName(*role));
+  std::printf("%s: added %s (%s)\n", store.Where().c_str(), o.name.c_str(), auth::RoleName(*role));
   return kExitOk;
 }
 
 int RunList(const UsersOptions& o) {
-  auth::UserStore store(StorePath(o));
+  auto opened = OpenStore(o);
+  if (!opened) return ReportError(opened.error());
+  auth::UserDirectory& store = **opened;
   auto users = store.List();
   if (!users) return ReportError(users.error());
   const std::int64_t now = auth::SystemNow();
@@ -121,10 +114,10 @@ int RunList(const UsersOptions& o) {
                    {"role", auth::RoleName(u.role)},
                    {"failed_attempts", u.failed_attempts},
                    {"locked_for_s", std::max<std::int64_t>(0, u.locked_until_unix_s - now)}});
-    PrintJson({{"users_file", store.path()}, {"users", a}});
+    PrintJson({{o.db.empty() ? "users_file" : "users_database", store.Where()}, {"users", a}});
     return kExitOk;
   }
-  std::printf("%s: %zu users\n", store.path().c_str(), users->size());
+  std::printf("%s: %zu users\n", store.Where().c_str(), users->size());
   for (const auto& u : *users) {
     std::printf("  %-32s %-13s", u.name.c_str(), auth::RoleName(u.role));
     if (u.locked_until_unix_s > now)
@@ -137,33 +130,42 @@ int RunList(const UsersOptions& o) {
 }
 
 int RunPasswd(const UsersOptions& o) {
-  auth::UserStore store(StorePath(o));
+  auto opened = OpenStore(o);
+  if (!opened) return ReportError(opened.error());
+  auth::UserDirectory& store = **opened;
   auto admin = ReadAdmin(o, "set passwords");
   if (!admin) return ReportError(admin.error());
   auto pw = ReadNewPassword(o.name);
   if (!pw) return ReportError(pw.error());
   if (Status s = store.SetPassword(*admin, o.name, *pw); !s) return ReportError(s.error());
-  std::printf("%s: new password for %s\n", store.path().c_str(), o.name.c_str());
+  std::printf("%s: new password for %s\n", store.Where().c_str(), o.name.c_str());
   return kExitOk;
 }
 
 int RunRemove(const UsersOptions& o) {
-  auth::UserStore store(StorePath(o));
+  auto opened = OpenStore(o);
+  if (!opened) return ReportError(opened.error());
+  auth::UserDirectory& store = **opened;
   auto admin = ReadAdmin(o, "remove users");
   if (!admin) return ReportError(admin.error());
   if (Status s = store.RemoveUser(*admin, o.name); !s) return ReportError(s.error());
-  std::printf("%s: removed %s\n", store.path().c_str(), o.name.c_str());
+  std::printf("%s: removed %s\n", store.Where().c_str(), o.name.c_str());
   return kExitOk;
 }
 
 void Setup(CLI::App& app, int& exit_code) {
   CLI::App* users = app.add_subcommand(
-      "users", "The PC's users and roles for sign-in and sign-off (docs/ROLES.md)");
+      "users",
+      "The users and roles for sign-in and sign-off: the PC's file or the plant database "
+      "(--db) (docs/ROLES.md)");
   users->require_subcommand(1);
   auto o = std::make_shared<UsersOptions>();
   const std::string file_help =
       "users file (default $XDG_CONFIG_HOME or ~/.config: drillcal/users.json)";
   users->add_option("--users", o->file, file_help);
+  const std::string db_help =
+      "the plant database's users instead of a file (libpq URI, docs/PLANT_LIBRARY.md)";
+  users->add_option("--db", o->db, db_help);
   CLI::App* add = users->add_subcommand(
       "add",
       "Add user NAME with its password from stdin (the first user of a new store: --role "
@@ -172,21 +174,25 @@ void Setup(CLI::App& app, int& exit_code) {
   add->add_option("--role", o->role, "operator, engineer or administrator")->required();
   add->add_option("--admin", o->admin, "the administrator making the change (password asked)");
   add->add_option("--users", o->file, file_help);
+  add->add_option("--db", o->db, db_help);
   add->callback([o, &exit_code] { exit_code = RunAdd(*o); });
   CLI::App* list = users->add_subcommand("list", "List the users, their roles and lockouts");
   list->add_flag("--json", o->json, "JSON on stdout");
   list->add_option("--users", o->file, file_help);
+  list->add_option("--db", o->db, db_help);
   list->callback([o, &exit_code] { exit_code = RunList(*o); });
   CLI::App* passwd = users->add_subcommand(
       "passwd", "Set NAME's password (from stdin) and end its lockout; by an administrator");
   passwd->add_option("NAME", o->name, "the user's name")->required();
   passwd->add_option("--admin", o->admin, "the administrator making the change")->required();
   passwd->add_option("--users", o->file, file_help);
+  passwd->add_option("--db", o->db, db_help);
   passwd->callback([o, &exit_code] { exit_code = RunPasswd(*o); });
   CLI::App* remove = users->add_subcommand("remove", "Remove user NAME; by an administrator");
   remove->add_option("NAME", o->name, "the user's name")->required();
   remove->add_option("--admin", o->admin, "the administrator making the change")->required();
   remove->add_option("--users", o->file, file_help);
+  remove->add_option("--db", o->db, db_help);
   remove->callback([o, &exit_code] { exit_code = RunRemove(*o); });
 }
 

@@ -89,20 +89,23 @@ bool RunWizardOnVirtualCell(ui::MainWindow& window, ui::Wizard& wizard,
                       .arg(QString::fromStdString(made.error().message)));
   }
   const QString previous_users_file = ui::UsersFile();
+  const QString previous_source = ui::UsersSource(), previous_plant_uri = ui::PlantUsersUri();
   ui::SetUsersFile(users_file);
+  ui::SetUsersSource(QString::fromLatin1(ui::kUsersFromFile), QString());
   wizard.setSignOffHandler([sample_pw](const ui::SignInRequest&) {
     return std::optional<ui::SignInAnswer>(ui::SignInAnswer{
         QStringLiteral("Sample run"), QString::fromStdString(sample_pw), QString()});
   });
   struct ResetWriteHandler {  // the automatic "Write" and its sign-off end with the sample run
     ui::Wizard& w;
-    QString users_file;
+    QString users_file, source, plant_uri;
     ~ResetWriteHandler() {
       w.setWriteHandler({});
       w.setSignOffHandler({});
       ui::SetUsersFile(users_file);
+      ui::SetUsersSource(source, plant_uri);
     }
-  } reset_write{wizard, previous_users_file};
+  } reset_write{wizard, previous_users_file, previous_source, previous_plant_uri};
   if (on_dialog) {
     c.setAutoConfirm(false);
     auto motion_shown = std::make_shared<bool>(false);

@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -236,12 +235,6 @@ std::string Lower(std::string s) {
 
 }  // namespace
 
-std::int64_t SystemNow() {
-  return std::chrono::duration_cast<std::chrono::seconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
 std::string DefaultUsersFile() {
   const char* xdg = std::getenv("XDG_CONFIG_HOME");
   if (xdg != nullptr && *xdg == '/') return std::string(xdg) + "/drillcal/users.json";
@@ -299,33 +292,18 @@ SignInResult UserStore::SignIn(const std::string& name, const std::string& passw
   if (u->locked_until_unix_s > now) {
     r.status = SignInStatus::kLocked;
     r.locked_for_s = u->locked_until_unix_s - now;
-    r.message = Format(DRILLCAL_TEXT("%s is locked for %lld s more after %d wrong passwords."),
-                       u->name.c_str(), static_cast<long long>(r.locked_for_s),
-                       static_cast<int>(u->failed_attempts));
+    r.message = LockedMessage(u->name, r.locked_for_s, u->failed_attempts);
     return r;
   }
   if (!VerifyPassword(u->password_hash, password)) {
     ++u->failed_attempts;
     r.status = SignInStatus::kWrongPassword;
-    const int over = u->failed_attempts - policy_.free_failures;
-    if (over >= 0) {
-      std::int64_t lock_s = policy_.first_lock_s;
-      for (int i = 0; i < over && lock_s < policy_.max_lock_s; ++i) lock_s *= 2;
-      lock_s = std::min(lock_s, policy_.max_lock_s);
+    const std::int64_t lock_s = LockSeconds(policy_, u->failed_attempts);
+    if (lock_s > 0) {
       u->locked_until_unix_s = now + lock_s;
       r.locked_for_s = lock_s;
-      r.message = Format(DRILLCAL_TEXT("Wrong password for %s: locked for %lld s after %d wrong "
-                                       "passwords."),
-                         u->name.c_str(), static_cast<long long>(lock_s),
-                         static_cast<int>(u->failed_attempts));
-    } else {
-      const int left = -over;
-      r.message = Format(left == 1 ? DRILLCAL_TEXT("Wrong password for %s (%d try left before a "
-                                                   "lockout).")
-                                   : DRILLCAL_TEXT("Wrong password for %s (%d tries left before a "
-                                                   "lockout)."),
-                         u->name.c_str(), static_cast<int>(left));
     }
+    r.message = WrongPasswordMessage(policy_, u->name, u->failed_attempts, lock_s);
     if (Status s = Save(path_, file); !s) {
       r.status = SignInStatus::kStoreWriteFailed;
       r.message =
@@ -345,11 +323,7 @@ SignInResult UserStore::SignIn(const std::string& name, const std::string& passw
   }
   if (!Allows(who.role, action)) {
     r.status = SignInStatus::kRoleTooLow;
-    const Role need = RequiredRole(action);
-    r.message = Format(need == Role::kAdministrator
-                           ? DRILLCAL_TEXT("%s is an %s: only an %s may %s.")
-                           : DRILLCAL_TEXT("%s is an %s: only an %s or an administrator may %s."),
-                       who.name.c_str(), RoleName(who.role), RoleName(need), ActionText(action));
+    r.message = RoleTooLowMessage(who, action);
     return r;
   }
   r.status = SignInStatus::kOk;
@@ -382,10 +356,7 @@ Status UserStore::AddFirstAdministrator(const std::string& name, const std::stri
 Status UserStore::SignInAdministrator(const Credentials& admin) {
   SignInResult r = SignIn(admin.name, admin.password, Action::kManageUsers);
   if (r.ok()) return Ok{};
-  const ErrorCode code = r.status == SignInStatus::kStoreDamaged ? ErrorCode::kCorrupt
-                         : r.status == SignInStatus::kNoUsers    ? ErrorCode::kNotFound
-                                                                 : ErrorCode::kRefused;
-  return MakeError(code, r.message);
+  return AdministratorRefusal(r);
 }
 
 Result<std::string> UserStore::HashByAdministrator(const Credentials& admin,

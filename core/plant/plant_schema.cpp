@@ -206,6 +206,49 @@ END
 $$;
 )sql";
 
+// Version 3: the plant's users for sign-in and sign-off (docs/ROLES.md), in a schema of their own,
+// "drillcal_auth": the grants on every table of schema "drillcal" (the reviewers' SELECT, also
+// migration 2's default privileges) never reach the password hashes. Only the writers (the cell
+// PCs, which verify passwords) get the table; the reviewers get nothing on it.
+constexpr const char* kV3Users = R"sql(
+CREATE SCHEMA drillcal_auth;
+REVOKE ALL ON SCHEMA drillcal_auth FROM PUBLIC;
+CREATE TABLE drillcal_auth.users (
+  name text PRIMARY KEY CHECK (length(name) BETWEEN 1 AND 64 AND name = btrim(name)),
+  role text NOT NULL CHECK (role IN ('operator', 'engineer', 'administrator')),
+  password_hash text NOT NULL CHECK (password_hash LIKE '$argon2id$%'),
+  failed_attempts integer NOT NULL DEFAULT 0 CHECK (failed_attempts >= 0),
+  locked_until_utc timestamptz,
+  created_utc timestamptz NOT NULL DEFAULT now(),
+  changed_utc timestamptz NOT NULL DEFAULT now()
+);
+CREATE UNIQUE INDEX users_name_any_case ON drillcal_auth.users (lower(name));
+REVOKE ALL ON drillcal_auth.users FROM PUBLIC;
+)sql";
+
+// Migration 3's grants (run again by GrantRoles): the writers may use the users table, the
+// reviewers may not (revoked in case a DBA granted it by hand).
+constexpr const char* kV3UserGrants = R"sql(
+DO $$
+BEGIN
+  IF EXISTS (SELECT 1 FROM pg_roles WHERE rolname = 'drillcal_writer') THEN
+    GRANT USAGE ON SCHEMA drillcal_auth TO drillcal_writer;
+    GRANT SELECT, INSERT, UPDATE, DELETE ON drillcal_auth.users TO drillcal_writer;
+  END IF;
+  IF EXISTS (SELECT 1 FROM pg_roles WHERE rolname = 'drillcal_reviewer') THEN
+    REVOKE ALL ON drillcal_auth.users FROM drillcal_reviewer;
+    REVOKE ALL ON SCHEMA drillcal_auth FROM drillcal_reviewer;
+  END IF;
+END
+$$;
+)sql";
+
+// Migration 3 whole: the table and its grants.
+const std::string& V3Sql() {
+  static const std::string sql = std::string(kV3Users) + kV3UserGrants;
+  return sql;
+}
+
 Result<int> ReadVersion(PgConnection& db) {
   auto exists = db.Exec("SELECT to_regclass('drillcal.schema_version') IS NOT NULL");
   if (!exists) return exists.error();
@@ -222,6 +265,8 @@ const std::vector<Migration>& Migrations() {
       {1, "sessions, steps, step events, measurements, images, results, frames, holes, audit",
        kV1Tables},
       {2, "roles drillcal_reviewer (SELECT only) and drillcal_writer", kV2Roles},
+      {3, "users (sign-in and sign-off) in schema drillcal_auth, for drillcal_writer only",
+       V3Sql().c_str()},
   };
   return list;
 }
@@ -285,7 +330,10 @@ Status GrantRoles(PgConnection& db) {
   auto v = ReadVersion(db);
   if (!v) return v.error();
   if (*v < 2) return MakeError(ErrorCode::kNotFound, "the plant library has no schema yet");
-  return db.Run(kV2Roles);
+  if (auto s = db.Run(kV2Roles); !s) return s;
+  // Migration 2's grants on every table of schema drillcal do not reach drillcal_auth.users.
+  if (*v >= 3) return db.Run(kV3UserGrants);
+  return Ok{};
 }
 
 Status CheckPlantSchema(PgConnection& db) {

@@ -237,7 +237,8 @@ Result<const BaseRun*> SessionRunner::Editable(int run, const std::string& id,
 }
 
 Result<BaseRun> SessionRunner::StoreDerived(const BaseRun& from, BaseStepResult r,
-                                            const std::string& change) {
+                                            const std::string& change, const std::string& by) {
+  const std::string& who = by.empty() ? who_ : by;
   const CellConfig cfg = state_.RunConfig(from);
   SolveAllMethods(cfg, &r);
   if (r.frames.empty()) {
@@ -260,11 +261,10 @@ Result<BaseRun> SessionRunner::StoreDerived(const BaseRun& from, BaseStepResult 
   std::map<BaseMethod, std::int64_t> ids;
   std::optional<StoredZone> zone;
   if (from.zone >= 0) zone = StoredZone{from.zone, from.zone_name, from.base_index, {}, true};
-  if (auto s =
-          StoreBase(*writer_, *session_sink_, r, who_, &ids, &derived, zone ? &*zone : nullptr);
+  if (auto s = StoreBase(*writer_, *session_sink_, r, who, &ids, &derived, zone ? &*zone : nullptr);
       !s)
     return s.error();
-  if (auto a = writer_->Audit(who_, Step::kBaseDetection,
+  if (auto a = writer_->Audit(who, Step::kBaseDetection,
                               Format(DRILLCAL_TEXT("%s (run %d from run %d)"), change.c_str(),
                                      static_cast<int>(state_.base_runs().size()) + 1, from.number),
                               {{"derived_from_run", from.number}, {"change", change}});
@@ -311,7 +311,8 @@ Result<BaseRun> SessionRunner::RemeasureHole(CellIo& io, int run, const std::str
   return StoreDerived(f, std::move(r), change);
 }
 
-Result<BaseRun> SessionRunner::ExcludeHole(int run, const std::string& id, const std::string& why) {
+Result<BaseRun> SessionRunner::ExcludeHole(int run, const std::string& id, const std::string& why,
+                                           const std::string& by) {
   auto from = Editable(run, id, why);
   if (!from) return from.error();
   const BaseRun& f = **from;
@@ -352,12 +353,15 @@ Result<BaseRun> SessionRunner::ExcludeHole(int run, const std::string& id, const
                id.c_str(), fit_left, id.c_str()));
   BaseStepResult r = f.result;
   r.excluded[id] = Trim(why);
+  const std::string& who = by.empty() ? who_ : by;
   return StoreDerived(f, std::move(r),
                       Format(DRILLCAL_TEXT("%s excluded from the fit by %s: %s"), id.c_str(),
-                             who_.c_str(), Trim(why).c_str()));
+                             who.c_str(), Trim(why).c_str()),
+                      who);
 }
 
-Result<BaseRun> SessionRunner::IncludeHole(int run, const std::string& id, const std::string& why) {
+Result<BaseRun> SessionRunner::IncludeHole(int run, const std::string& id, const std::string& why,
+                                           const std::string& by) {
   auto from = Editable(run, id, why);
   if (!from) return from.error();
   const BaseRun& f = **from;
@@ -367,9 +371,11 @@ Result<BaseRun> SessionRunner::IncludeHole(int run, const std::string& id, const
         Format(DRILLCAL_TEXT("%s is not excluded from run %d's frames."), id.c_str(), run));
   BaseStepResult r = f.result;
   r.excluded.erase(id);
+  const std::string& who = by.empty() ? who_ : by;
   return StoreDerived(f, std::move(r),
                       Format(DRILLCAL_TEXT("%s included in the fit again by %s: %s"), id.c_str(),
-                             who_.c_str(), Trim(why).c_str()));
+                             who.c_str(), Trim(why).c_str()),
+                      who);
 }
 
 Result<ProcedureRun> SessionRunner::RunAll(

@@ -67,9 +67,13 @@ class SessionRunner {
                                 MeasurementSink* measurements = nullptr);
   // Fit hole `id` left out of every frame (check holes are never in the fit; at least three fit
   // holes must stay for the three-hole methods, the two-hole method needs both of its holes).
-  Result<BaseRun> ExcludeHole(int run, const std::string& id, const std::string& why);
-  // An excluded hole back in the fit.
-  Result<BaseRun> IncludeHole(int run, const std::string& id, const std::string& why);
+  // `by`: who signed the change (the engineer's auth::AuditName; the new run's author and the
+  // audit entry's who); empty: who().
+  Result<BaseRun> ExcludeHole(int run, const std::string& id, const std::string& why,
+                              const std::string& by = {});
+  // An excluded hole back in the fit (`by` as ExcludeHole).
+  Result<BaseRun> IncludeHole(int run, const std::string& id, const std::string& why,
+                              const std::string& by = {});
 
   // Steps 1-4 in order, the base detection with all datum holes (zone by zone when the cell has
   // zones: ProcedureRun::zones); `progress` gets one line per step started ("1/5 position
@@ -87,7 +91,9 @@ class SessionRunner {
   // Run `run` when it may be re-solved (stored in this session, not out of date).
   Result<const BaseRun*> Editable(int run, const std::string& id, const std::string& why) const;
   // Solves `r` (holes and exclusions set) with run `from`'s configuration and stores it.
-  Result<BaseRun> StoreDerived(const BaseRun& from, BaseStepResult r, const std::string& change);
+  // `by`: the author (empty: who_).
+  Result<BaseRun> StoreDerived(const BaseRun& from, BaseStepResult r, const std::string& change,
+                               const std::string& by = {});
 
   CalibrationSession& state_;
   session::SessionWriter* writer_;

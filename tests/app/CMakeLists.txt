@@ -39,3 +39,7 @@ add_dependencies(test_app_quality_export drillcal-cli)
 drillcal_add_test(NAME app/cli_library SOURCES cli_library_test.cpp
   LINK drillcal_core drillcal_plant_testserver drillcal_session_testdata nlohmann_json::nlohmann_json TIMEOUT 300)
 add_dependencies(test_app_cli_library drillcal-cli)
+# drillcal-cli users --db against a real PostgreSQL 15 server (the plant's users).
+drillcal_add_test(NAME app/cli_users_plant SOURCES cli_users_plant_test.cpp
+  LINK drillcal_core drillcal_plant_testserver TIMEOUT 300)
+add_dependencies(test_app_cli_users_plant drillcal-cli)

@@ -5,21 +5,56 @@
 #include "core/session/sqlite_db.h"
 #include "tests/app/bad_input.h"
 #include "tests/app/run_process.h"
+#include "tests/app/test_users.h"
 #include "tests/core/session/session_test_util.h"
 #include "tests/core/session/synthetic_session.h"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <thread>
+#include <vector>
 
 namespace drillcal::session {
 namespace {
 
 using drillcal::testing::ExpectBadInput;
+using drillcal::testing::ProcessResult;
 using drillcal::testing::RunProgram;
+using drillcal::testing::RunProgramWithInput;
+
+// A users file with the test engineer and operator (tests/app/test_users.h), made once.
+const std::string& UsersFile() {
+  static const test::TempDir dir;
+  static const std::string path = [] {
+    const std::string p = dir.File("users.json");
+    drillcal::testing::MakeTestUsers(p);
+    return p;
+  }();
+  return path;
+}
+
+// `drillcal-cli session resolve args...` signed by `engineer` with `password` on stdin.
+ProcessResult Resolve(std::vector<std::string> args,
+                      const std::string& engineer = drillcal::testing::kTestEngineer,
+                      const std::string& password = drillcal::testing::kTestEngineerPassword) {
+  args.insert(args.begin(), {"session", "resolve"});
+  args.insert(args.end(), {"--engineer", engineer, "--users", UsersFile()});
+  return RunProgramWithInput("drillcal-cli", args, password.empty() ? "" : password + "\n");
+}
+
+// A signed re-solve that is bad input: exit 2, one line on stderr containing `says`, no output.
+void ExpectBadResolve(const std::vector<std::string>& args, const std::string& says) {
+  const ProcessResult r = Resolve(args);
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(r.out.empty());
+  CHECK(r.err.find(says) != std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+}
 
 std::string MakeSession(const test::TempDir& dir, const std::string& name,
                         const std::string& cell) {
@@ -93,14 +128,12 @@ TEST_CASE("session list filters and prints JSON", "[cli][session]") {
 TEST_CASE("session resolve stores a new result and show displays it", "[cli][session]") {
   test::TempDir dir;
   const std::string path = MakeSession(dir, "s.drillcal", "Cell 3");
-  auto lsq = RunProgram("drillcal-cli",
-                        {"session", "resolve", path, "--method", "lsq", "--who", "E. Engineer"});
+  auto lsq = Resolve({path, "--method", "lsq"});
   INFO(lsq.err);
   REQUIRE(lsq.exit_code == 0);
   CHECK(lsq.out.find("stored result 1 (lsq)") != std::string::npos);
   CHECK(lsq.out.find("X       1.2000  Y      -0.8000  Z       0.5000") != std::string::npos);
-  auto direct = RunProgram("drillcal-cli", {"session", "resolve", path, "--method", "direct",
-                                            "--check-holes", "P4", "--json"});
+  auto direct = Resolve({path, "--method", "direct", "--check-holes", "P4", "--json"});
   REQUIRE(direct.exit_code == 0);
   const auto j = nlohmann::json::parse(direct.out);
   CHECK(j["result_id"] == 2);
@@ -119,11 +152,12 @@ TEST_CASE("session resolve stores a new result and show displays it", "[cli][ses
   CHECK(text.out.find("re-solved base detection with method direct as result 2") !=
         std::string::npos);
   ExpectBadInput({"session", "resolve", path}, "--method is required");
-  ExpectBadInput({"session", "resolve", path, "--method", "magic"}, "--method must be");
-  ExpectBadInput({"session", "resolve", path, "--method", "lsq", "--check-holes", "P9"}, "'P9'");
-  ExpectBadInput(
-      {"session", "resolve", path, "--method", "lsq", "--loss", "huber", "--loss-scale", "-1"},
-      "loss_scale_mm");
+  ExpectBadInput({"session", "resolve", path, "--method", "lsq"}, "--engineer is required");
+  ExpectBadResolve({path, "--method", "magic"}, "--method must be");
+  ExpectBadResolve({path, "--method", "lsq", "--check-holes", "P9"}, "'P9'");
+  ExpectBadResolve({path, "--method", "lsq", "--loss", "huber", "--loss-scale", "-1"},
+                   "loss_scale_mm");
+  ExpectBadResolve({path, "--method", "lsq", "--who", "E. Engineer"}, "--who is gone");
   ExpectBadInput({"session", "show", dir.File("none.drillcal")}, "no such file");
   // Bad attempts added nothing.
   auto r = SessionReader::Open(path);
@@ -131,14 +165,64 @@ TEST_CASE("session resolve stores a new result and show displays it", "[cli][ses
   CHECK((*r)->Results()->size() == 2);
 }
 
+TEST_CASE("session resolve is signed by an engineer whose password is read from stdin",
+          "[cli][session]") {
+  test::TempDir dir;
+  const std::string path = MakeSession(dir, "s.drillcal", "Cell 3");
+  const auto before = test::HashFile(path);
+  // Refused: nothing is stored, the file is unchanged, no password appears anywhere.
+  const ProcessResult by_operator =
+      Resolve({path, "--method", "lsq"}, drillcal::testing::kTestOperator,
+              drillcal::testing::kTestOperatorPassword);
+  CHECK(by_operator.exit_code == 1);
+  CHECK(by_operator.out.empty());
+  CHECK(by_operator.err.find("O. Perator is an operator: only an engineer or an administrator "
+                             "may re-solve a base detection") != std::string::npos);
+  const ProcessResult wrong =
+      Resolve({path, "--method", "lsq"}, drillcal::testing::kTestEngineer, "not-the-password");
+  CHECK(wrong.exit_code == 1);
+  CHECK(wrong.err.find("Wrong password for E. Engineer") != std::string::npos);
+  const ProcessResult unknown = Resolve({path, "--method", "lsq"}, "Nobody", "whatever-pw");
+  CHECK(unknown.exit_code == 1);
+  CHECK(unknown.err.find("There is no user 'Nobody'") != std::string::npos);
+  const ProcessResult none =
+      Resolve({path, "--method", "lsq"}, drillcal::testing::kTestEngineer, "");
+  CHECK(none.exit_code == 2);
+  CHECK(none.err.find("No password on stdin for E. Engineer") != std::string::npos);
+  const ProcessResult no_store =
+      RunProgramWithInput("drillcal-cli",
+                          {"session", "resolve", path, "--method", "lsq", "--engineer",
+                           drillcal::testing::kTestEngineer, "--users", dir.File("none.json")},
+                          "engineer-pw-1\n");
+  CHECK(no_store.exit_code == 2);
+  CHECK(no_store.err.find("No user is set up on this PC") != std::string::npos);
+  CHECK(test::HashFile(path) == before);
+  for (const ProcessResult* r : {&by_operator, &wrong, &unknown}) {
+    for (const char* secret : {"operator-pw-1", "not-the-password", "whatever-pw"}) {
+      CHECK(r->out.find(secret) == std::string::npos);
+      CHECK(r->err.find(secret) == std::string::npos);
+    }
+  }
+  // Signed: the audit entry and the new result name the verified engineer and role.
+  const ProcessResult ok = Resolve({path, "--method", "lsq"});
+  INFO(ok.err);
+  REQUIRE(ok.exit_code == 0);
+  auto r = SessionReader::Open(path);
+  REQUIRE(r.ok());
+  auto audit = (*r)->AuditLog();
+  REQUIRE(audit.ok());
+  REQUIRE_FALSE(audit->empty());
+  CHECK(audit->back().who == "E. Engineer (engineer)");
+  CHECK(std::none_of(audit->begin(), audit->end(),
+                     [](const AuditRecord& a) { return a.who == "O. Perator"; }));
+}
+
 TEST_CASE("session resolve starts from the options of the newest result", "[cli][session]") {
   test::TempDir dir;
   const std::string path = MakeSession(dir, "s.drillcal", "Cell 3");
-  REQUIRE(RunProgram("drillcal-cli", {"session", "resolve", path, "--method", "lsq", "--sigma",
-                                      "0.01", "--check-holes", "P4"})
-              .exit_code == 0);
-  auto inherited =
-      RunProgram("drillcal-cli", {"session", "resolve", path, "--method", "direct", "--json"});
+  REQUIRE(Resolve({path, "--method", "lsq", "--sigma", "0.01", "--check-holes", "P4"}).exit_code ==
+          0);
+  auto inherited = Resolve({path, "--method", "direct", "--json"});
   REQUIRE(inherited.exit_code == 0);
   const auto j = nlohmann::json::parse(inherited.out);
   CHECK(j["inherited"] == "options of result 1");
@@ -147,14 +231,12 @@ TEST_CASE("session resolve starts from the options of the newest result", "[cli]
   bool p4_checked = false;
   for (const auto& c : j["summary"]["check_residuals"]) p4_checked |= c["id"] == "P4";
   CHECK(p4_checked);
-  auto fresh = RunProgram("drillcal-cli",
-                          {"session", "resolve", path, "--method", "direct", "--fresh", "--json"});
+  auto fresh = Resolve({path, "--method", "direct", "--fresh", "--json"});
   REQUIRE(fresh.exit_code == 0);
   const auto f = nlohmann::json::parse(fresh.out);
   CHECK(f["inherited"].is_null());
   CHECK_FALSE(f["summary"].contains("covariance"));
-  ExpectBadInput({"session", "resolve", path, "--method", "direct", "--ceres"},
-                 "apply to --method lsq only");
+  ExpectBadResolve({path, "--method", "direct", "--ceres"}, "apply to --method lsq only");
 }
 
 TEST_CASE("session resolve of a v1 file writes a migrated copy", "[cli][session]") {
@@ -163,8 +245,7 @@ TEST_CASE("session resolve of a v1 file writes a migrated copy", "[cli][session]
   std::filesystem::copy_file(std::string(DRILLCAL_SESSION_FIXTURE_DIR) + "/session_v1.drillcal",
                              old);
   const auto hash = test::HashFile(old);
-  auto out = RunProgram("drillcal-cli", {"session", "resolve", old, "--method", "two-hole",
-                                         "--copy-to", dir.File("migrated.drillcal")});
+  auto out = Resolve({old, "--method", "two-hole", "--copy-to", dir.File("migrated.drillcal")});
   INFO(out.err);
   REQUIRE(out.exit_code == 0);
   CHECK(out.out.find("migrated to the copy") != std::string::npos);
@@ -295,7 +376,7 @@ TEST_CASE("session resolve --method lsq after a four-hole run and a two-hole run
     two.captures.resize(2);
     test::StoreBaseDetection(**w, two);  // the two-hole run stores only P1, P2
   }
-  auto lsq = RunProgram("drillcal-cli", {"session", "resolve", path, "--method", "lsq", "--json"});
+  auto lsq = Resolve({path, "--method", "lsq", "--json"});
   INFO(lsq.err);
   REQUIRE(lsq.exit_code == 0);
   const auto j = nlohmann::json::parse(lsq.out);

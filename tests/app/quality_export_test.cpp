@@ -12,6 +12,7 @@
 #include "core/workflow/session_restore.h"
 #include "core/workflow/sim_cell_io.h"
 #include "tests/app/run_process.h"
+#include "tests/app/test_users.h"
 
 #include <catch2/catch.hpp>
 #include <unistd.h>
@@ -297,8 +298,14 @@ TEST_CASE("a re-solve stored in the session gets rows and a run of its own") {
                              std::filesystem::copy_options::overwrite_existing);
   auto before = quality::SessionResultJsonOfFile(copy);
   REQUIRE(before.ok());
-  auto resolve = testing::RunProgram(
-      "drillcal-cli", {"session", "resolve", copy, "--method", "direct", "--who", "E. Ngineer"});
+  const std::string users = TempPath("resolve_users.json");
+  std::filesystem::remove(users);
+  testing::MakeTestUsers(users);
+  auto resolve =
+      testing::RunProgramWithInput("drillcal-cli",
+                                   {"session", "resolve", copy, "--method", "direct", "--engineer",
+                                    testing::kTestEngineer, "--users", users},
+                                   std::string(testing::kTestEngineerPassword) + "\n");
   INFO(resolve.err);
   REQUIRE((resolve.exit_code == 0 || resolve.exit_code == 1));
   auto after = quality::SessionResultJsonOfFile(copy);
@@ -307,7 +314,7 @@ TEST_CASE("a re-solve stored in the session gets rows and a run of its own") {
   REQUIRE(runs.size() == (*before)["base_detection_runs"].size() + 1);
   const auto& last = runs.back();
   CHECK(last["method"] == "direct");
-  CHECK(last["created_by"] == "E. Ngineer");
+  CHECK(last["created_by"] == "E. Engineer (engineer)");
   CHECK(last["derived_from"].is_number_integer());
   CHECK_FALSE(last["calibration_id"].is_null());
   CHECK_FALSE(last["holes"].empty());
@@ -327,4 +334,6 @@ TEST_CASE("a re-solve stored in the session gets rows and a run of its own") {
   CHECK(Validate(doc) == 0);
   std::remove(doc.c_str());
   std::remove(copy.c_str());
+  std::remove(users.c_str());
+  std::remove((users + ".lock").c_str());
 }

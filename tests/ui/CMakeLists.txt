@@ -59,12 +59,22 @@ drillcal_add_test(NAME ui/base_plan SOURCES base_plan_panel_test.cpp LINK drillc
 drillcal_add_test(NAME ui/live_view SOURCES live_view_test.cpp LINK drillcal_wizard_test_util)
 # Roles and sign-off: an engineer's sign-in for a red override, the robot write's sign-off (docs/ROLES.md).
 drillcal_add_test(NAME ui/wizard_sign_in SOURCES wizard_sign_in_test.cpp LINK drillcal_wizard_test_util)
+# Settings > Tolerances: a change needs an engineer's sign-in, logged with the verified name.
+drillcal_add_test(NAME ui/settings_sign_in SOURCES settings_sign_in_test.cpp LINK drillcal_wizard_test_util)
+# Sign-in against the plant database's users when the settings say so, on a real PostgreSQL server.
+drillcal_add_test(NAME ui/sign_in_plant SOURCES sign_in_plant_test.cpp
+  LINK drillcal_wizard_test_util drillcal_plant_testserver TIMEOUT 300)
 # Sessions in a row, the confirmed robot write, the frame choice, the way back after a cancel.
 drillcal_add_test(NAME ui/wizard_sessions SOURCES wizard_sessions_test.cpp LINK drillcal_wizard_test_util)
 # Every screen at 1280x800, 1600x950 and 1920x1080 after a real session: nothing clipped.
 drillcal_add_test(NAME ui/layout SOURCES wizard_layout_test.cpp LINK drillcal_wizard_test_util)
 # Motion safety: controller state in the strip, preconditions, a stopped helper, AUT writes, camera size.
 drillcal_add_test(NAME ui/wizard_safety SOURCES wizard_safety_test.cpp LINK drillcal_wizard_test_util)
+# The wizard publishing to the plant library through the app's wiring, on a real PostgreSQL server.
+if(TARGET drillcal_gui_plant)
+  drillcal_add_test(NAME ui/wizard_plant SOURCES wizard_plant_test.cpp
+    LINK drillcal_wizard_test_util drillcal_gui_plant drillcal_plant_testserver TIMEOUT 600)
+endif()
 # A GUI session and `drillcal-cli simulate --save` store the same events, options and limits.
 if(TARGET drillcal-cli)
   drillcal_add_test(NAME ui/gui_cli_same_session SOURCES gui_cli_same_session_test.cpp LINK drillcal_wizard_test_util)

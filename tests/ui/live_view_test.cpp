@@ -49,8 +49,8 @@ struct Collect : FrameSink {
 cv::Mat ThreeHoles() {
   RenderSpec spec;
   spec.noise_sigma = 2;
-  for (const Eigen::Vector2d c : {Eigen::Vector2d(150.3, 120.7), Eigen::Vector2d(400.1, 200.2),
-                                  Eigen::Vector2d(300.6, 380.4)}) {
+  for (const Eigen::Vector2d& c : {Eigen::Vector2d(150.3, 120.7), Eigen::Vector2d(400.1, 200.2),
+                                   Eigen::Vector2d(300.6, 380.4)}) {
     RenderHole h;
     h.centre_px = c;
     h.a_px = h.b_px = 12;

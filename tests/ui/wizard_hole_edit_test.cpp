@@ -1,6 +1,7 @@
 // Recovery in step 4 on the virtual cell, through the base page's buttons: one datum hole
-// re-measured, another excluded from the fit with a reason and included again; the frames before
-// and after side by side; the session holds every observation with its state, who and why.
+// re-measured (the operator's), another excluded from the fit and included again (each signed by
+// an engineer with a reason; an operator and a wrong password are refused); the frames before and
+// after side by side; the session holds every observation with its state, who and why.
 #include "core/session/measurement_kinds.h"
 #include "core/session/session_reader.h"
 #include "core/sim/virtual_cell.h"
@@ -51,14 +52,17 @@ std::vector<Observation> Observations(const QString& path) {
   return out;
 }
 
-// Clicks `button` with hole `id` selected, answering the reason dialog with `why`, and waits for
-// the step to stop; true when a new run is shown.
-bool EditAndWait(BaseDetectionPage& page, QPushButton* button, const QString& id,
-                 const QString& why) {
+// Clicks `button` with hole `id` selected, answering the reason dialog with `why` (a re-measure)
+// or the wizard's sign-in with `sign_in` (exclude, include; default: the test engineer giving
+// `why`), and waits for the step to stop; true when a new run is shown.
+bool EditAndWait(Wizard& wizard, QPushButton* button, const QString& id, const QString& why,
+                 SignInHandler sign_in = {}) {
+  BaseDetectionPage& page = *wizard.baseDetectionPage();
   const int run = page.outcome() ? page.outcome()->run : 0;
   if (!page.selectHole(id) || !button->isEnabled()) return false;
   page.setReasonAsker(
       [why](const QString&, const QString&) { return std::optional<QString>(why); });
+  wizard.setOverrideHandler(sign_in ? sign_in : SignInAsEngineer(why));
   button->click();
   WaitUntil([&] { return !page.isBusy(); }, 120000);  // set at the click, cleared at the end
   return page.outcome() && page.outcome()->run > run;
@@ -86,7 +90,8 @@ struct FourFitHoles : WizardWindow {
 
 TEST_CASE_METHOD(
     FourFitHoles,
-    "base page: re-measure one hole, exclude another with a reason, include it again") {
+    "base page: re-measure one hole, an engineer excludes another with a reason and includes it "
+    "again, an operator is refused") {
   REQUIRE(StartSession(window, wizard));
   wizard.controller().setAutoConfirm(true);
   REQUIRE(Calibrate(wizard));
@@ -104,13 +109,13 @@ TEST_CASE_METHOD(
   const QString excluded = QString::fromStdString(first[2].hole);
 
   // An empty reason changes nothing.
-  CHECK_FALSE(EditAndWait(page, page.remeasureButton(), remeasured, QStringLiteral("   ")));
+  CHECK_FALSE(EditAndWait(wizard, page.remeasureButton(), remeasured, QStringLiteral("   ")));
   CHECK(page.message().contains(QStringLiteral("say why")));
   CHECK(Observations(path).size() == 4);
 
   // Re-measure: the robot drives back, a fifth observation supersedes the old one.
   REQUIRE(
-      EditAndWait(page, page.remeasureButton(), remeasured, QStringLiteral("chip on the edge")));
+      EditAndWait(wizard, page.remeasureButton(), remeasured, QStringLiteral("chip on the edge")));
   CHECK(page.outcome()->run == 2);
   CHECK(page.outcome()->before_run == 1);
   INFO(page.comparisonText().toStdString());
@@ -121,8 +126,32 @@ TEST_CASE_METHOD(
   CHECK(second.back().supersedes == first[1].id);
   CHECK(second.back().reason == "chip on the edge");
 
-  // Exclude another hole with a reason: run 3 solves without it, the button offers to include it.
-  REQUIRE(EditAndWait(page, page.excludeButton(), excluded, QStringLiteral("burr ring")));
+  // Excluding changes the frame: an operator's sign-in and a wrong password are refused, nothing
+  // is stored.
+  QString refusal;
+  CHECK_FALSE(
+      EditAndWait(wizard, page.excludeButton(), excluded, QStringLiteral("burr ring"),
+                  SignInOnce(kOperator, kOperatorPassword, QStringLiteral("burr ring"), &refusal)));
+  CHECK(
+      refusal.contains(QStringLiteral("O. Perator is an operator: only an engineer or an "
+                                      "administrator may re-solve a base detection")));
+  CHECK(page.message().contains(QStringLiteral("Nothing was changed")));
+  CHECK(page.message().contains(QStringLiteral("O. Perator is an operator")));
+  CHECK_FALSE(EditAndWait(
+      wizard, page.excludeButton(), excluded, QStringLiteral("burr ring"),
+      SignInOnce(kEngineer, QStringLiteral("not-the-password"), "burr ring", &refusal)));
+  CHECK(page.message().contains(QStringLiteral("Wrong password for E. Engineer")));
+  // Cancelled: nothing changed either.
+  CHECK_FALSE(EditAndWait(
+      wizard, page.excludeButton(), excluded, QStringLiteral("burr ring"),
+      [](const SignInRequest&) -> std::optional<SignInAnswer> { return std::nullopt; }));
+  CHECK(page.message().contains(QStringLiteral("only with an engineer's sign-in and a reason")));
+  CHECK(page.outcome()->run == 2);
+  CHECK(CountAudit(path, "excluded from the fit") == 0);
+
+  // Exclude another hole signed by the engineer with a reason: run 3 solves without it, the
+  // button offers to include it.
+  REQUIRE(EditAndWait(wizard, page.excludeButton(), excluded, QStringLiteral("burr ring")));
   CHECK(page.outcome()->run == 3);
   CHECK(page.outcome()->result.excluded.count(excluded.toStdString()) == 1);
   const auto& lsq = page.outcome()->result.frames.at(BaseMethod::kLeastSquares);
@@ -133,19 +162,20 @@ TEST_CASE_METHOD(
   CHECK(page.excludeButton()->text().contains(QStringLiteral("Include")));
   // A second exclusion would leave two fit holes: refused, nothing stored.
   const QString another = QString::fromStdString(first[0].hole);
-  CHECK_FALSE(EditAndWait(page, page.excludeButton(), another, QStringLiteral("test")));
+  CHECK_FALSE(EditAndWait(wizard, page.excludeButton(), another, QStringLiteral("test")));
   CHECK(page.message().contains(QStringLiteral("at least 3")));
   CHECK(page.outcome()->run == 3);
   // Include it again: run 4 fits all four.
-  REQUIRE(EditAndWait(page, page.excludeButton(), excluded, QStringLiteral("burr removed")));
+  REQUIRE(EditAndWait(wizard, page.excludeButton(), excluded, QStringLiteral("burr removed")));
   CHECK(page.outcome()->run == 4);
   CHECK(page.outcome()->result.excluded.empty());
 
   // The session holds every observation (none deleted) and who did what and why.
   CHECK(Observations(path).size() == 5);
   CHECK(CountAudit(path, "re-measured by Tester: chip on the edge") == 1);
-  CHECK(CountAudit(path, "excluded from the fit by Tester: burr ring") == 1);
-  CHECK(CountAudit(path, "included in the fit again by Tester: burr removed") == 1);
+  CHECK(CountAudit(path, "excluded from the fit by E. Engineer (engineer): burr ring") == 1);
+  CHECK(CountAudit(path, "included in the fit again by E. Engineer (engineer): burr removed") == 1);
+  CHECK(CountAudit(path, "by O. Perator") == 0);
   auto reader = session::SessionReader::Open(path.toStdString());
   REQUIRE(reader.ok());
   auto results = (*reader)->Results(session::Step::kBaseDetection);
@@ -157,6 +187,7 @@ TEST_CASE_METHOD(
                              r.options["excluded_holes"].contains(excluded.toStdString()));
   CHECK(stored_exclusion);
   CHECK(results->back().derived_from.has_value());
+  CHECK(results->back().created_by == "E. Engineer (engineer)");  // the include's engineer
   // The export offers the newest run by default (the operator did not pick another).
   window.goToStep(WizardStep::kExport);
   REQUIRE(WaitUntil([&] { return wizard.exportPage()->frame().has_value(); }, 10000));

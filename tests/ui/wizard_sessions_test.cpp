@@ -335,7 +335,8 @@ TEST_CASE_METHOD(
 }
 
 TEST_CASE_METHOD(WizardWindow,
-                 "settings refuse a mixed cell, a tolerance change needs a name and is audited") {
+                 "settings refuse a mixed cell, a tolerance change is signed by an engineer and "
+                 "audited") {
   {
     AppSettings s = TestSettings(dir);
     SettingsDialog d(s);
@@ -349,28 +350,29 @@ TEST_CASE_METHOD(WizardWindow,
   const QString path = wizard.controller().sessionPath();
   QFile::remove(ToleranceLogPath());
 
-  // File > Settings: change one tolerance; OK waits for "Changed by".
-  bool needed_name = false, done = false;
+  // File > Settings: change one tolerance; OK asks for an engineer's sign-in (the refusals are in
+  // settings_sign_in_test.cpp).
+  bool done = false;
+  int asked = 0;
+  window.setSignInHandler(test::SignInAs(test::kEngineer, test::kEngineerPassword, {}, &asked));
   QTimer poll;
   QObject::connect(&poll, &QTimer::timeout, [&] {
     auto* d = qobject_cast<SettingsDialog*>(QApplication::activeModalWidget());
     if (d == nullptr || done) return;
     auto spins = d->findChildren<QDoubleSpinBox*>();
     spins.front()->setValue(spins.front()->value() + 0.01);
-    needed_name = d->problem().contains("Changed by");
-    d->findChild<QLineEdit*>(QStringLiteral("ToleranceChangedBy"))->setText("Q. Engineer");
     done = d->problem().isEmpty();
     d->accept();
   });
   poll.start(50);
   window.openSettings();
   poll.stop();
-  CHECK(needed_name);
   REQUIRE(done);
+  CHECK(asked == 1);
   QFile log(ToleranceLogPath());
   REQUIRE(log.open(QIODevice::ReadOnly));
   const QByteArray line = log.readAll();
-  CHECK(line.contains("Q. Engineer"));
+  CHECK(line.contains("E. Engineer (engineer)"));
   CHECK(line.contains("rms_green_mm"));
   CHECK(WaitUntil([&] { return CountAudit(path, "tolerances changed") == 1; }, 10000));
 

@@ -295,6 +295,98 @@ TEST_CASE_METHOD(ZonedWizardWindow,
   CHECK(ex->outcomeText().contains("Not every zone was written"));
 }
 
+// The long part's zones with a 0.01 mm plausibility limit: every zone's correction exceeds it.
+struct StrictZonedWizardWindow : WizardWindow {
+  StrictZonedWizardWindow()
+      : WizardWindow([](AppSettings& s) {
+          s.virtual_scenario_file = kScenario;
+          s.virtual_zones_file = kZones;
+          s.limits.plausible_translation_mm = 0.01;
+        }) {}
+};
+
+TEST_CASE_METHOD(StrictZonedWizardWindow,
+                 "a zone write beyond the plausibility limits is refused until an engineer "
+                 "overrides it, then every zone is written") {
+  QApplication::setActiveWindow(&window);
+  REQUIRE(wizard.controller().setAutoConfirm(true));
+  int confirmations = 0;
+  wizard.setWriteHandler([&](const robot_export::WritePreview&) {
+    ++confirmations;
+    return true;
+  });
+  REQUIRE(StartSession(window, wizard));
+  const QString path = wizard.controller().sessionPath();
+  REQUIRE(Calibrate(wizard));
+  window.goToStep(WizardStep::kBase);
+  BaseDetectionPage* base = wizard.baseDetectionPage();
+  REQUIRE(ClickAndWait(*base, 300000));
+  REQUIRE(WaitUntil([&] { return base->outcome() && base->outcome()->zone == "C"; }, 30000));
+
+  window.goToStep(WizardStep::kExport);
+  ExportPage* ex = wizard.exportPage();
+  std::map<int, std::string> before;
+  for (const auto& [name, spec] : Zones())
+    before[spec.base_index] = VirtualBaseData(wizard.controller(), spec.base_index);
+  std::optional<ZoneWriteReport> report;
+  QObject::connect(&wizard.controller(), &WorkflowController::zoneWriteDone,
+                   [&](const ZoneWriteReport& r) { report = r; });
+  QTest::mouseClick(ex->writeZonesButton(), Qt::LeftButton);
+  REQUIRE(WaitUntil([&] { return report.has_value() && !ex->isBusy(); }, 60000));
+  INFO(report->message.toStdString());
+  REQUIRE_FALSE(report->ok);
+  CHECK(report->gate_refused);
+  CHECK(confirmations == 0);  // refused before anything was asked or written
+  REQUIRE(ex->acceptance().has_value());
+  CHECK(ex->acceptance()->verdict == Verdict::kRed);
+  REQUIRE(ex->overrideButton()->isVisible());
+
+  // An operator may not override the gate: nothing is written.
+  QString refusal;
+  wizard.setOverrideHandler(
+      SignInOnce(kOperator, kOperatorPassword, QStringLiteral("looks fine"), &refusal));
+  QTest::mouseClick(ex->overrideButton(), Qt::LeftButton);
+  CHECK(refusal.contains("only an engineer or an administrator may override the plausibility"));
+  CHECK_FALSE(ex->gateOverride().has_value());
+  for (const auto& [index, value] : before)
+    CHECK(VirtualBaseData(wizard.controller(), index) == value);
+
+  // The engineer's override writes every zone at once (each confirmed, one sign-off).
+  report.reset();
+  wizard.setOverrideHandler(SignInAsEngineer(QStringLiteral("long part bent on purpose")));
+  QTest::mouseClick(ex->overrideButton(), Qt::LeftButton);
+  REQUIRE(ex->gateOverride().has_value());
+  REQUIRE(WaitUntil([&] { return report.has_value() && !ex->isBusy(); }, 60000));
+  INFO(report->message.toStdString());
+  REQUIRE(report->ok);
+  CHECK(confirmations == 3);
+  for (const workflow::ZoneWriteLine& z : report->zones) {
+    INFO("zone " << z.zone);
+    CHECK(z.written);
+    CHECK(z.preview.gate_overridden);
+    CHECK(VirtualBaseData(wizard.controller(), z.base_index) != before[z.base_index]);
+  }
+  // The refusal, the engineer's acceptance and the gate's override of each zone's write, by the
+  // verified engineer.
+  CHECK(CountAudit(path, "robot write of every zone refused by the plausibility gate") == 1);
+  CHECK(CountAudit(path, "engineer override: red verdict of the export accepted (long part") == 1);
+  {
+    auto r = session::SessionReader::Open(path.toStdString());
+    REQUIRE(r);
+    auto log = (*r)->AuditLog();
+    REQUIRE(log);
+    int gate = 0;
+    for (const auto& a : *log)
+      if (a.what.find("plausibility override for write BASE_DATA[") != std::string::npos) {
+        ++gate;
+        CHECK(a.who == "E. Engineer (engineer)");
+      }
+    CHECK(gate == 3);
+  }
+  CHECK(CountAudit(path, "writing every zone's base") == 1);
+  CHECK(CountAudit(path, "written and verified") == 3);
+}
+
 TEST_CASE("a zones file the virtual cell cannot use stops the session start and says why") {
   App();
   QTemporaryDir files;

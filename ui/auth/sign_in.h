@@ -47,10 +47,22 @@ void SetUsersFile(const QString& path);
 // The users file in use (never empty).
 QString UsersFile();
 
+// Where the users are (AppSettings::users_source, docs/ROLES.md): "file" (the users file above,
+// the default) or "plant" (the plant database `plant_uri`). With "plant" and no URI, or any other
+// source, every sign-in is refused and says why: never a fallback to the file. Set by the wizard
+// from the settings, for every screen.
+void SetUsersSource(const QString& source, const QString& plant_uri);
+// The source and the plant URI SetUsersSource set ("file" and "" until then).
+QString UsersSource();
+QString PlantUsersUri();
+// Where the sign-in looks, for messages: the users file's path, "plant user database at H:P".
+QString UsersLocation();
+
 // Asks (with `handler`, or the dialog when it is empty) until a user whose role may do
 // `request.action` signed in, or the person cancels (nullopt; `last_refusal`, when given, holds
 // the last refusal). Each refusal is shown with the next question: unknown user, wrong password,
-// locked for N s, role too low, no or a damaged users file. At most 10 questions per call.
+// locked for N s, role too low, no or a damaged users file, an unreachable plant user database.
+// At most 10 questions per call.
 std::optional<SignedIn> AskSignIn(QWidget* parent, SignInRequest request,
                                   const SignInHandler& handler, QString* last_refusal = nullptr);
 

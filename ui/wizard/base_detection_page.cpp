@@ -547,24 +547,51 @@ void BaseDetectionPage::requestHeadCheckOverride() {
 void BaseDetectionPage::requestEdit(HoleEdit::Kind kind) {
   const QString id = selectedHole();
   if (!outcome_ || id.isEmpty()) return;
-  const QString title = kind == HoleEdit::Kind::kRemeasure ? tr("Re-measure %1").arg(id)
-                        : kind == HoleEdit::Kind::kExclude ? tr("Exclude %1 from the fit").arg(id)
-                                                           : tr("Include %1 in the fit").arg(id);
-  const QString prompt = tr("Why? The reason is stored in the session's audit log with your name.");
-  const std::optional<QString> why = askText(title, prompt);
-  if (!why) return;
-  if (why->trimmed().isEmpty()) {
-    showError(tr("Nothing was changed: say why %1 is %2.")
-                  .arg(id, kind == HoleEdit::Kind::kRemeasure ? tr("re-measured")
-                           : kind == HoleEdit::Kind::kExclude ? tr("excluded")
-                                                              : tr("included again")));
-    return;
-  }
   HoleEdit edit;
   edit.kind = kind;
   edit.run = outcome_->run;
   edit.hole = id;
-  edit.why = why->trimmed();
+  if (kind == HoleEdit::Kind::kRemeasure) {
+    // The operator's: a new observation supersedes the old one, nothing is lost.
+    const std::optional<QString> why =
+        askText(tr("Re-measure %1").arg(id),
+                tr("Why? The reason is stored in the session's audit log with your name."));
+    if (!why) return;
+    if (why->trimmed().isEmpty()) {
+      showError(tr("Nothing was changed: say why %1 is %2.").arg(id, tr("re-measured")));
+      return;
+    }
+    edit.why = why->trimmed();
+    emit holeEditRequested(edit);
+    return;
+  }
+  // Leaving a datum hole out of the fit, or taking it in again, changes the compensation frame:
+  // an engineer signs it with a reason (docs/ROLES.md); the verified name goes into the audit log.
+  const bool exclude = kind == HoleEdit::Kind::kExclude;
+  SignInRequest r;
+  r.action = auth::Action::kResolve;
+  r.title = exclude ? tr("Exclude %1 from the fit (engineer)").arg(id)
+                    : tr("Include %1 in the fit (engineer)").arg(id);
+  r.text = exclude ? tr("Leaving %1 out of the fit changes the compensation frame: an engineer "
+                        "signs it.<p>Why is %1 excluded?")
+                         .arg(id.toHtmlEscaped())
+                   : tr("Taking %1 into the fit again changes the compensation frame: an "
+                        "engineer signs it.<p>Why is %1 included again?")
+                         .arg(id.toHtmlEscaped());
+  r.needs_reason = true;
+  QString refusal;
+  const std::optional<SignedIn> s =
+      sign_in_ ? sign_in_(r, &refusal) : AskSignIn(this, r, {}, &refusal);
+  if (!s) {
+    showError(refusal.isEmpty()
+                  ? tr("Nothing was changed: %1 is %2 only with an engineer's sign-in and a "
+                       "reason.")
+                        .arg(id, exclude ? tr("excluded") : tr("included again"))
+                  : tr("Nothing was changed: %1").arg(refusal));
+    return;
+  }
+  edit.why = s->reason;
+  edit.by = QString::fromStdString(auth::AuditName(s->user));  // the verified user
   emit holeEditRequested(edit);
 }
 

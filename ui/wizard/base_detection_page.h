@@ -46,7 +46,9 @@ class BaseDetectionPage : public StepPage {
   QString methodText(BaseMethod m) const;
 
   // The datum hole table (most suspect first) and the buttons that change one hole of the run
-  // shown: re-measure, exclude from the fit, include again. Each asks why (the reason is stored).
+  // shown: re-measure (the operator's; asks why with the reason asker), exclude from the fit and
+  // include again (they change the frame: an engineer's sign-in with a reason, kResolve, through
+  // the sign-in asker; the verified name is audited). Every reason is stored.
   QTableWidget* holeTable() const { return holes_; }
   QPushButton* remeasureButton() const { return remeasure_; }
   QPushButton* excludeButton() const { return exclude_; }

@@ -67,10 +67,12 @@ Wizard::Wizard(MainWindow& window, QObject* parent) : QObject(parent), window_(w
   review_area->setFrameShape(QFrame::NoFrame);
   window.setStepPage(WizardStep::kReview, review_area);
   SetUsersFile(window.settings().users_file);
+  SetUsersSource(window.settings().users_source, window.settings().plant_database_uri);
   installSessionPages();
   makeController();
   connect(&window, &MainWindow::settingsChanged, this, [this] {
     SetUsersFile(window_.settings().users_file);  // sign-in follows the settings at once
+    SetUsersSource(window_.settings().users_source, window_.settings().plant_database_uri);
     settings_changed_ = true;
     offerResumableSession();  // the session folder may have changed
   });
@@ -91,7 +93,7 @@ Wizard::Wizard(MainWindow& window, QObject* parent) : QObject(parent), window_(w
     controller_->testDevices();
   });
   connect(&window, &MainWindow::tolerancesChanged, this,
-          [this](const QString& who, const QString& description,
+          [this](const auth::SignedInUser& who, const QString& description,
                  const std::vector<ToleranceChange>& changes) {
             nlohmann::json list = nlohmann::json::array();
             for (const auto& c : changes)
@@ -99,12 +101,13 @@ Wizard::Wizard(MainWindow& window, QObject* parent) : QObject(parent), window_(w
                               {"old", c.old_value},
                               {"new", c.new_value},
                               {"unit", c.field->unit}});
+            // The verified engineer (auth::AuditName), never typed text.
             controller_->recordToleranceChange(
-                who,
+                QString::fromStdString(auth::AuditName(who)),
                 // The audit log stays English (docs/TRANSLATION.md).
                 QStringLiteral("tolerances changed in Settings (used from the next session on): %1")
                     .arg(description),
-                {{"changes", list}});
+                {{"changes", list}, {"signed_by", who.name}, {"role", auth::RoleName(who.role)}});
           });
   connect(&window, &MainWindow::currentStepChanged, this, [this](WizardStep step) {
     updateNext();
@@ -160,6 +163,7 @@ void Wizard::installSessionPages() {
   router_.setTarget(nullptr);  // no frame may reach a page that is being replaced
   running_.reset();
   export_gate_refused_ = false;
+  export_gate_zones_ = false;
   position_ = new PositionPage;
   direction_ = new DirectionPage;
   laser_ = new LaserPage;
@@ -194,11 +198,7 @@ void Wizard::installSessionPages() {
     return AskSignIn(&window_, r, override_handler_, refusal);
   });
   connect(export_, &ExportPage::writeRequested, this, &Wizard::writeToRobot);
-  connect(export_, &ExportPage::zonesWriteRequested, this, [this] {
-    // A zoned part: every zone's newest frame, each to its own BASE_DATA[n].
-    running_ = session::Step::kExport;
-    controller_->writeZonesToRobot(ZoneWriteOrder{export_->sessionPath(), export_->gateOverride()});
-  });
+  connect(export_, &ExportPage::zonesWriteRequested, this, &Wizard::writeZonesToRobot);
   connect(export_, &ExportPage::saved, this, [this](const QString& file, const QString& format) {
     controller_->recordExportSaved(file, format, export_->sessionPath());
   });
@@ -374,6 +374,7 @@ void Wizard::makeController() {
     if (!showsResults()) return;
     running_.reset();
     export_gate_refused_ = r.gate_refused;
+    export_gate_zones_ = false;
     export_->showWriteReport(r);
     window_.setStepMark(WizardStep::kExport, export_->acceptance()
                                                  ? MarkOf(export_->acceptance()->verdict)
@@ -382,8 +383,9 @@ void Wizard::makeController() {
   connect(c, &WorkflowController::zoneWriteDone, this, [this](const ZoneWriteReport& r) {
     if (!showsResults()) return;
     running_.reset();
-    // (An engineer's override of the gate goes with a single frame's write, not every zone's.)
-    export_gate_refused_ = false;
+    // A zone beyond the plausibility limits: an engineer's override writes every zone.
+    export_gate_refused_ = r.gate_refused;
+    export_gate_zones_ = r.gate_refused;
     export_->showZoneWriteReport(r);
     window_.setStepMark(WizardStep::kExport, export_->acceptance()
                                                  ? MarkOf(export_->acceptance()->verdict)
@@ -548,10 +550,23 @@ void Wizard::requestOverride(StepPage* p, session::Step step) {
   p->markOverridden(engineer, reason);
   window_.setStepMark(ScreenOf(step), MarkOf(p->acceptance()->verdict));
   if (step == session::Step::kExport && export_gate_refused_) {
-    // The engineer accepted the refused write: it goes ahead now (still confirmed old -> new).
+    // The engineer accepted the refused write: it goes ahead now (still confirmed old -> new,
+    // signed off): the one frame, or every zone when that was refused.
     export_->setGateOverride(robot_export::Override{engineer.toStdString(), reason.toStdString()});
-    writeToRobot();
+    if (export_gate_zones_) {
+      export_->setBusy(true,
+                       tr("Reading every zone's BASE_DATA[n] before asking you to confirm..."));
+      writeZonesToRobot();
+    } else {
+      writeToRobot();
+    }
   }
+}
+
+void Wizard::writeZonesToRobot() {
+  // A zoned part: every zone's newest frame, each to its own BASE_DATA[n].
+  running_ = session::Step::kExport;
+  controller_->writeZonesToRobot(ZoneWriteOrder{export_->sessionPath(), export_->gateOverride()});
 }
 
 void Wizard::writeToRobot() {

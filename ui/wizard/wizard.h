@@ -105,6 +105,7 @@ class Wizard : public QObject {
   void updateRouting();
   void requestOverride(StepPage* page, session::Step step);
   void writeToRobot();
+  void writeZonesToRobot();
   void setSessionSteps(bool enabled);
 
   MainWindow& window_;
@@ -124,6 +125,7 @@ class Wizard : public QObject {
   bool settings_changed_ = false;
   bool opening_ = false;  // a session is being opened: results of the old one are dropped
   bool export_gate_refused_ = false;  // the last write was refused by the plausibility gate
+  bool export_gate_zones_ = false;    // ... and it was "write every zone"
 };
 
 }  // namespace drillcal::ui

@@ -106,6 +106,9 @@ struct HoleEdit {
   int run = 0;
   QString hole;
   QString why;
+  // Exclude and include: the engineer who signed it (auth::AuditName); empty for a re-measure
+  // (the session's operator).
+  QString by;
 };
 
 // What the open session holds, as the worker's workflow::CalibrationSession sees it: which

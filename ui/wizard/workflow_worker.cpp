@@ -367,10 +367,10 @@ void WorkflowWorker::EditHole(const HoleEdit& edit) {
         break;
       }
       case HoleEdit::Kind::kExclude:
-        run = runner.ExcludeHole(edit.run, id, why);
+        run = runner.ExcludeHole(edit.run, id, why, edit.by.toStdString());
         break;
       case HoleEdit::Kind::kInclude:
-        run = runner.IncludeHole(edit.run, id, why);
+        run = runner.IncludeHole(edit.run, id, why, edit.by.toStdString());
         break;
     }
     if (!run) return run.error();

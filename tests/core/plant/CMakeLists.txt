@@ -5,5 +5,5 @@ target_link_libraries(drillcal_plant_testserver PUBLIC drillcal_core)
 target_include_directories(drillcal_plant_testserver PUBLIC ${PROJECT_SOURCE_DIR})
 drillcal_set_warnings(drillcal_plant_testserver)
 
-drillcal_add_test(NAME core/plant SOURCES plant_publish_test.cpp plant_review_test.cpp
+drillcal_add_test(NAME core/plant SOURCES plant_publish_test.cpp plant_review_test.cpp plant_users_test.cpp
   LINK drillcal_core drillcal_plant_testserver drillcal_session_testdata TIMEOUT 300)

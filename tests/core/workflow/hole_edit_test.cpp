@@ -11,8 +11,10 @@
 #include <catch2/catch.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 using namespace drillcal;
 using namespace drillcal::workflow;
@@ -228,4 +230,38 @@ TEST_CASE_METHOD(Fixture, "An outlier datum hole is ranked first and flagged wit
       std::find_if(review.begin(), review.end(), [&](const HoleReview& h) { return h.id == bad; });
   REQUIRE(it != review.end());
   CHECK(it->flagged);
+}
+
+TEST_CASE_METHOD(Fixture, "An exclusion signed by an engineer is stored and audited as theirs") {
+  SessionRunner& runner = session->runner();
+  const std::string p3 = session->state().base_runs().front().result.holes[2].id;
+  REQUIRE(runner.ExcludeHole(1, p3, "burr ring", "Eva Engineer (engineer)").ok());
+  REQUIRE(runner.IncludeHole(2, p3, "burr removed", "Eva Engineer (engineer)").ok());
+  REQUIRE(runner.ExcludeHole(3, p3, "again").ok());  // no signer given: the session's operator
+  auto reader = session::SessionReader::Open(path);
+  REQUIRE(reader.ok());
+  auto results = (*reader)->Results(session::Step::kBaseDetection);
+  REQUIRE(results.ok());
+  std::vector<std::string> authors;
+  for (const auto& r : *results)
+    if (r.derived_from) authors.push_back(r.created_by);
+  // One result per method and run: two runs by the engineer, the last by the operator.
+  const auto by_eva = std::count(authors.begin(), authors.end(), "Eva Engineer (engineer)");
+  const auto by_meyer = std::count(authors.begin(), authors.end(), "A. Meyer");
+  CHECK(by_meyer > 0);
+  CHECK(by_eva == 2 * by_meyer);
+  CHECK(by_eva + by_meyer == static_cast<std::ptrdiff_t>(authors.size()));
+  CHECK(authors.back() == "A. Meyer");
+  auto audit = (*reader)->AuditLog();
+  REQUIRE(audit.ok());
+  int signed_entries = 0;
+  for (const auto& a : *audit) {
+    if (a.what.find(p3 + " excluded from the fit by Eva Engineer (engineer): burr ring") == 0 ||
+        a.what.find(p3 + " included in the fit again by Eva Engineer (engineer): burr removed") ==
+            0) {
+      ++signed_entries;
+      CHECK(a.who == "Eva Engineer (engineer)");
+    }
+  }
+  CHECK(signed_entries == 2);
 }

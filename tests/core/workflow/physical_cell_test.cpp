@@ -43,7 +43,7 @@ TEST_CASE("a perfect physical cell and the virtual cell see the same laser readi
   det.max_radius_px = 200;
   det.polarity = HolePolarity::kDark;
   // At the plate pose, raised by 20 mm, and moved in the plane: the readings and the holes agree.
-  for (const Eigen::Vector3d d :
+  for (const Eigen::Vector3d& d :
        {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, -20), Eigen::Vector3d(3, -2, 0)}) {
     Rigid3 t = RigidFromXyzAbc(taught);
     t.translation() += t.linear() * d;
