@@ -231,11 +231,21 @@ auth::SignInResult PlantUsers::SignIn(const std::string& name, const std::string
   return r;
 }
 
-Status PlantUsers::AddFirstAdministrator(const std::string& name, const std::string& password) {
+namespace {
+
+// A new user's name and password as the rules of docs/ROLES.md want them, else bad input.
+Status NewUserProblem(const std::string& name, const std::string& password) {
   if (std::string p = auth::UserNameProblem(name); !p.empty())
     return MakeError(ErrorCode::kInvalidArgument, p);
   if (std::string p = auth::PasswordProblem(password); !p.empty())
     return MakeError(ErrorCode::kInvalidArgument, p);
+  return Ok{};
+}
+
+}  // namespace
+
+Status PlantUsers::AddFirstAdministrator(const std::string& name, const std::string& password) {
+  if (Status s = NewUserProblem(name, password); !s) return s;
   auto hash = auth::HashPassword(password);
   if (!hash) return hash.error();
   auto db = Open();
@@ -268,10 +278,7 @@ Status PlantUsers::SignInAdministrator(const auth::Credentials& admin) {
 
 Status PlantUsers::AddUser(const auth::Credentials& admin, const std::string& name, auth::Role role,
                            const std::string& password) {
-  if (std::string p = auth::UserNameProblem(name); !p.empty())
-    return MakeError(ErrorCode::kInvalidArgument, p);
-  if (std::string p = auth::PasswordProblem(password); !p.empty())
-    return MakeError(ErrorCode::kInvalidArgument, p);
+  if (Status s = NewUserProblem(name, password); !s) return s;
   if (Status s = SignInAdministrator(admin); !s) return s;
   auto hash = auth::HashPassword(password);
   if (!hash) return hash.error();

@@ -83,15 +83,21 @@ CompareView::CompareView(QWidget* parent) : QWidget(parent) {
     auto* l = new QVBoxLayout(w);
     l->setContentsMargins(0, 0, 0, 0);
     auto* label = new QLabel(QStringLiteral("<b>%1</b>").arg(title), w);
+    label->setWordWrap(true);  // a long title must not take the other table's width
     l->addWidget(label);
     l->addWidget(t, 1);
     return w;
   };
   auto* grid = new QGridLayout;
+  // The frame and the holes' residuals side by side (the same width each), the calibration's
+  // parameters below them over the whole width: its long row names beside three numbers elided
+  // the numbers in half of a 1280 px screen.
   grid->addWidget(titled(tr("Compensation frame actual_from_nominal (mm, deg)"), frames_), 0, 0);
-  grid->addWidget(titled(tr("Calibration parameters"), calibration_), 0, 1);
-  grid->addWidget(titled(tr("Per-hole residuals |measured - C nominal|"), residuals_), 1, 0, 1, 2);
+  grid->addWidget(titled(tr("Per-hole residuals |measured - C nominal|"), residuals_), 0, 1);
+  grid->addWidget(titled(tr("Calibration parameters"), calibration_), 1, 0, 1, 2);
   grid->setRowStretch(2, 1);
+  grid->setColumnStretch(0, 1);
+  grid->setColumnStretch(1, 1);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(form);
   layout->addWidget(summary_);

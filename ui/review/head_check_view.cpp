@@ -238,9 +238,15 @@ void HeadCheckView::redraw() {
   for (QAbstractAxis* a : axes) {
     auto* v = qobject_cast<QValueAxis*>(a);
     if (v == nullptr) continue;
-    if (a->orientation() == Qt::Horizontal)
-      v->setRange(0.5, n + 0.5);
-    else
+    if (a->orientation() == Qt::Horizontal) {
+      // One tick per check (every k-th beyond 10): the "%d" labels of a fixed tick count read
+      // "0 0 0 0 1" or "0 1 1 2 2".
+      const int checks = std::max(1, static_cast<int>(n));
+      v->setRange(0.5, checks + 0.5);
+      v->setTickType(QValueAxis::TicksDynamic);
+      v->setTickAnchor(1);
+      v->setTickInterval(std::max(1, (checks + 9) / 10));
+    } else
       v->setRange(lo, hi);
   }
   chart_->setTitle(C(s.title));

@@ -39,6 +39,9 @@ QComboBox* MakeChoice(QWidget* parent, const QString& all) {
   c->setInsertPolicy(QComboBox::NoInsert);
   c->lineEdit()->setPlaceholderText(all);
   c->setMinimumContentsLength(14);
+  // As wide as 14 characters, never as the longest name in it: a long cell or workpiece name
+  // made the filter rows (and the whole review) wider than a 1280 px screen.
+  c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   return c;
 }
 

@@ -14,6 +14,8 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include <vector>
+
 namespace drillcal::ui {
 
 ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
@@ -28,6 +30,20 @@ ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
   tabs_->addTab(trend_, tr("Trend (Ctrl+4)"));
   head_checks_ = new HeadCheckView(tabs_);
   tabs_->addTab(head_checks_, tr("Head checks (Ctrl+5)"));
+  // The page is as wide as the tab shown needs, not as the widest of the five (a QTabWidget's
+  // minimum is its largest page's: the session tab made the library scroll sideways at 1280 px):
+  // the hidden pages' size policies are Ignored, the shown one has its own.
+  std::vector<QSizePolicy> own;
+  for (int i = 0; i < tabs_->count(); ++i) own.push_back(tabs_->widget(i)->sizePolicy());
+  auto fit = [this, own](int current) {
+    for (int i = 0; i < tabs_->count(); ++i)
+      tabs_->widget(i)->setSizePolicy(
+          i == current ? own[static_cast<std::size_t>(i)]
+                       : QSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored));
+    tabs_->updateGeometry();
+  };
+  connect(tabs_, &QTabWidget::currentChanged, this, fit);
+  fit(tabs_->currentIndex());
   plant_note_ = new QLabel(this);
   plant_note_->setObjectName(QStringLiteral("PlantNote"));
   plant_note_->setWordWrap(true);
