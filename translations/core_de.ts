@@ -204,6 +204,25 @@
     </message>
 </context>
 <context>
+    <name>OpenSession</name>
+    <message>
+        <source>The session is already finished.</source>
+        <translation>Die Sitzung ist bereits abgeschlossen.</translation>
+    </message>
+    <message>
+        <source>The session to finish (%s) is not the open session (%s): nothing was finished.</source>
+        <translation>Die abzuschließende Sitzung (%s) ist nicht die geöffnete Sitzung (%s): nichts wurde abgeschlossen.</translation>
+    </message>
+    <message>
+        <source>The session cannot be finished before its frame is saved to a file or written to the robot (step 5).</source>
+        <translation>Die Sitzung kann erst abgeschlossen werden, wenn ihr Rahmen in eine Datei gespeichert oder in den Roboter geschrieben ist (Schritt 5).</translation>
+    </message>
+    <message>
+        <source>The session cannot be finished: its planned step %s is not completed.</source>
+        <translation>Die Sitzung kann nicht abgeschlossen werden: ihr geplanter Schritt %s ist nicht abgeschlossen.</translation>
+    </message>
+</context>
+<context>
     <name>PlantUsers</name>
     <message>
         <source>plant user database at %s</source>

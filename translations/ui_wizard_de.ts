@@ -641,6 +641,18 @@ markiert: %1</translation>
         <source>&lt;p&gt;&lt;b&gt;BASE_DATA[%1]&lt;/b&gt; (corrected base = C * nominal base)&lt;br&gt;X %2 &amp;nbsp;Y %3 &amp;nbsp;Z %4 mm&lt;br&gt;A %5 &amp;nbsp;B %6 &amp;nbsp;C %7 deg&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;BASE_DATA[%1]&lt;/b&gt; (korrigierte Basis = C * Nennbasis)&lt;br&gt;X %2 &amp;nbsp;Y %3 &amp;nbsp;Z %4 mm&lt;br&gt;A %5 &amp;nbsp;B %6 &amp;nbsp;C %7 deg&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Finish session and write the &amp;report (PDF)...</source>
+        <translation>Sitzung abschließen und Bericht (&amp;PDF) schreiben...</translation>
+    </message>
+    <message>
+        <source>The session is complete. Finishing it closes its file (nothing can be added to it afterwards) and writes its report: every step, the frame exported, the audit log and the file&apos;s SHA-256.</source>
+        <translation>Die Sitzung ist vollständig. Abschließen schließt ihre Datei (danach kann nichts mehr hinzugefügt werden) und schreibt ihren Bericht: jeden Schritt, den exportierten Rahmen, das Prüfprotokoll und den SHA-256 der Datei.</translation>
+    </message>
+    <message>
+        <source>To finish the session and write its report, first save the frame to a file or write it to the robot.</source>
+        <translation>Um die Sitzung abzuschließen und ihren Bericht zu schreiben, speichern Sie zuerst den Rahmen in eine Datei oder schreiben Sie ihn in den Roboter.</translation>
+    </message>
 </context>
 <context>
     <name>LaserPage</name>
@@ -1104,6 +1116,34 @@ X Y Z A B C</translation>
         <source>Reading every zone&apos;s BASE_DATA[n] before asking you to confirm...</source>
         <translation>BASE_DATA[n] jeder Zone wird gelesen, bevor Sie bestätigen...</translation>
     </message>
+    <message>
+        <source>Session report (PDF)</source>
+        <translation>Sitzungsbericht (PDF)</translation>
+    </message>
+    <message>
+        <source>PDF documents (*.pdf)</source>
+        <translation>PDF-Dokumente (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Finishing the session and closing its file...</source>
+        <translation>Die Sitzung wird abgeschlossen und ihre Datei geschlossen...</translation>
+    </message>
+    <message>
+        <source>The session was not finished: %1</source>
+        <translation>Die Sitzung wurde nicht abgeschlossen: %1</translation>
+    </message>
+    <message>
+        <source>Session %1 finished: its file is closed.</source>
+        <translation>Sitzung %1 abgeschlossen: ihre Datei ist geschlossen.</translation>
+    </message>
+    <message>
+        <source>Report written to %1 (%2 pages; SHA-256 of the session file %3).</source>
+        <translation>Bericht geschrieben nach %1 (%2 Seiten; SHA-256 der Sitzungsdatei %3).</translation>
+    </message>
+    <message>
+        <source>The report was not written: %1 Write it from the review (Report (PDF)...).</source>
+        <translation>Der Bericht wurde nicht geschrieben: %1 Schreiben Sie ihn aus der Auswertung (Bericht (PDF)...).</translation>
+    </message>
 </context>
 <context>
     <name>WorkflowController</name>
@@ -1253,6 +1293,10 @@ X Y Z A B C</translation>
     <message>
         <source>zone &apos;%s&apos;: %s</source>
         <translation>Zone &apos;%s&apos;: %s</translation>
+    </message>
+    <message>
+        <source>No session is open, so there is nothing to finish.</source>
+        <translation>Keine Sitzung ist geöffnet, es gibt nichts abzuschließen.</translation>
     </message>
 </context>
 <context>

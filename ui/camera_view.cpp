@@ -426,8 +426,17 @@ void CameraView::drawGuide(QPainter& p, const GuideMark& g) const {
     p.drawLine(c - QPointF(arm, 0), c + QPointF(arm, 0));
     p.drawLine(c - QPointF(0, arm), c + QPointF(0, arm));
   }
-  if (!g.label.isEmpty())
-    DrawHaloText(p, c + QPointF(r * 0.7071 + 4, r * 0.7071 + 14), g.label, colour);
+  if (!g.label.isEmpty()) {
+    // Below right of the mark; to its left or above it where the image (or the view) ends there,
+    // so a longer (translated) label is never cut at the edge.
+    const QRectF shown = transform_.WidgetRectOfImage(image_.size()).intersected(QRectF(rect()));
+    const double w = p.fontMetrics().horizontalAdvance(g.label);
+    const double off = r * 0.7071 + 4;
+    QPointF at = c + QPointF(off, off + 10);
+    if (at.x() + w > shown.right() - 4) at.setX(std::max(shown.left() + 4, c.x() - off - w));
+    if (at.y() + p.fontMetrics().descent() > shown.bottom() - 4) at.setY(c.y() - off);
+    DrawHaloText(p, at, g.label, colour);
+  }
   p.restore();
 }
 

@@ -360,6 +360,10 @@ void MainWindow::setStepEnabled(WizardStep step, bool enabled) {
   updateNavigation();
 }
 
+bool MainWindow::stepEnabled(WizardStep step) const {
+  return (steps_->item(Index(step))->flags() & Qt::ItemIsEnabled) != 0;
+}
+
 void MainWindow::setStepMark(WizardStep step, StepMark mark) {
   marks_[static_cast<std::size_t>(Index(step))] = mark;
   refreshStepItem(step);

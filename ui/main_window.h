@@ -53,6 +53,7 @@ class MainWindow : public QMainWindow {
   bool nextEnabled() const;
   // Lets the operator jump to `step` from the list and shortcuts (all enabled by default).
   void setStepEnabled(WizardStep step, bool enabled);
+  bool stepEnabled(WizardStep step) const;
   // Coloured mark before a step's title.
   void setStepMark(WizardStep step, StepMark mark);
 

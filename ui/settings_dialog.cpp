@@ -72,18 +72,7 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
   plant_uri_->setPlaceholderText(
       tr("empty: no plant library; e.g. postgresql://cell3_pc@db.plant/drillcal"));
   pform->addRow(tr("Plant &database URI:"), plant_uri_);
-  plant_images_ = new QCheckBox(tr("Publish the &images too (about 12 MB per session)"), plant);
-  pform->addRow(QString(), plant_images_);
-  users_source_ = new QComboBox(plant);
-  users_source_->setObjectName(QStringLiteral("UsersSource"));
-  users_source_->addItem(tr("This PC's users file"), QString::fromLatin1(kUsersFromFile));
-  users_source_->addItem(tr("The plant database (every cell PC's users)"),
-                         QString::fromLatin1(kUsersFromPlant));
-  users_source_->setToolTip(
-      tr("Where sign-in and sign-off look for users and passwords. With the plant database, "
-         "nobody can sign in while its server does not answer: there is no fallback to the "
-         "PC's file (docs/ROLES.md)."));
-  pform->addRow(tr("&Users and passwords:"), users_source_);
+  // The URI's explanation right under it (not under the users' chooser below).
   auto* plant_hint = new QLabel(
       tr("The one setting that points this PC at the plant's PostgreSQL server "
          "(docs/PLANT_LIBRARY.md). Closed sessions are queued and published in the background; "
@@ -92,6 +81,22 @@ SettingsDialog::SettingsDialog(const AppSettings& settings, QWidget* parent) : Q
       plant);
   plant_hint->setWordWrap(true);
   pform->addRow(QString(), plant_hint);
+  plant_images_ = new QCheckBox(tr("Publish the &images too (about 12 MB per session)"), plant);
+  pform->addRow(QString(), plant_images_);
+  users_source_ = new QComboBox(plant);
+  users_source_->setObjectName(QStringLiteral("UsersSource"));
+  users_source_->addItem(tr("This PC's users file"), QString::fromLatin1(kUsersFromFile));
+  users_source_->addItem(tr("The plant database (every cell PC's users)"),
+                         QString::fromLatin1(kUsersFromPlant));
+  const QString users_hint =
+      tr("Where sign-in and sign-off look for users and passwords. With the plant database, "
+         "nobody can sign in while its server does not answer: there is no fallback to the "
+         "PC's file (docs/ROLES.md).");
+  users_source_->setToolTip(users_hint);
+  pform->addRow(tr("&Users and passwords:"), users_source_);
+  auto* users_label = new QLabel(users_hint, plant);
+  users_label->setWordWrap(true);
+  pform->addRow(QString(), users_label);
   tabs->addTab(plant, tr("&Plant library"));
 
   auto* tol = new QWidget(tabs);

@@ -1,5 +1,7 @@
 #include "core/workflow/open_session.h"
 
+#include "core/common/format.h"
+#include "core/common/text.h"
 #include "core/export/export_text.h"
 #include "core/export/plausibility_gate.h"
 #include "core/session/session_audit_sink.h"
@@ -39,6 +41,7 @@ Result<std::unique_ptr<OpenSession>> OpenSession::Create(const std::string& path
   if (!w) return w.error();
   std::unique_ptr<OpenSession> s(new OpenSession());
   s->writer_ = std::move(*w);
+  s->path_ = s->writer_->path();
   s->who_ = request.operator_name;
   s->state_ = std::make_unique<CalibrationSession>(s->writer_->path(), cfg);
   s->runner_ = std::make_unique<SessionRunner>(*s->state_, s->writer_.get(), s->who_);
@@ -60,6 +63,7 @@ Result<std::unique_ptr<OpenSession>> OpenSession::Resume(const std::string& path
   if (!w) return w.error();
   std::unique_ptr<OpenSession> s(new OpenSession());
   s->writer_ = std::move(*w);
+  s->path_ = s->writer_->path();
   s->who_ = restored->session.metadata.operator_name;
   s->state_ = std::make_unique<CalibrationSession>(
       CalibrationSession::Resumed(s->writer_->path(), *restored, cfg));
@@ -132,6 +136,35 @@ RobotWriteAttempt OpenSession::WriteToRobot(
   if (auto s = writer_->MarkStepCompleted(session::Step::kExport, who_); !s)
     a.session_note = "The session could not mark the export completed: " + s.error().message;
   return a;
+}
+
+Status OpenSession::Finish(const std::string& session_path) {
+  if (!writer_)
+    return MakeError(ErrorCode::kRefused, DRILLCAL_TEXT("The session is already finished."));
+  if (session_path != path())
+    return MakeError(ErrorCode::kRefused,
+                     Format(DRILLCAL_TEXT("The session to finish (%s) is not the open session "
+                                          "(%s): nothing was finished."),
+                            session_path.c_str(), path().c_str()));
+  auto point = writer_->Resume();
+  if (!point) return point.error();
+  if (!point->complete) {
+    if (point->step == session::Step::kExport)
+      return MakeError(ErrorCode::kRefused,
+                       DRILLCAL_TEXT("The session cannot be finished before its frame is saved "
+                                     "to a file or written to the robot (step 5)."));
+    return MakeError(ErrorCode::kRefused,
+                     Format(DRILLCAL_TEXT("The session cannot be finished: its planned step %s "
+                                          "is not completed."),
+                            point->step ? session::StepName(*point->step) : "?"));
+  }
+  if (auto a = writer_->Audit(who_, std::nullopt, "session finished",
+                              {{"planned_steps_completed", true}});
+      !a)
+    return a.error();
+  Status closed = Close();
+  writer_.reset();
+  return closed;
 }
 
 Status OpenSession::Close() {

@@ -62,7 +62,7 @@ class OpenSession {
   OpenSession(const OpenSession&) = delete;
   OpenSession& operator=(const OpenSession&) = delete;
 
-  const std::string& path() const { return writer_->path(); }
+  const std::string& path() const { return path_; }
   const std::string& who() const { return who_; }  // the session's operator
   CalibrationSession& state() { return *state_; }
   SessionRunner& runner() { return *runner_; }
@@ -83,6 +83,12 @@ class OpenSession {
                                  const std::optional<robot_export::Override>& gate_override,
                                  const robot_export::ConfirmWrite& confirm,
                                  const std::function<Status()>& may_write);
+  // Ends the session (the operator's "Finish session"): refused, and nothing changes, unless
+  // `session_path` (what the screen shows) is this session and every planned step is completed
+  // (the export saved or written); then "session finished" is audited and the file closed, its
+  // journal folded back: the file alone holds the session and its hash is final (the report's
+  // SHA-256 is of this file). After success only path() may be used.
+  Status Finish(const std::string& session_path);
   // Closes the file (every row is already committed).
   Status Close();
 
@@ -93,6 +99,7 @@ class OpenSession {
   std::unique_ptr<SessionRunner> runner_;  // after state_ and writer_: destroyed first
   std::shared_ptr<const RestoredSession> restored_;
   std::string who_;
+  std::string path_;  // kept for path() after Finish()
 };
 
 }  // namespace drillcal::workflow

@@ -66,6 +66,10 @@ drillcal_add_test(NAME ui/sign_in_plant SOURCES sign_in_plant_test.cpp
   LINK drillcal_wizard_test_util drillcal_plant_testserver TIMEOUT 300)
 # Sessions in a row, the confirmed robot write, the frame choice, the way back after a cancel.
 drillcal_add_test(NAME ui/wizard_sessions SOURCES wizard_sessions_test.cpp LINK drillcal_wizard_test_util)
+# Finish session and write the report (PDF) after the export, read back with poppler's pdftotext.
+find_program(DRILLCAL_PDFTOTEXT pdftotext)
+drillcal_add_test(NAME ui/wizard_finish SOURCES wizard_finish_test.cpp LINK drillcal_wizard_test_util)
+target_compile_definitions(test_ui_wizard_finish PRIVATE DRILLCAL_PDFTOTEXT="${DRILLCAL_PDFTOTEXT}")
 # Every screen at 1280x800, 1600x950 and 1920x1080 after a real session: nothing clipped.
 drillcal_add_test(NAME ui/layout SOURCES wizard_layout_test.cpp LINK drillcal_wizard_test_util)
 # Motion safety: controller state in the strip, preconditions, a stopped helper, AUT writes, camera size.

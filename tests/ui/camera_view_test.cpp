@@ -303,6 +303,36 @@ TEST_CASE("a step's marks are drawn where they are expected: the spindle and the
   CHECK(a.blue() < 80);
 }
 
+TEST_CASE("a mark's label near the image's right edge is drawn to its left, not cut") {
+  // Seen on step 2 in German at 1280x800: "Spindelbohrung erwartet" ran past the image's edge.
+  test::App();
+  CameraView view;
+  view.resize(640, 480);
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  CameraFrame f = BlackFrame(320, 240);
+  f.guides.push_back(
+      GuideMark{GuideMark::Kind::kSpindle, QPointF(300, 120), 0, "Spindelbohrung erwartet"});
+  view.showFrame(f);
+  view.setViewTransform({2.0, QPointF(0, 0)});
+  const QImage shot = view.grab().toImage();
+  test::Dump(shot, "camera_guide_label_edge");
+  const qreal dpr = shot.devicePixelRatio();
+  const QPointF mark = view.viewTransform().WidgetFromImage(QPointF(300, 120));
+  // Orange label pixels well left of the mark (beyond its cross arms) and none right of it
+  // beyond the arms: the whole label is inside the view.
+  int left = 0, right = 0;
+  for (int y = int((mark.y() - 40) * dpr); y < int((mark.y() + 40) * dpr); ++y)
+    for (int x = 0; x < shot.width(); ++x) {
+      const QColor c(shot.pixel(x, y));
+      if (c.red() < 200 || c.green() < 100 || c.blue() > 80) continue;
+      if (x < (mark.x() - 40) * dpr) ++left;
+      if (x > (mark.x() + 40) * dpr) ++right;
+    }
+  CHECK(left > 50);
+  CHECK(right == 0);
+}
+
 TEST_CASE("the camera's frame rate counts live frames only, not a still image's numbering") {
   // Seen on the wizard's step 4: "camera 456.4 fps" after step 3's still images (sequence 0)
   // when the live stream (sequence ~500) came back. The rate must be that of the live frames.

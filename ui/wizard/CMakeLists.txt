@@ -11,5 +11,6 @@ drillcal_add_library(
           step_page.cpp setup_picture.cpp page_util.cpp position_page.cpp direction_page.cpp
           laser_page.cpp base_detection_page.cpp export_page.cpp wizard.cpp write_confirm_dialog.cpp
           test_devices_dialog.cpp live_detector.cpp worker_text.cpp
-  PUBLIC_LINK drillcal_ui drillcal_devices)
+  PUBLIC_LINK drillcal_ui drillcal_devices
+  PRIVATE_LINK drillcal_report)
 set_target_properties(drillcal_wizard PROPERTIES AUTOMOC ON)

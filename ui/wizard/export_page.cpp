@@ -128,6 +128,18 @@ ExportPage::ExportPage(QWidget* parent)
   outcome_->setObjectName(QStringLiteral("ExportOutcome"));
   right->addWidget(outcome_);
   right->addStretch(1);
+  // The end of the session (its file closed and whole, then its report made from it), beside the
+  // step's buttons; its tooltip says what it does, or what is missing while it is disabled.
+  finish_ = new QPushButton(tr("Finish session and write the &report (PDF)..."), this);
+  finish_->setObjectName(QStringLiteral("FinishSession"));
+  finish_->setMinimumHeight(44);
+  finish_->setAutoDefault(false);
+  connect(finish_, &QPushButton::clicked, this, &ExportPage::finishRequested);
+  actionsLayout()->addWidget(finish_);
+  setSessionComplete(false);
+  // Not while a write or the finish itself is under way.
+  connect(this, &StepPage::acceptabilityChanged, this,
+          [this] { finish_->setEnabled(complete_ && !isBusy()); });
   contentLayout()->addWidget(right_area, 2);
   connect(format_, &QComboBox::currentIndexChanged, this, [this] { refreshText(); });
   connect(frame_choice_, &QComboBox::activated, this, [this](int i) {
@@ -143,6 +155,17 @@ ExportPage::ExportPage(QWidget* parent)
   connect(save_, &QPushButton::clicked, this, &ExportPage::saveToFile);
   connect(this, &StepPage::measureRequested, this, &ExportPage::writeRequested);
   choose(-1);
+}
+
+void ExportPage::setSessionComplete(bool complete) {
+  complete_ = complete;
+  finish_->setEnabled(complete && !isBusy());
+  finish_->setToolTip(
+      complete ? tr("The session is complete. Finishing it closes its file (nothing can be added "
+                    "to it afterwards) and writes its report: every step, the frame exported, "
+                    "the audit log and the file's SHA-256.")
+               : tr("To finish the session and write its report, first save the frame to a file "
+                    "or write it to the robot."));
 }
 
 ExportFormat ExportPage::format() const {

@@ -58,12 +58,18 @@ class ExportPage : public StepPage {
   // read-back, or which zone failed and which were written.
   void showZoneWriteReport(const ZoneWriteReport& report);
   QPushButton* saveButton() const { return save_; }
+  // "Finish session and write the report (PDF)...": enabled once every planned step of the
+  // session is completed (setSessionComplete); pressed, it asks finishRequested.
+  QPushButton* finishButton() const { return finish_; }
+  void setSessionComplete(bool complete);
 
  signals:
   // "Write to robot" pressed (the wizard sends the order).
   void writeRequested();
   // "Write every zone" pressed.
   void zonesWriteRequested();
+  // "Finish session and write the report (PDF)..." pressed (the wizard asks for the file).
+  void finishRequested();
   // "Save to file..." chose `path` and the text was written there.
   void saved(const QString& path, const QString& format);
 
@@ -81,6 +87,8 @@ class ExportPage : public StepPage {
   QPushButton* copy_ = nullptr;
   QPushButton* save_ = nullptr;
   QPushButton* write_zones_ = nullptr;
+  QPushButton* finish_ = nullptr;
+  bool complete_ = false;  // every planned step of the session is completed
   QString session_path_;
   std::vector<workflow::ExportCandidate> frames_;
   std::optional<workflow::ExportCandidate> chosen_;

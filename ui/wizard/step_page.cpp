@@ -119,6 +119,7 @@ StepPage::StepPage(WizardStep step, const QString& instruction, const QString& a
   actions->addWidget(return_);
   actions->addWidget(override_);
   outer->addLayout(actions);
+  actions_ = actions;
   away_ = new QLabel(this);
   away_->setObjectName(QStringLiteral("RobotAway"));
   away_->setWordWrap(true);

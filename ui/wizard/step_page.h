@@ -29,6 +29,8 @@ class StepPage : public QWidget {
   WizardStep step() const { return step_; }
   // The page's content area (left to right).
   QBoxLayout* contentLayout() const { return content_; }
+  // The row of the step's buttons (measure, cancel, message, return, override), left to right.
+  QBoxLayout* actionsLayout() const { return actions_; }
   QPushButton* measureButton() const { return measure_; }
   QPushButton* overrideButton() const { return override_; }
   QPushButton* returnButton() const { return return_; }
@@ -85,6 +87,7 @@ class StepPage : public QWidget {
 
   WizardStep step_;
   QBoxLayout* content_ = nullptr;
+  QBoxLayout* actions_ = nullptr;
   QPushButton* measure_ = nullptr;
   QPushButton* cancel_ = nullptr;
   QPushButton* override_ = nullptr;

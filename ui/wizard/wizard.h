@@ -84,7 +84,16 @@ class Wizard : public QObject {
   using WriteHandler = std::function<bool(const robot_export::WritePreview& preview)>;
   void setWriteHandler(WriteHandler handler);
 
+  // Asks where "Finish session and write the report" writes the PDF (given the suggested path
+  // next to the session file; empty: cancelled, nothing is finished). Default: a save dialog.
+  // Tests replace it.
+  using ReportChooser = std::function<QString(const QString& suggested)>;
+  void setReportChooser(ReportChooser chooser) { report_chooser_ = std::move(chooser); }
+
  signals:
+  // A session was finished from the export page (its file closed) and its report written to
+  // `report` (empty when the report failed: the start page says why).
+  void sessionFinished(const QString& path, const QString& report);
   // A session is open (new or resumed) and the wizard moved to its first step to do.
   void sessionReady(const QString& path);
 
@@ -106,6 +115,9 @@ class Wizard : public QObject {
   void requestOverride(StepPage* page, session::Step step);
   void writeToRobot();
   void writeZonesToRobot();
+  // "Finish session and write the report": asks for the PDF, then the controller finishes.
+  void finishSession();
+  void onSessionFinished(const QString& path, const QString& error);
   void setSessionSteps(bool enabled);
 
   MainWindow& window_;
@@ -120,6 +132,8 @@ class Wizard : public QObject {
   OverrideHandler override_handler_;
   SignInHandler sign_off_handler_;
   WriteHandler write_handler_;
+  ReportChooser report_chooser_;
+  QString pending_report_;  // where the report of the session being finished goes
   class TestDevicesDialog* test_dialog_ = nullptr;
   std::optional<session::Step> running_;
   bool settings_changed_ = false;

@@ -20,6 +20,7 @@ const std::vector<const char*> kTemplates = {
     worker_text::kNothingRecorded,
     worker_text::kSignOffNotRecorded,
     worker_text::kExportNotRecorded,
+    worker_text::kNothingToFinish,
     worker_text::kNoFrame,
     worker_text::kZoneReason,
 };

@@ -50,6 +50,8 @@ inline constexpr const char* kSignOffNotRecorded =
     QT_TRANSLATE_NOOP("WorkflowWorker", "No session is open, so the sign-off was not recorded.");
 inline constexpr const char* kExportNotRecorded = QT_TRANSLATE_NOOP(
     "WorkflowWorker", "The export was not of the open session, so it was not recorded.");
+inline constexpr const char* kNothingToFinish =
+    QT_TRANSLATE_NOOP("WorkflowWorker", "No session is open, so there is nothing to finish.");
 // Reasons the pages give to a verdict (Acceptance::Raise; the audit log keeps them English).
 inline constexpr const char* kNoFrame =
     QT_TRANSLATE_NOOP("WorkflowWorker", "no frame was computed");

@@ -232,6 +232,10 @@ void WorkflowController::recordExportSaved(const QString& file, const QString& f
   });
 }
 
+void WorkflowController::finishSession(const QString& session_path) {
+  post([session_path](WorkflowWorker& w) { w.FinishSession(session_path); });
+}
+
 void WorkflowController::recordToleranceChange(const QString& who, const QString& what,
                                                const nlohmann::json& details) {
   if (session_path_.isEmpty()) return;

@@ -122,6 +122,10 @@ class WorkflowController : public QObject {
   // Records an export of the session in `session_path` saved to a file (audited with the session's
   // operator) and marks the export step completed.
   void recordExportSaved(const QString& file, const QString& format, const QString& session_path);
+  // Finishes the session in `session_path` (workflow::OpenSession::Finish: refused unless it is
+  // the open session and every planned step is completed): "session finished" audited, the file
+  // closed and whole. sessionFinished reports it.
+  void finishSession(const QString& session_path);
   // Records a change of the tolerances in the open session's audit log (when one is open).
   void recordToleranceChange(const QString& who, const QString& what,
                              const nlohmann::json& details);
@@ -166,6 +170,9 @@ class WorkflowController : public QObject {
   void laserReading(double mm);
   // An audit entry could not be written.
   void auditFailed(const QString& message);
+  // The session in `path` was finished (`error` empty: audited, its file closed, no session open
+  // now) or not (`error` says why; the session stays open as it was).
+  void sessionFinished(const QString& path, const QString& error);
   void busyChanged(bool busy);
 
  private:

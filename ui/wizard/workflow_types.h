@@ -124,6 +124,8 @@ struct SessionSnapshot {
   // page's plan is predicted from them, no file is read in the GUI thread).
   std::optional<workflow::CellConfig> plan_config;
   std::optional<HeadCalibration> plan_head;
+  // Every planned step is completed (the export saved or written): the session may be finished.
+  bool complete = false;
 };
 
 // "Write to robot" as the GUI asks for it: which stored frame of which session. The worker

@@ -56,7 +56,12 @@ void WorkflowWorker::Post(std::function<void(WorkflowController&)> fn) {
 }
 
 void WorkflowWorker::PostSnapshot() {
-  Emit(&C::sessionStateChanged, session_ ? SnapshotOf(session_->state()) : SessionSnapshot{});
+  SessionSnapshot snap = session_ ? SnapshotOf(session_->state()) : SessionSnapshot{};
+  if (session_) {
+    auto point = session_->writer().Resume();
+    snap.complete = point && point->complete;
+  }
+  Emit(&C::sessionStateChanged, snap);
 }
 
 StepDisplay WorkflowWorker::display() {
@@ -406,6 +411,7 @@ void WorkflowWorker::WriteToRobot(const RobotWriteOrder& order) {
   const workflow::RobotWriteAttempt a =
       cell_->WriteFrame(*session_, order.session_path.toStdString(), order.frame,
                         order.gate_override, confirm, &target);
+  PostSnapshot();  // a verified write completes the export step: the session may be finished
   Emit(&C::robotWriteDone, ReportOf(a, order.frame, target));
 }
 

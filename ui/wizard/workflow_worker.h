@@ -90,6 +90,7 @@ class WorkflowWorker : public QObject {
   // An export saved to `file` from the session in `session_path`: audited with the session's
   // operator, the export step marked completed.
   void RecordExportSaved(const QString& file, const QString& format, const QString& session_path);
+  void FinishSession(const QString& session_path);
   void CloseSession();
   void Shutdown();
   // The live view: while connected and no job runs or waits, the camera streams (at most

@@ -83,6 +83,15 @@ void WorkflowWorker::RecordExportSaved(const QString& file, const QString& forma
                                                     session_path.toStdString())
                       : MakeError(ErrorCode::kRefused, worker_text::kExportNotRecorded);
   if (!s) Emit(&WorkflowController::auditFailed, Text(s.error()));
+  PostSnapshot();  // the export step may be completed now: the session may be finished
+}
+
+void WorkflowWorker::FinishSession(const QString& session_path) {
+  const Status s = session_ ? session_->Finish(session_path.toStdString())
+                            : MakeError(ErrorCode::kRefused, worker_text::kNothingToFinish);
+  if (!s) return Emit(&WorkflowController::sessionFinished, session_path, Text(s.error()));
+  CloseSession();  // the empty snapshot: the session is left (and queued for the plant library)
+  Emit(&WorkflowController::sessionFinished, session_path, QString());
 }
 
 void WorkflowWorker::CloseSession() {

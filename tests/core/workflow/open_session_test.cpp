@@ -189,3 +189,42 @@ TEST_CASE("A resumed session keeps its steps and its operator, and the resume is
   CHECK_FALSE(OpenSession::Resume("/tmp/drillcal_open_no_such_file.drillcal", cfg, "x").ok());
   std::remove(path.c_str());
 }
+
+TEST_CASE("A session is finished only when complete, then its file is closed and whole") {
+  sim::VirtualCell cell(sim::VirtualCellConfig::Default());
+  const std::string path = TempSession("finish"), other = TempSession("finish_other");
+  auto s = MeasuredSession(path, cell);
+  // Before its export: refused, the session stays open and usable.
+  auto early = s->Finish(path);
+  REQUIRE_FALSE(early.ok());
+  CHECK(early.error().code == ErrorCode::kRefused);
+  CHECK(early.error().message.find("saved to a file or written to the robot (step 5)") !=
+        std::string::npos);
+  // Another session's path (what a stale screen might send): refused.
+  REQUIRE(s->RecordExportSaved("/tmp/x.src", "kuka", path).ok());
+  auto wrong = s->Finish(other);
+  REQUIRE_FALSE(wrong.ok());
+  CHECK(wrong.error().message.find("is not the open session") != std::string::npos);
+  CHECK(std::filesystem::exists(path + "-wal"));  // still open for writing
+  // Complete: audited, closed, the journal folded back into the file.
+  REQUIRE(s->Finish(path).ok());
+  CHECK(s->path() == path);
+  CHECK_FALSE(std::filesystem::exists(path + "-wal"));
+  auto again = s->Finish(path);
+  REQUIRE_FALSE(again.ok());
+  CHECK(again.error().message == "The session is already finished.");
+  int finished = 0;
+  for (const auto& e : AuditOf(path))
+    if (e.what == "session finished") {
+      ++finished;
+      CHECK(e.who == "open test");
+    }
+  CHECK(finished == 1);
+  auto reader = session::SessionReader::Open(path);
+  REQUIRE(reader.ok());
+  auto resume = (*reader)->Resume();
+  REQUIRE(resume.ok());
+  CHECK(resume->complete);
+  s.reset();
+  std::remove(path.c_str());
+}
