@@ -147,30 +147,6 @@
         <translation>%1 (außerhalb des Bildes)</translation>
     </message>
     <message>
-        <source>%1 x %2 px   frame %3</source>
-        <translation>%1 x %2 px   Bild %3</translation>
-    </message>
-    <message>
-        <source>   camera %1 fps, shown %2 fps</source>
-        <translation>   Kamera %1 fps, angezeigt %2 fps</translation>
-    </message>
-    <message>
-        <source>   still image</source>
-        <translation>   Standbild</translation>
-    </message>
-    <message>
-        <source>   zoom %1%</source>
-        <translation>   Zoom %1%</translation>
-    </message>
-    <message>
-        <source>   pixel (%1, %2) = %3</source>
-        <translation>   Pixel (%1, %2) = %3</translation>
-    </message>
-    <message>
-        <source>   ROI %1,%2 %3x%4</source>
-        <translation>   ROI %1,%2 %3x%4</translation>
-    </message>
-    <message>
         <source>Focus %1</source>
         <translation>Fokus %1</translation>
     </message>
@@ -185,6 +161,34 @@
     <message>
         <source>ROI</source>
         <translation>ROI</translation>
+    </message>
+    <message>
+        <source>%1 x %2 px</source>
+        <translation>%1 x %2 px</translation>
+    </message>
+    <message>
+        <source>frame %1</source>
+        <translation>Bild %1</translation>
+    </message>
+    <message>
+        <source>camera %1 fps, shown %2 fps</source>
+        <translation>Kamera %1 fps, angezeigt %2 fps</translation>
+    </message>
+    <message>
+        <source>still image</source>
+        <translation>Standbild</translation>
+    </message>
+    <message>
+        <source>zoom %1%</source>
+        <translation>Zoom %1%</translation>
+    </message>
+    <message>
+        <source>pixel (%1, %2) = %3</source>
+        <translation>Pixel (%1, %2) = %3</translation>
+    </message>
+    <message>
+        <source>ROI %1,%2 %3x%4</source>
+        <translation>ROI %1,%2 %3x%4</translation>
     </message>
 </context>
 <context>
@@ -240,20 +244,8 @@
         <translation>Höhe des Endmaßes (mm)</translation>
     </message>
     <message>
-        <source>Laser reading (mm)</source>
-        <translation>Laserwert (mm)</translation>
-    </message>
-    <message>
-        <source>Residuals (reading - fit)</source>
-        <translation>Residuen (Messwert - Ausgleich)</translation>
-    </message>
-    <message>
         <source>Residual</source>
         <translation>Residuum</translation>
-    </message>
-    <message>
-        <source>Residual (µm)</source>
-        <translation>Residuum (µm)</translation>
     </message>
     <message>
         <source>No laser calibration data yet.</source>
@@ -272,12 +264,20 @@
         <translation>Keine Darstellung möglich: der Ausgleich hat %1 Residuen für %2 Punkte.</translation>
     </message>
     <message>
-        <source>Laser calibration: slope %1, beam angle %2° ± %3°, RMS %4 µm</source>
-        <translation>Laserkalibrierung: Steigung %1, Strahlwinkel %2° ± %3°, RMS %4 µm</translation>
-    </message>
-    <message>
         <source>Laser calibration: %1 readings (no fit yet)</source>
         <translation>Laserkalibrierung: %1 Messwerte (noch kein Ausgleich)</translation>
+    </message>
+    <message>
+        <source>Reading (mm)</source>
+        <translation>Messwert (mm)</translation>
+    </message>
+    <message>
+        <source>Residual: reading - fit (µm)</source>
+        <translation>Residuum: Messwert - Ausgleich (µm)</translation>
+    </message>
+    <message>
+        <source>Readings (dots) and least-squares fit (line)</source>
+        <translation>Messwerte (Punkte) und Ausgleichsgerade (Linie)</translation>
     </message>
 </context>
 <context>
@@ -527,6 +527,10 @@
     <message>
         <source>The settings name an unknown place for the users (&quot;%1&quot;): nobody can sign in until Settings &gt; Plant library says where they are.</source>
         <translation>Die Einstellungen nennen einen unbekannten Ort für die Benutzer („%1“): niemand kann sich anmelden, bis Einstellungen &gt; Werksbibliothek sagt, wo sie sind.</translation>
+    </message>
+    <message>
+        <source>Checking the sign-in with %1...</source>
+        <translation>Anmeldung wird geprüft (%1)...</translation>
     </message>
 </context>
 <context>

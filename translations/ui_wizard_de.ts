@@ -594,10 +594,6 @@ markiert: %1</translation>
         <translation>Schreibt den neuesten Rahmen jeder Kompensationszone in ihr eigenes BASE_DATA[n]: Alter und neuer Wert jeder Zone werden bestätigt, eine Freigabe nennt jede Zone und Basis, dann wird jede geschrieben und zurückgelesen.</translation>
     </message>
     <message>
-        <source>Reading every zone&apos;s BASE_DATA[n] before asking you to confirm...</source>
-        <translation>BASE_DATA[n] jeder Zone wird gelesen, bevor Sie bestätigen...</translation>
-    </message>
-    <message>
         <source>&lt;p style=&apos;color:#2e7d32&apos;&gt;&lt;b&gt;Every zone written and verified.&lt;/b&gt; %1&lt;/p&gt;</source>
         <translation>&lt;p style=&apos;color:#2e7d32&apos;&gt;&lt;b&gt;Alle Zonen geschrieben und geprüft.&lt;/b&gt; %1&lt;/p&gt;</translation>
     </message>

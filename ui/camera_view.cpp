@@ -8,6 +8,7 @@
 #include <QPainter>
 #include <QPainterPath>
 #include <QPolygonF>
+#include <QStringList>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -399,12 +400,18 @@ void CameraView::drawGuide(QPainter& p, const GuideMark& g) const {
     p.setPen(QPen(QColor(0, 0, 0, 160), 3));
     p.setBrush(colour);
     p.drawPolygon(arrow);
-    // The label inside the image, behind the arrow (its box centred on the arrow's line).
+    // The label inside the image next to the arrow, along the edge the arrow sits on: beside it
+    // on a left or right edge, above or below it on a top or bottom edge. (Placed behind the
+    // arrow towards the image's centre it ran over the hole being looked at.)
     const QString text = tr("%1 (outside the image)").arg(g.label);
     const double w = p.fontMetrics().horizontalAdvance(text), h = p.fontMetrics().height();
-    const double behind = 30 + std::abs(u.x()) * w / 2 + std::abs(u.y()) * h / 2;
-    const QPointF box = tip - behind * u;
-    QPointF at = box + QPointF(-w / 2, h / 2 - p.fontMetrics().descent());
+    const double descent = p.fontMetrics().descent();
+    QPointF at;
+    if (tx <= ty)  // on the left or right edge
+      at = QPointF(u.x() < 0 ? tip.x() + 30 : tip.x() - 30 - w, tip.y() + h / 2 - descent);
+    else  // on the top or bottom edge
+      at =
+          QPointF(tip.x() - w / 2, u.y() < 0 ? tip.y() + 30 + h - descent : tip.y() - 30 - descent);
     at.setX(std::clamp(at.x(), visible.left(), std::max(visible.left(), visible.right() - w)));
     at.setY(std::clamp(at.y(), visible.top() + h, std::max(visible.top() + h, visible.bottom())));
     DrawHaloText(p, at, text, colour);
@@ -458,35 +465,47 @@ void CameraView::drawInfo(QPainter& p) const {
   QFont f = font();
   p.setFont(f);
   const int line = p.fontMetrics().height();
-  // Bottom strip: size, frame, rates, zoom, pixel under the cursor.
-  QString text;
+  // Bottom strip: size, frame, rates, zoom, pixel under the cursor; its parts go on as many
+  // lines as the view's width needs (a narrow view, the review's, cut "still image" off).
+  QStringList parts;
   if (!image_.isNull()) {
-    text =
-        tr("%1 x %2 px   frame %3").arg(image_.width()).arg(image_.height()).arg(frame_.sequence);
+    parts << tr("%1 x %2 px").arg(image_.width()).arg(image_.height())
+          << tr("frame %1").arg(frame_.sequence);
     // Live: a source of this view, or frames pushed into its sink (the wizard's camera stream)
     // within the last second.
     if (source_ != nullptr || (!holding_still_ && shown_fps_ > 0))
-      text += tr("   camera %1 fps, shown %2 fps")
-                  .arg(source_fps_, 0, 'f', 1)
-                  .arg(shown_fps_, 0, 'f', 1);
+      parts << tr("camera %1 fps, shown %2 fps")
+                   .arg(source_fps_, 0, 'f', 1)
+                   .arg(shown_fps_, 0, 'f', 1);
     else
-      text += tr("   still image");
-    text += tr("   zoom %1%").arg(transform_.scale * devicePixelRatioF() * 100, 0, 'f', 0);
+      parts << tr("still image");
+    parts << tr("zoom %1%").arg(transform_.scale * devicePixelRatioF() * 100, 0, 'f', 0);
     if (rect().contains(hover_widget_.toPoint())) {
       const QPointF ip = transform_.ImageFromWidget(hover_widget_);
       const QPoint pix(qRound(ip.x()), qRound(ip.y()));
       if (QRect(QPoint(0, 0), image_.size()).contains(pix))
-        text +=
-            tr("   pixel (%1, %2) = %3").arg(pix.x()).arg(pix.y()).arg(qGray(image_.pixel(pix)));
+        parts << tr("pixel (%1, %2) = %3").arg(pix.x()).arg(pix.y()).arg(qGray(image_.pixel(pix)));
     }
     if (roi_.isValid())
-      text +=
-          tr("   ROI %1,%2 %3x%4").arg(roi_.x()).arg(roi_.y()).arg(roi_.width()).arg(roi_.height());
+      parts
+          << tr("ROI %1,%2 %3x%4").arg(roi_.x()).arg(roi_.y()).arg(roi_.width()).arg(roi_.height());
   }
-  const QRectF strip(0, height() - line - 8, width(), line + 8);
+  const QString gap = QStringLiteral("   ");
+  QStringList lines;
+  for (const QString& part : parts) {
+    if (!lines.isEmpty() &&
+        p.fontMetrics().horizontalAdvance(lines.back() + gap + part) <= width() - 16)
+      lines.back() += gap + part;
+    else
+      lines << part;
+  }
+  if (lines.isEmpty()) lines << QString();
+  const int strip_h = line * static_cast<int>(lines.size()) + 8;
+  const QRectF strip(0, height() - strip_h, width(), strip_h);
   p.fillRect(strip, QColor(0, 0, 0, 170));
   p.setPen(QColor(230, 230, 230));
-  p.drawText(strip.adjusted(8, 0, -8, 0), Qt::AlignVCenter | Qt::AlignLeft, text);
+  p.drawText(strip.adjusted(8, 0, -8, 0), Qt::AlignVCenter | Qt::AlignLeft,
+             lines.join(QLatin1Char('\n')));
 
   // Focus indicator, top right: the number and a bar relative to the best seen in this region.
   if (focus_ >= 0) {

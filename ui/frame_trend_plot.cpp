@@ -5,6 +5,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QDateTimeAxis>
+#include <QGraphicsLayout>
 #include <QLineSeries>
 #include <QVBoxLayout>
 #include <QValueAxis>
@@ -41,7 +42,12 @@ FrameTrendPlot::FrameTrendPlot(QWidget* parent) : QWidget(parent) {
     time->setTickCount(6);
     StyleAxis(time, tr("Session date"));
     value = new QValueAxis(chart);
-    StyleAxis(value, unit_title);
+    // The unit on a line of its own ("Translation<br>(mm)"): the full title fits the low charts
+    // of the review at 1280x800, in German too.
+    QString title = unit_title.toHtmlEscaped();
+    if (const int unit = title.lastIndexOf(QStringLiteral(" (")); unit > 0)
+      title.replace(unit, 1, QStringLiteral("<br>"));
+    StyleAxis(value, title);
     chart->addAxis(time, Qt::AlignBottom);
     chart->addAxis(value, Qt::AlignLeft);
     for (int i = first; i < first + 3; ++i) {
@@ -59,6 +65,16 @@ FrameTrendPlot::FrameTrendPlot(QWidget* parent) : QWidget(parent) {
   make_chart(translation_, t_time_, t_value_, 0, tr("Translation (mm)"));
   make_chart(rotation_, r_time_, r_value_, 3, tr("Rotation (deg)"));
   translation_->setTitle(tr("Compensation frame across sessions"));
+  // Low enough for the review's trend tab at 1280x800 with every axis title and tick label in
+  // full: the legends beside the plots, no inset around the charts, the time axis titled once
+  // (below the rotations; both charts show the same time range).
+  for (QChart* c : {translation_, rotation_}) {
+    c->legend()->setAlignment(Qt::AlignRight);
+    c->layout()->setContentsMargins(0, 0, 0, 0);
+    c->setBackgroundRoundness(0);
+    c->setMargins(QMargins(6, 2, 6, 2));
+  }
+  t_time_->setTitleVisible(false);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   for (QChart* c : {translation_, rotation_}) {

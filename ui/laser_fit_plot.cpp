@@ -16,6 +16,7 @@ namespace drillcal::ui {
 namespace {
 
 QChartView* MakeView(QChart* chart, QWidget* parent) {
+  chart->setMargins(QMargins(4, 2, 8, 2));  // the default 20 px cost the plots their labels
   auto* view = new QChartView(chart, parent);
   view->setRenderHint(QPainter::Antialiasing);
   view->setMinimumHeight(130);  // two of them fit a 1280x800 window at the 11 pt font
@@ -39,7 +40,10 @@ LaserFitPlot::LaserFitPlot(QWidget* parent) : QWidget(parent) {
   fit_x_ = new QValueAxis(fit_chart_);
   fit_y_ = new QValueAxis(fit_chart_);
   StyleAxis(fit_x_, tr("Gauge height (mm)"));
-  StyleAxis(fit_y_, tr("Laser reading (mm)"));
+  StyleAxis(fit_y_, tr("Reading (mm)"));
+  // The title names the dots and the line: no legend, the plot keeps the height (at 1280x800 the
+  // charts are some 180 and 120 px high).
+  fit_chart_->legend()->hide();
   fit_chart_->addAxis(fit_x_, Qt::AlignBottom);
   fit_chart_->addAxis(fit_y_, Qt::AlignLeft);
   for (auto* s : {static_cast<QXYSeries*>(points_), static_cast<QXYSeries*>(line_)}) {
@@ -49,7 +53,9 @@ LaserFitPlot::LaserFitPlot(QWidget* parent) : QWidget(parent) {
 
   residual_chart_ = new QChart;
   StyleChart(residual_chart_);
-  residual_chart_->setTitle(tr("Residuals (reading - fit)"));
+  // The unit in the title, not on a vertical axis title: the residual chart is about 70 px high
+  // at 1280x800, too short for "Residual (µm)" upright (it was elided to "Residua...").
+  residual_chart_->setTitle(tr("Residual: reading - fit (µm)"));
   residuals_ = new QScatterSeries(residual_chart_);
   residuals_->setName(tr("Residual"));
   residuals_->setMarkerSize(10);
@@ -61,8 +67,11 @@ LaserFitPlot::LaserFitPlot(QWidget* parent) : QWidget(parent) {
   residual_chart_->legend()->hide();
   res_x_ = new QValueAxis(residual_chart_);
   res_y_ = new QValueAxis(residual_chart_);
-  StyleAxis(res_x_, tr("Gauge height (mm)"));
-  StyleAxis(res_y_, tr("Residual (µm)"));
+  // The same gauge-height ticks as the fit right above it; its title is there.
+  StyleAxis(res_x_, QString());
+  res_x_->setTitleVisible(false);
+  StyleAxis(res_y_, QString());
+  res_y_->setTitleVisible(false);
   residual_chart_->addAxis(res_x_, Qt::AlignBottom);
   residual_chart_->addAxis(res_y_, Qt::AlignLeft);
   for (auto* s : {static_cast<QXYSeries*>(residuals_), static_cast<QXYSeries*>(zero_)}) {
@@ -136,11 +145,9 @@ void LaserFitPlot::setData(const std::vector<double>& h, const std::vector<doubl
       rlo = std::min(rlo, y);
       rhi = std::max(rhi, y);
     }
-    fit_chart_->setTitle(tr("Laser calibration: slope %1, beam angle %2° ± %3°, RMS %4 µm")
-                             .arg(fit->slope, 0, 'f', 4)
-                             .arg(fit->beam_angle_deg, 0, 'f', 2)
-                             .arg(fit->sigma_beam_angle_deg, 0, 'f', 2)
-                             .arg(fit->rms_mm * 1000, 0, 'f', 1));
+    // The fit's numbers (slope, beam angle with its sigma, RMS) are in the table beside the plot
+    // with all their digits; in the title they were elided at 1280x800.
+    fit_chart_->setTitle(tr("Readings (dots) and least-squares fit (line)"));
   } else {
     fit_chart_->setTitle(tr("Laser calibration: %1 readings (no fit yet)").arg(h.size()));
   }

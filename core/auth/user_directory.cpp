@@ -1,5 +1,7 @@
 #include "core/auth/user_directory.h"
 
+#include "core/auth/password_hash.h"
+#include "core/auth/user_store.h"
 #include "core/common/format.h"
 #include "core/common/text.h"
 
@@ -55,6 +57,14 @@ Error AdministratorRefusal(const SignInResult& r) {
                          : r.status == SignInStatus::kStoreUnreachable ? ErrorCode::kTimeout
                                                                        : ErrorCode::kRefused;
   return MakeError(code, r.message);
+}
+
+Status NewUserProblem(const std::string& name, const std::string& password) {
+  if (std::string p = UserNameProblem(name); !p.empty())
+    return MakeError(ErrorCode::kInvalidArgument, p);
+  if (std::string p = PasswordProblem(password); !p.empty())
+    return MakeError(ErrorCode::kInvalidArgument, p);
+  return Ok{};
 }
 
 }  // namespace drillcal::auth

@@ -101,5 +101,9 @@ std::string WrongPasswordMessage(const LockoutPolicy& policy, const std::string&
 std::string RoleTooLowMessage(const SignedInUser& who, Action action);
 // The error an administrator's failed sign-in is for the administration calls.
 Error AdministratorRefusal(const SignInResult& r);
+// Ok when `name` may be a new user's name (UserNameProblem) and `password` a password
+// (PasswordProblem), else kInvalidArgument with the name's problem first: what every store checks
+// before it adds a user.
+Status NewUserProblem(const std::string& name, const std::string& password);
 
 }  // namespace drillcal::auth

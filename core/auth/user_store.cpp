@@ -332,10 +332,7 @@ SignInResult UserStore::SignIn(const std::string& name, const std::string& passw
 }
 
 Status UserStore::AddFirstAdministrator(const std::string& name, const std::string& password) {
-  if (std::string p = UserNameProblem(name); !p.empty())
-    return MakeError(ErrorCode::kInvalidArgument, p);
-  if (std::string p = PasswordProblem(password); !p.empty())
-    return MakeError(ErrorCode::kInvalidArgument, p);
+  if (Status s = NewUserProblem(name, password); !s) return s;
   FileLock lock(path_);
   auto loaded = Load(path_);
   if (!loaded) return loaded.error();
@@ -369,9 +366,9 @@ Result<std::string> UserStore::HashByAdministrator(const Credentials& admin,
 
 Status UserStore::AddUser(const Credentials& admin, const std::string& name, Role role,
                           const std::string& password) {
-  if (std::string p = UserNameProblem(name); !p.empty())
-    return MakeError(ErrorCode::kInvalidArgument, p);
-  auto hash = HashByAdministrator(admin, password);
+  if (Status s = NewUserProblem(name, password); !s) return s;
+  if (Status s = SignInAdministrator(admin); !s) return s;
+  auto hash = HashPassword(password);
   if (!hash) return hash.error();
   FileLock lock(path_);
   auto loaded = Load(path_);

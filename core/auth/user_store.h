@@ -47,7 +47,7 @@ class UserStore : public UserDirectory {
 
  private:
   Status SignInAdministrator(const Credentials& admin);
-  // A new password checked, the administrator signed in, then its hash (AddUser, SetPassword).
+  // A new password checked, the administrator signed in, then its hash (SetPassword).
   Result<std::string> HashByAdministrator(const Credentials& admin, const std::string& password);
 
   std::string path_;

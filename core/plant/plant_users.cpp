@@ -231,43 +231,37 @@ auth::SignInResult PlantUsers::SignIn(const std::string& name, const std::string
   return r;
 }
 
-namespace {
-
-// A new user's name and password as the rules of docs/ROLES.md want them, else bad input.
-Status NewUserProblem(const std::string& name, const std::string& password) {
-  if (std::string p = auth::UserNameProblem(name); !p.empty())
-    return MakeError(ErrorCode::kInvalidArgument, p);
-  if (std::string p = auth::PasswordProblem(password); !p.empty())
-    return MakeError(ErrorCode::kInvalidArgument, p);
-  return Ok{};
-}
-
-}  // namespace
-
-Status PlantUsers::AddFirstAdministrator(const std::string& name, const std::string& password) {
-  if (Status s = NewUserProblem(name, password); !s) return s;
-  auto hash = auth::HashPassword(password);
-  if (!hash) return hash.error();
+Status PlantUsers::ChangeUsers(const std::function<Status(PgConnection&)>& change) const {
   auto db = Open();
   if (!db) return db.error();
   PgConnection& c = **db;
   Transaction tx(c);
   if (auto s = tx.Begin(); !s) return Explain(s.error());
   if (auto s = c.Exec(kLockUsers); !s) return Explain(s.error());
-  auto any = c.Exec("SELECT count(*) FROM drillcal_auth.users");
-  if (!any) return Explain(any.error());
-  if (any->Text(0, 0) != "0")
-    return MakeError(ErrorCode::kRefused,
-                     Format(DRILLCAL_TEXT("The plant user database at %s has users already: only "
-                                          "an administrator adds users (--admin NAME)."),
-                            Label(uri_).c_str()));
-  if (auto s = c.Exec("INSERT INTO drillcal_auth.users (name, role, password_hash) "
-                      "VALUES ($1, $2, $3)",
-                      {name, std::string(auth::RoleName(auth::Role::kAdministrator)), *hash});
-      !s)
-    return Explain(s.error());
+  if (Status s = change(c); !s) return s;
   if (auto s = tx.Commit(); !s) return Explain(s.error());
   return Ok{};
+}
+
+Status PlantUsers::AddFirstAdministrator(const std::string& name, const std::string& password) {
+  if (Status s = auth::NewUserProblem(name, password); !s) return s;
+  auto hash = auth::HashPassword(password);
+  if (!hash) return hash.error();
+  return ChangeUsers([&](PgConnection& c) -> Status {
+    auto any = c.Exec("SELECT count(*) FROM drillcal_auth.users");
+    if (!any) return Explain(any.error());
+    if (any->Text(0, 0) != "0")
+      return MakeError(ErrorCode::kRefused,
+                       Format(DRILLCAL_TEXT("The plant user database at %s has users already: "
+                                            "only an administrator adds users (--admin NAME)."),
+                              Label(uri_).c_str()));
+    if (auto s = c.Exec("INSERT INTO drillcal_auth.users (name, role, password_hash) "
+                        "VALUES ($1, $2, $3)",
+                        {name, std::string(auth::RoleName(auth::Role::kAdministrator)), *hash});
+        !s)
+      return Explain(s.error());
+    return Ok{};
+  });
 }
 
 Status PlantUsers::SignInAdministrator(const auth::Credentials& admin) {
@@ -278,57 +272,48 @@ Status PlantUsers::SignInAdministrator(const auth::Credentials& admin) {
 
 Status PlantUsers::AddUser(const auth::Credentials& admin, const std::string& name, auth::Role role,
                            const std::string& password) {
-  if (Status s = NewUserProblem(name, password); !s) return s;
+  if (Status s = auth::NewUserProblem(name, password); !s) return s;
   if (Status s = SignInAdministrator(admin); !s) return s;
   auto hash = auth::HashPassword(password);
   if (!hash) return hash.error();
-  auto db = Open();
-  if (!db) return db.error();
-  PgConnection& c = **db;
-  Transaction tx(c);
-  if (auto s = tx.Begin(); !s) return Explain(s.error());
-  if (auto s = c.Exec(kLockUsers); !s) return Explain(s.error());
-  auto same = c.Exec("SELECT name FROM drillcal_auth.users WHERE lower(name) = lower($1)", {name});
-  if (!same) return Explain(same.error());
-  if (same->rows() > 0)
-    return MakeError(ErrorCode::kRefused, Format(DRILLCAL_TEXT("There is a user '%s' already."),
-                                                 same->Text(0, 0).c_str()));
-  if (auto s = c.Exec("INSERT INTO drillcal_auth.users (name, role, password_hash) "
-                      "VALUES ($1, $2, $3)",
-                      {name, std::string(auth::RoleName(role)), *hash});
-      !s)
-    return Explain(s.error());
-  if (auto s = tx.Commit(); !s) return Explain(s.error());
-  return Ok{};
+  return ChangeUsers([&](PgConnection& c) -> Status {
+    auto same =
+        c.Exec("SELECT name FROM drillcal_auth.users WHERE lower(name) = lower($1)", {name});
+    if (!same) return Explain(same.error());
+    if (same->rows() > 0)
+      return MakeError(ErrorCode::kRefused, Format(DRILLCAL_TEXT("There is a user '%s' already."),
+                                                   same->Text(0, 0).c_str()));
+    if (auto s = c.Exec("INSERT INTO drillcal_auth.users (name, role, password_hash) "
+                        "VALUES ($1, $2, $3)",
+                        {name, std::string(auth::RoleName(role)), *hash});
+        !s)
+      return Explain(s.error());
+    return Ok{};
+  });
 }
 
 Status PlantUsers::RemoveUser(const auth::Credentials& admin, const std::string& name) {
   if (Status s = SignInAdministrator(admin); !s) return s;
-  auto db = Open();
-  if (!db) return db.error();
-  PgConnection& c = **db;
-  Transaction tx(c);
-  if (auto s = tx.Begin(); !s) return Explain(s.error());
-  if (auto s = c.Exec(kLockUsers); !s) return Explain(s.error());
-  auto row = c.Exec("SELECT role FROM drillcal_auth.users WHERE name = $1", {name});
-  if (!row) return Explain(row.error());
-  if (row->rows() == 0)
-    return MakeError(ErrorCode::kNotFound,
-                     Format(DRILLCAL_TEXT("There is no user '%s'."), name.c_str()));
-  if (row->Text(0, 0) == auth::RoleName(auth::Role::kAdministrator)) {
-    auto admins = c.Exec("SELECT count(*) FROM drillcal_auth.users WHERE role = $1",
-                         {std::string(auth::RoleName(auth::Role::kAdministrator))});
-    if (!admins) return Explain(admins.error());
-    if (std::stol(admins->Text(0, 0)) <= 1)
-      return MakeError(
-          ErrorCode::kRefused,
-          Format(DRILLCAL_TEXT("'%s' is the last administrator: add another one first."),
-                 name.c_str()));
-  }
-  if (auto s = c.Exec("DELETE FROM drillcal_auth.users WHERE name = $1", {name}); !s)
-    return Explain(s.error());
-  if (auto s = tx.Commit(); !s) return Explain(s.error());
-  return Ok{};
+  return ChangeUsers([&](PgConnection& c) -> Status {
+    auto row = c.Exec("SELECT role FROM drillcal_auth.users WHERE name = $1", {name});
+    if (!row) return Explain(row.error());
+    if (row->rows() == 0)
+      return MakeError(ErrorCode::kNotFound,
+                       Format(DRILLCAL_TEXT("There is no user '%s'."), name.c_str()));
+    if (row->Text(0, 0) == auth::RoleName(auth::Role::kAdministrator)) {
+      auto admins = c.Exec("SELECT count(*) FROM drillcal_auth.users WHERE role = $1",
+                           {std::string(auth::RoleName(auth::Role::kAdministrator))});
+      if (!admins) return Explain(admins.error());
+      if (std::stol(admins->Text(0, 0)) <= 1)
+        return MakeError(
+            ErrorCode::kRefused,
+            Format(DRILLCAL_TEXT("'%s' is the last administrator: add another one first."),
+                   name.c_str()));
+    }
+    if (auto s = c.Exec("DELETE FROM drillcal_auth.users WHERE name = $1", {name}); !s)
+      return Explain(s.error());
+    return Ok{};
+  });
 }
 
 Status PlantUsers::SetPassword(const auth::Credentials& admin, const std::string& name,

@@ -11,6 +11,7 @@
 #include "core/common/result.h"
 #include "core/plant/pg_connection.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,6 +46,10 @@ class PlantUsers : public auth::UserDirectory {
   // A database error as a sentence naming the plant user database.
   Error Explain(const Error& e) const;
   Status SignInAdministrator(const auth::Credentials& admin);
+  // Runs `change` on a connection in one transaction under the users table's lock and commits when
+  // it returns Ok. A failure to connect, begin, lock or commit comes back in words (Open, Explain),
+  // an error of `change` as it is (it explains its own database errors); either rolls back.
+  Status ChangeUsers(const std::function<Status(PgConnection&)>& change) const;
   std::string uri_;
   auth::Clock clock_;
   auth::LockoutPolicy policy_;

@@ -4,7 +4,7 @@
 if(NOT TARGET drillcal_ui)  # DRILLCAL_BUILD_GUI=OFF
   return()
 endif()
-find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test Network)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore FiltersSources RenderingCore RenderingOpenGL2)
 add_library(drillcal_ui_test_app STATIC ui_test_app.cpp)
 target_link_libraries(drillcal_ui_test_app PUBLIC drillcal_ui Qt6::Test)
@@ -63,7 +63,7 @@ drillcal_add_test(NAME ui/wizard_sign_in SOURCES wizard_sign_in_test.cpp LINK dr
 drillcal_add_test(NAME ui/settings_sign_in SOURCES settings_sign_in_test.cpp LINK drillcal_wizard_test_util)
 # Sign-in against the plant database's users when the settings say so, on a real PostgreSQL server.
 drillcal_add_test(NAME ui/sign_in_plant SOURCES sign_in_plant_test.cpp
-  LINK drillcal_wizard_test_util drillcal_plant_testserver TIMEOUT 300)
+  LINK drillcal_wizard_test_util drillcal_plant_testserver Qt6::Network TIMEOUT 300)
 # Sessions in a row, the confirmed robot write, the frame choice, the way back after a cancel.
 drillcal_add_test(NAME ui/wizard_sessions SOURCES wizard_sessions_test.cpp LINK drillcal_wizard_test_util)
 # Finish session and write the report (PDF) after the export, read back with poppler's pdftotext.
@@ -72,6 +72,9 @@ drillcal_add_test(NAME ui/wizard_finish SOURCES wizard_finish_test.cpp LINK dril
 target_compile_definitions(test_ui_wizard_finish PRIVATE DRILLCAL_PDFTOTEXT="${DRILLCAL_PDFTOTEXT}")
 # Every screen at 1280x800, 1600x950 and 1920x1080 after a real session: nothing clipped.
 drillcal_add_test(NAME ui/layout SOURCES wizard_layout_test.cpp LINK drillcal_wizard_test_util)
+# The review step at 1280x800 in the real window, English and German: no sideways or downward
+# scrolling, nothing clipped, no elided chart text.
+drillcal_add_test(NAME ui/review_layout SOURCES review_layout_test.cpp review_fixture.cpp LINK drillcal_wizard_test_util)
 # Motion safety: controller state in the strip, preconditions, a stopped helper, AUT writes, camera size.
 drillcal_add_test(NAME ui/wizard_safety SOURCES wizard_safety_test.cpp LINK drillcal_wizard_test_util)
 # The wizard publishing to the plant library through the app's wiring, on a real PostgreSQL server.

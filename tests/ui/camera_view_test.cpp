@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <thread>
 
 namespace drillcal::ui {
@@ -26,6 +27,25 @@ CameraFrame BlackFrame(int w, int h, std::uint64_t seq = 1) {
   f.image = cv::Mat(h, w, CV_8UC1, cv::Scalar(0));
   f.sequence = seq;
   return f;
+}
+
+// The view at 640 x 480 on screen.
+void Expose(CameraView& view) {
+  view.resize(640, 480);
+  view.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&view));
+}
+
+// Orange (a spindle mark's colour) pixels of `shot` in the widget rectangle x0..x1, y0..y1.
+int OrangePixels(const QImage& shot, double x0, double x1, double y0, double y1) {
+  const qreal dpr = shot.devicePixelRatio();
+  int n = 0;
+  for (int y = std::max(0, int(y0 * dpr)); y < std::min(shot.height(), int(y1 * dpr)); ++y)
+    for (int x = std::max(0, int(x0 * dpr)); x < std::min(shot.width(), int(x1 * dpr)); ++x) {
+      const QColor px(shot.pixel(x, y));
+      n += px.red() > 200 && px.green() > 100 && px.blue() < 80;
+    }
+  return n;
 }
 
 TEST_CASE("image <-> widget mapping follows the OpenCV pixel-centre convention") {
@@ -71,9 +91,7 @@ TEST_CASE("ROI from two image points: pixels whose centres are inside, clipped t
 TEST_CASE("a drawn pixel lands exactly where the mapping says, at any zoom") {
   test::App();
   CameraView view;
-  view.resize(640, 480);
-  view.show();
-  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  Expose(view);
   CameraFrame f = BlackFrame(64, 48);
   f.image.at<uint8_t>(7, 10) = 255;  // image pixel (x 10, y 7)
   view.showFrame(f);
@@ -100,9 +118,7 @@ TEST_CASE("a drawn pixel lands exactly where the mapping says, at any zoom") {
 TEST_CASE("wheel zoom keeps the image point under the cursor") {
   test::App();
   CameraView view;
-  view.resize(640, 480);
-  view.show();
-  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  Expose(view);
   view.showFrame(BlackFrame(320, 240));
   REQUIRE(view.fitMode());
   const QPointF pos(123, 77);
@@ -157,9 +173,7 @@ TEST_CASE("dragging selects an ROI in image pixels and emits it once") {
 TEST_CASE("500 frames pushed at once are coalesced: few paints, the last frame shown") {
   test::App();
   CameraView view;
-  view.resize(640, 480);
-  view.show();
-  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  Expose(view);
   test::Pump(60);
   const int paints0 = view.paintCount();
   std::thread producer([&] {
@@ -178,9 +192,7 @@ TEST_CASE("500 frames pushed at once are coalesced: few paints, the last frame s
 TEST_CASE("a still result is held: a live frame already on its way does not replace it") {
   test::App();
   CameraView view;
-  view.resize(640, 480);
-  view.show();
-  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  Expose(view);
   view.sink()->PushFrame(BlackFrame(320, 240, 7));  // live, waiting for the next tick
   CameraFrame still = BlackFrame(320, 240, 0);
   HoleOverlay o;
@@ -258,9 +270,7 @@ TEST_CASE("bad frames and source failures show a message instead of crashing") {
 TEST_CASE("a step's marks are drawn where they are expected: the spindle and the next target") {
   test::App();
   CameraView view;
-  view.resize(640, 480);
-  view.show();
-  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  Expose(view);
   CameraFrame f = BlackFrame(160, 120);
   f.guides.push_back(GuideMark{GuideMark::Kind::kSpindle, QPointF(40, 30), 0, "spindle"});
   f.guides.push_back(GuideMark{GuideMark::Kind::kTarget, QPointF(120, 90), 5, "P2 expected"});
@@ -307,9 +317,7 @@ TEST_CASE("a mark's label near the image's right edge is drawn to its left, not 
   // Seen on step 2 in German at 1280x800: "Spindelbohrung erwartet" ran past the image's edge.
   test::App();
   CameraView view;
-  view.resize(640, 480);
-  view.show();
-  REQUIRE(QTest::qWaitForWindowExposed(&view));
+  Expose(view);
   CameraFrame f = BlackFrame(320, 240);
   f.guides.push_back(
       GuideMark{GuideMark::Kind::kSpindle, QPointF(300, 120), 0, "Spindelbohrung erwartet"});
@@ -317,20 +325,36 @@ TEST_CASE("a mark's label near the image's right edge is drawn to its left, not 
   view.setViewTransform({2.0, QPointF(0, 0)});
   const QImage shot = view.grab().toImage();
   test::Dump(shot, "camera_guide_label_edge");
-  const qreal dpr = shot.devicePixelRatio();
   const QPointF mark = view.viewTransform().WidgetFromImage(QPointF(300, 120));
   // Orange label pixels well left of the mark (beyond its cross arms) and none right of it
   // beyond the arms: the whole label is inside the view.
-  int left = 0, right = 0;
-  for (int y = int((mark.y() - 40) * dpr); y < int((mark.y() + 40) * dpr); ++y)
-    for (int x = 0; x < shot.width(); ++x) {
-      const QColor c(shot.pixel(x, y));
-      if (c.red() < 200 || c.green() < 100 || c.blue() > 80) continue;
-      if (x < (mark.x() - 40) * dpr) ++left;
-      if (x > (mark.x() + 40) * dpr) ++right;
-    }
-  CHECK(left > 50);
-  CHECK(right == 0);
+  CHECK(OrangePixels(shot, 0, mark.x() - 40, mark.y() - 40, mark.y() + 40) > 50);
+  CHECK(OrangePixels(shot, mark.x() + 40, 640, mark.y() - 40, mark.y() + 40) == 0);
+}
+
+TEST_CASE("the label of a mark outside the image sits beside its arrow, not over the image") {
+  // Seen on step 2: "spindle axis (outside the image)" of an arrow at the lower left was drawn
+  // towards the image's centre, over the spindle hole's rings.
+  test::App();
+  CameraView view;
+  Expose(view);
+  CameraFrame f = BlackFrame(320, 240);
+  f.guides.push_back(GuideMark{GuideMark::Kind::kSpindle, QPointF(-400, 400), 0, "spindle"});
+  view.showFrame(f);
+  view.setViewTransform({2.0, QPointF(0, 0)});
+  const QImage shot = view.grab().toImage();
+  test::Dump(shot, "camera_guide_outside_label");
+  // The arrow's tip: on the left edge (24 px in) at the row where the line from the centre to
+  // the spindle crosses it.
+  const QPointF o(320, 240), c = view.viewTransform().WidgetFromImage(QPointF(-400, 400));
+  const QPointF d = c - o;
+  const double k = (320 - 24) / std::abs(d.x());
+  REQUIRE(k * std::abs(d.y()) < 240 - 24);  // it is the left edge the arrow sits on
+  const QPointF tip = o + k * d;
+  // The label right of the arrow on its row ...
+  CHECK(OrangePixels(shot, tip.x() + 30, 400, tip.y() - 14, tip.y() + 14) > 50);
+  // ... and nothing of it further up towards the centre.
+  CHECK(OrangePixels(shot, 0, 640, 0, tip.y() - 20) == 0);
 }
 
 TEST_CASE("the camera's frame rate counts live frames only, not a still image's numbering") {

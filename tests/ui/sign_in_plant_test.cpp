@@ -15,7 +15,10 @@
 #include <QComboBox>
 #include <QLineEdit>
 #include <QSettings>
+#include <QTcpServer>
+#include <QTcpSocket>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <catch2/catch.hpp>
 
 #include <optional>
@@ -114,6 +117,39 @@ TEST_CASE("the sign-in asks the plant database when the settings say the users a
       AskSignIn(nullptr, r, AnswerOnce(kEngineer, kEngineerPassword, &refusal)).has_value());
   CHECK(refusal.contains(QStringLiteral("no plant database URI is set")));
   SetUsersSource(QString::fromLatin1(kUsersFromFile), QString());
+}
+
+TEST_CASE("the window keeps painting while a silent plant user database holds the sign-in") {
+  // A server that takes the connection and never answers: libpq waits up to its connect
+  // timeout. The GUI thread must keep running meanwhile (it froze for those seconds before).
+  test::App();
+  QTcpServer silent;
+  REQUIRE(silent.listen(QHostAddress::LocalHost));
+  std::vector<QTcpSocket*> held;
+  QObject::connect(&silent, &QTcpServer::newConnection, [&] {
+    while (QTcpSocket* c = silent.nextPendingConnection()) held.push_back(c);  // kept, unread
+  });
+  SetUsersSource(QString::fromLatin1(kUsersFromPlant),
+                 QStringLiteral("postgresql://nobody@127.0.0.1:%1/none").arg(silent.serverPort()));
+  bool signing_in = false;
+  int ticks_while_signing_in = 0;
+  QTimer tick;
+  QObject::connect(&tick, &QTimer::timeout, [&] { ticks_while_signing_in += signing_in; });
+  tick.start(50);
+  SignInRequest r;
+  r.action = auth::Action::kAcceptResult;
+  QString refusal;
+  signing_in = true;
+  const bool signed_in =
+      AskSignIn(nullptr, r, AnswerOnce("Pia Plant", "pia-plant-pw", &refusal)).has_value();
+  signing_in = false;
+  SetUsersSource(QString::fromLatin1(kUsersFromFile), QString());
+  CHECK_FALSE(signed_in);
+  INFO(refusal.toStdString());
+  CHECK(refusal.contains(QStringLiteral("unreachable")));
+  CHECK_FALSE(held.empty());  // the sign-in did reach the silent server
+  // Timers ran during the wait (none could while SignIn blocked the GUI thread).
+  CHECK(ticks_while_signing_in > 0);
 }
 
 TEST_CASE("the settings dialog stores where the users are and wants a URI for the plant") {

@@ -5,6 +5,10 @@
 #include "ui/auth/login_dialog.h"
 
 #include "i18n/language.h"
+#include <QEventLoop>
+#include <QFutureWatcher>
+#include <QProgressDialog>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <memory>
 #include <mutex>
@@ -53,6 +57,31 @@ std::unique_ptr<auth::UserDirectory> OpenStore(QString* refusal) {
                        "they are.")
                        .arg(source);
   return nullptr;
+}
+
+// The store's answer, verified in a thread of its own while the GUI keeps painting (the camera,
+// the device strip): a plant user database that does not answer holds the sign-in up to its
+// connect timeout, not the window. Nothing typed or clicked meanwhile is taken (the nested loop
+// excludes user input); after 0.4 s a box says what the sign-in waits for.
+auth::SignInResult Verify(QWidget* parent, auth::UserDirectory& store, const std::string& name,
+                          const std::string& password, auth::Action action) {
+  QFuture<auth::SignInResult> answer = QtConcurrent::run(
+      [&store, name, password, action] { return store.SignIn(name, password, action); });
+  QFutureWatcher<auth::SignInResult> watcher;
+  QEventLoop loop;
+  QObject::connect(&watcher, &QFutureWatcherBase::finished, &loop, &QEventLoop::quit);
+  watcher.setFuture(answer);
+  if (!answer.isFinished()) {
+    QProgressDialog waiting(
+        QObject::tr("Checking the sign-in with %1...").arg(i18n::CoreText(store.Where())),
+        QString(), 0, 0, parent);
+    waiting.setObjectName(QStringLiteral("SignInWaiting"));
+    waiting.setWindowModality(Qt::ApplicationModal);
+    waiting.setMinimumDuration(400);
+    waiting.setCancelButton(nullptr);
+    if (!answer.isFinished()) loop.exec(QEventLoop::ExcludeUserInputEvents);
+  }
+  return answer.result();
 }
 
 }  // namespace
@@ -111,7 +140,7 @@ std::optional<SignedIn> AskSignIn(QWidget* parent, SignInRequest request,
       continue;
     }
     const auth::SignInResult r =
-        store->SignIn(name.toStdString(), a->password.toStdString(), request.action);
+        Verify(parent, *store, name.toStdString(), a->password.toStdString(), request.action);
     if (r.ok()) return SignedIn{*r.user, a->reason.trimmed()};
     request.refusal = i18n::CoreText(r.message);
   }

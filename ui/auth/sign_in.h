@@ -62,7 +62,9 @@ QString UsersLocation();
 // `request.action` signed in, or the person cancels (nullopt; `last_refusal`, when given, holds
 // the last refusal). Each refusal is shown with the next question: unknown user, wrong password,
 // locked for N s, role too low, no or a damaged users file, an unreachable plant user database.
-// At most 10 questions per call.
+// At most 10 questions per call. Each answer is verified in a thread of its own: the window keeps
+// painting while the store answers (a plant user database up to its connect timeout), user input
+// is held meanwhile.
 std::optional<SignedIn> AskSignIn(QWidget* parent, SignInRequest request,
                                   const SignInHandler& handler, QString* last_refusal = nullptr);
 

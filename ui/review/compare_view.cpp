@@ -53,7 +53,7 @@ QString SessionLabel(const session::SessionListing& l) {
 
 }  // namespace
 
-CompareView::CompareView(QWidget* parent) : QWidget(parent) {
+CompareView::CompareView(QWidget* parent) : ReviewTab(parent) {
   session_a_ = new QComboBox(this);
   session_b_ = new QComboBox(this);
   for (QComboBox* c : {session_a_, session_b_}) {

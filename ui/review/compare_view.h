@@ -2,6 +2,7 @@
 
 #include "core/session/session_library.h"
 #include "ui/review/review_data.h"
+#include "ui/review/review_tab.h"
 
 #include <QString>
 #include <QWidget>
@@ -18,7 +19,7 @@ namespace drillcal::ui {
 // Two sessions side by side: their compensation frames (X Y Z A B C) and the difference B - A,
 // the per-hole residuals, and the calibration parameters (pixel scale, spindle position, camera
 // rotation theta, laser beam angle, s_z0) with their differences; all as stored in the sessions.
-class CompareView : public QWidget {
+class CompareView : public ReviewTab {
   Q_OBJECT
  public:
   // Empty until two sessions are chosen.

@@ -54,7 +54,7 @@ QString QuantityCell(const workflow::HeadCheckResult& r, const char* quantity) {
 
 }  // namespace
 
-HeadCheckView::HeadCheckView(QWidget* parent) : QWidget(parent) {
+HeadCheckView::HeadCheckView(QWidget* parent) : ReviewTab(parent) {
   cell_ = new QComboBox(this);
   cell_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   series_ = new QComboBox(this);

@@ -6,6 +6,7 @@
 // (core/uncertainty/control_chart.h), and every check in a table with its verdict per quantity.
 // Shows only what core computed.
 #include "core/workflow/head_check.h"
+#include "ui/review/review_tab.h"
 
 #include <QFutureWatcher>
 #include <QString>
@@ -23,7 +24,7 @@ class QTableWidget;
 
 namespace drillcal::ui {
 
-class HeadCheckView : public QWidget {
+class HeadCheckView : public ReviewTab {
   Q_OBJECT
  public:
   explicit HeadCheckView(QWidget* parent = nullptr);

@@ -151,7 +151,7 @@ LibraryListing ListPlantDatabase(const QString& key, const std::string& uri,
 
 }  // namespace
 
-LibraryPanel::LibraryPanel(QWidget* parent) : QWidget(parent) {
+LibraryPanel::LibraryPanel(QWidget* parent) : ReviewTab(parent) {
   model_ = new SessionTableModel(this);
   proxy_ = new QSortFilterProxyModel(this);
   proxy_->setSourceModel(model_);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/session/session_library.h"
+#include "ui/review/review_tab.h"
 
 #include <QFutureWatcher>
 #include <QString>
@@ -60,7 +61,7 @@ enum class LibrarySource { kFolder, kPlantDatabase };
 // The database is listed a page at a time: the newest 200 sessions that match the filters (the
 // filters and the count applied by the server), "Load more" adds the next 200; compare, trend and
 // the text search work on the sessions loaded. The review's connection is read-only.
-class LibraryPanel : public QWidget {
+class LibraryPanel : public ReviewTab {
   Q_OBJECT
  public:
   // Empty until setDirectory.

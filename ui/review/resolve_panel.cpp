@@ -69,10 +69,12 @@ ResolvePanel::ResolvePanel(QWidget* parent) : QWidget(parent) {
   auto* form = new QFormLayout;
   form->addRow(tr("&Method:"), method_);
   form->addRow(tr("Hole &sigma:"), sigma_);
-  form->addRow(QString(), robust_);
+  // The check boxes without a label span the form: the panel is only as wide as the widest of
+  // them or of a label and its field (the session view at 1280 px, in German too).
+  form->addRow(robust_);
   form->addRow(tr("Loss:"), loss_row);
   form->addRow(tr("Check holes:"), holes_box_);
-  form->addRow(QString(), program_);
+  form->addRow(program_);
   form->addRow(tr("&Engineer:"), engineer_);
   auto* run_row = new QHBoxLayout;
   run_row->addWidget(run_);

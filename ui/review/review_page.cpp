@@ -18,7 +18,7 @@
 
 namespace drillcal::ui {
 
-ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
+ReviewPage::ReviewPage(QWidget* parent) : ReviewTab(parent) {
   tabs_ = new QTabWidget(this);
   library_ = new LibraryPanel(tabs_);
   detail_ = new SessionDetailView(tabs_);
@@ -50,7 +50,7 @@ ReviewPage::ReviewPage(QWidget* parent) : QWidget(parent) {
   plant_note_->setStyleSheet(QStringLiteral("background: #e8f0fe; padding: 4px;"));
   plant_note_->hide();
   auto* layout = new QVBoxLayout(this);
-  layout->setContentsMargins(4, 4, 4, 4);
+  layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(plant_note_);
   layout->addWidget(tabs_);
 

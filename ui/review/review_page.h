@@ -1,5 +1,7 @@
 #pragma once
 
+#include "ui/review/review_tab.h"
+
 #include <QString>
 #include <QWidget>
 
@@ -19,7 +21,7 @@ class TrendView;
 // side, and the trend of compensation frames across sessions of one cell/workpiece. Shortcuts:
 // Ctrl+1..4 the four tabs, F5 refresh the library, Ctrl+R re-solve, Ctrl+M compare the two
 // selected sessions, Ctrl+T trend of the selected or open session.
-class ReviewPage : public QWidget {
+class ReviewPage : public ReviewTab {
   Q_OBJECT
  public:
   // The four tabs, empty until a library folder or a session is given.

@@ -24,7 +24,9 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSplitter>
+#include <QStyle>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTextBrowser>
@@ -142,13 +144,13 @@ cv::Mat MatFromImage(const QImage& image) {
 
 }  // namespace
 
-SessionDetailView::SessionDetailView(QWidget* parent) : QWidget(parent) {
+SessionDetailView::SessionDetailView(QWidget* parent) : ReviewTab(parent) {
   header_ = new QLabel(tr("No session open."), this);
   header_->setWordWrap(true);
   header_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   steps_ = new QListWidget(this);
-  steps_->setMinimumWidth(170);
-  steps_->setMaximumWidth(400);
+  steps_->setMinimumWidth(150);
+  steps_->setMaximumWidth(230);  // the rest for the image and the results
   steps_->setWordWrap(true);
   steps_->setSpacing(2);
   thumbs_ = new QListWidget(this);
@@ -160,7 +162,8 @@ SessionDetailView::SessionDetailView(QWidget* parent) : QWidget(parent) {
   thumbs_->setFixedHeight(180);
   thumbs_->setSpacing(4);
   image_ = new CameraView(this);
-  image_->setMinimumSize(280, 210);
+  // Small enough for the session view at 1280x800 (in German too); the splitter gives it more.
+  image_->setMinimumSize(200, 150);
   laser_ = new LaserFitPlot(this);
   laser_->hide();
   image_caption_ = new QLabel(this);
@@ -170,6 +173,12 @@ SessionDetailView::SessionDetailView(QWidget* parent) : QWidget(parent) {
   results_->setOpenLinks(false);
   side_ = new QTableWidget(this);
   side_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  // Compact rows, at least three of them above the re-solve panel.
+  side_->verticalHeader()->setDefaultSectionSize(side_->fontMetrics().height() + 6);
+  // (the header about as high as a row, a horizontal scroll bar, the frame)
+  side_->setMinimumHeight(4 * side_->verticalHeader()->defaultSectionSize() +
+                          side_->style()->pixelMetric(QStyle::PM_ScrollBarExtent) +
+                          2 * side_->frameWidth());
   audit_ = new QTableWidget(this);
   audit_->setColumnCount(4);
   audit_->setHorizontalHeaderLabels({tr("When (UTC)"), tr("Who"), tr("Step"), tr("What")});
@@ -217,6 +226,8 @@ SessionDetailView::SessionDetailView(QWidget* parent) : QWidget(parent) {
   body->addLayout(left);
   body->addWidget(split, 1);
   auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);  // the review's tab frame is margin enough
+  layout->setSpacing(4);
   auto* top = new QHBoxLayout;
   top->addWidget(header_, 1);
   top->addWidget(report_button_, 0, Qt::AlignTop);

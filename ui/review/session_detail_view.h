@@ -2,6 +2,7 @@
 
 #include "core/session/session_types.h"
 #include "core/workflow/session_recording.h"
+#include "ui/review/review_tab.h"
 
 #include <QString>
 #include <QWidget>
@@ -28,7 +29,7 @@ class ResolvePanel;
 // images of the chosen step as thumbnails (a click shows the image with the stored hole centres in
 // a CameraView), the step's results with their diagnostics, the base-detection results side by
 // side, the audit log, and the re-solve panel for the base detection.
-class SessionDetailView : public QWidget {
+class SessionDetailView : public ReviewTab {
   Q_OBJECT
  public:
   // Empty until openSession.

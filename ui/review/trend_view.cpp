@@ -8,9 +8,11 @@
 #include <QComboBox>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QSplitter>
+#include <QStyle>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -26,7 +28,7 @@ const QChar kSep(0x1f);  // joins cell and workpiece in the chooser's data
 
 }  // namespace
 
-TrendView::TrendView(QWidget* parent) : QWidget(parent) {
+TrendView::TrendView(QWidget* parent) : ReviewTab(parent) {
   group_ = new QComboBox(this);
   group_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   method_ = new QComboBox(this);
@@ -44,21 +46,41 @@ TrendView::TrendView(QWidget* parent) : QWidget(parent) {
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->verticalHeader()->hide();
   table_->horizontalHeader()->setStretchLastSection(true);
+  // Compact rows, and at least three of them below the charts (the charts take the rest).
+  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 8);
+  // (the header about as high as a row, a horizontal scroll bar: long file names, the frame)
+  table_->setMinimumHeight(4 * table_->verticalHeader()->defaultSectionSize() +
+                           table_->style()->pixelMetric(QStyle::PM_ScrollBarExtent) +
+                           2 * table_->frameWidth() + 2);
   status_ = new QLabel(this);
   status_->setWordWrap(true);
   auto* form = new QFormLayout;
-  form->setFieldGrowthPolicy(QFormLayout::FieldsStayAtSizeHint);
-  form->addRow(tr("Cell / &workpiece:"), group_);
-  form->addRow(tr("Me&thod:"), method_);
-  form->addRow(QString(), change_);
+  form->setFieldGrowthPolicy(QFormLayout::ExpandingFieldsGrow);
+  // The status beside the chooser and the change box beside the method: two rows less, the
+  // charts need the height at 1280x800.
+  auto* group_row = new QHBoxLayout;
+  group_row->addWidget(group_);
+  group_row->addSpacing(12);
+  group_row->addWidget(status_, 1);
+  auto* group_label = new QLabel(tr("Cell / &workpiece:"), this);
+  group_label->setBuddy(group_);
+  form->addRow(group_label, group_row);
+  auto* method_row = new QHBoxLayout;
+  method_row->addWidget(method_);
+  method_row->addSpacing(12);
+  method_row->addWidget(change_);
+  method_row->addStretch(1);
+  auto* method_label = new QLabel(tr("Me&thod:"), this);
+  method_label->setBuddy(method_);
+  form->addRow(method_label, method_row);
   auto* split = new QSplitter(Qt::Vertical, this);
   split->addWidget(plot_);
   split->addWidget(table_);
-  split->setStretchFactor(0, 3);
+  split->setStretchFactor(0, 4);
   split->setStretchFactor(1, 1);
   auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(6, 4, 6, 4);
   layout->addLayout(form);
-  layout->addWidget(status_);
   layout->addWidget(split, 1);
   setTabOrder(group_, method_);
   setTabOrder(method_, change_);

@@ -2,6 +2,7 @@
 
 #include "core/session/session_library.h"
 #include "ui/review/review_data.h"
+#include "ui/review/review_tab.h"
 
 #include <QString>
 #include <QWidget>
@@ -19,7 +20,7 @@ class FrameTrendPlot;
 
 // Trend of the stored compensation frames across the sessions of one cell and workpiece, in
 // session date order (FrameTrendPlot), with the points listed in a table.
-class TrendView : public QWidget {
+class TrendView : public ReviewTab {
   Q_OBJECT
  public:
   // Empty until setSessions.

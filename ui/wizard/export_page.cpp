@@ -78,10 +78,7 @@ ExportPage::ExportPage(QWidget* parent)
          "old and new value is confirmed, one sign-off names every zone and base, then each is "
          "written and read back."));
   write_zones_->hide();
-  connect(write_zones_, &QPushButton::clicked, this, [this] {
-    setBusy(true, tr("Reading every zone's BASE_DATA[n] before asking you to confirm..."));
-    emit zonesWriteRequested();
-  });
+  connect(write_zones_, &QPushButton::clicked, this, &ExportPage::zonesWriteRequested);
   pick->addWidget(write_zones_);
   left->addLayout(pick);
   auto* row = new QHBoxLayout;

@@ -561,18 +561,16 @@ void Wizard::requestOverride(StepPage* p, session::Step step) {
     // The engineer accepted the refused write: it goes ahead now (still confirmed old -> new,
     // signed off): the one frame, or every zone when that was refused.
     export_->setGateOverride(robot_export::Override{engineer.toStdString(), reason.toStdString()});
-    if (export_gate_zones_) {
-      export_->setBusy(true,
-                       tr("Reading every zone's BASE_DATA[n] before asking you to confirm..."));
+    if (export_gate_zones_)
       writeZonesToRobot();
-    } else {
+    else
       writeToRobot();
-    }
   }
 }
 
 void Wizard::writeZonesToRobot() {
   // A zoned part: every zone's newest frame, each to its own BASE_DATA[n].
+  export_->setBusy(true, tr("Reading every zone's BASE_DATA[n] before asking you to confirm..."));
   running_ = session::Step::kExport;
   controller_->writeZonesToRobot(ZoneWriteOrder{export_->sessionPath(), export_->gateOverride()});
 }

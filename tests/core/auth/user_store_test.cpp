@@ -254,4 +254,39 @@ TEST_CASE("only an administrator adds, removes users and sets passwords") {
   CHECK(f.store.RemoveUser(f.admin, "Eva Engineer").error().code == ErrorCode::kNotFound);
 }
 
+TEST_CASE("a new user's name and password are checked by one rule, the name first") {
+  CHECK(NewUserProblem("Ulf User", "long-enough").ok());
+  const Status both = NewUserProblem("", "short");
+  CHECK(both.error().code == ErrorCode::kInvalidArgument);
+  CHECK(both.error().message == "A user's name may not be empty.");
+  CHECK(NewUserProblem(" Ulf", "long-enough").error().message ==
+        "A user's name may not begin or end with a blank.");
+  CHECK(NewUserProblem("Ulf\tUser", "long-enough").error().message ==
+        "A user's name may not contain control characters.");
+  CHECK(NewUserProblem(std::string(65, 'u'), "long-enough").error().message ==
+        "A user's name may have at most 64 characters.");
+  const Status password = NewUserProblem("Ulf", "short");
+  CHECK(password.error().code == ErrorCode::kInvalidArgument);
+  CHECK(password.error().message == "A password needs at least 8 characters.");
+  CHECK(NewUserProblem("Ulf", "long\nenough").error().message ==
+        "A password may not contain control characters.");
+
+  // The file store answers with it: a bad first administrator writes no file, and a bad new user
+  // is refused before the administrator's password is looked at (a wrong one is not counted).
+  TempDir dir;
+  UserStore empty(dir.File("users.json"));
+  CHECK(empty.AddFirstAdministrator("Ulf ", "long-enough").error().message ==
+        "A user's name may not begin or end with a blank.");
+  CHECK_FALSE(fs::exists(dir.File("users.json")));
+  Fixture f;
+  CHECK(f.store.AddUser({"Ada Admin", "nope-nope"}, "Ulf", Role::kOperator, "short")
+            .error()
+            .message == "A password needs at least 8 characters.");
+  auto list = f.store.List();
+  REQUIRE(list.ok());
+  REQUIRE_FALSE(list->empty());
+  CHECK(list->front().name == "Ada Admin");
+  CHECK(list->front().failed_attempts == 0);
+}
+
 }  // namespace drillcal::auth

@@ -214,6 +214,14 @@ TEST_CASE("plant user administration refuses a name twice in any case and the la
   CHECK(pc.AddUser({"Bert Admin", "bert-admin-pass"}, " Blank", Role::kOperator, "long-enough")
             .error()
             .code == ErrorCode::kInvalidArgument);
+  // The file store's words, and refused before the administrator's password is looked at.
+  CHECK(pc.AddUser({"Bert Admin", "wrong-pass"}, "Blank ", Role::kOperator, "short")
+            .error()
+            .message == "A user's name may not begin or end with a blank.");
+  CHECK(
+      pc.AddUser({"Bert Admin", "wrong-pass"}, "Short", Role::kOperator, "short").error().message ==
+      "A password needs at least 8 characters.");
+  CHECK(p.Failed("Bert Admin") == "0");
 }
 
 TEST_CASE("the reviewers' role cannot read the password hashes and a writer's login signs in") {
