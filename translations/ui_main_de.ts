@@ -171,10 +171,6 @@
         <translation>Bild %1</translation>
     </message>
     <message>
-        <source>camera %1 fps, shown %2 fps</source>
-        <translation>Kamera %1 fps, angezeigt %2 fps</translation>
-    </message>
-    <message>
         <source>still image</source>
         <translation>Standbild</translation>
     </message>
@@ -189,6 +185,14 @@
     <message>
         <source>ROI %1,%2 %3x%4</source>
         <translation>ROI %1,%2 %3x%4</translation>
+    </message>
+    <message>
+        <source>camera %1 fps</source>
+        <translation>Kamera %1 fps</translation>
+    </message>
+    <message>
+        <source>shown %1 fps</source>
+        <translation>angezeigt %1 fps</translation>
     </message>
 </context>
 <context>

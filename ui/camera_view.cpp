@@ -474,9 +474,8 @@ void CameraView::drawInfo(QPainter& p) const {
     // Live: a source of this view, or frames pushed into its sink (the wizard's camera stream)
     // within the last second.
     if (source_ != nullptr || (!holding_still_ && shown_fps_ > 0))
-      parts << tr("camera %1 fps, shown %2 fps")
-                   .arg(source_fps_, 0, 'f', 1)
-                   .arg(shown_fps_, 0, 'f', 1);
+      parts << tr("camera %1 fps").arg(source_fps_, 0, 'f', 1)
+            << tr("shown %1 fps").arg(shown_fps_, 0, 'f', 1);
     else
       parts << tr("still image");
     parts << tr("zoom %1%").arg(transform_.scale * devicePixelRatioF() * 100, 0, 'f', 0);

@@ -460,7 +460,7 @@ void SessionDetailView::showStep(int row) {
     const QSignalBlocker block(thumbs_);
     thumbs_->clear();
   }
-  image_->showFrame(CameraFrame{});
+  image_->showStill(CameraFrame{});
   image_->setOverlays({});
   image_caption_->clear();
   if (row < 0 || row >= static_cast<int>(steps_order_.size())) {
@@ -605,7 +605,9 @@ bool SessionDetailView::showImage(int index) {
     }
   }
   image_caption_->setText(caption);
-  image_->showFrame(frame);
+  // A stored image: a still (the info strip said "camera 0.0 fps, shown 3.9 fps" while the
+  // operator stepped through the images).
+  image_->showStill(frame);
   image_->fitToWindow();
   if (thumbs_->currentRow() != index) {
     const QSignalBlocker block(thumbs_);
