@@ -1113,14 +1113,6 @@ X Y Z A B C</translation>
         <translation>BASE_DATA[n] jeder Zone wird gelesen, bevor Sie bestätigen...</translation>
     </message>
     <message>
-        <source>Session report (PDF)</source>
-        <translation>Sitzungsbericht (PDF)</translation>
-    </message>
-    <message>
-        <source>PDF documents (*.pdf)</source>
-        <translation>PDF-Dokumente (*.pdf)</translation>
-    </message>
-    <message>
         <source>Finishing the session and closing its file...</source>
         <translation>Die Sitzung wird abgeschlossen und ihre Datei geschlossen...</translation>
     </message>

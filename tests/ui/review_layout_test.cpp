@@ -72,6 +72,15 @@ void CheckReview(const QString& language, const QSize& size) {
   REQUIRE(area != nullptr);
   auto check = [&](const QString& what) {
     test::Pump(250);
+    // Under load the layout (and the folder's listing, made off the GUI thread) may settle later
+    // than 250 ms: wait for it, then check (a layout that never fits still fails below).
+    test::WaitUntil(
+        [&] {
+          return w.window.size() == size && !area->horizontalScrollBar()->isVisible() &&
+                 !area->verticalScrollBar()->isVisible() &&
+                 test::ClippedWidgets(&w.window).isEmpty() && ElidedChartTexts(review).isEmpty();
+        },
+        10000);
     const std::string where = QStringLiteral("%1, %2 at %3x%4")
                                   .arg(what, language)
                                   .arg(size.width())

@@ -240,12 +240,9 @@ SessionDetailView::SessionDetailView(QWidget* parent) : ReviewTab(parent) {
   setTabOrder(image_, tabs_);
 
   connect(report_button_, &QPushButton::clicked, this, [this] {
-    const QFileInfo session(path_);
-    const QString suggested = session.dir().filePath(session.completeBaseName() + "_report.pdf");
-    const QString out = report_chooser_
-                            ? report_chooser_(suggested)
-                            : QFileDialog::getSaveFileName(this, tr("Session report (PDF)"),
-                                                           suggested, tr("PDF documents (*.pdf)"));
+    const QString suggested = SuggestedReportPath(path_);
+    const QString out =
+        report_chooser_ ? report_chooser_(suggested) : AskReportPath(this, suggested);
     if (!out.isEmpty()) writeReport(out, nullptr);
   });
   connect(steps_, &QListWidget::currentRowChanged, this, &SessionDetailView::showStep);
@@ -260,6 +257,16 @@ SessionDetailView::SessionDetailView(QWidget* parent) : ReviewTab(parent) {
     }
     emit resultAdded(path, id);
   });
+}
+
+QString SessionDetailView::SuggestedReportPath(const QString& session_path) {
+  const QFileInfo session(session_path);
+  return session.dir().filePath(session.completeBaseName() + "_report.pdf");
+}
+
+QString SessionDetailView::AskReportPath(QWidget* parent, const QString& suggested) {
+  return QFileDialog::getSaveFileName(parent, tr("Session report (PDF)"), suggested,
+                                      tr("PDF documents (*.pdf)"));
 }
 
 bool SessionDetailView::writeReport(const QString& pdf_path, QString* error) {

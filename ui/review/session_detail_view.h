@@ -51,6 +51,10 @@ class SessionDetailView : public ReviewTab {
   void setReportFileChooser(std::function<QString(const QString& suggested)> chooser) {
     report_chooser_ = std::move(chooser);
   }
+  // The report's suggested file: <session>_report.pdf beside the session file.
+  static QString SuggestedReportPath(const QString& session_path);
+  // Asks where to write a session's report (a save dialog at `suggested`); empty: cancelled.
+  static QString AskReportPath(QWidget* parent, const QString& suggested);
   // Shows thumbnail `index` of the current step large; false when out of range.
   bool showImage(int index);
   // Images of the current step (thumbnails).

@@ -9,7 +9,7 @@ drillcal_add_library(
   NAME drillcal_wizard
   SOURCES workflow_controller.cpp workflow_worker.cpp workflow_worker_session.cpp worker_io.cpp motion_dialog.cpp
           step_page.cpp setup_picture.cpp page_util.cpp position_page.cpp direction_page.cpp
-          laser_page.cpp base_detection_page.cpp export_page.cpp wizard.cpp write_confirm_dialog.cpp
+          laser_page.cpp base_detection_page.cpp export_page.cpp wizard.cpp wizard_finish.cpp write_confirm_dialog.cpp
           test_devices_dialog.cpp live_detector.cpp worker_text.cpp
   PUBLIC_LINK drillcal_ui drillcal_devices
   PRIVATE_LINK drillcal_report)
